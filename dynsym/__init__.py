@@ -1,0 +1,55 @@
+"""dynsym: equations of motion derived symbolically, from a small DSL or from Python.
+
+Examples
+--------
+>>> import dynsym
+>>> model = dynsym.parse('''
+... constants a, l
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... point O
+... point P = O + a*A.y + l*sin(theta)*A.z
+... find vel(P, N) in A
+... ''')
+>>> dynsym.derive(model).finds[0].components
+(-a*Derivative(theta(t), t), 0, l*cos(theta(t))*Derivative(theta(t), t))
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .dsl import builder, parser
+from .errors import DynsymError, DslSyntaxError, KinematicsError, LimitError, ModelError
+from .limits import Limits
+from .model import Model
+from .queries.derive import derive
+from .queries.results import Results
+
+__version__ = "0.1.0"
+
+
+def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model:
+    """Parse DSL text and build its model.
+
+    Raises
+    ------
+    DslSyntaxError, ModelError
+        With every problem of the text, each with line and column.
+    """
+    return builder.build(parser.parse(text, name, limits), name, limits)
+
+
+def load(path, limits: Limits = Limits()) -> Model:
+    """Read and build the DSL file at ``path``."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise DynsymError(f"{path}: not a UTF-8 text file (byte {exc.start})") from None
+    return parse(text, str(path), limits)
+
+
+__all__ = ["DslSyntaxError", "DynsymError", "KinematicsError", "LimitError", "Limits",
+           "Model", "ModelError", "Results", "derive", "load", "parse"]

@@ -1,0 +1,81 @@
+"""The ``dynsym`` command: a thin adapter from arguments to library calls.
+
+Library errors become messages on standard error and exit status 2 here, and only here.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> path = pathlib.Path(tempfile.mkdtemp()) / "spin.dyn"
+>>> _ = path.write_text("frame N\\nframe A = rotate(N, z, 3*t)\\nfind angvel(A, N) in N\\n")
+>>> main(["derive", str(path), "--format", "json"])
+{
+  "finds": [
+    {
+      "query": "angvel(A, N)",
+      "frame": "N",
+      "components": [
+        "0",
+        "0",
+        "3"
+      ]
+    }
+  ]
+}
+0
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from . import __version__, derive, load
+from .errors import DynsymError
+from .output.formats import FORMATS
+
+EXIT_OK, EXIT_INPUT = 0, 2
+
+
+def _derive(args) -> int:
+    model = load(args.file)
+    report = FORMATS[args.format](derive(model, simplify=not args.raw))
+    if args.output:
+        Path(args.output).write_text(report + "\n", encoding="utf-8")
+    else:
+        print(report)
+    return EXIT_OK
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="dynsym", description="Derive kinematics and equations of motion symbolically.")
+    parser.add_argument("--version", action="version", version=f"dynsym {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True)
+    derive_cmd = commands.add_parser("derive", help="answer the finds of a problem file")
+    derive_cmd.add_argument("file", help="a .dyn problem file")
+    derive_cmd.add_argument("--format", choices=sorted(FORMATS), default="text",
+                            help="output format (default: text)")
+    derive_cmd.add_argument("-o", "--output", help="write the report to this file")
+    derive_cmd.add_argument("--raw", action="store_true",
+                            help="skip simplification (faster, longer expressions)")
+    derive_cmd.set_defaults(run=_derive)
+    return parser
+
+
+def main(argv=None) -> int:
+    """Run the command line; return the exit status."""
+    args = _parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except DynsymError as exc:
+        print(exc.render(), file=sys.stderr)
+        return EXIT_INPUT
+    except OSError as exc:
+        print(f"error: {exc.filename or args.file}: {exc.strerror}", file=sys.stderr)
+        return EXIT_INPUT
+
+
+def run() -> None:
+    """Console-script entry point."""
+    sys.exit(main())

@@ -1,0 +1,352 @@
+"""Syntax tree to model: resolve names, check every statement, build the frozen model.
+
+Statements are processed in file order; a name must be declared before it is used. Every
+problem is collected with its location and all are raised together as one
+:class:`~dynsym.errors.ModelError`. A statement that fails marks the name it declares as
+broken, so its later uses do not produce a cascade of "unknown name" errors.
+
+Examples
+--------
+>>> from dynsym.dsl.parser import parse
+>>> model = build(parse("frame N\\nframe A = rotate(N, z, 2*t)\\npoint O"))
+>>> [f.name for f in model.frames]
+['N', 'A']
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError
+from ..expr import nodes as ex
+from ..expr.evaluate import BUILTIN_NAMES, Evaluator
+from ..expr.functions import FUNCTIONS
+from ..expr.values import Kind
+from ..limits import DEFAULT_LIMITS, Limits
+from ..model.model import (Constant, Coordinate, Equation, Find, Frame, GivenFunction,
+                           Instant, Model, NamedVector, Point, Solve)
+from ..model.symbols import constant, coordinate, derivative, t, time_functions
+from . import syntax as sx
+from .frames import FRAME_CONSTRUCTORS
+from .parser import KEYWORDS
+
+RESERVED = set(BUILTIN_NAMES) | set(FUNCTIONS) | set(FRAME_CONSTRUCTORS) | set(KEYWORDS) | {
+    "in", "at", "via", "from", "where", "origin"}
+
+
+def _fail(span, message: str, expected: str | None = None, hint: str | None = None):
+    raise ModelError(Diagnostic(message, span, expected=expected, hint=hint))
+
+
+def _line(span) -> str:
+    return f" (line {span.line})" if span is not None else ""
+
+
+class Builder:
+    """Builds a :class:`Model` from statements, one at a time."""
+
+    def __init__(self, source_name: str = "<string>", limits: Limits = DEFAULT_LIMITS):
+        self.model = Model(source_name=source_name)
+        self.limits = limits
+        self.errors = ErrorCollector()
+        self.broken: set[str] = set()
+        self.find_names: dict[str, sx.Ident] = {}
+        self.find_count = 0
+
+    def evaluator(self, compute: bool = True) -> Evaluator:
+        return Evaluator(self.model, compute=compute, limits=self.limits)
+
+    # ---- driver -----------------------------------------------------------------------
+    def build(self, statements) -> Model:
+        for statement in statements:
+            handler = getattr(self, "_" + type(statement).__name__)
+            declared = _declared_names(statement)
+            if _used_names(statement) & self.broken:
+                self.broken |= declared
+                continue
+            try:
+                handler(statement)
+            except DynsymError as exc:
+                self.errors.extend(exc)
+                self.broken |= declared
+        self.errors.raise_if_any(ModelError)
+        return self.model
+
+    def _claim(self, ident: sx.Ident, kind: str) -> None:
+        name = ident.text
+        if name in RESERVED:
+            _fail(ident.span, f"'{name}' is a reserved word or built-in name",
+                  hint="choose another name")
+        existing = self.model.kind_of(name)
+        if existing is not None:
+            element = self.model._index[name][1]
+            _fail(ident.span, f"'{name}' is already declared as a {existing}"
+                              f"{_line(element.span)}")
+
+    def _add(self, element) -> None:
+        self.model = self.model.add(element)
+
+    # ---- declarations -----------------------------------------------------------------
+    def _ConstantsDecl(self, st: sx.ConstantsDecl) -> None:
+        for item in st.items:
+            try:
+                self._claim(item.name, "constant")
+                value = None
+                if item.value is not None:
+                    value = self.evaluator().scalar(item.value)
+                    if value.has(t) or time_functions(value):
+                        _fail(item.value.span, "the value of a constant must not depend on "
+                                               "time or on coordinates")
+                    if item.sign == "positive" and value.is_positive is False:
+                        _fail(item.value.span, f"{item.name.text} is declared > 0 but its "
+                                               f"value is {value}")
+                self._add(Constant(item.name.text, constant(item.name.text, item.sign),
+                                   value, span=item.name.span))
+            except DynsymError as exc:
+                self.errors.extend(exc)
+                self.broken.add(item.name.text)
+
+    def _time_functions(self, st, cls) -> None:
+        for ident in st.names:
+            try:
+                self._claim(ident, "coordinate")
+                self._add(cls(ident.text, coordinate(ident.text), span=ident.span))
+            except DynsymError as exc:
+                self.errors.extend(exc)
+                self.broken.add(ident.text)
+
+    def _CoordinatesDecl(self, st: sx.CoordinatesDecl) -> None:
+        self._time_functions(st, Coordinate)
+
+    def _FunctionsDecl(self, st: sx.FunctionsDecl) -> None:
+        self._time_functions(st, GivenFunction)
+
+    def _FrameDecl(self, st: sx.FrameDecl) -> None:
+        self._claim(st.name, "frame")
+        origin = None
+        if st.origin is not None:
+            if self.model.kind_of(st.origin.text) != "point":
+                _fail(st.origin.span, f"unknown point '{st.origin.text}'",
+                      expected="a point declared before this frame")
+            origin = st.origin.text
+        if st.definition is None:
+            if self.model.frames:
+                _fail(st.name.span, f"frame {st.name.text} needs an orientation",
+                      hint=f"only the first (Newtonian) frame stands alone; write e.g. "
+                           f"frame {st.name.text} = rotate({self.model.frames[0].name}, z, "
+                           "angle)")
+            self._add(Frame(st.name.text, origin=origin, kind="newtonian", span=st.name.span))
+            return
+        if not self.model.frames:
+            _fail(st.definition.span, "the first frame is the Newtonian frame; declare it "
+                                      "alone: frame " + st.name.text)
+        call = st.definition
+        if not isinstance(call, ex.Call) or call.func not in FRAME_CONSTRUCTORS:
+            _fail(call.span, "expected a frame definition",
+                  expected="one of " + ", ".join(f"{c}(...)" for c in FRAME_CONSTRUCTORS))
+        spec = FRAME_CONSTRUCTORS[call.func](self.evaluator(), call, st.name.text)
+        self._add(Frame(st.name.text, spec.parent, spec.steps, origin, spec.kind,
+                        spec.aliases, span=st.name.span))
+
+    def _PointDecl(self, st: sx.PointDecl) -> None:
+        self._claim(st.name, "point")
+        if st.definition is None:
+            if self.model.points:
+                _fail(st.name.span, f"point {st.name.text} needs a position",
+                      hint=f"only the first point (the origin) stands alone; write e.g. "
+                           f"point {st.name.text} = {self.model.points[0].name} + a*N.x")
+            self._add(Point(st.name.text, span=st.name.span))
+            return
+        if not self.model.points:
+            _fail(st.definition.span, "the first point is the origin of the Newtonian frame; "
+                                      "declare it alone: point " + st.name.text)
+        if not self.model.frames:
+            _fail(st.name.span, "declare the Newtonian frame before points")
+        value = self.evaluator().evaluate(st.definition)
+        if value.kind is Kind.POINT:
+            self._add(Point(st.name.text, value.data, span=st.name.span))
+        elif value.kind is Kind.LOCATION:
+            self._add(Point(st.name.text, value.data.point, value.data.offset,
+                            span=st.name.span))
+        else:
+            _fail(st.definition.span, f"a point's position is {value.kind.value} here",
+                  expected="another point plus a vector, e.g. O + a*N.x")
+
+    def _VectorDecl(self, st: sx.VectorDecl) -> None:
+        self._claim(st.name, "vector")
+        value = self.evaluator().vector(st.definition)
+        self._add(NamedVector(st.name.text, value, span=st.name.span))
+
+    def _InstantDecl(self, st: sx.InstantDecl) -> None:
+        self._claim(st.name, "instant")
+        values = self._assignments(st.assignments)
+        self._add(Instant(st.name.text, values, span=st.name.span))
+
+    # ---- values at an instant -----------------------------------------------------------
+    def _target(self, node: ex.Node) -> sp.Expr:
+        """What an assignment assigns: a constant, a coordinate, a derivative, or t."""
+        if isinstance(node, ex.Name) and node.ident == "t":
+            return t
+        kind = self.model.kind_of(node.ident)
+        if kind is None:
+            self.evaluator(False).evaluate(node)          # raises "unknown name" with a hint
+        if isinstance(node, ex.Primed):
+            return self.evaluator().scalar(node)
+        if kind == "constant":
+            return self.model.constant(node.ident).symbol
+        if kind in ("coordinate", "function"):
+            return self.model.time_function(node.ident)
+        _fail(node.span, f"'{node.ident}' is a {kind}; it cannot be given a value",
+              expected="a constant, a coordinate (with primes for its rates) or t")
+
+    def _assignments(self, assignments) -> tuple:
+        values, seen = {}, {}
+        for a in assignments:
+            target = self._target(a.target)
+            if target in seen:
+                _fail(a.target.span, f"{ex.unparse(a.target)} is assigned twice (first on "
+                                     f"line {seen[target].line}, column {seen[target].column})")
+            seen[target] = a.target.span
+            values[target] = self.evaluator().scalar(a.value)
+        return tuple(values.items())
+
+    # ---- queries ------------------------------------------------------------------------
+    def _frame_name(self, ident: sx.Ident, role: str) -> str:
+        if self.model.kind_of(ident.text) != "frame":
+            _fail(ident.span, f"unknown frame '{ident.text}'", expected=f"a declared frame "
+                  f"for {role}: " + ", ".join(f.name for f in self.model.frames))
+        return ident.text
+
+    def _FindStmt(self, st: sx.FindStmt) -> None:
+        self.find_count += 1
+        if st.name is not None:
+            if st.name.text in self.find_names:
+                first = self.find_names[st.name.text]
+                _fail(st.name.span, f"a result named '{st.name.text}' is already found"
+                                    f"{_line(first.span)}")
+            self.find_names[st.name.text] = st.name
+        kind = self.evaluator(compute=False).evaluate(st.expr).kind
+        if kind not in (Kind.SCALAR, Kind.VECTOR):
+            _fail(st.expr.span, f"this is {kind.value}", expected="a scalar or a vector")
+        frame = None
+        if st.frame is not None:
+            if kind is Kind.SCALAR:
+                _fail(st.frame.span, "a scalar has no components",
+                      hint=f"drop 'in {st.frame.text}'")
+            frame = self._frame_name(st.frame, "the basis of the result")
+        via = origin = None
+        if st.via is not None:
+            if not (isinstance(st.expr, ex.Call) and st.expr.func in ("vel", "acc")):
+                _fail(st.via.span, "'via' decomposes a velocity or an acceleration",
+                      expected="find vel(P, A) via B or find acc(P, A) via B")
+            via = self._frame_name(st.via, "the moving frame")
+            if st.via_origin is not None:
+                if self.model.kind_of(st.via_origin.text) != "point":
+                    _fail(st.via_origin.span, f"unknown point '{st.via_origin.text}'",
+                          expected="the moving frame's origin, a declared point")
+                origin = st.via_origin.text
+        instant, inline = self._at_clause(st.at)
+        self.model = self.model.ask(Find(
+            self.find_count, st.expr, st.name.text if st.name else None, frame, via, origin,
+            instant, Instant(None, inline), span=st.span))
+
+    def _instant_name(self, ident: sx.Ident) -> str:
+        if self.model.kind_of(ident.text) != "instant":
+            _fail(ident.span, f"unknown instant '{ident.text}'",
+                  expected="an instant declared before: instant NAME: q = value, ...")
+        return ident.text
+
+    def _at_clause(self, items) -> tuple:
+        refs = [i for i in items if isinstance(i, sx.InstantRef)]
+        if len(refs) > 1:
+            _fail(refs[1].name.span, "an 'at' clause names at most one instant")
+        if refs and items[0] is not refs[0]:
+            _fail(refs[0].name.span, "name the instant first: at I, q = value")
+        instant = self._instant_name(refs[0].name) if refs else None
+        return instant, self._assignments([i for i in items if isinstance(i, sx.Assignment)])
+
+    def _SolveStmt(self, st: sx.SolveStmt) -> None:
+        unknowns, seen = [], set()
+        for node in st.unknowns:
+            target = self._target(node)
+            if target == t:
+                _fail(node.span, "time is not an unknown of a solve",
+                      hint="solve for constants, coordinates or their rates")
+            if target in seen:
+                _fail(node.span, f"{ex.unparse(node)} is listed twice")
+            seen.add(target)
+            unknowns.append(target)
+        instant = self._instant_name(st.instant)
+        given = dict(self.model.instant(instant).values)
+        for node, target in zip(st.unknowns, unknowns):
+            if target in given:
+                _fail(node.span, f"{ex.unparse(node)} already has a value in instant "
+                                 f"{instant}", hint="an unknown must not be given a value")
+        equations = tuple(self._relation(r, equation=True) for r in st.equations)
+        conditions = tuple(self._relation(r, equation=False) for r in st.conditions)
+        self.model = self.model.ask(Solve(tuple(unknowns), instant, equations, conditions,
+                                          span=st.span))
+
+    def _relation(self, rel: sx.Relation, equation: bool) -> Equation:
+        if equation and rel.op != "=":
+            _fail(rel.span, f"an equation uses '=', not '{rel.op}'",
+                  hint="put inequalities that pick a root after 'where'")
+        if not equation and rel.op == "=":
+            _fail(rel.span, "a 'where' condition is an inequality",
+                  expected="'<', '>', '<=' or '>='")
+        checker = self.evaluator(compute=False)
+        left, right = checker.evaluate(rel.left).kind, checker.evaluate(rel.right).kind
+        allowed = (Kind.SCALAR, Kind.VECTOR) if equation else (Kind.SCALAR,)
+        if left is not right or left not in allowed:
+            _fail(rel.span, f"the two sides are {left.value} and {right.value}",
+                  expected="two scalars" + (" or two vectors" if equation else ""))
+        return Equation(rel.op, rel.left, rel.right, span=rel.span)
+
+
+def _declared_names(st: sx.Statement) -> set:
+    if isinstance(st, (sx.ConstantsDecl,)):
+        return {i.name.text for i in st.items}
+    if isinstance(st, (sx.CoordinatesDecl, sx.FunctionsDecl)):
+        return {i.text for i in st.names}
+    name = getattr(st, "name", None)
+    return {name.text} if isinstance(name, sx.Ident) else set()
+
+
+def _used_names(st: sx.Statement) -> set:
+    """Every identifier an expression of the statement refers to."""
+    roots = []
+    for value in vars(st).values():
+        items = value if isinstance(value, tuple) else (value,)
+        for item in items:
+            if isinstance(item, ex.Node):
+                roots.append(item)
+            elif isinstance(item, sx.ConstantItem) and item.value is not None:
+                roots.append(item.value)
+            elif isinstance(item, (sx.Assignment,)):
+                roots.extend((item.target, item.value))
+            elif isinstance(item, sx.Relation):
+                roots.extend((item.left, item.right))
+            elif isinstance(item, sx.Ident) and item is not getattr(st, "name", None):
+                roots.append(ex.Name(item.text))
+            elif isinstance(item, sx.InstantRef):
+                roots.append(ex.Name(item.name.text))
+    names = set()
+    for root in roots:
+        for node in ex.walk(root):
+            if isinstance(node, (ex.Name, ex.Primed)):
+                names.add(node.ident)
+            elif isinstance(node, ex.Attr):
+                names.add(node.frame)
+    return names
+
+
+def build(statements, source_name: str = "<string>", limits: Limits = DEFAULT_LIMITS
+          ) -> Model:
+    """Build the model of parsed statements.
+
+    Raises
+    ------
+    ModelError
+        With every problem found, each with its location.
+    """
+    return Builder(source_name, limits).build(statements)

@@ -1,0 +1,142 @@
+"""Frame constructors of the DSL: ``frame A = rotate(N, z, theta)`` and the others.
+
+Each constructor takes the call's argument nodes, evaluates them with the builder's
+evaluator and returns the new frame's parent, orientation steps, kind and axis aliases.
+The table :data:`FRAME_CONSTRUCTORS` is the registry the builder dispatches on.
+
+=================================  ======================================================
+``rotate(A, axis, angle)``          about ``x``/``y``/``z`` of ``A`` or a unit vector fixed in
+                                    ``A`` (right-hand rule)
+``euler(A, seq, a1, a2, a3)``       body-fixed sequence, one of the 12 (``zxz``, ``xyz``...)
+``spin(A, w)``                      given angular velocity ``w`` relative to ``A`` (may use
+                                    the new frame's own unit vectors)
+``cylindrical(A, theta)``           ``e_R, e_theta, e_z`` (= x, y, z; aliases R, theta)
+``spherical(A, theta, phi)``        ``e_r, e_phi, e_theta`` with ``phi`` from ``A.z`` and
+                                    azimuth ``theta`` (aliases r, phi, theta; 1.24-1.30)
+``path(P, A)``                      Frenet triad ``e_t, e_n, e_b`` of ``P``'s path in ``A``
+                                    (aliases t, n, b; 1.31-1.48)
+=================================  ======================================================
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import sympy as sp
+
+from ..errors import Diagnostic, ModelError
+from ..expr import nodes as ex
+from ..expr.evaluate import Evaluator
+from ..expr.values import Kind
+from ..kinematics.path import frenet_basis
+from ..model.orientation import (EULER_SEQUENCES, UNIT_AXES, AxisRotation, ExplicitDcm,
+                                 FixedDcm, Spin, euler_steps)
+from ..model.symbols import t, time_functions
+
+
+@dataclass(frozen=True)
+class FrameSpec:
+    parent: str
+    steps: tuple
+    kind: str
+    aliases: tuple = ()
+
+
+def _fail(node: ex.Node, message: str, expected: str | None = None, hint: str | None = None):
+    raise ModelError(Diagnostic(message, node.span, expected=expected, hint=hint))
+
+
+def _frame_arg(ev: Evaluator, node: ex.Node) -> str:
+    return ev.expect(node, Kind.FRAME, "the reference frame").data
+
+
+def _axis(ev: Evaluator, node: ex.Node, parent: str) -> tuple:
+    """A unit axis fixed in ``parent``: ``x``/``y``/``z`` or a vector expression."""
+    if isinstance(node, ex.Name) and node.ident in UNIT_AXES:
+        return UNIT_AXES[node.ident]
+    vector = ev.expect(node, Kind.VECTOR, "the rotation axis").data
+    comps = ev.model.kinematics.express(vector, parent)
+    if any(c.has(t) or time_functions(c) for c in comps):
+        _fail(node, f"the rotation axis is not fixed in frame {parent}",
+              hint=f"write the axis with {parent}'s unit vectors and constant components")
+    length2 = sp.simplify(sum(c ** 2 for c in comps))
+    if length2 != 1:
+        _fail(node, f"the rotation axis is not a unit vector (its squared length is "
+                    f"{length2})", hint="divide it by its length, e.g. (A.x + A.y)/sqrt(2)")
+    return tuple(sp.simplify(c) for c in comps)
+
+
+def _check_arity(call: ex.Call, count: int, usage: str) -> None:
+    if len(call.args) != count:
+        _fail(call, f"{call.func} takes {count} arguments, got {len(call.args)}",
+              expected=usage)
+
+
+def rotate(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
+    _check_arity(call, 3, "rotate(frame, axis, angle)")
+    parent = _frame_arg(ev, call.args[0])
+    axis = _axis(ev, call.args[1], parent)
+    angle = ev.scalar(call.args[2])
+    return FrameSpec(parent, (AxisRotation(axis, angle),), "rotate")
+
+
+def euler(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
+    _check_arity(call, 5, "euler(frame, sequence, angle1, angle2, angle3)")
+    parent = _frame_arg(ev, call.args[0])
+    seq = call.args[1]
+    if not (isinstance(seq, ex.Name) and seq.ident in EULER_SEQUENCES):
+        _fail(seq, "unknown rotation sequence", expected="one of " + ", ".join(EULER_SEQUENCES))
+    angles = [ev.scalar(a) for a in call.args[2:]]
+    return FrameSpec(parent, euler_steps(seq.ident, angles), "euler")
+
+
+def spin(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
+    _check_arity(call, 2, "spin(frame, angular_velocity)")
+    parent = _frame_arg(ev, call.args[0])
+    local = Evaluator(ev.model, local_frames=(name,), limits=ev.limits)
+    omega = local.expect(call.args[1], Kind.VECTOR, "the angular velocity").data
+    placeholder = Spin(name, (0, 0, 0))
+    own = sp.zeros(3, 1)
+    for frame, comps in omega.parts:
+        column = sp.Matrix(comps)
+        if frame != name:
+            column = placeholder.dcm() * ev.model.kinematics.dcm(parent, frame) * column
+        own += column
+    return FrameSpec(parent, (Spin(name, tuple(own)),), "spin")
+
+
+def cylindrical(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
+    _check_arity(call, 2, "cylindrical(frame, theta)")
+    parent = _frame_arg(ev, call.args[0])
+    angle = ev.scalar(call.args[1])
+    return FrameSpec(parent, (AxisRotation(UNIT_AXES["z"], angle),), "cylindrical",
+                     (("R", "x"), ("theta", "y")))
+
+
+#: Relabel (x, y, z) after rotating about z then y so that x = e_r, y = e_phi, z = e_theta.
+_SPHERICAL_RELABEL = sp.ImmutableMatrix([[0, 0, 1], [1, 0, 0], [0, 1, 0]])
+
+
+def spherical(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
+    _check_arity(call, 3, "spherical(frame, theta, phi)")
+    parent = _frame_arg(ev, call.args[0])
+    theta, phi = ev.scalar(call.args[1]), ev.scalar(call.args[2])
+    steps = (AxisRotation(UNIT_AXES["z"], theta), AxisRotation(UNIT_AXES["y"], phi),
+             FixedDcm(_SPHERICAL_RELABEL))
+    return FrameSpec(parent, steps, "spherical", (("r", "x"), ("phi", "y"), ("theta", "z")))
+
+
+def path(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
+    _check_arity(call, 2, "path(point, frame)")
+    point = ev.expect(call.args[0], Kind.POINT, "the moving point").data
+    frame = _frame_arg(ev, call.args[1])
+    matrix, omega = frenet_basis(ev.model.kinematics, point, frame)
+    return FrameSpec(frame, (ExplicitDcm(matrix, omega),), "path",
+                     (("t", "x"), ("n", "y"), ("b", "z")))
+
+
+FRAME_CONSTRUCTORS: dict[str, Callable[[Evaluator, ex.Call, str], FrameSpec]] = {
+    "rotate": rotate, "euler": euler, "spin": spin, "cylindrical": cylindrical,
+    "spherical": spherical, "path": path,
+}

@@ -1,0 +1,408 @@
+"""DSL text to syntax tree.
+
+The text is split into logical lines (a statement per line; a line continues while a
+bracket is open or after a trailing backslash), each parsed with the lark grammar in
+``grammar.lark``. Every syntax error of the file is collected and reported together, each
+with file, line, column, a caret and what was expected. The same expression grammar parses
+students' answers (:func:`parse_expression`); both are bounded by :class:`Limits`.
+
+Examples
+--------
+>>> stmts = parse("frame N\\nfind angvel(N, N) in N")
+>>> [type(s).__name__ for s in stmts]
+['FrameDecl', 'FindStmt']
+>>> from dynsym.expr.nodes import unparse
+>>> unparse(parse_expression("l*sin(theta)^2 + theta''"))
+"l*sin(theta)^2 + theta''"
+"""
+
+from __future__ import annotations
+
+import difflib
+import functools
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from lark import Lark, Token, Transformer, Tree, v_args
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
+from ..errors import Diagnostic, DslSyntaxError, ErrorCollector, LimitError, Source, Span
+from ..limits import DEFAULT_LIMITS, Limits
+from ..expr import nodes as ex
+from . import syntax as sx
+
+KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
+            "instant", "find", "solve")
+
+
+@functools.cache
+def _lark() -> Lark:
+    return Lark.open(str(Path(__file__).with_name("grammar.lark")), parser="lalr",
+                     start=["statement", "expr"], propagate_positions=True,
+                     maybe_placeholders=True)
+
+
+_TERMINAL_NAMES = {
+    "NAME": "a name", "PRIMED_NAME": "a derivative such as theta'", "NUMBER": "a number",
+    "RELOP": "a relation ('=', '<', '>', '<=', '>=')", "POW": "'^'", "SIGN": "'> 0'",
+    "$END": "end of line",
+}
+
+
+def _describe_terminals(names) -> str:
+    parser = _lark()
+    words = set()
+    for name in names:
+        if name in _TERMINAL_NAMES:
+            words.add(_TERMINAL_NAMES[name])
+            continue
+        try:
+            pattern = parser.get_terminal(name).pattern
+        except KeyError:
+            words.add(name)
+            continue
+        words.add(repr(pattern.value) if pattern.type == "str" else name)
+    keywords = {repr(k) for k in KEYWORDS}
+    if keywords <= words:
+        words -= keywords
+        words.add("a statement (" + ", ".join(KEYWORDS) + ")")
+    ordered = sorted(words)
+    return ordered[0] if len(ordered) == 1 else "one of " + ", ".join(ordered)
+
+
+# ---- logical lines ---------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class _Chunk:
+    text: str          # the statement's text, starting at column 1 of its first line
+    line: int          # 1-based line of its first character
+
+
+def _split(source: Source, limits: Limits, errors: ErrorCollector) -> list[_Chunk]:
+    """Cut the text into statements: newline ends one unless a bracket is open."""
+    chunks: list[_Chunk] = []
+    lines = source.text.split("\n")
+    current: list[str] = []
+    start = 1
+    depth = 0
+    for number, line in enumerate(lines, start=1):
+        first_word = re.match(r"\s*([A-Za-z_]\w*)", line)
+        if depth > 0 and first_word and first_word.group(1) in KEYWORDS:
+            chunks.append(_Chunk("\n".join(current), start))   # unclosed bracket: report it
+            current, depth = [], 0
+        if not current:
+            start = number
+        current.append(line)
+        code = line.split("#", 1)[0]
+        for column, char in enumerate(code, start=1):
+            if char in "([":
+                depth += 1
+                if depth > limits.max_depth:
+                    errors.add(Diagnostic(f"brackets nested deeper than {limits.max_depth}",
+                                          Span(source, number, column, number, column + 1)))
+                    return []
+            elif char in ")]":
+                depth = max(depth - 1, 0)
+        if depth == 0 and not code.rstrip().endswith("\\"):
+            chunks.append(_Chunk("\n".join(current), start))
+            current = []
+    if current:
+        chunks.append(_Chunk("\n".join(current), start))
+    return [c for c in chunks
+            if any(part.split("#", 1)[0].strip() for part in c.text.split("\n"))]
+
+
+# ---- lark tree to nodes --------------------------------------------------------------------
+
+def _binop_rule(op: str):
+    """A transformer callback building ``BinOp(op, left, right)`` (a ``pow`` has the
+    operator token between its operands)."""
+    @v_args(meta=True)
+    def method(self, meta, children):
+        return ex.BinOp(op, children[0], children[-1], span=self.span(meta))
+    return method
+
+
+class _ToNodes(Transformer):
+    """Turn a lark tree into :mod:`syntax` / :mod:`nodes` values with file spans."""
+
+    def __init__(self, source: Source, line_offset: int, limits: Limits):
+        super().__init__(visit_tokens=False)
+        self.source = source
+        self.offset = line_offset
+        self.limits = limits
+
+    def span(self, item) -> Span | None:
+        if isinstance(item, Token):
+            return Span(self.source, item.line + self.offset, item.column,
+                        item.end_line + self.offset, item.end_column)
+        meta = item
+        if getattr(meta, "empty", True):
+            return None
+        return Span(self.source, meta.line + self.offset, meta.column,
+                    meta.end_line + self.offset, meta.end_column)
+
+    def ident(self, token: Token | None) -> sx.Ident | None:
+        return None if token is None else sx.Ident(str(token), self.span(token))
+
+    def target(self, token) -> ex.Node:
+        if isinstance(token, Token):
+            if token.type == "PRIMED_NAME":
+                name = str(token).rstrip("'")
+                return ex.Primed(name, len(token) - len(name), span=self.span(token))
+            return ex.Name(str(token), span=self.span(token))
+        return token
+
+    # expressions
+    @v_args(meta=True)
+    def number(self, meta, children):
+        (token,) = children
+        text = str(token)
+        if re.fullmatch(r"\d+", text) and len(text.lstrip("0")) > self.limits.max_integer_digits:
+            raise LimitError(Diagnostic(
+                f"integer literal has {len(text)} digits, more than the limit of "
+                f"{self.limits.max_integer_digits}", self.span(token)))
+        return ex.Number(text, span=self.span(meta))
+
+    @v_args(meta=True)
+    def name(self, meta, children):
+        return ex.Name(str(children[0]), span=self.span(meta))
+
+    @v_args(meta=True)
+    def primed(self, meta, children):
+        return self.target(children[0])
+
+    @v_args(meta=True)
+    def attr(self, meta, children):
+        return ex.Attr(str(children[0]), str(children[1]), span=self.span(meta))
+
+    @v_args(meta=True)
+    def call(self, meta, children):
+        args = tuple(c for c in children[1:] if c is not None)
+        return ex.Call(str(children[0]), args, span=self.span(meta))
+
+    @v_args(meta=True)
+    def components(self, meta, children):
+        return ex.Components(tuple(children), span=self.span(meta))
+
+    add, sub, mul, div, pow = (_binop_rule(o) for o in "+-*/^")
+
+    @v_args(meta=True)
+    def neg(self, meta, children):
+        return ex.Neg(children[0], span=self.span(meta))
+
+    def pos(self, children):
+        return children[0]
+
+    # statements
+    @v_args(meta=True)
+    def constant(self, meta, children):
+        name, sign, value = children
+        kind = None if sign is None else ("nonnegative" if ">=" in sign else "positive")
+        return sx.ConstantItem(self.ident(name), kind, value)
+
+    @v_args(meta=True)
+    def constants_decl(self, meta, children):
+        return sx.ConstantsDecl(tuple(children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def coordinates_decl(self, meta, children):
+        return sx.CoordinatesDecl(tuple(self.ident(c) for c in children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def functions_decl(self, meta, children):
+        return sx.FunctionsDecl(tuple(self.ident(c) for c in children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def frame_decl(self, meta, children):
+        name, definition, origin = children
+        return sx.FrameDecl(self.ident(name), definition, self.ident(origin),
+                            span=self.span(meta))
+
+    @v_args(meta=True)
+    def point_decl(self, meta, children):
+        name, definition = children
+        return sx.PointDecl(self.ident(name), definition, span=self.span(meta))
+
+    @v_args(meta=True)
+    def vector_decl(self, meta, children):
+        name, definition = children
+        return sx.VectorDecl(self.ident(name), definition, span=self.span(meta))
+
+    @v_args(meta=True)
+    def assignment(self, meta, children):
+        target, value = children
+        return sx.Assignment(self.target(target), value, span=self.span(meta))
+
+    @v_args(meta=True)
+    def instant_decl(self, meta, children):
+        name, *assignments = children
+        return sx.InstantDecl(self.ident(name), tuple(a for a in assignments if a is not None),
+                              span=self.span(meta))
+
+    def in_clause(self, children):
+        return ("in", self.ident(children[0]))
+
+    def via_clause(self, children):
+        return ("via", self.ident(children[0]), self.ident(children[1]))
+
+    def at_clause(self, children):
+        return ("at", tuple(children))
+
+    def instant_ref(self, children):
+        return sx.InstantRef(self.ident(children[0]))
+
+    @v_args(meta=True)
+    def find_stmt(self, meta, children):
+        name, expr, *clauses = children
+        found = {}
+        for clause in clauses:
+            if clause[0] in found:
+                raise DslSyntaxError(Diagnostic(
+                    f"a find takes one '{clause[0]}' clause", self.span(meta),
+                    hint="join the assignments of an 'at' clause with commas"))
+            found[clause[0]] = clause
+        in_clause, via_clause, at_clause = (found.get(k) for k in ("in", "via", "at"))
+        return sx.FindStmt(
+            self.ident(name), expr,
+            in_clause[1] if in_clause else None,
+            via_clause[1] if via_clause else None,
+            via_clause[2] if via_clause else None,
+            at_clause[1] if at_clause else (),
+            span=self.span(meta))
+
+    @v_args(meta=True)
+    def relation(self, meta, children):
+        left, op, right = children
+        return sx.Relation(str(op), left, right, span=self.span(meta))
+
+    def where_clause(self, children):
+        return ("where", tuple(children))
+
+    @v_args(meta=True)
+    def solve_stmt(self, meta, children):
+        *rest, where = children
+        relations = [c for c in rest if isinstance(c, sx.Relation)]
+        heads = [c for c in rest if not isinstance(c, sx.Relation)]
+        *unknowns, instant = heads
+        return sx.SolveStmt(tuple(self.target(u) for u in unknowns), self.ident(instant),
+                            tuple(relations), where[1] if where else (),
+                            span=self.span(meta))
+
+
+def _depth(tree: Tree) -> int:
+    deepest = 0
+    stack = [(tree, 1)]
+    while stack:
+        node, level = stack.pop()
+        deepest = max(deepest, level)
+        stack.extend((child, level + 1) for child in node.children if isinstance(child, Tree))
+    return deepest
+
+
+def _parse_chunk(text: str, start: str, source: Source, line: int, limits: Limits):
+    if len(text) > limits.max_statement_chars:
+        raise LimitError(Diagnostic(
+            f"statement is {len(text)} characters long, more than the limit of "
+            f"{limits.max_statement_chars}", Span(source, line, 1, line, 2)))
+    try:
+        tree = _lark().parse(text, start=start)
+    except UnexpectedInput as exc:
+        raise DslSyntaxError(_syntax_diagnostic(exc, text, source, line)) from None
+    if _depth(tree) > limits.max_depth * 3:   # each level of nesting is ~3 tree levels
+        raise LimitError(Diagnostic(f"expression nested deeper than {limits.max_depth}",
+                                    Span(source, line, 1, line, 2)))
+    return _ToNodes(source, line - 1, limits).transform(tree)
+
+
+def _syntax_diagnostic(exc: UnexpectedInput, text: str, source: Source, line: int) -> Diagnostic:
+    row = (exc.line if exc.line > 0 else text.count("\n") + 1) + line - 1
+    col = exc.column if exc.column > 0 else len(source.line(row)) + 1
+    span = Span(source, row, col, row, col + 1)
+    if isinstance(exc, UnexpectedCharacters):
+        char = text[exc.pos_in_stream] if exc.pos_in_stream < len(text) else ""
+        hint = "write a*b for a product" if char.isalnum() else None
+        return Diagnostic(f"unexpected character {char!r}", span,
+                          expected=_describe_terminals(exc.allowed), hint=hint)
+    if isinstance(exc, UnexpectedToken) and exc.token.type != "$END":
+        token = exc.token
+        span = Span(source, token.line + line - 1, token.column,
+                    token.end_line + line - 1, token.end_column)
+        expected = set(exc.accepts or exc.expected)
+        hint = None
+        if token.type == "NAME" and {"FIND", "FRAME"} <= expected:
+            close = difflib.get_close_matches(str(token), KEYWORDS, n=1)
+            if close:
+                hint = f"did you mean '{close[0]}'?"
+            return Diagnostic(f"unknown statement '{token}'", span,
+                              expected=_describe_terminals(expected), hint=hint)
+        return Diagnostic(f"unexpected '{token}'", span, expected=_describe_terminals(expected))
+    expected = getattr(exc, "expected", None) or getattr(exc, "accepts", None) or ()
+    return Diagnostic("unexpected end of statement", span,
+                      expected=_describe_terminals(expected) if expected else None)
+
+
+def parse(text: str, name: str = "<string>", limits: Limits = DEFAULT_LIMITS
+          ) -> tuple[sx.Statement, ...]:
+    """Parse DSL text into statements, reporting every syntax error of the text at once.
+
+    Parameters
+    ----------
+    text : str
+        The DSL source.
+    name : str
+        The file name used in error messages.
+    limits : Limits
+        Bounds on size and nesting.
+
+    Returns
+    -------
+    tuple of Statement
+
+    Raises
+    ------
+    DslSyntaxError
+        With one diagnostic per bad statement.
+
+    Examples
+    --------
+    >>> parse("frame N\\nfrme A")
+    Traceback (most recent call last):
+    ...
+    dynsym.errors.DslSyntaxError: <string>:2:1: error: unknown statement 'frme'; ...
+    """
+    source = Source(name, text)
+    errors = ErrorCollector()
+    if len(text) > limits.max_source_chars:
+        raise LimitError(Diagnostic(f"input is {len(text)} characters long, more than the "
+                                    f"limit of {limits.max_source_chars}"))
+    statements = []
+    for chunk in _split(source, limits, errors):
+        try:
+            statements.append(_parse_chunk(chunk.text, "statement", source, chunk.line, limits))
+        except DslSyntaxError as exc:
+            errors.extend(exc)
+        except LimitError as exc:
+            errors.extend(exc)
+    errors.raise_if_any(DslSyntaxError)
+    return tuple(statements)
+
+
+def parse_expression(text: str, name: str = "<expression>", limits: Limits = DEFAULT_LIMITS
+                     ) -> ex.Node:
+    """Parse one expression (a student's answer, a query typed in a notebook).
+
+    Examples
+    --------
+    >>> parse_expression("cross(A.x, v)")
+    Call(func='cross', args=(Attr(frame='A', axis='x'), Name(ident='v')))
+    """
+    source = Source(name, text)
+    if len(text) > limits.max_source_chars or len(text) > limits.max_statement_chars:
+        raise LimitError(Diagnostic(f"expression is {len(text)} characters long, more than "
+                                    f"the limit of {limits.max_statement_chars}"))
+    errors = ErrorCollector()
+    _split(source, limits, errors)             # bracket-depth check
+    errors.raise_if_any(LimitError)
+    return _parse_chunk(text, "expr", source, 1, limits)

@@ -1,0 +1,111 @@
+"""The syntax tree of a DSL file: one frozen statement node per logical line.
+
+These nodes say what was written, with source spans; :mod:`dynsym.dsl.builder` turns them
+into a :class:`~dynsym.model.Model`. Expressions inside statements are
+:mod:`dynsym.expr.nodes` trees.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..errors import Span
+from ..expr.nodes import Node
+
+
+@dataclass(frozen=True)
+class Ident:
+    """A name as written, with its place."""
+
+    text: str
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Statement:
+    span: Span | None = field(default=None, kw_only=True, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class ConstantItem:
+    name: Ident
+    sign: str | None          # "positive", "nonnegative" or None
+    value: Node | None
+
+
+@dataclass(frozen=True)
+class ConstantsDecl(Statement):
+    items: tuple[ConstantItem, ...]
+
+
+@dataclass(frozen=True)
+class CoordinatesDecl(Statement):
+    names: tuple[Ident, ...]
+
+
+@dataclass(frozen=True)
+class FunctionsDecl(Statement):
+    names: tuple[Ident, ...]
+
+
+@dataclass(frozen=True)
+class FrameDecl(Statement):
+    name: Ident
+    definition: Node | None
+    origin: Ident | None
+
+
+@dataclass(frozen=True)
+class PointDecl(Statement):
+    name: Ident
+    definition: Node | None
+
+
+@dataclass(frozen=True)
+class VectorDecl(Statement):
+    name: Ident
+    definition: Node
+
+
+@dataclass(frozen=True)
+class Assignment:
+    target: Node              # a Name or a Primed node
+    value: Node
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class InstantRef:
+    name: Ident
+
+
+@dataclass(frozen=True)
+class InstantDecl(Statement):
+    name: Ident
+    assignments: tuple[Assignment, ...]
+
+
+@dataclass(frozen=True)
+class FindStmt(Statement):
+    name: Ident | None
+    expr: Node
+    frame: Ident | None
+    via: Ident | None
+    via_origin: Ident | None
+    at: tuple[Assignment | InstantRef, ...]
+
+
+@dataclass(frozen=True)
+class Relation:
+    op: str                   # "=", "<", ">", "<=", ">="
+    left: Node
+    right: Node
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class SolveStmt(Statement):
+    unknowns: tuple[Node, ...]
+    instant: Ident
+    equations: tuple[Relation, ...]
+    conditions: tuple[Relation, ...]

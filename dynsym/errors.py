@@ -1,0 +1,153 @@
+"""Errors with source locations.
+
+Every error dynsym raises on purpose derives from :class:`DynsymError`. Each subclass is
+also a builtin exception (``ValueError`` mostly), so callers may catch either. An error
+carries one or more :class:`Diagnostic` values; each names a place in the source (file,
+line, column), says what is wrong and what was expected, and renders with a caret under the
+spot, the way compilers do.
+
+Examples
+--------
+>>> src = Source("demo.dyn", "frame N\\nframe A = rotate(Q, z, theta)\\n")
+>>> d = Diagnostic("unknown frame 'Q'", Span(src, 2, 18, 2, 19), expected="a declared frame: N")
+>>> print(d.render())
+demo.dyn:2:18: error: unknown frame 'Q'; expected a declared frame: N
+    frame A = rotate(Q, z, theta)
+                     ^
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, eq=False)
+class Source:
+    """A named piece of DSL text (a file, or a string given from Python)."""
+
+    name: str
+    text: str
+
+    def line(self, number: int) -> str:
+        """Return line ``number`` (1-based) without its newline, or ``""`` if absent."""
+        lines = self.text.splitlines()
+        return lines[number - 1] if 0 < number <= len(lines) else ""
+
+
+@dataclass(frozen=True)
+class Span:
+    """A region of a :class:`Source`: 1-based lines and columns, end exclusive."""
+
+    source: Source
+    line: int
+    column: int
+    end_line: int
+    end_column: int
+
+    @property
+    def location(self) -> str:
+        return f"{self.source.name}:{self.line}:{self.column}"
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    """One problem found in the input: what, where, what was expected, how to fix it."""
+
+    message: str
+    span: Span | None = None
+    expected: str | None = None
+    hint: str | None = None
+
+    def render(self) -> str:
+        """Format as ``file:line:col: error: message``, the source line and a caret."""
+        text = self.message
+        if self.expected:
+            text += f"; expected {self.expected}"
+        if self.span is None:
+            out = [f"error: {text}"]
+        else:
+            out = [f"{self.span.location}: error: {text}"]
+            line = self.span.source.line(self.span.line)
+            if line:
+                start = self.span.column - 1
+                width = (self.span.end_column - self.span.column
+                         if self.span.end_line == self.span.line else len(line) - start)
+                out.append("    " + line.rstrip())
+                out.append("    " + " " * start + "^" * max(1, min(width, len(line) - start)))
+        if self.hint:
+            out.append(f"    hint: {self.hint}")
+        return "\n".join(out)
+
+
+class DynsymError(Exception):
+    """Root of dynsym's errors; holds one or more diagnostics.
+
+    Parameters
+    ----------
+    diagnostics : Diagnostic or sequence of Diagnostic or str
+        What went wrong. A plain string becomes a diagnostic without location.
+    """
+
+    def __init__(self, diagnostics):
+        if isinstance(diagnostics, str):
+            diagnostics = [Diagnostic(diagnostics)]
+        elif isinstance(diagnostics, Diagnostic):
+            diagnostics = [diagnostics]
+        self.diagnostics = tuple(diagnostics)
+        super().__init__(self.render())
+
+    def render(self) -> str:
+        """All diagnostics, one block each."""
+        return "\n".join(d.render() for d in self.diagnostics)
+
+
+class DslSyntaxError(DynsymError, ValueError):
+    """The text does not follow the DSL's grammar."""
+
+
+class LimitError(DynsymError, ValueError):
+    """The input exceeds a size, depth or magnitude limit."""
+
+
+class ModelError(DynsymError, ValueError):
+    """The statements are grammatical but do not describe a valid model."""
+
+
+class KinematicsError(DynsymError, ValueError):
+    """A kinematic quantity is undefined for this model (e.g. no instant centre)."""
+
+
+class SolveError(DynsymError, ValueError):
+    """A ``solve`` statement has no solution, or no unique one."""
+
+
+class ErrorCollector:
+    """Gathers diagnostics so that all problems of a file are reported together.
+
+    Examples
+    --------
+    >>> errors = ErrorCollector()
+    >>> errors.add(Diagnostic("first"))
+    >>> errors.add(Diagnostic("second"))
+    >>> try:
+    ...     errors.raise_if_any(ModelError)
+    ... except ModelError as exc:
+    ...     print(len(exc.diagnostics))
+    2
+    """
+
+    def __init__(self):
+        self._items: list[Diagnostic] = []
+
+    def add(self, diagnostic: Diagnostic) -> None:
+        self._items.append(diagnostic)
+
+    def extend(self, error: DynsymError) -> None:
+        self._items.extend(error.diagnostics)
+
+    def __bool__(self) -> bool:
+        return bool(self._items)
+
+    def raise_if_any(self, kind: type[DynsymError]) -> None:
+        if self._items:
+            raise kind(self._items)

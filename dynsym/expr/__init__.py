@@ -1,0 +1,1 @@
+"""Expressions: syntax nodes, the function registry, evaluation against a model."""

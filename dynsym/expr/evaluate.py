@@ -1,0 +1,229 @@
+"""Evaluate expression nodes against a model, or only check their kinds.
+
+Names resolve to the model's constants (real symbols), coordinates and prescribed
+functions (functions of ``t``; primes are time derivatives), frames, points and named
+vectors; ``t`` is time and ``pi`` is pi. Nothing is ever passed to ``eval``, ``sympify``
+or ``parse_expr``: numbers are built from their digits, everything else from the model.
+
+Examples
+--------
+>>> import dynsym
+>>> from dynsym.dsl.parser import parse_expression
+>>> m = dynsym.parse("constants l\\ncoordinates theta\\nframe N\\npoint O")
+>>> Evaluator(m).scalar(parse_expression("l*sin(theta)^2 + theta''"))
+l*sin(theta(t))**2 + Derivative(theta(t), (t, 2))
+>>> Evaluator(m, compute=False).evaluate(parse_expression("l*N.x")).kind
+<Kind.VECTOR: 'a vector'>
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+
+import sympy as sp
+
+from ..errors import Diagnostic, LimitError, ModelError
+from ..limits import DEFAULT_LIMITS, Limits
+from ..model.model import Model
+from ..model.symbols import derivative, t
+from ..model.vector import AXES, Vector
+from . import nodes as ex
+from .functions import FUNCTIONS, CallError
+from .values import OPERATION_HINTS, OPERATIONS, Kind, Location, Value
+
+BUILTIN_NAMES = {"t": "time", "pi": "the number pi"}
+
+
+class Evaluator:
+    """Evaluates nodes against ``model``.
+
+    Parameters
+    ----------
+    model : Model
+    compute : bool
+        ``False`` checks names and kinds only (data of every value is ``None``).
+    local_frames : tuple of str
+        Frames being defined whose unit vectors may already be used (``spin``).
+    limits : Limits
+    """
+
+    def __init__(self, model: Model, *, compute: bool = True, local_frames=(),
+                 limits: Limits = DEFAULT_LIMITS):
+        self.model = model
+        self.compute = compute
+        self.local_frames = tuple(local_frames)
+        self.limits = limits
+
+    # ---- helpers ----------------------------------------------------------------------
+    def fail(self, node: ex.Node, message: str, expected: str | None = None,
+             hint: str | None = None):
+        raise ModelError(Diagnostic(message, node.span, expected=expected, hint=hint))
+
+    def value(self, kind: Kind, compute):
+        return Value(kind, compute() if self.compute else None)
+
+    def expect(self, node: ex.Node, kind: Kind, what: str = "") -> Value:
+        result = self.evaluate(node)
+        if result.kind is not kind:
+            self.fail(node, f"{what or 'this'} is {result.kind.value}", expected=kind.value)
+        return result
+
+    def scalar(self, node: ex.Node) -> sp.Expr:
+        """Evaluate a node that must be a scalar; return the sympy expression."""
+        return self.expect(node, Kind.SCALAR).data
+
+    def vector(self, node: ex.Node) -> Vector:
+        """Evaluate a node that must be a vector."""
+        return self.expect(node, Kind.VECTOR).data
+
+    # ---- dispatch -------------------------------------------------------------------
+    def evaluate(self, node: ex.Node) -> Value:
+        """The value of ``node``: a :class:`Value` of some :class:`Kind`."""
+        method = getattr(self, "_eval_" + type(node).__name__.lower())
+        return method(node)
+
+    def _eval_number(self, node: ex.Number) -> Value:
+        return Value(Kind.SCALAR, sp.Rational(node.text) if self.compute else None)
+
+    def _eval_name(self, node: ex.Name) -> Value:
+        name = node.ident
+        kind = self.model.kind_of(name)
+        if kind == "constant":
+            return Value(Kind.SCALAR, self.model.constant(name).symbol)
+        if kind in ("coordinate", "function"):
+            return Value(Kind.SCALAR, self.model.time_function(name))
+        if kind == "frame":
+            return Value(Kind.FRAME, name)
+        if kind == "point":
+            return Value(Kind.POINT, name)
+        if kind == "vector":
+            return Value(Kind.VECTOR, self.model.vector(name).value)
+        if name == "t":
+            return Value(Kind.SCALAR, t)
+        if name == "pi":
+            return Value(Kind.SCALAR, sp.pi)
+        if kind == "instant":
+            self.fail(node, f"'{name}' is an instant, not a value",
+                      hint="use it in an 'at' clause: find ... at " + name)
+        if name in FUNCTIONS:
+            self.fail(node, f"'{name}' is a function", hint=f"call it: {name}(...)")
+        self.fail(node, f"unknown name '{name}'", hint=self._suggest(name))
+
+    def _suggest(self, name: str) -> str | None:
+        known = list(self.model._index) + list(BUILTIN_NAMES)
+        close = difflib.get_close_matches(name, known, n=1)
+        if close:
+            return f"did you mean '{close[0]}'?"
+        return "declare it first (constants, coordinates, functions, frame, point, vector)"
+
+    def _eval_primed(self, node: ex.Primed) -> Value:
+        kind = self.model.kind_of(node.ident)
+        if kind in ("coordinate", "function"):
+            return Value(Kind.SCALAR,
+                         derivative(self.model.time_function(node.ident), node.order))
+        if kind == "constant":
+            self.fail(node, f"'{node.ident}' is a constant; it has no time derivative",
+                      hint="declare it under 'coordinates' or 'functions' if it varies")
+        if kind is None:
+            self.fail(node, f"unknown name '{node.ident}'", hint=self._suggest(node.ident))
+        self.fail(node, f"'{node.ident}' is a {kind}; only coordinates and functions of "
+                        "time take primes")
+
+    def _eval_attr(self, node: ex.Attr) -> Value:
+        if node.frame in self.local_frames:
+            axis = node.axis if node.axis in AXES else None
+        elif self.model.kind_of(node.frame) == "frame":
+            axis = self.model.frame(node.frame).axis(node.axis)
+        else:
+            if self.model.kind_of(node.frame) is None:
+                self.fail(node, f"unknown frame '{node.frame}'",
+                          hint=self._suggest(node.frame))
+            self.fail(node, f"'{node.frame}' is a {self.model.kind_of(node.frame)}, "
+                            "not a frame", expected="a frame's unit vector such as N.x")
+        if axis is None:
+            names = "x, y, z"
+            if node.frame not in self.local_frames:
+                extra = [a for a, _ in self.model.frame(node.frame).aliases]
+                names += "".join(f", {a}" for a in extra)
+            self.fail(node, f"frame {node.frame} has no axis '{node.axis}'",
+                      expected=f"one of {names}")
+        return Value(Kind.VECTOR, Vector.unit(node.frame, axis))
+
+    def _eval_components(self, node: ex.Components) -> Value:
+        self.fail(node, "a component list needs a basis",
+                  hint="write the vector with unit vectors, e.g. 3*N.x + 4*N.y")
+
+    def _eval_neg(self, node: ex.Neg) -> Value:
+        operand = self.evaluate(node.operand)
+        if operand.kind not in (Kind.SCALAR, Kind.VECTOR):
+            self.fail(node, f"cannot negate {operand.kind.value}")
+        return self.value(operand.kind, lambda: -operand.data)
+
+    def _eval_binop(self, node: ex.BinOp) -> Value:
+        left, right = self.evaluate(node.left), self.evaluate(node.right)
+        key = (node.op, left.kind, right.kind)
+        result = OPERATIONS.get(key)
+        if result is None:
+            self.fail(node, f"cannot apply '{node.op}' to {left.kind.value} and "
+                            f"{right.kind.value}", hint=OPERATION_HINTS.get(key))
+        if node.op == "^" and self.compute:
+            self._check_power(node, left.data, right.data)
+        return self.value(result, lambda: self._apply(node.op, left, right))
+
+    def _apply(self, op: str, left: Value, right: Value):
+        a, b = left.data, right.data
+        if left.kind is Kind.POINT and right.kind is Kind.POINT:
+            return self.model.kinematics.pos(a, b)
+        if left.kind is Kind.POINT:
+            a = Location(a, Vector())
+        if isinstance(a, Location):
+            return Location(a.point, a.offset + (b if op == "+" else -b))
+        if op == "+":
+            return a + b
+        if op == "-":
+            return a - b
+        if op == "*":
+            return a * b
+        if op == "/":
+            return a / b
+        return sp.Pow(a, b)
+
+    def _check_power(self, node: ex.BinOp, base, exponent) -> None:
+        limit = self.limits.max_exponent
+        if isinstance(exponent, sp.Integer) and abs(exponent) > limit:
+            raise LimitError(Diagnostic(
+                f"integer exponent {exponent} is larger than the limit of {limit}",
+                node.right.span))
+        if isinstance(exponent, sp.Rational) and isinstance(base, sp.Rational) and base != 0:
+            size = max(abs(base.p), abs(base.q))
+            digits = abs(float(exponent)) * math.log10(size) if size > 1 else 0
+            if digits > 10 * limit:
+                raise LimitError(Diagnostic(
+                    f"this power has about {digits:.3g} digits, more than the limit of "
+                    f"{10 * limit}", node.span))
+
+    def _eval_call(self, node: ex.Call) -> Value:
+        entry = FUNCTIONS.get(node.func)
+        if entry is None:
+            close = difflib.get_close_matches(node.func, FUNCTIONS, n=1)
+            self.fail(node, f"unknown function '{node.func}'",
+                      hint=f"did you mean '{close[0]}'?" if close else None)
+        args = [self.evaluate(a) for a in node.args]
+        kinds = tuple(a.kind for a in args)
+        for params, result in entry.signatures:
+            if params == kinds:
+                break
+        else:
+            wanted = " or ".join(
+                f"{node.func}({', '.join(p.value for p in params)})"
+                for params, _ in entry.signatures)
+            got = ", ".join(k.value for k in kinds) or "no arguments"
+            self.fail(node, f"{node.func} cannot take ({got})", expected=wanted,
+                      hint=entry.doc)
+        if not self.compute:
+            return Value(result)
+        try:
+            return Value(result, entry.impl(self.model.kinematics, [a.data for a in args]))
+        except CallError as exc:
+            self.fail(node, str(exc))

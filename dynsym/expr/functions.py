@@ -1,0 +1,173 @@
+"""The functions an expression may call, as a registry of signatures and implementations.
+
+Each entry lists its accepted argument kinds (possibly several overloads) and the kind of
+its result, so that the same table serves type checking (errors at build time, with
+columns) and evaluation.
+
+Examples
+--------
+>>> sorted(n for n in FUNCTIONS if FUNCTIONS[n].group == "kinematics")
+['acc', 'angacc', 'angvel', 'dt', 'ic', 'pos', 'vel']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import sympy as sp
+
+from ..kinematics import path
+from ..kinematics.instant_centre import NoInstantCentre, instant_centre
+from ..model.symbols import t
+from .values import Kind
+
+S, V, F, P = Kind.SCALAR, Kind.VECTOR, Kind.FRAME, Kind.POINT
+
+
+class CallError(ValueError):
+    """Raised by an implementation; the evaluator adds the call's location."""
+
+
+@dataclass(frozen=True)
+class Function:
+    name: str
+    signatures: tuple[tuple[tuple[Kind, ...], Kind], ...]
+    impl: Callable
+    doc: str
+    group: str
+
+
+FUNCTIONS: dict[str, Function] = {}
+
+
+def _register(name, signatures, doc, group):
+    def decorate(impl):
+        FUNCTIONS[name] = Function(name, tuple(signatures), impl, doc, group)
+        return impl
+    return decorate
+
+
+# ---- scalar functions ------------------------------------------------------------------
+_SCALAR = {
+    "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "asin": sp.asin,
+    "acos": sp.acos, "atan": sp.atan, "exp": sp.exp, "log": sp.log, "abs": sp.Abs,
+    "sec": sp.sec, "csc": sp.csc, "cot": sp.cot, "sinh": sp.sinh, "cosh": sp.cosh,
+    "tanh": sp.tanh, "sign": sp.sign,
+}
+for _name, _func in _SCALAR.items():
+    _register(_name, [((S,), S)], f"{_name}(x)", "scalar")(
+        lambda k, args, f=_func: f(args[0]))
+
+
+@_register("atan2", [((S, S), S)], "atan2(y, x): the angle of the point (x, y)", "scalar")
+def _atan2(k, args):
+    return sp.atan2(args[0], args[1])
+
+
+def _order(value) -> int:
+    if not (isinstance(value, sp.Integer) and 1 <= value <= 10):
+        raise CallError("the order of a derivative must be a whole number from 1 to 10")
+    return int(value)
+
+
+@_register("period", [((S,), S)], "period(f): the smallest period of f in time", "scalar")
+def _period(k, args):
+    period = sp.periodicity(args[0], t)
+    if period is None or period == 0:
+        raise CallError("the expression is not periodic in t (or its period cannot be found)")
+    return period
+
+
+# ---- vector algebra ----------------------------------------------------------------------
+@_register("dot", [((V, V), S)], "dot(u, v): scalar product", "vector")
+def _dot(k, args):
+    return k.dot(args[0], args[1])
+
+
+@_register("cross", [((V, V), V)], "cross(u, v): vector product", "vector")
+def _cross(k, args):
+    return k.cross(args[0], args[1])
+
+
+@_register("mag", [((V,), S)], "mag(v): magnitude |v|", "vector")
+def _mag(k, args):
+    return k.magnitude(args[0])
+
+
+@_register("unit", [((V,), V)], "unit(v): v/|v|", "vector")
+def _unit(k, args):
+    return args[0] / k.magnitude(args[0])
+
+
+# ---- kinematics -----------------------------------------------------------------------------
+@_register("angvel", [((F, F), V)], "angvel(B, A): angular velocity of B relative to A",
+           "kinematics")
+def _angvel(k, args):
+    return k.angvel(args[0], args[1])
+
+
+@_register("angacc", [((F, F), V)], "angacc(B, A): angular acceleration of B relative to A",
+           "kinematics")
+def _angacc(k, args):
+    return k.angacc(args[0], args[1])
+
+
+@_register("pos", [((P,), V), ((P, P), V)],
+           "pos(P[, Q]): position of P from Q (default: the first point)", "kinematics")
+def _pos(k, args):
+    return k.pos(*args)
+
+
+@_register("vel", [((P, F), V)], "vel(P, A): velocity of P relative to frame A",
+           "kinematics")
+def _vel(k, args):
+    return k.vel(args[0], args[1])
+
+
+@_register("acc", [((P, F), V)], "acc(P, A): acceleration of P relative to frame A",
+           "kinematics")
+def _acc(k, args):
+    return k.acc(args[0], args[1])
+
+
+@_register("dt", [((S,), S), ((S, S), S), ((V, F), V), ((V, F, S), V)],
+           "dt(f[, n]) or dt(v, A[, n]): n-th time derivative (of a vector, as seen in A)",
+           "kinematics")
+def _dt(k, args):
+    if isinstance(args[0], sp.Basic):
+        order = _order(args[1]) if len(args) > 1 else 1
+        result = args[0]
+        for _ in range(order):
+            result = k.diff_t(result)
+        return result
+    order = _order(args[2]) if len(args) > 2 else 1
+    return k.dt(args[0], args[1], order)
+
+
+@_register("ic", [((F, F, P), V)],
+           "ic(B, A, Q): instant centre of body B's plane motion relative to A, using the "
+           "body point Q; its position from A's origin", "kinematics")
+def _ic(k, args):
+    try:
+        return instant_centre(k, *args)
+    except NoInstantCentre as exc:
+        raise CallError(str(exc)) from None
+
+
+# ---- path coordinates ---------------------------------------------------------------------
+_PATH = {
+    "speed": (path.speed, S, "speed(P, A): |v| of P relative to A"),
+    "tangent": (path.tangent, V, "tangent(P, A): unit tangent e_t of P's path in A"),
+    "normal": (path.normal, V, "normal(P, A): principal normal e_n of P's path in A"),
+    "binormal": (path.binormal, V, "binormal(P, A): binormal e_b = e_t x e_n"),
+    "curvature": (path.curvature, S, "curvature(P, A): curvature kappa of P's path in A"),
+    "radius_of_curvature": (path.radius_of_curvature, S,
+                            "radius_of_curvature(P, A): 1/kappa"),
+    "torsion": (path.torsion, S, "torsion(P, A): torsion of P's path in A"),
+    "tangential_acc": (path.tangential_acc, S,
+                       "tangential_acc(P, A): s'', the acceleration along the path"),
+}
+for _name, (_impl, _kind, _doc) in _PATH.items():
+    _register(_name, [((P, F), _kind)], _doc, "path")(
+        lambda k, args, f=_impl: f(k, args[0], args[1]))

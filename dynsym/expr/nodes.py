@@ -1,0 +1,149 @@
+"""Expression trees: what an expression says, before it is evaluated against a model.
+
+The DSL parser turns expression text into these frozen nodes; :mod:`dynsym.expr.evaluate`
+turns a node into a sympy scalar or a :class:`~dynsym.kinematics.vector.Vector` using a
+model. Queries (``find``) keep their node so they can be evaluated later, printed back
+(:func:`unparse`) and, for homework checking, compared. Every node carries the
+:class:`~dynsym.errors.Span` it came from, so errors point at the right column.
+
+Examples
+--------
+>>> n = Call("vel", (Name("P"), Name("N")))
+>>> unparse(n)
+'vel(P, N)'
+>>> unparse(BinOp("*", Number("2"), BinOp("+", Name("a"), Name("b"))))
+'2*(a + b)'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..errors import Span
+
+
+@dataclass(frozen=True)
+class Node:
+    """Base of all expression nodes."""
+
+    span: Span | None = field(default=None, kw_only=True, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Number(Node):
+    """A numeric literal, kept as its text (``"2"``, ``"0.5"``, ``"1e-3"``)."""
+
+    text: str
+
+
+@dataclass(frozen=True)
+class Name(Node):
+    """A bare identifier: a constant, coordinate, frame, point, vector, ``t`` or ``pi``."""
+
+    ident: str
+
+
+@dataclass(frozen=True)
+class Primed(Node):
+    """A time derivative written with primes: ``theta''`` has ``order == 2``."""
+
+    ident: str
+    order: int
+
+
+@dataclass(frozen=True)
+class Attr(Node):
+    """A frame's unit vector, ``A.x``."""
+
+    frame: str
+    axis: str
+
+
+@dataclass(frozen=True)
+class Call(Node):
+    """A function application, ``vel(P, N)`` or ``sin(theta)``."""
+
+    func: str
+    args: tuple[Node, ...]
+
+
+@dataclass(frozen=True)
+class BinOp(Node):
+    """``left op right`` with ``op`` one of ``+ - * / ^``."""
+
+    op: str
+    left: Node
+    right: Node
+
+
+@dataclass(frozen=True)
+class Neg(Node):
+    """Unary minus."""
+
+    operand: Node
+
+
+@dataclass(frozen=True)
+class Components(Node):
+    """A component list ``[c1, c2, c3]`` (in a basis the context supplies)."""
+
+    items: tuple[Node, ...]
+
+
+_PRECEDENCE = {"+": 1, "-": 1, "*": 2, "/": 2, "neg": 3, "^": 4}
+
+
+def unparse(node: Node) -> str:
+    """Print a node back as canonical DSL text (minimal parentheses, ``", "`` separators).
+
+    Examples
+    --------
+    >>> unparse(Neg(BinOp("^", Name("x"), Number("2"))))
+    '-x^2'
+    >>> unparse(BinOp("-", Name("a"), BinOp("-", Name("b"), Name("c"))))
+    'a - (b - c)'
+    """
+    return _unparse(node, 0)
+
+
+def _unparse(node: Node, context: int) -> str:
+    if isinstance(node, Number):
+        return node.text
+    if isinstance(node, Name):
+        return node.ident
+    if isinstance(node, Primed):
+        return node.ident + "'" * node.order
+    if isinstance(node, Attr):
+        return f"{node.frame}.{node.axis}"
+    if isinstance(node, Call):
+        return f"{node.func}({', '.join(_unparse(a, 0) for a in node.args)})"
+    if isinstance(node, Components):
+        return f"[{', '.join(_unparse(a, 0) for a in node.items)}]"
+    if isinstance(node, Neg):
+        text = "-" + _unparse(node.operand, _PRECEDENCE["neg"])
+        return f"({text})" if context > _PRECEDENCE["neg"] else text
+    if isinstance(node, BinOp):
+        prec = _PRECEDENCE[node.op]
+        if node.op == "^":   # right associative
+            text = f"{_unparse(node.left, prec + 1)}^{_unparse(node.right, prec)}"
+        else:
+            sep = f" {node.op} " if prec == 1 else node.op
+            text = f"{_unparse(node.left, prec)}{sep}{_unparse(node.right, prec + 1)}"
+        return f"({text})" if context > prec else text
+    raise TypeError(f"not an expression node: {node!r}")
+
+
+def walk(node: Node):
+    """Yield ``node`` and all nodes below it, parents first."""
+    stack = [node]
+    while stack:
+        current = stack.pop()
+        yield current
+        if isinstance(current, Call):
+            stack.extend(reversed(current.args))
+        elif isinstance(current, Components):
+            stack.extend(reversed(current.items))
+        elif isinstance(current, BinOp):
+            stack.extend((current.right, current.left))
+        elif isinstance(current, Neg):
+            stack.append(current.operand)

@@ -1,0 +1,68 @@
+"""Typed values an expression evaluates to.
+
+The evaluator works on :class:`Value` pairs of a :class:`Kind` and the data: a sympy
+expression for a scalar, a :class:`~dynsym.model.vector.Vector` for a vector, a name for a
+frame or point, a :class:`Location` for ``point + vector``. In checking mode the data is
+``None``: only kinds flow, so a file's queries can be checked without computing anything.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+from ..model.vector import Vector
+
+
+class Kind(Enum):
+    SCALAR = "a scalar"
+    VECTOR = "a vector"
+    FRAME = "a frame"
+    POINT = "a point"
+    LOCATION = "a point plus a vector"
+
+
+@dataclass(frozen=True)
+class Location:
+    """``point + offset``: how a new point is placed."""
+
+    point: str
+    offset: Vector
+
+
+@dataclass(frozen=True)
+class Value:
+    kind: Kind
+    data: object = None
+
+
+#: (operator, left kind, right kind) -> result kind.
+OPERATIONS = {
+    ("+", Kind.SCALAR, Kind.SCALAR): Kind.SCALAR,
+    ("-", Kind.SCALAR, Kind.SCALAR): Kind.SCALAR,
+    ("*", Kind.SCALAR, Kind.SCALAR): Kind.SCALAR,
+    ("/", Kind.SCALAR, Kind.SCALAR): Kind.SCALAR,
+    ("^", Kind.SCALAR, Kind.SCALAR): Kind.SCALAR,
+    ("+", Kind.VECTOR, Kind.VECTOR): Kind.VECTOR,
+    ("-", Kind.VECTOR, Kind.VECTOR): Kind.VECTOR,
+    ("*", Kind.SCALAR, Kind.VECTOR): Kind.VECTOR,
+    ("*", Kind.VECTOR, Kind.SCALAR): Kind.VECTOR,
+    ("/", Kind.VECTOR, Kind.SCALAR): Kind.VECTOR,
+    ("+", Kind.POINT, Kind.VECTOR): Kind.LOCATION,
+    ("-", Kind.POINT, Kind.VECTOR): Kind.LOCATION,
+    ("+", Kind.LOCATION, Kind.VECTOR): Kind.LOCATION,
+    ("-", Kind.LOCATION, Kind.VECTOR): Kind.LOCATION,
+    ("-", Kind.POINT, Kind.POINT): Kind.VECTOR,
+}
+
+#: Advice for operations that are not in the table.
+OPERATION_HINTS = {
+    ("*", Kind.VECTOR, Kind.VECTOR): "use dot(u, v) or cross(u, v) to multiply vectors",
+    ("/", Kind.SCALAR, Kind.VECTOR): "a vector cannot be a divisor",
+    ("/", Kind.VECTOR, Kind.VECTOR): "a vector cannot be a divisor",
+    ("+", Kind.SCALAR, Kind.VECTOR): "a scalar and a vector cannot be added",
+    ("+", Kind.VECTOR, Kind.SCALAR): "a scalar and a vector cannot be added",
+    ("-", Kind.SCALAR, Kind.VECTOR): "a scalar and a vector cannot be subtracted",
+    ("-", Kind.VECTOR, Kind.SCALAR): "a scalar and a vector cannot be subtracted",
+    ("+", Kind.POINT, Kind.POINT): "P - Q is the position of P from Q; points do not add",
+}

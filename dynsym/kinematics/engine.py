@@ -1,0 +1,205 @@
+"""The kinematics engine: direction cosines, angular velocity and acceleration, vector
+derivatives in any frame (the transport theorem), positions, velocities, accelerations.
+
+Everything is computed from a :class:`~dynsym.model.Model` by the seed's Chapter 1
+methods and memoized per model:
+
+- ``dcm(child, parent)`` by chaining the frames' steps through their common ancestor;
+- ``angvel(frame, relative_to)`` by the addition rule ``w_B/N = w_B/A + w_A/N`` (1.49);
+- ``dt(v, frame)`` by the transport theorem, part by part:
+  ``(dA/dt)_F = (dA/dt)_P + w_P/F x A`` for the part ``A`` expressed in frame ``P`` (1.52);
+- ``angacc = dt(angvel)``; it is the same in both frames (1.57);
+- ``vel(P, F)`` and ``acc(P, F)`` as first and second ``F``-derivatives of the position of
+  ``P`` from ``F``'s origin (1.1, 1.2).
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... point O
+... point P = O + 2*A.x
+... ''')
+>>> k = m.kinematics
+>>> k.express(k.vel("P", "N"), "A")
+(0, 2*Derivative(theta(t), t), 0)
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..model.model import Model
+from ..model.orientation import compose_angvel, compose_dcm
+from ..model.symbols import t
+from ..model.vector import Vector
+
+
+class Kinematics:
+    """Kinematic quantities of one model, memoized.
+
+    Parameters
+    ----------
+    model : Model
+    """
+
+    def __init__(self, model: Model):
+        self.model = model
+        self._memo: dict = {}
+
+    def _cached(self, key, compute):
+        if key not in self._memo:
+            self._memo[key] = compute()
+        return self._memo[key]
+
+    # ---- scalars --------------------------------------------------------------------
+    def diff_t(self, expr) -> sp.Expr:
+        """Total time derivative, with the model's known derivative rules applied."""
+        result = sp.diff(expr, t)
+        rules = self.model.derivative_rules
+        return result.xreplace(rules) if rules else result
+
+    # ---- frames ---------------------------------------------------------------------
+    def _common_frame(self, a: str, b: str) -> str:
+        above_b = set(self.model.ancestors(b))
+        return next(f for f in self.model.ancestors(a) if f in above_b)
+
+    def _dcm_from_ancestor(self, frame: str, ancestor: str) -> sp.Matrix:
+        def compute():
+            if frame == ancestor:
+                return sp.eye(3)
+            f = self.model.frame(frame)
+            return compose_dcm(f.steps) * self._dcm_from_ancestor(f.parent, ancestor)
+        return self._cached(("dcm_up", frame, ancestor), compute)
+
+    def dcm(self, child: str, parent: str) -> sp.Matrix:
+        """``C`` with ``[v]_child = C [v]_parent`` (direction cosines ``C_ij = c_i . p_j``).
+
+        Examples
+        --------
+        >>> import dynsym
+        >>> m = dynsym.parse("constants b\\nframe N\\nframe A = rotate(N, x, b)")
+        >>> m.kinematics.dcm("A", "N")
+        Matrix([
+        [1,       0,      0],
+        [0,  cos(b), sin(b)],
+        [0, -sin(b), cos(b)]])
+        """
+        def compute():
+            if child == parent:
+                return sp.eye(3)
+            common = self._common_frame(child, parent)
+            return (self._dcm_from_ancestor(child, common)
+                    * self._dcm_from_ancestor(parent, common).T)
+        return self._cached(("dcm", child, parent), compute)
+
+    def _angvel_from_ancestor(self, frame: str, ancestor: str) -> Vector:
+        def compute():
+            if frame == ancestor:
+                return Vector()
+            f = self.model.frame(frame)
+            own = Vector.from_components(frame, compose_angvel(f.steps, self.diff_t))
+            return own + self._angvel_from_ancestor(f.parent, ancestor)
+        return self._cached(("angvel_up", frame, ancestor), compute)
+
+    def angvel(self, frame: str, relative_to: str) -> Vector:
+        """Angular velocity of ``frame`` relative to ``relative_to`` (addition rule)."""
+        def compute():
+            common = self._common_frame(frame, relative_to)
+            return (self._angvel_from_ancestor(frame, common)
+                    - self._angvel_from_ancestor(relative_to, common))
+        return self._cached(("angvel", frame, relative_to), compute)
+
+    def angacc(self, frame: str, relative_to: str) -> Vector:
+        """Angular acceleration of ``frame`` relative to ``relative_to``."""
+        return self._cached(("angacc", frame, relative_to),
+                            lambda: self.dt(self.angvel(frame, relative_to), relative_to))
+
+    # ---- vector algebra ---------------------------------------------------------------
+    def express(self, vector: Vector, frame: str) -> tuple:
+        """Components of ``vector`` in ``frame``'s basis."""
+        total = sp.zeros(3, 1)
+        for part_frame, comps in vector.parts:
+            column = sp.Matrix(comps)
+            total += column if part_frame == frame else self.dcm(frame, part_frame) * column
+        return tuple(total)
+
+    def _basis_for(self, *vectors: Vector) -> str:
+        for v in vectors:
+            if v.parts:
+                return v.parts[0][0]
+        return self.model.newtonian.name
+
+    def dot(self, u: Vector, v: Vector) -> sp.Expr:
+        """Scalar product."""
+        frame = self._basis_for(u, v)
+        return sum((a * b for a, b in zip(self.express(u, frame), self.express(v, frame))),
+                   sp.Integer(0))
+
+    def cross(self, u: Vector, v: Vector) -> Vector:
+        """Vector product, in the basis of ``u``'s first part."""
+        frame = self._basis_for(u, v)
+        a, b = sp.Matrix(self.express(u, frame)), sp.Matrix(self.express(v, frame))
+        return Vector.from_components(frame, a.cross(b))
+
+    def magnitude(self, v: Vector) -> sp.Expr:
+        return sp.sqrt(self.dot(v, v))
+
+    def dt(self, vector: Vector, frame: str, order: int = 1) -> Vector:
+        """Time derivative of ``vector`` as seen in ``frame`` (transport theorem, 1.52)."""
+        for _ in range(order):
+            result = Vector()
+            for part_frame, comps in vector.parts:
+                rates = Vector.from_components(part_frame, [self.diff_t(c) for c in comps])
+                part = Vector(((part_frame, comps),))
+                result = result + rates
+                if part_frame != frame:
+                    result = result + self.cross(self.angvel(part_frame, frame), part)
+            vector = result
+        return vector
+
+    # ---- points -------------------------------------------------------------------------
+    def _common_point(self, a: str, b: str) -> str:
+        below_b = set(self.model.point_ancestors(b))
+        return next(p for p in self.model.point_ancestors(a) if p in below_b)
+
+    def _pos_from_ancestor(self, point: str, ancestor: str) -> Vector:
+        def compute():
+            if point == ancestor:
+                return Vector()
+            p = self.model.point(point)
+            return p.offset + self._pos_from_ancestor(p.parent, ancestor)
+        return self._cached(("pos_up", point, ancestor), compute)
+
+    def pos(self, point: str, from_point: str | None = None) -> Vector:
+        """Position of ``point`` from ``from_point`` (default: the first point)."""
+        if from_point is None:
+            from_point = self.model.origin.name
+        common = self._common_point(point, from_point)
+        return self._pos_from_ancestor(point, common) - self._pos_from_ancestor(from_point,
+                                                                                 common)
+
+    def _rate_from_origin(self, point: str, frame: str) -> Vector:
+        """``frame``-derivative of the position of ``point`` from the first point."""
+        def compute():
+            p = self.model.point(point)
+            if p.parent is None:
+                return Vector()
+            return self._rate_from_origin(p.parent, frame) + self.dt(p.offset, frame)
+        return self._cached(("rate", point, frame), compute)
+
+    def vel(self, point: str, frame: str) -> Vector:
+        """Velocity of ``point`` relative to ``frame``: the ``frame``-derivative of its
+        position from the origin of ``frame``."""
+        def compute():
+            origin = self.model.origin_of(frame)
+            return (self._rate_from_origin(point, frame)
+                    - self._rate_from_origin(origin, frame))
+        return self._cached(("vel", point, frame), compute)
+
+    def acc(self, point: str, frame: str) -> Vector:
+        """Acceleration of ``point`` relative to ``frame``."""
+        return self._cached(("acc", point, frame),
+                            lambda: self.dt(self.vel(point, frame), frame))

@@ -1,0 +1,8 @@
+"""The model: frozen frames, points, symbols and queries."""
+
+from .model import (Constant, Coordinate, Equation, Find, Frame, GivenFunction, Instant,
+                    Model, NamedVector, Point, Solve)
+from .vector import Vector
+
+__all__ = ["Constant", "Coordinate", "Equation", "Find", "Frame", "GivenFunction", "Instant",
+           "Model", "NamedVector", "Point", "Solve", "Vector"]

@@ -1,0 +1,304 @@
+"""The model: frozen values for everything a DSL file declares, and what it asks.
+
+A :class:`Model` owns the frame tree and the point tree. Kinematic quantities are not
+stored here; they are computed from the model by :class:`dynsym.kinematics.Kinematics`
+(available as ``model.kinematics``, cached per model). Models are changed only by making
+new ones (``model.add(element)``), so a result can never depend on the order in which
+things were set.
+
+Examples
+--------
+>>> import sympy as sp
+>>> from dynsym.model.orientation import AxisRotation
+>>> from dynsym.model.symbols import coordinate
+>>> m = Model().add(Frame("N")).add(Point("O"))
+>>> m = m.add(Coordinate("theta", coordinate("theta")))
+>>> m = m.add(Frame("A", "N", (AxisRotation((0, 0, 1), coordinate("theta")),)))
+>>> m.newtonian.name, m.frame("A").parent, m.origin_of("A")
+('N', 'N', 'O')
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field, replace
+
+import sympy as sp
+
+from ..errors import Span
+from ..expr.nodes import Node
+from .orientation import Spin, Step
+from .vector import Vector
+
+
+@dataclass(frozen=True)
+class Constant:
+    """A real constant; ``value`` is its given value, if any."""
+
+    name: str
+    symbol: sp.Symbol
+    value: sp.Expr | None = None
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Coordinate:
+    """A generalized coordinate, a function of time."""
+
+    name: str
+    function: sp.Expr
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class GivenFunction:
+    """A prescribed function of time (a given rate, a forcing history)."""
+
+    name: str
+    function: sp.Expr
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Frame:
+    """A reference frame: a parent, an orientation relative to it, and an origin point.
+
+    ``origin`` is ``None`` when the frame shares its parent's origin; the Newtonian frame's
+    origin is the first point declared. ``aliases`` maps extra axis names (``r``, ``phi``,
+    ``theta`` of a spherical frame) to ``x``, ``y``, ``z``.
+    """
+
+    name: str
+    parent: str | None = None
+    steps: tuple[Step, ...] = ()
+    origin: str | None = None
+    kind: str = "frame"
+    aliases: tuple[tuple[str, str], ...] = ()
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+    def axis(self, name: str) -> str | None:
+        """``x``, ``y`` or ``z`` for an axis name or alias; ``None`` if unknown."""
+        if name in ("x", "y", "z"):
+            return name
+        return dict(self.aliases).get(name)
+
+
+@dataclass(frozen=True)
+class Point:
+    """A point located by ``offset`` from ``parent`` (the first point has no parent)."""
+
+    name: str
+    parent: str | None = None
+    offset: Vector = Vector()
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class NamedVector:
+    """A vector given a name with ``vector NAME = ...``."""
+
+    name: str
+    value: Vector
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Instant:
+    """Values at an instant: ``((target, value), ...)`` where a target is a constant, a
+    coordinate, one of its derivatives, or time ``t``."""
+
+    name: str | None
+    values: tuple[tuple[sp.Expr, sp.Expr], ...] = ()
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+    def merged(self, other: "Instant") -> "Instant":
+        """This instant with ``other``'s values added (``other`` wins on a clash)."""
+        mine = dict(self.values)
+        mine.update(other.values)
+        return replace(self, values=tuple(mine.items()))
+
+
+@dataclass(frozen=True)
+class Find:
+    """``find [name =] expr [in frame] [via frame [from point]] [at ...]``."""
+
+    index: int
+    expr: Node
+    name: str | None = None
+    frame: str | None = None
+    via: str | None = None
+    via_origin: str | None = None
+    instant: str | None = None
+    values: Instant = Instant(None)
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Equation:
+    """``left op right`` inside a ``solve``; ``op`` is ``=`` or an inequality."""
+
+    op: str
+    left: Node
+    right: Node
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Solve:
+    """``solve unknowns at instant: equations [where conditions]``: adds the solution to
+    the instant for the statements that follow."""
+
+    unknowns: tuple[sp.Expr, ...]
+    instant: str
+    equations: tuple[Equation, ...]
+    conditions: tuple[Equation, ...] = ()
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+Element = Constant | Coordinate | GivenFunction | Frame | Point | NamedVector | Instant
+
+_COLLECTION = {Constant: "constants", Coordinate: "coordinates", GivenFunction: "functions",
+               Frame: "frames", Point: "points", NamedVector: "vectors", Instant: "instants"}
+
+
+@dataclass(frozen=True)
+class Model:
+    """Everything a problem declares, in declaration order, and its queries.
+
+    The first frame is the Newtonian (inertial) frame and the first point is fixed at its
+    origin.
+    """
+
+    constants: tuple[Constant, ...] = ()
+    coordinates: tuple[Coordinate, ...] = ()
+    functions: tuple[GivenFunction, ...] = ()
+    frames: tuple[Frame, ...] = ()
+    points: tuple[Point, ...] = ()
+    vectors: tuple[NamedVector, ...] = ()
+    instants: tuple[Instant, ...] = ()
+    queries: tuple[Find | Solve, ...] = ()
+    source_name: str = "<model>"
+
+    # ---- building -------------------------------------------------------------------
+    def add(self, element: Element) -> "Model":
+        """A new model with ``element`` appended to its collection.
+
+        Raises
+        ------
+        ValueError
+            If the name is already used by another element.
+        """
+        owner = self.kind_of(element.name) if element.name else None
+        if owner is not None and not (isinstance(element, Instant) and owner == "instant"):
+            raise ValueError(f"the name {element.name!r} is already declared as a {owner}")
+        attr = _COLLECTION[type(element)]
+        items = getattr(self, attr)
+        if isinstance(element, Instant):
+            items = tuple(i for i in items if i.name != element.name)
+        return replace(self, **{attr: items + (element,)})
+
+    def ask(self, query: Find | Solve) -> "Model":
+        """A new model with ``query`` appended to the queries."""
+        return replace(self, queries=self.queries + (query,))
+
+    # ---- lookups --------------------------------------------------------------------
+    @functools.cached_property
+    def _index(self) -> dict[str, tuple[str, object]]:
+        table = {}
+        for attr, kind in (("constants", "constant"), ("coordinates", "coordinate"),
+                           ("functions", "function"), ("frames", "frame"),
+                           ("points", "point"), ("vectors", "vector"),
+                           ("instants", "instant")):
+            for item in getattr(self, attr):
+                table[item.name] = (kind, item)
+        return table
+
+    def kind_of(self, name: str) -> str | None:
+        """``"frame"``, ``"point"``, ``"constant"``, ... or ``None`` if undeclared."""
+        entry = self._index.get(name)
+        return entry[0] if entry else None
+
+    def _get(self, name: str, kind: str):
+        entry = self._index.get(name)
+        if entry is None or entry[0] != kind:
+            raise KeyError(f"no {kind} named {name!r}")
+        return entry[1]
+
+    def frame(self, name: str) -> Frame:
+        return self._get(name, "frame")
+
+    def point(self, name: str) -> Point:
+        return self._get(name, "point")
+
+    def constant(self, name: str) -> Constant:
+        return self._get(name, "constant")
+
+    def vector(self, name: str) -> NamedVector:
+        return self._get(name, "vector")
+
+    def instant(self, name: str) -> Instant:
+        return self._get(name, "instant")
+
+    def time_function(self, name: str) -> sp.Expr:
+        """The function of time for a coordinate or prescribed function ``name``."""
+        entry = self._index.get(name)
+        if entry is None or entry[0] not in ("coordinate", "function"):
+            raise KeyError(f"no coordinate or function named {name!r}")
+        return entry[1].function
+
+    @property
+    def newtonian(self) -> Frame:
+        """The first frame declared."""
+        if not self.frames:
+            raise LookupError("the model has no frame")
+        return self.frames[0]
+
+    @property
+    def origin(self) -> Point:
+        """The first point declared, fixed at the Newtonian frame's origin."""
+        if not self.points:
+            raise LookupError("the model has no point")
+        return self.points[0]
+
+    def origin_of(self, frame: str) -> str:
+        """Name of the point fixed in ``frame`` that serves as its origin."""
+        current = self.frame(frame)
+        while current.origin is None and current.parent is not None:
+            current = self.frame(current.parent)
+        return current.origin if current.origin is not None else self.origin.name
+
+    def ancestors(self, frame: str) -> tuple[str, ...]:
+        """``frame`` and its parents up to the Newtonian frame."""
+        chain = [frame]
+        while (parent := self.frame(chain[-1]).parent) is not None:
+            chain.append(parent)
+        return tuple(chain)
+
+    def point_ancestors(self, point: str) -> tuple[str, ...]:
+        """``point`` and the points it is located from, down to the first point."""
+        chain = [point]
+        while (parent := self.point(chain[-1]).parent) is not None:
+            chain.append(parent)
+        return tuple(chain)
+
+    @functools.cached_property
+    def derivative_rules(self) -> dict:
+        """Known time derivatives of auxiliary functions (direction cosines of frames
+        given by their angular velocity)."""
+        rules = {}
+        for frame in self.frames:
+            for step in frame.steps:
+                if isinstance(step, Spin):
+                    rules.update(step.derivative_rules())
+        return rules
+
+    @functools.cached_property
+    def given_values(self) -> dict:
+        """Constants with given values: ``{symbol: value}``."""
+        return {c.symbol: c.value for c in self.constants if c.value is not None}
+
+    @functools.cached_property
+    def kinematics(self):
+        """The kinematics engine of this model (computed on first use, then cached)."""
+        from ..kinematics.engine import Kinematics
+        return Kinematics(self)

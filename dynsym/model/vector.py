@@ -1,0 +1,104 @@
+"""Vectors as sums of parts, each part three components in one frame's basis.
+
+A :class:`Vector` is immutable. Addition and scaling never change a part's basis, so a
+vector written ``a*A.y + l*sin(theta)*B.z`` keeps its two parts; only operations that need
+a common basis (dot and cross products, expressing in a frame, differentiating) go through
+the direction-cosine matrices of :class:`dynsym.kinematics.Kinematics`.
+
+Examples
+--------
+>>> import sympy as sp
+>>> a = sp.Symbol("a")
+>>> v = Vector.unit("A", "y") * a + Vector.unit("B", "z")
+>>> v.parts
+(('A', (0, a, 0)), ('B', (0, 0, 1)))
+>>> (v - v).is_zero
+True
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+AXES = ("x", "y", "z")
+
+Components = tuple[sp.Expr, sp.Expr, sp.Expr]
+
+
+@dataclass(frozen=True)
+class Vector:
+    """A vector as ``((frame_name, (c1, c2, c3)), ...)``, one part per frame."""
+
+    parts: tuple[tuple[str, Components], ...] = ()
+
+    @staticmethod
+    def unit(frame: str, axis: str) -> "Vector":
+        """The unit vector ``frame.axis`` (``axis`` one of ``x``, ``y``, ``z``)."""
+        comps = tuple(sp.Integer(1 if a == axis else 0) for a in AXES)
+        return Vector(((frame, comps),))
+
+    @staticmethod
+    def from_components(frame: str, components) -> "Vector":
+        """The vector with ``components`` (three scalars) in ``frame``'s basis."""
+        comps = tuple(sp.sympify(c) for c in components)
+        if len(comps) != 3:
+            raise ValueError("a vector has three components")
+        return Vector(((frame, comps),)).prune()
+
+    def prune(self) -> "Vector":
+        """Drop parts whose components are all (structurally) zero."""
+        return Vector(tuple(p for p in self.parts if any(c != 0 for c in p[1])))
+
+    @property
+    def is_zero(self) -> bool:
+        """True when every component is structurally zero (no simplification)."""
+        return all(c == 0 for _, comps in self.parts for c in comps)
+
+    @property
+    def frames(self) -> tuple[str, ...]:
+        return tuple(f for f, _ in self.parts)
+
+    def __add__(self, other: "Vector") -> "Vector":
+        if not isinstance(other, Vector):
+            return NotImplemented
+        merged = dict(self.parts)
+        for frame, comps in other.parts:
+            if frame in merged:
+                merged[frame] = tuple(a + b for a, b in zip(merged[frame], comps))
+            else:
+                merged[frame] = comps
+        return Vector(tuple(merged.items())).prune()
+
+    def __neg__(self) -> "Vector":
+        return Vector(tuple((f, tuple(-c for c in comps)) for f, comps in self.parts))
+
+    def __sub__(self, other: "Vector") -> "Vector":
+        if not isinstance(other, Vector):
+            return NotImplemented
+        return self + (-other)
+
+    def __mul__(self, scalar) -> "Vector":
+        if isinstance(scalar, Vector):
+            return NotImplemented
+        scalar = sp.sympify(scalar)
+        return Vector(tuple((f, tuple(scalar * c for c in comps))
+                            for f, comps in self.parts)).prune()
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, scalar) -> "Vector":
+        return self * (1 / sp.sympify(scalar))
+
+    def applyfunc(self, func) -> "Vector":
+        """Apply ``func`` to every component (e.g. a substitution)."""
+        return Vector(tuple((f, tuple(func(c) for c in comps))
+                            for f, comps in self.parts)).prune()
+
+    def free_symbols(self) -> set:
+        return set().union(*(c.free_symbols for _, comps in self.parts for c in comps))
+
+    def atoms(self, *types) -> set:
+        return set().union(*(sp.sympify(c).atoms(*types)
+                             for _, comps in self.parts for c in comps))

@@ -1,0 +1,1 @@
+"""Printing results: plain text, LaTeX, JSON."""

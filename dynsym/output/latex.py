@@ -1,0 +1,96 @@
+"""LaTeX for results: vectors on their frame's unit vectors, dot notation for rates.
+
+Examples
+--------
+>>> import sympy as sp
+>>> vector((sp.Integer(1), sp.Integer(0), -sp.Symbol("a")), "A")
+'\\\\hat{\\\\mathbf{x}}_{A} - a\\\\,\\\\hat{\\\\mathbf{z}}_{A}'
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .printing import latex
+
+
+def unit(axis: str, frame: str) -> str:
+    """The unit vector ``frame.axis`` as ``\\hat{\\mathbf{x}}_{A}``."""
+    return rf"\hat{{\mathbf{{{axis}}}}}_{{{latex(sp.Symbol(frame))}}}"
+
+
+def vector(components, frame: str) -> str:
+    """``c1 x_A + c2 y_A + c3 z_A``, zero terms omitted."""
+    terms = []
+    for comp, axis in zip(components, "xyz"):
+        comp = sp.sympify(comp)
+        if comp == 0:
+            continue
+        base = unit(axis, frame)
+        if comp == 1:
+            body, sign = base, "+"
+        elif comp == -1:
+            body, sign = base, "-"
+        else:
+            negative = comp.could_extract_minus_sign()
+            magnitude = -comp if negative else comp
+            coeff = latex(magnitude)
+            if isinstance(magnitude, sp.Add):
+                coeff = rf"\left({coeff}\right)"
+            body, sign = rf"{coeff}\,{base}", "-" if negative else "+"
+        terms.append((sign, body))
+    if not terms:
+        return r"\vec{0}"
+    first_sign, first = terms[0]
+    out = ("-" if first_sign == "-" else "") + first
+    for sign, body in terms[1:]:
+        out += f" {sign} {body}"
+    return out
+
+
+def query(text: str) -> str:
+    """A query such as ``vel(P, N)`` set in upright type."""
+    name, _, rest = text.partition("(")
+    if rest and name.isidentifier():
+        return rf"\operatorname{{{name}}}({rest}"
+    return rf"\mathrm{{{text}}}"
+
+
+def _value(result) -> str:
+    if result.is_vector:
+        return vector(result.components, result.frame)
+    return latex(result.value)
+
+
+def _at(result) -> str:
+    if not result.at:
+        return ""
+    values = ", ".join(f"{latex(k)} = {latex(v)}" for k, v in result.at)
+    return rf"\quad\text{{at }} {values}"
+
+
+def find_result(result) -> str:
+    """``label = value`` for one find."""
+    label = query(result.query)
+    if result.name:
+        label = rf"{latex(sp.Symbol(result.name))} = {label}"
+    return f"{label} = {_value(result)}{_at(result)}"
+
+
+def solve_result(result) -> str:
+    """``unknown = value`` pairs of a solve."""
+    return r",\quad ".join(f"{latex(k)} = {latex(v)}" for k, v in result.values)
+
+
+def results_block(results) -> str:
+    """Every result in one ``align*`` environment, terms of decompositions indented."""
+    lines = []
+    for item in results.items:
+        if hasattr(item, "components"):
+            lines.append("&" + find_result(item))
+            for term in item.terms:
+                lines.append(rf"&\qquad \text{{{term.name}}}\; {term.latex} = "
+                             + vector(term.components, item.frame))
+        else:
+            lines.append(r"&\text{solved at " + item.instant + "}: " + solve_result(item))
+    return "\\begin{align*}\n" + " \\\\\n".join(lines) + "\n\\end{align*}"

@@ -1,0 +1,1 @@
+"""Answering a model's queries: instants, solves, derivation of results."""

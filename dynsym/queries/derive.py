@@ -1,0 +1,137 @@
+"""Answer a model's queries: evaluate every ``find`` and ``solve`` in file order.
+
+A ``find`` is evaluated symbolically, expressed in its frame's basis, evaluated at its
+instant (values of the named instant, as extended by earlier ``solve`` statements, then the
+inline ``at`` values, then the constants' given values) and simplified. A ``solve`` adds its
+solution to its instant for the statements after it.
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... coordinates beta, phi
+... frame N
+... frame P = rotate(N, z, beta)
+... frame M = rotate(P, (P.x + P.y)/sqrt(2), phi)
+... find angacc(M, N) in N at beta = 0, beta' = 5, beta'' = 10, phi' = 3, phi'' = 6
+... ''')
+>>> derive(m).finds[0].components
+(-9*sqrt(2)/2, 21*sqrt(2)/2, 10)
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError
+from ..expr.evaluate import Evaluator
+from ..expr.nodes import unparse
+from ..kinematics import moving_frame
+from ..model.model import Find, Instant, Model, Solve
+from .instant import at_instant
+from .results import FindResult, Results, SolveResult, TermResult
+from .simplify import tidy
+from .solve import solve
+
+_UNDEFINED = (sp.zoo, sp.nan, sp.oo, -sp.oo)
+
+
+def _undefined(expr) -> bool:
+    return any(expr.has(u) for u in _UNDEFINED)
+
+
+class _Finisher:
+    """Evaluate an expression at a find's instant, then simplify."""
+
+    def __init__(self, model: Model, values: dict, simplify: bool):
+        self.model, self.values, self.simplify = model, values, simplify
+
+    def __call__(self, expr, span):
+        given = self.model.given_values
+        result = at_instant(expr, self.values, given)
+        if self.simplify:
+            result = tidy(result)
+        if _undefined(result):           # e.g. 0/0 that cancels before substitution
+            result = at_instant(tidy(expr), self.values, given)
+        if _undefined(result):
+            raise KinematicsError(Diagnostic(
+                "the result is undefined at this instant (a division by zero)", span,
+                hint="a rotation rate or a speed may be zero here"))
+        return result
+
+
+def _decomposition(model: Model, find: Find):
+    """The labelled terms of ``find vel/acc(P, A) via B [from Q]``."""
+    ev = Evaluator(model)
+    point, frame = (ev.evaluate(arg).data for arg in find.expr.args)
+    origin = find.via_origin or model.origin_of(find.via)
+    split = (moving_frame.velocity_terms if find.expr.func == "vel"
+             else moving_frame.acceleration_terms)
+    return split(model.kinematics, point, frame, find.via, origin)
+
+
+def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
+                  simplify: bool = True) -> FindResult:
+    """The result of one ``find`` at its instant."""
+    values = dict(instants[find.instant].values) if find.instant else {}
+    values.update(find.values.values)
+    finish = _Finisher(model, values, simplify)
+    k = model.kinematics
+    terms = ()
+    if find.via:
+        parts = _decomposition(model, find)
+        value = moving_frame.total(parts)
+        basis = find.frame or model.newtonian.name
+        terms = tuple(TermResult(p.name, p.formula, p.latex,
+                                 tuple(finish(c, find.span) for c in k.express(p.value, basis)))
+                      for p in parts)
+    else:
+        value = Evaluator(model).evaluate(find.expr).data
+    common = dict(index=find.index, query=unparse(find.expr), name=find.name,
+                  terms=terms, at=tuple(values.items()), span=find.span)
+    if isinstance(value, sp.Basic):
+        return FindResult(value=finish(value, find.span), **common)
+    basis = find.frame or model.newtonian.name
+    components = tuple(finish(c, find.span) for c in k.express(value, basis))
+    return FindResult(frame=basis, components=components, **common)
+
+
+def derive(model: Model, simplify: bool = True) -> Results:
+    """Answer every query of ``model``.
+
+    Parameters
+    ----------
+    model : Model
+    simplify : bool
+        Simplify each component (default). ``False`` is faster and returns the raw forms.
+
+    Returns
+    -------
+    Results
+
+    Raises
+    ------
+    DynsymError
+        With a diagnostic for every query that could not be answered.
+    """
+    instants = {i.name: i for i in model.instants}
+    errors = ErrorCollector()
+    failed: set[str] = set()            # instants whose solve failed
+    items = []
+    for query in model.queries:
+        if getattr(query, "instant", None) in failed:
+            continue
+        try:
+            if isinstance(query, Solve):
+                solution = solve(model, query, instants)
+                current = instants[query.instant]
+                instants[query.instant] = current.merged(Instant(None, solution.values))
+                items.append(SolveResult(query.instant, solution.values, span=query.span))
+            else:
+                items.append(evaluate_find(model, query, instants, simplify))
+        except DynsymError as exc:
+            errors.extend(exc)
+            if isinstance(query, Solve):
+                failed.add(query.instant)
+    errors.raise_if_any(DynsymError)
+    return Results(tuple(items))

@@ -1,0 +1,40 @@
+"""Evaluate a result at an instant without losing rates.
+
+A naive ``subs(theta, 0)`` on an expression in ``theta(t)`` also turns ``theta'(t)`` into
+zero. Here every function of time and every derivative is first frozen into its own
+symbol, the instant's values are substituted simultaneously, and what was not given is
+thawed back. The order of the assignments therefore never matters.
+
+Examples
+--------
+>>> import sympy as sp
+>>> from dynsym.model.symbols import coordinate, derivative
+>>> th = coordinate("theta")
+>>> expr = sp.sin(th) * derivative(th, 1) + derivative(th, 2)
+>>> at_instant(expr, {th: 0})
+Derivative(theta(t), (t, 2))
+>>> at_instant(expr, {th: sp.pi/2, derivative(th, 1): 3})
+Derivative(theta(t), (t, 2)) + 3
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..model.symbols import freeze
+
+
+def at_instant(expr, values: dict, given: dict | None = None) -> sp.Expr:
+    """``expr`` with ``values`` substituted (targets are constants, ``f(t)``, derivatives
+    or ``t``), then the model's given constant values ``given``."""
+    expr = sp.sympify(expr)
+    if values:
+        bundle = sp.Tuple(expr, *values.keys(), *values.values())
+        frozen, back = freeze(bundle)
+        n = len(values)
+        frozen_expr = frozen[0]
+        targets, replacements = frozen[1:1 + n], frozen[1 + n:]
+        expr = frozen_expr.xreplace(dict(zip(targets, replacements))).xreplace(back)
+    if given:
+        expr = expr.xreplace(given)
+    return expr

@@ -1,0 +1,139 @@
+"""Results of a derivation: frozen values that print as text, LaTeX (Jupyter) or JSON.
+
+Examples
+--------
+>>> import dynsym
+>>> results = dynsym.derive(dynsym.parse('''
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... find w = angvel(A, N) in N
+... '''))
+>>> results["w"].components
+(0, 0, Derivative(theta(t), t))
+>>> results.to_dict()["finds"][0]["components"]
+['0', '0', 'Derivative(theta(t), t)']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..errors import Span
+from ..output import latex as latex_out
+from ..output.printing import text
+
+
+@dataclass(frozen=True)
+class TermResult:
+    """One labelled term of a moving-frame decomposition, in the result's basis."""
+
+    name: str
+    formula: str
+    latex: str
+    components: tuple
+
+    def to_dict(self) -> dict:
+        return {"name": self.name, "formula": self.formula,
+                "components": [str(c) for c in self.components]}
+
+
+@dataclass(frozen=True)
+class FindResult:
+    """The answer to one ``find``: components in a frame's basis, or a scalar value."""
+
+    index: int
+    query: str
+    name: str | None = None
+    frame: str | None = None
+    components: tuple | None = None
+    value: sp.Expr | None = None
+    terms: tuple[TermResult, ...] = ()
+    at: tuple = ()
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+    @property
+    def label(self) -> str:
+        """The name a checker uses: the given name, or the position (``"3"``)."""
+        return self.name or str(self.index)
+
+    @property
+    def is_vector(self) -> bool:
+        return self.components is not None
+
+    def to_dict(self) -> dict:
+        """The JSON contract: ``query``, ``frame`` and ``components``, or ``value``."""
+        out: dict = {"query": self.query}
+        if self.name:
+            out["name"] = self.name
+        if self.is_vector:
+            out["frame"] = self.frame
+            out["components"] = [str(c) for c in self.components]
+        else:
+            out["value"] = str(self.value)
+        if self.terms:
+            out["terms"] = [t.to_dict() for t in self.terms]
+        if self.at:
+            out["at"] = {str(k): str(v) for k, v in self.at}
+        return out
+
+    def _repr_latex_(self) -> str:
+        return "$\\displaystyle " + latex_out.find_result(self) + "$"
+
+    def __str__(self) -> str:
+        body = (", ".join(text(c) for c in self.components) if self.is_vector
+                else text(self.value))
+        return f"{self.query} = [{body}]" if self.is_vector else f"{self.query} = {body}"
+
+
+@dataclass(frozen=True)
+class SolveResult:
+    """The values a ``solve`` found; they join the instant for later finds."""
+
+    instant: str
+    values: tuple[tuple[sp.Expr, sp.Expr], ...]
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+    def to_dict(self) -> dict:
+        return {"instant": self.instant,
+                "values": [{"unknown": text(k), "target": str(k), "value": str(v)}
+                           for k, v in self.values]}
+
+    def _repr_latex_(self) -> str:
+        return "$\\displaystyle " + latex_out.solve_result(self) + "$"
+
+
+@dataclass(frozen=True)
+class Results:
+    """All results of a model's queries, in file order."""
+
+    items: tuple[FindResult | SolveResult, ...] = ()
+
+    @property
+    def finds(self) -> tuple[FindResult, ...]:
+        return tuple(r for r in self.items if isinstance(r, FindResult))
+
+    @property
+    def solutions(self) -> tuple[SolveResult, ...]:
+        return tuple(r for r in self.items if isinstance(r, SolveResult))
+
+    def __getitem__(self, key: str | int) -> FindResult:
+        """A find by name, or by 1-based position."""
+        for find in self.finds:
+            if key == find.name or key == find.index or key == str(find.index):
+                return find
+        raise KeyError(f"no result {key!r}")
+
+    def __len__(self) -> int:
+        return len(self.finds)
+
+    def to_dict(self) -> dict:
+        out = {"finds": [f.to_dict() for f in self.finds]}
+        if self.solutions:
+            out["solutions"] = [s.to_dict() for s in self.solutions]
+        return out
+
+    def _repr_latex_(self) -> str:
+        return latex_out.results_block(self)

@@ -1,0 +1,160 @@
+"""Solve for unknowns at an instant: rates, accelerations, angles, constants.
+
+The seed's instant problems (1.6, 1.11b, 1.16, 1.17) ask for unknown rates at one
+configuration. Each equation (a vector equation gives its three components) is evaluated
+symbolically, the instant's values are substituted, and the unknowns are solved in order
+of their derivative order: angles first, then the rates they fix, then the accelerations
+the rates fix. Velocity equations are then linear in the rates and acceleration equations
+linear in the accelerations, as in the seed. Several roots are filtered by the ``where``
+conditions; more than one survivor is an error that lists them.
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... coordinates theta
+... frame N
+... point O
+... point P = O + 2*cos(theta)*N.x + 2*sin(theta)*N.y
+... instant I: theta = pi/6
+... solve theta', theta'' at I: dot(acc(P, N), N.x) = 0, mag(acc(P, N)) = 36 where dot(vel(P, N), N.x) < 0
+... ''')
+>>> sol = solve(m, m.queries[0], {"I": m.instant("I")})
+>>> [str(v) for _, v in sol.values]
+['3', '-9*sqrt(3)']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..errors import Diagnostic, SolveError, Span
+from ..expr.evaluate import Evaluator
+from ..expr.nodes import unparse
+from ..expr.values import Kind
+from ..model.model import Equation, Instant, Model, Solve
+from ..model.symbols import freeze, order_of
+from ..output.printing import text
+from .instant import at_instant
+from .simplify import tidy
+
+
+@dataclass(frozen=True)
+class Solution:
+    """The values a ``solve`` found, in the order of its unknowns."""
+
+    unknowns: tuple
+    values: tuple[tuple[sp.Expr, sp.Expr], ...]
+    instant: str
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+def _fail(span, message: str, hint: str | None = None):
+    raise SolveError(Diagnostic(message, span, hint=hint))
+
+
+def _residuals(model: Model, eq: Equation, values: dict) -> list:
+    ev = Evaluator(model)
+    left, right = ev.evaluate(eq.left), ev.evaluate(eq.right)
+    k = model.kinematics
+    if left.kind is Kind.VECTOR:
+        difference = k.express(left.data - right.data, model.newtonian.name)
+    else:
+        difference = (left.data - right.data,)
+    return [at_instant(d, values, model.given_values) for d in difference]
+
+
+def _decide(relation, span, text: str) -> bool:
+    verdict = relation
+    if verdict not in (sp.true, sp.false):
+        verdict = relation.func(sp.simplify(relation.lhs - relation.rhs), 0)
+    if verdict not in (sp.true, sp.false):
+        _fail(span, f"cannot decide the condition '{text}' for a candidate solution",
+              hint="give numeric values, or declare signs of constants (constants a > 0)")
+    return bool(verdict)
+
+
+def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
+    """Solve ``query`` using the values of its instant (as updated by earlier solves).
+
+    Raises
+    ------
+    SolveError
+        No solution, more than one, or an unknown that the equations do not fix.
+    """
+    values = dict(instants[query.instant].values)
+    clash = [u for u in query.unknowns if u in values]
+    if clash:
+        _fail(query.span, f"{clash[0]} already has a value in instant {query.instant}")
+    residuals = [r for eq in query.equations for r in _residuals(model, eq, values)]
+    bundle, back = freeze(sp.Tuple(*residuals, *query.unknowns))
+    frozen = list(bundle[:len(residuals)])
+    unknowns = list(bundle[len(residuals):])
+    order = {u: order_of(orig) for u, orig in zip(unknowns, query.unknowns)}
+
+    branches = [{}]
+    for level in sorted(set(order.values())):
+        next_branches = []
+        for branch in branches:
+            equations = [sp.expand(e.xreplace(branch)) for e in frozen]
+            equations = [e for e in equations if e != 0]
+            stage = [e for e in equations
+                     if e.free_symbols & set(unknowns)
+                     and max(order[u] for u in e.free_symbols & set(unknowns)) == level]
+            wanted = sorted({u for e in stage for u in e.free_symbols if u in order
+                             and u not in branch}, key=str)
+            if not stage:
+                next_branches.append(branch)
+                continue
+            try:
+                found = sp.solve(stage, wanted, dict=True)
+            except (NotImplementedError, ValueError) as exc:
+                _fail(query.span, f"sympy cannot solve these equations: {exc}")
+            for solution in found:
+                merged = {**{u: v.xreplace(solution) for u, v in branch.items()}, **solution}
+                next_branches.append(merged)
+        branches = next_branches
+
+    complete = []
+    for branch in branches:
+        leftover = [sp.simplify(e.xreplace(branch)) for e in frozen]
+        if any(r != 0 for r in leftover):
+            continue
+        missing = [u for u in unknowns if u not in branch
+                   or branch[u].free_symbols & set(unknowns)]
+        if missing:
+            names = ", ".join(str(back[u].func) if order[u] == 0 else str(u) for u in missing)
+            _fail(query.span, f"the equations do not determine {names}",
+                  hint="add equations, or give more values at the instant")
+        complete.append(branch)
+    if not complete:
+        _fail(query.span, "the equations have no solution at this instant")
+
+    solutions = [tuple(tidy(b[u].xreplace(back)) for u in unknowns) for b in complete]
+    for cond in query.conditions:
+        text = f"{unparse(cond.left)} {cond.op} {unparse(cond.right)}"
+        kept = []
+        for sol in solutions:
+            point = dict(values)
+            point.update(zip(query.unknowns, sol))
+            lhs, rhs = (at_instant(Evaluator(model).scalar(side), point, model.given_values)
+                        for side in (cond.left, cond.right))
+            if _decide(_RELATIONS[cond.op](lhs, rhs), cond.span, text):
+                kept.append(sol)
+        solutions = kept
+    unique = list(dict.fromkeys(solutions))
+    if not unique:
+        _fail(query.span, "no solution satisfies the 'where' conditions")
+    if len(unique) > 1:
+        listing = "; ".join(", ".join(f"{text(u)} = {text(v)}"
+                                      for u, v in zip(query.unknowns, s))
+                            for s in unique)
+        _fail(query.span, f"{len(unique)} solutions: {listing}",
+              hint="add a 'where' condition that picks one (e.g. where theta' > 0)")
+    return Solution(query.unknowns, tuple(zip(query.unknowns, unique[0])), query.instant,
+                    span=query.span)
+
+
+_RELATIONS = {"<": sp.Lt, ">": sp.Gt, "<=": sp.Le, ">=": sp.Ge}
