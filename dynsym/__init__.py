@@ -38,7 +38,19 @@ def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model
     DslSyntaxError, ModelError
         With every problem of the text, each with line and column.
     """
-    return builder.build(parser.parse(text, name, limits), name, limits)
+    parsed = parser.parse_recovering(text, name, limits)
+    try:
+        model = builder.build(parsed.statements, name, limits, parsed.suspect_names)
+    except ModelError as exc:
+        if not parsed.errors:
+            raise
+        diagnostics = parsed.errors + exc.diagnostics
+    else:
+        if not parsed.errors:
+            return model
+        diagnostics = parsed.errors
+    ordered = sorted(diagnostics, key=lambda d: (d.span.line, d.span.column) if d.span else (0, 0))
+    raise DslSyntaxError(ordered)
 
 
 def load(path, limits: Limits = Limits()) -> Model:

@@ -148,6 +148,10 @@ class ErrorCollector:
     def __bool__(self) -> bool:
         return bool(self._items)
 
+    @property
+    def diagnostics(self) -> tuple[Diagnostic, ...]:
+        return tuple(self._items)
+
     def raise_if_any(self, kind: type[DynsymError]) -> None:
         if self._items:
             raise kind(self._items)

@@ -45,20 +45,29 @@ def _line(span) -> str:
 class Builder:
     """Builds a :class:`Model` from statements, one at a time."""
 
-    def __init__(self, source_name: str = "<string>", limits: Limits = DEFAULT_LIMITS):
+    def __init__(self, source_name: str = "<string>", limits: Limits = DEFAULT_LIMITS,
+                 broken=()):
         self.model = Model(source_name=source_name)
         self.limits = limits
         self.errors = ErrorCollector()
-        self.broken: set[str] = set()
+        self.broken: set[str] = set(broken)
         self.find_names: dict[str, sx.Ident] = {}
         self.find_count = 0
 
     def evaluator(self, compute: bool = True) -> Evaluator:
-        return Evaluator(self.model, compute=compute, limits=self.limits)
+        return Evaluator(self.model, compute=compute, limits=self.limits,
+                         declared_later=self.declared_later)
 
     # ---- driver -----------------------------------------------------------------------
     def build(self, statements) -> Model:
+        self.declared_later = {}
+        for statement in reversed(statements):
+            for ident in _declared_idents(statement):
+                self.declared_later[ident.text] = ident.span
         for statement in statements:
+            for ident in _declared_idents(statement):
+                if self.declared_later.get(ident.text) is ident.span:
+                    del self.declared_later[ident.text]
             handler = getattr(self, "_" + type(statement).__name__)
             declared = _declared_names(statement)
             if _used_names(statement) & self.broken:
@@ -72,7 +81,7 @@ class Builder:
         self.errors.raise_if_any(ModelError)
         return self.model
 
-    def _claim(self, ident: sx.Ident, kind: str) -> None:
+    def _claim(self, ident: sx.Ident) -> None:
         name = ident.text
         if name in RESERVED:
             _fail(ident.span, f"'{name}' is a reserved word or built-in name",
@@ -90,7 +99,7 @@ class Builder:
     def _ConstantsDecl(self, st: sx.ConstantsDecl) -> None:
         for item in st.items:
             try:
-                self._claim(item.name, "constant")
+                self._claim(item.name)
                 value = None
                 if item.value is not None:
                     value = self.evaluator().scalar(item.value)
@@ -109,7 +118,7 @@ class Builder:
     def _time_functions(self, st, cls) -> None:
         for ident in st.names:
             try:
-                self._claim(ident, "coordinate")
+                self._claim(ident)
                 self._add(cls(ident.text, coordinate(ident.text), span=ident.span))
             except DynsymError as exc:
                 self.errors.extend(exc)
@@ -122,7 +131,7 @@ class Builder:
         self._time_functions(st, GivenFunction)
 
     def _FrameDecl(self, st: sx.FrameDecl) -> None:
-        self._claim(st.name, "frame")
+        self._claim(st.name)
         origin = None
         if st.origin is not None:
             if self.model.kind_of(st.origin.text) != "point":
@@ -149,7 +158,7 @@ class Builder:
                         spec.aliases, span=st.name.span))
 
     def _PointDecl(self, st: sx.PointDecl) -> None:
-        self._claim(st.name, "point")
+        self._claim(st.name)
         if st.definition is None:
             if self.model.points:
                 _fail(st.name.span, f"point {st.name.text} needs a position",
@@ -173,12 +182,12 @@ class Builder:
                   expected="another point plus a vector, e.g. O + a*N.x")
 
     def _VectorDecl(self, st: sx.VectorDecl) -> None:
-        self._claim(st.name, "vector")
+        self._claim(st.name)
         value = self.evaluator().vector(st.definition)
         self._add(NamedVector(st.name.text, value, span=st.name.span))
 
     def _InstantDecl(self, st: sx.InstantDecl) -> None:
-        self._claim(st.name, "instant")
+        self._claim(st.name)
         values = self._assignments(st.assignments)
         self._add(Instant(st.name.text, values, span=st.name.span))
 
@@ -303,13 +312,19 @@ class Builder:
         return Equation(rel.op, rel.left, rel.right, span=rel.span)
 
 
-def _declared_names(st: sx.Statement) -> set:
-    if isinstance(st, (sx.ConstantsDecl,)):
-        return {i.name.text for i in st.items}
+def _declared_idents(st: sx.Statement) -> list:
+    if isinstance(st, sx.ConstantsDecl):
+        return [i.name for i in st.items]
     if isinstance(st, (sx.CoordinatesDecl, sx.FunctionsDecl)):
-        return {i.text for i in st.names}
+        return list(st.names)
+    if isinstance(st, sx.FindStmt):
+        return []
     name = getattr(st, "name", None)
-    return {name.text} if isinstance(name, sx.Ident) else set()
+    return [name] if isinstance(name, sx.Ident) else []
+
+
+def _declared_names(st: sx.Statement) -> set:
+    return {ident.text for ident in _declared_idents(st)}
 
 
 def _used_names(st: sx.Statement) -> set:
@@ -340,13 +355,16 @@ def _used_names(st: sx.Statement) -> set:
     return names
 
 
-def build(statements, source_name: str = "<string>", limits: Limits = DEFAULT_LIMITS
-          ) -> Model:
+def build(statements, source_name: str = "<string>", limits: Limits = DEFAULT_LIMITS,
+          broken=()) -> Model:
     """Build the model of parsed statements.
+
+    ``broken`` names are those of statements that failed to parse: statements using them
+    are skipped silently.
 
     Raises
     ------
     ModelError
         With every problem found, each with its location.
     """
-    return Builder(source_name, limits).build(statements)
+    return Builder(source_name, limits, broken).build(statements)

@@ -372,21 +372,43 @@ def parse(text: str, name: str = "<string>", limits: Limits = DEFAULT_LIMITS
     ...
     dynsym.errors.DslSyntaxError: <string>:2:1: error: unknown statement 'frme'; ...
     """
+    parsed = parse_recovering(text, name, limits)
+    if parsed.errors:
+        raise DslSyntaxError(parsed.errors)
+    return parsed.statements
+
+
+@dataclass(frozen=True)
+class Parsed:
+    """What parsing recovered: the good statements, the syntax errors, and the names the
+    bad statements seem to declare (so that their uses are not reported again)."""
+
+    statements: tuple[sx.Statement, ...]
+    errors: tuple
+    suspect_names: frozenset
+
+
+_DECLARATION = re.compile(r"\s*(?:" + "|".join(KEYWORDS[:-2]) + r")\s+([A-Za-z_][\w, ]*)")
+
+
+def parse_recovering(text: str, name: str = "<string>", limits: Limits = DEFAULT_LIMITS
+                     ) -> Parsed:
+    """Parse what can be parsed; collect the errors of the rest."""
     source = Source(name, text)
     errors = ErrorCollector()
     if len(text) > limits.max_source_chars:
         raise LimitError(Diagnostic(f"input is {len(text)} characters long, more than the "
                                     f"limit of {limits.max_source_chars}"))
-    statements = []
+    statements, suspects = [], set()
     for chunk in _split(source, limits, errors):
         try:
             statements.append(_parse_chunk(chunk.text, "statement", source, chunk.line, limits))
-        except DslSyntaxError as exc:
+        except (DslSyntaxError, LimitError) as exc:
             errors.extend(exc)
-        except LimitError as exc:
-            errors.extend(exc)
-    errors.raise_if_any(DslSyntaxError)
-    return tuple(statements)
+            declared = _DECLARATION.match(chunk.text)
+            if declared:
+                suspects |= {n.strip() for n in re.split(r"[, ]", declared.group(1)) if n}
+    return Parsed(tuple(statements), errors.diagnostics, frozenset(suspects))
 
 
 def parse_expression(text: str, name: str = "<expression>", limits: Limits = DEFAULT_LIMITS

@@ -49,11 +49,12 @@ class Evaluator:
     """
 
     def __init__(self, model: Model, *, compute: bool = True, local_frames=(),
-                 limits: Limits = DEFAULT_LIMITS):
+                 limits: Limits = DEFAULT_LIMITS, declared_later=None):
         self.model = model
         self.compute = compute
         self.local_frames = tuple(local_frames)
         self.limits = limits
+        self.declared_later = declared_later or {}
 
     # ---- helpers ----------------------------------------------------------------------
     def fail(self, node: ex.Node, message: str, expected: str | None = None,
@@ -64,6 +65,7 @@ class Evaluator:
         return Value(kind, compute() if self.compute else None)
 
     def expect(self, node: ex.Node, kind: Kind, what: str = "") -> Value:
+        self._check_declared(node, {kind})
         result = self.evaluate(node)
         if result.kind is not kind:
             self.fail(node, f"{what or 'this'} is {result.kind.value}", expected=kind.value)
@@ -111,11 +113,26 @@ class Evaluator:
         self.fail(node, f"unknown name '{name}'", hint=self._suggest(name))
 
     def _suggest(self, name: str) -> str | None:
+        later = self.declared_later.get(name)
+        if later is not None:
+            return (f"'{name}' is declared on line {later.line}, after this use; move its "
+                    "declaration up")
         known = list(self.model._index) + list(BUILTIN_NAMES)
         close = difflib.get_close_matches(name, known, n=1)
         if close:
             return f"did you mean '{close[0]}'?"
         return "declare it first (constants, coordinates, functions, frame, point, vector)"
+
+    def _check_declared(self, node: ex.Node, kinds: set) -> None:
+        """An undeclared name where only a frame (or a point) fits gets a precise message."""
+        if not isinstance(node, ex.Name) or self.model.kind_of(node.ident) is not None:
+            return
+        for kind, word in ((Kind.FRAME, "frame"), (Kind.POINT, "point")):
+            if kinds == {kind}:
+                declared = [e.name for e in getattr(self.model, word + "s")]
+                self.fail(node, f"unknown {word} '{node.ident}'",
+                          expected=f"a declared {word}: " + (", ".join(declared) or "none yet"),
+                          hint=self._suggest(node.ident))
 
     def _eval_primed(self, node: ex.Primed) -> Value:
         kind = self.model.kind_of(node.ident)
@@ -209,6 +226,9 @@ class Evaluator:
             close = difflib.get_close_matches(node.func, FUNCTIONS, n=1)
             self.fail(node, f"unknown function '{node.func}'",
                       hint=f"did you mean '{close[0]}'?" if close else None)
+        for position, arg in enumerate(node.args):
+            self._check_declared(arg, {params[position] for params, _ in entry.signatures
+                                       if len(params) == len(node.args)})
         args = [self.evaluate(a) for a in node.args]
         kinds = tuple(a.kind for a in args)
         for params, result in entry.signatures:

@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-#: Time, the independent variable of every model.
-t = sp.Symbol("t", real=True)
+#: Time, the independent variable of every model (non-negative: motion starts at t = 0).
+t = sp.Symbol("t", nonnegative=True)
 
 
 def constant(name: str, sign: str | None = None) -> sp.Symbol:

@@ -19,18 +19,33 @@ import sympy as sp
 
 from ..model.symbols import freeze
 
-#: Above this many operations, full ``simplify`` is too slow; ``trigsimp`` is used.
+#: Above this many operations, full ``simplify`` is too slow and only the cheap forms are
+#: tried; above ``EXPAND_OPS`` nothing is expanded.
 FULL_SIMPLIFY_OPS = 400
+EXPAND_OPS = 3000
+
+
+def _candidates(expr):
+    ops = sp.count_ops(expr)
+    if ops <= EXPAND_OPS:
+        expanded = sp.trigsimp(sp.expand(expr))
+        yield expanded
+        yield sp.factor_terms(expanded)
+    else:
+        yield sp.trigsimp(expr)
+    if ops <= FULL_SIMPLIFY_OPS:
+        simplified = sp.simplify(expr)
+        yield simplified
+        if simplified.is_number and simplified.has(sp.sqrt(2).func):
+            yield sp.simplify(sp.sqrtdenest(simplified))
 
 
 def tidy(expr) -> sp.Expr:
-    """A simplified form of ``expr``."""
+    """A simplified form of ``expr``: the shortest of a few standard forms (expanded and
+    trig-simplified, with common factors pulled out, or ``simplify``'s)."""
     expr = sp.sympify(expr)
     if expr.is_Number:
         return expr
     frozen, back = freeze(expr)
-    if sp.count_ops(frozen) > FULL_SIMPLIFY_OPS:
-        result = sp.trigsimp(sp.cancel(frozen))
-    else:
-        result = sp.simplify(frozen)
-    return result.xreplace(back)
+    best = min(_candidates(frozen), key=sp.count_ops)
+    return best.xreplace(back)
