@@ -21,7 +21,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from .dsl import builder, parser
-from .errors import DynsymError, DslSyntaxError, KinematicsError, LimitError, ModelError
+from .errors import (Diagnostic, DslSyntaxError, DynsymError, KinematicsError, LimitError,
+                     ModelError, Source, Span)
 from .limits import Limits
 from .model import Model
 from .queries.derive import derive
@@ -41,14 +42,14 @@ def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model
     parsed = parser.parse_recovering(text, name, limits)
     try:
         model = builder.build(parsed.statements, name, limits, parsed.suspect_names)
-    except ModelError as exc:
+    except DynsymError as exc:
         if not parsed.errors:
             raise
         diagnostics = parsed.errors + exc.diagnostics
     else:
         if not parsed.errors:
             return model
-        diagnostics = parsed.errors
+        raise parsed.error_class(parsed.errors)
     ordered = sorted(diagnostics, key=lambda d: (d.span.line, d.span.column) if d.span else (0, 0))
     raise DslSyntaxError(ordered)
 
@@ -56,10 +57,17 @@ def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model
 def load(path, limits: Limits = Limits()) -> Model:
     """Read and build the DSL file at ``path``."""
     path = Path(path)
+    data = path.read_bytes()
     try:
-        text = path.read_text(encoding="utf-8")
+        text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise DynsymError(f"{path}: not a UTF-8 text file (byte {exc.start})") from None
+        before = data[:exc.start]
+        line = before.count(b"\n") + 1
+        column = exc.start - (before.rfind(b"\n") + 1) + 1
+        source = Source(str(path), data.decode("utf-8", errors="replace"))
+        raise DslSyntaxError(Diagnostic(
+            f"the file is not UTF-8 text (byte 0x{data[exc.start]:02x})",
+            Span(source, line, column, line, column + 1))) from None
     return parse(text, str(path), limits)
 
 

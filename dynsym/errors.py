@@ -72,8 +72,9 @@ class Diagnostic:
                 start = self.span.column - 1
                 width = (self.span.end_column - self.span.column
                          if self.span.end_line == self.span.line else len(line) - start)
+                pad = "".join(c if c == "\t" else " " for c in line[:start])
                 out.append("    " + line.rstrip())
-                out.append("    " + " " * start + "^" * max(1, min(width, len(line) - start)))
+                out.append("    " + pad + "^" * max(1, min(width, len(line) - start)))
         if self.hint:
             out.append(f"    hint: {self.hint}")
         return "\n".join(out)
@@ -138,12 +139,15 @@ class ErrorCollector:
 
     def __init__(self):
         self._items: list[Diagnostic] = []
+        self._kinds: set[type] = set()
 
     def add(self, diagnostic: Diagnostic) -> None:
         self._items.append(diagnostic)
+        self._kinds.add(None)
 
     def extend(self, error: DynsymError) -> None:
         self._items.extend(error.diagnostics)
+        self._kinds.add(type(error))
 
     def __bool__(self) -> bool:
         return bool(self._items)
@@ -153,5 +157,8 @@ class ErrorCollector:
         return tuple(self._items)
 
     def raise_if_any(self, kind: type[DynsymError]) -> None:
+        """Raise ``kind`` with every diagnostic collected (or, when all came from errors
+        of one more specific class, that class)."""
         if self._items:
-            raise kind(self._items)
+            only = next(iter(self._kinds)) if len(self._kinds) == 1 else None
+            raise (only or kind)(self._items)

@@ -89,7 +89,8 @@ class Builder:
         existing = self.model.kind_of(name)
         if existing is not None:
             element = self.model._index[name][1]
-            _fail(ident.span, f"'{name}' is already declared as a {existing}"
+            article = "an" if existing[0] in "aeiou" else "a"
+            _fail(ident.span, f"'{name}' is already declared as {article} {existing}"
                               f"{_line(element.span)}")
 
     def _add(self, element) -> None:
@@ -102,13 +103,17 @@ class Builder:
                 self._claim(item.name)
                 value = None
                 if item.value is not None:
-                    value = self.evaluator().scalar(item.value)
+                    value = self.evaluator().scalar(item.value).xreplace(
+                        self.model.given_values)
                     if value.has(t) or time_functions(value):
                         _fail(item.value.span, "the value of a constant must not depend on "
                                                "time or on coordinates")
-                    if item.sign == "positive" and value.is_positive is False:
-                        _fail(item.value.span, f"{item.name.text} is declared > 0 but its "
-                                               f"value is {value}")
+                    violated = {"positive": value.is_positive is False,
+                                "nonnegative": value.is_nonnegative is False}
+                    if violated.get(item.sign):
+                        relation = "> 0" if item.sign == "positive" else ">= 0"
+                        _fail(item.value.span, f"{item.name.text} is declared {relation} but "
+                                               f"its value is {value}")
                 self._add(Constant(item.name.text, constant(item.name.text, item.sign),
                                    value, span=item.name.span))
             except DynsymError as exc:
@@ -151,7 +156,7 @@ class Builder:
                                       "alone: frame " + st.name.text)
         call = st.definition
         if not isinstance(call, ex.Call) or call.func not in FRAME_CONSTRUCTORS:
-            _fail(call.span, "expected a frame definition",
+            _fail(call.span, "this is not a frame definition",
                   expected="one of " + ", ".join(f"{c}(...)" for c in FRAME_CONSTRUCTORS))
         spec = FRAME_CONSTRUCTORS[call.func](self.evaluator(), call, st.name.text)
         self._add(Frame(st.name.text, spec.parent, spec.steps, origin, spec.kind,
@@ -159,6 +164,9 @@ class Builder:
 
     def _PointDecl(self, st: sx.PointDecl) -> None:
         self._claim(st.name)
+        if not self.model.frames:
+            _fail(st.name.span, "declare the Newtonian frame before the first point",
+                  hint="the first point is fixed at the Newtonian frame's origin: frame N")
         if st.definition is None:
             if self.model.points:
                 _fail(st.name.span, f"point {st.name.text} needs a position",
@@ -169,8 +177,6 @@ class Builder:
         if not self.model.points:
             _fail(st.definition.span, "the first point is the origin of the Newtonian frame; "
                                       "declare it alone: point " + st.name.text)
-        if not self.model.frames:
-            _fail(st.name.span, "declare the Newtonian frame before points")
         value = self.evaluator().evaluate(st.definition)
         if value.kind is Kind.POINT:
             self._add(Point(st.name.text, value.data, span=st.name.span))

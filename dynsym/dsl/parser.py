@@ -24,10 +24,12 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from lark import Lark, Token, Transformer, Tree, v_args
-from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark import Lark, Token, Transformer_NonRecursive, Tree, v_args
+from lark.exceptions import (UnexpectedCharacters, UnexpectedInput, UnexpectedToken,
+                             VisitError)
 
-from ..errors import Diagnostic, DslSyntaxError, ErrorCollector, LimitError, Source, Span
+from ..errors import (Diagnostic, DslSyntaxError, DynsymError, ErrorCollector, LimitError,
+                      Source, Span)
 from ..limits import DEFAULT_LIMITS, Limits
 from ..expr import nodes as ex
 from . import syntax as sx
@@ -50,7 +52,10 @@ _TERMINAL_NAMES = {
 }
 
 
-def _describe_terminals(names) -> str:
+_CLAUSE_WORDS = {"'in'", "'at'", "'via'", "'from'", "'where'", "'origin'"}
+
+
+def _describe_terminals(names, expression_only: bool = False) -> str:
     parser = _lark()
     words = set()
     for name in names:
@@ -63,6 +68,8 @@ def _describe_terminals(names) -> str:
             words.add(name)
             continue
         words.add(repr(pattern.value) if pattern.type == "str" else name)
+    if expression_only:              # a bare expression (an answer) has no clauses
+        words -= _CLAUSE_WORDS
     keywords = {repr(k) for k in KEYWORDS}
     if keywords <= words:
         words -= keywords
@@ -77,38 +84,46 @@ def _describe_terminals(names) -> str:
 class _Chunk:
     text: str          # the statement's text, starting at column 1 of its first line
     line: int          # 1-based line of its first character
+    unclosed: tuple[int, int, str] | None = None   # (line, column, bracket) never closed
 
 
 def _split(source: Source, limits: Limits, errors: ErrorCollector) -> list[_Chunk]:
-    """Cut the text into statements: newline ends one unless a bracket is open."""
+    """Cut the text into statements: newline ends one unless a bracket is open.
+
+    A line that starts with a statement keyword while a bracket is open ends the previous
+    statement, whose unclosed bracket is then reported where it was opened.
+    """
     chunks: list[_Chunk] = []
-    lines = source.text.split("\n")
     current: list[str] = []
     start = 1
-    depth = 0
-    for number, line in enumerate(lines, start=1):
+    opened: list[tuple[int, int, str]] = []      # positions of the open brackets
+
+    def close_chunk():
+        chunks.append(_Chunk("\n".join(current), start, opened[-1] if opened else None))
+
+    for number, line in enumerate(source.text.split("\n"), start=1):
         first_word = re.match(r"\s*([A-Za-z_]\w*)", line)
-        if depth > 0 and first_word and first_word.group(1) in KEYWORDS:
-            chunks.append(_Chunk("\n".join(current), start))   # unclosed bracket: report it
-            current, depth = [], 0
+        if opened and first_word and first_word.group(1) in KEYWORDS:
+            close_chunk()
+            current, opened = [], []
         if not current:
             start = number
         current.append(line)
         code = line.split("#", 1)[0]
         for column, char in enumerate(code, start=1):
             if char in "([":
-                depth += 1
-                if depth > limits.max_depth:
+                opened.append((number, column, char))
+                if len(opened) > limits.max_depth:
                     errors.add(Diagnostic(f"brackets nested deeper than {limits.max_depth}",
                                           Span(source, number, column, number, column + 1)))
                     return []
-            elif char in ")]":
-                depth = max(depth - 1, 0)
-        if depth == 0 and not code.rstrip().endswith("\\"):
-            chunks.append(_Chunk("\n".join(current), start))
+            elif char in ")]" and opened:
+                opened.pop()
+        if not opened and not code.rstrip().endswith("\\"):
+            close_chunk()
             current = []
     if current:
-        chunks.append(_Chunk("\n".join(current), start))
+        close_chunk()
     return [c for c in chunks
             if any(part.split("#", 1)[0].strip() for part in c.text.split("\n"))]
 
@@ -124,7 +139,7 @@ def _binop_rule(op: str):
     return method
 
 
-class _ToNodes(Transformer):
+class _ToNodes(Transformer_NonRecursive):
     """Turn a lark tree into :mod:`syntax` / :mod:`nodes` values with file spans."""
 
     def __init__(self, source: Source, line_offset: int, limits: Limits):
@@ -159,10 +174,16 @@ class _ToNodes(Transformer):
     def number(self, meta, children):
         (token,) = children
         text = str(token)
-        if re.fullmatch(r"\d+", text) and len(text.lstrip("0")) > self.limits.max_integer_digits:
+        mantissa, _, exponent = text.lower().partition("e")
+        digits = len(mantissa.replace(".", "").lstrip("0"))
+        if digits > self.limits.max_integer_digits:
             raise LimitError(Diagnostic(
-                f"integer literal has {len(text)} digits, more than the limit of "
+                f"number has {digits} digits, more than the limit of "
                 f"{self.limits.max_integer_digits}", self.span(token)))
+        if exponent and abs(int(exponent)) > self.limits.max_decimal_exponent:
+            raise LimitError(Diagnostic(
+                f"number's exponent {exponent} is beyond the limit of "
+                f"+-{self.limits.max_decimal_exponent}", self.span(token)))
         return ex.Number(text, span=self.span(meta))
 
     @v_args(meta=True)
@@ -241,14 +262,17 @@ class _ToNodes(Transformer):
         return sx.InstantDecl(self.ident(name), tuple(a for a in assignments if a is not None),
                               span=self.span(meta))
 
-    def in_clause(self, children):
-        return ("in", self.ident(children[0]))
+    @v_args(meta=True)
+    def in_clause(self, meta, children):
+        return ("in", self.ident(children[0]), self.span(meta))
 
-    def via_clause(self, children):
-        return ("via", self.ident(children[0]), self.ident(children[1]))
+    @v_args(meta=True)
+    def via_clause(self, meta, children):
+        return ("via", self.ident(children[0]), self.ident(children[1]), self.span(meta))
 
-    def at_clause(self, children):
-        return ("at", tuple(children))
+    @v_args(meta=True)
+    def at_clause(self, meta, children):
+        return ("at", tuple(children), self.span(meta))
 
     def instant_ref(self, children):
         return sx.InstantRef(self.ident(children[0]))
@@ -259,9 +283,10 @@ class _ToNodes(Transformer):
         found = {}
         for clause in clauses:
             if clause[0] in found:
+                hint = ("join the values with commas: at theta = 0, theta' = 1"
+                        if clause[0] == "at" else None)
                 raise DslSyntaxError(Diagnostic(
-                    f"a find takes one '{clause[0]}' clause", self.span(meta),
-                    hint="join the assignments of an 'at' clause with commas"))
+                    f"a find takes one '{clause[0]}' clause", clause[-1], hint=hint))
             found[clause[0]] = clause
         in_clause, via_clause, at_clause = (found.get(k) for k in ("in", "via", "at"))
         return sx.FindStmt(
@@ -291,17 +316,29 @@ class _ToNodes(Transformer):
                             span=self.span(meta))
 
 
-def _depth(tree: Tree) -> int:
-    deepest = 0
-    stack = [(tree, 1)]
+_CHAINS = {"add", "sub", "mul", "div"}
+
+
+def _check_depth(tree: Tree, source: Source, line: int, limits: Limits) -> None:
+    """Refuse expressions nested deeper than the limit. A left-associative chain
+    ``a + b + c + ...`` is flat: only right operands, arguments, signs and powers nest."""
+    stack = [(tree, 0)]
     while stack:
         node, level = stack.pop()
-        deepest = max(deepest, level)
-        stack.extend((child, level + 1) for child in node.children if isinstance(child, Tree))
-    return deepest
+        if level > limits.max_depth:
+            meta = node.meta
+            raise LimitError(Diagnostic(
+                f"expression nested deeper than {limits.max_depth}",
+                Span(source, meta.line + line - 1, meta.column, meta.line + line - 1,
+                     meta.column + 1) if not meta.empty else Span(source, line, 1, line, 2)))
+        children = [c for c in node.children if isinstance(c, Tree)]
+        for index, child in enumerate(children):
+            flat = node.data in _CHAINS and index == 0
+            stack.append((child, level if flat else level + 1))
 
 
-def _parse_chunk(text: str, start: str, source: Source, line: int, limits: Limits):
+def _parse_chunk(chunk: _Chunk, start: str, source: Source, limits: Limits):
+    text, line = chunk.text, chunk.line
     if len(text) > limits.max_statement_chars:
         raise LimitError(Diagnostic(
             f"statement is {len(text)} characters long, more than the limit of "
@@ -309,38 +346,65 @@ def _parse_chunk(text: str, start: str, source: Source, line: int, limits: Limit
     try:
         tree = _lark().parse(text, start=start)
     except UnexpectedInput as exc:
-        raise DslSyntaxError(_syntax_diagnostic(exc, text, source, line)) from None
-    if _depth(tree) > limits.max_depth * 3:   # each level of nesting is ~3 tree levels
-        raise LimitError(Diagnostic(f"expression nested deeper than {limits.max_depth}",
-                                    Span(source, line, 1, line, 2)))
-    return _ToNodes(source, line - 1, limits).transform(tree)
+        raise DslSyntaxError(_syntax_diagnostic(exc, chunk, source, start == "expr")) from None
+    _check_depth(tree, source, line, limits)
+    try:
+        return _ToNodes(source, line - 1, limits).transform(tree)
+    except VisitError as exc:
+        if isinstance(exc.orig_exc, DynsymError):
+            raise exc.orig_exc from None
+        raise
 
 
-def _syntax_diagnostic(exc: UnexpectedInput, text: str, source: Source, line: int) -> Diagnostic:
-    row = (exc.line if exc.line > 0 else text.count("\n") + 1) + line - 1
-    col = exc.column if exc.column > 0 else len(source.line(row)) + 1
-    span = Span(source, row, col, row, col + 1)
+def _end_of(chunk: _Chunk, source: Source) -> Span:
+    """Just after the last character of code in the chunk."""
+    lines = chunk.text.split("\n")
+    for offset in range(len(lines) - 1, -1, -1):
+        code = lines[offset].split("#", 1)[0].rstrip().rstrip("\\").rstrip()
+        if code:
+            row = chunk.line + offset
+            return Span(source, row, len(code) + 1, row, len(code) + 2)
+    return Span(source, chunk.line, 1, chunk.line, 2)
+
+
+def _syntax_diagnostic(exc: UnexpectedInput, chunk: _Chunk, source: Source,
+                       expression_only: bool) -> Diagnostic:
+    text, line = chunk.text, chunk.line
+
+    def describe(names):
+        return _describe_terminals(names, expression_only)
+
     if isinstance(exc, UnexpectedCharacters):
+        row, col = exc.line + line - 1, exc.column
         char = text[exc.pos_in_stream] if exc.pos_in_stream < len(text) else ""
-        hint = "write a*b for a product" if char.isalnum() else None
-        return Diagnostic(f"unexpected character {char!r}", span,
-                          expected=_describe_terminals(exc.allowed), hint=hint)
+        hint = None
+        if char.isalpha() and not char.isascii():
+            hint = "names use ASCII letters, digits and _ (write theta, not θ)"
+        return Diagnostic(f"unexpected character {char!r}", Span(source, row, col, row, col + 1),
+                          expected=describe(exc.allowed), hint=hint)
     if isinstance(exc, UnexpectedToken) and exc.token.type != "$END":
         token = exc.token
         span = Span(source, token.line + line - 1, token.column,
                     token.end_line + line - 1, token.end_column)
         expected = set(exc.accepts or exc.expected)
-        hint = None
         if token.type == "NAME" and {"FIND", "FRAME"} <= expected:
             close = difflib.get_close_matches(str(token), KEYWORDS, n=1)
-            if close:
-                hint = f"did you mean '{close[0]}'?"
             return Diagnostic(f"unknown statement '{token}'", span,
-                              expected=_describe_terminals(expected), hint=hint)
-        return Diagnostic(f"unexpected '{token}'", span, expected=_describe_terminals(expected))
+                              expected=describe(expected),
+                              hint=f"did you mean '{close[0]}'?" if close else None)
+        hint = None
+        if token.type in ("NAME", "NUMBER", "PRIMED_NAME", "LPAR") and "STAR" in expected:
+            hint = "an operator is missing here: write a*b for a product"
+        return Diagnostic(f"unexpected '{token}'", span, expected=describe(expected),
+                          hint=hint)
+    if chunk.unclosed is not None:
+        row, col, bracket = chunk.unclosed
+        closer = ")" if bracket == "(" else "]"
+        return Diagnostic(f"'{bracket}' is never closed", Span(source, row, col, row, col + 1),
+                          expected=f"a matching '{closer}'")
     expected = getattr(exc, "expected", None) or getattr(exc, "accepts", None) or ()
-    return Diagnostic("unexpected end of statement", span,
-                      expected=_describe_terminals(expected) if expected else None)
+    return Diagnostic("unexpected end of statement", _end_of(chunk, source),
+                      expected=describe(expected) if expected else None)
 
 
 def parse(text: str, name: str = "<string>", limits: Limits = DEFAULT_LIMITS
@@ -374,7 +438,7 @@ def parse(text: str, name: str = "<string>", limits: Limits = DEFAULT_LIMITS
     """
     parsed = parse_recovering(text, name, limits)
     if parsed.errors:
-        raise DslSyntaxError(parsed.errors)
+        raise parsed.error_class(parsed.errors)
     return parsed.statements
 
 
@@ -386,6 +450,7 @@ class Parsed:
     statements: tuple[sx.Statement, ...]
     errors: tuple
     suspect_names: frozenset
+    error_class: type = DslSyntaxError      # LimitError when only limits were exceeded
 
 
 _DECLARATION = re.compile(r"\s*(?:" + "|".join(KEYWORDS[:-2]) + r")\s+([A-Za-z_][\w, ]*)")
@@ -398,17 +463,22 @@ def parse_recovering(text: str, name: str = "<string>", limits: Limits = DEFAULT
     errors = ErrorCollector()
     if len(text) > limits.max_source_chars:
         raise LimitError(Diagnostic(f"input is {len(text)} characters long, more than the "
-                                    f"limit of {limits.max_source_chars}"))
+                                    f"limit of {limits.max_source_chars}",
+                                    Span(source, 1, 1, 1, 2)))
     statements, suspects = [], set()
     for chunk in _split(source, limits, errors):
         try:
-            statements.append(_parse_chunk(chunk.text, "statement", source, chunk.line, limits))
+            statements.append(_parse_chunk(chunk, "statement", source, limits))
         except (DslSyntaxError, LimitError) as exc:
             errors.extend(exc)
             declared = _DECLARATION.match(chunk.text)
             if declared:
                 suspects |= {n.strip() for n in re.split(r"[, ]", declared.group(1)) if n}
-    return Parsed(tuple(statements), errors.diagnostics, frozenset(suspects))
+    try:
+        errors.raise_if_any(DslSyntaxError)
+    except DynsymError as exc:
+        return Parsed(tuple(statements), exc.diagnostics, frozenset(suspects), type(exc))
+    return Parsed(tuple(statements), (), frozenset(suspects))
 
 
 def parse_expression(text: str, name: str = "<expression>", limits: Limits = DEFAULT_LIMITS
@@ -425,6 +495,7 @@ def parse_expression(text: str, name: str = "<expression>", limits: Limits = DEF
         raise LimitError(Diagnostic(f"expression is {len(text)} characters long, more than "
                                     f"the limit of {limits.max_statement_chars}"))
     errors = ErrorCollector()
-    _split(source, limits, errors)             # bracket-depth check
+    chunks = _split(source, limits, errors)     # bracket-depth check
     errors.raise_if_any(LimitError)
-    return _parse_chunk(text, "expr", source, 1, limits)
+    unclosed = next((c.unclosed for c in chunks if c.unclosed), None)
+    return _parse_chunk(_Chunk(text, 1, unclosed), "expr", source, limits)

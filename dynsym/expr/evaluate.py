@@ -19,12 +19,11 @@ l*sin(theta(t))**2 + Derivative(theta(t), (t, 2))
 from __future__ import annotations
 
 import difflib
-import math
 
 import sympy as sp
 
 from ..errors import Diagnostic, LimitError, ModelError
-from ..limits import DEFAULT_LIMITS, Limits
+from ..limits import DEFAULT_LIMITS, Limits, power_too_large
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import AXES, Vector
@@ -178,15 +177,30 @@ class Evaluator:
         return self.value(operand.kind, lambda: -operand.data)
 
     def _eval_binop(self, node: ex.BinOp) -> Value:
-        left, right = self.evaluate(node.left), self.evaluate(node.right)
+        # Walk the left spine of a chain a + b - c * d ... without recursion: long flat
+        # sums are legal and must not exhaust the stack.
+        spine = [node]
+        while spine[-1].op in ex.CHAIN_OPS and isinstance(spine[-1].left, ex.BinOp) \
+                and spine[-1].left.op in ex.CHAIN_OPS:
+            spine.append(spine[-1].left)
+        acc = self.evaluate(spine[-1].left)
+        for step in reversed(spine):
+            acc = self._combine(step, acc, self.evaluate(step.right))
+        return acc
+
+    def _combine(self, node: ex.BinOp, left: Value, right: Value) -> Value:
         key = (node.op, left.kind, right.kind)
         result = OPERATIONS.get(key)
         if result is None:
             self.fail(node, f"cannot apply '{node.op}' to {left.kind.value} and "
                             f"{right.kind.value}", hint=OPERATION_HINTS.get(key))
-        if node.op == "^" and self.compute:
+        if not self.compute:
+            return Value(result)
+        if node.op == "^":
             self._check_power(node, left.data, right.data)
-        return self.value(result, lambda: self._apply(node.op, left, right))
+        if node.op == "/" and right.data == 0:
+            self.fail(node.right, "division by zero")
+        return Value(result, self._apply(node.op, left, right))
 
     def _apply(self, op: str, left: Value, right: Value):
         a, b = left.data, right.data
@@ -207,18 +221,13 @@ class Evaluator:
         return sp.Pow(a, b)
 
     def _check_power(self, node: ex.BinOp, base, exponent) -> None:
-        limit = self.limits.max_exponent
-        if isinstance(exponent, sp.Integer) and abs(exponent) > limit:
-            raise LimitError(Diagnostic(
-                f"integer exponent {exponent} is larger than the limit of {limit}",
-                node.right.span))
-        if isinstance(exponent, sp.Rational) and isinstance(base, sp.Rational) and base != 0:
-            size = max(abs(base.p), abs(base.q))
-            digits = abs(float(exponent)) * math.log10(size) if size > 1 else 0
-            if digits > 10 * limit:
-                raise LimitError(Diagnostic(
-                    f"this power has about {digits:.3g} digits, more than the limit of "
-                    f"{10 * limit}", node.span))
+        given = self.model.given_values      # a constant's value counts as a number here
+        exponent = sp.sympify(exponent).xreplace(given)
+        problem = power_too_large(sp.sympify(base).xreplace(given), exponent, self.limits)
+        if problem:
+            where = node.right if isinstance(exponent, sp.Integer) and \
+                abs(exponent) > self.limits.max_exponent else node
+            raise LimitError(Diagnostic(problem, where.span))
 
     def _eval_call(self, node: ex.Call) -> Value:
         entry = FUNCTIONS.get(node.func)
@@ -246,4 +255,7 @@ class Evaluator:
         try:
             return Value(result, entry.impl(self.model.kinematics, [a.data for a in args]))
         except CallError as exc:
-            self.fail(node, str(exc))
+            raise exc.kind(Diagnostic(str(exc), node.span)) from None
+        except ZeroDivisionError:
+            self.fail(node, f"{node.func}(...) is undefined here: it divides by zero",
+                      hint="a zero vector has no direction")

@@ -17,6 +17,7 @@ from typing import Callable
 
 import sympy as sp
 
+from ..errors import KinematicsError, ModelError
 from ..kinematics import path
 from ..kinematics.instant_centre import NoInstantCentre, instant_centre
 from ..model.symbols import t
@@ -26,7 +27,12 @@ S, V, F, P = Kind.SCALAR, Kind.VECTOR, Kind.FRAME, Kind.POINT
 
 
 class CallError(ValueError):
-    """Raised by an implementation; the evaluator adds the call's location."""
+    """Raised by an implementation; the evaluator adds the call's location and raises
+    ``kind`` (a :class:`~dynsym.errors.DynsymError` subclass)."""
+
+    def __init__(self, message: str, kind=ModelError):
+        super().__init__(message)
+        self.kind = kind
 
 
 @dataclass(frozen=True)
@@ -152,7 +158,10 @@ def _ic(k, args):
     try:
         return instant_centre(k, *args)
     except NoInstantCentre as exc:
-        raise CallError(str(exc)) from None
+        raise CallError(str(exc), KinematicsError) from None
+    except ZeroDivisionError:
+        raise CallError(f"{args[0]} does not rotate relative to {args[1]}: its motion is a "
+                        "translation, with no instant centre", KinematicsError) from None
 
 
 # ---- path coordinates ---------------------------------------------------------------------

@@ -92,6 +92,9 @@ class Components(Node):
 
 _PRECEDENCE = {"+": 1, "-": 1, "*": 2, "/": 2, "neg": 3, "^": 4}
 
+#: Left-associative operators: a chain of them is flat, walked without recursion.
+CHAIN_OPS = frozenset("+-*/")
+
 
 def unparse(node: Node) -> str:
     """Print a node back as canonical DSL text (minimal parentheses, ``", "`` separators).
@@ -122,13 +125,24 @@ def _unparse(node: Node, context: int) -> str:
     if isinstance(node, Neg):
         text = "-" + _unparse(node.operand, _PRECEDENCE["neg"])
         return f"({text})" if context > _PRECEDENCE["neg"] else text
-    if isinstance(node, BinOp):
-        prec = _PRECEDENCE[node.op]
-        if node.op == "^":   # right associative
-            text = f"{_unparse(node.left, prec + 1)}^{_unparse(node.right, prec)}"
-        else:
-            sep = f" {node.op} " if prec == 1 else node.op
-            text = f"{_unparse(node.left, prec)}{sep}{_unparse(node.right, prec + 1)}"
+    if isinstance(node, BinOp) and node.op in CHAIN_OPS:
+        spine = [node]
+        while isinstance(spine[-1].left, BinOp) and spine[-1].left.op in CHAIN_OPS:
+            spine.append(spine[-1].left)
+        bottom = spine[-1]
+        text = _unparse(bottom.left, _PRECEDENCE[bottom.op])
+        inner = None                      # precedence of the text built so far, if a chain
+        for step in reversed(spine):
+            prec = _PRECEDENCE[step.op]
+            if inner is not None and inner < prec:
+                text = f"({text})"
+            sep = f" {step.op} " if prec == 1 else step.op
+            text = f"{text}{sep}{_unparse(step.right, prec + 1)}"
+            inner = prec
+        return f"({text})" if context > inner else text
+    if isinstance(node, BinOp):           # "^", right associative
+        prec = _PRECEDENCE["^"]
+        text = f"{_unparse(node.left, prec + 1)}^{_unparse(node.right, prec)}"
         return f"({text})" if context > prec else text
     raise TypeError(f"not an expression node: {node!r}")
 

@@ -66,13 +66,27 @@ class Kinematics:
         above_b = set(self.model.ancestors(b))
         return next(f for f in self.model.ancestors(a) if f in above_b)
 
+    def _down_chain(self, chain, key: str, start, step):
+        """Accumulate ``step`` along ``chain`` (from its last element down to its first),
+        memoizing every partial result under ``(key, element, chain[-1])``. Iterative, so
+        long chains of frames or points do not exhaust the stack."""
+        top = chain[-1]
+        acc = start
+        for element in reversed(chain[:-1]):
+            memo = (key, element, top)
+            if memo not in self._memo:
+                self._memo[memo] = step(element, acc)
+            acc = self._memo[memo]
+        return acc
+
+    def _frames_to(self, frame: str, ancestor: str) -> tuple[str, ...]:
+        chain = self.model.ancestors(frame)
+        return chain[:chain.index(ancestor) + 1]
+
     def _dcm_from_ancestor(self, frame: str, ancestor: str) -> sp.Matrix:
-        def compute():
-            if frame == ancestor:
-                return sp.eye(3)
-            f = self.model.frame(frame)
-            return compose_dcm(f.steps) * self._dcm_from_ancestor(f.parent, ancestor)
-        return self._cached(("dcm_up", frame, ancestor), compute)
+        return self._down_chain(
+            self._frames_to(frame, ancestor), "dcm_up", sp.eye(3),
+            lambda f, acc: compose_dcm(self.model.frame(f).steps) * acc)
 
     def dcm(self, child: str, parent: str) -> sp.Matrix:
         """``C`` with ``[v]_child = C [v]_parent`` (direction cosines ``C_ij = c_i . p_j``).
@@ -96,13 +110,10 @@ class Kinematics:
         return self._cached(("dcm", child, parent), compute)
 
     def _angvel_from_ancestor(self, frame: str, ancestor: str) -> Vector:
-        def compute():
-            if frame == ancestor:
-                return Vector()
-            f = self.model.frame(frame)
-            own = Vector.from_components(frame, compose_angvel(f.steps, self.diff_t))
-            return own + self._angvel_from_ancestor(f.parent, ancestor)
-        return self._cached(("angvel_up", frame, ancestor), compute)
+        def own(f, acc):
+            rates = compose_angvel(self.model.frame(f).steps, self.diff_t)
+            return Vector.from_components(f, rates) + acc
+        return self._down_chain(self._frames_to(frame, ancestor), "angvel_up", Vector(), own)
 
     def angvel(self, frame: str, relative_to: str) -> Vector:
         """Angular velocity of ``frame`` relative to ``relative_to`` (addition rule)."""
@@ -165,13 +176,13 @@ class Kinematics:
         below_b = set(self.model.point_ancestors(b))
         return next(p for p in self.model.point_ancestors(a) if p in below_b)
 
+    def _points_to(self, point: str, ancestor: str) -> tuple[str, ...]:
+        chain = self.model.point_ancestors(point)
+        return chain[:chain.index(ancestor) + 1]
+
     def _pos_from_ancestor(self, point: str, ancestor: str) -> Vector:
-        def compute():
-            if point == ancestor:
-                return Vector()
-            p = self.model.point(point)
-            return p.offset + self._pos_from_ancestor(p.parent, ancestor)
-        return self._cached(("pos_up", point, ancestor), compute)
+        return self._down_chain(self._points_to(point, ancestor), "pos_up", Vector(),
+                                lambda p, acc: self.model.point(p).offset + acc)
 
     def pos(self, point: str, from_point: str | None = None) -> Vector:
         """Position of ``point`` from ``from_point`` (default: the first point)."""
@@ -183,12 +194,10 @@ class Kinematics:
 
     def _rate_from_origin(self, point: str, frame: str) -> Vector:
         """``frame``-derivative of the position of ``point`` from the first point."""
-        def compute():
-            p = self.model.point(point)
-            if p.parent is None:
-                return Vector()
-            return self._rate_from_origin(p.parent, frame) + self.dt(p.offset, frame)
-        return self._cached(("rate", point, frame), compute)
+        chain = self.model.point_ancestors(point)
+        return self._down_chain(
+            chain, "rate/" + frame, Vector(),
+            lambda p, acc: acc + self.dt(self.model.point(p).offset, frame))
 
     def vel(self, point: str, frame: str) -> Vector:
         """Velocity of ``point`` relative to ``frame``: the ``frame``-derivative of its

@@ -27,11 +27,20 @@ AXES = ("x", "y", "z")
 Components = tuple[sp.Expr, sp.Expr, sp.Expr]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Vector:
-    """A vector as ``((frame_name, (c1, c2, c3)), ...)``, one part per frame."""
+    """A vector as ``((frame_name, (c1, c2, c3)), ...)``, one part per frame.
+
+    Equality is structural and ignores the order of the parts; it does not simplify.
+    """
 
     parts: tuple[tuple[str, Components], ...] = ()
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Vector) and dict(self.parts) == dict(other.parts)
+
+    def __hash__(self) -> int:
+        return hash(frozenset(self.parts))
 
     @staticmethod
     def unit(frame: str, axis: str) -> "Vector":
@@ -89,7 +98,10 @@ class Vector:
     __rmul__ = __mul__
 
     def __truediv__(self, scalar) -> "Vector":
-        return self * (1 / sp.sympify(scalar))
+        scalar = sp.sympify(scalar)
+        if scalar == 0:
+            raise ZeroDivisionError("a vector divided by zero")
+        return self * (1 / scalar)
 
     def applyfunc(self, func) -> "Vector":
         """Apply ``func`` to every component (e.g. a substitution)."""

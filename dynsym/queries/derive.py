@@ -23,12 +23,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError
+from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
 from ..expr.evaluate import Evaluator
 from ..expr.nodes import unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
-from .instant import at_instant
+from .instant import PowerTooLarge, at_instant
 from .results import FindResult, Results, SolveResult, TermResult
 from .simplify import tidy
 from .solve import solve
@@ -48,7 +48,10 @@ class _Finisher:
 
     def __call__(self, expr, span):
         given = self.model.given_values
-        result = at_instant(expr, self.values, given)
+        try:
+            result = at_instant(expr, self.values, given)
+        except PowerTooLarge as exc:
+            raise LimitError(Diagnostic(str(exc), span)) from None
         if self.simplify:
             result = tidy(result)
         if _undefined(result):           # e.g. 0/0 that cancels before substitution

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..limits import power_too_large
 from ..model.symbols import freeze
 
 
@@ -28,6 +29,7 @@ def at_instant(expr, values: dict, given: dict | None = None) -> sp.Expr:
     """``expr`` with ``values`` substituted (targets are constants, ``f(t)``, derivatives
     or ``t``), then the model's given constant values ``given``."""
     expr = sp.sympify(expr)
+    _guard_powers(expr, {**values, **(given or {})})
     if values:
         bundle = sp.Tuple(expr, *values.keys(), *values.values())
         frozen, back = freeze(bundle)
@@ -38,3 +40,21 @@ def at_instant(expr, values: dict, given: dict | None = None) -> sp.Expr:
     if given:
         expr = expr.xreplace(given)
     return expr
+
+
+class PowerTooLarge(ValueError):
+    """Substituting the values would build an astronomically large number."""
+
+
+def _guard_powers(expr, values: dict) -> None:
+    """Refuse a substitution that turns a power into a huge number (``c^(10^6)`` with
+    ``c = 2``) before sympy starts computing it."""
+    if not values:
+        return
+    frozen, back = freeze(sp.Tuple(expr, *values.keys()))
+    forward = {v: k for k, v in back.items()}
+    mapping = {forward.get(k, k): v for k, v in values.items()}
+    for power in frozen[0].atoms(sp.Pow):
+        problem = power_too_large(power.base.xreplace(mapping), power.exp.xreplace(mapping))
+        if problem:
+            raise PowerTooLarge(problem)

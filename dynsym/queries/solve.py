@@ -125,7 +125,7 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
         missing = [u for u in unknowns if u not in branch
                    or branch[u].free_symbols & set(unknowns)]
         if missing:
-            names = ", ".join(str(back[u].func) if order[u] == 0 else str(u) for u in missing)
+            names = ", ".join(text(back[u]) for u in missing)
             _fail(query.span, f"the equations do not determine {names}",
                   hint="add equations, or give more values at the instant")
         complete.append(branch)
@@ -134,14 +134,14 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
 
     solutions = [tuple(tidy(b[u].xreplace(back)) for u in unknowns) for b in complete]
     for cond in query.conditions:
-        text = f"{unparse(cond.left)} {cond.op} {unparse(cond.right)}"
+        condition = f"{unparse(cond.left)} {cond.op} {unparse(cond.right)}"
         kept = []
         for sol in solutions:
             point = dict(values)
             point.update(zip(query.unknowns, sol))
             lhs, rhs = (at_instant(Evaluator(model).scalar(side), point, model.given_values)
                         for side in (cond.left, cond.right))
-            if _decide(_RELATIONS[cond.op](lhs, rhs), cond.span, text):
+            if _decide(_RELATIONS[cond.op](lhs, rhs), cond.span, condition):
                 kept.append(sol)
         solutions = kept
     unique = list(dict.fromkeys(solutions))

@@ -1,0 +1,75 @@
+"""Helpers for acceptance tests: catalogue notation, and comparing expressions.
+
+The catalogue writes rates as plain symbols (``thetadot``, ``thetaddot``); here they are the
+derivatives of the coordinate functions, so an expected answer can be compared with what
+dynsym derives. Comparison is symbolic first (``simplify(a - b) == 0``), then numeric at
+seeded random points (every function of time and every derivative frozen to a number).
+"""
+
+from __future__ import annotations
+
+import functools
+import random
+from pathlib import Path
+
+import sympy as sp
+
+import dynsym
+from dynsym.model.symbols import coordinate, derivative, freeze, t
+
+PROBLEMS = Path(__file__).resolve().parents[2] / "problems"
+
+
+@functools.cache
+def results(relative_path: str):
+    """Derive a problem file once per test session."""
+    return dynsym.derive(dynsym.load(PROBLEMS / relative_path))
+
+
+def q(name: str):
+    """A coordinate and its first two derivatives: ``theta, thetadot, thetaddot``."""
+    f = coordinate(name)
+    return f, derivative(f, 1), derivative(f, 2)
+
+
+def c(*names: str, **assumptions):
+    """Constants as dynsym declares them (real; ``positive=True`` where declared > 0)."""
+    made = [sp.Symbol(n, real=True, **assumptions) for n in names]
+    return made[0] if len(made) == 1 else made
+
+
+def equal(actual, expected, tolerance: float = 1e-9, samples: int = 4) -> bool:
+    """True when the expressions agree at seeded random points.
+
+    Functions of time and their derivatives are frozen to symbols first; every symbol gets
+    a value by its *name*, so a constant declared ``> 0`` in a problem file matches the plain
+    real symbol of an expected answer.
+    """
+    (a, b), _ = freeze(sp.Tuple(sp.sympify(actual), sp.sympify(expected)))
+    if a == b:
+        return True
+    names = sorted({s.name for s in a.free_symbols | b.free_symbols})
+    rng = random.Random(542)
+    for _ in range(samples):
+        by_name = {n: rng.uniform(0.3, 1.7) for n in names}
+        va, vb = (complex(e.evalf(subs={s: by_name[s.name] for s in e.free_symbols}))
+                  for e in (a, b))
+        if abs(va - vb) > tolerance * (1 + abs(vb)):
+            return False
+    return True
+
+
+def assert_vector(result, expected, tolerance: float = 1e-9):
+    """Components of a vector result equal ``expected`` (three scalars)."""
+    assert result.is_vector, f"{result.query} is a scalar"
+    assert len(expected) == 3
+    for axis, got, want in zip("xyz", result.components, expected):
+        assert equal(got, want, tolerance), f"{result.query}.{axis}: {got} != {want}"
+
+
+def assert_scalar(result, expected, tolerance: float = 1e-9):
+    assert not result.is_vector, f"{result.query} is a vector"
+    assert equal(result.value, expected, tolerance), f"{result.query}: {result.value} != {expected}"
+
+
+__all__ = ["assert_scalar", "assert_vector", "c", "equal", "q", "results", "t"]

@@ -1,0 +1,223 @@
+"""Evaluating expression nodes against a model: kinds, values, functions, errors."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.dsl.parser import parse_expression
+from dynsym.errors import LimitError, ModelError
+from dynsym.expr.evaluate import BUILTIN_NAMES, Evaluator
+from dynsym.expr.functions import FUNCTIONS
+from dynsym.expr.values import OPERATIONS, Kind, Location
+from dynsym.limits import Limits
+from dynsym.model.symbols import constant, coordinate, derivative, t
+from dynsym.model.vector import Vector
+
+theta, x = coordinate("theta"), coordinate("x")
+l = constant("l", "positive")
+
+
+@pytest.fixture(scope="module")
+def model():
+    return dynsym.parse("""
+constants l > 0, w = 3
+coordinates theta, x
+functions u
+frame N
+frame A = rotate(N, z, theta)
+frame S = spherical(N, theta, x)
+point O
+point P = O + l*A.x
+vector e = A.y
+instant I: theta = 0
+""")
+
+
+def ev(model, text, **kw):
+    return Evaluator(model, **kw).evaluate(parse_expression(text))
+
+
+def scalar(model, text):
+    return Evaluator(model).scalar(parse_expression(text))
+
+
+def test_numbers_are_exact_rationals(model):
+    assert scalar(model, "0.1") == sp.Rational(1, 10)
+    assert scalar(model, "1e-3") == sp.Rational(1, 1000)
+    assert scalar(model, "2E+2") == 200
+    assert scalar(model, "3.") == 3
+
+
+def test_names_resolve_to_model_symbols(model):
+    assert scalar(model, "l") == l
+    assert scalar(model, "w") == constant("w")       # the symbol, not its given value
+    assert scalar(model, "theta") == theta
+    assert scalar(model, "u") == coordinate("u")
+    assert scalar(model, "t") == t
+    assert scalar(model, "pi") == sp.pi
+    assert set(BUILTIN_NAMES) == {"t", "pi"}
+    assert ev(model, "N") == ev(model, "N") and ev(model, "N").kind is Kind.FRAME
+    assert ev(model, "P").kind is Kind.POINT and ev(model, "P").data == "P"
+    assert ev(model, "e").data == Vector.unit("A", "y")
+
+
+def test_primes_are_time_derivatives(model):
+    assert scalar(model, "theta''") == derivative(theta, 2)
+    assert scalar(model, "u'") == derivative(coordinate("u"), 1)
+
+
+def test_arithmetic(model):
+    expr = scalar(model, "l*sin(theta)^2 - x'/2 + 2**3")
+    assert sp.simplify(expr - (l * sp.sin(theta) ** 2 - derivative(x, 1) / 2 + 8)) == 0
+    assert scalar(model, "-(l - 1)") == 1 - l
+
+
+def test_unit_vectors_and_aliases(model):
+    assert ev(model, "A.x").data == Vector.unit("A", "x")
+    assert ev(model, "S.r").data == Vector.unit("S", "x")
+    assert ev(model, "S.theta").data == Vector.unit("S", "z")
+
+
+def test_vector_arithmetic(model):
+    v = Evaluator(model).vector(parse_expression("2*A.x - N.y/l + e*theta"))
+    assert dict(v.parts) == {"A": (2, theta, 0), "N": (0, -1 / l, 0)}
+    assert Evaluator(model).vector(parse_expression("-A.x")) == Vector.from_components(
+        "A", [-1, 0, 0])
+
+
+def test_point_arithmetic(model):
+    loc = ev(model, "P + l*N.z - N.x")
+    assert loc.kind is Kind.LOCATION
+    assert loc.data == Location("P", Vector.from_components("N", [-1, 0, l]))
+    difference = Evaluator(model).vector(parse_expression("P - O"))
+    assert difference == Vector.from_components("A", [l, 0, 0])
+
+
+def test_check_mode_only_computes_kinds(model):
+    value = ev(model, "vel(P, N) + A.x", compute=False)
+    assert value.kind is Kind.VECTOR and value.data is None
+    assert ev(model, "dot(A.x, N.x)", compute=False).kind is Kind.SCALAR
+
+
+def test_operations_table_is_consistent():
+    for (op, left, right), result in OPERATIONS.items():
+        assert op in "+-*/^" and isinstance(result, Kind)
+    assert OPERATIONS[("*", Kind.SCALAR, Kind.VECTOR)] is Kind.VECTOR
+    assert ("*", Kind.VECTOR, Kind.VECTOR) not in OPERATIONS
+
+
+# ---- functions ------------------------------------------------------------------------------
+
+def test_every_registered_function_has_signatures_and_a_doc():
+    for name, entry in FUNCTIONS.items():
+        assert entry.name == name and entry.signatures and entry.doc
+        assert entry.group in {"scalar", "vector", "kinematics", "path"}
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("sqrt(4)", 2), ("sin(pi/2)", 1), ("cos(0)", 1), ("atan2(1, 1)", sp.pi / 4),
+    ("abs(-3)", 3), ("exp(0)", 1), ("log(1)", 0), ("sign(-2)", -1), ("tan(0)", 0),
+])
+def test_scalar_functions(model, text, expected):
+    assert scalar(model, text) == expected
+
+
+def test_vector_functions(model):
+    assert scalar(model, "dot(A.x, N.x)") == sp.cos(theta)
+    assert scalar(model, "mag(3*N.x + 4*N.y)") == 5
+    cross = Evaluator(model).vector(parse_expression("cross(A.x, A.y)"))
+    assert model.kinematics.express(cross, "A") == (0, 0, 1)
+    unit = Evaluator(model).vector(parse_expression("unit(3*N.x + 4*N.y)"))
+    assert model.kinematics.express(unit, "N") == (sp.Rational(3, 5), sp.Rational(4, 5), 0)
+
+
+def test_kinematic_functions(model):
+    k = model.kinematics
+    vel = Evaluator(model).vector(parse_expression("vel(P, N)"))
+    assert k.express(vel, "A") == (0, l * derivative(theta, 1), 0)
+    assert Evaluator(model).vector(parse_expression("pos(P)")) == k.pos("P")
+    assert Evaluator(model).vector(parse_expression("pos(P, P)")).is_zero
+    angvel = Evaluator(model).vector(parse_expression("angvel(A, N)"))
+    assert k.express(angvel, "N") == (0, 0, derivative(theta, 1))
+
+
+def test_dt_of_scalars_and_vectors(model):
+    assert scalar(model, "dt(theta^2)") == 2 * theta * derivative(theta, 1)
+    assert scalar(model, "dt(theta, 3)") == derivative(theta, 3)
+    v = Evaluator(model).vector(parse_expression("dt(A.x, N, 2)"))
+    got = model.kinematics.express(v, "A")
+    assert [sp.simplify(g - e) for g, e in zip(
+        got, (-derivative(theta, 1) ** 2, derivative(theta, 2), 0))] == [0, 0, 0]
+    assert Evaluator(model).vector(parse_expression("dt(A.x, A)")).is_zero
+
+
+@pytest.mark.parametrize("order", ["0", "11", "1.5", "x"])
+def test_dt_order_must_be_a_small_whole_number(model, order):
+    with pytest.raises(ModelError, match="order of a derivative"):
+        scalar(model, f"dt(theta, {order})")
+
+
+def test_period(model):
+    assert scalar(model, "period(sin(3*t))") == 2 * sp.pi / 3
+    with pytest.raises(ModelError, match="not periodic"):
+        scalar(model, "period(t^2)")
+
+
+# ---- errors --------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("text, message", [
+    ("zeta", "unknown name 'zeta'"),
+    ("thet", "did you mean 'theta'?"),
+    ("I", "'I' is an instant, not a value"),
+    ("sin", "'sin' is a function"),
+    ("l'", "'l' is a constant; it has no time derivative"),
+    ("P'", "only coordinates and functions of time take primes"),
+    ("zz'", "unknown name 'zz'"),
+    ("Q.x", "unknown frame 'Q'"),
+    ("P.x", "'P' is a point, not a frame"),
+    ("A.w", "frame A has no axis 'w'"),
+    ("S.q", "one of x, y, z, r, phi, theta"),
+    ("[1, 2, 3]", "a component list needs a basis"),
+    ("-N", "cannot negate a frame"),
+    ("A.x*A.y", "use dot(u, v) or cross(u, v)"),
+    ("1 + A.x", "a scalar and a vector cannot be added"),
+    ("P + O", "points do not add"),
+    ("frobnicate(1)", "unknown function 'frobnicate'"),
+    ("sinn(1)", "did you mean 'sin'?"),
+    ("vel(N, P)", "vel cannot take (a frame, a point)"),
+    ("vel(Z, N)", "unknown point 'Z'"),
+    ("dot(A.x)", "dot cannot take (a vector)"),
+    ("vel(P, Q)", "unknown frame 'Q'"),
+])
+def test_evaluation_errors(model, text, message):
+    with pytest.raises(ModelError) as info:
+        ev(model, text)
+    assert message in str(info.value)
+
+
+def test_expect_names_the_wanted_kind(model):
+    with pytest.raises(ModelError, match="expected a scalar"):
+        scalar(model, "A.x")
+    with pytest.raises(ModelError, match="expected a vector"):
+        Evaluator(model).vector(parse_expression("l"))
+
+
+def test_power_limits(model):
+    assert scalar(model, "2^1000") == 2 ** 1000
+    with pytest.raises(LimitError, match="exponent 1001"):
+        scalar(model, "2^1001")
+    with pytest.raises(LimitError):
+        scalar(model, "theta^(-5000)")
+    with pytest.raises(LimitError, match="digits"):
+        scalar(model, "(10^99)^1000")
+    with pytest.raises(LimitError):
+        Evaluator(model, limits=Limits(max_exponent=3)).scalar(parse_expression("l^4"))
+    # zero to a big power and small fractions are fine
+    assert scalar(model, "(1/2)^10") == sp.Rational(1, 1024)
+
+
+def test_check_mode_does_not_apply_the_power_limit(model):
+    # nothing is computed when only kinds are checked
+    assert ev(model, "9^9^9^9", compute=False).kind is Kind.SCALAR

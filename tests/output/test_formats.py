@@ -1,0 +1,87 @@
+"""Report formats of ``dynsym derive``: text, LaTeX and JSON."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+import dynsym
+from dynsym.output.formats import FORMATS, json_report, text_report
+
+SOURCE = """
+constants l > 0
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + l*A.x + 3*N.z
+instant I: theta = 0, theta' = 2
+find vel(P, N) in A
+find w = angvel(A, N) in N at I
+find s = speed(P, N)
+solve theta'' at I: dot(acc(P, N), N.y) = 3*l
+find acc(P, N) via A in A at I
+find root = sqrt(2)*l at l = 3
+"""
+
+
+@pytest.fixture(scope="module")
+def results():
+    return dynsym.derive(dynsym.parse(SOURCE))
+
+
+def test_registry():
+    assert set(FORMATS) == {"text", "latex", "json"}
+    assert FORMATS["json"] is json_report and FORMATS["text"] is text_report
+
+
+def test_text_report_blocks(results):
+    report = text_report(results)
+    blocks = report.split("\n\n")
+    assert len(blocks) == len(results.items)
+    assert blocks[0].splitlines() == ["[1] vel(P, N) in A", "    A.x: 0", "    A.y: l*theta'",
+                                      "    A.z: 0"]
+    assert blocks[1].splitlines()[0] == "[2] w = angvel(A, N) in N at theta = 0, theta' = 2"
+    assert blocks[1].splitlines()[3] == "    N.z: 2"
+    assert blocks[2].splitlines() == ["[3] s = speed(P, N)", "    = l*Abs(theta')"]
+    assert blocks[3].splitlines() == ["[solve] at I", "    theta'' = 3"]
+
+
+def test_text_report_shows_primes_and_no_functions_of_t(results):
+    report = text_report(results)
+    assert "theta'" in report and "theta''" in report
+    assert "(t)" not in report and "Derivative" not in report
+
+
+def test_text_report_lists_decomposition_terms(results):
+    block = text_report(results).split("\n\n")[4].splitlines()
+    assert block[0] == "[4] acc(P, N) in A at theta = 0, theta' = 2, theta'' = 3"
+    names = [line.split()[0] for line in block[4:]]
+    assert names == ["transport", "euler", "centripetal", "relative", "coriolis"]
+    assert "2 w x rho'_r" in block[-1]
+
+
+def test_text_report_gives_decimal_approximations_of_irrational_numbers(results):
+    block = text_report(results).split("\n\n")[5]
+    assert block.splitlines()[1] == "    = 3*sqrt(2)   (≈ 4.24264)"
+    assert "≈" not in text_report(results).split("\n\n")[1]      # integers are exact
+
+
+def test_latex_report_uses_dots(results):
+    report = FORMATS["latex"](results)
+    assert report.startswith("\\begin{align*}\n") and report.endswith("\n\\end{align*}")
+    assert r"\dot{\theta}" in report and r"\ddot{\theta}" in report
+    assert "theta'" not in report and "Derivative" not in report
+    assert r"w = \operatorname{angvel}(A, N)" in report
+    assert r"\text{coriolis}" in report
+    assert r"\text{solved at I}: \ddot{\theta} = 3" in report
+
+
+def test_json_report_is_the_results_dict(results):
+    report = json_report(results)
+    assert json.loads(report) == results.to_dict()
+    assert report == json.dumps(results.to_dict(), indent=2)
+    first = json.loads(report)["finds"][0]
+    assert first == {"query": "vel(P, N)", "frame": "A",
+                     "components": ["0", "l*Derivative(theta(t), t)", "0"]}

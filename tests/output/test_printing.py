@@ -1,0 +1,67 @@
+"""Printers: plain text with primes, LaTeX with dots."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+from dynsym.model.symbols import constant, coordinate, derivative
+from dynsym.output import latex as latex_out
+from dynsym.output.printing import latex, text
+
+th, x = coordinate("theta"), coordinate("x")
+D = lambda f, n=1: derivative(f, n)  # noqa: E731
+l = constant("l")
+
+
+@pytest.mark.parametrize("expr, expected", [
+    (th, "theta"),
+    (D(th), "theta'"),
+    (D(th, 2), "theta''"),
+    (D(th, 3), "theta'''"),
+    (sp.cos(th) * D(th) ** 2, "cos(theta)*theta'^2"),
+    (l * D(x, 2) - x ** 3, "l*x'' - x^3"),
+    (sp.sqrt(D(th) ** 2), "sqrt(theta'^2)"),            # printing does not simplify
+    (sp.Integer(3) / 4, "3/4"),
+    (sp.Function("f")(l), "f(l)"),                       # not a function of time
+    (sp.Derivative(sp.Function("g")(l), l), "Derivative(g(l), l)"),
+])
+def test_text(expr, expected):
+    assert text(expr) == expected
+
+
+@pytest.mark.parametrize("expr, expected", [
+    (th, r"\theta"),
+    (D(th), r"\dot{\theta}"),
+    (D(th, 2), r"\ddot{\theta}"),
+    (D(th, 3), r"\dddot{\theta}"),
+    (D(th, 4), r"\ddddot{\theta}"),
+    (D(th, 5), r"\theta^{(5)}"),
+    (D(x) ** 2, r"\dot{x}^{2}"),
+    (th ** 2, r"\theta^{2}"),
+    (coordinate("q_A"), r"q_{A}"),
+])
+def test_latex_dot_notation(expr, expected):
+    assert latex(expr) == expected
+
+
+def test_latex_of_a_product_with_rates():
+    assert latex(sp.cos(th) * D(th, 2)) == r"\cos{\left(\theta \right)} \ddot{\theta}"
+    assert r"\sin^{2}{\left(\theta \right)}" in latex(sp.sin(th) ** 2)
+
+
+def test_latex_vector_omits_zero_terms_and_unit_coefficients():
+    a = sp.Symbol("a")
+    assert latex_out.vector((1, 0, -a), "A") == \
+        r"\hat{\mathbf{x}}_{A} - a\,\hat{\mathbf{z}}_{A}"
+    assert latex_out.vector((0, 0, 0), "N") == r"\vec{0}"
+    assert latex_out.vector((-1, a + 1, 0), "N") == \
+        r"-\hat{\mathbf{x}}_{N} + \left(a + 1\right)\,\hat{\mathbf{y}}_{N}"
+    assert latex_out.vector((0, D(th), 0), "B") == r"\dot{\theta}\,\hat{\mathbf{y}}_{B}"
+
+
+def test_latex_unit_and_query():
+    assert latex_out.unit("z", "N") == r"\hat{\mathbf{z}}_{N}"
+    assert latex_out.unit("x", "theta") == r"\hat{\mathbf{x}}_{\theta}"
+    assert latex_out.query("vel(P, N)") == r"\operatorname{vel}(P, N)"
+    assert latex_out.query("1 + 1") == r"\mathrm{1 + 1}"

@@ -1,0 +1,162 @@
+"""Solving for unknowns at an instant: staged solving, root selection, the errors."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.errors import DynsymError, SolveError
+from dynsym.model.symbols import constant, coordinate, derivative
+from dynsym.queries.solve import solve
+
+th = coordinate("theta")
+D = lambda f, n=1: derivative(f, n)  # noqa: E731
+
+GUIDE = """
+constants r = 2
+coordinates theta
+frame N
+point O
+point P = O + r*cos(theta)*N.x + r*sin(theta)*N.y
+instant I: theta = pi/6
+"""
+
+
+def solve_first(text):
+    model = dynsym.parse(text)
+    return solve(model, model.queries[0], {i.name: i for i in model.instants})
+
+
+def test_staged_solving_rates_then_accelerations_with_a_root_picked_by_where():
+    # slotted guide (Example 1.6): a_x = 0 and |a| = 36 give theta'^2 = 9 (two roots);
+    # the yoke moves left, so v_x < 0 picks theta' = +3; then theta'' follows linearly
+    solution = solve_first(GUIDE + "solve theta', theta'' at I: dot(acc(P, N), N.x) = 0, "
+                           "mag(acc(P, N)) = 36 where dot(vel(P, N), N.x) < 0")
+    assert solution.unknowns == (D(th), D(th, 2))
+    assert solution.values == ((D(th), 3), (D(th, 2), -9 * sp.sqrt(3)))
+    assert solution.instant == "I"
+
+
+def test_the_other_root_with_the_opposite_condition():
+    solution = solve_first(GUIDE + "solve theta', theta'' at I: dot(acc(P, N), N.x) = 0, "
+                           "mag(acc(P, N)) = 36 where dot(vel(P, N), N.x) > 0")
+    # theta'' = -theta'^2 cot(theta) does not depend on the sign of theta'
+    assert solution.values == ((D(th), -3), (D(th, 2), -9 * sp.sqrt(3)))
+
+
+def test_staged_solving_of_angles_rates_and_accelerations_example_1_11b():
+    results = dynsym.derive(dynsym.parse("""
+coordinates beta, s, phi
+frame N
+frame D = rotate(N, z, beta)
+frame R = rotate(N, z, phi)
+point O
+point Q = O + 7*N.x
+point P = Q + 5*D.x + 5*D.y
+point P_rod = O + s*R.x
+instant I: beta = 0, beta' = 10, beta'' = 0
+solve phi, s, phi', s', phi'', s'' at I: pos(P_rod) = pos(P), vel(P_rod, N) = vel(P, N), acc(P_rod, N) = acc(P, N) where s > 0
+"""))
+    phi, s = coordinate("phi"), coordinate("s")
+    values = dict(results.solutions[0].values)
+    # independent check: P = (12, 5), v_P = 10 z x (5, 5), a_P = -100 (5, 5)
+    e_r, e_phi = sp.Matrix([12, 5]) / 13, sp.Matrix([-5, 12]) / 13
+    v, a = sp.Matrix([-50, 50]), sp.Matrix([-500, -500])
+    s_dot, phi_dot = v.dot(e_r), v.dot(e_phi) / 13
+    s_ddot = a.dot(e_r) + 13 * phi_dot ** 2
+    phi_ddot = (a.dot(e_phi) - 2 * s_dot * phi_dot) / 13
+    assert values[s] == 13
+    assert sp.simplify(sp.tan(values[phi]) - sp.Rational(5, 12)) == 0
+    assert values[D(s)] == s_dot == sp.Rational(-350, 13)
+    assert values[D(phi)] == phi_dot
+    assert values[D(s, 2)] == s_ddot
+    assert values[D(phi, 2)] == phi_ddot
+    assert [u for u, _ in results.solutions[0].values] == [phi, s, D(phi), D(s), D(phi, 2),
+                                                            D(s, 2)]
+
+
+def test_vector_equations_give_three_component_equations():
+    solution = solve_first(GUIDE + "solve theta' at I: vel(P, N) = -3*N.x + 3*sqrt(3)*N.y")
+    assert solution.values == ((D(th), 3),)
+
+
+def test_solving_for_a_constant():
+    solution = solve_first("constants c\ncoordinates x\nframe N\ninstant I: x = 2\n"
+                           "solve c at I: c*x = 6")
+    assert solution.values == ((constant("c"), 3),)
+
+
+def test_solving_for_an_angle_with_a_where_condition():
+    solution = solve_first("coordinates q\nframe N\npoint O\npoint P = O + 2*cos(q)*N.x + "
+                           "2*sin(q)*N.y\ninstant I: t = 0\nsolve q at I: dot(pos(P), N.x) = 1 "
+                           "where dot(pos(P), N.y) > 0")
+    assert solution.values == ((coordinate("q"), sp.pi / 3),)
+
+
+def test_the_solution_is_used_by_later_finds():
+    results = dynsym.derive(dynsym.parse(
+        GUIDE + "solve theta' at I: dot(vel(P, N), N.x) = -3\nfind vel(P, N) in N at I"))
+    assert results.finds[0].components == (-3, 3 * sp.sqrt(3), 0)
+
+
+def test_two_solutions_left_is_an_error():
+    with pytest.raises(SolveError, match="2 solutions") as info:
+        solve_first(GUIDE + "solve theta', theta'' at I: dot(acc(P, N), N.x) = 0, "
+                    "mag(acc(P, N)) = 36")
+    assert "theta' = 3" in str(info.value) and "theta' = -3" in str(info.value)
+    assert "where" in str(info.value)
+
+
+def test_two_solutions_left_after_a_where_clause_is_an_error():
+    with pytest.raises(SolveError, match="2 solutions"):
+        solve_first(GUIDE + "solve theta' at I: theta'^2 = 4 where theta' > -5")
+
+
+def test_underdetermined_unknowns_are_an_error():
+    with pytest.raises(SolveError, match="the equations do not determine"):
+        solve_first(GUIDE + "solve theta', theta'' at I: dot(acc(P, N), N.x) = 0")
+
+
+def test_underdetermined_error_names_the_unknowns_as_written():
+    with pytest.raises(SolveError) as info:
+        solve_first(GUIDE + "solve theta', theta'' at I: dot(acc(P, N), N.x) = 0")
+    message = str(info.value)
+    assert "theta'" in message and "_theta" not in message
+
+
+def test_an_equation_that_does_not_involve_an_unknown_leaves_it_undetermined():
+    with pytest.raises(SolveError, match="do not determine"):
+        solve_first(GUIDE + "solve theta'' at I: dot(acc(P, N), N.z) = 0")
+
+
+@pytest.mark.parametrize("relations", ["theta' = 1, theta' = 2", "theta'^2 = -1"])
+def test_no_solution_is_an_error(relations):
+    with pytest.raises(SolveError, match="no solution at this instant"):
+        solve_first(GUIDE + f"solve theta' at I: {relations}")
+
+
+def test_no_root_satisfying_the_conditions_is_an_error():
+    with pytest.raises(SolveError, match="no solution satisfies the 'where' conditions"):
+        solve_first(GUIDE + "solve theta' at I: theta'^2 = 4 where theta' > 5")
+
+
+def test_an_undecidable_condition_is_an_error():
+    with pytest.raises(SolveError, match="cannot decide the condition"):
+        solve_first("constants c\ncoordinates x\nframe N\ninstant I: t = 0\n"
+                    "solve x' at I: x'^2 = c^2 where x' > 0")
+
+
+def test_a_declared_sign_decides_a_condition():
+    solution = solve_first("constants c > 0\ncoordinates x\nframe N\ninstant I: t = 0\n"
+                           "solve x' at I: x'^2 = c^2 where x' > 0")
+    assert solution.values == ((D(coordinate("x")), constant("c", "positive")),)
+
+
+def test_a_failed_solve_skips_the_finds_of_its_instant_and_reports_once():
+    model = dynsym.parse(GUIDE + "solve theta' at I: theta'^2 = -1\nfind theta' at I\n"
+                         "find two = 1 + 1")
+    with pytest.raises(DynsymError) as info:
+        dynsym.derive(model)
+    assert len(info.value.diagnostics) == 1
+    assert "no solution" in str(info.value)

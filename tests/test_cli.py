@@ -1,0 +1,171 @@
+"""The command line: ``dynsym derive FILE [--format F] [-o OUT] [--raw]``."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from dynsym import __version__
+from dynsym.cli import EXIT_INPUT, EXIT_OK, main, run
+
+PROBLEMS = Path(__file__).resolve().parent.parent / "problems" / "ch1"
+
+ARM = """\
+constants l > 0
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + l*A.x
+find vel(P, N) in A
+find acc(P, N) in N
+find s = speed(P, N)
+"""
+
+
+@pytest.fixture
+def arm(tmp_path):
+    path = tmp_path / "arm.dyn"
+    path.write_text(ARM, encoding="utf-8")
+    return path
+
+
+def test_derive_prints_the_text_report(arm, capsys):
+    assert main(["derive", str(arm)]) == EXIT_OK == 0
+    out, err = capsys.readouterr()
+    assert err == ""
+    assert out.startswith("[1] vel(P, N) in A\n    A.x: 0\n    A.y: l*theta'\n")
+    assert "[3] s = speed(P, N)" in out
+
+
+def test_json_format_parses(arm, capsys):
+    assert main(["derive", str(arm), "--format", "json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [f["query"] for f in data["finds"]] == ["vel(P, N)", "acc(P, N)", "speed(P, N)"]
+    assert data["finds"][0] == {"query": "vel(P, N)", "frame": "A",
+                                "components": ["0", "l*Derivative(theta(t), t)", "0"]}
+
+
+def test_latex_format(arm, capsys):
+    assert main(["derive", str(arm), "--format", "latex"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("\\begin{align*}") and r"\dot{\theta}" in out
+
+
+def test_output_file(arm, tmp_path, capsys):
+    target = tmp_path / "out.json"
+    assert main(["derive", str(arm), "--format", "json", "-o", str(target)]) == 0
+    assert capsys.readouterr().out == ""
+    written = target.read_text(encoding="utf-8")
+    assert written.endswith("}\n")
+    assert json.loads(written)["finds"][2]["value"] == "l*Abs(Derivative(theta(t), t))"
+    other = tmp_path / "out.txt"
+    assert main(["derive", str(arm), "--output", str(other)]) == 0
+    assert other.read_text(encoding="utf-8").startswith("[1] vel(P, N) in A")
+
+
+def _numeric(text):
+    t = sp.Symbol("t")
+    theta = sp.Function("theta")(t)
+    return float(sp.sympify(text).xreplace({
+        sp.Derivative(theta, (t, 2)): 0.4, sp.Derivative(theta, t): -1.1, theta: 0.7,
+        sp.Symbol("l"): 1.3}))
+
+
+def test_raw_skips_simplification_but_gives_the_same_values(arm, capsys):
+    assert main(["derive", str(arm), "--format", "json"]) == 0
+    tidy = json.loads(capsys.readouterr().out)
+    assert main(["derive", str(arm), "--format", "json", "--raw"]) == 0
+    raw = json.loads(capsys.readouterr().out)
+    assert raw["finds"][2]["value"] == "l*sqrt(Derivative(theta(t), t)**2)"
+    assert tidy["finds"][2]["value"] == "l*Abs(Derivative(theta(t), t))"
+    for a, b in zip(tidy["finds"][:2], raw["finds"][:2]):
+        for x, y in zip(a["components"], b["components"]):
+            assert math.isclose(_numeric(x), _numeric(y), abs_tol=1e-12)
+
+
+def test_a_bad_file_exits_2_with_the_message_on_stderr(tmp_path, capsys):
+    bad = tmp_path / "bad.dyn"
+    bad.write_text("frame N\nfrme A = rotate(N, z, t)\n", encoding="utf-8")
+    assert main(["derive", str(bad)]) == EXIT_INPUT == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert f"{bad}:2:1: error: unknown statement 'frme'" in err
+    assert "did you mean 'frame'?" in err
+
+
+def test_a_model_error_exits_2(tmp_path, capsys):
+    bad = tmp_path / "model.dyn"
+    bad.write_text("frame N\nfind vel(P, N)\n", encoding="utf-8")
+    assert main(["derive", str(bad)]) == 2
+    assert "unknown point 'P'" in capsys.readouterr().err
+
+
+def test_a_derivation_error_exits_2(tmp_path, capsys):
+    bad = tmp_path / "solve.dyn"
+    bad.write_text("coordinates q\nframe N\ninstant I\nsolve q' at I: q'^2 = -1\n",
+                   encoding="utf-8")
+    assert main(["derive", str(bad)]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and "no solution" in err
+
+
+def test_a_missing_file_exits_2(tmp_path, capsys):
+    missing = tmp_path / "missing.dyn"
+    assert main(["derive", str(missing)]) == 2
+    err = capsys.readouterr().err
+    assert str(missing) in err and "No such file" in err
+
+
+def test_a_binary_file_exits_2(tmp_path, capsys):
+    binary = tmp_path / "binary.dyn"
+    binary.write_bytes(b"frame N\n\xff\xfe\n")
+    assert main(["derive", str(binary)]) == 2
+    err = capsys.readouterr().err
+    assert str(binary) in err and "UTF-8" in err
+
+
+def test_a_huge_integer_literal_exits_2(tmp_path, capsys):
+    bad = tmp_path / "huge.dyn"
+    bad.write_text("frame N\nfind " + "9" * 200 + "\n", encoding="utf-8")
+    assert main(["derive", str(bad)]) == 2
+    assert "digits" in capsys.readouterr().err
+
+
+def test_usage_errors_exit_2(arm, capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["derive", str(arm), "--format", "html"])
+    assert info.value.code == 2
+    with pytest.raises(SystemExit) as info:
+        main([])
+    assert info.value.code == 2
+
+
+def test_version(capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["--version"])
+    assert info.value.code == 0
+    assert capsys.readouterr().out.strip() == f"dynsym {__version__}"
+
+
+def test_console_entry_point_exits_with_the_status(arm, monkeypatch, capsys):
+    monkeypatch.setattr("sys.argv", ["dynsym", "derive", str(arm)])
+    with pytest.raises(SystemExit) as info:
+        run()
+    assert info.value.code == 0
+    assert "[1] vel(P, N) in A" in capsys.readouterr().out
+
+
+def test_a_problem_file_of_the_book(capsys):
+    path = PROBLEMS / "ex1_06_slotted_guide.dyn"
+    assert main(["derive", str(path), "--format", "json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["solutions"][0]["values"][0] == {
+        "unknown": "theta'", "target": "Derivative(theta(t), t)", "value": "3"}
+    v = [sp.sympify(c) for c in data["finds"][0]["components"]]
+    assert v == [-3, 3 * sp.sqrt(3), 0]
+    assert sp.sympify(data["finds"][2]["value"]) == 6
