@@ -23,9 +23,15 @@ from ..expr.evaluate import BUILTIN_NAMES, Evaluator
 from ..expr.functions import FUNCTIONS
 from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
+from ..eom import METHODS as EOM_METHODS
+from ..kinetics.inertia import AXIS_INDEX, SHAPES
+from ..kinetics.inertia import tensor as inertia_tensor
+from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
+                              Potential, Spring, Torque, TorsionSpring)
 from ..model.model import (Constant, Coordinate, Equation, Find, Frame, GivenFunction,
                            Instant, Model, NamedVector, Point, Solve)
-from ..model.symbols import constant, coordinate, derivative, t, time_functions
+from ..model.symbols import (constant, coordinate, derivative, freeze, order_of, t,
+                             time_functions)
 from . import syntax as sx
 from .frames import FRAME_CONSTRUCTORS
 from .parser import KEYWORDS
@@ -197,6 +203,177 @@ class Builder:
         values = self._assignments(st.assignments)
         self._add(Instant(st.name.text, values, span=st.name.span))
 
+    # ---- masses, loads, constraints ----------------------------------------------------
+    def _point_name(self, ident: sx.Ident, role: str) -> str:
+        if self.model.kind_of(ident.text) != "point":
+            _fail(ident.span, f"unknown point '{ident.text}'",
+                  expected=f"a declared point for {role}: "
+                           + (", ".join(p.name for p in self.model.points) or "none yet"),
+                  hint=self.evaluator()._suggest(ident.text))
+        return ident.text
+
+    def _frame_of(self, ident: sx.Ident, role: str) -> str:
+        """A body's frame, or a frame, named by ``ident``."""
+        kind = self.model.kind_of(ident.text)
+        if kind == "body":
+            return self.model.body(ident.text).frame
+        if kind == "frame":
+            return ident.text
+        _fail(ident.span, f"unknown body or frame '{ident.text}'",
+              expected=f"a declared body or frame for {role}")
+
+    def _ParticleDecl(self, st: sx.ParticleDecl) -> None:
+        point = self._point_name(st.point, "the particle")
+        if self.model.particle_at(point) is not None:
+            _fail(st.point.span, f"point {point} already carries a particle")
+        mass = self.evaluator().scalar(st.mass)
+        self._add(Particle(point, mass, span=st.point.span))
+
+    def _BodyDecl(self, st: sx.BodyDecl) -> None:
+        self._claim(st.name)
+        fields: dict[str, list] = {}
+        key = None
+        for item_key, node in st.items:
+            if item_key is None and key != "inertia":
+                _fail(node.span, "a value without a name",
+                      expected="frame F, center P, mass m, inertia ...")
+            if item_key is not None:
+                if item_key in fields:
+                    _fail(node.span, f"the body's {item_key} is given twice")
+                key = item_key
+                fields[key] = []
+            fields[key].append(node)
+        missing = [k for k in ("frame", "center", "mass", "inertia") if k not in fields]
+        if missing:
+            _fail(st.name.span, f"body {st.name.text} needs its " + ", ".join(missing),
+                  expected="body NAME: frame F, center P, mass m, inertia I1, I2, I3")
+        ev = self.evaluator()
+        frame = ev.expect(fields["frame"][0], Kind.FRAME, "the body's frame").data
+        center = ev.expect(fields["center"][0], Kind.POINT, "the mass centre").data
+        mass = ev.scalar(fields["mass"][0])
+        inertia = self._inertia(fields["inertia"], mass, st.name.span)
+        self._add(Body(st.name.text, frame, center, mass, sp.ImmutableMatrix(inertia),
+                       span=st.name.span))
+
+    def _inertia(self, nodes, mass, span) -> sp.Matrix:
+        """Three principal moments, six values (moments then products), or a shape."""
+        if len(nodes) == 1 and isinstance(nodes[0], ex.Call) and nodes[0].func in SHAPES:
+            call = nodes[0]
+            shape = SHAPES[call.func]
+            args = list(call.args)
+            axis = None
+            if shape.axis and len(args) == len(shape.dims) + 1 and \
+                    isinstance(args[-1], ex.Name) and args[-1].ident in AXIS_INDEX:
+                axis = args.pop().ident
+            if len(args) != len(shape.dims):
+                _fail(call.span, f"{shape.name} takes {', '.join(shape.dims)}"
+                                 + (" and optionally an axis x, y or z" if shape.axis else ""),
+                      hint=shape.doc)
+            dims = [self.evaluator().scalar(a) for a in args]
+            return shape.tensor(mass, dims, axis)
+        values = [self.evaluator().scalar(n) for n in nodes]
+        if len(values) not in (3, 6):
+            _fail(nodes[0].span, f"the inertia has {len(values)} values",
+                  expected="three principal moments I1, I2, I3, or six values Ixx, Iyy, Izz, "
+                           "Ixy, Iyz, Izx, or a shape: " + ", ".join(SHAPES))
+        matrix = inertia_tensor(*values)
+        if all(v.is_number for v in values):
+            eigen = [sp.N(e) for e in matrix.eigenvals(multiple=True)]
+            if any(sp.re(e) < -1e-12 for e in eigen):
+                _fail(nodes[0].span, "the inertia tensor is not positive semi-definite",
+                      hint="check the signs: products of inertia are integrals of x*y dm")
+        return matrix
+
+    def _GravityDecl(self, st: sx.GravityDecl) -> None:
+        if any(isinstance(load, Gravity) for load in self.model.loads):
+            _fail(st.span, "gravity is already given")
+        self._add(Gravity(self.evaluator().vector(st.vector), span=st.span))
+
+    def _LoadDecl(self, st: sx.LoadDecl) -> None:
+        vector = self.evaluator().vector(st.vector)
+        if st.kind == "force":
+            point = self._point_name(st.target, "the force")
+            reaction = self._point_name(st.reaction, "the reaction") if st.reaction else None
+            self._add(Force(point, vector, reaction, span=st.span))
+        else:
+            frame = self._frame_of(st.target, "the torque")
+            reaction = self._frame_of(st.reaction, "the reaction") if st.reaction else None
+            self._add(Torque(frame, vector, reaction, span=st.span))
+
+    def _ElementDecl(self, st: sx.ElementDecl) -> None:
+        usage = {"spring": ("spring P, Q: stiffness[, natural length]", 1, 2),
+                 "damper": ("damper P, Q: coefficient", 1, 1),
+                 "torsion_spring": ("torsion_spring B, A: stiffness, angle[, neutral angle]",
+                                    2, 3),
+                 "drag": ("drag P: linear coefficient[, quadratic coefficient]", 1, 2)}
+        text, low, high = usage[st.kind]
+        if not low <= len(st.values) <= high:
+            _fail(st.span, f"{st.kind} takes {low}" + (f" to {high}" if high > low else "")
+                           + " values", expected=text)
+        values = [self.evaluator().scalar(v) for v in st.values]
+        if st.kind == "torsion_spring":
+            frame = self._frame_of(st.first, "the torsion spring")
+            reference = self._frame_of(st.second, "the torsion spring")
+            angle = values[1]
+            if not any(angle == c.function for c in self.model.coordinates):
+                _fail(st.values[1].span, "the angle of a torsion spring is a coordinate",
+                      hint="name the coordinate of the rotation, e.g. theta")
+            if not joint_angle(self.model, frame, reference, angle):
+                _fail(st.values[1].span, f"{ex.unparse(st.values[1])} is not the angle of "
+                                         f"{frame} relative to {reference}",
+                      hint=f"the spring needs angvel({frame}, {reference}) = "
+                           f"{ex.unparse(st.values[1])}' times a fixed axis")
+            self._add(TorsionSpring(frame, reference, values[0], angle,
+                                    *values[2:], span=st.span))
+            return
+        first = self._point_name(st.first, f"the {st.kind}")
+        if st.kind == "drag":
+            self._add(Drag(first, *values, span=st.span))
+            return
+        second = self._point_name(st.second, f"the {st.kind}")
+        element = Spring if st.kind == "spring" else Damper
+        self._add(element(first, second, *values, span=st.span))
+
+    def _PotentialDecl(self, st: sx.PotentialDecl) -> None:
+        self._add(Potential(self.evaluator().scalar(st.expr), span=st.span))
+
+    def _ConstraintDecl(self, st: sx.ConstraintDecl) -> None:
+        for rel in st.relations:
+            equation = self._relation(rel, equation=True)
+            ev = self.evaluator()
+            left, right = ev.evaluate(equation.left), ev.evaluate(equation.right)
+            if left.kind is Kind.VECTOR:
+                k = self.model.kinematics
+                residuals = k.express(left.data - right.data, self.model.newtonian.name)
+            else:
+                residuals = (left.data - right.data,)
+            for residual in residuals:
+                if residual == 0:
+                    continue
+                self._add(Constraint(residual, constraint_kind(residual, rel.span),
+                                     span=rel.span))
+
+    def _EomDecl(self, st: sx.EomDecl) -> None:
+        if st.method.text not in EOM_METHODS:
+            _fail(st.method.span, f"unknown method '{st.method.text}'",
+                  expected="one of " + ", ".join(EOM_METHODS))
+        if self.model.eom_method is not None:
+            _fail(st.span, "the equations of motion are already requested",
+                  hint="one eom line per problem; compare methods with --method")
+        self.model = self.model.with_eom(st.method.text)
+
+    def _InitialDecl(self, st: sx.InitialDecl) -> None:
+        if self.model.initial is not None:
+            _fail(st.span, "the initial state is already given")
+        values = self._assignments(st.assignments)
+        for (target, _), a in zip(values, st.assignments):
+            if target == t or not (target in self.model.generalized_coordinates
+                                   or order_of(target) == 1
+                                   and target.expr in self.model.generalized_coordinates):
+                _fail(a.target.span, f"{ex.unparse(a.target)} is not a state variable",
+                      expected="a coordinate or its rate (initial values are at t = 0)")
+        self.model = self.model.with_initial(Instant("initial", values, span=st.span))
+
     # ---- values at an instant -----------------------------------------------------------
     def _target(self, node: ex.Node) -> sp.Expr:
         """What an assignment assigns: a constant, a coordinate, a derivative, or t."""
@@ -284,9 +461,6 @@ class Builder:
         unknowns, seen = [], set()
         for node in st.unknowns:
             target = self._target(node)
-            if target == t:
-                _fail(node.span, "time is not an unknown of a solve",
-                      hint="solve for constants, coordinates or their rates")
             if target in seen:
                 _fail(node.span, f"{ex.unparse(node)} is listed twice")
             seen.add(target)
@@ -316,6 +490,28 @@ class Builder:
             _fail(rel.span, f"the two sides are {left.value} and {right.value}",
                   expected="two scalars" + (" or two vectors" if equation else ""))
         return Equation(rel.op, rel.left, rel.right, span=rel.span)
+
+
+def joint_angle(model: Model, frame: str, reference: str, angle) -> bool:
+    """True when ``angvel(frame, reference) = angle' * axis`` with a constant axis."""
+    k = model.kinematics
+    w = k.express(k.angvel(frame, reference), reference)
+    rate = derivative(angle, 1)
+    axis = [sp.diff(c, rate) for c in w]
+    return all(sp.simplify(c - rate * a) == 0 and not time_functions(a) for c, a in zip(w, axis))
+
+
+def constraint_kind(residual, span) -> str:
+    """``"configuration"`` without rates; ``"motion"`` when linear in the rates."""
+    rates = [f for f in time_functions(residual) if order_of(f) >= 1]
+    if not rates:
+        return "configuration"
+    frozen, back = freeze(residual)
+    symbols = [s for s in frozen.free_symbols if s in back and order_of(back[s]) >= 1]
+    if any(order_of(back[s]) > 1 for s in symbols) or any(
+            sp.diff(frozen, a, b) != 0 for a in symbols for b in symbols):
+        _fail(span, "a motion constraint must be linear in the rates (no accelerations)")
+    return "motion"
 
 
 def _declared_idents(st: sx.Statement) -> list:

@@ -35,7 +35,9 @@ from ..expr import nodes as ex
 from . import syntax as sx
 
 KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
-            "instant", "find", "solve")
+            "instant", "particle", "body", "gravity", "force", "torque", "spring", "damper",
+            "torsion_spring", "drag", "potential", "constraint", "eom", "initial", "find",
+            "solve")
 
 
 @functools.cache
@@ -136,6 +138,18 @@ def _binop_rule(op: str):
     @v_args(meta=True)
     def method(self, meta, children):
         return ex.BinOp(op, children[0], children[-1], span=self.span(meta))
+    return method
+
+
+def _present(values) -> tuple:
+    """The optional values that were given (absent ones are ``None`` placeholders)."""
+    return tuple(v for v in values if v is not None)
+
+
+def _body_item_rule(key: str | None):
+    """A transformer callback for one ``key value`` item of a body declaration."""
+    def method(self, children):
+        return (key, children[0])
     return method
 
 
@@ -297,6 +311,76 @@ class _ToNodes(Transformer_NonRecursive):
             at_clause[1] if at_clause else (),
             span=self.span(meta))
 
+    # masses, loads, constraints
+    @v_args(meta=True)
+    def particle_decl(self, meta, children):
+        point, mass = children
+        return sx.ParticleDecl(self.ident(point), mass, span=self.span(meta))
+
+    @v_args(meta=True)
+    def body_decl(self, meta, children):
+        name, *items = children
+        return sx.BodyDecl(self.ident(name), tuple(items), span=self.span(meta))
+
+    body_frame, body_center, body_mass, body_inertia, body_more = (
+        _body_item_rule(k) for k in ("frame", "center", "mass", "inertia", None))
+
+    @v_args(meta=True)
+    def gravity_decl(self, meta, children):
+        return sx.GravityDecl(children[0], span=self.span(meta))
+
+    @v_args(meta=True)
+    def force_decl(self, meta, children):
+        target, reaction, vector = children
+        return sx.LoadDecl("force", self.ident(target), self.ident(reaction), vector,
+                           span=self.span(meta))
+
+    @v_args(meta=True)
+    def torque_decl(self, meta, children):
+        target, reaction, vector = children
+        return sx.LoadDecl("torque", self.ident(target), self.ident(reaction), vector,
+                           span=self.span(meta))
+
+    @v_args(meta=True)
+    def spring_decl(self, meta, children):
+        a, b, *values = children
+        return sx.ElementDecl("spring", self.ident(a), self.ident(b), _present(values),
+                              span=self.span(meta))
+
+    @v_args(meta=True)
+    def damper_decl(self, meta, children):
+        a, b, *values = children
+        return sx.ElementDecl("damper", self.ident(a), self.ident(b), _present(values),
+                              span=self.span(meta))
+
+    @v_args(meta=True)
+    def torsion_spring_decl(self, meta, children):
+        a, b, *values = children
+        return sx.ElementDecl("torsion_spring", self.ident(a), self.ident(b), _present(values),
+                              span=self.span(meta))
+
+    @v_args(meta=True)
+    def drag_decl(self, meta, children):
+        point, *values = children
+        return sx.ElementDecl("drag", self.ident(point), None, _present(values),
+                              span=self.span(meta))
+
+    @v_args(meta=True)
+    def potential_decl(self, meta, children):
+        return sx.PotentialDecl(children[0], span=self.span(meta))
+
+    @v_args(meta=True)
+    def constraint_decl(self, meta, children):
+        return sx.ConstraintDecl(tuple(children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def initial_decl(self, meta, children):
+        return sx.InitialDecl(tuple(children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def eom_decl(self, meta, children):
+        return sx.EomDecl(self.ident(children[0]), span=self.span(meta))
+
     @v_args(meta=True)
     def relation(self, meta, children):
         left, op, right = children
@@ -453,7 +537,9 @@ class Parsed:
     error_class: type = DslSyntaxError      # LimitError when only limits were exceeded
 
 
-_DECLARATION = re.compile(r"\s*(?:" + "|".join(KEYWORDS[:-2]) + r")\s+([A-Za-z_][\w, ]*)")
+_DECLARING = ("constants", "coordinates", "functions", "frame", "point", "vector", "instant",
+              "body")
+_DECLARATION = re.compile(r"\s*(?:" + "|".join(_DECLARING) + r")\s+([A-Za-z_][\w, ]*)")
 
 
 def parse_recovering(text: str, name: str = "<string>", limits: Limits = DEFAULT_LIMITS

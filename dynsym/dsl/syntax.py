@@ -109,3 +109,56 @@ class SolveStmt(Statement):
     instant: Ident
     equations: tuple[Relation, ...]
     conditions: tuple[Relation, ...]
+
+
+@dataclass(frozen=True)
+class ParticleDecl(Statement):
+    point: Ident
+    mass: Node
+
+
+@dataclass(frozen=True)
+class BodyDecl(Statement):
+    name: Ident
+    items: tuple[tuple[str | None, Node], ...]   # ("frame", node), ..., (None, more value)
+
+
+@dataclass(frozen=True)
+class GravityDecl(Statement):
+    vector: Node
+
+
+@dataclass(frozen=True)
+class LoadDecl(Statement):
+    kind: str                 # "force" (on a point) or "torque" (on a body or frame)
+    target: Ident
+    reaction: Ident | None    # the point or body that takes the opposite load
+    vector: Node
+
+
+@dataclass(frozen=True)
+class ElementDecl(Statement):
+    kind: str                 # "spring", "damper", "torsion_spring", "drag"
+    first: Ident
+    second: Ident | None
+    values: tuple[Node, ...]
+
+
+@dataclass(frozen=True)
+class PotentialDecl(Statement):
+    expr: Node
+
+
+@dataclass(frozen=True)
+class ConstraintDecl(Statement):
+    relations: tuple[Relation, ...]
+
+
+@dataclass(frozen=True)
+class EomDecl(Statement):
+    method: Ident
+
+
+@dataclass(frozen=True)
+class InitialDecl(Statement):
+    assignments: tuple[Assignment, ...]

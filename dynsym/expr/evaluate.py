@@ -98,6 +98,8 @@ class Evaluator:
             return Value(Kind.FRAME, name)
         if kind == "point":
             return Value(Kind.POINT, name)
+        if kind == "body":
+            return Value(Kind.BODY, name)
         if kind == "vector":
             return Value(Kind.VECTOR, self.model.vector(name).value)
         if name == "t":
@@ -126,9 +128,11 @@ class Evaluator:
         """An undeclared name where only a frame (or a point) fits gets a precise message."""
         if not isinstance(node, ex.Name) or self.model.kind_of(node.ident) is not None:
             return
-        for kind, word in ((Kind.FRAME, "frame"), (Kind.POINT, "point")):
+        collections = {"frame": self.model.frames, "point": self.model.points,
+                       "body": [b for b in self.model.masses if hasattr(b, "frame")]}
+        for kind, word in ((Kind.FRAME, "frame"), (Kind.POINT, "point"), (Kind.BODY, "body")):
             if kinds == {kind}:
-                declared = [e.name for e in getattr(self.model, word + "s")]
+                declared = [e.name for e in collections[word]]
                 self.fail(node, f"unknown {word} '{node.ident}'",
                           expected=f"a declared {word}: " + (", ".join(declared) or "none yet"),
                           hint=self._suggest(node.ident))

@@ -19,6 +19,8 @@ import sympy as sp
 
 from ..errors import KinematicsError, ModelError
 from ..kinematics import path
+from ..kinetics import loads as loads_
+from ..kinetics import momentum as momentum_
 from ..kinematics.instant_centre import NoInstantCentre, instant_centre
 from ..model.symbols import t
 from .values import Kind
@@ -180,3 +182,85 @@ _PATH = {
 for _name, (_impl, _kind, _doc) in _PATH.items():
     _register(_name, [((P, F), _kind)], _doc, "path")(
         lambda k, args, f=_impl: f(k, args[0], args[1]))
+
+
+# ---- kinetics --------------------------------------------------------------------------------
+B = Kind.BODY
+
+
+def _masses(k, args):
+    """The masses named by a leading body or particle-point argument (all when absent)."""
+    if not args:
+        return None
+    name = args[0]
+    model = k.model
+    if model.kind_of(name) == "body":
+        return (model.body(name),)
+    particle = model.particle_at(name)
+    if particle is None:
+        raise CallError(f"no particle at point {name}")
+    return (particle,)
+
+
+@_register("kinetic_energy", [((), S), ((B,), S), ((P,), S)],
+           "kinetic_energy([X]): of the system, or of body X, or of the particle at X",
+           "kinetics")
+def _kinetic_energy(k, args):
+    return momentum_.kinetic_energy(k.model, _masses(k, args))
+
+
+@_register("potential_energy", [((), S)],
+           "potential_energy(): of gravity, springs and potentials (gravity zero at the "
+           "origin)", "kinetics")
+def _potential_energy(k, args):
+    return loads_.potential_energy(k.model)
+
+
+@_register("momentum", [((), V), ((B,), V), ((P,), V)],
+           "momentum([X]): linear momentum of the system, a body or a particle", "kinetics")
+def _momentum(k, args):
+    return momentum_.momentum(k.model, _masses(k, args))
+
+
+@_register("angular_momentum", [((P,), V), ((B, P), V), ((P, P), V)],
+           "angular_momentum([X,] P): about point P, of the system or of X (absolute "
+           "velocities, H_P)", "kinetics")
+def _angular_momentum(k, args):
+    return momentum_.angular_momentum(k.model, args[-1], _masses(k, args[:-1]))
+
+
+@_register("relative_angular_momentum", [((P,), V), ((B, P), V), ((P, P), V)],
+           "relative_angular_momentum([X,] P): h_P, with velocities relative to P",
+           "kinetics")
+def _relative_angular_momentum(k, args):
+    return momentum_.relative_angular_momentum(k.model, args[-1], _masses(k, args[:-1]))
+
+
+@_register("eom", [((S,), S)],
+           "eom(q): the equation of motion of coordinate q, as an expression equal to zero "
+           "(M q'' - f, by the model's method)", "kinetics")
+def _eom(k, args):
+    from ..eom import derive_eom
+    model = k.model
+    if args[0] not in model.generalized_coordinates:
+        raise CallError("eom(...) takes a coordinate")
+    return derive_eom(model).row(args[0])
+
+
+@_register("motion", [((S,), S), ((S, S, S), S)],
+           "motion(f[, eps, n]): f along the motion from the initial state, in closed form "
+           "(to order n in the small constant eps)", "kinetics")
+def _motion(k, args):
+    from ..closedform.motion import along, motion
+    model = k.model
+    small, order = None, 1
+    if len(args) == 3:
+        small = args[1]
+        if not (isinstance(small, sp.Symbol) and model.kind_of(str(small)) == "constant"):
+            raise CallError("the small parameter of motion(f, eps, n) is a constant")
+        order = _order(args[2])
+    solution = k.cached(("motion", small, order), lambda: motion(model, small, order))
+    value = along(model, args[0], solution)
+    if small is not None:
+        value = sp.series(value, small, 0, order + 1).removeO()
+    return value

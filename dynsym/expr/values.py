@@ -19,6 +19,7 @@ class Kind(Enum):
     VECTOR = "a vector"
     FRAME = "a frame"
     POINT = "a point"
+    BODY = "a body"
     LOCATION = "a point plus a vector"
 
 

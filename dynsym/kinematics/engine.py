@@ -49,7 +49,8 @@ class Kinematics:
         self.model = model
         self._memo: dict = {}
 
-    def _cached(self, key, compute):
+    def cached(self, key, compute):
+        """Memoize ``compute()`` under ``key`` for this model."""
         if key not in self._memo:
             self._memo[key] = compute()
         return self._memo[key]
@@ -107,7 +108,7 @@ class Kinematics:
             common = self._common_frame(child, parent)
             return (self._dcm_from_ancestor(child, common)
                     * self._dcm_from_ancestor(parent, common).T)
-        return self._cached(("dcm", child, parent), compute)
+        return self.cached(("dcm", child, parent), compute)
 
     def _angvel_from_ancestor(self, frame: str, ancestor: str) -> Vector:
         def own(f, acc):
@@ -121,11 +122,11 @@ class Kinematics:
             common = self._common_frame(frame, relative_to)
             return (self._angvel_from_ancestor(frame, common)
                     - self._angvel_from_ancestor(relative_to, common))
-        return self._cached(("angvel", frame, relative_to), compute)
+        return self.cached(("angvel", frame, relative_to), compute)
 
     def angacc(self, frame: str, relative_to: str) -> Vector:
         """Angular acceleration of ``frame`` relative to ``relative_to``."""
-        return self._cached(("angacc", frame, relative_to),
+        return self.cached(("angacc", frame, relative_to),
                             lambda: self.dt(self.angvel(frame, relative_to), relative_to))
 
     # ---- vector algebra ---------------------------------------------------------------
@@ -206,9 +207,9 @@ class Kinematics:
             origin = self.model.origin_of(frame)
             return (self._rate_from_origin(point, frame)
                     - self._rate_from_origin(origin, frame))
-        return self._cached(("vel", point, frame), compute)
+        return self.cached(("vel", point, frame), compute)
 
     def acc(self, point: str, frame: str) -> Vector:
         """Acceleration of ``point`` relative to ``frame``."""
-        return self._cached(("acc", point, frame),
+        return self.cached(("acc", point, frame),
                             lambda: self.dt(self.vel(point, frame), frame))

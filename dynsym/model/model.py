@@ -27,6 +27,8 @@ import sympy as sp
 
 from ..errors import Span
 from ..expr.nodes import Node
+from .kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Load, Particle,
+                       Potential, Spring, Torque, TorsionSpring)
 from .orientation import Spin, Step
 from .vector import Vector
 
@@ -155,10 +157,16 @@ class Solve:
     span: Span | None = field(default=None, compare=False, repr=False)
 
 
-Element = Constant | Coordinate | GivenFunction | Frame | Point | NamedVector | Instant
+Element = (Constant | Coordinate | GivenFunction | Frame | Point | NamedVector | Instant
+           | Particle | Body | Load | Constraint)
 
 _COLLECTION = {Constant: "constants", Coordinate: "coordinates", GivenFunction: "functions",
-               Frame: "frames", Point: "points", NamedVector: "vectors", Instant: "instants"}
+               Frame: "frames", Point: "points", NamedVector: "vectors", Instant: "instants",
+               Particle: "masses", Body: "masses", Constraint: "constraints",
+               **{load: "loads" for load in (Gravity, Force, Torque, Spring, Damper,
+                                             TorsionSpring, Drag, Potential)}}
+#: Elements whose names are declared in the model's name space.
+_NAMED = (Constant, Coordinate, GivenFunction, Frame, Point, NamedVector, Instant, Body)
 
 
 @dataclass(frozen=True)
@@ -176,6 +184,11 @@ class Model:
     points: tuple[Point, ...] = ()
     vectors: tuple[NamedVector, ...] = ()
     instants: tuple[Instant, ...] = ()
+    masses: tuple[Particle | Body, ...] = ()
+    loads: tuple[Load, ...] = ()
+    constraints: tuple[Constraint, ...] = ()
+    eom_method: str | None = None
+    initial: Instant | None = None
     queries: tuple[Find | Solve, ...] = ()
     source_name: str = "<model>"
 
@@ -188,7 +201,8 @@ class Model:
         ValueError
             If the name is already used by another element.
         """
-        owner = self.kind_of(element.name) if element.name else None
+        named = isinstance(element, _NAMED) and element.name
+        owner = self.kind_of(element.name) if named else None
         if owner is not None and not (isinstance(element, Instant) and owner == "instant"):
             raise ValueError(f"the name {element.name!r} is already declared as a {owner}")
         attr = _COLLECTION[type(element)]
@@ -201,6 +215,14 @@ class Model:
         """A new model with ``query`` appended to the queries."""
         return replace(self, queries=self.queries + (query,))
 
+    def with_eom(self, method: str) -> "Model":
+        """A new model whose equations of motion are derived by ``method``."""
+        return replace(self, eom_method=method)
+
+    def with_initial(self, initial: Instant) -> "Model":
+        """A new model whose motion starts (at t = 0) from ``initial``."""
+        return replace(self, initial=initial)
+
     # ---- lookups --------------------------------------------------------------------
     @functools.cached_property
     def _index(self) -> dict[str, tuple[str, object]]:
@@ -211,6 +233,9 @@ class Model:
                            ("instants", "instant")):
             for item in getattr(self, attr):
                 table[item.name] = (kind, item)
+        for item in self.masses:
+            if isinstance(item, Body):
+                table[item.name] = ("body", item)
         return table
 
     def kind_of(self, name: str) -> str | None:
@@ -238,6 +263,19 @@ class Model:
 
     def instant(self, name: str) -> Instant:
         return self._get(name, "instant")
+
+    def body(self, name: str) -> Body:
+        return self._get(name, "body")
+
+    def particle_at(self, point: str) -> Particle | None:
+        """The particle at ``point``, if any."""
+        return next((p for p in self.masses if isinstance(p, Particle) and p.point == point),
+                    None)
+
+    @property
+    def generalized_coordinates(self) -> tuple[sp.Expr, ...]:
+        """The coordinates, as functions of time, in declaration order."""
+        return tuple(c.function for c in self.coordinates)
 
     def time_function(self, name: str) -> sp.Expr:
         """The function of time for a coordinate or prescribed function ``name``."""

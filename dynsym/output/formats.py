@@ -19,15 +19,17 @@ import json
 import sympy as sp
 
 from .latex import results_block
-from .printing import text
+from .printing import terminating_decimal, text
 
 
 def _approx(expr) -> str:
-    """`` (≈ 6.4545)`` for an exact number that is not a plain integer or simple fraction."""
+    """`` (≈ 6.4545)`` for an exact number that does not print as an integer or decimal."""
     expr = sp.sympify(expr)
-    if expr.is_number and not expr.is_Rational and expr.is_finite and expr.is_real:
-        return f"   (≈ {float(expr):.6g})"
-    return ""
+    if not (expr.is_number and expr.is_finite and expr.is_real) or expr.is_Integer:
+        return ""
+    if expr.is_Rational and terminating_decimal(expr):
+        return ""
+    return f"   (≈ {float(expr):.6g})"
 
 
 def text_report(results) -> str:
@@ -54,7 +56,21 @@ def text_report(results) -> str:
             lines = [f"[solve] at {item.instant}"]
             lines += [f"    {text(k)} = {text(v)}{_approx(v)}" for k, v in item.values]
         blocks.append("\n".join(lines))
+    if results.eom is not None:
+        blocks.append(_eom_text(results.eom))
     return "\n\n".join(blocks)
+
+
+def _eom_text(eom) -> str:
+    """``M q'' = f`` row by row: ``sum_j M_ij q_j'' = f_i``."""
+    names = ", ".join(str(q.func) for q in eom.coordinates)
+    lines = [f"[eom] {eom.method}: M q'' = f, q = ({names})"]
+    accelerations = eom.accelerations_symbols
+    for q, row, f in zip(eom.coordinates, eom.mass_matrix.tolist(), eom.forcing):
+        left = " + ".join(f"({text(m)})*{text(a)}" for m, a in zip(row, accelerations)
+                          if m != 0) or "0"
+        lines.append(f"    {str(q.func)}: {left} = {text(f)}")
+    return "\n".join(lines)
 
 
 def json_report(results) -> str:

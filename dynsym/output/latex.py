@@ -52,8 +52,15 @@ def query(text: str) -> str:
     """A query such as ``vel(P, N)`` set in upright type."""
     name, _, rest = text.partition("(")
     if rest and name.isidentifier():
-        return rf"\operatorname{{{name}}}({rest}"
-    return rf"\mathrm{{{text}}}"
+        return rf"\operatorname{{{_escape(name)}}}({_escape(rest)}"
+    return rf"\mathrm{{{_escape(text)}}}"
+
+
+def _escape(text: str) -> str:
+    """Escape the characters of DSL text that are special in LaTeX."""
+    for char in "_&%#$":
+        text = text.replace(char, "\\" + char)
+    return text.replace("^", r"\^{}")
 
 
 def _value(result) -> str:
@@ -93,4 +100,15 @@ def results_block(results) -> str:
                              + vector(term.components, item.frame))
         else:
             lines.append(r"&\text{solved at " + item.instant + "}: " + solve_result(item))
+    if results.eom is not None:
+        lines.extend(eom_rows(results.eom))
     return "\\begin{align*}\n" + " \\\\\n".join(lines) + "\n\\end{align*}"
+
+
+def eom_rows(eom) -> list[str]:
+    """One aligned line per equation of motion: ``sum_j M_ij ddot q_j &= f_i``."""
+    rows = []
+    for row, f in zip(eom.mass_matrix.tolist(), eom.forcing):
+        left = sp.Add(*[m * a for m, a in zip(row, eom.accelerations_symbols)])
+        rows.append(f"{latex(left)} &= {latex(f)}")
+    return rows

@@ -17,15 +17,50 @@ Examples
 
 from __future__ import annotations
 
+from decimal import Decimal, localcontext
+
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
+from sympy.printing.precedence import precedence
 from sympy.printing.str import StrPrinter
 
 from ..model.symbols import is_time_function, order_of
 
 
+def terminating_decimal(number: sp.Rational) -> str | None:
+    """``0.0001454`` for 727/5000000: a fraction whose denominator has no prime factors
+    but 2 and 5 is a decimal the user probably wrote; ``None`` for other numbers."""
+    q = number.q
+    if q == 1:
+        return None
+    for prime in (2, 5):
+        while q % prime == 0:
+            q //= prime
+    if q != 1:
+        return None
+    with localcontext() as context:
+        context.prec = 60
+        value = (Decimal(number.p) / Decimal(number.q)).normalize()
+    digits = len(value.as_tuple().digits)
+    if digits > 15:
+        return None
+    if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
+        return format(value, "f")
+    return format(value, "E").replace("E", "e").replace("e+", "e")
+
+
 class TextPrinter(StrPrinter):
     """``str`` with coordinates as names, rates with primes and ``^`` for powers."""
+
+    def _print_Rational(self, expr):
+        return terminating_decimal(expr) or super()._print_Rational(expr)
+
+    def _print_Mul(self, expr):
+        coeff, rest = expr.as_coeff_Mul()
+        decimal = terminating_decimal(coeff) if coeff.is_Rational else None
+        if decimal is None or rest == 1:
+            return super()._print_Mul(expr)
+        return f"{decimal}*{self.parenthesize(rest, precedence(expr), strict=True)}"
 
     def _print_Function(self, expr):
         if is_time_function(expr):
@@ -46,6 +81,20 @@ _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 class DotLatexPrinter(LatexPrinter):
     """LaTeX with dot notation for time derivatives of coordinates."""
+
+    def _print_Rational(self, expr):
+        decimal = terminating_decimal(expr)
+        if decimal is None:
+            return super()._print_Rational(expr)
+        return decimal if not decimal.startswith("-") else "- " + decimal[1:]
+
+    def _print_Mul(self, expr):
+        coeff, rest = expr.as_coeff_Mul()
+        decimal = terminating_decimal(coeff) if coeff.is_Rational else None
+        if decimal is None or rest == 1:
+            return super()._print_Mul(expr)
+        sign = "- " if decimal.startswith("-") else ""
+        return f"{sign}{decimal.lstrip('-')} {self.parenthesize(rest, precedence(expr), strict=True)}"
 
     def _print_Function(self, expr, exp=None):
         if is_time_function(expr):

@@ -25,6 +25,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
 from ..expr.evaluate import Evaluator
+from ..eom import derive_eom
 from ..expr.nodes import unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
@@ -99,14 +100,17 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     return FindResult(frame=basis, components=components, **common)
 
 
-def derive(model: Model, simplify: bool = True) -> Results:
-    """Answer every query of ``model``.
+def derive(model: Model, simplify: bool = True, method: str | None = None) -> Results:
+    """Answer every query of ``model``, and derive its equations of motion if it asks for
+    them (an ``eom`` line) or ``method`` is given.
 
     Parameters
     ----------
     model : Model
     simplify : bool
         Simplify each component (default). ``False`` is faster and returns the raw forms.
+    method : str, optional
+        Derive the equations of motion by this method (overrides the ``eom`` line).
 
     Returns
     -------
@@ -136,5 +140,12 @@ def derive(model: Model, simplify: bool = True) -> Results:
             errors.extend(exc)
             if isinstance(query, Solve):
                 failed.add(query.instant)
+    eom = None
+    if model.eom_method or method:
+        try:
+            eom = derive_eom(model, method)
+            eom = eom.simplified() if simplify else eom
+        except DynsymError as exc:
+            errors.extend(exc)
     errors.raise_if_any(DynsymError)
-    return Results(tuple(items))
+    return Results(tuple(items), eom)

@@ -110,6 +110,7 @@ class Results:
     """All results of a model's queries, in file order."""
 
     items: tuple[FindResult | SolveResult, ...] = ()
+    eom: object = None            # EquationsOfMotion, when the model asks for them
 
     @property
     def finds(self) -> tuple[FindResult, ...]:
@@ -133,6 +134,8 @@ class Results:
         out = {"finds": [f.to_dict() for f in self.finds]}
         if self.solutions:
             out["solutions"] = [s.to_dict() for s in self.solutions]
+        if self.eom is not None:
+            out["eom"] = self.eom.to_dict()
         return out
 
     def _repr_latex_(self) -> str:

@@ -167,6 +167,14 @@ CASES = [
           - 2 * v13 * alphadot * sin(alpha),
           a13 * sin(alpha) + l13 * alphaddot * cos(alpha) - l13 * alphadot**2 * sin(alpha)
           + 2 * v13 * alphadot * cos(alpha)]),
+    # 1.15 projectile with Coriolis effects, first order in omega_e (the notes' x = -5120 ft
+    # is an arithmetic slip: the verified value is -4 omega_e z0'^3/(3 g^2) = -2524.2 ft)
+    case("ex1_15_projectile_with_coriolis_effects.dyn", "t_land",
+         2 * 3000 / sp.Rational("32.2")),
+    case("ex1_15_projectile_with_coriolis_effects.dyn", "y_land",
+         4000 * 2 * 3000 / sp.Rational("32.2")),
+    case("ex1_15_projectile_with_coriolis_effects.dyn", "x_land",
+         -4 * sp.Rational("7.27e-5") * 3000**3 / (3 * sp.Rational("32.2") ** 2)),
     # 1.16 gears (the notes' omega_B = +240 k in case (b) has the wrong sign)
     case("ex1_16_instantaneous_center_of_gears.dyn", "v_D_a", [0, 120 * r16, 0]),
     case("ex1_16_instantaneous_center_of_gears.dyn", "ic_B_a", [3 * r16, 0, 0]),
@@ -254,3 +262,28 @@ def test_decomposition_terms_are_labelled():
     assert equal(terms["coriolis"][0], -2 * rho * thetadot * phidot)
     assert equal(terms["centripetal"][0], -rho * thetadot**2)
     assert equal(terms["relative"][0], -rho * phidot**2)
+
+
+def test_coriolis_projectile_lands_2524_ft_west():
+    """Ex 1.15: x = -2524.2 ft (the notes print -5120 ft), t = 186.34 s, y = 745,342 ft."""
+    found = results(CH1 + "ex1_15_projectile_with_coriolis_effects.dyn")
+    assert abs(float(found["x_land"].value) + 2524.2) < 0.05
+    assert abs(float(found["t_land"].value) - 186.34) < 0.01
+    assert abs(float(found["y_land"].value) - 745342) < 1
+
+
+def test_coriolis_relative_equations_of_motion_are_eq_1_80():
+    """Ex 1.15 / Eqs. 1.80: the relative equations of motion of the projectile."""
+    eom = results(CH1 + "ex1_15_projectile_with_coriolis_effects.dyn").eom
+    x, xd, _ = q("x")
+    y, yd, _ = q("y")
+    z, zd, _ = q("z")
+    w, lam, g, R = c("omega_e", "lambda", "g", "R")
+    expected = [2 * w * (yd * sin(lam) - zd * cos(lam)) + x * w**2,
+                -2 * w * xd * sin(lam) - R * w**2 * sin(lam) * cos(lam)
+                - w**2 * sin(lam) * (z * cos(lam) - y * sin(lam)),
+                -g + 2 * w * xd * cos(lam) + R * w**2 * cos(lam) ** 2
+                + w**2 * cos(lam) * (z * cos(lam) - y * sin(lam))]
+    from .answers import equal
+    for got, want in zip(eom.accelerations(), expected):
+        assert equal(got, want)

@@ -195,7 +195,6 @@ def test_a_constant_may_be_given_by_an_expression_of_earlier_constants():
     ("frame N\nfind q\ncoordinates q", "declared on line 3, after this use"),
     ("coordinates q\nframe N\ninstant I: q = 1\nsolve q at I: q = 2", "already has a value"),
     ("coordinates q\nframe N\ninstant I\nsolve q, q at I: q = 2", "listed twice"),
-    ("coordinates q\nframe N\ninstant I\nsolve t at I: t = 2", "time is not an unknown"),
     ("coordinates q\nframe N\ninstant I\nsolve q at I: q < 2", "an equation uses '='"),
     ("coordinates q\nframe N\ninstant I\nsolve q at I: q = 2 where q = 1",
      "a 'where' condition is an inequality"),

@@ -22,7 +22,8 @@ l = constant("l")
     (sp.cos(th) * D(th) ** 2, "cos(theta)*theta'^2"),
     (l * D(x, 2) - x ** 3, "l*x'' - x^3"),
     (sp.sqrt(D(th) ** 2), "sqrt(theta'^2)"),            # printing does not simplify
-    (sp.Integer(3) / 4, "3/4"),
+    (sp.Integer(3) / 4, "0.75"),      # a terminating decimal prints as one
+    (sp.Integer(1) / 3, "1/3"),
     (sp.Function("f")(l), "f(l)"),                       # not a function of time
     (sp.Derivative(sp.Function("g")(l), l), "Derivative(g(l), l)"),
 ])

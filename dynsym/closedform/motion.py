@@ -1,0 +1,138 @@
+"""The motion in closed form: integrate the equations of motion from the initial state.
+
+The equations of motion (by the model's method) are solved for the accelerations and
+integrated by sympy's ``dsolve`` from the ``initial`` values at ``t = 0`` (the seed's
+direct integration, 2.1-2.13). With a small parameter ``eps`` the motion is found as a
+regular perturbation series ``q = q0 + eps q1 + ... + eps^n qn``: the equations are
+expanded in ``eps`` and solved order by order, each order linear in its unknowns and
+forced by the lower ones (the seed's first-order Coriolis solution, 1.82-1.85).
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... constants m, g
+... coordinates y
+... frame N
+... point O
+... point P = O + y*N.y
+... particle P, mass m
+... gravity -g*N.y
+... initial y = 0, y' = 10
+... ''')
+>>> solution = motion(m)
+>>> solution[m.generalized_coordinates[0]]
+-g*t**2/2 + 10*t
+"""
+
+from __future__ import annotations
+
+import math
+
+import sympy as sp
+
+from ..eom import derive_eom
+from ..errors import Diagnostic, ModelError, SolveError
+from ..model.model import Model
+from ..model.symbols import derivative, t
+from ..eom.state import State
+
+
+class NoClosedForm(SolveError):
+    """sympy finds no closed-form solution of the equations of motion."""
+
+
+def _fail(message: str, hint: str | None = None, kind=ModelError):
+    raise kind(Diagnostic(message, hint=hint))
+
+
+def _initial_values(model: Model) -> dict:
+    if model.initial is None:
+        _fail("the motion needs initial values", hint="add: initial q = ..., q' = ...")
+    values = dict(model.initial.values)
+    missing = [f"{c.func}" + p for c in model.generalized_coordinates for p, d in
+               (("", c), ("'", derivative(c, 1))) if d not in values]
+    if missing:
+        _fail("the initial state lacks " + ", ".join(missing),
+              hint="give every coordinate and rate at t = 0")
+    return values
+
+
+def _dsolve(equations, unknowns, ics):
+    try:
+        solved = sp.dsolve(equations, unknowns, ics=ics)
+    except (NotImplementedError, ValueError, TypeError) as exc:
+        _fail(f"sympy finds no closed form for the motion ({exc})",
+              hint="integrate numerically with 'dynsym simulate'", kind=NoClosedForm)
+    solved = solved if isinstance(solved, list) else [solved]
+    result = {eq.lhs: eq.rhs for eq in solved}
+    if any(r.has(sp.Integral) for r in result.values()):
+        _fail("sympy leaves an unevaluated integral in the motion",
+              hint="integrate numerically with 'dynsym simulate'", kind=NoClosedForm)
+    return result
+
+
+def _ics(functions, values, coordinates, scale=1):
+    ics = {}
+    for f, c in zip(functions, coordinates):
+        ics[f.subs(t, 0)] = values[c] * scale
+        ics[f.diff(t).subs(t, 0)] = values[derivative(c, 1)] * scale
+    return ics
+
+
+def motion(model: Model, small: sp.Symbol | None = None, order: int = 1) -> dict:
+    """``{q(t): q as a function of t}`` for every coordinate, from the initial state.
+
+    Parameters
+    ----------
+    model : Model
+        With equations of motion (masses) and an ``initial`` statement.
+    small : sympy.Symbol, optional
+        A small constant: the motion is then a perturbation series in it.
+    order : int
+        The highest power of ``small`` kept.
+
+    Raises
+    ------
+    ModelError
+        Missing initial values.
+    NoClosedForm
+        When sympy cannot integrate the equations.
+    """
+    values = _initial_values(model)
+    coords = model.generalized_coordinates
+    accelerations = derive_eom(model).accelerations()
+    if small is None:
+        equations = [sp.Eq(derivative(c, 2), a) for c, a in zip(coords, accelerations)]
+        return _dsolve(equations, list(coords), _ics(coords, values, coords))
+    state = State.of(model)
+    frozen = [state.freeze(a) for a in accelerations]
+    eps = sp.Dummy("eps")
+    series = {c: [sp.Function(f"{c.func}_{k}", real=True)(t) for k in range(order + 1)]
+              for c in coords}
+    expansion = {}
+    for c, q, u in zip(coords, state.q, state.u):
+        expansion[q] = sum(eps ** k * f for k, f in enumerate(series[c]))
+        expansion[u] = sum(eps ** k * f.diff(t) for k, f in enumerate(series[c]))
+    expansion[small] = eps
+    expanded = [a.xreplace(expansion) for a in frozen]
+    known: dict = {}
+    for k in range(order + 1):
+        coefficient = [sp.diff(a, eps, k).subs(eps, 0) / math.factorial(k) for a in expanded]
+        unknowns = [series[c][k] for c in coords]
+        equations = [sp.Eq(f.diff(t, 2), sp.expand(rhs.subs(known).doit()))
+                     for f, rhs in zip(unknowns, coefficient)]
+        ics = _ics(unknowns, values, coords, scale=1 if k == 0 else 0)
+        known.update(_dsolve(equations, unknowns, ics))
+    return {c: sp.expand(sum(small ** k * known[f] for k, f in enumerate(series[c])))
+            for c in coords}
+
+
+def along(model: Model, expr, solution: dict) -> sp.Expr:
+    """``expr`` (in coordinates, rates and t) evaluated along ``solution``."""
+    mapping = {}
+    for c, q in solution.items():
+        for n in range(3, 0, -1):
+            mapping[derivative(c, n)] = q.diff(t, n)
+        mapping[c] = q
+    return sp.sympify(expr).xreplace(mapping)

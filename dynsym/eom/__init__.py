@@ -1,0 +1,42 @@
+"""Equations of motion: Kane's method, Lagrange's equations and Newton-Euler, each a pure
+function of the model returning :class:`EquationsOfMotion`.
+
+Examples
+--------
+>>> sorted(METHODS)
+['kane', 'lagrange', 'newton']
+"""
+
+from __future__ import annotations
+
+from ..errors import Diagnostic, ModelError
+from .equations import EquationsOfMotion
+from .kane import kane
+from .lagrange import lagrange
+from .newton import newton
+
+#: The registry of methods: name to function of the model.
+METHODS = {"kane": kane, "lagrange": lagrange, "newton": newton}
+
+
+def derive_eom(model, method: str | None = None) -> EquationsOfMotion:
+    """The equations of motion of ``model`` by ``method`` (default: the model's ``eom``
+    line, else Kane's method).
+
+    Raises
+    ------
+    ModelError
+        For an unknown method, a model without coordinates or without masses.
+    """
+    method = method or model.eom_method or "kane"
+    if method not in METHODS:
+        raise ModelError(Diagnostic(f"unknown method '{method}'",
+                                    expected="one of " + ", ".join(METHODS)))
+    if not model.coordinates:
+        raise ModelError(Diagnostic("the model has no coordinates to write equations for"))
+    if not model.masses:
+        raise ModelError(Diagnostic("the model has no particle or body"))
+    return METHODS[method](model)
+
+
+__all__ = ["METHODS", "EquationsOfMotion", "derive_eom"]

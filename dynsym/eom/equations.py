@@ -1,0 +1,99 @@
+"""The value every method returns: ``M(q, q', t) q'' = f(q, q', t)``.
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... constants m, g, l
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... point O
+... point P = O + l*A.x
+... particle P, mass m
+... gravity -g*N.y
+... eom lagrange
+... ''')
+>>> from dynsym.eom import derive_eom
+>>> eom = derive_eom(m)
+>>> eom.mass_matrix, eom.forcing
+(Matrix([[l**2*m]]), Matrix([[-g*l*m*cos(theta(t))]]))
+>>> eom.to_dict()["coordinates"]
+['theta']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..errors import Diagnostic, ModelError
+from ..model.symbols import derivative
+from ..queries.simplify import tidy
+
+
+@dataclass(frozen=True)
+class EquationsOfMotion:
+    """``mass_matrix * [q1'', q2'', ...]^T = forcing``, with coordinates as functions of t.
+
+    Attributes
+    ----------
+    method : str
+        ``"kane"``, ``"lagrange"`` or ``"newton"``.
+    coordinates : tuple
+        The generalized coordinates ``q_i(t)``, in the model's order (the rows' order).
+    mass_matrix : sympy.ImmutableMatrix
+    forcing : sympy.ImmutableMatrix
+        A column.
+    """
+
+    method: str
+    coordinates: tuple
+    mass_matrix: sp.ImmutableMatrix
+    forcing: sp.ImmutableMatrix
+
+    @property
+    def accelerations_symbols(self) -> tuple:
+        return tuple(derivative(q, 2) for q in self.coordinates)
+
+    def rows(self) -> sp.Matrix:
+        """``M q'' - f``: each row is one equation ``= 0``."""
+        return sp.Matrix(self.mass_matrix) * sp.Matrix(self.accelerations_symbols) \
+            - sp.Matrix(self.forcing)
+
+    def row(self, coordinate) -> sp.Expr:
+        """The equation (``= 0``) of one coordinate."""
+        return self.rows()[list(self.coordinates).index(coordinate)]
+
+    def accelerations(self, simplify: bool = True) -> tuple:
+        """``q'' = M^-1 f``, solved symbolically (small systems).
+
+        Raises
+        ------
+        ModelError
+            If the mass matrix is singular for every state.
+        """
+        m = sp.Matrix(self.mass_matrix)
+        if sp.simplify(m.det()) == 0:
+            zero_rows = [str(q.func) for q, row in zip(self.coordinates, m.tolist())
+                         if all(sp.simplify(e) == 0 for e in row)]
+            hint = (f"no mass moves with {', '.join(zero_rows)}: it is a massless "
+                    "coordinate; eliminate it or give it mass") if zero_rows else None
+            raise ModelError(Diagnostic("the mass matrix is singular", hint=hint))
+        solution = m.LUsolve(sp.Matrix(self.forcing))
+        return tuple(tidy(e) if simplify else e for e in solution)
+
+    def simplified(self) -> "EquationsOfMotion":
+        """The same equations with every entry simplified."""
+        return EquationsOfMotion(self.method, self.coordinates,
+                                 sp.ImmutableMatrix(self.mass_matrix.applyfunc(tidy)),
+                                 sp.ImmutableMatrix(self.forcing.applyfunc(tidy)))
+
+    def to_dict(self) -> dict:
+        """The JSON contract: ``method``, ``coordinates`` (names), ``mass_matrix``,
+        ``forcing`` (sympy ``str`` syntax, coordinates as functions of t)."""
+        return {"method": self.method,
+                "coordinates": [str(q.func) for q in self.coordinates],
+                "mass_matrix": [[str(e) for e in row] for row in self.mass_matrix.tolist()],
+                "forcing": [str(e) for e in self.forcing]}

@@ -1,0 +1,66 @@
+"""Partial velocities and generalized active forces, shared by Kane's and Newton-Euler.
+
+With generalized speeds ``u = q'``, the partial velocity of a point is ``dv/du_r`` and the
+partial angular velocity of a frame ``dw/du_r`` (both from the kinematics engine's
+velocities, frozen to symbols). The generalized active force of the loads is
+``F_r = sum(F . v_r) + sum(T . w_r) - dV/dq_r`` for the ``potential`` statements.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..kinetics.loads import extra_potential, frame_torques, point_forces
+from ..model.model import Model
+from .state import State
+
+
+class Projector:
+    """Frozen velocities and their partial velocities, cached per point and frame."""
+
+    def __init__(self, model: Model, state: State):
+        self.model, self.state = model, state
+        self.k = model.kinematics
+        self.newtonian = model.newtonian.name
+        self._points: dict = {}
+        self._frames: dict = {}
+
+    def point(self, name: str):
+        """``(basis, v, J)``: the velocity's components in the basis where they are
+        shortest (among the frames it is written in, and the Newtonian one) and ``dv/du``
+        in the same basis."""
+        if name not in self._points:
+            velocity = self.k.vel(name, self.newtonian)
+            candidates = dict.fromkeys(velocity.frames + (self.newtonian,))
+            forms = {f: sp.Matrix([self.state.freeze(c) for c in self.k.express(velocity, f)])
+                     for f in candidates}
+            basis = min(forms, key=lambda f: sp.count_ops(forms[f]))
+            v = forms[basis]
+            self._points[name] = (basis, v, v.jacobian(list(self.state.u)))
+        return self._points[name]
+
+    def frame(self, name: str):
+        """``(w, J)``: angular velocity components in the frame's own basis and ``dw/du``."""
+        if name not in self._frames:
+            w = sp.Matrix([self.state.freeze(c)
+                           for c in self.k.express(self.k.angvel(name, self.newtonian), name)])
+            self._frames[name] = (w, w.jacobian(list(self.state.u)))
+        return self._frames[name]
+
+    def in_basis(self, vector, frame: str) -> sp.Matrix:
+        return sp.Matrix([self.state.freeze(c) for c in self.k.express(vector, frame)])
+
+    def active_forces(self, conservative: bool = True) -> sp.Matrix:
+        """Generalized active forces of the loads (all of them, or only the
+        non-conservative ones when ``conservative`` is False)."""
+        total = sp.zeros(len(self.state.u), 1)
+        for point, force in point_forces(self.model, conservative):
+            basis, _, jac = self.point(point)
+            total += jac.T * self.in_basis(force, basis)
+        for frame, torque in frame_torques(self.model, conservative):
+            _, jac = self.frame(frame)
+            total += jac.T * self.in_basis(torque, frame)
+        if conservative:
+            potential = self.state.freeze(extra_potential(self.model))
+            total -= sp.Matrix([sp.diff(potential, q) for q in self.state.q])
+        return total

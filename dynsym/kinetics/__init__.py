@@ -1,0 +1,1 @@
+"""Kinetics: inertia, loads, energy and momentum of particles and rigid bodies."""

@@ -1,0 +1,139 @@
+"""What the loads of a model do: forces at points, couples on frames, potential energy.
+
+Every load can be seen two ways. As *forces and couples* (for Newton-Euler and Kane):
+gravity ``m g`` at each mass centre, springs and dampers as equal and opposite forces along
+the line of their points, drag against the velocity, torsion springs as couples about the
+joint axis. As *energy* (for Lagrange): gravity, springs and torsion springs are
+conservative, with potentials; the rest is non-conservative and enters as generalized
+forces. The ``conservative`` flag selects which loads :func:`point_forces` and
+:func:`frame_torques` include.
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... constants m, g, k
+... coordinates x
+... frame N
+... point O
+... point P = O + x*N.x
+... particle P, mass m
+... gravity -g*N.y
+... spring P, O: k
+... ''')
+>>> potential_energy(m)
+k*x(t)**2/2
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..model.kinetics import (Body, Damper, Drag, Force, Gravity, Particle, Potential, Spring,
+                              Torque, TorsionSpring)
+from ..model.model import Model
+from ..model.symbols import derivative
+from ..model.vector import Vector
+
+
+def mass_points(model: Model):
+    """``(point, mass)`` of every mass: particles at their points, bodies at their centres."""
+    for mass in model.masses:
+        yield (mass.point, mass.mass) if isinstance(mass, Particle) else (mass.center,
+                                                                          mass.mass)
+
+
+def _spring_force(model: Model, spring: Spring) -> Vector:
+    """The force on the spring's first point (the second gets the opposite)."""
+    k = model.kinematics
+    r = k.pos(spring.first, spring.second)
+    if spring.length == 0:
+        return -spring.stiffness * r
+    length = k.magnitude(r)
+    return -spring.stiffness * (length - spring.length) / length * r
+
+
+def _damper_force(model: Model, damper: Damper) -> Vector:
+    k = model.kinematics
+    newtonian = model.newtonian.name
+    r = k.pos(damper.first, damper.second)
+    v = k.vel(damper.first, newtonian) - k.vel(damper.second, newtonian)
+    return -damper.coefficient * k.dot(v, r) / k.dot(r, r) * r
+
+
+def _drag_force(model: Model, drag: Drag) -> Vector:
+    k = model.kinematics
+    v = k.vel(drag.point, model.newtonian.name)
+    if drag.quadratic == 0:
+        return -drag.linear * v
+    return -(drag.linear + drag.quadratic * k.magnitude(v)) * v
+
+
+def torsion_axis(model: Model, spring: TorsionSpring) -> Vector:
+    """The joint axis: ``d w_(frame/reference) / d angle'``."""
+    rate = derivative(spring.angle, 1)
+    w = model.kinematics.angvel(spring.frame, spring.reference)
+    return w.applyfunc(lambda c: sp.diff(c, rate))
+
+
+def point_forces(model: Model, conservative: bool = True) -> list[tuple[str, Vector]]:
+    """Forces with their points of application. With ``conservative=False`` gravity and
+    springs are left out (they are in :func:`potential_energy`)."""
+    forces = []
+    for load in model.loads:
+        if isinstance(load, Gravity) and conservative:
+            forces += [(point, load.acceleration * mass) for point, mass in mass_points(model)]
+        elif isinstance(load, Force):
+            forces.append((load.point, load.vector))
+            if load.reaction:
+                forces.append((load.reaction, -load.vector))
+        elif isinstance(load, Spring) and conservative:
+            f = _spring_force(model, load)
+            forces += [(load.first, f), (load.second, -f)]
+        elif isinstance(load, Damper):
+            f = _damper_force(model, load)
+            forces += [(load.first, f), (load.second, -f)]
+        elif isinstance(load, Drag):
+            forces.append((load.point, _drag_force(model, load)))
+    return forces
+
+
+def frame_torques(model: Model, conservative: bool = True) -> list[tuple[str, Vector]]:
+    """Couples with the frames (bodies) they act on; torsion springs only when
+    ``conservative``."""
+    torques = []
+    for load in model.loads:
+        if isinstance(load, Torque):
+            torques.append((load.frame, load.vector))
+            if load.reaction:
+                torques.append((load.reaction, -load.vector))
+        elif isinstance(load, TorsionSpring) and conservative:
+            couple = torsion_axis(model, load) * (-load.stiffness * (load.angle - load.neutral))
+            torques += [(load.frame, couple), (load.reference, -couple)]
+    return torques
+
+
+def extra_potential(model: Model) -> sp.Expr:
+    """Potential energy given directly by ``potential`` statements."""
+    return sum((load.energy for load in model.loads if isinstance(load, Potential)),
+               sp.Integer(0))
+
+
+def potential_energy(model: Model) -> sp.Expr:
+    """Potential energy of the conservative loads: gravity (zero at the origin), springs,
+    torsion springs and ``potential`` statements."""
+    k = model.kinematics
+    origin = model.origin.name
+    total = extra_potential(model)
+    for load in model.loads:
+        if isinstance(load, Gravity):
+            for point, mass in mass_points(model):
+                total -= mass * k.dot(load.acceleration, k.pos(point, origin))
+        elif isinstance(load, Spring):
+            r = k.pos(load.first, load.second)
+            stretch2 = (k.dot(r, r) if load.length == 0
+                        else (k.magnitude(r) - load.length) ** 2)
+            total += load.stiffness * stretch2 / 2
+        elif isinstance(load, TorsionSpring):
+            total += load.stiffness * (load.angle - load.neutral) ** 2 / 2
+    return total
