@@ -418,12 +418,13 @@ class Builder:
                                     f"{_line(first.span)}")
             self.find_names[st.name.text] = st.name
         kind = self.evaluator(compute=False).evaluate(st.expr).kind
-        if kind not in (Kind.SCALAR, Kind.VECTOR):
-            _fail(st.expr.span, f"this is {kind.value}", expected="a scalar or a vector")
+        if kind not in (Kind.SCALAR, Kind.VECTOR, Kind.MATRIX):
+            _fail(st.expr.span, f"this is {kind.value}",
+                  expected="a scalar, a vector or a matrix")
         frame = None
         if st.frame is not None:
-            if kind is Kind.SCALAR:
-                _fail(st.frame.span, "a scalar has no components",
+            if kind is not Kind.VECTOR:
+                _fail(st.frame.span, f"{kind.value} has no components in a basis",
                       hint=f"drop 'in {st.frame.text}'")
             frame = self._frame_name(st.frame, "the basis of the result")
         via = origin = None

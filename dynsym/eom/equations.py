@@ -37,6 +37,9 @@ from ..queries.simplify import tidy
 class EquationsOfMotion:
     """``mass_matrix * [q1'', q2'', ...]^T = forcing``, with coordinates as functions of t.
 
+    With constraints, the last rows are the constraints at acceleration level; Lagrange's
+    equations then also carry multipliers, appended to the unknowns.
+
     Attributes
     ----------
     method : str
@@ -52,15 +55,20 @@ class EquationsOfMotion:
     coordinates: tuple
     mass_matrix: sp.ImmutableMatrix
     forcing: sp.ImmutableMatrix
+    multipliers: tuple = ()
 
     @property
     def accelerations_symbols(self) -> tuple:
         return tuple(derivative(q, 2) for q in self.coordinates)
 
+    @property
+    def unknowns(self) -> tuple:
+        """``q1'', ..., qn''`` and then the multipliers, if any."""
+        return self.accelerations_symbols + self.multipliers
+
     def rows(self) -> sp.Matrix:
-        """``M q'' - f``: each row is one equation ``= 0``."""
-        return sp.Matrix(self.mass_matrix) * sp.Matrix(self.accelerations_symbols) \
-            - sp.Matrix(self.forcing)
+        """``M x - f`` with ``x`` the :attr:`unknowns`: each row is one equation ``= 0``."""
+        return sp.Matrix(self.mass_matrix) * sp.Matrix(self.unknowns) - sp.Matrix(self.forcing)
 
     def row(self, coordinate) -> sp.Expr:
         """The equation (``= 0``) of one coordinate."""
@@ -81,19 +89,23 @@ class EquationsOfMotion:
             hint = (f"no mass moves with {', '.join(zero_rows)}: it is a massless "
                     "coordinate; eliminate it or give it mass") if zero_rows else None
             raise ModelError(Diagnostic("the mass matrix is singular", hint=hint))
-        solution = m.LUsolve(sp.Matrix(self.forcing))
+        solution = m.LUsolve(sp.Matrix(self.forcing))[:len(self.coordinates)]
         return tuple(tidy(e) if simplify else e for e in solution)
 
     def simplified(self) -> "EquationsOfMotion":
         """The same equations with every entry simplified."""
         return EquationsOfMotion(self.method, self.coordinates,
                                  sp.ImmutableMatrix(self.mass_matrix.applyfunc(tidy)),
-                                 sp.ImmutableMatrix(self.forcing.applyfunc(tidy)))
+                                 sp.ImmutableMatrix(self.forcing.applyfunc(tidy)),
+                                 self.multipliers)
 
     def to_dict(self) -> dict:
         """The JSON contract: ``method``, ``coordinates`` (names), ``mass_matrix``,
         ``forcing`` (sympy ``str`` syntax, coordinates as functions of t)."""
-        return {"method": self.method,
-                "coordinates": [str(q.func) for q in self.coordinates],
-                "mass_matrix": [[str(e) for e in row] for row in self.mass_matrix.tolist()],
-                "forcing": [str(e) for e in self.forcing]}
+        out = {"method": self.method,
+               "coordinates": [str(q.func) for q in self.coordinates],
+               "mass_matrix": [[str(e) for e in row] for row in self.mass_matrix.tolist()],
+               "forcing": [str(e) for e in self.forcing]}
+        if self.multipliers:
+            out["multipliers"] = [str(m) for m in self.multipliers]
+        return out

@@ -16,6 +16,7 @@ from ..model.kinetics import Body, Particle
 from ..model.model import Model
 from .equations import EquationsOfMotion
 from .generalized import Projector
+from .constraints import acceleration_rows, project, velocity_form
 from .state import State
 
 
@@ -42,15 +43,28 @@ def kane(model: Model) -> EquationsOfMotion:
     state = State.of(model)
     proj = Projector(model, state)
     residual = proj.active_forces() + generalized_inertia_forces(model, state, proj)
-    return from_residual("kane", model, state, residual, sign=-1)
+    return from_residual("kane", model, state, -residual)
 
 
-def from_residual(method: str, model: Model, state: State, residual: sp.Matrix,
-                  sign: int) -> EquationsOfMotion:
-    """``M`` and ``f`` from ``residual = sign * (M a - f)``, thawed to functions of t."""
-    residual = sp.Matrix(residual) * sign
-    mass = residual.jacobian(list(state.a))
-    forcing = -residual.xreplace({a: 0 for a in state.a})
+def from_residual(method: str, model: Model, state: State, residual: sp.Matrix
+                  ) -> EquationsOfMotion:
+    """``M`` and ``f`` from ``residual = M a - f`` (one row per coordinate), with the
+    model's constraints applied: projected (Kane, Newton-Euler) or with multipliers
+    (Lagrange); thawed to functions of t."""
+    residual = sp.Matrix(residual)
+    unknowns = list(state.a)
+    multipliers = ()
+    if model.constraints:
+        A, b = velocity_form(model, state)
+        accel = acceleration_rows(state, A, b)
+        if method == "lagrange":
+            multipliers = tuple(sp.Symbol(f"lambda_{i + 1}") for i in range(A.rows))
+            residual = sp.Matrix.vstack(residual - A.T * sp.Matrix(multipliers), accel)
+            unknowns += list(multipliers)
+        else:
+            residual = project(residual, A, accel)
+    mass = residual.jacobian(unknowns)
+    forcing = -residual.xreplace({x: 0 for x in unknowns})
     return EquationsOfMotion(method, state.coordinates,
                              sp.ImmutableMatrix(mass.applyfunc(state.thaw)),
-                             sp.ImmutableMatrix(forcing.applyfunc(state.thaw)))
+                             sp.ImmutableMatrix(forcing.applyfunc(state.thaw)), multipliers)

@@ -27,4 +27,4 @@ def lagrange(model: Model) -> EquationsOfMotion:
     for q, u, force in zip(state.q, state.u, applied):
         momentum = sp.diff(lagrangian, u)
         rows.append(state.dt(momentum) - sp.diff(lagrangian, q) - force)
-    return from_residual("lagrange", model, state, sp.Matrix(rows), sign=1)
+    return from_residual("lagrange", model, state, sp.Matrix(rows))

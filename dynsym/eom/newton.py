@@ -35,4 +35,4 @@ def newton(model: Model) -> EquationsOfMotion:
             _, jac_w = proj.frame(mass.frame)
             rate = k.dt(spin_momentum(model, mass), newtonian)
             inertia += jac_w.T * proj.in_basis(-rate, mass.frame)
-    return from_residual("newton", model, state, proj.active_forces() + inertia, sign=-1)
+    return from_residual("newton", model, state, -(proj.active_forces() + inertia))

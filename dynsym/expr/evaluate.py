@@ -45,11 +45,16 @@ class Evaluator:
     local_frames : tuple of str
         Frames being defined whose unit vectors may already be used (``spin``).
     limits : Limits
+    declared_later : dict, optional
+        Names declared further down the file (for the "declared later" hint).
+    instants : dict, optional
+        The current value of each named instant (``solve`` statements extend them).
     """
 
     def __init__(self, model: Model, *, compute: bool = True, local_frames=(),
-                 limits: Limits = DEFAULT_LIMITS, declared_later=None):
+                 limits: Limits = DEFAULT_LIMITS, declared_later=None, instants=None):
         self.model = model
+        self.instants = instants or {}
         self.compute = compute
         self.local_frames = tuple(local_frames)
         self.limits = limits
@@ -107,8 +112,8 @@ class Evaluator:
         if name == "pi":
             return Value(Kind.SCALAR, sp.pi)
         if kind == "instant":
-            self.fail(node, f"'{name}' is an instant, not a value",
-                      hint="use it in an 'at' clause: find ... at " + name)
+            current = self.instants.get(name) or self.model.instant(name)
+            return Value(Kind.INSTANT, dict(current.values))
         if name in FUNCTIONS:
             self.fail(node, f"'{name}' is a function", hint=f"call it: {name}(...)")
         self.fail(node, f"unknown name '{name}'", hint=self._suggest(name))

@@ -264,3 +264,111 @@ def _motion(k, args):
     if small is not None:
         value = sp.series(value, small, 0, order + 1).removeO()
     return value
+
+
+# ---- linearization ----------------------------------------------------------------------------
+I, MAT = Kind.INSTANT, Kind.MATRIX
+
+
+def _linear_matrix(name: str, index: int, doc: str):
+    def impl(k, args):
+        from ..eom.linearize import linear_matrices
+        return linear_matrices(k.model, args[0])[index]
+    _register(name, [((I,), MAT)], doc, "linearization")(impl)
+
+
+_linear_matrix("mass_matrix", 0, "mass_matrix(S): M0 at operating point S")
+_linear_matrix("damping_matrix", 1, "damping_matrix(S): C0 = dR/dq' at operating point S")
+_linear_matrix("stiffness_matrix", 2, "stiffness_matrix(S): K0 = dR/dq at operating point S")
+_linear_matrix("forcing", 3, "forcing(S): R0 = M0 a0 - f0, the residual at operating point S "
+               "(its negative shifts the equilibrium)")
+
+
+@_register("state_matrix", [((I,), MAT)],
+           "state_matrix(S): [[0, I], [-M0^-1 K0, -M0^-1 C0]] at operating point S",
+           "linearization")
+def _state_matrix(k, args):
+    from ..eom.linearize import state_matrix
+    return state_matrix(k.model, args[0])
+
+
+@_register("linearize", [((S, I), S)],
+           "linearize(f, S): first-order expansion of f in the state about S", "linearization")
+def _linearize(k, args):
+    from ..eom.linearize import linearize
+    return linearize(k.model, args[0], args[1])
+
+
+@_register("natural_frequencies", [((I,), MAT)],
+           "natural_frequencies(S): roots w of det(K0 - w^2 M0) = 0 about S, ascending",
+           "linearization")
+def _natural_frequencies(k, args):
+    from ..eom.linearize import natural_frequencies
+    return sp.Matrix(natural_frequencies(k.model, args[0]))
+
+
+@_register("eigenvalues", [((I,), MAT)],
+           "eigenvalues(S): of the state matrix about S (stable when all real parts < 0)",
+           "linearization")
+def _eigenvalues(k, args):
+    from ..eom.linearize import eigenvalues
+    return sp.Matrix(eigenvalues(k.model, args[0]))
+
+
+# ---- inertia ----------------------------------------------------------------------------------
+@_register("inertia", [((B,), MAT), ((B, P), MAT), ((B, P, F), MAT)],
+           "inertia(B[, P[, F]]): inertia tensor of body B about its centre (or point P), in "
+           "B's axes (or F's); products of inertia negated off the diagonal", "kinetics")
+def _inertia(k, args):
+    from ..kinetics.inertia import parallel_axis, rotate_axes
+    body = k.model.body(args[0])
+    tensor = sp.Matrix(body.inertia)
+    if len(args) > 1:
+        offset = k.express(k.pos(args[1], body.center), body.frame)
+        tensor = parallel_axis(tensor, body.mass, offset)
+    if len(args) > 2:
+        tensor = rotate_axes(tensor, k.dcm(args[2], body.frame))
+    return tensor
+
+
+@_register("principal_moments", [((B,), MAT), ((B, P), MAT)],
+           "principal_moments(B[, P]): principal moments of inertia (about the centre or P)",
+           "kinetics")
+def _principal_moments(k, args):
+    from ..kinetics.inertia import principal
+    return sp.Matrix(principal(_inertia(k, args))[0])
+
+
+# ---- Newton-Euler residuals -----------------------------------------------------------------
+@_register("newton", [((), V), ((B,), V), ((P,), V)],
+           "newton([X]): F - m a_c for the system, a body or the particle at X (zero along the "
+           "motion; reactions declared as forces)", "kinetics")
+def _newton(k, args):
+    from ..kinetics.newton_euler import newton
+    masses = _masses(k, args)
+    return newton(k.model, masses[0] if masses else None)
+
+
+@_register("euler", [((P,), V), ((B, P), V), ((P, P), V)],
+           "euler([X,] P): M_P - dH_P/dt - m v_P x v_c about point P, for the system or X",
+           "kinetics")
+def _euler(k, args):
+    from ..kinetics.newton_euler import euler
+    masses = _masses(k, args[:-1])
+    return euler(k.model, args[-1], masses[0] if masses else None)
+
+
+@_register("moment", [((P,), V), ((B, P), V), ((P, P), V)],
+           "moment([X,] P): moment about P of the loads on the system or on X", "kinetics")
+def _moment(k, args):
+    from ..kinetics.newton_euler import applied_moment
+    masses = _masses(k, args[:-1])
+    return applied_moment(k.model, args[-1], masses[0] if masses else None)
+
+
+@_register("force", [((), V), ((B,), V), ((P,), V)],
+           "force([X]): resultant of the loads on the system or on X", "kinetics")
+def _force(k, args):
+    from ..kinetics.newton_euler import applied_force
+    masses = _masses(k, args)
+    return applied_force(k.model, masses[0] if masses else None)

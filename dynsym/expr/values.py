@@ -20,6 +20,8 @@ class Kind(Enum):
     FRAME = "a frame"
     POINT = "a point"
     BODY = "a body"
+    INSTANT = "an instant"
+    MATRIX = "a matrix"
     LOCATION = "a point plus a vector"
 
 

@@ -44,7 +44,9 @@ def text_report(results) -> str:
             if item.at:
                 title += " at " + ", ".join(f"{text(k)} = {text(v)}" for k, v in item.at)
             lines = [title]
-            if item.is_vector:
+            if item.matrix is not None:
+                lines += ["    [" + ", ".join(text(e) for e in row) + "]" for row in item.matrix]
+            elif item.is_vector:
                 lines += [f"    {item.frame}.{axis}: {text(c)}{_approx(c)}"
                           for axis, c in zip("xyz", item.components)]
                 for term in item.terms:

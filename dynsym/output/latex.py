@@ -66,6 +66,8 @@ def _escape(text: str) -> str:
 def _value(result) -> str:
     if result.is_vector:
         return vector(result.components, result.frame)
+    if result.matrix is not None:
+        return latex(sp.Matrix(result.matrix))
     return latex(result.value)
 
 

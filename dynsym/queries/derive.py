@@ -90,9 +90,12 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
                                  tuple(finish(c, find.span) for c in k.express(p.value, basis)))
                       for p in parts)
     else:
-        value = Evaluator(model).evaluate(find.expr).data
+        value = Evaluator(model, instants=instants).evaluate(find.expr).data
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), span=find.span)
+    if isinstance(value, sp.MatrixBase):
+        rows = tuple(tuple(finish(e, find.span) for e in row) for row in value.tolist())
+        return FindResult(matrix=rows, **common)
     if isinstance(value, sp.Basic):
         return FindResult(value=finish(value, find.span), **common)
     basis = find.frame or model.newtonian.name

@@ -50,6 +50,7 @@ class FindResult:
     frame: str | None = None
     components: tuple | None = None
     value: sp.Expr | None = None
+    matrix: tuple | None = None         # rows, for a matrix result
     terms: tuple[TermResult, ...] = ()
     at: tuple = ()
     span: Span | None = field(default=None, compare=False, repr=False)
@@ -71,6 +72,8 @@ class FindResult:
         if self.is_vector:
             out["frame"] = self.frame
             out["components"] = [str(c) for c in self.components]
+        elif self.matrix is not None:
+            out["matrix"] = [[str(e) for e in row] for row in self.matrix]
         else:
             out["value"] = str(self.value)
         if self.terms:
@@ -83,9 +86,12 @@ class FindResult:
         return "$\\displaystyle " + latex_out.find_result(self) + "$"
 
     def __str__(self) -> str:
-        body = (", ".join(text(c) for c in self.components) if self.is_vector
-                else text(self.value))
-        return f"{self.query} = [{body}]" if self.is_vector else f"{self.query} = {body}"
+        if self.is_vector:
+            return f"{self.query} = [{', '.join(text(c) for c in self.components)}]"
+        if self.matrix is not None:
+            rows = "; ".join(", ".join(text(e) for e in row) for row in self.matrix)
+            return f"{self.query} = [{rows}]"
+        return f"{self.query} = {text(self.value)}"
 
 
 @dataclass(frozen=True)

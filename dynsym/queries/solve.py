@@ -55,8 +55,8 @@ def _fail(span, message: str, hint: str | None = None):
     raise SolveError(Diagnostic(message, span, hint=hint))
 
 
-def _residuals(model: Model, eq: Equation, values: dict) -> list:
-    ev = Evaluator(model)
+def _residuals(model: Model, eq: Equation, values: dict, instants: dict) -> list:
+    ev = Evaluator(model, instants=instants)
     left, right = ev.evaluate(eq.left), ev.evaluate(eq.right)
     k = model.kinematics
     if left.kind is Kind.VECTOR:
@@ -88,7 +88,8 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
     clash = [u for u in query.unknowns if u in values]
     if clash:
         _fail(query.span, f"{clash[0]} already has a value in instant {query.instant}")
-    residuals = [r for eq in query.equations for r in _residuals(model, eq, values)]
+    residuals = [r for eq in query.equations
+                 for r in _residuals(model, eq, values, instants)]
     bundle, back = freeze(sp.Tuple(*residuals, *query.unknowns))
     frozen = list(bundle[:len(residuals)])
     unknowns = list(bundle[len(residuals):])
@@ -139,7 +140,8 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
         for sol in solutions:
             point = dict(values)
             point.update(zip(query.unknowns, sol))
-            lhs, rhs = (at_instant(Evaluator(model).scalar(side), point, model.given_values)
+            lhs, rhs = (at_instant(Evaluator(model, instants=instants).scalar(side), point,
+                                   model.given_values)
                         for side in (cond.left, cond.right))
             if _decide(_RELATIONS[cond.op](lhs, rhs), cond.span, condition):
                 kept.append(sol)

@@ -80,7 +80,7 @@ CASES = [
     Case("declared_twice.dyn", "'a' is already declared as a constant (line 1)", 2, 13),
     Case("reserved_word.dyn", "'sin' is a reserved word", 1, 11),
     Case("find_result_named_twice.dyn", "a result named 'x' is already found (line 2)", 3, 6),
-    Case("instant_used_as_value.dyn", "'I' is an instant, not a value", 4, 6),
+    Case("instant_used_as_value.dyn", "this is an instant; expected a scalar, a vector or a matrix", 4, 6),
     # ---- frames and points --------------------------------------------------------------
     Case("axis_not_unit.dyn", "the rotation axis is not a unit vector", 3, 21,
          hint="divide it by its length"),
@@ -101,7 +101,7 @@ CASES = [
     Case("vector_times_vector.dyn", "cannot apply '*' to a vector and a vector", 2, 6,
          hint="dot(u, v) or cross(u, v)"),
     Case("component_list.dyn", "a component list needs a basis", 2, 6),
-    Case("find_a_frame.dyn", "this is a frame; expected a scalar or a vector", 2, 6),
+    Case("find_a_frame.dyn", "this is a frame; expected a scalar, a vector or a matrix", 2, 6),
     Case("in_on_scalar.dyn", "a scalar has no components", 2, 23, hint="drop 'in N'"),
     Case("via_not_vel_acc.dyn", "'via' decomposes a velocity or an acceleration", 6, 17),
     Case("constant_with_prime.dyn", "'a' is a constant; it has no time derivative", 3, 6),

@@ -113,7 +113,7 @@ def test_operations_table_is_consistent():
 def test_every_registered_function_has_signatures_and_a_doc():
     for name, entry in FUNCTIONS.items():
         assert entry.name == name and entry.signatures and entry.doc
-        assert entry.group in {"scalar", "vector", "kinematics", "path", "kinetics"}
+        assert entry.group in {"scalar", "vector", "kinematics", "path", "kinetics", "linearization"}
 
 
 @pytest.mark.parametrize("text, expected", [
@@ -170,7 +170,7 @@ def test_period(model):
 @pytest.mark.parametrize("text, message", [
     ("zeta", "unknown name 'zeta'"),
     ("thet", "did you mean 'theta'?"),
-    ("I", "'I' is an instant, not a value"),
+    ("I", "this is an instant"),
     ("sin", "'sin' is a function"),
     ("l'", "'l' is a constant; it has no time derivative"),
     ("P'", "only coordinates and functions of time take primes"),

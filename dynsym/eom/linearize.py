@@ -1,0 +1,135 @@
+"""Linearization about an operating point: the matrices, natural frequencies, stability.
+
+With the equations of motion ``R(q, u, a, t) = M a - f = 0``, the linearized equations
+about ``(q0, u0, a0)`` (rates and accelerations zero unless the instant gives them) are
+``M0 da + C0 du + K0 dq = -R0`` with ``M0 = dR/da``, ``C0 = dR/du``, ``K0 = dR/dq`` at the
+operating point; ``-R0`` is the constant forcing (zero at an equilibrium), which shifts
+the equilibrium by ``K0^-1 (-R0)`` (the seed's 4.7, 4.8). Natural frequencies solve
+``det(K0 - w^2 M0) = 0``; a singular ``M0`` (a massless coordinate, the seed's 2.3) only
+removes infinite roots. Eigenvalues of the first-order state matrix
+``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` decide stability.
+
+Examples
+--------
+>>> import dynsym, sympy as sp
+>>> m = dynsym.parse('''
+... constants m, g, l
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... point O
+... point P = O + l*A.x
+... particle P, mass m
+... gravity g*N.x
+... instant down: theta = 0
+... ''')
+>>> natural_frequencies(m, dict(m.instant("down").values))
+[sqrt(g/l)]
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+
+from ..errors import Diagnostic, ModelError
+from ..model.model import Model
+from ..model.symbols import derivative
+from ..queries.simplify import tidy
+from . import derive_eom
+from .state import State
+
+
+def _check(model: Model):
+    if model.constraints:
+        raise ModelError(Diagnostic("linearizing a constrained model is not supported yet",
+                                    hint="use independent coordinates"))
+
+
+def operating_point(model: Model, values: dict, state: State) -> dict:
+    """Frozen values of the state at the operating point (rates and accelerations zero
+    unless given), plus time and the model's given constants."""
+    point = {}
+    for c, q, u, a in zip(state.coordinates, state.q, state.u, state.a):
+        if c not in values:
+            raise ModelError(Diagnostic(f"the operating point gives no value for {c.func}",
+                                        hint="give every coordinate at the instant"))
+        point[q] = values[c]
+        point[u] = values.get(derivative(c, 1), 0)
+        point[a] = values.get(derivative(c, 2), 0)
+    point.update({k: v for k, v in values.items() if k.is_Symbol})      # t and constants
+    point.update(model.given_values)
+    return point
+
+
+def linear_matrices(model: Model, values: dict):
+    """``(M0, C0, K0, R0)`` at the operating point, with functions of time thawed."""
+    _check(model)
+    state = State.of(model)
+    residual = sp.Matrix([state.freeze(r) for r in derive_eom(model).rows()])
+    point = operating_point(model, values, state)
+
+    def there(matrix):
+        return matrix.xreplace(point).applyfunc(tidy).applyfunc(state.thaw)
+    return (there(residual.jacobian(list(state.a))), there(residual.jacobian(list(state.u))),
+            there(residual.jacobian(list(state.q))), there(residual))
+
+
+def linearize(model: Model, expr, values: dict) -> sp.Expr:
+    """First-order Taylor expansion of ``expr`` in the state about the operating point."""
+    state = State.of(model)
+    point = operating_point(model, values, state)
+    frozen = state.freeze(expr)
+    result = frozen.xreplace(point)
+    for variables in (state.q, state.u, state.a):
+        for x in variables:
+            result += sp.diff(frozen, x).xreplace(point) * (x - point[x])
+    return state.thaw(tidy(result))
+
+
+def _numeric(matrix) -> np.ndarray | None:
+    try:
+        return np.array(matrix.evalf().tolist(), dtype=float)
+    except TypeError:
+        return None
+
+
+def natural_frequencies(model: Model, values: dict) -> list:
+    """Roots ``w`` of ``det(K0 - w^2 M0) = 0``, ascending; ``C0`` is ignored."""
+    M0, _, K0, _ = linear_matrices(model, values)
+    lam = sp.Dummy("lambda")
+    polynomial = sp.Poly(sp.expand((K0 - lam * M0).det()), lam)
+    roots = sp.roots(polynomial, multiple=True)
+    if len(roots) != polynomial.degree():
+        numeric = [complex(r) for r in np.roots([complex(c) for c in polynomial.all_coeffs()])]
+        roots = [sp.nsimplify(r.real) if abs(r.imag) < 1e-12 else sp.sympify(r)
+                 for r in numeric]
+    frequencies = [tidy(sp.sqrt(r)) for r in roots]
+    return sorted(frequencies, key=lambda w: sp.N(w.subs(_positive_sample(w))).as_real_imag())
+
+
+def _positive_sample(expr) -> dict:
+    return {s: 1 + 0.1 * i for i, s in enumerate(sorted(expr.free_symbols, key=str))}
+
+
+def state_matrix(model: Model, values: dict) -> sp.Matrix:
+    """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``."""
+    M0, C0, K0, _ = linear_matrices(model, values)
+    n = M0.rows
+    inverse_k = M0.LUsolve(K0)
+    inverse_c = M0.LUsolve(C0)
+    top = sp.Matrix.hstack(sp.zeros(n), sp.eye(n))
+    bottom = sp.Matrix.hstack(-inverse_k, -inverse_c)
+    return sp.Matrix.vstack(top, bottom).applyfunc(tidy)
+
+
+def eigenvalues(model: Model, values: dict) -> list:
+    """Eigenvalues of the state matrix: numerically when it is numeric, else sympy's."""
+    a = state_matrix(model, values)
+    numeric = _numeric(a)
+    if numeric is not None:
+        found = sorted(np.linalg.eigvals(numeric), key=lambda z: (z.real, z.imag))
+        return [sp.Float(z.real) if abs(z.imag) < 1e-12 else sp.Float(z.real) + sp.I
+                * sp.Float(z.imag) for z in found]
+    return [tidy(e) for e in a.eigenvals(multiple=True)]
+

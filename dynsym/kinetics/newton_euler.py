@@ -1,0 +1,99 @@
+"""Newton-Euler equations as vectors: ``F - m a_c`` and ``M_P - dH_P/dt - m v_P x v_c``.
+
+These are the residuals the seed writes by hand for a particle, a body or the whole system
+(2.17-2.21, 4.75, 4.82, 5.24): equated to zero with unknown reaction forces declared as
+forces, they give the reactions (the normal force in a slot, the force on a shaft). A load
+acts on a body when its point is the body's mass centre or is fixed in the body's frame
+relative to it; gravity acts on every mass.
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... constants m, g, N1
+... coordinates y
+... frame N
+... point O
+... point P = O + y*N.y
+... particle P, mass m
+... gravity -g*N.y
+... force P: N1*N.x
+... ''')
+>>> m.kinematics.express(newton(m, m.particle_at("P")), "N")
+(N1, -g*m - m*Derivative(y(t), (t, 2)), 0)
+"""
+
+from __future__ import annotations
+
+
+from ..model.kinetics import Body, Particle
+from ..model.model import Model
+from ..model.vector import Vector
+from ..queries.simplify import tidy
+from .loads import frame_torques, point_forces
+from .momentum import angular_momentum, momentum
+
+
+def _on_body(model: Model, body: Body, point: str) -> bool:
+    if point == body.center:
+        return True
+    if model.particle_at(point) is not None:
+        return False
+    k = model.kinematics
+    drift = k.dt(k.pos(point, body.center), body.frame)
+    return all(tidy(c) == 0 for c in k.express(drift, body.frame))
+
+
+def _acts_on(model: Model, mass, point: str) -> bool:
+    if mass is None:
+        return True
+    if isinstance(mass, Particle):
+        return point == mass.point
+    return _on_body(model, mass, point)
+
+
+def _point_of(mass) -> str:
+    return mass.point if isinstance(mass, Particle) else mass.center
+
+
+def applied_force(model: Model, mass=None) -> Vector:
+    """The resultant of the loads on ``mass`` (default: every load of the model)."""
+    total = Vector()
+    for point, force in point_forces(model):
+        if _acts_on(model, mass, point):
+            total = total + force
+    return total
+
+
+def applied_moment(model: Model, about: str, mass=None) -> Vector:
+    """Moment about ``about`` of the forces and couples on ``mass`` (default: all)."""
+    k = model.kinematics
+    total = Vector()
+    for point, force in point_forces(model):
+        if _acts_on(model, mass, point):
+            total = total + k.cross(k.pos(point, about), force)
+    frames = None if mass is None else (mass.frame if isinstance(mass, Body) else ())
+    for frame, couple in frame_torques(model):
+        if frames is None or frame == frames:
+            total = total + couple
+    return total
+
+
+def newton(model: Model, mass=None) -> Vector:
+    """``F - sum(m a_c)``: zero along the motion (with the reactions among the forces)."""
+    k = model.kinematics
+    masses = model.masses if mass is None else (mass,)
+    total = applied_force(model, mass)
+    for m in masses:
+        total = total - k.acc(_point_of(m), model.newtonian.name) * m.mass
+    return total
+
+
+def euler(model: Model, about: str, mass=None) -> Vector:
+    """``M_P - dH_P/dt - m v_P x v_c`` about point ``about`` (4.75 with absolute H_P)."""
+    k = model.kinematics
+    newtonian = model.newtonian.name
+    masses = None if mass is None else (mass,)
+    h = angular_momentum(model, about, masses)
+    correction = k.cross(k.vel(about, newtonian), momentum(model, masses))
+    return applied_moment(model, about, mass) - k.dt(h, newtonian) - correction
