@@ -170,7 +170,7 @@ def test_period(model):
 @pytest.mark.parametrize("text, message", [
     ("zeta", "unknown name 'zeta'"),
     ("thet", "did you mean 'theta'?"),
-    ("I", "this is an instant"),
+    ("I + 1", "cannot apply '+' to an instant and a scalar"),
     ("sin", "'sin' is a function"),
     ("l'", "'l' is a constant; it has no time derivative"),
     ("P'", "only coordinates and functions of time take primes"),
