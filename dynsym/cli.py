@@ -32,6 +32,7 @@ from pathlib import Path
 
 from . import __version__, derive, load
 from .errors import DynsymError
+from .eom import METHODS as EOM_METHODS
 from .output.formats import FORMATS
 
 EXIT_OK, EXIT_INPUT = 0, 2
@@ -39,7 +40,7 @@ EXIT_OK, EXIT_INPUT = 0, 2
 
 def _derive(args) -> int:
     model = load(args.file)
-    report = FORMATS[args.format](derive(model, simplify=not args.raw))
+    report = FORMATS[args.format](derive(model, simplify=not args.raw, method=args.method))
     if args.output:
         Path(args.output).write_text(report + "\n", encoding="utf-8")
     else:
@@ -59,6 +60,8 @@ def _parser() -> argparse.ArgumentParser:
     derive_cmd.add_argument("-o", "--output", help="write the report to this file")
     derive_cmd.add_argument("--raw", action="store_true",
                             help="skip simplification (faster, longer expressions)")
+    derive_cmd.add_argument("--method", choices=sorted(EOM_METHODS),
+                            help="derive the equations of motion by this method")
     derive_cmd.set_defaults(run=_derive)
     return parser
 
