@@ -31,7 +31,7 @@ from . import nodes as ex
 from .functions import FUNCTIONS, CallError
 from .values import OPERATION_HINTS, OPERATIONS, Kind, Location, Value
 
-BUILTIN_NAMES = {"t": "time", "pi": "the number pi"}
+BUILTIN_NAMES = {"t": "time", "pi": "the number pi", "oo": "infinity"}
 
 
 class Evaluator:
@@ -111,6 +111,8 @@ class Evaluator:
             return Value(Kind.SCALAR, t)
         if name == "pi":
             return Value(Kind.SCALAR, sp.pi)
+        if name == "oo":
+            return Value(Kind.SCALAR, sp.oo)
         if kind == "instant":
             current = self.instants.get(name) or self.model.instant(name)
             return Value(Kind.INSTANT, dict(current.values))
@@ -181,7 +183,7 @@ class Evaluator:
 
     def _eval_neg(self, node: ex.Neg) -> Value:
         operand = self.evaluate(node.operand)
-        if operand.kind not in (Kind.SCALAR, Kind.VECTOR):
+        if operand.kind not in (Kind.SCALAR, Kind.VECTOR, Kind.MATRIX):
             self.fail(node, f"cannot negate {operand.kind.value}")
         return self.value(operand.kind, lambda: -operand.data)
 

@@ -25,7 +25,7 @@ from ..kinematics.instant_centre import NoInstantCentre, instant_centre
 from ..model.symbols import t
 from .values import Kind
 
-S, V, F, P = Kind.SCALAR, Kind.VECTOR, Kind.FRAME, Kind.POINT
+S, V, F, P, B = Kind.SCALAR, Kind.VECTOR, Kind.FRAME, Kind.POINT, Kind.BODY
 
 
 class CallError(ValueError):
@@ -127,10 +127,20 @@ def _pos(k, args):
     return k.pos(*args)
 
 
-@_register("vel", [((P, F), V)], "vel(P, A): velocity of P relative to frame A",
-           "kinematics")
+@_register("vel", [((P, F), V), ((P, F, B), V), ((P, F, F), V)],
+           "vel(P, A[, B]): velocity of P relative to frame A; with a body (or frame) B, of "
+           "the point of B that coincides with P (e.g. a wheel's contact point)", "kinematics")
 def _vel(k, args):
-    return k.vel(args[0], args[1])
+    if len(args) == 2:
+        return k.vel(args[0], args[1])
+    point, frame, carrier = args
+    model = k.model
+    if model.kind_of(carrier) == "body":
+        body = model.body(carrier)
+        reference, carrier = body.center, body.frame
+    else:
+        reference = model.origin_of(carrier)
+    return k.vel(reference, frame) + k.cross(k.angvel(carrier, frame), k.pos(point, reference))
 
 
 @_register("acc", [((P, F), V)], "acc(P, A): acceleration of P relative to frame A",
@@ -185,7 +195,6 @@ for _name, (_impl, _kind, _doc) in _PATH.items():
 
 
 # ---- kinetics --------------------------------------------------------------------------------
-B = Kind.BODY
 
 
 def _masses(k, args):
@@ -372,3 +381,35 @@ def _force(k, args):
     from ..kinetics.newton_euler import applied_force
     masses = _masses(k, args)
     return applied_force(k.model, masses[0] if masses else None)
+
+
+@_register("frequency", [((I,), S), ((I, S), S)],
+           "frequency(S[, k]): the k-th natural frequency about S (default the lowest)",
+           "linearization")
+def _frequency(k, args):
+    from ..eom.linearize import natural_frequencies
+    found = natural_frequencies(k.model, args[0])
+    index = _order(args[1]) if len(args) > 1 else 1
+    if index > len(found):
+        raise CallError(f"the model has {len(found)} finite natural frequencies")
+    return found[index - 1]
+
+
+# ---- algebra -----------------------------------------------------------------------------------
+@_register("limit", [((S, S, S), S)],
+           "limit(f, x, a): the limit of f as the constant x tends to a (a may be oo)",
+           "scalar")
+def _limit(k, args):
+    f, x, a = args
+    if not isinstance(x, sp.Symbol):
+        raise CallError("the variable of a limit is a constant")
+    return sp.limit(f, x, a)
+
+
+@_register("replace", [((S, I), S)],
+           "replace(f, S): f with each coordinate given a value in instant S replaced by that "
+           "value as a function of time (its rates follow by differentiation)", "scalar")
+def _replace(k, args):
+    from ..closedform.motion import along
+    solution = {q: v for q, v in args[1].items() if q in k.model.generalized_coordinates}
+    return along(k.model, args[0], solution)

@@ -56,6 +56,11 @@ OPERATIONS = {
     ("+", Kind.LOCATION, Kind.VECTOR): Kind.LOCATION,
     ("-", Kind.LOCATION, Kind.VECTOR): Kind.LOCATION,
     ("-", Kind.POINT, Kind.POINT): Kind.VECTOR,
+    ("+", Kind.MATRIX, Kind.MATRIX): Kind.MATRIX,
+    ("-", Kind.MATRIX, Kind.MATRIX): Kind.MATRIX,
+    ("*", Kind.SCALAR, Kind.MATRIX): Kind.MATRIX,
+    ("*", Kind.MATRIX, Kind.SCALAR): Kind.MATRIX,
+    ("/", Kind.MATRIX, Kind.SCALAR): Kind.MATRIX,
 }
 
 #: Advice for operations that are not in the table.

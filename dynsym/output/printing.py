@@ -29,7 +29,9 @@ from ..model.symbols import is_time_function, order_of
 
 def terminating_decimal(number: sp.Rational) -> str | None:
     """``0.0001454`` for 727/5000000: a fraction whose denominator has no prime factors
-    but 2 and 5 is a decimal the user probably wrote; ``None`` for other numbers."""
+    but 2 and 5 is a decimal the user probably wrote, printed as one when that is shorter
+    than the fraction (``32.2``, not ``161/5``; but ``1/2``, not ``0.5``); ``None`` for other
+    numbers."""
     q = number.q
     if q == 1:
         return None
@@ -45,8 +47,11 @@ def terminating_decimal(number: sp.Rational) -> str | None:
     if digits > 15:
         return None
     if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
-        return format(value, "f")
-    return format(value, "E").replace("E", "e").replace("e+", "e")
+        decimal = format(value, "f")
+    else:
+        decimal = format(value, "E").replace("E", "e").replace("e+", "e")
+    fraction = f"{number.p}/{number.q}"
+    return decimal if len(decimal) < len(fraction) else None
 
 
 class TextPrinter(StrPrinter):

@@ -22,7 +22,9 @@ l = constant("l")
     (sp.cos(th) * D(th) ** 2, "cos(theta)*theta'^2"),
     (l * D(x, 2) - x ** 3, "l*x'' - x^3"),
     (sp.sqrt(D(th) ** 2), "sqrt(theta'^2)"),            # printing does not simplify
-    (sp.Integer(3) / 4, "0.75"),      # a terminating decimal prints as one
+    (sp.Integer(3) / 4, "3/4"),       # a decimal only when it is shorter
+    (sp.Rational(161, 5), "32.2"),
+    (sp.Rational(727, 5000000), "0.0001454"),
     (sp.Integer(1) / 3, "1/3"),
     (sp.Function("f")(l), "f(l)"),                       # not a function of time
     (sp.Derivative(sp.Function("g")(l), l), "Derivative(g(l), l)"),

@@ -1,0 +1,75 @@
+"""Seed Chapter 5 and the appendices: rigid-body kinetics and the inertia transfer formulas,
+derived by dynsym from the problem files (catalogue: seed_ch4_5.md)."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+from sympy import Rational, sqrt
+
+from .answers import assert_scalar, assert_vector, c, equal, results
+
+EX51 = "ch5/ex5_01_force_of_rolling_disc_constrained_by_rod.dyn"
+APP = "appendix/appendix_inertia_transfer.dyn"
+
+W, g, r, l, Nr = c("W", "g", "r", "l", "Nr")
+n = -Nr * l / r
+M, X, Y, Z, s = c("M", "X", "Y", "Z", "s")
+
+
+@pytest.mark.parametrize("name, expected", [
+    ("n", n),                                                          # rolling
+    ("H_O", [W * r**2 * n / (2 * g), (W * r**2 / (4 * g) + W * l**2 / g) * Nr, 0]),
+    ("M_O", [0, 0, -W * r**2 * n * Nr / (2 * g)]),                     # w x H_O
+    ("R_reaction", W * (1 + r * Nr**2 / (2 * g))),
+    ("N_rate", sqrt(2 * g / r)),                                       # R = 2 W
+], ids=lambda x: x if isinstance(x, str) else "")
+def test_rolling_disc_constrained_by_rod(name, expected):
+    result = results(EX51)[name]
+    (assert_vector if isinstance(expected, list) else assert_scalar)(result, expected)
+
+
+def _matrix(result):
+    assert result.matrix is not None, f"{result.query} is not a matrix"
+    return sp.Matrix(result.matrix)
+
+
+def test_central_inertia_of_a_block():
+    expected = sp.diag(M * (Y**2 + Z**2), M * (X**2 + Z**2), M * (X**2 + Y**2)) / 12
+    assert all(equal(a, b) for a, b in zip(_matrix(results(APP)["I_G"]), expected))
+
+
+def test_parallel_axes_C3_C5():
+    """About a corner: I_x = I_x' + (b^2 + c^2) M (C.3), I_xy = I_x'y' + a b M (C.5),
+    products entered negated."""
+    got = _matrix(results(APP)["I_O"])
+    a, b, cc = X / 2, Y / 2, Z / 2
+    central = sp.diag(M * (Y**2 + Z**2), M * (X**2 + Z**2), M * (X**2 + Y**2)) / 12
+    assert equal(got[0, 0], central[0, 0] + (b**2 + cc**2) * M)
+    assert equal(got[0, 1], -(a * b * M))
+    assert equal(got[1, 2], -(b * cc * M))
+    assert equal(got[0, 2], -(a * cc * M))
+
+
+def test_inclined_axes_D5_is_L_I_LT():
+    """The tensor in rotated axes by direct integration of the definitions: each moment is
+    sum over the new axis' direction cosines (D.5), checked against L I L^T by hand."""
+    found = results(APP)
+    central = _matrix(found["I_G"])
+    u = sp.Matrix([Rational(3, 5), Rational(4, 5), 0])
+    angle = sp.pi / 3
+    rot = (sp.cos(angle) * sp.eye(3) + sp.sin(angle) * sp.Matrix(
+        [[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]])
+        + (1 - sp.cos(angle)) * u * u.T)
+    L = rot.T                              # rows: the new axes in the old components
+    expected = L * central * L.T
+    assert all(equal(a, b) for a, b in zip(_matrix(found["I_R"]), expected))
+    # moment about the new x axis, e' . I e' (D.5 written out)
+    e = L[0, :].T
+    assert equal(_matrix(found["I_R"])[0, 0], (e.T * central * e)[0])
+
+
+def test_cube_about_its_corner_has_the_body_diagonal_as_an_axis():
+    got = _matrix(results(APP)["cube_corner"])
+    expected = [M * s**2 / 6, 11 * M * s**2 / 12, 11 * M * s**2 / 12]
+    assert all(equal(a, b) for a, b in zip(got, expected))
