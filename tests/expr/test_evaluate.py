@@ -57,7 +57,7 @@ def test_names_resolve_to_model_symbols(model):
     assert scalar(model, "u") == coordinate("u")
     assert scalar(model, "t") == t
     assert scalar(model, "pi") == sp.pi
-    assert set(BUILTIN_NAMES) == {"t", "pi"}
+    assert set(BUILTIN_NAMES) == {"t", "pi", "oo"}
     assert ev(model, "N") == ev(model, "N") and ev(model, "N").kind is Kind.FRAME
     assert ev(model, "P").kind is Kind.POINT and ev(model, "P").data == "P"
     assert ev(model, "e").data == Vector.unit("A", "y")
