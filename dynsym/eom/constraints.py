@@ -36,10 +36,10 @@ def velocity_form(model: Model, state: State):
     return sp.Matrix(rows), sp.Matrix(offsets)
 
 
-def acceleration_rows(state: State, A: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
-    """``d/dt (A u + b)``, linear in the accelerations."""
+def acceleration_rest(state: State, A: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
+    """The part of ``d/dt (A u + b)`` without accelerations: ``d/dt(A u + b) = A a + rest``."""
     velocity = A * sp.Matrix(state.u) + b
-    return velocity.applyfunc(state.dt)
+    return velocity.applyfunc(state.dt_rest)
 
 
 def dependent_speeds(A: sp.Matrix) -> tuple[list[int], list[int]]:
@@ -55,11 +55,13 @@ def dependent_speeds(A: sp.Matrix) -> tuple[list[int], list[int]]:
                                 "be solved for)"))
 
 
-def project(E: sp.Matrix, A: sp.Matrix, accel_rows: sp.Matrix) -> sp.Matrix:
-    """``[E_i + C^T E_d; acceleration rows]`` with ``C = -A_d^-1 A_i``."""
+def project(mass_matrix: sp.Matrix, forcing: sp.Matrix, A: sp.Matrix, rest: sp.Matrix):
+    """The rows ``E_i + C^T E_d`` of ``E = M a - f`` (``C = -A_d^-1 A_i``), then the
+    constraints at acceleration level ``A a = -rest``: a square system again."""
     independent, dependent = dependent_speeds(A)
     A_d, A_i = A[:, dependent], A[:, independent]
     C = -A_d.LUsolve(A_i)
-    E_i = sp.Matrix([E[i] for i in independent])
-    E_d = sp.Matrix([E[d] for d in dependent])
-    return sp.Matrix.vstack(E_i + C.T * E_d, accel_rows)
+    rows = lambda m, idx: m.extract(idx, list(range(m.cols)))
+    projected_m = rows(mass_matrix, independent) + C.T * rows(mass_matrix, dependent)
+    projected_f = rows(forcing, independent) + C.T * rows(forcing, dependent)
+    return (sp.Matrix.vstack(projected_m, A), sp.Matrix.vstack(projected_f, -rest))

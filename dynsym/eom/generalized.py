@@ -26,15 +26,17 @@ class Projector:
         self._frames: dict = {}
 
     def point(self, name: str):
-        """``(basis, v, J)``: the velocity's components in the basis where they are
-        shortest (among the frames it is written in, and the Newtonian one) and ``dv/du``
-        in the same basis."""
+        """``(basis, v, J)``: the velocity's components in the Newtonian basis, or in a frame
+        it is written in where they are much shorter (a turning basis costs an extra
+        ``w x v`` in the acceleration), and ``dv/du`` in the same basis."""
         if name not in self._points:
             velocity = self.k.vel(name, self.newtonian)
-            candidates = dict.fromkeys(velocity.frames + (self.newtonian,))
+            candidates = dict.fromkeys((self.newtonian,) + velocity.frames)
             forms = {f: sp.Matrix([self.state.freeze(c) for c in self.k.express(velocity, f)])
                      for f in candidates}
-            basis = min(forms, key=lambda f: sp.count_ops(forms[f]))
+            cost = {f: sp.count_ops(v) * (1 if f == self.newtonian else 2)
+                    for f, v in forms.items()}
+            basis = min(forms, key=cost.__getitem__)
             v = forms[basis]
             self._points[name] = (basis, v, v.jacobian(list(self.state.u)))
         return self._points[name]

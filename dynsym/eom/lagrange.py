@@ -14,7 +14,7 @@ from ..kinetics.momentum import kinetic_energy
 from ..model.model import Model
 from .equations import EquationsOfMotion
 from .generalized import Projector
-from .kane import from_residual
+from .kane import assemble
 from .state import State
 
 
@@ -23,8 +23,11 @@ def lagrange(model: Model) -> EquationsOfMotion:
     state = State.of(model)
     lagrangian = state.freeze(kinetic_energy(model) - potential_energy(model))
     applied = Projector(model, state).active_forces(conservative=False)
-    rows = []
-    for q, u, force in zip(state.q, state.u, applied):
+    n = len(state.u)
+    mass_matrix, forcing = sp.zeros(n, n), sp.zeros(n, 1)
+    for r, (q, u, force) in enumerate(zip(state.q, state.u, applied)):
         momentum = sp.diff(lagrangian, u)
-        rows.append(state.dt(momentum) - sp.diff(lagrangian, q) - force)
-    return from_residual("lagrange", model, state, sp.Matrix(rows))
+        for s, speed in enumerate(state.u):       # d/dt p = sum(dp/du_s a_s) + rest
+            mass_matrix[r, s] = sp.diff(momentum, speed)
+        forcing[r] = force + sp.diff(lagrangian, q) - state.dt_rest(momentum)
+    return assemble("lagrange", model, state, mass_matrix, forcing)

@@ -16,7 +16,7 @@ from ..model.kinetics import Body, Particle
 from ..model.model import Model
 from .equations import EquationsOfMotion
 from .generalized import Projector
-from .kane import from_residual
+from .kane import assemble
 from .state import State
 
 
@@ -26,13 +26,20 @@ def newton(model: Model) -> EquationsOfMotion:
     proj = Projector(model, state)
     k = model.kinematics
     newtonian = model.newtonian.name
-    inertia = sp.zeros(len(state.u), 1)
+    n = len(state.u)
+    mass_matrix, forcing = sp.zeros(n, n), proj.active_forces()
+
+    def add(jac, rate):
+        """Project a momentum rate ``rate`` (linear in the accelerations) onto ``jac``."""
+        nonlocal mass_matrix, forcing
+        mass_matrix += jac.T * rate.jacobian(list(state.a))
+        forcing -= jac.T * rate.xreplace({a: 0 for a in state.a})
+
     for mass in model.masses:
         point = mass.point if isinstance(mass, Particle) else mass.center
         basis, _, jac = proj.point(point)
-        inertia += jac.T * proj.in_basis(k.acc(point, newtonian) * (-mass.mass), basis)
+        add(jac, proj.in_basis(k.acc(point, newtonian) * mass.mass, basis))
         if isinstance(mass, Body):
             _, jac_w = proj.frame(mass.frame)
-            rate = k.dt(spin_momentum(model, mass), newtonian)
-            inertia += jac_w.T * proj.in_basis(-rate, mass.frame)
-    return from_residual("newton", model, state, -(proj.active_forces() + inertia))
+            add(jac_w, proj.in_basis(k.dt(spin_momentum(model, mass), newtonian), mass.frame))
+    return assemble("newton", model, state, mass_matrix, forcing)

@@ -63,15 +63,27 @@ class State:
         """Back to functions of time."""
         return sp.sympify(expr).xreplace({v: k for k, v in self._forward.items()})
 
-    def dt(self, expr) -> sp.Expr:
-        """Total time derivative of a frozen expression (``a`` may not occur in it)."""
+    def dt(self, expr, accelerations: bool = True) -> sp.Expr:
+        """Total time derivative of a frozen expression (``a`` may not occur in it).
+
+        With ``accelerations=False`` the terms in ``a`` are left out: for ``v`` linear in
+        the rates this is the part of ``v'`` that the accelerations do not multiply.
+        """
         expr = sp.sympify(expr)
         total = sp.diff(expr, t)
         if self.rules:
             total = self.freeze(total.xreplace(dict(self.rules)))
+        symbols = expr.free_symbols
         for q, u, a in zip(self.q, self.u, self.a):
-            total += sp.diff(expr, q) * u + sp.diff(expr, u) * a
+            if q in symbols:
+                total += sp.diff(expr, q) * u
+            if accelerations and u in symbols:
+                total += sp.diff(expr, u) * a
         return total
+
+    def dt_rest(self, expr) -> sp.Expr:
+        """``dt(expr)`` without its acceleration terms."""
+        return self.dt(expr, accelerations=False)
 
     def jacobian(self, components, wrt) -> sp.Matrix:
         """``d components / d wrt`` as a matrix (rows: components)."""

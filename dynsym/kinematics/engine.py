@@ -32,7 +32,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..model.model import Model
-from ..model.orientation import compose_angvel, compose_dcm
+from ..model.orientation import compose_angvel, compose_dcm, inverse, merge_rotations
 from ..model.symbols import t
 from ..model.vector import Vector
 
@@ -92,10 +92,15 @@ class Kinematics:
     def dcm(self, child: str, parent: str) -> sp.Matrix:
         """``C`` with ``[v]_child = C [v]_parent`` (direction cosines ``C_ij = c_i . p_j``).
 
+        The rotations along the tree path from ``parent`` to ``child`` are composed with
+        successive rotations about the same axis merged into one (``R(a) R(b) = R(a + b)``),
+        so frames turning about a common axis get compact direction cosines such as
+        ``cos(q2 - q1)``.
+
         Examples
         --------
         >>> import dynsym
-        >>> m = dynsym.parse("constants b\\nframe N\\nframe A = rotate(N, x, b)")
+        >>> m = dynsym.parse("constants b\nframe N\nframe A = rotate(N, x, b)")
         >>> m.kinematics.dcm("A", "N")
         Matrix([
         [1,       0,      0],
@@ -106,9 +111,15 @@ class Kinematics:
             if child == parent:
                 return sp.eye(3)
             common = self._common_frame(child, parent)
-            return (self._dcm_from_ancestor(child, common)
-                    * self._dcm_from_ancestor(parent, common).T)
+            ops = [inverse(step) for step in reversed(self._steps_down(parent, common))]
+            ops += self._steps_down(child, common)
+            return compose_dcm(merge_rotations(ops))
         return self.cached(("dcm", child, parent), compute)
+
+    def _steps_down(self, frame: str, ancestor: str) -> list:
+        """The orientation steps from ``ancestor`` down to ``frame``, in order."""
+        chain = self._frames_to(frame, ancestor)[:-1]
+        return [step for f in reversed(chain) for step in self.model.frame(f).steps]
 
     def _angvel_from_ancestor(self, frame: str, ancestor: str) -> Vector:
         def own(f, acc):

@@ -136,6 +136,26 @@ def euler_steps(sequence: str, angles) -> tuple[AxisRotation, ...]:
     return tuple(AxisRotation(UNIT_AXES[a], angle) for a, angle in zip(sequence, angles))
 
 
+def inverse(step: Step) -> Step:
+    """The step that undoes ``step`` (for composing direction cosines only)."""
+    if isinstance(step, AxisRotation):
+        return AxisRotation(step.axis, -step.angle)
+    return FixedDcm(sp.ImmutableMatrix(step.dcm().T))
+
+
+def merge_rotations(steps) -> list:
+    """Merge successive rotations about the same axis: ``R(u, a) R(u, b) = R(u, a + b)``."""
+    merged: list = []
+    for step in steps:
+        if merged and isinstance(step, AxisRotation) and isinstance(merged[-1], AxisRotation) \
+                and tuple(sp.sympify(a) for a in step.axis) == \
+                tuple(sp.sympify(a) for a in merged[-1].axis):
+            merged[-1] = AxisRotation(step.axis, merged[-1].angle + step.angle)
+        else:
+            merged.append(step)
+    return merged
+
+
 def compose_dcm(steps) -> sp.Matrix:
     """``C`` with ``[v]_child = C [v]_parent`` for a sequence of steps."""
     total = sp.eye(3)

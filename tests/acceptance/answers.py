@@ -72,4 +72,33 @@ def assert_scalar(result, expected, tolerance: float = 1e-9):
     assert equal(result.value, expected, tolerance), f"{result.query}: {result.value} != {expected}"
 
 
-__all__ = ["assert_scalar", "assert_vector", "c", "equal", "q", "results", "t"]
+def assert_matrix(result, expected, tolerance: float = 1e-9):
+    """Entries of a matrix result (``natural_frequencies``, ``stiffness_matrix``, ...) equal
+    ``expected`` (a list of rows)."""
+    assert result.matrix is not None, f"{result.query} is not a matrix"
+    rows = [list(row) for row in result.matrix]
+    assert len(rows) == len(expected) and all(len(r) == len(e) for r, e in zip(rows, expected))
+    for got_row, want_row in zip(rows, expected):
+        for got, want in zip(got_row, want_row):
+            assert equal(got, want, tolerance), f"{result.query}: {got} != {want}"
+
+
+def solved_for(equation, unknown):
+    """The single root of ``equation = 0`` for ``unknown`` (say an acceleration).
+
+    Equations of motion are compared this way: a row ``M q'' - f`` and the notes' form may
+    differ by a factor or a sign, their accelerations may not.
+    """
+    roots = sp.solve(sp.sympify(equation), unknown)
+    assert len(roots) == 1, f"{len(roots)} roots of {equation} for {unknown}"
+    return roots[0]
+
+
+def assert_same_equation(actual, expected, unknown, tolerance: float = 1e-9):
+    """``actual = 0`` and ``expected = 0`` give the same ``unknown``."""
+    got, want = solved_for(actual, unknown), solved_for(expected, unknown)
+    assert equal(got, want, tolerance), f"{unknown}: {got} != {want}"
+
+
+__all__ = ["assert_matrix", "assert_same_equation", "assert_scalar", "assert_vector", "c",
+           "equal", "q", "results", "solved_for", "t"]

@@ -1,0 +1,59 @@
+"""Seed Chapter 3: the worked examples' answers, derived by dynsym from their problem files.
+
+Expected values are the catalogue's verified answers (``../shared/seed/catalog/seed_ch2_3.md``
+in the workplace; copied here as formulas).
+"""
+
+from __future__ import annotations
+
+import pytest
+from sympy import cos, sin
+
+from .answers import assert_scalar, assert_vector, c, q, results
+
+CH3 = "ch3/"
+EX3_6 = "ex3_06_energy_of_cart_on_circular_platform.dyn"
+
+
+def case(file, name, expected):
+    example = "_".join(file.split("_")[:2])
+    return pytest.param(CH3 + file, name, expected, id=f"{example}-{name}")
+
+
+# Ex 3.6
+qq, qd, _ = q("q")
+th, thd, _ = q("theta")
+m1, m2, l, w = c("m1", "m2", "l", "omega")
+T_36 = (m1 / 2 * (w**2 * qq**2 + qd**2)
+        + m2 / 2 * (qq**2 * w**2 + 2 * w**2 * qq * l * sin(th) + w**2 * l**2 * sin(th)**2
+                    + qd**2 + 2 * qd * l * thd * cos(th) + l**2 * thd**2))
+# (i), the form about the hinge A, as printed
+T_36_A = ((m1 + m2) / 2 * (w**2 * qq**2 + qd**2)
+          + m2 / 2 * (w**2 * l**2 * sin(th)**2 + l**2 * thd**2)
+          + (m1 + m2) * (w**2 * qq * l * m2 / (m1 + m2) * sin(th)
+                         + qd * thd * l * m2 / (m1 + m2) * cos(th)))
+
+CASES = [
+    # 3.6 the velocities (a), (b), (g), (h)
+    case(EX3_6, "v1", [-w * qq, qd, 0]),
+    case(EX3_6, "v2", [-w * (qq + l * sin(th)), qd + l * thd * cos(th), l * thd * sin(th)]),
+    case(EX3_6, "rhodot2", [-w * l * sin(th), l * thd * cos(th), l * thd * sin(th)]),
+    case(EX3_6, "rhodot_c", [-w * l * m2 / (m1 + m2) * sin(th),
+                             thd * l * m2 / (m1 + m2) * cos(th),
+                             thd * l * m2 / (m1 + m2) * sin(th)]),
+    # the kinetic energy (d), three ways: Eq. 3.46, Eq. 3.53 about A, Eq. 3.54 about C
+    case(EX3_6, "T", T_36),
+    case(EX3_6, "T_1", T_36),
+    case(EX3_6, "T_A", T_36),
+    case(EX3_6, "T_A", T_36_A),
+    case(EX3_6, "T_C", T_36),
+]
+
+
+@pytest.mark.parametrize("path, name, expected", CASES)
+def test_catalogue_answer(path, name, expected):
+    result = results(path)[name]
+    if isinstance(expected, list):
+        assert_vector(result, expected)
+    else:
+        assert_scalar(result, expected)
