@@ -340,8 +340,7 @@ class Builder:
     def _ConstraintDecl(self, st: sx.ConstraintDecl) -> None:
         for rel in st.relations:
             equation = self._relation(rel, equation=True)
-            ev = self.evaluator()
-            left, right = ev.evaluate(equation.left), ev.evaluate(equation.right)
+            left, right = self.evaluator().sides(equation.left, equation.right)
             if left.kind is Kind.VECTOR:
                 k = self.model.kinematics
                 residuals = k.express(left.data - right.data, self.model.newtonian.name)
@@ -484,8 +483,7 @@ class Builder:
         if not equation and rel.op == "=":
             _fail(rel.span, "a 'where' condition is an inequality",
                   expected="'<', '>', '<=' or '>='")
-        checker = self.evaluator(compute=False)
-        left, right = checker.evaluate(rel.left).kind, checker.evaluate(rel.right).kind
+        left, right = (v.kind for v in self.evaluator(compute=False).sides(rel.left, rel.right))
         allowed = (Kind.SCALAR, Kind.VECTOR) if equation else (Kind.SCALAR,)
         if left is not right or left not in allowed:
             _fail(rel.span, f"the two sides are {left.value} and {right.value}",

@@ -35,6 +35,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import derivative
+from ..queries.instant import at_instant
 from ..queries.simplify import tidy
 from . import derive_eom
 from .state import State
@@ -47,19 +48,22 @@ def _check(model: Model):
 
 
 def operating_point(model: Model, values: dict, state: State) -> dict:
-    """Frozen values of the state at the operating point (rates and accelerations zero
-    unless given), plus time and the model's given constants."""
-    point = {}
-    for c, q, u, a in zip(state.coordinates, state.q, state.u, state.a):
+    """The instant's values completed into an operating point: every coordinate must be
+    given; its rate and acceleration are zero unless given. Other values (time, constants,
+    prescribed functions and their rates) are kept."""
+    point = dict(values)
+    for c in state.coordinates:
         if c not in values:
             raise ModelError(Diagnostic(f"the operating point gives no value for {c.func}",
                                         hint="give every coordinate at the instant"))
-        point[q] = values[c]
-        point[u] = values.get(derivative(c, 1), 0)
-        point[a] = values.get(derivative(c, 2), 0)
-    point.update({k: v for k, v in values.items() if k.is_Symbol})      # t and constants
-    point.update(model.given_values)
+        point.setdefault(derivative(c, 1), 0)
+        point.setdefault(derivative(c, 2), 0)
     return point
+
+
+def _at(model: Model, state: State, point: dict, expr) -> sp.Expr:
+    """A frozen expression evaluated at the operating point (rates never lost)."""
+    return tidy(at_instant(state.thaw(expr), point, model.given_values))
 
 
 def linear_matrices(model: Model, values: dict):
@@ -70,7 +74,7 @@ def linear_matrices(model: Model, values: dict):
     point = operating_point(model, values, state)
 
     def there(matrix):
-        return matrix.xreplace(point).applyfunc(tidy).applyfunc(state.thaw)
+        return matrix.applyfunc(lambda e: _at(model, state, point, e))
     return (there(residual.jacobian(list(state.a))), there(residual.jacobian(list(state.u))),
             there(residual.jacobian(list(state.q))), there(residual))
 
@@ -80,11 +84,12 @@ def linearize(model: Model, expr, values: dict) -> sp.Expr:
     state = State.of(model)
     point = operating_point(model, values, state)
     frozen = state.freeze(expr)
-    result = frozen.xreplace(point)
+    result = _at(model, state, point, frozen)
     for variables in (state.q, state.u, state.a):
         for x in variables:
-            result += sp.diff(frozen, x).xreplace(point) * (x - point[x])
-    return state.thaw(tidy(result))
+            offset = x - state.freeze(_at(model, state, point, x))
+            result += _at(model, state, point, sp.diff(frozen, x)) * state.thaw(offset)
+    return tidy(result)
 
 
 def _numeric(matrix) -> np.ndarray | None:

@@ -83,6 +83,17 @@ class Evaluator:
         """Evaluate a node that must be a vector."""
         return self.expect(node, Kind.VECTOR).data
 
+    def sides(self, left: ex.Node, right: ex.Node) -> tuple[Value, Value]:
+        """Both sides of an equation; a literal ``0`` opposite a vector is the zero vector
+        (``newton(P) = 0``)."""
+        values = [self.evaluate(left), self.evaluate(right)]
+        for i, node in enumerate((left, right)):
+            other = values[1 - i]
+            if other.kind is Kind.VECTOR and isinstance(node, ex.Number) \
+                    and sp.Rational(node.text) == 0:
+                values[i] = self.value(Kind.VECTOR, Vector)
+        return values[0], values[1]
+
     # ---- dispatch -------------------------------------------------------------------
     def evaluate(self, node: ex.Node) -> Value:
         """The value of ``node``: a :class:`Value` of some :class:`Kind`."""

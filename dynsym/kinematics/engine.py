@@ -100,7 +100,7 @@ class Kinematics:
         Examples
         --------
         >>> import dynsym
-        >>> m = dynsym.parse("constants b\nframe N\nframe A = rotate(N, x, b)")
+        >>> m = dynsym.parse("constants b\\nframe N\\nframe A = rotate(N, x, b)")
         >>> m.kinematics.dcm("A", "N")
         Matrix([
         [1,       0,      0],

@@ -4,7 +4,9 @@ These are the residuals the seed writes by hand for a particle, a body or the wh
 (2.17-2.21, 4.75, 4.82, 5.24): equated to zero with unknown reaction forces declared as
 forces, they give the reactions (the normal force in a slot, the force on a shaft). A load
 acts on a body when its point is the body's mass centre or is fixed in the body's frame
-relative to it; gravity acts on every mass.
+relative to it; gravity acts on every mass. For the whole system, loads on the ground
+(massless points at rest in the Newtonian frame, couples on frames that do not turn) are
+not the system's.
 
 Examples
 --------
@@ -44,9 +46,25 @@ def _on_body(model: Model, body: Body, point: str) -> bool:
     return all(tidy(c) == 0 for c in k.express(drift, body.frame))
 
 
+def _grounded_point(model: Model, point: str) -> bool:
+    """A massless point at rest in the Newtonian frame: the ground's, not the system's."""
+    if model.particle_at(point) is not None or any(
+            getattr(m, "center", None) == point for m in model.masses):
+        return False
+    k = model.kinematics
+    return all(tidy(c) == 0 for c in k.express(k.vel(point, model.newtonian.name),
+                                               model.newtonian.name))
+
+
+def _grounded_frame(model: Model, frame: str) -> bool:
+    k = model.kinematics
+    newtonian = model.newtonian.name
+    return all(tidy(c) == 0 for c in k.express(k.angvel(frame, newtonian), newtonian))
+
+
 def _acts_on(model: Model, mass, point: str) -> bool:
     if mass is None:
-        return True
+        return not _grounded_point(model, point)
     if isinstance(mass, Particle):
         return point == mass.point
     return _on_body(model, mass, point)
@@ -72,9 +90,10 @@ def applied_moment(model: Model, about: str, mass=None) -> Vector:
     for point, force in point_forces(model):
         if _acts_on(model, mass, point):
             total = total + k.cross(k.pos(point, about), force)
-    frames = None if mass is None else (mass.frame if isinstance(mass, Body) else ())
     for frame, couple in frame_torques(model):
-        if frames is None or frame == frames:
+        acts = (not _grounded_frame(model, frame) if mass is None
+                else isinstance(mass, Body) and frame == mass.frame)
+        if acts:
             total = total + couple
     return total
 

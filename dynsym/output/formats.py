@@ -37,12 +37,14 @@ def text_report(results) -> str:
     blocks = []
     for item in results.items:
         if hasattr(item, "components"):
-            title = f"[{item.label}] {item.query}" if not item.name else \
-                f"[{item.index}] {item.name} = {item.query}"
+            named = f"{item.name} = " if item.name else ""
+            title = f"[{item.index}] {named}{item.query}"
             if item.is_vector:
                 title += f" in {item.frame}"
-            if item.at:
-                title += " at " + ", ".join(f"{text(k)} = {text(v)}" for k, v in item.at)
+            written = ([item.instant] if item.instant else []) + [
+                f"{text(k)} = {text(v)}" for k, v in item.inline]
+            if written:
+                title += " at " + ", ".join(written)
             lines = [title]
             if item.matrix is not None:
                 lines += ["    [" + ", ".join(text(e) for e in row) + "]" for row in item.matrix]

@@ -72,10 +72,11 @@ def _value(result) -> str:
 
 
 def _at(result) -> str:
-    if not result.at:
+    written = ([rf"\text{{{_escape(result.instant)}}}"] if result.instant else []) + [
+        f"{latex(k)} = {latex(v)}" for k, v in result.inline]
+    if not written:
         return ""
-    values = ", ".join(f"{latex(k)} = {latex(v)}" for k, v in result.at)
-    return rf"\quad\text{{at }} {values}"
+    return r"\quad\text{at } " + ", ".join(written)
 
 
 def find_result(result) -> str:

@@ -92,7 +92,8 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     else:
         value = Evaluator(model, instants=instants).evaluate(find.expr).data
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
-                  terms=terms, at=tuple(values.items()), span=find.span)
+                  terms=terms, at=tuple(values.items()), instant=find.instant,
+                  inline=find.values.values, span=find.span)
     if isinstance(value, sp.MatrixBase):
         rows = tuple(tuple(finish(e, find.span) for e in row) for row in value.tolist())
         return FindResult(matrix=rows, **common)

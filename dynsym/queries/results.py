@@ -52,7 +52,9 @@ class FindResult:
     value: sp.Expr | None = None
     matrix: tuple | None = None         # rows, for a matrix result
     terms: tuple[TermResult, ...] = ()
-    at: tuple = ()
+    at: tuple = ()                      # every value used: the instant's and the inline ones
+    instant: str | None = None          # as written: the named instant ...
+    inline: tuple = ()                  # ... and the inline values
     span: Span | None = field(default=None, compare=False, repr=False)
 
     @property

@@ -15,6 +15,8 @@ Derivative(theta(t), t)
 
 from __future__ import annotations
 
+import random
+
 import sympy as sp
 
 from ..model.symbols import freeze
@@ -49,3 +51,26 @@ def tidy(expr) -> sp.Expr:
     frozen, back = freeze(expr)
     best = min(_candidates(frozen), key=sp.count_ops)
     return best.xreplace(back)
+
+
+def is_zero(expr, samples: int = 3) -> bool:
+    """True when ``expr`` simplifies to zero, or vanishes at seeded random points (an
+    identity that sympy's simplification does not prove).
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> is_zero(sp.sin(x)**2 + sp.cos(x)**2 - 1), is_zero(x)
+    (True, False)
+    """
+    frozen, _ = freeze(sp.sympify(expr))
+    if frozen == 0 or sp.expand(frozen) == 0:
+        return True
+    symbols = sorted(frozen.free_symbols, key=str)
+    rng = random.Random(1)
+    for _ in range(samples):
+        point = {s: sp.Float(rng.uniform(0.2, 1.3)) for s in symbols}
+        value = complex(frozen.evalf(subs=point))
+        if not abs(value) < 1e-9:
+            return False
+    return True

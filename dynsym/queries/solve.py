@@ -27,6 +27,7 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from itertools import combinations
 
 import sympy as sp
 
@@ -38,7 +39,7 @@ from ..model.model import Equation, Instant, Model, Solve
 from ..model.symbols import freeze, order_of
 from ..output.printing import text
 from .instant import at_instant
-from .simplify import tidy
+from .simplify import is_zero, tidy
 
 
 @dataclass(frozen=True)
@@ -56,8 +57,7 @@ def _fail(span, message: str, hint: str | None = None):
 
 
 def _residuals(model: Model, eq: Equation, values: dict, instants: dict) -> list:
-    ev = Evaluator(model, instants=instants)
-    left, right = ev.evaluate(eq.left), ev.evaluate(eq.right)
+    left, right = Evaluator(model, instants=instants).sides(eq.left, eq.right)
     k = model.kinematics
     if left.kind is Kind.VECTOR:
         difference = k.express(left.data - right.data, model.newtonian.name)
@@ -99,7 +99,7 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
     for level in sorted(set(order.values())):
         next_branches = []
         for branch in branches:
-            equations = [sp.expand(e.xreplace(branch)) for e in frozen]
+            equations = [_simplest(e.xreplace(branch)) for e in frozen]
             equations = [e for e in equations if e != 0]
             stage = [e for e in equations
                      if e.free_symbols & set(unknowns)
@@ -109,10 +109,7 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
             if not stage:
                 next_branches.append(branch)
                 continue
-            try:
-                found = sp.solve(stage, wanted, dict=True)
-            except (NotImplementedError, ValueError) as exc:
-                _fail(query.span, f"sympy cannot solve these equations: {exc}")
+            found = _solve_stage(stage, wanted, query.span)
             for solution in found:
                 merged = {**{u: v.xreplace(solution) for u, v in branch.items()}, **solution}
                 next_branches.append(merged)
@@ -120,8 +117,7 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
 
     complete = []
     for branch in branches:
-        leftover = [sp.simplify(e.xreplace(branch)) for e in frozen]
-        if any(r != 0 for r in leftover):
+        if not all(is_zero(e.xreplace(branch)) for e in frozen):
             continue
         missing = [u for u in unknowns if u not in branch
                    or branch[u].free_symbols & set(unknowns)]
@@ -160,3 +156,28 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
 
 
 _RELATIONS = {"<": sp.Lt, ">": sp.Gt, "<=": sp.Le, ">=": sp.Ge}
+
+
+def _solve_stage(equations, unknowns, span) -> list[dict]:
+    """Solve one stage; when there are more equations than unknowns and sympy finds no
+    common solution, solve square subsets (the rest is checked afterwards)."""
+    try:
+        found = sp.solve(equations, unknowns, dict=True)
+        if found or len(equations) <= len(unknowns):
+            return found
+        for subset in combinations(equations, len(unknowns)):
+            found = sp.solve(list(subset), unknowns, dict=True)
+            if found:
+                return found
+        return []
+    except (NotImplementedError, ValueError) as exc:
+        _fail(span, f"sympy cannot solve these equations: {exc}")
+
+
+def _simplest(expr) -> sp.Expr:
+    """An equation's residual, expanded and trig-simplified (so that identities such as
+    sin^2 + cos^2 = 1 cannot hide a solution)."""
+    expanded = sp.expand(expr)
+    if expanded == 0 or not expanded.has(sp.sin, sp.cos, sp.tan):
+        return expanded
+    return sp.expand(tidy(expanded))

@@ -75,9 +75,6 @@ def test_ex2_5_coriolis_part_of_the_normal_force():
     assert equal(sp.diff(n, yd), -2 * m5 * w)
 
 
-@pytest.mark.xfail(strict=True, reason="a vector equation with 0 on one side is refused "
-                   "('the two sides are a vector and a scalar'); newton() = 0 is the "
-                   "natural statement of F - m a_c = 0 for the reactions")
 def test_ex2_6_newton_equals_zero():
     text = (PROBLEMS / CH2 / EX2_6).read_text()
     text = text.replace("dot(newton(), P.x) = 0, dot(newton(), P.y) = 0, "

@@ -107,7 +107,6 @@ FUNCTION_VALUES_REASON = ("the operating point of linearize/natural_frequencies 
                           "beta' = 0): eom/linearize.py operating_point keeps only symbols")
 
 
-@pytest.mark.xfail(strict=True, reason=FUNCTION_VALUES_REASON)
 def test_ex4_6_small_angle_frequency_of_case_a():
     """(f): Omega = sqrt(g/l) about theta = 0 with the cart and carriage at rest, and the
     period 2 pi sqrt(l/g)."""
@@ -116,16 +115,12 @@ def test_ex4_6_small_angle_frequency_of_case_a():
     assert_scalar(found["T_a"], 2 * pi * sqrt(l / g))
 
 
-@pytest.mark.xfail(strict=True, reason=FUNCTION_VALUES_REASON)
 def test_ex4_6_small_angle_equation_of_case_b():
     """(y): theta'' + (g/l) theta = -q''/l, with beta = beta' = 0 at the operating point."""
     lin = results(CH4 + EX4_6)["lin_b"].value
     assert equal(solved_for(lin, thdd), -g / l * th - qcdd / l)
 
 
-@pytest.mark.xfail(strict=True, reason="solve with two consistent equations for one unknown "
-                   "(the proportional i and j rows of (ee)) reports 'no solution': the "
-                   "equations are only expanded, so sin^2 + cos^2 = 1 is not seen")
 def test_ex4_6_out_of_plane_force_from_both_rows():
     """The i and j rows of (ee) are proportional; both together fix Nz."""
     model = (PROBLEMS / CH4 / EX4_6).read_text().split("\nfind EOM")[0]   # no queries
@@ -167,14 +162,12 @@ GROUND_REACTION_REASON = ("moment()/euler() of the whole system also count the t
                           "so the spring's -K_T theta cancels out of M_O")
 
 
-@pytest.mark.xfail(strict=True, reason=GROUND_REACTION_REASON)
 def test_ex4_7_moment_about_O():
     """The left side of (a): -m g l sin - m g (l sin + l cos) - K_T theta, along k."""
     assert_vector(results(CH4 + EX4_7)["M_O"],
                   [0, 0, -m * g * l * s - m * g * (l * s + l * co) - KT * th])
 
 
-@pytest.mark.xfail(strict=True, reason=GROUND_REACTION_REASON)
 def test_ex4_7_euler_about_O_vanishes_along_the_motion():
     """M_O - H_O' = 0 is the equation of motion: the same theta'' as eom(theta)."""
     found = results(CH4 + EX4_7)
