@@ -42,7 +42,7 @@ def test_text_report_blocks(results):
     assert len(blocks) == len(results.items)
     assert blocks[0].splitlines() == ["[1] vel(P, N) in A", "    A.x: 0", "    A.y: l*theta'",
                                       "    A.z: 0"]
-    assert blocks[1].splitlines()[0] == "[2] w = angvel(A, N) in N at theta = 0, theta' = 2"
+    assert blocks[1].splitlines()[0] == "[2] w = angvel(A, N) in N at I"
     assert blocks[1].splitlines()[3] == "    N.z: 2"
     assert blocks[2].splitlines() == ["[3] s = speed(P, N)", "    = l*Abs(theta')"]
     assert blocks[3].splitlines() == ["[solve] at I", "    theta'' = 3"]
@@ -56,7 +56,7 @@ def test_text_report_shows_primes_and_no_functions_of_t(results):
 
 def test_text_report_lists_decomposition_terms(results):
     block = text_report(results).split("\n\n")[4].splitlines()
-    assert block[0] == "[4] acc(P, N) in A at theta = 0, theta' = 2, theta'' = 3"
+    assert block[0] == "[4] acc(P, N) in A at I"
     names = [line.split()[0] for line in block[4:]]
     assert names == ["transport", "euler", "centripetal", "relative", "coriolis"]
     assert "2 w x rho'_r" in block[-1]
