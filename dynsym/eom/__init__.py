@@ -14,6 +14,7 @@ from .equations import EquationsOfMotion
 from .kane import kane
 from .lagrange import lagrange
 from .newton import newton
+from .state import NeedsSympy
 
 #: The registry of methods: name to function of the model.
 METHODS = {"kane": kane, "lagrange": lagrange, "newton": newton}
@@ -36,7 +37,10 @@ def derive_eom(model, method: str | None = None) -> EquationsOfMotion:
         raise ModelError(Diagnostic("the model has no coordinates to write equations for"))
     if not model.masses:
         raise ModelError(Diagnostic("the model has no particle or body"))
-    return METHODS[method](model)
+    try:
+        return METHODS[method](model)
+    except NeedsSympy:
+        return METHODS[method](model, fast=False)
 
 
 __all__ = ["METHODS", "EquationsOfMotion", "derive_eom"]

@@ -23,31 +23,30 @@ from .state import State
 
 
 def velocity_form(model: Model, state: State):
-    """``(A, b)`` of all constraints, frozen (``A`` is m x n)."""
+    """``(A, b)`` of all constraints, in the state's algebra (``A`` is m x n)."""
     rows, offsets = [], []
+    zero_rates = {u: 0 for u in state.us}
     for constraint in model.constraints:
-        residual = state.freeze(constraint.residual)
-        if constraint.kind == "configuration":
-            rate = state.dt(residual)
-        else:
-            rate = residual
-        rows.append([sp.diff(rate, u) for u in state.u])
-        offsets.append(rate.xreplace({u: 0 for u in state.u}))
-    return sp.Matrix(rows), sp.Matrix(offsets)
+        residual = state.convert(constraint.residual)
+        rate = state.dt(residual) if constraint.kind == "configuration" else residual
+        rows.append([rate.diff(u) for u in state.us])
+        offsets.append(rate.xreplace(zero_rates))
+    return state.algebra.Matrix(rows), state.algebra.Matrix(offsets)
 
 
-def acceleration_rest(state: State, A: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
+def acceleration_rest(state: State, A, b):
     """The part of ``d/dt (A u + b)`` without accelerations: ``d/dt(A u + b) = A a + rest``."""
-    velocity = A * sp.Matrix(state.u) + b
+    velocity = A * state.algebra.Matrix(list(state.us)) + b
     return velocity.applyfunc(state.dt_rest)
 
 
-def dependent_speeds(A: sp.Matrix) -> tuple[list[int], list[int]]:
+def dependent_speeds(state: State, A) -> tuple[list[int], list[int]]:
     """Indices of independent and dependent speeds: the last columns that make a
     nonsingular block of ``A`` are the dependent ones."""
     m, n = A.shape
+    full = sp.Matrix(state.back_matrix(A))
     for dependent in combinations(range(n - 1, -1, -1), m):
-        block = A[:, sorted(dependent)]
+        block = full[:, sorted(dependent)]
         if sp.simplify(block.det()) != 0:
             dependent = sorted(dependent)
             return [i for i in range(n) if i not in dependent], dependent
@@ -55,13 +54,23 @@ def dependent_speeds(A: sp.Matrix) -> tuple[list[int], list[int]]:
                                 "be solved for)"))
 
 
-def project(mass_matrix: sp.Matrix, forcing: sp.Matrix, A: sp.Matrix, rest: sp.Matrix):
+def _rows(algebra, matrix, indices):
+    listed = matrix.tolist()
+    return algebra.Matrix([listed[i] for i in indices])
+
+
+def _columns(algebra, matrix, indices):
+    return algebra.Matrix([[row[j] for j in indices] for row in matrix.tolist()])
+
+
+def project(state: State, mass_matrix, forcing, A, rest):
     """The rows ``E_i + C^T E_d`` of ``E = M a - f`` (``C = -A_d^-1 A_i``), then the
     constraints at acceleration level ``A a = -rest``: a square system again."""
-    independent, dependent = dependent_speeds(A)
-    A_d, A_i = A[:, dependent], A[:, independent]
+    algebra = state.algebra
+    independent, dependent = dependent_speeds(state, A)
+    A_d, A_i = _columns(algebra, A, dependent), _columns(algebra, A, independent)
     C = -A_d.LUsolve(A_i)
-    rows = lambda m, idx: m.extract(idx, list(range(m.cols)))
-    projected_m = rows(mass_matrix, independent) + C.T * rows(mass_matrix, dependent)
-    projected_f = rows(forcing, independent) + C.T * rows(forcing, dependent)
-    return (sp.Matrix.vstack(projected_m, A), sp.Matrix.vstack(projected_f, -rest))
+    projected_m = _rows(algebra, mass_matrix, independent) \
+        + C.T * _rows(algebra, mass_matrix, dependent)
+    projected_f = _rows(algebra, forcing, independent) + C.T * _rows(algebra, forcing, dependent)
+    return (algebra.vstack(projected_m, A), algebra.vstack(projected_f, -rest))

@@ -26,36 +26,37 @@ class Projector:
         self._frames: dict = {}
 
     def point(self, name: str):
-        """``(basis, v, J)``: the velocity's components in the Newtonian basis, or in a frame
-        it is written in where they are much shorter (a turning basis costs an extra
-        ``w x v`` in the acceleration), and ``dv/du`` in the same basis."""
+        """``(basis, v, J)``: the velocity's components in the Newtonian basis, or in the
+        last frame it is written in (the point's own) when they are much shorter there (a
+        turning basis costs an extra ``w x v`` in the acceleration), and ``dv/du`` in the
+        same basis."""
         if name not in self._points:
             velocity = self.k.vel(name, self.newtonian)
-            candidates = dict.fromkeys((self.newtonian,) + velocity.frames)
+            candidates = dict.fromkeys((self.newtonian,) + velocity.frames[-1:])
             forms = {f: sp.Matrix([self.state.freeze(c) for c in self.k.express(velocity, f)])
                      for f in candidates}
             cost = {f: sp.count_ops(v) * (1 if f == self.newtonian else 2)
                     for f, v in forms.items()}
             basis = min(forms, key=cost.__getitem__)
-            v = forms[basis]
-            self._points[name] = (basis, v, v.jacobian(list(self.state.u)))
+            v = self.state.algebra.Matrix([self.state.algebra.sympify(c) for c in forms[basis]])
+            self._points[name] = (basis, v, self.state.jacobian(v, self.state.us))
         return self._points[name]
 
     def frame(self, name: str):
         """``(w, J)``: angular velocity components in the frame's own basis and ``dw/du``."""
         if name not in self._frames:
-            w = sp.Matrix([self.state.freeze(c)
-                           for c in self.k.express(self.k.angvel(name, self.newtonian), name)])
-            self._frames[name] = (w, w.jacobian(list(self.state.u)))
+            w = self.in_basis(self.k.angvel(name, self.newtonian), name)
+            self._frames[name] = (w, self.state.jacobian(w, self.state.us))
         return self._frames[name]
 
-    def in_basis(self, vector, frame: str) -> sp.Matrix:
-        return sp.Matrix([self.state.freeze(c) for c in self.k.express(vector, frame)])
+    def in_basis(self, vector, frame: str):
+        """A vector's components in ``frame``, frozen, in the state's algebra."""
+        return self.state.vector(self.k.express(vector, frame))
 
-    def active_forces(self, conservative: bool = True) -> sp.Matrix:
+    def active_forces(self, conservative: bool = True):
         """Generalized active forces of the loads (all of them, or only the
         non-conservative ones when ``conservative`` is False)."""
-        total = sp.zeros(len(self.state.u), 1)
+        total = self.state.zeros(len(self.state.u))
         for point, force in point_forces(self.model, conservative):
             basis, _, jac = self.point(point)
             total += jac.T * self.in_basis(force, basis)
@@ -63,6 +64,6 @@ class Projector:
             _, jac = self.frame(frame)
             total += jac.T * self.in_basis(torque, frame)
         if conservative:
-            potential = self.state.freeze(extra_potential(self.model))
-            total -= sp.Matrix([sp.diff(potential, q) for q in self.state.q])
+            potential = self.state.convert(extra_potential(self.model))
+            total -= self.state.algebra.Matrix([potential.diff(q) for q in self.state.qs])
         return total

@@ -27,7 +27,7 @@ def inertia_terms(model: Model, state: State, proj: Projector):
     the acceleration terms that the accelerations do not multiply.
     """
     n = len(state.u)
-    mass_matrix, rest = sp.zeros(n, n), sp.zeros(n, 1)
+    mass_matrix, rest = state.zeros(n, n), state.zeros(n)
     for mass in model.masses:
         point = mass.point if isinstance(mass, Particle) else mass.center
         basis, v, jac = proj.point(point)
@@ -35,41 +35,43 @@ def inertia_terms(model: Model, state: State, proj: Projector):
         if basis != model.newtonian.name:          # components in a turning basis
             w, _ = proj.frame(basis)
             acc += w.cross(v)
-        mass_matrix += mass.mass * (jac.T * jac)
-        rest -= mass.mass * (jac.T * acc)
+        m = state.convert(mass.mass)
+        mass_matrix += (jac.T * jac) * m
+        rest -= (jac.T * acc) * m
         if isinstance(mass, Body):
             w, jac_w = proj.frame(mass.frame)
-            inertia = sp.Matrix(mass.inertia)
+            inertia = state.algebra.Matrix([[state.convert(e) for e in row]
+                                            for row in mass.inertia.tolist()])
             alpha = w.applyfunc(state.dt_rest)
             mass_matrix += jac_w.T * inertia * jac_w
             rest -= jac_w.T * (inertia * alpha + w.cross(inertia * w))
     return mass_matrix, rest
 
 
-def kane(model: Model) -> EquationsOfMotion:
+def kane(model: Model, fast: bool | None = None) -> EquationsOfMotion:
     """Equations of motion by Kane's method."""
-    state = State.of(model)
+    state = State.of(model, fast)
     proj = Projector(model, state)
     mass_matrix, rest = inertia_terms(model, state, proj)
     return assemble("kane", model, state, mass_matrix, proj.active_forces() + rest)
 
 
-def assemble(method: str, model: Model, state: State, mass_matrix: sp.Matrix,
-             forcing: sp.Matrix) -> EquationsOfMotion:
+def assemble(method: str, model: Model, state: State, mass_matrix, forcing
+             ) -> EquationsOfMotion:
     """The equations ``M a = f`` (one row per coordinate) with the model's constraints
-    applied: projected (Kane, Newton-Euler) or with multipliers (Lagrange); thawed to
-    functions of t."""
+    applied: projected (Kane, Newton-Euler) or with multipliers (Lagrange); converted back
+    to the model's sympy, with functions of t."""
     multipliers = ()
     if model.constraints:
         A, b = velocity_form(model, state)
         rest = acceleration_rest(state, A, b)          # A a + rest = 0
         if method == "lagrange":
             multipliers = tuple(sp.Symbol(f"lambda_{i + 1}") for i in range(A.rows))
-            mass_matrix = sp.Matrix.vstack(sp.Matrix.hstack(mass_matrix, -A.T),
-                                           sp.Matrix.hstack(A, sp.zeros(A.rows)))
-            forcing = sp.Matrix.vstack(forcing, -rest)
+            algebra = state.algebra
+            mass_matrix = algebra.vstack(algebra.hstack(mass_matrix, -A.T),
+                                         algebra.hstack(A, algebra.zeros(A.rows, A.rows)))
+            forcing = algebra.vstack(forcing, -rest)
         else:
-            mass_matrix, forcing = project(mass_matrix, forcing, A, rest)
-    return EquationsOfMotion(method, state.coordinates,
-                             sp.ImmutableMatrix(mass_matrix.applyfunc(state.thaw)),
-                             sp.ImmutableMatrix(forcing.applyfunc(state.thaw)), multipliers)
+            mass_matrix, forcing = project(state, mass_matrix, forcing, A, rest)
+    return EquationsOfMotion(method, state.coordinates, state.back_matrix(mass_matrix),
+                             state.back_matrix(forcing), multipliers)

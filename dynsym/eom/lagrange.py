@@ -7,8 +7,6 @@ non-conservative loads (applied forces and couples, dampers, drag).
 
 from __future__ import annotations
 
-import sympy as sp
-
 from ..kinetics.loads import potential_energy
 from ..kinetics.momentum import kinetic_energy
 from ..model.model import Model
@@ -18,16 +16,16 @@ from .kane import assemble
 from .state import State
 
 
-def lagrange(model: Model) -> EquationsOfMotion:
+def lagrange(model: Model, fast: bool | None = None) -> EquationsOfMotion:
     """Equations of motion by Lagrange's equations."""
-    state = State.of(model)
-    lagrangian = state.freeze(kinetic_energy(model) - potential_energy(model))
+    state = State.of(model, fast)
+    lagrangian = state.convert(kinetic_energy(model) - potential_energy(model))
     applied = Projector(model, state).active_forces(conservative=False)
     n = len(state.u)
-    mass_matrix, forcing = sp.zeros(n, n), sp.zeros(n, 1)
-    for r, (q, u, force) in enumerate(zip(state.q, state.u, applied)):
-        momentum = sp.diff(lagrangian, u)
-        for s, speed in enumerate(state.u):       # d/dt p = sum(dp/du_s a_s) + rest
-            mass_matrix[r, s] = sp.diff(momentum, speed)
-        forcing[r] = force + sp.diff(lagrangian, q) - state.dt_rest(momentum)
+    mass_matrix, forcing = state.zeros(n, n), state.zeros(n)
+    for r, (q, u) in enumerate(zip(state.qs, state.us)):
+        momentum = lagrangian.diff(u)
+        for s, speed in enumerate(state.us):       # d/dt p = sum(dp/du_s a_s) + rest
+            mass_matrix[r, s] = momentum.diff(speed)
+        forcing[r] = applied[r] + lagrangian.diff(q) - state.dt_rest(momentum)
     return assemble("lagrange", model, state, mass_matrix, forcing)

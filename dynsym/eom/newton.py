@@ -9,8 +9,6 @@ Newtonian derivative of the position, ``dH_c/dt`` by the transport theorem appli
 
 from __future__ import annotations
 
-import sympy as sp
-
 from ..kinetics.momentum import spin_momentum
 from ..model.kinetics import Body, Particle
 from ..model.model import Model
@@ -20,20 +18,21 @@ from .kane import assemble
 from .state import State
 
 
-def newton(model: Model) -> EquationsOfMotion:
+def newton(model: Model, fast: bool | None = None) -> EquationsOfMotion:
     """Equations of motion by Newton-Euler equations."""
-    state = State.of(model)
+    state = State.of(model, fast)
     proj = Projector(model, state)
     k = model.kinematics
     newtonian = model.newtonian.name
     n = len(state.u)
-    mass_matrix, forcing = sp.zeros(n, n), proj.active_forces()
+    mass_matrix, forcing = state.zeros(n, n), proj.active_forces()
+    no_accelerations = {a: 0 for a in state.accs}
 
     def add(jac, rate):
         """Project a momentum rate ``rate`` (linear in the accelerations) onto ``jac``."""
         nonlocal mass_matrix, forcing
-        mass_matrix += jac.T * rate.jacobian(list(state.a))
-        forcing -= jac.T * rate.xreplace({a: 0 for a in state.a})
+        mass_matrix += jac.T * state.jacobian(rate, state.accs)
+        forcing -= jac.T * rate.xreplace(no_accelerations)
 
     for mass in model.masses:
         point = mass.point if isinstance(mass, Particle) else mass.center
