@@ -73,3 +73,33 @@ def test_cube_about_its_corner_has_the_body_diagonal_as_an_axis():
     got = _matrix(results(APP)["cube_corner"])
     expected = [M * s**2 / 6, 11 * M * s**2 / 12, 11 * M * s**2 / 12]
     assert all(equal(a, b) for a, b in zip(got, expected))
+
+
+# ---- Eqs. 5.43-5.51: a symmetric body in Euler angles -------------------------------------
+EQ550 = "ch5/eq5_50_symmetric_body_in_euler_angles.dyn"
+
+
+def _euler_angles():
+    from .answers import q
+    return q("psi"), q("theta"), q("phi")
+
+
+def test_symmetric_body_angular_velocities_5_44_5_46():
+    (psi, psid, _), (th, thd, _), (ph, phd, _) = _euler_angles()
+    found = results(EQ550)
+    assert_vector(found["w_axes"], [thd, psid * sp.sin(th), psid * sp.cos(th)])
+    assert_vector(found["w_body"], [thd * sp.cos(ph) + psid * sp.sin(th) * sp.sin(ph),
+                                    -thd * sp.sin(ph) + psid * sp.sin(th) * sp.cos(ph),
+                                    psid * sp.cos(th) + phd])
+
+
+def test_symmetric_body_momentum_and_moments_5_50_5_51():
+    (psi, psid, psidd), (th, thd, thdd), (ph, phd, phdd) = _euler_angles()
+    A, C = c("A", "C")
+    spin = psid * sp.cos(th) + phd
+    found = results(EQ550)
+    assert_vector(found["h"], [A * thd, A * psid * sp.sin(th), C * spin])
+    assert_vector(found["M"], [
+        A * thdd + C * psid * sp.sin(th) * spin - A * psid**2 * sp.sin(th) * sp.cos(th),
+        A * psidd * sp.sin(th) + 2 * A * thd * psid * sp.cos(th) - C * thd * spin,
+        C * (psidd * sp.cos(th) - psid * thd * sp.sin(th) + phdd)])
