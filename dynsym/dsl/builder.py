@@ -29,7 +29,8 @@ from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
 from ..model.model import (Constant, Coordinate, Equation, Find, Frame, GivenFunction,
-                           Instant, Model, NamedVector, Point, Solve)
+                           Instant, Model, NamedVector, Point, Solve, Speed)
+from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (constant, coordinate, derivative, freeze, order_of, t,
                              time_functions)
 from . import syntax as sx
@@ -37,7 +38,7 @@ from .frames import FRAME_CONSTRUCTORS
 from .parser import KEYWORDS
 
 RESERVED = set(BUILTIN_NAMES) | set(FUNCTIONS) | set(FRAME_CONSTRUCTORS) | set(KEYWORDS) | {
-    "in", "at", "via", "from", "where", "origin"}
+    "in", "at", "via", "from", "where", "origin", "speeds"}
 
 
 def _fail(span, message: str, expected: str | None = None, hint: str | None = None):
@@ -165,8 +166,58 @@ class Builder:
             _fail(call.span, "this is not a frame definition",
                   expected="one of " + ", ".join(f"{c}(...)" for c in FRAME_CONSTRUCTORS))
         spec = FRAME_CONSTRUCTORS[call.func](self.evaluator(), call, st.name.text)
+        speeds, kinematics = self._frame_speeds(st, spec) if st.speeds else ((), ())
         self._add(Frame(st.name.text, spec.parent, spec.steps, origin, spec.kind,
-                        spec.aliases, span=st.name.span))
+                        spec.aliases, speeds, kinematics, span=st.name.span))
+
+    def _frame_speeds(self, st: sx.FrameDecl, spec):
+        """Generalized speeds for a frame. Three speeds are the components of its angular
+        velocity relative to the Newtonian frame, in its own basis (Kane's usual choice:
+        the partial angular velocities are then the unit vectors); one speed, for a
+        rotation about one axis, is the component of that angular velocity along the axis.
+        The rates of the frame's angles follow (kinematic equations ``q' = W(q) w``)."""
+        count = len(st.speeds)
+        relative = compose_angvel(spec.steps, lambda e: sp.diff(e, t))
+        k = self.model.kinematics
+        carried = sp.Matrix(compose_dcm(spec.steps)) * sp.Matrix(
+            k.express(k.angvel(spec.parent, self.model.newtonian.name), spec.parent))
+        absolute = [r + c for r, c in zip(relative, carried)]
+        coordinates = set(self.model.generalized_coordinates)
+        rates = sorted({d for c in relative for d in time_functions(c)
+                        if order_of(d) == 1 and d.expr in coordinates}, key=str)
+        if len(rates) != count:
+            _fail(st.speeds[0].span, f"frame {st.name.text} turns with {len(rates)} coordinate "
+                                     f"rates but {count} speeds are given",
+                  expected=f"{len(rates)} speed names")
+        governed = [r for r in rates if r in self.model.kinematic_equations]
+        if governed:
+            _fail(st.speeds[0].span, f"the rate of {governed[0].expr.func} already follows "
+                                     "from other speeds")
+        if count == 3:
+            equations = absolute
+        elif count == 1 and len(spec.steps) == 1 and isinstance(spec.steps[0], AxisRotation):
+            axis = spec.steps[0].axis
+            equations = [sum((sp.sympify(a) * w for a, w in zip(axis, absolute)), sp.Integer(0))]
+        else:
+            _fail(st.speeds[0].span, "give three speeds (the angular velocity's components "
+                                     "in the frame) or one for a rotation about one axis")
+        functions = []
+        for ident in st.speeds:
+            self._claim(ident)
+            function = coordinate(ident.text)
+            self._add(Speed(ident.text, function, st.name.text, span=ident.span))
+            functions.append(function)
+        # the equations are linear in the rates: Y q' + b = w, so q' = Y^-1 (w - b)
+        Y = sp.Matrix(equations).jacobian(rates)
+        b = sp.Matrix(equations).xreplace({r: 0 for r in rates})
+        determinant = sp.trigsimp(Y.det())
+        if determinant == 0:
+            _fail(st.speeds[0].span, "the speeds do not determine the rates of the angles "
+                                     "(a singular orientation)")
+        inverse = Y.adjugate().applyfunc(sp.trigsimp) / determinant
+        solution = inverse * (sp.Matrix(functions) - b)
+        kinematics = tuple(zip(rates, solution))
+        return (tuple(functions) if count == 3 else ()), kinematics
 
     def _PointDecl(self, st: sx.PointDecl) -> None:
         self._claim(st.name)
@@ -385,7 +436,7 @@ class Builder:
             return self.evaluator().scalar(node)
         if kind == "constant":
             return self.model.constant(node.ident).symbol
-        if kind in ("coordinate", "function"):
+        if kind in ("coordinate", "function", "speed"):
             return self.model.time_function(node.ident)
         _fail(node.span, f"'{node.ident}' is a {kind}; it cannot be given a value",
               expected="a constant, a coordinate (with primes for its rates) or t")

@@ -54,7 +54,7 @@ _TERMINAL_NAMES = {
 }
 
 
-_CLAUSE_WORDS = {"'in'", "'at'", "'via'", "'from'", "'where'", "'origin'"}
+_CLAUSE_WORDS = {"'in'", "'at'", "'via'", "'from'", "'where'", "'origin'", "'speeds'"}
 
 
 def _describe_terminals(names, expression_only: bool = False) -> str:
@@ -251,9 +251,12 @@ class _ToNodes(Transformer_NonRecursive):
 
     @v_args(meta=True)
     def frame_decl(self, meta, children):
-        name, definition, origin = children
+        name, definition, origin, speeds = children
         return sx.FrameDecl(self.ident(name), definition, self.ident(origin),
-                            span=self.span(meta))
+                            tuple(speeds or ()), span=self.span(meta))
+
+    def speeds_clause(self, children):
+        return [self.ident(c) for c in children]
 
     @v_args(meta=True)
     def point_decl(self, meta, children):

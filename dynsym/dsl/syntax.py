@@ -53,6 +53,7 @@ class FrameDecl(Statement):
     name: Ident
     definition: Node | None
     origin: Ident | None
+    speeds: tuple[Ident, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -24,7 +24,9 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import functools
+from dataclasses import dataclass, replace
+from typing import Callable
 
 import sympy as sp
 
@@ -34,11 +36,25 @@ from ..queries.simplify import tidy
 
 
 @dataclass(frozen=True)
+class Deferred:
+    """A matrix still in the derivation's algebra, converted to sympy when first read."""
+
+    raw: object
+    convert: Callable
+
+
+def _realize(matrix) -> sp.ImmutableMatrix:
+    return matrix.convert(matrix.raw) if isinstance(matrix, Deferred) else matrix
+
+
+@dataclass(frozen=True, eq=False)
 class EquationsOfMotion:
     """``mass_matrix * [q1'', q2'', ...]^T = forcing``, with coordinates as functions of t.
 
     With constraints, the last rows are the constraints at acceleration level; Lagrange's
-    equations then also carry multipliers, appended to the unknowns.
+    equations then also carry multipliers, appended to the unknowns. Where frames declare
+    generalized speeds, the unknowns are the speeds' rates ``u'`` and ``kinematics`` gives
+    the coordinates' rates ``q' = W(q) u``.
 
     Attributes
     ----------
@@ -49,17 +65,36 @@ class EquationsOfMotion:
     mass_matrix : sympy.ImmutableMatrix
     forcing : sympy.ImmutableMatrix
         A column.
+
+    The matrices may be given :class:`Deferred`: they stay in the derivation's (fast)
+    algebra until first read.
     """
 
     method: str
     coordinates: tuple
-    mass_matrix: sp.ImmutableMatrix
-    forcing: sp.ImmutableMatrix
+    _mass: object
+    _forcing: object
     multipliers: tuple = ()
+    speeds: tuple = ()             # default: the coordinates' rates
+    kinematics: tuple = ()         # (q', expression in the speeds) where speeds are declared
+
+    @functools.cached_property
+    def mass_matrix(self) -> sp.ImmutableMatrix:
+        return _realize(self._mass)
+
+    @functools.cached_property
+    def forcing(self) -> sp.ImmutableMatrix:
+        return _realize(self._forcing)
+
+    @property
+    def generalized_speeds(self) -> tuple:
+        """``u``: the coordinates' rates, or the declared speeds that replace some."""
+        return self.speeds or tuple(derivative(q, 1) for q in self.coordinates)
 
     @property
     def accelerations_symbols(self) -> tuple:
-        return tuple(derivative(q, 2) for q in self.coordinates)
+        """``u'`` (``q''`` unless speeds are declared), the unknowns of the rows."""
+        return tuple(derivative(u, 1) for u in self.generalized_speeds)
 
     @property
     def unknowns(self) -> tuple:
@@ -71,8 +106,13 @@ class EquationsOfMotion:
         return sp.Matrix(self.mass_matrix) * sp.Matrix(self.unknowns) - sp.Matrix(self.forcing)
 
     def row(self, coordinate) -> sp.Expr:
-        """The equation (``= 0``) of one coordinate."""
-        return self.rows()[list(self.coordinates).index(coordinate)]
+        """The equation (``= 0``) of one coordinate (or of one declared speed)."""
+        speeds = list(self.generalized_speeds)
+        key = coordinate if coordinate in speeds else derivative(coordinate, 1)
+        if key not in speeds:
+            raise ValueError(f"{coordinate} has no equation of its own (its rate follows from "
+                             "declared speeds)")
+        return self.rows()[speeds.index(key)]
 
     def accelerations(self, simplify: bool = True) -> tuple:
         """``q'' = M^-1 f``, solved symbolically (small systems).
@@ -94,10 +134,8 @@ class EquationsOfMotion:
 
     def simplified(self) -> "EquationsOfMotion":
         """The same equations with every entry simplified."""
-        return EquationsOfMotion(self.method, self.coordinates,
-                                 sp.ImmutableMatrix(self.mass_matrix.applyfunc(tidy)),
-                                 sp.ImmutableMatrix(self.forcing.applyfunc(tidy)),
-                                 self.multipliers)
+        return replace(self, _mass=sp.ImmutableMatrix(self.mass_matrix.applyfunc(tidy)),
+                       _forcing=sp.ImmutableMatrix(self.forcing.applyfunc(tidy)))
 
     def to_dict(self) -> dict:
         """The JSON contract: ``method``, ``coordinates`` (names), ``mass_matrix``,
@@ -108,4 +146,8 @@ class EquationsOfMotion:
                "forcing": [str(e) for e in self.forcing]}
         if self.multipliers:
             out["multipliers"] = [str(m) for m in self.multipliers]
+        if self.kinematics:
+            out["speeds"] = [str(u) for u in self.generalized_speeds]
+            out["kinematic_equations"] = [{"rate": str(r), "value": str(v)}
+                                          for r, v in self.kinematics]
         return out

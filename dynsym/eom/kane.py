@@ -14,7 +14,7 @@ import sympy as sp
 
 from ..model.kinetics import Body, Particle
 from ..model.model import Model
-from .equations import EquationsOfMotion
+from .equations import Deferred, EquationsOfMotion
 from .generalized import Projector
 from .constraints import acceleration_rest, project, velocity_form
 from .state import State
@@ -73,5 +73,8 @@ def assemble(method: str, model: Model, state: State, mass_matrix, forcing
             forcing = algebra.vstack(forcing, -rest)
         else:
             mass_matrix, forcing = project(state, mass_matrix, forcing, A, rest)
-    return EquationsOfMotion(method, state.coordinates, state.back_matrix(mass_matrix),
-                             state.back_matrix(forcing), multipliers)
+    kinematics = tuple(model.kinematic_equations.items()) if state.has_speeds else ()
+    return EquationsOfMotion(method, state.coordinates,
+                             Deferred(mass_matrix, state.back_matrix),
+                             Deferred(forcing, state.back_matrix), multipliers,
+                             state.speeds if state.has_speeds else (), kinematics)

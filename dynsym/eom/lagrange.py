@@ -7,6 +7,7 @@ non-conservative loads (applied forces and couples, dampers, drag).
 
 from __future__ import annotations
 
+from ..errors import Diagnostic, ModelError
 from ..kinetics.loads import potential_energy
 from ..kinetics.momentum import kinetic_energy
 from ..model.model import Model
@@ -19,6 +20,10 @@ from .state import State
 def lagrange(model: Model, fast: bool | None = None) -> EquationsOfMotion:
     """Equations of motion by Lagrange's equations."""
     state = State.of(model, fast)
+    if state.has_speeds:
+        raise ModelError(Diagnostic(
+            "Lagrange's equations need the coordinates' rates as the speeds",
+            hint="drop the frames' 'speeds', or use eom kane or eom newton"))
     lagrangian = state.convert(kinetic_energy(model) - potential_energy(model))
     applied = Projector(model, state).active_forces(conservative=False)
     n = len(state.u)

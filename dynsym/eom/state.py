@@ -77,6 +77,22 @@ class _Symengine:
         return left.row_join(right)
 
 
+def _speed_name(speed) -> str:
+    """``q'`` for a coordinate's rate, ``w`` for a speed function."""
+    return f"{speed.expr.func}'" if isinstance(speed, sp.Derivative) else str(speed.func)
+
+
+def _forward_table(coordinates, speeds, q, u, a) -> dict:
+    """Model objects to frozen symbols: accelerations, speeds, coordinates."""
+    table = {}
+    for x, ui, ai in zip(speeds, u, a):
+        table[derivative(x, 1)] = ai
+        table[x] = ui
+    for c, qi in zip(coordinates, q):
+        table[c] = qi
+    return table
+
+
 class NeedsSympy(Exception):
     """An expression has a function symengine does not differentiate exactly."""
 
@@ -113,13 +129,20 @@ def _symengine_safe(model: Model) -> bool:
 
 @dataclass(frozen=True)
 class State:
-    """Frozen symbols ``q``, ``u = q'``, ``a = q''`` for a model's coordinates, and the
-    algebra (symengine or sympy) the equations are built in."""
+    """Frozen symbols for a model's coordinates ``q``, generalized speeds ``u`` and their
+    rates ``a = u'``, and the algebra (symengine or sympy) the equations are built in.
+
+    The speeds are the coordinates' rates ``q'``, except where a frame declares speeds
+    (``frame B = euler(...) speeds w1, w2, w3``): those replace the rates of its angles,
+    which then follow from the kinematic equations ``q' = W(q) w``.
+    """
 
     coordinates: tuple
+    speeds: tuple                  # Derivative(q(t), t) or a speed function w(t)
     q: tuple
     u: tuple
     a: tuple
+    rates: tuple                   # q' in terms of the frozen q and u
     rules: tuple = ()              # known derivatives of auxiliary functions of time
     names: tuple = field(default=(), repr=False)   # (plain name, model object) pairs
     fast: bool = True
@@ -127,21 +150,41 @@ class State:
     @staticmethod
     def of(model: Model, fast: bool | None = None) -> "State":
         coords = model.generalized_coordinates
+        kinematics = model.kinematic_equations
+        speeds, seen = [], set()
+        for c in coords:
+            rate = derivative(c, 1)
+            if rate not in kinematics:
+                speeds.append(rate)
+                continue
+            frame = next(f for f in model.frames if rate in dict(f.kinematics))
+            if frame.name not in seen:
+                seen.add(frame.name)
+                speeds.extend(s.function for s in model.speeds if s.frame == frame.name)
         names = [str(c.func) for c in coords]
+        u_names = [_speed_name(x) for x in speeds]
         q = tuple(sp.Symbol(n, real=True) for n in names)
-        u = tuple(sp.Symbol(n + "'", real=True) for n in names)
-        a = tuple(sp.Symbol(n + "''", real=True) for n in names)
+        u = tuple(sp.Symbol(n, real=True) for n in u_names)
+        a = tuple(sp.Symbol(n + "'", real=True) for n in u_names)
         table = [(n, c) for n, c in zip(names, coords)]
-        table += [(n + "'", derivative(c, 1)) for n, c in zip(names, coords)]
-        table += [(n + "''", derivative(c, 2)) for n, c in zip(names, coords)]
+        table += [(n, x) for n, x in zip(u_names, speeds)]
+        table += [(n + "'", derivative(x, 1)) for n, x in zip(u_names, speeds)]
         table += [(c.name, c.symbol) for c in model.constants]
         table += [(f.name, f.function) for f in model.functions]
         table += [(str(f.func), f) for f in model.derivative_rules if is_time_function(f)]
         table.append(("t", t))
         if fast is None:
             fast = _symengine_safe(model)
-        return State(coords, q, u, a, tuple(model.derivative_rules.items()), tuple(table),
-                     fast)
+        forward = _forward_table(coords, speeds, q, u, a)
+        rates = tuple(sp.sympify(kinematics.get(derivative(c, 1), derivative(c, 1)))
+                      .xreplace(forward) for c in coords)
+        return State(coords, tuple(speeds), q, u, a, rates,
+                     tuple(model.derivative_rules.items()), tuple(table), fast)
+
+    @property
+    def has_speeds(self) -> bool:
+        """True when some speeds are not coordinate rates."""
+        return any(not isinstance(x, sp.Derivative) for x in self.speeds)
 
     # ---- the algebra ------------------------------------------------------------------
     @property
@@ -169,12 +212,7 @@ class State:
 
     @functools.cached_property
     def _forward(self) -> dict:
-        table = {}
-        for c, q, u, a in zip(self.coordinates, self.q, self.u, self.a):
-            table[derivative(c, 2)] = a
-            table[derivative(c, 1)] = u
-            table[c] = q
-        return table
+        return _forward_table(self.coordinates, self.speeds, self.q, self.u, self.a)
 
     @functools.cached_property
     def _backward(self) -> dict:
@@ -193,8 +231,18 @@ class State:
 
     # ---- sympy <-> algebra --------------------------------------------------------------
     def freeze(self, expr) -> sp.Expr:
-        """``q(t), q', q''`` to ``q, q', q''`` symbols (whole derivatives matched first)."""
-        return sp.sympify(expr).xreplace(self._forward)
+        """Coordinates, speeds and their rates to symbols (whole derivatives matched
+        first); the rates of angles governed by speeds are replaced by their kinematic
+        equations first."""
+        expr = sp.sympify(expr)
+        if self.has_speeds:
+            expr = expr.xreplace(self._governed)
+        return expr.xreplace(self._forward)
+
+    @functools.cached_property
+    def _governed(self) -> dict:
+        return {derivative(c, 1): self.thaw(rate) for c, rate in zip(self.coordinates, self.rates)
+                if derivative(c, 1) not in self.speeds}
 
     def thaw(self, expr) -> sp.Expr:
         """Back to functions of time (from frozen sympy)."""
@@ -222,18 +270,15 @@ class State:
         """An algebra expression as the model's sympy, thawed to functions of time."""
         if not self.fast:
             return self.thaw(expr)
-        plain = sp.sympify(expr)
-        thawed = plain.xreplace(self._backward)
-        return thawed.xreplace(self._forward_plain)
+        return sp.sympify(expr).xreplace(self._plain_to_model)
 
     @functools.cached_property
-    def _forward_plain(self) -> dict:
-        """Frozen plain symbols (after conversion back) to functions of time."""
-        table = {}
-        for c, q, u, a in zip(self.coordinates, self.q, self.u, self.a):
-            table[sp.Symbol(a.name)] = derivative(c, 2)
-            table[sp.Symbol(u.name)] = derivative(c, 1)
-            table[sp.Symbol(q.name)] = c
+    def _plain_to_model(self) -> dict:
+        """Plain sympy objects, as conversion back from symengine makes them (names
+        without assumptions), to the model's: frozen state symbols to functions of time,
+        constants, time and prescribed functions to themselves."""
+        table = dict(self._backward)
+        table.update({sp.Symbol(frozen.name): thawed for thawed, frozen in self._forward.items()})
         return table
 
     def back_matrix(self, matrix) -> sp.ImmutableMatrix:
@@ -250,12 +295,19 @@ class State:
         if self.rules:
             total = self.convert(self.back(total).xreplace(dict(self.rules)))
         symbols = expr.free_symbols
-        for qi, ui, ai in zip(q, u, a):
+        for qi, rate in zip(q, self._rates):
             if qi in symbols:
-                total += expr.diff(qi) * ui
-            if accelerations and ui in symbols:
-                total += expr.diff(ui) * ai
+                total += expr.diff(qi) * rate
+        if accelerations:
+            for ui, ai in zip(u, a):
+                if ui in symbols:
+                    total += expr.diff(ui) * ai
         return total
+
+    @functools.cached_property
+    def _rates(self):
+        """``q'`` of each coordinate in the algebra's objects."""
+        return tuple(self.algebra.sympify(r) for r in self.rates)
 
     def dt_rest(self, expr):
         """``dt(expr)`` without its acceleration terms."""

@@ -108,7 +108,7 @@ class Evaluator:
         kind = self.model.kind_of(name)
         if kind == "constant":
             return Value(Kind.SCALAR, self.model.constant(name).symbol)
-        if kind in ("coordinate", "function"):
+        if kind in ("coordinate", "function", "speed"):
             return Value(Kind.SCALAR, self.model.time_function(name))
         if kind == "frame":
             return Value(Kind.FRAME, name)
@@ -157,7 +157,7 @@ class Evaluator:
 
     def _eval_primed(self, node: ex.Primed) -> Value:
         kind = self.model.kind_of(node.ident)
-        if kind in ("coordinate", "function"):
+        if kind in ("coordinate", "function", "speed"):
             return Value(Kind.SCALAR,
                          derivative(self.model.time_function(node.ident), node.order))
         if kind == "constant":

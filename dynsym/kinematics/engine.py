@@ -121,16 +121,32 @@ class Kinematics:
         chain = self._frames_to(frame, ancestor)[:-1]
         return [step for f in reversed(chain) for step in self.model.frame(f).steps]
 
+    def _own_angvel(self, f: str, acc: Vector) -> Vector:
+        rates = compose_angvel(self.model.frame(f).steps, self.diff_t)
+        return Vector.from_components(f, rates) + acc
+
     def _angvel_from_ancestor(self, frame: str, ancestor: str) -> Vector:
-        def own(f, acc):
-            rates = compose_angvel(self.model.frame(f).steps, self.diff_t)
-            return Vector.from_components(f, rates) + acc
-        return self._down_chain(self._frames_to(frame, ancestor), "angvel_up", Vector(), own)
+        return self._down_chain(self._frames_to(frame, ancestor), "angvel_up", Vector(),
+                                self._own_angvel)
+
+    def _absolute_angvel(self, frame: str) -> Vector:
+        """``w_frame/N``: from the nearest frame (itself or an ancestor) whose angular
+        velocity is given by speeds, down the tree by the addition rule."""
+        chain = self.model.ancestors(frame)
+        stop = next((i for i, f in enumerate(chain) if self.model.frame(f).speeds),
+                    len(chain) - 1)
+        top = self.model.frame(chain[stop])
+        base = Vector.from_components(top.name, top.speeds) if top.speeds else Vector()
+        return self._down_chain(chain[:stop + 1], "angvel_abs", base, self._own_angvel)
 
     def angvel(self, frame: str, relative_to: str) -> Vector:
         """Angular velocity of ``frame`` relative to ``relative_to`` (addition rule)."""
         def compute():
             common = self._common_frame(frame, relative_to)
+            path = self._frames_to(frame, common)[:-1] + self._frames_to(relative_to,
+                                                                           common)[:-1]
+            if any(self.model.frame(f).speeds for f in path):
+                return self._absolute_angvel(frame) - self._absolute_angvel(relative_to)
             return (self._angvel_from_ancestor(frame, common)
                     - self._angvel_from_ancestor(relative_to, common))
         return self.cached(("angvel", frame, relative_to), compute)

@@ -1,8 +1,8 @@
 """The model: frozen frames, points, symbols and queries."""
 
 from .model import (Constant, Coordinate, Equation, Find, Frame, GivenFunction, Instant,
-                    Model, NamedVector, Point, Solve)
+                    Model, NamedVector, Point, Solve, Speed)
 from .vector import Vector
 
 __all__ = ["Constant", "Coordinate", "Equation", "Find", "Frame", "GivenFunction", "Instant",
-           "Model", "NamedVector", "Point", "Solve", "Vector"]
+           "Model", "NamedVector", "Point", "Solve", "Speed", "Vector"]

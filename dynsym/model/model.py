@@ -62,6 +62,17 @@ class GivenFunction:
 
 
 @dataclass(frozen=True)
+class Speed:
+    """A generalized speed: a component of a frame's angular velocity relative to its
+    parent, in the frame's own basis (declared with ``frame ... speeds w1, w2, w3``)."""
+
+    name: str
+    function: sp.Expr
+    frame: str
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
 class Frame:
     """A reference frame: a parent, an orientation relative to it, and an origin point.
 
@@ -76,6 +87,8 @@ class Frame:
     origin: str | None = None
     kind: str = "frame"
     aliases: tuple[tuple[str, str], ...] = ()
+    speeds: tuple = ()             # the speed functions giving the angular velocity
+    kinematics: tuple = ()         # (angle rate, its expression in the speeds) pairs
     span: Span | None = field(default=None, compare=False, repr=False)
 
     def axis(self, name: str) -> str | None:
@@ -157,16 +170,18 @@ class Solve:
     span: Span | None = field(default=None, compare=False, repr=False)
 
 
-Element = (Constant | Coordinate | GivenFunction | Frame | Point | NamedVector | Instant
+Element = (Constant | Coordinate | GivenFunction | Speed | Frame | Point | NamedVector | Instant
            | Particle | Body | Load | Constraint)
 
 _COLLECTION = {Constant: "constants", Coordinate: "coordinates", GivenFunction: "functions",
+               Speed: "speeds",
                Frame: "frames", Point: "points", NamedVector: "vectors", Instant: "instants",
                Particle: "masses", Body: "masses", Constraint: "constraints",
                **{load: "loads" for load in (Gravity, Force, Torque, Spring, Damper,
                                              TorsionSpring, Drag, Potential)}}
 #: Elements whose names are declared in the model's name space.
-_NAMED = (Constant, Coordinate, GivenFunction, Frame, Point, NamedVector, Instant, Body)
+_NAMED = (Constant, Coordinate, GivenFunction, Speed, Frame, Point, NamedVector, Instant,
+          Body)
 
 
 @dataclass(frozen=True)
@@ -180,6 +195,7 @@ class Model:
     constants: tuple[Constant, ...] = ()
     coordinates: tuple[Coordinate, ...] = ()
     functions: tuple[GivenFunction, ...] = ()
+    speeds: tuple[Speed, ...] = ()
     frames: tuple[Frame, ...] = ()
     points: tuple[Point, ...] = ()
     vectors: tuple[NamedVector, ...] = ()
@@ -228,7 +244,7 @@ class Model:
     def _index(self) -> dict[str, tuple[str, object]]:
         table = {}
         for attr, kind in (("constants", "constant"), ("coordinates", "coordinate"),
-                           ("functions", "function"), ("frames", "frame"),
+                           ("functions", "function"), ("speeds", "speed"), ("frames", "frame"),
                            ("points", "point"), ("vectors", "vector"),
                            ("instants", "instant")):
             for item in getattr(self, attr):
@@ -278,9 +294,9 @@ class Model:
         return tuple(c.function for c in self.coordinates)
 
     def time_function(self, name: str) -> sp.Expr:
-        """The function of time for a coordinate or prescribed function ``name``."""
+        """The function of time for a coordinate, speed or prescribed function ``name``."""
         entry = self._index.get(name)
-        if entry is None or entry[0] not in ("coordinate", "function"):
+        if entry is None or entry[0] not in ("coordinate", "function", "speed"):
             raise KeyError(f"no coordinate or function named {name!r}")
         return entry[1].function
 
@@ -328,7 +344,13 @@ class Model:
             for step in frame.steps:
                 if isinstance(step, Spin):
                     rules.update(step.derivative_rules())
+            rules.update(frame.kinematics)
         return rules
+
+    @functools.cached_property
+    def kinematic_equations(self) -> dict:
+        """``{q': expression in the speeds}`` for the coordinates governed by speeds."""
+        return {rate: expr for frame in self.frames for rate, expr in frame.kinematics}
 
     @functools.cached_property
     def given_values(self) -> dict:
