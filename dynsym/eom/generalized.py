@@ -42,6 +42,25 @@ class Projector:
             self._points[name] = (basis, v, self.state.jacobian(v, self.state.us))
         return self._points[name]
 
+    def acceleration_rest(self, name: str, basis: str):
+        """The part of the point's acceleration that the speeds' rates do not multiply, in
+        ``basis``: the transport theorem part by part, ``sum(c_j' + w_j x c_j)`` for each
+        part ``c_j`` of the velocity written in frame ``j`` (local, hence compact)."""
+        state, algebra = self.state, self.state.algebra
+        total = state.zeros(3)
+        for frame, comps in self.k.vel(name, self.newtonian).parts:
+            c = state.vector(comps)
+            rest = c.applyfunc(state.dt_rest)
+            if frame != self.newtonian:
+                w, _ = self.frame(frame)
+                rest += w.cross(c)
+            if frame != basis:
+                dcm = self.k.dcm(basis, frame)
+                rest = algebra.Matrix([[state.convert(e) for e in row]
+                                       for row in dcm.tolist()]) * rest
+            total += rest
+        return total
+
     def frame(self, name: str):
         """``(w, J)``: angular velocity components in the frame's own basis and ``dw/du``."""
         if name not in self._frames:

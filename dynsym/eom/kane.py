@@ -2,8 +2,8 @@
 
 ``F_r + F_r* = 0`` with the generalized inertia forces
 ``F_r* = sum(-m a . v_r) + sum(-(I alpha + w x I w) . w_r)``; accelerations are obtained by
-differentiating the frozen velocity components with the chain rule: in a basis ``F`` that
-turns at ``w_F``, ``a = (v_F)' + w_F x v`` (the transport theorem, 1.52); each body's
+differentiating the frozen velocity components with the chain rule, part by part in the
+frame each part is written in, with the transport theorem's ``w_F x v`` (1.52); each body's
 ``alpha`` has the components ``d/dt`` of ``w``'s in its own basis, since ``w'`` is the same
 in both frames (1.57).
 """
@@ -30,11 +30,8 @@ def inertia_terms(model: Model, state: State, proj: Projector):
     mass_matrix, rest = state.zeros(n, n), state.zeros(n)
     for mass in model.masses:
         point = mass.point if isinstance(mass, Particle) else mass.center
-        basis, v, jac = proj.point(point)
-        acc = v.applyfunc(state.dt_rest)
-        if basis != model.newtonian.name:          # components in a turning basis
-            w, _ = proj.frame(basis)
-            acc += w.cross(v)
+        basis, _, jac = proj.point(point)
+        acc = proj.acceleration_rest(point, basis)
         m = state.convert(mass.mass)
         mass_matrix += (jac.T * jac) * m
         rest -= (jac.T * acc) * m
