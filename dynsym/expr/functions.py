@@ -341,11 +341,19 @@ def _inertia(k, args):
 
 
 @_register("principal_moments", [((B,), MAT), ((B, P), MAT)],
-           "principal_moments(B[, P]): principal moments of inertia (about the centre or P)",
-           "kinetics")
+           "principal_moments(B[, P]): principal moments of inertia (about the centre or P), "
+           "ascending", "kinetics")
 def _principal_moments(k, args):
     from ..kinetics.inertia import principal
     return sp.Matrix(principal(_inertia(k, args))[0])
+
+
+@_register("principal_axes", [((B,), MAT), ((B, P), MAT)],
+           "principal_axes(B[, P]): the principal axes as rows (unit vectors in B's axes), in "
+           "the order of principal_moments", "kinetics")
+def _principal_axes(k, args):
+    from ..kinetics.inertia import principal
+    return principal(_inertia(k, args))[1]
 
 
 # ---- Newton-Euler residuals -----------------------------------------------------------------

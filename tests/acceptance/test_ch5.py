@@ -73,6 +73,10 @@ def test_cube_about_its_corner_has_the_body_diagonal_as_an_axis():
     got = _matrix(results(APP)["cube_corner"])
     expected = [M * s**2 / 6, 11 * M * s**2 / 12, 11 * M * s**2 / 12]
     assert all(equal(a, b) for a, b in zip(got, expected))
+    axes = _matrix(results(APP)["cube_axes"])
+    diagonal = axes[0, :]
+    assert all(equal(abs(x), 1 / sqrt(3)) for x in diagonal)
+    assert equal((axes * axes.T - sp.eye(3)).norm(), 0)          # orthonormal
 
 
 # ---- Eqs. 5.43-5.51: a symmetric body in Euler angles -------------------------------------
