@@ -63,12 +63,12 @@ def _dsolve(equations, unknowns, ics):
         solved = sp.dsolve(equations, unknowns, ics=ics)
     except (NotImplementedError, ValueError, TypeError) as exc:
         _fail(f"sympy finds no closed form for the motion ({exc})",
-              hint="integrate numerically with 'dynsym simulate'", kind=NoClosedForm)
+              hint="integrate the equations of motion numerically instead", kind=NoClosedForm)
     solved = solved if isinstance(solved, list) else [solved]
     result = {eq.lhs: eq.rhs for eq in solved}
     if any(r.has(sp.Integral) for r in result.values()):
         _fail("sympy leaves an unevaluated integral in the motion",
-              hint="integrate numerically with 'dynsym simulate'", kind=NoClosedForm)
+              hint="integrate the equations of motion numerically instead", kind=NoClosedForm)
     return result
 
 
@@ -99,6 +99,9 @@ def motion(model: Model, small: sp.Symbol | None = None, order: int = 1) -> dict
     NoClosedForm
         When sympy cannot integrate the equations.
     """
+    if model.kinematic_equations:
+        _fail("the closed-form motion is not available with declared speeds",
+              hint="drop the frames' 'speeds' for motion(...)")
     values = _initial_values(model)
     coords = model.generalized_coordinates
     accelerations = derive_eom(model).accelerations()

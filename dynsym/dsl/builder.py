@@ -25,6 +25,8 @@ from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
 from ..kinetics.inertia import AXIS_INDEX, SHAPES
+from ..kinetics.loads import joint_angvel
+from ..queries.simplify import tidy
 from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
@@ -278,6 +280,8 @@ class Builder:
         if self.model.particle_at(point) is not None:
             _fail(st.point.span, f"point {point} already carries a particle")
         mass = self.evaluator().scalar(st.mass)
+        if mass.is_negative:
+            _fail(st.mass.span, f"the mass {mass} is negative")
         self._add(Particle(point, mass, span=st.point.span))
 
     def _BodyDecl(self, st: sx.BodyDecl) -> None:
@@ -302,12 +306,22 @@ class Builder:
         frame = ev.expect(fields["frame"][0], Kind.FRAME, "the body's frame").data
         center = ev.expect(fields["center"][0], Kind.POINT, "the mass centre").data
         mass = ev.scalar(fields["mass"][0])
+        if mass.is_negative:
+            _fail(fields["mass"][0].span, f"the mass {mass} is negative")
         inertia = self._inertia(fields["inertia"], mass, st.name.span)
         self._add(Body(st.name.text, frame, center, mass, sp.ImmutableMatrix(inertia),
                        span=st.name.span))
 
     def _inertia(self, nodes, mass, span) -> sp.Matrix:
         """Three principal moments, six values (moments then products), or a shape."""
+        first = nodes[0]
+        if isinstance(first, ex.Call) and first.func not in FUNCTIONS:
+            if first.func not in SHAPES:
+                _fail(first.span, f"unknown shape '{first.func}'",
+                      expected="one of " + ", ".join(SHAPES))
+            if len(nodes) > 1:
+                _fail(nodes[1].span, "a shape gives the whole inertia tensor",
+                      hint=f"drop the values after {first.func}(...)")
         if len(nodes) == 1 and isinstance(nodes[0], ex.Call) and nodes[0].func in SHAPES:
             call = nodes[0]
             shape = SHAPES[call.func]
@@ -329,10 +343,13 @@ class Builder:
                            "Ixy, Iyz, Izx, or a shape: " + ", ".join(SHAPES))
         matrix = inertia_tensor(*values)
         if all(v.is_number for v in values):
-            eigen = [sp.N(e) for e in matrix.eigenvals(multiple=True)]
-            if any(sp.re(e) < -1e-12 for e in eigen):
+            eigen = sorted(float(sp.re(sp.N(e))) for e in matrix.eigenvals(multiple=True))
+            if eigen[0] < -1e-12:
                 _fail(nodes[0].span, "the inertia tensor is not positive semi-definite",
                       hint="check the signs: products of inertia are integrals of x*y dm")
+            if eigen[0] + eigen[1] < eigen[2] * (1 - 1e-12) - 1e-12:
+                _fail(nodes[0].span, "no body has these moments of inertia: the two smaller "
+                                     "principal moments must add up to at least the largest")
         return matrix
 
     def _GravityDecl(self, st: sx.GravityDecl) -> None:
@@ -359,7 +376,8 @@ class Builder:
                  "drag": ("drag P: linear coefficient[, quadratic coefficient]", 1, 2)}
         text, low, high = usage[st.kind]
         if not low <= len(st.values) <= high:
-            _fail(st.span, f"{st.kind} takes {low}" + (f" to {high}" if high > low else "")
+            where = st.values[high].span if len(st.values) > high else st.span
+            _fail(where, f"{st.kind} takes {low}" + (f" to {high}" if high > low else "")
                            + " values", expected=text)
         values = [self.evaluator().scalar(v) for v in st.values]
         if st.kind == "torsion_spring":
@@ -410,7 +428,7 @@ class Builder:
         if self.model.eom_method is not None:
             _fail(st.span, "the equations of motion are already requested",
                   hint="one eom line per problem; compare methods with --method")
-        self.model = self.model.with_eom(st.method.text)
+        self.model = self.model.with_eom(st.method.text, st.span)
 
     def _InitialDecl(self, st: sx.InitialDecl) -> None:
         if self.model.initial is not None:
@@ -543,12 +561,13 @@ class Builder:
 
 
 def joint_angle(model: Model, frame: str, reference: str, angle) -> bool:
-    """True when ``angvel(frame, reference) = angle' * axis`` with a constant axis."""
+    """True when ``w_frame/reference = angle' * axis`` with an axis fixed in ``reference``."""
     k = model.kinematics
-    w = k.express(k.angvel(frame, reference), reference)
+    w = k.express(joint_angvel(model, frame, reference), reference)
     rate = derivative(angle, 1)
-    axis = [sp.diff(c, rate) for c in w]
-    return all(sp.simplify(c - rate * a) == 0 and not time_functions(a) for c, a in zip(w, axis))
+    axis = [tidy(sp.diff(c, rate)) for c in w]
+    return all(tidy(c - rate * a) == 0 and not time_functions(a) and not a.has(t)
+               for c, a in zip(w, axis))
 
 
 def constraint_kind(residual, span) -> str:

@@ -32,6 +32,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
+from ..output.printing import text
 from ..queries.simplify import tidy
 
 
@@ -124,10 +125,11 @@ class EquationsOfMotion:
         """
         m = sp.Matrix(self.mass_matrix)
         if sp.simplify(m.det()) == 0:
-            zero_rows = [str(q.func) for q, row in zip(self.coordinates, m.tolist())
+            zero_rows = [text(u.expr if isinstance(u, sp.Derivative) else u)
+                         for u, row in zip(self.generalized_speeds, m.tolist())
                          if all(sp.simplify(e) == 0 for e in row)]
-            hint = (f"no mass moves with {', '.join(zero_rows)}: it is a massless "
-                    "coordinate; eliminate it or give it mass") if zero_rows else None
+            hint = (f"no mass moves with {', '.join(zero_rows)}: a massless coordinate; "
+                    "eliminate it or give it mass") if zero_rows else None
             raise ModelError(Diagnostic("the mass matrix is singular", hint=hint))
         solution = m.LUsolve(sp.Matrix(self.forcing))[:len(self.coordinates)]
         return tuple(tidy(e) if simplify else e for e in solution)

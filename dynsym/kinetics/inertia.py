@@ -27,6 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
+import numpy as np
 import sympy as sp
 
 AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
@@ -121,6 +122,9 @@ def principal(inertia: sp.Matrix):
     [2, 3, 4]
     """
     m = sp.Matrix(inertia)
+    if all(e.is_number for e in m) and any(e.has(sp.Float) for e in m):
+        values, vectors = np.linalg.eigh(np.array(m.evalf().tolist(), dtype=float))
+        return [sp.Float(v) for v in values], sp.Matrix(vectors.T.tolist())
     pairs = []
     for value, multiplicity, vectors in m.eigenvects():
         basis = sp.GramSchmidt(vectors, orthonormal=True)

@@ -32,7 +32,9 @@ import sympy as sp
 from ..model.kinetics import (Body, Damper, Drag, Force, Gravity, Particle, Potential, Spring,
                               Torque, TorsionSpring)
 from ..model.model import Model
-from ..model.symbols import derivative
+from ..model.orientation import compose_angvel
+from ..model.symbols import derivative, t
+from ..queries.simplify import tidy
 from ..model.vector import Vector
 
 
@@ -69,11 +71,24 @@ def _drag_force(model: Model, drag: Drag) -> Vector:
     return -(drag.linear + drag.quadratic * k.magnitude(v)) * v
 
 
+def joint_angvel(model: Model, frame: str, reference: str) -> Vector:
+    """``w_frame/reference`` in terms of the orientation angles' rates (not of any declared
+    speeds), when ``reference`` is ``frame`` or one of its ancestors; else the engine's."""
+    chain = model.ancestors(frame)
+    if reference not in chain:
+        return model.kinematics.angvel(frame, reference)
+    total = Vector()
+    for f in chain[:chain.index(reference)]:
+        rates = compose_angvel(model.frame(f).steps, lambda e: sp.diff(e, t))
+        total = total + Vector.from_components(f, rates)
+    return total
+
+
 def torsion_axis(model: Model, spring: TorsionSpring) -> Vector:
-    """The joint axis: ``d w_(frame/reference) / d angle'``."""
+    """The joint axis: ``d w_(frame/reference) / d angle'``, simplified."""
     rate = derivative(spring.angle, 1)
-    w = model.kinematics.angvel(spring.frame, spring.reference)
-    return w.applyfunc(lambda c: sp.diff(c, rate))
+    w = joint_angvel(model, spring.frame, spring.reference)
+    return w.applyfunc(lambda c: tidy(sp.diff(c, rate)))
 
 
 def point_forces(model: Model, conservative: bool = True) -> list[tuple[str, Vector]]:

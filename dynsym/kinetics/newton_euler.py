@@ -5,8 +5,8 @@ These are the residuals the seed writes by hand for a particle, a body or the wh
 forces, they give the reactions (the normal force in a slot, the force on a shaft). A load
 acts on a body when its point is the body's mass centre or is fixed in the body's frame
 relative to it; gravity acts on every mass. For the whole system, loads on the ground
-(massless points at rest in the Newtonian frame, couples on frames that do not turn) are
-not the system's.
+(massless points at rest in the Newtonian frame that are not points of a body, couples on
+frames that do not turn) are not the system's.
 
 Examples
 --------
@@ -47,9 +47,10 @@ def _on_body(model: Model, body: Body, point: str) -> bool:
 
 
 def _grounded_point(model: Model, point: str) -> bool:
-    """A massless point at rest in the Newtonian frame: the ground's, not the system's."""
+    """A massless point at rest in the Newtonian frame, and not a point of any body: the
+    ground's, not the system's."""
     if model.particle_at(point) is not None or any(
-            getattr(m, "center", None) == point for m in model.masses):
+            isinstance(m, Body) and _on_body(model, m, point) for m in model.masses):
         return False
     k = model.kinematics
     return all(tidy(c) == 0 for c in k.express(k.vel(point, model.newtonian.name),

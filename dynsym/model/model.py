@@ -204,6 +204,7 @@ class Model:
     loads: tuple[Load, ...] = ()
     constraints: tuple[Constraint, ...] = ()
     eom_method: str | None = None
+    eom_span: Span | None = field(default=None, compare=False, repr=False)
     initial: Instant | None = None
     queries: tuple[Find | Solve, ...] = ()
     source_name: str = "<model>"
@@ -231,9 +232,10 @@ class Model:
         """A new model with ``query`` appended to the queries."""
         return replace(self, queries=self.queries + (query,))
 
-    def with_eom(self, method: str) -> "Model":
-        """A new model whose equations of motion are derived by ``method``."""
-        return replace(self, eom_method=method)
+    def with_eom(self, method: str, span: Span | None = None) -> "Model":
+        """A new model whose equations of motion are derived by ``method`` (asked for at
+        ``span``)."""
+        return replace(self, eom_method=method, eom_span=span)
 
     def with_initial(self, initial: Instant) -> "Model":
         """A new model whose motion starts (at t = 0) from ``initial``."""

@@ -21,6 +21,8 @@ Examples
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy as sp
 
 from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
@@ -150,6 +152,7 @@ def derive(model: Model, simplify: bool = True, method: str | None = None) -> Re
             eom = derive_eom(model, method)
             eom = eom.simplified() if simplify else eom
         except DynsymError as exc:
-            errors.extend(exc)
+            errors.extend(type(exc)([replace(d, span=d.span or model.eom_span)
+                                     for d in exc.diagnostics]))
     errors.raise_if_any(DynsymError)
     return Results(tuple(items), eom)

@@ -4,9 +4,6 @@ Every malformed file under ``bad_inputs/`` is run through ``dynsym derive``; eac
 with status 2 and report ``file:line:col: error: message`` with the source line, a caret
 under the spot and (where there is one) a hint. Files with several problems must report
 all of them together. Inputs too big or too deep to keep as files are generated here.
-
-Cases marked ``xfail`` describe how the package *should* behave and currently does not;
-each reason says what happens today.
 """
 
 from __future__ import annotations
@@ -40,7 +37,6 @@ class Case:
     column: int | None = None
     hint: str | None = None
     absent: tuple[str, ...] = ()
-    xfail: str | None = None
     id: str | None = None
 
 
@@ -129,6 +125,51 @@ CASES = [
     Case("number_exponent_too_large.dyn", "limit", 2, 10),
     Case("number_exponent_too_small.dyn", "limit", 2, 10),
     Case("number_too_many_decimals.dyn", "limit", 2, 10),
+    # ---- masses, loads and equations of motion ----------------------------------------
+    Case("particle_unknown_point.dyn",
+         "unknown point 'Q'; expected a declared point for the particle: O", 4, 10),
+    Case("particle_twice_on_a_point.dyn", "point P already carries a particle", 7, 10),
+    Case("body_missing_inertia.dyn", "body rod needs its inertia; expected body NAME: frame F",
+         7, 6),
+    Case("body_missing_frame_center_mass.dyn", "body rod needs its frame, center, mass", 4, 6),
+    Case("body_item_given_twice.dyn", "the body's mass is given twice", 7, 43),
+    Case("body_value_without_name.dyn", "a value without a name; expected frame F, center P",
+         7, 30),
+    Case("inertia_four_values.dyn", "the inertia has 4 values; expected three principal "
+         "moments", 4, 48),
+    Case("inertia_unknown_shape.dyn", "unknown shape 'cone'; expected one of rod, disc", 4, 47),
+    Case("inertia_shape_wrong_arguments.dyn", "box takes a, b, c", 4, 48,
+         hint="box with sides a, b, c along x, y, z"),
+    Case("inertia_shape_bad_axis.dyn", "rod takes l and optionally an axis x, y or z", 4, 46),
+    Case("inertia_not_positive_semidefinite.dyn",
+         "the inertia tensor is not positive semi-definite", 4, 48,
+         hint="products of inertia are integrals of x*y dm"),
+    Case("gravity_twice.dyn", "gravity is already given", 6, 1),
+    Case("torque_unknown_body.dyn", "unknown body or frame 'D'; expected a declared body or "
+         "frame for the torque", 5, 8),
+    Case("spring_three_values.dyn", "spring takes 1 to 2 values", 7, 20),
+    Case("torsion_spring_not_joint_angle.dyn", "x is not the angle of A relative to N", 8, 25,
+         hint="angvel(A, N) = x' times a fixed axis"),
+    Case("torsion_spring_angle_not_coordinate.dyn",
+         "the angle of a torsion spring is a coordinate", 7, 25),
+    Case("constraint_inequality.dyn", "an equation uses '=', not '<'", 7, 12),
+    Case("constraint_with_acceleration.dyn", "a motion constraint must be linear in the rates "
+         "(no accelerations)", 7, 12),
+    Case("constraint_nonlinear_in_rates.dyn", "a motion constraint must be linear in the rates",
+         7, 12),
+    Case("eom_unknown_method.dyn", "unknown method 'hamilton'; expected one of kane, lagrange, "
+         "newton", 7, 5),
+    Case("eom_twice.dyn", "the equations of motion are already requested", 8, 1,
+         hint="one eom line per problem"),
+    Case("initial_constant.dyn", "m is not a state variable; expected a coordinate or its rate",
+         7, 24),
+    Case("initial_time.dyn", "t is not a state variable", 7, 9),
+    Case("initial_twice.dyn", "the initial state is already given", 8, 1),
+    Case("speeds_count_mismatch.dyn", "frame B turns with 3 coordinate rates but 2 speeds are "
+         "given; expected 3 speed names", 3, 41),
+    Case("speeds_already_governed.dyn", "the rate of c already follows from other speeds", 4, 34),
+    Case("lagrange_with_speeds.dyn", "Lagrange's equations need the coordinates' rates", 7, 1,
+         hint="drop the frames' 'speeds', or use eom kane"),
     # ---- evaluation (raised by derive) --------------------------------------------------
     Case("unit_of_zero_vector.dyn", None, 2),
     Case("tangent_of_fixed_point.dyn", None, 4),
@@ -150,8 +191,11 @@ MULTI = {
                         (7, 6, "cross cannot take"), (8, 23, "theta is assigned twice")],
     "multi_derive.dyn": [(4, 1, "undefined"), (5, 12, "integer exponent"),
                          (6, 1, "undefined")],
+    "multi_kinetics.dyn": [(6, 10, "unknown point 'Q'"), (7, 44, "the inertia has 4 values"),
+                           (9, 1, "gravity is already given"), (10, 11, "unknown point 'R'"),
+                           (11, 5, "unknown method 'hamilton'"),
+                           (12, 9, "m is not a state variable")],
 }
-
 
 # ---- helpers ---------------------------------------------------------------------------
 
@@ -187,8 +231,7 @@ def check_caret(block: list[str], path: Path, line: int, column: int | None) -> 
 
 
 def _param(case: Case):
-    marks = [pytest.mark.xfail(strict=True, reason=case.xfail)] if case.xfail else []
-    return pytest.param(case, id=case.id or case.file.removesuffix(".dyn"), marks=marks)
+    return pytest.param(case, id=case.id or case.file.removesuffix(".dyn"))
 
 
 # ---- the table -------------------------------------------------------------------------

@@ -1,0 +1,243 @@
+"""Linearization about an operating point: the matrices M0, C0, K0, R0, natural
+frequencies, the state matrix and its eigenvalues (stability), and linearize() of an
+expression."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.eom.linearize import (eigenvalues, linear_matrices, linearize, natural_frequencies,
+                                  operating_point, state_matrix)
+from dynsym.eom.state import State
+from dynsym.errors import ModelError
+from dynsym.model.symbols import coordinate, derivative
+
+from ..kinetics.helpers import same
+
+D = derivative
+x, theta = coordinate("x"), coordinate("theta")
+m, k, c, g, l, L = (sp.Symbol(n, positive=True) for n in ("m", "k", "c", "g", "l", "L"))
+
+
+def _at(model, name="rest"):
+    return dict(model.instant(name).values)
+
+
+#: wall - k - m - k - m - k - wall: the frequencies sqrt(k/m) and sqrt(3k/m).
+THREE_SPRINGS = """
+constants m > 0, k > 0, L > 0
+coordinates x1, x2
+frame N
+point O
+point W = O + L*N.x
+point P1 = O + x1*N.x
+point P2 = O + x2*N.x
+particle P1, mass m
+particle P2, mass m
+spring P1, O: k
+spring P2, P1: k
+spring W, P2: k
+instant rest: x1 = L/3, x2 = 2*L/3
+"""
+
+#: wall - k - m - k - m (free end): w^2 = (3 -+ sqrt(5))/2 k/m.
+TWO_SPRINGS = """
+constants m > 0, k > 0
+coordinates x1, x2
+frame N
+point O
+point P1 = O + x1*N.x
+point P2 = O + x2*N.x
+particle P1, mass m
+particle P2, mass m
+spring P1, O: k
+spring P2, P1: k
+instant rest: x1 = 0, x2 = 0
+"""
+
+
+def test_linear_matrices_of_a_spring_mass_chain():
+    model = dynsym.parse(THREE_SPRINGS)
+    M0, C0, K0, R0 = linear_matrices(model, _at(model))
+    assert M0 == sp.diag(m, m)
+    assert C0 == sp.zeros(2)
+    assert K0 == sp.Matrix([[2 * k, -k], [-k, 2 * k]])
+    assert R0 == sp.zeros(2, 1)                            # an equilibrium
+
+
+def test_natural_frequencies_of_a_chain_between_walls():
+    model = dynsym.parse(THREE_SPRINGS)
+    w1, w2 = natural_frequencies(model, _at(model))
+    assert same(w1, sp.sqrt(k / m)) and same(w2, sp.sqrt(3 * k / m))
+
+
+def test_natural_frequencies_of_a_chain_with_a_free_end():
+    model = dynsym.parse(TWO_SPRINGS)
+    found = natural_frequencies(model, _at(model))
+    expected = [sp.sqrt((3 - sp.sqrt(5)) / 2 * k / m), sp.sqrt((3 + sp.sqrt(5)) / 2 * k / m)]
+    assert len(found) == 2
+    assert all(same(a, b) for a, b in zip(found, expected))
+
+
+def test_natural_frequency_of_a_pendulum():
+    model = dynsym.parse("constants m > 0, g > 0, l > 0\ncoordinates theta\nframe N\n"
+                         "frame A = rotate(N, z, theta)\npoint O\npoint P = O + l*A.x\n"
+                         "particle P, mass m\ngravity g*N.x\ninstant down: theta = 0")
+    assert natural_frequencies(model, _at(model, "down")) == [sp.sqrt(g / l)]
+
+
+def test_a_massless_coordinate_only_removes_infinite_roots():
+    """Two springs in series through a massless point: one frequency, sqrt(k/(2m))."""
+    model = dynsym.parse("constants m > 0, k > 0\ncoordinates x, y\nframe N\npoint O\n"
+                         "point P = O + x*N.x\npoint Q = O + y*N.x\nparticle P, mass m\n"
+                         "spring P, Q: k\nspring Q, O: k\ninstant rest: x = 0, y = 0")
+    M0, _, K0, _ = linear_matrices(model, _at(model))
+    assert M0.det() == 0
+    (w,) = natural_frequencies(model, _at(model))
+    assert same(w, sp.sqrt(k / (2 * m)))
+
+
+DAMPED = """
+constants m = {m}, k = {k}, c = {c}
+coordinates x
+frame N
+point O
+point P = O + x*N.x
+particle P, mass m
+spring P, O: k
+damper P, O: c
+instant rest: x = 0
+"""
+
+
+def test_state_matrix_of_a_damped_oscillator():
+    model = dynsym.parse("constants m, k, c\ncoordinates x\nframe N\npoint O\n"
+                         "point P = O + x*N.x\nparticle P, mass m\nspring P, O: k\n"
+                         "damper P, O: c\ninstant rest: x = 0")
+    mr, kr, cr = sp.symbols("m k c", real=True)
+    assert state_matrix(model, _at(model)) == sp.Matrix([[0, 1], [-kr / mr, -cr / mr]])
+    M0, C0, K0, _ = linear_matrices(model, _at(model))
+    assert (M0, C0, K0) == (sp.Matrix([mr]), sp.Matrix([cr]), sp.Matrix([kr]))
+
+
+def test_eigenvalues_of_a_damped_oscillator_are_stable():
+    model = dynsym.parse(DAMPED.format(m=1, k=4, c=1))
+    found = eigenvalues(model, _at(model))
+    expected = [-sp.Rational(1, 2) - sp.I * sp.sqrt(15) / 2, -sp.Rational(1, 2)
+                + sp.I * sp.sqrt(15) / 2]
+    assert len(found) == 2
+    assert all(abs(complex(a) - complex(b)) < 1e-12 for a, b in zip(found, expected))
+    assert all(sp.re(e) < 0 for e in found)
+
+
+def test_eigenvalues_with_negative_damping_are_unstable():
+    model = dynsym.parse(DAMPED.format(m=1, k=4, c=-1))
+    assert all(sp.re(e) > 0 for e in eigenvalues(model, _at(model)))
+
+
+def test_eigenvalues_of_an_overdamped_oscillator_are_real():
+    model = dynsym.parse(DAMPED.format(m=1, k=2, c=3))           # s^2 + 3 s + 2
+    found = eigenvalues(model, _at(model))
+    assert [float(e) for e in found] == pytest.approx([-2.0, -1.0])
+    assert all(e.is_real for e in found)
+
+
+def test_the_inverted_pendulum_is_unstable():
+    model = dynsym.parse("constants m = 2, g = 9.81, l = 1\ncoordinates theta\nframe N\n"
+                         "frame A = rotate(N, z, theta)\npoint O\npoint P = O + l*A.x\n"
+                         "particle P, mass m\ngravity -g*N.x\ninstant up: theta = 0")
+    low, high = eigenvalues(model, _at(model, "up"))
+    assert float(high) == pytest.approx(9.81 ** 0.5) and float(low) == pytest.approx(-9.81 ** 0.5)
+
+
+def test_symbolic_eigenvalues():
+    model = dynsym.parse("constants m > 0, k > 0\ncoordinates x\nframe N\npoint O\n"
+                         "point P = O + x*N.x\nparticle P, mass m\nspring P, O: k\n"
+                         "instant rest: x = 0")
+    found = eigenvalues(model, _at(model))
+    assert len(found) == 2 and sum(found) == 0
+    assert all(sp.simplify(e**2 + k / m) == 0 for e in found)
+    assert {sp.im(e).is_positive for e in found} == {True, False}     # undamped: +-i w
+
+
+def test_forcing_away_from_equilibrium_shifts_it():
+    """Gravity along the spring: R0 = -m g at x = 0, the equilibrium is K0^-1 (-R0)."""
+    model = dynsym.parse("constants m > 0, k > 0, g > 0\ncoordinates x\nframe N\npoint O\n"
+                         "point P = O + x*N.x\nparticle P, mass m\nspring P, O: k\n"
+                         "gravity g*N.x\ninstant rest: x = 0")
+    M0, C0, K0, R0 = linear_matrices(model, _at(model))
+    assert R0 == sp.Matrix([-m * g])
+    assert K0.LUsolve(-R0) == sp.Matrix([m * g / k])
+
+
+def test_operating_point_sets_rates_and_accelerations_to_zero():
+    model = dynsym.parse(TWO_SPRINGS + "instant moving: x1 = 0, x2 = 1, x1' = 2")
+    state = State.of(model)
+    point = operating_point(model, _at(model, "moving"), state)
+    x1, x2 = model.generalized_coordinates
+    assert point[D(x1, 1)] == 2 and point[D(x2, 1)] == 0
+    assert point[D(x1, 2)] == 0 and point[D(x2, 2)] == 0
+
+
+def test_operating_point_needs_every_coordinate():
+    model = dynsym.parse(TWO_SPRINGS + "instant half: x1 = 0")
+    with pytest.raises(ModelError, match="the operating point gives no value for x2"):
+        natural_frequencies(model, _at(model, "half"))
+
+
+def test_a_constrained_model_is_not_linearized():
+    model = dynsym.parse("constants m, g, l\ncoordinates x, y\nframe N\npoint O\n"
+                         "point P = O + x*N.x + y*N.y\nparticle P, mass m\ngravity -g*N.y\n"
+                         "constraint x^2 + y^2 = l^2\ninstant down: x = 0, y = -l")
+    with pytest.raises(ModelError, match="constrained model"):
+        linear_matrices(model, _at(model, "down"))
+
+
+# ---- linearize() of an expression -----------------------------------------------------------
+
+PENDULUM = """
+constants m > 0, g > 0, l > 0
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + l*A.x
+particle P, mass m
+gravity -g*N.y
+instant down: theta = -pi/2
+instant tilted: theta = pi/6
+instant swinging: theta = 0, theta' = 1
+"""
+
+
+@pytest.fixture(scope="module")
+def pendulum():
+    return dynsym.parse(PENDULUM)
+
+
+def test_linearize_a_function_of_the_angle(pendulum):
+    found = linearize(pendulum, sp.sin(theta), _at(pendulum, "tilted"))
+    expected = sp.Rational(1, 2) + sp.sqrt(3) / 2 * (theta - sp.pi / 6)
+    assert sp.simplify(found - expected) == 0
+
+
+def test_linearize_drops_second_order_terms(pendulum):
+    found = linearize(pendulum, m * g * l * (1 - sp.cos(theta + sp.pi / 2))
+                      + sp.sin(theta + sp.pi / 2) * D(theta, 1)**2, _at(pendulum, "down"))
+    assert found == 0
+
+
+def test_linearize_about_a_rate(pendulum):
+    found = linearize(pendulum, D(theta, 1)**2 + sp.cos(theta) * D(theta, 2),
+                      _at(pendulum, "swinging"))
+    assert sp.expand(found - (2 * D(theta, 1) - 1 + D(theta, 2))) == 0
+
+
+def test_linearize_the_equation_of_motion(pendulum):
+    from dynsym.eom import derive_eom
+    row = derive_eom(pendulum).row(theta)
+    found = linearize(pendulum, row, _at(pendulum, "down"))
+    # m l^2 theta'' + m g l (theta + pi/2) = 0 about the lowest position
+    assert sp.expand(found - (m * l**2 * D(theta, 2) + m * g * l * (theta + sp.pi / 2))) == 0
