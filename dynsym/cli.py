@@ -27,6 +27,7 @@ Examples
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -74,6 +75,10 @@ def main(argv=None) -> int:
     except DynsymError as exc:
         print(exc.render(), file=sys.stderr)
         return EXIT_INPUT
+    except BrokenPipeError:
+        # the reader stopped early (``dynsym derive ... | head``): not an error of ours
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
     except OSError as exc:
         print(f"error: {exc.filename or args.file}: {exc.strerror}", file=sys.stderr)
         return EXIT_INPUT

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -169,3 +171,13 @@ def test_a_problem_file_of_the_book(capsys):
     v = [sp.sympify(c) for c in data["finds"][0]["components"]]
     assert v == [-3, 3 * sp.sqrt(3), 0]
     assert sp.sympify(data["finds"][2]["value"]) == 6
+
+
+def test_a_reader_that_stops_early_is_not_an_error(arm):
+    """``dynsym derive FILE | head -1``: the closed pipe ends the report quietly (here the
+    reader is gone before the report is written)."""
+    process = subprocess.Popen([sys.executable, "-m", "dynsym", "derive", str(arm)],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process.stdout.close()
+    status = process.wait(timeout=120)
+    assert (status, process.stderr.read()) == (EXIT_OK, b"")
