@@ -34,7 +34,9 @@ from pathlib import Path
 from . import __version__, derive, load
 from .errors import DynsymError
 from .eom import METHODS as EOM_METHODS
+from .output.document import WRITERS, document
 from .output.formats import FORMATS
+from .output.pdf import compile_pdf
 
 EXIT_OK, EXIT_INPUT = 0, 2
 
@@ -42,11 +44,41 @@ EXIT_OK, EXIT_INPUT = 0, 2
 def _derive(args) -> int:
     model = load(args.file)
     report = FORMATS[args.format](derive(model, simplify=not args.raw, method=args.method))
-    if args.output:
-        Path(args.output).write_text(report + "\n", encoding="utf-8")
+    _emit(report, args.output)
+    return EXIT_OK
+
+
+def _latex(args) -> int:
+    if args.pdf and (args.format != "latex" or not args.output):
+        raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex)")
+    model = load(args.file)
+    results = derive(model, method=args.method, explain=True)
+    source = Path(args.file).read_text(encoding="utf-8")
+    report = document(model, results, source, args.format)
+    _emit(report, args.output)
+    if args.pdf:
+        compile_pdf(report, Path(args.output).with_suffix(".pdf"))
+    return EXIT_OK
+
+
+def _problem_command(commands, name: str, summary: str, formats, default: str,
+                     format_help: str) -> argparse.ArgumentParser:
+    """A subcommand reading one problem file: ``FILE --format -o --method``."""
+    command = commands.add_parser(name, help=summary)
+    command.add_argument("file", help="a .dyn problem file")
+    command.add_argument("--format", choices=sorted(formats), default=default,
+                         help=format_help)
+    command.add_argument("-o", "--output", help="write to this file instead of printing")
+    command.add_argument("--method", choices=sorted(EOM_METHODS),
+                         help="derive the equations of motion by this method")
+    return command
+
+
+def _emit(report: str, output: str | None) -> None:
+    if output:
+        Path(output).write_text(report + "\n", encoding="utf-8")
     else:
         print(report)
-    return EXIT_OK
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -54,16 +86,17 @@ def _parser() -> argparse.ArgumentParser:
         prog="dynsym", description="Derive kinematics and equations of motion symbolically.")
     parser.add_argument("--version", action="version", version=f"dynsym {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
-    derive_cmd = commands.add_parser("derive", help="answer the finds of a problem file")
-    derive_cmd.add_argument("file", help="a .dyn problem file")
-    derive_cmd.add_argument("--format", choices=sorted(FORMATS), default="text",
-                            help="output format (default: text)")
-    derive_cmd.add_argument("-o", "--output", help="write the report to this file")
+    derive_cmd = _problem_command(commands, "derive", "answer the finds of a problem file",
+                                  FORMATS, "text", "output format (default: text)")
     derive_cmd.add_argument("--raw", action="store_true",
                             help="skip simplification (faster, longer expressions)")
-    derive_cmd.add_argument("--method", choices=sorted(EOM_METHODS),
-                            help="derive the equations of motion by this method")
     derive_cmd.set_defaults(run=_derive)
+    latex_cmd = _problem_command(commands, "latex", "write the worked solution as a document",
+                                 WRITERS, "latex",
+                                 "a LaTeX document (default) or Markdown with $$ math")
+    latex_cmd.add_argument("--pdf", action="store_true",
+                           help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex)")
+    latex_cmd.set_defaults(run=_latex)
     return parser
 
 

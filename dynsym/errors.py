@@ -122,6 +122,11 @@ class SolveError(DynsymError, ValueError):
     """A ``solve`` statement has no solution, or no unique one."""
 
 
+class ToolError(DynsymError, RuntimeError):
+    """An external program dynsym relies on (a TeX engine, a compiler) is missing or
+    failed."""
+
+
 class ErrorCollector:
     """Gathers diagnostics so that all problems of a file are reported together.
 

@@ -19,8 +19,8 @@ def unit(axis: str, frame: str) -> str:
     return rf"\hat{{\mathbf{{{axis}}}}}_{{{latex(sp.Symbol(frame))}}}"
 
 
-def vector(components, frame: str) -> str:
-    """``c1 x_A + c2 y_A + c3 z_A``, zero terms omitted."""
+def _signed_terms(components, frame: str) -> list[tuple[str, str]]:
+    """``(sign, body)`` for each nonzero component on its unit vector."""
     terms = []
     for comp, axis in zip(components, "xyz"):
         comp = sp.sympify(comp)
@@ -39,13 +39,28 @@ def vector(components, frame: str) -> str:
                 coeff = rf"\left({coeff}\right)"
             body, sign = rf"{coeff}\,{base}", "-" if negative else "+"
         terms.append((sign, body))
+    return terms
+
+
+def vector_lines(components, frame: str, width: int = 150) -> list[str]:
+    """``c1 x_A + c2 y_A + c3 z_A`` (zero terms omitted) broken into lines of about
+    ``width`` characters of LaTeX, each later line starting with its sign."""
+    terms = _signed_terms(components, frame)
     if not terms:
-        return r"\vec{0}"
+        return [r"\vec{0}"]
     first_sign, first = terms[0]
-    out = ("-" if first_sign == "-" else "") + first
+    lines = [("-" if first_sign == "-" else "") + first]
     for sign, body in terms[1:]:
-        out += f" {sign} {body}"
-    return out
+        if len(lines[-1]) + len(body) > width:
+            lines.append(f"{sign} {body}")
+        else:
+            lines[-1] += f" {sign} {body}"
+    return lines
+
+
+def vector(components, frame: str) -> str:
+    """``c1 x_A + c2 y_A + c3 z_A``, zero terms omitted, on one line."""
+    return " ".join(vector_lines(components, frame, width=10**9))
 
 
 def query(text: str) -> str:
@@ -60,7 +75,7 @@ def _escape(text: str) -> str:
     """Escape the characters of DSL text that are special in LaTeX."""
     for char in "_&%#$":
         text = text.replace(char, "\\" + char)
-    return text.replace("^", r"\^{}")
+    return text.replace("^", r"\hat{\ }")
 
 
 def _value(result) -> str:

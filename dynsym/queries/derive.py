@@ -25,9 +25,10 @@ from dataclasses import replace
 
 import sympy as sp
 
+from .. import trace
+from ..eom import derive_eom
 from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
 from ..expr.evaluate import Evaluator
-from ..eom import derive_eom
 from ..expr.nodes import unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
@@ -77,8 +78,8 @@ def _decomposition(model: Model, find: Find):
 
 
 def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
-                  simplify: bool = True) -> FindResult:
-    """The result of one ``find`` at its instant."""
+                  simplify: bool = True, explain: bool = False) -> FindResult:
+    """The result of one ``find`` at its instant (with its derivation if ``explain``)."""
     values = dict(instants[find.instant].values) if find.instant else {}
     values.update(find.values.values)
     finish = _Finisher(model, values, simplify)
@@ -103,10 +104,13 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
         return FindResult(value=finish(value, find.span), **common)
     basis = find.frame or model.newtonian.name
     components = tuple(finish(c, find.span) for c in k.express(value, basis))
-    return FindResult(frame=basis, components=components, **common)
+    derivation = (trace.explain(model, find, lambda c: finish(c, find.span), components)
+                  if explain else None)
+    return FindResult(frame=basis, components=components, derivation=derivation, **common)
 
 
-def derive(model: Model, simplify: bool = True, method: str | None = None) -> Results:
+def derive(model: Model, simplify: bool = True, method: str | None = None,
+           explain: bool = False) -> Results:
     """Answer every query of ``model``, and derive its equations of motion if it asks for
     them (an ``eom`` line) or ``method`` is given.
 
@@ -117,6 +121,9 @@ def derive(model: Model, simplify: bool = True, method: str | None = None) -> Re
         Simplify each component (default). ``False`` is faster and returns the raw forms.
     method : str, optional
         Derive the equations of motion by this method (overrides the ``eom`` line).
+    explain : bool
+        Also keep, for each kinematic result, the steps that produce it
+        (:class:`~dynsym.trace.Derivation`, the ``derivation`` of its find).
 
     Returns
     -------
@@ -141,7 +148,7 @@ def derive(model: Model, simplify: bool = True, method: str | None = None) -> Re
                 instants[query.instant] = current.merged(Instant(None, solution.values))
                 items.append(SolveResult(query.instant, solution.values, span=query.span))
             else:
-                items.append(evaluate_find(model, query, instants, simplify))
+                items.append(evaluate_find(model, query, instants, simplify, explain))
         except DynsymError as exc:
             errors.extend(exc)
             if isinstance(query, Solve):

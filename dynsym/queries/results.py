@@ -55,6 +55,7 @@ class FindResult:
     at: tuple = ()                      # every value used: the instant's and the inline ones
     instant: str | None = None          # as written: the named instant ...
     inline: tuple = ()                  # ... and the inline values
+    derivation: object = field(default=None, compare=False, repr=False)   # trace.Derivation
     span: Span | None = field(default=None, compare=False, repr=False)
 
     @property

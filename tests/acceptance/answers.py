@@ -26,6 +26,13 @@ def results(relative_path: str):
     return dynsym.derive(dynsym.load(PROBLEMS / relative_path))
 
 
+@functools.cache
+def explained(relative_path: str):
+    """A problem file and its unsimplified results with derivations, once per session."""
+    model = dynsym.load(PROBLEMS / relative_path)
+    return model, dynsym.derive(model, simplify=False, explain=True)
+
+
 def q(name: str):
     """A coordinate and its first two derivatives: ``theta, thetadot, thetaddot``."""
     f = coordinate(name)

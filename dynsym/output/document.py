@@ -1,0 +1,243 @@
+"""A complete worked solution of a problem file, as a LaTeX document or as Markdown.
+
+The document gives the problem statement (the file's leading comments), the model as
+written, the frames' angular velocities and the masses, then every result in file order
+with the steps that produce it (:mod:`dynsym.trace`), and the equations of motion in dot
+notation. The two formats share the layout and differ only in their :class:`Writer`.
+
+Examples
+--------
+>>> import dynsym
+>>> source = '''# A rod turning about N.z
+... constants l
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... point O
+... point P = O + l*A.x
+... find vel(P, N) in A
+... '''
+>>> model = dynsym.parse(source)
+>>> doc = document(model, dynsym.derive(model, explain=True), source, "markdown")
+>>> print(doc.splitlines()[0])
+# A rod turning about N.z
+"""
+
+from __future__ import annotations
+
+import unicodedata
+from abc import ABC, abstractmethod
+
+import sympy as sp
+
+from ..queries.simplify import tidy
+from .derivation import heading, step_rows
+from .latex import eom_rows, find_result, solve_result, vector
+from .printing import latex
+
+#: Method name -> what the equations are called.
+METHOD_NAMES = {"kane": "Kane's equations", "lagrange": "Lagrange's equations",
+                "newton": "the Newton-Euler equations"}
+
+_TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "_": r"\_",
+                  "&": r"\&", "%": r"\%", "#": r"\#", "$": r"\$",
+                  "^": r"\textasciicircum{}", "~": r"\textasciitilde{}"}
+
+
+def _latin1(words: str) -> str:
+    """Characters pdfLaTeX cannot set (beyond Latin-1) spelled by their Unicode name."""
+    return "".join(c if ord(c) < 256 else f"<{unicodedata.name(c, hex(ord(c)))}>"
+                   for c in words)
+
+
+def escape_text(words: str) -> str:
+    """Plain words made safe for LaTeX's text mode."""
+    return "".join(_TEXT_SPECIALS.get(c, c) for c in _latin1(words))
+
+
+class Writer(ABC):
+    """How the parts of a document are written; subclasses fill in the syntax."""
+
+    @abstractmethod
+    def begin(self, title: str) -> str: ...
+
+    @abstractmethod
+    def end(self) -> str: ...
+
+    @abstractmethod
+    def section(self, title: str) -> str: ...
+
+    @abstractmethod
+    def subsection(self, title: str) -> str: ...
+
+    @abstractmethod
+    def paragraph(self, words: str) -> str: ...
+
+    @abstractmethod
+    def listing(self, code: str) -> str: ...
+
+    @abstractmethod
+    def math(self, rows: list[str]) -> str: ...
+
+
+class LatexWriter(Writer):
+    """A standalone ``article`` that pdfLaTeX compiles (amsmath only)."""
+
+    def begin(self, title: str) -> str:
+        return ("\\documentclass[11pt]{article}\n\\usepackage[utf8]{inputenc}\n"
+                "\\usepackage{amsmath,amssymb}\n"
+                "\\usepackage[margin=2cm]{geometry}\n\\allowdisplaybreaks\n"
+                f"\\title{{{escape_text(title)}}}\n\\date{{}}\n"
+                "\\begin{document}\n\\maketitle\n")
+
+    def end(self) -> str:
+        return "\\end{document}\n"
+
+    def section(self, title: str) -> str:
+        return f"\\section*{{{escape_text(title)}}}\n"
+
+    def subsection(self, title: str) -> str:
+        return f"\\subsection*{{{escape_text(title)}}}\n"
+
+    def paragraph(self, words: str) -> str:
+        return escape_text(words) + "\n"
+
+    def listing(self, code: str) -> str:
+        return "\\begin{verbatim}\n" + _latin1(code).rstrip() + "\n\\end{verbatim}\n"
+
+    def math(self, rows: list[str]) -> str:
+        return "\\begin{align*}\n" + " \\\\\n".join(rows) + "\n\\end{align*}\n"
+
+
+class MarkdownWriter(Writer):
+    """Markdown with ``$$ ... $$`` display math (Jupyter, MathJax, KaTeX)."""
+
+    def begin(self, title: str) -> str:
+        return f"# {title}\n"
+
+    def end(self) -> str:
+        return ""
+
+    def section(self, title: str) -> str:
+        return f"## {title}\n"
+
+    def subsection(self, title: str) -> str:
+        return f"### {title}\n"
+
+    def paragraph(self, words: str) -> str:
+        return words + "\n"
+
+    def listing(self, code: str) -> str:
+        return "```\n" + code.rstrip() + "\n```\n"
+
+    def math(self, rows: list[str]) -> str:
+        return "$$\n\\begin{aligned}\n" + " \\\\\n".join(rows) + "\n\\end{aligned}\n$$\n"
+
+
+WRITERS = {"latex": LatexWriter, "markdown": MarkdownWriter}
+
+
+def _capital(words: str) -> str:
+    return words[:1].upper() + words[1:]
+
+
+def _statement(source: str) -> tuple[str, list[str]]:
+    """The title and the paragraphs of the file's leading comment block."""
+    lines = []
+    for line in source.splitlines():
+        if not line.startswith("#"):
+            break
+        lines.append(line.lstrip("#").strip())
+    title = lines[0] if lines else "Worked solution"
+    paragraphs, current = [], []
+    for line in lines[1:] + [""]:
+        if line:
+            current.append(line)
+        elif current:
+            paragraphs.append(" ".join(current))
+            current = []
+    return title, paragraphs
+
+
+def _frame_rows(model) -> list[str]:
+    k = model.kinematics
+    rows = []
+    for frame in model.frames[1:]:
+        omega = k.angvel(frame.name, frame.parent)
+        comps = tuple(tidy(c) for c in k.express(omega, frame.name))
+        rows.append(rf"\vec{{\omega}}_{{{latex(sp.Symbol(frame.name))}/"
+                    rf"{latex(sp.Symbol(frame.parent))}}} &= {vector(comps, frame.name)}")
+    return rows
+
+
+def _mass_rows(model) -> list[str]:
+    rows = []
+    for mass in model.masses:
+        name = latex(sp.Symbol(mass.name))
+        if hasattr(mass, "inertia"):
+            rows.append(rf"m_{{{name}}} &= {latex(mass.mass)}, \quad "
+                        rf"[I_{{{name}}}]_{{{latex(sp.Symbol(mass.frame))}}} = "
+                        f"{latex(sp.Matrix(mass.inertia))}"
+                        rf" && \text{{about its centre }} {latex(sp.Symbol(mass.center))}")
+        else:
+            rows.append(rf"m_{{{name}}} &= {latex(mass.mass)} && \text{{particle}}")
+    return rows
+
+
+def _result_parts(writer: Writer, item) -> list[str]:
+    if not hasattr(item, "components"):
+        return [writer.subsection(f"Solved at {item.instant}"),
+                writer.math([rf"&{solve_result(item)}"])]
+    title = f"[{item.index}] " + (f"{item.name} = " if item.name else "") + item.query
+    if item.is_vector:
+        title += f" in {item.frame}"
+    parts = [writer.subsection(title)]
+    steps = item.derivation.steps if item.derivation is not None else ()
+    for step in steps:
+        parts += [writer.paragraph(_capital(heading(step)) + ":"),
+                  writer.math(step_rows(step, item.derivation.frame))]
+    if steps:
+        parts.append(writer.paragraph("Result:"))
+    parts.append(writer.math(["&" + find_result(item)]))
+    return parts
+
+
+def document(model, results, source: str = "", fmt: str = "latex") -> str:
+    """The worked solution of ``model`` from its ``results`` (derived with
+    ``explain=True`` for the steps), in format ``fmt`` (``latex`` or ``markdown``).
+
+    Parameters
+    ----------
+    model : Model
+    results : Results
+    source : str
+        The problem file's text: its leading comments become the statement.
+    fmt : str
+        A key of :data:`WRITERS`.
+    """
+    writer = WRITERS[fmt]()
+    title, paragraphs = _statement(source)
+    parts = [writer.begin(title)]
+    parts += [writer.paragraph(p) for p in paragraphs]
+    if source:
+        parts += [writer.section("The model"), writer.listing(source)]
+    if len(model.frames) > 1:
+        parts += [writer.section("Frames"),
+                  writer.paragraph("The angular velocity of each frame relative to its "
+                                   "parent:"),
+                  writer.math(_frame_rows(model))]
+    if model.masses:
+        parts += [writer.section("Masses"), writer.math(_mass_rows(model))]
+    if results.items:
+        parts.append(writer.section("Results"))
+        for item in results.items:
+            parts += _result_parts(writer, item)
+    if results.eom is not None:
+        names = ", ".join(str(q.func) for q in results.eom.coordinates)
+        parts += [writer.section("Equations of motion"),
+                  writer.paragraph(_capital(METHOD_NAMES.get(results.eom.method,
+                                                             results.eom.method))
+                                   + f", in the coordinates {names}:"),
+                  writer.math(eom_rows(results.eom))]
+    parts.append(writer.end())
+    return "\n".join(parts)

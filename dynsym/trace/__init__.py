@@ -1,0 +1,6 @@
+"""Derivation traces: the steps that produce a result, as data (see :mod:`.steps`)."""
+
+from .explain import explain
+from .steps import Derivation, Step, Term
+
+__all__ = ["Derivation", "Step", "Term", "explain"]

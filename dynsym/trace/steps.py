@@ -1,0 +1,81 @@
+"""A derivation as data: the principles applied, in order, and the labelled terms.
+
+A :class:`Derivation` is what a worked solution shows: each :class:`Step` applies one
+principle (the transport theorem, the five-term acceleration, the addition of angular
+velocities, ...) to get one quantity, as a sum of :class:`Term` values each labelled by its
+physical origin (Coriolis, centripetal, ...). Values are final: expressed in the result's
+basis, evaluated at the find's instant and simplified, so printers only lay them out.
+
+Examples
+--------
+>>> import sympy as sp
+>>> term = Term("relative", r"(\\dot{\\vec\\rho})_r", (sp.Integer(0), sp.Integer(2), sp.Integer(0)))
+>>> step = Step("transport theorem", r"\\vec v_{P/N}", (term,), term.value)
+>>> Derivation("vel(P, N)", "N", (step,), step.result).result
+(0, 2, 0)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+#: Plain-language names of the terms of a moving-frame decomposition.
+TERM_NAMES = {
+    "transport": "motion of the moving origin",
+    "rotation": "rotation of the moving frame",
+    "relative": "motion relative to the moving frame",
+    "euler": "Euler (tangential) acceleration",
+    "centripetal": "centripetal acceleration",
+    "coriolis": "Coriolis acceleration",
+    "rates": "rates of the components",
+    "simple": "simple angular velocity",
+}
+
+
+@dataclass(frozen=True)
+class Term:
+    """One labelled term: ``kind`` (a key of :data:`TERM_NAMES`), its symbolic form in
+    LaTeX, and its components in the derivation's basis."""
+
+    kind: str
+    symbol: str
+    value: tuple
+
+    @property
+    def label(self) -> str:
+        """The term's physical origin in words."""
+        return TERM_NAMES.get(self.kind, self.kind)
+
+    @property
+    def is_zero(self) -> bool:
+        return all(c == 0 for c in self.value)
+
+
+@dataclass(frozen=True)
+class Step:
+    """One principle applied: ``quantity = sum of terms = result``; ``setting`` says in
+    which frame and about which point the principle is applied."""
+
+    principle: str
+    quantity: str
+    terms: tuple[Term, ...]
+    result: tuple
+    setting: str = ""
+
+
+@dataclass(frozen=True)
+class Derivation:
+    """The steps that produce one result, with the basis its vectors are written in."""
+
+    query: str
+    frame: str
+    steps: tuple[Step, ...]
+    result: tuple
+
+    def _repr_latex_(self) -> str:
+        from ..output.derivation import derivation_latex
+        return derivation_latex(self)
+
+    def __str__(self) -> str:
+        from ..output.derivation import derivation_text
+        return derivation_text(self)

@@ -1,0 +1,112 @@
+"""``dynsym latex``: worked-solution documents in LaTeX (compiled when a TeX engine is
+installed) and Markdown."""
+
+from __future__ import annotations
+
+import pytest
+
+import dynsym
+from dynsym.cli import EXIT_INPUT, EXIT_OK, main
+from dynsym.errors import ToolError
+from dynsym.output import pdf
+from dynsym.output.document import document, escape_text
+
+from ..acceptance.answers import PROBLEMS, explained
+
+FILES = sorted(p.relative_to(PROBLEMS).as_posix() for p in PROBLEMS.rglob("*.dyn"))
+needs_tex = pytest.mark.skipif(pdf.engine() is None, reason="no TeX engine installed")
+
+SOURCE = """\
+# A slider on a turning rod
+#
+# The rod turns at w; the slider's distance s is free (50% of the rod's length_max).
+constants w, m
+coordinates s
+frame N
+frame B = rotate(N, z, w*t)
+point O
+point P = O + s*B.x
+particle P, mass m
+find a_P = acc(P, N) in B
+eom kane
+"""
+
+
+@pytest.fixture(scope="module")
+def slider():
+    model = dynsym.parse(SOURCE)
+    return model, dynsym.derive(model, explain=True)
+
+
+def test_the_document_reads_like_a_worked_solution(slider):
+    text = document(*slider, SOURCE)
+    assert r"\title{A slider on a turning rod}" in text
+    assert r"50\% of the rod's length\_max" in text          # the statement, escaped
+    assert text.index(r"\section*{The model}") < text.index(r"\section*{Results}") \
+        < text.index(r"\section*{Equations of motion}")
+    assert "Five-term acceleration in a moving frame (1.66): moving frame B with origin O" \
+        in text
+    assert r"\text{(Coriolis acceleration)}" in text
+    assert r"m \ddot{s}" in text                            # dot notation
+    assert text.rstrip().endswith(r"\end{document}")
+
+
+def test_markdown_has_the_same_content_with_dollar_math(slider):
+    text = document(*slider, SOURCE, "markdown")
+    assert text.startswith("# A slider on a turning rod\n")
+    assert "### [1] a_P = acc(P, N) in B" in text
+    assert text.count("$$") % 2 == 0 and "\\begin{aligned}" in text
+    assert "\\section" not in text
+
+
+def test_escape_text_makes_every_special_character_safe():
+    assert escape_text("a_b {c} 5% #1 $x ^2 ~ \\") == (
+        r"a\_b \{c\} 5\% \#1 \$x \textasciicircum{}2 \textasciitilde{} \textbackslash{}")
+    assert escape_text("θ") == "<GREEK SMALL LETTER THETA>"
+
+
+@needs_tex
+@pytest.mark.parametrize("name", FILES)
+def test_every_problem_compiles(name, tmp_path):
+    model, results = explained(name)
+    source = (PROBLEMS / name).read_text(encoding="utf-8")
+    target = pdf.compile_pdf(document(model, results, source), tmp_path / "solution.pdf")
+    assert target.read_bytes().startswith(b"%PDF")
+
+
+@needs_tex
+def test_the_command_writes_the_tex_and_the_pdf(tmp_path):
+    out = tmp_path / "solution.tex"
+    problem = PROBLEMS / "ch1" / "ex1_10_particle_on_platform_rotating_frame.dyn"
+    assert main(["latex", str(problem), "-o", str(out), "--pdf"]) == EXIT_OK
+    assert out.read_text(encoding="utf-8").startswith(r"\documentclass")
+    assert out.with_suffix(".pdf").read_bytes().startswith(b"%PDF")
+
+
+def test_the_command_prints_markdown(tmp_path, capsys):
+    path = tmp_path / "slider.dyn"
+    path.write_text(SOURCE, encoding="utf-8")
+    assert main(["latex", str(path), "--format", "markdown"]) == EXIT_OK
+    assert capsys.readouterr().out.startswith("# A slider on a turning rod")
+
+
+def test_pdf_needs_a_tex_file(tmp_path, capsys):
+    path = tmp_path / "slider.dyn"
+    path.write_text(SOURCE, encoding="utf-8")
+    assert main(["latex", str(path), "--pdf"]) == EXIT_INPUT
+    assert "--pdf needs the LaTeX format and an output file" in capsys.readouterr().err
+
+
+def test_no_tex_engine_is_a_clear_error(monkeypatch, tmp_path):
+    monkeypatch.setenv("PATH", str(tmp_path))          # an empty PATH: no engine on it
+    with pytest.raises(ToolError) as info:
+        pdf.compile_pdf("\\documentclass{article}", tmp_path / "x.pdf")
+    assert "no TeX engine is installed" in info.value.diagnostics[0].message
+
+
+@needs_tex
+def test_a_tex_failure_reports_the_end_of_the_log(tmp_path):
+    with pytest.raises(ToolError) as info:
+        pdf.compile_pdf("\\documentclass{article}\\begin{document}\\undefinedmacro"
+                        "\\end{document}", tmp_path / "x.pdf")
+    assert "Undefined control sequence" in info.value.diagnostics[0].message
