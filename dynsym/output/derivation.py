@@ -26,13 +26,15 @@ vel(P, N) in A
 
 from __future__ import annotations
 
-from .latex import vector_lines
+from .latex import sum_lines, vector_lines
 from .printing import text
 
 
-def _value_rows(left: str, components, frame: str, note: str = "") -> list[str]:
-    """``left &= value`` over as many rows as the value needs; the note on the first."""
-    lines = vector_lines(components, frame)
+def _value_rows(left: str, components, frame: str | None, note: str = "") -> list[str]:
+    """``left &= value`` over as many rows as the value needs; the note on the first. A
+    scalar (``frame`` is ``None``) is broken between the terms of its sum."""
+    lines = (vector_lines(components, frame) if frame is not None
+             else sum_lines(components[0]))
     tag = rf"\qquad\text{{({note})}}" if note else ""
     rows = [rf"{left} &= {lines[0]}{tag}"]
     rows += [rf"&\quad {line}" for line in lines[1:]]
@@ -66,7 +68,7 @@ def derivation_latex(derivation) -> str:
 
 def derivation_text(derivation) -> str:
     """The steps as an indented list of labelled components."""
-    lines = [f"{derivation.query} in {derivation.frame}"]
+    lines = [derivation.query + (f" in {derivation.frame}" if derivation.frame else "")]
     for step in derivation.steps:
         lines.append(f"  {heading(step)}")
         width = max((len(term.label) for term in step.terms), default=0) + 1

@@ -32,7 +32,7 @@ import sympy as sp
 
 from ..queries.simplify import tidy
 from .derivation import heading, step_rows
-from .latex import eom_rows, find_result, solve_result, vector
+from .latex import eom_rows, find_rows, solve_result, vector
 from .printing import latex
 
 #: Method name -> what the equations are called.
@@ -184,6 +184,14 @@ def _mass_rows(model) -> list[str]:
     return rows
 
 
+def _derivation_parts(writer: Writer, derivation) -> list[str]:
+    parts = []
+    for step in derivation.steps:
+        parts += [writer.paragraph(_capital(heading(step)) + ":"),
+                  writer.math(step_rows(step, derivation.frame))]
+    return parts
+
+
 def _result_parts(writer: Writer, item) -> list[str]:
     if not hasattr(item, "components"):
         return [writer.subsection(f"Solved at {item.instant}"),
@@ -192,13 +200,9 @@ def _result_parts(writer: Writer, item) -> list[str]:
     if item.is_vector:
         title += f" in {item.frame}"
     parts = [writer.subsection(title)]
-    steps = item.derivation.steps if item.derivation is not None else ()
-    for step in steps:
-        parts += [writer.paragraph(_capital(heading(step)) + ":"),
-                  writer.math(step_rows(step, item.derivation.frame))]
-    if steps:
-        parts.append(writer.paragraph("Result:"))
-    parts.append(writer.math(["&" + find_result(item)]))
+    if item.derivation is not None and item.derivation.steps:
+        parts += _derivation_parts(writer, item.derivation) + [writer.paragraph("Result:")]
+    parts.append(writer.math(find_rows(item)))
     return parts
 
 
@@ -234,8 +238,10 @@ def document(model, results, source: str = "", fmt: str = "latex") -> str:
             parts += _result_parts(writer, item)
     if results.eom is not None:
         names = ", ".join(str(q.func) for q in results.eom.coordinates)
-        parts += [writer.section("Equations of motion"),
-                  writer.paragraph(_capital(METHOD_NAMES.get(results.eom.method,
+        parts.append(writer.section("Equations of motion"))
+        if results.eom_derivation is not None:
+            parts += _derivation_parts(writer, results.eom_derivation)
+        parts += [writer.paragraph(_capital(METHOD_NAMES.get(results.eom.method,
                                                              results.eom.method))
                                    + f", in the coordinates {names}:"),
                   writer.math(eom_rows(results.eom))]

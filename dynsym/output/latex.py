@@ -19,43 +19,57 @@ def unit(axis: str, frame: str) -> str:
     return rf"\hat{{\mathbf{{{axis}}}}}_{{{latex(sp.Symbol(frame))}}}"
 
 
-def _signed_terms(components, frame: str) -> list[tuple[str, str]]:
-    """``(sign, body)`` for each nonzero component on its unit vector."""
-    terms = []
-    for comp, axis in zip(components, "xyz"):
-        comp = sp.sympify(comp)
-        if comp == 0:
-            continue
-        base = unit(axis, frame)
-        if comp == 1:
-            body, sign = base, "+"
-        elif comp == -1:
-            body, sign = base, "-"
+def _pack(terms, width: int) -> list[str]:
+    """Signed terms ``(sign, pieces)`` joined into lines of about ``width`` characters; a
+    term already broken into several pieces starts a line of its own."""
+    lines: list[str] = []
+    for sign, pieces in terms:
+        first, *rest = pieces
+        if not lines:
+            lines.append(("-" if sign == "-" else "") + first)
+        elif not rest and len(lines[-1]) + len(first) <= width:
+            lines[-1] += f" {sign} {first}"
         else:
-            negative = comp.could_extract_minus_sign()
-            magnitude = -comp if negative else comp
-            coeff = latex(magnitude)
-            if isinstance(magnitude, sp.Add):
-                coeff = rf"\left({coeff}\right)"
-            body, sign = rf"{coeff}\,{base}", "-" if negative else "+"
-        terms.append((sign, body))
-    return terms
+            lines.append(f"{sign} {first}")
+        lines.extend(rest)
+    return lines
+
+
+def _signed(expr) -> tuple[str, sp.Expr]:
+    negative = expr.could_extract_minus_sign()
+    return ("-" if negative else "+"), (-expr if negative else expr)
+
+
+def sum_lines(expr, width: int = 150) -> list[str]:
+    """A scalar in LaTeX broken between the terms of its sum into lines of about
+    ``width`` characters, each later line starting with its sign."""
+    expr = sp.sympify(expr)
+    if not isinstance(expr, sp.Add):
+        return [latex(expr)]
+    return _pack([(sign, [latex(term)]) for sign, term in map(_signed, expr.as_ordered_terms())],
+                 width)
+
+
+def _component(comp, base: str, width: int) -> tuple[str, list[str]]:
+    """A component on its unit vector; a long sum in brackets is broken inside them."""
+    if comp in (1, -1):
+        return ("+" if comp == 1 else "-"), [base]
+    sign, magnitude = _signed(comp)
+    if not isinstance(magnitude, sp.Add):
+        return sign, [rf"{latex(magnitude)}\,{base}"]
+    inner = sum_lines(magnitude, width)
+    if len(inner) == 1:
+        return sign, [rf"\left({inner[0]}\right)\,{base}"]
+    return sign, ([rf"\left({inner[0]}\right."] + [rf"\left.{line}\right." for line in inner[1:-1]]
+                  + [rf"\left.{inner[-1]}\right)\,{base}"])
 
 
 def vector_lines(components, frame: str, width: int = 150) -> list[str]:
     """``c1 x_A + c2 y_A + c3 z_A`` (zero terms omitted) broken into lines of about
     ``width`` characters of LaTeX, each later line starting with its sign."""
-    terms = _signed_terms(components, frame)
-    if not terms:
-        return [r"\vec{0}"]
-    first_sign, first = terms[0]
-    lines = [("-" if first_sign == "-" else "") + first]
-    for sign, body in terms[1:]:
-        if len(lines[-1]) + len(body) > width:
-            lines.append(f"{sign} {body}")
-        else:
-            lines[-1] += f" {sign} {body}"
-    return lines
+    terms = [_component(sp.sympify(c), unit(axis, frame), width)
+             for c, axis in zip(components, "xyz") if sp.sympify(c) != 0]
+    return _pack(terms, width) if terms else [r"\vec{0}"]
 
 
 def vector(components, frame: str) -> str:
@@ -94,12 +108,29 @@ def _at(result) -> str:
     return r"\quad\text{at } " + ", ".join(written)
 
 
-def find_result(result) -> str:
-    """``label = value`` for one find."""
+def _label(result) -> str:
     label = query(result.query)
     if result.name:
         label = rf"{latex(sp.Symbol(result.name))} = {label}"
-    return f"{label} = {_value(result)}{_at(result)}"
+    return label
+
+
+def find_result(result) -> str:
+    """``label = value`` for one find."""
+    return f"{_label(result)} = {_value(result)}{_at(result)}"
+
+
+def find_rows(result, width: int = 150) -> list[str]:
+    """``label &= value`` for one find in aligned rows, a long value broken across them."""
+    if result.is_vector:
+        lines = vector_lines(result.components, result.frame, width)
+    elif result.matrix is not None:
+        lines = [_value(result)]
+    else:
+        lines = sum_lines(result.value, width)
+    rows = [rf"{_label(result)} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
+    rows[-1] += _at(result)
+    return rows
 
 
 def solve_result(result) -> str:

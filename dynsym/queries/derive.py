@@ -109,6 +109,10 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     return FindResult(frame=basis, components=components, derivation=derivation, **common)
 
 
+def _same(expr):
+    return expr
+
+
 def derive(model: Model, simplify: bool = True, method: str | None = None,
            explain: bool = False) -> Results:
     """Answer every query of ``model``, and derive its equations of motion if it asks for
@@ -122,8 +126,9 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
     method : str, optional
         Derive the equations of motion by this method (overrides the ``eom`` line).
     explain : bool
-        Also keep, for each kinematic result, the steps that produce it
-        (:class:`~dynsym.trace.Derivation`, the ``derivation`` of its find).
+        Also keep the steps that produce each kinematic result (the ``derivation`` of
+        its find, a :class:`~dynsym.trace.Derivation`) and the equations of motion
+        (``Results.eom_derivation``).
 
     Returns
     -------
@@ -153,13 +158,15 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
             errors.extend(exc)
             if isinstance(query, Solve):
                 failed.add(query.instant)
-    eom = None
+    eom = eom_steps = None
     if model.eom_method or method:
         try:
             eom = derive_eom(model, method)
             eom = eom.simplified() if simplify else eom
+            eom_steps = (trace.explain_eom(model, eom, tidy if simplify else _same)
+                         if explain else None)
         except DynsymError as exc:
             errors.extend(type(exc)([replace(d, span=d.span or model.eom_span)
                                      for d in exc.diagnostics]))
     errors.raise_if_any(DynsymError)
-    return Results(tuple(items), eom)
+    return Results(tuple(items), eom, eom_steps)

@@ -120,6 +120,7 @@ class Results:
 
     items: tuple[FindResult | SolveResult, ...] = ()
     eom: object = None            # EquationsOfMotion, when the model asks for them
+    eom_derivation: object = field(default=None, compare=False, repr=False)
 
     @property
     def finds(self) -> tuple[FindResult, ...]:

@@ -22,6 +22,7 @@ from typing import Callable
 from ..expr.evaluate import Evaluator
 from ..expr.nodes import Call, unparse
 from ..model.model import Find, Model
+from .eom import eom_steps
 from .kinematics import acc_steps, angacc_steps, angvel_steps, vel_steps, via_steps
 from .steps import Derivation
 
@@ -61,3 +62,13 @@ def explain(model: Model, find: Find, finish: Callable, result: tuple) -> Deriva
     else:
         steps = BUILDERS[expr.func](k, first, second, final)
     return Derivation(unparse(expr), basis, tuple(steps), result)
+
+
+def explain_eom(model: Model, eom, finish: Callable) -> Derivation | None:
+    """The derivation of the equations of motion ``eom`` (scalar steps), or ``None`` when
+    its method has no trace (see :func:`~dynsym.trace.eom.eom_steps`)."""
+    steps = eom_steps(model, eom.method, eom.generalized_speeds, finish)
+    if steps is None:
+        return None
+    rows = tuple(finish(e) for e in eom.rows())
+    return Derivation(f"eom {eom.method}", None, tuple(steps), rows)

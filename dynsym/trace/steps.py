@@ -29,13 +29,18 @@ TERM_NAMES = {
     "coriolis": "Coriolis acceleration",
     "rates": "rates of the components",
     "simple": "simple angular velocity",
+    "rate": "rate of the generalized momentum",
+    "gradient": "gradient of the Lagrangian",
+    "generalized": "generalized force of the non-conservative loads",
+    "potential": "gradient of the potential statements",
 }
 
 
 @dataclass(frozen=True)
 class Term:
     """One labelled term: ``kind`` (a key of :data:`TERM_NAMES`), its symbolic form in
-    LaTeX, and its components in the derivation's basis."""
+    LaTeX, and its components in the derivation's basis (or its scalar value, alone in a
+    1-tuple)."""
 
     kind: str
     symbol: str
@@ -65,10 +70,11 @@ class Step:
 
 @dataclass(frozen=True)
 class Derivation:
-    """The steps that produce one result, with the basis its vectors are written in."""
+    """The steps that produce one result, with the basis its vectors are written in
+    (``frame`` is ``None`` for scalar steps, whose values are 1-tuples)."""
 
     query: str
-    frame: str
+    frame: str | None
     steps: tuple[Step, ...]
     result: tuple
 

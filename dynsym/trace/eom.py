@@ -1,0 +1,169 @@
+"""The steps of the equations of motion, as a worked solution shows them (Chapter 5).
+
+- Lagrange (5.x): the kinetic energy mass by mass, the potential energy, then for each
+  coordinate ``q`` the generalized momentum ``dL/dq'``, its rate, ``-dL/dq`` and ``-Q_q``
+  (the non-conservative loads' generalized force), which add up to the row ``= 0``;
+- Kane: for each generalized speed ``u_r`` the generalized active force
+  ``F_r = sum F . v_r + T . w_r`` load by load and the generalized inertia force
+  ``F_r* = -sum (m a . v_r + (I alpha + w x I w) . w_r)`` mass by mass; ``F_r + F_r* = 0``.
+
+Both are computed here again, in plain sympy from the kinematics engine, independently of
+the fast derivations in :mod:`dynsym.eom`; the tests hold the two to agree. Models with
+constraints (multipliers) have no trace yet: :func:`eom_steps` returns ``None`` for them.
+
+Examples
+--------
+>>> import dynsym
+>>> model = dynsym.parse('''
+... constants m, l, g
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... point O
+... point P = O + l*A.x
+... particle P, mass m
+... gravity -g*N.y
+... ''')
+>>> from dynsym.model.symbols import coordinate, derivative
+>>> steps = lagrange_steps(model, (derivative(coordinate("theta"), 1),), lambda e: e)
+>>> [step.quantity for step in steps][:2]
+['T', 'V']
+>>> steps[-1].result
+(g*l*m*cos(theta(t)) + l**2*m*Derivative(theta(t), (t, 2)),)
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import sympy as sp
+
+from ..kinetics.loads import extra_potential, frame_torques, point_forces, potential_energy
+from ..kinetics.momentum import kinetic_energy
+from ..model.kinetics import Body, Particle
+from ..model.model import Model
+from ..model.vector import Vector
+from ..output.printing import latex, text
+from .steps import Step, Term
+
+Finish = Callable[[sp.Expr], sp.Expr]
+
+
+def _partial(vector: Vector, speed) -> Vector:
+    """``d vector / d speed``, part by part (directions do not depend on rates)."""
+    return Vector(tuple((frame, tuple(sp.diff(c, speed) for c in comps))
+                        for frame, comps in vector.parts)).prune()
+
+
+def _by_place(loads) -> list[tuple[str, Vector]]:
+    """The loads ``(place, vector)`` summed per point (or frame), in first-seen order."""
+    total: dict[str, Vector] = {}
+    for place, vector in loads:
+        total[place] = total.get(place, Vector()) + vector
+    return list(total.items())
+
+
+def _mass_label(mass) -> str:
+    return f"particle {mass.point}" if isinstance(mass, Particle) else f"body {mass.name}"
+
+
+def _name(mass) -> str:
+    return latex(sp.Symbol(mass.name))
+
+
+def lagrange_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
+    """Lagrange's equations for the coordinates whose rates are ``speeds``."""
+    k, newtonian = model.kinematics, model.newtonian.name
+    kinetic = tuple(Term(_mass_label(mass), f"T_{{{_name(mass)}}}",
+                         (finish(kinetic_energy(model, [mass])),)) for mass in model.masses)
+    lagrangian = kinetic_energy(model) - potential_energy(model)
+    steps = [Step("kinetic energy, mass by mass", "T", kinetic,
+                  (finish(kinetic_energy(model)),)),
+             Step("potential energy of gravity, springs and potentials", "V", (),
+                  (finish(potential_energy(model)),))]
+    forces = point_forces(model, conservative=False)
+    torques = frame_torques(model, conservative=False)
+    for rate in speeds:
+        q = rate.expr
+        name, plain = latex(q), text(q)
+        momentum = lagrangian.diff(rate)
+        generalized = sum((k.dot(f, _partial(k.vel(p, newtonian), rate)) for p, f in forces),
+                          sp.Integer(0)) + sum(
+            (k.dot(c, _partial(k.angvel(b, newtonian), rate)) for b, c in torques),
+            sp.Integer(0))
+        terms = (Term("rate", rf"\frac{{d}}{{dt}}\frac{{\partial L}}{{\partial \dot{{{name}}}}}",
+                      (finish(k.diff_t(momentum)),)),
+                 Term("gradient", rf"-\frac{{\partial L}}{{\partial {name}}}",
+                      (finish(-lagrangian.diff(q)),)),
+                 Term("generalized", f"-Q_{{{name}}}", (finish(-generalized),)))
+        steps += [Step(f"generalized momentum of {plain}",
+                       rf"\frac{{\partial L}}{{\partial \dot{{{name}}}}}", (),
+                       (finish(momentum),)),
+                  Step(f"Lagrange's equation for {plain} (= 0)",
+                       rf"\mathcal{{E}}_{{{name}}}", terms,
+                       (finish(sum((term.value[0] for term in terms), sp.Integer(0))),))]
+    return steps
+
+
+def _inertia_force(model: Model, mass, speed) -> sp.Expr:
+    """``-(m a . v_r + (I alpha + w x I w) . w_r)`` of one mass."""
+    k, newtonian = model.kinematics, model.newtonian.name
+    point = mass.point if isinstance(mass, Particle) else mass.center
+    total = -mass.mass * k.dot(k.acc(point, newtonian), _partial(k.vel(point, newtonian),
+                                                                   speed))
+    if isinstance(mass, Body):
+        inertia = sp.Matrix(mass.inertia)
+        w = sp.Matrix(k.express(k.angvel(mass.frame, newtonian), mass.frame))
+        alpha = sp.Matrix(k.express(k.angacc(mass.frame, newtonian), mass.frame))
+        partial = sp.Matrix(k.express(_partial(k.angvel(mass.frame, newtonian), speed),
+                                      mass.frame))
+        total -= ((inertia * alpha + w.cross(inertia * w)).T * partial)[0]
+    return total
+
+
+def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
+    """Kane's equations ``F_r + F_r* = 0``, three steps per speed; the ``potential``
+    statements enter ``F_r`` as ``-dV_p/dq_r`` (speeds that are coordinates' rates)."""
+    k, newtonian = model.kinematics, model.newtonian.name
+    steps = []
+    for r, speed in enumerate(speeds, start=1):
+        active = [Term(f"loads at {p}", rf"\vec{{F}}_{{{latex(sp.Symbol(p))}}}\cdot"
+                                         rf"\vec{{v}}_{{{latex(sp.Symbol(p))},{r}}}",
+                       (finish(k.dot(f, _partial(k.vel(p, newtonian), speed))),))
+                  for p, f in _by_place(point_forces(model))]
+        active += [Term(f"couples on {b}", rf"\vec{{T}}_{{{latex(sp.Symbol(b))}}}\cdot"
+                                           rf"\vec{{\omega}}_{{{latex(sp.Symbol(b))},{r}}}",
+                        (finish(k.dot(c, _partial(k.angvel(b, newtonian), speed))),))
+                   for b, c in _by_place(frame_torques(model))]
+        active = [term for term in active if not term.is_zero]
+        if extra_potential(model) != 0:
+            q = speed.expr
+            active.append(Term("potential", rf"-\frac{{\partial V_p}}{{\partial {latex(q)}}}",
+                               (finish(-extra_potential(model).diff(q)),)))
+        inertia = [Term(_mass_label(mass), rf"F^*_{{{r},{_name(mass)}}}",
+                        (finish(_inertia_force(model, mass, speed)),))
+                   for mass in model.masses]
+        f_active = sum((term.value[0] for term in active), sp.Integer(0))
+        f_inertia = sum((term.value[0] for term in inertia), sp.Integer(0))
+        steps += [Step(f"generalized active force for {text(speed)}", f"F_{{{r}}}",
+                       tuple(active), (finish(f_active),)),
+                  Step(f"generalized inertia force for {text(speed)}", f"F^*_{{{r}}}",
+                       tuple(inertia), (finish(f_inertia),)),
+                  Step(f"Kane's equation {r} (= 0)", f"F_{{{r}}} + F^*_{{{r}}}", (),
+                       (finish(f_active + f_inertia),))]
+    return steps
+
+
+#: EOM method -> the builder of its steps.
+BUILDERS = {"lagrange": lagrange_steps, "kane": kane_steps}
+
+
+def eom_steps(model: Model, method: str, speeds: tuple, finish: Finish) -> list[Step] | None:
+    """The steps of ``method``'s equations for the generalized ``speeds``, or ``None``
+    where there is no trace (Newton-Euler, constraints, ``potential`` statements with
+    declared speeds)."""
+    if method not in BUILDERS or model.constraints:
+        return None
+    if extra_potential(model) != 0 and not all(isinstance(u, sp.Derivative) for u in speeds):
+        return None
+    return BUILDERS[method](model, speeds, finish)

@@ -1,0 +1,121 @@
+"""Derivation traces of the equations of motion: recomputed step by step in plain sympy,
+they must give the same rows as the fast derivations of :mod:`dynsym.eom`."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.eom import derive_eom
+from dynsym.trace import explain_eom
+
+from ..acceptance.answers import equal
+
+PENDULUM_ON_SPRING = """
+constants m1, m2, l, k, c, g, T
+coordinates x, theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point C = O + x*N.x
+point P = C - l*A.y
+particle C, mass m1
+particle P, mass m2
+spring C, O: k
+damper C, O: c
+torque A: T*N.z
+gravity -g*N.y
+"""
+
+TOP = """
+constants m, g, L, I1, I3
+coordinates psi, theta, phi
+frame N
+frame B = euler(N, zxz, psi, theta, phi)
+point O
+point G = O + L*B.z
+body top: frame B, center G, mass m, inertia I1, I1, I3
+gravity -g*N.z
+"""
+
+SPEEDS = TOP.replace("euler(N, zxz, psi, theta, phi)",
+                     "euler(N, zxz, psi, theta, phi) speeds w1, w2, w3")
+
+POTENTIAL = """
+constants m, k4
+coordinates x
+frame N
+point O
+point P = O + x*N.x
+particle P, mass m
+potential k4*x^4/4
+"""
+
+MODELS = {"pendulum on a spring": PENDULUM_ON_SPRING, "top": TOP, "potential": POTENTIAL}
+
+
+def _identity(expr):
+    return expr
+
+
+def _rows(model, method):
+    eom = derive_eom(model, method)
+    return eom, explain_eom(model, eom, _identity)
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_lagrange_trace_gives_the_lagrange_rows(name):
+    eom, derivation = _rows(dynsym.parse(MODELS[name]), "lagrange")
+    equations = [s for s in derivation.steps if s.principle.startswith("Lagrange's equation")]
+    assert len(equations) == len(eom.coordinates)
+    for step, row in zip(equations, eom.rows()):
+        assert equal(step.result[0], row), step.principle
+        assert equal(sum(term.value[0] for term in step.terms), step.result[0])
+
+
+@pytest.mark.parametrize("text", [PENDULUM_ON_SPRING, TOP, SPEEDS, POTENTIAL],
+                         ids=["pendulum on a spring", "top", "top with speeds", "potential"])
+def test_kane_trace_gives_the_kane_rows(text):
+    """``F_r + F_r* = 0`` is the row ``M u' - f = 0`` with the other sign."""
+    eom, derivation = _rows(dynsym.parse(text), "kane")
+    equations = [s for s in derivation.steps if s.principle.startswith("Kane's equation")]
+    assert len(equations) == len(eom.generalized_speeds)
+    for step, row in zip(equations, eom.rows()):
+        assert equal(step.result[0], -row), step.principle
+
+
+def test_kane_terms_are_grouped_by_point_and_mass():
+    eom, derivation = _rows(dynsym.parse(PENDULUM_ON_SPRING), "kane")
+    active = derivation.steps[0]
+    assert active.principle == "generalized active force for x'"
+    assert [term.label for term in active.terms] == ["loads at C"]   # gravity on P: 0
+    inertia = derivation.steps[1]
+    assert [term.label for term in inertia.terms] == ["particle C", "particle P"]
+    torque = derivation.steps[3]
+    assert [term.label for term in torque.terms] == ["loads at P", "couples on A"]
+    T = sp.Symbol("T", real=True)
+    assert [term.value for term in torque.terms if term.label == "couples on A"] == [(T,)]
+
+
+def test_kinetic_energy_is_split_by_mass():
+    _, derivation = _rows(dynsym.parse(PENDULUM_ON_SPRING), "lagrange")
+    energy = derivation.steps[0]
+    assert [term.label for term in energy.terms] == ["particle C", "particle P"]
+    x = dynsym.model.symbols.coordinate("x")
+    m1 = sp.Symbol("m1", real=True)
+    assert equal(energy.terms[0].value[0], m1 * sp.diff(x, dynsym.model.symbols.t)**2 / 2)
+
+
+def test_no_trace_for_newton_or_constraints():
+    model = dynsym.parse(PENDULUM_ON_SPRING)
+    assert explain_eom(model, derive_eom(model, "newton"), _identity) is None
+    rolling = dynsym.parse(POTENTIAL.replace("potential k4*x^4/4",
+                                             "coordinates y\nconstraint x' = y'"))
+    assert explain_eom(rolling, derive_eom(rolling, "kane"), _identity) is None
+
+
+def test_derive_with_explain_keeps_the_eom_derivation():
+    results = dynsym.derive(dynsym.parse(POTENTIAL + "eom lagrange"), explain=True)
+    assert results.eom_derivation.steps[-1].principle == "Lagrange's equation for x (= 0)"
+    assert dynsym.derive(dynsym.parse(POTENTIAL + "eom lagrange")).eom_derivation is None
