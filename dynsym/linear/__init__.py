@@ -1,0 +1,2 @@
+"""Linearization of constrained models: the operating point, the reduced state
+matrix, eigenvalues over a parameter."""

@@ -1,0 +1,221 @@
+"""The operating point of a constrained model, completed from an instant's values.
+
+An instant gives some coordinates and rates; the constraints give the rest:
+
+* the coordinates it leaves out are the *dependent* ones, one per configuration
+  constraint, found by Newton's method from zero (a loop closure: the bicycle's pitch);
+* the speeds it leaves out are dependent where the velocity constraints need them (the
+  last ones that make a nonsingular block of ``A``), and zero otherwise;
+* accelerations are zero unless given, the dependent ones following from ``A a + rest = 0``;
+* the multipliers ``lambda`` (the constraint forces) from ``E = A^T lambda`` in the
+  dependent rows.
+
+The numbers are floats: every constant must have a value (from the model or the instant).
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... constants l = 2
+... coordinates x, y
+... frame N
+... point O
+... point P = O + x*N.x + y*N.y
+... particle P, mass 1
+... constraint y = l*sin(x)
+... instant S: x = 1.2, x' = 0.5
+... ''')
+>>> from dynsym.linear.system import ConstrainedSystem
+>>> point = operating_point(ConstrainedSystem.of(m), m, dict(m.instant("S").values))
+>>> round(float(point.q[1]), 6), point.dependent_coordinates      # 2 sin(1.2)
+(1.864078, (1,))
+>>> round(float(point.u[1]), 6), point.dependent_speeds            # 2 cos(1.2) 0.5
+(0.362358, (1,))
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from itertools import combinations
+
+import numpy as np
+import sympy as sp
+
+from ..errors import Diagnostic, ModelError
+from ..model.model import Model
+from ..model.symbols import derivative, t
+from .system import ConstrainedSystem
+
+#: Newton's method for the dependent coordinates: iterations and tolerance.
+NEWTON_STEPS, NEWTON_TOLERANCE = 50, 1e-13
+#: A block of a constraint Jacobian is singular below this reciprocal condition number.
+SINGULAR = 1e-10
+
+
+@dataclass(frozen=True, eq=False)
+class OperatingPoint:
+    """A complete state ``(q, u, a)`` with the constraint forces, and the pieces there.
+
+    ``dependent_coordinates`` and ``dependent_speeds`` are indices into the state's
+    coordinates and speeds; ``steady_residual`` is ``|E_i - A_i^T lambda|``, zero when the
+    point is an equilibrium or a steady motion.
+    """
+
+    q: np.ndarray
+    u: np.ndarray
+    a: np.ndarray
+    multipliers: np.ndarray
+    pieces: dict
+    dependent_coordinates: tuple
+    dependent_speeds: tuple
+    steady_residual: float
+
+    @property
+    def independent_coordinates(self) -> tuple:
+        return _complement(len(self.q), self.dependent_coordinates)
+
+    @property
+    def independent_speeds(self) -> tuple:
+        return _complement(len(self.u), self.dependent_speeds)
+
+
+def _complement(n: int, indices) -> tuple:
+    return tuple(i for i in range(n) if i not in indices)
+
+
+def _number(value, substitutions: dict, what: str) -> float:
+    number = sp.sympify(value).xreplace(substitutions).evalf()
+    if number.free_symbols or not number.is_number:
+        names = ", ".join(sorted(str(s) for s in number.free_symbols)) or str(number)
+        raise ModelError(Diagnostic(f"{what} has no numeric value at the operating point",
+                                    expected="values for " + names,
+                                    hint="give the constants values, in the model or at "
+                                         "the instant"))
+    if not number.is_real:
+        raise ModelError(Diagnostic(f"{what} is not real at the operating point: {number}"))
+    return float(number)
+
+
+def operating_point(system: ConstrainedSystem, model: Model, values: dict) -> OperatingPoint:
+    """Complete the instant's ``values`` (model objects to expressions) into a state.
+
+    Raises
+    ------
+    ModelError
+        When a constant has no value, the instant leaves out a number of coordinates other
+        than the configuration constraints fix, Newton's method does not converge, or the
+        given rates violate the constraints.
+    """
+    state = system.state
+    substitutions = {**model.given_values,
+                     **{k: v for k, v in values.items() if isinstance(k, sp.Symbol)}}
+    substitutions = {k: sp.sympify(v).xreplace(substitutions) for k, v in substitutions.items()}
+    parameters = np.array([_number(substitutions.get(p, p), substitutions, f"constant {p}")
+                           for p in system.parameters])
+    time = _number(values.get(t, 0), substitutions, "t")
+
+    def given(keys, what):
+        return {i: _number(values[k], substitutions, f"{what} {k}")
+                for i, k in enumerate(keys) if k in values}
+
+    coordinates = given(state.coordinates, "coordinate")
+    speeds = given(state.speeds, "rate")
+    accelerations = given([derivative(x, 1) for x in state.speeds], "acceleration")
+    n = len(state.u)
+    zero_m = np.zeros(system.shape[2])
+
+    def pieces(q, u, a, lam=zero_m):
+        return system.evaluate(q, u, a, lam, parameters, time)
+
+    q, dep_q = _coordinates(system, pieces, coordinates, [str(c.func) for c in
+                                                               state.coordinates])
+    at_q = pieces(q, np.zeros(n), np.zeros(n))
+    u, dep_u = _solve_dependent(at_q["A"], at_q["b"][:, 0], speeds, n, "rates")
+    at_u = pieces(q, u, np.zeros(n))
+    a, _ = _solve_dependent(at_q["A"], at_u["rest"][:, 0], accelerations, n,
+                            "accelerations", dep_u)
+    at_a = pieces(q, u, a)
+    lam = _multipliers(at_a, dep_u)
+    final = pieces(q, u, a, lam)
+    independent = _complement(n, dep_u)
+    steady = final["E"][independent, 0] - final["A"][:, independent].T @ lam
+    return OperatingPoint(q, u, a, lam, final, dep_q, dep_u,
+                          float(np.linalg.norm(steady)) if steady.size else 0.0)
+
+
+def _coordinates(system, pieces, given: dict, names):
+    """The coordinates, the missing ones solved from ``g(q) = 0`` by Newton's method."""
+    n = len(names)
+    h = system.holonomic
+    missing = [i for i in range(n) if i not in given]
+    q = np.array([given.get(i, 0.0) for i in range(n)])
+    zeros = np.zeros(n)
+    if missing and len(missing) != h:
+        raise ModelError(Diagnostic(
+            f"the operating point leaves out {len(missing)} coordinate(s) "
+            f"({', '.join(names[i] for i in missing)}) but the configuration constraints fix "
+            f"{h}", hint=f"give every coordinate but {h} (the dependent ones, solved from the "
+                         "constraints)" if h else "give every coordinate"))
+    if not missing:
+        at = pieces(q, zeros, zeros)
+        if h and np.abs(at["g"]).max() > 1e-9:
+            raise ModelError(Diagnostic("the given coordinates violate the configuration "
+                                        f"constraints (residual {np.abs(at['g']).max():.3g})",
+                                        hint="leave out the dependent coordinates"))
+        return q, _dependent_columns(at["G"], range(n), "coordinates") if h else ()
+    for _ in range(NEWTON_STEPS):
+        at = pieces(q, zeros, zeros)
+        block = at["G"][:, missing]
+        if 1 / np.linalg.cond(block) < SINGULAR:
+            raise ModelError(Diagnostic(
+                "the configuration constraints cannot be solved for "
+                + ", ".join(names[i] for i in missing), hint="leave out other coordinates"))
+        step = np.linalg.solve(block, at["g"][:, 0])
+        q[missing] -= step
+        if np.abs(step).max() < NEWTON_TOLERANCE:
+            return q, tuple(missing)
+    raise ModelError(Diagnostic("Newton's method found no configuration satisfying the "
+                                "constraints near zero",
+                                hint="give the coordinates closer to a solution"))
+
+
+def _dependent_columns(matrix, candidates, what) -> tuple:
+    """The last candidate columns that make a nonsingular block."""
+    rows = matrix.shape[0]
+    for chosen in combinations(sorted(candidates, reverse=True), rows):
+        block = matrix[:, sorted(chosen)]
+        if 1 / np.linalg.cond(block) > SINGULAR:
+            return tuple(sorted(chosen))
+    raise ModelError(Diagnostic(f"the constraints cannot be solved for any of the "
+                                f"{what} left free", hint=f"leave out other {what}"))
+
+
+def _solve_dependent(A, offset, given: dict, n: int, what: str, dependent=None):
+    """``x`` with ``A x + offset = 0``: given entries kept, the dependent ones solved, the
+    others zero; the dependent columns are chosen among the missing ones."""
+    x = np.array([given.get(i, 0.0) for i in range(n)])
+    if A.shape[0] == 0:
+        return x, ()
+    if dependent is None:
+        missing = [i for i in range(n) if i not in given]
+        pool = missing if len(missing) >= A.shape[0] else range(n)
+        dependent = _dependent_columns(A, pool, what)
+    if any(i in given for i in dependent):
+        violation = np.abs(A @ x + offset).max()
+        if violation > 1e-9:
+            raise ModelError(Diagnostic(f"the given {what} violate the constraints "
+                                        f"(residual {violation:.3g})",
+                                        hint=f"leave out the dependent {what}"))
+        return x, tuple(dependent)
+    dep = list(dependent)
+    x[dep] = 0.0
+    x[dep] = np.linalg.solve(A[:, dep], -(A @ x + offset))
+    return x, tuple(dependent)
+
+
+def _multipliers(pieces: dict, dependent) -> np.ndarray:
+    """``lambda`` from the dependent rows of ``E = A^T lambda``."""
+    if not dependent:
+        return np.zeros(0)
+    dep = list(dependent)
+    return np.linalg.solve(pieces["A"][:, dep].T, pieces["E"][dep, 0])

@@ -1,0 +1,139 @@
+"""The state matrix of a constrained model in its independent states.
+
+At an operating point (:mod:`dynsym.linear.operating`) the constraints are linearized,
+``G dq = 0`` and ``A du + B_q dq = 0``, which gives the coordinates and speeds from the
+independent ones: ``dq = C_q dq_i`` with ``dq_d = -G_d^-1 G_i dq_i``, and
+``du = P du_i + D dq`` with ``P = [I; -A_d^-1 A_i]`` (the admissible speeds) and
+``D = [0; -A_d^-1 B_q]``. The equations ``E = A^T lambda`` projected on the admissible
+motions, ``P^T E = 0``, linearize to ``P^T (dE - d(A^T) lambda0) = 0`` (Kane's equations
+with the constraint forces' stiffness ``H = d(A^T lambda0)/dq``; the variation of ``P``
+drops out because ``A P = 0``). With ``X = [[C_q, 0], [D C_q, P]]`` mapping the
+independent states ``z = (dq_i, du_i)`` to ``(dq, du)``:
+
+    dq'    = [K_q, K_u] X z                                   (the kinematic equations)
+    du_i'  = -(P^T M P)^-1 P^T (M D dq' + [E_q - H, E_u] X z)
+
+This is the linearization of Peterson, Gede and Hubbard (2014), "Symbolic linearization of
+equations of motion of constrained multibody systems", Multibody Syst. Dyn. 33, written
+with the multipliers of the operating point instead of the derivatives of the projection.
+
+Examples
+--------
+>>> import dynsym, numpy as np
+>>> m = dynsym.parse('''
+... constants r = 1, m = 2, g = 9.81
+... coordinates x, theta
+... frame N
+... frame D = rotate(N, z, theta)
+... point O
+... point G = O + x*N.x
+... body disc: frame D, center G, mass m, inertia disc(r)
+... spring G, O: 3
+... constraint x' + r*theta' = 0
+... instant rest: x = 0, theta = 0
+... ''')
+>>> linear = linear_model(m, dict(m.instant("rest").values))
+>>> linear.states
+('x', 'theta', "x'")
+>>> np.round(sorted(np.linalg.eigvals(linear.matrix).imag), 6)   # 3/(m + m/2) = 1
+array([-1.,  0.,  1.])
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..model.model import Model
+from .operating import OperatingPoint, operating_point
+from .system import ConstrainedSystem
+
+
+@dataclass(frozen=True)
+class LinearModel:
+    """``z' = matrix z`` in the independent states ``states`` (names: coordinates, then
+    the speeds' names with a prime or a declared speed's name), at ``point``."""
+
+    matrix: np.ndarray
+    states: tuple
+    point: OperatingPoint
+
+    def eigenvalues(self) -> np.ndarray:
+        """The eigenvalues, sorted by real part, then imaginary part."""
+        return _sorted(np.linalg.eigvals(self.matrix))
+
+    def essential(self, tolerance: float = 1e-9) -> "LinearModel":
+        """Without the states nothing depends on (zero columns, e.g. a position on the
+        ground or a wheel's angle): each removed state only adds an eigenvalue 0, so the
+        rest keeps its eigenvalues. Repeated until every column is needed."""
+        keep = list(range(len(self.states)))
+        scale = max(np.abs(self.matrix).max(), 1.0)
+        while True:
+            sub = self.matrix[np.ix_(keep, keep)]
+            idle = [k for k, col in zip(keep, sub.T) if np.abs(col).max() <= tolerance * scale]
+            if not idle:
+                break
+            keep = [k for k in keep if k not in idle]
+        return LinearModel(self.matrix[np.ix_(keep, keep)],
+                           tuple(self.states[k] for k in keep), self.point)
+
+
+def _sorted(values) -> np.ndarray:
+    return np.array(sorted(values, key=lambda z: (round(z.real, 12), z.imag)))
+
+
+def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple) -> LinearModel:
+    """The state matrix in ``(dq_i, du_i)`` at ``point`` (``names``: the states' names)."""
+    p = point.pieces
+    n = len(point.q)
+    qi, qd = list(point.independent_coordinates), list(point.dependent_coordinates)
+    ui, ud = list(point.independent_speeds), list(point.dependent_speeds)
+    C_q = _embed(n, qi, qd, -_solve(p["G"][:, qd], p["G"][:, qi]))
+    P = _embed(n, ui, ud, -_solve(p["A"][:, ud], p["A"][:, ui]))
+    D = np.zeros((n, n))
+    D[ud, :] = -_solve(p["A"][:, ud], p["B_q"])
+    X = np.block([[C_q, np.zeros((n, len(ui)))], [D @ C_q, P]])
+    rates = np.hstack([p["K_q"], p["K_u"]]) @ X
+    M = p["E_a"]
+    stiffness = np.hstack([p["E_q"] - p["H_lambda"], p["E_u"]]) @ X
+    accelerations = -np.linalg.solve(P.T @ M @ P, P.T @ (M @ D @ rates + stiffness))
+    return LinearModel(np.vstack([rates[qi, :], accelerations]), names, point)
+
+
+def _solve(block, rhs) -> np.ndarray:
+    return np.linalg.solve(block, rhs) if block.size else np.zeros((0, rhs.shape[1]))
+
+
+def _embed(n: int, independent, dependent, solved) -> np.ndarray:
+    """The n x len(independent) matrix with I in the independent rows and ``solved`` in
+    the dependent ones."""
+    out = np.zeros((n, len(independent)))
+    out[independent, range(len(independent))] = 1.0
+    if dependent:
+        out[dependent, :] = solved
+    return out
+
+
+def state_names(system: ConstrainedSystem, point: OperatingPoint) -> tuple:
+    """The independent states' names: coordinates, then speeds."""
+    state = system.state
+    return tuple([str(state.q[i]) for i in point.independent_coordinates]
+                 + [str(state.u[i]) for i in point.independent_speeds])
+
+
+def linear_model(model: Model, values: dict,
+                 system: ConstrainedSystem | None = None) -> LinearModel:
+    """The linearized model about the instant's ``values`` (see the module's text).
+
+    Parameters
+    ----------
+    model : Model
+    values : dict
+        The instant's values: coordinates, rates, accelerations, constants, ``t``.
+    system : ConstrainedSystem, optional
+        The compiled equations, to reuse across many operating points.
+    """
+    system = system or ConstrainedSystem.of(model)
+    point = operating_point(system, model, values)
+    return reduce(system, point, state_names(system, point))

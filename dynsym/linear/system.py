@@ -1,0 +1,153 @@
+"""A constrained model's equations as compiled numeric functions of the state.
+
+The pieces a linearization needs, derived once in the state's algebra and compiled:
+
+* ``E(q, u, a) = M a - f``: Kane's equations for every speed as if no constraint held
+  (the constraint forces are what is left over: ``E = A^T lambda``);
+* ``g(q) = 0``: the configuration (holonomic) constraints;
+* ``A(q) u + b(q) = 0``: every constraint at velocity level (the configuration ones
+  differentiated), and the acceleration level ``A a + rest(q, u) = 0``;
+* ``q' = rates(q, u)``: the kinematic equations (``q' = u`` unless speeds are declared);
+
+with their Jacobians, and ``d(A^T lambda)/dq`` (the constraint forces' stiffness).
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... constants r = 1, m = 1, g = 9.81
+... coordinates x, theta
+... frame N
+... frame D = rotate(N, z, theta)
+... point O
+... point G = O + x*N.x + r*N.y
+... body disc: frame D, center G, mass m, inertia disc(r)
+... gravity -g*N.y
+... constraint x' + r*theta' = 0
+... ''')
+>>> system = ConstrainedSystem.of(m)
+>>> system.shape
+(2, 0, 1)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+import symengine as se
+
+from ..eom import NeedsSympy
+from ..eom.constraints import acceleration_rest, velocity_form
+from ..eom.generalized import Projector
+from ..eom.kane import inertia_terms
+from ..errors import Diagnostic, ModelError
+from ..model.model import Model
+from ..model.symbols import t
+from ..eom.state import State
+
+#: The compiled pieces, in the order of the compiled function's output.
+PIECES = ("E", "E_q", "E_u", "E_a", "g", "G", "A", "b", "B_q", "rest", "K_q", "K_u",
+          "H_lambda")
+
+
+@dataclass(frozen=True, eq=False)
+class ConstrainedSystem:
+    """The compiled equations of one model.
+
+    Attributes
+    ----------
+    state : State
+        The frozen coordinates ``q``, speeds ``u`` and rates ``a``.
+    parameters : tuple
+        The constants (sympy symbols), in the order :meth:`evaluate` takes their values.
+    holonomic : int
+        The number of configuration constraints (rows of ``g``).
+    """
+
+    state: State
+    parameters: tuple
+    holonomic: int
+    _function: object
+    _layout: tuple
+
+    @staticmethod
+    def of(model: Model) -> "ConstrainedSystem":
+        """Derive and compile the pieces of ``model`` (symengine when it can, else sympy)."""
+        try:
+            return _build(model, State.of(model))
+        except NeedsSympy:
+            return _build(model, State.of(model, fast=False))
+
+    @property
+    def shape(self) -> tuple:
+        """``(n, h, m)``: speeds, configuration constraints, velocity constraints."""
+        return (len(self.state.u), self.holonomic, dict(self._layout)["A"][0])
+
+    def evaluate(self, q, u, a, multipliers, parameters, time: float = 0.0) -> dict:
+        """Every piece at one state, as numpy arrays (``name -> array``)."""
+        args = np.concatenate([q, u, a, multipliers, parameters, [time]]).astype(float)
+        flat = np.asarray(self._function(args), dtype=float).ravel()
+        out, start = {}, 0
+        for name, (rows, cols) in self._layout:
+            out[name] = flat[start:start + rows * cols].reshape(rows, cols)
+            start += rows * cols
+        return out
+
+
+def _build(model: Model, state: State) -> ConstrainedSystem:
+    algebra = state.algebra
+    proj = Projector(model, state)
+    mass_matrix, rest_forces = inertia_terms(model, state, proj)
+    forcing = proj.active_forces() + rest_forces
+    accs = algebra.Matrix(list(state.accs))
+    residual = mass_matrix * accs - forcing
+    holonomic = [state.convert(c.residual) for c in model.constraints
+                 if c.kind == "configuration"]
+    A, b = velocity_form(model, state)
+    n, m = len(state.u), A.rows
+    qs, us = list(state.qs), list(state.us)
+    if m == 0:
+        A, b = algebra.zeros(0, n), algebra.zeros(0, 1)
+    lambdas = [algebra.sympify(sp.Symbol(f"lambda_{i}")) for i in range(m)]
+    g = algebra.Matrix(holonomic) if holonomic else algebra.zeros(0, 1)
+    velocity = A * algebra.Matrix(us) + b
+    rest = acceleration_rest(state, A, b) if m else algebra.zeros(0, 1)
+    rates = algebra.Matrix([algebra.sympify(r) for r in state.rates])
+    forces = A.T * algebra.Matrix(lambdas) if m else algebra.zeros(n, 1)
+
+    def jac(matrix, symbols):
+        return state.jacobian(matrix, symbols) if matrix.rows else algebra.zeros(0, len(symbols))
+    pieces = {"E": residual, "E_q": jac(residual, qs), "E_u": jac(residual, us),
+              "E_a": mass_matrix, "g": g, "G": jac(g, qs), "A": A, "b": b,
+              "B_q": jac(velocity, qs), "rest": rest, "K_q": jac(rates, qs),
+              "K_u": jac(rates, us), "H_lambda": jac(forces, qs)}
+    parameters = tuple(c.symbol for c in model.constants)
+    args = qs + us + list(state.accs) + lambdas + \
+        [algebra.sympify(p) for p in parameters] + [algebra.sympify(t)]
+    layout = tuple((name, (pieces[name].rows, pieces[name].cols)) for name in PIECES)
+    exprs = [e for name in PIECES for e in _entries(pieces[name])]
+    _refuse_prescribed(model)
+    return ConstrainedSystem(state, parameters, len(holonomic),
+                             _compile(state, args, exprs), layout)
+
+
+def _entries(matrix) -> list:
+    return [matrix[i, j] for i in range(matrix.rows) for j in range(matrix.cols)]
+
+
+def _refuse_prescribed(model: Model) -> None:
+    """Refuse prescribed functions of time: they have no value to compile."""
+    functions = [f.name for f in model.functions]
+    if functions:
+        raise ModelError(Diagnostic(
+            "linearizing with constraints needs equations without prescribed functions of "
+            f"time ({', '.join(functions)})", hint="write them as expressions in t"))
+
+
+def _compile(state: State, args, exprs):
+    if state.fast:
+        return se.Lambdify(args, exprs, backend="lambda", cse=True)
+    function = sp.lambdify(args, [sp.sympify(e) for e in exprs], modules="numpy", cse=True)
+    return lambda x: np.array(function(*x), dtype=float)
