@@ -66,17 +66,31 @@ class LinearModel:
     def essential(self, tolerance: float = 1e-9) -> "LinearModel":
         """Without the states nothing depends on (zero columns, e.g. a position on the
         ground or a wheel's angle): each removed state only adds an eigenvalue 0, so the
-        rest keeps its eigenvalues. Repeated until every column is needed."""
-        keep = list(range(len(self.states)))
-        scale = max(np.abs(self.matrix).max(), 1.0)
-        while True:
-            sub = self.matrix[np.ix_(keep, keep)]
-            idle = [k for k, col in zip(keep, sub.T) if np.abs(col).max() <= tolerance * scale]
-            if not idle:
-                break
-            keep = [k for k in keep if k not in idle]
+        rest keeps its eigenvalues (see :func:`essential_states`)."""
+        return self.restricted(essential_states([self.matrix], tolerance))
+
+    def restricted(self, keep) -> "LinearModel":
+        """The model in the states ``keep`` (indices) only."""
+        keep = list(keep)
         return LinearModel(self.matrix[np.ix_(keep, keep)],
                            tuple(self.states[k] for k in keep), self.point)
+
+
+def essential_states(matrices, tolerance: float = 1e-9) -> list:
+    """Indices of the states some other state depends on, in every one of ``matrices``.
+
+    A state whose column is zero (below ``tolerance`` times the largest entry) among the
+    states kept is removed, repeatedly; the submatrix of the rest has the same eigenvalues
+    but for the zeros of the removed states (the matrix is block triangular)."""
+    keep = list(range(matrices[0].shape[0]))
+    scales = [max(np.abs(a).max(), 1.0) for a in matrices]
+    while True:
+        idle = [k for k in keep
+                if all(np.abs(a[keep, k]).max(initial=0.0) <= tolerance * s
+                       for a, s in zip(matrices, scales))]
+        if not idle:
+            return keep
+        keep = [k for k in keep if k not in idle]
 
 
 def _sorted(values) -> np.ndarray:

@@ -1,0 +1,117 @@
+"""Eigenvalues of a linearized model over a parameter, and where stability changes.
+
+The classic use is a vehicle's eigenvalues against its speed: the model is linearized at
+each value of the parameter (one compiled system serves them all), the states nothing
+depends on are dropped (their eigenvalues are zero), and the values where the largest
+real part changes sign are found by root finding (Brent's method) between grid points.
+
+Examples
+--------
+>>> import dynsym, numpy as np
+>>> m = dynsym.parse('''
+... constants k = 4, c
+... coordinates x
+... frame N
+... point O
+... point P = O + x*N.x
+... particle P, mass 1
+... spring P, O: k
+... damper P, O: c
+... instant rest: x = 0
+... ''')
+>>> c = next(k.symbol for k in m.constants if k.name == "c")
+>>> study = ParameterStudy(m, dict(m.instant("rest").values), c)
+>>> result = study.sweep(np.linspace(-1, 1, 5))
+>>> [(round(x.value, 9), x.oscillatory, x.stabilizing) for x in result.crossings]
+[(0.0, True, True)]
+>>> result.stable_ranges()
+[(0.0, 1.0)]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+from scipy.optimize import brentq
+
+from ..model.model import Model
+from .reduction import LinearModel, essential_states, linear_model
+from .system import ConstrainedSystem
+
+#: Root finding stops when the bracket is this narrow.
+ROOT_TOLERANCE = 1e-13
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """A parameter value where the largest real part of the eigenvalues is zero:
+    ``oscillatory`` when the eigenvalue crossing there is a complex pair (a Hopf
+    bifurcation, like the bicycle's weave), else a real one (a divergence: capsize)."""
+
+    value: float
+    oscillatory: bool
+    stabilizing: bool              # stable just above the value
+
+
+@dataclass(frozen=True, eq=False)
+class Sweep:
+    """Eigenvalues ``eigenvalues[i]`` (sorted) at ``parameter = values[i]``, in ``states``."""
+
+    parameter: sp.Symbol
+    values: np.ndarray
+    eigenvalues: np.ndarray
+    states: tuple
+    crossings: tuple
+
+    @property
+    def stable(self) -> np.ndarray:
+        """True where every eigenvalue has a negative real part."""
+        return self.eigenvalues.real.max(axis=1) < 0
+
+    def stable_ranges(self) -> list:
+        """The intervals of the parameter (within the grid) where the model is stable."""
+        edges = [self.values[0]] + [c.value for c in self.crossings] + [self.values[-1]]
+        ranges = []
+        for low, high in zip(edges, edges[1:]):
+            middle = (low + high) / 2
+            index = int(np.argmin(np.abs(self.values - middle)))
+            inside = self.values[(self.values > low) & (self.values < high)]
+            probe = self.stable[index] if inside.size else None
+            if probe:
+                ranges.append((float(low), float(high)))
+        return ranges
+
+
+class ParameterStudy:
+    """A model linearized at an instant, as a function of one constant's value."""
+
+    def __init__(self, model: Model, values: dict, parameter: sp.Symbol):
+        self.model, self.values, self.parameter = model, dict(values), parameter
+        self.system = ConstrainedSystem.of(model)
+
+    def at(self, value: float) -> LinearModel:
+        return linear_model(self.model, {**self.values, self.parameter: value}, self.system)
+
+    def sweep(self, grid) -> Sweep:
+        """Eigenvalues over ``grid``, with the stability changes inside it."""
+        grid = np.asarray(grid, dtype=float)
+        models = [self.at(value) for value in grid]
+        keep = essential_states([lm.matrix for lm in models])
+        reduced = [lm.restricted(keep) for lm in models]
+        eigen = np.array([lm.eigenvalues() for lm in reduced])
+        stable = eigen.real.max(axis=1) < 0
+        crossings = tuple(self._crossing(keep, grid[i], grid[i + 1], bool(stable[i + 1]))
+                          for i in range(len(grid) - 1) if stable[i] != stable[i + 1])
+        return Sweep(self.parameter, grid, eigen, reduced[0].states, crossings)
+
+    def _largest(self, keep, value) -> float:
+        return self.at(value).restricted(keep).eigenvalues().real.max()
+
+    def _crossing(self, keep, low, high, stabilizing: bool) -> Crossing:
+        root = brentq(lambda p: self._largest(keep, p), low, high, xtol=ROOT_TOLERANCE,
+                      rtol=4 * np.finfo(float).eps)
+        there = self.at(root).restricted(keep).eigenvalues()
+        critical = there[np.argmax(there.real)]
+        return Crossing(float(root), bool(abs(critical.imag) > 1e-9), stabilizing)
