@@ -48,6 +48,24 @@ def _derive(args) -> int:
     return EXIT_OK
 
 
+def _eigenvalues(args) -> int:
+    from .linear.command import study
+    report = study(args.file, args.instant, args.sweep, args.format, args.plot)
+    if args.output:
+        Path(args.output).write_text(report + "\n", encoding="utf-8")
+    else:
+        print(report)
+    return EXIT_OK
+
+
+def _grid(text: str):
+    from .linear.command import Grid
+    try:
+        return Grid.parse(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dynsym", description="Derive kinematics and equations of motion symbolically.")
@@ -63,6 +81,17 @@ def _parser() -> argparse.ArgumentParser:
     derive_cmd.add_argument("--method", choices=sorted(EOM_METHODS),
                             help="derive the equations of motion by this method")
     derive_cmd.set_defaults(run=_derive)
+    eigen_cmd = commands.add_parser(
+        "eigenvalues", help="linearize about an instant (with constraints) and give the "
+                            "eigenvalues, optionally over a range of one constant")
+    eigen_cmd.add_argument("file", help="a .dyn problem file")
+    eigen_cmd.add_argument("instant", help="the instant to linearize about")
+    eigen_cmd.add_argument("--sweep", type=_grid, metavar="NAME=START:STOP:COUNT",
+                           help="vary a constant, e.g. v=0:10:101")
+    eigen_cmd.add_argument("--plot", metavar="PNG", help="with --sweep: write the figure")
+    eigen_cmd.add_argument("--format", choices=("text", "json"), default="text")
+    eigen_cmd.add_argument("-o", "--output", help="write the report to this file")
+    eigen_cmd.set_defaults(run=_eigenvalues)
     return parser
 
 

@@ -43,8 +43,10 @@ from .state import State
 
 def _check(model: Model):
     if model.constraints:
-        raise ModelError(Diagnostic("linearizing a constrained model is not supported yet",
-                                    hint="use independent coordinates"))
+        raise ModelError(Diagnostic("the matrices M0, C0, K0 of a constrained model are not "
+                                    "defined in its coordinates",
+                                    hint="state_matrix and eigenvalues linearize it in the "
+                                         "independent states"))
 
 
 def operating_point(model: Model, values: dict, state: State) -> dict:
@@ -118,7 +120,11 @@ def _positive_sample(expr) -> dict:
 
 
 def state_matrix(model: Model, values: dict) -> sp.Matrix:
-    """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``."""
+    """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``; with constraints,
+    in floating point, in the independent states (:mod:`dynsym.linear.reduction`)."""
+    if model.constraints:
+        from ..linear.reduction import linear_model
+        return sp.Matrix(linear_model(model, values).matrix)
     M0, C0, K0, _ = linear_matrices(model, values)
     n = M0.rows
     inverse_k = M0.LUsolve(K0)

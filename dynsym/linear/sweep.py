@@ -73,15 +73,8 @@ class Sweep:
     def stable_ranges(self) -> list:
         """The intervals of the parameter (within the grid) where the model is stable."""
         edges = [self.values[0]] + [c.value for c in self.crossings] + [self.values[-1]]
-        ranges = []
-        for low, high in zip(edges, edges[1:]):
-            middle = (low + high) / 2
-            index = int(np.argmin(np.abs(self.values - middle)))
-            inside = self.values[(self.values > low) & (self.values < high)]
-            probe = self.stable[index] if inside.size else None
-            if probe:
-                ranges.append((float(low), float(high)))
-        return ranges
+        stable = [bool(self.stable[0])] + [c.stabilizing for c in self.crossings]
+        return [(float(edges[i]), float(edges[i + 1])) for i, s in enumerate(stable) if s]
 
 
 class ParameterStudy:

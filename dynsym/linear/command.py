@@ -1,0 +1,88 @@
+"""The ``dynsym eigenvalues`` subcommand's work: a study from a file, an instant and an
+optional sweep of one constant, reported as text or JSON, with an optional plot.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> path = pathlib.Path(tempfile.mkdtemp()) / "spring.dyn"
+>>> _ = path.write_text('''constants k = 4, c
+... coordinates x
+... frame N
+... point O
+... point P = O + x*N.x
+... particle P, mass 1
+... spring P, O: k
+... damper P, O: c
+... instant rest: x = 0, c = 1
+... ''')
+>>> print(study(path, "rest"))
+eigenvalues in the states x, x'
+   -0.5 - 1.93649167i
+   -0.5 + 1.93649167i
+stable
+>>> print(study(path, "rest", Grid("c", -1, 1, 3)).splitlines()[-2])
+c = 0: a complex pair crosses zero; stable above
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import load
+from ..errors import Diagnostic, ModelError
+from .reduction import linear_model
+from .report import complex_text, table, to_dict
+from .sweep import ParameterStudy
+
+
+@dataclass(frozen=True)
+class Grid:
+    """``count`` equally spaced values of the constant ``name`` from ``start`` to ``stop``."""
+
+    name: str
+    start: float
+    stop: float
+    count: int
+
+    @staticmethod
+    def parse(text: str) -> "Grid":
+        """``NAME=START:STOP:COUNT``, e.g. ``v=0:10:101``."""
+        name, _, span = text.partition("=")
+        parts = span.split(":")
+        if not name.strip() or len(parts) != 3:
+            raise ValueError("expected NAME=START:STOP:COUNT, e.g. v=0:10:101")
+        return Grid(name.strip(), float(parts[0]), float(parts[1]), int(parts[2]))
+
+    @property
+    def values(self) -> np.ndarray:
+        return np.linspace(self.start, self.stop, self.count)
+
+
+def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
+          plot=None) -> str:
+    """The report of the eigenvalues at ``instant`` of the model in ``path``: at that
+    instant alone, or over ``grid`` (then with the crossings, stable ranges and a figure
+    written to ``plot`` if given)."""
+    model = load(path)
+    values = dict(model.instant(instant).values)
+    if grid is None:
+        linear = linear_model(model, values).essential()
+        eigen = linear.eigenvalues()
+        if fmt == "json":
+            return json.dumps({"states": list(linear.states),
+                               "eigenvalues": [[z.real, z.imag] for z in eigen]}, indent=2)
+        verdict = "stable" if eigen.real.max(initial=-1) < 0 else "not stable"
+        return "\n".join([f"eigenvalues in the states {', '.join(linear.states)}"]
+                         + [f"   {complex_text(z)}" for z in eigen] + [verdict])
+    constants = {c.name: c.symbol for c in model.constants}
+    if grid.name not in constants:
+        raise ModelError(Diagnostic(f"'{grid.name}' is not a constant of the model",
+                                    expected="one of " + ", ".join(constants)))
+    result = ParameterStudy(model, values, constants[grid.name]).sweep(grid.values)
+    if plot is not None:
+        from .plot import plot_sweep
+        plot_sweep(result, plot)
+    return json.dumps(to_dict(result), indent=2) if fmt == "json" else table(result)

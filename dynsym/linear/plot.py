@@ -1,0 +1,60 @@
+"""The eigenvalues of a sweep against the parameter: real parts, imaginary parts, and
+the stable range shaded (the benchmark bicycle's familiar figure).
+
+Examples
+--------
+>>> import numpy as np, sympy as sp, tempfile, pathlib
+>>> from dynsym.linear.sweep import Crossing, Sweep
+>>> s = Sweep(sp.Symbol("v"), np.linspace(0, 1, 3),
+...           np.array([[0.5 + 1j, 0.5 - 1j], [0j, 0j], [-0.5 + 1j, -0.5 - 1j]]),
+...           ("x", "x'"), (Crossing(0.5, True, True),))
+>>> path = pathlib.Path(tempfile.mkdtemp()) / "eigen.png"
+>>> plot_sweep(s, path).exists()
+True
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+
+def plot_sweep(sweep, path, title: str | None = None, limit: float = 10.0) -> Path:
+    """Write the figure to ``path`` (PNG, or any format matplotlib knows by the suffix).
+
+    Real parts are drawn as dots, the imaginary parts (plotted where nonzero) as a lighter
+    line of dots; the stable ranges are shaded and the crossings marked. ``limit`` clips
+    the vertical axis to ``[-limit, limit]``.
+    """
+    from matplotlib.figure import Figure       # no pyplot: no global backend state
+
+    figure = Figure(figsize=(7, 5), dpi=120)
+    axes = figure.subplots()
+    values = np.asarray(sweep.values)
+    eigen = np.asarray(sweep.eigenvalues)
+    for low, high in sweep.stable_ranges():
+        axes.axvspan(low, high, color="tab:green", alpha=0.15, lw=0,
+                     label="stable" if low == sweep.stable_ranges()[0][0] else None)
+    count = eigen.shape[1]
+    grid = np.repeat(values, count)
+    axes.plot(grid, eigen.real.ravel(), ".", color="black", ms=3, label="real part")
+    imaginary = np.abs(eigen.imag.ravel())
+    shown = imaginary > 1e-9
+    axes.plot(grid[shown], imaginary[shown], ".", color="tab:blue", ms=3,
+              label="imaginary part")
+    for crossing in sweep.crossings:
+        axes.axvline(crossing.value, color="tab:red", lw=0.8, ls="--")
+        axes.annotate(f"{crossing.value:.4g}", (crossing.value, -limit * 0.95),
+                      color="tab:red", ha="center", fontsize=8)
+    axes.axhline(0, color="gray", lw=0.6)
+    axes.set_xlim(values[0], values[-1])
+    axes.set_ylim(-limit, limit)
+    axes.set_xlabel(str(sweep.parameter))
+    axes.set_ylabel("eigenvalues")
+    axes.set_title(title or f"eigenvalues against {sweep.parameter} "
+                            f"(states {', '.join(sweep.states)})", fontsize=9)
+    axes.legend(loc="upper right", fontsize=8)
+    path = Path(path)
+    figure.savefig(path)
+    return path
