@@ -21,7 +21,7 @@ eigenvalues in the states x, x'
    -0.5 + 1.93649167i
 stable
 >>> print(study(path, "rest", Grid("c", -1, 1, 3)).splitlines()[-2])
-c = 0: a complex pair crosses zero; stable above
+c = 0: a complex pair crosses zero; none unstable above
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ from .. import load
 from ..errors import Diagnostic, ModelError
 from .reduction import linear_model
 from .report import complex_text, table, to_dict
-from .sweep import ParameterStudy
+from .sweep import ParameterStudy, status
 
 
 @dataclass(frozen=True)
@@ -72,9 +72,9 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
         linear = linear_model(model, values).essential()
         eigen = linear.eigenvalues()
         if fmt == "json":
-            return json.dumps({"states": list(linear.states),
+            return json.dumps({"states": list(linear.states), "status": status(eigen),
                                "eigenvalues": [[z.real, z.imag] for z in eigen]}, indent=2)
-        verdict = "stable" if eigen.real.max(initial=-1) < 0 else "not stable"
+        verdict = status(eigen)
         return "\n".join([f"eigenvalues in the states {', '.join(linear.states)}"]
                          + [f"   {complex_text(z)}" for z in eigen] + [verdict])
     constants = {c.name: c.symbol for c in model.constants}

@@ -35,7 +35,7 @@ def plot_sweep(sweep, path, title: str | None = None, limit: float = 10.0) -> Pa
     eigen = np.asarray(sweep.eigenvalues)
     for low, high in sweep.stable_ranges():
         axes.axvspan(low, high, color="tab:green", alpha=0.15, lw=0,
-                     label="stable" if low == sweep.stable_ranges()[0][0] else None)
+                     label="no positive real part" if low == sweep.stable_ranges()[0][0] else None)
     count = eigen.shape[1]
     grid = np.repeat(values, count)
     axes.plot(grid, eigen.real.ravel(), ".", color="black", ms=3, label="real part")

@@ -9,11 +9,11 @@ Examples
 ...           (Crossing(0.5, False, True),))
 >>> print(table(s))
 eigenvalues in the states x, x'
-        v  eigenvalues                                               stable
-        0                      -1 - 2i                            1  no
-        1                      -1 - 3i                           -1  yes
-v = 0.5: a real eigenvalue crosses zero; stable above
-stable for 0.5 < v < 1
+        v  eigenvalues
+        0                      -1 - 2i                            1  unstable
+        1                      -1 - 3i                           -1  stable
+v = 0.5: a real eigenvalue crosses zero; none unstable above
+no eigenvalue with a positive real part for 0.5 < v < 1
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ def complex_text(z: complex) -> str:
 
 def _crossing_text(sweep: Sweep, crossing) -> str:
     kind = "a complex pair" if crossing.oscillatory else "a real eigenvalue"
-    side = "stable above" if crossing.stabilizing else "unstable above"
+    side = "none unstable above" if crossing.stabilizing else "unstable above"
     return f"{sweep.parameter} = {crossing.value:.9g}: {kind} crosses zero; {side}"
 
 
@@ -45,22 +45,24 @@ def table(sweep: Sweep) -> str:
     crossings and the stable ranges."""
     width = (COLUMN + 2) * sweep.eigenvalues.shape[1]
     lines = [f"eigenvalues in the states {', '.join(sweep.states)}",
-             f"{str(sweep.parameter):>9}  {'eigenvalues':<{width}}stable"]
-    for value, row, stable in zip(sweep.values, sweep.eigenvalues, sweep.stable):
+             f"{str(sweep.parameter):>9}  {'eigenvalues':<{width}}"]
+    for value, row, verdict in zip(sweep.values, sweep.eigenvalues, sweep.statuses):
         cells = "".join(f"{complex_text(z):>{COLUMN}}  " for z in row)
-        lines.append(f"{value:>9.6g}  {cells}{'yes' if stable else 'no'}")
+        lines.append(f"{value:>9.6g}  {cells}{verdict}")
     lines += [_crossing_text(sweep, c) for c in sweep.crossings]
     for low, high in sweep.stable_ranges():
-        lines.append(f"stable for {low:.9g} < {sweep.parameter} < {high:.9g}")
+        lines.append(f"no eigenvalue with a positive real part for {low:.9g} < "
+                     f"{sweep.parameter} < {high:.9g}")
     if not sweep.stable_ranges():
-        lines.append("stable nowhere in the range")
+        lines.append("unstable everywhere in the range")
     return "\n".join(lines)
 
 
 def to_dict(sweep: Sweep) -> dict:
-    """``{"parameter", "states", "values", "eigenvalues": [[[re, im], ...], ...],
-    "crossings": [{"value", "oscillatory", "stabilizing"}], "stable_ranges"}``."""
+    """``{"parameter", "states", "values", "status",
+    "eigenvalues": [[[re, im], ...], ...], "crossings": [{"value", "oscillatory", "stabilizing"}], "stable_ranges"}``."""
     return {"parameter": str(sweep.parameter), "states": list(sweep.states),
+            "status": list(sweep.statuses),
             "values": [float(v) for v in sweep.values],
             "eigenvalues": [[[float(z.real), float(z.imag)] for z in row]
                             for row in np.asarray(sweep.eigenvalues)],

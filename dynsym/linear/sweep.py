@@ -22,7 +22,7 @@ Examples
 >>> c = next(k.symbol for k in m.constants if k.name == "c")
 >>> study = ParameterStudy(m, dict(m.instant("rest").values), c)
 >>> result = study.sweep(np.linspace(-1, 1, 5))
->>> [(round(x.value, 9), x.oscillatory, x.stabilizing) for x in result.crossings]
+>>> [(abs(round(x.value, 9)), x.oscillatory, x.stabilizing) for x in result.crossings]
 [(0.0, True, True)]
 >>> result.stable_ranges()
 [(0.0, 1.0)]
@@ -42,17 +42,37 @@ from .system import ConstrainedSystem
 
 #: Root finding stops when the bracket is this narrow.
 ROOT_TOLERANCE = 1e-13
+#: Real parts within this fraction of the spectrum's size (at least 1) count as zero.
+NEUTRAL = 1e-12
+
+
+def margin(eigenvalues) -> float:
+    """The largest real part less the zero tolerance: positive exactly when unstable."""
+    eigenvalues = np.asarray(eigenvalues)
+    scale = max(1.0, float(np.abs(eigenvalues).max(initial=0.0)))
+    return float(eigenvalues.real.max(initial=-np.inf)) - NEUTRAL * scale
+
+
+def status(eigenvalues) -> str:
+    """``"stable"`` (every real part negative), ``"neutral"`` (none positive, some zero:
+    a conserved quantity or an undamped oscillation) or ``"unstable"``."""
+    above = margin(eigenvalues)
+    if above > 0:
+        return "unstable"
+    scale = max(1.0, float(np.abs(eigenvalues).max(initial=0.0)))
+    return "stable" if above < -NEUTRAL * scale else "neutral"
 
 
 @dataclass(frozen=True)
 class Crossing:
     """A parameter value where the largest real part of the eigenvalues is zero:
     ``oscillatory`` when the eigenvalue crossing there is a complex pair (a Hopf
-    bifurcation, like the bicycle's weave), else a real one (a divergence: capsize)."""
+    bifurcation, like the bicycle's weave), else a real one (a divergence: capsize).
+    ``stabilizing`` when no eigenvalue has a positive real part just above the value."""
 
     value: float
     oscillatory: bool
-    stabilizing: bool              # stable just above the value
+    stabilizing: bool
 
 
 @dataclass(frozen=True, eq=False)
@@ -66,14 +86,15 @@ class Sweep:
     crossings: tuple
 
     @property
-    def stable(self) -> np.ndarray:
-        """True where every eigenvalue has a negative real part."""
-        return self.eigenvalues.real.max(axis=1) < 0
+    def statuses(self) -> tuple:
+        """:func:`status` at each value: stable, neutral or unstable."""
+        return tuple(status(row) for row in self.eigenvalues)
 
     def stable_ranges(self) -> list:
-        """The intervals of the parameter (within the grid) where the model is stable."""
+        """The intervals of the parameter (within the grid) where no eigenvalue has a
+        positive real part."""
         edges = [self.values[0]] + [c.value for c in self.crossings] + [self.values[-1]]
-        stable = [bool(self.stable[0])] + [c.stabilizing for c in self.crossings]
+        stable = [margin(self.eigenvalues[0]) <= 0] + [c.stabilizing for c in self.crossings]
         return [(float(edges[i]), float(edges[i + 1])) for i, s in enumerate(stable) if s]
 
 
@@ -94,17 +115,23 @@ class ParameterStudy:
         keep = essential_states([lm.matrix for lm in models])
         reduced = [lm.restricted(keep) for lm in models]
         eigen = np.array([lm.eigenvalues() for lm in reduced])
-        stable = eigen.real.max(axis=1) < 0
-        crossings = tuple(self._crossing(keep, grid[i], grid[i + 1], bool(stable[i + 1]))
+        stable = [margin(row) <= 0 for row in eigen]
+        crossings = tuple(self._crossing(keep, grid[i], grid[i + 1], stable[i + 1])
                           for i in range(len(grid) - 1) if stable[i] != stable[i + 1])
         return Sweep(self.parameter, grid, eigen, reduced[0].states, crossings)
 
     def _largest(self, keep, value) -> float:
-        return self.at(value).restricted(keep).eigenvalues().real.max()
+        return float(self.at(value).restricted(keep).eigenvalues().real.max())
 
     def _crossing(self, keep, low, high, stabilizing: bool) -> Crossing:
-        root = brentq(lambda p: self._largest(keep, p), low, high, xtol=ROOT_TOLERANCE,
-                      rtol=4 * np.finfo(float).eps)
+        """The root of the largest real part in ``[low, high]``; of the :func:`margin`
+        when one side is neutral (its largest real part is zero up to rounding)."""
+        def target(p):
+            return self._largest(keep, p)
+        if target(low) * target(high) > 0:
+            def target(p):
+                return margin(self.at(p).restricted(keep).eigenvalues())
+        root = brentq(target, low, high, xtol=ROOT_TOLERANCE, rtol=4 * np.finfo(float).eps)
         there = self.at(root).restricted(keep).eigenvalues()
         critical = there[np.argmax(there.real)]
         return Crossing(float(root), bool(abs(critical.imag) > 1e-9), stabilizing)
