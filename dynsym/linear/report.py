@@ -43,9 +43,8 @@ def _crossing_text(sweep: Sweep, crossing) -> str:
 def table(sweep: Sweep) -> str:
     """One row per parameter value: the eigenvalues and whether all are stable; then the
     crossings and the stable ranges."""
-    width = (COLUMN + 2) * sweep.eigenvalues.shape[1]
     lines = [f"eigenvalues in the states {', '.join(sweep.states)}",
-             f"{str(sweep.parameter):>9}  {'eigenvalues':<{width}}"]
+             f"{str(sweep.parameter):>9}  eigenvalues"]
     for value, row, verdict in zip(sweep.values, sweep.eigenvalues, sweep.statuses):
         cells = "".join(f"{complex_text(z):>{COLUMN}}  " for z in row)
         lines.append(f"{value:>9.6g}  {cells}{verdict}")
