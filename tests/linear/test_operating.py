@@ -1,0 +1,93 @@
+"""The operating point: dependent coordinates by Newton's method, dependent speeds and
+accelerations from the constraints, the constraint forces, and the bad instants."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from dynsym.errors import ModelError
+from dynsym.linear.operating import operating_point
+from dynsym.linear.system import ConstrainedSystem
+
+from .models import CARTESIAN_PENDULUM, RAIL, constant, parse, problem
+
+
+def _point(model, instant, **extra):
+    values = dict(model.instant(instant).values)
+    values.update({constant(model, k): v for k, v in extra.items()})
+    return operating_point(ConstrainedSystem.of(model), model, values)
+
+
+@pytest.fixture(scope="module")
+def bicycle():
+    return problem("benchmark_bicycle.dyn")
+
+
+def test_dependent_coordinate_by_newton():
+    point = _point(parse(RAIL), "valley")
+    assert point.dependent_coordinates == (1,)
+    assert point.q == pytest.approx([-math.pi / 6, -0.2])       # y = h sin(k x)
+    assert point.dependent_speeds == (1,) and point.u == pytest.approx([0, 0])
+    assert point.multipliers[0] == pytest.approx(9.81)           # the normal force m g
+    assert point.steady_residual == pytest.approx(0, abs=1e-12)  # an equilibrium
+
+
+def test_given_coordinates_are_checked_and_the_last_is_dependent():
+    point = _point(parse(CARTESIAN_PENDULUM), "bottom")
+    assert point.dependent_coordinates == (1,) and point.dependent_speeds == (1,)
+    assert abs(point.multipliers[0]) * 2 * 0.7 == pytest.approx(2 * 9.81)   # tension m g
+
+
+def test_bicycle_pitch_rates_and_front_normal_force(bicycle):
+    point = _point(bicycle, "upright", v=5)
+    state = ConstrainedSystem.of(bicycle).state
+    names = [str(q) for q in state.q]
+    assert [names[i] for i in point.dependent_coordinates] == ["theta"]
+    assert point.q[names.index("theta")] == pytest.approx(0, abs=1e-12)
+    rates = dict(zip(names, point.u))
+    assert rates["x"] == pytest.approx(5) and rates["theta_F"] == pytest.approx(-5 / 0.35)
+    assert rates["psi"] == pytest.approx(0, abs=1e-12)
+    # the front contact carries the moment of the weights about the rear contact
+    weights = 9.81 * (85 * 0.3 + 4 * 0.9 + 3 * 1.02) / 1.02
+    assert abs(point.multipliers[0]) == pytest.approx(weights)
+    assert np.abs(point.multipliers[1:]).max() < 1e-9            # no side or drive force
+    assert point.steady_residual < 1e-9
+
+
+def test_a_constant_without_value(bicycle):
+    with pytest.raises(ModelError, match="no numeric value") as info:
+        _point(bicycle, "upright")
+    assert "v" in str(info.value)
+
+
+def test_singular_newton_start():
+    """Newton's method from y = 0 meets a singular Jacobian of x^2 + y^2 = l^2."""
+    with pytest.raises(ModelError, match="cannot be solved for y"):
+        _point(parse(CARTESIAN_PENDULUM), "swinging")
+
+
+def test_wrong_number_of_missing_coordinates():
+    model = parse(RAIL + "instant empty: x' = 0\n")
+    with pytest.raises(ModelError, match="leaves out 2 coordinate"):
+        _point(model, "empty")
+
+
+def test_given_coordinates_violating_the_constraints():
+    model = parse(RAIL + "instant off: x = 0, y = 1\n")
+    with pytest.raises(ModelError, match="violate the configuration constraints"):
+        _point(model, "off")
+
+
+def test_given_rates_violating_the_constraints():
+    model = parse(RAIL + "instant fast: x = 0, x' = 1, y' = 0\n")
+    with pytest.raises(ModelError, match="given rates violate"):
+        _point(model, "fast")
+
+
+def test_given_dependent_acceleration_is_checked():
+    model = parse(RAIL + "instant pushed: x = 0, x' = 0, x'' = 1, y'' = 0\n")
+    with pytest.raises(ModelError, match="given accelerations violate"):
+        _point(model, "pushed")

@@ -1,0 +1,131 @@
+"""The reduced state matrix: closed forms (a pendulum in Cartesian coordinates, a block
+on a curved rail, the rolling disc), sympy's Linearizer on the same rolling disc, the
+essential states, and the state_matrix / eigenvalues queries on constrained models."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.linear.reduction import LinearModel, essential_states, linear_model
+
+from .models import CARTESIAN_PENDULUM, RAIL, constant, parse, problem
+
+
+def _linear(model, instant, **extra):
+    values = dict(model.instant(instant).values)
+    values.update({constant(model, k): v for k, v in extra.items()})
+    return linear_model(model, values)
+
+
+def test_cartesian_pendulum():
+    """w^2 = g/l: the tension's stiffness d(A^T lambda)/dq is what restores."""
+    linear = _linear(parse(CARTESIAN_PENDULUM), "bottom")
+    assert linear.states == ("x", "x'")
+    assert np.allclose(linear.matrix, [[0, 1], [-9.81 / 0.7, 0]])
+
+
+def test_rail_valley():
+    """On y = h sin(k x) at the valley, w^2 = g h k^2 (the curvature times g)."""
+    linear = _linear(parse(RAIL), "valley")
+    assert linear.states == ("x", "x'")
+    eigen = linear.eigenvalues()
+    assert eigen.imag == pytest.approx([-math.sqrt(9.81 * 0.2 * 9), math.sqrt(9.81 * 0.2 * 9)])
+    assert eigen.real == pytest.approx([0, 0], abs=1e-12)
+
+
+@pytest.fixture(scope="module")
+def disc():
+    return problem("rolling_disc.dyn")
+
+
+@pytest.mark.parametrize("v", [0.0, 0.5, 1.0, 2.0])
+def test_rolling_disc_closed_form(disc, v):
+    """Upright at spin rate W = v/r: lambda^2 (Id + m r^2) = m g r - (Ia + m r^2) Ia W^2/Id
+    (lean against the gyroscopic and centripetal couples; yaw from the axial momentum),
+    and a zero for the yaw rate's conserved momentum."""
+    r, m, g = 0.5, 2.0, 9.81
+    ia, id_ = m * r**2 / 2, m * r**2 / 4
+    square = (m * g * r - (ia + m * r**2) * ia * (v / r)**2 / id_) / (id_ + m * r**2)
+    eigen = _linear(disc, "upright", v=v).eigenvalues()
+    moving = eigen[np.abs(eigen) > 1e-9]
+    root = np.sqrt(complex(square))
+    assert np.allclose(np.sort_complex(moving), np.sort_complex([-root, root]), atol=1e-9)
+
+
+def test_rolling_disc_essential_states(disc):
+    """Rolling, the yaw rate couples to the lean; at rest it does not."""
+    assert _linear(disc, "upright", v=1).essential().states == ("phi", "phi'", "psi'")
+    assert _linear(disc, "upright", v=0).essential().states == ("phi", "phi'")
+
+
+def _sympy_disc(v):
+    """The same disc by sympy.physics.mechanics, linearized by its Linearizer."""
+    from sympy.physics.mechanics import (KanesMethod, Point, ReferenceFrame, RigidBody,
+                                         dynamicsymbols, inertia)
+    r, m, g = 0.5, 2.0, 9.81
+    q = dynamicsymbols("q1:6")                   # lean, spin, yaw, x, y
+    u = dynamicsymbols("u1:6")
+    N = ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", [q[2], N.z])
+    B = A.orientnew("B", "Axis", [q[0], A.x])
+    D = B.orientnew("D", "Axis", [q[1], B.y])
+    A.set_ang_vel(N, u[2] * N.z)
+    B.set_ang_vel(A, u[0] * A.x)
+    D.set_ang_vel(B, u[1] * B.y)
+    C = Point("C")
+    C.set_vel(N, u[3] * N.x + u[4] * N.y)
+    G = C.locatenew("G", r * B.z)
+    rates = {qi.diff(): ui for qi, ui in zip(q, u)}
+    G.set_vel(N, C.vel(N) + (r * B.z).dt(N).subs(rates))
+    contact = G.vel(N) + D.ang_vel_in(N).cross(-r * B.z)
+    kane = KanesMethod(N, q, u[:3], kd_eqs=[qi.diff() - ui for qi, ui in zip(q, u)],
+                       u_dependent=u[3:],
+                       velocity_constraints=[contact.dot(N.x), contact.dot(N.y)])
+    disc = RigidBody("disc", G, D, m, (inertia(D, m * r**2 / 4, m * r**2 / 2, m * r**2 / 4), G))
+    kane.kanes_equations([disc], [(G, -m * g * N.z)])
+    point = {qi: 0 for qi in q} | {ui: 0 for ui in u} | {u[1]: v / r, u[3]: v}
+    point |= {ui.diff(): 0 for ui in u}
+    return np.array(kane.linearize(A_and_B=True, op_point=point)[0].evalf(), dtype=float)
+
+
+def test_rolling_disc_agrees_with_sympy_linearizer(disc):
+    """Same states (q1..q5, u1..u3), same matrix."""
+    ours = _linear(disc, "upright", v=1.5)
+    assert ours.states == ("phi", "theta", "psi", "x", "y", "phi'", "theta'", "psi'")
+    assert np.allclose(ours.matrix, _sympy_disc(1.5), atol=1e-9)
+
+
+def test_essential_states_drop_only_unused_states():
+    a = np.array([[0.0, 1.0, 0.0], [-2.0, 0.0, 0.0], [3.0, 0.0, 0.0]])   # x3 unused
+    assert essential_states([a]) == [0, 1]
+    kept = LinearModel(a, ("x1", "x2", "x3"), None).essential()
+    assert kept.states == ("x1", "x2")
+    assert np.allclose(np.sort_complex(kept.eigenvalues()), [-1j * 2**0.5, 1j * 2**0.5])
+    chain = np.array([[0.0, 0.0], [1.0, 0.0]])           # x2 unused, then x1 too
+    assert essential_states([chain]) == []
+
+
+QUERIES = CARTESIAN_PENDULUM + """
+find A = state_matrix(bottom)
+find lambda = eigenvalues(bottom)
+"""
+
+
+def test_queries_on_a_constrained_model():
+    results = dynsym.derive(dynsym.parse(QUERIES), simplify=False)
+    matrix = sp.Matrix(results["A"].matrix)
+    assert matrix.shape == (2, 2) and float(matrix[1, 0]) == pytest.approx(-9.81 / 0.7)
+    values = [complex(row[0]) for row in results["lambda"].matrix]
+    assert sorted(v.imag for v in values) == pytest.approx([-(9.81 / 0.7)**0.5,
+                                                            (9.81 / 0.7)**0.5])
+
+
+def test_second_order_matrices_of_a_constrained_model_are_refused():
+    from dynsym.errors import ModelError
+    with pytest.raises(ModelError, match="state_matrix and eigenvalues"):
+        dynsym.derive(dynsym.parse(CARTESIAN_PENDULUM + "find mass_matrix(bottom)\n"))
