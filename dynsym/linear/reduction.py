@@ -45,6 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from .operating import OperatingPoint, operating_point
 from .system import ConstrainedSystem
@@ -111,7 +112,16 @@ def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple) -> Li
     rates = np.hstack([p["K_q"], p["K_u"]]) @ X
     M = p["E_a"]
     stiffness = np.hstack([p["E_q"] - p["H_lambda"], p["E_u"]]) @ X
-    accelerations = -np.linalg.solve(P.T @ M @ P, P.T @ (M @ D @ rates + stiffness))
+    if not all(np.isfinite(x).all() for x in (rates, M, stiffness)):
+        raise ModelError(Diagnostic("the equations are not defined at the operating point",
+                                    hint="a direction of zero length? (a spring or damper "
+                                         "whose ends meet)"))
+    reduced_mass = P.T @ M @ P
+    if 1 / np.linalg.cond(reduced_mass) < 1e-14:
+        raise ModelError(Diagnostic("the mass matrix in the independent speeds is singular "
+                                    "at the operating point",
+                                    hint="a massless degree of freedom?"))
+    accelerations = -np.linalg.solve(reduced_mass, P.T @ (M @ D @ rates + stiffness))
     return LinearModel(np.vstack([rates[qi, :], accelerations]), names, point)
 
 

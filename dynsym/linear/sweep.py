@@ -48,7 +48,7 @@ NEUTRAL = 1e-12
 
 def margin(eigenvalues) -> float:
     """The largest real part less the zero tolerance: positive exactly when unstable."""
-    eigenvalues = np.asarray(eigenvalues)
+    eigenvalues = np.asarray(eigenvalues, dtype=complex)
     scale = max(1.0, float(np.abs(eigenvalues).max(initial=0.0)))
     return float(eigenvalues.real.max(initial=-np.inf)) - NEUTRAL * scale
 
@@ -56,6 +56,7 @@ def margin(eigenvalues) -> float:
 def status(eigenvalues) -> str:
     """``"stable"`` (every real part negative), ``"neutral"`` (none positive, some zero:
     a conserved quantity or an undamped oscillation) or ``"unstable"``."""
+    eigenvalues = np.asarray(eigenvalues, dtype=complex)
     above = margin(eigenvalues)
     if above > 0:
         return "unstable"
@@ -128,7 +129,7 @@ class ParameterStudy:
         when one side is neutral (its largest real part is zero up to rounding)."""
         def target(p):
             return self._largest(keep, p)
-        if target(low) * target(high) > 0:
+        if not target(low) * target(high) < 0:
             def target(p):
                 return margin(self.at(p).restricted(keep).eigenvalues())
         root = brentq(target, low, high, xtol=ROOT_TOLERANCE, rtol=4 * np.finfo(float).eps)

@@ -129,3 +129,18 @@ def test_second_order_matrices_of_a_constrained_model_are_refused():
     from dynsym.errors import ModelError
     with pytest.raises(ModelError, match="state_matrix and eigenvalues"):
         dynsym.derive(dynsym.parse(CARTESIAN_PENDULUM + "find mass_matrix(bottom)\n"))
+
+
+def test_undefined_direction_is_reported():
+    """A spring whose ends meet at the operating point has no direction."""
+    from dynsym.errors import ModelError
+    text = RAIL + "spring P, O: 1, 0.5\ninstant start: x = 0, x' = 0\n"
+    with pytest.raises(ModelError, match="not defined at the operating point"):
+        _linear(parse(text), "start")
+
+
+def test_massless_freedom_is_reported():
+    from dynsym.errors import ModelError
+    text = RAIL.replace("particle P, mass m", "particle P, mass 0")
+    with pytest.raises(ModelError, match="singular"):
+        _linear(parse(text), "valley")

@@ -1,0 +1,60 @@
+"""``dynsym eigenvalues FILE INSTANT [--sweep NAME=START:STOP:COUNT] [--plot PNG]``."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from dynsym.cli import EXIT_INPUT, EXIT_OK, main
+from dynsym.linear.command import Grid
+
+from .models import PROBLEMS
+
+DISC = str(PROBLEMS / "rolling_disc.dyn")
+
+
+def test_grid_parse():
+    assert Grid.parse("v=0:10:101") == Grid("v", 0.0, 10.0, 101)
+    assert list(Grid.parse("v = 1:2:3").values) == [1.0, 1.5, 2.0]
+    for bad in ("v", "v=0:1", "=0:1:2", "v=a:1:2"):
+        with pytest.raises(ValueError):
+            Grid.parse(bad)
+
+
+def test_sweep_text_and_plot(tmp_path, capsys):
+    png = tmp_path / "disc.png"
+    assert main(["eigenvalues", DISC, "upright", "--sweep", "v=0:3:4", "--plot",
+                 str(png)]) == EXIT_OK
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == "eigenvalues in the states phi, phi', psi'"
+    assert out[-2] == "v = 1.27867119: a real eigenvalue crosses zero; none unstable above"
+    assert png.stat().st_size > 10_000
+
+
+def test_sweep_json_to_file(tmp_path):
+    report = tmp_path / "out.json"
+    assert main(["eigenvalues", DISC, "upright", "--sweep", "v=1:2:3", "--format", "json",
+                 "-o", str(report)]) == EXIT_OK
+    data = json.loads(report.read_text())
+    assert data["values"] == [1.0, 1.5, 2.0] and len(data["eigenvalues"][0]) == 3
+
+
+def test_one_instant(tmp_path, capsys):
+    problem = tmp_path / "disc.dyn"
+    problem.write_text(open(DISC).read() + "instant fast: phi = 0, theta = 0, psi = 0, x = 0, "
+                       "y = 0, phi' = 0, psi' = 0, theta' = 4, v = 2\n")
+    assert main(["eigenvalues", str(problem), "fast", "--format", "json"]) == EXIT_OK
+    data = json.loads(capsys.readouterr().out)
+    assert data["states"] == ["phi", "phi'", "psi'"] and data["status"] == "neutral"
+
+
+def test_bad_inputs(tmp_path, capsys):
+    assert main(["eigenvalues", DISC, "upright"]) == EXIT_INPUT        # v has no value
+    assert "no numeric value" in capsys.readouterr().err
+    assert main(["eigenvalues", DISC, "upright", "--sweep", "w=0:1:3"]) == EXIT_INPUT
+    assert "'w' is not a constant" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["eigenvalues", DISC, "upright", "--sweep", "v=0:1"])
+    assert "NAME=START:STOP:COUNT" in capsys.readouterr().err
+    assert main(["eigenvalues", str(tmp_path / "none.dyn"), "upright"]) == EXIT_INPUT

@@ -1,0 +1,25 @@
+"""The eigenvalue figure: a PNG of the expected size with the stable range shaded."""
+
+from __future__ import annotations
+
+import matplotlib.image as mpimg
+import numpy as np
+import sympy as sp
+
+from dynsym.linear.plot import plot_sweep
+from dynsym.linear.sweep import Crossing, Sweep
+
+
+def test_png_with_shaded_stable_range(tmp_path):
+    values = np.linspace(0, 10, 11)
+    eigen = np.array([[1 - 0.5 * v + 1j, 1 - 0.5 * v - 1j] for v in values])
+    sweep = Sweep(sp.Symbol("v"), values, eigen, ("x", "x'"), (Crossing(2.0, True, True),))
+    path = plot_sweep(sweep, tmp_path / "eigen.png")
+    image = mpimg.imread(path)
+    assert image.shape[:2] == (600, 840)
+    # the shaded range (green, light) right of v = 2 and not left of it
+    row = image[300, :, :3]
+    greenish = (row[:, 1] > row[:, 0] + 0.03) & (row[:, 1] > row[:, 2] + 0.03)
+    columns = np.flatnonzero(greenish)
+    assert columns.size > 300
+    assert columns.min() > 840 * 0.2

@@ -1,0 +1,67 @@
+"""Eigenvalues over a parameter: crossings by root finding, their kinds, the stable
+ranges and the stability status (stable, neutral, unstable)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from dynsym.linear.sweep import ParameterStudy, margin, status
+
+from .models import constant, parse, problem
+
+OSCILLATOR = """
+constants k = 4, c, m = 1, L = 1
+coordinates x, y
+frame N
+point O
+point W = O - L*N.x
+point P = O + x*N.x + y*N.y
+particle P, mass m
+spring P, W: k, L
+damper P, W: c
+constraint y' = 0
+instant rest: x = 0, y = 0
+"""
+
+
+def _study(model, instant, name):
+    return ParameterStudy(model, dict(model.instant(instant).values), constant(model, name))
+
+
+def test_damping_crossing():
+    """Eigenvalues -c/2 +- i sqrt(k - c^2/4): a complex pair crosses at c = 0."""
+    result = _study(parse(OSCILLATOR), "rest", "c").sweep(np.linspace(-1.3, 0.7, 6))
+    assert result.states == ("x", "x'")
+    (crossing,) = result.crossings
+    assert crossing.value == pytest.approx(0, abs=1e-12)
+    assert crossing.oscillatory and crossing.stabilizing
+    assert result.stable_ranges() == [(pytest.approx(0, abs=1e-12), 0.7)]
+    assert result.statuses[0] == "unstable" and result.statuses[-1] == "stable"
+    expected = [-0.35 - 1j * math.sqrt(4 - 0.35**2), -0.35 + 1j * math.sqrt(4 - 0.35**2)]
+    assert np.allclose(result.eigenvalues[-1], expected)
+
+
+def test_rolling_disc_critical_speed():
+    """The upright disc is no longer unstable above v = sqrt(g r/3): a real pair meets
+    at zero and turns imaginary (neutral, not asymptotic, stability)."""
+    result = _study(problem("rolling_disc.dyn"), "upright", "v").sweep(np.linspace(0, 3, 7))
+    (crossing,) = result.crossings
+    assert crossing.value == pytest.approx(math.sqrt(9.81 * 0.5 / 3), abs=1e-9)
+    assert not crossing.oscillatory and crossing.stabilizing
+    assert result.statuses[-1] == "neutral"
+    assert result.stable_ranges() == [(crossing.value, 3.0)]
+
+
+def test_never_stable():
+    result = _study(parse(OSCILLATOR), "rest", "c").sweep(np.linspace(-2, -1, 3))
+    assert result.crossings == () and result.stable_ranges() == []
+
+
+def test_status_and_margin():
+    assert status([-1 + 2j, -1 - 2j]) == "stable"
+    assert status([0, -1]) == "neutral"
+    assert status([1e-3, -1]) == "unstable"
+    assert margin([1e-3]) == pytest.approx(1e-3)
