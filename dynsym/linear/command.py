@@ -20,7 +20,7 @@ eigenvalues in the states x, x'
    -0.5 - 1.93649167i
    -0.5 + 1.93649167i
 stable
->>> print(study(path, "rest", Grid("c", -1, 1, 3)).splitlines()[-2])
+>>> print(study(path, "rest", Grid("c", -1, 1, 4)).splitlines()[-2])
 c = 0: a complex pair crosses zero; none unstable above
 """
 

@@ -21,8 +21,8 @@ Examples
 ... ''')
 >>> c = next(k.symbol for k in m.constants if k.name == "c")
 >>> study = ParameterStudy(m, dict(m.instant("rest").values), c)
->>> result = study.sweep(np.linspace(-1, 1, 5))
->>> [(abs(round(x.value, 9)), x.oscillatory, x.stabilizing) for x in result.crossings]
+>>> result = study.sweep(np.linspace(-1, 1, 4))
+>>> [(x.value, x.oscillatory, x.stabilizing) for x in result.crossings]
 [(0.0, True, True)]
 >>> result.stable_ranges()
 [(0.0, 1.0)]
@@ -133,6 +133,7 @@ class ParameterStudy:
             def target(p):
                 return margin(self.at(p).restricted(keep).eigenvalues())
         root = brentq(target, low, high, xtol=ROOT_TOLERANCE, rtol=4 * np.finfo(float).eps)
+        root = 0.0 if abs(root) < ROOT_TOLERANCE else root     # within the tolerance
         there = self.at(root).restricted(keep).eigenvalues()
         critical = there[np.argmax(there.real)]
         return Crossing(float(root), bool(abs(critical.imag) > 1e-9), stabilizing)
