@@ -40,7 +40,7 @@ from .frames import FRAME_CONSTRUCTORS
 from .parser import KEYWORDS
 
 RESERVED = set(BUILTIN_NAMES) | set(FUNCTIONS) | set(FRAME_CONSTRUCTORS) | set(KEYWORDS) | {
-    "in", "at", "via", "from", "where", "origin", "speeds"}
+    "in", "at", "via", "from", "where", "origin", "speeds", "on"}
 
 
 def _fail(span, message: str, expected: str | None = None, hint: str | None = None):
@@ -420,6 +420,21 @@ class Builder:
                     continue
                 self._add(Constraint(residual, constraint_kind(residual, rel.span),
                                      span=rel.span))
+
+    def _RollsDecl(self, st: sx.RollsDecl) -> None:
+        """Two motion constraints: the wheel's point at the contact has no velocity
+        relative to the ground along the ground frame's x and y (its z is the normal)."""
+        self._frame_of(st.wheel, "the rolling wheel")
+        self._frame_name(st.ground, "the ground")
+        self._point_name(st.contact, "the contact")
+        ev = self.evaluator()
+        wheel, ground, contact = (ex.Name(i.text, span=i.span)
+                                  for i in (st.wheel, st.ground, st.contact))
+        velocity = ex.Call("vel", (contact, ground, wheel), span=st.span)
+        for axis in ("x", "y"):
+            along = ex.Attr(st.ground.text, axis, span=st.ground.span)
+            residual = ev.scalar(ex.Call("dot", (velocity, along), span=st.span))
+            self._add(Constraint(residual, constraint_kind(residual, st.span), span=st.span))
 
     def _EomDecl(self, st: sx.EomDecl) -> None:
         if st.method.text not in EOM_METHODS:

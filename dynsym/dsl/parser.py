@@ -36,8 +36,8 @@ from . import syntax as sx
 
 KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
             "instant", "particle", "body", "gravity", "force", "torque", "spring", "damper",
-            "torsion_spring", "drag", "potential", "constraint", "eom", "initial", "find",
-            "solve")
+            "torsion_spring", "drag", "potential", "constraint", "rolls", "eom", "initial",
+            "find", "solve")
 
 
 @functools.cache
@@ -375,6 +375,11 @@ class _ToNodes(Transformer_NonRecursive):
     @v_args(meta=True)
     def constraint_decl(self, meta, children):
         return sx.ConstraintDecl(tuple(children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def rolls_decl(self, meta, children):
+        wheel, ground, contact = (self.ident(c) for c in children)
+        return sx.RollsDecl(wheel, ground, contact, span=self.span(meta))
 
     @v_args(meta=True)
     def initial_decl(self, meta, children):

@@ -156,6 +156,15 @@ class ConstraintDecl(Statement):
 
 
 @dataclass(frozen=True)
+class RollsDecl(Statement):
+    """``rolls WHEEL on GROUND at CONTACT``: no slip at the contact, in the ground plane."""
+
+    wheel: Ident
+    ground: Ident
+    contact: Ident
+
+
+@dataclass(frozen=True)
 class EomDecl(Statement):
     method: Ident
 

@@ -157,6 +157,12 @@ CASES = [
          "(no accelerations)", 7, 12),
     Case("constraint_nonlinear_in_rates.dyn", "a motion constraint must be linear in the rates",
          7, 12),
+    Case("rolls_ground_not_frame.dyn", "unknown frame 'C'; expected a declared frame for the "
+         "ground", 8, 15),
+    Case("rolls_unknown_wheel.dyn", "unknown body or frame 'wheel'; expected a declared body "
+         "or frame for the rolling wheel", 8, 7),
+    Case("rolls_contact_not_point.dyn", "unknown point 'D'; expected a declared point for the "
+         "contact", 8, 20),
     Case("eom_unknown_method.dyn", "unknown method 'hamilton'; expected one of kane, lagrange, "
          "newton", 7, 5),
     Case("eom_twice.dyn", "the equations of motion are already requested", 8, 1,

@@ -218,3 +218,40 @@ def test_all_problems_of_a_file_are_reported_together_without_cascades():
 def test_reserved_words_include_builtins_functions_and_keywords():
     assert {"t", "pi", "sin", "vel", "rotate", "frame", "in", "at", "via", "from", "where",
             "origin"} <= RESERVED
+
+
+ROLLING = """
+constants r
+coordinates x, y, theta, psi
+frame N
+frame A = rotate(N, z, psi)
+point O
+point C = O + x*N.x + y*N.y
+point G = C + r*N.z
+frame D = rotate(A, y, theta) origin G
+body disc: frame D, center G, mass 1, inertia disc(r, y)
+"""
+
+
+def test_rolls_is_no_slip_along_the_ground_axes():
+    """``rolls W on N at C``: the two constraints dot(vel(C, N, W), N.x|N.y) = 0."""
+    rolled = dynsym.parse(ROLLING + "rolls disc on N at C\n")
+    written = dynsym.parse(ROLLING + "constraint dot(vel(C, N, disc), N.x) = 0, "
+                                     "dot(vel(C, N, disc), N.y) = 0\n")
+    assert [c.kind for c in rolled.constraints] == ["motion", "motion"]
+    for a, b in zip(rolled.constraints, written.constraints):
+        assert sp.simplify(a.residual - b.residual) == 0
+    x, theta, psi = (coordinate(n) for n in ("x", "theta", "psi"))
+    r = constant("r")
+    # along N.x: x' - r theta' cos(psi) (the disc rolls along A.x)
+    assert sp.simplify(rolled.constraints[0].residual
+                       - (derivative(x, 1) - r * sp.cos(psi) * derivative(theta, 1))) == 0
+
+
+def test_rolls_with_a_frame_as_the_wheel():
+    model = dynsym.parse(ROLLING + "rolls D on N at C\n")
+    assert len(model.constraints) == 2
+
+
+def test_on_is_reserved():
+    assert "on" in RESERVED
