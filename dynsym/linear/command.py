@@ -3,25 +3,16 @@ optional sweep of one constant, reported as text or JSON, with an optional plot.
 
 Examples
 --------
->>> import tempfile, pathlib
->>> path = pathlib.Path(tempfile.mkdtemp()) / "spring.dyn"
->>> _ = path.write_text('''constants k = 4, c
-... coordinates x
-... frame N
-... point O
-... point P = O + x*N.x
-... particle P, mass 1
-... spring P, O: k
-... damper P, O: c
-... instant rest: x = 0, c = 1
-... ''')
->>> print(study(path, "rest"))
-eigenvalues in the states x, x'
-   -0.5 - 1.93649167i
-   -0.5 + 1.93649167i
-stable
->>> print(study(path, "rest", Grid("c", -1, 1, 4)).splitlines()[-2])
-c = 0: a complex pair crosses zero; none unstable above
+>>> from pathlib import Path
+>>> disc = Path(__file__).parents[2] / "problems" / "rolling_disc.dyn"
+>>> print(study(disc, "upright", Grid("v", 0, 3, 4)).splitlines()[-1])
+no eigenvalue with a positive real part for 1.27867119 < v < 3
+>>> from dynsym.errors import ModelError
+>>> try:                                  # v has no value at the instant
+...     study(disc, "upright")
+... except ModelError as error:
+...     print(str(error).splitlines()[0])
+error: constant v has no numeric value at the operating point; expected values for v
 """
 
 from __future__ import annotations

@@ -14,20 +14,17 @@ with their Jacobians, and ``d(A^T lambda)/dq`` (the constraint forces' stiffness
 Examples
 --------
 >>> import dynsym
->>> m = dynsym.parse('''
-... constants r = 1, m = 1, g = 9.81
-... coordinates x, theta
+>>> bead = dynsym.parse('''
+... constants l = 1
+... coordinates x, y, z
 ... frame N
-... frame D = rotate(N, z, theta)
 ... point O
-... point G = O + x*N.x + r*N.y
-... body disc: frame D, center G, mass m, inertia disc(r)
-... gravity -g*N.y
-... constraint x' + r*theta' = 0
+... point P = O + x*N.x + y*N.y + z*N.z
+... particle P, mass 1
+... constraint x^2 + y^2 = l^2, z' = x'
 ... ''')
->>> system = ConstrainedSystem.of(m)
->>> system.shape
-(2, 0, 1)
+>>> ConstrainedSystem.of(bead).shape      # 3 speeds, a circle, two velocity constraints
+(3, 1, 2)
 """
 
 from __future__ import annotations

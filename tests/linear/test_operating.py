@@ -69,25 +69,13 @@ def test_singular_newton_start():
         _point(parse(CARTESIAN_PENDULUM), "swinging")
 
 
-def test_wrong_number_of_missing_coordinates():
-    model = parse(RAIL + "instant empty: x' = 0\n")
-    with pytest.raises(ModelError, match="leaves out 2 coordinate"):
-        _point(model, "empty")
-
-
-def test_given_coordinates_violating_the_constraints():
-    model = parse(RAIL + "instant off: x = 0, y = 1\n")
-    with pytest.raises(ModelError, match="violate the configuration constraints"):
-        _point(model, "off")
-
-
-def test_given_rates_violating_the_constraints():
-    model = parse(RAIL + "instant fast: x = 0, x' = 1, y' = 0\n")
-    with pytest.raises(ModelError, match="given rates violate"):
-        _point(model, "fast")
-
-
-def test_given_dependent_acceleration_is_checked():
-    model = parse(RAIL + "instant pushed: x = 0, x' = 0, x'' = 1, y'' = 0\n")
-    with pytest.raises(ModelError, match="given accelerations violate"):
-        _point(model, "pushed")
+@pytest.mark.parametrize("instant, message", [
+    ("empty: x' = 0", "leaves out 2 coordinate"),
+    ("off: x = 0, y = 1", "violate the configuration constraints"),
+    ("fast: x = 0, x' = 1, y' = 0", "given rates violate"),
+    ("pushed: x = 0, x' = 0, x'' = 1, y'' = 0", "given accelerations violate"),
+])
+def test_bad_instants(instant, message):
+    model = parse(RAIL + f"instant {instant}\n")
+    with pytest.raises(ModelError, match=message):
+        _point(model, instant.split(":")[0])
