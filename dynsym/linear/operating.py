@@ -35,7 +35,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import combinations
 
 import numpy as np
@@ -58,7 +58,8 @@ class OperatingPoint:
 
     ``dependent_coordinates`` and ``dependent_speeds`` are indices into the state's
     coordinates and speeds; ``steady_residual`` is ``|E_i - A_i^T lambda|``, zero when the
-    point is an equilibrium or a steady motion.
+    point is an equilibrium or a steady motion; ``parameters`` are the constants' values
+    and ``time`` is t.
     """
 
     q: np.ndarray
@@ -69,6 +70,17 @@ class OperatingPoint:
     dependent_coordinates: tuple
     dependent_speeds: tuple
     steady_residual: float
+    parameters: np.ndarray
+    time: float
+
+    def advanced(self, system: ConstrainedSystem, step: float) -> "OperatingPoint":
+        """The point ``step`` later along the reference motion (rates and accelerations
+        held), with its pieces, the same dependent sets and multipliers."""
+        q = self.q + step * (self.pieces["K_u"] @ self.u)    # q' = W(q) u, linear in u
+        u = self.u + step * self.a
+        time = self.time + step
+        pieces = system.evaluate(q, u, self.a, self.multipliers, self.parameters, time)
+        return replace(self, q=q, u=u, pieces=pieces, time=time)
 
     @property
     def independent_coordinates(self) -> tuple:
@@ -140,7 +152,8 @@ def operating_point(system: ConstrainedSystem, model: Model, values: dict) -> Op
     independent = _complement(n, dep_u)
     steady = final["E"][independent, 0] - final["A"][:, independent].T @ lam
     return OperatingPoint(q, u, a, lam, final, dep_q, dep_u,
-                          float(np.linalg.norm(steady)) if steady.size else 0.0)
+                          float(np.linalg.norm(steady)) if steady.size else 0.0,
+                          parameters, time)
 
 
 def _coordinates(system, pieces, given: dict, names):

@@ -160,4 +160,31 @@ def linear_model(model: Model, values: dict,
     """
     system = system or ConstrainedSystem.of(model)
     point = operating_point(system, model, values)
-    return reduce(system, point, state_names(system, point))
+    linear = reduce(system, point, state_names(system, point))
+    _check_time_invariant(system, linear)
+    return linear
+
+
+#: The step along the reference motion, and the largest relative rate of change of the
+#: state matrix's essential part that still counts as constant.
+DRIFT_STEP, DRIFT_TOLERANCE = 1e-6, 1e-5
+
+
+def _check_time_invariant(system: ConstrainedSystem, linear: LinearModel) -> None:
+    """Refuse a linearization that changes along the reference motion (in the states
+    that matter): its eigenvalues would say nothing about stability. This happens when a
+    coordinate that moves at the operating point (a wheel's angle) enters the equations,
+    e.g. speeds measured in a spinning wheel's axes."""
+    keep = essential_states([linear.matrix])
+    later = reduce(system, linear.point.advanced(system, DRIFT_STEP), linear.states)
+    change = np.abs(later.matrix - linear.matrix)[np.ix_(keep, keep)].max(initial=0.0)
+    scale = max(np.abs(linear.matrix).max(), 1.0)
+    if change / DRIFT_STEP > DRIFT_TOLERANCE * scale:
+        point = linear.point
+        rates = point.pieces["K_u"] @ point.u
+        moving = [str(q) for q, r in zip(system.state.q, rates) if abs(r) > 1e-12]
+        raise ModelError(Diagnostic(
+            "the linearization changes along the reference motion (it is not a steady "
+            "motion in these variables)",
+            hint="the coordinates moving there (" + ", ".join(moving) + ") must not enter "
+                 "the equations: measure speeds in axes that do not spin with a wheel"))

@@ -13,7 +13,7 @@ import sympy as sp
 import dynsym
 from dynsym.linear.reduction import LinearModel, essential_states, linear_model
 
-from .models import CARTESIAN_PENDULUM, RAIL, constant, parse, problem
+from .models import CARTESIAN_PENDULUM, PROBLEMS, RAIL, constant, parse, problem
 
 
 def _linear(model, instant, **extra):
@@ -144,3 +144,32 @@ def test_massless_freedom_is_reported():
     text = RAIL.replace("particle P, mass m", "particle P, mass 0")
     with pytest.raises(ModelError, match="singular"):
         _linear(parse(text), "valley")
+
+
+def _disc_with_speeds(frame_line, instant_rates):
+    text = (PROBLEMS / "rolling_disc.dyn").read_text()
+    text = text.replace("frame D = rotate(B, y, theta) origin G", frame_line)
+    return parse(text.replace("phi' = 0, psi' = 0, theta' = v/r", instant_rates))
+
+
+def test_declared_speed_gives_the_same_eigenvalues(disc):
+    """The spin speed w = angvel(D, N) . B.y instead of theta': the same motion, the
+    same eigenvalues (the kinematic equation theta' = w - psi' sin(phi) enters)."""
+    model = _disc_with_speeds("frame D = rotate(B, y, theta) origin G speeds w",
+                              "phi' = 0, psi' = 0, w = v/r")
+    for v in (1.0, 2.0):
+        ours = _linear(model, "upright", v=v)
+        assert "w" in ours.states
+        assert np.allclose(ours.eigenvalues(), _linear(disc, "upright", v=v).eigenvalues(),
+                           atol=1e-9)
+
+
+def test_speeds_in_spinning_axes_are_refused():
+    """Speeds along the spinning disc's own axes make the linear model change with the
+    spin angle: no steady motion in those variables."""
+    from dynsym.errors import ModelError
+    model = _disc_with_speeds("frame D = euler(N, zxy, psi, phi, theta) origin G speeds "
+                              "w1, w2, w3", "w1 = 0, w3 = 0, w2 = v/r")
+    with pytest.raises(ModelError, match="changes along the reference motion") as info:
+        _linear(model, "upright", v=1.0)
+    assert "theta" in str(info.value)
