@@ -108,6 +108,15 @@ def _unit(k, args):
     return args[0] / k.magnitude(args[0])
 
 
+@_register("rim", [((V, V, S), V)],
+           "rim(a, n, r): from the centre of a disc of radius r and axle a to its rim's "
+           "point lowest along n (a wheel's contact with a plane of normal n)", "vector")
+def _rim(k, args):
+    axle, normal, radius = args
+    down = k.cross(axle, k.cross(axle, normal))          # (a.n) a - n: in the disc's plane
+    return down * (radius / k.magnitude(down))
+
+
 # ---- kinematics -----------------------------------------------------------------------------
 @_register("angvel", [((F, F), V)], "angvel(B, A): angular velocity of B relative to A",
            "kinematics")

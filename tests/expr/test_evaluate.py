@@ -221,3 +221,15 @@ def test_power_limits(model):
 def test_check_mode_does_not_apply_the_power_limit(model):
     # nothing is computed when only kinds are checked
     assert ev(model, "9^9^9^9", compute=False).kind is Kind.SCALAR
+
+
+def test_rim_is_the_lowest_point_of_a_tilted_disc(model):
+    """A disc with axle A.y (A turned by theta about N.z), tilted: the axle (0, cos, sin)
+    in N for a lean; against up = N.z the lowest rim point is r (0, sin, -cos)."""
+    tilted = dynsym.parse("constants r, phi\nframe N\nframe B = rotate(N, x, phi)\npoint O\n")
+    offset = ev(tilted, "rim(B.y, N.z, r)").data
+    components = tilted.kinematics.express(offset, "N")
+    phi, r = constant("phi"), constant("r")
+    expected = (0, r * sp.sin(phi), -r * sp.cos(phi))
+    for got, want in zip(components, expected):
+        assert sp.simplify((got - want).subs(phi, sp.Rational(1, 3))) == 0

@@ -109,3 +109,11 @@ def test_sympy_algebra_fallback():
                              _parameters(model, system))
     assert np.allclose(pieces["E"][:, 0], [0.03, 2 * 9.81])
     assert np.allclose(pieces["E_q"][0], [0.1, 0])
+
+
+def test_prescribed_functions_are_refused():
+    from dynsym.errors import ModelError
+    text = CARTESIAN_PENDULUM.replace("coordinates x, y", "coordinates x, y\nfunctions F")
+    text = text.replace("gravity -g*N.y", "gravity -g*N.y\nforce P: F*N.x")
+    with pytest.raises(ModelError, match="prescribed functions of time"):
+        ConstrainedSystem.of(parse(text))
