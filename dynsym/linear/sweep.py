@@ -30,6 +30,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -99,14 +100,21 @@ class Sweep:
         return [(float(edges[i]), float(edges[i + 1])) for i, s in enumerate(stable) if s]
 
 
+@dataclass(frozen=True, eq=False)
 class ParameterStudy:
-    """A model linearized at an instant, as a function of one constant's value."""
+    """A model linearized at an instant (``values``), as a function of the constant
+    ``parameter``; the equations are compiled once, on first use."""
 
-    def __init__(self, model: Model, values: dict, parameter: sp.Symbol):
-        self.model, self.values, self.parameter = model, dict(values), parameter
-        self.system = ConstrainedSystem.of(model)
+    model: Model
+    values: dict
+    parameter: sp.Symbol
+
+    @functools.cached_property
+    def system(self) -> ConstrainedSystem:
+        return ConstrainedSystem.of(self.model)
 
     def at(self, value: float) -> LinearModel:
+        """The linear model at ``parameter = value``."""
         return linear_model(self.model, {**self.values, self.parameter: value}, self.system)
 
     def sweep(self, grid) -> Sweep:

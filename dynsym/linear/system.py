@@ -41,8 +41,8 @@ from ..eom.generalized import Projector
 from ..eom.kane import inertia_terms
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
-from ..model.symbols import t
 from ..eom.state import State
+from ..model.symbols import t
 
 #: The compiled pieces, in the order of the compiled function's output.
 PIECES = ("E", "E_q", "E_u", "E_a", "g", "G", "A", "b", "B_q", "rest", "K_q", "K_u",
@@ -71,7 +71,15 @@ class ConstrainedSystem:
 
     @staticmethod
     def of(model: Model) -> "ConstrainedSystem":
-        """Derive and compile the pieces of ``model`` (symengine when it can, else sympy)."""
+        """Derive and compile the pieces of ``model`` (symengine when it can, else sympy).
+
+        Raises
+        ------
+        ModelError
+            For a model with prescribed functions of time (they have no values to
+            compile).
+        """
+        _refuse_prescribed(model)
         try:
             return _build(model, State.of(model))
         except NeedsSympy:
@@ -125,7 +133,6 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
         [algebra.sympify(p) for p in parameters] + [algebra.sympify(t)]
     layout = tuple((name, (pieces[name].rows, pieces[name].cols)) for name in PIECES)
     exprs = [e for name in PIECES for e in _entries(pieces[name])]
-    _refuse_prescribed(model)
     return ConstrainedSystem(state, parameters, len(holonomic),
                              _compile(state, args, exprs), layout)
 
