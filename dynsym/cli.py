@@ -81,6 +81,20 @@ def _emit(report: str, output: str | None) -> None:
         print(report)
 
 
+def _eigenvalues(args) -> int:
+    from .linear.command import study
+    _emit(study(args.file, args.instant, args.sweep, args.format, args.plot), args.output)
+    return EXIT_OK
+
+
+def _grid(text: str):
+    from .linear.command import Grid
+    try:
+        return Grid.parse(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dynsym", description="Derive kinematics and equations of motion symbolically.")
@@ -97,6 +111,17 @@ def _parser() -> argparse.ArgumentParser:
     latex_cmd.add_argument("--pdf", action="store_true",
                            help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex)")
     latex_cmd.set_defaults(run=_latex)
+    eigen_cmd = commands.add_parser(
+        "eigenvalues", help="linearize about an instant (with constraints) and give the "
+                            "eigenvalues, optionally over a range of one constant")
+    eigen_cmd.add_argument("file", help="a .dyn problem file")
+    eigen_cmd.add_argument("instant", help="the instant to linearize about")
+    eigen_cmd.add_argument("--sweep", type=_grid, metavar="NAME=START:STOP:COUNT",
+                           help="vary a constant, e.g. v=0:10:101")
+    eigen_cmd.add_argument("--plot", metavar="PNG", help="with --sweep: write the figure")
+    eigen_cmd.add_argument("--format", choices=("text", "json"), default="text")
+    eigen_cmd.add_argument("-o", "--output", help="write the report to this file")
+    eigen_cmd.set_defaults(run=_eigenvalues)
     return parser
 
 

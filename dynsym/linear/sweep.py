@@ -1,0 +1,147 @@
+"""Eigenvalues of a linearized model over a parameter, and where stability changes.
+
+The classic use is a vehicle's eigenvalues against its speed: the model is linearized at
+each value of the parameter (one compiled system serves them all), the states nothing
+depends on are dropped (their eigenvalues are zero), and the values where the largest
+real part changes sign are found by root finding (Brent's method) between grid points.
+
+Examples
+--------
+>>> import dynsym, numpy as np
+>>> m = dynsym.parse('''
+... constants k = 4, c
+... coordinates x
+... frame N
+... point O
+... point P = O + x*N.x
+... particle P, mass 1
+... spring P, O: k
+... damper P, O: c
+... instant rest: x = 0
+... ''')
+>>> c = next(k.symbol for k in m.constants if k.name == "c")
+>>> study = ParameterStudy(m, dict(m.instant("rest").values), c)
+>>> result = study.sweep(np.linspace(-1, 1, 4))
+>>> [(x.value, x.oscillatory, x.stabilizing) for x in result.crossings]
+[(0.0, True, True)]
+>>> result.stable_ranges()
+[(0.0, 1.0)]
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+from scipy.optimize import brentq
+
+from ..model.model import Model
+from .reduction import LinearModel, essential_states, linear_model
+from .system import ConstrainedSystem
+
+#: Root finding stops when the bracket is this narrow.
+ROOT_TOLERANCE = 1e-13
+#: Real parts within this fraction of the spectrum's size (at least 1) count as zero.
+NEUTRAL = 1e-12
+
+
+def margin(eigenvalues) -> float:
+    """The largest real part less the zero tolerance: positive exactly when unstable."""
+    eigenvalues = np.asarray(eigenvalues, dtype=complex)
+    scale = max(1.0, float(np.abs(eigenvalues).max(initial=0.0)))
+    return float(eigenvalues.real.max(initial=-np.inf)) - NEUTRAL * scale
+
+
+def status(eigenvalues) -> str:
+    """``"stable"`` (every real part negative), ``"neutral"`` (none positive, some zero:
+    a conserved quantity or an undamped oscillation) or ``"unstable"``."""
+    eigenvalues = np.asarray(eigenvalues, dtype=complex)
+    above = margin(eigenvalues)
+    if above > 0:
+        return "unstable"
+    scale = max(1.0, float(np.abs(eigenvalues).max(initial=0.0)))
+    return "stable" if above < -NEUTRAL * scale else "neutral"
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """A parameter value where the largest real part of the eigenvalues is zero:
+    ``oscillatory`` when the eigenvalue crossing there is a complex pair (a Hopf
+    bifurcation, like the bicycle's weave), else a real one (a divergence: capsize).
+    ``stabilizing`` when no eigenvalue has a positive real part just above the value."""
+
+    value: float
+    oscillatory: bool
+    stabilizing: bool
+
+
+@dataclass(frozen=True, eq=False)
+class Sweep:
+    """Eigenvalues ``eigenvalues[i]`` (sorted) at ``parameter = values[i]``, in ``states``."""
+
+    parameter: sp.Symbol
+    values: np.ndarray
+    eigenvalues: np.ndarray
+    states: tuple
+    crossings: tuple
+
+    @property
+    def statuses(self) -> tuple:
+        """:func:`status` at each value: stable, neutral or unstable."""
+        return tuple(status(row) for row in self.eigenvalues)
+
+    def stable_ranges(self) -> list:
+        """The intervals of the parameter (within the grid) where no eigenvalue has a
+        positive real part."""
+        edges = [self.values[0]] + [c.value for c in self.crossings] + [self.values[-1]]
+        stable = [margin(self.eigenvalues[0]) <= 0] + [c.stabilizing for c in self.crossings]
+        return [(float(edges[i]), float(edges[i + 1])) for i, s in enumerate(stable) if s]
+
+
+@dataclass(frozen=True, eq=False)
+class ParameterStudy:
+    """A model linearized at an instant (``values``), as a function of the constant
+    ``parameter``; the equations are compiled once, on first use."""
+
+    model: Model
+    values: dict
+    parameter: sp.Symbol
+
+    @functools.cached_property
+    def system(self) -> ConstrainedSystem:
+        return ConstrainedSystem.of(self.model)
+
+    def at(self, value: float) -> LinearModel:
+        """The linear model at ``parameter = value``."""
+        return linear_model(self.model, {**self.values, self.parameter: value}, self.system)
+
+    def sweep(self, grid) -> Sweep:
+        """Eigenvalues over ``grid``, with the stability changes inside it."""
+        grid = np.asarray(grid, dtype=float)
+        models = [self.at(value) for value in grid]
+        keep = essential_states([lm.matrix for lm in models])
+        reduced = [lm.restricted(keep) for lm in models]
+        eigen = np.array([lm.eigenvalues() for lm in reduced])
+        stable = [margin(row) <= 0 for row in eigen]
+        crossings = tuple(self._crossing(keep, grid[i], grid[i + 1], stable[i + 1])
+                          for i in range(len(grid) - 1) if stable[i] != stable[i + 1])
+        return Sweep(self.parameter, grid, eigen, reduced[0].states, crossings)
+
+    def _largest(self, keep, value) -> float:
+        return float(self.at(value).restricted(keep).eigenvalues().real.max())
+
+    def _crossing(self, keep, low, high, stabilizing: bool) -> Crossing:
+        """The root of the largest real part in ``[low, high]``; of the :func:`margin`
+        when one side is neutral (its largest real part is zero up to rounding)."""
+        def target(p):
+            return self._largest(keep, p)
+        if not target(low) * target(high) < 0:
+            def target(p):
+                return margin(self.at(p).restricted(keep).eigenvalues())
+        root = brentq(target, low, high, xtol=ROOT_TOLERANCE, rtol=4 * np.finfo(float).eps)
+        root = 0.0 if abs(root) < ROOT_TOLERANCE else root     # within the tolerance
+        there = self.at(root).restricted(keep).eigenvalues()
+        critical = there[np.argmax(there.real)]
+        return Crossing(float(root), bool(abs(critical.imag) > 1e-9), stabilizing)
