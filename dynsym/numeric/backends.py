@@ -1,0 +1,99 @@
+"""Code back ends: from an :class:`~dynsym.numeric.system.OdeSystem` to numeric functions
+``f(t, y, p)`` (and the event functions ``g(t, y, p)``).
+
+``BACKENDS`` maps a name to a builder; ``c`` (generated C compiled through cffi, with the
+compiled Dormand-Prince stepper) is the default when a compiler is present, ``lambdify``
+(numpy, with CSE; the mass matrix solved by ``numpy.linalg.solve``) always works.
+
+Examples
+--------
+>>> sorted(BACKENDS)
+['c', 'lambdify']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+import sympy as sp
+
+from ..model.symbols import t
+from .codegen import DECLARATIONS, rhs_source
+from .compiled import build, have_compiler
+from .system import OdeSystem
+
+
+@dataclass(frozen=True)
+class Functions:
+    """What a back end makes: ``rhs(t, y, p)``, ``events(t, y, p)`` (a vector), and for
+    compiled back ends the cffi ``module`` (its stepper) and whether it came from the
+    cache."""
+
+    rhs: Callable
+    events: Callable
+    module: object = None
+    cache_hit: bool = False
+
+
+def _lambdify_functions(system: OdeSystem, events) -> Functions:
+    n = system.n_coordinates
+    args = (t, list(system.state), list(system.parameters))
+    parts = sp.lambdify(args, (list(system.rates), system.mass_matrix.tolist(),
+                               list(system.forcing)), modules="numpy", cse=True)
+    event_values = sp.lambdify(args, list(events), modules="numpy", cse=True)
+
+    def rhs(time, y, p):
+        rates, mass, forcing = parts(time, y, p)
+        out = np.empty(2 * n)
+        out[:n] = rates
+        out[n:] = np.linalg.solve(np.array(mass, dtype=float),
+                                  np.array(forcing, dtype=float))[:n]
+        return out
+
+    def event_function(time, y, p):
+        return np.array(event_values(time, y, p), dtype=float)
+
+    return Functions(rhs, event_function)
+
+
+def _c_functions(system: OdeSystem, events) -> Functions:
+    module, hit = build(rhs_source(system, events), DECLARATIONS)
+    ffi, lib = module.ffi, module.lib
+    size, count = len(system.state_names), len(events)
+    buffer, contiguous = ffi.from_buffer, np.ascontiguousarray
+
+    def rhs(time, y, p):
+        out = np.empty(size)
+        lib.dynsym_rhs(time, buffer("double[]", contiguous(y, dtype=float)),
+                       buffer("double[]", contiguous(p, dtype=float)), buffer("double[]", out))
+        return out
+
+    def event_function(time, y, p):
+        out = np.empty(max(count, 1))
+        lib.dynsym_events(time, buffer("double[]", contiguous(y, dtype=float)),
+                          buffer("double[]", contiguous(p, dtype=float)),
+                          buffer("double[]", out))
+        return out[:count]
+
+    return Functions(rhs, event_function, module, hit)
+
+
+@dataclass(frozen=True)
+class Backend:
+    """A named way to make numeric functions; ``available()`` says whether it can run."""
+
+    name: str
+    make: Callable
+    available: Callable
+
+
+#: The registry of back ends, in order of preference.
+BACKENDS = {"c": Backend("c", _c_functions, have_compiler),
+            "lambdify": Backend("lambdify", _lambdify_functions, lambda: True)}
+
+
+def default_backend() -> str:
+    """The first available back end (``c`` with a compiler, else ``lambdify``)."""
+    return next(name for name, backend in BACKENDS.items() if backend.available())

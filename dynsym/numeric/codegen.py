@@ -1,0 +1,136 @@
+"""C source of an :class:`~dynsym.numeric.system.OdeSystem`: common subexpressions once,
+the mass matrix solved per call by an LU factorization with partial pivoting.
+
+The generated unit defines
+
+- ``void dynsym_rhs(double t, const double *y, const double *p, double *dy)``: ``y'``;
+- ``void dynsym_events(double t, const double *y, const double *p, double *g)``: the event
+  functions (zero crossings are events);
+- ``int dynsym_dopri5(...)`` from ``dopri5.c``: the compiled Dormand-Prince stepper.
+
+CSE runs in symengine (fast) and falls back to sympy for functions symengine does not
+know.
+
+Examples
+--------
+>>> import sympy as sp
+>>> y0, y1 = sp.symbols("y0_ y1_")
+>>> print(c_block([sp.sin(y0) * y1, sp.sin(y0) ** 2], ["dy[0]", "dy[1]"]))
+    const double x0 = sin(y0_);
+    dy[0] = x0*y1_;
+    dy[1] = pow(x0, 2);
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+
+import sympy as sp
+import symengine as se
+
+from .system import OdeSystem
+
+
+def _cse(exprs):
+    """``(replacements, reduced)`` of ``exprs`` in C syntax."""
+    try:
+        converted = [se.sympify(e) for e in exprs]
+        replacements, reduced = se.cse(converted)
+        printer = se.ccode
+    except (RuntimeError, TypeError, NotImplementedError, AttributeError):
+        replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"))
+        printer = sp.ccode
+    return ([(str(name), printer(value)) for name, value in replacements],
+            [printer(e) for e in reduced])
+
+
+def c_block(exprs, targets, indent: str = "    ") -> str:
+    """C statements assigning each of ``exprs`` to the lvalue in ``targets``, common
+    subexpressions first."""
+    replacements, reduced = _cse(list(exprs))
+    lines = [f"{indent}const double {name} = {value};" for name, value in replacements]
+    lines += [f"{indent}{target} = {value};" for target, value in zip(targets, reduced)]
+    return "\n".join(lines)
+
+
+def _unpack(system: OdeSystem, exprs) -> str:
+    """Read the state and parameters that ``exprs`` use into named locals."""
+    used = set().union(*(sp.sympify(e).free_symbols for e in exprs)) if exprs else set()
+    lines = [f"    const double {s} = {array}[{i}];"
+             for array, symbols in (("y", system.state), ("p", system.parameters))
+             for i, s in enumerate(symbols) if s in used]
+    lines.append("    (void)t; (void)y; (void)p;")
+    return "\n".join(lines)
+
+
+SOLVE = r"""
+/* Solve A x = b in place (A k x k, row-major; b becomes x): LU with partial pivoting. */
+static void dynsym_solve(int k, double *A, double *b)
+{
+    for (int c = 0; c < k; ++c) {
+        int pivot = c;
+        double best = fabs(A[c * k + c]);
+        for (int r = c + 1; r < k; ++r) {
+            double v = fabs(A[r * k + c]);
+            if (v > best) { best = v; pivot = r; }
+        }
+        if (pivot != c) {
+            for (int j = 0; j < k; ++j) {
+                double tmp = A[c * k + j]; A[c * k + j] = A[pivot * k + j]; A[pivot * k + j] = tmp;
+            }
+            double tmp = b[c]; b[c] = b[pivot]; b[pivot] = tmp;
+        }
+        double inv = 1.0 / A[c * k + c];
+        for (int r = c + 1; r < k; ++r) {
+            double f = A[r * k + c] * inv;
+            if (f == 0.0) continue;
+            for (int j = c + 1; j < k; ++j) A[r * k + j] -= f * A[c * k + j];
+            b[r] -= f * b[c];
+        }
+    }
+    for (int r = k - 1; r >= 0; --r) {
+        double s = b[r];
+        for (int j = r + 1; j < k; ++j) s -= A[r * k + j] * b[j];
+        b[r] = s / A[r * k + r];
+    }
+}
+"""
+
+DECLARATIONS = """
+void dynsym_rhs(double t, const double *y, const double *p, double *dy);
+void dynsym_events(double t, const double *y, const double *p, double *g);
+int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
+                  double rtol, const double *atol, double first_step, double max_step,
+                  long max_steps, const double *t_out, int n_out, double *y_out,
+                  const int *event_direction, const int *event_terminal, int max_events,
+                  double *event_t, double *event_y, int *event_index, int *n_found,
+                  long *stats, double *t_reached);
+"""
+
+
+def rhs_source(system: OdeSystem, events=()) -> str:
+    """The C unit of ``system`` and the (frozen) event expressions ``events``."""
+    n, size = system.n_coordinates, system.mass_matrix.rows
+    exprs = list(system.rates) + list(system.mass_matrix) + list(system.forcing)
+    targets = ([f"dy[{i}]" for i in range(n)] + [f"M[{i}]" for i in range(size * size)]
+               + [f"F[{i}]" for i in range(size)])
+    event_code = c_block(events, [f"g[{i}]" for i in range(len(events))]) if events else ""
+    return "\n".join([
+        "#include <math.h>",
+        "#include <string.h>",
+        f"#define DYNSYM_N {2 * n}",
+        f"#define DYNSYM_EVENTS {len(events)}",
+        SOLVE,
+        "void dynsym_rhs(double t, const double *y, const double *p, double *dy)\n{",
+        _unpack(system, exprs),
+        f"    double M[{size * size}], F[{size}];",
+        c_block(exprs, targets),
+        f"    dynsym_solve({size}, M, F);",
+        f"    memcpy(dy + {n}, F, {n} * sizeof(double));",
+        "}\n",
+        "void dynsym_events(double t, const double *y, const double *p, double *g)\n{",
+        _unpack(system, events),
+        event_code or "    (void)g;",
+        "}\n",
+        resources.files(__package__).joinpath("dopri5.c").read_text(encoding="utf-8"),
+    ])

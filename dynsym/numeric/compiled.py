@@ -1,0 +1,104 @@
+"""Compile generated C through cffi, cached on disk by a hash of the source.
+
+The cache directory is ``$DYNSYM_CACHE``, else ``$XDG_CACHE_HOME/dynsym``, else
+``~/.cache/dynsym``. A module is named ``_dynsym_<hash>`` after the SHA-256 of its source
+and the compiler flags, so a second run with the same equations loads the shared library
+without compiling; a different equation can never load a stale one.
+
+Examples
+--------
+>>> import tempfile, os
+>>> os.environ["DYNSYM_CACHE"] = tempfile.mkdtemp()
+>>> source = "double twice(double x) { return 2 * x; }"
+>>> module, hit = build(source, "double twice(double x);")
+>>> module.lib.twice(1.5), hit
+(3.0, False)
+>>> build(source, "double twice(double x);")[1]
+True
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import shutil
+import sys
+import sysconfig
+import tempfile
+from pathlib import Path
+
+from ..errors import Diagnostic, DynsymError
+
+#: Flags of every build (part of the cache key). No fast-math: results stay IEEE.
+COMPILE_ARGS = ("-O2", "-std=c99")
+
+
+class CompilerError(DynsymError, RuntimeError):
+    """No C compiler, or the generated code did not compile."""
+
+
+def cache_dir() -> Path:
+    """Where compiled modules are kept."""
+    explicit = os.environ.get("DYNSYM_CACHE")
+    if explicit:
+        return Path(explicit)
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "dynsym"
+
+
+def have_compiler() -> bool:
+    """True when a C compiler is on the path (``$CC`` or cc, gcc, clang)."""
+    names = [os.environ["CC"].split()[0]] if os.environ.get("CC") else ["cc", "gcc", "clang"]
+    return any(shutil.which(name) for name in names)
+
+
+def module_name(source: str, cdef: str) -> str:
+    key = "\0".join((source, cdef, " ".join(COMPILE_ARGS), sys.version, sysconfig.get_platform()))
+    return "_dynsym_" + hashlib.sha256(key.encode()).hexdigest()[:24]
+
+
+def _load(name: str, path: Path):
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _library_path(directory: Path, name: str) -> Path | None:
+    found = sorted(directory.glob(name + ".*.so")) + sorted(directory.glob(name + ".so"))
+    return found[0] if found else None
+
+
+def build(source: str, cdef: str):
+    """``(module, cache_hit)``: the compiled cffi module of ``source`` declaring ``cdef``
+    (``module.lib`` holds the functions, ``module.ffi`` converts buffers).
+
+    Raises
+    ------
+    CompilerError
+        When there is no compiler or compilation fails.
+    """
+    import cffi
+
+    name = module_name(source, cdef)
+    directory = cache_dir()
+    cached = _library_path(directory, name)
+    if cached is not None:
+        return _load(name, cached), True
+    if not have_compiler():
+        raise CompilerError(Diagnostic("no C compiler found",
+                                       hint="install gcc or clang, or use --backend lambdify"))
+    directory.mkdir(parents=True, exist_ok=True)
+    ffi = cffi.FFI()
+    ffi.cdef(cdef)
+    ffi.set_source(name, source, extra_compile_args=list(COMPILE_ARGS), libraries=["m"])
+    with tempfile.TemporaryDirectory(dir=directory) as work:
+        try:
+            built = Path(ffi.compile(tmpdir=work, verbose=False))
+        except Exception as exc:       # cffi raises distutils' and its own errors
+            raise CompilerError(Diagnostic(f"the generated C did not compile: {exc}",
+                                           hint="use --backend lambdify")) from None
+        target = directory / built.name
+        os.replace(built, target)      # atomic: a parallel run sees all or nothing
+    return _load(name, target), False

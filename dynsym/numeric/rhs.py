@@ -1,0 +1,134 @@
+"""The right-hand side ``f(t, y, p)`` of a model's equations of motion, for
+``scipy.integrate.solve_ivp`` (``args=(p,)``) or dynsym's compiled stepper.
+
+Examples
+--------
+>>> import numpy as np, dynsym
+>>> m = dynsym.parse('''
+... constants m, g = 9.81, l
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... point O
+... point P = O + l*A.x
+... particle P, mass m
+... gravity -g*N.y
+... ''')
+>>> f = make_rhs(m, backend="lambdify")
+>>> f.state_names, f.parameter_names
+(('theta', "theta'"), ('m', 'g', 'l'))
+>>> p = f.parameter_vector({"m": 1.0, "l": 2.0})
+>>> f(0.0, np.array([0.0, 0.5]), p)          # theta'' = -g cos(theta)/l
+array([ 0.5  , -4.905])
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..eom import derive_eom
+from ..errors import Diagnostic, ModelError
+from ..model.model import Model
+from .backends import BACKENDS, Functions, default_backend
+from .system import BAUMGARTE, OdeSystem
+
+
+@dataclass(frozen=True, eq=False)
+class Rhs:
+    """``y' = f(t, y, p)``: call it as ``f(t, y, p)``.
+
+    Attributes
+    ----------
+    system : OdeSystem
+        The symbolic system: ``system.state_names`` is the order of ``y`` (coordinates,
+        then their rates or the declared speeds), ``system.parameter_names`` the order of
+        ``p`` (the model's constants), ``system.defaults`` the given values.
+    backend : str
+        The back end's name in :data:`~dynsym.numeric.backends.BACKENDS`.
+    functions : Functions
+        The numeric functions (and the compiled module, for ``c``).
+    event_names : tuple of str
+        The event expressions, in the order of ``functions.events``'s vector.
+    """
+
+    system: OdeSystem
+    backend: str
+    functions: Functions = field(repr=False)
+    event_names: tuple = ()
+
+    def __call__(self, t, y, p):
+        return self.functions.rhs(t, y, p)
+
+    @property
+    def state_names(self) -> tuple:
+        return self.system.state_names
+
+    @property
+    def parameter_names(self) -> tuple:
+        return self.system.parameter_names
+
+    @property
+    def doc(self) -> str:
+        """The calling convention, with the state and parameter order."""
+        return (f"f(t, y, p) -> y' ({self.backend} back end)\n"
+                f"y = [{', '.join(self.state_names)}]\n"
+                f"p = [{', '.join(self.parameter_names)}]\n"
+                "defaults: " + (", ".join(f"{k} = {v}" for k, v in self.system.defaults.items())
+                                or "none"))
+
+    def parameter_vector(self, values: dict | None = None) -> np.ndarray:
+        """``p`` from ``values`` (name to number), given values filling the rest.
+
+        Raises
+        ------
+        ModelError
+            Listing every parameter without a value, or an unknown name.
+        """
+        values = {**self.system.defaults, **(values or {})}
+        unknown = sorted(set(values) - set(self.parameter_names))
+        if unknown:
+            raise ModelError(Diagnostic("unknown parameters " + ", ".join(unknown),
+                                        expected="one of " + ", ".join(self.parameter_names)))
+        missing = [name for name in self.parameter_names if name not in values]
+        if missing:
+            raise ModelError(Diagnostic(
+                "the parameters " + ", ".join(missing) + " have no values",
+                hint="give them, e.g. --set " + missing[0] + "=1"))
+        return np.array([float(values[name]) for name in self.parameter_names])
+
+
+def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=None,
+             events=(), baumgarte: tuple = BAUMGARTE) -> Rhs:
+    """The right-hand side of ``model``'s equations of motion.
+
+    Parameters
+    ----------
+    model : Model
+    eom : EquationsOfMotion, optional
+        Default: ``derive_eom(model)``.
+    backend : str, optional
+        A name in ``BACKENDS``; default ``c`` when a compiler is present, else
+        ``lambdify``.
+    functions : dict, optional
+        Each prescribed function's name to its sympy expression in ``t``.
+    events : sequence of sympy expressions
+        Model expressions whose zero crossings are events.
+    baumgarte : (float, float)
+        ``(alpha, beta)`` of the constraint stabilisation.
+
+    Raises
+    ------
+    ModelError
+        For an unknown back end or a symbol that is neither state nor parameter.
+    """
+    backend = backend or default_backend()
+    if backend not in BACKENDS:
+        raise ModelError(Diagnostic(f"unknown back end '{backend}'",
+                                    expected="one of " + ", ".join(BACKENDS)))
+    system = OdeSystem.of(model, eom or derive_eom(model), functions, baumgarte)
+    frozen = [system.freeze(e) for e in events]
+    system.check(frozen)
+    made = BACKENDS[backend].make(system, frozen)
+    return Rhs(system, backend, made, tuple(str(e) for e in events))

@@ -1,0 +1,264 @@
+"""The first-order system ``y' = F(t, y, p)`` of a model's equations of motion, in plain
+symbols, ready for code generation.
+
+The state is ``y = (q_1, ..., q_n, u_1, ..., u_n)``: the coordinates, then the generalized
+speeds (the coordinates' rates, or the declared speeds of frames with ``speeds``, whose
+kinematic equations ``q' = W(q) u`` give the coordinates' rates). The parameters ``p`` are
+the model's constants in declaration order; constants with a given value have it as their
+default. Prescribed functions of time (``functions``) are replaced by the expressions in
+``t`` given for them (their derivatives are taken symbolically).
+
+``M(t, y, p) x = f(t, y, p)`` is kept as it is (``x`` the speeds' rates, then any
+multipliers): it is solved numerically per evaluation, never inverted symbolically.
+Holonomic constraints are stabilised (Baumgarte): the acceleration-level constraint rows
+``A u' + rest = 0`` become ``A u' + rest + 2 alpha C' + beta^2 C = 0`` (motion constraints:
+``+ alpha C``), so the constraint error decays instead of drifting.
+
+Examples
+--------
+>>> import dynsym
+>>> from dynsym.eom import derive_eom
+>>> m = dynsym.parse('''
+... constants m, g = 9.81, l
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... point O
+... point P = O + l*A.x
+... particle P, mass m
+... gravity -g*N.y
+... ''')
+>>> s = OdeSystem.of(m, derive_eom(m))
+>>> s.state_names, s.parameter_names, s.defaults
+(('theta', "theta'"), ('m', 'g', 'l'), {'g': 9.81})
+>>> s.forcing
+Matrix([[-g*l*m*cos(y0_)]])
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+
+import sympy as sp
+from sympy.core.function import AppliedUndef
+
+from ..errors import Diagnostic, ModelError
+from ..eom.equations import EquationsOfMotion
+from ..model.model import Model
+from ..model.symbols import derivative, t
+
+#: Default Baumgarte rates ``(alpha, beta)`` in 1/s: critically damped constraint error.
+BAUMGARTE = (10.0, 10.0)
+
+
+def _rate_name(speed) -> str:
+    """``q'`` for a coordinate's rate, ``w`` for a declared speed."""
+    return f"{speed.expr.func}'" if isinstance(speed, sp.Derivative) else str(speed.func)
+
+
+def state_symbols(count: int) -> tuple:
+    """``y0_, y1_, ...``: the names the generated code reads ``y[i]`` into."""
+    return tuple(sp.Symbol(f"y{i}_", real=True) for i in range(count))
+
+
+def parameter_symbols(count: int) -> tuple:
+    return tuple(sp.Symbol(f"p{i}_", real=True) for i in range(count))
+
+
+def _function_table(model: Model, functions: dict) -> dict:
+    """Prescribed ``f(t)`` and their derivatives to the given expressions in ``t``."""
+    table = {}
+    for given in model.functions:
+        if given.name not in functions:
+            continue
+        value = sp.sympify(functions[given.name])
+        for order in range(4, 0, -1):
+            table[derivative(given.function, order)] = sp.diff(value, t, order)
+        table[given.function] = value
+    return table
+
+
+@dataclass(frozen=True, eq=False)
+class OdeSystem:
+    """``y' = (rates(t, y, p), solve(M, f)[:n])`` in plain symbols.
+
+    Attributes
+    ----------
+    state_names : tuple of str
+        ``q1, ..., qn`` then ``q1', ..., qn'`` (or the declared speeds' names).
+    parameter_names : tuple of str
+        The model's constants, in declaration order.
+    defaults : dict
+        Given values of constants (name to float).
+    rates : sympy.Matrix
+        ``q'`` of each coordinate in the state symbols.
+    mass_matrix, forcing : sympy.Matrix
+        ``M x = f``; ``x`` holds the speeds' rates then the multipliers.
+    constraint_errors : sympy.Matrix
+        The constraints' residuals (configuration) and velocity-level residuals, for
+        reporting.
+    to_state : dict
+        Model objects (``q(t)``, rates, speeds, constants) to the plain symbols.
+    """
+
+    model: Model
+    eom: EquationsOfMotion
+    state_names: tuple
+    parameter_names: tuple
+    defaults: dict
+    rates: sp.Matrix
+    mass_matrix: sp.Matrix
+    forcing: sp.Matrix
+    constraint_errors: sp.Matrix
+    to_state: dict = field(repr=False)
+    functions: dict = field(default_factory=dict, repr=False)
+
+    @staticmethod
+    def of(model: Model, eom: EquationsOfMotion, functions: dict | None = None,
+           baumgarte: tuple = BAUMGARTE) -> "OdeSystem":
+        """The system of ``eom``; ``functions`` maps each prescribed function's name to
+        its sympy expression in ``t``.
+
+        Raises
+        ------
+        ModelError
+            Listing the prescribed functions without an expression, and any other symbol
+            or function of time that is neither state nor parameter.
+        """
+        functions = dict(functions or {})
+        missing = [f.name for f in model.functions if f.name not in functions]
+        if missing:
+            raise ModelError(Diagnostic(
+                "the prescribed functions " + ", ".join(missing) + " have no values",
+                hint="give each as an expression in t, e.g. --set " + missing[0] + "=2*sin(t)"))
+        coordinates, speeds = eom.coordinates, eom.generalized_speeds
+        n = len(coordinates)
+        y = state_symbols(2 * n)
+        p = parameter_symbols(len(model.constants))
+        to_state = _function_table(model, functions)
+        for speed, symbol in zip(speeds, y[n:]):
+            to_state[speed] = symbol
+        for c, symbol in zip(coordinates, y[:n]):
+            to_state[c] = symbol
+        for c, symbol in zip(model.constants, p):
+            to_state[c.symbol] = symbol
+        governed = _governed(model, coordinates)
+
+        def frozen(expr):
+            return sp.sympify(expr).xreplace(governed).xreplace(to_state)
+
+        rates = sp.Matrix([frozen(derivative(c, 1)) for c in coordinates])
+        mass = sp.Matrix(eom.mass_matrix).applyfunc(frozen)
+        forcing = sp.Matrix(eom.forcing).applyfunc(frozen)
+        errors, correction = _constraint_terms(model, frozen, baumgarte)
+        if correction:
+            start = forcing.rows - len(correction)
+            for i, term in enumerate(correction):
+                forcing[start + i] -= term
+        defaults = _defaults(model)
+        system = OdeSystem(model, eom, tuple(str(c.func) for c in coordinates)
+                           + tuple(_rate_name(s) for s in speeds),
+                           tuple(c.name for c in model.constants), defaults, rates, mass,
+                           forcing, sp.Matrix(errors), to_state, functions)
+        system.check(list(rates) + list(mass) + list(forcing) + list(errors))
+        return system
+
+    @property
+    def n_coordinates(self) -> int:
+        return len(self.eom.coordinates)
+
+    @property
+    def state(self) -> tuple:
+        return state_symbols(len(self.state_names))
+
+    @property
+    def parameters(self) -> tuple:
+        return parameter_symbols(len(self.parameter_names))
+
+    def freeze(self, expr) -> sp.Expr:
+        """A model expression (functions of t, constants) in the plain symbols."""
+        governed = _governed(self.model, self.eom.coordinates)
+        return sp.sympify(expr).xreplace(governed).xreplace(self.to_state)
+
+    def check(self, exprs) -> None:
+        """Refuse expressions with a free symbol or function that is not state, parameter
+        or time, naming it."""
+        allowed = set(self.state) | set(self.parameters) | {t}
+        strangers = set()
+        for expr in exprs:
+            strangers |= {str(s) for s in expr.free_symbols - allowed}
+            strangers |= {str(f.func) for f in expr.atoms(AppliedUndef)}
+        if strangers:
+            raise ModelError(Diagnostic(
+                "cannot generate code: " + ", ".join(sorted(strangers))
+                + " is neither a state variable nor a parameter",
+                hint="declare it as a constant, coordinate or prescribed function"))
+
+    @functools.cached_property
+    def outputs(self) -> dict:
+        """Named invariants in the plain symbols: ``energy`` (``T + V``), the linear
+        momentum ``p_x, p_y, p_z`` and the angular momentum ``H_x, H_y, H_z`` about the
+        origin, in the Newtonian frame."""
+        from ..kinetics.loads import potential_energy
+        from ..kinetics.momentum import angular_momentum, kinetic_energy, momentum
+
+        k = self.model.kinematics
+        newtonian = self.model.newtonian.name
+        out = {"energy": kinetic_energy(self.model) + potential_energy(self.model)}
+        for label, vector in (("p", momentum(self.model)),
+                              ("H", angular_momentum(self.model, self.model.origin.name))):
+            for axis, c in zip("xyz", k.express(vector, newtonian)):
+                out[f"{label}_{axis}"] = c
+        return {name: self.freeze(expr) for name, expr in out.items()}
+
+    @functools.cached_property
+    def conservative(self) -> bool:
+        """True when ``T + V`` is conserved: no applied forces, couples, dampers or drag,
+        no explicit time dependence and no constraint that moves."""
+        from ..kinetics.loads import frame_torques, point_forces
+
+        if point_forces(self.model, conservative=False) or \
+                frame_torques(self.model, conservative=False):
+            return False
+        exprs = list(self.mass_matrix) + list(self.forcing) + [self.outputs["energy"]]
+        return not any(sp.sympify(e).has(t) for e in exprs)
+
+
+def _governed(model: Model, coordinates) -> dict:
+    """The rates of coordinates governed by declared speeds, to their kinematic equations."""
+    kinematics = model.kinematic_equations
+    return {derivative(c, 1): sp.sympify(kinematics[derivative(c, 1)]) for c in coordinates
+            if derivative(c, 1) in kinematics}
+
+
+def _defaults(model: Model) -> dict:
+    """Given values of constants as floats (values may use other given constants)."""
+    values = {}
+    for c in model.constants:
+        if c.value is None:
+            continue
+        value = sp.sympify(c.value).xreplace({s: sp.Float(v) for s, v in
+                                              ((model.constant(n).symbol, v)
+                                               for n, v in values.items())})
+        if value.is_number:
+            values[c.name] = float(value)
+    return values
+
+
+def _constraint_terms(model: Model, frozen, baumgarte):
+    """The constraint errors ``(C, C')`` of configuration constraints and ``C`` of motion
+    constraints, and each constraint's Baumgarte term (added to its acceleration row)."""
+    alpha, beta = baumgarte
+    errors, terms = [], []
+    for constraint in model.constraints:
+        residual = sp.sympify(constraint.residual)
+        if constraint.kind == "configuration":
+            rate = sp.diff(residual, t)
+            errors += [frozen(residual), frozen(rate)]
+            terms.append(2 * alpha * frozen(rate) + beta ** 2 * frozen(residual))
+        else:
+            errors.append(frozen(residual))
+            terms.append(alpha * frozen(residual))
+    return errors, terms
+
