@@ -27,22 +27,24 @@ from .system import OdeSystem
 
 @dataclass(frozen=True)
 class Functions:
-    """What a back end makes: ``rhs(t, y, p)``, ``events(t, y, p)`` (a vector), and for
-    compiled back ends the cffi ``module`` (its stepper) and whether it came from the
-    cache."""
+    """What a back end makes: ``rhs(t, y, p)``, ``events(t, y, p)`` (a vector),
+    ``outputs(times, states, p)`` (one row of outputs per time), and for compiled back
+    ends the cffi ``module`` (its stepper) and whether it came from the cache."""
 
     rhs: Callable
     events: Callable
+    outputs: Callable
     module: object = None
     cache_hit: bool = False
 
 
-def _lambdify_functions(system: OdeSystem, events) -> Functions:
+def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
     n = system.n_coordinates
     args = (t, list(system.state), list(system.parameters))
     parts = sp.lambdify(args, (list(system.rates), system.mass_matrix.tolist(),
                                list(system.forcing)), modules="numpy", cse=True)
     event_values = sp.lambdify(args, list(events), modules="numpy", cse=True)
+    output_values = sp.lambdify(args, list(outputs), modules="numpy", cse=True)
 
     def rhs(time, y, p):
         rates, mass, forcing = parts(time, y, p)
@@ -55,13 +57,18 @@ def _lambdify_functions(system: OdeSystem, events) -> Functions:
     def event_function(time, y, p):
         return np.array(event_values(time, y, p), dtype=float)
 
-    return Functions(rhs, event_function)
+    def outputs_along(times, states, p):
+        columns = output_values(times, np.asarray(states, dtype=float).T, p)
+        return np.column_stack([np.broadcast_to(c, np.shape(times)) for c in columns]
+                               ) if columns else np.zeros((len(times), 0))
+
+    return Functions(rhs, event_function, outputs_along)
 
 
-def _c_functions(system: OdeSystem, events) -> Functions:
-    module, hit = build(rhs_source(system, events), DECLARATIONS)
+def _c_functions(system: OdeSystem, events, outputs) -> Functions:
+    module, hit = build(rhs_source(system, events, outputs), DECLARATIONS)
     ffi, lib = module.ffi, module.lib
-    size, count = len(system.state_names), len(events)
+    size, count, width = len(system.state_names), len(events), len(outputs)
     buffer, contiguous = ffi.from_buffer, np.ascontiguousarray
 
     def rhs(time, y, p):
@@ -77,7 +84,16 @@ def _c_functions(system: OdeSystem, events) -> Functions:
                           buffer("double[]", out))
         return out[:count]
 
-    return Functions(rhs, event_function, module, hit)
+    def outputs_along(times, states, p):
+        times = contiguous(times, dtype=float)
+        out = np.empty((len(times), max(width, 1)))
+        lib.dynsym_outputs_along(len(times), buffer("double[]", times),
+                                 buffer("double[]", contiguous(states, dtype=float)),
+                                 buffer("double[]", contiguous(p, dtype=float)),
+                                 buffer("double[]", out))
+        return out[:, :width]
+
+    return Functions(rhs, event_function, outputs_along, module, hit)
 
 
 @dataclass(frozen=True)

@@ -99,6 +99,8 @@ static void dynsym_solve(int k, double *A, double *b)
 DECLARATIONS = """
 void dynsym_rhs(double t, const double *y, const double *p, double *dy);
 void dynsym_events(double t, const double *y, const double *p, double *g);
+void dynsym_outputs_along(int m, const double *t, const double *y, const double *p,
+                          double *out);
 int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
                   double rtol, const double *atol, double first_step, double max_step,
                   long max_steps, const double *t_out, int n_out, double *y_out,
@@ -108,18 +110,37 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
 """
 
 
-def rhs_source(system: OdeSystem, events=()) -> str:
-    """The C unit of ``system`` and the (frozen) event expressions ``events``."""
+def _function(name: str, system: OdeSystem, exprs, target: str) -> str:
+    """``void name(t, y, p, target)`` assigning ``exprs`` to ``target[i]``."""
+    body = c_block(exprs, [f"{target}[{i}]" for i in range(len(exprs))]) if exprs else ""
+    return "\n".join([f"void {name}(double t, const double *y, const double *p, double *{target})"
+                      "\n{", _unpack(system, exprs), body or f"    (void){target};", "}\n"])
+
+
+ALONG = r"""
+/* The outputs at m states (row-major m x DYNSYM_N) into out (m x DYNSYM_OUTPUTS). */
+void dynsym_outputs_along(int m, const double *t, const double *y, const double *p,
+                          double *out)
+{
+    for (int i = 0; i < m; ++i)
+        dynsym_outputs(t[i], y + (long)i * DYNSYM_N, p, out + (long)i * DYNSYM_OUTPUTS);
+}
+"""
+
+
+def rhs_source(system: OdeSystem, events=(), outputs=()) -> str:
+    """The C unit of ``system``, the (frozen) event expressions ``events`` and the output
+    expressions ``outputs``."""
     n, size = system.n_coordinates, system.mass_matrix.rows
     exprs = list(system.rates) + list(system.mass_matrix) + list(system.forcing)
     targets = ([f"dy[{i}]" for i in range(n)] + [f"M[{i}]" for i in range(size * size)]
                + [f"F[{i}]" for i in range(size)])
-    event_code = c_block(events, [f"g[{i}]" for i in range(len(events))]) if events else ""
     return "\n".join([
         "#include <math.h>",
         "#include <string.h>",
         f"#define DYNSYM_N {2 * n}",
         f"#define DYNSYM_EVENTS {len(events)}",
+        f"#define DYNSYM_OUTPUTS {max(len(outputs), 1)}",
         SOLVE,
         "void dynsym_rhs(double t, const double *y, const double *p, double *dy)\n{",
         _unpack(system, exprs),
@@ -128,9 +149,8 @@ def rhs_source(system: OdeSystem, events=()) -> str:
         f"    dynsym_solve({size}, M, F);",
         f"    memcpy(dy + {n}, F, {n} * sizeof(double));",
         "}\n",
-        "void dynsym_events(double t, const double *y, const double *p, double *g)\n{",
-        _unpack(system, events),
-        event_code or "    (void)g;",
-        "}\n",
+        _function("dynsym_events", system, list(events), "g"),
+        _function("dynsym_outputs", system, list(outputs), "out"),
+        ALONG,
         resources.files(__package__).joinpath("dopri5.c").read_text(encoding="utf-8"),
     ])

@@ -51,12 +51,16 @@ class Rhs:
         The numeric functions (and the compiled module, for ``c``).
     event_names : tuple of str
         The event expressions, in the order of ``functions.events``'s vector.
+    output_names : tuple of str
+        The columns of ``functions.outputs`` (see ``OdeSystem.outputs``; those that use a
+        function the generated code cannot evaluate are left out).
     """
 
     system: OdeSystem
     backend: str
     functions: Functions = field(repr=False)
     event_names: tuple = ()
+    output_names: tuple = ()
 
     def __call__(self, t, y, p):
         return self.functions.rhs(t, y, p)
@@ -130,5 +134,6 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
     system = OdeSystem.of(model, eom or derive_eom(model), functions, baumgarte)
     frozen = [system.freeze(e) for e in events]
     system.check(frozen)
-    made = BACKENDS[backend].make(system, frozen)
-    return Rhs(system, backend, made, tuple(str(e) for e in events))
+    outputs = {name: e for name, e in system.outputs.items() if system.evaluable(e)}
+    made = BACKENDS[backend].make(system, frozen, list(outputs.values()))
+    return Rhs(system, backend, made, tuple(str(e) for e in events), tuple(outputs))

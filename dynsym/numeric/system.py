@@ -181,14 +181,22 @@ class OdeSystem:
         governed = _governed(self.model, self.eom.coordinates)
         return sp.sympify(expr).xreplace(governed).xreplace(self.to_state)
 
+    def strangers(self, expr) -> set:
+        """Names of the symbols and functions in ``expr`` that are neither state,
+        parameters nor time."""
+        expr = sp.sympify(expr)
+        allowed = set(self.state) | set(self.parameters) | {t}
+        return ({str(s) for s in expr.free_symbols - allowed}
+                | {str(f.func) for f in expr.atoms(AppliedUndef)})
+
+    def evaluable(self, expr) -> bool:
+        """True when generated code can evaluate ``expr``."""
+        return not self.strangers(expr)
+
     def check(self, exprs) -> None:
         """Refuse expressions with a free symbol or function that is not state, parameter
         or time, naming it."""
-        allowed = set(self.state) | set(self.parameters) | {t}
-        strangers = set()
-        for expr in exprs:
-            strangers |= {str(s) for s in expr.free_symbols - allowed}
-            strangers |= {str(f.func) for f in expr.atoms(AppliedUndef)}
+        strangers = set().union(*(self.strangers(e) for e in exprs))
         if strangers:
             raise ModelError(Diagnostic(
                 "cannot generate code: " + ", ".join(sorted(strangers))
@@ -197,20 +205,34 @@ class OdeSystem:
 
     @functools.cached_property
     def outputs(self) -> dict:
-        """Named invariants in the plain symbols: ``energy`` (``T + V``), the linear
-        momentum ``p_x, p_y, p_z`` and the angular momentum ``H_x, H_y, H_z`` about the
-        origin, in the Newtonian frame."""
+        """Named functions of the state, in the plain symbols: ``energy`` (``T + V``) and
+        ``kinetic_energy`` (``T``), the
+        linear momentum ``p_x, p_y, p_z`` and the angular momentum ``H_x, H_y, H_z`` about
+        the origin (Newtonian components), each constraint's error ``C1, C1', ...``, and
+        each point's position ``P.x, P.y, P.z`` from the origin in the Newtonian frame."""
         from ..kinetics.loads import potential_energy
         from ..kinetics.momentum import angular_momentum, kinetic_energy, momentum
 
-        k = self.model.kinematics
-        newtonian = self.model.newtonian.name
-        out = {"energy": kinetic_energy(self.model) + potential_energy(self.model)}
-        for label, vector in (("p", momentum(self.model)),
-                              ("H", angular_momentum(self.model, self.model.origin.name))):
+        k, model = self.model.kinematics, self.model
+        newtonian, origin = model.newtonian.name, model.origin.name
+        kinetic = kinetic_energy(model)
+        out = {"energy": kinetic + potential_energy(model), "kinetic_energy": kinetic}
+        vectors = [("p_", momentum(model)), ("H_", angular_momentum(model, origin))]
+        vectors += [(f"{point.name}.", k.pos(point.name, origin)) for point in model.points]
+        for label, vector in vectors:
             for axis, c in zip("xyz", k.express(vector, newtonian)):
-                out[f"{label}_{axis}"] = c
-        return {name: self.freeze(expr) for name, expr in out.items()}
+                out[label + axis] = c
+        frozen = {name: self.freeze(expr) for name, expr in out.items()}
+        frozen.update(zip(self.constraint_names, self.constraint_errors))
+        return frozen
+
+    @property
+    def constraint_names(self) -> tuple:
+        """``C1, C1'`` for a configuration constraint, ``C2`` for a motion constraint."""
+        names = []
+        for i, constraint in enumerate(self.model.constraints, start=1):
+            names += [f"C{i}", f"C{i}'"] if constraint.kind == "configuration" else [f"C{i}"]
+        return tuple(names)
 
     @functools.cached_property
     def conservative(self) -> bool:

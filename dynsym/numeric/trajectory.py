@@ -1,0 +1,114 @@
+"""A simulated motion: times, states and the invariants along them.
+
+Examples
+--------
+>>> import numpy as np
+>>> tr = Trajectory(np.array([0.0, 1.0]), np.array([[0.0, 1.0], [1.0, 1.0]]), ("x", "x'"),
+...                 outputs={"energy": np.array([0.5, 0.5])})
+>>> tr["x"].tolist(), tr.energy_drift
+([0.0, 1.0], 0.0)
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """The motion at the output times.
+
+    Attributes
+    ----------
+    t : ndarray, shape (m,)
+    y : ndarray, shape (m, 2n)
+        One row per time, columns in the order of ``names``.
+    names : tuple of str
+        The coordinates, then their rates (``q'``) or the declared speeds.
+    parameters : dict
+        The parameter values used (name to float).
+    outputs : dict
+        Named arrays along the motion: ``energy``, momenta ``p_x ... H_z``, constraint
+        errors ``C1, C1', ...`` and point positions ``P.x, P.y, P.z``.
+    events : tuple
+        ``(label, time, state)`` of every recorded zero crossing, in time order.
+    conservative : bool
+        True when the energy ``T + V`` should be conserved.
+    tree : tuple
+        ``(point, parent point)`` pairs: how the model's points hang together.
+    message : str
+        How the integration ended; ``success`` is False when it failed.
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    names: tuple
+    parameters: dict = field(default_factory=dict)
+    outputs: dict = field(default_factory=dict)
+    events: tuple = ()
+    conservative: bool = False
+    tree: tuple = ()
+    message: str = ""
+    success: bool = True
+    nfev: int = 0
+    steps: int = 0
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        """A state column (``"q1"``, ``"q1'"``) or an output (``"energy"``, ``"P.x"``)."""
+        if name in self.names:
+            return self.y[:, self.names.index(name)]
+        return self.outputs[name]
+
+    @property
+    def n_coordinates(self) -> int:
+        return len(self.names) // 2
+
+    @property
+    def energy_drift(self) -> float | None:
+        """``max |E(t) - E(0)|`` relative to the energy's scale ``max(|E(0)|, max T)``,
+        where the energy is known."""
+        energy = self.outputs.get("energy")
+        if energy is None or len(energy) == 0:
+            return None
+        kinetic = self.outputs.get("kinetic_energy", np.zeros(1))
+        scale = max(abs(energy[0]), float(np.max(np.abs(kinetic))), np.finfo(float).tiny)
+        return float(np.max(np.abs(energy - energy[0])) / scale)
+
+    @property
+    def constraint_error(self) -> float | None:
+        """The largest constraint error along the motion (``None`` without constraints)."""
+        errors = [v for k, v in self.outputs.items() if k.startswith("C")]
+        return float(max(np.max(np.abs(e)) for e in errors)) if errors else None
+
+    @property
+    def points(self) -> tuple:
+        """Names of the points whose positions are known."""
+        return tuple(k[:-2] for k in self.outputs if k.endswith(".x"))
+
+    def positions(self, point: str) -> np.ndarray:
+        """``(m, 3)``: the point's position from the origin, Newtonian components."""
+        return np.column_stack([self.outputs[f"{point}.{axis}"] for axis in "xyz"])
+
+    def to_csv(self, path) -> Path:
+        """Write ``t, q1, ..., q1', ...`` (header, then one row per time)."""
+        path = Path(path)
+        with path.open("w", newline="", encoding="utf-8") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(("t",) + self.names)
+            np.savetxt(handle, np.column_stack([self.t, self.y]), delimiter=",", fmt="%.17g")
+        return path
+
+    def plot(self, path):
+        """Save a PNG of the coordinates against time (and the energy drift, for a
+        conservative model; the constraint error, for a constrained one)."""
+        from .plots import plot_trajectory
+        return plot_trajectory(self, path)
+
+    def animate(self, path, **options):
+        """Save a GIF of the points, joined as they hang together."""
+        from .animation import animate_trajectory
+        return animate_trajectory(self, path, **options)
