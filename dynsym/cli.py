@@ -33,6 +33,7 @@ from pathlib import Path
 from . import __version__, derive, load
 from .errors import DynsymError
 from .eom import METHODS as EOM_METHODS
+from .numeric.command import add_simulate
 from .output.formats import FORMATS
 
 EXIT_OK, EXIT_INPUT = 0, 2
@@ -50,7 +51,7 @@ def _derive(args) -> int:
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="dynsym", description="Derive kinematics and equations of motion symbolically.")
+        prog="dynsym", description="Derive kinematics and equations of motion symbolically, and simulate.")
     parser.add_argument("--version", action="version", version=f"dynsym {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
     derive_cmd = commands.add_parser("derive", help="answer the finds of a problem file")
@@ -63,6 +64,7 @@ def _parser() -> argparse.ArgumentParser:
     derive_cmd.add_argument("--method", choices=sorted(EOM_METHODS),
                             help="derive the equations of motion by this method")
     derive_cmd.set_defaults(run=_derive)
+    add_simulate(commands)
     return parser
 
 

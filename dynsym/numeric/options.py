@@ -1,0 +1,99 @@
+"""Command-line values for a simulation: ``--set name=value``, ``--init q=value`` /
+``--init q'=value`` and event expressions, parsed by dynsym's own grammar (never
+``eval``/``sympify``) and checked against the model, every problem reported at once.
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse("constants k, c\\ncoordinates x\\nfunctions F\\nframe N\\npoint O")
+>>> o = simulation_options(m, sets=["k=2", "F=sin(3*t)"], inits=["x=1", "x'=k/2"])
+>>> o.params, o.functions, o.initial
+({'k': 2}, {'F': sin(3*t)}, {'x': 1, "x'": k/2})
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..dsl.parser import parse_expression
+from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source, Span
+from ..expr.evaluate import Evaluator
+from ..model.model import Model
+from .integrate import Event
+
+
+@dataclass(frozen=True)
+class SimulationOptions:
+    """Parameter values, prescribed functions, initial values (sympy expressions) and
+    events, by name."""
+
+    params: dict = field(default_factory=dict)
+    functions: dict = field(default_factory=dict)
+    initial: dict = field(default_factory=dict)
+    events: tuple = ()
+
+
+def _split(option: str, text: str) -> tuple:
+    name, sep, value = text.partition("=")
+    if not sep or not name.strip() or not value.strip():
+        raise ModelError(Diagnostic(f"{option} {text!r} is not name=value",
+                                    Span(Source(option, text), 1, 1, 1, len(text) + 1),
+                                    expected="name=value, e.g. " +
+                                    ("k=2.5" if option == "--set" else "theta'=0")))
+    return name.strip(), value.strip()
+
+
+def _value(model: Model, option: str, text: str):
+    """The sympy value of an expression typed on the command line."""
+    return Evaluator(model).scalar(parse_expression(text, option))
+
+
+def _set(model: Model, text: str, options: dict) -> None:
+    name, value = _split("--set", text)
+    kind = model.kind_of(name)
+    if kind not in ("constant", "function"):
+        raise ModelError(Diagnostic(f"--set {name}: not a constant or prescribed function",
+                                    expected="one of " + ", ".join(
+                                        [c.name for c in model.constants]
+                                        + [f.name for f in model.functions])))
+    target = "params" if kind == "constant" else "functions"
+    options[target][name] = _value(model, f"--set {name}", value)
+
+
+def _init(model: Model, text: str, options: dict) -> None:
+    name, value = _split("--init", text)
+    base = name.rstrip("'")
+    if model.kind_of(base) not in ("coordinate", "speed") or len(name) - len(base) > 1:
+        raise ModelError(Diagnostic(f"--init {name}: not a state variable",
+                                    expected="a coordinate q, its rate q' or a speed"))
+    options["initial"][name] = _value(model, f"--init {name}", value)
+
+
+def simulation_options(model: Model, sets=(), inits=(), stop_when=(), record_when=()
+                       ) -> SimulationOptions:
+    """Parse the command line's simulation values against ``model``.
+
+    Raises
+    ------
+    DynsymError
+        With every bad value, each naming the option.
+    """
+    options = {"params": {}, "functions": {}, "initial": {}}
+    errors = ErrorCollector()
+    events = []
+    jobs = [(_set, text) for text in sets] + [(_init, text) for text in inits]
+    for job, text in jobs:
+        try:
+            job(model, text, options)
+        except DynsymError as exc:
+            errors.extend(exc)
+    for terminal, texts in ((True, stop_when), (False, record_when)):
+        for text in texts:
+            try:
+                events.append(Event(_value(model, "--stop-when" if terminal else "--record-when",
+                                           text), text, terminal))
+            except DynsymError as exc:
+                errors.extend(exc)
+    errors.raise_if_any(ModelError)
+    return SimulationOptions(options["params"], options["functions"], options["initial"],
+                             tuple(events))
