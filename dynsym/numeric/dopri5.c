@@ -194,26 +194,30 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
         double t_stop = t_new;
         if (DYNSYM_EVENTS > 0) {
             dynsym_events(t_new, y_new, p, g_new);
-            /* events of this step in time order; a terminal one ends the run */
-            double last = t;
+            /* this step's events in time order (each event once); a terminal one ends
+             * the run at its time */
+            double roots[DP_EVENT_ARRAY];
+            int pending[DP_EVENT_ARRAY];
+            for (int e = 0; e < DYNSYM_EVENTS; ++e) {
+                pending[e] = dp_crossed(g_old[e], g_new[e], event_direction[e]);
+                if (pending[e])
+                    roots[e] = dp_event_root(e, t, h, y, (const double (*)[4])Q, p,
+                                             g_old[e], g_new[e]);
+            }
             for (;;) {
                 int next = -1;
-                double when = 0.0;
-                for (int e = 0; e < DYNSYM_EVENTS; ++e) {
-                    if (!dp_crossed(g_old[e], g_new[e], event_direction[e])) continue;
-                    double root = dp_event_root(e, t, h, y, (const double (*)[4])Q, p,
-                                                g_old[e], g_new[e]);
-                    if (root > last && (next < 0 || root < when)) { next = e; when = root; }
-                }
-                if (next < 0) break;
+                for (int e = 0; e < DYNSYM_EVENTS; ++e)
+                    if (pending[e] && (next < 0 || roots[e] < roots[next])) next = e;
+                if (next < 0 || roots[next] > t_stop) break;
+                pending[next] = 0;
                 if (*n_found < max_events) {
-                    event_t[*n_found] = when;
+                    event_t[*n_found] = roots[next];
                     event_index[*n_found] = next;
-                    dp_dense(t, h, y, (const double (*)[4])Q, when, event_y + DYNSYM_N * *n_found);
+                    dp_dense(t, h, y, (const double (*)[4])Q, roots[next],
+                             event_y + DYNSYM_N * *n_found);
                     ++*n_found;
                 }
-                last = when;
-                if (event_terminal[next]) { t_stop = when; status = 1; break; }
+                if (event_terminal[next]) { t_stop = roots[next]; status = 1; }
             }
         }
         while (out < n_out && t_out[out] <= t_stop) {

@@ -1,0 +1,46 @@
+"""The compile cache: a second build of the same source loads it without compiling."""
+
+import os
+
+import pytest
+
+from dynsym.numeric import compiled
+from dynsym.numeric.rhs import make_rhs
+
+SOURCE = "double triple(double x) { return 3 * x; }"
+CDEF = "double triple(double x);"
+
+
+def test_second_build_is_a_cache_hit(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    module, hit = compiled.build(SOURCE, CDEF)
+    assert (module.lib.triple(2.0), hit) == (6.0, False)
+    files = sorted(os.listdir(tmp_path))
+    monkeypatch.setattr(compiled, "have_compiler", lambda: False)    # no compiling now
+    module, hit = compiled.build(SOURCE, CDEF)
+    assert (module.lib.triple(2.0), hit) == (6.0, True)
+    assert sorted(os.listdir(tmp_path)) == files
+
+
+def test_key_depends_on_the_source():
+    assert compiled.module_name(SOURCE, CDEF) != compiled.module_name(SOURCE + " ", CDEF)
+
+
+def test_rhs_from_the_cache(models):
+    first = make_rhs(models["double"], backend="c")
+    second = make_rhs(models["double"], backend="c")
+    assert second.functions.cache_hit
+    assert first.functions.module.__name__ == second.functions.module.__name__
+
+
+def test_no_compiler_is_a_clear_error(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    monkeypatch.setattr(compiled, "have_compiler", lambda: False)
+    with pytest.raises(compiled.CompilerError, match="no C compiler"):
+        compiled.build(SOURCE, CDEF)
+
+
+def test_cache_dir_follows_the_environment(monkeypatch, tmp_path):
+    monkeypatch.delenv("DYNSYM_CACHE")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert compiled.cache_dir() == tmp_path / "dynsym"

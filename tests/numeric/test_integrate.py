@@ -1,0 +1,61 @@
+"""The compiled Dormand-Prince stepper against solve_ivp and closed forms."""
+
+import numpy as np
+import pytest
+
+import dynsym
+from dynsym.errors import ModelError
+from dynsym.numeric.integrate import Event, Settings, integrate
+from dynsym.numeric.rhs import make_rhs
+
+OSCILLATOR = dynsym.parse("constants k\ncoordinates x\nframe N\npoint O\n"
+                          "point P = O + x*N.x\nparticle P, mass 1\npotential k*x^2/2")
+
+
+def test_compiled_stepper_agrees_with_solve_ivp(models):
+    f = make_rhs(models["double"], backend="c")
+    p = f.parameter_vector({"m1": 1, "m2": 2, "l1": 1, "l2": 0.5})
+    y0, times = [0.5, 1.0, 0.0, -0.5], np.linspace(0, 5, 51)
+    settings = Settings(rtol=1e-9, atol=1e-9)
+    ours = integrate(f, y0, p, times, "dopri5", settings)
+    scipy = integrate(f, y0, p, times, "RK45", settings)
+    assert ours.success and scipy.success
+    assert ours.nfev == scipy.nfev                       # the same steps
+    assert np.allclose(ours.y, scipy.y, rtol=0, atol=1e-7)
+
+
+def test_compiled_stepper_meets_the_closed_form():
+    f = make_rhs(OSCILLATOR, backend="c")
+    times = np.linspace(0, 10, 101)
+    s = integrate(f, [1.0, 0.0], f.parameter_vector({"k": 4.0}), times, "dopri5",
+                  Settings(rtol=1e-10, atol=1e-10))
+    assert np.allclose(s.y[:, 0], np.cos(2 * times), atol=1e-8)
+    assert np.allclose(s.y[:, 1], -2 * np.sin(2 * times), atol=1e-8)
+
+
+@pytest.mark.parametrize("method", ["dopri5", "RK45"])
+def test_terminal_and_recorded_events(method):
+    x = OSCILLATOR.generalized_coordinates[0]
+    f = make_rhs(OSCILLATOR, backend="c", events=[x, x])
+    events = (Event(x, "x", terminal=False), Event(x, "x down", terminal=True, direction=-1))
+    s = integrate(f, [0.5, 1.0], f.parameter_vector({"k": 1.0}), np.linspace(0, 10, 11),
+                  method, Settings(rtol=1e-10, atol=1e-10), events)
+    # x = 0.5 cos t + sin t crosses zero downwards at t = pi - atan(0.5)
+    stop = np.pi - np.arctan(0.5)
+    assert s.t[-1] == pytest.approx(stop, abs=1e-8)
+    assert all(t <= s.t[-1] + 1e-12 for t in s.t)
+    assert [i for i, _, _ in s.events] == [0, 1]
+    assert s.events[0][1] == pytest.approx(stop, abs=1e-8)
+    assert abs(s.y[-1, 0]) < 1e-8
+
+
+def test_dopri5_needs_compiled_code():
+    f = make_rhs(OSCILLATOR, backend="lambdify")
+    with pytest.raises(ModelError, match="dopri5 method runs compiled code"):
+        integrate(f, [1.0, 0.0], f.parameter_vector({"k": 1.0}), [0, 1], "dopri5")
+
+
+def test_unknown_method():
+    f = make_rhs(OSCILLATOR, backend="lambdify")
+    with pytest.raises(ModelError, match="unknown method 'euler'"):
+        integrate(f, [1.0, 0.0], f.parameter_vector({"k": 1.0}), [0, 1], "euler")
