@@ -1,0 +1,54 @@
+"""``dynsym simulate FILE``: files written, bad values reported with exit status 2."""
+
+import csv
+from pathlib import Path
+
+import pytest
+from PIL import Image
+
+from dynsym.cli import EXIT_INPUT, EXIT_OK, main
+
+LEVER = (Path(__file__).resolve().parents[2] / "problems" / "ch4"
+         / "ex4_07_spring_lever_system.dyn")
+VALUES = ["--set", "m=1", "--set", "l=1", "--set", "g=9.81", "--set", "K_T=10"]
+
+
+def test_simulate_writes_csv_png_and_gif(tmp_path, capsys):
+    out, png, gif = tmp_path / "t.csv", tmp_path / "t.png", tmp_path / "t.gif"
+    status = main(["simulate", str(LEVER), "--t-end", "2", *VALUES, "--init", "theta=0.5",
+                   "--init", "theta'=0", "--samples", "21", "--out", str(out),
+                   "--plot", str(png), "--animate", str(gif), "--record-when", "theta"])
+    assert status == EXIT_OK
+    rows = list(csv.reader(out.open()))
+    assert rows[0] == ["t", "theta", "theta'"] and len(rows) == 22
+    assert Image.open(png).format == "PNG" and Image.open(gif).format == "GIF"
+    report = capsys.readouterr().out
+    assert "reached the end time" in report and "energy drift" in report
+    assert "event theta: t = 0.379" in report
+
+
+def test_stop_when(tmp_path, capsys):
+    assert main(["simulate", str(LEVER), *VALUES, "--init", "theta=0.5", "--init",
+                 "theta'=0", "--stop-when", "theta"]) == EXIT_OK
+    assert "stopped by an event" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--set", "m=x"], "unknown name 'x'"),
+    (["--set", "q=1"], "--set q: not a constant or prescribed function; expected one of m, l"),
+    (["--set", "m"], "--set 'm' is not name=value"),
+    (["--init", "theta''=1"], "--init theta'': not a state variable"),
+    (["--init", "theta=(1"], "--init theta"),
+    ([], "the parameters m, l, g, K_T have no values"),
+    (VALUES, "the initial state lacks theta, theta'"),
+])
+def test_bad_values_exit_2_with_a_message(argv, message, capsys):
+    assert main(["simulate", str(LEVER), *argv]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+
+
+def test_bad_values_are_reported_together(capsys):
+    assert main(["simulate", str(LEVER), "--set", "m=x", "--init", "zz=1"]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert "unknown name 'x'" in err and "--init zz" in err

@@ -1,0 +1,96 @@
+"""simulate(): energy conservation, constraints that do not drift, prescribed functions,
+clear errors for missing values."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from dynsym.errors import ModelError
+from dynsym.model.symbols import t
+from dynsym.numeric import simulate
+
+DOUBLE_VALUES = {"m1": 1.0, "m2": 2.0, "l1": 1.0, "l2": 0.5}
+
+
+@pytest.mark.parametrize("backend", ["c", "lambdify"])
+def test_energy_is_conserved_on_a_conservative_model(models, backend):
+    tr = simulate(models["double"], 10.0, DOUBLE_VALUES, backend=backend, rtol=1e-10,
+                  atol=1e-10, samples=201)
+    assert tr.success and tr.conservative
+    assert tr.energy_drift < 1e-7
+    assert abs(tr["kinetic_energy"][0] - 0.5 * 2.0 * 0.5 ** 2 * 0.25) < 1e-12   # m2 (l2 q2')^2/2
+
+
+def test_free_body_keeps_its_angular_momentum(models):
+    tr = simulate(models["top"], 5.0, initial={"a": 0.1, "b": 0.2, "c": 0.3, "w1": 1.0,
+                                                "w2": 0.1, "w3": 0.5})
+    for axis in "xyz":
+        h = tr[f"H_{axis}"]
+        assert np.ptp(h) < 1e-6 * max(1.0, np.max(np.abs(h)))
+    assert tr.energy_drift < 1e-7
+
+
+@pytest.mark.parametrize("method", ["kane", "lagrange"])
+def test_holonomic_constraint_does_not_drift(models, method):
+    from dynsym.eom import derive_eom
+
+    model = models["circle"]
+    # (Kane's equations solve the constraint for y', singular where y = 0: start below)
+    start = {"x": 0.8, "y": -0.6}
+    tr = simulate(model, 20.0, initial=start, eom=derive_eom(model, method), samples=401)
+    assert tr.success and tr.constraint_error < 1e-7
+    # the same motion as the one-coordinate pendulum
+    pendulum = simulate(models["pendulum"], 20.0, initial={"theta": np.arctan2(-0.6, 0.8)},
+                        samples=401)
+    assert np.allclose(np.arctan2(tr["y"], tr["x"]), pendulum["theta"], atol=1e-6)
+
+
+def test_constraint_error_decays_from_an_inconsistent_start(models):
+    from dynsym.eom import derive_eom
+
+    model = models["circle"]
+    tr = simulate(model, 3.0, initial={"x": 0.808, "y": -0.606},
+                  eom=derive_eom(model, "lagrange"), samples=301)
+    residual = np.abs(tr["C1"])
+    assert residual[0] > 0.02 and residual[-1] < 1e-6
+
+
+def test_prescribed_function_drives_the_motion(models):
+    # omega = 0, a = 0, no damping: y = 0.1 cos(sqrt(k/m) t)
+    values = {"m": 2.0, "k": 8.0, "c": 0.0, "a": 0.0}
+    tr = simulate(models["forced"], 3.0, values, functions={"omega": sp.Integer(0)})
+    assert np.allclose(tr["y"], 0.1 * np.cos(2 * tr.t), atol=1e-7)
+    # a constant push: m omega = F gives the static offset omega / (k/m) around which it swings
+    tr = simulate(models["forced"], 3.0, values, functions={"omega": 1 + 0 * t})
+    assert np.allclose(tr["y"], 0.25 + (0.1 - 0.25) * np.cos(2 * tr.t), atol=1e-7)
+    assert not tr.conservative
+
+
+def test_missing_parameters_and_initial_values_are_listed(models):
+    with pytest.raises(ModelError, match="the parameters m1, m2, l1, l2 have no values"):
+        simulate(models["double"], 1.0)
+    with pytest.raises(ModelError, match="the initial state lacks a, b, c, w1, w2, w3"):
+        simulate(models["top"], 1.0)
+    with pytest.raises(ModelError, match="unknown state variables zz"):
+        simulate(models["pendulum"], 1.0, initial={"zz": 1})
+    with pytest.raises(ModelError, match="end time must be positive"):
+        simulate(models["pendulum"], 0.0)
+
+
+def test_stop_at_an_event(models):
+    from dynsym.numeric import Event
+
+    theta = models["pendulum"].generalized_coordinates[0]
+    event = Event(theta + sp.pi / 2, "bottom", terminal=True)
+    tr = simulate(models["pendulum"], 5.0, events=[event], rtol=1e-10, atol=1e-10)
+    assert tr.events[0][0] == "bottom"
+    assert tr["theta"][-1] == pytest.approx(-np.pi / 2, abs=1e-8)
+    # the quarter period of the pendulum released horizontally: 1.8541 sqrt(l/g)
+    assert tr.t[-1] == pytest.approx(1.854075 / np.sqrt(9.81), rel=1e-5)
+
+
+def test_progress_is_reported_in_chunks(models):
+    seen = []
+    tr = simulate(models["pendulum"], 2.0, progress=seen.append)
+    assert seen[-1] == pytest.approx(1.0) and len(seen) > 10
+    assert len(tr.t) == 1001 and np.all(np.diff(tr.t) > 0)

@@ -1,0 +1,47 @@
+"""Trajectory files: CSV, PNG, GIF."""
+
+import csv
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from dynsym.numeric import simulate
+
+
+@pytest.fixture(scope="module")
+def double(models):
+    return simulate(models["double"], 2.0, {"m1": 1, "m2": 1, "l1": 1, "l2": 1}, samples=41)
+
+
+def test_csv_has_the_state_header_and_every_row(double, tmp_path):
+    path = double.to_csv(tmp_path / "traj.csv")
+    rows = list(csv.reader(path.open()))
+    assert rows[0] == ["t", "q1", "q2", "q1'", "q2'"]
+    data = np.array(rows[1:], dtype=float)
+    assert data.shape == (41, 5)
+    assert np.array_equal(data[:, 0], double.t) and np.array_equal(data[:, 1:], double.y)
+
+
+def test_plot_is_a_png_with_energy_drift(double, tmp_path):
+    from dynsym.numeric.plots import _panels
+
+    assert [title for title, _ in _panels(double)] == ["coordinates", "energy drift E(t) - E(0)"]
+    path = double.plot(tmp_path / "traj.png")
+    with Image.open(path) as image:
+        assert image.format == "PNG" and image.size[1] > image.size[0] / 2
+
+
+def test_animation_is_a_gif_of_the_points(double, tmp_path):
+    path = double.animate(tmp_path / "anim.gif", frames=10)
+    with Image.open(path) as image:
+        assert image.format == "GIF" and image.n_frames == 10
+    assert double.points == ("O", "P", "Q") and double.tree == (("P", "O"), ("Q", "P"))
+    assert np.allclose(np.linalg.norm(double.positions("P"), axis=1), 1.0)
+
+
+def test_three_dimensional_animation(models, tmp_path):
+    tr = simulate(models["top"], 1.0, initial={"a": 0.1, "b": 0.2, "c": 0.3, "w1": 1.0,
+                                                "w2": 0.1, "w3": 0.5}, samples=11)
+    with Image.open(tr.animate(tmp_path / "top.gif", frames=5)) as image:
+        assert image.n_frames == 5
