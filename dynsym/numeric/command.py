@@ -21,6 +21,8 @@ from .options import simulation_options
 from .simulate import simulate
 
 BAR_WIDTH = 40
+#: What the command evaluates along the motion (and the points' positions to animate).
+CLI_OUTPUTS = ("energy", "constraints")
 
 
 def progress_bar(stream=sys.stderr):
@@ -57,7 +59,8 @@ def run_simulate(args) -> int:
     trajectory = simulate(model, args.t_end, options.params, options.initial, options.functions,
                           method=args.method, backend=args.backend, rtol=args.rtol,
                           atol=args.atol, samples=args.samples, events=options.events,
-                          progress=progress_bar() if show else None)
+                          progress=progress_bar() if show else None,
+                          outputs=CLI_OUTPUTS + (("positions",) if args.animate else ()))
     for path, write in ((args.out, trajectory.to_csv), (args.plot, trajectory.plot),
                         (args.animate, trajectory.animate)):
         if path:

@@ -18,7 +18,6 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from ..errors import Diagnostic, ModelError
 from .rhs import Rhs
@@ -116,6 +115,8 @@ def _event_callbacks(rhs: Rhs, events) -> list:
 
 def _scipy(method: str) -> Callable:
     def run(rhs: Rhs, y0, p, t_out, settings: Settings, events) -> Solution:
+        from scipy.integrate import solve_ivp      # (imported only when used: 0.3 s)
+
         extra = {"first_step": settings.first_step} if settings.first_step else {}
         result = solve_ivp(rhs.functions.rhs, (t_out[0], t_out[-1]), np.asarray(y0, float),
                            method=method, t_eval=t_out, args=(p,), rtol=settings.rtol,

@@ -32,7 +32,7 @@ from ..eom import derive_eom
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from .backends import BACKENDS, Functions, default_backend
-from .system import BAUMGARTE, OdeSystem
+from .system import BAUMGARTE, OUTPUTS, OdeSystem
 
 
 @dataclass(frozen=True, eq=False)
@@ -104,7 +104,7 @@ class Rhs:
 
 
 def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=None,
-             events=(), baumgarte: tuple = BAUMGARTE) -> Rhs:
+             events=(), baumgarte: tuple = BAUMGARTE, outputs=tuple(OUTPUTS)) -> Rhs:
     """The right-hand side of ``model``'s equations of motion.
 
     Parameters
@@ -121,6 +121,8 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
         Model expressions whose zero crossings are events.
     baumgarte : (float, float)
         ``(alpha, beta)`` of the constraint stabilisation.
+    outputs : sequence of str
+        Groups of :data:`~dynsym.numeric.system.OUTPUTS` to generate code for.
 
     Raises
     ------
@@ -134,6 +136,6 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
     system = OdeSystem.of(model, eom or derive_eom(model), functions, baumgarte)
     frozen = [system.freeze(e) for e in events]
     system.check(frozen)
-    outputs = {name: e for name, e in system.outputs.items() if system.evaluable(e)}
-    made = BACKENDS[backend].make(system, frozen, list(outputs.values()))
-    return Rhs(system, backend, made, tuple(str(e) for e in events), tuple(outputs))
+    values = {name: e for name, e in system.outputs(outputs).items() if system.evaluable(e)}
+    made = BACKENDS[backend].make(system, frozen, list(values.values()))
+    return Rhs(system, backend, made, tuple(str(e) for e in events), tuple(values))

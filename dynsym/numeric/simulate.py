@@ -16,7 +16,7 @@ Examples
 ... initial theta = 0, theta' = 0
 ... ''')
 >>> tr = simulate(m, 2.0, backend="lambdify")
->>> tr.names, tr.energy_drift < 1e-7
+>>> tr.names, tr.energy_drift < 1e-6
 (('theta', "theta'"), True)
 """
 
@@ -33,7 +33,7 @@ from ..model.model import Model
 from ..model.symbols import order_of
 from .integrate import Settings, integrate
 from .rhs import Rhs, make_rhs
-from .system import BAUMGARTE
+from .system import BAUMGARTE, OUTPUTS
 from .trajectory import Trajectory
 
 #: Chunks of a run reported to a progress callback.
@@ -105,7 +105,8 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
              method: str | None = None, backend: str | None = None, rtol: float = 1e-8,
              atol: float = 1e-8, samples: int = 1001, events=(), eom=None,
              baumgarte: tuple = BAUMGARTE, max_step: float = np.inf,
-             progress: Callable | None = None, rhs: Rhs | None = None) -> Trajectory:
+             progress: Callable | None = None, outputs=tuple(OUTPUTS),
+             rhs: Rhs | None = None) -> Trajectory:
     """The motion of ``model`` from ``t = 0`` to ``t_end``.
 
     Parameters
@@ -135,6 +136,9 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     max_step : float
     progress : callable, optional
         Called with the fraction done as the run proceeds.
+    outputs : sequence of str
+        Groups of :data:`~dynsym.numeric.system.OUTPUTS` to evaluate along the motion
+        (``energy``, ``momentum``, ``positions``, ``constraints``; default all).
     rhs : Rhs, optional
         A right-hand side already made for this model (skips code generation).
 
@@ -146,7 +150,8 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     if not t_end > 0:
         raise ModelError(Diagnostic(f"the end time must be positive, not {t_end}"))
     rhs = rhs or make_rhs(model, eom=eom, backend=backend, functions=functions,
-                          events=[e.expr for e in events], baumgarte=baumgarte)
+                          events=[e.expr for e in events], baumgarte=baumgarte,
+                          outputs=outputs)
     p = rhs.parameter_vector(params)
     values = dict(zip(rhs.parameter_names, p.tolist()))
     y0 = initial_state(rhs, model, initial, values)

@@ -203,27 +203,13 @@ class OdeSystem:
                 + " is neither a state variable nor a parameter",
                 hint="declare it as a constant, coordinate or prescribed function"))
 
-    @functools.cached_property
-    def outputs(self) -> dict:
-        """Named functions of the state, in the plain symbols: ``energy`` (``T + V``) and
-        ``kinetic_energy`` (``T``), the
-        linear momentum ``p_x, p_y, p_z`` and the angular momentum ``H_x, H_y, H_z`` about
-        the origin (Newtonian components), each constraint's error ``C1, C1', ...``, and
-        each point's position ``P.x, P.y, P.z`` from the origin in the Newtonian frame."""
-        from ..kinetics.loads import potential_energy
-        from ..kinetics.momentum import angular_momentum, kinetic_energy, momentum
-
-        k, model = self.model.kinematics, self.model
-        newtonian, origin = model.newtonian.name, model.origin.name
-        kinetic = kinetic_energy(model)
-        out = {"energy": kinetic + potential_energy(model), "kinetic_energy": kinetic}
-        vectors = [("p_", momentum(model)), ("H_", angular_momentum(model, origin))]
-        vectors += [(f"{point.name}.", k.pos(point.name, origin)) for point in model.points]
-        for label, vector in vectors:
-            for axis, c in zip("xyz", k.express(vector, newtonian)):
-                out[label + axis] = c
-        frozen = {name: self.freeze(expr) for name, expr in out.items()}
-        frozen.update(zip(self.constraint_names, self.constraint_errors))
+    def outputs(self, groups=None) -> dict:
+        """Named functions of the state in the plain symbols, from the groups of
+        :data:`OUTPUTS` asked for (default: all)."""
+        frozen = {}
+        groups = OUTPUTS if groups is None else groups
+        for group in groups:
+            frozen.update(OUTPUTS[group](self))
         return frozen
 
     @property
@@ -243,8 +229,53 @@ class OdeSystem:
         if point_forces(self.model, conservative=False) or \
                 frame_torques(self.model, conservative=False):
             return False
-        exprs = list(self.mass_matrix) + list(self.forcing) + [self.outputs["energy"]]
+        exprs = list(self.mass_matrix) + list(self.forcing) + [_energy(self)["energy"]]
         return not any(sp.sympify(e).has(t) for e in exprs)
+
+
+def _energy(system: OdeSystem) -> dict:
+    """``energy`` (``T + V``) and ``kinetic_energy`` (``T``)."""
+    from ..kinetics.loads import potential_energy
+    from ..kinetics.momentum import kinetic_energy
+
+    kinetic = kinetic_energy(system.model)
+    return {"energy": system.freeze(kinetic + potential_energy(system.model)),
+            "kinetic_energy": system.freeze(kinetic)}
+
+
+def _components(system: OdeSystem, label: str, vector) -> dict:
+    k = system.model.kinematics
+    return {label + axis: system.freeze(c)
+            for axis, c in zip("xyz", k.express(vector, system.model.newtonian.name))}
+
+
+def _momentum(system: OdeSystem) -> dict:
+    """The linear momentum ``p_x, p_y, p_z`` and the angular momentum ``H_x, H_y, H_z``
+    about the origin, Newtonian components."""
+    from ..kinetics.momentum import angular_momentum, momentum
+
+    model = system.model
+    return {**_components(system, "p_", momentum(model)),
+            **_components(system, "H_", angular_momentum(model, model.origin.name))}
+
+
+def _positions(system: OdeSystem) -> dict:
+    """Each point's position ``P.x, P.y, P.z`` from the origin, Newtonian components."""
+    k, origin = system.model.kinematics, system.model.origin.name
+    out = {}
+    for point in system.model.points:
+        out.update(_components(system, point.name + ".", k.pos(point.name, origin)))
+    return out
+
+
+def _constraints(system: OdeSystem) -> dict:
+    """Each constraint's error ``C1, C1', ...``."""
+    return dict(zip(system.constraint_names, system.constraint_errors))
+
+
+#: The groups of outputs a simulation can evaluate along the motion.
+OUTPUTS = {"energy": _energy, "momentum": _momentum, "positions": _positions,
+           "constraints": _constraints}
 
 
 def _governed(model: Model, coordinates) -> dict:

@@ -1,0 +1,358 @@
+"""Simulation benchmark: dynsym's generated right-hand sides and compiled stepper against
+sympy.physics.mechanics + lambdify + solve_ivp.
+
+Run as ``python benchmarks/simulation.py [--quick] [--json out.json]``.
+
+What is measured
+----------------
+The systems are those of ``benchmarks/eom_derivation.py`` (imported from there): the
+n-link planar pendulum (n = 2, 4, 8, 12; ``--quick``: 2, 4) and the 3-D chain of n rigid
+bodies on ball joints, absolute xyz angles (n = 2, 3, 4, 5; ``--quick``: 2). Constants
+are random (``--seed``); the motion starts at rest from moderate angles (0.1 rad for the
+pendulum; 0.2, -0.1, 0.15 rad per body for the chain). These systems are chaotic even
+so: over 100 s a difference of 1e-12 in the state grows to order one, so besides the
+error against the reference the table gives the relative energy drift ``drift`` of the
+dopri5 run and ``vs RK45``, the largest difference of its final state from the
+``c+RK45`` run's (the same method and step control, so the same steps).
+
+For each system, in one process:
+
+``derive``
+    ``dynsym.parse`` + ``derive_eom`` (Kane), seconds.
+``cold`` / ``warm``
+    seconds from the equations to a callable compiled RHS (``make_rhs(backend="c")``):
+    with an empty compile cache, and again with the cache filled.
+``RHS us/call``
+    microseconds per call ``f(t, y, p)`` from Python, best of 5 repeats: dynsym ``c``
+    (generated C through cffi), dynsym ``lambdify`` (numpy, CSE, numpy.linalg.solve), and
+    sympy (``KanesMethod`` mass matrix and forcing, ``lambdify`` without CSE, numpy
+    solve), plus ``C loop``: the generated C alone, called in a C loop.
+``T = 10 s`` / ``T = 100 s``
+    wall seconds to integrate T seconds at rtol = atol = 1e-8: dynsym C RHS + compiled
+    dopri5 stepper (``c+dopri5``), dynsym C RHS + ``solve_ivp(RK45)`` (``c+RK45``), and
+    sympy lambdify + ``solve_ivp(RK45)`` (``sympy+RK45``). When the sympy run is estimated
+    (its us/call times the evaluations the same steps take) to need more than
+    ``--budget`` seconds it is not run and the estimate is shown with ``~``. ``err`` is the
+    largest difference of the final state from a reference (DOP853 at rtol = atol = 1e-12
+    on dynsym's C RHS); ``evals`` counts RHS evaluations.
+
+Then ``end to end``: wall seconds of ``dynsym simulate`` (a subprocess: interpreter start,
+imports, parsing, derivation, the cached compiled RHS, 100 s of the 4-link pendulum, its
+CSV of 1001 rows) against a script doing the same with sympy.physics.mechanics, lambdify
+and ``solve_ivp(RK45)`` (subprocess, the same CSV), with dynsym's energy drift.
+
+The issue's targets are printed next to the measured ratios.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from eom_derivation import (DSL, constant_names, coordinate_names,  # noqa: E402
+                            derive_sympy_kane, random_state)
+
+PENDULUM_SIZES, PENDULUM_QUICK = (2, 4, 8, 12), (2, 4)
+CHAIN_SIZES, CHAIN_QUICK = (2, 3, 4, 5), (2,)
+TOLERANCE = 1e-8
+HORIZONS = (10.0, 100.0)
+
+LOOP = r"""
+#include <time.h>
+/* Seconds per call of dynsym_rhs, timed in a C loop of reps calls. */
+double dynsym_loop(long reps, const double *y, const double *p)
+{
+    double dy[DYNSYM_N];
+    volatile double sink = 0.0;
+    struct timespec a, b;
+    clock_gettime(CLOCK_MONOTONIC, &a);
+    for (long i = 0; i < reps; ++i) { dynsym_rhs(0.0, y, p, dy); sink += dy[DYNSYM_N - 1]; }
+    clock_gettime(CLOCK_MONOTONIC, &b);
+    (void)sink;
+    return ((b.tv_sec - a.tv_sec) + 1e-9 * (b.tv_nsec - a.tv_nsec)) / reps;
+}
+"""
+
+
+def start_state(problem: str, n: int) -> dict:
+    names = coordinate_names(problem, n)
+    if problem == "pendulum":
+        angles = [0.1] * n
+    else:
+        angles = [(0.2, -0.1, 0.15)[i % 3] for i in range(len(names))]
+    state = dict(zip(names, angles))
+    state.update({name + "'": 0.0 for name in names})
+    return state
+
+
+def per_call(f, *args, calls: int = 2000, repeats: int = 5) -> float:
+    """Best microseconds per call."""
+    best = np.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        for _ in range(calls):
+            f(*args)
+        best = min(best, (time.perf_counter() - start) / calls)
+    return best * 1e6
+
+
+def sympy_rhs(problem: str, n: int):
+    """``(f(t, y, p), constant names, seconds to derive, seconds to lambdify)``."""
+    import sympy as sp
+    from sympy.physics import mechanics as me
+
+    start = time.perf_counter()
+    mass, forcing, _, _ = derive_sympy_kane(problem, n)
+    derived = time.perf_counter()
+    names = coordinate_names(problem, n)
+    q = me.dynamicsymbols(names)
+    u = me.dynamicsymbols(["u_" + name for name in names])
+    constants = [sp.Symbol(c) for c in constant_names(problem, n)]
+    parts = sp.lambdify((q, u, constants), (mass, forcing), modules="numpy")
+    lambdified = time.perf_counter()
+    count = len(names)
+
+    def f(t, y, p):
+        m, rhs = parts(y[:count], y[count:], p)
+        return np.concatenate([y[count:], np.linalg.solve(m, rhs).ravel()])
+
+    return f, constant_names(problem, n), derived - start, lambdified - derived
+
+
+def run_scipy(f, y0, p, horizon, method="RK45", tol=TOLERANCE):
+    from scipy.integrate import solve_ivp
+
+    start = time.perf_counter()
+    sol = solve_ivp(f, (0.0, horizon), y0, method=method, args=(p,), rtol=tol, atol=tol)
+    return time.perf_counter() - start, sol.y[:, -1], sol.nfev
+
+
+def energy_drift(rhs, times, states, p) -> float:
+    """``|E(T) - E(0)|`` relative to ``max(|E(0)|, T(0), T(T))``."""
+    outputs = rhs.functions.outputs(times, states, p)
+    energy = outputs[:, rhs.output_names.index("energy")]
+    kinetic = outputs[:, rhs.output_names.index("kinetic_energy")]
+    scale = max(abs(energy[0]), float(np.max(np.abs(kinetic))))
+    return float(abs(energy[-1] - energy[0]) / scale)
+
+
+def bench_case(problem: str, n: int, args) -> dict:
+    import dynsym
+    from dynsym.eom import derive_eom
+    from dynsym.numeric import compiled, make_rhs
+    from dynsym.numeric.codegen import DECLARATIONS, rhs_source
+    from dynsym.numeric.integrate import Settings, integrate
+
+    record = {"problem": problem, "n": n}
+    start = time.perf_counter()
+    model = dynsym.parse(DSL[problem](n))
+    eom = derive_eom(model, "kane")
+    eom.mass_matrix, eom.forcing
+    record["derive_s"] = time.perf_counter() - start
+    with tempfile.TemporaryDirectory() as cache:
+        os.environ["DYNSYM_CACHE"] = cache
+        start = time.perf_counter()
+        f_c = make_rhs(model, eom=eom, backend="c")
+        record["cold_s"] = time.perf_counter() - start
+        start = time.perf_counter()
+        f_c = make_rhs(model, eom=eom, backend="c")
+        record["warm_s"] = time.perf_counter() - start
+        record["warm_hit"] = f_c.functions.cache_hit
+        loop, _ = compiled.build(rhs_source(f_c.system) + LOOP,
+                                 DECLARATIONS + "double dynsym_loop(long, const double *, "
+                                 "const double *);")
+    f_l = make_rhs(model, eom=eom, backend="lambdify")
+    values = random_state(problem, n, args.seed)
+    state = start_state(problem, n)
+    p = f_c.parameter_vector({k: values[k] for k in f_c.parameter_names})
+    y0 = np.array([state[name] for name in f_c.state_names])
+    f_s, sympy_constants, record["sympy_derive_s"], record["sympy_lambdify_s"] = \
+        sympy_rhs(problem, n)
+    p_s = np.array([values[c] for c in sympy_constants])
+    y_probe = y0 + 0.01
+    check = np.max(np.abs(f_c(0.0, y_probe, p) - f_s(0.0, y_probe, p_s)))
+    record["rhs_agreement"] = float(check)
+    record["rhs_us"] = {"c": per_call(f_c, 0.0, y_probe, p),
+                        "lambdify": per_call(f_l, 0.0, y_probe, p, calls=200),
+                        "sympy": per_call(f_s, 0.0, y_probe, p_s, calls=100, repeats=3)}
+    ffi = loop.ffi
+    record["rhs_us"]["C loop"] = 1e6 * loop.lib.dynsym_loop(
+        200_000, ffi.from_buffer("double[]", y_probe), ffi.from_buffer("double[]", p))
+    record["runs"] = {}
+    settings = Settings(rtol=TOLERANCE, atol=TOLERANCE)
+    for horizon in HORIZONS:
+        ref_time, reference, _ = run_scipy(f_c, y0, p, horizon, "DOP853", 1e-12)
+        runs = {}
+        start = time.perf_counter()
+        sol = integrate(f_c, y0, p, [0.0, horizon], "dopri5", settings)
+        runs["c+dopri5"] = {"s": time.perf_counter() - start, "nfev": sol.nfev,
+                            "err": float(np.max(np.abs(sol.y[-1] - reference))),
+                            "drift": energy_drift(f_c, sol.t, sol.y, p)}
+        seconds, final, nfev = run_scipy(f_c, y0, p, horizon)
+        runs["c+RK45"] = {"s": seconds, "nfev": nfev,
+                          "err": float(np.max(np.abs(final - reference)))}
+        runs["c+dopri5"]["vs RK45"] = float(np.max(np.abs(sol.y[-1] - final)))
+        estimate = record["rhs_us"]["sympy"] * 1e-6 * sol.nfev
+        if estimate > args.budget:
+            runs["sympy+RK45"] = {"s": estimate, "estimated": True, "nfev": sol.nfev}
+        else:
+            seconds, final, nfev = run_scipy(f_s, y0, p_s, horizon)
+            runs["sympy+RK45"] = {"s": seconds, "nfev": nfev,
+                                  "err": float(np.max(np.abs(final - reference)))}
+        record["runs"][str(horizon)] = runs
+    return record
+
+
+# ---- end to end --------------------------------------------------------------------------
+BASELINE = r"""
+import sys, numpy as np
+sys.path.insert(0, {bench!r})
+from simulation import sympy_rhs, start_state
+from eom_derivation import random_state, coordinate_names
+from scipy.integrate import solve_ivp
+f, constants, _, _ = sympy_rhs("pendulum", 4)
+values = random_state("pendulum", 4, {seed})
+state = start_state("pendulum", 4)
+names = coordinate_names("pendulum", 4)
+y0 = [state[n] for n in names] + [state[n + "'"] for n in names]
+times = np.linspace(0, 100, 1001)
+sol = solve_ivp(f, (0, 100), y0, t_eval=times, args=(np.array([values[c] for c in constants]),),
+                rtol=1e-8, atol=1e-8)
+header = ",".join(["t"] + names + [n + "'" for n in names])
+np.savetxt({csv!r}, np.column_stack([sol.t, sol.y.T]), delimiter=",", header=header,
+           comments="", fmt="%.17g")
+"""
+
+
+def end_to_end(args) -> dict:
+    from eom_derivation import pendulum_dsl
+
+    work = Path(tempfile.mkdtemp())
+    values = random_state("pendulum", 4, args.seed)
+    state = start_state("pendulum", 4)
+    model = work / "pendulum4.dyn"
+    model.write_text(pendulum_dsl(4), encoding="utf-8")
+    argv = [sys.executable, "-m", "dynsym", "simulate", str(model), "--t-end", "100",
+            "--out", str(work / "dynsym.csv")]
+    argv += [x for c in constant_names("pendulum", 4) for x in ("--set", f"{c}={values[c]}")]
+    argv += [x for name, v in state.items() for x in ("--init", f"{name}={v}")]
+    env = dict(os.environ, DYNSYM_CACHE=str(work / "cache"))
+    subprocess.run(argv, env=env, check=True, capture_output=True)      # fills the cache
+    start = time.perf_counter()
+    done = subprocess.run(argv, env=env, check=True, capture_output=True, text=True)
+    dynsym_s = time.perf_counter() - start
+    drift = next(line.split(":")[1].strip() for line in done.stdout.splitlines()
+                 if line.startswith("energy drift"))
+    script = work / "baseline.py"
+    script.write_text(BASELINE.format(bench=str(Path(__file__).resolve().parent),
+                                      seed=args.seed, csv=str(work / "sympy.csv")))
+    start = time.perf_counter()
+    subprocess.run([sys.executable, str(script)], check=True, capture_output=True)
+    sympy_s = time.perf_counter() - start
+    ours = np.loadtxt(work / "dynsym.csv", delimiter=",", skiprows=1)
+    theirs = np.loadtxt(work / "sympy.csv", delimiter=",", skiprows=1)
+    return {"dynsym_s": dynsym_s, "sympy_s": sympy_s, "energy_drift": float(drift),
+            "csv_difference": float(np.max(np.abs(ours - theirs)))}
+
+
+# ---- report ------------------------------------------------------------------------------
+def _seconds(run: dict) -> str:
+    return ("~" if run.get("estimated") else "") + f"{run['s']:.4g}"
+
+
+def format_table(report: dict) -> str:
+    head = (f"{'system':<11} {'derive':>7} {'cold':>6} {'warm':>6} | {'RHS us/call: c':>14} "
+            f"{'lambdify':>9} {'sympy':>9} {'C loop':>7} |")
+    for horizon in HORIZONS:
+        head += f" T={horizon:g}s: {'c+dopri5':>9} {'c+RK45':>8} {'sympy+RK45':>10} {'evals':>7}" \
+                f" {'err':>8} {'drift':>8} {'vs RK45':>8} |"
+    lines = [head, "-" * len(head)]
+    for r in report["cases"]:
+        us = r["rhs_us"]
+        line = (f"{r['problem'] + ' ' + str(r['n']):<11} {r['derive_s']:7.3f} {r['cold_s']:6.3f} "
+                f"{r['warm_s']:6.3f} | {us['c']:14.2f} {us['lambdify']:9.1f} {us['sympy']:9.1f} "
+                f"{us['C loop']:7.3f} |")
+        for horizon in HORIZONS:
+            runs = r["runs"][str(horizon)]
+            line += (f" {'':>8} {_seconds(runs['c+dopri5']):>9} {_seconds(runs['c+RK45']):>8} "
+                     f"{_seconds(runs['sympy+RK45']):>10} {runs['c+dopri5']['nfev']:>7} "
+                     f"{runs['c+dopri5']['err']:8.1e} {runs['c+dopri5']['drift']:8.1e} "
+                     f"{runs['c+dopri5']['vs RK45']:8.1e} |")
+        lines.append(line)
+    return "\n".join(lines)
+
+
+def format_targets(report: dict) -> str:
+    cases = {(r["problem"], r["n"]): r for r in report["cases"]}
+    lines = ["targets (issue 5) and measured:"]
+    if ("pendulum", 8) in cases:
+        r = cases[("pendulum", 8)]
+        us = r["rhs_us"]
+        lines.append(f"  RHS at n = 8: >= 100x fewer us than lambdify: sympy lambdify "
+                     f"{us['sympy'] / us['c']:.0f}x, dynsym lambdify+CSE "
+                     f"{us['lambdify'] / us['c']:.0f}x")
+        lines.append(f"  generated C in a C loop at n = 8 < 1 us: {us['C loop']:.3f} us")
+        lines.append(f"  compiled RHS at n = 8 < 1 s cold, ~0 warm: {r['cold_s']:.3f} s cold, "
+                     f"{r['warm_s']:.3f} s warm (cache hit: {r['warm_hit']})")
+    if ("pendulum", 4) in cases:
+        runs = cases[("pendulum", 4)]["runs"][str(HORIZONS[0])]
+        lines.append(f"  integration, 4-link pendulum, 10 s: >= 100x faster than lambdify + "
+                     f"RK45 at the same steps: "
+                     f"{runs['sympy+RK45']['s'] / runs['c+dopri5']['s']:.0f}x "
+                     f"(evals {runs['c+dopri5']['nfev']} vs {runs['sympy+RK45']['nfev']}, "
+                     f"err {runs['c+dopri5']['err']:.1e} vs "
+                     f"{runs['sympy+RK45'].get('err', float('nan')):.1e})")
+    e2e = report.get("end_to_end")
+    if e2e:
+        lines.append(f"  dynsym simulate, 4-link pendulum, 100 s with CSV: >= 50x faster end "
+                     f"to end: {e2e['sympy_s']:.2f} s / {e2e['dynsym_s']:.2f} s = "
+                     f"{e2e['sympy_s'] / e2e['dynsym_s']:.1f}x; energy drift "
+                     f"{e2e['energy_drift']:.2g} (< 1e-6); CSVs differ by "
+                     f"{e2e['csv_difference']:.1e}")
+    return "\n".join(lines)
+
+
+def parse_args(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="small sizes only")
+    parser.add_argument("--json", default="simulation.json", metavar="OUT",
+                        help="write the results here (default simulation.json)")
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--budget", type=float, default=60.0, metavar="S",
+                        help="estimate sympy runs expected to take longer (default 60 s)")
+    parser.add_argument("--no-end-to-end", action="store_true")
+    return parser.parse_args(argv)
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    report = {"meta": {"python": sys.version.split()[0], "machine": platform.machine(),
+                       "processor": platform.processor(), "cpus": os.cpu_count(),
+                       "rtol": TOLERANCE, "seed": args.seed}, "cases": []}
+    sizes = {"pendulum": PENDULUM_QUICK if args.quick else PENDULUM_SIZES,
+             "chain": CHAIN_QUICK if args.quick else CHAIN_SIZES}
+    for problem, ns in sizes.items():
+        for n in ns:
+            print(f"  {problem} n={n} ...", file=sys.stderr, flush=True)
+            report["cases"].append(bench_case(problem, n, args))
+    if not args.no_end_to_end:
+        print("  end to end ...", file=sys.stderr, flush=True)
+        report["end_to_end"] = end_to_end(args)
+    print(format_table(report))
+    print(format_targets(report))
+    Path(args.json).write_text(json.dumps(report, indent=2), encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
