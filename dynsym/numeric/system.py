@@ -32,7 +32,7 @@ Examples
 >>> s.state_names, s.parameter_names, s.defaults
 (('theta', "theta'"), ('m', 'g', 'l'), {'g': 9.81})
 >>> s.forcing
-Matrix([[-g*l*m*cos(y0_)]])
+Matrix([[-p0_*p1_*p2_*cos(y0_)]])
 """
 
 from __future__ import annotations
