@@ -94,3 +94,9 @@ def test_progress_is_reported_in_chunks(models):
     tr = simulate(models["pendulum"], 2.0, progress=seen.append)
     assert seen[-1] == pytest.approx(1.0) and len(seen) > 10
     assert len(tr.t) == 1001 and np.all(np.diff(tr.t) > 0)
+
+
+def test_model_simulate_is_simulate(models):
+    tr = models["pendulum"].simulate(1.0, {"l": 2.0}, {"theta": -0.2}, samples=11)
+    direct = simulate(models["pendulum"], 1.0, {"l": 2.0}, {"theta": -0.2}, samples=11)
+    assert tr.parameters["l"] == 2.0 and np.array_equal(tr.y, direct.y)
