@@ -5,21 +5,20 @@ Examples
 --------
 >>> import numpy as np, dynsym
 >>> m = dynsym.parse('''
-... constants m, g = 9.81, l
-... coordinates theta
+... constants m, k = 4
+... coordinates x
 ... frame N
-... frame A = rotate(N, z, theta)
 ... point O
-... point P = O + l*A.x
+... point P = O + x*N.x
 ... particle P, mass m
-... gravity -g*N.y
+... spring P, O: k
 ... ''')
 >>> f = make_rhs(m, backend="lambdify")
 >>> f.state_names, f.parameter_names
-(('theta', "theta'"), ('m', 'g', 'l'))
->>> p = f.parameter_vector({"m": 1.0, "l": 2.0})
->>> f(0.0, np.array([0.0, 0.5]), p)          # theta'' = -g cos(theta)/l
-array([ 0.5  , -4.905])
+(('x', "x'"), ('m', 'k'))
+>>> p = f.parameter_vector({"m": 2.0})
+>>> f(0.0, np.array([0.5, 0.25]), p)          # x'' = -k x/m
+array([ 0.25, -1.  ])
 """
 
 from __future__ import annotations

@@ -19,20 +19,20 @@ Examples
 >>> import dynsym
 >>> from dynsym.eom import derive_eom
 >>> m = dynsym.parse('''
-... constants m, g = 9.81, l
-... coordinates theta
+... constants M, g = 9.81, r
+... coordinates phi
 ... frame N
-... frame A = rotate(N, z, theta)
+... frame D = rotate(N, z, phi)
 ... point O
-... point P = O + l*A.x
-... particle P, mass m
-... gravity -g*N.y
+... point C = O + r*D.y
+... particle C, mass M
+... gravity -g*N.x
 ... ''')
 >>> s = OdeSystem.of(m, derive_eom(m))
 >>> s.state_names, s.parameter_names, s.defaults
-(('theta', "theta'"), ('m', 'g', 'l'), {'g': 9.81})
+(('phi', "phi'"), ('M', 'g', 'r'), {'g': 9.81})
 >>> s.forcing
-Matrix([[-p0_*p1_*p2_*cos(y0_)]])
+Matrix([[p0_*p1_*p2_*cos(y0_)]])
 """
 
 from __future__ import annotations
