@@ -34,6 +34,24 @@ from .backends import BACKENDS, Functions, default_backend
 from .system import BAUMGARTE, OUTPUTS, OdeSystem
 
 
+def check_complete(values: dict, names, what: str, missing: str, hint: str) -> None:
+    """Refuse ``values`` with a name not in ``names`` or without one of them: ``missing``
+    and ``hint`` are formatted with the missing names and the first of them.
+
+    Raises
+    ------
+    ModelError
+    """
+    unknown = sorted(set(values) - set(names))
+    if unknown:
+        raise ModelError(Diagnostic(f"unknown {what} " + ", ".join(unknown),
+                                    expected="one of " + ", ".join(names)))
+    lacking = [name for name in names if name not in values]
+    if lacking:
+        raise ModelError(Diagnostic(missing.format(", ".join(lacking)),
+                                    hint=hint.format(lacking[0])))
+
+
 @dataclass(frozen=True, eq=False)
 class Rhs:
     """``y' = f(t, y, p)``: call it as ``f(t, y, p)``.
@@ -90,15 +108,8 @@ class Rhs:
             Listing every parameter without a value, or an unknown name.
         """
         values = {**self.system.defaults, **(values or {})}
-        unknown = sorted(set(values) - set(self.parameter_names))
-        if unknown:
-            raise ModelError(Diagnostic("unknown parameters " + ", ".join(unknown),
-                                        expected="one of " + ", ".join(self.parameter_names)))
-        missing = [name for name in self.parameter_names if name not in values]
-        if missing:
-            raise ModelError(Diagnostic(
-                "the parameters " + ", ".join(missing) + " have no values",
-                hint="give them, e.g. --set " + missing[0] + "=1"))
+        check_complete(values, self.parameter_names, "parameters",
+                       "the parameters {} have no values", "give them, e.g. --set {}=1")
         return np.array([float(values[name]) for name in self.parameter_names])
 
 

@@ -32,7 +32,7 @@ from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import order_of
 from .integrate import Settings, integrate
-from .rhs import Rhs, make_rhs
+from .rhs import Rhs, check_complete, make_rhs
 from .system import BAUMGARTE, OUTPUTS
 from .trajectory import Trajectory
 
@@ -68,15 +68,8 @@ def initial_state(rhs: Rhs, model: Model, overrides: dict | None, parameters: di
     """
     values = {_state_name(k): v for k, v in (model.initial.values if model.initial else ())}
     values.update(overrides or {})
-    unknown = sorted(set(values) - set(rhs.state_names))
-    if unknown:
-        raise ModelError(Diagnostic("unknown state variables " + ", ".join(unknown),
-                                    expected="one of " + ", ".join(rhs.state_names)))
-    missing = [name for name in rhs.state_names if name not in values]
-    if missing:
-        raise ModelError(Diagnostic(
-            "the initial state lacks " + ", ".join(missing),
-            hint=f"add them to the initial line or give them, e.g. --init {missing[0]}=0"))
+    check_complete(values, rhs.state_names, "state variables", "the initial state lacks {}",
+                   "add them to the initial line or give them, e.g. --init {}=0")
     return np.array([_number(values[n], parameters, n) for n in rhs.state_names])
 
 
