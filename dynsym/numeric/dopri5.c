@@ -3,7 +3,8 @@
  * Shampine 1986 for the dense output), so both take the same steps.
  * Appended to a generated unit that defines DYNSYM_N, DYNSYM_EVENTS, dynsym_rhs and
  * dynsym_events. Status: 0 reached t_end, 1 stopped by a terminal event, -1 step size
- * too small, -2 too many steps, -3 the state is not finite. */
+ * too small, -2 too many steps, -3 the state is not finite. The state reached at
+ * *t_reached is left in y_end. */
 #include <float.h>
 
 #define DP_SAFETY 0.9
@@ -120,7 +121,7 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
                   long max_steps, const double *t_out, int n_out, double *y_out,
                   const int *event_direction, const int *event_terminal, int max_events,
                   double *event_t, double *event_y, int *event_index, int *n_found,
-                  long *stats, double *t_reached)
+                  long *stats, double *t_reached, double *y_end)
 {
     double y[DYNSYM_N], y_new[DYNSYM_N], stage[DYNSYM_N], K[7][DYNSYM_N], Q[DYNSYM_N][4];
     double err[DYNSYM_N], g_old[DP_EVENT_ARRAY], g_new[DP_EVENT_ARRAY];
@@ -240,5 +241,6 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
     stats[2] = rejected_steps;
     stats[3] = out;
     *t_reached = t;
+    memcpy(y_end, y, sizeof y);
     return status;
 }

@@ -81,7 +81,7 @@ def _dopri5(rhs: Rhs, y0, p, t_out, settings: Settings, events) -> Solution:
     cap = settings.max_events if events else 1
     event_t, event_y = np.zeros(cap), np.zeros((cap, n))
     event_index, found = np.zeros(cap, dtype=np.intc), ffi.new("int *")
-    stats, reached = np.zeros(4, dtype=np.int64), ffi.new("double *")
+    stats, reached, y_end = np.zeros(4, dtype=np.int64), ffi.new("double *"), np.zeros(n)
     buf = ffi.from_buffer
     status = lib.dynsym_dopri5(
         float(t_out[0]) if len(t_out) else 0.0, float(t_out[-1]),
@@ -91,12 +91,11 @@ def _dopri5(rhs: Rhs, y0, p, t_out, settings: Settings, events) -> Solution:
         settings.max_steps, buf("double[]", t_out), len(t_out), buf("double[]", y_out),
         buf("int[]", direction), buf("int[]", terminal), cap, buf("double[]", event_t),
         buf("double[]", event_y), buf("int[]", event_index), found, buf("long[]", stats),
-        reached)
+        reached, buf("double[]", y_end))
     kept = int(stats[3])
     times, states = t_out[:kept], y_out[:kept]
     if status == 1:     # end on the event itself
-        times = np.append(times, reached[0])
-        states = np.vstack([states, event_y[found[0] - 1]])
+        times, states = np.append(times, reached[0]), np.vstack([states, y_end])
     recorded = tuple((int(event_index[i]), float(event_t[i]), event_y[i].copy())
                      for i in range(found[0]))
     return Solution(times, states, recorded, status >= 0, DOPRI_STATUS[status],

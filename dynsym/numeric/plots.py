@@ -18,6 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .trajectory import is_constraint_error
+
 
 def _panels(trajectory) -> list:
     """``(title, {label: values})`` for each panel: coordinates; energy drift where the
@@ -28,7 +30,7 @@ def _panels(trajectory) -> list:
     energy = trajectory.outputs.get("energy")
     if trajectory.conservative and energy is not None:
         panels.append(("energy drift E(t) - E(0)", {"E - E0": energy - energy[0]}))
-    errors = {k: v for k, v in trajectory.outputs.items() if k.startswith("C")}
+    errors = {k: v for k, v in trajectory.outputs.items() if is_constraint_error(k)}
     if errors:
         panels.append(("constraint error", errors))
     return panels

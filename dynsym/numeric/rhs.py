@@ -23,6 +23,7 @@ array([ 0.25, -1.  ])
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -31,6 +32,7 @@ from ..eom import derive_eom
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from .backends import BACKENDS, Functions, default_backend
+from .compiled import CompilerError
 from .system import BAUMGARTE, OUTPUTS, OdeSystem
 
 
@@ -138,8 +140,11 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
     ------
     ModelError
         For an unknown back end or a symbol that is neither state nor parameter.
+    CompilerError
+        When the ``c`` back end was asked for and cannot compile (by default the
+        ``lambdify`` back end is then used, with a warning).
     """
-    backend = backend or default_backend()
+    chosen, backend = backend, backend or default_backend()
     if backend not in BACKENDS:
         raise ModelError(Diagnostic(f"unknown back end '{backend}'",
                                     expected="one of " + ", ".join(BACKENDS)))
@@ -147,5 +152,13 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
     frozen = [system.freeze(e) for e in events]
     system.check(frozen)
     values = {name: e for name, e in system.outputs(outputs).items() if system.evaluable(e)}
-    made = BACKENDS[backend].make(system, frozen, list(values.values()))
+    try:
+        made = BACKENDS[backend].make(system, frozen, list(values.values()))
+    except CompilerError as exc:
+        if chosen:
+            raise
+        warnings.warn(f"{exc.diagnostics[0].message}; using the lambdify back end",
+                      RuntimeWarning, stacklevel=2)
+        backend = "lambdify"
+        made = BACKENDS[backend].make(system, frozen, list(values.values()))
     return Rhs(system, backend, made, tuple(str(e) for e in events), tuple(values))

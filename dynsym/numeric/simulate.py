@@ -51,6 +51,38 @@ def _number(value, parameters: dict, what: str) -> float:
     return float(expr)
 
 
+def resolve_parameters(params: dict, known: dict) -> dict:
+    """Parameter values as floats; a value may be an expression in other constants
+    (``{"k": 2*m}``), evaluated once those are known (``known``: the given values).
+
+    Raises
+    ------
+    ModelError
+        Naming the values that stay symbolic.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> resolve_parameters({"k": 2 * sp.Symbol("m"), "m": 1.5}, {})
+    {'m': 1.5, 'k': 3.0}
+    """
+    known, pending, resolved = dict(known), dict(params), {}
+    while pending:
+        progress = False
+        for name, value in list(pending.items()):
+            expr = sp.sympify(value)
+            expr = expr.xreplace({s: known[s.name] for s in expr.free_symbols if s.name in known})
+            if expr.is_number:
+                known[name] = resolved[name] = float(expr)
+                del pending[name]
+                progress = True
+        if not progress:
+            raise ModelError(Diagnostic(
+                "no number for " + ", ".join(f"{k} = {v}" for k, v in pending.items()),
+                hint="give the constants these values use"))
+    return resolved
+
+
 def _state_name(target) -> str:
     base = target.expr if order_of(target) else target
     return str(base.func) + "'" * order_of(target)
@@ -145,7 +177,7 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     rhs = rhs or make_rhs(model, eom=eom, backend=backend, functions=functions,
                           events=[e.expr for e in events], baumgarte=baumgarte,
                           outputs=outputs)
-    p = rhs.parameter_vector(params)
+    p = rhs.parameter_vector(resolve_parameters(params or {}, rhs.system.defaults))
     values = dict(zip(rhs.parameter_names, p.tolist()))
     y0 = initial_state(rhs, model, initial, values)
     method = method or ("dopri5" if rhs.functions.module is not None else "RK45")

@@ -12,10 +12,18 @@ Examples
 from __future__ import annotations
 
 import csv
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+_CONSTRAINT = re.compile(r"C\d+'?")
+
+
+def is_constraint_error(name: str) -> bool:
+    """True for the output names of constraint errors, ``C1``, ``C1'``, ``C2``, ..."""
+    return _CONSTRAINT.fullmatch(name) is not None
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,7 +89,7 @@ class Trajectory:
     @property
     def constraint_error(self) -> float | None:
         """The largest constraint error along the motion (``None`` without constraints)."""
-        errors = [v for k, v in self.outputs.items() if k.startswith("C")]
+        errors = [v for k, v in self.outputs.items() if is_constraint_error(k)]
         return float(max(np.max(np.abs(e)) for e in errors)) if errors else None
 
     @property

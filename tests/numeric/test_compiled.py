@@ -44,3 +44,17 @@ def test_cache_dir_follows_the_environment(monkeypatch, tmp_path):
     monkeypatch.delenv("DYNSYM_CACHE")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     assert compiled.cache_dir() == tmp_path / "dynsym"
+
+
+def test_default_backend_falls_back_when_compiling_fails(models, monkeypatch):
+    from dynsym.numeric import backends
+
+    def broken(source, cdef):
+        raise compiled.CompilerError("the generated C did not compile: test")
+
+    monkeypatch.setattr(backends, "build", broken)
+    with pytest.warns(RuntimeWarning, match="using the lambdify back end"):
+        f = make_rhs(models["pendulum"])
+    assert f.backend == "lambdify" and f.functions.module is None
+    with pytest.raises(compiled.CompilerError):
+        make_rhs(models["pendulum"], backend="c")

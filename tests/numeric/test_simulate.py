@@ -100,3 +100,11 @@ def test_model_simulate_is_simulate(models):
     tr = models["pendulum"].simulate(1.0, {"l": 2.0}, {"theta": -0.2}, samples=11)
     direct = simulate(models["pendulum"], 1.0, {"l": 2.0}, {"theta": -0.2}, samples=11)
     assert tr.parameters["l"] == 2.0 and np.array_equal(tr.y, direct.y)
+
+
+def test_parameters_may_use_other_constants(models):
+    l1 = sp.Symbol("l1")
+    tr = simulate(models["double"], 0.5, {"m1": 1, "m2": 1, "l1": 0.5, "l2": 2 * l1}, samples=3)
+    assert tr.parameters["l2"] == 1.0
+    with pytest.raises(ModelError, match="no number for l2 = 2\\*zz"):
+        simulate(models["double"], 0.5, {"m1": 1, "m2": 1, "l1": 1, "l2": 2 * sp.Symbol("zz")})
