@@ -75,7 +75,7 @@ class Rhs:
         function the generated code cannot evaluate are left out).
     """
 
-    system: OdeSystem
+    system: OdeSystem = field(repr=False)
     backend: str
     functions: Functions = field(repr=False)
     event_names: tuple = ()
@@ -83,6 +83,9 @@ class Rhs:
 
     def __call__(self, t, y, p):
         return self.functions.rhs(t, y, p)
+
+    def __repr__(self) -> str:
+        return f"Rhs({self.doc!r})"
 
     @property
     def state_names(self) -> tuple:

@@ -160,7 +160,8 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
         Constraint stabilisation rates.
     max_step : float
     progress : callable, optional
-        Called with the fraction done as the run proceeds.
+        Called with the fraction done as the run proceeds (the run is then made in
+        chunks, each starting the integrator anew from the last state).
     outputs : sequence of str
         Groups of :data:`~dynsym.numeric.system.OUTPUTS` to evaluate along the motion
         (``energy``, ``momentum``, ``positions``, ``constraints``; default all).

@@ -108,3 +108,29 @@ def test_parameters_may_use_other_constants(models):
     assert tr.parameters["l2"] == 1.0
     with pytest.raises(ModelError, match="no number for l2 = 2\\*zz"):
         simulate(models["double"], 0.5, {"m1": 1, "m2": 1, "l1": 1, "l2": 2 * sp.Symbol("zz")})
+
+
+KNIFE_EDGE = """\
+constants m = 2, I = 0.5
+coordinates x, y, theta
+frame N
+frame B = rotate(N, z, theta)
+point O
+point G = O + x*N.x + y*N.y
+body sled: frame B, center G, mass m, inertia I, I, I
+constraint dot(vel(G, N), B.y) = 0
+initial x = 0, y = 0, theta = 0, x' = 1.5, y' = 0, theta' = 0.5
+"""
+
+
+@pytest.mark.parametrize("method", ["kane", "lagrange"])
+def test_motion_constraint_keeps_the_knife_edge_on_its_circle(method):
+    import dynsym
+    from dynsym.eom import derive_eom
+
+    model = dynsym.parse(KNIFE_EDGE)
+    tr = simulate(model, 10.0, eom=derive_eom(model, method), samples=201)
+    assert tr.success and tr.constraint_error < 1e-7 and tr.energy_drift < 1e-7
+    # no side slip, no torque: speed 1.5 along B.x, turning at 0.5: a circle of radius 3
+    assert np.allclose(tr["x"], 3 * np.sin(0.5 * tr.t), atol=1e-6)
+    assert np.allclose(tr["y"], 3 * (1 - np.cos(0.5 * tr.t)), atol=1e-6)
