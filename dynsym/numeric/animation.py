@@ -41,6 +41,13 @@ def _limits(values: np.ndarray) -> tuple:
     return low - pad, high + pad
 
 
+def _place(line, coordinates) -> None:
+    """Move a line (2-D or 3-D) to new coordinates."""
+    line.set_data(coordinates[0], coordinates[1])
+    if len(coordinates) == 3:
+        line.set_3d_properties(coordinates[2])
+
+
 def animate_trajectory(trajectory, path, frames: int = 100, fps: int = 20) -> Path:
     """Save a GIF of at most ``frames`` frames, ``fps`` frames per second."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -54,32 +61,29 @@ def animate_trajectory(trajectory, path, frames: int = 100, fps: int = 20) -> Pa
     index = {name: i for i, name in enumerate(names)}
     links = [(index[a], index[b]) for a, b in trajectory.tree if a in index and b in index]
     plane = _planar_axes(positions)
+    drawn = plane or (0, 1, 2)
     figure = Figure(figsize=(5, 5), layout="constrained")
     canvas = FigureCanvasAgg(figure)
-    labels = "xyz"
+    ax = figure.add_subplot(projection=None if plane else "3d")
     if plane:
-        ax = figure.add_subplot()
         ax.set_aspect("equal")
-        drawn = plane
-    else:
-        ax = figure.add_subplot(projection="3d")
-        drawn = (0, 1, 2)
-    limits = [_limits(positions[:, :, i]) for i in drawn]
+    sticks = [ax.plot(*([0, 0] for _ in drawn), color="tab:blue", lw=2)[0] for _ in links]
+    dots = ax.plot(*([0] for _ in drawn), "o", color="tab:red", ms=5)[0]
+    setters = zip((ax.set_xlim, ax.set_ylim, getattr(ax, "set_zlim", None)),
+                  (ax.set_xlabel, ax.set_ylabel, getattr(ax, "set_zlabel", None)), drawn)
+    for set_limits, set_label, axis in setters:
+        set_limits(*_limits(positions[:, :, axis]))
+        set_label("xyz"[axis])
+    title = ax.set_title(" ")
     images = []
     for row in np.unique(np.linspace(0, len(trajectory.t) - 1, frames).astype(int)):
-        ax.cla()
-        for setter, lim in zip((ax.set_xlim, ax.set_ylim, getattr(ax, "set_zlim", None)),
-                               limits):
-            setter(*lim)
-        for axis, setter in zip(drawn, (ax.set_xlabel, ax.set_ylabel,
-                                        getattr(ax, "set_zlabel", None))):
-            setter(labels[axis])
         frame = positions[row]
-        for a, b in links:
-            ax.plot(*(frame[[a, b], i] for i in drawn), color="tab:blue", lw=2)
-        ax.plot(*(frame[:, i] for i in drawn), "o", color="tab:red", ms=5)
-        ax.set_title(f"t = {trajectory.t[row]:.2f}")
+        for stick, (a, b) in zip(sticks, links):
+            _place(stick, [frame[[a, b], i] for i in drawn])
+        _place(dots, [frame[:, i] for i in drawn])
+        title.set_text(f"t = {trajectory.t[row]:.2f}")
         canvas.draw()
+        figure.set_layout_engine("none")        # the layout of the first frame, kept
         images.append(Image.fromarray(np.asarray(canvas.buffer_rgba())).convert(
             "P", palette=Image.Palette.ADAPTIVE))
     path = Path(path)
