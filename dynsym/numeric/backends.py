@@ -41,9 +41,10 @@ class Functions:
 def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
     n = system.n_coordinates
     args = (t, list(system.state), list(system.parameters))
+    # one state at a time: the math module's scalar functions beat numpy's
     parts = sp.lambdify(args, (list(system.rates), system.mass_matrix.tolist(),
-                               list(system.forcing)), modules="numpy", cse=True)
-    event_values = sp.lambdify(args, list(events), modules="numpy", cse=True)
+                               list(system.forcing)), modules="math", cse=True)
+    event_values = sp.lambdify(args, list(events), modules="math", cse=True)
     output_values = sp.lambdify(args, list(outputs), modules="numpy", cse=True)
 
     def rhs(time, y, p):

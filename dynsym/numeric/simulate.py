@@ -33,7 +33,7 @@ from ..model.model import Model
 from ..model.symbols import order_of
 from .integrate import Settings, integrate
 from .rhs import Rhs, check_complete, make_rhs
-from .system import BAUMGARTE, OUTPUTS
+from .system import BAUMGARTE, DEFAULT_OUTPUTS
 from .trajectory import Trajectory
 
 #: Chunks of a run reported to a progress callback.
@@ -130,7 +130,7 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
              method: str | None = None, backend: str | None = None, rtol: float = 1e-8,
              atol: float = 1e-8, samples: int = 1001, events=(), eom=None,
              baumgarte: tuple = BAUMGARTE, max_step: float = np.inf,
-             progress: Callable | None = None, outputs=tuple(OUTPUTS),
+             progress: Callable | None = None, outputs=DEFAULT_OUTPUTS,
              rhs: Rhs | None = None) -> Trajectory:
     """The motion of ``model`` from ``t = 0`` to ``t_end``.
 
@@ -164,7 +164,8 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
         chunks, each starting the integrator anew from the last state).
     outputs : sequence of str
         Groups of :data:`~dynsym.numeric.system.OUTPUTS` to evaluate along the motion
-        (``energy``, ``momentum``, ``positions``, ``constraints``; default all).
+        (``energy``, ``momentum``, ``positions``, ``constraints``; default all but
+        ``momentum``).
     rhs : Rhs, optional
         A right-hand side already made for this model (skips code generation).
 

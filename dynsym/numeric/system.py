@@ -276,6 +276,8 @@ def _constraints(system: OdeSystem) -> dict:
 #: The groups of outputs a simulation can evaluate along the motion.
 OUTPUTS = {"energy": _energy, "momentum": _momentum, "positions": _positions,
            "constraints": _constraints}
+#: The groups evaluated unless others are asked for.
+DEFAULT_OUTPUTS = ("energy", "positions", "constraints")
 
 
 def _governed(model: Model, coordinates) -> dict:

@@ -22,8 +22,10 @@ def test_energy_is_conserved_on_a_conservative_model(models, backend):
 
 
 def test_free_body_keeps_its_angular_momentum(models):
+    from dynsym.numeric.system import OUTPUTS
+
     tr = simulate(models["top"], 5.0, initial={"a": 0.1, "b": 0.2, "c": 0.3, "w1": 1.0,
-                                                "w2": 0.1, "w3": 0.5})
+                                                "w2": 0.1, "w3": 0.5}, outputs=tuple(OUTPUTS))
     for axis in "xyz":
         h = tr[f"H_{axis}"]
         assert np.ptp(h) < 1e-6 * max(1.0, np.max(np.abs(h)))
