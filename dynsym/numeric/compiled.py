@@ -22,7 +22,9 @@ from __future__ import annotations
 import hashlib
 import importlib.util
 import os
+import shlex
 import shutil
+import subprocess
 import sys
 import sysconfig
 import tempfile
@@ -47,10 +49,19 @@ def cache_dir() -> Path:
     return Path(base) / "dynsym"
 
 
+def compiler() -> list | None:
+    """The C compiler's command (``$CC``, else cc, gcc or clang on the path), or None."""
+    if os.environ.get("CC"):
+        command = shlex.split(os.environ["CC"])
+        return command if shutil.which(command[0]) else None
+    found = next((shutil.which(name) for name in ("cc", "gcc", "clang") if shutil.which(name)),
+                 None)
+    return [found] if found else None
+
+
 def have_compiler() -> bool:
-    """True when a C compiler is on the path (``$CC`` or cc, gcc, clang)."""
-    names = [os.environ["CC"].split()[0]] if os.environ.get("CC") else ["cc", "gcc", "clang"]
-    return any(shutil.which(name) for name in names)
+    """True when a C compiler is on the path."""
+    return compiler() is not None
 
 
 def module_name(source: str, cdef: str) -> str:
@@ -66,8 +77,8 @@ def _load(name: str, path: Path):
 
 
 def _library_path(directory: Path, name: str) -> Path | None:
-    found = sorted(directory.glob(name + ".*.so")) + sorted(directory.glob(name + ".so"))
-    return found[0] if found else None
+    path = directory / (name + sysconfig.get_config_var("EXT_SUFFIX"))
+    return path if path.is_file() else None
 
 
 def build(source: str, cdef: str):
@@ -86,19 +97,27 @@ def build(source: str, cdef: str):
     cached = _library_path(directory, name)
     if cached is not None:
         return _load(name, cached), True
-    if not have_compiler():
+    command = compiler()
+    if command is None:
         raise CompilerError(Diagnostic("no C compiler found",
                                        hint="install gcc or clang, or use --backend lambdify"))
     directory.mkdir(parents=True, exist_ok=True)
     ffi = cffi.FFI()
     ffi.cdef(cdef)
-    ffi.set_source(name, source, extra_compile_args=list(COMPILE_ARGS), libraries=["m"])
+    ffi.set_source(name, source, compiler_verbose=False)
+    filename = name + sysconfig.get_config_var("EXT_SUFFIX")
     with tempfile.TemporaryDirectory(dir=directory) as work:
-        try:
-            built = Path(ffi.compile(tmpdir=work, verbose=False))
-        except Exception as exc:       # cffi raises distutils' and its own errors
-            raise CompilerError(Diagnostic(f"the generated C did not compile: {exc}",
-                                           hint="use --backend lambdify")) from None
-        target = directory / built.name
-        os.replace(built, target)      # atomic: a parallel run sees all or nothing
+        c_file = Path(work) / (name + ".c")
+        ffi.emit_c_code(str(c_file))   # the cffi wrapper around the source
+        # compiled directly (not through setuptools, which takes longer to start)
+        run = subprocess.run([*command, *COMPILE_ARGS, "-fPIC", "-shared", "-I",
+                              sysconfig.get_paths()["include"], str(c_file), "-o",
+                              str(Path(work) / filename), "-lm"],
+                             capture_output=True, text=True)
+        if run.returncode:
+            raise CompilerError(Diagnostic(
+                "the generated C did not compile: " + run.stderr.strip()[-2000:],
+                hint="use --backend lambdify"))
+        target = directory / filename
+        os.replace(Path(work) / filename, target)   # atomic: a parallel run sees all or none
     return _load(name, target), False

@@ -16,7 +16,7 @@ def test_second_build_is_a_cache_hit(tmp_path, monkeypatch):
     module, hit = compiled.build(SOURCE, CDEF)
     assert (module.lib.triple(2.0), hit) == (6.0, False)
     files = sorted(os.listdir(tmp_path))
-    monkeypatch.setattr(compiled, "have_compiler", lambda: False)    # no compiling now
+    monkeypatch.setattr(compiled, "compiler", lambda: None)    # no compiling now
     module, hit = compiled.build(SOURCE, CDEF)
     assert (module.lib.triple(2.0), hit) == (6.0, True)
     assert sorted(os.listdir(tmp_path)) == files
@@ -35,7 +35,7 @@ def test_rhs_from_the_cache(models):
 
 def test_no_compiler_is_a_clear_error(tmp_path, monkeypatch):
     monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
-    monkeypatch.setattr(compiled, "have_compiler", lambda: False)
+    monkeypatch.setattr(compiled, "compiler", lambda: None)
     with pytest.raises(compiled.CompilerError, match="no C compiler"):
         compiled.build(SOURCE, CDEF)
 
@@ -58,3 +58,16 @@ def test_default_backend_falls_back_when_compiling_fails(models, monkeypatch):
     assert f.backend == "lambdify" and f.functions.module is None
     with pytest.raises(compiled.CompilerError):
         make_rhs(models["pendulum"], backend="c")
+
+
+def test_compile_errors_are_reported(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    with pytest.raises(compiled.CompilerError, match="did not compile: .*error"):
+        compiled.build("double broken(double x) { return x +; }", "double broken(double);")
+
+
+def test_compiler_from_the_environment(monkeypatch):
+    monkeypatch.setenv("CC", "no-such-compiler-here -O0")
+    assert compiled.compiler() is None and not compiled.have_compiler()
+    monkeypatch.delenv("CC")
+    assert compiled.have_compiler()
