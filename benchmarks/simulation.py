@@ -95,6 +95,38 @@ def start_state(problem: str, n: int) -> dict:
     return state
 
 
+def numba_rhs(system):
+    """``(f, seconds to compile)``: the same CSE'd equations as Python source (state and
+    parameters read from ``y[i]``, ``p[j]``), compiled by ``numba.njit``; ``None`` when
+    numba is not installed. (A measurement only: numba is not a dynsym back end.)"""
+    try:
+        import numba
+    except ImportError:
+        return None, None
+    import math
+
+    import sympy as sp
+
+    n, k = system.n_coordinates, system.mass_matrix.rows
+    exprs = list(system.rates) + list(system.mass_matrix) + list(system.forcing)
+    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"))
+    lines = ["def rhs(t, y, p):"]
+    lines += [f"    {s} = y[{i}]" for i, s in enumerate(system.state)]
+    lines += [f"    {s} = p[{i}]" for i, s in enumerate(system.parameters)]
+    lines += [f"    {a} = {sp.pycode(b)}" for a, b in replacements]
+    lines += [f"    dy = np.empty({2 * n})", f"    M = np.empty(({k}, {k}))", f"    F = np.empty({k})"]
+    targets = ([f"dy[{i}]" for i in range(n)] + [f"M[{i // k}, {i % k}]" for i in range(k * k)]
+               + [f"F[{i}]" for i in range(k)])
+    lines += [f"    {target} = {sp.pycode(e)}" for target, e in zip(targets, reduced)]
+    lines += [f"    dy[{n}:] = np.linalg.solve(M, F)[:{n}]", "    return dy"]
+    namespace = {"math": math, "np": np}
+    exec(compile("\n".join(lines), "<numba rhs>", "exec"), namespace)     # our own code
+    f = numba.njit(cache=False)(namespace["rhs"])
+    start = time.perf_counter()
+    f(0.0, np.zeros(2 * n), np.ones(len(system.parameters)))
+    return f, time.perf_counter() - start
+
+
 def per_call(f, *args, calls: int = 2000, repeats: int = 5) -> float:
     """Best microseconds per call."""
     best = np.inf
@@ -185,6 +217,10 @@ def bench_case(problem: str, n: int, args) -> dict:
     record["rhs_us"] = {"c": per_call(f_c, 0.0, y_probe, p),
                         "lambdify": per_call(f_l, 0.0, y_probe, p, calls=200),
                         "sympy": per_call(f_s, 0.0, y_probe, p_s, calls=100, repeats=3)}
+    f_n, record["numba_compile_s"] = numba_rhs(f_c.system)
+    if f_n is not None:
+        assert np.allclose(f_n(0.0, y_probe, p), f_c(0.0, y_probe, p), rtol=1e-10, atol=1e-12)
+        record["rhs_us"]["numba"] = per_call(f_n, 0.0, y_probe, p)
     ffi = loop.ffi
     record["rhs_us"]["C loop"] = 1e6 * loop.lib.dynsym_loop(
         200_000, ffi.from_buffer("double[]", y_probe), ffi.from_buffer("double[]", p))
@@ -272,7 +308,7 @@ def _seconds(run: dict) -> str:
 
 def format_table(report: dict) -> str:
     head = (f"{'system':<11} {'derive':>7} {'cold':>6} {'warm':>6} | {'RHS us/call: c':>14} "
-            f"{'lambdify':>9} {'sympy':>9} {'C loop':>7} |")
+            f"{'lambdify':>9} {'sympy':>9} {'C loop':>7} {'numba':>6} |")
     for horizon in HORIZONS:
         head += f" T={horizon:g}s: {'c+dopri5':>9} {'c+RK45':>8} {'sympy+RK45':>10} {'evals':>7}" \
                 f" {'err':>8} {'drift':>8} {'vs RK45':>8} |"
@@ -281,7 +317,7 @@ def format_table(report: dict) -> str:
         us = r["rhs_us"]
         line = (f"{r['problem'] + ' ' + str(r['n']):<11} {r['derive_s']:7.3f} {r['cold_s']:6.3f} "
                 f"{r['warm_s']:6.3f} | {us['c']:14.2f} {us['lambdify']:9.1f} {us['sympy']:9.1f} "
-                f"{us['C loop']:7.3f} |")
+                f"{us['C loop']:7.3f} {us.get('numba', float('nan')):6.2f} |")
         for horizon in HORIZONS:
             runs = r["runs"][str(horizon)]
             line += (f" {'':>8} {_seconds(runs['c+dopri5']):>9} {_seconds(runs['c+RK45']):>8} "
@@ -302,6 +338,10 @@ def format_targets(report: dict) -> str:
                      f"{us['sympy'] / us['c']:.0f}x, dynsym lambdify+CSE "
                      f"{us['lambdify'] / us['c']:.0f}x")
         lines.append(f"  generated C in a C loop at n = 8 < 1 us: {us['C loop']:.3f} us")
+        if "numba" in us:
+            lines.append(f"  back end by measurement at n = 8: C through cffi {us['c']:.2f} us "
+                         f"per call, numba {us['numba']:.2f} us (numba compile "
+                         f"{r['numba_compile_s']:.2f} s, C cold {r['cold_s']:.2f} s)")
         lines.append(f"  compiled RHS at n = 8 < 1 s cold, ~0 warm: {r['cold_s']:.3f} s cold, "
                      f"{r['warm_s']:.3f} s warm (cache hit: {r['warm_hit']})")
     if ("pendulum", 4) in cases:

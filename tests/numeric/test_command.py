@@ -52,3 +52,10 @@ def test_bad_values_are_reported_together(capsys):
     assert main(["simulate", str(LEVER), "--set", "m=x", "--init", "zz=1"]) == EXIT_INPUT
     err = capsys.readouterr().err
     assert "unknown name 'x'" in err and "--init zz" in err
+
+
+def test_progress_bar_on_request(capsys):
+    assert main(["simulate", str(LEVER), *VALUES, "--init", "theta=0.5", "--init", "theta'=0",
+                 "--t-end", "1", "--progress"]) == EXIT_OK
+    err = capsys.readouterr().err
+    assert "] 100%" in err and "#" * 40 in err
