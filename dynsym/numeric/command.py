@@ -25,14 +25,15 @@ BAR_WIDTH = 40
 CLI_OUTPUTS = ("energy", "constraints")
 
 
-def progress_bar(stream=sys.stderr):
-    """A callback drawing ``[####....]  45%`` on ``stream``."""
+def progress_bar(stream=None):
+    """A callback drawing ``[####....]  45%`` on ``stream`` (default: standard error)."""
     def show(fraction: float) -> None:
+        out = stream or sys.stderr
         filled = int(round(BAR_WIDTH * fraction))
-        stream.write(f"\r[{'#' * filled}{'.' * (BAR_WIDTH - filled)}] {100 * fraction:3.0f}%")
+        out.write(f"\r[{'#' * filled}{'.' * (BAR_WIDTH - filled)}] {100 * fraction:3.0f}%")
         if fraction >= 1:
-            stream.write("\n")
-        stream.flush()
+            out.write("\n")
+        out.flush()
     return show
 
 
