@@ -34,6 +34,7 @@ from pathlib import Path
 from . import __version__, derive, load
 from .errors import DynsymError
 from .eom import METHODS as EOM_METHODS
+from .numeric.command import add_simulate
 from .output.document import WRITERS, document
 from .output.formats import FORMATS
 from .output.pdf import compile_pdf
@@ -97,7 +98,7 @@ def _grid(text: str):
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="dynsym", description="Derive kinematics and equations of motion symbolically.")
+        prog="dynsym", description="Derive kinematics and equations of motion symbolically, and simulate.")
     parser.add_argument("--version", action="version", version=f"dynsym {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
     derive_cmd = _problem_command(commands, "derive", "answer the finds of a problem file",
@@ -122,6 +123,7 @@ def _parser() -> argparse.ArgumentParser:
     eigen_cmd.add_argument("--format", choices=("text", "json"), default="text")
     eigen_cmd.add_argument("-o", "--output", help="write the report to this file")
     eigen_cmd.set_defaults(run=_eigenvalues)
+    add_simulate(commands)
     return parser
 
 

@@ -1,0 +1,123 @@
+"""Compile generated C through cffi, cached on disk by a hash of the source.
+
+The cache directory is ``$DYNSYM_CACHE``, else ``$XDG_CACHE_HOME/dynsym``, else
+``~/.cache/dynsym``. A module is named ``_dynsym_<hash>`` after the SHA-256 of its source
+and the compiler flags, so a second run with the same equations loads the shared library
+without compiling; a different equation can never load a stale one.
+
+Examples
+--------
+>>> import tempfile, os
+>>> os.environ["DYNSYM_CACHE"] = tempfile.mkdtemp()
+>>> source = "double twice(double x) { return 2 * x; }"
+>>> module, hit = build(source, "double twice(double x);")
+>>> module.lib.twice(1.5), hit
+(3.0, False)
+>>> build(source, "double twice(double x);")[1]
+True
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import sysconfig
+import tempfile
+from pathlib import Path
+
+from ..errors import Diagnostic, DynsymError
+
+#: Flags of every build (part of the cache key). No fast-math: results stay IEEE.
+COMPILE_ARGS = ("-O2", "-std=c99")
+
+
+class CompilerError(DynsymError, RuntimeError):
+    """No C compiler, or the generated code did not compile."""
+
+
+def cache_dir() -> Path:
+    """Where compiled modules are kept."""
+    explicit = os.environ.get("DYNSYM_CACHE")
+    if explicit:
+        return Path(explicit)
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "dynsym"
+
+
+def compiler() -> list | None:
+    """The C compiler's command (``$CC``, else cc, gcc or clang on the path), or None."""
+    if os.environ.get("CC"):
+        command = shlex.split(os.environ["CC"])
+        return command if shutil.which(command[0]) else None
+    found = next((shutil.which(name) for name in ("cc", "gcc", "clang") if shutil.which(name)),
+                 None)
+    return [found] if found else None
+
+
+def have_compiler() -> bool:
+    """True when a C compiler is on the path."""
+    return compiler() is not None
+
+
+def module_name(source: str, cdef: str) -> str:
+    key = "\0".join((source, cdef, " ".join(COMPILE_ARGS), sys.version, sysconfig.get_platform()))
+    return "_dynsym_" + hashlib.sha256(key.encode()).hexdigest()[:24]
+
+
+def _load(name: str, path: Path):
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _library_path(directory: Path, name: str) -> Path | None:
+    path = directory / (name + sysconfig.get_config_var("EXT_SUFFIX"))
+    return path if path.is_file() else None
+
+
+def build(source: str, cdef: str):
+    """``(module, cache_hit)``: the compiled cffi module of ``source`` declaring ``cdef``
+    (``module.lib`` holds the functions, ``module.ffi`` converts buffers).
+
+    Raises
+    ------
+    CompilerError
+        When there is no compiler or compilation fails.
+    """
+    import cffi
+
+    name = module_name(source, cdef)
+    directory = cache_dir()
+    cached = _library_path(directory, name)
+    if cached is not None:
+        return _load(name, cached), True
+    command = compiler()
+    if command is None:
+        raise CompilerError(Diagnostic("no C compiler found",
+                                       hint="install gcc or clang, or use --backend lambdify"))
+    directory.mkdir(parents=True, exist_ok=True)
+    ffi = cffi.FFI()
+    ffi.cdef(cdef)
+    ffi.set_source(name, source, compiler_verbose=False)
+    filename = name + sysconfig.get_config_var("EXT_SUFFIX")
+    with tempfile.TemporaryDirectory(dir=directory) as work:
+        c_file = Path(work) / (name + ".c")
+        ffi.emit_c_code(str(c_file))   # the cffi wrapper around the source
+        # compiled directly (not through setuptools, which takes longer to start)
+        run = subprocess.run([*command, *COMPILE_ARGS, "-fPIC", "-shared", "-I",
+                              sysconfig.get_paths()["include"], str(c_file), "-o",
+                              str(Path(work) / filename), "-lm"],
+                             capture_output=True, text=True)
+        if run.returncode:
+            raise CompilerError(Diagnostic(
+                "the generated C did not compile: " + run.stderr.strip()[-2000:],
+                hint="use --backend lambdify"))
+        target = directory / filename
+        os.replace(Path(work) / filename, target)   # atomic: a parallel run sees all or none
+    return _load(name, target), False

@@ -1,0 +1,169 @@
+"""The right-hand side ``f(t, y, p)`` of a model's equations of motion, for
+``scipy.integrate.solve_ivp`` (``args=(p,)``) or dynsym's compiled stepper.
+
+Examples
+--------
+>>> import numpy as np, dynsym
+>>> m = dynsym.parse('''
+... constants m, k = 4
+... coordinates x
+... frame N
+... point O
+... point P = O + x*N.x
+... particle P, mass m
+... spring P, O: k
+... ''')
+>>> f = make_rhs(m, backend="lambdify")
+>>> f.state_names, f.parameter_names
+(('x', "x'"), ('m', 'k'))
+>>> p = f.parameter_vector({"m": 2.0})
+>>> f(0.0, np.array([0.5, 0.25]), p)          # x'' = -k x/m
+array([ 0.25, -1.  ])
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..eom import derive_eom
+from ..errors import Diagnostic, ModelError
+from ..model.model import Model
+from .backends import BACKENDS, Functions, default_backend
+from .compiled import CompilerError
+from .system import BAUMGARTE, DEFAULT_OUTPUTS, OdeSystem
+
+
+def check_complete(values: dict, names, what: str, missing: str, hint: str) -> None:
+    """Refuse ``values`` with a name not in ``names`` or without one of them: ``missing``
+    and ``hint`` are formatted with the missing names and the first of them.
+
+    Raises
+    ------
+    ModelError
+    """
+    unknown = sorted(set(values) - set(names))
+    if unknown:
+        raise ModelError(Diagnostic(f"unknown {what} " + ", ".join(unknown),
+                                    expected="one of " + ", ".join(names)))
+    lacking = [name for name in names if name not in values]
+    if lacking:
+        raise ModelError(Diagnostic(missing.format(", ".join(lacking)),
+                                    hint=hint.format(lacking[0])))
+
+
+@dataclass(frozen=True, eq=False)
+class Rhs:
+    """``y' = f(t, y, p)``: call it as ``f(t, y, p)``.
+
+    Attributes
+    ----------
+    system : OdeSystem
+        The symbolic system: ``system.state_names`` is the order of ``y`` (coordinates,
+        then their rates or the declared speeds), ``system.parameter_names`` the order of
+        ``p`` (the model's constants), ``system.defaults`` the given values.
+    backend : str
+        The back end's name in :data:`~dynsym.numeric.backends.BACKENDS`.
+    functions : Functions
+        The numeric functions (and the compiled module, for ``c``).
+    event_names : tuple of str
+        The event expressions, in the order of ``functions.events``'s vector.
+    output_names : tuple of str
+        The columns of ``functions.outputs`` (see ``OdeSystem.outputs``; those that use a
+        function the generated code cannot evaluate are left out).
+    """
+
+    system: OdeSystem = field(repr=False)
+    backend: str
+    functions: Functions = field(repr=False)
+    event_names: tuple = ()
+    output_names: tuple = ()
+
+    def __call__(self, t, y, p):
+        return self.functions.rhs(t, y, p)
+
+    def __repr__(self) -> str:
+        return f"Rhs({self.doc!r})"
+
+    @property
+    def state_names(self) -> tuple:
+        return self.system.state_names
+
+    @property
+    def parameter_names(self) -> tuple:
+        return self.system.parameter_names
+
+    @property
+    def doc(self) -> str:
+        """The calling convention, with the state and parameter order."""
+        return (f"f(t, y, p) -> y' ({self.backend} back end)\n"
+                f"y = [{', '.join(self.state_names)}]\n"
+                f"p = [{', '.join(self.parameter_names)}]\n"
+                "defaults: " + (", ".join(f"{k} = {v}" for k, v in self.system.defaults.items())
+                                or "none"))
+
+    def parameter_vector(self, values: dict | None = None) -> np.ndarray:
+        """``p`` from ``values`` (name to number), given values filling the rest.
+
+        Raises
+        ------
+        ModelError
+            Listing every parameter without a value, or an unknown name.
+        """
+        values = {**self.system.defaults, **(values or {})}
+        check_complete(values, self.parameter_names, "parameters",
+                       "the parameters {} have no values", "give them, e.g. --set {}=1")
+        return np.array([float(values[name]) for name in self.parameter_names])
+
+
+def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=None,
+             events=(), baumgarte: tuple = BAUMGARTE, outputs=DEFAULT_OUTPUTS) -> Rhs:
+    """The right-hand side of ``model``'s equations of motion.
+
+    Parameters
+    ----------
+    model : Model
+    eom : EquationsOfMotion, optional
+        Default: ``derive_eom(model)``.
+    backend : str, optional
+        A name in ``BACKENDS``; default ``c`` when a compiler is present, else
+        ``lambdify``.
+    functions : dict, optional
+        Each prescribed function's name to its sympy expression in ``t``.
+    events : sequence of sympy expressions
+        Model expressions whose zero crossings are events.
+    baumgarte : (float, float)
+        ``(alpha, beta)`` of the constraint stabilisation.
+    outputs : sequence of str
+        Groups of :data:`~dynsym.numeric.system.OUTPUTS` to generate code for (default:
+        energy, constraint errors and the points' positions; ``momentum`` costs more to
+        derive).
+
+    Raises
+    ------
+    ModelError
+        For an unknown back end or a symbol that is neither state nor parameter.
+    CompilerError
+        When the ``c`` back end was asked for and cannot compile (by default the
+        ``lambdify`` back end is then used, with a warning).
+    """
+    chosen, backend = backend, backend or default_backend()
+    if backend not in BACKENDS:
+        raise ModelError(Diagnostic(f"unknown back end '{backend}'",
+                                    expected="one of " + ", ".join(BACKENDS)))
+    system = OdeSystem.of(model, eom or derive_eom(model), functions, baumgarte)
+    frozen = [system.freeze(e) for e in events]
+    system.check(frozen)
+    values = {name: e for name, e in system.outputs(outputs).items() if system.evaluable(e)}
+    try:
+        made = BACKENDS[backend].make(system, frozen, list(values.values()))
+    except CompilerError as exc:
+        if chosen:
+            raise
+        warnings.warn(f"{exc.diagnostics[0].message}; using the lambdify back end",
+                      RuntimeWarning, stacklevel=2)
+        backend = "lambdify"
+        made = BACKENDS[backend].make(system, frozen, list(values.values()))
+    return Rhs(system, backend, made, tuple(str(e) for e in events), tuple(values))

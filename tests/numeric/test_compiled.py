@@ -1,0 +1,73 @@
+"""The compile cache: a second build of the same source loads it without compiling."""
+
+import os
+
+import pytest
+
+from dynsym.numeric import compiled
+from dynsym.numeric.rhs import make_rhs
+
+SOURCE = "double triple(double x) { return 3 * x; }"
+CDEF = "double triple(double x);"
+
+
+def test_second_build_is_a_cache_hit(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    module, hit = compiled.build(SOURCE, CDEF)
+    assert (module.lib.triple(2.0), hit) == (6.0, False)
+    files = sorted(os.listdir(tmp_path))
+    monkeypatch.setattr(compiled, "compiler", lambda: None)    # no compiling now
+    module, hit = compiled.build(SOURCE, CDEF)
+    assert (module.lib.triple(2.0), hit) == (6.0, True)
+    assert sorted(os.listdir(tmp_path)) == files
+
+
+def test_key_depends_on_the_source():
+    assert compiled.module_name(SOURCE, CDEF) != compiled.module_name(SOURCE + " ", CDEF)
+
+
+def test_rhs_from_the_cache(models):
+    first = make_rhs(models["double"], backend="c")
+    second = make_rhs(models["double"], backend="c")
+    assert second.functions.cache_hit
+    assert first.functions.module.__name__ == second.functions.module.__name__
+
+
+def test_no_compiler_is_a_clear_error(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    monkeypatch.setattr(compiled, "compiler", lambda: None)
+    with pytest.raises(compiled.CompilerError, match="no C compiler"):
+        compiled.build(SOURCE, CDEF)
+
+
+def test_cache_dir_follows_the_environment(monkeypatch, tmp_path):
+    monkeypatch.delenv("DYNSYM_CACHE")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert compiled.cache_dir() == tmp_path / "dynsym"
+
+
+def test_default_backend_falls_back_when_compiling_fails(models, monkeypatch):
+    from dynsym.numeric import backends
+
+    def broken(source, cdef):
+        raise compiled.CompilerError("the generated C did not compile: test")
+
+    monkeypatch.setattr(backends, "build", broken)
+    with pytest.warns(RuntimeWarning, match="using the lambdify back end"):
+        f = make_rhs(models["pendulum"])
+    assert f.backend == "lambdify" and f.functions.module is None
+    with pytest.raises(compiled.CompilerError):
+        make_rhs(models["pendulum"], backend="c")
+
+
+def test_compile_errors_are_reported(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    with pytest.raises(compiled.CompilerError, match="did not compile: .*error"):
+        compiled.build("double broken(double x) { return x +; }", "double broken(double);")
+
+
+def test_compiler_from_the_environment(monkeypatch):
+    monkeypatch.setenv("CC", "no-such-compiler-here -O0")
+    assert compiled.compiler() is None and not compiled.have_compiler()
+    monkeypatch.delenv("CC")
+    assert compiled.have_compiler()
