@@ -1,0 +1,167 @@
+"""Answers files: TOML tables mapping result names to answers written as text.
+
+A student's file has an ``[answers]`` table (and optionally ``[check]`` settings)::
+
+    [answers]
+    v_P = "-w*(a + l*sin(theta))*A.x + l*theta'*cos(theta)*A.y"
+    omega = "[3/sqrt(2), 3/sqrt(2), 5]"
+    eom_1 = 'm*l^2*\\ddot{\\theta} + m*g*l*\\sin(\\theta) = 0'
+
+The file is read with :mod:`tomllib`; each answer remembers the line and column of its text
+in the file, so that an error in an answer is reported at its place in the answers file.
+
+Examples
+--------
+>>> sheet = parse_answers('[answers]\\nv = "3*N.x"\\n2 = "omega"\\n', "hw.toml")
+>>> [(a.name, a.text, a.line, a.column) for a in sheet.answers]
+[('v', '3*N.x', 2, 6), ('2', 'omega', 3, 6)]
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import Diagnostic, DynsymError, Source, Span
+from ..limits import DEFAULT_LIMITS, Limits
+
+
+class AnswersError(DynsymError, ValueError):
+    """An answers (or instructor's check) file that cannot be used."""
+
+
+@dataclass(frozen=True)
+class Answer:
+    """One answer as written: the result's name, the text, and where the text starts."""
+
+    name: str
+    text: str
+    line: int = 1
+    column: int = 1
+    source: Source | None = field(default=None, compare=False, repr=False)
+
+    def span(self, line: int = 1, column: int = 1, end_column: int | None = None) -> Span | None:
+        """The file place of ``line:column`` of the answer's text (1-based)."""
+        if self.source is None:
+            return None
+        row = self.line + line - 1
+        col = (self.column if line == 1 else 1) + column - 1
+        return Span(self.source, row, col, row, (end_column or column + 1) - column + col)
+
+
+@dataclass(frozen=True)
+class AnswerSheet:
+    """The answers of one file, in file order, and the file's ``[check]`` settings."""
+
+    answers: tuple[Answer, ...]
+    settings: dict = field(default_factory=dict, compare=False)
+    name: str = "<answers>"
+
+
+def read_toml(text: str, name: str, limits: Limits = DEFAULT_LIMITS) -> tuple[dict, Source]:
+    """Parse TOML text, turning its errors into located :class:`AnswersError`."""
+    source = Source(name, text)
+    if len(text) > limits.max_source_chars:
+        raise AnswersError(Diagnostic(f"the file is {len(text)} characters long, more than "
+                                      f"the limit of {limits.max_source_chars}",
+                                      Span(source, 1, 1, 1, 2)))
+    try:
+        return tomllib.loads(text), source
+    except tomllib.TOMLDecodeError as exc:
+        found = re.search(r"\(at line (\d+), column (\d+)\)", str(exc))
+        line, column = (int(found.group(1)), int(found.group(2))) if found else (1, 1)
+        message = re.sub(r"\s*\(at line.*\)$", "", str(exc)) or "invalid TOML"
+        raise AnswersError(Diagnostic(f"not valid TOML: {message}",
+                                      Span(source, line, column, line, column + 1),
+                                      hint="write each answer as name = \"text\"")) from None
+
+
+def decode(data: bytes, name: str) -> str:
+    """UTF-8 text of a file's bytes, or a located error at the first bad byte."""
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        before = data[:exc.start]
+        line = before.count(b"\n") + 1
+        column = exc.start - (before.rfind(b"\n") + 1) + 1
+        source = Source(name, data.decode("utf-8", errors="replace"))
+        raise AnswersError(Diagnostic(f"the file is not UTF-8 text (byte 0x{data[exc.start]:02x})",
+                                      Span(source, line, column, line, column + 1))) from None
+
+
+def locate_key(source: Source, table: str, key: str) -> tuple[int, int]:
+    """Line and column of the first character of ``key``'s string value in ``[table]``
+    (``(line, 1)`` of the table header when it cannot be found, e.g. an inline table)."""
+    lines = source.text.splitlines()
+    inside, header = False, 1
+    pattern = re.compile(r"\s*(?:" + re.escape(key) + r"|\"" + re.escape(key) + r"\"|'"
+                         + re.escape(key) + r"')\s*=\s*(\"\"\"|'''|\"|')")
+    for number, text in enumerate(lines, start=1):
+        stripped = text.strip()
+        if stripped.startswith("["):
+            inside = stripped.strip("[] \t").split("#")[0].strip() == table
+            header = number if inside else header
+            continue
+        found = inside and pattern.match(text)
+        if found:
+            return number, found.end() + 1
+    return header, 1
+
+
+def _answer_text(name: str, value, source: Source, line: int, column: int) -> str:
+    if isinstance(value, str):
+        return value
+    raise AnswersError(Diagnostic(
+        f"the answer '{name}' is a TOML {type(value).__name__}, not a string",
+        Span(source, line, column, line, column + 1),
+        hint=f'quote it: {name} = "..." (a component list too: "[a, b, c]")'))
+
+
+def parse_answers(text: str, name: str = "<answers>", limits: Limits = DEFAULT_LIMITS
+                  ) -> AnswerSheet:
+    """Read an answers file's text.
+
+    Parameters
+    ----------
+    text : str
+        TOML with an ``[answers]`` table of strings; an optional ``[check]`` table.
+    name : str
+        The file name used in error messages.
+
+    Raises
+    ------
+    AnswersError
+        Invalid TOML, no ``[answers]`` table, or an answer that is not a string.
+
+    Examples
+    --------
+    >>> parse_answers("[answer]\\nv = '1'", "hw.toml")
+    Traceback (most recent call last):
+    ...
+    dynsym.check.answers.AnswersError: hw.toml:1:1: error: the file has no [answers] table; ...
+    """
+    data, source = read_toml(text, name, limits)
+    table = data.get("answers")
+    if not isinstance(table, dict):
+        raise AnswersError(Diagnostic("the file has no [answers] table",
+                                      Span(source, 1, 1, 1, 2),
+                                      expected="[answers] followed by name = \"answer\" lines"))
+    answers = []
+    for key, value in table.items():
+        line, column = locate_key(source, "answers", key)
+        answers.append(Answer(str(key), _answer_text(key, value, source, line, column),
+                              line, column, source))
+    settings = data.get("check", {})
+    return AnswerSheet(tuple(answers), settings if isinstance(settings, dict) else {}, name)
+
+
+def load_answers(path, limits: Limits = DEFAULT_LIMITS) -> AnswerSheet:
+    """Read the answers file at ``path`` (see :func:`parse_answers`)."""
+    path = Path(path)
+    data = path.read_bytes()
+    if len(data) > limits.max_source_chars:
+        raise AnswersError(Diagnostic(f"{path}: the file has {len(data)} bytes, more than "
+                                      f"the limit of {limits.max_source_chars}"))
+    return parse_answers(decode(data, str(path)), str(path), limits)

@@ -1,0 +1,215 @@
+"""LaTeX answers, parsed by our own lark grammar (``latex.lark``) into expression nodes.
+
+The nodes are the DSL's (:mod:`dynsym.expr.nodes`), so a LaTeX answer is evaluated, bounded
+and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\ddot{x}``,
+``\\frac{}{}``, ``\\sqrt{}``, ``\\sin`` and the other functions (also ``\\sin^{2}``),
+``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, greek letters as names, subscripts
+(``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
+component lists ``\\left[a, b, c\\right]``; juxtaposition multiplies.
+
+Examples
+--------
+>>> from dynsym.expr.nodes import unparse
+>>> unparse(parse_latex(r"m l^{2} \\ddot{\\theta} + \\frac{g}{l}\\sin{\\left(\\theta \\right)}"))
+"m*l^2*theta'' + g/l*sin(theta)"
+>>> unparse(parse_latex(r"- \\omega \\hat{\\mathbf{x}}_{A}"))
+'-omega*A.x'
+"""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+from lark import Lark, Token, Transformer_NonRecursive, v_args
+from lark.exceptions import UnexpectedInput, VisitError
+
+from ..dsl.parser import parse_expression
+from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source, Span
+from ..expr import nodes as ex
+from ..limits import DEFAULT_LIMITS, Limits
+
+#: LaTeX function macros and the DSL function each one is.
+FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log"}
+
+_DOTS = {"\\dot": 1, "\\ddot": 2, "\\dddot": 3}
+
+
+@functools.cache
+def _lark() -> Lark:
+    return Lark.open(str(Path(__file__).with_name("latex.lark")), parser="lalr",
+                     propagate_positions=True)
+
+
+class _ToNodes(Transformer_NonRecursive):
+    """A LaTeX parse tree to :mod:`dynsym.expr.nodes`, with spans in ``source``."""
+
+    def __init__(self, source: Source, limits: Limits):
+        super().__init__()
+        self.source, self.limits = source, limits
+
+    def span(self, meta) -> Span | None:
+        if getattr(meta, "empty", True):
+            return None
+        return Span(self.source, meta.line, meta.column, meta.end_line, meta.end_column)
+
+    def fail(self, meta, message: str, hint: str | None = None):
+        raise DslSyntaxError(Diagnostic(message, self.span(meta), hint=hint))
+
+    @v_args(meta=True)
+    def number(self, meta, children):
+        # the DSL's own rules for literals (digits, exponent) apply unchanged
+        node = parse_expression(str(children[0]), limits=self.limits)
+        return ex.Number(node.text, span=self.span(meta))
+
+    @v_args(meta=True)
+    def name(self, meta, children):
+        return ex.Name(str(children[0]), span=self.span(meta))
+
+    @v_args(meta=True)
+    def greek(self, meta, children):
+        return ex.Name(str(children[0]).lstrip("\\"), span=self.span(meta))
+
+    @v_args(meta=True)
+    def word(self, meta, children):
+        return ex.Name(str(children[-1]), span=self.span(meta))
+
+    def subscript(self, children):
+        return str(children[-1]).lstrip("\\")
+
+    @v_args(meta=True)
+    def subscripted(self, meta, children):
+        base, sub = children
+        return ex.Name(f"{base.ident}_{sub}", span=self.span(meta))
+
+    @v_args(meta=True)
+    def group(self, meta, children):
+        return children[0]
+
+    @v_args(meta=True)
+    def primes(self, meta, children):
+        base, primes = children
+        if not isinstance(base, ex.Name):
+            self.fail(meta, "only a name takes primes", hint="write theta' or \\dot{\\theta}")
+        return ex.Primed(base.ident, len(primes), span=self.span(meta))
+
+    @v_args(meta=True)
+    def dot(self, meta, children):
+        mark, base = children
+        order = _DOTS[str(mark)]
+        if isinstance(base, ex.Primed):
+            return ex.Primed(base.ident, base.order + order, span=self.span(meta))
+        if not isinstance(base, ex.Name):
+            self.fail(meta, f"{mark} applies to a name", hint="write \\dot{\\theta}")
+        return ex.Primed(base.ident, order, span=self.span(meta))
+
+    @v_args(meta=True)
+    def unit(self, meta, children):
+        axis, frame = children
+        return ex.Attr(str(frame), str(axis), span=self.span(meta))
+
+    @v_args(meta=True)
+    def call(self, meta, children):
+        func, argument = children
+        name = str(func)[1:]
+        return ex.Call(FUNCTIONS.get(name, name), (argument,), span=self.span(meta))
+
+    @v_args(meta=True)
+    def call_pow(self, meta, children):
+        func, exponent, argument = children
+        call = self.call(meta, [func, argument])
+        return ex.BinOp("^", call, exponent, span=self.span(meta))
+
+    @v_args(meta=True)
+    def frac(self, meta, children):
+        return ex.BinOp("/", children[0], children[1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def sqrt(self, meta, children):
+        return ex.Call("sqrt", (children[0],), span=self.span(meta))
+
+    @v_args(meta=True)
+    def root(self, meta, children):
+        degree, radicand = children
+        inverse = ex.BinOp("/", ex.Number("1"), degree, span=self.span(meta))
+        return ex.BinOp("^", radicand, inverse, span=self.span(meta))
+
+    @v_args(meta=True)
+    def components(self, meta, children):
+        return ex.Components(tuple(children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def mul(self, meta, children):
+        return ex.BinOp("*", children[0], children[-1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def div(self, meta, children):
+        return ex.BinOp("/", children[0], children[-1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def add(self, meta, children):
+        return ex.BinOp("+", children[0], children[1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def sub(self, meta, children):
+        return ex.BinOp("-", children[0], children[1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def pow(self, meta, children):
+        return ex.BinOp("^", children[0], children[1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def neg(self, meta, children):
+        return ex.Neg(children[0], span=self.span(meta))
+
+    def pos(self, children):
+        return children[0]
+
+
+def _syntax_error(exc: UnexpectedInput, source: Source) -> DslSyntaxError:
+    token = getattr(exc, "token", None)
+    at_end = isinstance(token, Token) and token.type == "$END"
+    line, column = (exc.line, exc.column) if not at_end and exc.line > 0 else (1, 1)
+    if at_end:
+        column = len(source.text.rstrip()) + 1
+    what = "end of the answer" if at_end else repr(str(token)) if token is not None else \
+        repr(source.text[exc.pos_in_stream:exc.pos_in_stream + 1])
+    return DslSyntaxError(Diagnostic(
+        f"unexpected {what} (in LaTeX)", Span(source, line, column, line, column + 1),
+        hint="LaTeX answers use \\frac{a}{b}, \\sqrt{x}, \\sin(x), \\dot{x}, x^{2}, "
+             "\\cdot; a name of several letters is \\mathrm{name}"))
+
+
+def parse_latex(text: str, name: str = "<answer>", limits: Limits = DEFAULT_LIMITS
+                ) -> ex.Node:
+    """Parse a LaTeX answer into expression nodes.
+
+    Raises
+    ------
+    DslSyntaxError
+        With line and column (of ``text``) where it stops following the grammar.
+    LimitError
+        Too long, or a number beyond the literal limits.
+
+    Examples
+    --------
+    >>> parse_latex(r"\\frac{1}{")
+    Traceback (most recent call last):
+    ...
+    dynsym.errors.DslSyntaxError: <answer>:1:10: error: unexpected end of the answer (in LaTeX)
+    ...
+    """
+    source = Source(name, text)
+    if len(text) > limits.max_statement_chars:
+        raise LimitError(Diagnostic(f"the answer is {len(text)} characters long, more than "
+                                    f"the limit of {limits.max_statement_chars}"))
+    try:
+        tree = _lark().parse(text)
+    except UnexpectedInput as exc:
+        raise _syntax_error(exc, source) from None
+    try:
+        return _ToNodes(source, limits).transform(tree)
+    except VisitError as exc:
+        if isinstance(exc.orig_exc, DynsymError):
+            raise exc.orig_exc from None
+        raise

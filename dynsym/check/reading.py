@@ -1,0 +1,161 @@
+"""One answer's text to expression nodes: an expression, a component list or an equation.
+
+The text is parsed by dynsym's own grammars only: the DSL's expression grammar
+(:func:`dynsym.dsl.parser.parse_expression`), or the LaTeX grammar (:mod:`.latex`) when the
+text contains a backslash or a brace. An equation ``lhs = rhs`` is split at its one ``=``
+and each side parsed on its own. Errors are reported at their place in the answers file.
+
+Examples
+--------
+>>> from dynsym.expr.nodes import unparse
+>>> r = read("m*l^2*theta'' + m*g*l*sin(theta) = 0")
+>>> unparse(r.left), unparse(r.right), r.syntax
+("m*l^2*theta'' + m*g*l*sin(theta)", '0', 'dsl')
+>>> read(r"\\frac{a}{2} \\dot{x}").syntax
+'latex'
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+from decimal import Decimal
+
+from ..dsl.parser import parse_expression
+from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source
+from ..expr import nodes as ex
+from ..limits import DEFAULT_LIMITS, Limits
+from .answers import Answer
+from .latex import parse_latex
+
+#: Answer syntaxes: how to tell one from the text, and its parser.
+SYNTAXES = {
+    "latex": (lambda text: "\\" in text or "{" in text, parse_latex),
+    "dsl": (lambda text: True, parse_expression),
+}
+
+_EQUALS = re.compile(r"(?<![<>=!])=(?!=)")
+
+
+@dataclass(frozen=True)
+class Reading:
+    """An answer parsed: ``left`` alone, or the equation ``left = right``."""
+
+    left: ex.Node
+    right: ex.Node | None = None
+    syntax: str = "dsl"
+
+    @property
+    def is_equation(self) -> bool:
+        return self.right is not None
+
+    @property
+    def nodes(self) -> tuple[ex.Node, ...]:
+        return (self.left,) if self.right is None else (self.left, self.right)
+
+
+def _relocated(error: DynsymError, answer: Answer, offset: int) -> DynsymError:
+    """The same error with its places moved from the answer's text into the answers file
+    (``offset`` characters of the text come before the part that was parsed)."""
+    moved = []
+    for d in error.diagnostics:
+        span = d.span
+        if span is not None and answer.source is not None:
+            column = span.column + (offset if span.line == 1 else 0)
+            end = span.end_column + (offset if span.end_line == 1 else 0)
+            span = answer.span(span.line, column, end if span.end_line == span.line else None)
+        elif answer.source is not None:
+            span = answer.span()
+        moved.append(replace(d, span=span, message=f"answer '{answer.name}': {d.message}"))
+    return type(error)(moved)
+
+
+_CHILDREN = {ex.Call: lambda n: n.args, ex.Components: lambda n: n.items,
+             ex.BinOp: lambda n: (n.left, n.right), ex.Neg: lambda n: (n.operand,)}
+
+
+def depth(node: ex.Node) -> int:
+    """Nesting depth of a node tree (without recursion)."""
+    deepest, stack = 0, [(node, 1)]
+    while stack:
+        current, level = stack.pop()
+        deepest = max(deepest, level)
+        below = _CHILDREN.get(type(current))
+        if below is not None:
+            stack.extend((child, level + 1) for child in below(current))
+    return deepest
+
+
+def _parse_side(text: str, syntax: str, limits: Limits) -> ex.Node:
+    node = SYNTAXES[syntax][1](text, "<answer>", limits)
+    if depth(node) > limits.max_depth:
+        raise LimitError(Diagnostic(f"expression nested deeper than {limits.max_depth}"))
+    return node
+
+
+def read(text: str | Answer, limits: Limits = DEFAULT_LIMITS) -> Reading:
+    """Parse one answer.
+
+    Parameters
+    ----------
+    text : str or Answer
+        The answer; an :class:`Answer` also says where it is in its file.
+    limits : Limits
+
+    Raises
+    ------
+    DslSyntaxError, LimitError
+        Located in the answers file when ``text`` is an :class:`Answer`.
+
+    Examples
+    --------
+    >>> read("a = b = c")
+    Traceback (most recent call last):
+    ...
+    dynsym.errors.DslSyntaxError: <answers>:1:7: error: answer 'answer': an answer has at most one '='; ...
+    """
+    answer = text if isinstance(text, Answer) else Answer("answer", text, 1, 1,
+                                                          Source("<answers>", text))
+    body = answer.text
+    syntax = next(name for name, (detect, _) in SYNTAXES.items() if detect(body))
+    cuts = [m.start() for m in _EQUALS.finditer(body)]
+    if len(cuts) > 1:
+        raise _relocated(DslSyntaxError(Diagnostic(
+            "an answer has at most one '='", answer.span(1, cuts[1] + 1),
+            expected="an expression, or an equation lhs = rhs")), answer, 0)
+    pieces = [(body, 0)] if not cuts else [(body[:cuts[0]], 0),
+                                           (body[cuts[0] + 1:], cuts[0] + 1)]
+    sides = []
+    for piece, offset in pieces:
+        if not piece.strip():
+            raise _relocated(DslSyntaxError(Diagnostic(
+                "this side of the equation is empty", answer.span(1, offset + 1),
+                expected="an expression")), answer, 0)
+        try:
+            sides.append(_parse_side(piece, syntax, limits))
+        except DynsymError as exc:
+            raise _relocated(exc, answer, offset) from None
+    return Reading(sides[0], sides[1] if len(sides) > 1 else None, syntax)
+
+
+def stated_precision(reading: Reading) -> float:
+    """The relative precision the answer's decimal numbers were given to: the largest
+    half unit of the last written digit over the number (``6.45`` gives 0.005/6.45);
+    0 when every number is exact (integers).
+
+    Examples
+    --------
+    >>> round(stated_precision(read("6.45*a")), 6)
+    0.000775
+    >>> stated_precision(read("2*a/3"))
+    0.0
+    """
+    worst = 0.0
+    for node in reading.nodes:
+        for item in ex.walk(node):
+            if isinstance(item, ex.Number) and "." in item.text:
+                value = Decimal(item.text)
+                if value != 0:
+                    half_unit = Decimal(5) * Decimal(10) ** (value.as_tuple().exponent - 1)
+                    worst = max(worst, float(half_unit / abs(value)))
+    return worst
