@@ -1,0 +1,181 @@
+"""Check one answers file against a problem's reference.
+
+Each answer is read, evaluated, compared and explained in a child process under the
+settings' time and memory budget (:mod:`.sandbox`). An answer that names no result, does
+not parse or uses undeclared names is unusable input: :func:`check` collects those errors
+(each located in the answers file) and raises them together, or, with ``strict=False``
+(grading), turns each into a wrong answer whose feedback is the error message.
+
+Examples
+--------
+>>> import dynsym
+>>> from dynsym.check.answers import parse_answers
+>>> from dynsym.check.reference import reference
+>>> ref = reference(dynsym.parse('''
+... constants l
+... coordinates theta
+... frame N
+... point O
+... point P = O + l*sin(theta)*N.x
+... find v = vel(P, N) in N
+... find x = dot(P - O, N.x)
+... '''))
+>>> sheet = parse_answers('[answers]\\nv = "l*cos(theta)*theta\\'*N.x"\\nx = "-l*sin(theta)"')
+>>> print(check(ref, sheet).text())    # doctest: +ELLIPSIS
+v: correct (symbolic)
+x: wrong (score 0): sign error: this is the negative of the expected result (decided ...
+score: 0.5 (1 of 2 correct)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import Diagnostic, DynsymError, ErrorCollector
+from .answers import Answer, AnswersError, AnswerSheet
+from .equivalence import Decision, Tolerance, same, same_equation
+from .evaluation import WrongShape, given
+from .feedback import equation_feedback, scalar_feedback, vector_feedback
+from .reading import read, stated_precision
+from .reference import Reference, Target
+from .sandbox import BudgetExceeded, run_limited
+from .settings import Settings
+from .verdict import Report, Verdict
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """The decision for a whole answer and the positions of its wrong entries."""
+
+    decision: Decision
+    wrong: tuple[int, ...] = ()
+
+
+def _entrywise(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
+    decisions = [same(a, e, tolerance) for a, e in zip(values, target.values)]
+    wrong = tuple(i for i, d in enumerate(decisions) if not d.equal)
+    symbolic = all(d.method == "symbolic" for d in decisions) or \
+        any(d.method == "symbolic" and not d.equal for d in decisions)
+    return Comparison(Decision(not wrong, "symbolic" if symbolic else "numeric"), wrong)
+
+
+def _equation(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
+    decision = same_equation(values[0], target.values[0], tolerance)
+    return Comparison(decision, () if decision.equal else (0,))
+
+
+#: How an answer is compared with a target of each kind.
+COMPARATORS = {"scalar": _entrywise, "vector": _entrywise, "matrix": _entrywise,
+               "equation": _equation}
+
+
+def _matrix_feedback(values, target, tolerance, wrong) -> str:
+    columns = target.shape[1]
+    return "; ".join(f"entry ({i // columns + 1}, {i % columns + 1}) is wrong: "
+                     + scalar_feedback(values[i], target.values[i], tolerance) for i in wrong)
+
+
+#: What is said about a wrong answer to a target of each kind.
+FEEDBACK = {
+    "scalar": lambda values, target, tol, wrong: scalar_feedback(values[0], target.values[0],
+                                                                 tol),
+    "vector": lambda values, target, tol, wrong: vector_feedback(values, target.values,
+                                                                 target, tol, list(wrong)),
+    "matrix": _matrix_feedback,
+    "equation": lambda values, target, tol, wrong: equation_feedback(values[0],
+                                                                     target.values[0], tol),
+}
+
+
+def _described(decision: Decision, tolerance: Tolerance) -> str:
+    """Which method decided, in words."""
+    if decision.equal:
+        return "symbolic" if decision.method == "symbolic" else \
+            f"numeric: equal at {tolerance.samples} random points, rtol {tolerance.rtol:.2g}"
+    return "decided symbolically" if decision.method == "symbolic" else \
+        "decided numerically, at random points"
+
+
+def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float) -> Verdict:
+    """The verdict on one answer (computed in the calling process).
+
+    Raises
+    ------
+    DynsymError
+        The answer is unusable (no such result, bad syntax, undeclared names).
+    """
+    if answer.name not in reference:
+        raise AnswersError(Diagnostic(
+            f"there is no result named '{answer.name}'", answer.span(),
+            expected="one of " + ", ".join(reference.names),
+            hint="unnamed finds are answered by their position: 1, 2, ..."))
+    target = reference[answer.name]
+    reading = read(answer, settings.limits)
+    tolerance = Tolerance(rtol=max(rtol, stated_precision(reading)))
+    try:
+        values = given(reading, target, reference.model)
+    except WrongShape as exc:
+        return Verdict(answer.name, False, 0.0, str(exc))
+    compare = COMPARATORS[target.kind]
+    comparison = compare(values, target, tolerance)
+    how = _described(comparison.decision, tolerance)
+    if comparison.decision.equal:
+        return Verdict(answer.name, True, 1.0, f"correct ({how})", comparison.decision.method)
+    for mistake in settings.mistakes_for(answer.name):
+        anticipated = given(read(mistake.answer, settings.limits), target, reference.model)
+        if compare(values, Target(target.name, target.kind, anticipated, frame=target.frame,
+                                  shape=target.shape), tolerance).decision.equal:
+            return Verdict(answer.name, False, mistake.score, mistake.message, "mistake")
+    message = FEEDBACK[target.kind](values, target, tolerance, comparison.wrong)
+    return Verdict(answer.name, False, 0.0, f"{message} ({how})",
+                   comparison.decision.method)
+
+
+def judge_limited(reference: Reference, answer: Answer, settings: Settings,
+                  rtol: float) -> Verdict:
+    """:func:`judge` in a child process under the settings' budget; running out of time or
+    memory is a wrong answer that says so."""
+    try:
+        return run_limited(judge, (reference, answer, settings, rtol), settings.budget)
+    except BudgetExceeded as exc:
+        return Verdict(answer.name, False, 0.0,
+                       f"not checked: the answer {exc.diagnostics[0].message}")
+
+
+def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Settings(),
+          strict: bool = True, isolate: bool = True) -> Report:
+    """Check every answer of ``sheet``; required answers that are missing score 0.
+
+    Parameters
+    ----------
+    reference : Reference
+    sheet : AnswerSheet
+    settings : Settings
+        The instructor's tolerance, budget, required answers and mistakes.
+    strict : bool
+        Raise unusable answers (all at once) instead of scoring them 0.
+    isolate : bool
+        Check each answer in a limited child process (default).
+
+    Raises
+    ------
+    AnswersError, DslSyntaxError, ModelError, LimitError
+        Unusable answers, when ``strict``.
+    """
+    rtol = settings.tolerance_for(sheet.settings)
+    run = judge_limited if isolate else judge
+    errors = ErrorCollector()
+    verdicts = []
+    for answer in sheet.answers:
+        try:
+            verdicts.append(run(reference, answer, settings, rtol))
+        except DynsymError as exc:
+            if strict:
+                errors.extend(exc)
+            verdicts.append(Verdict(answer.name, False, 0.0, "unusable answer: "
+                                    + "; ".join(d.message for d in exc.diagnostics)))
+    errors.raise_if_any(AnswersError)
+    given_names = {a.name for a in sheet.answers}
+    verdicts += [Verdict(name, False, 0.0, "no answer given")
+                 for name in settings.required if name not in given_names]
+    return Report(tuple(verdicts))

@@ -1,0 +1,171 @@
+"""Is an answer equal to the reference? Symbolic simplification first, then numbers.
+
+Functions of time and their derivatives are frozen to plain symbols first (the answer and
+the reference share them). The difference is simplified; when that does not prove it zero,
+both are evaluated at seeded random points and compared with a relative tolerance. A
+:class:`Decision` says which method decided. Equations are compared up to a nonzero factor
+that does not depend on the state (coordinates, their rates and time).
+
+Examples
+--------
+>>> import sympy as sp
+>>> x = sp.Symbol("x")
+>>> same(sp.sin(x)**2, 1 - sp.cos(x)**2)
+Decision(equal=True, method='symbolic')
+>>> same(sp.Float(1.4142), sp.sqrt(2), Tolerance(rtol=1e-4))
+Decision(equal=True, method='numeric')
+>>> same(2*x, x)
+Decision(equal=False, method='numeric')
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..model.symbols import freeze, t
+from ..queries.simplify import tidy
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """How numbers are compared: relative tolerance, sample points and their seed."""
+
+    rtol: float = 1e-8
+    samples: int = 6
+    seed: int = 542
+
+    def close(self, x: complex, y: complex) -> bool:
+        return abs(x - y) <= self.rtol * max(abs(x), abs(y)) + 1e-12
+
+
+@dataclass(frozen=True)
+class Decision:
+    """Equal or not, and how that was decided (``"symbolic"`` or ``"numeric"``)."""
+
+    equal: bool
+    method: str
+
+
+def _number(expr, point: dict) -> complex | None:
+    """``expr`` at ``point`` (values by symbol), or ``None`` where it is undefined."""
+    try:
+        value = complex(expr.evalf(subs=point))
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError):
+        return None
+    return value if value == value and abs(value) != float("inf") else None
+
+
+def points(symbols, tolerance: Tolerance, fixed: dict | None = None):
+    """Seeded random points: each symbol (by name) uniform in [0.3, 1.7], except those in
+    ``fixed``."""
+    rng = random.Random(tolerance.seed)
+    ordered = sorted(symbols, key=lambda s: s.name)
+    for _ in range(tolerance.samples):
+        values = {s: sp.Float(rng.uniform(0.3, 1.7)) for s in ordered}
+        values.update(fixed or {})
+        yield values
+
+
+def frozen(*exprs):
+    """The expressions with functions of time frozen (shared dummies), and the state
+    symbols: the frozen functions, their derivatives and ``t``."""
+    bundle, back = freeze(sp.Tuple(*(sp.sympify(e) for e in exprs)))
+    return tuple(bundle), set(back) | {t}
+
+
+def _proved_zero(expr) -> bool:
+    return expr == 0 or sp.expand(expr) == 0 or tidy(expr) == 0
+
+
+def same(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
+    """Whether two scalars are equal.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> same((a + b)**2, a**2 + 2*a*b + b**2).method
+    'symbolic'
+    """
+    (a, b), _ = frozen(answer, expected)
+    if _proved_zero(a - b):
+        return Decision(True, "symbolic")
+    symbols = a.free_symbols | b.free_symbols
+    for point in points(symbols, tolerance):
+        x, y = _number(a, point), _number(b, point)
+        if x is None or y is None:
+            continue
+        if not tolerance.close(x, y):
+            return Decision(False, "numeric")
+    return Decision(True, "numeric")
+
+
+def constant_ratio(answer, expected, tolerance: Tolerance = Tolerance()):
+    """``answer / expected`` when it does not depend on the state, else ``None``: exact
+    when simplification finds it, a float when only the numbers show it.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate
+    >>> th, m = coordinate("theta"), sp.Symbol("m")
+    >>> constant_ratio(2*m*sp.sin(th), sp.sin(th))
+    2*m
+    >>> constant_ratio(th, sp.sin(th)) is None
+    True
+    """
+    (a, b), state = frozen(answer, expected)
+    if b == 0:
+        return None
+    ratio = tidy(a / b)
+    if not ratio.free_symbols & state and ratio.is_finite is not False:
+        return ratio
+    constants = (a.free_symbols | b.free_symbols) - state
+    first = next(points(constants, tolerance))
+    fixed = {s: first[s] for s in constants}
+    found = None
+    for point in points(state & (a.free_symbols | b.free_symbols), tolerance, fixed):
+        x, y = _number(a, point), _number(b, point)
+        if x is None or y is None or y == 0:
+            continue
+        if found is None:
+            found = x / y
+        elif not tolerance.close(found, x / y):
+            return None
+    if found is None or constants or abs(found.imag) > 1e-12:
+        return None                  # with constants, the factor's value is not known
+    return sp.Float(found.real)
+
+
+def same_equation(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
+    """Whether ``answer = 0`` is ``expected = 0`` times a nonzero factor free of the state.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> th = coordinate("theta")
+    >>> m, g, l = sp.symbols("m g l", positive=True)
+    >>> row = m*l**2*derivative(th, 2) + m*g*l*sp.sin(th)
+    >>> same_equation(derivative(th, 2) + g/l*sp.sin(th), row)
+    Decision(equal=True, method='symbolic')
+    >>> same_equation(derivative(th, 2) + g/l*th, row).equal
+    False
+    """
+    (a, b), state = frozen(answer, expected)
+    if b == 0 or a == 0:
+        return Decision(a == b, "symbolic")
+    ratio = tidy(a / b)
+    if ratio != 0 and not ratio.free_symbols & state and ratio.is_finite is not False:
+        return Decision(True, "symbolic")
+    symbols = a.free_symbols | b.free_symbols
+    for constants in points(symbols - state, Tolerance(seed=tolerance.seed + 1, samples=2)):
+        found = None
+        for point in points(symbols & state, tolerance, constants):
+            x, y = _number(a, point), _number(b, point)
+            if x is None or y is None or y == 0:
+                continue
+            found = x / y if found is None else found
+            if found == 0 or not tolerance.close(found, x / y):
+                return Decision(False, "numeric")
+    return Decision(True, "numeric")

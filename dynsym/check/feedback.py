@@ -1,0 +1,165 @@
+"""What is wrong with an answer, found generically by comparing it with the reference.
+
+Each diagnosis is a small function of (answer, expected) returning a message or ``None``;
+:data:`DIAGNOSES` lists them in the order they are tried: the small-angle (linearised) form
+of the exact result, a sign error, a constant factor, then missing, extra or wrong additive
+terms. Vectors say which components are wrong, and name a labelled term of a moving-frame
+decomposition (Coriolis, ...) when that term is the difference; equations are first
+scaled so that their highest derivative has the reference's coefficient.
+
+Examples
+--------
+>>> import sympy as sp
+>>> from dynsym.model.symbols import coordinate, derivative
+>>> th = coordinate("theta")
+>>> l, g = sp.symbols("l g", positive=True)
+>>> exact = l*derivative(th, 2) + g*sp.sin(th)
+>>> scalar_feedback(l*derivative(th, 2) + g*th, exact)
+'the small-angle (linearised) form was given; the exact result was asked'
+>>> scalar_feedback(-exact, exact)
+'sign error: this is the negative of the expected result'
+>>> scalar_feedback(l*derivative(th, 2), exact)
+'a term is missing: g*sin(theta)'
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..model.symbols import freeze, order_of
+from ..output.printing import text
+from .equivalence import Tolerance, constant_ratio, same
+
+#: Above this many operations the terms of an expansion are not compared.
+MAX_TERM_OPS = 2000
+#: More differing terms than this are not listed one by one.
+MAX_LISTED_TERMS = 4
+
+_EPS = sp.Symbol("epsilon_small")
+
+
+def _first_order(expr, symbols):
+    """``expr`` to first order in ``symbols`` (all scaled by one small parameter)."""
+    scaled = expr.xreplace({s: _EPS * s for s in symbols})
+    return (scaled.subs(_EPS, 0) + sp.diff(scaled, _EPS).subs(_EPS, 0))
+
+
+def small_angle(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
+    """The answer is the reference linearised in the coordinates (angles small, rates
+    kept), or in the whole state."""
+    bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
+    a, b = bundle
+    coordinates = {d for d, f in back.items() if order_of(f) == 0}
+    for symbols in (coordinates, set(back)):
+        linear = _first_order(b, symbols & b.free_symbols)
+        if linear.free_symbols & symbols and not same(linear, b, tolerance).equal \
+                and same(a, linear, tolerance).equal:
+            return "the small-angle (linearised) form was given; the exact result was asked"
+    return None
+
+
+def sign_error(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
+    if same(-sp.sympify(answer), expected, tolerance).equal:
+        return "sign error: this is the negative of the expected result"
+    return None
+
+
+def factor(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
+    ratio = constant_ratio(answer, expected, tolerance)
+    if ratio is None or ratio == 0 or abs(sp.N(ratio) - 1) < tolerance.rtol:
+        return None
+    shown = f"{float(ratio):.6g}" if isinstance(ratio, sp.Float) else text(ratio)
+    return f"off by a constant factor: this is {shown} times the expected result"
+
+
+def _listed(terms, back) -> str:
+    return ", ".join(text(term.xreplace(back)) for term in terms)
+
+
+def terms(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
+    """Compare the additive terms of both (expanded): missing, extra or changed terms,
+    when at least one term agrees."""
+    bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
+    if any(sp.count_ops(e) > MAX_TERM_OPS for e in bundle):
+        return None
+    given, wanted = (list(sp.Add.make_args(sp.expand(e))) for e in bundle)
+    quick = Tolerance(tolerance.rtol, 3, tolerance.seed)
+    extra = []
+    for term in given:
+        match = next((w for w in wanted if same(term, w, quick).equal), None)
+        if match is None:
+            extra.append(term)
+        else:
+            wanted.remove(match)
+    missing = wanted
+    if len(given) == len(extra) or not (missing or extra) \
+            or len(missing) + len(extra) > MAX_LISTED_TERMS:
+        return None
+    if len(missing) == 1 and len(extra) == 1:
+        (m,), (e,) = missing, extra
+        if same(-e, m, quick).equal:
+            return f"the sign of the term {_listed([m], back)} is wrong"
+        return f"the term {_listed([m], back)} is wrong: {_listed([e], back)} was given"
+    parts = []
+    if missing:
+        parts.append(("a term is" if len(missing) == 1 else "terms are")
+                     + f" missing: {_listed(missing, back)}")
+    if extra:
+        parts.append(("a term is" if len(extra) == 1 else "terms are")
+                     + f" extra: {_listed(extra, back)}")
+    return "; ".join(parts)
+
+
+#: Diagnoses of a wrong scalar, in the order they are tried.
+DIAGNOSES = (small_angle, sign_error, factor, terms)
+
+
+def scalar_feedback(answer, expected, tolerance: Tolerance = Tolerance()) -> str:
+    """The first diagnosis that explains the difference, or a plain "not equal"."""
+    for diagnose in DIAGNOSES:
+        message = diagnose(answer, expected, tolerance)
+        if message:
+            return message
+    return "not equal to the expected result"
+
+
+def vector_feedback(answer: tuple, expected: tuple, target, tolerance: Tolerance,
+                    wrong: list[int]) -> str:
+    """Which components are wrong and why; a missing or extra labelled term by name."""
+    difference = [e - a for a, e in zip(answer, expected)]
+    for term in target.terms:
+        for scale, what in ((1, "is missing"), (-1, "is extra (counted twice)"),
+                            (sp.Rational(1, 2), "has the wrong sign")):
+            if all(same(d * scale, c, tolerance).equal
+                   for d, c in zip(difference, term.components)) \
+                    and any(c != 0 for c in term.components):
+                return f"the {term.name} term {term.formula} {what}"
+    if len(wrong) == len(answer) and all(same(-a, e, tolerance).equal
+                                         for a, e in zip(answer, expected)):
+        return "sign error: the whole vector has the wrong sign"
+    axes = "xyz"
+    return "; ".join(f"component {target.frame}.{axes[i]} is wrong: "
+                     f"{scalar_feedback(answer[i], expected[i], tolerance)}" for i in wrong)
+
+
+def equation_feedback(answer, expected, tolerance: Tolerance) -> str:
+    """Scale the answer so its highest derivative has the reference's coefficient, then
+    compare as scalars."""
+    bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
+    a, b = bundle
+    rates = sorted((d for d in b.free_symbols if d in back and order_of(back[d]) > 0),
+                   key=lambda d: (-order_of(back[d]), d.name))
+    for rate in rates:
+        wanted = sp.diff(b, rate)
+        if wanted == 0:
+            continue
+        got = sp.diff(a, rate)
+        if same(got, 0, tolerance).equal:
+            return f"the equation has no {text(back[rate])} term"
+        scaled = (a * wanted / got).xreplace(back)
+        return scalar_feedback(scaled, expected, tolerance)
+    return scalar_feedback(answer, expected, tolerance)
+
+
+__all__ = ["DIAGNOSES", "equation_feedback", "factor", "scalar_feedback", "sign_error",
+           "small_angle", "terms", "vector_feedback"]

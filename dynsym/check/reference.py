@@ -1,0 +1,120 @@
+"""The reference results answers are checked against, derived once per problem.
+
+Every ``find`` is a target, by its name or its 1-based position; every row of the equations
+of motion is a target ``eom_1``, ``eom_2``, ... (in the order of the coordinates). A target
+knows its kind (scalar, vector, equation or matrix), its exact values, the basis of a
+vector, and the instant an answer must be evaluated at.
+
+Examples
+--------
+>>> import dynsym
+>>> ref = reference(dynsym.parse('''
+... constants m, g, l
+... coordinates theta
+... frame N
+... frame A = rotate(N, z, theta)
+... point O
+... point P = O + l*A.x
+... particle P, mass m
+... gravity -g*N.y
+... eom lagrange
+... find w = angvel(A, N) in A
+... '''))
+>>> [(t.name, t.kind) for t in ref.targets]
+[('w', 'vector'), ('eom_1', 'equation')]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..model.model import Model
+from ..queries.derive import derive
+from ..queries.results import FindResult, Results
+
+#: Queries whose value is an equation ``value = 0`` (checked up to a nonzero factor).
+EQUATION_QUERIES = frozenset({"eom"})
+
+
+@dataclass(frozen=True)
+class Term:
+    """A labelled part of a vector result (transport, Coriolis, ...) in the target's basis."""
+
+    name: str
+    formula: str
+    components: tuple
+
+
+@dataclass(frozen=True)
+class Target:
+    """One result an answer may name."""
+
+    name: str
+    kind: str                    # "scalar", "vector", "equation" or "matrix"
+    values: tuple                # 1 value (scalar, equation: value = 0), 3 components, entries
+    query: str = ""
+    frame: str | None = None     # the basis of a vector
+    shape: tuple = ()            # rows, columns of a matrix
+    at: tuple = ()               # (target, value) pairs an answer is evaluated at
+    terms: tuple[Term, ...] = ()
+
+    @property
+    def description(self) -> str:
+        """What kind of answer is expected, in words."""
+        return {"scalar": "a scalar", "equation": "an equation",
+                "vector": f"a vector (in {self.frame}'s basis, or with unit vectors)",
+                "matrix": f"a {self.shape[0]}x{self.shape[1]} matrix [[...], ...]"}[self.kind]
+
+
+def _find_target(find: FindResult) -> Target:
+    common = dict(name=find.label, query=find.query, at=find.at)
+    if find.is_vector:
+        terms = tuple(Term(t.name, t.formula, t.components) for t in find.terms)
+        return Target(kind="vector", values=find.components, frame=find.frame, terms=terms,
+                      **common)
+    if find.matrix is not None:
+        shape = (len(find.matrix), len(find.matrix[0]) if find.matrix else 0)
+        return Target(kind="matrix", values=tuple(e for row in find.matrix for e in row),
+                      shape=shape, **common)
+    func = find.query.split("(", 1)[0]
+    kind = "equation" if func in EQUATION_QUERIES else "scalar"
+    return Target(kind=kind, values=(find.value,), **common)
+
+
+@dataclass(frozen=True, eq=False)
+class Reference:
+    """A problem's model and its targets, in file order (then the equations of motion)."""
+
+    model: Model
+    targets: tuple[Target, ...]
+
+    def __getitem__(self, name: str) -> Target:
+        for target in self.targets:
+            if target.name == name:
+                return target
+        raise KeyError(name)
+
+    def __contains__(self, name: str) -> bool:
+        return any(t.name == name for t in self.targets)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(t.name for t in self.targets)
+
+
+def reference(model: Model, results: Results | None = None) -> Reference:
+    """The targets of ``model``: its finds (derived now unless ``results`` are given) and
+    the rows of its equations of motion."""
+    results = derive(model) if results is None else results
+    targets = [_find_target(f) for f in results.finds]
+    if results.eom is not None:
+        rows = results.eom.rows()
+        targets += [Target(f"eom_{i}", "equation", (sp.sympify(row),),
+                           query=f"equation of motion {i}")
+                    for i, row in enumerate(rows, start=1)]
+    return Reference(model, tuple(targets))
+
+
+__all__ = ["EQUATION_QUERIES", "Reference", "Target", "Term", "reference"]

@@ -1,0 +1,71 @@
+"""The outcome of checking: a verdict per answer, a report per answers file.
+
+Examples
+--------
+>>> report = Report((Verdict("v", True, 1.0, "correct (symbolic)"),
+...                  Verdict("a", False, 0.0, "sign error")))
+>>> report.to_dict()
+{'score': 0.5, 'results': [{'name': 'v', 'correct': True, 'score': 1.0, 'feedback': 'correct (symbolic)'}, {'name': 'a', 'correct': False, 'score': 0.0, 'feedback': 'sign error'}]}
+>>> print(report.text())
+v: correct (symbolic)
+a: wrong (score 0): sign error
+score: 0.5 (1 of 2 correct)
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """One answer: right or wrong, its score (0..1) and the feedback."""
+
+    name: str
+    correct: bool
+    score: float
+    feedback: str
+    method: str = ""              # "symbolic" or "numeric": what decided
+
+    def to_dict(self) -> dict:
+        return {"name": self.name, "correct": self.correct, "score": self.score,
+                "feedback": self.feedback}
+
+    def line(self) -> str:
+        if self.correct:
+            return f"{self.name}: {self.feedback}"
+        return f"{self.name}: wrong (score {self.score:g}): {self.feedback}"
+
+
+@dataclass(frozen=True)
+class Report:
+    """All verdicts of one answers file; the score is their mean."""
+
+    results: tuple[Verdict, ...]
+
+    @property
+    def score(self) -> float:
+        if not self.results:
+            return 0.0
+        return round(sum(v.score for v in self.results) / len(self.results), 6)
+
+    @property
+    def all_correct(self) -> bool:
+        return bool(self.results) and all(v.correct for v in self.results)
+
+    def to_dict(self) -> dict:
+        return {"score": self.score, "results": [v.to_dict() for v in self.results]}
+
+    def json(self) -> str:
+        return json.dumps(self.to_dict(), indent=2)
+
+    def text(self) -> str:
+        right = sum(v.correct for v in self.results)
+        lines = [v.line() for v in self.results]
+        lines.append(f"score: {self.score:g} ({right} of {len(self.results)} correct)")
+        return "\n".join(lines)
+
+
+#: Report writers of ``dynsym check --format``.
+REPORT_FORMATS = {"text": Report.text, "json": Report.json}
