@@ -35,7 +35,7 @@ from .errors import DynsymError
 from .eom import METHODS as EOM_METHODS
 from .output.formats import FORMATS
 
-EXIT_OK, EXIT_INPUT = 0, 2
+EXIT_OK, EXIT_WRONG, EXIT_INPUT = 0, 1, 2
 
 
 def _derive(args) -> int:
@@ -46,6 +46,27 @@ def _derive(args) -> int:
     else:
         print(report)
     return EXIT_OK
+
+
+def _check(args) -> int:
+    from .check.answers import load_answers
+    from .check.checker import check, prepare
+    from .check.verdict import REPORT_FORMATS
+    reference, settings = prepare(args.file, args.settings)
+    report = check(reference, load_answers(args.answers, settings.limits), settings)
+    print(REPORT_FORMATS[args.format](report))
+    return EXIT_OK if report.all_correct else EXIT_WRONG
+
+
+def _check_parser(commands) -> None:
+    from .check.verdict import REPORT_FORMATS
+    cmd = commands.add_parser("check", help="check a student's answers to a problem")
+    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("--answers", required=True, help="the answers file (TOML)")
+    cmd.add_argument("--settings", help="the instructor's check file (default: "
+                                        "PROBLEM.check.toml next to the problem, if any)")
+    cmd.add_argument("--format", choices=sorted(REPORT_FORMATS), default="text")
+    cmd.set_defaults(run=_check)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -63,6 +84,7 @@ def _parser() -> argparse.ArgumentParser:
     derive_cmd.add_argument("--method", choices=sorted(EOM_METHODS),
                             help="derive the equations of motion by this method")
     derive_cmd.set_defaults(run=_derive)
+    _check_parser(commands)
     return parser
 
 

@@ -31,15 +31,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .. import load
 from ..errors import Diagnostic, DynsymError, ErrorCollector
 from .answers import Answer, AnswersError, AnswerSheet
 from .equivalence import Decision, Tolerance, same, same_equation
 from .evaluation import WrongShape, given
 from .feedback import equation_feedback, scalar_feedback, vector_feedback
-from .reading import read, stated_precision
-from .reference import Reference, Target
+from .reading import read, relocated, stated_precision
+from .reference import Reference, Target, reference
 from .sandbox import BudgetExceeded, run_limited
-from .settings import Settings
+from .settings import Settings, load_settings
 from .verdict import Report, Verdict
 
 
@@ -116,6 +117,8 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
         values = given(reading, target, reference.model)
     except WrongShape as exc:
         return Verdict(answer.name, False, 0.0, str(exc))
+    except DynsymError as exc:
+        raise relocated(exc, answer) from None
     compare = COMPARATORS[target.kind]
     comparison = compare(values, target, tolerance)
     how = _described(comparison.decision, tolerance)
@@ -179,3 +182,10 @@ def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Setting
     verdicts += [Verdict(name, False, 0.0, "no answer given")
                  for name in settings.required if name not in given_names]
     return Report(tuple(verdicts))
+
+
+def prepare(problem, settings=None) -> tuple[Reference, Settings]:
+    """A problem file's reference (derived now) and its instructor settings (``settings``,
+    else ``PROBLEM.check.toml`` next to it, else the defaults)."""
+    settings = load_settings(settings, problem)
+    return reference(load(problem, settings.limits)), settings

@@ -22,7 +22,7 @@ from dataclasses import dataclass, replace
 from decimal import Decimal
 
 from ..dsl.parser import parse_expression
-from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source
+from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source, Span
 from ..expr import nodes as ex
 from ..limits import DEFAULT_LIMITS, Limits
 from .answers import Answer
@@ -54,16 +54,15 @@ class Reading:
         return (self.left,) if self.right is None else (self.left, self.right)
 
 
-def _relocated(error: DynsymError, answer: Answer, offset: int) -> DynsymError:
-    """The same error with its places moved from the answer's text into the answers file
-    (``offset`` characters of the text come before the part that was parsed)."""
+def relocated(error: DynsymError, answer: Answer) -> DynsymError:
+    """The same error with its places moved from the answer's text into the answers file,
+    each message saying which answer it is about."""
     moved = []
     for d in error.diagnostics:
         span = d.span
         if span is not None and answer.source is not None:
-            column = span.column + (offset if span.line == 1 else 0)
-            end = span.end_column + (offset if span.end_line == 1 else 0)
-            span = answer.span(span.line, column, end if span.end_line == span.line else None)
+            span = answer.span(span.line, span.column,
+                               span.end_column if span.end_line == span.line else None)
         elif answer.source is not None:
             span = answer.span()
         moved.append(replace(d, span=span, message=f"answer '{answer.name}': {d.message}"))
@@ -120,21 +119,21 @@ def read(text: str | Answer, limits: Limits = DEFAULT_LIMITS) -> Reading:
     syntax = next(name for name, (detect, _) in SYNTAXES.items() if detect(body))
     cuts = [m.start() for m in _EQUALS.finditer(body)]
     if len(cuts) > 1:
-        raise _relocated(DslSyntaxError(Diagnostic(
-            "an answer has at most one '='", answer.span(1, cuts[1] + 1),
-            expected="an expression, or an equation lhs = rhs")), answer, 0)
+        raise relocated(DslSyntaxError(Diagnostic(
+            "an answer has at most one '='", Span(answer.source, 1, cuts[1] + 1, 1, cuts[1] + 2),
+            expected="an expression, or an equation lhs = rhs")), answer)
     pieces = [(body, 0)] if not cuts else [(body[:cuts[0]], 0),
                                            (body[cuts[0] + 1:], cuts[0] + 1)]
     sides = []
     for piece, offset in pieces:
         if not piece.strip():
-            raise _relocated(DslSyntaxError(Diagnostic(
-                "this side of the equation is empty", answer.span(1, offset + 1),
-                expected="an expression")), answer, 0)
-        try:
-            sides.append(_parse_side(piece, syntax, limits))
+            raise relocated(DslSyntaxError(Diagnostic(
+                "this side of the equation is empty", Span(answer.source, 1, offset + 1, 1, offset + 2),
+                expected="an expression")), answer)
+        try:       # padded: the columns of the nodes are the columns in the whole answer
+            sides.append(_parse_side(" " * offset + piece, syntax, limits))
         except DynsymError as exc:
-            raise _relocated(exc, answer, offset) from None
+            raise relocated(exc, answer) from None
     return Reading(sides[0], sides[1] if len(sides) > 1 else None, syntax)
 
 
