@@ -97,7 +97,7 @@ def locate_key(source: Source, table: str, key: str) -> tuple[int, int]:
     lines = source.text.splitlines()
     inside, header = False, 1
     pattern = re.compile(r"\s*(?:" + re.escape(key) + r"|\"" + re.escape(key) + r"\"|'"
-                         + re.escape(key) + r"')\s*=\s*(\"\"\"|'''|\"|')")
+                         + re.escape(key) + r"')\s*=\s*(\"\"\"|'''|\"|')?")
     for number, text in enumerate(lines, start=1):
         stripped = text.strip()
         if stripped.startswith("["):

@@ -29,6 +29,10 @@ from ..model.symbols import freeze, t
 from ..queries.simplify import tidy
 
 
+#: Digits of the numbers the expressions are evaluated with.
+DIGITS = 30
+
+
 @dataclass(frozen=True)
 class Tolerance:
     """How numbers are compared: relative tolerance, sample points and their seed."""
@@ -51,8 +55,8 @@ class Decision:
 
 def _number(expr, point: dict) -> complex | None:
     """``expr`` at ``point`` (values by symbol), or ``None`` where it is undefined."""
-    try:
-        value = complex(expr.evalf(subs=point))
+    try:                  # 30 digits: cancellation in long sums does not reach 1e-8
+        value = complex(expr.xreplace(point).evalf(DIGITS))
     except (TypeError, ValueError, ZeroDivisionError, OverflowError):
         return None
     return value if value == value and abs(value) != float("inf") else None
@@ -64,7 +68,7 @@ def points(symbols, tolerance: Tolerance, fixed: dict | None = None):
     rng = random.Random(tolerance.seed)
     ordered = sorted(symbols, key=lambda s: s.name)
     for _ in range(tolerance.samples):
-        values = {s: sp.Float(rng.uniform(0.3, 1.7)) for s in ordered}
+        values = {s: sp.Float(rng.uniform(0.3, 1.7), DIGITS) for s in ordered}
         values.update(fixed or {})
         yield values
 
@@ -76,12 +80,33 @@ def frozen(*exprs):
     return tuple(bundle), set(back) | {t}
 
 
-def _proved_zero(expr) -> bool:
-    return expr == 0 or sp.expand(expr) == 0 or tidy(expr) == 0
+def _cheaply_zero(expr) -> bool:
+    return expr == 0 or sp.expand(expr) == 0
+
+
+#: Above this many operations an identity found numerically is not also proved.
+PROOF_OPS = 400
+
+
+def _proved(expr) -> bool:
+    """Simplification shows ``expr`` is zero (tried only when it is small)."""
+    return sp.count_ops(expr) <= PROOF_OPS and tidy(expr) == 0
+
+
+def _numerically_equal(a, b, tolerance: Tolerance, fixed: dict | None = None,
+                       symbols=None) -> bool:
+    symbols = (a.free_symbols | b.free_symbols) if symbols is None else symbols
+    for point in points(symbols, tolerance, fixed):
+        x, y = _number(a, point), _number(b, point)
+        if x is not None and y is not None and not tolerance.close(x, y):
+            return False
+    return True
 
 
 def same(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
-    """Whether two scalars are equal.
+    """Whether two scalars are equal: expanded difference zero (symbolic), else the values
+    at random points (numeric); an identity the numbers find is then proved by
+    simplification where that is affordable (symbolic).
 
     Examples
     --------
@@ -90,21 +115,34 @@ def same(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
     'symbolic'
     """
     (a, b), _ = frozen(answer, expected)
-    if _proved_zero(a - b):
+    if _cheaply_zero(a - b):
         return Decision(True, "symbolic")
+    if not _numerically_equal(a, b, tolerance):
+        return Decision(False, "numeric")
+    return Decision(True, "symbolic" if _proved(a - b) else "numeric")
+
+
+def _ratios(a, b, state, tolerance: Tolerance):
+    """``a / b`` at random states, the constants fixed (one set per round, two rounds)."""
     symbols = a.free_symbols | b.free_symbols
-    for point in points(symbols, tolerance):
-        x, y = _number(a, point), _number(b, point)
-        if x is None or y is None:
-            continue
-        if not tolerance.close(x, y):
-            return Decision(False, "numeric")
-    return Decision(True, "numeric")
+    rounds = []
+    for constants in points(symbols - state, Tolerance(seed=tolerance.seed + 1, samples=2)):
+        found = []
+        for point in points(symbols & state, tolerance, constants):
+            x, y = _number(a, point), _number(b, point)
+            if x is not None and y not in (None, 0):
+                found.append(x / y)
+        rounds.append(found)
+    return rounds
+
+
+def _state_free(rounds, tolerance: Tolerance) -> bool:
+    return all(all(tolerance.close(r[0], x) for x in r) for r in rounds)
 
 
 def constant_ratio(answer, expected, tolerance: Tolerance = Tolerance()):
     """``answer / expected`` when it does not depend on the state, else ``None``: exact
-    when simplification finds it, a float when only the numbers show it.
+    when simplification finds it, else a float (``None`` if it depends on constants).
 
     Examples
     --------
@@ -116,26 +154,18 @@ def constant_ratio(answer, expected, tolerance: Tolerance = Tolerance()):
     True
     """
     (a, b), state = frozen(answer, expected)
-    if b == 0:
+    if b == 0 or a == 0:
         return None
-    ratio = tidy(a / b)
-    if not ratio.free_symbols & state and ratio.is_finite is not False:
+    rounds = _ratios(a, b, state, tolerance)
+    if not _state_free(rounds, tolerance):
+        return None
+    ratio = tidy(a / b) if sp.count_ops(a) + sp.count_ops(b) <= PROOF_OPS else None
+    if ratio is not None and not ratio.free_symbols & state:
         return ratio
-    constants = (a.free_symbols | b.free_symbols) - state
-    first = next(points(constants, tolerance))
-    fixed = {s: first[s] for s in constants}
-    found = None
-    for point in points(state & (a.free_symbols | b.free_symbols), tolerance, fixed):
-        x, y = _number(a, point), _number(b, point)
-        if x is None or y is None or y == 0:
-            continue
-        if found is None:
-            found = x / y
-        elif not tolerance.close(found, x / y):
-            return None
-    if found is None or constants or abs(found.imag) > 1e-12:
-        return None                  # with constants, the factor's value is not known
-    return sp.Float(found.real)
+    values = [x for r in rounds for x in r]
+    if not values or not _state_free([values], tolerance) or abs(values[0].imag) > 1e-12:
+        return None                  # the factor depends on the constants: value unknown
+    return sp.Float(values[0].real)
 
 
 def same_equation(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
@@ -155,17 +185,11 @@ def same_equation(answer, expected, tolerance: Tolerance = Tolerance()) -> Decis
     (a, b), state = frozen(answer, expected)
     if b == 0 or a == 0:
         return Decision(a == b, "symbolic")
-    ratio = tidy(a / b)
-    if ratio != 0 and not ratio.free_symbols & state and ratio.is_finite is not False:
-        return Decision(True, "symbolic")
-    symbols = a.free_symbols | b.free_symbols
-    for constants in points(symbols - state, Tolerance(seed=tolerance.seed + 1, samples=2)):
-        found = None
-        for point in points(symbols & state, tolerance, constants):
-            x, y = _number(a, point), _number(b, point)
-            if x is None or y is None or y == 0:
-                continue
-            found = x / y if found is None else found
-            if found == 0 or not tolerance.close(found, x / y):
-                return Decision(False, "numeric")
+    rounds = _ratios(a, b, state, tolerance)
+    if not _state_free(rounds, tolerance) or any(r and r[0] == 0 for r in rounds):
+        return Decision(False, "numeric")
+    if sp.count_ops(a) + sp.count_ops(b) <= PROOF_OPS:
+        ratio = tidy(a / b)
+        if ratio != 0 and not ratio.free_symbols & state:
+            return Decision(True, "symbolic")
     return Decision(True, "numeric")

@@ -45,15 +45,17 @@ def _first_order(expr, symbols):
 
 
 def small_angle(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
-    """The answer is the reference linearised in the coordinates (angles small, rates
-    kept), or in the whole state."""
+    """The answer is the reference with the small-angle approximations (``sin q = tan q =
+    q``, ``cos q = 1`` for the coordinates ``q``), or linearised in the whole state."""
     bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
     a, b = bundle
     coordinates = {d for d, f in back.items() if order_of(f) == 0}
-    for symbols in (coordinates, set(back)):
-        linear = _first_order(b, symbols & b.free_symbols)
-        if linear.free_symbols & symbols and not same(linear, b, tolerance).equal \
-                and same(a, linear, tolerance).equal:
+    angles = [f for f in b.atoms(sp.sin, sp.cos, sp.tan) if f.free_symbols & coordinates]
+    if not angles:
+        return None
+    approximated = b.xreplace({f: 1 if isinstance(f, sp.cos) else f.args[0] for f in angles})
+    for variant in (approximated, _first_order(b, set(back) & b.free_symbols)):
+        if same(a, variant, tolerance).equal and not same(variant, b, tolerance).equal:
             return "the small-angle (linearised) form was given; the exact result was asked"
     return None
 
@@ -82,7 +84,7 @@ def terms(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
     bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
     if any(sp.count_ops(e) > MAX_TERM_OPS for e in bundle):
         return None
-    given, wanted = (list(sp.Add.make_args(sp.expand(e))) for e in bundle)
+    given, wanted = ([t for t in sp.Add.make_args(sp.expand(e)) if t != 0] for e in bundle)
     quick = Tolerance(tolerance.rtol, 3, tolerance.seed)
     extra = []
     for term in given:
@@ -92,13 +94,18 @@ def terms(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
         else:
             wanted.remove(match)
     missing = wanted
-    if len(given) == len(extra) or not (missing or extra) \
+    nothing_agrees = len(given) == len(extra) and bundle[0] != 0
+    if nothing_agrees or not (missing or extra) \
             or len(missing) + len(extra) > MAX_LISTED_TERMS:
         return None
     if len(missing) == 1 and len(extra) == 1:
         (m,), (e,) = missing, extra
         if same(-e, m, quick).equal:
             return f"the sign of the term {_listed([m], back)} is wrong"
+        ratio = constant_ratio(e, m, quick)
+        if ratio is not None and ratio != 0:
+            return (f"the term {_listed([m], back)} is off by a constant factor: "
+                    f"{_listed([e], back)} was given")
         return f"the term {_listed([m], back)} is wrong: {_listed([e], back)} was given"
     parts = []
     if missing:

@@ -63,9 +63,11 @@ class Target:
     @property
     def description(self) -> str:
         """What kind of answer is expected, in words."""
-        return {"scalar": "a scalar", "equation": "an equation",
-                "vector": f"a vector (in {self.frame}'s basis, or with unit vectors)",
-                "matrix": f"a {self.shape[0]}x{self.shape[1]} matrix [[...], ...]"}[self.kind]
+        if self.kind == "vector":
+            return f"a vector (in {self.frame}'s basis, or with unit vectors)"
+        if self.kind == "matrix":
+            return f"a {self.shape[0]}x{self.shape[1]} matrix [[...], ...]"
+        return "an equation" if self.kind == "equation" else "a scalar"
 
 
 def _find_target(find: FindResult) -> Target:

@@ -1,0 +1,34 @@
+"""Small problems the checking tests share (derived once per session)."""
+
+from __future__ import annotations
+
+import functools
+
+import dynsym
+from dynsym.check.reference import reference
+
+#: A pendulum hanging from a point of a turntable (rates, a via decomposition, an EOM).
+PENDULUM = """\
+constants m > 0, g > 0, l > 0, a, w
+coordinates theta
+frame N
+frame A = rotate(N, z, w*t)
+frame B = rotate(A, x, theta)
+point O
+point Q = O + a*A.y
+point P = Q - l*B.z
+particle P, mass m
+gravity -g*N.z
+eom kane
+find v_P = vel(P, N) in A
+find acc(P, N) via A from Q in A
+find x = dot(P - O, A.y)
+find omega = angvel(B, N) in B
+find K = kinetic_energy()
+"""
+
+
+@functools.cache
+def pendulum():
+    """The pendulum's reference."""
+    return reference(dynsym.parse(PENDULUM, "pendulum.dyn"))

@@ -1,0 +1,48 @@
+import pytest
+
+from dynsym.check.answers import AnswersError, load_answers, locate_key, parse_answers
+from dynsym.errors import Source
+
+
+def test_answers_keep_their_place_in_the_file():
+    text = '# homework 3\n[answers]\nv_P = "a*N.x"\n"2" = "theta\'"\n'
+    sheet = parse_answers(text, "hw.toml")
+    assert [(a.name, a.text, a.line, a.column) for a in sheet.answers] == [
+        ("v_P", "a*N.x", 3, 8), ("2", "theta'", 4, 8)]
+    assert sheet.answers[0].span(1, 3).location == "hw.toml:3:10"
+
+
+def test_check_table_is_read_as_settings():
+    sheet = parse_answers('[check]\nrtol = 1e-4\n[answers]\nv = "1"\n')
+    assert sheet.settings == {"rtol": 1e-4}
+
+
+@pytest.mark.parametrize("text, message, line", [
+    ("[answers]\nv = 1\n", "is a TOML int, not a string", 2),
+    ("[answer]\nv = '1'\n", "no [answers] table", 1),
+    ("[answers]\nv = \"1\nw = 2\n", "not valid TOML", 2),
+    ("answers = 3\n", "no [answers] table", 1),
+])
+def test_bad_files_are_located(text, message, line):
+    with pytest.raises(AnswersError) as info:
+        parse_answers(text, "hw.toml")
+    diagnostic = info.value.diagnostics[0]
+    assert message in diagnostic.message and diagnostic.span.line == line
+    assert "hw.toml:" in info.value.render()
+
+
+def test_non_utf8_and_oversized_files_are_refused(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_bytes(b'[answers]\nv = "\xff"\n')
+    with pytest.raises(AnswersError, match="not UTF-8"):
+        load_answers(bad)
+    big = tmp_path / "big.toml"
+    big.write_text("[answers]\n" + "# x\n" * 300_000)
+    with pytest.raises(AnswersError, match="more than the limit"):
+        load_answers(big)
+
+
+def test_locate_key_only_inside_its_table():
+    source = Source("f", "[check]\nv = 'x'\n[answers]\n  v   =   \"y\"\n")
+    assert locate_key(source, "answers", "v") == (4, 12)
+    assert locate_key(source, "answers", "w") == (3, 1)

@@ -1,0 +1,52 @@
+import pytest
+import sympy as sp
+
+from dynsym.check.evaluation import WrongShape, given
+from dynsym.check.reading import read
+from dynsym.errors import ModelError
+
+from .models import pendulum
+
+
+def _given(text, name):
+    ref = pendulum()
+    return given(read(text), ref[name], ref.model)
+
+
+def test_unit_vectors_of_any_frame_are_expressed_in_the_finds_basis():
+    ref = pendulum()["omega"]
+    got = _given("theta'*A.x + w*N.z", "omega")
+    assert all(sp.simplify(a - b) == 0 for a, b in zip(got, ref.values))
+
+
+def test_component_lists_are_in_the_finds_basis():
+    got = _given("[theta', w*sin(theta), w*cos(theta)]", "omega")
+    assert got == pendulum()["omega"].values
+
+
+def test_an_equation_is_moved_to_one_side():
+    (got,) = _given("m*l^2*theta'' = -m*g*l*sin(theta)", "eom_1")
+    (plain,) = _given("m*l^2*theta'' + m*g*l*sin(theta)", "eom_1")
+    assert sp.simplify(got - plain) == 0
+
+
+@pytest.mark.parametrize("text, name, message", [
+    ("3", "v_P", "a scalar was given"),
+    ("N.x", "x", "a vector was given"),
+    ("[1, 2]", "v_P", "2 components"),
+    ("[1, 2, 3]", "x", "a component list was given"),
+    ("a = 1", "x", "an equation was given"),
+])
+def test_the_wrong_kind_of_value_is_a_wrong_answer(text, name, message):
+    with pytest.raises(WrongShape, match=message):
+        _given(text, name)
+
+
+def test_undeclared_names_are_errors():
+    with pytest.raises(ModelError, match="unknown name 'q'"):
+        _given("q*N.x", "v_P")
+
+
+def test_latex_subscripts_find_the_declared_name():
+    ref = pendulum()
+    assert given(read(r"\mathrm{a} + l \sin{\theta}"), ref["x"], ref.model) == ref["x"].values

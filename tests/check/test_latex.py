@@ -1,0 +1,52 @@
+import pytest
+
+from dynsym.check.latex import parse_latex
+from dynsym.dsl.parser import parse_expression
+from dynsym.errors import DslSyntaxError, LimitError
+from dynsym.expr.nodes import unparse
+
+
+@pytest.mark.parametrize("latex, dsl", [
+    (r"\dot{\theta}", "theta'"),
+    (r"\ddot{x} + \dot x", "x'' + x'"),
+    (r"\frac{m g}{k}", "m*g/k"),
+    (r"\sin{\left(\theta \right)}", "sin(theta)"),
+    (r"\sin\theta \cos\theta", "sin(theta)*cos(theta)"),
+    (r"\sin^{2}{\left(\theta \right)}", "sin(theta)^2"),
+    (r"a \cdot b \times c", "a*b*c"),
+    (r"x^{2} y^3", "x^2*y^3"),
+    (r"\left( a + b \right) c", "(a + b)*c"),
+    (r"\sqrt{2} + \sqrt[3]{x}", "sqrt(2) + x^(1/3)"),
+    (r"\omega_{0} + \theta_I + \mathrm{Nx}", "omega_0 + theta_I + Nx"),
+    (r"- \hat{\mathbf{x}}_{A} + 2 \hat{y}_{B}", "-A.x + 2*B.y"),
+    (r"\left[ 1, \pi, \dot{\phi} \right]", "[1, pi, phi']"),
+    (r"\ln{x} + \arctan{y}", "log(x) + atan(y)"),
+    (r"\dot{\theta}^{2}", "theta'^2"),
+])
+def test_latex_gives_the_nodes_of_the_dsl_syntax(latex, dsl):
+    assert parse_latex(latex) == parse_expression(dsl)
+
+
+def test_printed_latex_reads_back():
+    import sympy as sp
+    from dynsym.model.symbols import coordinate, derivative
+    from dynsym.output.printing import latex
+    th = coordinate("theta")
+    l, g = sp.symbols("l g")
+    expr = l * derivative(th, 2) + g * sp.sin(th) - sp.Rational(1, 2) * derivative(th, 1)**2
+    node = parse_latex(latex(expr))
+    assert unparse(node).replace(" ", "")  # parses
+    assert set(unparse(node).replace("*", " ").split()) >= {"l", "g"}
+
+
+@pytest.mark.parametrize("latex, column", [(r"\frac{1}{", 10), (r"a + \foo{", 10),
+                                           (r"\dot{2}", 1), ("a $ b", 3)])
+def test_bad_latex_is_a_located_syntax_error(latex, column):
+    with pytest.raises(DslSyntaxError) as info:
+        parse_latex(latex)
+    assert info.value.diagnostics[0].span.column == column
+
+
+def test_latex_numbers_follow_the_dsl_limits():
+    with pytest.raises(LimitError):
+        parse_latex("1" * 200)

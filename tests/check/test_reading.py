@@ -1,0 +1,47 @@
+import pytest
+
+from dynsym.check.answers import parse_answers
+from dynsym.check.reading import depth, read, stated_precision
+from dynsym.dsl.parser import parse_expression
+from dynsym.errors import DslSyntaxError, LimitError
+
+
+def test_an_equation_is_split_at_its_equals_sign():
+    reading = read("m*x'' + k*x = F")
+    assert reading.is_equation
+    assert reading.left == parse_expression("m*x'' + k*x")
+    assert reading.right == parse_expression("F")
+
+
+def test_latex_is_recognised_by_its_backslashes_and_braces():
+    assert read(r"\frac{1}{2} m v^{2}").syntax == "latex"
+    assert read("m*v^2/2").syntax == "dsl"
+    assert read(r"\ddot{x} = -\omega^{2} x").is_equation
+
+
+def test_errors_point_into_the_answers_file():
+    sheet = parse_answers('[answers]\n\nv = "a + b = c + * d"\n', "hw.toml")
+    with pytest.raises(DslSyntaxError) as info:
+        read(sheet.answers[0])
+    d = info.value.diagnostics[0]
+    assert (d.span.source.name, d.span.line, d.span.column) == ("hw.toml", 3, 18)
+    assert "answer 'v'" in d.message
+    assert 'v = "a + b = c + * d"' in info.value.render()
+
+
+@pytest.mark.parametrize("text", ["a = b = c", "= 1", "1 ="])
+def test_malformed_equations(text):
+    with pytest.raises(DslSyntaxError):
+        read(text)
+
+
+def test_stated_precision_is_half_the_last_digit():
+    assert stated_precision(read("2.50")) == pytest.approx(0.005 / 2.5)
+    assert stated_precision(read("1.5e3*x + 2")) == pytest.approx(50 / 1500)
+    assert stated_precision(read("3/4")) == 0
+
+
+def test_deep_latex_is_refused():
+    with pytest.raises(LimitError):
+        read(r"\sqrt{" * 150 + "x" + "}" * 150)
+    assert depth(parse_expression("sin(cos(x))")) == 3
