@@ -68,7 +68,8 @@ def sign_error(answer, expected, tolerance: Tolerance = Tolerance()) -> str | No
 
 def factor(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
     ratio = constant_ratio(answer, expected, tolerance)
-    if ratio is None or ratio == 0 or abs(sp.N(ratio) - 1) < tolerance.rtol:
+    if ratio is None or ratio == 0 or ratio.is_number and \
+            abs(complex(ratio) - 1) < tolerance.rtol:
         return None
     shown = f"{float(ratio):.6g}" if isinstance(ratio, sp.Float) else text(ratio)
     return f"off by a constant factor: this is {shown} times the expected result"
@@ -102,7 +103,7 @@ def terms(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
         (m,), (e,) = missing, extra
         if same(-e, m, quick).equal:
             return f"the sign of the term {_listed([m], back)} is wrong"
-        ratio = constant_ratio(e, m, quick)
+        ratio = constant_ratio(e.xreplace(back), m.xreplace(back), quick)
         if ratio is not None and ratio != 0:
             return (f"the term {_listed([m], back)} is off by a constant factor: "
                     f"{_listed([e], back)} was given")

@@ -28,10 +28,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import sympy as sp
-
 from ..model.model import Model
 from ..queries.derive import derive
+from ..queries.instant import at_instant
 from ..queries.results import FindResult, Results
 
 #: Queries whose value is an equation ``value = 0`` (checked up to a nonzero factor).
@@ -113,7 +112,8 @@ def reference(model: Model, results: Results | None = None) -> Reference:
     targets = [_find_target(f) for f in results.finds]
     if results.eom is not None:
         rows = results.eom.rows()
-        targets += [Target(f"eom_{i}", "equation", (sp.sympify(row),),
+        given = model.given_values          # as the finds are: constants' values put in
+        targets += [Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
                            query=f"equation of motion {i}")
                     for i, row in enumerate(rows, start=1)]
     return Reference(model, tuple(targets))

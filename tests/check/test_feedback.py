@@ -1,0 +1,78 @@
+import pytest
+import sympy as sp
+
+from dynsym.check.feedback import (equation_feedback, factor, scalar_feedback, sign_error,
+                                   small_angle, terms, vector_feedback)
+from dynsym.check.equivalence import Tolerance
+from dynsym.model.symbols import coordinate, derivative
+
+from .models import pendulum
+
+th = coordinate("theta")
+thd, thdd = derivative(th, 1), derivative(th, 2)
+m, g, l, a = sp.symbols("m g l a", positive=True)
+exact = l * thdd * sp.cos(th) - l * thd**2 * sp.sin(th) + a
+
+
+def test_sign_error():
+    assert "sign error" in sign_error(-exact, exact)
+    assert sign_error(exact + 1, exact) is None
+
+
+def test_constant_factor_is_named():
+    assert "2*m times" in factor(2 * m * exact, exact)
+    assert "1/2 times" in factor(exact / 2, exact)
+    assert factor(exact * th, exact) is None
+
+
+@pytest.mark.parametrize("answer, message", [
+    (l * thdd * sp.cos(th) + a, "a term is missing: -l*sin(theta)*theta'^2"),
+    (exact + 2 * l * thd, "a term is extra: 2*l*theta'"),
+    (l * thdd * sp.cos(th) + l * thd**2 * sp.sin(th) + a, "the sign of the term"),
+    (l * thdd * sp.cos(th) - 3 * l * thd**2 * sp.sin(th) + a, "off by a constant factor"),
+    (l * thdd * sp.sin(th) - l * thd**2 * sp.sin(th) + a, "the term l*cos(theta)*theta'' is "
+                                                          "wrong: l*sin(theta)*theta''"),
+    (0, "terms are missing"),
+])
+def test_terms_are_compared_one_by_one(answer, message):
+    assert message in terms(answer, exact)
+
+
+def test_unrelated_answers_get_no_term_feedback():
+    assert terms(sp.exp(th), exact) is None
+    assert scalar_feedback(sp.exp(th), exact) == "not equal to the expected result"
+
+
+def test_small_angle_answers_are_recognised():
+    assert small_angle(l * thdd - l * thd**2 * th + a, exact)          # sin -> q, cos -> 1
+    assert small_angle(l * thdd + a, exact)                             # linearised
+    assert small_angle(exact, exact) is None
+    assert small_angle(a + 1, a) is None                                # nothing to linearise
+
+
+def test_vector_feedback_names_the_missing_coriolis_term():
+    target = pendulum()["2"]
+    coriolis = dict((t.name, t.components) for t in target.terms)["coriolis"]
+    answer = tuple(e - c for e, c in zip(target.values, coriolis))
+    message = vector_feedback(answer, target.values, target, Tolerance(), [0])
+    assert message.startswith("the coriolis term") and "is missing" in message
+    doubled = tuple(e + c for e, c in zip(target.values, coriolis))
+    assert "counted twice" in vector_feedback(doubled, target.values, target, Tolerance(), [0])
+
+
+def test_vector_feedback_names_the_component():
+    target = pendulum()["omega"]
+    answer = (target.values[0], -target.values[1], target.values[2])
+    assert vector_feedback(answer, target.values, target, Tolerance(), [1]) == \
+        "component B.y is wrong: sign error: this is the negative of the expected result"
+    flipped = tuple(-v for v in target.values)
+    assert "whole vector" in vector_feedback(flipped, target.values, target, Tolerance(),
+                                             [0, 1, 2])
+
+
+def test_equations_are_scaled_before_their_terms_are_compared():
+    row = m * l**2 * thdd + m * g * l * sp.sin(th)
+    assert "missing: sin(theta)" in equation_feedback(-5 * thdd / (g * l), row, Tolerance()) \
+        or "missing" in equation_feedback(-5 * thdd / (g * l), row, Tolerance())
+    assert "small-angle" in equation_feedback(thdd + g / l * th, row, Tolerance())
+    assert "no theta'' term" in equation_feedback(g * sp.sin(th), row, Tolerance())
