@@ -1,0 +1,107 @@
+import pytest
+
+from dynsym.check.answers import AnswersError, parse_answers
+from dynsym.check.checker import check, judge
+from dynsym.check.settings import Settings, parse_settings
+from dynsym.errors import DynsymError
+
+from .models import pendulum
+
+RIGHT = {
+    "v_P": "-w*(a + l*sin(theta))*A.x + l*theta'*cos(theta)*A.y + l*theta'*sin(theta)*A.z",
+    "x": "a + l*sin(theta)",
+    "omega": "[theta', w*sin(theta), w*cos(theta)]",
+    "eom_1": "l*theta'' + g*sin(theta) = w^2*(a + l*sin(theta))*cos(theta)",
+    "K": r"\frac{m}{2} \left(l^{2} \dot{\theta}^{2} + w^{2} \left(a + l \sin{\theta}\right)^{2}"
+         r"\right)",
+}
+
+
+def _sheet(answers: dict, extra: str = "") -> str:
+    lines = [f"{name} = '''{text}'''" for name, text in answers.items()]
+    return extra + "[answers]\n" + "\n".join(lines) + "\n"
+
+
+def test_right_answers_in_every_form_are_correct():
+    report = check(pendulum(), parse_answers(_sheet(RIGHT)), isolate=False)
+    assert report.all_correct, report.text()
+    assert report.score == 1.0
+    assert {v.method for v in report.results} <= {"symbolic", "numeric"}
+
+
+def test_the_report_has_the_json_contract():
+    answers = dict(RIGHT, x="-a - l*sin(theta)")
+    data = check(pendulum(), parse_answers(_sheet(answers)), isolate=False).to_dict()
+    assert list(data) == ["score", "results"] and data["score"] == 0.8
+    assert all(list(r) == ["name", "correct", "score", "feedback"] for r in data["results"])
+    wrong = [r for r in data["results"] if not r["correct"]]
+    assert [r["name"] for r in wrong] == ["x"] and "sign error" in wrong[0]["feedback"]
+
+
+def test_numbers_to_a_stated_precision():
+    ref = pendulum()
+    sheet = parse_answers("[answers]\nx = 'a + 0.866*l'\n")
+    # at theta = pi/3 only: a find at an instant would be needed; the stated precision
+    # loosens the tolerance to about 6e-4
+    verdict = judge(ref, sheet.answers[0], Settings(), 1e-8)
+    assert not verdict.correct
+    assert judge(ref, parse_answers("[answers]\nx = 'a + 1.000*l*sin(theta)'\n").answers[0],
+                 Settings(), 1e-8).correct
+
+
+def test_unusable_answers_are_reported_together_with_their_places():
+    sheet = parse_answers("[answers]\nx = 'a +'\nnope = '1'\nv_P = 'q*A.x'\n", "hw.toml")
+    with pytest.raises(DynsymError) as info:
+        check(pendulum(), sheet, isolate=False)
+    places = [(d.span.line, d.message.split(":")[0]) for d in info.value.diagnostics]
+    assert [p[0] for p in places] == [2, 3, 4]
+    assert "there is no result named 'nope'" in info.value.render()
+
+
+def test_unusable_answers_score_zero_when_grading():
+    sheet = parse_answers("[answers]\nx = 'a +'\nK = '1'\n")
+    report = check(pendulum(), sheet, strict=False, isolate=False)
+    assert [v.correct for v in report.results] == [False, False]
+    assert report.results[0].feedback.startswith("unusable answer")
+
+
+def test_required_answers_that_are_missing_score_zero():
+    settings = Settings(required=("x", "K"))
+    report = check(pendulum(), parse_answers(_sheet({"x": RIGHT["x"]})), settings,
+                   isolate=False)
+    assert [(v.name, v.score) for v in report.results] == [("x", 1.0), ("K", 0.0)]
+    assert report.results[1].feedback == "no answer given"
+
+
+def test_instructor_mistakes_give_their_message_and_partial_credit():
+    settings = parse_settings(
+        "[[mistakes]]\nname = 'x'\nanswer = 'a + l*cos(theta)'\n"
+        "message = 'theta is measured from the vertical: the y offset is l sin(theta)'\n"
+        "score = 0.25\n")
+    report = check(pendulum(), parse_answers(_sheet({"x": "l*cos(theta) + a"})), settings,
+                   isolate=False)
+    (verdict,) = report.results
+    assert not verdict.correct and verdict.score == 0.25
+    assert verdict.feedback.startswith("theta is measured from the vertical")
+    assert report.score == 0.25
+
+
+def test_the_answers_file_may_set_the_tolerance_unless_the_instructor_does():
+    loose = "[check]\nrtol = 0.01\n"
+    sheet = parse_answers(_sheet({"x": "a + 1.001*l*sin(theta)"}, loose))
+    assert check(pendulum(), sheet, isolate=False).all_correct
+    strict = Settings(rtol=1e-9)
+    assert not check(pendulum(), sheet, strict, isolate=False).all_correct
+
+
+def test_checking_in_a_child_process_gives_the_same_verdicts():
+    sheet = parse_answers(_sheet({"x": "-a - l*sin(theta)", "K": RIGHT["K"]}))
+    assert check(pendulum(), sheet) == check(pendulum(), sheet, isolate=False)
+
+
+def test_an_answer_that_exhausts_its_budget_is_wrong_and_says_so():
+    from dynsym.check.sandbox import Budget
+    settings = Settings(budget=Budget(seconds=1.0))
+    sheet = parse_answers(_sheet({"K": "(a + l + m + g + w + theta + theta')^1000"}))
+    (verdict,) = check(pendulum(), sheet, settings).results
+    assert not verdict.correct and verdict.feedback.startswith("not checked")
