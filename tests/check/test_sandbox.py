@@ -1,0 +1,56 @@
+import os
+
+import pytest
+
+from dynsym.check.sandbox import Budget, BudgetExceeded, run_limited
+from dynsym.errors import Diagnostic, ModelError
+
+
+def _allocate(megabytes):
+    return len(bytearray(megabytes * 2**20))
+
+
+def _fail():
+    raise ModelError(Diagnostic("bad model"))
+
+
+def _crash():
+    os._exit(3)
+
+
+def _spin():
+    while True:
+        pass
+
+
+def test_a_value_comes_back():
+    assert run_limited(pow, (2, 10)) == 1024
+
+
+def test_memory_beyond_the_budget_is_refused():
+    assert run_limited(_allocate, (8,), Budget(memory_mb=64)) == 8 * 2**20
+    with pytest.raises(BudgetExceeded, match="memory limit of 64 MB"):
+        run_limited(_allocate, (512,), Budget(memory_mb=64))
+
+
+def test_time_beyond_the_budget_is_refused():
+    with pytest.raises(BudgetExceeded, match="time limit"):
+        run_limited(_spin, (), Budget(seconds=0.3))
+
+
+def test_dynsym_errors_keep_their_class_and_diagnostics():
+    with pytest.raises(ModelError) as info:
+        run_limited(_fail)
+    assert info.value.diagnostics[0].message == "bad model"
+
+
+def test_a_dying_child_is_reported():
+    with pytest.raises(BudgetExceeded, match="died"):
+        run_limited(_crash)
+
+
+def test_the_parent_is_unaffected():
+    before = os.getpid()
+    with pytest.raises(BudgetExceeded):
+        run_limited(_allocate, (512,), Budget(memory_mb=32))
+    assert os.getpid() == before and _allocate(1) == 2**20
