@@ -66,9 +66,17 @@ def sign_error(answer, expected, tolerance: Tolerance = Tolerance()) -> str | No
     return None
 
 
+def _monomial(expr) -> bool:
+    """A number times powers of symbols (``2*m``, ``g/l``): a factor worth naming."""
+    return all(f.is_Number or f.is_NumberSymbol or f.is_Symbol
+               or (f.is_Pow and (f.base.is_Symbol or f.base.is_Number))
+               for f in sp.Mul.make_args(expr))
+
+
 def factor(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
+    """The answer is the result times a number, or times a product of constants."""
     ratio = constant_ratio(answer, expected, tolerance)
-    if ratio is None or ratio == 0 or ratio.is_number and \
+    if ratio is None or ratio == 0 or not _monomial(ratio) or ratio.is_number and \
             abs(complex(ratio) - 1) < tolerance.rtol:
         return None
     shown = f"{float(ratio):.6g}" if isinstance(ratio, sp.Float) else text(ratio)

@@ -1,0 +1,164 @@
+"""Grade a whole class: one answers file per student, checked in parallel processes.
+
+The reference is derived once, in the parent; the worker processes are forked from it and
+so share it without deriving or pickling it again. Every submission is read and checked on
+its own (each answer again in a limited child, :mod:`.sandbox`): a broken or hostile file
+gives an error in its own row and nothing else.
+
+Examples
+--------
+>>> import pathlib, tempfile
+>>> folder = pathlib.Path(tempfile.mkdtemp())
+>>> problem = folder / "spin.dyn"
+>>> _ = problem.write_text("frame N\\nframe A = rotate(N, z, 3*t)\\nfind w = angvel(A, N) in N\\n")
+>>> (folder / "class").mkdir()
+>>> _ = (folder / "class" / "ada.toml").write_text("[answers]\\nw = '3*N.z'\\n")
+>>> _ = (folder / "class" / "bob.toml").write_text("[answers]\\nw = '[0, 0, -3]'\\n")
+>>> _ = (folder / "class" / "eve.toml").write_text("[answers\\n")
+>>> book = grade(problem, folder / "class", jobs=2)
+>>> print(book.csv(), end="")
+student,score,w,error
+ada,1.0,1.0,
+bob,0.0,0.0,
+eve,0.0,,not valid TOML: Expected ']' at the end of a table declaration
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..errors import DynsymError
+from .answers import load_answers
+from .checker import check, prepare
+from .reference import Reference
+from .settings import Settings
+from .verdict import Report
+
+#: What a worker process grades against (set once, in each worker, when it starts).
+_WORKER: dict = {}
+
+
+@dataclass(frozen=True)
+class Row:
+    """One student's line of the gradebook: a report, or the error that made the file
+    unusable."""
+
+    student: str
+    report: Report | None = None
+    error: str | None = None
+
+    @property
+    def score(self) -> float:
+        return self.report.score if self.report is not None else 0.0
+
+    def to_dict(self) -> dict:
+        out = {"student": self.student, "score": self.score}
+        if self.report is not None:
+            out["results"] = self.report.to_dict()["results"]
+        if self.error is not None:
+            out["error"] = self.error
+        return out
+
+
+@dataclass(frozen=True)
+class Gradebook:
+    """Every student's row, sorted by name, and the names of the graded results."""
+
+    rows: tuple[Row, ...]
+    names: tuple[str, ...]
+
+    def csv(self) -> str:
+        """``student,score,<each result>,error``."""
+        out = io.StringIO()
+        writer = csv.writer(out, lineterminator="\n")
+        writer.writerow(["student", "score", *self.names, "error"])
+        for row in self.rows:
+            scores = {v.name: v.score for v in row.report.results} if row.report else {}
+            writer.writerow([row.student, row.score, *(scores.get(n, "") for n in self.names),
+                             row.error or ""])
+        return out.getvalue()
+
+    def to_dict(self) -> dict:
+        scores = [r.score for r in self.rows]
+        return {"students": [r.to_dict() for r in self.rows],
+                "summary": {"students": len(self.rows),
+                            "mean": round(sum(scores) / len(scores), 6) if scores else 0.0,
+                            "unusable": sum(r.error is not None for r in self.rows)}}
+
+    def json(self) -> str:
+        return json.dumps(self.to_dict(), indent=2)
+
+
+def _start_worker(reference: Reference, settings: Settings) -> None:
+    _WORKER.update(reference=reference, settings=settings)
+
+
+def grade_file(path: Path, reference: Reference, settings: Settings) -> Row:
+    """One student's row; nothing a file contains escapes it."""
+    student = Path(path).stem
+    try:
+        sheet = load_answers(path, settings.limits)
+        return Row(student, check(reference, sheet, settings, strict=False))
+    except DynsymError as exc:
+        return Row(student, error="; ".join(d.message for d in exc.diagnostics))
+    except (OSError, RecursionError, MemoryError, ValueError) as exc:
+        return Row(student, error=f"unreadable submission: {type(exc).__name__}: {exc}"[:500])
+
+
+def _grade_in_worker(path: Path) -> Row:
+    return grade_file(path, _WORKER["reference"], _WORKER["settings"])
+
+
+def grade(problem, submissions, settings=None, jobs: int | None = None,
+          pattern: str = "*.toml") -> Gradebook:
+    """Grade every ``pattern`` file of the folder ``submissions``.
+
+    Parameters
+    ----------
+    problem : path
+        The problem file (its reference is derived once).
+    submissions : path
+        A folder with one answers file per student (the file's stem names the student).
+    settings : path, optional
+        The instructor's check file (default: next to the problem).
+    jobs : int, optional
+        Worker processes (default: the number of CPUs).
+
+    Raises
+    ------
+    DynsymError
+        The problem or the settings are unusable (students' files never raise).
+    NotADirectoryError
+        ``submissions`` is not a folder.
+    """
+    folder = Path(submissions)
+    if not folder.is_dir():
+        raise NotADirectoryError(2, "not a folder of submissions", str(folder))
+    reference, chosen = prepare(problem, settings)
+    files = sorted(folder.glob(pattern))
+    context = multiprocessing.get_context("fork")      # workers share the reference
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=context,
+                             initializer=_start_worker,
+                             initargs=(reference, chosen)) as pool:
+        rows = tuple(pool.map(_grade_in_worker, files))
+    names = chosen.required or tuple(n for n in reference.names
+                                     if any(r.report and any(v.name == n
+                                                             for v in r.report.results)
+                                            for r in rows))
+    return Gradebook(rows, names)
+
+
+def write(book: Gradebook, folder) -> tuple[Path, Path]:
+    """``gradebook.csv`` and ``grades.json`` in ``folder``."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    table, report = folder / "gradebook.csv", folder / "grades.json"
+    table.write_text(book.csv(), encoding="utf-8")
+    report.write_text(book.json() + "\n", encoding="utf-8")
+    return table, report
