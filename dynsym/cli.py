@@ -69,6 +69,27 @@ def _check_parser(commands) -> None:
     cmd.set_defaults(run=_check)
 
 
+def _grade(args) -> int:
+    from .check.grading import grade, write
+    book = grade(args.file, args.submissions, args.settings, args.jobs)
+    table, report = write(book, args.output)
+    summary = book.to_dict()["summary"]
+    print(f"graded {summary['students']} submissions (mean score {summary['mean']:g}, "
+          f"{summary['unusable']} unusable): {table}, {report}")
+    return EXIT_OK
+
+
+def _grade_parser(commands) -> None:
+    cmd = commands.add_parser("grade", help="grade a folder of answers files, one per student")
+    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("submissions", help="a folder of answers files (*.toml)")
+    cmd.add_argument("--settings", help="the instructor's check file")
+    cmd.add_argument("--jobs", type=int, help="worker processes (default: all CPUs)")
+    cmd.add_argument("-o", "--output", default=".",
+                     help="folder for gradebook.csv and grades.json (default: .)")
+    cmd.set_defaults(run=_grade)
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dynsym", description="Derive kinematics and equations of motion symbolically.")
@@ -85,6 +106,7 @@ def _parser() -> argparse.ArgumentParser:
                             help="derive the equations of motion by this method")
     derive_cmd.set_defaults(run=_derive)
     _check_parser(commands)
+    _grade_parser(commands)
     return parser
 
 

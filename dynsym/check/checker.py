@@ -146,7 +146,7 @@ def judge_limited(reference: Reference, answer: Answer, settings: Settings,
 
 
 def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Settings(),
-          strict: bool = True, isolate: bool = True) -> Report:
+          strict: bool = True, isolate: bool = True, memo: dict | None = None) -> Report:
     """Check every answer of ``sheet``; required answers that are missing score 0.
 
     Parameters
@@ -159,6 +159,9 @@ def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Setting
         Raise unusable answers (all at once) instead of scoring them 0.
     isolate : bool
         Check each answer in a limited child process (default).
+    memo : dict, optional
+        Verdicts by (name, text, tolerance), shared between answers files (grading): an
+        answer written the same way is checked once.
 
     Raises
     ------
@@ -169,9 +172,13 @@ def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Setting
     run = judge_limited if isolate else judge
     errors = ErrorCollector()
     verdicts = []
+    memo = {} if memo is None else memo
     for answer in sheet.answers:
+        key = (answer.name, answer.text, rtol)
         try:
-            verdicts.append(run(reference, answer, settings, rtol))
+            if key not in memo:
+                memo[key] = run(reference, answer, settings, rtol)
+            verdicts.append(memo[key])
         except DynsymError as exc:
             if strict:
                 errors.extend(exc)

@@ -188,8 +188,22 @@ def same_equation(answer, expected, tolerance: Tolerance = Tolerance()) -> Decis
     rounds = _ratios(a, b, state, tolerance)
     if not _state_free(rounds, tolerance) or any(r and r[0] == 0 for r in rounds):
         return Decision(False, "numeric")
-    if sp.count_ops(a) + sp.count_ops(b) <= PROOF_OPS:
-        ratio = tidy(a / b)
-        if ratio != 0 and not ratio.free_symbols & state:
-            return Decision(True, "symbolic")
+    if _proved_multiple(a, b, state):
+        return Decision(True, "symbolic")
     return Decision(True, "numeric")
+
+
+def _proved_multiple(a, b, state) -> bool:
+    """Simplification shows ``a = c b`` with ``c`` free of the state: ``c`` is the ratio of
+    the coefficients of the highest derivative in ``b`` (or of whole expressions when
+    ``b`` has none), then ``a - c b`` must simplify to zero."""
+    rates = sorted((s for s in b.free_symbols & state if "'" in s.name),
+                   key=lambda s: (-s.name.count("'"), s.name))
+    pairs = [(sp.diff(a, u), sp.diff(b, u)) for u in rates[:1]] or [(a, b)]
+    (top, bottom), = pairs
+    if bottom == 0 or sp.count_ops(top) + sp.count_ops(bottom) > PROOF_OPS:
+        return False
+    factor = sp.cancel(top / bottom)
+    if factor == 0 or factor.free_symbols & state:
+        return False
+    return _cheaply_zero(a - factor * b) or _proved(a - factor * b)

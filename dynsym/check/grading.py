@@ -96,15 +96,17 @@ class Gradebook:
 
 
 def _start_worker(reference: Reference, settings: Settings) -> None:
-    _WORKER.update(reference=reference, settings=settings)
+    _WORKER.update(reference=reference, settings=settings, memo={})
 
 
-def grade_file(path: Path, reference: Reference, settings: Settings) -> Row:
-    """One student's row; nothing a file contains escapes it."""
+def grade_file(path: Path, reference: Reference, settings: Settings,
+               memo: dict | None = None) -> Row:
+    """One student's row; nothing a file contains escapes it. ``memo`` keeps verdicts
+    between files (an answer written alike by many students is checked once)."""
     student = Path(path).stem
     try:
         sheet = load_answers(path, settings.limits)
-        return Row(student, check(reference, sheet, settings, strict=False))
+        return Row(student, check(reference, sheet, settings, strict=False, memo=memo))
     except DynsymError as exc:
         return Row(student, error="; ".join(d.message for d in exc.diagnostics))
     except (OSError, RecursionError, MemoryError, ValueError) as exc:
@@ -112,7 +114,7 @@ def grade_file(path: Path, reference: Reference, settings: Settings) -> Row:
 
 
 def _grade_in_worker(path: Path) -> Row:
-    return grade_file(path, _WORKER["reference"], _WORKER["settings"])
+    return grade_file(path, _WORKER["reference"], _WORKER["settings"], _WORKER["memo"])
 
 
 def grade(problem, submissions, settings=None, jobs: int | None = None,
