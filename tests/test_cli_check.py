@@ -1,0 +1,87 @@
+"""``dynsym check`` and ``dynsym grade`` on the command line."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from dynsym.cli import main
+
+from tests.check.models import PENDULUM
+
+SLOTTED = "problems/ch1/ex1_06_slotted_guide.dyn"
+
+
+@pytest.fixture
+def problem(tmp_path):
+    path = tmp_path / "pendulum.dyn"
+    path.write_text(PENDULUM)
+    return path
+
+
+def _answers(tmp_path, text):
+    path = tmp_path / "answers.toml"
+    path.write_text(text)
+    return str(path)
+
+
+def test_all_correct_exits_0_with_a_readable_report(tmp_path, capsys):
+    answers = _answers(tmp_path, "[answers]\nv = '[-3, 3*sqrt(3), 0]'\na = '-36*N.y'\n"
+                                 "sdot = '6.00'\n")
+    assert main(["check", SLOTTED, "--answers", answers]) == 0
+    out = capsys.readouterr().out
+    assert "v: correct (symbolic)" in out and out.rstrip().endswith("(3 of 3 correct)")
+
+
+def test_json_report_and_exit_1_when_any_is_wrong(tmp_path, capsys):
+    answers = _answers(tmp_path, "[answers]\nv = '[-3, 3*sqrt(3), 0]'\na = '36*N.y'\n"
+                                 "sdot = '6'\na_n = '36'\n")
+    assert main(["check", SLOTTED, "--answers", answers, "--format", "json"]) == 1
+    data = json.loads(capsys.readouterr().out)
+    assert data["score"] == 0.5
+    assert [r["name"] for r in data["results"]] == ["v", "a", "sdot", "a_n"]
+    assert [r["correct"] for r in data["results"]] == [True, False, True, False]
+    assert "sign error" in data["results"][1]["feedback"]
+    assert "factor" in data["results"][3]["feedback"]
+
+
+def test_unusable_answers_exit_2_with_the_toml_line(tmp_path, capsys):
+    answers = _answers(tmp_path, "[answers]\nv = '[-3, 3*sqrt(3) 0]'\n")
+    assert main(["check", SLOTTED, "--answers", answers]) == 2
+    err = capsys.readouterr().err
+    assert f"{answers}:2:21: error: answer 'v': unexpected '0'" in err
+    assert "^" in err and "hint:" in err
+
+
+def test_bad_settings_and_missing_files_exit_2(tmp_path, problem, capsys):
+    answers = _answers(tmp_path, "[answers]\nx = 'a'\n")
+    (tmp_path / "pendulum.check.toml").write_text("[check]\nrtol = 'tight'\n")
+    assert main(["check", str(problem), "--answers", answers]) == 2
+    assert "rtol must be a number" in capsys.readouterr().err
+    assert main(["check", str(problem), "--answers", str(tmp_path / "none.toml")]) == 2
+
+
+def test_instructor_mistakes_next_to_the_problem(tmp_path, problem, capsys):
+    (tmp_path / "pendulum.check.toml").write_text(
+        "[[mistakes]]\nname = 'x'\nanswer = 'a'\nmessage = 'the pendulum is not at rest'\n"
+        "score = 0.5\n")
+    answers = _answers(tmp_path, "[answers]\nx = 'a'\n")
+    assert main(["check", str(problem), "--answers", answers, "--format", "json"]) == 1
+    (result,) = json.loads(capsys.readouterr().out)["results"]
+    assert result == {"name": "x", "correct": False, "score": 0.5,
+                      "feedback": "the pendulum is not at rest"}
+
+
+def test_grade_writes_the_gradebook(tmp_path, problem, capsys):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    (folder / "ann.toml").write_text("[answers]\nx = 'a + l*sin(theta)'\n")
+    (folder / "ben.toml").write_text("[answers]\nx = '__import__(\"os\")'\n")
+    out = tmp_path / "grades"
+    assert main(["grade", str(problem), str(folder), "-o", str(out), "--jobs", "1"]) == 0
+    assert "graded 2 submissions" in capsys.readouterr().out
+    assert (out / "gradebook.csv").read_text().splitlines()[1:] == ["ann,1.0,1.0,",
+                                                                    "ben,0.0,0.0,"]
+    assert json.loads((out / "grades.json").read_text())["summary"]["students"] == 2
+    assert main(["grade", str(problem), str(tmp_path / "nowhere")]) == 2
