@@ -8,16 +8,12 @@ target's instant is substituted, as it was for the reference.
 
 Examples
 --------
->>> import dynsym
->>> from dynsym.check.reference import reference
->>> from dynsym.check.reading import read
->>> ref = reference(dynsym.parse('''
-... coordinates theta
-... frame N
-... frame A = rotate(N, z, theta)
-... find w = angvel(A, N) in A
-... '''))
->>> given(read("theta'*N.z"), ref["w"], ref.model)
+>>> from dynsym import parse
+>>> from dynsym.check import reading, reference
+>>> model = parse("coordinates theta\\nframe N\\nframe A = rotate(N, z, theta)\\n"
+...               "find w = angvel(A, N) in A")
+>>> w = reference.reference(model)["w"]
+>>> given(reading.read("theta'*N.z"), w, model)
 (0, 0, Derivative(theta(t), t))
 """
 

@@ -8,20 +8,11 @@ vector, and the instant an answer must be evaluated at.
 Examples
 --------
 >>> import dynsym
->>> ref = reference(dynsym.parse('''
-... constants m, g, l
-... coordinates theta
-... frame N
-... frame A = rotate(N, z, theta)
-... point O
-... point P = O + l*A.x
-... particle P, mass m
-... gravity -g*N.y
-... eom lagrange
-... find w = angvel(A, N) in A
-... '''))
+>>> text = ("constants m, k\\ncoordinates x\\nframe N\\npoint O\\npoint P = O + x*N.x\\n"
+...         "particle P, mass m\\nspring P, O: k\\neom lagrange\\nfind vel(P, N) in N")
+>>> ref = reference(dynsym.parse(text))
 >>> [(t.name, t.kind) for t in ref.targets]
-[('w', 'vector'), ('eom_1', 'equation')]
+[('1', 'vector'), ('eom_1', 'equation')]
 """
 
 from __future__ import annotations
