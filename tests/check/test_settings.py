@@ -41,3 +41,18 @@ def test_the_settings_file_sits_next_to_the_problem(tmp_path):
     assert load_settings(problem=problem) == Settings()
     settings_path(problem).write_text("[check]\nrtol = 1e-4\n")
     assert load_settings(problem=problem).rtol == 1e-4
+
+
+def test_the_readme_examples_parse():
+    import re
+    from pathlib import Path
+
+    from dynsym.check.answers import parse_answers
+    from dynsym.check.reading import read
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```toml\n(.*?)```", readme, flags=re.S)
+    answers = next(b for b in blocks if "[answers]" in b)
+    readings = [read(a) for a in parse_answers(answers).answers]
+    assert [r.syntax for r in readings] == ["dsl", "dsl", "dsl", "latex"]
+    settings = parse_settings(next(b for b in blocks if "[[mistakes]]" in b))
+    assert settings.required == ("v_P", "eom_1") and settings.mistakes[0].score == 0.5
