@@ -71,7 +71,8 @@ def _check_parser(commands) -> None:
 
 def _grade(args) -> int:
     from .check.grading import grade, write
-    book = grade(args.file, args.submissions, args.settings, args.jobs)
+    book = grade(args.file, args.submissions, args.settings, args.jobs,
+                 scheduler=args.scheduler)
     table, report = write(book, args.output)
     summary = book.to_dict()["summary"]
     print(f"graded {summary['students']} submissions (mean score {summary['mean']:g}, "
@@ -85,6 +86,8 @@ def _grade_parser(commands) -> None:
     cmd.add_argument("submissions", help="a folder of answers files (*.toml)")
     cmd.add_argument("--settings", help="the instructor's check file")
     cmd.add_argument("--jobs", type=int, help="worker processes (default: all CPUs)")
+    cmd.add_argument("--scheduler", help="grade on the Dask cluster of this scheduler "
+                                         "(tcp://host:8786; needs the dask extra)")
     cmd.add_argument("-o", "--output", default=".",
                      help="folder for gradebook.csv and grades.json (default: .)")
     cmd.set_defaults(run=_grade)

@@ -22,7 +22,6 @@ from __future__ import annotations
 import re
 import tomllib
 from dataclasses import dataclass, field
-from pathlib import Path
 
 from ..errors import Diagnostic, DynsymError, Source, Span
 from ..limits import DEFAULT_LIMITS, Limits
@@ -157,11 +156,17 @@ def parse_answers(text: str, name: str = "<answers>", limits: Limits = DEFAULT_L
     return AnswerSheet(tuple(answers), settings if isinstance(settings, dict) else {}, name)
 
 
+def read_bounded(path, limits: Limits = DEFAULT_LIMITS) -> bytes:
+    """The bytes of the file at ``path``, refusing (without reading on) a file longer than
+    the limit."""
+    with open(path, "rb") as stream:
+        data = stream.read(limits.max_source_chars + 1)
+    if len(data) > limits.max_source_chars:
+        raise AnswersError(Diagnostic(f"{path}: the file is longer than the limit of "
+                                      f"{limits.max_source_chars} bytes"))
+    return data
+
+
 def load_answers(path, limits: Limits = DEFAULT_LIMITS) -> AnswerSheet:
     """Read the answers file at ``path`` (see :func:`parse_answers`)."""
-    path = Path(path)
-    data = path.read_bytes()
-    if len(data) > limits.max_source_chars:
-        raise AnswersError(Diagnostic(f"{path}: the file has {len(data)} bytes, more than "
-                                      f"the limit of {limits.max_source_chars}"))
-    return parse_answers(decode(data, str(path)), str(path), limits)
+    return parse_answers(decode(read_bounded(path, limits), str(path)), str(path), limits)

@@ -29,12 +29,13 @@ import csv
 import io
 import json
 import multiprocessing
+import uuid
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import DynsymError
-from .answers import load_answers
+from .answers import decode, parse_answers, read_bounded
 from .checker import check, prepare
 from .reference import Reference
 from .settings import Settings
@@ -99,26 +100,86 @@ def _start_worker(reference: Reference, settings: Settings) -> None:
     _WORKER.update(reference=reference, settings=settings, memo={})
 
 
-def grade_file(path: Path, reference: Reference, settings: Settings,
-               memo: dict | None = None) -> Row:
-    """One student's row; nothing a file contains escapes it. ``memo`` keeps verdicts
-    between files (an answer written alike by many students is checked once)."""
-    student = Path(path).stem
+def grade_submission(student: str, data: bytes, reference: Reference, settings: Settings,
+                     memo: dict | None = None) -> Row:
+    """One student's row from the bytes of their answers file; nothing the file contains
+    escapes it. ``memo`` keeps verdicts between files (an answer written alike by many
+    students is checked once)."""
     try:
-        sheet = load_answers(path, settings.limits)
+        sheet = parse_answers(decode(data, student), student, settings.limits)
         return Row(student, check(reference, sheet, settings, strict=False, memo=memo))
     except DynsymError as exc:
         return Row(student, error="; ".join(d.message for d in exc.diagnostics))
-    except (OSError, RecursionError, MemoryError, ValueError) as exc:
+    except (RecursionError, MemoryError, ValueError) as exc:
         return Row(student, error=f"unreadable submission: {type(exc).__name__}: {exc}"[:500])
+
+
+def _submission(path, limits) -> tuple[str, bytes | Row]:
+    """The student (the file's stem) and the file's bytes, or their row if unreadable."""
+    student = Path(path).stem
+    try:
+        return student, read_bounded(path, limits)
+    except (OSError, DynsymError) as exc:
+        return student, Row(student, error=f"unreadable submission: {exc}"[:500])
+
+
+def grade_file(path, reference: Reference, settings: Settings,
+               memo: dict | None = None) -> Row:
+    """:func:`grade_submission` of the file at ``path`` (the student is its stem)."""
+    student, data = _submission(path, settings.limits)
+    if isinstance(data, Row):
+        return data
+    return grade_submission(student, data, reference, settings, memo)
 
 
 def _grade_in_worker(path: Path) -> Row:
     return grade_file(path, _WORKER["reference"], _WORKER["settings"], _WORKER["memo"])
 
 
+def _on_processes(files, reference: Reference, settings: Settings, jobs) -> tuple[Row, ...]:
+    context = multiprocessing.get_context("fork")      # workers share the reference
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=context,
+                             initializer=_start_worker,
+                             initargs=(reference, settings)) as pool:
+        return tuple(pool.map(_grade_in_worker, files))
+
+
+#: How long to wait for a Dask scheduler to answer.
+CONNECT_SECONDS = 30
+
+#: Memos of the Dask workers, one per grading run.
+_DASK_MEMOS: dict[str, dict] = {}
+
+
+def _grade_on_dask(student: str, data: bytes, shared, run: str) -> Row:
+    reference, settings = shared
+    return grade_submission(student, data, reference, settings,
+                            _DASK_MEMOS.setdefault(run, {}))
+
+
+def _on_dask(files, reference: Reference, settings: Settings, scheduler) -> tuple[Row, ...]:
+    """Grade on a Dask cluster: the submissions travel as bytes, the reference is sent
+    once to every worker."""
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        raise DynsymError("grading on a Dask cluster needs dask: pip install "
+                          "'dynsym[dask]'") from None
+    try:
+        client = Client(scheduler, timeout=CONNECT_SECONDS)
+    except OSError as exc:
+        raise DynsymError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
+    with client:
+        shared = client.scatter((reference, settings), broadcast=True)
+        run = uuid.uuid4().hex
+        pending = [client.submit(_grade_on_dask, student, data, shared, run, pure=False)
+                   if isinstance(data, bytes) else data
+                   for student, data in (_submission(p, settings.limits) for p in files)]
+        return tuple(p if isinstance(p, Row) else p.result() for p in pending)
+
+
 def grade(problem, submissions, settings=None, jobs: int | None = None,
-          pattern: str = "*.toml") -> Gradebook:
+          pattern: str = "*.toml", scheduler=None) -> Gradebook:
     """Grade every ``pattern`` file of the folder ``submissions``.
 
     Parameters
@@ -130,7 +191,10 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
     settings : path, optional
         The instructor's check file (default: next to the problem).
     jobs : int, optional
-        Worker processes (default: the number of CPUs).
+        Worker processes on this machine (default: the number of CPUs).
+    scheduler : str, optional
+        The address of a Dask scheduler (``tcp://host:8786``) to grade on its cluster
+        instead (needs the ``dask`` extra).
 
     Raises
     ------
@@ -144,11 +208,10 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
         raise NotADirectoryError(2, "not a folder of submissions", str(folder))
     reference, chosen = prepare(problem, settings)
     files = sorted(folder.glob(pattern))
-    context = multiprocessing.get_context("fork")      # workers share the reference
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=context,
-                             initializer=_start_worker,
-                             initargs=(reference, chosen)) as pool:
-        rows = tuple(pool.map(_grade_in_worker, files))
+    if scheduler is None:
+        rows = _on_processes(files, reference, chosen, jobs)
+    else:
+        rows = _on_dask(files, reference, chosen, scheduler)
     names = chosen.required or tuple(n for n in reference.names
                                      if any(r.report and any(v.name == n
                                                              for v in r.report.results)

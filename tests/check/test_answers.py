@@ -38,7 +38,7 @@ def test_non_utf8_and_oversized_files_are_refused(tmp_path):
         load_answers(bad)
     big = tmp_path / "big.toml"
     big.write_text("[answers]\n" + "# x\n" * 300_000)
-    with pytest.raises(AnswersError, match="more than the limit"):
+    with pytest.raises(AnswersError, match="longer than the limit"):
         load_answers(big)
 
 

@@ -107,3 +107,25 @@ def test_an_unreadable_file_is_its_own_row(tmp_path):
     from .models import pendulum
     row = grade_file(tmp_path / "gone.toml", pendulum(), Settings())
     assert row.error and row.score == 0
+
+
+def test_grading_on_a_dask_cluster_gives_the_same_gradebook(graded):
+    distributed = pytest.importorskip("dask.distributed")
+    book, expected, _, folder = graded
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        on_dask = grade(folder / "pendulum.dyn", folder / "submissions",
+                        pattern="s0[0-4]*.toml", scheduler=cluster.scheduler_address)
+    assert len(on_dask.rows) == 50
+    assert on_dask.rows == book.rows[:50]
+
+
+def test_an_unreachable_scheduler_is_an_error(tmp_path, monkeypatch):
+    pytest.importorskip("dask.distributed")
+    from dynsym.check import grading
+    monkeypatch.setattr(grading, "CONNECT_SECONDS", 1)
+    from dynsym.errors import DynsymError
+    problem = tmp_path / "p.dyn"
+    problem.write_text("frame N\nfind angvel(N, N) in N\n")
+    with pytest.raises(DynsymError, match="cannot reach the Dask scheduler"):
+        grade(problem, tmp_path, scheduler="tcp://127.0.0.1:9")
