@@ -29,7 +29,7 @@ score: 0.5 (1 of 2 correct)
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from .. import load
 from ..errors import Diagnostic, DynsymError, ErrorCollector
@@ -55,8 +55,7 @@ class Comparison:
 def _entrywise(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
     decisions = [same(a, e, tolerance) for a, e in zip(values, target.values)]
     wrong = tuple(i for i, d in enumerate(decisions) if not d.equal)
-    symbolic = all(d.method == "symbolic" for d in decisions) or \
-        any(d.method == "symbolic" and not d.equal for d in decisions)
+    symbolic = all(d.method == "symbolic" for d in decisions)
     return Comparison(Decision(not wrong, "symbolic" if symbolic else "numeric"), wrong)
 
 
@@ -126,8 +125,7 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
         return Verdict(answer.name, True, 1.0, f"correct ({how})", comparison.decision.method)
     for mistake in settings.mistakes_for(answer.name):
         anticipated = given(read(mistake.answer, settings.limits), target, reference.model)
-        if compare(values, Target(target.name, target.kind, anticipated, frame=target.frame,
-                                  shape=target.shape), tolerance).decision.equal:
+        if compare(values, replace(target, values=anticipated), tolerance).decision.equal:
             return Verdict(answer.name, False, mistake.score, mistake.message, "mistake")
     message = FEEDBACK[target.kind](values, target, tolerance, comparison.wrong)
     return Verdict(answer.name, False, 0.0, f"{message} ({how})",
@@ -191,8 +189,33 @@ def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Setting
     return Report(tuple(verdicts))
 
 
+def _validated(reference: Reference, settings: Settings) -> Settings:
+    """Refuse settings that name no result, or mistakes that cannot be evaluated (each
+    error at its place in the settings file)."""
+    errors = ErrorCollector()
+    for name in settings.required:
+        if name not in reference:
+            errors.add(Diagnostic(f"[check] required names no result '{name}'",
+                                  expected="one of " + ", ".join(reference.names)))
+    for mistake in settings.mistakes:
+        answer = mistake.answer
+        if answer.name not in reference:
+            errors.add(Diagnostic(f"a mistake names no result '{answer.name}'", answer.span(),
+                                  expected="one of " + ", ".join(reference.names)))
+            continue
+        try:
+            given(read(answer, settings.limits), reference[answer.name], reference.model)
+        except WrongShape as exc:
+            errors.add(Diagnostic(f"mistake for '{answer.name}': {exc}", answer.span()))
+        except DynsymError as exc:
+            errors.extend(relocated(exc, answer))
+    errors.raise_if_any(AnswersError)
+    return settings
+
+
 def prepare(problem, settings=None) -> tuple[Reference, Settings]:
     """A problem file's reference (derived now) and its instructor settings (``settings``,
-    else ``PROBLEM.check.toml`` next to it, else the defaults)."""
+    else ``PROBLEM.check.toml`` next to it, else the defaults), checked against it."""
     settings = load_settings(settings, problem)
-    return reference(load(problem, settings.limits)), settings
+    ref = reference(load(problem, settings.limits))
+    return ref, _validated(ref, settings)

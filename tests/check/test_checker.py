@@ -105,3 +105,19 @@ def test_an_answer_that_exhausts_its_budget_is_wrong_and_says_so():
     sheet = parse_answers(_sheet({"K": "(a + l + m + g + w + theta + theta')^1000"}))
     (verdict,) = check(pendulum(), sheet, settings).results
     assert not verdict.correct and verdict.feedback.startswith("not checked")
+
+
+def test_settings_are_checked_against_the_problem(tmp_path):
+    from dynsym.check.checker import prepare
+    from .models import PENDULUM
+    problem = tmp_path / "pendulum.dyn"
+    problem.write_text(PENDULUM)
+    (tmp_path / "pendulum.check.toml").write_text(
+        "[check]\nrequired = ['nope']\n[[mistakes]]\nname = 'x'\nanswer = 'a + q'\n"
+        "message = 'm'\n[[mistakes]]\nname = 'v_P'\nanswer = '3'\nmessage = 'm'\n")
+    with pytest.raises(AnswersError) as info:
+        prepare(problem)
+    text = info.value.render()
+    assert "required names no result 'nope'" in text
+    assert "pendulum.check.toml:5:" in text and "unknown name 'q'" in text
+    assert "mistake for 'v_P': a scalar was given" in text
