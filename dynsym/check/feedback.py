@@ -35,7 +35,7 @@ MAX_TERM_OPS = 2000
 #: More differing terms than this are not listed one by one.
 MAX_LISTED_TERMS = 4
 
-_EPS = sp.Symbol("epsilon_small")
+_EPS = sp.Dummy("epsilon")
 
 
 def _first_order(expr, symbols):
@@ -61,6 +61,7 @@ def small_angle(answer, expected, tolerance: Tolerance = Tolerance()) -> str | N
 
 
 def sign_error(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
+    """The answer is the negative of the result."""
     if same(-sp.sympify(answer), expected, tolerance).equal:
         return "sign error: this is the negative of the expected result"
     return None
@@ -150,12 +151,12 @@ def vector_feedback(answer: tuple, expected: tuple, target, tolerance: Tolerance
                    for d, c in zip(difference, term.components)) \
                     and any(c != 0 for c in term.components):
                 return f"the {term.name} term {term.formula} {what}"
-    if len(wrong) == len(answer) and all(same(-a, e, tolerance).equal
-                                         for a, e in zip(answer, expected)):
-        return "sign error: the whole vector has the wrong sign"
-    axes = "xyz"
-    return "; ".join(f"component {target.frame}.{axes[i]} is wrong: "
-                     f"{scalar_feedback(answer[i], expected[i], tolerance)}" for i in wrong)
+    said = {i: scalar_feedback(answer[i], expected[i], tolerance) for i in wrong}
+    nonzero = [i for i, e in enumerate(expected) if e != 0]
+    if set(nonzero) <= set(wrong) and len(set(said.values())) == 1 and len(wrong) > 1:
+        return f"every component is wrong the same way: {said[wrong[0]]}"
+    return "; ".join(f"component {target.frame}.{'xyz'[i]} is wrong: {said[i]}"
+                     for i in wrong)
 
 
 def equation_feedback(answer, expected, tolerance: Tolerance) -> str:

@@ -66,8 +66,12 @@ def test_vector_feedback_names_the_component():
     assert vector_feedback(answer, target.values, target, Tolerance(), [1]) == \
         "component B.y is wrong: sign error: this is the negative of the expected result"
     flipped = tuple(-v for v in target.values)
-    assert "whole vector" in vector_feedback(flipped, target.values, target, Tolerance(),
-                                             [0, 1, 2])
+    assert vector_feedback(flipped, target.values, target, Tolerance(), [0, 1, 2]) == \
+        "every component is wrong the same way: sign error: this is the negative of the " \
+        "expected result"
+    doubled = tuple(2 * v for v in target.values)
+    assert "every component" in vector_feedback(doubled, target.values, target, Tolerance(),
+                                                [0, 1, 2])
 
 
 def test_equations_are_scaled_before_their_terms_are_compared():
