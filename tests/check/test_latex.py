@@ -27,16 +27,21 @@ def test_latex_gives_the_nodes_of_the_dsl_syntax(latex, dsl):
     assert parse_latex(latex) == parse_expression(dsl)
 
 
-def test_printed_latex_reads_back():
-    import sympy as sp
-    from dynsym.model.symbols import coordinate, derivative
+def test_dynsyms_own_latex_reads_back_to_the_same_values():
+    from dynsym.check.equivalence import same
+    from dynsym.check.evaluation import given
+    from dynsym.check.reading import read
+    from dynsym.output.latex import vector
     from dynsym.output.printing import latex
-    th = coordinate("theta")
-    l, g = sp.symbols("l g")
-    expr = l * derivative(th, 2) + g * sp.sin(th) - sp.Rational(1, 2) * derivative(th, 1)**2
-    node = parse_latex(latex(expr))
-    assert unparse(node).replace(" ", "")  # parses
-    assert set(unparse(node).replace("*", " ").split()) >= {"l", "g"}
+    from .models import pendulum
+    ref = pendulum()
+    for target in ref.targets:
+        written = vector(target.values, target.frame) if target.kind == "vector" \
+            else latex(target.values[0])
+        reading = read(written)
+        assert reading.syntax == "latex"
+        got = given(reading, target, ref.model)
+        assert all(same(a, b).equal for a, b in zip(got, target.values)), written
 
 
 @pytest.mark.parametrize("latex, column", [(r"\frac{1}{", 10), (r"a + \foo{", 10),
