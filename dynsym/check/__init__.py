@@ -7,4 +7,20 @@ expression syntax, or LaTeX by :mod:`latex`), :mod:`reference` holds the results
 is compared with, :mod:`equivalence` decides equality, :mod:`feedback` says what is wrong,
 :mod:`verdict` holds the outcome, :mod:`sandbox` runs each answer in a limited child
 process, :mod:`checker` checks one answers file and :mod:`grading` a whole class.
+
+Examples
+--------
+>>> import dynsym.check as hw
+>>> reference, settings = hw.prepare("problems/ch1/ex1_06_slotted_guide.dyn")
+>>> report = hw.check(reference, hw.parse_answers("[answers]\\nv = '[-3, 3*sqrt(3), 0]'"))
+>>> report.to_dict()["score"], report.results[0].feedback
+(1.0, 'correct (symbolic)')
 """
+
+from .answers import AnswersError, load_answers, parse_answers
+from .checker import check, prepare
+from .grading import grade
+from .verdict import Report, Verdict
+
+__all__ = ["AnswersError", "Report", "Verdict", "check", "grade", "load_answers",
+           "parse_answers", "prepare"]

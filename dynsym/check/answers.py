@@ -8,7 +8,9 @@ A student's file has an ``[answers]`` table (and optionally ``[check]`` settings
     eom_1 = 'm*l^2*\\ddot{\\theta} + m*g*l*\\sin(\\theta) = 0'
 
 The file is read with :mod:`tomllib`; each answer remembers the line and column of its text
-in the file, so that an error in an answer is reported at its place in the answers file.
+in the file, so that an error in an answer is reported at its place in the answers file
+(exactly for literal strings ``'...'`` and for basic strings ``"..."`` without escapes;
+literal strings also keep LaTeX's backslashes as they are).
 
 Examples
 --------
