@@ -117,21 +117,29 @@ def read(text: str | Answer, limits: Limits = DEFAULT_LIMITS) -> Reading:
                                                           Source("<answers>", text))
     body = answer.text
     syntax = next(name for name, (detect, _) in SYNTAXES.items() if detect(body))
+
+    def error(message: str, index: int, expected: str):
+        line = body.count("\n", 0, index) + 1
+        column = index - (body.rfind("\n", 0, index) + 1) + 1
+        return relocated(DslSyntaxError(Diagnostic(
+            message, Span(answer.source, line, column, line, column + 1),
+            expected=expected)), answer)
+
     cuts = [m.start() for m in _EQUALS.finditer(body)]
     if len(cuts) > 1:
-        raise relocated(DslSyntaxError(Diagnostic(
-            "an answer has at most one '='", Span(answer.source, 1, cuts[1] + 1, 1, cuts[1] + 2),
-            expected="an expression, or an equation lhs = rhs")), answer)
+        raise error("an answer has at most one '='", cuts[1],
+                    "an expression, or an equation lhs = rhs")
     pieces = [(body, 0)] if not cuts else [(body[:cuts[0]], 0),
                                            (body[cuts[0] + 1:], cuts[0] + 1)]
     sides = []
     for piece, offset in pieces:
         if not piece.strip():
-            raise relocated(DslSyntaxError(Diagnostic(
-                "this side of the equation is empty", Span(answer.source, 1, offset + 1, 1, offset + 2),
-                expected="an expression")), answer)
-        try:       # padded: the columns of the nodes are the columns in the whole answer
-            sides.append(_parse_side(" " * offset + piece, syntax, limits))
+            raise error("this side of the equation is empty", offset, "an expression")
+        # padded with what comes before, blanked: the nodes' lines and columns are those
+        # of the whole answer
+        padding = re.sub(r"[^\n]", " ", body[:offset])
+        try:
+            sides.append(_parse_side(padding + piece, syntax, limits))
         except DynsymError as exc:
             raise relocated(exc, answer) from None
     return Reading(sides[0], sides[1] if len(sides) > 1 else None, syntax)

@@ -45,3 +45,11 @@ def test_deep_latex_is_refused():
     with pytest.raises(LimitError):
         read(r"\sqrt{" * 150 + "x" + "}" * 150)
     assert depth(parse_expression("sin(cos(x))")) == 3
+
+
+def test_multi_line_answers_are_located_line_by_line():
+    sheet = parse_answers('[answers]\nv = """a + b =\n  c + * d"""\n', "hw.toml")
+    with pytest.raises(DslSyntaxError) as info:
+        read(sheet.answers[0])
+    d = info.value.diagnostics[0]
+    assert (d.span.line, d.span.column) == (3, 7)
