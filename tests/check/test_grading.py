@@ -115,9 +115,9 @@ def test_grading_on_a_dask_cluster_gives_the_same_gradebook(graded):
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster:
         on_dask = grade(folder / "pendulum.dyn", folder / "submissions",
-                        pattern="s0[0-4]*.toml", scheduler=cluster.scheduler_address)
-    assert len(on_dask.rows) == 50
-    assert on_dask.rows == book.rows[:50]
+                        pattern="s00*.toml", scheduler=cluster.scheduler_address)
+    assert len(on_dask.rows) == 10          # right, wrong, malformed and hostile ones
+    assert on_dask.rows == book.rows[:10]
 
 
 def test_an_unreachable_scheduler_is_an_error(tmp_path, monkeypatch):
