@@ -38,15 +38,25 @@ def test_the_report_has_the_json_contract():
     assert [r["name"] for r in wrong] == ["x"] and "sign error" in wrong[0]["feedback"]
 
 
-def test_numbers_to_a_stated_precision():
-    ref = pendulum()
-    sheet = parse_answers("[answers]\nx = 'a + 0.866*l'\n")
-    # at theta = pi/3 only: a find at an instant would be needed; the stated precision
-    # loosens the tolerance to about 6e-4
-    verdict = judge(ref, sheet.answers[0], Settings(), 1e-8)
-    assert not verdict.correct
-    assert judge(ref, parse_answers("[answers]\nx = 'a + 1.000*l*sin(theta)'\n").answers[0],
-                 Settings(), 1e-8).correct
+@pytest.mark.parametrize("text, correct", [
+    ("[-3, 5.196, 0]", True),          # 3*sqrt(3) = 5.19615..., to the digits written
+    ("[-3, 5.20, 0]", True),
+    ("[-3, 5.19, 0]", False),          # off by 0.006 where 0.005 is the stated precision
+    ("[-3, 5.1962, 0]", True),
+    ("[-3.0, 5.196152422706632, 0]", True),
+    ("[-3, 5.19615, 0.1]", False),
+])
+def test_numbers_are_accepted_to_the_precision_they_are_written_with(text, correct):
+    import dynsym
+    from dynsym.check.reference import reference
+    from tests.acceptance.answers import PROBLEMS, results
+    path = "ch1/ex1_06_slotted_guide.dyn"
+    ref = reference(dynsym.load(PROBLEMS / path), results(path))
+    verdict = judge(ref, parse_answers(f"[answers]\nv = '{text}'\n").answers[0], Settings(),
+                    1e-8)
+    assert verdict.correct == correct, verdict.feedback
+    if correct and "." in text:
+        assert "numeric" in verdict.feedback
 
 
 def test_unusable_answers_are_reported_together_with_their_places():
