@@ -96,6 +96,22 @@ def _described(decision: Decision, tolerance: Tolerance) -> str:
         "decided numerically, at random points"
 
 
+def target_of(reference: Reference, answer: Answer) -> Target:
+    """The result an answer names.
+
+    Raises
+    ------
+    AnswersError
+        No result has that name (located at the answer).
+    """
+    if answer.name not in reference:
+        raise AnswersError(Diagnostic(
+            f"there is no result named '{answer.name}'", answer.span(),
+            expected="one of " + ", ".join(reference.names),
+            hint="unnamed finds are answered by their position: 1, 2, ..."))
+    return reference[answer.name]
+
+
 def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float) -> Verdict:
     """The verdict on one answer (computed in the calling process).
 
@@ -104,12 +120,7 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
     DynsymError
         The answer is unusable (no such result, bad syntax, undeclared names).
     """
-    if answer.name not in reference:
-        raise AnswersError(Diagnostic(
-            f"there is no result named '{answer.name}'", answer.span(),
-            expected="one of " + ", ".join(reference.names),
-            hint="unnamed finds are answered by their position: 1, 2, ..."))
-    target = reference[answer.name]
+    target = target_of(reference, answer)
     reading = read(answer, settings.limits)
     tolerance = Tolerance(rtol=max(rtol, stated_precision(reading)))
     try:
@@ -175,6 +186,7 @@ def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Setting
         key = (answer.name, answer.text, rtol)
         try:
             if key not in memo:
+                target_of(reference, answer)      # before a child is started for it
                 memo[key] = run(reference, answer, settings, rtol)
             verdicts.append(memo[key])
         except DynsymError as exc:
