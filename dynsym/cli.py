@@ -39,7 +39,7 @@ from .output.document import WRITERS, document
 from .output.formats import FORMATS
 from .output.pdf import compile_pdf
 
-EXIT_OK, EXIT_INPUT = 0, 2
+EXIT_OK, EXIT_WRONG, EXIT_INPUT = 0, 1, 2
 
 
 def _derive(args) -> int:
@@ -96,6 +96,51 @@ def _grid(text: str):
         raise argparse.ArgumentTypeError(str(exc)) from None
 
 
+def _check(args) -> int:
+    from .check.answers import load_answers
+    from .check.checker import check, prepare
+    from .check.verdict import REPORT_FORMATS
+    reference, settings = prepare(args.file, args.settings)
+    report = check(reference, load_answers(args.answers, settings.limits), settings)
+    print(REPORT_FORMATS[args.format](report))
+    return EXIT_OK if report.all_correct else EXIT_WRONG
+
+
+def _check_parser(commands) -> None:
+    from .check.verdict import REPORT_FORMATS
+    cmd = commands.add_parser("check", help="check a student's answers to a problem")
+    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("--answers", required=True, help="the answers file (TOML)")
+    cmd.add_argument("--settings", help="the instructor's check file (default: "
+                                        "PROBLEM.check.toml next to the problem, if any)")
+    cmd.add_argument("--format", choices=sorted(REPORT_FORMATS), default="text")
+    cmd.set_defaults(run=_check)
+
+
+def _grade(args) -> int:
+    from .check.grading import grade, write
+    book = grade(args.file, args.submissions, args.settings, args.jobs,
+                 scheduler=args.scheduler)
+    table, report = write(book, args.output)
+    summary = book.to_dict()["summary"]
+    print(f"graded {summary['students']} submissions (mean score {summary['mean']:g}, "
+          f"{summary['unusable']} unusable): {table}, {report}")
+    return EXIT_OK
+
+
+def _grade_parser(commands) -> None:
+    cmd = commands.add_parser("grade", help="grade a folder of answers files, one per student")
+    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("submissions", help="a folder of answers files (*.toml)")
+    cmd.add_argument("--settings", help="the instructor's check file")
+    cmd.add_argument("--jobs", type=int, help="worker processes (default: all CPUs)")
+    cmd.add_argument("--scheduler", help="grade on the Dask cluster of this scheduler "
+                                         "(tcp://host:8786; needs the dask extra)")
+    cmd.add_argument("-o", "--output", default=".",
+                     help="folder for gradebook.csv and grades.json (default: .)")
+    cmd.set_defaults(run=_grade)
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dynsym", description="Derive kinematics and equations of motion symbolically, and simulate.")
@@ -124,6 +169,8 @@ def _parser() -> argparse.ArgumentParser:
     eigen_cmd.add_argument("-o", "--output", help="write the report to this file")
     eigen_cmd.set_defaults(run=_eigenvalues)
     add_simulate(commands)
+    _check_parser(commands)
+    _grade_parser(commands)
     return parser
 
 

@@ -1,0 +1,209 @@
+"""Is an answer equal to the reference? Symbolic simplification first, then numbers.
+
+Functions of time and their derivatives are frozen to plain symbols first (the answer and
+the reference share them). The difference is simplified; when that does not prove it zero,
+both are evaluated at seeded random points and compared with a relative tolerance. A
+:class:`Decision` says which method decided. Equations are compared up to a nonzero factor
+that does not depend on the state (coordinates, their rates and time).
+
+Examples
+--------
+>>> import sympy as sp
+>>> x = sp.Symbol("x")
+>>> same(sp.sin(x)**2, 1 - sp.cos(x)**2)
+Decision(equal=True, method='symbolic')
+>>> same(sp.Float(1.4142), sp.sqrt(2), Tolerance(rtol=1e-4))
+Decision(equal=True, method='numeric')
+>>> same(2*x, x)
+Decision(equal=False, method='numeric')
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..model.symbols import freeze, t
+from ..queries.simplify import tidy
+
+
+#: Digits of the numbers the expressions are evaluated with.
+DIGITS = 30
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """How numbers are compared: relative tolerance, sample points and their seed."""
+
+    rtol: float = 1e-8
+    samples: int = 6
+    seed: int = 542
+
+    def close(self, x: complex, y: complex) -> bool:
+        return abs(x - y) <= self.rtol * max(abs(x), abs(y)) + 1e-12
+
+
+@dataclass(frozen=True)
+class Decision:
+    """Equal or not, and how that was decided (``"symbolic"`` or ``"numeric"``)."""
+
+    equal: bool
+    method: str
+
+
+def _number(expr, point: dict) -> complex | None:
+    """``expr`` at ``point`` (values by symbol), or ``None`` where it is undefined."""
+    try:                  # 30 digits: cancellation in long sums does not reach 1e-8
+        value = complex(expr.xreplace(point).evalf(DIGITS))
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError):
+        return None
+    return value if value == value and abs(value) != float("inf") else None
+
+
+def points(symbols, tolerance: Tolerance, fixed: dict | None = None):
+    """Seeded random points: each symbol (by name) uniform in [0.3, 1.7], except those in
+    ``fixed``."""
+    rng = random.Random(tolerance.seed)
+    ordered = sorted(symbols, key=lambda s: s.name)
+    for _ in range(tolerance.samples):
+        values = {s: sp.Float(rng.uniform(0.3, 1.7), DIGITS) for s in ordered}
+        values.update(fixed or {})
+        yield values
+
+
+def frozen(*exprs):
+    """The expressions with functions of time frozen (shared dummies), and the state
+    symbols: the frozen functions, their derivatives and ``t``."""
+    bundle, back = freeze(sp.Tuple(*(sp.sympify(e) for e in exprs)))
+    return tuple(bundle), set(back) | {t}
+
+
+def _cheaply_zero(expr) -> bool:
+    return expr == 0 or sp.expand(expr) == 0
+
+
+#: Above this many operations an identity found numerically is not also proved.
+PROOF_OPS = 400
+
+
+def _proved(expr) -> bool:
+    """Simplification shows ``expr`` is zero (tried only when it is small)."""
+    return sp.count_ops(expr) <= PROOF_OPS and tidy(expr) == 0
+
+
+def _numerically_equal(a, b, tolerance: Tolerance, fixed: dict | None = None,
+                       symbols=None) -> bool:
+    symbols = (a.free_symbols | b.free_symbols) if symbols is None else symbols
+    for point in points(symbols, tolerance, fixed):
+        x, y = _number(a, point), _number(b, point)
+        if x is not None and y is not None and not tolerance.close(x, y):
+            return False
+    return True
+
+
+def same(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
+    """Whether two scalars are equal: expanded difference zero (symbolic), else the values
+    at random points (numeric); an identity the numbers find is then proved by
+    simplification where that is affordable (symbolic).
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> same((a + b)**2, a**2 + 2*a*b + b**2).method
+    'symbolic'
+    """
+    (a, b), _ = frozen(answer, expected)
+    if _cheaply_zero(a - b):
+        return Decision(True, "symbolic")
+    if not _numerically_equal(a, b, tolerance):
+        return Decision(False, "numeric")
+    return Decision(True, "symbolic" if _proved(a - b) else "numeric")
+
+
+def _ratios(a, b, state, tolerance: Tolerance):
+    """``a / b`` at random states, the constants fixed (one set per round, two rounds)."""
+    symbols = a.free_symbols | b.free_symbols
+    rounds = []
+    for constants in points(symbols - state, Tolerance(seed=tolerance.seed + 1, samples=2)):
+        found = []
+        for point in points(symbols & state, tolerance, constants):
+            x, y = _number(a, point), _number(b, point)
+            if x is not None and y not in (None, 0):
+                found.append(x / y)
+        rounds.append(found)
+    return rounds
+
+
+def _state_free(rounds, tolerance: Tolerance) -> bool:
+    return all(all(tolerance.close(r[0], x) for x in r) for r in rounds)
+
+
+def constant_ratio(answer, expected, tolerance: Tolerance = Tolerance()):
+    """``answer / expected`` when it does not depend on the state, else ``None``: exact
+    when simplification finds it, else a float (``None`` if it depends on constants).
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate
+    >>> th, m = coordinate("theta"), sp.Symbol("m")
+    >>> constant_ratio(2*m*sp.sin(th), sp.sin(th))
+    2*m
+    >>> constant_ratio(th, sp.sin(th)) is None
+    True
+    """
+    (a, b), state = frozen(answer, expected)
+    if b == 0 or a == 0:
+        return None
+    rounds = _ratios(a, b, state, tolerance)
+    if not _state_free(rounds, tolerance):
+        return None
+    ratio = tidy(a / b) if sp.count_ops(a) + sp.count_ops(b) <= PROOF_OPS else None
+    if ratio is not None and not ratio.free_symbols & state:
+        return ratio
+    values = [x for r in rounds for x in r]
+    if not values or not _state_free([values], tolerance) or abs(values[0].imag) > 1e-12:
+        return None                  # the factor depends on the constants: value unknown
+    return sp.Float(values[0].real)
+
+
+def same_equation(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
+    """Whether ``answer = 0`` is ``expected = 0`` times a nonzero factor free of the state.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> th = coordinate("theta")
+    >>> m, g, l = sp.symbols("m g l", positive=True)
+    >>> row = m*l**2*derivative(th, 2) + m*g*l*sp.sin(th)
+    >>> same_equation(derivative(th, 2) + g/l*sp.sin(th), row)
+    Decision(equal=True, method='symbolic')
+    >>> same_equation(derivative(th, 2) + g/l*th, row).equal
+    False
+    """
+    (a, b), state = frozen(answer, expected)
+    if b == 0 or a == 0:
+        return Decision(a == b, "symbolic")
+    rounds = _ratios(a, b, state, tolerance)
+    if not _state_free(rounds, tolerance) or any(r and r[0] == 0 for r in rounds):
+        return Decision(False, "numeric")
+    if _proved_multiple(a, b, state):
+        return Decision(True, "symbolic")
+    return Decision(True, "numeric")
+
+
+def _proved_multiple(a, b, state) -> bool:
+    """Simplification shows ``a = c b`` with ``c`` free of the state: ``c`` is the ratio of
+    the coefficients of the highest derivative in ``b`` (or of whole expressions when
+    ``b`` has none), then ``a - c b`` must simplify to zero."""
+    rates = sorted((s for s in b.free_symbols & state if "'" in s.name),
+                   key=lambda s: (-s.name.count("'"), s.name))
+    pairs = [(sp.diff(a, u), sp.diff(b, u)) for u in rates[:1]] or [(a, b)]
+    (top, bottom), = pairs
+    if bottom == 0 or sp.count_ops(top) + sp.count_ops(bottom) > PROOF_OPS:
+        return False
+    factor = sp.cancel(top / bottom)
+    if factor == 0 or factor.free_symbols & state:
+        return False
+    return _cheaply_zero(a - factor * b) or _proved(a - factor * b)
