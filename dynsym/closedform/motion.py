@@ -1,8 +1,9 @@
 """The motion in closed form: integrate the equations of motion from the initial state.
 
 The equations of motion (by the model's method) are solved for the accelerations and
-integrated by sympy's ``dsolve`` from the ``initial`` values at ``t = 0`` (the seed's
-direct integration, 2.1-2.13). With a small parameter ``eps`` the motion is found as a
+integrated from the ``initial`` values at ``t = 0`` (the seed's direct integration,
+2.1-2.13): first each coordinate whose force depends on time and its velocity alone, by
+quadratures (:mod:`.direct`), then the rest jointly by sympy's ``dsolve``. With a small parameter ``eps`` the motion is found as a
 regular perturbation series ``q = q0 + eps q1 + ... + eps^n qn``: the equations are
 expanded in ``eps`` and solved order by order, each order linear in its unknowns and
 forced by the lower ones (the seed's first-order Coriolis solution, 1.82-1.85).
@@ -36,6 +37,7 @@ from ..errors import Diagnostic, ModelError, SolveError
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..eom.state import State
+from .direct import substitute, separate
 
 
 class NoClosedForm(SolveError):
@@ -62,7 +64,8 @@ def _dsolve(equations, unknowns, ics):
     try:
         solved = sp.dsolve(equations, unknowns, ics=ics)
     except (NotImplementedError, ValueError, TypeError) as exc:
-        _fail(f"sympy finds no closed form for the motion ({exc})",
+        reason = f" ({exc})" if str(exc) else ""
+        _fail(f"sympy finds no closed form for the motion{reason}",
               hint="integrate the equations of motion numerically instead", kind=NoClosedForm)
     solved = solved if isinstance(solved, list) else [solved]
     result = {eq.lhs: eq.rhs for eq in solved}
@@ -106,8 +109,14 @@ def motion(model: Model, small: sp.Symbol | None = None, order: int = 1) -> dict
     coords = model.generalized_coordinates
     accelerations = derive_eom(model).accelerations()
     if small is None:
-        equations = [sp.Eq(derivative(c, 2), a) for c, a in zip(coords, accelerations)]
-        return _dsolve(equations, list(coords), _ics(coords, values, coords))
+        found, _ = separate(accelerations, coords, values)
+        rest = [(c, substitute(a, found)) for c, a in zip(coords, accelerations)
+                if c not in found]
+        if rest:
+            equations = [sp.Eq(derivative(c, 2), a) for c, a in rest]
+            unknowns = [c for c, _ in rest]
+            found.update(_dsolve(equations, unknowns, _ics(unknowns, values, unknowns)))
+        return {c: found[c] for c in coords}
     state = State.of(model)
     frozen = [state.freeze(a) for a in accelerations]
     eps = sp.Dummy("eps")
@@ -133,9 +142,4 @@ def motion(model: Model, small: sp.Symbol | None = None, order: int = 1) -> dict
 
 def along(model: Model, expr, solution: dict) -> sp.Expr:
     """``expr`` (in coordinates, rates and t) evaluated along ``solution``."""
-    mapping = {}
-    for c, q in solution.items():
-        for n in range(3, 0, -1):
-            mapping[derivative(c, n)] = q.diff(t, n)
-        mapping[c] = q
-    return sp.sympify(expr).xreplace(mapping)
+    return substitute(expr, solution)

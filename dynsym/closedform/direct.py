@@ -1,0 +1,125 @@
+"""Direct integration of Newton's second law, one coordinate at a time (seed 2.1-2.13).
+
+The seed integrates ``m x'' = F`` by quadratures when the force depends on the time or on
+the velocity alone (its cases I-III): ``v' = F(t, v)/m`` is a first-order equation in the
+velocity, and the position follows by one more quadrature, ``x = x0 + Integral(v, t)``.
+Equations that couple the coordinates often become such equations once the coordinates
+already found are substituted (a shallow trajectory's ``y'' = -K x' y' - g`` after
+``x'(t)``), so the coordinates are taken in the order in which they separate; what does
+not separate is left to a joint ``dsolve``.
+
+Examples
+--------
+>>> import sympy as sp
+>>> from dynsym.model.symbols import coordinate, derivative
+>>> x = coordinate("x")
+>>> K, u = sp.symbols("K u", positive=True)
+>>> found, steps = separate([-K * derivative(x, 1)**2], [x], {x: 0, derivative(x, 1): u})
+>>> sp.simplify(found[x] - sp.log(K*u*t + 1)/K)
+0
+>>> steps[0].principle
+'direct integration: the force depends on t and the velocity'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..model.symbols import base_of, derivative, t, time_functions
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of a closed-form answer, kept for display: the principle applied and the
+    terms it combined, ``((label, expression), ...)``."""
+
+    principle: str
+    terms: tuple[tuple[str, sp.Expr], ...] = ()
+
+
+def substitute(expr, known: dict):
+    """``expr`` (in coordinates, rates and ``t``) with each coordinate of ``known``
+    replaced by its function of time, and its rates by the derivatives."""
+    mapping = {}
+    for q, value in known.items():
+        for n in range(3, 0, -1):
+            mapping[derivative(q, n)] = value.diff(t, n)
+        mapping[q] = value
+    return sp.sympify(expr).xreplace(mapping)
+
+
+def _velocity(acceleration, q, values):
+    """Solve ``v' = a(t, v)``, ``v(0) = v0`` (the rate of ``q`` written as ``v``)."""
+    v = sp.Function("v", real=True)(t)
+    rate = acceleration.xreplace({derivative(q, 1): v})
+    solved = sp.dsolve(sp.Eq(v.diff(t), rate), v, ics={v.subs(t, 0): values[derivative(q, 1)]})
+    if isinstance(solved, list):
+        return None
+    return solved.rhs
+
+
+def _position(velocity, q, values):
+    tau = sp.Dummy("tau")
+    integral = sp.integrate(velocity.subs(t, tau), (tau, 0, t))
+    if integral.has(sp.Integral):
+        return None
+    return values[q] + integral
+
+
+def separate(accelerations, coordinates, values: dict) -> tuple[dict, tuple[Step, ...]]:
+    """The coordinates whose acceleration separates, integrated by quadratures.
+
+    Parameters
+    ----------
+    accelerations : sequence of sympy expressions
+        ``q''`` of each coordinate, in coordinates, rates and ``t``.
+    coordinates : sequence
+        The coordinates ``q(t)``.
+    values : dict
+        Initial values of every coordinate and rate (at ``t = 0``).
+
+    Returns
+    -------
+    found : dict
+        ``{q: q(t)}`` for each coordinate that separated (perhaps none).
+    steps : tuple of Step
+    """
+    found: dict = {}
+    steps = []
+    pending = dict(zip(coordinates, accelerations))
+    progress = True
+    while pending and progress:
+        progress = False
+        for q, acceleration in list(pending.items()):
+            a = substitute(acceleration, found)
+            rest = a.xreplace({derivative(q, 1): sp.Dummy()})
+            if any(base_of(f) in pending for f in time_functions(rest)):
+                continue                    # other unknown coordinates, or its position
+            try:
+                velocity = _velocity(a, q, values)
+            except (NotImplementedError, ValueError):
+                continue
+            position = _position(velocity, q, values) if velocity is not None else None
+            if position is None:
+                continue
+            found[q] = sp.simplify(position)
+            steps.append(Step("direct integration: the force depends on t and the velocity",
+                              (("acceleration", a), ("velocity", velocity),
+                               ("position", found[q]))))
+            del pending[q]
+            progress = True
+    return found, tuple(steps)
+
+
+def terminal_velocity(velocity) -> sp.Expr:
+    """The limit of a velocity ``v(t)`` as ``t`` grows without bound.
+
+    Examples
+    --------
+    >>> m, g, C = sp.symbols("m g C", positive=True)
+    >>> terminal_velocity(-m*g/C + (3 + m*g/C)*sp.exp(-C*t/m))
+    -g*m/C
+    """
+    return sp.limit(velocity, t, sp.oo)

@@ -1,0 +1,50 @@
+"""Seed Chapter 2, closed-form answers: direct integration (2.1, 2.2) and variable mass
+(2.7), derived by dynsym from their problem files and compared with the catalogue's
+verified answers (``seed_ch2_3.md``)."""
+
+from __future__ import annotations
+
+import pytest
+from sympy import exp, log, sqrt
+
+from .answers import assert_same_equation, assert_scalar, c, q, results, t
+
+EX2_1 = "ch2/ex2_01_projectile_with_laminar_viscosity.dyn"
+EX2_2 = "ch2/ex2_02_projectile_with_turbulent_viscosity.dyn"
+EX2_2B = "ch2/ex2_02b_turbulent_drag_exact_equations.dyn"
+
+m, g, C, x0, y0, xd0, yd0 = c("m", "g", "C", "x0", "y0", "u0", "v0")
+K = C / m
+
+
+@pytest.mark.parametrize("name, expected", [
+    ("xd", xd0 * exp(-C * t / m)),
+    ("X", x0 - m / C * xd0 * (exp(-C * t / m) - 1)),
+    ("yd", exp(-C * t / m) * (yd0 + m * g / C) - m * g / C),
+    ("Y", y0 - m * g * t / C - m / C * (yd0 + m * g / C) * (exp(-C * t / m) - 1)),
+    ("v_terminal", -m * g / C),          # downwards: the notes print it without the sign
+    ("v_terminal_x", 0),
+])
+def test_laminar_drag_2_1(name, expected):
+    assert_scalar(results(EX2_1)[name], expected)
+
+
+@pytest.mark.parametrize("name, expected", [
+    ("xd", xd0 / (K * xd0 * t + 1)),
+    ("X", x0 + m / C * log(C * xd0 * t / m + 1)),
+    ("yd", (yd0 + g * m / (2 * C * xd0)) / (C * xd0 * t / m + 1)
+     - m * g / (2 * C * xd0) * (C * xd0 * t / m + 1)),
+    ("Y", (yd0 + g * m / (2 * C * xd0)) * m / (C * xd0) * log(C * xd0 * t / m + 1)
+     - m * g * t / (2 * C * xd0) * (C * xd0 * t / (2 * m) + 1) + y0),
+])
+def test_shallow_turbulent_drag_2_2(name, expected):
+    assert_scalar(results(EX2_2)[name], expected)
+
+
+def test_exact_turbulent_drag_equations_2_2():
+    x, xd, xdd = q("x")
+    y, yd, ydd = q("y")
+    speed = sqrt(xd**2 + yd**2)
+    found = results(EX2_2B)
+    assert_same_equation(found["eq_x"].value, m * xdd + C * xd * speed, xdd)
+    assert_same_equation(found["eq_y"].value, m * ydd + C * yd * speed + m * g, ydd)
