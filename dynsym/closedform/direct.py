@@ -23,20 +23,10 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import sympy as sp
 
 from ..model.symbols import base_of, derivative, t, time_functions
-
-
-@dataclass(frozen=True)
-class Step:
-    """One step of a closed-form answer, kept for display: the principle applied and the
-    terms it combined, ``((label, expression), ...)``."""
-
-    principle: str
-    terms: tuple[tuple[str, sp.Expr], ...] = ()
+from .answer import Step
 
 
 def substitute(expr, known: dict):
@@ -104,7 +94,7 @@ def separate(accelerations, coordinates, values: dict) -> tuple[dict, tuple[Step
             position = _position(velocity, q, values) if velocity is not None else None
             if position is None:
                 continue
-            found[q] = sp.simplify(position)
+            found[q] = position
             steps.append(Step("direct integration: the force depends on t and the velocity",
                               (("acceleration", a), ("velocity", velocity),
                                ("position", found[q]))))

@@ -421,3 +421,7 @@ def _replace(k, args):
     from ..closedform.motion import along
     solution = {q: v for q, v in args[1].items() if q in k.model.generalized_coordinates}
     return along(k.model, args[0], solution)
+
+
+# ---- closed form (registered by their own module) ---------------------------------------------
+from ..closedform import functions as _closedform_functions  # noqa: E402,F401

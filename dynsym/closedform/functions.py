@@ -1,0 +1,139 @@
+"""The closed-form query functions of the DSL, registered in the expression registry
+(:data:`dynsym.expr.functions.FUNCTIONS`): states, work and energy, impulse and momentum.
+
+Each implementation is a thin adapter: it unpacks the evaluated arguments and calls the
+module of its principle (:mod:`.work`, :mod:`.energy`, :mod:`.impulse`, ...).
+
+Examples
+--------
+>>> from dynsym.expr.functions import FUNCTIONS
+>>> FUNCTIONS["work"].group
+'closed form'
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..expr.functions import CallError, _order, _register
+from ..expr.values import Kind
+from ..kinetics import loads as loads_
+from ..kinetics import momentum as momentum_
+from ..model.symbols import derivative
+from ..queries.instant import at_instant
+from . import energy, work as work_
+from .motion import NoClosedForm
+
+S, V, P, I, MAT = Kind.SCALAR, Kind.VECTOR, Kind.POINT, Kind.INSTANT, Kind.MATRIX
+GROUP = "closed form"
+
+
+def _guarded(compute):
+    """Run ``compute``, turning a library failure into a located call error."""
+    from ..errors import DynsymError
+    try:
+        return compute()
+    except DynsymError as exc:
+        raise CallError(exc.diagnostics[0].message, type(exc)) from None
+
+
+def _at(k, expr, values: dict):
+    return at_instant(expr, values, k.model.given_values)
+
+
+# ---- states ------------------------------------------------------------------------------
+@_register("at", [((S, I), S)], "at(f, S): f with the values of instant (state) S", GROUP)
+def _at_state(k, args):
+    return _at(k, *args)
+
+
+@_register("energy", [((I,), S)],
+           "energy(S): kinetic plus potential energy T + V in state S", GROUP)
+def _energy(k, args):
+    model = k.model
+    return _at(k, momentum_.kinetic_energy(model) + loads_.potential_energy(model), args[0])
+
+
+# ---- work and potentials -------------------------------------------------------------------
+@_register("work", [((V, P, I, I), S), ((I, I), S)],
+           "work(F, P, S1, S2): work of the force F at P from state S1 to S2, along the "
+           "straight path in the coordinates; work(S1, S2): of every load of the system",
+           GROUP)
+def _work(k, args):
+    model = k.model
+    if len(args) == 2:
+        forces, (start, end) = work_.load_forces(model), args
+    else:
+        forces, start, end = work_.generalized_forces(model, args[0], args[1]), *args[2:]
+    return _guarded(lambda: work_.work(model, forces, start, end))
+
+
+@_register("curl", [((V, P), MAT)],
+           "curl(F, P): dQj/dqi - dQi/dqj of the generalized forces of F at P (for x, y, z "
+           "Cartesian coordinates, the components of curl F); zero when F is conservative",
+           GROUP)
+def _curl(k, args):
+    return work_.curl(k.model, work_.generalized_forces(k.model, *args))
+
+
+@_register("potential_of", [((V, P, I), S)],
+           "potential_of(F, P, R): potential energy V of the conservative force F at P, zero "
+           "in the reference state R (which may put a coordinate at oo)", GROUP)
+def _potential_of(k, args):
+    model = k.model
+    forces = work_.generalized_forces(model, args[0], args[1])
+    return _guarded(lambda: work_.potential_function(model, forces, args[2]))
+
+
+# ---- calculus -------------------------------------------------------------------------------
+def _variable(x):
+    if not isinstance(x, sp.Symbol):
+        raise CallError("the variable of integration or differentiation is a constant")
+    return x
+
+
+@_register("integrate", [((S, S, S, S), S)],
+           "integrate(f, x, a, b): the definite integral of f over the constant x from a to b",
+           GROUP)
+def _integrate(k, args):
+    f, x, a, b = args
+    result = sp.integrate(f, (_variable(x), a, b), conds="none")
+    if result.has(sp.Integral):
+        raise CallError("sympy finds no closed form for the integral; evaluate it "
+                        "numerically", NoClosedForm)
+    return result
+
+
+@_register("diff", [((S, S), S), ((S, S, S), S)],
+           "diff(f, x[, n]): the n-th derivative of f in the constant x", GROUP)
+def _diff(k, args):
+    order = _order(args[2]) if len(args) > 2 else 1
+    return sp.diff(args[0], _variable(args[1]), order)
+
+
+# ---- natural frequency by energy -----------------------------------------------------------
+@_register("rayleigh", [((S, S, S), S)],
+           "rayleigh(T, V, q): the natural frequency p of small oscillations in q about q = 0 "
+           "from T and V (Vmax = Tmax with q'max = p qmax: p^2 = V''/m_eff)", GROUP)
+def _rayleigh(k, args):
+    T, V, q = args
+    if q not in k.model.generalized_coordinates:
+        raise CallError("rayleigh(T, V, q) takes a coordinate q")
+    return _guarded(lambda: energy.rayleigh(T, V, q).value)
+
+
+@_register("amplitude_period", [((I,), S)],
+           "amplitude_period(S): the period of the free oscillation of a one-coordinate "
+           "conservative model released from rest in state S, at any amplitude", GROUP)
+def _amplitude_period(k, args):
+    model = k.model
+    coords = model.generalized_coordinates
+    if len(coords) != 1:
+        raise CallError("amplitude_period(S) needs a model with one coordinate")
+    q = coords[0]
+    values = args[0]
+    if q not in values or values.get(derivative(q, 1), 0) != 0:
+        raise CallError("the state of release gives the coordinate and no (or a zero) rate")
+    T = momentum_.kinetic_energy(model)
+    V = loads_.potential_energy(model)
+    return _guarded(lambda: energy.large_amplitude_period(T, V, q, values[q]).value)

@@ -1,0 +1,160 @@
+"""Work of forces between configurations, the conservative test and the potential function
+(seed 3.1-3.27).
+
+A force ``F`` at a point ``P`` does the work ``W = Integral(F . dr)`` along ``P``'s path.
+Written in the model's coordinates, ``dr = sum(dr/dq_i dq_i)`` and the integrand is
+``sum(Q_i dq_i)`` with the generalized forces ``Q_i = F . dr/dq_i`` (``= F . dv/dq_i'``).
+The path between two configurations (two instants) is the straight line in the
+coordinates, ``q(s) = q1 + s (q2 - q1)``; with Cartesian coordinates it is the straight
+segment in space. The force is conservative when ``sum(Q_i dq_i)`` is exact: every
+``dQ_j/dq_i - dQ_i/dq_j`` vanishes (for Cartesian ``x, y, z`` these are the components of
+``curl F``, 3.19-3.21); then the work depends on the end points only and the potential
+energy is ``V(q) = Integral_q^R Q . dq`` from a reference configuration ``R`` (3.39).
+
+Examples
+--------
+>>> import dynsym
+>>> m = dynsym.parse('''
+... coordinates x, y
+... frame N
+... point O
+... point P = O + x*N.x + y*N.y
+... ''')
+>>> x, y = m.generalized_coordinates
+>>> F = Vector.from_components("N", [2*x, 0, 0])
+>>> work(m, generalized_forces(m, F, "P"), {x: 0, y: 0}, {x: 3, y: 1})
+9
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..errors import Diagnostic, ModelError
+from ..kinetics.loads import frame_torques, joint_angvel, point_forces
+from ..model.model import Model
+from ..model.symbols import derivative, freeze, t, time_functions
+from ..model.vector import Vector
+from .motion import NoClosedForm
+
+
+def _fail(message: str, hint: str | None = None, kind=ModelError):
+    raise kind(Diagnostic(message, hint=hint))
+
+
+def _partial(vector: Vector, rate) -> Vector:
+    return vector.applyfunc(lambda c: sp.diff(c, rate))
+
+
+def generalized_forces(model: Model, force: Vector, point: str) -> tuple:
+    """``Q_i = F . dv_P/dq_i'`` for each coordinate of ``model``."""
+    k = model.kinematics
+    velocity = k.vel(point, model.newtonian.name)
+    return tuple(k.dot(force, _partial(velocity, derivative(q, 1)))
+                 for q in model.generalized_coordinates)
+
+
+def load_forces(model: Model) -> tuple:
+    """The generalized forces of every load of the model (forces and couples, conservative
+    or not): the integrand of the work done on the whole system."""
+    k = model.kinematics
+    newtonian = model.newtonian.name
+    totals = [sp.Integer(0)] * len(model.generalized_coordinates)
+    for point, force in point_forces(model):
+        totals = [a + b for a, b in zip(totals, generalized_forces(model, force, point))]
+    for frame, couple in frame_torques(model):
+        omega = joint_angvel(model, frame, newtonian)
+        totals = [a + k.dot(couple, _partial(omega, derivative(q, 1)))
+                  for a, q in zip(totals, model.generalized_coordinates)]
+    return tuple(totals)
+
+
+def curl(model: Model, forces) -> sp.Matrix:
+    """``C_ij = dQ_j/dq_i - dQ_i/dq_j``: zero when the forces ``Q`` have a potential."""
+    coords = model.generalized_coordinates
+    n = len(coords)
+    return sp.Matrix(n, n, lambda i, j: sp.simplify(sp.diff(forces[j], coords[i])
+                                                     - sp.diff(forces[i], coords[j])))
+
+
+def _configuration(model: Model, values: dict) -> dict:
+    return {q: values[q] for q in model.generalized_coordinates if q in values}
+
+
+def _path(model: Model, start: dict, end: dict):
+    """``(q(s), q'(s), upper limit of s)`` of the straight path from ``start`` to ``end``;
+    a coordinate the end leaves out keeps its start value; an end at infinity runs the
+    coordinates it names to infinity (alone)."""
+    s = sp.Dummy("s", nonnegative=True)
+    position, rate = {}, {}
+    infinite = [q for q, v in end.items() if v in (sp.oo, -sp.oo)]
+    if infinite and len(end) > len(infinite):
+        _fail("a reference at infinity cannot also fix other coordinates",
+              hint="give the other coordinates in a separate reference")
+    for q in model.generalized_coordinates:
+        a = start.get(q, q)
+        b = end.get(q, a)
+        step = sp.sign(b) if q in infinite else b - a
+        position[q], rate[derivative(q, 1)] = a + s * step, step
+    return position, rate, s, (sp.oo if infinite else sp.Integer(1))
+
+
+def _check_rates(forces, rates: dict) -> None:
+    """Refuse forces that depend on how fast the path is run (their work is not a
+    function of the path): only the direction of the velocity may enter, as in friction."""
+    scale = sp.Dummy("lam", positive=True)
+    for f in forces:
+        scaled = f.xreplace({r: scale * r for r in rates})
+        if sp.simplify(sp.diff(scaled, scale)) != 0:
+            _fail("the work of a force that depends on the speed is not fixed by the path",
+                  hint="integrate the motion instead (motion(...)), or give the force of "
+                       "position (and of the direction of motion) alone")
+
+
+def work(model: Model, forces, start: dict, end: dict) -> sp.Expr:
+    """``Integral(sum(Q_i dq_i))`` along the straight path from ``start`` to ``end``
+    (``{q: value}``; the rates of the path point from start to end).
+
+    Raises
+    ------
+    ModelError
+        A force depends on time or on the speed (not only the direction of motion).
+    NoClosedForm
+        sympy cannot evaluate the integral.
+    """
+    forces = [sp.sympify(f) for f in forces]
+    if any(t in freeze(f)[0].free_symbols for f in forces):
+        _fail("the work along a path is not defined for a force that depends on time",
+              hint="use impulse(...) or integrate the motion")
+    start = _configuration(model, start)
+    end = _configuration(model, end)
+    position, rate, s, upper = _path(model, start, end)
+    rates = {derivative(q, 1): derivative(q, 1) for q in model.generalized_coordinates}
+    _check_rates(forces, rates)
+    mapping = {**rate, **position}
+    integrand = sum((f * rate[derivative(q, 1)]
+                     for f, q in zip(forces, model.generalized_coordinates)), sp.Integer(0))
+    integrand = integrand.xreplace(mapping)
+    if time_functions(integrand):
+        _fail("the path leaves coordinates free", hint="give every coordinate at both ends")
+    result = sp.integrate(sp.simplify(integrand), (s, 0, upper), conds="none")
+    if result.has(sp.Integral) or result.has(sp.oo, -sp.oo, sp.zoo, sp.nan):
+        _fail("the work integral has no closed form (or diverges)",
+              hint="check the reference point, or evaluate the work numerically",
+              kind=NoClosedForm)
+    return sp.simplify(result)
+
+
+def potential_function(model: Model, forces, reference: dict) -> sp.Expr:
+    """``V(q) = Integral_q^R Q . dq``, zero at the reference ``R`` (``F = -grad V``).
+
+    Raises
+    ------
+    ModelError
+        The forces are not conservative (their curl is not zero).
+    """
+    if not curl(model, forces).is_zero_matrix:
+        _fail("the force is not conservative: its curl is not zero, so it has no potential",
+              hint="find curl(F, P); the work then depends on the path")
+    here = {q: q for q in model.generalized_coordinates}
+    return work(model, forces, here, reference)
