@@ -68,12 +68,14 @@ def _work(k, args):
     return _guarded(lambda: work_.work(model, forces, start, end))
 
 
-@_register("curl", [((V, P), MAT)],
+@_register("curl", [((V, P), MAT), ((), MAT)],
            "curl(F, P): dQj/dqi - dQi/dqj of the generalized forces of F at P (for x, y, z "
-           "Cartesian coordinates, the components of curl F); zero when F is conservative",
-           GROUP)
+           "Cartesian coordinates, the components of curl F); zero when F is conservative; "
+           "curl(): of every load of the system", GROUP)
 def _curl(k, args):
-    return work_.curl(k.model, work_.generalized_forces(k.model, *args))
+    model = k.model
+    forces = (work_.generalized_forces(model, *args) if args else work_.load_forces(model))
+    return work_.curl(model, forces)
 
 
 @_register("potential_of", [((V, P, I), S)],

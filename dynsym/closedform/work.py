@@ -33,7 +33,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..kinetics.loads import frame_torques, joint_angvel, point_forces
 from ..model.model import Model
-from ..model.symbols import derivative, freeze, t, time_functions
+from ..model.symbols import derivative, freeze, t
 from ..model.vector import Vector
 from .motion import NoClosedForm
 
@@ -77,29 +77,25 @@ def curl(model: Model, forces) -> sp.Matrix:
                                                      - sp.diff(forces[i], coords[j])))
 
 
-def _configuration(model: Model, values: dict) -> dict:
-    return {q: values[q] for q in model.generalized_coordinates if q in values}
-
-
-def _path(model: Model, start: dict, end: dict):
-    """``(q(s), q'(s), upper limit of s)`` of the straight path from ``start`` to ``end``;
-    a coordinate the end leaves out keeps its start value; an end at infinity runs the
-    coordinates it names to infinity (alone)."""
+def _path(coords, start: dict, end: dict):
+    """``(q(s), q'(s), s, upper limit of s)`` of the straight path from ``start`` to
+    ``end``; a coordinate the end leaves out keeps its start value; an end at infinity runs
+    the coordinates it names to infinity (alone)."""
     s = sp.Dummy("s", nonnegative=True)
-    position, rate = {}, {}
+    position, step = {}, {}
     infinite = [q for q, v in end.items() if v in (sp.oo, -sp.oo)]
     if infinite and len(end) > len(infinite):
         _fail("a reference at infinity cannot also fix other coordinates",
               hint="give the other coordinates in a separate reference")
-    for q in model.generalized_coordinates:
+    for q in coords:
         a = start.get(q, q)
         b = end.get(q, a)
-        step = sp.sign(b) if q in infinite else b - a
-        position[q], rate[derivative(q, 1)] = a + s * step, step
-    return position, rate, s, (sp.oo if infinite else sp.Integer(1))
+        step[q] = sp.sign(b) if q in infinite else b - a
+        position[q] = a + s * step[q]
+    return position, step, s, (sp.oo if infinite else sp.Integer(1))
 
 
-def _check_rates(forces, rates: dict) -> None:
+def _check_rates(forces, rates) -> None:
     """Refuse forces that depend on how fast the path is run (their work is not a
     function of the path): only the direction of the velocity may enter, as in friction."""
     scale = sp.Dummy("lam", positive=True)
@@ -113,7 +109,8 @@ def _check_rates(forces, rates: dict) -> None:
 
 def work(model: Model, forces, start: dict, end: dict) -> sp.Expr:
     """``Integral(sum(Q_i dq_i))`` along the straight path from ``start`` to ``end``
-    (``{q: value}``; the rates of the path point from start to end).
+    (``{q: value}``; the rates of the path point from start to end). A coordinate that
+    neither end gives keeps its value along the path.
 
     Raises
     ------
@@ -122,26 +119,28 @@ def work(model: Model, forces, start: dict, end: dict) -> sp.Expr:
     NoClosedForm
         sympy cannot evaluate the integral.
     """
-    forces = [sp.sympify(f) for f in forces]
+    coords = model.generalized_coordinates
+    frozen = {q: sp.Dummy(str(q.func), real=True) for q in coords}
+    rates = {derivative(q, 1): sp.Dummy(f"{q.func}'", real=True) for q in coords}
+    along = {q: sp.Dummy(str(q.func), real=True) for q in coords}      # on the path
+    forces = [sp.sympify(f).xreplace({**rates, **along}) for f in forces]
     if any(t in freeze(f)[0].free_symbols for f in forces):
         _fail("the work along a path is not defined for a force that depends on time",
               hint="use impulse(...) or integrate the motion")
-    start = _configuration(model, start)
-    end = _configuration(model, end)
-    position, rate, s, upper = _path(model, start, end)
-    rates = {derivative(q, 1): derivative(q, 1) for q in model.generalized_coordinates}
-    _check_rates(forces, rates)
-    mapping = {**rate, **position}
-    integrand = sum((f * rate[derivative(q, 1)]
-                     for f, q in zip(forces, model.generalized_coordinates)), sp.Integer(0))
-    integrand = integrand.xreplace(mapping)
-    if time_functions(integrand):
-        _fail("the path leaves coordinates free", hint="give every coordinate at both ends")
+    _check_rates(forces, rates.values())
+    ends = [{frozen[q]: sp.sympify(v).xreplace(frozen) for q, v in values.items()
+             if q in frozen} for values in (start, end)]
+    position, step, s, upper = _path(tuple(frozen.values()), *ends)
+    integrand = sum((f * step[frozen[q]] for f, q in zip(forces, coords)), sp.Integer(0))
+    integrand = integrand.xreplace({**{rates[derivative(q, 1)]: step[frozen[q]]
+                                       for q in coords},
+                                    **{along[q]: position[frozen[q]] for q in coords}})
     result = sp.integrate(sp.simplify(integrand), (s, 0, upper), conds="none")
     if result.has(sp.Integral) or result.has(sp.oo, -sp.oo, sp.zoo, sp.nan):
         _fail("the work integral has no closed form (or diverges)",
               hint="check the reference point, or evaluate the work numerically",
               kind=NoClosedForm)
+    result = result.xreplace({x: q for q, x in frozen.items()})
     return sp.simplify(result)
 
 
