@@ -139,3 +139,10 @@ def _amplitude_period(k, args):
     T = momentum_.kinetic_energy(model)
     V = loads_.potential_energy(model)
     return _guarded(lambda: energy.large_amplitude_period(T, V, q, values[q]).value)
+
+
+@_register("mass_centre", [((), V)],
+           "mass_centre(): the position of the system's mass centre from the origin", GROUP)
+def _mass_centre(k, args):
+    from .momentum import mass_centre
+    return mass_centre(k.model)

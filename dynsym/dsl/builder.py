@@ -35,6 +35,7 @@ from ..model.model import (Constant, Coordinate, Equation, Find, Frame, GivenFun
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (constant, coordinate, derivative, freeze, order_of, t,
                              time_functions)
+from ..closedform.impact import Impact
 from . import syntax as sx
 from .frames import FRAME_CONSTRUCTORS
 from .parser import KEYWORDS
@@ -441,6 +442,16 @@ class Builder:
                 _fail(a.target.span, f"{ex.unparse(a.target)} is not a state variable",
                       expected="a coordinate or its rate (initial values are at t = 0)")
         self.model = self.model.with_initial(Instant("initial", values, span=st.span))
+
+    def _ImpactDecl(self, st: sx.ImpactDecl) -> None:
+        self._claim(st.name)
+        before = self._instant_name(st.before)
+        first, second = (self._point_name(p, "the impact") for p in (st.first, st.second))
+        restitution = self.evaluator().scalar(st.restitution)
+        normal = self.evaluator().vector(st.normal) if st.normal is not None else None
+        self._add(Instant(st.name.text, self.model.instant(before).values, span=st.name.span))
+        self.model = self.model.ask(Impact(st.name.text, before, first, second, restitution,
+                                           normal, span=st.span))
 
     # ---- values at an instant -----------------------------------------------------------
     def _target(self, node: ex.Node) -> sp.Expr:

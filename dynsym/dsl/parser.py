@@ -37,7 +37,7 @@ from . import syntax as sx
 KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
             "instant", "particle", "body", "gravity", "force", "torque", "spring", "damper",
             "torsion_spring", "drag", "potential", "constraint", "eom", "initial", "find",
-            "solve")
+            "solve", "impact")
 
 
 @functools.cache
@@ -379,6 +379,12 @@ class _ToNodes(Transformer_NonRecursive):
     @v_args(meta=True)
     def initial_decl(self, meta, children):
         return sx.InitialDecl(tuple(children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def impact_decl(self, meta, children):
+        name, before, first, second, restitution, normal = children
+        return sx.ImpactDecl(*(self.ident(i) for i in (name, before, first, second)),
+                             restitution, normal, span=self.span(meta))
 
     @v_args(meta=True)
     def eom_decl(self, meta, children):

@@ -163,3 +163,15 @@ class EomDecl(Statement):
 @dataclass(frozen=True)
 class InitialDecl(Statement):
     assignments: tuple[Assignment, ...]
+
+
+@dataclass(frozen=True)
+class ImpactDecl(Statement):
+    """``impact NAME at BEFORE: P, Q, restitution e[, along n]``."""
+
+    name: Ident
+    before: Ident
+    first: Ident
+    second: Ident
+    restitution: Node
+    normal: Node | None

@@ -25,6 +25,7 @@ from dataclasses import replace
 
 import sympy as sp
 
+from ..closedform.impact import Impact, impact_instant
 from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
 from ..expr.evaluate import Evaluator
 from ..eom import derive_eom
@@ -135,7 +136,11 @@ def derive(model: Model, simplify: bool = True, method: str | None = None) -> Re
         if getattr(query, "instant", None) in failed:
             continue
         try:
-            if isinstance(query, Solve):
+            if isinstance(query, Impact):
+                instants[query.name] = impact_instant(model, query, instants)
+                items.append(SolveResult(query.name, instants[query.name].values,
+                                         span=query.span))
+            elif isinstance(query, Solve):
                 solution = solve(model, query, instants)
                 current = instants[query.instant]
                 instants[query.instant] = current.merged(Instant(None, solution.values))

@@ -6,9 +6,9 @@ verified answers (``seed_ch4_5.md``)."""
 from __future__ import annotations
 
 import pytest
-from sympy import elliptic_k, pi, sin, sqrt
+from sympy import acos, cos, elliptic_k, pi, sec, sin, sqrt
 
-from .answers import assert_scalar, c, results
+from .answers import assert_scalar, c, q, results
 
 EX4_6B = "ch4/ex4_06b_large_amplitude_pendulum_period.dyn"
 
@@ -38,3 +38,66 @@ def test_table_4_1(degrees, K, ratio):
         value = found[name].value
         angle = {s: degrees * pi / 180 for s in value.free_symbols if s.name == "theta0"}
         assert abs(float(value.subs(angle)) - expected) <= 1e-4
+
+
+EX4_4 = "ch4/ex4_04_linear_momentum_of_man_and_boat.dyn"
+EX4_5 = "ch4/ex4_05_impacting_cars.dyn"
+EX4_9 = "ch4/ex4_09_astronauts_walking_in_spinning_space_station.dyn"
+EX4_10 = "ch4/ex4_10_projectile_striking_pendulum.dyn"
+
+
+def _number(path, name):
+    return float(results(path)[name].value)
+
+
+def test_man_and_boat_4_4():
+    assert abs(_number(EX4_4, "x_boat") + 9.6) < 1e-9       # -mm/(mm + mB) x_m/B
+    assert abs(_number(EX4_4, "x_c") - 3.2) < 1e-9          # the mass centre from the man
+
+
+@pytest.mark.parametrize("name, printed, tolerance", [
+    ("v2_after", 25.4, 0.05), ("v1_after", 34, 0.05),
+    ("v1_before", 17, 0.05),
+    ("v2_before", 40.2, 0.1),        # from the notes' rounded 29.5 and 25.4; exact 40.12
+    ("restitution", 0.1, 0.005),     # (29.5 - 25.4)/40.2; exact 0.1024
+])
+def test_impacting_cars_4_5(name, printed, tolerance):
+    assert abs(_number(EX4_5, name) - printed) <= tolerance
+
+
+def test_impacting_cars_unrounded_4_5():
+    assert abs(_number(EX4_5, "v2_before") - 40.12) < 0.005
+    assert abs(_number(EX4_5, "restitution") - 0.1024) < 5e-5
+
+
+M, mm, r, w0, v_r, th = c("M", "m", "r", "w0", "v_r", "th")
+_, phid, _ = q("phi")
+
+
+def test_astronauts_4_9():
+    found = results(EX4_9)
+    assert_scalar(found["H_0"], (M * r**2 + 2 * mm * r**2) * w0)
+    # (c), with the station's rate phi' = w_f
+    assert_scalar(found["H_c"], M * r**2 * phid + sqrt(2) * mm * r * v_r
+                  + mm * r**2 * phid * sec(th)**2)
+    assert_scalar(found["w_f"], ((M * r**2 + 2 * mm * r**2) * w0 - sqrt(2) * mm * r * v_r)
+                  / (M * r**2 + mm * r**2 * sec(th)**2))
+
+
+m_b, v = c("m_b", "v")
+
+
+@pytest.mark.parametrize("name, expected", [
+    ("w", 4 * m_b * v / (5 * (10 * m + m_b) * l)),
+    ("H_before", 4 * l * m_b * v / 5), ("H_after", 4 * l * m_b * v / 5),
+    ("theta_max", acos(1 - 8 * m_b**2 * v**2 / (25 * (9 * m + m_b) * (10 * m + m_b) * g * l))),
+])
+def test_projectile_striking_pendulum_4_10(name, expected):
+    assert_scalar(results(EX4_10)[name], expected)
+
+
+def test_projectile_striking_pendulum_h_form_4_10():
+    """(h): theta_max = acos(1 - (10 m + m_b) l w^2/(2 (9 m + m_b) g))."""
+    w = 4 * m_b * v / (5 * (10 * m + m_b) * l)
+    assert_scalar(results(EX4_10)["theta_max"],
+                  acos(1 - (10 * m + m_b) * l * w**2 / (2 * (9 * m + m_b) * g)))

@@ -1,0 +1,130 @@
+"""Impacts with a coefficient of restitution: the state just after (seed 4.38-4.49, 4.86).
+
+During an impact the positions do not change and every finite force does no impulse;
+only the contact impulse ``Lambda`` between the two points ``P`` and ``Q`` acts. In the
+model's coordinates the impulse-momentum principle is ``M(q) (u+ - u-) = J^T Lambda``,
+with ``M`` the mass matrix (``d^2 T/du du``) and ``J`` the rows ``d(n . (v_P - v_Q))/du``
+of the contact directions ``n``. The restitution coefficient fixes the separation:
+``J u+ = -e J u-`` (4.42-4.46). With a direction given (``along n``, a frictionless
+contact) only that component is affected and the tangential velocities are unchanged;
+without one the points end up with a common velocity in every direction (with ``e = 0``:
+the projectile that embeds in a pendulum). Linear and angular momentum of the system are
+conserved through the impact whenever no support takes part, because the contact
+impulses are equal and opposite.
+
+Examples
+--------
+>>> import dynsym, sympy as sp
+>>> m = dynsym.parse('''
+... constants m1 > 0, m2 > 0, v, e
+... coordinates x1, x2
+... frame N
+... point O
+... point P1 = O + x1*N.x
+... point P2 = O + x2*N.x
+... particle P1, mass m1
+... particle P2, mass m2
+... instant before: x1 = 0, x2 = 0, x1' = v, x2' = 0
+... impact after at before: P1, P2, restitution e, along N.x
+... find u2 = x2' at after
+... ''')
+>>> sp.factor(dynsym.derive(m)["u2"].value)
+m1*v*(e + 1)/(m1 + m2)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..errors import Diagnostic, ModelError, Span
+from ..kinetics.momentum import kinetic_energy
+from ..model.model import Instant, Model
+from ..model.symbols import derivative
+from ..model.vector import AXES, Vector
+from ..queries.instant import at_instant
+from .answer import Answer, Step
+
+
+@dataclass(frozen=True)
+class Impact:
+    """``impact name at before: first, second, restitution e[, along normal]``."""
+
+    name: str
+    before: str
+    first: str
+    second: str
+    restitution: sp.Expr
+    normal: Vector | None = None
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+def _fail(message: str, span=None, hint: str | None = None):
+    raise ModelError(Diagnostic(message, span, hint=hint))
+
+
+def _directions(model: Model, impact: Impact) -> list[Vector]:
+    if impact.normal is not None:
+        return [impact.normal]
+    return [Vector.unit(model.newtonian.name, a) for a in AXES]
+
+
+def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
+    """The rates just after the impact, ``{q': value}``, from the state ``before``.
+
+    Raises
+    ------
+    ModelError
+        A rate is missing before the impact, or the impulses are not fixed (the contact
+        points do not move with the coordinates, or the model has no mass).
+    """
+    k = model.kinematics
+    rates = [derivative(q, 1) for q in model.generalized_coordinates]
+    missing = [str(r) for r in rates if r not in before]
+    if missing:
+        _fail("the state before the impact lacks " + ", ".join(missing), impact.span,
+              hint="give every coordinate and rate before the impact")
+    given = model.given_values
+
+    def here(expr):
+        return at_instant(expr, before, given)
+
+    T = kinetic_energy(model)
+    mass = sp.Matrix(len(rates), len(rates), lambda i, j: here(sp.diff(T, rates[i], rates[j])))
+    newtonian = model.newtonian.name
+    relative = k.vel(impact.first, newtonian) - k.vel(impact.second, newtonian)
+    rows = []
+    for n in _directions(model, impact):
+        row = [here(sp.diff(k.dot(relative, n), r)) for r in rates]
+        if any(sp.simplify(c) != 0 for c in row):
+            rows.append(row)
+    if not rows:
+        _fail(f"{impact.first} and {impact.second} do not approach each other with the "
+              "coordinates", impact.span, hint="check the points of the impact")
+    J = sp.Matrix(rows)
+    u_minus = sp.Matrix([here(r) for r in rates])
+    u_plus = sp.Matrix([sp.Dummy(f"{r.expr.func}_plus") for r in rates])
+    impulse = sp.Matrix([sp.Dummy(f"Lambda{i}") for i in range(len(rows))])
+    e = sp.sympify(impact.restitution)
+    equations = list(mass * (u_plus - u_minus) - J.T * impulse) \
+        + list(J * u_plus + e * J * u_minus)
+    solved = sp.solve(equations, list(u_plus) + list(impulse), dict=True)
+    if len(solved) != 1 or any(u not in solved[0] for u in u_plus):
+        _fail("the impulse-momentum equations of the impact have no unique solution",
+              impact.span, hint="a point of the impact may carry no mass")
+    after = {r: sp.simplify(solved[0][u]) for r, u in zip(rates, u_plus)}
+    steps = (Step("impulse-momentum: M (u+ - u-) = J^T Lambda",
+                  (("M", mass), ("J", J), ("u-", u_minus))),
+             Step("restitution: J u+ = -e J u-", (("e", e),)),
+             Step("impulse", tuple((f"Lambda{i}", sp.simplify(solved[0][L]))
+                                   for i, L in enumerate(impulse))))
+    return Answer(after, steps)
+
+
+def impact_instant(model: Model, impact: Impact, instants: dict) -> Instant:
+    """The instant just after the impact: the configuration (and any other values) of the
+    state before, with the rates after."""
+    before = dict(instants[impact.before].values)
+    after = after_impact(model, impact, before).value
+    return Instant(impact.name, tuple({**before, **after}.items()), span=impact.span)
