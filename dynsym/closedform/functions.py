@@ -21,7 +21,7 @@ from ..kinetics import loads as loads_
 from ..kinetics import momentum as momentum_
 from ..model.symbols import derivative
 from ..queries.instant import at_instant
-from . import energy, work as work_
+from . import energy, impulse as impulse_, work as work_
 from .motion import NoClosedForm
 
 S, V, P, I, MAT = Kind.SCALAR, Kind.VECTOR, Kind.POINT, Kind.INSTANT, Kind.MATRIX
@@ -146,3 +146,76 @@ def _amplitude_period(k, args):
 def _mass_centre(k, args):
     from .momentum import mass_centre
     return mass_centre(k.model)
+
+
+# ---- impulse and superposition ---------------------------------------------------------------
+@_register("step", [((S,), S)], "step(x): the unit step u(x) (Heaviside): 0 for x < 0, 1 for "
+           "x > 0; step(t - a) switches on at t = a", GROUP)
+def _step(k, args):
+    return sp.Heaviside(args[0])
+
+
+@_register("delta", [((S,), S)], "delta(x): the unit impulse (Dirac delta); delta(t - a) acts "
+           "at t = a", GROUP)
+def _delta(k, args):
+    return sp.DiracDelta(args[0])
+
+
+@_register("impulse", [((S, S, S), S)],
+           "impulse(F, t1, t2): the linear impulse Integral(F dt) of a force history from t1 "
+           "to t2", GROUP)
+def _impulse(k, args):
+    return _guarded(lambda: impulse_.impulse(*args))
+
+
+def _oscillator(k, q):
+    from ..eom import derive_eom
+    model = k.model
+    if q not in model.generalized_coordinates or len(model.generalized_coordinates) != 1:
+        raise CallError("the superposition integral takes the coordinate of a model with one "
+                        "coordinate")
+    return _guarded(lambda: impulse_.LinearOscillator.of(derive_eom(model).row(q), q))
+
+
+@_register("impulse_response", [((S,), S)],
+           "impulse_response(q): g(t), the motion after a unit impulse from rest (linear, "
+           "one coordinate)", GROUP)
+def _impulse_response(k, args):
+    return _oscillator(k, args[0]).impulse_response()
+
+
+@_register("step_response", [((S,), S)],
+           "step_response(q): h(t), the motion under a unit step force from rest", GROUP)
+def _step_response(k, args):
+    return _oscillator(k, args[0]).step_response()
+
+
+@_register("response", [((S,), S)],
+           "response(q): the motion from the initial state under the forcing, by "
+           "superposition: free motion plus Integral(F(tau) g(t - tau) dtau)", GROUP)
+def _response(k, args):
+    q = args[0]
+    oscillator = _oscillator(k, q)
+    initial = k.model.initial
+    values = dict(initial.values) if initial is not None else {}
+    x0, v0 = values.get(q, 0), values.get(derivative(q, 1), 0)
+    return _guarded(lambda: oscillator.response(x0, v0).value)
+
+
+# ---- Fourier series -----------------------------------------------------------------------
+def _fourier(kind):
+    def impl(k, args):
+        from .fourier import coefficient
+        forcing, p, n = args
+        if not (n == 0 or isinstance(n, sp.Symbol) or (n.is_integer and n.is_positive)):
+            raise CallError("the harmonic number is 0, a positive whole number or a constant")
+        return _guarded(lambda: coefficient(forcing, p, n, kind))
+    return impl
+
+
+_register("fourier_cos", [((S, S, S), S)],
+          "fourier_cos(F, p, n): a_n = 1/p Integral(F cos(n pi t/p)) over the period 2p "
+          "(n = 0: the mean a0 = 1/(2p) Integral F)", GROUP)(_fourier(sp.cos))
+_register("fourier_sin", [((S, S, S), S)],
+          "fourier_sin(F, p, n): b_n = 1/p Integral(F sin(n pi t/p)) over the period 2p",
+          GROUP)(_fourier(sp.sin))

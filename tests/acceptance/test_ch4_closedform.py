@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 from sympy import acos, cos, elliptic_k, pi, sec, sin, sqrt
 
-from .answers import assert_scalar, c, q, results
+from .answers import assert_scalar, c, equal, q, results, t
 
 EX4_6B = "ch4/ex4_06b_large_amplitude_pendulum_period.dyn"
 
@@ -101,3 +101,68 @@ def test_projectile_striking_pendulum_h_form_4_10():
     w = 4 * m_b * v / (5 * (10 * m + m_b) * l)
     assert_scalar(results(EX4_10)["theta_max"],
                   acos(1 - (10 * m + m_b) * l * w**2 / (2 * (9 * m + m_b) * g)))
+
+
+EX4_1 = "ch4/ex4_01_displacement_under_transient_force.dyn"
+EX4_2 = "ch4/ex4_02_spring_mass_under_transient_force.dyn"
+EX4_3 = "ch4/ex4_03_fourier_series_of_forcing_function.dyn"
+
+F0, T = c("F0", "T")
+
+
+def _at_times(expr, cases, numbers):
+    """``expr`` against the expected expressions at the times ``t = fraction*T``."""
+    for fraction, expected in cases:
+        values = {**numbers, "t": fraction * numbers["T"]}
+        got, want = (e.subs({s: values[s.name] for s in e.free_symbols})
+                     for e in (expr, expected))
+        assert abs(float(got) - float(want)) < 1e-9 * (1 + abs(float(want))), fraction
+
+
+def test_transient_force_on_a_free_particle_4_1():
+    found = results(EX4_1)
+    assert_scalar(found["g"], t / m)
+    assert_scalar(found["h"], t**2 / (2 * m))
+    for name, expected in (("v_half", F0 * T / (4 * m)), ("v_end", F0 * T / (2 * m)),
+                           ("x_half", F0 * T**2 / (24 * m)), ("x_end", F0 * T**2 / (4 * m))):
+        assert_scalar(found[name], expected)
+    t1 = t - T / 2
+    _at_times(found["X"].value, [
+        (0.3, F0 * t**3 / (3 * m * T)),                                       # [0, T/2]
+        (0.8, F0 / m * (t1**2 / 2 + T * t1 / 4 - t1**3 / (3 * T) + T**2 / 24)),  # [T/2, T]
+        (1.4, F0 * T / (2 * m) * (t - T / 2)), (3.7, F0 * T / (2 * m) * (t - T / 2)),
+    ], {"F0": 1.3, "m": 0.7, "T": 1.9})
+
+
+def test_spring_mass_under_transient_force_4_2():
+    k, a1, a2, xbar = c("k", "alpha1", "alpha2", "xbar")
+    wn = sqrt(k / m)
+    found = results(EX4_2)
+    assert_scalar(found["g"], sin(wn * t) / (m * wn))
+    before = a1 / k * (t - sin(wn * t) / wn)                                  # (k)
+    after = before - a2 / k * ((t - T) - sin(wn * (t - T)) / wn)              # (l)
+    _at_times(found["X"].value, [(0.4, xbar * cos(wn * t) + before),          # (n)
+                                 (0.9, xbar * cos(wn * t) + before),
+                                 (1.6, xbar * cos(wn * t) + after),            # (o)
+                                 (4.2, xbar * cos(wn * t) + after)],
+              {"m": 0.8, "k": 2.3, "alpha1": 1.1, "alpha2": 0.6, "T": 1.7, "xbar": 0.4})
+
+
+def test_fourier_series_of_triangle_wave_4_3():
+    n, p = c("n"), c("p")
+    found = results(EX4_3)
+    assert_scalar(found["a0"], F0 / 2)
+    assert_scalar(found["b_n"], 0)
+    a_n = found["a_n"].value
+    assert equal(a_n, 2 * F0 * (1 - (-1)**n) / (n**2 * pi**2))
+    odd, even = (a_n.subs({s: v for s in a_n.free_symbols if s.name == "n"}) for v in (3, 4))
+    assert equal(odd, 4 * F0 / (9 * pi**2)) and equal(even, 0)
+    # the partial sum reproduces the wave (200 terms: 1e-3 at the corner t = 0, where the
+    # error falls as 1/N, far better between corners)
+    numbers = {"F0": 1.0, "p": 1.0}
+    terms = [a_n.subs({s: (j if s.name == "n" else numbers[s.name]) for s in a_n.free_symbols})
+             for j in range(1, 201)]
+    for time, wave in ((0.25, 0.75), (1.5, 0.5), (0.0, 1.0)):
+        partial = 0.5 + sum(float(a) * float(cos(j * pi * time)) for j, a in
+                            enumerate(terms, start=1))
+        assert abs(partial - wave) < (1.2e-3 if time == 0.0 else 1e-4)
