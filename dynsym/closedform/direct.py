@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..errors import Diagnostic, ModelError
 from ..model.symbols import base_of, derivative, t, time_functions
 from .answer import Step
 
@@ -113,3 +114,27 @@ def terminal_velocity(velocity) -> sp.Expr:
     -g*m/C
     """
     return sp.limit(velocity, t, sp.oo)
+
+
+def rate_from_position(acceleration, q, state: dict) -> sp.Expr:
+    """``q'(q)`` when ``q'' = a(q)`` (the seed's case IV, 2.12): ``q'^2/2 - q'(S)^2/2 =
+    Integral_{q(S)}^{q} a dq``, the non-negative root.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate
+    >>> y = coordinate("y")
+    >>> g = sp.Symbol("g", positive=True)
+    >>> rate_from_position(g, y, {y: 0, derivative(y, 1): 0})
+    sqrt(2)*sqrt(g)*sqrt(y(t))
+    """
+    if q not in state:
+        raise ValueError("the state gives the coordinate")
+    x = sp.Dummy("x", real=True)
+    a = sp.sympify(acceleration).xreplace({q: x})
+    if time_functions(a) or a.has(t):
+        raise ModelError(Diagnostic("the acceleration must depend on the position alone",
+                                    hint="integrate the motion instead"))
+    v0 = state.get(derivative(q, 1), 0)
+    work = sp.integrate(a, (x, state[q], q))
+    return sp.sqrt(sp.expand(v0**2 + 2 * work))

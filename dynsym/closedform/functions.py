@@ -219,3 +219,22 @@ _register("fourier_cos", [((S, S, S), S)],
 _register("fourier_sin", [((S, S, S), S)],
           "fourier_sin(F, p, n): b_n = 1/p Integral(F sin(n pi t/p)) over the period 2p",
           GROUP)(_fourier(sp.sin))
+
+
+@_register("mass_centre_equation", [((), V)],
+           "mass_centre_equation(): F - d^2(m r_c)/dt^2 for the whole system, zero along the "
+           "motion; for parts whose masses change with the motion (a falling chain)", GROUP)
+def _mass_centre_equation(k, args):
+    from .variable_mass import mass_centre_equation
+    return _guarded(lambda: mass_centre_equation(k.model))
+
+
+@_register("rate_from_position", [((S, S, I), S)],
+           "rate_from_position(a, q, S): q' as a function of q when q'' = a(q), from state S "
+           "(q'^2 = q'(S)^2 + 2 Integral a dq, the non-negative root)", GROUP)
+def _rate_from_position(k, args):
+    from .direct import rate_from_position
+    a, q, state = args
+    if q not in k.model.generalized_coordinates:
+        raise CallError("rate_from_position(a, q, S) takes a coordinate q")
+    return _guarded(lambda: rate_from_position(a, q, state))

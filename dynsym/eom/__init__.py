@@ -10,6 +10,7 @@ Examples
 from __future__ import annotations
 
 from ..errors import Diagnostic, ModelError
+from ..kinetics.momentum import constant_masses
 from .equations import EquationsOfMotion
 from .kane import kane
 from .lagrange import lagrange
@@ -37,6 +38,7 @@ def derive_eom(model, method: str | None = None) -> EquationsOfMotion:
         raise ModelError(Diagnostic("the model has no coordinates to write equations for"))
     if not model.masses:
         raise ModelError(Diagnostic("the model has no particle or body"))
+    constant_masses(model)
     try:
         return METHODS[method](model)
     except NeedsSympy:

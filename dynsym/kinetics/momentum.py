@@ -30,12 +30,34 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..errors import Diagnostic, ModelError
 from ..model.kinetics import Body, Particle
 from ..model.model import Model
+from ..model.symbols import t, time_functions
 from ..model.vector import Vector
 
 
+def constant_masses(model: Model) -> None:
+    """Refuse masses that change with the configuration or time (a falling chain's parts):
+    Newton's law per mass, momentum and energy do not apply to them.
+
+    Raises
+    ------
+    ModelError
+        Naming the first variable mass.
+    """
+    for mass in model.masses:
+        if time_functions(mass.mass) or t in mass.mass.free_symbols:
+            where = mass.point if isinstance(mass, Particle) else mass.name
+            raise ModelError(Diagnostic(
+                f"the mass at {where} changes with the motion ({mass.mass}): mass passes "
+                "between parts, so Newton's law per mass, momentum and energy methods do "
+                "not apply (the arriving parts' impacts dissipate energy)", mass.span,
+                hint="use mass_centre_equation() for the system as a whole"))
+
+
 def _selected(model: Model, masses):
+    constant_masses(model)
     return model.masses if masses is None else masses
 
 

@@ -33,7 +33,7 @@ from ..model.model import Model
 from ..model.vector import Vector
 from ..queries.simplify import tidy
 from .loads import frame_torques, point_forces
-from .momentum import angular_momentum, momentum
+from .momentum import angular_momentum, constant_masses, momentum
 
 
 def _on_body(model: Model, body: Body, point: str) -> bool:
@@ -102,6 +102,7 @@ def applied_moment(model: Model, about: str, mass=None) -> Vector:
 def newton(model: Model, mass=None) -> Vector:
     """``F - sum(m a_c)``: zero along the motion (with the reactions among the forces)."""
     k = model.kinematics
+    constant_masses(model)
     masses = model.masses if mass is None else (mass,)
     total = applied_force(model, mass)
     for m in masses:

@@ -48,3 +48,27 @@ def test_exact_turbulent_drag_equations_2_2():
     found = results(EX2_2B)
     assert_same_equation(found["eq_x"].value, m * xdd + C * xd * speed, xdd)
     assert_same_equation(found["eq_y"].value, m * ydd + C * yd * speed + m * g, ydd)
+
+
+EX2_7 = "ch2/ex2_07_force_of_falling_chain.dyn"
+
+
+def test_falling_chain_2_7():
+    y, yd, ydd = q("y")
+    l, mm = c("l", "m")
+    found = results(EX2_7)
+    assert_scalar(found["yc"], (l - y)**2 / (2 * l))
+    assert_scalar(found["ycdd"], -(l - y) * ydd / l + yd**2 / l)
+    assert_scalar(found["yd"], sqrt(2 * g * y))
+    assert_scalar(found["N_scale"], 3 * mm * g * y / l)
+
+
+@pytest.mark.parametrize("query", ["kinetic_energy()", "energy(release)", "eom(y)",
+                                   "momentum()", "newton(H)"])
+def test_falling_chain_refuses_energy_and_per_part_methods_2_7(query):
+    import dynsym
+    from dynsym.errors import ModelError
+    from .answers import PROBLEMS
+    text = (PROBLEMS / EX2_7).read_text() + f"\nfind refused = {query}\n"
+    with pytest.raises(ModelError, match="energy methods do not apply"):
+        dynsym.derive(dynsym.parse(text))
