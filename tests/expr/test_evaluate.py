@@ -113,7 +113,8 @@ def test_operations_table_is_consistent():
 def test_every_registered_function_has_signatures_and_a_doc():
     for name, entry in FUNCTIONS.items():
         assert entry.name == name and entry.signatures and entry.doc
-        assert entry.group in {"scalar", "vector", "kinematics", "path", "kinetics", "linearization"}
+        assert entry.group in {"scalar", "vector", "kinematics", "path", "kinetics", "linearization",
+                               "closed form"}
 
 
 @pytest.mark.parametrize("text, expected", [
