@@ -23,6 +23,7 @@ from ..model.symbols import derivative
 from ..queries.instant import at_instant
 from . import energy, impulse as impulse_, work as work_
 from .motion import NoClosedForm
+from .oscillator import LinearOscillator
 
 S, V, P, I, MAT = Kind.SCALAR, Kind.VECTOR, Kind.POINT, Kind.INSTANT, Kind.MATRIX
 GROUP = "closed form"
@@ -174,7 +175,7 @@ def _oscillator(k, q):
     if q not in model.generalized_coordinates or len(model.generalized_coordinates) != 1:
         raise CallError("the superposition integral takes the coordinate of a model with one "
                         "coordinate")
-    return _guarded(lambda: impulse_.LinearOscillator.of(derive_eom(model).row(q), q))
+    return _guarded(lambda: LinearOscillator.of(derive_eom(model).row(q), q))
 
 
 @_register("impulse_response", [((S,), S)],
@@ -194,12 +195,23 @@ def _step_response(k, args):
            "response(q): the motion from the initial state under the forcing, by "
            "superposition: free motion plus Integral(F(tau) g(t - tau) dtau)", GROUP)
 def _response(k, args):
-    q = args[0]
-    oscillator = _oscillator(k, q)
+    oscillator = _oscillator(k, args[0])
+    return _guarded(lambda: oscillator.response(*_initial(k, args[0])).value)
+
+
+def _initial(k, q):
     initial = k.model.initial
     values = dict(initial.values) if initial is not None else {}
-    x0, v0 = values.get(q, 0), values.get(derivative(q, 1), 0)
-    return _guarded(lambda: oscillator.response(x0, v0).value)
+    return values.get(q, 0), values.get(derivative(q, 1), 0)
+
+
+@_register("free_response", [((S,), S)],
+           "free_response(q): the free motion from the initial state of a linear damped "
+           "oscillator, piecewise over the underdamped, critical and overdamped regimes",
+           GROUP)
+def _free_response(k, args):
+    oscillator = _oscillator(k, args[0])
+    return _guarded(lambda: oscillator.regimes(*_initial(k, args[0])).value)
 
 
 # ---- Fourier series -----------------------------------------------------------------------

@@ -6,11 +6,8 @@ without a step starts at ``t = 0``) and ``c(t) delta(t - a)``; every integral of
 forcing is taken piece by piece over smooth integrands, ``Integral_0^b c(t) u(t - a) dt =
 u(b - a) Integral_a^b c dt``, so sympy never integrates a step.
 
-For one coordinate with the linear equation ``m x'' + c x' + k x = F(t)`` the impulse
-response ``g`` solves the free equation with ``x(0) = 0, x'(0) = 1/m`` (4.13-4.17), the
-step response is ``h = Integral_0^t g`` and the response to ``F`` from rest is the
-convolution ``x = Integral_0^t F(tau) g(t - tau) dtau`` (4.18); the free motion from the
-initial state is added (4.23).
+With the impulse response ``g`` of a linear oscillator (:mod:`.oscillator`) the response
+to ``F`` from rest is the convolution ``x = Integral_0^t F(tau) g(t - tau) dtau`` (4.18).
 
 Examples
 --------
@@ -20,7 +17,7 @@ Examples
 >>> impulse(F0*(sp.Heaviside(t) - sp.Heaviside(t - T)), 0, 2*T)
 F0*T
 >>> convolution(sp.Heaviside(t - T), t, t)        # a unit step through g = t (m = 1)
-(t - T)**2*Heaviside(t - T)/2
+(-T + t)**2*Heaviside(-T + t)/2
 """
 
 from __future__ import annotations
@@ -30,8 +27,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..errors import Diagnostic, ModelError
-from ..model.symbols import derivative, freeze, t
-from .answer import Answer, Step
+from ..model.symbols import t
 from .motion import NoClosedForm
 
 
@@ -77,7 +73,7 @@ def pieces(forcing) -> tuple[Piece, ...]:
     return tuple(found)
 
 
-def _integral(integrand, variable, lower, upper):
+def integral(integrand, variable, lower, upper):
     result = sp.integrate(integrand, (variable, lower, upper), conds="none")
     if result.has(sp.Integral):
         _fail("sympy finds no closed form for an integral of the forcing",
@@ -94,7 +90,7 @@ def impulse(forcing, lower, upper) -> sp.Expr:
         if p.impulsive:
             total += p.coefficient.subs(t, p.start) * gate
         else:
-            total += gate * _integral(p.coefficient, t, start, upper)
+            total += gate * integral(p.coefficient, t, start, upper)
     return sp.simplify(total)
 
 
@@ -108,70 +104,5 @@ def convolution(forcing, response, variable=t) -> sp.Expr:
             total += p.coefficient.subs(t, p.start) * response.subs(t, t - p.start) * gate
         else:
             integrand = p.coefficient.subs(t, tau) * response.subs(t, t - tau)
-            total += gate * sp.factor(_integral(integrand, tau, p.start, t))
+            total += gate * sp.factor(integral(integrand, tau, p.start, t))
     return total
-
-
-@dataclass(frozen=True)
-class LinearOscillator:
-    """``m x'' + c x' + k x = F(t)``, one coordinate."""
-
-    coordinate: sp.Expr
-    mass: sp.Expr
-    damping: sp.Expr
-    stiffness: sp.Expr
-    forcing: sp.Expr
-
-    @staticmethod
-    def of(row, coordinate) -> "LinearOscillator":
-        """From an equation ``row = 0`` in ``x, x', x''`` and t.
-
-        Raises
-        ------
-        ModelError
-            If the equation is not linear with constant coefficients.
-        """
-        frozen, back = freeze(row)
-        forward = {v: k for k, v in back.items()}
-        x, v, a = (forward.get(derivative(coordinate, n)) for n in range(3))
-        symbols = [s for s in (x, v, a) if s is not None]
-        coefficients = [sp.diff(frozen, s) if s is not None else sp.Integer(0)
-                        for s in (a, v, x)]
-        if any(sp.diff(c, s) != 0 for c in coefficients for s in symbols) \
-                or any(c.has(t) for c in coefficients):
-            _fail("the equation of motion is not linear with constant coefficients",
-                  hint="the convolution integral needs m x'' + c x' + k x = F(t)")
-        rest = frozen.xreplace({s: 0 for s in symbols})
-        if rest.free_symbols & set(back):
-            _fail("the forcing depends on other coordinates",
-                  hint="the convolution integral is for one coordinate")
-        m, c, k = coefficients
-        if sp.simplify(m) == 0:
-            _fail("the coordinate carries no mass")
-        return LinearOscillator(coordinate, m, c, k, -rest)
-
-    def free_motion(self, x0, v0) -> sp.Expr:
-        """The solution of the free equation with ``x(0) = x0``, ``x'(0) = v0``."""
-        x = sp.Function("x", real=True)(t)
-        equation = self.mass * x.diff(t, 2) + self.damping * x.diff(t) + self.stiffness * x
-        solved = sp.dsolve(equation, x, ics={x.subs(t, 0): x0, x.diff(t).subs(t, 0): v0})
-        return sp.simplify(solved.rhs)
-
-    def impulse_response(self) -> sp.Expr:
-        """``g``: the free motion from ``x(0) = 0``, ``x'(0) = 1/m`` (a unit impulse)."""
-        return self.free_motion(0, 1 / self.mass)
-
-    def step_response(self) -> sp.Expr:
-        """``h = Integral_0^t g``: the response to a unit step."""
-        tau = sp.Dummy("tau")
-        return sp.simplify(_integral(self.impulse_response().subs(t, tau), tau, 0, t))
-
-    def response(self, x0, v0) -> Answer:
-        """The motion from ``x0, v0`` under the forcing: free motion plus convolution."""
-        g = self.impulse_response()
-        free = self.free_motion(x0, v0)
-        forced = convolution(self.forcing, g)
-        return Answer(free + forced,
-                      (Step("impulse response", (("g", g),)),
-                       Step("superposition: x = x_free + Integral F(tau) g(t - tau) dtau",
-                            (("x_free", free), ("x_forced", forced))),))

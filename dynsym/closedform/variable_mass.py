@@ -21,9 +21,12 @@ Examples
 ... gravity -g*N.y
 ... ''')
 >>> import sympy as sp
->>> sp.factor(m.kinematics.express(mass_centre_equation(m), "N")[1].subs(
-...     sp.Derivative(m.generalized_coordinates[0], (dynsym.t, 2)), g))
--m*Derivative(y(t), t)**2/l
+>>> from dynsym.model.symbols import derivative
+>>> y, = m.generalized_coordinates
+>>> g = m.constant("g").symbol
+>>> sp.factor(m.kinematics.express(mass_centre_equation(m), "N")[1].subs(derivative(y, 2), g))
+... # no reaction declared: the platform must supply m (g y + y'^2)/l = 3 m g y/l
+-m*(g*y(t) + Derivative(y(t), t)**2)/l
 """
 
 from __future__ import annotations

@@ -72,3 +72,38 @@ def test_falling_chain_refuses_energy_and_per_part_methods_2_7(query):
     text = (PROBLEMS / EX2_7).read_text() + f"\nfind refused = {query}\n"
     with pytest.raises(ModelError, match="energy methods do not apply"):
         dynsym.derive(dynsym.parse(text))
+
+
+EX2_5B = "ch2/ex2_05b_damping_regimes_in_rotating_slot.dyn"
+
+
+@pytest.mark.parametrize("regime, numbers", [
+    ("underdamped", {"m": 1.0, "k": 5.0, "c": 1.0, "omega": 1.0}),     # wn^2 - w^2 > gamma^2
+    ("critical", {"m": 1.0, "k": 2.0, "c": 2.0, "omega": 1.0}),        # equal
+    ("overdamped", {"m": 1.0, "k": 2.0, "c": 3.0, "omega": 1.0}),
+    ("unstable", {"m": 1.0, "k": 1.0, "c": 0.5, "omega": 2.0}),        # w > wn: a root > 0
+])
+def test_damping_regimes_2_5(regime, numbers):
+    """Each branch of the piecewise free motion is the catalogue's form for its regime
+    (constants fitted to y0, v0), and the condition picks the right one."""
+    import sympy as sp
+    found = results(EX2_5B)["Y"].value
+    values = {**numbers, "y0": 0.7, "v0": -0.4, "a": 0.3}
+    y = found.subs({s: values[s.name] for s in found.free_symbols if s.name != "t"})
+    m_, k_, c_, w_ = (numbers[n] for n in ("m", "k", "c", "omega"))
+    gamma, shift = c_ / (2 * m_), k_ / m_ - w_**2
+    tt = [s for s in found.free_symbols if s.name == "t"][0]
+    if regime == "underdamped":
+        wd = sp.sqrt(shift - gamma**2)
+        B2, B1 = 0.7, (-0.4 + gamma * 0.7) / wd
+        expected = sp.exp(-gamma * tt) * (B1 * sp.sin(wd * tt) + B2 * sp.cos(wd * tt))
+    elif regime == "critical":
+        expected = (0.7 + (-0.4 + gamma * 0.7) * tt) * sp.exp(-gamma * tt)
+    else:
+        root = sp.sqrt(gamma**2 - shift)
+        a1, a2 = gamma - root, gamma + root              # y = A1 e^-a1 t + A2 e^-a2 t
+        A1 = (-0.4 + a2 * 0.7) / (a2 - a1)
+        expected = A1 * sp.exp(-a1 * tt) + (0.7 - A1) * sp.exp(-a2 * tt)
+        assert (regime == "unstable") == (a1 < 0)
+    for time in (0.0, 0.6, 2.5):
+        assert abs(float(y.subs(tt, time)) - float(expected.subs(tt, time))) < 1e-9

@@ -1,0 +1,122 @@
+"""The linear oscillator of one coordinate, ``m x'' + c x' + k x = F(t)``: its free motion
+in the three damping regimes (seed 2.3-2.5), impulse and step responses and the response to
+a forcing history by superposition (4.13-4.23).
+
+The impulse response ``g`` solves the free equation with ``x(0) = 0, x'(0) = 1/m``, the
+step response is ``h = Integral_0^t g``; the motion from the initial state is the free
+motion plus the convolution of the forcing with ``g``. The free motion depends on the sign
+of ``c^2 - 4 m k`` (the characteristic roots ``p = -gamma +- sqrt(gamma^2 - k/m)``,
+``gamma = c/(2 m)``): oscillatory (underdamped), critically damped, or overdamped (which
+also covers a negative stiffness, with a growing exponential).
+
+Examples
+--------
+>>> import sympy as sp
+>>> from dynsym.model.symbols import coordinate, derivative, t
+>>> x = coordinate("x")
+>>> m, k = sp.symbols("m k", positive=True)
+>>> osc = LinearOscillator.of(m*derivative(x, 2) + k*x - sp.cos(t), x)
+>>> osc.impulse_response()
+sin(sqrt(k)*t/sqrt(m))/(sqrt(k)*sqrt(m))
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..errors import Diagnostic, ModelError
+from ..model.symbols import derivative, freeze, t
+from .answer import Answer, Step
+from .impulse import convolution, integral
+
+
+def _fail(message: str, hint: str | None = None):
+    raise ModelError(Diagnostic(message, hint=hint))
+
+
+@dataclass(frozen=True)
+class LinearOscillator:
+    """``m x'' + c x' + k x = F(t)``, one coordinate."""
+
+    coordinate: sp.Expr
+    mass: sp.Expr
+    damping: sp.Expr
+    stiffness: sp.Expr
+    forcing: sp.Expr
+
+    @staticmethod
+    def of(row, coordinate) -> "LinearOscillator":
+        """From an equation ``row = 0`` in ``x, x', x''`` and t.
+
+        Raises
+        ------
+        ModelError
+            If the equation is not linear with constant coefficients.
+        """
+        frozen, back = freeze(row)
+        forward = {v: k for k, v in back.items()}
+        x, v, a = (forward.get(derivative(coordinate, n)) for n in range(3))
+        symbols = [s for s in (x, v, a) if s is not None]
+        coefficients = [sp.diff(frozen, s) if s is not None else sp.Integer(0)
+                        for s in (a, v, x)]
+        if any(sp.diff(c, s) != 0 for c in coefficients for s in symbols) \
+                or any(c.has(t) for c in coefficients):
+            _fail("the equation of motion is not linear with constant coefficients",
+                  hint="the convolution integral needs m x'' + c x' + k x = F(t)")
+        rest = frozen.xreplace({s: 0 for s in symbols})
+        if rest.free_symbols & set(back):
+            _fail("the forcing depends on other coordinates",
+                  hint="the convolution integral is for one coordinate")
+        m, c, k = coefficients
+        if sp.simplify(m) == 0:
+            _fail("the coordinate carries no mass")
+        return LinearOscillator(coordinate, m, c, k, -rest)
+
+    def regimes(self, x0, v0) -> Answer:
+        """The free motion from ``x0, v0`` as a piecewise answer over the damping regimes,
+        each with its condition on ``c^2 - 4 m k``."""
+        m, c, k = self.mass, self.damping, self.stiffness
+        gamma = c / (2 * m)
+        discriminant = sp.simplify(gamma**2 - k / m)
+        lead = v0 + gamma * x0
+        decay = sp.exp(-gamma * t)
+        wd = sp.sqrt(-discriminant)
+        s = sp.sqrt(discriminant)
+        under = decay * (x0 * sp.cos(wd * t) + lead / wd * sp.sin(wd * t))
+        critical = decay * (x0 + lead * t)
+        over = decay * (x0 * sp.cosh(s * t) + lead / s * sp.sinh(s * t))
+        sign = sp.expand(c**2 - 4 * m * k)
+        answer = sp.Piecewise((under, sign < 0), (critical, sp.Eq(sign, 0)), (over, True))
+        return Answer(answer, (Step("characteristic equation m p^2 + c p + k = 0",
+                                    (("p1", -gamma + s), ("p2", -gamma - s))),
+                               Step("regimes by the sign of c^2 - 4 m k",
+                                    (("underdamped", under), ("critical", critical),
+                                     ("overdamped", over))),))
+
+    def free_motion(self, x0, v0) -> sp.Expr:
+        """The solution of the free equation with ``x(0) = x0``, ``x'(0) = v0``."""
+        x = sp.Function("x", real=True)(t)
+        equation = self.mass * x.diff(t, 2) + self.damping * x.diff(t) + self.stiffness * x
+        solved = sp.dsolve(equation, x, ics={x.subs(t, 0): x0, x.diff(t).subs(t, 0): v0})
+        return sp.simplify(solved.rhs)
+
+    def impulse_response(self) -> sp.Expr:
+        """``g``: the free motion from ``x(0) = 0``, ``x'(0) = 1/m`` (a unit impulse)."""
+        return self.free_motion(0, 1 / self.mass)
+
+    def step_response(self) -> sp.Expr:
+        """``h = Integral_0^t g``: the response to a unit step."""
+        tau = sp.Dummy("tau")
+        return sp.simplify(integral(self.impulse_response().subs(t, tau), tau, 0, t))
+
+    def response(self, x0, v0) -> Answer:
+        """The motion from ``x0, v0`` under the forcing: free motion plus convolution."""
+        g = self.impulse_response()
+        free = self.free_motion(x0, v0)
+        forced = convolution(self.forcing, g)
+        return Answer(free + forced,
+                      (Step("impulse response", (("g", g),)),
+                       Step("superposition: x = x_free + Integral F(tau) g(t - tau) dtau",
+                            (("x_free", free), ("x_forced", forced))),))
