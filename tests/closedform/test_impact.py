@@ -1,0 +1,129 @@
+"""Impacts: momentum through every impact with e in [0, 1], kinetic energy lost unless
+e = 1 (with the central-impact loss formula), tangential velocities unchanged in a
+frictionless oblique impact, angular momentum about a hinge in a rigid-body impact, and
+the refusals."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.closedform.impact import Impact, after_impact
+from dynsym.errors import ModelError
+from dynsym.kinetics.momentum import angular_momentum, kinetic_energy, momentum
+from dynsym.model.symbols import derivative
+from dynsym.model.vector import Vector
+from dynsym.queries.instant import at_instant
+
+DISCS = """
+coordinates x1, y1, x2, y2
+frame N
+point O
+point P1 = O + x1*N.x + y1*N.y
+point P2 = O + x2*N.x + y2*N.y
+particle P1, mass {m1}
+particle P2, mass {m2}
+"""
+
+
+def _state(model, values):
+    coords = model.generalized_coordinates
+    rates = [derivative(q, 1) for q in coords]
+    return dict(zip(list(coords) + rates, [sp.nsimplify(v) for v in values]))
+
+
+def _through(model, impact, before):
+    after = {**before, **after_impact(model, impact, before).value}
+
+    def value(expr):
+        return at_instant(expr, after), at_instant(expr, before)
+    return after, value
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_momentum_is_conserved_and_energy_lost_unless_elastic(seed):
+    rng = random.Random(seed)
+    m1, m2 = (sp.Rational(rng.randint(1, 40), 10) for _ in range(2))
+    e = sp.Rational(rng.choice([0, 3, 7, 10]), 10)
+    angle = rng.uniform(0, 6.28)
+    n = Vector.from_components("N", [sp.nsimplify(round(sp.cos(angle), 3)),
+                                     sp.nsimplify(round(sp.sin(angle), 3)), 0])
+    n = n / sp.sqrt(sum(c**2 for c in n.parts[0][1]))
+    model = dynsym.parse(DISCS.format(m1=m1, m2=m2))
+    before = _state(model, [0, 0, 1, 0] + [round(rng.uniform(-3, 3), 2) for _ in range(4)])
+    impact = Impact("after", "before", "P1", "P2", e, n)
+    after, value = _through(model, impact, before)
+    k = model.kinematics
+    for axis in ("x", "y"):
+        got, was = value(k.dot(momentum(model), Vector.unit("N", axis)))
+        assert sp.simplify(got - was) == 0
+    T_after, T_before = value(kinetic_energy(model))
+    relative = k.vel("P1", "N") - k.vel("P2", "N")
+    approach = at_instant(k.dot(relative, n), before)
+    loss = -m1 * m2 * (1 - e**2) * approach**2 / (2 * (m1 + m2))      # (4.49), corrected
+    assert sp.simplify(T_after - T_before - loss) == 0
+    assert (sp.simplify(T_after - T_before) == 0) == (e == 1 or approach == 0)
+    # separation: the normal relative velocity reverses, scaled by e
+    assert sp.simplify(at_instant(k.dot(relative, n), after) + e * approach) == 0
+    # frictionless: the tangential relative velocity is unchanged
+    tangent = Vector.from_components("N", [-n.parts[0][1][1], n.parts[0][1][0], 0])
+    tangential = value(k.dot(relative, tangent))
+    assert sp.simplify(tangential[0] - tangential[1]) == 0
+
+
+PENDULUM = """
+coordinates theta, xb, yb
+frame N
+frame R = rotate(N, z, theta)
+point O
+point G = O - 2*R.y
+point B = O + xb*N.x + yb*N.y
+body rod: frame R, center G, mass 3, inertia rod(4, y)
+particle B, mass 1
+"""
+
+
+@pytest.mark.parametrize("e", [0, sp.Rational(1, 2), 1])
+def test_angular_momentum_about_the_hinge_through_a_rigid_body_impact(e):
+    """The hinge's impulse has no moment about O; linear momentum is not conserved."""
+    model = dynsym.parse(PENDULUM)
+    before = _state(model, [0, 0, -2, 0, 5, -1])
+    impact = Impact("after", "before", "B", "G", e, Vector.unit("N", "x"))
+    after, value = _through(model, impact, before)
+    k = model.kinematics
+    H = value(k.dot(angular_momentum(model, "O"), Vector.unit("N", "z")))
+    assert sp.simplify(H[0] - H[1]) == 0
+    p = value(k.dot(momentum(model), Vector.unit("N", "x")))
+    assert sp.simplify(p[0] - p[1]) != 0
+    T = value(kinetic_energy(model))
+    assert (sp.simplify(T[0] - T[1]) == 0) == (e == 1)
+    assert sp.simplify(T[0] - T[1]) <= 0
+
+
+def test_embedding_gives_a_common_velocity():
+    model = dynsym.parse(DISCS.format(m1=2, m2=3))
+    before = _state(model, [0, 0, 0, 0, 5, 1, 0, -4])
+    impact = Impact("after", "before", "P1", "P2", 0)
+    after = after_impact(model, impact, before).value
+    x1, y1, x2, y2 = (derivative(q, 1) for q in model.generalized_coordinates)
+    assert after[x1] == after[x2] == 2 and after[y1] == after[y2] == sp.Rational(-2)
+
+
+def test_missing_rates_and_unrelated_points_are_refused():
+    model = dynsym.parse(DISCS.format(m1=1, m2=1) + "point F = O + N.x\n")
+    coords = model.generalized_coordinates
+    with pytest.raises(ModelError, match="lacks"):
+        after_impact(model, Impact("a", "b", "P1", "P2", 1), {q: 0 for q in coords})
+    with pytest.raises(ModelError, match="do not approach"):
+        after_impact(model, Impact("a", "b", "F", "O", 1), _state(model, [0] * 8))
+
+
+def test_the_impact_statement_reports_a_located_error():
+    text = DISCS.format(m1=1, m2=1) + "impact hit at nowhere: P1, P2, restitution 1\n"
+    with pytest.raises(ModelError) as info:
+        dynsym.parse(text)
+    d = info.value.diagnostics[0]
+    assert "unknown instant 'nowhere'" in d.message and (d.span.line, d.span.column) == (9, 15)
