@@ -16,7 +16,7 @@ Examples
 >>> T, F0 = sp.symbols("T F0", positive=True)
 >>> impulse(F0*(sp.Heaviside(t) - sp.Heaviside(t - T)), 0, 2*T)
 F0*T
->>> convolution(sp.Heaviside(t - T), t, t)        # a unit step through g = t (m = 1)
+>>> sp.factor(convolution(sp.Heaviside(t - T), t))     # a unit step through g = t (m = 1)
 (-T + t)**2*Heaviside(-T + t)/2
 """
 
@@ -94,7 +94,15 @@ def impulse(forcing, lower, upper) -> sp.Expr:
     return sp.simplify(total)
 
 
-def convolution(forcing, response, variable=t) -> sp.Expr:
+def _separated(integrand, tau):
+    """``integrand`` as ``[(factor of t, factor of tau), ...]``: the kernel's shifted
+    exponentials and sines are expanded so each term splits, and only the factors in
+    ``tau`` are integrated (much faster for sympy)."""
+    expanded = sp.expand(integrand, trig=True, power_exp=True, mul=True)
+    return [term.as_independent(tau, as_Add=False) for term in sp.Add.make_args(expanded)]
+
+
+def convolution(forcing, response) -> sp.Expr:
     """``Integral_0^t F(tau) g(t - tau) dtau`` for the impulse response ``g`` (in t)."""
     tau = sp.Dummy("tau", real=True)
     total = sp.Integer(0)
@@ -102,7 +110,8 @@ def convolution(forcing, response, variable=t) -> sp.Expr:
         gate = sp.Heaviside(t - p.start)
         if p.impulsive:
             total += p.coefficient.subs(t, p.start) * response.subs(t, t - p.start) * gate
-        else:
-            integrand = p.coefficient.subs(t, tau) * response.subs(t, t - tau)
-            total += gate * sp.factor(integral(integrand, tau, p.start, t))
+            continue
+        integrand = p.coefficient.subs(t, tau) * response.subs(t, t - tau)
+        total += gate * sum((outer * integral(inner, tau, p.start, t)
+                             for outer, inner in _separated(integrand, tau)), sp.Integer(0))
     return total
