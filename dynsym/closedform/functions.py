@@ -38,6 +38,11 @@ def _guarded(compute):
         raise CallError(exc.diagnostics[0].message, type(exc)) from None
 
 
+def _coordinate(k, q, call: str):
+    if q not in k.model.generalized_coordinates:
+        raise CallError(f"{call} takes a coordinate q")
+
+
 def _at(k, expr, values: dict):
     return at_instant(expr, values, k.model.given_values)
 
@@ -120,8 +125,7 @@ def _diff(k, args):
            "from T and V (Vmax = Tmax with q'max = p qmax: p^2 = V''/m_eff)", GROUP)
 def _rayleigh(k, args):
     T, V, q = args
-    if q not in k.model.generalized_coordinates:
-        raise CallError("rayleigh(T, V, q) takes a coordinate q")
+    _coordinate(k, q, "rayleigh(T, V, q)")
     return _guarded(lambda: energy.rayleigh(T, V, q).value)
 
 
@@ -247,6 +251,5 @@ def _mass_centre_equation(k, args):
 def _rate_from_position(k, args):
     from .direct import rate_from_position
     a, q, state = args
-    if q not in k.model.generalized_coordinates:
-        raise CallError("rate_from_position(a, q, S) takes a coordinate q")
+    _coordinate(k, q, "rate_from_position(a, q, S)")
     return _guarded(lambda: rate_from_position(a, q, state))
