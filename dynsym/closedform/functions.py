@@ -166,11 +166,14 @@ def _delta(k, args):
     return sp.DiracDelta(args[0])
 
 
-@_register("impulse", [((S, S, S), S)],
-           "impulse(F, t1, t2): the linear impulse Integral(F dt) of a force history from t1 "
-           "to t2", GROUP)
+@_register("impulse", [((S, S, S), S), ((V, S, S), V)],
+           "impulse(F, t1, t2): the impulse Integral(F dt) of a force (or moment) history "
+           "from t1 to t2, a scalar or a vector", GROUP)
 def _impulse(k, args):
-    return _guarded(lambda: impulse_.impulse(*args))
+    history, start, end = args
+    if isinstance(history, sp.Basic):
+        return _guarded(lambda: impulse_.impulse(history, start, end))
+    return _guarded(lambda: history.applyfunc(lambda c: impulse_.impulse(c, start, end)))
 
 
 def _oscillator(k, q):
@@ -253,3 +256,14 @@ def _rate_from_position(k, args):
     a, q, state = args
     _coordinate(k, q, "rate_from_position(a, q, S)")
     return _guarded(lambda: rate_from_position(a, q, state))
+
+
+@_register("steady_response", [((S, S, S), S)],
+           "steady_response(q, p, N): the steady response of a linear oscillator to its "
+           "forcing repeated with the period 2p, to N harmonics", GROUP)
+def _steady_response(k, args):
+    q, p, harmonics = args
+    if not (isinstance(harmonics, sp.Integer) and 1 <= harmonics <= 50):
+        raise CallError("the number of harmonics is a whole number from 1 to 50")
+    oscillator = _oscillator(k, q)
+    return _guarded(lambda: oscillator.steady_response(p, int(harmonics)).value)

@@ -111,6 +111,31 @@ class LinearOscillator:
         tau = sp.Dummy("tau")
         return sp.simplify(integral(self.impulse_response().subs(t, tau), tau, 0, t))
 
+    def steady_response(self, half_period, harmonics: int) -> Answer:
+        """The steady response to the forcing repeated with the period ``2 p``: its Fourier
+        series to ``harmonics`` terms (4.24-4.27), each harmonic through the frequency
+        response ``1/(k - m w^2 + i c w)``."""
+        from .fourier import coefficient
+        m, c, k = self.mass, self.damping, self.stiffness
+        if sp.simplify(k) == 0:
+            _fail("a free mass has no steady response to a forcing with a mean value",
+                  hint="give the coordinate a spring")
+        total = coefficient(self.forcing, half_period, 0, sp.cos) / k
+        terms = []
+        for n in range(1, harmonics + 1):
+            a = coefficient(self.forcing, half_period, n, sp.cos)
+            b = coefficient(self.forcing, half_period, n, sp.sin)
+            w = n * sp.pi / half_period
+            real, imag = k - m * w**2, c * w
+            size = real**2 + imag**2
+            if sp.simplify(size) == 0:
+                _fail(f"the harmonic {n} is at resonance: no steady response")
+            total += ((a * real - b * imag) * sp.cos(w * t)
+                      + (b * real + a * imag) * sp.sin(w * t)) / size
+            terms.append((f"a{n}, b{n}", sp.Tuple(a, b)))
+        return Answer(total, (Step("Fourier series of the forcing", tuple(terms)),
+                              Step("steady response of each harmonic", (("x", total),))))
+
     def response(self, x0, v0) -> Answer:
         """The motion from ``x0, v0`` under the forcing: free motion plus convolution."""
         g = self.impulse_response()

@@ -76,3 +76,10 @@ def test_mass_leaving_the_system_is_refused():
                          "point P = O + y*N.y\nparticle P, mass m*(1 - y)\n")
     with pytest.raises(ModelError, match="total mass"):
         mass_centre_equation(model)
+
+
+def test_angular_impulse_of_a_moment_history():
+    model = dynsym.parse("constants M0, T > 0\ncoordinates q\nframe N\n"
+                         "find H = impulse(M0*(step(t) - step(t - T))*N.z, 0, 2*T) in N\n")
+    assert dynsym.derive(model)["H"].components == (0, 0, model.constant("M0").symbol
+                                                    * model.constant("T").symbol)

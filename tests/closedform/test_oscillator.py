@@ -78,3 +78,16 @@ def test_regimes_solve_the_equation_in_each_branch():
         assert sp.simplify(residual) == 0
         assert sp.simplify(branch.subs(t, 0) - 1) == 0
         assert sp.simplify(branch.diff(t).subs(t, 0) + 1) == 0
+
+
+def test_steady_response_to_a_periodic_forcing():
+    """Each harmonic of the steady response balances the same harmonic of the forcing's
+    Fourier series (the triangle wave of Example 4.3 on a damped spring-mass)."""
+    p = sp.Integer(1)
+    wave = 1 - t / p + ((t / p - 1) - (1 - t / p)) * H(t - p)
+    osc = _oscillator(wave)
+    x_ss = osc.steady_response(p, 3).value
+    series = sp.Rational(1, 2) + sum(4 / ((2 * j - 1)**2 * sp.pi**2)
+                                     * sp.cos((2 * j - 1) * sp.pi * t) for j in (1, 2))
+    residual = m * x_ss.diff(t, 2) + c * x_ss.diff(t) + k * x_ss - series
+    assert all(abs(float(residual.subs(t, time))) < 1e-12 for time in (0.1, 0.7, 1.3))
