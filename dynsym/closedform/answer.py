@@ -15,6 +15,13 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ..errors import SolveError
+
+
+class NoClosedForm(SolveError):
+    """sympy finds no closed form (a motion, an integral, a period): the numeric route is
+    the way on."""
+
 
 @dataclass(frozen=True)
 class Step:

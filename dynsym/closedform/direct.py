@@ -27,7 +27,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import base_of, derivative, t, time_functions
-from .answer import Step
+from .answer import NoClosedForm, Step
 
 
 def substitute(expr, known: dict):
@@ -137,4 +137,7 @@ def rate_from_position(acceleration, q, state: dict) -> sp.Expr:
                                     hint="integrate the motion instead"))
     v0 = state.get(derivative(q, 1), 0)
     work = sp.integrate(a, (x, state[q], q))
+    if work.has(sp.Integral):
+        raise NoClosedForm(Diagnostic("sympy finds no closed form for the integral of the "
+                                      "acceleration", hint="integrate the motion numerically"))
     return sp.sqrt(sp.expand(v0**2 + 2 * work))

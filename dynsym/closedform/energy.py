@@ -31,8 +31,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
-from .answer import Answer, Step
-from .motion import NoClosedForm
+from .answer import Answer, NoClosedForm, Step
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):

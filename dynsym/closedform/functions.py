@@ -22,7 +22,7 @@ from ..kinetics import momentum as momentum_
 from ..model.symbols import derivative
 from ..queries.instant import at_instant
 from . import energy, impulse as impulse_, work as work_
-from .motion import NoClosedForm
+from .answer import NoClosedForm
 from .oscillator import LinearOscillator
 
 S, V, P, I, MAT = Kind.SCALAR, Kind.VECTOR, Kind.POINT, Kind.INSTANT, Kind.MATRIX

@@ -28,7 +28,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import t
-from .motion import NoClosedForm
+from .answer import NoClosedForm
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):

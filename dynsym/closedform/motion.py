@@ -33,15 +33,12 @@ import math
 import sympy as sp
 
 from ..eom import derive_eom
-from ..errors import Diagnostic, ModelError, SolveError
+from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..eom.state import State
-from .direct import substitute, separate
-
-
-class NoClosedForm(SolveError):
-    """sympy finds no closed-form solution of the equations of motion."""
+from .answer import NoClosedForm
+from .direct import separate, substitute
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):

@@ -35,7 +35,7 @@ from ..kinetics.loads import frame_torques, joint_angvel, point_forces
 from ..model.model import Model
 from ..model.symbols import derivative, freeze, t
 from ..model.vector import Vector
-from .motion import NoClosedForm
+from .answer import NoClosedForm
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):

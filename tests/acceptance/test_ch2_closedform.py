@@ -24,6 +24,7 @@ K = C / m
     ("Y", y0 - m * g * t / C - m / C * (yd0 + m * g / C) * (exp(-C * t / m) - 1)),
     ("v_terminal", -m * g / C),          # downwards: the notes print it without the sign
     ("v_terminal_x", 0),
+    ("yd_no_drag", -g * t + yd0),
 ])
 def test_laminar_drag_2_1(name, expected):
     assert_scalar(results(EX2_1)[name], expected)

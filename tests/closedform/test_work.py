@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import random
 
-import numpy as np
 import pytest
 import sympy as sp
 from scipy.integrate import solve_ivp
