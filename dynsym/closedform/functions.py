@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..errors import DynsymError
 from ..expr.functions import CallError, _order, _register
 from ..expr.values import Kind
 from ..kinetics import loads as loads_
@@ -30,12 +31,14 @@ GROUP = "closed form"
 
 
 def _guarded(compute):
-    """Run ``compute``, turning a library failure into a located call error."""
-    from ..errors import DynsymError
+    """Run ``compute``, turning a library failure into a located call error (its hint
+    joins the message)."""
     try:
         return compute()
     except DynsymError as exc:
-        raise CallError(exc.diagnostics[0].message, type(exc)) from None
+        problem = exc.diagnostics[0]
+        advice = f"; {problem.hint}" if problem.hint else ""
+        raise CallError(problem.message + advice, type(exc)) from None
 
 
 def _coordinate(k, q, call: str):
@@ -48,9 +51,13 @@ def _at(k, expr, values: dict):
 
 
 # ---- states ------------------------------------------------------------------------------
-@_register("at", [((S, I), S)], "at(f, S): f with the values of instant (state) S", GROUP)
+@_register("at", [((S, I), S), ((V, I), V)],
+           "at(f, S): f (a scalar or a vector) with the values of instant (state) S", GROUP)
 def _at_state(k, args):
-    return _at(k, *args)
+    value, state = args
+    if isinstance(value, sp.Basic):
+        return _at(k, value, state)
+    return value.applyfunc(lambda c: _at(k, c, state))
 
 
 @_register("energy", [((I,), S)],

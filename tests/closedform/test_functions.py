@@ -83,3 +83,12 @@ def test_angular_impulse_of_a_moment_history():
                          "find H = impulse(M0*(step(t) - step(t - T))*N.z, 0, 2*T) in N\n")
     assert dynsym.derive(model)["H"].components == (0, 0, model.constant("M0").symbol
                                                     * model.constant("T").symbol)
+
+
+def test_at_evaluates_a_vector_in_a_state_and_hints_survive(tmp_path, capsys):
+    model = dynsym.parse(BASE + "find v = at(vel(P, N), B) in N at x' = 3\n")
+    assert dynsym.derive(model)["v"].components[0] == 3
+    path = tmp_path / "bad.dyn"
+    path.write_text(BASE + "find I = integrate(sin(sin(x0)), x0, 0, 1)\n")
+    main(["derive", str(path)])
+    assert "numerically" in capsys.readouterr().err
