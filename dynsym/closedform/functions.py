@@ -75,10 +75,9 @@ def _energy(k, args):
 def _work(k, args):
     model = k.model
     if len(args) == 2:
-        forces, (start, end) = work_.load_forces(model), args
-    else:
-        forces, start, end = work_.generalized_forces(model, args[0], args[1]), *args[2:]
-    return _guarded(lambda: work_.work(model, forces, start, end))
+        return _guarded(lambda: work_.load_work(model, *args))
+    forces = work_.generalized_forces(model, args[0], args[1])
+    return _guarded(lambda: work_.work(model, forces, *args[2:]))
 
 
 @_register("curl", [((V, P), MAT), ((), MAT)],

@@ -107,6 +107,9 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
     u_plus = sp.Matrix([sp.Dummy(f"{r.expr.func}_plus") for r in rates])
     impulse = sp.Matrix([sp.Dummy(f"Lambda{i}") for i in range(len(rows))])
     e = sp.sympify(impact.restitution)
+    if e.is_number and not 0 <= e <= 1:
+        _fail(f"the coefficient of restitution {e} is outside [0, 1]", impact.span,
+              hint="0: the bodies stay together along the line of impact; 1: elastic")
     equations = list(mass * (u_plus - u_minus) - J.T * impulse) \
         + list(J * u_plus + e * J * u_minus)
     solved = sp.solve(equations, list(u_plus) + list(impulse), dict=True)

@@ -31,10 +31,12 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import Diagnostic, ModelError
-from ..kinetics.loads import frame_torques, joint_angvel, point_forces
+from ..kinetics.loads import (extra_potential, frame_torques, joint_angvel, point_forces,
+                              potential_energy)
 from ..model.model import Model
 from ..model.symbols import derivative, freeze, t
 from ..model.vector import Vector
+from ..queries.instant import at_instant
 from .answer import NoClosedForm
 
 
@@ -54,19 +56,34 @@ def generalized_forces(model: Model, force: Vector, point: str) -> tuple:
                  for q in model.generalized_coordinates)
 
 
-def load_forces(model: Model) -> tuple:
-    """The generalized forces of every load of the model (forces and couples, conservative
-    or not): the integrand of the work done on the whole system."""
+def load_forces(model: Model, conservative: bool = True) -> tuple:
+    """The generalized forces of the loads of the model (forces, couples and ``potential``
+    statements; with ``conservative=False`` only the non-conservative ones): the integrand
+    of the work done on the whole system."""
     k = model.kinematics
     newtonian = model.newtonian.name
-    totals = [sp.Integer(0)] * len(model.generalized_coordinates)
-    for point, force in point_forces(model):
+    coords = model.generalized_coordinates
+    extra = extra_potential(model) if conservative else sp.Integer(0)
+    totals = [-sp.diff(extra, q) for q in coords]
+    for point, force in point_forces(model, conservative):
         totals = [a + b for a, b in zip(totals, generalized_forces(model, force, point))]
-    for frame, couple in frame_torques(model):
+    for frame, couple in frame_torques(model, conservative):
         omega = joint_angvel(model, frame, newtonian)
         totals = [a + k.dot(couple, _partial(omega, derivative(q, 1)))
-                  for a, q in zip(totals, model.generalized_coordinates)]
+                  for a, q in zip(totals, coords)]
     return tuple(totals)
+
+
+def load_work(model: Model, start: dict, end: dict) -> sp.Expr:
+    """The work of every load from ``start`` to ``end``: the conservative loads' by their
+    potential energy, ``V(start) - V(end)`` (path-independent, and exact where the path
+    integral of a spring with a natural length would be slow), the others' along the
+    straight path."""
+    V = potential_energy(model)
+    given = model.given_values
+    conservative = at_instant(V, start, given) - at_instant(V, end, given)
+    rest = work(model, load_forces(model, conservative=False), start, end)
+    return sp.simplify(conservative + rest)
 
 
 def curl(model: Model, forces) -> sp.Matrix:

@@ -117,6 +117,8 @@ def test_missing_rates_and_unrelated_points_are_refused():
     coords = model.generalized_coordinates
     with pytest.raises(ModelError, match="lacks"):
         after_impact(model, Impact("a", "b", "P1", "P2", 1), {q: 0 for q in coords})
+    with pytest.raises(ModelError, match="outside"):
+        after_impact(model, Impact("a", "b", "P1", "P2", 2), _state(model, [0] * 8))
     with pytest.raises(ModelError, match="do not approach"):
         after_impact(model, Impact("a", "b", "F", "O", 1), _state(model, [0] * 8))
 

@@ -12,7 +12,8 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 import dynsym
-from dynsym.closedform.work import curl, generalized_forces, load_forces, potential_function, work
+from dynsym.closedform.work import (curl, generalized_forces, load_forces, load_work,
+                                    potential_function, work)
 from dynsym.errors import ModelError
 from dynsym.eom import derive_eom
 from dynsym.kinetics.loads import potential_energy
@@ -99,6 +100,7 @@ particle Q, mass {n['m2']}
 gravity -{n['g']}*N.y
 spring P, Q: {n['k1']}
 spring Q, K: {n['k2']}
+potential {n['k2']}*x^4/10
 """
 
 
@@ -121,7 +123,8 @@ def test_work_energy_route_equals_the_change_of_kinetic_energy(seed):
     y1 = solution.y[:, -1]
     start = dict(zip(coords + tuple(rates), map(sp.Float, y0)))
     end = dict(zip(coords + tuple(rates), map(sp.Float, y1)))
-    W = float(work(model, load_forces(model), start, end))
+    W = float(work(model, load_forces(model), start, end))       # the path integral
+    assert abs(float(load_work(model, start, end)) - W) < 1e-9 * (1 + abs(W))
     T, V = kinetic_energy(model), potential_energy(model)
     T1, T2 = (float(T.subs(s)) for s in (
         {**{r: start[r] for r in rates}, **{q: start[q] for q in coords}},
