@@ -54,7 +54,13 @@ def _start(argument) -> sp.Expr:
 
 
 def pieces(forcing) -> tuple[Piece, ...]:
-    """The forcing as a sum of gated pieces."""
+    """The forcing as a sum of gated pieces.
+
+    Examples
+    --------
+    >>> [(p.coefficient, p.start) for p in pieces(3*t*(1 - sp.Heaviside(t - 2)))]
+    [(3*t, 0), (-3*t, 2)]
+    """
     found = []
     for term in sp.Add.make_args(sp.expand(sp.sympify(forcing))):
         steps = [f for f in sp.Mul.make_args(term) if isinstance(f, (sp.Heaviside,

@@ -76,7 +76,17 @@ class LinearOscillator:
 
     def regimes(self, x0, v0) -> Answer:
         """The free motion from ``x0, v0`` as a piecewise answer over the damping regimes,
-        each with its condition on ``c^2 - 4 m k``."""
+        each with its condition on ``c^2 - 4 m k``.
+
+        Examples
+        --------
+        >>> from dynsym.model.symbols import coordinate, derivative
+        >>> x = coordinate("x")
+        >>> c = sp.Symbol("c", positive=True)
+        >>> osc = LinearOscillator.of(derivative(x, 2) + c*derivative(x, 1) + x, x)
+        >>> [str(condition) for _, condition in osc.regimes(1, 0).value.args]
+        ['c**2 - 4 < 0', 'Eq(c**2 - 4, 0)', 'True']
+        """
         m, c, k = self.mass, self.damping, self.stiffness
         gamma = c / (2 * m)
         discriminant = sp.simplify(gamma**2 - k / m)

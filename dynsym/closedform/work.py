@@ -87,7 +87,18 @@ def load_work(model: Model, start: dict, end: dict) -> sp.Expr:
 
 
 def curl(model: Model, forces) -> sp.Matrix:
-    """``C_ij = dQ_j/dq_i - dQ_i/dq_j``: zero when the forces ``Q`` have a potential."""
+    """``C_ij = dQ_j/dq_i - dQ_i/dq_j``: zero when the forces ``Q`` have a potential.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse("coordinates x, y\nframe N\npoint O\npoint P = O + x*N.x + y*N.y")
+    >>> x, y = m.generalized_coordinates
+    >>> curl(m, (-y, x))                   # a swirl: curl_z = 2
+    Matrix([
+    [ 0, 2],
+    [-2, 0]])
+    """
     coords = model.generalized_coordinates
     n = len(coords)
     return sp.Matrix(n, n, lambda i, j: sp.simplify(sp.diff(forces[j], coords[i])
@@ -168,6 +179,14 @@ def potential_function(model: Model, forces, reference: dict) -> sp.Expr:
     ------
     ModelError
         The forces are not conservative (their curl is not zero).
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse("coordinates x, y\nframe N\npoint O\npoint P = O + x*N.x + y*N.y")
+    >>> x, y = m.generalized_coordinates
+    >>> potential_function(m, (-2*x, -3), {x: 0, y: 0})     # a spring and a weight
+    x(t)**2 + 3*y(t)
     """
     if not curl(model, forces).is_zero_matrix:
         _fail("the force is not conservative: its curl is not zero, so it has no potential",
