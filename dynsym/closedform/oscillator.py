@@ -85,7 +85,7 @@ class LinearOscillator:
         >>> c = sp.Symbol("c", positive=True)
         >>> osc = LinearOscillator.of(derivative(x, 2) + c*derivative(x, 1) + x, x)
         >>> [str(condition) for _, condition in osc.regimes(1, 0).value.args]
-        ['c**2 - 4 < 0', 'Eq(c**2 - 4, 0)', 'True']
+        ['c**2 < 4', 'Eq(c**2, 4)', 'True']
         """
         m, c, k = self.mass, self.damping, self.stiffness
         gamma = c / (2 * m)

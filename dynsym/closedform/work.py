@@ -92,7 +92,7 @@ def curl(model: Model, forces) -> sp.Matrix:
     Examples
     --------
     >>> import dynsym
-    >>> m = dynsym.parse("coordinates x, y\nframe N\npoint O\npoint P = O + x*N.x + y*N.y")
+    >>> m = dynsym.parse("coordinates x, y\\nframe N\\npoint O\\npoint P = O + x*N.x + y*N.y")
     >>> x, y = m.generalized_coordinates
     >>> curl(m, (-y, x))                   # a swirl: curl_z = 2
     Matrix([
@@ -183,7 +183,7 @@ def potential_function(model: Model, forces, reference: dict) -> sp.Expr:
     Examples
     --------
     >>> import dynsym
-    >>> m = dynsym.parse("coordinates x, y\nframe N\npoint O\npoint P = O + x*N.x + y*N.y")
+    >>> m = dynsym.parse("coordinates x, y\\nframe N\\npoint O\\npoint P = O + x*N.x + y*N.y")
     >>> x, y = m.generalized_coordinates
     >>> potential_function(m, (-2*x, -3), {x: 0, y: 0})     # a spring and a weight
     x(t)**2 + 3*y(t)
