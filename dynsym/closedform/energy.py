@@ -113,7 +113,7 @@ def large_amplitude_period(T, V, q, amplitude) -> Answer:
         if sp.simplify(change - stiffness * form.shape(Q)) == 0:
             period = form.period(mass, stiffness, amplitude)
             return Answer(period, (Step(f"energy integral, {form.name} potential",
-                                        (("m_eff", mass), ("V - V(0)", change),
+                                        (("m_eff", mass), ("V - V(0)", change.subs(Q, q)),
                                          ("period", period))),))
     _fail("the period integral 4 Integral(dq/sqrt(2 (V(q0) - V(q))/m_eff)) has no closed "
           "form for this potential", hint="integrate the motion numerically",

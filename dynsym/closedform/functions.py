@@ -2,7 +2,9 @@
 (:data:`dynsym.expr.functions.FUNCTIONS`): states, work and energy, impulse and momentum.
 
 Each implementation is a thin adapter: it unpacks the evaluated arguments and calls the
-module of its principle (:mod:`.work`, :mod:`.energy`, :mod:`.impulse`, ...).
+module of its principle (:mod:`.work`, :mod:`.energy`, :mod:`.impulse`, ...). Where the
+module returns an :class:`~.answer.Answer`, its steps reach the find's result
+(``FindResult.steps``, and ``"steps"`` in the JSON).
 
 Examples
 --------
@@ -132,7 +134,7 @@ def _diff(k, args):
 def _rayleigh(k, args):
     T, V, q = args
     _coordinate(k, q, "rayleigh(T, V, q)")
-    return _guarded(lambda: energy.rayleigh(T, V, q).value)
+    return _guarded(lambda: energy.rayleigh(T, V, q))
 
 
 @_register("amplitude_period", [((I,), S)],
@@ -149,7 +151,7 @@ def _amplitude_period(k, args):
         raise CallError("the state of release gives the coordinate and no (or a zero) rate")
     T = momentum_.kinetic_energy(model)
     V = loads_.potential_energy(model)
-    return _guarded(lambda: energy.large_amplitude_period(T, V, q, values[q]).value)
+    return _guarded(lambda: energy.large_amplitude_period(T, V, q, values[q]))
 
 
 @_register("mass_centre", [((), V)],
@@ -209,7 +211,7 @@ def _step_response(k, args):
            "superposition: free motion plus Integral(F(tau) g(t - tau) dtau)", GROUP)
 def _response(k, args):
     oscillator = _oscillator(k, args[0])
-    return _guarded(lambda: oscillator.response(*_initial(k, args[0])).value)
+    return _guarded(lambda: oscillator.response(*_initial(k, args[0])))
 
 
 def _initial(k, q):
@@ -224,7 +226,7 @@ def _initial(k, q):
            GROUP)
 def _free_response(k, args):
     oscillator = _oscillator(k, args[0])
-    return _guarded(lambda: oscillator.regimes(*_initial(k, args[0])).value)
+    return _guarded(lambda: oscillator.regimes(*_initial(k, args[0])))
 
 
 # ---- Fourier series -----------------------------------------------------------------------
@@ -272,4 +274,4 @@ def _steady_response(k, args):
     if not (isinstance(harmonics, sp.Integer) and 1 <= harmonics <= 50):
         raise CallError("the number of harmonics is a whole number from 1 to 50")
     oscillator = _oscillator(k, q)
-    return _guarded(lambda: oscillator.steady_response(p, int(harmonics)).value)
+    return _guarded(lambda: oscillator.steady_response(p, int(harmonics)))

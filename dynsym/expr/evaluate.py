@@ -22,6 +22,7 @@ import difflib
 
 import sympy as sp
 
+from ..closedform.answer import Answer
 from ..errors import Diagnostic, LimitError, ModelError
 from ..limits import DEFAULT_LIMITS, Limits, power_too_large
 from ..model.model import Model
@@ -275,7 +276,10 @@ class Evaluator:
         if not self.compute:
             return Value(result)
         try:
-            return Value(result, entry.impl(self.model.kinematics, [a.data for a in args]))
+            data = entry.impl(self.model.kinematics, [a.data for a in args])
+            if isinstance(data, Answer):
+                return Value(result, data.value, data.steps)
+            return Value(result, data)
         except CallError as exc:
             raise exc.kind(Diagnostic(str(exc), node.span)) from None
         except ZeroDivisionError:

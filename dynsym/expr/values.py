@@ -37,6 +37,7 @@ class Location:
 class Value:
     kind: Kind
     data: object = None
+    steps: tuple = ()           # how a closed-form answer was found (principle, terms)
 
 
 #: (operator, left kind, right kind) -> result kind.

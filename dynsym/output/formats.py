@@ -56,6 +56,9 @@ def text_report(results) -> str:
                     lines.append(f"      {term.name:<12} {term.formula:<14} [{comps}]")
             else:
                 lines.append(f"    = {text(item.value)}{_approx(item.value)}")
+            for step in item.steps:
+                terms = ", ".join(f"{label} = {text(v)}" for label, v in step.terms)
+                lines.append(f"      by {step.principle}: {terms}")
         else:
             lines = [f"[solve] at {item.instant}"]
             lines += [f"    {text(k)} = {text(v)}{_approx(v)}" for k, v in item.values]

@@ -87,6 +87,11 @@ def find_result(result) -> str:
     return f"{label} = {_value(result)}{_at(result)}"
 
 
+def _plain(words: str) -> str:
+    """``words`` safe inside ``\\text{}``."""
+    return words.replace("_", r"\_").replace("^", r"\^{}")
+
+
 def solve_result(result) -> str:
     """``unknown = value`` pairs of a solve."""
     return r",\quad ".join(f"{latex(k)} = {latex(v)}" for k, v in result.values)
@@ -101,6 +106,10 @@ def results_block(results) -> str:
             for term in item.terms:
                 lines.append(rf"&\qquad \text{{{term.name}}}\; {term.latex} = "
                              + vector(term.components, item.frame))
+            for step in item.steps:
+                lines.append(r"&\qquad \text{by " + _plain(step.principle) + "}: "
+                             + r",\; ".join(r"\text{" + _plain(label) + "} = " + latex(v)
+                                            for label, v in step.terms))
         else:
             lines.append(r"&\text{solved at " + item.instant + "}: " + solve_result(item))
     if results.eom is not None:

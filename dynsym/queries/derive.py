@@ -84,7 +84,7 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     values.update(find.values.values)
     finish = _Finisher(model, values, simplify)
     k = model.kinematics
-    terms = ()
+    terms, steps = (), ()
     if find.via:
         parts = _decomposition(model, find)
         value = moving_frame.total(parts)
@@ -93,10 +93,11 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
                                  tuple(finish(c, find.span) for c in k.express(p.value, basis)))
                       for p in parts)
     else:
-        value = Evaluator(model, instants=instants).evaluate(find.expr).data
+        evaluated = Evaluator(model, instants=instants).evaluate(find.expr)
+        value, steps = evaluated.data, evaluated.steps
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), instant=find.instant,
-                  inline=find.values.values, span=find.span)
+                  inline=find.values.values, span=find.span, steps=steps)
     if isinstance(value, sp.MatrixBase):
         rows = tuple(tuple(finish(e, find.span) for e in row) for row in value.tolist())
         return FindResult(matrix=rows, **common)

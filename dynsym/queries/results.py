@@ -56,6 +56,7 @@ class FindResult:
     instant: str | None = None          # as written: the named instant ...
     inline: tuple = ()                  # ... and the inline values
     span: Span | None = field(default=None, compare=False, repr=False)
+    steps: tuple = ()                   # closed-form answers: the principle and terms used
 
     @property
     def label(self) -> str:
@@ -82,6 +83,10 @@ class FindResult:
             out["terms"] = [t.to_dict() for t in self.terms]
         if self.at:
             out["at"] = {str(k): str(v) for k, v in self.at}
+        if self.steps:
+            out["steps"] = [{"principle": s.principle,
+                             "terms": [{"label": label, "value": str(value)}
+                                       for label, value in s.terms]} for s in self.steps]
         return out
 
     def _repr_latex_(self) -> str:

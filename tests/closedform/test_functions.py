@@ -92,3 +92,13 @@ def test_at_evaluates_a_vector_in_a_state_and_hints_survive(tmp_path, capsys):
     path.write_text(BASE + "find I = integrate(sin(sin(x0)), x0, 0, 1)\n")
     main(["derive", str(path)])
     assert "numerically" in capsys.readouterr().err
+
+
+def test_a_closed_form_answer_keeps_its_steps():
+    model = dynsym.parse("constants m > 0, k > 0\ncoordinates x\nframe N\npoint O\n"
+                         "point P = O + x*N.x\nparticle P, mass m\nspring P, O: k\n"
+                         "find p = rayleigh(kinetic_energy(), potential_energy(), x)\n")
+    found = dynsym.derive(model)["p"]
+    assert found.steps[0].principle.startswith("energy method")
+    assert dict(found.steps[0].terms)["m_eff"] == model.constant("m").symbol
+    assert found.to_dict()["steps"][0]["terms"][0] == {"label": "m_eff", "value": "m"}
