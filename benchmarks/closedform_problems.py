@@ -13,22 +13,25 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import statistics
 import time
 from pathlib import Path
 
 import dynsym
+from dynsym.expr.functions import FUNCTIONS
 
 ROOT = Path(__file__).resolve().parents[1]
-#: Closed-form queries; a problem that uses one is benchmarked.
-MARKERS = ("motion(", "work(", "potential_of(", "energy(", "rayleigh(", "amplitude_period(",
-           "response(", "impulse(", "fourier_", "impact ", "mass_centre", "free_response(")
+#: A problem that calls one of the closed-form functions, or has an impact, is benchmarked.
+CLOSED_FORM = re.compile(r"(?<![\w.])(" + "|".join(
+    name for name, f in FUNCTIONS.items() if f.group == "closed form") + r"|motion)\(|^impact ",
+    re.M)
 
 
 def problems() -> list[Path]:
     files = sorted(p for chapter in ("ch2", "ch3", "ch4")
                    for p in (ROOT / "problems" / chapter).glob("*.dyn"))
-    return [p for p in files if any(marker in p.read_text() for marker in MARKERS)]
+    return [p for p in files if CLOSED_FORM.search(p.read_text())]
 
 
 def measure(path: Path, repeat: int) -> dict:
