@@ -37,7 +37,7 @@ from ..model.model import Model
 from ..model.symbols import derivative, freeze, t
 from ..model.vector import Vector
 from ..queries.instant import at_instant
-from .answer import NoClosedForm
+from .answer import Answer, NoClosedForm, Step
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):
@@ -74,16 +74,18 @@ def load_forces(model: Model, conservative: bool = True) -> tuple:
     return tuple(totals)
 
 
-def load_work(model: Model, start: dict, end: dict) -> sp.Expr:
+def load_work(model: Model, start: dict, end: dict) -> Answer:
     """The work of every load from ``start`` to ``end``: the conservative loads' by their
     potential energy, ``V(start) - V(end)`` (path-independent, and exact where the path
     integral of a spring with a natural length would be slow), the others' along the
     straight path."""
     V = potential_energy(model)
     given = model.given_values
-    conservative = at_instant(V, start, given) - at_instant(V, end, given)
+    conservative = sp.simplify(at_instant(V, start, given) - at_instant(V, end, given))
     rest = work(model, load_forces(model, conservative=False), start, end)
-    return sp.simplify(conservative + rest)
+    return Answer(sp.simplify(conservative + rest),
+                  (Step("work-energy: W = V1 - V2 + work of the non-conservative loads",
+                        (("V1 - V2", conservative), ("non-conservative", rest))),))
 
 
 def curl(model: Model, forces) -> sp.Matrix:

@@ -124,7 +124,7 @@ def test_work_energy_route_equals_the_change_of_kinetic_energy(seed):
     start = dict(zip(coords + tuple(rates), map(sp.Float, y0)))
     end = dict(zip(coords + tuple(rates), map(sp.Float, y1)))
     W = float(work(model, load_forces(model), start, end))       # the path integral
-    assert abs(float(load_work(model, start, end)) - W) < 1e-9 * (1 + abs(W))
+    assert abs(float(load_work(model, start, end).value) - W) < 1e-9 * (1 + abs(W))
     T, V = kinetic_energy(model), potential_energy(model)
     T1, T2 = (float(T.subs(s)) for s in (
         {**{r: start[r] for r in rates}, **{q: start[q] for q in coords}},
