@@ -162,15 +162,17 @@ def _mass_centre(k, args):
 
 
 # ---- impulse and superposition ---------------------------------------------------------------
-@_register("step", [((S,), S)], "step(x): the unit step u(x) (Heaviside): 0 for x < 0, 1 for "
-           "x > 0; step(t - a) switches on at t = a", GROUP)
-def _step(k, args):
+@_register("unit_step", [((S,), S)],
+           "unit_step(x): the unit step u(x) (Heaviside): 0 for x < 0, 1 for x > 0; "
+           "unit_step(t - a) switches on at t = a", GROUP)
+def _unit_step(k, args):
     return sp.Heaviside(args[0])
 
 
-@_register("delta", [((S,), S)], "delta(x): the unit impulse (Dirac delta); delta(t - a) acts "
-           "at t = a", GROUP)
-def _delta(k, args):
+@_register("unit_impulse", [((S,), S)],
+           "unit_impulse(x): the unit impulse (Dirac delta); unit_impulse(t - a) acts at t = a",
+           GROUP)
+def _unit_impulse(k, args):
     return sp.DiracDelta(args[0])
 
 

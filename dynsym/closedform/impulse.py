@@ -1,7 +1,7 @@
 """Impulse, impulse response and the superposition (convolution) integral (seed 4.1-4.23).
 
-A forcing history is written with steps ``step(t - a)`` (Heaviside) and impulses
-``delta(t - a)`` (Dirac). Expanded, it is a sum of *pieces* ``c(t) u(t - a)`` (a term
+A forcing history is written with steps ``unit_step(t - a)`` (Heaviside) and impulses
+``unit_impulse(t - a)`` (Dirac). Expanded, it is a sum of *pieces* ``c(t) u(t - a)`` (a term
 without a step starts at ``t = 0``) and ``c(t) delta(t - a)``; every integral of the
 forcing is taken piece by piece over smooth integrands, ``Integral_0^b c(t) u(t - a) dt =
 u(b - a) Integral_a^b c dt``, so sympy never integrates a step.
@@ -49,7 +49,7 @@ def _start(argument) -> sp.Expr:
     rate = sp.diff(argument, t)
     if rate.has(t) or not rate.is_positive:
         _fail(f"a step or impulse at {argument} = 0 is not of the form t - a",
-              hint="write step(t - a) or delta(t - a)")
+              hint="write unit_step(t - a) or unit_impulse(t - a)")
     return sp.simplify(t - argument / rate)
 
 
@@ -67,7 +67,7 @@ def pieces(forcing) -> tuple[Piece, ...]:
                                                                       sp.DiracDelta))]
         if len(steps) > 1:
             _fail("a product of steps or impulses in the forcing",
-                  hint="write the forcing as a sum of pieces c(t)*step(t - a)",
+                  hint="write the forcing as a sum of pieces c(t)*unit_step(t - a)",
                   kind=NoClosedForm)
         if not steps:
             found.append(Piece(term, sp.Integer(0)))

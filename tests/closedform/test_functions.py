@@ -48,8 +48,8 @@ def test_bad_input_is_located(tmp_path, capsys, line, message, column):
     assert "Traceback" not in err
 
 
-def test_step_and_delta_are_heaviside_and_dirac():
-    model = dynsym.parse("constants a\nfind s = step(t - a)\nfind d = delta(t - a)\n")
+def test_unit_step_and_impulse_are_heaviside_and_dirac():
+    model = dynsym.parse("constants a\nfind s = unit_step(t - a)\nfind d = unit_impulse(t - a)\n")
     found = dynsym.derive(model)
     assert isinstance(found["s"].value, sp.Heaviside)
     assert isinstance(found["d"].value, sp.DiracDelta)
@@ -79,8 +79,8 @@ def test_mass_leaving_the_system_is_refused():
 
 
 def test_angular_impulse_of_a_moment_history():
-    model = dynsym.parse("constants M0, T > 0\ncoordinates q\nframe N\n"
-                         "find H = impulse(M0*(step(t) - step(t - T))*N.z, 0, 2*T) in N\n")
+    model = dynsym.parse("constants M0, T > 0\ncoordinates q\nframe N\nfind H = "
+                         "impulse(M0*(unit_step(t) - unit_step(t - T))*N.z, 0, 2*T) in N\n")
     assert dynsym.derive(model)["H"].components == (0, 0, model.constant("M0").symbol
                                                     * model.constant("T").symbol)
 
