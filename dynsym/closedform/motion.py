@@ -4,9 +4,10 @@ The equations of motion (by the model's method) are solved for the accelerations
 integrated from the ``initial`` values at ``t = 0`` (the seed's direct integration,
 2.1-2.13): first each coordinate whose force depends on time and its velocity alone, by
 quadratures (:mod:`.direct`), then the rest jointly by sympy's ``dsolve``. With a small
-parameter ``eps`` the motion is found as a regular perturbation series ``q = q0 + eps q1 + ... + eps^n qn``: the equations are
-expanded in ``eps`` and solved order by order, each order linear in its unknowns and
-forced by the lower ones (the seed's first-order Coriolis solution, 1.82-1.85).
+parameter ``eps`` the motion is found as a regular perturbation series
+``q = q0 + eps q1 + ... + eps^n qn``: the equations are expanded in ``eps`` and solved
+order by order, each order linear in its unknowns and forced by the lower ones (the
+seed's first-order Coriolis solution, 1.82-1.85).
 
 Examples
 --------
