@@ -11,6 +11,8 @@ from dynsym.closedform.direct import separate, substitute, terminal_velocity
 from dynsym.closedform.motion import NoClosedForm, motion
 from dynsym.model.symbols import coordinate, derivative, t
 
+from .test_motion import PROJECTILE
+
 x, y = coordinate("x"), coordinate("y")
 D = derivative
 m, c, g, u, w, F, a = sp.symbols("m c g u w F a", positive=True)
@@ -50,17 +52,8 @@ def test_substitute_replaces_rates_before_positions():
     assert substitute(expr, {x: t**2}) == 2 + 2 * t**3
 
 
-EXACT_DRAG = """
-constants m > 0, g > 0, C > 0
-coordinates x, y
-frame N
-point O
-point P = O + x*N.x + y*N.y
-particle P, mass m
-gravity -g*N.y
-drag P: 0, C
-initial x = 0, y = 0, x' = 1, y' = 1
-"""
+#: the projectile with quadratic drag -|v| v: no closed form in the plane
+EXACT_DRAG = PROJECTILE + "drag P: 0, 1\n"
 
 
 def test_quadratic_drag_in_the_plane_has_no_closed_form():
