@@ -202,6 +202,11 @@ def _result_parts(writer: Writer, item) -> list[str]:
     parts = [writer.subsection(title)]
     if item.derivation is not None and item.derivation.steps:
         parts += _derivation_parts(writer, item.derivation) + [writer.paragraph("Result:")]
+    for step in item.steps:                   # a closed-form answer's principle and terms
+        parts.append(writer.paragraph(f"By {step.principle}:"))
+        if step.terms:
+            parts.append(writer.math([rf"\text{{{escape_text(label)}}} &= {latex(value)}"
+                                      for label, value in step.terms]))
     parts.append(writer.math(find_rows(item)))
     return parts
 

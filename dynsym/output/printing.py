@@ -77,6 +77,12 @@ class TextPrinter(StrPrinter):
             return str(expr.expr.func) + "'" * order_of(expr)
         return super()._print_Derivative(expr)
 
+    def _print_Heaviside(self, expr):
+        return f"unit_step({self._print(expr.args[0])})"      # the DSL's names read back
+
+    def _print_DiracDelta(self, expr):
+        return f"unit_impulse({self._print(expr.args[0])})"
+
     def _print_Pow(self, expr, rational=False):
         return super()._print_Pow(expr, rational).replace("**", "^")
 

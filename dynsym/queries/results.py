@@ -57,6 +57,7 @@ class FindResult:
     inline: tuple = ()                  # ... and the inline values
     derivation: object = field(default=None, compare=False, repr=False)   # trace.Derivation
     span: Span | None = field(default=None, compare=False, repr=False)
+    steps: tuple = ()                   # closed-form answers: the principle and terms used
 
     @property
     def label(self) -> str:
@@ -83,6 +84,10 @@ class FindResult:
             out["terms"] = [t.to_dict() for t in self.terms]
         if self.at:
             out["at"] = {str(k): str(v) for k, v in self.at}
+        if self.steps:
+            out["steps"] = [{"principle": s.principle,
+                             "terms": [{"label": label, "value": str(value)}
+                                       for label, value in s.terms]} for s in self.steps]
         return out
 
     def _repr_latex_(self) -> str:

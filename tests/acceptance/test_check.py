@@ -26,7 +26,8 @@ import dynsym
 
 CATALOGUE = {(p.values[0], p.values[1]): p.values[2]
              for module in (test_ch1, test_ch2, test_ch3, test_ch4) for p in module.CASES}
-FILES = sorted(str(p.relative_to(PROBLEMS)) for p in PROBLEMS.rglob("*.dyn"))
+#: The seed's examples (chapters and appendices); the other problems have no finds.
+FILES = sorted(str(p.relative_to(PROBLEMS)) for p in PROBLEMS.glob("*/*.dyn"))
 _REFERENCES = {}
 
 
@@ -98,10 +99,16 @@ VARIANTS = {
 }
 
 
+def _writable(target) -> bool:
+    """Answers have no syntax for a piecewise result (the damping regimes): such results
+    are not offered as answers."""
+    return not any(sp.sympify(v).has(sp.Piecewise) for v in target.values)
+
+
 def _targets(path):
     """The targets checked for an example: its catalogue cases and equations of motion, or
     (without catalogue cases) its first two results."""
-    targets = _reference(path).targets
+    targets = [t for t in _reference(path).targets if _writable(t)]
     chosen = [t for t in targets if (path, t.name) in CATALOGUE or t.name.startswith("eom_")]
     return chosen or list(targets[:2])
 

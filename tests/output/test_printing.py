@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from dynsym.model.symbols import constant, coordinate, derivative
+from dynsym.model.symbols import constant, coordinate, derivative, t
 from dynsym.output import latex as latex_out
 from dynsym.output.printing import latex, text
 
@@ -68,3 +68,10 @@ def test_latex_unit_and_query():
     assert latex_out.unit("x", "theta") == r"\hat{\mathbf{x}}_{\theta}"
     assert latex_out.query("vel(P, N)") == r"\operatorname{vel}(P, N)"
     assert latex_out.query("1 + 1") == r"\mathrm{1 + 1}"
+
+
+def test_steps_and_impulses_print_with_the_dsl_names():
+    """Text output reads back: sympy's Heaviside and DiracDelta are the DSL's unit_step
+    and unit_impulse."""
+    assert text(sp.Heaviside(t - 2) + 3 * sp.DiracDelta(t)) == \
+        "3*unit_impulse(t) + unit_step(t - 2)"
