@@ -62,6 +62,35 @@ def _latex(args) -> int:
     return EXIT_OK
 
 
+def _code(args) -> int:
+    from .codegen import LANGUAGES, Program
+    from .numeric.options import simulation_options
+    model = load(args.file)
+    options = simulation_options(model, args.set, args.init)
+    program = Program.of(model, options.params, options.initial, options.functions,
+                         t_end=args.t_end, samples=args.samples, rtol=args.rtol,
+                         atol=args.atol)
+    _emit(LANGUAGES[args.lang][0](program), args.output)
+    return EXIT_OK
+
+
+def _code_parser(commands) -> None:
+    from .codegen import LANGUAGES
+    cmd = commands.add_parser("code", help="write a standalone simulator in another language")
+    cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line)")
+    cmd.add_argument("--lang", choices=sorted(LANGUAGES), required=True)
+    cmd.add_argument("-o", "--output", help="write the source to this file")
+    cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                     help="a constant's value, or a prescribed function's expression in t")
+    cmd.add_argument("--init", action="append", default=[], metavar="Q=VALUE",
+                     help="an initial value: q=..., q'=... (over the file's initial line)")
+    cmd.add_argument("--t-end", type=float, default=10.0, help="default end time (10)")
+    cmd.add_argument("--samples", type=int, default=1001, help="output times (1001)")
+    cmd.add_argument("--rtol", type=float, default=1e-8)
+    cmd.add_argument("--atol", type=float, default=1e-8)
+    cmd.set_defaults(run=_code)
+
+
 def _problem_command(commands, name: str, summary: str, formats, default: str,
                      format_help: str) -> argparse.ArgumentParser:
     """A subcommand reading one problem file: ``FILE --format -o --method``."""
@@ -171,6 +200,7 @@ def _parser() -> argparse.ArgumentParser:
     add_simulate(commands)
     _check_parser(commands)
     _grade_parser(commands)
+    _code_parser(commands)
     return parser
 
 

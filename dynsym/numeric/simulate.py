@@ -88,7 +88,7 @@ def _state_name(target) -> str:
     return str(base.func) + "'" * order_of(target)
 
 
-def initial_state(rhs: Rhs, model: Model, overrides: dict | None, parameters: dict
+def initial_state(state_names, model: Model, overrides: dict | None, parameters: dict
                   ) -> np.ndarray:
     """``y(0)``: the model's ``initial`` line, with ``overrides`` (name to value, e.g.
     ``{"theta": 0.1, "theta'": 0}``) taking precedence.
@@ -100,9 +100,9 @@ def initial_state(rhs: Rhs, model: Model, overrides: dict | None, parameters: di
     """
     values = {_state_name(k): v for k, v in (model.initial.values if model.initial else ())}
     values.update(overrides or {})
-    check_complete(values, rhs.state_names, "state variables", "the initial state lacks {}",
+    check_complete(values, state_names, "state variables", "the initial state lacks {}",
                    "add them to the initial line or give them, e.g. --init {}=0")
-    return np.array([_number(values[n], parameters, n) for n in rhs.state_names])
+    return np.array([_number(values[n], parameters, n) for n in state_names])
 
 
 def _run(rhs, y0, p, times, method, settings, events, progress):
@@ -181,7 +181,7 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                           outputs=outputs)
     p = rhs.parameter_vector(resolve_parameters(params or {}, rhs.system.defaults))
     values = dict(zip(rhs.parameter_names, p.tolist()))
-    y0 = initial_state(rhs, model, initial, values)
+    y0 = initial_state(rhs.state_names, model, initial, values)
     method = method or ("dopri5" if rhs.functions.module is not None else "RK45")
     settings = Settings(rtol=rtol, atol=atol, max_step=max_step)
     times = np.linspace(0.0, float(t_end), max(int(samples), 2))

@@ -1,0 +1,77 @@
+"""A standalone Python simulator needing only numpy and scipy: the right-hand side with
+common subexpressions once and the mass matrix solved per call, ``solve_ivp`` (RK45) as
+the driver, the trajectory as CSV: ``python sim.py [t_end] > traj.csv``.
+
+Examples
+--------
+>>> import dynsym
+>>> model = dynsym.parse("constants k = 4\\ncoordinates x\\nframe N\\npoint O\\n"
+...                      "point P = O + x*N.x\\nparticle P, mass 1\\nspring P, O: k\\n"
+...                      "initial x = 1, x' = 0")
+>>> source = python_program(Program.of(model))
+>>> [line for line in source.splitlines() if line.startswith("    return")][0]
+'    return numpy.concatenate((rates, numpy.linalg.solve(M, F)[:1]))'
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+
+from .program import Program
+
+DRIVER = '''
+
+def main(argv):
+    """Integrate from Y0 to t_end (argv[1], default T_END) and print the CSV."""
+    t_end = float(argv[1]) if len(argv) > 1 else T_END
+    times = numpy.linspace(0.0, t_end, SAMPLES)
+    run = solve_ivp(rhs, (0.0, t_end), Y0, t_eval=times, args=(P,), rtol=RTOL, atol=ATOL)
+    print("t," + ",".join(STATE))
+    for t, row in zip(run.t, run.y.T):
+        print(",".join(repr(float(v)) for v in (t, *row)))
+    if not run.success:
+        print(f"integration failed: {run.message}", file=sys.stderr)
+    return 0 if run.success else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
+'''
+
+
+def _unpack(names, array: str) -> str:
+    if not names:
+        return ""
+    return f"    {', '.join(names)}, = {array}\n"
+
+
+def python_program(program: Program) -> str:
+    """The Python source of ``program``."""
+    s = program.system
+    n, size = s.n_coordinates, s.mass_matrix.rows
+    exprs = list(s.rates) + list(s.mass_matrix) + list(s.forcing)
+    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"))
+    printer = NumPyPrinter({"fully_qualified_modules": True})
+    rates, mass, forcing = reduced[:n], reduced[n:n + size * size], reduced[n + size * size:]
+    body = "".join(f"    {name} = {printer.doprint(value)}\n" for name, value in replacements)
+    rows = ", ".join("[" + ", ".join(printer.doprint(e) for e in mass[r * size:(r + 1) * size])
+                     + "]" for r in range(size))
+    lines = ['"""' + "\n".join(program.header) + '\n"""\n',
+             "import sys\n\nimport numpy\nfrom scipy.integrate import solve_ivp\n",
+             f"STATE = {tuple(s.state_names)!r}",
+             f"PARAMETERS = {tuple(s.parameter_names)!r}",
+             f"P = numpy.array({list(program.parameters)!r})",
+             f"Y0 = numpy.array({list(program.initial)!r})",
+             f"T_END, SAMPLES, RTOL, ATOL = {program.t_end!r}, {program.samples!r}, "
+             f"{program.rtol!r}, {program.atol!r}\n\n",
+             "def rhs(t, y, p):\n"
+             '    """y\' at time t: y in the order STATE, p in the order PARAMETERS."""\n'
+             + _unpack([str(v) for v in s.state], "y")
+             + _unpack([str(v) for v in s.parameters], "p") + body
+             + f"    M = numpy.array([{rows}], dtype=float)\n"
+             + "    F = numpy.array([" + ", ".join(printer.doprint(e) for e in forcing)
+             + "], dtype=float)\n"
+             + "    rates = [" + ", ".join(printer.doprint(e) for e in rates) + "]\n"
+             + f"    return numpy.concatenate((rates, numpy.linalg.solve(M, F)[:{n}]))"]
+    return "\n".join(lines) + DRIVER

@@ -1,0 +1,36 @@
+"""The generated C simulator compiles with only libm and reproduces dynsym's own run."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import dynsym
+from dynsym.codegen import Program, c_program
+from dynsym.numeric import simulate
+
+from .helpers import DOUBLE_PENDULUM, read_csv
+
+COMPILER = shutil.which("cc") or shutil.which("gcc")
+
+
+@pytest.mark.skipif(COMPILER is None, reason="no C compiler")
+def test_the_c_simulator_matches_simulate(tmp_path):
+    model = dynsym.parse(DOUBLE_PENDULUM)
+    program = Program.of(model, {"c": 0.1}, t_end=4.0, samples=81)
+    source = tmp_path / "sim.c"
+    source.write_text(c_program(program), encoding="utf-8")
+    build = subprocess.run([COMPILER, "-std=c99", "-O2", "-Wall", "-Werror", str(source),
+                            "-o", str(tmp_path / "sim"), "-lm"], capture_output=True, text=True)
+    assert build.returncode == 0, build.stderr
+    run = subprocess.run([str(tmp_path / "sim"), "3"], capture_output=True, text=True,
+                         timeout=60)
+    assert run.returncode == 0, run.stderr
+    names, table = read_csv(run.stdout)
+    assert names == ["t", "q1", "q2", "q1'", "q2'"]
+    assert table[-1, 0] == 3.0 and len(table) == 81
+    reference = simulate(model, 3.0, {"c": 0.1}, samples=81, method="dopri5", backend="c")
+    np.testing.assert_allclose(table[:, 1:], reference.y, rtol=1e-10, atol=1e-12)
