@@ -64,6 +64,12 @@ def _find_target(find: FindResult) -> Target:
     common = dict(name=find.label, query=find.query, at=find.at)
     if find.is_vector:
         terms = tuple(Term(t.name, t.formula, t.components) for t in find.terms)
+        if not terms and find.derivation is not None and find.derivation.steps:
+            # the last step's labelled terms add up to the result (trace.kinematics); a
+            # single nonzero term is the whole result and names nothing
+            last = [t for t in find.derivation.steps[-1].terms if t.formula]
+            if sum(not t.is_zero for t in last) > 1:
+                terms = tuple(Term(t.kind, t.formula, t.value) for t in last)
         return Target(kind="vector", values=find.components, frame=find.frame, terms=terms,
                       **common)
     if find.matrix is not None:
@@ -97,9 +103,11 @@ class Reference:
 
 
 def reference(model: Model, results: Results | None = None) -> Reference:
-    """The targets of ``model``: its finds (derived now unless ``results`` are given) and
-    the rows of its equations of motion."""
-    results = derive(model) if results is None else results
+    """The targets of ``model``: its finds (derived now, with their derivations, unless
+    ``results`` are given) and the rows of its equations of motion. A vector's labelled
+    terms (named in feedback) are those of its ``via`` decomposition, else of the last
+    step of its derivation."""
+    results = derive(model, explain=True) if results is None else results
     targets = [_find_target(f) for f in results.finds]
     if results.eom is not None:
         rows = results.eom.rows()

@@ -153,7 +153,7 @@ def _moving_frame_step(k: Kinematics, letter: str, point: str, frame: str, movin
     split = (moving_frame.velocity_terms if letter == "v"
              else moving_frame.acceleration_terms)
     symbols = _link_symbols(letter, origin, point, moving, frame)
-    terms = tuple(Term(part.name, symbols[part.name], finish(part.value))
+    terms = tuple(Term(part.name, symbols[part.name], finish(part.value), part.formula)
                   for part in split(k, point, frame, moving, origin))
     principle = ("velocity in a moving frame (1.63)" if letter == "v"
                  else "five-term acceleration in a moving frame (1.66)")

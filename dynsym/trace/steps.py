@@ -39,12 +39,13 @@ TERM_NAMES = {
 @dataclass(frozen=True)
 class Term:
     """One labelled term: ``kind`` (a key of :data:`TERM_NAMES`), its symbolic form in
-    LaTeX, and its components in the derivation's basis (or its scalar value, alone in a
-    1-tuple)."""
+    LaTeX (and in plain text), and its components in the derivation's basis (or its
+    scalar value, alone in a 1-tuple)."""
 
     kind: str
     symbol: str
     value: tuple
+    formula: str = ""        # the symbolic form in plain text, where there is one
 
     @property
     def label(self) -> str:

@@ -80,3 +80,19 @@ def test_equations_are_scaled_before_their_terms_are_compared():
         or "missing" in equation_feedback(-5 * thdd / (g * l), row, Tolerance())
     assert "small-angle" in equation_feedback(thdd + g / l * th, row, Tolerance())
     assert "no theta'' term" in equation_feedback(g * sp.sin(th), row, Tolerance())
+
+
+def test_without_via_the_derivation_names_the_missing_term():
+    """A plain ``find acc(P, N)``: its derivation's last step supplies the labelled terms."""
+    import dynsym
+    from dynsym.check.reference import reference
+    ref = reference(dynsym.parse("constants w\ncoordinates s\nframe N\n"
+                                 "frame B = rotate(N, z, w*t)\npoint O\npoint P = O + s*B.x\n"
+                                 "find a = acc(P, N) in B"))
+    target = ref["a"]
+    assert [t.name for t in target.terms] == ["transport", "euler", "centripetal",
+                                              "relative", "coriolis"]
+    coriolis = dict((t.name, t.components) for t in target.terms)["coriolis"]
+    answer = tuple(e - c for e, c in zip(target.values, coriolis))
+    assert vector_feedback(answer, target.values, target, Tolerance(), [1]) == \
+        "the coriolis term 2 w x rho'_r is missing"
