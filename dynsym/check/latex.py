@@ -38,7 +38,7 @@ _DOTS = {"\\dot": 1, "\\ddot": 2, "\\dddot": 3}
 @functools.cache
 def _lark() -> Lark:
     return Lark.open(str(Path(__file__).with_name("latex.lark")), parser="lalr",
-                     propagate_positions=True)
+                     propagate_positions=True, cache=True)
 
 
 class _ToNodes(Transformer_NonRecursive):

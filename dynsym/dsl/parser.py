@@ -44,7 +44,7 @@ KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
 def _lark() -> Lark:
     return Lark.open(str(Path(__file__).with_name("grammar.lark")), parser="lalr",
                      start=["statement", "expr"], propagate_positions=True,
-                     maybe_placeholders=True)
+                     maybe_placeholders=True, cache=True)
 
 
 _TERMINAL_NAMES = {
