@@ -38,7 +38,8 @@ from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..eom.state import State
-from .answer import NoClosedForm
+from ..output.printing import text
+from .answer import NoClosedForm, Step
 from .direct import separate, substitute
 
 
@@ -141,3 +142,26 @@ def motion(model: Model, small: sp.Symbol | None = None, order: int = 1) -> dict
 def along(model: Model, expr, solution: dict) -> sp.Expr:
     """``expr`` (in coordinates, rates and t) evaluated along ``solution``."""
     return substitute(expr, solution)
+
+
+def motion_steps(model: Model, solution: dict, small: sp.Symbol | None = None,
+                 order: int = 1) -> tuple[Step, ...]:
+    """The steps of :func:`motion`: the accelerations from the equations of motion, then
+    each coordinate integrated from the initial state.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> model = dynsym.parse("constants g\\ncoordinates x\\nframe N\\npoint O\\n"
+    ...                      "point P = O + x*N.x\\nparticle P, mass 1\\ngravity g*N.x\\n"
+    ...                      "initial x = 0, x' = 0")
+    >>> [step.principle for step in motion_steps(model, motion(model))]
+    ["Newton's second law solved for the accelerations", 'integrated from the initial state']
+    """
+    coords = model.generalized_coordinates
+    accelerations = derive_eom(model).accelerations()
+    how = ("integrated from the initial state" if small is None else
+           f"integrated from the initial state as a series in {small} to order {order}")
+    return (Step("Newton's second law solved for the accelerations",
+                 tuple((text(derivative(c, 2)), a) for c, a in zip(coords, accelerations))),
+            Step(how, tuple((text(c), solution[c]) for c in coords)))

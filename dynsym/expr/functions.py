@@ -17,6 +17,7 @@ from typing import Callable
 
 import sympy as sp
 
+from ..closedform.answer import Answer
 from ..errors import KinematicsError, ModelError
 from ..kinematics import path
 from ..kinetics import loads as loads_
@@ -269,7 +270,7 @@ def _eom(k, args):
            "motion(f[, eps, n]): f along the motion from the initial state, in closed form "
            "(to order n in the small constant eps)", "kinetics")
 def _motion(k, args):
-    from ..closedform.motion import along, motion
+    from ..closedform.motion import along, motion, motion_steps
     model = k.model
     small, order = None, 1
     if len(args) == 3:
@@ -281,7 +282,7 @@ def _motion(k, args):
     value = along(model, args[0], solution)
     if small is not None:
         value = sp.series(value, small, 0, order + 1).removeO()
-    return value
+    return Answer(value, motion_steps(model, solution, small, order))
 
 
 # ---- linearization ----------------------------------------------------------------------------

@@ -212,3 +212,15 @@ def test_motion_with_a_declared_speed_is_refused():
     with pytest.raises(ModelError) as info:
         motion(model)
     assert "declared speeds" in info.value.diagnostics[0].message
+
+
+def test_a_motion_find_keeps_its_steps():
+    """``find x = motion(x)`` says how: the accelerations, then the integrated motion."""
+    results = dynsym.derive(dynsym.parse(
+        "constants g\ncoordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+        "particle P, mass 2\ngravity g*N.x\ninitial x = 0, x' = 1\nfind X = motion(x)"))
+    g = sp.Symbol("g", real=True)
+    (accelerations, integrated) = results["X"].steps
+    assert accelerations.terms == (("x''", g),)
+    assert integrated.principle == "integrated from the initial state"
+    assert sp.simplify(integrated.terms[0][1] - (g * t**2 / 2 + t)) == 0
