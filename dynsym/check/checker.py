@@ -82,8 +82,8 @@ FEEDBACK = {
     "vector": lambda values, target, tol, wrong: vector_feedback(values, target.values,
                                                                  target, tol, list(wrong)),
     "matrix": _matrix_feedback,
-    "equation": lambda values, target, tol, wrong: equation_feedback(values[0],
-                                                                     target.values[0], tol),
+    "equation": lambda values, target, tol, wrong: equation_feedback(
+        values[0], target.values[0], tol, target.terms),
 }
 
 

@@ -159,9 +159,25 @@ def vector_feedback(answer: tuple, expected: tuple, target, tolerance: Tolerance
                      for i in wrong)
 
 
-def equation_feedback(answer, expected, tolerance: Tolerance) -> str:
+def _origin(scaled, expected, terms, tolerance: Tolerance) -> str | None:
+    """A term of the equation, by physical origin, that the (scaled) answer misses, has
+    twice or with the wrong sign."""
+    if sum(not same(term.components[0], 0, tolerance).equal for term in terms) < 2:
+        return None
+    difference = sp.sympify(expected) - sp.sympify(scaled)
+    for term in terms:
+        value = term.components[0]
+        for scale, what in ((1, "is missing"), (-1, "is extra (counted twice)"),
+                            (sp.Rational(1, 2), "has the wrong sign")):
+            if same(difference * scale, value, tolerance).equal:
+                return f"the term of the {term.name}, {text(value)}, {what}"
+    return None
+
+
+def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
     """Scale the answer so its highest derivative has the reference's coefficient, then
-    compare as scalars."""
+    name a term by its physical origin (``terms``, e.g. the loads at a point or a mass's
+    inertia) or compare as scalars."""
     bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
     a, b = bundle
     rates = sorted((d for d in b.free_symbols if d in back and order_of(back[d]) > 0),
@@ -174,8 +190,10 @@ def equation_feedback(answer, expected, tolerance: Tolerance) -> str:
         if same(got, 0, tolerance).equal:
             return f"the equation has no {text(back[rate])} term"
         scaled = (a * wanted / got).xreplace(back)
-        return scalar_feedback(scaled, expected, tolerance)
-    return scalar_feedback(answer, expected, tolerance)
+        return (_origin(scaled, expected, terms, tolerance)
+                or scalar_feedback(scaled, expected, tolerance))
+    return _origin(answer, expected, terms, tolerance) or scalar_feedback(answer, expected,
+                                                                           tolerance)
 
 
 __all__ = ["DIAGNOSES", "equation_feedback", "factor", "scalar_feedback", "sign_error",

@@ -23,6 +23,7 @@ from ..model.model import Model
 from ..queries.derive import derive
 from ..queries.instant import at_instant
 from ..queries.results import FindResult, Results
+from ..trace.eom import row_terms
 
 #: Queries whose value is an equation ``value = 0`` (checked up to a nonzero factor).
 EQUATION_QUERIES = frozenset({"eom"})
@@ -106,15 +107,20 @@ def reference(model: Model, results: Results | None = None) -> Reference:
     """The targets of ``model``: its finds (derived now, with their derivations, unless
     ``results`` are given) and the rows of its equations of motion. A vector's labelled
     terms (named in feedback) are those of its ``via`` decomposition, else of the last
-    step of its derivation."""
+    step of its derivation; an equation of motion's are its terms by physical origin
+    (:func:`dynsym.trace.eom.row_terms`)."""
     results = derive(model, explain=True) if results is None else results
     targets = [_find_target(f) for f in results.finds]
     if results.eom is not None:
         rows = results.eom.rows()
         given = model.given_values          # as the finds are: constants' values put in
-        targets += [Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
-                           query=f"equation of motion {i}")
-                    for i, row in enumerate(rows, start=1)]
+        origins = (row_terms(results.eom_derivation) if results.eom_derivation is not None
+                   else [[] for _ in rows])
+        for i, (row, terms) in enumerate(zip(rows, origins), start=1):
+            named = tuple(Term(label, "", (at_instant(value, {}, given),))
+                          for label, value in terms)
+            targets.append(Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
+                                  query=f"equation of motion {i}", terms=named))
     return Reference(model, tuple(targets))
 
 

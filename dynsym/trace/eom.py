@@ -140,7 +140,7 @@ def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
             q = speed.expr
             active.append(Term("potential", rf"-\frac{{\partial V_p}}{{\partial {latex(q)}}}",
                                (finish(-extra_potential(model).diff(q)),)))
-        inertia = [Term(_mass_label(mass), rf"F^*_{{{r},{_name(mass)}}}",
+        inertia = [Term("inertia of " + _mass_label(mass), rf"F^*_{{{r},{_name(mass)}}}",
                         (finish(_inertia_force(model, mass, speed)),))
                    for mass in model.masses]
         f_active = sum((term.value[0] for term in active), sp.Integer(0))
@@ -152,6 +152,35 @@ def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
                   Step(f"Kane's equation {r} (= 0)", f"F_{{{r}}} + F^*_{{{r}}}", (),
                        (finish(f_active + f_inertia),))]
     return steps
+
+
+def row_terms(derivation) -> list[list[tuple[str, sp.Expr]]]:
+    """For each row ``M u' - f`` of the equations, its terms ``(label, value)`` by
+    physical origin (zero terms left out), adding up to the row: Lagrange's ``d/dt dL/dq' - dL/dq - Q``, or
+    Kane's ``-(F_r + F_r*)`` load by load and mass by mass.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> from dynsym.trace import explain_eom
+    >>> model = dynsym.parse("constants k\\ncoordinates x\\nframe N\\npoint O\\n"
+    ...                      "point P = O + x*N.x\\nparticle P, mass 2\\nspring P, O: k")
+    >>> derivation = explain_eom(model, dynsym.eom.derive_eom(model), lambda e: e)
+    >>> row_terms(derivation)
+    [[('loads at P', k*x(t)), ('inertia of particle P', 2*Derivative(x(t), (t, 2)))]]
+    """
+    rows, pending = [], []
+    for step in derivation.steps:
+        if step.principle.startswith("Lagrange's equation"):
+            rows.append([(term.label, term.value[0]) for term in step.terms
+                         if not term.is_zero])
+        elif step.principle.startswith(("generalized active", "generalized inertia")):
+            pending += [(term.label, -term.value[0]) for term in step.terms
+                        if not term.is_zero]
+        elif step.principle.startswith("Kane's equation"):
+            rows.append(pending)
+            pending = []
+    return rows
 
 
 #: EOM method -> the builder of its steps.

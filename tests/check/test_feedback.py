@@ -96,3 +96,20 @@ def test_without_via_the_derivation_names_the_missing_term():
     answer = tuple(e - c for e, c in zip(target.values, coriolis))
     assert vector_feedback(answer, target.values, target, Tolerance(), [1]) == \
         "the coriolis term 2 w x rho'_r is missing"
+
+
+def test_an_equation_of_motion_missing_a_load_names_it():
+    """The row's terms by physical origin (the Kane trace): drop the spring's and the
+    feedback says whose term it was."""
+    import dynsym
+    from dynsym.check.reference import reference
+    ref = reference(dynsym.parse("constants m, k, c\ncoordinates x\nframe N\npoint O\n"
+                                 "point P = O + x*N.x\nparticle P, mass m\nspring P, O: k\n"
+                                 "point Q = O + N.y\nparticle Q, mass m\neom kane"))
+    target = ref["eom_1"]
+    assert [t.name for t in target.terms] == ["loads at P", "inertia of particle P"]
+    x = coordinate("x")
+    m_, k_ = (sp.Symbol(n, real=True) for n in ("m", "k"))
+    wrong = 3 * m_ * derivative(x, 2)                      # any nonzero factor; no spring
+    assert equation_feedback(wrong, target.values[0], Tolerance(), target.terms) == \
+        "the term of the loads at P, k*x, is missing"

@@ -91,7 +91,8 @@ def test_kane_terms_are_grouped_by_point_and_mass():
     assert active.principle == "generalized active force for x'"
     assert [term.label for term in active.terms] == ["loads at C"]   # gravity on P: 0
     inertia = derivation.steps[1]
-    assert [term.label for term in inertia.terms] == ["particle C", "particle P"]
+    assert [term.label for term in inertia.terms] == ["inertia of particle C",
+                                                      "inertia of particle P"]
     torque = derivation.steps[3]
     assert [term.label for term in torque.terms] == ["loads at P", "couples on A"]
     T = sp.Symbol("T", real=True)
@@ -119,3 +120,14 @@ def test_derive_with_explain_keeps_the_eom_derivation():
     results = dynsym.derive(dynsym.parse(POTENTIAL + "eom lagrange"), explain=True)
     assert results.eom_derivation.steps[-1].principle == "Lagrange's equation for x (= 0)"
     assert dynsym.derive(dynsym.parse(POTENTIAL + "eom lagrange")).eom_derivation is None
+
+
+@pytest.mark.parametrize("method", ["kane", "lagrange"])
+def test_row_terms_add_up_to_the_rows(method):
+    from dynsym.trace.eom import row_terms
+    eom, derivation = _rows(dynsym.parse(PENDULUM_ON_SPRING), method)
+    rows = row_terms(derivation)
+    assert len(rows) == len(eom.coordinates)
+    for terms, row in zip(rows, eom.rows()):
+        assert len(terms) > 1
+        assert equal(sum(value for _, value in terms), row)
