@@ -139,19 +139,27 @@ def _sympy_model():
 
 
 def run_sympy(speeds):
+    """Times of the stages (each printed as soon as it ends: the linearization takes long)
+    and the eigenvalues (NaN where sympy's matrix does not evaluate to finite numbers)."""
+    times = {}
     start = time.perf_counter()
     kane, point, v, numbers = _sympy_model()
-    derived = time.perf_counter()
+    times["derive"] = time.perf_counter() - start
+    print(f"sympy derive: {times['derive']:.3f}s", flush=True)
     matrix = kane.linearize(A_and_B=True, op_point=point)[0]
-    linearized = time.perf_counter()
+    times["linearize"] = time.perf_counter() - start - times["derive"]
+    print(f"sympy linearize: {times['linearize']:.3f}s", flush=True)
     # independent states (phi, delta, theta_R, psi, theta_F, x, y, u_phi, u_delta, u_thR)
     roll_steer = matrix.extract([0, 1, 7, 8], [0, 1, 7, 8]).xreplace(numbers)
     function = sp.lambdify(v, roll_steer, "numpy")
-    eigen = np.array([_sorted(np.linalg.eigvals(np.array(function(s), dtype=float)))
-                      for s in speeds])
-    done = time.perf_counter()
-    return {"derive": derived - start, "linearize": linearized - derived,
-            "eigen": done - linearized, "total": done - start}, eigen
+    eigen = []
+    for speed in speeds:
+        a = np.array(function(speed), dtype=float)
+        eigen.append(_sorted(np.linalg.eigvals(a)) if np.isfinite(a).all()
+                     else np.full(4, np.nan, dtype=complex))
+    times["eigen"] = time.perf_counter() - start - times["derive"] - times["linearize"]
+    times["total"] = time.perf_counter() - start
+    return times, np.array(eigen)
 
 
 def main(argv=None) -> int:
@@ -171,8 +179,13 @@ def main(argv=None) -> int:
         theirs, sympy_eigen = run_sympy(speeds)
         report["sympy"] = theirs
         report["ratio"] = theirs["total"] / ours["total"]
-        report["max_diff_dynsym_sympy"] = float(np.abs(eigen - sympy_eigen).max())
+        finite = np.isfinite(sympy_eigen).all(axis=1)
+        report["sympy_nonfinite_speeds"] = [float(s) for s in speeds[~finite]]
+        report["max_diff_dynsym_sympy"] = float(np.abs(eigen[finite] - sympy_eigen[finite])
+                                                .max(initial=0.0))
         print(f"{'sympy':<8} " + "  ".join(f"{k}={t:.3f}s" for k, t in theirs.items()))
+        if not finite.all():
+            print(f"sympy's matrix is not finite at v = {report['sympy_nonfinite_speeds']}")
         print(f"ratio (sympy total / dynsym total): {report['ratio']:.1f}")
         print(f"max |eigenvalue difference| dynsym - sympy: {report['max_diff_dynsym_sympy']:.2e}")
     print(f"max |dynsym - published| at 5 m/s: {report['dynsym_vs_published_at_5']:.2e}")
