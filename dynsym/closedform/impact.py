@@ -125,9 +125,10 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
     return Answer(after, steps)
 
 
-def impact_instant(model: Model, impact: Impact, instants: dict) -> Instant:
-    """The instant just after the impact: the configuration (and any other values) of the
-    state before, with the rates after."""
+def impact_instant(model: Model, impact: Impact, instants: dict) -> tuple[Instant, tuple]:
+    """The instant just after the impact -- the configuration (and any other values) of
+    the state before, with the rates after -- and the steps that gave the rates."""
     before = dict(instants[impact.before].values)
-    after = after_impact(model, impact, before).value
-    return Instant(impact.name, tuple({**before, **after}.items()), span=impact.span)
+    answer = after_impact(model, impact, before)
+    return (Instant(impact.name, tuple({**before, **answer.value}.items()), span=impact.span),
+            answer.steps)

@@ -192,21 +192,30 @@ def _derivation_parts(writer: Writer, derivation) -> list[str]:
     return parts
 
 
+def _closed_form_parts(writer: Writer, steps) -> list[str]:
+    """A closed-form answer's principles, each with its labelled terms."""
+    parts = []
+    for step in steps:
+        parts.append(writer.paragraph(f"By {step.principle}:"))
+        if step.terms:
+            parts.append(writer.math([rf"\text{{{escape_text(label)}}} &= {latex(value)}"
+                                      for label, value in step.terms]))
+    return parts
+
+
 def _result_parts(writer: Writer, item) -> list[str]:
     if not hasattr(item, "components"):
-        return [writer.subsection(f"Solved at {item.instant}"),
-                writer.math([rf"&{solve_result(item)}"])]
+        heading = ("Just after the impact" if item.kind == "impact" else "Solved at")
+        return ([writer.subsection(f"{heading} {item.instant}")]
+                + _closed_form_parts(writer, item.steps)
+                + [writer.math([rf"&{solve_result(item)}"])])
     title = f"[{item.index}] " + (f"{item.name} = " if item.name else "") + item.query
     if item.is_vector:
         title += f" in {item.frame}"
     parts = [writer.subsection(title)]
     if item.derivation is not None and item.derivation.steps:
         parts += _derivation_parts(writer, item.derivation) + [writer.paragraph("Result:")]
-    for step in item.steps:                   # a closed-form answer's principle and terms
-        parts.append(writer.paragraph(f"By {step.principle}:"))
-        if step.terms:
-            parts.append(writer.math([rf"\text{{{escape_text(label)}}} &= {latex(value)}"
-                                      for label, value in step.terms]))
+    parts += _closed_form_parts(writer, item.steps)
     parts.append(writer.math(find_rows(item)))
     return parts
 

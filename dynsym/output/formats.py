@@ -56,16 +56,21 @@ def text_report(results) -> str:
                     lines.append(f"      {term.name:<12} {term.formula:<14} [{comps}]")
             else:
                 lines.append(f"    = {text(item.value)}{_approx(item.value)}")
-            for step in item.steps:
-                terms = ", ".join(f"{label} = {text(v)}" for label, v in step.terms)
-                lines.append(f"      by {step.principle}: {terms}")
+            lines += _step_lines(item.steps)
         else:
-            lines = [f"[solve] at {item.instant}"]
+            lines = [f"[{item.kind}] at {item.instant}"]
             lines += [f"    {text(k)} = {text(v)}{_approx(v)}" for k, v in item.values]
+            lines += _step_lines(item.steps)
         blocks.append("\n".join(lines))
     if results.eom is not None:
         blocks.append(_eom_text(results.eom))
     return "\n\n".join(blocks)
+
+
+def _step_lines(steps) -> list[str]:
+    """``by principle: label = value, ...`` for each closed-form step."""
+    return [f"      by {step.principle}: "
+            + ", ".join(f"{label} = {text(v)}" for label, v in step.terms) for step in steps]
 
 
 def _eom_text(eom) -> str:

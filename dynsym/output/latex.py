@@ -152,12 +152,12 @@ def results_block(results) -> str:
             for term in item.terms:
                 lines.append(rf"&\qquad \text{{{term.name}}}\; {term.latex} = "
                              + vector(term.components, item.frame))
-            for step in item.steps:
-                lines.append(r"&\qquad \text{by " + _plain(step.principle) + "}: "
-                             + r",\; ".join(r"\text{" + _plain(label) + "} = " + latex(v)
-                                            for label, v in step.terms))
         else:
-            lines.append(r"&\text{solved at " + item.instant + "}: " + solve_result(item))
+            what = "just after the impact" if item.kind == "impact" else "solved at"
+            lines.append(rf"&\text{{{what} {_plain(item.instant)}}}: " + solve_result(item))
+        lines += [r"&\qquad \text{by " + _plain(step.principle) + "}: "
+                  + r",\; ".join(r"\text{" + _plain(label) + "} = " + latex(v)
+                                 for label, v in step.terms) for step in item.steps]
     if results.eom is not None:
         lines.extend(eom_rows(results.eom))
     return "\\begin{align*}\n" + " \\\\\n".join(lines) + "\n\\end{align*}"

@@ -77,6 +77,12 @@ class TextPrinter(StrPrinter):
             return str(expr.expr.func) + "'" * order_of(expr)
         return super()._print_Derivative(expr)
 
+    def _print_MatrixBase(self, expr):
+        return "[" + ", ".join("[" + ", ".join(self._print(e) for e in row) + "]"
+                               for row in expr.tolist()) + "]"
+
+    _print_ImmutableDenseMatrix = _print_MutableDenseMatrix = _print_MatrixBase
+
     def _print_Heaviside(self, expr):
         return f"unit_step({self._print(expr.args[0])})"      # the DSL's names read back
 

@@ -150,9 +150,9 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
             continue
         try:
             if isinstance(query, Impact):
-                instants[query.name] = impact_instant(model, query, instants)
+                instants[query.name], steps = impact_instant(model, query, instants)
                 items.append(SolveResult(query.name, instants[query.name].values,
-                                         span=query.span))
+                                         span=query.span, steps=steps, kind="impact"))
             elif isinstance(query, Solve):
                 solution = solve(model, query, instants)
                 current = instants[query.instant]

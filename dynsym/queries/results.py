@@ -26,6 +26,13 @@ from ..output import latex as latex_out
 from ..output.printing import text
 
 
+def _steps_dict(steps) -> list[dict]:
+    """Closed-form steps for JSON: each principle with its labelled terms."""
+    return [{"principle": s.principle,
+             "terms": [{"label": label, "value": str(value)} for label, value in s.terms]}
+            for s in steps]
+
+
 @dataclass(frozen=True)
 class TermResult:
     """One labelled term of a moving-frame decomposition, in the result's basis."""
@@ -85,9 +92,7 @@ class FindResult:
         if self.at:
             out["at"] = {str(k): str(v) for k, v in self.at}
         if self.steps:
-            out["steps"] = [{"principle": s.principle,
-                             "terms": [{"label": label, "value": str(value)}
-                                       for label, value in s.terms]} for s in self.steps]
+            out["steps"] = _steps_dict(self.steps)
         return out
 
     def _repr_latex_(self) -> str:
@@ -109,11 +114,18 @@ class SolveResult:
     instant: str
     values: tuple[tuple[sp.Expr, sp.Expr], ...]
     span: Span | None = field(default=None, compare=False, repr=False)
+    steps: tuple = ()                   # an impact's: impulse-momentum, restitution, impulse
+    kind: str = "solve"                 # or "impact": the state just after an impact
 
     def to_dict(self) -> dict:
-        return {"instant": self.instant,
-                "values": [{"unknown": text(k), "target": str(k), "value": str(v)}
-                           for k, v in self.values]}
+        out = {"instant": self.instant,
+               "values": [{"unknown": text(k), "target": str(k), "value": str(v)}
+                          for k, v in self.values]}
+        if self.kind != "solve":
+            out["kind"] = self.kind
+        if self.steps:
+            out["steps"] = _steps_dict(self.steps)
+        return out
 
     def _repr_latex_(self) -> str:
         return "$\\displaystyle " + latex_out.solve_result(self) + "$"

@@ -5,6 +5,7 @@ the refusals."""
 
 from __future__ import annotations
 
+import json
 import random
 
 import pytest
@@ -16,6 +17,9 @@ from dynsym.errors import ModelError
 from dynsym.kinetics.momentum import angular_momentum, kinetic_energy, momentum
 from dynsym.model.symbols import derivative
 from dynsym.model.vector import Vector
+from dynsym.output.formats import FORMATS
+
+from ..acceptance.answers import PROBLEMS
 from dynsym.queries.instant import at_instant
 
 DISCS = """
@@ -129,3 +133,18 @@ def test_the_impact_statement_reports_a_located_error():
         dynsym.parse(text)
     d = info.value.diagnostics[0]
     assert "unknown instant 'nowhere'" in d.message and (d.span.line, d.span.column) == (9, 15)
+
+
+def test_an_impact_result_keeps_its_steps():
+    """derive() reports the impact as its own kind, with impulse-momentum, restitution and
+    the impulse as steps (text, JSON)."""
+    results = dynsym.derive(dynsym.load(PROBLEMS / "ch4"
+                                        / "ex4_10_projectile_striking_pendulum.dyn"))
+    impact = results.solutions[0]
+    assert impact.kind == "impact"
+    assert [s.principle.split(":")[0] for s in impact.steps] == [
+        "impulse-momentum", "restitution", "impulse"]
+    report = FORMATS["text"](results)
+    assert "[impact] at after" in report and "by restitution: J u+ = -e J u-: e = 0" in report
+    data = json.loads(FORMATS["json"](results))["solutions"][0]
+    assert data["kind"] == "impact" and len(data["steps"]) == 3

@@ -75,3 +75,8 @@ def test_steps_and_impulses_print_with_the_dsl_names():
     and unit_impulse."""
     assert text(sp.Heaviside(t - 2) + 3 * sp.DiracDelta(t)) == \
         "3*unit_impulse(t) + unit_step(t - 2)"
+
+
+def test_matrices_print_on_one_line_as_nested_lists():
+    assert text(sp.Matrix([[1, 2], [3, 4]])) == "[[1, 2], [3, 4]]"
+    assert text(sp.ImmutableMatrix([[t], [2]])) == "[[t], [2]]"
