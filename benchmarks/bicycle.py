@@ -181,13 +181,15 @@ def main(argv=None) -> int:
         report["ratio"] = theirs["total"] / ours["total"]
         finite = np.isfinite(sympy_eigen).all(axis=1)
         report["sympy_nonfinite_speeds"] = [float(s) for s in speeds[~finite]]
-        report["max_diff_dynsym_sympy"] = float(np.abs(eigen[finite] - sympy_eigen[finite])
-                                                .max(initial=0.0))
+        report["max_diff_dynsym_sympy"] = (float(np.abs(eigen[finite] - sympy_eigen[finite])
+                                                 .max()) if finite.any() else None)
         print(f"{'sympy':<8} " + "  ".join(f"{k}={t:.3f}s" for k, t in theirs.items()))
         if not finite.all():
             print(f"sympy's matrix is not finite at v = {report['sympy_nonfinite_speeds']}")
         print(f"ratio (sympy total / dynsym total): {report['ratio']:.1f}")
-        print(f"max |eigenvalue difference| dynsym - sympy: {report['max_diff_dynsym_sympy']:.2e}")
+        difference = report["max_diff_dynsym_sympy"]
+        print("max |eigenvalue difference| dynsym - sympy: "
+              + ("n/a (no finite sympy matrix)" if difference is None else f"{difference:.2e}"))
     print(f"max |dynsym - published| at 5 m/s: {report['dynsym_vs_published_at_5']:.2e}")
     if args.json:
         Path(args.json).write_text(json.dumps(report, indent=2) + "\n")
