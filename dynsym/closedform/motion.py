@@ -43,6 +43,10 @@ from .answer import NoClosedForm, Step
 from .direct import separate, substitute
 
 
+#: Where to go when there is no closed form.
+NUMERIC_ROUTE = "integrate numerically: dynsym simulate FILE, or model.simulate(...)"
+
+
 def _fail(message: str, hint: str | None = None, kind=ModelError):
     raise kind(Diagnostic(message, hint=hint))
 
@@ -65,12 +69,12 @@ def _dsolve(equations, unknowns, ics):
     except (NotImplementedError, ValueError, TypeError) as exc:
         reason = f" ({exc})" if str(exc) else ""
         _fail(f"sympy finds no closed form for the motion{reason}",
-              hint="integrate the equations of motion numerically instead", kind=NoClosedForm)
+              hint=NUMERIC_ROUTE, kind=NoClosedForm)
     solved = solved if isinstance(solved, list) else [solved]
     result = {eq.lhs: eq.rhs for eq in solved}
     if any(r.has(sp.Integral) for r in result.values()):
         _fail("sympy leaves an unevaluated integral in the motion",
-              hint="integrate the equations of motion numerically instead", kind=NoClosedForm)
+              hint=NUMERIC_ROUTE, kind=NoClosedForm)
     return result
 
 

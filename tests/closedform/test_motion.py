@@ -224,3 +224,12 @@ def test_a_motion_find_keeps_its_steps():
     assert accelerations.terms == (("x''", g),)
     assert integrated.principle == "integrated from the initial state"
     assert sp.simplify(integrated.terms[0][1] - (g * t**2 / 2 + t)) == 0
+
+
+def test_no_closed_form_points_to_the_simulate_command():
+    from dynsym.cli import _parser
+    assert "simulate" in _parser()._subparsers._group_actions[0].choices
+    model = dynsym.parse(PENDULUM + "initial theta = 0, theta' = 1")
+    with pytest.raises(NoClosedForm) as info:
+        motion(model)
+    assert "dynsym simulate" in info.value.diagnostics[0].hint
