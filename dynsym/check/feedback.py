@@ -145,12 +145,9 @@ def vector_feedback(answer: tuple, expected: tuple, target, tolerance: Tolerance
     """Which components are wrong and why; a missing or extra labelled term by name."""
     difference = [e - a for a, e in zip(answer, expected)]
     for term in target.terms:
-        for scale, what in ((1, "is missing"), (-1, "is extra (counted twice)"),
-                            (sp.Rational(1, 2), "has the wrong sign")):
-            if all(same(d * scale, c, tolerance).equal
-                   for d, c in zip(difference, term.components)) \
-                    and any(c != 0 for c in term.components):
-                return f"the {term.name} term {term.formula} {what}"
+        what = _term_error(difference, term.components, tolerance)
+        if what and any(c != 0 for c in term.components):
+            return f"the {term.name} term {term.formula} {what}"
     said = {i: scalar_feedback(answer[i], expected[i], tolerance) for i in wrong}
     nonzero = [i for i, e in enumerate(expected) if e != 0]
     if set(nonzero) <= set(wrong) and len(set(said.values())) == 1 and len(wrong) > 1:
@@ -159,18 +156,31 @@ def vector_feedback(answer: tuple, expected: tuple, target, tolerance: Tolerance
                      for i in wrong)
 
 
+#: A labelled term's share of a wrong answer's difference from the expected one, and
+#: what that says about the term.
+TERM_ERRORS = ((1, "is missing"), (-1, "is extra (counted twice)"),
+               (sp.Rational(1, 2), "has the wrong sign"))
+
+
+def _term_error(difference, components, tolerance: Tolerance) -> str | None:
+    """What is wrong with the term ``components`` when the expected result minus the
+    answer is ``difference`` (component by component), or ``None``."""
+    for scale, what in TERM_ERRORS:
+        if all(same(d * scale, c, tolerance).equal for d, c in zip(difference, components)):
+            return what
+    return None
+
+
 def _origin(scaled, expected, terms, tolerance: Tolerance) -> str | None:
     """A term of the equation, by physical origin, that the (scaled) answer misses, has
     twice or with the wrong sign."""
     if sum(not same(term.components[0], 0, tolerance).equal for term in terms) < 2:
         return None
-    difference = sp.sympify(expected) - sp.sympify(scaled)
+    difference = [sp.sympify(expected) - sp.sympify(scaled)]
     for term in terms:
-        value = term.components[0]
-        for scale, what in ((1, "is missing"), (-1, "is extra (counted twice)"),
-                            (sp.Rational(1, 2), "has the wrong sign")):
-            if same(difference * scale, value, tolerance).equal:
-                return f"the term of the {term.name}, {text(value)}, {what}"
+        what = _term_error(difference, term.components, tolerance)
+        if what:
+            return f"the term of the {term.name}, {text(term.components[0])}, {what}"
     return None
 
 

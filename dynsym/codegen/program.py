@@ -27,6 +27,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import sympy as sp
+
 from ..eom import derive_eom
 from ..model.model import Model
 from ..numeric.rhs import check_complete
@@ -67,6 +69,17 @@ class Program:
                            dict(zip(system.parameter_names, p)))
         return Program(system, p, tuple(float(v) for v in y0),
                        source_name=model.source_name, **settings)
+
+    def reduced(self) -> tuple[list, list, list, list]:
+        """``(replacements, rates, mass matrix entries (row-major), forcing)``: the
+        right-hand side's expressions with common subexpressions ``x0, x1, ...`` taken
+        out once, for the writers that do their own CSE."""
+        s = self.system
+        n, size = s.n_coordinates, s.mass_matrix.rows
+        exprs = list(s.rates) + list(s.mass_matrix) + list(s.forcing)
+        replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"))
+        return (replacements, reduced[:n], reduced[n:n + size * size],
+                reduced[n + size * size:])
 
     @property
     def header(self) -> list[str]:

@@ -15,7 +15,6 @@ Examples
 
 from __future__ import annotations
 
-import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
 from .program import Program
@@ -50,10 +49,8 @@ def python_program(program: Program) -> str:
     """The Python source of ``program``."""
     s = program.system
     n, size = s.n_coordinates, s.mass_matrix.rows
-    exprs = list(s.rates) + list(s.mass_matrix) + list(s.forcing)
-    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"))
+    replacements, rates, mass, forcing = program.reduced()
     printer = NumPyPrinter({"fully_qualified_modules": True})
-    rates, mass, forcing = reduced[:n], reduced[n:n + size * size], reduced[n + size * size:]
     body = "".join(f"    {name} = {printer.doprint(value)}\n" for name, value in replacements)
     rows = ", ".join("[" + ", ".join(printer.doprint(e) for e in mass[r * size:(r + 1) * size])
                      + "]" for r in range(size))

@@ -16,7 +16,6 @@ True
 
 from __future__ import annotations
 
-import sympy as sp
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.rust import RustCodePrinter
 
@@ -155,9 +154,7 @@ def rust_program(program: Program) -> str:
     """The Rust source of ``program``."""
     s, printer = program.system, _Printer()
     n, size = s.n_coordinates, s.mass_matrix.rows
-    exprs = list(s.rates) + list(s.mass_matrix) + list(s.forcing)
-    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"))
-    rates, mass, forcing = reduced[:n], reduced[n:n + size * size], reduced[n + size * size:]
+    replacements, rates, mass, forcing = program.reduced()
     lines = ["// " + line for line in program.header] + [
         "#![allow(unused_variables, unused_parens, non_upper_case_globals)]",
         "#[allow(unused_imports)]\nuse std::f64::consts::PI;\n",
@@ -173,7 +170,7 @@ def rust_program(program: Program) -> str:
     lines += [f"    let {v} = y[{i}];" for i, v in enumerate(s.state)]
     lines += [f"    let {v} = p[{i}];" for i, v in enumerate(s.parameters)]
     lines += [f"    let {name} = {printer.doprint(value)};" for name, value in replacements]
-    lines.append(f"    let mut m = [[0.0f64; SIZE]; SIZE];")
+    lines.append("    let mut m = [[0.0f64; SIZE]; SIZE];")
     lines += [f"    m[{i // size}][{i % size}] = {printer.doprint(e)};"
               for i, e in enumerate(mass) if e != 0]
     lines.append("    let mut f = [0.0f64; SIZE];")

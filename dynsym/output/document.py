@@ -25,35 +25,18 @@ Examples
 
 from __future__ import annotations
 
-import unicodedata
 from abc import ABC, abstractmethod
 
 import sympy as sp
 
 from ..queries.simplify import tidy
 from .derivation import heading, step_rows
-from .latex import eom_rows, find_rows, solve_result, vector
+from .latex import eom_rows, escape_text, find_rows, latin1, solve_result, vector
 from .printing import latex
 
 #: Method name -> what the equations are called.
 METHOD_NAMES = {"kane": "Kane's equations", "lagrange": "Lagrange's equations",
                 "newton": "the Newton-Euler equations"}
-
-_TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "_": r"\_",
-                  "&": r"\&", "%": r"\%", "#": r"\#", "$": r"\$",
-                  "^": r"\textasciicircum{}", "~": r"\textasciitilde{}"}
-
-
-def _latin1(words: str) -> str:
-    """Characters pdfLaTeX cannot set (beyond Latin-1) spelled by their Unicode name."""
-    return "".join(c if ord(c) < 256 else f"<{unicodedata.name(c, hex(ord(c)))}>"
-                   for c in words)
-
-
-def escape_text(words: str) -> str:
-    """Plain words made safe for LaTeX's text mode."""
-    return "".join(_TEXT_SPECIALS.get(c, c) for c in _latin1(words))
-
 
 class Writer(ABC):
     """How the parts of a document are written; subclasses fill in the syntax."""
@@ -103,7 +86,7 @@ class LatexWriter(Writer):
         return escape_text(words) + "\n"
 
     def listing(self, code: str) -> str:
-        return "\\begin{verbatim}\n" + _latin1(code).rstrip() + "\n\\end{verbatim}\n"
+        return "\\begin{verbatim}\n" + latin1(code).rstrip() + "\n\\end{verbatim}\n"
 
     def math(self, rows: list[str]) -> str:
         return "\\begin{align*}\n" + " \\\\\n".join(rows) + "\n\\end{align*}\n"

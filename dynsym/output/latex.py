@@ -9,6 +9,8 @@ Examples
 
 from __future__ import annotations
 
+import unicodedata
+
 import sympy as sp
 
 from .printing import latex
@@ -101,7 +103,7 @@ def _value(result) -> str:
 
 
 def _at(result) -> str:
-    written = ([rf"\text{{{_escape(result.instant)}}}"] if result.instant else []) + [
+    written = ([rf"\text{{{escape_text(result.instant)}}}"] if result.instant else []) + [
         f"{latex(k)} = {latex(v)}" for k, v in result.inline]
     if not written:
         return ""
@@ -133,9 +135,20 @@ def find_rows(result, width: int = 150) -> list[str]:
     return rows
 
 
-def _plain(words: str) -> str:
-    """``words`` safe inside ``\\text{}``."""
-    return words.replace("_", r"\_").replace("^", r"\^{}")
+_TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "_": r"\_",
+                  "&": r"\&", "%": r"\%", "#": r"\#", "$": r"\$",
+                  "^": r"\textasciicircum{}", "~": r"\textasciitilde{}"}
+
+
+def latin1(words: str) -> str:
+    """Characters pdfLaTeX cannot set (beyond Latin-1) spelled by their Unicode name."""
+    return "".join(c if ord(c) < 256 else f"<{unicodedata.name(c, hex(ord(c)))}>"
+                   for c in words)
+
+
+def escape_text(words: str) -> str:
+    """Plain words made safe for LaTeX's text mode."""
+    return "".join(_TEXT_SPECIALS.get(c, c) for c in latin1(words))
 
 
 def solve_result(result) -> str:
@@ -154,9 +167,9 @@ def results_block(results) -> str:
                              + vector(term.components, item.frame))
         else:
             what = "just after the impact" if item.kind == "impact" else "solved at"
-            lines.append(rf"&\text{{{what} {_plain(item.instant)}}}: " + solve_result(item))
-        lines += [r"&\qquad \text{by " + _plain(step.principle) + "}: "
-                  + r",\; ".join(r"\text{" + _plain(label) + "} = " + latex(v)
+            lines.append(rf"&\text{{{what} {escape_text(item.instant)}}}: " + solve_result(item))
+        lines += [r"&\qquad \text{by " + escape_text(step.principle) + "}: "
+                  + r",\; ".join(r"\text{" + escape_text(label) + "} = " + latex(v)
                                  for label, v in step.terms) for step in item.steps]
     if results.eom is not None:
         lines.extend(eom_rows(results.eom))

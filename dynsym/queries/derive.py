@@ -164,15 +164,15 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
             errors.extend(exc)
             if isinstance(query, Solve):
                 failed.add(query.instant)
-    eom = eom_steps = None
+    eom = eom_derivation = None
     if model.eom_method or method:
         try:
             eom = derive_eom(model, method)
             eom = eom.simplified() if simplify else eom
-            eom_steps = (trace.explain_eom(model, eom, tidy if simplify else _same)
-                         if explain else None)
+            eom_derivation = (trace.explain_eom(model, eom, tidy if simplify else _same)
+                              if explain else None)
         except DynsymError as exc:
             errors.extend(type(exc)([replace(d, span=d.span or model.eom_span)
                                      for d in exc.diagnostics]))
     errors.raise_if_any(DynsymError)
-    return Results(tuple(items), eom, eom_steps)
+    return Results(tuple(items), eom, eom_derivation)

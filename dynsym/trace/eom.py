@@ -76,11 +76,11 @@ def lagrange_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
     k, newtonian = model.kinematics, model.newtonian.name
     kinetic = tuple(Term(_mass_label(mass), f"T_{{{_name(mass)}}}",
                          (finish(kinetic_energy(model, [mass])),)) for mass in model.masses)
-    lagrangian = kinetic_energy(model) - potential_energy(model)
-    steps = [Step("kinetic energy, mass by mass", "T", kinetic,
-                  (finish(kinetic_energy(model)),)),
+    energy, potential = kinetic_energy(model), potential_energy(model)
+    lagrangian = energy - potential
+    steps = [Step("kinetic energy, mass by mass", "T", kinetic, (finish(energy),)),
              Step("potential energy of gravity, springs and potentials", "V", (),
-                  (finish(potential_energy(model)),))]
+                  (finish(potential),))]
     forces = point_forces(model, conservative=False)
     torques = frame_torques(model, conservative=False)
     for rate in speeds:

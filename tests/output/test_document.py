@@ -9,7 +9,8 @@ import dynsym
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
 from dynsym.errors import ToolError
 from dynsym.output import pdf
-from dynsym.output.document import document, escape_text
+from dynsym.output.document import document
+from dynsym.output.latex import escape_text
 
 from ..acceptance.answers import PROBLEMS, explained
 
