@@ -19,6 +19,7 @@ from __future__ import annotations
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.rust import RustCodePrinter
 
+from .layout import ERROR_WEIGHTS, NODES, STAGES
 from .program import Program
 
 
@@ -75,19 +76,6 @@ fn solve(m: &mut [[f64; SIZE]; SIZE], f: &mut [f64; SIZE]) {
         f[r] = s / m[r][r];
     }
 }
-
-const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
-const A: [[f64; 6]; 7] = [
-    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
-    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
-];
-const E: [f64; 7] = [-71.0 / 57600.0, 0.0, 71.0 / 16695.0, -71.0 / 1920.0,
-                     17253.0 / 339200.0, -22.0 / 525.0, 1.0 / 40.0];
 
 /// One Dormand-Prince 5(4) step of size h: the new state and the scaled error norm.
 fn step(t: f64, y: &[f64; N], h: f64) -> ([f64; N], f64) {
@@ -164,7 +152,11 @@ def rust_program(program: Program) -> str:
         f"const Y0: [f64; N] = {_array(program.initial)};",
         f"const T_END: f64 = {program.t_end!r};", f"const SAMPLES: usize = {program.samples};",
         f"const RTOL: f64 = {program.rtol!r};", f"const ATOL: f64 = {program.atol!r};",
-        f'const HEADER: &str = "t,{",".join(s.state_names)}";\n',
+        f'const HEADER: &str = "t,{",".join(s.state_names)}";',
+        f"const C: [f64; 7] = {_array(NODES)};",
+        "const A: [[f64; 6]; 7] = [\n" + "".join(f"    {_array(row)},\n" for row in STAGES)
+        + "];",
+        f"const E: [f64; 7] = {_array(ERROR_WEIGHTS)};\n",
         "/// y' at time t: y in the state order, p in the parameter order (see the top).",
         "fn rhs(t: f64, y: &[f64; N], p: &[f64; NP]) -> [f64; N] {"]
     lines += [f"    let {v} = y[{i}];" for i, v in enumerate(s.state)]
