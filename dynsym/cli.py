@@ -78,7 +78,8 @@ def _code_parser(commands) -> None:
     from .codegen import LANGUAGES
     cmd = commands.add_parser("code", help="write a standalone simulator in another language")
     cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line)")
-    cmd.add_argument("--lang", choices=sorted(LANGUAGES), required=True)
+    cmd.add_argument("--lang", choices=sorted(LANGUAGES), required=True,
+                     help="the simulator's language: " + ", ".join(sorted(LANGUAGES)))
     cmd.add_argument("-o", "--output", help="write the source to this file")
     cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                      help="a constant's value, or a prescribed function's expression in t")

@@ -1,8 +1,18 @@
-"""A model to generate simulators of, and reading their CSV output."""
+"""Models to generate simulators of, reading their CSV output, and comparing it with
+dynsym's own run."""
 
 from __future__ import annotations
 
 import numpy as np
+
+import dynsym
+from dynsym.codegen import Program
+from dynsym.numeric import simulate
+
+from ..eom.test_agreement import ASYMMETRIC_TOP
+
+#: Tight tolerances, so that two integrators of the same equations agree to 1e-8.
+TIGHT = {"rtol": 1e-11, "atol": 1e-12}
 
 DOUBLE_PENDULUM = """\
 # A damped double pendulum
@@ -26,3 +36,31 @@ eom kane
 def read_csv(text: str) -> tuple[list[str], np.ndarray]:
     header, *rows = text.strip().splitlines()
     return header.split(","), np.array([[float(v) for v in row.split(",")] for row in rows])
+
+# The asymmetric heavy top with values and an initial state: a 3-D rigid body whose
+# right-hand side has long expressions.
+HEAVY_TOP = ASYMMETRIC_TOP.replace(
+    "constants m, g, h, e, I1, I2, I3",
+    "constants m = 1, g = 9.81, h = 0.3, e = 0.05, I1 = 0.012, I2 = 0.015, I3 = 0.008"
+) + "initial psi = 0, theta = 1, phi = 0, psi' = 0, theta' = 0.5, phi' = 20\n"
+
+#: The models the compiled simulators are run on, with the parameters they lack.
+MODELS = {"double pendulum": (DOUBLE_PENDULUM, {"c": 0.1}), "heavy top": (HEAVY_TOP, {})}
+
+
+def tight_program(name: str, samples: int = 21) -> Program:
+    """The program of one of :data:`MODELS` to 2 s, at :data:`TIGHT` tolerances."""
+    text, params = MODELS[name]
+    return Program.of(dynsym.parse(text), params, t_end=2.0, samples=samples, **TIGHT)
+
+
+def assert_matches_simulate(output: str, name: str, t_end: float, samples: int) -> None:
+    """The CSV ``output`` of a simulator of ``MODELS[name]`` run to ``t_end`` has dynsym's
+    header and agrees with :func:`dynsym.numeric.simulate` to 1e-8."""
+    text, params = MODELS[name]
+    reference = simulate(dynsym.parse(text), t_end, params, samples=samples, **TIGHT)
+    names, table = read_csv(output)
+    assert names == ["t", *reference.names]
+    assert len(table) == samples and table[-1, 0] == t_end
+    np.testing.assert_allclose(table[:, 0], reference.t, rtol=1e-14, atol=1e-14)
+    np.testing.assert_allclose(table[:, 1:], reference.y, rtol=1e-8, atol=1e-8)
