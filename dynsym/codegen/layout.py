@@ -53,18 +53,40 @@ ERROR_WEIGHTS = _floats("-71/57600 0 71/16695 -71/1920 17253/339200 -22/525 1/40
 
 def stage_columns() -> tuple[float, ...]:
     """The 6 x 7 matrix whose column s is :data:`STAGES` row s, flattened column by column
-    (Fortran's ``reshape`` and Julia's and MATLAB's order)."""
+    (Fortran's ``reshape`` and Julia's and MATLAB's order).
+
+    Examples
+    --------
+    >>> stage_columns()[6:8]          # column 2: stage 2 takes 1/5 of the first slope
+    (0.2, 0.0)
+    """
     return tuple(v for row in STAGES for v in row)
 
 
 def indented(statements, indent: str = "    ") -> list[str]:
-    """The lines of ``statements`` (each one or more lines), indented."""
+    """The lines of ``statements`` (each one or more lines), indented.
+
+    Examples
+    --------
+    >>> indented(["a = 1", "b = 2 + &\\n  3"], "  ")
+    ['  a = 1', '  b = 2 + &', '    3']
+    """
     return [indent + line for code in statements for line in code.splitlines()]
 
 
 def constants(program: Program) -> list[tuple[str, object]]:
     """The simulator's named constants in order: sizes (int), parameter values and initial
-    state (tuples of floats), settings and the CSV header line (str)."""
+    state (tuples of floats), settings and the CSV header line (str).
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> model = dynsym.parse("constants k = 4\\ncoordinates x\\nframe N\\npoint O\\n"
+    ...                      "point P = O + x*N.x\\nparticle P, mass 1\\nspring P, O: k\\n"
+    ...                      "initial x = 1, x' = 0")
+    >>> dict(constants(Program.of(model)))["HEADER"]
+    "t,x,x'"
+    """
     s = program.system
     n = s.n_coordinates
     return [("NQ", n), ("N", 2 * n), ("NM", s.mass_matrix.rows), ("NP", len(s.parameters)),

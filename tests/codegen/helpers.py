@@ -44,8 +44,21 @@ HEAVY_TOP = ASYMMETRIC_TOP.replace(
     "constants m = 1, g = 9.81, h = 0.3, e = 0.05, I1 = 0.012, I2 = 0.015, I3 = 0.008"
 ) + "initial psi = 0, theta = 1, phi = 0, psi' = 0, theta' = 0.5, phi' = 20\n"
 
+# Time in the equations, a unit step, and no parameters.
+FORCED_SPRING = """\
+coordinates x
+frame N
+point O
+point P = O + x*N.x
+particle P, mass 1
+spring P, O: 4
+force P: (sin(3*t) + unit_step(t - 0.5))*N.x
+initial x = 1, x' = 0
+"""
+
 #: The models the compiled simulators are run on, with the parameters they lack.
-MODELS = {"double pendulum": (DOUBLE_PENDULUM, {"c": 0.1}), "heavy top": (HEAVY_TOP, {})}
+MODELS = {"double pendulum": (DOUBLE_PENDULUM, {"c": 0.1}), "heavy top": (HEAVY_TOP, {}),
+          "forced spring": (FORCED_SPRING, {})}
 
 
 def tight_program(name: str, samples: int = 21) -> Program:
@@ -58,7 +71,9 @@ def assert_matches_simulate(output: str, name: str, t_end: float, samples: int) 
     """The CSV ``output`` of a simulator of ``MODELS[name]`` run to ``t_end`` has dynsym's
     header and agrees with :func:`dynsym.numeric.simulate` to 1e-8."""
     text, params = MODELS[name]
-    reference = simulate(dynsym.parse(text), t_end, params, samples=samples, **TIGHT)
+    # lambdify: dynsym's compiled back end has no unit step (undefined symbol Heaviside)
+    reference = simulate(dynsym.parse(text), t_end, params, samples=samples,
+                         backend="lambdify", **TIGHT)
     names, table = read_csv(output)
     assert names == ["t", *reference.names]
     assert len(table) == samples and table[-1, 0] == t_end

@@ -15,6 +15,7 @@ import sympy as sp
 from dynsym.codegen import julia_program
 from dynsym.codegen.julia import _Printer
 from dynsym.codegen.layout import constants
+from dynsym.model.symbols import t
 
 from .helpers import MODELS, tight_program
 
@@ -65,6 +66,10 @@ def check_well_formed(source: str) -> None:
     assert names <= _defined(source) | JULIA, names - _defined(source) - JULIA
 
 
+#: The time the right-hand side is evaluated at (after the forced spring's unit step).
+T = 0.7
+
+
 class _OneBased:
     """An array indexed from 1, as Julia's are."""
 
@@ -88,7 +93,7 @@ def _run_rhs_as_python(program, y):
     body = source.split("function rhs(t, y, p)\n")[1].split("    dy[NQ+1:N]")[0]
     python = (body.replace(".^", "**").replace("^", "**").replace(".*", "*")
               .replace("./", "/").replace("//", "/"))
-    scope = {"y": _OneBased(y), "p": _OneBased(program.parameters), "t": 0.0,
+    scope = {"y": _OneBased(y), "p": _OneBased(program.parameters), "t": T,
              "zeros": lambda *shape: _OneBased(np.zeros(shape)),
              "ifelse": lambda c, a, b: a if c else b,
              "MathConstants": SimpleNamespace(e=math.e), "pi": math.pi,
@@ -113,7 +118,7 @@ def test_the_julia_right_hand_side_gives_dynsyms_values(name):
     rng = np.random.default_rng(6)
     y = rng.uniform(0.3, 1.2, len(s.state))
     m, f, dy = _run_rhs_as_python(program, y)
-    values = dict(zip(s.state + s.parameters, [*y, *program.parameters]))
+    values = dict(zip((t, *s.state, *s.parameters), [T, *y, *program.parameters]))
     n = s.n_coordinates
     np.testing.assert_allclose(m, np.array(s.mass_matrix.subs(values), dtype=float),
                                rtol=1e-12)
