@@ -54,7 +54,7 @@ def _continued(head: str, items, separator: str = ", ", tail: str = "",
     for i, item in enumerate(items):
         piece = item + (separator if i < len(items) - 1 else tail)
         if len(line) + len(piece) + 2 > WIDTH and line.strip():
-            lines.append(line + " &")
+            lines.append(line.rstrip() + " &")
             line = indent + "    "
         line += piece
     return lines + [line if items else line + tail]
@@ -183,8 +183,8 @@ def fortran_program(program: Program) -> str:
               "(see the top).",
               "  pure function rhs(t, y, p) result(dy)",
               "    real(real64), intent(in) :: t, y(N), p(NP)",
-              "    ! declared of the kinds of t and p, which so count as used where the",
-              "    ! equations do not depend on them",
+              "    ! the locals take the kinds of t and p: so t and p count as used (for",
+              "    ! gfortran -Wall) where the equations do not depend on them",
               "    real(kind(t)) :: dy(N), m(NM, NM), f(NM)"]
     lines += _continued("real(kind(p)) :: ", list(rhs.names), indent="    ")
     lines += [f"    real(real64), parameter :: {name} = {value}"
