@@ -7,11 +7,12 @@ in the workplace; copied here as formulas).
 from __future__ import annotations
 
 import pytest
-from sympy import cos, sin
+from sympy import cos, sin, sqrt
 
-from .answers import assert_scalar, assert_vector, c, q, results
+from .answers import assert_scalar, assert_vector, c, equal, q, results
 
 CH3 = "ch3/"
+EX3_4 = "ex3_04_natural_frequency_of_mathematical_pendulum.dyn"
 EX3_6 = "ex3_06_energy_of_cart_on_circular_platform.dyn"
 
 
@@ -20,6 +21,8 @@ def case(file, name, expected):
     return pytest.param(CH3 + file, name, expected, id=f"{example}-{name}")
 
 
+# Ex 3.4
+m4, g4, l4, C4, k4, th0 = c("m", "g", "l", "C", "k", "theta0")
 # Ex 3.6
 qq, qd, _ = q("q")
 th, thd, _ = q("theta")
@@ -34,6 +37,10 @@ T_36_A = ((m1 + m2) / 2 * (w**2 * qq**2 + qd**2)
                          + qd * thd * l * m2 / (m1 + m2) * cos(th)))
 
 CASES = [
+    # 3.4 the pendulum held by a torsion spring: the preload (h), F0 C = W l cos(theta0),
+    # and the natural frequency
+    case(EX3_4, "preload_moment", m4 * g4 * l4 * cos(th0)),
+    case(EX3_4, "p", sqrt((k4 * C4**2 + m4 * g4 * l4 * sin(th0)) / (m4 * l4**2))),
     # 3.6 the velocities (a), (b), (g), (h)
     case(EX3_6, "v1", [-w * qq, qd, 0]),
     case(EX3_6, "v2", [-w * (qq + l * sin(th)), qd + l * thd * cos(th), l * thd * sin(th)]),
@@ -57,3 +64,9 @@ def test_catalogue_answer(path, name, expected):
         assert_vector(result, expected)
     else:
         assert_scalar(result, expected)
+
+
+def test_ex3_4_potential_curvature():
+    """V = k C^2 alpha^2/2 + W l sin(theta0) alpha^2/2: its second derivative."""
+    v2 = results(CH3 + EX3_4)["V2"].matrix[0][0]
+    assert equal(v2, k4 * C4**2 + m4 * g4 * l4 * sin(th0))
