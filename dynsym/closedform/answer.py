@@ -1,21 +1,26 @@
 """A closed-form answer with the steps that produced it, kept as data so that an output
-can show the method: which principle, which terms.
+can show the method: which principle, which terms, the value.
+
+The steps are :class:`dynsym.trace.Step` values with scalar terms (each value alone in a
+1-tuple), so one printer lays out every derivation, kinematic or closed-form.
 
 Examples
 --------
 >>> import sympy as sp
->>> a = Answer(sp.Integer(2), (Step("work-energy", (("T1", sp.Integer(1)),)),))
->>> a.steps[0].principle, a.value
-('work-energy', 2)
+>>> T1, W = sp.symbols("T1 W")
+>>> a = Answer(T1 + W, (step("work-energy", "T_2", T1 + W,
+...                          (term("kinetic energy in state 1", "T_1", T1),
+...                           term("work of the loads", "W", W))),))
+>>> a.steps[0].principle, a.steps[0].terms[0].value, a.value
+('work-energy', (T1,), T1 + W)
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-import sympy as sp
-
 from ..errors import SolveError
+from ..trace.steps import Step, Term
 
 
 class NoClosedForm(SolveError):
@@ -24,16 +29,20 @@ class NoClosedForm(SolveError):
 
 
 @dataclass(frozen=True)
-class Step:
-    """One step: the principle applied and the terms it combined, ``((label, expr), ...)``."""
-
-    principle: str
-    terms: tuple[tuple[str, sp.Expr], ...] = ()
-
-
-@dataclass(frozen=True)
 class Answer:
-    """A value and its steps."""
+    """A value and its steps (:class:`~dynsym.trace.Step`)."""
 
     value: object
     steps: tuple[Step, ...] = ()
+
+
+def term(label: str, symbol: str, value, formula: str | None = None) -> Term:
+    """A scalar term: its ``label`` in words, its LaTeX ``symbol`` and plain ``formula``
+    (by default the symbol) and its value."""
+    return Term(label, symbol, (value,), symbol if formula is None else formula)
+
+
+def step(principle: str, quantity: str, result, terms=(), relation: str = "",
+         setting: str = "") -> Step:
+    """A scalar step: ``quantity = relation (or the sum) of the terms = result``."""
+    return Step(principle, quantity, tuple(terms), (result,), setting, relation)

@@ -27,7 +27,8 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import base_of, derivative, t, time_functions
-from .answer import NoClosedForm, Step
+from ..output.printing import latex, text
+from .answer import NoClosedForm, step, term
 
 
 def substitute(expr, known: dict):
@@ -59,7 +60,7 @@ def _position(velocity, q, values):
     return values[q] + integral
 
 
-def separate(accelerations, coordinates, values: dict) -> tuple[dict, tuple[Step, ...]]:
+def separate(accelerations, coordinates, values: dict) -> tuple[dict, tuple]:
     """The coordinates whose acceleration separates, integrated by quadratures.
 
     Parameters
@@ -75,7 +76,8 @@ def separate(accelerations, coordinates, values: dict) -> tuple[dict, tuple[Step
     -------
     found : dict
         ``{q: q(t)}`` for each coordinate that separated (perhaps none).
-    steps : tuple of Step
+    steps : tuple of dynsym.trace.Step
+        One per coordinate found: its acceleration and velocity, then its position.
     """
     found: dict = {}
     steps = []
@@ -96,12 +98,23 @@ def separate(accelerations, coordinates, values: dict) -> tuple[dict, tuple[Step
             if position is None:
                 continue
             found[q] = position
-            steps.append(Step("direct integration: the force depends on t and the velocity",
-                              (("acceleration", a), ("velocity", velocity),
-                               ("position", found[q]))))
+            steps.append(step("direct integration: the force depends on t and the velocity",
+                              latex(q), position,
+                              (term("acceleration", latex(derivative(q, 2)), a,
+                                    text(derivative(q, 2))),
+                               term("velocity", latex(derivative(q, 1)), velocity,
+                                    text(derivative(q, 1)))),
+                              rf"{latex(values[q])} + \int_0^t {latex(derivative(q, 1))}\,dt",
+                              f"from {starting_state(q, values)}"))
             del pending[q]
             progress = True
     return found, tuple(steps)
+
+
+def starting_state(q, values: dict) -> str:
+    """``x = 0, x' = u at t = 0``: where the integration starts."""
+    return ", ".join(f"{text(d)} = {text(values[d])}" for d in (q, derivative(q, 1))) \
+        + " at t = 0"
 
 
 def terminal_velocity(velocity) -> sp.Expr:

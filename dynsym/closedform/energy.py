@@ -31,7 +31,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
-from .answer import Answer, NoClosedForm, Step
+from .answer import Answer, NoClosedForm, step, term
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):
@@ -71,26 +71,37 @@ def rayleigh(T, V, q) -> Answer:
     mass, stiffness = _effective(T, V, Q, U)
     mass = sp.simplify(mass.subs(Q, 0))
     p = sp.sqrt(sp.factor(stiffness / mass))
-    return Answer(p, (Step("energy method: Tmax = Vmax with q'max = p qmax",
-                           (("m_eff", mass), ("V''", stiffness), ("p^2", p**2))),))
+    return Answer(p, (step("energy method: Tmax = Vmax with q'max = p qmax", "p", p,
+                           _energy_terms(mass, stiffness),
+                           r"\sqrt{\frac{V''(0)}{m_{\mathrm{eff}}}}"),))
+
+
+def _energy_terms(mass, stiffness) -> tuple:
+    """The effective mass and the stiffness about the equilibrium, as terms."""
+    return (term("effective mass d^2T/dq'^2", r"m_{\mathrm{eff}}", mass, "m_eff"),
+            term("stiffness d^2V/dq^2 at q = 0", "V''(0)", stiffness))
 
 
 @dataclass(frozen=True)
 class PeriodForm:
     """A potential ``A*shape(q)`` (``A = V''(0)``) whose large-amplitude period is known:
-    ``period(m_eff, A, q0)``."""
+    ``period(m_eff, A, q0)``, in LaTeX ``formula``."""
 
     name: str
     shape: Callable
     period: Callable
+    formula: str
 
 
 #: The potentials with a closed-form period at any amplitude.
 PERIOD_FORMS = (
     PeriodForm("harmonic", lambda q: q**2 / 2,
-               lambda m, a, q0: 2 * sp.pi * sp.sqrt(m / a)),
+               lambda m, a, q0: 2 * sp.pi * sp.sqrt(m / a),
+               r"2\pi\sqrt{\frac{m_{\mathrm{eff}}}{V''(0)}}"),
     PeriodForm("pendulum", lambda q: 1 - sp.cos(q),
-               lambda m, a, q0: 4 * sp.sqrt(m / a) * sp.elliptic_k(sp.sin(q0 / 2) ** 2)),
+               lambda m, a, q0: 4 * sp.sqrt(m / a) * sp.elliptic_k(sp.sin(q0 / 2) ** 2),
+               r"4\sqrt{\frac{m_{\mathrm{eff}}}{V''(0)}}\,"
+               r"K\!\left(\sin^2\frac{q_0}{2}\right)"),
 )
 
 
@@ -112,9 +123,13 @@ def large_amplitude_period(T, V, q, amplitude) -> Answer:
     for form in PERIOD_FORMS:
         if sp.simplify(change - stiffness * form.shape(Q)) == 0:
             period = form.period(mass, stiffness, amplitude)
-            return Answer(period, (Step(f"energy integral, {form.name} potential",
-                                        (("m_eff", mass), ("V - V(0)", change.subs(Q, q)),
-                                         ("period", period))),))
+            terms = (*_energy_terms(mass, stiffness),
+                     term(f"the potential, of the {form.name} form", "V - V(0)",
+                          change.subs(Q, q)),
+                     term("amplitude", "q_0", amplitude))
+            return Answer(period, (step(f"energy integral of the {form.name} potential: "
+                                        "period = 4 Integral_0^q0 dq/sqrt(2 (V(q0) - V(q))"
+                                        "/m_eff)", r"\tau", period, terms, form.formula),))
     _fail("the period integral 4 Integral(dq/sqrt(2 (V(q0) - V(q))/m_eff)) has no closed "
           "form for this potential", hint="integrate the motion numerically",
           kind=NoClosedForm)

@@ -78,8 +78,7 @@ def _work(k, args):
     model = k.model
     if len(args) == 2:
         return _guarded(lambda: work_.load_work(model, *args))
-    forces = work_.generalized_forces(model, args[0], args[1])
-    return _guarded(lambda: work_.work(model, forces, *args[2:]))
+    return _guarded(lambda: work_.force_work(model, *args))
 
 
 @_register("curl", [((V, P), MAT), ((), MAT)],

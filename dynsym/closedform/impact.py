@@ -44,7 +44,7 @@ from ..model.model import Instant, Model
 from ..model.symbols import derivative
 from ..model.vector import AXES, Vector
 from ..queries.instant import at_instant
-from .answer import Answer, Step
+from .answer import Answer, step, term
 
 
 @dataclass(frozen=True)
@@ -117,11 +117,21 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
         _fail("the impulse-momentum equations of the impact have no unique solution",
               impact.span, hint="a point of the impact may carry no mass")
     after = {r: sp.simplify(solved[0][u]) for r, u in zip(rates, u_plus)}
-    steps = (Step("impulse-momentum: M (u+ - u-) = J^T Lambda",
-                  (("M", mass), ("J", J), ("u-", u_minus))),
-             Step("restitution: J u+ = -e J u-", (("e", e),)),
-             Step("impulse", tuple((f"Lambda{i}", sp.simplify(solved[0][L]))
-                                   for i, L in enumerate(impulse))))
+    impulses = sp.ImmutableMatrix([sp.simplify(solved[0][L]) for L in impulse])
+    u_after = sp.ImmutableMatrix([after[r] for r in rates])
+    steps = (step("impulse-momentum: M (u+ - u-) = J^T Lambda", r"M\,(u^+ - u^-)",
+                  sp.ImmutableMatrix(J.T * impulses),
+                  (term("mass matrix", "M", sp.ImmutableMatrix(mass)),
+                   term("rows of the contact directions", "J", sp.ImmutableMatrix(J)),
+                   term("rates before the impact", "u^-", sp.ImmutableMatrix(u_minus), "u-")),
+                  r"J^T \Lambda"),
+             step("restitution: J u+ = -e J u-", r"J\,u^+",
+                  sp.ImmutableMatrix(-e * J * u_minus),
+                  (term("coefficient of restitution", "e", e),),
+                  r"-e\,J\,u^-"),
+             step("impulse and rates after the impact", "u^+", u_after,
+                  (term("contact impulse", r"\Lambda", impulses, "Lambda"),),
+                  r"u^- + M^{-1} J^T \Lambda"))
     return Answer(after, steps)
 
 

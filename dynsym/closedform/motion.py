@@ -38,9 +38,9 @@ from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..eom.state import State
-from ..output.printing import text
-from .answer import NoClosedForm, Step
-from .direct import separate, substitute
+from ..output.printing import latex, text
+from .answer import NoClosedForm, step
+from .direct import separate, starting_state, substitute
 
 
 #: Where to go when there is no closed form.
@@ -149,8 +149,8 @@ def along(model: Model, expr, solution: dict) -> sp.Expr:
 
 
 def motion_steps(model: Model, solution: dict, small: sp.Symbol | None = None,
-                 order: int = 1) -> tuple[Step, ...]:
-    """The steps of :func:`motion`: the accelerations from the equations of motion, then
+                 order: int = 1) -> tuple:
+    """The steps of :func:`motion`: each acceleration from the equations of motion, then
     each coordinate integrated from the initial state.
 
     Examples
@@ -159,13 +159,20 @@ def motion_steps(model: Model, solution: dict, small: sp.Symbol | None = None,
     >>> model = dynsym.parse("constants g\\ncoordinates x\\nframe N\\npoint O\\n"
     ...                      "point P = O + x*N.x\\nparticle P, mass 1\\ngravity g*N.x\\n"
     ...                      "initial x = 0, x' = 0")
-    >>> [step.principle for step in motion_steps(model, motion(model))]
-    ["Newton's second law solved for the accelerations", 'integrated from the initial state']
+    >>> steps = motion_steps(model, motion(model))
+    >>> for step in steps:
+    ...     print(step.principle)
+    Newton's second law solved for the acceleration of x
+    integrated from the initial state
+    >>> steps[-1].result
+    (g*t**2/2,)
     """
     coords = model.generalized_coordinates
     accelerations = derive_eom(model).accelerations()
+    values = dict(model.initial.values)
     how = ("integrated from the initial state" if small is None else
            f"integrated from the initial state as a series in {small} to order {order}")
-    return (Step("Newton's second law solved for the accelerations",
-                 tuple((text(derivative(c, 2)), a) for c, a in zip(coords, accelerations))),
-            Step(how, tuple((text(c), solution[c]) for c in coords)))
+    return (tuple(step(f"Newton's second law solved for the acceleration of {text(c)}",
+                       latex(derivative(c, 2)), a) for c, a in zip(coords, accelerations))
+            + tuple(step(how, latex(c), solution[c],
+                         setting=f"from {starting_state(c, values)}") for c in coords))

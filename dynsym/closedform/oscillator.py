@@ -28,7 +28,8 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative, freeze, t
-from .answer import Answer, Step
+from ..output.printing import latex, text
+from .answer import Answer, step, term
 from .impulse import convolution, integral
 
 
@@ -99,11 +100,19 @@ class LinearOscillator:
         over = decay * (x0 * sp.cosh(s * t) + lead / s * sp.sinh(s * t))
         sign = sp.expand(c**2 - 4 * m * k)
         answer = sp.Piecewise((under, sign < 0), (critical, sp.Eq(sign, 0)), (over, True))
-        return Answer(answer, (Step("characteristic equation m p^2 + c p + k = 0",
-                                    (("p1", -gamma + s), ("p2", -gamma - s))),
-                               Step("regimes by the sign of c^2 - 4 m k",
-                                    (("underdamped", under), ("critical", critical),
-                                     ("overdamped", over))),))
+        regimes = (("underdamped", under, sign < 0), ("critical", critical, sp.Eq(sign, 0)),
+                   ("overdamped", over, True))
+        symbols = {name: sp.Symbol(rf"x_{{\mathrm{{{name}}}}}") for name, _, _ in regimes}
+        relation = sp.Piecewise(*((symbols[name], when) for name, _, when in regimes))
+        return Answer(answer, (
+            step("characteristic equation m p^2 + c p + k = 0", "p_{1,2}",
+                 sp.Tuple(-gamma + s, -gamma - s),
+                 (term("damping factor c/(2 m)", r"\gamma", gamma, "gamma"),
+                  term("gamma^2 - k/m", r"\gamma^2 - k/m", discriminant)),
+                 r"-\gamma \pm \sqrt{\gamma^2 - k/m}"),
+            step("regimes by the sign of c^2 - 4 m k", latex(self.coordinate), answer,
+                 tuple(term(f"{name} motion", latex(symbols[name]), x, f"x_{name}")
+                       for name, x, _ in regimes), latex(relation))))
 
     def free_motion(self, x0, v0) -> sp.Expr:
         """The solution of the free equation with ``x(0) = x0``, ``x'(0) = v0``."""
@@ -130,8 +139,9 @@ class LinearOscillator:
         if sp.simplify(k) == 0:
             _fail("a free mass has no steady response to a forcing with a mean value",
                   hint="give the coordinate a spring")
-        total = coefficient(self.forcing, half_period, 0, sp.cos) / k
-        terms = []
+        mean = coefficient(self.forcing, half_period, 0, sp.cos)
+        series = [term("mean", "a_0", mean)]
+        responses = [term("response to the mean", "a_0/k", mean / k)]
         for n in range(1, harmonics + 1):
             a = coefficient(self.forcing, half_period, n, sp.cos)
             b = coefficient(self.forcing, half_period, n, sp.sin)
@@ -140,18 +150,31 @@ class LinearOscillator:
             size = real**2 + imag**2
             if sp.simplify(size) == 0:
                 _fail(f"the harmonic {n} is at resonance: no steady response")
-            total += ((a * real - b * imag) * sp.cos(w * t)
-                      + (b * real + a * imag) * sp.sin(w * t)) / size
-            terms.append((f"a{n}, b{n}", sp.Tuple(a, b)))
-        return Answer(total, (Step("Fourier series of the forcing", tuple(terms)),
-                              Step("steady response of each harmonic", (("x", total),))))
+            harmonic = rf"\cos\omega_{{{n}}} t + b_{{{n}}}\sin\omega_{{{n}}} t"
+            series.append(term(f"harmonic {n}, w{n} = {n} pi/p", f"a_{{{n}}}" + harmonic,
+                               a * sp.cos(w * t) + b * sp.sin(w * t),
+                               f"a{n} cos(w{n} t) + b{n} sin(w{n} t)"))
+            responses.append(term(f"response to harmonic {n}", f"x_{{{n}}}",
+                                  ((a * real - b * imag) * sp.cos(w * t)
+                                   + (b * real + a * imag) * sp.sin(w * t)) / size,
+                                  f"x{n}"))
+        total = sum((r.value[0] for r in responses), sp.Integer(0))
+        return Answer(total, (
+            step(f"Fourier series of the forcing over the period 2p = {text(2 * half_period)}",
+                 "F(t)", sum((r.value[0] for r in series), sp.Integer(0)), series),
+            step("steady response of each harmonic through 1/(k - m w^2 + i c w)", "x",
+                 total, responses)))
 
     def response(self, x0, v0) -> Answer:
         """The motion from ``x0, v0`` under the forcing: free motion plus convolution."""
         g = self.impulse_response()
         free = self.free_motion(x0, v0)
         forced = convolution(self.forcing, g)
-        return Answer(free + forced,
-                      (Step("impulse response", (("g", g),)),
-                       Step("superposition: x = x_free + Integral F(tau) g(t - tau) dtau",
-                            (("x_free", free), ("x_forced", forced))),))
+        return Answer(free + forced, (
+            step("impulse response: the free motion from x(0) = 0, x'(0) = 1/m", "g(t)", g),
+            step("superposition: x = x_free + Integral F(tau) g(t - tau) dtau",
+                 latex(self.coordinate), free + forced,
+                 (term(f"free motion from x(0) = {text(x0)}, x'(0) = {text(v0)}",
+                       r"x_{\mathrm{free}}", free, "x_free"),
+                  term("convolution of the forcing with g", r"\int_0^t F(\tau)\,g(t - \tau)"
+                       r"\,d\tau", forced, "Integral F(tau) g(t - tau) dtau")))))

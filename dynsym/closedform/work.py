@@ -33,11 +33,12 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..kinetics.loads import (extra_potential, frame_torques, joint_angvel, point_forces,
                               potential_energy)
+from ..kinetics.momentum import kinetic_energy
 from ..model.model import Model
 from ..model.symbols import derivative, freeze, t
 from ..model.vector import Vector
 from ..queries.instant import at_instant
-from .answer import Answer, NoClosedForm, Step
+from .answer import Answer, NoClosedForm, step, term
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):
@@ -74,18 +75,52 @@ def load_forces(model: Model, conservative: bool = True) -> tuple:
     return tuple(totals)
 
 
+def force_work(model: Model, force: Vector, point: str, start: dict, end: dict) -> Answer:
+    """The work of ``force`` at ``point`` from ``start`` to ``end`` (see :func:`work`),
+    with its generalized forces as the step."""
+    forces = generalized_forces(model, force, point)
+    value = work(model, forces, start, end)
+    terms = tuple(term(f"generalized force of {q.func}", rf"Q_{{{q.func}}}", f, f"Q_{q.func}")
+                  for q, f in zip(model.generalized_coordinates, forces))
+    return Answer(value, (step("work along the straight path in the coordinates: "
+                               "W = Integral(sum Q_i dq_i), Q_i = F . dv/dq_i'", "W", value,
+                               terms, r"\int \sum_i Q_i\,dq_i"),))
+
+
 def load_work(model: Model, start: dict, end: dict) -> Answer:
     """The work of every load from ``start`` to ``end``: the conservative loads' by their
     potential energy, ``V(start) - V(end)`` (path-independent, and exact where the path
     integral of a spring with a natural length would be slow), the others' along the
-    straight path."""
-    V = potential_energy(model)
+    straight path. Its steps end with the work-energy principle, ``T1 + V1 + W_nc = T2 +
+    V2``, each energy in its state.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse("constants m, g\\ncoordinates y\\nframe N\\npoint O\\n"
+    ...                  "point P = O + y*N.y\\nparticle P, mass m\\ngravity -g*N.y")
+    >>> y = m.generalized_coordinates[0]
+    >>> answer = load_work(m, {y: 2, y.diff(): 0}, {y: 0})
+    >>> answer.value, [t.formula for t in answer.steps[-1].terms]
+    (2*g*m, ['T1', 'V1', 'W_nc', '-V2'])
+    """
     given = model.given_values
-    conservative = sp.simplify(at_instant(V, start, given) - at_instant(V, end, given))
+    V, T = potential_energy(model), kinetic_energy(model)
+    V1, V2, T1 = (sp.simplify(at_instant(e, s, given)) for e, s in ((V, start), (V, end),
+                                                                     (T, start)))
     rest = work(model, load_forces(model, conservative=False), start, end)
-    return Answer(sp.simplify(conservative + rest),
-                  (Step("work-energy: W = V1 - V2 + work of the non-conservative loads",
-                        (("V1 - V2", conservative), ("non-conservative", rest))),))
+    value = sp.simplify(V1 - V2 + rest)
+    nonconservative = term("work of the non-conservative loads", r"W_{\mathrm{nc}}", rest,
+                           "W_nc")
+    potentials = (term("potential energy in the first state", "V_1", V1, "V1"),
+                  term("potential energy in the second state", "-V_2", -V2, "-V2"))
+    return Answer(value, (
+        step("work of the loads: the conservative ones by their potential energy",
+             "W", value, (potentials[0], potentials[1], nonconservative)),
+        step("work-energy principle (3.4): T2 = T1 + V1 + W_nc - V2", "T_2",
+             sp.simplify(T1 + value),
+             (term("kinetic energy in the first state", "T_1", T1, "T1"), potentials[0],
+              nonconservative, potentials[1]))))
 
 
 def curl(model: Model, forces) -> sp.Matrix:

@@ -30,7 +30,7 @@ from ..model.symbols import derivative, t
 from ..model.vector import AXES, Vector
 from . import nodes as ex
 from .functions import FUNCTIONS, CallError
-from .values import OPERATION_HINTS, OPERATIONS, Kind, Location, Value
+from .values import OPERATION_HINTS, OPERATIONS, Kind, Location, Value, carried
 
 BUILTIN_NAMES = {"t": "time", "pi": "the number pi", "oo": "infinity"}
 
@@ -66,8 +66,9 @@ class Evaluator:
              hint: str | None = None):
         raise ModelError(Diagnostic(message, node.span, expected=expected, hint=hint))
 
-    def value(self, kind: Kind, compute):
-        return Value(kind, compute() if self.compute else None)
+    def value(self, kind: Kind, compute, operands=()):
+        """A value of ``kind`` computed (unless only checking) from ``operands``."""
+        return Value(kind, compute() if self.compute else None, **carried(operands))
 
     def expect(self, node: ex.Node, kind: Kind, what: str = "") -> Value:
         self._check_declared(node, {kind})
@@ -197,7 +198,7 @@ class Evaluator:
         operand = self.evaluate(node.operand)
         if operand.kind not in (Kind.SCALAR, Kind.VECTOR, Kind.MATRIX):
             self.fail(node, f"cannot negate {operand.kind.value}")
-        return self.value(operand.kind, lambda: -operand.data)
+        return self.value(operand.kind, lambda: -operand.data, (operand,))
 
     def _eval_binop(self, node: ex.BinOp) -> Value:
         # Walk the left spine of a chain a + b - c * d ... without recursion: long flat
@@ -223,7 +224,7 @@ class Evaluator:
             self._check_power(node, left.data, right.data)
         if node.op == "/" and right.data == 0:
             self.fail(node.right, "division by zero")
-        return Value(result, self._apply(node.op, left, right))
+        return Value(result, self._apply(node.op, left, right), **carried((left, right)))
 
     def _apply(self, op: str, left: Value, right: Value):
         a, b = left.data, right.data
@@ -278,8 +279,9 @@ class Evaluator:
         try:
             data = entry.impl(self.model.kinematics, [a.data for a in args])
             if isinstance(data, Answer):
-                return Value(result, data.value, data.steps)
-            return Value(result, data)
+                found = Value(result, data.value, data.steps, ((node, data.value),))
+                return Value(result, data.value, **carried((*args, found)))
+            return Value(result, data, **carried(args))
         except CallError as exc:
             raise exc.kind(Diagnostic(str(exc), node.span)) from None
         except ZeroDivisionError:

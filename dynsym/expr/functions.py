@@ -17,13 +17,14 @@ from typing import Callable
 
 import sympy as sp
 
-from ..closedform.answer import Answer
+from ..closedform.answer import Answer, step
 from ..errors import KinematicsError, ModelError
 from ..kinematics import path
 from ..kinetics import loads as loads_
 from ..kinetics import momentum as momentum_
 from ..kinematics.instant_centre import NoInstantCentre, instant_centre
 from ..model.symbols import t
+from ..output.printing import latex
 from .values import Kind
 
 S, V, F, P, B = Kind.SCALAR, Kind.VECTOR, Kind.FRAME, Kind.POINT, Kind.BODY
@@ -58,13 +59,14 @@ def _register(name, signatures, doc, group):
 
 
 # ---- scalar functions ------------------------------------------------------------------
-_SCALAR = {
+#: The scalar functions by name.
+SCALAR_FUNCTIONS = {
     "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "asin": sp.asin,
     "acos": sp.acos, "atan": sp.atan, "exp": sp.exp, "log": sp.log, "abs": sp.Abs,
     "sec": sp.sec, "csc": sp.csc, "cot": sp.cot, "sinh": sp.sinh, "cosh": sp.cosh,
     "tanh": sp.tanh, "sign": sp.sign,
 }
-for _name, _func in _SCALAR.items():
+for _name, _func in SCALAR_FUNCTIONS.items():
     _register(_name, [((S,), S)], f"{_name}(x)", "scalar")(
         lambda k, args, f=_func: f(args[0]))
 
@@ -282,7 +284,10 @@ def _motion(k, args):
     value = along(model, args[0], solution)
     if small is not None:
         value = sp.series(value, small, 0, order + 1).removeO()
-    return Answer(value, motion_steps(model, solution, small, order))
+    steps = motion_steps(model, solution, small, order)
+    if args[0] not in solution:
+        steps += (step("along the motion", latex(args[0]), value),)
+    return Answer(value, steps)
 
 
 # ---- linearization ----------------------------------------------------------------------------

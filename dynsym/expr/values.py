@@ -35,9 +35,21 @@ class Location:
 
 @dataclass(frozen=True)
 class Value:
+    """A typed value, with how the closed-form answers in it were found: their ``steps``
+    (:class:`~dynsym.trace.Step`) and ``results``, the calls that gave them with their
+    values, ``((call node, value), ...)``."""
+
     kind: Kind
     data: object = None
-    steps: tuple = ()           # how a closed-form answer was found (principle, terms)
+    steps: tuple = ()
+    results: tuple = ()
+
+
+def carried(values) -> dict:
+    """The steps and results of ``values``, in order and each once: what a value computed
+    from them carries on (``Value(kind, data, **carried(operands))``)."""
+    return {"steps": tuple(dict.fromkeys(s for v in values for s in v.steps)),
+            "results": tuple(dict.fromkeys(r for v in values for r in v.results))}
 
 
 #: (operator, left kind, right kind) -> result kind.

@@ -1,8 +1,11 @@
-"""Derivations laid out like a worked solution: LaTeX (``align*`` rows) and plain text.
+"""Derivations laid out like a worked solution: LaTeX (``align*`` rows), plain text and
+JSON, for the steps of kinematic results, of the equations of motion and of closed-form
+answers alike.
 
 Each step prints as the principle and its setting, the quantity as the symbolic sum of its
-terms, each term's value labelled by its physical origin, and the result; long vectors are
-broken across lines.
+terms (or their relation), each term's value labelled by its physical origin, and the
+result; long vectors are broken across lines. A scalar step (``frame`` is ``None``) has its
+values alone in 1-tuples.
 
 Examples
 --------
@@ -18,24 +21,38 @@ Examples
 >>> print(derivation_text(results[1].derivation))
 vel(P, N) in A
   velocity in a moving frame (1.63): moving frame A with origin O
-    motion of the moving origin          [0, 0, 0]
-    rotation of the moving frame         [0, 2*theta', 0]
-    motion relative to the moving frame  [0, 0, 0]
+    motion of the moving origin (R')              [0, 0, 0]
+    rotation of the moving frame (w x rho)        [0, 2*theta', 0]
+    motion relative to the moving frame (rho'_r)  [0, 0, 0]
     = [0, 2*theta', 0]
 """
 
 from __future__ import annotations
 
-from .latex import sum_lines, vector_lines
-from .printing import text
+import sympy as sp
+
+from .latex import escape_text, sum_lines, vector_lines
+from .printing import latex, text
+
+
+def _is_scalar(components, frame: str | None) -> bool:
+    return frame is None and len(components) == 1
+
+
+def _lines(components, frame: str | None) -> list[str]:
+    """A value in LaTeX over as many lines as it needs: a vector on its unit vectors, a
+    scalar broken between the terms of its sum, other values (a list) on one line."""
+    if frame is not None:
+        return vector_lines(components, frame)
+    if len(components) == 1:
+        return sum_lines(components[0])
+    return [latex(sp.Tuple(*components))]
 
 
 def _value_rows(left: str, components, frame: str | None, note: str = "") -> list[str]:
-    """``left &= value`` over as many rows as the value needs; the note on the first. A
-    scalar (``frame`` is ``None``) is broken between the terms of its sum."""
-    lines = (vector_lines(components, frame) if frame is not None
-             else sum_lines(components[0]))
-    tag = rf"\qquad\text{{({note})}}" if note else ""
+    """``left &= value`` over as many rows as the value needs; the note on the first."""
+    lines = _lines(components, frame)
+    tag = rf"\qquad\text{{({escape_text(note)})}}" if note else ""
     rows = [rf"{left} &= {lines[0]}{tag}"]
     rows += [rf"&\quad {line}" for line in lines[1:]]
     return rows
@@ -46,34 +63,92 @@ def heading(step) -> str:
     return step.principle + (f": {step.setting}" if step.setting else "")
 
 
-def step_rows(step, frame: str) -> list[str]:
-    """The aligned rows of one step: the symbolic sum, each term's value, the result."""
+def step_rows(step, frame: str | None) -> list[str]:
+    """The aligned rows of one step: the symbolic sum (or relation) of its terms, each
+    term's value, the result."""
     rows = []
-    if step.terms:
+    if step.relation:
+        if step.relation != step.quantity:
+            rows.append(rf"{step.quantity} &= {step.relation}")
+    elif step.terms:
         total = " + ".join(term.symbol for term in step.terms).replace("+ -", "- ")
         rows.append(rf"{step.quantity} &= {total}")
-        for term in step.terms:
-            rows += _value_rows(term.symbol, term.value, frame, term.label)
+    for term in step.terms:
+        rows += _value_rows(term.symbol, term.value, frame, term.label)
     return rows + _value_rows(step.quantity, step.result, frame)
+
+
+def steps_rows(steps, frame: str | None) -> list[str]:
+    """The rows of several steps, each under its heading."""
+    rows = []
+    for step in steps:
+        rows.append(rf"&\text{{{escape_text(heading(step))}}}")
+        rows += step_rows(step, frame)
+    return rows
 
 
 def derivation_latex(derivation) -> str:
     """The steps in one ``align*`` environment, each under its heading."""
-    rows = []
-    for step in derivation.steps:
-        rows.append(rf"&\text{{{heading(step)}}}")
-        rows += step_rows(step, derivation.frame)
+    rows = steps_rows(derivation.steps, derivation.frame)
     return "\\begin{align*}\n" + " \\\\\n".join(rows) + "\n\\end{align*}"
+
+
+def _text(components, frame: str | None) -> str:
+    """A value in plain text: a scalar alone, components in brackets."""
+    if _is_scalar(components, frame):
+        return text(components[0])
+    return f"[{', '.join(text(c) for c in components)}]"
+
+
+def _term_name(term) -> str:
+    """A term's label, with its plain form when that says more."""
+    return f"{term.label} ({term.formula})" if term.formula not in ("", term.label) \
+        else term.label
+
+
+def step_lines(step, frame: str | None, indent: str = "  ") -> list[str]:
+    """One step as text: its heading, then each term's value labelled, then the result."""
+    width = max((len(_term_name(term)) for term in step.terms), default=0) + 1
+    lines = [indent + heading(step)]
+    lines += [f"{indent}  {_term_name(term):<{width}} {_text(term.value, frame)}"
+              for term in step.terms]
+    return lines + [f"{indent}  = {_text(step.result, frame)}"]
 
 
 def derivation_text(derivation) -> str:
     """The steps as an indented list of labelled components."""
     lines = [derivation.query + (f" in {derivation.frame}" if derivation.frame else "")]
     for step in derivation.steps:
-        lines.append(f"  {heading(step)}")
-        width = max((len(term.label) for term in step.terms), default=0) + 1
-        for term in step.terms:
-            comps = ", ".join(text(c) for c in term.value)
-            lines.append(f"    {term.label:<{width}} [{comps}]")
-        lines.append(f"    = [{', '.join(text(c) for c in step.result)}]")
+        lines += step_lines(step, derivation.frame)
     return "\n".join(lines)
+
+
+def _json(components, frame: str | None):
+    """A value for JSON: a scalar as a string (sympy's ``str``), components as a list."""
+    if _is_scalar(components, frame):
+        return str(components[0])
+    return [str(c) for c in components]
+
+
+def steps_dict(steps, frame: str | None = None) -> list[dict]:
+    """Steps for JSON: each ``principle`` (with its ``setting`` and ``relation`` when it
+    has them), the ``quantity`` in LaTeX, the ``terms`` (``label``, ``kind``, LaTeX
+    ``symbol``, plain ``formula``, ``value``) and the ``result``."""
+    out = []
+    for step in steps:
+        item = {"principle": step.principle, "quantity": step.quantity}
+        item.update({key: getattr(step, key) for key in ("setting", "relation")
+                     if getattr(step, key)})
+        item["terms"] = [{"label": term.label, "kind": term.kind, "symbol": term.symbol,
+                          "formula": term.formula, "value": _json(term.value, frame)}
+                         for term in step.terms]
+        item["result"] = _json(step.result, frame)
+        out.append(item)
+    return out
+
+
+def derivation_dict(derivation) -> dict:
+    """A derivation for JSON: its ``query``, ``frame``, ``steps`` and ``result``."""
+    return {"query": derivation.query, "frame": derivation.frame,
+            "steps": steps_dict(derivation.steps, derivation.frame),
+            "result": _json(derivation.result, derivation.frame)}

@@ -167,22 +167,13 @@ def _mass_rows(model) -> list[str]:
     return rows
 
 
-def _derivation_parts(writer: Writer, derivation) -> list[str]:
-    parts = []
-    for step in derivation.steps:
-        parts += [writer.paragraph(_capital(heading(step)) + ":"),
-                  writer.math(step_rows(step, derivation.frame))]
-    return parts
-
-
-def _closed_form_parts(writer: Writer, steps) -> list[str]:
-    """A closed-form answer's principles, each with its labelled terms."""
+def _steps_parts(writer: Writer, steps, frame: str | None = None) -> list[str]:
+    """Each step under its principle: a derivation's (in ``frame``'s basis) or a
+    closed-form answer's (scalar steps)."""
     parts = []
     for step in steps:
-        parts.append(writer.paragraph(f"By {step.principle}:"))
-        if step.terms:
-            parts.append(writer.math([rf"\text{{{escape_text(label)}}} &= {latex(value)}"
-                                      for label, value in step.terms]))
+        parts += [writer.paragraph(_capital(heading(step)) + ":"),
+                  writer.math(step_rows(step, frame))]
     return parts
 
 
@@ -190,15 +181,16 @@ def _result_parts(writer: Writer, item) -> list[str]:
     if not hasattr(item, "components"):
         heading = ("Just after the impact" if item.kind == "impact" else "Solved at")
         return ([writer.subsection(f"{heading} {item.instant}")]
-                + _closed_form_parts(writer, item.steps)
+                + _steps_parts(writer, item.steps)
                 + [writer.math([rf"&{solve_result(item)}"])])
     title = f"[{item.index}] " + (f"{item.name} = " if item.name else "") + item.query
     if item.is_vector:
         title += f" in {item.frame}"
     parts = [writer.subsection(title)]
     if item.derivation is not None and item.derivation.steps:
-        parts += _derivation_parts(writer, item.derivation) + [writer.paragraph("Result:")]
-    parts += _closed_form_parts(writer, item.steps)
+        parts += _steps_parts(writer, item.derivation.steps, item.derivation.frame)
+        parts.append(writer.paragraph("Result:"))
+    parts += _steps_parts(writer, item.steps)
     parts.append(writer.math(find_rows(item)))
     return parts
 
@@ -237,7 +229,7 @@ def document(model, results, source: str = "", fmt: str = "latex") -> str:
         names = ", ".join(str(q.func) for q in results.eom.coordinates)
         parts.append(writer.section("Equations of motion"))
         if results.eom_derivation is not None:
-            parts += _derivation_parts(writer, results.eom_derivation)
+            parts += _steps_parts(writer, results.eom_derivation.steps)
         parts += [writer.paragraph(_capital(METHOD_NAMES.get(results.eom.method,
                                                              results.eom.method))
                                    + f", in the coordinates {names}:"),

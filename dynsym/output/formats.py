@@ -18,6 +18,7 @@ import json
 
 import sympy as sp
 
+from .derivation import step_lines
 from .latex import results_block
 from .printing import terminating_decimal, text
 
@@ -68,9 +69,8 @@ def text_report(results) -> str:
 
 
 def _step_lines(steps) -> list[str]:
-    """``by principle: label = value, ...`` for each closed-form step."""
-    return [f"      by {step.principle}: "
-            + ", ".join(f"{label} = {text(v)}" for label, v in step.terms) for step in steps]
+    """The closed-form steps under a result, as the derivation printer lays them out."""
+    return [line for step in steps for line in step_lines(step, None, indent="    ")]
 
 
 def _eom_text(eom) -> str:

@@ -157,7 +157,9 @@ def solve_result(result) -> str:
 
 
 def results_block(results) -> str:
-    """Every result in one ``align*`` environment, terms of decompositions indented."""
+    """Every result in one ``align*`` environment, terms of decompositions indented, the
+    steps of closed-form answers under their result."""
+    from .derivation import steps_rows       # which lays its values out with this module
     lines = []
     for item in results.items:
         if hasattr(item, "components"):
@@ -168,9 +170,7 @@ def results_block(results) -> str:
         else:
             what = "just after the impact" if item.kind == "impact" else "solved at"
             lines.append(rf"&\text{{{what} {escape_text(item.instant)}}}: " + solve_result(item))
-        lines += [r"&\qquad \text{by " + escape_text(step.principle) + "}: "
-                  + r",\; ".join(r"\text{" + escape_text(label) + "} = " + latex(v)
-                                 for label, v in step.terms) for step in item.steps]
+        lines += steps_rows(item.steps, None)
     if results.eom is not None:
         lines.extend(eom_rows(results.eom))
     return "\\begin{align*}\n" + " \\\\\n".join(lines) + "\n\\end{align*}"

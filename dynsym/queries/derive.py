@@ -30,9 +30,11 @@ from ..closedform.impact import Impact, impact_instant
 from ..eom import derive_eom
 from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
 from ..expr.evaluate import Evaluator
+from ..expr.values import Kind, Value
 from ..expr.nodes import unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
+from ..trace.substitution import substitution_step
 from .instant import PowerTooLarge, at_instant
 from .results import FindResult, Results, SolveResult, TermResult
 from .simplify import tidy
@@ -78,6 +80,16 @@ def _decomposition(model: Model, find: Find):
     return split(model.kinematics, point, frame, find.via, origin)
 
 
+def _closed_form_steps(model: Model, find: Find, evaluated: Value, result: tuple,
+                       setting: str = "") -> tuple:
+    """The steps of the closed-form answers in ``find``, ending, when the find does more
+    than call one closed-form function, with the substitution of their results."""
+    if [call for call, _ in evaluated.results] in ([], [find.expr]):
+        return evaluated.steps
+    return evaluated.steps + (substitution_step(model, find.expr, find.name,
+                                                evaluated.results, result, setting),)
+
+
 def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
                   simplify: bool = True, explain: bool = False) -> FindResult:
     """The result of one ``find`` at its instant (with its derivation if ``explain``)."""
@@ -85,30 +97,35 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     values.update(find.values.values)
     finish = _Finisher(model, values, simplify)
     k = model.kinematics
-    terms, steps = (), ()
+    terms = ()
     if find.via:
         parts = _decomposition(model, find)
-        value = moving_frame.total(parts)
+        evaluated = Value(Kind.VECTOR, moving_frame.total(parts))
         basis = find.frame or model.newtonian.name
         terms = tuple(TermResult(p.name, p.formula, p.latex,
                                  tuple(finish(c, find.span) for c in k.express(p.value, basis)))
                       for p in parts)
     else:
         evaluated = Evaluator(model, instants=instants).evaluate(find.expr)
-        value, steps = evaluated.data, evaluated.steps
+    value = evaluated.data
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), instant=find.instant,
-                  inline=find.values.values, span=find.span, steps=steps)
+                  inline=find.values.values, span=find.span)
     if isinstance(value, sp.MatrixBase):
         rows = tuple(tuple(finish(e, find.span) for e in row) for row in value.tolist())
-        return FindResult(matrix=rows, **common)
+        steps = _closed_form_steps(model, find, evaluated, (sp.ImmutableMatrix(rows),))
+        return FindResult(matrix=rows, steps=steps, **common)
     if isinstance(value, sp.Basic):
-        return FindResult(value=finish(value, find.span), **common)
+        value = finish(value, find.span)
+        return FindResult(value=value, steps=_closed_form_steps(model, find, evaluated, (value,)),
+                          **common)
     basis = find.frame or model.newtonian.name
     components = tuple(finish(c, find.span) for c in k.express(value, basis))
     derivation = (trace.explain(model, find, lambda c: finish(c, find.span), components)
                   if explain else None)
-    return FindResult(frame=basis, components=components, derivation=derivation, **common)
+    steps = _closed_form_steps(model, find, evaluated, components, f"components in {basis}")
+    return FindResult(frame=basis, components=components, derivation=derivation, steps=steps,
+                      **common)
 
 
 def _same(expr):

@@ -23,14 +23,8 @@ import sympy as sp
 
 from ..errors import Span
 from ..output import latex as latex_out
+from ..output.derivation import derivation_dict, steps_dict
 from ..output.printing import text
-
-
-def _steps_dict(steps) -> list[dict]:
-    """Closed-form steps for JSON: each principle with its labelled terms."""
-    return [{"principle": s.principle,
-             "terms": [{"label": label, "value": str(value)} for label, value in s.terms]}
-            for s in steps]
 
 
 @dataclass(frozen=True)
@@ -64,7 +58,7 @@ class FindResult:
     inline: tuple = ()                  # ... and the inline values
     derivation: object = field(default=None, compare=False, repr=False)   # trace.Derivation
     span: Span | None = field(default=None, compare=False, repr=False)
-    steps: tuple = ()                   # closed-form answers: the principle and terms used
+    steps: tuple = ()                   # closed-form answers' trace.Steps (scalar)
 
     @property
     def label(self) -> str:
@@ -92,7 +86,9 @@ class FindResult:
         if self.at:
             out["at"] = {str(k): str(v) for k, v in self.at}
         if self.steps:
-            out["steps"] = _steps_dict(self.steps)
+            out["steps"] = steps_dict(self.steps)
+        if self.derivation is not None:
+            out["derivation"] = derivation_dict(self.derivation)
         return out
 
     def _repr_latex_(self) -> str:
@@ -114,7 +110,7 @@ class SolveResult:
     instant: str
     values: tuple[tuple[sp.Expr, sp.Expr], ...]
     span: Span | None = field(default=None, compare=False, repr=False)
-    steps: tuple = ()                   # an impact's: impulse-momentum, restitution, impulse
+    steps: tuple = ()                   # an impact's trace.Steps: impulse-momentum, ...
     kind: str = "solve"                 # or "impact": the state just after an impact
 
     def to_dict(self) -> dict:
@@ -124,7 +120,7 @@ class SolveResult:
         if self.kind != "solve":
             out["kind"] = self.kind
         if self.steps:
-            out["steps"] = _steps_dict(self.steps)
+            out["steps"] = steps_dict(self.steps)
         return out
 
     def _repr_latex_(self) -> str:

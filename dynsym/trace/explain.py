@@ -19,7 +19,6 @@ from __future__ import annotations
 
 from typing import Callable
 
-from ..expr.evaluate import Evaluator
 from ..expr.nodes import Call, unparse
 from ..model.model import Find, Model
 from .eom import eom_steps
@@ -44,6 +43,7 @@ def explain(model: Model, find: Find, finish: Callable, result: tuple) -> Deriva
     result : tuple
         The find's own components, which the last step must reproduce.
     """
+    from ..expr.evaluate import Evaluator      # evaluated values carry the trace's steps
     expr = find.expr
     if not (isinstance(expr, Call) and expr.func in BUILDERS and len(expr.args) == 2):
         return None

@@ -38,9 +38,9 @@ TERM_NAMES = {
 
 @dataclass(frozen=True)
 class Term:
-    """One labelled term: ``kind`` (a key of :data:`TERM_NAMES`), its symbolic form in
-    LaTeX (and in plain text), and its components in the derivation's basis (or its
-    scalar value, alone in a 1-tuple)."""
+    """One labelled term: ``kind`` (a key of :data:`TERM_NAMES`, or the label itself in
+    words), its symbolic form in LaTeX (and in plain text), and its components in the
+    derivation's basis (or its scalar value, alone in a 1-tuple)."""
 
     kind: str
     symbol: str
@@ -60,13 +60,16 @@ class Term:
 @dataclass(frozen=True)
 class Step:
     """One principle applied: ``quantity = sum of terms = result``; ``setting`` says in
-    which frame and about which point the principle is applied."""
+    which frame and about which point the principle is applied. Terms that combine
+    otherwise than by their sum give their ``relation``: the LaTeX of the quantity in the
+    terms' symbols."""
 
     principle: str
     quantity: str
     terms: tuple[Term, ...]
     result: tuple
     setting: str = ""
+    relation: str = ""
 
 
 @dataclass(frozen=True)

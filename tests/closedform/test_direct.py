@@ -22,7 +22,11 @@ def test_force_of_time_case_III():
     found, steps = separate([F * sp.cos(w * t) / m], [x], {x: 0, D(x, 1): u})
     expected = u * t + F / (m * w**2) * (1 - sp.cos(w * t))
     assert sp.simplify(found[x] - expected) == 0
-    assert steps[0].terms[0] == ("acceleration", F * sp.cos(w * t) / m)
+    acceleration, velocity = steps[0].terms
+    assert acceleration.label == "acceleration" and acceleration.formula == "x''"
+    assert sp.simplify(acceleration.value[0] - F * sp.cos(w * t) / m) == 0
+    assert sp.simplify(velocity.value[0] - expected.diff(t)) == 0
+    assert steps[0].setting == "from x = 0, x' = u at t = 0"
 
 
 def test_force_of_velocity_case_II_and_its_terminal_velocity():
@@ -37,7 +41,7 @@ def test_coupled_equations_separate_in_order():
     found, steps = separate([-c / m * D(y, 1) * D(x, 1), -a * D(x, 1)], [y, x],
                             {x: 0, y: 0, D(x, 1): u, D(y, 1): w})
     assert set(found) == {x, y}
-    assert [s.terms[-1][1] for s in steps] == [found[x], found[y]]
+    assert [s.result for s in steps] == [(found[x],), (found[y],)]
     residual = found[y].diff(t, 2) + c / m * found[y].diff(t) * found[x].diff(t)
     assert sp.simplify(residual) == 0
 

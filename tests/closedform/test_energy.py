@@ -22,7 +22,10 @@ def test_rayleigh_on_a_spring_mass_with_a_varying_mass():
     """m_eff is taken at the equilibrium: T = (m + a q^2) q'^2/2 gives p^2 = k/m."""
     answer = rayleigh((m + a * q**2) * qd**2 / 2, k * q**2 / 2 + a * q**4, q)
     assert sp.simplify(answer.value - sp.sqrt(k / m)) == 0
-    assert answer.steps[0].terms[0] == ("m_eff", m)
+    (energy_method,) = answer.steps
+    assert [(t.formula, t.value) for t in energy_method.terms] == [("m_eff", (m,)),
+                                                                  ("V''(0)", (k,))]
+    assert sp.simplify(energy_method.result[0] - sp.sqrt(k / m)) == 0
 
 
 def test_rayleigh_refuses_a_point_that_is_not_an_equilibrium():
@@ -46,8 +49,14 @@ def test_pendulum_period_against_quadrature(amplitude):
 
 
 def test_the_harmonic_period_does_not_depend_on_the_amplitude():
-    period = large_amplitude_period(m * qd**2 / 2, k * q**2 / 2, q, sp.Symbol("A")).value
+    answer = large_amplitude_period(m * qd**2 / 2, k * q**2 / 2, q, sp.Symbol("A"))
+    period = answer.value
     assert sp.simplify(period - 2 * sp.pi * sp.sqrt(m / k)) == 0
+    (integral,) = answer.steps
+    assert [(t.formula, t.value) for t in integral.terms] == [
+        ("m_eff", (m,)), ("V''(0)", (k,)), ("V - V(0)", (k * q**2 / 2,)),
+        ("q_0", (sp.Symbol("A"),))]
+    assert integral.relation == PERIOD_FORMS[0].formula and integral.result == (period,)
     assert [f.name for f in PERIOD_FORMS] == ["harmonic", "pendulum"]
 
 

@@ -100,5 +100,7 @@ def test_a_closed_form_answer_keeps_its_steps():
                          "find p = rayleigh(kinetic_energy(), potential_energy(), x)\n")
     found = dynsym.derive(model)["p"]
     assert found.steps[0].principle.startswith("energy method")
-    assert dict(found.steps[0].terms)["m_eff"] == model.constant("m").symbol
-    assert found.to_dict()["steps"][0]["terms"][0] == {"label": "m_eff", "value": "m"}
+    assert found.steps[0].terms[0].value == (model.constant("m").symbol,)
+    term = found.to_dict()["steps"][0]["terms"][0]
+    assert (term["formula"], term["value"]) == ("m_eff", "m")
+    assert term["label"].startswith("effective mass")

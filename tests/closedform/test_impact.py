@@ -138,13 +138,20 @@ def test_the_impact_statement_reports_a_located_error():
 def test_an_impact_result_keeps_its_steps():
     """derive() reports the impact as its own kind, with impulse-momentum, restitution and
     the impulse as steps (text, JSON)."""
-    results = dynsym.derive(dynsym.load(PROBLEMS / "ch4"
-                                        / "ex4_10_projectile_striking_pendulum.dyn"))
+    model = dynsym.load(PROBLEMS / "ch4" / "ex4_10_projectile_striking_pendulum.dyn")
+    results = dynsym.derive(model)
     impact = results.solutions[0]
     assert impact.kind == "impact"
     assert [s.principle.split(":")[0] for s in impact.steps] == [
-        "impulse-momentum", "restitution", "impulse"]
+        "impulse-momentum", "restitution", "impulse and rates after the impact"]
+    after = dict(impact.values)
+    assert list(impact.steps[-1].result[0]) == [after[q.diff()]
+                                                for q in model.generalized_coordinates]
     report = FORMATS["text"](results)
-    assert "[impact] at after" in report and "by restitution: J u+ = -e J u-: e = 0" in report
+    assert "[impact] at after" in report
+    assert "restitution: J u+ = -e J u-\n      coefficient of restitution (e)" in report
     data = json.loads(FORMATS["json"](results))["solutions"][0]
     assert data["kind"] == "impact" and len(data["steps"]) == 3
+    assert data["steps"][1]["terms"][0] == {"label": "coefficient of restitution", "kind":
+                                            "coefficient of restitution", "symbol": "e",
+                                            "formula": "e", "value": "0"}

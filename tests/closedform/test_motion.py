@@ -221,9 +221,11 @@ def test_a_motion_find_keeps_its_steps():
         "particle P, mass 2\ngravity g*N.x\ninitial x = 0, x' = 1\nfind X = motion(x)"))
     g = sp.Symbol("g", real=True)
     (accelerations, integrated) = results["X"].steps
-    assert accelerations.terms == (("x''", g),)
+    assert accelerations.principle == "Newton's second law solved for the acceleration of x"
+    assert accelerations.result == (g,)
     assert integrated.principle == "integrated from the initial state"
-    assert sp.simplify(integrated.terms[0][1] - (g * t**2 / 2 + t)) == 0
+    assert integrated.setting == "from x = 0, x' = 1 at t = 0"
+    assert sp.simplify(integrated.result[0] - (g * t**2 / 2 + t)) == 0
 
 
 def test_no_closed_form_points_to_the_simulate_command():

@@ -12,8 +12,8 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 import dynsym
-from dynsym.closedform.work import (curl, generalized_forces, load_forces, load_work,
-                                    potential_function, work)
+from dynsym.closedform.work import (curl, force_work, generalized_forces, load_forces,
+                                    load_work, potential_function, work)
 from dynsym.errors import ModelError
 from dynsym.eom import derive_eom
 from dynsym.kinetics.loads import potential_energy
@@ -49,6 +49,15 @@ def test_work_of_a_non_conservative_field_depends_on_the_path(plane):
     assert direct == 0 and around == 1
     with pytest.raises(ModelError, match="not conservative"):
         potential_function(plane, Q, {x: 0, y: 0})
+
+
+def test_the_work_of_a_force_shows_its_generalized_forces(plane):
+    x, y = plane.generalized_coordinates
+    answer = force_work(plane, Vector.from_components("N", [2 * x, 3, 0]), "P",
+                        {x: 0, y: 0}, {x: 3, y: 1})
+    (step,) = answer.steps
+    assert [(t.formula, t.value) for t in step.terms] == [("Q_x", (2 * x,)), ("Q_y", (3,))]
+    assert answer.value == 12 and step.result == (12,) and step.quantity == "W"
 
 
 def test_friction_opposes_the_motion_along_the_path(plane):
@@ -124,12 +133,17 @@ def test_work_energy_route_equals_the_change_of_kinetic_energy(seed):
     start = dict(zip(coords + tuple(rates), map(sp.Float, y0)))
     end = dict(zip(coords + tuple(rates), map(sp.Float, y1)))
     W = float(work(model, load_forces(model), start, end))       # the path integral
-    assert abs(float(load_work(model, start, end).value) - W) < 1e-9 * (1 + abs(W))
+    answer = load_work(model, start, end)
+    assert abs(float(answer.value) - W) < 1e-9 * (1 + abs(W))
+    loads, energy = answer.steps
+    assert [t.formula for t in loads.terms] == ["V1", "-V2", "W_nc"]
+    assert abs(float(sum(t.value[0] for t in loads.terms)) - W) < 1e-9 * (1 + abs(W))
     T, V = kinetic_energy(model), potential_energy(model)
     T1, T2 = (float(T.subs(s)) for s in (
         {**{r: start[r] for r in rates}, **{q: start[q] for q in coords}},
         {**{r: end[r] for r in rates}, **{q: end[q] for q in coords}}))
     V1, V2 = (float(V.subs({q: s[q] for q in coords})) for s in (start, end))
     assert abs(W - (T2 - T1)) < 1e-6 * (1 + abs(W))
+    assert abs(float(energy.result[0]) - T2) < 1e-6 * (1 + abs(T2))   # T2 = T1 + W
     assert abs(W - (V1 - V2)) < 1e-9 * (1 + abs(W))
     assert curl(model, load_forces(model)).is_zero_matrix

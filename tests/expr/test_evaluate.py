@@ -10,6 +10,7 @@ from dynsym.dsl.parser import parse_expression
 from dynsym.errors import LimitError, ModelError
 from dynsym.expr.evaluate import BUILTIN_NAMES, Evaluator
 from dynsym.expr.functions import FUNCTIONS
+from dynsym.expr.nodes import unparse
 from dynsym.expr.values import OPERATIONS, Kind, Location
 from dynsym.limits import Limits
 from dynsym.model.symbols import constant, coordinate, derivative, t
@@ -234,3 +235,19 @@ def test_rim_is_the_lowest_point_of_a_tilted_disc(model):
     expected = (0, r * sp.sin(phi), -r * sp.cos(phi))
     for got, want in zip(components, expected):
         assert sp.simplify((got - want).subs(phi, sp.Rational(1, 3))) == 0
+
+
+def test_values_carry_the_closed_form_steps_through_operations_and_calls():
+    """Negation, arithmetic and other calls keep the steps of a closed-form call, once."""
+    model = dynsym.parse("constants k > 0, m > 0\ncoordinates q\nframe N\npoint O\n"
+                         "point P = O + q*N.x")
+    frequency = Evaluator(model).evaluate(parse_expression("rayleigh(m*q'^2/2, k*q^2/2, q)"))
+    assert len(frequency.steps) == 1
+    for text in ("-rayleigh(m*q'^2/2, k*q^2/2, q)", "2*rayleigh(m*q'^2/2, k*q^2/2, q)^2",
+                 "sqrt(rayleigh(m*q'^2/2, k*q^2/2, q)) + rayleigh(m*q'^2/2, k*q^2/2, q)",
+                 "dot(rayleigh(m*q'^2/2, k*q^2/2, q)*N.x, N.x)"):
+        value = Evaluator(model).evaluate(parse_expression(text))
+        assert value.steps == frequency.steps, text
+        assert [unparse(call) for call, _ in value.results] == [
+            "rayleigh(m*q'^2/2, k*q^2/2, q)"], text
+    assert Evaluator(model).evaluate(parse_expression("2*q")).steps == ()

@@ -1,0 +1,114 @@
+"""Every answer keeps its steps: closed-form results nested in arithmetic and in other
+calls keep their own steps, in evaluation order and once each, and a last step puts their
+values into the find's expression."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.model.symbols import t
+from dynsym.output.formats import FORMATS
+
+BALL = """
+constants m > 0, g > 0, h > 0, k > 0
+coordinates y
+frame N
+point O
+point P = O + y*N.y
+particle P, mass m
+gravity -g*N.y
+initial y = h, y' = 0
+instant S1: y = h, y' = 0
+instant S2: y = 0
+instant T: t = 2
+"""
+
+m, g, h, k = sp.symbols("m g h k", positive=True)
+
+
+@pytest.fixture(scope="module")
+def found():
+    return dynsym.derive(dynsym.parse(BALL + """
+find W = work(S1, S2)
+find v = sqrt(2*work(S1, S2)/m)
+find x = at(motion(y), T) + 1
+find d = dot(motion(y)*N.y, N.y) - work(S1, S2)/(m*g)
+find twice = work(S1, S2) + work(S1, S2)
+find p = -rayleigh(m*y'^2/2, k*y^2/2, y)/(2*pi)
+find r = motion(y)*N.x + work(S1, S2)*N.y
+"""))
+
+
+def _principles(result) -> list[str]:
+    return [step.principle for step in result.steps]
+
+
+def _same(a, b) -> bool:
+    return sp.simplify(a - b) == 0
+
+
+def test_a_single_call_keeps_its_steps_and_no_substitution(found):
+    assert _principles(found["W"]) == [
+        "work of the loads: the conservative ones by their potential energy",
+        "work-energy principle (3.4): T2 = T1 + V1 + W_nc - V2"]
+
+
+def test_arithmetic_keeps_the_steps_and_ends_with_the_substitution(found):
+    v = found["v"]
+    assert _principles(v)[:2] == _principles(found["W"])
+    last = v.steps[-1]
+    assert last.principle == "the closed-form results in sqrt(2*work(S1, S2)/m)"
+    assert [(term.formula, term.value) for term in last.terms] == [("work(S1, S2)",
+                                                                    (g * h * m,))]
+    assert _same(last.result[0], sp.sqrt(2 * g * h)) and last.result == (v.value,)
+    assert r"\operatorname{work}" in last.relation and last.quantity == "v"
+
+
+def test_a_call_inside_another_call_keeps_its_steps(found):
+    x = found["x"]
+    assert _principles(x) == ["Newton's second law solved for the acceleration of y",
+                              "integrated from the initial state",
+                              "the closed-form results in at(motion(y), T) + 1"]
+    assert _same(x.steps[-1].terms[0].value[0], h - g * t**2 / 2)
+    assert _same(x.value, h - 2 * g + 1) and x.steps[-1].result == (x.value,)
+
+
+def test_steps_come_in_evaluation_order_each_once(found):
+    d = found["d"]
+    assert _principles(d) == _principles(found["x"])[:2] + _principles(found["W"]) + [
+        "the closed-form results in dot(motion(y)*N.y, N.y) - work(S1, S2)/(m*g)"]
+    assert [term.formula for term in d.steps[-1].terms] == ["motion(y)", "work(S1, S2)"]
+    twice = found["twice"]
+    assert len(twice.steps) == 3 and len(twice.steps[-1].terms) == 1
+    assert _same(twice.value, 2 * g * h * m)
+
+
+def test_a_negated_and_divided_frequency_keeps_the_energy_method(found):
+    p = found["p"]
+    assert p.steps[0].principle.startswith("energy method")
+    assert _same(p.steps[0].result[0], sp.sqrt(k / m))
+    assert _same(p.value, -sp.sqrt(k / m) / (2 * sp.pi))
+
+
+def test_a_vector_built_from_closed_form_results_lists_its_components(found):
+    r = found["r"]
+    last = r.steps[-1]
+    assert last.setting == "components in N" and last.result == r.components
+    assert len(r.steps) == 5
+
+
+def test_every_format_shows_the_substitution(found):
+    text = FORMATS["text"](found)
+    assert "    the closed-form results in sqrt(2*work(S1, S2)/m)\n" \
+           "      found above (work(S1, S2))  g*h*m\n      = sqrt(2)*sqrt(g)*sqrt(h)" in text
+    latex = FORMATS["latex"](found)
+    assert r"\text{the closed-form results in sqrt(2*work(S1, S2)/m)}" in latex
+    data = json.loads(FORMATS["json"](found))["finds"][1]
+    last = data["steps"][-1]
+    assert last["terms"][0]["formula"] == "work(S1, S2)"
+    positive = {name: sp.Symbol(name, positive=True) for name in "gh"}
+    assert _same(sp.sympify(last["result"], locals=positive), sp.sqrt(2 * g * h))
