@@ -78,8 +78,9 @@ def rayleigh(T, V, q) -> Answer:
 
 def _energy_terms(mass, stiffness) -> tuple:
     """The effective mass and the stiffness about the equilibrium, as terms."""
-    return (term("effective mass d^2T/dq'^2", r"m_{\mathrm{eff}}", mass, "m_eff"),
-            term("stiffness d^2V/dq^2 at q = 0", "V''(0)", stiffness))
+    return (term("effective mass, the second derivative of T in the rate",
+                 r"m_{\mathrm{eff}}", mass, "m_eff"),
+            term("stiffness, the second derivative of V at q = 0", "V''(0)", stiffness))
 
 
 @dataclass(frozen=True)
@@ -127,9 +128,9 @@ def large_amplitude_period(T, V, q, amplitude) -> Answer:
                      term(f"the potential, of the {form.name} form", "V - V(0)",
                           change.subs(Q, q)),
                      term("amplitude", "q_0", amplitude))
-            return Answer(period, (step(f"energy integral of the {form.name} potential: "
-                                        "period = 4 Integral_0^q0 dq/sqrt(2 (V(q0) - V(q))"
-                                        "/m_eff)", r"\tau", period, terms, form.formula),))
+            return Answer(period, (step(f"energy integral of the {form.name} potential: four "
+                                        "times the time from q = 0 to the amplitude",
+                                        r"\tau", period, terms, form.formula),))
     _fail("the period integral 4 Integral(dq/sqrt(2 (V(q0) - V(q))/m_eff)) has no closed "
           "form for this potential", hint="integrate the motion numerically",
           kind=NoClosedForm)

@@ -108,7 +108,7 @@ class LinearOscillator:
             step("characteristic equation m p^2 + c p + k = 0", "p_{1,2}",
                  sp.Tuple(-gamma + s, -gamma - s),
                  (term("damping factor c/(2 m)", r"\gamma", gamma, "gamma"),
-                  term("gamma^2 - k/m", r"\gamma^2 - k/m", discriminant)),
+                  term("discriminant", r"\gamma^2 - k/m", discriminant, "gamma^2 - k/m")),
                  r"-\gamma \pm \sqrt{\gamma^2 - k/m}"),
             step("regimes by the sign of c^2 - 4 m k", latex(self.coordinate), answer,
                  tuple(term(f"{name} motion", latex(symbols[name]), x, f"x_{name}")
@@ -169,7 +169,7 @@ class LinearOscillator:
         """The motion from ``x0, v0`` under the forcing: free motion plus convolution."""
         g = self.impulse_response()
         free = self.free_motion(x0, v0)
-        forced = convolution(self.forcing, g)
+        forced = sp.simplify(convolution(self.forcing, g))
         return Answer(free + forced, (
             step("impulse response: the free motion from x(0) = 0, x'(0) = 1/m", "g(t)", g),
             step("superposition: x = x_free + Integral F(tau) g(t - tau) dtau",

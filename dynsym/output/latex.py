@@ -122,15 +122,23 @@ def find_result(result) -> str:
     return f"{_label(result)} = {_value(result)}{_at(result)}"
 
 
+#: Queries longer than this many characters are left out of a named find's rows (the
+#: document's heading gives them), so that the rows fit the page.
+LONG_QUERY = 60
+
+
 def find_rows(result, width: int = 150) -> list[str]:
-    """``label &= value`` for one find in aligned rows, a long value broken across them."""
+    """``label &= value`` for one find in aligned rows, a long value broken across them;
+    a named find with a long query is labelled by its name alone."""
+    label = (latex(sp.Symbol(result.name)) if result.name and len(result.query) > LONG_QUERY
+             else _label(result))
     if result.is_vector:
         lines = vector_lines(result.components, result.frame, width)
     elif result.matrix is not None:
         lines = [_value(result)]
     else:
         lines = sum_lines(result.value, width)
-    rows = [rf"{_label(result)} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
+    rows = [rf"{label} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
     rows[-1] += _at(result)
     return rows
 

@@ -15,7 +15,7 @@ Examples
 >>> step = substitution_step(model, parse_expression("sqrt(2*work(A, B)/m)"), "v",
 ...                          ((parse_expression("work(A, B)"), W),), (sp.sqrt(2*W/m),))
 >>> print(step.relation)
-\\sqrt{\\frac{2 \\operatorname{work}{\\left(A,B \\right)}}{m}}
+\\sqrt{\\frac{2 \\operatorname{work}\\left(A, B\\right)}{m}}
 >>> step.terms[0].formula, step.terms[0].value, step.result
 ('work(A, B)', (W,), (sqrt(2)*sqrt(W/m),))
 """
@@ -31,6 +31,16 @@ from ..model.model import Model
 from ..output.latex import unit
 from ..output.printing import latex
 from .steps import Step, Term
+
+
+class _Call(sp.Function):
+    """A DSL call for display: its name upright and whole (``amplitude_period``, not a
+    subscript), its arguments in brackets. Subclassed once per name."""
+
+    def _latex(self, printer):
+        name = type(self).__name__.replace("_", r"\_")
+        args = ", ".join(printer._print(a) for a in self.args)
+        return rf"\operatorname{{{name}}}\left({args}\right)"
 
 
 def _shown_atom(model: Model, node: ex.Node) -> sp.Expr:
@@ -78,7 +88,7 @@ def shown(model: Model, node: ex.Node) -> sp.Expr:
         args = [shown(model, a) for a in node.args]
         if node.func in SCALAR_FUNCTIONS:
             return SCALAR_FUNCTIONS[node.func](*args, evaluate=False)
-        return sp.Function(node.func)(*args)
+        return type(node.func, (_Call,), {})(*args)
     return _shown_atom(model, node)
 
 

@@ -80,3 +80,12 @@ def test_steps_and_impulses_print_with_the_dsl_names():
 def test_matrices_print_on_one_line_as_nested_lists():
     assert text(sp.Matrix([[1, 2], [3, 4]])) == "[[1, 2], [3, 4]]"
     assert text(sp.ImmutableMatrix([[t], [2]])) == "[[t], [2]]"
+
+
+def test_a_named_find_with_a_long_query_is_labelled_by_its_name():
+    from dynsym.queries.results import FindResult
+    long = "rayleigh(" + "a + " * 20 + "a, b, q)"
+    rows = latex_out.find_rows(FindResult(1, long, name="w", value=sp.Integer(2)))
+    assert rows == ["w &= 2"]
+    short = latex_out.find_rows(FindResult(1, "mag(v)", name="w", value=sp.Integer(2)))
+    assert short == [r"w = \operatorname{mag}(v) &= 2"]
