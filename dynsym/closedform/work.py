@@ -77,7 +77,17 @@ def load_forces(model: Model, conservative: bool = True) -> tuple:
 
 def force_work(model: Model, force: Vector, point: str, start: dict, end: dict) -> Answer:
     """The work of ``force`` at ``point`` from ``start`` to ``end`` (see :func:`work`),
-    with its generalized forces as the step."""
+    with its generalized forces as the step.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse("coordinates x, y\\nframe N\\npoint O\\npoint P = O + x*N.x + y*N.y")
+    >>> x, y = m.generalized_coordinates
+    >>> answer = force_work(m, Vector.from_components("N", [2*x, 0, 0]), "P", {x: 0}, {x: 3})
+    >>> answer.value, [(t.formula, t.value) for t in answer.steps[0].terms]
+    (9, [('Q_x', (2*x(t),)), ('Q_y', (0,))])
+    """
     forces = generalized_forces(model, force, point)
     value = work(model, forces, start, end)
     terms = tuple(term(f"generalized force of {q.func}", rf"Q_{{{q.func}}}", f, f"Q_{q.func}")

@@ -47,7 +47,14 @@ class Value:
 
 def carried(values) -> dict:
     """The steps and results of ``values``, in order and each once: what a value computed
-    from them carries on (``Value(kind, data, **carried(operands))``)."""
+    from them carries on (``Value(kind, data, **carried(operands))``).
+
+    Examples
+    --------
+    >>> a, b = Value(Kind.SCALAR, 1, ("s1",)), Value(Kind.SCALAR, 2, ("s1", "s2"))
+    >>> carried((a, b))
+    {'steps': ('s1', 's2'), 'results': ()}
+    """
     return {"steps": tuple(dict.fromkeys(s for v in values for s in v.steps)),
             "results": tuple(dict.fromkeys(r for v in values for r in v.results))}
 

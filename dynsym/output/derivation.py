@@ -107,7 +107,21 @@ def _term_name(term) -> str:
 
 
 def step_lines(step, frame: str | None, indent: str = "  ") -> list[str]:
-    """One step as text: its heading, then each term's value labelled, then the result."""
+    """One step as text: its heading, then each term's value labelled, then the result.
+
+    Examples
+    --------
+    >>> from dynsym.trace import Step, Term
+    >>> step = Step("work of the loads", "W", (Term("potential energy", "V_1", (3,), "V1"),
+    ...                                        Term("friction", "W_f", (-1,))), (2,))
+    >>> print("\\n".join(step_lines(step, None)))
+      work of the loads
+        potential energy (V1)  3
+        friction               -1
+        = 2
+    >>> steps_dict([step])[0]["terms"][1]
+    {'label': 'friction', 'kind': 'friction', 'symbol': 'W_f', 'formula': '', 'value': '-1'}
+    """
     width = max((len(_term_name(term)) for term in step.terms), default=0) + 1
     lines = [indent + heading(step)]
     lines += [f"{indent}  {_term_name(term):<{width}} {_text(term.value, frame)}"

@@ -75,7 +75,18 @@ def _chain(model: Model, node: ex.BinOp) -> sp.Expr:
 
 
 def shown(model: Model, node: ex.Node) -> sp.Expr:
-    """``node`` as an unevaluated sympy expression, for display only."""
+    """``node`` as an unevaluated sympy expression, for display only (sympy orders the
+    terms of a sum).
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> from dynsym.dsl.parser import parse_expression
+    >>> from dynsym.output.printing import text
+    >>> model = dynsym.parse("constants m\\nframe N\\ninstant S")
+    >>> text(shown(model, parse_expression("2*m/m + at(m, S)")))
+    'at(m, S) + 2*m/m'
+    """
     if isinstance(node, ex.BinOp) and node.op in ex.CHAIN_OPS:
         return _chain(model, node)
     if isinstance(node, ex.BinOp):
