@@ -122,15 +122,23 @@ def find_result(result) -> str:
     return f"{_label(result)} = {_value(result)}{_at(result)}"
 
 
+#: Queries longer than this many characters are left out of a named find's rows (the
+#: document's heading gives them), so that the rows fit the page.
+LONG_QUERY = 60
+
+
 def find_rows(result, width: int = 150) -> list[str]:
-    """``label &= value`` for one find in aligned rows, a long value broken across them."""
+    """``label &= value`` for one find in aligned rows, a long value broken across them;
+    a named find with a long query is labelled by its name alone."""
+    label = (latex(sp.Symbol(result.name)) if result.name and len(result.query) > LONG_QUERY
+             else _label(result))
     if result.is_vector:
         lines = vector_lines(result.components, result.frame, width)
     elif result.matrix is not None:
         lines = [_value(result)]
     else:
         lines = sum_lines(result.value, width)
-    rows = [rf"{_label(result)} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
+    rows = [rf"{label} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
     rows[-1] += _at(result)
     return rows
 
@@ -157,7 +165,9 @@ def solve_result(result) -> str:
 
 
 def results_block(results) -> str:
-    """Every result in one ``align*`` environment, terms of decompositions indented."""
+    """Every result in one ``align*`` environment, terms of decompositions indented, the
+    steps of closed-form answers under their result."""
+    from .derivation import steps_rows       # which lays its values out with this module
     lines = []
     for item in results.items:
         if hasattr(item, "components"):
@@ -168,9 +178,7 @@ def results_block(results) -> str:
         else:
             what = "just after the impact" if item.kind == "impact" else "solved at"
             lines.append(rf"&\text{{{what} {escape_text(item.instant)}}}: " + solve_result(item))
-        lines += [r"&\qquad \text{by " + escape_text(step.principle) + "}: "
-                  + r",\; ".join(r"\text{" + escape_text(label) + "} = " + latex(v)
-                                 for label, v in step.terms) for step in item.steps]
+        lines += steps_rows(item.steps, None)
     if results.eom is not None:
         lines.extend(eom_rows(results.eom))
     return "\\begin{align*}\n" + " \\\\\n".join(lines) + "\n\\end{align*}"
