@@ -33,9 +33,9 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..kinetics.loads import (extra_potential, frame_torques, joint_angvel, point_forces,
                               potential_energy)
-from ..kinetics.momentum import kinetic_energy
+from ..kinetics.momentum import kinetic_energy, varying_mass
 from ..model.model import Model
-from ..model.symbols import derivative, freeze, t
+from ..model.symbols import derivative, freeze, t, time_functions
 from ..model.vector import Vector
 from ..queries.instant import at_instant
 from .answer import Answer, NoClosedForm, step, term
@@ -115,22 +115,33 @@ def load_work(model: Model, start: dict, end: dict) -> Answer:
     (2*g*m, ['T1', 'V1', 'W_nc', '-V2'])
     """
     given = model.given_values
-    V, T = potential_energy(model), kinetic_energy(model)
-    V1, V2, T1 = (sp.simplify(at_instant(e, s, given)) for e, s in ((V, start), (V, end),
-                                                                     (T, start)))
+    V = potential_energy(model)
+    V1, V2 = (sp.simplify(at_instant(V, s, given)) for s in (start, end))
     rest = work(model, load_forces(model, conservative=False), start, end)
     value = sp.simplify(V1 - V2 + rest)
     nonconservative = term("work of the non-conservative loads", r"W_{\mathrm{nc}}", rest,
                            "W_nc")
     potentials = (term("potential energy in the first state", "V_1", V1, "V1"),
                   term("potential energy in the second state", "-V_2", -V2, "-V2"))
-    return Answer(value, (
-        step("work of the loads: the conservative ones by their potential energy",
-             "W", value, (potentials[0], potentials[1], nonconservative)),
-        step("work-energy principle (3.4): T2 = T1 + V1 + W_nc - V2", "T_2",
-             sp.simplify(T1 + value),
-             (term("kinetic energy in the first state", "T_1", T1, "T1"), potentials[0],
-              nonconservative, potentials[1]))))
+    steps = (step("work of the loads: the conservative ones by their potential energy",
+                  "W", value, (potentials[0], potentials[1], nonconservative)),)
+    T1 = _kinetic_energy_at(model, start)
+    if T1 is not None:
+        steps += (step("work-energy principle (3.4): T2 = T1 + V1 + W_nc - V2", "T_2",
+                       sp.simplify(T1 + value),
+                       (term("kinetic energy in the first state", "T_1", T1, "T1"),
+                        potentials[0], nonconservative, potentials[1])),)
+    return Answer(value, steps)
+
+
+def _kinetic_energy_at(model: Model, state: dict):
+    """``T`` in ``state``, or ``None`` where the work-energy principle does not give the
+    second state's energy: a mass that changes with the motion, or a rate the state does
+    not give."""
+    if varying_mass(model) is not None:
+        return None
+    value = sp.simplify(at_instant(kinetic_energy(model), state, model.given_values))
+    return None if time_functions(value) else value
 
 
 def curl(model: Model, forces) -> sp.Matrix:

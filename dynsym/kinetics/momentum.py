@@ -46,14 +46,20 @@ def constant_masses(model: Model) -> None:
     ModelError
         Naming the first variable mass.
     """
-    for mass in model.masses:
-        if time_functions(mass.mass) or t in mass.mass.free_symbols:
-            where = mass.point if isinstance(mass, Particle) else mass.name
-            raise ModelError(Diagnostic(
-                f"the mass at {where} changes with the motion ({mass.mass}): mass passes "
-                "between parts, so Newton's law per mass, momentum and energy methods do "
-                "not apply (the arriving parts' impacts dissipate energy)", mass.span,
-                hint="use mass_centre_equation() for the system as a whole"))
+    mass = varying_mass(model)
+    if mass is not None:
+        where = mass.point if isinstance(mass, Particle) else mass.name
+        raise ModelError(Diagnostic(
+            f"the mass at {where} changes with the motion ({mass.mass}): mass passes "
+            "between parts, so Newton's law per mass, momentum and energy methods do "
+            "not apply (the arriving parts' impacts dissipate energy)", mass.span,
+            hint="use mass_centre_equation() for the system as a whole"))
+
+
+def varying_mass(model: Model):
+    """The first mass that changes with the configuration or time, or ``None``."""
+    return next((m for m in model.masses
+                 if time_functions(m.mass) or t in m.mass.free_symbols), None)
 
 
 def _selected(model: Model, masses):

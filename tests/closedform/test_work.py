@@ -147,3 +147,32 @@ def test_work_energy_route_equals_the_change_of_kinetic_energy(seed):
     assert abs(float(energy.result[0]) - T2) < 1e-6 * (1 + abs(T2))   # T2 = T1 + W
     assert abs(W - (V1 - V2)) < 1e-9 * (1 + abs(W))
     assert curl(model, load_forces(model)).is_zero_matrix
+
+
+FALLING = """\
+constants m, g
+coordinates y
+frame N
+point O
+point P = O + y*N.y
+particle P, mass {mass}
+gravity -g*N.y
+"""
+
+
+@pytest.mark.parametrize("mass, start, work_done, steps", [
+    # T1 known: the work-energy principle gives T2
+    ("m", "rest", "2*g*m", ["W", "T_2"]),
+    # no rate in the first state: no T2 to give
+    ("m", "configuration", "2*g*m", ["W"]),
+    # a varying mass (V = m y g y): the principle does not apply, the work still does
+    ("m*y", "rest", "4*g*m", ["W"]),
+])
+def test_load_work_gives_t2_only_where_the_principle_applies(mass, start, work_done, steps):
+    model = dynsym.parse(FALLING.format(mass=mass))
+    y = model.generalized_coordinates[0]
+    first = {y: 2, derivative(y, 1): 0} if start == "rest" else {y: 2}
+    answer = load_work(model, first, {y: 0})
+    names = {s.name: s for s in answer.value.free_symbols}     # the model's own symbols
+    assert sp.simplify(answer.value - sp.sympify(work_done, locals=names)) == 0
+    assert [s.quantity for s in answer.steps] == steps
