@@ -37,6 +37,7 @@ from .answers import Answer, AnswersError, AnswerSheet
 from .equivalence import Decision, Tolerance, same, same_equation
 from .evaluation import WrongShape, given
 from .feedback import equation_feedback, scalar_feedback, vector_feedback
+from .piecewise import piecewise_feedback, same_piecewise, wrong_branches
 from .reading import read, relocated, stated_precision
 from .reference import Reference, Target, reference
 from .sandbox import BudgetExceeded, run_limited
@@ -64,9 +65,14 @@ def _equation(values: tuple, target: Target, tolerance: Tolerance) -> Comparison
     return Comparison(decision, () if decision.equal else (0,))
 
 
+def _piecewise(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
+    return Comparison(same_piecewise(values[0], target.values[0], tolerance),
+                      wrong_branches(values[0], target.values[0], tolerance))
+
+
 #: How an answer is compared with a target of each kind.
 COMPARATORS = {"scalar": _entrywise, "vector": _entrywise, "matrix": _entrywise,
-               "equation": _equation}
+               "equation": _equation, "piecewise": _piecewise}
 
 
 def _matrix_feedback(values, target, tolerance, wrong) -> str:
@@ -84,6 +90,8 @@ FEEDBACK = {
     "matrix": _matrix_feedback,
     "equation": lambda values, target, tol, wrong: equation_feedback(
         values[0], target.values[0], tol, target.terms),
+    "piecewise": lambda values, target, tol, wrong: piecewise_feedback(
+        values[0], target.values[0], tol),
 }
 
 

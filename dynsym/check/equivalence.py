@@ -53,7 +53,7 @@ class Decision:
     method: str
 
 
-def _number(expr, point: dict) -> complex | None:
+def value_at(expr, point: dict) -> complex | None:
     """``expr`` at ``point`` (values by symbol), or ``None`` where it is undefined."""
     try:                  # 30 digits: cancellation in long sums does not reach 1e-8
         value = complex(expr.xreplace(point).evalf(DIGITS))
@@ -97,7 +97,7 @@ def _numerically_equal(a, b, tolerance: Tolerance, fixed: dict | None = None,
                        symbols=None) -> bool:
     symbols = (a.free_symbols | b.free_symbols) if symbols is None else symbols
     for point in points(symbols, tolerance, fixed):
-        x, y = _number(a, point), _number(b, point)
+        x, y = value_at(a, point), value_at(b, point)
         if x is not None and y is not None and not tolerance.close(x, y):
             return False
     return True
@@ -129,7 +129,7 @@ def _ratios(a, b, state, tolerance: Tolerance):
     for constants in points(symbols - state, Tolerance(seed=tolerance.seed + 1, samples=2)):
         found = []
         for point in points(symbols & state, tolerance, constants):
-            x, y = _number(a, point), _number(b, point)
+            x, y = value_at(a, point), value_at(b, point)
             if x is not None and y not in (None, 0):
                 found.append(x / y)
         rounds.append(found)

@@ -36,13 +36,17 @@ class WrongShape(Exception):
 
 def resolved(node: ex.Node, model: Model) -> ex.Node:
     """``node`` with LaTeX-style subscripted names that the model does not declare
-    (``N_x``) replaced by the declared name without the underscore (``Nx``)."""
+    (``N_x``) replaced by the declared name without the underscore (``Nx``), and
+    ``e^x`` read as ``exp(x)`` when the model declares no ``e``."""
     if isinstance(node, ex.Name):
         if model.kind_of(node.ident) is None and "_" in node.ident:
             joined = node.ident.replace("_", "")
             if model.kind_of(joined) is not None:
                 return replace(node, ident=joined)
         return node
+    if isinstance(node, ex.BinOp) and node.op == "^" and node.left == ex.Name("e") \
+            and model.kind_of("e") is None:
+        return ex.Call("exp", (resolved(node.right, model),), span=node.span)
     changes = {}
     for f in fields(node):
         value = getattr(node, f.name)

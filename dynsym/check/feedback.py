@@ -127,6 +127,9 @@ def terms(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
     return "; ".join(parts)
 
 
+#: What is said when no diagnosis explains a wrong scalar.
+NOT_EQUAL = "not equal to the expected result"
+
 #: Diagnoses of a wrong scalar, in the order they are tried.
 DIAGNOSES = (small_angle, sign_error, factor, terms)
 
@@ -137,7 +140,7 @@ def scalar_feedback(answer, expected, tolerance: Tolerance = Tolerance()) -> str
         message = diagnose(answer, expected, tolerance)
         if message:
             return message
-    return "not equal to the expected result"
+    return NOT_EQUAL
 
 
 def vector_feedback(answer: tuple, expected: tuple, target, tolerance: Tolerance,
@@ -206,5 +209,5 @@ def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
                                                                            tolerance)
 
 
-__all__ = ["DIAGNOSES", "equation_feedback", "factor", "scalar_feedback", "sign_error",
+__all__ = ["DIAGNOSES", "NOT_EQUAL", "equation_feedback", "factor", "scalar_feedback", "sign_error",
            "small_angle", "terms", "vector_feedback"]

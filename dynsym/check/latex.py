@@ -5,7 +5,11 @@ and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\
 ``\\frac{}{}``, ``\\sqrt{}``, ``\\sin`` and the other functions (also ``\\sin^{2}``),
 ``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, greek letters as names, subscripts
 (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
-component lists ``\\left[a, b, c\\right]``; juxtaposition multiplies.
+component lists ``\\left[a, b, c\\right]``, piecewise values
+``\\begin{cases} a & x < 0 \\\\ b & \\text{otherwise} \\end{cases}`` (conditions with ``<``,
+``>``, ``\\leq``, ``\\geq``, ``=``, ``\\neq``, joined by ``\\wedge``, ``\\vee`` or
+``\\text{and}``, ``\\text{or}``; sympy's ``\\text{for}`` may precede them); juxtaposition
+multiplies.
 
 Examples
 --------
@@ -24,13 +28,17 @@ from pathlib import Path
 from lark import Lark, Token, Transformer_NonRecursive, v_args
 from lark.exceptions import UnexpectedInput, VisitError
 
-from ..dsl.parser import parse_expression
+from ..dsl.parser import pair_rule, parse_expression
 from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source, Span
 from ..expr import nodes as ex
 from ..limits import DEFAULT_LIMITS, Limits
 
 #: LaTeX function macros and the DSL function each one is.
 FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log"}
+
+#: LaTeX comparisons and the DSL comparison each one is.
+RELATIONS = {"=": "==", "\\le": "<=", "\\leq": "<=", "\\ge": ">=", "\\geq": ">=",
+             "\\ne": "!=", "\\neq": "!=", "\\lt": "<", "\\gt": ">"}
 
 _DOTS = {"\\dot": 1, "\\ddot": 2, "\\dddot": 3}
 
@@ -138,25 +146,8 @@ class _ToNodes(Transformer_NonRecursive):
     def components(self, meta, children):
         return ex.Components(tuple(children), span=self.span(meta))
 
-    @v_args(meta=True)
-    def mul(self, meta, children):
-        return ex.BinOp("*", children[0], children[-1], span=self.span(meta))
-
-    @v_args(meta=True)
-    def div(self, meta, children):
-        return ex.BinOp("/", children[0], children[-1], span=self.span(meta))
-
-    @v_args(meta=True)
-    def add(self, meta, children):
-        return ex.BinOp("+", children[0], children[1], span=self.span(meta))
-
-    @v_args(meta=True)
-    def sub(self, meta, children):
-        return ex.BinOp("-", children[0], children[1], span=self.span(meta))
-
-    @v_args(meta=True)
-    def pow(self, meta, children):
-        return ex.BinOp("^", children[0], children[1], span=self.span(meta))
+    mul, div, add, sub, pow = (pair_rule(ex.BinOp, o) for o in "*/+-^")
+    both, either = pair_rule(ex.Condition, "and"), pair_rule(ex.Condition, "or")
 
     @v_args(meta=True)
     def neg(self, meta, children):
@@ -164,6 +155,25 @@ class _ToNodes(Transformer_NonRecursive):
 
     def pos(self, children):
         return children[0]
+
+    @v_args(meta=True)
+    def cases(self, meta, children):
+        return ex.Cases(tuple(c for c in children if isinstance(c, ex.Case)),
+                        span=self.span(meta))
+
+    @v_args(meta=True)
+    def case(self, meta, children):
+        return ex.Case(children[0], children[-1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def otherwise(self, meta, children):
+        return ex.Case(children[0], span=self.span(meta))
+
+    @v_args(meta=True)
+    def compare(self, meta, children):
+        left, op, right = children
+        return ex.Condition(RELATIONS.get(str(op), str(op)), left, right,
+                            span=self.span(meta))
 
 
 def _syntax_error(exc: UnexpectedInput, source: Source) -> DslSyntaxError:

@@ -35,6 +35,21 @@ SYNTAXES = {
 }
 
 _EQUALS = re.compile(r"(?<![<>=!])=(?!=)")
+#: A LaTeX cases environment, whose conditions may say ``x = 0``.
+_CASES = re.compile(r"\\begin\s*\{\s*cases\s*\}.*?(\\end\s*\{\s*cases\s*\}|$)", re.S)
+
+
+def equals_signs(body: str) -> list[int]:
+    """Where the equation's ``=`` may be: every single ``=`` outside LaTeX cases.
+
+    Examples
+    --------
+    >>> equals_signs(r"y = \\begin{cases} 1 & x = 0 \\\\ 2 & \\text{otherwise} \\end{cases}")
+    [2]
+    """
+    inside = [m.span() for m in _CASES.finditer(body)]
+    return [m.start() for m in _EQUALS.finditer(body)
+            if not any(start <= m.start() < end for start, end in inside)]
 
 
 @dataclass(frozen=True)
@@ -69,19 +84,13 @@ def relocated(error: DynsymError, answer: Answer) -> DynsymError:
     return type(error)(moved)
 
 
-_CHILDREN = {ex.Call: lambda n: n.args, ex.Components: lambda n: n.items,
-             ex.BinOp: lambda n: (n.left, n.right), ex.Neg: lambda n: (n.operand,)}
-
-
 def depth(node: ex.Node) -> int:
     """Nesting depth of a node tree (without recursion)."""
     deepest, stack = 0, [(node, 1)]
     while stack:
         current, level = stack.pop()
         deepest = max(deepest, level)
-        below = _CHILDREN.get(type(current))
-        if below is not None:
-            stack.extend((child, level + 1) for child in below(current))
+        stack.extend((child, level + 1) for child in ex.children(current))
     return deepest
 
 
@@ -125,7 +134,7 @@ def read(text: str | Answer, limits: Limits = DEFAULT_LIMITS) -> Reading:
             message, Span(answer.source, line, column, line, column + 1),
             expected=expected)), answer)
 
-    cuts = [m.start() for m in _EQUALS.finditer(body)]
+    cuts = equals_signs(body)
     if len(cuts) > 1:
         raise error("an answer has at most one '='", cuts[1],
                     "an expression, or an equation lhs = rhs")

@@ -2,7 +2,7 @@
 
 Every ``find`` is a target, by its name or its 1-based position; every row of the equations
 of motion is a target ``eom_1``, ``eom_2``, ... (in the order of the coordinates). A target
-knows its kind (scalar, vector, equation or matrix), its exact values, the basis of a
+knows its kind (scalar, piecewise scalar, vector, equation or matrix), its exact values, the basis of a
 vector, and the instant an answer must be evaluated at.
 
 Examples
@@ -18,6 +18,8 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+import sympy as sp
 
 from ..model.model import Model
 from ..queries.derive import derive
@@ -43,7 +45,7 @@ class Target:
     """One result an answer may name."""
 
     name: str
-    kind: str                    # "scalar", "vector", "equation" or "matrix"
+    kind: str                    # "scalar", "piecewise", "vector", "equation" or "matrix"
     values: tuple                # 1 value (scalar, equation: value = 0), 3 components, entries
     query: str = ""
     frame: str | None = None     # the basis of a vector
@@ -58,6 +60,8 @@ class Target:
             return f"a vector (in {self.frame}'s basis, or with unit vectors)"
         if self.kind == "matrix":
             return f"a {self.shape[0]}x{self.shape[1]} matrix [[...], ...]"
+        if self.kind == "piecewise":
+            return "a scalar (a piecewise one is cases(a if x < 0, b otherwise))"
         return "an equation" if self.kind == "equation" else "a scalar"
 
 
@@ -78,8 +82,10 @@ def _find_target(find: FindResult) -> Target:
         return Target(kind="matrix", values=tuple(e for row in find.matrix for e in row),
                       shape=shape, **common)
     func = find.query.split("(", 1)[0]
-    kind = "equation" if func in EQUATION_QUERIES else "scalar"
-    return Target(kind=kind, values=(find.value,), **common)
+    value = sp.piecewise_fold(sp.sympify(find.value))
+    kind = "equation" if func in EQUATION_QUERIES else \
+        "piecewise" if isinstance(value, sp.Piecewise) else "scalar"
+    return Target(kind=kind, values=(value,), **common)
 
 
 @dataclass(frozen=True, eq=False)

@@ -49,7 +49,7 @@ def _lark() -> Lark:
 
 _TERMINAL_NAMES = {
     "NAME": "a name", "PRIMED_NAME": "a derivative such as theta'", "NUMBER": "a number",
-    "RELOP": "a relation ('=', '<', '>', '<=', '>=')", "POW": "'^'", "SIGN": "'> 0'",
+    "RELOP": "a relation ('=', '<', '>', '<=', '>=', '==', '!=')", "POW": "'^'", "SIGN": "'> 0'",
     "$END": "end of line",
 }
 
@@ -132,12 +132,13 @@ def _split(source: Source, limits: Limits, errors: ErrorCollector) -> list[_Chun
 
 # ---- lark tree to nodes --------------------------------------------------------------------
 
-def _binop_rule(op: str):
-    """A transformer callback building ``BinOp(op, left, right)`` (a ``pow`` has the
-    operator token between its operands)."""
+def pair_rule(node_type: type, op: str):
+    """A transformer callback building ``node_type(op, left, right)`` from a rule's first
+    and last children (a ``pow`` has the operator token between its operands): a
+    :class:`~dynsym.expr.nodes.BinOp` or a :class:`~dynsym.expr.nodes.Condition`."""
     @v_args(meta=True)
     def method(self, meta, children):
-        return ex.BinOp(op, children[0], children[-1], span=self.span(meta))
+        return node_type(op, children[0], children[-1], span=self.span(meta))
     return method
 
 
@@ -221,7 +222,7 @@ class _ToNodes(Transformer_NonRecursive):
     def components(self, meta, children):
         return ex.Components(tuple(children), span=self.span(meta))
 
-    add, sub, mul, div, pow = (_binop_rule(o) for o in "+-*/^")
+    add, sub, mul, div, pow = (pair_rule(ex.BinOp, o) for o in "+-*/^")
 
     @v_args(meta=True)
     def neg(self, meta, children):
@@ -229,6 +230,31 @@ class _ToNodes(Transformer_NonRecursive):
 
     def pos(self, children):
         return children[0]
+
+    @v_args(meta=True)
+    def cases(self, meta, children):
+        return ex.Cases(children[0], span=self.span(meta))
+
+    @v_args(meta=True)
+    def cases_body(self, meta, children):
+        *branches, otherwise = children
+        if otherwise is None:
+            return tuple(branches)
+        return (*branches, ex.Case(otherwise, span=otherwise.span))
+
+    @v_args(meta=True)
+    def case(self, meta, children):
+        return ex.Case(children[0], children[1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def compare(self, meta, children):
+        left, op, right = children
+        if str(op) == "=":
+            raise DslSyntaxError(Diagnostic("a condition compares with '==', not '='",
+                                            self.span(op), hint="write a == b"))
+        return ex.Condition(str(op), left, right, span=self.span(meta))
+
+    both, either = pair_rule(ex.Condition, "and"), pair_rule(ex.Condition, "or")
 
     # statements
     @v_args(meta=True)

@@ -32,6 +32,9 @@ from . import nodes as ex
 from .functions import FUNCTIONS, CallError
 from .values import OPERATION_HINTS, OPERATIONS, Kind, Location, Value
 
+#: The comparisons of a condition.
+RELATIONS = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge, "==": sp.Eq, "!=": sp.Ne}
+
 BUILTIN_NAMES = {"t": "time", "pi": "the number pi", "oo": "infinity"}
 
 
@@ -198,6 +201,30 @@ class Evaluator:
         if operand.kind not in (Kind.SCALAR, Kind.VECTOR, Kind.MATRIX):
             self.fail(node, f"cannot negate {operand.kind.value}")
         return self.value(operand.kind, lambda: -operand.data)
+
+    def _eval_cases(self, node: ex.Cases) -> Value:
+        branches = [(self.expect(b.value, Kind.SCALAR, "a value of cases(...)").data,
+                     sp.true if b.condition is None else self.condition(b.condition))
+                    for b in node.branches]
+        return self.value(Kind.SCALAR, lambda: sp.Piecewise(*branches))
+
+    def condition(self, node: ex.Node):
+        """A condition (``x < 0``, ``a == b and c > 0``) as a sympy boolean (``None``
+        when only kinds are checked)."""
+        if not isinstance(node, ex.Condition):
+            self.fail(node, "a condition is a comparison", expected="a < b, a == b, ...")
+        if node.is_logic:
+            left, right = self.condition(node.left), self.condition(node.right)
+            join = sp.And if node.op == "and" else sp.Or
+            return join(left, right) if self.compute else None
+        left = self.expect(node.left, Kind.SCALAR, "a side of a comparison").data
+        right = self.expect(node.right, Kind.SCALAR, "a side of a comparison").data
+        if not self.compute:
+            return None
+        try:
+            return RELATIONS[node.op](left, right)
+        except TypeError:
+            self.fail(node, f"cannot compare {node.op!r} here: a side is not real")
 
     def _eval_binop(self, node: ex.BinOp) -> Value:
         # Walk the left spine of a chain a + b - c * d ... without recursion: long flat

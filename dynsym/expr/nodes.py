@@ -90,7 +90,38 @@ class Components(Node):
     items: tuple[Node, ...]
 
 
-_PRECEDENCE = {"+": 1, "-": 1, "*": 2, "/": 2, "neg": 3, "^": 4}
+@dataclass(frozen=True)
+class Condition(Node):
+    """A condition: the comparison ``left op right`` with ``op`` one of
+    ``< <= > >= == !=``, or two conditions joined by ``op`` ``and`` or ``or``."""
+
+    op: str
+    left: Node
+    right: Node
+
+    @property
+    def is_logic(self) -> bool:
+        return self.op in ("and", "or")
+
+
+@dataclass(frozen=True)
+class Case(Node):
+    """One branch of a piecewise value: ``value if condition`` (``condition`` ``None``:
+    ``value otherwise``)."""
+
+    value: Node
+    condition: Node | None = None
+
+
+@dataclass(frozen=True)
+class Cases(Node):
+    """A piecewise value ``cases(a if c1, b if c2, d otherwise)``: the first branch whose
+    condition holds."""
+
+    branches: tuple[Case, ...]
+
+
+_PRECEDENCE = {"or": -2, "and": -1, "+": 1, "-": 1, "*": 2, "/": 2, "neg": 3, "^": 4}
 
 #: Left-associative operators: a chain of them is flat, walked without recursion.
 CHAIN_OPS = frozenset("+-*/")
@@ -122,6 +153,18 @@ def _unparse(node: Node, context: int) -> str:
         return f"{node.func}({', '.join(_unparse(a, 0) for a in node.args)})"
     if isinstance(node, Components):
         return f"[{', '.join(_unparse(a, 0) for a in node.items)}]"
+    if isinstance(node, Cases):
+        return f"cases({', '.join(_unparse(b, 0) for b in node.branches)})"
+    if isinstance(node, Case):
+        if node.condition is None:
+            return f"{_unparse(node.value, 0)} otherwise"
+        return f"{_unparse(node.value, 0)} if {_unparse(node.condition, _PRECEDENCE['or'])}"
+    if isinstance(node, Condition) and not node.is_logic:
+        return f"{_unparse(node.left, 0)} {node.op} {_unparse(node.right, 0)}"
+    if isinstance(node, Condition):
+        prec = _PRECEDENCE[node.op]
+        text = f"{_unparse(node.left, prec)} {node.op} {_unparse(node.right, prec + 1)}"
+        return f"({text})" if context > prec else text
     if isinstance(node, Neg):
         text = "-" + _unparse(node.operand, _PRECEDENCE["neg"])
         return f"({text})" if context > _PRECEDENCE["neg"] else text
@@ -147,17 +190,34 @@ def _unparse(node: Node, context: int) -> str:
     raise TypeError(f"not an expression node: {node!r}")
 
 
+#: The nodes directly below a node of each type, in text order.
+_CHILDREN = {
+    Call: lambda n: n.args,
+    Components: lambda n: n.items,
+    BinOp: lambda n: (n.left, n.right),
+    Neg: lambda n: (n.operand,),
+    Cases: lambda n: n.branches,
+    Case: lambda n: (n.value,) if n.condition is None else (n.value, n.condition),
+    Condition: lambda n: (n.left, n.right),
+}
+
+
+def children(node: Node) -> tuple[Node, ...]:
+    """The nodes directly below ``node``, in text order.
+
+    Examples
+    --------
+    >>> children(BinOp("+", Name("a"), Name("b")))
+    (Name(ident='a'), Name(ident='b'))
+    """
+    below = _CHILDREN.get(type(node))
+    return tuple(below(node)) if below is not None else ()
+
+
 def walk(node: Node):
     """Yield ``node`` and all nodes below it, parents first."""
     stack = [node]
     while stack:
         current = stack.pop()
         yield current
-        if isinstance(current, Call):
-            stack.extend(reversed(current.args))
-        elif isinstance(current, Components):
-            stack.extend(reversed(current.items))
-        elif isinstance(current, BinOp):
-            stack.extend((current.right, current.left))
-        elif isinstance(current, Neg):
-            stack.append(current.operand)
+        stack.extend(reversed(children(current)))

@@ -2,7 +2,9 @@
 
 Coordinates print as their names (``theta`` rather than ``theta(t)``); time derivatives as
 ``theta'`` / ``theta''`` in text and as ``\\dot{\\theta}`` / ``\\ddot{\\theta}`` in LaTeX.
-The JSON output uses sympy's own ``str`` instead, where coordinates stay functions of t.
+A piecewise value prints in the DSL's syntax, ``cases(a if x < 0, b otherwise)``, so that
+text output reads back as an answer. The JSON output uses sympy's own ``str`` instead,
+where coordinates stay functions of t.
 
 Examples
 --------
@@ -91,6 +93,27 @@ class TextPrinter(StrPrinter):
 
     def _print_Pow(self, expr, rational=False):
         return super()._print_Pow(expr, rational).replace("**", "^")
+
+    def _print_Piecewise(self, expr):
+        branches = [f"{self._print(value)} otherwise" if condition == sp.true
+                    else f"{self._print(value)} if {self._print(condition)}"
+                    for value, condition in expr.args]
+        return f"cases({', '.join(branches)})"      # the DSL's piecewise syntax
+
+    def _print_Relational(self, expr):
+        return f"{self._print(expr.lhs)} {expr.rel_op} {self._print(expr.rhs)}"
+
+    def _print_And(self, expr):
+        return " and ".join(f"({self._print(a)})" if isinstance(a, sp.Or) else self._print(a)
+                            for a in expr.args)
+
+    def _print_Or(self, expr):
+        return " or ".join(self._print(a) for a in expr.args)
+
+    def _print_Not(self, expr):
+        negated = sp.to_nnf(expr)
+        return self._print(negated) if not isinstance(negated, sp.Not) else \
+            super()._print_Not(expr)
 
 
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}

@@ -32,7 +32,7 @@ from itertools import combinations
 import sympy as sp
 
 from ..errors import Diagnostic, SolveError, Span
-from ..expr.evaluate import Evaluator
+from ..expr.evaluate import RELATIONS, Evaluator
 from ..expr.nodes import unparse
 from ..expr.values import Kind
 from ..model.model import Equation, Instant, Model, Solve
@@ -139,7 +139,7 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
             lhs, rhs = (at_instant(Evaluator(model, instants=instants).scalar(side), point,
                                    model.given_values)
                         for side in (cond.left, cond.right))
-            if _decide(_RELATIONS[cond.op](lhs, rhs), cond.span, condition):
+            if _decide(RELATIONS[cond.op](lhs, rhs), cond.span, condition):
                 kept.append(sol)
         solutions = kept
     unique = list(dict.fromkeys(solutions))
@@ -153,9 +153,6 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
               hint="add a 'where' condition that picks one (e.g. where theta' > 0)")
     return Solution(query.unknowns, tuple(zip(query.unknowns, unique[0])), query.instant,
                     span=query.span)
-
-
-_RELATIONS = {"<": sp.Lt, ">": sp.Gt, "<=": sp.Le, ">=": sp.Ge}
 
 
 def _solve_stage(equations, unknowns, span) -> list[dict]:

@@ -5,7 +5,9 @@ chapter tests; for results without a catalogue case, the derived result those ch
 verify) is written as answer text by dynsym's own text printer and must check as correct.
 Three wrong variants are generated from it -- a sign flip, a missing term and a wrong factor
 (for equations, which may be scaled freely: a term's sign and a term's factor) -- and each
-must be rejected with the matching feedback.
+must be rejected with the matching feedback. A piecewise result (the damping regimes) is
+written with ``cases(...)``; its wrong variants are a sign flip in one branch, two
+branches' conditions swapped and a missing branch.
 """
 
 from __future__ import annotations
@@ -99,16 +101,10 @@ VARIANTS = {
 }
 
 
-def _writable(target) -> bool:
-    """Answers have no syntax for a piecewise result (the damping regimes): such results
-    are not offered as answers."""
-    return not any(sp.sympify(v).has(sp.Piecewise) for v in target.values)
-
-
 def _targets(path):
     """The targets checked for an example: its catalogue cases and equations of motion, or
     (without catalogue cases) its first two results."""
-    targets = [t for t in _reference(path).targets if _writable(t)]
+    targets = list(_reference(path).targets)
     chosen = [t for t in targets if (path, t.name) in CATALOGUE or t.name.startswith("eom_")]
     return chosen or list(targets[:2])
 
@@ -154,3 +150,44 @@ def test_wrong_variant_is_rejected_with_its_feedback(path, index):
     verdict = _verdict(path, target.name, wrong)
     assert not verdict.correct and verdict.score == 0.0, f"{target.name}: accepted"
     assert word in verdict.feedback, f"{target.name}: {verdict.feedback}"
+
+
+def _branch_sign(branches):
+    (value, condition), *rest = branches
+    return [(-value, condition), *rest]
+
+
+def _swapped_conditions(branches):
+    (a, c1), (b, c2), *rest = branches
+    return [(a, c2), (b, c1), *rest]
+
+
+def _missing_branch(branches):
+    """Without the branch of measure zero (the critical damping) when there is one:
+    the other branches' formulas continue analytically across the boundaries."""
+    gone = next((i for i, (_, c) in enumerate(branches) if c.atoms(sp.Eq)), 0)
+    return branches[:gone] + branches[gone + 1:]
+
+
+#: Wrong piecewise answers: name -> (change of the branches, words the feedback must say)
+PIECEWISE_VARIANTS = {"branch sign": (_branch_sign, ("the branch for", "sign")),
+                      "swapped conditions": (_swapped_conditions, ("condition",)),
+                      "missing branch": (_missing_branch, ("is missing",))}
+
+PIECEWISE = [pytest.param(path, t.name, id=f"{path.split('/')[-1][:8]}-{t.name}")
+             for path in FILES for t in _reference(path).targets if t.kind == "piecewise"]
+
+
+def test_some_results_are_piecewise():
+    assert PIECEWISE
+
+
+@pytest.mark.parametrize("path, name", PIECEWISE)
+@pytest.mark.parametrize("variant", list(PIECEWISE_VARIANTS))
+def test_wrong_piecewise_variant_is_rejected_with_its_feedback(path, name, variant):
+    change, words = PIECEWISE_VARIANTS[variant]
+    (expected,) = _expected(path, _reference(path)[name])
+    wrong = sp.Piecewise(*change(list(expected.args)))
+    verdict = _verdict(path, name, [wrong])
+    assert not verdict.correct and verdict.score == 0.0, f"{name}: accepted"
+    assert all(w in verdict.feedback for w in words), f"{name}: {verdict.feedback}"
