@@ -32,3 +32,26 @@ find K = kinetic_energy()
 def pendulum():
     """The pendulum's reference."""
     return reference(dynsym.parse(PENDULUM, "pendulum.dyn"))
+
+
+#: A damped oscillator: its free response is piecewise in the damping regimes; a result
+#: written with cases(...) has a region of measure zero.
+OSCILLATOR = """\
+constants m > 0, k > 0, c > 0, a, y0, v0
+coordinates y
+frame N
+point O
+point P = O + y*N.x
+particle P, mass m
+spring P, O: k
+damper P, O: c
+initial y = y0, y' = v0
+find Y = free_response(y)
+find h = cases(a*t if a < 0, k*t^2 if a == 0, a^2 otherwise)
+"""
+
+
+@functools.cache
+def oscillator():
+    """The damped oscillator's reference."""
+    return reference(dynsym.parse(OSCILLATOR, "oscillator.dyn"))

@@ -50,3 +50,10 @@ def test_undeclared_names_are_errors():
 def test_latex_subscripts_find_the_declared_name():
     ref = pendulum()
     assert given(read(r"\mathrm{a} + l \sin{\theta}"), ref["x"], ref.model) == ref["x"].values
+
+
+def test_e_to_a_power_is_the_exponential_unless_e_is_declared():
+    import sympy as sp
+    ref = pendulum()
+    (value,) = given(read(r"e^{-l}"), ref["x"], ref.model)
+    assert value == sp.exp(-ref.model.constant("l").symbol)

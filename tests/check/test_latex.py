@@ -22,6 +22,12 @@ from dynsym.expr.nodes import unparse
     (r"\left[ 1, \pi, \dot{\phi} \right]", "[1, pi, phi']"),
     (r"\ln{x} + \arctan{y}", "log(x) + atan(y)"),
     (r"\dot{\theta}^{2}", "theta'^2"),
+    (r"\begin{cases} a & x < 0 \\ b & x = 0 \\ c & \text{otherwise} \end{cases}",
+     "cases(a if x < 0, b if x == 0, c otherwise)"),
+    (r"\begin{cases} a & \text{for}\: x \leq 1 \wedge y \neq 2 \\ b & \text{if } x \geq 3 "
+     r"\vee y > 1 \end{cases}", "cases(a if x <= 1 and y != 2, b if x >= 3 or y > 1)"),
+    (r"\begin{cases} 1 & \left(x < 1 \text{ or } y < 1\right) \text{ and } z < 1 \\"
+     r"\end{cases}", "cases(1 if (x < 1 or y < 1) and z < 1)"),
 ])
 def test_latex_gives_the_nodes_of_the_dsl_syntax(latex, dsl):
     assert parse_latex(latex) == parse_expression(dsl)
@@ -55,3 +61,19 @@ def test_bad_latex_is_a_located_syntax_error(latex, column):
 def test_latex_numbers_follow_the_dsl_limits():
     with pytest.raises(LimitError):
         parse_latex("1" * 200)
+
+
+def test_sympys_latex_of_a_piecewise_value_reads_back():
+    import sympy as sp
+    from dynsym.output.printing import latex
+    x, y = sp.symbols("x y")
+    value = sp.Piecewise((x, sp.And(x < 1, sp.Eq(y, 3))), (2, sp.Ne(x, 4) | (y <= 5)),
+                         (y**2, True))
+    assert parse_latex(latex(value)) == parse_expression(
+        "cases(x if y == 3 and x < 1, 2 if y <= 5 or x != 4, y^2 otherwise)")
+
+
+def test_an_unfinished_cases_environment_is_a_located_error():
+    with pytest.raises(DslSyntaxError) as info:
+        parse_latex(r"\begin{cases} a & x < 0 \\ b")
+    assert info.value.diagnostics[0].span.column == 29        # just after the text

@@ -53,3 +53,19 @@ def test_multi_line_answers_are_located_line_by_line():
         read(sheet.answers[0])
     d = info.value.diagnostics[0]
     assert (d.span.line, d.span.column) == (3, 7)
+
+
+def test_equals_signs_of_conditions_do_not_split_an_answer():
+    reading = read(r"y = \begin{cases} 1 & x = 0 \\ 2 & \text{otherwise} \end{cases}")
+    assert reading.is_equation and reading.left == parse_expression("y")
+    assert reading.right == parse_expression("cases(1 if x == 0, 2 otherwise)")
+    assert not read("cases(1 if x == 0, 2 if x != 1, 3 if x >= 1, 4 otherwise)").is_equation
+
+
+def test_cases_count_towards_the_depth():
+    assert depth(parse_expression("cases(a if x < 0, b otherwise)")) == 4
+    nested = "a"
+    for _ in range(60):
+        nested = f"cases({nested} if x < 0)"
+    with pytest.raises(LimitError):
+        read(nested)

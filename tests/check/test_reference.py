@@ -31,3 +31,10 @@ def test_eom_row_is_the_equation_of_motion():
     expected = m * l**2 * derivative(th, 2) + m * g * l * sp.sin(th) \
         - m * l * w**2 * (a + l * sp.sin(th)) * sp.cos(th)
     assert sp.simplify(pendulum()["eom_1"].values[0] - expected) == 0
+
+
+def test_a_piecewise_result_is_a_piecewise_target():
+    from .models import oscillator
+    ref = oscillator()
+    assert [t.kind for t in ref.targets] == ["piecewise", "piecewise"]
+    assert len(ref["Y"].values[0].args) == 3 and "cases(" in ref["h"].description

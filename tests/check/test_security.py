@@ -71,6 +71,11 @@ def test_payloads_in_a_whole_answers_file_score_zero(tmp_path):
     "a^" * 300 + "a",
     "a + " * 10000 + "a",
     r"\sqrt{" * 300 + "a" + "}" * 300,
+    "cases(9^9^9^9 if a < 0, 1 otherwise)",
+    "cases(1 if a^100000 < 0, 1 otherwise)",
+    "cases(a if " + " and ".join(["a < 1"] * 5000) + ")",
+    "cases(" * 300 + "a if a < 0" + ")" * 300,
+    r"\begin{cases} a^{100000} & a < 0 \end{cases}",
 ])
 def test_huge_or_deep_input_is_rejected(text):
     ref = pendulum()
@@ -80,7 +85,10 @@ def test_huge_or_deep_input_is_rejected(text):
 
 ANSWER_ALPHABET = st.sampled_from(list("abglmwtxyzNAB.,()[]{}+-*/^'= 0123456789\\_")
                                   + ["theta", "sin", "cos", "sqrt", r"\frac", r"\dot",
-                                     r"\theta", r"\left(", r"\right)", "**", "e9", "__"])
+                                     r"\theta", r"\left(", r"\right)", "**", "e9", "__",
+                                     "cases(", " if ", " otherwise", " and ", " or ", "<",
+                                     ">=", "==", "!=", "&", r"\\", r"\begin{cases}",
+                                     r"\end{cases}", r"\text{otherwise}", r"\leq", r"\neq"])
 
 
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -53,6 +53,6 @@ def test_the_readme_examples_parse():
     blocks = re.findall(r"```toml\n(.*?)```", readme, flags=re.S)
     answers = next(b for b in blocks if "[answers]" in b)
     readings = [read(a) for a in parse_answers(answers).answers]
-    assert [r.syntax for r in readings] == ["dsl", "dsl", "dsl", "latex"]
+    assert [r.syntax for r in readings] == ["dsl", "dsl", "dsl", "latex", "dsl"]
     settings = parse_settings(next(b for b in blocks if "[[mistakes]]" in b))
     assert settings.required == ("v_P", "eom_1") and settings.mistakes[0].score == 0.5

@@ -113,6 +113,8 @@ CASES = [
     # ---- solve ------------------------------------------------------------------------
     Case("solve_inequality_in_equations.dyn", "an equation uses '=', not '<'", 6, 20),
     Case("solve_equation_in_where.dyn", "a 'where' condition is an inequality", 6, 46),
+    Case("solve_comparison_in_where.dyn", "a 'where' condition is an inequality", 6, 46),
+    Case("solve_comparison_as_equation.dyn", "an equation uses '=', not '=='", 6, 19),
     Case("solve_unknown_already_given.dyn", "theta already has a value in instant I", 6, 7),
     Case("solve_sides_differ.dyn", "the two sides are a vector and a scalar", 6, 19),
     Case("solve_no_solution.dyn", "the equations have no solution", 6, 1),

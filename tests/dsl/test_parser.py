@@ -360,7 +360,10 @@ def _expression_strings():
             inner.map(lambda e: f"({e})"),
             st.tuples(st.sampled_from(["sin", "vel", "f"]), st.lists(inner, max_size=3))
             .map(lambda p: f"{p[0]}({', '.join(p[1])})"),
-            st.lists(inner, min_size=1, max_size=3).map(lambda xs: f"[{', '.join(xs)}]"))
+            st.lists(inner, min_size=1, max_size=3).map(lambda xs: f"[{', '.join(xs)}]"),
+            st.tuples(inner, inner, st.sampled_from(["<", "<=", ">", ">=", "==", "!="]),
+                      inner, st.sampled_from(["", " and x > 0", " or (x < 1 and y != 2)"]))
+            .map(lambda p: f"cases({p[0]} if {p[1]} {p[2]} {p[3]}{p[4]}, {p[0]} otherwise)"))
     return st.recursive(_atoms(), extend, max_leaves=12)
 
 
@@ -371,3 +374,40 @@ def test_unparse_round_trip(text):
     canonical = unparse(node)
     assert parse_expression(canonical) == node
     assert unparse(parse_expression(canonical)) == canonical
+
+
+# ---- piecewise values -------------------------------------------------------------------
+
+def test_cases_reads_like_the_math():
+    node = parse_expression("cases(a if x < 0, b if x == 0 and y != 1, c otherwise)")
+    assert isinstance(node, ex.Cases)
+    first, second, last = node.branches
+    assert first == ex.Case(ex.Name("a"), ex.Condition("<", ex.Name("x"), ex.Number("0")))
+    assert second.condition.op == "and" and second.condition.right.op == "!="
+    assert last == ex.Case(ex.Name("c")) and last.condition is None
+
+
+def test_and_binds_tighter_than_or_and_brackets_group_conditions():
+    loose = parse_expression("cases(1 if a < 1 or b < 1 and c < 1)").branches[0].condition
+    assert loose.op == "or" and loose.right.op == "and"
+    grouped = parse_expression("cases(1 if (a < 1 or b < 1) and c < 1)").branches[0].condition
+    assert grouped.op == "and" and grouped.left.op == "or"
+    assert unparse(parse_expression("cases(1 if (a < 1 or b < 1) and c < 1)")) == \
+        "cases(1 if (a < 1 or b < 1) and c < 1)"
+
+
+def test_a_single_equals_sign_in_a_condition_is_a_located_error():
+    with pytest.raises(DslSyntaxError) as info:
+        parse_expression("cases(1 if x = 0, 2 otherwise)")
+    assert info.value.diagnostics[0].span.column == 14
+    assert "'=='" in info.value.diagnostics[0].message
+
+
+def test_otherwise_comes_last():
+    with pytest.raises(DslSyntaxError):
+        parse_expression("cases(1 otherwise, 2 if x < 0)")
+
+
+def test_the_words_of_cases_are_still_names_elsewhere():
+    assert parse_expression("otherwise + iff") == ex.BinOp("+", ex.Name("otherwise"),
+                                                          ex.Name("iff"))

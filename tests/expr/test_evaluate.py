@@ -234,3 +234,39 @@ def test_rim_is_the_lowest_point_of_a_tilted_disc(model):
     expected = (0, r * sp.sin(phi), -r * sp.cos(phi))
     for got, want in zip(components, expected):
         assert sp.simplify((got - want).subs(phi, sp.Rational(1, 3))) == 0
+
+
+# ---- piecewise values -------------------------------------------------------------------
+
+def _model():
+    return dynsym.parse("constants k, m > 0\ncoordinates x\nframe N")
+
+
+def test_cases_is_a_sympy_piecewise_with_the_first_true_branch():
+    k = constant("k")
+    m = constant("m", "positive")
+    value = Evaluator(_model()).scalar(
+        parse_expression("cases(x if k < 0, -x if k == 0 and m > 1 or k >= 2, 1 otherwise)"))
+    expected = sp.Piecewise((x, k < 0), (-x, sp.Or(sp.And(sp.Eq(k, 0), m > 1), k >= 2)),
+                            (1, True))
+    assert value == expected
+    assert value.subs(k, -1) == x and value.subs(k, 1) == 1
+
+
+def test_cases_needs_scalar_values_and_real_comparisons():
+    for text, message in [("cases(N.x if k < 0)", "a value of cases(...) is a vector"),
+                          ("cases(1 if N.x < 0)", "a side of a comparison is a vector"),
+                          ("cases(1 if sqrt(-1) < 0)", "not real")]:
+        with pytest.raises(ModelError, match=message.replace("(", r"\(").replace(")", r"\)")):
+            Evaluator(_model()).scalar(parse_expression(text))
+
+
+def test_cases_kinds_are_checked_without_computing():
+    value = Evaluator(_model(), compute=False).evaluate(
+        parse_expression("cases(x if k != 0, 0 otherwise)"))
+    assert value.kind is Kind.SCALAR and value.data is None
+
+
+def test_powers_inside_cases_keep_their_limit():
+    with pytest.raises(LimitError):
+        Evaluator(_model()).scalar(parse_expression("cases(2^(10^6) if k < 0, 1 otherwise)"))

@@ -80,3 +80,23 @@ def test_steps_and_impulses_print_with_the_dsl_names():
 def test_matrices_print_on_one_line_as_nested_lists():
     assert text(sp.Matrix([[1, 2], [3, 4]])) == "[[1, 2], [3, 4]]"
     assert text(sp.ImmutableMatrix([[t], [2]])) == "[[t], [2]]"
+
+
+def test_a_piecewise_value_prints_in_the_dsl_syntax_and_reads_back():
+    import dynsym
+    from dynsym.dsl.parser import parse_expression
+    from dynsym.expr.evaluate import Evaluator
+    k = constant("k")
+    value = sp.Piecewise((D(th), k**2 < 4), (th**2, sp.Eq(k, 2) & (l > 1)),
+                         (-th, sp.Ne(k, 3) | (k >= 5)), (1, True))
+    written = text(value)
+    assert written == ("cases(theta' if k^2 < 4, theta^2 if k == 2 and l > 1, "
+                       "-theta if k >= 5 or k != 3, 1 otherwise)")
+    model = dynsym.parse("constants k, l\ncoordinates theta")
+    assert Evaluator(model).scalar(parse_expression(written)) == value
+
+
+def test_conditions_print_negations_pushed_inwards():
+    k = constant("k")
+    assert text(sp.Not(sp.And(k < 1, l < 1))) == "k >= 1 or l >= 1"
+    assert text(sp.And(k < 1, sp.Or(l > 2, k > 3))) == "k < 1 and (k > 3 or l > 2)"
