@@ -185,7 +185,7 @@ def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Setting
     AnswersError, DslSyntaxError, ModelError, LimitError
         Unusable answers, when ``strict``.
     """
-    rtol = settings.tolerance_for(sheet.settings)
+    rtol = settings.tolerance_for(sheet.settings, reference.model.check_rtol)
     run = judge_limited if isolate else judge
     errors = ErrorCollector()
     verdicts = []

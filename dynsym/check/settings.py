@@ -4,7 +4,8 @@ It sits next to the problem (``ex1_06_slotted_guide.dyn`` ->
 ``ex1_06_slotted_guide.check.toml``) or is given with ``--settings``::
 
     [check]
-    rtol = 1e-6              # relative tolerance of the numeric comparison
+    rtol = 1e-6              # relative tolerance of the numeric comparison (over the
+                             # problem file's "check rtol = ...", the answers file's rtol)
     seconds = 10             # time limit per answer
     memory_mb = 1024         # memory limit per answer (beyond what dynsym itself uses)
     required = ["v", "a"]    # answers that count (a missing one scores 0)
@@ -30,6 +31,7 @@ from pathlib import Path
 
 from ..errors import Diagnostic, Span
 from ..limits import DEFAULT_LIMITS, Limits
+from ..model.model import MAX_CHECK_RTOL
 from .answers import Answer, AnswersError, decode, locate_key, read_toml
 from .sandbox import Budget
 
@@ -55,11 +57,22 @@ class Settings:
     mistakes: tuple[Mistake, ...] = ()
     limits: Limits = DEFAULT_LIMITS
 
-    def tolerance_for(self, sheet_settings: dict) -> float:
-        """The instructor's tolerance, else the answers file's ``[check] rtol``, else
-        the default."""
+    def tolerance_for(self, sheet_settings: dict, problem_rtol: float | None = None) -> float:
+        """The tolerance answers are compared with: the instructor's check file's, else
+        the problem file's (``check rtol = ...``), else the answers file's ``[check]
+        rtol``, else the default.
+
+        Examples
+        --------
+        >>> Settings().tolerance_for({"rtol": 1e-4}, problem_rtol=1e-6)
+        1e-06
+        >>> Settings(rtol=1e-3).tolerance_for({"rtol": 1e-4}, problem_rtol=1e-6)
+        0.001
+        """
         if self.rtol is not None:
             return self.rtol
+        if problem_rtol is not None:
+            return problem_rtol
         given = sheet_settings.get("rtol")
         return float(given) if isinstance(given, (int, float)) and 0 <= given < 1 \
             else DEFAULT_RTOL
@@ -117,7 +130,7 @@ def parse_settings(text: str, name: str = "<settings>", limits: Limits = DEFAULT
     table = data.get("check", {})
     if not isinstance(table, dict):
         raise AnswersError(Diagnostic("[check] must be a table", Span(source, 1, 1, 1, 2)))
-    rtol = _number(table, "rtol", source, 0, 0.5, None)
+    rtol = _number(table, "rtol", source, 0, MAX_CHECK_RTOL, None)
     seconds = _number(table, "seconds", source, 0.1, 600, Budget.seconds)
     memory = _number(table, "memory_mb", source, 16, 65536, Budget.memory_mb)
     required = table.get("required", [])

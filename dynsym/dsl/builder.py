@@ -30,8 +30,8 @@ from ..queries.simplify import tidy
 from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
-from ..model.model import (Constant, Coordinate, Equation, Find, Frame, GivenFunction,
-                           Instant, Model, NamedVector, Point, Solve, Speed)
+from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find, Frame,
+                           GivenFunction, Instant, Model, NamedVector, Point, Solve, Speed)
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (constant, coordinate, derivative, freeze, order_of, t,
                              time_functions)
@@ -445,6 +445,18 @@ class Builder:
             _fail(st.span, "the equations of motion are already requested",
                   hint="one eom line per problem; compare methods with --method")
         self.model = self.model.with_eom(st.method.text, st.span)
+
+    def _CheckDecl(self, st: sx.CheckDecl) -> None:
+        if st.setting.text != "rtol":
+            _fail(st.setting.span, f"unknown check setting '{st.setting.text}'",
+                  expected="rtol (the relative tolerance of numeric comparisons)")
+        if self.model.check_rtol is not None:
+            _fail(st.span, "the check tolerance is already given")
+        value = self.evaluator().scalar(st.value)
+        if not value.is_number or not value.is_real or not 0 <= value <= MAX_CHECK_RTOL:
+            _fail(st.value.span, f"check rtol must be a number from 0 to {MAX_CHECK_RTOL}",
+                  hint="write check rtol = 1e-6")
+        self.model = self.model.with_check_rtol(float(value))
 
     def _InitialDecl(self, st: sx.InitialDecl) -> None:
         if self.model.initial is not None:

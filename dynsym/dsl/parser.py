@@ -37,7 +37,7 @@ from . import syntax as sx
 KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
             "instant", "particle", "body", "gravity", "force", "torque", "spring", "damper",
             "torsion_spring", "drag", "potential", "constraint", "rolls", "eom", "initial",
-            "find", "solve", "impact")
+            "find", "solve", "impact", "check")
 
 
 @functools.cache
@@ -416,6 +416,10 @@ class _ToNodes(Transformer_NonRecursive):
         name, before, first, second, restitution, normal = children
         return sx.ImpactDecl(*(self.ident(i) for i in (name, before, first, second)),
                              restitution, normal, span=self.span(meta))
+
+    @v_args(meta=True)
+    def check_decl(self, meta, children):
+        return sx.CheckDecl(self.ident(children[0]), children[1], span=self.span(meta))
 
     @v_args(meta=True)
     def eom_decl(self, meta, children):

@@ -170,6 +170,14 @@ class EomDecl(Statement):
 
 
 @dataclass(frozen=True)
+class CheckDecl(Statement):
+    """``check rtol = 1e-6``: a setting of the checking of answers to this problem."""
+
+    setting: Ident
+    value: Node
+
+
+@dataclass(frozen=True)
 class InitialDecl(Statement):
     assignments: tuple[Assignment, ...]
 

@@ -184,6 +184,10 @@ _NAMED = (Constant, Coordinate, GivenFunction, Speed, Frame, Point, NamedVector,
           Body)
 
 
+#: The largest relative tolerance a problem (or an instructor's check file) may set.
+MAX_CHECK_RTOL = 0.5
+
+
 @dataclass(frozen=True)
 class Model:
     """Everything a problem declares, in declaration order, and its queries.
@@ -208,6 +212,7 @@ class Model:
     initial: Instant | None = None
     queries: tuple[Find | Solve, ...] = ()
     source_name: str = "<model>"
+    check_rtol: float | None = None      # the problem's tolerance for checking answers
 
     # ---- building -------------------------------------------------------------------
     def add(self, element: Element) -> "Model":
@@ -236,6 +241,10 @@ class Model:
         """A new model whose equations of motion are derived by ``method`` (asked for at
         ``span``)."""
         return replace(self, eom_method=method, eom_span=span)
+
+    def with_check_rtol(self, rtol: float) -> "Model":
+        """A new model whose answers are checked with the relative tolerance ``rtol``."""
+        return replace(self, check_rtol=rtol)
 
     def with_initial(self, initial: Instant) -> "Model":
         """A new model whose motion starts (at t = 0) from ``initial``."""

@@ -131,3 +131,20 @@ def test_settings_are_checked_against_the_problem(tmp_path):
     assert "required names no result 'nope'" in text
     assert "pendulum.check.toml:5:" in text and "unknown name 'q'" in text
     assert "mistake for 'v_P': a scalar was given" in text
+
+
+def test_tolerance_precedence_check_file_then_problem_then_answers_file(tmp_path):
+    from dynsym.check.checker import prepare
+    from .models import PENDULUM
+    problem = tmp_path / "pendulum.dyn"
+    problem.write_text(PENDULUM + "check rtol = 1e-3\n")
+    close = {"x": "a + 10001/10000*l*sin(theta)"}     # off by less than 1e-4 relative
+    loose = _sheet(close, "[check]\nrtol = 1e-2\n")
+    strict = _sheet(close, "[check]\nrtol = 1e-6\n")
+    ref, settings = prepare(problem)
+    # the problem's 1e-3 beats the answers file's own tolerance, either way
+    assert check(ref, parse_answers(strict), settings, isolate=False).all_correct
+    assert check(ref, parse_answers(loose), settings, isolate=False).all_correct
+    (tmp_path / "pendulum.check.toml").write_text("[check]\nrtol = 1e-6\n")
+    ref, settings = prepare(problem)
+    assert not check(ref, parse_answers(loose), settings, isolate=False).all_correct

@@ -255,3 +255,22 @@ def test_rolls_with_a_frame_as_the_wheel():
 
 def test_on_is_reserved():
     assert "on" in RESERVED
+
+
+# ---- check settings -----------------------------------------------------------------------
+
+def test_a_problem_sets_the_tolerance_its_answers_are_checked_with():
+    assert dynsym.parse("frame N\ncheck rtol = 1e-4").check_rtol == pytest.approx(1e-4)
+    assert dynsym.parse("frame N").check_rtol is None
+
+
+@pytest.mark.parametrize("text, message", [
+    ("check atol = 1", "unknown check setting 'atol'"),
+    ("check rtol = 2", "check rtol must be a number from 0 to 0.5"),
+    ("constants a\ncheck rtol = a", "check rtol must be a number"),
+    ("check rtol = 1e-3\ncheck rtol = 1e-4", "the check tolerance is already given"),
+])
+def test_bad_check_settings_are_located_errors(text, message):
+    with pytest.raises(ModelError, match=message) as info:
+        dynsym.parse(text)
+    assert info.value.diagnostics[0].span is not None
