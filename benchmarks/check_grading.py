@@ -9,12 +9,19 @@ What is measured
     an equation of motion; right and wrong), checked by ``dynsym.check.checker.judge`` in
     this process, and by ``judge_limited`` in a forked child under the time and memory
     limits (the way every answer is checked): the difference is the price of isolation.
+``student``
+    One student's three distinct answers, checked with a child process per answer
+    (``check``: how ``dynsym grade`` checked them before) and with one child for the
+    student (``check_in_child``: how it does now), interleaved under the same load.
 ``class``
     ``dynsym.check.grading.grade`` on a generated class of N submissions of three answers
     each, with 1 and 2 worker processes: ``alike`` -- the students' answers are drawn from
     a few texts (the memo checks each text once per worker), ``distinct`` -- every answer's
     text differs (``a + l*sin(theta)*k/k`` for the student's k), so every one is checked.
-    The reference is derived once per run, before the clock starts.
+    The reference is derived once per run, before the clock starts. Each submission is
+    checked in one forked child (``check_in_child``, each answer under its own time
+    limit); "less derive" takes off the time of deriving the reference and starting the
+    workers (``grade`` derives it again on every call).
 """
 
 from __future__ import annotations
@@ -23,6 +30,7 @@ import argparse
 import json
 import pathlib
 import platform
+import statistics
 import sys
 import tempfile
 import time
@@ -31,7 +39,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from dynsym.check.answers import Answer  # noqa: E402
-from dynsym.check.checker import judge, judge_limited  # noqa: E402
+from dynsym.check.answers import parse_answers  # noqa: E402
+from dynsym.check.checker import check, check_in_child, judge, judge_limited  # noqa: E402
 from dynsym.check.grading import grade  # noqa: E402
 from dynsym.check.settings import DEFAULT_RTOL, Settings  # noqa: E402
 from tests.check.models import PENDULUM, pendulum  # noqa: E402
@@ -66,16 +75,38 @@ def answer_rows(repeat: int) -> list[dict]:
     return rows
 
 
+def _submission(k: int, distinct: bool) -> str:
+    """Student ``k``'s answers file: three distinct texts (right answers written with the
+    factor k/k), or one of a few texts everyone writes."""
+    x = f"a + l*sin(theta)*{k}/{k}" if distinct else ("a + l*sin(theta)", "a")[k % 2]
+    omega = f"[theta', w*sin(theta)*{k}/{k}, w*cos(theta)]" if distinct else \
+        "theta'*B.x + w*N.z"
+    eom = f"{k}*theta'' + {k}*g/l*sin(theta) = {k}*w^2*(a + l*sin(theta))*cos(theta)/l" \
+        if distinct else "theta'' + g/l*theta = 0"
+    return f"[answers]\nx = '''{x}'''\nomega = '''{omega}'''\neom_1 = '''{eom}'''\n"
+
+
 def _write_class(folder: pathlib.Path, count: int, distinct: bool) -> None:
     for i in range(count):
-        k = i + 2
-        x = f"a + l*sin(theta)*{k}/{k}" if distinct else ("a + l*sin(theta)", "a")[i % 2]
-        omega = f"[theta', w*sin(theta)*{k}/{k}, w*cos(theta)]" if distinct else \
-            "theta'*B.x + w*N.z"
-        eom = f"{k}*theta'' + {k}*g/l*sin(theta) = {k}*w^2*(a + l*sin(theta))*cos(theta)/l" \
-            if distinct else "theta'' + g/l*theta = 0"
-        (folder / f"s{i:04d}.toml").write_text(
-            f"[answers]\nx = '''{x}'''\nomega = '''{omega}'''\neom_1 = '''{eom}'''\n")
+        (folder / f"s{i:04d}.toml").write_text(_submission(i + 2, distinct))
+
+
+def student_rows(count: int) -> list[dict]:
+    """One student's three distinct answers checked with a child per answer (``check``)
+    and with one child for the student (``check_in_child``), the two interleaved so that
+    both see the same load: the median and best time per student."""
+    ref = pendulum()
+    ways = {"child per answer": lambda sheet: check(ref, sheet, strict=False),
+            "child per student": lambda sheet: check_in_child(ref, sheet)}
+    times = {way: [] for way in ways}
+    for k in range(2, count + 2):
+        sheet = parse_answers(_submission(k, distinct=True))
+        for way, run in ways.items():
+            start = time.perf_counter()
+            assert run(sheet).all_correct
+            times[way].append(time.perf_counter() - start)
+    return [{"way": way, "students": count, "median_ms": 1000 * statistics.median(ts),
+             "best_ms": 1000 * min(ts)} for way, ts in times.items()]
 
 
 def class_rows(sizes, jobs_list) -> list[dict]:
@@ -100,6 +131,8 @@ def class_rows(sizes, jobs_list) -> list[dict]:
                                  else "alike", "jobs": jobs, "seconds": total,
                                  "derive_and_grade_overhead_s": derive_s,
                                  "per_submission_ms": 1000 * total / size,
+                                 "per_submission_less_derive_ms":
+                                     1000 * (total - derive_s) / size,
                                  "mean_score": book.to_dict()["summary"]["mean"]})
     return rows
 
@@ -111,19 +144,25 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     answers = answer_rows(repeat=2 if args.quick else 5)
     sizes = (40,) if args.quick else (50, 200)
+    students = student_rows(10 if args.quick else 40)
     klass = class_rows(sizes, (1, 2))
     print(f"{'answer':<50} {'ok':<3} {'in process':>11} {'in child':>9}")
     for row in answers:
         print(f"{row['answer']:<50} {'y' if row['correct'] else 'n':<3} "
               f"{row['in_process_s']:>10.3f}s {row['in_child_s']:>8.3f}s")
-    print(f"\n{'submissions':>11} {'answers':<9} {'jobs':>4} {'seconds':>8} {'ms/sub':>8}")
+    print(f"\n{'one student, 3 answers':<24} {'median':>9} {'best':>9}")
+    for row in students:
+        print(f"{row['way']:<24} {row['median_ms']:>7.1f}ms {row['best_ms']:>7.1f}ms")
+    print(f"\n{'submissions':>11} {'answers':<9} {'jobs':>4} {'seconds':>8} {'ms/sub':>8} "
+          f"{'less derive':>11}")
     for row in klass:
         print(f"{row['submissions']:>11} {row['answers']:<9} {row['jobs']:>4} "
-              f"{row['seconds']:>8.2f} {row['per_submission_ms']:>8.1f}")
+              f"{row['seconds']:>8.2f} {row['per_submission_ms']:>8.1f} "
+              f"{row['per_submission_less_derive_ms']:>11.1f}")
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(
             {"machine": platform.platform(), "python": platform.python_version(),
-             "answer": answers, "class": klass}, indent=2) + "\n")
+             "answer": answers, "student": students, "class": klass}, indent=2) + "\n")
     return 0
 
 

@@ -1,10 +1,12 @@
 """Check one answers file against a problem's reference.
 
 Each answer is read, evaluated, compared and explained in a child process under the
-settings' time and memory budget (:mod:`.sandbox`). An answer that names no result, does
-not parse or uses undeclared names is unusable input: :func:`check` collects those errors
-(each located in the answers file) and raises them together, or, with ``strict=False``
-(grading), turns each into a wrong answer whose feedback is the error message.
+settings' time and memory budget (:mod:`.sandbox`); :func:`check_in_child` checks a whole
+answers file in one child instead, each answer under its own time limit (grading). An
+answer that names no result, does not parse or uses undeclared names is unusable input:
+:func:`check` collects those errors (each located in the answers file) and raises them
+together, or, with ``strict=False`` (grading), turns each into a wrong answer whose
+feedback is the error message.
 
 Examples
 --------
@@ -40,7 +42,7 @@ from .feedback import equation_feedback, scalar_feedback, vector_feedback
 from .piecewise import piecewise_feedback, same_piecewise, wrong_branches
 from .reading import read, relocated, stated_precision
 from .reference import Reference, Target, reference
-from .sandbox import BudgetExceeded, run_limited
+from .sandbox import BudgetExceeded, run_limited, run_timed
 from .settings import Settings, load_settings
 from .verdict import Report, Verdict
 
@@ -151,15 +153,28 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
                    comparison.decision.method)
 
 
-def judge_limited(reference: Reference, answer: Answer, settings: Settings,
-                  rtol: float) -> Verdict:
-    """:func:`judge` in a child process under the settings' budget; running out of time or
+def _within_budget(run, reference: Reference, answer: Answer, settings: Settings,
+                   rtol: float) -> Verdict:
+    """:func:`judge` run by ``run`` under the settings' budget; running out of time or
     memory is a wrong answer that says so."""
     try:
-        return run_limited(judge, (reference, answer, settings, rtol), settings.budget)
+        return run(judge, (reference, answer, settings, rtol), settings.budget)
     except BudgetExceeded as exc:
         return Verdict(answer.name, False, 0.0,
                        f"not checked: the answer {exc.diagnostics[0].message}")
+
+
+def judge_limited(reference: Reference, answer: Answer, settings: Settings,
+                  rtol: float) -> Verdict:
+    """:func:`judge` in a child process of its own under the settings' budget."""
+    return _within_budget(run_limited, reference, answer, settings, rtol)
+
+
+def judge_timed(reference: Reference, answer: Answer, settings: Settings,
+                rtol: float) -> Verdict:
+    """:func:`judge` in this process under the settings' time limit (in a child that
+    checks a whole answers file, :func:`check_in_child`)."""
+    return _within_budget(run_timed, reference, answer, settings, rtol)
 
 
 def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Settings(),
@@ -185,8 +200,14 @@ def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Setting
     AnswersError, DslSyntaxError, ModelError, LimitError
         Unusable answers, when ``strict``.
     """
+    return _checked(reference, sheet, settings, strict, judge_limited if isolate else judge,
+                    memo)
+
+
+def _checked(reference: Reference, sheet: AnswerSheet, settings: Settings, strict: bool,
+             run, memo: dict | None) -> Report:
+    """:func:`check` with each answer's verdict given by ``run``."""
     rtol = settings.tolerance_for(sheet.settings, reference.model.check_rtol)
-    run = judge_limited if isolate else judge
     errors = ErrorCollector()
     verdicts = []
     memo = {} if memo is None else memo
@@ -207,6 +228,52 @@ def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Setting
     verdicts += [Verdict(name, False, 0.0, "no answer given")
                  for name in settings.required if name not in given_names]
     return Report(tuple(verdicts))
+
+
+#: Seconds a child checking a whole answers file gets beyond its answers' time limits.
+SHEET_SECONDS = 5.0
+
+
+def _check_here(reference: Reference, sheet: AnswerSheet, settings: Settings,
+                memo: dict) -> tuple[Report, dict]:
+    """The report of ``sheet`` (each answer under its time limit, in this process) and
+    the verdicts it added to (a copy of) ``memo``."""
+    known = dict(memo)
+    report = _checked(reference, sheet, settings, False, judge_timed, known)
+    return report, {key: v for key, v in known.items() if key not in memo}
+
+
+def check_in_child(reference: Reference, sheet: AnswerSheet, settings: Settings = Settings(),
+                   memo: dict | None = None) -> Report:
+    """:func:`check` (not strict) of a whole answers file in one limited child process:
+    each answer under the settings' time limit, all of them under the memory limit. If
+    the child dies (a crash, or memory running out between answers) the file is checked
+    again answer by answer, each in a child of its own; either way nothing an answer does
+    reaches this process. ``memo`` is as for :func:`check`.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> from dynsym.check.answers import parse_answers
+    >>> ref = reference(dynsym.parse("frame N\\nframe A = rotate(N, z, 3*t)\\n"
+    ...                              "find w = angvel(A, N) in N"))
+    >>> print(check_in_child(ref, parse_answers("[answers]\\nw = '3*N.z'\\nv = '1'")).text())
+    w: correct (symbolic)
+    v: wrong (score 0): unusable answer: there is no result named 'v'
+    score: 0.5 (1 of 2 correct)
+    """
+    memo = {} if memo is None else memo
+    rtol = settings.tolerance_for(sheet.settings, reference.model.check_rtol)
+    if all((a.name, a.text, rtol) in memo for a in sheet.answers if a.name in reference):
+        return check(reference, sheet, settings, strict=False, memo=memo)  # nothing to run
+    seconds = settings.budget.seconds * max(len(sheet.answers), 1) + SHEET_SECONDS
+    try:
+        report, verdicts = run_limited(_check_here, (reference, sheet, settings, memo),
+                                       replace(settings.budget, seconds=seconds))
+    except BudgetExceeded:
+        return check(reference, sheet, settings, strict=False, memo=memo)
+    memo.update(verdicts)
+    return report
 
 
 def _validated(reference: Reference, settings: Settings) -> Settings:

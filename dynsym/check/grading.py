@@ -2,7 +2,8 @@
 
 The reference is derived once, in the parent; the worker processes are forked from it and
 so share it without deriving or pickling it again. Every submission is read and checked on
-its own (each answer again in a limited child, :mod:`.sandbox`): a broken or hostile file
+its own, in a limited child of its own (:func:`~.checker.check_in_child`: each answer under
+the time limit; a child that dies is replaced by one per answer): a broken or hostile file
 gives an error in its own row and nothing else.
 
 Examples
@@ -36,7 +37,7 @@ from pathlib import Path
 
 from ..errors import DynsymError
 from .answers import decode, parse_answers, read_bounded
-from .checker import check, prepare
+from .checker import check_in_child, prepare
 from .reference import Reference
 from .settings import Settings
 from .verdict import Report
@@ -107,7 +108,7 @@ def grade_submission(student: str, data: bytes, reference: Reference, settings: 
     students is checked once)."""
     try:
         sheet = parse_answers(decode(data, student), student, settings.limits)
-        return Row(student, check(reference, sheet, settings, strict=False, memo=memo))
+        return Row(student, check_in_child(reference, sheet, settings, memo))
     except DynsymError as exc:
         return Row(student, error="; ".join(d.message for d in exc.diagnostics))
     except (RecursionError, MemoryError, ValueError) as exc:

@@ -4,6 +4,7 @@ Students' answers are never executed, but a legal expression can still be expens
 expansion, a simplification that does not end). Each answer is therefore checked in a child
 process: ``resource.setrlimit`` caps its address space and CPU time, and the parent kills
 it at the wall-clock deadline. The child sends back its (picklable) result through a pipe.
+Within one child, :func:`run_timed` gives each of several answers its own time limit.
 
 Examples
 --------
@@ -48,6 +49,52 @@ def _address_space() -> int:
     return pages * os.sysconf("SC_PAGE_SIZE")
 
 
+def _too_long(budget: Budget) -> str:
+    return f"took longer than the time limit of {budget.seconds:g} s"
+
+
+def _exhausted(exc: BaseException, budget: Budget) -> str | None:
+    """What running out of memory or of stack is called (``None`` for other errors)."""
+    if isinstance(exc, MemoryError):
+        return f"used more than the memory limit of {budget.memory_mb} MB"
+    if isinstance(exc, RecursionError):
+        return "nested too deeply to evaluate"
+    return None
+
+
+def run_timed(func, args=(), budget: Budget = Budget()):
+    """``func(*args)`` in this process, stopped at ``budget.seconds`` of wall-clock time.
+
+    The clock is ``SIGALRM``: for the main thread of a process that does nothing else,
+    such as a :func:`run_limited` child checking several answers one after another (the
+    child's own limits still bound them all).
+
+    Raises
+    ------
+    BudgetExceeded
+        Out of time, of memory or of stack; the process goes on.
+
+    Examples
+    --------
+    >>> import time
+    >>> run_timed(time.sleep, (5,), Budget(seconds=0.2))
+    Traceback (most recent call last):
+    ...
+    dynsym.check.sandbox.BudgetExceeded: error: took longer than the time limit of 0.2 s
+    """
+    def expire(signum, frame):
+        raise BudgetExceeded(_too_long(budget))
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, budget.seconds)
+    try:
+        return func(*args)
+    except (MemoryError, RecursionError) as exc:
+        raise BudgetExceeded(_exhausted(exc, budget)) from None
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
 def _child(write_end: int, func, args, budget: Budget) -> None:
     limit = _address_space() + budget.memory_mb * 2**20
     resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
@@ -57,10 +104,8 @@ def _child(write_end: int, func, args, budget: Budget) -> None:
         outcome = ("value", func(*args))
     except DynsymError as exc:
         outcome = ("dynsym", type(exc), exc.diagnostics)
-    except MemoryError:
-        outcome = ("limit", f"used more than the memory limit of {budget.memory_mb} MB")
-    except RecursionError:
-        outcome = ("limit", "nested too deeply to evaluate")
+    except (MemoryError, RecursionError) as exc:
+        outcome = ("limit", _exhausted(exc, budget))
     except BaseException as exc:             # reported, never raised in the parent
         outcome = ("limit", f"failed: {type(exc).__name__}: {exc}"[:500])
     try:
@@ -113,7 +158,7 @@ def run_limited(func, args=(), budget: Budget = Budget()):
             os.kill(pid, signal.SIGKILL)
         os.waitpid(pid, 0)
     if data is None:
-        raise BudgetExceeded(f"took longer than the time limit of {budget.seconds:g} s")
+        raise BudgetExceeded(_too_long(budget))
     if not data:
         raise BudgetExceeded("the evaluation died (out of memory or CPU time)")
     outcome = pickle.loads(data)

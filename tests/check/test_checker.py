@@ -148,3 +148,39 @@ def test_tolerance_precedence_check_file_then_problem_then_answers_file(tmp_path
     (tmp_path / "pendulum.check.toml").write_text("[check]\nrtol = 1e-6\n")
     ref, settings = prepare(problem)
     assert not check(ref, parse_answers(loose), settings, isolate=False).all_correct
+
+
+def test_a_whole_answers_file_in_one_child_gives_the_same_report():
+    from dynsym.check.checker import check_in_child
+    sheet = parse_answers(_sheet({**RIGHT, "x": "a - l*sin(theta)", "zz": "1"}))
+    memo = {}
+    report = check_in_child(pendulum(), sheet, memo=memo)
+    assert report == check(pendulum(), sheet, strict=False)
+    assert len(memo) == len(RIGHT)            # the unusable answer is not remembered
+
+
+def test_in_one_child_a_slow_answer_only_costs_itself():
+    from dynsym.check.checker import check_in_child
+    settings = parse_settings("[check]\nseconds = 1\n")
+    sheet = parse_answers(_sheet({"K": "(a + l + m + g + w + theta + theta')^1000",
+                                  "x": RIGHT["x"]}))
+    slow, right = check_in_child(pendulum(), sheet, settings).results
+    assert slow.feedback == "not checked: the answer took longer than the time limit of 1 s"
+    assert right.correct
+
+
+def test_when_the_child_of_a_file_dies_each_answer_gets_a_child(monkeypatch):
+    import os
+    from dynsym.check import checker
+    monkeypatch.setattr(checker, "_check_here", lambda *args: os._exit(3))
+    sheet = parse_answers(_sheet(RIGHT))
+    assert checker.check_in_child(pendulum(), sheet).all_correct
+
+
+def test_a_file_whose_answers_are_all_remembered_starts_no_child(monkeypatch):
+    from dynsym.check import checker
+    sheet = parse_answers(_sheet({"x": RIGHT["x"], "zz": "1"}))
+    memo = {}
+    first = checker.check_in_child(pendulum(), sheet, memo=memo)
+    monkeypatch.setattr(checker, "run_limited", None)      # any child would fail now
+    assert checker.check_in_child(pendulum(), sheet, memo=memo) == first

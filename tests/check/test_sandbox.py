@@ -2,7 +2,7 @@ import os
 
 import pytest
 
-from dynsym.check.sandbox import Budget, BudgetExceeded, run_limited
+from dynsym.check.sandbox import Budget, BudgetExceeded, run_limited, run_timed
 from dynsym.errors import Diagnostic, ModelError
 
 
@@ -54,3 +54,27 @@ def test_the_parent_is_unaffected():
     with pytest.raises(BudgetExceeded):
         run_limited(_allocate, (512,), Budget(memory_mb=32))
     assert os.getpid() == before and _allocate(1) == 2**20
+
+
+
+def _stopped_then_going_on():
+    """In a child: a spinning call stopped by run_timed, then more work in the same
+    process."""
+    try:
+        run_timed(_spin, (), Budget(seconds=0.2))
+    except BudgetExceeded as exc:
+        return exc.diagnostics[0].message, run_timed(pow, (2, 10))
+
+
+def _too_deep():
+    return _too_deep()
+
+
+def test_run_timed_stops_one_call_and_the_process_goes_on():
+    stopped, value = run_limited(_stopped_then_going_on, (), Budget(seconds=5))
+    assert stopped == "took longer than the time limit of 0.2 s" and value == 1024
+
+
+def test_run_timed_reports_running_out_of_stack_as_the_budget():
+    with pytest.raises(BudgetExceeded, match="nested too deeply"):
+        run_timed(_too_deep)
