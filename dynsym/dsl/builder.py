@@ -30,8 +30,8 @@ from ..queries.simplify import tidy
 from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
-from ..model.model import (Constant, Coordinate, Equation, Find, Frame, GivenFunction,
-                           Instant, Model, NamedVector, Point, Solve, Speed)
+from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find, Frame,
+                           GivenFunction, Instant, Model, NamedVector, Point, Solve, Speed)
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (constant, coordinate, derivative, freeze, order_of, t,
                              time_functions)
@@ -446,6 +446,18 @@ class Builder:
                   hint="one eom line per problem; compare methods with --method")
         self.model = self.model.with_eom(st.method.text, st.span)
 
+    def _CheckDecl(self, st: sx.CheckDecl) -> None:
+        if st.setting.text != "rtol":
+            _fail(st.setting.span, f"unknown check setting '{st.setting.text}'",
+                  expected="rtol (the relative tolerance of numeric comparisons)")
+        if self.model.check_rtol is not None:
+            _fail(st.span, "the check tolerance is already given")
+        value = self.evaluator().scalar(st.value)
+        if not value.is_number or not value.is_real or not 0 <= value <= MAX_CHECK_RTOL:
+            _fail(st.value.span, f"check rtol must be a number from 0 to {MAX_CHECK_RTOL}",
+                  hint="write check rtol = 1e-6")
+        self.model = self.model.with_check_rtol(float(value))
+
     def _InitialDecl(self, st: sx.InitialDecl) -> None:
         if self.model.initial is not None:
             _fail(st.span, "the initial state is already given")
@@ -575,7 +587,7 @@ class Builder:
         if equation and rel.op != "=":
             _fail(rel.span, f"an equation uses '=', not '{rel.op}'",
                   hint="put inequalities that pick a root after 'where'")
-        if not equation and rel.op == "=":
+        if not equation and rel.op not in ("<", ">", "<=", ">="):
             _fail(rel.span, "a 'where' condition is an inequality",
                   expected="'<', '>', '<=' or '>='")
         left, right = (v.kind for v in self.evaluator(compute=False).sides(rel.left, rel.right))
