@@ -12,6 +12,7 @@ import functools
 import random
 from pathlib import Path
 
+import pytest
 import sympy as sp
 
 import dynsym
@@ -109,3 +110,23 @@ def assert_same_equation(actual, expected, unknown, tolerance: float = 1e-9):
 
 __all__ = ["assert_matrix", "assert_same_equation", "assert_scalar", "assert_vector", "c",
            "equal", "q", "results", "solved_for", "t"]
+
+
+def chapter_case(chapter: str):
+    """The ``case(file, name, expected)`` of a chapter's catalogue table: one pytest
+    parameter set for the result ``name`` of ``chapter/file``, with the id
+    ``exN_MM-name``."""
+    def case(file: str, name: str, expected):
+        example = "_".join(file.split("_")[:2])
+        return pytest.param(f"{chapter}/{file}", name, expected, id=f"{example}-{name}")
+    return case
+
+
+def assert_catalogue(path: str, name: str, expected):
+    """The result ``name`` of the problem file ``path`` is the catalogue's answer (a vector
+    given as a list of its three components)."""
+    result = results(path)[name]
+    if isinstance(expected, list):
+        assert_vector(result, expected)
+    else:
+        assert_scalar(result, expected)

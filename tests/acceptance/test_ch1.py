@@ -11,13 +11,12 @@ import pytest
 import sympy as sp
 from sympy import cos, pi, sin, sqrt
 
-from .answers import assert_scalar, assert_vector, c, q, results, t
+from .answers import assert_catalogue, assert_vector, c, chapter_case, q, results, t
 
 CH1 = "ch1/"
 
 
-def case(file, name, expected, note=""):
-    return pytest.param(CH1 + file, name, expected, id=f"{file.split('_')[0]}-{name}")
+case = chapter_case("ch1")
 
 
 theta, thetadot, thetaddot = q("theta")
@@ -204,11 +203,7 @@ CASES = [
 
 @pytest.mark.parametrize("path, name, expected", CASES)
 def test_catalogue_answer(path, name, expected):
-    result = results(path)[name]
-    if isinstance(expected, list):
-        assert_vector(result, expected)
-    else:
-        assert_scalar(result, expected)
+    assert_catalogue(path, name, expected)
 
 
 def test_second_derivative_of_a_vector_identity():

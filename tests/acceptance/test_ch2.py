@@ -12,8 +12,8 @@ from sympy import cos, pi, sin, sqrt
 
 import dynsym
 
-from .answers import (PROBLEMS, assert_same_equation, assert_scalar, assert_vector, c, equal,
-                      q, results, t)
+from .answers import (PROBLEMS, assert_catalogue, assert_same_equation, assert_scalar,
+                      assert_vector, c, chapter_case, equal, q, results, t)
 
 CH2 = "ch2/"
 EX2_3 = "ex2_03_crane_locking_mechanism.dyn"
@@ -22,9 +22,7 @@ EX2_5 = "ex2_05_mass_on_spring_in_rotating_viscous_slot.dyn"
 EX2_6 = "ex2_06_force_on_weather_vane_shaft.dyn"
 
 
-def case(file, name, expected):
-    example = "_".join(file.split("_")[:2])
-    return pytest.param(CH2 + file, name, expected, id=f"{example}-{name}")
+case = chapter_case("ch2")
 
 
 # Ex 2.3, 2.4: small oscillations about rest and about a loaded equilibrium, with a massless
@@ -70,11 +68,7 @@ CASES = [
 
 @pytest.mark.parametrize("path, name, expected", CASES)
 def test_catalogue_answer(path, name, expected):
-    result = results(path)[name]
-    if isinstance(expected, list):
-        assert_vector(result, expected)
-    else:
-        assert_scalar(result, expected)
+    assert_catalogue(path, name, expected)
 
 
 def test_ex2_5_equation_of_motion():

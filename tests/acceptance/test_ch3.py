@@ -9,16 +9,14 @@ from __future__ import annotations
 import pytest
 from sympy import cos, sin, sqrt
 
-from .answers import assert_scalar, assert_vector, c, equal, q, results
+from .answers import assert_catalogue, c, chapter_case, equal, q, results
 
 CH3 = "ch3/"
 EX3_4 = "ex3_04_natural_frequency_of_mathematical_pendulum.dyn"
 EX3_6 = "ex3_06_energy_of_cart_on_circular_platform.dyn"
 
 
-def case(file, name, expected):
-    example = "_".join(file.split("_")[:2])
-    return pytest.param(CH3 + file, name, expected, id=f"{example}-{name}")
+case = chapter_case("ch3")
 
 
 # Ex 3.4
@@ -59,11 +57,7 @@ CASES = [
 
 @pytest.mark.parametrize("path, name, expected", CASES)
 def test_catalogue_answer(path, name, expected):
-    result = results(path)[name]
-    if isinstance(expected, list):
-        assert_vector(result, expected)
-    else:
-        assert_scalar(result, expected)
+    assert_catalogue(path, name, expected)
 
 
 def test_ex3_4_potential_curvature():

@@ -12,8 +12,9 @@ from sympy import cos, pi, sin, sqrt
 
 import dynsym
 
-from .answers import (PROBLEMS, assert_matrix, assert_same_equation, assert_scalar,
-                      assert_vector, c, equal, q, results, solved_for)
+from .answers import (PROBLEMS, assert_catalogue, assert_matrix, assert_same_equation,
+                      assert_scalar, assert_vector, c, chapter_case, equal, q, results,
+                      solved_for)
 
 CH4 = "ch4/"
 EX4_6 = "ex4_06_pendulum_on_cart_by_angular_momentum.dyn"
@@ -21,9 +22,7 @@ EX4_7 = "ex4_07_spring_lever_system.dyn"
 EX4_8 = "ex4_08_elastic_mechanism_on_rotating_platform.dyn"
 
 
-def case(file, name, expected):
-    example = "_".join(file.split("_")[:2])
-    return pytest.param(CH4 + file, name, expected, id=f"{example}-{name}")
+case = chapter_case("ch4")
 
 
 th, thd, thdd = q("theta")
@@ -74,11 +73,7 @@ CASES = [
 
 @pytest.mark.parametrize("path, name, expected", CASES)
 def test_catalogue_answer(path, name, expected):
-    result = results(path)[name]
-    if isinstance(expected, list):
-        assert_vector(result, expected)
-    else:
-        assert_scalar(result, expected)
+    assert_catalogue(path, name, expected)
 
 
 # ---- 4.6 pendulum on a cart ----------------------------------------------------------------

@@ -149,7 +149,7 @@ def test_spring_mass_under_transient_force_4_2():
 
 
 def test_fourier_series_of_triangle_wave_4_3():
-    n, p = c("n"), c("p")
+    n = c("n")
     found = results(EX4_3)
     assert_scalar(found["a0"], F0 / 2)
     assert_scalar(found["b_n"], 0)
