@@ -13,6 +13,7 @@ import unicodedata
 
 import sympy as sp
 
+from ..errors import DynsymError
 from .printing import latex
 
 
@@ -80,11 +81,20 @@ def vector(components, frame: str) -> str:
 
 
 def query(text: str) -> str:
-    """A query such as ``vel(P, N)`` set in upright type."""
-    name, _, rest = text.partition("(")
-    if rest and name.isidentifier():
-        return rf"\operatorname{{{_escape(name)}}}({_escape(rest)}"
-    return rf"\mathrm{{{_escape(text)}}}"
+    """A query such as ``vel(P, N)`` as written, in LaTeX: calls upright and whole, rates
+    in dot notation, unit vectors as hats (text that does not parse is set upright).
+
+    Examples
+    --------
+    >>> print(query("mag(vel(P, N))"), query("theta'"))
+    \\operatorname{mag}\\left(\\operatorname{vel}\\left(P, N\\right)\\right) \\dot{\\theta}
+    """
+    from ..dsl.parser import parse_expression      # both build on this module
+    from .shown import shown
+    try:
+        return latex(shown(None, parse_expression(text)))
+    except (DynsymError, TypeError):
+        return rf"\mathrm{{{_escape(text)}}}"
 
 
 def _escape(text: str) -> str:

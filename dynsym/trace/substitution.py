@@ -25,82 +25,10 @@ from __future__ import annotations
 import sympy as sp
 
 from ..expr import nodes as ex
-from ..expr.evaluate import Evaluator
-from ..expr.functions import SCALAR_FUNCTIONS
 from ..model.model import Model
-from ..output.latex import unit
 from ..output.printing import latex
+from ..output.shown import shown
 from .steps import Step, Term
-
-
-class _Call(sp.Function):
-    """A DSL call for display: its name upright and whole (``amplitude_period``, not a
-    subscript), its arguments in brackets. Subclassed once per name."""
-
-    def _latex(self, printer):
-        name = type(self).__name__.replace("_", r"\_")
-        args = ", ".join(printer._print(a) for a in self.args)
-        return rf"\operatorname{{{name}}}\left({args}\right)"
-
-
-def _shown_atom(model: Model, node: ex.Node) -> sp.Expr:
-    """A number, name, rate or unit vector for display."""
-    if isinstance(node, ex.Number):
-        return sp.Rational(node.text)
-    if isinstance(node, ex.Attr):
-        return sp.Symbol(unit(node.axis, node.frame), commutative=False)   # after scalars
-    value = Evaluator(model).evaluate(node)
-    return value.data if isinstance(value.data, sp.Expr) else sp.Symbol(node.ident)
-
-
-#: Chain operator -> (its group: a sum or a product, how its right operand enters).
-_CHAIN = {"+": (sp.Add, lambda x: x), "-": (sp.Add, lambda x: sp.Mul(-1, x, evaluate=False)),
-          "*": (sp.Mul, lambda x: x), "/": (sp.Mul, lambda x: sp.Pow(x, -1, evaluate=False))}
-
-
-def _chain(model: Model, node: ex.BinOp) -> sp.Expr:
-    """A chain ``a + b - c*d ...`` as flat unevaluated sums and products, walked (and
-    printed) without deep recursion however long it is."""
-    spine = [node]
-    while isinstance(spine[-1].left, ex.BinOp) and spine[-1].left.op in ex.CHAIN_OPS:
-        spine.append(spine[-1].left)
-    group, items = None, [shown(model, spine[-1].left)]
-    for link in reversed(spine):
-        kind, enter = _CHAIN[link.op]
-        if group not in (None, kind):
-            items = [group(*items, evaluate=False)]
-        group = kind
-        items.append(enter(shown(model, link.right)))
-    return group(*items, evaluate=False)
-
-
-def shown(model: Model, node: ex.Node) -> sp.Expr:
-    """``node`` as an unevaluated sympy expression, for display only (sympy orders the
-    terms of a sum).
-
-    Examples
-    --------
-    >>> import dynsym
-    >>> from dynsym.dsl.parser import parse_expression
-    >>> from dynsym.output.printing import text
-    >>> model = dynsym.parse("constants m\\nframe N\\ninstant S")
-    >>> text(shown(model, parse_expression("2*m/m + at(m, S)")))
-    'at(m, S) + 2*m/m'
-    """
-    if isinstance(node, ex.BinOp) and node.op in ex.CHAIN_OPS:
-        return _chain(model, node)
-    if isinstance(node, ex.BinOp):
-        return sp.Pow(shown(model, node.left), shown(model, node.right), evaluate=False)
-    if isinstance(node, ex.Neg):
-        return sp.Mul(-1, shown(model, node.operand), evaluate=False)
-    if isinstance(node, ex.Components):
-        return sp.Tuple(*(shown(model, item) for item in node.items))
-    if isinstance(node, ex.Call):
-        args = [shown(model, a) for a in node.args]
-        if node.func in SCALAR_FUNCTIONS:
-            return SCALAR_FUNCTIONS[node.func](*args, evaluate=False)
-        return type(node.func, (_Call,), {})(*args)
-    return _shown_atom(model, node)
 
 
 def substitution_step(model: Model, expr: ex.Node, name: str | None, results: tuple,

@@ -73,7 +73,7 @@ def test_latex_report_uses_dots(results):
     assert report.startswith("\\begin{align*}\n") and report.endswith("\n\\end{align*}")
     assert r"\dot{\theta}" in report and r"\ddot{\theta}" in report
     assert "theta'" not in report and "Derivative" not in report
-    assert r"w = \operatorname{angvel}(A, N)" in report
+    assert r"w = \operatorname{angvel}\left(A, N\right)" in report
     assert r"\text{coriolis}" in report
     assert r"\text{solved at I}: \ddot{\theta} = 3" in report
 

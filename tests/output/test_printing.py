@@ -66,8 +66,10 @@ def test_latex_vector_omits_zero_terms_and_unit_coefficients():
 def test_latex_unit_and_query():
     assert latex_out.unit("z", "N") == r"\hat{\mathbf{z}}_{N}"
     assert latex_out.unit("x", "theta") == r"\hat{\mathbf{x}}_{\theta}"
-    assert latex_out.query("vel(P, N)") == r"\operatorname{vel}(P, N)"
-    assert latex_out.query("1 + 1") == r"\mathrm{1 + 1}"
+    assert latex_out.query("vel(P, N)") == r"\operatorname{vel}\left(P, N\right)"
+    assert latex_out.query("1 + 1") == "1 + 1"                   # as written
+    assert latex_out.query("theta'' + N.x") == r"\ddot{\theta} + \hat{\mathbf{x}}_{N}"
+    assert latex_out.query("solve(x = 1)") == r"\mathrm{solve(x = 1)}"   # not an expression
 
 
 def test_steps_and_impulses_print_with_the_dsl_names():
@@ -88,7 +90,7 @@ def test_a_named_find_with_a_long_query_is_labelled_by_its_name():
     rows = latex_out.find_rows(FindResult(1, long, name="w", value=sp.Integer(2)))
     assert rows == ["w &= 2"]
     short = latex_out.find_rows(FindResult(1, "mag(v)", name="w", value=sp.Integer(2)))
-    assert short == [r"w = \operatorname{mag}(v) &= 2"]
+    assert short == [r"w = \operatorname{mag}\left(v\right) &= 2"]
 
 
 def test_a_piecewise_value_prints_in_the_dsl_syntax_and_reads_back():

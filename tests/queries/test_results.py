@@ -165,7 +165,7 @@ def test_find_result_str_uses_primes(results):
 def test_find_result_repr_latex(results):
     latex = results.finds[0]._repr_latex_()
     assert latex.startswith("$\\displaystyle ") and latex.endswith("$")
-    assert r"\dot{\theta}" in latex and r"\operatorname{vel}(P, N)" in latex
+    assert r"\dot{\theta}" in latex and r"\operatorname{vel}\left(P, N\right)" in latex
     assert r"\hat{\mathbf{y}}_{A}" in latex
     named = results["sp"]._repr_latex_()
     assert named.startswith("$\\displaystyle sp = ")

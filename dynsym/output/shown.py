@@ -1,0 +1,99 @@
+"""A DSL expression shown as written: unevaluated sympy objects that print like the
+source, with DSL calls upright and whole (``work(S1, S2)``, ``angular_momentum(O)``), rates
+in dot notation and unit vectors as hats.
+
+Examples
+--------
+>>> from dynsym.dsl.parser import parse_expression
+>>> from dynsym.output.printing import latex
+>>> print(latex(shown(None, parse_expression("dot(angular_momentum(O), N.z)"))))
+\\operatorname{dot}\\left(\\operatorname{angular\\_momentum}\\left(O\\right), \\hat{\\mathbf{z}}_{N}\\right)
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..expr import nodes as ex
+from ..expr.evaluate import Evaluator
+from ..expr.functions import SCALAR_FUNCTIONS
+from ..model.model import Model
+from ..model.symbols import coordinate, derivative
+from .latex import unit
+
+
+class _Call(sp.Function):
+    """A DSL call for display: its name upright and whole (``amplitude_period``, not a
+    subscript), its arguments in brackets. Subclassed once per name."""
+
+    def _latex(self, printer):
+        name = type(self).__name__.replace("_", r"\_")
+        args = ", ".join(printer._print(a) for a in self.args)
+        return rf"\operatorname{{{name}}}\left({args}\right)"
+
+
+def _shown_atom(model: Model | None, node: ex.Node) -> sp.Expr:
+    """A number, name, rate or unit vector for display: a name by its value in ``model``
+    (a coordinate as its function of time), or by itself without a model."""
+    if isinstance(node, ex.Number):
+        return sp.Rational(node.text)
+    if isinstance(node, ex.Attr):
+        return sp.Symbol(unit(node.axis, node.frame), commutative=False)   # after scalars
+    if model is None:
+        if isinstance(node, ex.Primed):
+            return derivative(coordinate(node.ident), node.order)
+        if isinstance(node, ex.Name):
+            return sp.Symbol(node.ident)
+        raise TypeError(f"no display for {type(node).__name__}")
+    value = Evaluator(model).evaluate(node)
+    return value.data if isinstance(value.data, sp.Expr) else sp.Symbol(node.ident)
+
+
+#: Chain operator -> (its group: a sum or a product, how its right operand enters).
+_CHAIN = {"+": (sp.Add, lambda x: x), "-": (sp.Add, lambda x: sp.Mul(-1, x, evaluate=False)),
+          "*": (sp.Mul, lambda x: x), "/": (sp.Mul, lambda x: sp.Pow(x, -1, evaluate=False))}
+
+
+def _chain(model: Model | None, node: ex.BinOp) -> sp.Expr:
+    """A chain ``a + b - c*d ...`` as flat unevaluated sums and products, walked (and
+    printed) without deep recursion however long it is."""
+    spine = [node]
+    while isinstance(spine[-1].left, ex.BinOp) and spine[-1].left.op in ex.CHAIN_OPS:
+        spine.append(spine[-1].left)
+    group, items = None, [shown(model, spine[-1].left)]
+    for link in reversed(spine):
+        kind, enter = _CHAIN[link.op]
+        if group not in (None, kind):
+            items = [group(*items, evaluate=False)]
+        group = kind
+        items.append(enter(shown(model, link.right)))
+    return group(*items, evaluate=False)
+
+
+def shown(model: Model | None, node: ex.Node) -> sp.Expr:
+    """``node`` as an unevaluated sympy expression, for display only (sympy orders the
+    terms of a sum); without a model, names stand for themselves and primes for rates.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> from dynsym.dsl.parser import parse_expression
+    >>> from dynsym.output.printing import text
+    >>> model = dynsym.parse("constants m\\nframe N\\ninstant S")
+    >>> text(shown(model, parse_expression("2*m/m + at(m, S)")))
+    'at(m, S) + 2*m/m'
+    """
+    if isinstance(node, ex.BinOp) and node.op in ex.CHAIN_OPS:
+        return _chain(model, node)
+    if isinstance(node, ex.BinOp):
+        return sp.Pow(shown(model, node.left), shown(model, node.right), evaluate=False)
+    if isinstance(node, ex.Neg):
+        return sp.Mul(-1, shown(model, node.operand), evaluate=False)
+    if isinstance(node, ex.Components):
+        return sp.Tuple(*(shown(model, item) for item in node.items))
+    if isinstance(node, ex.Call):
+        args = [shown(model, a) for a in node.args]
+        if node.func in SCALAR_FUNCTIONS:
+            return SCALAR_FUNCTIONS[node.func](*args, evaluate=False)
+        return type(node.func, (_Call,), {})(*args)
+    return _shown_atom(model, node)
