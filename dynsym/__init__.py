@@ -18,17 +18,28 @@ Examples
 
 from __future__ import annotations
 
+from importlib import import_module
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from .dsl import builder, parser
 from .errors import (Diagnostic, DslSyntaxError, DynsymError, KinematicsError, LimitError,
                      ModelError, Source, Span)
 from .limits import Limits
-from .model import Model
-from .queries.derive import derive
-from .queries.results import Results
+
+if TYPE_CHECKING:
+    from .model import Model
 
 __version__ = "0.1.0"
+
+#: Names imported on first use, so that ``import dynsym`` (and the ``dynsym`` command
+#: before it knows what it will do) does not import sympy and lark.
+_LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results"}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        return getattr(import_module(_LAZY[name], __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model:
@@ -39,6 +50,8 @@ def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model
     DslSyntaxError, ModelError
         With every problem of the text, each with line and column.
     """
+    from .dsl import builder, parser
+
     parsed = parser.parse_recovering(text, name, limits)
     try:
         model = builder.build(parsed.statements, name, limits, parsed.suspect_names)
@@ -54,10 +67,11 @@ def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model
     raise DslSyntaxError(ordered)
 
 
-def load(path, limits: Limits = Limits()) -> Model:
-    """Read and build the DSL file at ``path``."""
+def load(path, limits: Limits = Limits(), data: bytes | None = None) -> Model:
+    """Read and build the DSL file at ``path`` (whose bytes are ``data`` when the caller
+    has read them already)."""
     path = Path(path)
-    data = path.read_bytes()
+    data = path.read_bytes() if data is None else data
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:

@@ -31,20 +31,25 @@ import os
 import sys
 from pathlib import Path
 
-from . import __version__, derive, load
+from . import __version__
+from .choices import RegistryNames, add_choice
 from .errors import DynsymError
-from .eom import METHODS as EOM_METHODS
 from .numeric.command import add_simulate
-from .output.document import WRITERS, document
-from .output.formats import FORMATS
-from .output.pdf import compile_pdf
+
+# (the registries behind the choices are imported when a command needs them: a cached
+# ``dynsym simulate`` starts without sympy)
+EOM_METHODS = RegistryNames("dynsym.eom", "METHODS")
+FORMATS = RegistryNames("dynsym.output.formats", "FORMATS")
+WRITERS = RegistryNames("dynsym.output.document", "WRITERS")
 
 EXIT_OK, EXIT_WRONG, EXIT_INPUT = 0, 1, 2
 
 
 def _derive(args) -> int:
+    from . import derive, load
+    from .output.formats import FORMATS as formats
     model = load(args.file)
-    report = FORMATS[args.format](derive(model, simplify=not args.raw, method=args.method))
+    report = formats[args.format](derive(model, simplify=not args.raw, method=args.method))
     _emit(report, args.output)
     return EXIT_OK
 
@@ -52,6 +57,9 @@ def _derive(args) -> int:
 def _latex(args) -> int:
     if args.pdf and (args.format != "latex" or not args.output):
         raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex)")
+    from . import derive, load
+    from .output.document import document
+    from .output.pdf import compile_pdf
     model = load(args.file)
     results = derive(model, method=args.method, explain=True)
     source = Path(args.file).read_text(encoding="utf-8")
@@ -63,6 +71,7 @@ def _latex(args) -> int:
 
 
 def _code(args) -> int:
+    from . import load
     from .codegen import LANGUAGES, Program
     from .numeric.options import simulation_options
     model = load(args.file)
@@ -75,10 +84,9 @@ def _code(args) -> int:
 
 
 def _code_parser(commands) -> None:
-    from .codegen import LANGUAGES
     cmd = commands.add_parser("code", help="write a standalone simulator in another language")
     cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line)")
-    cmd.add_argument("--lang", choices=sorted(LANGUAGES), required=True)
+    add_choice(cmd, "--lang", RegistryNames("dynsym.codegen", "LANGUAGES"), required=True)
     cmd.add_argument("-o", "--output", help="write the source to this file")
     cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                      help="a constant's value, or a prescribed function's expression in t")
@@ -96,11 +104,10 @@ def _problem_command(commands, name: str, summary: str, formats, default: str,
     """A subcommand reading one problem file: ``FILE --format -o --method``."""
     command = commands.add_parser(name, help=summary)
     command.add_argument("file", help="a .dyn problem file")
-    command.add_argument("--format", choices=sorted(formats), default=default,
-                         help=format_help)
+    add_choice(command, "--format", formats, format_help, default=default)
     command.add_argument("-o", "--output", help="write to this file instead of printing")
-    command.add_argument("--method", choices=sorted(EOM_METHODS),
-                         help="derive the equations of motion by this method")
+    add_choice(command, "--method", EOM_METHODS,
+               "derive the equations of motion by this method")
     return command
 
 
@@ -136,13 +143,13 @@ def _check(args) -> int:
 
 
 def _check_parser(commands) -> None:
-    from .check.verdict import REPORT_FORMATS
     cmd = commands.add_parser("check", help="check a student's answers to a problem")
     cmd.add_argument("file", help="the .dyn problem file")
     cmd.add_argument("--answers", required=True, help="the answers file (TOML)")
     cmd.add_argument("--settings", help="the instructor's check file (default: "
                                         "PROBLEM.check.toml next to the problem, if any)")
-    cmd.add_argument("--format", choices=sorted(REPORT_FORMATS), default="text")
+    add_choice(cmd, "--format", RegistryNames("dynsym.check.verdict", "REPORT_FORMATS"),
+               default="text")
     cmd.set_defaults(run=_check)
 
 

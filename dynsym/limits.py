@@ -5,8 +5,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import sympy as sp
-
 
 @dataclass(frozen=True)
 class Limits:
@@ -48,11 +46,14 @@ def power_too_large(base, exponent, limits: Limits = DEFAULT_LIMITS) -> str | No
 
     Examples
     --------
+    >>> import sympy as sp
     >>> power_too_large(sp.Integer(9), sp.Integer(387420489))
     'integer exponent 387420489 is larger than the limit of 1000'
     >>> power_too_large(sp.Symbol("x"), sp.Integer(3)) is None
     True
     """
+    import sympy as sp      # (here: the package imports without sympy)
+
     limit = limits.max_exponent
     if isinstance(exponent, sp.Integer) and abs(exponent) > limit:
         return f"integer exponent {exponent} is larger than the limit of {limit}"

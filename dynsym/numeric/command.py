@@ -14,11 +14,10 @@ from __future__ import annotations
 
 import sys
 import time
+from pathlib import Path
 
-from .backends import BACKENDS
-from .integrate import METHODS
-from .options import simulation_options
-from .simulate import simulate
+from ..choices import RegistryNames, add_choice
+from . import prepared
 
 BAR_WIDTH = 40
 #: What the command evaluates along the motion (and the points' positions to animate).
@@ -49,19 +48,62 @@ def summary(trajectory, seconds: float) -> str:
     return "\n".join(lines)
 
 
-def run_simulate(args) -> int:
-    """Load ``args.file``, simulate, write what was asked for; return the exit status."""
-    from .. import load
+def _outputs(args) -> tuple:
+    return CLI_OUTPUTS + (("positions",) if args.animate else ())
 
-    start = time.perf_counter()
-    model = load(args.file)
+
+def _equation_options(args) -> dict:
+    """The options of ``args`` that change the generated code (the cache key's part)."""
+    return {"outputs": list(_outputs(args)), "stop_when": list(args.stop_when),
+            "record_when": list(args.record_when), "backend": args.backend or "c",
+            "method": args.method or "dopri5"}
+
+
+def _cached(args, key: str, progress):
+    """The run from the cache entry ``key``, or ``None`` when there is none for these
+    options or a value is not a plain number (the full path evaluates it)."""
+    if (args.backend or "c") != "c" or (args.method or "dopri5") != "dopri5":
+        return None
+    entry = prepared.lookup(key)
+    values = entry and entry[0].values(args.set, args.init)
+    if not values:
+        return None
+    from .stepper import Settings
+
+    if not args.t_end > 0:
+        return None         # (the full path says why)
+    return prepared.run(*entry, *values, args.t_end, args.samples,
+                        Settings(rtol=args.rtol, atol=args.atol), progress)
+
+
+def _derived(args, source: bytes, key: str, progress):
+    """Parse, derive, compile (or load the compiled module), run; store the entry ``key``
+    for the next run when the result can be cached."""
+    from .. import load
+    from .options import simulation_options
+    from .rhs import make_rhs
+    from .simulate import simulate
+
+    model = load(args.file, data=source)
     options = simulation_options(model, args.set, args.init, args.stop_when, args.record_when)
+    rhs = make_rhs(model, backend=args.backend, functions=options.functions,
+                   events=[e.expr for e in options.events], outputs=_outputs(args))
+    if rhs.functions.module is not None and not model.functions:
+        prepared.store(key, prepared.Prepared.of(rhs, model, options.events))
+    return simulate(model, args.t_end, options.params, options.initial, options.functions,
+                    method=args.method, rtol=args.rtol, atol=args.atol, samples=args.samples,
+                    events=options.events, progress=progress, rhs=rhs)
+
+
+def run_simulate(args) -> int:
+    """Simulate ``args.file`` (from the cache when it was prepared before with the same
+    equation options), write what was asked for; return the exit status."""
+    start = time.perf_counter()
+    source = Path(args.file).read_bytes()
+    key = prepared.cache_key(source, _equation_options(args))
     show = args.progress or (args.progress is None and sys.stderr.isatty())
-    trajectory = simulate(model, args.t_end, options.params, options.initial, options.functions,
-                          method=args.method, backend=args.backend, rtol=args.rtol,
-                          atol=args.atol, samples=args.samples, events=options.events,
-                          progress=progress_bar() if show else None,
-                          outputs=CLI_OUTPUTS + (("positions",) if args.animate else ()))
+    progress = progress_bar() if show else None
+    trajectory = _cached(args, key, progress) or _derived(args, source, key, progress)
     for path, write in ((args.out, trajectory.to_csv), (args.plot, trajectory.plot),
                         (args.animate, trajectory.animate)):
         if path:
@@ -81,10 +123,10 @@ def add_simulate(commands) -> None:
                      help="an initial value: q=..., q'=... (over the file's initial line)")
     cmd.add_argument("--rtol", type=float, default=1e-8)
     cmd.add_argument("--atol", type=float, default=1e-8)
-    cmd.add_argument("--method", choices=sorted(METHODS),
-                     help="integrator (default: dopri5, compiled, with the c back end)")
-    cmd.add_argument("--backend", choices=sorted(BACKENDS),
-                     help="code back end (default: c when a compiler is present)")
+    add_choice(cmd, "--method", RegistryNames("dynsym.numeric.integrate", "METHODS"),
+               "integrator (default: dopri5, compiled, with the c back end)")
+    add_choice(cmd, "--backend", RegistryNames("dynsym.numeric.backends", "BACKENDS"),
+               "code back end (default: c when a compiler is present)")
     cmd.add_argument("--samples", type=int, default=1001, help="output times (default 1001)")
     cmd.add_argument("--stop-when", action="append", default=[], metavar="EXPR",
                      help="stop when EXPR crosses zero")

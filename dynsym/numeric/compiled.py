@@ -69,8 +69,18 @@ def module_name(source: str, cdef: str) -> str:
     return "_dynsym_" + hashlib.sha256(key.encode()).hexdigest()[:24]
 
 
-def _load(name: str, path: Path):
+def load_module(path: Path):
+    """The compiled module in the file ``path`` (named by the file).
+
+    Raises
+    ------
+    ImportError
+        When the file is not a loadable module (a damaged cache entry).
+    """
+    name = Path(path).name.partition(".")[0]
     spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or not Path(path).is_file():
+        raise ImportError(f"not a compiled module: {path}")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -96,7 +106,10 @@ def build(source: str, cdef: str):
     directory = cache_dir()
     cached = _library_path(directory, name)
     if cached is not None:
-        return _load(name, cached), True
+        try:
+            return load_module(cached), True
+        except ImportError:
+            pass        # a damaged file (a partial copy, a full disk): built again below
     command = compiler()
     if command is None:
         raise CompilerError(Diagnostic("no C compiler found",
@@ -120,4 +133,4 @@ def build(source: str, cdef: str):
                 hint="use --backend lambdify"))
         target = directory / filename
         os.replace(Path(work) / filename, target)   # atomic: a parallel run sees all or none
-    return _load(name, target), False
+    return load_module(target), False

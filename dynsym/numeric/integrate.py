@@ -14,56 +14,15 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
 from ..errors import Diagnostic, ModelError
 from .rhs import Rhs
+from .stepper import DOPRI_STATUS, Event, Settings, Solution, dopri5
 
-#: The compiled stepper's status codes.
-DOPRI_STATUS = {0: "reached the end time", 1: "stopped by an event",
-                -1: "the step size became too small", -2: "too many steps",
-                -3: "the state is no longer finite"}
-
-
-@dataclass(frozen=True)
-class Event:
-    """Stop (``terminal``) or record when ``expr`` crosses zero; ``direction`` +1 only
-    upwards, -1 only downwards, 0 both ways. ``label`` is how it was written."""
-
-    expr: object
-    label: str
-    terminal: bool = False
-    direction: int = 0
-
-
-@dataclass(frozen=True)
-class Solution:
-    """Output times ``t``, states ``y`` (one row per time), events as ``(index, time,
-    state)`` tuples, whether the run ended normally, a message and the counts ``nfev``
-    (right-hand side evaluations) and ``steps``."""
-
-    t: np.ndarray
-    y: np.ndarray
-    events: tuple
-    success: bool
-    message: str
-    nfev: int
-    steps: int
-
-
-@dataclass(frozen=True)
-class Settings:
-    """Tolerances and limits of an integration."""
-
-    rtol: float = 1e-8
-    atol: float = 1e-8
-    max_step: float = np.inf
-    first_step: float | None = None
-    max_steps: int = 10_000_000
-    max_events: int = 10_000
+__all__ = ["DOPRI_STATUS", "Event", "METHODS", "Settings", "Solution", "integrate"]
 
 
 def _dopri5(rhs: Rhs, y0, p, t_out, settings: Settings, events) -> Solution:
@@ -71,35 +30,12 @@ def _dopri5(rhs: Rhs, y0, p, t_out, settings: Settings, events) -> Solution:
     if module is None:
         raise ModelError(Diagnostic("the dopri5 method runs compiled code",
                                     hint="use --backend c, or a solve_ivp method such as RK45"))
-    ffi, lib = module.ffi, module.lib
+    solution = dopri5(module, y0, p, t_out, settings, events)
     n = len(y0)
-    t_out = np.ascontiguousarray(t_out, dtype=float)
-    y_out = np.zeros((len(t_out), n))
-    atol = np.broadcast_to(np.asarray(settings.atol, dtype=float), (n,)).copy()
-    direction = np.array([e.direction for e in events] or [0], dtype=np.intc)
-    terminal = np.array([int(e.terminal) for e in events] or [0], dtype=np.intc)
-    cap = settings.max_events if events else 1
-    event_t, event_y = np.zeros(cap), np.zeros((cap, n))
-    event_index, found = np.zeros(cap, dtype=np.intc), ffi.new("int *")
-    stats, reached, y_end = np.zeros(4, dtype=np.int64), ffi.new("double *"), np.zeros(n)
-    buf = ffi.from_buffer
-    status = lib.dynsym_dopri5(
-        float(t_out[0]) if len(t_out) else 0.0, float(t_out[-1]),
-        buf("double[]", np.ascontiguousarray(y0, dtype=float)),
-        buf("double[]", np.ascontiguousarray(p, dtype=float)), settings.rtol,
-        buf("double[]", atol), settings.first_step or 0.0, settings.max_step,
-        settings.max_steps, buf("double[]", t_out), len(t_out), buf("double[]", y_out),
-        buf("int[]", direction), buf("int[]", terminal), cap, buf("double[]", event_t),
-        buf("double[]", event_y), buf("int[]", event_index), found, buf("long[]", stats),
-        reached, buf("double[]", y_end))
-    kept = int(stats[3])
-    times, states = t_out[:kept], y_out[:kept]
-    if status == 1:     # end on the event itself
-        times, states = np.append(times, reached[0]), np.vstack([states, y_end])
-    recorded = tuple((int(event_index[i]), float(event_t[i]), event_y[i].copy())
-                     for i in range(found[0]))
-    return Solution(times, states, recorded, status >= 0, DOPRI_STATUS[status],
-                    int(stats[0]), int(stats[1]))
+    return Solution(np.array(solution.t, dtype=float),
+                    np.array(solution.y, dtype=float).reshape(-1, n),
+                    tuple((i, tt, np.array(yy)) for i, tt, yy in solution.events),
+                    solution.success, solution.message, solution.nfev, solution.steps)
 
 
 def _event_callbacks(rhs: Rhs, events) -> list:

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .trajectory import is_constraint_error
+from .motion import is_constraint_error
 
 
 def _panels(trajectory) -> list:

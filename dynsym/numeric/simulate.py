@@ -22,7 +22,6 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import replace
 from typing import Callable
 
 import numpy as np
@@ -33,11 +32,9 @@ from ..model.model import Model
 from ..model.symbols import order_of
 from .integrate import Settings, integrate
 from .rhs import Rhs, check_complete, make_rhs
+from .stepper import in_chunks, joined, output_times
 from .system import BAUMGARTE, DEFAULT_OUTPUTS
 from .trajectory import Trajectory
-
-#: Chunks of a run reported to a progress callback.
-PROGRESS_CHUNKS = 50
 
 
 def _number(value, parameters: dict, what: str) -> float:
@@ -88,6 +85,11 @@ def _state_name(target) -> str:
     return str(base.func) + "'" * order_of(target)
 
 
+def initial_values(model: Model) -> dict:
+    """The values of the model's ``initial`` line by state name (``"q"``, ``"q'"``)."""
+    return {_state_name(k): v for k, v in (model.initial.values if model.initial else ())}
+
+
 def initial_state(state_names, model: Model, overrides: dict | None, parameters: dict
                   ) -> np.ndarray:
     """``y(0)``: the model's ``initial`` line, with ``overrides`` (name to value, e.g.
@@ -98,31 +100,10 @@ def initial_state(state_names, model: Model, overrides: dict | None, parameters:
     ModelError
         Naming the state variables without a value, or an unknown name.
     """
-    values = {_state_name(k): v for k, v in (model.initial.values if model.initial else ())}
-    values.update(overrides or {})
+    values = {**initial_values(model), **(overrides or {})}
     check_complete(values, state_names, "state variables", "the initial state lacks {}",
                    "add them to the initial line or give them, e.g. --init {}=0")
     return np.array([_number(values[n], parameters, n) for n in state_names])
-
-
-def _run(rhs, y0, p, times, method, settings, events, progress):
-    """Integrate, in chunks when ``progress`` wants to hear about it."""
-    if progress is None:
-        return [integrate(rhs, y0, p, times, method, settings, events)]
-    pieces, start = [], 0
-    bounds = np.linspace(0, len(times) - 1, min(PROGRESS_CHUNKS, len(times) - 1) + 1).astype(int)
-    for stop in bounds[1:]:
-        piece = integrate(rhs, y0, p, times[start:stop + 1], method, settings, events)
-        pieces.append(piece if not pieces else _without_first(piece))
-        progress(float(piece.t[-1]) / times[-1])
-        if not piece.success or piece.t[-1] < times[stop]:      # failed or stopped
-            break
-        y0, start = piece.y[-1], stop
-    return pieces
-
-
-def _without_first(piece):
-    return replace(piece, t=piece.t[1:], y=piece.y[1:])
 
 
 def simulate(model: Model, t_end: float, params: dict | None = None,
@@ -184,16 +165,19 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     y0 = initial_state(rhs.state_names, model, initial, values)
     method = method or ("dopri5" if rhs.functions.module is not None else "RK45")
     settings = Settings(rtol=rtol, atol=atol, max_step=max_step)
-    times = np.linspace(0.0, float(t_end), max(int(samples), 2))
-    pieces = _run(rhs, y0, p, times, method, settings, tuple(events), progress)
-    t = np.concatenate([piece.t for piece in pieces])
-    y = np.vstack([piece.y for piece in pieces])
+    events = tuple(events)
+
+    def run(start, times):
+        return integrate(rhs, start, p, times, method, settings, events)
+
+    motion = joined(in_chunks(run, y0, np.array(output_times(float(t_end), samples)),
+                              progress), [e.label for e in events])
+    t, y = np.array(motion.t), np.array(motion.y).reshape(-1, len(y0))
     outputs = rhs.functions.outputs(t, y, p)
-    recorded = tuple((events[i].label, tt, yy) for piece in pieces for i, tt, yy in piece.events)
-    last = pieces[-1]
     return Trajectory(t, y, rhs.state_names, values,
                       {name: outputs[:, j] for j, name in enumerate(rhs.output_names)},
-                      recorded, rhs.system.conservative,
+                      tuple((label, when, np.asarray(state))
+                            for label, when, state in motion.events),
+                      rhs.system.conservative,
                       tuple((pt.name, pt.parent) for pt in model.points if pt.parent),
-                      last.message, last.success, sum(pc.nfev for pc in pieces),
-                      sum(pc.steps for pc in pieces))
+                      motion.message, motion.success, motion.nfev, motion.steps)

@@ -11,19 +11,12 @@ Examples
 
 from __future__ import annotations
 
-import csv
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-_CONSTRAINT = re.compile(r"C\d+'?")
-
-
-def is_constraint_error(name: str) -> bool:
-    """True for the output names of constraint errors, ``C1``, ``C1'``, ``C2``, ..."""
-    return _CONSTRAINT.fullmatch(name) is not None
+from . import motion
 
 
 @dataclass(frozen=True, eq=False)
@@ -79,18 +72,12 @@ class Trajectory:
     def energy_drift(self) -> float | None:
         """``max |E(t) - E(0)|`` relative to the energy's scale ``max(|E(0)|, max T)``,
         where the energy is known."""
-        energy = self.outputs.get("energy")
-        if energy is None or len(energy) == 0:
-            return None
-        kinetic = self.outputs.get("kinetic_energy", np.zeros(1))
-        scale = max(abs(energy[0]), float(np.max(np.abs(kinetic))), np.finfo(float).tiny)
-        return float(np.max(np.abs(energy - energy[0])) / scale)
+        return motion.energy_drift(self.outputs)
 
     @property
     def constraint_error(self) -> float | None:
         """The largest constraint error along the motion (``None`` without constraints)."""
-        errors = [v for k, v in self.outputs.items() if is_constraint_error(k)]
-        return float(max(np.max(np.abs(e)) for e in errors)) if errors else None
+        return motion.constraint_error(self.outputs)
 
     @property
     def points(self) -> tuple:
@@ -103,12 +90,7 @@ class Trajectory:
 
     def to_csv(self, path) -> Path:
         """Write ``t, q1, ..., q1', ...`` (header, then one row per time)."""
-        path = Path(path)
-        with path.open("w", newline="", encoding="utf-8") as handle:
-            writer = csv.writer(handle)
-            writer.writerow(("t",) + self.names)
-            np.savetxt(handle, np.column_stack([self.t, self.y]), delimiter=",", fmt="%.17g")
-        return path
+        return motion.write_csv(path, self.names, self.t, self.y)
 
     def plot(self, path):
         """Save a PNG of the coordinates against time (and the energy drift, for a

@@ -1,0 +1,248 @@
+"""Simulations prepared once: the compiled module of a model and what is needed to run it,
+cached on disk under a key of the DSL text and the options that change the equations.
+
+A second ``dynsym simulate`` of the same file with the same equation options loads the
+compiled module and runs it without parsing the DSL, deriving, or importing sympy or
+numpy. The key is a SHA-256 of the file's bytes, dynsym's version, :data:`FORMAT`, the
+Python and platform that built the module, the compiler flags and the equation options
+(the outputs and events compiled, the back end and method). Parameter values, initial
+values, the end time, tolerances and samples are run-time data, outside the key.
+
+An entry is ``prepared/KEY.json`` in the compile cache (see
+:func:`~dynsym.numeric.compiled.cache_dir`), naming its module beside it. Entries are
+written to a temporary file and renamed (concurrent writers leave one whole entry); a
+damaged or partial entry, or one whose module is gone, is a miss (the next cold run writes
+it anew). Only a file that once built can hit: a file with errors has a new key, so it is
+parsed and its errors reported with their line and column.
+
+Examples
+--------
+>>> a = cache_key(b"frame N\\n", {"outputs": ["energy"]})
+>>> a == cache_key(b"frame N\\n", {"outputs": ["energy"]})
+True
+>>> a == cache_key(b"frame N \\n", {"outputs": ["energy"]}), a == cache_key(b"frame N\\n", {})
+(False, False)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import sys
+import sysconfig
+import tempfile
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+
+from . import compiled, motion
+from .stepper import Event, Settings, dopri5, in_chunks, joined, output_times
+
+#: The version of the entries' layout and of the generated code they name: raise it when
+#: either changes, so older entries miss.
+FORMAT = 1
+#: A number as the DSL writes one (what a cached run accepts for --set and --init).
+NUMBER = re.compile(r"-?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
+
+
+def cache_key(source: bytes, equations: dict) -> str:
+    """The key of a model's DSL text ``source`` built with the options ``equations``
+    (JSON-serialisable: what changes the generated code)."""
+    from .. import __version__
+
+    identity = {"source": hashlib.sha256(source).hexdigest(), "dynsym": __version__,
+                "format": FORMAT, "python": sys.version, "platform": sysconfig.get_platform(),
+                "compile": list(compiled.COMPILE_ARGS), "equations": equations}
+    return hashlib.sha256(json.dumps(identity, sort_keys=True).encode()).hexdigest()[:32]
+
+
+def _entry(key: str) -> Path:
+    return compiled.cache_dir() / "prepared" / f"{key}.json"
+
+
+def _strings(values) -> bool:
+    return isinstance(values, list) and all(isinstance(v, str) for v in values)
+
+
+def _numbers(values) -> bool:
+    return isinstance(values, dict) and all(
+        isinstance(k, str) and isinstance(v, (int, float)) for k, v in values.items())
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """What a cached run needs besides the compiled module.
+
+    Attributes
+    ----------
+    module : str
+        The compiled module's file name in the compile cache.
+    state_names, parameter_names : list of str
+        The order of ``y`` and ``p``.
+    defaults : dict
+        The constants' given values.
+    initial : dict
+        The ``initial`` line's values that are numbers; ``symbolic_initial`` names the
+        others (expressions in constants: a cached run needs them given with ``--init``).
+    output_names : list of str
+        The columns of the compiled outputs (energy, constraint errors, positions).
+    events : list
+        ``[label, terminal, direction]`` of each compiled event.
+    conservative : bool
+        True when the energy is conserved.
+    tree : list
+        ``[point, parent point]`` pairs.
+    """
+
+    module: str
+    state_names: list
+    parameter_names: list
+    defaults: dict
+    initial: dict
+    symbolic_initial: list
+    output_names: list
+    events: list = field(default_factory=list)
+    conservative: bool = False
+    tree: list = field(default_factory=list)
+
+    def __post_init__(self):
+        lists = (self.state_names, self.parameter_names, self.symbolic_initial,
+                 self.output_names)
+        if not (all(map(_strings, lists)) and _numbers(self.defaults)
+                and _numbers(self.initial) and isinstance(self.conservative, bool)
+                and isinstance(self.module, str) and Path(self.module).name == self.module
+                and all(isinstance(e, list) and len(e) == 3 for e in self.events)
+                and all(_strings(pair) and len(pair) == 2 for pair in self.tree)):
+            raise ValueError("not a prepared simulation")
+
+    @staticmethod
+    def of(rhs, model, events=()) -> "Prepared":
+        """The entry of a compiled :class:`~dynsym.numeric.rhs.Rhs` of ``model`` with the
+        :class:`~dynsym.numeric.stepper.Event` values ``events``."""
+        import sympy as sp
+
+        from .simulate import initial_values
+
+        given = {name: sp.sympify(value) for name, value in initial_values(model).items()}
+        return Prepared(Path(rhs.functions.module.__file__).name, list(rhs.state_names),
+                        list(rhs.parameter_names), dict(rhs.system.defaults),
+                        {k: float(v) for k, v in given.items() if v.is_number},
+                        [k for k, v in given.items() if not v.is_number],
+                        list(rhs.output_names),
+                        [[e.label, e.terminal, e.direction] for e in events],
+                        bool(rhs.system.conservative),
+                        [[pt.name, pt.parent] for pt in model.points if pt.parent])
+
+    def values(self, sets=(), inits=()) -> tuple | None:
+        """``(p, y0)`` as lists from ``--set name=value`` and ``--init q=value`` texts, or
+        ``None`` unless every value is a number and every name known (the full path then
+        evaluates them, or reports what is wrong)."""
+        params, initial = dict(self.defaults), dict(self.initial)
+        for texts, names, target in ((sets, self.parameter_names, params),
+                                     (inits, self.state_names, initial)):
+            for text in texts:
+                name, _, value = (part.strip() for part in text.partition("="))
+                if name not in names or not NUMBER.fullmatch(value):
+                    return None
+                target[name] = float(value)
+        if set(self.parameter_names) - set(params) or set(self.state_names) - set(initial):
+            return None
+        return ([float(params[n]) for n in self.parameter_names],
+                [float(initial[n]) for n in self.state_names])
+
+
+def lookup(key: str):
+    """``(Prepared, module)`` of the entry ``key``, or ``None`` (no entry, or a damaged
+    one, or its module gone)."""
+    try:
+        prepared = Prepared(**json.loads(_entry(key).read_text(encoding="utf-8")))
+        module = compiled.load_module(compiled.cache_dir() / prepared.module)
+        module.lib.dynsym_dopri5, module.lib.dynsym_outputs_along
+    except (OSError, ValueError, TypeError, ImportError, AttributeError):
+        return None
+    return prepared, module
+
+
+def store(key: str, prepared: Prepared) -> Path:
+    """Write the entry ``key`` (atomically: readers see the old entry or the new one)."""
+    path = _entry(key)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=path.parent, suffix=".part")
+    with os.fdopen(handle, "w", encoding="utf-8") as out:
+        json.dump(asdict(prepared), out)
+    os.replace(temporary, path)
+    return path
+
+
+@dataclass(frozen=True, eq=False)
+class CachedRun:
+    """The motion from a cached module, in lists: what ``dynsym simulate`` reports and
+    writes (a :class:`~dynsym.numeric.trajectory.Trajectory` for plots and animations)."""
+
+    t: list
+    y: list
+    names: tuple
+    parameters: dict
+    outputs: dict
+    events: tuple
+    conservative: bool
+    tree: tuple
+    message: str
+    success: bool
+    nfev: int
+    steps: int
+
+    @property
+    def energy_drift(self) -> float | None:
+        return motion.energy_drift(self.outputs)
+
+    @property
+    def constraint_error(self) -> float | None:
+        return motion.constraint_error(self.outputs)
+
+    def to_csv(self, path) -> Path:
+        return motion.write_csv(path, self.names, self.t, self.y)
+
+    def trajectory(self):
+        """The same motion as a :class:`~dynsym.numeric.trajectory.Trajectory`."""
+        import numpy as np
+
+        from .trajectory import Trajectory
+
+        values = {f.name: getattr(self, f.name) for f in fields(self)}
+        values.update(t=np.array(self.t), y=np.array(self.y).reshape(len(self.t), -1),
+                      outputs={k: np.array(v) for k, v in self.outputs.items()},
+                      events=tuple((a, b, np.array(c)) for a, b, c in self.events))
+        return Trajectory(**values)
+
+    def plot(self, path):
+        return self.trajectory().plot(path)
+
+    def animate(self, path, **options):
+        return self.trajectory().animate(path, **options)
+
+
+def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
+        settings: Settings = Settings(), progress=None) -> CachedRun:
+    """Integrate with the cached ``module`` from ``y0`` with parameters ``p`` (lists in
+    the prepared order) to ``t_end``, and evaluate the outputs along the motion."""
+    ffi, lib = module.ffi, module.lib
+    events = tuple(Event(None, label, terminal, direction)
+                   for label, terminal, direction in prepared.events)
+    solution = joined(in_chunks(lambda start, times: dopri5(module, start, p, times, settings,
+                                                            events),
+                                y0, output_times(float(t_end), samples), progress),
+                      [e.label for e in events])
+    m, width = len(solution.t), len(prepared.output_names)
+    stride = max(width, 1)
+    out = ffi.new("double[]", m * stride)
+    lib.dynsym_outputs_along(m, ffi.new("double[]", solution.t),
+                             ffi.new("double[]", [v for row in solution.y for v in row]),
+                             ffi.new("double[]", p), out)
+    flat = ffi.unpack(out, m * stride)
+    outputs = {name: flat[j::stride] for j, name in enumerate(prepared.output_names)}
+    return CachedRun(solution.t, solution.y, tuple(prepared.state_names),
+                     dict(zip(prepared.parameter_names, p)), outputs, solution.events,
+                     prepared.conservative, tuple(map(tuple, prepared.tree)), solution.message,
+                     solution.success, solution.nfev, solution.steps)

@@ -1,0 +1,272 @@
+"""The cache of prepared simulations: a warm ``dynsym simulate`` neither parses nor
+derives nor imports sympy; any change of the source, the equation options or dynsym's
+version misses; damaged entries are rebuilt; concurrent writers leave a whole entry."""
+
+import json
+import os
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import dynsym
+from dynsym.cli import EXIT_INPUT, EXIT_OK, main
+from dynsym.numeric import compiled, prepared
+
+from .conftest import DOUBLE, FORCED
+
+VALUES = ["--set", "m1=1", "--set", "m2=2", "--set", "l1=1", "--set", "l2=0.5"]
+
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    folder = tmp_path / "cache"
+    monkeypatch.setenv("DYNSYM_CACHE", str(folder))
+    return folder
+
+
+@pytest.fixture
+def loads(monkeypatch):
+    """The files parsed from here on (a cached run parses none)."""
+    parsed, load = [], dynsym.load
+
+    def counting(path, *args, **kwargs):
+        parsed.append(Path(path).name)
+        return load(path, *args, **kwargs)
+
+    monkeypatch.setattr(dynsym, "load", counting)
+    return parsed
+
+
+def simulate(path, *extra, out=None):
+    argv = ["simulate", str(path), "--t-end", "2", *VALUES, *extra]
+    return main(argv + (["--out", str(out)] if out else []))
+
+
+def entries(cache) -> list:
+    return sorted((cache / "prepared").glob("*.json"))
+
+
+@pytest.fixture
+def double(tmp_path):
+    path = tmp_path / "double.dyn"
+    path.write_text(DOUBLE, encoding="utf-8")
+    return path
+
+
+def test_second_run_is_served_from_the_cache(double, cache, loads, tmp_path, capsys):
+    assert simulate(double, out=tmp_path / "a.csv") == EXIT_OK
+    assert loads == ["double.dyn"] and len(entries(cache)) == 1
+    assert simulate(double, out=tmp_path / "b.csv") == EXIT_OK
+    assert loads == ["double.dyn"]                              # not parsed again
+    assert (tmp_path / "a.csv").read_text() == (tmp_path / "b.csv").read_text()
+    drifts = [line for line in capsys.readouterr().out.splitlines() if "drift" in line]
+    assert len(drifts) == 2 and drifts[0] == drifts[1]
+
+
+def test_warm_run_matches_the_library(double, cache, tmp_path):
+    simulate(double)
+    assert simulate(double, "--init", "q1=0.25", out=tmp_path / "warm.csv") == EXIT_OK
+    warm = np.loadtxt(tmp_path / "warm.csv", delimiter=",", skiprows=1)
+    model = dynsym.parse(DOUBLE)
+    expected = dynsym.numeric.simulate(model, 2.0, {"m1": 1, "m2": 2, "l1": 1, "l2": 0.5},
+                                       {"q1": 0.25}, backend="c")
+    assert np.array_equal(warm, np.column_stack([expected.t, expected.y]))
+
+
+def test_run_time_values_hit_and_equation_options_miss(double, cache, loads, monkeypatch):
+    simulate(double)
+    simulate(double, "--init", "q2=0.1", "--set", "m1=3", "--t-end", "1", "--rtol", "1e-6",
+             "--samples", "11")
+    assert loads == ["double.dyn"]
+    simulate(double, "--record-when", "q1")                     # an event compiled in
+    simulate(double, "--backend", "lambdify")                   # another back end
+    simulate(double, "--method", "RK45")                        # another integrator
+    assert loads == ["double.dyn"] * 4
+    simulate(double, "--record-when", "q1")
+    assert loads == ["double.dyn"] * 4                          # that one is cached now
+    monkeypatch.setattr(dynsym, "__version__", "99.0")
+    simulate(double)
+    assert loads == ["double.dyn"] * 5
+
+
+def test_any_change_of_the_source_misses(double, cache, loads):
+    simulate(double)
+    double.write_text(DOUBLE.replace("l2 = ", "l2 =") + "# a comment\n", encoding="utf-8")
+    simulate(double)
+    assert loads == ["double.dyn"] * 2
+
+
+def test_values_that_are_not_numbers_take_the_full_path(double, cache, loads, tmp_path):
+    simulate(double, out=tmp_path / "a.csv")
+    assert simulate(double, "--set", "m2=4/2", out=tmp_path / "b.csv") == EXIT_OK
+    assert loads == ["double.dyn"] * 2
+    assert (tmp_path / "a.csv").read_text() == (tmp_path / "b.csv").read_text()
+
+
+def test_bad_values_are_still_reported(double, cache, capsys):
+    simulate(double)
+    assert simulate(double, "--set", "zz=1") == EXIT_INPUT
+    assert "--set zz: not a constant" in capsys.readouterr().err
+
+
+def test_errors_in_the_file_have_their_place(double, cache, capsys):
+    simulate(double)
+    double.write_text(DOUBLE.replace("point Q = P + l2*B.x", "point Q = P + l2*C.x"),
+                      encoding="utf-8")
+    assert simulate(double) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert "double.dyn:8:" in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("damage", [
+    lambda entry: entry.write_text("{not json", encoding="utf-8"),
+    lambda entry: entry.write_text(entry.read_text()[:40], encoding="utf-8"),     # partial
+    lambda entry: entry.write_text(json.dumps({"module": "x"}), encoding="utf-8"),
+    lambda entry: entry.write_text(json.dumps({**json.loads(entry.read_text()),
+                                               "state_names": 3}), encoding="utf-8"),
+    lambda entry: entry.write_text(json.dumps({**json.loads(entry.read_text()),
+                                               "module": "../../elsewhere.so"}),
+                                   encoding="utf-8"),
+    lambda entry: os.remove(entry.parent.parent / json.loads(entry.read_text())["module"]),
+])
+def test_damaged_entries_are_rebuilt(double, cache, loads, damage):
+    simulate(double)
+    entry, = entries(cache)
+    damage(entry)
+    assert prepared.lookup(entry.stem) is None
+    assert simulate(double) == EXIT_OK
+    assert loads == ["double.dyn"] * 2
+    assert prepared.lookup(entry.stem) is not None              # whole again
+
+
+def _command(cache, path, *extra) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "dynsym", "simulate", str(path), "--t-end", "1",
+                           *VALUES, *extra], env={**os.environ, "DYNSYM_CACHE": str(cache)},
+                          capture_output=True, text=True, timeout=600)
+
+
+def test_a_damaged_module_is_compiled_again(double, tmp_path):
+    cache = tmp_path / "fresh"
+    assert _command(cache, double).returncode == 0
+    module, = cache.glob("_dynsym_*")
+    module.write_bytes(module.read_bytes()[:100])               # a partial copy
+    run = _command(cache, double)
+    assert run.returncode == 0 and "reached the end time" in run.stdout
+    assert _command(cache, double).returncode == 0
+
+
+def test_warm_command_imports_neither_sympy_nor_numpy_nor_lark(double, tmp_path):
+    cache = tmp_path / "fresh"
+    _command(cache, double)
+    probe = ("import sys; from dynsym.cli import main; main(sys.argv[1:]); "
+             "print(sorted({m.split('.')[0] for m in sys.modules} & {'sympy', 'numpy', 'lark'}))")
+    run = subprocess.run([sys.executable, "-c", probe, "simulate", str(double), *VALUES,
+                          "--out", str(tmp_path / "t.csv")],
+                         env={**os.environ, "DYNSYM_CACHE": str(cache)}, capture_output=True,
+                         text=True, timeout=600)
+    assert run.stdout.strip().endswith("[]"), run.stdout + run.stderr
+    assert "energy drift" in run.stdout
+
+
+def test_concurrent_commands_leave_one_whole_entry(double, tmp_path, monkeypatch):
+    cache = tmp_path / "fresh"
+    monkeypatch.setenv("DYNSYM_CACHE", str(cache))
+    env = {**os.environ, "DYNSYM_CACHE": str(cache)}
+    runs = [subprocess.Popen([sys.executable, "-m", "dynsym", "simulate", str(double), *VALUES],
+                             env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+            for _ in range(3)]
+    assert [run.wait(timeout=600) for run in runs] == [0, 0, 0]
+    for run in runs:
+        run.stdout.close(), run.stderr.close()
+    entry, = entries(cache)
+    assert prepared.lookup(entry.stem) is not None
+    assert not list(cache.rglob("*.part")) and not list(cache.glob("tmp*"))
+
+
+def test_concurrent_writers_and_readers(double, cache):
+    simulate(double)
+    entry, = entries(cache)
+    good, _ = prepared.lookup(entry.stem)
+    seen, done = [], threading.Event()
+
+    def write():
+        for _ in range(200):
+            prepared.store(entry.stem, good)
+
+    def read():
+        while not done.is_set():
+            seen.append(prepared.lookup(entry.stem) is not None)
+
+    readers = [threading.Thread(target=read) for _ in range(2)]
+    writers = [threading.Thread(target=write) for _ in range(3)]
+    for thread in readers + writers:
+        thread.start()
+    for thread in writers:
+        thread.join()
+    done.set()
+    for thread in readers:
+        thread.join()
+    assert seen and all(seen)
+    assert json.loads(entry.read_text()) == json.loads(json.dumps(
+        prepared.asdict(good)))
+
+
+def test_prescribed_functions_are_not_cached(tmp_path, cache):
+    path = tmp_path / "forced.dyn"
+    path.write_text(FORCED, encoding="utf-8")
+    assert main(["simulate", str(path), "--t-end", "1", "--set", "m=1", "--set", "k=4",
+                 "--set", "c=0.1", "--set", "a=1", "--set", "omega=sin(t)"]) == EXIT_OK
+    assert entries(cache) == []
+
+
+def test_plot_and_animation_from_the_cache(double, cache, loads, tmp_path):
+    simulate(double)
+    simulate(double, "--animate", str(tmp_path / "a.gif"))      # positions: a new entry
+    assert simulate(double, "--plot", str(tmp_path / "p.png"), "--animate",
+                    str(tmp_path / "b.gif"), "--progress") == EXIT_OK
+    assert loads == ["double.dyn"] * 2
+    assert (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
+    assert (tmp_path / "b.gif").read_bytes()[:3] == b"GIF"
+
+
+@pytest.mark.parametrize("sets, inits, expected", [
+    ([], [], None),                                             # m1 ... have no values
+    (["m1=1", "m2=2", "l1=1", "l2=.5e0"], [], ([1.0, 2.0, 1.0, 0.5, 9.81],
+                                              [0.5, 1.0, 0.0, -0.5])),
+    (["m1=1", "m2=2", "l1=1", "l2=1", "g = -1"], ["q1'=2"], ([1.0, 2.0, 1.0, 1.0, -1.0],
+                                                             [0.5, 1.0, 2.0, -0.5])),
+    (["m1=1", "m2=2", "l1=1", "l2=2*1"], [], None),             # an expression
+    (["m1=1", "m2=2", "l1=1", "l2=1", "zz=1"], [], None),       # not a constant
+    (["m1=1", "m2=2", "l1=1", "l2=1"], ["q3=1"], None),         # not a state variable
+    (["m1=1", "m2=2", "l1=1", "l2=1"], ["q1"], None),           # not name=value
+])
+def test_values_are_plain_numbers_by_name(sets, inits, expected):
+    entry = prepared.Prepared("m.so", ["q1", "q2", "q1'", "q2'"],
+                              ["m1", "m2", "l1", "l2", "g"], {"g": 9.81},
+                              {"q1": 0.5, "q2": 1.0, "q1'": 0.0, "q2'": -0.5}, [], ["energy"])
+    assert entry.values(sets, inits) == expected
+
+
+def test_symbolic_initial_values_need_init():
+    entry = prepared.Prepared("m.so", ["x", "x'"], ["l"], {"l": 1.0}, {"x'": 0.0}, ["x"], [])
+    assert entry.values() is None
+    assert entry.values(inits=["x=2"]) == ([1.0], [2.0, 0.0])
+
+
+def test_key_covers_version_python_and_flags(monkeypatch):
+    key = prepared.cache_key(b"frame N\n", {})
+    monkeypatch.setattr(dynsym, "__version__", "0.0.0-other")
+    assert prepared.cache_key(b"frame N\n", {}) != key
+    monkeypatch.undo()
+    monkeypatch.setattr(prepared, "FORMAT", prepared.FORMAT + 1)
+    assert prepared.cache_key(b"frame N\n", {}) != key
+    monkeypatch.undo()
+    monkeypatch.setattr(compiled, "COMPILE_ARGS", ("-O3",))
+    assert prepared.cache_key(b"frame N\n", {}) != key
+    monkeypatch.undo()
+    monkeypatch.setattr(sys, "version", sys.version + " other")
+    assert prepared.cache_key(b"frame N\n", {}) != key
