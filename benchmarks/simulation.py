@@ -20,26 +20,39 @@ For each system, in one process:
 ``derive``
     ``dynsym.parse`` + ``derive_eom`` (Kane), seconds.
 ``cold`` / ``warm``
-    seconds from the equations to a callable compiled RHS (``make_rhs(backend="c")``):
-    with an empty compile cache, and again with the cache filled.
+    seconds to a callable compiled RHS. ``cold``: from the equations
+    (``make_rhs(backend="c")``: the system, its outputs, CSE, the C source, compiling),
+    the best of ``--cold-repeats`` runs, each with an empty cache. ``warm``: from the DSL
+    text through the cache of prepared simulations (``dynsym.numeric.prepared``: the key
+    of the text, the entry, the compiled module loaded), what a warm ``dynsym simulate``
+    does. The JSON also has ``compile_cached_s``: ``make_rhs`` again with only the
+    compiled module cached (the system, CSE and the C source are made anew).
 ``RHS us/call``
     microseconds per call ``f(t, y, p)`` from Python, best of 5 repeats: dynsym ``c``
     (generated C through cffi), dynsym ``lambdify`` (numpy, CSE, numpy.linalg.solve), and
     sympy (``KanesMethod`` mass matrix and forcing, ``lambdify`` without CSE, numpy
-    solve), plus ``C loop``: the generated C alone, called in a C loop.
+    solve), PyDy (``generate_ode_function(generator="cython")`` on sympy's mass matrix
+    and forcing, where pydy and Cython are installed; its generation time is in the JSON
+    as ``pydy_generate_s``; not a dynsym dependency), plus ``C loop``: the generated C
+    alone, called in a C loop.
 ``T = 10 s`` / ``T = 100 s``
     wall seconds to integrate T seconds at rtol = atol = 1e-8: dynsym C RHS + compiled
     dopri5 stepper (``c+dopri5``), dynsym C RHS + ``solve_ivp(RK45)`` (``c+RK45``), and
-    sympy lambdify + ``solve_ivp(RK45)`` (``sympy+RK45``). When the sympy run is estimated
-    (its us/call times the evaluations the same steps take) to need more than
-    ``--budget`` seconds it is not run and the estimate is shown with ``~``. ``err`` is the
+    sympy lambdify + ``solve_ivp(RK45)`` (``sympy+RK45``), and PyDy's Cython RHS +
+    ``solve_ivp(RK45)`` (``pydy+RK45``). When a sympy or PyDy run is estimated (its
+    us/call times the evaluations the same steps take) to need more than ``--budget``
+    seconds it is not run and the estimate is shown with ``~``. ``err`` is the
     largest difference of the final state from a reference (DOP853 at rtol = atol = 1e-12
     on dynsym's C RHS); ``evals`` counts RHS evaluations.
 
 Then ``end to end``: wall seconds of ``dynsym simulate`` (a subprocess: interpreter start,
-imports, parsing, derivation, the cached compiled RHS, 100 s of the 4-link pendulum, its
-CSV of 1001 rows) against a script doing the same with sympy.physics.mechanics, lambdify
-and ``solve_ivp(RK45)`` (subprocess, the same CSV), with dynsym's energy drift.
+imports, 100 s of the 4-link pendulum, its CSV of 1001 rows) cold (an empty cache:
+parsing, derivation, code generation, compiling; the best of ``--cold-repeats``) and warm
+(the prepared cache: no parsing, derivation, sympy or numpy; the best of 5), against a
+script doing the same with sympy.physics.mechanics, lambdify and ``solve_ivp(RK45)``
+(subprocess, the same CSV), with dynsym's energy drift. The subprocesses run with Python's
+default of caching bytecode (``PYTHONDONTWRITEBYTECODE`` removed from their environment).
+``csv_ms`` times writing that trajectory's CSV: dynsym's writer and ``numpy.savetxt``.
 
 The issue's targets are printed next to the measured ratios.
 """
@@ -161,6 +174,35 @@ def sympy_rhs(problem: str, n: int):
     return f, constant_names(problem, n), derived - start, lambdified - derived
 
 
+def pydy_rhs(problem: str, n: int):
+    """``(f(t, y, p), seconds to generate)``: PyDy's Cython right-hand side of sympy's
+    Kane equations (constants in the order of ``constant_names``); ``(None, None)`` when
+    pydy (or Cython) is not installed. (A measurement only: pydy is not a dynsym
+    dependency.)"""
+    from importlib.util import find_spec
+
+    if find_spec("pydy") is None or find_spec("Cython") is None:
+        return None, None
+    from pydy.codegen.ode_function_generators import generate_ode_function
+    import sympy as sp
+    from sympy.physics import mechanics as me
+
+    mass, forcing, _, _ = derive_sympy_kane(problem, n)
+    names = coordinate_names(problem, n)
+    q = me.dynamicsymbols(names)
+    u = me.dynamicsymbols(["u_" + name for name in names])
+    start = time.perf_counter()
+    f = generate_ode_function(forcing, q, u, [sp.Symbol(c) for c in constant_names(problem, n)],
+                              mass_matrix=mass, coordinate_derivatives=sp.Matrix(u),
+                              generator="cython", constants_arg_type="array")
+    seconds = time.perf_counter() - start
+
+    def rhs(t, y, p):
+        return f(y, t, p)
+
+    return rhs, seconds
+
+
 def run_scipy(f, y0, p, horizon, method="RK45", tol=TOLERANCE):
     from scipy.integrate import solve_ivp
 
@@ -181,25 +223,35 @@ def energy_drift(rhs, times, states, p) -> float:
 def bench_case(problem: str, n: int, args) -> dict:
     import dynsym
     from dynsym.eom import derive_eom
-    from dynsym.numeric import compiled, make_rhs
+    from dynsym.numeric import compiled, make_rhs, prepared
     from dynsym.numeric.codegen import DECLARATIONS, rhs_source
     from dynsym.numeric.integrate import Settings, integrate
+    from dynsym.numeric.system import DEFAULT_OUTPUTS
 
     record = {"problem": problem, "n": n}
+    text = DSL[problem](n)
     start = time.perf_counter()
-    model = dynsym.parse(DSL[problem](n))
+    model = dynsym.parse(text)
     eom = derive_eom(model, "kane")
     eom.mass_matrix, eom.forcing
     record["derive_s"] = time.perf_counter() - start
     with tempfile.TemporaryDirectory() as cache:
-        os.environ["DYNSYM_CACHE"] = cache
+        colds = []
+        for i in range(args.cold_repeats):
+            os.environ["DYNSYM_CACHE"] = os.path.join(cache, str(i))
+            start = time.perf_counter()
+            f_c = make_rhs(model, eom=eom, backend="c")
+            colds.append(time.perf_counter() - start)
+        record["cold_s"] = min(colds)
         start = time.perf_counter()
         f_c = make_rhs(model, eom=eom, backend="c")
-        record["cold_s"] = time.perf_counter() - start
+        record["compile_cached_s"] = time.perf_counter() - start
+        options = {"outputs": list(DEFAULT_OUTPUTS)}
+        prepared.store(prepared.cache_key(text.encode(), options), prepared.Prepared.of(f_c, model))
         start = time.perf_counter()
-        f_c = make_rhs(model, eom=eom, backend="c")
+        entry = prepared.lookup(prepared.cache_key(text.encode(), options))
         record["warm_s"] = time.perf_counter() - start
-        record["warm_hit"] = f_c.functions.cache_hit
+        record["warm_hit"] = entry is not None and f_c.functions.cache_hit
         loop, _ = compiled.build(rhs_source(f_c.system) + LOOP,
                                  DECLARATIONS + "double dynsym_loop(long, const double *, "
                                  "const double *);")
@@ -217,6 +269,11 @@ def bench_case(problem: str, n: int, args) -> dict:
     record["rhs_us"] = {"c": per_call(f_c, 0.0, y_probe, p),
                         "lambdify": per_call(f_l, 0.0, y_probe, p, calls=200),
                         "sympy": per_call(f_s, 0.0, y_probe, p_s, calls=100, repeats=3)}
+    f_p, record["pydy_generate_s"] = pydy_rhs(problem, n)
+    if f_p is not None:
+        record["pydy_agreement"] = float(np.max(np.abs(f_c(0.0, y_probe, p)
+                                                       - f_p(0.0, y_probe, p_s))))
+        record["rhs_us"]["pydy"] = per_call(f_p, 0.0, y_probe, p_s)
     f_n, record["numba_compile_s"] = numba_rhs(f_c.system)
     if f_n is not None:
         assert np.allclose(f_n(0.0, y_probe, p), f_c(0.0, y_probe, p), rtol=1e-10, atol=1e-12)
@@ -238,13 +295,17 @@ def bench_case(problem: str, n: int, args) -> dict:
         runs["c+RK45"] = {"s": seconds, "nfev": nfev,
                           "err": float(np.max(np.abs(final - reference)))}
         runs["c+dopri5"]["vs RK45"] = float(np.max(np.abs(sol.y[-1] - final)))
-        estimate = record["rhs_us"]["sympy"] * 1e-6 * sol.nfev
-        if estimate > args.budget:
-            runs["sympy+RK45"] = {"s": estimate, "estimated": True, "nfev": sol.nfev}
-        else:
-            seconds, final, nfev = run_scipy(f_s, y0, p_s, horizon)
-            runs["sympy+RK45"] = {"s": seconds, "nfev": nfev,
-                                  "err": float(np.max(np.abs(final - reference)))}
+        for name, f, us in (("sympy+RK45", f_s, record["rhs_us"]["sympy"]),
+                            ("pydy+RK45", f_p, record["rhs_us"].get("pydy"))):
+            if f is None:
+                continue
+            estimate = us * 1e-6 * sol.nfev
+            if estimate > args.budget:
+                runs[name] = {"s": estimate, "estimated": True, "nfev": sol.nfev}
+            else:
+                seconds, final, nfev = run_scipy(f, y0, p_s, horizon)
+                runs[name] = {"s": seconds, "nfev": nfev,
+                              "err": float(np.max(np.abs(final - reference)))}
         record["runs"][str(horizon)] = runs
     return record
 
@@ -270,6 +331,44 @@ np.savetxt({csv!r}, np.column_stack([sol.t, sol.y.T]), delimiter=",", header=hea
 """
 
 
+def _best(argv, env, repeats: int, fresh=None) -> tuple:
+    """``(best wall seconds, the last run's standard output)`` of ``repeats`` runs;
+    ``fresh(i)`` prepares run ``i`` (an empty cache)."""
+    best, out = np.inf, ""
+    for i in range(repeats):
+        if fresh:
+            fresh(i)
+        start = time.perf_counter()
+        done = subprocess.run(argv, env=env, check=True, capture_output=True, text=True)
+        best, out = min(best, time.perf_counter() - start), done.stdout
+    return best, out
+
+
+def csv_ms(path: Path) -> dict:
+    """Milliseconds (best of 5) to write the trajectory in ``path`` again: dynsym's CSV
+    writer and ``numpy.savetxt`` (the same format)."""
+    from dynsym.numeric.motion import write_csv
+
+    names = path.read_text().splitlines()[0].split(",")[1:]
+    data = np.loadtxt(path, delimiter=",", skiprows=1)
+    t, y = data[:, 0].tolist(), data[:, 1:].tolist()
+    out = path.with_name("again.csv")
+
+    def savetxt():
+        np.savetxt(out, data, delimiter=",", fmt="%.17g", header=",".join(["t"] + names),
+                   comments="")
+
+    return {name: 1e3 * min(_seconds_of(f) for _ in range(5))
+            for name, f in (("dynsym", lambda: write_csv(out, names, t, y)),
+                            ("numpy.savetxt", savetxt))}
+
+
+def _seconds_of(f) -> float:
+    start = time.perf_counter()
+    f()
+    return time.perf_counter() - start
+
+
 def end_to_end(args) -> dict:
     from eom_derivation import pendulum_dsl
 
@@ -282,23 +381,23 @@ def end_to_end(args) -> dict:
             "--out", str(work / "dynsym.csv")]
     argv += [x for c in constant_names("pendulum", 4) for x in ("--set", f"{c}={values[c]}")]
     argv += [x for name, v in state.items() for x in ("--init", f"{name}={v}")]
-    env = dict(os.environ, DYNSYM_CACHE=str(work / "cache"))
-    subprocess.run(argv, env=env, check=True, capture_output=True)      # fills the cache
-    start = time.perf_counter()
-    done = subprocess.run(argv, env=env, check=True, capture_output=True, text=True)
-    dynsym_s = time.perf_counter() - start
-    drift = next(line.split(":")[1].strip() for line in done.stdout.splitlines()
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    subprocess.run([sys.executable, "-c", "import dynsym.cli"], env=env, check=True)  # bytecode
+    env["DYNSYM_CACHE"] = str(work / "cache")
+    cold_s, _ = _best(argv, env, args.cold_repeats,
+                      lambda i: env.update(DYNSYM_CACHE=str(work / f"cache{i}")))
+    warm_s, out = _best(argv, env, 5)
+    drift = next(line.split(":")[1].strip() for line in out.splitlines()
                  if line.startswith("energy drift"))
     script = work / "baseline.py"
     script.write_text(BASELINE.format(bench=str(Path(__file__).resolve().parent),
                                       seed=args.seed, csv=str(work / "sympy.csv")))
-    start = time.perf_counter()
-    subprocess.run([sys.executable, str(script)], check=True, capture_output=True)
-    sympy_s = time.perf_counter() - start
+    sympy_s, _ = _best([sys.executable, str(script)], env, 1)
     ours = np.loadtxt(work / "dynsym.csv", delimiter=",", skiprows=1)
     theirs = np.loadtxt(work / "sympy.csv", delimiter=",", skiprows=1)
-    return {"dynsym_s": dynsym_s, "sympy_s": sympy_s, "energy_drift": float(drift),
-            "csv_difference": float(np.max(np.abs(ours - theirs)))}
+    return {"dynsym_s": warm_s, "dynsym_cold_s": cold_s, "sympy_s": sympy_s,
+            "energy_drift": float(drift), "csv_difference": float(np.max(np.abs(ours - theirs))),
+            "csv_ms": csv_ms(work / "dynsym.csv")}
 
 
 # ---- report ------------------------------------------------------------------------------
@@ -306,25 +405,40 @@ def _seconds(run: dict) -> str:
     return ("~" if run.get("estimated") else "") + f"{run['s']:.4g}"
 
 
+def _run_cell(runs: dict, name: str, width: int) -> str:
+    return f"{_seconds(runs[name]) if name in runs else '-':>{width}}"
+
+
 def format_table(report: dict) -> str:
     head = (f"{'system':<11} {'derive':>7} {'cold':>6} {'warm':>6} | {'RHS us/call: c':>14} "
-            f"{'lambdify':>9} {'sympy':>9} {'C loop':>7} {'numba':>6} |")
+            f"{'lambdify':>9} {'sympy':>9} {'C loop':>7} {'numba':>6} {'pydy':>6} |")
     for horizon in HORIZONS:
-        head += f" T={horizon:g}s: {'c+dopri5':>9} {'c+RK45':>8} {'sympy+RK45':>10} {'evals':>7}" \
-                f" {'err':>8} {'drift':>8} {'vs RK45':>8} |"
+        head += (f" T={horizon:g}s: {'c+dopri5':>9} {'c+RK45':>8} {'sympy+RK45':>10}"
+                 f" {'pydy+RK45':>9} {'evals':>7} {'err':>8} {'drift':>8} {'vs RK45':>8} |")
     lines = [head, "-" * len(head)]
+    nan = float("nan")
     for r in report["cases"]:
         us = r["rhs_us"]
         line = (f"{r['problem'] + ' ' + str(r['n']):<11} {r['derive_s']:7.3f} {r['cold_s']:6.3f} "
-                f"{r['warm_s']:6.3f} | {us['c']:14.2f} {us['lambdify']:9.1f} {us['sympy']:9.1f} "
-                f"{us['C loop']:7.3f} {us.get('numba', float('nan')):6.2f} |")
+                f"{r['warm_s']:6.4f} | {us['c']:14.2f} {us['lambdify']:9.1f} {us['sympy']:9.1f} "
+                f"{us['C loop']:7.3f} {us.get('numba', nan):6.2f} {us.get('pydy', nan):6.2f} |")
         for horizon in HORIZONS:
             runs = r["runs"][str(horizon)]
-            line += (f" {'':>8} {_seconds(runs['c+dopri5']):>9} {_seconds(runs['c+RK45']):>8} "
-                     f"{_seconds(runs['sympy+RK45']):>10} {runs['c+dopri5']['nfev']:>7} "
-                     f"{runs['c+dopri5']['err']:8.1e} {runs['c+dopri5']['drift']:8.1e} "
-                     f"{runs['c+dopri5']['vs RK45']:8.1e} |")
+            line += (f" {'':>8} {_run_cell(runs, 'c+dopri5', 9)} {_run_cell(runs, 'c+RK45', 8)} "
+                     f"{_run_cell(runs, 'sympy+RK45', 10)} {_run_cell(runs, 'pydy+RK45', 9)} "
+                     f"{runs['c+dopri5']['nfev']:>7} {runs['c+dopri5']['err']:8.1e} "
+                     f"{runs['c+dopri5']['drift']:8.1e} {runs['c+dopri5']['vs RK45']:8.1e} |")
         lines.append(line)
+    e2e = report.get("end_to_end")
+    if e2e:
+        lines += ["", f"{'end to end: pendulum 4, T = 100 s, CSV':<40} {'seconds':>8} "
+                      f"{'vs sympy':>9}"]
+        for label, key in (("dynsym simulate, warm (prepared cache)", "dynsym_s"),
+                           ("dynsym simulate, cold (empty cache)", "dynsym_cold_s"),
+                           ("sympy.physics.mechanics + RK45 script", "sympy_s")):
+            lines.append(f"{label:<40} {e2e[key]:8.3f} {e2e['sympy_s'] / e2e[key]:8.1f}x")
+        lines.append("CSV of 1001 rows: " + ", ".join(f"{k} {v:.2f} ms"
+                                                     for k, v in e2e["csv_ms"].items()))
     return "\n".join(lines)
 
 
@@ -338,12 +452,15 @@ def format_targets(report: dict) -> str:
                      f"{us['sympy'] / us['c']:.0f}x, dynsym lambdify+CSE "
                      f"{us['lambdify'] / us['c']:.0f}x")
         lines.append(f"  generated C in a C loop at n = 8 < 1 us: {us['C loop']:.3f} us")
-        if "numba" in us:
-            lines.append(f"  back end by measurement at n = 8: C through cffi {us['c']:.2f} us "
-                         f"per call, numba {us['numba']:.2f} us (numba compile "
-                         f"{r['numba_compile_s']:.2f} s, C cold {r['cold_s']:.2f} s)")
+        for other, compile_key in (("numba", "numba_compile_s"), ("pydy", "pydy_generate_s")):
+            if other in us:
+                lines.append(f"  back end by measurement at n = 8: C through cffi {us['c']:.2f} "
+                             f"us per call, {other} {us[other]:.2f} us ({other} compile "
+                             f"{r[compile_key]:.2f} s, C cold {r['cold_s']:.2f} s)")
         lines.append(f"  compiled RHS at n = 8 < 1 s cold, ~0 warm: {r['cold_s']:.3f} s cold, "
-                     f"{r['warm_s']:.3f} s warm (cache hit: {r['warm_hit']})")
+                     f"{r['warm_s']:.4f} s warm from the prepared cache (cache hit: "
+                     f"{r['warm_hit']}; {r['compile_cached_s']:.3f} s with only the module "
+                     f"cached)")
     if ("pendulum", 4) in cases:
         runs = cases[("pendulum", 4)]["runs"][str(HORIZONS[0])]
         lines.append(f"  integration, 4-link pendulum, 10 s: >= 100x faster than lambdify + "
@@ -355,8 +472,10 @@ def format_targets(report: dict) -> str:
     e2e = report.get("end_to_end")
     if e2e:
         lines.append(f"  dynsym simulate, 4-link pendulum, 100 s with CSV: >= 50x faster end "
-                     f"to end: {e2e['sympy_s']:.2f} s / {e2e['dynsym_s']:.2f} s = "
-                     f"{e2e['sympy_s'] / e2e['dynsym_s']:.1f}x; energy drift "
+                     f"to end: {e2e['sympy_s']:.2f} s / {e2e['dynsym_s']:.3f} s = "
+                     f"{e2e['sympy_s'] / e2e['dynsym_s']:.1f}x warm "
+                     f"({e2e['sympy_s'] / e2e['dynsym_cold_s']:.1f}x cold, "
+                     f"{e2e['dynsym_cold_s']:.2f} s); energy drift "
                      f"{e2e['energy_drift']:.2g} (< 1e-6); CSVs differ by "
                      f"{e2e['csv_difference']:.1e}")
     return "\n".join(lines)
@@ -369,7 +488,10 @@ def parse_args(argv=None):
                         help="write the results here (default simulation.json)")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--budget", type=float, default=60.0, metavar="S",
-                        help="estimate sympy runs expected to take longer (default 60 s)")
+                        help="estimate sympy and pydy runs expected to take longer "
+                             "(default 60 s)")
+    parser.add_argument("--cold-repeats", type=int, default=3, metavar="K",
+                        help="cold timings: the best of K runs, each with an empty cache")
     parser.add_argument("--no-end-to-end", action="store_true")
     return parser.parse_args(argv)
 

@@ -1,5 +1,9 @@
 """Compile generated C through cffi, cached on disk by a hash of the source.
 
+The generated unit (``COMPILE_ARGS``) and cffi's wrapper around its functions
+(``WRAPPER_ARGS``: glue, not worth optimising) are compiled at the same time by two
+compiler processes, then linked into one extension module.
+
 The cache directory is ``$DYNSYM_CACHE``, else ``$XDG_CACHE_HOME/dynsym``, else
 ``~/.cache/dynsym``. A module is named ``_dynsym_<hash>`` after the SHA-256 of its source
 and the compiler flags, so a second run with the same equations loads the shared library
@@ -32,8 +36,12 @@ from pathlib import Path
 
 from ..errors import Diagnostic, DynsymError
 
-#: Flags of every build (part of the cache key). No fast-math: results stay IEEE.
-COMPILE_ARGS = ("-O2", "-std=c99")
+#: Flags of the generated code (part of the cache key). No fast-math: results stay IEEE.
+#: -O1 runs the generated right-hand sides as fast as -O2 and compiles in about half the
+#: time (measured by ``benchmarks/simulation.py``); X/Open for ``M_PI`` and POSIX clocks.
+COMPILE_ARGS = ("-O1", "-std=c99", "-D_XOPEN_SOURCE=700")
+#: Flags of cffi's wrapper (part of the cache key).
+WRAPPER_ARGS = ("-O0",)
 
 
 class CompilerError(DynsymError, RuntimeError):
@@ -65,7 +73,8 @@ def have_compiler() -> bool:
 
 
 def module_name(source: str, cdef: str) -> str:
-    key = "\0".join((source, cdef, " ".join(COMPILE_ARGS), sys.version, sysconfig.get_platform()))
+    key = "\0".join((source, cdef, " ".join(COMPILE_ARGS), " ".join(WRAPPER_ARGS), sys.version,
+                     sysconfig.get_platform()))
     return "_dynsym_" + hashlib.sha256(key.encode()).hexdigest()[:24]
 
 
@@ -117,20 +126,36 @@ def build(source: str, cdef: str):
     directory.mkdir(parents=True, exist_ok=True)
     ffi = cffi.FFI()
     ffi.cdef(cdef)
-    ffi.set_source(name, source, compiler_verbose=False)
+    ffi.set_source(name, cdef, compiler_verbose=False)      # the wrapper declares, source defines
     filename = name + sysconfig.get_config_var("EXT_SUFFIX")
-    with tempfile.TemporaryDirectory(dir=directory) as work:
-        c_file = Path(work) / (name + ".c")
-        ffi.emit_c_code(str(c_file))   # the cffi wrapper around the source
+    with tempfile.TemporaryDirectory(dir=directory) as folder:
+        work = Path(folder)
+        (work / "source.c").write_text(source, encoding="utf-8")
+        ffi.emit_c_code(str(work / "wrapper.c"))
         # compiled directly (not through setuptools, which takes longer to start)
-        run = subprocess.run([*command, *COMPILE_ARGS, "-fPIC", "-shared", "-I",
-                              sysconfig.get_paths()["include"], str(c_file), "-o",
-                              str(Path(work) / filename), "-lm"],
-                             capture_output=True, text=True)
-        if run.returncode:
-            raise CompilerError(Diagnostic(
-                "the generated C did not compile: " + run.stderr.strip()[-2000:],
-                hint="use --backend lambdify"))
+        _compile([[*command, *COMPILE_ARGS, "-fPIC", "-c", str(work / "source.c"), "-o",
+                   str(work / "source.o")],
+                  [*command, *WRAPPER_ARGS, "-fPIC", "-I", sysconfig.get_paths()["include"],
+                   "-c", str(work / "wrapper.c"), "-o", str(work / "wrapper.o")]])
+        _compile([[*command, "-shared", str(work / "source.o"), str(work / "wrapper.o"), "-o",
+                   str(work / filename), "-lm"]])
         target = directory / filename
-        os.replace(Path(work) / filename, target)   # atomic: a parallel run sees all or none
+        os.replace(work / filename, target)     # atomic: a parallel run sees all or none
     return load_module(target), False
+
+
+def _compile(commands) -> None:
+    """Run the compiler commands at the same time.
+
+    Raises
+    ------
+    CompilerError
+        With the messages of the first that failed.
+    """
+    runs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            for c in commands]
+    failures = [errors for run in runs for _, errors in [run.communicate()] if run.returncode]
+    if failures:
+        raise CompilerError(Diagnostic("the generated C did not compile: "
+                                       + failures[0].strip()[-2000:],
+                                       hint="use --backend lambdify"))

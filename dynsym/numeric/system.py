@@ -99,7 +99,8 @@ class OdeSystem:
         The constraints' residuals (configuration) and velocity-level residuals, for
         reporting.
     to_state : dict
-        Model objects (``q(t)``, rates, speeds, constants) to the plain symbols.
+        Model objects (``q(t)``, rates, speeds, constants) to the plain symbols (the rates
+        of coordinates with declared speeds to their kinematic equations in them).
     """
 
     model: Model
@@ -143,10 +144,11 @@ class OdeSystem:
             to_state[c] = symbol
         for c, symbol in zip(model.constants, p):
             to_state[c.symbol] = symbol
-        governed = _governed(model, coordinates)
+        for rate, value in _governed(model, coordinates).items():
+            to_state[rate] = value.xreplace(to_state)
 
-        def frozen(expr):
-            return sp.sympify(expr).xreplace(governed).xreplace(to_state)
+        def frozen(expr):       # (one pass over the expression)
+            return sp.sympify(expr).xreplace(to_state)
 
         rates = sp.Matrix([frozen(derivative(c, 1)) for c in coordinates])
         mass = sp.Matrix(eom.mass_matrix).applyfunc(frozen)
@@ -178,16 +180,18 @@ class OdeSystem:
 
     def freeze(self, expr) -> sp.Expr:
         """A model expression (functions of t, constants) in the plain symbols."""
-        governed = _governed(self.model, self.eom.coordinates)
-        return sp.sympify(expr).xreplace(governed).xreplace(self.to_state)
+        return sp.sympify(expr).xreplace(self.to_state)
 
     def strangers(self, expr) -> set:
         """Names of the symbols and functions in ``expr`` that are neither state,
         parameters nor time."""
-        expr = sp.sympify(expr)
-        allowed = set(self.state) | set(self.parameters) | {t}
-        return ({str(s) for s in expr.free_symbols - allowed}
-                | {str(f.func) for f in expr.atoms(AppliedUndef)})
+        allowed = self._allowed
+        return {str(a.func) if isinstance(a, AppliedUndef) else str(a)       # (one pass)
+                for a in sp.sympify(expr).atoms(sp.Symbol, AppliedUndef) if a not in allowed}
+
+    @functools.cached_property
+    def _allowed(self) -> frozenset:
+        return frozenset(self.state + self.parameters + (t,))
 
     def evaluable(self, expr) -> bool:
         """True when generated code can evaluate ``expr``."""
@@ -221,6 +225,17 @@ class OdeSystem:
         return tuple(names)
 
     @functools.cached_property
+    def energies(self) -> dict:
+        """``energy`` (``T + V``) and ``kinetic_energy`` (``T``) in the plain symbols
+        (derived once: outputs and :attr:`conservative` both use them)."""
+        from ..kinetics.loads import potential_energy
+        from ..kinetics.momentum import kinetic_energy
+
+        kinetic = kinetic_energy(self.model)
+        return {"energy": self.freeze(kinetic + potential_energy(self.model)),
+                "kinetic_energy": self.freeze(kinetic)}
+
+    @functools.cached_property
     def conservative(self) -> bool:
         """True when ``T + V`` is conserved: no applied forces, couples, dampers or drag,
         no explicit time dependence and no constraint that moves."""
@@ -229,18 +244,13 @@ class OdeSystem:
         if point_forces(self.model, conservative=False) or \
                 frame_torques(self.model, conservative=False):
             return False
-        exprs = list(self.mass_matrix) + list(self.forcing) + [_energy(self)["energy"]]
+        exprs = list(self.mass_matrix) + list(self.forcing) + [self.energies["energy"]]
         return not any(sp.sympify(e).has(t) for e in exprs)
 
 
 def _energy(system: OdeSystem) -> dict:
     """``energy`` (``T + V``) and ``kinetic_energy`` (``T``)."""
-    from ..kinetics.loads import potential_energy
-    from ..kinetics.momentum import kinetic_energy
-
-    kinetic = kinetic_energy(system.model)
-    return {"energy": system.freeze(kinetic + potential_energy(system.model)),
-            "kinetic_energy": system.freeze(kinetic)}
+    return dict(system.energies)
 
 
 def _components(system: OdeSystem, label: str, vector) -> dict:

@@ -71,3 +71,23 @@ def test_compiler_from_the_environment(monkeypatch):
     assert compiled.compiler() is None and not compiled.have_compiler()
     monkeypatch.delenv("CC")
     assert compiled.have_compiler()
+
+
+def test_generated_code_has_m_pi_and_posix_clocks(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    source = ("#include <math.h>\n#include <time.h>\n"
+              "double half_turn(void) { struct timespec now; clock_gettime(CLOCK_MONOTONIC, "
+              "&now); return M_PI; }")
+    module, _ = compiled.build(source, "double half_turn(void);")
+    assert module.lib.half_turn() == pytest.approx(3.141592653589793)
+
+
+def test_the_generated_unit_and_the_wrapper_are_compiled_apart(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    seen = []
+    real = compiled._compile
+    monkeypatch.setattr(compiled, "_compile", lambda commands: seen.append(commands)
+                        or real(commands))
+    compiled.build(SOURCE, CDEF)
+    (source, wrapper), (link,) = seen
+    assert "-O1" in source and "-O0" in wrapper and "-shared" in link
