@@ -21,8 +21,10 @@ For each system, in one process:
     ``dynsym.parse`` + ``derive_eom`` (Kane), seconds.
 ``cold`` / ``warm``
     seconds to a callable compiled RHS. ``cold``: from the equations
-    (``make_rhs(backend="c")``: the system, its outputs, CSE, the C source, compiling),
-    the best of ``--cold-repeats`` runs, each with an empty cache. ``warm``: from the DSL
+    (``make_rhs(backend="c")``: the system, CSE, the C source, compiling), the best of
+    ``--cold-repeats`` runs, each with an empty cache; the JSON's ``cold_outputs_s`` is one
+    such run that also generates the outputs ``simulate`` evaluates (energy, positions,
+    constraint errors: what ``make_rhs`` made by default before). ``warm``: from the DSL
     text through the cache of prepared simulations (``dynsym.numeric.prepared``: the key
     of the text, the entry, the compiled module loaded), what a warm ``dynsym simulate``
     does. The JSON also has ``compile_cached_s``: ``make_rhs`` again with only the
@@ -34,7 +36,9 @@ For each system, in one process:
     solve), PyDy (``generate_ode_function(generator="cython")`` on sympy's mass matrix
     and forcing, where pydy and Cython are installed; its generation time is in the JSON
     as ``pydy_generate_s``; not a dynsym dependency), plus ``C loop``: the generated C
-    alone, called in a C loop.
+    alone, called in a C loop. For the 8-link pendulum the JSON's ``optimisation`` gives,
+    for each of -O0 ... -O3, the seconds to compile the generated unit and its C-loop
+    microseconds per call: how ``dynsym.numeric.compiled.COMPILE_ARGS`` was chosen.
 ``T = 10 s`` / ``T = 100 s``
     wall seconds to integrate T seconds at rtol = atol = 1e-8: dynsym C RHS + compiled
     dopri5 stepper (``c+dopri5``), dynsym C RHS + ``solve_ivp(RK45)`` (``c+RK45``), and
@@ -50,8 +54,10 @@ imports, 100 s of the 4-link pendulum, its CSV of 1001 rows) cold (an empty cach
 parsing, derivation, code generation, compiling; the best of ``--cold-repeats``) and warm
 (the prepared cache: no parsing, derivation, sympy or numpy; the best of 5), against a
 script doing the same with sympy.physics.mechanics, lambdify and ``solve_ivp(RK45)``
-(subprocess, the same CSV), with dynsym's energy drift. The subprocesses run with Python's
-default of caching bytecode (``PYTHONDONTWRITEBYTECODE`` removed from their environment).
+(subprocess, the same CSV), with dynsym's energy drift, in wall and in CPU seconds (user +
+system: on a shared machine the wall time of a short run varies most). The subprocesses
+run with Python's default of caching bytecode (``PYTHONDONTWRITEBYTECODE`` removed from
+their environment).
 ``csv_ms`` times writing that trajectory's CSV: dynsym's writer and ``numpy.savetxt``.
 
 The issue's targets are printed next to the measured ratios.
@@ -95,6 +101,38 @@ double dynsym_loop(long reps, const double *y, const double *p)
     return ((b.tv_sec - a.tv_sec) + 1e-9 * (b.tv_nsec - a.tv_nsec)) / reps;
 }
 """
+
+
+LOOP_DECLARATION = "double dynsym_loop(long, const double *, const double *);"
+LEVELS = ("-O0", "-O1", "-O2", "-O3")
+
+
+def optimisation_levels(source: str, y, p) -> dict:
+    """For each optimisation level of the generated unit: the seconds to compile
+    ``source`` (a right-hand side and ``LOOP``; best of 2, each in an empty cache) and
+    the microseconds per call of its right-hand side in the C loop (best of 3)."""
+    from dynsym.numeric import compiled
+    from dynsym.numeric.codegen import DECLARATIONS
+
+    flags, levels = compiled.COMPILE_ARGS, {}
+    try:
+        for level in LEVELS:
+            compiled.COMPILE_ARGS = (level,) + tuple(f for f in flags if not f.startswith("-O"))
+            seconds = []
+            with tempfile.TemporaryDirectory() as cache:
+                for i in range(2):
+                    os.environ["DYNSYM_CACHE"] = os.path.join(cache, str(i))
+                    start = time.perf_counter()
+                    module, _ = compiled.build(source, DECLARATIONS + LOOP_DECLARATION)
+                    seconds.append(time.perf_counter() - start)
+            ffi = module.ffi
+            us = min(1e6 * module.lib.dynsym_loop(200_000, ffi.from_buffer("double[]", y),
+                                                  ffi.from_buffer("double[]", p))
+                     for _ in range(3))
+            levels[level] = {"compile_s": min(seconds), "loop_us": us}
+    finally:
+        compiled.COMPILE_ARGS = flags
+    return levels
 
 
 def start_state(problem: str, n: int) -> dict:
@@ -236,15 +274,21 @@ def bench_case(problem: str, n: int, args) -> dict:
     eom.mass_matrix, eom.forcing
     record["derive_s"] = time.perf_counter() - start
     with tempfile.TemporaryDirectory() as cache:
-        colds = []
-        for i in range(args.cold_repeats):
-            os.environ["DYNSYM_CACHE"] = os.path.join(cache, str(i))
-            start = time.perf_counter()
-            f_c = make_rhs(model, eom=eom, backend="c")
-            colds.append(time.perf_counter() - start)
-        record["cold_s"] = min(colds)
+        def cold(outputs, repeats: int):
+            """The last RHS and the best seconds of ``repeats`` builds, each in an empty
+            cache."""
+            seconds = []
+            for _ in range(repeats):
+                os.environ["DYNSYM_CACHE"] = tempfile.mkdtemp(dir=cache)
+                start = time.perf_counter()
+                f = make_rhs(model, eom=eom, backend="c", outputs=outputs)
+                seconds.append(time.perf_counter() - start)
+            return f, min(seconds)
+
+        _, record["cold_s"] = cold((), args.cold_repeats)
+        f_c, record["cold_outputs_s"] = cold(DEFAULT_OUTPUTS, 1)
         start = time.perf_counter()
-        f_c = make_rhs(model, eom=eom, backend="c")
+        f_c = make_rhs(model, eom=eom, backend="c", outputs=DEFAULT_OUTPUTS)
         record["compile_cached_s"] = time.perf_counter() - start
         options = {"outputs": list(DEFAULT_OUTPUTS)}
         prepared.store(prepared.cache_key(text.encode(), options), prepared.Prepared.of(f_c, model))
@@ -252,10 +296,9 @@ def bench_case(problem: str, n: int, args) -> dict:
         entry = prepared.lookup(prepared.cache_key(text.encode(), options))
         record["warm_s"] = time.perf_counter() - start
         record["warm_hit"] = entry is not None and f_c.functions.cache_hit
-        loop, _ = compiled.build(rhs_source(f_c.system) + LOOP,
-                                 DECLARATIONS + "double dynsym_loop(long, const double *, "
-                                 "const double *);")
-    f_l = make_rhs(model, eom=eom, backend="lambdify")
+        loop_source = rhs_source(f_c.system) + LOOP
+        loop, _ = compiled.build(loop_source, DECLARATIONS + LOOP_DECLARATION)
+    f_l = make_rhs(model, eom=eom, backend="lambdify")            # (the RHS alone)
     values = random_state(problem, n, args.seed)
     state = start_state(problem, n)
     p = f_c.parameter_vector({k: values[k] for k in f_c.parameter_names})
@@ -281,6 +324,8 @@ def bench_case(problem: str, n: int, args) -> dict:
     ffi = loop.ffi
     record["rhs_us"]["C loop"] = 1e6 * loop.lib.dynsym_loop(
         200_000, ffi.from_buffer("double[]", y_probe), ffi.from_buffer("double[]", p))
+    if (problem, n) == ("pendulum", 8):
+        record["optimisation"] = optimisation_levels(loop_source, y_probe, p)
     record["runs"] = {}
     settings = Settings(rtol=TOLERANCE, atol=TOLERANCE)
     for horizon in HORIZONS:
@@ -331,17 +376,26 @@ np.savetxt({csv!r}, np.column_stack([sol.t, sol.y.T]), delimiter=",", header=hea
 """
 
 
+def _children_cpu() -> float:
+    import resource
+
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
 def _best(argv, env, repeats: int, fresh=None) -> tuple:
-    """``(best wall seconds, the last run's standard output)`` of ``repeats`` runs;
-    ``fresh(i)`` prepares run ``i`` (an empty cache)."""
-    best, out = np.inf, ""
+    """``(best wall seconds, best CPU seconds, the last run's standard output)`` of
+    ``repeats`` runs (CPU: user + system of the process and its children, less sensitive
+    than wall time to other work on the machine); ``fresh(i)`` prepares run ``i``."""
+    wall, cpu, out = np.inf, np.inf, ""
     for i in range(repeats):
         if fresh:
             fresh(i)
-        start = time.perf_counter()
+        used, start = _children_cpu(), time.perf_counter()
         done = subprocess.run(argv, env=env, check=True, capture_output=True, text=True)
-        best, out = min(best, time.perf_counter() - start), done.stdout
-    return best, out
+        wall, out = min(wall, time.perf_counter() - start), done.stdout
+        cpu = min(cpu, _children_cpu() - used)
+    return wall, cpu, out
 
 
 def csv_ms(path: Path) -> dict:
@@ -384,18 +438,19 @@ def end_to_end(args) -> dict:
     env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
     subprocess.run([sys.executable, "-c", "import dynsym.cli"], env=env, check=True)  # bytecode
     env["DYNSYM_CACHE"] = str(work / "cache")
-    cold_s, _ = _best(argv, env, args.cold_repeats,
-                      lambda i: env.update(DYNSYM_CACHE=str(work / f"cache{i}")))
-    warm_s, out = _best(argv, env, 5)
+    cold_s, cold_cpu, _ = _best(argv, env, args.cold_repeats,
+                                lambda i: env.update(DYNSYM_CACHE=str(work / f"cache{i}")))
+    warm_s, warm_cpu, out = _best(argv, env, 5)
     drift = next(line.split(":")[1].strip() for line in out.splitlines()
                  if line.startswith("energy drift"))
     script = work / "baseline.py"
     script.write_text(BASELINE.format(bench=str(Path(__file__).resolve().parent),
                                       seed=args.seed, csv=str(work / "sympy.csv")))
-    sympy_s, _ = _best([sys.executable, str(script)], env, 1)
+    sympy_s, sympy_cpu, _ = _best([sys.executable, str(script)], env, 1)
     ours = np.loadtxt(work / "dynsym.csv", delimiter=",", skiprows=1)
     theirs = np.loadtxt(work / "sympy.csv", delimiter=",", skiprows=1)
     return {"dynsym_s": warm_s, "dynsym_cold_s": cold_s, "sympy_s": sympy_s,
+            "cpu_s": {"dynsym": warm_cpu, "dynsym_cold": cold_cpu, "sympy": sympy_cpu},
             "energy_drift": float(drift), "csv_difference": float(np.max(np.abs(ours - theirs))),
             "csv_ms": csv_ms(work / "dynsym.csv")}
 
@@ -432,11 +487,14 @@ def format_table(report: dict) -> str:
     e2e = report.get("end_to_end")
     if e2e:
         lines += ["", f"{'end to end: pendulum 4, T = 100 s, CSV':<40} {'seconds':>8} "
-                      f"{'vs sympy':>9}"]
-        for label, key in (("dynsym simulate, warm (prepared cache)", "dynsym_s"),
-                           ("dynsym simulate, cold (empty cache)", "dynsym_cold_s"),
-                           ("sympy.physics.mechanics + RK45 script", "sympy_s")):
-            lines.append(f"{label:<40} {e2e[key]:8.3f} {e2e['sympy_s'] / e2e[key]:8.1f}x")
+                      f"{'vs sympy':>9} {'CPU s':>7} {'vs sympy':>9}"]
+        cpu = e2e["cpu_s"]
+        for label, key, used in (("dynsym simulate, warm (prepared cache)", "dynsym_s", "dynsym"),
+                                 ("dynsym simulate, cold (empty cache)", "dynsym_cold_s",
+                                  "dynsym_cold"),
+                                 ("sympy.physics.mechanics + RK45 script", "sympy_s", "sympy")):
+            lines.append(f"{label:<40} {e2e[key]:8.3f} {e2e['sympy_s'] / e2e[key]:8.1f}x "
+                         f"{cpu[used]:7.3f} {cpu['sympy'] / cpu[used]:8.1f}x")
         lines.append("CSV of 1001 rows: " + ", ".join(f"{k} {v:.2f} ms"
                                                      for k, v in e2e["csv_ms"].items()))
     return "\n".join(lines)
@@ -457,10 +515,14 @@ def format_targets(report: dict) -> str:
                 lines.append(f"  back end by measurement at n = 8: C through cffi {us['c']:.2f} "
                              f"us per call, {other} {us[other]:.2f} us ({other} compile "
                              f"{r[compile_key]:.2f} s, C cold {r['cold_s']:.2f} s)")
+        if "optimisation" in r:
+            lines.append("  optimisation of the generated C at n = 8 (compile s, C loop us): "
+                         + ", ".join(f"{level} {v['compile_s']:.2f} s {v['loop_us']:.3f} us"
+                                     for level, v in r["optimisation"].items()))
         lines.append(f"  compiled RHS at n = 8 < 1 s cold, ~0 warm: {r['cold_s']:.3f} s cold, "
                      f"{r['warm_s']:.4f} s warm from the prepared cache (cache hit: "
                      f"{r['warm_hit']}; {r['compile_cached_s']:.3f} s with only the module "
-                     f"cached)")
+                     f"cached; cold with the outputs {r['cold_outputs_s']:.3f} s)")
     if ("pendulum", 4) in cases:
         runs = cases[("pendulum", 4)]["runs"][str(HORIZONS[0])]
         lines.append(f"  integration, 4-link pendulum, 10 s: >= 100x faster than lambdify + "
@@ -473,7 +535,8 @@ def format_targets(report: dict) -> str:
     if e2e:
         lines.append(f"  dynsym simulate, 4-link pendulum, 100 s with CSV: >= 50x faster end "
                      f"to end: {e2e['sympy_s']:.2f} s / {e2e['dynsym_s']:.3f} s = "
-                     f"{e2e['sympy_s'] / e2e['dynsym_s']:.1f}x warm "
+                     f"{e2e['sympy_s'] / e2e['dynsym_s']:.1f}x warm (in CPU time "
+                     f"{e2e['cpu_s']['sympy'] / e2e['cpu_s']['dynsym']:.1f}x) "
                      f"({e2e['sympy_s'] / e2e['dynsym_cold_s']:.1f}x cold, "
                      f"{e2e['dynsym_cold_s']:.2f} s); energy drift "
                      f"{e2e['energy_drift']:.2g} (< 1e-6); CSVs differ by "

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from ..choices import RegistryNames, add_choice
 from . import prepared
+from .stepper import Settings
 
 BAR_WIDTH = 40
 #: What the command evaluates along the motion (and the points' positions to animate).
@@ -59,19 +60,19 @@ def _equation_options(args) -> dict:
             "method": args.method or "dopri5"}
 
 
+def _cacheable(args) -> bool:
+    """True when a cached run can serve ``args``: the compiled stepper on the C back end."""
+    return args.backend in (None, "c") and args.method in (None, "dopri5")
+
+
 def _cached(args, key: str, progress):
     """The run from the cache entry ``key``, or ``None`` when there is none for these
-    options or a value is not a plain number (the full path evaluates it)."""
-    if (args.backend or "c") != "c" or (args.method or "dopri5") != "dopri5":
-        return None
-    entry = prepared.lookup(key)
+    options or a value is not a plain number (the full path evaluates it, or says what
+    is wrong)."""
+    entry = prepared.lookup(key) if _cacheable(args) and args.t_end > 0 else None
     values = entry and entry[0].values(args.set, args.init)
     if not values:
         return None
-    from .stepper import Settings
-
-    if not args.t_end > 0:
-        return None         # (the full path says why)
     return prepared.run(*entry, *values, args.t_end, args.samples,
                         Settings(rtol=args.rtol, atol=args.atol), progress)
 
@@ -88,7 +89,7 @@ def _derived(args, source: bytes, key: str, progress):
     options = simulation_options(model, args.set, args.init, args.stop_when, args.record_when)
     rhs = make_rhs(model, backend=args.backend, functions=options.functions,
                    events=[e.expr for e in options.events], outputs=_outputs(args))
-    if rhs.functions.module is not None and not model.functions:
+    if _cacheable(args) and rhs.functions.module is not None and not model.functions:
         prepared.store(key, prepared.Prepared.of(rhs, model, options.events))
     return simulate(model, args.t_end, options.params, options.initial, options.functions,
                     method=args.method, rtol=args.rtol, atol=args.atol, samples=args.samples,

@@ -26,12 +26,8 @@ from __future__ import annotations
 import hashlib
 import importlib.util
 import os
-import shlex
-import shutil
-import subprocess
 import sys
 import sysconfig
-import tempfile
 from pathlib import Path
 
 from ..errors import Diagnostic, DynsymError
@@ -59,6 +55,9 @@ def cache_dir() -> Path:
 
 def compiler() -> list | None:
     """The C compiler's command (``$CC``, else cc, gcc or clang on the path), or None."""
+    import shlex
+    import shutil
+
     if os.environ.get("CC"):
         command = shlex.split(os.environ["CC"])
         return command if shutil.which(command[0]) else None
@@ -109,6 +108,8 @@ def build(source: str, cdef: str):
     CompilerError
         When there is no compiler or compilation fails.
     """
+    import tempfile     # (here and below: a cached run loads modules, never builds one)
+
     import cffi
 
     name = module_name(source, cdef)
@@ -152,6 +153,8 @@ def _compile(commands) -> None:
     CompilerError
         With the messages of the first that failed.
     """
+    import subprocess
+
     runs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
             for c in commands]
     failures = [errors for run in runs for _, errors in [run.communicate()] if run.returncode]

@@ -32,7 +32,6 @@ import os
 import re
 import sys
 import sysconfig
-import tempfile
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
@@ -164,14 +163,24 @@ def lookup(key: str):
     return prepared, module
 
 
-def store(key: str, prepared: Prepared) -> Path:
-    """Write the entry ``key`` (atomically: readers see the old entry or the new one)."""
+def store(key: str, prepared: Prepared) -> Path | None:
+    """Write the entry ``key`` (atomically: readers see the old entry or the new one);
+    ``None`` when the cache cannot be written (no error: the next run derives again)."""
+    import tempfile     # (only a cold run writes)
+
     path = _entry(key)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, suffix=".part")
-    with os.fdopen(handle, "w", encoding="utf-8") as out:
-        json.dump(asdict(prepared), out)
-    os.replace(temporary, path)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(dir=path.parent, suffix=".part")
+    except OSError:
+        return None
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as out:
+            json.dump(asdict(prepared), out)
+        os.replace(temporary, path)
+    except OSError:
+        os.unlink(temporary)
+        return None
     return path
 
 

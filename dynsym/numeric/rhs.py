@@ -33,7 +33,7 @@ from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from .backends import BACKENDS, Functions, default_backend
 from .compiled import CompilerError
-from .system import BAUMGARTE, DEFAULT_OUTPUTS, OdeSystem
+from .system import BAUMGARTE, OdeSystem
 
 
 def check_complete(values: dict, names, what: str, missing: str, hint: str) -> None:
@@ -119,7 +119,7 @@ class Rhs:
 
 
 def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=None,
-             events=(), baumgarte: tuple = BAUMGARTE, outputs=DEFAULT_OUTPUTS) -> Rhs:
+             events=(), baumgarte: tuple = BAUMGARTE, outputs=()) -> Rhs:
     """The right-hand side of ``model``'s equations of motion.
 
     Parameters
@@ -138,7 +138,9 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
         ``(alpha, beta)`` of the constraint stabilisation.
     outputs : sequence of str
         Groups of :data:`~dynsym.numeric.system.OUTPUTS` to generate code for (default:
-        energy, constraint errors and the points' positions; ``momentum`` costs more to
+        none, the right-hand side alone; :data:`~dynsym.numeric.system.DEFAULT_OUTPUTS`
+        are the energy, the constraint errors and the points' positions, what
+        :func:`~dynsym.numeric.simulate.simulate` evaluates; ``momentum`` costs more to
         derive).
 
     Raises

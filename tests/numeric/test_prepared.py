@@ -6,6 +6,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 import threading
 from pathlib import Path
 
@@ -270,3 +271,30 @@ def test_key_covers_version_python_and_flags(monkeypatch):
     monkeypatch.undo()
     monkeypatch.setattr(sys, "version", sys.version + " other")
     assert prepared.cache_key(b"frame N\n", {}) != key
+
+
+def test_an_unwritable_cache_is_no_error(double, cache, monkeypatch, tmp_path):
+    simulate(double)
+    entry, = entries(cache)
+    good, _ = prepared.lookup(entry.stem)
+
+    def full(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(prepared.json, "dump", full)
+    assert prepared.store("other", good) is None
+    assert sorted(p.name for p in (cache / "prepared").iterdir()) == [entry.name]
+    monkeypatch.setattr(tempfile, "mkstemp", full)
+    assert prepared.store("other", good) is None
+
+
+def test_events_from_the_cache(double, cache, loads, capsys):
+    reports = []
+    for _ in range(2):
+        assert simulate(double, "--record-when", "q1 - 0.4", "--stop-when", "q1 - 0.25") == EXIT_OK
+        reports.append([line for line in capsys.readouterr().out.splitlines()
+                        if not line.startswith("t = ")])
+    assert loads == ["double.dyn"]
+    assert reports[0] == reports[1]
+    assert any(line.startswith("event q1 - 0.25: t = ") for line in reports[1])
+    assert any(line.startswith("event q1 - 0.4: t = 0.1344") for line in reports[1])
