@@ -3,9 +3,10 @@ cached on disk under a key of the DSL text and the options that change the equat
 
 A second ``dynsym simulate`` of the same file with the same equation options loads the
 compiled module and runs it without parsing the DSL, deriving, or importing sympy or
-numpy. The key is a SHA-256 of the file's bytes, dynsym's version, :data:`FORMAT`, the
-Python and platform that built the module, the compiler flags and the equation options
-(the outputs and events compiled, the back end and method). Parameter values, initial
+numpy. The key is a SHA-256 of the file's bytes, dynsym's version and the fingerprint of
+its installed code (:func:`code_fingerprint`: an edited dynsym, released or not, misses),
+:data:`FORMAT`, the Python and platform that built the module, the compiler flags and the
+equation options (the outputs and events compiled, the back end and method). Parameter values, initial
 values, the end time, tolerances and samples are run-time data, outside the key.
 
 An entry is ``prepared/KEY.json`` in the compile cache (see
@@ -45,14 +46,29 @@ FORMAT = 1
 NUMBER = re.compile(r"-?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
 
 
+def code_fingerprint(root: Path = Path(__file__).resolve().parents[1]) -> str:
+    """A digest of the names, sizes and modification times of dynsym's code under
+    ``root`` (its Python, C and grammar files): it changes when any of them does."""
+    digest = hashlib.sha256()
+    for folder, folders, files in os.walk(root):
+        folders[:] = sorted(f for f in folders if f != "__pycache__")
+        for name in sorted(f for f in files if f.endswith((".py", ".c", ".lark"))):
+            path = os.path.join(folder, name)
+            status = os.stat(path)
+            digest.update(f"{os.path.relpath(path, root)}:{status.st_size}:"
+                          f"{status.st_mtime_ns};".encode())
+    return digest.hexdigest()
+
+
 def cache_key(source: bytes, equations: dict) -> str:
     """The key of a model's DSL text ``source`` built with the options ``equations``
     (JSON-serialisable: what changes the generated code)."""
     from .. import __version__
 
     identity = {"source": hashlib.sha256(source).hexdigest(), "dynsym": __version__,
-                "format": FORMAT, "python": sys.version, "platform": sysconfig.get_platform(),
-                "compile": list(compiled.COMPILE_ARGS), "equations": equations}
+                "code": code_fingerprint(), "format": FORMAT, "python": sys.version, "platform": sysconfig.get_platform(),
+                "compile": list(compiled.COMPILE_ARGS), "wrapper": list(compiled.WRAPPER_ARGS),
+                "equations": equations}
     return hashlib.sha256(json.dumps(identity, sort_keys=True).encode()).hexdigest()[:32]
 
 

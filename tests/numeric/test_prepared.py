@@ -298,3 +298,20 @@ def test_events_from_the_cache(double, cache, loads, capsys):
     assert reports[0] == reports[1]
     assert any(line.startswith("event q1 - 0.25: t = ") for line in reports[1])
     assert any(line.startswith("event q1 - 0.4: t = 0.1344") for line in reports[1])
+
+
+def test_any_change_of_dynsym_code_misses(tmp_path, monkeypatch):
+    package = tmp_path / "package"
+    (package / "numeric").mkdir(parents=True)
+    code = package / "numeric" / "codegen.py"
+    code.write_text("GENERATED = 1\n")
+    (package / "notes.txt").write_text("not code")
+    before = prepared.code_fingerprint(package)
+    (package / "notes.txt").write_text("still not code")
+    assert prepared.code_fingerprint(package) == before
+    code.write_text("GENERATED = 2\n")
+    os.utime(code, ns=(1, 1))
+    assert prepared.code_fingerprint(package) != before
+    key = prepared.cache_key(b"frame N\n", {})
+    monkeypatch.setattr(prepared, "code_fingerprint", lambda: "an edited dynsym")
+    assert prepared.cache_key(b"frame N\n", {}) != key
