@@ -80,4 +80,4 @@ def test_the_help_lists_the_languages(capsys):
     with pytest.raises(SystemExit):
         main(["code", "--help"])
     usage = " ".join(capsys.readouterr().out.split())
-    assert "the simulator's language: c, fortran, julia, matlab, python, rust" in usage
+    assert "the simulator's language; one of c, fortran, julia, matlab, python, rust" in usage
