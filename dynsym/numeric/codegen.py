@@ -31,8 +31,22 @@ import symengine as se
 from .system import OdeSystem
 
 
+#: The unit step, which C99 lacks, as the unit defines it (sympy's value 1/2 at 0).
+_STEP = sp.Function("dynsym_step")
+STEP = r"""
+static inline double dynsym_step(double x) { return x < 0.0 ? 0.0 : (x > 0.0 ? 1.0 : 0.5); }
+"""
+
+
+def _c_functions(expr):
+    """``expr`` with the functions C lacks replaced by the unit's own (the unit step)."""
+    return sp.sympify(expr).replace(lambda e: isinstance(e, sp.Heaviside),
+                                    lambda e: _STEP(e.args[0]))
+
+
 def _cse(exprs):
     """``(replacements, reduced)`` of ``exprs`` in C syntax."""
+    exprs = [_c_functions(e) for e in exprs]
     try:
         converted = [se.sympify(e) for e in exprs]
         replacements, reduced = se.cse(converted)
@@ -141,6 +155,7 @@ def rhs_source(system: OdeSystem, events=(), outputs=()) -> str:
         f"#define DYNSYM_N {2 * n}",
         f"#define DYNSYM_EVENTS {len(events)}",
         f"#define DYNSYM_OUTPUTS {max(len(outputs), 1)}",
+        STEP,
         SOLVE,
         "void dynsym_rhs(double t, const double *y, const double *p, double *dy)\n{",
         _unpack(system, exprs),

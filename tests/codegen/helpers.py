@@ -71,9 +71,7 @@ def assert_matches_simulate(output: str, name: str, t_end: float, samples: int) 
     """The CSV ``output`` of a simulator of ``MODELS[name]`` run to ``t_end`` has dynsym's
     header and agrees with :func:`dynsym.numeric.simulate` to 1e-8."""
     text, params = MODELS[name]
-    # lambdify: dynsym's compiled back end has no unit step (undefined symbol Heaviside)
-    reference = simulate(dynsym.parse(text), t_end, params, samples=samples,
-                         backend="lambdify", **TIGHT)
+    reference = simulate(dynsym.parse(text), t_end, params, samples=samples, **TIGHT)
     names, table = read_csv(output)
     assert names == ["t", *reference.names]
     assert len(table) == samples and table[-1, 0] == t_end

@@ -12,7 +12,8 @@ import dynsym
 from dynsym.codegen import Program, c_program
 from dynsym.numeric import simulate
 
-from .helpers import DOUBLE_PENDULUM, read_csv
+from .helpers import (DOUBLE_PENDULUM, MODELS, assert_matches_simulate, read_csv,
+                      tight_program)
 
 COMPILER = shutil.which("cc") or shutil.which("gcc")
 
@@ -34,3 +35,20 @@ def test_the_c_simulator_matches_simulate(tmp_path):
     assert table[-1, 0] == 3.0 and len(table) == 81
     reference = simulate(model, 3.0, {"c": 0.1}, samples=81, method="dopri5", backend="c")
     np.testing.assert_allclose(table[:, 1:], reference.y, rtol=1e-10, atol=1e-12)
+
+
+@pytest.mark.skipif(COMPILER is None, reason="no C compiler")
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_every_model_compiles_warning_free_and_matches(tmp_path, name):
+    """The double pendulum, a 3-D heavy top and a spring under a unit step (a function C99
+    lacks: the unit defines it)."""
+    source = tmp_path / "sim.c"
+    source.write_text(c_program(tight_program(name)), encoding="utf-8")
+    build = subprocess.run([COMPILER, "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror",
+                            str(source), "-o", str(tmp_path / "sim"), "-lm"],
+                           capture_output=True, text=True)
+    assert build.returncode == 0, build.stderr
+    run = subprocess.run([str(tmp_path / "sim"), "1.5"], capture_output=True, text=True,
+                         timeout=60)
+    assert run.returncode == 0, run.stderr
+    assert_matches_simulate(run.stdout, name, 1.5, 21)

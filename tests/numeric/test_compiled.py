@@ -91,3 +91,18 @@ def test_the_generated_unit_and_the_wrapper_are_compiled_apart(tmp_path, monkeyp
     compiled.build(SOURCE, CDEF)
     (source, wrapper), (link,) = seen
     assert "-O1" in source and "-O0" in wrapper and "-shared" in link
+
+
+def test_the_unit_step_compiles_and_follows_the_closed_form():
+    """x'' + 4 x = 2 H(t - 1) from rest: x = (1 - cos 2(t - 1))/2 after t = 1."""
+    import numpy as np
+
+    import dynsym
+    from dynsym.numeric import simulate
+    model = dynsym.parse("coordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+                         "particle P, mass 1\nspring P, O: 4\n"
+                         "force P: 2*unit_step(t - 1)*N.x\ninitial x = 0, x' = 0")
+    run = simulate(model, 3.0, samples=31, backend="c", rtol=1e-10, atol=1e-12)
+    t = np.asarray(run.t)
+    expected = np.where(t > 1, (1 - np.cos(2 * (t - 1))) / 2, 0.0)
+    np.testing.assert_allclose(run.y[:, 0], expected, atol=1e-8)
