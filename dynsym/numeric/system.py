@@ -38,6 +38,7 @@ Matrix([[p0_*p1_*p2_*cos(y0_)]])
 from __future__ import annotations
 
 import functools
+import dataclasses
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -47,6 +48,7 @@ from ..errors import Diagnostic, ModelError
 from ..eom.equations import EquationsOfMotion
 from ..model.model import Model
 from ..model.symbols import derivative, t
+from ..model.vector import Vector
 
 #: Default Baumgarte rates ``(alpha, beta)`` in 1/s: critically damped constraint error.
 BAUMGARTE = (10.0, 10.0)
@@ -77,6 +79,15 @@ def _function_table(model: Model, functions: dict) -> dict:
             table[derivative(given.function, order)] = sp.diff(value, t, order)
         table[given.function] = value
     return table
+
+
+def _impulse_span(model: Model):
+    """Where the first load holding an impulse (``unit_impulse``) is stated, if one is."""
+    for load in model.loads:
+        values = (getattr(load, f.name) for f in dataclasses.fields(load))
+        if any(isinstance(v, (Vector, sp.Basic)) and v.atoms(sp.DiracDelta) for v in values):
+            return load.span
+    return None
 
 
 @dataclass(frozen=True, eq=False)
@@ -199,7 +210,13 @@ class OdeSystem:
 
     def check(self, exprs) -> None:
         """Refuse expressions with a free symbol or function that is not state, parameter
-        or time, naming it."""
+        or time, naming it, and impulses (which no integrator steps over)."""
+        if any(sp.sympify(e).has(sp.DiracDelta) for e in exprs):
+            raise ModelError(Diagnostic(
+                "cannot integrate an impulse (unit_impulse) numerically: the rates jump "
+                "at its instant", _impulse_span(self.model),
+                hint="state the blow as an impact (impulse-momentum), or as a short pulse "
+                     "F*(unit_step(t - t1) - unit_step(t - t1 - dt))/dt"))
         strangers = set().union(*(self.strangers(e) for e in exprs))
         if strangers:
             raise ModelError(Diagnostic(

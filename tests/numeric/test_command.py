@@ -59,3 +59,14 @@ def test_progress_bar_on_request(capsys):
                  "--t-end", "1", "--progress"]) == EXIT_OK
     err = capsys.readouterr().err
     assert "] 100%" in err and "#" * 40 in err
+
+
+def test_an_impulse_in_the_equations_is_refused_at_its_load(tmp_path, capsys):
+    problem = tmp_path / "blow.dyn"
+    problem.write_text("coordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+                       "particle P, mass 1\nspring P, O: 4\n"
+                       "force P: unit_impulse(t - 1)*N.x\ninitial x = 0, x' = 0\n")
+    assert main(["simulate", str(problem)]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert f"{problem}:7:1: error: cannot integrate an impulse (unit_impulse)" in err
+    assert "as an impact" in err
