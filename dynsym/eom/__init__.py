@@ -15,7 +15,7 @@ from .equations import EquationsOfMotion
 from .kane import kane
 from .lagrange import lagrange
 from .newton import newton
-from .state import NeedsSympy
+from .state import NeedsSympy, with_fallback
 
 #: The registry of methods: name to function of the model.
 METHODS = {"kane": kane, "lagrange": lagrange, "newton": newton}
@@ -39,10 +39,7 @@ def derive_eom(model, method: str | None = None) -> EquationsOfMotion:
     if not model.masses:
         raise ModelError(Diagnostic("the model has no particle or body"))
     constant_masses(model)
-    try:
-        return METHODS[method](model)
-    except NeedsSympy:
-        return METHODS[method](model, fast=False)
+    return with_fallback(lambda fast: METHODS[method](model, fast))
 
 
 __all__ = ["METHODS", "EquationsOfMotion", "derive_eom"]

@@ -63,13 +63,20 @@ def _columns(algebra, matrix, indices):
     return algebra.Matrix([[row[j] for j in indices] for row in matrix.tolist()])
 
 
+def elimination(state: State, A):
+    """``(independent, dependent, C)``: the speeds' indices and ``C = -A_d^-1 A_i``, so that
+    the constraints ``A u + b = 0`` give ``u_d = C u_i + ...``."""
+    algebra = state.algebra
+    independent, dependent = dependent_speeds(state, A)
+    A_d, A_i = _columns(algebra, A, dependent), _columns(algebra, A, independent)
+    return independent, dependent, -A_d.LUsolve(A_i)
+
+
 def project(state: State, mass_matrix, forcing, A, rest):
     """The rows ``E_i + C^T E_d`` of ``E = M a - f`` (``C = -A_d^-1 A_i``), then the
     constraints at acceleration level ``A a = -rest``: a square system again."""
     algebra = state.algebra
-    independent, dependent = dependent_speeds(state, A)
-    A_d, A_i = _columns(algebra, A, dependent), _columns(algebra, A, independent)
-    C = -A_d.LUsolve(A_i)
+    independent, dependent, C = elimination(state, A)
     projected_m = _rows(algebra, mass_matrix, independent) \
         + C.T * _rows(algebra, mass_matrix, dependent)
     projected_f = _rows(algebra, forcing, independent) + C.T * _rows(algebra, forcing, dependent)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..kinetics.loads import extra_potential, frame_torques, point_forces
+from ..kinetics.loads import extra_potential, labelled_couples, labelled_forces
 from ..model.model import Model
 from .state import State
 
@@ -72,17 +72,28 @@ class Projector:
         """A vector's components in ``frame``, frozen, in the state's algebra."""
         return self.state.vector(self.k.express(vector, frame))
 
+    def load_forces(self, conservative: bool = True) -> list[tuple[str, str | None, object]]:
+        """``(kind, place, F_r column)`` load by load: a force projected on its point's
+        partial velocities, a couple on its frame's; the ``potential`` statements
+        (``kind`` ``potential``, no place) as ``-dV/dq_r`` when ``conservative``."""
+        columns = []
+        for kind, point, force in labelled_forces(self.model, conservative):
+            basis, _, jac = self.point(point)
+            columns.append((kind, point, jac.T * self.in_basis(force, basis)))
+        for kind, frame, torque in labelled_couples(self.model, conservative):
+            _, jac = self.frame(frame)
+            columns.append((kind, frame, jac.T * self.in_basis(torque, frame)))
+        if conservative and extra_potential(self.model) != 0:
+            potential = self.state.convert(extra_potential(self.model))
+            columns.append(("potential", None, -self.state.algebra.Matrix(
+                [potential.diff(q) for q in self.state.qs])))
+        return columns
+
     def active_forces(self, conservative: bool = True):
         """Generalized active forces of the loads (all of them, or only the
-        non-conservative ones when ``conservative`` is False)."""
+        non-conservative ones when ``conservative`` is False): the sum of
+        :meth:`load_forces`."""
         total = self.state.zeros(len(self.state.u))
-        for point, force in point_forces(self.model, conservative):
-            basis, _, jac = self.point(point)
-            total += jac.T * self.in_basis(force, basis)
-        for frame, torque in frame_torques(self.model, conservative):
-            _, jac = self.frame(frame)
-            total += jac.T * self.in_basis(torque, frame)
-        if conservative:
-            potential = self.state.convert(extra_potential(self.model))
-            total -= self.state.algebra.Matrix([potential.diff(q) for q in self.state.qs])
+        for _, _, column in self.load_forces(conservative):
+            total += column
         return total

@@ -97,6 +97,15 @@ class NeedsSympy(Exception):
     """An expression has a function symengine does not differentiate exactly."""
 
 
+def with_fallback(run):
+    """``run(fast)`` in symengine where the model allows (``fast=None``: decided by the
+    model), again in sympy (``fast=False``) when a function needs it."""
+    try:
+        return run(None)
+    except NeedsSympy:
+        return run(False)
+
+
 def _check_safe(expr) -> None:
     for func in expr.atoms(sp.Function):
         if not (is_time_function(func) or isinstance(func, SYMENGINE_SAFE)):

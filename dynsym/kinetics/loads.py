@@ -91,41 +91,57 @@ def torsion_axis(model: Model, spring: TorsionSpring) -> Vector:
     return w.applyfunc(lambda c: tidy(sp.diff(c, rate)))
 
 
-def point_forces(model: Model, conservative: bool = True) -> list[tuple[str, Vector]]:
-    """Forces with their points of application. With ``conservative=False`` gravity and
-    springs are left out (they are in :func:`potential_energy`)."""
+def labelled_forces(model: Model, conservative: bool = True) -> list[tuple[str, str, Vector]]:
+    """``(kind, point, force)`` of every force, ``kind`` naming its physical origin:
+    ``weight``, ``applied force``, ``spring``, ``damper`` or ``drag``. With
+    ``conservative=False`` gravity and springs are left out (they are in
+    :func:`potential_energy`)."""
     forces = []
     for load in model.loads:
         if isinstance(load, Gravity) and conservative:
-            forces += [(point, load.acceleration * mass) for point, mass in mass_points(model)]
+            forces += [("weight", point, load.acceleration * mass)
+                       for point, mass in mass_points(model)]
         elif isinstance(load, Force):
-            forces.append((load.point, load.vector))
+            forces.append(("applied force", load.point, load.vector))
             if load.reaction:
-                forces.append((load.reaction, -load.vector))
+                forces.append(("applied force", load.reaction, -load.vector))
         elif isinstance(load, Spring) and conservative:
             f = _spring_force(model, load)
-            forces += [(load.first, f), (load.second, -f)]
+            forces += [("spring", load.first, f), ("spring", load.second, -f)]
         elif isinstance(load, Damper):
             f = _damper_force(model, load)
-            forces += [(load.first, f), (load.second, -f)]
+            forces += [("damper", load.first, f), ("damper", load.second, -f)]
         elif isinstance(load, Drag):
-            forces.append((load.point, _drag_force(model, load)))
+            forces.append(("drag", load.point, _drag_force(model, load)))
     return forces
 
 
-def frame_torques(model: Model, conservative: bool = True) -> list[tuple[str, Vector]]:
-    """Couples with the frames (bodies) they act on; torsion springs only when
-    ``conservative``."""
+def point_forces(model: Model, conservative: bool = True) -> list[tuple[str, Vector]]:
+    """Forces with their points of application (:func:`labelled_forces` without the
+    kinds)."""
+    return [(point, force) for _, point, force in labelled_forces(model, conservative)]
+
+
+def labelled_couples(model: Model, conservative: bool = True) -> list[tuple[str, str, Vector]]:
+    """``(kind, frame, couple)`` of every couple: ``applied couple`` or, only when
+    ``conservative``, ``torsion spring``."""
     torques = []
     for load in model.loads:
         if isinstance(load, Torque):
-            torques.append((load.frame, load.vector))
+            torques.append(("applied couple", load.frame, load.vector))
             if load.reaction:
-                torques.append((load.reaction, -load.vector))
+                torques.append(("applied couple", load.reaction, -load.vector))
         elif isinstance(load, TorsionSpring) and conservative:
             couple = torsion_axis(model, load) * (-load.stiffness * (load.angle - load.neutral))
-            torques += [(load.frame, couple), (load.reference, -couple)]
+            torques += [("torsion spring", load.frame, couple),
+                        ("torsion spring", load.reference, -couple)]
     return torques
+
+
+def frame_torques(model: Model, conservative: bool = True) -> list[tuple[str, Vector]]:
+    """Couples with the frames (bodies) they act on (:func:`labelled_couples` without the
+    kinds)."""
+    return [(frame, couple) for _, frame, couple in labelled_couples(model, conservative)]
 
 
 def extra_potential(model: Model) -> sp.Expr:

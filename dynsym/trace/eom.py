@@ -44,6 +44,7 @@ from ..model.kinetics import Body, Particle
 from ..model.model import Model
 from ..model.vector import Vector
 from ..output.printing import latex, text
+from .newton import newton_steps
 from .steps import Step, Term
 
 Finish = Callable[[sp.Expr], sp.Expr]
@@ -184,7 +185,7 @@ def row_terms(derivation) -> list[list[tuple[str, sp.Expr]]]:
 
 
 #: EOM method -> the builder of its steps.
-BUILDERS = {"lagrange": lagrange_steps, "kane": kane_steps}
+BUILDERS = {"lagrange": lagrange_steps, "kane": kane_steps, "newton": newton_steps}
 
 
 def eom_steps(model: Model, method: str, speeds: tuple, finish: Finish) -> list[Step] | None:

@@ -33,6 +33,19 @@ TERM_NAMES = {
     "gradient": "gradient of the Lagrangian",
     "generalized": "generalized force of the non-conservative loads",
     "potential": "gradient of the potential statements",
+    "weight": "weight",
+    "applied force": "applied force",
+    "spring": "spring force",
+    "damper": "damper force",
+    "drag": "drag",
+    "applied couple": "applied couple",
+    "torsion spring": "torsion spring couple",
+    "inertia": "inertia",
+    "spin": "rate of spin [I] alpha",
+    "gyroscopic": "gyroscopic term w x H",
+    "constraint reaction": "constraint reaction",
+    "own equation": "equation of the independent speed",
+    "eliminated": "equation of a dependent speed (its constraint reaction eliminated)",
 }
 
 
@@ -46,11 +59,13 @@ class Term:
     symbol: str
     value: tuple
     formula: str = ""        # the symbolic form in plain text, where there is one
+    where: str = ""          # whose term it is: "of particle P", "on body disc", ...
 
     @property
     def label(self) -> str:
         """The term's physical origin in words."""
-        return TERM_NAMES.get(self.kind, self.kind)
+        name = TERM_NAMES.get(self.kind, self.kind)
+        return f"{name} {self.where}" if self.where else name
 
     @property
     def is_zero(self) -> bool:
@@ -60,13 +75,15 @@ class Term:
 @dataclass(frozen=True)
 class Step:
     """One principle applied: ``quantity = sum of terms = result``; ``setting`` says in
-    which frame and about which point the principle is applied."""
+    which frame and about which point the principle is applied; ``basis`` is the basis of
+    the step's vectors where it is not the derivation's."""
 
     principle: str
     quantity: str
     terms: tuple[Term, ...]
     result: tuple
     setting: str = ""
+    basis: str | None = None
 
 
 @dataclass(frozen=True)
