@@ -46,8 +46,10 @@ def heading(step) -> str:
     return step.principle + (f": {step.setting}" if step.setting else "")
 
 
-def step_rows(step, frame: str) -> list[str]:
-    """The aligned rows of one step: the symbolic sum, each term's value, the result."""
+def step_rows(step, frame: str | None) -> list[str]:
+    """The aligned rows of one step: the symbolic sum, each term's value, the result;
+    vectors in the step's own basis, else in ``frame`` (scalars where both are ``None``)."""
+    frame = step.basis or frame
     rows = []
     if step.terms:
         total = " + ".join(term.symbol for term in step.terms).replace("+ -", "- ")
@@ -70,7 +72,7 @@ def derivation_text(derivation) -> str:
     """The steps as an indented list of labelled components."""
     lines = [derivation.query + (f" in {derivation.frame}" if derivation.frame else "")]
     for step in derivation.steps:
-        lines.append(f"  {heading(step)}")
+        lines.append(f"  {heading(step)}" + (f" [in {step.basis}]" if step.basis else ""))
         width = max((len(term.label) for term in step.terms), default=0) + 1
         for term in step.terms:
             comps = ", ".join(text(c) for c in term.value)

@@ -8,8 +8,9 @@
   ``F_r* = -sum (m a . v_r + (I alpha + w x I w) . w_r)`` mass by mass; ``F_r + F_r* = 0``.
 
 Both are computed here again, in plain sympy from the kinematics engine, independently of
-the fast derivations in :mod:`dynsym.eom`; the tests hold the two to agree. Models with
-constraints (multipliers) have no trace yet: :func:`eom_steps` returns ``None`` for them.
+the fast derivations in :mod:`dynsym.eom`; the tests hold the two to agree. Newton-Euler's
+steps (:mod:`.newton`) take the derivation's own values; a model's constraints add the
+steps of :mod:`.constraints` after any method's.
 
 Examples
 --------
@@ -34,6 +35,7 @@ Examples
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Callable
 
 import sympy as sp
@@ -44,6 +46,7 @@ from ..model.kinetics import Body, Particle
 from ..model.model import Model
 from ..model.vector import Vector
 from ..output.printing import latex, text
+from .constraints import ACCELERATION_LEVEL, CONSTRAINED, constraint_steps
 from .newton import newton_steps
 from .steps import Step, Term
 
@@ -155,10 +158,28 @@ def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
     return steps
 
 
+def equation_terms(steps) -> list[list[Term]]:
+    """For each speed, the terms of its unconstrained row ``M u' - f`` by physical origin:
+    Lagrange's ``d/dt dL/dq' - dL/dq - Q``, Newton-Euler's, or Kane's ``-(F_r + F_r*)``
+    load by load and mass by mass (zero terms left out)."""
+    rows, pending = [], []
+    for step in steps:
+        if step.principle.startswith(("Lagrange's equation", "Newton-Euler equation")):
+            rows.append([term for term in step.terms if not term.is_zero])
+        elif step.principle.startswith(("generalized active", "generalized inertia")):
+            pending += [replace(term, symbol="-" + term.symbol, value=(-term.value[0],))
+                        for term in step.terms if not term.is_zero]
+        elif step.principle.startswith("Kane's equation"):
+            rows.append(pending)
+            pending = []
+    return rows
+
+
 def row_terms(derivation) -> list[list[tuple[str, sp.Expr]]]:
     """For each row ``M u' - f`` of the equations, its terms ``(label, value)`` by
-    physical origin (zero terms left out), adding up to the row: Lagrange's ``d/dt dL/dq' - dL/dq - Q``, or
-    Kane's ``-(F_r + F_r*)`` load by load and mass by mass.
+    physical origin (zero terms left out), adding up to the row: those of
+    :func:`equation_terms`, with constraints those of the constrained equations (and none
+    for the constraints at acceleration level).
 
     Examples
     --------
@@ -170,30 +191,29 @@ def row_terms(derivation) -> list[list[tuple[str, sp.Expr]]]:
     >>> row_terms(derivation)
     [[('loads at P', k*x(t)), ('inertia of particle P', 2*Derivative(x(t), (t, 2)))]]
     """
-    rows, pending = [], []
-    for step in derivation.steps:
-        if step.principle.startswith("Lagrange's equation"):
-            rows.append([(term.label, term.value[0]) for term in step.terms
-                         if not term.is_zero])
-        elif step.principle.startswith(("generalized active", "generalized inertia")):
-            pending += [(term.label, -term.value[0]) for term in step.terms
-                        if not term.is_zero]
-        elif step.principle.startswith("Kane's equation"):
-            rows.append(pending)
-            pending = []
-    return rows
+    constrained = [step for step in derivation.steps
+                   if step.principle.startswith(CONSTRAINED) or ACCELERATION_LEVEL in step.principle]
+    rows = ([[t for t in step.terms if not t.is_zero] for step in constrained] if constrained
+            else equation_terms(derivation.steps))
+    return [[(term.label, term.value[0]) for term in row] for row in rows]
 
 
 #: EOM method -> the builder of its steps.
 BUILDERS = {"lagrange": lagrange_steps, "kane": kane_steps, "newton": newton_steps}
 
 
-def eom_steps(model: Model, method: str, speeds: tuple, finish: Finish) -> list[Step] | None:
-    """The steps of ``method``'s equations for the generalized ``speeds``, or ``None``
-    where there is no trace (Newton-Euler, constraints, ``potential`` statements with
-    declared speeds)."""
-    if method not in BUILDERS or model.constraints:
+def eom_steps(model: Model, method: str, speeds: tuple, finish: Finish,
+              multipliers: tuple = ()) -> list[Step] | None:
+    """The steps of ``method``'s equations for the generalized ``speeds``, then those of
+    the constraints (with Lagrange's ``multipliers``), or ``None`` where there is no trace
+    (Lagrange's and Kane's with ``potential`` statements and declared speeds)."""
+    if method not in BUILDERS:
         return None
-    if extra_potential(model) != 0 and not all(isinstance(u, sp.Derivative) for u in speeds):
+    if method != "newton" and extra_potential(model) != 0 and not all(
+            isinstance(u, sp.Derivative) for u in speeds):
         return None
-    return BUILDERS[method](model, speeds, finish)
+    steps = BUILDERS[method](model, speeds, finish)
+    if model.constraints:
+        steps += constraint_steps(model, method, speeds, equation_terms(steps), multipliers,
+                                  finish)
+    return steps

@@ -67,7 +67,7 @@ def explain(model: Model, find: Find, finish: Callable, result: tuple) -> Deriva
 def explain_eom(model: Model, eom, finish: Callable) -> Derivation | None:
     """The derivation of the equations of motion ``eom`` (scalar steps), or ``None`` when
     its method has no trace (see :func:`~dynsym.trace.eom.eom_steps`)."""
-    steps = eom_steps(model, eom.method, eom.generalized_speeds, finish)
+    steps = eom_steps(model, eom.method, eom.generalized_speeds, finish, eom.multipliers)
     if steps is None:
         return None
     rows = tuple(finish(e) for e in eom.rows())

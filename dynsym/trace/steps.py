@@ -44,8 +44,7 @@ TERM_NAMES = {
     "spin": "rate of spin [I] alpha",
     "gyroscopic": "gyroscopic term w x H",
     "constraint reaction": "constraint reaction",
-    "own equation": "equation of the independent speed",
-    "eliminated": "equation of a dependent speed (its constraint reaction eliminated)",
+    "eliminated": "equation of the dependent speed",
 }
 
 

@@ -108,14 +108,6 @@ def test_kinetic_energy_is_split_by_mass():
     assert equal(energy.terms[0].value[0], m1 * sp.diff(x, dynsym.model.symbols.t)**2 / 2)
 
 
-def test_no_trace_for_newton_or_constraints():
-    model = dynsym.parse(PENDULUM_ON_SPRING)
-    assert explain_eom(model, derive_eom(model, "newton"), _identity) is None
-    rolling = dynsym.parse(POTENTIAL.replace("potential k4*x^4/4",
-                                             "coordinates y\nconstraint x' = y'"))
-    assert explain_eom(rolling, derive_eom(rolling, "kane"), _identity) is None
-
-
 def test_derive_with_explain_keeps_the_eom_derivation():
     results = dynsym.derive(dynsym.parse(POTENTIAL + "eom lagrange"), explain=True)
     assert results.eom_derivation.steps[-1].principle == "Lagrange's equation for x (= 0)"
