@@ -44,7 +44,8 @@ EXIT_OK, EXIT_WRONG, EXIT_INPUT = 0, 1, 2
 
 def _derive(args) -> int:
     model = load(args.file)
-    report = FORMATS[args.format](derive(model, simplify=not args.raw, method=args.method))
+    results = derive(model, simplify=not args.raw, method=args.method, explain=args.explain)
+    report = FORMATS[args.format](results)
     _emit(report, args.output)
     return EXIT_OK
 
@@ -179,6 +180,9 @@ def _parser() -> argparse.ArgumentParser:
                                   FORMATS, "text", "output format (default: text)")
     derive_cmd.add_argument("--raw", action="store_true",
                             help="skip simplification (faster, longer expressions)")
+    derive_cmd.add_argument("--explain", action="store_true",
+                            help="with the text format, also the steps of each result and "
+                                 "of the equations of motion")
     derive_cmd.set_defaults(run=_derive)
     latex_cmd = _problem_command(commands, "latex", "write the worked solution as a document",
                                  WRITERS, "latex",

@@ -51,6 +51,9 @@ def step_rows(step, frame: str | None) -> list[str]:
     vectors in the step's own basis, else in ``frame`` (scalars where both are ``None``)."""
     frame = step.basis or frame
     rows = []
+    if len(step.terms) == 1:            # the quantity is its one term: a single row
+        (term,) = step.terms
+        return _value_rows(f"{step.quantity} = {term.symbol}", term.value, frame, term.label)
     if step.terms:
         total = " + ".join(term.symbol for term in step.terms).replace("+ -", "- ")
         rows.append(rf"{step.quantity} &= {total}")

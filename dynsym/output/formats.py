@@ -18,6 +18,7 @@ import json
 
 import sympy as sp
 
+from .derivation import derivation_text
 from .latex import results_block
 from .printing import terminating_decimal, text
 
@@ -57,14 +58,22 @@ def text_report(results) -> str:
             else:
                 lines.append(f"    = {text(item.value)}{_approx(item.value)}")
             lines += _step_lines(item.steps)
+            if item.derivation is not None:
+                lines.append(_indented(derivation_text(item.derivation)))
         else:
             lines = [f"[{item.kind}] at {item.instant}"]
             lines += [f"    {text(k)} = {text(v)}{_approx(v)}" for k, v in item.values]
             lines += _step_lines(item.steps)
         blocks.append("\n".join(lines))
+    if results.eom_derivation is not None:
+        blocks.append(derivation_text(results.eom_derivation))
     if results.eom is not None:
         blocks.append(_eom_text(results.eom))
     return "\n\n".join(blocks)
+
+
+def _indented(block: str) -> str:
+    return "\n".join("    " + line for line in block.splitlines())
 
 
 def _step_lines(steps) -> list[str]:

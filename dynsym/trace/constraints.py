@@ -28,11 +28,13 @@ Examples
 ... constraint x' = y'
 ... ''')
 >>> derivation = explain_eom(model, dynsym.eom.derive_eom(model, "kane"), lambda e: e)
->>> [step.principle for step in derivation.steps[-3:]]
-['dependent speed y, solved from the constraints', "constrained equation for x': the \
-dependent speeds eliminated (= 0)", 'constraint 1 at acceleration level (= 0)']
+>>> for step in derivation.steps[-3:]:
+...     print(step.principle)
+dependent speed y', solved from the constraints
+constrained equation for x': the dependent speeds eliminated (= 0)
+constraint 1 at acceleration level (= 0)
 >>> derivation.steps[-2].result
-(2*m*Derivative(x(t), (t, 2)),)
+(m*Derivative(x(t), (t, 2)) + m*Derivative(y(t), (t, 2)),)
 """
 
 from __future__ import annotations

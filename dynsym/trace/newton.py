@@ -109,12 +109,18 @@ def _load_steps(model: Model, proj: Projector, finish) -> list[Step]:
     return steps
 
 
-def _mass_steps(model: Model, state: State, rate: MomentumRate, finish) -> list[Step]:
-    """``a_G`` link by link and ``m a_G``; for a body ``H_G`` and ``dH_G/dt``."""
+def _mass_steps(model: Model, state: State, rate: MomentumRate, finish,
+                shown: set) -> list[Step]:
+    """``a_G`` link by link (the links not in ``shown`` yet) and ``m a_G``; for a body
+    ``H_G`` and ``dH_G/dt``."""
     k, newtonian = model.kinematics, model.newtonian.name
     mass, point, basis = rate.mass, rate.point, rate.basis
     final = _in_basis(model, basis, finish)
-    steps = [replace(step, basis=basis) for step in acc_steps(k, point, newtonian, final)]
+    steps = []
+    for step in acc_steps(k, point, newtonian, final):
+        if (step.quantity, basis) not in shown:
+            shown.add((step.quantity, basis))
+            steps.append(replace(step, basis=basis))
     steps.append(Step(f"Newton's second law m a = F for {_who(mass)}",
                       rf"m_{{{_name(mass.name)}}}\vec a_{{{_name(point)}}}", (),
                       tuple(finish(c) for c in state.back_matrix(rate.linear)),
@@ -177,8 +183,9 @@ def _steps(model: Model, state: State, speeds: tuple, finish) -> list[Step]:
     loads = proj.load_forces()
     rates = momentum_rates(model, state, proj)
     steps = _load_steps(model, proj, finish)
+    shown: set = set()
     for rate in rates:
-        steps += _mass_steps(model, state, rate, finish)
+        steps += _mass_steps(model, state, rate, finish, shown)
     for r, speed in enumerate(speeds):
         terms = _equation_terms(model, state, rates, loads, r, finish)
         steps.append(Step(f"Newton-Euler equation for {text(speed)} (= 0)",
