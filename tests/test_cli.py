@@ -44,6 +44,20 @@ def test_derive_prints_the_text_report(arm, capsys):
     assert "[3] s = speed(P, N)" in out
 
 
+def test_explain_prints_the_steps_of_the_finds_and_of_the_equations(tmp_path, capsys):
+    path = tmp_path / "pendulum.dyn"
+    path.write_text(ARM.replace("constants l > 0", "constants l > 0, m, g")
+                    + "particle P, mass m\ngravity -g*N.y\neom newton\n", encoding="utf-8")
+    assert main(["derive", str(path), "--explain"]) == EXIT_OK
+    out = capsys.readouterr().out
+    assert "      velocity in a moving frame (1.63): moving frame A with origin O" in out
+    assert "  free-body diagram: loads at point P [in A]\n    weight " in out
+    assert "  Newton-Euler equation for theta' (= 0)" in out
+    assert out.index("Newton-Euler equation") < out.index("[eom] newton")
+    assert main(["derive", str(path)]) == EXIT_OK
+    assert "free-body" not in capsys.readouterr().out
+
+
 def test_json_format_parses(arm, capsys):
     assert main(["derive", str(arm), "--format", "json"]) == 0
     data = json.loads(capsys.readouterr().out)

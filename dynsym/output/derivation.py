@@ -26,19 +26,22 @@ vel(P, N) in A
 
 from __future__ import annotations
 
-from .latex import sum_lines, vector_lines
+from .latex import aligned, sum_lines, vector_lines
 from .printing import text
 
 
 def _value_rows(left: str, components, frame: str | None, note: str = "") -> list[str]:
-    """``left &= value`` over as many rows as the value needs; the note on the first. A
-    scalar (``frame`` is ``None``) is broken between the terms of its sum."""
+    """``left &= value`` over as many rows as the value needs, then the note (on a row of
+    its own after a long value). A scalar (``frame`` is ``None``) is broken between the
+    terms of its sum."""
     lines = (vector_lines(components, frame) if frame is not None
              else sum_lines(components[0]))
-    tag = rf"\qquad\text{{({note})}}" if note else ""
-    rows = [rf"{left} &= {lines[0]}{tag}"]
-    rows += [rf"&\quad {line}" for line in lines[1:]]
-    return rows
+    if not note:
+        return aligned(left, lines)
+    tag = rf"\qquad\text{{({note})}}"
+    if len(lines) > 1:                  # a long value: the note on a row of its own
+        return aligned(left, lines) + [rf"&{tag}"]
+    return aligned(left, [lines[0] + tag])
 
 
 def heading(step) -> str:

@@ -44,22 +44,32 @@ def _signed(expr) -> tuple[str, sp.Expr]:
 
 def sum_lines(expr, width: int = 150) -> list[str]:
     """A scalar in LaTeX broken between the terms of its sum into lines of about
-    ``width`` characters, each later line starting with its sign."""
+    ``width`` characters, each later line starting with its sign; a long product is
+    expanded into a sum first."""
     expr = sp.sympify(expr)
     if not isinstance(expr, sp.Add):
-        return [latex(expr)]
+        expanded = sp.expand(expr) if len(latex(expr)) > width else expr
+        if not isinstance(expanded, sp.Add):       # short, or a product with no sum inside
+            return [latex(expr)]
+        expr = expanded
     return _pack([(sign, [latex(term)]) for sign, term in map(_signed, expr.as_ordered_terms())],
                  width)
 
 
+def aligned(left: str, lines: list[str]) -> list[str]:
+    """``left &= `` the first line, the later lines aligned under it (``align*`` rows)."""
+    return [rf"{left} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
+
+
 def _component(comp, base: str, width: int) -> tuple[str, list[str]]:
-    """A component on its unit vector; a long sum in brackets is broken inside them."""
+    """A component on its unit vector; a long sum (or a long product, expanded) in
+    brackets is broken inside them."""
     if comp in (1, -1):
         return ("+" if comp == 1 else "-"), [base]
     sign, magnitude = _signed(comp)
-    if not isinstance(magnitude, sp.Add):
-        return sign, [rf"{latex(magnitude)}\,{base}"]
     inner = sum_lines(magnitude, width)
+    if not isinstance(magnitude, sp.Add) and inner == [latex(magnitude)]:
+        return sign, [rf"{inner[0]}\,{base}"]
     if len(inner) == 1:
         return sign, [rf"\left({inner[0]}\right)\,{base}"]
     return sign, ([rf"\left({inner[0]}\right."] + [rf"\left.{line}\right." for line in inner[1:-1]]
@@ -181,5 +191,5 @@ def eom_rows(eom) -> list[str]:
     rows = []
     for row, f in zip(eom.mass_matrix.tolist(), eom.forcing):
         left = sp.Add(*[m * a for m, a in zip(row, eom.accelerations_symbols)])
-        rows.append(f"{latex(left)} &= {latex(f)}")
+        rows += aligned(latex(left), sum_lines(f))
     return rows

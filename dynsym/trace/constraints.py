@@ -80,7 +80,7 @@ def _multiplier_steps(A, speeds, equations, multipliers, finish) -> list[Step]:
                         r"\lambda_j", (finish(-_dot(A.col(r), multipliers)),))
         terms = tuple(terms) + (reaction,)
         steps.append(Step(f"{CONSTRAINED} for {text(speed.expr)}: Lagrange's with the "
-                          "multipliers (= 0)", rf"\mathcal{{E}}_{{{r + 1}}}^\lambda", terms,
+                          "multipliers (= 0)", rf"\mathcal{{E}}_{{{latex(speed.expr)}}}^\lambda", terms,
                           (finish(sum((t.value[0] for t in terms), sp.Integer(0))),)))
     return steps
 
@@ -106,8 +106,9 @@ def _elimination_steps(state: State, raw_a, A, b, speeds, equations, finish) -> 
         steps.append(Step(f"{CONSTRAINED} for {text(speeds[i])}: the dependent speeds "
                           "eliminated (= 0)", rf"\mathcal{{E}}_{{{i + 1}}}^C", terms,
                           (finish(sum((t.value[0] for t in terms), sp.Integer(0))),),
-                          setting="the rows E of the dependent speeds added with their "
-                                  "coefficients C: the constraint reactions do no work"))
+                          setting="the equations E_d of the dependent speeds (as M u' - f) "
+                                  "added with their coefficients in u_d = C u_i + D: the "
+                                  "constraint reactions cancel"))
     return steps
 
 

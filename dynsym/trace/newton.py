@@ -136,7 +136,7 @@ def _mass_steps(model: Model, state: State, rate: MomentumRate, finish,
                        symbol, (), in_frame(h), setting=f"H = [I] w in {frame}'s basis",
                        basis=frame),
                   Step(f"Euler's equation about the mass centre {point}: dH/dt = M, by the "
-                       "transport theorem (1.52)", rf"\dot{{{symbol}}}", terms,
+                       "transport theorem (1.52)", rf"\dot{{\vec H}}_{{{_name(point)}}}", terms,
                        tuple(finish(c) for c in state.back_matrix(rate.angular)),
                        setting=f"derivative in {newtonian}; M enters projected, below",
                        basis=frame)]

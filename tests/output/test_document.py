@@ -60,6 +60,60 @@ def test_markdown_has_the_same_content_with_dollar_math(slider):
     assert "\\section" not in text
 
 
+NEWTON = """\
+# A symmetric top
+constants m, g, L, I1, I3
+coordinates psi, theta, phi
+frame N
+frame B = euler(N, zxz, psi, theta, phi)
+point O
+point G = O + L*B.z
+body top: frame B, center G, mass m, inertia I1, I1, I3
+gravity -g*N.z
+eom newton
+"""
+
+SLOT = """\
+# A particle in a slot x' = 2 y'
+constants m, k
+coordinates x, y
+frame N
+point O
+point P = O + x*N.x + y*N.y
+particle P, mass m
+spring P, O: k
+constraint x' = 2*y'
+eom newton
+"""
+
+
+@pytest.fixture(scope="module")
+def top():
+    model = dynsym.parse(NEWTON)
+    return model, dynsym.derive(model, explain=True)
+
+
+@pytest.mark.parametrize("fmt", ["latex", "markdown"])
+def test_the_newton_euler_steps_are_in_the_document(top, fmt):
+    text = document(*top, NEWTON, fmt)
+    for words in ["Free-body diagram: loads at point G", "Newton's second law m a = F for body top",
+                  "Euler's equation about the mass centre G", "Newton-Euler equation for psi'"]:
+        assert words in text
+    assert r"\text{(gyroscopic term w x H of body top)}" in text
+    assert r"\dot{\vec H}_{G}" in text and r"\hat{\mathbf{x}}_{B}" in text    # in B's basis
+
+
+@pytest.mark.parametrize("fmt", ["latex", "markdown"])
+def test_the_constraint_steps_are_in_the_document(fmt):
+    model = dynsym.parse(SLOT)
+    text = document(model, dynsym.derive(model, explain=True), SLOT, fmt)
+    for words in ["Motion constraint 1 (= 0)", "Dependent speed y', solved",
+                  "Constrained equation for x': the dependent speeds eliminated",
+                  r"\text{(equation of the dependent speed y')}",
+                  "Constraint 1 at acceleration level (= 0)"]:
+        assert words in text
+
+
 def test_escape_text_makes_every_special_character_safe():
     assert escape_text("a_b {c} 5% #1 $x ^2 ~ \\") == (
         r"a\_b \{c\} 5\% \#1 \$x \textasciicircum{}2 \textasciitilde{} \textbackslash{}")
