@@ -44,11 +44,11 @@ def _signed(expr) -> tuple[str, sp.Expr]:
 
 def sum_lines(expr, width: int = 150) -> list[str]:
     """A scalar in LaTeX broken between the terms of its sum into lines of about
-    ``width`` characters, each later line starting with its sign; a long product is
-    expanded into a sum first."""
+    ``width`` characters, each later line starting with its sign; a product of more than
+    two lines is expanded into a sum first."""
     expr = sp.sympify(expr)
     if not isinstance(expr, sp.Add):
-        expanded = sp.expand(expr) if len(latex(expr)) > width else expr
+        expanded = sp.expand(expr) if len(latex(expr)) > 2 * width else expr
         if not isinstance(expanded, sp.Add):       # short, or a product with no sum inside
             return [latex(expr)]
         expr = expanded

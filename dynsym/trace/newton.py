@@ -19,22 +19,12 @@ only the gyroscopic term's share of ``dH_G/dt . w_r`` is computed here.
 Examples
 --------
 >>> import dynsym
->>> model = dynsym.parse('''
-... constants m, l, g
-... coordinates theta
-... frame N
-... frame A = rotate(N, z, theta)
-... point O
-... point P = O + l*A.x
-... particle P, mass m
-... gravity -g*N.y
-... ''')
+>>> model = dynsym.parse("constants k\\ncoordinates x\\nframe N\\npoint O\\n"
+...                      "point P = O + x*N.x\\nparticle P, mass 2\\nspring P, O: k")
 >>> from dynsym.model.symbols import coordinate, derivative
->>> steps = newton_steps(model, (derivative(coordinate("theta"), 1),), lambda e: e)
->>> [term.label for term in steps[-1].terms]
-['inertia of particle P', 'weight']
->>> steps[-1].result
-(g*l*m*cos(theta(t)) + l**2*m*Derivative(theta(t), (t, 2)),)
+>>> steps = newton_steps(model, (derivative(coordinate("x"), 1),), lambda e: e)
+>>> [(term.label, term.value) for term in steps[-1].terms]
+[('inertia of particle P', (2*Derivative(x(t), (t, 2)),)), ('spring force', (k*x(t),))]
 """
 
 from __future__ import annotations

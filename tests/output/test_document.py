@@ -13,6 +13,8 @@ from dynsym.output.document import document
 from dynsym.output.latex import escape_text
 
 from ..acceptance.answers import PROBLEMS, explained
+from ..trace.test_constraints import SLOT
+from ..trace.test_eom import TOP
 
 FILES = sorted(p.relative_to(PROBLEMS).as_posix() for p in PROBLEMS.rglob("*.dyn"))
 needs_tex = pytest.mark.skipif(pdf.engine() is None, reason="no TeX engine installed")
@@ -60,31 +62,8 @@ def test_markdown_has_the_same_content_with_dollar_math(slider):
     assert "\\section" not in text
 
 
-NEWTON = """\
-# A symmetric top
-constants m, g, L, I1, I3
-coordinates psi, theta, phi
-frame N
-frame B = euler(N, zxz, psi, theta, phi)
-point O
-point G = O + L*B.z
-body top: frame B, center G, mass m, inertia I1, I1, I3
-gravity -g*N.z
-eom newton
-"""
-
-SLOT = """\
-# A particle in a slot x' = 2 y'
-constants m, k
-coordinates x, y
-frame N
-point O
-point P = O + x*N.x + y*N.y
-particle P, mass m
-spring P, O: k
-constraint x' = 2*y'
-eom newton
-"""
+NEWTON = "# A symmetric top\n" + TOP + "eom newton\n"
+SLOT_DOCUMENT = "# A particle in a slot x' = 2 y'\n" + SLOT + "eom newton\n"
 
 
 @pytest.fixture(scope="module")
@@ -105,8 +84,8 @@ def test_the_newton_euler_steps_are_in_the_document(top, fmt):
 
 @pytest.mark.parametrize("fmt", ["latex", "markdown"])
 def test_the_constraint_steps_are_in_the_document(fmt):
-    model = dynsym.parse(SLOT)
-    text = document(model, dynsym.derive(model, explain=True), SLOT, fmt)
+    model = dynsym.parse(SLOT_DOCUMENT)
+    text = document(model, dynsym.derive(model, explain=True), SLOT_DOCUMENT, fmt)
     for words in ["Motion constraint 1 (= 0)", "Dependent speed y', solved",
                   "Constrained equation for x': the dependent speeds eliminated",
                   r"\text{(equation of the dependent speed y')}",

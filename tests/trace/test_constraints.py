@@ -13,30 +13,12 @@ from dynsym.trace.constraints import ACCELERATION_LEVEL, CONSTRAINED
 from dynsym.trace.eom import row_terms
 
 from ..acceptance.answers import PROBLEMS
+from ..eom.test_equations import CARTESIAN_PENDULUM
 from .test_newton import same
 
-# a particle on a circle of radius l, held by a configuration constraint
-CIRCLE = """
-constants m, l, g
-coordinates x, y
-frame N
-point O
-point P = O + x*N.x + y*N.y
-particle P, mass m
-gravity -g*N.y
-constraint x^2 + y^2 = l^2
-"""
-
-SLOT = """
-constants m, k
-coordinates x, y
-frame N
-point O
-point P = O + x*N.x + y*N.y
-particle P, mass m
-spring P, O: k
-constraint x' = 2*y'
-"""
+#: the pendulum's particle in a slot x' = 2 y' instead, on a spring
+SLOT = (CARTESIAN_PENDULUM.replace("constants m, g, l", "constants m, g, l, k")
+        .replace("constraint x^2 + y^2 = l^2", "constraint x' = 2*y'\nspring P, O: k"))
 
 
 def _identity(expr):
@@ -55,7 +37,7 @@ def _rows(derivation):
 
 
 @pytest.mark.parametrize("method", ["kane", "lagrange", "newton"])
-@pytest.mark.parametrize("text", [CIRCLE, SLOT], ids=["circle", "slot"])
+@pytest.mark.parametrize("text", [CARTESIAN_PENDULUM, SLOT], ids=["cartesian pendulum", "slot"])
 def test_the_constrained_steps_are_the_rows(text, method):
     model, eom, derivation = _trace(text, method)
     rows = _rows(derivation)
@@ -70,7 +52,7 @@ def test_the_constrained_steps_are_the_rows(text, method):
 
 
 def test_a_configuration_constraint_and_its_rate():
-    _, _, derivation = _trace(CIRCLE, "lagrange")
+    _, _, derivation = _trace(CARTESIAN_PENDULUM, "lagrange")
     x, y = coordinate("x"), coordinate("y")
     l = sp.Symbol("l", real=True)
     g1 = next(s for s in derivation.steps if s.principle == "configuration constraint 1 (= 0)")

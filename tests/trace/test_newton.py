@@ -12,18 +12,8 @@ from dynsym.trace import explain_eom
 from dynsym.trace.eom import row_terms
 
 from ..acceptance.answers import PROBLEMS
+from ..eom.test_equations import PENDULUM
 from .test_eom import PENDULUM_ON_SPRING, SPEEDS, TOP
-
-PENDULUM = """
-constants m, l, g
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-"""
 
 NEWTON_PROBLEMS = sorted(p.relative_to(PROBLEMS).as_posix() for p in PROBLEMS.rglob("*.dyn")
                          if "\neom newton" in p.read_text(encoding="utf-8"))
