@@ -113,3 +113,18 @@ def test_an_equation_of_motion_missing_a_load_names_it():
     wrong = 3 * m_ * derivative(x, 2)                      # any nonzero factor; no spring
     assert equation_feedback(wrong, target.values[0], Tolerance(), target.terms) == \
         "the term of the loads at P, k*x, is missing"
+
+
+def test_feedback_names_a_missing_term_of_a_newton_equation():
+    """The Newton-Euler trace's terms: the weight's, dropped, is named."""
+    import dynsym
+    from dynsym.check.reference import reference
+    from ..eom.test_equations import PENDULUM
+    ref = reference(dynsym.parse(PENDULUM + "eom newton"))
+    target = ref["eom_1"]
+    assert [t.name for t in target.terms] == ["inertia of particle P", "weight"]
+    theta = coordinate("theta")
+    m, l = (sp.Symbol(n, real=True) for n in ("m", "l"))
+    wrong = 2 * m * l**2 * derivative(theta, 2)      # no weight
+    assert equation_feedback(wrong, target.values[0], Tolerance(), target.terms) == \
+        "the term of the weight, g*l*m*cos(theta), is missing"

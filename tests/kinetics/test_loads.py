@@ -8,7 +8,8 @@ import pytest
 import sympy as sp
 
 import dynsym
-from dynsym.kinetics.loads import (extra_potential, frame_torques, mass_points, point_forces,
+from dynsym.kinetics.loads import (extra_potential, frame_torques, labelled_couples,
+                                   labelled_forces, mass_points, point_forces,
                                    potential_energy, torsion_axis)
 from dynsym.model.kinetics import (Damper, Drag, Force, Gravity, Potential, Spring, Torque,
                                    TorsionSpring)
@@ -136,6 +137,18 @@ def test_conservative_forces_are_included_only_when_asked(everything):
     assert _kinds(point_forces(everything)) == ["P", "G", "P", "O", "P", "O", "Q", "Q", "O"]
     # without gravity and the spring
     assert _kinds(point_forces(everything, conservative=False)) == ["P", "O", "Q", "Q", "O"]
+
+
+def test_every_load_is_labelled_by_its_origin(everything):
+    forces = labelled_forces(everything)
+    assert [kind for kind, _, _ in forces] == ["weight", "weight", "spring", "spring",
+                                               "damper", "damper", "drag", "applied force",
+                                               "applied force"]
+    assert [(p, f) for _, p, f in forces] == point_forces(everything)
+    couples = labelled_couples(everything, conservative=False)
+    assert [(kind, frame) for kind, frame, _ in couples] == [("applied couple", "A"),
+                                                             ("applied couple", "N")]
+    assert [kind for kind, _, _ in labelled_couples(everything)][:2] == ["torsion spring"] * 2
 
 
 def test_gravity_acts_at_every_mass_centre(everything):

@@ -13,7 +13,8 @@ from dynsym.trace.eom import row_terms
 
 from ..acceptance.answers import PROBLEMS
 from ..eom.test_equations import PENDULUM
-from .test_eom import PENDULUM_ON_SPRING, SPEEDS, TOP
+from ..kinetics.test_loads import EVERYTHING
+from .test_eom import PENDULUM_ON_SPRING, POTENTIAL, SPEEDS, TOP
 
 NEWTON_PROBLEMS = sorted(p.relative_to(PROBLEMS).as_posix() for p in PROBLEMS.rglob("*.dyn")
                          if "\neom newton" in p.read_text(encoding="utf-8"))
@@ -39,7 +40,7 @@ def _equations(derivation):
 
 
 MODELS = {"pendulum": PENDULUM, "pendulum on a spring": PENDULUM_ON_SPRING, "top": TOP,
-          "top with speeds": SPEEDS}
+          "top with speeds": SPEEDS, "every load": EVERYTHING, "potential": POTENTIAL}
 
 
 @pytest.mark.parametrize("name", sorted(MODELS))
@@ -104,15 +105,8 @@ def test_row_terms_name_the_newton_terms_and_add_up():
         assert same(sum(value for _, value in terms), row)
 
 
-def test_feedback_names_a_missing_term_of_a_newton_equation():
-    from dynsym.check.feedback import equation_feedback
-    from dynsym.check.reference import reference
-    from dynsym.check.equivalence import Tolerance
-    ref = reference(dynsym.parse(PENDULUM + "eom newton"))
-    target = ref["eom_1"]
-    assert [t.name for t in target.terms] == ["inertia of particle P", "weight"]
-    theta = dynsym.model.symbols.coordinate("theta")
-    m, l = (sp.Symbol(n, real=True) for n in ("m", "l"))
-    wrong = 2 * m * l**2 * sp.diff(theta, dynsym.model.symbols.t, 2)      # no weight
-    assert equation_feedback(wrong, target.values[0], Tolerance(), target.terms) == \
-        "the term of the weight, g*l*m*cos(theta), is missing"
+def test_every_kind_of_load_has_its_term():
+    _, derivation = _trace(dynsym.parse(EVERYTHING))
+    kinds = {t.kind for s in _equations(derivation) for t in s.terms}
+    assert kinds == {"inertia", "spin", "weight", "spring", "damper", "drag", "applied force",
+                     "applied couple", "torsion spring", "potential"}
