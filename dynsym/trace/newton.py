@@ -50,12 +50,15 @@ LOAD_VECTORS = {"weight": r"m\vec g", "applied force": r"\vec F", "spring": r"\v
                 "damper": r"\vec F_d", "drag": r"\vec F_D", "applied couple": r"\vec T",
                 "torsion spring": r"\vec T_s"}
 
+#: The kinds of couples (projected on partial angular velocities).
+COUPLES = frozenset({"applied couple", "torsion spring"})
+
 
 def _load_symbol(kind: str, r: int) -> str:
     """The symbol of a kind of load's term in the equation of speed ``r`` (1-based)."""
     if kind == "potential":
         return rf"\frac{{\partial V_p}}{{\partial q_{{{r}}}}}"
-    partial = r"\vec\omega" if "couple" in kind or kind == "torsion spring" else r"\vec v"
+    partial = r"\vec\omega" if kind in COUPLES else r"\vec v"
     return rf"-\sum {LOAD_VECTORS[kind]}\cdot{partial}_{{{r}}}"
 
 

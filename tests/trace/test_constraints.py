@@ -76,14 +76,16 @@ def test_the_dependent_speed_is_solved_and_eliminated():
                                                  "equation of the dependent speed y'"]
 
 
-def test_the_rolling_disc_trace_is_complete():
-    """Two rolling constraints: five Kane equations, two dependent speeds eliminated, the
-    constraints at acceleration level; the rows are Kane's."""
-    model, eom, derivation = _trace(dynsym.load(PROBLEMS / "rolling_disc.dyn"), "kane")
+@pytest.mark.parametrize("method", ["kane", "lagrange", "newton"])
+def test_the_rolling_disc_trace_is_complete(method):
+    """Two rolling constraints: five equations, then two dependent speeds eliminated (or
+    two multipliers), the constraints at acceleration level; the rows are the method's."""
+    model, eom, derivation = _trace(dynsym.load(PROBLEMS / "rolling_disc.dyn"), method)
     principles = [s.principle for s in derivation.steps]
     assert principles.count("motion constraint 1 (= 0)") == 1
-    assert sum(p.startswith("dependent speed") for p in principles) == 2
+    assert sum(p.startswith("dependent speed") for p in principles) == (
+        0 if method == "lagrange" else 2)
     rows = _rows(derivation)
-    assert len(rows) == len(eom.rows()) == 5
+    assert len(rows) == len(eom.rows()) == (7 if method == "lagrange" else 5)
     for step, row in zip(rows, eom.rows()):
         assert same(step.result[0], row), step.principle
