@@ -49,7 +49,8 @@ def _derive(args) -> int:
     from . import derive, load
     from .output.formats import FORMATS as formats
     model = load(args.file)
-    report = formats[args.format](derive(model, simplify=not args.raw, method=args.method))
+    results = derive(model, simplify=not args.raw, method=args.method, explain=args.explain)
+    report = formats[args.format](results)
     _emit(report, args.output)
     return EXIT_OK
 
@@ -187,6 +188,9 @@ def _parser() -> argparse.ArgumentParser:
                                   FORMATS, "text", "output format (default: text)")
     derive_cmd.add_argument("--raw", action="store_true",
                             help="skip simplification (faster, longer expressions)")
+    derive_cmd.add_argument("--explain", action="store_true",
+                            help="with the text format, also the steps of each result and "
+                                 "of the equations of motion")
     derive_cmd.set_defaults(run=_derive)
     latex_cmd = _problem_command(commands, "latex", "write the worked solution as a document",
                                  WRITERS, "latex",

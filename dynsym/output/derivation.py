@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .latex import escape_text, sum_lines, vector_lines
+from .latex import aligned, escape_text, sum_lines, vector_lines
 from .printing import latex, text
 
 
@@ -50,12 +50,15 @@ def _lines(components, frame: str | None) -> list[str]:
 
 
 def _value_rows(left: str, components, frame: str | None, note: str = "") -> list[str]:
-    """``left &= value`` over as many rows as the value needs; the note on the first."""
+    """``left &= value`` over as many rows as the value needs, then the note (on a row of
+    its own after a long value)."""
     lines = _lines(components, frame)
-    tag = rf"\qquad\text{{({escape_text(note)})}}" if note else ""
-    rows = [rf"{left} &= {lines[0]}{tag}"]
-    rows += [rf"&\quad {line}" for line in lines[1:]]
-    return rows
+    if not note:
+        return aligned(left, lines)
+    tag = rf"\qquad\text{{({escape_text(note)})}}"
+    if len(lines) > 1:                  # a long value: the note on a row of its own
+        return aligned(left, lines) + [rf"&{tag}"]
+    return aligned(left, [lines[0] + tag])
 
 
 def heading(step) -> str:
@@ -65,11 +68,16 @@ def heading(step) -> str:
 
 def step_rows(step, frame: str | None) -> list[str]:
     """The aligned rows of one step: the symbolic sum (or relation) of its terms, each
-    term's value, the result."""
+    term's value, the result; vectors in the step's own basis, else in ``frame`` (scalars
+    where both are ``None``)."""
+    frame = step.basis or frame
     rows = []
     if step.relation:
         if step.relation != step.quantity:
             rows.append(rf"{step.quantity} &= {step.relation}")
+    elif len(step.terms) == 1:          # the quantity is its one term: a single row
+        (term,) = step.terms
+        return _value_rows(f"{step.quantity} = {term.symbol}", term.value, frame, term.label)
     elif step.terms:
         total = " + ".join(term.symbol for term in step.terms).replace("+ -", "- ")
         rows.append(rf"{step.quantity} &= {total}")
@@ -122,8 +130,9 @@ def step_lines(step, frame: str | None, indent: str = "  ") -> list[str]:
     >>> steps_dict([step])[0]["terms"][1]
     {'label': 'friction', 'kind': 'friction', 'symbol': 'W_f', 'formula': '', 'value': '-1'}
     """
+    frame = step.basis or frame
     width = max((len(_term_name(term)) for term in step.terms), default=0) + 1
-    lines = [indent + heading(step)]
+    lines = [indent + heading(step) + (f" [in {step.basis}]" if step.basis else "")]
     lines += [f"{indent}  {_term_name(term):<{width}} {_text(term.value, frame)}"
               for term in step.terms]
     return lines + [f"{indent}  = {_text(step.result, frame)}"]

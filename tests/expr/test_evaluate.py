@@ -237,7 +237,6 @@ def test_rim_is_the_lowest_point_of_a_tilted_disc(model):
         assert sp.simplify((got - want).subs(phi, sp.Rational(1, 3))) == 0
 
 
-<<<<<<< HEAD
 def test_values_carry_the_closed_form_steps_through_operations_and_calls():
     """Negation, arithmetic and other calls keep the steps of a closed-form call, once."""
     model = dynsym.parse("constants k > 0, m > 0\ncoordinates q\nframe N\npoint O\n"
@@ -252,7 +251,8 @@ def test_values_carry_the_closed_form_steps_through_operations_and_calls():
         assert [unparse(call) for call, _ in value.results] == [
             "rayleigh(m*q'^2/2, k*q^2/2, q)"], text
     assert Evaluator(model).evaluate(parse_expression("2*q")).steps == ()
-=======
+
+
 # ---- piecewise values -------------------------------------------------------------------
 
 def _model():
@@ -287,4 +287,3 @@ def test_cases_kinds_are_checked_without_computing():
 def test_powers_inside_cases_keep_their_limit():
     with pytest.raises(LimitError):
         Evaluator(_model()).scalar(parse_expression("cases(2^(10^6) if k < 0, 1 otherwise)"))
->>>>>>> check

@@ -13,6 +13,8 @@ from dynsym.output.document import document
 from dynsym.output.latex import escape_text
 
 from ..acceptance.answers import PROBLEMS, explained
+from ..trace.test_constraints import SLOT
+from ..trace.test_eom import TOP
 
 FILES = sorted(p.relative_to(PROBLEMS).as_posix() for p in PROBLEMS.rglob("*.dyn"))
 needs_tex = pytest.mark.skipif(pdf.engine() is None, reason="no TeX engine installed")
@@ -58,6 +60,37 @@ def test_markdown_has_the_same_content_with_dollar_math(slider):
     assert "### [1] a_P = acc(P, N) in B" in text
     assert text.count("$$") % 2 == 0 and "\\begin{aligned}" in text
     assert "\\section" not in text
+
+
+NEWTON = "# A symmetric top\n" + TOP + "eom newton\n"
+SLOT_DOCUMENT = "# A particle in a slot x' = 2 y'\n" + SLOT + "eom newton\n"
+
+
+@pytest.fixture(scope="module")
+def top():
+    model = dynsym.parse(NEWTON)
+    return model, dynsym.derive(model, explain=True)
+
+
+@pytest.mark.parametrize("fmt", ["latex", "markdown"])
+def test_the_newton_euler_steps_are_in_the_document(top, fmt):
+    text = document(*top, NEWTON, fmt)
+    for words in ["Free-body diagram: loads at point G", "Newton's second law m a = F for body top",
+                  "Euler's equation about the mass centre G", "Newton-Euler equation for psi'"]:
+        assert words in text
+    assert r"\text{(gyroscopic term w x H of body top)}" in text
+    assert r"\dot{\vec H}_{G}" in text and r"\hat{\mathbf{x}}_{B}" in text    # in B's basis
+
+
+@pytest.mark.parametrize("fmt", ["latex", "markdown"])
+def test_the_constraint_steps_are_in_the_document(fmt):
+    model = dynsym.parse(SLOT_DOCUMENT)
+    text = document(model, dynsym.derive(model, explain=True), SLOT_DOCUMENT, fmt)
+    for words in ["Motion constraint 1 (= 0)", "Dependent speed y', solved",
+                  "Constrained equation for x': the dependent speeds eliminated",
+                  r"\text{(equation of the dependent speed y')}",
+                  "Constraint 1 at acceleration level (= 0)"]:
+        assert words in text
 
 
 def test_escape_text_makes_every_special_character_safe():
