@@ -263,7 +263,7 @@ def bench_case(problem: str, n: int, args) -> dict:
     from dynsym.eom import derive_eom
     from dynsym.numeric import compiled, make_rhs, prepared
     from dynsym.numeric.codegen import DECLARATIONS, rhs_source
-    from dynsym.numeric.integrate import Settings, integrate
+    from dynsym.numeric.integration import Settings, integrate
     from dynsym.numeric.system import DEFAULT_OUTPUTS
 
     record = {"problem": problem, "n": n}

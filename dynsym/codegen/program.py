@@ -32,7 +32,7 @@ import sympy as sp
 from ..eom import derive_eom
 from ..model.model import Model
 from ..numeric.rhs import check_complete
-from ..numeric.simulate import initial_state, resolve_parameters
+from ..numeric.simulation import initial_state, resolve_parameters
 from ..numeric.system import OdeSystem
 
 

@@ -372,7 +372,7 @@ class Model:
                  functions: dict | None = None, **options):
         """The motion from the initial state, as a Trajectory: see
         :func:`dynsym.numeric.simulate` for the options."""
-        from ..numeric.simulate import simulate
+        from ..numeric.simulation import simulate
         return simulate(self, t_end, params, initial, functions, **options)
 
     @functools.cached_property

@@ -83,7 +83,7 @@ def _derived(args, source: bytes, key: str, progress):
     from .. import load
     from .options import simulation_options
     from .rhs import make_rhs
-    from .simulate import simulate
+    from .simulation import simulate
 
     model = load(args.file, data=source)
     options = simulation_options(model, args.set, args.init, args.stop_when, args.record_when)
@@ -124,7 +124,7 @@ def add_simulate(commands) -> None:
                      help="an initial value: q=..., q'=... (over the file's initial line)")
     cmd.add_argument("--rtol", type=float, default=1e-8)
     cmd.add_argument("--atol", type=float, default=1e-8)
-    add_choice(cmd, "--method", RegistryNames("dynsym.numeric.integrate", "METHODS"),
+    add_choice(cmd, "--method", RegistryNames("dynsym.numeric.integration", "METHODS"),
                "integrator (default: dopri5, compiled, with the c back end)")
     add_choice(cmd, "--backend", RegistryNames("dynsym.numeric.backends", "BACKENDS"),
                "code back end (default: c when a compiler is present)")

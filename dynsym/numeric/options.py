@@ -19,7 +19,7 @@ from ..dsl.parser import parse_expression
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source, Span
 from ..expr.evaluate import Evaluator
 from ..model.model import Model
-from .integrate import Event
+from .integration import Event
 
 
 @dataclass(frozen=True)

@@ -137,7 +137,7 @@ class Prepared:
         :class:`~dynsym.numeric.stepper.Event` values ``events``."""
         import sympy as sp
 
-        from .simulate import initial_values
+        from .simulation import initial_values
 
         given = {name: sp.sympify(value) for name, value in initial_values(model).items()}
         return Prepared(Path(rhs.functions.module.__file__).name, list(rhs.state_names),

@@ -140,7 +140,7 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
         Groups of :data:`~dynsym.numeric.system.OUTPUTS` to generate code for (default:
         none, the right-hand side alone; :data:`~dynsym.numeric.system.DEFAULT_OUTPUTS`
         are the energy, the constraint errors and the points' positions, what
-        :func:`~dynsym.numeric.simulate.simulate` evaluates; ``momentum`` costs more to
+        :func:`~dynsym.numeric.simulation.simulate` evaluates; ``momentum`` costs more to
         derive).
 
     Raises

@@ -2,7 +2,7 @@
 events of an integration, its solution as lists, the output times and runs in chunks.
 
 This is what a cached ``dynsym simulate`` runs (numpy alone takes longer to import than
-the whole integration of a small model); :mod:`dynsym.numeric.integrate` wraps it in numpy
+the whole integration of a small model); :mod:`dynsym.numeric.integration` wraps it in numpy
 arrays.
 
 Examples
@@ -54,7 +54,7 @@ class Solution:
     """Output times ``t``, states ``y`` (one row per time), events as ``(index, time,
     state)`` tuples, whether the run ended normally, a message and the counts ``nfev``
     (right-hand side evaluations) and ``steps``. (Lists from :func:`dopri5`, numpy arrays
-    from :func:`dynsym.numeric.integrate.integrate`.)"""
+    from :func:`dynsym.numeric.integration.integrate`.)"""
 
     t: object
     y: object

@@ -30,7 +30,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import order_of
-from .integrate import Settings, integrate
+from .integration import Settings, integrate
 from .rhs import Rhs, check_complete, make_rhs
 from .stepper import in_chunks, joined, output_times
 from .system import BAUMGARTE, DEFAULT_OUTPUTS
@@ -126,7 +126,7 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     functions : dict, optional
         Prescribed function name to its sympy expression in ``t``.
     method : str, optional
-        A name in :data:`~dynsym.numeric.integrate.METHODS`; default ``dopri5`` (compiled)
+        A name in :data:`~dynsym.numeric.integration.METHODS`; default ``dopri5`` (compiled)
         with the ``c`` back end, else ``RK45``.
     backend : str, optional
         ``c`` or ``lambdify`` (default: ``c`` when a compiler is present).

@@ -5,7 +5,7 @@ import pytest
 
 import dynsym
 from dynsym.errors import ModelError
-from dynsym.numeric.integrate import Event, Settings, integrate
+from dynsym.numeric.integration import Event, Settings, integrate
 from dynsym.numeric.rhs import make_rhs
 
 OSCILLATOR = dynsym.parse("constants k\ncoordinates x\nframe N\npoint O\n"
