@@ -5,28 +5,22 @@ from __future__ import annotations
 import subprocess
 import sys
 
-import numpy as np
+import pytest
 
-import dynsym
 from dynsym.cli import main
-from dynsym.codegen import Program, python_program
-from dynsym.numeric import simulate
+from dynsym.codegen import python_program
 
-from .helpers import DOUBLE_PENDULUM, read_csv
+from .helpers import DOUBLE_PENDULUM, MODELS, assert_matches_simulate, tight_program
 
 
-def test_the_python_simulator_matches_simulate(tmp_path):
-    model = dynsym.parse(DOUBLE_PENDULUM)
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_the_python_simulator_matches_simulate(tmp_path, name):
     script = tmp_path / "sim.py"
-    script.write_text(python_program(Program.of(model, {"c": 0.1}, samples=41)),
-                      encoding="utf-8")
-    run = subprocess.run([sys.executable, "-I", str(script), "2"], capture_output=True,
+    script.write_text(python_program(tight_program(name)), encoding="utf-8")
+    run = subprocess.run([sys.executable, "-I", str(script), "1.5"], capture_output=True,
                          text=True, timeout=120)
     assert run.returncode == 0, run.stderr
-    names, table = read_csv(run.stdout)
-    assert names == ["t", "q1", "q2", "q1'", "q2'"]
-    reference = simulate(model, 2.0, {"c": 0.1}, samples=41)
-    np.testing.assert_allclose(table[:, 1:], reference.y, rtol=1e-6, atol=1e-8)
+    assert_matches_simulate(run.stdout, name, 1.5, 21)
 
 
 def test_the_command_writes_the_source(tmp_path, capsys):

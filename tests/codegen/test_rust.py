@@ -5,37 +5,30 @@ from __future__ import annotations
 import shutil
 import subprocess
 
-import numpy as np
 import pytest
 import sympy as sp
 
-import dynsym
-from dynsym.codegen import Program, rust_program
+from dynsym.codegen import rust_program
 from dynsym.codegen.rust import _Printer
-from dynsym.numeric import simulate
 
-from .helpers import DOUBLE_PENDULUM, read_csv
+from .helpers import MODELS, assert_matches_simulate, tight_program
 
 RUSTC = shutil.which("rustc")
 
 
 @pytest.mark.skipif(RUSTC is None, reason="no Rust compiler")
-def test_the_rust_simulator_matches_simulate(tmp_path):
-    model = dynsym.parse(DOUBLE_PENDULUM)
-    program = Program.of(model, {"c": 0.1}, samples=31, rtol=1e-11, atol=1e-12)
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_the_rust_simulator_matches_simulate(tmp_path, name):
     source = tmp_path / "sim.rs"
-    source.write_text(rust_program(program), encoding="utf-8")
+    source.write_text(rust_program(tight_program(name)), encoding="utf-8")
     build = subprocess.run([RUSTC, "-O", "-D", "warnings", str(source), "-o",
                             str(tmp_path / "sim")], capture_output=True, text=True,
                            timeout=300)
     assert build.returncode == 0, build.stderr
-    run = subprocess.run([str(tmp_path / "sim"), "3"], capture_output=True, text=True,
+    run = subprocess.run([str(tmp_path / "sim"), "1.5"], capture_output=True, text=True,
                          timeout=60)
     assert run.returncode == 0, run.stderr
-    names, table = read_csv(run.stdout)
-    assert names == ["t", "q1", "q2", "q1'", "q2'"] and table[-1, 0] == 3.0
-    reference = simulate(model, 3.0, {"c": 0.1}, samples=31, rtol=1e-11, atol=1e-12)
-    np.testing.assert_allclose(table[:, 1:], reference.y, rtol=1e-7, atol=1e-8)
+    assert_matches_simulate(run.stdout, name, 1.5, 21)
 
 
 A, B, Q = sp.symbols("a b q", real=True)
