@@ -15,7 +15,7 @@ from .equations import EquationsOfMotion
 from .kane import kane
 from .lagrange import lagrange
 from .newton import newton
-from .state import NeedsSympy, with_fallback
+from .state import with_fallback
 
 #: The registry of methods: name to function of the model.
 METHODS = {"kane": kane, "lagrange": lagrange, "newton": newton}

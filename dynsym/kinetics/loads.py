@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..model.kinetics import (Body, Damper, Drag, Force, Gravity, Particle, Potential, Spring,
+from ..model.kinetics import (Damper, Drag, Force, Gravity, Particle, Potential, Spring,
                               Torque, TorsionSpring)
 from ..model.model import Model
 from ..model.orientation import compose_angvel

@@ -35,13 +35,12 @@ import numpy as np
 import sympy as sp
 import symengine as se
 
-from ..eom import NeedsSympy
 from ..eom.constraints import acceleration_rest, velocity_form
 from ..eom.generalized import Projector
 from ..eom.kane import inertia_terms
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
-from ..eom.state import State
+from ..eom.state import State, with_fallback
 from ..model.symbols import t
 
 #: The compiled pieces, in the order of the compiled function's output.
@@ -80,10 +79,7 @@ class ConstrainedSystem:
             compile).
         """
         _refuse_prescribed(model)
-        try:
-            return _build(model, State.of(model))
-        except NeedsSympy:
-            return _build(model, State.of(model, fast=False))
+        return with_fallback(lambda fast: _build(model, State.of(model, fast)))
 
     @property
     def shape(self) -> tuple:

@@ -1,4 +1,3 @@
-import pytest
 import sympy as sp
 
 from dynsym.check.equivalence import (Decision, Tolerance, constant_ratio, same,

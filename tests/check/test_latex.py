@@ -3,7 +3,6 @@ import pytest
 from dynsym.check.latex import parse_latex
 from dynsym.dsl.parser import parse_expression
 from dynsym.errors import DslSyntaxError, LimitError
-from dynsym.expr.nodes import unparse
 
 
 @pytest.mark.parametrize("latex, dsl", [

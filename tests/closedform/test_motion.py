@@ -12,6 +12,8 @@ from dynsym.closedform.motion import NoClosedForm, along, motion
 from dynsym.errors import ModelError, SolveError
 from dynsym.model.symbols import coordinate, derivative, t
 
+from ..models import pendulum
+
 D = derivative
 x, y, theta, phi = (coordinate(n) for n in ("x", "y", "theta", "phi"))
 
@@ -50,16 +52,7 @@ drag P: eps
 initial x = 0, x' = v0
 """
 
-PENDULUM = """
-constants m > 0, g > 0, l > 0
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-"""
+PENDULUM = pendulum("m > 0, g > 0, l > 0")
 
 
 def _symbols(names, **assumptions):

@@ -38,6 +38,8 @@ from sympy.physics.mechanics import (KanesMethod, LagrangesMethod, Lagrangian, P
 import dynsym
 from dynsym.eom import derive_eom
 
+from ..models import DOUBLE_PENDULUM, pendulum
+
 METHODS = ("kane", "lagrange", "newton")
 REL_TOL = 1e-8
 STATES = 3
@@ -151,16 +153,7 @@ class Case:
     complete: Callable | None = None                 # fills constraint-consistent values
 
 
-SIMPLE_PENDULUM = """
-constants m, g, l
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-"""
+SIMPLE_PENDULUM = pendulum()
 
 
 def simple_pendulum_ref():
@@ -176,19 +169,6 @@ def simple_pendulum_ref():
     return lagrange_reference(Lagrangian(N, bob), [theta])
 
 
-DOUBLE_PENDULUM = """
-constants m1, m2, l1, l2, g
-coordinates q1, q2
-frame N
-frame A = rotate(N, z, q1)
-frame B = rotate(A, z, q2)
-point O
-point P1 = O + l1*A.x
-point P2 = P1 + l2*B.x
-particle P1, mass m1
-particle P2, mass m2
-gravity -g*N.y
-"""
 
 
 def double_pendulum_ref():

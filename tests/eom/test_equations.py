@@ -12,22 +12,14 @@ from dynsym.errors import ModelError
 from dynsym.model.symbols import coordinate, derivative
 
 from ..kinetics.helpers import same
+from ..models import DOUBLE_PENDULUM, pendulum
 
 D = derivative
 x, y, theta, phi = (coordinate(n) for n in ("x", "y", "theta", "phi"))
 m, g, l, k = sp.symbols("m g l k", real=True)
 CONTRACT = {"method", "coordinates", "mass_matrix", "forcing"}
 
-PENDULUM = """
-constants m, g, l
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-"""
+PENDULUM = pendulum()
 
 CARTESIAN_PENDULUM = """
 constants m, g, l
@@ -214,19 +206,6 @@ def test_massless_coordinate_hint_with_speeds_declared_out_of_order():
 
 # ---- simplified ------------------------------------------------------------------------------
 
-DOUBLE_PENDULUM = """
-constants m1, m2, l1, l2, g
-coordinates q1, q2
-frame N
-frame A = rotate(N, z, q1)
-frame B = rotate(A, z, q2)
-point O
-point P1 = O + l1*A.x
-point P2 = P1 + l2*B.x
-particle P1, mass m1
-particle P2, mass m2
-gravity -g*N.y
-"""
 
 
 def test_simplified_keeps_the_equations():

@@ -15,6 +15,7 @@ from dynsym.errors import ModelError
 from dynsym.model.symbols import coordinate, derivative
 
 from ..kinetics.helpers import same
+from ..models import pendulum
 
 D = derivative
 x, theta = coordinate("x"), coordinate("theta")
@@ -197,19 +198,9 @@ def test_a_constrained_model_is_not_linearized():
 
 # ---- linearize() of an expression -----------------------------------------------------------
 
-PENDULUM = """
-constants m > 0, g > 0, l > 0
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-instant down: theta = -pi/2
-instant tilted: theta = pi/6
-instant swinging: theta = 0, theta' = 1
-"""
+PENDULUM = pendulum("m > 0, g > 0, l > 0", "instant down: theta = -pi/2\n"
+                    "instant tilted: theta = pi/6\n"
+                    "instant swinging: theta = 0, theta' = 1\n")
 
 
 @pytest.fixture(scope="module")

@@ -16,6 +16,7 @@ from dynsym.kinetics.newton_euler import applied_force, applied_moment, euler, n
 from dynsym.model.symbols import coordinate, derivative, freeze
 from dynsym.model.vector import Vector
 
+from ..models import pendulum
 from .helpers import same, same_vector, vanishes
 
 D = derivative
@@ -111,17 +112,7 @@ def test_loads_on_a_body(free_body):
 
 # ---- a pendulum with its reaction declared ------------------------------------------------------
 
-PENDULUM = """
-constants m, g, l > 0, T
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-force P: T*unit(pos(O, P))
-"""
+PENDULUM = pendulum("m, g, l > 0, T", "force P: T*unit(pos(O, P))\n")
 
 
 def test_newton_of_a_pendulum_gives_the_tension():

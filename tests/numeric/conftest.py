@@ -4,17 +4,9 @@ import pytest
 
 import dynsym
 
-PENDULUM = """\
-constants m = 1, g = 9.81, l = 1
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-initial theta = 0, theta' = 0
-"""
+from ..models import pendulum
+
+PENDULUM = pendulum("m = 1, g = 9.81, l = 1", "initial theta = 0, theta' = 0\n")
 
 DOUBLE = """\
 constants m1, m2, l1, l2, g = 9.81

@@ -67,7 +67,7 @@ def test_a_configuration_constraint_and_its_rate():
 
 def test_the_dependent_speed_is_solved_and_eliminated():
     _, _, derivation = _trace(SLOT, "newton")
-    x, y = coordinate("x"), coordinate("y")
+    x = coordinate("x")
     dependent = next(s for s in derivation.steps if s.principle.startswith("dependent speed"))
     assert dependent.principle == "dependent speed y', solved from the constraints"
     assert same(dependent.result[0], derivative(x, 1) / 2)

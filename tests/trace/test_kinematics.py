@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 
 import dynsym
-from dynsym.model.symbols import coordinate, derivative, t
+from dynsym.model.symbols import coordinate, derivative
 
 from ..acceptance.answers import PROBLEMS, equal, explained
 

@@ -1,0 +1,32 @@
+"""DSL models that several test modules share."""
+
+#: The double pendulum in relative angles: q2 is the second link's angle from the first.
+DOUBLE_PENDULUM = """
+constants m1, m2, l1, l2, g
+coordinates q1, q2
+frame N
+frame A = rotate(N, z, q1)
+frame B = rotate(A, z, q2)
+point O
+point P1 = O + l1*A.x
+point P2 = P1 + l2*B.x
+particle P1, mass m1
+particle P2, mass m2
+gravity -g*N.y
+"""
+
+
+def pendulum(constants: str = "m, g, l", extra: str = "") -> str:
+    """The simple pendulum: a bob P of mass m at the distance l from O, turning with the
+    frame A about N.z by theta, under gravity -g N.y; ``constants`` declares m, g and l
+    (with their signs or values), ``extra`` lines follow."""
+    return f"""
+constants {constants}
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + l*A.x
+particle P, mass m
+gravity -g*N.y
+{extra}"""
