@@ -75,6 +75,16 @@ class LinearOscillator:
             _fail("the coordinate carries no mass")
         return LinearOscillator(coordinate, m, c, k, -rest)
 
+    def equation_step(self):
+        """The step naming the oscillator's coefficients in the model's terms: ``m x'' +
+        c x' + k x = F(t)`` with each of ``m, c, k`` and the forcing ``F``."""
+        x = latex(self.coordinate)
+        return step("the equation of motion as a linear oscillator m x'' + c x' + k x = F(t)",
+                    "F(t)", self.forcing,
+                    (term("mass", "m", self.mass), term("damping", "c", self.damping),
+                     term("stiffness", "k", self.stiffness)),
+                    rf"m\ddot{{{x}}} + c\dot{{{x}}} + k\,{x}")
+
     def regimes(self, x0, v0) -> Answer:
         """The free motion from ``x0, v0`` as a piecewise answer over the damping regimes,
         each with its condition on ``c^2 - 4 m k``.
@@ -105,6 +115,7 @@ class LinearOscillator:
         symbols = {name: sp.Symbol(rf"x_{{\mathrm{{{name}}}}}") for name, _, _ in regimes}
         relation = sp.Piecewise(*((symbols[name], when) for name, _, when in regimes))
         return Answer(answer, (
+            self.equation_step(),
             step("characteristic equation m p^2 + c p + k = 0", "p_{1,2}",
                  sp.Tuple(-gamma + s, -gamma - s),
                  (term("damping factor c/(2 m)", r"\gamma", gamma, "gamma"),
@@ -160,6 +171,7 @@ class LinearOscillator:
                                   f"x{n}"))
         total = sum((r.value[0] for r in responses), sp.Integer(0))
         return Answer(total, (
+            self.equation_step(),
             step(f"Fourier series of the forcing over the period 2p = {text(2 * half_period)}",
                  "F(t)", sum((r.value[0] for r in series), sp.Integer(0)), series),
             step("steady response of each harmonic through 1/(k - m w^2 + i c w)", "x",
@@ -171,6 +183,7 @@ class LinearOscillator:
         free = self.free_motion(x0, v0)
         forced = sp.simplify(convolution(self.forcing, g))
         return Answer(free + forced, (
+            self.equation_step(),
             step("impulse response: the free motion from x(0) = 0, x'(0) = 1/m", "g(t)", g),
             step("superposition: x = x_free + Integral F(tau) g(t - tau) dtau",
                  latex(self.coordinate), free + forced,

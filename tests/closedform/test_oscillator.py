@@ -34,7 +34,7 @@ def test_four_segment_ramps_against_numeric_integration():
                         max_step=0.05)
     for time in (0.4, 1.3, 2.6, 3.2, 4.4):
         assert abs(float(answer.value.subs(t, time)) - numeric.sol(time)[0]) < 1e-7
-    impulse, superposition = answer.steps
+    equation, impulse, superposition = answer.steps
     assert impulse.principle.startswith("impulse response")
     assert [t.formula for t in superposition.terms] == ["x_free",
                                                         "Integral F(tau) g(t - tau) dtau"]
@@ -95,7 +95,7 @@ def test_steady_response_to_a_periodic_forcing():
                                      * sp.cos((2 * j - 1) * sp.pi * t) for j in (1, 2))
     residual = m * x_ss.diff(t, 2) + c * x_ss.diff(t) + k * x_ss - series
     assert all(abs(float(residual.subs(t, time))) < 1e-12 for time in (0.1, 0.7, 1.3))
-    fourier, responses = osc.steady_response(p, 3).steps
+    equation, fourier, responses = osc.steady_response(p, 3).steps
     assert [term.formula for term in fourier.terms][:2] == ["a_0",
                                                            "a1 cos(w1 t) + b1 sin(w1 t)"]
     difference = fourier.result[0] - series
@@ -107,7 +107,9 @@ def test_the_regimes_steps_give_the_roots_and_each_branch():
     c_ = sp.Symbol("c", positive=True)
     osc = LinearOscillator.of(D(x, 2) + c_ * D(x, 1) + x, x)
     answer = osc.regimes(1, 0)
-    roots, regimes = answer.steps
+    equation, roots, regimes = answer.steps
+    assert [(t.formula, t.value[0]) for t in equation.terms] == [("m", 1), ("c", c_), ("k", 1)]
+    assert equation.result == (0,)                       # free: no forcing
     for root in roots.result[0]:                         # p^2 + c p + 1 = 0
         assert sp.simplify(root**2 + c_ * root + 1) == 0
     assert [term.formula for term in regimes.terms] == ["x_underdamped", "x_critical",
