@@ -181,7 +181,8 @@ def _grade_parser(commands) -> None:
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="dynsym", description="Derive kinematics and equations of motion symbolically, and simulate.")
+        prog="dynsym",
+        description="Derive kinematics and equations of motion symbolically, and simulate.")
     parser.add_argument("--version", action="version", version=f"dynsym {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
     derive_cmd = _problem_command(commands, "derive", "answer the finds of a problem file",

@@ -6,8 +6,9 @@ compiled module and runs it without parsing the DSL, deriving, or importing symp
 numpy. The key is a SHA-256 of the file's bytes, dynsym's version and the fingerprint of
 its installed code (:func:`code_fingerprint`: an edited dynsym, released or not, misses),
 :data:`FORMAT`, the Python and platform that built the module, the compiler flags and the
-equation options (the outputs and events compiled, the back end and method). Parameter values, initial
-values, the end time, tolerances and samples are run-time data, outside the key.
+equation options (the outputs and events compiled, the back end and method). Parameter
+values, initial values, the end time, tolerances and samples are run-time data, outside
+the key.
 
 An entry is ``prepared/KEY.json`` in the compile cache (see
 :func:`~dynsym.numeric.compiled.cache_dir`), naming its module beside it. Entries are
@@ -66,9 +67,9 @@ def cache_key(source: bytes, equations: dict) -> str:
     from .. import __version__
 
     identity = {"source": hashlib.sha256(source).hexdigest(), "dynsym": __version__,
-                "code": code_fingerprint(), "format": FORMAT, "python": sys.version, "platform": sysconfig.get_platform(),
-                "compile": list(compiled.COMPILE_ARGS), "wrapper": list(compiled.WRAPPER_ARGS),
-                "equations": equations}
+                "code": code_fingerprint(), "format": FORMAT, "python": sys.version,
+                "platform": sysconfig.get_platform(), "compile": list(compiled.COMPILE_ARGS),
+                "wrapper": list(compiled.WRAPPER_ARGS), "equations": equations}
     return hashlib.sha256(json.dumps(identity, sort_keys=True).encode()).hexdigest()[:32]
 
 

@@ -6,8 +6,8 @@ Examples
 --------
 >>> from dynsym.dsl.parser import parse_expression
 >>> from dynsym.output.printing import latex
->>> print(latex(shown(None, parse_expression("dot(angular_momentum(O), N.z)"))))
-\\operatorname{dot}\\left(\\operatorname{angular\\_momentum}\\left(O\\right), \\hat{\\mathbf{z}}_{N}\\right)
+>>> print(latex(shown(None, parse_expression("amplitude_period(S)"))))
+\\operatorname{amplitude\\_period}\\left(S\\right)
 """
 
 from __future__ import annotations

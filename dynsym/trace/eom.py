@@ -191,8 +191,8 @@ def row_terms(derivation) -> list[list[tuple[str, sp.Expr]]]:
     >>> row_terms(derivation)
     [[('loads at P', k*x(t)), ('inertia of particle P', 2*Derivative(x(t), (t, 2)))]]
     """
-    constrained = [step for step in derivation.steps
-                   if step.principle.startswith(CONSTRAINED) or ACCELERATION_LEVEL in step.principle]
+    constrained = [step for step in derivation.steps if step.principle.startswith(CONSTRAINED)
+                   or ACCELERATION_LEVEL in step.principle]
     rows = ([[t for t in step.terms if not t.is_zero] for step in constrained] if constrained
             else equation_terms(derivation.steps))
     return [[(term.label, term.value[0]) for term in row] for row in rows]
