@@ -77,9 +77,10 @@ def _code(args) -> int:
     from .numeric.options import simulation_options
     model = load(args.file)
     options = simulation_options(model, args.set, args.init)
+    stem = Path(args.output).stem if args.output else ""
     program = Program.of(model, options.params, options.initial, options.functions,
                          t_end=args.t_end, samples=args.samples, rtol=args.rtol,
-                         atol=args.atol)
+                         atol=args.atol, name=stem if stem.isidentifier() else "simulate")
     _emit(LANGUAGES[args.lang][0](program), args.output)
     return EXIT_OK
 

@@ -1,5 +1,6 @@
 """A standalone MATLAB / GNU Octave simulator in one function file: the main function
-``simulate(t_end)`` first (the parameter and state order in its help text), then the
+``NAME(t_end)`` first (the program's name, ``simulate`` unless the file is written under
+another; the parameter and state order in its help text), then the
 local functions ``rhs`` (common subexpressions once, the mass matrix solved by ``\\``) and
 ``step`` (the Dormand-Prince 5(4) step of the Rust writer); the main function adapts the
 step size, lands on each output time and prints the CSV.
@@ -113,10 +114,11 @@ end
 
 
 def matlab_program(program: Program) -> str:
-    """The MATLAB / Octave source of ``program`` (a function file named ``simulate``)."""
+    """The MATLAB / Octave source of ``program``: a function file whose function is named
+    ``program.name`` (save it as ``NAME.m``)."""
     rhs = rhs_statements(program, _Printer({"human": False}), "{}({})", "MATLAB")
     values = dict(constants(program))
-    lines = ["function simulate(t_end)"] + [f"% {line}" for line in program.header]
+    lines = [f"function {program.name}(t_end)"] + [f"% {line}" for line in program.header]
     lines += [f"  {name} = {_literal(value)};" for name, value in constants(program)
               if name not in ("NQ", "N", "NM", "NP")]
     lines += [f"  DP_C = {_literal(NODES)};",

@@ -39,7 +39,8 @@ from ..numeric.system import OdeSystem
 @dataclass(frozen=True)
 class Program:
     """A simulator's content: ``system`` (state and parameter order), parameter values
-    and initial state (floats, in that order), end time, output samples, tolerances."""
+    and initial state (floats, in that order), end time, output samples, tolerances, and
+    its ``name`` (an identifier: MATLAB calls a function file by its name)."""
 
     system: OdeSystem
     parameters: tuple
@@ -49,6 +50,7 @@ class Program:
     rtol: float = 1e-8
     atol: float = 1e-8
     source_name: str = "<model>"
+    name: str = "simulate"
 
     @staticmethod
     def of(model: Model, params: dict | None = None, initial: dict | None = None,

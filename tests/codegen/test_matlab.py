@@ -53,3 +53,18 @@ def test_the_unit_step_is_arithmetic():
     assert code == "(((x) > 0) + 0.5*((x) == 0))"
     for value, step in ((-1.0, 0.0), (0.0, 0.5), (2.0, 1.0)):
         assert eval(code.replace("x", repr(value))) == step  # the same in Python
+
+
+@pytest.mark.skipif(OCTAVE is None, reason="no GNU Octave")
+def test_the_function_is_named_after_its_file(tmp_path, capsys):
+    from dynsym.cli import main
+    from .helpers import FORCED_SPRING
+    problem = tmp_path / "spring.dyn"
+    problem.write_text(FORCED_SPRING, encoding="utf-8")
+    assert main(["code", str(problem), "--lang", "matlab", "-o",
+                 str(tmp_path / "spring_sim.m"), "--samples", "3"]) == 0
+    assert (tmp_path / "spring_sim.m").read_text().startswith("function spring_sim(t_end)\n")
+    run = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--norc", "spring_sim.m", "1"],
+                         capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert run.returncode == 0 and "does not agree" not in run.stderr, run.stderr
+    assert run.stdout.splitlines()[0] == "t,x,x'" and len(run.stdout.splitlines()) == 4
