@@ -28,7 +28,7 @@ from pathlib import Path
 from lark import Lark, Token, Transformer_NonRecursive, v_args
 from lark.exceptions import UnexpectedInput, VisitError
 
-from ..dsl.parser import pair_rule, parse_expression
+from ..dsl.parser import ExpressionRules, parse_expression
 from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source, Span
 from ..expr import nodes as ex
 from ..limits import DEFAULT_LIMITS, Limits
@@ -49,7 +49,7 @@ def _lark() -> Lark:
                      propagate_positions=True, cache=True)
 
 
-class _ToNodes(Transformer_NonRecursive):
+class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     """A LaTeX parse tree to :mod:`dynsym.expr.nodes`, with spans in ``source``."""
 
     def __init__(self, source: Source, limits: Limits):
@@ -141,20 +141,6 @@ class _ToNodes(Transformer_NonRecursive):
         degree, radicand = children
         inverse = ex.BinOp("/", ex.Number("1"), degree, span=self.span(meta))
         return ex.BinOp("^", radicand, inverse, span=self.span(meta))
-
-    @v_args(meta=True)
-    def components(self, meta, children):
-        return ex.Components(tuple(children), span=self.span(meta))
-
-    mul, div, add, sub, pow = (pair_rule(ex.BinOp, o) for o in "*/+-^")
-    both, either = pair_rule(ex.Condition, "and"), pair_rule(ex.Condition, "or")
-
-    @v_args(meta=True)
-    def neg(self, meta, children):
-        return ex.Neg(children[0], span=self.span(meta))
-
-    def pos(self, children):
-        return children[0]
 
     @v_args(meta=True)
     def cases(self, meta, children):

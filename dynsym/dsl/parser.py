@@ -154,7 +154,27 @@ def _body_item_rule(key: str | None):
     return method
 
 
-class _ToNodes(Transformer_NonRecursive):
+class ExpressionRules:
+    """The transformer callbacks that the DSL's and the LaTeX answers' grammars share:
+    arithmetic, signs, component lists and the ``and``/``or`` of conditions (the class
+    using them gives ``span(meta)``)."""
+
+    add, sub, mul, div, pow = (pair_rule(ex.BinOp, o) for o in "+-*/^")
+    both, either = pair_rule(ex.Condition, "and"), pair_rule(ex.Condition, "or")
+
+    @v_args(meta=True)
+    def components(self, meta, children):
+        return ex.Components(tuple(children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def neg(self, meta, children):
+        return ex.Neg(children[0], span=self.span(meta))
+
+    def pos(self, children):
+        return children[0]
+
+
+class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     """Turn a lark tree into :mod:`syntax` / :mod:`nodes` values with file spans."""
 
     def __init__(self, source: Source, line_offset: int, limits: Limits):
@@ -219,19 +239,6 @@ class _ToNodes(Transformer_NonRecursive):
         return ex.Call(str(children[0]), args, span=self.span(meta))
 
     @v_args(meta=True)
-    def components(self, meta, children):
-        return ex.Components(tuple(children), span=self.span(meta))
-
-    add, sub, mul, div, pow = (pair_rule(ex.BinOp, o) for o in "+-*/^")
-
-    @v_args(meta=True)
-    def neg(self, meta, children):
-        return ex.Neg(children[0], span=self.span(meta))
-
-    def pos(self, children):
-        return children[0]
-
-    @v_args(meta=True)
     def cases(self, meta, children):
         return ex.Cases(children[0], span=self.span(meta))
 
@@ -253,8 +260,6 @@ class _ToNodes(Transformer_NonRecursive):
             raise DslSyntaxError(Diagnostic("a condition compares with '==', not '='",
                                             self.span(op), hint="write a == b"))
         return ex.Condition(str(op), left, right, span=self.span(meta))
-
-    both, either = pair_rule(ex.Condition, "and"), pair_rule(ex.Condition, "or")
 
     # statements
     @v_args(meta=True)
