@@ -15,6 +15,18 @@ particle P2, mass m2
 gravity -g*N.y
 """
 
+#: The pendulum as a particle held on a circle, in Cartesian coordinates.
+CARTESIAN_PENDULUM = """
+constants m, g, l
+coordinates x, y
+frame N
+point O
+point P = O + x*N.x + y*N.y
+particle P, mass m
+gravity -g*N.y
+constraint x^2 + y^2 = l^2
+"""
+
 
 def pendulum(constants: str = "m, g, l", extra: str = "") -> str:
     """The simple pendulum: a bob P of mass m at the distance l from O, turning with the

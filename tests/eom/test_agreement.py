@@ -38,7 +38,7 @@ from sympy.physics.mechanics import (KanesMethod, LagrangesMethod, Lagrangian, P
 import dynsym
 from dynsym.eom import derive_eom
 
-from ..models import DOUBLE_PENDULUM, pendulum
+from ..models import CARTESIAN_PENDULUM, DOUBLE_PENDULUM, pendulum
 
 METHODS = ("kane", "lagrange", "newton")
 REL_TOL = 1e-8
@@ -478,18 +478,6 @@ def drag_ref():
     v = P.vel(N)
     loads = [(P, -m * g * N.z - (c1 + c2 * sp.sqrt(v.dot(v))) * v)]
     return kane_reference(N, [x, y, z], [Particle("p", P, m)], loads)
-
-
-CARTESIAN_PENDULUM = """
-constants m, g, l
-coordinates x, y
-frame N
-point O
-point P = O + x*N.x + y*N.y
-particle P, mass m
-gravity -g*N.y
-constraint x^2 + y^2 = l^2
-"""
 
 
 def cartesian_pendulum_ref():

@@ -12,7 +12,7 @@ from dynsym.errors import ModelError
 from dynsym.model.symbols import coordinate, derivative
 
 from ..kinetics.helpers import same
-from ..models import DOUBLE_PENDULUM, pendulum
+from ..models import CARTESIAN_PENDULUM, DOUBLE_PENDULUM, pendulum
 
 D = derivative
 x, y, theta, phi = (coordinate(n) for n in ("x", "y", "theta", "phi"))
@@ -21,16 +21,6 @@ CONTRACT = {"method", "coordinates", "mass_matrix", "forcing"}
 
 PENDULUM = pendulum()
 
-CARTESIAN_PENDULUM = """
-constants m, g, l
-coordinates x, y
-frame N
-point O
-point P = O + x*N.x + y*N.y
-particle P, mass m
-gravity -g*N.y
-constraint x^2 + y^2 = l^2
-"""
 
 SPEEDS = """
 constants m, k, I1, I2, I3

@@ -13,7 +13,7 @@ from dynsym.trace.constraints import ACCELERATION_LEVEL, CONSTRAINED
 from dynsym.trace.eom import row_terms
 
 from ..acceptance.answers import PROBLEMS
-from ..eom.test_equations import CARTESIAN_PENDULUM
+from ..models import CARTESIAN_PENDULUM
 from .test_newton import same
 
 #: the pendulum's particle in a slot x' = 2 y' instead, on a spring
