@@ -40,8 +40,10 @@ static inline double dynsym_step(double x) { return x < 0.0 ? 0.0 : (x > 0.0 ? 1
 
 def _c_functions(expr):
     """``expr`` with the functions C lacks replaced by the unit's own (the unit step)."""
-    return sp.sympify(expr).replace(lambda e: isinstance(e, sp.Heaviside),
-                                    lambda e: _STEP(e.args[0]))
+    expr = sp.sympify(expr)
+    if not expr.has(sp.Heaviside):          # (a quick test: replace() rebuilds the tree)
+        return expr
+    return expr.replace(lambda e: isinstance(e, sp.Heaviside), lambda e: _STEP(e.args[0]))
 
 
 def _cse(exprs):
