@@ -74,13 +74,14 @@ def _latex(args) -> int:
 def _code(args) -> int:
     from . import load
     from .codegen import LANGUAGES, Program
+    from .codegen.program import program_name
     from .numeric.options import simulation_options
     model = load(args.file)
     options = simulation_options(model, args.set, args.init)
     stem = Path(args.output).stem if args.output else ""
     program = Program.of(model, options.params, options.initial, options.functions,
                          t_end=args.t_end, samples=args.samples, rtol=args.rtol,
-                         atol=args.atol, name=stem if stem.isidentifier() else "simulate")
+                         atol=args.atol, name=program_name(stem))
     _emit(LANGUAGES[args.lang][0](program), args.output)
     return EXIT_OK
 

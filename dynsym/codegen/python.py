@@ -54,7 +54,7 @@ def python_program(program: Program) -> str:
     body = "".join(f"    {name} = {printer.doprint(value)}\n" for name, value in replacements)
     rows = ", ".join("[" + ", ".join(printer.doprint(e) for e in mass[r * size:(r + 1) * size])
                      + "]" for r in range(size))
-    lines = ['"""' + "\n".join(program.header) + '\n"""\n',
+    lines = ['r"""' + "\n".join(program.header) + '\n"""\n',  # raw: escapes read as written
              "import sys\n\nimport numpy\nfrom scipy.integrate import solve_ivp\n",
              f"STATE = {tuple(s.state_names)!r}",
              f"PARAMETERS = {tuple(s.parameter_names)!r}",
