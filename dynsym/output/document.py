@@ -25,13 +25,14 @@ Examples
 
 from __future__ import annotations
 
+import re
 from abc import ABC, abstractmethod
 
 import sympy as sp
 
 from ..queries.simplify import tidy
 from .derivation import heading, step_rows
-from .latex import eom_rows, escape_text, find_rows, latin1, solve_result, vector
+from .latex import eom_rows, escape_text, find_rows, solve_result, vector
 from .printing import latex
 
 #: Method name -> what the equations are called.
@@ -86,32 +87,54 @@ class LatexWriter(Writer):
         return escape_text(words) + "\n"
 
     def listing(self, code: str) -> str:
-        return "\\begin{verbatim}\n" + latin1(code).rstrip() + "\n\\end{verbatim}\n"
+        # not verbatim: a line could end it; each character escaped, spaces kept
+        lines = [escape_text(line).replace(" ", "~") or "\\mbox{}"
+                 for line in code.rstrip().splitlines()]
+        return ("\\begin{flushleft}\\ttfamily\n" + "\\\\\\relax\n".join(lines)
+                + "\n\\end{flushleft}\n")
 
     def math(self, rows: list[str]) -> str:
         return "\\begin{align*}\n" + " \\\\\n".join(rows) + "\n\\end{align*}\n"
+
+
+#: The characters :func:`escape_markdown` escapes.
+MARKDOWN_SPECIALS = frozenset("\\`*_[]<>&$#")
+
+
+def escape_markdown(words: str) -> str:
+    r"""Plain words made safe for Markdown: the characters that start HTML, links, code,
+    emphasis, math or headings backslash-escaped (CommonMark), so they show as written.
+
+    Examples
+    --------
+    >>> print(escape_markdown("<img src=x> [a](b) $x$ *y* #1 `z`"))
+    \<img src=x\> \[a\](b) \$x\$ \*y\* \#1 \`z\`
+    """
+    return "".join("\\" + c if c in MARKDOWN_SPECIALS else c for c in words)
 
 
 class MarkdownWriter(Writer):
     """Markdown with ``$$ ... $$`` display math (Jupyter, MathJax, KaTeX)."""
 
     def begin(self, title: str) -> str:
-        return f"# {title}\n"
+        return f"# {escape_markdown(title)}\n"
 
     def end(self) -> str:
         return ""
 
     def section(self, title: str) -> str:
-        return f"## {title}\n"
+        return f"## {escape_markdown(title)}\n"
 
     def subsection(self, title: str) -> str:
-        return f"### {title}\n"
+        return f"### {escape_markdown(title)}\n"
 
     def paragraph(self, words: str) -> str:
-        return words + "\n"
+        return escape_markdown(words) + "\n"
 
     def listing(self, code: str) -> str:
-        return "```\n" + code.rstrip() + "\n```\n"
+        # a fence longer than any run of backticks in the code, which so cannot close it
+        fence = "`" * max(3, 1 + max(map(len, re.findall("`+", code)), default=0))
+        return f"{fence}\n{code.rstrip()}\n{fence}\n"
 
     def math(self, rows: list[str]) -> str:
         return "$$\n\\begin{aligned}\n" + " \\\\\n".join(rows) + "\n\\end{aligned}\n$$\n"

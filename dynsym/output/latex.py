@@ -169,9 +169,10 @@ _TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "_": r"\_",
 
 
 def latin1(words: str) -> str:
-    """Characters pdfLaTeX cannot set (beyond Latin-1) spelled by their Unicode name."""
-    return "".join(c if ord(c) < 256 else f"<{unicodedata.name(c, hex(ord(c)))}>"
-                   for c in words)
+    """Characters pdfLaTeX cannot set (beyond Latin-1, and control characters but the tab)
+    spelled by their Unicode name, or code when they have none."""
+    return "".join(c if c == "\t" or " " <= c < "\x7f" or "\xa0" <= c < "\u0100"
+                   else f"<{unicodedata.name(c, hex(ord(c)))}>" for c in words)
 
 
 def escape_text(words: str) -> str:

@@ -1,4 +1,7 @@
-"""Compile a LaTeX document to PDF with the TeX engine installed on the machine.
+"""Compile a LaTeX document to PDF with the TeX engine installed on the machine, in a
+temporary directory, with shell escape off and file access restricted to that directory
+(``openin_any`` and ``openout_any`` paranoid): a document cannot read or write other files
+or run commands, whatever text it holds.
 
 Examples
 --------
@@ -8,6 +11,7 @@ True
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import tempfile
@@ -15,8 +19,14 @@ from pathlib import Path
 
 from ..errors import Diagnostic, ToolError
 
-#: Engines tried in order; the documents need nothing beyond amsmath and geometry.
-ENGINES = ("pdflatex", "lualatex", "xelatex")
+#: Engines tried in order (the documents need nothing beyond amsmath and geometry), with
+#: the options that turn off their means of running commands.
+ENGINES = {"pdflatex": ("-no-shell-escape",),
+           "lualatex": ("-no-shell-escape", "--safer", "--nosocket"),
+           "xelatex": ("-no-shell-escape",)}
+
+#: kpathsea's settings that keep TeX to files in its working directory (and its own).
+RESTRICTED = {"openin_any": "p", "openout_any": "p", "shell_escape": "f"}
 
 
 def engine() -> str | None:
@@ -42,9 +52,10 @@ def compile_pdf(tex: str, target: Path, timeout: float = 120.0) -> Path:
         source = Path(work) / "document.tex"
         source.write_text(tex, encoding="utf-8")
         try:
-            run = subprocess.run([program, "-interaction=nonstopmode", "-halt-on-error",
-                                  source.name], cwd=work, capture_output=True, text=True,
-                                 timeout=timeout, errors="replace")
+            run = subprocess.run([program, *ENGINES[program], "-interaction=nonstopmode",
+                                  "-halt-on-error", source.name], cwd=work,
+                                 env={**os.environ, **RESTRICTED}, capture_output=True,
+                                 text=True, timeout=timeout, errors="replace")
         except subprocess.TimeoutExpired:
             raise ToolError(Diagnostic(f"{program} took longer than {timeout:g} s")) from None
         if run.returncode != 0:

@@ -57,7 +57,7 @@ def test_the_document_reads_like_a_worked_solution(slider):
 def test_markdown_has_the_same_content_with_dollar_math(slider):
     text = document(*slider, SOURCE, "markdown")
     assert text.startswith("# A slider on a turning rod\n")
-    assert "### [1] a_P = acc(P, N) in B" in text
+    assert r"### \[1\] a\_P = acc(P, N) in B" in text
     assert text.count("$$") % 2 == 0 and "\\begin{aligned}" in text
     assert "\\section" not in text
 
@@ -144,3 +144,95 @@ def test_a_tex_failure_reports_the_end_of_the_log(tmp_path):
         pdf.compile_pdf("\\documentclass{article}\\begin{document}\\undefinedmacro"
                         "\\end{document}", tmp_path / "x.pdf")
     assert "Undefined control sequence" in info.value.diagnostics[0].message
+
+
+def _hostile(secret) -> str:
+    """The slider under comments that try to leave the listing (verbatim, flushleft or a
+    Markdown fence) and read ``secret`` into the document, or write raw HTML."""
+    return (f"# Title \\input{{{secret}}} <script>alert(1)</script>\n"
+            f"# [link](javascript:alert(1)) $\\input{{{secret}}}$ *x*\n"
+            + SOURCE.replace("constants w, m", f"constants w, m  # \\end{{verbatim}}"
+                             f"\\input{{{secret}}}\\begin{{verbatim}}\n"
+                             f"# \\end{{flushleft}}\\input{{{secret}}}\x07\n"
+                             "# ```\n# <img src=x onerror=alert(1)>\n# ````"))
+
+
+def _pdf_text(pdf_bytes: bytes) -> str:
+    """The strings a PDF shows, from its (deflated) content streams."""
+    import re
+    import zlib
+    shown = []
+    for stream in re.findall(rb"stream\r?\n(.*?)\r?\nendstream", pdf_bytes, re.S):
+        try:
+            content = zlib.decompress(stream)
+        except zlib.error:
+            continue
+        shown += re.findall(rb"\(((?:\\.|[^\\)])*)\)", content)
+    return b"".join(shown).decode("latin-1")
+
+
+def test_a_hostile_comment_stays_text_in_the_latex(tmp_path):
+    source = _hostile(tmp_path / "secret.txt")
+    model = dynsym.parse(source)
+    text = document(model, dynsym.derive(model, explain=True), source)
+    assert "\\input" not in text and "\\end{verbatim}" not in text
+    assert text.count("\\end{flushleft}") == 1 and "\x07" not in text
+    assert r"\textbackslash{}input\{" in text
+
+
+@needs_tex
+@pytest.mark.parametrize("hostile", [
+    pytest.param(_hostile, id="every trick"),
+    pytest.param(lambda secret: SOURCE + f"# \\end{{verbatim}}\\input{{{secret}}}"
+                 "\\begin{verbatim}\n", id="verbatim")])
+def test_a_hostile_comment_does_not_put_a_file_into_the_pdf(tmp_path, hostile):
+    secret = tmp_path / "secret.txt"
+    secret.write_text("31415926535\n", encoding="utf-8")
+    shown = tmp_path / "shown.pdf"
+    pdf.compile_pdf("\\documentclass{article}\\begin{document}31415926535\\end{document}",
+                    shown)
+    assert "31415926535" in _pdf_text(shown.read_bytes())     # the check sees shown text
+    source = hostile(secret)
+    model = dynsym.parse(source)
+    target = pdf.compile_pdf(document(model, dynsym.derive(model, explain=True), source),
+                             tmp_path / "solution.pdf")
+    text = _pdf_text(target.read_bytes())
+    assert "31415926535" not in text and "input" in text      # the comment shown as text
+
+
+@needs_tex
+@pytest.mark.parametrize("body", [
+    "\\input{SECRET}",                                        # reading by absolute path
+    "\\newread\\f\\openin\\f=SECRET \\read\\f to\\x \\x",
+    "\\immediate\\write18{touch MARK}done",                   # running a command
+    "\\newwrite\\f\\immediate\\openout\\f=MARK \\immediate\\write\\f{x}done",
+])
+def test_tex_runs_restricted_to_its_directory(tmp_path, body):
+    """The document itself tries to read a file outside TeX's directory, write one there,
+    or run a command: TeX refuses (a ToolError) or does nothing."""
+    secret, mark = tmp_path / "secret.txt", tmp_path / "mark"
+    secret.write_text("31415926535\n", encoding="utf-8")
+    tex = ("\\documentclass{article}\\begin{document}"
+           + body.replace("SECRET", str(secret)).replace("MARK", str(mark))
+           + "\\end{document}")
+    try:
+        target = pdf.compile_pdf(tex, tmp_path / "x.pdf")
+    except ToolError:
+        pass
+    else:
+        assert "31415926535" not in _pdf_text(target.read_bytes())
+    assert not mark.exists()
+
+
+def test_a_hostile_comment_stays_text_in_the_markdown(tmp_path):
+    source = _hostile("/secret.txt")
+    model = dynsym.parse(source)
+    text = document(model, dynsym.derive(model, explain=True), source, "markdown")
+    assert text.startswith(r"# Title \\input{/secret.txt} \<script\>alert(1)\</script\>")
+    assert r"\[link\](javascript:alert(1)) \$\\input{/secret.txt}\$ \*x\*" in text
+    listing = text.split("## The model\n", 1)[1].lstrip("\n")
+    fence = listing.split("\n", 1)[0]
+    assert fence == "`````"                             # longer than the comment's ````
+    assert listing.split("\n", 1)[1].split("\n" + fence + "\n")[0] == source.rstrip()
+    outside = text.replace(listing.split("\n" + fence + "\n")[0], "")
+    assert "<img" not in outside and "<script" not in outside.replace(r"\<script", "")
