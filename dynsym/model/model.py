@@ -179,9 +179,11 @@ _COLLECTION = {Constant: "constants", Coordinate: "coordinates", GivenFunction: 
                Particle: "masses", Body: "masses", Constraint: "constraints",
                **{load: "loads" for load in (Gravity, Force, Torque, Spring, Damper,
                                              TorsionSpring, Drag, Potential)}}
-#: Elements whose names are declared in the model's name space.
-_NAMED = (Constant, Coordinate, GivenFunction, Speed, Frame, Point, NamedVector, Instant,
-          Body)
+#: Elements whose names are declared in the model's name space -> what they are called.
+_KIND = {Constant: "constant", Coordinate: "coordinate", GivenFunction: "function",
+         Speed: "speed", Frame: "frame", Point: "point", NamedVector: "vector",
+         Instant: "instant", Body: "body"}
+_NAMED = tuple(_KIND)
 
 
 #: The largest relative tolerance a problem (or an instructor's check file) may set.
@@ -231,7 +233,25 @@ class Model:
         items = getattr(self, attr)
         if isinstance(element, Instant):
             items = tuple(i for i in items if i.name != element.name)
-        return replace(self, **{attr: items + (element,)})
+        model = replace(self, **{attr: items + (element,)})
+        self._move_tables(model, element)
+        return model
+
+    def _move_tables(self, model: "Model", element: Element) -> None:
+        """Give ``model`` (this one with ``element`` added) this model's lookup tables, if
+        built, extended by ``element``: adding n elements one by one then costs O(n), not
+        the O(n^2) of rebuilding them per model. This model loses them and rebuilds them
+        (from its own elements) if asked again."""
+        index = self.__dict__.pop("_index", None)
+        if index is not None:
+            if type(element) in _KIND:
+                index[element.name] = (_KIND[type(element)], element)
+            model.__dict__["_index"] = index
+        given = self.__dict__.pop("given_values", None)
+        if given is not None:
+            if isinstance(element, Constant) and element.value is not None:
+                given[element.symbol] = element.value
+            model.__dict__["given_values"] = given
 
     def ask(self, query: Find | Solve) -> "Model":
         """A new model with ``query`` appended to the queries."""
@@ -253,17 +273,10 @@ class Model:
     # ---- lookups --------------------------------------------------------------------
     @functools.cached_property
     def _index(self) -> dict[str, tuple[str, object]]:
-        table = {}
-        for attr, kind in (("constants", "constant"), ("coordinates", "coordinate"),
-                           ("functions", "function"), ("speeds", "speed"), ("frames", "frame"),
-                           ("points", "point"), ("vectors", "vector"),
-                           ("instants", "instant")):
-            for item in getattr(self, attr):
-                table[item.name] = (kind, item)
-        for item in self.masses:
-            if isinstance(item, Body):
-                table[item.name] = ("body", item)
-        return table
+        return {item.name: (_KIND[type(item)], item)
+                for attr in ("constants", "coordinates", "functions", "speeds", "frames",
+                             "points", "vectors", "instants", "masses")
+                for item in getattr(self, attr) if type(item) in _KIND}
 
     def kind_of(self, name: str) -> str | None:
         """``"frame"``, ``"point"``, ``"constant"``, ... or ``None`` if undeclared."""

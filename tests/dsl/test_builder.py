@@ -274,3 +274,21 @@ def test_bad_check_settings_are_located_errors(text, message):
     with pytest.raises(ModelError, match=message) as info:
         dynsym.parse(text)
     assert info.value.diagnostics[0].span is not None
+
+
+def test_building_n_declarations_builds_the_lookup_tables_once(monkeypatch):
+    """Each constant's line looks names and given values up; the tables are extended per
+    declaration, not rebuilt (10,000 constants took 70 s, quadratic)."""
+    from dynsym.model.model import Model
+    builds = []
+    for table in ("_index", "given_values"):
+        built = getattr(Model, table).func
+        monkeypatch.setattr(getattr(Model, table), "func",
+                            lambda model, built=built: builds.append(1) or built(model))
+    for n in (50, 400):
+        builds.clear()
+        text = "constants c0 = 1\n" + "".join(f"constants c{i} = c{i - 1} + 1\n"
+                                               for i in range(1, n))
+        model = dynsym.parse(text + "frame N\npoint O\n")
+        assert model.given_values[model.constant(f"c{n - 1}").symbol] == n
+        assert len(builds) <= 4, (n, len(builds))

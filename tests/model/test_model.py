@@ -37,6 +37,23 @@ def test_add_returns_a_new_model_and_leaves_the_old_one_alone():
         m1.points = ()
 
 
+def test_the_lookup_tables_moved_by_add_stay_right_for_every_model():
+    """``add`` hands its tables on to the new model; the old model, and a second model
+    added to it, rebuild their own: each sees exactly its own names and values."""
+    m0 = Model().add(Constant("a", sp.Symbol("a"), sp.Integer(1)))
+    assert m0.kind_of("a") == "constant" and m0.given_values == {sp.Symbol("a"): 1}
+    m1 = m0.add(Constant("b", sp.Symbol("b"), sp.Integer(2)))
+    m2 = m0.add(Frame("N"))
+    assert (m1.kind_of("b"), m1.kind_of("N"), m2.kind_of("b"), m2.kind_of("N")) == (
+        "constant", None, None, "frame")
+    assert m0.kind_of("b") is None and m0.given_values == {sp.Symbol("a"): 1}
+    assert m1.given_values == {sp.Symbol("a"): 1, sp.Symbol("b"): 2}
+    assert m2.given_values == {sp.Symbol("a"): 1}
+    m3 = m1.add(Instant("I", ((theta, 0),))).add(Instant("I", ((theta, 1),)))
+    assert m3.instant("I").values == ((theta, 1),)
+    assert m3._index == dataclasses.replace(m3)._index    # as rebuilt from the elements
+
+
 def test_add_refuses_a_name_used_by_another_element():
     m = Model().add(Frame("N"))
     with pytest.raises(ValueError, match="already declared as a frame"):
