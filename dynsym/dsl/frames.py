@@ -131,7 +131,16 @@ def path(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
     _check_arity(call, 2, "path(point, frame)")
     point = ev.expect(call.args[0], Kind.POINT, "the moving point").data
     frame = _frame_arg(ev, call.args[1])
-    matrix, omega = frenet_basis(ev.model.kinematics, point, frame)
+    k = ev.model.kinematics
+    try:
+        matrix, omega = frenet_basis(k, point, frame)
+    except ZeroDivisionError:           # a zero velocity, or a zero normal acceleration
+        at_rest = all(c == 0 for c in k.express(k.vel(point, frame), frame))
+        _fail(call, f"the path frame of {point} in {frame} is undefined: {point} "
+              + (f"is at rest in {frame}, so its path has no tangent" if at_rest else
+                 f"moves on a straight line in {frame}, so its path has no normal"),
+              hint="path(P, A) needs a point moving on a curve in A; use rotate(...) "
+                   "or the frame A itself")
     return FrameSpec(frame, (ExplicitDcm(matrix, omega),), "path",
                      (("t", "x"), ("n", "y"), ("b", "z")))
 

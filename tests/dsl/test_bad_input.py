@@ -84,6 +84,10 @@ CASES = [
     Case("second_frame_without_orientation.dyn", "frame A needs an orientation", 2, 7),
     Case("first_frame_with_orientation.dyn", "the first frame is the Newtonian frame", 2, 11),
     Case("frame_not_a_constructor.dyn", "this is not a frame definition", 2, 11),
+    Case("path_frame_of_point_at_rest.dyn", "the path frame of O in N is undefined: O is at "
+         "rest in N", 4, 11, hint="needs a point moving on a curve", absent=("Traceback",)),
+    Case("path_frame_of_straight_line.dyn", "P moves on a straight line in N, so its path "
+         "has no normal", 5, 11, absent=("Traceback",)),
     Case("second_point_without_position.dyn", "point P needs a position", 3, 7),
     Case("first_point_with_position.dyn", "the first point is the origin", 3, 11),
     Case("point_position_scalar.dyn", "cannot apply '+' to a point and a scalar", 4, 11),
