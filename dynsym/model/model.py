@@ -63,8 +63,9 @@ class GivenFunction:
 
 @dataclass(frozen=True)
 class Speed:
-    """A generalized speed: a component of a frame's angular velocity relative to its
-    parent, in the frame's own basis (declared with ``frame ... speeds w1, w2, w3``)."""
+    """A generalized speed: a component of a frame's angular velocity relative to the
+    Newtonian frame, in the frame's own basis (declared with ``frame ... speeds w1, w2,
+    w3``; one speed on a rotation about one axis is the component along that axis)."""
 
     name: str
     function: sp.Expr
