@@ -33,6 +33,13 @@ eom kane
 """
 
 
+def not_run(tool: str, simulator: str, installed_by: str = "") -> str:
+    """The reason a test of a generated simulator is skipped, saying plainly what is not
+    checked in this run."""
+    return (f"{tool} is not installed: the {simulator} simulator is NOT built or run in "
+            "this test run" + (f" ({installed_by})" if installed_by else ""))
+
+
 def read_csv(text: str) -> tuple[list[str], np.ndarray]:
     header, *rows = text.strip().splitlines()
     return header.split(","), np.array([[float(v) for v in row.split(",")] for row in rows])

@@ -12,13 +12,13 @@ import dynsym
 from dynsym.codegen import Program, c_program
 from dynsym.numeric import simulate
 
-from .helpers import (DOUBLE_PENDULUM, MODELS, assert_matches_simulate, read_csv,
-                      tight_program)
+from .helpers import (DOUBLE_PENDULUM, MODELS, assert_matches_simulate, not_run,
+                      read_csv, tight_program)
 
 COMPILER = shutil.which("cc") or shutil.which("gcc")
 
 
-@pytest.mark.skipif(COMPILER is None, reason="no C compiler")
+@pytest.mark.skipif(COMPILER is None, reason=not_run("a C compiler (cc or gcc)", "C"))
 def test_the_c_simulator_matches_simulate(tmp_path):
     model = dynsym.parse(DOUBLE_PENDULUM)
     program = Program.of(model, {"c": 0.1}, t_end=4.0, samples=81)
@@ -37,7 +37,7 @@ def test_the_c_simulator_matches_simulate(tmp_path):
     np.testing.assert_allclose(table[:, 1:], reference.y, rtol=1e-10, atol=1e-12)
 
 
-@pytest.mark.skipif(COMPILER is None, reason="no C compiler")
+@pytest.mark.skipif(COMPILER is None, reason=not_run("a C compiler (cc or gcc)", "C"))
 @pytest.mark.parametrize("name", sorted(MODELS))
 def test_every_model_compiles_warning_free_and_matches(tmp_path, name):
     """The double pendulum, a 3-D heavy top and a spring under a unit step (a function C99

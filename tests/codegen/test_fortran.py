@@ -12,12 +12,13 @@ import sympy as sp
 from dynsym.codegen import fortran_program
 from dynsym.codegen.fortran import WIDTH, _continued, _Printer, _real
 
-from .helpers import MODELS, assert_matches_simulate, tight_program
+from .helpers import MODELS, assert_matches_simulate, not_run, tight_program
 
 GFORTRAN = shutil.which("gfortran")
+NO_GFORTRAN = not_run("gfortran", "Fortran", ".ci/run installs Debian's gfortran")
 
 
-@pytest.mark.skipif(GFORTRAN is None, reason="no Fortran compiler (gfortran)")
+@pytest.mark.skipif(GFORTRAN is None, reason=NO_GFORTRAN)
 @pytest.mark.parametrize("name", sorted(MODELS))
 def test_the_fortran_simulator_matches_simulate(tmp_path, name):
     source = tmp_path / "sim.f90"
@@ -38,7 +39,7 @@ def test_long_expressions_are_continued_within_the_line_limit():
     assert sum(line.endswith("&") for line in source.splitlines()) > 5
 
 
-@pytest.mark.skipif(GFORTRAN is None, reason="no Fortran compiler (gfortran)")
+@pytest.mark.skipif(GFORTRAN is None, reason=NO_GFORTRAN)
 def test_a_bad_end_time_is_an_error_message(tmp_path):
     source = tmp_path / "sim.f90"
     source.write_text(fortran_program(tight_program("double pendulum")), encoding="utf-8")

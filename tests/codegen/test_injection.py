@@ -20,7 +20,7 @@ from dynsym.codegen import LANGUAGES
 from dynsym.codegen.program import INERT, Program, inert, program_name
 from dynsym.errors import DynsymError
 
-from .helpers import FORCED_SPRING, assert_matches_simulate, tight_program
+from .helpers import FORCED_SPRING, assert_matches_simulate, not_run, tight_program
 from .test_julia import check_well_formed
 
 #: Breaks out of a Python docstring, a C block comment, and a line comment of Rust, Julia,
@@ -54,8 +54,7 @@ def hostile_program() -> Program:
 def test_a_hostile_file_name_is_inert_in_the_built_program(tmp_path, language):
     tool, commands = RUNS[language]
     if tool is None:
-        pytest.skip(f"{language}: the hostile name is not built or run here (no compiler "
-                    "or interpreter; .ci/run installs gfortran and octave)")
+        pytest.skip(not_run(f"the {language} toolchain", f"{language} (hostile name)"))
     writer, suffix = LANGUAGES[language]
     (tmp_path / f"sim{suffix}").write_text(writer(hostile_program()), encoding="utf-8")
     for command in commands:

@@ -1,11 +1,15 @@
-"""The generated Julia simulator, checked without Julia (no toolchain on the test
-machine): it is well formed (brackets and blocks balanced, every name it uses defined),
-and its right-hand side, read as Python, gives dynsym's values."""
+"""The generated Julia simulator, checked without Julia: no Julia toolchain can be
+installed on the test machine (Debian bookworm has no julia package, PyPI none that works
+offline), so it is run only where ``julia`` is on the PATH. Everywhere it is checked to be
+well formed (brackets and blocks balanced, every name it uses defined), and its
+right-hand side, read as Python, to give dynsym's values."""
 
 from __future__ import annotations
 
 import math
 import re
+import shutil
+import subprocess
 from types import SimpleNamespace
 
 import numpy as np
@@ -17,7 +21,7 @@ from dynsym.codegen.julia import _Printer
 from dynsym.codegen.layout import constants
 from dynsym.model.symbols import t
 
-from .helpers import MODELS, tight_program
+from .helpers import MODELS, assert_matches_simulate, not_run, tight_program
 
 #: What the simulator may use without defining it: Julia's keywords and Base's names.
 JULIA = set("""function end if else elseif for while in return const using true false
@@ -102,6 +106,22 @@ def _run_rhs_as_python(program, y):
     scope.update(constants(program))
     exec("\n".join(line[4:] for line in python.splitlines()), scope)
     return scope["m"].values, scope["f"].values, scope["dy"].values
+
+
+JULIA_TOOL = shutil.which("julia")
+
+
+@pytest.mark.skipif(JULIA_TOOL is None, reason=not_run(
+    "Julia", "Julia", "none in Debian bookworm or offline from PyPI; only its form and its "
+    "right-hand side's values are checked"))
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_the_julia_simulator_matches_simulate(tmp_path, name):
+    source = tmp_path / "sim.jl"
+    source.write_text(julia_program(tight_program(name)), encoding="utf-8")
+    run = subprocess.run([JULIA_TOOL, "--startup-file=no", str(source), "1.5"],
+                         capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    assert_matches_simulate(run.stdout, name, 1.5, 21)
 
 
 @pytest.mark.parametrize("name", sorted(MODELS))

@@ -13,9 +13,10 @@ import sympy as sp
 from dynsym.codegen import matlab_program
 from dynsym.codegen.matlab import _Printer
 
-from .helpers import MODELS, assert_matches_simulate, tight_program
+from .helpers import MODELS, assert_matches_simulate, not_run, tight_program
 
 OCTAVE = shutil.which("octave-cli") or shutil.which("octave")
+NO_OCTAVE = not_run("GNU Octave", "MATLAB/Octave", ".ci/run installs Debian's octave")
 
 #: Octave's own syntax, which MATLAB rejects.
 OCTAVE_ONLY = [r"#", r"\bend(function|if|for|while|switch)\b", r"\+\+|--|\+=|-=|\*=",
@@ -23,7 +24,7 @@ OCTAVE_ONLY = [r"#", r"\bend(function|if|for|while|switch)\b", r"\+\+|--|\+=|-=|
                r"\bargv\(\)\{"]
 
 
-@pytest.mark.skipif(OCTAVE is None, reason="no GNU Octave")
+@pytest.mark.skipif(OCTAVE is None, reason=NO_OCTAVE)
 @pytest.mark.parametrize("name", sorted(MODELS))
 def test_the_octave_simulator_matches_simulate(tmp_path, name):
     script = tmp_path / "simulate.m"
@@ -55,7 +56,7 @@ def test_the_unit_step_is_arithmetic():
         assert eval(code.replace("x", repr(value))) == step  # the same in Python
 
 
-@pytest.mark.skipif(OCTAVE is None, reason="no GNU Octave")
+@pytest.mark.skipif(OCTAVE is None, reason=NO_OCTAVE)
 def test_the_function_is_named_after_its_file(tmp_path, capsys):
     from dynsym.cli import main
     from .helpers import FORCED_SPRING

@@ -11,12 +11,12 @@ import sympy as sp
 from dynsym.codegen import rust_program
 from dynsym.codegen.rust import _Printer
 
-from .helpers import MODELS, assert_matches_simulate, tight_program
+from .helpers import MODELS, assert_matches_simulate, not_run, tight_program
 
 RUSTC = shutil.which("rustc")
 
 
-@pytest.mark.skipif(RUSTC is None, reason="no Rust compiler")
+@pytest.mark.skipif(RUSTC is None, reason=not_run("rustc", "Rust"))
 @pytest.mark.parametrize("name", sorted(MODELS))
 def test_the_rust_simulator_matches_simulate(tmp_path, name):
     source = tmp_path / "sim.rs"
