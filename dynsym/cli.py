@@ -33,7 +33,7 @@ from pathlib import Path
 
 from . import __version__
 from .choices import RegistryNames, add_choice
-from .errors import DynsymError
+from .errors import DynsymError, printable
 from .numeric.command import add_simulate
 
 # (the registries behind the choices are imported when a command needs them: a cached
@@ -232,7 +232,8 @@ def main(argv=None) -> int:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return EXIT_OK
     except OSError as exc:
-        print(f"error: {exc.filename or args.file}: {exc.strerror}", file=sys.stderr)
+        print(printable(f"error: {exc.filename or args.file}: {exc.strerror}"),
+              file=sys.stderr)
         return EXIT_INPUT
 
 

@@ -21,6 +21,26 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 
+#: Characters that would act on a terminal or reorder the text shown (bidirectional
+#: overrides and isolates), besides the C0 controls and DEL.
+_HIDDEN = frozenset(map(chr, [*range(0x80, 0xA0), *range(0x202A, 0x202F),
+                              *range(0x2066, 0x206A)]))
+
+
+def printable(text: str) -> str:
+    """``text`` safe to print on a terminal, one character for one so that carets still
+    line up: each control character but the tab as its Unicode control picture (ESC as
+    ``\u241b``), C1 controls and bidirectional overrides as ``\ufffd``.
+
+    Examples
+    --------
+    >>> printable("x # \x1b[31m red \u202e") == "x # \u241b[31m red \ufffd"
+    True
+    """
+    return "".join(chr(0x2400 + ord(c)) if c < " " and c != "\t" else "\u2421" if c == "\x7f"
+                   else "\ufffd" if c in _HIDDEN else c for c in text)
+
+
 @dataclass(frozen=True, eq=False)
 class Source:
     """A named piece of DSL text (a file, or a string given from Python)."""
@@ -59,7 +79,8 @@ class Diagnostic:
     hint: str | None = None
 
     def render(self) -> str:
-        """Format as ``file:line:col: error: message``, the source line and a caret."""
+        """Format as ``file:line:col: error: message``, the source line and a caret, in
+        :func:`printable` characters (a comment cannot send a terminal commands)."""
         text = self.message
         if self.expected:
             text += f"; expected {self.expected}"
@@ -77,7 +98,7 @@ class Diagnostic:
                 out.append("    " + pad + "^" * max(1, min(width, len(line) - start)))
         if self.hint:
             out.append(f"    hint: {self.hint}")
-        return "\n".join(out)
+        return "\n".join(printable(line) for line in out)
 
 
 class DynsymError(Exception):

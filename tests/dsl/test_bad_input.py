@@ -319,6 +319,32 @@ def test_not_utf8_location(capsys):
     assert f"{path}:3:11:" in err
 
 
+# ---- control characters: a diagnostic cannot send a terminal commands --------------------
+
+CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
+
+
+def test_control_characters_in_a_comment_are_shown_inert(tmp_path, capsys):
+    """A comment on the line of an error, echoed with the caret: its escape sequences (a
+    colour, a window title), bell and bidirectional override are shown as visible
+    characters, one for one, so the caret still points at the name."""
+    path = tmp_path / "hostile.dyn"
+    path.write_text("frame N\npoint O\nfind vel(Q, N)  # \x1b[31mred\x1b]0;title\x07 "
+                    "\u202eabc\x9b\n", encoding="utf-8")
+    status, err = run(path, capsys)
+    assert status == EXIT_INPUT and not CONTROL.search(err), repr(err)
+    block = diagnostic_block(err, path, 3, 10)
+    assert block[1] == "    find vel(Q, N)  # \u241b[31mred\u241b]0;title\u2407 \ufffdabc\ufffd"
+    assert block[2] == "    " + " " * 9 + "^"
+
+
+def test_a_control_character_in_the_file_name_is_shown_inert(tmp_path, capsys):
+    path = tmp_path / "bad\x1b[2Jname.dyn"
+    status, err = run(path, capsys)            # missing: the name is all that is printed
+    assert status == EXIT_INPUT and not CONTROL.search(err), repr(err)
+    assert "bad\u241b[2Jname.dyn" in err
+
+
 # ---- generated inputs: size and depth limits ---------------------------------------------
 
 def _write(tmp_path, text: str) -> Path:
