@@ -33,7 +33,7 @@ from pathlib import Path
 
 from . import __version__
 from .choices import RegistryNames, add_choice
-from .errors import DynsymError
+from .errors import DynsymError, printable
 from .numeric.command import add_simulate
 
 # (the registries behind the choices are imported when a command needs them: a cached
@@ -74,13 +74,14 @@ def _latex(args) -> int:
 def _code(args) -> int:
     from . import load
     from .codegen import LANGUAGES, Program
+    from .codegen.program import program_name
     from .numeric.options import simulation_options
     model = load(args.file)
     options = simulation_options(model, args.set, args.init)
     stem = Path(args.output).stem if args.output else ""
     program = Program.of(model, options.params, options.initial, options.functions,
                          t_end=args.t_end, samples=args.samples, rtol=args.rtol,
-                         atol=args.atol, name=stem if stem.isidentifier() else "simulate")
+                         atol=args.atol, name=program_name(stem))
     _emit(LANGUAGES[args.lang][0](program), args.output)
     return EXIT_OK
 
@@ -231,7 +232,8 @@ def main(argv=None) -> int:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return EXIT_OK
     except OSError as exc:
-        print(f"error: {exc.filename or args.file}: {exc.strerror}", file=sys.stderr)
+        print(printable(f"error: {exc.filename or args.file}: {exc.strerror}"),
+              file=sys.stderr)
         return EXIT_INPUT
 
 
