@@ -25,6 +25,7 @@ from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
 from ..kinetics.inertia import AXIS_INDEX, SHAPES
+from ..kinematics.independence import redundant_constraints
 from ..kinetics.loads import joint_angvel
 from ..queries.simplify import tidy
 from ..kinetics.inertia import tensor as inertia_tensor
@@ -63,6 +64,7 @@ class Builder:
         self.broken: set[str] = set(broken)
         self.find_names: dict[str, sx.Ident] = {}
         self.find_count = 0
+        self.constraint_hints: dict = {}
 
     def evaluator(self, compute: bool = True) -> Evaluator:
         return Evaluator(self.model, compute=compute, limits=self.limits,
@@ -88,8 +90,27 @@ class Builder:
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken |= declared
+        if not self.errors:
+            self._check_independent()
         self.errors.raise_if_any(ModelError)
         return self.model
+
+    def _check_independent(self) -> None:
+        """Refuse constraints that repeat the ones before them (numerically, at a random
+        state: cheap, and before any algebra that would fail on them)."""
+        for index in redundant_constraints(self.model):
+            constraint = self.model.constraints[index]
+            earlier = sorted({c.span.line for c in self.model.constraints[:index]
+                              if c.span is not None})
+            where = (f" (line{'s' if len(earlier) > 1 else ''} "
+                     f"{', '.join(map(str, earlier))})" if earlier else "")
+            self.errors.add(Diagnostic(
+                "this constraint is not independent of the constraints before it" + where
+                + ": the dependent speeds cannot be solved for",
+                constraint.span,
+                hint=self.constraint_hints.get(constraint.span,
+                                               "remove it, or check that it says what you "
+                                               "meant")))
 
     def _claim(self, ident: sx.Ident) -> None:
         name = ident.text
@@ -425,9 +446,16 @@ class Builder:
     def _RollsDecl(self, st: sx.RollsDecl) -> None:
         """Two motion constraints: the wheel's point at the contact has no velocity
         relative to the ground along the ground frame's x and y (its z is the normal)."""
-        self._frame_of(st.wheel, "the rolling wheel")
+        frame = self._frame_of(st.wheel, "the rolling wheel")
         self._frame_name(st.ground, "the ground")
         self._point_name(st.contact, "the contact")
+        if self.model.kind_of(st.wheel.text) != "body" and \
+                self.model.body_with_frame(frame) is None:
+            origin = self.model.origin_of(frame)
+            self.constraint_hints[st.span] = (
+                f"the wheel's point at {st.contact.text} is taken as the point of {frame} "
+                f"that moves with {frame}'s origin {origin}; roll a body (its mass centre is used) or give {frame} the "
+                f"wheel's centre as origin: frame {frame} = ... origin CENTRE")
         ev = self.evaluator()
         wheel, ground, contact = (ex.Name(i.text, span=i.span)
                                   for i in (st.wheel, st.ground, st.contact))

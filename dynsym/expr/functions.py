@@ -145,14 +145,7 @@ def _pos(k, args):
 def _vel(k, args):
     if len(args) == 2:
         return k.vel(args[0], args[1])
-    point, frame, carrier = args
-    model = k.model
-    if model.kind_of(carrier) == "body":
-        body = model.body(carrier)
-        reference, carrier = body.center, body.frame
-    else:
-        reference = model.origin_of(carrier)
-    return k.vel(reference, frame) + k.cross(k.angvel(carrier, frame), k.pos(point, reference))
+    return k.material_vel(*args)
 
 
 @_register("acc", [((P, F), V)], "acc(P, A): acceleration of P relative to frame A",

@@ -236,6 +236,39 @@ class Kinematics:
                     - self._rate_from_origin(origin, frame))
         return self.cached(("vel", point, frame), compute)
 
+    def material_vel(self, point: str, frame: str, carrier: str) -> Vector:
+        """Velocity relative to ``frame`` of the point of ``carrier`` (a body, or a frame)
+        that coincides with ``point``: ``v_R + w x r_RP`` from a reference point ``R``
+        fixed in the carrier. ``R`` is the mass centre when the carrier is a body or the
+        frame of a body (whatever origin that frame was given), else the frame's origin.
+
+        Examples
+        --------
+        >>> import dynsym, sympy as sp
+        >>> m = dynsym.parse('''
+        ... constants r
+        ... coordinates x, q
+        ... frame N
+        ... point O
+        ... point G = O + x*N.x + r*N.z
+        ... point C = G - r*N.z
+        ... frame D = rotate(N, y, q)
+        ... body wheel: frame D, center G, mass 1, inertia 1, 1, 1
+        ... ''')
+        >>> k = m.kinematics
+        >>> [sp.trigsimp(c) for c in k.express(k.material_vel("C", "N", "D"), "N")]
+        [-r*Derivative(q(t), t) + Derivative(x(t), t), 0, 0]
+        """
+        model = self.model
+        body = model.body(carrier) if model.kind_of(carrier) == "body" \
+            else model.body_with_frame(carrier)
+        if body is not None:
+            reference, carrier = body.center, body.frame
+        else:
+            reference = model.origin_of(carrier)
+        return self.vel(reference, frame) + self.cross(self.angvel(carrier, frame),
+                                                       self.pos(point, reference))
+
     def acc(self, point: str, frame: str) -> Vector:
         """Acceleration of ``point`` relative to ``frame``."""
         return self.cached(("acc", point, frame),

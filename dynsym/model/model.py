@@ -294,6 +294,11 @@ class Model:
     def body(self, name: str) -> Body:
         return self._get(name, "body")
 
+    def body_with_frame(self, frame: str) -> Body | None:
+        """The body whose frame is ``frame``, if any."""
+        return next((b for b in self.masses if isinstance(b, Body) and b.frame == frame),
+                    None)
+
     def particle_at(self, point: str) -> Particle | None:
         """The particle at ``point``, if any."""
         return next((p for p in self.masses if isinstance(p, Particle) and p.point == point),

@@ -13,6 +13,7 @@ from dynsym.eom.constraints import (acceleration_rest, dependent_speeds, project
                                     velocity_form)
 from dynsym.eom.state import State
 from dynsym.errors import ModelError
+from dynsym.model.kinetics import Constraint
 from dynsym.model.symbols import coordinate, derivative, t
 
 from ..kinetics.helpers import same
@@ -88,15 +89,26 @@ def test_dependent_speeds_are_the_last_ones_possible(constraints, independent, d
     assert dependent_speeds(state, A) == (independent, dependent)
 
 
+def _unchecked(first, second):
+    """A model with ``second`` added from Python, past the DSL's independence check."""
+    return _model(first).add(Constraint(second, "configuration"))
+
+
 def test_dependent_constraints_are_refused():
-    state, A, *_ = _form(_model("x = l", "2*x = 3*l"))
+    state, A, *_ = _form(_unchecked("x = l", 2*x - 3*l))
     with pytest.raises(ModelError, match="not independent"):
         dependent_speeds(state, A)
 
 
 def test_dependent_constraints_are_refused_by_derive_eom():
     with pytest.raises(ModelError, match="not independent"):
-        derive_eom(_model("x + y = l", "2*x + 2*y = l"), "kane")
+        derive_eom(_unchecked("x + y = l", 2*x + 2*y - l), "kane")
+
+
+def test_dependent_constraints_are_refused_at_their_line():
+    with pytest.raises(ModelError, match=r":10:12: error: this constraint is not independent "
+                                         r"of the constraints before it \(line 9\)"):
+        _model("x + y = l", "2*x + 2*y = l")
 
 
 # ---- the constrained equations ------------------------------------------------------------------

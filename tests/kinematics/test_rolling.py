@@ -1,0 +1,59 @@
+"""Rolling contacts: the wheel's material point at the contact, whatever its frame's origin,
+and constraints that repeat others refused at their line before any algebra."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import dynsym
+from dynsym.errors import ModelError
+from dynsym.kinematics.independence import redundant_constraints
+
+from ..kinetics.helpers import same
+
+DISC = (Path(__file__).parents[2] / "problems" / "rolling_disc.dyn").read_text()
+NO_ORIGIN = DISC.replace("rotate(B, y, theta) origin G", "rotate(B, y, theta)")
+
+
+def _signed_same(a, b):
+    return same(a, b, samples=4, low=-1.7, high=1.7)
+
+
+@pytest.mark.parametrize("wheel", ["disc", "D"])
+def test_rolling_uses_the_body_centre_whatever_the_frame_origin(wheel):
+    """``rolls D on N at C`` with D a body's frame and no ``origin G``: the contact's
+    velocity is v_G + w x r_GC, as in the textbook file (before: about the fixed O)."""
+    textbook = dynsym.parse(DISC)
+    model = dynsym.parse(NO_ORIGIN.replace("rolls disc on", f"rolls {wheel} on"))
+    assert len(model.constraints) == 2
+    for mine, theirs in zip(model.constraints, textbook.constraints):
+        assert _signed_same(mine.residual, theirs.residual)
+
+
+def test_vel_of_a_body_frame_point_uses_the_body_centre():
+    model = dynsym.parse(NO_ORIGIN + "vector w = vel(C, N, D) - vel(C, N, disc)\n")
+    k = model.kinematics
+    assert all(_signed_same(c, 0) for c in k.express(model.vector("w").value, "N"))
+
+
+def test_a_rolling_frame_about_a_fixed_origin_is_refused_with_a_hint():
+    """B carries no body and its origin is the fixed O: its point at C only spins, the two
+    no-slip rows are proportional, and the file is refused at the rolls line."""
+    text = NO_ORIGIN.replace("rolls disc on", "rolls B on")
+    line = next(i for i, s in enumerate(text.splitlines(), 1) if s.startswith("rolls"))
+    with pytest.raises(ModelError) as info:
+        dynsym.parse(text)
+    (diagnostic,) = info.value.diagnostics
+    assert diagnostic.span.line == line
+    assert "not independent" in diagnostic.message
+    assert "B's origin O" in diagnostic.hint and "origin CENTRE" in diagnostic.hint
+    assert "error: this constraint is not independent" in str(info.value)
+
+
+def test_independent_constraints_pass_and_repeated_ones_are_named():
+    assert redundant_constraints(dynsym.parse(DISC)) == ()
+    text = DISC + "constraint dot(vel(C, N, disc), N.x) + dot(vel(C, N, disc), N.y) = 0\n"
+    with pytest.raises(ModelError, match=r":22:12: error: this constraint is not independent .*\(line 19\)"):
+        dynsym.parse(text)
