@@ -92,18 +92,84 @@ def euler(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
 
 
 def spin(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
+    """A frame known by its angular velocity ``w``. When ``w`` keeps a direction ``u``
+    fixed in the parent (so fixed in the frame too), the frame is the rotation about ``u``
+    by the integral of the rate from t = 0 (``q`` for a rate ``q'``): it coincides with
+    the parent at t = 0 (where the coordinates are zero). Otherwise its direction cosines
+    are unknown functions of time obeying Poisson's equation."""
     _check_arity(call, 2, "spin(frame, angular_velocity)")
     parent = _frame_arg(ev, call.args[0])
     local = Evaluator(ev.model, local_frames=(name,), limits=ev.limits)
     omega = local.expect(call.args[1], Kind.VECTOR, "the angular velocity").data
-    placeholder = Spin(name, (0, 0, 0))
-    own = sp.zeros(3, 1)
+    own, carried = sp.zeros(3, 1), sp.zeros(3, 1)
     for frame, comps in omega.parts:
-        column = sp.Matrix(comps)
-        if frame != name:
-            column = placeholder.dcm() * ev.model.kinematics.dcm(parent, frame) * column
-        own += column
-    return FrameSpec(parent, (Spin(name, tuple(own)),), "spin")
+        if frame == name:
+            own += sp.Matrix(comps)
+        else:
+            carried += ev.model.kinematics.dcm(parent, frame) * sp.Matrix(comps)
+    rotation = fixed_axis_rotation(own, carried)
+    if rotation is not None:
+        return FrameSpec(parent, (rotation,), "spin")
+    placeholder = Spin(name, (0, 0, 0))
+    return FrameSpec(parent, (Spin(name, tuple(own + placeholder.dcm() * carried)),), "spin")
+
+
+def _constant(expr) -> bool:
+    return not (expr.has(t) or time_functions(expr))
+
+
+def fixed_axis_rotation(own, carried) -> AxisRotation | None:
+    """The rotation whose angular velocity is ``own`` (components in the new frame) plus
+    ``carried`` (in the parent), when both lie along one constant unit vector ``u`` (whose
+    components are then the same in both bases) and the rate integrates in closed form;
+    ``None`` otherwise.
+
+    Examples
+    --------
+    >>> W = sp.Symbol("W")
+    >>> fixed_axis_rotation(sp.zeros(3, 1), sp.Matrix([0, 0, W]))
+    AxisRotation(axis=(0, 0, 1), angle=W*t)
+    >>> q = sp.Function("q", real=True)(t)
+    >>> fixed_axis_rotation(sp.Matrix([0, 2*q.diff(t), 0]), sp.zeros(3, 1)).angle
+    2*q(t)
+    """
+    total = own + carried
+    pivot = next((c for c in total if sp.simplify(c) != 0), None)
+    if pivot is None:
+        return None
+    direction = [sp.simplify(c / pivot) for c in total]
+    if not all(_constant(c) for c in direction) or any(
+            sp.simplify(c) != 0 for part in (own, carried)
+            for c in part.cross(sp.Matrix(direction))):
+        return None
+    length = sp.sqrt(sp.simplify(sum(c ** 2 for c in direction)))
+    angle = integral_from_zero(sp.simplify(pivot * length))
+    if angle is None:
+        return None
+    return AxisRotation(tuple(sp.simplify(c / length) for c in direction), angle)
+
+
+def integral_from_zero(rate) -> sp.Expr | None:
+    """``q`` for a rate ``q'`` (times constants), plus the integral from 0 to t of the
+    rest when that is known in closed form and holds no function of time; else ``None``.
+
+    Examples
+    --------
+    >>> q = sp.Function("q", real=True)(t)
+    >>> integral_from_zero(3*q.diff(t) + 2*t)
+    t**2 + 3*q(t)
+    """
+    rates = [d for d in time_functions(rate) if isinstance(d, sp.Derivative)
+             and d.derivative_count == 1]
+    coefficients = [sp.expand(rate).coeff(d) for d in rates]
+    rest = sp.simplify(rate - sum(c * d for c, d in zip(coefficients, rates)))
+    if not all(_constant(c) for c in coefficients) or time_functions(rest):
+        return None
+    s = sp.Dummy("s", nonnegative=True)
+    integral = sp.integrate(rest.subs(t, s), (s, 0, t))
+    if integral.has(sp.Integral):
+        return None
+    return sum((c * d.expr for c, d in zip(coefficients, rates)), sp.Integer(0)) + integral
 
 
 def cylindrical(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
