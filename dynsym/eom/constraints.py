@@ -15,10 +15,13 @@ from __future__ import annotations
 
 from itertools import combinations
 
+import numpy as np
 import sympy as sp
+import symengine as se
 
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
+from ..model.symbols import freeze, t
 from .state import State
 
 
@@ -40,18 +43,58 @@ def acceleration_rest(state: State, A, b):
     return velocity.applyfunc(state.dt_rest)
 
 
+#: Random states at which the candidate blocks of ``A`` are compared.
+SAMPLES = 3
+#: Relative size below which a determinant counts as zero, or two as equal.
+TOLERANCE = 1e-9
+#: The most sets of dependent speeds compared before the first nonsingular one is taken.
+MAX_CANDIDATES = 20000
+
+
+def _samples(state: State, A, seed: int = 0) -> np.ndarray:
+    """``A`` at random states (``SAMPLES`` x m x n): coordinates, rates, time and prescribed
+    functions drawn anew for each over signed ranges, the constants without a value once."""
+    frozen, back = freeze(sp.ImmutableMatrix(state.back_matrix(A)))
+    rng = np.random.default_rng(seed)
+    symbols = sorted(frozen.free_symbols | {t}, key=str)
+    fixed = {s: rng.uniform(0.5, 1.5) for s in symbols if s not in back and s != t}
+    fast = se.Matrix(frozen.tolist())
+    samples = []
+    for _ in range(SAMPLES):
+        values = dict(fixed)
+        values.update({s: rng.uniform(-1.5, 1.5) for s in symbols if s in back})
+        values[t] = rng.uniform(0.5, 1.5)
+        numbers = fast.subs({se.sympify(k): v for k, v in values.items()})
+        samples.append(np.array(numbers.tolist(), dtype=complex))
+    return np.array(samples).reshape(SAMPLES, *A.shape)
+
+
 def dependent_speeds(state: State, A) -> tuple[list[int], list[int]]:
-    """Indices of independent and dependent speeds: the last columns that make a
-    nonsingular block of ``A`` are the dependent ones."""
+    """Indices of independent and dependent speeds.
+
+    The dependent speeds are those whose block ``A_d`` of ``A`` has a constant determinant
+    (the same at random states), so that ``A_d^-1`` brings no trigonometric denominators
+    into the equations (``x', y'`` of a rolling disc rather than its spin and yaw rates);
+    among those, and failing those among the nonsingular blocks, the last speeds possible.
+    """
     m, n = A.shape
-    full = sp.Matrix(state.back_matrix(A))
-    for dependent in combinations(range(n - 1, -1, -1), m):
-        block = full[:, sorted(dependent)]
-        if sp.simplify(block.det()) != 0:
-            dependent = sorted(dependent)
-            return [i for i in range(n) if i not in dependent], dependent
-    raise ModelError(Diagnostic("the constraints are not independent (no set of speeds can "
-                                "be solved for)"))
+    samples = _samples(state, A)
+    scale = max(np.abs(samples).max(initial=0.0), 1.0) ** m
+    first = None
+    for count, dependent in enumerate(combinations(range(n - 1, -1, -1), m)):
+        if first is not None and count >= MAX_CANDIDATES:
+            break
+        determinants = np.linalg.det(samples[:, :, sorted(dependent)])
+        if np.abs(determinants).min() <= TOLERANCE * scale:
+            continue
+        first = first or sorted(dependent)
+        if np.abs(determinants - determinants[0]).max() <= TOLERANCE * abs(determinants[0]):
+            first = sorted(dependent)
+            break
+    if first is None:
+        raise ModelError(Diagnostic("the constraints are not independent (no set of speeds "
+                                    "can be solved for)"))
+    return [i for i in range(n) if i not in first], first
 
 
 def _rows(algebra, matrix, indices):

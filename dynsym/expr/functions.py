@@ -22,6 +22,7 @@ from ..errors import KinematicsError, ModelError
 from ..kinematics import path
 from ..kinetics import loads as loads_
 from ..kinetics import momentum as momentum_
+from ..kinematics.contact import rim_vector
 from ..kinematics.instant_centre import NoInstantCentre, instant_centre
 from ..model.symbols import t
 from ..output.printing import latex
@@ -115,9 +116,7 @@ def _unit(k, args):
            "rim(a, n, r): from the centre of a disc of radius r and axle a to its rim's "
            "point lowest along n (a wheel's contact with a plane of normal n)", "vector")
 def _rim(k, args):
-    axle, normal, radius = args
-    down = k.cross(axle, k.cross(axle, normal))          # (a.n) a - n: in the disc's plane
-    return down * (radius / k.magnitude(down))
+    return rim_vector(k, *args)
 
 
 # ---- kinematics -----------------------------------------------------------------------------

@@ -83,6 +83,9 @@ def test_acceleration_rest():
     (["x = l"], [1, 2], [0]),                           # z and y do not appear: x is dependent
     (["x' + v*y' = 0", "z' = x'"], [0], [1, 2]),
     (["x^2 + y^2 = l^2", "z = a*sin(t)", "x' + v*y' = t"], [], [0, 1, 2]),
+    # a constant pivot rather than the last one: x' = -cos(z) z', not z' = -x'/cos(z)
+    (["x' + cos(z)*z' = 0"], [1, 2], [0]),
+    (["x' + cos(z)*z' = 0", "y' + z*sin(x)*z' = 0"], [2], [0, 1]),
 ])
 def test_dependent_speeds_are_the_last_ones_possible(constraints, independent, dependent):
     state, A, *_ = _form(_model(*constraints))
