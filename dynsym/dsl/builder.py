@@ -151,17 +151,17 @@ class Builder:
                 self.errors.extend(exc)
                 self.broken.add(item.name.text)
 
-    def _time_functions(self, st, cls) -> None:
-        for ident in st.names:
+    def _time_functions(self, st, cls, signs=()) -> None:
+        for ident, sign in zip(st.names, signs or (None,) * len(st.names)):
             try:
                 self._claim(ident)
-                self._add(cls(ident.text, coordinate(ident.text), span=ident.span))
+                self._add(cls(ident.text, coordinate(ident.text, sign), span=ident.span))
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken.add(ident.text)
 
     def _CoordinatesDecl(self, st: sx.CoordinatesDecl) -> None:
-        self._time_functions(st, Coordinate)
+        self._time_functions(st, Coordinate, st.signs)
 
     def _FunctionsDecl(self, st: sx.FunctionsDecl) -> None:
         self._time_functions(st, GivenFunction)
@@ -301,9 +301,7 @@ class Builder:
         point = self._point_name(st.point, "the particle")
         if self.model.particle_at(point) is not None:
             _fail(st.point.span, f"point {point} already carries a particle")
-        mass = self.evaluator().scalar(st.mass)
-        if mass.is_negative:
-            _fail(st.mass.span, f"the mass {mass} is negative")
+        mass = self._not_negative(st.mass, "the mass")
         self._add(Particle(point, mass, span=st.point.span))
 
     def _BodyDecl(self, st: sx.BodyDecl) -> None:
@@ -327,12 +325,24 @@ class Builder:
         ev = self.evaluator()
         frame = ev.expect(fields["frame"][0], Kind.FRAME, "the body's frame").data
         center = ev.expect(fields["center"][0], Kind.POINT, "the mass centre").data
-        mass = ev.scalar(fields["mass"][0])
-        if mass.is_negative:
-            _fail(fields["mass"][0].span, f"the mass {mass} is negative")
+        mass = self._not_negative(fields["mass"][0], "the mass")
         inertia = self._inertia(fields["inertia"], mass, st.name.span)
         self._add(Body(st.name.text, frame, center, mass, sp.ImmutableMatrix(inertia),
                        span=st.name.span))
+
+    def _not_negative(self, node: ex.Node, role: str) -> sp.Expr:
+        """The value of ``node``, refused when it is negative with the constants' given
+        values put in (``constants m = -1`` used as a mass)."""
+        value = self.evaluator().scalar(node)
+        given = value.xreplace(self.model.given_values)
+        if given.is_negative:
+            values = [f"{c.name} = {c.value}" + (f" on line {c.span.line}" if c.span else "")
+                      for c in self.model.constants
+                      if c.value is not None and value.has(c.symbol)]
+            _fail(node.span, f"{role} {ex.unparse(node)} is negative"
+                             + (f" ({', '.join(values)})" if values else ""),
+                  hint="a mass, a moment of inertia or a length is not negative")
+        return value
 
     def _inertia(self, nodes, mass, span) -> sp.Matrix:
         """Three principal moments, six values (moments then products), or a shape."""
@@ -356,15 +366,16 @@ class Builder:
                 _fail(call.span, f"{shape.name} takes {', '.join(shape.dims)}"
                                  + (" and optionally an axis x, y or z" if shape.axis else ""),
                       hint=shape.doc)
-            dims = [self.evaluator().scalar(a) for a in args]
+            dims = [self._not_negative(a, f"{shape.name}'s {dim} =")
+                    for a, dim in zip(args, shape.dims)]
             return shape.tensor(mass, dims, axis)
         values = [self.evaluator().scalar(n) for n in nodes]
         if len(values) not in (3, 6):
             _fail(nodes[0].span, f"the inertia has {len(values)} values",
                   expected="three principal moments I1, I2, I3, or six values Ixx, Iyy, Izz, "
                            "Ixy, Iyz, Izx, or a shape: " + ", ".join(SHAPES))
-        matrix = inertia_tensor(*values)
-        if all(v.is_number for v in values):
+        matrix = inertia_tensor(*values).xreplace(self.model.given_values)
+        if all(v.is_number for v in matrix):
             eigen = sorted(float(sp.re(sp.N(e))) for e in matrix.eigenvals(multiple=True))
             if eigen[0] < -1e-12:
                 _fail(nodes[0].span, "the inertia tensor is not positive semi-definite",
@@ -372,7 +383,7 @@ class Builder:
             if eigen[0] + eigen[1] < eigen[2] * (1 - 1e-12) - 1e-12:
                 _fail(nodes[0].span, "no body has these moments of inertia: the two smaller "
                                      "principal moments must add up to at least the largest")
-        return matrix
+        return inertia_tensor(*values)
 
     def _GravityDecl(self, st: sx.GravityDecl) -> None:
         if any(isinstance(load, Gravity) for load in self.model.loads):

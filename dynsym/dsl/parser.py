@@ -147,6 +147,11 @@ def _present(values) -> tuple:
     return tuple(v for v in values if v is not None)
 
 
+def _sign_kind(sign) -> str | None:
+    """``"positive"`` for ``> 0``, ``"nonnegative"`` for ``>= 0``."""
+    return None if sign is None else ("nonnegative" if ">=" in sign else "positive")
+
+
 def _body_item_rule(key: str | None):
     """A transformer callback for one ``key value`` item of a body declaration."""
     def method(self, children):
@@ -265,8 +270,11 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def constant(self, meta, children):
         name, sign, value = children
-        kind = None if sign is None else ("nonnegative" if ">=" in sign else "positive")
-        return sx.ConstantItem(self.ident(name), kind, value)
+        return sx.ConstantItem(self.ident(name), _sign_kind(sign), value)
+
+    def coordinate(self, children):
+        name, sign = children
+        return self.ident(name), _sign_kind(sign)
 
     @v_args(meta=True)
     def constants_decl(self, meta, children):
@@ -274,7 +282,8 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
 
     @v_args(meta=True)
     def coordinates_decl(self, meta, children):
-        return sx.CoordinatesDecl(tuple(self.ident(c) for c in children), span=self.span(meta))
+        return sx.CoordinatesDecl(tuple(name for name, _ in children),
+                                  tuple(sign for _, sign in children), span=self.span(meta))
 
     @v_args(meta=True)
     def functions_decl(self, meta, children):

@@ -41,6 +41,7 @@ class ConstantsDecl(Statement):
 @dataclass(frozen=True)
 class CoordinatesDecl(Statement):
     names: tuple[Ident, ...]
+    signs: tuple[str | None, ...] = ()     # "positive", "nonnegative" or None, per name
 
 
 @dataclass(frozen=True)

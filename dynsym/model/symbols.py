@@ -31,9 +31,13 @@ def constant(name: str, sign: str | None = None) -> sp.Symbol:
     return sp.Symbol(name, **assumptions)
 
 
-def coordinate(name: str) -> sp.Expr:
-    """A real function of time, ``name(t)``."""
-    return sp.Function(name, real=True)(t)
+def coordinate(name: str, sign: str | None = None) -> sp.Expr:
+    """A real function of time, ``name(t)``; ``sign`` is ``"positive"``, ``"nonnegative"``
+    or ``None``, as for :func:`constant`."""
+    assumptions = {"real": True}
+    if sign:
+        assumptions[sign] = True
+    return sp.Function(name, **assumptions)(t)
 
 
 def derivative(func: sp.Expr, order: int) -> sp.Expr:
@@ -90,8 +94,15 @@ def freeze(expr, extra=()) -> tuple[sp.Expr, dict]:
     return expr.xreplace(forward), {v: k for k, v in forward.items()}
 
 
+def sign_of(expr) -> str | None:
+    """``"positive"`` or ``"nonnegative"`` when ``expr`` is declared so, else ``None``."""
+    return "positive" if expr.is_positive else "nonnegative" if expr.is_nonnegative else None
+
+
 def dummy_for(expr) -> sp.Dummy:
-    """A real dummy standing for ``f(t)`` or its derivative, named ``f``, ``f'``, ..."""
+    """A real dummy standing for ``f(t)`` or its derivative, named ``f``, ``f'``, ...; a
+    function declared positive (``coordinates r > 0``) gives a positive dummy."""
     base = base_of(expr)
     name = str(base.func) + "'" * order_of(expr) if is_time_function(base) else str(expr)
-    return sp.Dummy(name, real=True)
+    sign = sign_of(expr) if expr is base else None
+    return sp.Dummy(name, real=True, **({sign: True} if sign else {}))

@@ -12,7 +12,7 @@ from dynsym.errors import ModelError
 from dynsym.expr import nodes as ex
 from dynsym.model.model import Find, Solve
 from dynsym.model.orientation import AxisRotation, Spin
-from dynsym.model.symbols import constant, coordinate, derivative, t
+from dynsym.model.symbols import constant, coordinate, derivative, freeze, t
 from dynsym.model.vector import Vector
 
 q, s = coordinate("q"), coordinate("s")
@@ -274,3 +274,49 @@ def test_bad_check_settings_are_located_errors(text, message):
     with pytest.raises(ModelError, match=message) as info:
         dynsym.parse(text)
     assert info.value.diagnostics[0].span is not None
+
+
+# ---- values of constants where they are masses and lengths; coordinates with signs ----------
+
+NEGATIVE = """\
+constants m = -1, r = -0.5, I = -2
+frame N
+frame B = rotate(N, z, t)
+point O
+point P = O + N.x
+particle P, mass m
+body b: frame B, center O, mass 2, inertia disc(r)
+body c: frame B, center P, mass 1, inertia I, 1, 1
+"""
+
+
+def test_negative_given_values_of_masses_and_lengths_are_refused_all_at_once():
+    """Before: ``constants m = -1`` used as a mass was accepted (``mass -2`` was not)."""
+    with pytest.raises(ModelError) as info:
+        dynsym.parse(NEGATIVE)
+    found = [(d.span.line, d.message) for d in info.value.diagnostics]
+    assert found == [(6, "the mass m is negative (m = -1 on line 1)"),
+                     (7, "disc's r = r is negative (r = -1/2 on line 1)"),
+                     (8, "the inertia tensor is not positive semi-definite")]
+
+
+def test_coordinates_carry_sign_assumptions():
+    model = dynsym.parse("coordinates r > 0, s >= 0, q\nframe N")
+    r, s, q = model.generalized_coordinates
+    assert r.is_positive and s.is_nonnegative and s.is_positive is None
+    assert q.is_positive is None and q.is_real
+    assert sp.sqrt(r ** 2) == r
+    frozen, _ = freeze(r * derivative(r, 1))
+    assert {d.name: d.is_positive for d in frozen.free_symbols} == {"r": True, "r'": None}
+
+
+def test_a_positive_coordinate_prints_without_abs(tmp_path, capsys):
+    """Before: ``coordinates r > 0`` was a syntax error, and mag(pos(P)) printed Abs(r)."""
+    from dynsym.cli import main
+    path = tmp_path / "polar.dyn"
+    path.write_text("coordinates r > 0, th\nframe N\nframe A = rotate(N, z, th)\npoint O\n"
+                    "point P = O + r*A.x\nfind mag(pos(P))\nfind unit(pos(P)) in N\n")
+    assert main(["derive", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "Abs" not in out and "sign" not in out
+    assert "= r\n" in out and "N.x: cos(th)" in out
