@@ -95,8 +95,10 @@ def spin(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
     """A frame known by its angular velocity ``w``. When ``w`` keeps a direction ``u``
     fixed in the parent (so fixed in the frame too), the frame is the rotation about ``u``
     by the integral of the rate from t = 0 (``q`` for a rate ``q'``): it coincides with
-    the parent at t = 0 (where the coordinates are zero). Otherwise its direction cosines
-    are unknown functions of time obeying Poisson's equation."""
+    the parent at t = 0 (where the coordinates are zero). Otherwise (or when the rate has
+    no closed-form integral, e.g. a prescribed function) its direction cosines are unknown
+    functions of time obeying Poisson's equation; along a fixed axis its angular velocity
+    is then ``rate * u`` in its own basis too, free of them."""
     _check_arity(call, 2, "spin(frame, angular_velocity)")
     parent = _frame_arg(ev, call.args[0])
     local = Evaluator(ev.model, local_frames=(name,), limits=ev.limits)
@@ -107,31 +109,35 @@ def spin(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
             own += sp.Matrix(comps)
         else:
             carried += ev.model.kinematics.dcm(parent, frame) * sp.Matrix(comps)
-    rotation = fixed_axis_rotation(own, carried)
-    if rotation is not None:
-        return FrameSpec(parent, (rotation,), "spin")
-    placeholder = Spin(name, (0, 0, 0))
-    return FrameSpec(parent, (Spin(name, tuple(own + placeholder.dcm() * carried)),), "spin")
+    fixed = fixed_axis(own, carried)
+    if fixed is None:
+        placeholder = Spin(name, (0, 0, 0))
+        return FrameSpec(parent, (Spin(name, tuple(own + placeholder.dcm() * carried)),),
+                         "spin")
+    axis, rate = fixed
+    angle = integral_from_zero(rate)
+    if angle is None:             # the axis has the same components in both bases
+        return FrameSpec(parent, (Spin(name, tuple(rate * sp.sympify(a) for a in axis)),),
+                         "spin")
+    return FrameSpec(parent, (AxisRotation(axis, angle),), "spin")
 
 
 def _constant(expr) -> bool:
     return not (expr.has(t) or time_functions(expr))
 
 
-def fixed_axis_rotation(own, carried) -> AxisRotation | None:
-    """The rotation whose angular velocity is ``own`` (components in the new frame) plus
-    ``carried`` (in the parent), when both lie along one constant unit vector ``u`` (whose
-    components are then the same in both bases) and the rate integrates in closed form;
-    ``None`` otherwise.
+def fixed_axis(own, carried) -> tuple[tuple, sp.Expr] | None:
+    """``(u, rate)`` when the angular velocity ``own`` (components in the new frame) plus
+    ``carried`` (in the parent) is ``rate * u`` with both parts along one constant unit
+    vector ``u`` (whose components are then the same in both bases); else ``None``.
 
     Examples
     --------
     >>> W = sp.Symbol("W")
-    >>> fixed_axis_rotation(sp.zeros(3, 1), sp.Matrix([0, 0, W]))
-    AxisRotation(axis=(0, 0, 1), angle=W*t)
-    >>> q = sp.Function("q", real=True)(t)
-    >>> fixed_axis_rotation(sp.Matrix([0, 2*q.diff(t), 0]), sp.zeros(3, 1)).angle
-    2*q(t)
+    >>> fixed_axis(sp.zeros(3, 1), sp.Matrix([0, 0, W]))
+    ((0, 0, 1), W)
+    >>> fixed_axis(sp.Matrix([0, 0, W]), sp.Matrix([W, 0, 0])) is None
+    True
     """
     total = own + carried
     pivot = next((c for c in total if sp.simplify(c) != 0), None)
@@ -143,10 +149,7 @@ def fixed_axis_rotation(own, carried) -> AxisRotation | None:
             for c in part.cross(sp.Matrix(direction))):
         return None
     length = sp.sqrt(sp.simplify(sum(c ** 2 for c in direction)))
-    angle = integral_from_zero(sp.simplify(pivot * length))
-    if angle is None:
-        return None
-    return AxisRotation(tuple(sp.simplify(c / length) for c in direction), angle)
+    return tuple(sp.simplify(c / length) for c in direction), sp.simplify(pivot * length)
 
 
 def integral_from_zero(rate) -> sp.Expr | None:

@@ -299,6 +299,12 @@ class Model:
         return next((b for b in self.masses if isinstance(b, Body) and b.frame == frame),
                     None)
 
+    def spin_frame_of(self, name: str) -> Frame | None:
+        """The frame known only by its angular velocity whose direction cosine is the
+        function ``name`` (``C_B_13``), if any."""
+        return next((f for f in self.frames for step in f.steps if isinstance(step, Spin)
+                     and name in {str(c.func) for c in step.functions()}), None)
+
     def particle_at(self, point: str) -> Particle | None:
         """The particle at ``point``, if any."""
         return next((p for p in self.masses if isinstance(p, Particle) and p.point == point),

@@ -104,5 +104,5 @@ def dummy_for(expr) -> sp.Dummy:
     function declared positive (``coordinates r > 0``) gives a positive dummy."""
     base = base_of(expr)
     name = str(base.func) + "'" * order_of(expr) if is_time_function(base) else str(expr)
-    sign = sign_of(expr) if expr is base else None
+    sign = sign_of(expr) if is_time_function(expr) else None
     return sp.Dummy(name, real=True, **({sign: True} if sign else {}))

@@ -218,6 +218,17 @@ class OdeSystem:
                 hint="state the blow as an impact (impulse-momentum), or as a short pulse "
                      "F*(unit_step(t - t1) - unit_step(t - t1 - dt))/dt"))
         strangers = set().union(*(self.strangers(e) for e in exprs))
+        spins = {name: self.model.spin_frame_of(name) for name in strangers}
+        frames = {frame.name: frame for frame in spins.values() if frame is not None}
+        if frames:
+            raise ModelError([Diagnostic(
+                f"the motion depends on the orientation of frame {name}, known only by its "
+                f"angular velocity: its direction cosines "
+                + ", ".join(sorted(n for n, f in spins.items() if f is frame))
+                + " have no values", frame.span,
+                hint=f"give {name} by its angles (rotate, euler), or spin it about an axis "
+                     "fixed in its parent at a rate that integrates (a constant, a "
+                     "coordinate's rate)") for name, frame in sorted(frames.items())])
         if strangers:
             raise ModelError(Diagnostic(
                 "cannot generate code: " + ", ".join(sorted(strangers))

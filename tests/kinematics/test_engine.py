@@ -225,11 +225,20 @@ def test_spin_direction_cosines_obey_poisson():
 
 
 def test_spin_angular_velocity_may_be_given_in_the_parent_basis():
-    m = dynsym.parse("functions w\nframe N\nframe E = spin(N, w*N.z)")
+    """About an axis that turns (a part along E.x, a part along N.z): the parent's part is
+    carried by the unknown direction cosines."""
+    m = dynsym.parse("functions w, u\nframe N\nframe E = spin(N, w*N.z + u*E.x)")
     k = m.kinematics
     c = k.dcm("E", "N")
     got = k.express(k.angvel("E", "N"), "E")
-    assert list(got) == list(c * sp.Matrix([0, 0, coordinate("w")]))
+    assert list(got) == list(c * sp.Matrix([0, 0, coordinate("w")])
+                             + sp.Matrix([coordinate("u"), 0, 0]))
+
+
+def test_spin_about_a_fixed_axis_at_a_prescribed_rate_has_that_angular_velocity():
+    m = dynsym.parse("functions w\nframe N\nframe E = spin(N, w*N.z)")
+    k = m.kinematics
+    assert k.express(k.angvel("E", "N"), "E") == (0, 0, coordinate("w"))
 
 
 # ---- cylindrical and spherical frames ------------------------------------------------------------

@@ -7,6 +7,7 @@ import pytest
 import sympy as sp
 
 import dynsym
+from dynsym.errors import ModelError
 from dynsym.model.orientation import AxisRotation, Spin
 from dynsym.model.symbols import coordinate
 from dynsym.cli import main
@@ -69,3 +70,42 @@ def test_a_spin_whose_axis_turns_keeps_its_direction_cosines():
     model = dynsym.parse("functions w1, w2\nframe N\nframe E = spin(N, w1*E.x + w2*E.y)")
     assert isinstance(model.frame("E").steps[0], Spin)
     assert model.frame("E").steps[0].omega == (coordinate("w1"), coordinate("w2"), 0)
+
+
+def test_a_prescribed_rate_about_a_fixed_axis_needs_no_direction_cosines():
+    """``functions Omega``: the rate has no closed-form integral, the frame keeps unknown
+    direction cosines, but its angular velocity is Omega B.z in its own basis too, so the
+    slot's equation of motion (and its simulation) holds none."""
+    text = SLOT.replace("constants m = 1, k = 4, a = 0.5, Omega",
+                        "constants m = 1, k = 4, a = 0.5\nfunctions Omega")
+    model = dynsym.parse(text.format(frame="spin(N, Omega*N.z)"))
+    assert model.frame("B").steps == (Spin("B", (0, 0, coordinate("Omega"))),)
+    eom = derive_eom(model, "kane")
+    assert not _direction_cosines(sp.Matrix(eom.forcing)) | _direction_cosines(
+        sp.Matrix(eom.mass_matrix))
+    run = model.simulate(0.1, functions={"Omega": sp.Integer(2)}, backend="lambdify",
+                         method="RK45", samples=5)
+    assert run.success
+
+
+def test_a_simulation_that_needs_unknown_direction_cosines_is_refused_at_the_frame():
+    """Before: "cannot generate code: C_E_13, ... declare it as a constant"."""
+    text = """constants m = 1, g = 9.81, a = 0.5
+coordinates y
+functions w1, w2
+frame N
+frame E = spin(N, w1*E.x + w2*E.y)
+point O
+point P = O + a*E.x + y*E.y
+particle P, mass m
+gravity -g*N.z
+initial y = 0, y' = 0
+"""
+    model = dynsym.parse(text)
+    with pytest.raises(ModelError) as info:
+        model.simulate(0.1, functions={"w1": sp.Integer(1), "w2": sp.Integer(0)},
+                       backend="lambdify", method="RK45", samples=5)
+    (diagnostic,) = info.value.diagnostics
+    assert diagnostic.span.line == 5
+    assert diagnostic.message.startswith("the motion depends on the orientation of frame E")
+    assert "rotate, euler" in diagnostic.hint
