@@ -30,9 +30,10 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..eom import derive_eom
+from ..errors import ModelError
 from ..model.model import Model
-from ..numeric.rhs import check_complete
-from ..numeric.simulation import initial_state, resolve_parameters
+from ..numeric.rhs import parameter_problems
+from ..numeric.simulation import initial_problems, initial_state, resolve_parameters
 from ..numeric.system import OdeSystem
 
 
@@ -64,8 +65,10 @@ class Program:
         """
         system = OdeSystem.of(model, derive_eom(model), functions)
         values = {**system.defaults, **resolve_parameters(params or {}, system.defaults)}
-        check_complete(values, system.parameter_names, "parameters",
-                       "the parameters {} have no values", "give them, e.g. --set {}=1")
+        problems = parameter_problems(model, system.parameter_names, values) \
+            + initial_problems(system.state_names, model, initial)
+        if problems:                      # every missing value at once, each at its line
+            raise ModelError(problems)
         p = tuple(float(values[name]) for name in system.parameter_names)
         y0 = initial_state(system.state_names, model, initial,
                            dict(zip(system.parameter_names, p)))

@@ -36,22 +36,37 @@ from .compiled import CompilerError
 from .system import BAUMGARTE, OdeSystem
 
 
-def check_complete(values: dict, names, what: str, missing: str, hint: str) -> None:
-    """Refuse ``values`` with a name not in ``names`` or without one of them: ``missing``
-    and ``hint`` are formatted with the missing names and the first of them.
+def incomplete(values: dict, names, what: str, missing: str, hint: str,
+               spans: dict | None = None) -> list[Diagnostic]:
+    """The problems of ``values``: a name not in ``names``, or names without a value.
+    ``missing`` and ``hint`` are formatted with the missing names and the first of them;
+    with ``spans`` (name to the source place that should give it) there is one problem
+    per line, located there.
 
-    Raises
-    ------
-    ModelError
+    Examples
+    --------
+    >>> [d.message for d in incomplete({"a": 1}, ("a", "b", "c"), "parameters",
+    ...                                "{} have no values", "give {}")]
+    ['b, c have no values']
     """
     unknown = sorted(set(values) - set(names))
     if unknown:
-        raise ModelError(Diagnostic(f"unknown {what} " + ", ".join(unknown),
-                                    expected="one of " + ", ".join(names)))
+        return [Diagnostic(f"unknown {what} " + ", ".join(unknown),
+                           expected="one of " + ", ".join(names))]
     lacking = [name for name in names if name not in values]
-    if lacking:
-        raise ModelError(Diagnostic(missing.format(", ".join(lacking)),
-                                    hint=hint.format(lacking[0])))
+    places: dict = {}
+    for name in lacking:
+        span = (spans or {}).get(name)
+        places.setdefault(span.line if span else None, (span, []))[1].append(name)
+    return [Diagnostic(missing.format(", ".join(group)), span, hint=hint.format(group[0]))
+            for span, group in places.values()]
+
+
+def parameter_problems(model: Model, names, values: dict) -> list[Diagnostic]:
+    """The constants among ``names`` without a value in ``values``, each at the line that
+    declares it."""
+    return incomplete(values, names, "parameters", "the parameters {} have no values",
+                      "give them, e.g. --set {}=1", {c.name: c.span for c in model.constants})
 
 
 @dataclass(frozen=True, eq=False)
@@ -113,8 +128,9 @@ class Rhs:
             Listing every parameter without a value, or an unknown name.
         """
         values = {**self.system.defaults, **(values or {})}
-        check_complete(values, self.parameter_names, "parameters",
-                       "the parameters {} have no values", "give them, e.g. --set {}=1")
+        problems = parameter_problems(self.system.model, self.parameter_names, values)
+        if problems:
+            raise ModelError(problems)
         return np.array([float(values[name]) for name in self.parameter_names])
 
 

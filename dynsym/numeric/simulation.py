@@ -31,7 +31,7 @@ from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import order_of
 from .integration import Settings, integrate
-from .rhs import Rhs, check_complete, make_rhs
+from .rhs import Rhs, incomplete, make_rhs, parameter_problems
 from .stepper import in_chunks, joined, output_times
 from .system import BAUMGARTE, DEFAULT_OUTPUTS
 from .trajectory import Trajectory
@@ -100,10 +100,29 @@ def initial_state(state_names, model: Model, overrides: dict | None, parameters:
     ModelError
         Naming the state variables without a value, or an unknown name.
     """
+    check_complete_initial(state_names, model, overrides)
     values = {**initial_values(model), **(overrides or {})}
-    check_complete(values, state_names, "state variables", "the initial state lacks {}",
-                   "add them to the initial line or give them, e.g. --init {}=0")
     return np.array([_number(values[n], parameters, n) for n in state_names])
+
+
+def initial_problems(state_names, model: Model, overrides: dict | None) -> list:
+    """The state variables without an initial value (or unknown names), at the initial
+    line (or, without one, at the coordinates' declarations)."""
+    values = {**initial_values(model), **(overrides or {})}
+    if model.initial is not None:
+        spans = {name: model.initial.span for name in state_names}
+    else:
+        declared = {c.name: c.span for c in (*model.coordinates, *model.speeds)}
+        spans = {name: declared.get(name.rstrip("'")) for name in state_names}
+    return incomplete(values, state_names, "state variables", "the initial state lacks {}",
+                      "add them to the initial line or give them, e.g. --init {}=0", spans)
+
+
+def check_complete_initial(state_names, model: Model, overrides: dict | None) -> None:
+    """Refuse an incomplete initial state, with every problem."""
+    problems = initial_problems(state_names, model, overrides)
+    if problems:
+        raise ModelError(problems)
 
 
 def simulate(model: Model, t_end: float, params: dict | None = None,
@@ -160,7 +179,13 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     rhs = rhs or make_rhs(model, eom=eom, backend=backend, functions=functions,
                           events=[e.expr for e in events], baumgarte=baumgarte,
                           outputs=outputs)
-    p = rhs.parameter_vector(resolve_parameters(params or {}, rhs.system.defaults))
+    resolved = resolve_parameters(params or {}, rhs.system.defaults)
+    problems = parameter_problems(model, rhs.parameter_names,
+                                  {**rhs.system.defaults, **resolved}) \
+        + initial_problems(rhs.state_names, model, initial)
+    if problems:                          # every missing value at once, each at its line
+        raise ModelError(problems)
+    p = rhs.parameter_vector(resolved)
     values = dict(zip(rhs.parameter_names, p.tolist()))
     y0 = initial_state(rhs.state_names, model, initial, values)
     method = method or ("dopri5" if rhs.functions.module is not None else "RK45")

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+import dynsym
 from dynsym.errors import ModelError
 from dynsym.model.symbols import t
 from dynsym.numeric import simulate
@@ -68,11 +69,40 @@ def test_prescribed_function_drives_the_motion(models):
     assert not tr.conservative
 
 
+MISSING = """\
+constants m, k
+constants c = 1, L
+coordinates x, y
+frame N
+point O
+point P = O + x*N.x + y*N.y
+particle P, mass m
+spring P, O: k, L
+damper P, O: c
+initial x = 1
+"""
+
+
+def test_missing_values_are_reported_all_at_once_at_their_lines():
+    """Before: one message without a line for the constants; the initial state's came on
+    the next run."""
+    model = dynsym.parse(MISSING, "miss.dyn")
+    with pytest.raises(ModelError) as info:
+        simulate(model, 1.0, backend="lambdify")
+    found = [(d.span.line, d.message) for d in info.value.diagnostics]
+    assert found == [(1, "the parameters m, k have no values"),
+                     (2, "the parameters L have no values"),
+                     (10, "the initial state lacks y, x', y'")]
+    assert "miss.dyn:10:1: error: the initial state lacks" in str(info.value)
+
+
 def test_missing_parameters_and_initial_values_are_listed(models):
     with pytest.raises(ModelError, match="the parameters m1, m2, l1, l2 have no values"):
         simulate(models["double"], 1.0)
-    with pytest.raises(ModelError, match="the initial state lacks a, b, c, w1, w2, w3"):
+    with pytest.raises(ModelError) as info:            # no initial line: at the declarations
         simulate(models["top"], 1.0)
+    assert [d.message for d in info.value.diagnostics] == [
+        "the initial state lacks a, b, c", "the initial state lacks w1, w2, w3"]
     with pytest.raises(ModelError, match="unknown state variables zz"):
         simulate(models["pendulum"], 1.0, initial={"zz": 1})
     with pytest.raises(ModelError, match="end time must be positive"):
