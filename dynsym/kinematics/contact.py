@@ -47,6 +47,6 @@ def rim_vector(k, axle: Vector, normal: Vector, radius) -> Vector:
     unit ``normal``; see the module notes for the sign of the lean's cosine."""
     down = k.cross(axle, k.cross(axle, normal))          # (a.n) a - n: in the disc's plane
     frame = down.parts[0][0] if down.parts else k.model.newtonian.name
-    components = [sp.trigsimp(sp.cancel(c * radius / lean_cosine(k, axle, normal)))
-                  for c in k.express(down, frame)]
+    scale = radius / lean_cosine(k, axle, normal)
+    components = [c * scale for c in k.express(down, frame)]
     return Vector.from_components(frame, components)
