@@ -465,8 +465,9 @@ class Builder:
             origin = self.model.origin_of(frame)
             self.constraint_hints[st.span] = (
                 f"the wheel's point at {st.contact.text} is taken as the point of {frame} "
-                f"that moves with {frame}'s origin {origin}; roll a body (its mass centre is used) or give {frame} the "
-                f"wheel's centre as origin: frame {frame} = ... origin CENTRE")
+                f"that moves with {frame}'s origin {origin}; roll a body (its mass centre "
+                f"is used) or give {frame} the wheel's centre as origin: "
+                f"frame {frame} = ... origin CENTRE")
         ev = self.evaluator()
         wheel, ground, contact = (ex.Name(i.text, span=i.span)
                                   for i in (st.wheel, st.ground, st.contact))

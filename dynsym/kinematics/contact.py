@@ -19,7 +19,8 @@ Examples
 ... ''')
 >>> from dynsym.model.vector import Vector
 >>> k = m.kinematics
->>> k.express(rim_vector(k, Vector.unit("B", "y"), Vector.unit("N", "z"), m.constant("r").symbol), "B")
+>>> r = m.constant("r").symbol
+>>> k.express(rim_vector(k, Vector.unit("B", "y"), Vector.unit("N", "z"), r), "B")
 (0, 0, -r)
 """
 

@@ -11,7 +11,7 @@ import sympy as sp
 
 import dynsym
 from dynsym.eom import derive_eom
-from dynsym.model.symbols import derivative, freeze
+from dynsym.model.symbols import freeze
 
 ROOT = Path(__file__).parents[2]
 TEXTBOOK = (ROOT / "problems" / "rolling_disc.dyn").read_text()

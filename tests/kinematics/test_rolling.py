@@ -55,5 +55,6 @@ def test_a_rolling_frame_about_a_fixed_origin_is_refused_with_a_hint():
 def test_independent_constraints_pass_and_repeated_ones_are_named():
     assert redundant_constraints(dynsym.parse(DISC)) == ()
     text = DISC + "constraint dot(vel(C, N, disc), N.x) + dot(vel(C, N, disc), N.y) = 0\n"
-    with pytest.raises(ModelError, match=r":22:12: error: this constraint is not independent .*\(line 19\)"):
+    with pytest.raises(ModelError, match=r":22:12: error: this constraint is not "
+                                         r"independent .*\(line 19\)"):
         dynsym.parse(text)
