@@ -25,6 +25,7 @@ from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
 from ..kinetics.inertia import AXIS_INDEX, SHAPES
+from ..kinematics.independence import redundant_constraints
 from ..kinetics.loads import joint_angvel
 from ..queries.simplify import tidy
 from ..kinetics.inertia import tensor as inertia_tensor
@@ -63,6 +64,7 @@ class Builder:
         self.broken: set[str] = set(broken)
         self.find_names: dict[str, sx.Ident] = {}
         self.find_count = 0
+        self.constraint_hints: dict = {}
 
     def evaluator(self, compute: bool = True) -> Evaluator:
         return Evaluator(self.model, compute=compute, limits=self.limits,
@@ -88,8 +90,27 @@ class Builder:
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken |= declared
+        if not self.errors:
+            self._check_independent()
         self.errors.raise_if_any(ModelError)
         return self.model
+
+    def _check_independent(self) -> None:
+        """Refuse constraints that repeat the ones before them (numerically, at a random
+        state: cheap, and before any algebra that would fail on them)."""
+        for index in redundant_constraints(self.model):
+            constraint = self.model.constraints[index]
+            earlier = sorted({c.span.line for c in self.model.constraints[:index]
+                              if c.span is not None})
+            where = (f" (line{'s' if len(earlier) > 1 else ''} "
+                     f"{', '.join(map(str, earlier))})" if earlier else "")
+            self.errors.add(Diagnostic(
+                "this constraint is not independent of the constraints before it" + where
+                + ": the dependent speeds cannot be solved for",
+                constraint.span,
+                hint=self.constraint_hints.get(constraint.span,
+                                               "remove it, or check that it says what you "
+                                               "meant")))
 
     def _claim(self, ident: sx.Ident) -> None:
         name = ident.text
@@ -130,17 +151,17 @@ class Builder:
                 self.errors.extend(exc)
                 self.broken.add(item.name.text)
 
-    def _time_functions(self, st, cls) -> None:
-        for ident in st.names:
+    def _time_functions(self, st, cls, signs=()) -> None:
+        for ident, sign in zip(st.names, signs or (None,) * len(st.names)):
             try:
                 self._claim(ident)
-                self._add(cls(ident.text, coordinate(ident.text), span=ident.span))
+                self._add(cls(ident.text, coordinate(ident.text, sign), span=ident.span))
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken.add(ident.text)
 
     def _CoordinatesDecl(self, st: sx.CoordinatesDecl) -> None:
-        self._time_functions(st, Coordinate)
+        self._time_functions(st, Coordinate, st.signs)
 
     def _FunctionsDecl(self, st: sx.FunctionsDecl) -> None:
         self._time_functions(st, GivenFunction)
@@ -280,9 +301,7 @@ class Builder:
         point = self._point_name(st.point, "the particle")
         if self.model.particle_at(point) is not None:
             _fail(st.point.span, f"point {point} already carries a particle")
-        mass = self.evaluator().scalar(st.mass)
-        if mass.is_negative:
-            _fail(st.mass.span, f"the mass {mass} is negative")
+        mass = self._not_negative(st.mass, "the mass")
         self._add(Particle(point, mass, span=st.point.span))
 
     def _BodyDecl(self, st: sx.BodyDecl) -> None:
@@ -306,12 +325,24 @@ class Builder:
         ev = self.evaluator()
         frame = ev.expect(fields["frame"][0], Kind.FRAME, "the body's frame").data
         center = ev.expect(fields["center"][0], Kind.POINT, "the mass centre").data
-        mass = ev.scalar(fields["mass"][0])
-        if mass.is_negative:
-            _fail(fields["mass"][0].span, f"the mass {mass} is negative")
+        mass = self._not_negative(fields["mass"][0], "the mass")
         inertia = self._inertia(fields["inertia"], mass, st.name.span)
         self._add(Body(st.name.text, frame, center, mass, sp.ImmutableMatrix(inertia),
                        span=st.name.span))
+
+    def _not_negative(self, node: ex.Node, role: str) -> sp.Expr:
+        """The value of ``node``, refused when it is negative with the constants' given
+        values put in (``constants m = -1`` used as a mass)."""
+        value = self.evaluator().scalar(node)
+        given = value.xreplace(self.model.given_values)
+        if given.is_negative:
+            values = [f"{c.name} = {c.value}" + (f" on line {c.span.line}" if c.span else "")
+                      for c in self.model.constants
+                      if c.value is not None and value.has(c.symbol)]
+            _fail(node.span, f"{role} {ex.unparse(node)} is negative"
+                             + (f" ({', '.join(values)})" if values else ""),
+                  hint="a mass, a moment of inertia or a length is not negative")
+        return value
 
     def _inertia(self, nodes, mass, span) -> sp.Matrix:
         """Three principal moments, six values (moments then products), or a shape."""
@@ -335,15 +366,16 @@ class Builder:
                 _fail(call.span, f"{shape.name} takes {', '.join(shape.dims)}"
                                  + (" and optionally an axis x, y or z" if shape.axis else ""),
                       hint=shape.doc)
-            dims = [self.evaluator().scalar(a) for a in args]
+            dims = [self._not_negative(a, f"{shape.name}'s {dim} =")
+                    for a, dim in zip(args, shape.dims)]
             return shape.tensor(mass, dims, axis)
         values = [self.evaluator().scalar(n) for n in nodes]
         if len(values) not in (3, 6):
             _fail(nodes[0].span, f"the inertia has {len(values)} values",
                   expected="three principal moments I1, I2, I3, or six values Ixx, Iyy, Izz, "
                            "Ixy, Iyz, Izx, or a shape: " + ", ".join(SHAPES))
-        matrix = inertia_tensor(*values)
-        if all(v.is_number for v in values):
+        matrix = inertia_tensor(*values).xreplace(self.model.given_values)
+        if all(v.is_number for v in matrix):
             eigen = sorted(float(sp.re(sp.N(e))) for e in matrix.eigenvals(multiple=True))
             if eigen[0] < -1e-12:
                 _fail(nodes[0].span, "the inertia tensor is not positive semi-definite",
@@ -351,7 +383,7 @@ class Builder:
             if eigen[0] + eigen[1] < eigen[2] * (1 - 1e-12) - 1e-12:
                 _fail(nodes[0].span, "no body has these moments of inertia: the two smaller "
                                      "principal moments must add up to at least the largest")
-        return matrix
+        return inertia_tensor(*values)
 
     def _GravityDecl(self, st: sx.GravityDecl) -> None:
         if any(isinstance(load, Gravity) for load in self.model.loads):
@@ -425,9 +457,17 @@ class Builder:
     def _RollsDecl(self, st: sx.RollsDecl) -> None:
         """Two motion constraints: the wheel's point at the contact has no velocity
         relative to the ground along the ground frame's x and y (its z is the normal)."""
-        self._frame_of(st.wheel, "the rolling wheel")
+        frame = self._frame_of(st.wheel, "the rolling wheel")
         self._frame_name(st.ground, "the ground")
         self._point_name(st.contact, "the contact")
+        if self.model.kind_of(st.wheel.text) != "body" and \
+                self.model.body_with_frame(frame) is None:
+            origin = self.model.origin_of(frame)
+            self.constraint_hints[st.span] = (
+                f"the wheel's point at {st.contact.text} is taken as the point of {frame} "
+                f"that moves with {frame}'s origin {origin}; roll a body (its mass centre "
+                f"is used) or give {frame} the wheel's centre as origin: "
+                f"frame {frame} = ... origin CENTRE")
         ev = self.evaluator()
         wheel, ground, contact = (ex.Name(i.text, span=i.span)
                                   for i in (st.wheel, st.ground, st.contact))

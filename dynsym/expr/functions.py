@@ -22,6 +22,7 @@ from ..errors import KinematicsError, ModelError
 from ..kinematics import path
 from ..kinetics import loads as loads_
 from ..kinetics import momentum as momentum_
+from ..kinematics.contact import rim_vector
 from ..kinematics.instant_centre import NoInstantCentre, instant_centre
 from ..model.symbols import t
 from ..output.printing import latex
@@ -115,9 +116,7 @@ def _unit(k, args):
            "rim(a, n, r): from the centre of a disc of radius r and axle a to its rim's "
            "point lowest along n (a wheel's contact with a plane of normal n)", "vector")
 def _rim(k, args):
-    axle, normal, radius = args
-    down = k.cross(axle, k.cross(axle, normal))          # (a.n) a - n: in the disc's plane
-    return down * (radius / k.magnitude(down))
+    return rim_vector(k, *args)
 
 
 # ---- kinematics -----------------------------------------------------------------------------
@@ -145,14 +144,7 @@ def _pos(k, args):
 def _vel(k, args):
     if len(args) == 2:
         return k.vel(args[0], args[1])
-    point, frame, carrier = args
-    model = k.model
-    if model.kind_of(carrier) == "body":
-        body = model.body(carrier)
-        reference, carrier = body.center, body.frame
-    else:
-        reference = model.origin_of(carrier)
-    return k.vel(reference, frame) + k.cross(k.angvel(carrier, frame), k.pos(point, reference))
+    return k.material_vel(*args)
 
 
 @_register("acc", [((P, F), V)], "acc(P, A): acceleration of P relative to frame A",
