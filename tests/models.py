@@ -42,3 +42,35 @@ point P = O + l*A.x
 particle P, mass m
 gravity -g*N.y
 {extra}"""
+
+#: An Atwood machine whose pulley (a disc of mass mp, radius a) turns with the string: x is
+#: A's height (B's is -x), beta the pulley's angle; x'' = g*(m2 - m1)/(m1 + m2 + mp/2).
+ATWOOD_PULLEY = """
+constants m1, m2, mp, a, g
+coordinates x, beta
+frame N
+frame P = rotate(N, z, beta)
+point O
+point A = O + x*N.y
+point B = O - x*N.y
+particle A, mass m1
+particle B, mass m2
+body pulley: frame P, center O, mass mp, inertia disc(a)
+gravity -g*N.y
+constraint x + a*beta = 0
+"""
+
+#: The Chaplygin sleigh: a body on a knife edge at C that cannot slide sideways (along
+#: B.y), its mass centre G at the distance b ahead of C; with u = dot(vel(C, N), B.x) and
+#: w = theta', m*u' = m*b*w^2 and (I + m*b^2)*w' = -m*b*u*w.
+CHAPLYGIN_SLEIGH = """
+constants m, I, b
+coordinates x, y, theta
+frame N
+frame B = rotate(N, z, theta)
+point O
+point C = O + x*N.x + y*N.y
+point G = C + b*B.x
+body sleigh: frame B, center G, mass m, inertia I, I, I
+constraint dot(vel(C, N), B.y) = 0
+"""

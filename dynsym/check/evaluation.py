@@ -36,9 +36,10 @@ class WrongShape(Exception):
 
 def resolved(node: ex.Node, model: Model) -> ex.Node:
     """``node`` with LaTeX-style subscripted names that the model does not declare
-    (``N_x``) replaced by the declared name without the underscore (``Nx``), and
-    ``e^x`` read as ``exp(x)`` when the model declares no ``e``."""
-    if isinstance(node, ex.Name):
+    (``N_x``, also under a rate: ``\\ddot{q_{2}}``) replaced by the declared name without
+    the underscore (``Nx``, ``q2''``), and ``e^x`` read as ``exp(x)`` when the model declares
+    no ``e``."""
+    if isinstance(node, (ex.Name, ex.Primed)):
         if model.kind_of(node.ident) is None and "_" in node.ident:
             joined = node.ident.replace("_", "")
             if model.kind_of(joined) is not None:

@@ -1,7 +1,8 @@
 """The reference results answers are checked against, derived once per problem.
 
 Every ``find`` is a target, by its name or its 1-based position; every row of the equations
-of motion is a target ``eom_1``, ``eom_2``, ... (in the order of the coordinates). A target
+of motion is a target ``eom_1``, ``eom_2``, ... (in the order they are printed, constraint rows
+last; Lagrange's multipliers ``lambda_1``, ... are names an answer may use). A target
 knows its kind (scalar, piecewise scalar, vector, equation or matrix), its exact values, the basis of a
 vector, and the instant an answer must be evaluated at.
 
@@ -21,7 +22,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..model.model import Model
+from ..model.model import Constant, Model
 from ..queries.derive import derive
 from ..queries.instant import at_instant
 from ..queries.results import FindResult, Results
@@ -127,7 +128,17 @@ def reference(model: Model, results: Results | None = None) -> Reference:
                           for label, value in terms)
             targets.append(Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
                                   query=f"equation of motion {i}", terms=named))
+        model = _with_multipliers(model, results.eom.multipliers)
     return Reference(model, tuple(targets))
+
+
+def _with_multipliers(model: Model, multipliers) -> Model:
+    """``model`` with the multipliers of its equations declared, so that answers name them
+    (``lambda_1``) as the printed equations do."""
+    for symbol in multipliers:
+        if model.kind_of(str(symbol)) is None:
+            model = model.add(Constant(str(symbol), symbol))
+    return model
 
 
 __all__ = ["EQUATION_QUERIES", "Reference", "Target", "Term", "reference"]

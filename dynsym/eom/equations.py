@@ -48,6 +48,36 @@ def _realize(matrix) -> sp.ImmutableMatrix:
     return matrix.convert(matrix.raw) if isinstance(matrix, Deferred) else matrix
 
 
+@dataclass(frozen=True)
+class Equation:
+    """One printed equation of motion, ``sum_j M_ij x_j = f_i``.
+
+    Attributes
+    ----------
+    label : str
+        The coordinate (or declared speed) whose equation it is, or ``"constraint k"``.
+    terms : tuple
+        ``(M_ij, x_j)`` for the nonzero coefficients, ``x`` the unknowns (the rates of the
+        speeds, then the multipliers).
+    right : sympy.Expr
+        ``f_i``.
+    """
+
+    label: str
+    terms: tuple
+    right: sp.Expr
+
+    @property
+    def left(self) -> sp.Expr:
+        """``sum_j M_ij x_j``."""
+        return sp.Add(*(m * x for m, x in self.terms))
+
+
+def _name(speed) -> str:
+    """``x`` for ``x'`` (a coordinate's rate), ``w`` for a declared speed ``w``."""
+    return str((speed.expr if isinstance(speed, sp.Derivative) else speed).func)
+
+
 @dataclass(frozen=True, eq=False)
 class EquationsOfMotion:
     """``mass_matrix * [q1'', q2'', ...]^T = forcing``, with coordinates as functions of t.
@@ -55,7 +85,8 @@ class EquationsOfMotion:
     With constraints, the last rows are the constraints at acceleration level; Lagrange's
     equations then also carry multipliers, appended to the unknowns. Where frames declare
     generalized speeds, the unknowns are the speeds' rates ``u'`` and ``kinematics`` gives
-    the coordinates' rates ``q' = W(q) u``.
+    the coordinates' rates ``q' = W(q) u``. :meth:`equations` gives the rows as every
+    output format prints them.
 
     Attributes
     ----------
@@ -78,6 +109,7 @@ class EquationsOfMotion:
     multipliers: tuple = ()
     speeds: tuple = ()             # default: the coordinates' rates
     kinematics: tuple = ()         # (q', expression in the speeds) where speeds are declared
+    row_speeds: tuple = ()         # the speed of each row before the constraints' (default: u)
 
     @functools.cached_property
     def mass_matrix(self) -> sp.ImmutableMatrix:
@@ -102,17 +134,53 @@ class EquationsOfMotion:
         """``q1'', ..., qn''`` and then the multipliers, if any."""
         return self.accelerations_symbols + self.multipliers
 
+    @property
+    def equation_speeds(self) -> tuple:
+        """The speed whose equation each row is, for the rows before the constraints'
+        (with constraints, Kane's and Newton-Euler's keep the independent speeds' rows)."""
+        return self.row_speeds or self.generalized_speeds
+
+    def equations(self) -> tuple[Equation, ...]:
+        """Every row ``M x = f`` as an :class:`Equation`, labelled: the one source of the
+        equations every output format prints (multipliers and constraint rows included).
+
+        Examples
+        --------
+        >>> import dynsym
+        >>> from dynsym.eom import derive_eom
+        >>> eom = derive_eom(dynsym.parse('''
+        ... constants m, g, l
+        ... coordinates x, y
+        ... frame N
+        ... point O
+        ... point P = O + x*N.x + y*N.y
+        ... particle P, mass m
+        ... gravity -g*N.y
+        ... constraint x^2 + y^2 = l^2
+        ... eom lagrange'''))
+        >>> [e.label for e in eom.equations()]
+        ['x', 'y', 'constraint 1']
+        >>> eom.equations()[0].left
+        -2*lambda_1*x(t) + m*Derivative(x(t), (t, 2))
+        """
+        speeds = self.equation_speeds
+        unknowns = self.unknowns
+        return tuple(
+            Equation(_name(speeds[i]) if i < len(speeds) else f"constraint {i - len(speeds) + 1}",
+                     tuple((m, x) for m, x in zip(row, unknowns) if m != 0), f)
+            for i, (row, f) in enumerate(zip(self.mass_matrix.tolist(), self.forcing)))
+
     def rows(self) -> sp.Matrix:
         """``M x - f`` with ``x`` the :attr:`unknowns`: each row is one equation ``= 0``."""
         return sp.Matrix(self.mass_matrix) * sp.Matrix(self.unknowns) - sp.Matrix(self.forcing)
 
     def row(self, coordinate) -> sp.Expr:
         """The equation (``= 0``) of one coordinate (or of one declared speed)."""
-        speeds = list(self.generalized_speeds)
+        speeds = list(self.equation_speeds)
         key = coordinate if coordinate in speeds else derivative(coordinate, 1)
         if key not in speeds:
             raise ValueError(f"{coordinate} has no equation of its own (its rate follows from "
-                             "declared speeds)")
+                             "declared speeds or from the constraints)")
         return self.rows()[speeds.index(key)]
 
     def accelerations(self, simplify: bool = True) -> tuple:

@@ -58,7 +58,7 @@ def assemble(method: str, model: Model, state: State, mass_matrix, forcing
     """The equations ``M a = f`` (one row per coordinate) with the model's constraints
     applied: projected (Kane, Newton-Euler) or with multipliers (Lagrange); converted back
     to the model's sympy, with functions of t."""
-    multipliers = ()
+    multipliers = row_speeds = ()
     if model.constraints:
         A, b = velocity_form(model, state)
         rest = acceleration_rest(state, A, b)          # A a + rest = 0
@@ -69,9 +69,11 @@ def assemble(method: str, model: Model, state: State, mass_matrix, forcing
                                          algebra.hstack(A, algebra.zeros(A.rows, A.rows)))
             forcing = algebra.vstack(forcing, -rest)
         else:
-            mass_matrix, forcing = project(state, mass_matrix, forcing, A, rest)
+            mass_matrix, forcing, independent = project(state, mass_matrix, forcing, A, rest)
+            row_speeds = tuple(state.speeds[i] for i in independent)
     kinematics = tuple(model.kinematic_equations.items()) if state.has_speeds else ()
     return EquationsOfMotion(method, state.coordinates,
                              Deferred(mass_matrix, state.back_matrix),
                              Deferred(forcing, state.back_matrix), multipliers,
-                             state.speeds if state.has_speeds else (), kinematics)
+                             state.speeds if state.has_speeds else (), kinematics,
+                             row_speeds)

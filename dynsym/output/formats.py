@@ -82,16 +82,40 @@ def _step_lines(steps) -> list[str]:
 
 
 def _eom_text(eom) -> str:
-    """``M q'' = f`` row by row: ``sum_j M_ij q_j'' = f_i``."""
+    """Every equation of :meth:`~dynsym.eom.equations.EquationsOfMotion.equations`,
+    ``sum_j M_ij x_j = f_i`` in the DSL's syntax, numbered ``eom_1``, ... (the names to
+    answer them by) and labelled by its coordinate or as a constraint."""
     names = ", ".join(str(q.func) for q in eom.coordinates)
-    lines = [f"[eom] {eom.method}: M q'' = f, q = ({names})"]
-    accelerations = eom.accelerations_symbols
-    rows = zip(eom.coordinates, eom.mass_matrix.tolist(), eom.forcing)
-    for number, (q, row, f) in enumerate(rows, start=1):    # eom_1, ...: names to answer
-        left = " + ".join(f"({text(m)})*{text(a)}" for m, a in zip(row, accelerations)
-                          if m != 0) or "0"
-        lines.append(f"    eom_{number} ({str(q.func)}): {left} = {text(f)}")
+    header = f"[eom] {eom.method}: M q'' = f, q = ({names})"
+    if eom.multipliers:
+        header += f", multipliers {', '.join(text(m) for m in eom.multipliers)}"
+    lines = [header]
+    for number, equation in enumerate(eom.equations(), start=1):
+        left = _signed_sum([_term(m, x) for m, x in equation.terms])
+        lines.append(f"    eom_{number} ({equation.label}): {left} = {text(equation.right)}")
     return "\n".join(lines)
+
+
+def _term(coefficient, unknown) -> tuple[str, str]:
+    """``("-", "(a^2*mp/2)*beta''")``: the sign and the magnitude of ``M_ij x_j``, the
+    coefficient in brackets unless it is a single name or number (and left out if 1)."""
+    negative = coefficient.could_extract_minus_sign()
+    magnitude = -coefficient if negative else coefficient
+    if magnitude == 1:
+        written = text(unknown)
+    elif magnitude.is_Atom or isinstance(magnitude, sp.Function):
+        written = f"{text(magnitude)}*{text(unknown)}"
+    else:
+        written = f"({text(magnitude)})*{text(unknown)}"
+    return ("-" if negative else "+"), written
+
+
+def _signed_sum(terms) -> str:
+    """``a - b + c`` from signed terms; ``0`` for none."""
+    if not terms:
+        return "0"
+    (sign, first), *rest = terms
+    return ("-" if sign == "-" else "") + first + "".join(f" {s} {t}" for s, t in rest)
 
 
 def json_report(results) -> str:

@@ -205,9 +205,13 @@ def results_block(results) -> str:
 
 
 def eom_rows(eom) -> list[str]:
-    """One aligned line per equation of motion: ``sum_j M_ij ddot q_j &= f_i``."""
+    """One aligned line per equation of motion (those of
+    :meth:`~dynsym.eom.equations.EquationsOfMotion.equations`, multipliers and constraint
+    rows included): ``sum_j M_ij x_j &= f_i``, a constraint's row marked as such."""
     rows = []
-    for row, f in zip(eom.mass_matrix.tolist(), eom.forcing):
-        left = sp.Add(*[m * a for m, a in zip(row, eom.accelerations_symbols)])
-        rows += aligned(latex(left), sum_lines(f))
+    for equation in eom.equations():
+        lines = aligned(latex(equation.left), sum_lines(equation.right))
+        if equation.label.startswith("constraint"):
+            lines[0] += rf" && \text{{({equation.label})}}"
+        rows += lines
     return rows

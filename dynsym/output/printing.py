@@ -22,7 +22,9 @@ from __future__ import annotations
 from decimal import Decimal, localcontext
 
 import sympy as sp
-from sympy.printing.latex import LatexPrinter
+from sympy.printing.conventions import split_super_sub
+from sympy.printing.latex import LatexPrinter, greek_letters_set, other_symbols, \
+    tex_greek_dictionary
 from sympy.printing.precedence import precedence
 from sympy.printing.str import StrPrinter
 
@@ -116,6 +118,26 @@ class TextPrinter(StrPrinter):
             super()._print_Not(expr)
 
 
+def latex_word(word: str) -> str:
+    """One part of a name in LaTeX: a Greek letter (or ``hbar``, ``ell``, ...) as its macro,
+    a letter or a number as itself, a longer word upright, so that it reads as one name.
+
+    Examples
+    --------
+    >>> [latex_word(w) for w in ("m", "12", "omega", "Omega", "mp", "max")]
+    ['m', '12', '\\\\omega', '\\\\Omega', '\\\\mathrm{mp}', '\\\\mathrm{max}']
+    """
+    if len(word) <= 1 or word.isdigit():
+        return word
+    if word in tex_greek_dictionary:
+        return tex_greek_dictionary[word]
+    if word.lower() in greek_letters_set:
+        return "\\" + word.lower()
+    if word in other_symbols:
+        return "\\" + word
+    return rf"\mathrm{{{word}}}"
+
+
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 
@@ -135,6 +157,22 @@ class DotLatexPrinter(LatexPrinter):
             return super()._print_Mul(expr)
         sign = "- " if decimal.startswith("-") else ""
         return f"{sign}{decimal.lstrip('-')} {self.parenthesize(rest, precedence(expr), strict=True)}"
+
+    def _print_Symbol(self, expr, style: str = "plain") -> str:
+        """A name as ``base_{sub}^{sup}``, each part by :func:`latex_word` (sympy's own
+        would set ``mp`` as the product ``m p`` and ``vdot`` as a rate); a name that is
+        LaTeX already (a unit vector's) as it is."""
+        if "{" in expr.name or "\\" in expr.name:
+            return expr.name
+        name, supers, subs = split_super_sub(expr.name)
+        name = latex_word(name)
+        if style == "bold":
+            name = rf"\mathbf{{{name}}}"
+        if supers:
+            name += "^{%s}" % " ".join(map(latex_word, supers))
+        if subs:
+            name += "_{%s}" % " ".join(map(latex_word, subs))
+        return name
 
     def _print_Function(self, expr, exp=None):
         if is_time_function(expr):

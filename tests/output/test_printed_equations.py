@@ -1,0 +1,101 @@
+"""Every output format prints the same equations of motion: the text report, the LaTeX of
+``derive --format latex``, the LaTeX and Markdown documents and the JSON, read back and
+compared at random signed states, for every problem file and the shared models, by every
+method where there are constraints."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.model.symbols import coordinate, derivative
+
+from .. import models
+from . import printed
+
+ROOT = Path(__file__).resolve().parents[2]
+PROBLEMS = sorted((ROOT / "problems").rglob("*.dyn"))
+METHODS = ("kane", "lagrange", "newton")
+#: Problem files left out, and why.
+SLOW = {"benchmark_bicycle": "its full nonlinear equations take minutes to derive, even raw "
+                             "(its tests linearize it)"}
+
+
+def _all_formats_agree(model, results, source: str = "") -> None:
+    out = printed.outputs(model, results, source)
+    expected = printed.json_rows(model, out["json"])
+    labels = [e.label for e in results.eom.equations()]
+    text = printed.text_rows(out["text"])
+    assert [label for label, _ in text] == labels
+    read = {"text": [equation for _, equation in text]}
+    for name in ("latex", "document", "markdown"):
+        rows = printed.latex_rows(out[name], len(expected))
+        assert [label for label, _ in rows] == [
+            label if label.startswith("constraint") else None for label in labels], name
+        read[name] = [equation for _, equation in rows]
+    states = printed.states(model)
+    for name, equations in read.items():
+        assert len(equations) == len(expected), name
+        for i, (row, want) in enumerate(zip(printed.read_back(model, results, equations),
+                                            expected), start=1):
+            assert printed.agree(row, want, states), f"{name}: eom_{i}"
+
+
+def _problem_cases():
+    for path in PROBLEMS:
+        source = path.read_text()
+        lines = [line.split("#")[0].split() for line in source.splitlines()]
+        has_eom = any(words[:1] == ["eom"] for words in lines)
+        constrained = any(words[:1] in (["constraint"], ["rolls"]) for words in lines)
+        if has_eom or constrained:
+            for method in (METHODS if constrained else (None,)):
+                marks = [pytest.mark.skip(reason=SLOW[path.stem])] if path.stem in SLOW else []
+                yield pytest.param(path, method, id=f"{path.stem}-{method or 'own'}",
+                                   marks=marks)
+
+
+@pytest.mark.parametrize(("path", "method"), list(_problem_cases()))
+def test_problem_files_print_the_same_equations_in_every_format(path, method):
+    source = path.read_text()
+    model = replace(dynsym.parse(source, str(path)), queries=())     # the equations alone
+    results = dynsym.derive(model, method=method, explain=True, simplify=False)   # --raw: fast
+    _all_formats_agree(model, results, source)
+
+
+MODELS = {"double pendulum": models.DOUBLE_PENDULUM,
+          "Cartesian pendulum": models.CARTESIAN_PENDULUM,
+          "pendulum": models.pendulum(),
+          "Atwood machine with a massive pulley": models.ATWOOD_PULLEY,
+          "Chaplygin sleigh": models.CHAPLYGIN_SLEIGH}
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("name", list(MODELS))
+def test_models_print_the_same_equations_in_every_format(name, method):
+    model = dynsym.parse(MODELS[name])
+    _all_formats_agree(model, dynsym.derive(model, method=method, explain=True,
+                                            simplify=False))
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_atwood_machine_printed_equations_give_its_acceleration(method):
+    """Issue 14 item 1: the printed equations, solved, give the closed form
+    x'' = g (m2 - m1) / (m1 + m2 + mp/2), in text and in LaTeX."""
+    model = dynsym.parse(models.ATWOOD_PULLEY)
+    results = dynsym.derive(model, method=method, explain=True)
+    out = printed.outputs(model, results)
+    m1, m2, mp, g = (c.symbol for c in model.constants if c.name in ("m1", "m2", "mp", "g"))
+    x = coordinate("x")
+    unknowns = list(results.eom.unknowns)
+    text = [equation for _, equation in printed.text_rows(out["text"])]
+    assert len(text) == len(unknowns)
+    for equations in (text, [e for _, e in printed.latex_rows(out["latex"], len(text))]):
+        rows = printed.read_back(model, results, equations)
+        solution = sp.solve(rows, unknowns, dict=True)
+        assert len(solution) == 1
+        assert sp.simplify(solution[0][derivative(x, 2)]
+                           - g * (m2 - m1) / (m1 + m2 + mp / 2)) == 0
