@@ -5,7 +5,8 @@
   (the non-conservative loads' generalized force), which add up to the row ``= 0``;
 - Kane: for each generalized speed ``u_r`` the generalized active force
   ``F_r = sum F . v_r + T . w_r`` load by load and the generalized inertia force
-  ``F_r* = -sum (m a . v_r + (I alpha + w x I w) . w_r)`` mass by mass; ``F_r + F_r* = 0``.
+  ``F_r* = -sum (m a . v_r + (I alpha + w x I w) . w_r)`` mass by mass, a body's gyroscopic
+  term ``-(w x I w) . w_r`` on its own; ``F_r + F_r* = 0``.
 
 Both are computed here again, in plain sympy from the kinematics engine, independently of
 the fast derivations in :mod:`dynsym.eom`; the tests hold the two to agree. Newton-Euler's
@@ -109,20 +110,37 @@ def lagrange_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
     return steps
 
 
-def _inertia_force(model: Model, mass, speed) -> sp.Expr:
-    """``-(m a . v_r + (I alpha + w x I w) . w_r)`` of one mass."""
+def _inertia_forces(model: Model, mass, speed) -> tuple[sp.Expr, sp.Expr]:
+    """``(-(m a . v_r + I alpha . w_r), -(w x I w) . w_r)`` of one mass: its generalized
+    inertia force without and with only the gyroscopic term (0 for a particle)."""
     k, newtonian = model.kinematics, model.newtonian.name
     point = mass.point if isinstance(mass, Particle) else mass.center
     total = -mass.mass * k.dot(k.acc(point, newtonian), _partial(k.vel(point, newtonian),
                                                                    speed))
-    if isinstance(mass, Body):
-        inertia = sp.Matrix(mass.inertia)
-        w = sp.Matrix(k.express(k.angvel(mass.frame, newtonian), mass.frame))
-        alpha = sp.Matrix(k.express(k.angacc(mass.frame, newtonian), mass.frame))
-        partial = sp.Matrix(k.express(_partial(k.angvel(mass.frame, newtonian), speed),
-                                      mass.frame))
-        total -= ((inertia * alpha + w.cross(inertia * w)).T * partial)[0]
-    return total
+    if not isinstance(mass, Body):
+        return total, sp.Integer(0)
+    inertia = sp.Matrix(mass.inertia)
+    w = sp.Matrix(k.express(k.angvel(mass.frame, newtonian), mass.frame))
+    alpha = sp.Matrix(k.express(k.angacc(mass.frame, newtonian), mass.frame))
+    partial = sp.Matrix(k.express(_partial(k.angvel(mass.frame, newtonian), speed),
+                                  mass.frame))
+    return (total - ((inertia * alpha).T * partial)[0],
+            -((w.cross(inertia * w)).T * partial)[0])
+
+
+def _inertia_terms(model: Model, speed, r: int, finish: Finish) -> list[Term]:
+    """Each mass's generalized inertia force, a body's gyroscopic term on its own."""
+    terms = []
+    for mass in model.masses:
+        name = _name(mass)
+        rest, gyroscopic = _inertia_forces(model, mass, speed)
+        terms.append(Term("inertia of " + _mass_label(mass), rf"F^*_{{{r},{name}}}",
+                          (finish(rest),)))
+        if gyroscopic != 0:
+            terms.append(Term("gyroscopic", rf"-\left(\vec\omega_{{{name}}}\times"
+                              rf"\vec H_{{{name}}}\right)\cdot\vec\omega_{{{name},{r}}}",
+                              (finish(gyroscopic),), where=f"of {_mass_label(mass)}"))
+    return terms
 
 
 def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
@@ -144,9 +162,7 @@ def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
             q = speed.expr
             active.append(Term("potential", rf"-\frac{{\partial V_p}}{{\partial {latex(q)}}}",
                                (finish(-extra_potential(model).diff(q)),)))
-        inertia = [Term("inertia of " + _mass_label(mass), rf"F^*_{{{r},{_name(mass)}}}",
-                        (finish(_inertia_force(model, mass, speed)),))
-                   for mass in model.masses]
+        inertia = _inertia_terms(model, speed, r, finish)
         f_active = sum((term.value[0] for term in active), sp.Integer(0))
         f_inertia = sum((term.value[0] for term in inertia), sp.Integer(0))
         steps += [Step(f"generalized active force for {text(speed)}", f"F_{{{r}}}",

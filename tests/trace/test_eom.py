@@ -123,3 +123,24 @@ def test_row_terms_add_up_to_the_rows(method):
     for terms, row in zip(rows, eom.rows()):
         assert len(terms) > 1
         assert equal(sum(value for _, value in terms), row)
+
+
+@pytest.mark.parametrize("text", [TOP, SPEEDS], ids=["top", "top with speeds"])
+def test_kane_names_a_body_gyroscopic_term(text):
+    """The top's rows have a term "gyroscopic term w x H of body top", which with the
+    rest of its inertia adds up to the row; check feedback names it when it is left out."""
+    from dynsym.check.equivalence import Tolerance
+    from dynsym.check.feedback import equation_feedback
+    from dynsym.check.reference import reference
+    ref = reference(dynsym.parse(text + "eom kane"))
+    named = 0
+    for target in (t for t in ref.targets if t.kind == "equation"):
+        terms = {term.name: term.components[0] for term in target.terms}
+        assert equal(sum(terms.values()), target.values[0])
+        gyroscopic = terms.get("gyroscopic term w x H of body top", 0)
+        if gyroscopic != 0:
+            named += 1
+            message = equation_feedback(target.values[0] - gyroscopic, target.values[0],
+                                        Tolerance(), target.terms)
+            assert "gyroscopic" in message, message
+    assert named
