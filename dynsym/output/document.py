@@ -1,7 +1,8 @@
 """A complete worked solution of a problem file, as a LaTeX document or as Markdown.
 
-The document gives the problem statement (the file's leading comments), the model as
-written, the frames' angular velocities and the masses, then every result in file order
+The document gives the problem statement (the file's leading comments, without the
+instructor's: :mod:`.statement`), the model as written, the frames' angular velocities and
+the masses, then every result in file order
 with the steps that produce it (:mod:`dynsym.trace`), and the equations of motion in dot
 notation. The two formats share the layout and differ only in their :class:`Writer`.
 
@@ -33,6 +34,7 @@ from ..queries.simplify import tidy
 from .derivation import heading, step_rows
 from .latex import eom_rows, escape_text, find_rows, latin1, solve_result, vector
 from .printing import latex
+from .statement import statement, student_source
 
 #: Method name -> what the equations are called.
 METHOD_NAMES = {"kane": "Kane's equations", "lagrange": "Lagrange's equations",
@@ -124,24 +126,6 @@ def _capital(words: str) -> str:
     return words[:1].upper() + words[1:]
 
 
-def _statement(source: str) -> tuple[str, list[str]]:
-    """The title and the paragraphs of the file's leading comment block."""
-    lines = []
-    for line in source.splitlines():
-        if not line.startswith("#"):
-            break
-        lines.append(line.lstrip("#").strip())
-    title = lines[0] if lines else "Worked solution"
-    paragraphs, current = [], []
-    for line in lines[1:] + [""]:
-        if line:
-            current.append(line)
-        elif current:
-            paragraphs.append(" ".join(current))
-            current = []
-    return title, paragraphs
-
-
 def _frame_rows(model) -> list[str]:
     k = model.kinematics
     rows = []
@@ -204,16 +188,17 @@ def document(model, results, source: str = "", fmt: str = "latex") -> str:
     model : Model
     results : Results
     source : str
-        The problem file's text: its leading comments become the statement.
+        The problem file's text: its leading comments become the statement (its first
+        sentence the title), instructor-only comments (``##``) left out.
     fmt : str
         A key of :data:`WRITERS`.
     """
     writer = WRITERS[fmt]()
-    title, paragraphs = _statement(source)
+    title, paragraphs = statement(source)
     parts = [writer.begin(title)]
     parts += [writer.paragraph(p) for p in paragraphs]
     if source:
-        parts += [writer.section("The model"), writer.listing(source)]
+        parts += [writer.section("The model"), writer.listing(student_source(source))]
     if len(model.frames) > 1:
         parts += [writer.section("Frames"),
                   writer.paragraph("The angular velocity of each frame relative to its "
