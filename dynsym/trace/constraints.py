@@ -31,7 +31,7 @@ Examples
 >>> for step in derivation.steps[-3:]:
 ...     print(step.principle)
 dependent speed y', solved from the constraints
-constrained equation for x': the dependent speeds eliminated (= 0)
+constrained equation for x' (= 0)
 constraint 1 at acceleration level (= 0)
 >>> derivation.steps[-2].result
 (m*Derivative(x(t), (t, 2)) + m*Derivative(y(t), (t, 2)),)
@@ -64,7 +64,7 @@ def _constraint_steps(model: Model, A, b, speeds, finish) -> list[Step]:
         if constraint.kind == "configuration":
             steps += [Step(f"configuration constraint {j} (= 0)", f"g_{{{j}}}", (),
                            (finish(constraint.residual),)),
-                      Step(f"constraint {j} in velocity form, its rate (= 0)",
+                      Step(f"the time derivative of constraint {j}, in velocity form (= 0)",
                            rf"\dot g_{{{j}}}", (), velocity)]
         else:
             steps.append(Step(f"motion constraint {j} (= 0)", f"g_{{{j}}}", (), velocity))
@@ -79,9 +79,12 @@ def _multiplier_steps(A, speeds, equations, multipliers, finish) -> list[Step]:
                         rf"-\sum_j \frac{{\partial \dot g_j}}{{\partial {latex(speed)}}}"
                         r"\lambda_j", (finish(-_dot(A.col(r), multipliers)),))
         terms = tuple(terms) + (reaction,)
-        steps.append(Step(f"{CONSTRAINED} for {text(speed.expr)}: Lagrange's with the "
-                          "multipliers (= 0)", rf"\mathcal{{E}}_{{{latex(speed.expr)}}}^\lambda", terms,
-                          (finish(sum((t.value[0] for t in terms), sp.Integer(0))),)))
+        steps.append(Step(f"{CONSTRAINED} for {text(speed.expr)} (= 0)",
+                          rf"\mathcal{{E}}_{{{latex(speed.expr)}}}^\lambda", terms,
+                          (finish(sum((t.value[0] for t in terms), sp.Integer(0))),),
+                          setting=f"Lagrange's equation of {text(speed.expr)} with the "
+                                  "constraint reactions, the multipliers times the "
+                                  f"coefficients of {text(speed)} in the constraints"))
     return steps
 
 
@@ -93,8 +96,7 @@ def _elimination_steps(state: State, raw_a, A, b, speeds, equations, finish) -> 
     D = -A[:, dependent].LUsolve(b)
     free = [speeds[i] for i in independent]
     steps = [Step(f"dependent speed {text(speeds[d])}, solved from the constraints",
-                  latex(speeds[d]), (), (finish(_dot(C.row(k), free) + D[k]),),
-                  setting="the constraints in velocity form, solved")
+                  latex(speeds[d]), (), (finish(_dot(C.row(k), free) + D[k]),))
              for k, d in enumerate(dependent)]
     for column, i in enumerate(independent):
         eliminated = tuple(Term("eliminated", rf"C_{{{d + 1},{i + 1}}}\,\mathcal{{E}}_{{{d + 1}}}",
@@ -103,12 +105,13 @@ def _elimination_steps(state: State, raw_a, A, b, speeds, equations, finish) -> 
                                 where=text(speeds[d]))
                            for k, d in enumerate(dependent))
         terms = tuple(equations[i]) + tuple(t for t in eliminated if not t.is_zero)
-        steps.append(Step(f"{CONSTRAINED} for {text(speeds[i])}: the dependent speeds "
-                          "eliminated (= 0)", rf"\mathcal{{E}}_{{{i + 1}}}^C", terms,
+        steps.append(Step(f"{CONSTRAINED} for {text(speeds[i])} (= 0)",
+                          rf"\mathcal{{E}}_{{{i + 1}}}^C", terms,
                           (finish(sum((t.value[0] for t in terms), sp.Integer(0))),),
-                          setting="the equations E_d of the dependent speeds (as M u' - f) "
-                                  "added with their coefficients in u_d = C u_i + D: the "
-                                  "constraint reactions cancel"))
+                          setting=f"the equation of {text(speeds[i])} plus each dependent "
+                                  "speed's equation times the coefficient of "
+                                  f"{text(speeds[i])} in that speed (the constraint "
+                                  "reactions, which do no work, cancel)"))
     return steps
 
 
@@ -126,7 +129,8 @@ def _steps(model: Model, state: State, method: str, speeds, equations, multiplie
     rates = [derivative(u, 1) for u in speeds]
     return steps + [Step(f"constraint {j} {ACCELERATION_LEVEL} (= 0)",
                          (r"\ddot g" if constraint.kind == "configuration" else r"\dot g")
-                         + f"_{{{j}}}", (), (finish(_dot(A.row(j - 1), rates) + rest[j - 1]),))
+                         + f"_{{{j}}}", (), (finish(_dot(A.row(j - 1), rates) + rest[j - 1]),),
+                         setting="the time derivative of its velocity form")
                     for j, constraint in enumerate(model.constraints, start=1)]
 
 

@@ -87,10 +87,13 @@ def test_the_constraint_steps_are_in_the_document(fmt):
     model = dynsym.parse(SLOT_DOCUMENT)
     text = document(model, dynsym.derive(model, explain=True), SLOT_DOCUMENT, fmt)
     for words in ["Motion constraint 1 (= 0)", "Dependent speed y', solved",
-                  "Constrained equation for x': the dependent speeds eliminated",
+                  "Constrained equation for x' (= 0): the equation of x' plus each dependent "
+                  "speed's equation times the coefficient of x' in that speed",
                   r"\text{(equation of the dependent speed y')}",
                   "Constraint 1 at acceleration level (= 0)"]:
         assert words in text
+    for log in ("E_d", "M u' - f", "u_d = C u_i"):      # worded as a textbook, not a log
+        assert log not in text
 
 
 def test_escape_text_makes_every_special_character_safe():
