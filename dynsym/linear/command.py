@@ -25,7 +25,7 @@ import numpy as np
 from .. import load
 from ..errors import Diagnostic, ModelError
 from .reduction import linear_model
-from .report import complex_text, table, to_dict
+from .report import complex_text, scale_of, table, to_dict
 from .sweep import ParameterStudy, status
 
 
@@ -67,7 +67,8 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
                                "eigenvalues": [[z.real, z.imag] for z in eigen]}, indent=2)
         verdict = status(eigen)
         return "\n".join([f"eigenvalues in the states {', '.join(linear.states)}"]
-                         + [f"   {complex_text(z)}" for z in eigen] + [verdict])
+                         + [f"   {complex_text(z, scale_of(eigen))}" for z in eigen]
+                         + [verdict])
     constants = {c.name: c.symbol for c in model.constants}
     if grid.name not in constants:
         raise ModelError(Diagnostic(f"'{grid.name}' is not a constant of the model",

@@ -25,13 +25,34 @@ from .sweep import Sweep
 #: Width of one eigenvalue's column.
 COLUMN = 27
 
+#: A number smaller than this fraction of the largest it is printed with (the eigenvalues of
+#: one row, the values of the swept parameter) is zero to rounding, and printed as 0.
+ZERO_RTOL = 1e-10
 
-def complex_text(z: complex) -> str:
-    """``a + bi`` with 9 significant digits (``a`` alone when real)."""
-    if z.imag == 0:
-        return f"{z.real:.9g}"
-    sign = "+" if z.imag > 0 else "-"
-    return f"{z.real:.9g} {sign} {abs(z.imag):.9g}i"
+
+def _part(x: float, scale: float) -> float:
+    return 0.0 if abs(x) <= ZERO_RTOL * scale else x + 0.0      # + 0.0: no "-0"
+
+
+def complex_text(z: complex, scale: float = 0.0) -> str:
+    """``a + bi`` with 9 significant digits (``a`` alone when real), a part that is zero to
+    rounding next to ``scale`` (at most :data:`ZERO_RTOL` times it) as 0.
+
+    Examples
+    --------
+    >>> complex_text(1.16e-81 + 2j, scale=2.0), complex_text(-3e-17 - 1j, scale=1.0)
+    ('0 + 2i', '0 - 1i')
+    """
+    real, imag = _part(z.real, scale), _part(z.imag, scale)
+    if imag == 0:
+        return f"{real:.9g}"
+    sign = "+" if imag > 0 else "-"
+    return f"{real:.9g} {sign} {abs(imag):.9g}i"
+
+
+def scale_of(numbers) -> float:
+    """The largest modulus of ``numbers`` (0 for none): what rounding is measured against."""
+    return float(np.max(np.abs(numbers))) if len(numbers) else 0.0
 
 
 def _crossing_text(sweep: Sweep, crossing) -> str:
@@ -42,12 +63,14 @@ def _crossing_text(sweep: Sweep, crossing) -> str:
 
 def table(sweep: Sweep) -> str:
     """One row per parameter value: the eigenvalues and whether all are stable; then the
-    crossings and the stable ranges."""
+    crossings and the stable ranges. Numbers zero to rounding (relative to the row's
+    largest eigenvalue, or to the largest parameter value) print as 0."""
     lines = [f"eigenvalues in the states {', '.join(sweep.states)}",
              f"{str(sweep.parameter):>9}  eigenvalues"]
+    span = scale_of(sweep.values)
     for value, row, verdict in zip(sweep.values, sweep.eigenvalues, sweep.statuses):
-        cells = "".join(f"{complex_text(z):>{COLUMN}}  " for z in row)
-        lines.append(f"{value:>9.6g}  {cells}{verdict}")
+        cells = "".join(f"{complex_text(z, scale_of(row)):>{COLUMN}}  " for z in row)
+        lines.append(f"{_part(float(value), span):>9.6g}  {cells}{verdict}")
     lines += [_crossing_text(sweep, c) for c in sweep.crossings]
     for low, high in sweep.stable_ranges():
         lines.append(f"no eigenvalue with a positive real part for {low:.9g} < "

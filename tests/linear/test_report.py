@@ -21,6 +21,19 @@ def test_complex_text():
     assert complex_text(1 - 2j) == "1 - 2i"
 
 
+def test_numbers_zero_to_rounding_print_as_zero():
+    """Relative to the row's largest eigenvalue (and the parameter's largest value)."""
+    noisy = Sweep(sp.Symbol("v"), np.array([-1.0, 2.2e-17, 1.0]),
+                  np.array([[1.16e-81 - 3j, 1.16e-81 + 3j, -2 + 4e-16j],
+                            [-5e-20 + 0j, -1e-9 + 0j, -1 + 0j],
+                            [1e-30 + 1e-30j, 1e-30 - 1e-30j, 0j]]), ("x", "x'", "y"), ())
+    rows = [line.split() for line in table(noisy).splitlines()[2:5]]
+    assert rows[0][:8] == ["-1", "0", "-", "3i", "0", "+", "3i", "-2"]
+    assert rows[1][:4] == ["0", "0", "-1e-09", "-1"]
+    assert rows[2][1:4] == ["1e-30", "+", "1e-30i"]      # small, but not next to larger ones
+    assert "e-81" not in table(noisy) and "e-16" not in table(noisy)
+
+
 def test_table_rows_and_summary():
     lines = table(SWEEP).splitlines()
     assert lines[0] == "eigenvalues in the states phi, phi', delta"
