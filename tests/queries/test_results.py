@@ -168,7 +168,7 @@ def test_find_result_repr_latex(results):
     assert r"\dot{\theta}" in latex and r"\operatorname{vel}\left(P, N\right)" in latex
     assert r"\hat{\mathbf{y}}_{A}" in latex
     named = results["sp"]._repr_latex_()
-    assert named.startswith("$\\displaystyle sp = ")
+    assert named.startswith("$\\displaystyle \\mathrm{sp} = ")   # a name of two letters, upright
 
 
 def test_solve_result_and_results_latex(results):
