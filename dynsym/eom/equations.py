@@ -179,8 +179,9 @@ class EquationsOfMotion:
         speeds = list(self.equation_speeds)
         key = coordinate if coordinate in speeds else derivative(coordinate, 1)
         if key not in speeds:
-            raise ValueError(f"{coordinate} has no equation of its own (its rate follows from "
-                             "declared speeds or from the constraints)")
+            raise ValueError(f"{text(coordinate)} has no equation of its own: its rate follows "
+                             "from declared speeds or, a dependent speed, from the constraints "
+                             "(Lagrange's equations keep one row per coordinate)")
         return self.rows()[speeds.index(key)]
 
     def accelerations(self, simplify: bool = True) -> tuple:

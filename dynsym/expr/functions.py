@@ -265,7 +265,10 @@ def _eom(k, args):
     model = k.model
     if args[0] not in model.generalized_coordinates:
         raise CallError("eom(...) takes a coordinate")
-    return derive_eom(model).row(args[0])
+    try:
+        return derive_eom(model).row(args[0])
+    except ValueError as exc:
+        raise CallError(str(exc)) from None
 
 
 @_register("motion", [((S,), S), ((S, S, S), S)],

@@ -12,7 +12,7 @@ from dynsym.errors import ModelError
 from dynsym.model.symbols import coordinate, derivative
 
 from ..kinetics.helpers import same
-from ..models import CARTESIAN_PENDULUM, DOUBLE_PENDULUM, pendulum
+from ..models import ATWOOD_PULLEY, CARTESIAN_PENDULUM, DOUBLE_PENDULUM, pendulum
 
 D = derivative
 x, y, theta, phi = (coordinate(n) for n in ("x", "y", "theta", "phi"))
@@ -244,3 +244,19 @@ def test_derive_eom_refuses(text, method, message):
 def test_lagrange_refuses_declared_speeds():
     with pytest.raises(ModelError, match="Lagrange's equations need the coordinates' rates"):
         derive_eom(dynsym.parse(SPEEDS), "lagrange")
+
+
+def test_row_of_a_constrained_model_is_its_independent_speed_row():
+    """Kane's rows with a constraint are the independent speeds' (then the constraint's):
+    eom(x) is x's row, eom(beta) of the dependent speed a clear error, not another row."""
+    model = dynsym.parse(ATWOOD_PULLEY)
+    eom = derive_eom(model, "kane")
+    x_, beta = model.generalized_coordinates
+    assert [e.label for e in eom.equations()] == ["x", "constraint 1"]
+    assert eom.row(x_) == eom.rows()[0]
+    with pytest.raises(ValueError, match="beta has no equation of its own"):
+        eom.row(beta)
+    source = ATWOOD_PULLEY + "eom kane\nfind eom(beta)\n"
+    line = source.count("\n")
+    with pytest.raises(dynsym.errors.DynsymError, match=f"<m>:{line}:6: error: beta has no "):
+        dynsym.derive(dynsym.parse(source, "<m>"))
