@@ -99,3 +99,31 @@ def test_atwood_machine_printed_equations_give_its_acceleration(method):
         assert len(solution) == 1
         assert sp.simplify(solution[0][derivative(x, 2)]
                            - g * (m2 - m1) / (m1 + m2 + mp / 2)) == 0
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_chaplygin_sleigh_printed_equations_give_its_motion(method):
+    """The sleigh's printed equations (text), solved where the knife edge does not slide,
+    give u' = b w^2 and (I + m b^2) w' = -m b u w (u the forward speed, w = theta')."""
+    model = dynsym.parse(models.CHAPLYGIN_SLEIGH)
+    results = dynsym.derive(model, method=method, explain=True, simplify=False)
+    text = [equation for _, equation in printed.text_rows(printed.outputs(model, results)["text"])]
+    rows = printed.read_back(model, results, text)
+    m, I, b = (c.symbol for c in model.constants)
+    x, y, theta = model.generalized_coordinates
+    values = {m: sp.Rational(3, 2), I: sp.Rational(-2, 7) + 1, b: sp.Rational(-4, 5)}
+    th, xd, wd = sp.Rational(7, 10), sp.Rational(-13, 10), sp.Rational(9, 10)
+    state = {derivative(theta, 1): wd, derivative(x, 1): xd,
+             derivative(y, 1): xd * sp.tan(th), theta: th, x: sp.Rational(1, 3),
+             y: sp.Rational(-2, 3)}
+    unknowns = results.eom.unknowns
+    named = sp.symbols(f"a0:{len(unknowns)}")
+    rows = [r.xreplace(dict(zip(unknowns, named))).xreplace(state).xreplace(values)
+            for r in rows]                          # whole rates first, then coordinates
+    solution, = sp.linsolve(rows, named)
+    a = dict(zip(unknowns, solution))
+    u = xd * sp.cos(th) + xd * sp.tan(th) * sp.sin(th)
+    u_rate = a[derivative(x, 2)] * sp.cos(th) + a[derivative(y, 2)] * sp.sin(th)
+    assert sp.simplify((u_rate - values[b] * wd**2)) == 0
+    assert sp.simplify(((values[I] + values[m] * values[b]**2) * a[derivative(theta, 2)]
+                        + values[m] * values[b] * u * wd)) == 0
