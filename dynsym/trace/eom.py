@@ -169,8 +169,8 @@ def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
                        tuple(active), (finish(f_active),)),
                   Step(f"generalized inertia force for {text(speed)}", f"F^*_{{{r}}}",
                        tuple(inertia), (finish(f_inertia),)),
-                  Step(f"Kane's equation {r} (= 0)", f"F_{{{r}}} + F^*_{{{r}}}", (),
-                       (finish(f_active + f_inertia),))]
+                  Step(f"Kane's equation for {text(speed)} (= 0)",
+                       f"F_{{{r}}} + F^*_{{{r}}}", (), (finish(f_active + f_inertia),))]
     return steps
 
 
