@@ -61,11 +61,14 @@ class Equation:
         speeds, then the multipliers).
     right : sympy.Expr
         ``f_i``.
+    is_constraint : bool
+        A constraint at acceleration level (the last rows).
     """
 
     label: str
     terms: tuple
     right: sp.Expr
+    is_constraint: bool = False
 
     @property
     def left(self) -> sp.Expr:
@@ -167,7 +170,8 @@ class EquationsOfMotion:
         unknowns = self.unknowns
         return tuple(
             Equation(_name(speeds[i]) if i < len(speeds) else f"constraint {i - len(speeds) + 1}",
-                     tuple((m, x) for m, x in zip(row, unknowns) if m != 0), f)
+                     tuple((m, x) for m, x in zip(row, unknowns) if m != 0), f,
+                     is_constraint=i >= len(speeds))
             for i, (row, f) in enumerate(zip(self.mass_matrix.tolist(), self.forcing)))
 
     def rows(self) -> sp.Matrix:

@@ -211,7 +211,7 @@ def eom_rows(eom) -> list[str]:
     rows = []
     for equation in eom.equations():
         lines = aligned(latex(equation.left), sum_lines(equation.right))
-        if equation.label.startswith("constraint"):
+        if equation.is_constraint:
             lines[0] += rf" && \text{{({equation.label})}}"
         rows += lines
     return rows

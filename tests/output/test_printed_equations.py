@@ -28,14 +28,14 @@ SLOW = {"benchmark_bicycle": "its full nonlinear equations take minutes to deriv
 def _all_formats_agree(model, results, source: str = "") -> None:
     out = printed.outputs(model, results, source)
     expected = printed.json_rows(model, out["json"])
-    labels = [e.label for e in results.eom.equations()]
+    equations = results.eom.equations()
     text = printed.text_rows(out["text"])
-    assert [label for label, _ in text] == labels
+    assert [label for label, _ in text] == [e.label for e in equations]
     read = {"text": [equation for _, equation in text]}
     for name in ("latex", "document", "markdown"):
         rows = printed.latex_rows(out[name], len(expected))
         assert [label for label, _ in rows] == [
-            label if label.startswith("constraint") else None for label in labels], name
+            e.label if e.is_constraint else None for e in equations], name
         read[name] = [equation for _, equation in rows]
     states = printed.states(model)
     for name, equations in read.items():
