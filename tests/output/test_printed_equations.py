@@ -127,3 +127,23 @@ def test_chaplygin_sleigh_printed_equations_give_its_motion(method):
     assert sp.simplify((u_rate - values[b] * wd**2)) == 0
     assert sp.simplify(((values[I] + values[m] * values[b]**2) * a[derivative(theta, 2)]
                         + values[m] * values[b] * u * wd)) == 0
+
+
+@pytest.mark.parametrize("syntax", ["text", "latex"])
+def test_a_student_copying_the_printed_equations_is_right(syntax):
+    """Issue 14 item 1: the Atwood machine's printed Lagrange equations (multiplier and
+    constraint row included), copied into an answers file, all check correct."""
+    from dynsym.check.answers import parse_answers
+    from dynsym.check.checker import check
+    from dynsym.check.reference import reference
+    model = dynsym.parse(models.ATWOOD_PULLEY + "eom lagrange\n")
+    results = dynsym.derive(model, explain=True)
+    out = printed.outputs(model, results)
+    rows = printed.text_rows(out["text"])
+    if syntax == "latex":
+        rows = printed.latex_rows(out["latex"], len(rows))
+    quote = "'" if syntax == "latex" else '"'        # TOML: backslashes kept, primes kept
+    answers = "[answers]\n" + "".join(f"eom_{i} = {quote}{equation}{quote}\n"
+                                      for i, (_, equation) in enumerate(rows, start=1))
+    report = check(reference(model, results), parse_answers(answers), isolate=False)
+    assert len(report.results) == 3 and report.all_correct, report.to_dict()
