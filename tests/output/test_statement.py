@@ -6,6 +6,7 @@ import pytest
 
 import dynsym
 from dynsym.output.document import document
+from dynsym.output.latex import escape_text
 from dynsym.output.statement import statement, student_source
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -29,7 +30,8 @@ def test_documents_leave_out_the_instructor_comments(fmt):
     text = document(model, dynsym.derive(model, explain=True), SOURCE, fmt)
     for internal in ("seed lines", "misprint", "verified", "rad/s"):
         assert internal not in text
-    assert "frame A = rotate(N, z, w*t)\n" in text           # the model, as written
+    written = "frame A = rotate(N, z, w*t)"                   # the model, as written
+    assert (escape_text(written).replace(" ", "~") if fmt == "latex" else written + "\n") in text
     title = "Example 9.1 -- A bead on a wire that turns about the vertical, at the " \
             "constant rate w"
     assert (f"\\title{{{title}}}" if fmt == "latex" else f"# {title}\n") in text
