@@ -22,9 +22,9 @@ from importlib import import_module
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from .errors import (Diagnostic, DslSyntaxError, DynsymError, KinematicsError, LimitError,
-                     ModelError, Source, Span)
+from .errors import DslSyntaxError, DynsymError, KinematicsError, LimitError, ModelError
 from .limits import Limits
+from .sourcetext import decode
 
 if TYPE_CHECKING:
     from .model import Model
@@ -72,16 +72,7 @@ def load(path, limits: Limits = Limits(), data: bytes | None = None) -> Model:
     has read them already)."""
     path = Path(path)
     data = path.read_bytes() if data is None else data
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        before = data[:exc.start]
-        line = before.count(b"\n") + 1
-        column = exc.start - (before.rfind(b"\n") + 1) + 1
-        source = Source(str(path), data.decode("utf-8", errors="replace"))
-        raise DslSyntaxError(Diagnostic(
-            f"the file is not UTF-8 text (byte 0x{data[exc.start]:02x})",
-            Span(source, line, column, line, column + 1))) from None
+    text = decode(data, str(path), DslSyntaxError)
     return parse(text, str(path), limits)
 
 

@@ -28,10 +28,21 @@ def _answers(tmp_path, text):
 
 def test_all_correct_exits_0_with_a_readable_report(tmp_path, capsys):
     answers = _answers(tmp_path, "[answers]\nv = '[-3, 3*sqrt(3), 0]'\na = '-36*N.y'\n"
-                                 "sdot = '6.00'\n")
+                                 "sdot = '6.00'\na_n = '18'\n")
     assert main(["check", SLOTTED, "--answers", answers]) == 0
     out = capsys.readouterr().out
-    assert "v: correct (symbolic)" in out and out.rstrip().endswith("(3 of 3 correct)")
+    assert "v: correct (symbolic)" in out and out.rstrip().endswith("(4 of 4 correct)")
+
+
+def test_a_missing_answer_scores_zero_and_the_report_says_so(tmp_path, capsys):
+    answers = _answers(tmp_path, "[answers]\nv = '[-3, 3*sqrt(3), 0]'\n")
+    assert main(["check", SLOTTED, "--answers", answers]) == 1
+    lines = capsys.readouterr().out.splitlines()
+    assert "a: wrong (score 0): no answer given (a missing answer scores 0)" in lines
+    assert lines[-1] == "score: 0.25 (1 of 4 correct, 3 not answered)"
+    assert main(["check", SLOTTED, "--answers", answers, "--format", "json"]) == 1
+    data = json.loads(capsys.readouterr().out)
+    assert data["score"] == 0.25 and data["unanswered"] == ["a", "sdot", "a_n"]
 
 
 def test_json_report_and_exit_1_when_any_is_wrong(tmp_path, capsys):
@@ -64,7 +75,7 @@ def test_bad_settings_and_missing_files_exit_2(tmp_path, problem, capsys):
 
 def test_instructor_mistakes_next_to_the_problem(tmp_path, problem, capsys):
     (tmp_path / "pendulum.check.toml").write_text(
-        "[[mistakes]]\nname = 'x'\nanswer = 'a'\nmessage = 'the pendulum is not at rest'\n"
+        "[check]\nrequired = ['x']\n[[mistakes]]\nname = 'x'\nanswer = 'a'\nmessage = 'the pendulum is not at rest'\n"
         "score = 0.5\n")
     answers = _answers(tmp_path, "[answers]\nx = 'a'\n")
     assert main(["check", str(problem), "--answers", answers, "--format", "json"]) == 1
@@ -78,10 +89,12 @@ def test_grade_writes_the_gradebook(tmp_path, problem, capsys):
     folder.mkdir()
     (folder / "ann.toml").write_text("[answers]\nx = 'a + l*sin(theta)'\n")
     (folder / "ben.toml").write_text("[answers]\nx = '__import__(\"os\")'\n")
+    (folder / "cy.toml").write_text("[answers]\n")
+    (tmp_path / "pendulum.check.toml").write_text("[check]\nrequired = ['x']\n")
     out = tmp_path / "grades"
     assert main(["grade", str(problem), str(folder), "-o", str(out), "--jobs", "1"]) == 0
-    assert "graded 2 submissions" in capsys.readouterr().out
-    assert (out / "gradebook.csv").read_text().splitlines()[1:] == ["ann,1.0,1.0,",
-                                                                    "ben,0.0,0.0,"]
-    assert json.loads((out / "grades.json").read_text())["summary"]["students"] == 2
+    assert "graded 3 submissions" in capsys.readouterr().out
+    assert (out / "gradebook.csv").read_text().splitlines() == [
+        "student,score,x,unanswered,error", "ann,1.0,1.0,,", "ben,0.0,0.0,,", "cy,0.0,0.0,x,"]
+    assert json.loads((out / "grades.json").read_text())["summary"]["students"] == 3
     assert main(["grade", str(problem), str(tmp_path / "nowhere")]) == 2

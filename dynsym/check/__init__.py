@@ -14,8 +14,8 @@ Examples
 >>> import dynsym.check as hw
 >>> reference, settings = hw.prepare("problems/ch1/ex1_06_slotted_guide.dyn")
 >>> report = hw.check(reference, hw.parse_answers("[answers]\\nv = '[-3, 3*sqrt(3), 0]'"))
->>> report.to_dict()["score"], report.results[0].feedback
-(1.0, 'correct (symbolic)')
+>>> report.results[0].feedback, report.unanswered, report.score
+('correct (symbolic)', ('a', 'sdot', 'a_n'), 0.25)
 """
 
 from .answers import AnswersError, load_answers, parse_answers

@@ -1,6 +1,7 @@
 """Answers files: TOML tables mapping result names to answers written as text.
 
-A student's file has an ``[answers]`` table (and optionally ``[check]`` settings)::
+A student's file has an ``[answers]`` table (other tables are ignored: the tolerance and
+the other settings are the instructor's, :mod:`.settings`)::
 
     [answers]
     v_P = "-w*(a + l*sin(theta))*A.x + l*theta'*cos(theta)*A.y"
@@ -26,6 +27,7 @@ import tomllib
 from dataclasses import dataclass, field
 
 from ..errors import Diagnostic, DynsymError, Source, Span
+from .. import sourcetext
 from ..limits import DEFAULT_LIMITS, Limits
 
 
@@ -54,15 +56,15 @@ class Answer:
 
 @dataclass(frozen=True)
 class AnswerSheet:
-    """The answers of one file, in file order, and the file's ``[check]`` settings."""
+    """The answers of one file, in file order."""
 
     answers: tuple[Answer, ...]
-    settings: dict = field(default_factory=dict, compare=False)
     name: str = "<answers>"
 
 
 def read_toml(text: str, name: str, limits: Limits = DEFAULT_LIMITS) -> tuple[dict, Source]:
-    """Parse TOML text, turning its errors into located :class:`AnswersError`."""
+    """Parse TOML text, turning its errors (and nesting too deep for the reader) into
+    located :class:`AnswersError`."""
     source = Source(name, text)
     if len(text) > limits.max_source_chars:
         raise AnswersError(Diagnostic(f"the file is {len(text)} characters long, more than "
@@ -70,6 +72,10 @@ def read_toml(text: str, name: str, limits: Limits = DEFAULT_LIMITS) -> tuple[di
                                       Span(source, 1, 1, 1, 2)))
     try:
         return tomllib.loads(text), source
+    except RecursionError:            # tomllib reads nested arrays and tables recursively
+        raise AnswersError(Diagnostic("not valid TOML here: arrays or tables nested too "
+                                      "deeply", Span(source, 1, 1, 1, 2),
+                                      hint="write each answer as name = \"text\"")) from None
     except tomllib.TOMLDecodeError as exc:
         found = re.search(r"\(at line (\d+), column (\d+)\)", str(exc))
         line, column = (int(found.group(1)), int(found.group(2))) if found else (1, 1)
@@ -80,16 +86,9 @@ def read_toml(text: str, name: str, limits: Limits = DEFAULT_LIMITS) -> tuple[di
 
 
 def decode(data: bytes, name: str) -> str:
-    """UTF-8 text of a file's bytes, or a located error at the first bad byte."""
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        before = data[:exc.start]
-        line = before.count(b"\n") + 1
-        column = exc.start - (before.rfind(b"\n") + 1) + 1
-        source = Source(name, data.decode("utf-8", errors="replace"))
-        raise AnswersError(Diagnostic(f"the file is not UTF-8 text (byte 0x{data[exc.start]:02x})",
-                                      Span(source, line, column, line, column + 1))) from None
+    """UTF-8 text of an answers file's bytes (a byte order mark dropped), or a located
+    error at the first bad byte."""
+    return sourcetext.decode(data, name, AnswersError)
 
 
 def locate_key(source: Source, table: str, key: str) -> tuple[int, int]:
@@ -127,7 +126,7 @@ def parse_answers(text: str, name: str = "<answers>", limits: Limits = DEFAULT_L
     Parameters
     ----------
     text : str
-        TOML with an ``[answers]`` table of strings; an optional ``[check]`` table.
+        TOML with an ``[answers]`` table of strings (other tables are ignored).
     name : str
         The file name used in error messages.
 
@@ -154,8 +153,7 @@ def parse_answers(text: str, name: str = "<answers>", limits: Limits = DEFAULT_L
         line, column = locate_key(source, "answers", key)
         answers.append(Answer(str(key), _answer_text(key, value, source, line, column),
                               line, column, source))
-    settings = data.get("check", {})
-    return AnswerSheet(tuple(answers), settings if isinstance(settings, dict) else {}, name)
+    return AnswerSheet(tuple(answers), name)
 
 
 def read_bounded(path, limits: Limits = DEFAULT_LIMITS) -> bytes:

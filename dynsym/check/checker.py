@@ -27,6 +27,10 @@ Examples
 v: correct (symbolic)
 x: wrong (score 0): sign error: this is the negative of the expected result (decided ...
 score: 0.5 (1 of 2 correct)
+>>> print(check(ref, parse_answers('[answers]\\nx = "l*sin(theta)"')).text())
+x: correct (symbolic)
+v: wrong (score 0): no answer given (a missing answer scores 0)
+score: 0.5 (1 of 2 correct, 1 not answered)
 """
 
 from __future__ import annotations
@@ -40,7 +44,7 @@ from .equivalence import Decision, Tolerance, same, same_equation
 from .evaluation import WrongShape, given
 from .feedback import equation_feedback, scalar_feedback, vector_feedback
 from .piecewise import piecewise_feedback, same_piecewise, wrong_branches
-from .reading import read, relocated, stated_precision
+from .reading import read, relocated
 from .reference import Reference, Target, reference
 from .sandbox import BudgetExceeded, run_limited, run_timed
 from .settings import Settings, load_settings
@@ -58,6 +62,8 @@ class Comparison:
 def _entrywise(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
     decisions = [same(a, e, tolerance) for a, e in zip(values, target.values)]
     wrong = tuple(i for i, d in enumerate(decisions) if not d.equal)
+    if wrong and all(decisions[i].method == "undecided" for i in wrong):
+        return Comparison(Decision(False, "undecided"), wrong)
     symbolic = all(d.method == "symbolic" for d in decisions)
     return Comparison(Decision(not wrong, "symbolic" if symbolic else "numeric"), wrong)
 
@@ -106,6 +112,14 @@ def _described(decision: Decision, tolerance: Tolerance) -> str:
         "decided numerically, at random points"
 
 
+#: What is said about a result that counts and has no answer.
+NO_ANSWER = "no answer given (a missing answer scores 0)"
+
+#: What is said when the reference is undefined at too many sample points to decide.
+UNDECIDED = ("not decided: the expected result is undefined at most random points, so "
+             "the answer could not be compared (ask the instructor)")
+
+
 def target_of(reference: Reference, answer: Answer) -> Target:
     """The result an answer names.
 
@@ -132,7 +146,7 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
     """
     target = target_of(reference, answer)
     reading = read(answer, settings.limits)
-    tolerance = Tolerance(rtol=max(rtol, stated_precision(reading)))
+    tolerance = Tolerance(rtol=rtol)
     try:
         values = given(reading, target, reference.model)
     except WrongShape as exc:
@@ -141,6 +155,8 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
         raise relocated(exc, answer) from None
     compare = COMPARATORS[target.kind]
     comparison = compare(values, target, tolerance)
+    if comparison.decision.method == "undecided":
+        return Verdict(answer.name, False, 0.0, UNDECIDED, "undecided")
     how = _described(comparison.decision, tolerance)
     if comparison.decision.equal:
         return Verdict(answer.name, True, 1.0, f"correct ({how})", comparison.decision.method)
@@ -179,7 +195,8 @@ def judge_timed(reference: Reference, answer: Answer, settings: Settings,
 
 def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Settings(),
           strict: bool = True, isolate: bool = True, memo: dict | None = None) -> Report:
-    """Check every answer of ``sheet``; required answers that are missing score 0.
+    """Check every answer of ``sheet``; a result that counts (every result, or the
+    instructor's ``required`` ones) and has no answer scores 0.
 
     Parameters
     ----------
@@ -207,7 +224,7 @@ def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Setting
 def _checked(reference: Reference, sheet: AnswerSheet, settings: Settings, strict: bool,
              run, memo: dict | None) -> Report:
     """:func:`check` with each answer's verdict given by ``run``."""
-    rtol = settings.tolerance_for(sheet.settings, reference.model.check_rtol)
+    rtol = settings.tolerance_for(reference.model.check_rtol)
     errors = ErrorCollector()
     verdicts = []
     memo = {} if memo is None else memo
@@ -225,8 +242,8 @@ def _checked(reference: Reference, sheet: AnswerSheet, settings: Settings, stric
                                     + "; ".join(d.message for d in exc.diagnostics)))
     errors.raise_if_any(AnswersError)
     given_names = {a.name for a in sheet.answers}
-    verdicts += [Verdict(name, False, 0.0, "no answer given")
-                 for name in settings.required if name not in given_names]
+    verdicts += [Verdict(name, False, 0.0, NO_ANSWER, "missing")
+                 for name in settings.counted(reference.names) if name not in given_names]
     return Report(tuple(verdicts))
 
 
@@ -263,7 +280,7 @@ def check_in_child(reference: Reference, sheet: AnswerSheet, settings: Settings 
     score: 0.5 (1 of 2 correct)
     """
     memo = {} if memo is None else memo
-    rtol = settings.tolerance_for(sheet.settings, reference.model.check_rtol)
+    rtol = settings.tolerance_for(reference.model.check_rtol)
     if all((a.name, a.text, rtol) in memo for a in sheet.answers if a.name in reference):
         return check(reference, sheet, settings, strict=False, memo=memo)  # nothing to run
     seconds = settings.budget.seconds * max(len(sheet.answers), 1) + SHEET_SECONDS

@@ -2,7 +2,11 @@
 
 Functions of time and their derivatives are frozen to plain symbols first (the answer and
 the reference share them). The difference is simplified; when that does not prove it zero,
-both are evaluated at seeded random points and compared with a relative tolerance. A
+both are evaluated at seeded random points (:mod:`.sampling`: both signs, magnitudes 0.1 to
+10, declared signs kept) and compared with a relative tolerance. A point where the
+reference is undefined is skipped; one where the reference is defined and the answer is
+not (``oo``, ``log(0)``, a division by zero) is a disagreement. With fewer than
+``samples`` points where the reference is defined nothing is decided (``"undecided"``). A
 :class:`Decision` says which method decided. Equations are compared up to a nonzero factor
 that does not depend on the state (coordinates, their rates and time).
 
@@ -16,17 +20,23 @@ Decision(equal=True, method='symbolic')
 Decision(equal=True, method='numeric')
 >>> same(2*x, x)
 Decision(equal=False, method='numeric')
+>>> same(x*sp.Abs(x), x**2), same(sp.oo, x)
+(Decision(equal=False, method='numeric'), Decision(equal=False, method='numeric'))
+>>> same(x, 1/(x - x))
+Decision(equal=False, method='undecided')
 """
 
 from __future__ import annotations
 
 import random
 from dataclasses import dataclass
+from itertools import islice
 
 import sympy as sp
 
 from ..model.symbols import freeze, t
 from ..queries.simplify import tidy
+from .sampling import draw
 
 
 #: Digits of the numbers the expressions are evaluated with.
@@ -47,7 +57,8 @@ class Tolerance:
 
 @dataclass(frozen=True)
 class Decision:
-    """Equal or not, and how that was decided (``"symbolic"`` or ``"numeric"``)."""
+    """Equal or not, and how that was decided: ``"symbolic"``, ``"numeric"``, or
+    ``"undecided"`` (not equal: the reference is undefined at too many points)."""
 
     equal: bool
     method: str
@@ -62,13 +73,17 @@ def value_at(expr, point: dict) -> complex | None:
     return value if value == value and abs(value) != float("inf") else None
 
 
+#: Points drawn for each one wanted, to make up for those where the reference is undefined.
+DRAWS_PER_POINT = 4
+
+
 def points(symbols, tolerance: Tolerance, fixed: dict | None = None):
-    """Seeded random points: each symbol (by name) uniform in [0.3, 1.7], except those in
-    ``fixed``."""
+    """Seeded random points (values by symbol, :func:`~.sampling.draw`), except for the
+    symbols in ``fixed``: ``DRAWS_PER_POINT`` times ``tolerance.samples`` of them."""
     rng = random.Random(tolerance.seed)
     ordered = sorted(symbols, key=lambda s: s.name)
-    for _ in range(tolerance.samples):
-        values = {s: sp.Float(rng.uniform(0.3, 1.7), DIGITS) for s in ordered}
+    for _ in range(tolerance.samples * DRAWS_PER_POINT):
+        values = {s: sp.Float(draw(s, rng), DIGITS) for s in ordered}
         values.update(fixed or {})
         yield values
 
@@ -93,14 +108,21 @@ def _proved(expr) -> bool:
     return sp.count_ops(expr) <= PROOF_OPS and tidy(expr) == 0
 
 
-def _numerically_equal(a, b, tolerance: Tolerance, fixed: dict | None = None,
-                       symbols=None) -> bool:
-    symbols = (a.free_symbols | b.free_symbols) if symbols is None else symbols
-    for point in points(symbols, tolerance, fixed):
-        x, y = value_at(a, point), value_at(b, point)
-        if x is not None and y is not None and not tolerance.close(x, y):
-            return False
-    return True
+def _agreement(a, b, tolerance: Tolerance) -> str:
+    """``"equal"``: ``a`` is ``b`` at ``tolerance.samples`` points where ``b`` is defined;
+    ``"different"``: somewhere ``a`` is not, or is undefined; else ``"undecided"``."""
+    defined = 0
+    for point in points(a.free_symbols | b.free_symbols, tolerance):
+        wanted = value_at(b, point)
+        if wanted is None:
+            continue
+        got = value_at(a, point)
+        if got is None or not tolerance.close(got, wanted):
+            return "different"
+        defined += 1
+        if defined == tolerance.samples:
+            return "equal"
+    return "undecided"
 
 
 def same(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
@@ -117,21 +139,31 @@ def same(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
     (a, b), _ = frozen(answer, expected)
     if _cheaply_zero(a - b):
         return Decision(True, "symbolic")
-    if not _numerically_equal(a, b, tolerance):
-        return Decision(False, "numeric")
+    outcome = _agreement(a, b, tolerance)
+    if outcome != "equal":
+        return Decision(False, "numeric" if outcome == "different" else "undecided")
     return Decision(True, "symbolic" if _proved(a - b) else "numeric")
 
 
 def _ratios(a, b, state, tolerance: Tolerance):
-    """``a / b`` at random states, the constants fixed (one set per round, two rounds)."""
+    """``a / b`` at up to ``tolerance.samples`` random states where ``b`` is defined and
+    nonzero, the constants fixed (one set per round, two rounds); ``None`` when ``a`` is
+    undefined at one of them."""
     symbols = a.free_symbols | b.free_symbols
     rounds = []
-    for constants in points(symbols - state, Tolerance(seed=tolerance.seed + 1, samples=2)):
+    constant_points = points(symbols - state, Tolerance(seed=tolerance.seed + 1))
+    for constants in islice(constant_points, 2):
         found = []
         for point in points(symbols & state, tolerance, constants):
-            x, y = value_at(a, point), value_at(b, point)
-            if x is not None and y not in (None, 0):
-                found.append(x / y)
+            y = value_at(b, point)
+            if y in (None, 0):
+                continue
+            x = value_at(a, point)
+            if x is None:
+                return None
+            found.append(x / y)
+            if len(found) == tolerance.samples:
+                break
         rounds.append(found)
     return rounds
 
@@ -157,7 +189,7 @@ def constant_ratio(answer, expected, tolerance: Tolerance = Tolerance()):
     if b == 0 or a == 0:
         return None
     rounds = _ratios(a, b, state, tolerance)
-    if not _state_free(rounds, tolerance):
+    if rounds is None or not _state_free(rounds, tolerance):
         return None
     ratio = tidy(a / b) if sp.count_ops(a) + sp.count_ops(b) <= PROOF_OPS else None
     if ratio is not None and not ratio.free_symbols & state:
@@ -186,8 +218,11 @@ def same_equation(answer, expected, tolerance: Tolerance = Tolerance()) -> Decis
     if b == 0 or a == 0:
         return Decision(a == b, "symbolic")
     rounds = _ratios(a, b, state, tolerance)
-    if not _state_free(rounds, tolerance) or any(r and r[0] == 0 for r in rounds):
+    if rounds is None or not _state_free(rounds, tolerance) \
+            or any(r and r[0] == 0 for r in rounds):
         return Decision(False, "numeric")
+    if any(len(r) < tolerance.samples for r in rounds):
+        return Decision(False, "undecided")
     if _proved_multiple(a, b, state):
         return Decision(True, "symbolic")
     return Decision(True, "numeric")

@@ -16,12 +16,14 @@ Examples
 >>> _ = (folder / "class" / "ada.toml").write_text("[answers]\\nw = '3*N.z'\\n")
 >>> _ = (folder / "class" / "bob.toml").write_text("[answers]\\nw = '[0, 0, -3]'\\n")
 >>> _ = (folder / "class" / "eve.toml").write_text("[answers\\n")
+>>> _ = (folder / "class" / "joe.toml").write_text("[answers]\\n")
 >>> book = grade(problem, folder / "class", jobs=2)
 >>> print(book.csv(), end="")
-student,score,w,error
-ada,1.0,1.0,
-bob,0.0,0.0,
-eve,0.0,,not valid TOML: Expected ']' at the end of a table declaration
+student,score,w,unanswered,error
+ada,1.0,1.0,,
+bob,0.0,0.0,,
+eve,0.0,,,not valid TOML: Expected ']' at the end of a table declaration
+joe,0.0,0.0,w,
 """
 
 from __future__ import annotations
@@ -63,6 +65,7 @@ class Row:
         out = {"student": self.student, "score": self.score}
         if self.report is not None:
             out["results"] = self.report.to_dict()["results"]
+            out["unanswered"] = list(self.report.unanswered)
         if self.error is not None:
             out["error"] = self.error
         return out
@@ -76,14 +79,16 @@ class Gradebook:
     names: tuple[str, ...]
 
     def csv(self) -> str:
-        """``student,score,<each result>,error``."""
+        """``student,score,<each result>,unanswered,error``: ``unanswered`` lists the
+        results without an answer (scored 0), separated by spaces."""
         out = io.StringIO()
         writer = csv.writer(out, lineterminator="\n")
-        writer.writerow(["student", "score", *self.names, "error"])
+        writer.writerow(["student", "score", *self.names, "unanswered", "error"])
         for row in self.rows:
             scores = {v.name: v.score for v in row.report.results} if row.report else {}
+            missing = " ".join(row.report.unanswered) if row.report else ""
             writer.writerow([row.student, row.score, *(scores.get(n, "") for n in self.names),
-                             row.error or ""])
+                             missing, row.error or ""])
         return out.getvalue()
 
     def to_dict(self) -> dict:

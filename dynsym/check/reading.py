@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, replace
-from decimal import Decimal
 
 from ..dsl.parser import parse_expression
 from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source, Span
@@ -84,13 +83,33 @@ def relocated(error: DynsymError, answer: Answer) -> DynsymError:
     return type(error)(moved)
 
 
-def depth(node: ex.Node) -> int:
-    """Nesting depth of a node tree (without recursion)."""
+#: Operators whose left-associative chains (``a + b + c + ...``) count as one level.
+_CHAINS = {"+", "-", "*", "/"}
+#: The most nodes on one path of an answer's tree, chains counted in full: a sum or
+#: product of more terms is refused (it is evaluated by recursion).
+MAX_HEIGHT = 500
+
+
+def depth(node: ex.Node, flat_chains: bool = True) -> int:
+    """Nesting depth of a node tree (without recursion). A chain ``a + b - c + ...`` is
+    flat, as the DSL's parser counts (only right operands, arguments, signs and powers
+    nest) unless ``flat_chains`` is false.
+
+    Examples
+    --------
+    >>> long_sum = read(" + ".join(f"a{i}" for i in range(120))).left
+    >>> depth(long_sum), depth(long_sum, flat_chains=False)
+    (2, 120)
+    >>> depth(read("a + (b + (c + d))").left)
+    4
+    """
     deepest, stack = 0, [(node, 1)]
     while stack:
         current, level = stack.pop()
         deepest = max(deepest, level)
-        stack.extend((child, level + 1) for child in ex.children(current))
+        flat = flat_chains and isinstance(current, ex.BinOp) and current.op in _CHAINS
+        stack.extend((child, level if flat and index == 0 else level + 1)
+                     for index, child in enumerate(ex.children(current)))
     return deepest
 
 
@@ -98,6 +117,9 @@ def _parse_side(text: str, syntax: str, limits: Limits) -> ex.Node:
     node = SYNTAXES[syntax][1](text, "<answer>", limits)
     if depth(node) > limits.max_depth:
         raise LimitError(Diagnostic(f"expression nested deeper than {limits.max_depth}"))
+    if depth(node, flat_chains=False) > MAX_HEIGHT:
+        raise LimitError(Diagnostic(f"a sum or product of more than {MAX_HEIGHT} terms",
+                                    hint="collect terms, or factor the expression"))
     return node
 
 
@@ -152,26 +174,3 @@ def read(text: str | Answer, limits: Limits = DEFAULT_LIMITS) -> Reading:
         except DynsymError as exc:
             raise relocated(exc, answer) from None
     return Reading(sides[0], sides[1] if len(sides) > 1 else None, syntax)
-
-
-def stated_precision(reading: Reading) -> float:
-    """The relative precision the answer's decimal numbers were given to: the largest
-    half unit of the last written digit over the number (``6.45`` gives 0.005/6.45);
-    0 when every number is exact (integers).
-
-    Examples
-    --------
-    >>> round(stated_precision(read("6.45*a")), 6)
-    0.000775
-    >>> stated_precision(read("2*a/3"))
-    0.0
-    """
-    worst = 0.0
-    for node in reading.nodes:
-        for item in ex.walk(node):
-            if isinstance(item, ex.Number) and "." in item.text:
-                value = Decimal(item.text)
-                if value != 0:
-                    half_unit = Decimal(5) * Decimal(10) ** (value.as_tuple().exponent - 1)
-                    worst = max(worst, float(half_unit / abs(value)))
-    return worst

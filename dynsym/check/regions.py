@@ -2,9 +2,9 @@
 
 A branch of ``Piecewise((a, c1), (b, c2), (d, True))`` applies where its condition holds
 and no earlier one does. Its points are drawn at random (seeded) and kept when they fall in
-the region; the symbols' declared signs are respected (a positive constant stays
-positive). A region of measure zero such as ``c**2 == 4*k*m`` is reached by solving the
-equality for one symbol. The points are exact rationals (and the roots of those
+the region (:mod:`.sampling`: either sign, magnitudes 0.1 to 10, the symbols' declared
+signs respected: a positive constant stays positive). A region of measure zero such as
+``c**2 == 4*k*m`` is reached by solving the equality for one symbol. The points are exact rationals (and the roots of those
 equalities), so that a condition like ``Eq(...)`` holds exactly at them.
 
 Examples
@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .equivalence import Tolerance
+from .sampling import draw
 
 #: Random draws tried for one region before giving up on it.
 MAX_DRAWS = 400
@@ -47,17 +48,6 @@ class Region:
     @property
     def is_otherwise(self) -> bool:
         return self.condition == sp.true
-
-
-def _draw(symbol: sp.Symbol, rng: random.Random, wide: bool) -> sp.Rational:
-    """A random exact value for ``symbol``: in [0.3, 1.7] as elsewhere, or (``wide``)
-    from 0.05 to 5 with either sign unless the symbol is declared positive or
-    nonnegative."""
-    if not wide:
-        return sp.Rational(rng.randint(300, 1700), 1000)
-    magnitude = sp.Rational(rng.randint(50, 5000), 1000)
-    signed = not (symbol.is_positive or symbol.is_nonnegative)
-    return -magnitude if signed and rng.random() < 0.5 else magnitude
 
 
 def _admissible(symbol: sp.Symbol, value) -> bool:
@@ -99,11 +89,10 @@ def _points(where, symbols, tolerance: Tolerance, seed: int) -> tuple[dict, ...]
     ordered = sorted(symbols, key=lambda s: s.name)
     solved, roots = _solved(where, set(ordered))
     found = []
-    for draw in range(MAX_DRAWS):
+    for _ in range(MAX_DRAWS):
         if len(found) == tolerance.samples:
             break
-        point = {s: _draw(s, rng, wide=draw >= MAX_DRAWS // 4) for s in ordered
-                 if s != solved}
+        point = {s: draw(s, rng) for s in ordered if s != solved}
         if solved is not None:
             values = [r.xreplace(point) for r in roots]
             values = [v for v in values if _admissible(solved, v)]

@@ -5,10 +5,11 @@ It sits next to the problem (``ex1_06_slotted_guide.dyn`` ->
 
     [check]
     rtol = 1e-6              # relative tolerance of the numeric comparison (over the
-                             # problem file's "check rtol = ...", the answers file's rtol)
+                             # problem file's "check rtol = ...")
     seconds = 10             # time limit per answer
     memory_mb = 1024         # memory limit per answer (beyond what dynsym itself uses)
-    required = ["v", "a"]    # answers that count (a missing one scores 0)
+    required = ["v", "a"]    # the results that count (default: all; a missing answer
+                             # scores 0)
 
     [[mistakes]]
     name = "a"                               # the result it belongs to
@@ -49,7 +50,7 @@ class Mistake:
 
 @dataclass(frozen=True)
 class Settings:
-    """How answers are checked (``rtol`` ``None``: the answers file's, or the default)."""
+    """How answers are checked (``rtol`` ``None``: the problem file's, or the default)."""
 
     rtol: float | None = None
     budget: Budget = field(default_factory=Budget)
@@ -57,25 +58,31 @@ class Settings:
     mistakes: tuple[Mistake, ...] = ()
     limits: Limits = DEFAULT_LIMITS
 
-    def tolerance_for(self, sheet_settings: dict, problem_rtol: float | None = None) -> float:
+    def tolerance_for(self, problem_rtol: float | None = None) -> float:
         """The tolerance answers are compared with: the instructor's check file's, else
-        the problem file's (``check rtol = ...``), else the answers file's ``[check]
-        rtol``, else the default.
+        the problem file's (``check rtol = ...``), else the default. Nothing a student
+        writes changes it.
 
         Examples
         --------
-        >>> Settings().tolerance_for({"rtol": 1e-4}, problem_rtol=1e-6)
-        1e-06
-        >>> Settings(rtol=1e-3).tolerance_for({"rtol": 1e-4}, problem_rtol=1e-6)
+        >>> Settings().tolerance_for(problem_rtol=1e-6), Settings().tolerance_for()
+        (1e-06, 1e-08)
+        >>> Settings(rtol=1e-3).tolerance_for(problem_rtol=1e-6)
         0.001
         """
         if self.rtol is not None:
             return self.rtol
-        if problem_rtol is not None:
-            return problem_rtol
-        given = sheet_settings.get("rtol")
-        return float(given) if isinstance(given, (int, float)) and 0 <= given < 1 \
-            else DEFAULT_RTOL
+        return DEFAULT_RTOL if problem_rtol is None else problem_rtol
+
+    def counted(self, names) -> tuple[str, ...]:
+        """The results that count among ``names`` (every one unless some are required).
+
+        Examples
+        --------
+        >>> Settings().counted(["v", "a"]), Settings(required=("a",)).counted(["v", "a"])
+        (('v', 'a'), ('a',))
+        """
+        return self.required or tuple(names)
 
     def mistakes_for(self, name: str) -> tuple[Mistake, ...]:
         return tuple(m for m in self.mistakes if m.answer.name == name)

@@ -5,7 +5,7 @@ Examples
 >>> report = Report((Verdict("v", True, 1.0, "correct (symbolic)"),
 ...                  Verdict("a", False, 0.0, "sign error")))
 >>> report.to_dict()
-{'score': 0.5, 'results': [{'name': 'v', 'correct': True, 'score': 1.0, 'feedback': 'correct (symbolic)'}, {'name': 'a', 'correct': False, 'score': 0.0, 'feedback': 'sign error'}]}
+{'score': 0.5, 'results': [{'name': 'v', 'correct': True, 'score': 1.0, 'feedback': 'correct (symbolic)'}, {'name': 'a', 'correct': False, 'score': 0.0, 'feedback': 'sign error'}], 'unanswered': []}
 >>> print(report.text())
 v: correct (symbolic)
 a: wrong (score 0): sign error
@@ -26,7 +26,12 @@ class Verdict:
     correct: bool
     score: float
     feedback: str
-    method: str = ""              # "symbolic" or "numeric": what decided
+    method: str = ""   # what decided: "symbolic", "numeric", "undecided", "mistake", or
+                       # "missing" (no answer was given)
+
+    @property
+    def answered(self) -> bool:
+        return self.method != "missing"
 
     def to_dict(self) -> dict:
         return {"name": self.name, "correct": self.correct, "score": self.score,
@@ -51,11 +56,17 @@ class Report:
         return round(sum(v.score for v in self.results) / len(self.results), 6)
 
     @property
+    def unanswered(self) -> tuple[str, ...]:
+        """The results that count and have no answer (each scored 0)."""
+        return tuple(v.name for v in self.results if not v.answered)
+
+    @property
     def all_correct(self) -> bool:
         return bool(self.results) and all(v.correct for v in self.results)
 
     def to_dict(self) -> dict:
-        return {"score": self.score, "results": [v.to_dict() for v in self.results]}
+        return {"score": self.score, "results": [v.to_dict() for v in self.results],
+                "unanswered": list(self.unanswered)}
 
     def json(self) -> str:
         return json.dumps(self.to_dict(), indent=2)
@@ -63,7 +74,9 @@ class Report:
     def text(self) -> str:
         right = sum(v.correct for v in self.results)
         lines = [v.line() for v in self.results]
-        lines.append(f"score: {self.score:g} ({right} of {len(self.results)} correct)")
+        missing = f", {len(self.unanswered)} not answered" if self.unanswered else ""
+        lines.append(f"score: {self.score:g} ({right} of {len(self.results)} correct"
+                     f"{missing})")
         return "\n".join(lines)
 
 

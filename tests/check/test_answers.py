@@ -12,9 +12,10 @@ def test_answers_keep_their_place_in_the_file():
     assert sheet.answers[0].span(1, 3).location == "hw.toml:3:10"
 
 
-def test_check_table_is_read_as_settings():
-    sheet = parse_answers('[check]\nrtol = 1e-4\n[answers]\nv = "1"\n')
-    assert sheet.settings == {"rtol": 1e-4}
+def test_other_tables_than_answers_are_ignored():
+    sheet = parse_answers('[check]\nrtol = 0.999\n[answers]\nv = "1"\n')
+    assert [(a.name, a.text) for a in sheet.answers] == [("v", "1")]
+    assert not hasattr(sheet, "settings")
 
 
 @pytest.mark.parametrize("text, message, line", [
@@ -46,3 +47,18 @@ def test_locate_key_only_inside_its_table():
     source = Source("f", "[check]\nv = 'x'\n[answers]\n  v   =   \"y\"\n")
     assert locate_key(source, "answers", "v") == (4, 12)
     assert locate_key(source, "answers", "w") == (3, 1)
+
+
+@pytest.mark.parametrize("nested", ["[" * 500 + "]" * 500, "{a = " * 500 + "1" + "}" * 500],
+                         ids=["arrays", "inline-tables"])
+def test_toml_nested_too_deeply_is_a_located_error_not_a_recursion_error(nested):
+    with pytest.raises(AnswersError, match="nested too deeply") as info:
+        parse_answers(f"[answers]\nx = {nested}\n", "hw.toml")
+    assert info.value.render().startswith("hw.toml:1:1: error")
+
+
+def test_a_byte_order_mark_is_dropped(tmp_path):
+    path = tmp_path / "hw.toml"
+    path.write_bytes("\ufeff[answers]\nv = '3*N.x'\n".encode("utf-8"))
+    (answer,) = load_answers(path).answers
+    assert (answer.name, answer.text, answer.line, answer.column) == ("v", "3*N.x", 2, 6)

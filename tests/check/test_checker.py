@@ -1,3 +1,5 @@
+import json
+
 import pytest
 
 from dynsym.check.answers import AnswersError, parse_answers
@@ -9,6 +11,8 @@ from .models import pendulum
 
 RIGHT = {
     "v_P": "-w*(a + l*sin(theta))*A.x + l*theta'*cos(theta)*A.y + l*theta'*sin(theta)*A.z",
+    "2": "[-2*l*w*theta'*cos(theta), -a*w^2 - l*w^2*sin(theta) - l*theta'^2*sin(theta)"
+         " + l*theta''*cos(theta), l*(theta''*sin(theta) + theta'^2*cos(theta))]",
     "x": "a + l*sin(theta)",
     "omega": "[theta', w*sin(theta), w*cos(theta)]",
     "eom_1": "l*theta'' + g*sin(theta) = w^2*(a + l*sin(theta))*cos(theta)",
@@ -32,30 +36,31 @@ def test_right_answers_in_every_form_are_correct():
 def test_the_report_has_the_json_contract():
     answers = dict(RIGHT, x="-a - l*sin(theta)")
     data = check(pendulum(), parse_answers(_sheet(answers)), isolate=False).to_dict()
-    assert list(data) == ["score", "results"] and data["score"] == 0.8
+    assert list(data) == ["score", "results", "unanswered"]
+    assert data["score"] == 0.833333 and data["unanswered"] == []
     assert all(list(r) == ["name", "correct", "score", "feedback"] for r in data["results"])
     wrong = [r for r in data["results"] if not r["correct"]]
     assert [r["name"] for r in wrong] == ["x"] and "sign error" in wrong[0]["feedback"]
 
 
-@pytest.mark.parametrize("text, correct", [
-    ("[-3, 5.196, 0]", True),          # 3*sqrt(3) = 5.19615..., to the digits written
-    ("[-3, 5.20, 0]", True),
-    ("[-3, 5.19, 0]", False),          # off by 0.006 where 0.005 is the stated precision
-    ("[-3, 5.1962, 0]", True),
-    ("[-3.0, 5.196152422706632, 0]", True),
-    ("[-3, 5.19615, 0.1]", False),
+@pytest.mark.parametrize("text, rtol, correct", [
+    ("[-3, 5.196, 0]", 1e-8, False),   # 3*sqrt(3) = 5.19615...: the digits written do not
+    ("[-3, 5.20, 0]", 1e-8, False),    # widen the tolerance
+    ("[-3., 1.*5.2, 0]", 1e-8, False),   # "1." once widened it to 0.5
+    ("[-3.0, 5.196152422706632, 0]", 1e-8, True),
+    ("[-3, 5.196, 0]", 1e-4, True),    # the instructor's tolerance counts
+    ("[-3, 5.19, 0]", 1e-4, False),
 ])
-def test_numbers_are_accepted_to_the_precision_they_are_written_with(text, correct):
+def test_decimals_are_compared_with_the_instructors_tolerance(text, rtol, correct):
     import dynsym
     from dynsym.check.reference import reference
     from tests.acceptance.answers import PROBLEMS, results
     path = "ch1/ex1_06_slotted_guide.dyn"
     ref = reference(dynsym.load(PROBLEMS / path), results(path))
     verdict = judge(ref, parse_answers(f"[answers]\nv = '{text}'\n").answers[0], Settings(),
-                    1e-8)
+                    rtol)
     assert verdict.correct == correct, verdict.feedback
-    if correct and "." in text:
+    if correct:
         assert "numeric" in verdict.feedback
 
 
@@ -70,7 +75,8 @@ def test_unusable_answers_are_reported_together_with_their_places():
 
 def test_unusable_answers_score_zero_when_grading():
     sheet = parse_answers("[answers]\nx = 'a +'\nK = '1'\n")
-    report = check(pendulum(), sheet, strict=False, isolate=False)
+    report = check(pendulum(), sheet, Settings(required=("x", "K")), strict=False,
+                   isolate=False)
     assert [v.correct for v in report.results] == [False, False]
     assert report.results[0].feedback.startswith("unusable answer")
 
@@ -80,12 +86,26 @@ def test_required_answers_that_are_missing_score_zero():
     report = check(pendulum(), parse_answers(_sheet({"x": RIGHT["x"]})), settings,
                    isolate=False)
     assert [(v.name, v.score) for v in report.results] == [("x", 1.0), ("K", 0.0)]
-    assert report.results[1].feedback == "no answer given"
+    assert report.results[1].feedback == "no answer given (a missing answer scores 0)"
+    assert report.unanswered == ("K",)
+
+
+def test_without_a_check_file_every_result_counts_and_a_missing_one_scores_zero():
+    # issue 14: one answer of six once scored 1.0
+    report = check(pendulum(), parse_answers(_sheet({"x": RIGHT["x"]})), isolate=False)
+    assert report.score == round(1 / 6, 6) and not report.all_correct
+    assert set(report.unanswered) == set(RIGHT) - {"x"}
+    lines = report.text().splitlines()
+    assert "K: wrong (score 0): no answer given (a missing answer scores 0)" in lines
+    assert lines[-1] == "score: 0.166667 (1 of 6 correct, 5 not answered)"
+    data = json.loads(report.json())
+    assert sorted(data["unanswered"]) == sorted(set(RIGHT) - {"x"})
+    assert {r["name"]: r["score"] for r in data["results"]}["K"] == 0.0
 
 
 def test_instructor_mistakes_give_their_message_and_partial_credit():
     settings = parse_settings(
-        "[[mistakes]]\nname = 'x'\nanswer = 'a + l*cos(theta)'\n"
+        "[check]\nrequired = ['x']\n[[mistakes]]\nname = 'x'\nanswer = 'a + l*cos(theta)'\n"
         "message = 'theta is measured from the vertical: the y offset is l sin(theta)'\n"
         "score = 0.25\n")
     report = check(pendulum(), parse_answers(_sheet({"x": "l*cos(theta) + a"})), settings,
@@ -96,12 +116,13 @@ def test_instructor_mistakes_give_their_message_and_partial_credit():
     assert report.score == 0.25
 
 
-def test_the_answers_file_may_set_the_tolerance_unless_the_instructor_does():
-    loose = "[check]\nrtol = 0.01\n"
-    sheet = parse_answers(_sheet({"x": "a + 1.001*l*sin(theta)"}, loose))
-    assert check(pendulum(), sheet, isolate=False).all_correct
-    strict = Settings(rtol=1e-9)
-    assert not check(pendulum(), sheet, strict, isolate=False).all_correct
+@pytest.mark.parametrize("rtol", ["0.999", "0.01"])
+def test_the_answers_file_cannot_set_the_tolerance(rtol):
+    sheet = parse_answers(_sheet({"x": "a + 1.001*l*sin(theta)"}, f"[check]\nrtol = {rtol}\n"))
+    (verdict,) = check(pendulum(), sheet, Settings(required=("x",)), isolate=False).results
+    assert not verdict.correct and "rtol 1e-08" not in verdict.feedback
+    loose = Settings(rtol=0.01, required=("x",))
+    assert check(pendulum(), sheet, loose, isolate=False).all_correct
 
 
 def test_checking_in_a_child_process_gives_the_same_verdicts():
@@ -113,7 +134,7 @@ def test_an_answer_that_exhausts_its_budget_is_wrong_and_says_so():
     from dynsym.check.sandbox import Budget
     settings = Settings(budget=Budget(seconds=1.0))
     sheet = parse_answers(_sheet({"K": "(a + l + m + g + w + theta + theta')^1000"}))
-    (verdict,) = check(pendulum(), sheet, settings).results
+    verdict = check(pendulum(), sheet, settings).results[0]
     assert not verdict.correct and verdict.feedback.startswith("not checked")
 
 
@@ -133,21 +154,19 @@ def test_settings_are_checked_against_the_problem(tmp_path):
     assert "mistake for 'v_P': a scalar was given" in text
 
 
-def test_tolerance_precedence_check_file_then_problem_then_answers_file(tmp_path):
+def test_tolerance_precedence_check_file_then_problem_then_default(tmp_path):
     from dynsym.check.checker import prepare
     from .models import PENDULUM
     problem = tmp_path / "pendulum.dyn"
     problem.write_text(PENDULUM + "check rtol = 1e-3\n")
-    close = {"x": "a + 10001/10000*l*sin(theta)"}     # off by less than 1e-4 relative
-    loose = _sheet(close, "[check]\nrtol = 1e-2\n")
-    strict = _sheet(close, "[check]\nrtol = 1e-6\n")
+    close = parse_answers(_sheet({"x": "a + 10001/10000*l*sin(theta)"}))  # off by < 1e-4
     ref, settings = prepare(problem)
-    # the problem's 1e-3 beats the answers file's own tolerance, either way
-    assert check(ref, parse_answers(strict), settings, isolate=False).all_correct
-    assert check(ref, parse_answers(loose), settings, isolate=False).all_correct
+    assert settings.tolerance_for(ref.model.check_rtol) == 1e-3
+    assert check(ref, close, settings, isolate=False).results[0].correct
     (tmp_path / "pendulum.check.toml").write_text("[check]\nrtol = 1e-6\n")
     ref, settings = prepare(problem)
-    assert not check(ref, parse_answers(loose), settings, isolate=False).all_correct
+    assert not check(ref, close, settings, isolate=False).results[0].correct
+    assert not check(pendulum(), close, isolate=False).results[0].correct     # 1e-8
 
 
 def test_a_whole_answers_file_in_one_child_gives_the_same_report():
@@ -164,7 +183,7 @@ def test_in_one_child_a_slow_answer_only_costs_itself():
     settings = parse_settings("[check]\nseconds = 1\n")
     sheet = parse_answers(_sheet({"K": "(a + l + m + g + w + theta + theta')^1000",
                                   "x": RIGHT["x"]}))
-    slow, right = check_in_child(pendulum(), sheet, settings).results
+    slow, right, *missing = check_in_child(pendulum(), sheet, settings).results
     assert slow.feedback == "not checked: the answer took longer than the time limit of 1 s"
     assert right.correct
 

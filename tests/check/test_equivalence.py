@@ -50,3 +50,46 @@ def test_constant_ratio():
     assert constant_ratio(-2 * m * sp.sin(th), sp.sin(th)) == -2 * m
     assert constant_ratio(sp.sin(th) * thd, sp.sin(th)) is None
     assert constant_ratio(0, th) is None
+
+
+#: Answers undefined at every point (and so once judged right: such points were skipped).
+UNDEFINED = ["oo", "-oo", "0*oo", "log(0)", "tan(pi/2)", "zoo", "nan", "1/(theta - theta)"]
+
+
+def test_an_answer_undefined_where_the_reference_is_defined_is_wrong():
+    for text in UNDEFINED:
+        answer = sp.sympify(text, locals={"theta": th})
+        for expected in (l * sp.sin(th), sp.Integer(0), thd**2):
+            decision = same(answer, expected)
+            assert not decision.equal and decision.method == "numeric", (text, expected)
+        assert not same_equation(answer, thdd + g / l * sp.sin(th)).equal, text
+
+
+def test_points_where_only_the_answer_is_defined_decide_nothing_else():
+    # the reference is undefined at every point: nothing is decided, nothing is correct
+    undefined = 1 / (th - th)
+    assert same(l, undefined) == Decision(False, "undecided")
+    assert same_equation(thdd, thdd * undefined) == Decision(False, "undecided")
+
+
+def test_sign_and_quadrant_errors_are_found():
+    # coordinates, rates and unconstrained constants are sampled with both signs
+    a = sp.Symbol("a", real=True)
+    assert not same(l * thd, l * sp.Abs(thd)).equal
+    assert not same(l * sp.sqrt(1 - sp.cos(th)**2), l * sp.sin(th)).equal
+    assert not same(sp.sqrt(a**2), a).equal
+    assert not same(sp.atan(sp.sin(th) / sp.cos(th)), th).equal
+    assert not same(sp.Abs(sp.cos(th)), sp.cos(th)).equal
+    assert same(sp.sqrt(l**2), l).equal           # l > 0 is declared: its sign is kept
+    assert same(sp.Abs(thd)**2, thd**2).equal
+
+
+def test_magnitudes_beyond_one_are_sampled():
+    # equal on [0.3, 1.7] (where cos(theta) > 0), not beyond pi/2
+    assert not same(sp.sqrt(1 - sp.sin(th)**2), sp.cos(th)).equal
+    assert not same(sp.sqrt(th**2), th).equal
+
+
+def test_the_catalogue_sign_conventions_still_hold():
+    t = sp.Symbol("t", nonnegative=True)           # time keeps its sign
+    assert same(sp.sqrt(t**2), t).equal

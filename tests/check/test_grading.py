@@ -89,13 +89,18 @@ def test_gradebook_csv_and_json(graded, tmp_path):
     book, expected, _, _ = graded
     table, report = write(book, tmp_path / "out")
     rows = list(csv.DictReader(io.StringIO(table.read_text())))
-    assert list(rows[0]) == ["student", "score", "x", "omega", "eom_1", "error"]
+    assert list(rows[0]) == ["student", "score", "x", "omega", "eom_1", "unanswered",
+                             "error"]
     assert len(rows) == 200
+    nothing = next(r for r in rows if r["student"] == "s063")    # [answers] zz = '1'
+    assert nothing["unanswered"] == "x omega eom_1" and nothing["x"] == "0.0"
     data = json.loads(report.read_text())
     assert data["summary"]["students"] == 200
     assert data["summary"]["unusable"] == sum(1 for r in book.rows if r.error)
     first = next(s for s in data["students"] if s["student"] in expected)
     assert list(first["results"][0]) == ["name", "correct", "score", "feedback"]
+    assert next(s for s in data["students"] if s["student"] == "s063")["unanswered"] == [
+        "x", "omega", "eom_1"]
 
 
 def test_a_missing_folder_is_an_error(tmp_path):

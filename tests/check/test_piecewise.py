@@ -92,7 +92,9 @@ def test_one_formula_for_a_piecewise_result_is_missing_a_branch():
 
 def test_a_piecewise_answer_to_a_plain_result_is_compared_as_usual():
     ref = pendulum()
-    assert _judged("x", "cases(a + l*sin(theta) if w > 0, 0 otherwise)", ref).correct
+    assert _judged("x", "cases(a + l*sin(theta) if l > 0, 0 otherwise)", ref).correct
+    # w is not declared positive: it is sampled with both signs
+    assert not _judged("x", "cases(a + l*sin(theta) if w > 0, 0 otherwise)", ref).correct
     assert not _judged("x", "cases(a + l*sin(theta) if w < 0, 0 otherwise)", ref).correct
 
 

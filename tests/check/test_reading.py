@@ -1,7 +1,7 @@
 import pytest
 
 from dynsym.check.answers import parse_answers
-from dynsym.check.reading import depth, read, stated_precision
+from dynsym.check.reading import depth, read
 from dynsym.dsl.parser import parse_expression
 from dynsym.errors import DslSyntaxError, LimitError
 
@@ -35,12 +35,6 @@ def test_malformed_equations(text):
         read(text)
 
 
-def test_stated_precision_is_half_the_last_digit():
-    assert stated_precision(read("2.50")) == pytest.approx(0.005 / 2.5)
-    assert stated_precision(read("1.5e3*x + 2")) == pytest.approx(50 / 1500)
-    assert stated_precision(read("3/4")) == 0
-
-
 def test_deep_latex_is_refused():
     with pytest.raises(LimitError):
         read(r"\sqrt{" * 150 + "x" + "}" * 150)
@@ -69,3 +63,14 @@ def test_cases_count_towards_the_depth():
         nested = f"cases({nested} if x < 0)"
     with pytest.raises(LimitError):
         read(nested)
+
+
+def test_a_long_flat_sum_is_not_too_deep():
+    # 120 terms once counted as 120 levels of nesting
+    long_sum = " + ".join(f"{i}*a*sin(theta)" for i in range(1, 121))
+    assert depth(read(long_sum).left) == 4        # sum, product, sin, theta
+
+
+def test_a_sum_of_more_terms_than_can_be_evaluated_is_refused():
+    with pytest.raises(LimitError, match="a sum or product of more than 500 terms"):
+        read(" + ".join(["a"] * 2500))

@@ -16,10 +16,9 @@ def test_everything_can_be_set():
 
 
 def test_defaults_and_tolerance_precedence():
-    assert Settings().tolerance_for({}) == DEFAULT_RTOL
-    assert Settings().tolerance_for({"rtol": 1e-3}) == 1e-3
-    assert Settings().tolerance_for({"rtol": "big"}) == DEFAULT_RTOL
-    assert Settings(rtol=1e-6).tolerance_for({"rtol": 1e-3}) == 1e-6
+    assert Settings().tolerance_for() == DEFAULT_RTOL
+    assert Settings().tolerance_for(problem_rtol=1e-3) == 1e-3
+    assert Settings(rtol=1e-6).tolerance_for(problem_rtol=1e-3) == 1e-6
 
 
 @pytest.mark.parametrize("text, message", [
