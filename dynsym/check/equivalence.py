@@ -48,7 +48,7 @@ class Tolerance:
     """How numbers are compared: relative tolerance, sample points and their seed."""
 
     rtol: float = 1e-8
-    samples: int = 6
+    samples: int = 12
     seed: int = 542
 
     def close(self, x: complex, y: complex) -> bool:

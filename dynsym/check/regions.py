@@ -14,7 +14,7 @@ Examples
 >>> a = sp.Symbol("a")
 >>> found = regions(sp.Piecewise((1, x**2 < a), (2, sp.Eq(x, a)), (3, True)), Tolerance())
 >>> [(str(r.condition), len(r.points)) for r in found]
-[('a > x**2', 6), ('Eq(a, x)', 6), ('True', 6)]
+[('a > x**2', 12), ('Eq(a, x)', 12), ('True', 12)]
 >>> all(p[x] == p[a] for p in found[1].points)
 True
 """

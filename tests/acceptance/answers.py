@@ -3,7 +3,9 @@
 The catalogue writes rates as plain symbols (``thetadot``, ``thetaddot``); here they are the
 derivatives of the coordinate functions, so an expected answer can be compared with what
 dynsym derives. Comparison is symbolic first (``simplify(a - b) == 0``), then numeric at
-seeded random points (every function of time and every derivative frozen to a number).
+seeded random points (every function of time and every derivative frozen to a number),
+drawn as the checker draws them (:func:`dynsym.check.sampling.draw`: both signs,
+magnitudes 0.1 to 10, a constant declared positive kept positive).
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import pytest
 import sympy as sp
 
 import dynsym
+from dynsym.check.sampling import draw
 from dynsym.model.symbols import coordinate, derivative, freeze, t
 
 PROBLEMS = Path(__file__).resolve().parents[2] / "problems"
@@ -46,20 +49,27 @@ def c(*names: str, **assumptions):
     return made[0] if len(made) == 1 else made
 
 
-def equal(actual, expected, tolerance: float = 1e-9, samples: int = 4) -> bool:
+def equal(actual, expected, tolerance: float = 1e-9, samples: int = 4, seed: int = 542
+          ) -> bool:
     """True when the expressions agree at seeded random points.
 
     Functions of time and their derivatives are frozen to symbols first; every symbol gets
-    a value by its *name*, so a constant declared ``> 0`` in a problem file matches the plain
-    real symbol of an expected answer.
+    a value by its *name* (either sign unless either side declares it positive), so a
+    constant declared ``> 0`` in a problem file matches the plain real symbol of an
+    expected answer.
     """
     (a, b), _ = freeze(sp.Tuple(sp.sympify(actual), sp.sympify(expected)))
     if a == b:
         return True
-    names = sorted({s.name for s in a.free_symbols | b.free_symbols})
-    rng = random.Random(542)
+    symbols = a.free_symbols | b.free_symbols
+    names = sorted({s.name for s in symbols})
+    # a name declared positive (or nonnegative) by either side stays positive
+    signed = {n: all(not (s.is_positive or s.is_nonnegative) for s in symbols if s.name == n)
+              for n in names}
+    rng = random.Random(seed)
     for _ in range(samples):
-        by_name = {n: rng.uniform(0.3, 1.7) for n in names}
+        by_name = {n: float(draw(sp.Symbol(n, real=True, positive=None if signed[n] else True),
+                                 rng)) for n in names}
         va, vb = (complex(e.evalf(subs={s: by_name[s.name] for s in e.free_symbols}))
                   for e in (a, b))
         if abs(va - vb) > tolerance * (1 + abs(vb)):

@@ -30,7 +30,7 @@ r2 = sqrt(2)
 A, K, bb = c("A", "K", "beta")
 tI = pi / (2 * bb)
 # Ex 1.7
-a7, b7, W = c("a", "b", "Omega")
+a7, b7, W = c("a", "b", "Omega", positive=True)      # as the problem declares them
 # Ex 1.9/1.10
 rho = c("rho")
 # Ex 1.11a

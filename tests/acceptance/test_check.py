@@ -1,8 +1,10 @@
 """Homework checking on the seed's worked examples (issue 7's acceptance).
 
 For every problem file under ``problems/``, each catalogue answer (the ``CASES`` of the
-chapter tests; for results without a catalogue case, the derived result those chapter tests
-verify) is written as answer text by dynsym's own text printer and must check as correct.
+chapter tests) is written as answer text by dynsym's own text printer and must check as
+correct. A result without a catalogue case is only read back: dynsym's own printed value
+(verified by the chapter tests) must check as correct against itself, a round-trip test of
+the printer and the answer reader, not an independent value.
 Three wrong variants are generated from it -- a sign flip, a missing term and a wrong factor
 (for equations, which may be scaled freely: a term's sign and a term's factor) -- and each
 must be rejected with the matching feedback. A piecewise result (the damping regimes) is
@@ -16,13 +18,16 @@ import pytest
 import sympy as sp
 
 from dynsym.check.answers import Answer
-from dynsym.check.checker import judge
+from dynsym.check.checker import COMPARATORS, judge
+from dynsym.check.equivalence import Tolerance
+from dynsym.check.evaluation import given
+from dynsym.check.reading import read
 from dynsym.check.reference import reference
 from dynsym.check.settings import DEFAULT_RTOL, Settings
 from dynsym.output.printing import text
 
 from . import test_ch1, test_ch2, test_ch3, test_ch4
-from .answers import PROBLEMS, results
+from .answers import PROBLEMS, equal, results
 
 import dynsym
 
@@ -50,14 +55,20 @@ def _expected(path, target):
         else [sp.sympify(value)]
 
 
+def _text(value) -> str:
+    """``value`` as a student writes it (the printer writes sympy's ``Abs``, the answer
+    syntax has ``abs``)."""
+    return text(value).replace("Abs(", "abs(")
+
+
 def _written(values, target) -> str:
     if target.kind == "vector":
-        return "[" + ", ".join(text(v) for v in values) + "]"
+        return "[" + ", ".join(_text(v) for v in values) + "]"
     if target.kind == "matrix":
         columns = target.shape[1]
         rows = [values[i:i + columns] for i in range(0, len(values), columns)]
-        return "[" + ", ".join("[" + ", ".join(text(e) for e in r) + "]" for r in rows) + "]"
-    return text(values[0])
+        return "[" + ", ".join("[" + ", ".join(_text(e) for e in r) + "]" for r in rows) + "]"
+    return _text(values[0])
 
 
 def _terms(value):
@@ -119,14 +130,98 @@ def _verdict(path, name, values):
     return judge(ref, Answer(name, _written(values, target)), Settings(), DEFAULT_RTOL)
 
 
-ANSWERS = [pytest.param(path, t.name, id=f"{path.split('/')[-1][:8]}-{t.name}")
-           for path in FILES for t in _targets(path)]
+def _param(path, name):
+    return pytest.param(path, name, id=f"{path.split('/')[-1][:8]}-{name}")
+
+
+ANSWERS = [_param(path, t.name) for path in FILES for t in _targets(path)
+           if (path, t.name) in CATALOGUE]
+#: Results without a catalogue case: dynsym's printed value is read back (round trip).
+ROUND_TRIPS = [_param(path, t.name) for path in FILES for t in _targets(path)
+               if (path, t.name) not in CATALOGUE]
 
 
 @pytest.mark.parametrize("path, name", ANSWERS)
 def test_catalogue_answer_checks_as_correct(path, name):
     verdict = _verdict(path, name, _expected(path, _reference(path)[name]))
     assert verdict.correct and verdict.score == 1.0, f"{name}: {verdict.feedback}"
+
+
+@pytest.mark.parametrize("path, name", ROUND_TRIPS)
+def test_printed_result_reads_back_as_correct(path, name):
+    verdict = _verdict(path, name, list(_reference(path)[name].values))
+    assert verdict.correct and verdict.score == 1.0, f"{name}: {verdict.feedback}"
+
+
+def _abs_of(kind):
+    return lambda v: v.replace(kind, lambda *args: sp.Abs(kind(*args)))
+
+
+def _abs_rates(v):
+    return v.xreplace({d: sp.Abs(d) for d in v.atoms(sp.Derivative)})
+
+
+#: Sign and quadrant errors, made mechanically from an answer: name -> change of an entry.
+HOSTILE_VARIANTS = {"negated": lambda v: -v, "abs of sin": _abs_of(sp.sin),
+                    "abs of cos": _abs_of(sp.cos), "abs of a rate": _abs_rates,
+                    "a term's sign": lambda v: _term_sign(v) or v}
+
+#: Every catalogued result that is a value (equations and piecewise results have their own
+#: variants above and below).
+VALUES = [_param(path, name) for path, name in CATALOGUE
+          if path in FILES and _reference(path)[name].kind in ("scalar", "vector", "matrix")]
+
+
+def _read(path, name, written: str) -> tuple:
+    """The checker's values of an answer text (the model's symbols and assumptions)."""
+    ref = _reference(path)
+    return given(read(written), ref[name], ref.model)
+
+
+def _accepted(path, name, values: tuple) -> bool:
+    """The checker's comparison (without the feedback) accepts ``values``."""
+    target = _reference(path)[name]
+    compare = COMPARATORS[target.kind]
+    return compare(values, target, Tolerance(DEFAULT_RTOL)).decision.equal
+
+
+@pytest.mark.parametrize("path, name", VALUES)
+def test_sign_and_quadrant_variants_are_rejected_where_they_differ(path, name):
+    """Each variant of the catalogue answer is rejected when it differs from it at
+    independent signed points (16, another seed) -- and accepted when it does not (``|sin
+    q|`` where only ``sin(q)^2`` occurs)."""
+    target = _reference(path)[name]
+    expected = _expected(path, target)
+    right = _read(path, name, _written(expected, target))
+    for variant, change in HOSTILE_VARIANTS.items():
+        wrong = [change(v) for v in expected]
+        if wrong == expected:
+            continue
+        got = _read(path, name, _written(wrong, target))
+        differs = not all(equal(w, r, samples=16, seed=7) for w, r in zip(got, right))
+        outcome = "rejected" if differs else "accepted"
+        assert _accepted(path, name, got) != differs, f"{variant} not {outcome}: {wrong}"
+
+
+#: Answers undefined everywhere (once right: the points where they were undefined were
+#: skipped), for a value in every entry (a piecewise result too) and for an equation as its
+#: left-hand side.
+UNDEFINED = ["oo", "-oo", "0*oo", "log(0)", "tan(pi/2)"]
+
+
+def _everywhere(value: str, target) -> str:
+    if target.kind == "equation":
+        return f"{value} = 0"
+    return _written([sp.Symbol("X")] * len(target.values), target).replace("X", value)
+
+
+@pytest.mark.parametrize("path", FILES)
+def test_undefined_answers_are_rejected(path):
+    for target in _targets(path):
+        for value in UNDEFINED:
+            written = _everywhere(value, target)
+            assert not _accepted(path, target.name, _read(path, target.name, written)), \
+                f"{target.name} = {written} accepted"
 
 
 def _variant_case(path, index):

@@ -14,7 +14,7 @@ a, b = sp.symbols("a b", real=True)
 def test_every_point_of_a_region_is_in_it_and_in_no_earlier_region():
     value = sp.Piecewise((1, a < -1), (2, a < 1), (3, True))
     found = regions(value, Tolerance())
-    assert [len(r.points) for r in found] == [6, 6, 6]
+    assert [len(r.points) for r in found] == [Tolerance().samples] * 3
     assert all(p[a] < -1 for p in found[0].points)
     assert all(-1 <= p[a] < 1 for p in found[1].points)
     assert all(p[a] >= 1 for p in found[2].points)
@@ -23,7 +23,7 @@ def test_every_point_of_a_region_is_in_it_and_in_no_earlier_region():
 def test_a_region_of_measure_zero_is_reached_by_solving_its_equality():
     value = sp.Piecewise((1, x**2 < 4 * a * b), (2, sp.Eq(x**2, 4 * a * b)), (3, True))
     (_, line, _) = regions(value, Tolerance())
-    assert len(line.points) == 6
+    assert len(line.points) == Tolerance().samples
     assert all(p[x]**2 - 4 * p[a] * p[b] == 0 for p in line.points)      # exactly on it
 
 
@@ -37,7 +37,7 @@ def test_declared_signs_are_respected():
 
 def test_unsigned_symbols_take_both_signs_when_a_region_needs_it():
     (negative, _) = regions(sp.Piecewise((1, a < -2), (2, True)), Tolerance())
-    assert len(negative.points) == 6
+    assert len(negative.points) == Tolerance().samples
 
 
 def test_an_empty_region_has_no_points():

@@ -9,6 +9,7 @@ import pytest
 import sympy as sp
 
 import dynsym
+from dynsym.check.sampling import draw
 from dynsym.model.symbols import constant, coordinate, derivative, freeze, t
 from dynsym.model.vector import Vector
 
@@ -22,7 +23,7 @@ def same(a, b, points=3, seed=0) -> bool:
     symbols = sorted(frozen.free_symbols, key=str)
     rng = random.Random(seed)
     for _ in range(points):
-        values = {s: sp.Float(rng.uniform(0.3, 1.7)) for s in symbols}
+        values = {s: sp.Float(draw(s, rng)) for s in symbols}    # signed, 0.1 to 10
         x, y = (complex(sp.N(e.xreplace(values))) for e in frozen)
         if abs(x - y) > 1e-9 * (1 + abs(x)):
             return False
