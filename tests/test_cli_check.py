@@ -98,3 +98,16 @@ def test_grade_writes_the_gradebook(tmp_path, problem, capsys):
         "student,score,x,unanswered,error", "ann,1.0,1.0,,", "ben,0.0,0.0,,", "cy,0.0,0.0,x,"]
     assert json.loads((out / "grades.json").read_text())["summary"]["students"] == 3
     assert main(["grade", str(problem), str(tmp_path / "nowhere")]) == 2
+
+
+@pytest.mark.parametrize("value", ["oo", "-oo", "0*oo", "log(0)", "tan(pi/2)"])
+def test_an_answer_undefined_everywhere_scores_zero(tmp_path, problem, capsys, value):
+    # issue 20: points where the answer was undefined were skipped, so these scored 1.0
+    answers = _answers(tmp_path, f"[answers]\nx = '{value}'\nomega = '[{value}, {value}, "
+                                 f"{value}]'\neom_1 = '{value} = 0'\n")
+    (tmp_path / "pendulum.check.toml").write_text("[check]\nrequired = ['x', 'omega', "
+                                                  "'eom_1']\n")
+    assert main(["check", str(problem), "--answers", answers]) == 1
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[-1] == "score: 0 (0 of 3 correct)"
+    assert all(": wrong (score 0): " in line for line in lines[:-1])
