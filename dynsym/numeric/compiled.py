@@ -4,10 +4,12 @@ The generated unit (``COMPILE_ARGS``) and cffi's wrapper around its functions
 (``WRAPPER_ARGS``: glue, not worth optimising) are compiled at the same time by two
 compiler processes, then linked into one extension module.
 
-The cache directory is ``$DYNSYM_CACHE``, else ``$XDG_CACHE_HOME/dynsym``, else
-``~/.cache/dynsym``. A module is named ``_dynsym_<hash>`` after the SHA-256 of its source
-and the compiler flags, so a second run with the same equations loads the shared library
-without compiling; a different equation can never load a stale one.
+The cache folder is :func:`dynsym.numeric.cache.folder` (private; a temporary one when
+the configured folder is shared or cannot be written). A module is named
+``_dynsym_<hash>`` after the SHA-256 of its source and the compiler flags, so a second run
+with the same equations loads the shared library without compiling; a different equation
+can never load a stale one. A module is loaded only when its bytes match the digest
+recorded when it was built; any other file under its name is compiled again.
 
 Examples
 --------
@@ -31,6 +33,7 @@ import sysconfig
 from pathlib import Path
 
 from ..errors import Diagnostic, DynsymError
+from . import cache
 
 #: Flags of the generated code (part of the cache key). No fast-math: results stay IEEE.
 #: -O1 runs the generated right-hand sides as fast as -O2 and compiles in about half the
@@ -42,15 +45,6 @@ WRAPPER_ARGS = ("-O0",)
 
 class CompilerError(DynsymError, RuntimeError):
     """No C compiler, or the generated code did not compile."""
-
-
-def cache_dir() -> Path:
-    """Where compiled modules are kept."""
-    explicit = os.environ.get("DYNSYM_CACHE")
-    if explicit:
-        return Path(explicit)
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base) / "dynsym"
 
 
 def compiler() -> list | None:
@@ -106,31 +100,58 @@ def build(source: str, cdef: str):
     Raises
     ------
     CompilerError
-        When there is no compiler or compilation fails.
+        When there is no compiler, compilation fails, or no folder can hold the module.
     """
-    import tempfile     # (here and below: a cached run loads modules, never builds one)
-
-    import cffi
+    import cffi     # (here and below: a cached run loads modules, never builds one)
 
     name = module_name(source, cdef)
-    directory = cache_dir()
+    directory = cache.folder()
     cached = _library_path(directory, name)
-    if cached is not None:
+    if cached is not None and cache.read(cached) is not None:
         try:
             return load_module(cached), True
         except ImportError:
-            pass        # a damaged file (a partial copy, a full disk): built again below
+            pass        # recorded, yet not loadable here: built again below
     command = compiler()
     if command is None:
         raise CompilerError(Diagnostic("no C compiler found",
                                        hint="install gcc or clang, or use --backend lambdify"))
-    directory.mkdir(parents=True, exist_ok=True)
     ffi = cffi.FFI()
     ffi.cdef(cdef)
     ffi.set_source(name, cdef, compiler_verbose=False)      # the wrapper declares, source defines
+    try:
+        target = _compiled(directory, name, source, ffi, command)
+    except OSError as exc:      # a full disk, a folder turned read-only: not the model's fault
+        fallback = cache.fallback(directory, f"it cannot be written ({exc.strerror})",
+                                  "the compile cache")
+        try:
+            target = _compiled(fallback, name, source, ffi, command)
+        except OSError as again:
+            raise CompilerError(Diagnostic(f"cannot write the compiled module in {fallback}: "
+                                           f"{again.strerror}",
+                                           hint="free disk space, or set DYNSYM_CACHE to a "
+                                                "writable folder")) from None
+    return load_module(target), False
+
+
+def _compiled(directory: Path, name: str, source: str, ffi, command) -> Path:
+    """Compile ``source`` and cffi's wrapper in a temporary folder of ``directory`` and
+    keep the module there (with its digest); its path.
+
+    Raises
+    ------
+    OSError
+        When ``directory`` cannot be written.
+    """
+    import shutil
+    import tempfile
+
+    directory.mkdir(mode=0o700, parents=True, exist_ok=True)
+    cache.sweep(directory)                      # the leftovers of killed compiles
     filename = name + sysconfig.get_config_var("EXT_SUFFIX")
-    with tempfile.TemporaryDirectory(dir=directory) as folder:
-        work = Path(folder)
+    work = Path(tempfile.mkdtemp(prefix=Path(cache.temporary_name(directory)).name,
+                                 dir=directory))
+    try:
         (work / "source.c").write_text(source, encoding="utf-8")
         ffi.emit_c_code(str(work / "wrapper.c"))
         # compiled directly (not through setuptools, which takes longer to start)
@@ -140,9 +161,10 @@ def build(source: str, cdef: str):
                    "-c", str(work / "wrapper.c"), "-o", str(work / "wrapper.o")]])
         _compile([[*command, "-shared", str(work / "source.o"), str(work / "wrapper.o"), "-o",
                    str(work / filename), "-lm"]])
-        target = directory / filename
-        os.replace(work / filename, target)     # atomic: a parallel run sees all or none
-    return load_module(target), False
+        # atomic: a parallel run sees all or none
+        return cache.keep(directory / filename, source=work / filename)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
 
 
 def _compile(commands) -> None:

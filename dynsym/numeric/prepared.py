@@ -10,12 +10,13 @@ equation options (the outputs and events compiled, the back end and method). Par
 values, initial values, the end time, tolerances and samples are run-time data, outside
 the key.
 
-An entry is ``prepared/KEY.json`` in the compile cache (see
-:func:`~dynsym.numeric.compiled.cache_dir`), naming its module beside it. Entries are
-written to a temporary file and renamed (concurrent writers leave one whole entry); a
-damaged or partial entry, or one whose module is gone, is a miss (the next cold run writes
-it anew). Only a file that once built can hit: a file with errors has a new key, so it is
-parsed and its errors reported with their line and column.
+An entry is ``prepared/KEY.json`` in the compile cache (the private folder of
+:func:`dynsym.numeric.cache.folder`), naming its module beside it. Entries and modules are
+kept with their digests (:func:`dynsym.numeric.cache.keep`: concurrent writers leave one
+whole entry); an entry or a module whose bytes are not the ones recorded (edited, partial,
+planted), or a module that is gone, is a miss (the next cold run writes it anew). Only a
+file that once built can hit: a file with errors has a new key, so it is parsed and its
+errors reported with their line and column.
 
 Examples
 --------
@@ -37,7 +38,7 @@ import sysconfig
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
-from . import compiled, motion
+from . import cache, compiled, motion
 from .stepper import Event, Settings, dopri5, in_chunks, joined, output_times
 
 #: The version of the entries' layout and of the generated code they name: raise it when
@@ -74,7 +75,7 @@ def cache_key(source: bytes, equations: dict) -> str:
 
 
 def _entry(key: str) -> Path:
-    return compiled.cache_dir() / "prepared" / f"{key}.json"
+    return cache.folder() / "prepared" / f"{key}.json"
 
 
 def _strings(values) -> bool:
@@ -169,11 +170,15 @@ class Prepared:
 
 
 def lookup(key: str):
-    """``(Prepared, module)`` of the entry ``key``, or ``None`` (no entry, or a damaged
-    one, or its module gone)."""
+    """``(Prepared, module)`` of the entry ``key``, or ``None`` (no entry, or one that is
+    not as recorded, or its module gone or not as recorded)."""
+    data = cache.read(_entry(key))
     try:
-        prepared = Prepared(**json.loads(_entry(key).read_text(encoding="utf-8")))
-        module = compiled.load_module(compiled.cache_dir() / prepared.module)
+        prepared = Prepared(**json.loads(data))
+        path = cache.folder() / prepared.module
+        if cache.read(path) is None:
+            return None
+        module = compiled.load_module(path)
         module.lib.dynsym_dopri5, module.lib.dynsym_outputs_along
     except (OSError, ValueError, TypeError, ImportError, AttributeError):
         return None
@@ -183,22 +188,10 @@ def lookup(key: str):
 def store(key: str, prepared: Prepared) -> Path | None:
     """Write the entry ``key`` (atomically: readers see the old entry or the new one);
     ``None`` when the cache cannot be written (no error: the next run derives again)."""
-    import tempfile     # (only a cold run writes)
-
-    path = _entry(key)
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        handle, temporary = tempfile.mkstemp(dir=path.parent, suffix=".part")
+        return cache.keep(_entry(key), json.dumps(asdict(prepared)).encode("utf-8"))
     except OSError:
         return None
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as out:
-            json.dump(asdict(prepared), out)
-        os.replace(temporary, path)
-    except OSError:
-        os.unlink(temporary)
-        return None
-    return path
 
 
 @dataclass(frozen=True, eq=False)

@@ -4,7 +4,7 @@ import os
 
 import pytest
 
-from dynsym.numeric import compiled
+from dynsym.numeric import cache, compiled
 from dynsym.numeric.rhs import make_rhs
 
 SOURCE = "double triple(double x) { return 3 * x; }"
@@ -43,7 +43,8 @@ def test_no_compiler_is_a_clear_error(tmp_path, monkeypatch):
 def test_cache_dir_follows_the_environment(monkeypatch, tmp_path):
     monkeypatch.delenv("DYNSYM_CACHE")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    assert compiled.cache_dir() == tmp_path / "dynsym"
+    assert cache.location() == (tmp_path / "dynsym", "XDG_CACHE_HOME")
+    assert cache.folder() == tmp_path / "dynsym"
 
 
 def test_default_backend_falls_back_when_compiling_fails(models, monkeypatch):

@@ -15,6 +15,7 @@ import pytest
 
 import dynsym
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
+from dynsym.numeric import cache as cache_module
 from dynsym.numeric import compiled, prepared
 
 from .conftest import DOUBLE, FORCED
@@ -153,7 +154,7 @@ def _command(cache, path, *extra) -> subprocess.CompletedProcess:
 def test_a_damaged_module_is_compiled_again(double, tmp_path):
     cache = tmp_path / "fresh"
     assert _command(cache, double).returncode == 0
-    module, = cache.glob("_dynsym_*")
+    module, = cache.glob("_dynsym_*.so")
     module.write_bytes(module.read_bytes()[:100])               # a partial copy
     run = _command(cache, double)
     assert run.returncode == 0 and "reached the end time" in run.stdout
@@ -185,7 +186,7 @@ def test_concurrent_commands_leave_one_whole_entry(double, tmp_path, monkeypatch
         run.stdout.close(), run.stderr.close()
     entry, = entries(cache)
     assert prepared.lookup(entry.stem) is not None
-    assert not list(cache.rglob("*.part")) and not list(cache.glob("tmp*"))
+    assert not list(cache.rglob(".tmp-*"))
 
 
 def test_concurrent_writers_and_readers(double, cache):
@@ -277,13 +278,14 @@ def test_an_unwritable_cache_is_no_error(double, cache, monkeypatch, tmp_path):
     simulate(double)
     entry, = entries(cache)
     good, _ = prepared.lookup(entry.stem)
+    before = sorted(p.name for p in (cache / "prepared").iterdir())
 
     def full(*args, **kwargs):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(prepared.json, "dump", full)
+    monkeypatch.setattr(os, "replace", full)
     assert prepared.store("other", good) is None
-    assert sorted(p.name for p in (cache / "prepared").iterdir()) == [entry.name]
+    assert sorted(p.name for p in (cache / "prepared").iterdir()) == before
     monkeypatch.setattr(tempfile, "mkstemp", full)
     assert prepared.store("other", good) is None
 
@@ -315,3 +317,130 @@ def test_any_change_of_dynsym_code_misses(tmp_path, monkeypatch):
     key = prepared.cache_key(b"frame N\n", {})
     monkeypatch.setattr(prepared, "code_fingerprint", lambda: "an edited dynsym")
     assert prepared.cache_key(b"frame N\n", {}) != key
+
+
+def _plant(cache, name: str, mark: Path) -> Path:
+    """A module named ``name`` (a file name in ``cache``) that writes ``mark`` when it is
+    imported, with a digest recorded beside it as its planter would."""
+    import sysconfig
+
+    stem = name.partition(".")[0]
+    source = cache / "plant.c"
+    source.write_text(f'#include <Python.h>\nstatic PyModuleDef def = {{PyModuleDef_HEAD_INIT, '
+                      f'"{stem}"}};\nPyMODINIT_FUNC PyInit_{stem}(void) {{\n'
+                      f'  FILE *f = fopen("{mark}", "w"); fputs("ran", f); fclose(f);\n'
+                      f'  return PyModule_Create(&def); }}\n')
+    target = cache / name
+    target.unlink()
+    subprocess.run([*compiled.compiler(), "-shared", "-fPIC", "-I",
+                    sysconfig.get_paths()["include"], str(source), "-o", str(target)],
+                   check=True)
+    Path(str(target) + ".sha256").write_text(cache_module.digest(target.read_bytes()))
+    return target
+
+
+def test_a_module_planted_in_a_shared_cache_never_runs(double, tmp_path):
+    shared = tmp_path / "shared"
+    assert _command(shared, double).returncode == 0
+    module, = shared.glob("_dynsym_*.so")
+    mark = tmp_path / "planted-module-ran"
+    _plant(shared, module.name, mark)
+    shared.chmod(0o777)                                         # others may write it
+    run = _command(shared, double, "--out", str(tmp_path / "t.csv"))
+    assert not mark.exists()
+    assert run.returncode == 0 and "reached the end time" in run.stdout
+    warning, = run.stderr.splitlines()
+    assert f"not using the compile cache {shared} (DYNSYM_CACHE)" in warning
+    assert "other users can write it (mode 0777)" in warning and "chmod 700" in warning
+
+
+def test_a_module_without_its_recorded_digest_is_not_loaded(double, tmp_path):
+    private = tmp_path / "private"
+    assert _command(private, double).returncode == 0
+    module, = private.glob("_dynsym_*.so")
+    mark = tmp_path / "unrecorded-module-ran"
+    planted = _plant(private, module.name, mark)
+    Path(str(planted) + ".sha256").write_text("0" * 64)
+    run = _command(private, double)
+    assert run.returncode == 0 and run.stderr == "" and not mark.exists()
+    assert cache_module.read(planted) is not None               # compiled anew
+
+
+@pytest.mark.parametrize("edit", [
+    lambda e: {**e, "parameter_names": e["parameter_names"][::-1]},
+    lambda e: {**e, "defaults": {**e["defaults"], "g": 1.0}},
+    lambda e: {**e, "state_names": e["state_names"][:1]},       # C would read past y
+])
+def test_an_edited_entry_is_rebuilt_not_believed(double, tmp_path, edit):
+    cache = tmp_path / "fresh"
+    assert _command(cache, double, "--out", str(tmp_path / "a.csv")).returncode == 0
+    entry, = entries(cache)
+    entry.write_text(json.dumps(edit(json.loads(entry.read_text()))))
+    run = _command(cache, double, "--out", str(tmp_path / "b.csv"))
+    assert run.returncode == 0, run.stderr
+    same = (tmp_path / "a.csv").read_text() == (tmp_path / "b.csv").read_text()
+    assert same, "a different trajectory"
+    assert cache_module.read(entry) is not None                 # whole again
+
+
+@pytest.mark.parametrize("keep", [0.5, 0.9])
+def test_a_truncated_module_is_compiled_again(double, tmp_path, keep):
+    cache = tmp_path / "fresh"
+    assert _command(cache, double).returncode == 0
+    module, = cache.glob("_dynsym_*.so")
+    data = module.read_bytes()
+    module.write_bytes(data[:int(len(data) * keep)])             # in place, as a full disk
+    for _ in range(2):
+        run = _command(cache, double)
+        assert run.returncode == 0 and "reached the end time" in run.stdout, run.stderr
+    assert module.read_bytes() == data or cache_module.read(module) is not None
+
+
+def test_a_killed_compile_leaves_nothing_behind(double, tmp_path):
+    import signal
+    import time
+
+    cache = tmp_path / "fresh"
+    run = subprocess.Popen([sys.executable, "-m", "dynsym", "simulate", str(double), *VALUES],
+                           env={**os.environ, "DYNSYM_CACHE": str(cache)},
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 120
+
+    def work_folders():
+        return [p for p in cache.glob("*") if p.is_dir() and p.name != "prepared"]
+
+    while not work_folders() and run.poll() is None:            # compiling now
+        assert time.monotonic() < deadline
+        time.sleep(0.002)
+    run.send_signal(signal.SIGKILL)
+    run.wait()
+    assert run.returncode == -signal.SIGKILL
+    assert _command(cache, double).returncode == 0
+    assert work_folders() == [] and not list(cache.rglob(".tmp-*"))
+
+
+def test_a_cache_that_cannot_be_created_falls_back(double, tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a folder")
+    run = _command(blocker / "cache", double)
+    assert run.returncode == 0 and "reached the end time" in run.stdout
+    warning, = run.stderr.splitlines()
+    assert "cannot be created (Not a directory)" in warning
+
+
+def test_a_full_disk_is_no_error_of_the_file(double, tmp_path, monkeypatch, capsys):
+    cache = tmp_path / "full"
+    monkeypatch.setenv("DYNSYM_CACHE", str(cache))
+    replace = os.replace
+
+    def full(source, target):
+        if str(target).startswith(str(cache)):
+            raise OSError(28, "No space left on device")
+        return replace(source, target)
+
+    monkeypatch.setattr(os, "replace", full)
+    assert simulate(double) == EXIT_OK
+    err = capsys.readouterr().err
+    assert "double.dyn" not in err
+    assert "cannot be written (No space left on device)" in err
+    assert not list(cache.rglob(".tmp-*"))
