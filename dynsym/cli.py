@@ -43,6 +43,8 @@ FORMATS = RegistryNames("dynsym.output.formats", "FORMATS")
 WRITERS = RegistryNames("dynsym.output.document", "WRITERS")
 
 EXIT_OK, EXIT_WRONG, EXIT_INPUT = 0, 1, 2
+#: The status after Ctrl-C (128 + SIGINT, as shells report it).
+EXIT_INTERRUPTED = 130
 
 
 def _derive(args) -> int:
@@ -162,6 +164,10 @@ def _grade(args) -> int:
                  scheduler=args.scheduler)
     table, report = write(book, args.output)
     summary = book.to_dict()["summary"]
+    if book.status != "complete":
+        print(f"grading {book.status}: the gradebook says so, and which rows were not "
+              f"graded: {table}, {report}", file=sys.stderr)
+        return EXIT_INTERRUPTED
     print(f"graded {summary['students']} submissions (mean score {summary['mean']:g}, "
           f"{summary['unusable']} unusable): {table}, {report}")
     return EXIT_OK

@@ -21,7 +21,9 @@ Examples
 
 from __future__ import annotations
 
+import os
 import re
+import stat
 import tomllib
 from dataclasses import dataclass, field
 
@@ -158,10 +160,22 @@ def parse_answers(text: str, name: str = "<answers>", limits: Limits = DEFAULT_L
     return AnswerSheet(tuple(answers), settings if isinstance(settings, dict) else {}, name)
 
 
-def read_bounded(path, limits: Limits = DEFAULT_LIMITS) -> bytes:
-    """The bytes of the file at ``path``, refusing (without reading on) a file longer than
-    the limit."""
-    with open(path, "rb") as stream:
+def read_bounded(path, limits: Limits = DEFAULT_LIMITS, follow: bool = True) -> bytes:
+    """The bytes of the regular file at ``path``, refusing (without reading on) a file
+    longer than the limit, and without waiting a FIFO or a device (refused too); with
+    ``follow=False``, refusing a symbolic link.
+
+    Raises
+    ------
+    AnswersError
+        Too long, or not a regular file.
+    OSError
+        Unreadable (with ``follow=False``, ``ELOOP`` for a link).
+    """
+    flags = os.O_RDONLY | os.O_NONBLOCK | os.O_NOCTTY | (0 if follow else os.O_NOFOLLOW)
+    with open(os.open(path, flags), "rb") as stream:
+        if not stat.S_ISREG(os.fstat(stream.fileno()).st_mode):
+            raise AnswersError(Diagnostic(f"{path}: not a regular file"))
         data = stream.read(limits.max_source_chars + 1)
     if len(data) > limits.max_source_chars:
         raise AnswersError(Diagnostic(f"{path}: the file is longer than the limit of "

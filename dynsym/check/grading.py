@@ -1,10 +1,18 @@
 """Grade a whole class: one answers file per student, checked in parallel processes.
 
-The reference is derived once, in the parent; the worker processes are forked from it and
-so share it without deriving or pickling it again. Every submission is read and checked on
-its own, in a limited child of its own (:func:`~.checker.check_in_child`: each answer under
-the time limit; a child that dies is replaced by one per answer): a broken or hostile file
-gives an error in its own row and nothing else.
+The reference is derived once, in the parent; each student's file is then read, parsed and
+checked in a child forked from it (:func:`~.sandbox.run_many`, a few at a time), so it
+shares the reference without deriving or pickling it again, and runs under the limits
+(reading, parsing and checking under one time and memory budget; inside it each answer
+under its own, :func:`~.checker.check_in_child`). Verdicts come back with the row, so an
+answer many students wrote alike is checked once. A broken, hostile or huge file, or a
+child that is killed, gives an error in its own row and nothing else.
+
+Every entry of the folder (but hidden ones) gets a row: files whose name matches the
+pattern (``*.toml``, in any case) are graded; others, symbolic links (never followed),
+FIFOs, devices and folders get a row with the reason. The gradebook's status is
+``complete``, or ``interrupted`` (Ctrl-C) with the rows not graded saying so; it is written
+atomically, and its CSV cells cannot be read as spreadsheet formulas.
 
 Examples
 --------
@@ -27,23 +35,27 @@ eve,0.0,,not valid TOML: Expected ']' at the end of a table declaration
 from __future__ import annotations
 
 import csv
+import fnmatch
 import io
 import json
-import multiprocessing
+import os
+import tempfile
 import uuid
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ..errors import DynsymError
 from .answers import decode, parse_answers, read_bounded
-from .checker import check_in_child, prepare
+from .checker import SHEET_SECONDS, check_in_child, prepare
 from .reference import Reference
+from .sandbox import Budget, run_many
 from .settings import Settings
 from .verdict import Report
 
-#: What a worker process grades against (set once, in each worker, when it starts).
-_WORKER: dict = {}
+#: The first characters that make a spreadsheet read a CSV cell as a formula.
+FORMULA = ("=", "+", "-", "@", "\t", "\r")
+#: The status of a gradebook whose run was stopped before every file was graded.
+INTERRUPTED = "interrupted"
 
 
 @dataclass(frozen=True)
@@ -68,12 +80,26 @@ class Row:
         return out
 
 
+def neutral(cell):
+    """``cell`` as a spreadsheet shows it, never as a formula (a text starting with one of
+    :data:`FORMULA` gets a leading quote, as OWASP advises).
+
+    Examples
+    --------
+    >>> neutral('=HYPERLINK("http://x")'), neutral("ada"), neutral(0.5)
+    ('\\'=HYPERLINK("http://x")', 'ada', 0.5)
+    """
+    return "'" + cell if isinstance(cell, str) and cell.startswith(FORMULA) else cell
+
+
 @dataclass(frozen=True)
 class Gradebook:
-    """Every student's row, sorted by name, and the names of the graded results."""
+    """Every student's row, sorted by name, the names of the graded results, and whether
+    every file was graded (``status``: ``complete`` or ``interrupted``)."""
 
     rows: tuple[Row, ...]
     names: tuple[str, ...]
+    status: str = "complete"
 
     def csv(self) -> str:
         """``student,score,<each result>,error``."""
@@ -82,23 +108,20 @@ class Gradebook:
         writer.writerow(["student", "score", *self.names, "error"])
         for row in self.rows:
             scores = {v.name: v.score for v in row.report.results} if row.report else {}
-            writer.writerow([row.student, row.score, *(scores.get(n, "") for n in self.names),
-                             row.error or ""])
+            writer.writerow(map(neutral, [row.student, row.score,
+                                          *(scores.get(n, "") for n in self.names),
+                                          row.error or ""]))
         return out.getvalue()
 
     def to_dict(self) -> dict:
         scores = [r.score for r in self.rows]
         return {"students": [r.to_dict() for r in self.rows],
-                "summary": {"students": len(self.rows),
+                "summary": {"students": len(self.rows), "status": self.status,
                             "mean": round(sum(scores) / len(scores), 6) if scores else 0.0,
                             "unusable": sum(r.error is not None for r in self.rows)}}
 
     def json(self) -> str:
         return json.dumps(self.to_dict(), indent=2)
-
-
-def _start_worker(reference: Reference, settings: Settings) -> None:
-    _WORKER.update(reference=reference, settings=settings, memo={})
 
 
 def grade_submission(student: str, data: bytes, reference: Reference, settings: Settings,
@@ -115,13 +138,60 @@ def grade_submission(student: str, data: bytes, reference: Reference, settings: 
         return Row(student, error=f"unreadable submission: {type(exc).__name__}: {exc}"[:500])
 
 
+@dataclass(frozen=True)
+class Submission:
+    """An entry of the folder of submissions: its student, its path, and why it is not
+    graded (``None`` when it is)."""
+
+    student: str
+    path: Path
+    refused: str | None = None
+
+    def row(self) -> Row:
+        return Row(self.student, error=self.refused)
+
+
+def submissions_in(folder, pattern: str = "*.toml") -> tuple[Submission, ...]:
+    """Every entry of ``folder`` but hidden ones, sorted: the student is the stem of a file
+    matching ``pattern`` (in any case), else the whole name.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> for name in ("ada.toml", "BOB.TOML", "notes", ".hidden"):
+    ...     _ = (folder / name).write_text("")
+    >>> [(s.student, s.refused) for s in submissions_in(folder)]
+    [('BOB', None), ('ada', None), ('notes', 'not graded: the name does not match *.toml')]
+    """
+    found = []
+    with os.scandir(folder) as entries:
+        for entry in entries:
+            if entry.name.startswith("."):
+                continue
+            path = Path(entry.path)
+            if not fnmatch.fnmatchcase(entry.name.lower(), pattern.lower()):
+                found.append(Submission(entry.name, path, "not graded: the name does not "
+                                                          f"match {pattern}"))
+            elif entry.is_symlink():
+                found.append(Submission(path.stem, path, "not graded: a symbolic link "
+                                                         "(links are not followed)"))
+            else:
+                found.append(Submission(path.stem, path))
+    return tuple(sorted(found, key=lambda s: (s.student, s.path.name)))
+
+
 def _submission(path, limits) -> tuple[str, bytes | Row]:
-    """The student (the file's stem) and the file's bytes, or their row if unreadable."""
+    """The student (the file's stem) and the file's bytes, or their row if unreadable (a
+    link, a FIFO, a device or a folder among them: none is followed or waited on)."""
     student = Path(path).stem
     try:
-        return student, read_bounded(path, limits)
-    except (OSError, DynsymError) as exc:
-        return student, Row(student, error=f"unreadable submission: {exc}"[:500])
+        return student, read_bounded(path, limits, follow=False)
+    except OSError as exc:
+        return student, Row(student, error=f"unreadable submission: {exc.strerror}"[:500])
+    except DynsymError as exc:
+        reason = "; ".join(d.message.removeprefix(f"{path}: ") for d in exc.diagnostics)
+        return student, Row(student, error=f"unreadable submission: {reason}"[:500])
 
 
 def grade_file(path, reference: Reference, settings: Settings,
@@ -133,16 +203,36 @@ def grade_file(path, reference: Reference, settings: Settings,
     return grade_submission(student, data, reference, settings, memo)
 
 
-def _grade_in_worker(path: Path) -> Row:
-    return grade_file(path, _WORKER["reference"], _WORKER["settings"], _WORKER["memo"])
+def student_budget(reference: Reference, settings: Settings) -> Budget:
+    """The limits of one student's child: reading and parsing, and every answer that can
+    count checked twice (in one child, then one by one if that child died), each under
+    the settings' time limit."""
+    seconds = (2 * settings.budget.seconds * (len(reference.names) + 1)
+               + 2 * SHEET_SECONDS)
+    return replace(settings.budget, seconds=seconds)
 
 
-def _on_processes(files, reference: Reference, settings: Settings, jobs) -> tuple[Row, ...]:
-    context = multiprocessing.get_context("fork")      # workers share the reference
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=context,
-                             initializer=_start_worker,
-                             initargs=(reference, settings)) as pool:
-        return tuple(pool.map(_grade_in_worker, files))
+def _graded_here(path: Path, reference: Reference, settings: Settings,
+                 memo: dict) -> tuple[Row, dict]:
+    """In a student's child: the row, and the verdicts found on the way."""
+    known = set(memo)
+    row = grade_file(path, reference, settings, memo)
+    return row, {key: v for key, v in memo.items() if key not in known}
+
+
+def _on_processes(found, reference: Reference, settings: Settings, jobs, rows: dict) -> None:
+    """Grade the files of ``found`` in limited children, ``jobs`` at a time, filling
+    ``rows`` (by index) as they finish."""
+    memo: dict = {}          # the children forked later inherit what earlier ones found
+    tasks = [(_graded_here, (s.path, reference, settings, memo)) for s in found]
+    for index, result in run_many(tasks, jobs or os.cpu_count() or 1,
+                                  student_budget(reference, settings)):
+        if isinstance(result, DynsymError):
+            rows[index] = Row(found[index].student, error="; ".join(
+                d.message for d in result.diagnostics))
+        else:
+            rows[index], verdicts = result
+            memo.update(verdicts)
 
 
 #: How long to wait for a Dask scheduler to answer.
@@ -158,7 +248,7 @@ def _grade_on_dask(student: str, data: bytes, shared, run: str) -> Row:
                             _DASK_MEMOS.setdefault(run, {}))
 
 
-def _on_dask(files, reference: Reference, settings: Settings, scheduler) -> tuple[Row, ...]:
+def _on_dask(found, reference: Reference, settings: Settings, scheduler, rows: dict) -> None:
     """Grade on a Dask cluster: the submissions travel as bytes, the reference is sent
     once to every worker."""
     try:
@@ -175,13 +265,14 @@ def _on_dask(files, reference: Reference, settings: Settings, scheduler) -> tupl
         run = uuid.uuid4().hex
         pending = [client.submit(_grade_on_dask, student, data, shared, run, pure=False)
                    if isinstance(data, bytes) else data
-                   for student, data in (_submission(p, settings.limits) for p in files)]
-        return tuple(p if isinstance(p, Row) else p.result() for p in pending)
+                   for student, data in (_submission(s.path, settings.limits) for s in found)]
+        rows.update((i, p if isinstance(p, Row) else p.result()) for i, p in enumerate(pending))
 
 
 def grade(problem, submissions, settings=None, jobs: int | None = None,
           pattern: str = "*.toml", scheduler=None) -> Gradebook:
-    """Grade every ``pattern`` file of the folder ``submissions``.
+    """Grade every ``pattern`` file (in any case) of the folder ``submissions``; every
+    other entry but hidden ones gets a row saying why it was not graded.
 
     Parameters
     ----------
@@ -192,10 +283,16 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
     settings : path, optional
         The instructor's check file (default: next to the problem).
     jobs : int, optional
-        Worker processes on this machine (default: the number of CPUs).
+        Students graded at the same time on this machine (default: the number of CPUs).
     scheduler : str, optional
         The address of a Dask scheduler (``tcp://host:8786``) to grade on its cluster
         instead (needs the ``dask`` extra).
+
+    Returns
+    -------
+    Gradebook
+        With ``status`` ``interrupted`` when Ctrl-C stopped the run (the rows not graded
+        say so).
 
     Raises
     ------
@@ -208,23 +305,45 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
     if not folder.is_dir():
         raise NotADirectoryError(2, "not a folder of submissions", str(folder))
     reference, chosen = prepare(problem, settings)
-    files = sorted(folder.glob(pattern))
-    if scheduler is None:
-        rows = _on_processes(files, reference, chosen, jobs)
-    else:
-        rows = _on_dask(files, reference, chosen, scheduler)
+    entries = submissions_in(folder, pattern)
+    found = [s for s in entries if s.refused is None]
+    done: dict[int, Row] = {}
+    status = "complete"
+    try:
+        if scheduler is None:
+            _on_processes(found, reference, chosen, jobs, done)
+        else:
+            _on_dask(found, reference, chosen, scheduler, done)
+    except KeyboardInterrupt:
+        status = INTERRUPTED
+    graded = iter(done.get(i, Row(s.student, error="not graded: the run was interrupted"))
+                  for i, s in enumerate(found))
+    rows = tuple(s.row() if s.refused else next(graded) for s in entries)
     names = chosen.required or tuple(n for n in reference.names
                                      if any(r.report and any(v.name == n
                                                              for v in r.report.results)
                                             for r in rows))
-    return Gradebook(rows, names)
+    return Gradebook(rows, names, status)
+
+
+def _replace(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` atomically (a temporary file beside it, renamed)."""
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as out:
+            out.write(text)
+        os.replace(temporary, path)
+    except BaseException:
+        os.unlink(temporary)
+        raise
 
 
 def write(book: Gradebook, folder) -> tuple[Path, Path]:
-    """``gradebook.csv`` and ``grades.json`` in ``folder``."""
+    """``gradebook.csv`` and ``grades.json`` in ``folder``, each replaced whole (a reader
+    sees the old file or the new one, never a part)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     table, report = folder / "gradebook.csv", folder / "grades.json"
-    table.write_text(book.csv(), encoding="utf-8")
-    report.write_text(book.json() + "\n", encoding="utf-8")
+    _replace(table, book.csv())
+    _replace(report, book.json() + "\n")
     return table, report

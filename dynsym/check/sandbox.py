@@ -4,7 +4,10 @@ Students' answers are never executed, but a legal expression can still be expens
 expansion, a simplification that does not end). Each answer is therefore checked in a child
 process: ``resource.setrlimit`` caps its address space and CPU time, and the parent kills
 it at the wall-clock deadline. The child sends back its (picklable) result through a pipe.
-Within one child, :func:`run_timed` gives each of several answers its own time limit.
+Within one child, :func:`run_timed` gives each of several answers its own time limit;
+:func:`run_many` runs many tasks so, a few children at a time. Limits nest: a child's
+child gets at most what its parent had left. Children ignore Ctrl-C: the parent (which
+gets it) kills them.
 
 Examples
 --------
@@ -95,12 +98,22 @@ def run_timed(func, args=(), budget: Budget = Budget()):
         signal.signal(signal.SIGALRM, previous)
 
 
+def _limit(kind: int, soft: int, hard: int) -> None:
+    """Lower the limit ``kind`` to ``soft``/``hard``, never above what is left (a nested
+    child: raising a hard limit is refused)."""
+    _, current = resource.getrlimit(kind)
+    if current != resource.RLIM_INFINITY:
+        soft, hard = min(soft, current), min(hard, current)
+    resource.setrlimit(kind, (soft, hard))
+
+
 def _child(write_end: int, func, args, budget: Budget) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     limit = _address_space() + budget.memory_mb * 2**20
-    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     cpu = int(budget.seconds) + 1
-    resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
     try:
+        _limit(resource.RLIMIT_AS, limit, limit)
+        _limit(resource.RLIMIT_CPU, cpu, cpu + 1)
         outcome = ("value", func(*args))
     except DynsymError as exc:
         outcome = ("dynsym", type(exc), exc.diagnostics)
@@ -116,19 +129,63 @@ def _child(write_end: int, func, args, budget: Budget) -> None:
         pipe.write(data)
 
 
-def _read_until(read_end: int, deadline: float) -> bytes | None:
-    chunks = []
-    while True:
-        remaining = deadline - time.monotonic()
-        if remaining <= 0:
-            return None
-        ready, _, _ = select.select([read_end], [], [], remaining)
-        if not ready:
-            return None
-        chunk = os.read(read_end, 1 << 16)
-        if not chunk:
-            return b"".join(chunks)
-        chunks.append(chunk)
+@dataclass(frozen=True)
+class _Running:
+    """A forked child: its process, the pipe its result comes through, its deadline."""
+
+    pid: int
+    pipe: int
+    deadline: float
+    budget: Budget
+    chunks: list
+
+
+def _start(func, args, budget: Budget) -> _Running:
+    read_end, write_end = os.pipe()
+    pid = os.fork()
+    if pid == 0:                                   # the child
+        try:
+            os.close(read_end)
+            _child(write_end, func, args, budget)
+        finally:
+            os._exit(0)
+    os.close(write_end)
+    return _Running(pid, read_end, time.monotonic() + budget.seconds, budget, [])
+
+
+def _read(child: _Running) -> bool:
+    """Read what is there; True at the end of the child's result."""
+    chunk = os.read(child.pipe, 1 << 16)
+    child.chunks.append(chunk)
+    return not chunk
+
+
+def _stop(child: _Running, kill: bool) -> None:
+    os.close(child.pipe)
+    if kill:
+        os.kill(child.pid, signal.SIGKILL)
+    os.waitpid(child.pid, 0)
+
+
+def _outcome(child: _Running, finished: bool):
+    """The child's value, or the exception it stands for (returned, not raised)."""
+    if not finished:
+        return BudgetExceeded(_too_long(child.budget))
+    data = b"".join(child.chunks)
+    if not data:
+        return BudgetExceeded("the evaluation died (out of memory or CPU time)")
+    outcome = pickle.loads(data)
+    if outcome[0] == "value":
+        return outcome[1]
+    if outcome[0] == "dynsym":
+        return outcome[1](outcome[2])
+    return BudgetExceeded(outcome[1])
+
+
+def _value(result):
+    if isinstance(result, DynsymError):
+        raise result
+    return result
 
 
 def run_limited(func, args=(), budget: Budget = Budget()):
@@ -141,29 +198,42 @@ def run_limited(func, args=(), budget: Budget = Budget()):
     DynsymError
         Whatever dynsym error the function raised (the same class, the same diagnostics).
     """
-    read_end, write_end = os.pipe()
-    pid = os.fork()
-    if pid == 0:                                   # the child
-        try:
-            os.close(read_end)
-            _child(write_end, func, args, budget)
-        finally:
-            os._exit(0)
-    os.close(write_end)
+    (_, result), = run_many([(func, args)], 1, budget)
+    return _value(result)
+
+
+def run_many(tasks, jobs: int, budget: Budget = Budget()):
+    """``(index, result)`` of each ``(func, args)`` of ``tasks`` as it finishes, each
+    computed as by :func:`run_limited`, at most ``jobs`` at a time. A result is the value,
+    or the :class:`BudgetExceeded` or dynsym error (not raised) that stopped it. Children
+    still running when the caller stops (Ctrl-C, an error, ``close()``) are killed.
+
+    Examples
+    --------
+    >>> sorted(run_many([(pow, (2, 3)), (divmod, (7, 2))], jobs=2))
+    [(0, 8), (1, (3, 1))]
+    >>> [type(r).__name__ for _, r in run_many([(os._exit, (3,))], jobs=1)]
+    ['BudgetExceeded']
+    """
+    waiting = list(enumerate(tasks))[::-1]
+    running: dict[int, tuple[int, _Running]] = {}
     try:
-        data = _read_until(read_end, time.monotonic() + budget.seconds)
+        while waiting or running:
+            while waiting and len(running) < max(jobs, 1):
+                index, (func, args) = waiting.pop()
+                child = _start(func, args, budget)
+                running[child.pipe] = index, child
+            now = time.monotonic()
+            soonest = min(child.deadline for _, child in running.values())
+            ready, _, _ = select.select(list(running), [], [], max(soonest - now, 0))
+            now = time.monotonic()
+            for pipe in list(running):
+                index, child = running[pipe]
+                finished = pipe in ready and _read(child)
+                if finished or child.deadline <= now:
+                    del running[pipe]
+                    _stop(child, kill=not finished)
+                    yield index, _outcome(child, finished)
     finally:
-        os.close(read_end)
-        if data is None:
-            os.kill(pid, signal.SIGKILL)
-        os.waitpid(pid, 0)
-    if data is None:
-        raise BudgetExceeded(_too_long(budget))
-    if not data:
-        raise BudgetExceeded("the evaluation died (out of memory or CPU time)")
-    outcome = pickle.loads(data)
-    if outcome[0] == "value":
-        return outcome[1]
-    if outcome[0] == "dynsym":
-        raise outcome[1](outcome[2])
-    raise BudgetExceeded(outcome[1])
+        for _, child in running.values():
+            _stop(child, kill=True)

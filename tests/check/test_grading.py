@@ -5,10 +5,17 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
 import random
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import pytest
 
+from dynsym.check import grading
 from dynsym.check.grading import grade, grade_file, write
 from dynsym.check.settings import Settings
 
@@ -116,8 +123,10 @@ def test_grading_on_a_dask_cluster_gives_the_same_gradebook(graded):
                                   dashboard_address=None) as cluster:
         on_dask = grade(folder / "pendulum.dyn", folder / "submissions",
                         pattern="s00*.toml", scheduler=cluster.scheduler_address)
-    assert len(on_dask.rows) == 10          # right, wrong, malformed and hostile ones
-    assert on_dask.rows == book.rows[:10]
+    graded = on_dask.rows[:10]              # right, wrong, malformed and hostile ones
+    assert graded == book.rows[:10]
+    assert all(r.error == "not graded: the name does not match s00*.toml"
+               for r in on_dask.rows[10:])      # every other file still has its row
 
 
 def test_an_unreachable_scheduler_is_an_error(tmp_path, monkeypatch):
@@ -129,3 +138,111 @@ def test_an_unreachable_scheduler_is_an_error(tmp_path, monkeypatch):
     problem.write_text("frame N\nfind angvel(N, N) in N\n")
     with pytest.raises(DynsymError, match="cannot reach the Dask scheduler"):
         grade(problem, tmp_path, scheduler="tcp://127.0.0.1:9")
+
+
+def _hostile_folder(folder):
+    """A class of hostile files besides two good students; the files' names."""
+    right = "[answers]\n" + "\n".join(f"{n} = '''{v[0]}'''" for n, v in RIGHT.items()) + "\n"
+    (folder / "ada.toml").write_text(right)
+    (folder / "UPPER.TOML").write_text(right)
+    (folder / "victim.toml").write_text(right)                  # its child is killed
+    (folder / "noext").write_text(right)
+    os.mkfifo(folder / "fifo.toml")
+    (folder / "passwd.toml").symlink_to("/etc/passwd")
+    (folder / '=HYPERLINK("evil").toml').write_text(right)
+    keys = "".join(f"{_base36(i)}=''\n" for i in range(116_594))      # 0.9 MB
+    (folder / "keys.toml").write_text("[answers]\n" + keys)
+    (folder / "nested.toml").write_text("[answers]\nx = " + "[" * 500_000 + "\n")
+    (folder / "dir.toml").mkdir()
+    (folder / ".hidden.toml").write_text(right)
+
+
+def _base36(number: int) -> str:
+    digits = "0123456789abcdefghijklmnopqrstuvwxyz"
+    text = ""
+    while True:
+        number, digit = divmod(number, 36)
+        text = digits[digit] + text
+        if not number:
+            return text
+
+
+@pytest.fixture(scope="module")
+def hostile(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("hostile")
+    problem = folder / "pendulum.dyn"
+    problem.write_text(PENDULUM)
+    (folder / "pendulum.check.toml").write_text("[check]\nseconds = 1\n")
+    submissions = folder / "submissions"
+    submissions.mkdir()
+    _hostile_folder(submissions)
+    real = grading.grade_submission
+
+    def killed(student, *args):
+        if student == "victim":
+            os.kill(os.getpid(), signal.SIGKILL)
+        return real(student, *args)
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(grading, "grade_submission", killed)
+        start = time.monotonic()
+        book = grade(problem, submissions, jobs=2)
+        seconds = time.monotonic() - start
+    return book, seconds, folder
+
+
+def test_every_hostile_file_gets_its_row(hostile):
+    book, seconds, _ = hostile
+    rows = {row.student: row for row in book.rows}
+    assert sorted(rows) == ['=HYPERLINK("evil")', "UPPER", "ada", "dir",
+                            "fifo", "keys", "nested", "noext", "passwd", "victim"]
+    assert rows["ada"].score == rows["UPPER"].score == 1.0
+    assert rows['=HYPERLINK("evil")'].score == 1.0
+    assert rows["fifo"].error == "unreadable submission: not a regular file"
+    assert rows["dir"].error == "unreadable submission: Is a directory"
+    assert rows["passwd"].error == "not graded: a symbolic link (links are not followed)"
+    assert rows["noext"].error == "not graded: the name does not match *.toml"
+    assert "died" in rows["victim"].error
+    assert "nested too deeply" in rows["nested"].error or "Recursion" in rows["nested"].error
+    assert rows["keys"].error or rows["keys"].score == 0
+    assert book.status == "complete" and seconds < 120
+    print({student: row.error for student, row in rows.items()})
+
+
+def test_no_cell_of_the_gradebook_is_a_formula(hostile, tmp_path):
+    book, _, _ = hostile
+    table, report = write(book, tmp_path)
+    cells = [cell for row in csv.reader(io.StringIO(table.read_text())) for cell in row]
+    assert "'=HYPERLINK(\"evil\")" in cells
+    assert not [c for c in cells if c.startswith(grading.FORMULA)]
+    assert json.loads(report.read_text())["summary"]["status"] == "complete"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["gradebook.csv", "grades.json"]
+
+
+def test_ctrl_c_leaves_a_gradebook_that_says_so(tmp_path):
+    problem = tmp_path / "pendulum.dyn"
+    problem.write_text(PENDULUM)
+    submissions = tmp_path / "submissions"
+    submissions.mkdir()
+    for i in range(4):                                      # each takes its time limit
+        (submissions / f"s{i}.toml").write_text("[answers]\nx = '(a + l + w + theta)^1000'\n")
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "gradebook.csv").write_text("student,score\nold,1.0\n")
+    run = subprocess.Popen([sys.executable, "-m", "dynsym", "grade", str(problem),
+                            str(submissions), "--jobs", "1", "-o", str(out)],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                           start_new_session=True)
+    children = Path(f"/proc/{run.pid}/task/{run.pid}/children")
+    deadline = time.monotonic() + 120
+    while not children.read_text().strip():                 # grading has begun
+        assert time.monotonic() < deadline and run.poll() is None
+        time.sleep(0.01)
+    os.killpg(run.pid, signal.SIGINT)                       # what Ctrl-C sends
+    stdout, stderr = run.communicate(timeout=60)
+    assert run.returncode == 130 and "Traceback" not in stderr, stderr
+    assert "grading interrupted" in stderr
+    rows = list(csv.DictReader(io.StringIO((out / "gradebook.csv").read_text())))
+    assert [r["student"] for r in rows] == ["s0", "s1", "s2", "s3"]
+    assert rows[-1]["error"] == "not graded: the run was interrupted"
+    assert json.loads((out / "grades.json").read_text())["summary"]["status"] == "interrupted"

@@ -2,7 +2,7 @@ import os
 
 import pytest
 
-from dynsym.check.sandbox import Budget, BudgetExceeded, run_limited, run_timed
+from dynsym.check.sandbox import Budget, BudgetExceeded, run_limited, run_many, run_timed
 from dynsym.errors import Diagnostic, ModelError
 
 
@@ -78,3 +78,40 @@ def test_run_timed_stops_one_call_and_the_process_goes_on():
 def test_run_timed_reports_running_out_of_stack_as_the_budget():
     with pytest.raises(BudgetExceeded, match="nested too deeply"):
         run_timed(_too_deep)
+
+
+def test_many_tasks_each_under_its_limits():
+    results = dict(run_many([(pow, (2, 10)), (_crash, ()), (_spin, ()), (_fail, ())], jobs=2,
+                            budget=Budget(seconds=0.5)))
+    assert results[0] == 1024
+    assert "died" in str(results[1]) and "time limit" in str(results[2])
+    assert isinstance(results[3], ModelError)
+
+
+def _nested(megabytes):
+    try:
+        return run_limited(_allocate, (megabytes,), Budget(memory_mb=4096))
+    except BudgetExceeded as exc:
+        return exc.diagnostics[0].message
+
+
+def test_a_nested_child_gets_no_more_than_its_parent_had():
+    assert run_limited(_nested, (8,), Budget(memory_mb=200)) == 8 * 2**20
+    assert "memory limit" in run_limited(_nested, (1024,), Budget(memory_mb=200))
+
+
+def test_an_interrupted_parent_leaves_no_child():
+    import signal
+    import time
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+    previous = signal.signal(signal.SIGALRM, interrupt)
+    signal.setitimer(signal.ITIMER_REAL, 0.3)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            dict(run_many([(time.sleep, (30,))] * 2, jobs=2))
+    finally:
+        signal.signal(signal.SIGALRM, previous)
+    with pytest.raises(ChildProcessError):                  # none left, running or not
+        os.waitpid(-1, os.WNOHANG)
