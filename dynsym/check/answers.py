@@ -94,23 +94,42 @@ def decode(data: bytes, name: str) -> str:
                                       Span(source, line, column, line, column + 1))) from None
 
 
-def locate_key(source: Source, table: str, key: str) -> tuple[int, int]:
-    """Line and column of the first character of ``key``'s string value in ``[table]``
-    (``(line, 1)`` of the table header when it cannot be found, e.g. an inline table)."""
-    lines = source.text.splitlines()
+#: A ``key = `` line: a bare, a double-quoted or a single-quoted key, then the value's
+#: opening quote if any.
+_KEY_LINE = re.compile(r"""\s*(?:([A-Za-z0-9_-]+)|"([^"\\]*)"|'([^']*)')\s*=\s*"""
+                       r"""("{3}|'{3}|"|')?""")
+
+
+def key_positions(source: Source, table: str) -> tuple[dict[str, tuple[int, int]], int]:
+    """Line and column of the first character of each key's string value in ``[table]``,
+    found in one pass over the text, and the line of the table's header (``1`` when
+    there is none).
+
+    Examples
+    --------
+    >>> key_positions(Source("a.toml", "[answers]\\nv = '1'\\n'w x' = \\"2\\"\\n"), "answers")
+    ({'v': (2, 6), 'w x': (3, 10)}, 1)
+    """
+    positions: dict[str, tuple[int, int]] = {}
     inside, header = False, 1
-    pattern = re.compile(r"\s*(?:" + re.escape(key) + r"|\"" + re.escape(key) + r"\"|'"
-                         + re.escape(key) + r"')\s*=\s*(\"\"\"|'''|\"|')?")
-    for number, text in enumerate(lines, start=1):
+    for number, text in enumerate(source.text.splitlines(), start=1):
         stripped = text.strip()
         if stripped.startswith("["):
             inside = stripped.strip("[] \t").split("#")[0].strip() == table
             header = number if inside else header
             continue
-        found = inside and pattern.match(text)
+        found = inside and _KEY_LINE.match(text)
         if found:
-            return number, found.end() + 1
-    return header, 1
+            key = next(group for group in found.groups()[:3] if group is not None)
+            positions.setdefault(key, (number, found.end() + 1))
+    return positions, header
+
+
+def locate_key(source: Source, table: str, key: str) -> tuple[int, int]:
+    """Line and column of the first character of ``key``'s string value in ``[table]``
+    (``(line, 1)`` of the table header when it cannot be found, e.g. an inline table)."""
+    positions, header = key_positions(source, table)
+    return positions.get(key, (header, 1))
 
 
 def _answer_text(name: str, value, source: Source, line: int, column: int) -> str:
@@ -152,8 +171,9 @@ def parse_answers(text: str, name: str = "<answers>", limits: Limits = DEFAULT_L
                                       Span(source, 1, 1, 1, 2),
                                       expected="[answers] followed by name = \"answer\" lines"))
     answers = []
+    positions, header = key_positions(source, "answers")
     for key, value in table.items():
-        line, column = locate_key(source, "answers", key)
+        line, column = positions.get(str(key), (header, 1))
         answers.append(Answer(str(key), _answer_text(key, value, source, line, column),
                               line, column, source))
     settings = data.get("check", {})

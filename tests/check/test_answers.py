@@ -46,3 +46,15 @@ def test_locate_key_only_inside_its_table():
     source = Source("f", "[check]\nv = 'x'\n[answers]\n  v   =   \"y\"\n")
     assert locate_key(source, "answers", "v") == (4, 12)
     assert locate_key(source, "answers", "w") == (3, 1)
+
+
+def test_many_keys_are_located_in_one_pass():
+    """Each key was once looked for from the top (20,000 keys took 86 s or more)."""
+    import time
+
+    text = "[answers]\n" + "".join(f"k{i} = ''\n" for i in range(20_000))
+    start = time.monotonic()
+    sheet = parse_answers(text, "many.toml")
+    assert time.monotonic() - start < 10
+    assert [(a.name, a.line, a.column) for a in sheet.answers[-2:]] == [
+        ("k19998", 20_000, 11), ("k19999", 20_001, 11)]

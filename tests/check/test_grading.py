@@ -204,9 +204,8 @@ def test_every_hostile_file_gets_its_row(hostile):
     assert rows["noext"].error == "not graded: the name does not match *.toml"
     assert "died" in rows["victim"].error
     assert "nested too deeply" in rows["nested"].error or "Recursion" in rows["nested"].error
-    assert rows["keys"].error or rows["keys"].score == 0
+    assert rows["keys"].error.startswith("took longer than the time limit of")
     assert book.status == "complete" and seconds < 120
-    print({student: row.error for student, row in rows.items()})
 
 
 def test_no_cell_of_the_gradebook_is_a_formula(hostile, tmp_path):
