@@ -178,7 +178,8 @@ def _grade_parser(commands) -> None:
     cmd.add_argument("file", help="the .dyn problem file")
     cmd.add_argument("submissions", help="a folder of answers files (*.toml)")
     cmd.add_argument("--settings", help="the instructor's check file")
-    cmd.add_argument("--jobs", type=int, help="worker processes (default: all CPUs)")
+    cmd.add_argument("--jobs", type=int,
+                     help="students graded at the same time (default: all CPUs)")
     cmd.add_argument("--scheduler", help="grade on the Dask cluster of this scheduler "
                                          "(tcp://host:8786; needs the dask extra)")
     cmd.add_argument("-o", "--output", default=".",
@@ -239,6 +240,9 @@ def main(argv=None) -> int:
     except OSError as exc:
         print(f"error: {exc.filename or args.file}: {exc.strerror}", file=sys.stderr)
         return EXIT_INPUT
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 def run() -> None:

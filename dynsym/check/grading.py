@@ -327,9 +327,13 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
 
 
 def _replace(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` atomically (a temporary file beside it, renamed)."""
+    """Write ``text`` to ``path`` atomically (a temporary file beside it, renamed), with
+    the permissions a new file gets."""
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    mask = os.umask(0o022)
+    os.umask(mask)
     try:
+        os.fchmod(handle, 0o666 & ~mask)
         with os.fdopen(handle, "w", encoding="utf-8") as out:
             out.write(text)
         os.replace(temporary, path)
