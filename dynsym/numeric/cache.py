@@ -175,11 +175,12 @@ def _running(pid: int) -> bool:
 
 def sweep(directory: Path) -> list[Path]:
     """Remove the temporary files and folders that processes no longer running left in
-    ``directory``; return them."""
+    ``directory`` and its folders (``prepared``); return them."""
     import shutil
 
     removed = []
-    for path in Path(directory).glob(TEMPORARY + "*"):
+    for path in [*Path(directory).glob(TEMPORARY + "*"),
+                 *Path(directory).glob(f"*/{TEMPORARY}*")]:
         pid = path.name[len(TEMPORARY):].partition("-")[0]
         if pid.isdigit() and not _running(int(pid)):
             if path.is_dir() and not path.is_symlink():

@@ -67,9 +67,10 @@ def test_sweep_removes_what_dead_processes_left(configured):
     dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
                           capture_output=True, text=True).stdout.strip()
     (folder / f".tmp-{dead}-work").mkdir()
-    (folder / f".tmp-{dead}-entry").write_text("partial")
+    (folder / "prepared").mkdir()
+    (folder / "prepared" / f".tmp-{dead}-entry").write_text("partial")
     mine = folder / f".tmp-{os.getpid()}-work"
     mine.mkdir()
     assert sorted(p.name for p in cache.sweep(folder)) == [f".tmp-{dead}-entry",
                                                             f".tmp-{dead}-work"]
-    assert sorted(p.name for p in folder.iterdir()) == [mine.name]
+    assert sorted(p.name for p in folder.rglob("*")) == [mine.name, "prepared"]
