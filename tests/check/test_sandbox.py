@@ -104,8 +104,13 @@ def test_an_interrupted_parent_leaves_no_child():
     import signal
     import time
 
+    def children() -> set:
+        return {pid for task in os.listdir("/proc/self/task")
+                for pid in open(f"/proc/self/task/{task}/children").read().split()}
+
     def interrupt(signum, frame):
         raise KeyboardInterrupt
+    before = children()
     previous = signal.signal(signal.SIGALRM, interrupt)
     signal.setitimer(signal.ITIMER_REAL, 0.3)
     try:
@@ -113,5 +118,4 @@ def test_an_interrupted_parent_leaves_no_child():
             dict(run_many([(time.sleep, (30,))] * 2, jobs=2))
     finally:
         signal.signal(signal.SIGALRM, previous)
-    with pytest.raises(ChildProcessError):                  # none left, running or not
-        os.waitpid(-1, os.WNOHANG)
+    assert children() <= before                             # none left, running or not
