@@ -43,6 +43,8 @@ FORMATS = RegistryNames("dynsym.output.formats", "FORMATS")
 WRITERS = RegistryNames("dynsym.output.document", "WRITERS")
 
 EXIT_OK, EXIT_WRONG, EXIT_INPUT = 0, 1, 2
+#: The status after Ctrl-C (128 + SIGINT, as shells report it).
+EXIT_INTERRUPTED = 130
 
 
 def _derive(args) -> int:
@@ -163,6 +165,10 @@ def _grade(args) -> int:
                  scheduler=args.scheduler)
     table, report = write(book, args.output)
     summary = book.to_dict()["summary"]
+    if book.status != "complete":
+        print(f"grading {book.status}: the gradebook says so, and which rows were not "
+              f"graded: {table}, {report}", file=sys.stderr)
+        return EXIT_INTERRUPTED
     print(f"graded {summary['students']} submissions (mean score {summary['mean']:g}, "
           f"{summary['unusable']} unusable): {table}, {report}")
     return EXIT_OK
@@ -173,7 +179,8 @@ def _grade_parser(commands) -> None:
     cmd.add_argument("file", help="the .dyn problem file")
     cmd.add_argument("submissions", help="a folder of answers files (*.toml)")
     cmd.add_argument("--settings", help="the instructor's check file")
-    cmd.add_argument("--jobs", type=int, help="worker processes (default: all CPUs)")
+    cmd.add_argument("--jobs", type=int,
+                     help="students graded at the same time (default: all CPUs)")
     cmd.add_argument("--scheduler", help="grade on the Dask cluster of this scheduler "
                                          "(tcp://host:8786; needs the dask extra)")
     cmd.add_argument("-o", "--output", default=".",
@@ -235,6 +242,9 @@ def main(argv=None) -> int:
         print(printable(f"error: {exc.filename or args.file}: {exc.strerror}"),
               file=sys.stderr)
         return EXIT_INPUT
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 def run() -> None:

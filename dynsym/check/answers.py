@@ -22,7 +22,9 @@ Examples
 
 from __future__ import annotations
 
+import os
 import re
+import stat
 import tomllib
 from dataclasses import dataclass, field
 
@@ -91,23 +93,42 @@ def decode(data: bytes, name: str) -> str:
     return sourcetext.decode(data, name, AnswersError)
 
 
-def locate_key(source: Source, table: str, key: str) -> tuple[int, int]:
-    """Line and column of the first character of ``key``'s string value in ``[table]``
-    (``(line, 1)`` of the table header when it cannot be found, e.g. an inline table)."""
-    lines = source.text.splitlines()
+#: A ``key = `` line: a bare, a double-quoted or a single-quoted key, then the value's
+#: opening quote if any.
+_KEY_LINE = re.compile(r"""\s*(?:([A-Za-z0-9_-]+)|"([^"\\]*)"|'([^']*)')\s*=\s*"""
+                       r"""("{3}|'{3}|"|')?""")
+
+
+def key_positions(source: Source, table: str) -> tuple[dict[str, tuple[int, int]], int]:
+    """Line and column of the first character of each key's string value in ``[table]``,
+    found in one pass over the text, and the line of the table's header (``1`` when
+    there is none).
+
+    Examples
+    --------
+    >>> key_positions(Source("a.toml", "[answers]\\nv = '1'\\n'w x' = \\"2\\"\\n"), "answers")
+    ({'v': (2, 6), 'w x': (3, 10)}, 1)
+    """
+    positions: dict[str, tuple[int, int]] = {}
     inside, header = False, 1
-    pattern = re.compile(r"\s*(?:" + re.escape(key) + r"|\"" + re.escape(key) + r"\"|'"
-                         + re.escape(key) + r"')\s*=\s*(\"\"\"|'''|\"|')?")
-    for number, text in enumerate(lines, start=1):
+    for number, text in enumerate(source.text.splitlines(), start=1):
         stripped = text.strip()
         if stripped.startswith("["):
             inside = stripped.strip("[] \t").split("#")[0].strip() == table
             header = number if inside else header
             continue
-        found = inside and pattern.match(text)
+        found = inside and _KEY_LINE.match(text)
         if found:
-            return number, found.end() + 1
-    return header, 1
+            key = next(group for group in found.groups()[:3] if group is not None)
+            positions.setdefault(key, (number, found.end() + 1))
+    return positions, header
+
+
+def locate_key(source: Source, table: str, key: str) -> tuple[int, int]:
+    """Line and column of the first character of ``key``'s string value in ``[table]``
+    (``(line, 1)`` of the table header when it cannot be found, e.g. an inline table)."""
+    positions, header = key_positions(source, table)
+    return positions.get(key, (header, 1))
 
 
 def _answer_text(name: str, value, source: Source, line: int, column: int) -> str:
@@ -149,17 +170,30 @@ def parse_answers(text: str, name: str = "<answers>", limits: Limits = DEFAULT_L
                                       Span(source, 1, 1, 1, 2),
                                       expected="[answers] followed by name = \"answer\" lines"))
     answers = []
+    positions, header = key_positions(source, "answers")
     for key, value in table.items():
-        line, column = locate_key(source, "answers", key)
+        line, column = positions.get(str(key), (header, 1))
         answers.append(Answer(str(key), _answer_text(key, value, source, line, column),
                               line, column, source))
     return AnswerSheet(tuple(answers), name)
 
 
-def read_bounded(path, limits: Limits = DEFAULT_LIMITS) -> bytes:
-    """The bytes of the file at ``path``, refusing (without reading on) a file longer than
-    the limit."""
-    with open(path, "rb") as stream:
+def read_bounded(path, limits: Limits = DEFAULT_LIMITS, follow: bool = True) -> bytes:
+    """The bytes of the regular file at ``path``, refusing (without reading on) a file
+    longer than the limit, and without waiting a FIFO or a device (refused too); with
+    ``follow=False``, refusing a symbolic link.
+
+    Raises
+    ------
+    AnswersError
+        Too long, or not a regular file.
+    OSError
+        Unreadable (with ``follow=False``, ``ELOOP`` for a link).
+    """
+    flags = os.O_RDONLY | os.O_NONBLOCK | os.O_NOCTTY | (0 if follow else os.O_NOFOLLOW)
+    with open(os.open(path, flags), "rb") as stream:
+        if not stat.S_ISREG(os.fstat(stream.fileno()).st_mode):
+            raise AnswersError(Diagnostic(f"{path}: not a regular file"))
         data = stream.read(limits.max_source_chars + 1)
     if len(data) > limits.max_source_chars:
         raise AnswersError(Diagnostic(f"{path}: the file is longer than the limit of "

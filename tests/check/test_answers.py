@@ -62,3 +62,15 @@ def test_a_byte_order_mark_is_dropped(tmp_path):
     path.write_bytes("\ufeff[answers]\nv = '3*N.x'\n".encode("utf-8"))
     (answer,) = load_answers(path).answers
     assert (answer.name, answer.text, answer.line, answer.column) == ("v", "3*N.x", 2, 6)
+
+
+def test_many_keys_are_located_in_one_pass():
+    """Each key was once looked for from the top (20,000 keys took 86 s or more)."""
+    import time
+
+    text = "[answers]\n" + "".join(f"k{i} = ''\n" for i in range(20_000))
+    start = time.monotonic()
+    sheet = parse_answers(text, "many.toml")
+    assert time.monotonic() - start < 10
+    assert [(a.name, a.line, a.column) for a in sheet.answers[-2:]] == [
+        ("k19998", 20_000, 11), ("k19999", 20_001, 11)]
