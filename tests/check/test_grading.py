@@ -177,7 +177,8 @@ def hostile(tmp_path_factory):
     folder = tmp_path_factory.mktemp("hostile")
     problem = folder / "pendulum.dyn"
     problem.write_text(PENDULUM)
-    (folder / "pendulum.check.toml").write_text("[check]\nseconds = 1\n")
+    (folder / "pendulum.check.toml").write_text(        # the answers RIGHT gives
+        "[check]\nseconds = 1\nrequired = " + json.dumps(sorted(RIGHT)) + "\n")
     submissions = folder / "submissions"
     submissions.mkdir()
     _hostile_folder(submissions)
