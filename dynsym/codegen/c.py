@@ -47,7 +47,7 @@ int main(int argc, char **argv)
     int status = dynsym_dopri5(0.0, t_end, Y0, P, %(rtol)r, atol, 0.0, INFINITY, 10000000L,
                                t_out, n_out, y_out, event_direction, event_terminal, 0,
                                event_t, event_y, event_index, &n_found, stats, &t_reached,
-                               y_end);
+                               y_end, NULL, 0);
     printf("%%s\n", HEADER);
     for (long i = 0; i < stats[3]; ++i) {
         printf("%%.17g", t_out[i]);

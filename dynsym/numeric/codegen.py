@@ -122,7 +122,8 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
                   long max_steps, const double *t_out, int n_out, double *y_out,
                   const int *event_direction, const int *event_terminal, int max_events,
                   double *event_t, double *event_y, int *event_index, int *n_found,
-                  long *stats, double *t_reached, double *y_end);
+                  long *stats, double *t_reached, double *y_end,
+                  void (*progress)(double), int progress_reports);
 """
 
 

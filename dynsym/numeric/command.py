@@ -30,22 +30,26 @@ def progress_bar(stream=None):
     def show(fraction: float) -> None:
         out = stream or sys.stderr
         filled = int(round(BAR_WIDTH * fraction))
-        out.write(f"\r[{'#' * filled}{'.' * (BAR_WIDTH - filled)}] {100 * fraction:3.0f}%")
+        out.write(f"\r[{'#' * filled}{'.' * (BAR_WIDTH - filled)}] {int(100 * fraction):3d}%")
         if fraction >= 1:
             out.write("\n")
         out.flush()
     return show
 
 
-def summary(trajectory, seconds: float) -> str:
-    """What the run did, in a few lines."""
+def summary(trajectory, setup: float, output: float) -> str:
+    """What the run did, in a few lines; the times spent preparing (parsing, deriving,
+    compiling or loading from the cache, evaluating the energy and constraints along the
+    motion), integrating and writing the files (CSV, plot, animation) apart."""
     lines = [f"t = 0 .. {trajectory.t[-1]:g}: {trajectory.message}; {trajectory.steps} steps, "
-             f"{trajectory.nfev} right-hand side evaluations, {seconds:.3f} s"]
+             f"{trajectory.nfev} right-hand side evaluations"]
     if trajectory.conservative and trajectory.energy_drift is not None:
         lines.append(f"energy drift (relative): {trajectory.energy_drift:.3g}")
     if trajectory.constraint_error is not None:
         lines.append(f"constraint error (max): {trajectory.constraint_error:.3g}")
     lines += [f"event {label}: t = {when:.10g}" for label, when, _ in trajectory.events]
+    lines.append(f"time: {setup:.3f} s to prepare, {trajectory.seconds:.3f} s to integrate, "
+                 f"{output:.3f} s to write the outputs")
     return "\n".join(lines)
 
 
@@ -105,11 +109,13 @@ def run_simulate(args) -> int:
     show = args.progress or (args.progress is None and sys.stderr.isatty())
     progress = progress_bar() if show else None
     trajectory = _cached(args, key, progress) or _derived(args, source, key, progress)
+    written = time.perf_counter()
     for path, write in ((args.out, trajectory.to_csv), (args.plot, trajectory.plot),
                         (args.animate, trajectory.animate)):
         if path:
             write(path)
-    print(summary(trajectory, time.perf_counter() - start))
+    setup = written - start - trajectory.seconds
+    print(summary(trajectory, setup, time.perf_counter() - written))
     return 0 if trajectory.success else 1
 
 

@@ -4,7 +4,9 @@
  * Appended to a generated unit that defines DYNSYM_N, DYNSYM_EVENTS, dynsym_rhs and
  * dynsym_events. Status: 0 reached t_end, 1 stopped by a terminal event, -1 step size
  * too small, -2 too many steps, -3 the state is not finite. The state reached at
- * *t_reached is left in y_end. */
+ * *t_reached is left in y_end. A progress callback (or NULL) is called with the time
+ * reached about progress_reports times, after the steps that pass a share of the output
+ * times: it observes the integration and never changes a step. */
 #include <float.h>
 
 #define DP_SAFETY 0.9
@@ -121,12 +123,15 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
                   long max_steps, const double *t_out, int n_out, double *y_out,
                   const int *event_direction, const int *event_terminal, int max_events,
                   double *event_t, double *event_y, int *event_index, int *n_found,
-                  long *stats, double *t_reached, double *y_end)
+                  long *stats, double *t_reached, double *y_end,
+                  void (*progress)(double), int progress_reports)
 {
     double y[DYNSYM_N], y_new[DYNSYM_N], stage[DYNSYM_N], K[7][DYNSYM_N], Q[DYNSYM_N][4];
     double err[DYNSYM_N], g_old[DP_EVENT_ARRAY], g_new[DP_EVENT_ARRAY];
     long nfev = 0, steps = 0, rejected_steps = 0;
     int out = 0, status = 0;
+    int report_every = progress_reports > 0 ? n_out / progress_reports + 1 : n_out + 1;
+    int next_report = report_every;
     double t = t0;
     *n_found = 0;
     memcpy(y, y0, sizeof y);
@@ -224,6 +229,10 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
         while (out < n_out && t_out[out] <= t_stop) {
             dp_dense(t, h, y, (const double (*)[4])Q, t_out[out], y_out + DYNSYM_N * out);
             ++out;
+        }
+        if (progress && out >= next_report) {
+            progress(t_stop);
+            next_report = out + report_every;
         }
         if (status == 1) {
             dp_dense(t, h, y, (const double (*)[4])Q, t_stop, y);

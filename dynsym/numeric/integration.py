@@ -25,12 +25,12 @@ from .stepper import DOPRI_STATUS, Event, Settings, Solution, dopri5
 __all__ = ["DOPRI_STATUS", "Event", "METHODS", "Settings", "Solution", "integrate"]
 
 
-def _dopri5(rhs: Rhs, y0, p, t_out, settings: Settings, events) -> Solution:
+def _dopri5(rhs: Rhs, y0, p, t_out, settings: Settings, events, progress) -> Solution:
     module = rhs.functions.module
     if module is None:
         raise ModelError(Diagnostic("the dopri5 method runs compiled code",
                                     hint="use --backend c, or a solve_ivp method such as RK45"))
-    solution = dopri5(module, y0, p, t_out, settings, events)
+    solution = dopri5(module, y0, p, t_out, settings, events, progress)
     n = len(y0)
     return Solution(np.array(solution.t, dtype=float),
                     np.array(solution.y, dtype=float).reshape(-1, n),
@@ -49,11 +49,17 @@ def _event_callbacks(rhs: Rhs, events) -> list:
 
 
 def _scipy(method: str) -> Callable:
-    def run(rhs: Rhs, y0, p, t_out, settings: Settings, events) -> Solution:
+    def run(rhs: Rhs, y0, p, t_out, settings: Settings, events, progress) -> Solution:
         from scipy.integrate import solve_ivp      # (imported only when used: 0.3 s)
 
+        fun = rhs.functions.rhs
+        if progress is not None:        # observes the times the solver evaluates at
+            def fun(t, y, p, f=fun):
+                progress(t)
+                return f(t, y, p)
+
         extra = {"first_step": settings.first_step} if settings.first_step else {}
-        result = solve_ivp(rhs.functions.rhs, (t_out[0], t_out[-1]), np.asarray(y0, float),
+        result = solve_ivp(fun, (t_out[0], t_out[-1]), np.asarray(y0, float),
                            method=method, t_eval=t_out, args=(p,), rtol=settings.rtol,
                            atol=settings.atol, max_step=settings.max_step,
                            events=_event_callbacks(rhs, events) or None, **extra)
@@ -77,9 +83,10 @@ METHODS = {"dopri5": _dopri5,
 
 
 def integrate(rhs: Rhs, y0, p, t_out, method: str = "dopri5", settings: Settings = Settings(),
-              events=()) -> Solution:
+              events=(), progress: Callable | None = None) -> Solution:
     """Integrate ``y' = rhs(t, y, p)`` from ``y(t_out[0]) = y0``, with output at the
-    increasing times ``t_out``.
+    increasing times ``t_out``; ``progress``, if given, is called with times the
+    integration has reached (it only observes: the steps are the same without it).
 
     Raises
     ------
@@ -101,4 +108,5 @@ def integrate(rhs: Rhs, y0, p, t_out, method: str = "dopri5", settings: Settings
     if method not in METHODS:
         raise ModelError(Diagnostic(f"unknown method '{method}'",
                                     expected="one of " + ", ".join(METHODS)))
-    return METHODS[method](rhs, y0, p, np.asarray(t_out, dtype=float), settings, tuple(events))
+    return METHODS[method](rhs, y0, p, np.asarray(t_out, dtype=float), settings, tuple(events),
+                           progress)

@@ -34,15 +34,16 @@ import os
 import re
 import sys
 import sysconfig
+import time
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
 from . import compiled, motion
-from .stepper import Event, Settings, dopri5, in_chunks, joined, output_times
+from .stepper import Event, Settings, dopri5, labelled, output_times, reporter
 
 #: The version of the entries' layout and of the generated code they name: raise it when
 #: either changes, so older entries miss.
-FORMAT = 1
+FORMAT = 2
 #: A number as the DSL writes one (what a cached run accepts for --set and --init).
 NUMBER = re.compile(r"-?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
 
@@ -218,6 +219,7 @@ class CachedRun:
     success: bool
     nfev: int
     steps: int
+    seconds: float
 
     @property
     def energy_drift(self) -> float | None:
@@ -256,10 +258,12 @@ def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
     ffi, lib = module.ffi, module.lib
     events = tuple(Event(None, label, terminal, direction)
                    for label, terminal, direction in prepared.events)
-    solution = joined(in_chunks(lambda start, times: dopri5(module, start, p, times, settings,
-                                                            events),
-                                y0, output_times(float(t_end), samples), progress),
-                      [e.label for e in events])
+    watch, start = reporter(progress, float(t_end)), time.perf_counter()
+    solution = labelled(dopri5(module, y0, p, output_times(float(t_end), samples), settings,
+                               events, watch), [e.label for e in events])
+    seconds = time.perf_counter() - start
+    if watch:
+        watch(t_end)
     m, width = len(solution.t), len(prepared.output_names)
     stride = max(width, 1)
     out = ffi.new("double[]", m * stride)
@@ -271,4 +275,4 @@ def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
     return CachedRun(solution.t, solution.y, tuple(prepared.state_names),
                      dict(zip(prepared.parameter_names, p)), outputs, solution.events,
                      prepared.conservative, tuple(map(tuple, prepared.tree)), solution.message,
-                     solution.success, solution.nfev, solution.steps)
+                     solution.success, solution.nfev, solution.steps, seconds)

@@ -22,6 +22,7 @@ Examples
 
 from __future__ import annotations
 
+import time
 from typing import Callable
 
 import numpy as np
@@ -32,7 +33,7 @@ from ..model.model import Model
 from ..model.symbols import order_of
 from .integration import Settings, integrate
 from .rhs import Rhs, check_complete, make_rhs
-from .stepper import in_chunks, joined, output_times
+from .stepper import labelled, output_times, reporter
 from .system import BAUMGARTE, DEFAULT_OUTPUTS
 from .trajectory import Trajectory
 
@@ -141,8 +142,8 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
         Constraint stabilisation rates.
     max_step : float
     progress : callable, optional
-        Called with the fraction done as the run proceeds (the run is then made in
-        chunks, each starting the integrator anew from the last state).
+        Called with the fraction done as the run proceeds, from inside the one
+        integration (it observes it: the result is the same bit for bit without it).
     outputs : sequence of str
         Groups of :data:`~dynsym.numeric.system.OUTPUTS` to evaluate along the motion
         (``energy``, ``momentum``, ``positions``, ``constraints``; default all but
@@ -167,11 +168,12 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     settings = Settings(rtol=rtol, atol=atol, max_step=max_step)
     events = tuple(events)
 
-    def run(start, times):
-        return integrate(rhs, start, p, times, method, settings, events)
-
-    motion = joined(in_chunks(run, y0, np.array(output_times(float(t_end), samples)),
-                              progress), [e.label for e in events])
+    watch, start = reporter(progress, float(t_end)), time.perf_counter()
+    motion = labelled(integrate(rhs, y0, p, output_times(float(t_end), samples), method,
+                                settings, events, watch), [e.label for e in events])
+    seconds = time.perf_counter() - start
+    if watch:
+        watch(t_end)
     t, y = np.array(motion.t), np.array(motion.y).reshape(-1, len(y0))
     outputs = rhs.functions.outputs(t, y, p)
     return Trajectory(t, y, rhs.state_names, values,
@@ -180,4 +182,4 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                             for label, when, state in motion.events),
                       rhs.system.conservative,
                       tuple((pt.name, pt.parent) for pt in model.points if pt.parent),
-                      motion.message, motion.success, motion.nfev, motion.steps)
+                      motion.message, motion.success, motion.nfev, motion.steps, seconds)

@@ -1,5 +1,6 @@
 """The compiled Dormand-Prince stepper called through cffi, without numpy: the settings and
-events of an integration, its solution as lists, the output times and runs in chunks.
+events of an integration, its solution as lists, the output times, and progress reports
+that observe a run without changing it.
 
 This is what a cached ``dynsym simulate`` runs (numpy alone takes longer to import than
 the whole integration of a small model); :mod:`dynsym.numeric.integration` wraps it in numpy
@@ -9,21 +10,23 @@ Examples
 --------
 >>> output_times(1.0, 5)
 [0.0, 0.25, 0.5, 0.75, 1.0]
->>> chunk_bounds(1001, 4)
-[0, 250, 500, 750, 1000]
+>>> seen = []
+>>> watch = reporter(seen.append, 4.0)
+>>> watch(1.0); watch(4.0); seen
+[0.25, 1.0]
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 #: The compiled stepper's status codes.
 DOPRI_STATUS = {0: "reached the end time", 1: "stopped by an event",
                 -1: "the step size became too small", -2: "too many steps",
                 -3: "the state is no longer finite"}
-#: Chunks of a run reported to a progress callback.
-PROGRESS_CHUNKS = 50
+#: How many times a run reports its progress.
+PROGRESS_REPORTS = 50
 
 
 @dataclass(frozen=True)
@@ -70,11 +73,15 @@ def _tolerances(atol, n: int) -> list:
     return [float(a) for a in atol] if hasattr(atol, "__len__") else [float(atol)] * n
 
 
-def dopri5(module, y0, p, t_out, settings: Settings = Settings(), events=()) -> Solution:
+def dopri5(module, y0, p, t_out, settings: Settings = Settings(), events=(),
+           progress=None) -> Solution:
     """Integrate in C with the stepper of the cffi ``module`` (a compiled right-hand
     side); ``t_out`` are the increasing output times, the first the initial time.
 
     ``events`` are :class:`Event` values (their expressions are already in ``module``).
+    ``progress`` (optional) is called with the time reached, about
+    :data:`PROGRESS_REPORTS` times, from inside the one run: it takes no part in the
+    integration, so the steps and results are the same with it or without it.
     """
     ffi, lib = module.ffi, module.lib
     n, m = len(y0), len(t_out)
@@ -90,7 +97,8 @@ def dopri5(module, y0, p, t_out, settings: Settings = Settings(), events=()) -> 
         settings.max_step, settings.max_steps, ffi.new("double[]", list(t_out)), m, y_out,
         ffi.new("int[]", [e.direction for e in events] or [0]),
         ffi.new("int[]", [int(e.terminal) for e in events] or [0]), cap, event_t, event_y,
-        event_index, found, stats, reached, y_end)
+        event_index, found, stats, reached, y_end,
+        ffi.callback("void(double)", progress) if progress else ffi.NULL, PROGRESS_REPORTS)
     kept = stats[3]
     times = [float(x) for x in t_out[:kept]]
     states = [ffi.unpack(y_out + i * n, n) for i in range(kept)]
@@ -109,37 +117,26 @@ def output_times(t_end: float, samples: int) -> list:
     return [t_end * i / (count - 1) for i in range(count)]
 
 
-def chunk_bounds(count: int, chunks: int = PROGRESS_CHUNKS) -> list:
-    """Indices cutting ``count`` output times into at most ``chunks`` runs (each run
-    starts where the last ended)."""
-    pieces = min(chunks, count - 1)
-    return [i * (count - 1) // pieces for i in range(pieces + 1)]
-
-
-def in_chunks(run, y0, times, progress=None) -> list:
-    """The solutions of ``run(y0, times)``: one, or with ``progress`` (called with the
-    fraction done) one per chunk, each run anew from the last state, until one fails or
-    stops early. The chunks after the first leave out their first time."""
+def reporter(progress, t_end: float):
+    """A callback of the time reached that calls ``progress`` with the fraction done of
+    ``t_end``, each time it has grown by ``1 / PROGRESS_REPORTS`` and once at 1, never
+    backwards (``None`` without ``progress``)."""
     if progress is None:
-        return [run(y0, times)]
-    pieces, start = [], 0
-    for stop in chunk_bounds(len(times))[1:]:
-        piece = run(y0, times[start:stop + 1])
-        pieces.append(piece if not pieces else replace(piece, t=piece.t[1:], y=piece.y[1:]))
-        progress(float(piece.t[-1]) / times[-1])
-        if not piece.success or piece.t[-1] < times[stop]:      # failed or stopped
-            break
-        y0, start = piece.y[-1], stop
-    return pieces
+        return None
+    shown = [-1]
+
+    def report(t: float) -> None:
+        fraction = min(max(float(t) / t_end, 0.0), 1.0) if t_end > 0 else 1.0
+        share = int(fraction * PROGRESS_REPORTS)
+        if share > shown[0]:
+            shown[0] = share
+            progress(fraction)
+    return report
 
 
-def joined(pieces, labels) -> Solution:
-    """The solutions of :func:`in_chunks` as one, in lists; each event ``(index, time,
-    state)`` becomes ``(labels[index], time, state)``."""
-    last = pieces[-1]
-    return Solution([float(x) for piece in pieces for x in piece.t],
-                    [list(row) for piece in pieces for row in piece.y],
-                    tuple((labels[i], float(when), state) for piece in pieces
-                          for i, when, state in piece.events),
-                    last.success, last.message, sum(piece.nfev for piece in pieces),
-                    sum(piece.steps for piece in pieces))
+def labelled(solution: Solution, labels) -> Solution:
+    """``solution`` in lists, each event ``(index, time, state)`` as ``(labels[index],
+    time, state)``."""
+    return Solution([float(x) for x in solution.t], [list(row) for row in solution.y],
+                    tuple((labels[i], float(when), state) for i, when, state in solution.events),
+                    solution.success, solution.message, solution.nfev, solution.steps)

@@ -43,6 +43,10 @@ class Trajectory:
         ``(point, parent point)`` pairs: how the model's points hang together.
     message : str
         How the integration ended; ``success`` is False when it failed.
+    nfev, steps : int
+        Right-hand side evaluations and steps taken.
+    seconds : float
+        The integration's wall time (not the derivation, nor evaluating the outputs).
     """
 
     t: np.ndarray
@@ -57,6 +61,7 @@ class Trajectory:
     success: bool = True
     nfev: int = 0
     steps: int = 0
+    seconds: float = 0.0
 
     def __getitem__(self, name: str) -> np.ndarray:
         """A state column (``"q1"``, ``"q1'"``) or an output (``"energy"``, ``"P.x"``)."""

@@ -70,3 +70,13 @@ def test_an_impulse_in_the_equations_is_refused_at_its_load(tmp_path, capsys):
     err = capsys.readouterr().err
     assert f"{problem}:7:1: error: cannot integrate an impulse (unit_impulse)" in err
     assert "as an impact" in err
+
+
+def test_drawing_the_animation_is_not_integration_time(tmp_path, capsys):
+    assert main(["simulate", str(LEVER), *VALUES, "--init", "theta=0.5", "--init",
+                 "theta'=0", "--t-end", "1", "--animate", str(tmp_path / "a.gif")]) == EXIT_OK
+    line = capsys.readouterr().out.splitlines()[-1]
+    prepare, integrate, write = (float(part.split()[0]) for part in
+                                 line.removeprefix("time: ").split(", "))
+    assert line.startswith("time: ") and "s to integrate" in line
+    assert 0 < integrate < write and prepare > 0

@@ -293,7 +293,7 @@ def test_events_from_the_cache(double, cache, loads, capsys):
     for _ in range(2):
         assert simulate(double, "--record-when", "q1 - 0.4", "--stop-when", "q1 - 0.25") == EXIT_OK
         reports.append([line for line in capsys.readouterr().out.splitlines()
-                        if not line.startswith("t = ")])
+                        if not line.startswith(("t = ", "time: "))])
     assert loads == ["double.dyn"]
     assert reports[0] == reports[1]
     assert any(line.startswith("event q1 - 0.25: t = ") for line in reports[1])
@@ -315,3 +315,17 @@ def test_any_change_of_dynsym_code_misses(tmp_path, monkeypatch):
     key = prepared.cache_key(b"frame N\n", {})
     monkeypatch.setattr(prepared, "code_fingerprint", lambda: "an edited dynsym")
     assert prepared.cache_key(b"frame N\n", {}) != key
+
+
+def test_progress_plots_and_animation_leave_the_csv_bit_for_bit(double, cache, tmp_path,
+                                                               capsys):
+    """Cold and warm, with and without progress, plots or animation: the same numbers."""
+    runs = [[], ["--progress"], ["--plot", str(tmp_path / "p.png")],
+            ["--animate", str(tmp_path / "a.gif"), "--progress"], ["--progress"]]
+    texts = []
+    for i, extra in enumerate(runs):
+        assert simulate(double, "--out", str(tmp_path / f"{i}.csv"), *extra) == EXIT_OK
+        texts.append((tmp_path / f"{i}.csv").read_text())
+    steps = [line.split(";")[1] for line in capsys.readouterr().out.splitlines()
+             if line.startswith("t = ")]
+    assert len(set(texts)) == 1 and len(set(steps)) == 1 and len(steps) == len(runs)

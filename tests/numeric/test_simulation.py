@@ -91,11 +91,15 @@ def test_stop_at_an_event(models):
     assert tr.t[-1] == pytest.approx(1.854075 / np.sqrt(9.81), rel=1e-5)
 
 
-def test_progress_is_reported_in_chunks(models):
+@pytest.mark.parametrize("method", ["dopri5", "RK45"])
+def test_progress_observes_without_changing_the_motion(models, method):
     seen = []
-    tr = simulate(models["pendulum"], 2.0, progress=seen.append)
-    assert seen[-1] == pytest.approx(1.0) and len(seen) > 10
-    assert len(tr.t) == 1001 and np.all(np.diff(tr.t) > 0)
+    quiet = simulate(models["double"], 10.0, DOUBLE_VALUES, method=method)
+    watched = simulate(models["double"], 10.0, DOUBLE_VALUES, method=method,
+                       progress=seen.append)
+    assert seen[-1] == 1.0 and len(seen) > 10 and seen == sorted(seen)
+    assert np.array_equal(quiet.y, watched.y) and np.array_equal(quiet.t, watched.t)
+    assert (quiet.steps, quiet.nfev) == (watched.steps, watched.nfev)
 
 
 def test_model_simulate_is_simulate(models):
