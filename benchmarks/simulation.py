@@ -441,7 +441,7 @@ def end_to_end(args) -> dict:
     cold_s, cold_cpu, _ = _best(argv, env, args.cold_repeats,
                                 lambda i: env.update(DYNSYM_CACHE=str(work / f"cache{i}")))
     warm_s, warm_cpu, out = _best(argv, env, 5)
-    drift = next(line.split(":")[1].strip() for line in out.splitlines()
+    drift = next(line.split(":")[1].split()[0] for line in out.splitlines()
                  if line.startswith("energy drift"))
     script = work / "baseline.py"
     script.write_text(BASELINE.format(bench=str(Path(__file__).resolve().parent),

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from ..choices import RegistryNames, add_choice
 from . import prepared
+from .motion import BALANCES
 from .stepper import Settings
 
 BAR_WIDTH = 40
@@ -43,8 +44,11 @@ def summary(trajectory, setup: float, output: float) -> str:
     motion), integrating and writing the files (CSV, plot, animation) apart."""
     lines = [f"t = 0 .. {trajectory.t[-1]:g}: {trajectory.message}; {trajectory.steps} steps, "
              f"{trajectory.nfev} right-hand side evaluations"]
-    if trajectory.conservative and trajectory.energy_drift is not None:
-        lines.append(f"energy drift (relative): {trajectory.energy_drift:.3g}")
+    title, reason = BALANCES.get(trajectory.balance, (None, None))
+    if title and trajectory.balance_error is not None:
+        lines.append(f"{title}: {trajectory.balance_error:.3g} ({reason})")
+    elif reason:
+        lines.append(reason)
     if trajectory.constraint_error is not None:
         lines.append(f"constraint error (max): {trajectory.constraint_error:.3g}")
     lines += [f"event {label}: t = {when:.10g}" for label, when, _ in trajectory.events]

@@ -1,10 +1,13 @@
-"""What is read off a motion, without numpy: its CSV file, the relative energy drift and
-the largest constraint error. Columns may be lists or numpy arrays.
+"""What is read off a motion, without numpy: its CSV file, the relative energy drift, the
+drift or residual of the balance the model has, and the largest constraint error. Columns
+may be lists or numpy arrays.
 
 Examples
 --------
 >>> energy_drift({"energy": [2.0, 2.0, 1.5], "kinetic_energy": [0.0, 1.0, 4.0]})
 0.125
+>>> balance_error([0.0, 1.0, 2.0], {"energy": [0.0, 1.0, 4.0], "power": [0.0, 2.0, 4.0]})
+0.0
 >>> constraint_error({"C1": [0.0, -3e-9], "C1'": [1e-9, 0.0], "energy": [5.0, 5.0]})
 3e-09
 """
@@ -16,6 +19,22 @@ import sys
 from pathlib import Path
 
 _CONSTRAINT = re.compile(r"C\d+'?")
+#: The balances a motion is checked by (see :mod:`dynsym.numeric.balance`): what the
+#: summary calls the number, and why that quantity.
+BALANCES = {
+    "energy": ("energy drift (relative)",
+               "T + V is conserved: no explicit time, no non-conservative loads"),
+    "jacobi": ("Jacobi integral drift (relative)",
+               "h = sum u dL/du - L is conserved, not T + V: a prescribed motion, and a "
+               "Lagrangian free of explicit time"),
+    "power": ("power balance residual (relative)",
+              "T + V - integral of P dt is constant, P the power of the non-conservative "
+              "and driving loads"),
+    "power-h": ("power balance residual (relative)",
+                "h - integral of P dt is constant, h = sum u dL/du - L, P = -dL/dt + the "
+                "power of the non-conservative loads"),
+    "none": (None, "nothing conserved is checked: constraints or kinematic equations that "
+                   "hold time do work the state does not show")}
 
 
 def is_constraint_error(name: str) -> bool:
@@ -37,6 +56,73 @@ def energy_drift(outputs: dict) -> float | None:
     kinetic = _floats(outputs.get("kinetic_energy", (0.0,)))
     scale = max(abs(energy[0]), max(map(abs, kinetic)), sys.float_info.min)
     return max(abs(e - energy[0]) for e in energy) / scale
+
+
+def _quadratic_integral(ts, fs, lo: float, hi: float) -> float:
+    """The integral from ``lo`` to ``hi`` of the quadratic through the three points
+    ``(ts[j], fs[j])`` (by its Lagrange basis, in times shifted to ``ts[0]``)."""
+    total = 0.0
+    for j in range(3):
+        a, b = (ts[k] - ts[0] for k in range(3) if k != j)
+        denominator = 1.0
+        for k in range(3):
+            if k != j:
+                denominator *= ts[j] - ts[k]
+
+        def antiderivative(x, a=a, b=b):
+            return x ** 3 / 3 - (a + b) * x ** 2 / 2 + a * b * x
+        total += fs[j] * (antiderivative(hi - ts[0]) - antiderivative(lo - ts[0])) / denominator
+    return total
+
+
+def work_done(t, power) -> list:
+    """``integral of power dt`` from ``t[0]`` to each ``t[i]``, exact for a quadratic
+    ``power``: Simpson's rule on each pair of intervals (of any lengths), the quadratic
+    through the neighbouring three points on a lone interval.
+
+    >>> [round(w, 12) for w in work_done([0.0, 0.5, 1.0, 2.0], [0, 1, 4, 16])]  # of 4 t^2
+    [0.0, 0.166666666667, 1.333333333333, 10.666666666667]
+    """
+    t, f = _floats(t), _floats(power)
+    work = [0.0] * len(t)
+    if len(t) == 2:
+        work[1] = (t[1] - t[0]) * (f[0] + f[1]) / 2
+        return work
+    for i in range(1, len(t)):
+        if i % 2 == 0:
+            work[i] = work[i - 2] + _quadratic_integral(t[i - 2:i + 1], f[i - 2:i + 1],
+                                                        t[i - 2], t[i])
+        else:
+            j = i - 1 if i + 1 < len(t) else i - 2
+            work[i] = work[i - 1] + _quadratic_integral(t[j:j + 3], f[j:j + 3], t[i - 1], t[i])
+    return work
+
+
+def balance_residual(t, outputs: dict) -> list:
+    """``h(t) - h(0)`` (``h`` the ``jacobi_integral`` where there is one, else the
+    ``energy``), less ``integral of power dt`` where there is a ``power`` column; empty
+    without the quantity."""
+    h = _floats(outputs.get("jacobi_integral", outputs.get("energy", ())))
+    work = work_done(t, outputs["power"]) if "power" in outputs and h else [0.0] * len(h)
+    return [e - h[0] - w for e, w in zip(h, work)]
+
+
+def balance_error(t, outputs: dict) -> float | None:
+    """The largest :func:`balance_residual`, relative to the scale ``max(|h|, T)``;
+    ``None`` without the quantity."""
+    residual = balance_residual(t, outputs)
+    if not residual:
+        return None
+    h = _floats(outputs.get("jacobi_integral", outputs.get("energy", ())))
+    kinetic = _floats(outputs.get("kinetic_energy", (0.0,)))
+    scale = max(max(map(abs, h)), max(map(abs, kinetic)), sys.float_info.min)
+    return max(map(abs, residual)) / scale
+
+
+def checked_balance(balance: str, t, outputs: dict) -> float | None:
+    """:func:`balance_error` where ``balance`` (a name in :data:`BALANCES`) checks a
+    quantity, else ``None``."""
+    return balance_error(t, outputs) if BALANCES.get(balance, (None,))[0] else None
 
 
 def constraint_error(outputs: dict) -> float | None:

@@ -18,18 +18,27 @@ from pathlib import Path
 
 import numpy as np
 
-from .motion import is_constraint_error
+from .motion import balance_residual, is_constraint_error
+
+#: The panel of each balance: its title and its curve's label.
+PANELS = {"energy": ("energy drift E(t) - E(0)", "E - E0"),
+          "jacobi": ("Jacobi integral drift h(t) - h(0)", "h - h0"),
+          "power": ("power balance residual E(t) - E(0) - W(t)", "E - E0 - W"),
+          "power-h": ("power balance residual h(t) - h(0) - W(t)", "h - h0 - W")}
 
 
 def _panels(trajectory) -> list:
-    """``(title, {label: values})`` for each panel: coordinates; energy drift where the
-    energy is conserved; constraint errors where there are constraints."""
+    """``(title, {label: values})`` for each panel: coordinates; the drift of the
+    conserved quantity or the power balance's residual (``W`` the work of the power);
+    constraint errors where there are constraints."""
     n = trajectory.n_coordinates
     panels = [("coordinates", {name: trajectory.y[:, i]
                                for i, name in enumerate(trajectory.names[:n])})]
-    energy = trajectory.outputs.get("energy")
-    if trajectory.conservative and energy is not None:
-        panels.append(("energy drift E(t) - E(0)", {"E - E0": energy - energy[0]}))
+    residual = balance_residual(trajectory.t, trajectory.outputs)
+    balance = trajectory.balance or ("energy" if trajectory.conservative else "")
+    if balance in PANELS and residual:
+        title, label = PANELS[balance]
+        panels.append((title, {label: np.array(residual)}))
     errors = {k: v for k, v in trajectory.outputs.items() if is_constraint_error(k)}
     if errors:
         panels.append(("constraint error", errors))

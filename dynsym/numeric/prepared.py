@@ -110,6 +110,9 @@ class Prepared:
         True when the energy is conserved.
     tree : list
         ``[point, parent point]`` pairs.
+    balance : str
+        What is checked along the motion (a name in
+        :data:`~dynsym.numeric.motion.BALANCES`).
     """
 
     module: str
@@ -122,6 +125,7 @@ class Prepared:
     events: list = field(default_factory=list)
     conservative: bool = False
     tree: list = field(default_factory=list)
+    balance: str = ""
 
     def __post_init__(self):
         lists = (self.state_names, self.parameter_names, self.symbolic_initial,
@@ -129,6 +133,7 @@ class Prepared:
         if not (all(map(_strings, lists)) and _numbers(self.defaults)
                 and _numbers(self.initial) and isinstance(self.conservative, bool)
                 and isinstance(self.module, str) and Path(self.module).name == self.module
+                and (self.balance in motion.BALANCES or self.balance == "")
                 and all(isinstance(e, list) and len(e) == 3 for e in self.events)
                 and all(_strings(pair) and len(pair) == 2 for pair in self.tree)):
             raise ValueError("not a prepared simulation")
@@ -149,7 +154,8 @@ class Prepared:
                         list(rhs.output_names),
                         [[e.label, e.terminal, e.direction] for e in events],
                         bool(rhs.system.conservative),
-                        [[pt.name, pt.parent] for pt in model.points if pt.parent])
+                        [[pt.name, pt.parent] for pt in model.points if pt.parent],
+                        rhs.balance)
 
     def values(self, sets=(), inits=()) -> tuple | None:
         """``(p, y0)`` as lists from ``--set name=value`` and ``--init q=value`` texts, or
@@ -220,10 +226,15 @@ class CachedRun:
     nfev: int
     steps: int
     seconds: float
+    balance: str
 
     @property
     def energy_drift(self) -> float | None:
         return motion.energy_drift(self.outputs)
+
+    @property
+    def balance_error(self) -> float | None:
+        return motion.checked_balance(self.balance, self.t, self.outputs)
 
     @property
     def constraint_error(self) -> float | None:
@@ -275,4 +286,4 @@ def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
     return CachedRun(solution.t, solution.y, tuple(prepared.state_names),
                      dict(zip(prepared.parameter_names, p)), outputs, solution.events,
                      prepared.conservative, tuple(map(tuple, prepared.tree)), solution.message,
-                     solution.success, solution.nfev, solution.steps, seconds)
+                     solution.success, solution.nfev, solution.steps, seconds, prepared.balance)

@@ -96,6 +96,13 @@ class Rhs:
         return self.system.parameter_names
 
     @property
+    def balance(self) -> str:
+        """What a motion of this right-hand side is checked by: a name in
+        :data:`~dynsym.numeric.motion.BALANCES`, or ``""`` when the energy is not among
+        the outputs."""
+        return self.system.balance.key if "energy" in self.output_names else ""
+
+    @property
     def doc(self) -> str:
         """The calling convention, with the state and parameter order."""
         return (f"f(t, y, p) -> y' ({self.backend} back end)\n"

@@ -182,4 +182,5 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                             for label, when, state in motion.events),
                       rhs.system.conservative,
                       tuple((pt.name, pt.parent) for pt in model.points if pt.parent),
-                      motion.message, motion.success, motion.nfev, motion.steps, seconds)
+                      motion.message, motion.success, motion.nfev, motion.steps, seconds,
+                      rhs.balance)

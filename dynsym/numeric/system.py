@@ -244,7 +244,7 @@ class OdeSystem:
     @functools.cached_property
     def energies(self) -> dict:
         """``energy`` (``T + V``) and ``kinetic_energy`` (``T``) in the plain symbols
-        (derived once: outputs and :attr:`conservative` both use them)."""
+        (derived once)."""
         from ..kinetics.loads import potential_energy
         from ..kinetics.momentum import kinetic_energy
 
@@ -253,21 +253,27 @@ class OdeSystem:
                 "kinetic_energy": self.freeze(kinetic)}
 
     @functools.cached_property
-    def conservative(self) -> bool:
-        """True when ``T + V`` is conserved: no applied forces, couples, dampers or drag,
-        no explicit time dependence and no constraint that moves."""
-        from ..kinetics.loads import frame_torques, point_forces
+    def balance(self):
+        """The quantity a simulation checks: :func:`~dynsym.numeric.balance.balance`."""
+        from .balance import balance
+        return balance(self)
 
-        if point_forces(self.model, conservative=False) or \
-                frame_torques(self.model, conservative=False):
-            return False
-        exprs = list(self.mass_matrix) + list(self.forcing) + [self.energies["energy"]]
-        return not any(sp.sympify(e).has(t) for e in exprs)
+    @property
+    def conservative(self) -> bool:
+        """True when ``T + V`` is conserved (:attr:`balance` of kind ``energy``)."""
+        return self.balance.kind == "energy"
 
 
 def _energy(system: OdeSystem) -> dict:
-    """``energy`` (``T + V``) and ``kinetic_energy`` (``T``)."""
-    return dict(system.energies)
+    """``energy`` (``T + V``) and ``kinetic_energy`` (``T``); ``jacobi_integral``
+    (``h``) where that is not ``T + V``, and ``power`` (``dh/dt``) where a power balance is
+    checked (see :mod:`~dynsym.numeric.balance`)."""
+    balance, out = system.balance, dict(system.energies)
+    if balance.quantity is not None and not balance.is_energy:
+        out["jacobi_integral"] = balance.quantity
+    if balance.power is not None:
+        out["power"] = balance.power
+    return out
 
 
 def _components(system: OdeSystem, label: str, vector) -> dict:

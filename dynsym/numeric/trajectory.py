@@ -47,6 +47,9 @@ class Trajectory:
         Right-hand side evaluations and steps taken.
     seconds : float
         The integration's wall time (not the derivation, nor evaluating the outputs).
+    balance : str
+        What is checked along the motion, a name in
+        :data:`~dynsym.numeric.motion.BALANCES` (``""``: not known).
     """
 
     t: np.ndarray
@@ -62,6 +65,7 @@ class Trajectory:
     nfev: int = 0
     steps: int = 0
     seconds: float = 0.0
+    balance: str = ""
 
     def __getitem__(self, name: str) -> np.ndarray:
         """A state column (``"q1"``, ``"q1'"``) or an output (``"energy"``, ``"P.x"``)."""
@@ -78,6 +82,13 @@ class Trajectory:
         """``max |E(t) - E(0)|`` relative to the energy's scale ``max(|E(0)|, max T)``,
         where the energy is known."""
         return motion.energy_drift(self.outputs)
+
+    @property
+    def balance_error(self) -> float | None:
+        """The relative drift of the conserved quantity (energy or Jacobi integral) or
+        the residual of the power balance, as :attr:`balance` says
+        (:func:`~dynsym.numeric.motion.balance_error`); ``None`` where nothing is checked."""
+        return motion.checked_balance(self.balance, self.t, self.outputs)
 
     @property
     def constraint_error(self) -> float | None:

@@ -1,0 +1,165 @@
+"""Which quantity a simulation can check along its motion, decided from the model.
+
+With ``L = T - V`` in the state (coordinates ``q``, speeds ``u``, time ``t``) and ``T``
+split by its degree in the speeds, ``T = T2 + T1 + T0``, the generalized energy (the
+Jacobi integral, seed section 6 on integrals of the motion)
+
+    h = sum u dL/du - L = T2 - T0 + V
+
+(the seed does not treat it; Goldstein, *Classical Mechanics*, 3rd ed., section 2.7) obeys
+``dh/dt = -dL/dt|explicit + P``, with ``P`` the power of the non-conservative loads
+on the motion relative to the prescribed one (each force on ``v - v|u=0``, each couple on
+``w - w|u=0``), as long as the constraints do no work (no time in them, motion constraints
+homogeneous in the speeds) and the kinematic equations ``q' = W(q) u`` hold no time.
+Hence, in this order:
+
+- ``energy``: ``T + V`` is conserved (no explicit time, no non-conservative loads, ``T``
+  quadratic in the speeds: then ``h = T + V``);
+- ``jacobi``: ``h`` is conserved but ``T + V`` is not (a prescribed motion leaves terms of
+  ``T`` of degree 1 or 0 in the speeds, the Lagrangian has no explicit time: a bead on a
+  hoop turned at a set rate);
+- ``power``: neither is conserved; the balance ``h(t) - h(0) - integral of dh/dt`` is
+  checked (``h`` is ``T + V`` when ``T`` is quadratic in the speeds);
+- ``none``: constraints that move, or kinematic equations with time, do work that the
+  state does not show: nothing is checked.
+
+Examples
+--------
+>>> import dynsym
+>>> from dynsym.eom import derive_eom
+>>> from dynsym.numeric.system import OdeSystem
+>>> hoop = dynsym.parse('''
+... constants m = 1, g = 9.81, a = 1, w = 3
+... coordinates theta
+... frame N
+... frame B = rotate(N, z, w*t)
+... frame A = rotate(B, y, theta)
+... point O
+... point P = O - a*A.z
+... particle P, mass m
+... gravity -g*N.z
+... ''')
+>>> b = balance(OdeSystem.of(hoop, derive_eom(hoop)))
+>>> b.kind, b.power, b.reason.split(":")[0]
+('jacobi', None, 'h = sum u dL/du - L is conserved, not T + V')
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..kinetics.loads import frame_torques, point_forces, potential_energy
+from ..kinetics.momentum import kinetic_energy
+from ..model.symbols import t
+from .motion import BALANCES
+
+@dataclass(frozen=True)
+class Balance:
+    """The quantity checked along a motion, in the system's plain symbols.
+
+    Attributes
+    ----------
+    kind : str
+        ``energy``, ``jacobi``, ``power`` or ``none`` (see the module's text).
+    quantity : sympy.Expr or None
+        ``T + V`` or ``h``.
+    power : sympy.Expr or None
+        ``dh/dt`` along the motion, for ``power``.
+    is_energy : bool
+        True when ``quantity`` is ``T + V`` (``T`` quadratic in the speeds).
+    """
+
+    kind: str
+    quantity: object = None
+    power: object = None
+    is_energy: bool = True
+
+    @property
+    def key(self) -> str:
+        """The name in :data:`~dynsym.numeric.motion.BALANCES` (``power-h`` for a
+        balance of ``h`` that is not ``T + V``)."""
+        return "power-h" if self.kind == "power" and not self.is_energy else self.kind
+
+    @property
+    def reason(self) -> str:
+        """Why this quantity, as the summary says it."""
+        return BALANCES[self.key][1]
+
+
+def _vanishes(expr, symbols, tries: int = 3) -> bool:
+    """True when ``expr`` is zero: structurally, or at ``tries`` seeded random points of
+    ``symbols`` over signed ranges (a cheap test that also suits large models)."""
+    expr = sp.sympify(expr)
+    if expr == 0:
+        return True
+    draw = random.Random(20261220)
+    for _ in range(tries):
+        point = {s: sp.Float(draw.uniform(-2.0, 2.0)) for s in symbols}
+        value = complex(expr.xreplace(point).evalf())
+        if abs(value) > 1e-10 * max(1.0, abs(complex(sp.Abs(expr).xreplace(point).evalf()))):
+            return False
+    return True
+
+
+def _relative_power(system, vectors, velocity) -> sp.Expr:
+    """``sum F . (v - v|u=0)`` over ``vectors`` ``(place, F)``, ``velocity(place)`` the
+    Newtonian velocity (or angular velocity) there."""
+    k, newtonian = system.model.kinematics, system.model.newtonian.name
+    still = {u: 0 for u in system.state[system.n_coordinates:]}
+    total = sp.Integer(0)
+    for place, vector in vectors:
+        load = [system.freeze(c) for c in k.express(vector, newtonian)]
+        moving = [system.freeze(c) for c in k.express(velocity(place), newtonian)]
+        total += sum(f * (v - v.xreplace(still)) for f, v in zip(load, moving))
+    return total
+
+
+def _workless_constraints(system, symbols, speeds) -> bool:
+    """True when no constraint holds time and every motion constraint is homogeneous
+    (linear) in the speeds."""
+    for constraint in system.model.constraints:
+        residual = system.freeze(constraint.residual)
+        if residual.has(t) or constraint.kind == "motion" and not _homogeneous(
+                residual, speeds, symbols):
+            return False
+    return True
+
+
+def _homogeneous(expr, speeds, symbols) -> bool:
+    """True when ``expr`` is linear and homogeneous in ``speeds``."""
+    scale = sp.Dummy("s")
+    return _vanishes(expr.xreplace({u: scale * u for u in speeds}) - scale * expr,
+                     symbols + [scale])
+
+
+def balance(system) -> Balance:
+    """The :class:`Balance` of an :class:`~dynsym.numeric.system.OdeSystem`, from its
+    Lagrangian's explicit time, its loads and its constraints (never from names)."""
+    model, n = system.model, system.n_coordinates
+    speeds = list(system.state[n:])
+    symbols = list(system.state) + list(system.parameters) + [t]
+    scale = sp.Dummy("s")
+    kinetic = system.freeze(kinetic_energy(model))
+    potential = system.freeze(potential_energy(model))
+    scaled = sp.expand(kinetic.xreplace({u: scale * u for u in speeds}))
+    t2, t1, t0 = (scaled.coeff(scale, d) for d in (2, 1, 0))
+    rates = list(system.rates)
+    if any(r.has(t) or not _homogeneous(r, speeds, symbols) for r in rates) or \
+            not _workless_constraints(system, symbols, speeds):
+        return Balance("none")
+    quadratic = _vanishes(t1, symbols) and _vanishes(t0, symbols)
+    h = kinetic + potential if quadratic else t2 - t0 + potential
+    lagrangian = kinetic - potential
+    explicit = sp.diff(lagrangian, t) if lagrangian.has(t) else sp.Integer(0)
+    k = model.kinematics
+    newtonian = model.newtonian.name
+    power = (_relative_power(system, point_forces(model, conservative=False),
+                             lambda point: k.vel(point, newtonian))
+             + _relative_power(system, frame_torques(model, conservative=False),
+                               lambda frame: k.angvel(frame, newtonian)))
+    if _vanishes(explicit, symbols) and _vanishes(power, symbols):
+        return Balance("energy" if quadratic else "jacobi", h, None, quadratic)
+    return Balance("power", h, power - explicit, quadratic)

@@ -1,0 +1,88 @@
+"""What a simulation checks along the motion: T + V for autonomous conservative models,
+the Jacobi integral for a hoop turned at a set rate, a power balance for damped and driven
+ones — decided from the model, checked against closed forms at the simulated states."""
+
+import numpy as np
+import pytest
+
+import dynsym
+from dynsym.cli import EXIT_OK, main
+from dynsym.numeric import simulate
+
+#: A bead on a circular hoop of radius a turned about the vertical N.z at the set rate w.
+HOOP = """\
+constants m = 0.5, g = 9.81, a = 0.8, w = 5
+coordinates theta
+frame N
+frame B = rotate(N, z, w*t)
+frame A = rotate(B, y, theta)
+point O
+point P = O - a*A.z
+particle P, mass m
+gravity -g*N.z
+initial theta = 0.3, theta' = 0
+"""
+
+#: A damped spring-mass driven by a harmonic force.
+DRIVEN = """\
+constants m = 2, k = 3, c = 0.4, F0 = 1.5
+coordinates x
+frame N
+point O
+point P = O + x*N.x
+particle P, mass m
+spring P, O: k
+damper P, O: c
+force P: F0*cos(2*t)*N.x
+initial x = 0.2, x' = -1
+"""
+
+#: The hoop driven by a prescribed, varying rate: nothing is conserved.
+SPUN_UP = HOOP.replace("rotate(N, z, w*t)", "rotate(N, z, w*t^2/2)")
+
+
+def run(text, t_end=5.0):
+    return simulate(dynsym.parse(text), t_end, rtol=1e-10, atol=1e-10)
+
+
+def test_the_hoop_conserves_its_jacobi_integral_not_its_energy():
+    tr = run(HOOP)
+    theta, rate = tr["theta"], tr["theta'"]
+    m, g, a, w = 0.5, 9.81, 0.8, 5.0
+    h = m * a ** 2 / 2 * (rate ** 2 - w ** 2 * np.sin(theta) ** 2) - m * g * a * np.cos(theta)
+    assert np.allclose(tr["jacobi_integral"], h, rtol=1e-12, atol=1e-12)
+    assert tr.balance == "jacobi" and not tr.conservative
+    assert tr.balance_error < 1e-8 and tr.energy_drift > 0.1
+
+
+def test_a_damped_driven_oscillator_checks_its_power_balance():
+    tr = run(DRIVEN)
+    x, v = tr["x"], tr["x'"]
+    power = -0.4 * v ** 2 + 1.5 * np.cos(2 * tr.t) * v         # damper and force on v
+    assert np.allclose(tr["power"], power, rtol=1e-12, atol=1e-12)
+    assert tr.balance == "power" and tr.balance_error < 1e-8 and tr.energy_drift > 0.1
+
+
+def test_a_varying_drive_balances_h_with_the_explicit_time():
+    tr = run(SPUN_UP)
+    theta, rate, time = tr["theta"], tr["theta'"], tr.t
+    m, g, a, w = 0.5, 9.81, 0.8, 5.0
+    # L = m a^2 (theta'^2 + (w t)^2 sin^2 theta)/2 + m g a cos theta: dh/dt = -dL/dt
+    assert np.allclose(tr["power"], -m * a ** 2 * w ** 2 * time * np.sin(theta) ** 2,
+                       rtol=1e-12, atol=1e-12)
+    assert tr.balance == "power-h" and tr.balance_error < 1e-7
+
+
+@pytest.mark.parametrize("text, line", [
+    (HOOP, "Jacobi integral drift (relative): "),
+    (DRIVEN, "power balance residual (relative): "),
+])
+def test_the_summary_names_the_quantity(text, line, tmp_path, capsys):
+    path = tmp_path / "model.dyn"
+    path.write_text(text, encoding="utf-8")
+    assert main(["simulate", str(path), "--t-end", "5", "--rtol", "1e-10",
+                 "--atol", "1e-10"]) == EXIT_OK
+    report = capsys.readouterr().out
+    found = [row for row in report.splitlines() if row.startswith(line)]
+    assert len(found) == 1 and "energy drift" not in report
+    assert float(found[0][len(line):].split()[0]) < 1e-8
