@@ -32,7 +32,8 @@ import sympy as sp
 from ..eom import derive_eom
 from ..model.model import Model
 from ..numeric.rhs import check_complete
-from ..numeric.simulation import initial_state, resolve_parameters
+from ..numeric.initial import initial_state
+from ..numeric.simulation import resolve_parameters
 from ..numeric.system import OdeSystem
 
 
@@ -67,8 +68,7 @@ class Program:
         check_complete(values, system.parameter_names, "parameters",
                        "the parameters {} have no values", "give them, e.g. --set {}=1")
         p = tuple(float(values[name]) for name in system.parameter_names)
-        y0 = initial_state(system.state_names, model, initial,
-                           dict(zip(system.parameter_names, p)))
+        y0 = initial_state(system, initial, dict(zip(system.parameter_names, p)))
         return Program(system, p, tuple(float(v) for v in y0),
                        source_name=model.source_name, **settings)
 

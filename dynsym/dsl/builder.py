@@ -462,12 +462,15 @@ class Builder:
         if self.model.initial is not None:
             _fail(st.span, "the initial state is already given")
         values = self._assignments(st.assignments)
+        speeds = {self.model.time_function(s.name) for s in self.model.speeds}
         for (target, _), a in zip(values, st.assignments):
             if target == t or not (target in self.model.generalized_coordinates
+                                   or target in speeds
                                    or order_of(target) == 1
                                    and target.expr in self.model.generalized_coordinates):
                 _fail(a.target.span, f"{ex.unparse(a.target)} is not a state variable",
-                      expected="a coordinate or its rate (initial values are at t = 0)")
+                      expected="a coordinate, its rate or a speed (initial values are at "
+                               "t = 0)")
         self.model = self.model.with_initial(Instant("initial", values, span=st.span))
 
     def _ImpactDecl(self, st: sx.ImpactDecl) -> None:

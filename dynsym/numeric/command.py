@@ -75,11 +75,12 @@ def _cacheable(args) -> bool:
 
 def _cached(args, key: str, progress):
     """The run from the cache entry ``key``, or ``None`` when there is none for these
-    options or a value is not a plain number (the full path evaluates it, or says what
-    is wrong)."""
+    options, a value is not a plain number, a speed is left out or the initial state
+    breaks a constraint (the full path evaluates, solves for the dependent speeds, or says
+    what is wrong)."""
     entry = prepared.lookup(key) if _cacheable(args) and args.t_end > 0 else None
     values = entry and entry[0].values(args.set, args.init)
-    if not values:
+    if not values or not prepared.satisfied(*entry, *values):
         return None
     return prepared.run(*entry, *values, args.t_end, args.samples,
                         Settings(rtol=args.rtol, atol=args.atol), progress)

@@ -131,6 +131,22 @@ def constraint_error(outputs: dict) -> float | None:
     return max(max(map(abs, e)) for e in errors) if errors else None
 
 
+#: A constraint residual counts as zero up to this, relative to ``1 + max |y|``.
+TOLERANCE = 1e-9
+
+
+def violations(names, values, state) -> list:
+    """``(name, value)`` of the constraint residuals ``values`` (named ``names``) that
+    are not zero for the state ``state``, within :data:`TOLERANCE` (what a cached run
+    checks its initial state with).
+
+    >>> violations(["C1", "C1'"], [1e-12, 0.7], [0.0, 1.0])
+    [("C1'", 0.7)]
+    """
+    bound = TOLERANCE * (1 + max((abs(v) for v in state), default=0.0))
+    return [(n, float(v)) for n, v in zip(names, values) if not abs(v) <= bound]
+
+
 def write_csv(path, names, t, y) -> Path:
     """Write ``t`` and the states ``y`` (one row per time, columns ``names``): a header,
     then one row per time, every number with 17 significant digits (read back exactly)."""

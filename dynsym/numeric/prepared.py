@@ -144,7 +144,7 @@ class Prepared:
         :class:`~dynsym.numeric.stepper.Event` values ``events``."""
         import sympy as sp
 
-        from .simulation import initial_values
+        from .initial import initial_values
 
         given = {name: sp.sympify(value) for name, value in initial_values(model).items()}
         return Prepared(Path(rhs.functions.module.__file__).name, list(rhs.state_names),
@@ -260,6 +260,18 @@ class CachedRun:
 
     def animate(self, path, **options):
         return self.trajectory().animate(path, **options)
+
+
+def satisfied(prepared: Prepared, module, p, y0) -> bool:
+    """True when the state ``y0`` at ``t = 0`` breaks none of the compiled constraint
+    residuals (a cached run that does not is left to the full path, which says where)."""
+    ffi, stride = module.ffi, max(len(prepared.output_names), 1)
+    out = ffi.new("double[]", stride)
+    module.lib.dynsym_outputs_along(1, ffi.new("double[]", [0.0]), ffi.new("double[]", y0),
+                                    ffi.new("double[]", p), out)
+    named = [(name, out[j]) for j, name in enumerate(prepared.output_names)
+             if motion.is_constraint_error(name)]
+    return not motion.violations([n for n, _ in named], [v for _, v in named], y0)
 
 
 def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,

@@ -30,23 +30,12 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
-from ..model.symbols import order_of
+from .initial import initial_state
 from .integration import Settings, integrate
-from .rhs import Rhs, check_complete, make_rhs
+from .rhs import Rhs, make_rhs
 from .stepper import labelled, output_times, reporter
 from .system import BAUMGARTE, DEFAULT_OUTPUTS
 from .trajectory import Trajectory
-
-
-def _number(value, parameters: dict, what: str) -> float:
-    """``value`` (a number or a sympy expression in the constants) as a float."""
-    expr = sp.sympify(value)
-    expr = expr.xreplace({s: parameters[s.name] for s in expr.free_symbols
-                          if s.name in parameters})
-    if not expr.is_number:
-        raise ModelError(Diagnostic(f"the value of {what} is not a number: {expr}",
-                                    hint="give the constants it uses with --set"))
-    return float(expr)
 
 
 def resolve_parameters(params: dict, known: dict) -> dict:
@@ -79,32 +68,6 @@ def resolve_parameters(params: dict, known: dict) -> dict:
                 "no number for " + ", ".join(f"{k} = {v}" for k, v in pending.items()),
                 hint="give the constants these values use"))
     return resolved
-
-
-def _state_name(target) -> str:
-    base = target.expr if order_of(target) else target
-    return str(base.func) + "'" * order_of(target)
-
-
-def initial_values(model: Model) -> dict:
-    """The values of the model's ``initial`` line by state name (``"q"``, ``"q'"``)."""
-    return {_state_name(k): v for k, v in (model.initial.values if model.initial else ())}
-
-
-def initial_state(state_names, model: Model, overrides: dict | None, parameters: dict
-                  ) -> np.ndarray:
-    """``y(0)``: the model's ``initial`` line, with ``overrides`` (name to value, e.g.
-    ``{"theta": 0.1, "theta'": 0}``) taking precedence.
-
-    Raises
-    ------
-    ModelError
-        Naming the state variables without a value, or an unknown name.
-    """
-    values = {**initial_values(model), **(overrides or {})}
-    check_complete(values, state_names, "state variables", "the initial state lacks {}",
-                   "add them to the initial line or give them, e.g. --init {}=0")
-    return np.array([_number(values[n], parameters, n) for n in state_names])
 
 
 def simulate(model: Model, t_end: float, params: dict | None = None,
@@ -163,7 +126,7 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                           outputs=outputs)
     p = rhs.parameter_vector(resolve_parameters(params or {}, rhs.system.defaults))
     values = dict(zip(rhs.parameter_names, p.tolist()))
-    y0 = initial_state(rhs.state_names, model, initial, values)
+    y0 = np.array(initial_state(rhs.system, initial, values))
     method = method or ("dopri5" if rhs.functions.module is not None else "RK45")
     settings = Settings(rtol=rtol, atol=atol, max_step=max_step)
     events = tuple(events)

@@ -169,8 +169,8 @@ CASES = [
          "newton", 7, 5),
     Case("eom_twice.dyn", "the equations of motion are already requested", 8, 1,
          hint="one eom line per problem"),
-    Case("initial_constant.dyn", "m is not a state variable; expected a coordinate or its rate",
-         7, 24),
+    Case("initial_constant.dyn",
+         "m is not a state variable; expected a coordinate, its rate or a speed", 7, 24),
     Case("initial_time.dyn", "t is not a state variable", 7, 9),
     Case("initial_twice.dyn", "the initial state is already given", 8, 1),
     Case("speeds_count_mismatch.dyn", "frame B turns with 3 coordinate rates but 2 speeds are "

@@ -48,13 +48,21 @@ def test_holonomic_constraint_does_not_drift(models, method):
 
 
 def test_constraint_error_decays_from_an_inconsistent_start(models):
+    """Baumgarte's stabilisation, below the initial-state check (which refuses this
+    start): integrated directly from a state off the circle."""
     from dynsym.eom import derive_eom
+    from dynsym.numeric.integration import integrate
+    from dynsym.numeric.rhs import make_rhs
 
     model = models["circle"]
-    tr = simulate(model, 3.0, initial={"x": 0.808, "y": -0.606},
-                  eom=derive_eom(model, "lagrange"), samples=301)
-    residual = np.abs(tr["C1"])
-    assert residual[0] > 0.02 and residual[-1] < 1e-6
+    rhs = make_rhs(model, eom=derive_eom(model, "lagrange"), outputs=("constraints",))
+    p = rhs.parameter_vector()
+    times = np.linspace(0.0, 3.0, 301)
+    motion = integrate(rhs, [0.808, -0.606, 0.0, 0.0], p, times, "RK45")
+    residual = np.abs(rhs.functions.outputs(motion.t, motion.y, p)[:, 0])
+    assert rhs.output_names[0] == "C1" and residual[0] > 0.02 and residual[-1] < 1e-6
+    with pytest.raises(ModelError, match="breaks the constraint C1"):
+        simulate(model, 3.0, initial={"x": 0.808, "y": -0.606})
 
 
 def test_prescribed_function_drives_the_motion(models):

@@ -1,0 +1,171 @@
+"""The initial state of a simulation: the ``initial`` line and ``--init`` values, the
+dependent rates solved from the constraints, and a state that breaks them refused.
+
+The constraints' residuals ``C1, C1', C2, ...`` (:attr:`OdeSystem.constraint_errors
+<dynsym.numeric.system.OdeSystem.constraint_errors>`) are linear in the speeds at
+velocity level (``C1'`` of a configuration constraint, ``C2`` of a motion constraint) and
+free of them at configuration level (``C1``). With the coordinates given, the speeds not
+given are the unknowns of ``A u + b = 0`` (``A`` and ``b`` read off the residuals,
+evaluated at ``t = 0``); each must be fixed by it, and the state then satisfies every
+constraint, or it is refused with the size of the violation.
+
+Examples
+--------
+>>> import dynsym
+>>> from dynsym.eom import derive_eom
+>>> from dynsym.numeric.system import OdeSystem
+>>> sleigh = dynsym.parse('''
+... constants m = 1, I = 0.5, b = 0.3
+... coordinates x, y, theta
+... frame N
+... frame B = rotate(N, z, theta)
+... point O
+... point C = O + x*N.x + y*N.y
+... point G = C + b*B.x
+... body sled: frame B, center G, mass m, inertia I, I, I
+... constraint dot(vel(C, N), B.y) = 0
+... initial x = 0, y = 0, theta = pi/4, x' = 2, theta' = 1
+... ''')
+>>> system = OdeSystem.of(sleigh, derive_eom(sleigh))
+>>> [round(v, 12) for v in initial_state(system, {}, system.defaults)]   # y' = x' tan(theta)
+[0.0, 0.0, 0.785398163397, 2.0, 2.0, 1.0]
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..errors import Diagnostic, ModelError
+from ..model.model import Model
+from ..model.symbols import order_of, t
+from .motion import violations
+from .rhs import check_complete
+
+def _state_name(target) -> str:
+    base = target.expr if order_of(target) else target
+    return str(base.func) + "'" * order_of(target)
+
+
+def initial_values(model: Model) -> dict:
+    """The values of the model's ``initial`` line by state name (``"q"``, ``"q'"``, a
+    speed ``"w"``)."""
+    return {_state_name(k): v for k, v in (model.initial.values if model.initial else ())}
+
+
+def _number(value, parameters: dict, what: str) -> float:
+    """``value`` (a number or a sympy expression in the constants) as a float."""
+    expr = sp.sympify(value)
+    expr = expr.xreplace({s: parameters[s.name] for s in expr.free_symbols
+                          if s.name in parameters})
+    if not expr.is_number:
+        raise ModelError(Diagnostic(f"the value of {what} is not a number: {expr}",
+                                    hint="give the constants it uses with --set"))
+    return float(expr)
+
+
+def _solve(matrix: list, rhs: list) -> tuple:
+    """``(x, free)``: a solution of ``matrix x = rhs`` by Gaussian elimination with partial
+    pivoting (rows beyond the rank are left to the caller's check), and the columns it
+    does not determine."""
+    rows = [list(r) + [b] for r, b in zip(matrix, rhs)]
+    width = len(matrix[0]) if matrix else 0
+    scale = max((abs(a) for r in matrix for a in r), default=0.0)
+    pivots, free, top = [], [], 0
+    for column in range(width):
+        best = max(range(top, len(rows)), key=lambda i: abs(rows[i][column]), default=None)
+        if best is None or abs(rows[best][column]) <= 1e-12 * scale:
+            free.append(column)
+            continue
+        rows[top], rows[best] = rows[best], rows[top]
+        for i in range(top + 1, len(rows)):
+            factor = rows[i][column] / rows[top][column]
+            rows[i] = [a - factor * b for a, b in zip(rows[i], rows[top])]
+        pivots.append((top, column))
+        top += 1
+    x = [0.0] * width
+    for row, column in reversed(pivots):
+        known = sum(rows[row][j] * x[j] for j in range(column + 1, width))
+        x[column] = (rows[row][width] - known) / rows[row][column]
+    return x, free
+
+
+def _residuals(system, parameters: list):
+    """``r(y)``: the constraint residuals at ``t = 0`` and the state ``y`` (floats)."""
+    function = sp.lambdify([system.state, system.parameters, t],
+                           list(system.constraint_errors), modules="math")
+    return lambda y: [float(v) for v in function(y, parameters, 0.0)]
+
+
+def _constraint_text(model: Model, name: str) -> str:
+    """``C2`` as its constraint and where it is stated."""
+    constraint = model.constraints[int(name.strip("C'")) - 1]
+    where = f" (line {constraint.span.line})" if constraint.span else ""
+    level = " at velocity level" if name.endswith("'") or constraint.kind == "motion" else ""
+    return f"the constraint {name}{where}{level}"
+
+
+def initial_state(system, overrides: dict | None, parameters: dict) -> list:
+    """``y(0)`` of ``system`` (an :class:`~dynsym.numeric.system.OdeSystem`): its model's
+    ``initial`` line with ``overrides`` (name to value, e.g. ``{"theta": 0.1,
+    "theta'": 0}``) over it; speeds left out are solved from the constraints.
+
+    Raises
+    ------
+    ModelError
+        Naming an unknown name, the coordinates or undetermined speeds without a value,
+        or the constraint the state breaks and by how much (at the ``initial`` line).
+    """
+    model, names = system.model, system.state_names
+    values = {**initial_values(model), **(overrides or {})}
+    n, residual_names = system.n_coordinates, system.constraint_names
+    # with constraints, speeds left out are solved below: only the coordinates must be given
+    needed = {name: None for name in names[n:]} if residual_names else {}
+    check_complete({**needed, **values}, names, "state variables", "the initial state lacks {}",
+                   "add them to the initial line or give them, e.g. --init {}=0")
+    y = [_number(values[name], parameters, name) if name in values else 0.0 for name in names]
+    residuals = _residuals(system, [float(parameters[k]) for k in system.parameter_names]
+                           ) if residual_names else (lambda state: [])
+    unknown = [i for i in range(n, len(names)) if names[i] not in values]
+    if unknown:
+        base = residuals(y)
+        columns = [[a - b for a, b in zip(residuals(_unit(y, i)), base)] for i in unknown]
+        x, free = _solve([list(row) for row in zip(*columns)], [-b for b in base])
+        if free:
+            lacking = [names[unknown[j]] for j in free]
+            raise ModelError(Diagnostic(
+                "the initial state lacks " + ", ".join(lacking),
+                model.initial.span if model.initial else None,
+                hint=f"the constraints do not fix {'it' if len(lacking) == 1 else 'them'}: "
+                     f"add to the initial line or give, e.g. --init {lacking[0]}=0"))
+        for i, value in zip(unknown, x):
+            y[i] = value
+    broken = violations(residual_names, residuals(y), y)
+    if broken:
+        name, size = max(broken, key=lambda item: abs(item[1]))
+        rates = _involved(residuals, y, n, residual_names.index(name), names)
+        raise ModelError(Diagnostic(
+            f"the initial state{_given(overrides)} breaks {_constraint_text(model, name)}: "
+            f"its residual is "
+            f"{size:.3g}, not 0", model.initial.span if model.initial else None,
+            hint="give coordinates and rates that satisfy it, or leave out one of its rates "
+                 f"({', '.join(rates)}) to have it solved from the others"
+            if rates else "give coordinates that satisfy it"))
+    return y
+
+
+def _given(overrides) -> str:
+    """`` (given x, y over the initial line)`` when values were given over it."""
+    return f" (given {', '.join(overrides)} over the initial line)" if overrides else ""
+
+
+def _involved(residuals, y: list, n: int, row: int, names) -> list:
+    """The names of the speeds that the residual ``row`` depends on at the coordinates of
+    ``y`` (it is linear in them)."""
+    still = y[:n] + [0.0] * (len(y) - n)
+    base = residuals(still)[row]
+    return [names[i] for i in range(n, len(y)) if residuals(_unit(still, i))[row] != base]
+
+
+def _unit(y: list, i: int) -> list:
+    """``y`` with its entry ``i`` set to 1 (the other unknowns stay 0)."""
+    return [1.0 if j == i else v for j, v in enumerate(y)]

@@ -1,0 +1,86 @@
+"""Initial states and constraints: dependent rates solved from the given ones, a state
+that breaks a constraint refused at the initial line with the violation's size, speeds
+given by name on the initial line and with --init."""
+
+import math
+
+import numpy as np
+import pytest
+
+import dynsym
+from dynsym.cli import EXIT_INPUT, EXIT_OK, main
+from dynsym.errors import ModelError
+from dynsym.numeric import simulate
+
+from ..models import CARTESIAN_PENDULUM
+from .conftest import TOP
+
+#: The Chaplygin sleigh: a knife edge at C (no velocity across the blade B.y), the mass
+#: centre G a distance b ahead of it.
+SLEIGH = """\
+constants m = 1, I = 0.5, b = 0.3
+coordinates x, y, theta
+frame N
+frame B = rotate(N, z, theta)
+point O
+point C = O + x*N.x + y*N.y
+point G = C + b*B.x
+body sled: frame B, center G, mass m, inertia I, I, I
+constraint dot(vel(C, N), B.y) = 0
+"""
+
+
+def sleigh(initial: str):
+    return dynsym.parse(SLEIGH + initial + "\n")
+
+
+def test_a_sideways_speed_is_refused_at_the_initial_line(tmp_path, capsys):
+    path = tmp_path / "sleigh.dyn"
+    path.write_text(SLEIGH + "initial x = 0, y = 0, theta = 0, x' = 1, y' = 0.7, "
+                             "theta' = 0.5\n", encoding="utf-8")
+    assert main(["simulate", str(path)]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert f"{path}:10:1: error: the initial state breaks the constraint C1 (line 9)" in err
+    assert "its residual is 0.7, not 0" in err and "leave out one of its rates (y')" in err
+    assert "Traceback" not in err
+
+
+def test_the_dependent_rate_is_solved_from_the_others():
+    theta0 = -0.7
+    tr = simulate(sleigh(f"initial x = 0.1, y = -2, theta = {theta0}, x' = -1.5, "
+                         "theta' = 0.8"), 3.0, rtol=1e-10, atol=1e-10)
+    # no speed across the blade: -sin(theta) x' + cos(theta) y' = 0
+    assert tr["y'"][0] == pytest.approx(-1.5 * math.tan(theta0), rel=1e-14)
+    assert tr.constraint_error < 1e-8 and tr.balance == "energy" and tr.balance_error < 1e-8
+
+
+def test_rates_the_constraints_leave_open_are_asked_for():
+    with pytest.raises(ModelError, match=r"the initial state lacks x'\n(.|\n)*do not fix it"):
+        simulate(sleigh("initial x = 0, y = 0, theta = 0, theta' = 1"), 1.0)
+
+
+def test_configuration_constraints_check_positions_and_solve_rates():
+    model = dynsym.parse(CARTESIAN_PENDULUM + "initial x = 0.6, y = -0.8, x' = 0.4\n")
+    tr = simulate(model, 1.0, {"m": 1, "g": 9.81, "l": 1}, samples=3)
+    assert tr["y'"][0] == pytest.approx(-0.6 * 0.4 / -0.8, rel=1e-14)   # x x' + y y' = 0
+    with pytest.raises(ModelError, match=r"state \(given x, y over the initial line\) breaks "
+                                         r"the constraint C1 \(line \d+\): its "
+                                         r"residual is -0\.28"):
+        simulate(model, 1.0, {"m": 1, "g": 9.81, "l": 1}, {"x": 0.6, "y": -0.6})
+
+
+def test_speeds_are_given_on_the_initial_line():
+    model = dynsym.parse(TOP + "initial a = 0, b = 0, c = 0, w1 = 0.1, w2 = 0, w3 = 2\n")
+    tr = simulate(model, 1.0, samples=3)
+    assert tr.names[3:] == ("w1", "w2", "w3")
+    assert np.array_equal(tr.y[0], [0, 0, 0, 0.1, 0, 2])
+
+
+def test_a_cached_run_checks_the_initial_state_too(tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path / "cache"))
+    path = tmp_path / "sleigh.dyn"
+    path.write_text(SLEIGH + "initial x = 0, y = 0, theta = 0, x' = 1, y' = 0, theta' = 1\n",
+                    encoding="utf-8")
+    assert main(["simulate", str(path), "--t-end", "1"]) == EXIT_OK
+    assert main(["simulate", str(path), "--t-end", "1", "--init", "y'=0.7"]) == EXIT_INPUT
+    assert "its residual is 0.7, not 0" in capsys.readouterr().err
