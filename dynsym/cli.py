@@ -123,7 +123,8 @@ def _emit(report: str, output: str | None) -> None:
 
 def _eigenvalues(args) -> int:
     from .linear.command import study
-    _emit(study(args.file, args.instant, args.sweep, args.format, args.plot), args.output)
+    _emit(study(args.file, args.instant, args.sweep, args.format, args.plot, args.set),
+          args.output)
     return EXIT_OK
 
 
@@ -208,6 +209,8 @@ def _parser() -> argparse.ArgumentParser:
     eigen_cmd.add_argument("--sweep", type=_grid, metavar="NAME=START:STOP:COUNT",
                            help="vary a constant, e.g. v=0:10:101")
     eigen_cmd.add_argument("--plot", metavar="PNG", help="with --sweep: write the figure")
+    eigen_cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                           help="a constant's value (over the model's, under the instant's)")
     eigen_cmd.add_argument("--format", choices=("text", "json"), default="text")
     eigen_cmd.add_argument("-o", "--output", help="write the report to this file")
     eigen_cmd.set_defaults(run=_eigenvalues)

@@ -73,11 +73,13 @@ def elimination(state: State, A):
 
 
 def project(state: State, mass_matrix, forcing, A, rest):
-    """The rows ``E_i + C^T E_d`` of ``E = M a - f`` (``C = -A_d^-1 A_i``), then the
-    constraints at acceleration level ``A a = -rest``: a square system again."""
+    """``(M, f, independent)``: the rows ``E_i + C^T E_d`` of ``E = M a - f`` (``C =
+    -A_d^-1 A_i``; row ``k`` is the equation of the independent speed
+    ``independent[k]``), then the constraints at acceleration level ``A a = -rest``: a
+    square system again."""
     algebra = state.algebra
     independent, dependent, C = elimination(state, A)
     projected_m = _rows(algebra, mass_matrix, independent) \
         + C.T * _rows(algebra, mass_matrix, dependent)
     projected_f = _rows(algebra, forcing, independent) + C.T * _rows(algebra, forcing, dependent)
-    return (algebra.vstack(projected_m, A), algebra.vstack(projected_f, -rest))
+    return (algebra.vstack(projected_m, A), algebra.vstack(projected_f, -rest), independent)

@@ -67,6 +67,11 @@ class EquationsOfMotion:
     forcing : sympy.ImmutableMatrix
         A column.
 
+    row_labels : tuple of str
+        What each row is the equation of: the speed's name (a coordinate ``q`` for its
+        rate ``q'``, ``w1`` for a declared speed), ``constraint k`` for the constraints'
+        rows. With constraints projected, only the independent speeds have rows.
+
     The matrices may be given :class:`Deferred`: they stay in the derivation's (fast)
     algebra until first read.
     """
@@ -78,6 +83,18 @@ class EquationsOfMotion:
     multipliers: tuple = ()
     speeds: tuple = ()             # default: the coordinates' rates
     kinematics: tuple = ()         # (q', expression in the speeds) where speeds are declared
+    row_labels: tuple = ()         # default: one row per speed, in order
+
+    @property
+    def speed_labels(self) -> tuple:
+        """Each speed's label: ``q`` for ``q'``, ``w1`` for a declared speed."""
+        return tuple(str((u.expr if isinstance(u, sp.Derivative) else u).func)
+                     for u in self.generalized_speeds)
+
+    @property
+    def labels(self) -> tuple:
+        """What each row is the equation of (see ``row_labels``)."""
+        return self.row_labels or self.speed_labels
 
     @functools.cached_property
     def mass_matrix(self) -> sp.ImmutableMatrix:
@@ -113,7 +130,11 @@ class EquationsOfMotion:
         if key not in speeds:
             raise ValueError(f"{coordinate} has no equation of its own (its rate follows from "
                              "declared speeds)")
-        return self.rows()[speeds.index(key)]
+        label = self.speed_labels[speeds.index(key)]
+        if label not in self.labels:
+            raise ValueError(f"{coordinate} has no equation of its own (its rate is a "
+                             "dependent speed, fixed by the constraints)")
+        return self.rows()[self.labels.index(label)]
 
     def accelerations(self, simplify: bool = True) -> tuple:
         """``q'' = M^-1 f``, solved symbolically (small systems).

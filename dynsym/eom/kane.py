@@ -10,6 +10,8 @@ in both frames (1.57).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy as sp
 
 from ..model.kinetics import Body, Particle
@@ -58,7 +60,7 @@ def assemble(method: str, model: Model, state: State, mass_matrix, forcing
     """The equations ``M a = f`` (one row per coordinate) with the model's constraints
     applied: projected (Kane, Newton-Euler) or with multipliers (Lagrange); converted back
     to the model's sympy, with functions of t."""
-    multipliers = ()
+    multipliers, rows = (), list(range(len(state.u)))     # the speeds the rows are of
     if model.constraints:
         A, b = velocity_form(model, state)
         rest = acceleration_rest(state, A, b)          # A a + rest = 0
@@ -69,9 +71,12 @@ def assemble(method: str, model: Model, state: State, mass_matrix, forcing
                                          algebra.hstack(A, algebra.zeros(A.rows, A.rows)))
             forcing = algebra.vstack(forcing, -rest)
         else:
-            mass_matrix, forcing = project(state, mass_matrix, forcing, A, rest)
+            mass_matrix, forcing, rows = project(state, mass_matrix, forcing, A, rest)
     kinematics = tuple(model.kinematic_equations.items()) if state.has_speeds else ()
-    return EquationsOfMotion(method, state.coordinates,
-                             Deferred(mass_matrix, state.back_matrix),
-                             Deferred(forcing, state.back_matrix), multipliers,
-                             state.speeds if state.has_speeds else (), kinematics)
+    speeds = state.speeds if state.has_speeds else ()
+    eom = EquationsOfMotion(method, state.coordinates, Deferred(mass_matrix, state.back_matrix),
+                            Deferred(forcing, state.back_matrix), multipliers, speeds,
+                            kinematics)
+    labels = [eom.speed_labels[i] for i in rows]
+    return replace(eom, row_labels=tuple(labels + [f"constraint {j + 1}" for j in
+                                                   range(len(model.constraints))]))

@@ -12,7 +12,9 @@ no eigenvalue with a positive real part for 1.27867119 < v < 3
 ...     study(disc, "upright")
 ... except ModelError as error:
 ...     print(str(error).splitlines()[0])
-error: constant v has no numeric value at the operating point; expected values for v
+error: the constant v has no numeric value at the operating point
+>>> print(study(disc, "upright", sets=["v=2"]).splitlines()[-1])
+neutral
 """
 
 from __future__ import annotations
@@ -53,12 +55,20 @@ class Grid:
 
 
 def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
-          plot=None) -> str:
+          plot=None, sets=()) -> str:
     """The report of the eigenvalues at ``instant`` of the model in ``path``: at that
     instant alone, or over ``grid`` (then with the crossings, stable ranges and a figure
-    written to ``plot`` if given)."""
+    written to ``plot`` if given); ``sets`` are ``--set name=value`` texts giving
+    constants (over the model's values, under the instant's)."""
+    from ..numeric.options import simulation_options
+
     model = load(path)
-    values = dict(model.instant(instant).values)
+    given = simulation_options(model, sets=sets)
+    if given.functions:
+        raise ModelError(Diagnostic("--set gives a prescribed function: the eigenvalues "
+                                    "are of a steady motion, with constants only"))
+    values = {**{model.constant(name).symbol: value for name, value in given.params.items()},
+              **dict(model.instant(instant).values)}
     if grid is None:
         linear = linear_model(model, values).essential()
         eigen = linear.eigenvalues()

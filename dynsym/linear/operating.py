@@ -108,6 +108,25 @@ def _number(value, substitutions: dict, what: str) -> float:
     return float(number)
 
 
+def _check_constants(parameters, substitutions: dict) -> None:
+    """Refuse constants without a number, naming all of them (``find eigenvalues(S)``
+    gives the eigenvalues in symbols; the numeric study needs numbers).
+
+    Raises
+    ------
+    ModelError
+    """
+    missing = [str(p) for p in parameters
+               if not sp.sympify(substitutions.get(p, p)).xreplace(substitutions).is_number]
+    if missing:
+        raise ModelError(Diagnostic(
+            f"the constant{'s' if len(missing) > 1 else ''} {', '.join(missing)} "
+            f"{'have' if len(missing) > 1 else 'has'} no numeric value at the operating point",
+            hint="give values with " + " ".join(f"--set {name}=..." for name in missing)
+                 + " (or in the model, or at the instant); a line find eigenvalues(S) "
+                   "gives them in symbols"))
+
+
 def operating_point(system: ConstrainedSystem, model: Model, values: dict) -> OperatingPoint:
     """Complete the instant's ``values`` (model objects to expressions) into a state.
 
@@ -122,6 +141,7 @@ def operating_point(system: ConstrainedSystem, model: Model, values: dict) -> Op
     substitutions = {**model.given_values,
                      **{k: v for k, v in values.items() if isinstance(k, sp.Symbol)}}
     substitutions = {k: sp.sympify(v).xreplace(substitutions) for k, v in substitutions.items()}
+    _check_constants(system.parameters, substitutions)
     parameters = np.array([_number(substitutions.get(p, p), substitutions, f"constant {p}")
                            for p in system.parameters])
     time = _number(values.get(t, 0), substitutions, "t")

@@ -41,6 +41,7 @@ from ..model.symbols import order_of, t
 from .motion import violations
 from .rhs import check_complete
 
+
 def _state_name(target) -> str:
     base = target.expr if order_of(target) else target
     return str(base.func) + "'" * order_of(target)
@@ -123,8 +124,8 @@ def initial_state(system, overrides: dict | None, parameters: dict) -> list:
     check_complete({**needed, **values}, names, "state variables", "the initial state lacks {}",
                    "add them to the initial line or give them, e.g. --init {}=0")
     y = [_number(values[name], parameters, name) if name in values else 0.0 for name in names]
-    residuals = _residuals(system, [float(parameters[k]) for k in system.parameter_names]
-                           ) if residual_names else (lambda state: [])
+    residuals = _residuals(system, [float(parameters.get(k, "nan")) for k in
+                                    system.parameter_names]) if residual_names else (lambda y: [])
     unknown = [i for i in range(n, len(names)) if names[i] not in values]
     if unknown:
         base = residuals(y)
@@ -145,8 +146,7 @@ def initial_state(system, overrides: dict | None, parameters: dict) -> list:
         rates = _involved(residuals, y, n, residual_names.index(name), names)
         raise ModelError(Diagnostic(
             f"the initial state{_given(overrides)} breaks {_constraint_text(model, name)}: "
-            f"its residual is "
-            f"{size:.3g}, not 0", model.initial.span if model.initial else None,
+            f"its residual is {size:.3g}, not 0", model.initial.span if model.initial else None,
             hint="give coordinates and rates that satisfy it, or leave out one of its rates "
                  f"({', '.join(rates)}) to have it solved from the others"
             if rates else "give coordinates that satisfy it"))

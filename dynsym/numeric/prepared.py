@@ -113,6 +113,8 @@ class Prepared:
     balance : str
         What is checked along the motion (a name in
         :data:`~dynsym.numeric.motion.BALANCES`).
+    unread : list of str
+        The parameters the compiled code does not read (they need no value).
     """
 
     module: str
@@ -126,10 +128,11 @@ class Prepared:
     conservative: bool = False
     tree: list = field(default_factory=list)
     balance: str = ""
+    unread: list = field(default_factory=list)
 
     def __post_init__(self):
         lists = (self.state_names, self.parameter_names, self.symbolic_initial,
-                 self.output_names)
+                 self.output_names, self.unread)
         if not (all(map(_strings, lists)) and _numbers(self.defaults)
                 and _numbers(self.initial) and isinstance(self.conservative, bool)
                 and isinstance(self.module, str) and Path(self.module).name == self.module
@@ -155,7 +158,8 @@ class Prepared:
                         [[e.label, e.terminal, e.direction] for e in events],
                         bool(rhs.system.conservative),
                         [[pt.name, pt.parent] for pt in model.points if pt.parent],
-                        rhs.balance)
+                        rhs.balance, [name for name in rhs.parameter_names
+                                      if rhs.needed is not None and name not in rhs.needed])
 
     def values(self, sets=(), inits=()) -> tuple | None:
         """``(p, y0)`` as lists from ``--set name=value`` and ``--init q=value`` texts, or
@@ -169,9 +173,10 @@ class Prepared:
                 if name not in names or not NUMBER.fullmatch(value):
                     return None
                 target[name] = float(value)
-        if set(self.parameter_names) - set(params) or set(self.state_names) - set(initial):
+        if set(self.parameter_names) - set(params) - set(self.unread) or \
+                set(self.state_names) - set(initial):
             return None
-        return ([float(params[n]) for n in self.parameter_names],
+        return ([float(params.get(n, "nan")) for n in self.parameter_names],
                 [float(initial[n]) for n in self.state_names])
 
 

@@ -27,6 +27,7 @@ import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
+import sympy as sp
 
 from ..eom import derive_eom
 from ..errors import Diagnostic, ModelError
@@ -73,6 +74,9 @@ class Rhs:
     output_names : tuple of str
         The columns of ``functions.outputs`` (see ``OdeSystem.outputs``; those that use a
         function the generated code cannot evaluate are left out).
+    needed : tuple of str or None
+        The parameters the generated code reads (``None``: all); a constant used only
+        elsewhere (in an instant, a find) needs no value.
     """
 
     system: OdeSystem = field(repr=False)
@@ -80,6 +84,7 @@ class Rhs:
     functions: Functions = field(repr=False)
     event_names: tuple = ()
     output_names: tuple = ()
+    needed: tuple | None = None
 
     def __call__(self, t, y, p):
         return self.functions.rhs(t, y, p)
@@ -112,17 +117,20 @@ class Rhs:
                                 or "none"))
 
     def parameter_vector(self, values: dict | None = None) -> np.ndarray:
-        """``p`` from ``values`` (name to number), given values filling the rest.
+        """``p`` from ``values`` (name to number), given values filling the rest; a
+        parameter the code does not read (see ``needed``) is NaN when it has no value.
 
         Raises
         ------
         ModelError
-            Listing every parameter without a value, or an unknown name.
+            Listing every needed parameter without a value, or an unknown name.
         """
         values = {**self.system.defaults, **(values or {})}
-        check_complete(values, self.parameter_names, "parameters",
-                       "the parameters {} have no values", "give them, e.g. --set {}=1")
-        return np.array([float(values[name]) for name in self.parameter_names])
+        unread = () if self.needed is None else set(self.parameter_names) - set(self.needed)
+        check_complete({**dict.fromkeys(unread, float("nan")), **values},
+                       self.parameter_names, "parameters", "the parameters {} have no values",
+                       "give them, e.g. --set {}=1")
+        return np.array([float(values.get(name, float("nan"))) for name in self.parameter_names])
 
 
 def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=None,
@@ -175,4 +183,8 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
                       RuntimeWarning, stacklevel=2)
         backend = "lambdify"
         made = BACKENDS[backend].make(system, frozen, list(values.values()))
-    return Rhs(system, backend, made, tuple(str(e) for e in events), tuple(values))
+    read = set().union(*(sp.sympify(e).free_symbols for e in [
+        *system.rates, *system.mass_matrix, *system.forcing, *frozen, *values.values()]))
+    needed = tuple(name for name, p in zip(system.parameter_names, system.parameters)
+                   if p in read)
+    return Rhs(system, backend, made, tuple(str(e) for e in events), tuple(values), needed)

@@ -22,6 +22,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 import time
 from typing import Callable
 
@@ -125,7 +126,7 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                           events=[e.expr for e in events], baumgarte=baumgarte,
                           outputs=outputs)
     p = rhs.parameter_vector(resolve_parameters(params or {}, rhs.system.defaults))
-    values = dict(zip(rhs.parameter_names, p.tolist()))
+    values = {name: v for name, v in zip(rhs.parameter_names, p.tolist()) if not math.isnan(v)}
     y0 = np.array(initial_state(rhs.system, initial, values))
     method = method or ("dopri5" if rhs.functions.module is not None else "RK45")
     settings = Settings(rtol=rtol, atol=atol, max_step=max_step)

@@ -86,11 +86,11 @@ def _eom_text(eom) -> str:
     names = ", ".join(str(q.func) for q in eom.coordinates)
     lines = [f"[eom] {eom.method}: M q'' = f, q = ({names})"]
     accelerations = eom.accelerations_symbols
-    rows = zip(eom.coordinates, eom.mass_matrix.tolist(), eom.forcing)
-    for number, (q, row, f) in enumerate(rows, start=1):    # eom_1, ...: names to answer
+    rows = zip(eom.labels, eom.mass_matrix.tolist(), eom.forcing)
+    for number, (label, row, f) in enumerate(rows, start=1):    # eom_1, ...: names to answer
         left = " + ".join(f"({text(m)})*{text(a)}" for m, a in zip(row, accelerations)
                           if m != 0) or "0"
-        lines.append(f"    eom_{number} ({str(q.func)}): {left} = {text(f)}")
+        lines.append(f"    eom_{number} ({label}): {left} = {text(f)}")
     return "\n".join(lines)
 
 

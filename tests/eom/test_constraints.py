@@ -125,8 +125,9 @@ def test_project_directly():
     algebra = state.algebra
     M = algebra.Matrix([[state.convert(m), 0], [0, state.convert(m)]])
     f = algebra.Matrix([0, state.convert(-m * g)])
-    M2, f2 = project(state, M, f, A, rest)
+    M2, f2, independent = project(state, M, f, A, rest)
     M2, f2 = state.back_matrix(M2), state.back_matrix(f2)
+    assert independent == [0]           # the first row is x's equation
     assert same(M2[0, 0], m) and same(M2[0, 1], -m * x / y)
     assert M2[1, :] == sp.Matrix([[2 * x, 2 * y]])
     assert same(f2[0], m * g * x / y)

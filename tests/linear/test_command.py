@@ -58,3 +58,43 @@ def test_bad_inputs(tmp_path, capsys):
         main(["eigenvalues", DISC, "upright", "--sweep", "v=0:1"])
     assert "NAME=START:STOP:COUNT" in capsys.readouterr().err
     assert main(["eigenvalues", str(tmp_path / "none.dyn"), "upright"]) == EXIT_INPUT
+
+
+PENDULUM = """\
+constants m, g, l > 0
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + l*A.x
+particle P, mass m
+gravity -g*N.x
+instant up: theta = pi, theta' = 0
+find eigenvalues(up)
+"""
+
+
+def test_symbolic_constants_are_named_for_set_and_agree_with_find(tmp_path, capsys):
+    import sympy as sp
+
+    import dynsym
+
+    problem = tmp_path / "pendulum.dyn"
+    problem.write_text(PENDULUM, encoding="utf-8")
+    assert main(["eigenvalues", str(problem), "up"]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert "the constants m, g, l have no numeric value" in err
+    assert "--set m=... --set g=... --set l=..." in err and "Traceback" not in err
+    values = {"m": 0.7, "g": 9.81, "l": 2.5}
+    assert main(["eigenvalues", str(problem), "up", "--format", "json",
+                 *[f"--set={k}={v}" for k, v in values.items()]]) == EXIT_OK
+    numeric = sorted((re, im) for re, im in json.loads(capsys.readouterr().out)["eigenvalues"])
+    model = dynsym.load(problem)
+    found = dynsym.derive(model)[1]                  # find eigenvalues(up), in symbols
+    symbols = {model.constant(k).symbol: v for k, v in values.items()}
+    expected = sorted((z.real, z.imag) for z in (complex(sp.sympify(e).xreplace(symbols))
+                                                 for (e,) in found.matrix))
+    assert [x for z in numeric for x in z] == pytest.approx([x for z in expected for x in z],
+                                                            rel=1e-10, abs=1e-12)
+    assert main(["eigenvalues", str(problem), "up", "--set", "F=1"]) == EXIT_INPUT
+    assert "--set F: not a constant" in capsys.readouterr().err

@@ -148,3 +148,26 @@ def test_motion_constraint_keeps_the_knife_edge_on_its_circle(method):
     # no side slip, no torque: speed 1.5 along B.x, turning at 0.5: a circle of radius 3
     assert np.allclose(tr["x"], 3 * np.sin(0.5 * tr.t), atol=1e-6)
     assert np.allclose(tr["y"], 3 * (1 - np.cos(0.5 * tr.t)), atol=1e-6)
+
+
+def test_constants_the_equations_do_not_use_need_no_value(tmp_path, capsys, monkeypatch):
+    from dynsym import parse
+    from dynsym.cli import EXIT_OK, main
+
+    from ..models import pendulum
+
+    text = pendulum("m = 1, g = 9.81, l = 1, w0, h", "instant S: theta = 0, theta' = w0\n"
+                    "find v = vel(P, N) in N at S\ninitial theta = 0.2, theta' = 0\n")
+    tr = simulate(parse(text), 1.0, samples=3)
+    assert "w0" not in tr.parameters and tr.parameters["l"] == 1.0
+    with pytest.raises(ModelError, match="unknown parameters zz"):
+        simulate(parse(text), 1.0, {"zz": 1})
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path / "cache"))
+    path = tmp_path / "p.dyn"
+    path.write_text(text, encoding="utf-8")
+    outputs = []
+    for _ in range(2):                          # derived, then from the cache
+        assert main(["simulate", str(path), "--t-end", "1", "--out", str(tmp_path / "a.csv")]
+                    ) == EXIT_OK
+        outputs.append((tmp_path / "a.csv").read_text())
+    assert outputs[0] == outputs[1] and len(list((tmp_path / "cache" / "prepared").iterdir())) == 1
