@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import re
 import sys
@@ -301,6 +302,7 @@ def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
     flat = ffi.unpack(out, m * stride)
     outputs = {name: flat[j::stride] for j, name in enumerate(prepared.output_names)}
     return CachedRun(solution.t, solution.y, tuple(prepared.state_names),
-                     dict(zip(prepared.parameter_names, p)), outputs, solution.events,
+                     {name: v for name, v in zip(prepared.parameter_names, p)
+                      if not math.isnan(v)}, outputs, solution.events,
                      prepared.conservative, tuple(map(tuple, prepared.tree)), solution.message,
                      solution.success, solution.nfev, solution.steps, seconds, prepared.balance)
