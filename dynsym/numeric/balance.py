@@ -51,8 +51,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..kinetics.loads import frame_torques, point_forces, potential_energy
-from ..kinetics.momentum import kinetic_energy
+from ..kinetics.loads import frame_torques, point_forces
 from ..model.symbols import t
 from .motion import BALANCES
 
@@ -89,17 +88,19 @@ class Balance:
         return BALANCES[self.key][1]
 
 
-def _vanishes(expr, symbols, tries: int = 3) -> bool:
-    """True when ``expr`` is zero: structurally, or at ``tries`` seeded random points of
-    ``symbols`` over signed ranges (a cheap test that also suits large models)."""
-    expr = sp.sympify(expr)
-    if expr == 0:
+def _vanishes(exprs, symbols, references=(), tries: int = 3) -> bool:
+    """True when every one of ``exprs`` is zero: structurally, or at ``tries`` seeded
+    random points of ``symbols`` over signed ranges, within ``1e-9 (1 + sum |reference|)``
+    there (a cheap test that also suits large models; ``references`` give the scale, e.g.
+    the energies)."""
+    exprs = [e for e in map(sp.sympify, exprs) if e != 0]
+    if not exprs:
         return True
+    function = sp.lambdify(symbols, [*exprs, *references], modules="cmath")
     draw = random.Random(20261220)
     for _ in range(tries):
-        point = {s: sp.Float(draw.uniform(-2.0, 2.0)) for s in symbols}
-        value = complex(expr.xreplace(point).evalf())
-        if abs(value) > 1e-10 * max(1.0, abs(complex(sp.Abs(expr).xreplace(point).evalf()))):
+        values = [abs(complex(v)) for v in function(*(draw.uniform(-2.0, 2.0) for _ in symbols))]
+        if max(values[:len(exprs)]) > 1e-9 * (1 + sum(values[len(exprs):])):
             return False
     return True
 
@@ -117,21 +118,10 @@ def _relative_power(system, vectors, velocity) -> sp.Expr:
     return total
 
 
-def _workless_constraints(system, symbols, speeds) -> bool:
-    """True when no constraint holds time and every motion constraint is homogeneous
-    (linear) in the speeds."""
-    for constraint in system.model.constraints:
-        residual = system.freeze(constraint.residual)
-        if residual.has(t) or constraint.kind == "motion" and not _homogeneous(
-                residual, speeds, symbols):
-            return False
-    return True
-
-
-def _homogeneous(expr, speeds, symbols) -> bool:
-    """True when ``expr`` is linear and homogeneous in ``speeds``."""
+def _homogeneous(exprs, speeds, symbols) -> bool:
+    """True when every one of ``exprs`` is linear and homogeneous in ``speeds``."""
     scale = sp.Dummy("s")
-    return _vanishes(expr.xreplace({u: scale * u for u in speeds}) - scale * expr,
+    return _vanishes([e.xreplace({u: scale * u for u in speeds}) - scale * e for e in exprs],
                      symbols + [scale])
 
 
@@ -141,16 +131,20 @@ def balance(system) -> Balance:
     model, n = system.model, system.n_coordinates
     speeds = list(system.state[n:])
     symbols = list(system.state) + list(system.parameters) + [t]
-    scale = sp.Dummy("s")
-    kinetic = system.freeze(kinetic_energy(model))
-    potential = system.freeze(potential_energy(model))
-    scaled = sp.expand(kinetic.xreplace({u: scale * u for u in speeds}))
-    t2, t1, t0 = (scaled.coeff(scale, d) for d in (2, 1, 0))
+    kinetic = system.energies["kinetic_energy"]
+    potential = system.energies["energy"] - kinetic
+    # T = T2 + T1 + T0 by degree in the speeds, read off T(u), T(-u) and T(0) (no expanding)
+    mirrored = kinetic.xreplace({u: -u for u in speeds})
+    t0 = kinetic.xreplace({u: 0 for u in speeds})
+    t1, t2 = (kinetic - mirrored) / 2, (kinetic + mirrored) / 2 - t0
     rates = list(system.rates)
-    if any(r.has(t) or not _homogeneous(r, speeds, symbols) for r in rates) or \
-            not _workless_constraints(system, symbols, speeds):
+    residuals = [system.freeze(c.residual) for c in model.constraints]
+    motion = [r for r, c in zip(residuals, model.constraints) if c.kind == "motion"]
+    # the constraints and kinematic equations do no work: no time, homogeneous in u
+    if any(e.has(t) for e in rates + residuals) or not _homogeneous(rates + motion, speeds,
+                                                                    symbols):
         return Balance("none")
-    quadratic = _vanishes(t1, symbols) and _vanishes(t0, symbols)
+    quadratic = _vanishes([t1, t0], symbols, [kinetic])
     h = kinetic + potential if quadratic else t2 - t0 + potential
     lagrangian = kinetic - potential
     explicit = sp.diff(lagrangian, t) if lagrangian.has(t) else sp.Integer(0)
@@ -160,6 +154,6 @@ def balance(system) -> Balance:
                              lambda point: k.vel(point, newtonian))
              + _relative_power(system, frame_torques(model, conservative=False),
                                lambda frame: k.angvel(frame, newtonian)))
-    if _vanishes(explicit, symbols) and _vanishes(power, symbols):
+    if _vanishes([explicit, power], symbols, [kinetic, potential]):
         return Balance("energy" if quadratic else "jacobi", h, None, quadratic)
     return Balance("power", h, power - explicit, quadratic)
