@@ -33,8 +33,9 @@ import sympy as sp
 from ..eom import derive_eom
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
+from ..numeric.initial import initial_problems, initial_state
 from ..numeric.rhs import parameter_problems
-from ..numeric.simulation import initial_problems, initial_state, resolve_parameters
+from ..numeric.simulation import resolve_parameters
 from ..numeric.system import OdeSystem
 
 
@@ -119,12 +120,11 @@ class Program:
         system = OdeSystem.of(model, derive_eom(model), functions)
         values = {**system.defaults, **resolve_parameters(params or {}, system.defaults)}
         problems = parameter_problems(model, system.parameter_names, values) \
-            + initial_problems(system.state_names, model, initial)
+            + initial_problems(system, initial)
         if problems:                      # every missing value at once, each at its line
             raise ModelError(problems)
         p = tuple(float(values[name]) for name in system.parameter_names)
-        y0 = initial_state(system.state_names, model, initial,
-                           dict(zip(system.parameter_names, p)))
+        y0 = initial_state(system, initial, dict(zip(system.parameter_names, p)))
         return Program(system, p, tuple(float(v) for v in y0),
                        source_name=model.source_name, **settings)
 

@@ -100,6 +100,10 @@ class EquationsOfMotion:
     mass_matrix : sympy.ImmutableMatrix
     forcing : sympy.ImmutableMatrix
         A column.
+    row_speeds : tuple
+        The speed each row before the constraints' is the equation of (default: every
+        generalized speed in order; with constraints projected, only the independent
+        speeds have rows). :attr:`labels` names every row.
 
     The matrices may be given :class:`Deferred`: they stay in the derivation's (fast)
     algebra until first read.
@@ -166,13 +170,20 @@ class EquationsOfMotion:
         >>> eom.equations()[0].left
         -2*lambda_1*x(t) + m*Derivative(x(t), (t, 2))
         """
-        speeds = self.equation_speeds
-        unknowns = self.unknowns
+        unknowns, speeds = self.unknowns, len(self.equation_speeds)
         return tuple(
-            Equation(_name(speeds[i]) if i < len(speeds) else f"constraint {i - len(speeds) + 1}",
-                     tuple((m, x) for m, x in zip(row, unknowns) if m != 0), f,
-                     is_constraint=i >= len(speeds))
-            for i, (row, f) in enumerate(zip(self.mass_matrix.tolist(), self.forcing)))
+            Equation(label, tuple((m, x) for m, x in zip(row, unknowns) if m != 0), f,
+                     is_constraint=i >= speeds)
+            for i, (label, row, f) in enumerate(zip(self.labels, self.mass_matrix.tolist(),
+                                                     self.forcing)))
+
+    @property
+    def labels(self) -> tuple:
+        """What each row is the equation of: a speed (``q`` for ``q'``, ``w1`` for a declared
+        speed), then ``constraint k`` for the constraint rows."""
+        speeds = self.equation_speeds
+        return tuple(_name(u) for u in speeds) + tuple(
+            f"constraint {k + 1}" for k in range(self.mass_matrix.shape[0] - len(speeds)))
 
     def rows(self) -> sp.Matrix:
         """``M x - f`` with ``x`` the :attr:`unknowns`: each row is one equation ``= 0``."""
@@ -180,13 +191,16 @@ class EquationsOfMotion:
 
     def row(self, coordinate) -> sp.Expr:
         """The equation (``= 0``) of one coordinate (or of one declared speed)."""
-        speeds = list(self.equation_speeds)
+        speeds = self.generalized_speeds
         key = coordinate if coordinate in speeds else derivative(coordinate, 1)
         if key not in speeds:
-            raise ValueError(f"{text(coordinate)} has no equation of its own: its rate follows "
-                             "from declared speeds or, a dependent speed, from the constraints "
-                             "(Lagrange's equations keep one row per coordinate)")
-        return self.rows()[speeds.index(key)]
+            raise ValueError(f"{text(coordinate)} has no equation of its own (its rate "
+                             "follows from declared speeds)")
+        if key not in self.equation_speeds:
+            raise ValueError(f"{text(coordinate)} has no equation of its own (its rate is a "
+                             "dependent speed, fixed by the constraints; Lagrange's equations "
+                             "keep one row per coordinate)")
+        return self.rows()[self.equation_speeds.index(key)]
 
     def accelerations(self, simplify: bool = True) -> tuple:
         """``q'' = M^-1 f``, solved symbolically (small systems).

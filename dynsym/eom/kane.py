@@ -10,6 +10,7 @@ in both frames (1.57).
 
 from __future__ import annotations
 
+
 import sympy as sp
 
 from ..model.kinetics import Body, Particle

@@ -31,19 +31,21 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import re
 import sys
 import sysconfig
+import time
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
 from . import cache, compiled, motion
-from .stepper import Event, Settings, dopri5, in_chunks, joined, output_times
+from .stepper import Event, Settings, dopri5, labelled, output_times, reporter
 
 #: The version of the entries' layout and of the generated code they name: raise it when
 #: either changes, so older entries miss.
-FORMAT = 1
+FORMAT = 2
 #: A number as the DSL writes one (what a cached run accepts for --set and --init).
 NUMBER = re.compile(r"-?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
 
@@ -110,6 +112,11 @@ class Prepared:
         True when the energy is conserved.
     tree : list
         ``[point, parent point]`` pairs.
+    balance : str
+        What is checked along the motion (a name in
+        :data:`~dynsym.numeric.motion.BALANCES`).
+    unread : list of str
+        The parameters the compiled code does not read (they need no value).
     """
 
     module: str
@@ -122,13 +129,16 @@ class Prepared:
     events: list = field(default_factory=list)
     conservative: bool = False
     tree: list = field(default_factory=list)
+    balance: str = ""
+    unread: list = field(default_factory=list)
 
     def __post_init__(self):
         lists = (self.state_names, self.parameter_names, self.symbolic_initial,
-                 self.output_names)
+                 self.output_names, self.unread)
         if not (all(map(_strings, lists)) and _numbers(self.defaults)
                 and _numbers(self.initial) and isinstance(self.conservative, bool)
                 and isinstance(self.module, str) and Path(self.module).name == self.module
+                and (self.balance in motion.BALANCES or self.balance == "")
                 and all(isinstance(e, list) and len(e) == 3 for e in self.events)
                 and all(_strings(pair) and len(pair) == 2 for pair in self.tree)):
             raise ValueError("not a prepared simulation")
@@ -139,7 +149,7 @@ class Prepared:
         :class:`~dynsym.numeric.stepper.Event` values ``events``."""
         import sympy as sp
 
-        from .simulation import initial_values
+        from .initial import initial_values
 
         given = {name: sp.sympify(value) for name, value in initial_values(model).items()}
         return Prepared(Path(rhs.functions.module.__file__).name, list(rhs.state_names),
@@ -149,7 +159,9 @@ class Prepared:
                         list(rhs.output_names),
                         [[e.label, e.terminal, e.direction] for e in events],
                         bool(rhs.system.conservative),
-                        [[pt.name, pt.parent] for pt in model.points if pt.parent])
+                        [[pt.name, pt.parent] for pt in model.points if pt.parent],
+                        rhs.balance, [name for name in rhs.parameter_names
+                                      if rhs.needed is not None and name not in rhs.needed])
 
     def values(self, sets=(), inits=()) -> tuple | None:
         """``(p, y0)`` as lists from ``--set name=value`` and ``--init q=value`` texts, or
@@ -163,9 +175,10 @@ class Prepared:
                 if name not in names or not NUMBER.fullmatch(value):
                     return None
                 target[name] = float(value)
-        if set(self.parameter_names) - set(params) or set(self.state_names) - set(initial):
+        if set(self.parameter_names) - set(params) - set(self.unread) or \
+                set(self.state_names) - set(initial):
             return None
-        return ([float(params[n]) for n in self.parameter_names],
+        return ([float(params.get(n, "nan")) for n in self.parameter_names],
                 [float(initial[n]) for n in self.state_names])
 
 
@@ -211,10 +224,16 @@ class CachedRun:
     success: bool
     nfev: int
     steps: int
+    seconds: float
+    balance: str
 
     @property
     def energy_drift(self) -> float | None:
         return motion.energy_drift(self.outputs)
+
+    @property
+    def balance_error(self) -> float | None:
+        return motion.checked_balance(self.balance, self.t, self.outputs)
 
     @property
     def constraint_error(self) -> float | None:
@@ -242,6 +261,18 @@ class CachedRun:
         return self.trajectory().animate(path, **options)
 
 
+def satisfied(prepared: Prepared, module, p, y0) -> bool:
+    """True when the state ``y0`` at ``t = 0`` breaks none of the compiled constraint
+    residuals (a cached run that does not is left to the full path, which says where)."""
+    ffi, stride = module.ffi, max(len(prepared.output_names), 1)
+    out = ffi.new("double[]", stride)
+    module.lib.dynsym_outputs_along(1, ffi.new("double[]", [0.0]), ffi.new("double[]", y0),
+                                    ffi.new("double[]", p), out)
+    named = [(name, out[j]) for j, name in enumerate(prepared.output_names)
+             if motion.is_constraint_error(name)]
+    return not motion.violations([n for n, _ in named], [v for _, v in named], y0)
+
+
 def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
         settings: Settings = Settings(), progress=None) -> CachedRun:
     """Integrate with the cached ``module`` from ``y0`` with parameters ``p`` (lists in
@@ -249,10 +280,12 @@ def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
     ffi, lib = module.ffi, module.lib
     events = tuple(Event(None, label, terminal, direction)
                    for label, terminal, direction in prepared.events)
-    solution = joined(in_chunks(lambda start, times: dopri5(module, start, p, times, settings,
-                                                            events),
-                                y0, output_times(float(t_end), samples), progress),
-                      [e.label for e in events])
+    watch, start = reporter(progress, float(t_end)), time.perf_counter()
+    solution = labelled(dopri5(module, y0, p, output_times(float(t_end), samples), settings,
+                               events, watch), [e.label for e in events])
+    seconds = time.perf_counter() - start
+    if watch:
+        watch(t_end)
     m, width = len(solution.t), len(prepared.output_names)
     stride = max(width, 1)
     out = ffi.new("double[]", m * stride)
@@ -262,6 +295,7 @@ def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
     flat = ffi.unpack(out, m * stride)
     outputs = {name: flat[j::stride] for j, name in enumerate(prepared.output_names)}
     return CachedRun(solution.t, solution.y, tuple(prepared.state_names),
-                     dict(zip(prepared.parameter_names, p)), outputs, solution.events,
+                     {name: v for name, v in zip(prepared.parameter_names, p)
+                      if not math.isnan(v)}, outputs, solution.events,
                      prepared.conservative, tuple(map(tuple, prepared.tree)), solution.message,
-                     solution.success, solution.nfev, solution.steps)
+                     solution.success, solution.nfev, solution.steps, seconds, prepared.balance)

@@ -22,6 +22,8 @@ Examples
 
 from __future__ import annotations
 
+import math
+import time
 from typing import Callable
 
 import numpy as np
@@ -29,23 +31,12 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
-from ..model.symbols import order_of
+from .initial import initial_problems, initial_state
 from .integration import Settings, integrate
-from .rhs import Rhs, incomplete, make_rhs, parameter_problems
-from .stepper import in_chunks, joined, output_times
+from .rhs import Rhs, make_rhs
+from .stepper import labelled, output_times, reporter
 from .system import BAUMGARTE, DEFAULT_OUTPUTS
 from .trajectory import Trajectory
-
-
-def _number(value, parameters: dict, what: str) -> float:
-    """``value`` (a number or a sympy expression in the constants) as a float."""
-    expr = sp.sympify(value)
-    expr = expr.xreplace({s: parameters[s.name] for s in expr.free_symbols
-                          if s.name in parameters})
-    if not expr.is_number:
-        raise ModelError(Diagnostic(f"the value of {what} is not a number: {expr}",
-                                    hint="give the constants it uses with --set"))
-    return float(expr)
 
 
 def resolve_parameters(params: dict, known: dict) -> dict:
@@ -78,51 +69,6 @@ def resolve_parameters(params: dict, known: dict) -> dict:
                 "no number for " + ", ".join(f"{k} = {v}" for k, v in pending.items()),
                 hint="give the constants these values use"))
     return resolved
-
-
-def _state_name(target) -> str:
-    base = target.expr if order_of(target) else target
-    return str(base.func) + "'" * order_of(target)
-
-
-def initial_values(model: Model) -> dict:
-    """The values of the model's ``initial`` line by state name (``"q"``, ``"q'"``)."""
-    return {_state_name(k): v for k, v in (model.initial.values if model.initial else ())}
-
-
-def initial_state(state_names, model: Model, overrides: dict | None, parameters: dict
-                  ) -> np.ndarray:
-    """``y(0)``: the model's ``initial`` line, with ``overrides`` (name to value, e.g.
-    ``{"theta": 0.1, "theta'": 0}``) taking precedence.
-
-    Raises
-    ------
-    ModelError
-        Naming the state variables without a value, or an unknown name.
-    """
-    check_complete_initial(state_names, model, overrides)
-    values = {**initial_values(model), **(overrides or {})}
-    return np.array([_number(values[n], parameters, n) for n in state_names])
-
-
-def initial_problems(state_names, model: Model, overrides: dict | None) -> list:
-    """The state variables without an initial value (or unknown names), at the initial
-    line (or, without one, at the coordinates' declarations)."""
-    values = {**initial_values(model), **(overrides or {})}
-    if model.initial is not None:
-        spans = {name: model.initial.span for name in state_names}
-    else:
-        declared = {c.name: c.span for c in (*model.coordinates, *model.speeds)}
-        spans = {name: declared.get(name.rstrip("'")) for name in state_names}
-    return incomplete(values, state_names, "state variables", "the initial state lacks {}",
-                      "add them to the initial line or give them, e.g. --init {}=0", spans)
-
-
-def check_complete_initial(state_names, model: Model, overrides: dict | None) -> None:
-    """Refuse an incomplete initial state, with every problem."""
-    problems = initial_problems(state_names, model, overrides)
-    if problems:
-        raise ModelError(problems)
 
 
 def simulate(model: Model, t_end: float, params: dict | None = None,
@@ -160,8 +106,8 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
         Constraint stabilisation rates.
     max_step : float
     progress : callable, optional
-        Called with the fraction done as the run proceeds (the run is then made in
-        chunks, each starting the integrator anew from the last state).
+        Called with the fraction done as the run proceeds, from inside the one
+        integration (it observes it: the result is the same bit for bit without it).
     outputs : sequence of str
         Groups of :data:`~dynsym.numeric.system.OUTPUTS` to evaluate along the motion
         (``energy``, ``momentum``, ``positions``, ``constraints``; default all but
@@ -180,23 +126,23 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                           events=[e.expr for e in events], baumgarte=baumgarte,
                           outputs=outputs)
     resolved = resolve_parameters(params or {}, rhs.system.defaults)
-    problems = parameter_problems(model, rhs.parameter_names,
-                                  {**rhs.system.defaults, **resolved}) \
-        + initial_problems(rhs.state_names, model, initial)
+    problems = rhs.missing({**rhs.system.defaults, **resolved}) \
+        + initial_problems(rhs.system, initial)
     if problems:                          # every missing value at once, each at its line
         raise ModelError(problems)
     p = rhs.parameter_vector(resolved)
-    values = dict(zip(rhs.parameter_names, p.tolist()))
-    y0 = initial_state(rhs.state_names, model, initial, values)
+    values = {name: v for name, v in zip(rhs.parameter_names, p.tolist()) if not math.isnan(v)}
+    y0 = np.array(initial_state(rhs.system, initial, values))
     method = method or ("dopri5" if rhs.functions.module is not None else "RK45")
     settings = Settings(rtol=rtol, atol=atol, max_step=max_step)
     events = tuple(events)
 
-    def run(start, times):
-        return integrate(rhs, start, p, times, method, settings, events)
-
-    motion = joined(in_chunks(run, y0, np.array(output_times(float(t_end), samples)),
-                              progress), [e.label for e in events])
+    watch, start = reporter(progress, float(t_end)), time.perf_counter()
+    motion = labelled(integrate(rhs, y0, p, output_times(float(t_end), samples), method,
+                                settings, events, watch), [e.label for e in events])
+    seconds = time.perf_counter() - start
+    if watch:
+        watch(t_end)
     t, y = np.array(motion.t), np.array(motion.y).reshape(-1, len(y0))
     outputs = rhs.functions.outputs(t, y, p)
     return Trajectory(t, y, rhs.state_names, values,
@@ -205,4 +151,5 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                             for label, when, state in motion.events),
                       rhs.system.conservative,
                       tuple((pt.name, pt.parent) for pt in model.points if pt.parent),
-                      motion.message, motion.success, motion.nfev, motion.steps)
+                      motion.message, motion.success, motion.nfev, motion.steps, seconds,
+                      rhs.balance)

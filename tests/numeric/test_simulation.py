@@ -49,13 +49,21 @@ def test_holonomic_constraint_does_not_drift(models, method):
 
 
 def test_constraint_error_decays_from_an_inconsistent_start(models):
+    """Baumgarte's stabilisation, below the initial-state check (which refuses this
+    start): integrated directly from a state off the circle."""
     from dynsym.eom import derive_eom
+    from dynsym.numeric.integration import integrate
+    from dynsym.numeric.rhs import make_rhs
 
     model = models["circle"]
-    tr = simulate(model, 3.0, initial={"x": 0.808, "y": -0.606},
-                  eom=derive_eom(model, "lagrange"), samples=301)
-    residual = np.abs(tr["C1"])
-    assert residual[0] > 0.02 and residual[-1] < 1e-6
+    rhs = make_rhs(model, eom=derive_eom(model, "lagrange"), outputs=("constraints",))
+    p = rhs.parameter_vector()
+    times = np.linspace(0.0, 3.0, 301)
+    motion = integrate(rhs, [0.808, -0.606, 0.0, 0.0], p, times, "RK45")
+    residual = np.abs(rhs.functions.outputs(motion.t, motion.y, p)[:, 0])
+    assert rhs.output_names[0] == "C1" and residual[0] > 0.02 and residual[-1] < 1e-6
+    with pytest.raises(ModelError, match="breaks the constraint C1"):
+        simulate(model, 3.0, initial={"x": 0.808, "y": -0.606})
 
 
 def test_prescribed_function_drives_the_motion(models):
@@ -121,11 +129,15 @@ def test_stop_at_an_event(models):
     assert tr.t[-1] == pytest.approx(1.854075 / np.sqrt(9.81), rel=1e-5)
 
 
-def test_progress_is_reported_in_chunks(models):
+@pytest.mark.parametrize("method", ["dopri5", "RK45"])
+def test_progress_observes_without_changing_the_motion(models, method):
     seen = []
-    tr = simulate(models["pendulum"], 2.0, progress=seen.append)
-    assert seen[-1] == pytest.approx(1.0) and len(seen) > 10
-    assert len(tr.t) == 1001 and np.all(np.diff(tr.t) > 0)
+    quiet = simulate(models["double"], 10.0, DOUBLE_VALUES, method=method)
+    watched = simulate(models["double"], 10.0, DOUBLE_VALUES, method=method,
+                       progress=seen.append)
+    assert seen[-1] == 1.0 and len(seen) > 10 and seen == sorted(seen)
+    assert np.array_equal(quiet.y, watched.y) and np.array_equal(quiet.t, watched.t)
+    assert (quiet.steps, quiet.nfev) == (watched.steps, watched.nfev)
 
 
 def test_model_simulate_is_simulate(models):
@@ -166,3 +178,26 @@ def test_motion_constraint_keeps_the_knife_edge_on_its_circle(method):
     # no side slip, no torque: speed 1.5 along B.x, turning at 0.5: a circle of radius 3
     assert np.allclose(tr["x"], 3 * np.sin(0.5 * tr.t), atol=1e-6)
     assert np.allclose(tr["y"], 3 * (1 - np.cos(0.5 * tr.t)), atol=1e-6)
+
+
+def test_constants_the_equations_do_not_use_need_no_value(tmp_path, capsys, monkeypatch):
+    from dynsym import parse
+    from dynsym.cli import EXIT_OK, main
+
+    from ..models import pendulum
+
+    text = pendulum("m = 1, g = 9.81, l = 1, w0, h", "instant S: theta = 0, theta' = w0\n"
+                    "find v = vel(P, N) in N at S\ninitial theta = 0.2, theta' = 0\n")
+    tr = simulate(parse(text), 1.0, samples=3)
+    assert "w0" not in tr.parameters and tr.parameters["l"] == 1.0
+    with pytest.raises(ModelError, match="unknown parameters zz"):
+        simulate(parse(text), 1.0, {"zz": 1})
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path / "cache"))
+    path = tmp_path / "p.dyn"
+    path.write_text(text, encoding="utf-8")
+    outputs = []
+    for _ in range(2):                          # derived, then from the cache
+        assert main(["simulate", str(path), "--t-end", "1", "--out", str(tmp_path / "a.csv")]
+                    ) == EXIT_OK
+        outputs.append((tmp_path / "a.csv").read_text())
+    assert outputs[0] == outputs[1] and len(list((tmp_path / "cache" / "prepared").iterdir())) == 1
