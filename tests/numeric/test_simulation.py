@@ -200,4 +200,5 @@ def test_constants_the_equations_do_not_use_need_no_value(tmp_path, capsys, monk
         assert main(["simulate", str(path), "--t-end", "1", "--out", str(tmp_path / "a.csv")]
                     ) == EXIT_OK
         outputs.append((tmp_path / "a.csv").read_text())
-    assert outputs[0] == outputs[1] and len(list((tmp_path / "cache" / "prepared").iterdir())) == 1
+    entries = [p for p in (tmp_path / "cache" / "prepared").iterdir() if p.suffix == ".json"]
+    assert outputs[0] == outputs[1] and len(entries) == 1      # one entry (and its digest)
