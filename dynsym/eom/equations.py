@@ -33,7 +33,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
 from ..output.printing import text
-from ..queries.simplify import tidy
+from ..queries.simplify import Fourier, collected, common_factors, textbook, tidy
 
 
 @dataclass(frozen=True)
@@ -42,10 +42,21 @@ class Deferred:
 
     raw: object
     convert: Callable
+    varying: frozenset = frozenset()   # the state's symbols in ``raw``, when symengine
 
 
 def _realize(matrix) -> sp.ImmutableMatrix:
     return matrix.convert(matrix.raw) if isinstance(matrix, Deferred) else matrix
+
+
+def _textbook(matrix) -> sp.ImmutableMatrix:
+    """Every entry in textbook form (:func:`~dynsym.queries.simplify.collected`), in
+    symengine straight from the derivation when the matrix is still there."""
+    if isinstance(matrix, Deferred) and matrix.varying:
+        fourier = Fourier()
+        raw = matrix.raw.applyfunc(lambda e: collected(e, matrix.varying, fourier))
+        return sp.ImmutableMatrix(matrix.convert(raw).applyfunc(common_factors))
+    return sp.ImmutableMatrix(_realize(matrix).applyfunc(textbook))
 
 
 @dataclass(frozen=True, eq=False)
@@ -136,8 +147,7 @@ class EquationsOfMotion:
 
     def simplified(self) -> "EquationsOfMotion":
         """The same equations with every entry simplified."""
-        return replace(self, _mass=sp.ImmutableMatrix(self.mass_matrix.applyfunc(tidy)),
-                       _forcing=sp.ImmutableMatrix(self.forcing.applyfunc(tidy)))
+        return replace(self, _mass=_textbook(self._mass), _forcing=_textbook(self._forcing))
 
     def to_dict(self) -> dict:
         """The JSON contract: ``method``, ``coordinates`` (names), ``mass_matrix``,

@@ -71,7 +71,8 @@ def assemble(method: str, model: Model, state: State, mass_matrix, forcing
         else:
             mass_matrix, forcing = project(state, mass_matrix, forcing, A, rest)
     kinematics = tuple(model.kinematic_equations.items()) if state.has_speeds else ()
+    varying = frozenset(state.qs + state.us + state.accs) if state.fast else frozenset()
     return EquationsOfMotion(method, state.coordinates,
-                             Deferred(mass_matrix, state.back_matrix),
-                             Deferred(forcing, state.back_matrix), multipliers,
+                             Deferred(mass_matrix, state.back_matrix, varying),
+                             Deferred(forcing, state.back_matrix, varying), multipliers,
                              state.speeds if state.has_speeds else (), kinematics)

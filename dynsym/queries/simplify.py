@@ -4,6 +4,20 @@ Functions of time are frozen into plain real symbols first (sympy's simplificati
 far better on symbols than on ``theta(t)`` and ``Derivative(theta(t), t)``), simplified,
 and thawed.
 
+Two simplifiers, for two sizes of expression:
+
+:func:`tidy`
+    The shortest of a few general forms (sympy's ``trigsimp``, ``factor_terms``,
+    ``simplify``); thorough, for the small results of ``find`` queries.
+:func:`collected`
+    Rules made for equations of motion, whose cost grows with the size of the expanded
+    entry and no faster: the entry is expanded, its terms are grouped by the rates (and
+    any other factor that is not a sine or cosine, such as ``1/cos(phi)``), each group's
+    sines and cosines are written either as they are or as a sum of sines and cosines of
+    sums and differences of the angles (``sin(a) sin(b) + cos(a) cos(b) = cos(a - b)``,
+    ``sin(a)**2 + cos(a)**2 = 1``), whichever is shorter, and common factors (masses,
+    lengths) are pulled out. It runs in symengine.
+
 Examples
 --------
 >>> import sympy as sp
@@ -17,6 +31,7 @@ from __future__ import annotations
 
 import random
 
+import symengine as se
 import sympy as sp
 
 from ..model.symbols import freeze
@@ -25,6 +40,9 @@ from ..model.symbols import freeze
 #: tried; above ``EXPAND_OPS`` nothing is expanded.
 FULL_SIMPLIFY_OPS = 400
 EXPAND_OPS = 3000
+
+#: :func:`collected` leaves an entry as it is when its expansion would hold more terms.
+EXPANDED_TERMS = 20000
 
 
 def _candidates(expr):
@@ -51,6 +69,183 @@ def tidy(expr) -> sp.Expr:
     frozen, back = freeze(expr)
     best = min(_candidates(frozen), key=sp.count_ops)
     return best.xreplace(back)
+
+
+# ---- equations of motion -------------------------------------------------------------------
+def _size(expr) -> int:
+    """Nodes in a symengine expression tree (the measure of "shorter")."""
+    return 1 + sum(_size(a) for a in expr.args)
+
+
+def _product(kind_a, a, kind_b, b):
+    """``kind_a(a) * kind_b(b)`` as a sum of sines and cosines (``kind`` is se.sin/se.cos);
+    symengine normalizes the signs of the arguments."""
+    plus, minus = a + b, a - b
+    if kind_a is kind_b is se.cos:
+        return (se.cos(minus) + se.cos(plus)) / 2
+    if kind_a is kind_b:
+        return (se.cos(minus) - se.cos(plus)) / 2
+    if kind_a is se.sin:
+        return (se.sin(plus) + se.sin(minus)) / 2
+    return (se.sin(plus) - se.sin(minus)) / 2
+
+
+def _harmonic(term):
+    """``(coefficient, kind, argument)`` of a term ``c * sin(x)``, ``c * cos(x)`` or ``c``."""
+    trig = [f for f in (term.args if term.is_Mul else (term,)) if isinstance(f, (se.sin, se.cos))]
+    if not trig:
+        return term, None, None
+    return term / trig[0], type(trig[0]), trig[0].args[0]
+
+
+class Fourier:
+    """Products of sines and cosines as sums of sines and cosines (cached by product)."""
+
+    def __init__(self):
+        self._cache = {}
+        self._products = {}
+        self.angles = set()
+
+    def products(self, kind, arg):
+        """``kind(arg)`` by the addition formulas as a polynomial in sines and cosines of
+        the angles (the terms of ``arg``, integer multiples taken apart); 1 for no kind."""
+        if kind is None:
+            return se.Integer(1)
+        if (kind, arg) not in self._products:
+            terms = se.Add.make_args(arg)
+            first = terms[0]
+            if len(terms) > 1:
+                a, b = first, arg - first
+            else:
+                n = first.args[0] if first.is_Mul and first.args[0].is_Number else se.Integer(1)
+                angle = first / n
+                if not (n.is_integer and abs(n) > 1):
+                    self.angles |= arg.free_symbols
+                    return kind(arg)
+                a, b = angle, (n - 1) * angle
+            sa, ca = self.products(se.sin, a), self.products(se.cos, a)
+            sb, cb = self.products(se.sin, b), self.products(se.cos, b)
+            value = sa * cb + ca * sb if kind is se.sin else ca * cb - sa * sb
+            self._products[(kind, arg)] = se.expand(value)
+        return self._products[(kind, arg)]
+
+    def __call__(self, factors: tuple):
+        if factors not in self._cache:
+            total = se.Integer(1)
+            for kind, arg in factors:
+                parts = []
+                for term in se.Add.make_args(total):
+                    c, k, a = _harmonic(term)
+                    parts.append(c * (kind(arg) if k is None else _product(k, a, kind, arg)))
+                total = se.expand(se.Add(*parts))
+            self._cache[factors] = total
+        return self._cache[factors]
+
+
+def _split(term, varying):
+    """A term of an expanded entry as ``(constant, key, trig)``: the factor free of the
+    state, the rest that is not a positive power of a sine or cosine, and those powers as
+    ``(kind, argument)`` repeated."""
+    constant, key, trig = [], [], []
+    for factor in (term.args if term.is_Mul else (term,)):
+        base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
+        if not (factor.free_symbols & varying):
+            constant.append(factor)
+        elif isinstance(base, (se.sin, se.cos)) and exp.is_integer and exp > 0:
+            trig.extend([(type(base), base.args[0])] * int(exp))
+        else:
+            key.append(factor)
+    return se.Mul(*constant), se.Mul(*key), tuple(sorted(trig, key=str))
+
+
+def _grouped(pairs):
+    """``sum(coefficient * monomial)`` with the coefficients of equal monomials summed."""
+    groups: dict = {}
+    for coefficient, monomial in pairs:
+        groups.setdefault(monomial, []).append(coefficient)
+    return se.Add(*[se.Add(*cs) * m for m, cs in groups.items()])
+
+
+def collected(expr, varying, fourier: Fourier | None = None):
+    """An equation-of-motion entry (symengine) in textbook form, or ``expr`` itself when
+    its expansion exceeds :data:`EXPANDED_TERMS` terms.
+
+    ``varying`` is the set of the state's symbols (coordinates, rates); everything else is
+    a constant. The result is equal to ``expr`` for every state.
+
+    Examples
+    --------
+    >>> q1, q2, u, m, l = se.symbols("q1 q2 u m l")
+    >>> e = m*l*(se.sin(q1)*se.sin(q2) + se.cos(q1)*se.cos(q2))*u**2 + m*l*u**2*se.sin(q1)**2
+    >>> collected(e, {q1, q2, u})
+    u**2*(l*m*sin(q1)**2 + l*m*cos(q1 - q2))
+    """
+    fourier = fourier or Fourier()
+    expanded = se.expand(expr)
+    terms = se.Add.make_args(expanded)
+    if len(terms) > EXPANDED_TERMS:
+        return expr
+    groups: dict = {}
+    for term in terms:
+        constant, key, trig = _split(term, varying)
+        groups.setdefault(key, []).append((constant, trig))
+    total = []
+    for key, items in groups.items():
+        classes: dict = {}
+        for c, trig in items:
+            classes.setdefault(tuple(sorted(str(arg) for _, arg in trig)), []).append((c, trig))
+        by_class = se.Add(*[min(_forms(members, fourier), key=_size)
+                            for members in classes.values()])
+        total.append(key * min((by_class,) + _forms(items, fourier), key=_size))
+    return se.Add(*total)
+
+
+def _forms(items, fourier) -> tuple:
+    """Terms ``c * prod(sin/cos)`` as they are, and as a sum of sines and cosines of sums
+    and differences of the angles."""
+    as_is = _grouped((c, se.Mul(*[kind(arg) for kind, arg in trig])) for c, trig in items)
+    harmonics = se.expand(se.Add(*[c * fourier(trig) for c, trig in items]))
+    as_sum = _grouped(_pair(h) for h in se.Add.make_args(harmonics))
+    products = se.expand(se.Add(*[c * fourier.products(kind, arg) for c, kind, arg in
+                                  map(_harmonic, se.Add.make_args(harmonics))]))
+    return as_is, as_sum, _grouped(_pair_products(p, fourier) for p in se.Add.make_args(products))
+
+
+def _pair_products(term, fourier):
+    """``(coefficient, product of sines and cosines)`` of a term of an expanded product
+    form."""
+    constant, key, trig = _split(term, fourier.angles)
+    return constant * key, se.Mul(*[kind(arg) for kind, arg in trig])
+
+
+def _pair(term):
+    """``(coefficient, harmonic)`` of a term of a sum of sines and cosines."""
+    c, kind, arg = _harmonic(term)
+    return (c, se.Integer(1)) if kind is None else (c, kind(arg))
+
+
+def common_factors(expr) -> sp.Expr:
+    """``expr`` (sympy) with the factors common to the terms of each sum pulled out."""
+    return sp.factor_terms(expr)
+
+
+def textbook(expr) -> sp.Expr:
+    """A model expression (sympy, functions of time) through :func:`collected` and
+    :func:`common_factors`.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> a, b = coordinate("a"), coordinate("b")
+    >>> m, l = sp.symbols("m l")
+    >>> textbook(m*l*(sp.sin(a)*sp.cos(b) - sp.cos(a)*sp.sin(b))*derivative(b, 1)**2 + m*l)
+    l*m*(sin(a(t) - b(t))*Derivative(b(t), t)**2 + 1)
+    """
+    frozen, back = freeze(sp.sympify(expr))
+    plain = {d: sp.Symbol(f"_state{i}") for i, d in enumerate(sorted(back, key=str))}
+    state = {se.Symbol(s.name) for s in plain.values()}
+    result = sp.sympify(collected(se.sympify(frozen.xreplace(plain)), state))
+    return common_factors(result.xreplace({s: d for d, s in plain.items()}).xreplace(back))
 
 
 def is_zero(expr, samples: int = 3) -> bool:
