@@ -33,7 +33,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
 from ..output.printing import text
-from ..queries.simplify import Fourier, collected, common_factors, textbook, tidy
+from ..queries.simplify import Fourier, collected, textbook, tidy
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ def _textbook(matrix) -> sp.ImmutableMatrix:
     if isinstance(matrix, Deferred) and matrix.varying:
         fourier = Fourier()
         raw = matrix.raw.applyfunc(lambda e: collected(e, matrix.varying, fourier))
-        return sp.ImmutableMatrix(matrix.convert(raw).applyfunc(common_factors))
+        return sp.ImmutableMatrix(matrix.convert(raw))
     return sp.ImmutableMatrix(_realize(matrix).applyfunc(textbook))
 
 

@@ -29,7 +29,9 @@ Derivative(theta(t), t)
 
 from __future__ import annotations
 
+import math
 import random
+from fractions import Fraction
 
 import symengine as se
 import sympy as sp
@@ -122,7 +124,8 @@ class Fourier:
                 if not (n.is_integer and abs(n) > 1):
                     self.angles |= arg.free_symbols
                     return kind(arg)
-                a, b = angle, (n - 1) * angle
+                a = angle if n > 0 else -angle
+                b = first - a
             sa, ca = self.products(se.sin, a), self.products(se.cos, a)
             sb, cb = self.products(se.sin, b), self.products(se.cos, b)
             value = sa * cb + ca * sb if kind is se.sin else ca * cb - sa * sb
@@ -158,12 +161,93 @@ def _split(term, varying):
     return se.Mul(*constant), se.Mul(*key), tuple(sorted(trig, key=str))
 
 
-def _grouped(pairs):
-    """``sum(coefficient * monomial)`` with the coefficients of equal monomials summed."""
+def _grouped(pairs) -> dict:
+    """``{monomial: coefficient}`` of ``sum(coefficient * monomial)``, the coefficients of
+    equal monomials summed (as lists, by :func:`_merged`), zeros left out."""
     groups: dict = {}
     for coefficient, monomial in pairs:
         groups.setdefault(monomial, []).append(coefficient)
-    return se.Add(*[se.Add(*cs) * m for m, cs in groups.items()])
+    return _merged(groups)
+
+
+def _merged(groups: dict) -> dict:
+    summed = {m: se.Add(*cs) for m, cs in groups.items()}
+    return {m: c for m, c in summed.items() if c != 0}
+
+
+def _cost(form: dict) -> int:
+    return sum(_size(m) + _size(c) for m, c in form.items())
+
+
+def _expression(form: dict):
+    """A form as an expression, common factors pulled out of the coefficients and of the
+    whole."""
+    return _factored([_factored(list(se.Add.make_args(c))) * m for m, c in form.items()])
+
+
+def _number(factor) -> Fraction | None:
+    if factor.is_Integer:
+        return Fraction(int(factor))
+    if factor.is_Rational:
+        return Fraction(*map(int, factor.get_num_den()))
+    return None
+
+
+def _factored(terms: list):
+    """``sum(terms)`` as ``common * sum(terms / common)``: the common factor is the
+    greatest common divisor of the numbers' numerators over that of their denominators
+    (negative when every term is), times the powers every term holds."""
+    terms = [t for t in terms if t != 0]
+    if len(terms) < 2:
+        return se.Add(*terms)
+    numbers, powers = [], None
+    for term in terms:
+        number, mine = Fraction(1), {}
+        for factor in (term.args if term.is_Mul else (term,)):
+            if factor.is_Number:
+                value = _number(factor)
+                if value is None:           # a float: no common number
+                    return se.Add(*terms)
+                number *= value
+                continue
+            base, exp = (factor.base, factor.exp) if factor.is_Pow else (factor, se.Integer(1))
+            if exp.is_Integer and exp > 0:
+                mine[base] = int(exp)
+        numbers.append(number)
+        powers = mine if powers is None else {b: min(e, mine[b]) for b, e in powers.items()
+                                              if b in mine}
+    numerator = math.gcd(*(n.numerator for n in numbers))
+    denominator = math.gcd(*(n.denominator for n in numbers))
+    sign = -1 if all(n < 0 for n in numbers) else 1
+    common = se.Rational(sign * numerator, denominator) * se.Mul(*[b ** e for b, e in powers.items()])
+    if common == 1:
+        return se.Add(*terms)
+    return common * se.Add(*[t / common for t in terms])
+
+
+def expanded_terms(expr, _seen=None) -> int:
+    """How many terms expanding ``expr`` (symengine) gives at most (none cancelling),
+    counted without expanding.
+
+    Examples
+    --------
+    >>> x, y = se.symbols("x y")
+    >>> expanded_terms((x + y + 1)**2 * (x - y) + se.sin(x + y))
+    13
+    """
+    seen = {} if _seen is None else _seen
+    if expr not in seen:
+        if expr.is_Add:
+            count = sum(expanded_terms(a, seen) for a in expr.args)
+        elif expr.is_Mul:
+            count = math.prod(expanded_terms(a, seen) for a in expr.args)
+        elif expr.is_Pow and expr.exp.is_Integer and expr.exp > 0:
+            k, n = expanded_terms(expr.base, seen), int(expr.exp)
+            count = math.comb(k + n - 1, n)
+        else:
+            count = 1
+        seen[expr] = count
+    return seen[expr]
 
 
 def collected(expr, varying, fourier: Fourier | None = None):
@@ -178,13 +262,12 @@ def collected(expr, varying, fourier: Fourier | None = None):
     >>> q1, q2, u, m, l = se.symbols("q1 q2 u m l")
     >>> e = m*l*(se.sin(q1)*se.sin(q2) + se.cos(q1)*se.cos(q2))*u**2 + m*l*u**2*se.sin(q1)**2
     >>> collected(e, {q1, q2, u})
-    u**2*(l*m*sin(q1)**2 + l*m*cos(q1 - q2))
+    l*m*u**2*(sin(q1)**2 + cos(q1 - q2))
     """
-    fourier = fourier or Fourier()
-    expanded = se.expand(expr)
-    terms = se.Add.make_args(expanded)
-    if len(terms) > EXPANDED_TERMS:
+    if expanded_terms(expr) > EXPANDED_TERMS:
         return expr
+    fourier = fourier or Fourier()
+    terms = se.Add.make_args(se.expand(expr))
     groups: dict = {}
     for term in terms:
         constant, key, trig = _split(term, varying)
@@ -194,20 +277,26 @@ def collected(expr, varying, fourier: Fourier | None = None):
         classes: dict = {}
         for c, trig in items:
             classes.setdefault(tuple(sorted(str(arg) for _, arg in trig)), []).append((c, trig))
-        by_class = se.Add(*[min(_forms(members, fourier), key=_size)
-                            for members in classes.values()])
-        total.append(key * min((by_class,) + _forms(items, fourier), key=_size))
-    return se.Add(*total)
+        candidates = _forms(items, fourier)
+        if len(classes) > 1:
+            by_class: dict = {}
+            for members in classes.values():
+                for m, c in min(_forms(members, fourier), key=_cost).items():
+                    by_class.setdefault(m, []).append(c)
+            candidates += (_merged(by_class),)
+        total.append(key * _expression(min(candidates, key=_cost)))
+    return _factored(total)
 
 
 def _forms(items, fourier) -> tuple:
-    """Terms ``c * prod(sin/cos)`` as they are, and as a sum of sines and cosines of sums
-    and differences of the angles."""
+    """Terms ``c * prod(sin/cos)`` (as ``{monomial: coefficient}``) as they are, as a sum
+    of sines and cosines of sums and differences of the angles, and that sum expanded
+    again into products of sines and cosines of the angles (with its cancellations)."""
     as_is = _grouped((c, se.Mul(*[kind(arg) for kind, arg in trig])) for c, trig in items)
-    harmonics = se.expand(se.Add(*[c * fourier(trig) for c, trig in items]))
-    as_sum = _grouped(_pair(h) for h in se.Add.make_args(harmonics))
-    products = se.expand(se.Add(*[c * fourier.products(kind, arg) for c, kind, arg in
-                                  map(_harmonic, se.Add.make_args(harmonics))]))
+    harmonics = se.Add.make_args(se.expand(se.Add(*[c * fourier(trig) for c, trig in items])))
+    as_sum = _grouped(_pair(h) for h in harmonics)
+    products = se.expand(se.Add(*[c * fourier.products(kind, arg)
+                                  for c, kind, arg in map(_harmonic, harmonics)]))
     return as_is, as_sum, _grouped(_pair_products(p, fourier) for p in se.Add.make_args(products))
 
 
@@ -224,14 +313,8 @@ def _pair(term):
     return (c, se.Integer(1)) if kind is None else (c, kind(arg))
 
 
-def common_factors(expr) -> sp.Expr:
-    """``expr`` (sympy) with the factors common to the terms of each sum pulled out."""
-    return sp.factor_terms(expr)
-
-
 def textbook(expr) -> sp.Expr:
-    """A model expression (sympy, functions of time) through :func:`collected` and
-    :func:`common_factors`.
+    """A model expression (sympy, functions of time) through :func:`collected`.
 
     Examples
     --------
@@ -242,10 +325,11 @@ def textbook(expr) -> sp.Expr:
     l*m*(sin(a(t) - b(t))*Derivative(b(t), t)**2 + 1)
     """
     frozen, back = freeze(sp.sympify(expr))
-    plain = {d: sp.Symbol(f"_state{i}") for i, d in enumerate(sorted(back, key=str))}
-    state = {se.Symbol(s.name) for s in plain.values()}
+    # plain names both ways: symengine keeps no assumptions and no dummies
+    plain = {d: sp.Symbol(f"_s{i}") for i, d in enumerate(sorted(frozen.free_symbols, key=str))}
+    state = {se.Symbol(plain[d].name) for d in back if d in plain}
     result = sp.sympify(collected(se.sympify(frozen.xreplace(plain)), state))
-    return common_factors(result.xreplace({s: d for d, s in plain.items()}).xreplace(back))
+    return result.xreplace({s: d for d, s in plain.items()}).xreplace(back)
 
 
 def is_zero(expr, samples: int = 3) -> bool:

@@ -1,0 +1,101 @@
+"""The simplified equations of motion (``EquationsOfMotion.simplified``, the default of
+``dynsym derive``) equal the derived ones at random signed states and constants: on every
+problem file and on generated pendulums and ball-joint chains; and they stay short."""
+
+from __future__ import annotations
+
+import random
+import time
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+import dynsym
+from benchmarks.eom_derivation import chain_dsl, pendulum_dsl
+from dynsym.eom import derive_eom
+from dynsym.errors import DynsymError
+from dynsym.model.symbols import freeze
+from dynsym.queries.simplify import tidy
+
+PROBLEMS = Path(__file__).resolve().parents[2] / "problems"
+FILES = sorted(PROBLEMS.rglob("*.dyn"))
+SLOW = {"benchmark_bicycle.dyn": "its nonlinear equations take minutes to derive "
+                                 "(tests/acceptance/test_benchmark_bicycle.py checks its "
+                                 "linearization)"}
+
+
+def _values(exprs, rng) -> dict:
+    """A random signed value, 0.3 to 1.7 in size, for every symbol and function of time."""
+    symbols = set()
+    for e in exprs:
+        symbols |= e.free_symbols
+    return {s: sp.Float(rng.choice((-1, 1)) * rng.uniform(0.3, 1.7))
+            for s in sorted(symbols, key=str)}
+
+
+def assert_same_equations(raw, simplified, states: int = 3) -> None:
+    """Every entry of the mass matrix and forcing agrees to 1e-9 (relative) at
+    ``states`` random states."""
+    pairs = list(zip(list(raw.mass_matrix) + list(raw.forcing),
+                     list(simplified.mass_matrix) + list(simplified.forcing)))
+    frozen = [freeze(sp.Matrix([a for a, _ in pairs] + [b for _, b in pairs]))[0]]
+    n = len(pairs)
+    rng = random.Random(7)
+    for _ in range(states):
+        point = _values(frozen, rng)
+        values = [complex(e.xreplace(point).evalf()) for e in frozen[0]]
+        for i, ((a, b), x, y) in enumerate(zip(pairs, values[:n], values[n:])):
+            assert abs(x - y) <= 1e-9 * max(1.0, abs(x)), (i, a, b, x, y)
+
+
+def _equations(model):
+    try:
+        return derive_eom(model, model.eom_method or "kane")
+    except DynsymError as exc:
+        pytest.skip(f"no equations of motion: {exc}")
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: str(p.relative_to(PROBLEMS)))
+def test_problem_files(path):
+    if path.name in SLOW:
+        pytest.skip(SLOW[path.name])
+    model = dynsym.load(path)
+    if not model.generalized_coordinates:
+        pytest.skip("no coordinates, no equations of motion")
+    eom = _equations(model)
+    assert_same_equations(eom, eom.simplified())
+
+
+@pytest.mark.parametrize("dsl", [pendulum_dsl(2), pendulum_dsl(5), chain_dsl(2)],
+                         ids=["pendulum2", "pendulum5", "chain2"])
+def test_generated_models(dsl):
+    eom = derive_eom(dynsym.parse(dsl), "kane")
+    assert_same_equations(eom, eom.simplified())
+
+
+def test_pendulum_in_textbook_form():
+    """The double pendulum's entries, as the seed prints them: ``cos(q1 - q2)``, the masses
+    and lengths pulled out; none longer than general simplification (``tidy``) makes it."""
+    model = dynsym.parse(pendulum_dsl(2))
+    raw = derive_eom(model, "kane")
+    eom = raw.simplified()
+    q1, q2 = eom.coordinates
+    m1, m2, l1, l2 = (model.constant(name).symbol for name in ("m1", "m2", "l1", "l2"))
+    assert eom.mass_matrix[0, 1] == l1 * l2 * m2 * sp.cos(q1 - q2)
+    assert eom.mass_matrix[0, 0] == l1**2 * (m1 + m2)
+    for derived, simplified in zip(list(raw.mass_matrix) + list(raw.forcing),
+                                   list(eom.mass_matrix) + list(eom.forcing)):
+        assert sp.count_ops(simplified) <= sp.count_ops(tidy(derived))
+
+
+def test_simplification_is_bounded():
+    """The 12-link pendulum simplifies in seconds (the expanded entries' trigsimp took
+    minutes), to fewer operations than derived."""
+    eom = derive_eom(dynsym.parse(pendulum_dsl(12)), "kane")
+    start = time.process_time()
+    simplified = eom.simplified()
+    entries = list(simplified.mass_matrix) + list(simplified.forcing)
+    assert time.process_time() - start < 10
+    raw = sum(sp.count_ops(e) for e in list(eom.mass_matrix) + list(eom.forcing))
+    assert sum(sp.count_ops(e) for e in entries) < raw / 3
