@@ -35,6 +35,7 @@ from . import __version__
 from .choices import RegistryNames, add_choice
 from .errors import DynsymError
 from .numeric.command import add_simulate
+from .progress import Phases
 
 # (the registries behind the choices are imported when a command needs them: a cached
 # ``dynsym simulate`` starts without sympy)
@@ -43,14 +44,19 @@ FORMATS = RegistryNames("dynsym.output.formats", "FORMATS")
 WRITERS = RegistryNames("dynsym.output.document", "WRITERS")
 
 EXIT_OK, EXIT_WRONG, EXIT_INPUT = 0, 1, 2
+EXIT_INTERRUPTED = 130            # 128 + SIGINT, as shells report it
 
 
 def _derive(args) -> int:
     from . import derive, load
     from .output.formats import FORMATS as formats
-    model = load(args.file)
-    results = derive(model, simplify=not args.raw, method=args.method, explain=args.explain)
-    report = formats[args.format](results)
+    phase = args.phases.phase
+    with phase(f"reading {args.file}"):
+        model = load(args.file)
+    with phase("deriving"):
+        results = derive(model, simplify=not args.raw, method=args.method, explain=args.explain)
+    with phase("writing the report"):
+        report = formats[args.format](results)
     _emit(report, args.output)
     return EXIT_OK
 
@@ -61,13 +67,18 @@ def _latex(args) -> int:
     from . import derive, load
     from .output.document import document
     from .output.pdf import compile_pdf
-    model = load(args.file)
-    results = derive(model, method=args.method, explain=True)
-    source = Path(args.file).read_text(encoding="utf-8")
-    report = document(model, results, source, args.format)
+    phase = args.phases.phase
+    with phase(f"reading {args.file}"):
+        model = load(args.file)
+    with phase("deriving"):
+        results = derive(model, method=args.method, explain=True)
+    with phase("writing the document"):
+        source = Path(args.file).read_text(encoding="utf-8")
+        report = document(model, results, source, args.format)
     _emit(report, args.output)
     if args.pdf:
-        compile_pdf(report, Path(args.output).with_suffix(".pdf"))
+        with phase("typesetting the PDF"):
+            compile_pdf(report, Path(args.output).with_suffix(".pdf"))
     return EXIT_OK
 
 
@@ -139,8 +150,11 @@ def _check(args) -> int:
     from .check.answers import load_answers
     from .check.checker import check, prepare
     from .check.verdict import REPORT_FORMATS
-    reference, settings = prepare(args.file, args.settings)
-    report = check(reference, load_answers(args.answers, settings.limits), settings)
+    phase = args.phases.phase
+    with phase(f"deriving the reference answers of {args.file}"):
+        reference, settings = prepare(args.file, args.settings)
+    with phase(f"checking {args.answers}"):
+        report = check(reference, load_answers(args.answers, settings.limits), settings)
     print(REPORT_FORMATS[args.format](report))
     return EXIT_OK if report.all_correct else EXIT_WRONG
 
@@ -221,8 +235,13 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
+    args.phases = Phases()
     try:
         return args.run(args)
+    except KeyboardInterrupt:
+        print(f"dynsym: interrupted while {args.phases.where()} (after "
+              f"{args.phases.elapsed():.1f} s)", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except DynsymError as exc:
         print(exc.render(), file=sys.stderr)
         return EXIT_INPUT

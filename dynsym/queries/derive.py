@@ -37,7 +37,7 @@ from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step
 from .instant import PowerTooLarge, at_instant
 from .results import FindResult, Results, SolveResult, TermResult
-from .simplify import tidy
+from .simplify import textbook, tidy
 from .solve import solve
 
 _UNDEFINED = (sp.zoo, sp.nan, sp.oo, -sp.oo)
@@ -186,7 +186,7 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
         try:
             eom = derive_eom(model, method)
             eom = eom.simplified() if simplify else eom
-            eom_derivation = (trace.explain_eom(model, eom, tidy if simplify else _same)
+            eom_derivation = (trace.explain_eom(model, eom, textbook if simplify else _same)
                               if explain else None)
         except DynsymError as exc:
             errors.extend(type(exc)([replace(d, span=d.span or model.eom_span)
