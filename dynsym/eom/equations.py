@@ -33,7 +33,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
 from ..output.printing import text
-from ..queries.simplify import Fourier, collected, textbook, tidy
+from ..queries.simplify import Fourier, collected, fits, textbook, tidy, within_budget
 
 
 @dataclass(frozen=True)
@@ -49,14 +49,22 @@ def _realize(matrix) -> sp.ImmutableMatrix:
     return matrix.convert(matrix.raw) if isinstance(matrix, Deferred) else matrix
 
 
-def _textbook(matrix) -> sp.ImmutableMatrix:
+def _textbook(matrix, label: Callable) -> tuple[sp.ImmutableMatrix, tuple]:
     """Every entry in textbook form (:func:`~dynsym.queries.simplify.collected`), in
-    symengine straight from the derivation when the matrix is still there."""
+    symengine straight from the derivation when the matrix is still there; and the labels
+    (``label(i, j)``) of the entries left as derived (over the budget)."""
     if isinstance(matrix, Deferred) and matrix.varying:
         fourier = Fourier()
-        raw = matrix.raw.applyfunc(lambda e: collected(e, matrix.varying, fourier))
-        return sp.ImmutableMatrix(matrix.convert(raw))
-    return sp.ImmutableMatrix(_realize(matrix).applyfunc(textbook))
+        raw = matrix.raw
+        entries = [[collected(raw[i, j], matrix.varying, fourier) for j in range(raw.cols)]
+                   for i in range(raw.rows)]
+        kept = tuple(label(i, j) for i in range(raw.rows) for j in range(raw.cols)
+                     if not within_budget(raw[i, j]))
+        return sp.ImmutableMatrix(matrix.convert(type(raw)(entries))), kept
+    realized = _realize(matrix)
+    return sp.ImmutableMatrix(realized.applyfunc(textbook)), tuple(
+        label(i, j) for i in range(realized.rows) for j in range(realized.cols)
+        if not fits(realized[i, j]))
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,6 +85,10 @@ class EquationsOfMotion:
     mass_matrix : sympy.ImmutableMatrix
     forcing : sympy.ImmutableMatrix
         A column.
+    as_derived : tuple
+        After :meth:`simplified`, the entries left as derived because their expansion
+        exceeds the budget (:data:`~dynsym.queries.simplify.EXPANDED_TERMS`), labelled
+        ``"M[i,j]"`` and ``"f[i]"`` from 1.
 
     The matrices may be given :class:`Deferred`: they stay in the derivation's (fast)
     algebra until first read.
@@ -89,6 +101,7 @@ class EquationsOfMotion:
     multipliers: tuple = ()
     speeds: tuple = ()             # default: the coordinates' rates
     kinematics: tuple = ()         # (q', expression in the speeds) where speeds are declared
+    as_derived: tuple = ()         # labels of entries too large to simplify ("M[1,2]", "f[3]")
 
     @functools.cached_property
     def mass_matrix(self) -> sp.ImmutableMatrix:
@@ -147,7 +160,9 @@ class EquationsOfMotion:
 
     def simplified(self) -> "EquationsOfMotion":
         """The same equations with every entry simplified."""
-        return replace(self, _mass=_textbook(self._mass), _forcing=_textbook(self._forcing))
+        mass, mass_kept = _textbook(self._mass, lambda i, j: f"M[{i + 1},{j + 1}]")
+        forcing, forcing_kept = _textbook(self._forcing, lambda i, _: f"f[{i + 1}]")
+        return replace(self, _mass=mass, _forcing=forcing, as_derived=mass_kept + forcing_kept)
 
     def to_dict(self) -> dict:
         """The JSON contract: ``method``, ``coordinates`` (names), ``mass_matrix``,
@@ -158,6 +173,8 @@ class EquationsOfMotion:
                "forcing": [str(e) for e in self.forcing]}
         if self.multipliers:
             out["multipliers"] = [str(m) for m in self.multipliers]
+        if self.as_derived:
+            out["as_derived"] = list(self.as_derived)
         if self.kinematics:
             out["speeds"] = [str(u) for u in self.generalized_speeds]
             out["kinematic_equations"] = [{"rate": str(r), "value": str(v)}

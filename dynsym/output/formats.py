@@ -91,6 +91,8 @@ def _eom_text(eom) -> str:
         left = " + ".join(f"({text(m)})*{text(a)}" for m, a in zip(row, accelerations)
                           if m != 0) or "0"
         lines.append(f"    eom_{number} ({str(q.func)}): {left} = {text(f)}")
+    if eom.as_derived:
+        lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
     return "\n".join(lines)
 
 

@@ -250,6 +250,12 @@ def expanded_terms(expr, _seen=None) -> int:
     return seen[expr]
 
 
+def within_budget(expr) -> bool:
+    """True when :func:`collected` simplifies ``expr`` (symengine): its expansion holds at
+    most :data:`EXPANDED_TERMS` terms."""
+    return expanded_terms(expr) <= EXPANDED_TERMS
+
+
 def collected(expr, varying, fourier: Fourier | None = None):
     """An equation-of-motion entry (symengine) in textbook form, or ``expr`` itself when
     its expansion exceeds :data:`EXPANDED_TERMS` terms.
@@ -264,7 +270,7 @@ def collected(expr, varying, fourier: Fourier | None = None):
     >>> collected(e, {q1, q2, u})
     l*m*u**2*(sin(q1)**2 + cos(q1 - q2))
     """
-    if expanded_terms(expr) > EXPANDED_TERMS:
+    if not within_budget(expr):
         return expr
     fourier = fourier or Fourier()
     terms = se.Add.make_args(se.expand(expr))
@@ -311,6 +317,12 @@ def _pair(term):
     """``(coefficient, harmonic)`` of a term of a sum of sines and cosines."""
     c, kind, arg = _harmonic(term)
     return (c, se.Integer(1)) if kind is None else (c, kind(arg))
+
+
+def fits(expr) -> bool:
+    """True when :func:`textbook` simplifies the model expression ``expr`` (sympy): it is
+    within :func:`within_budget`."""
+    return within_budget(se.sympify(freeze(sp.sympify(expr))[0]))
 
 
 def textbook(expr) -> sp.Expr:

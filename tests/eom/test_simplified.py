@@ -99,3 +99,20 @@ def test_simplification_is_bounded():
     assert time.process_time() - start < 10
     raw = sum(sp.count_ops(e) for e in list(eom.mass_matrix) + list(eom.forcing))
     assert sum(sp.count_ops(e) for e in entries) < raw / 3
+
+
+def test_entries_over_the_budget_stay_as_derived_and_the_output_says_so(monkeypatch):
+    from dynsym.output.formats import FORMATS
+    from dynsym.queries import simplify
+    from dynsym.queries.results import Results
+
+    monkeypatch.setattr(simplify, "EXPANDED_TERMS", 4)     # the forcing's expand to 5 and 6
+    raw = derive_eom(dynsym.parse(pendulum_dsl(2)), "kane")
+    eom = raw.simplified()
+    assert eom.as_derived == ("f[1]", "f[2]")
+    assert list(eom.forcing) == list(raw.forcing)
+    assert eom.mass_matrix[0, 1] != raw.mass_matrix[0, 1]
+    assert_same_equations(raw, eom)
+    printed = FORMATS["text"](Results((), eom, None)).splitlines()
+    assert printed[-1] == "    (not simplified, too large: f[1], f[2])"
+    assert eom.to_dict()["as_derived"] == ["f[1]", "f[2]"]
