@@ -28,7 +28,7 @@ times each, and the medians are shown, with ``ratio`` = peer CPU / dynsym CPU.
     tolerances), ``savetxt``.
 
 ``--quick`` leaves out the 20- and 32-link pendulums and the chain and runs each pair
-once. ``python benchmarks/commands.py --peer KIND ARGS`` runs one peer script (what the
+once; ``--only derive|latex|simulate`` runs those rows. ``python benchmarks/commands.py --peer KIND ARGS`` runs one peer script (what the
 benchmark times).
 """
 
@@ -190,7 +190,8 @@ class Bench:
     def simulate(self, n: int) -> None:
         path = self.model("pendulum", n)
         sets = [f"--set={c}={_value(c)}" for c in constant_names("pendulum", n)]
-        inits = [f"--init=q1={_initial(n)[0]}"]
+        names = [f"q{i}" for i in range(1, n + 1)]
+        inits = [f"--init={q}={v}" for q, v in zip(names + [q + "'" for q in names], _initial(n))]
         args = ["simulate", path, "--t-end", T_END, "--out", self.dir / "dynsym.csv",
                 "--rtol", RTOL, "--atol", ATOL, *sets, *inits]
         peer = lambda: run(self.peer("simulate", n, self.dir / "peer.csv"))  # noqa: E731
@@ -224,6 +225,8 @@ def main(argv=None) -> int:
     parser.add_argument("--repeat", type=int, default=None, help="runs of each (default 3, "
                         "--quick 1)")
     parser.add_argument("--json", help="write the rows to this file")
+    parser.add_argument("--only", choices=("derive", "latex", "simulate"),
+                        help="only these rows (latex: latex and check)")
     parser.add_argument("--peer", nargs="+", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.peer:
@@ -237,12 +240,15 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         bench = Bench(Path(tmp), repeat)
         print(HEADER, flush=True)
-        for n in (4, 8) if args.quick else (4, 8, 20, 32):
-            bench.derive("pendulum", n)
-        if not args.quick:
-            bench.derive("chain", 5)
-        bench.latex_and_check(8)
-        bench.simulate(4)
+        if args.only in (None, "derive"):
+            for n in (4, 8) if args.quick else (4, 8, 20, 32):
+                bench.derive("pendulum", n)
+            if not args.quick:
+                bench.derive("chain", 5)
+        if args.only in (None, "latex"):
+            bench.latex_and_check(8)
+        if args.only in (None, "simulate"):
+            bench.simulate(4)
     if args.json:
         Path(args.json).write_text(json.dumps(bench.rows, indent=1), encoding="utf-8")
     return 0

@@ -133,15 +133,17 @@ class Fourier:
         return self._products[(kind, arg)]
 
     def __call__(self, factors: tuple):
+        """The product of ``factors`` (``(kind, argument)`` pairs, sorted) as a sum; built
+        on the product of all but the last factor, so that shared prefixes are done once."""
+        if not factors:
+            return se.Integer(1)
         if factors not in self._cache:
-            total = se.Integer(1)
-            for kind, arg in factors:
-                parts = []
-                for term in se.Add.make_args(total):
-                    c, k, a = _harmonic(term)
-                    parts.append(c * (kind(arg) if k is None else _product(k, a, kind, arg)))
-                total = se.expand(se.Add(*parts))
-            self._cache[factors] = total
+            kind, arg = factors[-1]
+            parts = []
+            for term in se.Add.make_args(self(factors[:-1])):
+                c, k, a = _harmonic(term)
+                parts.append(c * (kind(arg) if k is None else _product(k, a, kind, arg)))
+            self._cache[factors] = se.expand(se.Add(*parts))
         return self._cache[factors]
 
 
