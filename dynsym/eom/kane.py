@@ -73,8 +73,9 @@ def assemble(method: str, model: Model, state: State, mass_matrix, forcing
             mass_matrix, forcing, independent = project(state, mass_matrix, forcing, A, rest)
             row_speeds = tuple(state.speeds[i] for i in independent)
     kinematics = tuple(model.kinematic_equations.items()) if state.has_speeds else ()
+    varying = frozenset(state.qs + state.us + state.accs) if state.fast else frozenset()
     return EquationsOfMotion(method, state.coordinates,
-                             Deferred(mass_matrix, state.back_matrix),
-                             Deferred(forcing, state.back_matrix), multipliers,
+                             Deferred(mass_matrix, state.back_matrix, varying),
+                             Deferred(forcing, state.back_matrix, varying), multipliers,
                              state.speeds if state.has_speeds else (), kinematics,
                              row_speeds)

@@ -4,6 +4,20 @@ Functions of time are frozen into plain real symbols first (sympy's simplificati
 far better on symbols than on ``theta(t)`` and ``Derivative(theta(t), t)``), simplified,
 and thawed.
 
+Two simplifiers, for two sizes of expression:
+
+:func:`tidy`
+    The shortest of a few general forms (sympy's ``trigsimp``, ``factor_terms``,
+    ``simplify``); thorough, for the small results of ``find`` queries.
+:func:`collected`
+    Rules made for equations of motion, whose cost grows with the size of the expanded
+    entry and no faster: the entry is expanded, its terms are grouped by the rates (and
+    any other factor that is not a sine or cosine, such as ``1/cos(phi)``), each group's
+    sines and cosines are written either as they are or as a sum of sines and cosines of
+    sums and differences of the angles (``sin(a) sin(b) + cos(a) cos(b) = cos(a - b)``,
+    ``sin(a)**2 + cos(a)**2 = 1``), whichever is shorter, and common factors (masses,
+    lengths) are pulled out. It runs in symengine.
+
 Examples
 --------
 >>> import sympy as sp
@@ -15,8 +29,11 @@ Derivative(theta(t), t)
 
 from __future__ import annotations
 
+import math
 import random
+from fractions import Fraction
 
+import symengine as se
 import sympy as sp
 
 from ..model.symbols import freeze
@@ -25,6 +42,9 @@ from ..model.symbols import freeze
 #: tried; above ``EXPAND_OPS`` nothing is expanded.
 FULL_SIMPLIFY_OPS = 400
 EXPAND_OPS = 3000
+
+#: :func:`collected` leaves an entry as it is when its expansion would hold more terms.
+EXPANDED_TERMS = 20000
 
 
 def _candidates(expr):
@@ -51,6 +71,279 @@ def tidy(expr) -> sp.Expr:
     frozen, back = freeze(expr)
     best = min(_candidates(frozen), key=sp.count_ops)
     return best.xreplace(back)
+
+
+# ---- equations of motion -------------------------------------------------------------------
+def _size(expr) -> int:
+    """Nodes in a symengine expression tree (the measure of "shorter")."""
+    return 1 + sum(_size(a) for a in expr.args)
+
+
+def _product(kind_a, a, kind_b, b):
+    """``kind_a(a) * kind_b(b)`` as a sum of sines and cosines (``kind`` is se.sin/se.cos);
+    symengine normalizes the signs of the arguments."""
+    plus, minus = a + b, a - b
+    if kind_a is kind_b is se.cos:
+        return (se.cos(minus) + se.cos(plus)) / 2
+    if kind_a is kind_b:
+        return (se.cos(minus) - se.cos(plus)) / 2
+    if kind_a is se.sin:
+        return (se.sin(plus) + se.sin(minus)) / 2
+    return (se.sin(plus) - se.sin(minus)) / 2
+
+
+def _harmonic(term):
+    """``(coefficient, kind, argument)`` of a term ``c * sin(x)``, ``c * cos(x)`` or ``c``."""
+    trig = [f for f in (term.args if term.is_Mul else (term,)) if isinstance(f, (se.sin, se.cos))]
+    if not trig:
+        return term, None, None
+    return term / trig[0], type(trig[0]), trig[0].args[0]
+
+
+class Fourier:
+    """Products of sines and cosines as sums of sines and cosines (cached by product)."""
+
+    def __init__(self):
+        self._cache = {}
+        self._products = {}
+        self.angles = set()
+
+    def products(self, kind, arg):
+        """``kind(arg)`` by the addition formulas as a polynomial in sines and cosines of
+        the angles (the terms of ``arg``, integer multiples taken apart); 1 for no kind."""
+        if kind is None:
+            return se.Integer(1)
+        if (kind, arg) not in self._products:
+            terms = se.Add.make_args(arg)
+            first = terms[0]
+            if len(terms) > 1:
+                a, b = first, arg - first
+            else:
+                n = first.args[0] if first.is_Mul and first.args[0].is_Number else se.Integer(1)
+                angle = first / n
+                if not (n.is_integer and abs(n) > 1):
+                    self.angles |= arg.free_symbols
+                    return kind(arg)
+                a = angle if n > 0 else -angle
+                b = first - a
+            sa, ca = self.products(se.sin, a), self.products(se.cos, a)
+            sb, cb = self.products(se.sin, b), self.products(se.cos, b)
+            value = sa * cb + ca * sb if kind is se.sin else ca * cb - sa * sb
+            self._products[(kind, arg)] = se.expand(value)
+        return self._products[(kind, arg)]
+
+    def __call__(self, factors: tuple):
+        """The product of ``factors`` (``(kind, argument)`` pairs, sorted) as a sum; built
+        on the product of all but the last factor, so that shared prefixes are done once."""
+        if not factors:
+            return se.Integer(1)
+        if factors not in self._cache:
+            kind, arg = factors[-1]
+            parts = []
+            for term in se.Add.make_args(self(factors[:-1])):
+                c, k, a = _harmonic(term)
+                parts.append(c * (kind(arg) if k is None else _product(k, a, kind, arg)))
+            self._cache[factors] = se.expand(se.Add(*parts))
+        return self._cache[factors]
+
+
+def _split(term, varying):
+    """A term of an expanded entry as ``(constant, key, trig)``: the factor free of the
+    state, the rest that is not a positive power of a sine or cosine, and those powers as
+    ``(kind, argument)`` repeated."""
+    constant, key, trig = [], [], []
+    for factor in (term.args if term.is_Mul else (term,)):
+        base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
+        if not (factor.free_symbols & varying):
+            constant.append(factor)
+        elif isinstance(base, (se.sin, se.cos)) and exp.is_integer and exp > 0:
+            trig.extend([(type(base), base.args[0])] * int(exp))
+        else:
+            key.append(factor)
+    return se.Mul(*constant), se.Mul(*key), tuple(sorted(trig, key=str))
+
+
+def _grouped(pairs) -> dict:
+    """``{monomial: coefficient}`` of ``sum(coefficient * monomial)``, the coefficients of
+    equal monomials summed (as lists, by :func:`_merged`), zeros left out."""
+    groups: dict = {}
+    for coefficient, monomial in pairs:
+        groups.setdefault(monomial, []).append(coefficient)
+    return _merged(groups)
+
+
+def _merged(groups: dict) -> dict:
+    summed = {m: se.Add(*cs) for m, cs in groups.items()}
+    return {m: c for m, c in summed.items() if c != 0}
+
+
+def _cost(form: dict) -> int:
+    return sum(_size(m) + _size(c) for m, c in form.items())
+
+
+def _expression(form: dict):
+    """A form as an expression, common factors pulled out of the coefficients and of the
+    whole."""
+    return _factored([_factored(list(se.Add.make_args(c))) * m for m, c in form.items()])
+
+
+def _number(factor) -> Fraction | None:
+    if factor.is_Integer:
+        return Fraction(int(factor))
+    if factor.is_Rational:
+        return Fraction(*map(int, factor.get_num_den()))
+    return None
+
+
+def _factored(terms: list):
+    """``sum(terms)`` as ``common * sum(terms / common)``: the common factor is the
+    greatest common divisor of the numbers' numerators over that of their denominators
+    (negative when every term is), times the powers every term holds."""
+    terms = [t for t in terms if t != 0]
+    if len(terms) < 2:
+        return se.Add(*terms)
+    numbers, powers = [], None
+    for term in terms:
+        number, mine = Fraction(1), {}
+        for factor in (term.args if term.is_Mul else (term,)):
+            if factor.is_Number:
+                value = _number(factor)
+                if value is None:           # a float: no common number
+                    return se.Add(*terms)
+                number *= value
+                continue
+            base, exp = (factor.base, factor.exp) if factor.is_Pow else (factor, se.Integer(1))
+            if exp.is_Integer and exp > 0:
+                mine[base] = int(exp)
+        numbers.append(number)
+        powers = mine if powers is None else {b: min(e, mine[b]) for b, e in powers.items()
+                                              if b in mine}
+    numerator = math.gcd(*(n.numerator for n in numbers))
+    denominator = math.gcd(*(n.denominator for n in numbers))
+    sign = -1 if all(n < 0 for n in numbers) else 1
+    common = se.Rational(sign * numerator, denominator) * se.Mul(*[b ** e for b, e in powers.items()])
+    if common == 1:
+        return se.Add(*terms)
+    return common * se.Add(*[t / common for t in terms])
+
+
+def expanded_terms(expr, _seen=None) -> int:
+    """How many terms expanding ``expr`` (symengine) gives at most (none cancelling),
+    counted without expanding.
+
+    Examples
+    --------
+    >>> x, y = se.symbols("x y")
+    >>> expanded_terms((x + y + 1)**2 * (x - y) + se.sin(x + y))
+    13
+    """
+    seen = {} if _seen is None else _seen
+    if expr not in seen:
+        if expr.is_Add:
+            count = sum(expanded_terms(a, seen) for a in expr.args)
+        elif expr.is_Mul:
+            count = math.prod(expanded_terms(a, seen) for a in expr.args)
+        elif expr.is_Pow and expr.exp.is_Integer and expr.exp > 0:
+            k, n = expanded_terms(expr.base, seen), int(expr.exp)
+            count = math.comb(k + n - 1, n)
+        else:
+            count = 1
+        seen[expr] = count
+    return seen[expr]
+
+
+def within_budget(expr) -> bool:
+    """True when :func:`collected` simplifies ``expr`` (symengine): its expansion holds at
+    most :data:`EXPANDED_TERMS` terms."""
+    return expanded_terms(expr) <= EXPANDED_TERMS
+
+
+def collected(expr, varying, fourier: Fourier | None = None):
+    """An equation-of-motion entry (symengine) in textbook form, or ``expr`` itself when
+    its expansion exceeds :data:`EXPANDED_TERMS` terms.
+
+    ``varying`` is the set of the state's symbols (coordinates, rates); everything else is
+    a constant. The result is equal to ``expr`` for every state.
+
+    Examples
+    --------
+    >>> q1, q2, u, m, l = se.symbols("q1 q2 u m l")
+    >>> e = m*l*(se.sin(q1)*se.sin(q2) + se.cos(q1)*se.cos(q2))*u**2 + m*l*u**2*se.sin(q1)**2
+    >>> collected(e, {q1, q2, u})
+    l*m*u**2*(sin(q1)**2 + cos(q1 - q2))
+    """
+    if not within_budget(expr):
+        return expr
+    fourier = fourier or Fourier()
+    terms = se.Add.make_args(se.expand(expr))
+    groups: dict = {}
+    for term in terms:
+        constant, key, trig = _split(term, varying)
+        groups.setdefault(key, []).append((constant, trig))
+    total = []
+    for key, items in groups.items():
+        classes: dict = {}
+        for c, trig in items:
+            classes.setdefault(tuple(sorted(str(arg) for _, arg in trig)), []).append((c, trig))
+        candidates = _forms(items, fourier)
+        if len(classes) > 1:
+            by_class: dict = {}
+            for members in classes.values():
+                for m, c in min(_forms(members, fourier), key=_cost).items():
+                    by_class.setdefault(m, []).append(c)
+            candidates += (_merged(by_class),)
+        total.append(key * _expression(min(candidates, key=_cost)))
+    return _factored(total)
+
+
+def _forms(items, fourier) -> tuple:
+    """Terms ``c * prod(sin/cos)`` (as ``{monomial: coefficient}``) as they are, as a sum
+    of sines and cosines of sums and differences of the angles, and that sum expanded
+    again into products of sines and cosines of the angles (with its cancellations)."""
+    as_is = _grouped((c, se.Mul(*[kind(arg) for kind, arg in trig])) for c, trig in items)
+    harmonics = se.Add.make_args(se.expand(se.Add(*[c * fourier(trig) for c, trig in items])))
+    as_sum = _grouped(_pair(h) for h in harmonics)
+    products = se.expand(se.Add(*[c * fourier.products(kind, arg)
+                                  for c, kind, arg in map(_harmonic, harmonics)]))
+    return as_is, as_sum, _grouped(_pair_products(p, fourier) for p in se.Add.make_args(products))
+
+
+def _pair_products(term, fourier):
+    """``(coefficient, product of sines and cosines)`` of a term of an expanded product
+    form."""
+    constant, key, trig = _split(term, fourier.angles)
+    return constant * key, se.Mul(*[kind(arg) for kind, arg in trig])
+
+
+def _pair(term):
+    """``(coefficient, harmonic)`` of a term of a sum of sines and cosines."""
+    c, kind, arg = _harmonic(term)
+    return (c, se.Integer(1)) if kind is None else (c, kind(arg))
+
+
+def fits(expr) -> bool:
+    """True when :func:`textbook` simplifies the model expression ``expr`` (sympy): it is
+    within :func:`within_budget`."""
+    return within_budget(se.sympify(freeze(sp.sympify(expr))[0]))
+
+
+def textbook(expr) -> sp.Expr:
+    """A model expression (sympy, functions of time) through :func:`collected`.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> a, b = coordinate("a"), coordinate("b")
+    >>> m, l = sp.symbols("m l")
+    >>> textbook(m*l*(sp.sin(a)*sp.cos(b) - sp.cos(a)*sp.sin(b))*derivative(b, 1)**2 + m*l)
+    l*m*(sin(a(t) - b(t))*Derivative(b(t), t)**2 + 1)
+    """
+    frozen, back = freeze(sp.sympify(expr))
+    # plain names both ways: symengine keeps no assumptions and no dummies
+    plain = {d: sp.Symbol(f"_s{i}") for i, d in enumerate(sorted(frozen.free_symbols, key=str))}
+    state = {se.Symbol(plain[d].name) for d in back if d in plain}
+    result = sp.sympify(collected(se.sympify(frozen.xreplace(plain)), state))
+    return result.xreplace({s: d for d, s in plain.items()}).xreplace(back)
 
 
 def is_zero(expr, samples: int = 3) -> bool:
