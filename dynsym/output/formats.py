@@ -93,6 +93,8 @@ def _eom_text(eom) -> str:
     for number, equation in enumerate(eom.equations(), start=1):
         left = _signed_sum([_term(m, x) for m, x in equation.terms])
         lines.append(f"    eom_{number} ({equation.label}): {left} = {text(equation.right)}")
+    if eom.as_derived:
+        lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
     return "\n".join(lines)
 
 
