@@ -60,11 +60,13 @@ gravity -g*N.y
 constraint x + a*beta = 0
 """
 
-#: The Chaplygin sleigh: a body on a knife edge at C that cannot slide sideways (along
-#: B.y), its mass centre G at the distance b ahead of C; with u = dot(vel(C, N), B.x) and
-#: w = theta', m*u' = m*b*w^2 and (I + m*b^2)*w' = -m*b*u*w.
-CHAPLYGIN_SLEIGH = """
-constants m, I, b
+
+def chaplygin_sleigh(constants: str = "m, I, b") -> str:
+    """The Chaplygin sleigh: a body on a knife edge at C that cannot slide sideways (along
+    B.y), its mass centre G at the distance b ahead of C; with u = dot(vel(C, N), B.x) and
+    w = theta', m*u' = m*b*w^2 and (I + m*b^2)*w' = -m*b*u*w. ``constants`` declares m, I
+    and b (with their values)."""
+    return f"""constants {constants}
 coordinates x, y, theta
 frame N
 frame B = rotate(N, z, theta)
@@ -74,3 +76,7 @@ point G = C + b*B.x
 body sleigh: frame B, center G, mass m, inertia I, I, I
 constraint dot(vel(C, N), B.y) = 0
 """
+
+
+#: The sleigh in symbols.
+CHAPLYGIN_SLEIGH = "\n" + chaplygin_sleigh()

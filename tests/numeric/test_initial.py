@@ -12,22 +12,12 @@ from dynsym.cli import EXIT_INPUT, EXIT_OK, main
 from dynsym.errors import ModelError
 from dynsym.numeric import simulate
 
-from ..models import CARTESIAN_PENDULUM
+from ..models import CARTESIAN_PENDULUM, chaplygin_sleigh
 from .conftest import TOP
 
 #: The Chaplygin sleigh: a knife edge at C (no velocity across the blade B.y), the mass
 #: centre G a distance b ahead of it.
-SLEIGH = """\
-constants m = 1, I = 0.5, b = 0.3
-coordinates x, y, theta
-frame N
-frame B = rotate(N, z, theta)
-point O
-point C = O + x*N.x + y*N.y
-point G = C + b*B.x
-body sled: frame B, center G, mass m, inertia I, I, I
-constraint dot(vel(C, N), B.y) = 0
-"""
+SLEIGH = chaplygin_sleigh("m = 1, I = 0.5, b = 0.3")
 
 
 def sleigh(initial: str):
