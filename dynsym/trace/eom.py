@@ -1,8 +1,11 @@
 """The steps of the equations of motion, as a worked solution shows them (Chapter 5).
 
 - Lagrange (5.x): the kinetic energy mass by mass, the potential energy, then for each
-  coordinate ``q`` the generalized momentum ``dL/dq'``, its rate, ``-dL/dq`` and ``-Q_q``
-  (the non-conservative loads' generalized force), which add up to the row ``= 0``;
+  coordinate ``q`` the generalized momentum ``dL/dq'`` and the row ``= 0`` as the sum of,
+  mass by mass, the rate ``d/dt dT_m/dq'`` and the gradient ``-dT_m/dq`` of its kinetic
+  energy, then ``dV/dq`` and ``-Q_q`` (the non-conservative loads' generalized force). A
+  body's gyroscopic term ``(w x I w) . w_r`` is no term of its own here: it is a part of
+  both its rate and its gradient;
 - Kane: for each generalized speed ``u_r`` the generalized active force
   ``F_r = sum F . v_r + T . w_r`` load by load and the generalized inertia force
   ``F_r* = -sum (m a . v_r + (I alpha + w x I w) . w_r)`` mass by mass, a body's gyroscopic
@@ -79,8 +82,9 @@ def _name(mass) -> str:
 def lagrange_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
     """Lagrange's equations for the coordinates whose rates are ``speeds``."""
     k, newtonian = model.kinematics, model.newtonian.name
-    kinetic = tuple(Term(_mass_label(mass), f"T_{{{_name(mass)}}}",
-                         (finish(kinetic_energy(model, [mass])),)) for mass in model.masses)
+    kinetic_energies = [(mass, kinetic_energy(model, [mass])) for mass in model.masses]
+    kinetic = tuple(Term(_mass_label(mass), f"T_{{{_name(mass)}}}", (finish(energy),))
+                    for mass, energy in kinetic_energies)
     energy, potential = kinetic_energy(model), potential_energy(model)
     lagrangian = energy - potential
     steps = [Step("kinetic energy, mass by mass", "T", kinetic, (finish(energy),)),
@@ -96,11 +100,16 @@ def lagrange_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
                           sp.Integer(0)) + sum(
             (k.dot(c, _partial(k.angvel(b, newtonian), rate)) for b, c in torques),
             sp.Integer(0))
-        terms = (Term("rate", rf"\frac{{d}}{{dt}}\frac{{\partial L}}{{\partial \dot{{{name}}}}}",
-                      (finish(k.diff_t(momentum)),)),
-                 Term("gradient", rf"-\frac{{\partial L}}{{\partial {name}}}",
-                      (finish(-lagrangian.diff(q)),)),
-                 Term("generalized", f"-Q_{{{name}}}", (finish(-generalized),)))
+        terms = [term for mass, t_mass in kinetic_energies for term in (
+            Term("rate", rf"\frac{{d}}{{dt}}\frac{{\partial T_{{{_name(mass)}}}}}"
+                         rf"{{\partial \dot{{{name}}}}}",
+                 (finish(k.diff_t(t_mass.diff(rate))),), where=f"of {_mass_label(mass)}"),
+            Term("gradient", rf"-\frac{{\partial T_{{{_name(mass)}}}}}{{\partial {name}}}",
+                 (finish(-t_mass.diff(q)),), where=f"of {_mass_label(mass)}"))]
+        terms += [Term("potential energy", rf"\frac{{\partial V}}{{\partial {name}}}",
+                       (finish(potential.diff(q)),)),
+                  Term("generalized", f"-Q_{{{name}}}", (finish(-generalized),))]
+        terms = tuple(term for term in terms if not term.is_zero)
         steps += [Step(f"generalized momentum of {plain}",
                        rf"\frac{{\partial L}}{{\partial \dot{{{name}}}}}", (),
                        (finish(momentum),)),

@@ -144,3 +144,26 @@ def test_kane_names_a_body_gyroscopic_term(text):
                                         Tolerance(), target.terms)
             assert "gyroscopic" in message, message
     assert named
+
+
+def test_lagrange_names_the_mass_of_a_missing_rate_or_gradient():
+    """Lagrange's rows are split mass by mass into the rate ``d/dt dT_m/dq'`` and the
+    gradient ``-dT_m/dq`` (then ``dV/dq``, ``-Q``); check feedback names the body whose
+    kinetic-energy gradient an answer leaves out. (A body's gyroscopic term is part of both
+    its rate and its gradient, so Lagrange's rows do not name it; Kane's do.)"""
+    from dynsym.check.equivalence import Tolerance
+    from dynsym.check.feedback import equation_feedback
+    from dynsym.check.reference import reference
+    ref = reference(dynsym.parse(TOP + "eom lagrange"))
+    named = 0
+    for target in (t for t in ref.targets if t.kind == "equation"):
+        terms = {term.name: term.components[0] for term in target.terms}
+        assert equal(sum(terms.values()), target.values[0])
+        assert "gyroscopic term w x H of body top" not in terms
+        gradient = terms.get("gradient of the kinetic energy of body top", 0)
+        if gradient != 0 and len(terms) > 2:
+            named += 1
+            message = equation_feedback(target.values[0] - gradient, target.values[0],
+                                        Tolerance(), target.terms)
+            assert "gradient of the kinetic energy of body top" in message, message
+    assert named
