@@ -188,3 +188,29 @@ class ErrorCollector:
         if self._items:
             only = next(iter(self._kinds)) if len(self._kinds) == 1 else None
             raise (only or kind)(self._items)
+
+
+def incomplete(values: dict, names, what: str, missing: str, hint: str,
+               spans: dict | None = None) -> list[Diagnostic]:
+    """The problems of ``values``: a name not in ``names``, or names without a value.
+    ``missing`` and ``hint`` are formatted with the missing names and the first of them;
+    with ``spans`` (name to the source place that should give it) there is one problem
+    per line, located there.
+
+    Examples
+    --------
+    >>> [d.message for d in incomplete({"a": 1}, ("a", "b", "c"), "parameters",
+    ...                                "{} have no values", "give {}")]
+    ['b, c have no values']
+    """
+    unknown = sorted(set(values) - set(names))
+    if unknown:
+        return [Diagnostic(f"unknown {what} " + ", ".join(unknown),
+                           expected="one of " + ", ".join(names))]
+    lacking = [name for name in names if name not in values]
+    places: dict = {}
+    for name in lacking:
+        span = (spans or {}).get(name)
+        places.setdefault(span.line if span else None, (span, []))[1].append(name)
+    return [Diagnostic(missing.format(", ".join(group)), span, hint=hint.format(group[0]))
+            for span, group in places.values()]

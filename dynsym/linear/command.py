@@ -11,8 +11,9 @@ no eigenvalue with a positive real part for 1.27867119 < v < 3
 >>> try:                                  # v has no value at the instant
 ...     study(disc, "upright")
 ... except ModelError as error:
-...     print(str(error).splitlines()[0])
-error: the constant v has no numeric value at the operating point
+...     problem, = error.diagnostics        # at the line that declares v
+...     print(problem.span.line, problem.message)
+6 these constants have no numeric value at the operating point: v
 >>> print(study(disc, "upright", sets=["v=2"]).splitlines()[-1])
 neutral
 """
@@ -67,10 +68,11 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
     if given.functions:
         raise ModelError(Diagnostic("--set gives a prescribed function: the eigenvalues "
                                     "are of a steady motion, with constants only"))
+    at = model.instant(instant)
     values = {**{model.constant(name).symbol: value for name, value in given.params.items()},
-              **dict(model.instant(instant).values)}
+              **dict(at.values)}
     if grid is None:
-        linear = linear_model(model, values).essential()
+        linear = linear_model(model, values, at=at.span).essential()
         eigen = linear.eigenvalues()
         if fmt == "json":
             return json.dumps({"states": list(linear.states), "status": status(eigen),
@@ -83,7 +85,7 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
     if grid.name not in constants:
         raise ModelError(Diagnostic(f"'{grid.name}' is not a constant of the model",
                                     expected="one of " + ", ".join(constants)))
-    result = ParameterStudy(model, values, constants[grid.name]).sweep(grid.values)
+    result = ParameterStudy(model, values, constants[grid.name], at.span).sweep(grid.values)
     if plot is not None:
         from .plot import plot_sweep
         plot_sweep(result, plot)

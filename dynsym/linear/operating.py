@@ -41,9 +41,9 @@ from itertools import combinations
 import numpy as np
 import sympy as sp
 
-from ..errors import Diagnostic, ModelError
+from ..errors import Diagnostic, ModelError, Span, incomplete
 from ..model.model import Model
-from ..model.symbols import derivative, t
+from ..model.symbols import base_of, derivative, order_of, t
 from .system import ConstrainedSystem
 
 #: Newton's method for the dependent coordinates: iterations and tolerance.
@@ -108,51 +108,95 @@ def _number(value, substitutions: dict, what: str) -> float:
     return float(number)
 
 
-def _check_constants(parameters, substitutions: dict) -> None:
-    """Refuse constants without a number, naming all of them (``find eigenvalues(S)``
-    gives the eigenvalues in symbols; the numeric study needs numbers).
-
-    Raises
-    ------
-    ModelError
-    """
-    missing = [str(p) for p in parameters
-               if not sp.sympify(substitutions.get(p, p)).xreplace(substitutions).is_number]
-    if missing:
-        raise ModelError(Diagnostic(
-            f"the constant{'s' if len(missing) > 1 else ''} {', '.join(missing)} "
-            f"{'have' if len(missing) > 1 else 'has'} no numeric value at the operating point",
-            hint="give values with " + " ".join(f"--set {name}=..." for name in missing)
-                 + " (or in the model, or at the instant); a line find eigenvalues(S) "
-                   "gives them in symbols"))
+def _is_unvalued(constant, substitutions: dict) -> bool:
+    return not sp.sympify(substitutions.get(constant, constant)).xreplace(
+        substitutions).is_number
 
 
-def operating_point(system: ConstrainedSystem, model: Model, values: dict) -> OperatingPoint:
+def _constant_problems(model: Model, parameters, substitutions: dict) -> list[Diagnostic]:
+    """The constants without a number, all of them, each at the line that declares it
+    (``find eigenvalues(S)`` gives the eigenvalues in symbols; the numeric study needs
+    numbers)."""
+    valued = {str(p): p for p in parameters if not _is_unvalued(p, substitutions)}
+    return incomplete(valued, [str(p) for p in parameters], "constants",
+                      "these constants have no numeric value at the operating point: {}",
+                      "give them values, e.g. --set {}=1 (or in the model, or at the "
+                      "instant); a line find eigenvalues(S) gives them in symbols",
+                      {c.name: c.span for c in model.constants})
+
+
+def _located(error: ModelError, at) -> list[Diagnostic]:
+    """``error``'s problems, those without a place put at ``at`` (the instant's line)."""
+    return [d if d.span is not None else replace(d, span=at) for d in error.diagnostics]
+
+
+def _coordinate_problems(system: ConstrainedSystem, given: dict, at) -> list[Diagnostic]:
+    """The coordinates the instant leaves out, unless they are as many as the
+    configuration constraints fix (the dependent ones, solved from them)."""
+    names, h = [str(c.func) for c in system.state.coordinates], system.holonomic
+    missing = [name for i, name in enumerate(names) if i not in given]
+    if not missing or len(missing) == h:
+        return []
+    return [Diagnostic(
+        f"the operating point leaves out {len(missing)} coordinate(s) "
+        f"({', '.join(missing)})" + (f" but the configuration constraints fix {h}" if h
+                                     else ""), at,
+        hint=f"give every coordinate but {h} (the dependent ones, solved from the "
+             "constraints)" if h else "give every coordinate")]
+
+
+def operating_point(system: ConstrainedSystem, model: Model, values: dict,
+                    at: Span | None = None) -> OperatingPoint:
     """Complete the instant's ``values`` (model objects to expressions) into a state.
 
     Raises
     ------
     ModelError
-        When a constant has no value, the instant leaves out a number of coordinates other
-        than the configuration constraints fix, Newton's method does not converge, or the
-        given rates violate the constraints.
+        With every problem found before the state is solved (the constants without a
+        value, at their declarations; the values without a number and a number of
+        coordinates left out other than the configuration constraints fix, at ``at``, the
+        instant's line), or the first one after: Newton's method does not converge, or
+        the given rates violate the constraints (at ``at`` too).
     """
+    try:
+        return _operating_point(system, model, values, at)
+    except ModelError as error:
+        raise ModelError(_located(error, at)) from None
+
+
+def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
+                     at: Span | None) -> OperatingPoint:
     state = system.state
     substitutions = {**model.given_values,
                      **{k: v for k, v in values.items() if isinstance(k, sp.Symbol)}}
     substitutions = {k: sp.sympify(v).xreplace(substitutions) for k, v in substitutions.items()}
-    _check_constants(system.parameters, substitutions)
-    parameters = np.array([_number(substitutions.get(p, p), substitutions, f"constant {p}")
-                           for p in system.parameters])
-    time = _number(values.get(t, 0), substitutions, "t")
+    problems = _constant_problems(model, system.parameters, substitutions)
+    unvalued = {p for p in system.parameters if _is_unvalued(p, substitutions)}
 
     def given(keys, what):
-        return {i: _number(values[k], substitutions, f"{what} {k}")
-                for i, k in enumerate(keys) if k in values}
+        """The numbers of ``keys`` given at the instant; the problems of those without
+        one noted (unless only constants reported already are lacking)."""
+        numbers = {}
+        for i, k in enumerate(keys):
+            if k in values:
+                name = str(base_of(k).func) + "'" * order_of(k) if k != t else "t"
+                try:
+                    numbers[i] = _number(values[k], substitutions, f"{what} {name}")
+                except ModelError as error:
+                    lacking = sp.sympify(values[k]).xreplace(substitutions).free_symbols
+                    if not lacking or not lacking <= unvalued:
+                        problems.extend(_located(error, at))
+        return numbers
 
+    time = given([t], "t").get(0, 0.0)
     coordinates = given(state.coordinates, "coordinate")
     speeds = given(state.speeds, "rate")
     accelerations = given([derivative(x, 1) for x in state.speeds], "acceleration")
+    problems += _coordinate_problems(system, coordinates, at)
+    if problems:
+        raise ModelError(problems)
+    parameters = np.array([_number(substitutions.get(p, p), substitutions, f"constant {p}")
+                           for p in system.parameters])
     n = len(state.u)
     zero_m = np.zeros(system.shape[2])
 
@@ -177,18 +221,13 @@ def operating_point(system: ConstrainedSystem, model: Model, values: dict) -> Op
 
 
 def _coordinates(system, pieces, given: dict, names):
-    """The coordinates, the missing ones solved from ``g(q) = 0`` by Newton's method."""
+    """The coordinates, the missing ones (as many as the configuration constraints)
+    solved from ``g(q) = 0`` by Newton's method."""
     n = len(names)
     h = system.holonomic
     missing = [i for i in range(n) if i not in given]
     q = np.array([given.get(i, 0.0) for i in range(n)])
     zeros = np.zeros(n)
-    if missing and len(missing) != h:
-        raise ModelError(Diagnostic(
-            f"the operating point leaves out {len(missing)} coordinate(s) "
-            f"({', '.join(names[i] for i in missing)}) but the configuration constraints fix "
-            f"{h}", hint=f"give every coordinate but {h} (the dependent ones, solved from the "
-                         "constraints)" if h else "give every coordinate"))
     if not missing:
         at = pieces(q, zeros, zeros)
         if h and np.abs(at["g"]).max() > 1e-9:

@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import Diagnostic, ModelError
+from ..errors import Diagnostic, ModelError, Span
 from ..model.model import Model
 from .operating import OperatingPoint, operating_point
 from .system import ConstrainedSystem
@@ -146,8 +146,8 @@ def state_names(system: ConstrainedSystem, point: OperatingPoint) -> tuple:
                  + [str(state.u[i]) for i in point.independent_speeds])
 
 
-def linear_model(model: Model, values: dict,
-                 system: ConstrainedSystem | None = None) -> LinearModel:
+def linear_model(model: Model, values: dict, system: ConstrainedSystem | None = None,
+                 at: Span | None = None) -> LinearModel:
     """The linearized model about the instant's ``values`` (see the module's text).
 
     Parameters
@@ -157,9 +157,11 @@ def linear_model(model: Model, values: dict,
         The instant's values: coordinates, rates, accelerations, constants, ``t``.
     system : ConstrainedSystem, optional
         The compiled equations, to reuse across many operating points.
+    at : Span, optional
+        The instant's line, where the problems of its values are reported.
     """
     system = system or ConstrainedSystem.of(model)
-    point = operating_point(system, model, values)
+    point = operating_point(system, model, values, at)
     linear = reduce(system, point, state_names(system, point))
     _check_time_invariant(system, linear)
     return linear

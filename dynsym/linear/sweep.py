@@ -37,6 +37,7 @@ import numpy as np
 import sympy as sp
 from scipy.optimize import brentq
 
+from ..errors import Span
 from ..model.model import Model
 from .reduction import LinearModel, essential_states, linear_model
 from .system import ConstrainedSystem
@@ -108,6 +109,7 @@ class ParameterStudy:
     model: Model
     values: dict
     parameter: sp.Symbol
+    span: Span | None = None        # the instant's line, where its problems are reported
 
     @functools.cached_property
     def system(self) -> ConstrainedSystem:
@@ -115,7 +117,8 @@ class ParameterStudy:
 
     def at(self, value: float) -> LinearModel:
         """The linear model at ``parameter = value``."""
-        return linear_model(self.model, {**self.values, self.parameter: value}, self.system)
+        return linear_model(self.model, {**self.values, self.parameter: value}, self.system,
+                            self.span)
 
     def sweep(self, grid) -> Sweep:
         """Eigenvalues over ``grid``, with the stability changes inside it."""

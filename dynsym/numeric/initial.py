@@ -35,11 +35,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..errors import Diagnostic, ModelError
+from ..errors import Diagnostic, ModelError, incomplete
 from ..model.model import Model
 from ..model.symbols import order_of, t
 from .motion import violations
-from .rhs import incomplete
 
 
 def _state_name(target) -> str:

@@ -30,37 +30,11 @@ import numpy as np
 import sympy as sp
 
 from ..eom import derive_eom
-from ..errors import Diagnostic, ModelError
+from ..errors import Diagnostic, ModelError, incomplete
 from ..model.model import Model
 from .backends import BACKENDS, Functions, default_backend
 from .compiled import CompilerError
 from .system import BAUMGARTE, OdeSystem
-
-
-def incomplete(values: dict, names, what: str, missing: str, hint: str,
-               spans: dict | None = None) -> list[Diagnostic]:
-    """The problems of ``values``: a name not in ``names``, or names without a value.
-    ``missing`` and ``hint`` are formatted with the missing names and the first of them;
-    with ``spans`` (name to the source place that should give it) there is one problem
-    per line, located there.
-
-    Examples
-    --------
-    >>> [d.message for d in incomplete({"a": 1}, ("a", "b", "c"), "parameters",
-    ...                                "{} have no values", "give {}")]
-    ['b, c have no values']
-    """
-    unknown = sorted(set(values) - set(names))
-    if unknown:
-        return [Diagnostic(f"unknown {what} " + ", ".join(unknown),
-                           expected="one of " + ", ".join(names))]
-    lacking = [name for name in names if name not in values]
-    places: dict = {}
-    for name in lacking:
-        span = (spans or {}).get(name)
-        places.setdefault(span.line if span else None, (span, []))[1].append(name)
-    return [Diagnostic(missing.format(", ".join(group)), span, hint=hint.format(group[0]))
-            for span, group in places.values()]
 
 
 def parameter_problems(model: Model, names, values: dict) -> list[Diagnostic]:

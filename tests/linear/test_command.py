@@ -83,8 +83,9 @@ def test_symbolic_constants_are_named_for_set_and_agree_with_find(tmp_path, caps
     problem.write_text(PENDULUM, encoding="utf-8")
     assert main(["eigenvalues", str(problem), "up"]) == EXIT_INPUT
     err = capsys.readouterr().err
-    assert "the constants m, g, l have no numeric value" in err
-    assert "--set m=... --set g=... --set l=..." in err and "Traceback" not in err
+    assert "pendulum.dyn:1:11: error: these constants have no numeric value at the " \
+           "operating point: m, g, l" in err
+    assert "--set m=1" in err and "Traceback" not in err
     values = {"m": 0.7, "g": 9.81, "l": 2.5}
     assert main(["eigenvalues", str(problem), "up", "--format", "json",
                  *[f"--set={k}={v}" for k, v in values.items()]]) == EXIT_OK
@@ -98,3 +99,21 @@ def test_symbolic_constants_are_named_for_set_and_agree_with_find(tmp_path, caps
                                                             rel=1e-10, abs=1e-12)
     assert main(["eigenvalues", str(problem), "up", "--set", "F=1"]) == EXIT_INPUT
     assert "--set F: not a constant" in capsys.readouterr().err
+
+
+def test_every_problem_of_the_instant_is_printed_at_its_line(tmp_path, capsys):
+    """The constants without values at their declarations, one problem per line, and the
+    coordinates the instant leaves out at the instant's line, in one run."""
+    problem = tmp_path / "bare.dyn"
+    problem.write_text(PENDULUM.replace("constants m, g, l > 0", "constants m, g\nconstants l")
+                       .replace("instant up: theta = pi, theta' = 0", "instant up: theta' = 0"),
+                       encoding="utf-8")
+    assert main(["eigenvalues", str(problem), "up"]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert "bare.dyn:1:11: error: these constants have no numeric value at the operating " \
+           "point: m, g" in err
+    assert "bare.dyn:2:11: error: these constants have no numeric value at the operating " \
+           "point: l" in err
+    assert "bare.dyn:10:9: error: the operating point leaves out 1 coordinate(s) (theta)" \
+           in err
+    assert "Traceback" not in err

@@ -12,13 +12,14 @@ from dynsym.errors import ModelError
 from dynsym.linear.operating import operating_point
 from dynsym.linear.system import ConstrainedSystem
 
-from .models import CARTESIAN_PENDULUM, RAIL, constant, parse, problem
+from .models import CARTESIAN_PENDULUM, PLANAR, RAIL, constant, parse, problem
 
 
 def _point(model, instant, **extra):
     values = dict(model.instant(instant).values)
     values.update({constant(model, k): v for k, v in extra.items()})
-    return operating_point(ConstrainedSystem.of(model), model, values)
+    return operating_point(ConstrainedSystem.of(model), model, values,
+                           model.instant(instant).span)
 
 
 @pytest.fixture(scope="module")
@@ -79,3 +80,19 @@ def test_bad_instants(instant, message):
     model = parse(RAIL + f"instant {instant}\n")
     with pytest.raises(ModelError, match=message):
         _point(model, instant.split(":")[0])
+
+
+def test_every_problem_of_an_instant_at_once_each_at_its_line():
+    """Constants without values at the lines that declare them (one problem per line),
+    the coordinates left out and a value without a number at the instant's line; a value
+    lacking only a constant already named is not named again."""
+    model = parse("constants m, g\nconstants h = 0.2, k, a\n" + PLANAR
+                  + "constraint y = h*sin(k*x)\ninstant bare: x' = k, y' = sqrt(-1)\n")
+    with pytest.raises(ModelError) as info:
+        _point(model, "bare")
+    problems = [(d.span.line if d.span else None, d.message) for d in info.value.diagnostics]
+    bare = model.instant("bare").span.line
+    assert [line for line, _ in problems] == [1, 2, bare, bare], problems
+    assert problems[0][1].endswith(": m, g") and problems[1][1].endswith(": k, a")
+    assert "rate y' is not real" in problems[2][1]
+    assert "leaves out 2 coordinate(s) (x, y)" in problems[3][1]
