@@ -53,11 +53,13 @@ def operating_point(model: Model, values: dict, state: State) -> dict:
     """The instant's values completed into an operating point: every coordinate must be
     given; its rate and acceleration are zero unless given. Other values (time, constants,
     prescribed functions and their rates) are kept."""
+    missing = [str(c.func) for c in state.coordinates if c not in values]
+    if missing:
+        raise ModelError(Diagnostic("the operating point gives no value for "
+                                    + ", ".join(missing),
+                                    hint="give every coordinate at the instant"))
     point = dict(values)
     for c in state.coordinates:
-        if c not in values:
-            raise ModelError(Diagnostic(f"the operating point gives no value for {c.func}",
-                                        hint="give every coordinate at the instant"))
         point.setdefault(derivative(c, 1), 0)
         point.setdefault(derivative(c, 2), 0)
     return point

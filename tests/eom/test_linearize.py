@@ -188,6 +188,12 @@ def test_operating_point_needs_every_coordinate():
         natural_frequencies(model, _at(model, "half"))
 
 
+def test_operating_point_names_every_missing_coordinate_at_once():
+    model = dynsym.parse(TWO_SPRINGS + "instant none: t = 0")
+    with pytest.raises(ModelError, match="gives no value for x1, x2\n"):
+        natural_frequencies(model, _at(model, "none"))
+
+
 def test_a_constrained_model_is_not_linearized():
     model = dynsym.parse("constants m, g, l\ncoordinates x, y\nframe N\npoint O\n"
                          "point P = O + x*N.x + y*N.y\nparticle P, mass m\ngravity -g*N.y\n"
