@@ -113,11 +113,11 @@ def _is_unvalued(constant, substitutions: dict) -> bool:
         substitutions).is_number
 
 
-def _constant_problems(model: Model, parameters, substitutions: dict) -> list[Diagnostic]:
-    """The constants without a number, all of them, each at the line that declares it
-    (``find eigenvalues(S)`` gives the eigenvalues in symbols; the numeric study needs
-    numbers)."""
-    valued = {str(p): p for p in parameters if not _is_unvalued(p, substitutions)}
+def _constant_problems(model: Model, parameters, unvalued: set) -> list[Diagnostic]:
+    """The ``unvalued`` constants (without a number) among ``parameters``, all of them,
+    each at the line that declares it (``find eigenvalues(S)`` gives the eigenvalues in
+    symbols; the numeric study needs numbers)."""
+    valued = {str(p): p for p in parameters if p not in unvalued}
     return incomplete(valued, [str(p) for p in parameters], "constants",
                       "these constants have no numeric value at the operating point: {}",
                       "give them values, e.g. --set {}=1 (or in the model, or at the "
@@ -170,8 +170,8 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
     substitutions = {**model.given_values,
                      **{k: v for k, v in values.items() if isinstance(k, sp.Symbol)}}
     substitutions = {k: sp.sympify(v).xreplace(substitutions) for k, v in substitutions.items()}
-    problems = _constant_problems(model, system.parameters, substitutions)
     unvalued = {p for p in system.parameters if _is_unvalued(p, substitutions)}
+    problems = _constant_problems(model, system.parameters, unvalued)
 
     def given(keys, what):
         """The numbers of ``keys`` given at the instant; the problems of those without
