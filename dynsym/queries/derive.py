@@ -132,6 +132,12 @@ def _same(expr):
     return expr
 
 
+def _placed(error: DynsymError, span) -> DynsymError:
+    """``error`` with its problems that have no place put at ``span`` (the line of the
+    statement that raised them)."""
+    return type(error)([replace(d, span=d.span or span) for d in error.diagnostics])
+
+
 def derive(model: Model, simplify: bool = True, method: str | None = None,
            explain: bool = False) -> Results:
     """Answer every query of ``model``, and derive its equations of motion if it asks for
@@ -178,7 +184,7 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
             else:
                 items.append(evaluate_find(model, query, instants, simplify, explain))
         except DynsymError as exc:
-            errors.extend(exc)
+            errors.extend(_placed(exc, query.span))
             if isinstance(query, Solve):
                 failed.add(query.instant)
     eom = eom_derivation = None
@@ -189,7 +195,6 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
             eom_derivation = (trace.explain_eom(model, eom, textbook if simplify else _same)
                               if explain else None)
         except DynsymError as exc:
-            errors.extend(type(exc)([replace(d, span=d.span or model.eom_span)
-                                     for d in exc.diagnostics]))
+            errors.extend(_placed(exc, model.eom_span))
     errors.raise_if_any(DynsymError)
     return Results(tuple(items), eom, eom_derivation)

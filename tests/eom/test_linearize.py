@@ -188,6 +188,20 @@ def test_operating_point_needs_every_coordinate():
         natural_frequencies(model, _at(model, "half"))
 
 
+def test_a_find_at_an_incomplete_instant_is_refused_at_its_line():
+    """The problem of a find (here its instant's coordinates) is printed at the find's
+    line, for each find that asks, with every problem of the file."""
+    model = dynsym.parse(TWO_SPRINGS + "instant none: t = 0\nfind mass_matrix(none)\n"
+                         "find stiffness_matrix(none)\n")
+    with pytest.raises(ModelError) as info:
+        dynsym.derive(model)
+    errors = [line for line in str(info.value).splitlines() if ": error: " in line]
+    assert [line.split(": error: ")[0].split(":")[-2:] for line in errors] == [
+        [str(query.span.line), "1"] for query in model.queries]
+    assert all(line.endswith("the operating point gives no value for x1, x2")
+               for line in errors), errors
+
+
 def test_operating_point_names_every_missing_coordinate_at_once():
     model = dynsym.parse(TWO_SPRINGS + "instant none: t = 0")
     with pytest.raises(ModelError, match="gives no value for x1, x2\n"):
