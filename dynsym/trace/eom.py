@@ -106,7 +106,7 @@ def lagrange_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
                  (finish(k.diff_t(t_mass.diff(rate))),), where=f"of {_mass_label(mass)}"),
             Term("gradient", rf"-\frac{{\partial T_{{{_name(mass)}}}}}{{\partial {name}}}",
                  (finish(-t_mass.diff(q)),), where=f"of {_mass_label(mass)}"))]
-        terms += [Term("potential energy", rf"\frac{{\partial V}}{{\partial {name}}}",
+        terms += [Term("potential gradient", rf"\frac{{\partial V}}{{\partial {name}}}",
                        (finish(potential.diff(q)),)),
                   Term("generalized", f"-Q_{{{name}}}", (finish(-generalized),))]
         terms = tuple(term for term in terms if not term.is_zero)

@@ -31,7 +31,7 @@ TERM_NAMES = {
     "simple": "simple angular velocity",
     "rate": "rate of the generalized momentum",
     "gradient": "gradient of the kinetic energy",
-    "potential energy": "gradient of the potential energy",
+    "potential gradient": "gradient of the potential energy",
     "generalized": "generalized force of the non-conservative loads",
     "potential": "gradient of the potential statements",
     "weight": "weight",
