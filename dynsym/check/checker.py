@@ -251,12 +251,33 @@ def _checked(reference: Reference, sheet: AnswerSheet, settings: Settings, stric
 SHEET_SECONDS = 5.0
 
 
+def check_timed(reference: Reference, sheet: AnswerSheet, settings: Settings = Settings(),
+                memo: dict | None = None) -> Report:
+    """:func:`check` (not strict) of a whole answers file in this process, each answer
+    under the settings' time limit (``SIGALRM``, :func:`~.sandbox.run_timed`): for a
+    limited child that checks nothing else, such as a student's child in grading. Nothing
+    bounds this process's memory but its own limits. ``memo`` is as for :func:`check`.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> from dynsym.check.answers import parse_answers
+    >>> ref = reference(dynsym.parse("frame N\\nframe A = rotate(N, z, 3*t)\\n"
+    ...                              "find w = angvel(A, N) in N"))
+    >>> print(check_timed(ref, parse_answers("[answers]\\nw = '-3*N.z'")).text())
+    ... # doctest: +ELLIPSIS
+    w: wrong (score 0): component N.z is wrong: sign error: this is the negative of ...
+    score: 0 (0 of 1 correct)
+    """
+    return _checked(reference, sheet, settings, False, judge_timed, memo)
+
+
 def _check_here(reference: Reference, sheet: AnswerSheet, settings: Settings,
                 memo: dict) -> tuple[Report, dict]:
-    """The report of ``sheet`` (each answer under its time limit, in this process) and
-    the verdicts it added to (a copy of) ``memo``."""
+    """The report of ``sheet`` (:func:`check_timed`) and the verdicts it added to (a copy
+    of) ``memo``."""
     known = dict(memo)
-    report = _checked(reference, sheet, settings, False, judge_timed, known)
+    report = check_timed(reference, sheet, settings, known)
     return report, {key: v for key, v in known.items() if key not in memo}
 
 

@@ -4,9 +4,11 @@ The reference is derived once, in the parent; each student's file is then read, 
 checked in a child forked from it (:func:`~.sandbox.run_many`, a few at a time), so it
 shares the reference without deriving or pickling it again, and runs under the limits
 (reading, parsing and checking under one time and memory budget; inside it each answer
-under its own, :func:`~.checker.check_in_child`). Verdicts come back with the row, so an
-answer many students wrote alike is checked once. A broken, hostile or huge file, or a
-child that is killed, gives an error in its own row and nothing else.
+under its own time limit, in that same child, :func:`~.checker.check_timed`). If that
+child dies or runs out of time, the student is graded again in a new child that checks
+each answer in a child of its own (:func:`~.checker.check`). Verdicts come back with the
+row, so an answer many students wrote alike is checked once. A broken, hostile or huge
+file, or a child that is killed, gives an error in its own row and nothing else.
 
 Every entry of the folder (but hidden ones) gets a row: files whose name matches the
 pattern (``*.toml``, in any case) are graded; others, symbolic links (never followed),
@@ -47,10 +49,10 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ..errors import DynsymError
-from .answers import decode, parse_answers, read_bounded
-from .checker import SHEET_SECONDS, check_in_child, prepare
+from .answers import AnswerSheet, decode, parse_answers, read_bounded
+from .checker import SHEET_SECONDS, check, check_in_child, check_timed, prepare
 from .reference import Reference
-from .sandbox import Budget, run_many
+from .sandbox import Budget, BudgetExceeded, run_many
 from .settings import Settings
 from .verdict import Report
 
@@ -129,14 +131,22 @@ class Gradebook:
         return json.dumps(self.to_dict(), indent=2)
 
 
+def check_apart(reference: Reference, sheet: AnswerSheet, settings: Settings,
+                memo: dict | None = None) -> Report:
+    """:func:`~.checker.check` (not strict), each answer in a limited child of its own."""
+    return check(reference, sheet, settings, strict=False, memo=memo)
+
+
 def grade_submission(student: str, data: bytes, reference: Reference, settings: Settings,
-                     memo: dict | None = None) -> Row:
+                     memo: dict | None = None, checker=check_in_child) -> Row:
     """One student's row from the bytes of their answers file; nothing the file contains
     escapes it. ``memo`` keeps verdicts between files (an answer written alike by many
-    students is checked once)."""
+    students is checked once). ``checker`` checks the answers: by default in one limited
+    child (:func:`~.checker.check_in_child`); :func:`~.checker.check_timed` in a process
+    that is itself a student's limited child; :func:`check_apart` when such a child died."""
     try:
         sheet = parse_answers(decode(data, student), student, settings.limits)
-        return Row(student, check_in_child(reference, sheet, settings, memo))
+        return Row(student, checker(reference, sheet, settings, memo=memo))
     except DynsymError as exc:
         return Row(student, error="; ".join(d.message for d in exc.diagnostics))
     except (RecursionError, MemoryError, ValueError) as exc:
@@ -200,44 +210,65 @@ def _submission(path, limits) -> tuple[str, bytes | Row]:
 
 
 def grade_file(path, reference: Reference, settings: Settings,
-               memo: dict | None = None) -> Row:
+               memo: dict | None = None, checker=check_in_child) -> Row:
     """:func:`grade_submission` of the file at ``path`` (the student is its stem)."""
     student, data = _submission(path, settings.limits)
     if isinstance(data, Row):
         return data
-    return grade_submission(student, data, reference, settings, memo)
+    return grade_submission(student, data, reference, settings, memo, checker)
 
 
 def student_budget(reference: Reference, settings: Settings) -> Budget:
     """The limits of one student's child: reading and parsing, and every answer that can
-    count checked twice (in one child, then one by one if that child died), each under
-    the settings' time limit."""
-    seconds = (2 * settings.budget.seconds * (len(reference.names) + 1)
-               + 2 * SHEET_SECONDS)
+    count, each under the settings' time limit."""
+    seconds = settings.budget.seconds * (len(reference.names) + 1) + SHEET_SECONDS
     return replace(settings.budget, seconds=seconds)
 
 
-def _graded_here(path: Path, reference: Reference, settings: Settings,
-                 memo: dict) -> tuple[Row, dict]:
+def _graded_here(path: Path, reference: Reference, settings: Settings, memo: dict,
+                 checker) -> tuple[Row, dict]:
     """In a student's child: the row, and the verdicts found on the way."""
     known = set(memo)
-    row = grade_file(path, reference, settings, memo)
+    row = grade_file(path, reference, settings, memo, checker)
     return row, {key: v for key, v in memo.items() if key not in known}
+
+
+def _graded_by(checker, students, found, reference: Reference, settings: Settings, jobs: int,
+               memo: dict, rows: dict) -> dict:
+    """Grade the files ``found[i]`` of each index ``i`` of ``students`` in limited children
+    whose answers ``checker`` checks, ``jobs`` at a time, filling ``rows`` (by index) as
+    they finish; the :class:`~.sandbox.BudgetExceeded` of each student whose child died or
+    ran out of time instead (by index)."""
+    tasks = [(_graded_here, (found[i].path, reference, settings, memo, checker))
+             for i in students]
+    stopped = {}
+    for task, result in run_many(tasks, jobs, student_budget(reference, settings)):
+        index = students[task]
+        if isinstance(result, BudgetExceeded):
+            stopped[index] = result
+        elif isinstance(result, DynsymError):
+            rows[index] = _error_row(found[index].student, result)
+        else:
+            rows[index], verdicts = result
+            memo.update(verdicts)
+    return stopped
+
+
+def _error_row(student: str, error: DynsymError) -> Row:
+    return Row(student, error="; ".join(d.message for d in error.diagnostics))
 
 
 def _on_processes(found, reference: Reference, settings: Settings, jobs, rows: dict) -> None:
     """Grade the files of ``found`` in limited children, ``jobs`` at a time, filling
-    ``rows`` (by index) as they finish."""
+    ``rows`` (by index): each child checks its student's answers itself, each under its
+    time limit (:func:`~.checker.check_timed`); a student whose child died or ran out of
+    time is graded again with each answer in a child of its own (:func:`check_apart`)."""
     memo: dict = {}          # the children forked later inherit what earlier ones found
-    tasks = [(_graded_here, (s.path, reference, settings, memo)) for s in found]
-    for index, result in run_many(tasks, jobs or os.cpu_count() or 1,
-                                  student_budget(reference, settings)):
-        if isinstance(result, DynsymError):
-            rows[index] = Row(found[index].student, error="; ".join(
-                d.message for d in result.diagnostics))
-        else:
-            rows[index], verdicts = result
-            memo.update(verdicts)
+    jobs = jobs or os.cpu_count() or 1
+    shared = (reference, settings, jobs, memo, rows)
+    stopped = _graded_by(check_timed, range(len(found)), found, *shared)
+    stopped = _graded_by(check_apart, list(stopped), found, *shared)
+    rows.update((i, _error_row(found[i].student, error)) for i, error in stopped.items())
 
 
 #: How long to wait for a Dask scheduler to answer.
