@@ -11,17 +11,19 @@ What is measured
     limits (the way every answer is checked): the difference is the price of isolation.
 ``student``
     One student's three distinct answers, checked with a child process per answer
-    (``check``: how ``dynsym grade`` checked them before) and with one child for the
-    student (``check_in_child``: how it does now), interleaved under the same load.
+    (``check``: how ``dynsym grade`` checks them again when a student's child died), with
+    one child for the file (``check_in_child``: on a Dask worker) and in this process,
+    each under its time limit (``check_timed``: how a student's limited child checks
+    them), interleaved under the same load.
 ``class``
     ``dynsym.check.grading.grade`` on a generated class of N submissions of three answers
     each, with 1 and 2 worker processes: ``alike`` -- the students' answers are drawn from
     a few texts (the memo checks each text once per worker), ``distinct`` -- every answer's
     text differs (``a + l*sin(theta)*k/k`` for the student's k), so every one is checked.
     The reference is derived once per run, before the clock starts. Each submission is
-    checked in one forked child (``check_in_child``, each answer under its own time
-    limit); "less derive" takes off the time of deriving the reference and starting the
-    workers (``grade`` derives it again on every call).
+    read, parsed and checked in one forked child (``check_timed``, each answer under its
+    own time limit, no further child); "less derive" takes off the time of deriving the
+    reference and starting the workers (``grade`` derives it again on every call).
 """
 
 from __future__ import annotations
@@ -40,7 +42,8 @@ sys.path.insert(0, str(ROOT))
 
 from dynsym.check.answers import Answer  # noqa: E402
 from dynsym.check.answers import parse_answers  # noqa: E402
-from dynsym.check.checker import check, check_in_child, judge, judge_limited  # noqa: E402
+from dynsym.check.checker import (  # noqa: E402
+    check, check_in_child, check_timed, judge, judge_limited)
 from dynsym.check.grading import grade  # noqa: E402
 from dynsym.check.settings import DEFAULT_RTOL, Settings  # noqa: E402
 from tests.check.models import PENDULUM, pendulum  # noqa: E402
@@ -92,18 +95,20 @@ def _write_class(folder: pathlib.Path, count: int, distinct: bool) -> None:
 
 
 def student_rows(count: int) -> list[dict]:
-    """One student's three distinct answers checked with a child per answer (``check``)
-    and with one child for the student (``check_in_child``), the two interleaved so that
-    both see the same load: the median and best time per student."""
+    """One student's three distinct answers checked with a child per answer (``check``),
+    with one child for the file (``check_in_child``) and in this process
+    (``check_timed``), interleaved so that all see the same load: the median and best
+    time per student."""
     ref = pendulum()
     ways = {"child per answer": lambda sheet: check(ref, sheet, strict=False),
-            "child per student": lambda sheet: check_in_child(ref, sheet)}
+            "child per file": lambda sheet: check_in_child(ref, sheet),
+            "in this process": lambda sheet: check_timed(ref, sheet)}
     times = {way: [] for way in ways}
     for k in range(2, count + 2):
         sheet = parse_answers(_submission(k, distinct=True))
         for way, run in ways.items():
             start = time.perf_counter()
-            assert run(sheet).all_correct
+            assert all(v.correct for v in run(sheet).results if v.method != "missing")
             times[way].append(time.perf_counter() - start)
     return [{"way": way, "students": count, "median_ms": 1000 * statistics.median(ts),
              "best_ms": 1000 * min(ts)} for way, ts in times.items()]

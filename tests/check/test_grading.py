@@ -121,6 +121,44 @@ def test_an_unreadable_file_is_its_own_row(tmp_path):
     assert row.error and row.score == 0
 
 
+def _distinct_class(folder, count):
+    """A problem and ``count`` students whose right answers all differ in their text (so
+    the memo checks every one); the problem's path."""
+    problem = folder / "pendulum.dyn"
+    problem.write_text(PENDULUM)
+    (folder / "class").mkdir()
+    for k in range(2, count + 2):
+        (folder / "class" / f"s{k}.toml").write_text(
+            f"[answers]\nx = '''a + l*sin(theta)*{k}/{k}'''\n"
+            f"omega = '''theta'*B.x + {k}*w*N.z/{k}'''\n")
+    return problem
+
+
+def test_each_student_is_checked_in_one_child(tmp_path, monkeypatch):
+    from dynsym.check import sandbox
+    forks = tmp_path / "forks"
+    real = sandbox._start
+
+    def counted(*args):                       # in the parent and in every child
+        with open(forks, "a") as log:
+            log.write(f"{os.getpid()}\n")
+        return real(*args)
+
+    monkeypatch.setattr(sandbox, "_start", counted)
+    book = grade(_distinct_class(tmp_path, 3), tmp_path / "class", jobs=1)
+    assert [[v.correct for v in row.report.results[:2]] for row in book.rows] == \
+        [[True, True]] * 3
+    assert forks.read_text().split() == [str(os.getpid())] * 3      # no fork in a child
+
+
+def test_a_student_whose_child_dies_is_graded_answer_by_answer(tmp_path, monkeypatch):
+    monkeypatch.setattr(grading, "check_timed",
+                        lambda *args, **kwargs: os.kill(os.getpid(), signal.SIGKILL))
+    book = grade(_distinct_class(tmp_path, 2), tmp_path / "class", jobs=2)
+    assert [(row.error, [v.correct for v in row.report.results[:2]]) for row in book.rows] \
+        == [(None, [True, True])] * 2
+
+
 def test_grading_on_a_dask_cluster_gives_the_same_gradebook(graded):
     distributed = pytest.importorskip("dask.distributed")
     book, expected, _, folder = graded
