@@ -64,13 +64,17 @@ def test_a_byte_order_mark_is_dropped(tmp_path):
     assert (answer.name, answer.text, answer.line, answer.column) == ("v", "3*N.x", 2, 6)
 
 
-def test_many_keys_are_located_in_one_pass():
-    """Each key was once looked for from the top (20,000 keys took 86 s or more)."""
-    import time
+def test_many_keys_are_located_in_one_pass(monkeypatch):
+    """Each key was once looked for from the top (20,000 keys took 86 s or more): the text
+    is now passed over once, however many keys it holds."""
+    from dynsym.check import answers
 
+    passes = []
+    one_pass = answers.key_positions
+    monkeypatch.setattr(answers, "key_positions",
+                        lambda *args: passes.append(1) or one_pass(*args))
     text = "[answers]\n" + "".join(f"k{i} = ''\n" for i in range(20_000))
-    start = time.monotonic()
     sheet = parse_answers(text, "many.toml")
-    assert time.monotonic() - start < 10
+    assert len(passes) == 1
     assert [(a.name, a.line, a.column) for a in sheet.answers[-2:]] == [
         ("k19998", 20_000, 11), ("k19999", 20_001, 11)]
