@@ -253,11 +253,15 @@ class EquationsOfMotion:
 
     def to_dict(self) -> dict:
         """The JSON contract: ``method``, ``coordinates`` (names), ``mass_matrix``,
-        ``forcing`` (sympy ``str`` syntax, coordinates as functions of t)."""
+        ``forcing`` (sympy ``str`` syntax, coordinates as functions of t); ``rows`` (what
+        each row is the equation of, as the text prints it) where the rows are not one per
+        coordinate in order, ``multipliers`` where there are any."""
         out = {"method": self.method,
                "coordinates": [str(q.func) for q in self.coordinates],
                "mass_matrix": [[str(e) for e in row] for row in self.mass_matrix.tolist()],
                "forcing": [str(e) for e in self.forcing]}
+        if list(self.labels) != out["coordinates"]:
+            out["rows"] = list(self.labels)
         if self.multipliers:
             out["multipliers"] = [str(m) for m in self.multipliers]
         if self.as_derived:

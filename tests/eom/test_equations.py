@@ -61,8 +61,9 @@ def test_to_dict_strings_parse_back(pendulum):
 
 def test_to_dict_lists_the_multipliers_of_lagrange():
     out = derive_eom(dynsym.parse(CARTESIAN_PENDULUM), "lagrange").to_dict()
-    assert set(out) == CONTRACT | {"multipliers"}
+    assert set(out) == CONTRACT | {"multipliers", "rows"}
     assert out["multipliers"] == ["lambda_1"]
+    assert out["rows"] == ["x", "y", "constraint 1"]         # as the text labels them
     assert len(out["mass_matrix"]) == 3 and all(len(row) == 3 for row in out["mass_matrix"])
     assert len(out["forcing"]) == 3
 
@@ -71,7 +72,8 @@ def test_to_dict_lists_the_multipliers_of_lagrange():
 def test_projected_methods_have_no_multipliers(method):
     eom = derive_eom(dynsym.parse(CARTESIAN_PENDULUM), method)
     out = eom.to_dict()
-    assert set(out) == CONTRACT
+    assert set(out) == CONTRACT | {"rows"}
+    assert out["rows"] == ["x", "constraint 1"]              # y' is the dependent rate
     assert eom.multipliers == () and eom.unknowns == (D(x, 2), D(y, 2))
     # the last row is the constraint at acceleration level: 2 x x'' + 2 y y'' = -2 v^2
     assert out["mass_matrix"][1] == ["2*x(t)", "2*y(t)"]
@@ -81,8 +83,9 @@ def test_projected_methods_have_no_multipliers(method):
 def test_to_dict_with_speeds_lists_them_and_the_kinematic_equations():
     eom = derive_eom(dynsym.parse(SPEEDS))
     out = eom.to_dict()
-    assert set(out) == CONTRACT | {"speeds", "kinematic_equations"}
+    assert set(out) == CONTRACT | {"speeds", "kinematic_equations", "rows"}
     assert out["coordinates"] == ["a", "b", "c", "x"]
+    assert out["rows"] == ["w1", "w2", "w3", "x"]            # the rows are the speeds'
     assert out["speeds"] == ["w1(t)", "w2(t)", "w3(t)", "Derivative(x(t), t)"]
     rates = [entry["rate"] for entry in out["kinematic_equations"]]
     assert rates == ["Derivative(a(t), t)", "Derivative(b(t), t)", "Derivative(c(t), t)"]
@@ -219,7 +222,7 @@ def test_simplified_keeps_multipliers_and_speeds():
     lagrange = derive_eom(dynsym.parse(CARTESIAN_PENDULUM), "lagrange").simplified()
     assert lagrange.multipliers == (sp.Symbol("lambda_1"),)
     speeds = derive_eom(dynsym.parse(SPEEDS)).simplified()
-    assert set(speeds.to_dict()) == CONTRACT | {"speeds", "kinematic_equations"}
+    assert set(speeds.to_dict()) == CONTRACT | {"speeds", "kinematic_equations", "rows"}
 
 
 # ---- derive_eom ------------------------------------------------------------------------------

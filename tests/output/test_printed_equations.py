@@ -5,6 +5,7 @@ method where there are constraints."""
 
 from __future__ import annotations
 
+import json
 from dataclasses import replace
 from pathlib import Path
 
@@ -31,6 +32,8 @@ def _all_formats_agree(model, results, source: str = "") -> None:
     equations = results.eom.equations()
     text = printed.text_rows(out["text"])
     assert [label for label, _ in text] == [e.label for e in equations]
+    data = json.loads(out["json"])["eom"]                     # the JSON names them alike
+    assert data.get("rows", data["coordinates"]) == [e.label for e in equations]
     read = {"text": [equation for _, equation in text]}
     for name in ("latex", "document", "markdown"):
         rows = printed.latex_rows(out[name], len(expected))
