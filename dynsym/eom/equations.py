@@ -33,7 +33,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
 from ..output.printing import text
-from ..queries.simplify import Fourier, collected, fits, textbook, tidy, within_budget
+from ..queries.simplify import collected_entries, fits, textbook, tidy
 
 
 @dataclass(frozen=True)
@@ -87,13 +87,12 @@ def _textbook(matrix, label: Callable) -> tuple[sp.ImmutableMatrix, tuple]:
     symengine straight from the derivation when the matrix is still there; and the labels
     (``label(i, j)``) of the entries left as derived (over the budget)."""
     if isinstance(matrix, Deferred) and matrix.varying:
-        fourier = Fourier()
         raw = matrix.raw
-        entries = [[collected(raw[i, j], matrix.varying, fourier) for j in range(raw.cols)]
-                   for i in range(raw.rows)]
-        kept = tuple(label(i, j) for i in range(raw.rows) for j in range(raw.cols)
-                     if not within_budget(raw[i, j]))
-        return sp.ImmutableMatrix(matrix.convert(type(raw)(entries))), kept
+        entries, kept = collected_entries(
+            [raw[i, j] for i in range(raw.rows) for j in range(raw.cols)], matrix.varying)
+        rows = [entries[i * raw.cols:(i + 1) * raw.cols] for i in range(raw.rows)]
+        return sp.ImmutableMatrix(matrix.convert(type(raw)(rows))), tuple(
+            label(*divmod(k, raw.cols)) for k in kept)
     realized = _realize(matrix)
     return sp.ImmutableMatrix(realized.applyfunc(textbook)), tuple(
         label(i, j) for i in range(realized.rows) for j in range(realized.cols)

@@ -272,9 +272,32 @@ def collected(expr, varying, fourier: Fourier | None = None):
     >>> collected(e, {q1, q2, u})
     l*m*u**2*(sin(q1)**2 + cos(q1 - q2))
     """
-    if not within_budget(expr):
-        return expr
-    fourier = fourier or Fourier()
+    return _collected(expr, varying, fourier or Fourier()) if within_budget(expr) else expr
+
+
+def collected_entries(exprs, varying) -> tuple[list, tuple]:
+    """Each of ``exprs`` (symengine) through :func:`collected`, sharing one :class:`Fourier`
+    cache, and the indices of those left as derived because they exceed the budget (each
+    entry's budget counted once).
+
+    Examples
+    --------
+    >>> q, u = se.symbols("q u")
+    >>> collected_entries([u*(se.sin(q)**2 + se.cos(q)**2), u], {q, u})
+    ([u, u], ())
+    """
+    fourier, entries, kept = Fourier(), [], []
+    for index, expr in enumerate(exprs):
+        if within_budget(expr):
+            entries.append(_collected(expr, varying, fourier))
+        else:
+            entries.append(expr)
+            kept.append(index)
+    return entries, tuple(kept)
+
+
+def _collected(expr, varying, fourier: Fourier):
+    """:func:`collected` of an entry within the budget."""
     terms = se.Add.make_args(se.expand(expr))
     groups: dict = {}
     for term in terms:
