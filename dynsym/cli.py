@@ -36,6 +36,7 @@ from .choices import RegistryNames, add_choice
 from .errors import DynsymError, printable
 from .numeric.command import add_simulate
 from .progress import Phases
+from .serve.command import add_serve
 
 # (the registries behind the choices are imported when a command needs them: a cached
 # ``dynsym simulate`` starts without sympy)
@@ -239,6 +240,7 @@ def _parser() -> argparse.ArgumentParser:
     _check_parser(commands)
     _grade_parser(commands)
     _code_parser(commands)
+    add_serve(commands)
     return parser
 
 

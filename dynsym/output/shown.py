@@ -88,7 +88,13 @@ def shown(model: Model | None, node: ex.Node) -> sp.Expr:
     if isinstance(node, ex.BinOp):
         return sp.Pow(shown(model, node.left), shown(model, node.right), evaluate=False)
     if isinstance(node, ex.Neg):
-        return sp.Mul(-1, shown(model, node.operand), evaluate=False)
+        operand = shown(model, node.operand)
+        if isinstance(node.operand, ex.Number) or (isinstance(operand, sp.Mul)
+                                                   and operand.args[0].is_Number):
+            # -3 and -36*N.y as written, not (-1) 3
+            return sp.Mul(-operand.args[0], *operand.args[1:], evaluate=False) \
+                if isinstance(operand, sp.Mul) else -operand
+        return sp.Mul(-1, operand, evaluate=False)
     if isinstance(node, ex.Components):
         return sp.Tuple(*(shown(model, item) for item in node.items))
     if isinstance(node, ex.Call):

@@ -1,0 +1,66 @@
+"""``dynsym serve PROBLEMS_DIR``: the arguments, and the web checker started by uvicorn.
+
+The web libraries are imported when the command runs, not when ``dynsym`` starts.
+
+Examples
+--------
+>>> import argparse
+>>> parser = argparse.ArgumentParser(prog="dynsym")
+>>> add_serve(parser.add_subparsers(dest="command"))
+>>> args = parser.parse_args(["serve", "problems/ch1", "--open", "--port", "8001"])
+>>> args.port, args.open, database_url(args)
+(8001, True, 'sqlite:///problems/ch1/submissions.sqlite')
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+#: The database file made in the problems folder when no ``--db`` is given.
+DEFAULT_DATABASE = "submissions.sqlite"
+
+
+def database_url(args) -> str:
+    return args.db or f"sqlite:///{Path(args.problems) / DEFAULT_DATABASE}"
+
+
+def run_serve(args) -> int:
+    from .store import Store
+    store = Store(database_url(args))
+    if args.issue_tokens:
+        from .tokens import issue_tokens
+        issued = issue_tokens(store, args.issue_tokens)
+        print(f"issued {issued.students} student tokens: {issued.path} (keep it private)")
+        print(f"instructor token: {issued.instructor}")
+        return 0
+    import uvicorn
+    from .app import create_app
+    app = create_app(args.problems, store, open_access=args.open, jobs=args.jobs)
+    mode = "open: no tokens" if args.open else "students log in with their tokens"
+    print(f"dynsym serve: http://{args.host}:{args.port}/ ({mode}); database "
+          f"{database_url(args)}", flush=True)
+    uvicorn.run(app, host=args.host, port=args.port, log_level=args.log_level,
+                timeout_graceful_shutdown=5)
+    return 0
+
+
+def add_serve(commands) -> None:
+    """Register the ``serve`` subcommand."""
+    cmd = commands.add_parser("serve", help="the web checker: problem pages, live preview, "
+                                            "feedback and a gradebook")
+    cmd.add_argument("problems", help="a folder of .dyn problem files")
+    cmd.add_argument("--host", default="127.0.0.1", help="address to listen on (127.0.0.1)")
+    cmd.add_argument("--port", type=int, default=8000, help="port (8000)")
+    cmd.add_argument("--db", metavar="URL",
+                     help="sqlite:///PATH or postgresql://USER@HOST/DB (default: "
+                          f"{DEFAULT_DATABASE} in the problems folder)")
+    cmd.add_argument("--open", action="store_true",
+                     help="no tokens: anyone who reaches the server may check and see the "
+                          "gradebook (a student's own machine, a demo)")
+    cmd.add_argument("--issue-tokens", metavar="ROSTER.csv",
+                     help="issue a token per student of the roster (and the instructor's), "
+                          "write ROSTER.tokens.csv, and exit")
+    cmd.add_argument("--jobs", type=int, help="checks run at once (default: all CPUs)")
+    cmd.add_argument("--log-level", default="info",
+                     choices=("critical", "error", "warning", "info", "debug"))
+    cmd.set_defaults(run=run_serve, file=None)
