@@ -176,8 +176,13 @@ def _check_parser(commands) -> None:
 
 def _grade(args) -> int:
     from .check.grading import grade, write
+    from .check.lms import write_format
     book = grade(args.file, args.submissions, args.settings, args.jobs,
                  scheduler=args.scheduler)
+    if args.format != "dynsym":
+        written = write_format(book, args.format, args.output, Path(args.file).stem)
+        print(f"graded {len(book.rows)} entries: {written}")
+        return EXIT_OK if book.status == "complete" else EXIT_INTERRUPTED
     table, report = write(book, args.output)
     summary = book.to_dict()["summary"]
     if book.status != "complete":
@@ -200,7 +205,26 @@ def _grade_parser(commands) -> None:
                                          "(tcp://host:8786; needs the dask extra)")
     cmd.add_argument("-o", "--output", default=".",
                      help="folder for gradebook.csv and grades.json (default: .)")
+    add_choice(cmd, "--format", RegistryNames("dynsym.check.lms", "GRADE_FORMATS"),
+               "dynsym: gradebook.csv and grades.json (default); gradescope, prairielearn: "
+               "results.json of one submission; canvas, moodle: a gradebook to import",
+               default="dynsym")
     cmd.set_defaults(run=_grade)
+
+
+def _autograder(args) -> int:
+    from .check.autograder import write_bundle
+    folder = write_bundle(args.file, args.output)
+    print(f"wrote the Gradescope autograder bundle {folder} (upload its contents zipped: "
+          f"cd {folder} && zip -r ../autograder.zip .)")
+    return EXIT_OK
+
+
+def _autograder_parser(commands) -> None:
+    cmd = commands.add_parser("autograder", help="write a Gradescope autograder bundle")
+    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("-o", "--output", required=True, help="the bundle's folder")
+    cmd.set_defaults(run=_autograder)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -239,6 +263,7 @@ def _parser() -> argparse.ArgumentParser:
     add_simulate(commands)
     _check_parser(commands)
     _grade_parser(commands)
+    _autograder_parser(commands)
     _code_parser(commands)
     add_serve(commands)
     return parser

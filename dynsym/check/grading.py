@@ -362,7 +362,7 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
     return Gradebook(rows, names, status)
 
 
-def _replace(path: Path, text: str) -> None:
+def replace_file(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` atomically (a temporary file beside it, renamed), with
     the permissions a new file gets."""
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
@@ -384,6 +384,6 @@ def write(book: Gradebook, folder) -> tuple[Path, Path]:
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     table, report = folder / "gradebook.csv", folder / "grades.json"
-    _replace(table, book.csv())
-    _replace(report, book.json() + "\n")
+    replace_file(table, book.csv())
+    replace_file(report, book.json() + "\n")
     return table, report

@@ -34,9 +34,11 @@ from __future__ import annotations
 
 import csv
 import io
+import json
+from pathlib import Path
 
 from ..errors import DynsymError
-from .grading import Gradebook, neutral
+from .grading import Gradebook, neutral, replace_file
 from .verdict import Report
 
 def _table(rows) -> str:
@@ -128,3 +130,20 @@ def gradebook_csv(book: Gradebook, lms: str, assignment: str) -> str:
     points = float(len(book.names) or 1)
     scores = {row.student: {assignment: row.score} for row in book.rows}
     return GRADEBOOK_CSV[lms](scores, [assignment], points)
+
+
+def write_format(book: Gradebook, lms: str, folder, assignment: str) -> Path:
+    """Write ``book`` in ``lms``'s format into ``folder``: ``results.json`` (one
+    submission) or ``gradebook-LMS.csv``; return the file written (replaced whole)."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    if lms in RESULTS:
+        path, text = folder / "results.json", json.dumps(one_submission(book, lms), indent=2)
+    else:
+        path, text = folder / f"gradebook-{lms}.csv", gradebook_csv(book, lms, assignment)
+    replace_file(path, text + ("\n" if not text.endswith("\n") else ""))
+    return path
+
+
+#: ``dynsym grade --format``: the LMS formats (``dynsym``'s own is the default).
+GRADE_FORMATS = ("dynsym", *RESULTS, *GRADEBOOK_CSV)
