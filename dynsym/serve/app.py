@@ -122,6 +122,9 @@ class Service:
             return await run_in_threadpool(self.catalogue.get, name)
         except UnknownProblem as exc:
             raise HTTPException(404, exc.diagnostics[0].message) from None
+        except DynsymError as exc:            # the instructor's problem file is unusable
+            raise HTTPException(500, f"the problem file cannot be used (tell the "
+                                     f"instructor):\n{exc.render()}") from None
 
     def page(self, request: Request, template: str, context: dict, status: int = 200):
         """A page with a CSRF token in its forms, and the cookie that holds it."""
@@ -205,11 +208,7 @@ def _routes(service: Service) -> list:
             report, _ = await _submit(service, account, name, answers)
         else:
             account = await service.student(request)
-        try:
-            problem = await service.problem(name)
-        except DynsymError as exc:            # the instructor's problem file is unusable
-            return service.page(request, "broken.html", {"name": name, "error": exc.render()},
-                                500)
+        problem = await service.problem(name)
         results = {r["name"]: r for r in report["results"]} if report else {}
         return service.page(request, "problem.html", {
             "account": account, "problem": problem, "answers": answers, "report": report,
