@@ -79,6 +79,7 @@ class Submission:
     score: float
     report: dict
     received: datetime
+    key: str | None = None
 
 
 def digest(token: str) -> str:
@@ -152,7 +153,7 @@ class Store:
         with self.engine.connect() as db:
             rows = db.execute(query).all()
         return [Submission(r.id, r.student, r.problem, json.loads(r.answers), r.score,
-                           json.loads(r.report), r.received) for r in rows]
+                           json.loads(r.report), r.received, r.key) for r in rows]
 
     def close(self) -> None:
         self.engine.dispose()

@@ -9,6 +9,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.request
 from pathlib import Path
@@ -35,13 +36,15 @@ class Server:
 
     def start(self, seconds: float = 60.0) -> "Server":
         env = {**os.environ, "PYTHONPATH": str(ROOT)}
+        self.log = tempfile.TemporaryFile()          # a pipe could fill and stop the server
         self.process = subprocess.Popen(self.command, env=env, cwd=ROOT,
-                                        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                                        stdout=subprocess.DEVNULL, stderr=self.log)
         deadline = time.monotonic() + seconds
         while time.monotonic() < deadline:
             if self.process.poll() is not None:
+                self.log.seek(0)
                 raise RuntimeError("dynsym serve stopped: "
-                                   + self.process.stderr.read().decode(errors="replace"))
+                                   + self.log.read().decode(errors="replace"))
             try:
                 urllib.request.urlopen(self.url + "/static/style.css", timeout=1).close()
                 return self
@@ -54,6 +57,7 @@ class Server:
         if self.process and self.process.poll() is None:
             self.process.send_signal(signal.SIGKILL)
             self.process.wait()
+        self.log.close()
 
     def stop(self) -> None:
         if self.process and self.process.poll() is None:
@@ -61,9 +65,8 @@ class Server:
             try:
                 self.process.wait(10)
             except subprocess.TimeoutExpired:
-                self.kill()
-        if self.process and self.process.stderr:
-            self.process.stderr.close()
+                pass
+        self.kill()
 
 
 @contextlib.contextmanager
