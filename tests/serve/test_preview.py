@@ -18,7 +18,7 @@ MODEL = dynsym.parse("constants l, g > 0\ncoordinates theta\nframe N\n"
     ("[l, -g, 0]", r"\left( l, \  - g, \  0\right)"),
     (r"\frac{g}{l} \sin(\theta)", r"\frac{g \sin{\left(\theta \right)}}{l}"),
     ("theta'' + g/l*sin(theta) = 0",
-     r"\ddot{\theta} + \frac{g}{l} \sin{\left(\theta \right)} = 0"),
+     r"\frac{g \sin{\left(\theta \right)}}{l} + \ddot{\theta} = 0"),   # sympy's order
     ("theta_dot", None),
 ])
 def test_the_preview_is_the_answer_as_read(text, latex):
@@ -40,4 +40,4 @@ def test_the_preview_in_a_limited_child_is_the_same_and_its_limits_are_errors():
     for text in ("l*theta'", "l + (g", "(" * 150 + "l" + ")" * 150):
         assert preview(MODEL, text) == read_back(MODEL, text)
     assert "nested deeper than 100" in read_back(MODEL, "(" * 150 + "l" + ")" * 150).error
-    assert preview(MODEL, "l", budget=Budget(seconds=2, memory_mb=0)).error is not None
+    assert "time limit" in preview(MODEL, "l", budget=Budget(seconds=1e-6)).error
