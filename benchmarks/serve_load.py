@@ -43,6 +43,9 @@ def main() -> None:
     parser.add_argument("--pause", type=float, default=1.0,
                         help="seconds a student waits between submissions (default 1: "
                              "the server's rate limit is 1 a second after a burst of 10)")
+    parser.add_argument("--distinct", action="store_true",
+                        help="every submission has an answer written as no other is, so "
+                             "that each is checked in a child (else most are the memo's)")
     args = parser.parse_args()
     folder = pathlib.Path(tempfile.mkdtemp())
     (folder / "slotted.dyn").write_text((ROOT / SLOTTED).read_text())
@@ -67,7 +70,8 @@ def main() -> None:
     started = time.monotonic()
     try:
         outcome = run_students(server.url, tokens, count=10_000, seconds=args.seconds,
-                               pause=args.pause, during=kill_and_restart)
+                               pause=args.pause, during=kill_and_restart,
+                               distinct=args.distinct)
     finally:
         server.stop()
     wall = time.monotonic() - started
@@ -77,6 +81,7 @@ def main() -> None:
     lost = [k for k, number in outcome.acknowledged.items() if number not in ids]
     print(f"# dynsym serve under load: {args.students} students, {args.seconds:g} s, "
           f"{args.pause:g} s between a student's submissions, "
+          f"{'distinct answers' if args.distinct else 'answers drawn from a few texts'}, "
           f"{os.cpu_count()} CPUs, Python {platform.python_version()}")
     print(outcome.table())
     print(f"{'throughput (acknowledged/s)':32s} {len(outcome.acknowledged) / wall:.1f}")

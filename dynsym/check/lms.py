@@ -5,7 +5,8 @@
   (one test per result, worth one point).
 * PrairieLearn's external-grader ``results.json``: ``gradable``, ``score`` (0 to 1),
   ``message``, ``output`` and ``tests[]`` with ``name``, ``points``, ``max_points``,
-  ``message`` and ``output`` (``feedback`` repeats the message).
+  ``message`` and ``output`` (PrairieLearn shows the whole object as the submission's
+  feedback).
 * Gradebook CSV files to import: Canvas's (``Student``, ``ID``, ``SIS User ID``, ``SIS
   Login ID``, ``Section``, then one column per assignment, after a ``Points Possible``
   row) and Moodle's (``Username``, then one column per grade item; each student's row is
@@ -65,13 +66,13 @@ def prairielearn(report: Report | None, error: str | None = None) -> dict:
     """PrairieLearn's external-grader ``results.json`` of one submission."""
     if report is None:
         message = error or "the submission could not be graded"
-        return {"gradable": False, "score": 0.0, "message": message, "feedback": message,
-                "output": message, "tests": []}
+        return {"gradable": False, "score": 0.0, "message": message, "output": message,
+                "tests": []}
     message = report.text().splitlines()[-1]
     tests = [{"name": v.name, "points": v.score, "max_points": 1.0,
               "message": v.feedback, "output": v.line()} for v in report.results]
     return {"gradable": True, "score": report.score, "message": message,
-            "feedback": message, "output": report.text(), "tests": tests}
+            "output": report.text(), "tests": tests}
 
 
 def canvas_csv(scores: dict[str, dict[str, float]], assignments, points: float = 1.0

@@ -26,6 +26,8 @@ def database_url(args) -> str:
 
 def run_serve(args) -> int:
     from .store import Store
+    if not Path(args.problems).is_dir():
+        raise NotADirectoryError(2, "not a folder of problems", args.problems)
     store = Store(database_url(args))
     if args.issue_tokens:
         from .tokens import issue_tokens

@@ -109,7 +109,8 @@ class Store:
                 sa.event.listen(self.engine, "connect", _sqlite_pragmas)
             _META.create_all(self.engine)
         except (SQLAlchemyError, ImportError) as exc:
-            raise StoreError(f"cannot open the database {_safe(url)}: {exc}") from None
+            reason = str(getattr(exc, "orig", None) or exc).splitlines()[0]
+            raise StoreError(f"cannot open the database {_safe(url)}: {reason}") from None
 
     def issue(self, student: str, role: str = "student") -> str:
         """A new token for ``student`` (their earlier tokens are revoked)."""

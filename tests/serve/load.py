@@ -61,7 +61,7 @@ def _submit(url: str, token: str, key: str, answers: dict) -> int:
 
 
 def _student(url: str, name: str, token: str, count: int, deadline: float,
-             outcome: Outcome, seed: int, pause: float) -> None:
+             outcome: Outcome, seed: int, pause: float, distinct: bool) -> None:
     rng = random.Random(seed)
     for k in range(count):
         if time.monotonic() >= deadline:
@@ -69,6 +69,8 @@ def _student(url: str, name: str, token: str, count: int, deadline: float,
         key = f"{name}-{k}"
         answers = {"v": rng.choice(ANSWERS[:2]), "a": rng.choice(ANSWERS[2:4]),
                    "sdot": f"{rng.randint(1, 12)}/2", "a_n": ANSWERS[5]}
+        if distinct:                       # a text nobody wrote before: checked afresh
+            answers["sdot"] = f"6*{seed + 1}*{k + 1}/({seed + 1}*{k + 1})"
         while time.monotonic() < deadline:
             started = time.monotonic()
             try:
@@ -91,14 +93,17 @@ def _student(url: str, name: str, token: str, count: int, deadline: float,
 
 
 def run_students(url: str, tokens: dict, count: int, seconds: float, pause: float = 0.0,
-                 during=None) -> Outcome:
+                 during=None, distinct: bool = False) -> Outcome:
     """Every student of ``tokens`` (name -> token) sends up to ``count`` submissions at
-    once with the others, for at most ``seconds``; ``during(outcome)`` runs in this thread
-    meanwhile (e.g. killing and restarting the server)."""
+    once with the others, ``pause`` seconds apart, for at most ``seconds``;
+    ``during(outcome)`` runs in this thread meanwhile (e.g. killing and restarting the
+    server). With ``distinct``, one answer of each submission is written as nobody else
+    wrote it (the checker's memo cannot answer it: a child process checks it)."""
     outcome = Outcome()
     deadline = time.monotonic() + seconds
     threads = [threading.Thread(target=_student, args=(url, name, token, count, deadline,
-                                                       outcome, i, pause), daemon=True)
+                                                       outcome, i, pause, distinct),
+                               daemon=True)
                for i, (name, token) in enumerate(sorted(tokens.items()))]
     for thread in threads:
         thread.start()

@@ -1,6 +1,7 @@
 """50 students submitting at once to a real server, which is killed (SIGKILL) in the
 middle and started again: every acknowledged submission is in the database, each
-submission once. The full minute-long run is benchmarks/serve_load.py."""
+submission once. Each submission has an answer no other has, so each is checked in a child
+process. The full minute-long run is benchmarks/serve_load.py."""
 
 from __future__ import annotations
 
@@ -33,7 +34,7 @@ def test_no_acknowledged_submission_is_lost_when_the_server_is_killed(problems, 
 
     try:
         outcome = run_students(server.url, tokens, count=3, seconds=60,
-                               during=kill_and_restart)
+                               during=kill_and_restart, distinct=True)
     finally:
         server.stop()
     print("\n" + outcome.table())

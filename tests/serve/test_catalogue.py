@@ -1,0 +1,40 @@
+"""The problems of a folder: their names, statements and inputs, each derived once."""
+
+from __future__ import annotations
+
+import pytest
+
+from dynsym.errors import DynsymError
+from dynsym.serve.catalogue import Catalogue, UnknownProblem
+
+
+def test_names_are_paths_without_dyn_and_hidden_files_are_left_out(problems):
+    assert Catalogue(problems).names == ("ch9/broken", "slotted")
+
+
+def test_a_problem_is_derived_once_and_shows_its_statement(problems):
+    catalogue = Catalogue(problems)
+    problem = catalogue.get("slotted")
+    assert catalogue.get("slotted") is problem
+    assert problem.title == "Example 1.6 -- Slotted guide"
+    assert "seed lines" not in " ".join(problem.paragraphs)          # the instructor's
+    assert [(f.name, f.query) for f in problem.finds][:2] == [
+        ("v", r"\operatorname{vel}\left(P, N\right)"),
+        ("a", r"\operatorname{acc}\left(P, N\right)")]
+
+
+def test_an_unknown_or_broken_problem_is_an_error_with_its_place(problems, tmp_path):
+    catalogue = Catalogue(problems)
+    with pytest.raises(UnknownProblem, match="no problem named '../slotted'"):
+        catalogue.get("../slotted")
+    with pytest.raises(DynsymError, match=r"broken.dyn:2:"):
+        catalogue.get("ch9/broken")
+    with pytest.raises(NotADirectoryError):
+        Catalogue(tmp_path / "missing")
+
+
+def test_only_required_results_get_an_input(tmp_path):
+    (tmp_path / "spin.dyn").write_text("frame N\nframe A = rotate(N, z, 3*t)\n"
+                                       "find w = angvel(A, N) in N\nfind x = 2\n")
+    (tmp_path / "spin.check.toml").write_text("[check]\nrequired = ['x']\n")
+    assert [f.name for f in Catalogue(tmp_path).get("spin").finds] == ["x"]
