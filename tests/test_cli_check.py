@@ -111,3 +111,26 @@ def test_an_answer_undefined_everywhere_scores_zero(tmp_path, problem, capsys, v
     lines = capsys.readouterr().out.splitlines()
     assert lines[-1] == "score: 0 (0 of 3 correct)"
     assert all(": wrong (score 0): " in line for line in lines[:-1])
+
+
+def test_grade_writes_the_lms_formats(tmp_path, capsys):
+    folder = tmp_path / "submission"
+    folder.mkdir()
+    (folder / "answers.toml").write_text("[answers]\nv = '[-3, 3*sqrt(3), 0]'\n")
+    out = tmp_path / "results"
+    assert main(["grade", SLOTTED, str(folder), "--format", "gradescope", "-o", str(out)]) == 0
+    results = json.loads((out / "results.json").read_text())
+    assert results["score"] == 1.0 and results["tests"][0]["name"] == "v"
+    assert main(["grade", SLOTTED, str(folder), "--format", "canvas", "-o", str(out)]) == 0
+    assert (out / "gradebook-canvas.csv").read_text().splitlines()[2] == \
+        "answers,,answers,answers,,1.0"
+    (folder / "other.toml").write_text("[answers]\n")
+    assert main(["grade", SLOTTED, str(folder), "--format", "prairielearn",
+                 "-o", str(out)]) == 2
+    assert "grades one answers file (*.toml); the submission has 2" in capsys.readouterr().err
+
+
+def test_autograder_writes_the_bundle(tmp_path, capsys):
+    assert main(["autograder", SLOTTED, "-o", str(tmp_path / "bundle")]) == 0
+    assert (tmp_path / "bundle" / "run_autograder").is_file()
+    assert "zip -r ../autograder.zip ." in capsys.readouterr().out

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import shutil
-import warnings
 from pathlib import Path
 
 import pytest
@@ -28,10 +27,8 @@ def problems(tmp_path_factory) -> Path:
 
 
 def client_of(app):
-    from starlette.testclient import TestClient
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")            # starlette's note on httpx versions
-        return TestClient(app)
+    from starlette.testclient import TestClient      # needs httpx2 (the test extra)
+    return TestClient(app)
 
 
 @pytest.fixture
