@@ -66,7 +66,13 @@ class Problem:
 
 
 def problem_files(folder) -> dict[str, Path]:
-    """Every problem file under ``folder`` by name, sorted."""
+    """Every problem file under ``folder`` by name, sorted.
+
+    Examples
+    --------
+    >>> list(problem_files("problems"))[:2]
+    ['appendix/appendix_inertia_transfer', 'benchmark_bicycle']
+    """
     root = Path(folder)
     found = {}
     for path in sorted(root.rglob("*.dyn")):

@@ -56,9 +56,14 @@ def answer_sheet(answers, limit: int = 100, size: int = 20_000) -> AnswerSheet:
     return AnswerSheet(tuple(sheet), "<submission>")
 
 
+#: Verdicts a checker remembers per problem before it starts again from none.
+MEMO_LIMIT = 20_000
+
+
 class Checker:
     """Checks submissions, at most ``jobs`` at a time (default: the number of CPUs), an
-    answer written alike before checked once per problem."""
+    answer written alike before checked once per problem (up to :data:`MEMO_LIMIT`
+    remembered verdicts)."""
 
     def __init__(self, jobs: int | None = None):
         self._slots = threading.BoundedSemaphore(jobs or os.cpu_count() or 1)
@@ -69,6 +74,8 @@ class Checker:
         sheet = answer_sheet(answers, limit=len(problem.reference.names) + 10,
                              size=problem.settings.limits.max_statement_chars)
         memo = self._memos.setdefault(problem.name, {})
+        if len(memo) > MEMO_LIMIT:
+            memo.clear()
         with self._slots:
             report = check_in_child(problem.reference, sheet, problem.settings, memo)
         return report.to_dict()

@@ -14,10 +14,15 @@ Examples
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 #: The database file made in the problems folder when no ``--db`` is given.
 DEFAULT_DATABASE = "submissions.sqlite"
+
+
+#: Addresses only this machine reaches.
+LOOPBACK = ("127.0.0.1", "::1", "localhost")
 
 
 def database_url(args) -> str:
@@ -39,6 +44,9 @@ def run_serve(args) -> int:
     from .app import create_app
     app = create_app(args.problems, store, open_access=args.open, jobs=args.jobs)
     mode = "open: no tokens" if args.open else "students log in with their tokens"
+    if args.open and args.host not in LOOPBACK:
+        print(f"dynsym serve: warning: --open on {args.host}: anyone who reaches it may "
+              f"submit and read the gradebook", file=sys.stderr)
     print(f"dynsym serve: http://{args.host}:{args.port}/ ({mode}); database "
           f"{database_url(args)}", flush=True)
     uvicorn.run(app, host=args.host, port=args.port, log_level=args.log_level,

@@ -83,11 +83,24 @@ class Submission:
 
 
 def digest(token: str) -> str:
+    """The SHA-256 digest of ``token`` in hexadecimal: what the database keeps of it.
+
+    Examples
+    --------
+    >>> digest("abc")[:16]
+    'ba7816bf8f01cfea'
+    """
     return hashlib.sha256(token.encode("utf-8")).hexdigest()
 
 
 def engine_url(url: str) -> str:
-    """``url`` with psycopg 3 as the driver of a bare ``postgresql://`` URL."""
+    """``url`` with psycopg 3 as the driver of a bare ``postgresql://`` URL.
+
+    Examples
+    --------
+    >>> engine_url("postgresql://ada@db.example.edu/course"), engine_url("sqlite:///x.db")
+    ('postgresql+psycopg://ada@db.example.edu/course', 'sqlite:///x.db')
+    """
     if url.startswith(("postgresql://", "postgres://")):
         return "postgresql+psycopg://" + url.split("://", 1)[1]
     return url
