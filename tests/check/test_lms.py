@@ -14,14 +14,15 @@ from dynsym.check.lms import (canvas_csv, gradebook_csv, gradescope, moodle_csv,
 from dynsym.check.verdict import Report, Verdict
 from dynsym.errors import DynsymError
 
-# Gradescope autograder specification, "Output format" (results.json): top-level and
-# per-test keys.
+# Gradescope's autograder specification, "Output format" (results.json; the repository
+# gradescope/autograder_samples, docs/specs.md): top-level and per-test keys.
 GRADESCOPE_TOP = {"score", "execution_time", "output", "output_format", "test_output_format",
                   "test_name_format", "visibility", "stdout_visibility", "extra_data",
                   "tests", "leaderboard"}
 GRADESCOPE_TEST = {"score", "max_score", "status", "name", "name_format", "number", "output",
                    "output_format", "tags", "visibility", "extra_data"}
-# PrairieLearn external grading, "Grading results" (results.json).
+# PrairieLearn's external grading (the repository PrairieLearn/PrairieLearn,
+# docs/externalGrading.md: the results that <pl-external-grader-results> renders).
 PRAIRIELEARN_TOP = {"gradable", "score", "format_errors", "message", "output", "images",
                     "tests"}
 PRAIRIELEARN_TEST = {"name", "description", "points", "max_points", "message", "output",
