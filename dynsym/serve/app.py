@@ -65,7 +65,7 @@ SECURITY_HEADERS = {
 
 
 @dataclass(frozen=True)
-class Limits:
+class RequestLimits:
     """The server's limits on requests: body bytes, and per student the checks and the
     previews a second after a burst."""
 
@@ -80,7 +80,7 @@ class Service:
     """What the handlers share: the problems, the database, the checker, the limits."""
 
     def __init__(self, catalogue: Catalogue, store: Store, checker: Checker,
-                 open_access: bool, limits: Limits):
+                 open_access: bool, limits: RequestLimits):
         self.catalogue, self.store, self.checker = catalogue, store, checker
         self.open_access = open_access
         self.check_rate = RateLimit(limits.checks_per_second, limits.check_burst)
@@ -132,7 +132,8 @@ class Service:
         response = self.templates.TemplateResponse(
             request, template, {"csrf": csrf, "open": self.open_access, **context},
             status_code=status)
-        response.set_cookie(CSRF_COOKIE, csrf, httponly=False, samesite="strict")
+        response.set_cookie(CSRF_COOKIE, csrf, httponly=True, samesite="strict",
+                            secure=request.url.scheme == "https")
         return response
 
 
@@ -194,7 +195,8 @@ def _routes(service: Service) -> list:
             return service.page(request, "login.html", {"error": "unknown token"}, 401)
         target = "/instructor" if account.role == "instructor" else "/"
         response = RedirectResponse(target, 303)
-        response.set_cookie(TOKEN_COOKIE, token, httponly=True, samesite="strict")
+        response.set_cookie(TOKEN_COOKIE, token, httponly=True, samesite="strict",
+                            secure=request.url.scheme == "https")
         return response
 
     async def problem_page(request: Request):
@@ -294,7 +296,7 @@ class SecurityHeaders:
 
 
 def create_app(problems, store: Store, open_access: bool = False, jobs: int | None = None,
-               limits: Limits = Limits()) -> Starlette:
+               limits: RequestLimits = RequestLimits()) -> Starlette:
     """The web checker of the folder ``problems``, storing submissions in ``store``.
 
     Parameters
@@ -307,7 +309,7 @@ def create_app(problems, store: Store, open_access: bool = False, jobs: int | No
         No tokens: everyone may check and see the gradebook (a student's own machine).
     jobs : int, optional
         Checks run at once (default: the number of CPUs).
-    limits : Limits
+    limits : RequestLimits
         Body size and rates per student.
     """
     service = Service(Catalogue(problems), store, Checker(jobs), open_access, limits)

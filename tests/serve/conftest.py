@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from dynsym.serve.app import Limits, create_app
+from dynsym.serve.app import RequestLimits, create_app
 from dynsym.serve.store import Store
 
 SLOTTED = Path("problems/ch1/ex1_06_slotted_guide.dyn")
@@ -23,6 +23,9 @@ def problems(tmp_path_factory) -> Path:
     (folder / "ch9").mkdir()
     (folder / "ch9" / "broken.dyn").write_text("frame N\nfind vel(P, N)\n")
     (folder / ".hidden.dyn").write_text("frame N\n")
+    (folder / "spin.dyn").write_text("# A disc spins at $\\omega = 3$ rad/s. Its angular velocity?\n"
+                                     "frame N\nframe A = rotate(N, z, 3*t)\n"
+                                     "find w = angvel(A, N) in N\n")
     return folder
 
 
@@ -40,6 +43,6 @@ def store():
 def served(problems, store):
     """A client of a server with tokens: ``(client, store, student token, instructor
     token)``."""
-    app = create_app(problems, store, jobs=2, limits=Limits(check_burst=100))
+    app = create_app(problems, store, jobs=2, limits=RequestLimits(check_burst=100))
     with client_of(app) as client:
         yield client, store, store.issue("ada"), store.issue("prof", role="instructor")

@@ -7,7 +7,7 @@ import json
 import pytest
 
 from dynsym.cli import main
-from dynsym.serve.app import Limits, create_app
+from dynsym.serve.app import RequestLimits, create_app
 from dynsym.serve.guard import CSRF_COOKIE
 
 from .conftest import RIGHT, client_of
@@ -112,7 +112,7 @@ def test_bad_requests_are_refused_with_a_reason(served, problems):
 
 
 def test_a_chunked_body_past_the_limit_is_refused(problems, store):
-    app = create_app(problems, store, open_access=True, limits=Limits(body_bytes=1000))
+    app = create_app(problems, store, open_access=True, limits=RequestLimits(body_bytes=1000))
 
     def chunks():
         for _ in range(10):
@@ -123,7 +123,7 @@ def test_a_chunked_body_past_the_limit_is_refused(problems, store):
 
 
 def test_each_student_has_a_rate_limit(problems, store):
-    app = create_app(problems, store, limits=Limits(check_burst=2, checks_per_second=0.01))
+    app = create_app(problems, store, limits=RequestLimits(check_burst=2, checks_per_second=0.01))
     ada, bob = store.issue("ada"), store.issue("bob")
     body = {"problem": "slotted", "answers": {"sdot": "6"}}
     with client_of(app) as client:

@@ -111,3 +111,16 @@ def test_a_student_checks_answers_and_the_instructor_sees_them(classroom, browse
     assert download.value.suggested_filename == "gradebook-canvas.csv"
     page.close()
     teacher.close()
+
+
+def test_math_in_the_statement_is_set_by_katex(classroom, browser, tmp_path):
+    server, tokens = classroom
+    page = browser.new_page(viewport={"width": 900, "height": 500})
+    _log_in(page, server.url, tokens["ada"])
+    page.goto(server.url + "/problems/spin")
+    title = page.locator("h1 .katex annotation")
+    title.wait_for(state="attached")
+    assert title.text_content() == r"\omega = 3"
+    assert page.locator("h1").inner_text().startswith("A disc spins at")
+    page.screenshot(path=tmp_path / "statement.png")
+    page.close()

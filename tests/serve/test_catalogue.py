@@ -9,7 +9,7 @@ from dynsym.serve.catalogue import Catalogue, UnknownProblem
 
 
 def test_names_are_paths_without_dyn_and_hidden_files_are_left_out(problems):
-    assert Catalogue(problems).names == ("ch9/broken", "slotted")
+    assert Catalogue(problems).names == ("ch9/broken", "slotted", "spin")
 
 
 def test_a_problem_is_derived_once_and_shows_its_statement(problems):
