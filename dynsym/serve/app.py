@@ -66,14 +66,16 @@ SECURITY_HEADERS = {
 
 @dataclass(frozen=True)
 class RequestLimits:
-    """The server's limits on requests: body bytes, and per student the checks and the
-    previews a second after a burst."""
+    """The server's limits on requests: body bytes; per student the checks and the
+    previews a second after a burst; per client address the login attempts."""
 
     body_bytes: int = 256 * 1024
     checks_per_second: float = 1.0
     check_burst: int = 10
     previews_per_second: float = 10.0
     preview_burst: int = 30
+    logins_per_second: float = 0.5
+    login_burst: int = 10
 
 
 class Service:
@@ -85,6 +87,7 @@ class Service:
         self.open_access = open_access
         self.check_rate = RateLimit(limits.checks_per_second, limits.check_burst)
         self.preview_rate = RateLimit(limits.previews_per_second, limits.preview_burst)
+        self.login_rate = RateLimit(limits.logins_per_second, limits.login_burst)
         self.templates = Jinja2Templates(directory=str(HERE / "templates"))
 
     # ---- who is asking ---------------------------------------------------------------
@@ -154,8 +157,9 @@ def _text(body: dict, key: str) -> str:
     return value
 
 
-def _limited(rate: RateLimit, account: Account) -> None:
-    if not rate.allow(account.student):
+def _limited(rate: RateLimit, who: Account | str) -> None:
+    """Refuse (429) a request over ``who``'s rate: a student's, or a client address's."""
+    if not rate.allow(who.student if isinstance(who, Account) else who):
         raise HTTPException(429, "too many requests: wait a moment and try again",
                             headers={"Retry-After": str(rate.retry_after())})
 
@@ -189,6 +193,7 @@ def _routes(service: Service) -> list:
         if not csrf_ok(request.cookies.get(CSRF_COOKIE), form.get(CSRF_FIELD)):
             raise HTTPException(403, "the form's CSRF token is missing or wrong: reload "
                                      "the page")
+        _limited(service.login_rate, request.client.host if request.client else "?")
         token = str(form.get("token", "")).strip()
         account = await run_in_threadpool(service.store.account, token) if token else None
         if account is None:

@@ -135,6 +135,16 @@ def test_each_student_has_a_rate_limit(problems, store):
     assert len(store.submissions()) == 3
 
 
+def test_login_attempts_are_limited_per_address(problems, store):
+    app = create_app(problems, store, limits=RequestLimits(login_burst=3,
+                                                           logins_per_second=0.01))
+    with client_of(app) as client:
+        csrf = _csrf(client)
+        codes = [client.post("/login", data={"token": "guess", "csrf": csrf}).status_code
+                 for _ in range(4)]
+    assert codes == [401, 401, 401, 429]
+
+
 def test_a_submission_sent_again_with_its_key_is_stored_once(served):
     client, store, ada, _ = served
     headers = {**_bearer(ada), "Idempotency-Key": "ada-1"}

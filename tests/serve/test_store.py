@@ -77,6 +77,20 @@ def test_tokens_and_submissions_survive_reopening_the_database(url):
     reopened.close()
 
 
+def test_the_web_checker_keeps_its_gradebook_in_postgresql(postgresql, problems):
+    from dynsym.serve.app import create_app
+
+    from .conftest import RIGHT, client_of
+    store = Store(postgresql)
+    token = store.issue("pg-ada")
+    with client_of(create_app(problems, store)) as client:
+        answered = client.post("/api/check", json={"problem": "slotted", "answers": RIGHT},
+                               headers={"Authorization": f"Bearer {token}"})
+    assert answered.json()["score"] == 1.0
+    mine, = [s for s in Store(postgresql).submissions("slotted") if s.student == "pg-ada"]
+    assert mine.id == int(answered.headers["x-submission-id"]) and mine.answers == RIGHT
+
+
 def test_a_new_token_revokes_the_old_one_and_tokens_are_stored_as_digests(tmp_path):
     url = f"sqlite:///{tmp_path / 'book.sqlite'}"
     store = Store(url)
