@@ -145,6 +145,9 @@ async def _json(request: Request) -> dict:
         body = json.loads(await request.body())
     except (ValueError, UnicodeDecodeError) as exc:
         raise HTTPException(400, f"the body is not JSON: {exc}") from None
+    except RecursionError:
+        raise HTTPException(400, "the body is not JSON this server reads: nested too "
+                                 "deeply") from None
     if not isinstance(body, dict):
         raise HTTPException(400, "the body must be a JSON object")
     return body
@@ -166,8 +169,13 @@ def _limited(rate: RateLimit, who: Account | str) -> None:
 
 async def _submit(service: Service, account: Account, name: str, answers,
                   key: str | None = None) -> tuple[dict, int]:
-    """Check and store a submission (committed before it is answered)."""
+    """Check and store a submission (committed before it is answered); one sent again
+    with the key of a stored one gets that one's report."""
     _limited(service.check_rate, account)
+    if key is not None:
+        stored = await run_in_threadpool(service.store.find, account.student, key)
+        if stored is not None:
+            return stored.report, stored.id
     problem = await service.problem(name)
     try:
         report = await run_in_threadpool(service.checker.check, problem, answers)

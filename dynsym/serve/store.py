@@ -18,6 +18,8 @@ Account(student='ada', role='student')
 True
 >>> [(s.student, s.problem, s.score) for s in store.submissions()]
 [('ada', 'ch1/spin', 1.0)]
+>>> store.find("ada", "k1").id == first, store.find("ada", "k2")
+(True, None)
 """
 
 from __future__ import annotations
@@ -164,6 +166,15 @@ class Store:
         query = sa.select(SUBMISSIONS).order_by(SUBMISSIONS.c.id)
         if problem is not None:
             query = query.where(SUBMISSIONS.c.problem == problem)
+        return self._read(query)
+
+    def find(self, student: str, key: str) -> Submission | None:
+        """The submission ``student`` sent with ``key``, if it is stored."""
+        found = self._read(sa.select(SUBMISSIONS).where((SUBMISSIONS.c.student == student)
+                                                        & (SUBMISSIONS.c.key == key)))
+        return found[0] if found else None
+
+    def _read(self, query) -> list[Submission]:
         with self.engine.connect() as db:
             rows = db.execute(query).all()
         return [Submission(r.id, r.student, r.problem, json.loads(r.answers), r.score,

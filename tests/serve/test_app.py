@@ -99,6 +99,7 @@ def test_bad_requests_are_refused_with_a_reason(served, problems):
     client, _, ada, _ = served
     post = lambda body, **kw: client.post("/api/check", headers=_bearer(ada), **body, **kw)
     assert post({"content": b"{not json"}).status_code == 400
+    assert "nested too deeply" in post({"content": b"[" * 100_000}).json()["error"]
     assert post({"json": {"problem": "nope", "answers": {}}}).json() == {
         "error": "there is no problem named 'nope'"}
     assert post({"json": {"problem": "slotted", "answers": ["v"]}}).status_code == 400
@@ -149,9 +150,11 @@ def test_a_submission_sent_again_with_its_key_is_stored_once(served):
     client, store, ada, _ = served
     headers = {**_bearer(ada), "Idempotency-Key": "ada-1"}
     body = {"problem": "slotted", "answers": {"sdot": "6"}}
-    ids = {client.post("/api/check", json=body, headers=headers).headers["x-submission-id"]
-           for _ in range(2)}
-    assert len(ids) == 1 and len(store.submissions()) == 1
+    first = client.post("/api/check", json=body, headers=headers)
+    again = client.post("/api/check", json={"problem": "slotted", "answers": {"sdot": "7"}},
+                        headers=headers)                     # the key's answers stand
+    assert first.headers["x-submission-id"] == again.headers["x-submission-id"]
+    assert again.json() == first.json() and len(store.submissions()) == 1
 
 
 def test_the_gradebook_page_and_its_exports(served):
