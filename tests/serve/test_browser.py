@@ -57,10 +57,14 @@ def _log_in(page, url, token):
     page.click("button[type=submit]")
 
 
-def _answer(page, name, text):
+def _answer(page, name, text, typed=False):
+    """Type (key by key) or paste ``text`` into the input of ``name``; its block."""
     box = page.locator(f'input.answer[data-name="{name}"]')
-    box.fill("")
-    box.press_sequentially(text, delay=5)
+    if typed:
+        box.fill("")
+        box.press_sequentially(text, delay=5)
+    else:
+        box.fill(text)
     return page.locator(f'.find[data-name="{name}"]')
 
 
@@ -74,7 +78,7 @@ def test_a_student_checks_answers_and_the_instructor_sees_them(classroom, browse
     page.wait_for_selector(".find .tex .katex")           # the finds set by KaTeX
     assert page.locator("h1").inner_text() == "Example 1.6 -- Slotted guide"
 
-    find = _answer(page, "v", "[-3, 3*sqrt(3), 0")
+    find = _answer(page, "v", "[-3, 3*sqrt(3), 0", typed=True)
     find.locator(".preview.error").wait_for()
     assert find.locator(".preview").inner_text().startswith("column 1: '[' is never closed")
     find = _answer(page, "v", RIGHT["v"])

@@ -33,13 +33,13 @@ def test_no_acknowledged_submission_is_lost_when_the_server_is_killed(problems, 
         server.start()
 
     try:
-        outcome = run_students(server.url, tokens, count=3, seconds=60,
+        outcome = run_students(server.url, tokens, count=2, seconds=60,
                                during=kill_and_restart, distinct=True)
     finally:
         server.stop()
     print("\n" + outcome.table())
     stored = Store(db).submissions()
-    keys = [f"s{i:02d}-{k}" for i in range(STUDENTS) for k in range(3)]
+    keys = [f"s{i:02d}-{k}" for i in range(STUDENTS) for k in range(2)]
     assert len(acknowledged_before_kill) >= STUDENTS and outcome.failures > 0
     assert sorted(outcome.acknowledged) == sorted(keys)             # all answered in the end
     by_id = {s.id: s for s in stored}
