@@ -7,7 +7,9 @@ expression syntax, or LaTeX by :mod:`latex`), :mod:`reference` holds the results
 is compared with, :mod:`equivalence` decides equality (:mod:`piecewise` for a piecewise
 result, region by region: :mod:`regions`), :mod:`feedback` says what is wrong,
 :mod:`verdict` holds the outcome, :mod:`sandbox` runs each answer in a limited child
-process, :mod:`checker` checks one answers file and :mod:`grading` a whole class.
+process, :mod:`checker` checks one answers file and :mod:`grading` a whole class;
+:mod:`lms` writes grades in the formats of Gradescope, PrairieLearn, Canvas and Moodle, and
+:mod:`autograder` a Gradescope autograder bundle.
 
 Examples
 --------

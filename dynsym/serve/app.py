@@ -6,7 +6,7 @@ result with a live preview, and the feedback; the form also works without the sc
 ``POST /api/check`` ``{"problem": NAME, "answers": {name: text}}`` returns ``dynsym check
 --format json``'s object (the stored submission's id in ``X-Submission-Id``; a request
 sent again with the same ``Idempotency-Key`` header is stored once) and ``POST
-/api/preview`` ``{"problem", "name", "answer"}`` returns ``{"latex", "error", "column"}``.
+/api/preview`` ``{"problem", "answer"}`` returns ``{"latex", "error", "column"}``.
 
 Every request but the static files carries a token (``Authorization: Bearer TOKEN``, or
 the cookie the login form sets), unless the server is ``open`` (a student's own machine).

@@ -87,7 +87,7 @@ def _csrf(client):
 def test_preview_shows_the_reading_or_the_error_with_its_column(served):
     client, _, ada, _ = served
     ask = lambda text: client.post("/api/preview", headers=_bearer(ada), json={
-        "problem": "slotted", "name": "v", "answer": text}).json()
+        "problem": "slotted", "answer": text}).json()
     assert ask("-36*N.y") == {"latex": r"- 36 \hat{\mathbf{y}}_{N}", "error": None,
                               "column": None}
     assert ask("3*(N.x") == {"latex": None, "column": 3,

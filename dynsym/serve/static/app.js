@@ -42,7 +42,7 @@ function watch(input, problem) {
       const text = input.value, mine = ++asked;
       if (!text.trim()) { shown.textContent = ""; shown.classList.remove("error"); return; }
       try {
-        const answer = await post("/api/preview", {problem, name: input.dataset.name, answer: text});
+        const answer = await post("/api/preview", {problem, answer: text});
         if (mine !== asked) return;                      // a later keystroke has its own
         shown.classList.remove("error");
         if (answer.latex !== null) tex(shown, answer.latex);
