@@ -41,3 +41,16 @@ def test_the_instructors_settings_go_with_the_problem(tmp_path):
     bundle = write_bundle(problem, tmp_path / "bundle")
     assert (bundle / "problem.check.toml").read_text() == "[check]\nrtol = 1e-6\n"
     assert '--settings "$source/problem.check.toml"' in (bundle / "run_autograder").read_text()
+
+
+def test_the_bundles_copy_of_dynsym_builds_as_setup_sh_installs_it(tmp_path):
+    import zipfile
+    bundle = write_bundle(SLOTTED, tmp_path / "bundle")
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
+                    "--no-build-isolation", "-w", str(tmp_path / "wheel"),
+                    str(bundle / "dynsym-src")], check=True, cwd=tmp_path,
+                   capture_output=True)
+    wheel, = (tmp_path / "wheel").glob("dynsym-*.whl")
+    names = set(zipfile.ZipFile(wheel).namelist())
+    assert {"dynsym/cli.py", "dynsym/check/latex.lark", "dynsym/dsl/grammar.lark",
+            "dynsym/serve/templates/problem.html"} <= names
