@@ -33,7 +33,7 @@ def test_no_acknowledged_submission_is_lost_when_the_server_is_killed(problems, 
         server.start()
 
     try:
-        outcome = run_students(server.url, tokens, count=2, seconds=60,
+        outcome = run_students(server.url, tokens, count=2, seconds=120,
                                during=kill_and_restart, distinct=True)
     finally:
         server.stop()
