@@ -36,6 +36,7 @@ class Entry:
     count: int
     last: datetime
     latest_report: dict
+    latest_answers: dict
 
 
 def entries(submissions: list[Submission]) -> list[Entry]:
@@ -46,7 +47,7 @@ def entries(submissions: list[Submission]) -> list[Entry]:
         best = s.score if before is None else max(before.best, s.score)
         count = 1 if before is None else before.count + 1
         found[(s.student, s.problem)] = Entry(s.student, s.problem, best, s.score, count,
-                                              s.received, s.report)
+                                              s.received, s.report, s.answers)
     return [found[key] for key in sorted(found)]
 
 

@@ -77,6 +77,8 @@ def test_the_form_works_without_the_script_and_never_renders_an_answer_as_html(s
     assert "script-src 'self'" in page.headers["content-security-policy"]
     gradebook = client.get("/instructor", headers=_bearer(prof))
     assert hostile not in gradebook.text and "unusable answer" in gradebook.text
+    assert '<code class="answer-text">&lt;script&gt;alert(1)&lt;/script&gt;</code>' in \
+        gradebook.text
 
 
 def _csrf(client):
