@@ -191,8 +191,9 @@ def _routes(service: Service) -> list:
         account, _ = await service.who(request)
         if account is None:
             return RedirectResponse("/login", 303)
-        return service.page(request, "home.html", {"account": account,
-                                                   "problems": service.catalogue.names})
+        catalogue = service.catalogue
+        return service.page(request, "home.html", {
+            "account": account, "problems": [(n, catalogue.title(n)) for n in catalogue.names]})
 
     async def login(request: Request):
         if request.method == "GET":

@@ -11,6 +11,8 @@ Examples
 >>> problems = Catalogue("problems/ch1")
 >>> "ex1_06_slotted_guide" in problems.names
 True
+>>> problems.title("ex1_06_slotted_guide")
+'Example 1.6 -- Slotted guide'
 >>> problem = problems.get("ex1_06_slotted_guide")
 >>> problem.title
 'Example 1.6 -- Slotted guide'
@@ -93,11 +95,23 @@ class Catalogue:
             raise NotADirectoryError(2, "not a folder of problems", str(folder))
         self.files = problem_files(self.folder)
         self._ready: dict[str, Problem | DynsymError] = {}
+        self._titles: dict[str, str] = {}
         self._locks = {name: threading.Lock() for name in self.files}
 
     @property
     def names(self) -> tuple[str, ...]:
         return tuple(self.files)
+
+    def title(self, name: str) -> str:
+        """The title of the problem ``name`` (the first sentence of its statement), read
+        without deriving it; an unreadable file's name."""
+        if name not in self._titles:
+            try:
+                text = self.files[name].read_text(encoding="utf-8")
+                self._titles[name] = statement(text)[0]
+            except (OSError, UnicodeDecodeError):
+                self._titles[name] = name
+        return self._titles[name]
 
     def get(self, name: str) -> Problem:
         """The problem ``name``, derived now if it was not yet.

@@ -183,6 +183,7 @@ def test_an_open_server_needs_no_token(problems, store):
         home = client.get("/")
         assert home.status_code == 200 and 'href="/problems/slotted"' in home.text
         assert "ch9/broken" in home.text and ".hidden" not in home.text
+        assert "Example 1.6 -- Slotted guide" in home.text
         page = client.get("/problems/slotted")
         assert 'data-tex="\\operatorname{vel}' in page.text
         assert "Example 1.6 -- Slotted guide" in page.text
