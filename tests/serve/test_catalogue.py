@@ -38,3 +38,12 @@ def test_only_required_results_get_an_input(tmp_path):
                                        "find w = angvel(A, N) in N\nfind x = 2\n")
     (tmp_path / "spin.check.toml").write_text("[check]\nrequired = ['x']\n")
     assert [f.name for f in Catalogue(tmp_path).get("spin").finds] == ["x"]
+
+
+def test_titles_are_read_without_deriving_and_an_unreadable_file_keeps_its_name(tmp_path):
+    (tmp_path / "ok.dyn").write_text("# Spin. A disc.\nframe N\n")
+    (tmp_path / "latin.dyn").write_bytes(b"# Caf\xe9\nframe N\n")
+    catalogue = Catalogue(tmp_path)
+    assert (catalogue.title("ok"), catalogue.title("latin")) == ("Spin", "latin")
+    with pytest.raises(DynsymError, match="latin.dyn:1:"):
+        catalogue.get("latin")
