@@ -1,5 +1,3 @@
-"""Kinematics: the seed's Chapter 1 methods, computed from a model."""
-
-from .engine import Kinematics
-
-__all__ = ["Kinematics"]
+"""Kinematics: the seed's Chapter 1 analyses built on the model's engine
+(:class:`dynsym.model.Kinematics`): path coordinates, moving frames, contact, instant
+centres, independence of constraints."""

@@ -1,7 +1,7 @@
 """The model: frozen values for everything a DSL file declares, and what it asks.
 
 A :class:`Model` owns the frame tree and the point tree. Kinematic quantities are not
-stored here; they are computed from the model by :class:`dynsym.kinematics.Kinematics`
+stored here; they are computed from the model by :class:`dynsym.model.Kinematics`
 (available as ``model.kinematics``, cached per model). Models are changed only by making
 new ones (``model.add(element)``), so a result can never depend on the order in which
 things were set.
@@ -29,6 +29,7 @@ from ..errors import Span
 from ..expr.nodes import Node
 from .kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Load, Particle,
                        Potential, Spring, Torque, TorsionSpring)
+from .engine import Kinematics
 from .orientation import Spin, Step
 from .vector import Vector
 
@@ -403,5 +404,4 @@ class Model:
     @functools.cached_property
     def kinematics(self):
         """The kinematics engine of this model (computed on first use, then cached)."""
-        from ..kinematics.engine import Kinematics
         return Kinematics(self)

@@ -3,7 +3,7 @@
 A :class:`Vector` is immutable. Addition and scaling never change a part's basis, so a
 vector written ``a*A.y + l*sin(theta)*B.z`` keeps its two parts; only operations that need
 a common basis (dot and cross products, expressing in a frame, differentiating) go through
-the direction-cosine matrices of :class:`dynsym.kinematics.Kinematics`.
+the direction-cosine matrices of :class:`dynsym.model.Kinematics`.
 
 Examples
 --------

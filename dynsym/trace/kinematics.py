@@ -37,7 +37,7 @@ from typing import Callable
 import sympy as sp
 
 from ..kinematics import moving_frame
-from ..kinematics.engine import Kinematics
+from ..model.engine import Kinematics
 from ..model.vector import Vector
 from ..output.printing import latex
 from .steps import Step, Term

@@ -31,10 +31,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..model.model import Model
-from ..model.orientation import compose_angvel, compose_dcm, inverse, merge_rotations
-from ..model.symbols import t
-from ..model.vector import Vector
+from .orientation import compose_angvel, compose_dcm, inverse, merge_rotations
+from .symbols import t
+from .vector import Vector
 
 
 class Kinematics:
@@ -45,7 +44,7 @@ class Kinematics:
     model : Model
     """
 
-    def __init__(self, model: Model):
+    def __init__(self, model):
         self.model = model
         self._memo: dict = {}
 
