@@ -26,7 +26,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..model.vector import Vector
-from .engine import Kinematics
+from ..model.engine import Kinematics
 
 
 class NoInstantCentre(ValueError):

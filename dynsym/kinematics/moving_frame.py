@@ -30,7 +30,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..model.vector import Vector
-from .engine import Kinematics
+from ..model.engine import Kinematics
 
 
 @dataclass(frozen=True)

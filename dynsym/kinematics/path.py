@@ -28,7 +28,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..model.vector import Vector
-from .engine import Kinematics
+from ..model.engine import Kinematics
 
 
 def speed(k: Kinematics, point: str, frame: str) -> sp.Expr:
