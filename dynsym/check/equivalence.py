@@ -35,7 +35,7 @@ from itertools import islice
 import sympy as sp
 
 from ..model.symbols import freeze, t
-from ..queries.simplify import tidy
+from ..expr.simplify import tidy
 from .sampling import draw
 
 

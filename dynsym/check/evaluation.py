@@ -25,7 +25,7 @@ from ..expr import nodes as ex
 from ..expr.evaluate import Evaluator
 from ..expr.values import Kind
 from ..model.model import Model
-from ..queries.instant import at_instant
+from ..expr.instant import at_instant
 from .reading import Reading
 from .reference import Target
 

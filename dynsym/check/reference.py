@@ -24,7 +24,7 @@ import sympy as sp
 
 from ..model.model import Constant, Model
 from ..queries.derive import derive
-from ..queries.instant import at_instant
+from ..expr.instant import at_instant
 from ..queries.results import FindResult, Results
 from ..trace.eom import row_terms
 

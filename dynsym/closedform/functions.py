@@ -23,7 +23,7 @@ from ..expr.values import Kind
 from ..kinetics import loads as loads_
 from ..kinetics import momentum as momentum_
 from ..model.symbols import derivative
-from ..queries.instant import at_instant
+from ..expr.instant import at_instant
 from . import energy, impulse as impulse_, work as work_
 from .answer import NoClosedForm
 from .oscillator import LinearOscillator

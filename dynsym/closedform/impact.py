@@ -43,7 +43,7 @@ from ..kinetics.momentum import kinetic_energy
 from ..model.model import Instant, Model
 from ..model.symbols import derivative
 from ..model.vector import AXES, Vector
-from ..queries.instant import at_instant
+from ..expr.instant import at_instant
 from .answer import Answer, step, term
 
 

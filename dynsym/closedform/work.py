@@ -37,7 +37,7 @@ from ..kinetics.momentum import kinetic_energy, varying_mass
 from ..model.model import Model
 from ..model.symbols import derivative, freeze, t, time_functions
 from ..model.vector import Vector
-from ..queries.instant import at_instant
+from ..expr.instant import at_instant
 from .answer import Answer, NoClosedForm, step, term
 
 

@@ -33,7 +33,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
 from ..output.printing import text
-from ..queries.simplify import collected_entries, fits, textbook, tidy
+from ..expr.simplify import collected_entries, fits, textbook, tidy
 
 
 @dataclass(frozen=True)
@@ -83,7 +83,7 @@ def _name(speed) -> str:
 
 
 def _textbook(matrix, label: Callable) -> tuple[sp.ImmutableMatrix, tuple]:
-    """Every entry in textbook form (:func:`~dynsym.queries.simplify.collected`), in
+    """Every entry in textbook form (:func:`~dynsym.expr.simplify.collected`), in
     symengine straight from the derivation when the matrix is still there; and the labels
     (``label(i, j)``) of the entries left as derived (over the budget)."""
     if isinstance(matrix, Deferred) and matrix.varying:
@@ -124,7 +124,7 @@ class EquationsOfMotion:
         speeds have rows). :attr:`labels` names every row.
     as_derived : tuple
         After :meth:`simplified`, the entries left as derived because their expansion
-        exceeds the budget (:data:`~dynsym.queries.simplify.EXPANDED_TERMS`), labelled
+        exceeds the budget (:data:`~dynsym.expr.simplify.EXPANDED_TERMS`), labelled
         ``"M[i,j]"`` and ``"f[i]"`` from 1.
 
     The matrices may be given :class:`Deferred`: they stay in the derivation's (fast)

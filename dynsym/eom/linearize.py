@@ -35,8 +35,8 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import derivative
-from ..queries.instant import at_instant
-from ..queries.simplify import tidy
+from ..expr.instant import at_instant
+from ..expr.simplify import tidy
 from . import derive_eom
 from .state import State
 

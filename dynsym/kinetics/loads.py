@@ -34,7 +34,7 @@ from ..model.kinetics import (Damper, Drag, Force, Gravity, Particle, Potential,
 from ..model.model import Model
 from ..model.orientation import compose_angvel
 from ..model.symbols import derivative, t
-from ..queries.simplify import tidy
+from ..expr.simplify import tidy
 from ..model.vector import Vector
 
 

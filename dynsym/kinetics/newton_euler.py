@@ -31,7 +31,7 @@ from __future__ import annotations
 from ..model.kinetics import Body, Particle
 from ..model.model import Model
 from ..model.vector import Vector
-from ..queries.simplify import tidy
+from ..expr.simplify import tidy
 from .loads import frame_torques, point_forces
 from .momentum import angular_momentum, constant_masses, momentum
 

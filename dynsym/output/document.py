@@ -31,7 +31,7 @@ from abc import ABC, abstractmethod
 
 import sympy as sp
 
-from ..queries.simplify import tidy
+from ..expr.simplify import tidy
 from .derivation import heading, step_rows
 from .latex import eom_rows, escape_text, find_rows, solve_result, vector
 from .printing import latex

@@ -35,9 +35,9 @@ from ..expr.nodes import unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step
-from .instant import PowerTooLarge, at_instant
+from ..expr.instant import PowerTooLarge, at_instant
 from .results import FindResult, Results, SolveResult, TermResult
-from .simplify import textbook, tidy
+from ..expr.simplify import textbook, tidy
 from .solve import solve
 
 _UNDEFINED = (sp.zoo, sp.nan, sp.oo, -sp.oo)

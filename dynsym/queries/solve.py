@@ -38,8 +38,8 @@ from ..expr.values import Kind
 from ..model.model import Equation, Instant, Model, Solve
 from ..model.symbols import freeze, order_of
 from ..output.printing import text
-from .instant import at_instant
-from .simplify import is_zero, tidy
+from ..expr.instant import at_instant
+from ..expr.simplify import is_zero, tidy
 
 
 @dataclass(frozen=True)

@@ -20,7 +20,7 @@ from dynsym.model.vector import Vector
 from dynsym.output.formats import FORMATS
 
 from ..acceptance.answers import PROBLEMS
-from dynsym.queries.instant import at_instant
+from dynsym.expr.instant import at_instant
 
 DISCS = """
 coordinates x1, y1, x2, y2

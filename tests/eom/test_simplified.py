@@ -16,7 +16,7 @@ from benchmarks.eom_derivation import chain_dsl, pendulum_dsl
 from dynsym.eom import derive_eom
 from dynsym.errors import DynsymError
 from dynsym.model.symbols import freeze
-from dynsym.queries.simplify import tidy
+from dynsym.expr.simplify import tidy
 
 PROBLEMS = Path(__file__).resolve().parents[2] / "problems"
 FILES = sorted(PROBLEMS.rglob("*.dyn"))
@@ -103,7 +103,7 @@ def test_simplification_is_bounded():
 
 def test_entries_over_the_budget_stay_as_derived_and_the_output_says_so(monkeypatch):
     from dynsym.output.formats import FORMATS
-    from dynsym.queries import simplify
+    from dynsym.expr import simplify
     from dynsym.queries.results import Results
 
     monkeypatch.setattr(simplify, "EXPANDED_TERMS", 4)     # the forcing's expand to 5 and 6

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 import dynsym
 from dynsym.errors import DynsymError
 from dynsym.model.symbols import constant, coordinate, derivative, t
-from dynsym.queries.instant import at_instant
+from dynsym.expr.instant import at_instant
 
 th, x = coordinate("theta"), coordinate("x")
 D = lambda f, n=1: derivative(f, n)  # noqa: E731
