@@ -50,8 +50,8 @@ def _sorted(values):
 
 def run_dynsym(speeds):
     import dynsym
-    from dynsym.linear.reduction import linear_model
-    from dynsym.linear.system import ConstrainedSystem
+    from dynsym.eom.reduction import linear_model
+    from dynsym.eom.system import ConstrainedSystem
     start = time.perf_counter()
     model = dynsym.load(FILE)
     loaded = time.perf_counter()

@@ -38,6 +38,7 @@ from ..model.symbols import derivative
 from ..expr.instant import at_instant
 from ..expr.simplify import tidy
 from . import derive_eom
+from .reduction import linear_model
 from .state import State
 
 
@@ -123,9 +124,8 @@ def _positive_sample(expr) -> dict:
 
 def state_matrix(model: Model, values: dict) -> sp.Matrix:
     """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``; with constraints,
-    in floating point, in the independent states (:mod:`dynsym.linear.reduction`)."""
+    in floating point, in the independent states (:mod:`dynsym.eom.reduction`)."""
     if model.constraints:
-        from ..linear.reduction import linear_model
         return sp.Matrix(linear_model(model, values).matrix)
     M0, C0, K0, _ = linear_matrices(model, values)
     n = M0.rows

@@ -27,7 +27,7 @@ import numpy as np
 
 from .. import load
 from ..errors import Diagnostic, ModelError
-from .reduction import linear_model
+from ..eom.reduction import linear_model
 from .report import complex_text, scale_of, table, to_dict
 from .sweep import ParameterStudy, status
 

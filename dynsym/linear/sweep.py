@@ -39,8 +39,8 @@ from scipy.optimize import brentq
 
 from ..errors import Span
 from ..model.model import Model
-from .reduction import LinearModel, essential_states, linear_model
-from .system import ConstrainedSystem
+from ..eom.reduction import LinearModel, essential_states, linear_model
+from ..eom.system import ConstrainedSystem
 
 #: Root finding stops when the bracket is this narrow.
 ROOT_TOLERANCE = 1e-13

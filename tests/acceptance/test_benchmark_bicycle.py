@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 import dynsym
-from dynsym.linear.reduction import linear_model
+from dynsym.eom.reduction import linear_model
 from dynsym.linear.sweep import ParameterStudy
-from dynsym.linear.system import ConstrainedSystem
+from dynsym.eom.system import ConstrainedSystem
 
 FILE = Path(__file__).resolve().parents[2] / "problems" / "benchmark_bicycle.dyn"
 

@@ -9,7 +9,7 @@ import pytest
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
 from dynsym.linear.command import Grid
 
-from .models import PROBLEMS
+from tests.eom.linear_models import PROBLEMS
 
 DISC = str(PROBLEMS / "rolling_disc.dyn")
 

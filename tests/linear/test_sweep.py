@@ -10,7 +10,7 @@ import pytest
 
 from dynsym.linear.sweep import ParameterStudy, margin, status
 
-from .models import constant, parse, problem
+from tests.eom.linear_models import constant, parse, problem
 
 OSCILLATOR = """
 constants k = 4, c, m = 1, L = 1

@@ -11,9 +11,9 @@ import pytest
 import sympy as sp
 
 import dynsym
-from dynsym.linear.reduction import LinearModel, essential_states, linear_model
+from dynsym.eom.reduction import LinearModel, essential_states, linear_model
 
-from .models import CARTESIAN_PENDULUM, PROBLEMS, RAIL, constant, parse, problem
+from .linear_models import CARTESIAN_PENDULUM, PROBLEMS, RAIL, constant, parse, problem
 
 
 def _linear(model, instant, **extra):

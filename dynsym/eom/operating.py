@@ -25,7 +25,7 @@ Examples
 ... constraint y = l*sin(x)
 ... instant S: x = 1.2, x' = 0.5
 ... ''')
->>> from dynsym.linear.system import ConstrainedSystem
+>>> from dynsym.eom.system import ConstrainedSystem
 >>> point = operating_point(ConstrainedSystem.of(m), m, dict(m.instant("S").values))
 >>> round(float(point.q[1]), 6), point.dependent_coordinates      # 2 sin(1.2)
 (1.864078, (1,))

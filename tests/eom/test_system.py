@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from dynsym.linear.system import ConstrainedSystem
+from dynsym.eom.system import ConstrainedSystem
 
-from .models import CARTESIAN_PENDULUM, parse, problem
+from .linear_models import CARTESIAN_PENDULUM, parse, problem
 
 
 @pytest.fixture(scope="module")

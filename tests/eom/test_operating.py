@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from dynsym.errors import ModelError
-from dynsym.linear.operating import operating_point
-from dynsym.linear.system import ConstrainedSystem
+from dynsym.eom.operating import operating_point
+from dynsym.eom.system import ConstrainedSystem
 
-from .models import CARTESIAN_PENDULUM, PLANAR, RAIL, constant, parse, problem
+from .linear_models import CARTESIAN_PENDULUM, PLANAR, RAIL, constant, parse, problem
 
 
 def _point(model, instant, **extra):

@@ -1,4 +1,4 @@
-"""Small constrained models shared by the tests of dynsym.linear."""
+"""Small constrained models shared by the tests of the linearization (dynsym.eom.operating, .system, .reduction) and of dynsym.linear."""
 
 from __future__ import annotations
 

@@ -35,12 +35,12 @@ import numpy as np
 import sympy as sp
 import symengine as se
 
-from ..eom.constraints import acceleration_rest, velocity_form
-from ..eom.generalized import Projector
-from ..eom.kane import inertia_terms
+from .constraints import acceleration_rest, velocity_form
+from .generalized import Projector
+from .kane import inertia_terms
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
-from ..eom.state import State, with_fallback
+from .state import State, with_fallback
 from ..model.symbols import t
 
 #: The compiled pieces, in the order of the compiled function's output.

@@ -1,6 +1,6 @@
 """The state matrix of a constrained model in its independent states.
 
-At an operating point (:mod:`dynsym.linear.operating`) the constraints are linearized,
+At an operating point (:mod:`dynsym.eom.operating`) the constraints are linearized,
 ``G dq = 0`` and ``A du + B_q dq = 0``, which gives the coordinates and speeds from the
 independent ones: ``dq = C_q dq_i`` with ``dq_d = -G_d^-1 G_i dq_i``, and
 ``du = P du_i + D dq`` with ``P = [I; -A_d^-1 A_i]`` (the admissible speeds) and
