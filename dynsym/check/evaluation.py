@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from dataclasses import fields, replace
 
-from ..expr import nodes as ex
+from ..dsl import nodes as ex
 from ..expr.evaluate import Evaluator
 from ..expr.values import Kind
 from ..model.model import Model

@@ -1,6 +1,6 @@
 """LaTeX answers, parsed by our own lark grammar (``latex.lark``) into expression nodes.
 
-The nodes are the DSL's (:mod:`dynsym.expr.nodes`), so a LaTeX answer is evaluated, bounded
+The nodes are the DSL's (:mod:`dynsym.dsl.nodes`), so a LaTeX answer is evaluated, bounded
 and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\ddot{x}``,
 ``\\frac{}{}``, ``\\sqrt{}``, ``\\sin`` and the other functions (also ``\\sin^{2}``),
 ``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, greek letters as names, subscripts
@@ -13,7 +13,7 @@ multiplies.
 
 Examples
 --------
->>> from dynsym.expr.nodes import unparse
+>>> from dynsym.dsl.nodes import unparse
 >>> unparse(parse_latex(r"m l^{2} \\ddot{\\theta} + \\frac{g}{l}\\sin{\\left(\\theta \\right)}"))
 "m*l^2*theta'' + g/l*sin(theta)"
 >>> unparse(parse_latex(r"- \\omega \\hat{\\mathbf{x}}_{A}"))
@@ -30,7 +30,7 @@ from lark.exceptions import UnexpectedInput, VisitError
 
 from ..dsl.parser import ExpressionRules, parse_expression
 from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source, Span
-from ..expr import nodes as ex
+from ..dsl import nodes as ex
 from ..limits import DEFAULT_LIMITS, Limits
 
 #: LaTeX function macros and the DSL function each one is.
@@ -50,7 +50,7 @@ def _lark() -> Lark:
 
 
 class _ToNodes(ExpressionRules, Transformer_NonRecursive):
-    """A LaTeX parse tree to :mod:`dynsym.expr.nodes`, with spans in ``source``."""
+    """A LaTeX parse tree to :mod:`dynsym.dsl.nodes`, with spans in ``source``."""
 
     def __init__(self, source: Source, limits: Limits):
         super().__init__()

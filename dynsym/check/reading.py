@@ -7,7 +7,7 @@ and each side parsed on its own. Errors are reported at their place in the answe
 
 Examples
 --------
->>> from dynsym.expr.nodes import unparse
+>>> from dynsym.dsl.nodes import unparse
 >>> r = read("m*l^2*theta'' + m*g*l*sin(theta) = 0")
 >>> unparse(r.left), unparse(r.right), r.syntax
 ("m*l^2*theta'' + m*g*l*sin(theta)", '0', 'dsl')
@@ -22,7 +22,7 @@ from dataclasses import dataclass, replace
 
 from ..dsl.parser import parse_expression
 from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source, Span
-from ..expr import nodes as ex
+from ..dsl import nodes as ex
 from ..limits import DEFAULT_LIMITS, Limits
 from .answers import Answer
 from .latex import parse_latex

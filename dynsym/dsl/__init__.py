@@ -1,1 +1,2 @@
-"""The DSL: grammar, parser (text to syntax tree) and builder (syntax tree to model)."""
+"""The DSL: grammar, syntax trees (statements, expression nodes), parser (text to syntax
+tree) and builder (syntax tree to model)."""

@@ -18,7 +18,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError
-from ..expr import nodes as ex
+from . import nodes as ex
 from ..expr.evaluate import BUILTIN_NAMES, Evaluator
 from ..expr.functions import FUNCTIONS
 from ..expr.values import Kind

@@ -11,7 +11,7 @@ Examples
 >>> stmts = parse("frame N\\nfind angvel(N, N) in N")
 >>> [type(s).__name__ for s in stmts]
 ['FrameDecl', 'FindStmt']
->>> from dynsym.expr.nodes import unparse
+>>> from dynsym.dsl.nodes import unparse
 >>> unparse(parse_expression("l*sin(theta)^2 + theta''"))
 "l*sin(theta)^2 + theta''"
 """
@@ -31,7 +31,7 @@ from lark.exceptions import (UnexpectedCharacters, UnexpectedInput, UnexpectedTo
 from ..errors import (Diagnostic, DslSyntaxError, DynsymError, ErrorCollector, LimitError,
                       Source, Span)
 from ..limits import DEFAULT_LIMITS, Limits
-from ..expr import nodes as ex
+from . import nodes as ex
 from . import syntax as sx
 
 KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
@@ -135,7 +135,7 @@ def _split(source: Source, limits: Limits, errors: ErrorCollector) -> list[_Chun
 def pair_rule(node_type: type, op: str):
     """A transformer callback building ``node_type(op, left, right)`` from a rule's first
     and last children (a ``pow`` has the operator token between its operands): a
-    :class:`~dynsym.expr.nodes.BinOp` or a :class:`~dynsym.expr.nodes.Condition`."""
+    :class:`~dynsym.dsl.nodes.BinOp` or a :class:`~dynsym.dsl.nodes.Condition`."""
     @v_args(meta=True)
     def method(self, meta, children):
         return node_type(op, children[0], children[-1], span=self.span(meta))

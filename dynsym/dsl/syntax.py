@@ -2,7 +2,7 @@
 
 These nodes say what was written, with source spans; :mod:`dynsym.dsl.builder` turns them
 into a :class:`~dynsym.model.Model`. Expressions inside statements are
-:mod:`dynsym.expr.nodes` trees.
+:mod:`dynsym.dsl.nodes` trees.
 """
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from ..errors import Span
-from ..expr.nodes import Node
+from .nodes import Node
 
 
 @dataclass(frozen=True)

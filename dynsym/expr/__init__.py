@@ -1,1 +1,2 @@
-"""Expressions: syntax nodes, the function registry, evaluation against a model."""
+"""Expressions: values and their evaluation against a model, simplification, values at an
+instant."""

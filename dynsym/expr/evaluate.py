@@ -28,7 +28,7 @@ from ..limits import DEFAULT_LIMITS, Limits, power_too_large
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import AXES, Vector
-from . import nodes as ex
+from ..dsl import nodes as ex
 from .functions import FUNCTIONS, CallError
 from .values import OPERATION_HINTS, OPERATIONS, Kind, Location, Value, carried
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 
 from ..errors import Span
-from ..expr.nodes import Node
+from ..dsl.nodes import Node
 from .kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Load, Particle,
                        Potential, Spring, Torque, TorsionSpring)
 from .engine import Kinematics

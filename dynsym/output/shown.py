@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..expr import nodes as ex
+from ..dsl import nodes as ex
 from ..expr.evaluate import Evaluator
 from ..expr.functions import SCALAR_FUNCTIONS
 from ..model.model import Model

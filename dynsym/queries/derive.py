@@ -31,7 +31,7 @@ from ..eom import derive_eom
 from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
 from ..expr.evaluate import Evaluator
 from ..expr.values import Kind, Value
-from ..expr.nodes import unparse
+from ..dsl.nodes import unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step

@@ -33,7 +33,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, SolveError, Span
 from ..expr.evaluate import RELATIONS, Evaluator
-from ..expr.nodes import unparse
+from ..dsl.nodes import unparse
 from ..expr.values import Kind
 from ..model.model import Equation, Instant, Model, Solve
 from ..model.symbols import freeze, order_of

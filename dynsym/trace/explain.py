@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from typing import Callable
 
-from ..expr.nodes import Call, unparse
+from ..dsl.nodes import Call, unparse
 from ..model.model import Find, Model
 from .eom import eom_steps
 from .kinematics import acc_steps, angacc_steps, angvel_steps, vel_steps, via_steps

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..expr import nodes as ex
+from ..dsl import nodes as ex
 from ..model.model import Model
 from ..output.printing import latex
 from ..output.shown import shown

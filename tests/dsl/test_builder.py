@@ -9,7 +9,7 @@ import dynsym
 from dynsym.dsl.builder import RESERVED, build
 from dynsym.dsl.parser import parse
 from dynsym.errors import ModelError
-from dynsym.expr import nodes as ex
+from dynsym.dsl import nodes as ex
 from dynsym.model.model import Find, Solve
 from dynsym.model.orientation import AxisRotation, Spin
 from dynsym.model.symbols import constant, coordinate, derivative, freeze, t

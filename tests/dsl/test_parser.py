@@ -12,8 +12,8 @@ from hypothesis import strategies as st
 from dynsym.dsl import syntax as sx
 from dynsym.dsl.parser import parse, parse_expression, parse_recovering
 from dynsym.errors import DslSyntaxError, DynsymError, LimitError
-from dynsym.expr import nodes as ex
-from dynsym.expr.nodes import unparse
+from dynsym.dsl import nodes as ex
+from dynsym.dsl.nodes import unparse
 from dynsym.limits import Limits
 
 N, P = ex.Name("N"), ex.Name("P")

@@ -10,7 +10,7 @@ from dynsym.dsl.parser import parse_expression
 from dynsym.errors import LimitError, ModelError
 from dynsym.expr.evaluate import BUILTIN_NAMES, Evaluator
 from dynsym.expr.functions import FUNCTIONS
-from dynsym.expr.nodes import unparse
+from dynsym.dsl.nodes import unparse
 from dynsym.expr.values import OPERATIONS, Kind, Location
 from dynsym.limits import Limits
 from dynsym.model.symbols import constant, coordinate, derivative, t

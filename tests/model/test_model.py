@@ -12,7 +12,7 @@ from dynsym.model.model import (Constant, Coordinate, Find, Frame, GivenFunction
 from dynsym.model.orientation import AxisRotation, Spin
 from dynsym.model.symbols import coordinate, derivative, t
 from dynsym.model.vector import Vector
-from dynsym.expr.nodes import Name
+from dynsym.dsl.nodes import Name
 
 theta = coordinate("theta")
 

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from dynsym.dsl.parser import parse_expression
 from dynsym.errors import Source, Span
-from dynsym.expr.nodes import (Attr, BinOp, Call, Components, Name, Neg, Number, Primed,
+from dynsym.dsl.nodes import (Attr, BinOp, Call, Components, Name, Neg, Number, Primed,
                                unparse, walk)
 
 a, b, c = Name("a"), Name("b"), Name("c")
