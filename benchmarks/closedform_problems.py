@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 import dynsym
-from dynsym.expr.functions import FUNCTIONS
+from dynsym.queries.functions import FUNCTIONS
 
 ROOT = Path(__file__).resolve().parents[1]
 #: A problem that calls one of the closed-form functions, or has an impact, is benchmarked.

@@ -1,5 +1,5 @@
-"""A closed-form answer with the steps that produced it, kept as data so that an output
-can show the method: which principle, which terms, the value.
+"""The steps of a closed-form answer (an :class:`~dynsym.expr.values.Answer`), kept as
+data so that an output can show the method: which principle, which terms, the value.
 
 The steps are :class:`dynsym.trace.Step` values with scalar terms (each value alone in a
 1-tuple), so one printer lays out every derivation, kinematic or closed-form.
@@ -7,6 +7,7 @@ The steps are :class:`dynsym.trace.Step` values with scalar terms (each value al
 Examples
 --------
 >>> import sympy as sp
+>>> from dynsym.expr.values import Answer
 >>> T1, W = sp.symbols("T1 W")
 >>> a = Answer(T1 + W, (step("work-energy", "T_2", T1 + W,
 ...                          (term("kinetic energy in state 1", "T_1", T1),
@@ -17,8 +18,6 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from ..errors import SolveError
 from ..trace.steps import Step, Term
 
@@ -26,14 +25,6 @@ from ..trace.steps import Step, Term
 class NoClosedForm(SolveError):
     """sympy finds no closed form (a motion, an integral, a period): the numeric route is
     the way on."""
-
-
-@dataclass(frozen=True)
-class Answer:
-    """A value and its steps (:class:`~dynsym.trace.Step`)."""
-
-    value: object
-    steps: tuple[Step, ...] = ()
 
 
 def term(label: str, symbol: str, value, formula: str | None = None) -> Term:

@@ -31,7 +31,8 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
-from .answer import Answer, NoClosedForm, step, term
+from ..expr.values import Answer
+from .answer import NoClosedForm, step, term
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):

@@ -44,7 +44,8 @@ from ..model.model import Instant, Model
 from ..model.symbols import derivative
 from ..model.vector import AXES, Vector
 from ..expr.instant import at_instant
-from .answer import Answer, step, term
+from ..expr.values import Answer
+from .answer import step, term
 
 
 @dataclass(frozen=True)

@@ -29,7 +29,8 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative, freeze, t
 from ..output.printing import latex, text
-from .answer import Answer, step, term
+from ..expr.values import Answer
+from .answer import step, term
 from .impulse import convolution, integral
 
 

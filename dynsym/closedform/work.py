@@ -38,7 +38,8 @@ from ..model.model import Model
 from ..model.symbols import derivative, freeze, t, time_functions
 from ..model.vector import Vector
 from ..expr.instant import at_instant
-from .answer import Answer, NoClosedForm, step, term
+from ..expr.values import Answer
+from .answer import NoClosedForm, step, term
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):

@@ -20,7 +20,7 @@ import sympy as sp
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError
 from . import nodes as ex
 from ..expr.evaluate import BUILTIN_NAMES, Evaluator
-from ..expr.functions import FUNCTIONS
+from ..queries.functions import FUNCTIONS
 from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
@@ -68,7 +68,7 @@ class Builder:
 
     def evaluator(self, compute: bool = True) -> Evaluator:
         return Evaluator(self.model, compute=compute, limits=self.limits,
-                         declared_later=self.declared_later)
+                         declared_later=self.declared_later, functions=FUNCTIONS)
 
     # ---- driver -----------------------------------------------------------------------
     def build(self, statements) -> Model:

@@ -101,7 +101,8 @@ def spin(ev: Evaluator, call: ex.Call, name: str) -> FrameSpec:
     is then ``rate * u`` in its own basis too, free of them."""
     _check_arity(call, 2, "spin(frame, angular_velocity)")
     parent = _frame_arg(ev, call.args[0])
-    local = Evaluator(ev.model, local_frames=(name,), limits=ev.limits)
+    local = Evaluator(ev.model, local_frames=(name,), limits=ev.limits,
+                      functions=ev.functions)
     omega = local.expect(call.args[1], Kind.VECTOR, "the angular velocity").data
     own, carried = sp.zeros(3, 1), sp.zeros(3, 1)
     for frame, comps in omega.parts:

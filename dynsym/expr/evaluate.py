@@ -4,14 +4,17 @@ Names resolve to the model's constants (real symbols), coordinates and prescribe
 functions (functions of ``t``; primes are time derivatives), frames, points and named
 vectors; ``t`` is time and ``pi`` is pi. Nothing is ever passed to ``eval``, ``sympify``
 or ``parse_expr``: numbers are built from their digits, everything else from the model.
+Calls go to the table of functions the evaluator is given (the DSL's is
+:data:`dynsym.queries.functions.FUNCTIONS`); without one, only names, numbers and
+operators evaluate.
 
 Examples
 --------
 >>> import dynsym
 >>> from dynsym.dsl.parser import parse_expression
 >>> m = dynsym.parse("constants l\\ncoordinates theta\\nframe N\\npoint O")
->>> Evaluator(m).scalar(parse_expression("l*sin(theta)^2 + theta''"))
-l*sin(theta(t))**2 + Derivative(theta(t), (t, 2))
+>>> Evaluator(m).scalar(parse_expression("l*theta^2 + theta''"))
+l*theta(t)**2 + Derivative(theta(t), (t, 2))
 >>> Evaluator(m, compute=False).evaluate(parse_expression("l*N.x")).kind
 <Kind.VECTOR: 'a vector'>
 """
@@ -22,15 +25,22 @@ import difflib
 
 import sympy as sp
 
-from ..closedform.answer import Answer
 from ..errors import Diagnostic, LimitError, ModelError
 from ..limits import DEFAULT_LIMITS, Limits, power_too_large
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import AXES, Vector
 from ..dsl import nodes as ex
-from .functions import FUNCTIONS, CallError
-from .values import OPERATION_HINTS, OPERATIONS, Kind, Location, Value, carried
+from .values import OPERATION_HINTS, OPERATIONS, Answer, Kind, Location, Value, carried
+
+
+class CallError(ValueError):
+    """Raised by a function's implementation; the evaluator adds the call's location and
+    raises ``kind`` (a :class:`~dynsym.errors.DynsymError` subclass)."""
+
+    def __init__(self, message: str, kind=ModelError):
+        super().__init__(message)
+        self.kind = kind
 
 #: The comparisons of a condition.
 RELATIONS = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge, "==": sp.Eq, "!=": sp.Ne}
@@ -53,11 +63,17 @@ class Evaluator:
         Names declared further down the file (for the "declared later" hint).
     instants : dict, optional
         The current value of each named instant (``solve`` statements extend them).
+    functions : mapping, optional
+        The functions calls may name: name -> entry with ``signatures`` (overloads
+        ``(argument kinds, result kind)``), ``impl(kinematics, args)`` and ``doc``. The
+        DSL's table is :data:`dynsym.queries.functions.FUNCTIONS`; by default none.
     """
 
     def __init__(self, model: Model, *, compute: bool = True, local_frames=(),
-                 limits: Limits = DEFAULT_LIMITS, declared_later=None, instants=None):
+                 limits: Limits = DEFAULT_LIMITS, declared_later=None, instants=None,
+                 functions=None):
         self.model = model
+        self.functions = functions or {}
         self.instants = instants or {}
         self.compute = compute
         self.local_frames = tuple(local_frames)
@@ -132,7 +148,7 @@ class Evaluator:
         if kind == "instant":
             current = self.instants.get(name) or self.model.instant(name)
             return Value(Kind.INSTANT, dict(current.values))
-        if name in FUNCTIONS:
+        if name in self.functions:
             self.fail(node, f"'{name}' is a function", hint=f"call it: {name}(...)")
         self.fail(node, f"unknown name '{name}'", hint=self._suggest(name))
 
@@ -281,9 +297,9 @@ class Evaluator:
             raise LimitError(Diagnostic(problem, where.span))
 
     def _eval_call(self, node: ex.Call) -> Value:
-        entry = FUNCTIONS.get(node.func)
+        entry = self.functions.get(node.func)
         if entry is None:
-            close = difflib.get_close_matches(node.func, FUNCTIONS, n=1)
+            close = difflib.get_close_matches(node.func, self.functions, n=1)
             self.fail(node, f"unknown function '{node.func}'",
                       hint=f"did you mean '{close[0]}'?" if close else None)
         for position, arg in enumerate(node.args):

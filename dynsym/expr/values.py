@@ -11,7 +11,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import Enum
 
+import sympy as sp
+
 from ..model.vector import Vector
+
+#: The scalar functions of the DSL by name (``sin(x)``, ...), as sympy functions.
+SCALAR_FUNCTIONS = {
+    "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "asin": sp.asin,
+    "acos": sp.acos, "atan": sp.atan, "exp": sp.exp, "log": sp.log, "abs": sp.Abs,
+    "sec": sp.sec, "csc": sp.csc, "cot": sp.cot, "sinh": sp.sinh, "cosh": sp.cosh,
+    "tanh": sp.tanh, "sign": sp.sign,
+}
 
 
 class Kind(Enum):
@@ -23,6 +33,15 @@ class Kind(Enum):
     INSTANT = "an instant"
     MATRIX = "a matrix"
     LOCATION = "a point plus a vector"
+
+
+@dataclass(frozen=True)
+class Answer:
+    """A value and the steps that produced it (:class:`~dynsym.trace.Step`), as a
+    function's implementation returns it: the evaluator keeps the steps with the value."""
+
+    value: object
+    steps: tuple = ()
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,7 @@ from ..dsl.parser import parse_expression
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source, Span
 from ..expr.evaluate import Evaluator
 from ..model.model import Model
+from ..queries.functions import FUNCTIONS
 from .integration import Event
 
 
@@ -45,7 +46,7 @@ def _split(option: str, text: str) -> tuple:
 
 def _value(model: Model, option: str, text: str):
     """The sympy value of an expression typed on the command line."""
-    return Evaluator(model).scalar(parse_expression(text, option))
+    return Evaluator(model, functions=FUNCTIONS).scalar(parse_expression(text, option))
 
 
 def _set(model: Model, text: str, options: dict) -> None:

@@ -16,7 +16,7 @@ import sympy as sp
 
 from ..dsl import nodes as ex
 from ..expr.evaluate import Evaluator
-from ..expr.functions import SCALAR_FUNCTIONS
+from ..expr.values import SCALAR_FUNCTIONS
 from ..model.model import Model
 from ..model.symbols import coordinate, derivative
 from .latex import unit

@@ -36,6 +36,7 @@ from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step
 from ..expr.instant import PowerTooLarge, at_instant
+from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
 from ..expr.simplify import textbook, tidy
 from .solve import solve
@@ -72,7 +73,7 @@ class _Finisher:
 
 def _decomposition(model: Model, find: Find):
     """The labelled terms of ``find vel/acc(P, A) via B [from Q]``."""
-    ev = Evaluator(model)
+    ev = Evaluator(model, functions=FUNCTIONS)
     point, frame = (ev.evaluate(arg).data for arg in find.expr.args)
     origin = find.via_origin or model.origin_of(find.via)
     split = (moving_frame.velocity_terms if find.expr.func == "vel"
@@ -106,7 +107,8 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
                                  tuple(finish(c, find.span) for c in k.express(p.value, basis)))
                       for p in parts)
     else:
-        evaluated = Evaluator(model, instants=instants).evaluate(find.expr)
+        evaluated = Evaluator(model, instants=instants, functions=FUNCTIONS).evaluate(
+            find.expr)
     value = evaluated.data
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), instant=find.instant,

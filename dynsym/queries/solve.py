@@ -40,6 +40,7 @@ from ..model.symbols import freeze, order_of
 from ..output.printing import text
 from ..expr.instant import at_instant
 from ..expr.simplify import is_zero, tidy
+from .functions import FUNCTIONS
 
 
 @dataclass(frozen=True)
@@ -57,7 +58,8 @@ def _fail(span, message: str, hint: str | None = None):
 
 
 def _residuals(model: Model, eq: Equation, values: dict, instants: dict) -> list:
-    left, right = Evaluator(model, instants=instants).sides(eq.left, eq.right)
+    evaluator = Evaluator(model, instants=instants, functions=FUNCTIONS)
+    left, right = evaluator.sides(eq.left, eq.right)
     k = model.kinematics
     if left.kind is Kind.VECTOR:
         difference = k.express(left.data - right.data, model.newtonian.name)
@@ -130,14 +132,14 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
         _fail(query.span, "the equations have no solution at this instant")
 
     solutions = [tuple(tidy(b[u].xreplace(back)) for u in unknowns) for b in complete]
+    evaluator = Evaluator(model, instants=instants, functions=FUNCTIONS)
     for cond in query.conditions:
         condition = f"{unparse(cond.left)} {cond.op} {unparse(cond.right)}"
         kept = []
         for sol in solutions:
             point = dict(values)
             point.update(zip(query.unknowns, sol))
-            lhs, rhs = (at_instant(Evaluator(model, instants=instants).scalar(side), point,
-                                   model.given_values)
+            lhs, rhs = (at_instant(evaluator.scalar(side), point, model.given_values)
                         for side in (cond.left, cond.right))
             if _decide(RELATIONS[cond.op](lhs, rhs), cond.span, condition):
                 kept.append(sol)

@@ -20,6 +20,7 @@ from __future__ import annotations
 from typing import Callable
 
 from ..dsl.nodes import Call, unparse
+from ..expr.evaluate import Evaluator
 from ..model.model import Find, Model
 from .eom import eom_steps
 from .kinematics import acc_steps, angacc_steps, angvel_steps, vel_steps, via_steps
@@ -43,7 +44,6 @@ def explain(model: Model, find: Find, finish: Callable, result: tuple) -> Deriva
     result : tuple
         The find's own components, which the last step must reproduce.
     """
-    from ..expr.evaluate import Evaluator      # evaluated values carry the trace's steps
     expr = find.expr
     if not (isinstance(expr, Call) and expr.func in BUILDERS and len(expr.args) == 2):
         return None

@@ -9,7 +9,7 @@ import dynsym
 from dynsym.dsl.parser import parse_expression
 from dynsym.errors import LimitError, ModelError
 from dynsym.expr.evaluate import BUILTIN_NAMES, Evaluator
-from dynsym.expr.functions import FUNCTIONS
+from dynsym.queries.functions import FUNCTIONS
 from dynsym.dsl.nodes import unparse
 from dynsym.expr.values import OPERATIONS, Kind, Location
 from dynsym.limits import Limits
@@ -18,6 +18,11 @@ from dynsym.model.vector import Vector
 
 theta, x = coordinate("theta"), coordinate("x")
 l = constant("l", "positive")
+
+
+def evaluator(model, **kw):
+    """An evaluator with the DSL's function table."""
+    return Evaluator(model, functions=FUNCTIONS, **kw)
 
 
 @pytest.fixture(scope="module")
@@ -37,11 +42,11 @@ instant I: theta = 0
 
 
 def ev(model, text, **kw):
-    return Evaluator(model, **kw).evaluate(parse_expression(text))
+    return evaluator(model, **kw).evaluate(parse_expression(text))
 
 
 def scalar(model, text):
-    return Evaluator(model).scalar(parse_expression(text))
+    return evaluator(model).scalar(parse_expression(text))
 
 
 def test_numbers_are_exact_rationals(model):
@@ -82,9 +87,9 @@ def test_unit_vectors_and_aliases(model):
 
 
 def test_vector_arithmetic(model):
-    v = Evaluator(model).vector(parse_expression("2*A.x - N.y/l + e*theta"))
+    v = evaluator(model).vector(parse_expression("2*A.x - N.y/l + e*theta"))
     assert dict(v.parts) == {"A": (2, theta, 0), "N": (0, -1 / l, 0)}
-    assert Evaluator(model).vector(parse_expression("-A.x")) == Vector.from_components(
+    assert evaluator(model).vector(parse_expression("-A.x")) == Vector.from_components(
         "A", [-1, 0, 0])
 
 
@@ -92,7 +97,7 @@ def test_point_arithmetic(model):
     loc = ev(model, "P + l*N.z - N.x")
     assert loc.kind is Kind.LOCATION
     assert loc.data == Location("P", Vector.from_components("N", [-1, 0, l]))
-    difference = Evaluator(model).vector(parse_expression("P - O"))
+    difference = evaluator(model).vector(parse_expression("P - O"))
     assert difference == Vector.from_components("A", [l, 0, 0])
 
 
@@ -129,30 +134,30 @@ def test_scalar_functions(model, text, expected):
 def test_vector_functions(model):
     assert scalar(model, "dot(A.x, N.x)") == sp.cos(theta)
     assert scalar(model, "mag(3*N.x + 4*N.y)") == 5
-    cross = Evaluator(model).vector(parse_expression("cross(A.x, A.y)"))
+    cross = evaluator(model).vector(parse_expression("cross(A.x, A.y)"))
     assert model.kinematics.express(cross, "A") == (0, 0, 1)
-    unit = Evaluator(model).vector(parse_expression("unit(3*N.x + 4*N.y)"))
+    unit = evaluator(model).vector(parse_expression("unit(3*N.x + 4*N.y)"))
     assert model.kinematics.express(unit, "N") == (sp.Rational(3, 5), sp.Rational(4, 5), 0)
 
 
 def test_kinematic_functions(model):
     k = model.kinematics
-    vel = Evaluator(model).vector(parse_expression("vel(P, N)"))
+    vel = evaluator(model).vector(parse_expression("vel(P, N)"))
     assert k.express(vel, "A") == (0, l * derivative(theta, 1), 0)
-    assert Evaluator(model).vector(parse_expression("pos(P)")) == k.pos("P")
-    assert Evaluator(model).vector(parse_expression("pos(P, P)")).is_zero
-    angvel = Evaluator(model).vector(parse_expression("angvel(A, N)"))
+    assert evaluator(model).vector(parse_expression("pos(P)")) == k.pos("P")
+    assert evaluator(model).vector(parse_expression("pos(P, P)")).is_zero
+    angvel = evaluator(model).vector(parse_expression("angvel(A, N)"))
     assert k.express(angvel, "N") == (0, 0, derivative(theta, 1))
 
 
 def test_dt_of_scalars_and_vectors(model):
     assert scalar(model, "dt(theta^2)") == 2 * theta * derivative(theta, 1)
     assert scalar(model, "dt(theta, 3)") == derivative(theta, 3)
-    v = Evaluator(model).vector(parse_expression("dt(A.x, N, 2)"))
+    v = evaluator(model).vector(parse_expression("dt(A.x, N, 2)"))
     got = model.kinematics.express(v, "A")
     assert [sp.simplify(g - e) for g, e in zip(
         got, (-derivative(theta, 1) ** 2, derivative(theta, 2), 0))] == [0, 0, 0]
-    assert Evaluator(model).vector(parse_expression("dt(A.x, A)")).is_zero
+    assert evaluator(model).vector(parse_expression("dt(A.x, A)")).is_zero
 
 
 @pytest.mark.parametrize("order", ["0", "11", "1.5", "x"])
@@ -203,7 +208,7 @@ def test_expect_names_the_wanted_kind(model):
     with pytest.raises(ModelError, match="expected a scalar"):
         scalar(model, "A.x")
     with pytest.raises(ModelError, match="expected a vector"):
-        Evaluator(model).vector(parse_expression("l"))
+        evaluator(model).vector(parse_expression("l"))
 
 
 def test_power_limits(model):
@@ -215,7 +220,7 @@ def test_power_limits(model):
     with pytest.raises(LimitError, match="digits"):
         scalar(model, "(10^99)^1000")
     with pytest.raises(LimitError):
-        Evaluator(model, limits=Limits(max_exponent=3)).scalar(parse_expression("l^4"))
+        evaluator(model, limits=Limits(max_exponent=3)).scalar(parse_expression("l^4"))
     # zero to a big power and small fractions are fine
     assert scalar(model, "(1/2)^10") == sp.Rational(1, 1024)
 
@@ -241,16 +246,16 @@ def test_values_carry_the_closed_form_steps_through_operations_and_calls():
     """Negation, arithmetic and other calls keep the steps of a closed-form call, once."""
     model = dynsym.parse("constants k > 0, m > 0\ncoordinates q\nframe N\npoint O\n"
                          "point P = O + q*N.x")
-    frequency = Evaluator(model).evaluate(parse_expression("rayleigh(m*q'^2/2, k*q^2/2, q)"))
+    frequency = evaluator(model).evaluate(parse_expression("rayleigh(m*q'^2/2, k*q^2/2, q)"))
     assert len(frequency.steps) == 1
     for text in ("-rayleigh(m*q'^2/2, k*q^2/2, q)", "2*rayleigh(m*q'^2/2, k*q^2/2, q)^2",
                  "sqrt(rayleigh(m*q'^2/2, k*q^2/2, q)) + rayleigh(m*q'^2/2, k*q^2/2, q)",
                  "dot(rayleigh(m*q'^2/2, k*q^2/2, q)*N.x, N.x)"):
-        value = Evaluator(model).evaluate(parse_expression(text))
+        value = evaluator(model).evaluate(parse_expression(text))
         assert value.steps == frequency.steps, text
         assert [unparse(call) for call, _ in value.results] == [
             "rayleigh(m*q'^2/2, k*q^2/2, q)"], text
-    assert Evaluator(model).evaluate(parse_expression("2*q")).steps == ()
+    assert evaluator(model).evaluate(parse_expression("2*q")).steps == ()
 
 
 # ---- piecewise values -------------------------------------------------------------------
@@ -262,7 +267,7 @@ def _model():
 def test_cases_is_a_sympy_piecewise_with_the_first_true_branch():
     k = constant("k")
     m = constant("m", "positive")
-    value = Evaluator(_model()).scalar(
+    value = evaluator(_model()).scalar(
         parse_expression("cases(x if k < 0, -x if k == 0 and m > 1 or k >= 2, 1 otherwise)"))
     expected = sp.Piecewise((x, k < 0), (-x, sp.Or(sp.And(sp.Eq(k, 0), m > 1), k >= 2)),
                             (1, True))
@@ -275,15 +280,15 @@ def test_cases_needs_scalar_values_and_real_comparisons():
                           ("cases(1 if N.x < 0)", "a side of a comparison is a vector"),
                           ("cases(1 if sqrt(-1) < 0)", "not real")]:
         with pytest.raises(ModelError, match=message.replace("(", r"\(").replace(")", r"\)")):
-            Evaluator(_model()).scalar(parse_expression(text))
+            evaluator(_model()).scalar(parse_expression(text))
 
 
 def test_cases_kinds_are_checked_without_computing():
-    value = Evaluator(_model(), compute=False).evaluate(
+    value = evaluator(_model(), compute=False).evaluate(
         parse_expression("cases(x if k != 0, 0 otherwise)"))
     assert value.kind is Kind.SCALAR and value.data is None
 
 
 def test_powers_inside_cases_keep_their_limit():
     with pytest.raises(LimitError):
-        Evaluator(_model()).scalar(parse_expression("cases(2^(10^6) if k < 0, 1 otherwise)"))
+        evaluator(_model()).scalar(parse_expression("cases(2^(10^6) if k < 0, 1 otherwise)"))

@@ -97,6 +97,7 @@ def test_a_piecewise_value_prints_in_the_dsl_syntax_and_reads_back():
     import dynsym
     from dynsym.dsl.parser import parse_expression
     from dynsym.expr.evaluate import Evaluator
+    from dynsym.queries.functions import FUNCTIONS
     k = constant("k")
     value = sp.Piecewise((D(th), k**2 < 4), (th**2, sp.Eq(k, 2) & (l > 1)),
                          (-th, sp.Ne(k, 3) | (k >= 5)), (1, True))
@@ -104,7 +105,7 @@ def test_a_piecewise_value_prints_in_the_dsl_syntax_and_reads_back():
     assert written == ("cases(theta' if k^2 < 4, theta^2 if k == 2 and l > 1, "
                        "-theta if k >= 5 or k != 3, 1 otherwise)")
     model = dynsym.parse("constants k, l\ncoordinates theta")
-    assert Evaluator(model).scalar(parse_expression(written)) == value
+    assert Evaluator(model, functions=FUNCTIONS).scalar(parse_expression(written)) == value
 
 
 def test_conditions_print_negations_pushed_inwards():

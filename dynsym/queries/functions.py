@@ -1,8 +1,12 @@
-"""The functions an expression may call, as a registry of signatures and implementations.
+"""The DSL's function table: the functions a query may call, by name, each a thin adapter
+from the evaluated arguments to a plain function of its domain (kinematics, kinetics,
+equations of motion, linearization, closed forms).
 
-Each entry lists its accepted argument kinds (possibly several overloads) and the kind of
-its result, so that the same table serves type checking (errors at build time, with
-columns) and evaluation.
+The entries (:class:`~dynsym.queries.registry.Function`) list their accepted argument
+kinds (possibly several overloads) and the kind of their result, so that the same table
+serves type checking (errors at build time, with columns) and evaluation: pass
+:data:`FUNCTIONS` to :class:`~dynsym.expr.evaluate.Evaluator`. The closed-form functions
+come from :mod:`dynsym.queries.closedform_functions`.
 
 Examples
 --------
@@ -12,61 +16,35 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Callable
-
 import sympy as sp
 
-from ..closedform.answer import Answer, step
-from ..errors import KinematicsError, ModelError
+from ..closedform import motion as motion_
+from ..closedform.answer import step
+from ..eom import derive_eom
+from ..eom import linearize as linearize_
+from ..errors import KinematicsError
+from ..expr.evaluate import CallError
+from ..expr.values import SCALAR_FUNCTIONS, Answer, Kind
 from ..kinematics import path
+from ..kinetics import inertia as inertia_
 from ..kinetics import loads as loads_
 from ..kinetics import momentum as momentum_
+from ..kinetics import newton_euler
 from ..kinematics.contact import rim_vector
 from ..kinematics.instant_centre import NoInstantCentre, instant_centre
 from ..model.symbols import t
 from ..output.printing import latex
-from .values import Kind
+from .closedform_functions import CLOSED_FORM
+from .registry import count_argument, registrar
 
 S, V, F, P, B = Kind.SCALAR, Kind.VECTOR, Kind.FRAME, Kind.POINT, Kind.BODY
 
 
-class CallError(ValueError):
-    """Raised by an implementation; the evaluator adds the call's location and raises
-    ``kind`` (a :class:`~dynsym.errors.DynsymError` subclass)."""
-
-    def __init__(self, message: str, kind=ModelError):
-        super().__init__(message)
-        self.kind = kind
-
-
-@dataclass(frozen=True)
-class Function:
-    name: str
-    signatures: tuple[tuple[tuple[Kind, ...], Kind], ...]
-    impl: Callable
-    doc: str
-    group: str
-
-
-FUNCTIONS: dict[str, Function] = {}
-
-
-def _register(name, signatures, doc, group):
-    def decorate(impl):
-        FUNCTIONS[name] = Function(name, tuple(signatures), impl, doc, group)
-        return impl
-    return decorate
+_CORE: dict = {}
+_register = registrar(_CORE)
 
 
 # ---- scalar functions ------------------------------------------------------------------
-#: The scalar functions by name.
-SCALAR_FUNCTIONS = {
-    "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "asin": sp.asin,
-    "acos": sp.acos, "atan": sp.atan, "exp": sp.exp, "log": sp.log, "abs": sp.Abs,
-    "sec": sp.sec, "csc": sp.csc, "cot": sp.cot, "sinh": sp.sinh, "cosh": sp.cosh,
-    "tanh": sp.tanh, "sign": sp.sign,
-}
 for _name, _func in SCALAR_FUNCTIONS.items():
     _register(_name, [((S,), S)], f"{_name}(x)", "scalar")(
         lambda k, args, f=_func: f(args[0]))
@@ -75,12 +53,6 @@ for _name, _func in SCALAR_FUNCTIONS.items():
 @_register("atan2", [((S, S), S)], "atan2(y, x): the angle of the point (x, y)", "scalar")
 def _atan2(k, args):
     return sp.atan2(args[0], args[1])
-
-
-def _order(value) -> int:
-    if not (isinstance(value, sp.Integer) and 1 <= value <= 10):
-        raise CallError("the order of a derivative must be a whole number from 1 to 10")
-    return int(value)
 
 
 @_register("period", [((S,), S)], "period(f): the smallest period of f in time", "scalar")
@@ -158,12 +130,12 @@ def _acc(k, args):
            "kinematics")
 def _dt(k, args):
     if isinstance(args[0], sp.Basic):
-        order = _order(args[1]) if len(args) > 1 else 1
+        order = count_argument(args[1]) if len(args) > 1 else 1
         result = args[0]
         for _ in range(order):
             result = k.diff_t(result)
         return result
-    order = _order(args[2]) if len(args) > 2 else 1
+    order = count_argument(args[2]) if len(args) > 2 else 1
     return k.dt(args[0], args[1], order)
 
 
@@ -253,7 +225,6 @@ def _relative_angular_momentum(k, args):
            "eom(q): the equation of motion of coordinate q, as an expression equal to zero "
            "(M q'' - f, by the model's method)", "kinetics")
 def _eom(k, args):
-    from ..eom import derive_eom
     model = k.model
     if args[0] not in model.generalized_coordinates:
         raise CallError("eom(...) takes a coordinate")
@@ -267,19 +238,18 @@ def _eom(k, args):
            "motion(f[, eps, n]): f along the motion from the initial state, in closed form "
            "(to order n in the small constant eps)", "kinetics")
 def _motion(k, args):
-    from ..closedform.motion import along, motion, motion_steps
     model = k.model
     small, order = None, 1
     if len(args) == 3:
         small = args[1]
         if not (isinstance(small, sp.Symbol) and model.kind_of(str(small)) == "constant"):
             raise CallError("the small parameter of motion(f, eps, n) is a constant")
-        order = _order(args[2])
-    solution = k.cached(("motion", small, order), lambda: motion(model, small, order))
-    value = along(model, args[0], solution)
+        order = count_argument(args[2])
+    solution = k.cached(("motion", small, order), lambda: motion_.motion(model, small, order))
+    value = motion_.along(model, args[0], solution)
     if small is not None:
         value = sp.series(value, small, 0, order + 1).removeO()
-    steps = motion_steps(model, solution, small, order)
+    steps = motion_.motion_steps(model, solution, small, order)
     if args[0] not in solution:
         steps += (step("along the motion", latex(args[0]), value),)
     return Answer(value, steps)
@@ -291,8 +261,7 @@ I, MAT = Kind.INSTANT, Kind.MATRIX
 
 def _linear_matrix(name: str, index: int, doc: str):
     def impl(k, args):
-        from ..eom.linearize import linear_matrices
-        return linear_matrices(k.model, args[0])[index]
+        return linearize_.linear_matrices(k.model, args[0])[index]
     _register(name, [((I,), MAT)], doc, "linearization")(impl)
 
 
@@ -307,31 +276,27 @@ _linear_matrix("forcing", 3, "forcing(S): R0 = M0 a0 - f0, the residual at opera
            "state_matrix(S): [[0, I], [-M0^-1 K0, -M0^-1 C0]] at operating point S",
            "linearization")
 def _state_matrix(k, args):
-    from ..eom.linearize import state_matrix
-    return state_matrix(k.model, args[0])
+    return linearize_.state_matrix(k.model, args[0])
 
 
 @_register("linearize", [((S, I), S)],
            "linearize(f, S): first-order expansion of f in the state about S", "linearization")
 def _linearize(k, args):
-    from ..eom.linearize import linearize
-    return linearize(k.model, args[0], args[1])
+    return linearize_.linearize(k.model, args[0], args[1])
 
 
 @_register("natural_frequencies", [((I,), MAT)],
            "natural_frequencies(S): roots w of det(K0 - w^2 M0) = 0 about S, ascending",
            "linearization")
 def _natural_frequencies(k, args):
-    from ..eom.linearize import natural_frequencies
-    return sp.Matrix(natural_frequencies(k.model, args[0]))
+    return sp.Matrix(linearize_.natural_frequencies(k.model, args[0]))
 
 
 @_register("eigenvalues", [((I,), MAT)],
            "eigenvalues(S): of the state matrix about S (stable when all real parts < 0)",
            "linearization")
 def _eigenvalues(k, args):
-    from ..eom.linearize import eigenvalues
-    return sp.Matrix(eigenvalues(k.model, args[0]))
+    return sp.Matrix(linearize_.eigenvalues(k.model, args[0]))
 
 
 # ---- inertia ----------------------------------------------------------------------------------
@@ -339,14 +304,13 @@ def _eigenvalues(k, args):
            "inertia(B[, P[, F]]): inertia tensor of body B about its centre (or point P), in "
            "B's axes (or F's); products of inertia negated off the diagonal", "kinetics")
 def _inertia(k, args):
-    from ..kinetics.inertia import parallel_axis, rotate_axes
     body = k.model.body(args[0])
     tensor = sp.Matrix(body.inertia)
     if len(args) > 1:
         offset = k.express(k.pos(args[1], body.center), body.frame)
-        tensor = parallel_axis(tensor, body.mass, offset)
+        tensor = inertia_.parallel_axis(tensor, body.mass, offset)
     if len(args) > 2:
-        tensor = rotate_axes(tensor, k.dcm(args[2], body.frame))
+        tensor = inertia_.rotate_axes(tensor, k.dcm(args[2], body.frame))
     return tensor
 
 
@@ -354,16 +318,14 @@ def _inertia(k, args):
            "principal_moments(B[, P]): principal moments of inertia (about the centre or P), "
            "ascending", "kinetics")
 def _principal_moments(k, args):
-    from ..kinetics.inertia import principal
-    return sp.Matrix(principal(_inertia(k, args))[0])
+    return sp.Matrix(inertia_.principal(_inertia(k, args))[0])
 
 
 @_register("principal_axes", [((B,), MAT), ((B, P), MAT)],
            "principal_axes(B[, P]): the principal axes as rows (unit vectors in B's axes), in "
            "the order of principal_moments", "kinetics")
 def _principal_axes(k, args):
-    from ..kinetics.inertia import principal
-    return principal(_inertia(k, args))[1]
+    return inertia_.principal(_inertia(k, args))[1]
 
 
 # ---- Newton-Euler residuals -----------------------------------------------------------------
@@ -371,43 +333,38 @@ def _principal_axes(k, args):
            "newton([X]): F - m a_c for the system, a body or the particle at X (zero along the "
            "motion; reactions declared as forces)", "kinetics")
 def _newton(k, args):
-    from ..kinetics.newton_euler import newton
     masses = _masses(k, args)
-    return newton(k.model, masses[0] if masses else None)
+    return newton_euler.newton(k.model, masses[0] if masses else None)
 
 
 @_register("euler", [((P,), V), ((B, P), V), ((P, P), V)],
            "euler([X,] P): M_P - dH_P/dt - m v_P x v_c about point P, for the system or X",
            "kinetics")
 def _euler(k, args):
-    from ..kinetics.newton_euler import euler
     masses = _masses(k, args[:-1])
-    return euler(k.model, args[-1], masses[0] if masses else None)
+    return newton_euler.euler(k.model, args[-1], masses[0] if masses else None)
 
 
 @_register("moment", [((P,), V), ((B, P), V), ((P, P), V)],
            "moment([X,] P): moment about P of the loads on the system or on X", "kinetics")
 def _moment(k, args):
-    from ..kinetics.newton_euler import applied_moment
     masses = _masses(k, args[:-1])
-    return applied_moment(k.model, args[-1], masses[0] if masses else None)
+    return newton_euler.applied_moment(k.model, args[-1], masses[0] if masses else None)
 
 
 @_register("force", [((), V), ((B,), V), ((P,), V)],
            "force([X]): resultant of the loads on the system or on X", "kinetics")
 def _force(k, args):
-    from ..kinetics.newton_euler import applied_force
     masses = _masses(k, args)
-    return applied_force(k.model, masses[0] if masses else None)
+    return newton_euler.applied_force(k.model, masses[0] if masses else None)
 
 
 @_register("frequency", [((I,), S), ((I, S), S)],
            "frequency(S[, k]): the k-th natural frequency about S (default the lowest)",
            "linearization")
 def _frequency(k, args):
-    from ..eom.linearize import natural_frequencies
-    found = natural_frequencies(k.model, args[0])
-    index = _order(args[1]) if len(args) > 1 else 1
+    found = linearize_.natural_frequencies(k.model, args[0])
+    index = count_argument(args[1]) if len(args) > 1 else 1
     if index > len(found):
         raise CallError(f"the model has {len(found)} finite natural frequencies")
     return found[index - 1]
@@ -428,10 +385,9 @@ def _limit(k, args):
            "replace(f, S): f with each coordinate given a value in instant S replaced by that "
            "value as a function of time (its rates follow by differentiation)", "scalar")
 def _replace(k, args):
-    from ..closedform.motion import along
     solution = {q: v for q, v in args[1].items() if q in k.model.generalized_coordinates}
-    return along(k.model, args[0], solution)
+    return motion_.along(k.model, args[0], solution)
 
 
-# ---- closed form (registered by their own module) ---------------------------------------------
-from ..closedform import functions as _closedform_functions  # noqa: E402,F401
+#: Every function of the DSL by name.
+FUNCTIONS = {**_CORE, **CLOSED_FORM}

@@ -1,15 +1,15 @@
-"""The closed-form query functions of the DSL, registered in the expression registry
-(:data:`dynsym.expr.functions.FUNCTIONS`): states, work and energy, impulse and momentum.
+"""The closed-form query functions of the DSL, joined into its function table
+(:data:`dynsym.queries.functions.FUNCTIONS`): states, work and energy, impulse and momentum.
 
 Each implementation is a thin adapter: it unpacks the evaluated arguments and calls the
-module of its principle (:mod:`.work`, :mod:`.energy`, :mod:`.impulse`, ...). Where the
-module returns an :class:`~.answer.Answer`, its steps reach the find's result
+module of its principle (:mod:`dynsym.closedform.work`, :mod:`~dynsym.closedform.energy`,
+:mod:`~dynsym.closedform.impulse`, ...). Where the
+module returns an :class:`~dynsym.expr.values.Answer`, its steps reach the find's result
 (``FindResult.steps``, and ``"steps"`` in the JSON).
 
 Examples
 --------
->>> from dynsym.expr.functions import FUNCTIONS
->>> FUNCTIONS["work"].group
+>>> CLOSED_FORM["work"].group
 'closed form'
 """
 
@@ -17,19 +17,29 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..closedform import energy, impulse as impulse_, work as work_
+from ..closedform.answer import NoClosedForm
+from ..closedform.direct import rate_from_position
+from ..closedform.fourier import coefficient
+from ..closedform.momentum import mass_centre
+from ..closedform.oscillator import LinearOscillator
+from ..closedform.variable_mass import mass_centre_equation
+from ..eom import derive_eom
 from ..errors import DynsymError
-from ..expr.functions import CallError, _order, _register
+from ..expr.evaluate import CallError
+from ..expr.instant import at_instant
 from ..expr.values import Kind
 from ..kinetics import loads as loads_
 from ..kinetics import momentum as momentum_
 from ..model.symbols import derivative
-from ..expr.instant import at_instant
-from . import energy, impulse as impulse_, work as work_
-from .answer import NoClosedForm
-from .oscillator import LinearOscillator
+from .registry import count_argument, registrar
 
 S, V, P, I, MAT = Kind.SCALAR, Kind.VECTOR, Kind.POINT, Kind.INSTANT, Kind.MATRIX
 GROUP = "closed form"
+
+#: The closed-form functions by name.
+CLOSED_FORM: dict = {}
+_register = registrar(CLOSED_FORM)
 
 
 def _guarded(compute):
@@ -122,7 +132,7 @@ def _integrate(k, args):
 @_register("diff", [((S, S), S), ((S, S, S), S)],
            "diff(f, x[, n]): the n-th derivative of f in the constant x", GROUP)
 def _diff(k, args):
-    order = _order(args[2]) if len(args) > 2 else 1
+    order = count_argument(args[2]) if len(args) > 2 else 1
     return sp.diff(args[0], _variable(args[1]), order)
 
 
@@ -156,7 +166,6 @@ def _amplitude_period(k, args):
 @_register("mass_centre", [((), V)],
            "mass_centre(): the position of the system's mass centre from the origin", GROUP)
 def _mass_centre(k, args):
-    from .momentum import mass_centre
     return mass_centre(k.model)
 
 
@@ -186,7 +195,6 @@ def _impulse(k, args):
 
 
 def _oscillator(k, q):
-    from ..eom import derive_eom
     model = k.model
     if q not in model.generalized_coordinates or len(model.generalized_coordinates) != 1:
         raise CallError("the superposition integral takes the coordinate of a model with one "
@@ -233,7 +241,6 @@ def _free_response(k, args):
 # ---- Fourier series -----------------------------------------------------------------------
 def _fourier(kind):
     def impl(k, args):
-        from .fourier import coefficient
         forcing, p, n = args
         if not (n == 0 or isinstance(n, sp.Symbol) or (n.is_integer and n.is_positive)):
             raise CallError("the harmonic number is 0, a positive whole number or a constant")
@@ -253,7 +260,6 @@ _register("fourier_sin", [((S, S, S), S)],
            "mass_centre_equation(): F - d^2(m r_c)/dt^2 for the whole system, zero along the "
            "motion; for parts whose masses change with the motion (a falling chain)", GROUP)
 def _mass_centre_equation(k, args):
-    from .variable_mass import mass_centre_equation
     return _guarded(lambda: mass_centre_equation(k.model))
 
 
@@ -261,7 +267,6 @@ def _mass_centre_equation(k, args):
            "rate_from_position(a, q, S): q' as a function of q when q'' = a(q), from state S "
            "(q'^2 = q'(S)^2 + 2 Integral a dq, the non-negative root)", GROUP)
 def _rate_from_position(k, args):
-    from .direct import rate_from_position
     a, q, state = args
     _coordinate(k, q, "rate_from_position(a, q, S)")
     return _guarded(lambda: rate_from_position(a, q, state))
