@@ -19,62 +19,40 @@ Examples
 from __future__ import annotations
 
 from importlib import import_module
-from pathlib import Path
-from typing import TYPE_CHECKING
 
 from .errors import DslSyntaxError, DynsymError, KinematicsError, LimitError, ModelError
 from .limits import Limits
-from .sourcetext import decode
-
-if TYPE_CHECKING:
-    from .model import Model
-
-__version__ = "0.1.0"
+from .version import __version__
 
 #: Names imported on first use, so that ``import dynsym`` (and the ``dynsym`` command
 #: before it knows what it will do) does not import sympy and lark.
-_LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results"}
+_LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results",
+         "parse": ".build.source", "load": ".build.source"}
 
 
 def __getattr__(name: str):
     if name in _LAZY:
+        _conveniences()
         return getattr(import_module(_LAZY[name], __name__), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model:
-    """Parse DSL text and build its model.
-
-    Raises
-    ------
-    DslSyntaxError, ModelError
-        With every problem of the text, each with line and column.
-    """
-    from .dsl import builder, parser
-
-    parsed = parser.parse_recovering(text, name, limits)
-    try:
-        model = builder.build(parsed.statements, name, limits, parsed.suspect_names)
-    except DynsymError as exc:
-        if not parsed.errors:
-            raise
-        diagnostics = parsed.errors + exc.diagnostics
-    else:
-        if not parsed.errors:
-            return model
-        raise parsed.error_class(parsed.errors)
-    ordered = sorted(diagnostics, key=lambda d: (d.span.line, d.span.column) if d.span else (0, 0))
-    raise DslSyntaxError(ordered)
-
-
-def load(path, limits: Limits = Limits(), data: bytes | None = None) -> Model:
-    """Read and build the DSL file at ``path`` (whose bytes are ``data`` when the caller
-    has read them already)."""
-    path = Path(path)
-    data = path.read_bytes() if data is None else data
-    text = decode(data, str(path), DslSyntaxError)
-    return parse(text, str(path), limits)
-
-
 __all__ = ["DslSyntaxError", "DynsymError", "KinematicsError", "LimitError", "Limits",
-           "Model", "ModelError", "Results", "derive", "load", "parse"]
+           "Model", "ModelError", "Results", "__version__", "derive", "load", "parse"]
+
+
+def _simulate(model, t_end: float, params: dict | None = None, initial: dict | None = None,
+              functions: dict | None = None, **options):
+    """The motion from the initial state, as a Trajectory: see
+    :func:`dynsym.numeric.simulate` for the options."""
+    from .numeric.simulation import simulate
+    return simulate(model, t_end, params, initial, functions, **options)
+
+
+def _conveniences() -> None:
+    """Give :class:`~dynsym.model.Model` its conveniences from the higher layers
+    (``model.simulate``), once, when the public API first hands out a model: the model
+    layer itself imports nothing above it."""
+    from .model.model import Model
+    if "simulate" not in vars(Model):
+        Model.simulate = _simulate

@@ -31,7 +31,7 @@ import os
 import sys
 from pathlib import Path
 
-from . import __version__
+from .version import __version__
 from .choices import RegistryNames, add_choice
 from .errors import DynsymError, printable
 from .numeric.command import add_simulate

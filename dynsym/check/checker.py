@@ -37,7 +37,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from .. import load
+from ..build.source import load
 from ..errors import Diagnostic, DynsymError, ErrorCollector
 from .answers import Answer, AnswersError, AnswerSheet
 from .equivalence import Decision, Tolerance, same, same_equation

@@ -1,2 +1,2 @@
-"""The DSL: grammar, syntax trees (statements, expression nodes), parser (text to syntax
-tree) and builder (syntax tree to model)."""
+"""The DSL: grammar, syntax trees (statements, expression nodes) and the parser (text to
+syntax tree); :mod:`dynsym.build` turns the tree into a model."""

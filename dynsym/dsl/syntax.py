@@ -1,6 +1,6 @@
 """The syntax tree of a DSL file: one frozen statement node per logical line.
 
-These nodes say what was written, with source spans; :mod:`dynsym.dsl.builder` turns them
+These nodes say what was written, with source spans; :mod:`dynsym.build.builder` turns them
 into a :class:`~dynsym.model.Model`. Expressions inside statements are
 :mod:`dynsym.dsl.nodes` trees.
 """

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import load
+from ..build.source import load
 from ..errors import Diagnostic, ModelError
 from ..eom.reduction import linear_model
 from .report import complex_text, scale_of, table, to_dict

@@ -394,13 +394,6 @@ class Model:
         """Constants with given values: ``{symbol: value}``."""
         return {c.symbol: c.value for c in self.constants if c.value is not None}
 
-    def simulate(self, t_end: float, params: dict | None = None, initial: dict | None = None,
-                 functions: dict | None = None, **options):
-        """The motion from the initial state, as a Trajectory: see
-        :func:`dynsym.numeric.simulate` for the options."""
-        from ..numeric.simulation import simulate
-        return simulate(self, t_end, params, initial, functions, **options)
-
     @functools.cached_property
     def kinematics(self):
         """The kinematics engine of this model (computed on first use, then cached)."""

@@ -89,7 +89,7 @@ def _cached(args, key: str, progress):
 def _derived(args, source: bytes, key: str, progress):
     """Parse, derive, compile (or load the compiled module), run; store the entry ``key``
     for the next run when the result can be cached."""
-    from .. import load
+    from ..build.source import load
     from .options import simulation_options
     from .rhs import make_rhs
     from .simulation import simulate

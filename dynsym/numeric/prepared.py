@@ -67,7 +67,7 @@ def code_fingerprint(root: Path = Path(__file__).resolve().parents[1]) -> str:
 def cache_key(source: bytes, equations: dict) -> str:
     """The key of a model's DSL text ``source`` built with the options ``equations``
     (JSON-serialisable: what changes the generated code)."""
-    from .. import __version__
+    from ..version import __version__
 
     identity = {"source": hashlib.sha256(source).hexdigest(), "dynsym": __version__,
                 "code": code_fingerprint(), "format": FORMAT, "python": sys.version,

@@ -18,7 +18,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError
-from . import nodes as ex
+from ..dsl import nodes as ex
 from ..expr.evaluate import BUILTIN_NAMES, Evaluator
 from ..queries.functions import FUNCTIONS
 from ..expr.values import Kind
@@ -37,9 +37,9 @@ from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (constant, coordinate, derivative, freeze, order_of, t,
                              time_functions)
 from ..closedform.impact import Impact
-from . import syntax as sx
+from ..dsl import syntax as sx
 from .frames import FRAME_CONSTRUCTORS
-from .parser import KEYWORDS
+from ..dsl.parser import KEYWORDS
 
 RESERVED = set(BUILTIN_NAMES) | set(FUNCTIONS) | set(FRAME_CONSTRUCTORS) | set(KEYWORDS) | {
     "in", "at", "via", "from", "where", "origin", "speeds", "on"}

@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 
 import dynsym
-from dynsym.dsl.builder import RESERVED, build
+from dynsym.build.builder import RESERVED, build
 from dynsym.dsl.parser import parse
 from dynsym.errors import ModelError
 from dynsym.dsl import nodes as ex

@@ -26,7 +26,7 @@ from typing import Callable
 import sympy as sp
 
 from ..errors import Diagnostic, ModelError
-from . import nodes as ex
+from ..dsl import nodes as ex
 from ..expr.evaluate import Evaluator
 from ..expr.values import Kind
 from ..kinematics.path import frenet_basis

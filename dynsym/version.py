@@ -1,0 +1,3 @@
+"""The version of dynsym (``dynsym.__version__``)."""
+
+__version__ = "0.1.0"
