@@ -33,8 +33,9 @@ import sympy as sp
 
 from ..expr.simplify import tidy
 from .derivation import heading, step_rows
-from .latex import eom_rows, escape_text, find_rows, solve_result, vector
+from .latex import escape_text, vector
 from .printing import latex
+from .result_latex import eom_rows, find_rows, solve_result
 from .statement import statement, student_source
 
 #: Method name -> what the equations are called.

@@ -19,8 +19,8 @@ import json
 import sympy as sp
 
 from .derivation import derivation_text, step_lines
-from .latex import results_block
 from .printing import terminating_decimal, text
+from .result_latex import results_block
 
 
 def _approx(expr) -> str:

@@ -1,4 +1,4 @@
-"""LaTeX for results: vectors on their frame's unit vectors, dot notation for rates.
+"""LaTeX pieces of results: vectors on their frame's unit vectors, dot notation for rates.
 
 Examples
 --------
@@ -13,7 +13,6 @@ import unicodedata
 
 import sympy as sp
 
-from ..errors import DynsymError
 from .printing import latex
 
 
@@ -90,79 +89,6 @@ def vector(components, frame: str) -> str:
     return " ".join(vector_lines(components, frame, width=10**9))
 
 
-def query(text: str) -> str:
-    """A query such as ``vel(P, N)`` as written, in LaTeX: calls upright and whole, rates
-    in dot notation, unit vectors as hats (text that does not parse is set upright).
-
-    Examples
-    --------
-    >>> print(query("mag(vel(P, N))"), query("theta'"))
-    \\operatorname{mag}\\left(\\operatorname{vel}\\left(P, N\\right)\\right) \\dot{\\theta}
-    """
-    from ..dsl.parser import parse_expression      # both build on this module
-    from .shown import shown
-    try:
-        return latex(shown(None, parse_expression(text)))
-    except (DynsymError, TypeError):
-        return rf"\mathrm{{{_escape(text)}}}"
-
-
-def _escape(text: str) -> str:
-    """Escape the characters of DSL text that are special in LaTeX."""
-    for char in "_&%#$":
-        text = text.replace(char, "\\" + char)
-    return text.replace("^", r"\hat{\ }")
-
-
-def _value(result) -> str:
-    if result.is_vector:
-        return vector(result.components, result.frame)
-    if result.matrix is not None:
-        return latex(sp.Matrix(result.matrix))
-    return latex(result.value)
-
-
-def _at(result) -> str:
-    written = ([rf"\text{{{escape_text(result.instant)}}}"] if result.instant else []) + [
-        f"{latex(k)} = {latex(v)}" for k, v in result.inline]
-    if not written:
-        return ""
-    return r"\quad\text{at } " + ", ".join(written)
-
-
-def _label(result) -> str:
-    label = query(result.query)
-    if result.name:
-        label = rf"{latex(sp.Symbol(result.name))} = {label}"
-    return label
-
-
-def find_result(result) -> str:
-    """``label = value`` for one find."""
-    return f"{_label(result)} = {_value(result)}{_at(result)}"
-
-
-#: Queries longer than this many characters are left out of a named find's rows (the
-#: document's heading gives them), so that the rows fit the page.
-LONG_QUERY = 60
-
-
-def find_rows(result, width: int = 150) -> list[str]:
-    """``label &= value`` for one find in aligned rows, a long value broken across them;
-    a named find with a long query is labelled by its name alone."""
-    label = (latex(sp.Symbol(result.name)) if result.name and len(result.query) > LONG_QUERY
-             else _label(result))
-    if result.is_vector:
-        lines = vector_lines(result.components, result.frame, width)
-    elif result.matrix is not None:
-        lines = [_value(result)]
-    else:
-        lines = sum_lines(result.value, width)
-    rows = [rf"{label} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
-    rows[-1] += _at(result)
-    return rows
-
-
 _TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "_": r"\_",
                   "&": r"\&", "%": r"\%", "#": r"\#", "$": r"\$",
                   "^": r"\textasciicircum{}", "~": r"\textasciitilde{}"}
@@ -178,41 +104,3 @@ def latin1(words: str) -> str:
 def escape_text(words: str) -> str:
     """Plain words made safe for LaTeX's text mode."""
     return "".join(_TEXT_SPECIALS.get(c, c) for c in latin1(words))
-
-
-def solve_result(result) -> str:
-    """``unknown = value`` pairs of a solve."""
-    return r",\quad ".join(f"{latex(k)} = {latex(v)}" for k, v in result.values)
-
-
-def results_block(results) -> str:
-    """Every result in one ``align*`` environment, terms of decompositions indented, the
-    steps of closed-form answers under their result."""
-    from .derivation import steps_rows       # which lays its values out with this module
-    lines = []
-    for item in results.items:
-        if hasattr(item, "components"):
-            lines.append("&" + find_result(item))
-            for term in item.terms:
-                lines.append(rf"&\qquad \text{{{term.name}}}\; {term.latex} = "
-                             + vector(term.components, item.frame))
-        else:
-            what = "just after the impact" if item.kind == "impact" else "solved at"
-            lines.append(rf"&\text{{{what} {escape_text(item.instant)}}}: " + solve_result(item))
-        lines += steps_rows(item.steps, None)
-    if results.eom is not None:
-        lines.extend(eom_rows(results.eom))
-    return "\\begin{align*}\n" + " \\\\\n".join(lines) + "\n\\end{align*}"
-
-
-def eom_rows(eom) -> list[str]:
-    """One aligned line per equation of motion (those of
-    :meth:`~dynsym.eom.equations.EquationsOfMotion.equations`, multipliers and constraint
-    rows included): ``sum_j M_ij x_j &= f_i``, a constraint's row marked as such."""
-    rows = []
-    for equation in eom.equations():
-        lines = aligned(latex(equation.left), sum_lines(equation.right))
-        if equation.is_constraint:
-            lines[0] += rf" && \text{{({equation.label})}}"
-        rows += lines
-    return rows

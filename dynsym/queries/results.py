@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..errors import Span
-from ..output import latex as latex_out
+from ..output import result_latex
 from ..output.derivation import derivation_dict, steps_dict
 from ..output.printing import text
 
@@ -92,7 +92,7 @@ class FindResult:
         return out
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + latex_out.find_result(self) + "$"
+        return "$\\displaystyle " + result_latex.find_result(self) + "$"
 
     def __str__(self) -> str:
         if self.is_vector:
@@ -124,7 +124,7 @@ class SolveResult:
         return out
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + latex_out.solve_result(self) + "$"
+        return "$\\displaystyle " + result_latex.solve_result(self) + "$"
 
 
 @dataclass(frozen=True)
@@ -162,4 +162,4 @@ class Results:
         return out
 
     def _repr_latex_(self) -> str:
-        return latex_out.results_block(self)
+        return result_latex.results_block(self)

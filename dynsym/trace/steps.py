@@ -19,6 +19,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..output.derivation import derivation_latex, derivation_text
+
 #: Plain-language names of the terms of a moving-frame decomposition.
 TERM_NAMES = {
     "transport": "motion of the moving origin",
@@ -99,9 +101,7 @@ class Derivation:
     result: tuple
 
     def _repr_latex_(self) -> str:
-        from ..output.derivation import derivation_latex
         return derivation_latex(self)
 
     def __str__(self) -> str:
-        from ..output.derivation import derivation_text
         return derivation_text(self)

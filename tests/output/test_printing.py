@@ -7,6 +7,7 @@ import sympy as sp
 
 from dynsym.model.symbols import constant, coordinate, derivative, t
 from dynsym.output import latex as latex_out
+from dynsym.output import result_latex
 from dynsym.output.printing import latex, text
 
 th, x = coordinate("theta"), coordinate("x")
@@ -66,10 +67,10 @@ def test_latex_vector_omits_zero_terms_and_unit_coefficients():
 def test_latex_unit_and_query():
     assert latex_out.unit("z", "N") == r"\hat{\mathbf{z}}_{N}"
     assert latex_out.unit("x", "theta") == r"\hat{\mathbf{x}}_{\theta}"
-    assert latex_out.query("vel(P, N)") == r"\operatorname{vel}\left(P, N\right)"
-    assert latex_out.query("1 + 1") == "1 + 1"                   # as written
-    assert latex_out.query("theta'' + N.x") == r"\ddot{\theta} + \hat{\mathbf{x}}_{N}"
-    assert latex_out.query("solve(x = 1)") == r"\mathrm{solve(x = 1)}"   # not an expression
+    assert result_latex.query("vel(P, N)") == r"\operatorname{vel}\left(P, N\right)"
+    assert result_latex.query("1 + 1") == "1 + 1"                   # as written
+    assert result_latex.query("theta'' + N.x") == r"\ddot{\theta} + \hat{\mathbf{x}}_{N}"
+    assert result_latex.query("solve(x = 1)") == r"\mathrm{solve(x = 1)}"   # not an expression
 
 
 def test_steps_and_impulses_print_with_the_dsl_names():
@@ -87,9 +88,9 @@ def test_matrices_print_on_one_line_as_nested_lists():
 def test_a_named_find_with_a_long_query_is_labelled_by_its_name():
     from dynsym.queries.results import FindResult
     long = "rayleigh(" + "a + " * 20 + "a, b, q)"
-    rows = latex_out.find_rows(FindResult(1, long, name="w", value=sp.Integer(2)))
+    rows = result_latex.find_rows(FindResult(1, long, name="w", value=sp.Integer(2)))
     assert rows == ["w &= 2"]
-    short = latex_out.find_rows(FindResult(1, "mag(v)", name="w", value=sp.Integer(2)))
+    short = result_latex.find_rows(FindResult(1, "mag(v)", name="w", value=sp.Integer(2)))
     assert short == [r"w = \operatorname{mag}\left(v\right) &= 2"]
 
 
