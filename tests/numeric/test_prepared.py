@@ -14,6 +14,8 @@ import numpy as np
 import pytest
 
 import dynsym
+from dynsym import version
+from dynsym.build import source
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
 from dynsym.numeric import cache as cache_module
 from dynsym.numeric import compiled, prepared
@@ -33,13 +35,13 @@ def cache(tmp_path, monkeypatch):
 @pytest.fixture
 def loads(monkeypatch):
     """The files parsed from here on (a cached run parses none)."""
-    parsed, load = [], dynsym.load
+    parsed, load = [], source.load
 
     def counting(path, *args, **kwargs):
         parsed.append(Path(path).name)
         return load(path, *args, **kwargs)
 
-    monkeypatch.setattr(dynsym, "load", counting)
+    monkeypatch.setattr(source, "load", counting)
     return parsed
 
 
@@ -90,7 +92,7 @@ def test_run_time_values_hit_and_equation_options_miss(double, cache, loads, mon
     assert loads == ["double.dyn"] * 4
     simulate(double, "--record-when", "q1")
     assert loads == ["double.dyn"] * 4                          # that one is cached now
-    monkeypatch.setattr(dynsym, "__version__", "99.0")
+    monkeypatch.setattr(version, "__version__", "99.0")
     simulate(double)
     assert loads == ["double.dyn"] * 5
 
@@ -261,7 +263,7 @@ def test_symbolic_initial_values_need_init():
 
 def test_key_covers_version_python_and_flags(monkeypatch):
     key = prepared.cache_key(b"frame N\n", {})
-    monkeypatch.setattr(dynsym, "__version__", "0.0.0-other")
+    monkeypatch.setattr(version, "__version__", "0.0.0-other")
     assert prepared.cache_key(b"frame N\n", {}) != key
     monkeypatch.undo()
     monkeypatch.setattr(prepared, "FORMAT", prepared.FORMAT + 1)
