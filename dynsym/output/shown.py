@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..expr import nodes as ex
+from ..dsl import nodes as ex
 from ..expr.evaluate import Evaluator
-from ..expr.functions import SCALAR_FUNCTIONS
+from ..expr.values import SCALAR_FUNCTIONS
 from ..model.model import Model
 from ..model.symbols import coordinate, derivative
 from .latex import unit
