@@ -43,8 +43,9 @@ from ..kinetics.momentum import kinetic_energy
 from ..model.model import Instant, Model
 from ..model.symbols import derivative
 from ..model.vector import AXES, Vector
-from ..queries.instant import at_instant
-from .answer import Answer, step, term
+from ..expr.instant import at_instant
+from ..expr.values import Answer
+from .answer import step, term
 
 
 @dataclass(frozen=True)

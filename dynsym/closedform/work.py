@@ -37,8 +37,9 @@ from ..kinetics.momentum import kinetic_energy, varying_mass
 from ..model.model import Model
 from ..model.symbols import derivative, freeze, t, time_functions
 from ..model.vector import Vector
-from ..queries.instant import at_instant
-from .answer import Answer, NoClosedForm, step, term
+from ..expr.instant import at_instant
+from ..expr.values import Answer
+from .answer import NoClosedForm, step, term
 
 
 def _fail(message: str, hint: str | None = None, kind=ModelError):

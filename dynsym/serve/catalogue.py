@@ -30,7 +30,7 @@ from ..check.checker import prepare
 from ..check.reference import Reference
 from ..check.settings import Settings
 from ..errors import DynsymError
-from ..output.latex import query
+from ..output.result_latex import query
 from ..output.statement import statement
 
 
