@@ -141,6 +141,12 @@ def _eigenvalues(args) -> int:
     return EXIT_OK
 
 
+def _linearize(args) -> int:
+    from .linear.command import linearization
+    _emit(linearization(args.file, args.instant, args.format, args.set), args.output)
+    return EXIT_OK
+
+
 def _grid(text: str):
     from .linear.command import Grid
     try:
@@ -202,6 +208,14 @@ def _grade_parser(commands) -> None:
     cmd.set_defaults(run=_grade)
 
 
+def _operating_arguments(command) -> None:
+    """``--set``, ``--format`` and ``-o`` of the commands about an instant."""
+    command.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                         help="a constant's value (over the model's, under the instant's)")
+    command.add_argument("--format", choices=("text", "json"), default="text")
+    command.add_argument("-o", "--output", help="write the report to this file")
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dynsym",
@@ -230,11 +244,15 @@ def _parser() -> argparse.ArgumentParser:
     eigen_cmd.add_argument("--sweep", type=_grid, metavar="NAME=START:STOP:COUNT",
                            help="vary a constant, e.g. v=0:10:101")
     eigen_cmd.add_argument("--plot", metavar="PNG", help="with --sweep: write the figure")
-    eigen_cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                           help="a constant's value (over the model's, under the instant's)")
-    eigen_cmd.add_argument("--format", choices=("text", "json"), default="text")
-    eigen_cmd.add_argument("-o", "--output", help="write the report to this file")
+    _operating_arguments(eigen_cmd)
     eigen_cmd.set_defaults(run=_eigenvalues)
+    linear_cmd = commands.add_parser(
+        "linearize", help="the matrices A and B of z' = A z + B r about an instant, r the "
+                          "model's inputs")
+    linear_cmd.add_argument("file", help="a .dyn problem file")
+    linear_cmd.add_argument("instant", help="the instant to linearize about")
+    _operating_arguments(linear_cmd)
+    linear_cmd.set_defaults(run=_linearize)
     add_simulate(commands)
     _check_parser(commands)
     _grade_parser(commands)

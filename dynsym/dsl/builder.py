@@ -151,6 +151,11 @@ class Builder:
                 self.errors.extend(exc)
                 self.broken.add(item.name.text)
 
+    def _InputsDecl(self, st: sx.InputsDecl) -> None:
+        self._ConstantsDecl(st)
+        self.model = self.model.with_inputs(tuple(item.name.text for item in st.items
+                                                  if item.name.text not in self.broken))
+
     def _time_functions(self, st, cls, signs=()) -> None:
         for ident, sign in zip(st.names, signs or (None,) * len(st.names)):
             try:

@@ -34,7 +34,7 @@ from ..limits import DEFAULT_LIMITS, Limits
 from ..expr import nodes as ex
 from . import syntax as sx
 
-KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
+KEYWORDS = ("constants", "inputs", "coordinates", "functions", "frame", "point", "vector",
             "instant", "particle", "body", "gravity", "force", "torque", "spring", "damper",
             "torsion_spring", "drag", "potential", "constraint", "rolls", "eom", "initial",
             "find", "solve", "impact", "check")
@@ -279,6 +279,10 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def constants_decl(self, meta, children):
         return sx.ConstantsDecl(tuple(children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def inputs_decl(self, meta, children):
+        return sx.InputsDecl(tuple(children), span=self.span(meta))
 
     @v_args(meta=True)
     def coordinates_decl(self, meta, children):
@@ -595,8 +599,8 @@ class Parsed:
     error_class: type = DslSyntaxError      # LimitError when only limits were exceeded
 
 
-_DECLARING = ("constants", "coordinates", "functions", "frame", "point", "vector", "instant",
-              "body")
+_DECLARING = ("constants", "inputs", "coordinates", "functions", "frame", "point", "vector",
+              "instant", "body")
 _DECLARATION = re.compile(r"\s*(?:" + "|".join(_DECLARING) + r")\s+([A-Za-z_][\w, ]*)")
 
 

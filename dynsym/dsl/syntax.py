@@ -39,6 +39,12 @@ class ConstantsDecl(Statement):
 
 
 @dataclass(frozen=True)
+class InputsDecl(ConstantsDecl):
+    """``inputs F, T``: constants that are the inputs of the linearized model (B's columns);
+    a value is the input at the operating point (default 0)."""
+
+
+@dataclass(frozen=True)
 class CoordinatesDecl(Statement):
     names: tuple[Ident, ...]
     signs: tuple[str | None, ...] = ()     # "positive", "nonnegative" or None, per name

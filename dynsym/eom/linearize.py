@@ -45,7 +45,8 @@ def _check(model: Model):
     if model.constraints:
         raise ModelError(Diagnostic("the matrices M0, C0, K0 of a constrained model are not "
                                     "defined in its coordinates",
-                                    hint="state_matrix and eigenvalues linearize it in the "
+                                    hint="state_matrix and eigenvalues (and dynsym "
+                                         "linearize, with B) linearize it in the "
                                          "independent states"))
 
 
@@ -70,17 +71,25 @@ def _at(model: Model, state: State, point: dict, expr) -> sp.Expr:
     return tidy(at_instant(state.thaw(expr), point, model.given_values))
 
 
-def linear_matrices(model: Model, values: dict):
-    """``(M0, C0, K0, R0)`` at the operating point, with functions of time thawed."""
+def linear_matrices(model: Model, values: dict, inputs: bool = False):
+    """``(M0, C0, K0, R0)`` at the operating point, with functions of time thawed; with
+    ``inputs``, also ``F0 = dR/dr`` for the model's inputs ``r`` (zero there unless the
+    instant or the model gives them values)."""
     _check(model)
     state = State.of(model)
     residual = sp.Matrix([state.freeze(r) for r in derive_eom(model).rows()])
-    point = operating_point(model, values, state)
+    point = {**dict.fromkeys(model.input_symbols, 0), **operating_point(model, values, state)}
 
     def there(matrix):
         return matrix.applyfunc(lambda e: _at(model, state, point, e))
-    return (there(residual.jacobian(list(state.a))), there(residual.jacobian(list(state.u))),
-            there(residual.jacobian(list(state.q))), there(residual))
+    matrices = (there(residual.jacobian(list(state.a))),
+                there(residual.jacobian(list(state.u))),
+                there(residual.jacobian(list(state.q))), there(residual))
+    if not inputs:
+        return matrices
+    forced = residual.jacobian(list(model.input_symbols)) if model.inputs else \
+        sp.zeros(residual.rows, 0)
+    return matrices + (there(forced),)
 
 
 def linearize(model: Model, expr, values: dict) -> sp.Expr:
@@ -134,6 +143,34 @@ def state_matrix(model: Model, values: dict) -> sp.Matrix:
     top = sp.Matrix.hstack(sp.zeros(n), sp.eye(n))
     bottom = sp.Matrix.hstack(-inverse_k, -inverse_c)
     return sp.Matrix.vstack(top, bottom).applyfunc(tidy)
+
+
+def input_matrix(model: Model, values: dict) -> sp.Matrix:
+    """``B = [[0], [-M0^-1 F0]]`` with ``F0 = dR/dr``: the state ``(q, q')`` changes as
+    ``A dz + B dr`` with the inputs ``r`` (``inputs F, T``), one column each (a
+    constrained model's, in its independent states, are numeric:
+    :func:`dynsym.linear.reduction.linear_model`).
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse('''
+    ... constants m, k
+    ... inputs F
+    ... coordinates x
+    ... frame N
+    ... point O
+    ... point P = O + x*N.x
+    ... particle P, mass m
+    ... spring O, P: k
+    ... force P: F*N.x
+    ... instant rest: x = 0
+    ... ''')
+    >>> input_matrix(m, dict(m.instant("rest").values)).T
+    Matrix([[0, 1/m]])
+    """
+    M0, _, _, _, F0 = linear_matrices(model, values, inputs=True)
+    return sp.Matrix.vstack(sp.zeros(*F0.shape), -M0.LUsolve(F0)).applyfunc(tidy)
 
 
 def eigenvalues(model: Model, values: dict) -> list:

@@ -311,6 +311,14 @@ def _state_matrix(k, args):
     return state_matrix(k.model, args[0])
 
 
+@_register("input_matrix", [((I,), MAT)],
+           "input_matrix(S): [[0], [-M0^-1 dR/dr]] for the inputs r at operating point S",
+           "linearization")
+def _input_matrix(k, args):
+    from ..eom.linearize import input_matrix
+    return input_matrix(k.model, args[0])
+
+
 @_register("linearize", [((S, I), S)],
            "linearize(f, S): first-order expansion of f in the state about S", "linearization")
 def _linearize(k, args):

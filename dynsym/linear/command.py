@@ -1,5 +1,6 @@
-"""The ``dynsym eigenvalues`` subcommand's work: a study from a file, an instant and an
-optional sweep of one constant, reported as text or JSON, with an optional plot.
+"""The ``dynsym eigenvalues`` and ``dynsym linearize`` subcommands' work: a study from a
+file, an instant and an optional sweep of one constant, reported as text or JSON, with an
+optional plot; the matrices ``A`` and ``B`` of the linearized model at an instant.
 
 Examples
 --------
@@ -55,22 +56,34 @@ class Grid:
         return np.linspace(self.start, self.stop, self.count)
 
 
+def _operating_values(path, instant: str, sets):
+    """The model in ``path``, the values at ``instant`` (with the ``--set`` constants
+    under them) and the instant."""
+    from ..numeric.options import simulation_options
+
+    model = load(path)
+    given = simulation_options(model, sets=sets)
+    if given.functions:
+        raise ModelError(Diagnostic("--set gives a prescribed function: the linearization "
+                                    "is about a steady motion, with constants only"))
+    if model.kind_of(instant) != "instant":
+        named = [i.name for i in model.instants if i.name]
+        raise ModelError(Diagnostic(f"{model.source_name} has no instant named {instant!r}",
+                                    expected="one of " + ", ".join(named) if named
+                                    else "an instant declared in the file (instant S: ...)"))
+    at = model.instant(instant)
+    values = {**{model.constant(name).symbol: value for name, value in given.params.items()},
+              **dict(at.values)}
+    return model, values, at
+
+
 def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
           plot=None, sets=()) -> str:
     """The report of the eigenvalues at ``instant`` of the model in ``path``: at that
     instant alone, or over ``grid`` (then with the crossings, stable ranges and a figure
     written to ``plot`` if given); ``sets`` are ``--set name=value`` texts giving
     constants (over the model's values, under the instant's)."""
-    from ..numeric.options import simulation_options
-
-    model = load(path)
-    given = simulation_options(model, sets=sets)
-    if given.functions:
-        raise ModelError(Diagnostic("--set gives a prescribed function: the eigenvalues "
-                                    "are of a steady motion, with constants only"))
-    at = model.instant(instant)
-    values = {**{model.constant(name).symbol: value for name, value in given.params.items()},
-              **dict(at.values)}
+    model, values, at = _operating_values(path, instant, sets)
     if grid is None:
         linear = linear_model(model, values, at=at.span).essential()
         eigen = linear.eigenvalues()
@@ -90,3 +103,58 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
         from .plot import plot_sweep
         plot_sweep(result, plot)
     return json.dumps(to_dict(result), indent=2) if fmt == "json" else table(result)
+
+
+def _rows(matrix) -> list:
+    """The matrix as lists of floats, ``-0.0`` written ``0.0``."""
+    return [[float(x) + 0.0 for x in row] for row in np.asarray(matrix)]
+
+
+def _matrix_text(name: str, matrix, columns) -> list:
+    rows = _rows(matrix)
+    cells = [[f"{x:.10g}" for x in row] for row in rows]
+    width = max([len(c) for row in cells for c in row] + [len(c) for c in columns] + [1])
+    head = f"{name} ({len(rows)} x {len(columns)})".ljust(12)
+    lines = [head + " ".join(c.rjust(width) for c in columns)]
+    return lines + ["".ljust(12) + " ".join(c.rjust(width) for c in row) for row in cells]
+
+
+def linearization(path, instant: str, fmt: str = "text", sets=()) -> str:
+    """``z' = A z + B r`` at ``instant`` of the model in ``path``: ``A`` in the independent
+    states, ``B`` with one column per input (``inputs F, T``), as text or JSON (``"states",
+    "inputs", "A", "B"``, and the eigenvalues of ``A``); ``sets`` as for :func:`study`.
+
+    Examples
+    --------
+    >>> import json, tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "mass.dyn"
+    >>> _ = path.write_text('''constants m = 2, k = 8
+    ... inputs F
+    ... coordinates x
+    ... frame N
+    ... point O
+    ... point P = O + x*N.x
+    ... particle P, mass m
+    ... spring O, P: k
+    ... force P: F*N.x
+    ... instant rest: x = 0
+    ... ''')
+    >>> report = json.loads(linearization(path, "rest", "json"))
+    >>> report["states"], report["inputs"], report["A"], report["B"]
+    (['x', "x'"], ['F'], [[0.0, 1.0], [-4.0, 0.0]], [[0.0], [0.5]])
+    """
+    model, values, at = _operating_values(path, instant, sets)
+    linear = linear_model(model, values, at=at.span)
+    eigen = linear.eigenvalues()
+    if fmt == "json":
+        return json.dumps({"instant": instant, "states": list(linear.states),
+                           "inputs": list(linear.inputs), "A": _rows(linear.matrix),
+                           "B": _rows(linear.B),
+                           "eigenvalues": [[z.real, z.imag] for z in eigen]}, indent=2)
+    inputs = ", ".join(linear.inputs) or "none (declare them with: inputs F, T)"
+    return "\n".join([f"linearized at {instant}: z' = A z + B r",
+                      f"states z: {', '.join(linear.states)}", f"inputs r: {inputs}"]
+                     + _matrix_text("A", linear.matrix, linear.states)
+                     + (_matrix_text("B", linear.B, linear.inputs) if linear.inputs else [])
+                     + ["eigenvalues of A: "
+                        + ", ".join(complex_text(z, scale_of(eigen)) for z in eigen)])

@@ -167,7 +167,7 @@ def operating_point(system: ConstrainedSystem, model: Model, values: dict,
 def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
                      at: Span | None) -> OperatingPoint:
     state = system.state
-    substitutions = {**model.given_values,
+    substitutions = {**dict.fromkeys(model.input_symbols, sp.Integer(0)), **model.given_values,
                      **{k: v for k, v in values.items() if isinstance(k, sp.Symbol)}}
     substitutions = {k: sp.sympify(v).xreplace(substitutions) for k, v in substitutions.items()}
     unvalued = {p for p in system.parameters if _is_unvalued(p, substitutions)}

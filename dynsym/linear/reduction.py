@@ -11,7 +11,10 @@ drops out because ``A P = 0``). With ``X = [[C_q, 0], [D C_q, P]]`` mapping the
 independent states ``z = (dq_i, du_i)`` to ``(dq, du)``:
 
     dq'    = [K_q, K_u] X z                                   (the kinematic equations)
-    du_i'  = -(P^T M P)^-1 P^T (M D dq' + [E_q - H, E_u] X z)
+    du_i'  = -(P^T M P)^-1 P^T (M D dq' + [E_q - H, E_u] X z + E_r dr)
+
+where ``dr`` are the changes of the model's inputs (``inputs F, T``), which gives the
+input matrix ``B``: ``z' = A z + B dr`` with ``B = [0; -(P^T M P)^-1 P^T E_r]``.
 
 This is the linearization of Peterson, Gede and Hubbard (2014), "Symbolic linearization of
 equations of motion of constrained multibody systems", Multibody Syst. Dyn. 33, written
@@ -53,12 +56,22 @@ from .system import ConstrainedSystem
 
 @dataclass(frozen=True)
 class LinearModel:
-    """``z' = matrix z`` in the independent states ``states`` (names: coordinates, then
-    the speeds' names with a prime or a declared speed's name), at ``point``."""
+    """``z' = matrix z + input_matrix r`` in the independent states ``states`` (names:
+    coordinates, then the speeds' names with a prime or a declared speed's name), at
+    ``point``; ``inputs`` names the columns of ``input_matrix`` (the model's inputs)."""
 
     matrix: np.ndarray
     states: tuple
     point: OperatingPoint
+    input_matrix: np.ndarray | None = None
+    inputs: tuple = ()
+
+    @property
+    def B(self) -> np.ndarray:
+        """The input matrix (``len(states)`` rows, one column per input)."""
+        if self.input_matrix is None:
+            return np.zeros((len(self.states), 0))
+        return self.input_matrix
 
     def eigenvalues(self) -> np.ndarray:
         """The eigenvalues, sorted by real part, then imaginary part."""
@@ -74,7 +87,8 @@ class LinearModel:
         """The model in the states ``keep`` (indices) only."""
         keep = list(keep)
         return LinearModel(self.matrix[np.ix_(keep, keep)],
-                           tuple(self.states[k] for k in keep), self.point)
+                           tuple(self.states[k] for k in keep), self.point,
+                           self.B[keep, :], self.inputs)
 
 
 def essential_states(matrices, tolerance: float = 1e-9) -> list:
@@ -98,8 +112,10 @@ def _sorted(values) -> np.ndarray:
     return np.array(sorted(values, key=lambda z: (round(z.real, 12), z.imag)))
 
 
-def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple) -> LinearModel:
-    """The state matrix in ``(dq_i, du_i)`` at ``point`` (``names``: the states' names)."""
+def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple,
+           inputs: tuple = ()) -> LinearModel:
+    """The state and input matrices in ``(dq_i, du_i)`` at ``point`` (``names``: the
+    states' names, ``inputs``: the inputs')."""
     p = point.pieces
     n = len(point.q)
     qi, qd = list(point.independent_coordinates), list(point.dependent_coordinates)
@@ -122,7 +138,9 @@ def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple) -> Li
                                     "at the operating point",
                                     hint="a massless degree of freedom?"))
     accelerations = -np.linalg.solve(reduced_mass, P.T @ (M @ D @ rates + stiffness))
-    return LinearModel(np.vstack([rates[qi, :], accelerations]), names, point)
+    forced = -np.linalg.solve(reduced_mass, P.T @ p["E_r"])
+    return LinearModel(np.vstack([rates[qi, :], accelerations]), names, point,
+                       np.vstack([np.zeros((len(qi), forced.shape[1])), forced]), inputs)
 
 
 def _solve(block, rhs) -> np.ndarray:
@@ -162,7 +180,7 @@ def linear_model(model: Model, values: dict, system: ConstrainedSystem | None = 
     """
     system = system or ConstrainedSystem.of(model)
     point = operating_point(system, model, values, at)
-    linear = reduce(system, point, state_names(system, point))
+    linear = reduce(system, point, state_names(system, point), model.inputs)
     _check_time_invariant(system, linear)
     return linear
 

@@ -8,6 +8,8 @@ The pieces a linearization needs, derived once in the state's algebra and compil
 * ``A(q) u + b(q) = 0``: every constraint at velocity level (the configuration ones
   differentiated), and the acceleration level ``A a + rest(q, u) = 0``;
 * ``q' = rates(q, u)``: the kinematic equations (``q' = u`` unless speeds are declared);
+* ``E_r = dE/dr``: how the equations depend on the model's inputs ``r`` (``inputs F, T``),
+  which enter neither the constraints nor the kinematic equations;
 
 with their Jacobians, and ``d(A^T lambda)/dq`` (the constraint forces' stiffness).
 
@@ -45,7 +47,7 @@ from ..model.symbols import t
 
 #: The compiled pieces, in the order of the compiled function's output.
 PIECES = ("E", "E_q", "E_u", "E_a", "g", "G", "A", "b", "B_q", "rest", "K_q", "K_u",
-          "H_lambda")
+          "H_lambda", "E_r")
 
 
 @dataclass(frozen=True, eq=False)
@@ -120,10 +122,14 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
 
     def jac(matrix, symbols):
         return state.jacobian(matrix, symbols) if matrix.rows else algebra.zeros(0, len(symbols))
+    inputs = [algebra.sympify(r) for r in model.input_symbols]
+    _refuse_inputs_in(model, {"a constraint": (g, A, b), "a kinematic equation": (rates,)},
+                      inputs, jac)
     pieces = {"E": residual, "E_q": jac(residual, qs), "E_u": jac(residual, us),
               "E_a": mass_matrix, "g": g, "G": jac(g, qs), "A": A, "b": b,
               "B_q": jac(velocity, qs), "rest": rest, "K_q": jac(rates, qs),
-              "K_u": jac(rates, us), "H_lambda": jac(forces, qs)}
+              "K_u": jac(rates, us), "H_lambda": jac(forces, qs),
+              "E_r": jac(residual, inputs) if inputs else algebra.zeros(n, 0)}
     parameters = tuple(c.symbol for c in model.constants)
     args = qs + us + list(state.accs) + lambdas + \
         [algebra.sympify(p) for p in parameters] + [algebra.sympify(t)]
@@ -135,6 +141,19 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
 
 def _entries(matrix) -> list:
     return [matrix[i, j] for i in range(matrix.rows) for j in range(matrix.cols)]
+
+
+def _refuse_inputs_in(model: Model, places: dict, inputs: list, jac) -> None:
+    """Refuse inputs that enter the constraints or the kinematic equations: B is the
+    equations' dependence on the inputs alone."""
+    if not inputs:
+        return
+    for where, matrices in places.items():
+        for matrix in matrices:
+            if matrix.rows and any(e != 0 for e in _entries(jac(matrix, inputs))):
+                raise ModelError(Diagnostic(
+                    f"an input ({', '.join(model.inputs)}) enters {where}",
+                    hint="inputs may enter forces and torques only"))
 
 
 def _refuse_prescribed(model: Model) -> None:

@@ -216,6 +216,7 @@ class Model:
     queries: tuple[Find | Solve, ...] = ()
     source_name: str = "<model>"
     check_rtol: float | None = None      # the problem's tolerance for checking answers
+    inputs: tuple[str, ...] = ()         # constants that are inputs (``inputs F, T``)
 
     # ---- building -------------------------------------------------------------------
     def add(self, element: Element) -> "Model":
@@ -266,6 +267,15 @@ class Model:
     def with_check_rtol(self, rtol: float) -> "Model":
         """A new model whose answers are checked with the relative tolerance ``rtol``."""
         return replace(self, check_rtol=rtol)
+
+    def with_inputs(self, names: tuple[str, ...]) -> "Model":
+        """A new model in which the constants ``names`` are inputs too."""
+        return replace(self, inputs=self.inputs + tuple(names))
+
+    @property
+    def input_symbols(self) -> tuple[sp.Symbol, ...]:
+        """The inputs' symbols, in declaration order."""
+        return tuple(self.constant(name).symbol for name in self.inputs)
 
     def with_initial(self, initial: Instant) -> "Model":
         """A new model whose motion starts (at t = 0) from ``initial``."""

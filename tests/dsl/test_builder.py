@@ -52,6 +52,14 @@ def test_constants(full):
     assert d.symbol == constant("d") and d.value is None
 
 
+def test_inputs_are_constants_named_as_inputs():
+    model = dynsym.parse("constants m\ninputs F, T = 2\nframe N\n")
+    assert model.inputs == ("F", "T") and model.input_symbols == (constant("F"), constant("T"))
+    assert model.constant("T").value == 2 and model.kind_of("F") == "constant"
+    with pytest.raises(ModelError, match="'m' is already declared as a constant"):
+        dynsym.parse("constants m\ninputs m\n")
+
+
 def test_coordinates_and_functions(full):
     assert [c.function for c in full.coordinates] == [q, s]
     assert [f.function for f in full.functions] == [coordinate("u")]

@@ -252,3 +252,31 @@ def test_linearize_the_equation_of_motion(pendulum):
     found = linearize(pendulum, row, _at(pendulum, "down"))
     # m l^2 theta'' + m g l (theta + pi/2) = 0 about the lowest position
     assert sp.expand(found - (m * l**2 * D(theta, 2) + m * g * l * (theta + sp.pi / 2))) == 0
+
+
+def test_symbolic_input_matrix_of_the_cart_pole_equals_the_numeric_one():
+    """B in symbols (any masses, lengths, gravity), then at numbers: the constrained
+    reduction's numbers (dynsym.linear) are an independent computation of the same B."""
+    import numpy as np
+
+    from dynsym.eom.linearize import input_matrix
+    from dynsym.linear.reduction import linear_model
+
+    from ..linear.models import cart_pole, hand_cart_pole
+    model = dynsym.parse(cart_pole("M > 0, m > 0, l > 0, g"))
+    point = _at(model, "upright")
+    B = input_matrix(model, point)
+    M_, m_, l_ = (model.constant(n).symbol for n in ("M", "m", "l"))
+    assert sp.simplify(B[3] - 3 / (l_ * (4 * M_ + m_))) == 0
+    values = {model.constant(n).symbol: v for n, v in zip("Mmlg", (2.5, 0.7, 0.3, 1.62))}
+    np.testing.assert_allclose(np.array(B.subs(values), dtype=float),
+                               hand_cart_pole(2.5, 0.7, 0.3, 1.62)[1], atol=1e-12)
+    numeric = linear_model(model, {**point, **values})
+    np.testing.assert_allclose(np.array(state_matrix(model, point).subs(values), dtype=float),
+                               numeric.matrix, atol=1e-12)
+
+
+def test_an_input_matrix_without_inputs_has_no_columns():
+    from dynsym.eom.linearize import input_matrix
+    model = dynsym.parse(THREE_SPRINGS)
+    assert input_matrix(model, _at(model)).shape == (4, 0)

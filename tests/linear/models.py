@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 import dynsym
 
 PROBLEMS = Path(__file__).resolve().parents[2] / "problems"
@@ -44,3 +46,36 @@ def problem(name: str):
 
 def constant(model, name: str):
     return next(c.symbol for c in model.constants if c.name == name)
+
+
+def cart_pole(values: str = "M = 1, m = 0.1, l = 0.5, g = 9.81") -> str:
+    """A cart (mass M) on a rail along N.x pushed by the input F; a pole (a uniform rod of
+    mass m and length 2 l, inertia m l^2/3 about its centre) hinged on the cart, theta
+    from the upward vertical (positive tips the pole towards -N.x)."""
+    return f"""constants {values}
+inputs F
+coordinates x, theta
+frame N
+frame P = rotate(N, z, theta)
+point O
+point C = O + x*N.x
+point G = C + l*P.y
+particle C, mass M
+body pole: frame P, center G, mass m, inertia rod(2*l, y)
+gravity -g*N.y
+force C: F*N.x
+instant upright: x = 0, theta = 0
+"""
+
+
+def hand_cart_pole(M, m, l, g):
+    """(A, B) of the cart-pole from its Lagrangian linearized by hand: with the pole's
+    inertia I = m l^2/3 about its centre,
+    (M + m) x'' - m l theta'' = F and (I + m l^2) theta'' - m l x'' - m g l theta = 0."""
+    I = m * l**2 / 3
+    mass = np.array([[M + m, -m * l], [-m * l, I + m * l**2]])
+    stiffness = np.array([[0.0, 0.0], [0.0, -m * g * l]])
+    A = np.block([[np.zeros((2, 2)), np.eye(2)],
+                  [-np.linalg.solve(mass, stiffness), np.zeros((2, 2))]])
+    B = np.vstack([np.zeros((2, 1)), np.linalg.solve(mass, [[1.0], [0.0]])])
+    return A, B

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
 from dynsym.linear.command import Grid
 
-from .models import PROBLEMS
+from .models import PROBLEMS, cart_pole, hand_cart_pole
 
 DISC = str(PROBLEMS / "rolling_disc.dyn")
 
@@ -117,3 +118,39 @@ def test_every_problem_of_the_instant_is_printed_at_its_line(tmp_path, capsys):
     assert "bare.dyn:10:9: error: the operating point leaves out 1 coordinate(s) (theta)" \
            in err
     assert "Traceback" not in err
+
+
+def _cart_pole_file(tmp_path):
+    path = tmp_path / "cart_pole.dyn"
+    path.write_text(cart_pole("M = 1, m = 0.1, l = 0.5, g"))
+    return str(path)
+
+
+def test_linearize_json_gives_a_and_b(tmp_path, capsys):
+    path = _cart_pole_file(tmp_path)
+    assert main(["linearize", path, "upright", "--set", "g=9.81", "--format", "json"]) \
+        == EXIT_OK
+    data = json.loads(capsys.readouterr().out)
+    A, B = hand_cart_pole(1, 0.1, 0.5, 9.81)
+    assert data["states"] == ["x", "theta", "x'", "theta'"] and data["inputs"] == ["F"]
+    np.testing.assert_allclose(data["A"], A, atol=1e-12)
+    np.testing.assert_allclose(data["B"], B, atol=1e-12)
+    assert max(re for re, _ in data["eigenvalues"]) == pytest.approx(np.sqrt(A[3, 1]))
+
+
+def test_linearize_text(tmp_path, capsys):
+    path = _cart_pole_file(tmp_path)
+    assert main(["linearize", path, "upright", "--set", "g=9.81"]) == EXIT_OK
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[:3] == ["linearized at upright: z' = A z + B r",
+                         "states z: x, theta, x', theta'", "inputs r: F"]
+    assert lines[3].split()[-4:] == ["x", "theta", "x'", "theta'"]
+    assert [float(v) for v in lines[-3].split()] == pytest.approx([0.9756097561])
+
+
+def test_linearize_names_what_is_missing(tmp_path, capsys):
+    path = _cart_pole_file(tmp_path)
+    assert main(["linearize", path, "upright"]) == EXIT_INPUT        # g has no value
+    assert "cart_pole.dyn:1:" in capsys.readouterr().err
+    assert main(["linearize", path, "sideways", "--set", "g=1"]) == EXIT_INPUT
+    assert "no instant named 'sideways'; expected one of upright" in capsys.readouterr().err
