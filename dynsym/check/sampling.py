@@ -27,6 +27,8 @@ import random
 
 import sympy as sp
 
+from ..model.symbols import t
+
 #: Magnitudes are drawn from 10**-DECADES to 10**DECADES.
 DECADES = 1
 #: The share of magnitudes drawn evenly in logarithm (the others are drawn evenly).
@@ -43,7 +45,7 @@ def draw(symbol: sp.Symbol, rng: random.Random) -> sp.Rational:
     size = 10 ** rng.uniform(-DECADES, DECADES) if rng.random() < LOGARITHMIC else \
         rng.uniform(low, high)
     magnitude = sp.Rational(round(size * 10**PLACES), 10**PLACES)
-    signed = not (symbol.is_positive or symbol.is_nonnegative)
+    signed = not (symbol.is_positive or symbol.is_nonnegative or symbol == t)
     return -magnitude if signed and rng.random() < 0.5 else magnitude
 
 

@@ -19,8 +19,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-#: Time, the independent variable of every model (non-negative: motion starts at t = 0).
-t = sp.Symbol("t", nonnegative=True)
+#: Time, the independent variable of every model: sympy.physics.mechanics'
+#: ``dynamicsymbols._t`` (no assumptions), so that models and sympy's mechanics share it.
+t = sp.Symbol("t")
 
 
 def constant(name: str, sign: str | None = None) -> sp.Symbol:

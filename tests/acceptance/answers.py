@@ -5,7 +5,7 @@ derivatives of the coordinate functions, so an expected answer can be compared w
 dynsym derives. Comparison is symbolic first (``simplify(a - b) == 0``), then numeric at
 seeded random points (every function of time and every derivative frozen to a number),
 drawn as the checker draws them (:func:`dynsym.check.sampling.draw`: both signs,
-magnitudes 0.1 to 10, a constant declared positive kept positive).
+magnitudes 0.1 to 10, a constant declared positive kept positive, time ``t`` too).
 """
 
 from __future__ import annotations
@@ -63,9 +63,10 @@ def equal(actual, expected, tolerance: float = 1e-9, samples: int = 4, seed: int
         return True
     symbols = a.free_symbols | b.free_symbols
     names = sorted({s.name for s in symbols})
-    # a name declared positive (or nonnegative) by either side stays positive
-    signed = {n: all(not (s.is_positive or s.is_nonnegative) for s in symbols if s.name == n)
-              for n in names}
+    # a name declared positive (or nonnegative) by either side stays positive, and so does
+    # time: the catalogue's motions start at t = 0
+    signed = {n: n != t.name and all(not (s.is_positive or s.is_nonnegative)
+                                     for s in symbols if s.name == n) for n in names}
     rng = random.Random(seed)
     for _ in range(samples):
         by_name = {n: float(draw(sp.Symbol(n, real=True, positive=None if signed[n] else True),
