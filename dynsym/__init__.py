@@ -33,7 +33,8 @@ __version__ = "0.1.0"
 
 #: Names imported on first use, so that ``import dynsym`` (and the ``dynsym`` command
 #: before it knows what it will do) does not import sympy and lark.
-_LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results"}
+_LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results",
+         "to_sympy": ".interop", "from_sympy": ".interop"}
 
 
 def __getattr__(name: str):
@@ -77,4 +78,5 @@ def load(path, limits: Limits = Limits(), data: bytes | None = None) -> Model:
 
 
 __all__ = ["DslSyntaxError", "DynsymError", "KinematicsError", "LimitError", "Limits",
-           "Model", "ModelError", "Results", "derive", "load", "parse"]
+           "Model", "ModelError", "Results", "derive", "from_sympy", "load", "parse",
+           "to_sympy"]

@@ -133,13 +133,7 @@ class _Builder:
 
     def point(self, point: me.Point) -> str:
         if point not in self.points:
-            try:
-                offset = point.pos_from(self.fixed)
-            except ValueError:
-                raise _refuse(f"point {point.name} has no position from the fixed point "
-                              f"{self.fixed.name} (sympy knows only its velocity)",
-                              hint="locate it from the fixed point (set_pos / locatenew)"
-                              ) from None
+            offset = _position(point, self.fixed)
             self._check_velocity(point, offset)
             self.add(Point(point.name, self.fixed.name, self.components(offset)))
             self.points[point] = point.name
@@ -180,6 +174,15 @@ class _Builder:
             self.add(Torque(frame, self.components(load.torque)))
 
 
+def _position(point: me.Point, fixed: me.Point) -> me.Vector:
+    try:
+        return point.pos_from(fixed)
+    except ValueError:
+        raise _refuse(f"point {point.name} has no position from the fixed point "
+                      f"{fixed.name} (sympy knows only its velocity)",
+                      hint="locate it from the fixed point (set_pos / locatenew)") from None
+
+
 def _vanishes(matrix, samples: int = 3) -> bool:
     """Zero at random signed states (every symbol and function of time a number)."""
     frozen, _ = freeze(sp.ImmutableMatrix(matrix))
@@ -208,9 +211,12 @@ def _parts(source):
             raise _refuse("a KanesMethod without bodies", hint="call kanes_equations first")
         fixed = _fixed_point(source.bodies, source._inertial)
         kdes = [k - v for k, v in source.kindiffdict().items()]
+        loads = [me.Force(*load) if isinstance(load[0], me.Point) else me.Torque(*load)
+                 for load in source.loads or ()]
+        nonholonomic = list(source._k_nh * source.u + source._f_nh) if len(source._f_nh) \
+            else []
         return (source._inertial, fixed, list(source.q), list(source.u), kdes,
-                list(source.bodies), list(source.loads or ()), list(source._f_h),
-                list(source._f_nh))
+                list(source.bodies), loads, list(source._f_h), nonholonomic)
     raise ModelError(Diagnostic(f"cannot build a model from a {type(source).__name__}",
                                 expected="a sympy.physics.mechanics System or KanesMethod"))
 
@@ -244,13 +250,17 @@ def from_sympy(source) -> Model:
     vectors = [load.force if isinstance(load, me.Force) else load.torque for load in loads]
     expressions = [e for v in vectors if v != 0 for e in v.to_matrix(frame)]
     expressions += [b.mass for b in bodies] + list(holonomic) + list(nonholonomic)
+    frames = [load.frame for load in loads if isinstance(load, me.Torque)]
     for b in bodies:
         if isinstance(b, me.RigidBody):
             expressions += list(b.central_inertia.to_matrix(b.frame))
-            expressions += list(b.frame.dcm(frame))
-            expressions += list(b.masscenter.pos_from(fixed).to_matrix(frame))
-        else:
-            expressions += list(b.point.pos_from(fixed).to_matrix(frame))
+            frames.append(b.frame)
+    for used in frames:
+        expressions += list(used.dcm(frame)) + list(used.ang_vel_in(frame).to_matrix(used))
+    points = [b.masscenter if isinstance(b, me.RigidBody) else b.point for b in bodies]
+    points += [load.point for load in loads if isinstance(load, me.Force)]
+    for point in points:
+        expressions += list(_position(point, fixed).to_matrix(frame))
     symbols = _Symbols(q, u, kdes, expressions)
     builder = _Builder(frame, fixed, symbols)
     for body in bodies:

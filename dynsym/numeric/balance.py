@@ -96,7 +96,8 @@ def _vanishes(exprs, symbols, references=(), tries: int = 3) -> bool:
     exprs = [e for e in map(sp.sympify, exprs) if e != 0]
     if not exprs:
         return True
-    function = sp.lambdify(symbols, [*exprs, *references], modules="cmath")
+    # (cmath has no Abs: a force with |r| in it, e.g. sympy's LinearSpring, needs the builtin)
+    function = sp.lambdify(symbols, [*exprs, *references], modules=[{"Abs": abs}, "cmath"])
     draw = random.Random(20261220)
     for _ in range(tries):
         values = [abs(complex(v)) for v in function(*(draw.uniform(-2.0, 2.0) for _ in symbols))]

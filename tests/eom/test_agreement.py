@@ -12,8 +12,8 @@ and ``t``) and the entries for ``q1'', ..., qn''`` are compared, coordinate by c
 
 Values are substituted by *name*: a coordinate ``q(t)`` is ``q``, its rates ``q'`` and
 ``q''``; a prescribed function ``s(t)`` likewise; constants and ``t`` by their names. This
-avoids any symbol-identity issue between dynsym's time (``t >= 0``, real functions) and
-sympy's ``dynamicsymbols``. Kane speeds of the references are named ``u_q`` and take the
+avoids any symbol-identity issue between dynsym's real functions and sympy's
+``dynamicsymbols`` (the time is the same symbol). Kane speeds of the references are named ``u_q`` and take the
 value of ``q'`` (every reference uses ``u = q'``).
 
 Constrained models are evaluated at states that satisfy the constraints (configuration
@@ -43,7 +43,7 @@ from ..models import CARTESIAN_PENDULUM, DOUBLE_PENDULUM, pendulum
 METHODS = ("kane", "lagrange", "newton")
 REL_TOL = 1e-8
 STATES = 3
-T = dynamicsymbols._t          # sympy's time (dynsym's is a different symbol, same name)
+T = dynamicsymbols._t          # sympy's time, which is dynsym's
 
 
 # ---- numbers by name -----------------------------------------------------------------------

@@ -45,6 +45,7 @@ def _drawn(model, rng) -> dict:
     values["t"] = rng.uniform(0.5, 1.5)
     for c in model.coordinates:
         values.update({c.name: rng.uniform(-1.5, 1.5), c.name + "'": rng.uniform(-1.5, 1.5)})
+    values.update({s.name: rng.uniform(-1.5, 1.5) for s in model.speeds})
     for f in model.functions:
         values.update({f.name + "'" * k: rng.uniform(-1.5, 1.5) for k in range(3)})
     return values
@@ -58,9 +59,9 @@ def _completed(model, values: dict) -> dict | None:
 
         def residuals(x):
             return numeric(sp.Matrix(holonomic), {**values, **dict(zip(dependent, x))}).ravel()
-        solved, _, found, _ = fsolve(residuals, [values[n] for n in dependent], xtol=1e-14,
-                                     full_output=True)
-        if found != 1 or np.abs(residuals(solved)).max() > 1e-10:
+        solved, *_ = fsolve(residuals, [values[n] for n in dependent], xtol=1e-13,
+                            full_output=True)
+        if np.abs(residuals(solved)).max() > 1e-10:
             return None
         values.update(zip(dependent, solved))
     velocity = [c.residual for c in model.constraints if c.kind == "motion"]

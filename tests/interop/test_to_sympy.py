@@ -1,0 +1,135 @@
+"""dynsym -> sympy.physics.mechanics: a System whose Kane equations (formed by sympy) give
+dynsym's accelerations at random signed states that satisfy the constraints, on the
+suite's models and problem files; the features sympy has no counterpart for refused by
+name at their line."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+from sympy.physics import mechanics as me
+
+import dynsym
+from dynsym.errors import ModelError
+from dynsym.interop import to_sympy
+from dynsym.model.symbols import coordinate, t
+
+from ..linear.models import cart_pole
+from ..models import (ATWOOD_PULLEY, CARTESIAN_PENDULUM, CHAPLYGIN_SLEIGH, DOUBLE_PENDULUM,
+                      pendulum)
+from .states import assert_same, dynsym_accelerations, state, sympy_accelerations
+
+PROBLEMS = "problems/"
+
+#: A compound pendulum with a torsional spring to N and a damping torque.
+COMPOUND_PENDULUM = """
+constants m, g, l, K, theta0, c
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point G = O + l/2*A.x
+body rod: frame A, center G, mass m, inertia rod(l)
+gravity -g*N.y
+torsion_spring A, N: K, theta, theta0
+torque A: -c*theta'*A.z
+"""
+
+#: Two masses on a line between springs and a damper, one pushed by a force with its
+#: reaction on the other.
+OSCILLATORS = """
+constants m1, m2, k, c, L, F
+coordinates x1, x2
+frame N
+point O
+point P1 = O + x1*N.x
+point P2 = O + x2*N.x + L*N.y
+particle P1, mass m1
+particle P2, mass m2
+spring O, P1: k, L
+spring P1, P2: 2*k
+damper P1, P2: c
+force P1, P2: F*N.x
+drag P2: c, c/3
+"""
+
+#: A heavy top in Tait-Bryan angles with its angular velocity's components as speeds.
+TOP = """
+constants m, I1, I2, I3, g, l
+coordinates a, b, c
+frame N
+frame B = euler(N, xyz, a, b, c) speeds w1, w2, w3
+point O
+point G = O + l*B.z
+body top: frame B, center G, mass m, inertia I1, I2, I3
+gravity -g*N.z
+"""
+
+TEXTS = {"pendulum": pendulum(), "double pendulum": DOUBLE_PENDULUM,
+         "Cartesian pendulum": CARTESIAN_PENDULUM, "Atwood pulley": ATWOOD_PULLEY,
+         "Chaplygin sleigh": CHAPLYGIN_SLEIGH, "compound pendulum": COMPOUND_PENDULUM,
+         "oscillators": OSCILLATORS, "cart-pole": cart_pole(), "top with speeds": TOP}
+FILES = ["rolling_disc.dyn", "ch5/eq5_50_symmetric_body_in_euler_angles.dyn",
+         "ch5/ex5_01_force_of_rolling_disc_constrained_by_rod.dyn",
+         "ch2/ex2_02b_turbulent_drag_exact_equations.dyn",
+         "ch2/ex2_05b_damping_regimes_in_rotating_slot.dyn",
+         "ch1/ex1_15_projectile_with_coriolis_effects.dyn",
+         "ch3/ex3_07_hammer_stamping_mechanism.dyn", "ch4/ex4_07_spring_lever_system.dyn",
+         "ch4/ex4_08_elastic_mechanism_on_rotating_platform.dyn"]
+
+
+def models():
+    """(id, model) of every model of the round trips."""
+    from ..linear.models import PROBLEMS as ROOT
+    cases = [(name, dynsym.parse(text)) for name, text in TEXTS.items()]
+    return cases + [(name, dynsym.load(ROOT / name)) for name in FILES]
+
+
+MODELS = models()
+
+
+@pytest.mark.parametrize("model", [m for _, m in MODELS], ids=[i for i, _ in MODELS])
+def test_sympy_equations_equal_dynsyms(model):
+    system = to_sympy(model)
+    for seed in (1, 2):
+        values = state(model, seed)
+        assert_same(dynsym_accelerations(model, values), sympy_accelerations(system, values))
+
+
+def test_the_system_holds_the_models_objects():
+    system = to_sympy(dynsym.parse(ATWOOD_PULLEY))
+    assert [b.name for b in system.bodies] == ["A", "B", "pulley"]
+    assert isinstance(system.bodies[2], me.RigidBody) and system.bodies[2].frame.name == "P"
+    x, beta = coordinate("x"), coordinate("beta")
+    assert list(system.q_ind) == [x] and list(system.q_dep) == [beta]
+    assert list(system.holonomic_constraints) == [x + sp.Symbol("a", real=True) * beta]
+    assert list(system.kdes) == [coordinate("u_x") - x.diff(t),
+                                 coordinate("u_beta") - beta.diff(t)]
+    assert len(system.loads) == 3                          # gravity on each mass
+
+
+def test_coordinates_are_dynamicsymbols():
+    system = to_sympy(dynsym.parse(DOUBLE_PENDULUM))
+    assert list(system.q) == list(me.dynamicsymbols("q1 q2", real=True))
+    assert me.dynamicsymbols._t == t
+
+
+def test_declared_speeds_are_kept_with_their_kinematic_equations():
+    model = dynsym.parse(TOP)
+    system = to_sympy(model)
+    assert list(system.u) == [s.function for s in model.speeds]
+    assert list(system.kdes) == [rate - value
+                                 for rate, value in model.kinematic_equations.items()]
+
+
+@pytest.mark.parametrize("text, feature", [
+    (pendulum(extra="potential k*theta^4\n").replace("m, g, l", "m, g, l, k"),
+     ":10:1: error: a potential energy line"),
+    ("coordinates q\nframe N\nframe B = spin(N, q*B.x + B.z)\npoint O\npoint P = O + B.x\n"
+     "particle P, mass 1\n", ":3:7: error: frame B, known only by its angular velocity"),
+])
+def test_what_sympy_lacks_is_refused_by_name(text, feature):
+    with pytest.raises(ModelError, match="has no counterpart in sympy.physics.mechanics") \
+            as error:
+        to_sympy(dynsym.parse(text))
+    assert feature in str(error.value)
