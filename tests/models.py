@@ -80,3 +80,15 @@ constraint dot(vel(C, N), B.y) = 0
 
 #: The sleigh in symbols.
 CHAPLYGIN_SLEIGH = "\n" + chaplygin_sleigh()
+
+
+#: A heavy top in Tait-Bryan angles, its angular velocity's components in its own axes as
+#: the speeds w1, w2, w3.
+HEAVY_TOP = """constants l, m, g, I1, I2, I3
+coordinates a, b, c
+frame N
+frame B = euler(N, xyz, a, b, c) speeds w1, w2, w3
+point O
+point G = O + l*B.z
+body top: frame B, center G, mass m, inertia I1, I2, I3
+gravity -g*N.z"""

@@ -155,19 +155,21 @@ def input_matrix(model: Model, values: dict) -> sp.Matrix:
     --------
     >>> import dynsym
     >>> m = dynsym.parse('''
-    ... constants m, k
-    ... inputs F
+    ... constants m, c
+    ... inputs F, G
     ... coordinates x
     ... frame N
     ... point O
     ... point P = O + x*N.x
     ... particle P, mass m
-    ... spring O, P: k
-    ... force P: F*N.x
-    ... instant rest: x = 0
+    ... damper O, P: c
+    ... force P: (F + 2*G)*N.x
+    ... instant still: x = 1
     ... ''')
-    >>> input_matrix(m, dict(m.instant("rest").values)).T
-    Matrix([[0, 1/m]])
+    >>> input_matrix(m, dict(m.instant("still").values))
+    Matrix([
+    [  0,   0],
+    [1/m, 2/m]])
     """
     M0, _, _, _, F0 = linear_matrices(model, values, inputs=True)
     return sp.Matrix.vstack(sp.zeros(*F0.shape), -M0.LUsolve(F0)).applyfunc(tidy)

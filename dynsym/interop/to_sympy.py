@@ -150,17 +150,13 @@ class _Translation:
 
     def loads(self, load) -> list:
         """The sympy loads (or actuators) of one dynsym load."""
-        if isinstance(load, Force):
-            force = self.vector(load.vector)
-            pairs = [me.Force(self.points[load.point], force)]
+        if isinstance(load, (Force, Torque)):
+            kind, on, where = (me.Force, self.points, load.point) if isinstance(load, Force) \
+                else (me.Torque, self.frames, load.frame)
+            vector = self.vector(load.vector)
+            pairs = [kind(on[where], vector)]
             if load.reaction:
-                pairs.append(me.Force(self.points[load.reaction], -force))
-            return pairs
-        if isinstance(load, Torque):
-            torque = self.vector(load.vector)
-            pairs = [me.Torque(self.frames[load.frame], torque)]
-            if load.reaction:
-                pairs.append(me.Torque(self.frames[load.reaction], -torque))
+                pairs.append(kind(on[load.reaction], -vector))
             return pairs
         if isinstance(load, (Spring, Damper)):
             path = me.LinearPathway(self.points[load.first], self.points[load.second])

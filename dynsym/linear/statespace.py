@@ -10,20 +10,20 @@ Examples
 >>> import dynsym
 >>> from dynsym.linear.reduction import linear_model
 >>> m = dynsym.parse('''
-... constants m = 2, k = 8
-... inputs F
-... coordinates x
+... inputs T
+... coordinates theta
 ... frame N
+... frame A = rotate(N, z, theta)
 ... point O
-... point P = O + x*N.x
-... particle P, mass m
-... spring O, P: k
-... force P: F*N.x
-... instant rest: x = 0
+... point P = O + A.x
+... particle P, mass 1
+... gravity -9.81*N.x
+... torque A: T*N.z
+... instant down: theta = 0
 ... ''')
->>> system = to_statespace(linear_model(m, dict(m.instant("rest").values)))
->>> system.input_labels, system.state_labels
-(['F'], ['x', "x'"])
+>>> system = to_statespace(linear_model(m, dict(m.instant("down").values)))
+>>> system.input_labels, system.state_labels, system.B.T.tolist()
+(['T'], ['theta', "theta'"], [[0.0, 1.0]])
 """
 
 from __future__ import annotations

@@ -12,6 +12,8 @@ from dynsym.eom import derive_eom
 from dynsym.errors import ModelError
 from dynsym.model.symbols import coordinate, derivative, freeze
 
+from ..models import HEAVY_TOP
+
 CHAIN = """
 constants m, l, I1, I2, I3, g, k
 coordinates a1, b1, c1, a2, b2, c2
@@ -88,14 +90,7 @@ def test_speeds_agree_with_coordinate_rates(method):
 
 
 def test_euler_equations_of_a_heavy_top_in_body_axes():
-    m = dynsym.parse("""constants l, m, g, I1, I2, I3
-coordinates a, b, c
-frame N
-frame B = euler(N, xyz, a, b, c) speeds w1, w2, w3
-point O
-point G = O + l*B.z
-body top: frame B, center G, mass m, inertia I1, I2, I3
-gravity -g*N.z""")
+    m = dynsym.parse(HEAVY_TOP)
     eom = derive_eom(m).simplified()
     I1, I2, I3, l, mass = sp.symbols("I1 I2 I3 l m", real=True)
     assert eom.mass_matrix == sp.diag(I1 + mass * l**2, I2 + mass * l**2, I3)

@@ -14,26 +14,13 @@ from dynsym.errors import ModelError
 from dynsym.interop import to_sympy
 from dynsym.model.symbols import coordinate, t
 
+from ..eom.test_agreement import COMPOUND_PENDULUM
 from ..linear.models import cart_pole
 from ..models import (ATWOOD_PULLEY, CARTESIAN_PENDULUM, CHAPLYGIN_SLEIGH, DOUBLE_PENDULUM,
-                      pendulum)
+                      HEAVY_TOP, pendulum)
 from .states import assert_same, dynsym_accelerations, state, sympy_accelerations
 
 PROBLEMS = "problems/"
-
-#: A compound pendulum with a torsional spring to N and a damping torque.
-COMPOUND_PENDULUM = """
-constants m, g, l, K, theta0, c
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point G = O + l/2*A.x
-body rod: frame A, center G, mass m, inertia rod(l)
-gravity -g*N.y
-torsion_spring A, N: K, theta, theta0
-torque A: -c*theta'*A.z
-"""
 
 #: Two masses on a line between springs and a damper, one pushed by a force with its
 #: reaction on the other.
@@ -53,22 +40,10 @@ force P1, P2: F*N.x
 drag P2: c, c/3
 """
 
-#: A heavy top in Tait-Bryan angles with its angular velocity's components as speeds.
-TOP = """
-constants m, I1, I2, I3, g, l
-coordinates a, b, c
-frame N
-frame B = euler(N, xyz, a, b, c) speeds w1, w2, w3
-point O
-point G = O + l*B.z
-body top: frame B, center G, mass m, inertia I1, I2, I3
-gravity -g*N.z
-"""
-
 TEXTS = {"pendulum": pendulum(), "double pendulum": DOUBLE_PENDULUM,
          "Cartesian pendulum": CARTESIAN_PENDULUM, "Atwood pulley": ATWOOD_PULLEY,
          "Chaplygin sleigh": CHAPLYGIN_SLEIGH, "compound pendulum": COMPOUND_PENDULUM,
-         "oscillators": OSCILLATORS, "cart-pole": cart_pole(), "top with speeds": TOP}
+         "oscillators": OSCILLATORS, "cart-pole": cart_pole(), "top with speeds": HEAVY_TOP}
 FILES = ["rolling_disc.dyn", "ch5/eq5_50_symmetric_body_in_euler_angles.dyn",
          "ch5/ex5_01_force_of_rolling_disc_constrained_by_rod.dyn",
          "ch2/ex2_02b_turbulent_drag_exact_equations.dyn",
@@ -115,7 +90,7 @@ def test_coordinates_are_dynamicsymbols():
 
 
 def test_declared_speeds_are_kept_with_their_kinematic_equations():
-    model = dynsym.parse(TOP)
+    model = dynsym.parse(HEAVY_TOP)
     system = to_sympy(model)
     assert list(system.u) == [s.function for s in model.speeds]
     assert list(system.kdes) == [rate - value
