@@ -16,7 +16,8 @@ kept with their kinematic equations. Coordinates and time are shared with sympy:
 coordinate ``q`` is ``dynamicsymbols('q', real=True)``.
 
 Features sympy's ``System`` has no counterpart for are refused by name: a frame known only
-by its angular velocity (``spin``), an extra ``potential``, prescribed masses.
+by its angular velocity (``spin``), an extra ``potential``, a mass that changes with the
+motion. The instants and queries of the model are not part of a System.
 
 Examples
 --------
@@ -47,8 +48,9 @@ from sympy.physics import mechanics as me
 from ..eom.constraints import dependent_speeds, velocity_form
 from ..eom.state import State
 from ..errors import Diagnostic, ModelError
-from ..model.kinetics import (Body, Damper, Drag, Force, Gravity, Particle, Potential, Spring,
-                              Torque, TorsionSpring)
+from ..kinetics.momentum import constant_masses
+from ..model.kinetics import (Damper, Drag, Force, Gravity, Particle, Potential, Spring, Torque,
+                              TorsionSpring)
 from ..model.model import Model
 from ..model.orientation import AxisRotation, ExplicitDcm, FixedDcm, Spin
 from ..model.symbols import coordinate, derivative, t
@@ -214,14 +216,12 @@ def to_sympy(model: Model) -> me.System:
     ModelError
         For a feature sympy's System has no counterpart for, named, at its line.
     """
+    constant_masses(model)
     translation = _Translation(model)
     for frame in model.frames:
         translation.frame(frame)
     for point in model.points:
         translation.point(point)
-    for mass in model.masses:
-        if not isinstance(mass, (Particle, Body)):
-            raise _refuse(f"the mass {mass}", getattr(mass, "span", None))
     system = me.System(translation.newtonian, translation.points[model.origin.name])
     q = [c.function for c in model.coordinates]
     if model.speeds:

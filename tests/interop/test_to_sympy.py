@@ -108,3 +108,10 @@ def test_what_sympy_lacks_is_refused_by_name(text, feature):
             as error:
         to_sympy(dynsym.parse(text))
     assert feature in str(error.value)
+
+
+def test_a_varying_mass_is_refused():
+    text = ("constants m, g\ncoordinates y\nframe N\npoint O\npoint P = O + y*N.y\n"
+            "particle P, mass m*y\ngravity -g*N.y\n")
+    with pytest.raises(ModelError, match="the mass at P changes with the motion"):
+        to_sympy(dynsym.parse(text))
