@@ -13,8 +13,8 @@ and ``t``) and the entries for ``q1'', ..., qn''`` are compared, coordinate by c
 Values are substituted by *name*: a coordinate ``q(t)`` is ``q``, its rates ``q'`` and
 ``q''``; a prescribed function ``s(t)`` likewise; constants and ``t`` by their names. This
 avoids any symbol-identity issue between dynsym's real functions and sympy's
-``dynamicsymbols`` (the time is the same symbol). Kane speeds of the references are named ``u_q`` and take the
-value of ``q'`` (every reference uses ``u = q'``).
+``dynamicsymbols`` (the time is the same symbol). Kane speeds of the references are named
+``u_q`` and take the value of ``q'`` (every reference uses ``u = q'``).
 
 Constrained models are evaluated at states that satisfy the constraints (configuration
 and velocity level), so that all formulations describe the same motion.

@@ -280,3 +280,13 @@ def test_an_input_matrix_without_inputs_has_no_columns():
     from dynsym.eom.linearize import input_matrix
     model = dynsym.parse(THREE_SPRINGS)
     assert input_matrix(model, _at(model)).shape == (4, 0)
+
+
+def test_the_input_matrix_is_a_query_of_the_dsl():
+    from dynsym.eom.linearize import input_matrix
+
+    from ..linear.models import cart_pole
+    model = dynsym.parse(cart_pole("M > 0, m > 0, l > 0, g") + "find B = input_matrix(upright)\n")
+    found = dynsym.derive(model)["B"].matrix
+    assert sp.simplify(sp.Matrix(found) - input_matrix(model, _at(model, "upright"))) \
+        == sp.zeros(4, 1)

@@ -3,18 +3,23 @@
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 import pytest
 import sympy as sp
 
-from dynsym.errors import ModelError
+from dynsym.errors import ModelError, ToolError
 from dynsym.linear.reduction import linear_model
+from dynsym.linear.statespace import to_statespace
 
 from .models import CARTESIAN_PENDULUM, cart_pole, hand_cart_pole, parse
 
-control = pytest.importorskip("control", reason="python-control (the test extra) is not "
-                                                 "installed")
-from dynsym.linear.statespace import to_statespace  # noqa: E402  (needs control)
+
+@pytest.fixture
+def control():
+    return pytest.importorskip("control", reason="python-control (the test extra) is not "
+                                                  "installed: the StateSpace is not built")
 
 
 def _upright(values: str):
@@ -31,7 +36,7 @@ def test_cart_pole_matrices_equal_the_hand_linearization(M, m, l, g):
     np.testing.assert_allclose(linear.B, B, atol=1e-12)
 
 
-def test_an_lqr_from_the_statespace_stabilizes_the_cart_pole():
+def test_an_lqr_from_the_statespace_stabilizes_the_cart_pole(control):
     system = to_statespace(_upright("M = 1, m = 0.1, l = 0.5, g = 9.81"))
     assert system.input_labels == ["F"] and system.state_labels[1] == "theta"
     assert max(np.linalg.eigvals(system.A).real) > 1        # the pole falls open-loop
@@ -79,6 +84,12 @@ def test_an_input_in_a_constraint_is_refused():
                                              "inputs F\nconstraint x^2 + y^2 = (l + F)^2"))
     with pytest.raises(ModelError, match=r"an input \(F\) enters a constraint"):
         linear_model(model, dict(model.instant("bottom").values))
+
+
+def test_without_python_control_the_error_says_what_to_install(monkeypatch):
+    monkeypatch.setitem(sys.modules, "control", None)           # import control fails
+    with pytest.raises(ToolError, match=r'python-control is not installed[\s\S]*dynsym\[control\]'):
+        to_statespace(_upright("M = 1, m = 0.1, l = 0.5, g = 9.81"))
 
 
 def test_a_model_without_inputs_has_no_statespace():
