@@ -35,9 +35,10 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import derivative
-from ..queries.instant import at_instant
-from ..queries.simplify import tidy
+from ..expr.instant import at_instant
+from ..expr.simplify import tidy
 from . import derive_eom
+from .reduction import linear_model
 from .state import State
 
 
@@ -132,9 +133,8 @@ def _positive_sample(expr) -> dict:
 
 def state_matrix(model: Model, values: dict) -> sp.Matrix:
     """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``; with constraints,
-    in floating point, in the independent states (:mod:`dynsym.linear.reduction`)."""
+    in floating point, in the independent states (:mod:`dynsym.eom.reduction`)."""
     if model.constraints:
-        from ..linear.reduction import linear_model
         return sp.Matrix(linear_model(model, values).matrix)
     M0, C0, K0, _ = linear_matrices(model, values)
     n = M0.rows
@@ -147,9 +147,9 @@ def state_matrix(model: Model, values: dict) -> sp.Matrix:
 
 def input_matrix(model: Model, values: dict) -> sp.Matrix:
     """``B = [[0], [-M0^-1 F0]]`` with ``F0 = dR/dr``: the state ``(q, q')`` changes as
-    ``A dz + B dr`` with the inputs ``r`` (``inputs F, T``), one column each (a
-    constrained model's, in its independent states, are numeric:
-    :func:`dynsym.linear.reduction.linear_model`).
+    ``A dz + B dr`` with the inputs ``r`` (``inputs F, T``), one column each; with
+    constraints, in floating point, in the independent states
+    (:mod:`dynsym.eom.reduction`).
 
     Examples
     --------
@@ -171,6 +171,8 @@ def input_matrix(model: Model, values: dict) -> sp.Matrix:
     [  0,   0],
     [1/m, 2/m]])
     """
+    if model.constraints:
+        return sp.Matrix(linear_model(model, values).B)
     M0, _, _, _, F0 = linear_matrices(model, values, inputs=True)
     return sp.Matrix.vstack(sp.zeros(*F0.shape), -M0.LUsolve(F0)).applyfunc(tidy)
 

@@ -8,7 +8,7 @@ used at once.
 Examples
 --------
 >>> import dynsym
->>> from dynsym.linear.reduction import linear_model
+>>> from dynsym.eom.reduction import linear_model
 >>> m = dynsym.parse('''
 ... inputs T
 ... coordinates theta
@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import Diagnostic, ModelError, ToolError
-from .reduction import LinearModel
+from ..eom.reduction import LinearModel
 
 
 def _control():
@@ -50,7 +50,7 @@ def to_statespace(linear: LinearModel, C=None, D=None):
     Parameters
     ----------
     linear : LinearModel
-        From :func:`dynsym.linear.reduction.linear_model`.
+        From :func:`dynsym.eom.reduction.linear_model`.
     C, D : array_like, optional
         The output matrices; by default every state is an output (``C = I``, ``D = 0``).
 

@@ -1,7 +1,7 @@
 """The model: frozen values for everything a DSL file declares, and what it asks.
 
 A :class:`Model` owns the frame tree and the point tree. Kinematic quantities are not
-stored here; they are computed from the model by :class:`dynsym.kinematics.Kinematics`
+stored here; they are computed from the model by :class:`dynsym.model.Kinematics`
 (available as ``model.kinematics``, cached per model). Models are changed only by making
 new ones (``model.add(element)``), so a result can never depend on the order in which
 things were set.
@@ -26,9 +26,10 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 
 from ..errors import Span
-from ..expr.nodes import Node
+from ..dsl.nodes import Node
 from .kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Load, Particle,
                        Potential, Spring, Torque, TorsionSpring)
+from .engine import Kinematics
 from .orientation import Spin, Step
 from .vector import Vector
 
@@ -403,15 +404,7 @@ class Model:
         """Constants with given values: ``{symbol: value}``."""
         return {c.symbol: c.value for c in self.constants if c.value is not None}
 
-    def simulate(self, t_end: float, params: dict | None = None, initial: dict | None = None,
-                 functions: dict | None = None, **options):
-        """The motion from the initial state, as a Trajectory: see
-        :func:`dynsym.numeric.simulate` for the options."""
-        from ..numeric.simulation import simulate
-        return simulate(self, t_end, params, initial, functions, **options)
-
     @functools.cached_property
     def kinematics(self):
         """The kinematics engine of this model (computed on first use, then cached)."""
-        from ..kinematics.engine import Kinematics
         return Kinematics(self)

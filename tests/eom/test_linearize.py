@@ -260,9 +260,9 @@ def test_symbolic_input_matrix_of_the_cart_pole_equals_the_numeric_one():
     import numpy as np
 
     from dynsym.eom.linearize import input_matrix
-    from dynsym.linear.reduction import linear_model
+    from dynsym.eom.reduction import linear_model
 
-    from ..linear.models import cart_pole, hand_cart_pole
+    from .linear_models import cart_pole, hand_cart_pole
     model = dynsym.parse(cart_pole("M > 0, m > 0, l > 0, g"))
     point = _at(model, "upright")
     B = input_matrix(model, point)
@@ -285,7 +285,7 @@ def test_an_input_matrix_without_inputs_has_no_columns():
 def test_the_input_matrix_is_a_query_of_the_dsl():
     from dynsym.eom.linearize import input_matrix
 
-    from ..linear.models import cart_pole
+    from .linear_models import cart_pole
     model = dynsym.parse(cart_pole("M > 0, m > 0, l > 0, g") + "find B = input_matrix(upright)\n")
     found = dynsym.derive(model)["B"].matrix
     assert sp.simplify(sp.Matrix(found) - input_matrix(model, _at(model, "upright"))) \

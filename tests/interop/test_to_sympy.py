@@ -15,7 +15,7 @@ from dynsym.interop import to_sympy
 from dynsym.model.symbols import coordinate, t
 
 from ..eom.test_agreement import COMPOUND_PENDULUM
-from ..linear.models import cart_pole
+from ..eom.linear_models import cart_pole
 from ..models import (ATWOOD_PULLEY, CARTESIAN_PENDULUM, CHAPLYGIN_SLEIGH, DOUBLE_PENDULUM,
                       HEAVY_TOP, pendulum)
 from .states import assert_same, dynsym_accelerations, state, sympy_accelerations
@@ -55,7 +55,7 @@ FILES = ["rolling_disc.dyn", "ch5/eq5_50_symmetric_body_in_euler_angles.dyn",
 
 def models():
     """(id, model) of every model of the round trips."""
-    from ..linear.models import PROBLEMS as ROOT
+    from ..eom.linear_models import PROBLEMS as ROOT
     cases = [(name, dynsym.parse(text)) for name, text in TEXTS.items()]
     return cases + [(name, dynsym.load(ROOT / name)) for name in FILES]
 
@@ -115,3 +115,8 @@ def test_a_varying_mass_is_refused():
             "particle P, mass m*y\ngravity -g*N.y\n")
     with pytest.raises(ModelError, match="the mass at P changes with the motion"):
         to_sympy(dynsym.parse(text))
+
+
+def test_a_model_has_the_method_form():
+    model = dynsym.parse(DOUBLE_PENDULUM)
+    assert list(model.to_sympy().q) == list(to_sympy(model).q)

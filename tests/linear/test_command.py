@@ -10,7 +10,7 @@ import pytest
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
 from dynsym.linear.command import Grid
 
-from .models import PROBLEMS, cart_pole, hand_cart_pole
+from tests.eom.linear_models import PROBLEMS, cart_pole, hand_cart_pole
 
 DISC = str(PROBLEMS / "rolling_disc.dyn")
 

@@ -10,10 +10,10 @@ import pytest
 import sympy as sp
 
 from dynsym.errors import ModelError, ToolError
-from dynsym.linear.reduction import linear_model
+from dynsym.eom.reduction import linear_model
 from dynsym.linear.statespace import to_statespace
 
-from .models import CARTESIAN_PENDULUM, cart_pole, hand_cart_pole, parse
+from tests.eom.linear_models import CARTESIAN_PENDULUM, cart_pole, hand_cart_pole, parse
 
 
 @pytest.fixture

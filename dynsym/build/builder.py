@@ -18,16 +18,16 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError
-from ..expr import nodes as ex
+from ..dsl import nodes as ex
 from ..expr.evaluate import BUILTIN_NAMES, Evaluator
-from ..expr.functions import FUNCTIONS
+from ..queries.functions import FUNCTIONS
 from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
 from ..kinetics.inertia import AXIS_INDEX, SHAPES
 from ..kinematics.independence import redundant_constraints
 from ..kinetics.loads import joint_angvel
-from ..queries.simplify import tidy
+from ..expr.simplify import tidy
 from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
@@ -37,9 +37,9 @@ from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (constant, coordinate, derivative, freeze, order_of, t,
                              time_functions)
 from ..closedform.impact import Impact
-from . import syntax as sx
+from ..dsl import syntax as sx
 from .frames import FRAME_CONSTRUCTORS
-from .parser import KEYWORDS
+from ..dsl.parser import KEYWORDS
 
 RESERVED = set(BUILTIN_NAMES) | set(FUNCTIONS) | set(FRAME_CONSTRUCTORS) | set(KEYWORDS) | {
     "in", "at", "via", "from", "where", "origin", "speeds", "on"}
@@ -68,7 +68,7 @@ class Builder:
 
     def evaluator(self, compute: bool = True) -> Evaluator:
         return Evaluator(self.model, compute=compute, limits=self.limits,
-                         declared_later=self.declared_later)
+                         declared_later=self.declared_later, functions=FUNCTIONS)
 
     # ---- driver -----------------------------------------------------------------------
     def build(self, statements) -> Model:
