@@ -24,20 +24,19 @@ Examples
 >>> import dynsym
 >>> from sympy.physics.mechanics import dynamicsymbols
 >>> model = dynsym.parse('''
-... constants m, g, l
-... coordinates theta
+... constants J, c
+... coordinates q
 ... frame N
-... frame A = rotate(N, z, theta)
+... frame A = rotate(N, z, q)
 ... point O
-... point P = O + l*A.x
-... particle P, mass m
-... gravity -g*N.y
+... body wheel: frame A, center O, mass 1, inertia 0, 0, J
+... torque A: -c*q'*A.z
 ... ''')
 >>> system = to_sympy(model)
->>> system.q[0] == dynamicsymbols("theta", real=True), system.u.T
-(True, Matrix([[u_theta(t)]]))
+>>> system.q[0] == dynamicsymbols("q", real=True), system.u.T
+(True, Matrix([[u_q(t)]]))
 >>> system.form_eoms()
-Matrix([[-g*l*m*cos(theta(t)) - l**2*m*Derivative(u_theta(t), t)]])
+Matrix([[-J*Derivative(u_q(t), t) - c*u_q(t)]])
 """
 
 from __future__ import annotations
