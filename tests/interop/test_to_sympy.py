@@ -120,3 +120,24 @@ def test_a_varying_mass_is_refused():
 def test_a_model_has_the_method_form():
     model = dynsym.parse(DOUBLE_PENDULUM)
     assert list(model.to_sympy().q) == list(to_sympy(model).q)
+
+
+def test_sympys_linearizer_gives_dynsyms_a_and_b():
+    """The cart-pole with its push F as a prescribed function (sympy's inputs are functions
+    of time): KanesMethod.linearize(A_and_B=True) on to_sympy's System against dynsym's
+    (A, B) with F declared an input."""
+    import numpy as np
+
+    from dynsym.eom.reduction import linear_model
+    model = dynsym.parse(cart_pole().replace("inputs F", "functions F"))
+    system = to_sympy(model)
+    system.form_eoms()
+    push = model.functions[0].function
+    point = {x: 0 for x in [*system.q, *system.u, push]}
+    A, B, inputs = system.eom_method.linearize(A_and_B=True, op_point=point)
+    assert list(inputs) == [push]
+    values = {c.symbol: c.value for c in model.constants}
+    inputs_model = dynsym.parse(cart_pole())
+    linear = linear_model(inputs_model, dict(inputs_model.instant("upright").values))
+    np.testing.assert_allclose(np.array(A.subs(values), dtype=float), linear.matrix, atol=1e-12)
+    np.testing.assert_allclose(np.array(B.subs(values), dtype=float), linear.B, atol=1e-12)
