@@ -27,15 +27,17 @@ Examples
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 from pathlib import Path
 
 from . import __version__
 from .choices import RegistryNames, add_choice
-from .errors import DynsymError, printable
-from .numeric.command import add_simulate
+from .errors import Diagnostic, DynsymError, printable
+from .numeric.command import add_progress, add_simulate, progress_bar
 from .progress import Phases
+from .streams import is_stdio, name_of, read_bytes, write_text
 
 # (the registries behind the choices are imported when a command needs them: a cached
 # ``dynsym simulate`` starts without sympy)
@@ -52,8 +54,8 @@ def _derive(args) -> int:
     from . import derive, load
     from .output.formats import FORMATS as formats
     phase = args.phases.phase
-    with phase(f"reading {args.file}"):
-        model = load(args.file)
+    with phase(f"reading {name_of(args.file)}"):
+        model = load(name_of(args.file), data=read_bytes(args.file))
     with phase("deriving"):
         results = derive(model, simplify=not args.raw, method=args.method, explain=args.explain)
     with phase("writing the report"):
@@ -63,18 +65,19 @@ def _derive(args) -> int:
 
 
 def _latex(args) -> int:
-    if args.pdf and (args.format != "latex" or not args.output):
+    if args.pdf and (args.format != "latex" or not args.output or is_stdio(args.output)):
         raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex)")
     from . import derive, load
     from .output.document import document
     from .output.pdf import compile_pdf
     phase = args.phases.phase
-    with phase(f"reading {args.file}"):
-        model = load(args.file)
+    with phase(f"reading {name_of(args.file)}"):
+        data = read_bytes(args.file)
+        model = load(name_of(args.file), data=data)
     with phase("deriving"):
         results = derive(model, method=args.method, explain=True)
     with phase("writing the document"):
-        source = Path(args.file).read_text(encoding="utf-8")
+        source = data.decode("utf-8").removeprefix("\ufeff")
         report = document(model, results, source, args.format)
     _emit(report, args.output)
     if args.pdf:
@@ -88,9 +91,9 @@ def _code(args) -> int:
     from .codegen import LANGUAGES, Program
     from .codegen.program import program_name
     from .numeric.options import simulation_options
-    model = load(args.file)
+    model = load(name_of(args.file), data=read_bytes(args.file))
     options = simulation_options(model, args.set, args.init)
-    stem = Path(args.output).stem if args.output else ""
+    stem = Path(args.output).stem if args.output and not is_stdio(args.output) else ""
     program = Program.of(model, options.params, options.initial, options.functions,
                          t_end=args.t_end, samples=args.samples, rtol=args.rtol,
                          atol=args.atol, name=program_name(stem))
@@ -103,7 +106,7 @@ def _code_parser(commands) -> None:
     cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line)")
     add_choice(cmd, "--lang", RegistryNames("dynsym.codegen", "LANGUAGES"),
                "the simulator's language", required=True)
-    cmd.add_argument("-o", "--output", help="write the source to this file")
+    cmd.add_argument("-o", "--output", help="write the source to this file (- prints it)")
     cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                      help="a constant's value, or a prescribed function's expression in t")
     cmd.add_argument("--init", action="append", default=[], metavar="Q=VALUE",
@@ -119,25 +122,24 @@ def _problem_command(commands, name: str, summary: str, formats, default: str,
                      format_help: str) -> argparse.ArgumentParser:
     """A subcommand reading one problem file: ``FILE --format -o --method``."""
     command = commands.add_parser(name, help=summary)
-    command.add_argument("file", help="a .dyn problem file")
+    command.add_argument("file", help="a .dyn problem file (- reads standard input)")
     add_choice(command, "--format", formats, format_help, default=default)
-    command.add_argument("-o", "--output", help="write to this file instead of printing")
+    command.add_argument("-o", "--output",
+                         help="write to this file instead of printing (- prints)")
     add_choice(command, "--method", EOM_METHODS,
                "derive the equations of motion by this method")
+    add_progress(command)
     return command
 
 
 def _emit(report: str, output: str | None) -> None:
-    if output:
-        Path(output).write_text(report + "\n", encoding="utf-8")
-    else:
-        print(report)
+    write_text(report, output or "-")
 
 
 def _eigenvalues(args) -> int:
     from .linear.command import study
-    _emit(study(args.file, args.instant, args.sweep, args.format, args.plot, args.set),
-          args.output)
+    _emit(study(name_of(args.file), args.instant, args.sweep, args.format, args.plot,
+                args.set, data=read_bytes(args.file)), args.output)
     return EXIT_OK
 
 
@@ -150,41 +152,55 @@ def _grid(text: str):
 
 
 def _check(args) -> int:
-    from .check.answers import load_answers
+    from .check.answers import load_answers, parse_answers
     from .check.checker import check, prepare
     from .check.verdict import REPORT_FORMATS
+    from .sourcetext import decode
     phase = args.phases.phase
     with phase(f"deriving the reference answers of {args.file}"):
         reference, settings = prepare(args.file, args.settings)
-    with phase(f"checking {args.answers}"):
-        report = check(reference, load_answers(args.answers, settings.limits), settings)
-    print(REPORT_FORMATS[args.format](report))
+    with phase(f"checking {name_of(args.answers)}"):
+        if is_stdio(args.answers):
+            text = decode(sys.stdin.buffer.read(settings.limits.max_source_chars + 1), "<stdin>")
+            answers = parse_answers(text, "<stdin>", settings.limits)
+        else:
+            answers = load_answers(args.answers, settings.limits)
+        report = check(reference, answers, settings)
+    _emit(REPORT_FORMATS[args.format](report), args.output)
     return EXIT_OK if report.all_correct else EXIT_WRONG
 
 
 def _check_parser(commands) -> None:
     cmd = commands.add_parser("check", help="check a student's answers to a problem")
     cmd.add_argument("file", help="the .dyn problem file")
-    cmd.add_argument("--answers", required=True, help="the answers file (TOML)")
+    cmd.add_argument("--answers", required=True,
+                     help="the answers file (TOML; - reads standard input)")
     cmd.add_argument("--settings", help="the instructor's check file (default: "
                                         "PROBLEM.check.toml next to the problem, if any)")
     add_choice(cmd, "--format", RegistryNames("dynsym.check.verdict", "REPORT_FORMATS"),
                default="text")
+    cmd.add_argument("-o", "--output", help="write the report to this file (- prints it)")
+    add_progress(cmd)
     cmd.set_defaults(run=_check)
 
 
 def _grade(args) -> int:
     from .check.grading import grade, write
+    show = args.progress or (args.progress is None and sys.stderr.isatty())
     book = grade(args.file, args.submissions, args.settings, args.jobs,
-                 scheduler=args.scheduler)
+                 scheduler=args.scheduler, progress=progress_bar() if show else None)
     table, report = write(book, args.output)
     summary = book.to_dict()["summary"]
+    if args.format == "json":
+        print(json.dumps({"status": book.status, **summary, "gradebook": str(table),
+                          "grades": str(report)}, indent=2))
     if book.status != "complete":
         print(f"grading {book.status}: the gradebook says so, and which rows were not "
               f"graded: {table}, {report}", file=sys.stderr)
         return EXIT_INTERRUPTED
-    print(f"graded {summary['students']} submissions (mean score {summary['mean']:g}, "
-          f"{summary['unusable']} unusable): {table}, {report}")
+    if args.format == "text":
+        print(f"graded {summary['students']} submissions (mean score {summary['mean']:g}, "
+              f"{summary['unusable']} unusable): {table}, {report}")
     return EXIT_OK
 
 
@@ -199,7 +215,61 @@ def _grade_parser(commands) -> None:
                                          "(tcp://host:8786; needs the dask extra)")
     cmd.add_argument("-o", "--output", default=".",
                      help="folder for gradebook.csv and grades.json (default: .)")
+    cmd.add_argument("--format", choices=("text", "json"), default="text",
+                     help="the summary as text (default) or JSON")
+    add_progress(cmd)
     cmd.set_defaults(run=_grade)
+
+
+def _examples(args) -> int:
+    from . import bundled
+    chosen = [bundled.find(args.name)] if args.name else list(bundled.examples())
+    if args.output:
+        if args.name and is_stdio(args.output):
+            sys.stdout.write(chosen[0].path.read_text(encoding="utf-8"))
+            return EXIT_OK
+        written = bundled.copy(chosen, args.output)
+        listing = [{"name": e.name, "path": str(w)} for e, w in zip(chosen, written)]
+        lines = [f"copied {len(written)} example(s) to {args.output}"]
+    else:
+        if args.name and args.format == "text":
+            sys.stdout.write(chosen[0].path.read_text(encoding="utf-8"))
+            return EXIT_OK
+        listing = [{"name": e.name, "title": e.title} for e in chosen]
+        width = max(len(e.name) for e in chosen)
+        lines = [f"{e.name:<{width}}  {e.title}" for e in chosen]
+    print(json.dumps(listing, indent=2) if args.format == "json" else "\n".join(lines))
+    return EXIT_OK
+
+
+def _examples_parser(commands) -> None:
+    cmd = commands.add_parser(
+        "examples", help="list the worked examples shipped with dynsym, print or copy them")
+    cmd.add_argument("name", nargs="?",
+                     help="an example's name (as listed, or its file name): print it")
+    cmd.add_argument("-o", "--output", metavar="DIR",
+                     help="copy the example (default: all of them) into this folder "
+                          "(- prints the named example)")
+    cmd.add_argument("--format", choices=("text", "json"), default="text",
+                     help="the list (or what was copied) as text (default) or JSON")
+    cmd.set_defaults(run=_examples)
+
+
+def _completion(args) -> int:
+    import shtab
+    _emit(shtab.complete(args.parser, args.shell).rstrip("\n"), args.output)
+    return EXIT_OK
+
+
+def _completion_parser(commands, parser) -> None:
+    cmd = commands.add_parser(
+        "completion", help="print a shell completion script",
+        description="Print the completion script of a shell, e.g. for bash: "
+                    "dynsym completion bash > ~/.local/share/bash-completion/completions/"
+                    "dynsym; for zsh: dynsym completion zsh > ~/.zfunc/_dynsym")
+    cmd.add_argument("shell", choices=("bash", "zsh", "tcsh"))
+    cmd.add_argument("-o", "--output", help="write the script to this file (- prints it)")
+    cmd.set_defaults(run=_completion, parser=parser)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -225,7 +295,7 @@ def _parser() -> argparse.ArgumentParser:
     eigen_cmd = commands.add_parser(
         "eigenvalues", help="linearize about an instant (with constraints) and give the "
                             "eigenvalues, optionally over a range of one constant")
-    eigen_cmd.add_argument("file", help="a .dyn problem file")
+    eigen_cmd.add_argument("file", help="a .dyn problem file (- reads standard input)")
     eigen_cmd.add_argument("instant", help="the instant to linearize about")
     eigen_cmd.add_argument("--sweep", type=_grid, metavar="NAME=START:STOP:COUNT",
                            help="vary a constant, e.g. v=0:10:101")
@@ -233,19 +303,21 @@ def _parser() -> argparse.ArgumentParser:
     eigen_cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                            help="a constant's value (over the model's, under the instant's)")
     eigen_cmd.add_argument("--format", choices=("text", "json"), default="text")
-    eigen_cmd.add_argument("-o", "--output", help="write the report to this file")
+    eigen_cmd.add_argument("-o", "--output", help="write the report to this file (- prints)")
     eigen_cmd.set_defaults(run=_eigenvalues)
     add_simulate(commands)
     _check_parser(commands)
     _grade_parser(commands)
     _code_parser(commands)
+    _examples_parser(commands)
+    _completion_parser(commands, parser)
     return parser
 
 
 def main(argv=None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
-    args.phases = Phases()
+    args.phases = Phases(show=getattr(args, "progress", None))
     try:
         return args.run(args)
     except KeyboardInterrupt:

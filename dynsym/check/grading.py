@@ -48,7 +48,7 @@ import uuid
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from ..errors import DynsymError
+from ..errors import Diagnostic, DynsymError
 from .answers import AnswerSheet, decode, parse_answers, read_bounded
 from .checker import SHEET_SECONDS, check, check_in_child, check_timed, prepare
 from .reference import Reference
@@ -234,7 +234,7 @@ def _graded_here(path: Path, reference: Reference, settings: Settings, memo: dic
 
 
 def _graded_by(checker, students, found, reference: Reference, settings: Settings, jobs: int,
-               memo: dict, rows: dict) -> dict:
+               memo: dict, rows: dict, tick) -> dict:
     """Grade the files ``found[i]`` of each index ``i`` of ``students`` in limited children
     whose answers ``checker`` checks, ``jobs`` at a time, filling ``rows`` (by index) as
     they finish; the :class:`~.sandbox.BudgetExceeded` of each student whose child died or
@@ -251,6 +251,7 @@ def _graded_by(checker, students, found, reference: Reference, settings: Setting
         else:
             rows[index], verdicts = result
             memo.update(verdicts)
+        tick()
     return stopped
 
 
@@ -258,17 +259,19 @@ def _error_row(student: str, error: DynsymError) -> Row:
     return Row(student, error="; ".join(d.message for d in error.diagnostics))
 
 
-def _on_processes(found, reference: Reference, settings: Settings, jobs, rows: dict) -> None:
+def _on_processes(found, reference: Reference, settings: Settings, jobs, rows: dict,
+                  tick) -> None:
     """Grade the files of ``found`` in limited children, ``jobs`` at a time, filling
     ``rows`` (by index): each child checks its student's answers itself, each under its
     time limit (:func:`~.checker.check_timed`); a student whose child died or ran out of
     time is graded again with each answer in a child of its own (:func:`check_apart`)."""
     memo: dict = {}          # the children forked later inherit what earlier ones found
     jobs = jobs or os.cpu_count() or 1
-    shared = (reference, settings, jobs, memo, rows)
+    shared = (reference, settings, jobs, memo, rows, tick)
     stopped = _graded_by(check_timed, range(len(found)), found, *shared)
     stopped = _graded_by(check_apart, list(stopped), found, *shared)
     rows.update((i, _error_row(found[i].student, error)) for i, error in stopped.items())
+    tick()
 
 
 #: How long to wait for a Dask scheduler to answer.
@@ -284,7 +287,8 @@ def _grade_on_dask(student: str, data: bytes, shared, run: str) -> Row:
                             _DASK_MEMOS.setdefault(run, {}))
 
 
-def _on_dask(found, reference: Reference, settings: Settings, scheduler, rows: dict) -> None:
+def _on_dask(found, reference: Reference, settings: Settings, scheduler, rows: dict,
+             tick) -> None:
     """Grade on a Dask cluster: the submissions travel as bytes, the reference is sent
     once to every worker."""
     try:
@@ -302,11 +306,13 @@ def _on_dask(found, reference: Reference, settings: Settings, scheduler, rows: d
         pending = [client.submit(_grade_on_dask, student, data, shared, run, pure=False)
                    if isinstance(data, bytes) else data
                    for student, data in (_submission(s.path, settings.limits) for s in found)]
-        rows.update((i, p if isinstance(p, Row) else p.result()) for i, p in enumerate(pending))
+        for i, row in enumerate(pending):
+            rows[i] = row if isinstance(row, Row) else row.result()
+            tick()
 
 
 def grade(problem, submissions, settings=None, jobs: int | None = None,
-          pattern: str = "*.toml", scheduler=None) -> Gradebook:
+          pattern: str = "*.toml", scheduler=None, progress=None) -> Gradebook:
     """Grade every ``pattern`` file (in any case) of the folder ``submissions``; every
     other entry but hidden ones gets a row saying why it was not graded.
 
@@ -323,6 +329,8 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
     scheduler : str, optional
         The address of a Dask scheduler (``tcp://host:8786``) to grade on its cluster
         instead (needs the ``dask`` extra).
+    progress : callable, optional
+        Called with the fraction of the submissions graded so far, as students finish.
 
     Returns
     -------
@@ -333,23 +341,33 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
     Raises
     ------
     DynsymError
-        The problem or the settings are unusable (students' files never raise).
+        The problem or the settings are unusable (students' files never raise), or the
+        folder holds no ``pattern`` file to grade.
     NotADirectoryError
         ``submissions`` is not a folder.
     """
     folder = Path(submissions)
     if not folder.is_dir():
         raise NotADirectoryError(2, "not a folder of submissions", str(folder))
-    reference, chosen = prepare(problem, settings)
     entries = submissions_in(folder, pattern)
     found = [s for s in entries if s.refused is None]
+    if not found:
+        raise DynsymError(Diagnostic(
+            f"{folder}: no answers file to grade ({len(entries)} other entries)",
+            expected=f"one {pattern} file per student"))
+    reference, chosen = prepare(problem, settings)
     done: dict[int, Row] = {}
+
+    def tick() -> None:
+        if progress is not None:
+            progress(len(done) / len(found))
+
     status = "complete"
     try:
         if scheduler is None:
-            _on_processes(found, reference, chosen, jobs, done)
+            _on_processes(found, reference, chosen, jobs, done, tick)
         else:
-            _on_dask(found, reference, chosen, scheduler, done)
+            _on_dask(found, reference, chosen, scheduler, done, tick)
     except KeyboardInterrupt:
         status = INTERRUPTED
     graded = iter(done.get(i, Row(s.student, error="not graded: the run was interrupted"))

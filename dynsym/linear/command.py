@@ -56,14 +56,15 @@ class Grid:
 
 
 def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
-          plot=None, sets=()) -> str:
+          plot=None, sets=(), data: bytes | None = None) -> str:
     """The report of the eigenvalues at ``instant`` of the model in ``path``: at that
     instant alone, or over ``grid`` (then with the crossings, stable ranges and a figure
     written to ``plot`` if given); ``sets`` are ``--set name=value`` texts giving
-    constants (over the model's values, under the instant's)."""
+    constants (over the model's values, under the instant's); ``data`` are the file's
+    bytes when the caller has read them already (standard input)."""
     from ..numeric.options import simulation_options
 
-    model = load(path)
+    model = load(path, data=data)
     given = simulation_options(model, sets=sets)
     if given.functions:
         raise ModelError(Diagnostic("--set gives a prescribed function: the eigenvalues "

@@ -49,7 +49,8 @@ def _place(line, coordinates) -> None:
 
 
 def animate_trajectory(trajectory, path, frames: int = 100, fps: int = 20) -> Path:
-    """Save a GIF of at most ``frames`` frames, ``fps`` frames per second."""
+    """Save a GIF of at most ``frames`` frames, ``fps`` frames per second, at ``path`` (a
+    file name or a binary stream)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from PIL import Image
@@ -86,7 +87,7 @@ def animate_trajectory(trajectory, path, frames: int = 100, fps: int = 20) -> Pa
         figure.set_layout_engine("none")        # the layout of the first frame, kept
         images.append(Image.fromarray(np.asarray(canvas.buffer_rgba())).convert(
             "P", palette=Image.Palette.ADAPTIVE))
-    path = Path(path)
-    images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / fps),
-                   loop=0)
+    path = path if hasattr(path, "write") else Path(path)     # a file, or a binary stream
+    images[0].save(path, format="GIF", save_all=True, append_images=images[1:],
+                   duration=int(1000 / fps), loop=0)
     return path

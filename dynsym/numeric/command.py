@@ -12,11 +12,14 @@ Examples
 
 from __future__ import annotations
 
+import argparse
+import json
 import sys
 import time
-from pathlib import Path
+import warnings
 
 from ..choices import RegistryNames, add_choice
+from ..streams import binary_target, is_stdio, name_of, read_bytes
 from . import prepared
 from .motion import BALANCES
 from .stepper import Settings
@@ -42,7 +45,8 @@ def summary(trajectory, setup: float, output: float) -> str:
     """What the run did, in a few lines; the times spent preparing (parsing, deriving,
     compiling or loading from the cache, evaluating the energy and constraints along the
     motion), integrating and writing the files (CSV, plot, animation) apart."""
-    lines = [f"t = 0 .. {trajectory.t[-1]:g}: {trajectory.message}; {trajectory.steps} steps, "
+    steps = "" if trajectory.steps is None else f"{trajectory.steps} steps, "
+    lines = [f"t = 0 .. {trajectory.t[-1]:g}: {trajectory.message}; {steps}"
              f"{trajectory.nfev} right-hand side evaluations"]
     title, reason = BALANCES.get(trajectory.balance, (None, None))
     if title and trajectory.balance_error is not None:
@@ -55,6 +59,20 @@ def summary(trajectory, setup: float, output: float) -> str:
     lines.append(f"time: {setup:.3f} s to prepare, {trajectory.seconds:.3f} s to integrate, "
                  f"{output:.3f} s to write the outputs")
     return "\n".join(lines)
+
+
+def summary_dict(trajectory, setup: float, output: float) -> dict:
+    """:func:`summary` as data (``--format json``): the same facts, numbers unrounded."""
+    title, reason = BALANCES.get(trajectory.balance, (None, None))
+    return {"t_end": float(trajectory.t[-1]), "success": bool(trajectory.success),
+            "message": trajectory.message, "steps": trajectory.steps,
+            "nfev": trajectory.nfev, "balance": trajectory.balance or None,
+            "balance_title": title, "balance_reason": reason,
+            "balance_error": trajectory.balance_error,
+            "constraint_error": trajectory.constraint_error,
+            "events": [{"label": label, "t": float(when)}
+                       for label, when, _ in trajectory.events],
+            "seconds": {"prepare": setup, "integrate": trajectory.seconds, "write": output}}
 
 
 def _outputs(args) -> tuple:
@@ -94,10 +112,17 @@ def _derived(args, source: bytes, key: str, progress):
     from .rhs import make_rhs
     from .simulation import simulate
 
-    model = load(args.file, data=source)
+    model = load(name_of(args.file), data=source)
     options = simulation_options(model, args.set, args.init, args.stop_when, args.record_when)
-    rhs = make_rhs(model, backend=args.backend, functions=options.functions,
-                   events=[e.expr for e in options.events], outputs=_outputs(args))
+    with warnings.catch_warnings(record=True) as fell_back:
+        warnings.simplefilter("always", RuntimeWarning)
+        rhs = make_rhs(model, backend=args.backend, functions=options.functions,
+                       events=[e.expr for e in options.events], outputs=_outputs(args))
+    if args.backend is None and rhs.backend != "c":
+        reason = str(fell_back[-1].message).split(";")[0] if fell_back else "no C compiler found"
+        print(f"dynsym: {reason}: simulating with the lambdify back end and scipy's "
+              f"{args.method or 'RK45'} (slower; install gcc or clang for compiled code)",
+              file=sys.stderr)
     if _cacheable(args) and rhs.functions.module is not None and not model.functions:
         prepared.store(key, prepared.Prepared.of(rhs, model, options.events))
     return simulate(model, args.t_end, options.params, options.initial, options.functions,
@@ -109,25 +134,40 @@ def run_simulate(args) -> int:
     """Simulate ``args.file`` (from the cache when it was prepared before with the same
     equation options), write what was asked for; return the exit status."""
     start = time.perf_counter()
-    source = Path(args.file).read_bytes()
+    source = read_bytes(args.file)
     key = prepared.cache_key(source, _equation_options(args))
     show = args.progress or (args.progress is None and sys.stderr.isatty())
     progress = progress_bar() if show else None
     trajectory = _cached(args, key, progress) or _derived(args, source, key, progress)
     written = time.perf_counter()
-    for path, write in ((args.out, trajectory.to_csv), (args.plot, trajectory.plot),
-                        (args.animate, trajectory.animate)):
-        if path:
-            write(path)
-    setup = written - start - trajectory.seconds
-    print(summary(trajectory, setup, time.perf_counter() - written))
+    if args.output:
+        trajectory.to_csv(sys.stdout if is_stdio(args.output) else args.output)
+    if args.plot:
+        trajectory.plot(binary_target(args.plot))
+    if args.animate:
+        trajectory.animate(binary_target(args.animate))
+    setup, spent = written - start - trajectory.seconds, time.perf_counter() - written
+    report = (json.dumps(summary_dict(trajectory, setup, spent), indent=2)
+              if args.format == "json" else summary(trajectory, setup, spent))
+    # the summary gives way to a CSV or figure written to standard output
+    taken = any(is_stdio(name) for name in (args.output, args.plot, args.animate) if name)
+    print(report, file=sys.stderr if taken else sys.stdout)
     return 0 if trajectory.success else 1
+
+
+def add_progress(cmd) -> None:
+    """Add ``--progress`` / ``--no-progress`` (default: shown when standard error is a
+    terminal)."""
+    cmd.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                     help="show the progress on standard error (default: when it is a "
+                          "terminal)")
 
 
 def add_simulate(commands) -> None:
     """Register the ``simulate`` subcommand."""
     cmd = commands.add_parser("simulate", help="integrate the equations of motion")
-    cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line)")
+    cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line); "
+                                  "- reads standard input")
     cmd.add_argument("--t-end", type=float, default=10.0, help="end time (default 10)")
     cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                      help="a constant's value, or a prescribed function's expression in t")
@@ -144,9 +184,12 @@ def add_simulate(commands) -> None:
                      help="stop when EXPR crosses zero")
     cmd.add_argument("--record-when", action="append", default=[], metavar="EXPR",
                      help="record the times EXPR crosses zero")
-    cmd.add_argument("--out", metavar="CSV", help="write t, q..., q'... as CSV")
+    cmd.add_argument("-o", "--output", "--out", metavar="CSV", dest="output",
+                     help="write t, q..., q'... as CSV (- prints it; --out is the old "
+                          "spelling)")
     cmd.add_argument("--plot", metavar="PNG", help="plot coordinates (and energy drift)")
     cmd.add_argument("--animate", metavar="GIF", help="animate the points")
-    cmd.add_argument("--progress", action="store_true", default=None,
-                     help="show a progress bar (default: when stderr is a terminal)")
+    cmd.add_argument("--format", choices=("text", "json"), default="text",
+                     help="the summary as text (default) or JSON")
+    add_progress(cmd)
     cmd.set_defaults(run=run_simulate)

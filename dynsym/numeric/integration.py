@@ -71,8 +71,9 @@ def _scipy(method: str) -> Callable:
         if result.status == 1 and recorded:
             times = np.append(times, recorded[-1][1])
             states = np.vstack([states, recorded[-1][2]])
+        # solve_ivp does not count its steps (its ``t`` are the output times): None
         return Solution(times, states, tuple(recorded), result.status >= 0, result.message,
-                        int(result.nfev), len(result.t))
+                        int(result.nfev), None)
     return run
 
 

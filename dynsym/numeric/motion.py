@@ -150,10 +150,17 @@ def violations(names, values, state) -> list:
 def write_csv(path, names, t, y) -> Path:
     """Write ``t`` and the states ``y`` (one row per time, columns ``names``): a header,
     then one row per time, every number with 17 significant digits (read back exactly)."""
-    path = Path(path)
     row = ",".join(["%.17g"] * (len(names) + 1)) + "\n"
     rows = y.tolist() if hasattr(y, "tolist") else y
-    with path.open("w", encoding="utf-8") as handle:
+
+    def write(handle) -> None:
         handle.write(",".join(("t",) + tuple(names)) + "\n")
         handle.writelines(row % (time, *state) for time, state in zip(_floats(t), rows))
+
+    if hasattr(path, "write"):          # a text stream (standard output for ``-o -``)
+        write(path)
+        return path
+    path = Path(path)
+    with path.open("w", encoding="utf-8") as handle:
+        write(handle)
     return path

@@ -1,5 +1,6 @@
-"""PNG plots of a :class:`~dynsym.numeric.trajectory.Trajectory` (matplotlib, Agg; no
-pyplot state).
+"""Figures of a :class:`~dynsym.numeric.trajectory.Trajectory` (matplotlib, Agg; no
+pyplot state): returned as a figure that Jupyter shows inline, saved as a PNG only when
+given a path.
 
 Examples
 --------
@@ -7,16 +8,20 @@ Examples
 >>> from dynsym.numeric.trajectory import Trajectory
 >>> t = np.linspace(0, 1, 5)
 >>> tr = Trajectory(t, np.column_stack([t, np.ones(5)]), ("x", "x'"))
->>> path = plot_trajectory(tr, pathlib.Path(tempfile.mkdtemp()) / "x.png")
->>> path.read_bytes()[:4] == b"\\x89PNG"
+>>> figure = plot_trajectory(tr, pathlib.Path(tempfile.mkdtemp()) / "x.png")
+>>> [ax.get_xlabel() for ax in figure.axes], figure.axes[0].get_ylabel()
+(['time t'], 'coordinates')
+>>> figure._repr_png_()[:4] == b"\\x89PNG"
 True
 """
 
 from __future__ import annotations
 
-from pathlib import Path
+import io
 
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
 from .motion import balance_residual, is_constraint_error
 
@@ -45,22 +50,34 @@ def _panels(trajectory) -> list:
     return panels
 
 
-def plot_trajectory(trajectory, path) -> Path:
-    """Save the panels of :func:`_panels` against time as a PNG at ``path``."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+#: The vertical axis of each panel: the model's own units (the DSL has none of its own).
+Y_LABELS = {"coordinates": "coordinates", "constraint error": "residual"}
 
+
+class InlineFigure(Figure):
+    """A figure that Jupyter shows inline (as PNG) without pyplot or ``%matplotlib``."""
+
+    def _repr_png_(self) -> bytes:
+        buffer = io.BytesIO()
+        self.savefig(buffer, format="png", dpi=100)
+        return buffer.getvalue()
+
+
+def plot_trajectory(trajectory, path=None) -> InlineFigure:
+    """The panels of :func:`_panels` against time, each axis labelled; saved as a PNG at
+    ``path`` when given (a file name or a binary stream)."""
     panels = _panels(trajectory)
-    figure = Figure(figsize=(8, 2.6 * len(panels) + 0.6), layout="constrained")
+    figure = InlineFigure(figsize=(8, 2.6 * len(panels) + 0.6), layout="constrained")
     FigureCanvasAgg(figure)
     axes = np.atleast_1d(figure.subplots(len(panels), 1, sharex=True))
     for ax, (title, curves) in zip(axes, panels):
         for label, values in curves.items():
             ax.plot(trajectory.t, values, label=label)
         ax.set_title(title)
+        ax.set_ylabel(Y_LABELS.get(title, "energy (model units)"))
         ax.grid(True, alpha=0.3)
         ax.legend(loc="upper right", fontsize="small", ncols=min(len(curves), 4))
-    axes[-1].set_xlabel("t")
-    path = Path(path)
-    figure.savefig(path, dpi=100)
-    return path
+    axes[-1].set_xlabel("time t")
+    if path is not None:
+        figure.savefig(path, dpi=100, format="png")
+    return figure

@@ -254,7 +254,7 @@ class CachedRun:
                       events=tuple((a, b, np.array(c)) for a, b, c in self.events))
         return Trajectory(**values)
 
-    def plot(self, path):
+    def plot(self, path=None):
         return self.trajectory().plot(path)
 
     def animate(self, path, **options):

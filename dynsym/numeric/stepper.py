@@ -56,7 +56,8 @@ class Settings:
 class Solution:
     """Output times ``t``, states ``y`` (one row per time), events as ``(index, time,
     state)`` tuples, whether the run ended normally, a message and the counts ``nfev``
-    (right-hand side evaluations) and ``steps``. (Lists from :func:`dopri5`, numpy arrays
+    (right-hand side evaluations) and ``steps`` (``None`` where the integrator does not
+    count them: scipy's ``solve_ivp``). (Lists from :func:`dopri5`, numpy arrays
     from :func:`dynsym.numeric.integration.integrate`.)"""
 
     t: object
@@ -65,7 +66,7 @@ class Solution:
     success: bool
     message: str
     nfev: int
-    steps: int
+    steps: int | None
 
 
 def _tolerances(atol, n: int) -> list:

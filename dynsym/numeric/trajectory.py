@@ -44,7 +44,8 @@ class Trajectory:
     message : str
         How the integration ended; ``success`` is False when it failed.
     nfev, steps : int
-        Right-hand side evaluations and steps taken.
+        Right-hand side evaluations and steps taken (``steps`` is ``None`` for scipy's
+        methods, which do not count them).
     seconds : float
         The integration's wall time (not the derivation, nor evaluating the outputs).
     balance : str
@@ -63,7 +64,7 @@ class Trajectory:
     message: str = ""
     success: bool = True
     nfev: int = 0
-    steps: int = 0
+    steps: int | None = 0
     seconds: float = 0.0
     balance: str = ""
 
@@ -108,9 +109,10 @@ class Trajectory:
         """Write ``t, q1, ..., q1', ...`` (header, then one row per time)."""
         return motion.write_csv(path, self.names, self.t, self.y)
 
-    def plot(self, path):
-        """Save a PNG of the coordinates against time (and the energy drift, for a
-        conservative model; the constraint error, for a constrained one)."""
+    def plot(self, path=None):
+        """The coordinates against time (and the drift of the conserved quantity or the
+        power balance's residual; the constraint error, for a constrained model) as a
+        matplotlib figure, shown inline in Jupyter; saved as a PNG at ``path`` when given."""
         from .plots import plot_trajectory
         return plot_trajectory(self, path)
 

@@ -1,6 +1,7 @@
 """Trajectory files: CSV, PNG, GIF."""
 
 import csv
+import io
 
 import numpy as np
 import pytest
@@ -27,9 +28,19 @@ def test_plot_is_a_png_with_energy_drift(double, tmp_path):
     from dynsym.numeric.plots import _panels
 
     assert [title for title, _ in _panels(double)] == ["coordinates", "energy drift E(t) - E(0)"]
-    path = double.plot(tmp_path / "traj.png")
-    with Image.open(path) as image:
+    figure = double.plot(tmp_path / "traj.png")
+    with Image.open(tmp_path / "traj.png") as image:
         assert image.format == "PNG" and image.size[1] > image.size[0] / 2
+    assert [ax.get_ylabel() for ax in figure.axes] == ["coordinates", "energy (model units)"]
+    assert figure.axes[-1].get_xlabel() == "time t"
+
+
+def test_plot_without_a_path_writes_nothing_and_shows_inline(double, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    figure = double.plot()
+    assert list(tmp_path.iterdir()) == []
+    with Image.open(io.BytesIO(figure._repr_png_())) as image:     # what Jupyter shows
+        assert image.format == "PNG"
 
 
 def test_animation_is_a_gif_of_the_points(double, tmp_path):
