@@ -33,13 +33,19 @@ __version__ = "0.1.0"
 
 #: Names imported on first use, so that ``import dynsym`` (and the ``dynsym`` command
 #: before it knows what it will do) does not import sympy and lark.
-_LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results"}
+_LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results",
+         "init_printing": ".jupyter"}
 
 
 def __getattr__(name: str):
     if name in _LAZY:
         return getattr(import_module(_LAZY[name], __name__), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    """The module's names and the lazy ones (``dir(dynsym)``, tab completion)."""
+    return sorted(set(globals()) | set(_LAZY))
 
 
 def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model:
@@ -77,4 +83,4 @@ def load(path, limits: Limits = Limits(), data: bytes | None = None) -> Model:
 
 
 __all__ = ["DslSyntaxError", "DynsymError", "KinematicsError", "LimitError", "Limits",
-           "Model", "ModelError", "Results", "derive", "load", "parse"]
+           "Model", "ModelError", "Results", "derive", "init_printing", "load", "parse"]

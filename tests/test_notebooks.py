@@ -178,3 +178,23 @@ def test_reading_back_sees_a_wrong_value():
     assert same(field(text, "x", "value"), "b + 2*a")
     assert not same(field(text, "x", "value"), "b - 2*a")
     assert not same(sp.Tuple(1, 2), "(1, 2, 3)")
+
+
+def test_results_display_as_latex_and_figures_as_images():
+    """Jupyter (issue 15, item 6): no cell shows a bare ``FindResult(...)`` repr -- results,
+    tuples of them and equations display as LaTeX (``dynsym.init_printing()``) -- and the
+    figures of ``model.simulate`` runs are images with labelled axes."""
+    raw, images = [], 0
+    for path in NOTEBOOKS:
+        for cell in executed(path.name).cells:
+            for output in cell.get("outputs", []):
+                data = output.get("data", {})
+                plain = data.get("text/plain", "")
+                if ("FindResult(" in plain or "SolveResult(" in plain) \
+                        and "text/latex" not in data:
+                    raw.append(f"{path.name}: {plain[:60]}")
+                images += "image/png" in data
+    assert not raw, raw
+    assert images >= 5
+    sources = "\n".join(c.source for p in NOTEBOOKS for c in executed(p.name).cells)
+    assert "solve_ivp" not in sources and sources.count(".simulate(") >= 3

@@ -179,6 +179,7 @@ def test_an_unreachable_scheduler_is_an_error(tmp_path, monkeypatch):
     from dynsym.errors import DynsymError
     problem = tmp_path / "p.dyn"
     problem.write_text("frame N\nfind angvel(N, N) in N\n")
+    (tmp_path / "ada.toml").write_text("[answers]\n")       # a folder with a student
     with pytest.raises(DynsymError, match="cannot reach the Dask scheduler"):
         grade(problem, tmp_path, scheduler="tcp://127.0.0.1:9")
 
