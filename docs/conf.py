@@ -1,0 +1,56 @@
+"""Sphinx configuration of dynsym's documentation site.
+
+Sources are Markdown (MyST); the API reference comes from the numpydoc docstrings
+(autodoc); the chapter notebooks are executed into the pages by myst-nb (set
+``DYNSYM_DOCS_EXECUTE=off`` when they were executed already, as the test suite does:
+``tests/docs/test_site.py`` builds the site with warnings as errors).
+"""
+
+import os
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE / "_ext"))
+sys.path.insert(0, str(HERE.parent))
+
+import dynsym  # noqa: E402
+
+project = "dynsym"
+author = "The dynsym maintainers"
+copyright = "2026, The dynsym maintainers"
+release = version = dynsym.__version__
+
+extensions = [
+    "myst_nb",                 # Markdown pages and executed notebooks
+    "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",
+    "sphinx.ext.mathjax",
+    "sphinx.ext.intersphinx",
+    "numpydoc",
+    "dynsym_docs",             # the CLI's help, the gallery of bundled examples
+]
+
+source_suffix = {".md": "myst-nb", ".ipynb": "myst-nb"}
+exclude_patterns = ["_build", "**/.ipynb_checkpoints"]
+myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
+myst_heading_anchors = 3
+
+# the notebooks: executed here unless told they were executed already
+nb_execution_mode = os.environ.get("DYNSYM_DOCS_EXECUTE", "cache")
+nb_execution_timeout = 600
+nb_execution_raise_on_error = True
+nb_execution_cache_path = str(HERE / "_build" / ".jupyter_cache")
+
+autodoc_member_order = "bysource"
+autodoc_typehints = "none"         # numpydoc's Parameters sections say the types
+numpydoc_show_class_members = False
+numpydoc_xref_param_type = False
+numpydoc_class_members_toctree = False
+
+intersphinx_mapping = {}           # no network at build time: no inventories fetched
+
+html_theme = "furo"
+html_title = f"dynsym {version}"
+html_static_path = []
+suppress_warnings = ["mystnb.unknown_mime_type"]
