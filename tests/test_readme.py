@@ -1,11 +1,16 @@
-"""The README's commands and its DSL tour stay true."""
+"""The README's commands and its short example stay true (the rest of the former README,
+the DSL reference, is in docs/, whose examples tests/docs/test_examples.py runs)."""
 
+import contextlib
+import io
 import re
 from pathlib import Path
 
 import dynsym
+from dynsym.cli import main
 
-README = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+ROOT = Path(__file__).resolve().parents[1]
+README = (ROOT / "README.md").read_text(encoding="utf-8")
 
 
 def _blocks():
@@ -19,12 +24,24 @@ def test_first_lines_are_the_two_commands():
     assert commands[0].startswith("pip install . && dynsym ")
     assert commands[1] == 'pip install ".[test]" && pytest'
     example = commands[0].split("dynsym derive ", 1)[1]
-    assert (Path(__file__).resolve().parents[1] / example).is_file()
+    assert (ROOT / example).is_file()
 
 
-def test_the_dsl_tour_is_a_valid_model():
-    tour = next(body for lang, body in _blocks() if "frame N" in body and not lang)
-    results = dynsym.derive(dynsym.parse(tour))
-    assert results["v"].frame == "B"
-    assert [t.name for t in results[2].terms] == [
-        "transport", "euler", "centripetal", "relative", "coriolis"]
+def test_the_short_example_prints_what_the_readme_shows(tmp_path, monkeypatch):
+    model = next(body for lang, body in _blocks() if lang == "dyn")
+    console = next(body for lang, body in _blocks() if lang == "console")
+    shown = console.split("$ dynsym derive pendulum.dyn\n", 1)[1].split("$ ", 1)[0]
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "pendulum.dyn").write_text(model, encoding="utf-8")
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert main(["derive", "pendulum.dyn"]) == 0
+    assert out.getvalue() == shown
+    assert dynsym.derive(dynsym.parse(model)).eom is not None
+
+
+def test_the_links_lead_to_files():
+    targets = re.findall(r"\]\(([^)#]+)\)", README)
+    assert len(targets) >= 10
+    missing = [t for t in targets if not (ROOT / t).exists()]
+    assert not missing, missing
