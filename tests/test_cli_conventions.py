@@ -70,7 +70,8 @@ def test_dash_output_prints_and_writes_no_file_named_dash(tmp_path, monkeypatch,
 
 def test_every_command_takes_output_and_progress():
     commands = _parser()._subparsers._group_actions[0].choices
-    lacking = {name: [flag for flag in ("-o", "--output") if flag not in cmd._option_string_actions]
+    lacking = {name: [flag for flag in ("-o", "--output")
+                      if flag not in cmd._option_string_actions]
                for name, cmd in commands.items()}
     assert not any(lacking.values()), lacking
     reporting = ("derive", "latex", "check", "grade", "simulate")
@@ -111,7 +112,8 @@ def test_progress_bar_on_request_and_never_with_no_progress(pend, cache, capsys)
 
 
 def test_plot_to_standard_output_is_a_png(pend, tmp_path):
-    env = {"PYTHONPATH": str(ROOT), "DYNSYM_CACHE": str(tmp_path / "cache"), "PATH": "/usr/bin:/bin"}
+    env = {"PYTHONPATH": str(ROOT), "DYNSYM_CACHE": str(tmp_path / "cache"),
+           "PATH": "/usr/bin:/bin"}
     run = subprocess.run([sys.executable, "-m", "dynsym", "simulate", str(pend), "--t-end", "1",
                           "--samples", "11", "--plot", "-"], capture_output=True, env=env,
                          timeout=120)
@@ -128,6 +130,15 @@ def test_without_a_compiler_one_line_and_no_step_count(pend, cache, monkeypatch,
                                 "compiled code)"]
     assert "RuntimeWarning" not in err and " steps" not in out   # solve_ivp counts no steps
     assert "right-hand side evaluations" in out
+
+
+def test_a_compiler_that_fails_is_one_line_too(pend, cache, monkeypatch, capsys):
+    monkeypatch.setenv("CC", "false")                # found, but compiles nothing
+    assert main(["simulate", str(pend), "--t-end", "0.5", "--samples", "6"]) == EXIT_OK
+    err = capsys.readouterr().err
+    assert err.splitlines() == ["dynsym: the generated C did not compile: simulating with the "
+                                "lambdify back end and scipy's RK45 (slower; install gcc or "
+                                "clang for compiled code)"]
 
 
 def test_shell_completion_scripts_name_the_commands(capsys):

@@ -25,6 +25,8 @@ from .motion import BALANCES
 from .stepper import Settings
 
 BAR_WIDTH = 40
+#: How make_rhs's warning ends when it falls back from C (said in one line here instead).
+FALLBACK = "; using the lambdify back end"
 #: What the command evaluates along the motion (and the points' positions to animate).
 CLI_OUTPUTS = ("energy", "constraints")
 
@@ -114,12 +116,16 @@ def _derived(args, source: bytes, key: str, progress):
 
     model = load(name_of(args.file), data=source)
     options = simulation_options(model, args.set, args.init, args.stop_when, args.record_when)
-    with warnings.catch_warnings(record=True) as fell_back:
+    with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RuntimeWarning)
         rhs = make_rhs(model, backend=args.backend, functions=options.functions,
                        events=[e.expr for e in options.events], outputs=_outputs(args))
+    fell_back = [w for w in caught if str(w.message).endswith(FALLBACK)]
+    for other in (w for w in caught if w not in fell_back):
+        warnings.warn_explicit(other.message, other.category, other.filename, other.lineno)
     if args.backend is None and rhs.backend != "c":
-        reason = str(fell_back[-1].message).split(";")[0] if fell_back else "no C compiler found"
+        said = str(fell_back[-1].message).removesuffix(FALLBACK) if fell_back else ""
+        reason = (said.splitlines() or ["no C compiler found"])[0].rstrip(": ")
         print(f"dynsym: {reason}: simulating with the lambdify back end and scipy's "
               f"{args.method or 'RK45'} (slower; install gcc or clang for compiled code)",
               file=sys.stderr)

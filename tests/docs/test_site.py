@@ -72,7 +72,7 @@ def test_the_references_come_from_the_code(site):
     api = page(site, "api")
     assert all(re.search(rf'id="dynsym\.[\w.]*{name}"', api)
                for name in ("parse", "derive", "simulate", "Trajectory", "init_printing"))
-    gallery = page(site, "gallery")
+    gallery = re.sub(r"<[^>]+>", "", page(site, "gallery"))        # the text shown
     assert all(f"dynsym examples {e.name} -o ." in gallery for e in bundled.examples())
 
 
