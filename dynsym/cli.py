@@ -156,9 +156,12 @@ def _check(args) -> int:
     from .check.checker import check, prepare
     from .check.verdict import REPORT_FORMATS
     from .sourcetext import decode
+    if is_stdio(args.file) and is_stdio(args.answers):
+        raise DynsymError("the problem and the answers cannot both come from standard input")
     phase = args.phases.phase
-    with phase(f"deriving the reference answers of {args.file}"):
-        reference, settings = prepare(args.file, args.settings)
+    with phase(f"deriving the reference answers of {name_of(args.file)}"):
+        data = read_bytes(args.file) if is_stdio(args.file) else None
+        reference, settings = prepare(name_of(args.file), args.settings, data)
     with phase(f"checking {name_of(args.answers)}"):
         if is_stdio(args.answers):
             text = decode(sys.stdin.buffer.read(settings.limits.max_source_chars + 1), "<stdin>")
@@ -172,7 +175,7 @@ def _check(args) -> int:
 
 def _check_parser(commands) -> None:
     cmd = commands.add_parser("check", help="check a student's answers to a problem")
-    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
     cmd.add_argument("--answers", required=True,
                      help="the answers file (TOML; - reads standard input)")
     cmd.add_argument("--settings", help="the instructor's check file (default: "

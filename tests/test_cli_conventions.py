@@ -190,6 +190,12 @@ def test_check_reads_answers_from_standard_input(tmp_path, stdin, capsys):
     stdin(b"[answers]\nv = \"x'*N.x\"\n")
     assert main(["check", str(problem), "--answers", "-", "--format", "json"]) == EXIT_OK
     assert json.loads(capsys.readouterr().out)["score"] == 1.0
+    (tmp_path / "ada.toml").write_text("[answers]\nv = \"2*x'*N.x\"\n")
+    stdin(GRADED.encode())                                      # the problem from stdin
+    assert main(["check", "-", "--answers", str(tmp_path / "ada.toml")]) == 1
+    assert "v: " in capsys.readouterr().out
+    assert main(["check", "-", "--answers", "-"]) == EXIT_INPUT
+    assert "cannot both come from standard input" in capsys.readouterr().err
 
 
 def test_examples_list_print_and_copy(tmp_path, capsys):

@@ -338,9 +338,10 @@ def _validated(reference: Reference, settings: Settings) -> Settings:
     return settings
 
 
-def prepare(problem, settings=None) -> tuple[Reference, Settings]:
+def prepare(problem, settings=None, data: bytes | None = None) -> tuple[Reference, Settings]:
     """A problem file's reference (derived now) and its instructor settings (``settings``,
-    else ``PROBLEM.check.toml`` next to it, else the defaults), checked against it."""
+    else ``PROBLEM.check.toml`` next to it, else the defaults), checked against it;
+    ``data`` are the problem file's bytes when the caller has read them (standard input)."""
     settings = load_settings(settings, problem)
-    ref = reference(load(problem, settings.limits))
+    ref = reference(load(problem, settings.limits, data))
     return ref, _validated(ref, settings)
