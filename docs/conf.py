@@ -16,6 +16,11 @@ sys.path.insert(0, str(HERE.parent))
 
 import dynsym  # noqa: E402
 
+# the chapter notebooks are pages of the site through the link docs/notebooks -> ../notebooks
+# (kept once in git; an unpacked sdist lacks the link, made here again)
+if not (HERE / "notebooks").exists() and (HERE.parent / "notebooks").is_dir():
+    (HERE / "notebooks").symlink_to(Path("..") / "notebooks", target_is_directory=True)
+
 project = "dynsym"
 author = "The dynsym maintainers"
 copyright = "2026, The dynsym maintainers"

@@ -129,6 +129,7 @@ def test_the_sdist_is_complete_and_its_tests_pass(dist, tmp_path):
     for part in ("LICENSE", "CHANGELOG.md", "tests/docs/test_examples.py", "problems/ch1",
                  "notebooks/ch1_kinematics.ipynb", "docs/conf.py", "benchmarks"):
         assert (tree / part).exists(), part
+    assert not (tree / "docs" / "notebooks").exists()      # the notebooks once: notebooks/
     assert (len(list((tree / "tests").rglob("test_*.py")))
             == len(list((ROOT / "tests").rglob("test_*.py"))))
     run = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",

@@ -35,6 +35,7 @@ def site(tmp_path_factory):
                     ignore=shutil.ignore_patterns("_build"))
     for name in ("CHANGELOG.md", "CONTRIBUTING.md"):
         shutil.copy(ROOT / name, work / "src" / name)
+    (source / "notebooks").mkdir(exist_ok=True)
     for path in NOTEBOOKS:
         nbformat.write(executed(path.name), source / "notebooks" / path.name)
     out = work / "html"
