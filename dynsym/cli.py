@@ -34,7 +34,7 @@ from pathlib import Path
 
 from . import __version__
 from .choices import RegistryNames, add_choice
-from .errors import Diagnostic, DynsymError, printable
+from .errors import DynsymError, printable
 from .numeric.command import add_progress, add_simulate, progress_bar
 from .progress import Phases
 from .streams import is_stdio, name_of, read_bytes, write_text
