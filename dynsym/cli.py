@@ -320,7 +320,8 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
-    args.phases = Phases(show=getattr(args, "progress", None))
+    progress = getattr(args, "progress", None)          # --progress / --no-progress
+    args.phases = Phases() if progress is None else Phases(show=progress)
     try:
         return args.run(args)
     except KeyboardInterrupt:

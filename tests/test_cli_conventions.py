@@ -224,3 +224,16 @@ def test_a_copied_example_derives(tmp_path, capsys):
     copied, = tmp_path.rglob("*.dyn")
     assert main(["derive", str(copied), "--format", "json"]) == EXIT_OK
     assert json.loads(capsys.readouterr().out)["eom"]["coordinates"] == ["y"]
+
+
+def test_no_progress_switches_the_phases_off(tmp_path, monkeypatch, capsys):
+    import dynsym.cli
+    from dynsym.progress import Phases
+
+    asked = []
+    monkeypatch.setattr(dynsym.cli, "Phases",
+                        lambda **show: asked.append(show) or Phases(io.StringIO(), **show))
+    (tmp_path / "arm.dyn").write_text(ARM, encoding="utf-8")
+    for flag in (["--no-progress"], ["--progress"], []):
+        assert main(["derive", str(tmp_path / "arm.dyn"), *flag]) == EXIT_OK
+    assert asked == [{"show": False}, {"show": True}, {}]   # {}: shown on a terminal only
