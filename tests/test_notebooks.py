@@ -17,6 +17,10 @@ import sympy as sp
 from nbclient import NotebookClient
 from sympy.core.function import AppliedUndef
 
+#: The notebooks are executed once per worker: these tests and the documentation site's
+#: (built from the executed notebooks) share one (pyproject's ``--dist loadgroup``).
+pytestmark = pytest.mark.xdist_group("notebooks")
+
 NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.ipynb"))
 
 

@@ -23,6 +23,10 @@ pytest.importorskip("sphinx")
 pytest.importorskip("myst_nb")
 pytest.importorskip("numpydoc")
 
+#: The notebooks are executed once per worker: these tests and the documentation site's
+#: (built from the executed notebooks) share one (pyproject's ``--dist loadgroup``).
+pytestmark = pytest.mark.xdist_group("notebooks")
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
