@@ -36,7 +36,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .eom.equations import EquationsOfMotion
-from .output.latex import eom_rows
+from .output.result_latex import eom_rows
 from .output.printing import latex
 
 _INLINE = "$\\displaystyle "

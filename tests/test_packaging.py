@@ -25,9 +25,15 @@ from setuptools import find_packages
 ROOT = Path(__file__).resolve().parents[1]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
 EXAMPLE = "ch2/ex2_05_mass_on_spring_in_rotating_viscous_slot"
-#: Ignored when the source tree is copied: what building or running leaves behind.
-LEFT_BEHIND = shutil.ignore_patterns(".git", "__pycache__", "build", "dist", "*.egg-info",
-                                     "_build", ".pytest_cache", ".hypothesis")
+_CACHES = shutil.ignore_patterns(".git", "__pycache__", "*.egg-info", "_build",
+                                 ".pytest_cache", ".hypothesis")
+
+
+def left_behind(folder, names) -> set:
+    """What copying the source tree skips: what building or running leaves behind (the
+    top-level ``build`` and ``dist`` only: ``dynsym/build`` is a package)."""
+    top = {"build", "dist"} & set(names) if Path(folder) == ROOT else set()
+    return set(_CACHES(folder, names)) | top
 
 
 def _env(**extra) -> dict:
@@ -62,7 +68,7 @@ def dist(tmp_path_factory):
     pytest.importorskip("build", reason="the build front end (the test extra) is missing")
     work = tmp_path_factory.mktemp("dist")
     source = work / "source"
-    shutil.copytree(ROOT, source, ignore=LEFT_BEHIND, symlinks=True)
+    shutil.copytree(ROOT, source, ignore=left_behind, symlinks=True)
     out = work / "out"
     run = subprocess.run([sys.executable, "-m", "build", "--no-isolation", "--outdir",
                           str(out), str(source)], capture_output=True, text=True,
