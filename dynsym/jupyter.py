@@ -3,8 +3,8 @@
 :func:`init_printing` registers LaTeX formatters with the running IPython shell (and
 nothing at import, so a plain ``import dynsym`` changes no global state): sympy
 expressions taken out of results print in dot notation (``\\dot{\\theta}`` rather than
-``\\frac{d}{dt} \\theta{\\left(t \\right)}``), tuples and lists of results display as one
-LaTeX block, and so do equations of motion. The ``text/plain`` form is left as it is.
+``\\frac{d}{dt} \\theta{\\left(t \\right)}``), and tuples and lists of results (equations
+of motion among them) display as one LaTeX block. The ``text/plain`` form is left as it is.
 
 Examples
 --------
@@ -35,8 +35,6 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .eom.equations import EquationsOfMotion
-from .output.result_latex import eom_rows
 from .output.printing import latex
 
 _INLINE = "$\\displaystyle "
@@ -51,16 +49,14 @@ def _inline(value) -> str | None:
 
 
 def latex_of(value) -> str | None:
-    """LaTeX math (without ``$``) for a sympy expression in dot notation, a dynsym result,
-    equations of motion, or a non-empty tuple or list of them; ``None`` for anything else
+    """LaTeX math (without ``$``) for a sympy expression in dot notation, a dynsym result
+    (equations of motion included), or a non-empty tuple or list of them; ``None`` for anything else
     (IPython then displays it as it would)."""
     if isinstance(value, (tuple, list)):
         parts = [latex_of(item) for item in value]
         if not parts or None in parts:
             return None
         return "\\begin{gathered}" + " \\\\\n".join(parts) + "\\end{gathered}"
-    if isinstance(value, EquationsOfMotion):
-        return "\\begin{aligned}" + " \\\\\n".join(eom_rows(value)) + "\\end{aligned}"
     if isinstance(value, sp.Basic):
         return latex(value)
     if hasattr(value, "_repr_latex_"):
@@ -74,8 +70,8 @@ def _display(value) -> str | None:
 
 
 def init_printing(shell=None) -> bool:
-    """Display sympy expressions in dot notation, and tuples and lists of results and
-    equations of motion as LaTeX, in the IPython ``shell`` (default: the running one).
+    """Display sympy expressions in dot notation, and tuples and lists of results as LaTeX,
+    in the IPython ``shell`` (default: the running one).
 
     Returns
     -------
@@ -91,6 +87,6 @@ def init_printing(shell=None) -> bool:
     if shell is None:
         return False
     formatter = shell.display_formatter.formatters["text/latex"]
-    for kind in (sp.Basic, tuple, list, EquationsOfMotion):
+    for kind in (sp.Basic, tuple, list):
         formatter.for_type(kind, _display)
     return True

@@ -44,6 +44,7 @@ def test_init_printing_shows_tuples_of_results_and_rates_in_dot_notation(shell):
     x = coordinate("x")
     before = shown(shell, (results["v"], results["T"]))
     assert "text/latex" not in before                       # opt-in: nothing at import
+    assert "\\ddot{x}" in shown(shell, results.eom)["text/latex"]   # displays by itself
     assert dynsym.init_printing(shell) is True
     pair = shown(shell, (results["v"], results["T"]))
     assert pair["text/latex"].startswith("$\\displaystyle \\begin{gathered}v = ")

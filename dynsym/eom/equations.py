@@ -33,6 +33,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
 from ..output.printing import text
+from ..output.result_latex import eom_rows
 from ..expr.simplify import collected_entries, fits, textbook, tidy
 
 
@@ -169,6 +170,11 @@ class EquationsOfMotion:
         """The speed whose equation each row is, for the rows before the constraints'
         (with constraints, Kane's and Newton-Euler's keep the independent speeds' rows)."""
         return self.row_speeds or self.generalized_speeds
+
+    def _repr_latex_(self) -> str:
+        """The rows as every output prints them, in dot notation (Jupyter's display)."""
+        return "$\\displaystyle \\begin{aligned}" + " \\\\\n".join(eom_rows(self)) \
+            + "\\end{aligned}$"
 
     def equations(self) -> tuple[Equation, ...]:
         """Every row ``M x = f`` as an :class:`Equation`, labelled: the one source of the
