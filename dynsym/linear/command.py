@@ -56,12 +56,12 @@ class Grid:
         return np.linspace(self.start, self.stop, self.count)
 
 
-def _operating_values(path, instant: str, sets):
-    """The model in ``path``, the values at ``instant`` (with the ``--set`` constants
-    under them) and the instant."""
+def _operating_values(path, instant: str, sets, data: bytes | None = None):
+    """The model in ``path`` (read from ``data`` when given), the values at ``instant``
+    (with the ``--set`` constants under them) and the instant."""
     from ..numeric.options import simulation_options
 
-    model = load(path)
+    model = load(path, data=data)
     given = simulation_options(model, sets=sets)
     if given.functions:
         raise ModelError(Diagnostic("--set gives a prescribed function: the linearization "
@@ -78,12 +78,13 @@ def _operating_values(path, instant: str, sets):
 
 
 def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
-          plot=None, sets=()) -> str:
+          plot=None, sets=(), data: bytes | None = None) -> str:
     """The report of the eigenvalues at ``instant`` of the model in ``path``: at that
     instant alone, or over ``grid`` (then with the crossings, stable ranges and a figure
     written to ``plot`` if given); ``sets`` are ``--set name=value`` texts giving
-    constants (over the model's values, under the instant's)."""
-    model, values, at = _operating_values(path, instant, sets)
+    constants (over the model's values, under the instant's); ``data`` are the file's
+    bytes when the caller has read them already (standard input)."""
+    model, values, at = _operating_values(path, instant, sets, data)
     if grid is None:
         linear = linear_model(model, values, at=at.span).essential()
         eigen = linear.eigenvalues()
@@ -119,10 +120,12 @@ def _matrix_text(name: str, matrix, columns) -> list:
     return lines + ["".ljust(12) + " ".join(c.rjust(width) for c in row) for row in cells]
 
 
-def linearization(path, instant: str, fmt: str = "text", sets=()) -> str:
+def linearization(path, instant: str, fmt: str = "text", sets=(),
+                  data: bytes | None = None) -> str:
     """``z' = A z + B r`` at ``instant`` of the model in ``path``: ``A`` in the independent
     states, ``B`` with one column per input (``inputs F, T``), as text or JSON (``"states",
-    "inputs", "A", "B"``, and the eigenvalues of ``A``); ``sets`` as for :func:`study`.
+    "inputs", "A", "B"``, and the eigenvalues of ``A``); ``sets`` and ``data`` as for
+    :func:`study`.
 
     Examples
     --------
@@ -143,7 +146,7 @@ def linearization(path, instant: str, fmt: str = "text", sets=()) -> str:
     >>> report["states"], report["inputs"], report["A"], report["B"]
     (['x', "x'"], ['F'], [[0.0, 1.0], [-4.0, 0.0]], [[0.0], [0.5]])
     """
-    model, values, at = _operating_values(path, instant, sets)
+    model, values, at = _operating_values(path, instant, sets, data)
     linear = linear_model(model, values, at=at.span)
     eigen = linear.eigenvalues()
     if fmt == "json":
