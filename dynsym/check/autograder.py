@@ -20,12 +20,15 @@ Examples
 from __future__ import annotations
 
 import shutil
+import tomllib
 from pathlib import Path
 
+from ..version import __version__
 from .settings import settings_path
 
 PACKAGE = Path(__file__).resolve().parents[1]
-#: The project file beside the package, when dynsym runs from its source tree.
+#: The project file beside the package, when dynsym runs from its source tree (its
+#: requirements are the bundle's).
 PROJECT = PACKAGE.parent / "pyproject.toml"
 
 SETUP = """#!/usr/bin/env bash
@@ -50,18 +53,26 @@ $dynsym grade "$source/problem.dyn" "$root/submission" --format gradescope \\
 """
 
 
-def _project() -> str:
-    """A project file for the copied package, with the installed dynsym's requirements."""
+def _requirements() -> list[str]:
+    """dynsym's runtime requirements: its project file's, else the installed package's."""
+    if PROJECT.is_file():
+        return tomllib.loads(PROJECT.read_text(encoding="utf-8"))["project"]["dependencies"]
     from importlib import metadata
-    needs = [r for r in metadata.requires("dynsym") or () if "extra ==" not in r]
-    listed = ", ".join(f'"{r}"' for r in needs)
+    return [r for r in metadata.requires("dynsym") or () if "extra ==" not in r]
+
+
+def _project() -> str:
+    """A project file for the bundle's copy of the package (its code and data files
+    only, none of the source tree's other folders)."""
+    listed = ", ".join(f'"{r}"' for r in _requirements())
     return (f'[build-system]\nrequires = ["setuptools>=68"]\nbuild-backend = '
             f'"setuptools.build_meta"\n\n[project]\nname = "dynsym"\nversion = '
-            f'"{metadata.version("dynsym")}"\ndependencies = [{listed}]\n\n'
+            f'"{__version__}"\ndependencies = [{listed}]\n\n'
             f'[project.scripts]\ndynsym = "dynsym.cli:run"\n\n'
             f'[tool.setuptools.packages.find]\ninclude = ["dynsym*"]\n\n'
-            f'[tool.setuptools.package-data]\ndynsym = ["**/*.lark", "**/*.c", '
-            f'"serve/templates/*", "serve/static/**/*"]\n')
+            f'[tool.setuptools.package-data]\n"*" = ["*.lark", "*.c", "py.typed", '
+            f'"templates/*", "static/*", "static/katex/*", "static/katex/contrib/*", '
+            f'"static/katex/fonts/*"]\n')
 
 
 def write_bundle(problem, folder) -> Path:
@@ -80,11 +91,7 @@ def write_bundle(problem, folder) -> Path:
         shutil.rmtree(source)
     shutil.copytree(PACKAGE, source / "dynsym",
                     ignore=shutil.ignore_patterns("__pycache__", "*.pyc", "*.so"))
-    if PROJECT.is_file():
-        shutil.copyfile(PROJECT, source / "pyproject.toml")
-        shutil.copyfile(PROJECT.parent / "README.md", source / "README.md")
-    else:                                 # an installed dynsym: its requirements as such
-        (source / "pyproject.toml").write_text(_project(), encoding="utf-8")
+    (source / "pyproject.toml").write_text(_project(), encoding="utf-8")
     for name, text in (("setup.sh", SETUP), ("run_autograder", RUN.replace("$SETTINGS", flag))):
         (folder / name).write_text(text, encoding="utf-8")
         (folder / name).chmod(0o755)

@@ -146,5 +146,6 @@ def write_format(book: Gradebook, lms: str, folder, assignment: str) -> Path:
     return path
 
 
-#: ``dynsym grade --format``: the LMS formats (``dynsym``'s own is the default).
-GRADE_FORMATS = ("dynsym", *RESULTS, *GRADEBOOK_CSV)
+#: ``dynsym grade --format``: dynsym's own (gradebook.csv and grades.json, the summary as
+#: text or JSON) and the LMS formats.
+GRADE_FORMATS = ("text", "json", *RESULTS, *GRADEBOOK_CSV)

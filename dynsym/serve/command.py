@@ -17,6 +17,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from ..errors import DynsymError
+
 #: The database file made in the problems folder when no ``--db`` is given.
 DEFAULT_DATABASE = "submissions.sqlite"
 
@@ -36,10 +38,17 @@ def run_serve(args) -> int:
     store = Store(database_url(args))
     if args.issue_tokens:
         from .tokens import issue_tokens
-        issued = issue_tokens(store, args.issue_tokens)
+        issued = issue_tokens(store, args.issue_tokens, args.output)
+        if issued.path is None:               # -o -: the tokens on standard output
+            print(issued.listing, end="")
+            print(f"instructor token: {issued.instructor}", file=sys.stderr)
+            return 0
         print(f"issued {issued.students} student tokens: {issued.path} (keep it private)")
         print(f"instructor token: {issued.instructor}")
         return 0
+    if args.output:
+        raise DynsymError("-o/--output is where --issue-tokens writes the tokens; without "
+                          "--issue-tokens there is nothing to write")
     import uvicorn
     from .app import create_app
     app = create_app(args.problems, store, open_access=args.open, jobs=args.jobs)
@@ -70,6 +79,9 @@ def add_serve(commands) -> None:
     cmd.add_argument("--issue-tokens", metavar="ROSTER.csv",
                      help="issue a token per student of the roster (and the instructor's), "
                           "write ROSTER.tokens.csv, and exit")
+    cmd.add_argument("-o", "--output", metavar="FILE",
+                     help="with --issue-tokens: write the roster with its tokens here "
+                          "(default ROSTER.tokens.csv; - prints it)")
     cmd.add_argument("--jobs", type=int, help="checks run at once (default: all CPUs)")
     cmd.add_argument("--log-level", default="info",
                      choices=("critical", "error", "warning", "info", "debug"))

@@ -2,7 +2,8 @@
 
 The roster is a CSV file with a ``student`` column (other columns are kept as they are);
 each student gets a new token (earlier ones stop working), written with the roster's rows
-to ``ROSTER.tokens.csv`` beside it, readable by its owner only. The instructor's token is
+to ``ROSTER.tokens.csv`` beside it (or another file, or standard output), readable by its
+owner only. The instructor's token is
 given back to be printed.
 
 Examples
@@ -31,6 +32,7 @@ from pathlib import Path
 
 from ..check.answers import decode, read_bounded
 from ..errors import Diagnostic, DynsymError, ErrorCollector, Source, Span
+from ..streams import is_stdio
 from .store import Store
 
 #: The roster's column naming the students.
@@ -43,11 +45,13 @@ class RosterError(DynsymError, ValueError):
 
 @dataclass(frozen=True)
 class Issued:
-    """How many students got a token, the file listing them, the instructor's token."""
+    """How many students got a token, the file listing them (``None`` when they were
+    asked for on standard output), the listing itself, and the instructor's token."""
 
     students: int
-    path: Path
+    path: Path | None
     instructor: str
+    listing: str
 
 
 def read_roster(path) -> list[dict]:
@@ -76,9 +80,10 @@ def read_roster(path) -> list[dict]:
     return rows
 
 
-def issue_tokens(store: Store, roster) -> Issued:
+def issue_tokens(store: Store, roster, output=None) -> Issued:
     """A token for each student of ``roster`` and one for the instructor, stored in
-    ``store`` (as digests) and written to ``ROSTER.tokens.csv`` (mode 0600)."""
+    ``store`` (as digests); the roster with its tokens is written to ``output`` (default
+    ``ROSTER.tokens.csv``; mode 0600), or only given back for ``-``."""
     rows = read_roster(roster)
     columns = [*rows[0].keys(), "token"]
     out = io.StringIO()
@@ -86,8 +91,11 @@ def issue_tokens(store: Store, roster) -> Issued:
     writer.writeheader()
     for row in rows:
         writer.writerow({**row, "token": store.issue(row[STUDENT_COLUMN])})
-    path = Path(roster).with_suffix(".tokens.csv")
+    instructor = store.issue("instructor", role="instructor")
+    if is_stdio(output):
+        return Issued(len(rows), None, instructor, out.getvalue())
+    path = Path(output) if output else Path(roster).with_suffix(".tokens.csv")
     handle = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
     with open(handle, "w", encoding="utf-8") as stream:
         stream.write(out.getvalue())
-    return Issued(len(rows), path, store.issue("instructor", role="instructor"))
+    return Issued(len(rows), path, instructor, out.getvalue())

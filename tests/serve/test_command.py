@@ -28,3 +28,17 @@ def test_unusable_arguments_are_messages_not_tracebacks(tmp_path, capsys):
     assert main(["serve", str(tmp_path), "--issue-tokens", str(roster)]) == 2
     assert "roster.csv:1:1: error: the roster has no 'student' column" in \
         capsys.readouterr().err
+
+
+def test_the_tokens_go_where_output_says(tmp_path, problems, capsys):
+    roster = tmp_path / "roster.csv"
+    roster.write_text("student\nada\n")
+    db = f"sqlite:///{tmp_path / 'class.sqlite'}"
+    assert main(["serve", str(problems), "--db", db, "--issue-tokens", str(roster),
+                 "-o", "-"]) == 0
+    printed = capsys.readouterr()
+    token = printed.out.splitlines()[1].split(",")[1]
+    assert Store(db).account(token).student == "ada" and "instructor token" in printed.err
+    assert not (tmp_path / "roster.tokens.csv").exists()
+    assert main(["serve", str(problems), "--db", db, "-o", "x.csv"]) == 2
+    assert "-o/--output is where --issue-tokens writes" in capsys.readouterr().err
