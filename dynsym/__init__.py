@@ -67,14 +67,32 @@ def parse(text: str, name: str = "<string>", limits: Limits = Limits()) -> Model
     raise DslSyntaxError(ordered)
 
 
-def load(path, limits: Limits = Limits(), data: bytes | None = None) -> Model:
-    """Read and build the DSL file at ``path`` (whose bytes are ``data`` when the caller
-    has read them already)."""
+def source_text(path, data: bytes | None = None) -> str:
+    """The DSL text of the file at ``path`` (whose bytes are ``data`` when the caller has
+    read them already): the file itself, or for a ``.urdf`` robot its conversion
+    (:func:`dynsym.dsl.robot_text.robot_dsl`).
+
+    Raises
+    ------
+    DslSyntaxError
+        For a DSL file that is not UTF-8.
+    dynsym.dsl.urdf.UrdfError
+        For a URDF file dynsym cannot read, at the element's line.
+    """
     path = Path(path)
     data = path.read_bytes() if data is None else data
-    text = decode(data, str(path), DslSyntaxError)
-    return parse(text, str(path), limits)
+    if path.suffix.lower() == ".urdf":
+        from .dsl.robot_text import robot_dsl
+        from .dsl.urdf import read_urdf
+        return robot_dsl(read_urdf(data, str(path)), path.name)
+    return decode(data, str(path), DslSyntaxError)
+
+
+def load(path, limits: Limits = Limits(), data: bytes | None = None) -> Model:
+    """Read and build the DSL file (or ``.urdf`` robot) at ``path`` (whose bytes are
+    ``data`` when the caller has read them already)."""
+    return parse(source_text(path, data), str(path), limits)
 
 
 __all__ = ["DslSyntaxError", "DynsymError", "KinematicsError", "LimitError", "Limits",
-           "Model", "ModelError", "Results", "derive", "load", "parse"]
+           "Model", "ModelError", "Results", "derive", "load", "parse", "source_text"]

@@ -65,7 +65,7 @@ def _derive(args) -> int:
 def _latex(args) -> int:
     if args.pdf and (args.format != "latex" or not args.output):
         raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex)")
-    from . import derive, load
+    from . import derive, load, source_text
     from .output.document import document
     from .output.pdf import compile_pdf
     phase = args.phases.phase
@@ -74,7 +74,7 @@ def _latex(args) -> int:
     with phase("deriving"):
         results = derive(model, method=args.method, explain=True)
     with phase("writing the document"):
-        source = Path(args.file).read_text(encoding="utf-8")
+        source = source_text(args.file)
         report = document(model, results, source, args.format)
     _emit(report, args.output)
     if args.pdf:

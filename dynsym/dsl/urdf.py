@@ -1,0 +1,193 @@
+"""Read a robot from URDF (with yourdfpy) into a :class:`~dynsym.model.robot.Robot`.
+
+Revolute, continuous and prismatic joints become coordinates, in the file's joint order,
+named after the joints (characters a DSL name cannot hold replaced by ``_``); a link welded
+by a fixed joint is merged into its parent's body (and the joints below it carry the weld's
+placement). Joint origins (``xyz``/``rpy``), axes, limits and damping and the inertials with
+their own origin and ``rpy`` are kept. Floating and planar joints, mimic joints and closed
+loops are refused at the element's line, every one in the file at once; so is XML that is
+not well formed.
+
+Examples
+--------
+>>> robot = read_urdf(b'''<robot name="arm">
+...   <link name="base"/>
+...   <link name="arm"><inertial><mass value="2"/><origin xyz="0 0 -0.5"/>
+...     <inertia ixx="0.1" iyy="0.1" izz="0" ixy="0" ixz="0" iyz="0"/></inertial></link>
+...   <joint name="shoulder-1" type="continuous"><parent link="base"/><child link="arm"/>
+...     <axis xyz="0 1 0"/></joint>
+... </robot>''')
+>>> robot.coordinates, robot.joints[0].body.centre
+(('shoulder_1',), (0.0, 0.0, -0.5))
+"""
+
+from __future__ import annotations
+
+import io
+import re
+
+import numpy as np
+
+from ..errors import Diagnostic, ErrorCollector, ModelError, Source, Span
+from ..model.robot import NO_BODY, Body, Joint, Robot
+
+#: URDF joint types and what they become.
+KINDS = {"revolute": "revolute", "continuous": "revolute", "prismatic": "prismatic"}
+REFUSED = {"floating": "a floating base (six coordinates) is not supported",
+           "planar": "a planar joint (three coordinates) is not supported"}
+
+
+class UrdfError(ModelError):
+    """A URDF file that is not XML, or describes what dynsym cannot model."""
+
+
+def dsl_name(name: str) -> str:
+    """``name`` with every character a DSL name cannot hold replaced by ``_`` (and a
+    leading ``_`` when it starts with a digit).
+
+    >>> dsl_name("panda-joint 1"), dsl_name("2nd")
+    ('panda_joint_1', '_2nd')
+    """
+    cleaned = re.sub(r"[^A-Za-z0-9_]", "_", name) or "_"
+    return "_" + cleaned if cleaned[0].isdigit() else cleaned
+
+
+def _span(source: Source, element) -> Span | None:
+    """The place of an XML ``element``: its line, the column of its start tag."""
+    line = getattr(element, "sourceline", None)
+    if not line:
+        return None
+    text = source.line(line)
+    column = text.find("<" + element.tag) + 1 or 1
+    return Span(source, line, column, line, column + len(element.tag) + 1)
+
+
+def _xml(data: bytes, source: Source):
+    from lxml import etree
+
+    try:
+        return etree.fromstring(data, etree.XMLParser(remove_comments=False,
+                                                      resolve_entities=False, no_network=True))
+    except etree.XMLSyntaxError as exc:
+        line, column = exc.position
+        raise UrdfError(Diagnostic(f"not well-formed XML: {exc.msg}",
+                                   Span(source, line, column, line, column + 1),
+                                   expected="a URDF file (<robot> ... </robot>)")) from None
+
+
+def _placement(matrix) -> tuple:
+    """``(rotation, offset)`` of a 4x4 homogeneous transform (identity for ``None``)."""
+    if matrix is None:
+        return np.eye(3), np.zeros(3)
+    matrix = np.asarray(matrix, dtype=float)
+    return matrix[:3, :3], matrix[:3, 3]
+
+
+def _body(link) -> Body:
+    """A link's body in its frame (the inertial's origin and rpy applied)."""
+    inertial = link.inertial
+    if inertial is None or inertial.mass is None:
+        return NO_BODY
+    tensor = np.zeros((3, 3)) if inertial.inertia is None else np.asarray(inertial.inertia)
+    rotation, offset = _placement(inertial.origin)
+    return Body(float(inertial.mass), (0.0, 0.0, 0.0),
+                tuple(map(tuple, (tensor + tensor.T) / 2))).moved(rotation, offset)
+
+
+def _problems(urdf, elements, source: Source) -> list:
+    """What dynsym cannot model, each at its element's line."""
+    problems, parents = [], {}
+    for joint in urdf.robot.joints:
+        where = _span(source, elements.get(("joint", joint.name)))
+        if joint.type in REFUSED:
+            problems.append(Diagnostic(f"joint {joint.name}: {REFUSED[joint.type]}", where,
+                                       expected="revolute, continuous, prismatic or fixed"))
+        elif joint.type not in KINDS and joint.type != "fixed":
+            problems.append(Diagnostic(f"joint {joint.name}: unknown type {joint.type!r}",
+                                       where,
+                                       expected="revolute, continuous, prismatic or fixed"))
+        if joint.mimic is not None:
+            mimic = elements.get(("joint", joint.name)).find("mimic")
+            problems.append(Diagnostic(
+                f"joint {joint.name}: a mimic joint (following {joint.mimic.joint}) is not "
+                "supported", _span(source, mimic) or where,
+                hint="make it a fixed joint, or an independent one without <mimic>"))
+        if joint.child in parents:
+            problems.append(Diagnostic(
+                f"joint {joint.name}: link {joint.child} already has the parent joint "
+                f"{parents[joint.child]}: a closed loop is not supported", where))
+        parents.setdefault(joint.child, joint.name)
+    return problems
+
+
+def read_urdf(data: bytes, name: str = "<urdf>") -> Robot:
+    """The robot described by the URDF text ``data`` (from the file ``name``).
+
+    Raises
+    ------
+    UrdfError
+        With every unsupported element at its line, or where the XML is not well formed.
+    """
+    import yourdfpy
+
+    source = Source(name, data.decode("utf-8", errors="replace"))
+    root = _xml(data, source)
+    elements = {(e.tag, e.get("name")): e for e in root.iter("joint", "link")}
+    try:
+        urdf = yourdfpy.URDF.load(io.BytesIO(data), build_scene_graph=False,
+                                  load_meshes=False, load_collision_meshes=False)
+    except (ValueError, TypeError, AttributeError, KeyError) as exc:
+        raise UrdfError(Diagnostic(f"not a URDF robot yourdfpy can read: {exc}",
+                                   _span(source, root))) from None
+    errors = ErrorCollector()
+    for problem in _problems(urdf, elements, source):
+        errors.add(problem)
+    links = {link.name: link for link in urdf.robot.links}
+    children = {j.child for j in urdf.robot.joints}
+    roots = [link for link in links if link not in children]
+    if len(roots) != 1:
+        errors.add(Diagnostic(f"the links form {len(roots)} trees ({', '.join(roots)})",
+                              _span(source, root), expected="one base link"))
+    errors.raise_if_any(UrdfError)
+    lines = {n: e.sourceline for (tag, n), e in elements.items() if tag == "joint"}
+    return _tree(urdf, links, roots[0], lines)
+
+
+def _tree(urdf, links, base: str, lines: dict) -> Robot:
+    """Walk from ``base`` in the file's joint order: moving joints become :class:`Joint`
+    values, fixed ones weld their child into the parent's body."""
+    # where each link is: (index of the joint whose body it belongs to, placement in it)
+    where = {base: (-1, np.eye(3), np.zeros(3))}
+    bodies, joints, pending = {-1: NO_BODY}, [], list(urdf.robot.joints)
+    while pending:
+        ready = [j for j in pending if j.parent in where]
+        for joint in ready:
+            owner, r_owner, p_owner = where[joint.parent]
+            rotation, offset = _placement(joint.origin)
+            r, p = r_owner @ rotation, r_owner @ offset + p_owner
+            link = _body(links[joint.child])
+            if joint.type == "fixed":
+                where[joint.child] = (owner, r, p)
+                bodies[owner] = bodies[owner].plus(link.moved(r, p))
+                continue
+            axis = np.asarray(joint.axis if joint.axis is not None else (1.0, 0.0, 0.0))
+            limit, dynamics = joint.limit, joint.dynamics
+            index = len(joints)
+            joints.append(dict(
+                name=dsl_name(joint.name), kind=KINDS[joint.type], parent=owner,
+                link=joint.child, axis=tuple(float(v) for v in axis / np.linalg.norm(axis)),
+                rotation=tuple(tuple(float(v) for v in row) for row in r), offset=tuple(float(v) for v in p),
+                lower=None if limit is None or joint.type == "continuous" else limit.lower,
+                upper=None if limit is None or joint.type == "continuous" else limit.upper,
+                damping=float(dynamics.damping or 0.0) if dynamics is not None else 0.0,
+                line=lines.get(joint.name)))
+            where[joint.child] = (index, np.eye(3), np.zeros(3))
+            bodies[index] = link
+        pending = [j for j in pending if j not in ready]
+        if not ready:
+            break
+    return Robot(urdf.robot.name, base,
+                 tuple(Joint(body=bodies[i], **fields) for i, fields in enumerate(joints)))
+
+
+__all__ = ["UrdfError", "dsl_name", "read_urdf"]
