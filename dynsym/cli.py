@@ -83,7 +83,33 @@ def _latex(args) -> int:
     return EXIT_OK
 
 
+def _convert(args) -> int:
+    from . import source_text
+    if Path(args.file).suffix.lower() != ".urdf":
+        raise DynsymError(f"{args.file}: dynsym convert reads a robot's .urdf file")
+    _emit(source_text(args.file), args.output)
+    return EXIT_OK
+
+
+def _convert_parser(commands) -> None:
+    cmd = commands.add_parser("convert", help="write a URDF robot as a DSL file")
+    cmd.add_argument("file", help="a robot's .urdf file")
+    cmd.add_argument("-o", "--output", help="write the DSL to this file (.dyn)")
+    cmd.set_defaults(run=_convert)
+
+
+def _robot_code(args) -> int:
+    """``dynsym code ROBOT.urdf --lang c``: the robot's dynamics functions in C."""
+    from .dsl.urdf import read_urdf
+    from .numeric.robot import robot_source
+    robot = read_urdf(Path(args.file).read_bytes(), args.file)
+    _emit(robot_source(robot), args.output)
+    return EXIT_OK
+
+
 def _code(args) -> int:
+    if args.lang == "c" and Path(args.file).suffix.lower() == ".urdf":
+        return _robot_code(args)
     from . import load
     from .codegen import LANGUAGES, Program
     from .codegen.program import program_name
@@ -100,7 +126,8 @@ def _code(args) -> int:
 
 def _code_parser(commands) -> None:
     cmd = commands.add_parser("code", help="write a standalone simulator in another language")
-    cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line)")
+    cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line), or "
+                                  "a robot's .urdf (with --lang c: its dynamics functions)")
     add_choice(cmd, "--lang", RegistryNames("dynsym.codegen", "LANGUAGES"),
                "the simulator's language", required=True)
     cmd.add_argument("-o", "--output", help="write the source to this file")
@@ -239,6 +266,7 @@ def _parser() -> argparse.ArgumentParser:
     _check_parser(commands)
     _grade_parser(commands)
     _code_parser(commands)
+    _convert_parser(commands)
     return parser
 
 

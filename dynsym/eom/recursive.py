@@ -87,9 +87,24 @@ class _Tape:
     def vector(self, v) -> tuple:
         return tuple(self.put(x) for x in v)
 
+    def program(self, inputs, outputs) -> "StraightLine":
+        """The program computing ``outputs``, without the assignments they do not read."""
+        outputs = tuple(se.sympify(e) for e in outputs)
+        needed = set().union(*(e.free_symbols for e in outputs))
+        kept = []
+        for name, expr in reversed(self.items):
+            if name in needed:
+                kept.append((name, expr))
+                needed |= expr.free_symbols
+        return StraightLine(tuple(inputs), tuple(reversed(kept)), outputs)
+
 
 def _clean(x: float):
-    return se.Integer(0) if abs(x) < ROUNDING else se.RealDouble(float(x))
+    """A placement's or body's number: exact where it is a small integer (no ``1.0*x``)."""
+    if abs(x) < ROUNDING:
+        return se.Integer(0)
+    return se.Integer(int(x)) if float(x).is_integer() and abs(x) < 2 ** 31 else \
+        se.RealDouble(float(x))
 
 
 def _cross(a, b) -> tuple:
@@ -268,7 +283,7 @@ def mass_matrix(robot: Robot) -> StraightLine:
     """``M(q)``, row by row, of ``robot``; the inputs are ``q_`` and each joint's name."""
     tape = _Tape("x")
     outputs = _crba(robot, _Kinematics(robot, tape))
-    return StraightLine(_names(robot, "q_"), tuple(tape.items), tuple(outputs))
+    return tape.program(_names(robot, "q_"), outputs)
 
 
 def inverse_dynamics(robot: Robot, gravity: bool = True) -> StraightLine:
@@ -276,7 +291,7 @@ def inverse_dynamics(robot: Robot, gravity: bool = True) -> StraightLine:
     tape = _Tape("x")
     kin = _Kinematics(robot, tape)
     tau = _rnea(robot, kin, _symbols(robot, "v_"), _symbols(robot, "a_"), gravity)
-    return StraightLine(_names(robot, "q_", "v_", "a_"), tuple(tape.items), tuple(tau))
+    return tape.program(_names(robot, "q_", "v_", "a_"), tau)
 
 
 def bias(robot: Robot) -> StraightLine:
@@ -284,7 +299,7 @@ def bias(robot: Robot) -> StraightLine:
     tape = _Tape("x")
     kin = _Kinematics(robot, tape)
     h = _rnea(robot, kin, _symbols(robot, "v_"), [se.Integer(0)] * robot.dof, True)
-    return StraightLine(_names(robot, "q_", "v_"), tuple(tape.items), tuple(h))
+    return tape.program(_names(robot, "q_", "v_"), h)
 
 
 def mass_and_bias(robot: Robot) -> StraightLine:
@@ -294,7 +309,7 @@ def mass_and_bias(robot: Robot) -> StraightLine:
     kin = _Kinematics(robot, tape)
     entries = _crba(robot, kin)
     h = _rnea(robot, kin, _symbols(robot, "v_"), [se.Integer(0)] * robot.dof, True)
-    return StraightLine(_names(robot, "q_", "v_"), tuple(tape.items), tuple(entries + h))
+    return tape.program(_names(robot, "q_", "v_"), entries + h)
 
 
 __all__ = ["StraightLine", "bias", "inverse_dynamics", "mass_and_bias", "mass_matrix"]
