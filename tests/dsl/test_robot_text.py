@@ -1,0 +1,41 @@
+"""The DSL file of a robot derives, by Kane's method from the file alone, the motion
+Pinocchio gives: the 3-joint arm (rpy origins, a weld, a prismatic joint, damping) and the
+double pendulum of example-robot-data, at 100 random signed states, to 1e-9 relative."""
+
+import numpy as np
+import pytest
+
+import dynsym
+from dynsym.dsl.robot_text import angle, combination, number
+from dynsym.numeric.rhs import make_rhs
+
+from ..robots import ARM3, configuration, example_urdf, pinocchio_model, relative, states
+
+
+def test_numbers_and_angles_are_written_short_and_exact():
+    assert number(0.4000000000000001) == "0.4" and number(2.0) == "2"
+    assert number(2.6279e-13) == "2.6279e-13" and number(-0.5) == "0.5"
+    assert angle(1.5707963267948966) == "pi/2" and angle(-3 * np.pi / 4) == "-3*pi/4"
+    assert angle(1.57079632679) == "1.57079632679"      # not pi/2 to 1e-12
+    assert combination([(1.0, "A.x"), (-0.25, "A.y"), (0.0, "A.z")]) == "A.x - 0.25*A.y"
+
+
+@pytest.mark.parametrize("name", ["arm3", "double_pendulum"])
+def test_the_converted_file_moves_as_pinocchio_says(name, tmp_path):
+    import pinocchio as pin
+
+    data = ARM3.read_bytes() if name == "arm3" else example_urdf(name)
+    path = tmp_path / f"{name}.urdf"
+    path.write_bytes(data)
+    model, pdata = pinocchio_model(data)
+    rhs = make_rhs(dynsym.load(path), backend="lambdify")
+    damping = {p: v for p, v in rhs.system.defaults.items() if p.startswith("d_")}
+    assert damping
+    d = np.array([damping.get(f"d_{q}", 0.0) for q in rhs.state_names[:model.nv]])
+    p = rhs.parameter_vector()
+    worst = 0.0
+    for q, v, _ in states(model.nv):
+        ours = rhs(0.0, np.concatenate([q, v]), p)[model.nv:]
+        worst = max(worst, relative(ours, pin.aba(model, pdata, configuration(model, q), v,
+                                                  -d * v)))
+    assert worst < 1e-9
