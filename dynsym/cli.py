@@ -229,6 +229,62 @@ def _grade_parser(commands) -> None:
     cmd.set_defaults(run=_grade)
 
 
+def _range(text: str):
+    from .numeric.sweep import Range
+    try:
+        return Range.parse(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _sweep(args) -> int:
+    from .numeric.command import progress_bar
+    from .numeric.stepper import Settings
+    from .numeric.sweep import Spec, run_study, write_table
+    spec = Spec(tuple(args.set), args.random, args.seed, tuple(args.init), tuple(args.record),
+                tuple(args.record_when), args.t_end, args.samples,
+                Settings(rtol=args.rtol, atol=args.atol))
+    show = args.progress or (args.progress is None and sys.stderr.isatty())
+    table = run_study(Path(args.file).read_bytes(), args.file, spec, args.jobs,
+                      args.scheduler, progress_bar() if show else None)
+    write_table(table, args.output)
+    failed = sum(status != "ok" for status in table["status"])
+    print(f"{len(table['status'])} simulations, {failed} failed: {args.output}")
+    return EXIT_OK
+
+
+def _sweep_parser(commands) -> None:
+    cmd = commands.add_parser("sweep", help="simulate over ranges of constants (a "
+                                            "parameter study), locally or on a Dask cluster")
+    cmd.add_argument("file", help="a .dyn problem file with masses (or a robot's .urdf)")
+    cmd.add_argument("--set", action="append", default=[], type=_range,
+                     metavar="NAME=START:STOP:COUNT",
+                     help="a constant's range (or NAME=VALUE); the grid of every combination")
+    cmd.add_argument("--random", type=int, default=0, metavar="N",
+                     help="N rows drawn uniformly in the ranges instead of the grid")
+    cmd.add_argument("--seed", type=int, default=0, help="the random rows' seed (0)")
+    cmd.add_argument("--init", action="append", default=[], metavar="Q=VALUE",
+                     help="an initial value: q=..., q'=... (over the file's initial line)")
+    cmd.add_argument("--record", action="append", default=[], metavar="EXPR",
+                     help="record EXPR's final value, minimum and maximum")
+    cmd.add_argument("--record-when", action="append", default=[], metavar="EXPR",
+                     help="record the first time EXPR crosses zero, and how often it does")
+    cmd.add_argument("--t-end", type=float, default=10.0, help="end time (default 10)")
+    cmd.add_argument("--samples", type=int, default=201,
+                     help="output times the records are taken at (default 201)")
+    cmd.add_argument("--rtol", type=float, default=1e-6)
+    cmd.add_argument("--atol", type=float, default=1e-8)
+    cmd.add_argument("-o", "--output", required=True,
+                     help="the table: .parquet (needs pyarrow) or .csv")
+    cmd.add_argument("--jobs", type=int, default=None,
+                     help="processes running simulations (default: all CPUs)")
+    cmd.add_argument("--scheduler", help="run on the Dask cluster of this scheduler "
+                                         "(tcp://host:8786; needs the dask extra)")
+    cmd.add_argument("--progress", action="store_true", default=None,
+                     help="show a progress bar (default: when stderr is a terminal)")
+    cmd.set_defaults(run=_sweep)
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dynsym",
@@ -267,6 +323,7 @@ def _parser() -> argparse.ArgumentParser:
     _grade_parser(commands)
     _code_parser(commands)
     _convert_parser(commands)
+    _sweep_parser(commands)
     return parser
 
 

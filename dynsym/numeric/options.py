@@ -43,8 +43,8 @@ def _split(option: str, text: str) -> tuple:
     return name.strip(), value.strip()
 
 
-def _value(model: Model, option: str, text: str):
-    """The sympy value of an expression typed on the command line."""
+def expression(model: Model, option: str, text: str):
+    """The sympy value of an expression typed on the command line (after ``option``)."""
     return Evaluator(model).scalar(parse_expression(text, option))
 
 
@@ -57,7 +57,7 @@ def _set(model: Model, text: str, options: dict) -> None:
                                         [c.name for c in model.constants]
                                         + [f.name for f in model.functions])))
     target = "params" if kind == "constant" else "functions"
-    options[target][name] = _value(model, f"--set {name}", value)
+    options[target][name] = expression(model, f"--set {name}", value)
 
 
 def _init(model: Model, text: str, options: dict) -> None:
@@ -66,7 +66,7 @@ def _init(model: Model, text: str, options: dict) -> None:
     if model.kind_of(base) not in ("coordinate", "speed") or len(name) - len(base) > 1:
         raise ModelError(Diagnostic(f"--init {name}: not a state variable",
                                     expected="a coordinate q, its rate q' or a speed"))
-    options["initial"][name] = _value(model, f"--init {name}", value)
+    options["initial"][name] = expression(model, f"--init {name}", value)
 
 
 def simulation_options(model: Model, sets=(), inits=(), stop_when=(), record_when=()
@@ -90,8 +90,8 @@ def simulation_options(model: Model, sets=(), inits=(), stop_when=(), record_whe
     for terminal, texts in ((True, stop_when), (False, record_when)):
         for text in texts:
             try:
-                events.append(Event(_value(model, "--stop-when" if terminal else "--record-when",
-                                           text), text, terminal))
+                option = "--stop-when" if terminal else "--record-when"
+                events.append(Event(expression(model, option, text), text, terminal))
             except DynsymError as exc:
                 errors.extend(exc)
     errors.raise_if_any(ModelError)

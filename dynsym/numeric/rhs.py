@@ -129,7 +129,7 @@ class Rhs:
 
 
 def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=None,
-             events=(), baumgarte: tuple = BAUMGARTE, outputs=()) -> Rhs:
+             events=(), baumgarte: tuple = BAUMGARTE, outputs=(), expressions=None) -> Rhs:
     """The right-hand side of ``model``'s equations of motion.
 
     Parameters
@@ -152,6 +152,8 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
         are the energy, the constraint errors and the points' positions, what
         :func:`~dynsym.numeric.simulation.simulate` evaluates; ``momentum`` costs more to
         derive).
+    expressions : dict, optional
+        More outputs: a name to a model expression (what ``dynsym sweep`` records).
 
     Raises
     ------
@@ -167,8 +169,10 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
                                     expected="one of " + ", ".join(BACKENDS)))
     system = OdeSystem.of(model, eom or derive_eom(model), functions, baumgarte)
     frozen = [system.freeze(e) for e in events]
-    system.check(frozen)
+    extra = {name: system.freeze(e) for name, e in (expressions or {}).items()}
+    system.check(frozen + list(extra.values()))
     values = {name: e for name, e in system.outputs(outputs).items() if system.evaluable(e)}
+    values.update(extra)
     try:
         made = BACKENDS[backend].make(system, frozen, list(values.values()))
     except CompilerError as exc:
