@@ -7,7 +7,7 @@ records, for each ``--record`` expression, its final value and its minimum and m
 over the output times, and for each ``--record-when`` expression the time of its first
 zero crossing (NaN when there is none) and the number of crossings. A run that fails (a
 step size that collapses, a state that is no longer finite, a parameter the model
-refuses) spoils only its own row: its ``status`` says why and its values are NaN.
+refuses) spoils only its own row: its ``status`` says why and its records are NaN.
 
 Rows run in chunks: on ``jobs`` forked processes of this machine (each inherits the
 compiled study) or, with a scheduler address, on a Dask cluster whose workers prepare the
@@ -165,7 +165,9 @@ class Study:
         out = {"status": "ok" if solution.success else solution.message,
                "steps": solution.steps}
         width = len(rhs.output_names)
-        if spec.records and solution.t:
+        if not solution.success:        # what it reached is not the motion asked for
+            return out
+        if spec.records:
             flat = module.ffi.new("double[]", len(solution.t) * width)
             module.lib.dynsym_outputs_along(
                 len(solution.t), module.ffi.new("double[]", solution.t),

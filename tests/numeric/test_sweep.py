@@ -1,0 +1,107 @@
+"""``dynsym sweep``: the table of a study (grid and random rows) agrees with the closed
+form, a failed run spoils only its row, forked processes and a Dask LocalCluster give the
+same table as one process, and the command writes Parquet and CSV."""
+
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from dynsym.cli import main
+from dynsym.errors import DynsymError
+from dynsym.numeric.compiled import compiler
+from dynsym.numeric.sweep import Range, Spec, run_study
+
+pytestmark = pytest.mark.skipif(compiler() is None,
+                                reason="no C compiler: dynsym sweep is NOT tested")
+
+#: x'' = -(k x + c x')/m from x = 1 at rest.
+OSCILLATOR = b"""constants m = 1, k = 1, c = 0
+coordinates x
+frame N
+point O
+point P = O + x*N.x
+particle P, mass m
+spring P, O: k
+damper P, O: c
+initial x = 1, x' = 0
+"""
+
+
+def _exact(m, k, c, t):
+    """x(t) of the underdamped oscillator."""
+    w0, zeta = math.sqrt(k / m), c / (2 * math.sqrt(k * m))
+    wd = w0 * math.sqrt(1 - zeta ** 2)
+    return math.exp(-zeta * w0 * t) * (math.cos(wd * t) + zeta * w0 / wd * math.sin(wd * t))
+
+
+SPEC = Spec((Range.parse("k=1:9:5"), Range.parse("c=0:0.5:3"), Range.parse("m=2")),
+            t_end=3.0, records=("x", "x'"), record_when=("x",),
+            settings=Spec().settings.__class__(rtol=1e-10, atol=1e-12))
+
+
+def test_each_row_records_what_the_closed_form_gives():
+    table = run_study(OSCILLATOR, "osc.dyn", SPEC)
+    assert len(table["k"]) == 15 and set(table["m"]) == {2.0}
+    assert table["status"] == ["ok"] * 15
+    for k, c, final, first in zip(table["k"], table["c"], table["x final"], table["x first"]):
+        assert final == pytest.approx(_exact(2, k, c, 3.0), abs=1e-8)
+        if c == 0:       # the first zero crossing of cos(w t): t = pi/(2 w)
+            assert first == pytest.approx(math.pi / 2 / math.sqrt(k / 2), abs=1e-8)
+    assert max(table["x max"]) == pytest.approx(1.0) and min(table["x min"]) < -0.5
+
+
+def test_random_rows_are_reproducible_and_in_their_ranges():
+    spec = Spec((Range.parse("k=1:9:5"),), random=7, seed=3, t_end=0.5, records=("x",))
+    first, again = (run_study(OSCILLATOR, "osc.dyn", spec) for _ in range(2))
+    assert first == again and len(first["k"]) == 7
+    assert all(1 <= k <= 9 for k in first["k"])
+
+
+def test_a_failed_run_spoils_only_its_own_row():
+    spec = Spec((Range.parse("m=0:1:2"),), t_end=1.0, records=("x",))
+    table = run_study(OSCILLATOR, "osc.dyn", spec)       # m = 0: no finite motion
+    assert table["status"][0] != "ok" and math.isnan(table["x final"][0])
+    assert table["status"][1] == "ok"
+    assert table["x final"][1] == pytest.approx(math.cos(1.0), abs=1e-6)
+
+
+def test_forked_processes_give_the_same_table():
+    assert run_study(OSCILLATOR, "osc.dyn", SPEC, jobs=2) == run_study(OSCILLATOR, "osc.dyn",
+                                                                       SPEC)
+
+
+def test_a_dask_local_cluster_gives_the_same_table():
+    distributed = pytest.importorskip("dask.distributed", reason="pip install "
+                                      "'.[dask]': the sweep on a Dask cluster is NOT tested")
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        on_dask = run_study(OSCILLATOR, "osc.dyn", SPEC, scheduler=cluster.scheduler_address)
+    assert on_dask == run_study(OSCILLATOR, "osc.dyn", SPEC)
+
+
+def test_bad_studies_are_refused_before_running():
+    with pytest.raises(DynsymError, match="not a constant"):
+        run_study(OSCILLATOR, "osc.dyn", Spec((Range.parse("kk=1:2:2"),)))
+    with pytest.raises(ValueError, match="NAME=START:STOP:COUNT"):
+        Range.parse("k=1:2")
+
+
+def test_the_command_writes_parquet_and_csv(tmp_path, capsys):
+    model = tmp_path / "osc.dyn"
+    model.write_bytes(OSCILLATOR)
+    common = ["sweep", str(model), "--set", "k=1:4:4", "--set", "c=0.1", "--t-end", "2",
+              "--record", "x", "--record-when", "x", "--jobs", "1"]
+    assert main(common + ["-o", str(tmp_path / "out.csv")]) == 0
+    assert "4 simulations, 0 failed" in capsys.readouterr().out
+    rows = list(csv.DictReader(open(tmp_path / "out.csv")))
+    assert [float(r["k"]) for r in rows] == [1, 2, 3, 4]
+    assert float(rows[0]["x final"]) == pytest.approx(_exact(1, 1, 0.1, 2.0), abs=1e-6)
+    pq = pytest.importorskip("pyarrow.parquet", reason="no pyarrow: Parquet NOT tested")
+    assert main(common + ["-o", str(tmp_path / "out.parquet")]) == 0
+    table = pq.read_table(tmp_path / "out.parquet").to_pydict()
+    assert np.allclose(table["x final"], [float(r["x final"]) for r in rows])
+    with pytest.raises(SystemExit) as stopped:       # argparse's usage error
+        main(["sweep", str(model), "--set", "k=1:2", "-o", "x.csv"])
+    assert stopped.value.code == 2 and "NAME=START:STOP:COUNT" in capsys.readouterr().err
