@@ -105,6 +105,47 @@ def build(source: str, cdef: str):
     import cffi     # (here and below: a cached run loads modules, never builds one)
 
     name = module_name(source, cdef)
+
+    def units(work: Path, command: list) -> list:
+        ffi = cffi.FFI()
+        ffi.cdef(cdef)
+        ffi.set_source(name, cdef, compiler_verbose=False)  # the wrapper declares, source defines
+        (work / "source.c").write_text(source, encoding="utf-8")
+        ffi.emit_c_code(str(work / "wrapper.c"))
+        return [[*command, *COMPILE_ARGS, "-fPIC", "-c", str(work / "source.c"), "-o",
+                 str(work / "source.o")],
+                [*command, *WRAPPER_ARGS, "-fPIC", "-I", sysconfig.get_paths()["include"],
+                 "-c", str(work / "wrapper.c"), "-o", str(work / "wrapper.o")]]
+    return _built(name, units)
+
+
+def build_extension(source: str, include=()):
+    """``(module, cache_hit)``: ``source`` compiled as a CPython extension module of its
+    own (no cffi wrapper: for functions called from Python millions of times). The
+    source defines its init function as ``DYNSYM_INIT`` and its name as ``DYNSYM_NAME``
+    (macros this function defines); ``include`` are more header folders (numpy's).
+
+    Raises
+    ------
+    CompilerError
+        As :func:`build`.
+    """
+    name = module_name(source, "extension " + " ".join(include))
+
+    def units(work: Path, command: list) -> list:
+        (work / "source.c").write_text(f"#define DYNSYM_INIT PyInit_{name}\n"
+                                       f"#define DYNSYM_NAME \"{name}\"\n{source}",
+                                       encoding="utf-8")
+        folders = [sysconfig.get_paths()["include"], *include]
+        return [[*command, *COMPILE_ARGS, "-fPIC", *(f"-I{f}" for f in folders), "-c",
+                 str(work / "source.c"), "-o", str(work / "source.o")]]
+    return _built(name, units)
+
+
+def _built(name: str, units):
+    """``(module, cache_hit)`` of the module ``name``: loaded from the compile cache, or
+    compiled from the commands ``units(work, compiler)`` gives (after writing their sources
+    in the folder ``work``), each making an object file ``work/*.o``, then linked."""
     directory = cache.folder()
     cached = _library_path(directory, name)
     if cached is not None and cache.read(cached) is not None:
@@ -116,16 +157,13 @@ def build(source: str, cdef: str):
     if command is None:
         raise CompilerError(Diagnostic("no C compiler found",
                                        hint="install gcc or clang, or use --backend lambdify"))
-    ffi = cffi.FFI()
-    ffi.cdef(cdef)
-    ffi.set_source(name, cdef, compiler_verbose=False)      # the wrapper declares, source defines
     try:
-        target = _compiled(directory, name, source, ffi, command)
+        target = _compiled(directory, name, units, command)
     except OSError as exc:      # a full disk, a folder turned read-only: not the model's fault
         fallback = cache.fallback(directory, f"it cannot be written ({exc.strerror})",
                                   "the compile cache")
         try:
-            target = _compiled(fallback, name, source, ffi, command)
+            target = _compiled(fallback, name, units, command)
         except OSError as again:
             raise CompilerError(Diagnostic(f"cannot write the compiled module in {fallback}: "
                                            f"{again.strerror}",
@@ -134,9 +172,9 @@ def build(source: str, cdef: str):
     return load_module(target), False
 
 
-def _compiled(directory: Path, name: str, source: str, ffi, command) -> Path:
-    """Compile ``source`` and cffi's wrapper in a temporary folder of ``directory`` and
-    keep the module there (with its digest); its path.
+def _compiled(directory: Path, name: str, units, command) -> Path:
+    """Compile the ``units`` in a temporary folder of ``directory`` and keep the module
+    there (with its digest); its path.
 
     Raises
     ------
@@ -152,14 +190,9 @@ def _compiled(directory: Path, name: str, source: str, ffi, command) -> Path:
     work = Path(tempfile.mkdtemp(prefix=Path(cache.temporary_name(directory)).name,
                                  dir=directory))
     try:
-        (work / "source.c").write_text(source, encoding="utf-8")
-        ffi.emit_c_code(str(work / "wrapper.c"))
         # compiled directly (not through setuptools, which takes longer to start)
-        _compile([[*command, *COMPILE_ARGS, "-fPIC", "-c", str(work / "source.c"), "-o",
-                   str(work / "source.o")],
-                  [*command, *WRAPPER_ARGS, "-fPIC", "-I", sysconfig.get_paths()["include"],
-                   "-c", str(work / "wrapper.c"), "-o", str(work / "wrapper.o")]])
-        _compile([[*command, "-shared", str(work / "source.o"), str(work / "wrapper.o"), "-o",
+        _compile(units(work, command))
+        _compile([[*command, "-shared", *map(str, sorted(work.glob("*.o"))), "-o",
                    str(work / filename), "-lm"]])
         # atomic: a parallel run sees all or none
         return cache.keep(directory / filename, source=work / filename)

@@ -10,7 +10,8 @@
 
 ``forward_dynamics`` evaluates ``M`` and ``h`` on one pass of the kinematics and solves
 ``M a = tau - h`` (LU with partial pivoting). :class:`RobotFunctions` compiles the unit
-through cffi (:mod:`dynsym.numeric.compiled`, cached on disk) and calls it on numpy arrays.
+as a CPython extension (:func:`dynsym.numeric.compiled.build_extension`, cached on disk:
+cffi's call costs more than Pinocchio's whole ``crba``) and calls it on numpy arrays.
 
 Examples
 --------
@@ -28,6 +29,7 @@ array([[2.]])
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 import symengine as se
@@ -92,17 +94,83 @@ def robot_source(robot: Robot) -> str:
     ])
 
 
-def declarations() -> str:
-    """The C prototypes of the generated functions."""
-    return "\n".join(f"void {name}({args});" for name, args in SIGNATURES.items())
+#: The Python functions of the extension: name, inputs, shape of the result.
+PYTHON = (("mass_matrix", ("q",), 2), ("bias", ("q", "v"), 1),
+          ("inverse_dynamics", ("q", "v", "a"), 1), ("forward_dynamics", ("q", "v", "tau"), 1))
+
+EXTENSION = r"""
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+
+/* An argument as a contiguous float64 vector of DYNSYM_DOF values (a new reference), or
+   NULL with a ValueError. */
+static PyArrayObject *dynsym_vector(PyObject *o, const char *function)
+{
+    PyArrayObject *a = (PyArrayObject *)PyArray_FROMANY(o, NPY_DOUBLE, 1, 1,
+                                                        NPY_ARRAY_IN_ARRAY);
+    if (a != NULL && PyArray_SIZE(a) != DYNSYM_DOF) {
+        PyErr_Format(PyExc_ValueError, "%s takes arrays of %d values (the joints %s), "
+                     "not of %zd", function, DYNSYM_DOF, DYNSYM_JOINTS, PyArray_SIZE(a));
+        Py_DECREF(a);
+        return NULL;
+    }
+    return a;
+}
+"""
+
+
+def _wrapper(name: str, inputs, rank: int) -> str:
+    """The METH_FASTCALL function ``py_name`` converting its arguments and calling
+    ``name``."""
+    k = len(inputs)
+    reads = "\n".join(
+        f"    PyArrayObject *{x} = dynsym_vector(args[{i}], \"{name}\");\n"
+        f"    if ({x} == NULL) {{ {' '.join(f'Py_DECREF({y});' for y in inputs[:i])} "
+        "return NULL; }" for i, x in enumerate(inputs))
+    data = ", ".join(f"(const double *)PyArray_DATA({x})" for x in inputs)
+    return "\n".join([
+        f"static PyObject *py_{name}(PyObject *self, PyObject *const *args, Py_ssize_t n)",
+        "{", "    (void)self;",
+        f"    if (n != {k}) {{",
+        f"        PyErr_SetString(PyExc_TypeError, \"{name}({', '.join(inputs)}) takes {k} "
+        f"arrays\");", "        return NULL;", "    }", reads,
+        f"    npy_intp dims[2] = {{DYNSYM_DOF, DYNSYM_DOF}};",
+        f"    PyObject *out = PyArray_SimpleNew({rank}, dims, NPY_DOUBLE);",
+        f"    if (out != NULL) {name}({data}, (double *)PyArray_DATA((PyArrayObject *)out));",
+        "    " + " ".join(f"Py_DECREF({x});" for x in inputs), "    return out;", "}", ""])
+
+
+def extension_source(robot: Robot) -> str:
+    """:func:`robot_source` with a CPython module around it: the four functions called
+    on numpy arrays (any float sequence of ``dof`` values is converted)."""
+    methods = ",\n".join(
+        f'    {{"{name}", (PyCFunction)(void (*)(void))py_{name}, METH_FASTCALL, '
+        f'"{name}({", ".join(inputs)})"}}' for name, inputs, _ in PYTHON)
+    return "\n".join([
+        f"#define DYNSYM_DOF {robot.dof}",
+        f"#define DYNSYM_JOINTS \"{', '.join(robot.coordinates)}\"",
+        EXTENSION, robot_source(robot), *(_wrapper(*f) for f in PYTHON),
+        f"static PyMethodDef dynsym_methods[] = {{\n{methods},\n    {{NULL, NULL, 0, NULL}}\n}};",
+        "static struct PyModuleDef dynsym_module = {PyModuleDef_HEAD_INIT, DYNSYM_NAME, NULL, "
+        "-1, dynsym_methods, NULL, NULL, NULL, NULL};",
+        "PyMODINIT_FUNC DYNSYM_INIT(void)", "{", "    import_array();",
+        "    return PyModule_Create(&dynsym_module);", "}", ""])
 
 
 @dataclass(frozen=True, eq=False)
 class RobotFunctions:
-    """The compiled functions of a robot, called on float64 arrays of its ``dof``."""
+    """The compiled functions of a robot, each called on arrays (float64, or any sequence
+    of floats) of its ``dof`` values, returning a new array: ``mass_matrix(q)``,
+    ``bias(q, v)`` (Coriolis, centrifugal and gravity forces), ``inverse_dynamics(q, v,
+    a)`` and ``forward_dynamics(q, v, tau)``. A wrong size is a ``ValueError``."""
 
     robot: Robot
-    module: object
+    mass_matrix: Callable
+    bias: Callable
+    inverse_dynamics: Callable
+    forward_dynamics: Callable
 
     @staticmethod
     def of(robot: Robot) -> "RobotFunctions":
@@ -113,34 +181,5 @@ class RobotFunctions:
         CompilerError
             When there is no C compiler, or the code does not compile.
         """
-        module, _ = compiled.build(robot_source(robot), declarations())
-        return RobotFunctions(robot, module)
-
-    def _call(self, name: str, shape, *arrays) -> np.ndarray:
-        ffi, n = self.module.ffi, self.robot.dof
-        arrays = [np.ascontiguousarray(x, dtype=float) for x in arrays]
-        if any(x.shape != (n,) for x in arrays):
-            raise ValueError(f"{name} takes arrays of {n} values (the joints "
-                             f"{', '.join(self.robot.coordinates)}), not of shapes "
-                             + ", ".join(str(x.shape) for x in arrays))
-        out = np.empty(shape)
-        pointers = [ffi.from_buffer("double[]", x) for x in arrays]
-        getattr(self.module.lib, name)(*pointers, ffi.from_buffer("double[]", out))
-        return out
-
-    def mass_matrix(self, q) -> np.ndarray:
-        """``M(q)``."""
-        n = self.robot.dof
-        return self._call("mass_matrix", (n, n), q)
-
-    def bias(self, q, v) -> np.ndarray:
-        """``h(q, v)``: Coriolis, centrifugal and gravity forces."""
-        return self._call("bias", self.robot.dof, q, v)
-
-    def inverse_dynamics(self, q, v, a) -> np.ndarray:
-        """``tau = M(q) a + h(q, v)``."""
-        return self._call("inverse_dynamics", self.robot.dof, q, v, a)
-
-    def forward_dynamics(self, q, v, tau) -> np.ndarray:
-        """``a = M(q)^-1 (tau - h(q, v))``."""
-        return self._call("forward_dynamics", self.robot.dof, q, v, tau)
+        module, _ = compiled.build_extension(extension_source(robot), (np.get_include(),))
+        return RobotFunctions(robot, *(getattr(module, name) for name, _, _ in PYTHON))
