@@ -84,10 +84,13 @@ def _latex(args) -> int:
 
 
 def _convert(args) -> int:
-    from . import source_text
+    from .dsl.robot_text import joint_torques, robot_dsl
+    from .dsl.urdf import read_urdf
     if Path(args.file).suffix.lower() != ".urdf":
         raise DynsymError(f"{args.file}: dynsym convert reads a robot's .urdf file")
-    _emit(source_text(args.file), args.output)
+    robot = read_urdf(Path(args.file).read_bytes(), args.file)
+    _emit(robot_dsl(robot, Path(args.file).name, joint_torques(robot, args.torque)),
+          args.output)
     return EXIT_OK
 
 
@@ -95,6 +98,9 @@ def _convert_parser(commands) -> None:
     cmd = commands.add_parser("convert", help="write a URDF robot as a DSL file")
     cmd.add_argument("file", help="a robot's .urdf file")
     cmd.add_argument("-o", "--output", help="write the DSL to this file (.dyn)")
+    cmd.add_argument("--torque", action="append", default=[], metavar="JOINT=EXPR",
+                     help="a joint's torque (force, prismatic) as an expression of the "
+                          "coordinates, rates, constants and t, e.g. j1=-5*(j1 - 1) - j1'")
     cmd.set_defaults(run=_convert)
 
 

@@ -16,7 +16,6 @@ Examples
 >>> print(robot_dsl(robot))                 # doctest: +NORMALIZE_WHITESPACE
 # Robot arm: 1 joint (shoulder), converted by dynsym convert.
 constants g = 9.81
-constants d_shoulder = 0.1        # damping of shoulder
 coordinates shoulder
 frame world
 point O_world
@@ -24,8 +23,12 @@ point O_world
 # joint shoulder: revolute about (0, 1, 0)
 frame arm = rotate(world, y, shoulder)
 point O_arm = O_world
-point G_arm = O_arm - 0.5*arm.z
-body arm_body: frame arm, center G_arm, mass 2, inertia 0.1, 0.1, 0, 0, 0, 0
+constants m_arm = 2
+constants cz_arm = -0.5
+point G_arm = O_arm + cz_arm*arm.z
+constants Ixx_arm = 0.1, Iyy_arm = 0.1
+body arm_body: frame arm, center G_arm, mass m_arm, inertia Ixx_arm, Iyy_arm, 0, 0, 0, 0
+constants d_shoulder = 0.1
 torque arm, world: -d_shoulder*shoulder'*arm.y
 <BLANKLINE>
 gravity -g*world.z
@@ -86,13 +89,6 @@ def combination(terms, zero: str = "0") -> str:
     return text or zero
 
 
-def _plus(start: str, shift: str) -> str:
-    """``start + shift`` (``start - ...`` when ``shift`` is negative, ``start`` when empty)."""
-    if not shift:
-        return start
-    return f"{start} - {shift[1:]}" if shift.startswith("-") else f"{start} + {shift}"
-
-
 def _vector(v, frame: str) -> str:
     return combination([(c, f"{frame}.{a}") for c, a in zip(v, AXES)])
 
@@ -136,71 +132,148 @@ def _euler(rotation) -> tuple | None:
         return tuple(float(a) for a in Rotation.from_matrix(r).as_euler("ZYX"))
 
 
-def robot_dsl(robot: Robot, source: str = "") -> str:
-    """The DSL text of ``robot`` (``source``: the file it was read from, for the title)."""
-    names = _Names()
-    coords = [names(j.name) for j in robot.joints]
-    damping = {i: names("d_" + j.name) for i, j in enumerate(robot.joints) if j.damping}
-    base = names(robot.base)
-    links = [names(j.link) for j in robot.joints]
-    frames = {-1: base}
-    origins = {-1: names("O_" + robot.base)}
-    count = f"{robot.dof} joint{'s' * (robot.dof != 1)} ({', '.join(coords)})"
-    lines = [f"# Robot {robot.name}: {count}, converted"
-             + (f" from {source}" if source else "") + " by dynsym convert.",
-             f"constants g = {number(math.sqrt(sum(c * c for c in robot.gravity)))}"]
-    lines += [f"constants {damping[i]} = {number(j.damping)}        # damping of {coords[i]}"
-              for i, j in enumerate(robot.joints) if i in damping]
-    lines += [f"coordinates {', '.join(coords)}", f"frame {base}", f"point {origins[-1]}"]
-    for i, joint in enumerate(robot.joints):
-        lines += [""] + _joint(robot, i, names, coords, links, frames, origins, damping)
-    g = np.asarray(robot.gravity, dtype=float) / (np.linalg.norm(robot.gravity) or 1)
-    lines += ["", f"gravity -g*({_vector(-g, base)})" if np.count_nonzero(g) > 1
-              else f"gravity {combination([(c, 'g*' + base + '.' + a) for c, a in zip(g, AXES)])}",
-              "eom kane"]
-    return "\n".join(lines)
+def joint_torques(robot: Robot, texts) -> dict:
+    """``JOINT=EXPR`` texts (``--torque``) as joint name to the expression in canonical DSL
+    text (parsed by the DSL's grammar: one expression, nothing else).
+
+    Raises
+    ------
+    DynsymError
+        Naming an unknown joint or with the expression's problem and column.
+
+    Examples
+    --------
+    >>> from dynsym.model.robot import NO_BODY, Joint, Robot
+    >>> robot = Robot("r", "base", (Joint("j1", "revolute", -1, "l1", (0, 0, 1), NO_BODY),))
+    >>> joint_torques(robot, ["j1 = -2*(j1 - 1) - 0.5*j1'"])
+    {'j1': "-2*(j1 - 1) - 0.5*j1'"}
+    """
+    from ..errors import Diagnostic, ModelError
+    from ..expr.nodes import unparse
+    from .parser import parse_expression
+
+    torques = {}
+    for text in texts:
+        name, sep, expression = (part.strip() for part in text.partition("="))
+        if not sep or name not in robot.coordinates:
+            raise ModelError(Diagnostic(f"--torque {text!r}: not JOINT=EXPR of a joint",
+                                        expected="one of " + ", ".join(robot.coordinates)))
+        torques[name] = unparse(parse_expression(expression, f"--torque {name}"))
+    return torques
 
 
-def _joint(robot, i, names, coords, links, frames, origins, damping) -> list:
-    joint = robot.joints[i]
-    parent, link, q = frames[joint.parent], links[i], coords[i]
-    limits = ("" if joint.lower is None else
-              f", limits {'-' * (joint.lower < 0)}{number(joint.lower)} .. "
-              f"{'-' * (joint.upper < 0)}{number(joint.upper)}")
-    axis_text = ", ".join(number(c) if c >= 0 else "-" + number(c) for c in joint.axis)
-    out = [f"# joint {joint.name}: {joint.kind} about ({axis_text}){limits}"]
-    placed = parent
-    angles = _euler(joint.rotation)
-    if angles is not None:
-        placed = names("J_" + joint.name)
-        out.append(f"frame {placed} = euler({parent}, zyx, {', '.join(map(angle, angles))})")
-    if joint.kind == "revolute":
-        out.append(f"frame {link} = rotate({placed}, {_axis(joint.axis, placed)}, {q})")
-    else:
-        out.append(f"frame {link} = rotate({placed}, z, 0)")
-    origin = names("O_" + joint.link)
-    offset = [(c, f"{parent}.{a}") for c, a in zip(joint.offset, AXES)]
-    if joint.kind == "prismatic":
-        offset += [(c, f"{q}*{link}.{a}") for c, a in zip(joint.axis, AXES)]
-    out.append(f"point {origin} = {_plus(origins[joint.parent], combination(offset, ''))}")
-    body = joint.body
-    if body.mass > 0:
-        centre = names("G_" + joint.link)
-        shift = combination([(c, f"{link}.{a}") for c, a in zip(body.centre, AXES)], "")
-        out.append(f"point {centre} = {_plus(origin, shift)}")
+def robot_dsl(robot: Robot, source: str = "", torques: dict | None = None) -> str:
+    """The DSL text of ``robot`` (``source``: the file it was read from, for the title).
+
+    ``torques`` maps joint names to DSL expressions (checked by the caller) applied as
+    the joint's torque (or force, prismatic) between its link and the parent link.
+    """
+    return _Writer(robot, torques or {}).text(source)
+
+
+class _Writer:
+    """The DSL statements of a robot, joint by joint: each number of the robot (masses,
+    centres, inertias, joint offsets) a named constant with its value, so that the
+    equations read in symbols and a study can vary them (``--set m_link1=2``)."""
+
+    def __init__(self, robot: Robot, torques: dict):
+        self.robot, self.torques, self.names = robot, torques, _Names()
+        self.coords = [self.names(j.name) for j in robot.joints]
+        self.base = self.names(robot.base)
+        self.links = [self.names(j.link) for j in robot.joints]
+        self.frames, self.origins = {-1: self.base}, {-1: self.names("O_" + robot.base)}
+
+    def text(self, source: str) -> str:
+        robot = self.robot
+        count = f"{robot.dof} joint{'s' * (robot.dof != 1)} ({', '.join(self.coords)})"
+        lines = [f"# Robot {robot.name}: {count}, converted"
+                 + (f" from {source}" if source else "") + " by dynsym convert.",
+                 f"constants g = {number(math.sqrt(sum(c * c for c in robot.gravity)))}",
+                 f"coordinates {', '.join(self.coords)}", f"frame {self.base}",
+                 f"point {self.origins[-1]}"]
+        for i in range(robot.dof):
+            lines += [""] + self._joint(i)
+        g = np.asarray(robot.gravity, dtype=float) / (np.linalg.norm(robot.gravity) or 1)
+        lines += ["", f"gravity -g*({_vector(-g, self.base)})" if np.count_nonzero(g) > 1
+                  else "gravity " + combination([(c, f"g*{self.base}.{a}")
+                                                 for c, a in zip(g, AXES)]), "eom kane"]
+        return "\n".join(lines)
+
+    def _constants(self, owner: str, values: dict, out: list) -> list:
+        """Names of the nonzero ``values`` (quantity to number) declared as constants
+        ``quantity_owner`` (``m_link1``: subscripted by the link in the documents);
+        ``"0"`` for the zeros."""
+        named = [(self.names(f"{k}_{owner}"), v) if v != 0 else ("0", v)
+                 for k, v in values.items()]
+        declared = [f"{n} = {'-' if v < 0 else ''}{number(v)}" for n, v in named if v != 0]
+        if declared:
+            out.append("constants " + ", ".join(declared))
+        return [n for n, _ in named]
+
+    def _sum(self, start: str, names, frame: str) -> str:
+        terms = [f"{n}*{frame}.{a}" for n, a in zip(names, AXES) if n != "0"]
+        return " + ".join([start] + terms)
+
+    def _joint(self, i: int) -> list:
+        joint, names = self.robot.joints[i], self.names
+        parent, link, q = self.frames[joint.parent], self.links[i], self.coords[i]
+        limits = ("" if joint.lower is None else
+                  f", limits {'-' * (joint.lower < 0)}{number(joint.lower)} .. "
+                  f"{'-' * (joint.upper < 0)}{number(joint.upper)}")
+        axis_text = ", ".join(("-" if c < 0 else "") + number(c) for c in joint.axis)
+        out = [f"# joint {joint.name}: {joint.kind} about ({axis_text}){limits}"]
+        placed, angles = parent, _euler(joint.rotation)
+        if angles is not None:
+            placed = names("J_" + joint.name)
+            out.append(f"frame {placed} = euler({parent}, zyx, "
+                       f"{', '.join(map(angle, angles))})")
+        turn = (_axis(joint.axis, placed), q) if joint.kind == "revolute" else ("z", "0")
+        out.append(f"frame {link} = rotate({placed}, {turn[0]}, {turn[1]})")
+        origin = names("O_" + joint.link)
+        offset = self._constants(joint.name, dict(zip(AXES, joint.offset)), out)
+        position = self._sum(self.origins[joint.parent], offset, parent)
+        if joint.kind == "prismatic":
+            position += f" + {q}*{_vector(joint.axis, link)}" if sum(
+                c != 0 for c in joint.axis) == 1 and max(joint.axis) > 0 else \
+                f" + {q}*({_vector(joint.axis, link)})"
+        out.append(f"point {origin} = {position}")
+        self.frames[i], self.origins[i] = link, origin
+        out += self._body(joint, link, origin)
+        if joint.damping:
+            d = self._constants(joint.name, {"d": joint.damping}, out)[0]
+            out += self._load(i, f"-{d}*{q}'")
+        if joint.name in self.torques:
+            out += self._load(i, f"({self.torques[joint.name]})")
+        return out
+
+    def _body(self, joint, link: str, origin: str) -> list:
+        body, out = joint.body, []
+        if body.mass <= 0:
+            return out
+        mass = self._constants(joint.link, {"m": body.mass}, out)[0]
+        centre = self._constants(joint.link, {f"c{a}": c for a, c in zip(AXES, body.centre)},
+                                 out)
+        point = self.names("G_" + joint.link)
+        out.append(f"point {point} = {self._sum(origin, centre, link)}")
         t = np.asarray(body.inertia)
-        values = [t[0, 0], t[1, 1], t[2, 2], -t[0, 1], -t[1, 2], -t[2, 0]]
-        out.append(f"body {names(joint.link + '_body')}: frame {link}, center {centre}, mass {number(body.mass)}, "
-                   "inertia " + ", ".join(("-" if v < 0 else "") + number(v) for v in values))
-    if i in damping:
+        inertia = self._constants(joint.link, {
+            "Ixx": t[0, 0], "Iyy": t[1, 1], "Izz": t[2, 2], "Ixy": -t[0, 1], "Iyz": -t[1, 2],
+            "Izx": -t[2, 0]}, out)
+        out.append(f"body {self.names(joint.link + '_body')}: frame {link}, center {point}, "
+                   f"mass {mass}, inertia {', '.join(inertia)}")
+        return out
+
+    def _load(self, i: int, size: str) -> list:
+        """The joint load ``size`` (a torque about the axis, a force along it) on joint
+        ``i``'s link, its reaction on the parent link (along the same line)."""
+        joint = self.robot.joints[i]
+        link, parent = self.links[i], self.frames[joint.parent]
         along = _vector(joint.axis, link)
-        kind = "torque" if joint.kind == "revolute" else "force"
-        ends = f"{link}, {parent}" if kind == "torque" else f"{origin}, {origins[joint.parent]}"
-        simple = " " not in along and not along.startswith("-")
-        rate = f"{damping[i]}*{q}'*" + (along if simple else f"({along})")
-        out.append(f"{kind} {ends}: -{rate}")
-        if kind == "force" and joint.parent >= 0:     # the reaction's line is the slide's
-            out.append(f"torque {parent}: cross(pos({origin}, {origins[joint.parent]}), "
-                       f"{rate})")
-    frames[i], origins[i] = link, origin
-    return out
+        along = along if " " not in along and not along.startswith("-") else f"({along})"
+        if joint.kind == "revolute":
+            return [f"torque {link}, {parent}: {size}*{along}"]
+        origin, below = self.origins[i], self.origins[joint.parent]
+        out = [f"force {origin}, {below}: {size}*{along}"]
+        if joint.parent >= 0:     # the reaction on the parent acts on the slide's line
+            out.append(f"torque {parent}: -cross(pos({origin}, {below}), {size}*{along})")
+        return out

@@ -39,3 +39,29 @@ def test_the_converted_file_moves_as_pinocchio_says(name, tmp_path):
         worst = max(worst, relative(ours, pin.aba(model, pdata, configuration(model, q), v,
                                                   -d * v)))
     assert worst < 1e-9
+
+
+def test_joint_torques_drive_the_simulation_as_the_recursive_dynamics_say(tmp_path):
+    from scipy.integrate import solve_ivp
+
+    from dynsym.dsl.robot_text import joint_torques, robot_dsl
+    from dynsym.dsl.urdf import read_urdf
+    from dynsym.numeric.robot import RobotFunctions
+    from dynsym.numeric.simulation import simulate
+
+    robot = read_urdf(example_urdf("double_pendulum"))
+    torques = joint_torques(robot, ["joint1=-0.2*(joint1 - 1) - 0.01*joint1'",
+                                    "joint2 = 0.02*sin(3*t)"])
+    text = robot_dsl(robot, "double_pendulum.urdf", torques) + (
+        "\ninitial joint1 = 0, joint2 = 0.3, joint1' = 0, joint2' = 0\n")
+    trajectory = simulate(dynsym.parse(text), 1.0, samples=3, rtol=1e-10, atol=1e-10)
+    f = RobotFunctions.of(robot)
+    damping = np.array([j.damping for j in robot.joints])
+
+    def rates(t, y):
+        q, v = y[:2], y[2:]
+        tau = np.array([-0.2 * (q[0] - 1) - 0.01 * v[0], 0.02 * np.sin(3 * t)]) - damping * v
+        return np.concatenate([v, f.forward_dynamics(q, v, tau)])
+    reference = solve_ivp(rates, (0, 1), [0, 0.3, 0, 0], rtol=1e-11, atol=1e-11)
+    assert np.allclose(trajectory.y[-1], reference.y[:, -1], atol=1e-7)
+    assert np.abs(trajectory.y[-1] - [0, 0.3, 0, 0]).max() > 0.1      # it moved
