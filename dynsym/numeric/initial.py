@@ -55,8 +55,8 @@ def initial_values(model: Model) -> dict:
 def _number(value, parameters: dict, what: str) -> float:
     """``value`` (a number or a sympy expression in the constants) as a float."""
     expr = sp.sympify(value)
-    expr = expr.xreplace({s: parameters[s.name] for s in expr.free_symbols
-                          if s.name in parameters})
+    expr = sp.sympify(expr.xreplace({s: parameters[s.name] for s in expr.free_symbols
+                                     if s.name in parameters}))    # (a bare x0: a float)
     if not expr.is_number:
         raise ModelError(Diagnostic(f"the value of {what} is not a number: {expr}",
                                     hint="give the constants it uses with --set"))

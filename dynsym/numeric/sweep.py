@@ -157,7 +157,7 @@ class Study:
         rhs, spec = self.rhs, self.spec
         p = rhs.parameter_vector(values)
         y0 = self.y0 if self.y0 is not None else initial_state(
-            rhs.system, self.initial, dict(zip(rhs.parameter_names, p)))
+            rhs.system, self.initial, dict(zip(rhs.parameter_names, map(float, p))))
         module = rhs.functions.module
         times = output_times(spec.t_end, spec.samples)
         events = [Event(None, label) for label in rhs.event_names]
@@ -214,8 +214,8 @@ def prepare(data: bytes, name: str, spec: Spec) -> Study:
     from .initial import initial_state, initial_values
 
     # every needed constant has a value (else the whole study is refused, not each row)
-    first = dict(zip(rhs.parameter_names, rhs.parameter_vector(
-        {r.name: r.start for r in spec.ranges})))
+    first = dict(zip(rhs.parameter_names, map(float, rhs.parameter_vector(
+        {r.name: r.start for r in spec.ranges}))))
     ranged = {r.name for r in spec.ranges}
     given = {**initial_values(model), **options.initial}
     fixed = not any(str(s) in ranged for v in given.values()

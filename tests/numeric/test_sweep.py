@@ -105,3 +105,24 @@ def test_the_command_writes_parquet_and_csv(tmp_path, capsys):
     with pytest.raises(SystemExit) as stopped:       # argparse's usage error
         main(["sweep", str(model), "--set", "k=1:2", "-o", "x.csv"])
     assert stopped.value.code == 2 and "NAME=START:STOP:COUNT" in capsys.readouterr().err
+
+
+def test_an_initial_state_in_a_ranged_constant_is_solved_per_row():
+    text = OSCILLATOR.replace(b"constants m = 1, k = 1, c = 0", b"constants m = 1, k = 1, "
+                              b"c = 0, x0 = 1").replace(b"initial x = 1", b"initial x = x0")
+    table = run_study(text, "osc.dyn", Spec((Range.parse("x0=1:3:3"),), t_end=1.0,
+                                            records=("x",)))
+    assert table["x final"] == pytest.approx([x0 * math.cos(1.0) for x0 in (1, 2, 3)],
+                                             abs=1e-6)
+
+
+def test_a_robot_is_swept_from_its_urdf():
+    from ..robots import example_urdf
+
+    data = example_urdf("double_pendulum")
+    spec = Spec((Range.parse("d_joint1=0:0.2:2"),), inits=("joint1=0.5", "joint2=0",
+                                                          "joint1'=0", "joint2'=0"),
+                t_end=1.0, records=("joint1",))
+    table = run_study(data, "double_pendulum.urdf", spec)
+    assert table["status"] == ["ok", "ok"]
+    assert table["joint1 final"][0] != table["joint1 final"][1]     # the damping counts
