@@ -59,11 +59,15 @@ int main(int argc, char **argv)
     volatile double sink = 0.0;
     for (int i = 0; i < DOF; ++i) { q[i] = 0.3 * i - 1; v[i] = 0.2 - 0.1 * i; a[i] = 0.5; }
     double t0 = now();
-    for (long r = 0; r < reps; ++r) { q[0] += 1e-9; forward_dynamics(q, v, a, out); sink += out[0]; }
+    for (long r = 0; r < reps; ++r) {
+        q[0] += 1e-9; forward_dynamics(q, v, a, out); sink += out[0];
+    }
     double t1 = now();
     for (long r = 0; r < reps; ++r) { q[0] += 1e-9; mass_matrix(q, out); sink += out[0]; }
     double t2 = now();
-    for (long r = 0; r < reps; ++r) { q[0] += 1e-9; inverse_dynamics(q, v, a, out); sink += out[0]; }
+    for (long r = 0; r < reps; ++r) {
+        q[0] += 1e-9; inverse_dynamics(q, v, a, out); sink += out[0];
+    }
     double t3 = now();
     for (long r = 0; r < reps; ++r) { q[0] += 1e-9; bias(q, v, out); sink += out[0]; }
     double t4 = now();

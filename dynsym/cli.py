@@ -174,12 +174,16 @@ def _eigenvalues(args) -> int:
     return EXIT_OK
 
 
-def _grid(text: str):
-    from .linear.command import Grid
-    try:
-        return Grid.parse(text)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
+def _parsed(module: str, name: str):
+    """An argparse type: ``name.parse`` of ``module`` (imported when an argument comes),
+    its ValueError a usage error."""
+    def convert(text: str):
+        from importlib import import_module
+        try:
+            return getattr(import_module(module, __package__), name).parse(text)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+    return convert
 
 
 def _check(args) -> int:
@@ -235,14 +239,6 @@ def _grade_parser(commands) -> None:
     cmd.set_defaults(run=_grade)
 
 
-def _range(text: str):
-    from .numeric.sweep import Range
-    try:
-        return Range.parse(text)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
-
-
 def _sweep(args) -> int:
     from .numeric.command import progress_bar
     from .numeric.stepper import Settings
@@ -263,8 +259,8 @@ def _sweep_parser(commands) -> None:
     cmd = commands.add_parser("sweep", help="simulate over ranges of constants (a "
                                             "parameter study), locally or on a Dask cluster")
     cmd.add_argument("file", help="a .dyn problem file with masses (or a robot's .urdf)")
-    cmd.add_argument("--set", action="append", default=[], type=_range,
-                     metavar="NAME=START:STOP:COUNT",
+    cmd.add_argument("--set", action="append", default=[],
+                     type=_parsed(".numeric.sweep", "Range"), metavar="NAME=START:STOP:COUNT",
                      help="a constant's range (or NAME=VALUE); the grid of every combination")
     cmd.add_argument("--random", type=int, default=0, metavar="N",
                      help="N rows drawn uniformly in the ranges instead of the grid")
@@ -316,7 +312,8 @@ def _parser() -> argparse.ArgumentParser:
                             "eigenvalues, optionally over a range of one constant")
     eigen_cmd.add_argument("file", help="a .dyn problem file")
     eigen_cmd.add_argument("instant", help="the instant to linearize about")
-    eigen_cmd.add_argument("--sweep", type=_grid, metavar="NAME=START:STOP:COUNT",
+    eigen_cmd.add_argument("--sweep", type=_parsed(".linear.command", "Grid"),
+                           metavar="NAME=START:STOP:COUNT",
                            help="vary a constant, e.g. v=0:10:101")
     eigen_cmd.add_argument("--plot", metavar="PNG", help="with --sweep: write the figure")
     eigen_cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",

@@ -176,7 +176,8 @@ def _tree(urdf, links, base: str, lines: dict) -> Robot:
             joints.append(dict(
                 name=dsl_name(joint.name), kind=KINDS[joint.type], parent=owner,
                 link=joint.child, axis=tuple(float(v) for v in axis / np.linalg.norm(axis)),
-                rotation=tuple(tuple(float(v) for v in row) for row in r), offset=tuple(float(v) for v in p),
+                rotation=tuple(tuple(float(v) for v in row) for row in r),
+                offset=tuple(float(v) for v in p),
                 lower=None if limit is None or joint.type == "continuous" else limit.lower,
                 upper=None if limit is None or joint.type == "continuous" else limit.upper,
                 damping=float(dynamics.damping or 0.0) if dynamics is not None else 0.0,

@@ -136,7 +136,7 @@ def _wrapper(name: str, inputs, rank: int) -> str:
         f"    if (n != {k}) {{",
         f"        PyErr_SetString(PyExc_TypeError, \"{name}({', '.join(inputs)}) takes {k} "
         f"arrays\");", "        return NULL;", "    }", reads,
-        f"    npy_intp dims[2] = {{DYNSYM_DOF, DYNSYM_DOF}};",
+        "    npy_intp dims[2] = {DYNSYM_DOF, DYNSYM_DOF};",
         f"    PyObject *out = PyArray_SimpleNew({rank}, dims, NPY_DOUBLE);",
         f"    if (out != NULL) {name}({data}, (double *)PyArray_DATA((PyArrayObject *)out));",
         "    " + " ".join(f"Py_DECREF({x});" for x in inputs), "    return out;", "}", ""])
