@@ -53,12 +53,17 @@ def dsl_name(name: str) -> str:
 
 
 def _span(source: Source, element) -> Span | None:
-    """The place of an XML ``element``: its line, the column of its start tag."""
+    """The place of an XML ``element``: its line, the column of its start tag (the n-th
+    ``<tag`` of the line for the n-th such element starting on it)."""
     line = getattr(element, "sourceline", None)
     if not line:
         return None
-    text = source.line(line)
-    column = text.find("<" + element.tag) + 1 or 1
+    before = [e for e in element.getroottree().getroot().iter(element.tag)
+              if e.sourceline == line]
+    column, text = 0, source.line(line)
+    for _ in range(before.index(element) + 1 if element in before else 1):
+        column = text.find("<" + element.tag, column) + 1
+    column = column or 1
     return Span(source, line, column, line, column + len(element.tag) + 1)
 
 
@@ -92,6 +97,64 @@ def _body(link) -> Body:
     rotation, offset = _placement(inertial.origin)
     return Body(float(inertial.mass), (0.0, 0.0, 0.0),
                 tuple(map(tuple, (tensor + tensor.T) / 2))).moved(rotation, offset)
+
+
+#: The numeric attributes dynsym reads, by element: how many numbers each holds.
+NUMBERS = {"origin": {"xyz": 3, "rpy": 3}, "axis": {"xyz": 3}, "mass": {"value": 1},
+           "inertia": dict.fromkeys(("ixx", "iyy", "izz", "ixy", "ixz", "iyz"), 1),
+           "limit": dict.fromkeys(("lower", "upper", "effort", "velocity"), 1),
+           "dynamics": dict.fromkeys(("damping", "friction"), 1)}
+
+
+def _numbers(root, source: Source) -> list:
+    """Numeric attributes that are not finite numbers (or not as many as they hold)."""
+    problems = []
+    for element in root.iter(*NUMBERS):
+        for name, count in NUMBERS[element.tag].items():
+            text = element.get(name)
+            if text is None:
+                continue
+            try:
+                values = [float(x) for x in text.split()]
+            except ValueError:
+                values = []
+            if len(values) != count or not all(np.isfinite(values)):
+                problems.append(Diagnostic(
+                    f"<{element.tag} {name}=\"{text}\">: not {count} finite number"
+                    + "s" * (count > 1), _span(source, element),
+                    expected="three numbers, e.g. 0 0 1" if count == 3 else "a number"))
+    return problems
+
+
+def _physics(urdf, elements, source: Source) -> list:
+    """Bodies no rigid body can be (a negative mass, moments that are not those of a body)
+    and joint axes of length zero, at their elements."""
+    problems = []
+    for link in urdf.robot.links:
+        inertial = link.inertial
+        where = _span(source, elements.get(("link", link.name)))
+        if inertial is None:
+            continue
+        if inertial.mass is not None and inertial.mass < 0:
+            problems.append(Diagnostic(f"link {link.name}: the mass {inertial.mass:g} is "
+                                       "negative", where))
+        if inertial.inertia is not None:
+            moments = np.linalg.eigvalsh((inertial.inertia + inertial.inertia.T) / 2)
+            scale = max(abs(moments).max(), 1e-300)
+            if moments[0] < -1e-9 * scale or moments[0] + moments[1] < moments[2] - 1e-9 * scale:
+                problems.append(Diagnostic(
+                    f"link {link.name}: no rigid body has this inertia (principal moments "
+                    f"{', '.join(f'{m:.6g}' for m in moments)})", where,
+                    hint="the moments are not negative and the two smaller add up to at "
+                         "least the largest; ixy, ixz, iyz are tensor entries (-integral of "
+                         "x*y dm)"))
+    for joint in urdf.robot.joints:
+        if joint.type in KINDS and joint.axis is not None and not np.linalg.norm(joint.axis):
+            element = elements.get(("joint", joint.name))
+            problems.append(Diagnostic(f"joint {joint.name}: the axis has length zero",
+                                       _span(source, element.find("axis")),
+                                       expected="a direction, e.g. 0 0 1"))
+    return problems
 
 
 def _problems(urdf, elements, source: Source) -> list:
@@ -133,6 +196,9 @@ def read_urdf(data: bytes, name: str = "<urdf>") -> Robot:
     source = Source(name, data.decode("utf-8", errors="replace"))
     root = _xml(data, source)
     elements = {(e.tag, e.get("name")): e for e in root.iter("joint", "link")}
+    bad = _numbers(root, source)
+    if bad:
+        raise UrdfError(bad)
     try:
         urdf = yourdfpy.URDF.load(io.BytesIO(data), build_scene_graph=False,
                                   load_meshes=False, load_collision_meshes=False)
@@ -140,7 +206,7 @@ def read_urdf(data: bytes, name: str = "<urdf>") -> Robot:
         raise UrdfError(Diagnostic(f"not a URDF robot yourdfpy can read: {exc}",
                                    _span(source, root))) from None
     errors = ErrorCollector()
-    for problem in _problems(urdf, elements, source):
+    for problem in _problems(urdf, elements, source) + _physics(urdf, elements, source):
         errors.add(problem)
     links = {link.name: link for link in urdf.robot.links}
     children = {j.child for j in urdf.robot.joints}

@@ -44,8 +44,9 @@ class Body:
         tensor = np.asarray(self.inertia, dtype=float)
         if tensor.shape != (3, 3) or not np.allclose(tensor, tensor.T, atol=1e-12):
             raise ValueError("an inertia tensor is a symmetric 3x3 matrix")
-        if self.mass < 0:
-            raise ValueError("a mass is not negative")
+        if not (self.mass >= 0 and np.all(np.isfinite(tensor)) and
+                np.all(np.isfinite(self.centre))):
+            raise ValueError("a mass is a number not negative, a centre and a tensor finite")
 
     def moved(self, rotation, offset) -> "Body":
         """The same body described in the frame where this link's frame has ``rotation``
@@ -112,7 +113,7 @@ class Joint:
     def __post_init__(self):
         if self.kind not in JOINT_KINDS:
             raise ValueError(f"a joint is one of {', '.join(JOINT_KINDS)}, not {self.kind!r}")
-        if abs(float(np.linalg.norm(self.axis)) - 1) > 1e-9:
+        if not abs(float(np.linalg.norm(self.axis)) - 1) <= 1e-9:       # (NaN too)
             raise ValueError(f"joint {self.name}: the axis {self.axis} is not a unit vector")
         r = np.asarray(self.rotation, dtype=float)
         if not np.allclose(r @ r.T, np.eye(3), atol=1e-9) or np.linalg.det(r) < 0:

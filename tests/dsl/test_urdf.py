@@ -81,3 +81,25 @@ def test_every_command_reads_urdf_and_reports_its_problems(tmp_path, capsys):
     assert "coordinates shoulder, elbow_1, slide" in text
     assert "frame J_elbow_1 = euler(upper, zyx, -0.3, 0.1, pi/2)" in text
     assert main(["convert", str(tmp_path / "arm3.dyn")]) == 2       # not a URDF
+
+
+def test_numbers_and_bodies_no_robot_can_have_are_refused_at_their_elements():
+    text = (HEAD
+            + '  <link name="a"><inertial><mass value="-1"/><inertia ixx="1" iyy="1" '
+              'izz="5" ixy="0" ixz="0" iyz="0"/></inertial></link>\n'
+            + '  <link name="b"><inertial><mass value="nan"/></inertial></link>\n'
+            + _joint("j1", "revolute", "base", "a", '<axis xyz="0 0 0"/>')
+            + _joint("j2", "revolute", "a", "b", '<origin xyz="1 x 0"/><axis xyz="0 0 1"/>')
+            + "</robot>\n")
+    with pytest.raises(UrdfError) as caught:          # numbers first: yourdfpy reads them
+        read_urdf(text.encode(), "bad.urdf")
+    assert [(d.span.line, d.message) for d in caught.value.diagnostics] == [
+        (5, '<mass value="nan">: not 1 finite number'),
+        (7, '<origin xyz="1 x 0">: not 3 finite numbers')]
+    text = text.replace('"nan"', '"1"').replace('"1 x 0"', '"1 0 0"')
+    with pytest.raises(UrdfError) as caught:
+        read_urdf(text.encode(), "bad.urdf")
+    messages = [(d.span.line, d.message.split(":")[1].strip()[:20])
+                for d in caught.value.diagnostics]
+    assert messages == [(4, "the mass -1 is negat"), (4, "no rigid body has th"),
+                        (6, "the axis has length ")]
