@@ -14,7 +14,8 @@ Examples
 >>> robot = Robot("arm", "world", (Joint("shoulder", "revolute", -1, "arm", (0.0, 1.0, 0.0),
 ...                                      rod, damping=0.1),))
 >>> print(robot_dsl(robot))                 # doctest: +NORMALIZE_WHITESPACE
-# Robot arm: 1 joint (shoulder), converted by dynsym convert.
+# Robot arm.
+# 1 joint (shoulder), converted by dynsym convert.
 constants g = 9.81
 coordinates shoulder
 frame world
@@ -46,6 +47,8 @@ from .builder import RESERVED
 from .urdf import dsl_name
 
 AXES = "xyz"
+#: The longest line a statement is written on before it is continued.
+WIDTH = 88
 #: Angles from a rotation matrix are exact to about this (absolute, radians).
 ANGLE_ROUNDING = 1e-15
 
@@ -101,6 +104,28 @@ def _axis(axis, frame: str) -> str:
         return AXES[i] if axis[i] > 0 else f"-{frame}.{AXES[i]}"
     squares = " + ".join(f"{number(c)}^2" for c in axis if c)
     return f"({_vector(axis, frame)})/sqrt({squares})"
+
+
+def wrapped(line: str, width: int = WIDTH) -> str:
+    """A statement continued (``\\``) on indented lines after commas, each line at most
+    about ``width`` characters (a longer piece stays whole).
+
+    >>> print(wrapped("constants a = 1, b = 2, c = 3", 20))
+    constants a = 1, \\
+        b = 2, c = 3
+    """
+    if len(line) <= width or line.startswith("#"):
+        return line
+    lines, current = [], ""
+    for piece in line.split(", "):
+        candidate = f"{current}, {piece}" if current else piece
+        if current and len(candidate) + 3 > width:
+            lines.append(current + ",")
+            current = piece
+        else:
+            current = candidate
+    lines.append(current)
+    return " \\\n    ".join(lines)
 
 
 class _Names:
@@ -186,8 +211,8 @@ class _Writer:
     def text(self, source: str) -> str:
         robot = self.robot
         count = f"{robot.dof} joint{'s' * (robot.dof != 1)} ({', '.join(self.coords)})"
-        lines = [f"# Robot {robot.name}: {count}, converted"
-                 + (f" from {source}" if source else "") + " by dynsym convert.",
+        lines = [f"# Robot {robot.name}" + (f" from {source}" if source else "") + ".",
+                 f"# {count}, converted by dynsym convert.",
                  f"constants g = {number(math.sqrt(sum(c * c for c in robot.gravity)))}",
                  f"coordinates {', '.join(self.coords)}", f"frame {self.base}",
                  f"point {self.origins[-1]}"]
@@ -197,7 +222,7 @@ class _Writer:
         lines += ["", f"gravity -g*({_vector(-g, self.base)})" if np.count_nonzero(g) > 1
                   else "gravity " + combination([(c, f"g*{self.base}.{a}")
                                                  for c, a in zip(g, AXES)]), "eom kane"]
-        return "\n".join(lines)
+        return "\n".join(map(wrapped, lines))
 
     def _constants(self, owner: str, values: dict, out: list) -> list:
         """Names of the nonzero ``values`` (quantity to number) declared as constants
