@@ -56,7 +56,11 @@ ANGLE_ROUNDING = 1e-15
 def number(x: float, tolerance: float = 0.0) -> str:
     """The shortest decimal within a few units in the last place of ``|x|`` (or within
     ``tolerance``; the caller writes the sign): ``2`` for ``2.0``, ``0.4`` for
-    ``0.4000000000000001``."""
+    ``0.4000000000000001``.
+
+    >>> number(0.4000000000000001), number(-2.0), number(2.6279e-13)
+    ('0.4', '2', '2.6279e-13')
+    """
     x = abs(float(x))
     text = next((t for t in (f"{x:.{d}g}" for d in range(1, 18))
                  if abs(float(t) - x) <= max(4e-16 * x, tolerance)), repr(x))
@@ -64,7 +68,11 @@ def number(x: float, tolerance: float = 0.0) -> str:
 
 
 def angle(x: float) -> str:
-    """An angle, exactly as a multiple of pi/12 where it is one to 1e-12."""
+    """An angle, exactly as a multiple of pi/12 where it is one to 1e-12.
+
+    >>> angle(1.5707963267948966), angle(-2.356194490192345), angle(0.3)
+    ('pi/2', '-3*pi/4', '0.3')
+    """
     k = round(x / (math.pi / 12))
     if abs(x - k * math.pi / 12) > 1e-12:
         return ("-" if x < 0 else "") + number(x, ANGLE_ROUNDING)

@@ -74,6 +74,11 @@ class Range:
         ------
         ValueError
             Saying what was expected.
+
+        Examples
+        --------
+        >>> Range.parse("k=1:10:4").values, Range.parse("c=0.5").values
+        ([1.0, 4.0, 7.0, 10.0], [0.5])
         """
         name, sep, span = text.partition("=")
         parts = span.split(":")
@@ -89,7 +94,7 @@ class Range:
 
     @property
     def values(self) -> list:
-        return list(np.linspace(self.start, self.stop, self.count))
+        return [float(v) for v in np.linspace(self.start, self.stop, self.count)]
 
 
 @dataclass(frozen=True)
@@ -110,7 +115,11 @@ class Spec:
     settings: Settings = field(default_factory=lambda: Settings(rtol=1e-6, atol=1e-8))
 
     def rows(self) -> list:
-        """Each row's values of the ranged constants, by name."""
+        """Each row's values of the ranged constants, by name.
+
+        >>> Spec((Range("k", 1, 2, 2), Range("c", 0, 1, 2))).rows()
+        [{'k': 1.0, 'c': 0.0}, {'k': 1.0, 'c': 1.0}, {'k': 2.0, 'c': 0.0}, {'k': 2.0, 'c': 1.0}]
+        """
         names = [r.name for r in self.ranges]
         if self.random:
             rng = np.random.default_rng(self.seed)
