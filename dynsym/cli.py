@@ -65,22 +65,39 @@ def _derive(args) -> int:
 def _latex(args) -> int:
     if args.pdf and (args.format != "latex" or not args.output):
         raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex)")
+    if args.recursive and Path(args.file).suffix.lower() != ".urdf":
+        raise DynsymError(f"{args.file}: --recursive writes a robot's (.urdf) recursive "
+                          "dynamics")
+    from .output.pdf import compile_pdf
+    report = (_robot_document if args.recursive else _document)(args)
+    _emit(report, args.output)
+    if args.pdf:
+        with args.phases.phase("typesetting the PDF"):
+            compile_pdf(report, Path(args.output).with_suffix(".pdf"))
+    return EXIT_OK
+
+
+def _document(args) -> str:
+    """The worked solution of ``args.file``: its closed-form derivation."""
     from . import derive, load, source_text
     from .output.document import document
-    from .output.pdf import compile_pdf
     phase = args.phases.phase
     with phase(f"reading {args.file}"):
         model = load(args.file)
     with phase("deriving"):
         results = derive(model, method=args.method, explain=True)
     with phase("writing the document"):
-        source = source_text(args.file)
-        report = document(model, results, source, args.format)
-    _emit(report, args.output)
-    if args.pdf:
-        with phase("typesetting the PDF"):
-            compile_pdf(report, Path(args.output).with_suffix(".pdf"))
-    return EXIT_OK
+        return document(model, results, source_text(args.file), args.format)
+
+
+def _robot_document(args) -> str:
+    """The recursive dynamics of the robot ``args.file`` (a URDF)."""
+    from .dsl.robot_text import robot_dsl
+    from .dsl.urdf import read_urdf
+    from .output.robot import robot_document
+    robot = read_urdf(Path(args.file).read_bytes(), args.file)
+    with args.phases.phase("writing the document"):
+        return robot_document(robot, robot_dsl(robot, Path(args.file).name), args.format)
 
 
 def _convert(args) -> int:
@@ -306,6 +323,9 @@ def _parser() -> argparse.ArgumentParser:
                                  "a LaTeX document (default) or Markdown with $$ math")
     latex_cmd.add_argument("--pdf", action="store_true",
                            help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex)")
+    latex_cmd.add_argument("--recursive", action="store_true",
+                           help="for a robot's .urdf: its recursive Newton-Euler and "
+                                "composite-rigid-body algorithms instead of the closed form")
     latex_cmd.set_defaults(run=_latex)
     eigen_cmd = commands.add_parser(
         "eigenvalues", help="linearize about an instant (with constraints) and give the "
