@@ -105,6 +105,27 @@ def _derived(args, source: bytes, key: str, progress):
                     events=options.events, progress=progress, rhs=rhs)
 
 
+def _recursive(args, source: bytes, progress):
+    """The motion of the robot ``args.file`` (a URDF) from its recursive dynamics."""
+    from ..dsl.urdf import read_urdf
+    from ..errors import DynsymError
+    from .robot_motion import simulate_robot, torque_expressions
+
+    if Path(args.file).suffix.lower() != ".urdf" or args.set or args.method or args.backend:
+        raise DynsymError("--recursive simulates a robot's .urdf (with --torque, --init, "
+                          "no --set, --method or --backend)")
+    robot = read_urdf(source, args.file)
+    initial = {}
+    for text in args.init:
+        name, _, value = (part.strip() for part in text.partition("="))
+        try:
+            initial[name] = float(value)
+        except ValueError:
+            raise DynsymError(f"--init {text!r}: a joint or rate and a number") from None
+    return simulate_robot(robot, torque_expressions(robot, args.torque), initial, args.t_end,
+                          args.samples, Settings(rtol=args.rtol, atol=args.atol), progress)
+
+
 def run_simulate(args) -> int:
     """Simulate ``args.file`` (from the cache when it was prepared before with the same
     equation options), write what was asked for; return the exit status."""
@@ -113,7 +134,8 @@ def run_simulate(args) -> int:
     key = prepared.cache_key(source, _equation_options(args))
     show = args.progress or (args.progress is None and sys.stderr.isatty())
     progress = progress_bar() if show else None
-    trajectory = _cached(args, key, progress) or _derived(args, source, key, progress)
+    trajectory = _recursive(args, source, progress) if args.recursive else (
+        _cached(args, key, progress) or _derived(args, source, key, progress))
     written = time.perf_counter()
     for path, write in ((args.out, trajectory.to_csv), (args.plot, trajectory.plot),
                         (args.animate, trajectory.animate)):
@@ -149,4 +171,9 @@ def add_simulate(commands) -> None:
     cmd.add_argument("--animate", metavar="GIF", help="animate the points")
     cmd.add_argument("--progress", action="store_true", default=None,
                      help="show a progress bar (default: when stderr is a terminal)")
+    cmd.add_argument("--recursive", action="store_true",
+                     help="a robot's .urdf: integrate its recursive dynamics (no closed form)")
+    cmd.add_argument("--torque", action="append", default=[], metavar="JOINT=EXPR",
+                     help="with --recursive: a joint's torque, an expression of the joints' "
+                          "coordinates, rates and t")
     cmd.set_defaults(run=run_simulate)
