@@ -36,7 +36,7 @@ sys.path[:0] = [str(Path(__file__).resolve().parents[1]), str(Path(__file__).res
 from eom_derivation import DSL  # noqa: E402
 from tests.robots import example_urdf  # noqa: E402
 
-from dynsym.dsl.urdf import read_urdf  # noqa: E402
+from dynsym.build.urdf import read_urdf  # noqa: E402
 from dynsym.numeric import compiled  # noqa: E402
 from dynsym.numeric.robot import RobotFunctions, robot_source  # noqa: E402
 

@@ -31,7 +31,7 @@ import os
 import sys
 from pathlib import Path
 
-from . import __version__
+from .version import __version__
 from .choices import RegistryNames, add_choice
 from .errors import DynsymError, printable
 from .numeric.command import add_simulate
@@ -92,17 +92,20 @@ def _document(args) -> str:
 
 def _robot_document(args) -> str:
     """The recursive dynamics of the robot ``args.file`` (a URDF)."""
-    from .dsl.robot_text import robot_dsl
-    from .dsl.urdf import read_urdf
+    from .build.robot_text import robot_dsl
+    from .build.urdf import read_urdf
+    from .eom import recursive
     from .output.robot import robot_document
     robot = read_urdf(Path(args.file).read_bytes(), args.file)
     with args.phases.phase("writing the document"):
-        return robot_document(robot, robot_dsl(robot, Path(args.file).name), args.format)
+        programs = recursive.inverse_dynamics(robot), recursive.mass_matrix(robot)
+        return robot_document(robot, robot_dsl(robot, Path(args.file).name), programs,
+                              args.format)
 
 
 def _convert(args) -> int:
-    from .dsl.robot_text import joint_torques, robot_dsl
-    from .dsl.urdf import read_urdf
+    from .build.robot_text import joint_torques, robot_dsl
+    from .build.urdf import read_urdf
     if Path(args.file).suffix.lower() != ".urdf":
         raise DynsymError(f"{args.file}: dynsym convert reads a robot's .urdf file")
     robot = read_urdf(Path(args.file).read_bytes(), args.file)
@@ -123,7 +126,7 @@ def _convert_parser(commands) -> None:
 
 def _robot_code(args) -> int:
     """``dynsym code ROBOT.urdf --lang c``: the robot's dynamics functions in C."""
-    from .dsl.urdf import read_urdf
+    from .build.urdf import read_urdf
     from .numeric.robot import robot_source
     robot = read_urdf(Path(args.file).read_bytes(), args.file)
     _emit(robot_source(robot), args.output)

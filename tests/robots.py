@@ -1,5 +1,5 @@
 """Robots the tests share: URDFs of the example-robot-data package (Panda with its fingers
-welded, UR5, the double pendulum), ``tests/dsl/urdf/arm3.urdf``, and Pinocchio's values at
+welded, UR5, the double pendulum), ``tests/build/urdf/arm3.urdf``, and Pinocchio's values at
 random signed states."""
 
 from importlib import metadata
@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-ARM3 = Path(__file__).parent / "dsl" / "urdf" / "arm3.urdf"
+ARM3 = Path(__file__).parent / "build" / "urdf" / "arm3.urdf"
 #: The URDFs of example-robot-data, under its share folder.
 EXAMPLES = {"panda": "panda_description/urdf/panda.urdf",
             "ur5": "ur_description/urdf/ur5_robot.urdf",

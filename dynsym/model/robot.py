@@ -1,6 +1,6 @@
 """A fixed-base robot as a tree of joints, each carrying the rigid body of its child link
 (links welded by fixed joints merged in), in numbers: what the robot-dynamics algorithms
-(:mod:`dynsym.eom.recursive`) and the DSL writer (:mod:`dynsym.dsl.robot_text`) read.
+(:mod:`dynsym.eom.recursive`) and the DSL writer (:mod:`dynsym.build.robot_text`) read.
 
 Conventions (those of URDF): a joint's ``rotation`` and ``offset`` place the joint frame in
 its parent link's frame (``p_parent = rotation @ p_joint + offset``); the joint moves the

@@ -89,7 +89,7 @@ def _cached(args, key: str, progress):
 def _derived(args, source: bytes, key: str, progress):
     """Parse, derive, compile (or load the compiled module), run; store the entry ``key``
     for the next run when the result can be cached."""
-    from .. import load
+    from ..build.source import load
     from .options import simulation_options
     from .rhs import make_rhs
     from .simulation import simulate
@@ -107,7 +107,7 @@ def _derived(args, source: bytes, key: str, progress):
 
 def _recursive(args, source: bytes, progress):
     """The motion of the robot ``args.file`` (a URDF) from its recursive dynamics."""
-    from ..dsl.urdf import read_urdf
+    from ..build.urdf import read_urdf
     from ..errors import DynsymError
     from .robot_motion import simulate_robot, torque_expressions
 

@@ -34,7 +34,7 @@ from typing import Callable
 import numpy as np
 import symengine as se
 
-from ..dsl.urdf import dsl_name
+from ..build.urdf import dsl_name
 from ..eom import recursive
 from ..model.robot import Robot
 from . import compiled

@@ -78,8 +78,8 @@ def torque_expressions(robot: Robot, texts) -> dict:
     >>> torque_expressions(robot, ["j1=-2*(j1 - 1) - j1' + sin(t)"])
     {'j1': -2*q_j1 - v_j1 + sin(t) + 2}
     """
-    from .. import parse
-    from ..dsl.robot_text import joint_torques, robot_dsl
+    from ..build.source import parse
+    from ..build.robot_text import joint_torques, robot_dsl
     from ..model.symbols import coordinate, derivative
     from .options import expression
 

@@ -206,7 +206,7 @@ def prepare(data: bytes, name: str, spec: Spec) -> Study:
     """
     import sympy as sp
 
-    from .. import parse, source_text
+    from ..build.source import parse, source_text
     from .options import expression, simulation_options
     from .rhs import make_rhs
 

@@ -1,5 +1,6 @@
 """A robot's dynamics as a document in the recursive form, where the closed form explodes:
-the robot as its DSL file, then the programs of :mod:`dynsym.eom.recursive` line by line
+the robot as its DSL file, then the programs of :mod:`dynsym.eom.recursive` (given: the
+output layer sits below the engines) line by line
 (each link's velocity, acceleration, force and composite inertia a named intermediate
 ``x_k``; numbers to :data:`DIGITS` significant digits), the joint forces and the mass
 matrix's entries, and forward dynamics.
@@ -9,7 +10,9 @@ Examples
 >>> from dynsym.model.robot import Body, Joint, Robot
 >>> rod = Body(2.0, (0.0, 0.0, -1.0), ((0.0,) * 3,) * 3)
 >>> robot = Robot("pendulum", "world", (Joint("q", "revolute", -1, "arm", (0, 1, 0), rod),))
->>> doc = robot_document(robot, "coordinates q", "markdown")
+>>> from dynsym.eom import recursive
+>>> programs = recursive.inverse_dynamics(robot), recursive.mass_matrix(robot)
+>>> doc = robot_document(robot, "coordinates q", programs, "markdown")
 >>> [line for line in doc.splitlines() if line.startswith("M_{")]
 ['M_{q q} &= 2']
 """
@@ -18,7 +21,6 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..eom import recursive
 from ..model.robot import Robot
 from ..model.symbols import coordinate, derivative
 from .document import WRITERS
@@ -50,7 +52,7 @@ def _plain(robot: Robot) -> dict:
     return out
 
 
-def _rows(program: recursive.StraightLine, labels: dict, robot: Robot) -> list:
+def _rows(program, labels: dict, robot: Robot) -> list:
     """``x_k = ...`` for each assignment, then ``label = ...`` for each labelled output."""
     inputs = _plain(robot)
 
@@ -67,8 +69,11 @@ def _rows(program: recursive.StraightLine, labels: dict, robot: Robot) -> list:
     return rows
 
 
-def robot_document(robot: Robot, dsl: str, fmt: str = "latex") -> str:
-    """The document of ``robot`` (``dsl``: its DSL file, listed) as LaTeX or Markdown."""
+def robot_document(robot: Robot, dsl: str, programs, fmt: str = "latex") -> str:
+    """The document of ``robot`` (``dsl``: its DSL file, listed) as LaTeX or Markdown;
+    ``programs`` are its :class:`~dynsym.eom.recursive.StraightLine` programs of the
+    inverse dynamics and of the mass matrix."""
+    inverse, mass_matrix = programs
     writer = WRITERS[fmt]()
     names = robot.coordinates
     tau = {i: rf"\tau_{{{latex(coordinate(n))}}}" for i, n in enumerate(names)}
@@ -80,8 +85,8 @@ def robot_document(robot: Robot, dsl: str, fmt: str = "latex") -> str:
         writer.paragraph(f"{robot.dof} joints ({', '.join(names)}), as a DSL file:"),
         writer.listing(dsl),
         writer.section("Inverse dynamics"), writer.paragraph(RNEA),
-        writer.math(_rows(recursive.inverse_dynamics(robot), tau, robot)),
+        writer.math(_rows(inverse, tau, robot)),
         writer.section("The mass matrix"), writer.paragraph(CRBA),
-        writer.math(_rows(recursive.mass_matrix(robot), mass, robot)),
+        writer.math(_rows(mass_matrix, mass, robot)),
         writer.section("Forward dynamics"), writer.paragraph(FORWARD),
         writer.end()])

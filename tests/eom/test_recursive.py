@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import symengine as se
 
-from dynsym.dsl.urdf import read_urdf
+from dynsym.build.urdf import read_urdf
 from dynsym.eom import recursive
 from dynsym.model.robot import Body, Joint, Robot
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from dynsym.cli import main
-from dynsym.dsl.urdf import read_urdf
+from dynsym.build.urdf import read_urdf
 from dynsym.numeric.compiled import compiler
 from dynsym.numeric.robot import RobotFunctions
 

@@ -9,7 +9,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from dynsym.cli import main
-from dynsym.dsl.urdf import read_urdf
+from dynsym.build.urdf import read_urdf
 from dynsym.errors import DynsymError
 from dynsym.numeric.compiled import compiler
 from dynsym.numeric.robot import RobotFunctions

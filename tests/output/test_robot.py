@@ -6,7 +6,8 @@ import shutil
 import pytest
 
 from dynsym.cli import main
-from dynsym.dsl.urdf import read_urdf
+from dynsym.build.urdf import read_urdf
+from dynsym.eom import recursive
 from dynsym.model.symbols import coordinate
 from dynsym.output.printing import latex
 from dynsym.output.robot import robot_document
@@ -16,7 +17,8 @@ from ..robots import ARM3
 
 def test_the_document_writes_every_joint_force_and_mass_matrix_entry():
     robot = read_urdf(ARM3.read_bytes())
-    doc = robot_document(robot, "coordinates shoulder, elbow_1, slide", "markdown")
+    programs = recursive.inverse_dynamics(robot), recursive.mass_matrix(robot)
+    doc = robot_document(robot, "coordinates shoulder, elbow_1, slide", programs, "markdown")
     shown = {n: latex(coordinate(n)) for n in robot.coordinates}
     for name in robot.coordinates:
         label = r"\tau_{" + shown[name] + "} &= "

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import dynsym
-from dynsym.dsl.robot_text import angle, combination, number
+from dynsym.build.robot_text import angle, combination, number
 from dynsym.numeric.rhs import make_rhs
 
 from ..robots import ARM3, configuration, example_urdf, pinocchio_model, relative, states
@@ -44,8 +44,8 @@ def test_the_converted_file_moves_as_pinocchio_says(name, tmp_path):
 def test_joint_torques_drive_the_simulation_as_the_recursive_dynamics_say(tmp_path):
     from scipy.integrate import solve_ivp
 
-    from dynsym.dsl.robot_text import joint_torques, robot_dsl
-    from dynsym.dsl.urdf import read_urdf
+    from dynsym.build.robot_text import joint_torques, robot_dsl
+    from dynsym.build.urdf import read_urdf
     from dynsym.numeric.robot import RobotFunctions
     from dynsym.numeric.simulation import simulate
 

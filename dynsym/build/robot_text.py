@@ -182,8 +182,8 @@ def joint_torques(robot: Robot, texts) -> dict:
     {'j1': "-2*(j1 - 1) - 0.5*j1'"}
     """
     from ..errors import Diagnostic, ModelError
-    from ..expr.nodes import unparse
-    from .parser import parse_expression
+    from ..dsl.nodes import unparse
+    from ..dsl.parser import parse_expression
 
     torques = {}
     for text in texts:

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from dynsym.cli import main
-from dynsym.dsl.urdf import UrdfError, dsl_name, read_urdf
+from dynsym.build.urdf import UrdfError, dsl_name, read_urdf
 from dynsym.errors import DynsymError
 
 from ..robots import ARM3
