@@ -43,6 +43,20 @@ particle P, mass m
 gravity -g*N.y
 {extra}"""
 
+def oscillator(constants: str = "m, k, c", extra: str = "") -> str:
+    """A mass m on a spring (stiffness k) and a damper (c) along N.x from O; ``constants``
+    declares m, k and c (with their values), ``extra`` lines follow."""
+    return f"""constants {constants}
+coordinates x
+frame N
+point O
+point P = O + x*N.x
+particle P, mass m
+spring P, O: k
+damper P, O: c
+{extra}"""
+
+
 #: An Atwood machine whose pulley (a disc of mass mp, radius a) turns with the string: x is
 #: A's height (B's is -x), beta the pulley's angle; x'' = g*(m2 - m1)/(m1 + m2 + mp/2).
 ATWOOD_PULLEY = """

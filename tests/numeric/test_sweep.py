@@ -13,20 +13,13 @@ from dynsym.errors import DynsymError
 from dynsym.numeric.compiled import compiler
 from dynsym.numeric.sweep import Range, Spec, run_study
 
+from ..models import oscillator
+
 pytestmark = pytest.mark.skipif(compiler() is None,
                                 reason="no C compiler: dynsym sweep is NOT tested")
 
 #: x'' = -(k x + c x')/m from x = 1 at rest.
-OSCILLATOR = b"""constants m = 1, k = 1, c = 0
-coordinates x
-frame N
-point O
-point P = O + x*N.x
-particle P, mass m
-spring P, O: k
-damper P, O: c
-initial x = 1, x' = 0
-"""
+OSCILLATOR = oscillator("m = 1, k = 1, c = 0", "initial x = 1, x' = 0\n").encode()
 
 
 def _exact(m, k, c, t):
