@@ -114,6 +114,15 @@ class Spec:
     samples: int = 201
     settings: Settings = field(default_factory=lambda: Settings(rtol=1e-6, atol=1e-8))
 
+    def __post_init__(self):
+        problems = [text for text, bad in (
+            (f"--random {self.random}: not a count of rows", self.random < 0),
+            (f"--t-end {self.t_end:g}: not after t = 0", not self.t_end > 0),
+            (f"--samples {self.samples}: fewer than 2 output times", self.samples < 2))
+            if bad]
+        if problems:
+            raise ModelError([Diagnostic(text) for text in problems])
+
     def rows(self) -> list:
         """Each row's values of the ranged constants, by name.
 
@@ -265,6 +274,9 @@ def run_study(data: bytes, name: str, spec: Spec, jobs: int | None = 1, schedule
     the fraction of rows done.
     """
     rows = spec.rows()
+    if jobs is not None and jobs < 1:
+        raise ModelError(Diagnostic(f"--jobs {jobs}: not a number of processes",
+                                    expected="1 or more"))
     if scheduler is not None:
         done = _on_dask(data, name, spec, rows, scheduler, progress)
     else:

@@ -119,3 +119,11 @@ def test_a_robot_is_swept_from_its_urdf():
     table = run_study(data, "double_pendulum.urdf", spec)
     assert table["status"] == ["ok", "ok"]
     assert table["joint1 final"][0] != table["joint1 final"][1]     # the damping counts
+
+
+def test_counts_times_and_jobs_out_of_range_are_refused():
+    with pytest.raises(DynsymError) as caught:
+        Spec(random=-5, t_end=-1, samples=1)
+    assert len(caught.value.diagnostics) == 3
+    with pytest.raises(DynsymError, match="--jobs -1"):
+        run_study(OSCILLATOR, "osc.dyn", Spec(t_end=0.1), jobs=-1)
