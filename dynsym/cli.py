@@ -108,7 +108,7 @@ def _convert(args) -> int:
     from .build.urdf import read_urdf
     if Path(args.file).suffix.lower() != ".urdf":
         raise DynsymError(f"{args.file}: dynsym convert reads a robot's .urdf file")
-    robot = read_urdf(Path(args.file).read_bytes(), args.file)
+    robot = read_urdf(Path(args.file).read_bytes(), args.file, args.weld)
     _emit(robot_dsl(robot, Path(args.file).name, joint_torques(robot, args.torque)),
           args.output)
     return EXIT_OK
@@ -121,6 +121,8 @@ def _convert_parser(commands) -> None:
     cmd.add_argument("--torque", action="append", default=[], metavar="JOINT=EXPR",
                      help="a joint's torque (force, prismatic) as an expression of the "
                           "coordinates, rates, constants and t, e.g. j1=-5*(j1 - 1) - j1'")
+    cmd.add_argument("--weld", action="append", default=[], metavar="JOINT",
+                     help="read this joint as fixed (a gripper's fingers, a mimic joint)")
     cmd.set_defaults(run=_convert)
 
 

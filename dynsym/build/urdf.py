@@ -5,8 +5,8 @@ named after the joints (characters a DSL name cannot hold replaced by ``_``); a 
 by a fixed joint is merged into its parent's body (and the joints below it carry the weld's
 placement). Joint origins (``xyz``/``rpy``), axes, limits and damping and the inertials with
 their own origin and ``rpy`` are kept. Floating and planar joints, mimic joints and closed
-loops are refused at the element's line, every one in the file at once; so is XML that is
-not well formed.
+loops are refused at the element's line, every one in the file at once (joints named to be
+welded are read as fixed); so is XML that is not well formed.
 
 Examples
 --------
@@ -183,13 +183,15 @@ def _problems(urdf, elements, source: Source) -> list:
     return problems
 
 
-def read_urdf(data: bytes, name: str = "<urdf>") -> Robot:
-    """The robot described by the URDF text ``data`` (from the file ``name``).
+def read_urdf(data: bytes, name: str = "<urdf>", welded=()) -> Robot:
+    """The robot described by the URDF text ``data`` (from the file ``name``), the joints
+    named in ``welded`` made fixed (a gripper's fingers, a mimic joint: ``--weld``).
 
     Raises
     ------
     UrdfError
-        With every unsupported element at its line, or where the XML is not well formed.
+        With every unsupported element at its line, or where the XML is not well formed;
+        naming a joint to weld that the file does not have.
     """
     import yourdfpy
 
@@ -206,6 +208,13 @@ def read_urdf(data: bytes, name: str = "<urdf>") -> Robot:
         raise UrdfError(Diagnostic(f"not a URDF robot yourdfpy can read: {exc}",
                                    _span(source, root))) from None
     errors = ErrorCollector()
+    names = [j.name for j in urdf.robot.joints]
+    for joint in urdf.robot.joints:
+        if joint.name in welded:
+            joint.type, joint.mimic = "fixed", None
+    for missing in sorted(set(welded) - set(names)):
+        errors.add(Diagnostic(f"--weld {missing}: no such joint in {name}",
+                              expected="one of " + ", ".join(names)))
     for problem in _problems(urdf, elements, source) + _physics(urdf, elements, source):
         errors.add(problem)
     links = {link.name: link for link in urdf.robot.links}

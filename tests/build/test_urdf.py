@@ -103,3 +103,18 @@ def test_numbers_and_bodies_no_robot_can_have_are_refused_at_their_elements():
                 for d in caught.value.diagnostics]
     assert messages == [(4, "the mass -1 is negat"), (4, "no rigid body has th"),
                         (6, "the axis has length ")]
+
+
+def test_welded_joints_are_read_as_fixed(tmp_path, capsys):
+    robot = read_urdf(ARM3.read_bytes(), "arm3.urdf", welded=("slide",))
+    assert robot.coordinates == ("shoulder", "elbow_1")
+    assert robot.joints[1].body.mass == pytest.approx(0.8 + 0.3 + 0.5)     # slider welded
+    with pytest.raises(UrdfError, match="--weld wrist: no such joint"):
+        read_urdf(ARM3.read_bytes(), "arm3.urdf", welded=("wrist",))
+    text = _joint("one", "revolute", "base", "a", '<axis xyz="0 0 1"/>') + _joint(
+        "two", "prismatic", "a", "b", '<axis xyz="1 0 0"/><mimic joint="one"/>')
+    path = tmp_path / "mimic.urdf"
+    path.write_text(HEAD + _links("a", "b") + text + "</robot>\n")
+    assert main(["convert", str(path)]) == 2 and "mimic" in capsys.readouterr().err
+    assert main(["convert", str(path), "--weld", "two"]) == 0
+    assert "coordinates one\n" in capsys.readouterr().out
