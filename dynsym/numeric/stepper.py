@@ -74,9 +74,11 @@ def _tolerances(atol, n: int) -> list:
 
 
 def dopri5(module, y0, p, t_out, settings: Settings = Settings(), events=(),
-           progress=None) -> Solution:
+           progress=None, flat: bool = False) -> Solution:
     """Integrate in C with the stepper of the cffi ``module`` (a compiled right-hand
-    side); ``t_out`` are the increasing output times, the first the initial time.
+    side); ``t_out`` are the increasing output times, the first the initial time. With
+    ``flat``, the solution's ``y`` is one list, the states row after row (what the
+    compiled outputs read: no list per time).
 
     ``events`` are :class:`Event` values (their expressions are already in ``module``).
     ``progress`` (optional) is called with the time reached, about
@@ -101,10 +103,12 @@ def dopri5(module, y0, p, t_out, settings: Settings = Settings(), events=(),
         ffi.callback("void(double)", progress) if progress else ffi.NULL, PROGRESS_REPORTS)
     kept = stats[3]
     times = [float(x) for x in t_out[:kept]]
-    states = [ffi.unpack(y_out + i * n, n) for i in range(kept)]
+    states = ffi.unpack(y_out, kept * n) if flat else [ffi.unpack(y_out + i * n, n)
+                                                         for i in range(kept)]
     if status == 1:     # end on the event itself
         times.append(reached[0])
-        states.append(ffi.unpack(y_end, n))
+        end = ffi.unpack(y_end, n)
+        states += end if flat else [end]
     recorded = tuple((event_index[i], event_t[i], ffi.unpack(event_y + i * n, n))
                      for i in range(found[0]))
     return Solution(times, states, recorded, status >= 0, DOPRI_STATUS[status], stats[0],

@@ -179,7 +179,7 @@ class Study:
         module = rhs.functions.module
         times = output_times(spec.t_end, spec.samples)
         events = [Event(None, label) for label in rhs.event_names]
-        solution = dopri5(module, list(y0), list(p), times, spec.settings, events)
+        solution = dopri5(module, list(y0), list(p), times, spec.settings, events, flat=True)
         out = {"status": "ok" if solution.success else solution.message,
                "steps": solution.steps}
         width = len(rhs.output_names)
@@ -189,7 +189,7 @@ class Study:
             flat = module.ffi.new("double[]", len(solution.t) * width)
             module.lib.dynsym_outputs_along(
                 len(solution.t), module.ffi.new("double[]", solution.t),
-                module.ffi.new("double[]", [v for row in solution.y for v in row]),
+                module.ffi.new("double[]", solution.y),
                 module.ffi.new("double[]", list(p)), flat)
             table = np.frombuffer(module.ffi.buffer(flat), dtype=float).reshape(-1, width)
             for j, text in enumerate(spec.records):
