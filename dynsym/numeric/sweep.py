@@ -341,15 +341,27 @@ def _on_dask(data: bytes, name: str, spec: Spec, rows: list, scheduler, progress
 
 
 def write_table(table: dict, path) -> None:
-    """Write ``table`` (columns by name) as Parquet (``.parquet``, needs pyarrow) or CSV.
+    """Write ``table`` (columns by name) as Parquet (``.parquet``, needs pyarrow) or CSV
+    (``-``: on standard output).
 
     Raises
     ------
     DynsymError
         For Parquet without pyarrow.
     """
+    import csv
+    import sys
     from pathlib import Path
 
+    from ..streams import is_stdio
+
+    def rows(out, **options) -> None:
+        writer = csv.writer(out, **options)
+        writer.writerow(list(table))
+        writer.writerows(zip(*table.values()))
+    if is_stdio(path):
+        rows(sys.stdout, lineterminator="\n")
+        return
     path = Path(path)
     if path.suffix.lower() == ".parquet":
         try:
@@ -360,9 +372,5 @@ def write_table(table: dict, path) -> None:
                               "or write CSV (-o results.csv)") from None
         pq.write_table(pa.table(table), str(path))
         return
-    import csv
-
     with open(path, "w", newline="", encoding="utf-8") as out:
-        writer = csv.writer(out)
-        writer.writerow(list(table))
-        writer.writerows(zip(*table.values()))
+        rows(out)
