@@ -93,6 +93,31 @@ def _forward_table(coordinates, speeds, q, u, a) -> dict:
     return table
 
 
+#: symengine's functions (by class name) that sympy rebuilds from converted arguments.
+_SYMPY_FUNCTIONS = {f.__name__: f for f in SYMENGINE_SAFE if f is not sp.exp}
+
+
+def _to_model(expr, symbols: dict, memo: dict, plain_to_model: dict):
+    """The symengine ``expr`` as sympy with the symbols named in ``symbols`` replaced by
+    their values: sums, products, powers and the functions of :data:`_SYMPY_FUNCTIONS`
+    rebuilt from their converted arguments (memoized in ``memo``), anything else converted
+    by symengine and substituted by ``plain_to_model``."""
+    done = memo.get(expr)
+    if done is not None:
+        return done
+    if isinstance(expr, se.Symbol) and expr.name in symbols:
+        done = symbols[expr.name]
+    elif expr.is_Add or expr.is_Mul or expr.is_Pow or (
+            expr.is_Function and type(expr).__name__ in _SYMPY_FUNCTIONS):
+        func = (sp.Add if expr.is_Add else sp.Mul if expr.is_Mul else sp.Pow if expr.is_Pow
+                else _SYMPY_FUNCTIONS[type(expr).__name__])
+        done = func(*[_to_model(a, symbols, memo, plain_to_model) for a in expr.args])
+    else:
+        done = sp.sympify(expr).xreplace(plain_to_model)
+    memo[expr] = done
+    return done
+
+
 class NeedsSympy(Exception):
     """An expression has a function symengine does not differentiate exactly."""
 
@@ -275,11 +300,16 @@ class State:
         """A column of model expressions, frozen, in the algebra."""
         return self.algebra.Matrix([self.convert(c) for c in components])
 
-    def back(self, expr) -> sp.Expr:
-        """An algebra expression as the model's sympy, thawed to functions of time."""
+    def back(self, expr, _memo: dict | None = None) -> sp.Expr:
+        """An algebra expression as the model's sympy, thawed to functions of time.
+
+        From symengine the tree is rebuilt node by node, each symbol straight to its model
+        object (no second pass substituting them) and each subtree converted once
+        (``_memo``, shared by the entries of one matrix)."""
         if not self.fast:
             return self.thaw(expr)
-        return sp.sympify(expr).xreplace(self._plain_to_model)
+        return _to_model(expr, self._symbol_to_model, {} if _memo is None else _memo,
+                         self._plain_to_model)
 
     @functools.cached_property
     def _plain_to_model(self) -> dict:
@@ -290,8 +320,14 @@ class State:
         table.update({sp.Symbol(frozen.name): thawed for thawed, frozen in self._forward.items()})
         return table
 
+    @functools.cached_property
+    def _symbol_to_model(self) -> dict:
+        """:attr:`_plain_to_model`'s symbols by name (as symengine names them)."""
+        return {k.name: v for k, v in self._plain_to_model.items() if isinstance(k, sp.Symbol)}
+
     def back_matrix(self, matrix) -> sp.ImmutableMatrix:
-        rows = [[self.back(e) for e in row] for row in matrix.tolist()]
+        memo: dict = {}
+        rows = [[self.back(e, memo) for e in row] for row in matrix.tolist()]
         return sp.ImmutableMatrix(rows)
 
     # ---- calculus in the algebra ----------------------------------------------------------

@@ -1,0 +1,75 @@
+"""The state's conversion of derived (symengine) expressions back to the model's sympy."""
+
+import pytest
+import sympy as sp
+import symengine as se
+
+import dynsym
+from dynsym.eom.state import State
+from dynsym.model.symbols import derivative
+
+from ..models import DOUBLE_PENDULUM
+
+#: A drive given in time, functions symengine differentiates, a constant of the model.
+DRIVEN = """
+constants m, k, c
+coordinates x, theta
+functions Omega
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + x*A.x
+particle P, mass m
+gravity -k*N.y
+"""
+
+
+def _state(source: str) -> State:
+    state = State.of(dynsym.parse(source))
+    assert state.fast
+    return state
+
+
+def _by_symengine(state: State, expr) -> sp.Expr:
+    """What symengine's own conversion and a substitution give (the reference)."""
+    return sp.sympify(expr).xreplace(state._plain_to_model)
+
+
+@pytest.mark.parametrize("source", [DOUBLE_PENDULUM, DRIVEN])
+def test_back_is_the_same_tree_as_symengines_conversion(source):
+    state = _state(source)
+    q, u, a = state.qs, state.us, state.accs
+    consts = [se.Symbol(c.name) for c in dynsym.parse(source).constants]
+    time = se.Symbol("t")
+    exprs = [
+        consts[0] * se.cos(q[0] - q[1]) * u[1] ** 2 - se.sin(q[1]) / consts[1],
+        se.exp(-consts[-1] * time) * se.atan2(q[0], q[1]) + se.log(2 + se.tan(q[1])) * a[0],
+        se.Rational(3, 2) * u[0] * u[1] + se.Float(0.25) * se.sinh(q[0]) ** -2,
+        se.Integer(0),
+    ]
+    matrix = se.Matrix([exprs])
+    converted = state.back_matrix(matrix)
+    for got, expr in zip(converted, exprs):
+        expected = _by_symengine(state, expr)
+        assert sp.srepr(got) == sp.srepr(expected)
+    assert converted[0].has(derivative(state.coordinates[1], 1))
+    assert converted[1].has(derivative(state.coordinates[0], 2))
+
+
+def test_back_reaches_a_prescribed_function():
+    state = _state(DRIVEN)
+    omega = se.Function("Omega")(se.Symbol("t"))
+    converted = state.back(state.qs[0] * omega)
+    model = dynsym.parse(DRIVEN)
+    assert converted == state.coordinates[0] * model.functions[0].function
+
+
+def test_a_shared_subtree_is_converted_once():
+    state = _state(DOUBLE_PENDULUM)
+    q = state.qs
+    shared = se.cos(q[0] - q[1])
+    memo: dict = {}
+    first = state.back(shared * q[0], memo)
+    second = state.back(shared + q[1], memo)
+    assert memo[shared] in first.args
+    assert memo[shared] in second.args
