@@ -36,6 +36,7 @@ from fractions import Fraction
 import symengine as se
 import sympy as sp
 
+from ..expr import harmonics
 from ..model.symbols import freeze
 
 #: Above this many operations, full ``simplify`` is too slow and only the cheap forms are
@@ -74,11 +75,6 @@ def tidy(expr) -> sp.Expr:
 
 
 # ---- equations of motion -------------------------------------------------------------------
-def _size(expr) -> int:
-    """Nodes in a symengine expression tree (the measure of "shorter")."""
-    return 1 + sum(_size(a) for a in expr.args)
-
-
 def _product(kind_a, a, kind_b, b):
     """``kind_a(a) * kind_b(b)`` as a sum of sines and cosines (``kind`` is se.sin/se.cos);
     symengine normalizes the signs of the arguments."""
@@ -101,12 +97,21 @@ def _harmonic(term):
 
 
 class Fourier:
-    """Products of sines and cosines as sums of sines and cosines (cached by product)."""
+    """Products of sines and cosines as sums of sines and cosines (cached by product), and
+    the other caches one simplification run shares: the size of each subtree and how
+    each factor splits (:meth:`split`)."""
 
     def __init__(self):
         self._cache = {}
         self._products = {}
-        self.angles = set()
+        self.angles = frozenset()
+        self._sizes: dict = {}
+        self._factors: dict = {}
+        self._angles: dict = {}        # symbol -> its number in harmonics' vectors
+        self._vectors: dict = {}
+        self._exact: dict = {}
+        self._monomials: dict = {}
+        self._symbols: dict = {}
 
     def products(self, kind, arg):
         """``kind(arg)`` by the addition formulas as a polynomial in sines and cosines of
@@ -122,7 +127,7 @@ class Fourier:
                 n = first.args[0] if first.is_Mul and first.args[0].is_Number else se.Integer(1)
                 angle = first / n
                 if not (n.is_integer and abs(n) > 1):
-                    self.angles |= arg.free_symbols
+                    self.angles = self.angles | arg.free_symbols
                     return kind(arg)
                 a = angle if n > 0 else -angle
                 b = first - a
@@ -147,20 +152,104 @@ class Fourier:
         return self._cache[factors]
 
 
-def _split(term, varying):
-    """A term of an expanded entry as ``(constant, key, trig)``: the factor free of the
-    state, the rest that is not a positive power of a sine or cosine, and those powers as
-    ``(kind, argument)`` repeated."""
-    constant, key, trig = [], [], []
-    for factor in (term.args if term.is_Mul else (term,)):
-        base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
-        if not (factor.free_symbols & varying):
-            constant.append(factor)
-        elif isinstance(base, (se.sin, se.cos)) and exp.is_integer and exp > 0:
-            trig.extend([(type(base), base.args[0])] * int(exp))
-        else:
-            key.append(factor)
-    return se.Mul(*constant), se.Mul(*key), tuple(sorted(trig, key=str))
+    # ---- harmonics of integer combinations of angles, exactly (dynsym.expr.harmonics) --
+    def _vector(self, arg):
+        """``arg`` as a harmonics vector when it is an integer combination of symbols,
+        else ``None``."""
+        if arg not in self._vectors:
+            vector = {}
+            for term in se.Add.make_args(arg):
+                n, symbol = (term.args if term.is_Mul and len(term.args) == 2
+                             else (se.Integer(1), term))
+                if not (n.is_Integer and isinstance(symbol, se.Symbol)):
+                    vector = None
+                    break
+                index = self._angles.setdefault(symbol, len(self._angles))
+                vector[index] = vector.get(index, 0) + int(n)
+            self._vectors[arg] = vector and tuple(sorted((i, n) for i, n in vector.items() if n))
+        return self._vectors[arg]
+
+    def exact(self, items) -> list | None:
+        """``items`` (``(c, trig)``) as ``(c, harmonics, products)``: the product of
+        sines and cosines as a sum of harmonics (:func:`harmonics.product`) and that sum
+        expanded by the addition formulas (:func:`harmonics.reduced`); ``None`` unless
+        every argument is an integer combination of symbols."""
+        found = []
+        for c, trig in items:
+            if trig not in self._exact:
+                vectors = [self._vector(arg) for _, arg in trig]
+                if any(v is None for v in vectors):
+                    return None
+                factors = [("sin" if kind is se.sin else "cos", v)
+                           for (kind, _), v in zip(trig, vectors)]
+                self._exact[trig] = (harmonics.product(factors), harmonics.reduced(factors))
+                self.angles = self.angles | {a for _, arg in trig for a in arg.free_symbols}
+            found.append((c, *self._exact[trig]))
+        return found
+
+    def harmonic(self, harmonic: tuple):
+        """``(sign, kind(argument))`` in symengine of a normal harmonic (symengine may
+        write it with the opposite sign of the argument)."""
+        if harmonic not in self._monomials:
+            kind, vector = harmonic
+            angle = self._symbol
+            value = (se.sin if kind == "sin" else se.cos)(
+                se.Add(*[n * angle(i) for i, n in vector]))
+            sign = -1 if value.is_Mul else 1
+            self._monomials[harmonic] = (sign, sign * value)
+        return self._monomials[harmonic]
+
+    def monomial(self, monomial: tuple):
+        """A product ``((i, cos power, sin power), ...)`` of the angles' sines and
+        cosines in symengine."""
+        if monomial not in self._monomials:
+            self._monomials[monomial] = se.Mul(*[
+                se.cos(self._symbol(i)) ** c * se.sin(self._symbol(i)) ** s
+                for i, c, s in monomial])
+        return self._monomials[monomial]
+
+    def _symbol(self, index: int):
+        if len(self._symbols) != len(self._angles):
+            self._symbols = {i: a for a, i in self._angles.items()}
+        return self._symbols[index]
+
+    def size(self, expr) -> int:
+        """Nodes in a symengine expression tree (the measure of "shorter")."""
+        count = self._sizes.get(expr)
+        if count is None:
+            count = self._sizes[expr] = 1 + sum(self.size(a) for a in expr.args)
+        return count
+
+    def cost(self, form: dict) -> int:
+        """The size of a form ``{monomial: coefficient}``."""
+        return sum(self.size(m) + self.size(c) for m, c in form.items())
+
+    def split(self, term, varying: frozenset):
+        """A term of an expanded entry as ``(constant, key, trig)``: the factor free of
+        ``varying``, the rest that is not a positive power of a sine or cosine, and those
+        powers as ``(kind, argument)`` repeated (sorted by their text)."""
+        constant, key, trig = [], [], []
+        for factor in (term.args if term.is_Mul else (term,)):
+            part, value = self._factor(factor, varying)
+            (constant if part == 0 else key if part == 1 else trig).extend(value)
+        trig.sort(key=lambda item: item[0])
+        return se.Mul(*constant), se.Mul(*key), tuple(pair for _, pair in trig)
+
+    def _factor(self, factor, varying: frozenset) -> tuple[int, list]:
+        """How ``factor`` splits: ``(0, [factor])`` constant, ``(1, [factor])`` key, or
+        ``(2, [(text, (kind, argument)), ...])`` a positive power of a sine or cosine."""
+        memo = (factor, varying)
+        if memo not in self._factors:
+            base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
+            if not (factor.free_symbols & varying):
+                found = (0, [factor])
+            elif isinstance(base, (se.sin, se.cos)) and exp.is_integer and exp > 0:
+                pair = (type(base), base.args[0])
+                found = (2, [(str(pair), pair)] * int(exp))
+            else:
+                found = (1, [factor])
+            self._factors[memo] = found
+        return self._factors[memo]
 
 
 def _grouped(pairs) -> dict:
@@ -175,10 +264,6 @@ def _grouped(pairs) -> dict:
 def _merged(groups: dict) -> dict:
     summed = {m: se.Add(*cs) for m, cs in groups.items()}
     return {m: c for m, c in summed.items() if c != 0}
-
-
-def _cost(form: dict) -> int:
-    return sum(_size(m) + _size(c) for m, c in form.items())
 
 
 def _expression(form: dict):
@@ -272,7 +357,8 @@ def collected(expr, varying, fourier: Fourier | None = None):
     >>> collected(e, {q1, q2, u})
     l*m*u**2*(sin(q1)**2 + cos(q1 - q2))
     """
-    return _collected(expr, varying, fourier or Fourier()) if within_budget(expr) else expr
+    return (_collected(expr, frozenset(varying), fourier or Fourier()) if within_budget(expr)
+            else expr)
 
 
 def collected_entries(exprs, varying) -> tuple[list, tuple]:
@@ -287,6 +373,7 @@ def collected_entries(exprs, varying) -> tuple[list, tuple]:
     ([u, u], ())
     """
     fourier, entries, kept = Fourier(), [], []
+    varying = frozenset(varying)
     for index, expr in enumerate(exprs):
         if within_budget(expr):
             entries.append(_collected(expr, varying, fourier))
@@ -301,7 +388,7 @@ def _collected(expr, varying, fourier: Fourier):
     terms = se.Add.make_args(se.expand(expr))
     groups: dict = {}
     for term in terms:
-        constant, key, trig = _split(term, varying)
+        constant, key, trig = fourier.split(term, varying)
         groups.setdefault(key, []).append((constant, trig))
     total = []
     for key, items in groups.items():
@@ -312,10 +399,10 @@ def _collected(expr, varying, fourier: Fourier):
         if len(classes) > 1:
             by_class: dict = {}
             for members in classes.values():
-                for m, c in min(_forms(members, fourier), key=_cost).items():
+                for m, c in min(_forms(members, fourier), key=fourier.cost).items():
                     by_class.setdefault(m, []).append(c)
             candidates += (_merged(by_class),)
-        total.append(key * _expression(min(candidates, key=_cost)))
+        total.append(key * _expression(min(candidates, key=fourier.cost)))
     return _factored(total)
 
 
@@ -324,6 +411,9 @@ def _forms(items, fourier) -> tuple:
     of sines and cosines of sums and differences of the angles, and that sum expanded
     again into products of sines and cosines of the angles (with its cancellations)."""
     as_is = _grouped((c, se.Mul(*[kind(arg) for kind, arg in trig])) for c, trig in items)
+    exact = fourier.exact(items)
+    if exact is not None:
+        return (as_is, *_exact_forms(exact, fourier))
     harmonics = se.Add.make_args(se.expand(se.Add(*[c * fourier(trig) for c, trig in items])))
     as_sum = _grouped(_pair(h) for h in harmonics)
     products = se.expand(se.Add(*[c * fourier.products(kind, arg)
@@ -331,10 +421,29 @@ def _forms(items, fourier) -> tuple:
     return as_is, as_sum, _grouped(_pair_products(p, fourier) for p in se.Add.make_args(products))
 
 
+def _exact_forms(exact, fourier) -> tuple[dict, dict]:
+    """The sum and product forms of :func:`_forms` from ``(c, harmonics, products)``
+    terms (:meth:`Fourier.exact`), computed on their integers and fractions: the same
+    forms."""
+    as_sum: dict = {}
+    products: dict = {}
+    for c, sums, reduced in exact:
+        for harmonic, fraction in sums.items():
+            sign, value = fourier.harmonic(harmonic)
+            as_sum.setdefault(value, []).append(_rational(sign * fraction) * c)
+        for monomial, fraction in reduced.items():
+            products.setdefault(fourier.monomial(monomial), []).append(_rational(fraction) * c)
+    return _merged(as_sum), _merged(products)
+
+
+def _rational(fraction: Fraction):
+    return se.Rational(fraction.numerator, fraction.denominator)
+
+
 def _pair_products(term, fourier):
     """``(coefficient, product of sines and cosines)`` of a term of an expanded product
     form."""
-    constant, key, trig = _split(term, fourier.angles)
+    constant, key, trig = fourier.split(term, fourier.angles)
     return constant * key, se.Mul(*[kind(arg) for kind, arg in trig])
 
 
