@@ -23,6 +23,7 @@ Examples
 
 from __future__ import annotations
 
+import re
 from importlib import resources
 
 import sympy as sp
@@ -47,26 +48,46 @@ def _c_functions(expr):
 
 
 def _cse(exprs):
-    """``(replacements, reduced)`` of ``exprs`` in C syntax."""
+    """``(replacements, reduced, printer)``: the common subexpressions of ``exprs`` (in
+    symengine, or sympy's objects) and the C printer of their kind."""
     exprs = [_c_functions(e) for e in exprs]
     try:
         converted = [se.sympify(e) for e in exprs]
         replacements, reduced = se.cse(converted)
-        printer = se.ccode
+        return replacements, reduced, se.ccode
     except (RuntimeError, TypeError, NotImplementedError, AttributeError):
         replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"))
-        printer = sp.ccode
-    return ([(str(name), printer(value)) for name, value in replacements],
-            [printer(e) for e in reduced])
+        return replacements, reduced, sp.ccode
+
+
+_IDENTIFIER = re.compile(r"\b[A-Za-z_]\w*\b")
+
+
+def _printed(cse, targets, scratch: str | None = None) -> list[str]:
+    """C statements of ``_cse``'s result assigning the reduced expressions to ``targets``,
+    the common subexpressions first: local constants, or with ``scratch`` the elements of
+    that array (renamed in the printed text, so that the expressions, and the order of
+    their terms, stay those printed as constants)."""
+    replacements, reduced, printer = cse
+    statements = ([f"const double {name} = {printer(value)};" for name, value in replacements]
+                  + [f"{target} = {printer(value)};" for target, value in zip(targets, reduced)])
+    if not scratch:
+        return statements
+    names = {str(name): f"{scratch}[{k}]" for k, (name, _) in enumerate(replacements)}
+
+    def renamed(text: str) -> str:
+        return _IDENTIFIER.sub(lambda m: names.get(m.group(0), m.group(0)), text)
+    return [renamed(s.removeprefix("const double ")) for s in statements]
 
 
 def c_block(exprs, targets, indent: str = "    ") -> str:
     """C statements assigning each of ``exprs`` to the lvalue in ``targets``, common
-    subexpressions first."""
-    replacements, reduced = _cse(list(exprs))
-    lines = [f"{indent}const double {name} = {value};" for name, value in replacements]
-    lines += [f"{indent}{target} = {value};" for target, value in zip(targets, reduced)]
-    return "\n".join(lines)
+    subexpressions first (local constants)."""
+    return _indented(_printed(_cse(list(exprs)), targets), indent)
+
+
+def _indented(statements, indent: str = "    ") -> str:
+    return "\n".join(indent + line for line in statements)
 
 
 def _unpack(system: OdeSystem, exprs) -> str:
@@ -145,6 +166,46 @@ void dynsym_outputs_along(int m, const double *t, const double *y, const double 
 """
 
 
+#: Statements of the right-hand side in one C function at most. The compiler's time and
+#: memory grow faster than a function's length: the 48-link pendulum's right-hand side
+#: (5300 statements) took gcc -O1 16 CPU s and 800 MB in one function; in parts of 200
+#: statements 2.5 s and 220 MB, and the same values bit for bit (the same statements).
+PART_STATEMENTS = 200
+
+#: The parts of a long right-hand side: functions the compiler keeps apart.
+PART = r"""
+#if defined(__GNUC__)
+#define DYNSYM_PART static __attribute__((noinline)) void
+#else
+#define DYNSYM_PART static void
+#endif
+"""
+
+
+def _rhs_function(system: OdeSystem, exprs, targets, size: int) -> list[str]:
+    """``dynsym_rhs``: ``y'`` from the rates, the mass matrix ``M`` and forcing ``F``; a
+    long one as parts (of :data:`PART_STATEMENTS`) sharing the common subexpressions in
+    the array ``x``."""
+    n = system.n_coordinates
+    head = "void dynsym_rhs(double t, const double *y, const double *p, double *dy)\n{"
+    tail = [f"    dynsym_solve({size}, M, F);",
+            f"    memcpy(dy + {n}, F, {n} * sizeof(double));", "}\n"]
+    cse, unpack = _cse(exprs), _unpack(system, exprs)
+    if len(cse[0]) + len(targets) <= PART_STATEMENTS:
+        return [head, unpack, f"    double M[{size * size}], F[{size}];",
+                _indented(_printed(cse, targets))] + tail
+    statements, scratch = _printed(cse, targets, scratch="x"), len(cse[0])
+    parts, calls = [PART], []
+    for k, start in enumerate(range(0, len(statements), PART_STATEMENTS)):
+        parts += [f"DYNSYM_PART dynsym_rhs_{k}(double t, const double *y, const double *p, "
+                  "double *x, double *dy, double *M, double *F)\n{", unpack,
+                  "    (void)x; (void)dy; (void)M; (void)F;",
+                  _indented(statements[start:start + PART_STATEMENTS]), "}\n"]
+        calls.append(f"    dynsym_rhs_{k}(t, y, p, x, dy, M, F);")
+    return parts + [head, f"    double x[{max(scratch, 1)}], M[{size * size}], F[{size}];",
+                    *calls] + tail
+
+
 def rhs_source(system: OdeSystem, events=(), outputs=()) -> str:
     """The C unit of ``system``, the (frozen) event expressions ``events`` and the output
     expressions ``outputs``."""
@@ -160,13 +221,7 @@ def rhs_source(system: OdeSystem, events=(), outputs=()) -> str:
         f"#define DYNSYM_OUTPUTS {max(len(outputs), 1)}",
         STEP,
         SOLVE,
-        "void dynsym_rhs(double t, const double *y, const double *p, double *dy)\n{",
-        _unpack(system, exprs),
-        f"    double M[{size * size}], F[{size}];",
-        c_block(exprs, targets),
-        f"    dynsym_solve({size}, M, F);",
-        f"    memcpy(dy + {n}, F, {n} * sizeof(double));",
-        "}\n",
+        *_rhs_function(system, exprs, targets, size),
         _function("dynsym_events", system, list(events), "g"),
         _function("dynsym_outputs", system, list(outputs), "out"),
         ALONG,
