@@ -48,6 +48,10 @@ def unskew(m: sp.Matrix) -> tuple:
     return (m[2, 1], m[0, 2], m[1, 0])
 
 
+#: The unit axes, whose rotations are written out.
+_BASIS = tuple(UNIT_AXES.values())
+
+
 @dataclass(frozen=True)
 class AxisRotation:
     """A right-handed rotation by ``angle`` about the unit ``axis`` (same components in
@@ -57,8 +61,16 @@ class AxisRotation:
     angle: sp.Expr
 
     def dcm(self) -> sp.Matrix:
-        u = sp.Matrix(self.axis)
         c, s = sp.cos(self.angle), sp.sin(self.angle)
+        axis = tuple(self.axis)
+        if (axis in _BASIS and all(isinstance(a, (int, sp.Integer)) for a in axis)
+                and not c.is_Float):
+            i = _BASIS.index(axis)                  # Rodrigues' formula written out
+            j, k = (i + 1) % 3, (i + 2) % 3
+            m = sp.zeros(3, 3)
+            m[i, i], m[j, j], m[k, k], m[j, k], m[k, j] = 1, c, c, s, -s
+            return m
+        u = sp.Matrix(self.axis)
         active = c * sp.eye(3) + s * skew(self.axis) + (1 - c) * (u * u.T)  # Rodrigues
         return active.T
 
@@ -158,10 +170,10 @@ def merge_rotations(steps) -> list:
 
 def compose_dcm(steps) -> sp.Matrix:
     """``C`` with ``[v]_child = C [v]_parent`` for a sequence of steps."""
-    total = sp.eye(3)
+    total = None
     for step in steps:
-        total = step.dcm() * total
-    return total
+        total = step.dcm() if total is None else step.dcm() * total
+    return sp.eye(3) if total is None else total
 
 
 def compose_angvel(steps, diff_t: DiffT) -> tuple:

@@ -238,3 +238,14 @@ def test_composed_angular_velocities_add_in_the_final_basis():
     expected = (AxisRotation((1, 0, 0), b).dcm() * sp.Matrix([0, 0, derivative(a, 1)])
                 + sp.Matrix([derivative(b, 1), 0, 0]))
     assert sp.simplify(sp.Matrix(w) - expected) == sp.zeros(3, 1)
+
+
+@pytest.mark.parametrize("axis", ["x", "y", "z"])
+@pytest.mark.parametrize("angle", [coordinate("q"), 2 * coordinate("q") - sp.Symbol("a"),
+                                   sp.pi / 10, sp.Float(0.3),
+                                   sp.Integer(0)])
+def test_a_rotation_about_a_unit_axis_is_rodrigues_formula_exactly(axis, angle):
+    u = sp.Matrix(UNIT_AXES[axis])
+    c, s = sp.cos(angle), sp.sin(angle)
+    rodrigues = (c * sp.eye(3) + s * skew(UNIT_AXES[axis]) + (1 - c) * (u * u.T)).T
+    assert sp.srepr(AxisRotation(UNIT_AXES[axis], angle).dcm()) == sp.srepr(rodrigues)
