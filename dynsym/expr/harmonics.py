@@ -24,9 +24,11 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
+from operator import itemgetter
 
 #: The constant 1 as a harmonic.
 ONE = ("cos", ())
+_NONZERO = itemgetter(1)
 
 
 def _combined(a: tuple, b: tuple, sign: int) -> tuple:
@@ -34,7 +36,7 @@ def _combined(a: tuple, b: tuple, sign: int) -> tuple:
     total = dict(a)
     for i, n in b:
         total[i] = total.get(i, 0) + sign * n
-    return tuple(sorted((i, n) for i, n in total.items() if n))
+    return tuple(sorted(filter(_NONZERO, total.items())))
 
 
 def normal(kind: str, vector: tuple) -> tuple[int, tuple] | None:
@@ -82,6 +84,12 @@ def _times(first: tuple, second: tuple) -> list[tuple[int, tuple]]:
     return terms
 
 
+def scaled_product(factors) -> tuple[dict[tuple, int], int]:
+    """``(terms, scale)``: :func:`product` as integers over one common denominator."""
+    factors = list(factors)
+    return _doubled_product(factors), 2 ** len(factors)
+
+
 def _doubled_product(factors) -> dict[tuple, int]:
     """:func:`product` times ``2**len(factors)``: integers."""
     total = {ONE: 1}
@@ -101,9 +109,8 @@ def _doubled_product(factors) -> dict[tuple, int]:
 def product(factors) -> dict[tuple, Fraction]:
     """``prod(kind(vector))`` over ``factors`` (``(kind, vector)`` pairs, any sign) as
     ``{normal harmonic: coefficient}``, zero coefficients left out."""
-    factors = list(factors)
-    scale = 2 ** len(factors)
-    return {h: Fraction(c, scale) for h, c in _doubled_product(factors).items()}
+    terms, scale = scaled_product(factors)
+    return {h: Fraction(c, scale) for h, c in terms.items()}
 
 
 def _components(factors) -> list[list]:
@@ -131,6 +138,12 @@ def reduced(factors) -> dict[tuple, Fraction]:
     >>> reduced([("sin", ((0, 1),)), ("sin", ((0, 1),))])  # sin(x)**2
     {(): Fraction(1, 2), ((0, 2, 0),): Fraction(-1, 2), ((0, 0, 2),): Fraction(1, 2)}
     """
+    terms, scale = scaled_reduced(factors)
+    return {m: Fraction(c, scale) for m, c in terms.items()}
+
+
+def scaled_reduced(factors) -> tuple[dict[tuple, int], int]:
+    """``(terms, scale)``: :func:`reduced` as integers over one common denominator."""
     total, scale = {(): 1}, 1
     for members in _components(list(factors)):
         part: dict = {}
@@ -140,7 +153,7 @@ def reduced(factors) -> dict[tuple, Fraction]:
         scale *= 2 ** len(members)
         total = {tuple(sorted(a + b)): c * d for a, c in total.items()
                  for b, d in part.items() if d}
-    return {m: Fraction(c, scale) for m, c in total.items() if c}
+    return {m: c for m, c in total.items() if c}, scale
 
 
 def _power(i: int, n: int) -> dict:

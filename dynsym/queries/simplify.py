@@ -171,9 +171,10 @@ class Fourier:
 
     def exact(self, items) -> list | None:
         """``items`` (``(c, trig)``) as ``(c, harmonics, products)``: the product of
-        sines and cosines as a sum of harmonics (:func:`harmonics.product`) and that sum
-        expanded by the addition formulas (:func:`harmonics.reduced`); ``None`` unless
-        every argument is an integer combination of symbols."""
+        sines and cosines as a sum of harmonics (:func:`harmonics.scaled_product`) and
+        that sum expanded by the addition formulas (:func:`harmonics.scaled_reduced`),
+        each as integers and their denominator; ``None`` unless every argument is an
+        integer combination of symbols."""
         found = []
         for c, trig in items:
             if trig not in self._exact:
@@ -182,7 +183,8 @@ class Fourier:
                     return None
                 factors = [("sin" if kind is se.sin else "cos", v)
                            for (kind, _), v in zip(trig, vectors)]
-                self._exact[trig] = (harmonics.product(factors), harmonics.reduced(factors))
+                self._exact[trig] = (harmonics.scaled_product(factors),
+                                     harmonics.scaled_reduced(factors))
                 self.angles = self.angles | {a for _, arg in trig for a in arg.free_symbols}
             found.append((c, *self._exact[trig]))
         return found
@@ -423,21 +425,17 @@ def _forms(items, fourier) -> tuple:
 
 def _exact_forms(exact, fourier) -> tuple[dict, dict]:
     """The sum and product forms of :func:`_forms` from ``(c, harmonics, products)``
-    terms (:meth:`Fourier.exact`), computed on their integers and fractions: the same
-    forms."""
+    terms (:meth:`Fourier.exact`), computed on their integers: the same forms."""
     as_sum: dict = {}
     products: dict = {}
-    for c, sums, reduced in exact:
-        for harmonic, fraction in sums.items():
+    for c, (sums, scale), (reduced, reduced_scale) in exact:
+        for harmonic, n in sums.items():
             sign, value = fourier.harmonic(harmonic)
-            as_sum.setdefault(value, []).append(_rational(sign * fraction) * c)
-        for monomial, fraction in reduced.items():
-            products.setdefault(fourier.monomial(monomial), []).append(_rational(fraction) * c)
+            as_sum.setdefault(value, []).append(se.Rational(sign * n, scale) * c)
+        for monomial, n in reduced.items():
+            products.setdefault(fourier.monomial(monomial), []).append(
+                se.Rational(n, reduced_scale) * c)
     return _merged(as_sum), _merged(products)
-
-
-def _rational(fraction: Fraction):
-    return se.Rational(fraction.numerator, fraction.denominator)
 
 
 def _pair_products(term, fourier):
