@@ -7,6 +7,7 @@ import sympy as sp
 
 from dynsym.model.symbols import constant, coordinate, derivative, t
 from dynsym.output import latex as latex_out
+from dynsym.output import result_latex
 from dynsym.output.printing import latex, text
 
 th, x = coordinate("theta"), coordinate("x")
@@ -66,10 +67,10 @@ def test_latex_vector_omits_zero_terms_and_unit_coefficients():
 def test_latex_unit_and_query():
     assert latex_out.unit("z", "N") == r"\hat{\mathbf{z}}_{N}"
     assert latex_out.unit("x", "theta") == r"\hat{\mathbf{x}}_{\theta}"
-    assert latex_out.query("vel(P, N)") == r"\operatorname{vel}\left(P, N\right)"
-    assert latex_out.query("1 + 1") == "1 + 1"                   # as written
-    assert latex_out.query("theta'' + N.x") == r"\ddot{\theta} + \hat{\mathbf{x}}_{N}"
-    assert latex_out.query("solve(x = 1)") == r"\mathrm{solve(x = 1)}"   # not an expression
+    assert result_latex.query("vel(P, N)") == r"\operatorname{vel}\left(P, N\right)"
+    assert result_latex.query("1 + 1") == "1 + 1"                   # as written
+    assert result_latex.query("theta'' + N.x") == r"\ddot{\theta} + \hat{\mathbf{x}}_{N}"
+    assert result_latex.query("solve(x = 1)") == r"\mathrm{solve(x = 1)}"   # not an expression
 
 
 def test_steps_and_impulses_print_with_the_dsl_names():
@@ -87,9 +88,9 @@ def test_matrices_print_on_one_line_as_nested_lists():
 def test_a_named_find_with_a_long_query_is_labelled_by_its_name():
     from dynsym.queries.results import FindResult
     long = "rayleigh(" + "a + " * 20 + "a, b, q)"
-    rows = latex_out.find_rows(FindResult(1, long, name="w", value=sp.Integer(2)))
+    rows = result_latex.find_rows(FindResult(1, long, name="w", value=sp.Integer(2)))
     assert rows == ["w &= 2"]
-    short = latex_out.find_rows(FindResult(1, "mag(v)", name="w", value=sp.Integer(2)))
+    short = result_latex.find_rows(FindResult(1, "mag(v)", name="w", value=sp.Integer(2)))
     assert short == [r"w = \operatorname{mag}\left(v\right) &= 2"]
 
 
@@ -97,6 +98,7 @@ def test_a_piecewise_value_prints_in_the_dsl_syntax_and_reads_back():
     import dynsym
     from dynsym.dsl.parser import parse_expression
     from dynsym.expr.evaluate import Evaluator
+    from dynsym.queries.functions import FUNCTIONS
     k = constant("k")
     value = sp.Piecewise((D(th), k**2 < 4), (th**2, sp.Eq(k, 2) & (l > 1)),
                          (-th, sp.Ne(k, 3) | (k >= 5)), (1, True))
@@ -104,7 +106,7 @@ def test_a_piecewise_value_prints_in_the_dsl_syntax_and_reads_back():
     assert written == ("cases(theta' if k^2 < 4, theta^2 if k == 2 and l > 1, "
                        "-theta if k >= 5 or k != 3, 1 otherwise)")
     model = dynsym.parse("constants k, l\ncoordinates theta")
-    assert Evaluator(model).scalar(parse_expression(written)) == value
+    assert Evaluator(model, functions=FUNCTIONS).scalar(parse_expression(written)) == value
 
 
 def test_conditions_print_negations_pushed_inwards():
