@@ -36,7 +36,7 @@ from fractions import Fraction
 import symengine as se
 import sympy as sp
 
-from ..expr import harmonics
+from . import harmonics
 from ..model.symbols import freeze
 
 #: Above this many operations, full ``simplify`` is too slow and only the cheap forms are

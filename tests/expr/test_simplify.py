@@ -5,7 +5,7 @@ import random
 import pytest
 import symengine as se
 
-from dynsym.queries import simplify
+from dynsym.expr import simplify
 
 
 def _entry(rng, angles, rates, constants, terms=12):
