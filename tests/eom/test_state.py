@@ -8,20 +8,10 @@ import dynsym
 from dynsym.eom.state import State
 from dynsym.model.symbols import derivative
 
-from ..models import DOUBLE_PENDULUM
+from ..models import DOUBLE_PENDULUM, pendulum
 
-#: A drive given in time, functions symengine differentiates, a constant of the model.
-DRIVEN = """
-constants m, k, c
-coordinates x, theta
-functions Omega
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + x*A.x
-particle P, mass m
-gravity -k*N.y
-"""
+#: A pendulum with a prescribed function of time.
+DRIVEN = pendulum(extra="functions Omega\n")
 
 
 def _state(source: str) -> State:
@@ -42,9 +32,9 @@ def test_back_is_the_same_tree_as_symengines_conversion(source):
     consts = [se.Symbol(c.name) for c in dynsym.parse(source).constants]
     time = se.Symbol("t")
     exprs = [
-        consts[0] * se.cos(q[0] - q[1]) * u[1] ** 2 - se.sin(q[1]) / consts[1],
-        se.exp(-consts[-1] * time) * se.atan2(q[0], q[1]) + se.log(2 + se.tan(q[1])) * a[0],
-        se.Rational(3, 2) * u[0] * u[1] + se.Float(0.25) * se.sinh(q[0]) ** -2,
+        consts[0] * se.cos(q[0] - 2 * q[-1]) * u[-1] ** 2 - se.sin(q[-1]) / consts[1],
+        se.exp(-consts[-1] * time) * se.atan2(q[0], q[-1]) + se.log(2 + se.tan(q[-1])) * a[0],
+        se.Rational(3, 2) * u[0] * u[-1] + se.Float(0.25) * se.sinh(q[0]) ** -2,
         se.Integer(0),
     ]
     matrix = se.Matrix([exprs])
@@ -52,7 +42,7 @@ def test_back_is_the_same_tree_as_symengines_conversion(source):
     for got, expr in zip(converted, exprs):
         expected = _by_symengine(state, expr)
         assert sp.srepr(got) == sp.srepr(expected)
-    assert converted[0].has(derivative(state.coordinates[1], 1))
+    assert converted[0].has(derivative(state.coordinates[-1], 1))
     assert converted[1].has(derivative(state.coordinates[0], 2))
 
 
