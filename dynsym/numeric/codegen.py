@@ -90,9 +90,13 @@ def _indented(statements, indent: str = "    ") -> str:
     return "\n".join(indent + line for line in statements)
 
 
-def _unpack(system: OdeSystem, exprs) -> str:
-    """Read the state and parameters that ``exprs`` use into named locals."""
-    used = set().union(*(sp.sympify(e).free_symbols for e in exprs)) if exprs else set()
+def _unpack(system: OdeSystem, exprs, names: set | None = None) -> str:
+    """Read the state and parameters that ``exprs`` use (or with ``names``, those so
+    named) into named locals."""
+    if names is not None:
+        used = {s for s in system.state + system.parameters if str(s) in names}
+    else:
+        used = set().union(*(sp.sympify(e).free_symbols for e in exprs)) if exprs else set()
     lines = [f"    const double {s} = {array}[{i}];"
              for array, symbols in (("y", system.state), ("p", system.parameters))
              for i, s in enumerate(symbols) if s in used]
@@ -190,17 +194,19 @@ def _rhs_function(system: OdeSystem, exprs, targets, size: int) -> list[str]:
     head = "void dynsym_rhs(double t, const double *y, const double *p, double *dy)\n{"
     tail = [f"    dynsym_solve({size}, M, F);",
             f"    memcpy(dy + {n}, F, {n} * sizeof(double));", "}\n"]
-    cse, unpack = _cse(exprs), _unpack(system, exprs)
+    cse = _cse(exprs)
     if len(cse[0]) + len(targets) <= PART_STATEMENTS:
-        return [head, unpack, f"    double M[{size * size}], F[{size}];",
+        return [head, _unpack(system, exprs), f"    double M[{size * size}], F[{size}];",
                 _indented(_printed(cse, targets))] + tail
     statements, scratch = _printed(cse, targets, scratch="x"), len(cse[0])
     parts, calls = [PART], []
     for k, start in enumerate(range(0, len(statements), PART_STATEMENTS)):
+        part = statements[start:start + PART_STATEMENTS]
+        names = {name for line in part for name in _IDENTIFIER.findall(line)}
         parts += [f"DYNSYM_PART dynsym_rhs_{k}(double t, const double *y, const double *p, "
-                  "double *x, double *dy, double *M, double *F)\n{", unpack,
-                  "    (void)x; (void)dy; (void)M; (void)F;",
-                  _indented(statements[start:start + PART_STATEMENTS]), "}\n"]
+                  "double *x, double *dy, double *M, double *F)\n{",
+                  _unpack(system, (), names), "    (void)x; (void)dy; (void)M; (void)F;",
+                  _indented(part), "}\n"]
         calls.append(f"    dynsym_rhs_{k}(t, y, p, x, dy, M, F);")
     return parts + [head, f"    double x[{max(scratch, 1)}], M[{size * size}], F[{size}];",
                     *calls] + tail

@@ -10,7 +10,7 @@ import pytest
 
 import dynsym
 from dynsym.codegen import Program, c_program
-from dynsym.numeric import simulate
+from dynsym.numeric import codegen, simulate
 
 from .helpers import (DOUBLE_PENDULUM, MODELS, assert_matches_simulate, not_run,
                       read_csv, tight_program)
@@ -52,3 +52,20 @@ def test_every_model_compiles_warning_free_and_matches(tmp_path, name):
                          timeout=60)
     assert run.returncode == 0, run.stderr
     assert_matches_simulate(run.stdout, name, 1.5, 21)
+
+
+@pytest.mark.skipif(COMPILER is None, reason=not_run("a C compiler (cc or gcc)", "C"))
+def test_a_right_hand_side_in_parts_compiles_warning_free_and_matches(tmp_path, monkeypatch):
+    monkeypatch.setattr(codegen, "PART_STATEMENTS", 3)
+    source = tmp_path / "sim.c"
+    text = c_program(tight_program("heavy top"))
+    assert text.count("DYNSYM_PART dynsym_rhs_") > 1
+    source.write_text(text, encoding="utf-8")
+    build = subprocess.run([COMPILER, "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror",
+                            str(source), "-o", str(tmp_path / "sim"), "-lm"],
+                           capture_output=True, text=True)
+    assert build.returncode == 0, build.stderr
+    run = subprocess.run([str(tmp_path / "sim"), "1.5"], capture_output=True, text=True,
+                         timeout=60)
+    assert run.returncode == 0, run.stderr
+    assert_matches_simulate(run.stdout, "heavy top", 1.5, 21)
