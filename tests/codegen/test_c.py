@@ -42,8 +42,12 @@ def test_the_c_simulator_matches_simulate(tmp_path):
 def test_every_model_compiles_warning_free_and_matches(tmp_path, name):
     """The double pendulum, a 3-D heavy top and a spring under a unit step (a function C99
     lacks: the unit defines it)."""
+    _compiles_warning_free_and_matches(tmp_path, c_program(tight_program(name)), name)
+
+
+def _compiles_warning_free_and_matches(tmp_path, text: str, name: str) -> None:
     source = tmp_path / "sim.c"
-    source.write_text(c_program(tight_program(name)), encoding="utf-8")
+    source.write_text(text, encoding="utf-8")
     build = subprocess.run([COMPILER, "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror",
                             str(source), "-o", str(tmp_path / "sim"), "-lm"],
                            capture_output=True, text=True)
@@ -57,15 +61,6 @@ def test_every_model_compiles_warning_free_and_matches(tmp_path, name):
 @pytest.mark.skipif(COMPILER is None, reason=not_run("a C compiler (cc or gcc)", "C"))
 def test_a_right_hand_side_in_parts_compiles_warning_free_and_matches(tmp_path, monkeypatch):
     monkeypatch.setattr(codegen, "PART_STATEMENTS", 3)
-    source = tmp_path / "sim.c"
     text = c_program(tight_program("heavy top"))
     assert text.count("DYNSYM_PART dynsym_rhs_") > 1
-    source.write_text(text, encoding="utf-8")
-    build = subprocess.run([COMPILER, "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror",
-                            str(source), "-o", str(tmp_path / "sim"), "-lm"],
-                           capture_output=True, text=True)
-    assert build.returncode == 0, build.stderr
-    run = subprocess.run([str(tmp_path / "sim"), "1.5"], capture_output=True, text=True,
-                         timeout=60)
-    assert run.returncode == 0, run.stderr
-    assert_matches_simulate(run.stdout, "heavy top", 1.5, 21)
+    _compiles_warning_free_and_matches(tmp_path, text, "heavy top")
