@@ -27,7 +27,8 @@ from .version import __version__
 #: Names imported on first use, so that ``import dynsym`` (and the ``dynsym`` command
 #: before it knows what it will do) does not import sympy and lark.
 _LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results",
-         "parse": ".build.source", "load": ".build.source"}
+         "parse": ".build.source", "load": ".build.source", "to_sympy": ".interop",
+         "from_sympy": ".interop", "init_printing": ".jupyter"}
 
 
 def __getattr__(name: str):
@@ -37,8 +38,14 @@ def __getattr__(name: str):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
+def __dir__() -> list[str]:
+    """The module's names and the lazy ones (``dir(dynsym)``, tab completion)."""
+    return sorted(set(globals()) | set(_LAZY))
+
+
 __all__ = ["DslSyntaxError", "DynsymError", "KinematicsError", "LimitError", "Limits",
-           "Model", "ModelError", "Results", "__version__", "derive", "load", "parse"]
+           "Model", "ModelError", "Results", "__version__", "derive", "from_sympy",
+           "init_printing", "load", "parse", "to_sympy"]
 
 
 def _simulate(model, t_end: float, params: dict | None = None, initial: dict | None = None,
@@ -49,10 +56,18 @@ def _simulate(model, t_end: float, params: dict | None = None, initial: dict | N
     return simulate(model, t_end, params, initial, functions, **options)
 
 
+def _to_sympy(model):
+    """The model as a ``sympy.physics.mechanics.System``: see
+    :func:`dynsym.interop.to_sympy`."""
+    from .interop import to_sympy
+    return to_sympy(model)
+
+
 def _conveniences() -> None:
     """Give :class:`~dynsym.model.Model` its conveniences from the higher layers
-    (``model.simulate``), once, when the public API first hands out a model: the model
-    layer itself imports nothing above it."""
+    (``model.simulate``, ``model.to_sympy``), once, when the public API first hands out a
+    model: the model layer itself imports nothing above it."""
     from .model.model import Model
     if "simulate" not in vars(Model):
         Model.simulate = _simulate
+        Model.to_sympy = _to_sympy
