@@ -27,8 +27,8 @@ from .version import __version__
 #: Names imported on first use, so that ``import dynsym`` (and the ``dynsym`` command
 #: before it knows what it will do) does not import sympy and lark.
 _LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results",
-         "parse": ".build.source", "load": ".build.source", "to_sympy": ".interop",
-         "from_sympy": ".interop", "init_printing": ".jupyter"}
+         "parse": ".build.source", "load": ".build.source", "source_text": ".build.source",
+         "to_sympy": ".interop", "from_sympy": ".interop", "init_printing": ".jupyter"}
 
 
 def __getattr__(name: str):
@@ -45,7 +45,7 @@ def __dir__() -> list[str]:
 
 __all__ = ["DslSyntaxError", "DynsymError", "KinematicsError", "LimitError", "Limits",
            "Model", "ModelError", "Results", "__version__", "derive", "from_sympy",
-           "init_printing", "load", "parse", "to_sympy"]
+           "init_printing", "load", "parse", "source_text", "to_sympy"]
 
 
 def _simulate(model, t_end: float, params: dict | None = None, initial: dict | None = None,

@@ -68,9 +68,22 @@ def _derive(args) -> int:
 def _latex(args) -> int:
     if args.pdf and (args.format != "latex" or not args.output or is_stdio(args.output)):
         raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex)")
-    from . import derive, load
-    from .output.document import document
+    if args.recursive and Path(name_of(args.file)).suffix.lower() != ".urdf":
+        raise DynsymError(f"{name_of(args.file)}: --recursive writes a robot's (.urdf) "
+                          "recursive dynamics")
     from .output.pdf import compile_pdf
+    report = (_robot_document if args.recursive else _document)(args)
+    _emit(report, args.output)
+    if args.pdf:
+        with args.phases.phase("typesetting the PDF"):
+            compile_pdf(report, Path(args.output).with_suffix(".pdf"))
+    return EXIT_OK
+
+
+def _document(args) -> str:
+    """The worked solution of ``args.file``: its closed-form derivation."""
+    from . import derive, load, source_text
+    from .output.document import document
     phase = args.phases.phase
     with phase(f"reading {name_of(args.file)}"):
         data = read_bytes(args.file)
@@ -78,16 +91,57 @@ def _latex(args) -> int:
     with phase("deriving"):
         results = derive(model, method=args.method, explain=True)
     with phase("writing the document"):
-        source = data.decode("utf-8").removeprefix("\ufeff")
-        report = document(model, results, source, args.format)
-    _emit(report, args.output)
-    if args.pdf:
-        with phase("typesetting the PDF"):
-            compile_pdf(report, Path(args.output).with_suffix(".pdf"))
+        return document(model, results, source_text(name_of(args.file), data), args.format)
+
+
+def _robot_document(args) -> str:
+    """The recursive dynamics of the robot ``args.file`` (a URDF)."""
+    from .build.robot_text import robot_dsl
+    from .build.urdf import read_urdf
+    from .eom import recursive
+    from .output.robot import robot_document
+    robot = read_urdf(Path(args.file).read_bytes(), args.file)
+    with args.phases.phase("writing the document"):
+        programs = recursive.inverse_dynamics(robot), recursive.mass_matrix(robot)
+        return robot_document(robot, robot_dsl(robot, Path(args.file).name), programs,
+                              args.format)
+
+
+def _convert(args) -> int:
+    from .build.robot_text import joint_torques, robot_dsl
+    from .build.urdf import read_urdf
+    if Path(args.file).suffix.lower() != ".urdf":
+        raise DynsymError(f"{args.file}: dynsym convert reads a robot's .urdf file")
+    robot = read_urdf(Path(args.file).read_bytes(), args.file, args.weld)
+    _emit(robot_dsl(robot, Path(args.file).name, joint_torques(robot, args.torque)),
+          args.output)
+    return EXIT_OK
+
+
+def _convert_parser(commands) -> None:
+    cmd = commands.add_parser("convert", help="write a URDF robot as a DSL file")
+    cmd.add_argument("file", help="a robot's .urdf file")
+    cmd.add_argument("-o", "--output", help="write the DSL to this file (.dyn)")
+    cmd.add_argument("--torque", action="append", default=[], metavar="JOINT=EXPR",
+                     help="a joint's torque (force, prismatic) as an expression of the "
+                          "coordinates, rates, constants and t, e.g. j1=-5*(j1 - 1) - j1'")
+    cmd.add_argument("--weld", action="append", default=[], metavar="JOINT",
+                     help="read this joint as fixed (a gripper's fingers, a mimic joint)")
+    cmd.set_defaults(run=_convert)
+
+
+def _robot_code(args) -> int:
+    """``dynsym code ROBOT.urdf --lang c``: the robot's dynamics functions in C."""
+    from .build.urdf import read_urdf
+    from .numeric.robot import robot_source
+    robot = read_urdf(Path(args.file).read_bytes(), args.file)
+    _emit(robot_source(robot), args.output)
     return EXIT_OK
 
 
 def _code(args) -> int:
+    if args.lang == "c" and Path(name_of(args.file)).suffix.lower() == ".urdf":
+        return _robot_code(args)
     from . import load
     from .codegen import LANGUAGES, Program
     from .codegen.program import program_name
@@ -104,7 +158,8 @@ def _code(args) -> int:
 
 def _code_parser(commands) -> None:
     cmd = commands.add_parser("code", help="write a standalone simulator in another language")
-    cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line)")
+    cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line), or "
+                                  "a robot's .urdf (with --lang c: its dynamics functions)")
     add_choice(cmd, "--lang", RegistryNames("dynsym.codegen", "LANGUAGES"),
                "the simulator's language", required=True)
     cmd.add_argument("-o", "--output", help="write the source to this file (- prints it)")
@@ -151,12 +206,16 @@ def _linearize(args) -> int:
     return EXIT_OK
 
 
-def _grid(text: str):
-    from .linear.command import Grid
-    try:
-        return Grid.parse(text)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
+def _parsed(module: str, name: str):
+    """An argparse type: ``name.parse`` of ``module`` (imported when an argument comes),
+    its ValueError a usage error."""
+    def convert(text: str):
+        from importlib import import_module
+        try:
+            return getattr(import_module(module, __package__), name).parse(text)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+    return convert
 
 
 def _check(args) -> int:
@@ -254,6 +313,54 @@ def _autograder_parser(commands) -> None:
     cmd.set_defaults(run=_autograder)
 
 
+def _sweep(args) -> int:
+    from .numeric.stepper import Settings
+    from .numeric.sweep import Spec, run_study, write_table
+    spec = Spec(tuple(args.set), args.random, args.seed, tuple(args.init), tuple(args.record),
+                tuple(args.record_when), args.t_end, args.samples,
+                Settings(rtol=args.rtol, atol=args.atol))
+    show = args.progress or (args.progress is None and sys.stderr.isatty())
+    table = run_study(read_bytes(args.file), name_of(args.file), spec, args.jobs,
+                      args.scheduler, progress_bar() if show else None)
+    write_table(table, args.output)
+    failed = sum(status != "ok" for status in table["status"])
+    where = "standard output" if is_stdio(args.output) else args.output
+    print(f"{len(table['status'])} simulations, {failed} failed: {where}",
+          file=sys.stderr if is_stdio(args.output) else sys.stdout)
+    return EXIT_OK
+
+
+def _sweep_parser(commands) -> None:
+    cmd = commands.add_parser("sweep", help="simulate over ranges of constants (a "
+                                            "parameter study), locally or on a Dask cluster")
+    cmd.add_argument("file", help="a .dyn problem file with masses (or a robot's .urdf)")
+    cmd.add_argument("--set", action="append", default=[],
+                     type=_parsed(".numeric.sweep", "Range"), metavar="NAME=START:STOP:COUNT",
+                     help="a constant's range (or NAME=VALUE); the grid of every combination")
+    cmd.add_argument("--random", type=int, default=0, metavar="N",
+                     help="N rows drawn uniformly in the ranges instead of the grid")
+    cmd.add_argument("--seed", type=int, default=0, help="the random rows' seed (0)")
+    cmd.add_argument("--init", action="append", default=[], metavar="Q=VALUE",
+                     help="an initial value: q=..., q'=... (over the file's initial line)")
+    cmd.add_argument("--record", action="append", default=[], metavar="EXPR",
+                     help="record EXPR's final value, minimum and maximum")
+    cmd.add_argument("--record-when", action="append", default=[], metavar="EXPR",
+                     help="record the first time EXPR crosses zero, and how often it does")
+    cmd.add_argument("--t-end", type=float, default=10.0, help="end time (default 10)")
+    cmd.add_argument("--samples", type=int, default=201,
+                     help="output times the records are taken at (default 201)")
+    cmd.add_argument("--rtol", type=float, default=1e-6)
+    cmd.add_argument("--atol", type=float, default=1e-8)
+    cmd.add_argument("-o", "--output", required=True,
+                     help="the table: .parquet (needs pyarrow) or .csv (- prints the CSV)")
+    cmd.add_argument("--jobs", type=int, default=None,
+                     help="processes running simulations (default: all CPUs)")
+    cmd.add_argument("--scheduler", help="run on the Dask cluster of this scheduler "
+                                         "(tcp://host:8786; needs the dask extra)")
+    add_progress(cmd)
+    cmd.set_defaults(run=_sweep)
+
+
 def _operating_arguments(command) -> None:
     """``--set``, ``--format`` and ``-o`` of the commands about an instant."""
     command.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
@@ -332,13 +439,16 @@ def _parser() -> argparse.ArgumentParser:
                                  "a LaTeX document (default) or Markdown with $$ math")
     latex_cmd.add_argument("--pdf", action="store_true",
                            help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex)")
+    latex_cmd.add_argument("--recursive", action="store_true",
+                           help="for a robot's .urdf: its recursive Newton-Euler and "
+                                "composite-rigid-body algorithms instead of the closed form")
     latex_cmd.set_defaults(run=_latex)
     eigen_cmd = commands.add_parser(
         "eigenvalues", help="linearize about an instant (with constraints) and give the "
                             "eigenvalues, optionally over a range of one constant")
     eigen_cmd.add_argument("file", help="a .dyn problem file (- reads standard input)")
     eigen_cmd.add_argument("instant", help="the instant to linearize about")
-    eigen_cmd.add_argument("--sweep", type=_grid, metavar="NAME=START:STOP:COUNT",
+    eigen_cmd.add_argument("--sweep", type=_parsed(".linear.command", "Grid"), metavar="NAME=START:STOP:COUNT",
                            help="vary a constant, e.g. v=0:10:101")
     eigen_cmd.add_argument("--plot", metavar="PNG", help="with --sweep: write the figure")
     _operating_arguments(eigen_cmd)
@@ -355,6 +465,8 @@ def _parser() -> argparse.ArgumentParser:
     _grade_parser(commands)
     _autograder_parser(commands)
     _code_parser(commands)
+    _convert_parser(commands)
+    _sweep_parser(commands)
     _examples_parser(commands)
     _completion_parser(commands, parser)
     add_serve(commands)
