@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import json
 
-import pytest
-
 from dynsym.cli import main
 from dynsym.serve.app import RequestLimits, create_app
 from dynsym.serve.guard import CSRF_COOKIE
