@@ -30,7 +30,7 @@ extensions = [
     "myst_nb",                 # Markdown pages and executed notebooks
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
-    "sphinx.ext.mathjax",
+    "sphinxcontrib.katex",     # math set by KaTeX, served from the site itself
     "sphinx.ext.intersphinx",
     "numpydoc",
     "dynsym_docs",             # the CLI's help, the gallery of bundled examples
@@ -57,5 +57,20 @@ intersphinx_mapping = {}           # no network at build time: no inventories fe
 
 html_theme = "furo"
 html_title = f"dynsym {version}"
-html_static_path = []
+# KaTeX as dynsym serve ships it (dynsym/serve/static/katex: script, style sheet, fonts), so
+# the pages show their math without a network; sphinxcontrib.katex sets the math up
+KATEX = str(Path(dynsym.__file__).resolve().parent / "serve" / "static" / "katex")
+html_static_path = [KATEX]
+katex_css_path = "katex.min.css"
 suppress_warnings = ["mystnb.unknown_mime_type"]
+
+
+def _shipped_katex_last(app) -> None:
+    """Copy the shipped KaTeX after sphinxcontrib.katex's own (older) script, so the script
+    is of the style sheet's version."""
+    paths = [p for p in app.config.html_static_path if str(p) != KATEX]
+    app.config.html_static_path = [*paths, KATEX]
+
+
+def setup(app):
+    app.connect("builder-inited", _shipped_katex_last, priority=900)

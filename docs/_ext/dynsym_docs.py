@@ -6,10 +6,6 @@ without an argument), as a literal block.
 
 ``{dynsym-gallery}`` -- every bundled example (``dynsym examples``): its title, its
 statement and its source, one section each.
-
-Display maths that is an environment of its own (the ``align*`` of a result block or a
-derivation, as notebooks show them) is set as it is: Sphinx would wrap it in ``split``,
-where ``align*`` cannot stand.
 """
 
 from __future__ import annotations
@@ -97,15 +93,8 @@ class Gallery(SphinxDirective):
         return out
 
 
-def _unwrapped_environments(app, doctree) -> None:
-    for node in doctree.findall(nodes.math_block):
-        if node.astext().lstrip().startswith("\\begin{align"):
-            node["nowrap"] = node["no-wrap"] = True
-
-
 def setup(app):
     app.add_lexer("dyn", DynLexer)
-    app.connect("doctree-read", _unwrapped_environments)
     app.add_directive("dynsym-help", CommandHelp)
     app.add_directive("dynsym-gallery", Gallery)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

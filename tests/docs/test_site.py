@@ -86,3 +86,16 @@ def test_result_blocks_are_not_wrapped_in_split(site):
     pages = [page(site, f"notebooks/{p.stem}") for p in NOTEBOOKS]
     assert any("\\begin{align*}" in html for html in pages)
     assert not any("\\begin{split}\\begin{align" in html for html in pages)
+
+
+def test_the_math_is_set_by_the_katex_the_site_carries(site):
+    """Scripts and style sheets come from the site itself (math renders without a
+    network), KaTeX's script of the version of its style sheet and fonts."""
+    remote = re.compile(r'<(?:script|link)\b[^>]*(?:src|href)="(?:https?:)?//', re.I)
+    for path in site.rglob("*.html"):
+        assert not remote.search(path.read_text(encoding="utf-8")), path.name
+    assert "katex.min.js" in page(site, "tutorial")
+    shipped = ROOT / "dynsym" / "serve" / "static" / "katex"
+    for name in ("katex.min.js", "katex.min.css"):
+        assert (site / "_static" / name).read_bytes() == (shipped / name).read_bytes()
+    assert (site / "_static" / "fonts").is_dir()
