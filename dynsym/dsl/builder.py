@@ -28,6 +28,7 @@ from ..kinetics.inertia import AXIS_INDEX, SHAPES
 from ..kinematics.independence import redundant_constraints
 from ..kinetics.loads import joint_angvel
 from ..queries.simplify import tidy
+from ..units.registry import NUMBER, si_text
 from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
@@ -38,6 +39,7 @@ from ..model.symbols import (constant, coordinate, derivative, freeze, order_of,
                              time_functions)
 from ..closedform.impact import Impact
 from . import syntax as sx
+from .dimensions import DimensionCheck, has_units
 from .frames import FRAME_CONSTRUCTORS
 from .parser import KEYWORDS
 
@@ -73,6 +75,10 @@ class Builder:
     # ---- driver -----------------------------------------------------------------------
     def build(self, statements) -> Model:
         self.declared_later = {}
+        self.dimensions = None
+        if has_units(statements):
+            self.model = self.model.with_units()
+            self.dimensions = DimensionCheck(lambda: self.model)
         for statement in reversed(statements):
             for ident in _declared_idents(statement):
                 self.declared_later[ident.text] = ident.span
@@ -87,9 +93,14 @@ class Builder:
                 continue
             try:
                 handler(statement)
+                if self.dimensions is not None:
+                    self.dimensions.statement(statement)
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken |= declared
+            if self.dimensions is not None:
+                for diagnostic in self.dimensions.take_errors():
+                    self.errors.add(diagnostic)
         if not self.errors:
             self._check_independent()
         self.errors.raise_if_any(ModelError)
@@ -133,9 +144,16 @@ class Builder:
             try:
                 self._claim(item.name)
                 value = None
+                unit = item.unit.text if item.unit is not None else None
                 if item.value is not None:
                     value = self.evaluator().scalar(item.value).xreplace(
                         self.model.given_values)
+                    if self.dimensions is not None:
+                        factor, dimension = self.dimensions.given(
+                            item.value, unit, f"the value of {item.name.text}", defines=True)
+                        value = value * factor
+                        if unit is None and dimension not in (None, NUMBER):
+                            unit = si_text(dimension)
                     if value.has(t) or time_functions(value):
                         _fail(item.value.span, "the value of a constant must not depend on "
                                                "time or on coordinates")
@@ -146,16 +164,19 @@ class Builder:
                         _fail(item.value.span, f"{item.name.text} is declared {relation} but "
                                                f"its value is {value}")
                 self._add(Constant(item.name.text, constant(item.name.text, item.sign),
-                                   value, span=item.name.span))
+                                   value, unit, span=item.name.span))
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken.add(item.name.text)
 
     def _time_functions(self, st, cls, signs=()) -> None:
-        for ident, sign in zip(st.names, signs or (None,) * len(st.names)):
+        count = len(st.names)
+        for ident, sign, unit in zip(st.names, signs or (None,) * count,
+                                     st.units or (None,) * count):
             try:
                 self._claim(ident)
-                self._add(cls(ident.text, coordinate(ident.text, sign), span=ident.span))
+                self._add(cls(ident.text, coordinate(ident.text, sign),
+                              unit.text if unit is not None else None, span=ident.span))
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken.add(ident.text)
@@ -549,6 +570,10 @@ class Builder:
                                      f"line {seen[target].line}, column {seen[target].column})")
             seen[target] = a.target.span
             values[target] = self.evaluator().scalar(a.value)
+            if self.dimensions is not None:
+                values[target] *= self.dimensions.given(
+                    a.value, self.dimensions.target_unit(a.target),
+                    f"the value of {ex.unparse(a.target)}")[0]
         return tuple(values.items())
 
     # ---- queries ------------------------------------------------------------------------
@@ -588,9 +613,10 @@ class Builder:
                           expected="the moving frame's origin, a declared point")
                 origin = st.via_origin.text
         instant, inline = self._at_clause(st.at)
+        unit = self.dimensions.unit_text(st.expr) if self.dimensions is not None else None
         self.model = self.model.ask(Find(
             self.find_count, st.expr, st.name.text if st.name else None, frame, via, origin,
-            instant, Instant(None, inline), span=st.span))
+            instant, Instant(None, inline), unit, span=st.span))
 
     def _instant_name(self, ident: sx.Ident) -> str:
         if self.model.kind_of(ident.text) != "instant":

@@ -32,6 +32,7 @@ from ..errors import (Diagnostic, DslSyntaxError, DynsymError, ErrorCollector, L
                       Source, Span)
 from ..limits import DEFAULT_LIMITS, Limits
 from ..expr import nodes as ex
+from ..units.registry import is_unit, suggest
 from . import syntax as sx
 
 KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
@@ -212,7 +213,10 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     # expressions
     @v_args(meta=True)
     def number(self, meta, children):
-        (token,) = children
+        return self._number(children[0])
+
+    def _number(self, token: Token) -> ex.Number:
+        """A number node, refused beyond the digit and exponent limits."""
         text = str(token)
         mantissa, _, exponent = text.lower().partition("e")
         digits = len(mantissa.replace(".", "").lstrip("0"))
@@ -224,7 +228,57 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
             raise LimitError(Diagnostic(
                 f"number's exponent {exponent} is beyond the limit of "
                 f"+-{self.limits.max_decimal_exponent}", self.span(token)))
-        return ex.Number(text, span=self.span(meta))
+        return ex.Number(text, span=self.span(token))
+
+    @v_args(meta=True)
+    def quantity(self, meta, children):
+        return ex.Quantity(self._number(children[0]), children[1], span=self.span(meta))
+
+    # units: the text in brackets, canonical, with every name checked against pint
+    @v_args(meta=True)
+    def unit(self, meta, children):
+        (inner,) = children
+        return ex.Unit(inner.text, inner.names, span=self.span(meta))
+
+    def unit_name(self, children):
+        (token,) = children
+        name = ex.Name(str(token), span=self.span(token))
+        if not is_unit(name.ident):
+            raise DslSyntaxError(Diagnostic(f"unknown unit '{name.ident}'", name.span,
+                                            expected="a unit such as m, kg, s, N, ft, lbf, "
+                                                     "slug, rad, deg",
+                                            hint=suggest(name.ident)))
+        return ex.Unit(name.ident, (name,))
+
+    def unit_one(self, children):
+        (token,) = children
+        if str(token) != "1":
+            raise DslSyntaxError(Diagnostic(f"a unit has no number {token}", self.span(token),
+                                            expected="unit names, or 1 as in 1/s",
+                                            hint="put the number before the brackets"))
+        return ex.Unit("1")
+
+    def unit_group(self, children):
+        inner = children[0]
+        return ex.Unit(f"({inner.text})" if _compound(inner) else inner.text, inner.names)
+
+    def unit_mul(self, children):
+        left, right = children
+        return ex.Unit(f"{left.text}*{right.text}", left.names + right.names)
+
+    def unit_div(self, children):
+        left, right = children
+        return ex.Unit(f"{left.text}/{right.text}", left.names + right.names)
+
+    def unit_pow(self, children):
+        base, _, exponent = children
+        return ex.Unit(f"{base.text}^{exponent}", base.names)
+
+    def unit_exponent(self, children):
+        return str(children[0])
+
+    def unit_negative_exponent(self, children):
+        return "-" + str(children[0])
 
     @v_args(meta=True)
     def name(self, meta, children):
@@ -269,12 +323,16 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     # statements
     @v_args(meta=True)
     def constant(self, meta, children):
-        name, sign, value = children
-        return sx.ConstantItem(self.ident(name), _sign_kind(sign), value)
+        name, unit, sign, value = children
+        return sx.ConstantItem(self.ident(name), _sign_kind(sign), value, unit)
 
     def coordinate(self, children):
-        name, sign = children
-        return self.ident(name), _sign_kind(sign)
+        name, unit, sign = children
+        return self.ident(name), _sign_kind(sign), unit
+
+    def function(self, children):
+        name, unit = children
+        return self.ident(name), None, unit
 
     @v_args(meta=True)
     def constants_decl(self, meta, children):
@@ -282,12 +340,14 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
 
     @v_args(meta=True)
     def coordinates_decl(self, meta, children):
-        return sx.CoordinatesDecl(tuple(name for name, _ in children),
-                                  tuple(sign for _, sign in children), span=self.span(meta))
+        return sx.CoordinatesDecl(tuple(name for name, _, _ in children),
+                                  tuple(sign for _, sign, _ in children),
+                                  tuple(unit for _, _, unit in children), span=self.span(meta))
 
     @v_args(meta=True)
     def functions_decl(self, meta, children):
-        return sx.FunctionsDecl(tuple(self.ident(c) for c in children), span=self.span(meta))
+        return sx.FunctionsDecl(tuple(name for name, _, _ in children),
+                                tuple(unit for _, _, unit in children), span=self.span(meta))
 
     @v_args(meta=True)
     def frame_decl(self, meta, children):
@@ -458,7 +518,12 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
                             span=self.span(meta))
 
 
-_CHAINS = {"add", "sub", "mul", "div"}
+def _compound(unit: ex.Unit) -> bool:
+    """True when the unit's text needs brackets as an operand (``m/s`` in ``(m/s)^2``)."""
+    return any(c in unit.text for c in "*/^")
+
+
+_CHAINS = {"add", "sub", "mul", "div", "unit_mul", "unit_div"}
 
 
 def _check_depth(tree: Tree, source: Source, line: int, limits: Limits) -> None:

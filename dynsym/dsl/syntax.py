@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from ..errors import Span
-from ..expr.nodes import Node
+from ..expr.nodes import Node, Unit
 
 
 @dataclass(frozen=True)
@@ -31,6 +31,7 @@ class ConstantItem:
     name: Ident
     sign: str | None          # "positive", "nonnegative" or None
     value: Node | None
+    unit: Unit | None = None
 
 
 @dataclass(frozen=True)
@@ -42,11 +43,13 @@ class ConstantsDecl(Statement):
 class CoordinatesDecl(Statement):
     names: tuple[Ident, ...]
     signs: tuple[str | None, ...] = ()     # "positive", "nonnegative" or None, per name
+    units: tuple[Unit | None, ...] = ()    # per name
 
 
 @dataclass(frozen=True)
 class FunctionsDecl(Statement):
     names: tuple[Ident, ...]
+    units: tuple[Unit | None, ...] = ()    # per name
 
 
 @dataclass(frozen=True)

@@ -121,6 +121,24 @@ class Cases(Node):
     branches: tuple[Case, ...]
 
 
+@dataclass(frozen=True)
+class Unit(Node):
+    """A unit in brackets, ``[m/s^2]``: ``text`` as written canonically, ``names`` the
+    unit names with their places (checked against pint's registry when the file is
+    built)."""
+
+    text: str
+    names: tuple[Name, ...] = ()
+
+
+@dataclass(frozen=True)
+class Quantity(Node):
+    """A number with a unit, ``32.2 [ft/s^2]``: evaluated in SI."""
+
+    number: Number
+    unit: Unit
+
+
 _PRECEDENCE = {"or": -2, "and": -1, "+": 1, "-": 1, "*": 2, "/": 2, "neg": 3, "^": 4}
 
 #: Left-associative operators: a chain of them is flat, walked without recursion.
@@ -145,6 +163,8 @@ def _unparse(node: Node, context: int) -> str:
         return node.text
     if isinstance(node, Name):
         return node.ident
+    if isinstance(node, Quantity):
+        return f"{node.number.text} [{node.unit.text}]"
     if isinstance(node, Primed):
         return node.ident + "'" * node.order
     if isinstance(node, Attr):

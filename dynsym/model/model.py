@@ -35,29 +35,33 @@ from .vector import Vector
 
 @dataclass(frozen=True)
 class Constant:
-    """A real constant; ``value`` is its given value, if any."""
+    """A real constant; ``value`` is its given value (in SI), if any; ``unit`` the unit
+    it was declared in (DSL text such as ``"N/m"``), if any."""
 
     name: str
     symbol: sp.Symbol
     value: sp.Expr | None = None
+    unit: str | None = None
     span: Span | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class Coordinate:
-    """A generalized coordinate, a function of time."""
+    """A generalized coordinate, a function of time (declared in ``unit``, if any)."""
 
     name: str
     function: sp.Expr
+    unit: str | None = None
     span: Span | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class GivenFunction:
-    """A prescribed function of time (a given rate, a forcing history)."""
+    """A prescribed function of time (a given rate, a forcing history), in ``unit``."""
 
     name: str
     function: sp.Expr
+    unit: str | None = None
     span: Span | None = field(default=None, compare=False, repr=False)
 
 
@@ -146,6 +150,7 @@ class Find:
     via_origin: str | None = None
     instant: str | None = None
     values: Instant = Instant(None)
+    unit: str | None = None        # the SI unit of the result, in a file with units
     span: Span | None = field(default=None, compare=False, repr=False)
 
 
@@ -216,6 +221,7 @@ class Model:
     queries: tuple[Find | Solve, ...] = ()
     source_name: str = "<model>"
     check_rtol: float | None = None      # the problem's tolerance for checking answers
+    uses_units: bool = False             # the file gives units: dimensions are checked
 
     # ---- building -------------------------------------------------------------------
     def add(self, element: Element) -> "Model":
@@ -266,6 +272,15 @@ class Model:
     def with_check_rtol(self, rtol: float) -> "Model":
         """A new model whose answers are checked with the relative tolerance ``rtol``."""
         return replace(self, check_rtol=rtol)
+
+    def with_units(self) -> "Model":
+        """A new model whose dimensions are checked (its file gives units)."""
+        return replace(self, uses_units=True)
+
+    def unit_of(self, name: str) -> str | None:
+        """The unit a constant, coordinate or function was declared in, if any."""
+        entry = self._index.get(name)
+        return getattr(entry[1], "unit", None) if entry else None
 
     def with_initial(self, initial: Instant) -> "Model":
         """A new model whose motion starts (at t = 0) from ``initial``."""

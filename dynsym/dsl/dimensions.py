@@ -1,0 +1,213 @@
+"""The dimension check of a file that gives units: each statement's values against what
+its role needs (a spring's stiffness a force per length, a torque a moment, a point's
+position a length), every mismatch at its line and column.
+
+A file without units is not checked. In a file with units, a constant, coordinate or
+function declared without one is a number (an angle in radians, a ratio); a plain number
+given to a name (``l [ft] = 3``, ``initial x = 1``) is in that name's unit.
+
+Examples
+--------
+>>> from dynsym.dsl.parser import parse
+>>> from dynsym.dsl.builder import build
+>>> build(parse('''constants k [N], m [kg]
+... coordinates x [m]
+... frame N
+... point O
+... point P = O + x*N.x
+... particle P, mass m
+... spring O, P: k'''))
+Traceback (most recent call last):
+...
+dynsym.errors.ModelError: <string>:7:14: error: k has the dimension of a force (N); expected a stiffness (N/m) for a spring's stiffness
+    spring O, P: k
+                 ^
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..expr import nodes as ex
+from ..expr.dimensions import Dimensions
+from ..model.model import Model
+from ..units.registry import (FORCE, LENGTH, MASS, MOMENT, NUMBER, TIME, dimension_of_unit,
+                              factor_to_si, si_text)
+from . import syntax as sx
+
+ACCELERATION = LENGTH / TIME ** 2
+INERTIA = MASS * LENGTH ** 2
+
+#: What each value of a load element needs, in order.
+ELEMENT_VALUES = {
+    "spring": ((FORCE / LENGTH, "a spring's stiffness"), (LENGTH, "a spring's natural length")),
+    "damper": ((FORCE * TIME / LENGTH, "a damper's coefficient"),),
+    "torsion_spring": ((MOMENT, "a torsion spring's stiffness (a moment per radian)"),
+                       (NUMBER, "a joint angle"), (NUMBER, "a neutral angle")),
+    "drag": ((FORCE * TIME / LENGTH, "a linear drag coefficient"),
+             (FORCE * TIME ** 2 / LENGTH ** 2, "a quadratic drag coefficient")),
+}
+
+#: The angle arguments of each frame constructor (positions from 0) and what they are.
+FRAME_ANGLES = {"rotate": (2,), "euler": (2, 3, 4), "cylindrical": (1,), "spherical": (1, 2)}
+
+
+def has_units(statements) -> bool:
+    """True when any statement gives a unit (a declaration or a number with one)."""
+    return any(isinstance(node, (ex.Unit, ex.Quantity)) for st in statements
+               for root in _roots(st) for node in ex.walk(root))
+
+
+def _roots(st: sx.Statement):
+    """The expression nodes of a statement, units included."""
+    for value in vars(st).values():
+        for item in value if isinstance(value, tuple) else (value,):
+            if isinstance(item, ex.Node):
+                yield item
+            elif isinstance(item, sx.ConstantItem):
+                yield from (n for n in (item.unit, item.value) if n is not None)
+            elif isinstance(item, sx.Assignment):
+                yield item.value
+            elif isinstance(item, sx.Relation):
+                yield from (item.left, item.right)
+            elif isinstance(item, tuple):            # a body's (key, value) items
+                yield from (n for n in item if isinstance(n, ex.Node))
+
+
+def is_plain(node: ex.Node) -> bool:
+    """True for a value written with numbers only (``3``, ``-1/2``, ``2*pi``)."""
+    return all(isinstance(n, (ex.Number, ex.Neg, ex.BinOp)) or isinstance(n, ex.Name)
+               and n.ident == "pi" or isinstance(n, ex.Call) and n.func == "sqrt"
+               for n in ex.walk(node))
+
+
+class DimensionCheck:
+    """Checks statements against a model as it is built (``model()`` gives the current
+    one); :attr:`dimensions` collects the mismatches."""
+
+    def __init__(self, model):
+        self.model = model
+        self.vectors: dict[str, object] = {}
+        self.dimensions = Dimensions(self.lookup)
+
+    def lookup(self, name: str):
+        """The dimension of a declared name; ``None`` for names that have none."""
+        model: Model = self.model()
+        kind = model.kind_of(name)
+        if kind in ("constant", "coordinate", "function"):
+            unit = model.unit_of(name)
+            return NUMBER if unit is None else dimension_of_unit(unit)
+        if kind == "speed":
+            return NUMBER / TIME
+        if kind == "point":
+            return LENGTH
+        return self.vectors.get(name)
+
+    def take_errors(self) -> list:
+        """The mismatches found since the last call."""
+        errors, self.dimensions.errors = self.dimensions.errors, []
+        return errors
+
+    # ---- values given to names --------------------------------------------------------
+    def given(self, node: ex.Node, unit: str | None, role: str, defines: bool = False):
+        """Check the value ``node`` given to a name declared in ``unit`` (``None``: a
+        number, or with ``defines`` whatever the value is). Return the factor that turns
+        a plain number into SI, and the value's dimension."""
+        if unit is not None and is_plain(node):
+            return sp.Integer(1) * factor_to_si(unit), dimension_of_unit(unit)
+        if unit is None and defines:
+            return sp.Integer(1), self.dimensions.of(node)
+        expected = NUMBER if unit is None else dimension_of_unit(unit)
+        self.dimensions.expect(node, expected, role)
+        return sp.Integer(1), expected
+
+    def target_unit(self, target: ex.Node) -> str | None:
+        """The unit of what an assignment gives a value to: ``x``, ``x'`` or ``t``."""
+        if isinstance(target, ex.Name) and target.ident == "t":
+            return "s"
+        model = self.model()
+        if model.kind_of(target.ident) == "speed":
+            base = "1/s"
+        else:
+            base = model.unit_of(target.ident)
+        order = target.order if isinstance(target, ex.Primed) else 0
+        if not order:
+            return base
+        return f"({base or '1'})/s^{order}"
+
+    def unit_text(self, node: ex.Node) -> str | None:
+        """The SI unit of ``node``'s value, if known."""
+        found = self.dimensions.of(node)
+        return None if found is None else si_text(found)
+
+    # ---- statements -------------------------------------------------------------------
+    def statement(self, st) -> None:
+        """Check the values of ``st`` that have a role with a dimension."""
+        method = getattr(self, "_" + type(st).__name__, None)
+        if method is not None:
+            method(st)
+
+    def _FrameDecl(self, st: sx.FrameDecl) -> None:
+        call = st.definition
+        if not isinstance(call, ex.Call):
+            return
+        for index in FRAME_ANGLES.get(call.func, ()):
+            if index < len(call.args):
+                self.dimensions.expect(call.args[index], NUMBER, "an angle (in radians)")
+        if call.func == "spin" and len(call.args) > 1:
+            self.dimensions.expect(call.args[1], NUMBER / TIME, "an angular velocity")
+
+    def _PointDecl(self, st: sx.PointDecl) -> None:
+        if st.definition is not None:
+            self.dimensions.expect(st.definition, LENGTH, "a point's position")
+
+    def _VectorDecl(self, st: sx.VectorDecl) -> None:
+        self.vectors[st.name.text] = self.dimensions.of(st.definition)
+
+    def _ParticleDecl(self, st: sx.ParticleDecl) -> None:
+        self.dimensions.expect(st.mass, MASS, "a mass")
+
+    def _BodyDecl(self, st: sx.BodyDecl) -> None:
+        inertia = [node for key, node in st.items if key in ("inertia", None)]
+        for key, node in st.items:
+            if key == "mass":
+                self.dimensions.expect(node, MASS, "a mass")
+        if len(inertia) == 1 and isinstance(inertia[0], ex.Call):
+            for arg in inertia[0].args:
+                if not (isinstance(arg, ex.Name) and arg.ident in "xyz"):
+                    self.dimensions.expect(arg, LENGTH, f"a size of {inertia[0].func}(...)")
+            return
+        for node in inertia:
+            self.dimensions.expect(node, INERTIA, "a moment of inertia")
+
+    def _GravityDecl(self, st: sx.GravityDecl) -> None:
+        self.dimensions.expect(st.vector, ACCELERATION, "gravity (an acceleration)")
+
+    def _LoadDecl(self, st: sx.LoadDecl) -> None:
+        if st.kind == "force":
+            self.dimensions.expect(st.vector, FORCE, "a force")
+        else:
+            self.dimensions.expect(st.vector, MOMENT, "a torque")
+
+    def _ElementDecl(self, st: sx.ElementDecl) -> None:
+        for node, (dimension, role) in zip(st.values, ELEMENT_VALUES[st.kind]):
+            self.dimensions.expect(node, dimension, role)
+
+    def _PotentialDecl(self, st: sx.PotentialDecl) -> None:
+        self.dimensions.expect(st.expr, MOMENT, "a potential energy")
+
+    def _relations(self, relations) -> None:
+        for rel in relations:
+            self.dimensions.agree(rel.left, rel.right, rel.right)
+
+    def _ConstraintDecl(self, st: sx.ConstraintDecl) -> None:
+        self._relations(st.relations)
+
+    def _SolveStmt(self, st: sx.SolveStmt) -> None:
+        self._relations(st.equations + st.conditions)
+
+    def _ImpactDecl(self, st: sx.ImpactDecl) -> None:
+        self.dimensions.expect(st.restitution, NUMBER, "a coefficient of restitution")
+
+    def _CheckDecl(self, st: sx.CheckDecl) -> None:
+        self.dimensions.expect(st.value, NUMBER, "a relative tolerance")

@@ -1,0 +1,2 @@
+"""Physical units and dimensions: pint's registry for unit text and conversion,
+dimensions of expressions (:mod:`.dimension`)."""
