@@ -54,6 +54,9 @@ QUERIES = {
     "natural_frequencies": NUMBER / TIME, "eigenvalues": NUMBER / TIME,
 }
 
+#: Functions whose value has the dimension of their first argument.
+SAME_AS_FIRST = frozenset({"at", "linearize", "motion", "limit", "replace"})
+
 Lookup = Callable[[str], object]
 
 
@@ -216,6 +219,21 @@ class Dimensions:
         if func in ("dot", "cross") and len(args) == 2:
             first, second = self.of(args[0]), self.of(args[1])
             return None if first is None or second is None else first * second
+        if func in SAME_AS_FIRST and args:
+            for arg in args[1:]:
+                self.of(arg)
+            return self.of(args[0])
+        if func == "eom" and len(args) == 1 and isinstance(args[0], ex.Name):
+            coordinate = self._name(args[0].ident)
+            return None if coordinate is None else MOMENT / coordinate
+        if func in ("diff", "integrate") and len(args) >= 2:
+            value, variable = self.of(args[0]), self.of(args[1])
+            if value is None or variable is None:
+                return None
+            if func == "integrate":
+                return value * variable
+            order = _number(args[2]) if len(args) > 2 else 1
+            return None if order is None else value / variable ** int(order)
         if func == "dt" and args:
             d = self.of(args[0])
             order = _number(args[-1]) if len(args) > 1 else 1

@@ -46,6 +46,8 @@ def text_report(results) -> str:
                 f"{text(k)} = {text(v)}" for k, v in item.inline]
             if written:
                 title += " at " + ", ".join(written)
+            if item.unit is not None:
+                title += f" [{item.unit}]"
             lines = [title]
             if item.matrix is not None:
                 lines += ["    [" + ", ".join(text(e) for e in row) + "]" for row in item.matrix]
@@ -68,7 +70,7 @@ def text_report(results) -> str:
     if results.eom_derivation is not None:
         blocks.append(derivation_text(results.eom_derivation))
     if results.eom is not None:
-        blocks.append(_eom_text(results.eom))
+        blocks.append(_eom_text(results.eom, results.eom_units))
     return "\n\n".join(blocks)
 
 
@@ -81,7 +83,7 @@ def _step_lines(steps) -> list[str]:
     return [line for step in steps for line in step_lines(step, None, indent="    ")]
 
 
-def _eom_text(eom) -> str:
+def _eom_text(eom, units=()) -> str:
     """Every equation of :meth:`~dynsym.eom.equations.EquationsOfMotion.equations`,
     ``sum_j M_ij x_j = f_i`` in the DSL's syntax, numbered ``eom_1``, ... (the names to
     answer them by) and labelled by its coordinate or as a constraint."""
@@ -92,7 +94,9 @@ def _eom_text(eom) -> str:
     lines = [header]
     for number, equation in enumerate(eom.equations(), start=1):
         left = _signed_sum([_term(m, x) for m, x in equation.terms])
-        lines.append(f"    eom_{number} ({equation.label}): {left} = {text(equation.right)}")
+        unit = units[number - 1] if units and units[number - 1] else None
+        label = f"({equation.label})" + (f" [{unit}]" if unit else "")
+        lines.append(f"    eom_{number} {label}: {left} = {text(equation.right)}")
     if eom.as_derived:
         lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
     return "\n".join(lines)

@@ -35,6 +35,7 @@ from ..expr.nodes import unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step
+from .dimensions import eom_units
 from .instant import PowerTooLarge, at_instant
 from .results import FindResult, Results, SolveResult, TermResult
 from .simplify import textbook, tidy
@@ -110,7 +111,7 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     value = evaluated.data
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), instant=find.instant,
-                  inline=find.values.values, span=find.span)
+                  inline=find.values.values, unit=find.unit, span=find.span)
     if isinstance(value, sp.MatrixBase):
         rows = tuple(tuple(finish(e, find.span) for e in row) for row in value.tolist())
         steps = _closed_form_steps(model, find, evaluated, (sp.ImmutableMatrix(rows),))
@@ -188,13 +189,15 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
             if isinstance(query, Solve):
                 failed.add(query.instant)
     eom = eom_derivation = None
+    units = ()
     if model.eom_method or method:
         try:
             eom = derive_eom(model, method)
             eom = eom.simplified() if simplify else eom
+            units = eom_units(model, eom) if model.uses_units else ()
             eom_derivation = (trace.explain_eom(model, eom, textbook if simplify else _same)
                               if explain else None)
         except DynsymError as exc:
             errors.extend(_placed(exc, model.eom_span))
     errors.raise_if_any(DynsymError)
-    return Results(tuple(items), eom, eom_derivation)
+    return Results(tuple(items), eom, eom_derivation, units)

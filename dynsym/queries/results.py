@@ -59,6 +59,7 @@ class FindResult:
     derivation: object = field(default=None, compare=False, repr=False)   # trace.Derivation
     span: Span | None = field(default=None, compare=False, repr=False)
     steps: tuple = ()                   # closed-form answers' trace.Steps (scalar)
+    unit: str | None = None             # its SI unit, in a file with units ("m/s")
 
     @property
     def label(self) -> str:
@@ -87,6 +88,8 @@ class FindResult:
             out["at"] = {str(k): str(v) for k, v in self.at}
         if self.steps:
             out["steps"] = steps_dict(self.steps)
+        if self.unit is not None:
+            out["unit"] = self.unit
         if self.derivation is not None:
             out["derivation"] = derivation_dict(self.derivation)
         return out
@@ -134,6 +137,7 @@ class Results:
     items: tuple[FindResult | SolveResult, ...] = ()
     eom: object = None            # EquationsOfMotion, when the model asks for them
     eom_derivation: object = field(default=None, compare=False, repr=False)
+    eom_units: tuple = ()         # the SI unit of each row, in a file with units
 
     @property
     def finds(self) -> tuple[FindResult, ...]:
@@ -159,6 +163,8 @@ class Results:
             out["solutions"] = [s.to_dict() for s in self.solutions]
         if self.eom is not None:
             out["eom"] = self.eom.to_dict()
+            if self.eom_units:
+                out["eom"]["units"] = list(self.eom_units)
         return out
 
     def _repr_latex_(self) -> str:

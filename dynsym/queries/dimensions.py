@@ -1,0 +1,66 @@
+"""The dimensions of derived results: each row of the equations of motion checked term by
+term and given its unit (a force for a length coordinate, a moment for an angle).
+
+Examples
+--------
+>>> import dynsym
+>>> from dynsym.eom import derive_eom
+>>> model = dynsym.parse('''constants m [kg], k [N/m], l [m]
+... coordinates x [m], theta
+... frame N
+... frame B = rotate(N, z, theta)
+... point O
+... point P = O + x*N.x
+... point Q = O + l*B.x
+... particle P, mass m
+... particle Q, mass m
+... spring O, P: k''')
+>>> eom_units(model, derive_eom(model, "kane"))
+('N', 'N*m')
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..errors import Diagnostic, ModelError
+from ..model.model import Model
+from ..model.symbols import t
+from ..units.dimension import Dimension
+from ..units.registry import NUMBER, TIME, dimension_of_unit, dimension_text, si_text
+
+
+def table(model: Model) -> dict:
+    """Each constant's symbol and each coordinate's, function's and speed's function of
+    time -> its dimension (a name declared without a unit is a number)."""
+    def of(unit):
+        return NUMBER if unit is None else dimension_of_unit(unit)
+    out = {c.symbol: of(c.unit) for c in model.constants}
+    out.update({c.function: of(c.unit) for c in model.coordinates + model.functions})
+    out.update({s.function: NUMBER / TIME for s in model.speeds})
+    return out
+
+
+def eom_units(model: Model, eom) -> tuple:
+    """The SI unit of each equation of motion (``None`` where unknown).
+
+    Raises
+    ------
+    ModelError
+        At the model's ``eom`` line, naming each term whose dimension differs from the
+        others' in its row.
+    """
+    found = Dimension(table(model), t)
+    units, problems = [], []
+    for number, equation in enumerate(eom.equations(), start=1):
+        found.mismatches = []
+        terms = [m * x for m, x in equation.terms] + list(sp.Add.make_args(equation.right))
+        dimension = found.of(sp.Add(*terms, evaluate=False))
+        units.append(None if dimension is None else si_text(dimension))
+        problems += [Diagnostic(f"eom_{number} ({equation.label}): the term {term} has the "
+                                f"dimension of {dimension_text(d)}, the others of "
+                                f"{dimension_text(other)}", model.eom_span)
+                     for term, d, other in found.mismatches]
+    if problems:
+        raise ModelError(problems)
+    return tuple(units)
