@@ -19,7 +19,7 @@ Examples
 ... spring O, P: k'''))
 Traceback (most recent call last):
 ...
-dynsym.errors.ModelError: <string>:7:14: error: k has the dimension of a force (N); expected a stiffness (N/m) for a spring's stiffness
+dynsym.errors.ModelError: <string>:7:14: error: k has the dimension of a force (N); expected a stiffness (N/m) for the spring's stiffness
     spring O, P: k
                  ^
 """
@@ -40,12 +40,13 @@ INERTIA = MASS * LENGTH ** 2
 
 #: What each value of a load element needs, in order.
 ELEMENT_VALUES = {
-    "spring": ((FORCE / LENGTH, "a spring's stiffness"), (LENGTH, "a spring's natural length")),
-    "damper": ((FORCE * TIME / LENGTH, "a damper's coefficient"),),
-    "torsion_spring": ((MOMENT, "a torsion spring's stiffness (a moment per radian)"),
-                       (NUMBER, "a joint angle"), (NUMBER, "a neutral angle")),
-    "drag": ((FORCE * TIME / LENGTH, "a linear drag coefficient"),
-             (FORCE * TIME ** 2 / LENGTH ** 2, "a quadratic drag coefficient")),
+    "spring": ((FORCE / LENGTH, "the spring's stiffness"),
+               (LENGTH, "the spring's natural length")),
+    "damper": ((FORCE * TIME / LENGTH, "the damper's coefficient"),),
+    "torsion_spring": ((MOMENT, "the torsion spring's stiffness (per radian)"),
+                       (NUMBER, "the joint angle"), (NUMBER, "the neutral angle")),
+    "drag": ((FORCE * TIME / LENGTH, "the linear drag coefficient"),
+             (FORCE * TIME ** 2 / LENGTH ** 2, "the quadratic drag coefficient")),
 }
 
 #: The angle arguments of each frame constructor (positions from 0) and what they are.
@@ -153,9 +154,9 @@ class DimensionCheck:
             return
         for index in FRAME_ANGLES.get(call.func, ()):
             if index < len(call.args):
-                self.dimensions.expect(call.args[index], NUMBER, "an angle (in radians)")
+                self.dimensions.expect(call.args[index], NUMBER, "a rotation angle (in radians)")
         if call.func == "spin" and len(call.args) > 1:
-            self.dimensions.expect(call.args[1], NUMBER / TIME, "an angular velocity")
+            self.dimensions.expect(call.args[1], NUMBER / TIME, "the frame's angular velocity")
 
     def _PointDecl(self, st: sx.PointDecl) -> None:
         if st.definition is not None:
@@ -165,36 +166,36 @@ class DimensionCheck:
         self.vectors[st.name.text] = self.dimensions.of(st.definition)
 
     def _ParticleDecl(self, st: sx.ParticleDecl) -> None:
-        self.dimensions.expect(st.mass, MASS, "a mass")
+        self.dimensions.expect(st.mass, MASS, "the particle's mass")
 
     def _BodyDecl(self, st: sx.BodyDecl) -> None:
         inertia = [node for key, node in st.items if key in ("inertia", None)]
         for key, node in st.items:
             if key == "mass":
-                self.dimensions.expect(node, MASS, "a mass")
+                self.dimensions.expect(node, MASS, "the body's mass")
         if len(inertia) == 1 and isinstance(inertia[0], ex.Call):
             for arg in inertia[0].args:
                 if not (isinstance(arg, ex.Name) and arg.ident in "xyz"):
-                    self.dimensions.expect(arg, LENGTH, f"a size of {inertia[0].func}(...)")
+                    self.dimensions.expect(arg, LENGTH, f"the size of {inertia[0].func}(...)")
             return
         for node in inertia:
-            self.dimensions.expect(node, INERTIA, "a moment of inertia")
+            self.dimensions.expect(node, INERTIA, "the body's inertia")
 
     def _GravityDecl(self, st: sx.GravityDecl) -> None:
-        self.dimensions.expect(st.vector, ACCELERATION, "gravity (an acceleration)")
+        self.dimensions.expect(st.vector, ACCELERATION, "gravity")
 
     def _LoadDecl(self, st: sx.LoadDecl) -> None:
         if st.kind == "force":
-            self.dimensions.expect(st.vector, FORCE, "a force")
+            self.dimensions.expect(st.vector, FORCE, "the force")
         else:
-            self.dimensions.expect(st.vector, MOMENT, "a torque")
+            self.dimensions.expect(st.vector, MOMENT, "the torque")
 
     def _ElementDecl(self, st: sx.ElementDecl) -> None:
         for node, (dimension, role) in zip(st.values, ELEMENT_VALUES[st.kind]):
             self.dimensions.expect(node, dimension, role)
 
     def _PotentialDecl(self, st: sx.PotentialDecl) -> None:
-        self.dimensions.expect(st.expr, MOMENT, "a potential energy")
+        self.dimensions.expect(st.expr, MOMENT, "the potential")
 
     def _relations(self, relations) -> None:
         for rel in relations:
@@ -207,7 +208,7 @@ class DimensionCheck:
         self._relations(st.equations + st.conditions)
 
     def _ImpactDecl(self, st: sx.ImpactDecl) -> None:
-        self.dimensions.expect(st.restitution, NUMBER, "a coefficient of restitution")
+        self.dimensions.expect(st.restitution, NUMBER, "the coefficient of restitution")
 
     def _CheckDecl(self, st: sx.CheckDecl) -> None:
-        self.dimensions.expect(st.value, NUMBER, "a relative tolerance")
+        self.dimensions.expect(st.value, NUMBER, "the relative tolerance")

@@ -117,7 +117,7 @@ _NAMED = (
     ({"[length]": 2}, "an area", "m^2"),
     ({"[length]": 2, "[time]": -2}, "a velocity squared", "m^2/s^2"),
 )
-_BASE_SI = {"[length]": "m", "[mass]": "kg", "[time]": "s", "[current]": "A",
+_BASE_SI = {"[mass]": "kg", "[length]": "m", "[time]": "s", "[current]": "A",
             "[temperature]": "K", "[substance]": "mol", "[luminosity]": "cd"}
 
 
@@ -156,8 +156,9 @@ def si_text(dimension) -> str:
 
 
 def dimension_text(dimension) -> str:
-    """``dimension`` in words with its SI unit: ``"a force (N)"``, ``"m^3 (m^3)"``."""
+    """``dimension`` in words with its SI unit, ``"a force (N)"``, or as the unit alone
+    when it has no name (``"m^3"``)."""
     named = _BY_KEY.get(_key(dimension))
     if named is not None:
         return f"{named[0]} ({named[1]})"
-    return f"the dimension {si_text(dimension)}"
+    return si_text(dimension)

@@ -1,0 +1,114 @@
+"""The dimension check of files with units: the deliberate mistakes under ``units_bad/``
+each reported at its line and column (every one of a file together), values converted to
+SI, and files without units left as they were."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from dynsym.cli import main
+from dynsym.dsl.builder import build
+from dynsym.dsl.dimensions import has_units
+from dynsym.dsl.parser import parse
+from dynsym.errors import DslSyntaxError, ModelError
+from dynsym.model.symbols import coordinate, derivative
+
+BAD = Path(__file__).parent / "units_bad"
+EXPECT = re.compile(r"^# expect (\d+):(\d+) (.*)$", re.M)
+
+
+def _diagnostics(path: Path):
+    with pytest.raises(ModelError) as caught:
+        build(parse(path.read_text(), str(path)), str(path))
+    return caught.value.diagnostics
+
+
+@pytest.mark.parametrize("path", sorted(BAD.glob("*.dyn")), ids=lambda p: p.stem)
+def test_each_mismatch_is_reported_at_its_place(path):
+    expected = [(int(line), int(column), message)
+                for line, column, message in EXPECT.findall(path.read_text())]
+    assert expected, f"{path.name} states no expected error"
+    found = _diagnostics(path)
+    assert [(d.span.line, d.span.column) for d in found] == [e[:2] for e in expected]
+    for diagnostic, (_, _, message) in zip(found, expected):
+        assert diagnostic.message.startswith(message)
+
+
+def test_there_are_at_least_twenty_bad_files():
+    assert len(list(BAD.glob("*.dyn"))) >= 20
+
+
+def test_the_command_line_reports_them_without_a_traceback(capsys):
+    assert main(["derive", str(BAD / "several_mismatches.dyn")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("error:") == 3 and "Traceback" not in err
+    assert "spring O, P: F\n                 ^" in err
+
+
+MODEL = """constants m [kg], l [ft] = 3, g = 32.2 [ft/s^2], a [deg] = 30, e = 0.5
+coordinates x [ft], theta
+frame N
+frame B = rotate(N, z, theta)
+point O
+point P = O + x*N.x + l*B.y
+particle P, mass m
+gravity -g*N.y
+initial x = 1, x' = 2 [m/s], theta = 90 [deg], theta' = 0
+"""
+
+
+def test_values_are_converted_to_si():
+    model = build(parse(MODEL))
+    values = {c.name: c.value for c in model.constants if c.value is not None}
+    assert values == {"l": sp.Rational(9144, 10000), "g": sp.Rational("9.81456"),
+                      "a": sp.pi / 6, "e": sp.Rational(1, 2)}
+    x, theta = coordinate("x"), coordinate("theta")
+    assert dict(model.initial.values) == {x: sp.Rational(3048, 10000),
+                                          derivative(x, 1): 2, theta: sp.pi / 2,
+                                          derivative(theta, 1): 0}
+
+
+def test_units_are_kept_on_the_names():
+    model = build(parse(MODEL))
+    assert [(c.name, c.unit) for c in model.constants] == [
+        ("m", "kg"), ("l", "ft"), ("g", "m/s^2"), ("a", "deg"), ("e", None)]
+    assert [c.unit for c in model.coordinates] == ["ft", None]
+    assert model.uses_units
+
+
+def test_a_constant_takes_the_unit_of_its_value():
+    model = build(parse("constants g = 32.2 [ft/s^2], w = 2*g, r = 1 [m]*sqrt(2)"))
+    assert [c.unit for c in model.constants] == ["m/s^2", "m/s^2", "m"]
+    assert model.constants[1].value == 2 * sp.Rational("9.81456")
+
+
+def test_a_file_without_units_is_not_checked():
+    text = "constants m, k\ncoordinates x\nframe N\npoint O\npoint P = O + 2*N.x + x*N.y\n" \
+           "particle P, mass m\nspring O, P: k*m\n"
+    statements = parse(text)
+    assert not has_units(statements)
+    model = build(statements)
+    assert not model.uses_units and model.constants[0].unit is None
+
+
+def test_an_unknown_unit_is_a_syntax_error_at_its_name():
+    with pytest.raises(DslSyntaxError) as caught:
+        parse("constants m [kg], k [N/mm2]")
+    (diagnostic,) = caught.value.diagnostics
+    assert (diagnostic.span.line, diagnostic.span.column) == (1, 24)
+    assert diagnostic.message == "unknown unit 'mm2'"
+
+
+def test_a_number_inside_a_unit_is_refused():
+    with pytest.raises(DslSyntaxError, match="a unit has no number 2"):
+        parse("constants k [2*N/m]")
+
+
+def test_functions_take_units():
+    model = build(parse("functions Omega [rpm]\nconstants w = 10 [rpm]"))
+    assert model.functions[0].unit == "rpm"
+    assert model.constants[0].value == sp.pi / 3
