@@ -28,7 +28,7 @@ from ..kinetics.inertia import AXIS_INDEX, SHAPES
 from ..kinematics.independence import redundant_constraints
 from ..kinetics.loads import joint_angvel
 from ..queries.simplify import tidy
-from ..units.registry import NUMBER, si_text
+from ..units.registry import NUMBER, SYSTEMS, unit_text
 from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
@@ -39,7 +39,7 @@ from ..model.symbols import (constant, coordinate, derivative, freeze, order_of,
                              time_functions)
 from ..closedform.impact import Impact
 from . import syntax as sx
-from .dimensions import DimensionCheck, has_units
+from .dimensions import DimensionCheck, has_units, unit_system
 from .frames import FRAME_CONSTRUCTORS
 from .parser import KEYWORDS
 
@@ -67,6 +67,7 @@ class Builder:
         self.find_names: dict[str, sx.Ident] = {}
         self.find_count = 0
         self.constraint_hints: dict = {}
+        self.units_given = None
 
     def evaluator(self, compute: bool = True) -> Evaluator:
         return Evaluator(self.model, compute=compute, limits=self.limits,
@@ -77,7 +78,7 @@ class Builder:
         self.declared_later = {}
         self.dimensions = None
         if has_units(statements):
-            self.model = self.model.with_units()
+            self.model = self.model.with_units(unit_system(statements))
             self.dimensions = DimensionCheck(lambda: self.model)
         for statement in reversed(statements):
             for ident in _declared_idents(statement):
@@ -153,7 +154,7 @@ class Builder:
                             item.value, unit, f"the value of {item.name.text}", defines=True)
                         value = value * factor
                         if unit is None and dimension not in (None, NUMBER):
-                            unit = si_text(dimension)
+                            unit = unit_text(dimension, self.model.unit_system)
                     if value.has(t) or time_functions(value):
                         _fail(item.value.span, "the value of a constant must not depend on "
                                                "time or on coordinates")
@@ -518,6 +519,15 @@ class Builder:
             _fail(st.value.span, f"check rtol must be a number from 0 to {MAX_CHECK_RTOL}",
                   hint="write check rtol = 1e-6")
         self.model = self.model.with_check_rtol(float(value))
+
+    def _UnitsDecl(self, st: sx.UnitsDecl) -> None:
+        if st.system.text not in SYSTEMS:
+            _fail(st.system.span, f"unknown system of units '{st.system.text}'",
+                  expected="one of " + ", ".join(SYSTEMS))
+        if self.units_given is not None:
+            _fail(st.span, f"the system of units is already given (line "
+                           f"{self.units_given.line})")
+        self.units_given = st.span
 
     def _InitialDecl(self, st: sx.InitialDecl) -> None:
         if self.model.initial is not None:

@@ -32,7 +32,7 @@ from ..expr import nodes as ex
 from ..expr.dimensions import Dimensions
 from ..model.model import Model
 from ..units.registry import (FORCE, LENGTH, MASS, MOMENT, NUMBER, TIME, dimension_of_unit,
-                              factor_to_si, si_text)
+                              SYSTEMS, factor, unit_text)
 from . import syntax as sx
 
 ACCELERATION = LENGTH / TIME ** 2
@@ -54,9 +54,17 @@ FRAME_ANGLES = {"rotate": (2,), "euler": (2, 3, 4), "cylindrical": (1,), "spheri
 
 
 def has_units(statements) -> bool:
-    """True when any statement gives a unit (a declaration or a number with one)."""
-    return any(isinstance(node, (ex.Unit, ex.Quantity)) for st in statements
-               for root in _roots(st) for node in ex.walk(root))
+    """True when any statement gives a unit (a declaration, a number with one, or the
+    system of units)."""
+    return any(isinstance(st, sx.UnitsDecl) for st in statements) or any(
+        isinstance(node, (ex.Unit, ex.Quantity)) for st in statements
+        for root in _roots(st) for node in ex.walk(root))
+
+
+def unit_system(statements) -> str:
+    """The system the first ``units`` statement names (checked by the builder), else SI."""
+    named = next((st.system.text for st in statements if isinstance(st, sx.UnitsDecl)), "SI")
+    return named if named in SYSTEMS else "SI"
 
 
 def _roots(st: sx.Statement):
@@ -89,7 +97,11 @@ class DimensionCheck:
     def __init__(self, model):
         self.model = model
         self.vectors: dict[str, object] = {}
-        self.dimensions = Dimensions(self.lookup)
+        self.dimensions = Dimensions(self.lookup, model().unit_system)
+
+    @property
+    def system(self) -> str:
+        return self.model().unit_system
 
     def lookup(self, name: str):
         """The dimension of a declared name; ``None`` for names that have none."""
@@ -115,7 +127,7 @@ class DimensionCheck:
         number, or with ``defines`` whatever the value is). Return the factor that turns
         a plain number into SI, and the value's dimension."""
         if unit is not None and is_plain(node):
-            return sp.Integer(1) * factor_to_si(unit), dimension_of_unit(unit)
+            return sp.Integer(1) * factor(unit, self.system), dimension_of_unit(unit)
         if unit is None and defines:
             return sp.Integer(1), self.dimensions.of(node)
         expected = NUMBER if unit is None else dimension_of_unit(unit)
@@ -137,9 +149,9 @@ class DimensionCheck:
         return f"({base or '1'})/s^{order}"
 
     def unit_text(self, node: ex.Node) -> str | None:
-        """The SI unit of ``node``'s value, if known."""
+        """The unit of ``node``'s value in the model's system, if known."""
         found = self.dimensions.of(node)
-        return None if found is None else si_text(found)
+        return None if found is None else unit_text(found, self.system)
 
     # ---- statements -------------------------------------------------------------------
     def statement(self, st) -> None:

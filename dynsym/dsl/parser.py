@@ -38,7 +38,7 @@ from . import syntax as sx
 KEYWORDS = ("constants", "coordinates", "functions", "frame", "point", "vector",
             "instant", "particle", "body", "gravity", "force", "torque", "spring", "damper",
             "torsion_spring", "drag", "potential", "constraint", "rolls", "eom", "initial",
-            "find", "solve", "impact", "check")
+            "find", "solve", "impact", "check", "units")
 
 
 @functools.cache
@@ -494,6 +494,10 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def check_decl(self, meta, children):
         return sx.CheckDecl(self.ident(children[0]), children[1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def units_decl(self, meta, children):
+        return sx.UnitsDecl(self.ident(children[0]), span=self.span(meta))
 
     @v_args(meta=True)
     def eom_decl(self, meta, children):

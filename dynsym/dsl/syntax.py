@@ -182,6 +182,13 @@ class CheckDecl(Statement):
 
 
 @dataclass(frozen=True)
+class UnitsDecl(Statement):
+    """``units US``: the system of units the file's numbers are converted to."""
+
+    system: Ident
+
+
+@dataclass(frozen=True)
 class InitialDecl(Statement):
     assignments: tuple[Assignment, ...]
 

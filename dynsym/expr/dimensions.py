@@ -60,10 +60,6 @@ SAME_AS_FIRST = frozenset({"at", "linearize", "motion", "limit", "replace"})
 Lookup = Callable[[str], object]
 
 
-def _describe(dimension) -> str:
-    return dimension_text(dimension)
-
-
 class Dimensions:
     """The dimensions of nodes under a name table; ``errors`` collects every mismatch.
 
@@ -71,11 +67,17 @@ class Dimensions:
     ----------
     lookup : callable
         A name's dimension, or ``None`` when it has none known.
+    system : str
+        The system of units messages name units in (``"SI"``, ``"US"``).
     """
 
-    def __init__(self, lookup: Lookup):
+    def __init__(self, lookup: Lookup, system: str = "SI"):
         self.lookup = lookup
+        self.system = system
         self.errors: list[Diagnostic] = []
+
+    def _describe(self, dimension) -> str:
+        return dimension_text(dimension, self.system)
 
     def _error(self, node: ex.Node, message: str, expected: str | None = None,
                hint: str | None = None) -> None:
@@ -87,8 +89,8 @@ class Dimensions:
         it: "a spring's stiffness"); return the dimension found."""
         found = self.of(node, expected)
         if found is not None and found != expected:
-            self._error(node, f"{ex.unparse(node)} has the dimension of {_describe(found)}",
-                        expected=f"{_describe(expected)} for {role}", hint=hint)
+            self._error(node, f"{ex.unparse(node)} has the dimension of {self._describe(found)}",
+                        expected=f"{self._describe(expected)} for {role}", hint=hint)
         return found
 
     def agree(self, left: ex.Node, right: ex.Node, where: ex.Node | None = None):
@@ -98,7 +100,7 @@ class Dimensions:
         if first is not None and second is not None and first != second \
                 and not _is_zero(left) and not _is_zero(right):
             self._error(where or right, f"the two sides have different dimensions: "
-                                        f"{_describe(first)} and {_describe(second)}")
+                                        f"{self._describe(first)} and {self._describe(second)}")
         return first if first is not None else second
 
     # ---- the dimension of a node ---------------------------------------------------------
@@ -160,7 +162,7 @@ class Dimensions:
         for term, d in zip(terms, dims):
             if d is not None and d != reference and not _is_zero(term):
                 self._error(term, f"the {word} {ex.unparse(term)} has the dimension of "
-                                  f"{_describe(d)}, the others of {_describe(reference)}")
+                                  f"{self._describe(d)}, the others of {self._describe(reference)}")
         return reference
 
     def _product(self, node: ex.BinOp):
@@ -183,14 +185,14 @@ class Dimensions:
         exponent = self.of(node.right)
         if exponent is not None and exponent != NUMBER:
             self._error(node.right, f"the exponent {ex.unparse(node.right)} has the dimension "
-                                    f"of {_describe(exponent)}", expected="a number")
+                                    f"of {self._describe(exponent)}", expected="a number")
             return None
         if base is None or base == NUMBER:
             return base
         power = _number(node.right)
         if power is None:
             self._error(node.right, f"{ex.unparse(node.left)} has the dimension of "
-                                    f"{_describe(base)}: its power needs a number exponent")
+                                    f"{self._describe(base)}: its power needs a number exponent")
             return None
         return base ** (int(power) if power.denominator == 1 else float(power))
 

@@ -28,7 +28,7 @@ from ..limits import DEFAULT_LIMITS, Limits, power_too_large
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import AXES, Vector
-from ..units.registry import factor_to_si
+from ..units.registry import factor
 from . import nodes as ex
 from .functions import FUNCTIONS, CallError
 from .values import OPERATION_HINTS, OPERATIONS, Kind, Location, Value, carried
@@ -110,9 +110,12 @@ class Evaluator:
         return Value(Kind.SCALAR, sp.Rational(node.text) if self.compute else None)
 
     def _eval_quantity(self, node: ex.Quantity) -> Value:
-        """A number with a unit, in SI: ``32.2 [ft/s^2]`` is ``9.81456``."""
-        return Value(Kind.SCALAR, sp.Rational(node.number.text) * factor_to_si(node.unit.text)
-                     if self.compute else None)
+        """A number with a unit, in the model's system: ``32.2 [ft/s^2]`` is ``9.81456``
+        in SI."""
+        if not self.compute:
+            return Value(Kind.SCALAR)
+        system = self.model.unit_system or "SI"
+        return Value(Kind.SCALAR, sp.Rational(node.number.text) * factor(node.unit.text, system))
 
     def _eval_name(self, node: ex.Name) -> Value:
         name = node.ident

@@ -221,7 +221,7 @@ class Model:
     queries: tuple[Find | Solve, ...] = ()
     source_name: str = "<model>"
     check_rtol: float | None = None      # the problem's tolerance for checking answers
-    uses_units: bool = False             # the file gives units: dimensions are checked
+    unit_system: str | None = None       # "SI" or "US" when the file gives units
 
     # ---- building -------------------------------------------------------------------
     def add(self, element: Element) -> "Model":
@@ -273,9 +273,15 @@ class Model:
         """A new model whose answers are checked with the relative tolerance ``rtol``."""
         return replace(self, check_rtol=rtol)
 
-    def with_units(self) -> "Model":
-        """A new model whose dimensions are checked (its file gives units)."""
-        return replace(self, uses_units=True)
+    def with_units(self, system: str = "SI") -> "Model":
+        """A new model whose dimensions are checked (its file gives units) and whose
+        numbers are in ``system``."""
+        return replace(self, unit_system=system)
+
+    @property
+    def uses_units(self) -> bool:
+        """True when the file gives units: its dimensions are checked."""
+        return self.unit_system is not None
 
     def unit_of(self, name: str) -> str | None:
         """The unit a constant, coordinate or function was declared in, if any."""

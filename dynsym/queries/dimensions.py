@@ -27,7 +27,7 @@ from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import t
 from ..units.dimension import Dimension
-from ..units.registry import NUMBER, TIME, dimension_of_unit, dimension_text, si_text
+from ..units.registry import NUMBER, TIME, dimension_of_unit, dimension_text, unit_text
 
 
 def table(model: Model) -> dict:
@@ -56,10 +56,11 @@ def eom_units(model: Model, eom) -> tuple:
         found.mismatches = []
         terms = [m * x for m, x in equation.terms] + list(sp.Add.make_args(equation.right))
         dimension = found.of(sp.Add(*terms, evaluate=False))
-        units.append(None if dimension is None else si_text(dimension))
+        units.append(None if dimension is None else unit_text(dimension, model.unit_system))
         problems += [Diagnostic(f"eom_{number} ({equation.label}): the term {term} has the "
-                                f"dimension of {dimension_text(d)}, the others of "
-                                f"{dimension_text(other)}", model.eom_span)
+                                f"dimension of {dimension_text(d, model.unit_system)}, the "
+                                f"others of {dimension_text(other, model.unit_system)}",
+                                model.eom_span)
                      for term, d, other in found.mismatches]
     if problems:
         raise ModelError(problems)

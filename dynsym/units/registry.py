@@ -2,17 +2,21 @@
 
 The DSL's grammar reads the text in brackets (``[m/s^2]``) and builds a canonical string
 of validated names; pint (its default registry: SI, US customary and more) parses that
-string, never raw input. Numbers with units are converted to SI (metre, kilogram, second,
-radian): the model's numbers are coherent whatever units the file is written in.
+string, never raw input. Numbers with units are converted to the file's system of units,
+SI (metre, kilogram, second) unless it says ``units US`` (foot, slug, second; force in
+pound-force), angles to radians: the model's numbers are coherent whatever units the file
+is written in.
 
 Examples
 --------
->>> factor_to_si("ft/s**2")
+>>> factor("ft/s^2")
 381/1250
->>> factor_to_si("deg")
-pi/180
+>>> factor("ft/s^2", "US"), factor("lbf", "US"), factor("deg", "US")
+(1, 1, pi/180)
 >>> dimension_text(dimension_of_unit("lbf/ft"))
 'a stiffness (N/m)'
+>>> dimension_text(dimension_of_unit("N/m"), "US")
+'a stiffness (lbf/ft)'
 """
 
 from __future__ import annotations
@@ -77,48 +81,59 @@ def dimension_of_unit(text: str):
 
 
 def _exact(number: float) -> sp.Expr:
-    """A conversion factor as an exact number: a short decimal, or a rational multiple
-    of pi (degrees, revolutions per minute)."""
+    """A conversion factor as an exact number: a short decimal, a fraction with a small
+    denominator, or one times pi (degrees, revolutions per minute)."""
     short = f"{number:.12g}"
     if math.isclose(float(short), number, rel_tol=1e-15):
         return sp.Rational(short)
-    ratio = sp.Rational(number / math.pi).limit_denominator(100000)
-    if math.isclose(float(ratio) * math.pi, number, rel_tol=1e-14):
-        return ratio * sp.pi
+    for constant in (sp.Integer(1), sp.pi):        # 2500/381 (metres in feet), pi/180
+        ratio = sp.Rational(number / float(constant)).limit_denominator(100000)
+        if math.isclose(float(ratio * constant), number, rel_tol=1e-14):
+            return ratio * constant
     return sp.Rational(f"{number:.15g}")
 
 
+#: The systems a file's numbers may be in: the units of length, mass and time.
+SYSTEMS = {"SI": ("m", "kg", "s"), "US": ("ft", "slug", "s")}
+_BASE = ("[length]", "[mass]", "[time]")
+
+
 @functools.cache
-def factor_to_si(text: str) -> sp.Expr:
-    """The number that converts a value in unit ``text`` to SI, exact where it can be."""
-    quantity = registry().Quantity(1, unit(text)).to_base_units()
-    return _exact(float(quantity.magnitude))
+def factor(text: str, system: str = "SI") -> sp.Expr:
+    """The number that converts a value in unit ``text`` to ``system``, exact where it
+    can be."""
+    dimension = dimension_of_unit(text)
+    target = "*".join(f"{name}**{dimension[base]}" for name, base in zip(SYSTEMS[system], _BASE)
+                      if dimension[base]) or "radian"
+    return _exact(float(registry().Quantity(1, unit(text)).to(target).magnitude))
 
 
-#: Dimensions with names: base-dimension exponents -> (what it is, SI unit).
+#: Dimensions with names: base-dimension exponents -> what it is, its SI and US units.
 _NAMED = (
-    ({}, "a number", "1"),
-    ({"[length]": 1}, "a length", "m"),
-    ({"[mass]": 1}, "a mass", "kg"),
-    ({"[time]": 1}, "a time", "s"),
-    ({"[length]": 1, "[time]": -1}, "a velocity", "m/s"),
-    ({"[length]": 1, "[time]": -2}, "an acceleration", "m/s^2"),
-    ({"[time]": -1}, "an angular velocity or a frequency", "1/s"),
-    ({"[time]": -2}, "an angular acceleration", "1/s^2"),
-    ({"[mass]": 1, "[length]": 1, "[time]": -2}, "a force", "N"),
-    ({"[mass]": 1, "[length]": 2, "[time]": -2}, "a moment or an energy", "N*m"),
-    ({"[mass]": 1, "[time]": -2}, "a stiffness", "N/m"),
-    ({"[mass]": 1, "[time]": -1}, "a damping coefficient", "N*s/m"),
-    ({"[mass]": 1, "[length]": 2, "[time]": -1}, "an angular momentum", "kg*m^2/s"),
-    ({"[mass]": 1, "[length]": 1, "[time]": -1}, "a momentum", "kg*m/s"),
-    ({"[mass]": 1, "[length]": 2}, "a moment of inertia", "kg*m^2"),
-    ({"[mass]": 1, "[length]": 2, "[time]": -3}, "a power", "W"),
-    ({"[mass]": 1, "[length]": -1}, "a quadratic drag coefficient", "N*s^2/m^2"),
-    ({"[length]": 2}, "an area", "m^2"),
-    ({"[length]": 2, "[time]": -2}, "a velocity squared", "m^2/s^2"),
+    ({}, "a number", "1", "1"),
+    ({"[length]": 1}, "a length", "m", "ft"),
+    ({"[mass]": 1}, "a mass", "kg", "slug"),
+    ({"[time]": 1}, "a time", "s", "s"),
+    ({"[length]": 1, "[time]": -1}, "a velocity", "m/s", "ft/s"),
+    ({"[length]": 1, "[time]": -2}, "an acceleration", "m/s^2", "ft/s^2"),
+    ({"[time]": -1}, "an angular velocity or a frequency", "1/s", "1/s"),
+    ({"[time]": -2}, "an angular acceleration", "1/s^2", "1/s^2"),
+    ({"[mass]": 1, "[length]": 1, "[time]": -2}, "a force", "N", "lbf"),
+    ({"[mass]": 1, "[length]": 2, "[time]": -2}, "a moment or an energy", "N*m", "lbf*ft"),
+    ({"[mass]": 1, "[time]": -2}, "a stiffness", "N/m", "lbf/ft"),
+    ({"[mass]": 1, "[time]": -1}, "a damping coefficient", "N*s/m", "lbf*s/ft"),
+    ({"[mass]": 1, "[length]": 2, "[time]": -1}, "an angular momentum", "kg*m^2/s",
+     "slug*ft^2/s"),
+    ({"[mass]": 1, "[length]": 1, "[time]": -1}, "a momentum", "kg*m/s", "slug*ft/s"),
+    ({"[mass]": 1, "[length]": 2}, "a moment of inertia", "kg*m^2", "slug*ft^2"),
+    ({"[mass]": 1, "[length]": 2, "[time]": -3}, "a power", "W", "lbf*ft/s"),
+    ({"[mass]": 1, "[length]": -1}, "a quadratic drag coefficient", "N*s^2/m^2",
+     "lbf*s^2/ft^2"),
+    ({"[length]": 2}, "an area", "m^2", "ft^2"),
+    ({"[length]": 2, "[time]": -2}, "a velocity squared", "m^2/s^2", "ft^2/s^2"),
 )
-_BASE_SI = {"[mass]": "kg", "[length]": "m", "[time]": "s", "[current]": "A",
-            "[temperature]": "K", "[substance]": "mol", "[luminosity]": "cd"}
+_OTHER_BASES = {"[current]": "A", "[temperature]": "K", "[substance]": "mol",
+                "[luminosity]": "cd"}
 
 
 def _key(dimension) -> frozenset:
@@ -126,7 +141,7 @@ def _key(dimension) -> frozenset:
                      if power != 0)
 
 
-_BY_KEY = {_key(dims): (what, text) for dims, what, text in _NAMED}
+_BY_KEY = {_key(dims): (what, {"SI": si, "US": us}) for dims, what, si, us in _NAMED}
 
 
 def _power(name: str, power: float) -> str:
@@ -134,31 +149,35 @@ def _power(name: str, power: float) -> str:
     return name if power == 1 else f"{name}^{power}" if power.is_Integer else f"{name}^({power})"
 
 
-def si_text(dimension) -> str:
-    """The SI unit of ``dimension`` as DSL unit text (``"m/s^2"``, ``"N"``, ``"1"``).
+def unit_text(dimension, system: str = "SI") -> str:
+    """The unit of ``dimension`` in ``system`` as DSL unit text (``"m/s^2"``, ``"N"``).
 
     Examples
     --------
-    >>> si_text(dimension_of_unit("ft*lbf*s"))
+    >>> unit_text(dimension_of_unit("ft*lbf*s"))
     'kg*m^2/s'
+    >>> unit_text(dimension_of_unit("m^3/s"), "US")
+    'ft^3/s'
     """
     named = _BY_KEY.get(_key(dimension))
     if named is not None:
-        return named[1]
-    items = sorted(dict(dimension).items(), key=lambda item: list(_BASE_SI).index(item[0])
-                   if item[0] in _BASE_SI else len(_BASE_SI))
-    up = [_power(_BASE_SI.get(n, n), p) for n, p in items if p > 0]
-    down = [_power(_BASE_SI.get(n, n), p) for n, p in items if p < 0]
+        return named[1][system]
+    length, mass, time = SYSTEMS[system]
+    names = {"[mass]": mass, "[length]": length, "[time]": time, **_OTHER_BASES}
+    items = sorted(dict(dimension).items(), key=lambda item: list(names).index(item[0])
+                   if item[0] in names else len(names))
+    up = [_power(names.get(n, n), p) for n, p in items if p > 0]
+    down = [_power(names.get(n, n), p) for n, p in items if p < 0]
     text = "*".join(up) or "1"
     if down:
         text += "/" + (down[0] if len(down) == 1 else "(" + "*".join(down) + ")")
     return text
 
 
-def dimension_text(dimension) -> str:
-    """``dimension`` in words with its SI unit, ``"a force (N)"``, or as the unit alone
-    when it has no name (``"m^3"``)."""
+def dimension_text(dimension, system: str = "SI") -> str:
+    """``dimension`` in words with its unit, ``"a force (N)"``, or as the unit alone when
+    it has no name (``"m^3"``)."""
     named = _BY_KEY.get(_key(dimension))
     if named is not None:
-        return f"{named[0]} ({named[1]})"
-    return si_text(dimension)
+        return f"{named[0]} ({named[1][system]})"
+    return unit_text(dimension, system)
