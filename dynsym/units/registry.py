@@ -4,7 +4,7 @@ The DSL's grammar reads the text in brackets (``[m/s^2]``) and builds a canonica
 of validated names; pint (its default registry: SI, US customary and more) parses that
 string, never raw input. Numbers with units are converted to the file's system of units,
 SI (metre, kilogram, second) unless it says ``units US`` (foot, slug, second; force in
-pound-force), angles to radians: the model's numbers are coherent whatever units the file
+pound-force) or ``units IPS`` (inch, slinch = lbf*s^2/in, second), angles to radians: the model's numbers are coherent whatever units the file
 is written in.
 
 Examples
@@ -24,6 +24,7 @@ from __future__ import annotations
 import difflib
 import functools
 import math
+import re
 
 import pint
 import sympy as sp
@@ -94,7 +95,7 @@ def _exact(number: float) -> sp.Expr:
 
 
 #: The systems a file's numbers may be in: the units of length, mass and time.
-SYSTEMS = {"SI": ("m", "kg", "s"), "US": ("ft", "slug", "s")}
+SYSTEMS = {"SI": ("m", "kg", "s"), "US": ("ft", "slug", "s"), "IPS": ("inch", "slinch", "s")}
 _BASE = ("[length]", "[mass]", "[time]")
 
 
@@ -108,29 +109,27 @@ def factor(text: str, system: str = "SI") -> sp.Expr:
     return _exact(float(registry().Quantity(1, unit(text)).to(target).magnitude))
 
 
-#: Dimensions with names: base-dimension exponents -> what it is, its SI and US units.
+#: Dimensions with names: base-dimension exponents -> what it is, its SI unit.
 _NAMED = (
-    ({}, "a number", "1", "1"),
-    ({"[length]": 1}, "a length", "m", "ft"),
-    ({"[mass]": 1}, "a mass", "kg", "slug"),
-    ({"[time]": 1}, "a time", "s", "s"),
-    ({"[length]": 1, "[time]": -1}, "a velocity", "m/s", "ft/s"),
-    ({"[length]": 1, "[time]": -2}, "an acceleration", "m/s^2", "ft/s^2"),
-    ({"[time]": -1}, "an angular velocity or a frequency", "1/s", "1/s"),
-    ({"[time]": -2}, "an angular acceleration", "1/s^2", "1/s^2"),
-    ({"[mass]": 1, "[length]": 1, "[time]": -2}, "a force", "N", "lbf"),
-    ({"[mass]": 1, "[length]": 2, "[time]": -2}, "a moment or an energy", "N*m", "lbf*ft"),
-    ({"[mass]": 1, "[time]": -2}, "a stiffness", "N/m", "lbf/ft"),
-    ({"[mass]": 1, "[time]": -1}, "a damping coefficient", "N*s/m", "lbf*s/ft"),
-    ({"[mass]": 1, "[length]": 2, "[time]": -1}, "an angular momentum", "kg*m^2/s",
-     "slug*ft^2/s"),
-    ({"[mass]": 1, "[length]": 1, "[time]": -1}, "a momentum", "kg*m/s", "slug*ft/s"),
-    ({"[mass]": 1, "[length]": 2}, "a moment of inertia", "kg*m^2", "slug*ft^2"),
-    ({"[mass]": 1, "[length]": 2, "[time]": -3}, "a power", "W", "lbf*ft/s"),
-    ({"[mass]": 1, "[length]": -1}, "a quadratic drag coefficient", "N*s^2/m^2",
-     "lbf*s^2/ft^2"),
-    ({"[length]": 2}, "an area", "m^2", "ft^2"),
-    ({"[length]": 2, "[time]": -2}, "a velocity squared", "m^2/s^2", "ft^2/s^2"),
+    ({}, "a number", "1"),
+    ({"[length]": 1}, "a length", "m"),
+    ({"[mass]": 1}, "a mass", "kg"),
+    ({"[time]": 1}, "a time", "s"),
+    ({"[length]": 1, "[time]": -1}, "a velocity", "m/s"),
+    ({"[length]": 1, "[time]": -2}, "an acceleration", "m/s^2"),
+    ({"[time]": -1}, "an angular velocity or a frequency", "1/s"),
+    ({"[time]": -2}, "an angular acceleration", "1/s^2"),
+    ({"[mass]": 1, "[length]": 1, "[time]": -2}, "a force", "N"),
+    ({"[mass]": 1, "[length]": 2, "[time]": -2}, "a moment or an energy", "N*m"),
+    ({"[mass]": 1, "[time]": -2}, "a stiffness", "N/m"),
+    ({"[mass]": 1, "[time]": -1}, "a damping coefficient", "N*s/m"),
+    ({"[mass]": 1, "[length]": 2, "[time]": -1}, "an angular momentum", "kg*m^2/s"),
+    ({"[mass]": 1, "[length]": 1, "[time]": -1}, "a momentum", "kg*m/s"),
+    ({"[mass]": 1, "[length]": 2}, "a moment of inertia", "kg*m^2"),
+    ({"[mass]": 1, "[length]": 2, "[time]": -3}, "a power", "W"),
+    ({"[mass]": 1, "[length]": -1}, "a quadratic drag coefficient", "N*s^2/m^2"),
+    ({"[length]": 2}, "an area", "m^2"),
+    ({"[length]": 2, "[time]": -2}, "a velocity squared", "m^2/s^2"),
 )
 _OTHER_BASES = {"[current]": "A", "[temperature]": "K", "[substance]": "mol",
                 "[luminosity]": "cd"}
@@ -141,7 +140,16 @@ def _key(dimension) -> frozenset:
                      if power != 0)
 
 
-_BY_KEY = {_key(dims): (what, {"SI": si, "US": us}) for dims, what, si, us in _NAMED}
+_BY_KEY = {_key(dims): (what, text) for dims, what, text in _NAMED}
+
+
+def _in_system(text: str, system: str) -> str:
+    """SI unit text with its names replaced by ``system``'s (``N*s/m`` -> ``lbf*s/ft``)."""
+    length, mass, _ = SYSTEMS[system]
+    force = "N" if system == "SI" else "lbf"
+    names = {"m": length, "kg": mass, "N": force,
+             "W": "W" if system == "SI" else f"{force}*{length}/s"}
+    return re.sub(r"[A-Za-z]+", lambda match: names.get(match.group(), match.group()), text)
 
 
 def _power(name: str, power: float) -> str:
@@ -158,10 +166,12 @@ def unit_text(dimension, system: str = "SI") -> str:
     'kg*m^2/s'
     >>> unit_text(dimension_of_unit("m^3/s"), "US")
     'ft^3/s'
+    >>> unit_text(dimension_of_unit("W"), "IPS")
+    'lbf*inch/s'
     """
     named = _BY_KEY.get(_key(dimension))
     if named is not None:
-        return named[1][system]
+        return _in_system(named[1], system)
     length, mass, time = SYSTEMS[system]
     names = {"[mass]": mass, "[length]": length, "[time]": time, **_OTHER_BASES}
     items = sorted(dict(dimension).items(), key=lambda item: list(names).index(item[0])
@@ -179,5 +189,5 @@ def dimension_text(dimension, system: str = "SI") -> str:
     it has no name (``"m^3"``)."""
     named = _BY_KEY.get(_key(dimension))
     if named is not None:
-        return f"{named[0]} ({named[1][system]})"
+        return f"{named[0]} ({_in_system(named[1], system)})"
     return unit_text(dimension, system)
