@@ -86,7 +86,10 @@ class Dimensions:
     # ---- checks the builder asks for -----------------------------------------------------
     def expect(self, node: ex.Node, expected, role: str, hint: str | None = None):
         """Report ``node`` unless its dimension is ``expected`` (``role`` says what needs
-        it: "a spring's stiffness"); return the dimension found."""
+        it: "a spring's stiffness"); return the dimension found. A literal 0 has every
+        dimension."""
+        if _is_zero(node):
+            return expected
         found = self.of(node, expected)
         if found is not None and found != expected:
             self._error(node, f"{ex.unparse(node)} has the dimension of {self._describe(found)}",
@@ -148,8 +151,10 @@ class Dimensions:
     def _name(self, name: str):
         if name == "t":
             return TIME
-        if name in ("pi", "oo"):
+        if name == "pi":
             return NUMBER
+        if name == "oo":                   # infinity, of whatever it bounds
+            return None
         return self.lookup(name)
 
     def _sum(self, terms, expected, word: str):
