@@ -40,6 +40,7 @@ from dataclasses import dataclass, replace
 from .. import load
 from ..errors import Diagnostic, DynsymError, ErrorCollector
 from .answers import Answer, AnswersError, AnswerSheet
+from .dimensions import dimension_feedback
 from .equivalence import Decision, Tolerance, same, same_equation
 from .evaluation import WrongShape, given
 from .feedback import equation_feedback, scalar_feedback, vector_feedback
@@ -146,6 +147,9 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
     """
     target = target_of(reference, answer)
     reading = read(answer, settings.limits)
+    mismatch = dimension_feedback(reading, target, reference.model)
+    if mismatch is not None:
+        return Verdict(answer.name, False, 0.0, mismatch, "dimension")
     tolerance = Tolerance(rtol=rtol)
     try:
         values = given(reading, target, reference.model)

@@ -27,6 +27,7 @@ from ..queries.derive import derive
 from ..queries.instant import at_instant
 from ..queries.results import FindResult, Results
 from ..trace.eom import row_terms
+from ..units.registry import dimension_of_unit
 
 #: Queries whose value is an equation ``value = 0`` (checked up to a nonzero factor).
 EQUATION_QUERIES = frozenset({"eom"})
@@ -53,6 +54,7 @@ class Target:
     shape: tuple = ()            # rows, columns of a matrix
     at: tuple = ()               # (target, value) pairs an answer is evaluated at
     terms: tuple[Term, ...] = ()
+    dimension: object = None     # the result's dimension, in a problem with units
 
     @property
     def description(self) -> str:
@@ -67,7 +69,8 @@ class Target:
 
 
 def _find_target(find: FindResult) -> Target:
-    common = dict(name=find.label, query=find.query, at=find.at)
+    common = dict(name=find.label, query=find.query, at=find.at,
+                  dimension=None if find.unit is None else dimension_of_unit(find.unit))
     if find.is_vector:
         terms = tuple(Term(t.name, t.formula, t.components) for t in find.terms)
         if not terms and find.derivation is not None and find.derivation.steps:
@@ -123,11 +126,13 @@ def reference(model: Model, results: Results | None = None) -> Reference:
         given = model.given_values          # as the finds are: constants' values put in
         origins = (row_terms(results.eom_derivation) if results.eom_derivation is not None
                    else [[] for _ in rows])
-        for i, (row, terms) in enumerate(zip(rows, origins), start=1):
+        units = results.eom_units or (None,) * len(rows)
+        for i, (row, terms, unit) in enumerate(zip(rows, origins, units), start=1):
             named = tuple(Term(label, "", (at_instant(value, {}, given),))
                           for label, value in terms)
             targets.append(Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
-                                  query=f"equation of motion {i}", terms=named))
+                                  query=f"equation of motion {i}", terms=named,
+                                  dimension=unit and dimension_of_unit(unit)))
         model = _with_multipliers(model, results.eom.multipliers)
     return Reference(model, tuple(targets))
 

@@ -26,8 +26,9 @@ class Verdict:
     correct: bool
     score: float
     feedback: str
-    method: str = ""   # what decided: "symbolic", "numeric", "undecided", "mistake", or
-                       # "missing" (no answer was given)
+    method: str = ""   # what decided: "symbolic", "numeric", "undecided", "mistake",
+                       # "dimension" (the answer's dimension is wrong), or "missing" (no
+                       # answer was given)
 
     @property
     def answered(self) -> bool:

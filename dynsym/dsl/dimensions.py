@@ -29,8 +29,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..expr import nodes as ex
-from ..expr.dimensions import Dimensions
-from ..model.model import Model
+from ..expr.dimensions import Dimensions, model_lookup
 from ..units.registry import (FORCE, LENGTH, MASS, MOMENT, NUMBER, TIME, dimension_of_unit,
                               SYSTEMS, factor, unit_text)
 from . import syntax as sx
@@ -104,17 +103,10 @@ class DimensionCheck:
         return self.model().unit_system
 
     def lookup(self, name: str):
-        """The dimension of a declared name; ``None`` for names that have none."""
-        model: Model = self.model()
-        kind = model.kind_of(name)
-        if kind in ("constant", "coordinate", "function"):
-            unit = model.unit_of(name)
-            return NUMBER if unit is None else dimension_of_unit(unit)
-        if kind == "speed":
-            return NUMBER / TIME
-        if kind == "point":
-            return LENGTH
-        return self.vectors.get(name)
+        """The dimension of a declared name (a named vector's that of its definition);
+        ``None`` for names that have none."""
+        found = model_lookup(self.model())(name)
+        return self.vectors.get(name) if found is None else found
 
     def take_errors(self) -> list:
         """The mismatches found since the last call."""

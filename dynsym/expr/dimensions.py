@@ -60,6 +60,20 @@ SAME_AS_FIRST = frozenset({"at", "linearize", "motion", "limit", "replace"})
 Lookup = Callable[[str], object]
 
 
+def model_lookup(model) -> Lookup:
+    """The dimensions of a model's names: a constant, coordinate or function has its
+    unit's (a number without one), a speed is a rate, a point's name its position."""
+    def lookup(name: str):
+        kind = model.kind_of(name)
+        if kind in ("constant", "coordinate", "function"):
+            unit = model.unit_of(name)
+            return NUMBER if unit is None else dimension_of_unit(unit)
+        if kind == "speed":
+            return NUMBER / TIME
+        return LENGTH if kind == "point" else None
+    return lookup
+
+
 class Dimensions:
     """The dimensions of nodes under a name table; ``errors`` collects every mismatch.
 
