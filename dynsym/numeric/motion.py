@@ -147,13 +147,17 @@ def violations(names, values, state) -> list:
     return [(n, float(v)) for n, v in zip(names, values) if not abs(v) <= bound]
 
 
-def write_csv(path, names, t, y) -> Path:
-    """Write ``t`` and the states ``y`` (one row per time, columns ``names``): a header,
-    then one row per time, every number with 17 significant digits (read back exactly)."""
+def write_csv(path, names, t, y, units=()) -> Path:
+    """Write ``t`` and the states ``y`` (one row per time, columns ``names``): a header
+    (with each column's unit when ``units`` are given: ``t [s],x [m]``), then one row per
+    time, every number with 17 significant digits (read back exactly)."""
     path = Path(path)
     row = ",".join(["%.17g"] * (len(names) + 1)) + "\n"
     rows = y.tolist() if hasattr(y, "tolist") else y
+    header = ("t",) + tuple(names)
+    if units:
+        header = tuple(f"{name} [{unit}]" for name, unit in zip(header, ("s",) + tuple(units)))
     with path.open("w", encoding="utf-8") as handle:
-        handle.write(",".join(("t",) + tuple(names)) + "\n")
+        handle.write(",".join(header) + "\n")
         handle.writelines(row % (time, *state) for time, state in zip(_floats(t), rows))
     return path

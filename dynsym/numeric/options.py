@@ -1,6 +1,8 @@
 """Command-line values for a simulation: ``--set name=value``, ``--init q=value`` /
 ``--init q'=value`` and event expressions, parsed by dynsym's own grammar (never
-``eval``/``sympify``) and checked against the model, every problem reported at once.
+``eval``/``sympify``) and checked against the model, every problem reported at once. In a
+model with units a plain number is in the model's system (SI, or the file's ``units``); a
+number with a unit is converted, after its dimension is checked: ``--set g=32.2[ft/s^2]``.
 
 Examples
 --------
@@ -9,16 +11,22 @@ Examples
 >>> o = simulation_options(m, sets=["k=2", "F=sin(3*t)"], inits=["x=1", "x'=k/2"])
 >>> o.params, o.functions, o.initial
 ({'k': 2}, {'F': sin(3*t)}, {'x': 1, "x'": k/2})
+>>> m = dynsym.parse("constants g [m/s^2], l [m]\\nframe N\\npoint O")
+>>> simulation_options(m, sets=["g=32.2[ft/s^2]", "l=2"]).params     # 9.81456 and 2
+{'g': 61341/6250, 'l': 2}
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ..dsl.dimensions import is_plain
 from ..dsl.parser import parse_expression
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source, Span
+from ..expr.dimensions import Dimensions, model_lookup
 from ..expr.evaluate import Evaluator
 from ..model.model import Model
+from ..units.registry import TIME
 from .integration import Event
 
 
@@ -43,9 +51,19 @@ def _split(option: str, text: str) -> tuple:
     return name.strip(), value.strip()
 
 
-def _value(model: Model, option: str, text: str):
-    """The sympy value of an expression typed on the command line."""
-    return Evaluator(model).scalar(parse_expression(text, option))
+def _value(model: Model, option: str, text: str, name: str | None = None):
+    """The sympy value of an expression typed on the command line (for ``name``, whose
+    dimension a value with units must have: ``x'`` a rate of ``x``)."""
+    node = parse_expression(text, option)
+    if model.uses_units and name is not None and not is_plain(node):
+        base = name.rstrip("'")
+        expected = model_lookup(model)(base)
+        if expected is not None:
+            dims = Dimensions(model_lookup(model), model.unit_system)
+            dims.expect(node, expected / TIME ** (len(name) - len(base)), f"{option}")
+            if dims.errors:
+                raise ModelError(dims.errors)
+    return Evaluator(model).scalar(node)
 
 
 def _set(model: Model, text: str, options: dict) -> None:
@@ -57,7 +75,7 @@ def _set(model: Model, text: str, options: dict) -> None:
                                         [c.name for c in model.constants]
                                         + [f.name for f in model.functions])))
     target = "params" if kind == "constant" else "functions"
-    options[target][name] = _value(model, f"--set {name}", value)
+    options[target][name] = _value(model, f"--set {name}", value, name)
 
 
 def _init(model: Model, text: str, options: dict) -> None:
@@ -66,7 +84,7 @@ def _init(model: Model, text: str, options: dict) -> None:
     if model.kind_of(base) not in ("coordinate", "speed") or len(name) - len(base) > 1:
         raise ModelError(Diagnostic(f"--init {name}: not a state variable",
                                     expected="a coordinate q, its rate q' or a speed"))
-    options["initial"][name] = _value(model, f"--init {name}", value)
+    options["initial"][name] = _value(model, f"--init {name}", value, name)
 
 
 def simulation_options(model: Model, sets=(), inits=(), stop_when=(), record_when=()

@@ -51,16 +51,17 @@ def plot_trajectory(trajectory, path) -> Path:
     from matplotlib.figure import Figure
 
     panels = _panels(trajectory)
+    units = {name: f"{name} [{unit}]" for name, unit in zip(trajectory.names, trajectory.units)}
     figure = Figure(figsize=(8, 2.6 * len(panels) + 0.6), layout="constrained")
     FigureCanvasAgg(figure)
     axes = np.atleast_1d(figure.subplots(len(panels), 1, sharex=True))
     for ax, (title, curves) in zip(axes, panels):
         for label, values in curves.items():
-            ax.plot(trajectory.t, values, label=label)
+            ax.plot(trajectory.t, values, label=units.get(label, label))
         ax.set_title(title)
         ax.grid(True, alpha=0.3)
         ax.legend(loc="upper right", fontsize="small", ncols=min(len(curves), 4))
-    axes[-1].set_xlabel("t")
+    axes[-1].set_xlabel("t [s]" if trajectory.units else "t")
     path = Path(path)
     figure.savefig(path, dpi=100)
     return path

@@ -45,7 +45,7 @@ from .stepper import Event, Settings, dopri5, labelled, output_times, reporter
 
 #: The version of the entries' layout and of the generated code they name: raise it when
 #: either changes, so older entries miss.
-FORMAT = 2
+FORMAT = 3
 #: A number as the DSL writes one (what a cached run accepts for --set and --init).
 NUMBER = re.compile(r"-?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
 
@@ -117,6 +117,8 @@ class Prepared:
         :data:`~dynsym.numeric.motion.BALANCES`).
     unread : list of str
         The parameters the compiled code does not read (they need no value).
+    units : list of str
+        The unit of each state, in a model with units (else empty).
     """
 
     module: str
@@ -131,10 +133,11 @@ class Prepared:
     tree: list = field(default_factory=list)
     balance: str = ""
     unread: list = field(default_factory=list)
+    units: list = field(default_factory=list)
 
     def __post_init__(self):
         lists = (self.state_names, self.parameter_names, self.symbolic_initial,
-                 self.output_names, self.unread)
+                 self.output_names, self.unread, self.units)
         if not (all(map(_strings, lists)) and _numbers(self.defaults)
                 and _numbers(self.initial) and isinstance(self.conservative, bool)
                 and isinstance(self.module, str) and Path(self.module).name == self.module
@@ -149,6 +152,7 @@ class Prepared:
         :class:`~dynsym.numeric.stepper.Event` values ``events``."""
         import sympy as sp
 
+        from ..queries.dimensions import state_units
         from .initial import initial_values
 
         given = {name: sp.sympify(value) for name, value in initial_values(model).items()}
@@ -161,7 +165,8 @@ class Prepared:
                         bool(rhs.system.conservative),
                         [[pt.name, pt.parent] for pt in model.points if pt.parent],
                         rhs.balance, [name for name in rhs.parameter_names
-                                      if rhs.needed is not None and name not in rhs.needed])
+                                      if rhs.needed is not None and name not in rhs.needed],
+                        list(state_units(model, rhs.state_names)))
 
     def values(self, sets=(), inits=()) -> tuple | None:
         """``(p, y0)`` as lists from ``--set name=value`` and ``--init q=value`` texts, or
@@ -226,6 +231,7 @@ class CachedRun:
     steps: int
     seconds: float
     balance: str
+    units: tuple = ()
 
     @property
     def energy_drift(self) -> float | None:
@@ -240,7 +246,7 @@ class CachedRun:
         return motion.constraint_error(self.outputs)
 
     def to_csv(self, path) -> Path:
-        return motion.write_csv(path, self.names, self.t, self.y)
+        return motion.write_csv(path, self.names, self.t, self.y, self.units)
 
     def trajectory(self):
         """The same motion as a :class:`~dynsym.numeric.trajectory.Trajectory`."""
@@ -298,4 +304,5 @@ def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
                      {name: v for name, v in zip(prepared.parameter_names, p)
                       if not math.isnan(v)}, outputs, solution.events,
                      prepared.conservative, tuple(map(tuple, prepared.tree)), solution.message,
-                     solution.success, solution.nfev, solution.steps, seconds, prepared.balance)
+                     solution.success, solution.nfev, solution.steps, seconds, prepared.balance,
+                     tuple(prepared.units))

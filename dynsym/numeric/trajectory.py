@@ -66,6 +66,7 @@ class Trajectory:
     steps: int = 0
     seconds: float = 0.0
     balance: str = ""
+    units: tuple = ()              # the unit of each state, in a model with units
 
     def __getitem__(self, name: str) -> np.ndarray:
         """A state column (``"q1"``, ``"q1'"``) or an output (``"energy"``, ``"P.x"``)."""
@@ -106,7 +107,7 @@ class Trajectory:
 
     def to_csv(self, path) -> Path:
         """Write ``t, q1, ..., q1', ...`` (header, then one row per time)."""
-        return motion.write_csv(path, self.names, self.t, self.y)
+        return motion.write_csv(path, self.names, self.t, self.y, self.units)
 
     def plot(self, path):
         """Save a PNG of the coordinates against time (and the energy drift, for a

@@ -41,6 +41,30 @@ def table(model: Model) -> dict:
     return out
 
 
+def state_units(model: Model, names) -> tuple:
+    """The unit of each state ``q``, ``q'`` or speed in ``names``, in the model's system
+    (an angle in ``rad``); ``()`` for a model without units.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> model = dynsym.parse("units US\\ncoordinates x [in], theta\\nframe N")
+    >>> state_units(model, ("x", "theta", "x'", "theta'"))
+    ('ft', 'rad', 'ft/s', 'rad/s')
+    """
+    if not model.uses_units:
+        return ()
+    dims = {name: NUMBER / TIME for name in (s.name for s in model.speeds)}
+    dims.update((c.name, NUMBER if c.unit is None else dimension_of_unit(c.unit))
+                for c in model.coordinates)
+    def unit(name: str) -> str:
+        base = name.rstrip("'")
+        dimension = dims[base] / TIME ** (len(name) - len(base))
+        text = unit_text(dimension, model.unit_system)
+        return "rad" if text == "1" else "rad/" + text[2:] if text.startswith("1/") else text
+    return tuple(unit(name) for name in names)
+
+
 def eom_units(model: Model, eom) -> tuple:
     """The SI unit of each equation of motion (``None`` where unknown).
 
