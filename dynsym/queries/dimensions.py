@@ -26,6 +26,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import t
+from ..expr.dimensions import model_lookup
 from ..units.dimension import Dimension
 from ..units.registry import NUMBER, TIME, dimension_of_unit, dimension_text, unit_text
 
@@ -63,6 +64,22 @@ def state_units(model: Model, names) -> tuple:
         text = unit_text(dimension, model.unit_system)
         return "rad" if text == "1" else "rad/" + text[2:] if text.startswith("1/") else text
     return tuple(unit(name) for name in names)
+
+
+def parameter_units(model: Model, names) -> tuple:
+    """The unit of each constant in ``names`` in the model's system (where its number
+    is), ``"1"`` for a number; ``()`` for a model without units.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> parameter_units(dynsym.parse("constants l [ft], g = 9.81 [m/s^2], e"), ("l", "g", "e"))
+    ('m', 'm/s^2', '1')
+    """
+    if not model.uses_units:
+        return ()
+    lookup = model_lookup(model)
+    return tuple(unit_text(lookup(name), model.unit_system) for name in names)
 
 
 def eom_units(model: Model, eom) -> tuple:
