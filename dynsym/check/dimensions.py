@@ -22,7 +22,7 @@ the term w*theta' has the dimension of an angular acceleration (1/s^2), the othe
 
 from __future__ import annotations
 
-from ..expr.dimensions import Dimensions, model_lookup
+from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..model.model import Model
 from ..units.registry import dimension_text
 from .reading import Reading
@@ -32,11 +32,12 @@ from .reference import Target
 def dimension_feedback(reading: Reading, target: Target, model: Model) -> str | None:
     """What is wrong with the answer's dimensions, or ``None``. An equation's sides must
     agree (it may be scaled, so its dimension is free); a matrix's entries are not
-    checked."""
-    if not model.uses_units or target.kind == "matrix":
+    checked; numbers alone (``6.45``, a term ``+ 3``) are in the problem's units."""
+    if not model.uses_units or target.kind == "matrix" or \
+            all(is_plain(node) for node in reading.nodes):
         return None
     system = model.unit_system
-    dims = Dimensions(model_lookup(model), system)
+    dims = Dimensions(model_lookup(model), system, numbers_agree=True)
     if reading.is_equation:
         dims.agree(reading.left, reading.right)
         found = None

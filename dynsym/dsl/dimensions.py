@@ -29,7 +29,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..expr import nodes as ex
-from ..expr.dimensions import Dimensions, model_lookup
+from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..units.registry import (FORCE, LENGTH, MASS, MOMENT, NUMBER, TIME, dimension_of_unit,
                               SYSTEMS, factor, unit_text)
 from . import syntax as sx
@@ -80,13 +80,6 @@ def _roots(st: sx.Statement):
                 yield from (item.left, item.right)
             elif isinstance(item, tuple):            # a body's (key, value) items
                 yield from (n for n in item if isinstance(n, ex.Node))
-
-
-def is_plain(node: ex.Node) -> bool:
-    """True for a value written with numbers only (``3``, ``-1/2``, ``2*pi``)."""
-    return all(isinstance(n, (ex.Number, ex.Neg, ex.BinOp)) or isinstance(n, ex.Name)
-               and n.ident == "pi" or isinstance(n, ex.Call) and n.func == "sqrt"
-               for n in ex.walk(node))
 
 
 class DimensionCheck:

@@ -83,12 +83,20 @@ class Dimensions:
         A name's dimension, or ``None`` when it has none known.
     system : str
         The system of units messages name units in (``"SI"``, ``"US"``).
+    numbers_agree : bool
+        A term or side written with numbers only agrees with any other (an answer's
+        ``6.45`` is in the problem's units); else a number is a number, as in a model.
     """
 
-    def __init__(self, lookup: Lookup, system: str = "SI"):
+    def __init__(self, lookup: Lookup, system: str = "SI", numbers_agree: bool = False):
         self.lookup = lookup
         self.system = system
+        self.numbers_agree = numbers_agree
         self.errors: list[Diagnostic] = []
+
+    def _free(self, node: ex.Node) -> bool:
+        """True for a node whose dimension is whatever it is compared with."""
+        return _is_zero(node) or self.numbers_agree and is_plain(node)
 
     def _describe(self, dimension) -> str:
         return dimension_text(dimension, self.system)
@@ -102,7 +110,7 @@ class Dimensions:
         """Report ``node`` unless its dimension is ``expected`` (``role`` says what needs
         it: "a spring's stiffness"); return the dimension found. A literal 0 has every
         dimension."""
-        if _is_zero(node):
+        if self._free(node):
             return expected
         found = self.of(node, expected)
         if found is not None and found != expected:
@@ -115,7 +123,7 @@ class Dimensions:
         dimension; return the common dimension."""
         first, second = self.of(left), self.of(right, None)
         if first is not None and second is not None and first != second \
-                and not _is_zero(left) and not _is_zero(right):
+                and not self._free(left) and not self._free(right):
             self._error(where or right, f"the two sides have different dimensions: "
                                         f"{self._describe(first)} and {self._describe(second)}")
         return first if first is not None else second
@@ -173,13 +181,13 @@ class Dimensions:
 
     def _sum(self, terms, expected, word: str):
         dims = [self.of(term, expected) for term in terms]
-        known = [d for d, term in zip(dims, terms) if d is not None and not _is_zero(term)]
+        known = [d for d, term in zip(dims, terms) if d is not None and not self._free(term)]
         if not known:
             return None
         counts = Counter(known)
         reference = expected if expected in counts else max(counts, key=counts.get)
         for term, d in zip(terms, dims):
-            if d is not None and d != reference and not _is_zero(term):
+            if d is not None and d != reference and not self._free(term):
                 self._error(term, f"the {word} {ex.unparse(term)} has the dimension of "
                                   f"{self._describe(d)}, the others of {self._describe(reference)}")
         return reference
@@ -272,6 +280,21 @@ def _terms(node: ex.Node) -> list[ex.Node]:
         node = node.left
     terms.append(node)
     return terms[::-1]
+
+
+def is_plain(node: ex.Node) -> bool:
+    """True for a value written with numbers (and unit vectors) only: ``3``, ``-1/2``,
+    ``2*pi``, ``3*N.x + 4*N.y``.
+
+    Examples
+    --------
+    >>> from dynsym.dsl.parser import parse_expression
+    >>> is_plain(parse_expression("-sqrt(2)*pi/4*N.x")), is_plain(parse_expression("2*l"))
+    (True, False)
+    """
+    return all(isinstance(n, (ex.Number, ex.Neg, ex.BinOp, ex.Attr)) or isinstance(n, ex.Name)
+               and n.ident == "pi" or isinstance(n, ex.Call) and n.func == "sqrt"
+               for n in ex.walk(node))
 
 
 def _is_zero(node: ex.Node) -> bool:

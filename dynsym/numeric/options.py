@@ -20,10 +20,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..dsl.dimensions import is_plain
 from ..dsl.parser import parse_expression
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source, Span
-from ..expr.dimensions import Dimensions, model_lookup
+from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..expr.evaluate import Evaluator
 from ..model.model import Model
 from ..units.registry import TIME

@@ -32,3 +32,18 @@ def test_an_initial_state_without_a_value_is_named():
     with pytest.raises(ModelError) as info:
         Program.of(model, {"c": 0.1})
     assert "q2'" in info.value.diagnostics[0].message
+
+
+def test_the_header_documents_units():
+    model = dynsym.parse("units US\nconstants m = 1 [slug], k = 3 [lbf/in], e = 0.5\n"
+                         "coordinates x [in], theta\nframe N\nframe B = rotate(N, z, theta)\n"
+                         "point O\npoint P = O + x*N.x\nparticle P, mass m\n"
+                         "spring O, P: e*k\ninitial x = 1, theta = 0, x' = 0, theta' = 0")
+    header = Program.of(model).header
+    assert header[1].startswith("State y = [x [ft], theta [rad], x' [ft/s], theta' [rad/s]]")
+    assert header[2] == "Parameters p = [m [slug], k [lbf/ft], e [1]] = [1.0, 36.0, 0.5]."
+
+
+def test_a_header_without_units_is_as_before():
+    header = Program.of(dynsym.parse(DOUBLE_PENDULUM), {"c": 1}).header
+    assert header[1].startswith("State y = [q1, q2, q1', q2']")

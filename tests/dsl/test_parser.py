@@ -411,3 +411,34 @@ def test_otherwise_comes_last():
 def test_the_words_of_cases_are_still_names_elsewhere():
     assert parse_expression("otherwise + iff") == ex.BinOp("+", ex.Name("otherwise"),
                                                           ex.Name("iff"))
+
+
+# ---- units ------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("text, unit", [
+    ("[m/s^2]", "m/s^2"), ("[N*m]", "N*m"), ("[(lbf*s)/ft]", "(lbf*s)/ft"),
+    ("[1/s]", "1/s"), ("[kg*m^2]", "kg*m^2"), ("[m^-1]", "m^-1"), ("[N/(m*s)^2]", "N/(m*s)^2"),
+    ("[in]", "in"),
+])
+def test_units_are_read_in_brackets(text, unit):
+    (decl,) = parse(f"constants k {text}")
+    assert decl.items[0].unit.text == unit
+    assert parse(f"constants k [{unit}]")[0].items[0].unit.text == unit     # reads back
+
+
+def test_numbers_with_units_print_back():
+    node = parse_expression("32.2 [ft/s^2]*t^2/2 + 2 [m]")
+    assert isinstance(node.left.left.left, ex.Quantity)
+    assert ex.unparse(node) == "32.2 [ft/s^2]*t^2/2 + 2 [m]"
+    assert ex.unparse(parse_expression(ex.unparse(node))) == ex.unparse(node)
+
+
+def test_coordinates_and_functions_take_units_before_their_sign():
+    coords, funcs = parse("coordinates r [m] > 0, theta\nfunctions Omega [rad/s]")
+    assert [u and u.text for u in coords.units] == ["m", None]
+    assert coords.signs == ("positive", None) and funcs.units[0].text == "rad/s"
+
+
+def test_a_units_statement():
+    (st,) = parse("units US")
+    assert st.system.text == "US"

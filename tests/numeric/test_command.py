@@ -20,7 +20,7 @@ def test_simulate_writes_csv_png_and_gif(tmp_path, capsys):
                    "--plot", str(png), "--animate", str(gif), "--record-when", "theta"])
     assert status == EXIT_OK
     rows = list(csv.reader(out.open()))
-    assert rows[0] == ["t", "theta", "theta'"] and len(rows) == 22
+    assert rows[0] == ["t [s]", "theta [rad]", "theta' [rad/s]"] and len(rows) == 22
     assert Image.open(png).format == "PNG" and Image.open(gif).format == "GIF"
     report = capsys.readouterr().out
     assert "reached the end time" in report and "energy drift" in report

@@ -1,0 +1,63 @@
+"""Unit text, conversion factors and the names of dimensions, checked against pint."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+from dynsym.units.registry import (FORCE, LENGTH, MASS, NUMBER, SYSTEMS, TIME, dimension_of_unit,
+                                   dimension_text, factor, is_unit, registry, unit_text)
+
+UNITS = ["m", "ft", "inch", "mm", "kg", "slug", "lb", "N", "lbf", "N*m", "lbf*ft", "ft/s^2",
+         "rpm", "deg", "rad/s", "kg*m^2", "lbf*s/ft", "N*s^2/m^2", "1/s", "km/h", "psi"]
+
+
+@pytest.mark.parametrize("system", SYSTEMS)
+@pytest.mark.parametrize("text", UNITS)
+def test_factors_agree_with_pint(text, system):
+    length, mass, time = SYSTEMS[system]
+    dimension = dimension_of_unit(text)
+    target = "*".join(f"{n}**{dimension[b]}" for n, b in
+                      zip((length, mass, time), ("[length]", "[mass]", "[time]"))
+                      if dimension[b]) or "radian"
+    expected = registry().Quantity(1, text.replace("^", "**")).to(target).magnitude
+    assert float(factor(text, system)) == pytest.approx(expected, rel=1e-13)
+
+
+def test_common_factors_are_exact():
+    assert factor("ft") == sp.Rational(381, 1250)
+    assert factor("inch", "US") == sp.Rational(1, 12)
+    assert factor("deg") == sp.pi / 180 and factor("rpm") == sp.pi / 30
+    assert factor("m", "US") == sp.Rational(1250, 381)
+    assert factor("lbf", "US") == 1 and factor("lbf", "IPS") == 1
+
+
+def test_the_systems_are_coherent():
+    """A force unit is the mass unit times the length unit per second squared."""
+    for system, (length, mass, time) in SYSTEMS.items():
+        force = "N" if system == "SI" else "lbf"
+        assert factor(f"{force}/({mass}*{length}/{time}^2)", system) == 1
+
+
+@pytest.mark.parametrize("dimension, si, us", [
+    (NUMBER, "a number (1)", "a number (1)"),
+    (FORCE / LENGTH, "a stiffness (N/m)", "a stiffness (lbf/ft)"),
+    (FORCE * LENGTH, "a moment or an energy (N*m)", "a moment or an energy (lbf*ft)"),
+    (MASS * LENGTH ** 2, "a moment of inertia (kg*m^2)", "a moment of inertia (slug*ft^2)"),
+    (LENGTH ** 3 / TIME, "m^3/s", "ft^3/s"),
+    (MASS ** 0.5, "kg^(1/2)", "slug^(1/2)"),
+])
+def test_dimensions_are_named(dimension, si, us):
+    assert (dimension_text(dimension), dimension_text(dimension, "US")) == (si, us)
+
+
+def test_unit_text_reads_back_as_the_same_dimension():
+    for text in UNITS:
+        dimension = dimension_of_unit(text)
+        for system in SYSTEMS:
+            assert dimension_of_unit(unit_text(dimension, system)) == dimension
+
+
+def test_names_are_checked():
+    assert is_unit("slug") and is_unit("in") and is_unit("rad")
+    assert not is_unit("mm2") and not is_unit("furlongs_per_fortnight")
