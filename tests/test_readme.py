@@ -3,6 +3,8 @@
 import re
 from pathlib import Path
 
+import sympy as sp
+
 import dynsym
 
 README = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
@@ -28,3 +30,11 @@ def test_the_dsl_tour_is_a_valid_model():
     assert results["v"].frame == "B"
     assert [t.name for t in results[2].terms] == [
         "transport", "euler", "centripetal", "relative", "coriolis"]
+
+
+def test_the_units_example_is_a_valid_model():
+    example = next(body for lang, body in _blocks() if body.startswith("units US"))
+    results = dynsym.derive(dynsym.parse(example))
+    assert results["v"].unit == "ft/s"
+    assert dict(results["v"].at)[dynsym.parse(example).generalized_coordinates[0]] == \
+        sp.Rational(1, 2)
