@@ -32,12 +32,14 @@ from .reference import Target
 def dimension_feedback(reading: Reading, target: Target, model: Model) -> str | None:
     """What is wrong with the answer's dimensions, or ``None``. An equation's sides must
     agree (it may be scaled, so its dimension is free); a matrix's entries are not
-    checked; numbers alone (``6.45``, a term ``+ 3``) are in the problem's units."""
+    checked; numbers alone (``6.45``) are in the problem's units, and so are all numbers
+    when the result is at given values (``120*r`` for a velocity when the rate is 60)."""
     if not model.uses_units or target.kind == "matrix" or \
             all(is_plain(node) for node in reading.nodes):
         return None
     system = model.unit_system
-    dims = Dimensions(model_lookup(model), system, numbers_agree=True)
+    valued = bool(target.at or model.given_values)
+    dims = Dimensions(model_lookup(model), system, numbers_agree=valued)
     if reading.is_equation:
         dims.agree(reading.left, reading.right)
         found = None

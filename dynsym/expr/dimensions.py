@@ -84,8 +84,10 @@ class Dimensions:
     system : str
         The system of units messages name units in (``"SI"``, ``"US"``).
     numbers_agree : bool
-        A term or side written with numbers only agrees with any other (an answer's
-        ``6.45`` is in the problem's units); else a number is a number, as in a model.
+        A number has no dimension of its own: a term or side written with numbers only
+        agrees with any other, a product with a number factor has an unknown dimension
+        (an answer's ``6.45`` or ``120*r`` is in the problem's units when the result is
+        at given values); else a number is a number, as in a model.
     """
 
     def __init__(self, lookup: Lookup, system: str = "SI", numbers_agree: bool = False):
@@ -133,7 +135,7 @@ class Dimensions:
         """The dimension of ``node`` (``None`` if unknown); mismatches inside it are added
         to :attr:`errors`. ``expected`` decides which terms of a sum are the odd ones."""
         if isinstance(node, ex.Number):
-            return NUMBER
+            return None if self.numbers_agree else NUMBER
         if isinstance(node, ex.Quantity):
             return dimension_of_unit(node.unit.text)
         if isinstance(node, ex.Name):

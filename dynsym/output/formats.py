@@ -91,12 +91,12 @@ def _eom_text(eom, units=()) -> str:
     header = f"[eom] {eom.method}: M q'' = f, q = ({names})"
     if eom.multipliers:
         header += f", multipliers {', '.join(text(m) for m in eom.multipliers)}"
+    if units:
+        header += ", in " + ", ".join(unit or "?" for unit in units)
     lines = [header]
     for number, equation in enumerate(eom.equations(), start=1):
         left = _signed_sum([_term(m, x) for m, x in equation.terms])
-        unit = units[number - 1] if units and units[number - 1] else None
-        label = f"({equation.label})" + (f" [{unit}]" if unit else "")
-        lines.append(f"    eom_{number} {label}: {left} = {text(equation.right)}")
+        lines.append(f"    eom_{number} ({equation.label}): {left} = {text(equation.right)}")
     if eom.as_derived:
         lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
     return "\n".join(lines)

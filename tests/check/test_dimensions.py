@@ -89,3 +89,10 @@ def test_us_units_are_named_in_the_feedback():
                                 .replace("[N*m]", "[lbf*ft]")))
     assert dimension_feedback(read("l*theta'"), us["a"], us.model) == (
         "your answer has the dimension of a velocity (ft/s); an acceleration (ft/s^2) is asked")
+
+
+def test_numbers_are_in_the_problems_units_when_the_result_is_at_given_values():
+    valued = reference(dynsym.parse(MODEL + "instant I: theta = 0, theta' = 60\n"
+                                    "find vI = dot(vel(P, N), N.y) at I\n"))
+    assert dimension_feedback(read("60*l"), valued["vI"], valued.model) is None
+    assert "is asked" in dimension_feedback(read("l*m"), valued["vI"], valued.model)

@@ -46,7 +46,7 @@ def test_each_result_knows_its_unit(results):
 def test_derive_prints_them(results):
     text = FORMATS["text"](results)
     assert "[1] v = vel(P, N) in N [m/s]" in text and "[2] T = kinetic_energy() [N*m]" in text
-    assert "eom_1 (x) [N]:" in text and "eom_2 (theta) [N*m]:" in text
+    assert "[eom] kane: M q'' = f, q = (x, theta), in N, N*m\n    eom_1 (x): " in text
     data = json.loads(FORMATS["json"](results))
     assert [f["unit"] for f in data["finds"]] == ["m/s", "N*m", "1/s", "1"]
     assert data["eom"]["units"] == ["N", "N*m"]
