@@ -147,9 +147,6 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
     """
     target = target_of(reference, answer)
     reading = read(answer, settings.limits)
-    mismatch = dimension_feedback(reading, target, reference.model)
-    if mismatch is not None:
-        return Verdict(answer.name, False, 0.0, mismatch, "dimension")
     tolerance = Tolerance(rtol=rtol)
     try:
         values = given(reading, target, reference.model)
@@ -168,6 +165,9 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
         anticipated = given(read(mistake.answer, settings.limits), target, reference.model)
         if compare(values, replace(target, values=anticipated), tolerance).decision.equal:
             return Verdict(answer.name, False, mistake.score, mistake.message, "mistake")
+    mismatch = dimension_feedback(reading, target, reference.model)
+    if mismatch is not None:
+        return Verdict(answer.name, False, 0.0, mismatch, "dimension")
     message = FEEDBACK[target.kind](values, target, tolerance, comparison.wrong)
     return Verdict(answer.name, False, 0.0, f"{message} ({how})",
                    comparison.decision.method)

@@ -1,6 +1,10 @@
-"""Answers judged by dimension first: in a problem with units, an answer whose terms
-disagree, or whose dimension is not the result's, gets that as feedback before any
-numeric comparison.
+"""Answers judged by dimension: in a problem with units, a wrong answer whose terms
+disagree, or whose dimension is not the result's, gets that as its feedback.
+
+The judgment is only made where it is sound: the result's own printed form must have the
+result's dimension with terms that agree (it has not where numbers absorbed units, as
+``120*r`` for a velocity at a rate of 60, or where sympy wrote ``log(a^m)``); an answer
+written in numbers alone is in the problem's units.
 
 Examples
 --------
@@ -22,32 +26,59 @@ the term w*theta' has the dimension of an angular acceleration (1/s^2), the othe
 
 from __future__ import annotations
 
+from ..dsl.parser import parse_expression
+from ..errors import DynsymError
 from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..model.model import Model
+from ..output.printing import text
 from ..units.registry import dimension_text
 from .reading import Reading
 from .reference import Target
 
 
+def _problems(model: Model, nodes, expected):
+    """The mismatches of an answer's ``nodes`` (one: its dimension must be ``expected``
+    unless ``None``; two: the sides of an equation must agree), as messages."""
+    system = model.unit_system
+    dims = Dimensions(model_lookup(model), system)
+    if len(nodes) == 2:
+        dims.agree(*nodes)
+        found = None
+    else:
+        found = dims.of(nodes[0], expected)
+    messages = [d.message for d in dims.errors]
+    if not messages and None not in (found, expected) and found != expected:
+        messages.append(f"your answer has the dimension of {dimension_text(found, system)}; "
+                        f"{dimension_text(expected, system)} is asked")
+    return messages
+
+
+def _printed(target: Target) -> tuple:
+    """The result as it prints, read back: one node, or the equation's two sides."""
+    values = [text(v) for v in target.values]
+    if target.kind == "equation":
+        return parse_expression(values[0]), parse_expression("0")
+    return (parse_expression(values[0] if len(values) == 1
+                             else "[" + ", ".join(values) + "]"),)
+
+
+def sound(target: Target, model: Model) -> bool:
+    """True when the result's own printed form passes the check it would apply."""
+    try:
+        return not _problems(model, _printed(target), target.dimension)
+    except DynsymError:              # a form the answer grammar does not read
+        return False
+
+
 def dimension_feedback(reading: Reading, target: Target, model: Model) -> str | None:
     """What is wrong with the answer's dimensions, or ``None``. An equation's sides must
     agree (it may be scaled, so its dimension is free); a matrix's entries are not
-    checked; numbers alone (``6.45``) are in the problem's units, and so are all numbers
-    when the result is at given values (``120*r`` for a velocity when the rate is 60)."""
+    checked."""
     if not model.uses_units or target.kind == "matrix" or \
             all(is_plain(node) for node in reading.nodes):
         return None
-    system = model.unit_system
-    valued = bool(target.at or model.given_values)
-    dims = Dimensions(model_lookup(model), system, numbers_agree=valued)
-    if reading.is_equation:
-        dims.agree(reading.left, reading.right)
-        found = None
-    else:
-        found = dims.of(reading.left, target.dimension)
-    if dims.errors:
-        return "; ".join(d.message for d in dims.errors)
-    if found is not None and target.dimension is not None and found != target.dimension:
-        return (f"your answer has the dimension of {dimension_text(found, system)}; "
-                f"{dimension_text(target.dimension, system)} is asked")
-    return None
+    expected = None if reading.is_equation else target.dimension
+    problems = _problems(model, reading.nodes, expected)
+    if not problems or not sound(target, model):
+        return None
+    return "; ".join(problems)

@@ -110,9 +110,9 @@ class DimensionCheck:
     def given(self, node: ex.Node, unit: str | None, role: str, defines: bool = False):
         """Check the value ``node`` given to a name declared in ``unit`` (``None``: a
         number, or with ``defines`` whatever the value is). Return the factor that turns
-        a plain number into SI, and the value's dimension."""
+        a plain number into the model's system, and the value's dimension."""
         if unit is not None and is_plain(node):
-            return sp.Integer(1) * factor(unit, self.system), dimension_of_unit(unit)
+            return factor(unit, self.system), dimension_of_unit(unit)
         if unit is None and defines:
             return sp.Integer(1), self.dimensions.of(node)
         expected = NUMBER if unit is None else dimension_of_unit(unit)

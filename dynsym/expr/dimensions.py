@@ -83,22 +83,12 @@ class Dimensions:
         A name's dimension, or ``None`` when it has none known.
     system : str
         The system of units messages name units in (``"SI"``, ``"US"``).
-    numbers_agree : bool
-        A number has no dimension of its own: a term or side written with numbers only
-        agrees with any other, a product with a number factor has an unknown dimension
-        (an answer's ``6.45`` or ``120*r`` is in the problem's units when the result is
-        at given values); else a number is a number, as in a model.
     """
 
-    def __init__(self, lookup: Lookup, system: str = "SI", numbers_agree: bool = False):
+    def __init__(self, lookup: Lookup, system: str = "SI"):
         self.lookup = lookup
         self.system = system
-        self.numbers_agree = numbers_agree
         self.errors: list[Diagnostic] = []
-
-    def _free(self, node: ex.Node) -> bool:
-        """True for a node whose dimension is whatever it is compared with."""
-        return _is_zero(node) or self.numbers_agree and is_plain(node)
 
     def _describe(self, dimension) -> str:
         return dimension_text(dimension, self.system)
@@ -112,7 +102,7 @@ class Dimensions:
         """Report ``node`` unless its dimension is ``expected`` (``role`` says what needs
         it: "a spring's stiffness"); return the dimension found. A literal 0 has every
         dimension."""
-        if self._free(node):
+        if _is_zero(node):
             return expected
         found = self.of(node, expected)
         if found is not None and found != expected:
@@ -125,7 +115,7 @@ class Dimensions:
         dimension; return the common dimension."""
         first, second = self.of(left), self.of(right, None)
         if first is not None and second is not None and first != second \
-                and not self._free(left) and not self._free(right):
+                and not _is_zero(left) and not _is_zero(right):
             self._error(where or right, f"the two sides have different dimensions: "
                                         f"{self._describe(first)} and {self._describe(second)}")
         return first if first is not None else second
@@ -135,7 +125,7 @@ class Dimensions:
         """The dimension of ``node`` (``None`` if unknown); mismatches inside it are added
         to :attr:`errors`. ``expected`` decides which terms of a sum are the odd ones."""
         if isinstance(node, ex.Number):
-            return None if self.numbers_agree else NUMBER
+            return NUMBER
         if isinstance(node, ex.Quantity):
             return dimension_of_unit(node.unit.text)
         if isinstance(node, ex.Name):
@@ -183,13 +173,13 @@ class Dimensions:
 
     def _sum(self, terms, expected, word: str):
         dims = [self.of(term, expected) for term in terms]
-        known = [d for d, term in zip(dims, terms) if d is not None and not self._free(term)]
+        known = [d for d, term in zip(dims, terms) if d is not None and not _is_zero(term)]
         if not known:
             return None
         counts = Counter(known)
         reference = expected if expected in counts else max(counts, key=counts.get)
         for term, d in zip(terms, dims):
-            if d is not None and d != reference and not self._free(term):
+            if d is not None and d != reference and not _is_zero(term):
                 self._error(term, f"the {word} {ex.unparse(term)} has the dimension of "
                                   f"{self._describe(d)}, the others of {self._describe(reference)}")
         return reference

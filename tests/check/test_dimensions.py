@@ -91,8 +91,18 @@ def test_us_units_are_named_in_the_feedback():
         "your answer has the dimension of a velocity (ft/s); an acceleration (ft/s^2) is asked")
 
 
-def test_numbers_are_in_the_problems_units_when_the_result_is_at_given_values():
+def test_no_judgment_where_the_results_numbers_absorbed_units():
+    """At theta' = 60 the velocity prints as 60*l, a length: its numbers carry units, so
+    an answer's may too."""
     valued = reference(dynsym.parse(MODEL + "instant I: theta = 0, theta' = 60\n"
                                     "find vI = dot(vel(P, N), N.y) at I\n"))
     assert dimension_feedback(read("60*l"), valued["vI"], valued.model) is None
-    assert "is asked" in dimension_feedback(read("l*m"), valued["vI"], valued.model)
+    assert dimension_feedback(read("l*m"), valued["vI"], valued.model) is None
+    assert dimension_feedback(read("l*m"), valued["a"], valued.model) is not None
+
+
+def test_a_correct_answer_is_never_refused_for_its_form(ref):
+    """An answer equal to the result is correct even where its form fails the check."""
+    sheet = parse_answers('[answers]\nE = "m*l^2*theta\'^2/2 + 0*sin(l)"')
+    (verdict,) = [v for v in check(ref, sheet).results if v.name == "E"]
+    assert verdict.correct
