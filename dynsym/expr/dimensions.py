@@ -31,7 +31,7 @@ from typing import Callable
 from ..errors import Diagnostic
 from ..units.registry import (FORCE, LENGTH, MASS, MOMENT, NUMBER, TIME, dimension_of_unit,
                               dimension_text)
-from . import nodes as ex
+from ..dsl import nodes as ex
 
 #: Functions of numbers (angles in radians): their argument must be a number.
 OF_NUMBERS = frozenset({"sin", "cos", "tan", "sec", "csc", "cot", "sinh", "cosh", "tanh",

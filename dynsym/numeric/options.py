@@ -25,6 +25,7 @@ from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source
 from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..expr.evaluate import Evaluator
 from ..model.model import Model
+from ..queries.functions import FUNCTIONS
 from ..units.registry import TIME
 from .integration import Event
 
@@ -62,7 +63,7 @@ def _value(model: Model, option: str, text: str, name: str | None = None):
             dims.expect(node, expected / TIME ** (len(name) - len(base)), f"{option}")
             if dims.errors:
                 raise ModelError(dims.errors)
-    return Evaluator(model).scalar(node)
+    return Evaluator(model, functions=FUNCTIONS).scalar(node)
 
 
 def _set(model: Model, text: str, options: dict) -> None:

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..errors import Span
-from ..output import latex as latex_out
+from ..output import result_latex
 from ..output.derivation import derivation_dict, steps_dict
 from ..output.printing import text
 
@@ -95,7 +95,7 @@ class FindResult:
         return out
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + latex_out.find_result(self) + "$"
+        return "$\\displaystyle " + result_latex.find_result(self) + "$"
 
     def __str__(self) -> str:
         if self.is_vector:
@@ -127,7 +127,7 @@ class SolveResult:
         return out
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + latex_out.solve_result(self) + "$"
+        return "$\\displaystyle " + result_latex.solve_result(self) + "$"
 
 
 @dataclass(frozen=True)
@@ -168,4 +168,4 @@ class Results:
         return out
 
     def _repr_latex_(self) -> str:
-        return latex_out.results_block(self)
+        return result_latex.results_block(self)

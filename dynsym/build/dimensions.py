@@ -9,7 +9,7 @@ given to a name (``l [ft] = 3``, ``initial x = 1``) is in that name's unit.
 Examples
 --------
 >>> from dynsym.dsl.parser import parse
->>> from dynsym.dsl.builder import build
+>>> from dynsym.build.builder import build
 >>> build(parse('''constants k [N], m [kg]
 ... coordinates x [m]
 ... frame N
@@ -28,11 +28,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..expr import nodes as ex
+from ..dsl import nodes as ex
 from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..units.registry import (FORCE, LENGTH, MASS, MOMENT, NUMBER, TIME, dimension_of_unit,
                               SYSTEMS, factor, unit_text)
-from . import syntax as sx
+from ..dsl import syntax as sx
 
 ACCELERATION = LENGTH / TIME ** 2
 INERTIA = MASS * LENGTH ** 2
