@@ -9,7 +9,7 @@ import sympy as sp
 from dynsym.build.builder import build
 from dynsym.build.dimensions import has_units
 from dynsym.dsl.parser import parse
-from dynsym.errors import DslSyntaxError
+from dynsym.errors import DslSyntaxError, ModelError
 from dynsym.model.symbols import coordinate, derivative
 
 MODEL = """constants m [kg], l [ft] = 3, g = 32.2 [ft/s^2], a [deg] = 30, e = 0.5
@@ -75,3 +75,20 @@ def test_functions_take_units():
     model = build(parse("functions Omega [rpm]\nconstants w = 10 [rpm]"))
     assert model.functions[0].unit == "rpm"
     assert model.constants[0].value == sp.pi / 3
+
+
+def test_the_system_of_units_is_checked():
+    with pytest.raises(ModelError) as caught:
+        build(parse("units SIX\nconstants a = 1 [m]"))
+    (diagnostic,) = caught.value.diagnostics
+    assert diagnostic.message == "unknown system of units 'SIX'" and diagnostic.span.column == 7
+    with pytest.raises(ModelError, match=r"the system of units is already given \(line 1\)"):
+        build(parse("units US\nunits US"))
+
+
+def test_a_us_file_keeps_its_numbers():
+    model = build(parse("units US\nconstants W = 2000 [lbf], g = 32.2 [ft/s^2], m = W/g, "
+                        "d = 6 [in]"))
+    assert [c.value for c in model.constants] == [2000, sp.Rational("32.2"),
+                                                  2000 / sp.Rational("32.2"), sp.Rational(1, 2)]
+    assert [c.unit for c in model.constants] == ["lbf", "ft/s^2", "slug", "ft"]
