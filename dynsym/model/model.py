@@ -222,7 +222,8 @@ class Model:
     queries: tuple[Find | Solve, ...] = ()
     source_name: str = "<model>"
     check_rtol: float | None = None      # the problem's tolerance for checking answers
-    unit_system: str | None = None       # "SI" or "US" when the file gives units
+    unit_system: str | None = None       # "SI", "US" or "IPS" when the file gives units
+    inputs: tuple[str, ...] = ()         # constants that are inputs (``inputs F, T``)
 
     # ---- building -------------------------------------------------------------------
     def add(self, element: Element) -> "Model":
@@ -288,6 +289,15 @@ class Model:
         """The unit a constant, coordinate or function was declared in, if any."""
         entry = self._index.get(name)
         return getattr(entry[1], "unit", None) if entry else None
+
+    def with_inputs(self, names: tuple[str, ...]) -> "Model":
+        """A new model in which the constants ``names`` are inputs too."""
+        return replace(self, inputs=self.inputs + tuple(names))
+
+    @property
+    def input_symbols(self) -> tuple[sp.Symbol, ...]:
+        """The inputs' symbols, in declaration order."""
+        return tuple(self.constant(name).symbol for name in self.inputs)
 
     def with_initial(self, initial: Instant) -> "Model":
         """A new model whose motion starts (at t = 0) from ``initial``."""
