@@ -4,6 +4,8 @@ each solve's values, the equations of motion, and every result in one ``align*``
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
 from ..dsl.parser import parse_expression
@@ -52,6 +54,26 @@ def _at(result) -> str:
     return r"\quad\text{at } " + ", ".join(written)
 
 
+def unit_latex(text: str) -> str:
+    """A unit's text (``kg*m^2/s``, as :func:`dynsym.units.registry.unit_text` writes it)
+    in upright LaTeX.
+
+    Examples
+    --------
+    >>> print(unit_latex("kg*m^2/s"), unit_latex("kg^(1/2)"))
+    \mathrm{kg\,m^{2}/s} \mathrm{kg^{1/2}}
+    """
+    body = re.sub(r"\^(?:\(([-\d./]+)\)|(-?[\d.]+))", lambda m: f"^{{{m.group(1) or m.group(2)}}}",
+                  text).replace("*", r"\,")
+    return rf"\mathrm{{{body}}}"
+
+
+def _unit(result) -> str:
+    """``\;[\mathrm{m/s}]`` after a result of a model with units."""
+    unit = getattr(result, "unit", None)
+    return "" if unit is None else rf"\;[{unit_latex(unit)}]"
+
+
 def _label(result) -> str:
     label = query(result.query)
     if result.name:
@@ -61,7 +83,7 @@ def _label(result) -> str:
 
 def find_result(result) -> str:
     """``label = value`` for one find."""
-    return f"{_label(result)} = {_value(result)}{_at(result)}"
+    return f"{_label(result)} = {_value(result)}{_unit(result)}{_at(result)}"
 
 
 #: Queries longer than this many characters are left out of a named find's rows (the
@@ -81,7 +103,7 @@ def find_rows(result, width: int = 150) -> list[str]:
     else:
         lines = sum_lines(result.value, width)
     rows = [rf"{label} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
-    rows[-1] += _at(result)
+    rows[-1] += _unit(result) + _at(result)
     return rows
 
 

@@ -47,6 +47,8 @@ def test_derive_prints_them(results):
     text = FORMATS["text"](results)
     assert "[1] v = vel(P, N) in N [m/s]" in text and "[2] T = kinetic_energy() [N*m]" in text
     assert "[eom] kane: M q'' = f, q = (x, theta), in N, N*m\n    eom_1 (x): " in text
+    latex = FORMATS["latex"](results)
+    assert r"\;[\mathrm{m/s}]" in latex and r"\;[\mathrm{N\,m}]" in latex
     data = json.loads(FORMATS["json"](results))
     assert [f["unit"] for f in data["finds"]] == ["m/s", "N*m", "1/s", "1"]
     assert data["eom"]["units"] == ["N", "N*m"]
