@@ -28,7 +28,7 @@ from .version import __version__
 #: before it knows what it will do) does not import sympy and lark.
 _LAZY = {"Model": ".model", "derive": ".queries.derive", "Results": ".queries.results",
          "parse": ".build.source", "load": ".build.source", "to_sympy": ".interop",
-         "from_sympy": ".interop"}
+         "from_sympy": ".interop", "init_printing": ".jupyter"}
 
 
 def __getattr__(name: str):
@@ -38,9 +38,14 @@ def __getattr__(name: str):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
+def __dir__() -> list[str]:
+    """The module's names and the lazy ones (``dir(dynsym)``, tab completion)."""
+    return sorted(set(globals()) | set(_LAZY))
+
+
 __all__ = ["DslSyntaxError", "DynsymError", "KinematicsError", "LimitError", "Limits",
-           "Model", "ModelError", "Results", "__version__", "derive", "from_sympy", "load",
-           "parse", "to_sympy"]
+           "Model", "ModelError", "Results", "__version__", "derive", "from_sympy",
+           "init_printing", "load", "parse", "to_sympy"]
 
 
 def _simulate(model, t_end: float, params: dict | None = None, initial: dict | None = None,

@@ -151,13 +151,20 @@ def write_csv(path, names, t, y, units=()) -> Path:
     """Write ``t`` and the states ``y`` (one row per time, columns ``names``): a header
     (with each column's unit when ``units`` are given: ``t [s],x [m]``), then one row per
     time, every number with 17 significant digits (read back exactly)."""
-    path = Path(path)
     row = ",".join(["%.17g"] * (len(names) + 1)) + "\n"
     rows = y.tolist() if hasattr(y, "tolist") else y
     header = ("t",) + tuple(names)
     if units:
         header = tuple(f"{name} [{unit}]" for name, unit in zip(header, ("s",) + tuple(units)))
-    with path.open("w", encoding="utf-8") as handle:
+
+    def write(handle) -> None:
         handle.write(",".join(header) + "\n")
         handle.writelines(row % (time, *state) for time, state in zip(_floats(t), rows))
+
+    if hasattr(path, "write"):          # a text stream (standard output for ``-o -``)
+        write(path)
+        return path
+    path = Path(path)
+    with path.open("w", encoding="utf-8") as handle:
+        write(handle)
     return path
