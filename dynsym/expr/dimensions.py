@@ -181,7 +181,8 @@ class Dimensions:
         for term, d in zip(terms, dims):
             if d is not None and d != reference and not _is_zero(term):
                 self._error(term, f"the {word} {ex.unparse(term)} has the dimension of "
-                                  f"{self._describe(d)}, the others of {self._describe(reference)}")
+                                  f"{self._describe(d)}, the others of "
+                                  f"{self._describe(reference)}")
         return reference
 
     def _product(self, node: ex.BinOp):

@@ -55,7 +55,7 @@ def _at(result) -> str:
 
 
 def unit_latex(text: str) -> str:
-    """A unit's text (``kg*m^2/s``, as :func:`dynsym.units.registry.unit_text` writes it)
+    r"""A unit's text (``kg*m^2/s``, as :func:`dynsym.units.registry.unit_text` writes it)
     in upright LaTeX.
 
     Examples
@@ -69,7 +69,7 @@ def unit_latex(text: str) -> str:
 
 
 def _unit(result) -> str:
-    """``\;[\mathrm{m/s}]`` after a result of a model with units."""
+    r"""``\;[\mathrm{m/s}]`` after a result of a model with units."""
     unit = getattr(result, "unit", None)
     return "" if unit is None else rf"\;[{unit_latex(unit)}]"
 

@@ -4,8 +4,8 @@ The DSL's grammar reads the text in brackets (``[m/s^2]``) and builds a canonica
 of validated names; pint (its default registry: SI, US customary and more) parses that
 string, never raw input. Numbers with units are converted to the file's system of units,
 SI (metre, kilogram, second) unless it says ``units US`` (foot, slug, second; force in
-pound-force) or ``units IPS`` (inch, slinch = lbf*s^2/in, second), angles to radians: the model's numbers are coherent whatever units the file
-is written in.
+pound-force) or ``units IPS`` (inch, slinch = lbf*s^2/in, second), angles to radians: the
+model's numbers are coherent whatever units the file is written in.
 
 Examples
 --------
