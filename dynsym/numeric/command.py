@@ -17,6 +17,7 @@ import json
 import sys
 import time
 import warnings
+from pathlib import Path
 
 from ..choices import RegistryNames, add_choice
 from ..streams import binary_target, is_stdio, name_of, read_bytes
@@ -136,6 +137,28 @@ def _derived(args, source: bytes, key: str, progress):
                     events=options.events, progress=progress, rhs=rhs)
 
 
+def _recursive(args, source: bytes, progress):
+    """The motion of the robot ``args.file`` (a URDF) from its recursive dynamics."""
+    from ..build.urdf import read_urdf
+    from ..errors import DynsymError
+    from .robot_motion import simulate_robot, torque_expressions
+
+    name = name_of(args.file)
+    if Path(name).suffix.lower() != ".urdf" or args.set or args.method or args.backend:
+        raise DynsymError("--recursive simulates a robot's .urdf (with --torque, --init, "
+                          "no --set, --method or --backend)")
+    robot = read_urdf(source, name)
+    initial = {}
+    for text in args.init:
+        name, _, value = (part.strip() for part in text.partition("="))
+        try:
+            initial[name] = float(value)
+        except ValueError:
+            raise DynsymError(f"--init {text!r}: a joint or rate and a number") from None
+    return simulate_robot(robot, torque_expressions(robot, args.torque), initial, args.t_end,
+                          args.samples, Settings(rtol=args.rtol, atol=args.atol), progress)
+
+
 def run_simulate(args) -> int:
     """Simulate ``args.file`` (from the cache when it was prepared before with the same
     equation options), write what was asked for; return the exit status."""
@@ -144,7 +167,8 @@ def run_simulate(args) -> int:
     key = prepared.cache_key(source, _equation_options(args))
     show = args.progress or (args.progress is None and sys.stderr.isatty())
     progress = progress_bar() if show else None
-    trajectory = _cached(args, key, progress) or _derived(args, source, key, progress)
+    trajectory = _recursive(args, source, progress) if args.recursive else (
+        _cached(args, key, progress) or _derived(args, source, key, progress))
     written = time.perf_counter()
     if args.output:
         trajectory.to_csv(sys.stdout if is_stdio(args.output) else args.output)
@@ -198,4 +222,9 @@ def add_simulate(commands) -> None:
     cmd.add_argument("--format", choices=("text", "json"), default="text",
                      help="the summary as text (default) or JSON")
     add_progress(cmd)
+    cmd.add_argument("--recursive", action="store_true",
+                     help="a robot's .urdf: integrate its recursive dynamics (no closed form)")
+    cmd.add_argument("--torque", action="append", default=[], metavar="JOINT=EXPR",
+                     help="with --recursive: a joint's torque, an expression of the joints' "
+                          "coordinates, rates and t")
     cmd.set_defaults(run=run_simulate)

@@ -51,9 +51,9 @@ def _split(option: str, text: str) -> tuple:
     return name.strip(), value.strip()
 
 
-def _value(model: Model, option: str, text: str, name: str | None = None):
-    """The sympy value of an expression typed on the command line (for ``name``, whose
-    dimension a value with units must have: ``x'`` a rate of ``x``)."""
+def expression(model: Model, option: str, text: str, name: str | None = None):
+    """The sympy value of an expression typed on the command line (after ``option``; for
+    ``name``, whose dimension a value with units must have: ``x'`` a rate of ``x``)."""
     node = parse_expression(text, option)
     if model.uses_units and name is not None and not is_plain(node):
         base = name.rstrip("'")
@@ -75,7 +75,7 @@ def _set(model: Model, text: str, options: dict) -> None:
                                         [c.name for c in model.constants]
                                         + [f.name for f in model.functions])))
     target = "params" if kind == "constant" else "functions"
-    options[target][name] = _value(model, f"--set {name}", value, name)
+    options[target][name] = expression(model, f"--set {name}", value, name)
 
 
 def _init(model: Model, text: str, options: dict) -> None:
@@ -84,7 +84,7 @@ def _init(model: Model, text: str, options: dict) -> None:
     if model.kind_of(base) not in ("coordinate", "speed") or len(name) - len(base) > 1:
         raise ModelError(Diagnostic(f"--init {name}: not a state variable",
                                     expected="a coordinate q, its rate q' or a speed"))
-    options["initial"][name] = _value(model, f"--init {name}", value, name)
+    options["initial"][name] = expression(model, f"--init {name}", value, name)
 
 
 def simulation_options(model: Model, sets=(), inits=(), stop_when=(), record_when=()
@@ -108,8 +108,8 @@ def simulation_options(model: Model, sets=(), inits=(), stop_when=(), record_whe
     for terminal, texts in ((True, stop_when), (False, record_when)):
         for text in texts:
             try:
-                events.append(Event(_value(model, "--stop-when" if terminal else "--record-when",
-                                           text), text, terminal))
+                option = "--stop-when" if terminal else "--record-when"
+                events.append(Event(expression(model, option, text), text, terminal))
             except DynsymError as exc:
                 errors.extend(exc)
     errors.raise_if_any(ModelError)

@@ -10,7 +10,7 @@ import pytest
 
 import dynsym
 from dynsym.codegen import Program, c_program
-from dynsym.numeric import simulate
+from dynsym.numeric import codegen, simulate
 
 from .helpers import (DOUBLE_PENDULUM, MODELS, assert_matches_simulate, not_run,
                       read_csv, tight_program)
@@ -42,8 +42,12 @@ def test_the_c_simulator_matches_simulate(tmp_path):
 def test_every_model_compiles_warning_free_and_matches(tmp_path, name):
     """The double pendulum, a 3-D heavy top and a spring under a unit step (a function C99
     lacks: the unit defines it)."""
+    _compiles_warning_free_and_matches(tmp_path, c_program(tight_program(name)), name)
+
+
+def _compiles_warning_free_and_matches(tmp_path, text: str, name: str) -> None:
     source = tmp_path / "sim.c"
-    source.write_text(c_program(tight_program(name)), encoding="utf-8")
+    source.write_text(text, encoding="utf-8")
     build = subprocess.run([COMPILER, "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror",
                             str(source), "-o", str(tmp_path / "sim"), "-lm"],
                            capture_output=True, text=True)
@@ -52,3 +56,11 @@ def test_every_model_compiles_warning_free_and_matches(tmp_path, name):
                          timeout=60)
     assert run.returncode == 0, run.stderr
     assert_matches_simulate(run.stdout, name, 1.5, 21)
+
+
+@pytest.mark.skipif(COMPILER is None, reason=not_run("a C compiler (cc or gcc)", "C"))
+def test_a_right_hand_side_in_parts_compiles_warning_free_and_matches(tmp_path, monkeypatch):
+    monkeypatch.setattr(codegen, "PART_STATEMENTS", 3)
+    text = c_program(tight_program("heavy top"))
+    assert text.count("DYNSYM_PART dynsym_rhs_") > 1
+    _compiles_warning_free_and_matches(tmp_path, text, "heavy top")
