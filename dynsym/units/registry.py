@@ -1,0 +1,193 @@
+"""Unit text to pint units, their dimension and their factor to SI.
+
+The DSL's grammar reads the text in brackets (``[m/s^2]``) and builds a canonical string
+of validated names; pint (its default registry: SI, US customary and more) parses that
+string, never raw input. Numbers with units are converted to the file's system of units,
+SI (metre, kilogram, second) unless it says ``units US`` (foot, slug, second; force in
+pound-force) or ``units IPS`` (inch, slinch = lbf*s^2/in, second), angles to radians: the
+model's numbers are coherent whatever units the file is written in.
+
+Examples
+--------
+>>> factor("ft/s^2")
+381/1250
+>>> factor("ft/s^2", "US"), factor("lbf", "US"), factor("deg", "US")
+(1, 1, pi/180)
+>>> dimension_text(dimension_of_unit("lbf/ft"))
+'a stiffness (N/m)'
+>>> dimension_text(dimension_of_unit("N/m"), "US")
+'a stiffness (lbf/ft)'
+"""
+
+from __future__ import annotations
+
+import difflib
+import functools
+import math
+import re
+
+import pint
+import sympy as sp
+from pint.util import UnitsContainer
+
+#: Dimensions: pint's immutable maps of base dimensions to exponents.
+NUMBER = UnitsContainer({})
+LENGTH = UnitsContainer({"[length]": 1})
+MASS = UnitsContainer({"[mass]": 1})
+TIME = UnitsContainer({"[time]": 1})
+FORCE = MASS * LENGTH / TIME ** 2
+MOMENT = FORCE * LENGTH
+
+#: Units suggested when a name is unknown (pint knows many more).
+COMMON_UNITS = ("m", "cm", "mm", "km", "ft", "inch", "kg", "g", "slug", "lb", "s", "min", "h",
+                "N", "lbf", "J", "W", "rad", "deg", "rpm", "Hz")
+
+
+@functools.cache
+def registry() -> pint.UnitRegistry:
+    """pint's default registry (built once, on first use)."""
+    return pint.UnitRegistry()
+
+
+def is_unit(name: str) -> bool:
+    """True when pint knows ``name`` as a unit (not a constant such as ``c``).
+
+    Examples
+    --------
+    >>> is_unit("slug"), is_unit("mm2")
+    (True, False)
+    """
+    try:
+        return name in registry() and registry().parse_units(name) is not None
+    except (pint.errors.PintError, ValueError, AttributeError, TypeError):
+        return False
+
+
+def suggest(name: str) -> str | None:
+    """A hint naming the common unit closest to ``name``, if any."""
+    close = difflib.get_close_matches(name, COMMON_UNITS, n=1)
+    return f"did you mean '{close[0]}'?" if close else None
+
+
+@functools.cache
+def unit(text: str) -> pint.Unit:
+    """The pint unit of canonical text built from validated names (``"(m)/(s**2)"``)."""
+    return registry().parse_units(text)
+
+
+def dimension_of_unit(text: str):
+    """The dimension of the unit ``text``: pint's ``UnitsContainer`` of base dimensions,
+    empty for a dimensionless unit (``rad``)."""
+    return unit(text).dimensionality
+
+
+def _exact(number: float) -> sp.Expr:
+    """A conversion factor as an exact number: a short decimal, a fraction with a small
+    denominator, or one times pi (degrees, revolutions per minute)."""
+    short = f"{number:.12g}"
+    if math.isclose(float(short), number, rel_tol=1e-15):
+        return sp.Rational(short)
+    for constant in (sp.Integer(1), sp.pi):        # 2500/381 (metres in feet), pi/180
+        ratio = sp.Rational(number / float(constant)).limit_denominator(100000)
+        if math.isclose(float(ratio * constant), number, rel_tol=1e-14):
+            return ratio * constant
+    return sp.Rational(f"{number:.15g}")
+
+
+#: The systems a file's numbers may be in: the units of length, mass and time.
+SYSTEMS = {"SI": ("m", "kg", "s"), "US": ("ft", "slug", "s"), "IPS": ("inch", "slinch", "s")}
+_BASE = ("[length]", "[mass]", "[time]")
+
+
+@functools.cache
+def factor(text: str, system: str = "SI") -> sp.Expr:
+    """The number that converts a value in unit ``text`` to ``system``, exact where it
+    can be."""
+    dimension = dimension_of_unit(text)
+    target = "*".join(f"{name}**{dimension[base]}" for name, base in zip(SYSTEMS[system], _BASE)
+                      if dimension[base]) or "radian"
+    return _exact(float(registry().Quantity(1, unit(text)).to(target).magnitude))
+
+
+#: Dimensions with names: base-dimension exponents -> what it is, its SI unit.
+_NAMED = (
+    ({}, "a number", "1"),
+    ({"[length]": 1}, "a length", "m"),
+    ({"[mass]": 1}, "a mass", "kg"),
+    ({"[time]": 1}, "a time", "s"),
+    ({"[length]": 1, "[time]": -1}, "a velocity", "m/s"),
+    ({"[length]": 1, "[time]": -2}, "an acceleration", "m/s^2"),
+    ({"[time]": -1}, "an angular velocity or a frequency", "1/s"),
+    ({"[time]": -2}, "an angular acceleration", "1/s^2"),
+    ({"[mass]": 1, "[length]": 1, "[time]": -2}, "a force", "N"),
+    ({"[mass]": 1, "[length]": 2, "[time]": -2}, "a moment or an energy", "N*m"),
+    ({"[mass]": 1, "[time]": -2}, "a stiffness", "N/m"),
+    ({"[mass]": 1, "[time]": -1}, "a damping coefficient", "N*s/m"),
+    ({"[mass]": 1, "[length]": 2, "[time]": -1}, "an angular momentum", "kg*m^2/s"),
+    ({"[mass]": 1, "[length]": 1, "[time]": -1}, "a momentum", "kg*m/s"),
+    ({"[mass]": 1, "[length]": 2}, "a moment of inertia", "kg*m^2"),
+    ({"[mass]": 1, "[length]": 2, "[time]": -3}, "a power", "W"),
+    ({"[mass]": 1, "[length]": -1}, "a quadratic drag coefficient", "N*s^2/m^2"),
+    ({"[length]": 2}, "an area", "m^2"),
+    ({"[length]": 2, "[time]": -2}, "a velocity squared", "m^2/s^2"),
+)
+_OTHER_BASES = {"[current]": "A", "[temperature]": "K", "[substance]": "mol",
+                "[luminosity]": "cd"}
+
+
+def _key(dimension) -> frozenset:
+    return frozenset((name, float(power)) for name, power in dict(dimension).items()
+                     if power != 0)
+
+
+_BY_KEY = {_key(dims): (what, text) for dims, what, text in _NAMED}
+
+
+def _in_system(text: str, system: str) -> str:
+    """SI unit text with its names replaced by ``system``'s (``N*s/m`` -> ``lbf*s/ft``)."""
+    length, mass, _ = SYSTEMS[system]
+    force = "N" if system == "SI" else "lbf"
+    names = {"m": length, "kg": mass, "N": force,
+             "W": "W" if system == "SI" else f"{force}*{length}/s"}
+    return re.sub(r"[A-Za-z]+", lambda match: names.get(match.group(), match.group()), text)
+
+
+def _power(name: str, power: float) -> str:
+    power = sp.nsimplify(abs(power))
+    return name if power == 1 else f"{name}^{power}" if power.is_Integer else f"{name}^({power})"
+
+
+def unit_text(dimension, system: str = "SI") -> str:
+    """The unit of ``dimension`` in ``system`` as DSL unit text (``"m/s^2"``, ``"N"``).
+
+    Examples
+    --------
+    >>> unit_text(dimension_of_unit("ft*lbf*s"))
+    'kg*m^2/s'
+    >>> unit_text(dimension_of_unit("m^3/s"), "US")
+    'ft^3/s'
+    >>> unit_text(dimension_of_unit("W"), "IPS")
+    'lbf*inch/s'
+    """
+    named = _BY_KEY.get(_key(dimension))
+    if named is not None:
+        return _in_system(named[1], system)
+    length, mass, time = SYSTEMS[system]
+    names = {"[mass]": mass, "[length]": length, "[time]": time, **_OTHER_BASES}
+    items = sorted(dict(dimension).items(), key=lambda item: list(names).index(item[0])
+                   if item[0] in names else len(names))
+    up = [_power(names.get(n, n), p) for n, p in items if p > 0]
+    down = [_power(names.get(n, n), p) for n, p in items if p < 0]
+    text = "*".join(up) or "1"
+    if down:
+        text += "/" + (down[0] if len(down) == 1 else "(" + "*".join(down) + ")")
+    return text
+
+
+def dimension_text(dimension, system: str = "SI") -> str:
+    """``dimension`` in words with its unit, ``"a force (N)"``, or as the unit alone when
+    it has no name (``"m^3"``)."""
+    named = _BY_KEY.get(_key(dimension))
+    if named is not None:
+        return f"{named[0]} ({_in_system(named[1], system)})"
+    return unit_text(dimension, system)
