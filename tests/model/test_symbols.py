@@ -12,8 +12,11 @@ from dynsym.model.symbols import (base_of, constant, coordinate, derivative, dum
 th, x = coordinate("theta"), coordinate("x")
 
 
-def test_time_is_nonnegative_real():
-    assert t.is_nonnegative and t.is_real
+def test_time_is_sympy_mechanics_time():
+    """One time symbol with sympy.physics.mechanics: a coordinate is its dynamicsymbol."""
+    from sympy.physics.mechanics import dynamicsymbols
+    assert t == dynamicsymbols._t
+    assert th == dynamicsymbols("theta", real=True)
 
 
 def test_constants_are_real_with_optional_sign():
