@@ -46,8 +46,7 @@ def text_report(results) -> str:
                 f"{text(k)} = {text(v)}" for k, v in item.inline]
             if written:
                 title += " at " + ", ".join(written)
-            if item.unit is not None:
-                title += f" [{item.unit}]"
+            title += _unit(item.unit)
             lines = [title]
             if item.matrix is not None:
                 lines += ["    [" + ", ".join(text(e) for e in row) + "]" for row in item.matrix]
@@ -64,7 +63,8 @@ def text_report(results) -> str:
                 lines.append(_indented(derivation_text(item.derivation)))
         else:
             lines = [f"[{item.kind}] at {item.instant}"]
-            lines += [f"    {text(k)} = {text(v)}{_approx(v)}" for k, v in item.values]
+            lines += [f"    {text(k)} = {text(v)}{_approx(v)}{_unit(u)}"
+                      for k, v, u in item.unit_values]
             lines += _step_lines(item.steps)
         blocks.append("\n".join(lines))
     if results.eom_derivation is not None:
@@ -72,6 +72,11 @@ def text_report(results) -> str:
     if results.eom is not None:
         blocks.append(_eom_text(results.eom, results.eom_units))
     return "\n\n".join(blocks)
+
+
+def _unit(unit: str | None) -> str:
+    """`` [m/s]`` after a result of a file with units."""
+    return "" if unit is None else f" [{unit}]"
 
 
 def _indented(block: str) -> str:

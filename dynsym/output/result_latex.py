@@ -70,7 +70,10 @@ def unit_latex(text: str) -> str:
 
 def _unit(result) -> str:
     r"""``\;[\mathrm{m/s}]`` after a result of a model with units."""
-    unit = getattr(result, "unit", None)
+    return _unit_text(getattr(result, "unit", None))
+
+
+def _unit_text(unit: str | None) -> str:
     return "" if unit is None else rf"\;[{unit_latex(unit)}]"
 
 
@@ -109,7 +112,8 @@ def find_rows(result, width: int = 150) -> list[str]:
 
 def solve_result(result) -> str:
     """``unknown = value`` pairs of a solve."""
-    return r",\quad ".join(f"{latex(k)} = {latex(v)}" for k, v in result.values)
+    return r",\quad ".join(f"{latex(k)} = {latex(v)}{_unit_text(u)}"
+                            for k, v, u in result.unit_values)
 
 
 def results_block(results) -> str:

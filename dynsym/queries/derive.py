@@ -36,7 +36,7 @@ from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step
 from ..expr.instant import PowerTooLarge, at_instant
-from .dimensions import eom_units
+from .dimensions import eom_units, value_units
 from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
 from ..expr.simplify import textbook, tidy
@@ -141,6 +141,12 @@ def _placed(error: DynsymError, span) -> DynsymError:
     return type(error)([replace(d, span=d.span or span) for d in error.diagnostics])
 
 
+def _solved(model: Model, instant: str, values: tuple, **given) -> SolveResult:
+    """The result of a ``solve`` or an impact, each value with its unit."""
+    units = value_units(model, (target for target, _ in values))
+    return SolveResult(instant, values, units=units, **given)
+
+
 def derive(model: Model, simplify: bool = True, method: str | None = None,
            explain: bool = False) -> Results:
     """Answer every query of ``model``, and derive its equations of motion if it asks for
@@ -177,13 +183,13 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
         try:
             if isinstance(query, Impact):
                 instants[query.name], steps = impact_instant(model, query, instants)
-                items.append(SolveResult(query.name, instants[query.name].values,
-                                         span=query.span, steps=steps, kind="impact"))
+                items.append(_solved(model, query.name, instants[query.name].values,
+                                     span=query.span, steps=steps, kind="impact"))
             elif isinstance(query, Solve):
                 solution = solve(model, query, instants)
                 current = instants[query.instant]
                 instants[query.instant] = current.merged(Instant(None, solution.values))
-                items.append(SolveResult(query.instant, solution.values, span=query.span))
+                items.append(_solved(model, query.instant, solution.values, span=query.span))
             else:
                 items.append(evaluate_find(model, query, instants, simplify, explain))
         except DynsymError as exc:

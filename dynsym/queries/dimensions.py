@@ -66,6 +66,27 @@ def state_units(model: Model, names) -> tuple:
     return tuple(unit(name) for name in names)
 
 
+def value_units(model: Model, targets) -> tuple:
+    """The unit of each value given to ``targets`` (a constant's symbol, a coordinate's
+    function of time or its derivative, a speed, ``t``) in the model's system, as a find
+    of it prints (``"1"`` for a number, ``None`` where unknown); ``()`` for a model
+    without units: the units of a ``solve``'s or an impact's values.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> model = dynsym.parse("units US\\nconstants l [in]\\ncoordinates x [in], theta")
+    >>> x, theta = (c.function for c in model.coordinates)
+    >>> value_units(model, (x, x.diff(t), theta.diff(t, 2), model.constants[0].symbol, t))
+    ('ft', 'ft/s', '1/s^2', 'ft', 's')
+    """
+    if not model.uses_units:
+        return ()
+    found = Dimension(table(model), time=t)
+    dimensions = (found.of(target) for target in targets)
+    return tuple(None if d is None else unit_text(d, model.unit_system) for d in dimensions)
+
+
 def parameter_units(model: Model, names) -> tuple:
     """The unit of each constant in ``names`` in the model's system (where its number
     is), ``"1"`` for a number; ``()`` for a model without units.

@@ -115,11 +115,17 @@ class SolveResult:
     span: Span | None = field(default=None, compare=False, repr=False)
     steps: tuple = ()                   # an impact's trace.Steps: impulse-momentum, ...
     kind: str = "solve"                 # or "impact": the state just after an impact
+    units: tuple = ()                   # each value's unit, in a file with units ("m/s")
+
+    @property
+    def unit_values(self) -> tuple:
+        """``(target, value, unit)`` triples; the unit ``None`` in a file without units."""
+        units = self.units or (None,) * len(self.values)
+        return tuple((k, v, u) for (k, v), u in zip(self.values, units))
 
     def to_dict(self) -> dict:
-        out = {"instant": self.instant,
-               "values": [{"unknown": text(k), "target": str(k), "value": str(v)}
-                          for k, v in self.values]}
+        out = {"instant": self.instant, "values": [_solved_value(k, v, u)
+                                                   for k, v, u in self.unit_values]}
         if self.kind != "solve":
             out["kind"] = self.kind
         if self.steps:
@@ -128,6 +134,13 @@ class SolveResult:
 
     def _repr_latex_(self) -> str:
         return "$\\displaystyle " + result_latex.solve_result(self) + "$"
+
+
+def _solved_value(target, value, unit) -> dict:
+    out = {"unknown": text(target), "target": str(target), "value": str(value)}
+    if unit is not None:
+        out["unit"] = unit
+    return out
 
 
 @dataclass(frozen=True)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
+import sympy as sp
 
 import dynsym
 from dynsym.eom import derive_eom
@@ -12,6 +13,7 @@ from dynsym.errors import ModelError
 from dynsym.model.kinetics import Force
 from dynsym.model.vector import Vector
 from dynsym.output.formats import FORMATS
+from dynsym.output.printing import text
 from dynsym.queries.dimensions import eom_units, parameter_units, state_units
 
 MODEL = """constants m [kg], l [m], g = 9.81 [m/s^2], c [N*s/m]
@@ -76,3 +78,54 @@ def test_state_and_parameter_units_are_in_the_system():
     model = dynsym.parse("units US\n" + MODEL)
     assert state_units(model, ("x", "theta", "x'", "theta'")) == ("ft", "rad", "ft/s", "rad/s")
     assert parameter_units(model, ("m", "l", "g", "c")) == ("slug", "ft", "ft/s^2", "lbf*s/ft")
+
+
+SOLVES = """units US
+constants m [slug], l = 3 [ft], e = 1/2
+coordinates x [in], y [ft], theta
+frame N
+frame B = rotate(N, z, theta)
+point O
+point P = O + x*N.x
+point Q = O + y*N.x
+point R = O + l*B.x
+particle P, mass m
+particle Q, mass m
+particle R, mass m
+instant S: theta = 0, y = 0, x' = 24, y' = 0
+solve x at S: x + l = 4 [ft]
+solve theta' at S: theta' = 30 [rpm]
+impact hit at S: P, Q, restitution e, along N.x
+"""
+
+
+def test_every_solve_and_impact_value_has_its_unit_in_each_format():
+    """A solve's values and an impact's state print their units as finds do: read back
+    from the text, the JSON and the LaTeX (in US units: x was declared in inches)."""
+    model = dynsym.parse(SOLVES)
+    results, e = dynsym.derive(model), model.constant("e").symbol
+    solved, turned, hit = results.solutions
+    assert solved.unit_values == ((solved.values[0][0], 1, "ft"),)
+    assert turned.units == ("1/s",) and turned.values[0][1] == sp.pi
+    units = dict((text(k), u) for k, _, u in hit.unit_values)
+    assert units["x'"] == units["y'"] == "ft/s" and units["x"] == "ft"
+    assert dict((text(k), v) for k, v in hit.values)["y'"] == 1 + e    # x' = 24 in/s = 2 ft/s
+    lines = FORMATS["text"](results).splitlines()
+    assert lines[:2] == ["[solve] at S", "    x = 1 [ft]"]
+    assert "    theta' = pi [1/s]   (≈ 3.14159)" not in lines      # the unit ends the line
+    assert "    theta' = pi   (≈ 3.14159) [1/s]" in lines
+    data = json.loads(FORMATS["json"](results))
+    read = [(v["unknown"], v["unit"]) for s in data["solutions"] for v in s["values"]]
+    assert read[:2] == [("x", "ft"), ("theta'", "1/s")] and ("y'", "ft/s") in read
+    latex = FORMATS["latex"](results)
+    assert r"\text{solved at S}: x = 1\;[\mathrm{ft}]" in latex
+    assert r"\dot{y} = e + 1\;[\mathrm{ft/s}]" in latex
+
+
+def test_a_solve_without_units_prints_as_before():
+    results = dynsym.derive(dynsym.parse("coordinates x\nframe N\ninstant S: x' = 1\n"
+                                         "solve x at S: 2*x = 1"))
+    assert results.solutions[0].units == ()
+    assert FORMATS["text"](results) == "[solve] at S\n    x = 1/2   (≈ 0.5)"
+    assert "unit" not in results.to_dict()["solutions"][0]["values"][0]
+    assert r"\;[" not in FORMATS["latex"](results)
