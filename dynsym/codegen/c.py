@@ -68,7 +68,7 @@ int main(int argc, char **argv)
 def c_program(program: Program) -> str:
     """The C source of ``program``."""
     comment = "/*\n" + "\n".join(" * " + line for line in program.header) + "\n */\n"
-    header = "t," + ",".join(program.system.state_names)
+    header = program.csv_header
     return comment + rhs_source(program.system) + MAIN % {
         "parameters": _array(program.parameters), "initial": _array(program.initial),
         "header": header.replace("\\", "\\\\").replace('"', '\\"'), "t_end": program.t_end,

@@ -93,7 +93,7 @@ def constants(program: Program) -> list[tuple[str, object]]:
             ("P", tuple(program.parameters)), ("Y0", tuple(program.initial)),
             ("T_END", float(program.t_end)), ("SAMPLES", int(program.samples)),
             ("RTOL", float(program.rtol)), ("ATOL", float(program.atol)),
-            ("HEADER", "t," + ",".join(s.state_names))]
+            ("HEADER", program.csv_header)]
 
 
 @dataclass(frozen=True)

@@ -34,6 +34,7 @@ from ..eom import derive_eom
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..numeric.initial import initial_problems, initial_state
+from ..numeric.motion import csv_header
 from ..numeric.rhs import parameter_problems
 from ..numeric.simulation import resolve_parameters
 from ..numeric.system import OdeSystem
@@ -152,6 +153,12 @@ class Program:
                 reduced[n + size * size:])
 
     @property
+    def csv_header(self) -> str:
+        """The CSV's header line, as ``dynsym simulate`` writes it (``t [s],x [m],...``
+        in a model with units)."""
+        return csv_header(self.system.state_names, self.units)
+
+    @property
     def header(self) -> list[str]:
         """The documentation every generated file starts with (comment text, no markers): the
     problem file's name in :func:`inert` characters, so that no name ends the comment."""
@@ -162,6 +169,6 @@ class Program:
                 "Parameters p = [" + ", ".join(_with_units(s.parameter_names,
                                                            self.parameter_units)) + "] = ["
                 + ", ".join(repr(v) for v in self.parameters) + "].",
-                f"Output: CSV 't,{','.join(s.state_names)}' at {self.samples} times from 0 "
+                f"Output: CSV '{self.csv_header}' at {self.samples} times from 0 "
                 f"to t_end = {self.t_end!r} (first argument), rtol {self.rtol!r}, "
                 f"atol {self.atol!r}."]

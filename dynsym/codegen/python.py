@@ -26,7 +26,7 @@ def main(argv):
     t_end = float(argv[1]) if len(argv) > 1 else T_END
     times = numpy.linspace(0.0, t_end, SAMPLES)
     run = solve_ivp(rhs, (0.0, t_end), Y0, t_eval=times, args=(P,), rtol=RTOL, atol=ATOL)
-    print("t," + ",".join(STATE))
+    print(HEADER)
     for t, row in zip(run.t, run.y.T):
         print(",".join(repr(float(v)) for v in (t, *row)))
     if not run.success:
@@ -58,6 +58,7 @@ def python_program(program: Program) -> str:
              "import sys\n\nimport numpy\nfrom scipy.integrate import solve_ivp\n",
              f"STATE = {tuple(s.state_names)!r}",
              f"PARAMETERS = {tuple(s.parameter_names)!r}",
+             f"HEADER = {program.csv_header!r}",
              f"P = numpy.array({list(program.parameters)!r})",
              f"Y0 = numpy.array({list(program.initial)!r})",
              f"T_END, SAMPLES, RTOL, ATOL = {program.t_end!r}, {program.samples!r}, "

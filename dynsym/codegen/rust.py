@@ -152,7 +152,7 @@ def rust_program(program: Program) -> str:
         f"const Y0: [f64; N] = {_array(program.initial)};",
         f"const T_END: f64 = {program.t_end!r};", f"const SAMPLES: usize = {program.samples};",
         f"const RTOL: f64 = {program.rtol!r};", f"const ATOL: f64 = {program.atol!r};",
-        f'const HEADER: &str = "t,{",".join(s.state_names)}";',
+        f'const HEADER: &str = "{program.csv_header}";',
         f"const C: [f64; 7] = {_array(NODES)};",
         "const A: [[f64; 6]; 7] = [\n" + "".join(f"    {_array(row)},\n" for row in STAGES)
         + "];",

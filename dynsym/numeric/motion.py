@@ -147,18 +147,30 @@ def violations(names, values, state) -> list:
     return [(n, float(v)) for n, v in zip(names, values) if not abs(v) <= bound]
 
 
-def write_csv(path, names, t, y, units=()) -> Path:
-    """Write ``t`` and the states ``y`` (one row per time, columns ``names``): a header
-    (with each column's unit when ``units`` are given: ``t [s],x [m]``), then one row per
-    time, every number with 17 significant digits (read back exactly)."""
-    row = ",".join(["%.17g"] * (len(names) + 1)) + "\n"
-    rows = y.tolist() if hasattr(y, "tolist") else y
+def csv_header(names, units=()) -> str:
+    """The header line of a motion's CSV file: ``t`` and the states ``names``, each with
+    its unit when ``units`` (the states') are given. ``dynsym simulate`` and the generated
+    simulators write it.
+
+    >>> csv_header(["x", "x'"]), csv_header(["x", "x'"], ["ft", "ft/s"])
+    ("t,x,x'", "t [s],x [ft],x' [ft/s]")
+    """
     header = ("t",) + tuple(names)
     if units:
         header = tuple(f"{name} [{unit}]" for name, unit in zip(header, ("s",) + tuple(units)))
+    return ",".join(header)
+
+
+def write_csv(path, names, t, y, units=()) -> Path:
+    """Write ``t`` and the states ``y`` (one row per time, columns ``names``): the
+    :func:`csv_header`, then one row per time, every number with 17 significant digits
+    (read back exactly)."""
+    row = ",".join(["%.17g"] * (len(names) + 1)) + "\n"
+    rows = y.tolist() if hasattr(y, "tolist") else y
+    header = csv_header(names, units)
 
     def write(handle) -> None:
-        handle.write(",".join(header) + "\n")
+        handle.write(header + "\n")
         handle.writelines(row % (time, *state) for time, state in zip(_floats(t), rows))
 
     if hasattr(path, "write"):          # a text stream (standard output for ``-o -``)

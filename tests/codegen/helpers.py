@@ -3,6 +3,8 @@ dynsym's own run."""
 
 from __future__ import annotations
 
+import io
+
 import numpy as np
 
 import dynsym
@@ -51,15 +53,17 @@ HEAVY_TOP = ASYMMETRIC_TOP.replace(
     "constants m = 1, g = 9.81, h = 0.3, e = 0.05, I1 = 0.012, I2 = 0.015, I3 = 0.008"
 ) + "initial psi = 0, theta = 1, phi = 0, psi' = 0, theta' = 0.5, phi' = 20\n"
 
-# Time in the equations, a unit step, and no parameters.
+# Time in the equations, a unit step, no parameters, and units: US, x declared in inches
+# (its CSV header is simulate's, "t [s],x [ft],x' [ft/s]"; it starts at 1 in = 1/12 ft).
 FORCED_SPRING = """\
-coordinates x
+units US
+coordinates x [in]
 frame N
 point O
 point P = O + x*N.x
-particle P, mass 1
-spring P, O: 4
-force P: (sin(3*t) + unit_step(t - 0.5))*N.x
+particle P, mass 1 [slug]
+spring P, O: 4 [lbf/ft]
+force P: (sin(3 [1/s]*t) + unit_step(t - 0.5 [s]))*1 [lbf]*N.x
 initial x = 1, x' = 0
 """
 
@@ -74,13 +78,20 @@ def tight_program(name: str, samples: int = 21) -> Program:
     return Program.of(dynsym.parse(text), params, t_end=2.0, samples=samples, **TIGHT)
 
 
+def csv_header_of(trajectory) -> str:
+    """The header line of the CSV ``dynsym simulate`` writes of ``trajectory``."""
+    written = io.StringIO()
+    trajectory.to_csv(written)
+    return written.getvalue().splitlines()[0]
+
+
 def assert_matches_simulate(output: str, name: str, t_end: float, samples: int) -> None:
     """The CSV ``output`` of a simulator of ``MODELS[name]`` run to ``t_end`` has dynsym's
-    header and agrees with :func:`dynsym.numeric.simulate` to 1e-8."""
+    header (units included) and agrees with :func:`dynsym.numeric.simulate` to 1e-8."""
     text, params = MODELS[name]
     reference = simulate(dynsym.parse(text), t_end, params, samples=samples, **TIGHT)
+    assert output.splitlines()[0] == csv_header_of(reference)
     names, table = read_csv(output)
-    assert names == ["t", *reference.names]
     assert len(table) == samples and table[-1, 0] == t_end
     np.testing.assert_allclose(table[:, 0], reference.t, rtol=1e-14, atol=1e-14)
     np.testing.assert_allclose(table[:, 1:], reference.y, rtol=1e-8, atol=1e-8)

@@ -16,12 +16,14 @@ import numpy as np
 import pytest
 import sympy as sp
 
+import dynsym
 from dynsym.codegen import julia_program
 from dynsym.codegen.julia import _Printer
 from dynsym.codegen.layout import constants
 from dynsym.model.symbols import t
+from dynsym.numeric import simulate
 
-from .helpers import MODELS, assert_matches_simulate, not_run, tight_program
+from .helpers import MODELS, assert_matches_simulate, csv_header_of, not_run, tight_program
 
 #: What the simulator may use without defining it: Julia's keywords and Base's names.
 JULIA = set("""function end if else elseif for while in return const using true false
@@ -128,7 +130,9 @@ def test_the_julia_simulator_matches_simulate(tmp_path, name):
 def test_the_julia_simulator_is_well_formed(name):
     source = julia_program(tight_program(name))
     check_well_formed(source)
-    assert 'const HEADER = "t,' in source and "exit(main(ARGS))" in source
+    text, params = MODELS[name]
+    header = csv_header_of(simulate(dynsym.parse(text), 0.1, params, samples=2))
+    assert f'const HEADER = "{header}"' in source and "exit(main(ARGS))" in source
 
 
 @pytest.mark.parametrize("name", sorted(MODELS))
