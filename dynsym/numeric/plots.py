@@ -50,8 +50,14 @@ def _panels(trajectory) -> list:
     return panels
 
 
-#: The vertical axis of each panel: the model's own units (the DSL has none of its own).
+#: The vertical axis of each panel but a balance's (an energy's).
 Y_LABELS = {"coordinates": "coordinates", "constraint error": "residual"}
+
+
+def _energy_label(unit: str) -> str:
+    """A balance panel's vertical axis: an energy in the file's system, or in the model's
+    own numbers when the file gives no units."""
+    return f"energy [{unit}]" if unit else "energy (model units)"
 
 
 class InlineFigure(Figure):
@@ -75,7 +81,7 @@ def plot_trajectory(trajectory, path=None) -> InlineFigure:
         for label, values in curves.items():
             ax.plot(trajectory.t, values, label=units.get(label, label))
         ax.set_title(title)
-        ax.set_ylabel(Y_LABELS.get(title, "energy (model units)"))
+        ax.set_ylabel(Y_LABELS.get(title) or _energy_label(trajectory.energy_unit))
         ax.grid(True, alpha=0.3)
         ax.legend(loc="upper right", fontsize="small", ncols=min(len(curves), 4))
     axes[-1].set_xlabel("time t [s]" if trajectory.units else "time t")

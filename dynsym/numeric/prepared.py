@@ -45,7 +45,7 @@ from .stepper import Event, Settings, dopri5, labelled, output_times, reporter
 
 #: The version of the entries' layout and of the generated code they name: raise it when
 #: either changes, so older entries miss.
-FORMAT = 3
+FORMAT = 4
 #: A number as the DSL writes one (what a cached run accepts for --set and --init).
 NUMBER = re.compile(r"-?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
 
@@ -119,6 +119,8 @@ class Prepared:
         The parameters the compiled code does not read (they need no value).
     units : list of str
         The unit of each state, in a model with units (else empty).
+    energy_unit : str
+        The unit of an energy, in a model with units (else empty).
     """
 
     module: str
@@ -134,6 +136,7 @@ class Prepared:
     balance: str = ""
     unread: list = field(default_factory=list)
     units: list = field(default_factory=list)
+    energy_unit: str = ""
 
     def __post_init__(self):
         lists = (self.state_names, self.parameter_names, self.symbolic_initial,
@@ -141,6 +144,7 @@ class Prepared:
         if not (all(map(_strings, lists)) and _numbers(self.defaults)
                 and _numbers(self.initial) and isinstance(self.conservative, bool)
                 and isinstance(self.module, str) and Path(self.module).name == self.module
+                and isinstance(self.energy_unit, str)
                 and (self.balance in motion.BALANCES or self.balance == "")
                 and all(isinstance(e, list) and len(e) == 3 for e in self.events)
                 and all(_strings(pair) and len(pair) == 2 for pair in self.tree)):
@@ -152,7 +156,7 @@ class Prepared:
         :class:`~dynsym.numeric.stepper.Event` values ``events``."""
         import sympy as sp
 
-        from ..queries.dimensions import state_units
+        from ..queries.dimensions import energy_unit, state_units
         from .initial import initial_values
 
         given = {name: sp.sympify(value) for name, value in initial_values(model).items()}
@@ -166,7 +170,7 @@ class Prepared:
                         [[pt.name, pt.parent] for pt in model.points if pt.parent],
                         rhs.balance, [name for name in rhs.parameter_names
                                       if rhs.needed is not None and name not in rhs.needed],
-                        list(state_units(model, rhs.state_names)))
+                        list(state_units(model, rhs.state_names)), energy_unit(model))
 
     def values(self, sets=(), inits=()) -> tuple | None:
         """``(p, y0)`` as lists from ``--set name=value`` and ``--init q=value`` texts, or
@@ -232,6 +236,7 @@ class CachedRun:
     seconds: float
     balance: str
     units: tuple = ()
+    energy_unit: str = ""
 
     @property
     def energy_drift(self) -> float | None:
@@ -305,4 +310,4 @@ def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
                       if not math.isnan(v)}, outputs, solution.events,
                      prepared.conservative, tuple(map(tuple, prepared.tree)), solution.message,
                      solution.success, solution.nfev, solution.steps, seconds, prepared.balance,
-                     tuple(prepared.units))
+                     tuple(prepared.units), prepared.energy_unit)

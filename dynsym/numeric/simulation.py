@@ -31,7 +31,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
-from ..queries.dimensions import state_units
+from ..queries.dimensions import energy_unit, state_units
 from .initial import initial_problems, initial_state
 from .integration import Settings, integrate
 from .rhs import Rhs, make_rhs
@@ -153,4 +153,4 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                       rhs.system.conservative,
                       tuple((pt.name, pt.parent) for pt in model.points if pt.parent),
                       motion.message, motion.success, motion.nfev, motion.steps, seconds,
-                      rhs.balance, state_units(model, rhs.state_names))
+                      rhs.balance, state_units(model, rhs.state_names), energy_unit(model))

@@ -68,6 +68,7 @@ class Trajectory:
     seconds: float = 0.0
     balance: str = ""
     units: tuple = ()              # the unit of each state, in a model with units
+    energy_unit: str = ""          # the unit of its energy, in a model with units
 
     def __getitem__(self, name: str) -> np.ndarray:
         """A state column (``"q1"``, ``"q1'"``) or an output (``"energy"``, ``"P.x"``)."""

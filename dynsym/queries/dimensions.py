@@ -28,7 +28,8 @@ from ..model.model import Model
 from ..model.symbols import t
 from ..expr.dimensions import model_lookup
 from ..units.dimension import Dimension
-from ..units.registry import NUMBER, TIME, dimension_of_unit, dimension_text, unit_text
+from ..units.registry import (MOMENT, NUMBER, TIME, dimension_of_unit, dimension_text,
+                              unit_text)
 
 
 def table(model: Model) -> dict:
@@ -85,6 +86,19 @@ def value_units(model: Model, targets) -> tuple:
     found = Dimension(table(model), time=t)
     dimensions = (found.of(target) for target in targets)
     return tuple(None if d is None else unit_text(d, model.unit_system) for d in dimensions)
+
+
+def energy_unit(model: Model) -> str:
+    """The unit of an energy in the model's system (``"N*m"``, ``"lbf*ft"``); ``""`` for
+    a model without units.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> energy_unit(dynsym.parse("units US\\nconstants m [slug]")), energy_unit(dynsym.parse(""))
+    ('lbf*ft', '')
+    """
+    return unit_text(MOMENT, model.unit_system) if model.uses_units else ""
 
 
 def parameter_units(model: Model, names) -> tuple:

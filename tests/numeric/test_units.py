@@ -11,6 +11,7 @@ import pytest
 
 import dynsym
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
+from dynsym.numeric import plots
 
 TWIN = Path(__file__).parent / "units_twin"
 FOOT = 0.3048
@@ -57,3 +58,27 @@ def test_a_value_of_the_wrong_dimension_is_refused(capsys):
     err = capsys.readouterr().err
     assert "--set g:1:1: error: 9.8 [m/s] has the dimension of a velocity (ft/s)" in err
     assert "expected an angular velocity or a frequency (1/s) for --init theta'" in err
+
+
+def test_the_energy_axis_of_the_plot_is_in_the_files_system(tmp_path, monkeypatch):
+    """The balance panel's vertical axis says its unit (lbf*ft in a US file, N*m in SI),
+    on a run and on one served from the compile cache (the PNG dynsym simulate --plot
+    writes); a file without units keeps its label."""
+    def labels(figure):
+        return [ax.get_ylabel() for ax in figure.axes]
+    for system, unit in (("us", "lbf*ft"), ("si", "N*m")):
+        run = dynsym.load(TWIN / f"cart_pendulum_{system}.dyn").simulate(0.1, samples=3)
+        assert labels(run.plot()) == ["coordinates", f"energy [{unit}]"]
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path / "cache"))
+    drawn, real = [], plots.plot_trajectory
+    monkeypatch.setattr(plots, "plot_trajectory", lambda *a: drawn.append(real(*a)) or drawn[-1])
+    command = ["simulate", str(TWIN / "cart_pendulum_us.dyn"), "--t-end", "0.1", "--samples", "3"]
+    assert main(command) == EXIT_OK                                 # fills the cache
+    assert main(command + ["--plot", str(tmp_path / "us.png")]) == EXIT_OK
+    assert [labels(figure) for figure in drawn] == [["coordinates", "energy [lbf*ft]"]]
+    assert (tmp_path / "us.png").read_bytes()[:4] == b"\x89PNG"
+    plain = dynsym.parse("constants k = 4\ncoordinates x\nframe N\npoint O\n"
+                         "point P = O + x*N.x\nparticle P, mass 1\nspring P, O: k\n"
+                         "initial x = 1, x' = 0")
+    assert labels(plain.simulate(0.1, samples=3).plot()) == ["coordinates",
+                                                             "energy (model units)"]
