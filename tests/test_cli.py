@@ -181,7 +181,7 @@ def test_a_problem_file_of_the_book(capsys):
     assert main(["derive", str(path), "--format", "json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["solutions"][0]["values"][0] == {
-        "unknown": "theta'", "target": "Derivative(theta(t), t)", "value": "3"}
+        "unknown": "theta'", "target": "Derivative(theta(t), t)", "value": "3", "unit": "1/s"}
     v = [sp.sympify(c) for c in data["finds"][0]["components"]]
     assert v == [-3, 3 * sp.sqrt(3), 0]
     assert sp.sympify(data["finds"][2]["value"]) == 6

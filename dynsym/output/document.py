@@ -199,7 +199,7 @@ def _result_parts(writer: Writer, item) -> list[str]:
         parts += _steps_parts(writer, item.derivation.steps, item.derivation.frame)
         parts.append(writer.paragraph("Result:"))
     parts += _steps_parts(writer, item.steps)
-    parts.append(writer.math(find_rows(item)))
+    parts.append(writer.math(find_rows(item.shown())))
     return parts
 
 

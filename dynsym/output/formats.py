@@ -38,6 +38,7 @@ def text_report(results) -> str:
     blocks = []
     for item in results.items:
         if hasattr(item, "components"):
+            item = item.shown()
             named = f"{item.name} = " if item.name else ""
             title = f"[{item.index}] {named}{item.query}"
             if item.is_vector:

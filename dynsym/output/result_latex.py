@@ -122,7 +122,7 @@ def results_block(results) -> str:
     lines = []
     for item in results.items:
         if hasattr(item, "components"):
-            lines.append("&" + find_result(item))
+            lines.append("&" + find_result(item.shown()))
             for term in item.terms:
                 lines.append(rf"&\qquad \text{{{term.name}}}\; {term.latex} = "
                              + vector(term.components, item.frame))

@@ -31,12 +31,12 @@ from ..eom import derive_eom
 from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
 from ..expr.evaluate import Evaluator
 from ..expr.values import Kind, Value
-from ..dsl.nodes import unparse
+from ..dsl.nodes import Name, unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step
 from ..expr.instant import PowerTooLarge, at_instant
-from .dimensions import eom_units, value_units
+from .dimensions import declared, eom_units, value_units
 from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
 from ..expr.simplify import textbook, tidy
@@ -113,7 +113,8 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     value = evaluated.data
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), instant=find.instant,
-                  inline=find.values.values, unit=find.unit, span=find.span)
+                  inline=find.values.values, unit=find.unit, span=find.span,
+                  declared=declared(model, find.expr.ident) if isinstance(find.expr, Name) else ())
     if isinstance(value, sp.MatrixBase):
         rows = tuple(tuple(finish(e, find.span) for e in row) for row in value.tolist())
         steps = _closed_form_steps(model, find, evaluated, (sp.ImmutableMatrix(rows),))
@@ -142,9 +143,22 @@ def _placed(error: DynsymError, span) -> DynsymError:
 
 
 def _solved(model: Model, instant: str, values: tuple, **given) -> SolveResult:
-    """The result of a ``solve`` or an impact, each value with its unit."""
+    """The result of a ``solve`` or an impact, each value with its unit (a bare constant
+    or coordinate's the one it was declared in, see :meth:`FindResult.shown`)."""
     units = value_units(model, (target for target, _ in values))
-    return SolveResult(instant, values, units=units, **given)
+    shown = [declared(model, _name(target)) for target, _ in values] if units else []
+    return SolveResult(instant, values, units=tuple(d[0] if d else u for d, u in
+                                                    zip(shown, units)),
+                       factors=tuple(d[1] if d else 1 for d in shown), **given)
+
+
+def _name(target) -> str | None:
+    """The name of a constant's symbol or a coordinate's function of time, else None."""
+    if isinstance(target, sp.Symbol):
+        return target.name
+    if isinstance(target, sp.core.function.AppliedUndef):
+        return target.func.__name__
+    return None
 
 
 def derive(model: Model, simplify: bool = True, method: str | None = None,

@@ -29,7 +29,7 @@ from ..model.symbols import t
 from ..expr.dimensions import model_lookup
 from ..units.dimension import Dimension
 from ..units.registry import (MOMENT, NUMBER, TIME, dimension_of_unit, dimension_text,
-                              unit_text)
+                              factor, unit_text)
 
 
 def table(model: Model) -> dict:
@@ -86,6 +86,24 @@ def value_units(model: Model, targets) -> tuple:
     found = Dimension(table(model), time=t)
     dimensions = (found.of(target) for target in targets)
     return tuple(None if d is None else unit_text(d, model.unit_system) for d in dimensions)
+
+
+def declared(model: Model, name: str) -> tuple:
+    """``(unit, factor)`` of a constant, coordinate or function declared in a unit other
+    than the system's (``factor`` converts a value in that unit to the system), for
+    showing its value in it; ``()`` when there is none or it is the system's.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> model = dynsym.parse("units US\\nconstants l [in], h [ft]\\ncoordinates theta [deg]")
+    >>> declared(model, "l"), declared(model, "h"), declared(model, "theta")
+    (('in', 1/12), (), ('deg', pi/180))
+    """
+    unit = model.unit_of(name) if model.uses_units else None
+    if unit is None or factor(unit, model.unit_system) == 1:
+        return ()
+    return unit, factor(unit, model.unit_system)
 
 
 def energy_unit(model: Model) -> str:

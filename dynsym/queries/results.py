@@ -17,7 +17,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
@@ -59,7 +59,26 @@ class FindResult:
     derivation: object = field(default=None, compare=False, repr=False)   # trace.Derivation
     span: Span | None = field(default=None, compare=False, repr=False)
     steps: tuple = ()                   # closed-form answers' trace.Steps (scalar)
-    unit: str | None = None             # its SI unit, in a file with units ("m/s")
+    unit: str | None = None             # its unit in the file's system ("m/s")
+    declared: tuple = ()                # (unit, factor to the system) of a bare name
+                                        # declared in another unit: it is shown in that
+
+    def shown(self) -> "FindResult":
+        """The result as printed: a bare constant or coordinate declared in a unit other
+        than the system's (``x [in]`` in a US file) in its declared unit, its value
+        converted (``1/2`` ft is shown as ``6`` in); every other result as it is.
+
+        Examples
+        --------
+        >>> import dynsym
+        >>> model = dynsym.parse("units US\\nconstants l [in] = 6\\nfind l\\nfind 2*l")
+        >>> [(f.shown().value, f.shown().unit) for f in dynsym.derive(model).finds]
+        [(6, 'in'), (1, 'ft')]
+        """
+        if not self.declared or self.value is None:
+            return self
+        unit, factor = self.declared
+        return replace(self, value=self.value / factor, unit=unit, declared=())
 
     @property
     def label(self) -> str:
@@ -71,7 +90,10 @@ class FindResult:
         return self.components is not None
 
     def to_dict(self) -> dict:
-        """The JSON contract: ``query``, ``frame`` and ``components``, or ``value``."""
+        """The JSON contract: ``query``, ``frame`` and ``components``, or ``value``
+        (with its ``unit``, as :meth:`shown`)."""
+        if self.declared:
+            return self.shown().to_dict()
         out: dict = {"query": self.query}
         if self.name:
             out["name"] = self.name
@@ -95,7 +117,7 @@ class FindResult:
         return out
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + result_latex.find_result(self) + "$"
+        return "$\\displaystyle " + result_latex.find_result(self.shown()) + "$"
 
     def __str__(self) -> str:
         if self.is_vector:
@@ -103,7 +125,7 @@ class FindResult:
         if self.matrix is not None:
             rows = "; ".join(", ".join(text(e) for e in row) for row in self.matrix)
             return f"{self.query} = [{rows}]"
-        return f"{self.query} = {text(self.value)}"
+        return f"{self.query} = {text(self.shown().value)}"
 
 
 @dataclass(frozen=True)
@@ -116,12 +138,16 @@ class SolveResult:
     steps: tuple = ()                   # an impact's trace.Steps: impulse-momentum, ...
     kind: str = "solve"                 # or "impact": the state just after an impact
     units: tuple = ()                   # each value's unit, in a file with units ("m/s")
+    factors: tuple = ()                 # each unit's factor to the system's
 
     @property
     def unit_values(self) -> tuple:
-        """``(target, value, unit)`` triples; the unit ``None`` in a file without units."""
+        """``(target, value, unit)`` triples as shown, a value in its unit (a bare name
+        in the one it was declared in); the unit ``None`` in a file without units."""
         units = self.units or (None,) * len(self.values)
-        return tuple((k, v, u) for (k, v), u in zip(self.values, units))
+        factors = self.factors or (1,) * len(self.values)
+        return tuple((k, v if f == 1 else v / f, u)
+                     for (k, v), u, f in zip(self.values, units, factors))
 
     def to_dict(self) -> dict:
         out = {"instant": self.instant, "values": [_solved_value(k, v, u)

@@ -105,20 +105,22 @@ def test_every_solve_and_impact_value_has_its_unit_in_each_format():
     model = dynsym.parse(SOLVES)
     results, e = dynsym.derive(model), model.constant("e").symbol
     solved, turned, hit = results.solutions
-    assert solved.unit_values == ((solved.values[0][0], 1, "ft"),)
+    assert solved.values[0][1] == 1                          # x + 3 ft = 4 ft, in the system
+    assert solved.unit_values == ((solved.values[0][0], 12, "in"),)   # shown as declared
     assert turned.units == ("1/s",) and turned.values[0][1] == sp.pi
     units = dict((text(k), u) for k, _, u in hit.unit_values)
-    assert units["x'"] == units["y'"] == "ft/s" and units["x"] == "ft"
+    assert units["x'"] == units["y'"] == "ft/s" and (units["x"], units["y"]) == ("in", "ft")
     assert dict((text(k), v) for k, v in hit.values)["y'"] == 1 + e    # x' = 24 in/s = 2 ft/s
     lines = FORMATS["text"](results).splitlines()
-    assert lines[:2] == ["[solve] at S", "    x = 1 [ft]"]
+    assert lines[:2] == ["[solve] at S", "    x = 12 [in]"]
     assert "    theta' = pi [1/s]   (≈ 3.14159)" not in lines      # the unit ends the line
     assert "    theta' = pi   (≈ 3.14159) [1/s]" in lines
     data = json.loads(FORMATS["json"](results))
     read = [(v["unknown"], v["unit"]) for s in data["solutions"] for v in s["values"]]
-    assert read[:2] == [("x", "ft"), ("theta'", "1/s")] and ("y'", "ft/s") in read
+    assert read[:2] == [("x", "in"), ("theta'", "1/s")] and ("y'", "ft/s") in read
+    assert data["solutions"][0]["values"][0]["value"] == "12"
     latex = FORMATS["latex"](results)
-    assert r"\text{solved at S}: x = 1\;[\mathrm{ft}]" in latex
+    assert r"\text{solved at S}: x = 12\;[\mathrm{in}]" in latex
     assert r"\dot{y} = e + 1\;[\mathrm{ft/s}]" in latex
 
 
@@ -129,3 +131,27 @@ def test_a_solve_without_units_prints_as_before():
     assert FORMATS["text"](results) == "[solve] at S\n    x = 1/2   (≈ 0.5)"
     assert "unit" not in results.to_dict()["solutions"][0]["values"][0]
     assert r"\;[" not in FORMATS["latex"](results)
+
+
+def test_a_bare_name_is_shown_in_its_declared_unit_a_compound_result_in_the_system():
+    """x [in] in a US file: a find or solve of x alone prints inches, its value converted
+    (the model's own number stays in feet, what answers are checked against); x' and
+    2*x, whose unit the file does not declare, stay in the system's (ft/s, ft)."""
+    model = dynsym.parse("units US\nconstants h [in] = 3, g [ft/s^2]\ncoordinates x [in], "
+                         "theta [deg]\nframe N\ninstant S: x = 6 [in], theta = 30 [deg], "
+                         "x' = 12\nfind x at S\nfind 2*x at S\nfind x' at S\nfind h\n"
+                         "find theta at S\nfind g")
+    results = dynsym.derive(model)
+    assert [f.value for f in results.finds[:4]] == [sp.Rational(1, 2), 1, 1, sp.Rational(1, 4)]
+    shown = [(f.shown().value, f.shown().unit) for f in results.finds]
+    assert shown == [(6, "in"), (1, "ft"), (1, "ft/s"), (3, "in"), (30, "deg"),
+                     (results.finds[5].value, "ft/s^2")]
+    lines = FORMATS["text"](results).splitlines()
+    assert lines[:2] == ["[1] x at S [in]", "    = 6"] and "[2] 2*x at S [ft]" in lines
+    assert "[5] theta at S [deg]" in lines and "[4] h [in]" in lines
+    data = json.loads(FORMATS["json"](results))
+    assert [(f["value"], f["unit"]) for f in data["finds"][:5]] == [
+        ("6", "in"), ("1", "ft"), ("1", "ft/s"), ("3", "in"), ("30", "deg")]
+    latex = FORMATS["latex"](results)
+    assert r"x = 6\;[\mathrm{in}]" in latex and r"h = 3\;[\mathrm{in}]" in latex
+    assert str(results.finds[0]) == "x = 6"
