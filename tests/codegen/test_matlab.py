@@ -68,4 +68,5 @@ def test_the_function_is_named_after_its_file(tmp_path, capsys):
     run = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--norc", "spring_sim.m", "1"],
                          capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert run.returncode == 0 and "does not agree" not in run.stderr, run.stderr
-    assert run.stdout.splitlines()[0] == "t [s],x [ft],x' [ft/s]" and len(run.stdout.splitlines()) == 4
+    lines = run.stdout.splitlines()
+    assert lines[0] == "t [s],x [ft],x' [ft/s]" and len(lines) == 4
