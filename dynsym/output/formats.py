@@ -64,7 +64,7 @@ def text_report(results) -> str:
                 lines.append(_indented(derivation_text(item.derivation)))
         else:
             lines = [f"[{item.kind}] at {item.instant}"]
-            lines += [f"    {text(k)} = {text(v)}{_approx(v)}{_unit(u)}"
+            lines += [f"    {text(k)} = {text(v)}{_unit(u)}{_approx(v)}"
                       for k, v, u in item.unit_values]
             lines += _step_lines(item.steps)
         blocks.append("\n".join(lines))

@@ -113,8 +113,7 @@ def test_every_solve_and_impact_value_has_its_unit_in_each_format():
     assert dict((text(k), v) for k, v in hit.values)["y'"] == 1 + e    # x' = 24 in/s = 2 ft/s
     lines = FORMATS["text"](results).splitlines()
     assert lines[:2] == ["[solve] at S", "    x = 12 [in]"]
-    assert "    theta' = pi [1/s]   (≈ 3.14159)" not in lines      # the unit ends the line
-    assert "    theta' = pi   (≈ 3.14159) [1/s]" in lines
+    assert "    theta' = pi [1/s]   (≈ 3.14159)" in lines      # the unit after the value
     data = json.loads(FORMATS["json"](results))
     read = [(v["unknown"], v["unit"]) for s in data["solutions"] for v in s["values"]]
     assert read[:2] == [("x", "in"), ("theta'", "1/s")] and ("y'", "ft/s") in read
