@@ -65,19 +65,22 @@ class AnswerSheet:
 
 
 def read_toml(text: str, name: str, limits: Limits = DEFAULT_LIMITS) -> tuple[dict, Source]:
-    """Parse TOML text, turning its errors (and nesting too deep for the reader) into
-    located :class:`AnswersError`."""
+    """Parse TOML text, turning its errors (and nesting deeper than ``limits.max_depth``)
+    into located :class:`AnswersError`."""
     source = Source(name, text)
     if len(text) > limits.max_source_chars:
         raise AnswersError(Diagnostic(f"the file is {len(text)} characters long, more than "
                                       f"the limit of {limits.max_source_chars}",
                                       Span(source, 1, 1, 1, 2)))
+    too_deep = _nesting_beyond(text, limits.max_depth)
+    if too_deep is not None:          # before tomllib, which reads nesting recursively
+        line, column = too_deep
+        raise AnswersError(Diagnostic(
+            f"not valid TOML here: arrays or tables nested more than {limits.max_depth} "
+            "levels deep", Span(source, line, column, line, column + 1),
+            hint="write each answer as name = \"text\""))
     try:
         return tomllib.loads(text), source
-    except RecursionError:            # tomllib reads nested arrays and tables recursively
-        raise AnswersError(Diagnostic("not valid TOML here: arrays or tables nested too "
-                                      "deeply", Span(source, 1, 1, 1, 2),
-                                      hint="write each answer as name = \"text\"")) from None
     except tomllib.TOMLDecodeError as exc:
         found = re.search(r"\(at line (\d+), column (\d+)\)", str(exc))
         line, column = (int(found.group(1)), int(found.group(2))) if found else (1, 1)
@@ -85,6 +88,36 @@ def read_toml(text: str, name: str, limits: Limits = DEFAULT_LIMITS) -> tuple[di
         raise AnswersError(Diagnostic(f"not valid TOML: {message}",
                                       Span(source, line, column, line, column + 1),
                                       hint="write each answer as name = \"text\"")) from None
+
+
+#: What the nesting bound looks at in TOML: strings and comments (skipped whole), brackets,
+#: braces and line ends.
+_TOML_TOKEN = re.compile(r'"""(?:\\.|[^\\])*?"""|\'\'\'.*?\'\'\'|"(?:\\.|[^"\\\n])*"|'
+                         r"'[^'\n]*'|#[^\n]*|[\[\]{}\n]", re.S)
+
+
+def _nesting_beyond(text: str, depth: int) -> tuple[int, int] | None:
+    """The line and column of the first bracket or brace of ``text`` that opens more than
+    ``depth`` levels (outside strings and comments), or None. tomllib reads nesting
+    recursively: how deep it gets depends on the interpreter's recursion limit, which
+    imported libraries change, so the bound is checked here first.
+
+    >>> _nesting_beyond("x = [[1], {a = [2]}]", 2), _nesting_beyond("x = '[[[['", 2)
+    ((1, 16), None)
+    """
+    level, line, start = 0, 1, 0
+    for token in _TOML_TOKEN.finditer(text):
+        char = token.group()
+        if char in "[{":
+            level += 1
+            if level > depth:
+                return line, token.start() - start + 1
+        elif char in "]}":
+            level = max(level - 1, 0)
+        elif "\n" in char:                    # a line end, or one inside a string
+            line += char.count("\n")
+            start = token.start() + char.rindex("\n") + 1
+    return None
 
 
 def decode(data: bytes, name: str) -> str:

@@ -52,9 +52,9 @@ def test_locate_key_only_inside_its_table():
 @pytest.mark.parametrize("nested", ["[" * 500 + "]" * 500, "{a = " * 500 + "1" + "}" * 500],
                          ids=["arrays", "inline-tables"])
 def test_toml_nested_too_deeply_is_a_located_error_not_a_recursion_error(nested):
-    with pytest.raises(AnswersError, match="nested too deeply") as info:
+    with pytest.raises(AnswersError, match="nested more than 100 levels deep") as info:
         parse_answers(f"[answers]\nx = {nested}\n", "hw.toml")
-    assert info.value.render().startswith("hw.toml:1:1: error")
+    assert info.value.render().startswith("hw.toml:2:")
 
 
 def test_a_byte_order_mark_is_dropped(tmp_path):

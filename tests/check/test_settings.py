@@ -42,14 +42,15 @@ def test_the_settings_file_sits_next_to_the_problem(tmp_path):
     assert load_settings(problem=problem).rtol == 1e-4
 
 
-def test_the_readme_examples_parse():
+def test_the_documented_examples_parse():
+    """The answers and check files shown in docs/checking.md."""
     import re
     from pathlib import Path
 
     from dynsym.check.answers import parse_answers
     from dynsym.check.reading import read
-    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
-    blocks = re.findall(r"```toml\n(.*?)```", readme, flags=re.S)
+    page = Path(__file__).resolve().parents[2] / "docs" / "checking.md"
+    blocks = re.findall(r"```toml\n(.*?)```", page.read_text(encoding="utf-8"), flags=re.S)
     answers = next(b for b in blocks if "[answers]" in b)
     readings = [read(a) for a in parse_answers(answers).answers]
     assert [r.syntax for r in readings] == ["dsl", "dsl", "dsl", "latex", "dsl"]
