@@ -96,8 +96,11 @@ def _vanishes(exprs, symbols, references=(), tries: int = 3) -> bool:
     exprs = [e for e in map(sp.sympify, exprs) if e != 0]
     if not exprs:
         return True
-    # (cmath has no Abs: a force with |r| in it, e.g. sympy's LinearSpring, needs the builtin)
-    function = sp.lambdify(symbols, [*exprs, *references], modules=[{"Abs": abs}, "cmath"])
+    # (cmath has no Abs: a force with |r| in it, e.g. sympy's LinearSpring, needs the builtin;
+    # sympy 1.14's cmath printer recurses forever on a Float, e.g. a prescribed rate given
+    # as 1.0: floats become the rationals they equal exactly)
+    exact = [_exact(e) for e in [*exprs, *map(sp.sympify, references)]]
+    function = sp.lambdify(symbols, exact, modules=[{"Abs": abs}, "cmath"])
     draw = random.Random(20261220)
     for _ in range(tries):
         values = [abs(complex(v)) for v in function(*(draw.uniform(-2.0, 2.0) for _ in symbols))]
@@ -106,15 +109,27 @@ def _vanishes(exprs, symbols, references=(), tries: int = 3) -> bool:
     return True
 
 
+def _exact(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with each float replaced by the rational it equals.
+
+    >>> _exact(sp.Float(0.5) * sp.Symbol("x"))
+    x/2
+    """
+    return expr.xreplace({f: sp.Rational(f) for f in expr.atoms(sp.Float)})
+
+
 def _relative_power(system, vectors, velocity) -> sp.Expr:
     """``sum F . (v - v|u=0)`` over ``vectors`` ``(place, F)``, ``velocity(place)`` the
     Newtonian velocity (or angular velocity) there."""
-    k, newtonian = system.model.kinematics, system.model.newtonian.name
+    k = system.model.kinematics
     still = {u: 0 for u in system.state[system.n_coordinates:]}
     total = sp.Integer(0)
     for place, vector in vectors:
-        load = [system.freeze(c) for c in k.express(vector, newtonian)]
-        moving = [system.freeze(c) for c in k.express(velocity(place), newtonian)]
+        # in the load's own basis: a scalar product is the same in every basis, and there
+        # it holds no direction cosines of frames known only by their angular velocity
+        basis = vector.parts[0][0] if vector.parts else system.model.newtonian.name
+        load = [system.freeze(c) for c in k.express(vector, basis)]
+        moving = [system.freeze(c) for c in k.express(velocity(place), basis)]
         total += sum(f * (v - v.xreplace(still)) for f, v in zip(load, moving))
     return total
 

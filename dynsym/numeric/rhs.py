@@ -141,7 +141,9 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
         A name in ``BACKENDS``; default ``c`` when a compiler is present, else
         ``lambdify``.
     functions : dict, optional
-        Each prescribed function's name to its sympy expression in ``t``.
+        Each prescribed function's name to its sympy expression in ``t``, or a number for a
+        function that keeps that value (``{"omega": 1.0}``); anything else (a
+        string, a Python callable) is refused with a :class:`~dynsym.errors.ModelError`.
     events : sequence of sympy expressions
         Model expressions whose zero crossings are events.
     baumgarte : (float, float)

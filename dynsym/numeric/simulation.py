@@ -89,7 +89,9 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     initial : dict, optional
         State name (``"q"``, ``"q'"`` or a speed) to value, over the model's ``initial``.
     functions : dict, optional
-        Prescribed function name to its sympy expression in ``t``.
+        Prescribed function name to its sympy expression in ``t``, or a number for a
+        function that keeps that value (``{"omega": 1.0}``); anything else (a
+        string, a Python callable) is refused with a :class:`~dynsym.errors.ModelError`.
     method : str, optional
         A name in :data:`~dynsym.numeric.integration.METHODS`; default ``dopri5`` (compiled)
         with the ``c`` back end, else ``RK45``.

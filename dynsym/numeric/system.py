@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import functools
 import dataclasses
+import numbers
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -68,13 +69,33 @@ def parameter_symbols(count: int) -> tuple:
     return tuple(sp.Symbol(f"p{i}_", real=True) for i in range(count))
 
 
+def _function_value(name: str, value) -> sp.Expr:
+    """A prescribed function's given value as a sympy expression: an expression in ``t``,
+    or a real number for a constant (``1.0`` is the function that is 1 at all times).
+
+    >>> _function_value("omega", 1.5)
+    1.50000000000000
+    >>> _function_value("omega", "sin(t)")
+    Traceback (most recent call last):
+    ...
+    dynsym.errors.ModelError: error: prescribed function omega: a str is not a value of it; expected a sympy expression in t, e.g. sympy.sin(2*t), or a number for a constant
+    """
+    if isinstance(value, sp.Expr):
+        return value
+    if isinstance(value, numbers.Real) and not isinstance(value, bool):
+        return sp.Float(value) if isinstance(value, float) else sp.sympify(value)
+    raise ModelError(Diagnostic(
+        f"prescribed function {name}: a {type(value).__name__} is not a value of it",
+        expected="a sympy expression in t, e.g. sympy.sin(2*t), or a number for a constant"))
+
+
 def _function_table(model: Model, functions: dict) -> dict:
     """Prescribed ``f(t)`` and their derivatives to the given expressions in ``t``."""
     table = {}
     for given in model.functions:
         if given.name not in functions:
             continue
-        value = sp.sympify(functions[given.name])
+        value = _function_value(given.name, functions[given.name])
         for order in range(4, 0, -1):
             table[derivative(given.function, order)] = sp.diff(value, t, order)
         table[given.function] = value

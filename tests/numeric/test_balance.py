@@ -2,8 +2,12 @@
 the Jacobi integral for a hoop turned at a set rate, a power balance for damped and driven
 ones — decided from the model, checked against closed forms at the simulated states."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+import sympy as sp
+from scipy.integrate import solve_ivp
 
 import dynsym
 from dynsym.cli import EXIT_OK, main
@@ -39,6 +43,12 @@ initial x = 0.2, x' = -1
 
 #: The hoop driven by a prescribed, varying rate: nothing is conserved.
 SPUN_UP = HOOP.replace("rotate(N, z, w*t)", "rotate(N, z, w*t^2/2)")
+
+
+#: Example 2.5: a mass on a spring and a damper in a slot of axes B known by their
+#: prescribed angular velocity omega(t) B.z (``spin``: direction cosines C_B_ij unknown).
+SLOT = Path(__file__).resolve().parents[2] / "problems" / "ch2" / \
+    "ex2_05_mass_on_spring_in_rotating_viscous_slot.dyn"
 
 
 def run(text, t_end=5.0):
@@ -86,3 +96,27 @@ def test_the_summary_names_the_quantity(text, line, tmp_path, capsys):
     found = [row for row in report.splitlines() if row.startswith(line)]
     assert len(found) == 1 and "energy drift" not in report
     assert float(found[0][len(line):].split()[0]) < 1e-8
+
+
+@pytest.mark.parametrize("omega, rate, spin_up", [
+    (1 + sp.sin(2 * sp.Symbol("t")), lambda t: 1 + np.sin(2 * t), lambda t: 2 * np.cos(2 * t)),
+    (1.5, lambda t: 1.5 + 0 * t, lambda t: 0 * t),     # a float (was a RecursionError)
+])
+def test_a_slot_spun_at_a_prescribed_rate_balances_its_power(omega, rate, spin_up):
+    """Before: NameError C_B_21, the dampers' power written in N's basis held B's direction
+    cosines (sum C_B_2j^2 = 1 unseen). The motion is checked against scipy on
+    m y'' + c y' + (k - m w^2) y = -m a w' (the notes' (d)), the power against
+    dh/dt = -c y'^2 - dL/dt with L = m (w^2 y^2 + (y' + w a)^2)/2 - k y^2/2."""
+    m, a, k, c = 1.3, 0.7, 2.0, 0.3
+    tr = simulate(dynsym.load(SLOT), 4.0, {"m": m, "a": a, "k": k, "c": c, "Nx": 0.5},
+                  {"y": -0.2, "y'": 0.4}, functions={"omega": omega}, backend="lambdify",
+                  rtol=1e-10, atol=1e-10, samples=401)
+    w, dw = rate(tr.t), spin_up(tr.t)
+    exact = solve_ivp(lambda t, s: [s[1], -(c * s[1] + (k - m * rate(t) ** 2) * s[0]
+                                           + m * a * spin_up(t)) / m],
+                      (0, 4.0), [-0.2, 0.4], t_eval=tr.t, rtol=1e-12, atol=1e-12)
+    assert np.allclose(tr["y"], exact.y[0], atol=1e-8)
+    y, v = tr["y"], tr["y'"]
+    power = -c * v ** 2 - m * (w * dw * y ** 2 + (v + w * a) * dw * a)
+    assert np.allclose(tr["power"], power, rtol=1e-12, atol=1e-12)
+    assert tr.balance == "power-h" and tr.balance_error < 1e-7

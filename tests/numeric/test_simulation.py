@@ -77,6 +77,22 @@ def test_prescribed_function_drives_the_motion(models):
     assert not tr.conservative
 
 
+def test_a_number_is_a_constant_prescribed_function(models):
+    """Before: ``{"omega": 1.0}`` gave a RecursionError (sympy's cmath printer on a Float)."""
+    values = {"m": 2.0, "k": 8.0, "c": 0.0, "a": 0.0}
+    for number in (1.0, 1, np.float64(1.0)):
+        tr = simulate(models["forced"], 3.0, values, functions={"omega": number})
+        assert np.allclose(tr["y"], 0.25 + (0.1 - 0.25) * np.cos(2 * tr.t), atol=1e-7)
+
+
+@pytest.mark.parametrize("value", ["sin(t)", lambda t: 1.0, None])
+def test_a_prescribed_function_that_is_no_expression_is_refused(models, value):
+    with pytest.raises(ModelError, match="prescribed function omega: a .* is not a value "
+                                         "of it; expected a sympy expression in t"):
+        simulate(models["forced"], 1.0, {"m": 2.0, "k": 8.0, "c": 0.0, "a": 0.0},
+                 functions={"omega": value})
+
+
 MISSING = """\
 constants m, k
 constants c = 1, L
