@@ -263,13 +263,43 @@ def test_no_cell_of_the_gradebook_is_a_formula(hostile, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["gradebook.csv", "grades.json"]
 
 
+def _state(pid: str) -> str:
+    """A process's state letter (``R``, ``S``, ``T`` stopped, ``Z`` zombie; ``X`` gone)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0]
+    except (FileNotFoundError, ProcessLookupError):
+        return "X"
+
+
+def _stopped_while_grading(run) -> bool:
+    """Freeze the grading's process group once it has a child; True when a child is then
+    alive, frozen mid-answer (not a zombie whose result the parent may read before it
+    sees a signal), else thaw it."""
+    listed = Path(f"/proc/{run.pid}/task/{run.pid}/children")
+    if not listed.read_text().strip():
+        return False
+    os.killpg(run.pid, signal.SIGSTOP)
+    children = listed.read_text().split()
+    while any(_state(c) in "RSD" for c in children + [str(run.pid)]):   # stopping
+        time.sleep(0.001)
+    if any(_state(c) in "tT" for c in children):
+        return True
+    os.killpg(run.pid, signal.SIGCONT)
+    return False
+
+
 def test_ctrl_c_leaves_a_gradebook_that_says_so(tmp_path):
+    """Deterministic under load: every student's answer is a different slow one (the memo
+    cannot shortcut the later ones, as it did when they were all alike and the grading
+    could end before the signal), and Ctrl-C is sent while the group is frozen with a
+    grading child alive, so the parent handles it before that child can finish."""
     problem = tmp_path / "pendulum.dyn"
     problem.write_text(PENDULUM)
     submissions = tmp_path / "submissions"
     submissions.mkdir()
-    for i in range(4):                                      # each takes its time limit
-        (submissions / f"s{i}.toml").write_text("[answers]\nx = '(a + l + w + theta)^1000'\n")
+    for i in range(4):                                      # each runs out of time or memory
+        (submissions / f"s{i}.toml").write_text(
+            f"[answers]\nx = '(a + l + w + theta + {i})^1000'\n")
     out = tmp_path / "out"
     out.mkdir()
     (out / "gradebook.csv").write_text("student,score\nold,1.0\n")
@@ -277,12 +307,12 @@ def test_ctrl_c_leaves_a_gradebook_that_says_so(tmp_path):
                             str(submissions), "--jobs", "1", "-o", str(out)],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                            start_new_session=True)
-    children = Path(f"/proc/{run.pid}/task/{run.pid}/children")
     deadline = time.monotonic() + 120
-    while not children.read_text().strip():                 # grading has begun
+    while not _stopped_while_grading(run):                  # grading has begun
         assert time.monotonic() < deadline and run.poll() is None
         time.sleep(0.01)
     os.killpg(run.pid, signal.SIGINT)                       # what Ctrl-C sends
+    os.killpg(run.pid, signal.SIGCONT)
     stdout, stderr = run.communicate(timeout=60)
     assert run.returncode == 130 and "Traceback" not in stderr, stderr
     assert "grading interrupted" in stderr
