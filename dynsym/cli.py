@@ -50,12 +50,21 @@ EXIT_OK, EXIT_WRONG, EXIT_INPUT = 0, 1, 2
 EXIT_INTERRUPTED = 130
 
 
+def _note_closed_form(name: str, model) -> None:
+    """Tell the user, on standard error, before a robot's slow closed form starts."""
+    from .build.urdf import closed_form_note
+    note = closed_form_note(name, len(model.coordinates))
+    if note:
+        print(note, file=sys.stderr)
+
+
 def _derive(args) -> int:
     from . import derive, load
     from .output.formats import FORMATS as formats
     phase = args.phases.phase
     with phase(f"reading {name_of(args.file)}"):
         model = load(name_of(args.file), data=read_bytes(args.file))
+    _note_closed_form(name_of(args.file), model)
     with phase("deriving"):
         results = derive(model, simplify=not args.raw, method=args.method, explain=args.explain)
     with phase("writing the report"):
@@ -87,6 +96,7 @@ def _document(args) -> str:
     with phase(f"reading {name_of(args.file)}"):
         data = read_bytes(args.file)
         model = load(name_of(args.file), data=data)
+    _note_closed_form(name_of(args.file), model)
     with phase("deriving"):
         results = derive(model, method=args.method, explain=True)
     with phase("writing the document"):

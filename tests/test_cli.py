@@ -195,3 +195,27 @@ def test_a_reader_that_stops_early_is_not_an_error(arm):
     process.stdout.close()
     status = process.wait(timeout=120)
     assert (status, process.stderr.read()) == (EXIT_OK, b"")
+
+
+ONE_JOINT = b"""<robot name="arm">
+  <link name="base"/>
+  <link name="arm"><inertial><mass value="2"/><origin xyz="0 0 -0.5"/>
+    <inertia ixx="0.1" iyy="0.1" izz="0" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="shoulder" type="continuous"><parent link="base"/><child link="arm"/>
+    <axis xyz="0 1 0"/></joint>
+</robot>"""
+
+
+def test_a_big_robot_is_told_its_closed_form_is_slow(tmp_path, capsys, monkeypatch):
+    """Panda's closed form took 4 minutes without a word: a robot with more joints than
+    CLOSED_FORM_JOINTS is told so before it starts, and what to use instead (the robots
+    that are not: dynsym.build.urdf.closed_form_note's examples)."""
+    from dynsym.build import urdf
+    monkeypatch.setattr(urdf, "CLOSED_FORM_JOINTS", 0)
+    path = tmp_path / "arm.urdf"
+    path.write_bytes(ONE_JOINT)
+    assert main(["derive", str(path)]) == EXIT_OK
+    out, err = capsys.readouterr()
+    assert "shoulder''" in out
+    assert f"{path}: a robot of 1 joints: its closed form takes minutes" in err
+    assert "dynsym simulate --recursive, dynsym latex --recursive" in err
