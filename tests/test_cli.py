@@ -207,7 +207,7 @@ ONE_JOINT = b"""<robot name="arm">
 
 
 def test_a_big_robot_is_told_its_closed_form_is_slow(tmp_path, capsys, monkeypatch):
-    """Panda's closed form took 4 minutes without a word: a robot with more joints than
+    """Panda's closed form took minutes without a word: a robot with more joints than
     CLOSED_FORM_JOINTS is told so before it starts, and what to use instead (the robots
     that are not: dynsym.build.urdf.closed_form_note's examples)."""
     from dynsym.build import urdf
@@ -217,5 +217,5 @@ def test_a_big_robot_is_told_its_closed_form_is_slow(tmp_path, capsys, monkeypat
     assert main(["derive", str(path)]) == EXIT_OK
     out, err = capsys.readouterr()
     assert "shoulder''" in out
-    assert f"{path}: a robot of 1 joints: its closed form takes minutes" in err
+    assert f"{path}: a robot of 1 joints: its closed form is slow to derive" in err
     assert "dynsym simulate --recursive, dynsym latex --recursive" in err

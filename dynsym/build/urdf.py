@@ -39,8 +39,9 @@ REFUSED = {"floating": "a floating base (six coordinates) is not supported",
 
 #: A robot with more moving joints than this is told that its closed form is slow: the
 #: closed-form equations' size grows about exponentially with the joints (measured by
-#: benchmarks/robot_closed_form.py: ``dynsym derive`` of the double pendulum 2 s, UR5 (6
-#: joints) 8 s, Panda (7) about 4 minutes and 0.9 GB, most of it simplifying and printing).
+#: benchmarks/robot_closed_form.py: ``dynsym derive`` of the double pendulum 1.3 CPU s, UR5
+#: (6 joints) 5.6 s, Panda (7) 40 s and 0.4 GB, most of it simplifying and printing; the
+#: recursive dynamics take 2 s).
 CLOSED_FORM_JOINTS = 6
 
 
@@ -51,14 +52,15 @@ def closed_form_note(name: str, joints: int) -> str | None:
     Examples
     --------
     >>> print(closed_form_note("panda.urdf", 7))
-    dynsym: panda.urdf: a robot of 7 joints: its closed form takes minutes and gigabytes (it grows about exponentially with the joints); its recursive dynamics take seconds: dynsym simulate --recursive, dynsym latex --recursive, dynsym code --lang c
+    dynsym: panda.urdf: a robot of 7 joints: its closed form is slow to derive and print (tens of seconds to minutes; it grows about exponentially with the joints); its recursive dynamics take seconds: dynsym simulate --recursive, dynsym latex --recursive, dynsym code --lang c
     >>> closed_form_note("ur5.urdf", 6) is None
     True
     """
     if not name.lower().endswith(".urdf") or joints <= CLOSED_FORM_JOINTS:
         return None
-    return (f"dynsym: {name}: a robot of {joints} joints: its closed form takes minutes and "
-            "gigabytes (it grows about exponentially with the joints); its recursive "
+    return (f"dynsym: {name}: a robot of {joints} joints: its closed form is slow to derive "
+            "and print (tens of seconds to minutes; it grows about exponentially with the "
+            "joints); its recursive "
             "dynamics take seconds: dynsym simulate --recursive, dynsym latex --recursive, "
             "dynsym code --lang c")
 

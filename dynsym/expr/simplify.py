@@ -46,6 +46,9 @@ EXPAND_OPS = 3000
 
 #: :func:`collected` leaves an entry as it is when its expansion would hold more terms.
 EXPANDED_TERMS = 20000
+#: ... and a group of its terms as it is when writing their products of sines and cosines
+#: as sums (a product of k of them is 2**(k - 1) harmonics) would give more.
+HARMONIC_TERMS = 2 ** 20
 
 
 def _candidates(expr):
@@ -413,6 +416,8 @@ def _forms(items, fourier) -> tuple:
     of sines and cosines of sums and differences of the angles, and that sum expanded
     again into products of sines and cosines of the angles (with its cancellations)."""
     as_is = _grouped((c, se.Mul(*[kind(arg) for kind, arg in trig])) for c, trig in items)
+    if sum(2 ** max(len(trig) - 1, 0) for _, trig in items) > HARMONIC_TERMS:
+        return (as_is,)
     exact = fourier.exact(items)
     if exact is not None:
         return (as_is, *_exact_forms(exact, fourier))

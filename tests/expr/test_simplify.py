@@ -43,3 +43,14 @@ def test_an_argument_that_is_no_integer_combination_takes_symengines_path():
     assert fourier.exact([(u, ((se.sin, q / 2),))]) is None
     assert fourier.exact([(u, ((se.sin, q + c * q),))]) is None
     assert simplify.collected(u * se.sin(q + 1) ** 2 + u * se.cos(q + 1) ** 2, {q, u}) == u
+
+
+def test_a_group_over_the_harmonic_budget_is_left_as_it_is(monkeypatch):
+    """Panda's closed form spent minutes writing products of 9 to 13 sines and cosines as
+    sums of harmonics (2**(k-1) each): over HARMONIC_TERMS a group keeps its products."""
+    q1, q2, u = se.symbols("q1 q2 u")
+    e = u ** 2 * (se.sin(q1) * se.sin(q2) + se.cos(q1) * se.cos(q2))
+    assert simplify.collected(e, {q1, q2, u}) == u ** 2 * se.cos(q1 - q2)
+    monkeypatch.setattr(simplify, "HARMONIC_TERMS", 3)
+    kept = simplify.collected(e, {q1, q2, u})
+    assert se.expand(kept - e) == 0 and not kept.has(se.cos(q1 - q2))
