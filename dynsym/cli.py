@@ -37,6 +37,7 @@ from .choices import RegistryNames, add_choice
 from .errors import DynsymError, printable
 from .numeric.command import add_progress, add_simulate, progress_bar
 from .progress import Phases
+from .serve.command import add_serve
 from .streams import is_stdio, name_of, read_bytes, write_text
 
 # (the registries behind the choices are imported when a command needs them: a cached
@@ -265,9 +266,14 @@ def _check_parser(commands) -> None:
 
 def _grade(args) -> int:
     from .check.grading import grade, write
+    from .check.lms import write_format
     show = args.progress or (args.progress is None and sys.stderr.isatty())
     book = grade(args.file, args.submissions, args.settings, args.jobs,
                  scheduler=args.scheduler, progress=progress_bar() if show else None)
+    if args.format not in ("text", "json"):
+        written = write_format(book, args.format, args.output, Path(args.file).stem)
+        print(f"graded {len(book.rows)} entries: {written}")
+        return EXIT_OK if book.status == "complete" else EXIT_INTERRUPTED
     table, report = write(book, args.output)
     summary = book.to_dict()["summary"]
     if args.format == "json":
@@ -294,10 +300,27 @@ def _grade_parser(commands) -> None:
                                          "(tcp://host:8786; needs the dask extra)")
     cmd.add_argument("-o", "--output", default=".",
                      help="folder for gradebook.csv and grades.json (default: .)")
-    cmd.add_argument("--format", choices=("text", "json"), default="text",
-                     help="the summary as text (default) or JSON")
+    add_choice(cmd, "--format", RegistryNames("dynsym.check.lms", "GRADE_FORMATS"),
+               "text (default) or json: gradebook.csv and grades.json, and the summary so; "
+               "gradescope, prairielearn: the results.json of the one submission; canvas, "
+               "moodle: a gradebook to import", default="text")
     add_progress(cmd)
     cmd.set_defaults(run=_grade)
+
+
+def _autograder(args) -> int:
+    from .check.autograder import write_bundle
+    folder = write_bundle(args.file, args.output)
+    print(f"wrote the Gradescope autograder bundle {folder} (upload its contents zipped: "
+          f"cd {folder} && zip -r ../autograder.zip .)")
+    return EXIT_OK
+
+
+def _autograder_parser(commands) -> None:
+    cmd = commands.add_parser("autograder", help="write a Gradescope autograder bundle")
+    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("-o", "--output", required=True, help="the bundle's folder")
+    cmd.set_defaults(run=_autograder)
 
 
 def _sweep(args) -> int:
@@ -450,11 +473,13 @@ def _parser() -> argparse.ArgumentParser:
     add_simulate(commands)
     _check_parser(commands)
     _grade_parser(commands)
+    _autograder_parser(commands)
     _code_parser(commands)
     _convert_parser(commands)
     _sweep_parser(commands)
     _examples_parser(commands)
     _completion_parser(commands, parser)
+    add_serve(commands)
     return parser
 
 

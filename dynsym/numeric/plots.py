@@ -67,17 +67,18 @@ def plot_trajectory(trajectory, path=None) -> InlineFigure:
     """The panels of :func:`_panels` against time, each axis labelled; saved as a PNG at
     ``path`` when given (a file name or a binary stream)."""
     panels = _panels(trajectory)
+    units = {name: f"{name} [{unit}]" for name, unit in zip(trajectory.names, trajectory.units)}
     figure = InlineFigure(figsize=(8, 2.6 * len(panels) + 0.6), layout="constrained")
     FigureCanvasAgg(figure)
     axes = np.atleast_1d(figure.subplots(len(panels), 1, sharex=True))
     for ax, (title, curves) in zip(axes, panels):
         for label, values in curves.items():
-            ax.plot(trajectory.t, values, label=label)
+            ax.plot(trajectory.t, values, label=units.get(label, label))
         ax.set_title(title)
         ax.set_ylabel(Y_LABELS.get(title, "energy (model units)"))
         ax.grid(True, alpha=0.3)
         ax.legend(loc="upper right", fontsize="small", ncols=min(len(curves), 4))
-    axes[-1].set_xlabel("time t")
+    axes[-1].set_xlabel("time t [s]" if trajectory.units else "time t")
     if path is not None:
         figure.savefig(path, dpi=100, format="png")
     return figure
