@@ -28,7 +28,8 @@ from ..model.model import Model
 from ..model.symbols import t
 from ..expr.dimensions import model_lookup
 from ..units.dimension import Dimension
-from ..units.registry import NUMBER, TIME, dimension_of_unit, dimension_text, unit_text
+from ..units.registry import (MOMENT, NUMBER, TIME, dimension_of_unit, dimension_text,
+                              factor, unit_text)
 
 
 def table(model: Model) -> dict:
@@ -64,6 +65,58 @@ def state_units(model: Model, names) -> tuple:
         text = unit_text(dimension, model.unit_system)
         return "rad" if text == "1" else "rad/" + text[2:] if text.startswith("1/") else text
     return tuple(unit(name) for name in names)
+
+
+def value_units(model: Model, targets) -> tuple:
+    """The unit of each value given to ``targets`` (a constant's symbol, a coordinate's
+    function of time or its derivative, a speed, ``t``) in the model's system, as a find
+    of it prints (``"1"`` for a number, ``None`` where unknown); ``()`` for a model
+    without units: the units of a ``solve``'s or an impact's values.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> model = dynsym.parse("units US\\nconstants l [in]\\ncoordinates x [in], theta")
+    >>> x, theta = (c.function for c in model.coordinates)
+    >>> value_units(model, (x, x.diff(t), theta.diff(t, 2), model.constants[0].symbol, t))
+    ('ft', 'ft/s', '1/s^2', 'ft', 's')
+    """
+    if not model.uses_units:
+        return ()
+    found = Dimension(table(model), time=t)
+    dimensions = (found.of(target) for target in targets)
+    return tuple(None if d is None else unit_text(d, model.unit_system) for d in dimensions)
+
+
+def declared(model: Model, name: str) -> tuple:
+    """``(unit, factor)`` of a constant, coordinate or function declared in a unit other
+    than the system's (``factor`` converts a value in that unit to the system), for
+    showing its value in it; ``()`` when there is none or it is the system's.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> model = dynsym.parse("units US\\nconstants l [in], h [ft]\\ncoordinates theta [deg]")
+    >>> declared(model, "l"), declared(model, "h"), declared(model, "theta")
+    (('in', 1/12), (), ('deg', pi/180))
+    """
+    unit = model.unit_of(name) if model.uses_units else None
+    if unit is None or factor(unit, model.unit_system) == 1:
+        return ()
+    return unit, factor(unit, model.unit_system)
+
+
+def energy_unit(model: Model) -> str:
+    """The unit of an energy in the model's system (``"N*m"``, ``"lbf*ft"``); ``""`` for
+    a model without units.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> energy_unit(dynsym.parse("units US\\nconstants m [slug]")), energy_unit(dynsym.parse(""))
+    ('lbf*ft', '')
+    """
+    return unit_text(MOMENT, model.unit_system) if model.uses_units else ""
 
 
 def parameter_units(model: Model, names) -> tuple:
