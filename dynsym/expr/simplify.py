@@ -36,7 +36,7 @@ from fractions import Fraction
 import symengine as se
 import sympy as sp
 
-from . import harmonics
+from . import denominators, harmonics
 from ..model.symbols import freeze
 
 #: Above this many operations, full ``simplify`` is too slow and only the cheap forms are
@@ -209,6 +209,11 @@ class Fourier:
                 se.cos(self._symbol(i)) ** c * se.sin(self._symbol(i)) ** s
                 for i, c, s in monomial])
         return self._monomials[monomial]
+
+    def angle_index(self, angle) -> int | None:
+        """The number of ``angle`` in the monomials of :meth:`exact`, ``None`` when no
+        product it was given holds ``angle``."""
+        return self._angles.get(angle)
 
     def _symbol(self, index: int):
         if len(self._symbols) != len(self._angles):
@@ -386,8 +391,88 @@ def collected_entries(exprs, varying) -> tuple[list, tuple]:
 
 
 def _collected(expr, varying, fourier: Fourier):
-    """:func:`collected` of an entry within the budget."""
+    """:func:`collected` of an entry within the budget: of the entry as it is and, when
+    its terms divide by sines and cosines of angles, of the entry over their common
+    denominator (:func:`_over_common_denominator`), the shorter."""
     terms = se.Add.make_args(se.expand(expr))
+    found = _by_terms(terms, varying, fourier)
+    combined = _over_common_denominator(terms, varying, fourier)
+    if combined is None:
+        return found
+    other = _by_terms(se.Add.make_args(se.expand(combined)), varying, fourier)
+    return min((found, other), key=fourier.size)
+
+
+#: The reciprocal functions as ``{function: ((kind, power), ...)}`` of sines and cosines.
+_RECIPROCALS = {se.tan: ((se.sin, 1), (se.cos, -1)), se.cot: ((se.cos, 1), (se.sin, -1)),
+                se.sec: ((se.cos, -1),), se.csc: ((se.sin, -1),)}
+
+
+def _as_sines_cosines(factor, varying) -> list:
+    """``factor`` as ``[(kind, angle, power)]`` when it is a power of a sine, cosine,
+    tangent, cotangent, secant or cosecant of one state symbol, else ``[]``."""
+    base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
+    if not (exp.is_Integer and len(base.args) == 1 and base.args[0] in varying):
+        return []
+    angle = base.args[0]
+    if isinstance(base, (se.sin, se.cos)):
+        return [(type(base), angle, int(exp))]
+    pairs = _RECIPROCALS.get(type(base), ())
+    return [(kind, angle, n * int(exp)) for kind, n in pairs]
+
+
+def _over_common_denominator(terms, varying, fourier: Fourier):
+    """The sum of ``terms`` as ``numerator / denominator`` when some term divides by a
+    power of the sine or cosine of a state symbol (or holds a tangent, cotangent, secant
+    or cosecant of one): the denominator the lowest common one of the terms, made lower
+    by every power of a sine or cosine that divides the numerator exactly in the ring
+    where ``sin**2 + cos**2 = 1`` (:func:`dynsym.expr.denominators.divided`), so that a
+    removable singularity (``tan(q) sin(q) - 1/cos(q) = -cos(q)``) is removed. ``None``
+    when no term divides so, or the numerator's angles are no integer combinations."""
+    split = []
+    denominator: dict = {}
+    for term in terms:
+        plain, powers = [], []
+        for factor in (term.args if term.is_Mul else (term,)):
+            found = _as_sines_cosines(factor, varying)
+            if found:
+                powers.extend(found)
+            else:
+                plain.append(factor)
+        for kind, angle, n in powers:
+            if n < 0:
+                denominator[kind, angle] = max(denominator.get((kind, angle), 0), -n)
+        split.append((plain, powers))
+    if not denominator:
+        return None
+    items = []
+    for plain, powers in split:
+        exponents = dict(denominator)
+        for kind, angle, n in powers:
+            exponents[kind, angle] = exponents.get((kind, angle), 0) + n
+        numerator = se.Mul(*plain, *[kind(angle) ** n for (kind, angle), n in exponents.items()])
+        constant, key, trig = fourier.split(numerator, varying)
+        items.append((constant * key, trig))
+    exact = fourier.exact(items)
+    if exact is None:
+        return None
+    poly: dict = {}
+    for c, _, (reduced, scale) in exact:
+        for monomial, n in reduced.items():
+            poly.setdefault(monomial, []).append(se.Rational(n, scale) * c)
+    poly = {m: se.expand(se.Add(*cs)) for m, cs in poly.items()}
+    remaining = []
+    for (kind, angle), power in denominator.items():
+        index = fourier.angle_index(angle)
+        k = 0
+        if index is not None:
+            poly, k = denominators.divided(poly, index, kind.__name__, power)
+        remaining.append(kind(angle) ** (k - power))
+    return se.Add(*[c * fourier.monomial(m) for m, c in poly.items()]) * se.Mul(*remaining)
+
+
+def _by_terms(terms, varying, fourier: Fourier):
+    """:func:`collected` of the sum of an expanded entry's ``terms``, as they are."""
     groups: dict = {}
     for term in terms:
         constant, key, trig = fourier.split(term, varying)
