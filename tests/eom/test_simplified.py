@@ -116,3 +116,52 @@ def test_entries_over_the_budget_stay_as_derived_and_the_output_says_so(monkeypa
     printed = FORMATS["text"](Results((), eom, None)).splitlines()
     assert printed[-1] == "    (not simplified, too large: f[1], f[2])"
     assert eom.to_dict()["as_derived"] == ["f[1]", "f[2]"]
+
+
+#: Bodies in Euler angles with their angular velocities' components as the speeds, damped
+#: by a torque written in the angles' rates: the kinematic equations bring 1/cos(b) (xyz)
+#: or 1/sin(theta) (zxz) and tan or cot terms that cancel (the spin rate, w3).
+DAMPED = {
+    "xyz-tan": """constants k, l, m, g, I1, I2, I3
+coordinates a, b, c
+frame N
+frame B = euler(N, xyz, a, b, c) speeds w1, w2, w3
+point O
+point G = O + l*B.z
+body top: frame B, center G, mass m, inertia I1, I2, I3
+gravity -g*N.z
+torque B: -k*(c' + tan(b)*cos(b)*a')*B.z
+torque B: -k*a'*(1 - sin(b)^2)*B.x""",
+    "zxz-cot": """constants A > 0, C > 0, m > 0, k
+coordinates psi, theta, phi
+frame N
+frame B = euler(N, zxz, psi, theta, phi) speeds w1, w2, w3
+point O
+body top: frame B, center O, mass m, inertia A, A, C
+torque B: -k*(phi' + cot(theta)*sin(theta)*psi')*B.z""",
+}
+
+
+def _trig_denominators(expr) -> bool:
+    """True when a term of ``expr`` expanded divides by a sine or cosine or holds tan,
+    cot, sec or csc."""
+    frozen = sp.expand(freeze(expr)[0])
+    for term in sp.Add.make_args(frozen):
+        for factor in sp.Mul.make_args(term):
+            base, exp = factor.as_base_exp()
+            if isinstance(base, (sp.tan, sp.cot, sp.sec, sp.csc)) or (
+                    isinstance(base, (sp.sin, sp.cos)) and exp.is_negative):
+                return True
+    return False
+
+
+@pytest.mark.parametrize("name", DAMPED)
+def test_removable_singularities_are_not_printed(name):
+    """Issue 13 item 1: the derived forcing divides by the sine or cosine of an angle in
+    terms that cancel; the simplified forcing does not, and equals it."""
+    raw = derive_eom(dynsym.parse(DAMPED[name]), "kane")
+    simplified = raw.simplified()
+    assert any(_trig_denominators(e) for e in raw.forcing)
+    assert not any(_trig_denominators(e) for e in list(simplified.mass_matrix)
+                   + list(simplified.forcing)), simplified.forcing
+    assert_same_equations(raw, simplified)

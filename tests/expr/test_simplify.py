@@ -43,3 +43,53 @@ def test_an_argument_that_is_no_integer_combination_takes_symengines_path():
     assert fourier.exact([(u, ((se.sin, q / 2),))]) is None
     assert fourier.exact([(u, ((se.sin, q + c * q),))]) is None
     assert simplify.collected(u * se.sin(q + 1) ** 2 + u * se.cos(q + 1) ** 2, {q, u}) == u
+
+
+def _divides_by_trig(expr) -> bool:
+    """True when a factor of a term of ``expr`` expanded is a negative power of a sine or
+    cosine, or a tangent, cotangent, secant or cosecant."""
+    for term in se.Add.make_args(se.expand(expr)):
+        for factor in (term.args if term.is_Mul else (term,)):
+            base, exp = factor.as_base_exp() if factor.is_Pow else (factor, 1)
+            if isinstance(base, (se.tan, se.cot, se.sec, se.csc)) or (
+                    isinstance(base, (se.sin, se.cos)) and exp < 0):
+                return True
+    return False
+
+
+_Q, _P, _U, _W, _K = se.symbols("q p u w k")
+REMOVABLE = [
+    _U * se.sin(_Q) * se.tan(_Q) - _U / se.cos(_Q),                       # -u cos(q)
+    _W - _U / se.sin(_Q) + _U * se.cos(_Q) * se.cot(_Q),                  # w - u sin(q)
+    _K * _U * (se.cos(_Q) ** 2 - 1) / se.sin(_Q) ** 2 + _U * se.csc(_Q) * se.sin(_Q),
+    (_U * se.sin(_Q) ** 2 - _U) * se.cos(_P) / se.cos(_Q) + _W * se.sec(_P) * se.cos(_P) ** 2,
+    _U * (se.sin(_Q) ** 3 - se.sin(_Q)) * se.sin(_P) / se.cos(_Q) ** 2
+    + _W * se.cot(_P) * se.tan(_P),
+]
+
+
+@pytest.mark.parametrize("expr", REMOVABLE, ids=str)
+def test_removable_singularities_are_removed(expr):
+    """Terms dividing by sines and cosines whose sum is regular are printed without the
+    division, and equal the entry at random signed states."""
+    varying = {_Q, _P, _U, _W}
+    result = simplify.collected(expr, varying)
+    assert _divides_by_trig(expr) and not _divides_by_trig(result), result
+    rng = random.Random(5)
+    for _ in range(4):
+        point = {s: rng.choice((-1, 1)) * rng.uniform(0.2, 1.4) for s in varying | {_K}}
+        assert float(result.subs(point)) == pytest.approx(float(expr.subs(point)), rel=1e-12)
+
+
+def test_terms_over_a_common_denominator_that_does_not_cancel_are_combined():
+    """sin(q)**2/cos(q) + cos(q) = 1/cos(q) (the Chaplygin sleigh's Kane forcing)."""
+    expr = _U * se.sin(_Q) ** 2 / se.cos(_Q) + _U * se.cos(_Q)
+    assert simplify.collected(expr, {_Q, _U}) == _U / se.cos(_Q)
+
+
+def test_a_singularity_that_is_not_removable_stays():
+    expr = _U * se.tan(_Q) + _U / se.cos(_Q)
+    result = simplify.collected(expr, {_Q, _U})
+    assert _divides_by_trig(result)
+    point = {_Q: -0.7, _U: 1.3}
+    assert float(result.subs(point)) == pytest.approx(float(expr.subs(point)))
