@@ -16,7 +16,10 @@ Two simplifiers, for two sizes of expression:
     sines and cosines are written either as they are or as a sum of sines and cosines of
     sums and differences of the angles (``sin(a) sin(b) + cos(a) cos(b) = cos(a - b)``,
     ``sin(a)**2 + cos(a)**2 = 1``), whichever is shorter, and common factors (masses,
-    lengths) are pulled out. It runs in symengine.
+    lengths) are pulled out. An entry whose terms divide by sines and cosines of the
+    angles (``tan``, ``1/cos``) is also written over their common denominator, cancelling
+    each sine or cosine that divides the numerator exactly (``sin(q) tan(q) - 1/cos(q) =
+    -cos(q)``: a removable singularity removed). It runs in symengine.
 
 Examples
 --------
@@ -112,6 +115,7 @@ class Fourier:
         self._exact: dict = {}
         self._monomials: dict = {}
         self._symbols: dict = {}
+        self._powers: dict = {}
 
     def products(self, kind, arg):
         """``kind(arg)`` by the addition formulas as a polynomial in sines and cosines of
@@ -209,6 +213,13 @@ class Fourier:
                 se.cos(self._symbol(i)) ** c * se.sin(self._symbol(i)) ** s
                 for i, c, s in monomial])
         return self._monomials[monomial]
+
+    def sines_cosines(self, factor, varying: frozenset) -> tuple:
+        """:func:`_as_sines_cosines` of ``factor``, cached."""
+        memo = (factor, varying)
+        if memo not in self._powers:
+            self._powers[memo] = _as_sines_cosines(factor, varying)
+        return self._powers[memo]
 
     def angle_index(self, angle) -> int | None:
         """The number of ``angle`` in the monomials of :meth:`exact`, ``None`` when no
@@ -408,17 +419,17 @@ _RECIPROCALS = {se.tan: ((se.sin, 1), (se.cos, -1)), se.cot: ((se.cos, 1), (se.s
                 se.sec: ((se.cos, -1),), se.csc: ((se.sin, -1),)}
 
 
-def _as_sines_cosines(factor, varying) -> list:
-    """``factor`` as ``[(kind, angle, power)]`` when it is a power of a sine, cosine,
-    tangent, cotangent, secant or cosecant of one state symbol, else ``[]``."""
+def _as_sines_cosines(factor, varying) -> tuple:
+    """``factor`` as ``((kind, angle, power), ...)`` when it is a power of a sine, cosine,
+    tangent, cotangent, secant or cosecant of one state symbol, else ``()``."""
     base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
     if not (exp.is_Integer and len(base.args) == 1 and base.args[0] in varying):
-        return []
+        return ()
     angle = base.args[0]
     if isinstance(base, (se.sin, se.cos)):
-        return [(type(base), angle, int(exp))]
+        return ((type(base), angle, int(exp)),)
     pairs = _RECIPROCALS.get(type(base), ())
-    return [(kind, angle, n * int(exp)) for kind, n in pairs]
+    return tuple((kind, angle, n * int(exp)) for kind, n in pairs)
 
 
 def _over_common_denominator(terms, varying, fourier: Fourier):
@@ -428,13 +439,14 @@ def _over_common_denominator(terms, varying, fourier: Fourier):
     by every power of a sine or cosine that divides the numerator exactly in the ring
     where ``sin**2 + cos**2 = 1`` (:func:`dynsym.expr.denominators.divided`), so that a
     removable singularity (``tan(q) sin(q) - 1/cos(q) = -cos(q)``) is removed. ``None``
-    when no term divides so, or the numerator's angles are no integer combinations."""
+    when no term divides so, the numerator's angles are no integer combinations, or its
+    normal forms grow past :data:`EXPANDED_TERMS` terms."""
     split = []
     denominator: dict = {}
     for term in terms:
         plain, powers = [], []
         for factor in (term.args if term.is_Mul else (term,)):
-            found = _as_sines_cosines(factor, varying)
+            found = fourier.sines_cosines(factor, varying)
             if found:
                 powers.extend(found)
             else:
@@ -460,13 +472,15 @@ def _over_common_denominator(terms, varying, fourier: Fourier):
     for c, _, (reduced, scale) in exact:
         for monomial, n in reduced.items():
             poly.setdefault(monomial, []).append(se.Rational(n, scale) * c)
-    poly = {m: se.expand(se.Add(*cs)) for m, cs in poly.items()}
+    poly = {m: c for m, c in ((m, se.expand(se.Add(*cs))) for m, cs in poly.items()) if c != 0}
     remaining = []
     for (kind, angle), power in denominator.items():
         index = fourier.angle_index(angle)
         k = 0
         if index is not None:
             poly, k = denominators.divided(poly, index, kind.__name__, power)
+        if len(poly) > EXPANDED_TERMS:
+            return None
         remaining.append(kind(angle) ** (k - power))
     return se.Add(*[c * fourier.monomial(m) for m, c in poly.items()]) * se.Mul(*remaining)
 

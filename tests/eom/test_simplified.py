@@ -18,6 +18,8 @@ from dynsym.errors import DynsymError
 from dynsym.model.symbols import freeze
 from dynsym.expr.simplify import tidy
 
+from ..models import HEAVY_TOP
+
 PROBLEMS = Path(__file__).resolve().parents[2] / "problems"
 FILES = sorted(PROBLEMS.rglob("*.dyn"))
 SLOW = {"benchmark_bicycle.dyn": "its nonlinear equations take minutes to derive "
@@ -122,14 +124,8 @@ def test_entries_over_the_budget_stay_as_derived_and_the_output_says_so(monkeypa
 #: by a torque written in the angles' rates: the kinematic equations bring 1/cos(b) (xyz)
 #: or 1/sin(theta) (zxz) and tan or cot terms that cancel (the spin rate, w3).
 DAMPED = {
-    "xyz-tan": """constants k, l, m, g, I1, I2, I3
-coordinates a, b, c
-frame N
-frame B = euler(N, xyz, a, b, c) speeds w1, w2, w3
-point O
-point G = O + l*B.z
-body top: frame B, center G, mass m, inertia I1, I2, I3
-gravity -g*N.z
+    "xyz-tan": HEAVY_TOP + """
+constants k
 torque B: -k*(c' + tan(b)*cos(b)*a')*B.z
 torque B: -k*a'*(1 - sin(b)^2)*B.x""",
     "zxz-cot": """constants A > 0, C > 0, m > 0, k
