@@ -406,11 +406,14 @@ def _collected(expr, varying, fourier: Fourier):
     its terms divide by sines and cosines of angles, of the entry over their common
     denominator (:func:`_over_common_denominator`), the shorter."""
     terms = se.Add.make_args(se.expand(expr))
-    found = _by_terms(terms, varying, fourier)
+    groups = _groups(terms, varying, fourier)
+    found = _by_groups(groups, fourier)
+    if not any(fourier.sines_cosines(f, varying) for key in groups for f in se.Mul.make_args(key)):
+        return found                 # no key divides by a sine or cosine, or holds a tangent
     combined = _over_common_denominator(terms, varying, fourier)
     if combined is None:
         return found
-    other = _by_terms(se.Add.make_args(se.expand(combined)), varying, fourier)
+    other = _by_groups(_groups(se.Add.make_args(se.expand(combined)), varying, fourier), fourier)
     return min((found, other), key=fourier.size)
 
 
@@ -485,12 +488,19 @@ def _over_common_denominator(terms, varying, fourier: Fourier):
     return se.Add(*[c * fourier.monomial(m) for m, c in poly.items()]) * se.Mul(*remaining)
 
 
-def _by_terms(terms, varying, fourier: Fourier):
-    """:func:`collected` of the sum of an expanded entry's ``terms``, as they are."""
+def _groups(terms, varying, fourier: Fourier) -> dict:
+    """An expanded entry's ``terms`` as ``{key: [(constant, trig), ...]}`` by
+    :meth:`Fourier.split`."""
     groups: dict = {}
     for term in terms:
         constant, key, trig = fourier.split(term, varying)
         groups.setdefault(key, []).append((constant, trig))
+    return groups
+
+
+def _by_groups(groups: dict, fourier: Fourier):
+    """:func:`collected` of the sum of an expanded entry's terms in ``groups``
+    (:func:`_groups`), as they are."""
     total = []
     for key, items in groups.items():
         classes: dict = {}
