@@ -28,6 +28,7 @@ from ..kinetics.inertia import AXIS_INDEX, SHAPES
 from ..kinematics.independence import redundant_constraints
 from ..kinetics.loads import joint_angvel
 from ..expr.simplify import tidy
+from ..units.registry import NUMBER, SYSTEMS, unit_text
 from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
@@ -38,6 +39,7 @@ from ..model.symbols import (constant, coordinate, derivative, freeze, order_of,
                              time_functions)
 from ..closedform.impact import Impact
 from ..dsl import syntax as sx
+from .dimensions import DimensionCheck, has_units, unit_system
 from .frames import FRAME_CONSTRUCTORS
 from ..dsl.parser import KEYWORDS
 
@@ -65,6 +67,7 @@ class Builder:
         self.find_names: dict[str, sx.Ident] = {}
         self.find_count = 0
         self.constraint_hints: dict = {}
+        self.units_given = None
 
     def evaluator(self, compute: bool = True) -> Evaluator:
         return Evaluator(self.model, compute=compute, limits=self.limits,
@@ -73,6 +76,10 @@ class Builder:
     # ---- driver -----------------------------------------------------------------------
     def build(self, statements) -> Model:
         self.declared_later = {}
+        self.dimensions = None
+        if has_units(statements):
+            self.model = self.model.with_units(unit_system(statements))
+            self.dimensions = DimensionCheck(lambda: self.model)
         for statement in reversed(statements):
             for ident in _declared_idents(statement):
                 self.declared_later[ident.text] = ident.span
@@ -87,9 +94,14 @@ class Builder:
                 continue
             try:
                 handler(statement)
+                if self.dimensions is not None:
+                    self.dimensions.statement(statement)
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken |= declared
+            if self.dimensions is not None:
+                for diagnostic in self.dimensions.take_errors():
+                    self.errors.add(diagnostic)
         if not self.errors:
             self._check_independent()
         self.errors.raise_if_any(ModelError)
@@ -133,9 +145,16 @@ class Builder:
             try:
                 self._claim(item.name)
                 value = None
+                unit = item.unit.text if item.unit is not None else None
                 if item.value is not None:
                     value = self.evaluator().scalar(item.value).xreplace(
                         self.model.given_values)
+                    if self.dimensions is not None:
+                        factor, dimension = self.dimensions.given(
+                            item.value, unit, f"the value of {item.name.text}", defines=True)
+                        value = value * factor
+                        if unit is None and dimension not in (None, NUMBER):
+                            unit = unit_text(dimension, self.model.unit_system)
                     if value.has(t) or time_functions(value):
                         _fail(item.value.span, "the value of a constant must not depend on "
                                                "time or on coordinates")
@@ -146,7 +165,7 @@ class Builder:
                         _fail(item.value.span, f"{item.name.text} is declared {relation} but "
                                                f"its value is {value}")
                 self._add(Constant(item.name.text, constant(item.name.text, item.sign),
-                                   value, span=item.name.span))
+                                   value, unit, span=item.name.span))
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken.add(item.name.text)
@@ -157,10 +176,13 @@ class Builder:
                                                   if item.name.text not in self.broken))
 
     def _time_functions(self, st, cls, signs=()) -> None:
-        for ident, sign in zip(st.names, signs or (None,) * len(st.names)):
+        count = len(st.names)
+        for ident, sign, unit in zip(st.names, signs or (None,) * count,
+                                     st.units or (None,) * count):
             try:
                 self._claim(ident)
-                self._add(cls(ident.text, coordinate(ident.text, sign), span=ident.span))
+                self._add(cls(ident.text, coordinate(ident.text, sign),
+                              unit.text if unit is not None else None, span=ident.span))
             except DynsymError as exc:
                 self.errors.extend(exc)
                 self.broken.add(ident.text)
@@ -503,6 +525,15 @@ class Builder:
                   hint="write check rtol = 1e-6")
         self.model = self.model.with_check_rtol(float(value))
 
+    def _UnitsDecl(self, st: sx.UnitsDecl) -> None:
+        if st.system.text not in SYSTEMS:
+            _fail(st.system.span, f"unknown system of units '{st.system.text}'",
+                  expected="one of " + ", ".join(SYSTEMS))
+        if self.units_given is not None:
+            _fail(st.span, f"the system of units is already given (line "
+                           f"{self.units_given.line})")
+        self.units_given = st.span
+
     def _InitialDecl(self, st: sx.InitialDecl) -> None:
         if self.model.initial is not None:
             _fail(st.span, "the initial state is already given")
@@ -554,6 +585,10 @@ class Builder:
                                      f"line {seen[target].line}, column {seen[target].column})")
             seen[target] = a.target.span
             values[target] = self.evaluator().scalar(a.value)
+            if self.dimensions is not None:
+                values[target] *= self.dimensions.given(
+                    a.value, self.dimensions.target_unit(a.target),
+                    f"the value of {ex.unparse(a.target)}")[0]
         return tuple(values.items())
 
     # ---- queries ------------------------------------------------------------------------
@@ -593,9 +628,10 @@ class Builder:
                           expected="the moving frame's origin, a declared point")
                 origin = st.via_origin.text
         instant, inline = self._at_clause(st.at)
+        unit = self.dimensions.unit_text(st.expr) if self.dimensions is not None else None
         self.model = self.model.ask(Find(
             self.find_count, st.expr, st.name.text if st.name else None, frame, via, origin,
-            instant, Instant(None, inline), span=st.span))
+            instant, Instant(None, inline), unit, span=st.span))
 
     def _instant_name(self, ident: sx.Ident) -> str:
         if self.model.kind_of(ident.text) != "instant":

@@ -40,6 +40,7 @@ from dataclasses import dataclass, replace
 from ..build.source import load
 from ..errors import Diagnostic, DynsymError, ErrorCollector
 from .answers import Answer, AnswersError, AnswerSheet
+from .dimensions import dimension_feedback
 from .equivalence import Decision, Tolerance, same, same_equation
 from .evaluation import WrongShape, given
 from .feedback import equation_feedback, scalar_feedback, vector_feedback
@@ -164,6 +165,9 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
         anticipated = given(read(mistake.answer, settings.limits), target, reference.model)
         if compare(values, replace(target, values=anticipated), tolerance).decision.equal:
             return Verdict(answer.name, False, mistake.score, mistake.message, "mistake")
+    mismatch = dimension_feedback(reading, target, reference.model)
+    if mismatch is not None:
+        return Verdict(answer.name, False, 0.0, mismatch, "dimension")
     message = FEEDBACK[target.kind](values, target, tolerance, comparison.wrong)
     return Verdict(answer.name, False, 0.0, f"{message} ({how})",
                    comparison.decision.method)

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from ..errors import Span
-from .nodes import Node
+from .nodes import Node, Unit
 
 
 @dataclass(frozen=True)
@@ -31,6 +31,7 @@ class ConstantItem:
     name: Ident
     sign: str | None          # "positive", "nonnegative" or None
     value: Node | None
+    unit: Unit | None = None
 
 
 @dataclass(frozen=True)
@@ -48,11 +49,13 @@ class InputsDecl(ConstantsDecl):
 class CoordinatesDecl(Statement):
     names: tuple[Ident, ...]
     signs: tuple[str | None, ...] = ()     # "positive", "nonnegative" or None, per name
+    units: tuple[Unit | None, ...] = ()    # per name
 
 
 @dataclass(frozen=True)
 class FunctionsDecl(Statement):
     names: tuple[Ident, ...]
+    units: tuple[Unit | None, ...] = ()    # per name
 
 
 @dataclass(frozen=True)
@@ -182,6 +185,13 @@ class CheckDecl(Statement):
 
     setting: Ident
     value: Node
+
+
+@dataclass(frozen=True)
+class UnitsDecl(Statement):
+    """``units US``: the system of units the file's numbers are converted to."""
+
+    system: Ident
 
 
 @dataclass(frozen=True)

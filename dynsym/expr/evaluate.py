@@ -31,6 +31,7 @@ from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import AXES, Vector
 from ..dsl import nodes as ex
+from ..units.registry import factor
 from .values import OPERATION_HINTS, OPERATIONS, Answer, Kind, Location, Value, carried
 
 
@@ -123,6 +124,14 @@ class Evaluator:
 
     def _eval_number(self, node: ex.Number) -> Value:
         return Value(Kind.SCALAR, sp.Rational(node.text) if self.compute else None)
+
+    def _eval_quantity(self, node: ex.Quantity) -> Value:
+        """A number with a unit, in the model's system: ``32.2 [ft/s^2]`` is ``9.81456``
+        in SI."""
+        if not self.compute:
+            return Value(Kind.SCALAR)
+        system = self.model.unit_system or "SI"
+        return Value(Kind.SCALAR, sp.Rational(node.number.text) * factor(node.unit.text, system))
 
     def _eval_name(self, node: ex.Name) -> Value:
         name = node.ident

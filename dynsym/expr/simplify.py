@@ -49,6 +49,9 @@ EXPAND_OPS = 3000
 
 #: :func:`collected` leaves an entry as it is when its expansion would hold more terms.
 EXPANDED_TERMS = 20000
+#: ... and a group of its terms as it is when writing their products of sines and cosines
+#: as sums (a product of k of them is 2**(k - 1) harmonics) would give more.
+HARMONIC_TERMS = 2 ** 20
 
 
 def _candidates(expr):
@@ -442,8 +445,9 @@ def _over_common_denominator(terms, varying, fourier: Fourier):
     by every power of a sine or cosine that divides the numerator exactly in the ring
     where ``sin**2 + cos**2 = 1`` (:func:`dynsym.expr.denominators.divided`), so that a
     removable singularity (``tan(q) sin(q) - 1/cos(q) = -cos(q)``) is removed. ``None``
-    when no term divides so, the numerator's angles are no integer combinations, or its
-    normal forms grow past :data:`EXPANDED_TERMS` terms."""
+    when no term divides so, the numerator's angles are no integer combinations, its
+    products of sines and cosines would give more than :data:`HARMONIC_TERMS` harmonics,
+    or its normal forms grow past :data:`EXPANDED_TERMS` terms."""
     split = []
     denominator: dict = {}
     for term in terms:
@@ -468,6 +472,8 @@ def _over_common_denominator(terms, varying, fourier: Fourier):
         numerator = se.Mul(*plain, *[kind(angle) ** n for (kind, angle), n in exponents.items()])
         constant, key, trig = fourier.split(numerator, varying)
         items.append((constant * key, trig))
+    if sum(2 ** max(len(trig) - 1, 0) for _, trig in items) > HARMONIC_TERMS:
+        return None
     exact = fourier.exact(items)
     if exact is None:
         return None
@@ -522,6 +528,8 @@ def _forms(items, fourier) -> tuple:
     of sines and cosines of sums and differences of the angles, and that sum expanded
     again into products of sines and cosines of the angles (with its cancellations)."""
     as_is = _grouped((c, se.Mul(*[kind(arg) for kind, arg in trig])) for c, trig in items)
+    if sum(2 ** max(len(trig) - 1, 0) for _, trig in items) > HARMONIC_TERMS:
+        return (as_is,)
     exact = fourier.exact(items)
     if exact is not None:
         return (as_is, *_exact_forms(exact, fourier))

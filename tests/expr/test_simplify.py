@@ -93,3 +93,14 @@ def test_a_singularity_that_is_not_removable_stays():
     assert _divides_by_trig(result)
     point = {_Q: -0.7, _U: 1.3}
     assert float(result.subs(point)) == pytest.approx(float(expr.subs(point)))
+
+
+def test_a_group_over_the_harmonic_budget_is_left_as_it_is(monkeypatch):
+    """Panda's closed form spent minutes writing products of 9 to 13 sines and cosines as
+    sums of harmonics (2**(k-1) each): over HARMONIC_TERMS a group keeps its products."""
+    q1, q2, u = se.symbols("q1 q2 u")
+    e = u ** 2 * (se.sin(q1) * se.sin(q2) + se.cos(q1) * se.cos(q2))
+    assert simplify.collected(e, {q1, q2, u}) == u ** 2 * se.cos(q1 - q2)
+    monkeypatch.setattr(simplify, "HARMONIC_TERMS", 3)
+    kept = simplify.collected(e, {q1, q2, u})
+    assert se.expand(kept - e) == 0 and not kept.has(se.cos(q1 - q2))
