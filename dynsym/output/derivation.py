@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .latex import aligned, escape_text, sum_lines, vector_lines
+from .latex import aligned, escape_text, join_lines, sum_lines, vector_lines
 from .printing import latex, text
 
 
@@ -79,8 +79,7 @@ def step_rows(step, frame: str | None) -> list[str]:
         (term,) = step.terms
         return _value_rows(f"{step.quantity} = {term.symbol}", term.value, frame, term.label)
     elif step.terms:
-        total = " + ".join(term.symbol for term in step.terms).replace("+ -", "- ")
-        rows.append(rf"{step.quantity} &= {total}")
+        rows += aligned(step.quantity, join_lines([term.symbol for term in step.terms]))
     for term in step.terms:
         rows += _value_rows(term.symbol, term.value, frame, term.label)
     return rows + _value_rows(step.quantity, step.result, frame)

@@ -14,6 +14,15 @@ import unicodedata
 import sympy as sp
 
 from .printing import latex
+from .texwidth import width as tex_width
+
+#: The text width of the documents (11 pt ``article``, 2 cm margins on letter paper) in ems.
+TEXT_WIDTH = 45.0
+#: The widest label an aligned row keeps left of its ``=``; a wider one has a row of its own.
+LABEL_WIDTH = 10.0
+#: The room for a value right of ``&=`` (and of the ``\quad`` of its continuation lines)
+#: when the labels are at most :data:`LABEL_WIDTH` wide.
+LINE_WIDTH = TEXT_WIDTH - LABEL_WIDTH - 3.0
 
 
 def unit(axis: str, frame: str) -> str:
@@ -21,15 +30,16 @@ def unit(axis: str, frame: str) -> str:
     return rf"\hat{{\mathbf{{{axis}}}}}_{{{latex(sp.Symbol(frame))}}}"
 
 
-def _pack(terms, width: int) -> list[str]:
-    """Signed terms ``(sign, pieces)`` joined into lines of about ``width`` characters; a
-    term already broken into several pieces starts a line of its own."""
+def _pack(terms, width: float) -> list[str]:
+    """Signed terms ``(sign, pieces)`` joined into lines of at most ``width`` ems (by
+    :func:`.texwidth.width`); a term already broken into several pieces starts a line of
+    its own."""
     lines: list[str] = []
     for sign, pieces in terms:
         first, *rest = pieces
         if not lines:
             lines.append(("-" if sign == "-" else "") + first)
-        elif not rest and len(lines[-1]) + len(first) <= width:
+        elif not rest and tex_width(lines[-1]) + tex_width(f" {sign} {first}") <= width:
             lines[-1] += f" {sign} {first}"
         else:
             lines.append(f"{sign} {first}")
@@ -37,31 +47,105 @@ def _pack(terms, width: int) -> list[str]:
     return lines
 
 
+def join_lines(pieces: list[str], width: float = LINE_WIDTH) -> list[str]:
+    """LaTeX pieces of a sum (``a``, ``- b``, ...) packed into lines of at most ``width``
+    ems, each later line starting with its sign.
+
+    Examples
+    --------
+    >>> join_lines(["a", "b", "- c"], width=3)
+    ['a + b', '- c']
+    """
+    return _pack([(p[0], [p[1:].lstrip()]) if p[:1] in "+-" else ("+", [p]) for p in pieces],
+                 width)
+
+
 def _signed(expr) -> tuple[str, sp.Expr]:
     negative = expr.could_extract_minus_sign()
     return ("-" if negative else "+"), (-expr if negative else expr)
 
 
-def sum_lines(expr, width: int = 150) -> list[str]:
-    """A scalar in LaTeX broken between the terms of its sum into lines of about
-    ``width`` characters, each later line starting with its sign; a product of more than
-    two lines is expanded into a sum first."""
+def _bracketed(outside: str, inner: list[str], after: str = "") -> list[str]:
+    """``outside (inner) after`` with the lines of ``inner`` in brackets that open on the
+    first line and close on the last (``\\right.`` and ``\\left.`` between)."""
+    if len(inner) == 1:
+        return [rf"{outside}\left({inner[0]}\right){after}"]
+    return ([rf"{outside}\left({inner[0]}\right."] + [rf"\left.{line}\right." for line in inner[1:-1]]
+            + [rf"\left.{inner[-1]}\right){after}"])
+
+
+def _term(term: sp.Expr, width: float) -> list[str]:
+    """One term of a sum on as many lines as it needs: a product too wide for a line set
+    factor by factor, a sum among them broken inside its brackets, a factor that does not
+    fit on the line starting the next with ``\\times``."""
+    tex = latex(term)
+    if tex_width(tex) <= width or not isinstance(term, sp.Mul) \
+            or not any(isinstance(f, sp.Add) for f in term.args):
+        return [tex]
+    coeff, factors = term.as_coeff_mul()
+    lines = [{1: "", -1: "- "}.get(coeff, latex(coeff) + " ")]
+    for factor in factors:
+        tex = latex(factor)
+        tex = rf"\left({tex}\right)" if isinstance(factor, sp.Add) else tex
+        if tex_width(lines[-1] + tex) <= width:
+            lines[-1] += tex + " "
+            continue
+        if tex_width(lines[-1]) > width / 2:
+            lines.append(r"\times ")
+        if isinstance(factor, sp.Add):
+            inner = sum_lines(factor, width - tex_width(lines[-1]) - 0.8)
+            lines[-1:] = _bracketed(lines[-1], inner, " ")
+        else:
+            lines[-1] += tex + " "
+    return [line.strip() for line in lines if line.strip()]
+
+
+def sum_lines(expr, width: float = LINE_WIDTH) -> list[str]:
+    """A scalar in LaTeX broken between the terms of its sum into lines of at most
+    ``width`` ems, each later line starting with its sign; a term too wide for a line
+    broken inside its brackets, a product too wide expanded into a sum first."""
     expr = sp.sympify(expr)
     if not isinstance(expr, sp.Add):
-        expanded = sp.expand(expr) if len(latex(expr)) > 2 * width else expr
-        if not isinstance(expanded, sp.Add):       # short, or a product with no sum inside
+        if tex_width(latex(expr)) <= width:
             return [latex(expr)]
+        broken = _term(expr, width)
+        if len(broken) > 1:
+            return broken
+        expanded = sp.expand(expr)
+        if not isinstance(expanded, sp.Add):       # a product with no sum inside
+            return broken
         expr = expanded
-    return _pack([(sign, [latex(term)]) for sign, term in map(_signed, expr.as_ordered_terms())],
+    return _pack([(sign, _term(term, width)) for sign, term in map(_signed, expr.as_ordered_terms())],
                  width)
 
 
 def aligned(left: str, lines: list[str]) -> list[str]:
-    """``left &= `` the first line, the later lines aligned under it (``align*`` rows)."""
-    return [rf"{left} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
+    """``left &= `` the first line, the later lines aligned under it (``align*`` rows); a
+    label wider than :data:`LABEL_WIDTH` on a row of its own, ``=`` starting the next."""
+    return equation_rows([left], lines)
 
 
-def _component(comp, base: str, width: int) -> tuple[str, list[str]]:
+def equation_rows(left: list[str], right: list[str], label_width: float = LABEL_WIDTH
+                  ) -> list[str]:
+    """``left = right`` as ``align*`` rows, each side given as its lines: ``left &= right``
+    with the right side's later lines under its first when the left side is one line at
+    most ``label_width`` ems wide, else every line from the alignment point, the left
+    side's first, ``= right`` on the line after its last.
+
+    Examples
+    --------
+    >>> equation_rows(["x"], ["a", "+ b"])
+    ['x &= a', '&\\quad + b']
+    >>> equation_rows(["x", "+ y"], ["a"], label_width=0)
+    ['&x', '&\\quad + y', '&\\quad = a']
+    """
+    if len(left) == 1 and tex_width(left[0]) <= label_width:
+        return [rf"{left[0]} &= {right[0]}"] + [rf"&\quad {line}" for line in right[1:]]
+    return ([f"&{left[0]}"] + [rf"&\quad {line}" for line in left[1:]]
+            + [rf"&\quad = {right[0]}"] + [rf"&\quad {line}" for line in right[1:]])
+
+
+def _component(comp, base: str, width: float) -> tuple[str, list[str]]:
     """A component on its unit vector; a long sum (or a long product, expanded) in
     brackets is broken inside them."""
     if comp in (1, -1):
@@ -70,15 +154,12 @@ def _component(comp, base: str, width: int) -> tuple[str, list[str]]:
     inner = sum_lines(magnitude, width)
     if not isinstance(magnitude, sp.Add) and inner == [latex(magnitude)]:
         return sign, [rf"{inner[0]}\,{base}"]
-    if len(inner) == 1:
-        return sign, [rf"\left({inner[0]}\right)\,{base}"]
-    return sign, ([rf"\left({inner[0]}\right."] + [rf"\left.{line}\right." for line in inner[1:-1]]
-                  + [rf"\left.{inner[-1]}\right)\,{base}"])
+    return sign, _bracketed("", inner, rf"\,{base}")
 
 
-def vector_lines(components, frame: str, width: int = 150) -> list[str]:
-    """``c1 x_A + c2 y_A + c3 z_A`` (zero terms omitted) broken into lines of about
-    ``width`` characters of LaTeX, each later line starting with its sign."""
+def vector_lines(components, frame: str, width: float = LINE_WIDTH) -> list[str]:
+    """``c1 x_A + c2 y_A + c3 z_A`` (zero terms omitted) broken into lines of at most
+    ``width`` ems, each later line starting with its sign."""
     terms = [_component(sp.sympify(c), unit(axis, frame), width)
              for c, axis in zip(components, "xyz") if sp.sympify(c) != 0]
     return _pack(terms, width) if terms else [r"\vec{0}"]
@@ -86,7 +167,7 @@ def vector_lines(components, frame: str, width: int = 150) -> list[str]:
 
 def vector(components, frame: str) -> str:
     """``c1 x_A + c2 y_A + c3 z_A``, zero terms omitted, on one line."""
-    return " ".join(vector_lines(components, frame, width=10**9))
+    return " ".join(vector_lines(components, frame, width=float("inf")))
 
 
 _TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "_": r"\_",

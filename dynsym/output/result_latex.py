@@ -11,7 +11,9 @@ import sympy as sp
 from ..dsl.parser import parse_expression
 from ..errors import DynsymError
 from .derivation import steps_rows
-from .latex import aligned, escape_text, sum_lines, vector, vector_lines
+from .latex import LABEL_WIDTH, LINE_WIDTH, TEXT_WIDTH, equation_rows, escape_text, sum_lines, \
+    vector, vector_lines
+from .texwidth import width as tex_width
 from .printing import latex
 from .shown import shown
 
@@ -91,9 +93,10 @@ def find_result(result) -> str:
 LONG_QUERY = 60
 
 
-def find_rows(result, width: int = 150) -> list[str]:
-    """``label &= value`` for one find in aligned rows, a long value broken across them;
-    a named find with a long query is labelled by its name alone."""
+def find_rows(result, width: float = LINE_WIDTH) -> list[str]:
+    """``label &= value`` for one find in aligned rows, a long value broken across them
+    (lines of at most ``width`` ems); a named find with a long query is labelled by its
+    name alone."""
     label = (latex(sp.Symbol(result.name)) if result.name and len(result.query) > LONG_QUERY
              else _label(result))
     if result.is_vector:
@@ -102,7 +105,7 @@ def find_rows(result, width: int = 150) -> list[str]:
         lines = [_value(result)]
     else:
         lines = sum_lines(result.value, width)
-    rows = [rf"{label} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
+    rows = equation_rows([label], lines)
     rows[-1] += _unit(result) + _at(result)
     return rows
 
@@ -132,12 +135,21 @@ def results_block(results) -> str:
 
 
 def eom_rows(eom) -> list[str]:
-    """One aligned line per equation of motion (those of
+    """Aligned lines of the equations of motion (those of
     :meth:`~dynsym.eom.equations.EquationsOfMotion.equations`, multipliers and constraint
-    rows included): ``sum_j M_ij x_j &= f_i``, a constraint's row marked as such."""
+    rows included), ``sum_j M_ij x_j &= f_i``, a constraint's row marked as such, each side
+    broken to fit the page: the right sides beside the widest left side when that takes
+    at most half the page, else each equation from the alignment point, its left side
+    broken too, ``=`` starting the right side's first line."""
+    equations = eom.equations()
+    widest = max((tex_width(latex(e.left)) for e in equations), default=0.0)
+    beside = widest <= TEXT_WIDTH / 2
+    room = TEXT_WIDTH - (max(widest, LABEL_WIDTH) if beside else 0.0) - 3.0
     rows = []
-    for equation in eom.equations():
-        lines = aligned(latex(equation.left), sum_lines(equation.right))
+    for equation in equations:
+        left = [latex(equation.left)] if beside else sum_lines(equation.left, room)
+        lines = equation_rows(left, sum_lines(equation.right, room),
+                              label_width=widest if beside else -1.0)
         if equation.is_constraint:
             lines[0] += rf" && \text{{({equation.label})}}"
         rows += lines

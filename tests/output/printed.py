@@ -40,18 +40,26 @@ def latex_rows(out: str, count: int) -> list[tuple[str | None, str]]:
     """``(label or None, "left = right")`` of the last ``count`` rows of the last aligned
     environment in ``out``, a row's continuation lines joined to it."""
     body = _ENVIRONMENT.findall(out)[-1][1]
-    rows: list[str] = []
+    rows: list[list] = []
     for line in body.split(" \\\\\n"):
+        label = _LABEL.search(line)
+        line = _LABEL.sub("", line)
         if line.startswith(_CONTINUED):
-            rows[-1] += " " + line[len(_CONTINUED):]
+            rows[-1][0] = joined(rows[-1][0], line[len(_CONTINUED):])
         else:
-            rows.append(line)
-    read_back = []
-    for row in rows[-count:]:
-        label = _LABEL.search(row)
-        equation = _LABEL.sub("", row).replace("&=", "=")
-        read_back.append((label.group(1) if label else None, equation))
-    return read_back
+            rows.append([line, None])
+        rows[-1][1] = rows[-1][1] or (label and label.group(1))
+    return [(label, row.replace("&=", "=").removeprefix("&")) for row, label in rows[-count:]]
+
+
+def joined(row: str, line: str) -> str:
+    """A row and its continuation line as one line: brackets a line break left open
+    (``\\right.`` at the end of the row, ``\\left.`` at the start of the line) closed again."""
+    closed = re.match(r"(?:\\left\.)*", line).end()
+    opened = re.search(r"(?:\\right\.)*$", row)
+    assert (opened.end() - opened.start()) // len(r"\right.") == closed // len(r"\left."), \
+        (row[-80:], line[:80])
+    return row[:opened.start()] + " " + line[closed:]
 
 
 def outputs(model, results, source: str = "") -> dict[str, str]:
