@@ -43,6 +43,17 @@ particle P, mass m
 gravity -g*N.y
 {extra}"""
 
+def chain(n: int) -> str:
+    """The planar n-link pendulum: particles P1..Pn of masses m_i at the ends of links
+    l_i turned about N.z by the absolute angles q_i, under gravity -g N.y, with ``eom``:
+    equations whose lines run far beyond a page."""
+    k = range(1, n + 1)
+    return "\n".join([f"constants g, {', '.join(f'm{i}, l{i}' for i in k)}",
+                      f"coordinates {', '.join(f'q{i}' for i in k)}", "frame N", "point P0"]
+                     + [f"frame A{i} = rotate(N, z, q{i})\npoint P{i} = P{i - 1} + l{i}*A{i}.x\n"
+                        f"particle P{i}, mass m{i}" for i in k] + ["gravity -g*N.y", "eom kane\n"])
+
+
 def oscillator(constants: str = "m, k, c", extra: str = "") -> str:
     """A mass m on a spring (stiffness k) and a damper (c) along N.x from O; ``constants``
     declares m, k and c (with their values), ``extra`` lines follow."""

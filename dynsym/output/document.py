@@ -67,6 +67,11 @@ class Writer(ABC):
     def math(self, rows: list[str]) -> str: ...
 
 
+#: Characters of a listing's line that fit the page in the text size's typewriter font
+#: (0.525 em each).
+LISTING_WIDTH = 85
+
+
 class LatexWriter(Writer):
     """A standalone ``article`` that pdfLaTeX compiles (amsmath only)."""
 
@@ -91,9 +96,19 @@ class LatexWriter(Writer):
 
     def listing(self, code: str) -> str:
         # not verbatim: a line could end it; each character escaped, spaces kept
-        lines = [escape_text(line).replace(" ", "~") or "\\mbox{}"
-                 for line in code.rstrip().splitlines()]
-        return ("\\begin{flushleft}\\ttfamily\n" + "\\\\\\relax\n".join(lines)
+        code = code.rstrip().splitlines()
+        if max(map(len, code), default=0) <= LISTING_WIDTH:
+            lines = [escape_text(line).replace(" ", "~") or "\\mbox{}" for line in code]
+            return ("\\begin{flushleft}\\ttfamily\n" + "\\\\\\relax\n".join(lines)
+                    + "\n\\end{flushleft}\n")
+        # a line wider than the page: each line a paragraph that wraps at its spaces (the
+        # indentation kept), its continuation indented
+        lines = []
+        for line in code:
+            body = line.lstrip(" ")
+            lines.append("\\hangindent=4em\\hangafter=1 " + "~" * (len(line) - len(body))
+                         + (escape_text(body).replace(" ", "\\ ") or "\\mbox{}"))
+        return ("\\begin{flushleft}\\ttfamily\n" + "\\par\n".join(lines)
                 + "\n\\end{flushleft}\n")
 
     def math(self, rows: list[str]) -> str:

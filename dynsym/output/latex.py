@@ -23,6 +23,10 @@ LABEL_WIDTH = 10.0
 #: The room for a value right of ``&=`` (and of the ``\quad`` of its continuation lines)
 #: when the labels are at most :data:`LABEL_WIDTH` wide.
 LINE_WIDTH = TEXT_WIDTH - LABEL_WIDTH - 3.0
+#: Characters of LaTeX per em of room a line may take too, so that a full line's source
+#: stays within the 150 characters the documents always kept (and short-worded lines
+#: break where they always did).
+SOURCE_PER_EM = 150 / LINE_WIDTH
 
 
 def unit(axis: str, frame: str) -> str:
@@ -32,14 +36,15 @@ def unit(axis: str, frame: str) -> str:
 
 def _pack(terms, width: float) -> list[str]:
     """Signed terms ``(sign, pieces)`` joined into lines of at most ``width`` ems (by
-    :func:`.texwidth.width`); a term already broken into several pieces starts a line of
-    its own."""
+    :func:`.texwidth.width`) and :data:`SOURCE_PER_EM` characters of LaTeX an em; a term
+    already broken into several pieces starts a line of its own."""
     lines: list[str] = []
     for sign, pieces in terms:
         first, *rest = pieces
         if not lines:
             lines.append(("-" if sign == "-" else "") + first)
-        elif not rest and tex_width(lines[-1]) + tex_width(f" {sign} {first}") <= width:
+        elif not rest and len(lines[-1]) + len(first) <= SOURCE_PER_EM * width \
+                and tex_width(lines[-1]) + tex_width(f" {sign} {first}") <= width:
             lines[-1] += f" {sign} {first}"
         else:
             lines.append(f"{sign} {first}")
@@ -125,6 +130,22 @@ def aligned(left: str, lines: list[str]) -> list[str]:
     return equation_rows([left], lines)
 
 
+#: Labels at most this wide (ems) stay beside their values when each row's own is known.
+BESIDE = TEXT_WIDTH / 2
+
+
+def room(widest_label: float) -> float:
+    """The room in ems for values beside labels at most ``widest_label`` wide (at least
+    :data:`LABEL_WIDTH` assumed), or below them when that is wider than :data:`BESIDE`.
+
+    Examples
+    --------
+    >>> room(4.0) == LINE_WIDTH, room(30.0) == TEXT_WIDTH - 3.0
+    (True, True)
+    """
+    return TEXT_WIDTH - (max(widest_label, LABEL_WIDTH) if widest_label <= BESIDE else 0.0) - 3.0
+
+
 def equation_rows(left: list[str], right: list[str], label_width: float = LABEL_WIDTH
                   ) -> list[str]:
     """``left = right`` as ``align*`` rows, each side given as its lines: ``left &= right``
@@ -135,9 +156,9 @@ def equation_rows(left: list[str], right: list[str], label_width: float = LABEL_
     Examples
     --------
     >>> equation_rows(["x"], ["a", "+ b"])
-    ['x &= a', '&\\quad + b']
+    ['x &= a', '&\\\\quad + b']
     >>> equation_rows(["x", "+ y"], ["a"], label_width=0)
-    ['&x', '&\\quad + y', '&\\quad = a']
+    ['&x', '&\\\\quad + y', '&\\\\quad = a']
     """
     if len(left) == 1 and tex_width(left[0]) <= label_width:
         return [rf"{left[0]} &= {right[0]}"] + [rf"&\quad {line}" for line in right[1:]]

@@ -12,6 +12,7 @@ True
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -34,8 +35,22 @@ def engine() -> str | None:
     return next((name for name in ENGINES if shutil.which(name)), None)
 
 
-def compile_pdf(tex: str, target: Path, timeout: float = 120.0) -> Path:
-    """Typeset ``tex`` and write the PDF to ``target``.
+def overfull(log: str) -> list[float]:
+    r"""How far (pt) each box TeX's ``log`` reports overfull sticks out: a line of a
+    paragraph or of an equation wider than the page.
+
+    Examples
+    --------
+    >>> overfull("Overfull \\hbox (12.5pt too wide) at line 9\nOverfull \\vbox (1pt")
+    [12.5]
+    """
+    return [float(x) for x in re.findall(r"^Overfull \\hbox \(([\d.]+)pt too wide\)", log, re.M)]
+
+
+def compile_pdf(tex: str, target: Path, timeout: float = 120.0,
+                log: Path | None = None) -> Path:
+    """Typeset ``tex`` and write the PDF to ``target`` (and TeX's log to ``log``: see
+    :func:`overfull`).
 
     Raises
     ------
@@ -62,4 +77,6 @@ def compile_pdf(tex: str, target: Path, timeout: float = 120.0) -> Path:
             log = [line for line in run.stdout.splitlines() if line.strip()]
             raise ToolError(Diagnostic(f"{program} failed:\n    " + "\n    ".join(log[-12:])))
         shutil.copyfile(Path(work) / "document.pdf", target)
+        if log is not None:
+            shutil.copyfile(Path(work) / "document.log", log)
     return target

@@ -11,8 +11,7 @@ import sympy as sp
 from ..dsl.parser import parse_expression
 from ..errors import DynsymError
 from .derivation import steps_rows
-from .latex import LABEL_WIDTH, LINE_WIDTH, TEXT_WIDTH, equation_rows, escape_text, sum_lines, \
-    vector, vector_lines
+from .latex import BESIDE, equation_rows, escape_text, room, sum_lines, vector, vector_lines
 from .texwidth import width as tex_width
 from .printing import latex
 from .shown import shown
@@ -93,19 +92,20 @@ def find_result(result) -> str:
 LONG_QUERY = 60
 
 
-def find_rows(result, width: float = LINE_WIDTH) -> list[str]:
-    """``label &= value`` for one find in aligned rows, a long value broken across them
-    (lines of at most ``width`` ems); a named find with a long query is labelled by its
-    name alone."""
+def find_rows(result) -> list[str]:
+    """``label &= value`` for one find in aligned rows, a long value broken across them to
+    fit the page beside the label (or below a label wider than half the page); a named
+    find with a long query is labelled by its name alone."""
     label = (latex(sp.Symbol(result.name)) if result.name and len(result.query) > LONG_QUERY
              else _label(result))
+    width = room(tex_width(label))
     if result.is_vector:
         lines = vector_lines(result.components, result.frame, width)
     elif result.matrix is not None:
         lines = [_value(result)]
     else:
         lines = sum_lines(result.value, width)
-    rows = equation_rows([label], lines)
+    rows = equation_rows([label], lines, label_width=BESIDE)
     rows[-1] += _unit(result) + _at(result)
     return rows
 
@@ -143,13 +143,13 @@ def eom_rows(eom) -> list[str]:
     broken too, ``=`` starting the right side's first line."""
     equations = eom.equations()
     widest = max((tex_width(latex(e.left)) for e in equations), default=0.0)
-    beside = widest <= TEXT_WIDTH / 2
-    room = TEXT_WIDTH - (max(widest, LABEL_WIDTH) if beside else 0.0) - 3.0
+    width = room(widest)
+    beside = widest <= BESIDE
     rows = []
     for equation in equations:
-        left = [latex(equation.left)] if beside else sum_lines(equation.left, room)
-        lines = equation_rows(left, sum_lines(equation.right, room),
-                              label_width=widest if beside else -1.0)
+        left = [latex(equation.left)] if beside else sum_lines(equation.left, width)
+        lines = equation_rows(left, sum_lines(equation.right, width),
+                              label_width=BESIDE if beside else -1.0)
         if equation.is_constraint:
             lines[0] += rf" && \text{{({equation.label})}}"
         rows += lines

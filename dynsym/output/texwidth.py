@@ -11,8 +11,10 @@ log (an ``Overfull \hbox``) is the test of whether a line fits.
 Examples
 --------
 >>> round(width(r"\cos{\left(\theta \right)}"), 1)
-3.0
+3.1
 >>> width("x_{1}") < width("x 1")
+True
+>>> width(r"\begin{matrix}a & b\\c & d\end{matrix}") < width("a b c d") + 1.5
 True
 """
 
@@ -84,6 +86,25 @@ class _Reader:
             total += self.one(token)
         return total
 
+    def table(self) -> float:
+        """The width of an environment's body (a matrix, cases) up to its ``\\end``: its
+        widest row, each cell as wide as the widest in its column, a quad between."""
+        rows, row, cell = [], [], 0.0
+        while (token := self.next()) not in (None, r"\end"):
+            if token in ("&", r"\\"):
+                row.append(cell)
+                cell = 0.0
+                if token == r"\\":
+                    rows.append(row)
+                    row = []
+            else:
+                cell += self.one(token)
+        rows.append(row + [cell])
+        self.at -= token is not None                   # \end is read by the caller
+        columns = [max(row[i] if i < len(row) else 0.0 for row in rows)
+                   for i in range(max(map(len, rows)))]
+        return sum(columns) + 1.0 * (len(columns) - 1) + 0.5
+
     def one(self, token: str) -> float:
         """The width of ``token`` and of the arguments it takes."""
         if token == "{":
@@ -106,7 +127,10 @@ class _Reader:
             return self.group()
         if name in TEXTS:
             return LETTER * len(self.raw_group())
-        if name in ("begin", "end"):
+        if name == "begin":
+            self.raw_group()
+            return self.table()
+        if name == "end":
             self.raw_group()
             return 0.0
         if len(name) > 2 and name.islower() and name not in _SYMBOL_WORDS:
