@@ -11,7 +11,7 @@ import sympy as sp
 from ..dsl.parser import parse_expression
 from ..errors import DynsymError
 from .derivation import steps_rows
-from .latex import BESIDE, equation_rows, escape_text, room, sum_lines, vector, vector_lines
+from .latex import BESIDE, TEXT_WIDTH, equation_rows, escape_text, room, sum_lines, vector, vector_lines
 from .texwidth import width as tex_width
 from .printing import latex
 from .shown import shown
@@ -94,7 +94,8 @@ LONG_QUERY = 60
 
 def find_rows(result) -> list[str]:
     """``label &= value`` for one find in aligned rows, a long value broken across them to
-    fit the page beside the label (or below a label wider than half the page); a named
+    fit the page beside the label (or below a label wider than half the page, or beside
+    which a value that cannot be broken, a matrix, does not fit); a named
     find with a long query is labelled by its name alone."""
     label = (latex(sp.Symbol(result.name)) if result.name and len(result.query) > LONG_QUERY
              else _label(result))
@@ -105,7 +106,8 @@ def find_rows(result) -> list[str]:
         lines = [_value(result)]
     else:
         lines = sum_lines(result.value, width)
-    rows = equation_rows([label], lines, label_width=BESIDE)
+    fits = tex_width(label) + max(map(tex_width, lines)) <= TEXT_WIDTH - 3.0
+    rows = equation_rows([label], lines, label_width=BESIDE if fits else -1.0)
     rows[-1] += _unit(result) + _at(result)
     return rows
 

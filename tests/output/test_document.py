@@ -12,7 +12,9 @@ from dynsym.output import pdf
 from dynsym.output.document import document
 from dynsym.output.latex import escape_text
 
+from .. import models
 from ..acceptance.answers import PROBLEMS, explained
+from ..robots import ARM3
 from ..trace.test_constraints import SLOT
 from ..trace.test_eom import TOP
 
@@ -102,13 +104,60 @@ def test_escape_text_makes_every_special_character_safe():
     assert escape_text("θ") == "<GREEK SMALL LETTER THETA>"
 
 
+#: How far (pt) a line may stick out of the page before it counts as running off it.
+SLACK = 3.0
+#: Problem files with a line TeX cannot break, and why.
+UNBREAKABLE = {"appendix/appendix_inertia_transfer.dyn":
+               "its inertia matrix about O in R is a 3x3 matrix of long fractions, wider than "
+               "the page (matrices are not broken)"}
+
+
+def _fits(log) -> bool:
+    return max(pdf.overfull(log.read_text(encoding="latin-1")), default=0.0) <= SLACK
+
+
 @needs_tex
 @pytest.mark.parametrize("name", FILES)
-def test_every_problem_compiles(name, tmp_path):
+def test_every_problem_compiles_within_the_page(name, tmp_path):
     model, results = explained(name)
     source = (PROBLEMS / name).read_text(encoding="utf-8")
-    target = pdf.compile_pdf(document(model, results, source), tmp_path / "solution.pdf")
+    log = tmp_path / "solution.log"
+    target = pdf.compile_pdf(document(model, results, source), tmp_path / "solution.pdf",
+                             log=log)
     assert target.read_bytes().startswith(b"%PDF")
+    assert _fits(log) != (name in UNBREAKABLE), UNBREAKABLE.get(name, "a line runs off the page")
+
+
+@needs_tex
+def test_the_equations_of_a_long_chain_fit_the_page(tmp_path):
+    """The 4-link pendulum's document: each equation of motion's two sides wider than the
+    page, broken (the same document read back: test_printed_equations)."""
+    source = models.chain(4)
+    model = dynsym.parse(source)
+    log = tmp_path / "chain.log"
+    tex = document(model, dynsym.derive(model, explain=True, simplify=False), source)
+    pdf.compile_pdf(tex, tmp_path / "chain.pdf", log=log)
+    assert r"\left." in tex and r"&\quad = " in tex        # broken brackets, long left sides
+    assert _fits(log)
+
+
+@needs_tex
+def test_the_equations_of_a_robot_fit_the_page(tmp_path):
+    """The closed-form equations of motion of a 2-joint arm from URDF (tests/build's 3-joint
+    arm, its prismatic joint welded): products of long sums, broken inside their brackets."""
+    from dynsym.build.robot_text import joint_torques, robot_dsl
+    from dynsym.build.urdf import read_urdf
+    from dynsym.output.document import LatexWriter
+    from dynsym.output.result_latex import eom_rows
+    robot = read_urdf(ARM3.read_bytes(), "arm3.urdf", ["slide"])
+    model = dynsym.parse(robot_dsl(robot, "arm3.urdf", joint_torques(robot, [])))
+    writer = LatexWriter()
+    rows = eom_rows(dynsym.derive(model).eom)
+    log = tmp_path / "arm.log"
+    pdf.compile_pdf(writer.begin("arm") + writer.math(rows) + writer.end(),
+                    tmp_path / "arm.pdf", log=log)
+    assert len(rows) > 40 and any(row.startswith("&\\quad \\left.") for row in rows)
+    assert _fits(log)
 
 
 @needs_tex

@@ -150,3 +150,15 @@ def test_a_student_copying_the_printed_equations_is_right(syntax):
                                       for i, (_, equation) in enumerate(rows, start=1))
     report = check(reference(model, results), parse_answers(answers), isolate=False)
     assert len(report.results) == 3 and report.all_correct, report.to_dict()
+
+
+def test_equations_broken_across_lines_read_back_the_same():
+    """The 4-link pendulum: both sides of each equation wider than the page, broken
+    across lines (the left side's own, ``= ...`` below it; sums inside brackets split
+    between ``\\right.`` and ``\\left.``), read back equal in every format."""
+    source = models.chain(4)
+    model = dynsym.parse(source)
+    results = dynsym.derive(model, explain=True, simplify=False)
+    tex = printed.outputs(model, results, source)["document"]
+    assert "&\\quad = " in tex and "\\right. \\\\\n&\\quad \\left." in tex
+    _all_formats_agree(model, results, source)
