@@ -35,7 +35,7 @@ from ..expr.simplify import tidy
 from .derivation import heading, step_rows
 from .latex import escape_text, vector
 from .printing import latex
-from .result_latex import eom_rows, find_rows, solve_result
+from .result_latex import eom_rows, find_rows, solve_rows
 from .statement import statement, student_source
 
 #: Method name -> what the equations are called.
@@ -72,6 +72,19 @@ class Writer(ABC):
 LISTING_WIDTH = 85
 
 
+def breakable(words: str) -> str:
+    """Text for LaTeX (escaped) whose runs of 30 or more characters without a space (a
+    query as written) may break after ``(``, ``,``, ``*``, ``/`` and ``+``.
+
+    Examples
+    --------
+    >>> print(breakable("f(a) " + "dot(moment(bar,A),R.x)*cos(theta)"))
+    f(a) dot(\\allowbreak{}moment(\\allowbreak{}bar,\\allowbreak{}A),\\allowbreak{}R.x)*\\allowbreak{}cos(\\allowbreak{}theta)
+    """
+    return re.sub(r"\S{30,}", lambda run: re.sub(r"([(,*/+])", r"\1\\allowbreak{}", run.group()),
+                  escape_text(words))
+
+
 class LatexWriter(Writer):
     """A standalone ``article`` that pdfLaTeX compiles (amsmath only)."""
 
@@ -89,10 +102,10 @@ class LatexWriter(Writer):
         return f"\\section*{{{escape_text(title)}}}\n"
 
     def subsection(self, title: str) -> str:
-        return f"\\subsection*{{{escape_text(title)}}}\n"
+        return f"\\subsection*{{{breakable(title)}}}\n"
 
     def paragraph(self, words: str) -> str:
-        return escape_text(words) + "\n"
+        return breakable(words) + "\n"
 
     def listing(self, code: str) -> str:
         # not verbatim: a line could end it; each character escaped, spaces kept
@@ -205,7 +218,7 @@ def _result_parts(writer: Writer, item) -> list[str]:
         heading = ("Just after the impact" if item.kind == "impact" else "Solved at")
         return ([writer.subsection(f"{heading} {item.instant}")]
                 + _steps_parts(writer, item.steps)
-                + [writer.math([rf"&{solve_result(item)}"])])
+                + [writer.math(solve_rows(item))])
     title = f"[{item.index}] " + (f"{item.name} = " if item.name else "") + item.query
     if item.is_vector:
         title += f" in {item.frame}"

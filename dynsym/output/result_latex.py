@@ -106,15 +106,28 @@ def find_rows(result) -> list[str]:
         lines = [_value(result)]
     else:
         lines = sum_lines(result.value, width)
+    after = _unit(result) + _at(result)
+    if tex_width(lines[-1] + after) <= width:
+        lines[-1] += after
+    elif after:
+        lines.append(after)
     fits = tex_width(label) + max(map(tex_width, lines)) <= TEXT_WIDTH - 3.0
-    rows = equation_rows([label], lines, label_width=BESIDE if fits else -1.0)
-    rows[-1] += _unit(result) + _at(result)
-    return rows
+    return equation_rows([label], lines, label_width=BESIDE if fits else -1.0)
 
 
 def solve_result(result) -> str:
     """``unknown = value`` pairs of a solve."""
     return r",\quad ".join(f"{latex(k)} = {latex(v)}" for k, v in result.values)
+
+
+def solve_rows(result) -> list[str]:
+    """A solve's values as aligned rows: on one row when they fit the page, else each
+    ``unknown &= value`` on rows of its own, a long value broken across them."""
+    line = solve_result(result)
+    if tex_width(line) <= TEXT_WIDTH - 1.0:
+        return [f"&{line}"]
+    return [row for k, v in result.values
+            for row in equation_rows([latex(k)], sum_lines(v, room(tex_width(latex(k)))))]
 
 
 def results_block(results) -> str:

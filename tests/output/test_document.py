@@ -109,7 +109,10 @@ SLACK = 3.0
 #: Problem files with a line TeX cannot break, and why.
 UNBREAKABLE = {"appendix/appendix_inertia_transfer.dyn":
                "its inertia matrix about O in R is a 3x3 matrix of long fractions, wider than "
-               "the page (matrices are not broken)"}
+               "the page (matrices are not broken)",
+               "ch2/ex2_05b_damping_regimes_in_rotating_slot.dyn":
+               "its solutions are piecewise values (cases) with long branches, which are not "
+               "broken"}
 
 
 def _fits(log) -> bool:

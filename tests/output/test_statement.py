@@ -31,7 +31,9 @@ def test_documents_leave_out_the_instructor_comments(fmt):
     for internal in ("seed lines", "misprint", "verified", "rad/s"):
         assert internal not in text
     written = "frame A = rotate(N, z, w*t)"                   # the model, as written
-    assert (escape_text(written).replace(" ", "~") if fmt == "latex" else written + "\n") in text
+    shown = ([escape_text(written).replace(" ", space) for space in ("~", "\\ ")]
+             if fmt == "latex" else [written + "\n"])     # spaces kept, or breakable
+    assert any(line in text for line in shown)
     title = "Example 9.1 -- A bead on a wire that turns about the vertical, at the " \
             "constant rate w"
     assert (f"\\title{{{title}}}" if fmt == "latex" else f"# {title}\n") in text
