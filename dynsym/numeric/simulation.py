@@ -31,7 +31,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
-from ..queries.dimensions import state_units
+from ..queries.dimensions import energy_unit, state_units
 from .initial import initial_problems, initial_state
 from .integration import Settings, integrate
 from .rhs import Rhs, make_rhs
@@ -90,7 +90,9 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     initial : dict, optional
         State name (``"q"``, ``"q'"`` or a speed) to value, over the model's ``initial``.
     functions : dict, optional
-        Prescribed function name to its sympy expression in ``t``.
+        Prescribed function name to its sympy expression in ``t``, or a number for a
+        function that keeps that value (``{"omega": 1.0}``); anything else (a
+        string, a Python callable) is refused with a :class:`~dynsym.errors.ModelError`.
     method : str, optional
         A name in :data:`~dynsym.numeric.integration.METHODS`; default ``dopri5`` (compiled)
         with the ``c`` back end, else ``RK45``.
@@ -153,4 +155,4 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                       rhs.system.conservative,
                       tuple((pt.name, pt.parent) for pt in model.points if pt.parent),
                       motion.message, motion.success, motion.nfev, motion.steps, seconds,
-                      rhs.balance, state_units(model, rhs.state_names))
+                      rhs.balance, state_units(model, rhs.state_names), energy_unit(model))

@@ -31,12 +31,12 @@ from ..eom import derive_eom
 from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
 from ..expr.evaluate import Evaluator
 from ..expr.values import Kind, Value
-from ..dsl.nodes import unparse
+from ..dsl.nodes import Name, unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step
 from ..expr.instant import PowerTooLarge, at_instant
-from .dimensions import eom_units
+from .dimensions import declared, eom_units, value_units
 from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
 from ..expr.simplify import textbook, tidy
@@ -113,7 +113,8 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     value = evaluated.data
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), instant=find.instant,
-                  inline=find.values.values, unit=find.unit, span=find.span)
+                  inline=find.values.values, unit=find.unit, span=find.span,
+                  declared=declared(model, find.expr.ident) if isinstance(find.expr, Name) else ())
     if isinstance(value, sp.MatrixBase):
         rows = tuple(tuple(finish(e, find.span) for e in row) for row in value.tolist())
         steps = _closed_form_steps(model, find, evaluated, (sp.ImmutableMatrix(rows),))
@@ -139,6 +140,25 @@ def _placed(error: DynsymError, span) -> DynsymError:
     """``error`` with its problems that have no place put at ``span`` (the line of the
     statement that raised them)."""
     return type(error)([replace(d, span=d.span or span) for d in error.diagnostics])
+
+
+def _solved(model: Model, instant: str, values: tuple, **given) -> SolveResult:
+    """The result of a ``solve`` or an impact, each value with its unit (a bare constant
+    or coordinate's the one it was declared in, see :meth:`FindResult.shown`)."""
+    units = value_units(model, (target for target, _ in values))
+    shown = [declared(model, _name(target)) for target, _ in values] if units else []
+    return SolveResult(instant, values, units=tuple(d[0] if d else u for d, u in
+                                                    zip(shown, units)),
+                       factors=tuple(d[1] if d else 1 for d in shown), **given)
+
+
+def _name(target) -> str | None:
+    """The name of a constant's symbol or a coordinate's function of time, else None."""
+    if isinstance(target, sp.Symbol):
+        return target.name
+    if isinstance(target, sp.core.function.AppliedUndef):
+        return target.func.__name__
+    return None
 
 
 def derive(model: Model, simplify: bool = True, method: str | None = None,
@@ -177,13 +197,13 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
         try:
             if isinstance(query, Impact):
                 instants[query.name], steps = impact_instant(model, query, instants)
-                items.append(SolveResult(query.name, instants[query.name].values,
-                                         span=query.span, steps=steps, kind="impact"))
+                items.append(_solved(model, query.name, instants[query.name].values,
+                                     span=query.span, steps=steps, kind="impact"))
             elif isinstance(query, Solve):
                 solution = solve(model, query, instants)
                 current = instants[query.instant]
                 instants[query.instant] = current.merged(Instant(None, solution.values))
-                items.append(SolveResult(query.instant, solution.values, span=query.span))
+                items.append(_solved(model, query.instant, solution.values, span=query.span))
             else:
                 items.append(evaluate_find(model, query, instants, simplify, explain))
         except DynsymError as exc:
