@@ -31,8 +31,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .latex import aligned, escape_text, join_lines, sum_lines, vector_lines
+from .latex import LINE_WIDTH, aligned, escape_text, join_lines, sum_lines, vector_lines
 from .printing import latex, text
+from .texwidth import width as tex_width
 
 
 def _is_scalar(components, frame: str | None) -> bool:
@@ -56,7 +57,7 @@ def _value_rows(left: str, components, frame: str | None, note: str = "") -> lis
     if not note:
         return aligned(left, lines)
     tag = rf"\qquad\text{{({escape_text(note)})}}"
-    if len(lines) > 1:                  # a long value: the note on a row of its own
+    if len(lines) > 1 or tex_width(lines[0] + tag) > LINE_WIDTH:   # the note on its own row
         return aligned(left, lines) + [rf"&{tag}"]
     return aligned(left, [lines[0] + tag])
 

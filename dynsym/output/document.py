@@ -73,7 +73,7 @@ LISTING_WIDTH = 85
 
 
 def breakable(words: str) -> str:
-    """Text for LaTeX (escaped) whose runs of 30 or more characters without a space (a
+    """Text for LaTeX (escaped) whose runs of 16 or more characters without a space (a
     query as written) may break after ``(``, ``,``, ``*``, ``/`` and ``+``.
 
     Examples
@@ -81,7 +81,7 @@ def breakable(words: str) -> str:
     >>> print(breakable("f(a) " + "dot(moment(bar,A),R.x)*cos(theta)"))
     f(a) dot(\\allowbreak{}moment(\\allowbreak{}bar,\\allowbreak{}A),\\allowbreak{}R.x)*\\allowbreak{}cos(\\allowbreak{}theta)
     """
-    return re.sub(r"\S{30,}", lambda run: re.sub(r"([(,*/+])", r"\1\\allowbreak{}", run.group()),
+    return re.sub(r"\S{16,}", lambda run: re.sub(r"([(,*/+])", r"\1\\allowbreak{}", run.group()),
                   escape_text(words))
 
 
@@ -92,6 +92,7 @@ class LatexWriter(Writer):
         return ("\\documentclass[11pt]{article}\n\\usepackage[utf8]{inputenc}\n"
                 "\\usepackage{amsmath,amssymb}\n"
                 "\\usepackage[margin=2cm]{geometry}\n\\allowdisplaybreaks\n"
+                "\\setlength{\\emergencystretch}{3em}\n"
                 f"\\title{{{escape_text(title)}}}\n\\date{{}}\n"
                 "\\begin{document}\n\\maketitle\n")
 

@@ -130,8 +130,12 @@ def solve_rows(result) -> list[str]:
     line = solve_result(result)
     if tex_width(line) <= TEXT_WIDTH - 1.0:
         return [f"&{line}"]
-    return [row for k, v in result.values
-            for row in equation_rows([latex(k)], sum_lines(v, room(tex_width(latex(k)))))]
+    rows = []
+    for k, v, u in result.unit_values:
+        lines = sum_lines(v, room(tex_width(latex(k))))
+        lines[-1] += _unit_text(u)
+        rows += equation_rows([latex(k)], lines)
+    return rows
 
 
 def results_block(results) -> str:
