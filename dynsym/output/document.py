@@ -67,11 +67,6 @@ class Writer(ABC):
     def math(self, rows: list[str]) -> str: ...
 
 
-#: Characters of a listing's line that fit the page in the text size's typewriter font
-#: (0.525 em each).
-LISTING_WIDTH = 85
-
-
 def breakable(words: str) -> str:
     """Text for LaTeX (escaped) whose runs of 16 or more characters without a space (a
     query as written) may break after ``(``, ``,``, ``*``, ``/`` and ``+``.
@@ -81,8 +76,13 @@ def breakable(words: str) -> str:
     >>> print(breakable("f(a) " + "dot(moment(bar,A),R.x)*cos(theta)"))
     f(a) dot(\\allowbreak{}moment(\\allowbreak{}bar,\\allowbreak{}A),\\allowbreak{}R.x)*\\allowbreak{}cos(\\allowbreak{}theta)
     """
-    return re.sub(r"\S{16,}", lambda run: re.sub(r"([(,*/+])", r"\1\\allowbreak{}", run.group()),
-                  escape_text(words))
+    return " ".join(re.sub(r"([(,*/+])", r"\1\\allowbreak{}", escape_text(run)) if len(run) >= 16
+                    else escape_text(run) for run in words.split(" "))
+
+
+#: Characters of a listing's line that fit the page in the text size's typewriter font
+#: (0.525 em each, of 45.7 em).
+LISTING_WIDTH = 87
 
 
 class LatexWriter(Writer):
