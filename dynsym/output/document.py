@@ -35,7 +35,7 @@ from ..expr.simplify import tidy
 from .derivation import heading, step_rows
 from .latex import escape_text, vector
 from .printing import latex
-from .result_latex import eom_rows, find_rows, solve_result
+from .result_latex import eom_rows, find_rows, solve_rows
 from .statement import statement, student_source
 
 #: Method name -> what the equations are called.
@@ -67,6 +67,24 @@ class Writer(ABC):
     def math(self, rows: list[str]) -> str: ...
 
 
+def breakable(words: str) -> str:
+    """Text for LaTeX (escaped) whose runs of 16 or more characters without a space (a
+    query as written) may break after ``(``, ``,``, ``*``, ``/`` and ``+``.
+
+    Examples
+    --------
+    >>> print(breakable("f(a) " + "dot(moment(bar,A),R.x)*cos(theta)"))
+    f(a) dot(\\allowbreak{}moment(\\allowbreak{}bar,\\allowbreak{}A),\\allowbreak{}R.x)*\\allowbreak{}cos(\\allowbreak{}theta)
+    """
+    return " ".join(re.sub(r"([(,*/+])", r"\1\\allowbreak{}", escape_text(run)) if len(run) >= 16
+                    else escape_text(run) for run in words.split(" "))
+
+
+#: Characters of a listing's line that fit the page in the text size's typewriter font
+#: (0.525 em each, of 45.7 em).
+LISTING_WIDTH = 87
+
+
 class LatexWriter(Writer):
     """A standalone ``article`` that pdfLaTeX compiles (amsmath only)."""
 
@@ -74,6 +92,7 @@ class LatexWriter(Writer):
         return ("\\documentclass[11pt]{article}\n\\usepackage[utf8]{inputenc}\n"
                 "\\usepackage{amsmath,amssymb}\n"
                 "\\usepackage[margin=2cm]{geometry}\n\\allowdisplaybreaks\n"
+                "\\setlength{\\emergencystretch}{3em}\n"
                 f"\\title{{{escape_text(title)}}}\n\\date{{}}\n"
                 "\\begin{document}\n\\maketitle\n")
 
@@ -84,16 +103,26 @@ class LatexWriter(Writer):
         return f"\\section*{{{escape_text(title)}}}\n"
 
     def subsection(self, title: str) -> str:
-        return f"\\subsection*{{{escape_text(title)}}}\n"
+        return f"\\subsection*{{{breakable(title)}}}\n"
 
     def paragraph(self, words: str) -> str:
-        return escape_text(words) + "\n"
+        return breakable(words) + "\n"
 
     def listing(self, code: str) -> str:
         # not verbatim: a line could end it; each character escaped, spaces kept
-        lines = [escape_text(line).replace(" ", "~") or "\\mbox{}"
-                 for line in code.rstrip().splitlines()]
-        return ("\\begin{flushleft}\\ttfamily\n" + "\\\\\\relax\n".join(lines)
+        code = code.rstrip().splitlines()
+        if max(map(len, code), default=0) <= LISTING_WIDTH:
+            lines = [escape_text(line).replace(" ", "~") or "\\mbox{}" for line in code]
+            return ("\\begin{flushleft}\\ttfamily\n" + "\\\\\\relax\n".join(lines)
+                    + "\n\\end{flushleft}\n")
+        # a line wider than the page: each line a paragraph that wraps at its spaces (the
+        # indentation kept), its continuation indented
+        lines = []
+        for line in code:
+            body = line.lstrip(" ")
+            lines.append("\\hangindent=4em\\hangafter=1 " + "~" * (len(line) - len(body))
+                         + (escape_text(body).replace(" ", "\\ ") or "\\mbox{}"))
+        return ("\\begin{flushleft}\\ttfamily\n" + "\\par\n".join(lines)
                 + "\n\\end{flushleft}\n")
 
     def math(self, rows: list[str]) -> str:
@@ -190,7 +219,7 @@ def _result_parts(writer: Writer, item) -> list[str]:
         heading = ("Just after the impact" if item.kind == "impact" else "Solved at")
         return ([writer.subsection(f"{heading} {item.instant}")]
                 + _steps_parts(writer, item.steps)
-                + [writer.math([rf"&{solve_result(item)}"])])
+                + [writer.math(solve_rows(item))])
     title = f"[{item.index}] " + (f"{item.name} = " if item.name else "") + item.query
     if item.is_vector:
         title += f" in {item.frame}"

@@ -11,7 +11,8 @@ import sympy as sp
 from ..dsl.parser import parse_expression
 from ..errors import DynsymError
 from .derivation import steps_rows
-from .latex import aligned, escape_text, sum_lines, vector, vector_lines
+from .latex import BESIDE, TEXT_WIDTH, equation_rows, escape_text, room, sum_lines, vector, vector_lines
+from .texwidth import width as tex_width
 from .printing import latex
 from .shown import shown
 
@@ -94,26 +95,47 @@ def find_result(result) -> str:
 LONG_QUERY = 60
 
 
-def find_rows(result, width: int = 150) -> list[str]:
-    """``label &= value`` for one find in aligned rows, a long value broken across them;
-    a named find with a long query is labelled by its name alone."""
+def find_rows(result) -> list[str]:
+    """``label &= value`` for one find in aligned rows, a long value broken across them to
+    fit the page beside the label (or below a label wider than half the page, or beside
+    which a value that cannot be broken, a matrix, does not fit); a named
+    find with a long query is labelled by its name alone."""
     label = (latex(sp.Symbol(result.name)) if result.name and len(result.query) > LONG_QUERY
              else _label(result))
+    width = room(tex_width(label))
     if result.is_vector:
         lines = vector_lines(result.components, result.frame, width)
     elif result.matrix is not None:
         lines = [_value(result)]
     else:
         lines = sum_lines(result.value, width)
-    rows = [rf"{label} &= {lines[0]}"] + [rf"&\quad {line}" for line in lines[1:]]
-    rows[-1] += _unit(result) + _at(result)
-    return rows
+    after = _unit(result) + _at(result)
+    if tex_width(lines[-1] + after) <= width:
+        lines[-1] += after
+    elif after:
+        lines.append(after)
+    fits = tex_width(label) + max(map(tex_width, lines)) <= TEXT_WIDTH - 3.0
+    return equation_rows([label], lines, label_width=BESIDE if fits else -1.0)
 
 
 def solve_result(result) -> str:
     """``unknown = value`` pairs of a solve."""
     return r",\quad ".join(f"{latex(k)} = {latex(v)}{_unit_text(u)}"
                             for k, v, u in result.unit_values)
+
+
+def solve_rows(result) -> list[str]:
+    """A solve's values as aligned rows: on one row when they fit the page, else each
+    ``unknown &= value`` on rows of its own, a long value broken across them."""
+    line = solve_result(result)
+    if tex_width(line) <= TEXT_WIDTH - 1.0:
+        return [f"&{line}"]
+    rows = []
+    for k, v, u in result.unit_values:
+        lines = sum_lines(v, room(tex_width(latex(k))))
+        lines[-1] += _unit_text(u)
+        rows += equation_rows([latex(k)], lines)
+    return rows
 
 
 def results_block(results) -> str:
@@ -136,12 +158,21 @@ def results_block(results) -> str:
 
 
 def eom_rows(eom) -> list[str]:
-    """One aligned line per equation of motion (those of
+    """Aligned lines of the equations of motion (those of
     :meth:`~dynsym.eom.equations.EquationsOfMotion.equations`, multipliers and constraint
-    rows included): ``sum_j M_ij x_j &= f_i``, a constraint's row marked as such."""
+    rows included), ``sum_j M_ij x_j &= f_i``, a constraint's row marked as such, each side
+    broken to fit the page: the right sides beside the widest left side when that takes
+    at most half the page, else each equation from the alignment point, its left side
+    broken too, ``=`` starting the right side's first line."""
+    equations = eom.equations()
+    widest = max((tex_width(latex(e.left)) for e in equations), default=0.0)
+    width = room(widest)
+    beside = widest <= BESIDE
     rows = []
-    for equation in eom.equations():
-        lines = aligned(latex(equation.left), sum_lines(equation.right))
+    for equation in equations:
+        left = [latex(equation.left)] if beside else sum_lines(equation.left, width)
+        lines = equation_rows(left, sum_lines(equation.right, width),
+                              label_width=BESIDE if beside else -1.0)
         if equation.is_constraint:
             lines[0] += rf" && \text{{({equation.label})}}"
         rows += lines
