@@ -102,8 +102,11 @@ def venv(dist, tmp_path_factory):
                              capture_output=True, text=True).stdout.strip()
     ours = {sysconfig.get_paths()[key] for key in ("purelib", "platlib")}
     Path(purelib, "test-dependencies.pth").write_text("\n".join(sorted(ours)) + "\n")
+    # --ignore-installed: where the running environment holds dynsym itself (CI installs
+    # it), pip would see it through the .pth file and install nothing
     run = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install",
-                          "--no-deps", "--no-index", "--quiet", str(dist[0])],
+                          "--no-deps", "--no-index", "--ignore-installed", "--quiet",
+                          str(dist[0])],
                          capture_output=True, text=True, env=_env(), timeout=300)
     assert run.returncode == 0, run.stderr
     return where / "bin"

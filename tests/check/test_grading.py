@@ -248,7 +248,7 @@ def test_every_hostile_file_gets_its_row(hostile):
     assert rows["passwd"].error == "not graded: a symbolic link (links are not followed)"
     assert rows["noext"].error == "not graded: the name does not match *.toml"
     assert "died" in rows["victim"].error
-    assert "nested too deeply" in rows["nested"].error or "Recursion" in rows["nested"].error
+    assert "nested more than 100 levels deep" in rows["nested"].error
     assert rows["keys"].error.startswith("took longer than the time limit of")
     assert book.status == "complete" and seconds < 120
 
