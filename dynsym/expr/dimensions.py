@@ -6,7 +6,7 @@ product of its factors', a power's needs a number exponent; the terms of a sum m
 terms); ``sin``, ``exp``, ``log`` and the like take numbers (angles in radians); a query
 (``vel``, ``kinetic_energy``, ...) has the dimension of what it computes. Names get theirs
 from ``lookup``; ``None`` is an unknown dimension (an undeclared unit, a function without
-a rule), which agrees with anything. Dimensions are pint ``UnitsContainer`` values.
+a rule), which agrees with anything. Dimensions are :class:`~dynsym.units.registry.Exponents`.
 
 Examples
 --------

@@ -1,4 +1,4 @@
-"""A simulated motion: times, states and the invariants along them.
+r"""A simulated motion: times, states and the invariants along them.
 
 Examples
 --------
@@ -7,6 +7,9 @@ Examples
 ...                 outputs={"energy": np.array([0.5, 0.5])})
 >>> tr["x"].tolist(), tr.energy_drift
 ([0.0, 1.0], 0.0)
+>>> print(tr._repr_latex_())
+$\displaystyle \begin{array}{l|rr} & t = 0 & t = 1\\ \hline x & 0 & 1\\
+\dot{x} & 1 & 1\end{array}$
 """
 
 from __future__ import annotations
@@ -106,6 +109,30 @@ class Trajectory:
     def positions(self, point: str) -> np.ndarray:
         """``(m, 3)``: the point's position from the origin, Newtonian components."""
         return np.column_stack([self.outputs[f"{point}.{axis}"] for axis in "xyz"])
+
+    def _repr_latex_(self) -> str:
+        """The states at the first and last output times, as a table (Jupyter's display;
+        ``plot()`` draws the whole motion)."""
+        import sympy as sp              # not at import: a warm simulate never needs sympy
+
+        from ..output.result_latex import unit_latex
+
+        def state(i: int, name: str) -> str:
+            base = name.rstrip("'")
+            shown = sp.latex(sp.Symbol(base))
+            for _ in range(len(name) - len(base)):
+                shown = rf"\dot{{{shown}}}"
+            unit = self.units[i] if self.units else ""
+            return shown + (rf"\;[{unit_latex(unit)}]" if unit else "")
+
+        ends = (0, -1) if len(self.t) > 1 else (0,)
+        second = self.units and self.units[0] and r"\;[\mathrm{s}]" or ""
+        head = " & ".join(f"t = {self.t[k]:.6g}{second}" for k in ends)
+        rows = [state(i, name) + " & " + " & ".join(f"{self.y[k, i]:.6g}" for k in ends)
+                for i, name in enumerate(self.names)]
+        table = (rf"\begin{{array}}{{l|{'r' * len(ends)}}} & {head}\\ \hline "
+                 + "\\\\\n".join(rows) + r"\end{array}")
+        return f"$\\displaystyle {table}$"
 
     def to_csv(self, path) -> Path:
         """Write ``t, q1, ..., q1', ...`` (header, then one row per time)."""

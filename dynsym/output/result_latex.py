@@ -138,6 +138,11 @@ def solve_rows(result) -> list[str]:
     return rows
 
 
+def term_result(term) -> str:
+    """One term of a moving-frame decomposition: its name, formula and vector."""
+    return rf"\text{{{term.name}}}\; {term.latex} = " + vector(term.components, term.frame)
+
+
 def results_block(results) -> str:
     """Every result in one ``align*`` environment, terms of decompositions indented, the
     steps of closed-form answers under their result."""
@@ -145,9 +150,7 @@ def results_block(results) -> str:
     for item in results.items:
         if hasattr(item, "components"):
             lines.append("&" + find_result(item.shown()))
-            for term in item.terms:
-                lines.append(rf"&\qquad \text{{{term.name}}}\; {term.latex} = "
-                             + vector(term.components, item.frame))
+            lines += [r"&\qquad " + term_result(term) for term in item.terms]
         else:
             what = "just after the impact" if item.kind == "impact" else "solved at"
             lines.append(rf"&\text{{{what} {escape_text(item.instant)}}}: " + solve_result(item))

@@ -105,7 +105,8 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
         evaluated = Value(Kind.VECTOR, moving_frame.total(parts))
         basis = find.frame or model.newtonian.name
         terms = tuple(TermResult(p.name, p.formula, p.latex,
-                                 tuple(finish(c, find.span) for c in k.express(p.value, basis)))
+                                 tuple(finish(c, find.span) for c in k.express(p.value, basis)),
+                                 basis)
                       for p in parts)
     else:
         evaluated = Evaluator(model, instants=instants, functions=FUNCTIONS).evaluate(

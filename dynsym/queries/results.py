@@ -29,16 +29,21 @@ from ..output.printing import text
 
 @dataclass(frozen=True)
 class TermResult:
-    """One labelled term of a moving-frame decomposition, in the result's basis."""
+    """One labelled term of a moving-frame decomposition, in the result's basis (the
+    frame ``frame``)."""
 
     name: str
     formula: str
     latex: str
     components: tuple
+    frame: str
 
     def to_dict(self) -> dict:
         return {"name": self.name, "formula": self.formula,
                 "components": [str(c) for c in self.components]}
+
+    def _repr_latex_(self) -> str:
+        return "$\\displaystyle " + result_latex.term_result(self) + "$"
 
 
 @dataclass(frozen=True)

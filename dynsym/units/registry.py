@@ -25,16 +25,71 @@ import difflib
 import functools
 import math
 import re
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
-import pint
 import sympy as sp
-from pint.util import UnitsContainer
 
-#: Dimensions: pint's immutable maps of base dimensions to exponents.
-NUMBER = UnitsContainer({})
-LENGTH = UnitsContainer({"[length]": 1})
-MASS = UnitsContainer({"[mass]": 1})
-TIME = UnitsContainer({"[time]": 1})
+if TYPE_CHECKING:
+    import pint
+
+
+class Exponents(Mapping):
+    """A dimension: base dimensions (``"[length]"``) to their exponents, immutable; the
+    exponent of a base it lacks is 0. Products, quotients and powers of dimensions are
+    dimensions. pint is imported only where a unit is read (a file without units never
+    pays for its import), so the dimensions of results are these plain values.
+
+    Examples
+    --------
+    >>> FORCE == MASS * LENGTH / TIME ** 2, FORCE["[length]"], FORCE["[current]"]
+    (True, 1, 0)
+    >>> dict(MOMENT / LENGTH ** 3), NUMBER == Exponents({"[time]": 0})
+    ({'[length]': -1, '[mass]': 1, '[time]': -2}, True)
+    """
+
+    __slots__ = ("_powers",)
+
+    def __init__(self, powers=()):
+        self._powers = tuple(sorted((name, power) for name, power in dict(powers).items()
+                                    if power != 0))
+
+    def __getitem__(self, name: str):
+        return dict(self._powers).get(name, 0)
+
+    def __contains__(self, name) -> bool:
+        return any(name == base for base, _ in self._powers)
+
+    def __iter__(self):
+        return (name for name, _ in self._powers)
+
+    def __len__(self) -> int:
+        return len(self._powers)
+
+    def __hash__(self) -> int:
+        return hash(self._powers)
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Mapping) and dict(self.items()) == dict(other.items())
+
+    def __mul__(self, other: Exponents) -> Exponents:
+        return Exponents({name: self[name] + other[name] for name in {*self, *other}})
+
+    def __truediv__(self, other: Exponents) -> Exponents:
+        return self * other ** -1
+
+    def __pow__(self, power) -> Exponents:
+        return Exponents({name: p * power for name, p in self._powers})
+
+    def __repr__(self) -> str:
+        return f"Exponents({dict(self._powers)!r})"
+
+
+#: Dimensions with names.
+NUMBER = Exponents({})
+LENGTH = Exponents({"[length]": 1})
+MASS = Exponents({"[mass]": 1})
+TIME = Exponents({"[time]": 1})
 FORCE = MASS * LENGTH / TIME ** 2
 MOMENT = FORCE * LENGTH
 
@@ -45,7 +100,8 @@ COMMON_UNITS = ("m", "cm", "mm", "km", "ft", "inch", "kg", "g", "slug", "lb", "s
 
 @functools.cache
 def registry() -> pint.UnitRegistry:
-    """pint's default registry (built once, on first use)."""
+    """pint's default registry (imported and built once, on first use)."""
+    import pint
     return pint.UnitRegistry()
 
 
@@ -57,9 +113,11 @@ def is_unit(name: str) -> bool:
     >>> is_unit("slug"), is_unit("mm2")
     (True, False)
     """
+    units = registry()
+    from pint.errors import PintError
     try:
-        return name in registry() and registry().parse_units(name) is not None
-    except (pint.errors.PintError, ValueError, AttributeError, TypeError):
+        return name in units and units.parse_units(name) is not None
+    except (PintError, ValueError, AttributeError, TypeError):
         return False
 
 
@@ -75,10 +133,11 @@ def unit(text: str) -> pint.Unit:
     return registry().parse_units(text)
 
 
-def dimension_of_unit(text: str):
-    """The dimension of the unit ``text``: pint's ``UnitsContainer`` of base dimensions,
-    empty for a dimensionless unit (``rad``)."""
-    return unit(text).dimensionality
+@functools.cache
+def dimension_of_unit(text: str) -> Exponents:
+    """The dimension of the unit ``text`` (pint's dimensionality of it), empty for a
+    dimensionless unit (``rad``)."""
+    return Exponents(dict(unit(text).dimensionality))
 
 
 def _exact(number: float) -> sp.Expr:

@@ -183,7 +183,7 @@ def test_solve_result_and_results_latex(results):
 def test_results_can_be_built_directly():
     x = sp.Symbol("x")
     find = FindResult(1, "f(x)", value=x + 1)
-    term = TermResult("relative", "rho'_r", "", (x, 0, 0))
+    term = TermResult("relative", "rho'_r", "", (x, 0, 0), "N")
     vec = FindResult(2, "v", name="v", frame="N", components=(x, 0, 1), terms=(term,))
     results = Results((find, SolveResult("I", ((x, 2),)), vec))
     assert results.to_dict() == {

@@ -61,3 +61,32 @@ def test_unit_text_reads_back_as_the_same_dimension():
 def test_names_are_checked():
     assert is_unit("slug") and is_unit("in") and is_unit("rad")
     assert not is_unit("mm2") and not is_unit("furlongs_per_fortnight")
+
+
+def test_a_file_without_units_never_imports_pint(tmp_path):
+    """pint's import (about 0.2 s) is paid only where a unit is read: every command on a
+    file without units starts without it."""
+    import subprocess
+    import sys
+
+    path = tmp_path / "slider.dyn"
+    path.write_text("coordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+                    "particle P, mass 2\neom kane\n", encoding="utf-8")
+    probe = ("import sys; from dynsym.cli import main; main(['derive', sys.argv[1], "
+             "'--format', 'json']); print('pint' in sys.modules, file=sys.stderr)")
+    run = subprocess.run([sys.executable, "-c", probe, str(path)], capture_output=True,
+                         text=True, timeout=300)
+    assert run.returncode == 0 and run.stderr.strip().endswith("False"), run.stderr
+    with_units = tmp_path / "units.dyn"
+    with_units.write_text("constants m = 2 [kg]\n" + path.read_text().replace("mass 2",
+                                                                               "mass m"))
+    run = subprocess.run([sys.executable, "-c", probe, str(with_units)], capture_output=True,
+                         text=True, timeout=300)
+    assert run.returncode == 0 and run.stderr.strip().endswith("True"), run.stderr
+
+
+def test_dimensions_are_plain_values_equal_to_pints():
+    for text in UNITS:
+        assert dict(dimension_of_unit(text)) == {
+            name: power for name, power in dict(registry().parse_units(
+                text.replace("^", "**")).dimensionality).items() if power}
