@@ -51,8 +51,8 @@ class Exponents(Mapping):
     __slots__ = ("_powers",)
 
     def __init__(self, powers=()):
-        self._powers = tuple(sorted((name, power) for name, power in dict(powers).items()
-                                    if power != 0))
+        self._powers = tuple(sorted((name, _exponent(power))
+                                    for name, power in dict(powers).items() if power != 0))
 
     def __getitem__(self, name: str):
         return dict(self._powers).get(name, 0)
@@ -83,6 +83,13 @@ class Exponents(Mapping):
 
     def __repr__(self) -> str:
         return f"Exponents({dict(self._powers)!r})"
+
+
+def _exponent(power) -> int | float:
+    """An exponent as a Python number, whole ones as int: sympy's numbers (a derivative's
+    order) would not compare equal across types (``Float(2.0) != Integer(2)``)."""
+    power = float(power)
+    return int(power) if power.is_integer() else power
 
 
 #: Dimensions with names.

@@ -90,3 +90,14 @@ def test_dimensions_are_plain_values_equal_to_pints():
         assert dict(dimension_of_unit(text)) == {
             name: power for name, power in dict(registry().parse_units(
                 text.replace("^", "**")).dimensionality).items() if power}
+
+
+def test_exponents_of_any_number_type_are_one_dimension():
+    """A derivative's order is a sympy Integer and a square root's power a float: the
+    dimensions they make are equal, and equal keys of a Counter."""
+    from collections import Counter
+
+    velocity = LENGTH / TIME ** sp.Integer(1)
+    drag = MASS / LENGTH * (velocity ** 2) ** 0.5 * velocity
+    assert drag == FORCE and hash(drag) == hash(FORCE)
+    assert Counter([drag, FORCE]) == Counter({FORCE: 2})
