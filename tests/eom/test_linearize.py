@@ -15,7 +15,7 @@ from dynsym.errors import ModelError
 from dynsym.model.symbols import coordinate, derivative
 
 from ..kinetics.helpers import same
-from ..models import pendulum
+from ..models import oscillator, pendulum
 
 D = derivative
 x, theta = coordinate("x"), coordinate("theta")
@@ -100,17 +100,7 @@ def test_a_massless_coordinate_only_removes_infinite_roots():
     assert same(w, sp.sqrt(k / (2 * m)))
 
 
-DAMPED = """
-constants m = {m}, k = {k}, c = {c}
-coordinates x
-frame N
-point O
-point P = O + x*N.x
-particle P, mass m
-spring P, O: k
-damper P, O: c
-instant rest: x = 0
-"""
+DAMPED = oscillator("m = {m}, k = {k}, c = {c}", "instant rest: x = 0\n")
 
 
 def test_state_matrix_of_a_damped_oscillator():

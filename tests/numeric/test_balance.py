@@ -13,6 +13,8 @@ import dynsym
 from dynsym.cli import EXIT_OK, main
 from dynsym.numeric import simulate
 
+from ..models import oscillator
+
 #: A bead on a circular hoop of radius a turned about the vertical N.z at the set rate w.
 HOOP = """\
 constants m = 0.5, g = 9.81, a = 0.8, w = 5
@@ -28,18 +30,8 @@ initial theta = 0.3, theta' = 0
 """
 
 #: A damped spring-mass driven by a harmonic force.
-DRIVEN = """\
-constants m = 2, k = 3, c = 0.4, F0 = 1.5
-coordinates x
-frame N
-point O
-point P = O + x*N.x
-particle P, mass m
-spring P, O: k
-damper P, O: c
-force P: F0*cos(2*t)*N.x
-initial x = 0.2, x' = -1
-"""
+DRIVEN = oscillator("m = 2, k = 3, c = 0.4, F0 = 1.5",
+                    "force P: F0*cos(2*t)*N.x\ninitial x = 0.2, x' = -1\n")
 
 #: The hoop driven by a prescribed, varying rate: nothing is conserved.
 SPUN_UP = HOOP.replace("rotate(N, z, w*t)", "rotate(N, z, w*t^2/2)")
@@ -67,7 +59,7 @@ def test_the_hoop_conserves_its_jacobi_integral_not_its_energy():
 
 def test_a_damped_driven_oscillator_checks_its_power_balance():
     tr = run(DRIVEN)
-    x, v = tr["x"], tr["x'"]
+    v = tr["x'"]
     power = -0.4 * v ** 2 + 1.5 * np.cos(2 * tr.t) * v         # damper and force on v
     assert np.allclose(tr["power"], power, rtol=1e-12, atol=1e-12)
     assert tr.balance == "power" and tr.balance_error < 1e-8 and tr.energy_drift > 0.1
@@ -75,8 +67,8 @@ def test_a_damped_driven_oscillator_checks_its_power_balance():
 
 def test_a_varying_drive_balances_h_with_the_explicit_time():
     tr = run(SPUN_UP)
-    theta, rate, time = tr["theta"], tr["theta'"], tr.t
-    m, g, a, w = 0.5, 9.81, 0.8, 5.0
+    theta, time = tr["theta"], tr.t
+    m, a, w = 0.5, 0.8, 5.0
     # L = m a^2 (theta'^2 + (w t)^2 sin^2 theta)/2 + m g a cos theta: dh/dt = -dL/dt
     assert np.allclose(tr["power"], -m * a ** 2 * w ** 2 * time * np.sin(theta) ** 2,
                        rtol=1e-12, atol=1e-12)
