@@ -126,7 +126,7 @@ class Trajectory:
             return shown + (rf"\;[{unit_latex(unit)}]" if unit else "")
 
         ends = (0, -1) if len(self.t) > 1 else (0,)
-        second = self.units and self.units[0] and r"\;[\mathrm{s}]" or ""
+        second = r"\;[\mathrm{s}]" if any(self.units) else ""      # a model with units
         head = " & ".join(f"t = {self.t[k]:.6g}{second}" for k in ends)
         rows = [state(i, name) + " & " + " & ".join(f"{self.y[k, i]:.6g}" for k in ends)
                 for i, name in enumerate(self.names)]
