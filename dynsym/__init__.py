@@ -63,11 +63,20 @@ def _to_sympy(model):
     return to_sympy(model)
 
 
+def _model_latex(model) -> str:
+    """The model at a glance, Jupyter's display: see
+    :func:`dynsym.output.model_latex.model_latex`."""
+    from .output.model_latex import model_latex
+    return f"$\\displaystyle {model_latex(model)}$"
+
+
 def _conveniences() -> None:
     """Give :class:`~dynsym.model.Model` its conveniences from the higher layers
-    (``model.simulate``, ``model.to_sympy``), once, when the public API first hands out a
-    model: the model layer itself imports nothing above it."""
+    (``model.simulate``, ``model.to_sympy``, its LaTeX display ``_repr_latex_``), once,
+    when the public API first hands out a model: the model layer itself imports nothing
+    above it."""
     from .model.model import Model
     if "simulate" not in vars(Model):
         Model.simulate = _simulate
         Model.to_sympy = _to_sympy
+        Model._repr_latex_ = _model_latex

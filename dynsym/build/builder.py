@@ -15,6 +15,8 @@ Examples
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy as sp
 
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError
@@ -35,8 +37,8 @@ from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Pa
 from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find, Frame,
                            GivenFunction, Instant, Model, NamedVector, Point, Solve, Speed)
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
-from ..model.symbols import (constant, coordinate, derivative, freeze, order_of, t,
-                             time_functions)
+from ..model.symbols import (constant, coordinate, derivative, diff_t, freeze, order_of,
+                             t, time_functions)
 from ..closedform.impact import Impact
 from ..dsl import syntax as sx
 from .dimensions import DimensionCheck, has_units, unit_system
@@ -171,7 +173,16 @@ class Builder:
                 self.broken.add(item.name.text)
 
     def _InputsDecl(self, st: sx.InputsDecl) -> None:
-        self._ConstantsDecl(st)
+        """New constants, or prescribed functions declared before (``functions F``)."""
+        functions = [item for item in st.items
+                     if self.model.kind_of(item.name.text) == "function"]
+        for item in functions:
+            if item.sign or item.value is not None or item.unit is not None:
+                self.errors.add(Diagnostic(
+                    f"{item.name.text} is a prescribed function: an input names it alone",
+                    item.name.span, hint=f"write inputs {item.name.text}; its value at the "
+                                         "operating point is given at the instant"))
+        self._ConstantsDecl(replace(st, items=tuple(i for i in st.items if i not in functions)))
         self.model = self.model.with_inputs(tuple(item.name.text for item in st.items
                                                   if item.name.text not in self.broken))
 
@@ -228,7 +239,7 @@ class Builder:
         rotation about one axis, is the component of that angular velocity along the axis.
         The rates of the frame's angles follow (kinematic equations ``q' = W(q) w``)."""
         count = len(st.speeds)
-        relative = compose_angvel(spec.steps, lambda e: sp.diff(e, t))
+        relative = compose_angvel(spec.steps, diff_t)
         k = self.model.kinematics
         carried = sp.Matrix(compose_dcm(spec.steps)) * sp.Matrix(
             k.express(k.angvel(spec.parent, self.model.newtonian.name), spec.parent))

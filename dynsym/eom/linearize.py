@@ -38,6 +38,7 @@ from ..model.symbols import derivative
 from ..expr.instant import at_instant
 from ..expr.simplify import tidy
 from . import derive_eom
+from .inputs import input_point, with_input_values
 from .reduction import linear_model
 from .state import State
 
@@ -75,11 +76,15 @@ def _at(model: Model, state: State, point: dict, expr) -> sp.Expr:
 def linear_matrices(model: Model, values: dict, inputs: bool = False):
     """``(M0, C0, K0, R0)`` at the operating point, with functions of time thawed; with
     ``inputs``, also ``F0 = dR/dr`` for the model's inputs ``r`` (zero there unless the
-    instant or the model gives them values)."""
+    instant or the model gives them values; a function input's column is the derivative
+    in its value, :mod:`dynsym.eom.inputs`)."""
     _check(model)
     state = State.of(model)
     residual = sp.Matrix([state.freeze(r) for r in derive_eom(model).rows()])
-    point = {**dict.fromkeys(model.input_symbols, 0), **operating_point(model, values, state)}
+    if inputs:
+        residual = with_input_values(model, residual)
+    point = {**dict.fromkeys(model.input_symbols, 0),
+             **operating_point(model, input_point(model, values), state)}
 
     def there(matrix):
         return matrix.applyfunc(lambda e: _at(model, state, point, e))

@@ -50,6 +50,8 @@ import numpy as np
 
 from ..errors import Diagnostic, ModelError, Span
 from ..model.model import Model
+from ..output.model_latex import linear_model_latex
+from .inputs import input_point
 from .operating import OperatingPoint, operating_point
 from .system import ConstrainedSystem
 
@@ -72,6 +74,10 @@ class LinearModel:
         if self.input_matrix is None:
             return np.zeros((len(self.states), 0))
         return self.input_matrix
+
+    def _repr_latex_(self) -> str:
+        """The states, inputs and matrices (Jupyter's display)."""
+        return f"$\\displaystyle {linear_model_latex(self)}$"
 
     def eigenvalues(self) -> np.ndarray:
         """The eigenvalues, sorted by real part, then imaginary part."""
@@ -179,7 +185,7 @@ def linear_model(model: Model, values: dict, system: ConstrainedSystem | None = 
         The instant's line, where the problems of its values are reported.
     """
     system = system or ConstrainedSystem.of(model)
-    point = operating_point(system, model, values, at)
+    point = operating_point(system, model, input_point(model, values), at)
     linear = reduce(system, point, state_names(system, point), model.inputs)
     _check_time_invariant(system, linear)
     return linear

@@ -39,6 +39,7 @@ import symengine as se
 
 from .constraints import acceleration_rest, velocity_form
 from .generalized import Projector
+from .inputs import with_input_values
 from .kane import inertia_terms
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
@@ -81,6 +82,8 @@ class ConstrainedSystem:
             compile).
         """
         _refuse_prescribed(model)
+        if model.input_functions:          # their values become symbols in sympy's algebra
+            return _build(model, State.of(model, fast=False))
         return with_fallback(lambda fast: _build(model, State.of(model, fast)))
 
     @property
@@ -120,6 +123,10 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
     rates = algebra.Matrix([algebra.sympify(r) for r in state.rates])
     forces = A.T * algebra.Matrix(lambdas) if m else algebra.zeros(n, 1)
 
+    if model.input_functions:
+        residual, g, A, b, rates = (with_input_values(model, m)
+                                    for m in (residual, g, A, b, rates))
+
     def jac(matrix, symbols):
         return state.jacobian(matrix, symbols) if matrix.rows else algebra.zeros(0, len(symbols))
     inputs = [algebra.sympify(r) for r in model.input_symbols]
@@ -130,7 +137,8 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
               "B_q": jac(velocity, qs), "rest": rest, "K_q": jac(rates, qs),
               "K_u": jac(rates, us), "H_lambda": jac(forces, qs),
               "E_r": jac(residual, inputs) if inputs else algebra.zeros(n, 0)}
-    parameters = tuple(c.symbol for c in model.constants)
+    parameters = tuple(c.symbol for c in model.constants) + \
+        tuple(model.input_functions.values())
     args = qs + us + list(state.accs) + lambdas + \
         [algebra.sympify(p) for p in parameters] + [algebra.sympify(t)]
     layout = tuple((name, (pieces[name].rows, pieces[name].cols)) for name in PIECES)
@@ -157,8 +165,9 @@ def _refuse_inputs_in(model: Model, places: dict, inputs: list, jac) -> None:
 
 
 def _refuse_prescribed(model: Model) -> None:
-    """Refuse prescribed functions of time: they have no value to compile."""
-    functions = [f.name for f in model.functions]
+    """Refuse prescribed functions of time that are not inputs: they have no value to
+    compile."""
+    functions = [f.name for f in model.functions if f.name not in model.inputs]
     if functions:
         raise ModelError(Diagnostic(
             "linearizing with constraints needs equations without prescribed functions of "

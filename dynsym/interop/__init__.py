@@ -3,7 +3,8 @@ sympy ``System``; :func:`from_sympy` builds a dynsym model from a ``System`` (or
 ``KanesMethod``), so that every dynsym command works on it.
 
 dynsym's time is sympy's ``dynamicsymbols._t`` and a coordinate ``q`` is
-``dynamicsymbols('q', real=True)``: expressions pass between the two unchanged.
+``dynamicsymbols('q')`` (one declared with a sign, ``coordinates r > 0``, is
+``dynamicsymbols('r', positive=True)``): expressions pass between the two unchanged.
 """
 
 from .from_sympy import from_sympy

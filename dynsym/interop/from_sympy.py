@@ -63,8 +63,8 @@ def _time_functions(expr) -> set:
 
 
 class _Symbols:
-    """sympy's symbols and functions of time to dynsym's (real, by name), the speeds
-    replaced by their values in the coordinates' rates."""
+    """sympy's symbols and functions of time to dynsym's (by name: real constants, plain
+    functions of time), the speeds replaced by their values in the coordinates' rates."""
 
     def __init__(self, q, u, kdes, expressions):
         self.coordinates = [coordinate(str(c.func)) for c in q]

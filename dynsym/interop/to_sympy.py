@@ -13,7 +13,7 @@ chooses (:func:`dynsym.eom.constraints.dependent_speeds`).
 
 The speeds are ``u_q = q'`` (named ``u_q``) unless the model declares speeds, which are
 kept with their kinematic equations. Coordinates and time are shared with sympy: a
-coordinate ``q`` is ``dynamicsymbols('q', real=True)``.
+coordinate ``q`` is ``dynamicsymbols('q')``.
 
 Features sympy's ``System`` has no counterpart for are refused by name: a frame known only
 by its angular velocity (``spin``), an extra ``potential``, a mass that changes with the
@@ -33,7 +33,7 @@ Examples
 ... torque A: -c*q'*A.z
 ... ''')
 >>> system = to_sympy(model)
->>> system.q[0] == dynamicsymbols("q", real=True), system.u.T
+>>> system.q[0] == dynamicsymbols("q"), system.u.T
 (True, Matrix([[u_q(t)]]))
 >>> system.form_eoms()
 Matrix([[-J*Derivative(u_q(t), t) - c*u_q(t)]])

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..model.symbols import time_functions
+from ..model.symbols import on_reals, time_functions
 from ..model.vector import Vector
 
 
@@ -37,7 +37,7 @@ def lean_cosine(k, axle: Vector, normal: Vector) -> sp.Expr:
     zero (the disc upright or leaning less than a right angle)."""
     along = k.dot(axle, normal)
     square = sp.trigsimp(sp.factor(1 - along ** 2))
-    root = sp.sqrt(square).replace(sp.Abs, lambda e: e)
+    root = on_reals(lambda e: sp.sqrt(e).replace(sp.Abs, lambda a: a), square)
     at_zero = root.xreplace({f: 0 for f in sorted(time_functions(root), key=str,
                                                    reverse=True)})
     return -root if at_zero.is_negative else root

@@ -32,7 +32,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .orientation import compose_angvel, compose_dcm, inverse, merge_rotations
-from .symbols import t
+from .symbols import diff_t
 from .vector import Vector
 
 
@@ -57,7 +57,7 @@ class Kinematics:
     # ---- scalars --------------------------------------------------------------------
     def diff_t(self, expr) -> sp.Expr:
         """Total time derivative, with the model's known derivative rules applied."""
-        result = sp.diff(expr, t)
+        result = diff_t(expr)
         rules = self.model.derivative_rules
         return result.xreplace(rules) if rules else result
 

@@ -31,6 +31,7 @@ from .kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Load, Par
                        Potential, Spring, Torque, TorsionSpring)
 from .engine import Kinematics
 from .orientation import Spin, Step
+from .symbols import constant
 from .vector import Vector
 
 
@@ -223,7 +224,7 @@ class Model:
     source_name: str = "<model>"
     check_rtol: float | None = None      # the problem's tolerance for checking answers
     unit_system: str | None = None       # "SI", "US" or "IPS" when the file gives units
-    inputs: tuple[str, ...] = ()         # constants that are inputs (``inputs F, T``)
+    inputs: tuple[str, ...] = ()         # constants or functions that are inputs (``inputs F, T``)
 
     # ---- building -------------------------------------------------------------------
     def add(self, element: Element) -> "Model":
@@ -291,13 +292,24 @@ class Model:
         return getattr(entry[1], "unit", None) if entry else None
 
     def with_inputs(self, names: tuple[str, ...]) -> "Model":
-        """A new model in which the constants ``names`` are inputs too."""
+        """A new model in which the constants or prescribed functions ``names`` are
+        inputs too."""
         return replace(self, inputs=self.inputs + tuple(names))
 
     @property
     def input_symbols(self) -> tuple[sp.Symbol, ...]:
-        """The inputs' symbols, in declaration order."""
-        return tuple(self.constant(name).symbol for name in self.inputs)
+        """The inputs' symbols, in declaration order: a constant's own, and for a
+        prescribed function ``F`` the real symbol ``F`` that stands for its value ``F(t)``
+        (:attr:`input_functions`)."""
+        values = {str(f.func): value for f, value in self.input_functions.items()}
+        return tuple(values[name] if name in values else self.constant(name).symbol
+                     for name in self.inputs)
+
+    @property
+    def input_functions(self) -> dict:
+        """``{F(t): F}``: the inputs that are prescribed functions, each to the real symbol
+        of its value."""
+        return {f.function: constant(f.name) for f in self.functions if f.name in self.inputs}
 
     def with_initial(self, initial: Instant) -> "Model":
         """A new model whose motion starts (at t = 0) from ``initial``."""

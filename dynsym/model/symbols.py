@@ -1,8 +1,14 @@
 """The symbols of a model: time, constants, coordinates and prescribed functions of time.
 
-Constants are real sympy symbols; coordinates and prescribed functions are real
+Constants are real sympy symbols; coordinates and prescribed functions are plain
 undefined functions applied to time ``t``, so their derivatives print as
-``Derivative(theta(t), t)``.
+``Derivative(theta(t), t)`` and a coordinate ``q`` is sympy.physics.mechanics'
+``dynamicsymbols('q')`` (a coordinate declared with a sign, ``coordinates r > 0``, keeps
+it: ``dynamicsymbols('r', positive=True)``). Every motion is real all the same: where an
+algorithm needs real values (``sqrt(x**2) = |x|``, the derivative of ``|x|``, ``re``,
+``conjugate``), :func:`on_reals` runs it with the functions of time and their
+derivatives swapped for real symbols, and swaps them back; :func:`diff_t`, the time
+derivative, is one such algorithm.
 
 Examples
 --------
@@ -33,12 +39,9 @@ def constant(name: str, sign: str | None = None) -> sp.Symbol:
 
 
 def coordinate(name: str, sign: str | None = None) -> sp.Expr:
-    """A real function of time, ``name(t)``; ``sign`` is ``"positive"``, ``"nonnegative"``
+    """A function of time, ``name(t)``; ``sign`` is ``"positive"``, ``"nonnegative"``
     or ``None``, as for :func:`constant`."""
-    assumptions = {"real": True}
-    if sign:
-        assumptions[sign] = True
-    return sp.Function(name, **assumptions)(t)
+    return sp.Function(name, **({sign: True} if sign else {}))(t)
 
 
 def derivative(func: sp.Expr, order: int) -> sp.Expr:
@@ -93,6 +96,45 @@ def freeze(expr, extra=()) -> tuple[sp.Expr, dict]:
     forward = {f: dummy_for(f) for f in targets}
     # xreplace matches whole subtrees first: Derivative(f(t), t) is taken before f(t)
     return expr.xreplace(forward), {v: k for k, v in forward.items()}
+
+
+def on_reals(operation, expr, extra=()) -> sp.Expr:
+    """``operation(expr)`` with every function of time and derivative in ``expr`` (and
+    ``extra``) a real symbol (:func:`freeze`), swapped back afterwards: the one place
+    where the coordinates' realness is supplied.
+
+    Examples
+    --------
+    >>> x = coordinate("x")
+    >>> sp.sqrt(x**2), on_reals(sp.sqrt, x**2)
+    (sqrt(x(t)**2), Abs(x(t)))
+    """
+    frozen, back = freeze(expr, extra)
+    return sp.sympify(operation(frozen)).xreplace(back)
+
+
+#: Functions whose derivative (and simplification) depends on their argument being real.
+NON_ANALYTIC = (sp.Abs, sp.sign, sp.re, sp.im, sp.conjugate, sp.arg)
+
+
+def diff_t(expr) -> sp.Expr:
+    """The time derivative of ``expr``, its functions of time taken real: by the chain
+    rule over real symbols (:func:`on_reals`) when a non-analytic function such as ``Abs``
+    occurs, else sympy's own ``diff``.
+
+    Examples
+    --------
+    >>> x = coordinate("x")
+    >>> diff_t(sp.Abs(x))
+    sign(x(t))*Derivative(x(t), t)
+    """
+    expr = sp.sympify(expr)
+    if not expr.has(*NON_ANALYTIC):
+        return sp.diff(expr, t)
+    frozen, back = freeze(expr)
+    rates = {s: derivative(base_of(f), order_of(f) + 1) for s, f in back.items()}
+    return (sp.diff(frozen, t) + sum(sp.diff(frozen, s) * rate for s, rate in rates.items())
+            ).xreplace(back)
 
 
 def sign_of(expr) -> str | None:

@@ -330,7 +330,7 @@ def test_coordinates_carry_sign_assumptions():
     model = dynsym.parse("coordinates r > 0, s >= 0, q\nframe N")
     r, s, q = model.generalized_coordinates
     assert r.is_positive and s.is_nonnegative and s.is_positive is None
-    assert q.is_positive is None and q.is_real
+    assert q.is_positive is None and q.is_real is None      # plain: dynamicsymbols('q')
     assert sp.sqrt(r ** 2) == r
     frozen, _ = freeze(r * derivative(r, 1))
     assert {d.name: d.is_positive for d in frozen.free_symbols} == {"r": True, "r'": None}

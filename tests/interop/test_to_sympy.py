@@ -84,9 +84,28 @@ def test_the_system_holds_the_models_objects():
 
 
 def test_coordinates_are_dynamicsymbols():
-    system = to_sympy(dynsym.parse(DOUBLE_PENDULUM))
-    assert list(system.q) == list(me.dynamicsymbols("q1 q2", real=True))
+    model = dynsym.parse(DOUBLE_PENDULUM)
+    assert model.coordinates[0].function == me.dynamicsymbols("q1")
+    assert list(to_sympy(model).q) == list(me.dynamicsymbols("q1 q2"))
     assert me.dynamicsymbols._t == t
+
+
+def test_a_sympy_mechanics_expression_passes_into_dynsyms_results():
+    """A velocity sympy's mechanics computes with plain dynamicsymbols, subtracted from
+    dynsym's (and its rate from dynsym's acceleration), simplifies to zero."""
+    results = dynsym.derive(dynsym.parse(
+        "coordinates theta, x\nframe N\nframe A = rotate(N, z, theta)\npoint O\n"
+        "point P = O + x*N.x + 2*A.x\nfind v = vel(P, N) in N\nfind a = acc(P, N) in N\n"))
+    theta, x = me.dynamicsymbols("theta x")
+    N = me.ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", (theta, N.z))
+    O = me.Point("O")
+    P = O.locatenew("P", x * N.x + 2 * A.x)
+    velocity = P.pos_from(O).dt(N)
+    for name, theirs in (("v", velocity), ("a", velocity.dt(N))):
+        mine = results[name].components
+        assert [sp.simplify(m - theirs.dot(e)) for m, e in zip(mine, (N.x, N.y, N.z))] \
+            == [0, 0, 0]
 
 
 def test_declared_speeds_are_kept_with_their_kinematic_equations():

@@ -6,8 +6,9 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from dynsym.model.symbols import (base_of, constant, coordinate, derivative, dummy_for,
-                                  freeze, is_time_function, order_of, t, time_functions)
+from dynsym.model.symbols import (base_of, constant, coordinate, derivative, diff_t,
+                                  dummy_for, freeze, is_time_function, on_reals, order_of, t,
+                                  time_functions)
 
 th, x = coordinate("theta"), coordinate("x")
 
@@ -16,7 +17,7 @@ def test_time_is_sympy_mechanics_time():
     """One time symbol with sympy.physics.mechanics: a coordinate is its dynamicsymbol."""
     from sympy.physics.mechanics import dynamicsymbols
     assert t == dynamicsymbols._t
-    assert th == dynamicsymbols("theta", real=True)
+    assert th == dynamicsymbols("theta")
 
 
 def test_constants_are_real_with_optional_sign():
@@ -27,11 +28,30 @@ def test_constants_are_real_with_optional_sign():
     assert constant("a") != constant("a", "positive")     # different assumptions
 
 
-def test_coordinates_are_real_functions_of_time():
+def test_coordinates_are_plain_functions_of_time_a_sign_kept():
+    from sympy.physics.mechanics import dynamicsymbols
     assert th == coordinate("theta")
     assert th.args == (t,)
-    assert th.is_real
+    assert th.is_real is None
     assert str(th) == "theta(t)"
+    r = coordinate("r", "positive")
+    assert r.is_positive and r == dynamicsymbols("r", positive=True) != dynamicsymbols("r")
+
+
+def test_on_reals_supplies_realness_and_swaps_back():
+    expr = sp.sqrt(x ** 2) + sp.conjugate(derivative(x, 1)) + sp.re(th)
+    assert on_reals(lambda e: e, expr) == sp.Abs(x) + derivative(x, 1) + th
+    assert on_reals(sp.expand, expr) == sp.Abs(x) + derivative(x, 1) + th
+
+
+def test_diff_t_takes_the_functions_real():
+    """d|x|/dt = sign(x) x' (not sympy's re/im form for a complex x), by the chain rule
+    over every order; analytic expressions by sympy's diff."""
+    v = derivative(x, 1)
+    assert diff_t(sp.Abs(x) * th) == sp.sign(x) * v * th + sp.Abs(x) * derivative(th, 1)
+    assert diff_t(sp.Abs(v) + t * sp.sign(x)) == (sp.sign(v) * derivative(x, 2) + sp.sign(x)
+                                                   + 2 * t * sp.DiracDelta(x) * v)
+    assert diff_t(sp.sin(th) * t) == sp.diff(sp.sin(th) * t, t)
 
 
 def test_derivative_orders_and_printing():
