@@ -77,7 +77,7 @@ def _derive(args) -> int:
 def _latex(args) -> int:
     if args.pdf and (args.format != "latex" or not args.output or is_stdio(args.output)):
         raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex)")
-    if args.recursive and Path(name_of(args.file)).suffix.lower() != ".urdf":
+    if args.recursive and not _urdf(args.file):
         raise DynsymError(f"{name_of(args.file)}: --recursive writes a robot's (.urdf) "
                           "recursive dynamics")
     from .output.pdf import compile_pdf
@@ -110,27 +110,32 @@ def _robot_document(args) -> str:
     from .build.urdf import read_urdf
     from .eom import recursive
     from .output.robot import robot_document
-    robot = read_urdf(Path(args.file).read_bytes(), args.file)
+    robot = read_urdf(read_bytes(args.file), name_of(args.file))
     with args.phases.phase("writing the document"):
         programs = recursive.inverse_dynamics(robot), recursive.mass_matrix(robot)
-        return robot_document(robot, robot_dsl(robot, Path(args.file).name), programs,
-                              args.format)
+        return robot_document(robot, robot_dsl(robot, Path(name_of(args.file)).name),
+                              programs, args.format)
 
 
 def _convert(args) -> int:
     from .build.robot_text import joint_torques, robot_dsl
     from .build.urdf import read_urdf
-    if Path(args.file).suffix.lower() != ".urdf":
+    if not _urdf(args.file):
         raise DynsymError(f"{args.file}: dynsym convert reads a robot's .urdf file")
-    robot = read_urdf(Path(args.file).read_bytes(), args.file, args.weld)
-    _emit(robot_dsl(robot, Path(args.file).name, joint_torques(robot, args.torque)),
+    robot = read_urdf(read_bytes(args.file), name_of(args.file), args.weld)
+    _emit(robot_dsl(robot, Path(name_of(args.file)).name, joint_torques(robot, args.torque)),
           args.output)
     return EXIT_OK
 
 
+def _urdf(name) -> bool:
+    """True for a ``.urdf`` file, or ``-`` (standard input) where a URDF is expected."""
+    return is_stdio(name) or Path(name).suffix.lower() == ".urdf"
+
+
 def _convert_parser(commands) -> None:
     cmd = commands.add_parser("convert", help="write a URDF robot as a DSL file")
-    cmd.add_argument("file", help="a robot's .urdf file")
+    cmd.add_argument("file", help="a robot's .urdf file (- reads standard input)")
     cmd.add_argument("-o", "--output", help="write the DSL to this file (.dyn)")
     cmd.add_argument("--torque", action="append", default=[], metavar="JOINT=EXPR",
                      help="a joint's torque (force, prismatic) as an expression of the "
@@ -169,7 +174,8 @@ def _code(args) -> int:
 def _code_parser(commands) -> None:
     cmd = commands.add_parser("code", help="write a standalone simulator in another language")
     cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line), or "
-                                  "a robot's .urdf (with --lang c: its dynamics functions)")
+                                  "a robot's .urdf (with --lang c: its dynamics functions); "
+                                  "- reads a .dyn file from standard input")
     add_choice(cmd, "--lang", RegistryNames("dynsym.codegen", "LANGUAGES"),
                "the simulator's language", required=True)
     cmd.add_argument("-o", "--output", help="write the source to this file (- prints it)")
@@ -204,8 +210,15 @@ def _emit(report: str, output: str | None) -> None:
 
 def _eigenvalues(args) -> int:
     from .linear.command import study
-    _emit(study(name_of(args.file), args.instant, args.sweep, args.format, args.plot,
-                args.set, data=read_bytes(args.file)), args.output)
+    figure_out = args.plot is not None and is_stdio(args.plot)
+    if figure_out and args.output is not None and is_stdio(args.output):
+        raise DynsymError("--plot - and -o - both write to standard output: give one a file")
+    report = study(name_of(args.file), args.instant, args.sweep, args.format, args.plot,
+                   args.set, data=read_bytes(args.file))
+    if figure_out and args.output is None:
+        print(report, file=sys.stderr)          # the report gives way to the figure
+    else:
+        _emit(report, args.output)
     return EXIT_OK
 
 
@@ -228,13 +241,26 @@ def _parsed(module: str, name: str):
     return convert
 
 
+def _one_stdin(*names) -> None:
+    """Refuse more than one of ``names`` read from standard input (``-``)."""
+    if sum(name is not None and is_stdio(name) for name in names) > 1:
+        raise DynsymError("only one of the problem, the answers and the settings can come "
+                          "from standard input (-)")
+
+
+def _refuse_stdio(arguments: dict, why: str) -> None:
+    """Refuse ``-`` for the ``arguments`` (what each is, to its value) that name folders."""
+    for what, name in arguments.items():
+        if name is not None and is_stdio(name):
+            raise DynsymError(f"- (standard input or output) cannot be {what}: {why}")
+
+
 def _check(args) -> int:
     from .check.answers import load_answers, parse_answers
     from .check.checker import check, prepare
     from .check.verdict import REPORT_FORMATS
     from .sourcetext import decode
-    if is_stdio(args.file) and is_stdio(args.answers):
-        raise DynsymError("the problem and the answers cannot both come from standard input")
+    _one_stdin(args.file, args.answers, args.settings)
     phase = args.phases.phase
     with phase(f"deriving the reference answers of {name_of(args.file)}"):
         data = read_bytes(args.file) if is_stdio(args.file) else None
@@ -256,7 +282,8 @@ def _check_parser(commands) -> None:
     cmd.add_argument("--answers", required=True,
                      help="the answers file (TOML; - reads standard input)")
     cmd.add_argument("--settings", help="the instructor's check file (default: "
-                                        "PROBLEM.check.toml next to the problem, if any)")
+                                        "PROBLEM.check.toml next to the problem, if any; - "
+                                        "reads standard input)")
     add_choice(cmd, "--format", RegistryNames("dynsym.check.verdict", "REPORT_FORMATS"),
                default="text")
     cmd.add_argument("-o", "--output", help="write the report to this file (- prints it)")
@@ -267,11 +294,20 @@ def _check_parser(commands) -> None:
 def _grade(args) -> int:
     from .check.grading import grade, write
     from .check.lms import write_format
+    _refuse_stdio({"the folder of submissions": args.submissions,
+                   "the output folder (-o)": args.output},
+                  "grade reads one answers file per student and writes gradebook.csv and "
+                  "grades.json: one student's answers are checked with dynsym check FILE "
+                  "--answers -")
+    _one_stdin(args.file, args.settings)
+    data = read_bytes(args.file) if is_stdio(args.file) else None
     show = args.progress or (args.progress is None and sys.stderr.isatty())
-    book = grade(args.file, args.submissions, args.settings, args.jobs,
-                 scheduler=args.scheduler, progress=progress_bar() if show else None)
+    book = grade(name_of(args.file), args.submissions, args.settings, args.jobs,
+                 scheduler=args.scheduler, progress=progress_bar() if show else None,
+                 data=data)
     if args.format not in ("text", "json"):
-        written = write_format(book, args.format, args.output, Path(args.file).stem)
+        written = write_format(book, args.format, args.output,
+                               "problem" if data is not None else Path(args.file).stem)
         print(f"graded {len(book.rows)} entries: {written}")
         return EXIT_OK if book.status == "complete" else EXIT_INTERRUPTED
     table, report = write(book, args.output)
@@ -291,9 +327,10 @@ def _grade(args) -> int:
 
 def _grade_parser(commands) -> None:
     cmd = commands.add_parser("grade", help="grade a folder of answers files, one per student")
-    cmd.add_argument("file", help="the .dyn problem file")
-    cmd.add_argument("submissions", help="a folder of answers files (*.toml)")
-    cmd.add_argument("--settings", help="the instructor's check file")
+    cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
+    cmd.add_argument("submissions", help="a folder of answers files (*.toml; not -: a folder)")
+    cmd.add_argument("--settings", help="the instructor's check file (- reads standard "
+                                        "input)")
     cmd.add_argument("--jobs", type=int,
                      help="students graded at the same time (default: all CPUs)")
     cmd.add_argument("--scheduler", help="grade on the Dask cluster of this scheduler "
@@ -310,7 +347,9 @@ def _grade_parser(commands) -> None:
 
 def _autograder(args) -> int:
     from .check.autograder import write_bundle
-    folder = write_bundle(args.file, args.output)
+    _refuse_stdio({"the bundle's folder (-o)": args.output}, "the bundle is a folder of files")
+    folder = write_bundle(name_of(args.file), args.output,
+                          read_bytes(args.file) if is_stdio(args.file) else None)
     print(f"wrote the Gradescope autograder bundle {folder} (upload its contents zipped: "
           f"cd {folder} && zip -r ../autograder.zip .)")
     return EXIT_OK
@@ -318,8 +357,8 @@ def _autograder(args) -> int:
 
 def _autograder_parser(commands) -> None:
     cmd = commands.add_parser("autograder", help="write a Gradescope autograder bundle")
-    cmd.add_argument("file", help="the .dyn problem file")
-    cmd.add_argument("-o", "--output", required=True, help="the bundle's folder")
+    cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
+    cmd.add_argument("-o", "--output", required=True, help="the bundle's folder (not -)")
     cmd.set_defaults(run=_autograder)
 
 
@@ -343,7 +382,8 @@ def _sweep(args) -> int:
 def _sweep_parser(commands) -> None:
     cmd = commands.add_parser("sweep", help="simulate over ranges of constants (a "
                                             "parameter study), locally or on a Dask cluster")
-    cmd.add_argument("file", help="a .dyn problem file with masses (or a robot's .urdf)")
+    cmd.add_argument("file", help="a .dyn problem file with masses (or a robot's .urdf); - "
+                                  "reads a .dyn file from standard input")
     cmd.add_argument("--set", action="append", default=[],
                      type=_parsed(".numeric.sweep", "Range"), metavar="NAME=START:STOP:COUNT",
                      help="a constant's range (or NAME=VALUE); the grid of every combination")

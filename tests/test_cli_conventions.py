@@ -8,6 +8,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -195,7 +196,8 @@ def test_check_reads_answers_from_standard_input(tmp_path, stdin, capsys):
     assert main(["check", "-", "--answers", str(tmp_path / "ada.toml")]) == 1
     assert "v: " in capsys.readouterr().out
     assert main(["check", "-", "--answers", "-"]) == EXIT_INPUT
-    assert "cannot both come from standard input" in capsys.readouterr().err
+    assert "only one of the problem, the answers and the settings can come from standard " \
+        "input" in capsys.readouterr().err
 
 
 def test_examples_list_print_and_copy(tmp_path, capsys):
@@ -237,3 +239,98 @@ def test_no_progress_switches_the_phases_off(tmp_path, monkeypatch, capsys):
     for flag in (["--no-progress"], ["--progress"], []):
         assert main(["derive", str(tmp_path / "arm.dyn"), *flag]) == EXIT_OK
     assert asked == [{"show": False}, {"show": True}, {}]   # {}: shown on a terminal only
+
+
+#: Every command's positional file arguments and what ``-`` is for each: read from
+#: standard input, or refused (a folder).
+DASHES = {"derive": {"file": "- reads"}, "latex": {"file": "- reads"},
+          "eigenvalues": {"file": "- reads"}, "linearize": {"file": "- reads"},
+          "simulate": {"file": "- reads"}, "check": {"file": "- reads"},
+          "grade": {"file": "- reads", "submissions": "not -"},
+          "autograder": {"file": "- reads"}, "code": {"file": "- reads"},
+          "convert": {"file": "- reads"}, "sweep": {"file": "- reads"}}
+
+
+def test_every_file_argument_says_what_a_dash_is():
+    commands = next(a for a in _parser()._actions if a.dest == "command").choices
+    for name, arguments in DASHES.items():
+        helps = {a.dest: a.help for a in commands[name]._actions}
+        for argument, says in arguments.items():
+            assert says in helps[argument], (name, argument)
+
+
+PUSHED = pendulum("m = 1, g = 9.81, l = 1", "inputs T\ntorque A: T*N.z\ninstant down: theta = 0\n"
+                                           "initial theta = 0.5, theta' = 0\n")
+
+
+def test_the_instant_commands_read_a_dash(stdin, capsys, tmp_path):
+    stdin(PUSHED.encode())
+    assert main(["linearize", "-", "down", "--format", "json"]) == EXIT_OK
+    assert json.loads(capsys.readouterr().out)["B"] == [[0.0], [1.0]]
+    stdin(PUSHED.encode())
+    assert main(["eigenvalues", "-", "down", "--format", "json"]) == EXIT_OK
+    assert "status" in json.loads(capsys.readouterr().out)
+
+
+def test_an_eigenvalue_plot_to_standard_output_is_a_png(tmp_path):
+    path = tmp_path / "pushed.dyn"
+    path.write_text(PUSHED.replace("m = 1", "m"), encoding="utf-8")
+    done = subprocess.run([sys.executable, "-m", "dynsym", "eigenvalues", str(path), "down",
+                           "--set", "m=1", "--sweep", "l=0.5:2:5", "--plot", "-"],
+                          capture_output=True, cwd=ROOT, timeout=300,
+                          env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert done.returncode == 0, done.stderr
+    assert done.stdout[:4] == b"\x89PNG" and b"eigenvalues" in done.stderr
+    assert main(["eigenvalues", str(path), "down", "--set", "m=1", "--sweep", "l=0.5:2:5",
+                 "--plot", "-", "-o", "-"]) == EXIT_INPUT
+
+
+def test_code_sweep_and_convert_read_a_dash(stdin, capsys, tmp_path):
+    stdin(PENDULUM.encode())
+    assert main(["code", "-", "--lang", "python", "-o", "-"]) == EXIT_OK
+    assert "def rhs" in capsys.readouterr().out
+    stdin(PENDULUM.encode())
+    assert main(["sweep", "-", "--set", "l=1:2:2", "--record", "theta", "--t-end", "0.1",
+                 "--jobs", "1", "-o", "-"]) == EXIT_OK
+    rows = list(csv.DictReader(io.StringIO(capsys.readouterr().out)))
+    assert [float(r["l"]) for r in rows] == [1.0, 2.0]
+    from .robots import ARM3
+    stdin(ARM3.read_bytes())
+    assert main(["convert", "-"]) == EXIT_OK
+    assert "coordinates" in capsys.readouterr().out
+    stdin(ARM3.read_bytes())
+    assert main(["latex", "-", "--recursive", "--format", "markdown"]) == EXIT_OK
+    assert "$$" in capsys.readouterr().out
+
+
+def test_grade_reads_the_problem_and_settings_from_a_dash_and_refuses_a_dash_folder(
+        tmp_path, stdin, capsys):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    (folder / "ada.toml").write_text("[answers]\nv = \"x'*N.x\"\n")
+    stdin(GRADED.encode())
+    assert main(["grade", "-", str(folder), "-o", str(tmp_path / "out"), "--jobs", "1",
+                 "--format", "json"]) == EXIT_OK
+    assert json.loads(capsys.readouterr().out)["mean"] == 1.0
+    problem = tmp_path / "p.dyn"
+    problem.write_text(GRADED, encoding="utf-8")
+    for argv in (["grade", str(problem), "-"], ["grade", str(problem), str(folder), "-o", "-"]):
+        assert main(argv) == EXIT_INPUT
+        err = capsys.readouterr().err
+        assert err.startswith("error: - (standard input or output) cannot be ") and \
+            "dynsym check FILE --answers -" in err and err.count("\n") == 1
+    stdin(b"[check]\nrtol = 1e-3\n")
+    assert main(["check", str(problem), "--answers", str(folder / "ada.toml"),
+                 "--settings", "-"]) == EXIT_OK
+    stdin(b"[check]\nrtol = 7\n")                        # errors name <stdin>
+    assert main(["check", str(problem), "--answers", str(folder / "ada.toml"),
+                 "--settings", "-"]) == EXIT_INPUT
+    assert "<stdin>" in capsys.readouterr().err
+
+
+def test_the_autograder_bundles_a_problem_from_a_dash(tmp_path, stdin, capsys):
+    stdin(GRADED.encode())
+    assert main(["autograder", "-", "-o", str(tmp_path / "bundle")]) == EXIT_OK
+    assert (tmp_path / "bundle" / "problem.dyn").read_text() == GRADED
+    assert main(["autograder", "-", "-o", "-"]) == EXIT_INPUT
+    assert "cannot be the bundle's folder" in capsys.readouterr().err

@@ -75,12 +75,16 @@ def _project() -> str:
             f'"static/katex/fonts/*"]\n')
 
 
-def write_bundle(problem, folder) -> Path:
+def write_bundle(problem, folder, data: bytes | None = None) -> Path:
     """Write the autograder bundle of ``problem`` (and its ``.check.toml``, if any) into
-    ``folder``; return the folder."""
+    ``folder``; return the folder. ``data`` are the problem file's bytes when the caller
+    has read them (standard input: no check file beside it)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(problem, folder / "problem.dyn")
+    if data is None:
+        shutil.copyfile(problem, folder / "problem.dyn")
+    else:
+        (folder / "problem.dyn").write_bytes(data)
     settings = settings_path(problem)
     flag = ""
     if settings.is_file():

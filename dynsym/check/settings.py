@@ -32,6 +32,7 @@ from pathlib import Path
 
 from ..errors import Diagnostic, Span
 from ..limits import DEFAULT_LIMITS, Limits
+from ..streams import name_of, read_bytes
 from ..model.model import MAX_CHECK_RTOL
 from .answers import Answer, AnswersError, decode, locate_key, read_toml
 from .sandbox import Budget
@@ -161,13 +162,13 @@ def settings_path(problem) -> Path:
 
 
 def load_settings(path=None, problem=None, limits: Limits = DEFAULT_LIMITS) -> Settings:
-    """The settings at ``path``, else those next to ``problem``, else the defaults."""
+    """The settings at ``path`` (``-``: standard input), else those next to ``problem``,
+    else the defaults."""
     if path is None and problem is not None and settings_path(problem).exists():
         path = settings_path(problem)
     if path is None:
         return Settings(limits=limits)
-    path = Path(path)
-    return parse_settings(decode(path.read_bytes(), str(path)), str(path), limits)
+    return parse_settings(decode(read_bytes(path), name_of(path)), name_of(path), limits)
 
 
 __all__ = ["DEFAULT_RTOL", "Mistake", "Settings", "load_settings", "parse_settings",

@@ -19,9 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
+from ..streams import binary_target, is_stdio
+
 
 def plot_sweep(sweep, path, title: str | None = None, limit: float = 10.0) -> Path:
-    """Write the figure to ``path`` (PNG, or any format matplotlib knows by the suffix).
+    """Write the figure to ``path`` (PNG, or any format matplotlib knows by the suffix;
+    ``-``: a PNG on standard output).
 
     Real parts are drawn as dots, the imaginary parts (plotted where nonzero) as a lighter
     line of dots; the stable ranges are shaded and the crossings marked. ``limit`` clips
@@ -55,6 +58,5 @@ def plot_sweep(sweep, path, title: str | None = None, limit: float = 10.0) -> Pa
     axes.set_title(title or f"eigenvalues against {sweep.parameter} "
                             f"(states {', '.join(sweep.states)})", fontsize=9)
     axes.legend(loc="upper right", fontsize=8)
-    path = Path(path)
-    figure.savefig(path)
-    return path
+    figure.savefig(binary_target(path), format="png" if is_stdio(path) else None)
+    return Path(path)
