@@ -96,3 +96,85 @@ initial theta = -1, theta' = 0.5
     values = [[float(v.replace("\\end{array}$", "")) for v in row[1:]] for row in rows]
     expected = [[run.y[0, i], run.y[-1, i]] for i in range(2)]
     assert sum(values, []) == pytest.approx(sum(expected, []), rel=1e-5)
+
+
+#: A model with one of each kind of element the display lists.
+EVERYTHING = """
+constants m [kg] = 2, r [m] = 0.5, k [N/m] = 3, c [N*s/m], K [N*m] = 1
+inputs T [N*m]
+functions F [N]
+inputs F
+coordinates x [m], theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point C = O + x*N.x
+body wheel: frame A, center C, mass m, inertia disc(r)
+spring O, C: k
+damper O, C: c
+gravity -9.81 [m/s^2]*N.y
+torque A: T*N.z
+force C: F*N.x
+torsion_spring A, N: K, theta
+constraint x' + r*theta' = 0
+instant rest: x = 0, theta = 0, c = 0.2
+"""
+
+
+def _balanced(text: str) -> bool:
+    depth = 0
+    for char in text.replace(r"\{", "").replace(r"\}", ""):
+        depth += {"{": 1, "}": -1}.get(char, 0)
+        if depth < 0:
+            return False
+    return depth == 0
+
+
+def test_a_model_displays_its_elements_and_tuples_of_models_too(shell):
+    model = dynsym.parse(EVERYTHING)
+    math = shown(shell, model)["text/latex"]
+    assert math.startswith("$\\displaystyle \\begin{array}{ll}") and _balanced(math)
+    rows = dict(line.split(" & ", 1) for line in
+                math.removeprefix("$\\displaystyle \\begin{array}{ll}\n")
+                .removesuffix("\n\\end{array}$").split(" \\\\\n"))
+    assert rows == {
+        r"\text{coordinates}": r"x\;[\mathrm{m}],\; \theta",
+        r"\text{constants}": r"m = 2\;[\mathrm{kg}],\; r = \frac{1}{2}\;[\mathrm{m}],\; "
+                             r"k = 3\;[\mathrm{N/m}],\; c\;[\mathrm{N\,s/m}],\; "
+                             r"K = 1\;[\mathrm{N\,m}]",
+        r"\text{inputs}": r"T\;[\mathrm{N\,m}],\; F\;[\mathrm{N}]",
+        r"\text{frames}": r"N,\; A\ (\text{from } N)",
+        r"\text{points}": r"O,\; C",
+        r"\text{masses}": r"\text{wheel at } C\text{ in } A\text{: } m",
+        r"\text{loads}": r"\text{spring } O\text{--}C,\; \text{damper } O\text{--}C,\; "
+                         r"\text{gravity},\; \text{torque on } A,\; \text{force at } C,\; "
+                         r"\text{torsion spring on } A",
+        r"\text{constraints}": r"r \dot{\theta} + \dot{x} = 0"}
+    assert dynsym.init_printing(shell)                     # lists of models, as one block
+    assert shown(shell, [model, model])["text/latex"].count(r"\text{coordinates}") == 2
+
+
+def test_every_public_result_displays_as_latex_that_typesets(shell, tmp_path):
+    """Models, results, equations, linear models and checking reports: each display (and
+    a list of them) has balanced braces and is typeset by pdflatex in one document."""
+    import shutil
+
+    from dynsym.check.verdict import Report, Verdict
+    from dynsym.eom.reduction import linear_model
+    from dynsym.output.pdf import compile_pdf
+    model = dynsym.parse(EVERYTHING)
+    results = dynsym.derive(dynsym.parse(SLIDER))
+    linear = linear_model(model, dict(model.instant("rest").values))
+    verdicts = (Verdict("v", True, 1.0, "correct (symbolic)"),
+                Verdict("a_1", False, 0.0, "sign error: expected -x'^2 & 50% off"))
+    dynsym.init_printing(shell)
+    values = [model, results, results["v"], results.eom, linear, Report(verdicts),
+              verdicts[1], [model, linear], (results["v"], results["T"], verdicts[0])]
+    displays = [shown(shell, value)["text/latex"] for value in values]
+    assert all(_balanced(d) for d in displays)
+    assert r"B = \begin{bmatrix}" in displays[4] and r"\text{a\_1: wrong" in displays[6]
+    if shutil.which("pdflatex") is None:
+        pytest.skip("no pdflatex: the displays are NOT typeset")
+    document = ("\\documentclass{article}\\usepackage{amsmath,amssymb}\\begin{document}\n"
+                + "\n\n".join(displays) + "\n\\end{document}\n")
+    assert compile_pdf(document, tmp_path / "shown.pdf").read_bytes()[:4] == b"%PDF"

@@ -17,6 +17,8 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 
+from ..output.latex import escape_text
+
 
 @dataclass(frozen=True)
 class Verdict:
@@ -42,6 +44,10 @@ class Verdict:
         if self.correct:
             return f"{self.name}: {self.feedback}"
         return f"{self.name}: wrong (score {self.score:g}): {self.feedback}"
+
+    def _repr_latex_(self) -> str:
+        """The verdict's line, upright (Jupyter's display)."""
+        return f"$\\displaystyle \\text{{{escape_text(self.line())}}}$"
 
 
 @dataclass(frozen=True)
@@ -73,12 +79,18 @@ class Report:
         return json.dumps(self.to_dict(), indent=2)
 
     def text(self) -> str:
+        return "\n".join(self._lines())
+
+    def _lines(self) -> list:
         right = sum(v.correct for v in self.results)
-        lines = [v.line() for v in self.results]
         missing = f", {len(self.unanswered)} not answered" if self.unanswered else ""
-        lines.append(f"score: {self.score:g} ({right} of {len(self.results)} correct"
-                     f"{missing})")
-        return "\n".join(lines)
+        return [v.line() for v in self.results] + [
+            f"score: {self.score:g} ({right} of {len(self.results)} correct{missing})"]
+
+    def _repr_latex_(self) -> str:
+        """The text report's lines, upright (Jupyter's display)."""
+        rows = " \\\\ ".join(rf"\text{{{escape_text(line)}}}" for line in self._lines())
+        return f"$\\displaystyle \\begin{{array}}{{l}}{rows}\\end{{array}}$"
 
 
 #: Report writers of ``dynsym check --format``.
