@@ -80,9 +80,8 @@ def linear_matrices(model: Model, values: dict, inputs: bool = False):
     in its value, :mod:`dynsym.eom.inputs`)."""
     _check(model)
     state = State.of(model)
-    residual = sp.Matrix([state.freeze(r) for r in derive_eom(model).rows()])
-    if inputs:
-        residual = with_input_values(model, residual)
+    residual = with_input_values(model, sp.Matrix([state.freeze(r)
+                                                   for r in derive_eom(model).rows()]))
     point = {**dict.fromkeys(model.input_symbols, 0),
              **operating_point(model, input_point(model, values), state)}
 

@@ -152,3 +152,15 @@ def test_a_model_with_a_function_input_simulates_with_its_expression(models):
     for name in ("x", "theta"):
         np.testing.assert_allclose(pushed[name], held[name], rtol=1e-7, atol=1e-9)
     assert abs(pushed["x"][-1]) > 1e-3
+
+
+def test_a_function_inputs_operating_value_enters_the_state_matrix():
+    """A torque F*theta: the stiffness is F0 at the instant, in A as in B's column."""
+    text = ("functions F\ninputs F\ncoordinates theta\nframe N\nframe A = rotate(N, z, theta)\n"
+            "point O\npoint P = O + A.x\nparticle P, mass 1\ntorque A: -F*theta*N.z\n"
+            "instant held: theta = 0, F = 4\n")
+    model = dynsym.parse(text)
+    held = dict(model.instant("held").values)
+    assert state_matrix(model, held) == sp.Matrix([[0, 1], [-4, 0]])
+    np.testing.assert_allclose(linear_model(model, held).matrix, [[0, 1], [-4, 0]])
+    assert input_matrix(model, held) == sp.Matrix([0, 0])      # theta = 0: F does nothing
