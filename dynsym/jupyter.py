@@ -38,13 +38,17 @@ import sympy as sp
 from .output.printing import latex
 
 _INLINE = "$\\displaystyle "
+_ALIGN = ("\\begin{align*}", "\\end{align*}")
 
 
 def _inline(value) -> str | None:
-    """The math of a value whose ``_repr_latex_`` is one inline formula."""
-    shown = value._repr_latex_()
+    """The math of a value whose ``_repr_latex_`` is one inline formula, or an ``align*``
+    block (a model's results) made an ``aligned`` one."""
+    shown = value._repr_latex_().strip()
     if shown.startswith(_INLINE) and shown.endswith("$"):
         return shown[len(_INLINE):-1]
+    if shown.startswith(_ALIGN[0]) and shown.endswith(_ALIGN[1]):
+        return "\\begin{aligned}" + shown[len(_ALIGN[0]):-len(_ALIGN[1])] + "\\end{aligned}"
     return None
 
 

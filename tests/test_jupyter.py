@@ -169,10 +169,12 @@ def test_every_public_result_displays_as_latex_that_typesets(shell, tmp_path):
                 Verdict("a_1", False, 0.0, "sign error: expected -x'^2 & 50% off"))
     dynsym.init_printing(shell)
     values = [model, results, results["v"], results.eom, linear, Report(verdicts),
-              verdicts[1], [model, linear], (results["v"], results["T"], verdicts[0])]
+              verdicts[1], [model, linear], (results["v"], results["T"], verdicts[0]),
+              [results, model]]
     displays = [shown(shell, value)["text/latex"] for value in values]
     assert all(_balanced(d) for d in displays)
     assert r"B = \begin{bmatrix}" in displays[4] and r"\text{a\_1: wrong" in displays[6]
+    assert displays[-1].startswith(r"$\displaystyle \begin{gathered}\begin{aligned}")
     if shutil.which("pdflatex") is None:
         pytest.skip("no pdflatex: the displays are NOT typeset")
     document = ("\\documentclass{article}\\usepackage{amsmath,amssymb}\\begin{document}\n"
