@@ -63,6 +63,7 @@ def test_a_sympy_system_gives_sympys_equations():
     system = spring_pendulum()
     model = from_sympy(system)
     assert [c.name for c in model.coordinates] == ["q", "r"]
+    assert model.generalized_coordinates == tuple(system.q)      # the very dynamicsymbols
     assert sorted(c.name for c in model.constants) == ["L", "T", "g", "k", "m"]
     for seed in (5, 6):
         values = state(model, seed)
