@@ -334,3 +334,8 @@ def test_the_autograder_bundles_a_problem_from_a_dash(tmp_path, stdin, capsys):
     assert (tmp_path / "bundle" / "problem.dyn").read_text() == GRADED
     assert main(["autograder", "-", "-o", "-"]) == EXIT_INPUT
     assert "cannot be the bundle's folder" in capsys.readouterr().err
+
+
+def test_serve_refuses_a_dash_for_its_folder(capsys):
+    assert main(["serve", "-", "--open"]) == EXIT_INPUT
+    assert capsys.readouterr().err == "error: -: not a folder of problems\n"
