@@ -25,7 +25,7 @@ from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
 from ..kinetics.inertia import AXIS_INDEX, SHAPES
-from ..kinematics.independence import redundant_constraints
+from ..kinematics.independence import redundant_constraints, vanishes
 from ..kinetics.loads import joint_angvel
 from ..expr.simplify import tidy
 from ..units.registry import NUMBER, SYSTEMS, unit_text
@@ -483,7 +483,13 @@ class Builder:
 
     def _RollsDecl(self, st: sx.RollsDecl) -> None:
         """Two motion constraints: the wheel's point at the contact has no velocity
-        relative to the ground along the ground frame's x and y (its z is the normal)."""
+        relative to the ground along the ground frame's x and y (its z is the normal).
+
+        A component that vanishes for every state while the normal one does too is
+        dropped: the motion is planar and that axis is the plane's normal (a wheel rolling
+        in the ground's x-y plane with y up), so it constrains nothing. A tangent
+        component that vanishes while the normal one does not says that the ground's z is
+        not its normal: refused, with the constraints to write instead."""
         frame = self._frame_of(st.wheel, "the rolling wheel")
         self._frame_name(st.ground, "the ground")
         self._point_name(st.contact, "the contact")
@@ -499,10 +505,24 @@ class Builder:
         wheel, ground, contact = (ex.Name(i.text, span=i.span)
                                   for i in (st.wheel, st.ground, st.contact))
         velocity = ex.Call("vel", (contact, ground, wheel), span=st.span)
-        for axis in ("x", "y"):
-            along = ex.Attr(st.ground.text, axis, span=st.ground.span)
-            residual = ev.scalar(ex.Call("dot", (velocity, along), span=st.span))
-            self._add(Constraint(residual, constraint_kind(residual, st.span), span=st.span))
+        residuals = {axis: ev.scalar(ex.Call("dot", (velocity, ex.Attr(
+            st.ground.text, axis, span=st.ground.span)), span=st.span)) for axis in "xyz"}
+        vanishing = [axis for axis in "xy" if vanishes(self.model, residuals[axis])]
+        if vanishing and not vanishes(self.model, residuals["z"]):
+            axis = vanishing[0]
+            _fail(st.span, f"the velocity of the wheel's point at {st.contact.text} along "
+                           f"{st.ground.text}.{axis} is zero for every state, and along "
+                           f"{st.ground.text}.z it is not: rolls takes {st.ground.text}.z "
+                           f"as the ground's normal",
+                  hint=f"if {st.ground.text}.{axis} is the normal, write the no-slip "
+                       f"constraints along the other two axes, e.g. constraint "
+                       f"dot(vel({st.contact.text}, {st.ground.text}, {st.wheel.text}), "
+                       f"{st.ground.text}.x) = 0")
+        for axis in "xy":
+            if axis not in vanishing:
+                residual = residuals[axis]
+                self._add(Constraint(residual, constraint_kind(residual, st.span),
+                                     span=st.span))
 
     def _EomDecl(self, st: sx.EomDecl) -> None:
         if st.method.text not in EOM_METHODS:

@@ -20,6 +20,7 @@ import sympy as sp
 import symengine as se
 
 from ..errors import Diagnostic, ModelError
+from ..expr.simplify import collected
 from ..model.model import Model
 from ..model.symbols import freeze, t
 from .state import State
@@ -29,12 +30,29 @@ def velocity_form(model: Model, state: State):
     """``(A, b)`` of all constraints, in the state's algebra (``A`` is m x n)."""
     rows, offsets = [], []
     zero_rates = {u: 0 for u in state.us}
+    varying = frozenset(state.qs + state.us)
     for constraint in model.constraints:
         residual = state.convert(constraint.residual)
         rate = state.dt(residual) if constraint.kind == "configuration" else residual
-        rows.append([rate.diff(u) for u in state.us])
+        rows.append([_coefficient(rate.diff(u), varying) if state.fast else rate.diff(u)
+                     for u in state.us])
         offsets.append(rate.xreplace(zero_rates))
     return state.algebra.Matrix(rows), state.algebra.Matrix(offsets)
+
+
+#: Coefficients of at most this many terms (expanded) are put in textbook form.
+TEXTBOOK_TERMS = 12
+
+
+def _coefficient(entry, varying):
+    """A rate's coefficient in a constraint (symengine), in textbook form when it is small:
+    the dependent speeds are solved with these, so an unreduced ``sin(q)**2 + cos(q)**2``
+    (a wheel's contact velocity written through its turning frame) would stay in the
+    denominator of every projected entry. Large ones (a bicycle's) are left as they are:
+    collecting them costs more than it gives."""
+    if len(se.Add.make_args(se.expand(entry))) > TEXTBOOK_TERMS:
+        return entry
+    return collected(entry, varying)
 
 
 def acceleration_rest(state: State, A, b):

@@ -55,6 +55,46 @@ def rate_coefficients(model: Model, rng: np.random.Generator) -> np.ndarray:
     return np.array(rows, dtype=complex).reshape(len(rows), len(rates))
 
 
+def vanishes(model: Model, expr, samples: int = 3, seed: int = 0) -> bool:
+    """True when ``expr`` (coordinates, rates, constants, time) is zero at ``samples``
+    random states over signed ranges: zero for every state, but for a coincidence of
+    probability zero. Cheap on large expressions (no expansion, symengine's evaluation).
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse("constants r\\ncoordinates q\\nframe N")
+    >>> q, r = m.coordinates[0].function, m.constants[0].symbol
+    >>> import sympy as sp
+    >>> vanishes(m, r*q.diff()*(sp.sin(q)**2 + sp.cos(q)**2) - r*q.diff())
+    True
+    >>> vanishes(m, r*q.diff())
+    False
+    """
+    frozen, _ = freeze(sp.sympify(expr))
+    if frozen == 0:
+        return True
+    rng = np.random.default_rng(seed)
+    given = {k: v for k, v in model.given_values.items() if k in frozen.free_symbols}
+    symbols = sorted(frozen.free_symbols - set(given), key=str)
+    for _ in range(samples):
+        numbers = {s: rng.uniform(0.5, 1.5) * (1 if s.is_nonnegative else rng.choice((-1, 1)))
+                   for s in symbols}
+        numbers.update(given)
+        if not abs(_value(frozen, numbers)) < TOLERANCE:
+            return False
+    return True
+
+
+def _value(expr, numbers) -> complex:
+    """``expr`` at ``numbers``: in symengine, or in sympy for the functions symengine does
+    not know."""
+    try:
+        return complex(se.sympify(expr).subs(numbers))
+    except (se.SympifyError, RuntimeError, TypeError):
+        return complex(expr.xreplace({s: sp.Float(v) for s, v in numbers.items()}).evalf())
+
+
 def _coefficients(linear, numbers, unknowns) -> list[complex]:
     """The coefficients of ``unknowns`` in ``linear`` with ``numbers`` put in: in
     symengine, or in sympy for the functions symengine does not know."""
