@@ -610,6 +610,10 @@ def _syntax_diagnostic(exc: UnexpectedInput, chunk: _Chunk, source: Source,
         hint = None
         if token.type in ("NAME", "NUMBER", "PRIMED_NAME", "LPAR") and "STAR" in expected:
             hint = "an operator is missing here: write a*b for a product"
+        elif token.type == "COMMA" and "RPAR" in expected:
+            hint = ("parentheses group one expression: write a vector with unit vectors "
+                    "(3*N.x + 4*N.y), or in an answer as its components in brackets, "
+                    "[a, b, c]")
         return Diagnostic(f"unexpected '{token}'", span, expected=describe(expected),
                           hint=hint)
     if chunk.unclosed is not None:

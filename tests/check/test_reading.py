@@ -29,6 +29,15 @@ def test_errors_point_into_the_answers_file():
     assert 'v = "a + b = c + * d"' in info.value.render()
 
 
+def test_a_vector_written_as_a_tuple_is_told_to_use_brackets():
+    sheet = parse_answers('[answers]\nH = "(a, 2*b, 0)"\n', "hw.toml")
+    with pytest.raises(DslSyntaxError) as info:
+        read(sheet.answers[0])
+    d = info.value.diagnostics[0]
+    assert (d.span.line, d.span.column) == (2, 8)
+    assert "[a, b, c]" in d.hint
+
+
 @pytest.mark.parametrize("text", ["a = b = c", "= 1", "1 ="])
 def test_malformed_equations(text):
     with pytest.raises(DslSyntaxError):

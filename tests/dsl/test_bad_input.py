@@ -53,6 +53,7 @@ CASES = [
     Case("syntax_implicit_product.dyn", "unexpected 'x'", 3, 16),
     Case("syntax_implicit_product.dyn", "unexpected 'x'", 3, 16, hint="for a product",
          id="syntax_implicit_product-hint"),
+    Case("syntax_tuple_vector.dyn", "unexpected ','", 3, 12, hint="with unit vectors"),
     Case("syntax_non_ascii_name.dyn", "unexpected character 'θ'", 1, 11, absent=("a*b",)),
     Case("syntax_unknown_statement.dyn", "unknown statement 'frme'", 3, 1,
          hint="did you mean 'frame'?"),
