@@ -106,3 +106,15 @@ def test_the_runner_sees_a_wrong_output():
                        "(N.z up).", "..."])
     assert not expected_pattern(["a", "b"]).match("a\nb\nc\n")
     assert expected_pattern(["a", "...", "c"]).match("a\nb\nc\n")
+
+
+def test_the_dsl_reference_lists_every_statement_of_the_grammar():
+    """Every statement the grammar knows (the keyword of each ``*_decl``/``*_stmt`` rule)
+    has its row in the DSL reference's table (issue 15: the reference covers every
+    statement)."""
+    grammar = (Path(dynsym.__file__).parent / "dsl" / "grammar.lark").read_text()
+    keywords = set(re.findall(r'^\w+_(?:decl|stmt): "(\w+)"', grammar, re.M))
+    assert len(keywords) > 20
+    table = (DOCS / "dsl.md").read_text().split("## Every statement", 1)[1]
+    listed = set(re.findall(r"^\| `(\w+)` \|", table, re.M))
+    assert keywords <= listed, sorted(keywords - listed)
