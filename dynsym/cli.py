@@ -75,8 +75,12 @@ def _derive(args) -> int:
 
 
 def _latex(args) -> int:
+    if args.output and not is_stdio(args.output) and Path(args.output).suffix.lower() == ".pdf":
+        # -o FILE.pdf: the document typeset there, its LaTeX beside it as FILE.tex
+        args.pdf, args.output = True, str(Path(args.output).with_suffix(".tex"))
     if args.pdf and (args.format != "latex" or not args.output or is_stdio(args.output)):
-        raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex)")
+        raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex "
+                          "or -o FILE.pdf)")
     if args.recursive and Path(name_of(args.file)).suffix.lower() != ".urdf":
         raise DynsymError(f"{name_of(args.file)}: --recursive writes a robot's (.urdf) "
                           "recursive dynamics")
@@ -448,7 +452,8 @@ def _parser() -> argparse.ArgumentParser:
                                  WRITERS, "latex",
                                  "a LaTeX document (default) or Markdown with $$ math")
     latex_cmd.add_argument("--pdf", action="store_true",
-                           help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex)")
+                           help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex; "
+                                "-o FILE.pdf does the same)")
     latex_cmd.add_argument("--recursive", action="store_true",
                            help="for a robot's .urdf: its recursive Newton-Euler and "
                                 "composite-rigid-body algorithms instead of the closed form")

@@ -172,6 +172,23 @@ def test_the_command_writes_the_tex_and_the_pdf(tmp_path):
     assert out.with_suffix(".pdf").read_bytes().startswith(b"%PDF")
 
 
+@needs_tex
+def test_an_output_named_pdf_is_typeset_with_its_tex_beside_it(tmp_path):
+    out = tmp_path / "solution.pdf"
+    problem = PROBLEMS / "ch1" / "ex1_10_particle_on_platform_rotating_frame.dyn"
+    assert main(["latex", str(problem), "-o", str(out)]) == EXIT_OK
+    assert out.read_bytes().startswith(b"%PDF")
+    assert out.with_suffix(".tex").read_text(encoding="utf-8").startswith(r"\documentclass")
+
+
+def test_markdown_cannot_be_typeset_as_a_pdf(tmp_path, capsys):
+    path = tmp_path / "slider.dyn"
+    path.write_text(SOURCE, encoding="utf-8")
+    assert main(["latex", str(path), "--format", "markdown", "-o",
+                 str(tmp_path / "x.pdf")]) == EXIT_INPUT
+    assert "--pdf needs the LaTeX format" in capsys.readouterr().err
+
+
 def test_the_command_prints_markdown(tmp_path, capsys):
     path = tmp_path / "slider.dyn"
     path.write_text(SOURCE, encoding="utf-8")
