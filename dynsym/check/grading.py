@@ -52,7 +52,7 @@ from ..errors import Diagnostic, DynsymError
 from .answers import AnswerSheet, decode, parse_answers, read_bounded
 from .checker import SHEET_SECONDS, check, check_in_child, check_timed, prepare
 from .reference import Reference
-from .sandbox import Budget, BudgetExceeded, run_many
+from .sandbox import Budget, BudgetExceeded, run_limited, run_many
 from .settings import Settings
 from .verdict import Report
 
@@ -137,16 +137,32 @@ def check_apart(reference: Reference, sheet: AnswerSheet, settings: Settings,
     return check(reference, sheet, settings, strict=False, memo=memo)
 
 
+def _sheet(data: bytes, student: str, settings: Settings) -> AnswerSheet:
+    return parse_answers(decode(data, student), student, settings.limits)
+
+
+def _sheet_in_child(data: bytes, student: str, settings: Settings) -> AnswerSheet:
+    """:func:`_sheet` in a limited child (a process that is not a student's own)."""
+    return run_limited(_sheet, (data, student, settings),
+                       replace(settings.budget, seconds=SHEET_SECONDS))
+
+
 def grade_submission(student: str, data: bytes, reference: Reference, settings: Settings,
-                     memo: dict | None = None, checker=check_in_child) -> Row:
+                     memo: dict | None = None, checker=check_in_child,
+                     read=_sheet_in_child) -> Row:
     """One student's row from the bytes of their answers file; nothing the file contains
     escapes it. ``memo`` keeps verdicts between files (an answer written alike by many
     students is checked once). ``checker`` checks the answers: by default in one limited
     child (:func:`~.checker.check_in_child`); :func:`~.checker.check_timed` in a process
-    that is itself a student's limited child; :func:`check_apart` when such a child died."""
+    that is itself a student's limited child; :func:`check_apart` when such a child died.
+    ``read`` reads the file: by default in a limited child too; in a student's child,
+    there (``_sheet``)."""
     try:
-        sheet = parse_answers(decode(data, student), student, settings.limits)
+        sheet = read(data, student, settings)
         return Row(student, checker(reference, sheet, settings, memo=memo))
+    except BudgetExceeded as exc:
+        return Row(student, error="unreadable submission: " + "; ".join(
+            d.message for d in exc.diagnostics))
     except DynsymError as exc:
         return Row(student, error="; ".join(d.message for d in exc.diagnostics))
     except (RecursionError, MemoryError, ValueError) as exc:
@@ -210,12 +226,12 @@ def _submission(path, limits) -> tuple[str, bytes | Row]:
 
 
 def grade_file(path, reference: Reference, settings: Settings,
-               memo: dict | None = None, checker=check_in_child) -> Row:
+               memo: dict | None = None, checker=check_in_child, read=_sheet_in_child) -> Row:
     """:func:`grade_submission` of the file at ``path`` (the student is its stem)."""
     student, data = _submission(path, settings.limits)
     if isinstance(data, Row):
         return data
-    return grade_submission(student, data, reference, settings, memo, checker)
+    return grade_submission(student, data, reference, settings, memo, checker, read)
 
 
 def student_budget(reference: Reference, settings: Settings) -> Budget:
@@ -229,7 +245,7 @@ def _graded_here(path: Path, reference: Reference, settings: Settings, memo: dic
                  checker) -> tuple[Row, dict]:
     """In a student's child: the row, and the verdicts found on the way."""
     known = set(memo)
-    row = grade_file(path, reference, settings, memo, checker)
+    row = grade_file(path, reference, settings, memo, checker, _sheet)
     return row, {key: v for key, v in memo.items() if key not in known}
 
 

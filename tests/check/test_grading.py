@@ -159,6 +159,21 @@ def test_a_student_whose_child_dies_is_graded_answer_by_answer(tmp_path, monkeyp
         == [(None, [True, True])] * 2
 
 
+def test_reading_a_file_outside_a_students_child_is_limited_too(monkeypatch):
+    """Where no student's child holds it (a Dask worker), the answers file is read in a
+    limited child of its own: a reading that never ends costs its row, not the worker."""
+    from .models import pendulum
+
+    def endless(*args):                      # (in this process it would end the test)
+        time.sleep(30)
+        raise AssertionError("the file was read without a limit")
+
+    monkeypatch.setattr(grading, "_sheet", endless)
+    monkeypatch.setattr(grading, "SHEET_SECONDS", 0.5)
+    row = grading.grade_submission("s1", b"[answers]\n", pendulum(), Settings())
+    assert row.error.startswith("unreadable submission: ")
+
+
 def test_grading_on_a_dask_cluster_gives_the_same_gradebook(graded):
     distributed = pytest.importorskip("dask.distributed")
     book, expected, _, folder = graded
