@@ -1,5 +1,11 @@
 """The initial state of a simulation: the ``initial`` line and ``--init`` values, the
-dependent rates solved from the constraints, and a state that breaks them refused.
+dependent coordinates and rates solved from the constraints, and a state that breaks them
+refused.
+
+Coordinates left out are solved first, from the configuration constraints (``C1``) with
+the given coordinates, by a least-squares search from several starting points: one
+position is taken, several are listed for the user to choose, none or one the constraints
+do not fix is refused.
 
 The constraints' residuals ``C1, C1', C2, ...`` (:attr:`OdeSystem.constraint_errors
 <dynsym.numeric.system.OdeSystem.constraint_errors>`) are linear in the speeds at
@@ -104,20 +110,28 @@ def _constraint_text(model: Model, name: str) -> str:
     return f"the constraint {name}{where}{level}"
 
 
+def _span_of(model: Model, name: str):
+    """Where the initial value of the state variable ``name`` belongs: the ``initial``
+    line, or without one the coordinate's or speed's declaration."""
+    if model.initial is not None:
+        return model.initial.span
+    declared = {c.name: c.span for c in (*model.coordinates, *model.speeds)}
+    return declared.get(name.rstrip("'"))
+
+
 def initial_problems(system, overrides: dict | None) -> list[Diagnostic]:
     """The state variables of ``system`` without an initial value (with constraints, only
     the coordinates: speeds left out are solved from them), or unknown names; at the
     ``initial`` line, or without one at the coordinates' and speeds' declarations."""
     model, names = system.model, system.state_names
     values = {**initial_values(model), **(overrides or {})}
-    # with constraints, speeds left out are solved: only the coordinates must be given
-    needed = {name: None for name in names[system.n_coordinates:]} \
-        if system.constraint_names else {}
-    if model.initial is not None:
-        spans = {name: model.initial.span for name in names}
-    else:
-        declared = {c.name: c.span for c in (*model.coordinates, *model.speeds)}
-        spans = {name: declared.get(name.rstrip("'")) for name in names}
+    # with constraints, speeds left out are solved; with configuration constraints,
+    # coordinates too (initial_state says when they do not fix them)
+    solved = names[system.n_coordinates:] if system.constraint_names else ()
+    if _configuration_rows(system):
+        solved = names
+    needed = dict.fromkeys(solved)
+    spans = {name: _span_of(model, name) for name in names}
     return incomplete({**needed, **values}, names, "state variables",
                       "the initial state lacks {}",
                       "add them to the initial line or give them, e.g. --init {}=0", spans)
@@ -143,6 +157,9 @@ def initial_state(system, overrides: dict | None, parameters: dict) -> list:
     y = [_number(values[name], parameters, name) if name in values else 0.0 for name in names]
     residuals = _residuals(system, [float(parameters.get(k, "nan")) for k in
                                     system.parameter_names]) if residual_names else (lambda y: [])
+    lacking = [i for i in range(n) if names[i] not in values]
+    if lacking:
+        y = _solved_coordinates(system, residuals, y, lacking)
     unknown = [i for i in range(n, len(names)) if names[i] not in values]
     if unknown:
         base = residuals(y)
@@ -168,6 +185,94 @@ def initial_state(system, overrides: dict | None, parameters: dict) -> list:
                  f"({', '.join(rates)}) to have it solved from the others"
             if rates else "give coordinates that satisfy it"))
     return y
+
+
+#: Starting points of the search for coordinates fixed by configuration constraints.
+STARTS = 24
+#: Residual (relative to the scale of the state) below which a root is taken.
+ROOT_TOLERANCE = 1e-10
+
+
+def _configuration_rows(system) -> list[int]:
+    """Indices, among the residuals, of those at configuration level (``C1``, not
+    ``C1'``)."""
+    model = system.model
+    return [i for i, name in enumerate(system.constraint_names)
+            if not name.endswith("'")
+            and model.constraints[int(name[1:]) - 1].kind == "configuration"]
+
+
+def _solved_coordinates(system, residuals, y: list, lacking: list[int]) -> list:
+    """``y`` with the coordinates ``lacking`` (indices) solved from the configuration
+    constraints, the others as given: searched from :data:`STARTS` starting points (the
+    given value 0 first, then seeded random ones over signed ranges); refused when no
+    state satisfies them, when they do not fix a coordinate (their Jacobian in the
+    lacking ones is of lower rank at the root), or when they allow several states (the
+    roots listed, to choose one)."""
+    import numpy as np
+    from scipy.optimize import least_squares
+
+    rows = _configuration_rows(system)
+    names = [system.state_names[i] for i in lacking]
+    span = _span_of(system.model, names[0])
+    if len(rows) < len(lacking):
+        raise ModelError(Diagnostic(
+            "the initial state lacks " + ", ".join(names), span,
+            hint=f"{len(rows)} configuration constraint"
+                 f"{'s fix' if len(rows) != 1 else ' fixes'} at most {len(rows)} "
+                 f"coordinate{'s' if len(rows) != 1 else ''}: give the others, e.g. "
+                 f"--init {names[0]}=0"))
+    scale = max([1.0] + [abs(v) for v in y])
+
+    def g(x):
+        trial = list(y)
+        for i, v in zip(lacking, x):
+            trial[i] = float(v)
+        values = residuals(trial)
+        return np.array([values[r].real for r in rows])
+
+    rng = np.random.default_rng(0)
+    starts = [np.zeros(len(lacking))] + [rng.uniform(-3, 3, len(lacking)) * scale
+                                         for _ in range(STARTS - 1)]
+    roots: list = []
+    for start in starts:
+        found = least_squares(g, start, xtol=1e-14, ftol=1e-14, gtol=1e-14)
+        if np.linalg.norm(g(found.x)) > ROOT_TOLERANCE * scale:
+            continue
+        if not any(np.allclose(found.x, r, atol=1e-7 * scale) for r in roots):
+            roots.append(found.x)
+    if not roots:
+        raise ModelError(Diagnostic(
+            f"the initial state lacks {', '.join(names)}, and no value satisfies the "
+            "configuration constraints with the coordinates given", span,
+            hint="check the given coordinates, or give every coordinate"))
+    if np.linalg.matrix_rank(_jacobian(g, roots[0]), tol=1e-8 * scale) < len(lacking):
+        raise ModelError(Diagnostic(
+            "the initial state lacks " + ", ".join(names), span,
+            hint="the configuration constraints do not fix "
+                 f"{'it' if len(names) == 1 else 'them'}: give "
+                 f"{'it' if len(names) == 1 else 'them'}, e.g. --init {names[0]}=0"))
+    if len(roots) > 1:
+        choices = " or ".join(", ".join(f"{n} = {v:.6g}" for n, v in zip(names, r))
+                              for r in sorted(roots, key=lambda r: tuple(r))[:4])
+        raise ModelError(Diagnostic(
+            f"the initial state lacks {', '.join(names)}: the configuration constraints "
+            f"allow {choices}{' or more' if len(roots) > 4 else ''}", span,
+            hint=f"choose one, e.g. --init {names[0]}={sorted(roots, key=tuple)[0][0]:.6g}"))
+    for i, v in zip(lacking, roots[0]):
+        y[i] = float(v)
+    return y
+
+
+def _jacobian(g, x, step: float = 1e-7):
+    """``dg/dx`` at ``x`` by central differences."""
+    import numpy as np
+    columns = []
+    for j in range(len(x)):
+        dx = np.zeros(len(x))
+        dx[j] = step * max(1.0, abs(x[j]))
+        columns.append((g(x + dx) - g(x - dx)) / (2 * dx[j]))
+    return np.array(columns).T
 
 
 def _given(overrides) -> str:

@@ -74,3 +74,41 @@ def test_a_cached_run_checks_the_initial_state_too(tmp_path, monkeypatch, capsys
     assert main(["simulate", str(path), "--t-end", "1"]) == EXIT_OK
     assert main(["simulate", str(path), "--t-end", "1", "--init", "y'=0.7"]) == EXIT_INPUT
     assert "its residual is 0.7, not 0" in capsys.readouterr().err
+
+
+#: A bead on the wire y = x^2 (its height fixed by its abscissa), under gravity.
+WIRE = """
+constants m = 1, g = 9.81
+coordinates x, y
+frame N
+point O
+point P = O + x*N.x + y*N.y
+particle P, mass m
+gravity -g*N.y
+constraint y = x^2
+"""
+
+
+def test_a_coordinate_the_configuration_constraints_fix_is_solved():
+    tr = simulate(dynsym.parse(WIRE + "initial x = -0.7, x' = 1.2\n"), 1.0, samples=3)
+    assert tr["y"][0] == pytest.approx(0.49, rel=1e-12)
+    assert tr["y'"][0] == pytest.approx(2 * -0.7 * 1.2, rel=1e-10)          # y' = 2 x x'
+    assert tr.constraint_error < 1e-8
+
+
+def test_several_positions_the_constraints_allow_are_listed_to_choose_from():
+    model = dynsym.parse(CARTESIAN_PENDULUM + "initial x = 0.6, x' = 0.4\n")
+    with pytest.raises(ModelError, match=r"the initial state lacks y: the configuration "
+                                         r"constraints allow y = -0\.8 or y = 0\.8"
+                                         r"(.|\n)*--init y=-0\.8"):
+        simulate(model, 1.0, {"m": 1, "g": 9.81, "l": 1})
+
+
+def test_coordinates_the_constraints_cannot_fix_are_asked_for():
+    model = dynsym.parse(CARTESIAN_PENDULUM + "initial x' = 0.4\n")
+    with pytest.raises(ModelError, match=r"lacks x, y(.|\n)*1 configuration constraint "
+                                         r"fixes at most 1 coordinate"):
+        simulate(model, 1.0, {"m": 1, "g": 9.81, "l": 1})
+    beyond = dynsym.parse(CARTESIAN_PENDULUM + "initial x = 3, x' = 0.4\n")
+    with pytest.raises(ModelError, match="no value satisfies the configuration constraints"):
+        simulate(beyond, 1.0, {"m": 1, "g": 9.81, "l": 1})
