@@ -65,6 +65,7 @@ def _candidates(expr):
     if ops <= FULL_SIMPLIFY_OPS:
         simplified = sp.simplify(expr)
         yield simplified
+        yield sp.factor(simplified)      # (simplify keeps x**2 - 2*x*y + y**2 expanded)
         if simplified.is_number and simplified.has(sp.sqrt(2).func):
             yield sp.simplify(sp.sqrtdenest(simplified))
 
