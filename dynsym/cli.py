@@ -70,6 +70,10 @@ def _derive(args) -> int:
         results = derive(model, simplify=not args.raw, method=args.method, explain=args.explain)
     with phase("writing the report"):
         report = formats[args.format](results)
+    if not report.strip():
+        print(f"{name_of(args.file)}: nothing to derive: the file asks no find, solve, impact "
+              "or eom (add one, e.g. eom kane; or run dynsym simulate, linearize or "
+              "eigenvalues on it)", file=sys.stderr)
     _emit(report, args.output)
     return EXIT_OK
 

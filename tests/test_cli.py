@@ -219,3 +219,15 @@ def test_a_big_robot_is_told_its_closed_form_is_slow(tmp_path, capsys, monkeypat
     assert "shoulder''" in out
     assert f"{path}: a robot of 1 joints: its closed form is slow to derive" in err
     assert "dynsym simulate --recursive, dynsym latex --recursive" in err
+
+
+def test_a_file_that_asks_nothing_says_so(tmp_path, capsys):
+    path = tmp_path / "quiet.dyn"
+    path.write_text("constants m\ncoordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+                    "particle P, mass m\n", encoding="utf-8")
+    assert main(["derive", str(path)]) == 0
+    captured = capsys.readouterr()
+    assert captured.out.strip() == ""
+    assert f"{path}: nothing to derive" in captured.err
+    assert main(["derive", str(path), "--format", "json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"finds": []}
