@@ -339,3 +339,10 @@ def test_the_autograder_bundles_a_problem_from_a_dash(tmp_path, stdin, capsys):
 def test_serve_refuses_a_dash_for_its_folder(capsys):
     assert main(["serve", "-", "--open"]) == EXIT_INPUT
     assert capsys.readouterr().err == "error: -: not a folder of problems\n"
+
+
+def test_simulate_reads_a_dash(stdin, cache, capsys):
+    stdin(PENDULUM.encode())
+    assert main(["simulate", "-", "--t-end", "0.2", "--samples", "3", "--format", "json",
+                 "--backend", "lambdify", "--no-progress"]) == EXIT_OK
+    assert json.loads(capsys.readouterr().out)["t_end"] == 0.2
