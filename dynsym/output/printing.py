@@ -181,9 +181,14 @@ class DotLatexPrinter(LatexPrinter):
         return super()._print_Function(expr, exp)
 
     def _print_Derivative(self, expr):
+        """A coordinate's rates with dots, ``\\dot{\\theta}``; a coordinate named by a
+        word (a robot's ``shoulder``) with primes, ``\\mathrm{shoulder}'``, since a dot
+        over the middle of a word reads as an accent on one of its letters."""
         if is_time_function(expr.expr):
             name = self._print(sp.Symbol(str(expr.expr.func)))
             order = order_of(expr)
+            if name.startswith(r"\mathrm{") and order <= 3:
+                return name + "'" * order
             if order in _DOTS:
                 return f"{_DOTS[order]}{{{name}}}"
             return f"{name}^{{({order})}}"

@@ -44,6 +44,9 @@ def test_text(expr, expected):
     (D(x) ** 2, r"\dot{x}^{2}"),
     (th ** 2, r"\theta^{2}"),
     (coordinate("q_A"), r"q_{A}"),
+    # a coordinate named by a word: primes (a dot over a word reads as an accent)
+    (D(coordinate("shoulder")), r"\mathrm{shoulder}'"),
+    (D(coordinate("elbow_1"), 2) ** 2, r"\mathrm{elbow}_{1}''^{2}"),
 ])
 def test_latex_dot_notation(expr, expected):
     assert latex(expr) == expected

@@ -24,7 +24,7 @@ def test_the_document_writes_every_joint_force_and_mass_matrix_entry():
         label = r"\tau_{" + shown[name] + "} &= "
         assert sum(line.startswith(label) for line in doc.splitlines()) == 1, label
     assert sum(line.startswith("M_{") for line in doc.splitlines()) == 6    # upper triangle
-    assert rf"\dot{{{shown['shoulder']}}}" in doc and rf"\ddot{{{shown['slide']}}}" in doc
+    assert f"{shown['shoulder']}'" in doc and f"{shown['slide']}''" in doc   # words: primes
 
 
 @pytest.mark.skipif(shutil.which("pdflatex") is None,
