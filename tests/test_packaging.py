@@ -133,6 +133,8 @@ def test_the_metadata_is_complete():
     assert project["authors"] and "Operating System :: POSIX :: Linux" in project["classifiers"]
     assert not any(c.startswith("License ::") for c in project["classifiers"])   # PEP 639
     assert (ROOT / "dynsym" / "py.typed").is_file()
+    # no invented address: none until the project has a public one, and the reason is said
+    assert "urls" in project or "[project.urls]" in (ROOT / "CONTRIBUTING.md").read_text()
 
 
 @dataclass(frozen=True)
