@@ -1,12 +1,19 @@
-"""Every notebook under notebooks/ executes without error (outputs are not kept in git), and
-shows the key results of its worked examples: each executed notebook's outputs are read back
-(the ``text/plain`` of the results it displays, the lines it prints) and the values checked
-against the seed catalogue's verified answers (``Ex 1.2`` etc. below) at random signed
-points."""
+"""Every notebook under notebooks/ executes without error, its stored outputs are those it
+shows when executed again (so that it reads as it runs where it is read without running,
+such as a repository's page), and it shows the key results of its worked examples: each
+executed notebook's outputs are read back (the ``text/plain`` of the results it displays,
+the lines it prints) and the values checked against the seed catalogue's verified answers
+(``Ex 1.2`` etc. below) at random signed points.
+
+The stored outputs are written by ``python -m tests.test_notebooks`` (from the checkout,
+with the checkout on ``PYTHONPATH``): every notebook executed again, in place."""
 
 from __future__ import annotations
 
+import base64
 import functools
+import io
+import math
 import random
 import re
 from pathlib import Path
@@ -15,6 +22,7 @@ import nbformat
 import pytest
 import sympy as sp
 from nbclient import NotebookClient
+from PIL import Image
 from sympy.core.function import AppliedUndef
 
 #: The notebooks are executed once per worker: these tests and the documentation site's
@@ -28,10 +36,47 @@ NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.i
 def executed(name: str):
     path = next(p for p in NOTEBOOKS if p.name == name)
     notebook = nbformat.read(path, as_version=4)
-    assert not any(cell.get("outputs") for cell in notebook.cells if cell.cell_type == "code")
-    NotebookClient(notebook, timeout=600, kernel_name="python3",
+    # each cell's outputs are replaced as it runs; no timestamps: the notebook is stored
+    NotebookClient(notebook, timeout=600, kernel_name="python3", record_timing=False,
                    resources={"metadata": {"path": str(path.parent)}}).execute()
     return notebook
+
+
+#: A number in shown text, compared with a tolerance: the last digits of a simulation's
+#: figures (an energy drift of 1e-13) depend on the floating-point library and compiler.
+NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?\d+[eE][-+]?\d+")
+
+
+def shown(notebook) -> list:
+    """What each code cell shows, to compare: per output its kind, stream, formats, text
+    with the numbers taken out (and the numbers), and the pixel size of an image (its
+    bytes depend on matplotlib's and FreeType's versions)."""
+    cells = []
+    for cell in (c for c in notebook.cells if c.cell_type == "code"):
+        outputs = []
+        for output in cell.get("outputs", []):
+            data = output.get("data", {})
+            texts = [output.get("text", "")] + [data[k] for k in sorted(data)
+                                                  if k.startswith("text/")]
+            image = data.get("image/png")
+            outputs.append((output.output_type, output.get("name"), sorted(data),
+                            [NUMBER.sub("#", t) for t in texts],
+                            [float(n) for t in texts for n in NUMBER.findall(t)],
+                            image and Image.open(io.BytesIO(base64.b64decode(image))).size))
+        cells.append(outputs)
+    return cells
+
+
+def same_outputs(stored: list, fresh: list) -> bool:
+    """``shown`` of two notebooks: the same but for numbers within 1e-6 (relative) or
+    1e-9 (absolute)."""
+    def numbers_apart(a, b):
+        return len(a) != len(b) or not all(
+            math.isclose(x, y, rel_tol=1e-6, abs_tol=1e-9) for x, y in zip(a, b))
+    return len(stored) == len(fresh) and all(
+        len(s) == len(f) and all(x[:4] == y[:4] and x[5] == y[5] and not numbers_apart(x[4], y[4])
+                                 for x, y in zip(s, f))
+        for s, f in zip(stored, fresh))
 
 
 def shown_text(notebook) -> str:
@@ -158,6 +203,27 @@ def test_notebook_executes(path):
     assert executed(path.name).cells
 
 
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_the_stored_outputs_are_those_shown_when_executed(path):
+    stored = shown(nbformat.read(path, as_version=4))
+    fresh = shown(executed(path.name))
+    assert same_outputs(stored, fresh), (
+        f"{path.name}: its stored outputs are stale; store them again with "
+        "`PYTHONPATH=. python -m tests.test_notebooks`")
+
+
+def test_outputs_compare_numbers_loosely_and_the_rest_exactly():
+    def notebook(*texts):
+        cells = [nbformat.v4.new_code_cell(outputs=[nbformat.v4.new_output(
+            "stream", name="stdout", text=text)]) for text in texts]
+        return shown(nbformat.v4.new_notebook(cells=cells))
+    drift = notebook("energy drift over 2 s: 1.75e-13\n", "x = 0.5")
+    assert same_outputs(drift, notebook("energy drift over 2 s: 2.1e-13\n", "x = 0.5"))
+    assert not same_outputs(drift, notebook("energy drift over 3 s: 1.75e-13\n", "x = 0.5"))
+    assert not same_outputs(drift, notebook("energy drift over 2 s: 1.75e-13\n", "x = 0.6"))
+    assert not same_outputs(drift, notebook("energy drift over 2 s: 1.75e-13\n"))
+
+
 @pytest.mark.parametrize("name", sorted(KEY_RESULTS))
 def test_notebook_shows_the_catalogue_values(name):
     text = shown_text(executed(name))
@@ -202,3 +268,9 @@ def test_results_display_as_latex_and_figures_as_images():
     assert images >= 5
     sources = "\n".join(c.source for p in NOTEBOOKS for c in executed(p.name).cells)
     assert "solve_ivp" not in sources and sources.count(".simulate(") >= 3
+
+
+if __name__ == "__main__":
+    for notebook_path in NOTEBOOKS:
+        nbformat.write(executed(notebook_path.name), notebook_path)
+        print(f"stored the outputs of {notebook_path.name}")
