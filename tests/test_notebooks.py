@@ -67,16 +67,18 @@ def shown(notebook) -> list:
     return cells
 
 
+def _same_output(stored: tuple, fresh: tuple) -> bool:
+    numbers, other = stored[4], fresh[4]
+    return (stored[:4] == fresh[:4] and stored[5] == fresh[5] and len(numbers) == len(other)
+            and all(math.isclose(x, y, rel_tol=1e-6, abs_tol=1e-9)
+                    for x, y in zip(numbers, other)))
+
+
 def same_outputs(stored: list, fresh: list) -> bool:
     """``shown`` of two notebooks: the same but for numbers within 1e-6 (relative) or
     1e-9 (absolute)."""
-    def numbers_apart(a, b):
-        return len(a) != len(b) or not all(
-            math.isclose(x, y, rel_tol=1e-6, abs_tol=1e-9) for x, y in zip(a, b))
     return len(stored) == len(fresh) and all(
-        len(s) == len(f) and all(x[:4] == y[:4] and x[5] == y[5] and not numbers_apart(x[4], y[4])
-                                 for x, y in zip(s, f))
-        for s, f in zip(stored, fresh))
+        len(s) == len(f) and all(map(_same_output, s, f)) for s, f in zip(stored, fresh))
 
 
 def shown_text(notebook) -> str:

@@ -21,7 +21,6 @@ import re
 import shutil
 import subprocess
 import sys
-import sysconfig
 import tarfile
 import tomllib
 import zipfile
@@ -169,7 +168,8 @@ def dist(tmp_path_factory) -> Built:
 def test_the_build_prints_no_warning(dist):
     """Neither setuptools' banners ("Package would be ignored" for data folders reached
     through the manifest) nor the manifest's ``warning:`` lines."""
-    warnings = [line for line in dist.log.splitlines() if re.search("warn|!!", line, re.I)]
+    warnings = [line for line in dist.log.splitlines()
+                if re.search("warn|!!", line, re.IGNORECASE)]
     assert not warnings, "\n".join(warnings)
 
 
