@@ -120,17 +120,17 @@ def _robot_document(args) -> str:
 def _convert(args) -> int:
     from .build.robot_text import joint_torques, robot_dsl
     from .build.urdf import read_urdf
-    if Path(args.file).suffix.lower() != ".urdf":
+    if not is_stdio(args.file) and Path(args.file).suffix.lower() != ".urdf":
         raise DynsymError(f"{args.file}: dynsym convert reads a robot's .urdf file")
-    robot = read_urdf(Path(args.file).read_bytes(), args.file, args.weld)
-    _emit(robot_dsl(robot, Path(args.file).name, joint_torques(robot, args.torque)),
-          args.output)
+    robot = read_urdf(read_bytes(args.file), name_of(args.file), args.weld)
+    source = name_of(args.file) if is_stdio(args.file) else Path(args.file).name
+    _emit(robot_dsl(robot, source, joint_torques(robot, args.torque)), args.output)
     return EXIT_OK
 
 
 def _convert_parser(commands) -> None:
     cmd = commands.add_parser("convert", help="write a URDF robot as a DSL file")
-    cmd.add_argument("file", help="a robot's .urdf file")
+    cmd.add_argument("file", help="a robot's .urdf file (- reads standard input)")
     cmd.add_argument("-o", "--output", help="write the DSL to this file (.dyn)")
     cmd.add_argument("--torque", action="append", default=[], metavar="JOINT=EXPR",
                      help="a joint's torque (force, prismatic) as an expression of the "
@@ -268,8 +268,9 @@ def _grade(args) -> int:
     from .check.grading import grade, write
     from .check.lms import write_format
     show = args.progress or (args.progress is None and sys.stderr.isatty())
-    book = grade(args.file, args.submissions, args.settings, args.jobs,
-                 scheduler=args.scheduler, progress=progress_bar() if show else None)
+    book = grade(name_of(args.file), args.submissions, args.settings, args.jobs,
+                 scheduler=args.scheduler, progress=progress_bar() if show else None,
+                 data=read_bytes(args.file) if is_stdio(args.file) else None)
     if args.format not in ("text", "json"):
         written = write_format(book, args.format, args.output, Path(args.file).stem)
         print(f"graded {len(book.rows)} entries: {written}")
@@ -291,7 +292,7 @@ def _grade(args) -> int:
 
 def _grade_parser(commands) -> None:
     cmd = commands.add_parser("grade", help="grade a folder of answers files, one per student")
-    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
     cmd.add_argument("submissions", help="a folder of answers files (*.toml)")
     cmd.add_argument("--settings", help="the instructor's check file")
     cmd.add_argument("--jobs", type=int,
@@ -318,7 +319,7 @@ def _autograder(args) -> int:
 
 def _autograder_parser(commands) -> None:
     cmd = commands.add_parser("autograder", help="write a Gradescope autograder bundle")
-    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
     cmd.add_argument("-o", "--output", required=True, help="the bundle's folder")
     cmd.set_defaults(run=_autograder)
 
@@ -335,8 +336,10 @@ def _sweep(args) -> int:
     write_table(table, args.output)
     failed = sum(status != "ok" for status in table["status"])
     where = "standard output" if is_stdio(args.output) else args.output
-    print(f"{len(table['status'])} simulations, {failed} failed: {where}",
-          file=sys.stderr if is_stdio(args.output) else sys.stdout)
+    summary = (json.dumps({"simulations": len(table["status"]), "failed": failed,
+                           "output": where}, indent=2) if args.format == "json"
+               else f"{len(table['status'])} simulations, {failed} failed: {where}")
+    print(summary, file=sys.stderr if is_stdio(args.output) else sys.stdout)
     return EXIT_OK
 
 
@@ -363,6 +366,9 @@ def _sweep_parser(commands) -> None:
     cmd.add_argument("--atol", type=float, default=1e-8)
     cmd.add_argument("-o", "--output", required=True,
                      help="the table: .parquet (needs pyarrow) or .csv (- prints the CSV)")
+    cmd.add_argument("--format", choices=("text", "json"), default="text",
+                     help="the summary as a line of text or as JSON (on standard error "
+                          "when the table goes to standard output)")
     cmd.add_argument("--jobs", type=int, default=None,
                      help="processes running simulations (default: all CPUs)")
     cmd.add_argument("--scheduler", help="run on the Dask cluster of this scheduler "

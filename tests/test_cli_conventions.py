@@ -237,3 +237,45 @@ def test_no_progress_switches_the_phases_off(tmp_path, monkeypatch, capsys):
     for flag in (["--no-progress"], ["--progress"], []):
         assert main(["derive", str(tmp_path / "arm.dyn"), *flag]) == EXIT_OK
     assert asked == [{"show": False}, {"show": True}, {}]   # {}: shown on a terminal only
+
+
+URDF = (ROOT / "tests" / "build" / "urdf" / "arm3.urdf").read_bytes()
+LEVEL = PENDULUM + "instant S: theta = -pi/2, theta' = 0\n"
+#: command -> (its arguments after the ``-`` standard input stands for, what it reads
+#: there, a line of what it then prints or writes): every command that reads a file.
+FROM_STDIN = {
+    "derive": ([], ARM, "vel(P, N)"),
+    "latex": (["--format", "markdown"], PENDULUM, "$$"),
+    "eigenvalues": (["S", "--format", "json"], LEVEL, '"status": "neutral"'),
+    "linearize": (["S", "--format", "json"], LEVEL, '"states"'),
+    "simulate": (["--t-end", "0.1", "--samples", "3", "--no-progress"], PENDULUM, "energy"),
+    "check": (["--answers", "{tmp}/ada.toml"], GRADED, "v: "),
+    "grade": (["{tmp}", "-o", "{tmp}/out", "--jobs", "1", "--no-progress"], GRADED,
+              "graded 1 submissions"),
+    "autograder": (["-o", "{tmp}/bundle"], GRADED, "autograder bundle"),
+    "code": (["--lang", "python"], PENDULUM, "Standalone simulator of <stdin>"),
+    "convert": ([], URDF, "coordinates"),
+    "sweep": (["--set", "m=1:2:2", "-o", "{tmp}/study.csv", "--t-end", "0.1", "--samples",
+               "3", "--no-progress", "--format", "json"], PENDULUM, '"simulations": 2'),
+}
+
+
+def test_every_command_that_reads_a_file_is_listed():
+    commands = _parser()._subparsers._group_actions[0].choices
+    reading = {name for name, cmd in commands.items()
+               if any(a.dest == "file" for a in cmd._actions)}
+    assert reading == set(FROM_STDIN)
+
+
+@pytest.mark.parametrize("command", sorted(FROM_STDIN))
+def test_a_dash_reads_standard_input_on_every_command(command, stdin, cache, tmp_path,
+                                                      capsys):
+    arguments, data, shown = FROM_STDIN[command]
+    (tmp_path / "ada.toml").write_text("[answers]\nv = \"x'*N.x\"\n")
+    stdin(data if isinstance(data, bytes) else data.encode())
+    status = main([command, "-", *(a.format(tmp=tmp_path) for a in arguments)])
+    out, err = capsys.readouterr()
+    assert status in (EXIT_OK, 1), err               # check: 1 when an answer is wrong
+    assert shown in out, out[-2000:]
+    if command == "autograder":
+        assert (tmp_path / "bundle" / "problem.dyn").read_text() == GRADED

@@ -23,6 +23,7 @@ import shutil
 import tomllib
 from pathlib import Path
 
+from ..streams import is_stdio, read_bytes
 from ..version import __version__
 from .settings import settings_path
 
@@ -77,13 +78,14 @@ def _project() -> str:
 
 def write_bundle(problem, folder) -> Path:
     """Write the autograder bundle of ``problem`` (and its ``.check.toml``, if any) into
-    ``folder``; return the folder."""
+    ``folder``; return the folder. ``problem`` ``-`` is read from standard input (no
+    settings file beside it)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(problem, folder / "problem.dyn")
-    settings = settings_path(problem)
+    (folder / "problem.dyn").write_bytes(read_bytes(problem))
+    settings = None if is_stdio(problem) else settings_path(problem)
     flag = ""
-    if settings.is_file():
+    if settings is not None and settings.is_file():
         shutil.copyfile(settings, folder / "problem.check.toml")
         flag = '--settings "$source/problem.check.toml"'
     source = folder / "dynsym-src"

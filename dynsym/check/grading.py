@@ -312,7 +312,8 @@ def _on_dask(found, reference: Reference, settings: Settings, scheduler, rows: d
 
 
 def grade(problem, submissions, settings=None, jobs: int | None = None,
-          pattern: str = "*.toml", scheduler=None, progress=None) -> Gradebook:
+          pattern: str = "*.toml", scheduler=None, progress=None,
+          data: bytes | None = None) -> Gradebook:
     """Grade every ``pattern`` file (in any case) of the folder ``submissions``; every
     other entry but hidden ones gets a row saying why it was not graded.
 
@@ -331,6 +332,9 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
         instead (needs the ``dask`` extra).
     progress : callable, optional
         Called with the fraction of the submissions graded so far, as students finish.
+    data : bytes, optional
+        The problem file's bytes when the caller has read them (standard input):
+        ``problem`` then only names it.
 
     Returns
     -------
@@ -355,7 +359,7 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
         raise DynsymError(Diagnostic(
             f"{folder}: no answers file to grade ({len(entries)} other entries)",
             expected=f"one {pattern} file per student"))
-    reference, chosen = prepare(problem, settings)
+    reference, chosen = prepare(problem, settings, data)
     done: dict[int, Row] = {}
 
     def tick() -> None:
