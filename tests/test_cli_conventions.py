@@ -78,6 +78,20 @@ def test_every_command_takes_output_and_progress():
     assert all("--no-progress" in commands[name]._option_string_actions for name in reporting)
 
 
+#: The commands that print a summary or a report (the others write a file, a document,
+#: a script, a bundle, or serve pages).
+SUMMARIES = ("derive", "check", "grade", "simulate", "eigenvalues", "linearize", "sweep",
+             "examples")
+
+
+def test_every_summary_can_be_json():
+    commands = _parser()._subparsers._group_actions[0].choices
+    assert [name for name in SUMMARIES
+            if "json" not in commands[name]._option_string_actions["--format"].choices] == []
+    quiet = {"latex", "autograder", "code", "convert", "completion", "serve"}
+    assert set(commands) == set(SUMMARIES) | quiet          # a new command is placed
+
+
 def test_simulate_output_old_spelling_and_csv_on_standard_output(pend, cache, tmp_path, capsys):
     old, new = tmp_path / "old.csv", tmp_path / "new.csv"
     argv = ["simulate", str(pend), "--t-end", "1", "--samples", "11", "--no-progress"]
