@@ -45,3 +45,9 @@ def test_the_links_lead_to_files():
     assert len(targets) >= 10
     missing = [t for t in targets if not (ROOT / t).exists()]
     assert not missing, missing
+
+
+def test_the_readme_is_short():
+    """What it is for -- the two commands, a short example, links -- the reference being
+    in docs/ (issue 15: the former README was 427 lines without a table of contents)."""
+    assert len(README.splitlines()) <= 100
