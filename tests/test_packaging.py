@@ -49,12 +49,13 @@ def git_files() -> list[str]:
     """The files git holds in this checkout (as they are in the work tree: a file deleted
     there is left out); the packaging tests are skipped outside a git checkout (such as
     the unpacked sdist), since the sdist is checked against git's list."""
+    if not (ROOT / ".git").exists():
+        pytest.skip(f"{ROOT} is not a git checkout: the sdist is checked against git's list")
     if shutil.which("git") is None:
         pytest.skip("git is not installed: the sdist is checked against git's file list")
     listed = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True,
                             text=True)
-    if listed.returncode != 0:
-        pytest.skip(f"{ROOT} is not a git checkout: the sdist is checked against git's list")
+    assert listed.returncode == 0, listed.stderr
     return [name for name in listed.stdout.split("\0")
             if name and os.path.lexists(ROOT / name)]
 
