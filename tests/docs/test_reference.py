@@ -1,6 +1,7 @@
 """The DSL reference is complete (issue 15, item 1: "every statement and query"): each
-statement of the grammar and each function of the query table is named on a page of the
-documentation: starting a line of an example or a span in backticks, or called."""
+function of the query table is named on a page of the documentation, starting a line of
+an example or a span in backticks, or called (the statements have their table in the DSL
+reference: ``tests/docs/test_examples.py``)."""
 
 from __future__ import annotations
 
@@ -11,25 +12,11 @@ from dynsym.queries.functions import FUNCTIONS
 
 ROOT = Path(__file__).resolve().parents[2]
 PAGES = "\n".join(p.read_text(encoding="utf-8") for p in (ROOT / "docs").glob("*.md"))
-GRAMMAR = (ROOT / "dynsym" / "dsl" / "grammar.lark").read_text(encoding="utf-8")
-
-
-def statement_keywords(grammar: str) -> list[str]:
-    """The keyword each alternative of the grammar's ``statement`` rule starts with."""
-    alternatives = re.search(r"^\?statement:(.*?)\n\n", grammar, re.S | re.M).group(1)
-    return [re.search(rf'^{rule}: "(\w+)"', grammar, re.M).group(1)
-            for rule in re.findall(r"\w+", alternatives)]
 
 
 def named(word: str, text: str) -> bool:
     """``word`` starts a line or a span in backticks, or is called."""
     return bool(re.search(rf"^{word}\b|`{word}\b|\b{word}\(", text, re.M))
-
-
-def test_every_statement_is_documented():
-    keywords = statement_keywords(GRAMMAR)
-    assert {"constants", "find", "solve", "inputs", "impact", "units", "check"} <= set(keywords)
-    assert [k for k in keywords if not named(k, PAGES)] == []
 
 
 def test_every_query_function_is_documented():
