@@ -281,15 +281,35 @@ def test_every_command_that_reads_a_file_is_listed():
     assert reading == set(FROM_STDIN)
 
 
+#: The commands among them whose ``-o`` names a file (grade's and autograder's a folder,
+#: sweep's summary gives way to a table on standard output: tested with simulate's).
+TO_STDOUT = {"derive", "latex", "eigenvalues", "linearize", "check", "code", "convert"}
+
+
 @pytest.mark.parametrize("command", sorted(FROM_STDIN))
 def test_a_dash_reads_standard_input_on_every_command(command, stdin, cache, tmp_path,
-                                                      capsys):
+                                                      capsys, monkeypatch):
     arguments, data, shown = FROM_STDIN[command]
+    monkeypatch.chdir(tmp_path)
     (tmp_path / "ada.toml").write_text("[answers]\nv = \"x'*N.x\"\n")
     stdin(data if isinstance(data, bytes) else data.encode())
-    status = main([command, "-", *(a.format(tmp=tmp_path) for a in arguments)])
+    printed = ["-o", "-"] if command in TO_STDOUT else []
+    status = main([command, "-", *(a.format(tmp=tmp_path) for a in arguments), *printed])
     out, err = capsys.readouterr()
     assert status in (EXIT_OK, 1), err               # check: 1 when an answer is wrong
     assert shown in out, out[-2000:]
+    assert not (tmp_path / "-").exists()
     if command == "autograder":
         assert (tmp_path / "bundle" / "problem.dyn").read_text() == GRADED
+
+
+def test_a_sweeps_table_on_standard_output_and_its_summary_beside_it(pend, cache, tmp_path,
+                                                                     capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", str(pend), "--set", "m=1:2:2", "-o", "-", "--t-end", "0.1",
+                 "--samples", "3", "--no-progress", "--format", "json"]) == EXIT_OK
+    out, err = capsys.readouterr()
+    rows = list(csv.DictReader(io.StringIO(out)))
+    assert [float(row["m"]) for row in rows] == [1.0, 2.0]
+    assert json.loads(err) == {"simulations": 2, "failed": 0, "output": "standard output"}
+    assert not (tmp_path / "-").exists()
