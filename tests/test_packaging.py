@@ -265,11 +265,12 @@ def test_the_installed_command_lists_copies_and_derives_the_examples(venv, tmp_p
 
 
 #: Run from the unpacked sdist: a file of each kind of data the tests read from the tree --
-#: the README, the DSL's bad-input and bad-unit folders, a documentation page, a worked
-#: example of problems/, the URDF folder -- and the doctests of one subpackage.
+#: the README, the DSL's bad-input and bad-unit folders, a documentation page, every
+#: worked example of problems/ (its statement), the URDF folder -- and the doctests of one
+#: subpackage.
 SDIST_RUNS = ["tests/test_readme.py", "tests/dsl/test_bad_input.py",
               "tests/dsl/test_bad_units.py", "tests/check/test_settings.py",
-              "tests/kinematics/test_rolling.py", "tests/build/test_urdf.py",
+              "tests/output/test_statement.py", "tests/build/test_urdf.py",
               "tests/test_cli_conventions.py::test_examples_list_print_and_copy",
               "dynsym/dsl"]
 #: Collected, not run: it derives every worked example while it is collected (40 s).
