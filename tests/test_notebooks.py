@@ -207,11 +207,14 @@ def test_notebook_executes(path):
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
 def test_the_stored_outputs_are_those_shown_when_executed(path):
-    stored = shown(nbformat.read(path, as_version=4))
-    fresh = shown(executed(path.name))
+    notebook = nbformat.read(path, as_version=4)
+    stored, fresh = shown(notebook), shown(executed(path.name))
+    cells = [c for c in notebook.cells if c.cell_type == "code"]
+    stale = [cells[i].source.splitlines()[0] for i in range(len(cells))
+             if not same_outputs(stored[i:i + 1], fresh[i:i + 1])]
     assert same_outputs(stored, fresh), (
-        f"{path.name}: its stored outputs are stale; store them again with "
-        "`PYTHONPATH=. python -m tests.test_notebooks`")
+        f"{path.name}: the stored outputs of the cells starting {stale} are stale; store "
+        "them again with `PYTHONPATH=. python -m tests.test_notebooks`")
 
 
 def test_outputs_compare_numbers_loosely_and_the_rest_exactly():
