@@ -78,6 +78,20 @@ def test_every_command_takes_output_and_progress():
     assert all("--no-progress" in commands[name]._option_string_actions for name in reporting)
 
 
+#: The commands that print a summary or a report (the others write a file, a document,
+#: a script, a bundle, or serve pages).
+SUMMARIES = ("derive", "check", "grade", "simulate", "eigenvalues", "linearize", "sweep",
+             "examples")
+
+
+def test_every_summary_can_be_json():
+    commands = _parser()._subparsers._group_actions[0].choices
+    assert [name for name in SUMMARIES
+            if "json" not in commands[name]._option_string_actions["--format"].choices] == []
+    quiet = {"latex", "autograder", "code", "convert", "completion", "serve"}
+    assert set(commands) == set(SUMMARIES) | quiet          # a new command is placed
+
+
 def test_simulate_output_old_spelling_and_csv_on_standard_output(pend, cache, tmp_path, capsys):
     old, new = tmp_path / "old.csv", tmp_path / "new.csv"
     argv = ["simulate", str(pend), "--t-end", "1", "--samples", "11", "--no-progress"]
@@ -237,3 +251,65 @@ def test_no_progress_switches_the_phases_off(tmp_path, monkeypatch, capsys):
     for flag in (["--no-progress"], ["--progress"], []):
         assert main(["derive", str(tmp_path / "arm.dyn"), *flag]) == EXIT_OK
     assert asked == [{"show": False}, {"show": True}, {}]   # {}: shown on a terminal only
+
+
+URDF = (ROOT / "tests" / "build" / "urdf" / "arm3.urdf").read_bytes()
+LEVEL = PENDULUM + "instant S: theta = -pi/2, theta' = 0\n"
+#: command -> (its arguments after the ``-`` standard input stands for, what it reads
+#: there, a line of what it then prints or writes): every command that reads a file.
+FROM_STDIN = {
+    "derive": ([], ARM, "vel(P, N)"),
+    "latex": (["--format", "markdown"], PENDULUM, "$$"),
+    "eigenvalues": (["S", "--format", "json"], LEVEL, '"status": "neutral"'),
+    "linearize": (["S", "--format", "json"], LEVEL, '"states"'),
+    "simulate": (["--t-end", "0.1", "--samples", "3", "--no-progress"], PENDULUM, "energy"),
+    "check": (["--answers", "{tmp}/ada.toml"], GRADED, "v: "),
+    "grade": (["{tmp}", "-o", "{tmp}/out", "--jobs", "1", "--no-progress"], GRADED,
+              "graded 1 submissions"),
+    "autograder": (["-o", "{tmp}/bundle"], GRADED, "autograder bundle"),
+    "code": (["--lang", "python"], PENDULUM, "Standalone simulator of <stdin>"),
+    "convert": ([], URDF, "coordinates"),
+    "sweep": (["--set", "m=1:2:2", "-o", "{tmp}/study.csv", "--t-end", "0.1", "--samples",
+               "3", "--no-progress", "--format", "json"], PENDULUM, '"simulations": 2'),
+}
+
+
+def test_every_command_that_reads_a_file_is_listed():
+    commands = _parser()._subparsers._group_actions[0].choices
+    reading = {name for name, cmd in commands.items()
+               if any(a.dest == "file" for a in cmd._actions)}
+    assert reading == set(FROM_STDIN)
+
+
+#: The commands among them whose ``-o`` names a file (grade's and autograder's a folder,
+#: sweep's summary gives way to a table on standard output: tested with simulate's).
+TO_STDOUT = {"derive", "latex", "eigenvalues", "linearize", "check", "code", "convert"}
+
+
+@pytest.mark.parametrize("command", sorted(FROM_STDIN))
+def test_a_dash_reads_standard_input_on_every_command(command, stdin, cache, tmp_path,
+                                                      capsys, monkeypatch):
+    arguments, data, shown = FROM_STDIN[command]
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "ada.toml").write_text("[answers]\nv = \"x'*N.x\"\n")
+    stdin(data if isinstance(data, bytes) else data.encode())
+    printed = ["-o", "-"] if command in TO_STDOUT else []
+    status = main([command, "-", *(a.format(tmp=tmp_path) for a in arguments), *printed])
+    out, err = capsys.readouterr()
+    assert status in (EXIT_OK, 1), err               # check: 1 when an answer is wrong
+    assert shown in out, out[-2000:]
+    assert not (tmp_path / "-").exists()
+    if command == "autograder":
+        assert (tmp_path / "bundle" / "problem.dyn").read_text() == GRADED
+
+
+def test_a_sweeps_table_on_standard_output_and_its_summary_beside_it(pend, cache, tmp_path,
+                                                                     capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", str(pend), "--set", "m=1:2:2", "-o", "-", "--t-end", "0.1",
+                 "--samples", "3", "--no-progress", "--format", "json"]) == EXIT_OK
+    out, err = capsys.readouterr()
+    rows = list(csv.DictReader(io.StringIO(out)))
+    assert [float(row["m"]) for row in rows] == [1.0, 2.0]
+    assert json.loads(err) == {"simulations": 2, "failed": 0, "output": "standard output"}
+    assert not (tmp_path / "-").exists()
