@@ -54,6 +54,10 @@ from .operating import OperatingPoint, operating_point
 from .system import ConstrainedSystem
 
 
+#: Relative unbalanced generalized force below which an operating point is steady.
+STEADY_TOLERANCE = 1e-8
+
+
 @dataclass(frozen=True)
 class LinearModel:
     """``z' = matrix z + input_matrix r`` in the independent states ``states`` (names:
@@ -72,6 +76,19 @@ class LinearModel:
         if self.input_matrix is None:
             return np.zeros((len(self.states), 0))
         return self.input_matrix
+
+    @property
+    def unbalanced(self) -> float:
+        """The size of the generalized forces the operating point leaves unbalanced
+        (``|E_i - A_i^T lambda|`` in the independent rows), relative to the model's scale
+        of mass and stiffness; 0 (below :data:`STEADY_TOLERANCE`) at an equilibrium or a
+        steady motion. Elsewhere the linearized motion has a constant forcing: it drifts
+        from the point, and the eigenvalues describe the motion about a shifted
+        equilibrium, if there is one."""
+        pieces = self.point.pieces
+        scale = max([1.0] + [float(np.abs(pieces[k]).max(initial=0.0)) for k in ("E_a", "E_q")])
+        size = self.point.steady_residual / scale
+        return size if size > STEADY_TOLERANCE else 0.0
 
     def eigenvalues(self) -> np.ndarray:
         """The eigenvalues, sorted by real part, then imaginary part."""

@@ -90,11 +90,13 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
         eigen = linear.eigenvalues()
         if fmt == "json":
             return json.dumps({"states": list(linear.states), "status": status(eigen),
-                               "eigenvalues": [[z.real, z.imag] for z in eigen]}, indent=2)
-        verdict = status(eigen)
-        return "\n".join([f"eigenvalues in the states {', '.join(linear.states)}"]
+                               "eigenvalues": [[z.real, z.imag] for z in eigen],
+                               "unbalanced": linear.unbalanced}, indent=2)
+        states = ", ".join(linear.states) or ("none: no state acts on another there, "
+                                              "every eigenvalue is 0")
+        return "\n".join([f"eigenvalues in the states {states}"]
                          + [f"   {complex_text(z, scale_of(eigen))}" for z in eigen]
-                         + [verdict])
+                         + [status(eigen)] + _unbalanced_note(instant, linear))
     constants = {c.name: c.symbol for c in model.constants}
     if grid.name not in constants:
         raise ModelError(Diagnostic(f"'{grid.name}' is not a constant of the model",
@@ -104,6 +106,15 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
         from .plot import plot_sweep
         plot_sweep(result, plot)
     return json.dumps(to_dict(result), indent=2) if fmt == "json" else table(result)
+
+
+def _unbalanced_note(instant: str, linear) -> list[str]:
+    """The line that says ``instant`` is no equilibrium or steady motion, if it is not."""
+    if not linear.unbalanced:
+        return []
+    return [f"note: {instant} is not an equilibrium or a steady motion: it leaves "
+            f"generalized forces unbalanced (relative size {linear.unbalanced:.3g}), so the "
+            "linearized motion has a constant forcing and drifts from it"]
 
 
 def _rows(matrix) -> list:
@@ -153,11 +164,13 @@ def linearization(path, instant: str, fmt: str = "text", sets=(),
         return json.dumps({"instant": instant, "states": list(linear.states),
                            "inputs": list(linear.inputs), "A": _rows(linear.matrix),
                            "B": _rows(linear.B),
-                           "eigenvalues": [[z.real, z.imag] for z in eigen]}, indent=2)
+                           "eigenvalues": [[z.real, z.imag] for z in eigen],
+                           "unbalanced": linear.unbalanced}, indent=2)
     inputs = ", ".join(linear.inputs) or "none (declare them with: inputs F, T)"
     return "\n".join([f"linearized at {instant}: z' = A z + B r",
                       f"states z: {', '.join(linear.states)}", f"inputs r: {inputs}"]
                      + _matrix_text("A", linear.matrix, linear.states)
                      + (_matrix_text("B", linear.B, linear.inputs) if linear.inputs else [])
                      + ["eigenvalues of A: "
-                        + ", ".join(complex_text(z, scale_of(eigen)) for z in eigen)])
+                        + ", ".join(complex_text(z, scale_of(eigen)) for z in eigen)]
+                     + _unbalanced_note(instant, linear))

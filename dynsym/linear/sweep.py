@@ -57,8 +57,12 @@ def margin(eigenvalues) -> float:
 
 def status(eigenvalues) -> str:
     """``"stable"`` (every real part negative), ``"neutral"`` (none positive, some zero:
-    a conserved quantity or an undamped oscillation) or ``"unstable"``."""
+    a conserved quantity or an undamped oscillation; no eigenvalue at all, when every
+    state was left out as one nothing depends on, whose eigenvalues are 0) or
+    ``"unstable"``."""
     eigenvalues = np.asarray(eigenvalues, dtype=complex)
+    if not eigenvalues.size:
+        return "neutral"
     above = margin(eigenvalues)
     if above > 0:
         return "unstable"

@@ -154,3 +154,37 @@ def test_linearize_names_what_is_missing(tmp_path, capsys):
     assert "cart_pole.dyn:1:" in capsys.readouterr().err
     assert main(["linearize", path, "sideways", "--set", "g=1"]) == EXIT_INPUT
     assert "no instant named 'sideways'; expected one of upright" in capsys.readouterr().err
+
+
+#: A pendulum held horizontal: no equilibrium there (gravity's moment is unbalanced), and
+#: its linearization A = [[0, 1], [0, 0]] leaves no state that another depends on.
+HORIZONTAL = """constants m = 1, l = 1, g = 9.81
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + l*A.x
+particle P, mass m
+gravity -g*N.y
+instant level: theta = 0, theta' = 0
+instant down: theta = -pi/2, theta' = 0
+"""
+
+
+def test_an_instant_off_equilibrium_is_said_so_and_no_states_is_not_stable(tmp_path, capsys):
+    path = tmp_path / "horizontal.dyn"
+    path.write_text(HORIZONTAL, encoding="utf-8")
+    assert main(["eigenvalues", str(path), "level"]) == EXIT_OK
+    text = capsys.readouterr().out
+    assert "\nneutral\n" in text and "stable" not in text.replace("neutral", "")
+    assert "level is not an equilibrium or a steady motion" in text
+    assert main(["eigenvalues", str(path), "level", "--format", "json"]) == EXIT_OK
+    report = json.loads(capsys.readouterr().out)
+    assert report["status"] == "neutral" and report["unbalanced"] == pytest.approx(9.81)
+    assert main(["linearize", str(path), "level"]) == EXIT_OK
+    assert "drifts from it" in capsys.readouterr().out
+    # hanging down it is one: no note, an undamped oscillation at sqrt(g/l)
+    assert main(["eigenvalues", str(path), "down", "--format", "json"]) == EXIT_OK
+    report = json.loads(capsys.readouterr().out)
+    assert report["unbalanced"] == 0 and report["status"] == "neutral"
+    assert [abs(complex(*z)) for z in report["eigenvalues"]] == pytest.approx([9.81**0.5] * 2)
