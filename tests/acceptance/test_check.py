@@ -14,6 +14,9 @@ branches' conditions swapped and a missing branch.
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import pytest
 import sympy as sp
 
@@ -36,6 +39,13 @@ CATALOGUE = {(p.values[0], p.values[1]): p.values[2]
 #: The seed's examples (chapters and appendices); the other problems have no finds.
 FILES = sorted(str(p.relative_to(PROBLEMS)) for p in PROBLEMS.glob("*/*.dyn"))
 _REFERENCES = {}
+
+#: The names and kinds of every example's results, in order, as the tests are collected
+#: from them: read from this file rather than derived while collecting (which took 40 CPU
+#: seconds in every worker); ``test_the_index_of_results_is_current`` derives and compares,
+#: ``python -m tests.acceptance.test_check`` writes it again.
+INDEX_FILE = Path(__file__).with_name("results_index.json")
+INDEX = json.loads(INDEX_FILE.read_text(encoding="utf-8")) if INDEX_FILE.exists() else {}
 
 
 def _reference(path):
@@ -112,12 +122,21 @@ VARIANTS = {
 }
 
 
-def _targets(path):
-    """The targets checked for an example: its catalogue cases and equations of motion, or
-    (without catalogue cases) its first two results."""
-    targets = list(_reference(path).targets)
-    chosen = [t for t in targets if (path, t.name) in CATALOGUE or t.name.startswith("eom_")]
-    return chosen or list(targets[:2])
+def _live_index(path) -> list:
+    """``[[name, kind], ...]`` of the example's results, derived."""
+    return [[t.name, t.kind] for t in _reference(path).targets]
+
+
+def _targets(path) -> list[str]:
+    """The names of the targets checked for an example (from the index): its catalogue
+    cases and equations of motion, or (without catalogue cases) its first two results."""
+    names = [name for name, _ in INDEX.get(path, ())]
+    chosen = [n for n in names if (path, n) in CATALOGUE or n.startswith("eom_")]
+    return chosen or names[:2]
+
+
+def _kind_of(path, name) -> str | None:
+    return dict(map(tuple, INDEX.get(path, ()))).get(name)
 
 
 def _kind(target) -> str:
@@ -130,15 +149,25 @@ def _verdict(path, name, values):
     return judge(ref, Answer(name, _written(values, target)), Settings(), DEFAULT_RTOL)
 
 
-def _param(path, name):
-    return pytest.param(path, name, id=f"{path.split('/')[-1][:8]}-{name}")
+def _param(path, *values, id=None):
+    """A case of the example ``path``, run on the worker that holds its other cases (its
+    results derived once)."""
+    return pytest.param(path, *values, marks=pytest.mark.xdist_group(path),
+                        id=id or f"{path.split('/')[-1][:8]}-{values[0]}")
 
 
-ANSWERS = [_param(path, t.name) for path in FILES for t in _targets(path)
-           if (path, t.name) in CATALOGUE]
+@pytest.mark.parametrize("path", [_param(path, id=path) for path in FILES])
+def test_the_index_of_results_is_current(path):
+    assert INDEX.get(path) == _live_index(path), (
+        f"{INDEX_FILE.name} is stale for {path}: write it again with "
+        "python -m tests.acceptance.test_check")
+
+
+ANSWERS = [_param(path, name) for path in FILES for name in _targets(path)
+           if (path, name) in CATALOGUE]
 #: Results without a catalogue case: dynsym's printed value is read back (round trip).
-ROUND_TRIPS = [_param(path, t.name) for path in FILES for t in _targets(path)
-               if (path, t.name) not in CATALOGUE]
+ROUND_TRIPS = [_param(path, name) for path in FILES for name in _targets(path)
+               if (path, name) not in CATALOGUE]
 
 
 @pytest.mark.parametrize("path, name", ANSWERS)
@@ -169,7 +198,7 @@ HOSTILE_VARIANTS = {"negated": lambda v: -v, "abs of sin": _abs_of(sp.sin),
 #: Every catalogued result that is a value (equations and piecewise results have their own
 #: variants above and below).
 VALUES = [_param(path, name) for path, name in CATALOGUE
-          if path in FILES and _reference(path)[name].kind in ("scalar", "vector", "matrix")]
+          if path in FILES and _kind_of(path, name) in ("scalar", "vector", "matrix")]
 
 
 def _read(path, name, written: str) -> tuple:
@@ -215,9 +244,9 @@ def _everywhere(value: str, target) -> str:
     return _written([sp.Symbol("X")] * len(target.values), target).replace("X", value)
 
 
-@pytest.mark.parametrize("path", FILES)
+@pytest.mark.parametrize("path", [_param(path, id=path) for path in FILES])
 def test_undefined_answers_are_rejected(path):
-    for target in _targets(path):
+    for target in map(_reference(path).__getitem__, _targets(path)):
         for value in UNDEFINED:
             written = _everywhere(value, target)
             assert not _accepted(path, target.name, _read(path, target.name, written)), \
@@ -227,7 +256,8 @@ def test_undefined_answers_are_rejected(path):
 def _variant_case(path, index):
     """The first target of the example (catalogue first) for which variant ``index`` of
     its kind can be generated, and the wrong values."""
-    ordered = _targets(path) + list(_reference(path).targets)
+    reference = _reference(path)
+    ordered = [reference[name] for name in _targets(path)] + list(reference.targets)
     for target in ordered:
         expected = _expected(path, target)
         change, word = list(VARIANTS[_kind(target)].values())[index]
@@ -237,7 +267,7 @@ def _variant_case(path, index):
     return None, None, None
 
 
-@pytest.mark.parametrize("path", FILES)
+@pytest.mark.parametrize("path", [_param(path, id=path) for path in FILES])
 @pytest.mark.parametrize("index", [0, 1, 2], ids=["sign", "missing-term", "factor"])
 def test_wrong_variant_is_rejected_with_its_feedback(path, index):
     target, wrong, word = _variant_case(path, index)
@@ -269,8 +299,8 @@ PIECEWISE_VARIANTS = {"branch sign": (_branch_sign, ("the branch for", "sign")),
                       "swapped conditions": (_swapped_conditions, ("condition",)),
                       "missing branch": (_missing_branch, ("is missing",))}
 
-PIECEWISE = [pytest.param(path, t.name, id=f"{path.split('/')[-1][:8]}-{t.name}")
-             for path in FILES for t in _reference(path).targets if t.kind == "piecewise"]
+PIECEWISE = [_param(path, name) for path in FILES for name, kind in INDEX.get(path, ())
+             if kind == "piecewise"]
 
 
 def test_some_results_are_piecewise():
@@ -286,3 +316,9 @@ def test_wrong_piecewise_variant_is_rejected_with_its_feedback(path, name, varia
     verdict = _verdict(path, name, [wrong])
     assert not verdict.correct and verdict.score == 0.0, f"{name}: accepted"
     assert all(w in verdict.feedback for w in words), f"{name}: {verdict.feedback}"
+
+
+if __name__ == "__main__":
+    lines = [f" {json.dumps(path)}: {json.dumps(_live_index(path))}" for path in FILES]
+    INDEX_FILE.write_text("{\n" + ",\n".join(lines) + "\n}\n", encoding="utf-8")
+    print(f"wrote {INDEX_FILE}")
