@@ -356,8 +356,7 @@ def _grade_parser(commands) -> None:
 def _autograder(args) -> int:
     from .check.autograder import write_bundle
     _refuse_stdio({"the bundle's folder (-o)": args.output}, "the bundle is a folder of files")
-    folder = write_bundle(name_of(args.file), args.output,
-                          read_bytes(args.file) if is_stdio(args.file) else None)
+    folder = write_bundle(args.file, args.output)
     print(f"wrote the Gradescope autograder bundle {folder} (upload its contents zipped: "
           f"cd {folder} && zip -r ../autograder.zip .)")
     return EXIT_OK
@@ -382,8 +381,10 @@ def _sweep(args) -> int:
     write_table(table, args.output)
     failed = sum(status != "ok" for status in table["status"])
     where = "standard output" if is_stdio(args.output) else args.output
-    print(f"{len(table['status'])} simulations, {failed} failed: {where}",
-          file=sys.stderr if is_stdio(args.output) else sys.stdout)
+    summary = (json.dumps({"simulations": len(table["status"]), "failed": failed,
+                           "output": where}, indent=2) if args.format == "json"
+               else f"{len(table['status'])} simulations, {failed} failed: {where}")
+    print(summary, file=sys.stderr if is_stdio(args.output) else sys.stdout)
     return EXIT_OK
 
 
@@ -411,6 +412,9 @@ def _sweep_parser(commands) -> None:
     cmd.add_argument("--atol", type=float, default=1e-8)
     cmd.add_argument("-o", "--output", required=True,
                      help="the table: .parquet (needs pyarrow) or .csv (- prints the CSV)")
+    cmd.add_argument("--format", choices=("text", "json"), default="text",
+                     help="the summary as a line of text or as JSON (on standard error "
+                          "when the table goes to standard output)")
     cmd.add_argument("--jobs", type=int, default=None,
                      help="processes running simulations (default: all CPUs)")
     cmd.add_argument("--scheduler", help="run on the Dask cluster of this scheduler "

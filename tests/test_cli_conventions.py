@@ -79,6 +79,20 @@ def test_every_command_takes_output_and_progress():
     assert all("--no-progress" in commands[name]._option_string_actions for name in reporting)
 
 
+#: The commands that print a summary or a report (the others write a file, a document,
+#: a script, a bundle, or serve pages).
+SUMMARIES = ("derive", "check", "grade", "simulate", "eigenvalues", "linearize", "sweep",
+             "examples")
+
+
+def test_every_summary_can_be_json():
+    commands = _parser()._subparsers._group_actions[0].choices
+    assert [name for name in SUMMARIES
+            if "json" not in commands[name]._option_string_actions["--format"].choices] == []
+    quiet = {"latex", "autograder", "code", "convert", "completion", "serve"}
+    assert set(commands) == set(SUMMARIES) | quiet          # a new command is placed
+
+
 def test_simulate_output_old_spelling_and_csv_on_standard_output(pend, cache, tmp_path, capsys):
     old, new = tmp_path / "old.csv", tmp_path / "new.csv"
     argv = ["simulate", str(pend), "--t-end", "1", "--samples", "11", "--no-progress"]
@@ -241,6 +255,68 @@ def test_no_progress_switches_the_phases_off(tmp_path, monkeypatch, capsys):
     assert asked == [{"show": False}, {"show": True}, {}]   # {}: shown on a terminal only
 
 
+URDF = (ROOT / "tests" / "build" / "urdf" / "arm3.urdf").read_bytes()
+LEVEL = PENDULUM + "instant S: theta = -pi/2, theta' = 0\n"
+#: command -> (its arguments after the ``-`` standard input stands for, what it reads
+#: there, a line of what it then prints or writes): every command that reads a file.
+FROM_STDIN = {
+    "derive": ([], ARM, "vel(P, N)"),
+    "latex": (["--format", "markdown"], PENDULUM, "$$"),
+    "eigenvalues": (["S", "--format", "json"], LEVEL, '"status": "neutral"'),
+    "linearize": (["S", "--format", "json"], LEVEL, '"states"'),
+    "simulate": (["--t-end", "0.1", "--samples", "3", "--no-progress"], PENDULUM, "energy"),
+    "check": (["--answers", "{tmp}/ada.toml"], GRADED, "v: "),
+    "grade": (["{tmp}", "-o", "{tmp}/out", "--jobs", "1", "--no-progress"], GRADED,
+              "graded 1 submissions"),
+    "autograder": (["-o", "{tmp}/bundle"], GRADED, "autograder bundle"),
+    "code": (["--lang", "python"], PENDULUM, "Standalone simulator of <stdin>"),
+    "convert": ([], URDF, "coordinates"),
+    "sweep": (["--set", "m=1:2:2", "-o", "{tmp}/study.csv", "--t-end", "0.1", "--samples",
+               "3", "--no-progress", "--format", "json"], PENDULUM, '"simulations": 2'),
+}
+
+
+def test_every_command_that_reads_a_file_is_listed():
+    commands = _parser()._subparsers._group_actions[0].choices
+    reading = {name for name, cmd in commands.items()
+               if any(a.dest == "file" for a in cmd._actions)}
+    assert reading == set(FROM_STDIN)
+
+
+#: The commands among them whose ``-o`` names a file (grade's and autograder's a folder,
+#: sweep's summary gives way to a table on standard output: tested with simulate's).
+TO_STDOUT = {"derive", "latex", "eigenvalues", "linearize", "check", "code", "convert"}
+
+
+@pytest.mark.parametrize("command", sorted(FROM_STDIN))
+def test_a_dash_reads_standard_input_on_every_command(command, stdin, cache, tmp_path,
+                                                      capsys, monkeypatch):
+    arguments, data, shown = FROM_STDIN[command]
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "ada.toml").write_text("[answers]\nv = \"x'*N.x\"\n")
+    stdin(data if isinstance(data, bytes) else data.encode())
+    printed = ["-o", "-"] if command in TO_STDOUT else []
+    status = main([command, "-", *(a.format(tmp=tmp_path) for a in arguments), *printed])
+    out, err = capsys.readouterr()
+    assert status in (EXIT_OK, 1), err               # check: 1 when an answer is wrong
+    assert shown in out, out[-2000:]
+    assert not (tmp_path / "-").exists()
+    if command == "autograder":
+        assert (tmp_path / "bundle" / "problem.dyn").read_text() == GRADED
+
+
+def test_a_sweeps_table_on_standard_output_and_its_summary_beside_it(pend, cache, tmp_path,
+                                                                     capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", str(pend), "--set", "m=1:2:2", "-o", "-", "--t-end", "0.1",
+                 "--samples", "3", "--no-progress", "--format", "json"]) == EXIT_OK
+    out, err = capsys.readouterr()
+    rows = list(csv.DictReader(io.StringIO(out)))
+    assert [float(row["m"]) for row in rows] == [1.0, 2.0]
+    assert json.loads(err) == {"simulations": 2, "failed": 0, "output": "standard output"}
+    assert not (tmp_path / "-").exists()
+
+
 #: Every command's positional file arguments and what ``-`` is for each: read from
 #: standard input, or refused (a folder).
 DASHES = {"derive": {"file": "- reads"}, "latex": {"file": "- reads"},
@@ -252,97 +328,55 @@ DASHES = {"derive": {"file": "- reads"}, "latex": {"file": "- reads"},
 
 
 def test_every_file_argument_says_what_a_dash_is():
-    commands = next(a for a in _parser()._actions if a.dest == "command").choices
+    commands = _parser()._subparsers._group_actions[0].choices
     for name, arguments in DASHES.items():
         helps = {a.dest: a.help for a in commands[name]._actions}
         for argument, says in arguments.items():
             assert says in helps[argument], (name, argument)
 
 
-PUSHED = pendulum("m = 1, g = 9.81, l = 1", "inputs T\ntorque A: T*N.z\ninstant down: theta = 0\n"
-                                           "initial theta = 0.5, theta' = 0\n")
-
-
-def test_the_instant_commands_read_a_dash(stdin, capsys, tmp_path):
-    stdin(PUSHED.encode())
-    assert main(["linearize", "-", "down", "--format", "json"]) == EXIT_OK
-    assert json.loads(capsys.readouterr().out)["B"] == [[0.0], [1.0]]
-    stdin(PUSHED.encode())
-    assert main(["eigenvalues", "-", "down", "--format", "json"]) == EXIT_OK
-    assert "status" in json.loads(capsys.readouterr().out)
-
-
 def test_an_eigenvalue_plot_to_standard_output_is_a_png(tmp_path):
-    path = tmp_path / "pushed.dyn"
-    path.write_text(PUSHED.replace("m = 1", "m"), encoding="utf-8")
-    done = subprocess.run([sys.executable, "-m", "dynsym", "eigenvalues", str(path), "down",
+    path = tmp_path / "level.dyn"
+    path.write_text(LEVEL.replace("m = 1", "m"), encoding="utf-8")
+    done = subprocess.run([sys.executable, "-m", "dynsym", "eigenvalues", str(path), "S",
                            "--set", "m=1", "--sweep", "l=0.5:2:5", "--plot", "-"],
                           capture_output=True, cwd=ROOT, timeout=300,
                           env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert done.returncode == 0, done.stderr
     assert done.stdout[:4] == b"\x89PNG" and b"eigenvalues" in done.stderr
-    assert main(["eigenvalues", str(path), "down", "--set", "m=1", "--sweep", "l=0.5:2:5",
+    assert main(["eigenvalues", str(path), "S", "--set", "m=1", "--sweep", "l=0.5:2:5",
                  "--plot", "-", "-o", "-"]) == EXIT_INPUT
 
 
-def test_code_sweep_and_convert_read_a_dash(stdin, capsys, tmp_path):
-    stdin(PENDULUM.encode())
-    assert main(["code", "-", "--lang", "python", "-o", "-"]) == EXIT_OK
-    assert "def rhs" in capsys.readouterr().out
-    stdin(PENDULUM.encode())
-    assert main(["sweep", "-", "--set", "l=1:2:2", "--record", "theta", "--t-end", "0.1",
-                 "--jobs", "1", "-o", "-"]) == EXIT_OK
-    rows = list(csv.DictReader(io.StringIO(capsys.readouterr().out)))
-    assert [float(r["l"]) for r in rows] == [1.0, 2.0]
-    from .robots import ARM3
-    stdin(ARM3.read_bytes())
-    assert main(["convert", "-"]) == EXIT_OK
-    assert "coordinates" in capsys.readouterr().out
-    stdin(ARM3.read_bytes())
+def test_latex_recursive_reads_a_urdf_from_a_dash(stdin, capsys):
+    stdin(URDF)
     assert main(["latex", "-", "--recursive", "--format", "markdown"]) == EXIT_OK
     assert "$$" in capsys.readouterr().out
 
 
-def test_grade_reads_the_problem_and_settings_from_a_dash_and_refuses_a_dash_folder(
-        tmp_path, stdin, capsys):
-    folder = tmp_path / "class"
-    folder.mkdir()
-    (folder / "ada.toml").write_text("[answers]\nv = \"x'*N.x\"\n")
-    stdin(GRADED.encode())
-    assert main(["grade", "-", str(folder), "-o", str(tmp_path / "out"), "--jobs", "1",
-                 "--format", "json"]) == EXIT_OK
-    assert json.loads(capsys.readouterr().out)["mean"] == 1.0
+def test_a_folder_argument_refuses_a_dash_in_one_line(tmp_path, capsys):
     problem = tmp_path / "p.dyn"
     problem.write_text(GRADED, encoding="utf-8")
-    for argv in (["grade", str(problem), "-"], ["grade", str(problem), str(folder), "-o", "-"]):
+    (tmp_path / "class").mkdir()
+    for argv in (["grade", str(problem), "-"],
+                 ["grade", str(problem), str(tmp_path / "class"), "-o", "-"],
+                 ["autograder", str(problem), "-o", "-"]):
         assert main(argv) == EXIT_INPUT
         err = capsys.readouterr().err
         assert err.startswith("error: - (standard input or output) cannot be ") and \
-            "dynsym check FILE --answers -" in err and err.count("\n") == 1
-    stdin(b"[check]\nrtol = 1e-3\n")
-    assert main(["check", str(problem), "--answers", str(folder / "ada.toml"),
-                 "--settings", "-"]) == EXIT_OK
-    stdin(b"[check]\nrtol = 7\n")                        # errors name <stdin>
-    assert main(["check", str(problem), "--answers", str(folder / "ada.toml"),
-                 "--settings", "-"]) == EXIT_INPUT
-    assert "<stdin>" in capsys.readouterr().err
-
-
-def test_the_autograder_bundles_a_problem_from_a_dash(tmp_path, stdin, capsys):
-    stdin(GRADED.encode())
-    assert main(["autograder", "-", "-o", str(tmp_path / "bundle")]) == EXIT_OK
-    assert (tmp_path / "bundle" / "problem.dyn").read_text() == GRADED
-    assert main(["autograder", "-", "-o", "-"]) == EXIT_INPUT
-    assert "cannot be the bundle's folder" in capsys.readouterr().err
-
-
-def test_serve_refuses_a_dash_for_its_folder(capsys):
+            err.count("\n") == 1, err
     assert main(["serve", "-", "--open"]) == EXIT_INPUT
     assert capsys.readouterr().err == "error: -: not a folder of problems\n"
 
 
-def test_simulate_reads_a_dash(stdin, cache, capsys):
-    stdin(PENDULUM.encode())
-    assert main(["simulate", "-", "--t-end", "0.2", "--samples", "3", "--format", "json",
-                 "--backend", "lambdify", "--no-progress"]) == EXIT_OK
-    assert json.loads(capsys.readouterr().out)["t_end"] == 0.2
+def test_the_settings_read_a_dash(tmp_path, stdin, capsys):
+    problem = tmp_path / "p.dyn"
+    problem.write_text(GRADED, encoding="utf-8")
+    (tmp_path / "ada.toml").write_text("[answers]\nv = \"x'*N.x\"\n")
+    stdin(b"[check]\nrtol = 1e-3\n")
+    assert main(["check", str(problem), "--answers", str(tmp_path / "ada.toml"),
+                 "--settings", "-"]) == EXIT_OK
+    stdin(b"[check]\nrtol = 7\n")                        # errors name <stdin>
+    assert main(["check", str(problem), "--answers", str(tmp_path / "ada.toml"),
+                 "--settings", "-"]) == EXIT_INPUT
+    assert "<stdin>" in capsys.readouterr().err

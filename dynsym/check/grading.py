@@ -349,7 +349,8 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
     progress : callable, optional
         Called with the fraction of the submissions graded so far, as students finish.
     data : bytes, optional
-        The problem file's bytes when the caller has read them (standard input).
+        The problem file's bytes when the caller has read them (standard input):
+        ``problem`` then only names it.
 
     Returns
     -------
