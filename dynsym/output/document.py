@@ -85,6 +85,10 @@ def breakable(words: str) -> str:
 LISTING_WIDTH = 87
 
 
+#: The most lines of one ``align*`` environment.
+ALIGN_LINES = 200
+
+
 class LatexWriter(Writer):
     """A standalone ``article`` that pdfLaTeX compiles (amsmath only)."""
 
@@ -126,7 +130,13 @@ class LatexWriter(Writer):
                 + "\n\\end{flushleft}\n")
 
     def math(self, rows: list[str]) -> str:
-        return "\\begin{align*}\n" + " \\\\\n".join(rows) + "\n\\end{align*}\n"
+        """The rows in ``align*`` environments of at most :data:`ALIGN_LINES` lines each:
+        TeX holds a whole environment in memory to measure it, and a robot's closed-form
+        equations of 4000 lines ran out of it (every line is balanced on its own, so an
+        environment may end after any)."""
+        lines = re.split(r" ?\\\\\n", " \\\\\n".join(rows))
+        return "".join("\\begin{align*}\n" + " \\\\\n".join(lines[i:i + ALIGN_LINES])
+                       + "\n\\end{align*}\n" for i in range(0, len(lines), ALIGN_LINES))
 
 
 #: The characters :func:`escape_markdown` escapes.

@@ -3,6 +3,8 @@ installed) and Markdown."""
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 import dynsym
@@ -308,3 +310,17 @@ def test_a_hostile_comment_stays_text_in_the_markdown(tmp_path):
     assert listing.split("\n", 1)[1].split("\n" + fence + "\n")[0] == source.rstrip()
     outside = text.replace(listing.split("\n" + fence + "\n")[0], "")
     assert "<img" not in outside and "<script" not in outside.replace(r"\<script", "")
+
+
+def test_long_math_is_set_in_environments_tex_can_hold():
+    """A robot's closed-form equations ran to an ``align*`` of 4453 lines, beyond TeX's main
+    memory (pdflatex: "TeX capacity exceeded"): the rows are set in environments of at
+    most ALIGN_LINES lines, in order, each line whole."""
+    from dynsym.output.document import ALIGN_LINES, LatexWriter
+    rows = [f"x_{{{i}}} &= a_{{{i}}} \\\\\n&\\quad + b_{{{i}}}" for i in range(ALIGN_LINES)]
+    tex = LatexWriter().math(rows)
+    blocks = re.findall(r"\\begin\{align\*\}\n(.*?)\n\\end\{align\*\}", tex, re.S)
+    assert len(blocks) == 2
+    lines = [line for block in blocks for line in block.split(" \\\\\n")]
+    assert all(len(block.split(" \\\\\n")) <= ALIGN_LINES for block in blocks)
+    assert lines == [part for row in rows for part in row.split(" \\\\\n")]
