@@ -31,11 +31,10 @@ def inertia_terms(model: Model, state: State, proj: Projector):
     mass_matrix, rest = state.zeros(n, n), state.zeros(n)
     for mass in model.masses:
         point = mass.point if isinstance(mass, Particle) else mass.center
-        basis, _, jac = proj.point(point)
-        acc = proj.acceleration_rest(point, basis)
+        gram, acc = proj.inertia(point)
         m = state.convert(mass.mass)
-        mass_matrix += (jac.T * jac) * m
-        rest -= (jac.T * acc) * m
+        mass_matrix += gram * m
+        rest -= acc * m
         if isinstance(mass, Body):
             w, jac_w = proj.frame(mass.frame)
             inertia = state.algebra.Matrix([[state.convert(e) for e in row]

@@ -43,10 +43,15 @@ class _Sympy:
     Matrix = staticmethod(sp.Matrix)
     zeros = staticmethod(sp.zeros)
     sympify = staticmethod(sp.sympify)
+    cos, sin = staticmethod(sp.cos), staticmethod(sp.sin)
 
     @staticmethod
     def jacobian(matrix, symbols):
         return matrix.jacobian(list(symbols))
+
+    @staticmethod
+    def count_ops(matrix) -> int:
+        return sum(sp.count_ops(e) for e in matrix)
 
     @staticmethod
     def vstack(top, bottom):
@@ -63,10 +68,15 @@ class _Symengine:
     Matrix = staticmethod(se.Matrix)
     zeros = staticmethod(se.zeros)
     sympify = staticmethod(se.sympify)
+    cos, sin = staticmethod(se.cos), staticmethod(se.sin)
 
     @staticmethod
     def jacobian(matrix, symbols):
         return matrix.jacobian(se.Matrix(list(symbols)))
+
+    @staticmethod
+    def count_ops(matrix) -> int:
+        return se.count_ops(*matrix)
 
     @staticmethod
     def vstack(top, bottom):

@@ -106,14 +106,29 @@ class Kinematics:
         [0,  cos(b), sin(b)],
         [0, -sin(b), cos(b)]])
         """
+        return self.cached(("dcm", child, parent),
+                           lambda: compose_dcm(self.relative_steps(child, parent)))
+
+    def relative_steps(self, child: str, parent: str) -> tuple:
+        """The orientation steps from ``parent`` to ``child`` along the tree path, with
+        successive rotations about the same axis merged: what :meth:`dcm` composes.
+
+        Examples
+        --------
+        >>> import dynsym
+        >>> m = dynsym.parse("coordinates q1, q2\\nframe N\\nframe A = rotate(N, z, q1)\\n"
+        ...                  "frame B = rotate(N, z, q2)")
+        >>> [step.angle for step in m.kinematics.relative_steps("B", "A")]
+        [-q1(t) + q2(t)]
+        """
         def compute():
             if child == parent:
-                return sp.eye(3)
+                return ()
             common = self._common_frame(child, parent)
             ops = [inverse(step) for step in reversed(self._steps_down(parent, common))]
             ops += self._steps_down(child, common)
-            return compose_dcm(merge_rotations(ops))
-        return self.cached(("dcm", child, parent), compute)
+            return tuple(merge_rotations(ops))
+        return self.cached(("steps", child, parent), compute)
 
     def _steps_down(self, frame: str, ancestor: str) -> list:
         """The orientation steps from ``ancestor`` down to ``frame``, in order."""

@@ -52,6 +52,26 @@ def unskew(m: sp.Matrix) -> tuple:
 _BASIS = tuple(UNIT_AXES.values())
 
 
+def basis_rotation(i: int, c, s, zeros):
+    """The direction cosines of a rotation about the ``i``-th unit axis with cosine ``c``
+    and sine ``s`` (Rodrigues' formula written out), in the algebra of ``zeros``.
+
+    Examples
+    --------
+    >>> import symengine as se
+    >>> q = se.Symbol("q")
+    >>> basis_rotation(2, se.cos(q), se.sin(q), se.zeros)
+    [cos(q), sin(q), 0]
+    [-sin(q), cos(q), 0]
+    [0, 0, 1]
+    <BLANKLINE>
+    """
+    j, k = (i + 1) % 3, (i + 2) % 3
+    m = zeros(3, 3)
+    m[i, i], m[j, j], m[k, k], m[j, k], m[k, j] = 1, c, c, s, -s
+    return m
+
+
 @dataclass(frozen=True)
 class AxisRotation:
     """A right-handed rotation by ``angle`` about the unit ``axis`` (same components in
@@ -60,16 +80,18 @@ class AxisRotation:
     axis: tuple
     angle: sp.Expr
 
+    @property
+    def basis_axis(self) -> int | None:
+        """The index (0, 1, 2) of the unit basis axis rotated about, else ``None``."""
+        axis = tuple(self.axis)
+        if axis in _BASIS and all(isinstance(a, (int, sp.Integer)) for a in axis):
+            return _BASIS.index(axis)
+        return None
+
     def dcm(self) -> sp.Matrix:
         c, s = sp.cos(self.angle), sp.sin(self.angle)
-        axis = tuple(self.axis)
-        if (axis in _BASIS and all(isinstance(a, (int, sp.Integer)) for a in axis)
-                and not c.is_Float):
-            i = _BASIS.index(axis)                  # Rodrigues' formula written out
-            j, k = (i + 1) % 3, (i + 2) % 3
-            m = sp.zeros(3, 3)
-            m[i, i], m[j, j], m[k, k], m[j, k], m[k, j] = 1, c, c, s, -s
-            return m
+        if self.basis_axis is not None and not c.is_Float:
+            return basis_rotation(self.basis_axis, c, s, sp.zeros)
         u = sp.Matrix(self.axis)
         active = c * sp.eye(3) + s * skew(self.axis) + (1 - c) * (u * u.T)  # Rodrigues
         return active.T
