@@ -16,6 +16,7 @@ such as ``cos(q2 - q1)``, where one basis would give ``sin q1 sin q2 + cos q1 co
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from itertools import combinations_with_replacement
 
 import sympy as sp
@@ -24,6 +25,25 @@ from ..kinetics.loads import extra_potential, labelled_couples, labelled_forces
 from ..model.model import Model
 from ..model.orientation import AxisRotation, basis_rotation
 from .state import State
+
+
+@dataclass(frozen=True, eq=False)
+class Part:
+    """One part of a point's velocity in the state's algebra: its ``frame``, the
+    ``components`` there, their ``jacobian`` by the speeds ``columns`` they hold (only
+    those), and ``index``, its place among the projector's parts."""
+
+    frame: str
+    components: object
+    jacobian: object
+    columns: tuple
+    index: int
+
+
+def _scatter(column, rows, values) -> None:
+    """``column[rows[i]] += values[i]``."""
+    for x, r in enumerate(rows):
+        column[r] += values[x]
 
 
 class Projector:
@@ -38,6 +58,8 @@ class Projector:
         self._parts: dict = {}
         self._dcms: dict = {}
         self._costs: dict = {}
+        self._by_key: dict = {}
+        self._rests: dict = {}
 
     def point(self, name: str):
         """``(basis, v, J)``: the velocity's components in the Newtonian basis, or in the
@@ -107,11 +129,10 @@ class Projector:
         return self._costs[key]
 
     def by_parts(self, name: str):
-        """The parts of the point's velocity as ``(frame, components, J, columns)`` in the
-        state's algebra (``J``: the part's ``dv/du`` for the speeds ``columns`` it
-        depends on), when joining every pair of parts ``a, b`` by their direction cosines
-        ``C_ab`` costs fewer operations (``count_ops``) than the ``C_Na^T C_Nb`` of
-        writing both in the Newtonian basis; else ``None``."""
+        """The parts of the point's velocity (:class:`Part`), when joining every pair of
+        parts ``a, b`` by their direction cosines ``C_ab`` costs fewer operations
+        (``count_ops``) than the ``C_Na^T C_Nb`` of writing both in the Newtonian basis;
+        else ``None``."""
         if name not in self._parts:
             parts = self.k.vel(name, self.newtonian).parts
             pairs = list(combinations_with_replacement([f for f, _ in parts], 2))
@@ -122,59 +143,75 @@ class Projector:
                 if joined < newtonian else None
         return self._parts[name]
 
-    def _part(self, frame: str, comps):
-        key = ("part", frame, comps)
-        if key not in self._parts:
+    def _part(self, frame: str, comps) -> "Part":
+        key = (frame, comps)
+        if key not in self._by_key:
             c = self.state.vector(comps)
             jac = self.state.jacobian(c, self.state.us)
             columns = tuple(j for j in range(jac.cols)
                             if any(jac[i, j] != 0 for i in range(3)))
             jac = self.state.algebra.Matrix([[jac[i, j] for j in columns] for i in range(3)])
-            self._parts[key] = frame, c, jac, columns
-        return self._parts[key]
+            self._by_key[key] = Part(frame, c, jac, columns, len(self._by_key))
+        return self._by_key[key]
 
-    def _gram(self, parts):
-        """``v_r . v_s`` pair of parts by pair of parts, ``J_a^T C_ab J_b`` (each pair
-        once, its transpose for ``b, a``)."""
-        n = len(self.state.u)
-        gram = self.state.zeros(n, n)
-        for i, (fa, _, ja, ca) in enumerate(parts):
-            for fb, _, jb, cb in parts[i:]:
-                if not (ca and cb):
-                    continue
-                block = ja.T * (jb if fa == fb else self.dcm(fa, fb) * jb)
-                for x, r in enumerate(ca):
-                    for y, s in enumerate(cb):
-                        gram[r, s] += block[x, y]
-                        if fa != fb:
-                            gram[s, r] += block[x, y]
-        return gram
+    def _in_frame_of(self, a: "Part", frame: str, column):
+        """``column`` (components in ``frame``) written in part ``a``'s frame."""
+        return column if frame == a.frame else self.dcm(a.frame, frame) * column
 
     def _project(self, parts, vector_parts):
         """``v_r . X`` for ``X`` given as ``(frame, column)`` parts: ``X`` written in each
         velocity part's frame, projected on that part's ``J``."""
         column = self.state.zeros(len(self.state.u))
-        for fa, _, ja, ca in parts:
-            if not ca:
-                continue
-            local = self.state.zeros(3)
-            for fb, xb in vector_parts:
-                local += xb if fb == fa else self.dcm(fa, fb) * xb
-            projected = ja.T * local
-            for x, r in enumerate(ca):
-                column[r] += projected[x]
+        for a in parts:
+            if a.columns:
+                local = self.state.zeros(3)
+                for frame, x in vector_parts:
+                    local += self._in_frame_of(a, frame, x)
+                _scatter(column, a.columns, a.jacobian.T * local)
         return column
 
-    def inertia(self, name: str):
-        """``(G, g)`` of a point: ``G_rs = v_r . v_s`` and ``g_r = v_r . a~`` with ``a~``
-        the acceleration without the speeds' rates, by parts or in one basis
-        (:meth:`by_parts`)."""
-        parts = self.by_parts(name)
-        if parts is None:
-            basis, _, jac = self.point(name)
-            return jac.T * jac, jac.T * self.acceleration_rest(name, basis)
-        return self._gram(parts), self._project(
-            parts, [(frame, self._rest(frame, c)) for frame, c, _, _ in parts])
+    def inertia(self, weighted):
+        """``(G, g)`` of point masses ``weighted`` (``(point, m)`` pairs, ``m`` in the
+        state's algebra): ``G_rs = sum(m v_r . v_s)`` and ``g_r = sum(m v_r . a~)`` with
+        ``a~`` a point's acceleration without the speeds' rates.
+
+        Points whose velocities are taken by parts (:meth:`by_parts`) are summed pair of
+        parts by pair of parts, each pair ``J_a^T C_ab J_b`` once, weighted by the sum of
+        the masses whose velocities hold both parts (the links of a chain share their
+        parents' parts); the others in one basis, ``m J^T J``.
+        """
+        n = len(self.state.u)
+        gram, rest = self.state.zeros(n, n), self.state.zeros(n)
+        shared: dict = {}
+        for point, m in weighted:
+            parts = self.by_parts(point)
+            if parts is None:
+                basis, _, jac = self.point(point)
+                gram += (jac.T * jac) * m
+                rest += (jac.T * self.acceleration_rest(point, basis)) * m
+                continue
+            for a in parts:
+                for b in parts:
+                    shared.setdefault((a, b), []).append(m)
+        for (a, b), masses in shared.items():
+            if not a.columns:
+                continue
+            total = sum(masses[1:], masses[0])
+            _scatter(rest, a.columns,
+                     (a.jacobian.T * self._in_frame_of(a, b.frame, self._rest_of(b))) * total)
+            if b.columns and a.index <= b.index:
+                block = (a.jacobian.T * self._in_frame_of(a, b.frame, b.jacobian)) * total
+                for x, r in enumerate(a.columns):
+                    for y, s in enumerate(b.columns):
+                        gram[r, s] += block[x, y]
+                        if a is not b:
+                            gram[s, r] += block[x, y]
+        return gram, rest
+
+    def _rest_of(self, part: "Part"):
+        if part not in self._rests:
+            self._rests[part] = self._rest(part.frame, part.components)
+        return self._rests[part]
 
     def force(self, name: str, vector):
         """``v_r . F`` for the force ``F`` (a :class:`~dynsym.model.vector.Vector`) at a

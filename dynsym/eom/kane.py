@@ -24,17 +24,17 @@ from .state import State
 def inertia_terms(model: Model, state: State, proj: Projector):
     """``(M, f*)``: the generalized inertia forces are ``F_r* = -M a + f*``.
 
-    ``M = sum(m J^T J) + sum(J_w^T I J_w)`` from the partial velocities ``J``; ``f*`` from
-    the acceleration terms that the accelerations do not multiply.
+    ``M = sum(m v_r . v_s) + sum(J_w^T I J_w)`` from the partial velocities ``v_r`` (of
+    the mass centres, formed part by part where that is smaller:
+    :meth:`~dynsym.eom.generalized.Projector.inertia`) and the partial angular velocities
+    ``J_w`` (in each body's frame); ``f*`` from the acceleration terms that the
+    accelerations do not multiply.
     """
-    n = len(state.u)
-    mass_matrix, rest = state.zeros(n, n), state.zeros(n)
+    mass_matrix, rest = proj.inertia(
+        [(mass.point if isinstance(mass, Particle) else mass.center, state.convert(mass.mass))
+         for mass in model.masses])
+    rest = -rest
     for mass in model.masses:
-        point = mass.point if isinstance(mass, Particle) else mass.center
-        gram, acc = proj.inertia(point)
-        m = state.convert(mass.mass)
-        mass_matrix += gram * m
-        rest -= acc * m
         if isinstance(mass, Body):
             w, jac_w = proj.frame(mass.frame)
             inertia = state.algebra.Matrix([[state.convert(e) for e in row]

@@ -93,14 +93,15 @@ def test_pendulum_in_textbook_form():
 
 def test_simplification_is_bounded():
     """The 12-link pendulum simplifies in seconds (the expanded entries' trigsimp took
-    minutes), to fewer operations than derived."""
+    minutes), to fewer operations than derived (already compact: its links' parts are
+    joined by ``cos(qi - qj)`` and weighted by the masses beyond them)."""
     eom = derive_eom(dynsym.parse(pendulum_dsl(12)), "kane")
     start = time.process_time()
     simplified = eom.simplified()
     entries = list(simplified.mass_matrix) + list(simplified.forcing)
     assert time.process_time() - start < 10
     raw = sum(sp.count_ops(e) for e in list(eom.mass_matrix) + list(eom.forcing))
-    assert sum(sp.count_ops(e) for e in entries) < raw / 3
+    assert sum(sp.count_ops(e) for e in entries) < raw
 
 
 def test_entries_over_the_budget_stay_as_derived_and_the_output_says_so(monkeypatch):
@@ -108,16 +109,16 @@ def test_entries_over_the_budget_stay_as_derived_and_the_output_says_so(monkeypa
     from dynsym.expr import simplify
     from dynsym.queries.results import Results
 
-    monkeypatch.setattr(simplify, "EXPANDED_TERMS", 4)     # the forcing's expand to 5 and 6
+    monkeypatch.setattr(simplify, "EXPANDED_TERMS", 2)     # the forcing's expand to 3 and 2
     raw = derive_eom(dynsym.parse(pendulum_dsl(2)), "kane")
     eom = raw.simplified()
-    assert eom.as_derived == ("f[1]", "f[2]")
-    assert list(eom.forcing) == list(raw.forcing)
-    assert eom.mass_matrix[0, 1] != raw.mass_matrix[0, 1]
+    assert eom.as_derived == ("f[1]",)
+    assert eom.forcing[0] == raw.forcing[0]
+    assert eom.forcing[1] != raw.forcing[1]                    # l2*m2*(...) factored
     assert_same_equations(raw, eom)
     printed = FORMATS["text"](Results((), eom, None)).splitlines()
-    assert printed[-1] == "    (not simplified, too large: f[1], f[2])"
-    assert eom.to_dict()["as_derived"] == ["f[1]", "f[2]"]
+    assert printed[-1] == "    (not simplified, too large: f[1])"
+    assert eom.to_dict()["as_derived"] == ["f[1]"]
 
 
 #: Bodies in Euler angles with their angular velocities' components as the speeds, damped
