@@ -237,9 +237,13 @@ class Projector:
         """``(kind, place, F_r column)`` load by load: a force projected on its point's
         partial velocities, a couple on its frame's; the ``potential`` statements
         (``kind`` ``potential``, no place) as ``-dV/dq_r`` when ``conservative``."""
+        return [(kind, point, self.force(point, force))
+                for kind, point, force in labelled_forces(self.model, conservative)] \
+            + self._other_loads(conservative)
+
+    def _other_loads(self, conservative: bool) -> list[tuple[str, str | None, object]]:
+        """:meth:`load_forces`' couples and potential."""
         columns = []
-        for kind, point, force in labelled_forces(self.model, conservative):
-            columns.append((kind, point, self.force(point, force)))
         for kind, frame, torque in labelled_couples(self.model, conservative):
             _, jac = self.frame(frame)
             columns.append((kind, frame, jac.T * self.in_basis(torque, frame)))
@@ -252,8 +256,19 @@ class Projector:
     def active_forces(self, conservative: bool = True):
         """Generalized active forces of the loads (all of them, or only the
         non-conservative ones when ``conservative`` is False): the sum of
-        :meth:`load_forces`."""
+        :meth:`load_forces`, with the forces at points taken by parts summed part by
+        part first (each part projecting the sum of the forces at the points whose
+        velocities hold it, as :meth:`inertia` weights its pairs)."""
         total = self.state.zeros(len(self.state.u))
-        for _, _, column in self.load_forces(conservative):
+        shared: dict = {}
+        for _, point, force in labelled_forces(self.model, conservative):
+            parts = self.by_parts(point)
+            if parts is None:
+                total += self.force(point, force)
+            for a in parts or ():
+                shared[a] = shared[a] + force if a in shared else force
+        for a, force in shared.items():
+            total += self._project((a,), [(f, self.state.vector(c)) for f, c in force.parts])
+        for _, _, column in self._other_loads(conservative):
             total += column
         return total

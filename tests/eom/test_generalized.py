@@ -138,3 +138,11 @@ def test_kane_by_parts_agrees_with_lagrange_on_mixed_axes():
         a = [np.linalg.solve(numbers[k:k + 9].reshape(3, 3), numbers[k + 9:k + 12])
              for k in (0, 12)]
         assert np.allclose(a[0], a[1], rtol=1e-9, atol=1e-9)
+
+
+def test_turret_simplified_equals_derived():
+    """The default simplification keeps the turret's equations (formed by parts)."""
+    from .test_simplified import assert_same_equations
+
+    eom = derive_eom(dynsym.parse(TURRET), "kane")
+    assert_same_equations(eom, eom.simplified())
