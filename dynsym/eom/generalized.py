@@ -7,7 +7,7 @@ velocities, frozen to symbols). The generalized active force of the loads is
 
 A point's dot products ``v_r . v_s``, ``v_r . a`` and ``v_r . F`` are formed in one of two
 ways, whichever the direction cosines say is smaller (:meth:`Projector.by_parts`): in one
-basis (the Newtonian or the point's own), or part by part, each part of the velocity kept
+basis (the Newtonian, or the point's own frame), or part by part, each part of the velocity kept
 in the frame it is written in and each pair of parts joined by the direction cosines
 between their two frames. The engine merges successive rotations about one axis, so for
 frames turning about a common axis (a planar chain) the pair's cosines are single ones
@@ -103,8 +103,7 @@ class Projector:
         key = (child, parent)
         if key not in self._dcms:
             steps = [self._step_dcm(step) for step in self.k.relative_steps(child, parent)]
-            total = steps[0] if steps else self.state.algebra.Matrix(3, 3, [1, 0, 0, 0, 1, 0,
-                                                                             0, 0, 1])
+            total = steps[0] if steps else self.state.algebra.eye(3)
             for step in steps[1:]:
                 total = step * total
             self._dcms[key] = total

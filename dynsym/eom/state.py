@@ -42,6 +42,7 @@ class _Sympy:
 
     Matrix = staticmethod(sp.Matrix)
     zeros = staticmethod(sp.zeros)
+    eye = staticmethod(sp.eye)
     sympify = staticmethod(sp.sympify)
     cos, sin = staticmethod(sp.cos), staticmethod(sp.sin)
 
@@ -67,6 +68,7 @@ class _Symengine:
 
     Matrix = staticmethod(se.Matrix)
     zeros = staticmethod(se.zeros)
+    eye = staticmethod(se.eye)
     sympify = staticmethod(se.sympify)
     cos, sin = staticmethod(se.cos), staticmethod(se.sin)
 
