@@ -52,7 +52,7 @@ from ..errors import Diagnostic, DynsymError
 from .answers import AnswerSheet, decode, parse_answers, read_bounded
 from .checker import SHEET_SECONDS, check, check_in_child, check_timed, prepare
 from .reference import Reference
-from .sandbox import Budget, BudgetExceeded, run_many
+from .sandbox import Budget, BudgetExceeded, run_limited, run_many
 from .settings import Settings
 from .verdict import Report
 
@@ -137,16 +137,32 @@ def check_apart(reference: Reference, sheet: AnswerSheet, settings: Settings,
     return check(reference, sheet, settings, strict=False, memo=memo)
 
 
+def _sheet(data: bytes, student: str, settings: Settings) -> AnswerSheet:
+    return parse_answers(decode(data, student), student, settings.limits)
+
+
+def _sheet_in_child(data: bytes, student: str, settings: Settings) -> AnswerSheet:
+    """:func:`_sheet` in a limited child (a process that is not a student's own)."""
+    return run_limited(_sheet, (data, student, settings),
+                       replace(settings.budget, seconds=SHEET_SECONDS))
+
+
 def grade_submission(student: str, data: bytes, reference: Reference, settings: Settings,
-                     memo: dict | None = None, checker=check_in_child) -> Row:
+                     memo: dict | None = None, checker=check_in_child,
+                     read=_sheet_in_child) -> Row:
     """One student's row from the bytes of their answers file; nothing the file contains
     escapes it. ``memo`` keeps verdicts between files (an answer written alike by many
     students is checked once). ``checker`` checks the answers: by default in one limited
     child (:func:`~.checker.check_in_child`); :func:`~.checker.check_timed` in a process
-    that is itself a student's limited child; :func:`check_apart` when such a child died."""
+    that is itself a student's limited child; :func:`check_apart` when such a child died.
+    ``read`` reads the file: by default in a limited child too; in a student's child,
+    there (``_sheet``)."""
     try:
-        sheet = parse_answers(decode(data, student), student, settings.limits)
+        sheet = read(data, student, settings)
         return Row(student, checker(reference, sheet, settings, memo=memo))
+    except BudgetExceeded as exc:
+        return Row(student, error="unreadable submission: " + "; ".join(
+            d.message for d in exc.diagnostics))
     except DynsymError as exc:
         return Row(student, error="; ".join(d.message for d in exc.diagnostics))
     except (RecursionError, MemoryError, ValueError) as exc:
@@ -210,12 +226,12 @@ def _submission(path, limits) -> tuple[str, bytes | Row]:
 
 
 def grade_file(path, reference: Reference, settings: Settings,
-               memo: dict | None = None, checker=check_in_child) -> Row:
+               memo: dict | None = None, checker=check_in_child, read=_sheet_in_child) -> Row:
     """:func:`grade_submission` of the file at ``path`` (the student is its stem)."""
     student, data = _submission(path, settings.limits)
     if isinstance(data, Row):
         return data
-    return grade_submission(student, data, reference, settings, memo, checker)
+    return grade_submission(student, data, reference, settings, memo, checker, read)
 
 
 def student_budget(reference: Reference, settings: Settings) -> Budget:
@@ -229,7 +245,7 @@ def _graded_here(path: Path, reference: Reference, settings: Settings, memo: dic
                  checker) -> tuple[Row, dict]:
     """In a student's child: the row, and the verdicts found on the way."""
     known = set(memo)
-    row = grade_file(path, reference, settings, memo, checker)
+    row = grade_file(path, reference, settings, memo, checker, _sheet)
     return row, {key: v for key, v in memo.items() if key not in known}
 
 
@@ -312,7 +328,8 @@ def _on_dask(found, reference: Reference, settings: Settings, scheduler, rows: d
 
 
 def grade(problem, submissions, settings=None, jobs: int | None = None,
-          pattern: str = "*.toml", scheduler=None, progress=None) -> Gradebook:
+          pattern: str = "*.toml", scheduler=None, progress=None,
+          data: bytes | None = None) -> Gradebook:
     """Grade every ``pattern`` file (in any case) of the folder ``submissions``; every
     other entry but hidden ones gets a row saying why it was not graded.
 
@@ -331,6 +348,9 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
         instead (needs the ``dask`` extra).
     progress : callable, optional
         Called with the fraction of the submissions graded so far, as students finish.
+    data : bytes, optional
+        The problem file's bytes when the caller has read them (standard input):
+        ``problem`` then only names it.
 
     Returns
     -------
@@ -355,7 +375,7 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
         raise DynsymError(Diagnostic(
             f"{folder}: no answers file to grade ({len(entries)} other entries)",
             expected=f"one {pattern} file per student"))
-    reference, chosen = prepare(problem, settings)
+    reference, chosen = prepare(problem, settings, data)
     done: dict[int, Row] = {}
 
     def tick() -> None:

@@ -3,6 +3,8 @@ installed) and Markdown."""
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 import dynsym
@@ -172,6 +174,23 @@ def test_the_command_writes_the_tex_and_the_pdf(tmp_path):
     assert out.with_suffix(".pdf").read_bytes().startswith(b"%PDF")
 
 
+@needs_tex
+def test_an_output_named_pdf_is_typeset_with_its_tex_beside_it(tmp_path):
+    out = tmp_path / "solution.pdf"
+    problem = PROBLEMS / "ch1" / "ex1_10_particle_on_platform_rotating_frame.dyn"
+    assert main(["latex", str(problem), "-o", str(out)]) == EXIT_OK
+    assert out.read_bytes().startswith(b"%PDF")
+    assert out.with_suffix(".tex").read_text(encoding="utf-8").startswith(r"\documentclass")
+
+
+def test_markdown_cannot_be_typeset_as_a_pdf(tmp_path, capsys):
+    path = tmp_path / "slider.dyn"
+    path.write_text(SOURCE, encoding="utf-8")
+    assert main(["latex", str(path), "--format", "markdown", "-o",
+                 str(tmp_path / "x.pdf")]) == EXIT_INPUT
+    assert "--pdf needs the LaTeX format" in capsys.readouterr().err
+
+
 def test_the_command_prints_markdown(tmp_path, capsys):
     path = tmp_path / "slider.dyn"
     path.write_text(SOURCE, encoding="utf-8")
@@ -291,3 +310,17 @@ def test_a_hostile_comment_stays_text_in_the_markdown(tmp_path):
     assert listing.split("\n", 1)[1].split("\n" + fence + "\n")[0] == source.rstrip()
     outside = text.replace(listing.split("\n" + fence + "\n")[0], "")
     assert "<img" not in outside and "<script" not in outside.replace(r"\<script", "")
+
+
+def test_long_math_is_set_in_environments_tex_can_hold():
+    """A robot's closed-form equations ran to an ``align*`` of 4453 lines, beyond TeX's main
+    memory (pdflatex: "TeX capacity exceeded"): the rows are set in environments of at
+    most ALIGN_LINES lines, in order, each line whole."""
+    from dynsym.output.document import ALIGN_LINES, LatexWriter
+    rows = [f"x_{{{i}}} &= a_{{{i}}} \\\\\n&\\quad + b_{{{i}}}" for i in range(ALIGN_LINES)]
+    tex = LatexWriter().math(rows)
+    blocks = re.findall(r"\\begin\{align\*\}\n(.*?)\n\\end\{align\*\}", tex, re.S)
+    assert len(blocks) == 2
+    lines = [line for block in blocks for line in block.split(" \\\\\n")]
+    assert all(len(block.split(" \\\\\n")) <= ALIGN_LINES for block in blocks)
+    assert lines == [part for row in rows for part in row.split(" \\\\\n")]
