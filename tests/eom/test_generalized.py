@@ -146,3 +146,14 @@ def test_turret_simplified_equals_derived():
 
     eom = derive_eom(dynsym.parse(TURRET), "kane")
     assert_same_equations(eom, eom.simplified())
+
+
+@pytest.mark.parametrize("name", ["pendulum4", "turret"])
+def test_sympy_algebra_gives_the_same_equations(name):
+    """By parts in sympy (the fallback for functions symengine does not differentiate
+    exactly) as in symengine."""
+    from dynsym.eom.kane import kane
+    from .test_simplified import assert_same_equations
+
+    model = dynsym.parse(MODELS[name][0])
+    assert_same_equations(kane(model, True), kane(model, False))
