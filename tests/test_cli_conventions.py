@@ -8,6 +8,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -209,7 +210,8 @@ def test_check_reads_answers_from_standard_input(tmp_path, stdin, capsys):
     assert main(["check", "-", "--answers", str(tmp_path / "ada.toml")]) == 1
     assert "v: " in capsys.readouterr().out
     assert main(["check", "-", "--answers", "-"]) == EXIT_INPUT
-    assert "cannot both come from standard input" in capsys.readouterr().err
+    assert "only one of the problem, the answers and the settings can come from standard " \
+        "input" in capsys.readouterr().err
 
 
 def test_examples_list_print_and_copy(tmp_path, capsys):
@@ -313,3 +315,68 @@ def test_a_sweeps_table_on_standard_output_and_its_summary_beside_it(pend, cache
     assert [float(row["m"]) for row in rows] == [1.0, 2.0]
     assert json.loads(err) == {"simulations": 2, "failed": 0, "output": "standard output"}
     assert not (tmp_path / "-").exists()
+
+
+#: Every command's positional file arguments and what ``-`` is for each: read from
+#: standard input, or refused (a folder).
+DASHES = {"derive": {"file": "- reads"}, "latex": {"file": "- reads"},
+          "eigenvalues": {"file": "- reads"}, "linearize": {"file": "- reads"},
+          "simulate": {"file": "- reads"}, "check": {"file": "- reads"},
+          "grade": {"file": "- reads", "submissions": "not -"},
+          "autograder": {"file": "- reads"}, "code": {"file": "- reads"},
+          "convert": {"file": "- reads"}, "sweep": {"file": "- reads"}}
+
+
+def test_every_file_argument_says_what_a_dash_is():
+    commands = _parser()._subparsers._group_actions[0].choices
+    for name, arguments in DASHES.items():
+        helps = {a.dest: a.help for a in commands[name]._actions}
+        for argument, says in arguments.items():
+            assert says in helps[argument], (name, argument)
+
+
+def test_an_eigenvalue_plot_to_standard_output_is_a_png(tmp_path):
+    path = tmp_path / "level.dyn"
+    path.write_text(LEVEL.replace("m = 1", "m"), encoding="utf-8")
+    done = subprocess.run([sys.executable, "-m", "dynsym", "eigenvalues", str(path), "S",
+                           "--set", "m=1", "--sweep", "l=0.5:2:5", "--plot", "-"],
+                          capture_output=True, cwd=ROOT, timeout=300,
+                          env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert done.returncode == 0, done.stderr
+    assert done.stdout[:4] == b"\x89PNG" and b"eigenvalues" in done.stderr
+    assert main(["eigenvalues", str(path), "S", "--set", "m=1", "--sweep", "l=0.5:2:5",
+                 "--plot", "-", "-o", "-"]) == EXIT_INPUT
+
+
+def test_latex_recursive_reads_a_urdf_from_a_dash(stdin, capsys):
+    stdin(URDF)
+    assert main(["latex", "-", "--recursive", "--format", "markdown"]) == EXIT_OK
+    assert "$$" in capsys.readouterr().out
+
+
+def test_a_folder_argument_refuses_a_dash_in_one_line(tmp_path, capsys):
+    problem = tmp_path / "p.dyn"
+    problem.write_text(GRADED, encoding="utf-8")
+    (tmp_path / "class").mkdir()
+    for argv in (["grade", str(problem), "-"],
+                 ["grade", str(problem), str(tmp_path / "class"), "-o", "-"],
+                 ["autograder", str(problem), "-o", "-"]):
+        assert main(argv) == EXIT_INPUT
+        err = capsys.readouterr().err
+        assert err.startswith("error: - (standard input or output) cannot be ") and \
+            err.count("\n") == 1, err
+    assert main(["serve", "-", "--open"]) == EXIT_INPUT
+    assert capsys.readouterr().err == "error: -: not a folder of problems\n"
+
+
+def test_the_settings_read_a_dash(tmp_path, stdin, capsys):
+    problem = tmp_path / "p.dyn"
+    problem.write_text(GRADED, encoding="utf-8")
+    (tmp_path / "ada.toml").write_text("[answers]\nv = \"x'*N.x\"\n")
+    stdin(b"[check]\nrtol = 1e-3\n")
+    assert main(["check", str(problem), "--answers", str(tmp_path / "ada.toml"),
+                 "--settings", "-"]) == EXIT_OK
+    stdin(b"[check]\nrtol = 7\n")                        # errors name <stdin>
+    assert main(["check", str(problem), "--answers", str(tmp_path / "ada.toml"),
+                 "--settings", "-"]) == EXIT_INPUT
+    assert "<stdin>" in capsys.readouterr().err
