@@ -110,6 +110,12 @@ class Trajectory:
         """``(m, 3)``: the point's position from the origin, Newtonian components."""
         return np.column_stack([self.outputs[f"{point}.{axis}"] for axis in "xyz"])
 
+    def __repr__(self) -> str:
+        """One line: the times, the states and how the run ended (the arrays are ``t``,
+        ``y`` and ``outputs``; ``trajectory["theta"]`` is one state's)."""
+        return (f"<Trajectory t = {self.t[0]:g} .. {self.t[-1]:g} ({len(self.t)} samples), "
+                f"states {', '.join(self.names)}: {self.message}>")
+
     def _repr_latex_(self) -> str:
         """The states at the first and last output times, as a table (Jupyter's display;
         ``plot()`` draws the whole motion)."""

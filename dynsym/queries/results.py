@@ -24,6 +24,7 @@ import sympy as sp
 from ..errors import Span
 from ..output import result_latex
 from ..output.derivation import derivation_dict, steps_dict
+from ..output.formats import text_report
 from ..output.printing import text
 
 
@@ -210,6 +211,10 @@ class Results:
             if self.eom_units:
                 out["eom"]["units"] = list(self.eom_units)
         return out
+
+    def __str__(self) -> str:
+        """The report ``dynsym derive`` prints (``print(results)``)."""
+        return text_report(self)
 
     def _repr_latex_(self) -> str:
         return result_latex.results_block(self)

@@ -56,3 +56,9 @@ def test_three_dimensional_animation(models, tmp_path):
                                                 "w2": 0.1, "w3": 0.5}, samples=11)
     with Image.open(tr.animate(tmp_path / "top.gif", frames=5)) as image:
         assert image.n_frames == 5
+
+
+def test_printed_a_run_is_one_line_of_what_it_holds(double):
+    shown = repr(double)
+    assert shown == ("<Trajectory t = 0 .. 2 (41 samples), states q1, q2, q1', q2': "
+                     f"{double.message}>") and "\n" not in shown and "array" not in shown

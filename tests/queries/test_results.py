@@ -194,3 +194,10 @@ def test_results_can_be_built_directly():
         "solutions": [{"instant": "I", "values": [{"unknown": "x", "target": "x",
                                                    "value": "2"}]}]}
     assert results["v"] is vec and results[1] is find
+
+
+def test_printed_results_are_the_report_derive_prints():
+    from dynsym.output.formats import text_report
+    results = dynsym.derive(dynsym.parse(SOURCE))
+    assert str(results) == text_report(results) and "FindResult(" not in str(results)
+    assert str(results).startswith("[1] ")
