@@ -32,7 +32,7 @@ import sympy as sp
 
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
-from ..output.printing import text
+from ..output.printing import SympyText, sympy_text, text
 from ..output.result_latex import eom_rows
 from ..expr.simplify import collected_entries, fits, textbook, tidy
 
@@ -261,18 +261,23 @@ class EquationsOfMotion:
         ``forcing`` (sympy ``str`` syntax, coordinates as functions of t); ``rows`` (what
         each row is the equation of, as the text prints it) where the rows are not one per
         coordinate in order, ``multipliers`` where there are any."""
+        printer = SympyText()          # one for all entries: they share subexpressions
+
+        def shown(expr) -> str:
+            return sympy_text(expr, printer)
+
         out = {"method": self.method,
                "coordinates": [str(q.func) for q in self.coordinates],
-               "mass_matrix": [[str(e) for e in row] for row in self.mass_matrix.tolist()],
-               "forcing": [str(e) for e in self.forcing]}
+               "mass_matrix": [[shown(e) for e in row] for row in self.mass_matrix.tolist()],
+               "forcing": [shown(e) for e in self.forcing]}
         if list(self.labels) != out["coordinates"]:
             out["rows"] = list(self.labels)
         if self.multipliers:
-            out["multipliers"] = [str(m) for m in self.multipliers]
+            out["multipliers"] = [shown(m) for m in self.multipliers]
         if self.as_derived:
             out["as_derived"] = list(self.as_derived)
         if self.kinematics:
-            out["speeds"] = [str(u) for u in self.generalized_speeds]
-            out["kinematic_equations"] = [{"rate": str(r), "value": str(v)}
+            out["speeds"] = [shown(u) for u in self.generalized_speeds]
+            out["kinematic_equations"] = [{"rate": shown(r), "value": shown(v)}
                                           for r, v in self.kinematics]
         return out

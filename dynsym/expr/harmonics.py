@@ -84,12 +84,6 @@ def _times(first: tuple, second: tuple) -> list[tuple[int, tuple]]:
     return terms
 
 
-def scaled_product(factors) -> tuple[dict[tuple, int], int]:
-    """``(terms, scale)``: :func:`product` as integers over one common denominator."""
-    factors = list(factors)
-    return _doubled_product(factors), 2 ** len(factors)
-
-
 def _doubled_product(factors) -> dict[tuple, int]:
     """:func:`product` times ``2**len(factors)``: integers."""
     total = {ONE: 1}
@@ -109,8 +103,9 @@ def _doubled_product(factors) -> dict[tuple, int]:
 def product(factors) -> dict[tuple, Fraction]:
     """``prod(kind(vector))`` over ``factors`` (``(kind, vector)`` pairs, any sign) as
     ``{normal harmonic: coefficient}``, zero coefficients left out."""
-    terms, scale = scaled_product(factors)
-    return {h: Fraction(c, scale) for h, c in terms.items()}
+    factors = list(factors)
+    scale = 2 ** len(factors)
+    return {h: Fraction(c, scale) for h, c in _doubled_product(factors).items()}
 
 
 def _components(factors) -> list[list]:
@@ -142,18 +137,31 @@ def reduced(factors) -> dict[tuple, Fraction]:
     return {m: Fraction(c, scale) for m, c in terms.items()}
 
 
-def scaled_reduced(factors) -> tuple[dict[tuple, int], int]:
-    """``(terms, scale)``: :func:`reduced` as integers over one common denominator."""
+def scaled_reduced(factors, component=None) -> tuple[dict[tuple, int], int]:
+    """``(terms, scale)``: :func:`reduced` as integers over one common denominator;
+    ``component`` gives each group of factors sharing angles as :func:`reduced_component`
+    does (a cache of it, say)."""
     total, scale = {(): 1}, 1
     for members in _components(list(factors)):
-        part: dict = {}
-        for harmonic, coefficient in _doubled_product(members).items():
-            for monomial, n in expanded(*harmonic).items():
-                part[monomial] = part.get(monomial, 0) + coefficient * n
-        scale *= 2 ** len(members)
-        total = {tuple(sorted(a + b)): c * d for a, c in total.items()
-                 for b, d in part.items() if d}
+        part, part_scale = (component or reduced_component)(tuple(members))
+        scale *= part_scale
+        total = {tuple(sorted(a + b)): c * d for a, c in total.items() for b, d in part.items()}
     return {m: c for m, c in total.items() if c}, scale
+
+
+def reduced_component(factors: tuple) -> tuple[dict[tuple, int], int]:
+    """:func:`scaled_reduced` of factors that :func:`_components` keeps together.
+
+    Examples
+    --------
+    >>> reduced_component((("cos", ((0, 1),)), ("sin", ((0, 1),))))   # 4/4 cos(x) sin(x)
+    ({((0, 1, 1),): 4}, 4)
+    """
+    part: dict = {}
+    for harmonic, coefficient in _doubled_product(factors).items():
+        for monomial, n in expanded(*harmonic).items():
+            part[monomial] = part.get(monomial, 0) + coefficient * n
+    return {m: n for m, n in part.items() if n}, 2 ** len(factors)
 
 
 def _power(i: int, n: int) -> dict:
@@ -186,3 +194,36 @@ def expanded(kind: str, vector: tuple) -> dict[tuple, int]:
         total = _multiply(total, _power(i, n))
     part = 0 if kind == "cos" else 1
     return {mono: value[part] for mono, value in total.items() if value[part]}
+
+
+def harmonics_of(monomial: tuple) -> dict[tuple, Fraction]:
+    """The harmonics a monomial of a reduced polynomial (:func:`reduced`) stands for.
+
+    In such a polynomial, the monomials whose angles have the powers ``d_i`` together are
+    a combination of the products of ``cos(d_i x_i)`` and ``sin(d_i x_i)`` (the real and
+    imaginary parts of ``(cos x_i + i sin x_i)**d_i``); each of those products holds one
+    monomial the others lack, ``cos(x_i)**d_i`` for the cosine and ``cos(x_i)**(d_i - 1)
+    sin(x_i)`` (``d_i`` times) for the sine, its *leading* one. So the polynomial is the sum,
+    over its leading monomials, of the coefficient times the product of sines and cosines
+    named by this function, as harmonics (:func:`product`); any other monomial (a sine
+    squared or higher) gives ``{}``. Summing a polynomial's monomials' harmonics therefore
+    gives its sum of harmonics, at the cost of its leading monomials and not of the
+    products it was reduced from.
+
+    Examples
+    --------
+    >>> harmonics_of(((0, 1, 0), (1, 1, 0)))           # cos(x0) cos(x1)
+    {('cos', ((0, 1), (1, -1))): Fraction(1, 2), ('cos', ((0, 1), (1, 1))): Fraction(1, 2)}
+    >>> harmonics_of(((0, 1, 1),))                     # cos(x0) sin(x0) of sin(2 x0) / 2
+    {('sin', ((0, 2),)): Fraction(1, 2)}
+    >>> harmonics_of(((0, 0, 2),))
+    {}
+    """
+    factors, divisor = [], 1
+    for i, cos_power, sin_power in monomial:
+        if sin_power > 1:
+            return {}
+        degree = cos_power + sin_power
+        factors.append(("sin" if sin_power else "cos", ((i, degree),)))
+        divisor *= degree if sin_power else 1
+    return {h: c / divisor for h, c in product(factors).items()}

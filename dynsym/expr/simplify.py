@@ -116,6 +116,8 @@ class Fourier:
         self._angles: dict = {}        # symbol -> its number in harmonics' vectors
         self._vectors: dict = {}
         self._exact: dict = {}
+        self._leading: dict = {}
+        self._components: dict = {}
         self._monomials: dict = {}
         self._symbols: dict = {}
         self._powers: dict = {}
@@ -177,24 +179,35 @@ class Fourier:
         return self._vectors[arg]
 
     def exact(self, items) -> list | None:
-        """``items`` (``(c, trig)``) as ``(c, harmonics, products)``: the product of
-        sines and cosines as a sum of harmonics (:func:`harmonics.scaled_product`) and
-        that sum expanded by the addition formulas (:func:`harmonics.scaled_reduced`),
-        each as integers and their denominator; ``None`` unless every argument is an
-        integer combination of symbols."""
+        """``items`` (``(c, trig)``) as ``(c, (reduced, scale))``: the product of sines
+        and cosines as a sum of harmonics expanded by the addition formulas
+        (:func:`harmonics.scaled_reduced`), integers over their denominator; ``None``
+        unless every argument is an integer combination of symbols."""
         found = []
         for c, trig in items:
             if trig not in self._exact:
                 vectors = [self._vector(arg) for _, arg in trig]
                 if any(v is None for v in vectors):
                     return None
-                factors = [("sin" if kind is se.sin else "cos", v)
-                           for (kind, _), v in zip(trig, vectors)]
-                self._exact[trig] = (harmonics.scaled_product(factors),
-                                     harmonics.scaled_reduced(factors))
+                self._exact[trig] = harmonics.scaled_reduced(
+                    [("sin" if kind is se.sin else "cos", v) for (kind, _), v in zip(trig, vectors)],
+                    self._component)
                 self.angles = self.angles | {a for _, arg in trig for a in arg.free_symbols}
-            found.append((c, *self._exact[trig]))
+            found.append((c, self._exact[trig]))
         return found
+
+    def _component(self, factors: tuple) -> tuple[dict, int]:
+        """:func:`harmonics.reduced_component`, cached (products share their angles'
+        factors)."""
+        if factors not in self._components:
+            self._components[factors] = harmonics.reduced_component(factors)
+        return self._components[factors]
+
+    def harmonics_of(self, monomial: tuple) -> dict:
+        """:func:`harmonics.harmonics_of`, cached."""
+        if monomial not in self._leading:
+            self._leading[monomial] = harmonics.harmonics_of(monomial)
+        return self._leading[monomial]
 
     def harmonic(self, harmonic: tuple):
         """``(sign, kind(argument))`` in symengine of a normal harmonic (symengine may
@@ -478,7 +491,7 @@ def _over_common_denominator(terms, varying, fourier: Fourier):
     if exact is None:
         return None
     poly: dict = {}
-    for c, _, (reduced, scale) in exact:
+    for c, (reduced, scale) in exact:
         for monomial, n in reduced.items():
             poly.setdefault(monomial, []).append(se.Rational(n, scale) * c)
     poly = {m: c for m, c in ((m, se.expand(se.Add(*cs))) for m, cs in poly.items()) if c != 0}
@@ -541,18 +554,42 @@ def _forms(items, fourier) -> tuple:
 
 
 def _exact_forms(exact, fourier) -> tuple[dict, dict]:
-    """The sum and product forms of :func:`_forms` from ``(c, harmonics, products)``
-    terms (:meth:`Fourier.exact`), computed on their integers: the same forms."""
-    as_sum: dict = {}
-    products: dict = {}
-    for c, (sums, scale), (reduced, reduced_scale) in exact:
-        for harmonic, n in sums.items():
-            sign, value = fourier.harmonic(harmonic)
-            as_sum.setdefault(value, []).append(se.Rational(sign * n, scale) * c)
+    """The sum and product forms of :func:`_forms` from ``(c, (reduced, scale))`` terms
+    (:meth:`Fourier.exact`), computed on their integers: the product form is the sum of
+    the reduced products, in which ``sin**2 + cos**2`` and its like have cancelled, and
+    the sum form is read from that sum's monomials (:func:`harmonics.harmonics_of`), so
+    that its cost is that of the result and not that of the products' harmonics."""
+    top = max(scale for _, (_, scale) in exact)      # the scales are powers of two
+    poly: dict = {}                                  # monomial -> {c: numerator over top}
+    for c, (reduced, scale) in exact:
+        times = top // scale
         for monomial, n in reduced.items():
-            products.setdefault(fourier.monomial(monomial), []).append(
-                se.Rational(n, reduced_scale) * c)
-    return _merged(as_sum), _merged(products)
+            by_constant = poly.setdefault(monomial, {})
+            by_constant[c] = by_constant.get(c, 0) + n * times
+    products: dict = {}
+    sums: dict = {}                                  # harmonic -> {c: Fraction over top}
+    for monomial, by_constant in poly.items():
+        coefficient = _combination(by_constant, 1, top)
+        if coefficient == 0:
+            continue
+        products[fourier.monomial(monomial)] = coefficient
+        for harmonic, r in fourier.harmonics_of(monomial).items():
+            into = sums.setdefault(harmonic, {})
+            for c, n in by_constant.items():
+                into[c] = into.get(c, 0) + r * n
+    as_sum: dict = {}
+    for harmonic, by_constant in sums.items():
+        sign, value = fourier.harmonic(harmonic)
+        coefficient = _combination(by_constant, sign, top)
+        if coefficient != 0:
+            as_sum[value] = coefficient
+    return as_sum, products
+
+
+def _combination(by_constant: dict, sign: int, scale: int):
+    """``sum(sign * n / scale * c)`` over ``{c: n}`` (``n`` an integer or a fraction)."""
+    return se.Add(*[se.Rational(sign * n.numerator, n.denominator * scale) * c
+                    for c, n in by_constant.items() if n])
 
 
 def _pair_products(term, fourier):

@@ -22,6 +22,8 @@ from __future__ import annotations
 from decimal import Decimal, localcontext
 
 import sympy as sp
+from sympy.core.exprtools import decompose_power
+from sympy.core.sorting import default_sort_key
 from sympy.printing.conventions import split_super_sub
 from sympy.printing.latex import LatexPrinter, greek_letters_set, other_symbols, \
     tex_greek_dictionary
@@ -58,7 +60,111 @@ def terminating_decimal(number: sp.Rational) -> str | None:
     return decimal if len(decimal) < len(fraction) else None
 
 
-class TextPrinter(StrPrinter):
+def _complex(number) -> complex:
+    """``complex(number)`` of a sympy number; a rational's by Python's division (correctly
+    rounded, like sympy's ``evalf`` that ``complex`` goes through, at a fraction of its
+    cost)."""
+    if number.is_Rational:
+        try:
+            return complex(number.p / number.q)
+        except OverflowError:
+            pass
+    return complex(number)
+
+
+def _term_data(expr) -> list | None:
+    """The terms of a sum with what sympy sorts them by (``Expr.as_terms``: each term's
+    coefficient as ``(real, imaginary)``, its powers of the generators as a tuple of
+    exponents, its noncommutative factors), ``None`` when a term is an ``Order``."""
+    rows, generators = [], set()
+    for term in expr.args:
+        if term.is_Order:
+            return None
+        coefficient, rest = term.as_coeff_Mul()
+        value, powers, noncommutative = _complex(coefficient), {}, []
+        for factor in (() if rest is sp.S.One else sp.Mul.make_args(rest)):
+            if factor.is_number:
+                try:
+                    value *= complex(factor)
+                    continue
+                except (TypeError, ValueError):
+                    pass
+            if factor.is_commutative:
+                base, exponent = decompose_power(factor)
+                powers[base] = exponent
+                generators.add(base)
+            else:
+                noncommutative.append(factor)
+        rows.append((term, (value.real, value.imag), powers, tuple(noncommutative)))
+    index = {g: i for i, g in enumerate(sorted(generators, key=default_sort_key))}
+    data = []
+    for term, value, powers, noncommutative in rows:
+        monomial = [0] * len(index)
+        for base, exponent in powers.items():
+            monomial[index[base]] = exponent
+        data.append((term, (value, tuple(monomial), noncommutative)))
+    return data
+
+
+class TermOrder:
+    """A printer mixin: the terms of a sum in sympy's default order
+    (``Expr.as_ordered_terms``), the same order from :func:`_term_data`, whose exact
+    coefficients skip the numerical evaluation sympy spends most of a large equation's
+    printing on. Sums of a number and one other term (where sympy has a special case) and
+    other orders are sympy's own.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> class Printer(TermOrder, StrPrinter):
+    ...     pass
+    >>> e = sp.Rational(1, 3)*x**2 - 2*x*y + sp.sqrt(2)*y + 5
+    >>> Printer().doprint(e) == str(e)
+    True
+    """
+
+    def _as_ordered_terms(self, expr, order=None):
+        special = len(expr.args) == 2 and any(isinstance(a, (sp.Number, sp.NumberSymbol))
+                                              for a in expr.args)
+        data = _term_data(expr) if (order or self.order) is None and not special else None
+        if data is None:
+            return super()._as_ordered_terms(expr, order=order)
+        key, reverse = expr._parse_order(None)
+        return [term for term, _ in sorted(data, key=key, reverse=reverse)]
+
+
+class Remembered:
+    """A printer mixin: each subexpression printed once per printer (equations of motion
+    repeat theirs, across entries too); the text of an expression printed alone (a float
+    at the top keeps its trailing zeros in sympy's ``str``) is remembered apart."""
+
+    def _print(self, expr, **kwargs) -> str:
+        if kwargs:
+            return super()._print(expr, **kwargs)
+        memo = self.__dict__.setdefault("_remembered", {})
+        key = (expr, self._print_level == 0)
+        if key not in memo:
+            memo[key] = super()._print(expr)
+        return memo[key]
+
+
+class SympyText(Remembered, TermOrder, StrPrinter):
+    """sympy's ``str`` (what the JSON output holds), faster on large sums."""
+
+
+def sympy_text(expr, printer: SympyText | None = None) -> str:
+    """``str(expr)``, by :class:`SympyText` (``printer``, to share what it remembers).
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> sympy_text(sp.cos(x)**2/3 + x - 1)
+    'x + cos(x)**2/3 - 1'
+    """
+    return (printer or SympyText()).doprint(sp.sympify(expr))
+
+
+class TextPrinter(Remembered, TermOrder, StrPrinter):
     """``str`` with coordinates as names, rates with primes and ``^`` for powers."""
 
     def _print_Rational(self, expr):
@@ -141,7 +247,7 @@ def latex_word(word: str) -> str:
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 
-class DotLatexPrinter(LatexPrinter):
+class DotLatexPrinter(Remembered, TermOrder, LatexPrinter):
     """LaTeX with dot notation for time derivatives of coordinates."""
 
     def _print_Rational(self, expr):
