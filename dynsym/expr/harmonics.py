@@ -196,8 +196,9 @@ def expanded(kind: str, vector: tuple) -> dict[tuple, int]:
     return {mono: value[part] for mono, value in total.items() if value[part]}
 
 
-def harmonics_of(monomial: tuple) -> dict[tuple, Fraction]:
-    """The harmonics a monomial of a reduced polynomial (:func:`reduced`) stands for.
+def harmonics_of(monomial: tuple) -> tuple[dict[tuple, int], int]:
+    """The harmonics a monomial of a reduced polynomial (:func:`reduced`) stands for, as
+    ``(terms, scale)``: integers over one denominator.
 
     In such a polynomial, the monomials whose angles have the powers ``d_i`` together are
     a combination of the products of ``cos(d_i x_i)`` and ``sin(d_i x_i)`` (the real and
@@ -206,24 +207,24 @@ def harmonics_of(monomial: tuple) -> dict[tuple, Fraction]:
     sin(x_i)`` (``d_i`` times) for the sine, its *leading* one. So the polynomial is the sum,
     over its leading monomials, of the coefficient times the product of sines and cosines
     named by this function, as harmonics (:func:`product`); any other monomial (a sine
-    squared or higher) gives ``{}``. Summing a polynomial's monomials' harmonics therefore
-    gives its sum of harmonics, at the cost of its leading monomials and not of the
-    products it was reduced from.
+    squared or higher) gives no terms. Summing a polynomial's monomials' harmonics
+    therefore gives its sum of harmonics, at the cost of its leading monomials and not of
+    the products it was reduced from.
 
     Examples
     --------
     >>> harmonics_of(((0, 1, 0), (1, 1, 0)))           # cos(x0) cos(x1)
-    {('cos', ((0, 1), (1, -1))): Fraction(1, 2), ('cos', ((0, 1), (1, 1))): Fraction(1, 2)}
-    >>> harmonics_of(((0, 1, 1),))                     # cos(x0) sin(x0) of sin(2 x0) / 2
-    {('sin', ((0, 2),)): Fraction(1, 2)}
+    ({('cos', ((0, 1), (1, -1))): 2, ('cos', ((0, 1), (1, 1))): 2}, 4)
+    >>> harmonics_of(((0, 1, 1),))                     # cos(x0) sin(x0) is sin(2 x0) / 2
+    ({('sin', ((0, 2),)): 2}, 4)
     >>> harmonics_of(((0, 0, 2),))
-    {}
+    ({}, 1)
     """
     factors, divisor = [], 1
     for i, cos_power, sin_power in monomial:
         if sin_power > 1:
-            return {}
+            return {}, 1
         degree = cos_power + sin_power
         factors.append(("sin" if sin_power else "cos", ((i, degree),)))
         divisor *= degree if sin_power else 1
-    return {h: c / divisor for h, c in product(factors).items()}
+    return _doubled_product(factors), 2 ** len(factors) * divisor

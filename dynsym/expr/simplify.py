@@ -203,7 +203,7 @@ class Fourier:
             self._components[factors] = harmonics.reduced_component(factors)
         return self._components[factors]
 
-    def harmonics_of(self, monomial: tuple) -> dict:
+    def harmonics_of(self, monomial: tuple) -> tuple[dict, int]:
         """:func:`harmonics.harmonics_of`, cached."""
         if monomial not in self._leading:
             self._leading[monomial] = harmonics.harmonics_of(monomial)
@@ -567,29 +567,32 @@ def _exact_forms(exact, fourier) -> tuple[dict, dict]:
             by_constant = poly.setdefault(monomial, {})
             by_constant[c] = by_constant.get(c, 0) + n * times
     products: dict = {}
-    sums: dict = {}                                  # harmonic -> {c: Fraction over top}
+    kept = []                                        # (monomial's harmonics, {c: n})
     for monomial, by_constant in poly.items():
         coefficient = _combination(by_constant, 1, top)
-        if coefficient == 0:
-            continue
-        products[fourier.monomial(monomial)] = coefficient
-        for harmonic, r in fourier.harmonics_of(monomial).items():
+        if coefficient != 0:
+            products[fourier.monomial(monomial)] = coefficient
+            kept.append((fourier.harmonics_of(monomial), by_constant))
+    common = math.lcm(*(scale for (_, scale), _ in kept))
+    sums: dict = {}                                  # harmonic -> {c: n over top * common}
+    for (terms, scale), by_constant in kept:
+        times = common // scale
+        for harmonic, r in terms.items():
             into = sums.setdefault(harmonic, {})
             for c, n in by_constant.items():
-                into[c] = into.get(c, 0) + r * n
+                into[c] = into.get(c, 0) + r * n * times
     as_sum: dict = {}
     for harmonic, by_constant in sums.items():
         sign, value = fourier.harmonic(harmonic)
-        coefficient = _combination(by_constant, sign, top)
+        coefficient = _combination(by_constant, sign, top * common)
         if coefficient != 0:
             as_sum[value] = coefficient
     return as_sum, products
 
 
 def _combination(by_constant: dict, sign: int, scale: int):
-    """``sum(sign * n / scale * c)`` over ``{c: n}`` (``n`` an integer or a fraction)."""
-    return se.Add(*[se.Rational(sign * n.numerator, n.denominator * scale) * c
-                    for c, n in by_constant.items() if n])
+    """``sum(sign * n / scale * c)`` over ``{c: n}``, ``n`` integers."""
+    return se.Add(*[se.Rational(sign * n, scale) * c for c, n in by_constant.items() if n])
 
 
 def _pair_products(term, fourier):

@@ -69,8 +69,8 @@ def test_problem_files(path):
     assert_same_equations(eom, eom.simplified())
 
 
-@pytest.mark.parametrize("dsl", [pendulum_dsl(2), pendulum_dsl(5), chain_dsl(2)],
-                         ids=["pendulum2", "pendulum5", "chain2"])
+@pytest.mark.parametrize("dsl", [pendulum_dsl(2), pendulum_dsl(5), chain_dsl(2), chain_dsl(3)],
+                         ids=["pendulum2", "pendulum5", "chain2", "chain3"])
 def test_generated_models(dsl):
     eom = derive_eom(dynsym.parse(dsl), "kane")
     assert_same_equations(eom, eom.simplified())

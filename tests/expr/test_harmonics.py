@@ -2,6 +2,7 @@
 
 import math
 import random
+from fractions import Fraction
 
 import pytest
 
@@ -75,3 +76,29 @@ def test_factors_on_separate_angles_multiply():
     apart = {tuple(sorted(m1 + m2)): c1 * c2 for m1, c1 in harmonics.reduced([a]).items()
              for m2, c2 in harmonics.reduced([b]).items()}
     assert together == apart
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_a_reduced_products_harmonics_are_read_from_its_monomials(seed):
+    """Summing :func:`harmonics.harmonics_of` over a reduced product's monomials gives the
+    product's harmonics exactly (the non-leading monomials adding nothing), also for a
+    sum of products in which monomials cancel."""
+    rng = random.Random(seed)
+    products = [_random_factors(rng, rng.randint(0, 5)) for _ in range(3)]
+    polynomial: dict = {}
+    expected: dict = {}
+    for sign, factors in zip((1, -1, 1), products + products[:1]):
+        for monomial, c in harmonics.reduced(factors).items():
+            polynomial[monomial] = polynomial.get(monomial, 0) + sign * c
+        for harmonic, c in harmonics.product(factors).items():
+            expected[harmonic] = expected.get(harmonic, 0) + sign * c
+    found: dict = {}
+    for monomial, c in polynomial.items():
+        terms, scale = harmonics.harmonics_of(monomial)
+        for harmonic, n in terms.items():
+            found[harmonic] = found.get(harmonic, 0) + c * Fraction(n, scale)
+    assert {h: c for h, c in found.items() if c} == {h: c for h, c in expected.items() if c}
+
+
+def test_a_sine_squared_is_no_leading_monomial():
+    assert harmonics.harmonics_of(((0, 1, 2),)) == ({}, 1)

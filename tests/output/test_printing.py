@@ -113,3 +113,52 @@ def test_conditions_print_negations_pushed_inwards():
     k = constant("k")
     assert text(sp.Not(sp.And(k < 1, l < 1))) == "k >= 1 or l >= 1"
     assert text(sp.And(k < 1, sp.Or(l > 2, k > 3))) == "k < 1 and (k > 3 or l > 2)"
+
+
+def _random_sums(seed: int, count: int) -> list:
+    """Sums of the kinds equations of motion hold: rational, irrational, float and complex
+    coefficients, rates, sines of differences, powers, a number plus one term."""
+    import random
+
+    rng = random.Random(seed)
+    q = [coordinate(f"q{i}") for i in range(3)]
+    m, g = sp.symbols("m g", positive=True)
+    atoms = [sp.sin(q[0]), sp.cos(q[1] - q[2]), D(q[0]), D(q[2]) ** 2, m, l, g, sp.sqrt(3),
+             sp.pi, sp.Float(0.25), sp.I, sp.exp(q[2]), sp.sin(2 * q[1] + sp.pi / 3)]
+    sums = []
+    for _ in range(count):
+        terms = [sp.Rational(rng.randint(-20, 20), rng.choice((1, 2, 3, 7, 1000)))
+                 * sp.Mul(*rng.sample(atoms, rng.randint(0, 3))) ** rng.choice((1, 2, -1))
+                 for _ in range(rng.randint(1, 6))]
+        sums.append(sp.Add(*terms) * rng.choice((1, m, 1 / (m + l)))
+                    + rng.choice((0, 1, sp.pi, g * sp.Add(*terms[:2]))))
+    return sums
+
+
+def test_sums_print_in_sympys_order():
+    """The printers order a sum's terms as sympy's ``as_ordered_terms`` does (computed
+    without evaluating each coefficient) and remember subexpressions: the text is
+    sympy's."""
+    from sympy.printing.printer import Printer
+
+    from dynsym.output.printing import DotLatexPrinter, SympyText, TextPrinter, sympy_text
+
+    class SympyOrderText(TextPrinter):
+        _as_ordered_terms = Printer._as_ordered_terms
+
+    class SympyOrderLatex(DotLatexPrinter):
+        _as_ordered_terms = Printer._as_ordered_terms
+
+    shared = SympyText()
+    for expr in _random_sums(5, 80):
+        assert sympy_text(expr, shared) == str(expr)
+        assert text(expr) == SympyOrderText().doprint(expr)
+        assert latex(expr) == SympyOrderLatex().doprint(expr)
+
+
+def test_a_float_alone_and_within_prints_as_sympys():
+    from dynsym.output.printing import SympyText, sympy_text
+
+    printer, half = SympyText(), sp.Float("0.50")
+    assert [sympy_text(e, printer) for e in (half * l, half, half * l)] == \
+        [str(half * l), str(half), str(half * l)]
