@@ -34,7 +34,6 @@ from __future__ import annotations
 
 import math
 import random
-from fractions import Fraction
 
 import symengine as se
 import sympy as sp
@@ -112,12 +111,13 @@ class Fourier:
         self._products = {}
         self.angles = frozenset()
         self._sizes: dict = {}
-        self._factors: dict = {}
+        self._factors: dict = {}        # varying -> {factor: how it splits}
         self._angles: dict = {}        # symbol -> its number in harmonics' vectors
         self._vectors: dict = {}
         self._exact: dict = {}
         self._leading: dict = {}
         self._components: dict = {}
+        self._trig: dict = {}
         self._monomials: dict = {}
         self._symbols: dict = {}
         self._powers: dict = {}
@@ -203,6 +203,13 @@ class Fourier:
             self._components[factors] = harmonics.reduced_component(factors)
         return self._components[factors]
 
+    def trig_product(self, trig: tuple):
+        """The product of ``trig``'s ``(kind, argument)`` pairs in symengine, cached."""
+        found = self._trig.get(trig)
+        if found is None:
+            found = self._trig[trig] = se.Mul(*[kind(arg) for kind, arg in trig])
+        return found
+
     def harmonics_of(self, monomial: tuple) -> tuple[dict, int]:
         """:func:`harmonics.harmonics_of`, cached."""
         if monomial not in self._leading:
@@ -262,28 +269,31 @@ class Fourier:
         """A term of an expanded entry as ``(constant, key, trig)``: the factor free of
         ``varying``, the rest that is not a positive power of a sine or cosine, and those
         powers as ``(kind, argument)`` repeated (sorted by their text)."""
+        memo = self._factors.get(varying)
+        if memo is None:
+            memo = self._factors[varying] = {}
         constant, key, trig = [], [], []
         for factor in (term.args if term.is_Mul else (term,)):
-            part, value = self._factor(factor, varying)
+            found = memo.get(factor)
+            if found is None:
+                found = memo[factor] = _factor(factor, varying)
+            part, value = found
             (constant if part == 0 else key if part == 1 else trig).extend(value)
         trig.sort(key=lambda item: item[0])
         return se.Mul(*constant), se.Mul(*key), tuple(pair for _, pair in trig)
 
-    def _factor(self, factor, varying: frozenset) -> tuple[int, list]:
-        """How ``factor`` splits: ``(0, [factor])`` constant, ``(1, [factor])`` key, or
-        ``(2, [(text, (kind, argument)), ...])`` a positive power of a sine or cosine."""
-        memo = (factor, varying)
-        if memo not in self._factors:
-            base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
-            if not (factor.free_symbols & varying):
-                found = (0, [factor])
-            elif isinstance(base, (se.sin, se.cos)) and exp.is_integer and exp > 0:
-                pair = (type(base), base.args[0])
-                found = (2, [(str(pair), pair)] * int(exp))
-            else:
-                found = (1, [factor])
-            self._factors[memo] = found
-        return self._factors[memo]
+
+def _factor(factor, varying: frozenset) -> tuple[int, list]:
+    """How a factor of a term splits (:meth:`Fourier.split`): ``(0, [factor])`` constant,
+    ``(1, [factor])`` key, or ``(2, [(text, (kind, argument)), ...])`` a positive power of
+    a sine or cosine."""
+    base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
+    if not (factor.free_symbols & varying):
+        return 0, [factor]
+    if isinstance(base, (se.sin, se.cos)) and exp.is_integer and exp > 0:
+        pair = (type(base), base.args[0])
+        return 2, [(str(pair), pair)] * int(exp)
+    return 1, [factor]
 
 
 def _grouped(pairs) -> dict:
@@ -306,14 +316,6 @@ def _expression(form: dict):
     return _factored([_factored(list(se.Add.make_args(c))) * m for m, c in form.items()])
 
 
-def _number(factor) -> Fraction | None:
-    if factor.is_Integer:
-        return Fraction(int(factor))
-    if factor.is_Rational:
-        return Fraction(*map(int, factor.get_num_den()))
-    return None
-
-
 def _factored(terms: list):
     """``sum(terms)`` as ``common * sum(terms / common)``: the common factor is the
     greatest common divisor of the numbers' numerators over that of their denominators
@@ -323,23 +325,24 @@ def _factored(terms: list):
         return se.Add(*terms)
     numbers, powers = [], None
     for term in terms:
-        number, mine = Fraction(1), {}
+        p, q, mine = 1, 1, {}
         for factor in (term.args if term.is_Mul else (term,)):
             if factor.is_Number:
-                value = _number(factor)
-                if value is None:           # a float: no common number
+                if not factor.is_Rational:      # a float: no common number
                     return se.Add(*terms)
-                number *= value
+                num, den = factor.get_num_den()
+                p, q = p * int(num), q * int(den)
                 continue
             base, exp = (factor.base, factor.exp) if factor.is_Pow else (factor, se.Integer(1))
             if exp.is_Integer and exp > 0:
                 mine[base] = int(exp)
-        numbers.append(number)
+        g = math.gcd(p, q) * (-1 if q < 0 else 1)
+        numbers.append((p // g, q // g))
         powers = mine if powers is None else {b: min(e, mine[b]) for b, e in powers.items()
                                               if b in mine}
-    numerator = math.gcd(*(n.numerator for n in numbers))
-    denominator = math.gcd(*(n.denominator for n in numbers))
-    sign = -1 if all(n < 0 for n in numbers) else 1
+    numerator = math.gcd(*(p for p, _ in numbers))
+    denominator = math.gcd(*(q for _, q in numbers))
+    sign = -1 if all(p < 0 for p, _ in numbers) else 1
     common = se.Rational(sign * numerator, denominator) * se.Mul(*[b ** e for b, e in powers.items()])
     if common == 1:
         return se.Add(*terms)
@@ -540,7 +543,7 @@ def _forms(items, fourier) -> tuple:
     """Terms ``c * prod(sin/cos)`` (as ``{monomial: coefficient}``) as they are, as a sum
     of sines and cosines of sums and differences of the angles, and that sum expanded
     again into products of sines and cosines of the angles (with its cancellations)."""
-    as_is = _grouped((c, se.Mul(*[kind(arg) for kind, arg in trig])) for c, trig in items)
+    as_is = _grouped((c, fourier.trig_product(trig)) for c, trig in items)
     if sum(2 ** max(len(trig) - 1, 0) for _, trig in items) > HARMONIC_TERMS:
         return (as_is,)
     exact = fourier.exact(items)
@@ -599,7 +602,7 @@ def _pair_products(term, fourier):
     """``(coefficient, product of sines and cosines)`` of a term of an expanded product
     form."""
     constant, key, trig = fourier.split(term, fourier.angles)
-    return constant * key, se.Mul(*[kind(arg) for kind, arg in trig])
+    return constant * key, fourier.trig_product(trig)
 
 
 def _pair(term):
