@@ -542,11 +542,16 @@ def _by_groups(groups: dict, fourier: Fourier):
 def _forms(items, fourier) -> tuple:
     """Terms ``c * prod(sin/cos)`` (as ``{monomial: coefficient}``) as they are, as a sum
     of sines and cosines of sums and differences of the angles, and that sum expanded
-    again into products of sines and cosines of the angles (with its cancellations)."""
+    again into products of sines and cosines of the angles (with its cancellations); the
+    last two from the terms of each product summed first (a pendulum's mass terms share
+    their products of sines and cosines)."""
     as_is = _grouped((c, fourier.trig_product(trig)) for c, trig in items)
     if sum(2 ** max(len(trig) - 1, 0) for _, trig in items) > HARMONIC_TERMS:
         return (as_is,)
-    exact = fourier.exact(items)
+    by_trig: dict = {}
+    for c, trig in items:
+        by_trig.setdefault(trig, []).append(c)
+    exact = fourier.exact([(se.Add(*cs), trig) for trig, cs in by_trig.items()])
     if exact is not None:
         return (as_is, *_exact_forms(exact, fourier))
     harmonics = se.Add.make_args(se.expand(se.Add(*[c * fourier(trig) for c, trig in items])))
@@ -594,8 +599,9 @@ def _exact_forms(exact, fourier) -> tuple[dict, dict]:
 
 
 def _combination(by_constant: dict, sign: int, scale: int):
-    """``sum(sign * n / scale * c)`` over ``{c: n}``, ``n`` integers."""
-    return se.Add(*[se.Rational(sign * n, scale) * c for c, n in by_constant.items() if n])
+    """``sum(sign * n / scale * c)`` over ``{c: n}``, ``n`` integers, expanded."""
+    return se.expand(se.Add(*[se.Rational(sign * n, scale) * c
+                              for c, n in by_constant.items() if n]))
 
 
 def _pair_products(term, fourier):

@@ -4,7 +4,10 @@ Coordinates print as their names (``theta`` rather than ``theta(t)``); time deri
 ``theta'`` / ``theta''`` in text and as ``\\dot{\\theta}`` / ``\\ddot{\\theta}`` in LaTeX.
 A piecewise value prints in the DSL's syntax, ``cases(a if x < 0, b otherwise)``, so that
 text output reads back as an answer. The JSON output uses sympy's own ``str`` instead,
-where coordinates stay functions of t.
+where coordinates stay functions of t (:func:`sympy_text`: the same text, faster on large
+equations). Every printer here orders a sum's terms as sympy does, without evaluating each
+coefficient (:class:`TermOrder`), and prints a repeated subexpression once
+(:class:`Remembered`).
 
 Examples
 --------
@@ -110,8 +113,8 @@ class TermOrder:
     """A printer mixin: the terms of a sum in sympy's default order
     (``Expr.as_ordered_terms``), the same order from :func:`_term_data`, whose exact
     coefficients skip the numerical evaluation sympy spends most of a large equation's
-    printing on. Sums of a number and one other term (where sympy has a special case) and
-    other orders are sympy's own.
+    printing on (the sort key is sympy's own, ``Expr._parse_order``). Sums of a number and
+    one other term (where sympy has a special case) and other orders are sympy's own.
 
     Examples
     --------
@@ -138,14 +141,18 @@ class Remembered:
     repeat theirs, across entries too); the text of an expression printed alone (a float
     at the top keeps its trailing zeros in sympy's ``str``) is remembered apart."""
 
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._remembered: dict = {}
+
     def _print(self, expr, **kwargs) -> str:
         if kwargs:
             return super()._print(expr, **kwargs)
-        memo = self.__dict__.setdefault("_remembered", {})
         key = (expr, self._print_level == 0)
-        if key not in memo:
-            memo[key] = super()._print(expr)
-        return memo[key]
+        found = self._remembered.get(key)
+        if found is None:
+            found = self._remembered[key] = super()._print(expr)
+        return found
 
 
 class SympyText(Remembered, TermOrder, StrPrinter):
