@@ -46,6 +46,8 @@ from ..model.symbols import freeze
 FULL_SIMPLIFY_OPS = 400
 EXPAND_OPS = 3000
 
+_ZERO, _ONE = se.Integer(0), se.Integer(1)      # (comparing with them converts nothing)
+
 #: :func:`collected` leaves an entry as it is when its expansion would hold more terms.
 EXPANDED_TERMS = 20000
 #: ... and a group of its terms as it is when writing their products of sines and cosines
@@ -190,7 +192,8 @@ class Fourier:
                 if any(v is None for v in vectors):
                     return None
                 self._exact[trig] = harmonics.scaled_reduced(
-                    [("sin" if kind is se.sin else "cos", v) for (kind, _), v in zip(trig, vectors)],
+                    [("sin" if kind is se.sin else "cos", v)
+                     for (kind, _), v in zip(trig, vectors)],
                     self._component)
                 self.angles = self.angles | {a for _, arg in trig for a in arg.free_symbols}
             found.append((c, self._exact[trig]))
@@ -307,7 +310,7 @@ def _grouped(pairs) -> dict:
 
 def _merged(groups: dict) -> dict:
     summed = {m: se.Add(*cs) for m, cs in groups.items()}
-    return {m: c for m, c in summed.items() if c != 0}
+    return {m: c for m, c in summed.items() if c != _ZERO}
 
 
 def _expression(form: dict):
@@ -320,7 +323,7 @@ def _factored(terms: list):
     """``sum(terms)`` as ``common * sum(terms / common)``: the common factor is the
     greatest common divisor of the numbers' numerators over that of their denominators
     (negative when every term is), times the powers every term holds."""
-    terms = [t for t in terms if t != 0]
+    terms = [t for t in terms if t != _ZERO]
     if len(terms) < 2:
         return se.Add(*terms)
     numbers, powers = [], None
@@ -344,7 +347,7 @@ def _factored(terms: list):
     denominator = math.gcd(*(q for _, q in numbers))
     sign = -1 if all(p < 0 for p, _ in numbers) else 1
     common = se.Rational(sign * numerator, denominator) * se.Mul(*[b ** e for b, e in powers.items()])
-    if common == 1:
+    if common == _ONE:
         return se.Add(*terms)
     return common * se.Add(*[t / common for t in terms])
 
@@ -578,7 +581,7 @@ def _exact_forms(exact, fourier) -> tuple[dict, dict]:
     kept = []                                        # (monomial's harmonics, {c: n})
     for monomial, by_constant in poly.items():
         coefficient = _combination(by_constant, 1, top)
-        if coefficient != 0:
+        if coefficient != _ZERO:
             products[fourier.monomial(monomial)] = coefficient
             kept.append((fourier.harmonics_of(monomial), by_constant))
     common = math.lcm(*(scale for (_, scale), _ in kept))
@@ -593,7 +596,7 @@ def _exact_forms(exact, fourier) -> tuple[dict, dict]:
     for harmonic, by_constant in sums.items():
         sign, value = fourier.harmonic(harmonic)
         coefficient = _combination(by_constant, sign, top * common)
-        if coefficient != 0:
+        if coefficient != _ZERO:
             as_sum[value] = coefficient
     return as_sum, products
 
