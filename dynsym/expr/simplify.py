@@ -414,12 +414,15 @@ def collected_entries(exprs, varying) -> tuple[list, tuple]:
     """
     fourier, entries, kept = Fourier(), [], []
     varying = frozenset(varying)
+    done: dict = {}                  # each entry once (a mass matrix is symmetric)
     for index, expr in enumerate(exprs):
-        if within_budget(expr):
-            entries.append(_collected(expr, varying, fourier))
-        else:
+        if expr not in done:
+            done[expr] = _collected(expr, varying, fourier) if within_budget(expr) else None
+        if done[expr] is None:
             entries.append(expr)
             kept.append(index)
+        else:
+            entries.append(done[expr])
     return entries, tuple(kept)
 
 
