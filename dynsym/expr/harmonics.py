@@ -11,6 +11,8 @@ harmonic as a polynomial in the sines and cosines of the single angles (the addi
 formulas): the real or imaginary part of ``prod((cos x_i + i sin x_i)**n_i)``. Both are
 plain Python on integers and fractions, so the cost of a product of many factors is the
 number of harmonics it gives, not that of a computer algebra system's expansion.
+:func:`reduced` does both to a product; :func:`harmonics_of` goes back, from the monomials
+of a sum of reduced products (after their cancellations) to its harmonics.
 
 Examples
 --------
