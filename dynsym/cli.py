@@ -70,13 +70,21 @@ def _derive(args) -> int:
         results = derive(model, simplify=not args.raw, method=args.method, explain=args.explain)
     with phase("writing the report"):
         report = formats[args.format](results)
+    if not report.strip():
+        print(f"{name_of(args.file)}: nothing to derive: the file asks no find, solve, impact "
+              "or eom (add one, e.g. eom kane; or run dynsym simulate, linearize or "
+              "eigenvalues on it)", file=sys.stderr)
     _emit(report, args.output)
     return EXIT_OK
 
 
 def _latex(args) -> int:
+    if args.output and not is_stdio(args.output) and Path(args.output).suffix.lower() == ".pdf":
+        # -o FILE.pdf: the document typeset there, its LaTeX beside it as FILE.tex
+        args.pdf, args.output = True, str(Path(args.output).with_suffix(".tex"))
     if args.pdf and (args.format != "latex" or not args.output or is_stdio(args.output)):
-        raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex)")
+        raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex "
+                          "or -o FILE.pdf)")
     if args.recursive and Path(name_of(args.file)).suffix.lower() != ".urdf":
         raise DynsymError(f"{name_of(args.file)}: --recursive writes a robot's (.urdf) "
                           "recursive dynamics")
@@ -120,17 +128,17 @@ def _robot_document(args) -> str:
 def _convert(args) -> int:
     from .build.robot_text import joint_torques, robot_dsl
     from .build.urdf import read_urdf
-    if Path(args.file).suffix.lower() != ".urdf":
+    if not is_stdio(args.file) and Path(args.file).suffix.lower() != ".urdf":
         raise DynsymError(f"{args.file}: dynsym convert reads a robot's .urdf file")
-    robot = read_urdf(Path(args.file).read_bytes(), args.file, args.weld)
-    _emit(robot_dsl(robot, Path(args.file).name, joint_torques(robot, args.torque)),
-          args.output)
+    robot = read_urdf(read_bytes(args.file), name_of(args.file), args.weld)
+    source = name_of(args.file) if is_stdio(args.file) else Path(args.file).name
+    _emit(robot_dsl(robot, source, joint_torques(robot, args.torque)), args.output)
     return EXIT_OK
 
 
 def _convert_parser(commands) -> None:
     cmd = commands.add_parser("convert", help="write a URDF robot as a DSL file")
-    cmd.add_argument("file", help="a robot's .urdf file")
+    cmd.add_argument("file", help="a robot's .urdf file (- reads standard input)")
     cmd.add_argument("-o", "--output", help="write the DSL to this file (.dyn)")
     cmd.add_argument("--torque", action="append", default=[], metavar="JOINT=EXPR",
                      help="a joint's torque (force, prismatic) as an expression of the "
@@ -268,8 +276,9 @@ def _grade(args) -> int:
     from .check.grading import grade, write
     from .check.lms import write_format
     show = args.progress or (args.progress is None and sys.stderr.isatty())
-    book = grade(args.file, args.submissions, args.settings, args.jobs,
-                 scheduler=args.scheduler, progress=progress_bar() if show else None)
+    book = grade(name_of(args.file), args.submissions, args.settings, args.jobs,
+                 scheduler=args.scheduler, progress=progress_bar() if show else None,
+                 data=read_bytes(args.file) if is_stdio(args.file) else None)
     if args.format not in ("text", "json"):
         written = write_format(book, args.format, args.output, Path(args.file).stem)
         print(f"graded {len(book.rows)} entries: {written}")
@@ -291,7 +300,7 @@ def _grade(args) -> int:
 
 def _grade_parser(commands) -> None:
     cmd = commands.add_parser("grade", help="grade a folder of answers files, one per student")
-    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
     cmd.add_argument("submissions", help="a folder of answers files (*.toml)")
     cmd.add_argument("--settings", help="the instructor's check file")
     cmd.add_argument("--jobs", type=int,
@@ -318,7 +327,7 @@ def _autograder(args) -> int:
 
 def _autograder_parser(commands) -> None:
     cmd = commands.add_parser("autograder", help="write a Gradescope autograder bundle")
-    cmd.add_argument("file", help="the .dyn problem file")
+    cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
     cmd.add_argument("-o", "--output", required=True, help="the bundle's folder")
     cmd.set_defaults(run=_autograder)
 
@@ -335,8 +344,10 @@ def _sweep(args) -> int:
     write_table(table, args.output)
     failed = sum(status != "ok" for status in table["status"])
     where = "standard output" if is_stdio(args.output) else args.output
-    print(f"{len(table['status'])} simulations, {failed} failed: {where}",
-          file=sys.stderr if is_stdio(args.output) else sys.stdout)
+    summary = (json.dumps({"simulations": len(table["status"]), "failed": failed,
+                           "output": where}, indent=2) if args.format == "json"
+               else f"{len(table['status'])} simulations, {failed} failed: {where}")
+    print(summary, file=sys.stderr if is_stdio(args.output) else sys.stdout)
     return EXIT_OK
 
 
@@ -363,6 +374,9 @@ def _sweep_parser(commands) -> None:
     cmd.add_argument("--atol", type=float, default=1e-8)
     cmd.add_argument("-o", "--output", required=True,
                      help="the table: .parquet (needs pyarrow) or .csv (- prints the CSV)")
+    cmd.add_argument("--format", choices=("text", "json"), default="text",
+                     help="the summary as a line of text or as JSON (on standard error "
+                          "when the table goes to standard output)")
     cmd.add_argument("--jobs", type=int, default=None,
                      help="processes running simulations (default: all CPUs)")
     cmd.add_argument("--scheduler", help="run on the Dask cluster of this scheduler "
@@ -448,7 +462,8 @@ def _parser() -> argparse.ArgumentParser:
                                  WRITERS, "latex",
                                  "a LaTeX document (default) or Markdown with $$ math")
     latex_cmd.add_argument("--pdf", action="store_true",
-                           help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex)")
+                           help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex; "
+                                "-o FILE.pdf does the same)")
     latex_cmd.add_argument("--recursive", action="store_true",
                            help="for a robot's .urdf: its recursive Newton-Euler and "
                                 "composite-rigid-body algorithms instead of the closed form")
