@@ -42,11 +42,17 @@ class _Sympy:
 
     Matrix = staticmethod(sp.Matrix)
     zeros = staticmethod(sp.zeros)
+    eye = staticmethod(sp.eye)
     sympify = staticmethod(sp.sympify)
+    cos, sin = staticmethod(sp.cos), staticmethod(sp.sin)
 
     @staticmethod
     def jacobian(matrix, symbols):
         return matrix.jacobian(list(symbols))
+
+    @staticmethod
+    def count_ops(matrix) -> int:
+        return sum(sp.count_ops(e) for e in matrix)
 
     @staticmethod
     def vstack(top, bottom):
@@ -62,11 +68,17 @@ class _Symengine:
 
     Matrix = staticmethod(se.Matrix)
     zeros = staticmethod(se.zeros)
+    eye = staticmethod(se.eye)
     sympify = staticmethod(se.sympify)
+    cos, sin = staticmethod(se.cos), staticmethod(se.sin)
 
     @staticmethod
     def jacobian(matrix, symbols):
         return matrix.jacobian(se.Matrix(list(symbols)))
+
+    @staticmethod
+    def count_ops(matrix) -> int:
+        return se.count_ops(*matrix)
 
     @staticmethod
     def vstack(top, bottom):
