@@ -34,7 +34,6 @@ from __future__ import annotations
 
 import math
 import random
-from fractions import Fraction
 
 import symengine as se
 import sympy as sp
@@ -46,6 +45,8 @@ from ..model.symbols import freeze
 #: tried; above ``EXPAND_OPS`` nothing is expanded.
 FULL_SIMPLIFY_OPS = 400
 EXPAND_OPS = 3000
+
+_ZERO, _ONE = se.Integer(0), se.Integer(1)      # (comparing with them converts nothing)
 
 #: :func:`collected` leaves an entry as it is when its expansion would hold more terms.
 EXPANDED_TERMS = 20000
@@ -113,10 +114,13 @@ class Fourier:
         self._products = {}
         self.angles = frozenset()
         self._sizes: dict = {}
-        self._factors: dict = {}
+        self._factors: dict = {}        # varying -> {factor: how it splits}
         self._angles: dict = {}        # symbol -> its number in harmonics' vectors
         self._vectors: dict = {}
         self._exact: dict = {}
+        self._leading: dict = {}
+        self._components: dict = {}
+        self._trig: dict = {}
         self._monomials: dict = {}
         self._symbols: dict = {}
         self._powers: dict = {}
@@ -178,24 +182,43 @@ class Fourier:
         return self._vectors[arg]
 
     def exact(self, items) -> list | None:
-        """``items`` (``(c, trig)``) as ``(c, harmonics, products)``: the product of
-        sines and cosines as a sum of harmonics (:func:`harmonics.scaled_product`) and
-        that sum expanded by the addition formulas (:func:`harmonics.scaled_reduced`),
-        each as integers and their denominator; ``None`` unless every argument is an
-        integer combination of symbols."""
+        """``items`` (``(c, trig)``) as ``(c, (reduced, scale))``: the product of sines
+        and cosines as a sum of harmonics expanded by the addition formulas
+        (:func:`harmonics.scaled_reduced`), integers over their denominator; ``None``
+        unless every argument is an integer combination of symbols."""
         found = []
         for c, trig in items:
             if trig not in self._exact:
                 vectors = [self._vector(arg) for _, arg in trig]
                 if any(v is None for v in vectors):
                     return None
-                factors = [("sin" if kind is se.sin else "cos", v)
-                           for (kind, _), v in zip(trig, vectors)]
-                self._exact[trig] = (harmonics.scaled_product(factors),
-                                     harmonics.scaled_reduced(factors))
+                self._exact[trig] = harmonics.scaled_reduced(
+                    [("sin" if kind is se.sin else "cos", v)
+                     for (kind, _), v in zip(trig, vectors)],
+                    self._component)
                 self.angles = self.angles | {a for _, arg in trig for a in arg.free_symbols}
-            found.append((c, *self._exact[trig]))
+            found.append((c, self._exact[trig]))
         return found
+
+    def _component(self, factors: tuple) -> tuple[dict, int]:
+        """:func:`harmonics.reduced_component`, cached (products share their angles'
+        factors)."""
+        if factors not in self._components:
+            self._components[factors] = harmonics.reduced_component(factors)
+        return self._components[factors]
+
+    def trig_product(self, trig: tuple):
+        """The product of ``trig``'s ``(kind, argument)`` pairs in symengine, cached."""
+        found = self._trig.get(trig)
+        if found is None:
+            found = self._trig[trig] = se.Mul(*[kind(arg) for kind, arg in trig])
+        return found
+
+    def harmonics_of(self, monomial: tuple) -> tuple[dict, int]:
+        """:func:`harmonics.harmonics_of`, cached."""
+        if monomial not in self._leading:
+            self._leading[monomial] = harmonics.harmonics_of(monomial)
+        return self._leading[monomial]
 
     def harmonic(self, harmonic: tuple):
         """``(sign, kind(argument))`` in symengine of a normal harmonic (symengine may
@@ -250,28 +273,31 @@ class Fourier:
         """A term of an expanded entry as ``(constant, key, trig)``: the factor free of
         ``varying``, the rest that is not a positive power of a sine or cosine, and those
         powers as ``(kind, argument)`` repeated (sorted by their text)."""
+        memo = self._factors.get(varying)
+        if memo is None:
+            memo = self._factors[varying] = {}
         constant, key, trig = [], [], []
         for factor in (term.args if term.is_Mul else (term,)):
-            part, value = self._factor(factor, varying)
+            found = memo.get(factor)
+            if found is None:
+                found = memo[factor] = _factor(factor, varying)
+            part, value = found
             (constant if part == 0 else key if part == 1 else trig).extend(value)
         trig.sort(key=lambda item: item[0])
         return se.Mul(*constant), se.Mul(*key), tuple(pair for _, pair in trig)
 
-    def _factor(self, factor, varying: frozenset) -> tuple[int, list]:
-        """How ``factor`` splits: ``(0, [factor])`` constant, ``(1, [factor])`` key, or
-        ``(2, [(text, (kind, argument)), ...])`` a positive power of a sine or cosine."""
-        memo = (factor, varying)
-        if memo not in self._factors:
-            base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
-            if not (factor.free_symbols & varying):
-                found = (0, [factor])
-            elif isinstance(base, (se.sin, se.cos)) and exp.is_integer and exp > 0:
-                pair = (type(base), base.args[0])
-                found = (2, [(str(pair), pair)] * int(exp))
-            else:
-                found = (1, [factor])
-            self._factors[memo] = found
-        return self._factors[memo]
+
+def _factor(factor, varying: frozenset) -> tuple[int, list]:
+    """How a factor of a term splits (:meth:`Fourier.split`): ``(0, [factor])`` constant,
+    ``(1, [factor])`` key, or ``(2, [(text, (kind, argument)), ...])`` a positive power of
+    a sine or cosine."""
+    base, exp = factor.as_base_exp() if factor.is_Pow else (factor, se.Integer(1))
+    if not (factor.free_symbols & varying):
+        return 0, [factor]
+    if isinstance(base, (se.sin, se.cos)) and exp.is_integer and exp > 0:
+        pair = (type(base), base.args[0])
+        return 2, [(str(pair), pair)] * int(exp)
+    return 1, [factor]
 
 
 def _grouped(pairs) -> dict:
@@ -285,7 +311,7 @@ def _grouped(pairs) -> dict:
 
 def _merged(groups: dict) -> dict:
     summed = {m: se.Add(*cs) for m, cs in groups.items()}
-    return {m: c for m, c in summed.items() if c != 0}
+    return {m: c for m, c in summed.items() if c != _ZERO}
 
 
 def _expression(form: dict):
@@ -294,42 +320,35 @@ def _expression(form: dict):
     return _factored([_factored(list(se.Add.make_args(c))) * m for m, c in form.items()])
 
 
-def _number(factor) -> Fraction | None:
-    if factor.is_Integer:
-        return Fraction(int(factor))
-    if factor.is_Rational:
-        return Fraction(*map(int, factor.get_num_den()))
-    return None
-
-
 def _factored(terms: list):
     """``sum(terms)`` as ``common * sum(terms / common)``: the common factor is the
     greatest common divisor of the numbers' numerators over that of their denominators
     (negative when every term is), times the powers every term holds."""
-    terms = [t for t in terms if t != 0]
+    terms = [t for t in terms if t != _ZERO]
     if len(terms) < 2:
         return se.Add(*terms)
     numbers, powers = [], None
     for term in terms:
-        number, mine = Fraction(1), {}
+        p, q, mine = 1, 1, {}
         for factor in (term.args if term.is_Mul else (term,)):
             if factor.is_Number:
-                value = _number(factor)
-                if value is None:           # a float: no common number
+                if not factor.is_Rational:      # a float: no common number
                     return se.Add(*terms)
-                number *= value
+                num, den = factor.get_num_den()
+                p, q = p * int(num), q * int(den)
                 continue
             base, exp = (factor.base, factor.exp) if factor.is_Pow else (factor, se.Integer(1))
             if exp.is_Integer and exp > 0:
                 mine[base] = int(exp)
-        numbers.append(number)
+        g = math.gcd(p, q) * (-1 if q < 0 else 1)
+        numbers.append((p // g, q // g))
         powers = mine if powers is None else {b: min(e, mine[b]) for b, e in powers.items()
                                               if b in mine}
-    numerator = math.gcd(*(n.numerator for n in numbers))
-    denominator = math.gcd(*(n.denominator for n in numbers))
-    sign = -1 if all(n < 0 for n in numbers) else 1
+    numerator = math.gcd(*(p for p, _ in numbers))
+    denominator = math.gcd(*(q for _, q in numbers))
+    sign = -1 if all(p < 0 for p, _ in numbers) else 1
     common = se.Rational(sign * numerator, denominator) * se.Mul(*[b ** e for b, e in powers.items()])
-    if common == 1:
+    if common == _ONE:
         return se.Add(*terms)
     return common * se.Add(*[t / common for t in terms])
 
@@ -396,12 +415,15 @@ def collected_entries(exprs, varying) -> tuple[list, tuple]:
     """
     fourier, entries, kept = Fourier(), [], []
     varying = frozenset(varying)
+    done: dict = {}                  # each entry once (a mass matrix is symmetric)
     for index, expr in enumerate(exprs):
-        if within_budget(expr):
-            entries.append(_collected(expr, varying, fourier))
-        else:
+        if expr not in done:
+            done[expr] = _collected(expr, varying, fourier) if within_budget(expr) else None
+        if done[expr] is None:
             entries.append(expr)
             kept.append(index)
+        else:
+            entries.append(done[expr])
     return entries, tuple(kept)
 
 
@@ -479,7 +501,7 @@ def _over_common_denominator(terms, varying, fourier: Fourier):
     if exact is None:
         return None
     poly: dict = {}
-    for c, _, (reduced, scale) in exact:
+    for c, (reduced, scale) in exact:
         for monomial, n in reduced.items():
             poly.setdefault(monomial, []).append(se.Rational(n, scale) * c)
     poly = {m: c for m, c in ((m, se.expand(se.Add(*cs))) for m, cs in poly.items()) if c != 0}
@@ -527,11 +549,16 @@ def _by_groups(groups: dict, fourier: Fourier):
 def _forms(items, fourier) -> tuple:
     """Terms ``c * prod(sin/cos)`` (as ``{monomial: coefficient}``) as they are, as a sum
     of sines and cosines of sums and differences of the angles, and that sum expanded
-    again into products of sines and cosines of the angles (with its cancellations)."""
-    as_is = _grouped((c, se.Mul(*[kind(arg) for kind, arg in trig])) for c, trig in items)
+    again into products of sines and cosines of the angles (with its cancellations); the
+    last two from the terms of each product summed first (a pendulum's mass terms share
+    their products of sines and cosines)."""
+    as_is = _grouped((c, fourier.trig_product(trig)) for c, trig in items)
     if sum(2 ** max(len(trig) - 1, 0) for _, trig in items) > HARMONIC_TERMS:
         return (as_is,)
-    exact = fourier.exact(items)
+    by_trig: dict = {}
+    for c, trig in items:
+        by_trig.setdefault(trig, []).append(c)
+    exact = fourier.exact([(se.Add(*cs), trig) for trig, cs in by_trig.items()])
     if exact is not None:
         return (as_is, *_exact_forms(exact, fourier))
     harmonics = se.Add.make_args(se.expand(se.Add(*[c * fourier(trig) for c, trig in items])))
@@ -542,25 +569,53 @@ def _forms(items, fourier) -> tuple:
 
 
 def _exact_forms(exact, fourier) -> tuple[dict, dict]:
-    """The sum and product forms of :func:`_forms` from ``(c, harmonics, products)``
-    terms (:meth:`Fourier.exact`), computed on their integers: the same forms."""
-    as_sum: dict = {}
-    products: dict = {}
-    for c, (sums, scale), (reduced, reduced_scale) in exact:
-        for harmonic, n in sums.items():
-            sign, value = fourier.harmonic(harmonic)
-            as_sum.setdefault(value, []).append(se.Rational(sign * n, scale) * c)
+    """The sum and product forms of :func:`_forms` from ``(c, (reduced, scale))`` terms
+    (:meth:`Fourier.exact`), computed on their integers: the product form is the sum of
+    the reduced products, in which ``sin**2 + cos**2`` and its like have cancelled, and
+    the sum form is read from that sum's monomials (:func:`harmonics.harmonics_of`), so
+    that its cost is that of the result and not that of the products' harmonics."""
+    top = max(scale for _, (_, scale) in exact)      # the scales are powers of two
+    poly: dict = {}                                  # monomial -> {c: numerator over top}
+    for c, (reduced, scale) in exact:
+        times = top // scale
         for monomial, n in reduced.items():
-            products.setdefault(fourier.monomial(monomial), []).append(
-                se.Rational(n, reduced_scale) * c)
-    return _merged(as_sum), _merged(products)
+            by_constant = poly.setdefault(monomial, {})
+            by_constant[c] = by_constant.get(c, 0) + n * times
+    products: dict = {}
+    kept = []                                        # (monomial's harmonics, {c: n})
+    for monomial, by_constant in poly.items():
+        coefficient = _combination(by_constant, 1, top)
+        if coefficient != _ZERO:
+            products[fourier.monomial(monomial)] = coefficient
+            kept.append((fourier.harmonics_of(monomial), by_constant))
+    common = math.lcm(*(scale for (_, scale), _ in kept))
+    sums: dict = {}                                  # harmonic -> {c: n over top * common}
+    for (terms, scale), by_constant in kept:
+        times = common // scale
+        for harmonic, r in terms.items():
+            into = sums.setdefault(harmonic, {})
+            for c, n in by_constant.items():
+                into[c] = into.get(c, 0) + r * n * times
+    as_sum: dict = {}
+    for harmonic, by_constant in sums.items():
+        sign, value = fourier.harmonic(harmonic)
+        coefficient = _combination(by_constant, sign, top * common)
+        if coefficient != _ZERO:
+            as_sum[value] = coefficient
+    return as_sum, products
+
+
+def _combination(by_constant: dict, sign: int, scale: int):
+    """``sum(sign * n / scale * c)`` over ``{c: n}``, ``n`` integers, expanded."""
+    return se.expand(se.Add(*[se.Rational(sign * n, scale) * c
+                              for c, n in by_constant.items() if n]))
 
 
 def _pair_products(term, fourier):
     """``(coefficient, product of sines and cosines)`` of a term of an expanded product
     form."""
     constant, key, trig = fourier.split(term, fourier.angles)
-    return constant * key, se.Mul(*[kind(arg) for kind, arg in trig])
+    return constant * key, fourier.trig_product(trig)
 
 
 def _pair(term):
