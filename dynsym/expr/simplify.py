@@ -568,7 +568,38 @@ def _forms(items, fourier) -> tuple:
     return as_is, as_sum, _grouped(_pair_products(p, fourier) for p in se.Add.make_args(products))
 
 
-def _exact_forms(exact, fourier) -> tuple[dict, dict]:
+def _degree(monomial: tuple, angle: int) -> int:
+    """The degree of ``monomial`` (``((angle, cos power, sin power), ...)``) in the sine and
+    cosine of ``angle``."""
+    return next((c + s for i, c, s in monomial if i == angle), 0)
+
+
+def _homogenized(poly: dict) -> dict | None:
+    """``poly`` (monomial -> ``{c: n}``) with, for every angle in which each monomial is of
+    degree 0 or 2 (both occurring), the monomials of degree 0 multiplied by ``cos**2 +
+    sin**2`` of it: a constant absorbed into the squares, so that the heavy top's
+    ``(I1 + I3)/2 + (I3 - I1) cos(2 theta)/2`` reads ``I1 sin(theta)**2 + I3
+    cos(theta)**2``; ``None`` when no angle is so."""
+    angles = {i for monomial in poly for i, _, _ in monomial}
+    changed = False
+    for angle in sorted(angles):
+        degrees = {_degree(m, angle) for m in poly}
+        if degrees != {0, 2}:
+            continue
+        changed = True
+        after: dict = {}
+        for monomial, by_constant in poly.items():
+            squares = ((angle, 2, 0), (angle, 0, 2)) if _degree(monomial, angle) == 0 else ()
+            for square in squares or (None,):
+                key = monomial if square is None else tuple(sorted(monomial + (square,)))
+                into = after.setdefault(key, {})
+                for c, n in by_constant.items():
+                    into[c] = into.get(c, 0) + n
+        poly = after
+    return poly if changed else None
+
+
+def _exact_forms(exact, fourier) -> tuple[dict, ...]:
     """The sum and product forms of :func:`_forms` from ``(c, (reduced, scale))`` terms
     (:meth:`Fourier.exact`), computed on their integers: the product form is the sum of
     the reduced products, in which ``sin**2 + cos**2`` and its like have cancelled, and
@@ -582,12 +613,19 @@ def _exact_forms(exact, fourier) -> tuple[dict, dict]:
             by_constant = poly.setdefault(monomial, {})
             by_constant[c] = by_constant.get(c, 0) + n * times
     products: dict = {}
+    live: dict = {}                                  # the monomials that did not cancel
     kept = []                                        # (monomial's harmonics, {c: n})
     for monomial, by_constant in poly.items():
         coefficient = _combination(by_constant, 1, top)
         if coefficient != _ZERO:
             products[fourier.monomial(monomial)] = coefficient
+            live[monomial] = by_constant
             kept.append((fourier.harmonics_of(monomial), by_constant))
+    squares = _homogenized(live)
+    absorbed = None if squares is None else {
+        fourier.monomial(m): c for m, c in ((m, _combination(by_constant, 1, top))
+                                            for m, by_constant in squares.items())
+        if c != _ZERO}
     common = math.lcm(*(scale for (_, scale), _ in kept))
     sums: dict = {}                                  # harmonic -> {c: n over top * common}
     for (terms, scale), by_constant in kept:
@@ -602,7 +640,7 @@ def _exact_forms(exact, fourier) -> tuple[dict, dict]:
         coefficient = _combination(by_constant, sign, top * common)
         if coefficient != _ZERO:
             as_sum[value] = coefficient
-    return as_sum, products
+    return (as_sum, products) if absorbed is None else (as_sum, products, absorbed)
 
 
 def _combination(by_constant: dict, sign: int, scale: int):

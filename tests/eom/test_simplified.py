@@ -91,6 +91,24 @@ def test_pendulum_in_textbook_form():
         assert sp.count_ops(simplified) <= sp.count_ops(tidy(derived))
 
 
+def test_the_heavy_tops_inertia_about_the_vertical_in_textbook_form():
+    """The symmetric top on Euler angles (zxz): ``M[psi, psi] = (I1 + m h^2) sin(theta)^2
+    + I3 cos(theta)^2`` as textbooks write it, the constant of its sum form absorbed into
+    the squares (it printed ``I1/2 + h^2 m/2 + I3 cos^2 - (I1 + h^2 m) cos(2 theta)/2``)."""
+    model = dynsym.parse("""constants m, g, h, I1, I3
+coordinates psi, theta, phi
+frame N
+frame B = euler(N, zxz, psi, theta, phi)
+point O
+point G = O + h*B.z
+body top: frame B, center G, mass m, inertia I1, I1, I3
+gravity -g*N.z""")
+    eom = derive_eom(model, "kane").simplified()
+    theta = eom.coordinates[1]
+    m, h, i1, i3 = (model.constant(name).symbol for name in ("m", "h", "I1", "I3"))
+    assert eom.mass_matrix[0, 0] == (i1 + h**2 * m) * sp.sin(theta)**2 + i3 * sp.cos(theta)**2
+
+
 def test_simplification_is_bounded():
     """The 12-link pendulum simplifies in seconds (the expanded entries' trigsimp took
     minutes), to fewer operations than derived (already compact: its links' parts are
