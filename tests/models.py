@@ -109,6 +109,18 @@ CHAPLYGIN_SLEIGH = "\n" + chaplygin_sleigh()
 
 #: A heavy top in Tait-Bryan angles, its angular velocity's components in its own axes as
 #: the speeds w1, w2, w3.
+#: The heavy symmetric top on zxz Euler angles, its mass centre G a distance h up its axis.
+SYMMETRIC_TOP = """
+constants m, g, h, I1, I3
+coordinates psi, theta, phi
+frame N
+frame E = euler(N, zxz, psi, theta, phi)
+point O
+point G = O + h*E.z
+body top: frame E, center G, mass m, inertia I1, I1, I3
+gravity -g*N.z
+"""
+
 HEAVY_TOP = """constants l, m, g, I1, I2, I3
 coordinates a, b, c
 frame N

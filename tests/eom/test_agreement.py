@@ -38,7 +38,7 @@ from sympy.physics.mechanics import (KanesMethod, LagrangesMethod, Lagrangian, P
 import dynsym
 from dynsym.eom import derive_eom
 
-from ..models import CARTESIAN_PENDULUM, DOUBLE_PENDULUM, pendulum
+from ..models import CARTESIAN_PENDULUM, DOUBLE_PENDULUM, SYMMETRIC_TOP, pendulum
 
 METHODS = ("kane", "lagrange", "newton")
 REL_TOL = 1e-8
@@ -326,16 +326,6 @@ def spherical_pendulum_ref():
     return lagrange_reference(Lagrangian(N, bob), [theta, phi])
 
 
-HEAVY_TOP = """
-constants m, g, h, I1, I3
-coordinates psi, theta, phi
-frame N
-frame E = euler(N, zxz, psi, theta, phi)
-point O
-point G = O + h*E.z
-body top: frame E, center G, mass m, inertia I1, I1, I3
-gravity -g*N.z
-"""
 
 
 def heavy_top_ref():
@@ -724,7 +714,7 @@ CASES = [
          {"r'": RATE, "omega": RATE, "t": (0, 3)}),
     Case("spherical_pendulum_3d", SPHERICAL_PENDULUM, spherical_pendulum_ref,
          {"theta": (-3, 3), "phi": (0.4, 2.7), "theta'": RATE, "phi'": RATE}),
-    Case("heavy_symmetric_top_zxz", HEAVY_TOP, heavy_top_ref,
+    Case("heavy_symmetric_top_zxz", SYMMETRIC_TOP, heavy_top_ref,
          {"psi": (-3, 3), "theta": (0.3, 1.2), "phi": (-3, 3),
           "psi'": RATE, "theta'": RATE, "phi'": (5, 10)}),
     Case("heavy_asymmetric_top_zxz", ASYMMETRIC_TOP, asymmetric_top_ref,

@@ -18,7 +18,7 @@ from dynsym.errors import DynsymError
 from dynsym.model.symbols import freeze
 from dynsym.expr.simplify import tidy
 
-from ..models import HEAVY_TOP
+from ..models import HEAVY_TOP, SYMMETRIC_TOP
 
 PROBLEMS = Path(__file__).resolve().parents[2] / "problems"
 FILES = sorted(PROBLEMS.rglob("*.dyn"))
@@ -95,14 +95,7 @@ def test_the_heavy_tops_inertia_about_the_vertical_in_textbook_form():
     """The symmetric top on Euler angles (zxz): ``M[psi, psi] = (I1 + m h^2) sin(theta)^2
     + I3 cos(theta)^2`` as textbooks write it, the constant of its sum form absorbed into
     the squares (it printed ``I1/2 + h^2 m/2 + I3 cos^2 - (I1 + h^2 m) cos(2 theta)/2``)."""
-    model = dynsym.parse("""constants m, g, h, I1, I3
-coordinates psi, theta, phi
-frame N
-frame B = euler(N, zxz, psi, theta, phi)
-point O
-point G = O + h*B.z
-body top: frame B, center G, mass m, inertia I1, I1, I3
-gravity -g*N.z""")
+    model = dynsym.parse(SYMMETRIC_TOP)
     eom = derive_eom(model, "kane").simplified()
     theta = eom.coordinates[1]
     m, h, i1, i3 = (model.constant(name).symbol for name in ("m", "h", "I1", "I3"))

@@ -11,6 +11,7 @@ from dynsym.cli import EXIT_INPUT, EXIT_OK, main
 from dynsym.linear.command import Grid
 
 from tests.eom.linear_models import PROBLEMS, cart_pole, hand_cart_pole
+from tests.models import pendulum
 
 DISC = str(PROBLEMS / "rolling_disc.dyn")
 
@@ -158,17 +159,8 @@ def test_linearize_names_what_is_missing(tmp_path, capsys):
 
 #: A pendulum held horizontal: no equilibrium there (gravity's moment is unbalanced), and
 #: its linearization A = [[0, 1], [0, 0]] leaves no state that another depends on.
-HORIZONTAL = """constants m = 1, l = 1, g = 9.81
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-instant level: theta = 0, theta' = 0
-instant down: theta = -pi/2, theta' = 0
-"""
+HORIZONTAL = pendulum("m = 1, l = 1, g = 9.81", "instant level: theta = 0, theta' = 0\n"
+                      "instant down: theta = -pi/2, theta' = 0\n")
 
 
 def test_an_instant_off_equilibrium_is_said_so_and_no_states_is_not_stable(tmp_path, capsys):

@@ -77,20 +77,12 @@ def test_a_cached_run_checks_the_initial_state_too(tmp_path, monkeypatch, capsys
 
 
 #: A bead on the wire y = x^2 (its height fixed by its abscissa), under gravity.
-WIRE = """
-constants m = 1, g = 9.81
-coordinates x, y
-frame N
-point O
-point P = O + x*N.x + y*N.y
-particle P, mass m
-gravity -g*N.y
-constraint y = x^2
-"""
+WIRE = CARTESIAN_PENDULUM.replace("constraint x^2 + y^2 = l^2", "constraint y = x^2")
 
 
 def test_a_coordinate_the_configuration_constraints_fix_is_solved():
-    tr = simulate(dynsym.parse(WIRE + "initial x = -0.7, x' = 1.2\n"), 1.0, samples=3)
+    tr = simulate(dynsym.parse(WIRE + "initial x = -0.7, x' = 1.2\n"), 1.0,
+                  {"m": 1, "g": 9.81, "l": 1}, samples=3)
     assert tr["y"][0] == pytest.approx(0.49, rel=1e-12)
     assert tr["y'"][0] == pytest.approx(2 * -0.7 * 1.2, rel=1e-10)          # y' = 2 x x'
     assert tr.constraint_error < 1e-8
