@@ -27,6 +27,7 @@ import functools
 from dataclasses import dataclass, field
 
 import sympy as sp
+from sympy.core.function import AppliedUndef
 import symengine as se
 
 from ..model.model import Model
@@ -123,11 +124,34 @@ def _to_model(expr, symbols: dict, memo: dict, plain_to_model: dict):
             expr.is_Function and type(expr).__name__ in _SYMPY_FUNCTIONS):
         func = (sp.Add if expr.is_Add else sp.Mul if expr.is_Mul else sp.Pow if expr.is_Pow
                 else _SYMPY_FUNCTIONS[type(expr).__name__])
-        done = func(*[_to_model(a, symbols, memo, plain_to_model) for a in expr.args])
+        args = [_to_model(a, symbols, memo, plain_to_model) for a in expr.args]
+        done = _sine_or_cosine(func, args[0]) if func in (sp.sin, sp.cos) \
+            and _plain_angle(args[0]) else func(*args)
     else:
         done = sp.sympify(expr).xreplace(plain_to_model)
     memo[expr] = done
     return done
+
+
+def _plain_angle(arg) -> bool:
+    """True for an angle that is an integer combination of functions of time or symbols
+    (``q1 - q2``, ``2*theta``): nothing of sympy's evaluation of its sine and cosine (pi's
+    multiples, inverse functions, numbers) applies to it but the sign."""
+    for term in sp.Add.make_args(arg):
+        c, f = term.as_coeff_Mul()
+        if not (c.is_Integer and isinstance(f, (sp.Symbol, AppliedUndef))):
+            return False
+    return True
+
+
+def _sine_or_cosine(func, angle):
+    """``func(angle)`` for a plain angle (:func:`_plain_angle`) as sympy evaluates it, its
+    sign taken out (``cos(-x) = cos(x)``, ``sin(-x) = -sin(x)``), without the evaluation's
+    cost: a pendulum's hundreds of ``cos(qi - qj)`` took half of converting its equations."""
+    if angle.could_extract_minus_sign():
+        turned = func(-angle, evaluate=False)
+        return turned if func is sp.cos else -turned
+    return func(angle, evaluate=False)
 
 
 class NeedsSympy(Exception):

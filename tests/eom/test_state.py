@@ -1,12 +1,14 @@
 """The state's conversion of derived (symengine) expressions back to the model's sympy."""
 
+import random
+
 import pytest
 import sympy as sp
 import symengine as se
 
 import dynsym
-from dynsym.eom.state import State
-from dynsym.model.symbols import derivative
+from dynsym.eom.state import State, _plain_angle, _sine_or_cosine
+from dynsym.model.symbols import coordinate, derivative
 
 from ..models import DOUBLE_PENDULUM, pendulum
 
@@ -63,3 +65,22 @@ def test_a_shared_subtree_is_converted_once():
     second = state.back(shared + q[1], memo)
     assert memo[shared] in first.args
     assert memo[shared] in second.args
+
+
+def test_sines_and_cosines_of_plain_angles_are_built_as_sympy_evaluates_them():
+    """The equations' conversion back to sympy builds ``sin``/``cos`` of integer
+    combinations of coordinates without sympy's evaluation (its sign taken out by hand):
+    the same expressions, tree for tree, as evaluating them, on random signed angles."""
+    names = [coordinate(f"q{i}") for i in range(1, 5)] + [sp.Symbol("a")]
+    rng = random.Random(3)
+    checked = 0
+    for _ in range(400):
+        angle = sum(rng.choice((-2, -1, 1, 3)) * rng.choice(names)
+                    for _ in range(rng.randint(1, 3)))
+        if angle == 0 or not _plain_angle(angle):
+            continue
+        for func in (sp.sin, sp.cos):
+            assert sp.srepr(_sine_or_cosine(func, angle)) == sp.srepr(func(angle))
+            checked += 1
+    assert checked > 500
+    assert not _plain_angle(sp.pi / 2 + names[0]) and not _plain_angle(names[0] / 2)
