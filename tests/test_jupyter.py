@@ -155,8 +155,9 @@ def test_a_model_displays_its_elements_and_tuples_of_models_too(shell):
 
 
 def test_every_public_result_displays_as_latex_that_typesets(shell, tmp_path):
-    """Models, results, equations, linear models and checking reports: each display (and
-    a list of them) has balanced braces and is typeset by pdflatex in one document."""
+    """Models, results, equations, linear models, sweeps of their eigenvalues, checking
+    reports and gradebooks: each display (and a list of them) has balanced braces and is
+    typeset by pdflatex in one document."""
     import shutil
 
     from dynsym.check.verdict import Report, Verdict
@@ -168,13 +169,21 @@ def test_every_public_result_displays_as_latex_that_typesets(shell, tmp_path):
     verdicts = (Verdict("v", True, 1.0, "correct (symbolic)"),
                 Verdict("a_1", False, 0.0, "sign error: expected -x'^2 & 50% off"))
     dynsym.init_printing(shell)
+    from dynsym.check.grading import Gradebook, Row
+    from dynsym.linear.sweep import ParameterStudy
+    sweep = ParameterStudy(model, dict(model.instant("rest").values),
+                           model.constant("c").symbol).sweep([0.1, 0.2, 0.4])
+    book = Gradebook((Row("ada_{x}&$", error="bad # file"), Row("bob", Report(verdicts))),
+                     ("v", "a_1"))
     values = [model, results, results["v"], results.eom, linear, Report(verdicts),
               verdicts[1], [model, linear], (results["v"], results["T"], verdicts[0]),
-              [results, model]]
+              [results, model], sweep, book]
     displays = [shown(shell, value)["text/latex"] for value in values]
     assert all(_balanced(d) for d in displays)
+    assert r"\text{eigenvalues in the states" in displays[-2]
+    assert r"\text{ada\_\{x\}\&\$} & 0 & \text{bad \# file}" in displays[-1]
     assert r"B = \begin{bmatrix}" in displays[4] and r"\text{a\_1: wrong" in displays[6]
-    assert displays[-1].startswith(r"$\displaystyle \begin{gathered}\begin{aligned}")
+    assert displays[9].startswith(r"$\displaystyle \begin{gathered}\begin{aligned}")
     if shutil.which("pdflatex") is None:
         pytest.skip("no pdflatex: the displays are NOT typeset")
     document = ("\\documentclass{article}\\usepackage{amsmath,amssymb}\\begin{document}\n"

@@ -49,6 +49,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ..errors import Diagnostic, DynsymError
+from ..output.latex import escape_text
 from .answers import AnswerSheet, decode, parse_answers, read_bounded
 from .checker import SHEET_SECONDS, check, check_in_child, check_timed, prepare
 from .reference import Reference
@@ -58,6 +59,8 @@ from .verdict import Report
 
 #: The first characters that make a spreadsheet read a CSV cell as a formula.
 FORMULA = ("=", "+", "-", "@", "\t", "\r")
+#: The most students a gradebook's display lists.
+SHOWN_ROWS = 30
 #: The status of a gradebook whose run was stopped before every file was graded.
 INTERRUPTED = "interrupted"
 
@@ -129,6 +132,19 @@ class Gradebook:
 
     def json(self) -> str:
         return json.dumps(self.to_dict(), indent=2)
+
+    def _repr_latex_(self) -> str:
+        """A table of the students (the first :data:`SHOWN_ROWS`), their scores and
+        errors, and the mean (Jupyter's display); names and errors as text, escaped."""
+        summary = self.to_dict()["summary"]
+        cells = [rf"\text{{{escape_text(row.student)}}} & {row.score:.4g} & "
+                 rf"\text{{{escape_text(row.error or '')}}}" for row in self.rows[:SHOWN_ROWS]]
+        if len(self.rows) > SHOWN_ROWS:
+            cells.append(rf"\text{{and {len(self.rows) - SHOWN_ROWS} more}} & &")
+        cells.append(rf"\text{{mean of {summary['students']} ({self.status})}} & "
+                     rf"{summary['mean']:.4g} & \text{{{summary['unusable']} unusable}}")
+        return ("$\\displaystyle \\begin{array}{lrl}\\text{student} & \\text{score} & "
+                "\\text{error} \\\\ \\hline\n" + " \\\\\n".join(cells) + "\n\\end{array}$")
 
 
 def check_apart(reference: Reference, sheet: AnswerSheet, settings: Settings,

@@ -91,3 +91,23 @@ def to_dict(sweep: Sweep) -> dict:
             "crossings": [{"value": c.value, "oscillatory": c.oscillatory,
                            "stabilizing": c.stabilizing} for c in sweep.crossings],
             "stable_ranges": [list(r) for r in sweep.stable_ranges()]}
+
+
+def latex_summary(sweep: Sweep) -> str:
+    """The sweep in a few lines of LaTeX (Jupyter's display of a :class:`Sweep`): the
+    states and the grid, the crossings and the stable ranges, as :func:`table` ends."""
+    from ..output.latex import escape_text
+
+    def line(words: str) -> str:
+        return rf"\text{{{escape_text(words)}}}"
+
+    values = sweep.values
+    lines = [line(f"eigenvalues in the states {', '.join(sweep.states)}, for "
+                  f"{sweep.parameter} from {values[0]:.6g} to {values[-1]:.6g} "
+                  f"({len(values)} values)")]
+    lines += [line(_crossing_text(sweep, c)) for c in sweep.crossings]
+    lines += [line(f"no eigenvalue with a positive real part for {low:.9g} < "
+                   f"{sweep.parameter} < {high:.9g}") for low, high in sweep.stable_ranges()]
+    if not sweep.stable_ranges():
+        lines.append(line("unstable everywhere in the range"))
+    return "$\\displaystyle \\begin{array}{l}" + " \\\\\n".join(lines) + "\\end{array}$"

@@ -97,6 +97,10 @@ class Sweep:
         """:func:`status` at each value: stable, neutral or unstable."""
         return tuple(status(row) for row in self.eigenvalues)
 
+    def _repr_latex_(self) -> str:
+        from .report import latex_summary       # (the report reads sweeps: below it)
+        return latex_summary(self)
+
     def stable_ranges(self) -> list:
         """The intervals of the parameter (within the grid) where no eigenvalue has a
         positive real part."""
