@@ -55,12 +55,6 @@ def scale_of(numbers) -> float:
     return float(np.max(np.abs(numbers))) if len(numbers) else 0.0
 
 
-def _crossing_text(sweep: Sweep, crossing) -> str:
-    kind = "a complex pair" if crossing.oscillatory else "a real eigenvalue"
-    side = "none unstable above" if crossing.stabilizing else "unstable above"
-    return f"{sweep.parameter} = {crossing.value:.9g}: {kind} crosses zero; {side}"
-
-
 def table(sweep: Sweep) -> str:
     """One row per parameter value: the eigenvalues and whether all are stable; then the
     crossings and the stable ranges. Numbers zero to rounding (relative to the row's
@@ -71,13 +65,7 @@ def table(sweep: Sweep) -> str:
     for value, row, verdict in zip(sweep.values, sweep.eigenvalues, sweep.statuses):
         cells = "".join(f"{complex_text(z, scale_of(row)):>{COLUMN}}  " for z in row)
         lines.append(f"{_part(float(value), span):>9.6g}  {cells}{verdict}")
-    lines += [_crossing_text(sweep, c) for c in sweep.crossings]
-    for low, high in sweep.stable_ranges():
-        lines.append(f"no eigenvalue with a positive real part for {low:.9g} < "
-                     f"{sweep.parameter} < {high:.9g}")
-    if not sweep.stable_ranges():
-        lines.append("unstable everywhere in the range")
-    return "\n".join(lines)
+    return "\n".join(lines + sweep.conclusions())
 
 
 def to_dict(sweep: Sweep) -> dict:
@@ -92,22 +80,3 @@ def to_dict(sweep: Sweep) -> dict:
                            "stabilizing": c.stabilizing} for c in sweep.crossings],
             "stable_ranges": [list(r) for r in sweep.stable_ranges()]}
 
-
-def latex_summary(sweep: Sweep) -> str:
-    """The sweep in a few lines of LaTeX (Jupyter's display of a :class:`Sweep`): the
-    states and the grid, the crossings and the stable ranges, as :func:`table` ends."""
-    from ..output.latex import escape_text
-
-    def line(words: str) -> str:
-        return rf"\text{{{escape_text(words)}}}"
-
-    values = sweep.values
-    lines = [line(f"eigenvalues in the states {', '.join(sweep.states)}, for "
-                  f"{sweep.parameter} from {values[0]:.6g} to {values[-1]:.6g} "
-                  f"({len(values)} values)")]
-    lines += [line(_crossing_text(sweep, c)) for c in sweep.crossings]
-    lines += [line(f"no eigenvalue with a positive real part for {low:.9g} < "
-                   f"{sweep.parameter} < {high:.9g}") for low, high in sweep.stable_ranges()]
-    if not sweep.stable_ranges():
-        lines.append(line("unstable everywhere in the range"))
-    return "$\\displaystyle \\begin{array}{l}" + " \\\\\n".join(lines) + "\\end{array}$"

@@ -41,6 +41,7 @@ from ..errors import Span
 from ..model.model import Model
 from ..eom.reduction import LinearModel, essential_states, linear_model
 from ..eom.system import ConstrainedSystem
+from ..output.latex import escape_text
 
 #: Root finding stops when the bracket is this narrow.
 ROOT_TOLERANCE = 1e-13
@@ -97,9 +98,31 @@ class Sweep:
         """:func:`status` at each value: stable, neutral or unstable."""
         return tuple(status(row) for row in self.eigenvalues)
 
+    def conclusions(self) -> list[str]:
+        """The crossings, then the stable ranges (or that there is none), as lines."""
+        lines = [self.crossing_text(c) for c in self.crossings]
+        lines += [f"no eigenvalue with a positive real part for {low:.9g} < "
+                  f"{self.parameter} < {high:.9g}" for low, high in self.stable_ranges()]
+        return lines if self.stable_ranges() else lines + ["unstable everywhere in the range"]
+
+    def crossing_text(self, crossing: Crossing) -> str:
+        """``v = 4.29238254: a complex pair crosses zero; none unstable above``."""
+        kind = "a complex pair" if crossing.oscillatory else "a real eigenvalue"
+        side = "none unstable above" if crossing.stabilizing else "unstable above"
+        return f"{self.parameter} = {crossing.value:.9g}: {kind} crosses zero; {side}"
+
     def _repr_latex_(self) -> str:
-        from .report import latex_summary       # (the report reads sweeps: below it)
-        return latex_summary(self)
+        """The sweep in a few lines of LaTeX (Jupyter's display): the states and the grid,
+        the crossings and the stable ranges, as the report's table ends."""
+        def line(words: str) -> str:
+            return rf"\text{{{escape_text(words)}}}"
+
+        values = self.values
+        lines = [line(f"eigenvalues in the states {', '.join(self.states)}, for "
+                      f"{self.parameter} from {values[0]:.6g} to {values[-1]:.6g} "
+                      f"({len(values)} values)")]
+        lines += [line(words) for words in self.conclusions()]
+        return "$\\displaystyle \\begin{array}{l}" + " \\\\\n".join(lines) + "\\end{array}$"
 
     def stable_ranges(self) -> list:
         """The intervals of the parameter (within the grid) where no eigenvalue has a
