@@ -33,6 +33,19 @@ from ..model.symbols import derivative, freeze, t
 TOLERANCE = 1e-9
 
 
+def random_state(model: Model, symbols, rng: np.random.Generator) -> dict:
+    """A number for each of ``symbols`` (a frozen expression's): the model's constants
+    without a value 0.5 to 1.5 in size (signed unless declared nonnegative), the given
+    ones their values, time 0.5 to 1.5, the rest (coordinates, rates) -1.5 to 1.5."""
+    values = {c.symbol: rng.uniform(0.5, 1.5) * (1 if c.symbol.is_nonnegative
+                                                 else rng.choice((-1, 1)))
+              for c in model.constants if c.value is None}
+    values.update(model.given_values)
+    values[t] = rng.uniform(0.5, 1.5)
+    return {s: values[s] if s in values else rng.uniform(-1.5, 1.5)
+            for s in sorted(symbols, key=str)}
+
+
 def rate_coefficients(model: Model, rng: np.random.Generator) -> np.ndarray:
     """The constraints' coefficients of the independent rates (one row per constraint,
     one column per coordinate rate or speed), at a random state drawn from ``rng``."""
@@ -41,16 +54,10 @@ def rate_coefficients(model: Model, rng: np.random.Generator) -> np.ndarray:
     rates = [derivative(q, 1) for q in model.generalized_coordinates
              if derivative(q, 1) not in governed] + [s.function for s in model.speeds]
     dummies = [sp.Dummy(f"u{i}") for i in range(len(rates))]
-    values = {c.symbol: rng.uniform(0.5, 1.5) * (1 if c.symbol.is_nonnegative
-                                                 else rng.choice((-1, 1)))
-              for c in model.constants if c.value is None}
-    values.update(model.given_values)
-    values[t] = rng.uniform(0.5, 1.5)
     forms = [k.diff_t(c.residual) if c.kind == "configuration"
              else c.residual.xreplace(governed) for c in model.constraints]
     frozen, _ = freeze(sp.Tuple(*forms).xreplace(dict(zip(rates, dummies))))
-    numbers = {s: values[s] if s in values else rng.uniform(-1.5, 1.5)
-               for s in sorted(frozen.free_symbols - set(dummies), key=str)}
+    numbers = random_state(model, frozen.free_symbols - set(dummies), rng)
     rows = [_coefficients(form, numbers, dummies) for form in frozen]
     return np.array(rows, dtype=complex).reshape(len(rows), len(rates))
 
@@ -75,15 +82,8 @@ def vanishes(model: Model, expr, samples: int = 3, seed: int = 0) -> bool:
     if frozen == 0:
         return True
     rng = np.random.default_rng(seed)
-    given = {k: v for k, v in model.given_values.items() if k in frozen.free_symbols}
-    symbols = sorted(frozen.free_symbols - set(given), key=str)
-    for _ in range(samples):
-        numbers = {s: rng.uniform(0.5, 1.5) * (1 if s.is_nonnegative else rng.choice((-1, 1)))
-                   for s in symbols}
-        numbers.update(given)
-        if not abs(_value(frozen, numbers)) < TOLERANCE:
-            return False
-    return True
+    return all(abs(_value(frozen, random_state(model, frozen.free_symbols, rng))) < TOLERANCE
+               for _ in range(samples))
 
 
 def _value(expr, numbers) -> complex:
