@@ -516,10 +516,13 @@ class Builder:
         wheel, ground, contact = (ex.Name(i.text, span=i.span)
                                   for i in (st.wheel, st.ground, st.contact))
         velocity = ex.Call("vel", (contact, ground, wheel), span=st.span)
-        residuals = {axis: ev.scalar(ex.Call("dot", (velocity, ex.Attr(
-            st.ground.text, axis, span=st.ground.span)), span=st.span)) for axis in "xyz"}
+        def along(axis: str):
+            return ev.scalar(ex.Call("dot", (velocity, ex.Attr(
+                st.ground.text, axis, span=st.ground.span)), span=st.span))
+
+        residuals = {axis: along(axis) for axis in "xy"}
         vanishing = [axis for axis in "xy" if vanishes(self.model, residuals[axis])]
-        if vanishing and not vanishes(self.model, residuals["z"]):
+        if vanishing and not vanishes(self.model, along("z")):
             axis = vanishing[0]
             _fail(st.span, f"the velocity of the wheel's point at {st.contact.text} along "
                            f"{st.ground.text}.{axis} is zero for every state, and along "
