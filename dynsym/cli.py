@@ -79,10 +79,11 @@ def _derive(args) -> int:
 
 
 def _latex(args) -> int:
-    if args.output and not is_stdio(args.output) and Path(args.output).suffix.lower() == ".pdf":
+    output, pdf = args.output, args.pdf
+    if output and not is_stdio(output) and Path(output).suffix.lower() == ".pdf":
         # -o FILE.pdf: the document typeset there, its LaTeX beside it as FILE.tex
-        args.pdf, args.output = True, str(Path(args.output).with_suffix(".tex"))
-    if args.pdf and (args.format != "latex" or not args.output or is_stdio(args.output)):
+        output, pdf = str(Path(output).with_suffix(".tex")), True
+    if pdf and (args.format != "latex" or not output or is_stdio(output)):
         raise DynsymError("--pdf needs the LaTeX format and an output file (-o FILE.tex "
                           "or -o FILE.pdf)")
     if args.recursive and not _urdf(args.file):
@@ -90,10 +91,10 @@ def _latex(args) -> int:
                           "recursive dynamics")
     from .output.pdf import compile_pdf
     report = (_robot_document if args.recursive else _document)(args)
-    _emit(report, args.output)
-    if args.pdf:
+    _emit(report, output)
+    if pdf:
         with args.phases.phase("typesetting the PDF"):
-            compile_pdf(report, Path(args.output).with_suffix(".pdf"))
+            compile_pdf(report, Path(output).with_suffix(".pdf"))
     return EXIT_OK
 
 
