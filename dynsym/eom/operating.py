@@ -3,7 +3,9 @@
 An instant gives some coordinates and rates; the constraints give the rest:
 
 * the coordinates it leaves out are the *dependent* ones, one per configuration
-  constraint, found by Newton's method from zero (a loop closure: the bicycle's pitch);
+  constraint, solved from them (a loop closure: the bicycle's pitch) by
+  :func:`~dynsym.eom.closure.solve_closure`: one root is taken, several (a four-bar's
+  two assembly modes) are listed to choose one at the instant;
 * the speeds it leaves out are dependent where the velocity constraints need them (the
   last ones that make a nonsingular block of ``A``), and zero otherwise;
 * accelerations are zero unless given, the dependent ones following from ``A a + rest = 0``;
@@ -41,13 +43,12 @@ from itertools import combinations
 import numpy as np
 import sympy as sp
 
+from .closure import solve_closure
 from ..errors import Diagnostic, ModelError, Span, incomplete
 from ..model.model import Model
 from ..model.symbols import base_of, derivative, order_of, t
 from .system import ConstrainedSystem
 
-#: Newton's method for the dependent coordinates: iterations and tolerance.
-NEWTON_STEPS, NEWTON_TOLERANCE = 50, 1e-13
 #: A block of a constraint Jacobian is singular below this reciprocal condition number.
 SINGULAR = 1e-10
 
@@ -222,7 +223,7 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
 
 def _coordinates(system, pieces, given: dict, names):
     """The coordinates, the missing ones (as many as the configuration constraints)
-    solved from ``g(q) = 0`` by Newton's method."""
+    solved from ``g(q) = 0`` by :func:`~dynsym.eom.closure.solve_closure`."""
     n = len(names)
     h = system.holonomic
     missing = [i for i in range(n) if i not in given]
@@ -235,20 +236,26 @@ def _coordinates(system, pieces, given: dict, names):
                                         f"constraints (residual {np.abs(at['g']).max():.3g})",
                                         hint="leave out the dependent coordinates"))
         return q, _dependent_columns(at["G"], range(n), "coordinates") if h else ()
-    for _ in range(NEWTON_STEPS):
-        at = pieces(q, zeros, zeros)
-        block = at["G"][:, missing]
-        if 1 / np.linalg.cond(block) < SINGULAR:
-            raise ModelError(Diagnostic(
-                "the configuration constraints cannot be solved for "
-                + ", ".join(names[i] for i in missing), hint="leave out other coordinates"))
-        step = np.linalg.solve(block, at["g"][:, 0])
-        q[missing] -= step
-        if np.abs(step).max() < NEWTON_TOLERANCE:
-            return q, tuple(missing)
-    raise ModelError(Diagnostic("Newton's method found no configuration satisfying the "
-                                "constraints near zero",
-                                hint="give the coordinates closer to a solution"))
+    def g(x):
+        return pieces(_with(q, missing, x), zeros, zeros)["g"][:, 0]
+
+    def jacobian(x):
+        return pieces(_with(q, missing, x), zeros, zeros)["G"][:, missing]
+
+    root = solve_closure(g, np.zeros(len(missing)), [names[i] for i in missing],
+                         "the operating point leaves out",
+                         lambda pairs: ", ".join(f"{n} = {v:.12g}" for n, v in pairs)
+                         + " at the instant",
+                         scale=max([1.0] + [abs(v) for v in given.values()]),
+                         jacobian=jacobian)
+    return _with(q, missing, root), tuple(missing)
+
+
+def _with(q, indices, values):
+    """``q`` with its entries ``indices`` set to ``values`` (a copy)."""
+    q = np.array(q, dtype=float)
+    q[list(indices)] = values
+    return q
 
 
 def _dependent_columns(matrix, candidates, what) -> tuple:

@@ -39,8 +39,10 @@ Examples
 
 from __future__ import annotations
 
+import numpy as np
 import sympy as sp
 
+from ..eom.closure import solve_closure
 from ..errors import Diagnostic, ModelError, incomplete
 from ..model.model import Model
 from ..model.symbols import order_of, t
@@ -187,12 +189,6 @@ def initial_state(system, overrides: dict | None, parameters: dict) -> list:
     return y
 
 
-#: Starting points of the search for coordinates fixed by configuration constraints.
-STARTS = 24
-#: Residual (relative to the scale of the state) below which a root is taken.
-ROOT_TOLERANCE = 1e-10
-
-
 def _configuration_rows(system) -> list[int]:
     """Indices, among the residuals, of those at configuration level (``C1``, not
     ``C1'``)."""
@@ -204,14 +200,8 @@ def _configuration_rows(system) -> list[int]:
 
 def _solved_coordinates(system, residuals, y: list, lacking: list[int]) -> list:
     """``y`` with the coordinates ``lacking`` (indices) solved from the configuration
-    constraints, the others as given: searched from :data:`STARTS` starting points (the
-    given value 0 first, then seeded random ones over signed ranges); refused when no
-    state satisfies them, when they do not fix a coordinate (their Jacobian in the
-    lacking ones is of lower rank at the root), or when they allow several states (the
-    roots listed, to choose one)."""
-    import numpy as np
-    from scipy.optimize import least_squares
-
+    constraints, the others as given, by :func:`~dynsym.eom.closure.solve_closure`
+    (from 0 and seeded starts; refused with none, several or an unfixed root)."""
     rows = _configuration_rows(system)
     names = [system.state_names[i] for i in lacking]
     span = _span_of(system.model, names[0])
@@ -222,7 +212,6 @@ def _solved_coordinates(system, residuals, y: list, lacking: list[int]) -> list:
                  f"{'s fix' if len(rows) != 1 else ' fixes'} at most {len(rows)} "
                  f"coordinate{'s' if len(rows) != 1 else ''}: give the others, e.g. "
                  f"--init {names[0]}=0"))
-    scale = max([1.0] + [abs(v) for v in y])
 
     def g(x):
         trial = list(y)
@@ -231,48 +220,12 @@ def _solved_coordinates(system, residuals, y: list, lacking: list[int]) -> list:
         values = residuals(trial)
         return np.array([values[r].real for r in rows])
 
-    rng = np.random.default_rng(0)
-    starts = [np.zeros(len(lacking))] + [rng.uniform(-3, 3, len(lacking)) * scale
-                                         for _ in range(STARTS - 1)]
-    roots: list = []
-    for start in starts:
-        found = least_squares(g, start, xtol=1e-14, ftol=1e-14, gtol=1e-14)
-        if np.linalg.norm(g(found.x)) > ROOT_TOLERANCE * scale:
-            continue
-        if not any(np.allclose(found.x, r, atol=1e-7 * scale) for r in roots):
-            roots.append(found.x)
-    if not roots:
-        raise ModelError(Diagnostic(
-            f"the initial state lacks {', '.join(names)}, and no value satisfies the "
-            "configuration constraints with the coordinates given", span,
-            hint="check the given coordinates, or give every coordinate"))
-    if np.linalg.matrix_rank(_jacobian(g, roots[0]), tol=1e-8 * scale) < len(lacking):
-        raise ModelError(Diagnostic(
-            "the initial state lacks " + ", ".join(names), span,
-            hint="the configuration constraints do not fix "
-                 f"{'it' if len(names) == 1 else 'them'}: give "
-                 f"{'it' if len(names) == 1 else 'them'}, e.g. --init {names[0]}=0"))
-    if len(roots) > 1:
-        choices = " or ".join(", ".join(f"{n} = {v:.6g}" for n, v in zip(names, r))
-                              for r in sorted(roots, key=lambda r: tuple(r))[:4])
-        raise ModelError(Diagnostic(
-            f"the initial state lacks {', '.join(names)}: the configuration constraints "
-            f"allow {choices}{' or more' if len(roots) > 4 else ''}", span,
-            hint=f"choose one, e.g. --init {names[0]}={sorted(roots, key=tuple)[0][0]:.6g}"))
-    for i, v in zip(lacking, roots[0]):
+    root = solve_closure(g, np.zeros(len(lacking)), names, "the initial state lacks",
+                         lambda pairs: " ".join(f"--init {n}={v:.12g}" for n, v in pairs),
+                         scale=max([1.0] + [abs(v) for v in y]), span=span)
+    for i, v in zip(lacking, root):
         y[i] = float(v)
     return y
-
-
-def _jacobian(g, x, step: float = 1e-7):
-    """``dg/dx`` at ``x`` by central differences."""
-    import numpy as np
-    columns = []
-    for j in range(len(x)):
-        dx = np.zeros(len(x))
-        dx[j] = step * max(1.0, abs(x[j]))
-        columns.append((g(x + dx) - g(x - dx)) / (2 * dx[j]))
-    return np.array(columns).T
 
 
 def _given(overrides) -> str:

@@ -35,6 +35,39 @@ constraint y = h*sin(k*x)
 instant valley: x = -pi/6, x' = 0
 """
 
+#: A four-bar linkage in the vertical plane: the crank O-A (angle q1), the coupler A-B
+#: (q2) and the rocker D-B (q3), all from N.x; the loop closes where the coupler's and the
+#: rocker's ends meet. With the crank given, B is either intersection of two circles: two
+#: assembly modes (the coupler above or below the line A-D).
+FOUR_BAR = """constants a = 1, b = 2, c = 2, d = 2, m = 1, g = 9.81
+coordinates q1, q2, q3
+frame N
+frame F1 = rotate(N, z, q1)
+frame F2 = rotate(N, z, q2)
+frame F3 = rotate(N, z, q3)
+point O
+point D = O + d*N.x
+point A = O + a*F1.x
+point B = A + b*F2.x
+point E = D + c*F3.x
+particle A, mass m
+particle B, mass m
+gravity -g*N.y
+constraint dot(pos(E, B), N.x) = 0, dot(pos(E, B), N.y) = 0
+instant S: q1 = pi/2, q1' = 0
+"""
+
+
+def four_bar_modes() -> list:
+    """``(q2, q3)`` of the four-bar's two assembly modes at q1 = pi/2, from the circles
+    about A = (0, 1) and D = (2, 0) of radius 2: B = (1, 1/2) +- sqrt(11)/2 (1, 2)/sqrt(5)."""
+    a, d = np.array([0.0, 1.0]), np.array([2.0, 0.0])
+    modes = []
+    for sign in (1, -1):
+        b = (a + d) / 2 + sign * np.sqrt(11) / 2 * np.array([1.0, 2.0]) / np.sqrt(5)
+        modes.append((float(np.arctan2(*(b - a)[::-1])), float(np.arctan2(*(b - d)[::-1]))))
+    return sorted(modes)
+
 
 def parse(text: str):
     return dynsym.parse(text)

@@ -1,4 +1,4 @@
-"""The operating point: dependent coordinates by Newton's method, dependent speeds and
+"""The operating point: dependent coordinates from the constraints, dependent speeds and
 accelerations from the constraints, the constraint forces, and the bad instants."""
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ def bicycle():
     return problem("benchmark_bicycle.dyn")
 
 
-def test_dependent_coordinate_by_newton():
+def test_dependent_coordinate_from_the_constraint():
     point = _point(parse(RAIL), "valley")
     assert point.dependent_coordinates == (1,)
     assert point.q == pytest.approx([-math.pi / 6, -0.2])       # y = h sin(k x)
@@ -64,10 +64,19 @@ def test_a_constant_without_value(bicycle):
     assert "v" in str(info.value)
 
 
-def test_singular_newton_start():
-    """Newton's method from y = 0 meets a singular Jacobian of x^2 + y^2 = l^2."""
-    with pytest.raises(ModelError, match="cannot be solved for y"):
-        _point(parse(CARTESIAN_PENDULUM), "swinging")
+def test_both_sides_of_the_circle_are_listed_to_choose_from():
+    """x^2 + y^2 = l^2 at x = 0.3 allows y = +-sqrt(0.7^2 - 0.3^2): both are named at the
+    instant's line, none is taken (Newton's method from y = 0 took neither: a singular
+    Jacobian there)."""
+    model = parse(CARTESIAN_PENDULUM)
+    with pytest.raises(ModelError) as info:
+        _point(model, "swinging")
+    problem, = info.value.diagnostics
+    y = math.sqrt(0.7**2 - 0.3**2)
+    assert problem.message == ("the operating point leaves out y: the configuration "
+                               f"constraints allow y = {-y:.6g} or y = {y:.6g}")
+    assert problem.span == model.instant("swinging").span
+    assert problem.hint == f"choose one, e.g. y = {-y:.12g} at the instant"
 
 
 @pytest.mark.parametrize("instant, message", [

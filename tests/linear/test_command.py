@@ -10,7 +10,8 @@ import pytest
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
 from dynsym.linear.command import Grid
 
-from tests.eom.linear_models import PROBLEMS, cart_pole, hand_cart_pole
+from tests.eom.linear_models import (FOUR_BAR, PROBLEMS, cart_pole, four_bar_modes,
+                                     hand_cart_pole)
 from tests.models import pendulum
 
 DISC = str(PROBLEMS / "rolling_disc.dyn")
@@ -180,3 +181,25 @@ def test_an_instant_off_equilibrium_is_said_so_and_no_states_is_not_stable(tmp_p
     report = json.loads(capsys.readouterr().out)
     assert report["unbalanced"] == 0 and report["status"] == "neutral"
     assert [abs(complex(*z)) for z in report["eigenvalues"]] == pytest.approx([9.81**0.5] * 2)
+
+
+@pytest.mark.parametrize("command", ["linearize", "eigenvalues"])
+def test_the_assembly_modes_of_a_four_bar_are_listed_to_choose_one(command, tmp_path,
+                                                                    capsys):
+    """The crank given, the loop closes in two modes: both are listed at the instant's
+    line (none taken), and the hint's values, written into the instant, are the mode
+    computed from the circles and linearize there."""
+    path = tmp_path / "four_bar.dyn"
+    path.write_text(FOUR_BAR, encoding="utf-8")
+    assert main([command, str(path), "S"]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    (q2, q3), (p2, p3) = four_bar_modes()
+    assert (f"four_bar.dyn:16:9: error: the operating point leaves out q2, q3: the "
+            f"configuration constraints allow q2 = {q2:.6g}, q3 = {q3:.6g} or "
+            f"q2 = {p2:.6g}, q3 = {p3:.6g}\n") in err and "Traceback" not in err
+    choice = err.split("hint: choose one, e.g. ")[1].split(" at the instant")[0]
+    given = dict(pair.split(" = ") for pair in choice.split(", "))
+    assert [float(given["q2"]), float(given["q3"])] == pytest.approx([q2, q3], abs=1e-11)
+    path.write_text(FOUR_BAR.replace("q1 = pi/2,", f"q1 = pi/2, {choice},"), encoding="utf-8")
+    assert main([command, str(path), "S", "--format", "json"]) == EXIT_OK
+    assert json.loads(capsys.readouterr().out)["states"] == ["q1", "q1'"]
