@@ -189,7 +189,9 @@ def _code_parser(commands) -> None:
                "the simulator's language", required=True)
     cmd.add_argument("-o", "--output", help="write the source to this file (- prints it)")
     cmd.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                     help="a constant's value, or a prescribed function's expression in t")
+                     help="a constant's value, or a prescribed function's expression in t "
+                          "(a constant the equations use left without a value is an "
+                          "argument of the simulator)")
     cmd.add_argument("--init", action="append", default=[], metavar="Q=VALUE",
                      help="an initial value: q=..., q'=... (over the file's initial line)")
     cmd.add_argument("--t-end", type=float, default=10.0, help="default end time (10)")

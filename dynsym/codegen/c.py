@@ -1,7 +1,8 @@
 """A standalone C99 simulator: the generated right-hand side (common subexpressions once,
 the mass matrix solved by LU), the Dormand-Prince 5(4) stepper of :mod:`dynsym.numeric`,
 and a ``main`` writing the trajectory as CSV. It needs only libm:
-``cc -std=c99 -O2 sim.c -o sim -lm && ./sim [t_end] > traj.csv``.
+``cc -std=c99 -O2 sim.c -o sim -lm && ./sim [t_end] > traj.csv``; the constants without a
+value come first (``./sim c [t_end]``), each required.
 
 Examples
 --------
@@ -28,13 +29,13 @@ MAIN = r"""
 #include <stdio.h>
 #include <stdlib.h>
 
-static const double P[] = %(parameters)s;
+static double P[] = %(parameters)s;
 static const double Y0[DYNSYM_N] = %(initial)s;
 static const char *HEADER = "%(header)s";
 
 int main(int argc, char **argv)
 {
-    double t_end = argc > 1 ? atof(argv[1]) : %(t_end)r;
+%(arguments)s    double t_end = argc > %(t_end_argument)d ? atof(argv[%(t_end_argument)d]) : %(t_end)r;
     int n_out = %(samples)d;
     double *t_out = malloc(sizeof(double) * n_out);
     double *y_out = malloc(sizeof(double) * n_out * DYNSYM_N);
@@ -65,11 +66,32 @@ int main(int argc, char **argv)
 """
 
 
+def _string(text: str) -> str:
+    """``text`` as the body of a C string literal."""
+    return text.replace("\\", "\\\\").replace('"', '\\"')
+
+
+ARGUMENT = r"""    if (argc <= %(k)d) { fputs("%(missing)s\n", stderr); return 2; }
+    {
+        char *end;
+        P[%(index)d] = strtod(argv[%(k)d], &end);
+        if (end == argv[%(k)d] || *end) { fputs("%(not_a_number)s\n", stderr); return 2; }
+    }
+"""
+
+
+def _arguments(program: Program) -> str:
+    """``main``'s reading of the arguments into ``P``, each required."""
+    return "".join(ARGUMENT % {"k": k + 1, "index": i, "missing": _string(program.missing(k)),
+                                "not_a_number": _string(program.not_a_number(k))}
+                   for k, i in enumerate(program.arguments))
+
+
 def c_program(program: Program) -> str:
     """The C source of ``program``."""
     comment = "/*\n" + "\n".join(" * " + line for line in program.header) + "\n */\n"
-    header = program.csv_header
     return comment + rhs_source(program.system) + MAIN % {
-        "parameters": _array(program.parameters), "initial": _array(program.initial),
-        "header": header.replace("\\", "\\\\").replace('"', '\\"'), "t_end": program.t_end,
+        "parameters": _array(program.stored_parameters), "initial": _array(program.initial),
+        "arguments": _arguments(program), "t_end_argument": program.t_end_argument,
+        "header": _string(program.csv_header), "t_end": program.t_end,
         "samples": program.samples, "rtol": program.rtol, "atol": program.atol}

@@ -2,7 +2,8 @@
 constants, the right-hand side (common subexpressions once, the mass matrix solved per
 call by LU with partial pivoting) and the Dormand-Prince 5(4) step of the Rust writer,
 and a program that adapts the step size, lands on each output time and writes the CSV:
-``gfortran -std=f2008 -O2 sim.f90 -o sim && ./sim [t_end] > traj.csv``. Long expressions
+``gfortran -std=f2008 -O2 sim.f90 -o sim && ./sim [t_end] > traj.csv`` (the constants
+without a value first, each required: ``./sim c [t_end]``). Long expressions
 are broken with ``&`` continuation lines, every line within the standard's 132
 characters.
 
@@ -60,7 +61,8 @@ def _continued(head: str, items, separator: str = ", ", tail: str = "",
     return lines + [line if items else line + tail]
 
 
-def _declaration(name: str, value) -> list[str]:
+def _declaration(name: str, value, kind: str = ", parameter") -> list[str]:
+    """A named constant (``kind`` empty: a variable with its first value)."""
     if isinstance(value, int):
         return [f"  integer, parameter :: {name} = {value}"]
     if isinstance(value, float):
@@ -68,7 +70,7 @@ def _declaration(name: str, value) -> list[str]:
     if isinstance(value, str):
         chunks = [f'"{value[i:i + 60]}"' for i in range(0, len(value), 60)] or ['""']
         return _continued(f"character(len=*), parameter :: {name} = ", chunks, " // ")
-    return _continued(f"real(real64), parameter :: {name}({len(value)}) = [real(real64) :: ",
+    return _continued(f"real(real64){kind} :: {name}({len(value)}) = [real(real64) :: ",
                       [_real(v) for v in value], tail="]")
 
 
@@ -121,12 +123,12 @@ program simulate
   real(real64) :: t, t_final, t_next, h, h_try, norm, factor, y(N), y_new(N)
   integer :: i, status
   character(len=64) :: argument
-  t = 0
+%(messages)s  t = 0
   t_final = T_END
-  if (command_argument_count() > 0) then
-    call get_command_argument(1, argument)
+%(arguments)s  if (command_argument_count() >= %(t_end_argument)d) then
+    call get_command_argument(%(t_end_argument)d, argument)
     read (argument, *, iostat=status) t_final
-    if (status /= 0) call fail("t_end (the first argument) is not a number")
+    if (status /= 0) call fail("t_end (argument %(t_end_argument)d) is not a number")
   end if
   y = Y0
   h = min(1d-3, t_final / 100)
@@ -159,7 +161,7 @@ contains
     write (error_unit, "(a, g0)") message // " at t = ", t
     stop 1
   end subroutine fail
-end program simulate
+%(refuse)send program simulate
 """
 
 
@@ -173,8 +175,8 @@ def fortran_program(program: Program) -> str:
     lines = comment + ["module dynsym_model",
                        "  use, intrinsic :: iso_fortran_env, only: real64",
                        "  implicit none"]
-    for name, value in constants(program):
-        lines += _declaration(name, value)
+    for name, value in constants(program):      # P: the run writes the arguments in it
+        lines += _declaration(name, value, "" if name == "P" else ", parameter")
     lines += _declaration("DP_C", NODES)
     lines += _continued("real(real64), parameter :: DP_A(6, 7) = reshape([real(real64) :: ",
                         [_real(v) for v in stage_columns()], tail="], [6, 7])")
@@ -193,4 +195,37 @@ def fortran_program(program: Program) -> str:
     lines += indented(rhs.unpack + rhs.common + rhs.mass + rhs.forcing)
     lines += ["    call solve(m, f)"] + indented(rhs.rates)
     lines += ["    dy(NQ + 1:) = f(:NQ)", "  end function rhs", ""]
-    return "\n".join(lines) + "\n" + SOLVE + "\n" + STEP + MAIN
+    return "\n".join(lines) + "\n" + SOLVE + "\n" + STEP + MAIN % {
+        "messages": "".join(line + "\n" for line in _messages(program)),
+        "arguments": "".join(ARGUMENT % {"k": k + 1, "index": i + 1}
+                             for k, i in enumerate(program.arguments)),
+        "t_end_argument": program.t_end_argument,
+        "refuse": REFUSE if program.arguments else ""}
+
+
+#: The main program's stop on a missing or bad argument (only where it takes some: an
+#: unused subroutine is a warning).
+REFUSE = """\
+  subroutine refuse(message)
+    character(len=*), intent(in) :: message
+    write (error_unit, "(a)") message
+    stop 2
+  end subroutine refuse
+"""
+
+
+def _messages(program: Program) -> list[str]:
+    """The declarations of the messages of a run without argument k or with one that is
+    not a number (``MISSING_k``, ``NOT_A_NUMBER_k``)."""
+    return [line for k in range(len(program.arguments))
+            for line in _declaration(f"MISSING_{k + 1}", program.missing(k))
+            + _declaration(f"NOT_A_NUMBER_{k + 1}", program.not_a_number(k))]
+
+
+#: The main program's reading of argument k into ``P(index)``: required, a number.
+ARGUMENT = """\
+  if (command_argument_count() < %(k)d) call refuse(MISSING_%(k)d)
+  call get_command_argument(%(k)d, argument)
+  read (argument, *, iostat=status) P(%(index)d)
+  if (status /= 0) call refuse(NOT_A_NUMBER_%(k)d)
+"""

@@ -2,7 +2,8 @@
 ``LinearAlgebra`` for the mass matrix solve): the right-hand side with common
 subexpressions once, the Dormand-Prince 5(4) step of the Rust writer, and a ``main`` that
 adapts the step size, lands on each output time and prints the CSV:
-``julia sim.jl [t_end] > traj.csv``. Not run in dynsym's tests (no Julia there): they
+``julia sim.jl [t_end] > traj.csv`` (the constants without a value first, each
+required: ``julia sim.jl c [t_end]``). Not run in dynsym's tests (no Julia there): they
 check that the source is well formed and defines every name it uses.
 
 Examples
@@ -72,10 +73,25 @@ end
 """
     main(args)
 
-Integrate from `Y0` to `t_end` (`args[1]`, default `T_END`) and print the CSV.
+Integrate from `Y0` to `t_end` and print the CSV: `args` are the `ARGUMENTS` (the
+constants without a value, each required), then `t_end` (default `T_END`).
 """
 function main(args)
-    t_end = isempty(args) ? T_END : parse(Float64, args[1])
+    for k in 1:length(ARGUMENTS)
+        index, absent, not_a_number = ARGUMENTS[k]
+        if length(args) < k
+            println(stderr, absent)
+            return 2
+        end
+        value = tryparse(Float64, args[k])
+        if value === nothing
+            println(stderr, not_a_number)
+            return 2
+        end
+        P[index] = value        # a constant binding; its elements change
+    end
+    given = length(ARGUMENTS) + 1
+    t_end = length(args) < given ? T_END : parse(Float64, args[given])
     t, y = 0.0, copy(Y0)
     h = min(1e-3, t_end / 100)
     println(HEADER)
@@ -109,6 +125,12 @@ def julia_program(program: Program) -> str:
     rhs = rhs_statements(program, _Printer({"human": False}), "{}[{}]", "Julia")
     lines = [f"# {line}" for line in program.header] + ["", "using LinearAlgebra", ""]
     lines += [f"const {name} = {_literal(value)}" for name, value in constants(program)]
+    lines += ["# the constants the command line gives: (index in P, message without it, "
+              "message when", "# it is not a number)",
+              "const ARGUMENTS = [" + ", ".join(
+                  f"({i + 1}, {_literal(program.missing(k))}, "
+                  f"{_literal(program.not_a_number(k))})"
+                  for k, i in enumerate(program.arguments)) + "]"]
     lines += [f"const DP_C = {_literal(NODES)}",
               f"const DP_A = reshape({_literal(stage_columns())}, 6, 7)",
               f"const DP_E = {_literal(ERROR_WEIGHTS)}",

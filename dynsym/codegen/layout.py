@@ -75,8 +75,9 @@ def indented(statements, indent: str = "    ") -> list[str]:
 
 
 def constants(program: Program) -> list[tuple[str, object]]:
-    """The simulator's named constants in order: sizes (int), parameter values and initial
-    state (tuples of floats), settings and the CSV header line (str).
+    """The simulator's named constants in order: sizes (int), parameter values (0.0 in
+    place of each argument, which the run writes there) and initial state (tuples of
+    floats), settings and the CSV header line (str).
 
     Examples
     --------
@@ -90,7 +91,7 @@ def constants(program: Program) -> list[tuple[str, object]]:
     s = program.system
     n = s.n_coordinates
     return [("NQ", n), ("N", 2 * n), ("NM", s.mass_matrix.rows), ("NP", len(s.parameters)),
-            ("P", tuple(program.parameters)), ("Y0", tuple(program.initial)),
+            ("P", tuple(program.stored_parameters)), ("Y0", tuple(program.initial)),
             ("T_END", float(program.t_end)), ("SAMPLES", int(program.samples)),
             ("RTOL", float(program.rtol)), ("ATOL", float(program.atol)),
             ("HEADER", program.csv_header)]

@@ -1,6 +1,7 @@
 """A standalone MATLAB / GNU Octave simulator in one function file: the main function
 ``NAME(t_end)`` first (the program's name, ``simulate`` unless the file is written under
-another; the parameter and state order in its help text), then the
+another; the parameter and state order in its help text; the constants without a value
+are its first arguments, each required: ``NAME(c, t_end)``), then the
 local functions ``rhs`` (common subexpressions once, the mass matrix solved by ``\\``) and
 ``step`` (the Dormand-Prince 5(4) step of the Rust writer); the main function adapts the
 step size, lands on each output time and prints the CSV.
@@ -9,8 +10,8 @@ A function file rather than a script because the two disagree on scripts: MATLAB
 R2016b) wants a script's local functions at its end, Octave defines them only when the
 script reaches them. A function file with local functions runs in both, written in their
 common syntax (``%`` comments, ``end``, no ``++``): Octave runs it with ``octave
---no-gui --quiet sim.m [t_end] > traj.csv`` (``t_end`` from ``argv``), MATLAB calls it by
-its file name, ``sim(t_end)`` or ``sim``.
+--no-gui --quiet sim.m [t_end] > traj.csv`` (the arguments from ``argv``), MATLAB calls it
+by its file name, ``sim(t_end)`` or ``sim``.
 
 Examples
 --------
@@ -20,7 +21,7 @@ Examples
 ...                      "initial x = 1, x' = 0")
 >>> source = matlab_program(Program.of(model))
 >>> source.splitlines()[0], source.count("\\nfunction ")
-('function simulate(t_end)', 2)
+('function simulate(varargin)', 2)
 """
 
 from __future__ import annotations
@@ -50,12 +51,28 @@ def _literal(value) -> str:
 
 
 MAIN = """\
-  if nargin < 1
-    t_end = T_END;
-    if exist('OCTAVE_VERSION', 'builtin') && ~isempty(argv())
-      arguments = argv();
-      t_end = str2double(arguments{1});
+  given = {};
+  if exist('OCTAVE_VERSION', 'builtin') && nargin == 0
+    given = argv();
+  end
+  for k = 1:numel(ARGUMENTS)
+    if nargin >= k
+      value = varargin{k};
+    elseif numel(given) >= k
+      value = str2double(given{k});
+    else
+      error('dynsym:argument', '%s', ARGUMENTS{k}{2});
     end
+    if ~isnumeric(value) || ~isscalar(value) || isnan(value)
+      error('dynsym:argument', '%s', ARGUMENTS{k}{3});
+    end
+    P(ARGUMENTS{k}{1}) = value;
+  end
+  t_end = T_END;
+  if nargin > numel(ARGUMENTS)
+    t_end = varargin{numel(ARGUMENTS) + 1};
+  elseif numel(given) > numel(ARGUMENTS)
+    t_end = str2double(given{numel(ARGUMENTS) + 1});
   end
   dp = struct('p', P, 'rtol', RTOL, 'atol', ATOL, 'c', DP_C, 'a', DP_A, 'e', DP_E);
   t = 0;
@@ -118,9 +135,17 @@ def matlab_program(program: Program) -> str:
     ``program.name`` (save it as ``NAME.m``)."""
     rhs = rhs_statements(program, _Printer({"human": False}), "{}({})", "MATLAB")
     values = dict(constants(program))
-    lines = [f"function {program.name}(t_end)"] + [f"% {line}" for line in program.header]
+    lines = [f"function {program.name}(varargin)"] + [f"% {line}" for line in program.header]
+    lines += [f"% Called as {program.name}({', '.join(program.usage.split())}) (MATLAB, the "
+              f"arguments as numbers) or run as octave {program.name}.m {program.usage}."]
     lines += [f"  {name} = {_literal(value)};" for name, value in constants(program)
               if name not in ("NQ", "N", "NM", "NP")]
+    lines += ["  % the constants the call gives: {index in P, message without it, message when",
+              "  % it is not a number}",
+              "  ARGUMENTS = {" + ", ".join(
+                  f"{{{i + 1}, {_literal(program.missing(k))}, "
+                  f"{_literal(program.not_a_number(k))}}}"
+                  for k, i in enumerate(program.arguments)) + "};"]
     lines += [f"  DP_C = {_literal(NODES)};",
               f"  DP_A = reshape({_literal(stage_columns())}, 6, 7);",
               f"  DP_E = {_literal(ERROR_WEIGHTS)};", MAIN,

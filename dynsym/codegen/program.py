@@ -3,12 +3,15 @@
 A :class:`Program` is language-neutral; the writers in :mod:`dynsym.codegen` turn it into
 source text. Parameter values are the model's given values with the overrides applied, the
 initial state is the model's ``initial`` line with its overrides, all as floats, so the
-generated code has no free symbol left.
+generated code has no free symbol left. A constant the equations use but nothing gives a
+value is an *argument* of the simulator: the command line gives it (before ``t_end``),
+MATLAB's function takes it, and a run without it stops with :meth:`Program.missing`'s
+message.
 
 Examples
 --------
 >>> import dynsym
->>> model = dynsym.parse('''
+>>> text = '''
 ... constants m = 2, k = 8
 ... coordinates x
 ... frame N
@@ -17,10 +20,15 @@ Examples
 ... particle P, mass m
 ... spring P, O: k
 ... initial x = 1, x' = 0
-... ''')
->>> program = Program.of(model)
+... '''
+>>> program = Program.of(dynsym.parse(text))
 >>> program.system.state_names, program.parameters, program.initial
 (('x', "x'"), (2.0, 8.0), (1.0, 0.0))
+>>> free = Program.of(dynsym.parse(text.replace("k = 8", "k")))    # k: an argument
+>>> free.parameters, free.argument_names, free.usage
+((2.0, nan), ('k',), 'k [t_end]')
+>>> free.missing(0)
+'the constant k has no value: give it as argument 1 (arguments: k [t_end])'
 """
 
 from __future__ import annotations
@@ -87,6 +95,24 @@ def program_name(stem: str, default: str = "simulate") -> str:
     return default
 
 
+def _symbols(exprs) -> set:
+    """The symbols ``exprs`` use."""
+    return {v for e in exprs for v in sp.sympify(e).free_symbols}
+
+
+def _initial_arguments(model: Model, system: OdeSystem, arguments: list) -> list[Diagnostic]:
+    """The arguments (constants without a value) that the constraints use: the initial
+    state is solved from them when the program is written, so they need a value then."""
+    if not system.constraint_names:
+        return []
+    needed = _symbols(system.constraint_errors)
+    return [Diagnostic(f"the constant {name} has no value, and the constraints use it: the "
+                       "initial state is solved from them when the simulator is written",
+                       model.constant(name).span, hint=f"give it, e.g. --set {name}=1")
+            for name, symbol in zip(system.parameter_names, system.parameters)
+            if name in arguments and symbol in needed]
+
+
 def _with_units(names, units) -> list[str]:
     """``x [m]`` for each name with its unit (the names alone without units). A unit's
     text is names, digits and ``*/^()`` between them: it never ends a comment."""
@@ -110,6 +136,7 @@ class Program:
     name: str = "simulate"
     units: tuple = ()              # each state's unit, in a model with units
     parameter_units: tuple = ()    # each parameter's
+    arguments: tuple = ()          # indices of the parameters the run is given (NaN here)
 
     def __post_init__(self):
         if program_name(self.name, "") != self.name:
@@ -122,24 +149,65 @@ class Program:
            functions: dict | None = None, **settings) -> "Program":
         """The program of ``model`` (equations by its ``eom`` method, else Kane's).
 
+        The constants the equations use without a value become the program's
+        :attr:`arguments`.
+
         Raises
         ------
         ModelError
-            Listing parameters, initial values or prescribed functions without a value.
+            Listing parameters the equations do not use, initial values or prescribed
+            functions without a value, and arguments the initial state needs (it is
+            computed here).
         """
         system = OdeSystem.of(model, derive_eom(model), functions)
         values = {**system.defaults, **resolve_parameters(params or {}, system.defaults)}
-        problems = parameter_problems(model, system.parameter_names, values) \
-            + initial_problems(system, initial)
+        names = system.parameter_names
+        used = _symbols(list(system.rates) + list(system.mass_matrix) + list(system.forcing))
+        arguments = tuple(i for i, (name, symbol) in enumerate(zip(names, system.parameters))
+                          if name not in values and symbol in used)
+        problems = parameter_problems(model, [n for i, n in enumerate(names)
+                                              if i not in arguments], values) \
+            + initial_problems(system, initial) \
+            + _initial_arguments(model, system, [names[i] for i in arguments])
         if problems:                      # every missing value at once, each at its line
             raise ModelError(problems)
-        p = tuple(float(values[name]) for name in system.parameter_names)
-        y0 = initial_state(system, initial, dict(zip(system.parameter_names, p)))
+        p = tuple(float(values.get(name, "nan")) for name in names)
+        y0 = initial_state(system, initial, {n: v for n, v in zip(names, p) if n in values})
         return Program(system, p, tuple(float(v) for v in y0),
                        source_name=model.source_name,
                        units=state_units(model, system.state_names),
-                       parameter_units=parameter_units(model, system.parameter_names),
-                       **settings)
+                       parameter_units=parameter_units(model, names),
+                       arguments=arguments, **settings)
+
+    @property
+    def argument_names(self) -> tuple[str, ...]:
+        """The names of the constants the run is given, in the order of the arguments."""
+        return tuple(self.system.parameter_names[i] for i in self.arguments)
+
+    @property
+    def stored_parameters(self) -> tuple[float, ...]:
+        """The parameter values as the generated file stores them: 0.0 in place of each
+        argument (the run writes its value there before integrating)."""
+        return tuple(0.0 if i in self.arguments else v for i, v in enumerate(self.parameters))
+
+    @property
+    def usage(self) -> str:
+        """The command line's arguments: ``k m [t_end]``."""
+        return " ".join([*self.argument_names, "[t_end]"])
+
+    def missing(self, k: int) -> str:
+        """The message of a run lacking its argument ``k`` (from 0)."""
+        return (f"the constant {self.argument_names[k]} has no value: give it as argument "
+                f"{k + 1} (arguments: {self.usage})")
+
+    def not_a_number(self, k: int) -> str:
+        """The message of a run whose argument ``k`` (from 0) is not a number."""
+        return f"the constant {self.argument_names[k]} (argument {k + 1}) is not a number"
+
+    @property
+    def t_end_argument(self) -> int:
+        """The position of ``t_end`` on the command line (from 1), after the arguments."""
+        return len(self.arguments) + 1
 
     def reduced(self) -> tuple[list, list, list, list]:
         """``(replacements, rates, mass matrix entries (row-major), forcing)``: the
@@ -168,7 +236,21 @@ class Program:
                 + "] (coordinates, then their rates or the declared speeds).",
                 "Parameters p = [" + ", ".join(_with_units(s.parameter_names,
                                                            self.parameter_units)) + "] = ["
-                + ", ".join(repr(v) for v in self.parameters) + "].",
+                + ", ".join(f"argument {self.arguments.index(i) + 1}" if i in self.arguments
+                            else repr(v) for i, v in enumerate(self.parameters)) + "].",
+                *self._arguments_line,
                 f"Output: CSV '{self.csv_header}' at {self.samples} times from 0 "
-                f"to t_end = {self.t_end!r} (first argument), rtol {self.rtol!r}, "
-                f"atol {self.atol!r}."]
+                f"to t_end = {self.t_end!r} (argument {self.t_end_argument}, optional), "
+                f"rtol {self.rtol!r}, atol {self.atol!r}."]
+
+    @property
+    def _arguments_line(self) -> list[str]:
+        """The header's line naming the arguments, if any."""
+        if not self.arguments:
+            return []
+        units = [self.parameter_units[i] for i in self.arguments] if self.parameter_units \
+            else ()
+        which = "constants" if len(self.arguments) > 1 else "a constant"
+        return [f"Arguments: {self.usage}: "
+                + ", ".join(_with_units(self.argument_names, units))
+                + f" ({which} without a value in the model, required), then t_end."]

@@ -1,6 +1,7 @@
 """A standalone Python simulator needing only numpy and scipy: the right-hand side with
 common subexpressions once and the mass matrix solved per call, ``solve_ivp`` (RK45) as
-the driver, the trajectory as CSV: ``python sim.py [t_end] > traj.csv``.
+the driver, the trajectory as CSV: ``python sim.py [t_end] > traj.csv``; the constants
+without a value come first (``python sim.py c [t_end]``), each required.
 
 Examples
 --------
@@ -22,10 +23,22 @@ from .program import Program
 DRIVER = '''
 
 def main(argv):
-    """Integrate from Y0 to t_end (argv[1], default T_END) and print the CSV."""
-    t_end = float(argv[1]) if len(argv) > 1 else T_END
+    """Integrate from Y0 to t_end and print the CSV: argv[1:] are the ARGUMENTS (the
+    constants without a value, each required), then t_end (default T_END)."""
+    p = P.copy()
+    for k, (index, missing, not_a_number) in enumerate(ARGUMENTS):
+        if len(argv) <= k + 1:
+            print(missing, file=sys.stderr)
+            return 2
+        try:
+            p[index] = float(argv[k + 1])
+        except ValueError:
+            print(not_a_number, file=sys.stderr)
+            return 2
+    rest = argv[len(ARGUMENTS) + 1:]
+    t_end = float(rest[0]) if rest else T_END
     times = numpy.linspace(0.0, t_end, SAMPLES)
-    run = solve_ivp(rhs, (0.0, t_end), Y0, t_eval=times, args=(P,), rtol=RTOL, atol=ATOL)
+    run = solve_ivp(rhs, (0.0, t_end), Y0, t_eval=times, args=(p,), rtol=RTOL, atol=ATOL)
     print(HEADER)
     for t, row in zip(run.t, run.y.T):
         print(",".join(repr(float(v)) for v in (t, *row)))
@@ -45,6 +58,11 @@ def _unpack(names, array: str) -> str:
     return f"    {', '.join(names)}, = {array}\n"
 
 
+def _arguments(program: Program) -> tuple:
+    return tuple((i, program.missing(k), program.not_a_number(k))
+                 for k, i in enumerate(program.arguments))
+
+
 def python_program(program: Program) -> str:
     """The Python source of ``program``."""
     s = program.system
@@ -59,7 +77,10 @@ def python_program(program: Program) -> str:
              f"STATE = {tuple(s.state_names)!r}",
              f"PARAMETERS = {tuple(s.parameter_names)!r}",
              f"HEADER = {program.csv_header!r}",
-             f"P = numpy.array({list(program.parameters)!r})",
+             f"P = numpy.array({list(program.stored_parameters)!r})",
+             "# the constants the command line gives: (index in P, message without it,",
+             "# message when it is not a number)",
+             f"ARGUMENTS = {_arguments(program)!r}",
              f"Y0 = numpy.array({list(program.initial)!r})",
              f"T_END, SAMPLES, RTOL, ATOL = {program.t_end!r}, {program.samples!r}, "
              f"{program.rtol!r}, {program.atol!r}\n\n",

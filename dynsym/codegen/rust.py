@@ -1,7 +1,8 @@
 """A standalone Rust simulator (std only): the right-hand side with common subexpressions
 once and the mass matrix solved per call by LU with partial pivoting, a Dormand-Prince
 5(4) stepper with error control that lands on each output time, and a ``main`` writing
-the trajectory as CSV: ``rustc -O sim.rs -o sim && ./sim [t_end] > traj.csv``.
+the trajectory as CSV: ``rustc -O sim.rs -o sim && ./sim [t_end] > traj.csv`` (the
+constants without a value first, each required: ``./sim c [t_end]``).
 
 Examples
 --------
@@ -78,9 +79,9 @@ fn solve(m: &mut [[f64; SIZE]; SIZE], f: &mut [f64; SIZE]) {
 }
 
 /// One Dormand-Prince 5(4) step of size h: the new state and the scaled error norm.
-fn step(t: f64, y: &[f64; N], h: f64) -> ([f64; N], f64) {
+fn step(t: f64, y: &[f64; N], h: f64, p: &[f64; NP]) -> ([f64; N], f64) {
     let mut k = [[0.0f64; N]; 7];
-    k[0] = rhs(t, y, &P);
+    k[0] = rhs(t, y, p);
     let mut stage = [0.0f64; N];
     for s in 1..7 {
         for i in 0..N {
@@ -88,7 +89,7 @@ fn step(t: f64, y: &[f64; N], h: f64) -> ([f64; N], f64) {
             for j in 0..s { sum += A[s][j] * k[j][i]; }
             stage[i] = y[i] + h * sum;
         }
-        k[s] = rhs(t + C[s] * h, &stage, &P);
+        k[s] = rhs(t + C[s] * h, &stage, p);
     }
     let y_new = stage;
     let mut norm = 0.0;
@@ -103,7 +104,16 @@ fn step(t: f64, y: &[f64; N], h: f64) -> ([f64; N], f64) {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let t_end: f64 = if args.len() > 1 { args[1].parse().expect("t_end is a number") }
+    let mut p = P;
+    for (k, (index, missing, not_a_number)) in ARGUMENTS.iter().enumerate() {
+        if args.len() <= k + 1 { eprintln!("{}", missing); std::process::exit(2); }
+        match args[k + 1].parse::<f64>() {
+            Ok(value) => p[*index] = value,
+            Err(_) => { eprintln!("{}", not_a_number); std::process::exit(2); }
+        }
+    }
+    let given = ARGUMENTS.len() + 1;
+    let t_end: f64 = if args.len() > given { args[given].parse().expect("t_end is a number") }
                      else { T_END };
     let mut y = Y0;
     let mut t = 0.0f64;
@@ -118,7 +128,7 @@ fn main() {
         let target = t_end * i as f64 / (SAMPLES - 1) as f64;
         while t < target {
             let h_try = h.min(target - t);
-            let (y_new, err) = step(t, &y, h_try);
+            let (y_new, err) = step(t, &y, h_try, &p);
             if !err.is_finite() { eprintln!("the state is no longer finite at t = {}", t); std::process::exit(1); }
             if err <= 1.0 {
                 t = if target - t - h_try <= 1e-14 * target.abs() { target } else { t + h_try };
@@ -148,11 +158,17 @@ def rust_program(program: Program) -> str:
         "#[allow(unused_imports)]\nuse std::f64::consts::PI;\n",
         f"const N: usize = {2 * n};", f"const NQ: usize = {n};",
         f"const SIZE: usize = {size};", f"const NP: usize = {max(len(s.parameters), 1)};",
-        f"const P: [f64; NP] = {_array(program.parameters or (0.0,))};",
+        f"const P: [f64; NP] = {_array(program.stored_parameters or (0.0,))};",
         f"const Y0: [f64; N] = {_array(program.initial)};",
         f"const T_END: f64 = {program.t_end!r};", f"const SAMPLES: usize = {program.samples};",
         f"const RTOL: f64 = {program.rtol!r};", f"const ATOL: f64 = {program.atol!r};",
         f'const HEADER: &str = "{program.csv_header}";',
+        "/// The constants the command line gives: (index in P, message without it, message",
+        "/// when it is not a number).",
+        "const ARGUMENTS: [(usize, &str, &str); "
+        f"{len(program.arguments)}] = [" + ", ".join(
+            f'({i}, "{program.missing(k)}", "{program.not_a_number(k)}")'
+            for k, i in enumerate(program.arguments)) + "];",
         f"const C: [f64; 7] = {_array(NODES)};",
         "const A: [[f64; 6]; 7] = [\n" + "".join(f"    {_array(row)},\n" for row in STAGES)
         + "];",

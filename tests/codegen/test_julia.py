@@ -29,7 +29,7 @@ from .helpers import MODELS, assert_matches_simulate, csv_header_of, not_run, ti
 JULIA = set("""function end if else elseif for while in return const using true false
     LinearAlgebra MathConstants sin cos tan asin acos atan sinh cosh tanh exp log sqrt abs
     sign ifelse pi zeros reshape Float64 println stderr exit isempty parse copy min max join
-    isfinite clamp sum abspath PROGRAM_FILE ARGS""".split())
+    isfinite clamp sum abspath PROGRAM_FILE ARGS length tryparse nothing""".split())
 OPENERS = {"function", "if", "for", "while", "begin", "let", "do", "try", "struct",
            "module", "quote"}
 TOKEN = re.compile(r'"""(?:.|\n)*?"""|"(?:\\.|[^"\\])*"|#[^\n]*|@\w+'

@@ -64,7 +64,7 @@ def test_a_function_the_language_lacks_is_an_error():
 
 
 @pytest.mark.parametrize("lang, line", [
-    ("fortran", "  real(real64), parameter :: P(6) = [real(real64) :: 1.0d0, 0.5d0, 1.0d0, "
+    ("fortran", "  real(real64) :: P(6) = [real(real64) :: 1.0d0, 0.5d0, 1.0d0, "
                 "0.7d0, 9.81d0, 0.3d0]"),
     ("julia", "const P = Float64[1.0, 0.5, 1.0, 0.7, 9.81, 0.3]"),
     ("matlab", "  P = [1.0; 0.5; 1.0; 0.7; 9.81; 0.3];")])

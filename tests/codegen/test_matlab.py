@@ -42,7 +42,7 @@ def test_only_the_syntax_matlab_shares_with_octave(name):
     for pattern in OCTAVE_ONLY:
         assert not re.search(pattern, code.replace("~=", "")), pattern
     # a function file: the main function first, the local functions closed by end
-    assert source.startswith("function simulate(t_end)\n")
+    assert source.startswith("function simulate(varargin)\n")
     assert source.count("\nfunction ") == 2
     opened = len(re.findall(r"^\s*(function|if|for|while)\b", code, re.M))
     assert opened == len(re.findall(r"^\s*end\s*$", code, re.M))
@@ -64,7 +64,8 @@ def test_the_function_is_named_after_its_file(tmp_path, capsys):
     problem.write_text(FORCED_SPRING, encoding="utf-8")
     assert main(["code", str(problem), "--lang", "matlab", "-o",
                  str(tmp_path / "spring_sim.m"), "--samples", "3"]) == 0
-    assert (tmp_path / "spring_sim.m").read_text().startswith("function spring_sim(t_end)\n")
+    assert (tmp_path / "spring_sim.m").read_text().startswith(
+        "function spring_sim(varargin)\n")
     run = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--norc", "spring_sim.m", "1"],
                          capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert run.returncode == 0 and "does not agree" not in run.stderr, run.stderr
