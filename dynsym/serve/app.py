@@ -26,7 +26,6 @@ Examples
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
 from pathlib import Path
 
 from starlette.applications import Starlette
@@ -43,8 +42,8 @@ from ..errors import DynsymError
 from .catalogue import Catalogue, UnknownProblem
 from .checking import Checker
 from .gradebook import EXPORTS, entries
-from .guard import (CSRF_COOKIE, CSRF_FIELD, CSRF_HEADER, BodyLimit, RateLimit, csrf_ok,
-                    new_csrf)
+from .guard import (CSRF_COOKIE, CSRF_FIELD, CSRF_HEADER, BodyLimit, RateLimit,
+                    RequestLimits, csrf_ok, new_csrf)
 from .preview import preview
 from .store import Account, Store
 
@@ -62,20 +61,6 @@ SECURITY_HEADERS = {
     "Referrer-Policy": "no-referrer",
     "X-Frame-Options": "DENY",
 }
-
-
-@dataclass(frozen=True)
-class RequestLimits:
-    """The server's limits on requests: body bytes; per student the checks and the
-    previews a second after a burst; per client address the login attempts."""
-
-    body_bytes: int = 256 * 1024
-    checks_per_second: float = 1.0
-    check_burst: int = 10
-    previews_per_second: float = 10.0
-    preview_burst: int = 30
-    logins_per_second: float = 0.5
-    login_burst: int = 10
 
 
 class Service:

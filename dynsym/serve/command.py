@@ -7,17 +7,25 @@ Examples
 >>> import argparse
 >>> parser = argparse.ArgumentParser(prog="dynsym")
 >>> add_serve(parser.add_subparsers(dest="command"))
->>> args = parser.parse_args(["serve", "problems/ch1", "--open", "--port", "8001"])
+>>> args = parser.parse_args(["serve", "problems/ch1", "--open", "--port", "8001",
+...                           "--check-burst", "20", "--checks-per-second", "0.5"])
 >>> args.port, args.open, database_url(args)
 (8001, True, 'sqlite:///problems/ch1/submissions.sqlite')
+>>> limits = request_limits(args)
+>>> limits.check_burst, limits.checks_per_second, limits.preview_burst
+(20, 0.5, 30)
 """
 
 from __future__ import annotations
 
+import argparse
+import math
 import sys
+from dataclasses import fields
 from pathlib import Path
 
 from ..errors import DynsymError
+from .guard import LIMIT_OPTIONS, RequestLimits
 
 #: The database file made in the problems folder when no ``--db`` is given.
 DEFAULT_DATABASE = "submissions.sqlite"
@@ -29,6 +37,37 @@ LOOPBACK = ("127.0.0.1", "::1", "localhost")
 
 def database_url(args) -> str:
     return args.db or f"sqlite:///{Path(args.problems) / DEFAULT_DATABASE}"
+
+
+def request_limits(args) -> RequestLimits:
+    """The limits the options give, the others as :class:`RequestLimits` has them."""
+    return RequestLimits(**{name: getattr(args, name) for name in LIMIT_OPTIONS
+                            if getattr(args, name) is not None})
+
+
+def _positive(kind: type):
+    """An argparse type: a positive number of ``kind`` (``int``: a whole number)."""
+    def convert(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            value = None
+        if value is None or not 0 < value < math.inf:
+            raise argparse.ArgumentTypeError(
+                f"expected a positive {'whole number' if kind is int else 'number'}, got "
+                f"{text!r}")
+        return value
+    return convert
+
+
+def _add_limits(cmd) -> None:
+    """An option per request limit (``--check-burst N``), its default the server's."""
+    group = cmd.add_argument_group("request limits (429 with Retry-After past a rate)")
+    for limit in fields(RequestLimits):
+        kind = int if limit.type in (int, "int") else float
+        group.add_argument(LIMIT_OPTIONS[limit.name], dest=limit.name, type=_positive(kind),
+                           metavar="N" if kind is int else "RATE",
+                           help=f"{limit.metadata['help']} ({limit.default})")
 
 
 def run_serve(args) -> int:
@@ -51,7 +90,8 @@ def run_serve(args) -> int:
                           "--issue-tokens there is nothing to write")
     import uvicorn
     from .app import create_app
-    app = create_app(args.problems, store, open_access=args.open, jobs=args.jobs)
+    app = create_app(args.problems, store, open_access=args.open, jobs=args.jobs,
+                     limits=request_limits(args))
     mode = "open: no tokens" if args.open else "students log in with their tokens"
     if args.open and args.host not in LOOPBACK:
         print(f"dynsym serve: warning: --open on {args.host}: anyone who reaches it may "
@@ -85,4 +125,5 @@ def add_serve(commands) -> None:
     cmd.add_argument("--jobs", type=int, help="checks run at once (default: all CPUs)")
     cmd.add_argument("--log-level", default="info",
                      choices=("critical", "error", "warning", "info", "debug"))
+    _add_limits(cmd)
     cmd.set_defaults(run=run_serve, file=None)

@@ -8,6 +8,8 @@
   and in a ``<meta>`` the script sends back as ``X-CSRF-Token``; a state-changing request
   authenticated by a cookie must carry it (:func:`csrf_ok`). Requests with an
   ``Authorization: Bearer`` token are not sent by browsers on their own and need none.
+* :class:`RequestLimits` holds the server's limits; each is also an option of ``dynsym
+  serve`` (:data:`LIMIT_OPTIONS`: ``--check-burst 20``), a positive number.
 
 Examples
 --------
@@ -16,6 +18,8 @@ Examples
 [True, True, False, True]
 >>> csrf_ok("abc", "abc"), csrf_ok("abc", "abd"), csrf_ok(None, None)
 (True, False, False)
+>>> RequestLimits(check_burst=20).check_burst, LIMIT_OPTIONS["check_burst"]
+(20, '--check-burst')
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ import hmac
 import secrets
 import threading
 import time
+from dataclasses import dataclass, field, fields
 
 CSRF_COOKIE = "dynsym_csrf"
 CSRF_HEADER = "x-csrf-token"
@@ -37,6 +42,38 @@ def new_csrf() -> str:
 def csrf_ok(cookie: str | None, sent: str | None) -> bool:
     """Whether the token ``sent`` with a form or header matches the cookie's."""
     return bool(cookie) and bool(sent) and hmac.compare_digest(cookie, sent)
+
+
+def _limit(default, text: str):
+    """A field of :class:`RequestLimits` with its option's help text."""
+    return field(default=default, metadata={"help": text})
+
+
+@dataclass(frozen=True)
+class RequestLimits:
+    """The server's limits on requests: body bytes; per student the checks and the
+    previews a second after a burst; per client address the login attempts. Each is a
+    positive number (refused otherwise)."""
+
+    body_bytes: int = _limit(256 * 1024, "largest request body, in bytes")
+    checks_per_second: float = _limit(1.0, "checks a second per student after a burst")
+    check_burst: int = _limit(10, "checks a student may send at once")
+    previews_per_second: float = _limit(10.0, "previews a second per student after a burst")
+    preview_burst: int = _limit(30, "previews a student may send at once")
+    logins_per_second: float = _limit(0.5, "login attempts a second per address after a "
+                                           "burst")
+    login_burst: int = _limit(10, "login attempts an address may make at once")
+
+    def __post_init__(self):
+        for limit in fields(self):
+            value = getattr(self, limit.name)
+            if not (isinstance(value, (int, float)) and 0 < value < float("inf")):
+                raise ValueError(f"{limit.name} must be a positive number, not {value!r}")
+
+
+#: The ``dynsym serve`` option of each limit (``check_burst``: ``--check-burst``).
+LIMIT_OPTIONS = {limit.name: "--" + limit.name.replace("_", "-")
+                 for limit in fields(RequestLimits)}
 
 
 class RateLimit:
