@@ -45,7 +45,11 @@ def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
     parts = sp.lambdify(args, (list(system.rates), system.mass_matrix.tolist(),
                                list(system.forcing)), modules="math", cse=True)
     event_values = sp.lambdify(args, list(events), modules="math", cse=True)
-    output_values = sp.lambdify(args, list(outputs), modules="numpy", cse=True)
+    accelerations = list(system.accelerations)
+    output_values = sp.lambdify(args + (accelerations,), list(outputs), modules="numpy",
+                                cse=True)
+    reads_rates = bool(set().union(*(sp.sympify(e).free_symbols for e in outputs))
+                       & set(accelerations))
 
     def rhs(time, y, p):
         rates, mass, forcing = parts(time, y, p)
@@ -59,7 +63,10 @@ def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
         return np.array(event_values(time, y, p), dtype=float)
 
     def outputs_along(times, states, p):
-        columns = output_values(times, np.asarray(states, dtype=float).T, p)
+        states = np.asarray(states, dtype=float)
+        rates = (np.array([rhs(time, y, p)[n:] for time, y in zip(times, states)]).T
+                 if reads_rates else np.zeros((n, len(times))))
+        columns = output_values(times, states.T, p, rates)
         return np.column_stack([np.broadcast_to(c, np.shape(times)) for c in columns]
                                ) if columns else np.zeros((len(times), 0))
 

@@ -9,19 +9,25 @@ Jacobi integral, seed section 6 on integrals of the motion)
 (the seed does not treat it; Goldstein, *Classical Mechanics*, 3rd ed., section 2.7) obeys
 ``dh/dt = -dL/dt|explicit + P``, with ``P`` the power of the non-conservative loads
 on the motion relative to the prescribed one (each force on ``v - v|u=0``, each couple on
-``w - w|u=0``), as long as the constraints do no work (no time in them, motion constraints
-homogeneous in the speeds) and the kinematic equations ``q' = W(q) u`` hold no time.
-Hence, in this order:
+``w - w|u=0``) and of the constraint forces, as long as the kinematic equations ``q' =
+W(q) u`` hold no time. The constraint forces do no work unless the constraints move (time
+in them, motion constraints not homogeneous in the speeds: a support driven along a set
+path, a hoop turned at a set rate written as a constraint); then their power ``u . R`` is
+in ``P``, with ``R = M0 a - f0`` the residual of Kane's equations of the model without its
+constraints at the simulated accelerations ``a`` (the generalized constraint forces,
+``A^T lambda``; an output that reads the accelerations, evaluated from the right-hand
+side). Hence, in this order:
 
 - ``energy``: ``T + V`` is conserved (no explicit time, no non-conservative loads, ``T``
   quadratic in the speeds: then ``h = T + V``);
 - ``jacobi``: ``h`` is conserved but ``T + V`` is not (a prescribed motion leaves terms of
   ``T`` of degree 1 or 0 in the speeds, the Lagrangian has no explicit time: a bead on a
   hoop turned at a set rate);
-- ``power``: neither is conserved; the balance ``h(t) - h(0) - integral of dh/dt`` is
-  checked (``h`` is ``T + V`` when ``T`` is quadratic in the speeds);
-- ``none``: constraints that move, or kinematic equations with time, do work that the
-  state does not show: nothing is checked.
+- ``power``: neither is conserved (or the constraints move); the balance ``h(t) - h(0) -
+  integral of dh/dt`` is checked (``h`` is ``T + V`` when ``T`` is quadratic in the
+  speeds);
+- ``none``: kinematic equations with time do work that the state does not show: nothing
+  is checked.
 
 Examples
 --------
@@ -47,10 +53,11 @@ Examples
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
+from ..eom import derive_eom
 from ..kinetics.loads import frame_torques, point_forces
 from ..model.symbols import t
 from .motion import BALANCES
@@ -141,6 +148,19 @@ def _homogeneous(exprs, speeds, symbols) -> bool:
                      symbols + [scale])
 
 
+def _reaction_power(system) -> sp.Expr:
+    """``u . R``: the power of the constraint forces on the motion relative to the
+    prescribed one, ``R = M0 a - f0`` from Kane's equations of the model without its
+    constraints, at the accelerations ``a`` (the system's symbols of the speeds' rates)."""
+    free = derive_eom(replace(system.model, constraints=()), "kane")
+    at = dict(zip(free.accelerations_symbols, system.accelerations))
+    mass, forcing = sp.Matrix(free.mass_matrix), sp.Matrix(free.forcing)
+    reactions = mass * sp.Matrix(free.accelerations_symbols) - forcing
+    speeds = system.state[system.n_coordinates:]
+    return sum((u * system.freeze(r.xreplace(at)) for u, r in zip(speeds, reactions)),
+               sp.Integer(0))
+
+
 def balance(system) -> Balance:
     """The :class:`Balance` of an :class:`~dynsym.numeric.system.OdeSystem`, from its
     Lagrangian's explicit time, its loads and its constraints (never from names)."""
@@ -156,10 +176,11 @@ def balance(system) -> Balance:
     rates = list(system.rates)
     residuals = [system.freeze(c.residual) for c in model.constraints]
     motion = [r for r, c in zip(residuals, model.constraints) if c.kind == "motion"]
-    # the constraints and kinematic equations do no work: no time, homogeneous in u
-    if any(e.has(t) for e in rates + residuals) or not _homogeneous(rates + motion, speeds,
-                                                                    symbols):
+    # the kinematic equations do no work: no time, homogeneous in u
+    if any(e.has(t) for e in rates) or not _homogeneous(rates, speeds, symbols):
         return Balance("none")
+    # nor do the constraints, unless they hold time or motion ones are not homogeneous
+    moving = any(e.has(t) for e in residuals) or not _homogeneous(motion, speeds, symbols)
     quadratic = _vanishes([t1, t0], symbols, [kinetic])
     h = kinetic + potential if quadratic else t2 - t0 + potential
     lagrangian = kinetic - potential
@@ -170,6 +191,8 @@ def balance(system) -> Balance:
                              lambda point: k.vel(point, newtonian))
              + _relative_power(system, frame_torques(model, conservative=False),
                                lambda frame: k.angvel(frame, newtonian)))
-    if _vanishes([explicit, power], symbols, [kinetic, potential]):
+    if moving:
+        power += _reaction_power(system)
+    elif _vanishes([explicit, power], symbols, [kinetic, potential]):
         return Balance("energy" if quadratic else "jacobi", h, None, quadratic)
     return Balance("power", h, power - explicit, quadratic)

@@ -92,14 +92,19 @@ def _indented(statements, indent: str = "    ") -> str:
 
 def _unpack(system: OdeSystem, exprs, names: set | None = None) -> str:
     """Read the state and parameters that ``exprs`` use (or with ``names``, those so
-    named) into named locals."""
+    named) into named locals; the speeds' rates they use from ``y'``, evaluated first."""
     if names is not None:
         used = {s for s in system.state + system.parameters if str(s) in names}
     else:
         used = set().union(*(sp.sympify(e).free_symbols for e in exprs)) if exprs else set()
+    n = system.n_coordinates
     lines = [f"    const double {s} = {array}[{i}];"
              for array, symbols in (("y", system.state), ("p", system.parameters))
              for i, s in enumerate(symbols) if s in used]
+    if used & set(system.accelerations):
+        lines += ["    double rates_[DYNSYM_N];", "    dynsym_rhs(t, y, p, rates_);"]
+        lines += [f"    const double {a} = rates_[{n + i}];"
+                  for i, a in enumerate(system.accelerations) if a in used]
     lines.append("    (void)t; (void)y; (void)p;")
     return "\n".join(lines)
 

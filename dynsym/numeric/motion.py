@@ -29,12 +29,12 @@ BALANCES = {
                "Lagrangian free of explicit time"),
     "power": ("power balance residual (relative)",
               "T + V - integral of P dt is constant, P the power of the non-conservative "
-              "and driving loads"),
+              "and driving loads and of the constraint forces"),
     "power-h": ("power balance residual (relative)",
                 "h - integral of P dt is constant, h = sum u dL/du - L, P = -dL/dt + the "
-                "power of the non-conservative loads"),
-    "none": (None, "nothing conserved is checked: constraints or kinematic equations that "
-                   "hold time do work the state does not show")}
+                "power of the non-conservative loads and of the constraint forces"),
+    "none": (None, "nothing conserved is checked: kinematic equations that hold time do "
+                   "work the state does not show")}
 
 
 def is_constraint_error(name: str) -> bool:

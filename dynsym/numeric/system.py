@@ -69,6 +69,12 @@ def parameter_symbols(count: int) -> tuple:
     return tuple(sp.Symbol(f"p{i}_", real=True) for i in range(count))
 
 
+def acceleration_symbols(count: int) -> tuple:
+    """``a0_, a1_, ...``: the speeds' rates ``y'[n + i]``, which an output may use (the
+    back ends evaluate the right-hand side for it)."""
+    return tuple(sp.Symbol(f"a{i}_", real=True) for i in range(count))
+
+
 def _function_value(name: str, value) -> sp.Expr:
     """A prescribed function's given value as a sympy expression: an expression in ``t``,
     or a real number for a constant (``1.0`` is the function that is 1 at all times).
@@ -210,6 +216,11 @@ class OdeSystem:
     def parameters(self) -> tuple:
         return parameter_symbols(len(self.parameter_names))
 
+    @property
+    def accelerations(self) -> tuple:
+        """The symbols of the speeds' rates (see :func:`acceleration_symbols`)."""
+        return acceleration_symbols(self.n_coordinates)
+
     def freeze(self, expr) -> sp.Expr:
         """A model expression (functions of t, constants) in the plain symbols."""
         return sp.sympify(expr).xreplace(self.to_state)
@@ -223,7 +234,7 @@ class OdeSystem:
 
     @functools.cached_property
     def _allowed(self) -> frozenset:
-        return frozenset(self.state + self.parameters + (t,))
+        return frozenset(self.state + self.parameters + self.accelerations + (t,))
 
     def evaluable(self, expr) -> bool:
         """True when generated code can evaluate ``expr``."""

@@ -1,6 +1,7 @@
 """What a simulation checks along the motion: T + V for autonomous conservative models,
 the Jacobi integral for a hoop turned at a set rate, a power balance for damped and driven
-ones — decided from the model, checked against closed forms at the simulated states."""
+ones and for constraints that do work — decided from the model, checked against closed
+forms at the simulated states."""
 
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from scipy.integrate import solve_ivp
 import dynsym
 from dynsym.cli import EXIT_OK, main
 from dynsym.numeric import simulate
+from dynsym.numeric.motion import balance_error
 
 from ..models import oscillator
 
@@ -32,6 +34,22 @@ initial theta = 0.3, theta' = 0
 #: A damped spring-mass driven by a harmonic force.
 DRIVEN = oscillator("m = 2, k = 3, c = 0.4, F0 = 1.5",
                     "force P: F0*cos(2*t)*N.x\ninitial x = 0.2, x' = -1\n")
+
+#: The hoop turned at the rate w by a constraint on its angle phi (a coordinate): the
+#: constraint's torque does work, T + V changes.
+DRIVEN_HOOP = """\
+constants m = 0.5, g = 9.81, a = 0.8, w = 5
+coordinates theta, phi
+frame N
+frame B = rotate(N, z, phi)
+frame A = rotate(B, y, theta)
+point O
+point P = O - a*A.z
+particle P, mass m
+gravity -g*N.z
+constraint phi = w*t
+initial theta = 0.3, theta' = 0, phi = 0
+"""
 
 #: The hoop driven by a prescribed, varying rate: nothing is conserved.
 SPUN_UP = HOOP.replace("rotate(N, z, w*t)", "rotate(N, z, w*t^2/2)")
@@ -75,11 +93,30 @@ def test_a_varying_drive_balances_h_with_the_explicit_time():
     assert tr.balance == "power-h" and tr.balance_error < 1e-7
 
 
-@pytest.mark.parametrize("text, line", [
-    (HOOP, "Jacobi integral drift (relative): "),
-    (DRIVEN, "power balance residual (relative): "),
+@pytest.mark.parametrize("method, backend", [("kane", "c"), ("lagrange", "lambdify")])
+def test_a_constraint_that_drives_the_hoop_has_its_power_in_the_balance(method, backend):
+    """T + V changes by the work of the constraint phi = w t: its torque m a^2 d/dt(sin^2
+    theta phi') = 2 m a^2 w sin(theta) cos(theta) theta' turns the hoop at w, so
+    P = 2 m a^2 w^2 sin(theta) cos(theta) theta' (the bead's motion is the hoop's turned
+    by its frame). Without P the residual is T + V's change (1.7 of its scale)."""
+    tr = simulate(dynsym.parse(DRIVEN_HOOP + f"eom {method}\n"), 5.0, backend=backend,
+                  rtol=1e-10, atol=1e-10)
+    theta, rate = tr["theta"], tr["theta'"]
+    m, a, w = 0.5, 0.8, 5.0
+    power = 2 * m * a ** 2 * w ** 2 * np.sin(theta) * np.cos(theta) * rate
+    assert np.allclose(tr["power"], power, rtol=1e-8, atol=1e-8)
+    assert np.allclose(theta, run(HOOP)["theta"], atol=1e-7)
+    assert tr.balance == "power" and tr.balance_error < 1e-6      # Simpson's on 1001 samples
+    unpowered = {k: v for k, v in tr.outputs.items() if k != "power"}
+    assert balance_error(tr.t, unpowered) > 0.1 and tr.energy_drift > 0.1
+
+
+@pytest.mark.parametrize("text, line, bound", [
+    (HOOP, "Jacobi integral drift (relative): ", 1e-8),
+    (DRIVEN, "power balance residual (relative): ", 1e-8),
+    (DRIVEN_HOOP, "power balance residual (relative): ", 1e-6),
 ])
-def test_the_summary_names_the_quantity(text, line, tmp_path, capsys):
+def test_the_summary_names_the_quantity(text, line, bound, tmp_path, capsys):
     path = tmp_path / "model.dyn"
     path.write_text(text, encoding="utf-8")
     assert main(["simulate", str(path), "--t-end", "5", "--rtol", "1e-10",
@@ -87,7 +124,7 @@ def test_the_summary_names_the_quantity(text, line, tmp_path, capsys):
     report = capsys.readouterr().out
     found = [row for row in report.splitlines() if row.startswith(line)]
     assert len(found) == 1 and "energy drift" not in report
-    assert float(found[0][len(line):].split()[0]) < 1e-8
+    assert float(found[0][len(line):].split()[0]) < bound
 
 
 @pytest.mark.parametrize("omega, rate, spin_up", [
