@@ -16,8 +16,8 @@ contact's height; five velocity constraints: that height's rate and the wheels' 
 ``dynsym``: ``dynsym.load`` of the file (parsing and building the model, with its
 kinematics), the compiled constrained system (Kane's equations for all speeds, the
 constraints and their Jacobians, see ``dynsym/linear/system.py``), then, at each speed,
-the operating point (the pitch by Newton's method, the dependent speeds) and the reduced
-state matrix in floating point (``dynsym/linear/reduction.py``).
+the operating point (the pitch, given, checked against the loop closure; the dependent
+speeds) and the reduced state matrix in floating point (``dynsym/linear/reduction.py``).
 
 ``sympy``: ``KanesMethod`` with ``q_dependent``, ``configuration_constraints``,
 ``u_dependent`` and ``velocity_constraints``, ``kanes_equations``, then
