@@ -3,9 +3,9 @@
 An instant gives some coordinates and rates; the constraints give the rest:
 
 * the coordinates it leaves out are the *dependent* ones, one per configuration
-  constraint, solved from them (a loop closure: the bicycle's pitch) by
-  :func:`~dynsym.eom.closure.solve_closure`: one root is taken, several (a four-bar's
-  two assembly modes) are listed to choose one at the instant;
+  constraint, solved from them (a loop closure: a four-bar's coupler and rocker angles)
+  by :func:`~dynsym.eom.closure.solve_closure`: one root is taken, several (the
+  four-bar's two assembly modes) are listed to choose one at the instant;
 * the speeds it leaves out are dependent where the velocity constraints need them (the
   last ones that make a nonsingular block of ``A``), and zero otherwise;
 * accelerations are zero unless given, the dependent ones following from ``A a + rest = 0``;
