@@ -204,8 +204,8 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
     def pieces(q, u, a, lam=zero_m):
         return system.evaluate(q, u, a, lam, parameters, time)
 
-    q, dep_q = _coordinates(system, pieces, coordinates, [str(c.func) for c in
-                                                               state.coordinates])
+    q, dep_q = _coordinates(system, lambda q: system.closure(q, parameters, time),
+                            coordinates, [str(c.func) for c in state.coordinates])
     at_q = pieces(q, np.zeros(n), np.zeros(n))
     u, dep_u = _solve_dependent(at_q["A"], at_q["b"][:, 0], speeds, n, "rates")
     at_u = pieces(q, u, np.zeros(n))
@@ -221,29 +221,27 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
                           parameters, time)
 
 
-def _coordinates(system, pieces, given: dict, names):
+def _coordinates(system, closure, given: dict, names):
     """The coordinates, the missing ones (as many as the configuration constraints)
-    solved from ``g(q) = 0`` by :func:`~dynsym.eom.closure.solve_closure`."""
+    solved from ``g(q) = 0`` by :func:`~dynsym.eom.closure.solve_closure`; ``closure(q)``
+    is ``(g, G)`` there."""
     n = len(names)
     h = system.holonomic
     missing = [i for i in range(n) if i not in given]
     q = np.array([given.get(i, 0.0) for i in range(n)])
-    zeros = np.zeros(n)
     if not missing:
-        at = pieces(q, zeros, zeros)
-        if h and np.abs(at["g"]).max() > 1e-9:
+        g, G = closure(q)
+        if h and np.abs(g).max() > 1e-9:
             raise ModelError(Diagnostic("the given coordinates violate the configuration "
-                                        f"constraints (residual {np.abs(at['g']).max():.3g})",
+                                        f"constraints (residual {np.abs(g).max():.3g})",
                                         hint="leave out the dependent coordinates"))
-        return q, _dependent_columns(at["G"], range(n), "coordinates") if h else ()
-    def g(x):
-        return pieces(_with(q, missing, x), zeros, zeros)["g"][:, 0]
+        return q, _dependent_columns(G, range(n), "coordinates") if h else ()
 
     def jacobian(x):
-        return pieces(_with(q, missing, x), zeros, zeros)["G"][:, missing]
+        return closure(_with(q, missing, x))[1][:, missing]
 
-    root = solve_closure(g, np.zeros(len(missing)), [names[i] for i in missing],
-                         "the operating point leaves out",
+    root = solve_closure(lambda x: closure(_with(q, missing, x))[0], np.zeros(len(missing)),
+                         [names[i] for i in missing], "the operating point leaves out",
                          lambda pairs: ", ".join(f"{n} = {v:.12g}" for n, v in pairs)
                          + " at the instant",
                          scale=max([1.0] + [abs(v) for v in given.values()]),

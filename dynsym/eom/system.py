@@ -70,6 +70,7 @@ class ConstrainedSystem:
     holonomic: int
     _function: object
     _layout: tuple
+    _closure: object = None
 
     @staticmethod
     def of(model: Model) -> "ConstrainedSystem":
@@ -100,6 +101,17 @@ class ConstrainedSystem:
             out[name] = flat[start:start + rows * cols].reshape(rows, cols)
             start += rows * cols
         return out
+
+    def closure(self, q, parameters, time: float = 0.0) -> tuple:
+        """``(g, G)`` at the coordinates ``q``: the configuration constraints and their
+        Jacobian alone (what the search for dependent coordinates evaluates, many times),
+        as arrays of ``h`` and ``h x n``."""
+        h, n = self.holonomic, len(q)
+        if not h:
+            return np.zeros(0), np.zeros((0, n))
+        args = np.concatenate([q, parameters, [time]]).astype(float)
+        flat = np.asarray(self._closure(args), dtype=float).ravel()
+        return flat[:h], flat[h:].reshape(h, n)
 
 
 def _build(model: Model, state: State) -> ConstrainedSystem:
@@ -143,8 +155,11 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
         [algebra.sympify(p) for p in parameters] + [algebra.sympify(t)]
     layout = tuple((name, (pieces[name].rows, pieces[name].cols)) for name in PIECES)
     exprs = [e for name in PIECES for e in _entries(pieces[name])]
+    closure_args = qs + [algebra.sympify(p) for p in parameters] + [algebra.sympify(t)]
+    closure = _entries(pieces["g"]) + _entries(pieces["G"])
     return ConstrainedSystem(state, parameters, len(holonomic),
-                             _compile(state, args, exprs), layout)
+                             _compile(state, args, exprs), layout,
+                             _compile(state, closure_args, closure) if closure else None)
 
 
 def _entries(matrix) -> list:
