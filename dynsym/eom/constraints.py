@@ -130,7 +130,55 @@ def elimination(state: State, A):
     algebra = state.algebra
     independent, dependent = dependent_speeds(state, A)
     A_d, A_i = _columns(algebra, A, dependent), _columns(algebra, A, independent)
-    return independent, dependent, -A_d.LUsolve(A_i)
+    inverse = _constant_inverse(state, A_d)
+    return independent, dependent, -(A_d.LUsolve(A_i) if inverse is None else inverse * A_i)
+
+
+#: Blocks of at most this many dependent speeds are inverted by their adjugate.
+ADJUGATE_SIZE = 4
+
+
+def _constant_inverse(state: State, A_d):
+    """``adj(A_d) / det(A_d)`` when the determinant is a constant (the same at every state
+    and time: its value at the zero state and ``t = 0``, checked at random states), else
+    ``None``. Elimination divides by its pivots: the contact velocity of a ball on a turning
+    table, written in the table's axes, has the block ``[[cos, sin], [-sin, cos]]`` of the
+    table's angle, whose pivots put ``1/cos`` into every entry (removable singularities a
+    simplification of coordinates does not remove); its adjugate has none."""
+    if not 0 < A_d.rows <= ADJUGATE_SIZE:
+        return None
+    algebra = state.algebra
+    determinant = A_d.det()
+    at_zero = {s: 0 for s in (*state.qs, *state.us, algebra.sympify(t))}
+    constant = determinant.subs(at_zero)
+    if not _equal_everywhere(determinant, constant):
+        return None
+    adjugate = algebra.Matrix([[(-1) ** (i + j) * _minor(algebra, A_d, j, i).det()
+                                if A_d.rows > 1 else 1 for j in range(A_d.rows)]
+                               for i in range(A_d.rows)])
+    return adjugate.applyfunc(lambda entry: entry / constant)
+
+
+def _minor(algebra, matrix, row: int, column: int):
+    """``matrix`` without ``row`` and ``column``."""
+    rows = [r for i, r in enumerate(matrix.tolist()) if i != row]
+    return algebra.Matrix([[e for j, e in enumerate(r) if j != column] for r in rows])
+
+
+def _equal_everywhere(a, b, seed: int = 0) -> bool:
+    """True when ``a`` and ``b`` (nonzero) are equal at ``SAMPLES`` random values of every
+    symbol in them, over signed ranges."""
+    rng = np.random.default_rng(seed)
+    symbols = sorted(set(a.free_symbols) | set(b.free_symbols), key=str)
+    for _ in range(SAMPLES):
+        values = {s: rng.uniform(0.5, 1.5) * rng.choice((-1, 1)) for s in symbols}
+        try:
+            x, y = complex(a.subs(values)), complex(b.subs(values))
+        except (TypeError, ValueError, RuntimeError, ZeroDivisionError):
+            return False
+        if not (np.isfinite(y) and abs(y) > TOLERANCE and abs(x - y) <= TOLERANCE * abs(y)):
+            return False
+    return True
 
 
 def project(state: State, mass_matrix, forcing, A, rest):

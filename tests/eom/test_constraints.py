@@ -4,6 +4,7 @@ multipliers."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 import sympy as sp
 
@@ -179,3 +180,77 @@ def test_a_motion_constraint_at_acceleration_level():
         # gravity along y drives both: (1 + v^2) m y'' = -m g
         assert sp.simplify(ya + g / (1 + v**2)) == 0, method
         assert za == 0
+
+
+#: A ball rolling on a table turning at the rate Omega, its contact written in the table's
+#: axes: the block of the dependent speeds x', y' is the table's rotation.
+TURNTABLE = """
+constants m > 0, r > 0, Omega, g
+coordinates x, y, a, b, c
+frame N
+frame T = rotate(N, z, Omega*t)
+frame B = euler(N, xyz, a, b, c) speeds w1, w2, w3
+point O
+point G = O + x*N.x + y*N.y + r*N.z
+point C = G - r*N.z
+body ball: frame B, center G, mass m, inertia sphere(r)
+gravity -g*N.z
+rolls B on T at C
+eom kane
+initial x = 1, y = 0, x' = 0, y' = 0.5, a = 0, b = 0, c = 0, w3 = 0
+"""
+
+
+def _denominators(expr) -> set:
+    """The bases of negative powers in ``expr``."""
+    return {p.base for p in sp.sympify(expr).atoms(sp.Pow) if p.exp.is_negative}
+
+
+@pytest.mark.parametrize("fast", [True, False])
+def test_a_block_of_constant_determinant_is_inverted_without_pivots(fast):
+    from dynsym.eom.constraints import elimination
+
+    model = dynsym.parse(TURNTABLE)
+    state = State.of(model, fast=fast)
+    A, _ = velocity_form(model, state)
+    independent, dependent, C = elimination(state, A)
+    assert [state.us[i] for i in dependent] == [state.us[0], state.us[1]]     # x', y'
+    algebra = state.algebra
+    A_d = algebra.Matrix([[row[j] for j in dependent] for row in A.tolist()])
+    A_i = algebra.Matrix([[row[j] for j in independent] for row in A.tolist()])
+    pivoted = -A_d.LUsolve(A_i)
+    assert any(_denominators(state.back(e)) for e in pivoted)     # 1/cos(Omega*t) ...
+    for mine, theirs in zip(C, pivoted):
+        assert not _denominators(state.back(mine))
+        assert same(state.back(mine), state.back(theirs))
+
+
+def test_a_block_whose_determinant_varies_is_solved_as_before():
+    from dynsym.eom.constraints import _constant_inverse
+
+    model = dynsym.parse(HEADER + "constraint x*x' + y' = 0\n")
+    state = State.of(model)
+    A, _ = velocity_form(model, state)
+    assert _constant_inverse(state, state.algebra.Matrix([[A[0, 0]]])) is None   # det = x
+    assert _constant_inverse(state, state.algebra.Matrix([[A[0, 1]]])) is not None   # det = 1
+
+
+def test_a_ball_on_a_turntable_circles_at_two_sevenths_of_its_rate():
+    """The textbook result: the centre of a uniform ball rolling without slipping on a
+    table turning at Omega moves on a circle at the rate (2/7) Omega."""
+    from dynsym.numeric import simulate
+
+    model = dynsym.parse(TURNTABLE)
+    eom = derive_eom(model)
+    turning = [d for e in (*eom.mass_matrix, *eom.forcing) for d in _denominators(e)
+               if "Omega" in {s.name for s in d.free_symbols}]
+    assert not turning            # (1/cos(b) is the Euler angles' own, in the rates of a, c)
+    omega, period = 1.5, 2 * sp.pi.evalf() / (2 * 1.5 / 7)
+    tr = simulate(model, float(period), {"m": 1.0, "r": 0.1, "Omega": omega, "g": 9.81},
+                  rtol=1e-10, atol=1e-10, samples=401)
+    x, y = tr["x"], tr["y"]
+    centre = complex(x[:-1].mean(), y[:-1].mean())    # samples over one whole turn
+    radius = abs(complex(x[0], y[0]) - centre)
+    assert np.ptp(np.abs(x + 1j * y - centre)) < 1e-6 * radius
+    turned = np.unwrap(np.angle(x + 1j * y - centre))
+    assert abs((turned[-1] - turned[0]) - 2 * np.pi) < 1e-5
