@@ -204,7 +204,7 @@ def linear_model(model: Model, values: dict, system: ConstrainedSystem | None = 
     system = system or ConstrainedSystem.of(model)
     point = operating_point(system, model, input_point(model, values), at)
     linear = reduce(system, point, state_names(system, point), model.inputs)
-    _check_time_invariant(system, linear)
+    _check_time_invariant(system, linear, at)
     return linear
 
 
@@ -213,11 +213,13 @@ def linear_model(model: Model, values: dict, system: ConstrainedSystem | None = 
 DRIFT_STEP, DRIFT_TOLERANCE = 1e-6, 1e-5
 
 
-def _check_time_invariant(system: ConstrainedSystem, linear: LinearModel) -> None:
+def _check_time_invariant(system: ConstrainedSystem, linear: LinearModel,
+                          at: Span | None = None) -> None:
     """Refuse a linearization that changes along the reference motion (in the states
     that matter): its eigenvalues would say nothing about stability. This happens when a
     coordinate that moves at the operating point (a wheel's angle) enters the equations,
-    e.g. speeds measured in a spinning wheel's axes."""
+    e.g. speeds measured in a spinning wheel's axes, or when nothing moves and the
+    equations hold time explicitly (a support driven by ``a*cos(w*t)``)."""
     keep = essential_states([linear.matrix])
     later = reduce(system, linear.point.advanced(system, DRIFT_STEP), linear.states)
     change = np.abs(later.matrix - linear.matrix)[np.ix_(keep, keep)].max(initial=0.0)
@@ -226,8 +228,15 @@ def _check_time_invariant(system: ConstrainedSystem, linear: LinearModel) -> Non
         point = linear.point
         rates = point.pieces["K_u"] @ point.u
         moving = [str(q) for q, r in zip(system.state.q, rates) if abs(r) > 1e-12]
+        if not moving:
+            raise ModelError(Diagnostic(
+                "the linearization changes with time: the equations hold t explicitly "
+                "(a prescribed motion or load), so its eigenvalues at one instant say "
+                "nothing about stability", at,
+                hint="a periodically driven system's stability is a Floquet problem: "
+                     "simulate it from near the instant (dynsym simulate)"))
         raise ModelError(Diagnostic(
             "the linearization changes along the reference motion (it is not a steady "
-            "motion in these variables)",
+            "motion in these variables)", at,
             hint="the coordinates moving there (" + ", ".join(moving) + ") must not enter "
                  "the equations: measure speeds in axes that do not spin with a wheel"))
