@@ -30,7 +30,7 @@ from typing import Callable
 
 from ..errors import Diagnostic
 from ..units.registry import (FORCE, LENGTH, MASS, MOMENT, NUMBER, TIME, dimension_of_unit,
-                              dimension_text)
+                              dimension_text, unit_text)
 from ..dsl import nodes as ex
 
 #: Functions of numbers (angles in radians): their argument must be a number.
@@ -182,8 +182,25 @@ class Dimensions:
             if d is not None and d != reference and not _is_zero(term):
                 self._error(term, f"the {word} {ex.unparse(term)} has the dimension of "
                                   f"{self._describe(d)}, the others of "
-                                  f"{self._describe(reference)}")
+                                  f"{self._describe(reference)}",
+                            hint=self._unit_hint(term, d, reference))
         return reference
+
+    def _unit_hint(self, term: ex.Node, found, reference) -> str | None:
+        """Where the one name of ``term`` (of dimension ``found``) without a unit (a number)
+        would give it the ``reference`` dimension: ``... where it is declared, x [m]``."""
+        missing = reference / found
+        unitless = sorted({n.ident for n in ex.walk(term) if isinstance(n, ex.Name)
+                           and n.ident not in ("t", "pi", "oo")
+                           and self.lookup(n.ident) == NUMBER})
+        if len(unitless) != 1 or missing == NUMBER:
+            return None
+        name = unitless[0]
+        mended = Dimensions(lambda n: missing if n == name else self.lookup(n), self.system)
+        if mended.of(term) != reference:                   # x^2, sin(x): no one unit
+            return None
+        return (f"{name} has no unit (it is a number): give it one where it is declared, "
+                f"{name} [{unit_text(missing, self.system)}]")
 
     def _product(self, node: ex.BinOp):
         factors = []                       # (operator, node): a*b/c*d as a flat chain

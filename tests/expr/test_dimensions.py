@@ -56,3 +56,19 @@ def test_the_asked_dimension_picks_the_odd_terms():
 def test_all_mismatches_are_kept():
     _, errors = _of("sin(x) + cos(l) + m")
     assert [e.span.column for e in errors] == [5, 14, 19]
+
+
+@pytest.mark.parametrize("text, hint", [
+    ("l + theta*N.x", "theta has no unit (it is a number): give it one where it is declared, "
+                      "theta [m]"),
+    ("F + k*theta", "theta has no unit (it is a number): give it one where it is declared, "
+                    "theta [m]"),
+    ("F + m*theta", "theta has no unit (it is a number): give it one where it is declared, "
+                    "theta [m/s^2]"),
+    ("l + theta^2", None),                # no one unit of theta mends it: none suggested
+    ("l + sin(theta)", None),
+    ("l + m", None),                      # no name without a unit
+])
+def test_a_name_without_a_unit_gets_the_unit_that_mends_the_sum(text, hint):
+    _, errors = _of(text)
+    assert len(errors) == 1 and errors[0].hint == hint
