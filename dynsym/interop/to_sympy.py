@@ -11,8 +11,8 @@ velocities itself. Masses become ``Particle`` and ``RigidBody``; loads become ``
 holonomic and nonholonomic constraints, with the dependent coordinates and speeds dynsym
 chooses (:func:`dynsym.eom.constraints.dependent_speeds`).
 
-The speeds are ``u_q = q'`` (named ``u_q``) unless the model declares speeds, which are
-kept with their kinematic equations. Coordinates and time are shared with sympy: a
+The speeds are the declared ones, kept with their kinematic equations, and ``u_q = q'``
+(named ``u_q``) for each coordinate no declared speed governs, in dynsym's order. Coordinates and time are shared with sympy: a
 coordinate ``q`` is ``dynamicsymbols('q')``.
 
 Features sympy's ``System`` has no counterpart for are refused by name: a frame known only
@@ -72,12 +72,12 @@ class _Translation:
 
     # ---- kinematics ---------------------------------------------------------------------
     def _speeds(self) -> dict:
-        """``{q': u}``: the declared speeds' kinematic equations solved, else ``u_q``."""
-        model = self.model
-        if model.speeds:
-            return {}
+        """``{q': u_q}`` for the coordinates no declared speed governs (every coordinate
+        of a model without declared speeds)."""
+        governed = self.model.kinematic_equations
         return {derivative(c.function, 1): coordinate("u_" + c.name)
-                for c in model.coordinates}
+                for c in self.model.coordinates
+                if derivative(c.function, 1) not in governed}
 
     def vector(self, vector: Vector) -> me.Vector:
         total = me.Vector(0)
@@ -223,12 +223,9 @@ def to_sympy(model: Model) -> me.System:
         translation.point(point)
     system = me.System(translation.newtonian, translation.points[model.origin.name])
     q = [c.function for c in model.coordinates]
-    if model.speeds:
-        u = [s.function for s in model.speeds]
-        kdes = [rate - value for rate, value in model.kinematic_equations.items()]
-    else:
-        u = [translation.speeds[derivative(c, 1)] for c in q]
-        kdes = [ui - derivative(c, 1) for c, ui in zip(q, u)]
+    u = [translation.speeds.get(s, s) for s in State.of(model).speeds]   # dynsym's order
+    kdes = [ui - rate for rate, ui in translation.speeds.items()] \
+        + [rate - value for rate, value in model.kinematic_equations.items()]
     dep_q, dep_u = _dependent(model)
     system.add_coordinates(*[c for i, c in enumerate(q) if i not in dep_q])
     if dep_q:

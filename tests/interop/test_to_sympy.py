@@ -15,6 +15,7 @@ from dynsym.interop import to_sympy
 from dynsym.model.symbols import coordinate, t
 
 from ..eom.test_agreement import COMPOUND_PENDULUM
+from ..eom.test_constraints import TURNTABLE
 from ..eom.linear_models import cart_pole
 from ..models import (ATWOOD_PULLEY, CARTESIAN_PENDULUM, CHAPLYGIN_SLEIGH, DOUBLE_PENDULUM,
                       HEAVY_TOP, pendulum)
@@ -43,7 +44,8 @@ drag P2: c, c/3
 TEXTS = {"pendulum": pendulum(), "double pendulum": DOUBLE_PENDULUM,
          "Cartesian pendulum": CARTESIAN_PENDULUM, "Atwood pulley": ATWOOD_PULLEY,
          "Chaplygin sleigh": CHAPLYGIN_SLEIGH, "compound pendulum": COMPOUND_PENDULUM,
-         "oscillators": OSCILLATORS, "cart-pole": cart_pole(), "top with speeds": HEAVY_TOP}
+         "oscillators": OSCILLATORS, "cart-pole": cart_pole(), "top with speeds": HEAVY_TOP,
+         "ball on a turntable (speeds and plain rates)": TURNTABLE}
 FILES = ["rolling_disc.dyn", "ch5/eq5_50_symmetric_body_in_euler_angles.dyn",
          "ch5/ex5_01_force_of_rolling_disc_constrained_by_rod.dyn",
          "ch2/ex2_02b_turbulent_drag_exact_equations.dyn",
@@ -114,6 +116,19 @@ def test_declared_speeds_are_kept_with_their_kinematic_equations():
     assert list(system.u) == [s.function for s in model.speeds]
     assert list(system.kdes) == [rate - value
                                  for rate, value in model.kinematic_equations.items()]
+
+
+def test_coordinates_no_speed_governs_get_speeds_of_their_own():
+    """A ball's Euler angles governed by its declared speeds, its position by plain rates:
+    the System has both (it had only the declared ones, and took the wrong ones as the
+    dependent speeds)."""
+    model = dynsym.parse(TURNTABLE)
+    system = to_sympy(model)
+    x, y = (coordinate(n) for n in "xy")
+    u_x, u_y = coordinate("u_x"), coordinate("u_y")
+    assert set(system.u) == {*(s.function for s in model.speeds), u_x, u_y}
+    assert list(system.u_dep) == [u_x, u_y]
+    assert {u_x - x.diff(t), u_y - y.diff(t)} <= set(system.kdes)
 
 
 @pytest.mark.parametrize("text, feature", [
