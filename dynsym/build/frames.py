@@ -55,6 +55,10 @@ def _axis(ev: Evaluator, node: ex.Node, parent: str) -> tuple:
     """A unit axis fixed in ``parent``: ``x``/``y``/``z`` or a vector expression."""
     if isinstance(node, ex.Name) and node.ident in UNIT_AXES:
         return UNIT_AXES[node.ident]
+    if isinstance(node, ex.Name) and ev.model.kind_of(node.ident) is None:
+        _fail(node, f"unknown axis '{node.ident}'", expected=f"x, y or z (of {parent}), or "
+              f"a unit vector fixed in {parent}", hint=f"e.g. rotate({parent}, z, angle) or "
+              f"rotate({parent}, ({parent}.x + {parent}.y)/sqrt(2), angle)")
     vector = ev.expect(node, Kind.VECTOR, "the rotation axis").data
     comps = ev.model.kinematics.express(vector, parent)
     if any(c.has(t) or time_functions(c) for c in comps):

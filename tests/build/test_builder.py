@@ -188,6 +188,8 @@ def test_a_constant_may_be_given_by_an_expression_of_earlier_constants():
     ("frame N\npoint O = O", "the first point is the origin"),
     ("frame N\npoint O\npoint P = N.x", "a point's position is a vector"),
     ("frame N\nframe A = rotate(N, z, t) origin Q", "unknown point 'Q'"),
+    ("frame N\nframe A = rotate(N, w, t)",
+     "unknown axis 'w'; expected x, y or z (of N), or a unit vector fixed in N"),
     ("constants c = t", "must not depend on time"),
     ("constants c > 0 = -1", "declared > 0 but its value is -1"),
     ("frame N\nfind x = 1\nfind x = 2", "a result named 'x' is already found (line 2)"),
