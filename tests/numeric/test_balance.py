@@ -51,6 +51,22 @@ constraint phi = w*t
 initial theta = 0.3, theta' = 0, phi = 0
 """
 
+#: A damped pendulum whose support S is moved along N.x by a constraint on its abscissa.
+SHAKEN = """\
+constants m = 1.2, g = 9.81, l = 0.6, A0 = 0.1, W = 4, c = 0.3
+coordinates x, theta
+frame N
+frame P = rotate(N, z, theta)
+point O
+point S = O + x*N.x
+point B = S - l*P.y
+particle B, mass m
+gravity -g*N.y
+torque P: -c*theta'*N.z
+constraint x = A0*sin(W*t)
+initial theta = 0.4, theta' = 0
+"""
+
 #: The hoop driven by a prescribed, varying rate: nothing is conserved.
 SPUN_UP = HOOP.replace("rotate(N, z, w*t)", "rotate(N, z, w*t^2/2)")
 
@@ -109,6 +125,23 @@ def test_a_constraint_that_drives_the_hoop_has_its_power_in_the_balance(method, 
     assert tr.balance == "power" and tr.balance_error < 1e-6      # Simpson's on 1001 samples
     unpowered = {k: v for k, v in tr.outputs.items() if k != "power"}
     assert balance_error(tr.t, unpowered) > 0.1 and tr.energy_drift > 0.1
+
+
+def test_a_shaken_support_adds_its_power_to_the_dampers():
+    """The support's force along N.x is the bob's m x_B'' (its only mass), x_B = x +
+    l sin(theta), so P = m x_B'' x' - c theta'^2 with x = A0 sin(W t) and theta'' from
+    m l^2 theta'' + m l x'' cos(theta) + m g l sin(theta) = -c theta'. With the damper's
+    power alone the residual is large."""
+    tr = run(SHAKEN)
+    theta, rate, time = tr["theta"], tr["theta'"], tr.t
+    m, g, l, A0, W, c = 1.2, 9.81, 0.6, 0.1, 4.0, 0.3
+    x_rate, x_acc = A0 * W * np.cos(W * time), -A0 * W ** 2 * np.sin(W * time)
+    theta_acc = (-g * np.sin(theta) - x_acc * np.cos(theta)) / l - c * rate / (m * l ** 2)
+    support = m * (x_acc + l * (theta_acc * np.cos(theta) - rate ** 2 * np.sin(theta)))
+    assert np.allclose(tr["power"], support * x_rate - c * rate ** 2, rtol=1e-8, atol=1e-8)
+    assert tr.balance == "power" and tr.balance_error < 1e-7
+    damper_only = {**tr.outputs, "power": -c * rate ** 2}
+    assert balance_error(time, damper_only) > 0.1
 
 
 @pytest.mark.parametrize("text, line, bound", [
