@@ -1,6 +1,7 @@
 """What a simulation checks along the motion: T + V for autonomous conservative models,
 the Jacobi integral for a hoop turned at a set rate, a power balance for damped and driven
-ones — decided from the model, checked against closed forms at the simulated states."""
+ones and for constraints that do work — decided from the model, checked against closed
+forms at the simulated states."""
 
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from scipy.integrate import solve_ivp
 import dynsym
 from dynsym.cli import EXIT_OK, main
 from dynsym.numeric import simulate
+from dynsym.numeric.motion import balance_error
 
 from ..models import oscillator
 
@@ -32,6 +34,38 @@ initial theta = 0.3, theta' = 0
 #: A damped spring-mass driven by a harmonic force.
 DRIVEN = oscillator("m = 2, k = 3, c = 0.4, F0 = 1.5",
                     "force P: F0*cos(2*t)*N.x\ninitial x = 0.2, x' = -1\n")
+
+#: The hoop turned at the rate w by a constraint on its angle phi (a coordinate): the
+#: constraint's torque does work, T + V changes.
+DRIVEN_HOOP = """\
+constants m = 0.5, g = 9.81, a = 0.8, w = 5
+coordinates theta, phi
+frame N
+frame B = rotate(N, z, phi)
+frame A = rotate(B, y, theta)
+point O
+point P = O - a*A.z
+particle P, mass m
+gravity -g*N.z
+constraint phi = w*t
+initial theta = 0.3, theta' = 0, phi = 0
+"""
+
+#: A damped pendulum whose support S is moved along N.x by a constraint on its abscissa.
+SHAKEN = """\
+constants m = 1.2, g = 9.81, l = 0.6, A0 = 0.1, W = 4, c = 0.3
+coordinates x, theta
+frame N
+frame P = rotate(N, z, theta)
+point O
+point S = O + x*N.x
+point B = S - l*P.y
+particle B, mass m
+gravity -g*N.y
+torque P: -c*theta'*N.z
+constraint x = A0*sin(W*t)
+initial theta = 0.4, theta' = 0
+"""
 
 #: The hoop driven by a prescribed, varying rate: nothing is conserved.
 SPUN_UP = HOOP.replace("rotate(N, z, w*t)", "rotate(N, z, w*t^2/2)")
@@ -75,11 +109,47 @@ def test_a_varying_drive_balances_h_with_the_explicit_time():
     assert tr.balance == "power-h" and tr.balance_error < 1e-7
 
 
-@pytest.mark.parametrize("text, line", [
-    (HOOP, "Jacobi integral drift (relative): "),
-    (DRIVEN, "power balance residual (relative): "),
+@pytest.mark.parametrize("method, backend", [("kane", "c"), ("lagrange", "lambdify")])
+def test_a_constraint_that_drives_the_hoop_has_its_power_in_the_balance(method, backend):
+    """T + V changes by the work of the constraint phi = w t: its torque m a^2 d/dt(sin^2
+    theta phi') = 2 m a^2 w sin(theta) cos(theta) theta' turns the hoop at w, so
+    P = 2 m a^2 w^2 sin(theta) cos(theta) theta' (the bead's motion is the hoop's turned
+    by its frame). Without P the residual is T + V's change (1.7 of its scale)."""
+    tr = simulate(dynsym.parse(DRIVEN_HOOP + f"eom {method}\n"), 5.0, backend=backend,
+                  rtol=1e-10, atol=1e-10)
+    theta, rate = tr["theta"], tr["theta'"]
+    m, a, w = 0.5, 0.8, 5.0
+    power = 2 * m * a ** 2 * w ** 2 * np.sin(theta) * np.cos(theta) * rate
+    assert np.allclose(tr["power"], power, rtol=1e-8, atol=1e-8)
+    assert np.allclose(theta, run(HOOP)["theta"], atol=1e-7)
+    assert tr.balance == "power" and tr.balance_error < 1e-6      # Simpson's on 1001 samples
+    unpowered = {k: v for k, v in tr.outputs.items() if k != "power"}
+    assert balance_error(tr.t, unpowered) > 0.1 and tr.energy_drift > 0.1
+
+
+def test_a_shaken_support_adds_its_power_to_the_dampers():
+    """The support's force along N.x is the bob's m x_B'' (its only mass), x_B = x +
+    l sin(theta), so P = m x_B'' x' - c theta'^2 with x = A0 sin(W t) and theta'' from
+    m l^2 theta'' + m l x'' cos(theta) + m g l sin(theta) = -c theta'. With the damper's
+    power alone the residual is large."""
+    tr = run(SHAKEN)
+    theta, rate, time = tr["theta"], tr["theta'"], tr.t
+    m, g, l, A0, W, c = 1.2, 9.81, 0.6, 0.1, 4.0, 0.3
+    x_rate, x_acc = A0 * W * np.cos(W * time), -A0 * W ** 2 * np.sin(W * time)
+    theta_acc = (-g * np.sin(theta) - x_acc * np.cos(theta)) / l - c * rate / (m * l ** 2)
+    support = m * (x_acc + l * (theta_acc * np.cos(theta) - rate ** 2 * np.sin(theta)))
+    assert np.allclose(tr["power"], support * x_rate - c * rate ** 2, rtol=1e-8, atol=1e-8)
+    assert tr.balance == "power" and tr.balance_error < 1e-7
+    damper_only = {**tr.outputs, "power": -c * rate ** 2}
+    assert balance_error(time, damper_only) > 0.1
+
+
+@pytest.mark.parametrize("text, line, bound", [
+    (HOOP, "Jacobi integral drift (relative): ", 1e-8),
+    (DRIVEN, "power balance residual (relative): ", 1e-8),
+    (DRIVEN_HOOP, "power balance residual (relative): ", 1e-6),
 ])
-def test_the_summary_names_the_quantity(text, line, tmp_path, capsys):
+def test_the_summary_names_the_quantity(text, line, bound, tmp_path, capsys):
     path = tmp_path / "model.dyn"
     path.write_text(text, encoding="utf-8")
     assert main(["simulate", str(path), "--t-end", "5", "--rtol", "1e-10",
@@ -87,7 +157,7 @@ def test_the_summary_names_the_quantity(text, line, tmp_path, capsys):
     report = capsys.readouterr().out
     found = [row for row in report.splitlines() if row.startswith(line)]
     assert len(found) == 1 and "energy drift" not in report
-    assert float(found[0][len(line):].split()[0]) < 1e-8
+    assert float(found[0][len(line):].split()[0]) < bound
 
 
 @pytest.mark.parametrize("omega, rate, spin_up", [
