@@ -22,7 +22,7 @@ from pathlib import Path
 from ..choices import RegistryNames, add_choice
 from ..streams import binary_target, is_stdio, name_of, read_bytes
 from . import prepared
-from .motion import BALANCES
+from .motion import BALANCES, quadrature_error
 from .stepper import Settings
 
 BAR_WIDTH = 40
@@ -54,6 +54,11 @@ def summary(trajectory, setup: float, output: float) -> str:
     title, reason = BALANCES.get(trajectory.balance, (None, None))
     if title and trajectory.balance_error is not None:
         lines.append(f"{title}: {trajectory.balance_error:.3g} ({reason})")
+        quadrature = _quadrature(trajectory)
+        if quadrature is not None and quadrature >= QUADRATURE_SHARE * trajectory.balance_error:
+            lines.append(f"  most of it is the power's integral over the {len(trajectory.t)} "
+                         f"output samples (its error about {quadrature:.2g}), not the motion: "
+                         "more --samples make it smaller")
     elif reason:
         lines.append(reason)
     if trajectory.constraint_error is not None:
@@ -64,6 +69,19 @@ def summary(trajectory, setup: float, output: float) -> str:
     return "\n".join(lines)
 
 
+#: A power balance's residual is said to be its quadrature's when that error is at least
+#: this share of it.
+QUADRATURE_SHARE = 0.5
+
+
+def _quadrature(trajectory) -> float | None:
+    """The error of the power balance's integral over the output samples
+    (:func:`~dynsym.numeric.motion.quadrature_error`), ``None`` for other balances."""
+    if not trajectory.balance or not trajectory.balance.startswith("power"):
+        return None
+    return quadrature_error(trajectory.t, trajectory.outputs)
+
+
 def summary_dict(trajectory, setup: float, output: float) -> dict:
     """:func:`summary` as data (``--format json``): the same facts, numbers unrounded."""
     title, reason = BALANCES.get(trajectory.balance, (None, None))
@@ -72,6 +90,7 @@ def summary_dict(trajectory, setup: float, output: float) -> dict:
             "nfev": trajectory.nfev, "balance": trajectory.balance or None,
             "balance_title": title, "balance_reason": reason,
             "balance_error": trajectory.balance_error,
+            "balance_quadrature_error": _quadrature(trajectory),
             "constraint_error": trajectory.constraint_error,
             "events": [{"label": label, "t": float(when)}
                        for label, when, _ in trajectory.events],

@@ -107,16 +107,39 @@ def balance_residual(t, outputs: dict) -> list:
     return [e - h[0] - w for e, w in zip(h, work)]
 
 
+def _balance_scale(outputs: dict) -> float:
+    """``max(|h|, T)`` over the motion, the scale balances are relative to."""
+    h = _floats(outputs.get("jacobi_integral", outputs.get("energy", ())))
+    kinetic = _floats(outputs.get("kinetic_energy", (0.0,)))
+    return max(max(map(abs, h), default=0.0), max(map(abs, kinetic)), sys.float_info.min)
+
+
 def balance_error(t, outputs: dict) -> float | None:
     """The largest :func:`balance_residual`, relative to the scale ``max(|h|, T)``;
     ``None`` without the quantity."""
     residual = balance_residual(t, outputs)
     if not residual:
         return None
-    h = _floats(outputs.get("jacobi_integral", outputs.get("energy", ())))
-    kinetic = _floats(outputs.get("kinetic_energy", (0.0,)))
-    scale = max(max(map(abs, h)), max(map(abs, kinetic)), sys.float_info.min)
-    return max(map(abs, residual)) / scale
+    return max(map(abs, residual)) / _balance_scale(outputs)
+
+
+def quadrature_error(t, outputs: dict) -> float | None:
+    """The error of the work ``integral of power dt`` read off the output samples, relative
+    to the balance's scale (as :func:`balance_error`), by Richardson's estimate: Simpson's
+    rule over every other sample differs from it by about 15 times its error. It is the
+    size of a residual that comes from the samples being too few for the power's integral
+    (a support shaken faster than they follow), not from the motion. ``None`` without a
+    power column or with fewer than 5 samples.
+
+    >>> t = [i / 8 for i in range(9)]
+    >>> quadrature_error(t, {"energy": [1.0] * 9, "power": [x ** 2 for x in t]}) < 1e-12
+    True
+    """
+    if "power" not in outputs or len(t) < 5:
+        return None
+    t, power = _floats(t), _floats(outputs["power"])
+    every, other = work_done(t, power)[::2], work_done(t[::2], power[::2])
+    return max(abs(a - b) for a, b in zip(every, other)) / 15 / _balance_scale(outputs)
 
 
 def checked_balance(balance: str, t, outputs: dict) -> float | None:

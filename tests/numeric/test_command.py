@@ -80,3 +80,43 @@ def test_drawing_the_animation_is_not_integration_time(tmp_path, capsys):
                                  line.removeprefix("time: ").split(", "))
     assert line.startswith("time: ") and "s to integrate" in line
     assert 0 < integrate < write and prepare > 0
+
+
+#: A pendulum on a support shaken at w: the power balance's work integral needs many
+#: samples per period of the shaking.
+SHAKEN = """constants m = 1, l = 1, g = 9.81, a = 0.05, w = 200
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point S = O + a*cos(w*t)*N.y
+point P = S + l*A.y
+particle P, mass m
+gravity -g*N.y
+eom lagrange
+initial theta = 0.1, theta' = 0
+"""
+
+
+@pytest.mark.parametrize("samples, rtol, explained", [
+    (201, 1e-8, True),       # 6 samples a period of the shaking: the quadrature's residual
+    (20001, 1e-8, False),    # resolved: what is left (1e-8) is the motion's
+    (20001, 1e-4, False),    # a loose tolerance: the motion's own error
+])
+def test_a_power_residual_that_is_the_quadratures_says_so(tmp_path, capsys, samples, rtol,
+                                                           explained):
+    import json
+
+    path = tmp_path / "shaken.dyn"
+    path.write_text(SHAKEN, encoding="utf-8")
+    argv = ["simulate", str(path), "--t-end", "1", "--samples", str(samples), "--rtol",
+            str(rtol), "--atol", str(rtol)]
+    assert main(argv) == EXIT_OK
+    out = capsys.readouterr().out
+    assert ("most of it is the power's integral over the" in out) == explained
+    assert main(argv + ["--format", "json"]) == EXIT_OK
+    run = json.loads(capsys.readouterr().out)
+    residual, quadrature = run["balance_error"], run["balance_quadrature_error"]
+    assert (quadrature >= 0.5 * residual) == explained
+    if explained:
+        assert 0.5 < quadrature / residual < 2      # Richardson's estimate is the residual
