@@ -23,7 +23,7 @@ from ..choices import RegistryNames, add_choice
 from ..streams import binary_target, is_stdio, name_of, read_bytes
 from . import prepared
 from .motion import BALANCES, quadrature_error
-from .stepper import Settings
+from .stepper import DOPRI_STATUS, Settings
 
 BAR_WIDTH = 40
 #: How make_rhs's warning ends when it falls back from C (said in one line here instead).
@@ -51,6 +51,7 @@ def summary(trajectory, setup: float, output: float) -> str:
     steps = "" if trajectory.steps is None else f"{trajectory.steps} steps, "
     lines = [f"t = 0 .. {trajectory.t[-1]:g}: {trajectory.message}; {steps}"
              f"{trajectory.nfev} right-hand side evaluations"]
+    lines += _stalled_at_rest(trajectory)
     title, reason = BALANCES.get(trajectory.balance, (None, None))
     if title and trajectory.balance_error is not None:
         lines.append(f"{title}: {trajectory.balance_error:.3g} ({reason})")
@@ -67,6 +68,31 @@ def summary(trajectory, setup: float, output: float) -> str:
     lines.append(f"time: {setup:.3f} s to prepare, {trajectory.seconds:.3f} s to integrate, "
                  f"{output:.3f} s to write the outputs")
     return "\n".join(lines)
+
+
+#: Where the stepper stalls, a rate this small relative to its largest along the motion
+#: counts as zero.
+AT_REST = 1e-6
+
+
+def _stalled_at_rest(trajectory) -> list:
+    """Where the stepper stalled (too many steps, a step too small) with a rate at zero,
+    the line that says so and what to do: a force switching with the rate's sign (Coulomb
+    friction) chatters where the motion should stick."""
+    if trajectory.success or trajectory.message not in (DOPRI_STATUS[-1], DOPRI_STATUS[-2]):
+        return []
+    names = list(trajectory.names)
+    half = len(names) // 2
+    rows = [list(row) for row in trajectory.y]
+    resting = [(name, rows[-1][half + i]) for i, name in enumerate(names[half:])
+               if abs(rows[-1][half + i]) <= AT_REST * max(abs(r[half + i]) for r in rows)]
+    if not resting:
+        return []
+    name, value = resting[0]
+    return [f"  {name} is {value:.2g} there: a force that switches with the sign of a rate "
+            f"(Coulomb friction, sign({name})) chatters where the motion should stick; "
+            f"smooth it (tanh({name}/0.001) for sign({name})) or stop there "
+            f"(--stop-when \"{name}\")"]
 
 
 #: A power balance's residual is said to be its quadrature's when that error is at least

@@ -120,3 +120,25 @@ def test_a_power_residual_that_is_the_quadratures_says_so(tmp_path, capsys, samp
     assert (quadrature >= 0.5 * residual) == explained
     if explained:
         assert 0.5 < quadrature / residual < 2      # Richardson's estimate is the residual
+
+
+def _stalled(message, last_rate, success=False):
+    from types import SimpleNamespace
+    return SimpleNamespace(success=success, message=message, names=("x", "x'"),
+                           y=[[0.5, 0.0], [0.2, -1.3], [0.03, last_rate]])
+
+
+@pytest.mark.parametrize("run, said", [
+    (_stalled("too many steps", 7e-9), True),                    # Coulomb friction, stuck
+    (_stalled("the step size became too small", -2e-8), True),
+    (_stalled("too many steps", 0.4), False),                    # stalled while moving
+    (_stalled("reached the end time", 0.0, success=True), False),
+])
+def test_a_stall_at_rest_names_the_rate_and_what_to_do(run, said):
+    from dynsym.numeric.command import _stalled_at_rest
+
+    lines = _stalled_at_rest(run)
+    assert bool(lines) == said
+    if said:
+        assert lines[0].startswith("  x' is ") and "sign(x')" in lines[0]
+        assert "--stop-when \"x'\"" in lines[0]
