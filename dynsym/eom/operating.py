@@ -2,7 +2,9 @@
 
 An instant gives some coordinates and rates; the constraints give the rest:
 
-* the coordinates it leaves out are the *dependent* ones, one per configuration
+* a coordinate no equation depends on (an azimuth about the vertical) may be left out:
+  its value changes nothing, and 0 is taken;
+* the other coordinates it leaves out are the *dependent* ones, one per configuration
   constraint, solved from them (a loop closure: a four-bar's coupler and rocker angles)
   by :func:`~dynsym.eom.closure.solve_closure`: one root is taken, several (the
   four-bar's two assembly modes) are listed to choose one at the instant;
@@ -191,6 +193,7 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
 
     time = given([t], "t").get(0, 0.0)
     coordinates = given(state.coordinates, "coordinate")
+    coordinates.update({i: 0.0 for i in system.ignorable if i not in coordinates})
     speeds = given(state.speeds, "rate")
     accelerations = given([derivative(x, 1) for x in state.speeds], "acceleration")
     problems += _coordinate_problems(system, coordinates, at)

@@ -63,6 +63,9 @@ class ConstrainedSystem:
         The constants (sympy symbols), in the order :meth:`evaluate` takes their values.
     holonomic : int
         The number of configuration constraints (rows of ``g``).
+    ignorable : tuple
+        The indices of the coordinates no piece depends on (a pendulum's azimuth about
+        the vertical): their values change nothing.
     """
 
     state: State
@@ -71,6 +74,7 @@ class ConstrainedSystem:
     _function: object
     _layout: tuple
     _closure: object = None
+    ignorable: tuple = ()
 
     @staticmethod
     def of(model: Model) -> "ConstrainedSystem":
@@ -157,9 +161,11 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
     exprs = [e for name in PIECES for e in _entries(pieces[name])]
     closure_args = qs + [algebra.sympify(p) for p in parameters] + [algebra.sympify(t)]
     closure = _entries(pieces["g"]) + _entries(pieces["G"])
+    used = set().union(*(e.free_symbols for e in exprs))
     return ConstrainedSystem(state, parameters, len(holonomic),
                              _compile(state, args, exprs), layout,
-                             _compile(state, closure_args, closure) if closure else None)
+                             _compile(state, closure_args, closure) if closure else None,
+                             tuple(i for i, q in enumerate(qs) if q not in used))
 
 
 def _entries(matrix) -> list:

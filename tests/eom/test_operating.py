@@ -105,3 +105,34 @@ def test_every_problem_of_an_instant_at_once_each_at_its_line():
     assert problems[0][1].endswith(": m, g") and problems[1][1].endswith(": k, a")
     assert "rate y' is not real" in problems[2][1]
     assert "leaves out 2 coordinate(s) (x, y)" in problems[3][1]
+
+
+#: A conical pendulum: the azimuth phi enters no equation, only its rate does.
+CONICAL = """constants m = 1, l = 1, g = 9.81, th0 = 0.6
+coordinates theta, phi
+frame N
+frame A = rotate(N, z, phi)
+frame B = rotate(A, y, theta)
+point O
+point P = O - l*B.z
+particle P, mass m
+gravity -g*N.z
+eom kane
+instant steady: theta = th0, phi' = sqrt(g/(l*cos(th0))), theta' = 0
+"""
+
+
+def test_a_coordinate_no_equation_depends_on_may_be_left_out():
+    """Its value changes nothing: the steady cone's small oscillations have
+    w^2 = Omega^2 (1 + 3 cos^2 theta0), Omega^2 = g / (l cos theta0) (it was refused as
+    'leaves out 1 coordinate')."""
+    from dynsym.eom.reduction import linear_model
+
+    model = parse(CONICAL)
+    system = ConstrainedSystem.of(model)
+    assert [str(system.state.q[i]) for i in system.ignorable] == ["phi"]
+    linear = linear_model(model, dict(model.instant("steady").values), system)
+    omega2 = 9.81 / math.cos(0.6) * (1 + 3 * math.cos(0.6) ** 2)
+    frequencies = sorted(abs(e.imag) for e in linear.eigenvalues())
+    assert frequencies[-1] == pytest.approx(math.sqrt(omega2), rel=1e-9)
+    assert max(abs(e.real) for e in linear.eigenvalues()) < 1e-9
