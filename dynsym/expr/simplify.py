@@ -53,6 +53,11 @@ EXPANDED_TERMS = 20000
 #: ... and a group of its terms as it is when writing their products of sines and cosines
 #: as sums (a product of k of them is 2**(k - 1) harmonics) would give more.
 HARMONIC_TERMS = 2 ** 20
+#: The sum form of a product form is left out when its harmonics before they cancel would
+#: be more than this many per monomial (and more than SUM_FORM_SLACK in all): a product of
+#: the sines and cosines of k angles is 2**(k - 1) harmonics, and the forms that read as a
+#: textbook's (``cos(q1 - q2)``, ``sin(2*theta)``) come from products of two or three.
+SUM_FORM_RATIO, SUM_FORM_SLACK = 8, 64
 
 
 def _candidates(expr):
@@ -398,8 +403,9 @@ def collected(expr, varying, fourier: Fourier | None = None):
     >>> collected(e, {q1, q2, u})
     l*m*u**2*(sin(q1)**2 + cos(q1 - q2))
     """
-    return (_collected(expr, frozenset(varying), fourier or Fourier()) if within_budget(expr)
-            else expr)
+    fourier = fourier or Fourier()
+    return (_no_longer(_collected(expr, frozenset(varying), fourier), expr, fourier)
+            if within_budget(expr) else expr)
 
 
 def collected_entries(exprs, varying) -> tuple[list, tuple]:
@@ -418,13 +424,25 @@ def collected_entries(exprs, varying) -> tuple[list, tuple]:
     done: dict = {}                  # each entry once (a mass matrix is symmetric)
     for index, expr in enumerate(exprs):
         if expr not in done:
-            done[expr] = _collected(expr, varying, fourier) if within_budget(expr) else None
+            done[expr] = _no_longer(_collected(expr, varying, fourier), expr, fourier) \
+                if within_budget(expr) else None
         if done[expr] is None:
             entries.append(expr)
             kept.append(index)
         else:
             entries.append(done[expr])
     return entries, tuple(kept)
+
+
+#: A collected entry is kept unless it is longer than this many times the entry as
+#: derived (which is kept then): textbook forms are expanded sums, and a product of sums
+#: as derived (a 3-D chain's relative rotations) can be much shorter.
+LONGER = 1.25
+
+
+def _no_longer(found, derived, fourier: Fourier):
+    """``found``, or ``derived`` where ``found`` is more than :data:`LONGER` times as long."""
+    return derived if fourier.size(found) > LONGER * fourier.size(derived) else found
 
 
 def _collected(expr, varying, fourier: Fourier):
@@ -604,7 +622,9 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
     (:meth:`Fourier.exact`), computed on their integers: the product form is the sum of
     the reduced products, in which ``sin**2 + cos**2`` and its like have cancelled, and
     the sum form is read from that sum's monomials (:func:`harmonics.harmonics_of`), so
-    that its cost is that of the result and not that of the products' harmonics."""
+    that its cost is that of the result and not that of the products' harmonics. The sum
+    form is left out where those monomials would give more harmonics than
+    :data:`SUM_FORM_RATIO` apiece (products of the sines and cosines of many angles)."""
     top = max(scale for _, (_, scale) in exact)      # the scales are powers of two
     poly: dict = {}                                  # monomial -> {c: numerator over top}
     for c, (reduced, scale) in exact:
@@ -614,18 +634,20 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
             by_constant[c] = by_constant.get(c, 0) + n * times
     products: dict = {}
     live: dict = {}                                  # the monomials that did not cancel
-    kept = []                                        # (monomial's harmonics, {c: n})
     for monomial, by_constant in poly.items():
         coefficient = _combination(by_constant, 1, top)
         if coefficient != _ZERO:
             products[fourier.monomial(monomial)] = coefficient
             live[monomial] = by_constant
-            kept.append((fourier.harmonics_of(monomial), by_constant))
     squares = _homogenized(live)
     absorbed = None if squares is None else {
         fourier.monomial(m): c for m, c in ((m, _combination(by_constant, 1, top))
                                             for m, by_constant in squares.items())
         if c != _ZERO}
+    if sum(map(_harmonics_bound, live)) > max(SUM_FORM_SLACK, SUM_FORM_RATIO * len(live)):
+        return (products,) if absorbed is None else (products, absorbed)
+    kept = [(fourier.harmonics_of(monomial), by_constant)    # (its harmonics, {c: n})
+            for monomial, by_constant in live.items()]
     common = math.lcm(*(scale for (_, scale), _ in kept))
     sums: dict = {}                                  # harmonic -> {c: n over top * common}
     for (terms, scale), by_constant in kept:
@@ -641,6 +663,12 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
         if coefficient != _ZERO:
             as_sum[value] = coefficient
     return (as_sum, products) if absorbed is None else (as_sum, products, absorbed)
+
+
+def _harmonics_bound(monomial: tuple) -> int:
+    """At most how many harmonics the product ``((angle, cos power, sin power), ...)`` is:
+    ``prod(degree + 1) / 2`` over its angles (``2**(k - 1)`` for k angles of degree 1)."""
+    return max(1, math.prod(c + s + 1 for _, c, s in monomial) // 2)
 
 
 def _combination(by_constant: dict, sign: int, scale: int):

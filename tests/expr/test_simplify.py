@@ -118,3 +118,48 @@ def test_a_perfect_square_is_factored_as_in_the_textbook():
                 / (2*(m1 + m2)))
     assert sp.count_ops(lost) < 15 and sp.expand(lost - m1*m2*(e**2 - 1)*(v1 - v2)**2
                                                  / (2*(m1 + m2))) == 0
+
+
+def _products_of_many_angles(k: int):
+    """A sum of products of the sines and cosines of k angles, the relative rotations of a
+    3-D chain's kind: no sum of harmonics is shorter."""
+    angles = se.symbols(f"q1:{k + 1}")
+    u = se.Symbol("u")
+    total = se.Integer(0)
+    for flip in range(4):
+        term = u
+        for i, a in enumerate(angles):
+            term *= se.sin(a) if (i + flip) % 3 == 0 else se.cos(a)
+        total += (flip + 1) * term
+    return total, frozenset(angles) | {u}
+
+
+def test_the_sum_form_of_products_of_many_angles_is_not_computed(monkeypatch):
+    """A 5-link 3-D chain in relative Euler angles took over 5 minutes to simplify (its
+    sums of harmonics: 2**(k-1) a product of k angles, 49920 for one group of a 4-link
+    chain's) and printed longer equations than derived; the sum form is now left out over
+    SUM_FORM_RATIO harmonics a monomial."""
+    expr, varying = _products_of_many_angles(10)
+    harmonic = []
+    original = simplify.Fourier.harmonics_of
+    monkeypatch.setattr(simplify.Fourier, "harmonics_of",
+                        lambda self, m: harmonic.append(m) or original(self, m))
+    result = simplify.collected(expr, varying)
+    assert not harmonic                                   # no harmonic was computed
+    point = {s: random.Random(3).uniform(-2, 2) for s in varying}
+    assert float(result.subs(point)) == pytest.approx(float(expr.subs(point)), abs=1e-12)
+    small, varying = _products_of_many_angles(2)          # cos(q1 - q2) and its like
+    simplify.collected(small, varying)
+    assert harmonic
+
+
+def test_a_collected_entry_longer_than_derived_is_left_as_derived():
+    """A product of sums expands into a sum of all the products: kept as derived where
+    the textbook form would be over LONGER times as long."""
+    q = se.symbols("q1:7")
+    u = se.Symbol("u")
+    expr = u * (se.sin(q[0]) + se.cos(q[1]) + 2) * (se.sin(q[2]) + se.cos(q[3]) + 3) \
+        * (se.sin(q[4]) + se.cos(q[5]) + 5)
+    assert simplify.collected(expr, frozenset(q) | {u}) == expr
+    squares = u * (se.sin(q[0]) ** 2 + se.cos(q[0]) ** 2) * (se.sin(q[1]) + 2)
+    assert simplify.collected(squares, frozenset(q) | {u}) == u * (se.sin(q[1]) + 2)
