@@ -79,27 +79,40 @@ def _bracketed(outside: str, inner: list[str], after: str = "") -> list[str]:
             + [rf"\left.{inner[-1]}\right){after}"])
 
 
+def _sum_and_power(factor: sp.Expr) -> tuple[sp.Expr, str] | None:
+    """``(sum, exponent's LaTeX)`` of a factor a line may break inside: a sum (``""``)
+    or a sum to a positive integer power (``"^{2}"``); else ``None``."""
+    if isinstance(factor, sp.Add):
+        return factor, ""
+    if isinstance(factor, sp.Pow) and isinstance(factor.base, sp.Add) \
+            and factor.exp.is_Integer and factor.exp > 0:
+        return factor.base, f"^{{{factor.exp}}}"
+    return None
+
+
 def _term(term: sp.Expr, width: float) -> list[str]:
     """One term of a sum on as many lines as it needs: a product too wide for a line set
-    factor by factor, a sum among them broken inside its brackets, a factor that does not
-    fit on the line starting the next with ``\\times``."""
+    factor by factor, a sum among them (or a power of a sum) broken inside its brackets,
+    a factor that does not fit on the line starting the next with ``\\times``."""
     tex = latex(term)
-    if tex_width(tex) <= width or not isinstance(term, sp.Mul) \
-            or not any(isinstance(f, sp.Add) for f in term.args):
+    factors = term.args if isinstance(term, sp.Mul) else (term,)
+    if tex_width(tex) <= width or not any(map(_sum_and_power, factors)):
         return [tex]
     coeff, factors = term.as_coeff_mul()
     lines = [{1: "", -1: "- "}.get(coeff, latex(coeff) + " ")]
     for factor in factors:
+        breakable = _sum_and_power(factor)
         tex = latex(factor)
-        tex = rf"\left({tex}\right)" if isinstance(factor, sp.Add) else tex
+        tex = rf"\left({latex(breakable[0])}\right){breakable[1]}" if breakable else tex
         if tex_width(lines[-1] + tex) <= width:
             lines[-1] += tex + " "
             continue
         if tex_width(lines[-1]) > width / 2:
             lines.append(r"\times ")
-        if isinstance(factor, sp.Add):
-            inner = sum_lines(factor, width - tex_width(lines[-1]) - 0.8)
-            lines[-1:] = _bracketed(lines[-1], inner, " ")
+        if breakable:
+            inner = sum_lines(breakable[0], width - tex_width(lines[-1]) - 0.8
+                              - tex_width(breakable[1]))
+            lines[-1:] = _bracketed(lines[-1], inner, breakable[1] + " ")
         else:
             lines[-1] += tex + " "
     return [line.strip() for line in lines if line.strip()]

@@ -35,7 +35,10 @@ def _long_sum(n: int, shift: int = 0) -> sp.Expr:
 VALUES = {"sum": _long_sum(12),
           "product of sums": _symbols()[0][3] * _long_sum(6) * (_long_sum(5, 3) + 1) / 5,
           "nested": -_symbols()[0][3] * (_symbols()[0][0] * _long_sum(7) + _long_sum(6, 1))
-                    * _long_sum(6, 2) + _long_sum(4)}
+                    * _long_sum(6, 2) + _long_sum(4),
+          # a robot's centre of mass squared (it ran 30 em past the page, unbroken)
+          "power of a sum": _symbols()[0][3] * _long_sum(5) ** 2 + _long_sum(3, 1) ** 3,
+          "a power alone": _long_sum(6, 2) ** 2}
 
 
 def _read(lines: list[str]) -> sp.Expr:
