@@ -403,24 +403,26 @@ def collected(expr, varying, fourier: Fourier | None = None):
     >>> collected(e, {q1, q2, u})
     l*m*u**2*(sin(q1)**2 + cos(q1 - q2))
     """
-    fourier = fourier or Fourier()
-    return (_no_longer(_collected(expr, frozenset(varying), fourier), expr, fourier)
-            if within_budget(expr) else expr)
+    return collected_entries([expr], varying, fourier)[0][0]
 
 
-def collected_entries(exprs, varying) -> tuple[list, tuple]:
+def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[list, tuple]:
     """Each of ``exprs`` (symengine) through :func:`collected`, sharing one :class:`Fourier`
     cache, and the indices of those left as derived because they exceed the budget (each
-    entry's budget counted once).
+    entry's budget counted once). The arguments of sines and cosines that hold time and no
+    state symbol (a table turning at ``Omega*t``) are angles too (:func:`_time_angles`).
 
     Examples
     --------
-    >>> q, u = se.symbols("q u")
+    >>> q, u, w, t = se.symbols("q u Omega t")
     >>> collected_entries([u*(se.sin(q)**2 + se.cos(q)**2), u], {q, u})
     ([u, u], ())
+    >>> collected_entries([u*(se.sin(w*t)**2 + se.cos(w*t)**2)], {q, u})
+    ([u], ())
     """
-    fourier, entries, kept = Fourier(), [], []
-    varying = frozenset(varying)
+    fourier, entries, kept = fourier or Fourier(), [], []
+    exprs, back = _time_angles(exprs, frozenset(varying))
+    varying = frozenset(varying) | set(back)
     done: dict = {}                  # each entry once (a mass matrix is symmetric)
     for index, expr in enumerate(exprs):
         if expr not in done:
@@ -431,7 +433,40 @@ def collected_entries(exprs, varying) -> tuple[list, tuple]:
             kept.append(index)
         else:
             entries.append(done[expr])
-    return entries, tuple(kept)
+    return ([e.subs(back) for e in entries] if back else entries), tuple(kept)
+
+
+_TIME = se.Symbol("t")
+_TRIG = (se.sin, se.cos, se.tan, se.cot, se.sec, se.csc)
+
+
+def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:
+    """``exprs`` with each sine and cosine (or tangent, ...) of an argument that holds time
+    and no symbol of ``varying`` written as one of a new angle symbol, an integer multiple
+    of an argument seen before in that one's (``sin(2*Omega*t)`` is ``sin(2*a)``), and
+    ``{angle symbol: argument}`` to put them back."""
+    arguments = sorted({f.args[0] for e in exprs for f in e.atoms(*_TRIG)
+                        if _TIME in f.args[0].free_symbols
+                        and not f.args[0].free_symbols & varying}, key=lambda a: len(str(a)))
+    angles: dict = {}                                # argument -> its angle symbol's multiple
+    back: dict = {}
+    for argument in arguments:
+        multiple = None
+        for symbol, base in back.items():
+            ratio = se.expand(argument / base)
+            if ratio.is_Integer:
+                multiple = ratio * symbol
+                break
+        if multiple is None:
+            symbol = se.Symbol(f"_time_angle{len(back)}")
+            back[symbol] = argument
+            multiple = symbol
+        angles[argument] = multiple
+    if not angles:
+        return list(exprs), {}
+    swap = {f: type(f)(angles[f.args[0]]) for e in exprs for f in e.atoms(*_TRIG)
+            if f.args[0] in angles}
+    return [e.subs(swap) for e in exprs], back
 
 
 #: A collected entry is kept unless it is longer than this many times the entry as

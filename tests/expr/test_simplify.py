@@ -163,3 +163,17 @@ def test_a_collected_entry_longer_than_derived_is_left_as_derived():
     assert simplify.collected(expr, frozenset(q) | {u}) == expr
     squares = u * (se.sin(q[0]) ** 2 + se.cos(q[0]) ** 2) * (se.sin(q[1]) + 2)
     assert simplify.collected(squares, frozenset(q) | {u}) == u * (se.sin(q[1]) + 2)
+
+
+def test_sines_and_cosines_of_time_are_angles_too():
+    """A table turning at Omega*t: sin(Omega t)^2 + cos(Omega t)^2 printed as it is, and a
+    product against the double angle uncancelled (the angles were the state's alone)."""
+    w, t, u, q = se.symbols("Omega t u q")
+    varying = {u, q}
+    assert simplify.collected(u * (se.sin(w * t) ** 2 + se.cos(w * t) ** 2), varying) == u
+    assert simplify.collected(u * (2 * se.sin(w * t) * se.cos(w * t) - se.sin(2 * w * t)),
+                              varying) == 0
+    mixed = u * se.sin(q + w * t) * se.cos(w * t)      # holds a state symbol: as before
+    point = {w: 0.7, t: -1.3, u: 0.4, q: 2.1}
+    assert float(simplify.collected(mixed, varying).subs(point)) == pytest.approx(
+        float(mixed.subs(point)))
