@@ -122,6 +122,8 @@ def natural_frequencies(model: Model, values: dict) -> list:
     M0, _, K0, _ = linear_matrices(model, values)
     lam = sp.Dummy("lambda")
     polynomial = sp.Poly(sp.expand((K0 - lam * M0).det()), lam)
+    if polynomial.is_zero:
+        raise ModelError(_singular_pencil(State.of(model), M0, K0))
     roots = sp.roots(polynomial, multiple=True)
     if len(roots) != polynomial.degree():
         numeric = [complex(r) for r in np.roots([complex(c) for c in polynomial.all_coeffs()])]
@@ -129,6 +131,20 @@ def natural_frequencies(model: Model, values: dict) -> list:
                  for r in numeric]
     frequencies = [tidy(sp.sqrt(r)) for r in roots]
     return sorted(frequencies, key=lambda w: sp.N(w.subs(_positive_sample(w))).as_real_imag())
+
+
+def _singular_pencil(state: State, M0: sp.Matrix, K0: sp.Matrix) -> Diagnostic:
+    """The problem of an operating point where ``det(K0 - w^2 M0)`` vanishes for every
+    ``w`` (no frequency is defined), naming the coordinates without inertia or stiffness."""
+    idle = [str(q.func) for i, q in enumerate(state.coordinates)
+            if all(sp.simplify(e) == 0 for e in (*M0.row(i), *K0.row(i)))]
+    which = (f": {', '.join(idle)} {'has' if len(idle) == 1 else 'have'} neither inertia "
+             "nor stiffness there") if idle else ""
+    return Diagnostic("det(K0 - w^2 M0) is zero for every w at the operating point, so no "
+                      "natural frequency is defined" + which,
+                      hint="the coordinates are singular at this configuration (as spherical "
+                           "angles at the pole): linearize about another instant, or in "
+                           "other coordinates")
 
 
 def _positive_sample(expr) -> dict:

@@ -280,3 +280,16 @@ def test_the_input_matrix_is_a_query_of_the_dsl():
     found = dynsym.derive(model)["B"].matrix
     assert sp.simplify(sp.Matrix(found) - input_matrix(model, _at(model, "upright"))) \
         == sp.zeros(4, 1)
+
+
+def test_natural_frequencies_at_a_singular_configuration_are_refused_at_the_find():
+    """A spherical pendulum at the pole: phi has neither inertia nor stiffness, so
+    det(K0 - w^2 M0) is 0 for every w; no frequency (it printed an empty list)."""
+    model = dynsym.parse("constants m > 0, g > 0, l > 0\ncoordinates theta, phi\n"
+                         "frame N\nframe A = rotate(N, z, phi)\nframe B = rotate(A, y, theta)\n"
+                         "point O\npoint P = O - l*B.z\nparticle P, mass m\ngravity -g*N.z\n"
+                         "instant pole: theta = 0, phi = 0\nfind w = natural_frequencies(pole)")
+    with pytest.raises(ModelError, match="no natural frequency is defined: phi has neither "
+                                         "inertia nor stiffness there") as info:
+        dynsym.derive(model)
+    assert info.value.diagnostics[0].span.line == model.queries[0].span.line
