@@ -125,7 +125,7 @@ def _constant_problems(model: Model, parameters, unvalued: set) -> list[Diagnost
                       {c.name: c.span for c in model.constants})
 
 
-def _located(error: ModelError, at) -> list[Diagnostic]:
+def located(error: ModelError, at) -> list[Diagnostic]:
     """``error``'s problems, those without a place put at ``at`` (the instant's line)."""
     return [d if d.span is not None else replace(d, span=at) for d in error.diagnostics]
 
@@ -161,7 +161,7 @@ def operating_point(system: ConstrainedSystem, model: Model, values: dict,
     try:
         return _operating_point(system, model, values, at)
     except ModelError as error:
-        raise ModelError(_located(error, at)) from None
+        raise ModelError(located(error, at)) from None
 
 
 def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
@@ -185,7 +185,7 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
                 except ModelError as error:
                     lacking = sp.sympify(values[k]).xreplace(substitutions).free_symbols
                     if not lacking or not lacking <= unvalued:
-                        problems.extend(_located(error, at))
+                        problems.extend(located(error, at))
         return numbers
 
     time = given([t], "t").get(0, 0.0)

@@ -52,7 +52,7 @@ from ..errors import Diagnostic, ModelError, Span
 from ..model.model import Model
 from ..output.model_latex import linear_model_latex
 from .inputs import input_point
-from .operating import OperatingPoint, operating_point
+from .operating import OperatingPoint, located, operating_point
 from .system import ConstrainedSystem
 
 
@@ -159,7 +159,8 @@ def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple,
     if 1 / np.linalg.cond(reduced_mass) < 1e-14:
         raise ModelError(Diagnostic("the mass matrix in the independent speeds is singular "
                                     "at the operating point",
-                                    hint="a massless degree of freedom?"))
+                                    hint="a massless degree of freedom, or coordinates singular at "
+                                         "this configuration (spherical angles at the pole)?"))
     accelerations = -np.linalg.solve(reduced_mass, P.T @ (M @ D @ rates + stiffness))
     forced = -np.linalg.solve(reduced_mass, P.T @ p["E_r"])
     return LinearModel(np.vstack([rates[qi, :], accelerations]), names, point,
@@ -203,8 +204,11 @@ def linear_model(model: Model, values: dict, system: ConstrainedSystem | None = 
     """
     system = system or ConstrainedSystem.of(model)
     point = operating_point(system, model, input_point(model, values), at)
-    linear = reduce(system, point, state_names(system, point), model.inputs)
-    _check_time_invariant(system, linear)
+    try:
+        linear = reduce(system, point, state_names(system, point), model.inputs)
+        _check_time_invariant(system, linear)
+    except ModelError as error:      # a singular mass matrix, a drift: at the instant
+        raise ModelError(located(error, at)) from None
     return linear
 
 

@@ -139,11 +139,14 @@ def test_undefined_direction_is_reported():
         _linear(parse(text), "start")
 
 
-def test_massless_freedom_is_reported():
+def test_massless_freedom_is_reported_at_the_instant():
+    """(the error had no place: dynsym eigenvalues printed it without file and line)"""
     from dynsym.errors import ModelError
-    text = RAIL.replace("particle P, mass m", "particle P, mass 0")
-    with pytest.raises(ModelError, match="singular"):
-        _linear(parse(text), "valley")
+    model = parse(RAIL.replace("particle P, mass m", "particle P, mass 0"))
+    at = model.instant("valley")
+    with pytest.raises(ModelError, match="singular") as info:
+        linear_model(model, dict(at.values), at=at.span)
+    assert info.value.diagnostics[0].span == at.span
 
 
 def _disc_with_speeds(frame_line, instant_rates):
