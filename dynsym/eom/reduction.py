@@ -159,8 +159,9 @@ def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple,
     if 1 / np.linalg.cond(reduced_mass) < 1e-14:
         raise ModelError(Diagnostic("the mass matrix in the independent speeds is singular "
                                     "at the operating point",
-                                    hint="a massless degree of freedom, or coordinates singular at "
-                                         "this configuration (spherical angles at the pole)?"))
+                                    hint="a massless degree of freedom, or coordinates "
+                                         "singular at this configuration (spherical angles "
+                                         "at the pole)?"))
     accelerations = -np.linalg.solve(reduced_mass, P.T @ (M @ D @ rates + stiffness))
     forced = -np.linalg.solve(reduced_mass, P.T @ p["E_r"])
     return LinearModel(np.vstack([rates[qi, :], accelerations]), names, point,
