@@ -84,10 +84,48 @@ COMPARATORS = {"scalar": _entrywise, "vector": _entrywise, "matrix": _entrywise,
                "equation": _equation, "piecewise": _piecewise}
 
 
+def in_target_order(values: tuple, target: Target, tolerance: Tolerance) -> tuple:
+    """An answer to an unordered target (eigenvalues) with each value moved to the place
+    of an expected value it equals (that place tried first, then the free ones in order);
+    the values that equal none fill the places left, in their order. Other answers are
+    returned as they are.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> k = sp.Symbol("k", positive=True)
+    >>> target = Target("lam", "matrix", (-sp.I * sp.sqrt(k), sp.I * sp.sqrt(k)), shape=(2, 1),
+    ...                 unordered=True)
+    >>> in_target_order((sp.sqrt(-k), -sp.sqrt(-k)), target, Tolerance())
+    (-I*sqrt(k), I*sqrt(k))
+    """
+    if not target.unordered:
+        return values
+    free, placed, unmatched = list(range(len(target.values))), {}, []
+    for i, value in enumerate(values):
+        order = ([i] if i in free else []) + [j for j in free if j != i]
+        j = next((j for j in order if same(value, target.values[j], tolerance).equal), None)
+        if j is None:
+            unmatched.append(value)
+        else:
+            free.remove(j)
+            placed[j] = value
+    placed.update(zip(free, unmatched))
+    return tuple(placed[j] for j in range(len(values)))
+
+
+def _compared(values: tuple, target: Target, tolerance: Tolerance) -> tuple:
+    """``values`` in the target's order and their comparison with it."""
+    values = in_target_order(values, target, tolerance)
+    return values, COMPARATORS[target.kind](values, target, tolerance)
+
+
 def _matrix_feedback(values, target, tolerance, wrong) -> str:
     columns = target.shape[1]
-    return "; ".join(f"entry ({i // columns + 1}, {i % columns + 1}) is wrong: "
-                     + scalar_feedback(values[i], target.values[i], tolerance) for i in wrong)
+    entries = "; ".join(f"entry ({i // columns + 1}, {i % columns + 1}) is wrong: "
+                        + scalar_feedback(values[i], target.values[i], tolerance)
+                        for i in wrong)
+    return ("compared in any order, " + entries) if target.unordered else entries
 
 
 #: What is said about a wrong answer to a target of each kind.
@@ -154,8 +192,7 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
         return Verdict(answer.name, False, 0.0, str(exc))
     except DynsymError as exc:
         raise relocated(exc, answer) from None
-    compare = COMPARATORS[target.kind]
-    comparison = compare(values, target, tolerance)
+    values, comparison = _compared(values, target, tolerance)
     if comparison.decision.method == "undecided":
         return Verdict(answer.name, False, 0.0, UNDECIDED, "undecided")
     how = _described(comparison.decision, tolerance)
@@ -163,7 +200,7 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
         return Verdict(answer.name, True, 1.0, f"correct ({how})", comparison.decision.method)
     for mistake in settings.mistakes_for(answer.name):
         anticipated = given(read(mistake.answer, settings.limits), target, reference.model)
-        if compare(values, replace(target, values=anticipated), tolerance).decision.equal:
+        if _compared(values, replace(target, values=anticipated), tolerance)[1].decision.equal:
             return Verdict(answer.name, False, mistake.score, mistake.message, "mistake")
     mismatch = dimension_feedback(reading, target, reference.model)
     if mismatch is not None:

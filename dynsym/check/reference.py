@@ -32,6 +32,10 @@ from ..units.registry import dimension_of_unit
 #: Queries whose value is an equation ``value = 0`` (checked up to a nonzero factor).
 EQUATION_QUERIES = frozenset({"eom"})
 
+#: Queries whose entries are a set of values in no order an answer can know (checked in
+#: any order): the eigenvalues come in whatever order the algebra gives them.
+UNORDERED_QUERIES = frozenset({"eigenvalues", "natural_frequencies", "principal_moments"})
+
 
 @dataclass(frozen=True)
 class Term:
@@ -55,6 +59,7 @@ class Target:
     at: tuple = ()               # (target, value) pairs an answer is evaluated at
     terms: tuple[Term, ...] = ()
     dimension: object = None     # the result's dimension, in a problem with units
+    unordered: bool = False      # a matrix whose entries may be given in any order
 
     @property
     def description(self) -> str:
@@ -81,11 +86,11 @@ def _find_target(find: FindResult) -> Target:
                 terms = tuple(Term(t.kind, t.formula, t.value) for t in last)
         return Target(kind="vector", values=find.components, frame=find.frame, terms=terms,
                       **common)
+    func = find.query.split("(", 1)[0]
     if find.matrix is not None:
         shape = (len(find.matrix), len(find.matrix[0]) if find.matrix else 0)
         return Target(kind="matrix", values=tuple(e for row in find.matrix for e in row),
-                      shape=shape, **common)
-    func = find.query.split("(", 1)[0]
+                      shape=shape, unordered=func in UNORDERED_QUERIES, **common)
     value = sp.piecewise_fold(sp.sympify(find.value))
     kind = "equation" if func in EQUATION_QUERIES else \
         "piecewise" if isinstance(value, sp.Piecewise) else "scalar"

@@ -1,3 +1,4 @@
+import functools
 import json
 
 import pytest
@@ -203,3 +204,40 @@ def test_a_file_whose_answers_are_all_remembered_starts_no_child(monkeypatch):
     first = checker.check_in_child(pendulum(), sheet, memo=memo)
     monkeypatch.setattr(checker, "run_limited", None)      # any child would fail now
     assert checker.check_in_child(pendulum(), sheet, memo=memo) == first
+
+
+#: A bead on a parabolic wire z = a x^2 turning at Omega: eigenvalues at the vertex
+#: +-sqrt(Omega^2 - 2 a g), in the order the algebra gives them.
+BEAD = """constants m > 0, a > 0, g > 0, Omega
+coordinates x
+frame N
+frame B = rotate(N, z, Omega*t)
+point O
+point P = O + x*B.x + a*x^2*B.z
+particle P, mass m
+gravity -g*N.z
+instant vertex: x = 0, x' = 0
+find lam = eigenvalues(vertex)
+"""
+
+
+@functools.cache
+def _bead():
+    import dynsym
+    from dynsym.check.reference import reference
+    return reference(dynsym.parse(BEAD))
+
+
+@pytest.mark.parametrize("text, correct", [
+    ("[sqrt(Omega^2 - 2*a*g), -sqrt(Omega^2 - 2*a*g)]", True),
+    ("[-sqrt(Omega^2 - 2*a*g), sqrt(Omega^2 - 2*a*g)]", True),
+    ("[sqrt(Omega^2 + 2*a*g), -sqrt(Omega^2 + 2*a*g)]", False),
+    ("[sqrt(Omega^2 - 2*a*g), sqrt(Omega^2 - 2*a*g)]", False),
+])
+def test_eigenvalues_are_compared_in_any_order(text, correct):
+    """The eigenvalues are a set: a right answer in another order is right (it was wrong,
+    with "sign error" as feedback), a value given twice for two is not."""
+    (verdict,) = check(_bead(), parse_answers(_sheet({"lam": text})), isolate=False).results
+    assert verdict.correct is correct, verdict.feedback
+    if not correct:
+        assert verdict.feedback.startswith("compared in any order, entry ")
