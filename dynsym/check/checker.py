@@ -41,7 +41,7 @@ from ..build.source import load
 from ..errors import Diagnostic, DynsymError, ErrorCollector
 from .answers import Answer, AnswersError, AnswerSheet
 from .dimensions import dimension_feedback
-from .equivalence import Decision, Tolerance, same, same_equation
+from .equivalence import Decision, Tolerance, same, same_equation, same_set
 from .evaluation import WrongShape, given
 from .feedback import equation_feedback, scalar_feedback, vector_feedback
 from .piecewise import piecewise_feedback, same_piecewise, wrong_branches
@@ -87,8 +87,7 @@ COMPARATORS = {"scalar": _entrywise, "vector": _entrywise, "matrix": _entrywise,
 def in_target_order(values: tuple, target: Target, tolerance: Tolerance) -> tuple:
     """An answer to an unordered target (eigenvalues) with each value moved to the place
     of an expected value it equals (that place tried first, then the free ones in order);
-    the values that equal none fill the places left, in their order. Other answers are
-    returned as they are.
+    the values that equal none fill the places left, in their order.
 
     Examples
     --------
@@ -99,8 +98,6 @@ def in_target_order(values: tuple, target: Target, tolerance: Tolerance) -> tupl
     >>> in_target_order((sp.sqrt(-k), -sp.sqrt(-k)), target, Tolerance())
     (-I*sqrt(k), I*sqrt(k))
     """
-    if not target.unordered:
-        return values
     free, placed, unmatched = list(range(len(target.values))), {}, []
     for i, value in enumerate(values):
         order = ([i] if i in free else []) + [j for j in free if j != i]
@@ -114,10 +111,21 @@ def in_target_order(values: tuple, target: Target, tolerance: Tolerance) -> tupl
     return tuple(placed[j] for j in range(len(values)))
 
 
+def _unordered(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
+    """Entry by entry (``values`` in the target's order), else as sets at each point."""
+    comparison = _entrywise(values, target, tolerance)
+    if comparison.decision.equal:
+        return comparison
+    as_set = same_set(values, target.values, tolerance)
+    return Comparison(as_set, () if as_set.equal else comparison.wrong)
+
+
 def _compared(values: tuple, target: Target, tolerance: Tolerance) -> tuple:
     """``values`` in the target's order and their comparison with it."""
+    if not target.unordered:
+        return values, COMPARATORS[target.kind](values, target, tolerance)
     values = in_target_order(values, target, tolerance)
-    return values, COMPARATORS[target.kind](values, target, tolerance)
+    return values, _unordered(values, target, tolerance)
 
 
 def _matrix_feedback(values, target, tolerance, wrong) -> str:

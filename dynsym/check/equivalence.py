@@ -145,6 +145,49 @@ def same(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
     return Decision(True, "symbolic" if _proved(a - b) else "numeric")
 
 
+def _matched(got: list, wanted: list, tolerance: Tolerance) -> bool:
+    """Each number of ``got`` close to a different one of ``wanted`` (as many)."""
+    free = list(wanted)
+    for x in got:
+        j = next((j for j, y in enumerate(free) if tolerance.close(x, y)), None)
+        if j is None:
+            return False
+        free.pop(j)
+    return not free
+
+
+def same_set(answer: tuple, expected: tuple, tolerance: Tolerance = Tolerance()) -> Decision:
+    """Whether two lists of scalars hold the same values, counted with multiplicity, in
+    whatever order at each random point (the eigenvalues ``I*sqrt(x)`` and ``-I*sqrt(x)``
+    are ``sqrt(-x)`` and ``-sqrt(-x)``, each one where ``x > 0`` and the other where
+    ``x < 0``): always numeric.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> same_set((sp.I*sp.sqrt(x), -sp.I*sp.sqrt(x)), (sp.sqrt(-x), -sp.sqrt(-x)))
+    Decision(equal=True, method='numeric')
+    >>> same_set((x, x), (x, -x)).equal
+    False
+    """
+    if len(answer) != len(expected):
+        return Decision(False, "symbolic")
+    exprs, _ = frozen(*answer, *expected)
+    a, b = exprs[:len(answer)], exprs[len(answer):]
+    defined = 0
+    for point in points(set().union(*(e.free_symbols for e in exprs)), tolerance):
+        wanted = [value_at(e, point) for e in b]
+        if None in wanted:
+            continue
+        got = [value_at(e, point) for e in a]
+        if None in got or not _matched(got, wanted, tolerance):
+            return Decision(False, "numeric")
+        defined += 1
+        if defined == tolerance.samples:
+            return Decision(True, "numeric")
+    return Decision(False, "undecided")
+
+
 def _ratios(a, b, state, tolerance: Tolerance):
     """``a / b`` at up to ``tolerance.samples`` random states where ``b`` is defined and
     nonzero, the constants fixed (one set per round, two rounds); ``None`` when ``a`` is

@@ -48,6 +48,11 @@ RELATIONS = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge, "==": sp.Eq, "!="
 
 BUILTIN_NAMES = {"t": "time", "pi": "the number pi", "oo": "infinity"}
 
+#: The imaginary unit's name, as results print it (complex eigenvalues): a name like the
+#: builtins, but not reserved, so a problem may still call a constant (an inertia) ``I``,
+#: which then wins.
+IMAGINARY_UNIT = "I"
+
 
 class Evaluator:
     """Evaluates nodes against ``model``.
@@ -157,6 +162,8 @@ class Evaluator:
         if kind == "instant":
             current = self.instants.get(name) or self.model.instant(name)
             return Value(Kind.INSTANT, dict(current.values))
+        if name == IMAGINARY_UNIT:       # only where nothing is declared by that name
+            return Value(Kind.SCALAR, sp.I)
         if name in self.functions:
             self.fail(node, f"'{name}' is a function", hint=f"call it: {name}(...)")
         self.fail(node, f"unknown name '{name}'", hint=self._suggest(name))

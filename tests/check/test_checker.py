@@ -233,6 +233,8 @@ def _bead():
     ("[-sqrt(Omega^2 - 2*a*g), sqrt(Omega^2 - 2*a*g)]", True),
     ("[sqrt(Omega^2 + 2*a*g), -sqrt(Omega^2 + 2*a*g)]", False),
     ("[sqrt(Omega^2 - 2*a*g), sqrt(Omega^2 - 2*a*g)]", False),
+    ("[I*sqrt(2*a*g - Omega^2), -I*sqrt(2*a*g - Omega^2)]", True),    # as results print
+    ("[I*sqrt(2*a*g + Omega^2), -I*sqrt(2*a*g + Omega^2)]", False),
 ])
 def test_eigenvalues_are_compared_in_any_order(text, correct):
     """The eigenvalues are a set: a right answer in another order is right (it was wrong,
@@ -241,3 +243,18 @@ def test_eigenvalues_are_compared_in_any_order(text, correct):
     assert verdict.correct is correct, verdict.feedback
     if not correct:
         assert verdict.feedback.startswith("compared in any order, entry ")
+
+
+def test_printed_complex_eigenvalues_read_back_as_a_right_answer():
+    """An oscillator's eigenvalues print as I*sqrt(k)/sqrt(m): the printed text is a right
+    answer (the imaginary unit I was an unknown name to the answer reader)."""
+    import dynsym
+    from dynsym.check.reference import reference
+    from dynsym.output.printing import text
+    ref = reference(dynsym.parse("constants m > 0, k > 0\ncoordinates x\nframe N\npoint O\n"
+                                 "point P = O + x*N.x\nparticle P, mass m\nspring P, O: k\n"
+                                 "instant S: x = 0\nfind lam = eigenvalues(S)\n"))
+    printed = "[" + ", ".join(text(v) for v in ref["lam"].values) + "]"
+    assert "I*" in printed
+    (verdict,) = check(ref, parse_answers(_sheet({"lam": printed})), isolate=False).results
+    assert verdict.correct, verdict.feedback

@@ -292,3 +292,13 @@ def test_cases_kinds_are_checked_without_computing():
 def test_powers_inside_cases_keep_their_limit():
     with pytest.raises(LimitError):
         evaluator(_model()).scalar(parse_expression("cases(2^(10^6) if k < 0, 1 otherwise)"))
+
+
+def test_the_imaginary_unit_is_I_unless_a_name_I_is_declared(model):
+    """Complex eigenvalues print with I (I*sqrt(k)/sqrt(m)); the answer reader did not
+    know it. A declared I (a constant, or the fixture's instant) keeps its meaning."""
+    free = dynsym.parse("constants k > 0\nframe N")
+    assert scalar(free, "I*sqrt(k)") == sp.I * sp.sqrt(constant("k", "positive"))
+    assert ev(model, "I").kind is Kind.INSTANT
+    inertia = dynsym.parse("constants I\nframe N")
+    assert scalar(inertia, "I") == constant("I")
