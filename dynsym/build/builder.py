@@ -37,8 +37,8 @@ from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Pa
 from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find, Frame,
                            GivenFunction, Instant, Model, NamedVector, Point, Solve, Speed)
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
-from ..model.symbols import (constant, coordinate, derivative, diff_t, freeze, order_of,
-                             t, time_functions)
+from ..model.symbols import (broken_sign, constant, coordinate, derivative, diff_t, freeze,
+                             order_of, t, time_functions)
 from ..closedform.impact import Impact
 from ..dsl import syntax as sx
 from .dimensions import DimensionCheck, has_units, unit_system
@@ -160,10 +160,8 @@ class Builder:
                     if value.has(t) or time_functions(value):
                         _fail(item.value.span, "the value of a constant must not depend on "
                                                "time or on coordinates")
-                    violated = {"positive": value.is_positive is False,
-                                "nonnegative": value.is_nonnegative is False}
-                    if violated.get(item.sign):
-                        relation = "> 0" if item.sign == "positive" else ">= 0"
+                    relation = broken_sign(constant(item.name.text, item.sign), value)
+                    if relation:
                         _fail(item.value.span, f"{item.name.text} is declared {relation} but "
                                                f"its value is {value}")
                 self._add(Constant(item.name.text, constant(item.name.text, item.sign),
@@ -611,7 +609,7 @@ class Builder:
               expected="a constant, a coordinate (with primes for its rates) or t")
 
     def _assignments(self, assignments) -> tuple:
-        values, seen = {}, {}
+        values, seen, signs = {}, {}, []
         for a in assignments:
             target = self._target(a.target)
             if target in seen:
@@ -623,6 +621,12 @@ class Builder:
                 values[target] *= self.dimensions.given(
                     a.value, self.dimensions.target_unit(a.target),
                     f"the value of {ex.unparse(a.target)}")[0]
+            relation = broken_sign(target, values[target].xreplace(self.model.given_values))
+            if relation:
+                signs.append(Diagnostic(f"{ex.unparse(a.target)} is declared {relation} but "
+                                        f"is given {values[target]}", a.value.span))
+        if signs:
+            raise ModelError(signs)
         return tuple(values.items())
 
     # ---- queries ------------------------------------------------------------------------

@@ -142,6 +142,28 @@ def sign_of(expr) -> str | None:
     return "positive" if expr.is_positive else "nonnegative" if expr.is_nonnegative else None
 
 
+#: The relation each declared sign stands for, as the DSL writes it.
+SIGN_RELATIONS = {"positive": "> 0", "nonnegative": ">= 0"}
+
+
+def broken_sign(declared, value) -> str | None:
+    """The relation (``"> 0"``, ``">= 0"``) that ``declared`` (a constant or coordinate
+    declared with a sign) has and ``value`` certainly breaks, else ``None``.
+
+    Examples
+    --------
+    >>> broken_sign(constant("l", "positive"), -1), broken_sign(constant("c", "nonnegative"), 0)
+    ('> 0', None)
+    >>> broken_sign(constant("x"), -1) is None, broken_sign(coordinate("r", "positive"), 0)
+    (True, '> 0')
+    """
+    sign = sign_of(declared)
+    value = sp.sympify(value)
+    wrong = value.is_positive is False if sign == "positive" else \
+        value.is_nonnegative is False if sign == "nonnegative" else False
+    return SIGN_RELATIONS[sign] if wrong else None
+
+
 def dummy_for(expr) -> sp.Dummy:
     """A real dummy standing for ``f(t)`` or its derivative, named ``f``, ``f'``, ...; a
     function declared positive (``coordinates r > 0``) gives a positive dummy."""

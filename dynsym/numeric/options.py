@@ -25,6 +25,7 @@ from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source
 from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..expr.evaluate import Evaluator
 from ..model.model import Model
+from ..model.symbols import broken_sign
 from ..queries.functions import FUNCTIONS
 from ..units.registry import TIME
 from .integration import Event
@@ -76,6 +77,14 @@ def _set(model: Model, text: str, options: dict) -> None:
                                         + [f.name for f in model.functions])))
     target = "params" if kind == "constant" else "functions"
     options[target][name] = expression(model, f"--set {name}", value, name)
+    relation = kind == "constant" and broken_sign(model.constant(name).symbol,
+                                                  options[target][name])
+    if relation:
+        raise ModelError(Diagnostic(f"--set {name}: {name} is declared {relation} but is "
+                                    f"given {options[target][name]}",
+                                    model.constant(name).span,
+                                    hint="the results use the declared sign (sqrt(l^2) is "
+                                         "l): give a value with it"))
 
 
 def _init(model: Model, text: str, options: dict) -> None:

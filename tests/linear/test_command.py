@@ -180,3 +180,17 @@ def test_an_instant_off_equilibrium_is_said_so_and_no_states_is_not_stable(tmp_p
     report = json.loads(capsys.readouterr().out)
     assert report["unbalanced"] == 0 and report["status"] == "neutral"
     assert [abs(complex(*z)) for z in report["eigenvalues"]] == pytest.approx([9.81**0.5] * 2)
+
+
+def test_values_against_a_declared_sign_are_refused(tmp_path, capsys):
+    """l > 0: --set l=-2 and a sweep through l <= 0 are refused at l's declaration (they
+    were used, with results derived for l > 0)."""
+    problem = tmp_path / "pendulum.dyn"
+    problem.write_text(PENDULUM, encoding="utf-8")
+    given = ["--set", "m=1", "--set", "g=9.81"]
+    assert main(["eigenvalues", str(problem), "up", *given, "--set", "l=-2"]) == EXIT_INPUT
+    assert "pendulum.dyn:1:17: error: --set l: l is declared > 0 but is given -2" \
+        in capsys.readouterr().err
+    assert main(["eigenvalues", str(problem), "up", *given, "--sweep", "l=-1:1:3"]) \
+        == EXIT_INPUT
+    assert "--sweep l: l is declared > 0 but the sweep reaches -1" in capsys.readouterr().err

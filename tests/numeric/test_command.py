@@ -41,6 +41,7 @@ def test_stop_when(tmp_path, capsys):
     (["--init", "theta=(1"], "--init theta"),
     ([], "the parameters m, l, g, K_T have no values"),
     (VALUES, "the initial state lacks theta, theta'"),
+    (["--set", "m=-1"], "--set m: m is declared > 0 but is given -1"),
 ])
 def test_bad_values_exit_2_with_a_message(argv, message, capsys):
     assert main(["simulate", str(LEVER), *argv]) == EXIT_INPUT
