@@ -58,7 +58,7 @@ _TERMINAL_NAMES = {
 _CLAUSE_WORDS = {"'in'", "'at'", "'via'", "'from'", "'where'", "'origin'", "'speeds'"}
 
 
-def _describe_terminals(names, expression_only: bool = False) -> str:
+def _describe_terminals(names, expression_only: bool = False) -> str | None:
     parser = _lark()
     words = set()
     for name in names:
@@ -78,6 +78,8 @@ def _describe_terminals(names, expression_only: bool = False) -> str:
         words -= keywords
         words.add("a statement (" + ", ".join(KEYWORDS) + ")")
     ordered = sorted(words)
+    if not ordered:               # lark names nothing (a comparison where none may be)
+        return None
     return ordered[0] if len(ordered) == 1 else "one of " + ", ".join(ordered)
 
 
@@ -610,6 +612,10 @@ def _syntax_diagnostic(exc: UnexpectedInput, chunk: _Chunk, source: Source,
         hint = None
         if token.type in ("NAME", "NUMBER", "PRIMED_NAME", "LPAR") and "STAR" in expected:
             hint = "an operator is missing here: write a*b for a product"
+        elif token.type == "RELOP" and "RELOP" not in expected:
+            hint = ("a comparison belongs in a condition: cases(a if x < 0, b otherwise), "
+                    "a solve's where; an event (--stop-when) is an expression that crosses "
+                    "zero, x - 1 for x = 1")
         elif token.type == "COMMA" and "RPAR" in expected:
             hint = ("parentheses group one expression: write a vector with unit vectors "
                     "(3*N.x + 4*N.y), or in an answer as its components in brackets, "

@@ -215,6 +215,16 @@ def test_parse_expression_rejects_trailing_text_and_statements():
         parse_expression("")
 
 
+@pytest.mark.parametrize("text", ["theta < 1", "x == 1"])
+def test_a_comparison_outside_a_condition_says_where_comparisons_belong(text):
+    """(the message ended "expected one of " with nothing after it)"""
+    with pytest.raises(DslSyntaxError) as info:
+        parse_expression(text, "--stop-when")
+    (problem,) = info.value.diagnostics
+    assert problem.expected is None and "one of" not in str(info.value)
+    assert problem.hint.startswith("a comparison belongs in a condition: cases(")
+
+
 def test_node_spans_of_an_expression():
     node = parse_expression("a + sin(b)")
     assert (node.span.column, node.span.end_column) == (1, 11)
