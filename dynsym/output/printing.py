@@ -30,7 +30,7 @@ from sympy.core.sorting import default_sort_key
 from sympy.printing.conventions import split_super_sub
 from sympy.printing.latex import LatexPrinter, greek_letters_set, other_symbols, \
     tex_greek_dictionary
-from sympy.printing.precedence import precedence
+from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
 from ..model.symbols import is_time_function, order_of
@@ -171,6 +171,12 @@ def sympy_text(expr, printer: SympyText | None = None) -> str:
     return (printer or SympyText()).doprint(sp.sympify(expr))
 
 
+def _reciprocal(expr) -> sp.Expr | None:
+    """The denominator of ``expr`` when its numerator is 1 (``1/(l*x)``), else ``None``."""
+    numerator, denominator = sp.fraction(expr)
+    return denominator if numerator == 1 and denominator != 1 else None
+
+
 class TextPrinter(Remembered, TermOrder, StrPrinter):
     """``str`` with coordinates as names, rates with primes and ``^`` for powers."""
 
@@ -182,6 +188,9 @@ class TextPrinter(Remembered, TermOrder, StrPrinter):
         decimal = terminating_decimal(coeff) if coeff.is_Rational else None
         if decimal is None or rest == 1:
             return super()._print_Mul(expr)
+        below = _reciprocal(rest)
+        if below is not None:            # 9.81/l, not 9.81*1/l
+            return f"{decimal}/{self.parenthesize(below, PRECEDENCE['Mul'])}"
         return f"{decimal}*{self.parenthesize(rest, precedence(expr), strict=True)}"
 
     def _print_Function(self, expr):
@@ -269,6 +278,9 @@ class DotLatexPrinter(Remembered, TermOrder, LatexPrinter):
         if decimal is None or rest == 1:
             return super()._print_Mul(expr)
         sign = "- " if decimal.startswith("-") else ""
+        below = _reciprocal(rest)
+        if below is not None:            # \frac{9.81}{l}, not 9.81 \frac{1}{l}
+            return rf"{sign}\frac{{{decimal.lstrip('-')}}}{{{self._print(below)}}}"
         return f"{sign}{decimal.lstrip('-')} {self.parenthesize(rest, precedence(expr), strict=True)}"
 
     def _print_Symbol(self, expr, style: str = "plain") -> str:

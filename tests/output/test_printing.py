@@ -27,6 +27,9 @@ l = constant("l")
     (sp.Rational(161, 5), "32.2"),
     (sp.Rational(727, 5000000), "0.0001454"),
     (sp.Integer(1) / 3, "1/3"),
+    # a decimal over a denominator (it printed 9.81*1/(l*(x + 1)))
+    (sp.Rational(981, 100) / (l * (x + 1)), "9.81/(l*(x + 1))"),
+    (-sp.Rational(981, 100) / l ** 2, "-9.81/l^2"),
     (sp.Function("f")(l), "f(l)"),                       # not a function of time
     (sp.Derivative(sp.Function("g")(l), l), "Derivative(g(l), l)"),
 ])
@@ -41,6 +44,7 @@ def test_text(expr, expected):
     (D(th, 3), r"\dddot{\theta}"),
     (D(th, 4), r"\ddddot{\theta}"),
     (D(th, 5), r"\theta^{(5)}"),
+    (sp.Rational(981, 100) / (l * x), r"\frac{9.81}{l x}"),
     (D(x) ** 2, r"\dot{x}^{2}"),
     (th ** 2, r"\theta^{2}"),
     (coordinate("q_A"), r"q_{A}"),
