@@ -22,14 +22,32 @@ import numpy as np
 from ..streams import binary_target, is_stdio
 
 
-def plot_sweep(sweep, path, title: str | None = None, limit: float = 10.0) -> Path:
+def vertical_limit(eigen) -> float:
+    """The half-height of the figure: every real and imaginary part of the eigenvalues
+    (finite ones) fits, with a margin; 1 when all are zero.
+
+    Examples
+    --------
+    >>> vertical_limit(np.array([[49 + 0j, -49 + 0j], [33j, -33j]]))
+    51.45
+    """
+    eigen = np.asarray(eigen)
+    parts = np.abs(np.concatenate([eigen.real.ravel(), eigen.imag.ravel()]))
+    parts = parts[np.isfinite(parts)]
+    largest = parts.max(initial=0.0)
+    return round(1.05 * float(largest), 12) if largest > 0 else 1.0
+
+
+def plot_sweep(sweep, path, title: str | None = None, limit: float | None = None) -> Path:
     """Write the figure to ``path`` (PNG, or any format matplotlib knows by the suffix;
     ``-``: a PNG on standard output).
 
     Real parts are drawn as dots, the imaginary parts (plotted where nonzero) as a lighter
     line of dots; the stable ranges are shaded and the crossings marked. ``limit`` clips
-    the vertical axis to ``[-limit, limit]``.
+    the vertical axis to ``[-limit, limit]``; by default every part fits
+    (:func:`vertical_limit`).
     """
+    limit = vertical_limit(sweep.eigenvalues) if limit is None else limit
     from matplotlib.figure import Figure       # no pyplot: no global backend state
 
     figure = Figure(figsize=(7, 5), dpi=120)

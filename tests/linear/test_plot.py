@@ -23,3 +23,12 @@ def test_png_with_shaded_stable_range(tmp_path):
     columns = np.flatnonzero(greenish)
     assert columns.size > 300
     assert columns.min() > 840 * 0.2
+
+
+def test_the_vertical_axis_holds_every_eigenvalue():
+    """A gyroscope's eigenvalues reach +-49 over the sweep: the axis was clipped to +-10,
+    which left half of the figure empty."""
+    from dynsym.linear.plot import vertical_limit
+    eigen = np.array([[49 + 0j, -49 + 0j], [0.5 + 33j, 0.5 - 33j], [np.nan, 1]])
+    assert 49 < vertical_limit(eigen) < 55
+    assert vertical_limit(np.zeros((3, 2), complex)) == 1.0
