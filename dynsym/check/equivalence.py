@@ -36,7 +36,7 @@ import sympy as sp
 
 from ..model.symbols import freeze, t
 from ..expr.simplify import tidy
-from .sampling import draw
+from .sampling import draw, signed
 
 
 #: Digits of the numbers the expressions are evaluated with.
@@ -188,14 +188,24 @@ def same_set(answer: tuple, expected: tuple, tolerance: Tolerance = Tolerance())
     return Decision(False, "undecided")
 
 
+def _constant_rounds(symbols, tolerance: Tolerance, count: int = 2):
+    """``count`` random sets of values of the constants, each followed by its mirror, the
+    signed constants negated: every signed constant is tried with both signs (with two
+    random sets alone, ``abs(w)*w`` passed for ``w^2`` whenever both drew ``w > 0``)."""
+    for constants in islice(points(symbols, Tolerance(seed=tolerance.seed + 1)), count):
+        yield constants
+        mirror = {s: -v if signed(s) else v for s, v in constants.items()}
+        if mirror != constants:
+            yield mirror
+
+
 def _ratios(a, b, state, tolerance: Tolerance):
     """``a / b`` at up to ``tolerance.samples`` random states where ``b`` is defined and
-    nonzero, the constants fixed (one set per round, two rounds); ``None`` when ``a`` is
-    undefined at one of them."""
+    nonzero, the constants fixed (one set per round, :func:`_constant_rounds`); ``None``
+    when ``a`` is undefined at one of them."""
     symbols = a.free_symbols | b.free_symbols
     rounds = []
-    constant_points = points(symbols - state, Tolerance(seed=tolerance.seed + 1))
-    for constants in islice(constant_points, 2):
+    for constants in _constant_rounds(symbols - state, tolerance):
         found = []
         for point in points(symbols & state, tolerance, constants):
             y = value_at(b, point)

@@ -45,8 +45,13 @@ def draw(symbol: sp.Symbol, rng: random.Random) -> sp.Rational:
     size = 10 ** rng.uniform(-DECADES, DECADES) if rng.random() < LOGARITHMIC else \
         rng.uniform(low, high)
     magnitude = sp.Rational(round(size * 10**PLACES), 10**PLACES)
-    signed = not (symbol.is_positive or symbol.is_nonnegative or symbol == t)
-    return -magnitude if signed and rng.random() < 0.5 else magnitude
+    return -magnitude if signed(symbol) and rng.random() < 0.5 else magnitude
 
 
-__all__ = ["draw"]
+def signed(symbol: sp.Symbol) -> bool:
+    """Whether ``symbol`` is drawn with both signs (it is not declared positive or
+    nonnegative, and it is not the time)."""
+    return not (symbol.is_positive or symbol.is_nonnegative or symbol == t)
+
+
+__all__ = ["draw", "signed"]

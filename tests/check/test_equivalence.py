@@ -1,3 +1,4 @@
+import pytest
 import sympy as sp
 
 from dynsym.check.equivalence import (Decision, Tolerance, constant_ratio, same,
@@ -93,3 +94,14 @@ def test_magnitudes_beyond_one_are_sampled():
 def test_the_catalogue_sign_conventions_still_hold():
     t = sp.Symbol("t", nonnegative=True)           # time keeps its sign
     assert same(sp.sqrt(t**2), t).equal
+
+
+@pytest.mark.parametrize("name", ["w", "Omega", "a", "b", "c", "k"])
+def test_an_equation_that_holds_for_one_sign_of_a_constant_only_is_wrong(name):
+    """|w| w is w^2 only for w > 0: the constants were drawn twice, and the answer passed
+    whenever both draws were positive (a pendulum on a turning shaft, Omega)."""
+    w = sp.Symbol(name, real=True)
+    row = derivative(th, 2) + w ** 2 * sp.sin(th) * sp.cos(th)
+    assert same_equation(derivative(th, 2) + sp.Abs(w) * w * sp.sin(th) * sp.cos(th),
+                         row).equal is False
+    assert same_equation(2 * row, row).equal
