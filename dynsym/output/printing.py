@@ -264,7 +264,10 @@ _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 
 class DotLatexPrinter(Remembered, TermOrder, LatexPrinter):
-    """LaTeX with dot notation for time derivatives of coordinates."""
+    """LaTeX with dot notation for time derivatives of coordinates; the imaginary unit
+    upright, ``\\mathrm{i}`` (an italic ``i`` is a name), which reads back as ``I``."""
+
+    _default_settings = {**LatexPrinter._default_settings, "imaginary_unit": "ri"}
 
     def _print_Rational(self, expr):
         decimal = terminating_decimal(expr)

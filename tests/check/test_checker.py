@@ -246,15 +246,18 @@ def test_eigenvalues_are_compared_in_any_order(text, correct):
 
 
 def test_printed_complex_eigenvalues_read_back_as_a_right_answer():
-    """An oscillator's eigenvalues print as I*sqrt(k)/sqrt(m): the printed text is a right
-    answer (the imaginary unit I was an unknown name to the answer reader)."""
+    """An oscillator's eigenvalues print as I*sqrt(k)/sqrt(m) and \\frac{\\mathrm{i} ...: the
+    printed text and LaTeX are right answers (the imaginary unit was an unknown name to
+    the answer readers, I in text, i in LaTeX)."""
     import dynsym
     from dynsym.check.reference import reference
-    from dynsym.output.printing import text
+    from dynsym.output.printing import latex, text
     ref = reference(dynsym.parse("constants m > 0, k > 0\ncoordinates x\nframe N\npoint O\n"
                                  "point P = O + x*N.x\nparticle P, mass m\nspring P, O: k\n"
                                  "instant S: x = 0\nfind lam = eigenvalues(S)\n"))
     printed = "[" + ", ".join(text(v) for v in ref["lam"].values) + "]"
-    assert "I*" in printed
-    (verdict,) = check(ref, parse_answers(_sheet({"lam": printed})), isolate=False).results
-    assert verdict.correct, verdict.feedback
+    typeset = r"\left[" + ", ".join(latex(v) for v in ref["lam"].values) + r"\right]"
+    assert "I*" in printed and r"\mathrm{i}" in typeset      # LaTeX's i is upright
+    for answer in (printed, typeset):
+        (verdict,) = check(ref, parse_answers(_sheet({"lam": answer})), isolate=False).results
+        assert verdict.correct, (answer, verdict.feedback)
