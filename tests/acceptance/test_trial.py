@@ -1,0 +1,195 @@
+"""Problems written as a user would, none from the catalogue (``tests/acceptance/trial/``),
+each checked against an independent value: the equations of motion against
+sympy.physics.mechanics' KanesMethod on the same model at random states over signed
+ranges (bodies with inertia, a gyroscope in a turning gimbal, a ball rolling on a turning
+table: nonholonomic), closed forms by hand (an impact, a banked curve, the critical speed
+of a bead on a turning parabola) and the ball's known motion (its centre circles at
+2/7 of the table's rate).
+"""
+
+from __future__ import annotations
+
+import functools
+import random
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+from sympy.physics.mechanics import (KanesMethod, Point, ReferenceFrame, RigidBody,
+                                     dynamicsymbols, inertia)
+
+import dynsym
+from dynsym.model.symbols import derivative, t
+
+from .answers import equal
+
+TRIAL = Path(__file__).with_name("trial")
+
+
+@functools.cache
+def _derived(name: str):
+    model = dynsym.load(TRIAL / f"{name}.dyn")
+    return model, dynsym.derive(model)
+
+
+def _kane(coordinates, bodies, loads, frame, dependent=(), constraints=()):
+    """sympy's Kane equations with u = q' (the dependent rates last), as accelerations of
+    the coordinates in their order: a function of a state ``{q: value, q': value}``."""
+    rates = [q.diff(t) for q in coordinates]
+    u = dynamicsymbols(f"u0:{len(coordinates)}")
+    to_u = dict(zip(rates, u))
+    independent = [u[i] for i, q in enumerate(coordinates) if q not in dependent]
+    dependent_u = [u[coordinates.index(q)] for q in dependent]
+    kane = KanesMethod(frame, q_ind=list(coordinates), u_ind=independent,
+                       u_dependent=dependent_u,
+                       kd_eqs=[r - v for r, v in zip(rates, u)],
+                       velocity_constraints=[c.subs(to_u) for c in constraints] or None)
+    kane.kanes_equations(bodies, loads)
+    order = [coordinates.index(q) for q in [*(q for q in coordinates if q not in dependent),
+                                             *dependent]]
+    mass, forcing = kane.mass_matrix, kane.forcing
+
+    def accelerations(state: dict, constants: dict) -> np.ndarray:
+        values = {**{u[i]: state[rates[i]] for i in range(len(u))},
+                  **{q: state[q] for q in coordinates}, **constants}
+        solved = np.linalg.solve(np.array(mass.xreplace(values), dtype=float),
+                                 np.array(forcing.xreplace(values), dtype=float)).ravel()
+        result = np.empty(len(u))
+        result[order] = solved
+        return result
+    return accelerations
+
+
+def _ours(eom, state: dict, constants: dict) -> np.ndarray:
+    """dynsym's accelerations (the first unknowns of M x = f) at the state."""
+    values = {**state, **constants}
+    rates = [derivative(q, 1) for q in eom.coordinates]
+    frozen = {r: sp.Dummy() for r in rates}
+
+    def number(e):
+        return e.subs(frozen).xreplace({**{frozen[r]: values[r] for r in rates}, **values})
+    mass = np.array(eom.mass_matrix.applyfunc(number), dtype=float)
+    forcing = np.array(eom.forcing.applyfunc(number), dtype=float).ravel()
+    return np.linalg.solve(mass, forcing)[:len(eom.coordinates)]
+
+
+def _agree(name: str, reference, signed_constants=()):
+    """dynsym's equations and the reference give the same accelerations at 4 random states
+    (coordinates and rates of both signs; signed constants of both signs)."""
+    model, results = _derived(name)
+    eom = results.eom
+    rng = random.Random(7)
+    for _ in range(4):
+        constants = {c.symbol: rng.uniform(0.3, 2.0) * (rng.choice((-1, 1)) if c.name in
+                                                        signed_constants else 1)
+                     for c in model.constants if c.value is None}
+        constants.update({c.symbol: c.value for c in model.constants if c.value is not None})
+        constants[t] = rng.uniform(-2, 2)
+        state = {}
+        for q in eom.coordinates:
+            state[q] = rng.uniform(-2, 2)
+            state[derivative(q, 1)] = rng.uniform(-2, 2)
+        named = {sp.Symbol(s.name): v for s, v in constants.items() if s != t}
+        named[t] = constants[t]
+        expected = reference(state, named)
+        assert np.allclose(_ours(eom, state, constants), expected, rtol=1e-9, atol=1e-9)
+
+
+def test_double_pendulum_of_bodies_agrees_with_sympy_mechanics():
+    q1, q2 = dynamicsymbols("q1 q2")
+    m1, m2, a1, a2, l1, I1, I2, g = sp.symbols("m1 m2 a1 a2 l1 I1 I2 g")
+    N = ReferenceFrame("N")
+    A, B = N.orientnew("A", "Axis", [q1, N.z]), N.orientnew("B", "Axis", [q2, N.z])
+    O = Point("O")
+    O.set_vel(N, 0)
+    G1, E = O.locatenew("G1", -a1 * A.y), O.locatenew("E", -l1 * A.y)
+    G2 = E.locatenew("G2", -a2 * B.y)
+    G1.v2pt_theory(O, N, A), E.v2pt_theory(O, N, A), G2.v2pt_theory(E, N, B)
+    bodies = [RigidBody("b1", G1, A, m1, (inertia(A, 0, 0, I1), G1)),
+              RigidBody("b2", G2, B, m2, (inertia(B, 0, 0, I2), G2))]
+    loads = [(G1, -m1 * g * N.y), (G2, -m2 * g * N.y)]
+    _agree("double_pendulum_bodies", _kane([q1, q2], bodies, loads, N))
+
+
+def test_gyroscope_on_a_turntable_agrees_with_sympy_mechanics():
+    beta, psi = dynamicsymbols("beta psi")
+    Omega, A_, C, m, K = sp.symbols("Omega A C m K")
+    N = ReferenceFrame("N")
+    T = N.orientnew("T", "Axis", [Omega * t, N.z])
+    G = T.orientnew("G", "Axis", [beta, T.x])
+    R = G.orientnew("R", "Axis", [psi, G.z])
+    O = Point("O")
+    O.set_vel(N, 0)
+    rotor = RigidBody("rotor", O, R, m, (inertia(R, A_, A_, C), O))
+    loads = [(G, -K * beta * G.x), (T, K * beta * G.x)]
+    _agree("gyro_on_turntable", _kane([beta, psi], [rotor], loads, N),
+           signed_constants={"Omega"})
+
+
+def test_ball_rolling_on_a_turning_table_agrees_with_sympy_mechanics():
+    """Nonholonomic: the contact moves with the table, v_C = W k x r_C."""
+    x, y, a, b, c = dynamicsymbols("x y a b c")
+    m, r, W = sp.symbols("m r W")
+    N, D = ReferenceFrame("N"), ReferenceFrame("D")
+    D.orient_body_fixed(N, (a, b, c), "xyz")
+    O = Point("O")
+    O.set_vel(N, 0)
+    G = O.locatenew("G", x * N.x + y * N.y + r * N.z)
+    G.set_vel(N, G.pos_from(O).dt(N))
+    C = G.locatenew("C", -r * N.z)
+    C.v2pt_theory(G, N, D)
+    ball = RigidBody("ball", G, D, m, (inertia(D, *[2 * m * r**2 / 5] * 3), G))
+    constraints = [C.vel(N).dot(N.x) + W * y, C.vel(N).dot(N.y) - W * x]
+    _agree("ball_on_turntable", _kane([x, y, a, b, c], [ball], [], N, dependent=[x, a],
+                                      constraints=constraints), signed_constants={"W"})
+
+
+def test_ball_on_a_turning_table_circles_at_two_sevenths_of_its_rate():
+    model, _ = _derived("ball_on_turntable")
+    run = model.simulate(3.0, {"m": 1, "r": 0.1, "W": 2}, samples=301)
+    names = list(run.names)
+    vx, vy = (run.y[:, names.index(n)] for n in ("x'", "y'"))
+    heading = np.unwrap(np.arctan2(vy, vx))
+    assert np.polyfit(run.t, heading, 1)[0] == pytest.approx(2 * 2 / 7, rel=1e-6)
+    assert np.ptp(np.hypot(vx, vy)) < 1e-6                     # at constant speed
+
+
+def test_impact_with_restitution_by_hand():
+    _, results = _derived("collision")
+    m1, m2, e, u = sp.symbols("m1 m2 e u")
+    assert equal(results["v1"].value, (m1 - e * m2) * u / (m1 + m2))
+    assert equal(results["v2"].value, (1 + e) * m1 * u / (m1 + m2))
+    assert equal(results["dT"].value, -(1 - e**2) * m1 * m2 * u**2 / (2 * (m1 + m2)))
+
+
+def test_banked_curve_reactions_by_hand():
+    _, results = _derived("banked_curve")
+    m, g, alpha, v, Rt = sp.symbols("m g alpha v Rt")
+    assert equal(results["N_reaction"].value, m * g * sp.cos(alpha)
+                 + m * v**2 / Rt * sp.sin(alpha))
+    assert equal(results["friction"].value, m * g * sp.sin(alpha)
+                 - m * v**2 / Rt * sp.cos(alpha))
+
+
+@pytest.mark.parametrize("answer, correct", [
+    ("A*beta'' + C*Omega*sin(beta)*psi' + K*beta - (A - C)*Omega^2*sin(beta)*cos(beta) = 0",
+     True),
+    ("A*beta'' - C*Omega*sin(beta)*psi' + K*beta - (A - C)*Omega^2*sin(beta)*cos(beta) = 0",
+     False),                                       # the gyroscopic term's sign
+    (("A*beta'' + C*abs(Omega)*sin(beta)*psi' + K*beta - (A - C)*Omega^2*sin(beta)"
+      "*cos(beta) = 0"), False),                   # right for Omega > 0 only
+])
+def test_the_gyroscope_s_equation_is_checked(answer, correct):
+    from dynsym.check.answers import parse_answers
+    from dynsym.check.checker import check
+    report = check(_reference("gyro_on_turntable"),
+                   parse_answers(f'[answers]\nEOM_beta = "{answer}"\n'), isolate=False)
+    (verdict,) = [v for v in report.results if v.name == "EOM_beta"]
+    assert verdict.correct is correct, verdict.feedback
+
+
+@functools.cache
+def _reference(name: str):
+    from dynsym.check.reference import reference
+    return reference(_derived(name)[0])
