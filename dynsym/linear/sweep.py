@@ -64,11 +64,10 @@ def status(eigenvalues) -> str:
     eigenvalues = np.asarray(eigenvalues, dtype=complex)
     if not eigenvalues.size:
         return "neutral"
-    above = margin(eigenvalues)
-    if above > 0:
+    if margin(eigenvalues) > 0:
         return "unstable"
-    scale = max(1.0, float(np.abs(eigenvalues).max(initial=0.0)))
-    return "stable" if above < -NEUTRAL * scale else "neutral"
+    scale = max(1.0, float(np.abs(eigenvalues).max(initial=0.0)))   # as margin's zero
+    return "stable" if eigenvalues.real.max() < -NEUTRAL * scale else "neutral"
 
 
 @dataclass(frozen=True)

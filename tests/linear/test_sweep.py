@@ -63,5 +63,8 @@ def test_never_stable():
 def test_status_and_margin():
     assert status([-1 + 2j, -1 - 2j]) == "stable"
     assert status([0, -1]) == "neutral"
+    # a sleeping top above its critical spin: every real part zero to rounding (it said
+    # "stable": the zero tolerance was subtracted twice)
+    assert status([-8.9e-16 + 14.27j, -8.9e-16 - 14.27j, -8.9e-16 + 5.7j]) == "neutral"
     assert status([1e-3, -1]) == "unstable"
     assert margin([1e-3]) == pytest.approx(1e-3)
