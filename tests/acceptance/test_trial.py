@@ -193,3 +193,22 @@ def test_the_gyroscope_s_equation_is_checked(answer, correct):
 def _reference(name: str):
     from dynsym.check.reference import reference
     return reference(_derived(name)[0])
+
+
+def test_a_sleeping_top_is_steady_above_its_critical_spin():
+    """Upright and spinning at w3 (Euler angles xyz): steady above
+    C w3 = sqrt(4 (A + m h^2) m g h), the one crossing of a sweep; neutral there (a
+    conservative system's eigenvalues are imaginary)."""
+    from dynsym.linear.sweep import ParameterStudy
+    model, _ = _derived("sleeping_top")
+    given = {"m": 1.0, "h": 0.1, "A": 0.002, "C": 0.004}
+    values = {**dict(model.instant("sleeping").values),
+              **{model.constant(k).symbol: v for k, v in given.items()}}
+    study = ParameterStudy(model, values, model.constant("w3").symbol)
+    sweep = study.sweep(np.linspace(40, 70, 7))
+    (crossing,) = sweep.crossings
+    m, h, A, C, g = (*given.values(), 9.81)
+    assert crossing.value == pytest.approx(np.sqrt(4 * (A + m * h**2) * m * g * h) / C,
+                                           rel=1e-7)
+    assert crossing.oscillatory and crossing.stabilizing
+    assert sweep.statuses[-1] == "neutral"
