@@ -49,20 +49,36 @@ def _undefined(expr) -> bool:
     return any(expr.has(u) for u in _UNDEFINED)
 
 
+def _digits(expr) -> int:
+    """How many digits the rational numbers of ``expr`` are written with."""
+    return sum(len(str(abs(n.p))) + (len(str(n.q)) if n.q != 1 else 0)
+               for n in expr.atoms(sp.Rational))
+
+
 class _Finisher:
-    """Evaluate an expression at a find's instant, then simplify."""
+    """Evaluate an expression at a find's instant, then simplify. Where a constant's
+    given value is a decimal (``g = 9.81``), the expression is also simplified before the
+    value is put in, and that form kept when its numbers are shorter: ``L*m*(... +
+    29.43*sin(theta))/6`` rather than ``L*m*(... + 2943*sin(theta))/600``."""
 
     def __init__(self, model: Model, values: dict, simplify: bool):
         self.model, self.values, self.simplify = model, values, simplify
+        self.decimals = any(sp.sympify(v).is_Rational and not sp.sympify(v).is_Integer
+                            for v in model.given_values.values())
 
     def __call__(self, expr, span):
         given = self.model.given_values
         try:
             result = at_instant(expr, self.values, given)
+            if self.simplify and self.decimals:
+                early = at_instant(tidy(at_instant(expr, self.values)), {}, given)
         except PowerTooLarge as exc:
             raise LimitError(Diagnostic(str(exc), span)) from None
         if self.simplify:
             result = tidy(result)
+            if self.decimals and _digits(early) < _digits(result) \
+                    and not _undefined(early):
+                result = early
         if _undefined(result):           # e.g. 0/0 that cancels before substitution
             result = at_instant(tidy(expr), self.values, given)
         if _undefined(result):
