@@ -48,9 +48,8 @@ RELATIONS = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge, "==": sp.Eq, "!="
 
 BUILTIN_NAMES = {"t": "time", "pi": "the number pi", "oo": "infinity"}
 
-#: The imaginary unit's name, as results print it (complex eigenvalues): a name like the
-#: builtins, but not reserved, so a problem may still call a constant (an inertia) ``I``,
-#: which then wins.
+#: The imaginary unit's name in answers, as results print it (complex eigenvalues): not
+#: reserved, so a problem may still call a constant (an inertia) ``I``, which then wins.
 IMAGINARY_UNIT = "I"
 
 
@@ -73,12 +72,17 @@ class Evaluator:
         The functions calls may name: name -> entry with ``signatures`` (overloads
         ``(argument kinds, result kind)``), ``impl(kinematics, args)`` and ``doc``. The
         DSL's table is :data:`dynsym.queries.functions.FUNCTIONS`; by default none.
+    imaginary : bool
+        Read the undeclared name :data:`IMAGINARY_UNIT` as the imaginary unit (answers,
+        which may be printed complex results); in a problem file it stays an unknown name
+        (a typo for ``I1``).
     """
 
     def __init__(self, model: Model, *, compute: bool = True, local_frames=(),
                  limits: Limits = DEFAULT_LIMITS, declared_later=None, instants=None,
-                 functions=None):
+                 functions=None, imaginary: bool = False):
         self.model = model
+        self.imaginary = imaginary
         self.functions = functions or {}
         self.instants = instants or {}
         self.compute = compute
@@ -162,7 +166,7 @@ class Evaluator:
         if kind == "instant":
             current = self.instants.get(name) or self.model.instant(name)
             return Value(Kind.INSTANT, dict(current.values))
-        if name == IMAGINARY_UNIT:       # only where nothing is declared by that name
+        if self.imaginary and name == IMAGINARY_UNIT:     # nothing declared by that name
             return Value(Kind.SCALAR, sp.I)
         if name in self.functions:
             self.fail(node, f"'{name}' is a function", hint=f"call it: {name}(...)")

@@ -294,11 +294,18 @@ def test_powers_inside_cases_keep_their_limit():
         evaluator(_model()).scalar(parse_expression("cases(2^(10^6) if k < 0, 1 otherwise)"))
 
 
-def test_the_imaginary_unit_is_I_unless_a_name_I_is_declared(model):
+def test_answers_read_I_as_the_imaginary_unit_unless_a_name_I_is_declared(model):
     """Complex eigenvalues print with I (I*sqrt(k)/sqrt(m)); the answer reader did not
-    know it. A declared I (a constant, or the fixture's instant) keeps its meaning."""
+    know it. A declared I (a constant, or the fixture's instant) keeps its meaning; in a
+    problem file an undeclared I stays an unknown name (a typo for I1 must not become
+    the imaginary unit)."""
     free = dynsym.parse("constants k > 0\nframe N")
-    assert scalar(free, "I*sqrt(k)") == sp.I * sp.sqrt(constant("k", "positive"))
-    assert ev(model, "I").kind is Kind.INSTANT
+    answers = Evaluator(free, functions=FUNCTIONS, imaginary=True)
+    assert answers.scalar(parse_expression("I*sqrt(k)")) == \
+        sp.I * sp.sqrt(constant("k", "positive"))
+    with pytest.raises(ModelError, match="unknown name 'I'"):
+        scalar(free, "I")
+    assert evaluator(model, imaginary=True).evaluate(parse_expression("I")).kind \
+        is Kind.INSTANT
     inertia = dynsym.parse("constants I\nframe N")
-    assert scalar(inertia, "I") == constant("I")
+    assert Evaluator(inertia, imaginary=True).scalar(parse_expression("I")) == constant("I")
