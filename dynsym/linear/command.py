@@ -29,7 +29,6 @@ import numpy as np
 from ..build.source import load
 from ..errors import Diagnostic, ModelError
 from ..eom.reduction import linear_model
-from ..model.symbols import broken_sign
 from .report import complex_text, scale_of, table, to_dict
 from .sweep import ParameterStudy, status
 
@@ -102,14 +101,10 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
     if grid.name not in constants:
         raise ModelError(Diagnostic(f"'{grid.name}' is not a constant of the model",
                                     expected="one of " + ", ".join(constants)))
-    broken = [(v, r) for v in (grid.start, grid.stop)
-              if (r := broken_sign(constants[grid.name], v))]
-    if broken:
-        (value, relation), *_ = broken
-        raise ModelError(Diagnostic(f"--sweep {grid.name}: {grid.name} is declared {relation} "
-                                    f"but the sweep reaches {value:g}",
-                                    model.constant(grid.name).span,
-                                    hint="sweep over values with the declared sign"))
+    from ..numeric.options import range_sign_problems
+    problems = range_sign_problems(model, "--sweep", grid.name, (grid.start, grid.stop))
+    if problems:
+        raise ModelError(problems)
     result = ParameterStudy(model, values, constants[grid.name], at.span).sweep(grid.values)
     if plot is not None:
         from .plot import plot_sweep

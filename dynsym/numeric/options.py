@@ -87,6 +87,24 @@ def _set(model: Model, text: str, options: dict) -> None:
                                          "l): give a value with it"))
 
 
+def range_sign_problems(model: Model, option: str, name: str, ends) -> list:
+    """The problems of a range of the constant ``name`` (``--sweep``, a study's
+    ``--set``) whose ``ends`` break its declared sign, at its declaration.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse("constants l > 0\\nframe N")
+    >>> [d.message for d in range_sign_problems(m, "--sweep", "l", (-1.0, 2.0))]
+    ['--sweep l: l is declared > 0 but the range reaches -1']
+    """
+    constant = model.constant(name)
+    return [Diagnostic(f"{option} {name}: {name} is declared {relation} but the range "
+                       f"reaches {value:g}", constant.span,
+                       hint="give a range with the declared sign")
+            for value in ends if (relation := broken_sign(constant.symbol, value))][:1]
+
+
 def _init(model: Model, text: str, options: dict) -> None:
     name, value = _split("--init", text)
     base = name.rstrip("'")

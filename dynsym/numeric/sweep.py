@@ -216,7 +216,7 @@ def prepare(data: bytes, name: str, spec: Spec) -> Study:
     import sympy as sp
 
     from ..build.source import parse, source_text
-    from .options import expression, simulation_options
+    from .options import expression, range_sign_problems, simulation_options
     from .rhs import make_rhs
 
     model = parse(source_text(name, data), name)
@@ -226,6 +226,10 @@ def prepare(data: bytes, name: str, spec: Spec) -> Study:
     if unknown:
         raise ModelError(Diagnostic(f"--set {', '.join(unknown)}: not a constant of {name}",
                                     expected="one of " + ", ".join(sorted(constants))))
+    signs = [d for r in spec.ranges
+             for d in range_sign_problems(model, "--set", r.name, (r.start, r.stop))]
+    if signs:
+        raise ModelError(signs)
     records = {f"r{j}": expression(model, "--record", t) for j, t in enumerate(spec.records)}
     rhs = make_rhs(model, backend="c", events=[e.expr for e in options.events],
                    expressions=records)

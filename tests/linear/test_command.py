@@ -193,4 +193,4 @@ def test_values_against_a_declared_sign_are_refused(tmp_path, capsys):
         in capsys.readouterr().err
     assert main(["eigenvalues", str(problem), "up", *given, "--sweep", "l=-1:1:3"]) \
         == EXIT_INPUT
-    assert "--sweep l: l is declared > 0 but the sweep reaches -1" in capsys.readouterr().err
+    assert "--sweep l: l is declared > 0 but the range reaches -1" in capsys.readouterr().err

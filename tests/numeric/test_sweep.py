@@ -79,6 +79,11 @@ def test_bad_studies_are_refused_before_running():
         run_study(OSCILLATOR, "osc.dyn", Spec((Range.parse("kk=1:2:2"),)))
     with pytest.raises(ValueError, match="NAME=START:STOP:COUNT"):
         Range.parse("k=1:2")
+    # a range through values against the declared sign (k > 0) ran every row
+    signed = oscillator("m = 1, k > 0, c = 0", "initial x = 1, x' = 0\n").encode()
+    with pytest.raises(DynsymError, match="--set k: k is declared > 0 but the range "
+                                          "reaches -1"):
+        run_study(signed, "osc.dyn", Spec((Range.parse("k=-1:1:3"),)))
 
 
 def test_the_command_writes_parquet_and_csv(tmp_path, capsys):
