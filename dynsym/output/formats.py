@@ -93,8 +93,12 @@ def _eom_text(eom, units=()) -> str:
     """Every equation of :meth:`~dynsym.eom.equations.EquationsOfMotion.equations`,
     ``sum_j M_ij x_j = f_i`` in the DSL's syntax, numbered ``eom_1``, ... (the names to
     answer them by) and labelled by its coordinate or as a constraint."""
-    names = ", ".join(str(q.func) for q in eom.coordinates)
-    header = f"[eom] {eom.method}: M q'' = f, q = ({names})"
+    if eom.speeds:                  # declared speeds: the unknowns are their rates
+        names = ", ".join(text(u) for u in eom.speeds)
+        header = f"[eom] {eom.method}: M u' = f, u = ({names})"
+    else:
+        names = ", ".join(str(q.func) for q in eom.coordinates)
+        header = f"[eom] {eom.method}: M q'' = f, q = ({names})"
     if eom.multipliers:
         header += f", multipliers {', '.join(text(m) for m in eom.multipliers)}"
     if units:

@@ -85,3 +85,13 @@ def test_json_report_is_the_results_dict(results):
     first = json.loads(report)["finds"][0]
     assert first == {"query": "vel(P, N)", "frame": "A",
                      "components": ["0", "l*Derivative(theta(t), t)", "0"]}
+
+
+def test_the_equations_header_names_declared_speeds_as_the_unknowns():
+    """Euler's equations in the speeds w1, w2, w3: the header said M q'' = f, q = (a, b,
+    c) above rows in w1', w2', w3'."""
+    model = dynsym.parse("constants A > 0, B > 0, C > 0\ncoordinates a, b, c\nframe N\n"
+                         "frame D = euler(N, xyz, a, b, c) speeds w1, w2, w3\npoint O\n"
+                         "body s: frame D, center O, mass 1, inertia A, B, C\neom kane")
+    header = text_report(dynsym.derive(model)).splitlines()[0]
+    assert header == "[eom] kane: M u' = f, u = (w1, w2, w3)"
