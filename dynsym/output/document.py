@@ -34,7 +34,7 @@ import sympy as sp
 from ..expr.simplify import tidy
 from .derivation import heading, step_rows
 from .latex import escape_text, vector
-from .printing import latex
+from .printing import latex, text
 from .result_latex import eom_rows, find_rows, solve_rows
 from .statement import statement, student_source
 
@@ -274,13 +274,14 @@ def document(model, results, source: str = "", fmt: str = "latex") -> str:
         for item in results.items:
             parts += _result_parts(writer, item)
     if results.eom is not None:
-        names = ", ".join(str(q.func) for q in results.eom.coordinates)
+        eom = results.eom
+        unknowns = (f"the speeds {', '.join(text(u) for u in eom.speeds)}" if eom.speeds
+                    else f"the coordinates {', '.join(str(q.func) for q in eom.coordinates)}")
         parts.append(writer.section("Equations of motion"))
         if results.eom_derivation is not None:
             parts += _steps_parts(writer, results.eom_derivation.steps)
-        parts += [writer.paragraph(_capital(METHOD_NAMES.get(results.eom.method,
-                                                             results.eom.method))
-                                   + f", in the coordinates {names}:"),
+        parts += [writer.paragraph(_capital(METHOD_NAMES.get(eom.method, eom.method))
+                                   + f", in {unknowns}:"),
                   writer.math(eom_rows(results.eom))]
     parts.append(writer.end())
     return "\n".join(parts)

@@ -58,6 +58,16 @@ def test_the_document_reads_like_a_worked_solution(slider):
     assert text.rstrip().endswith(r"\end{document}")
 
 
+def test_equations_in_declared_speeds_say_so():
+    """(the document said "in the coordinates a, b, c" above equations in w1', ...)"""
+    source = ("constants A > 0, B > 0, C > 0\ncoordinates a, b, c\nframe N\n"
+              "frame D = euler(N, xyz, a, b, c) speeds w1, w2, w3\npoint O\n"
+              "body s: frame D, center O, mass 1, inertia A, B, C\neom kane")
+    model = dynsym.parse(source)
+    assert "Kane's equations, in the speeds w1, w2, w3:" in \
+        document(model, dynsym.derive(model), source)
+
+
 def test_markdown_has_the_same_content_with_dollar_math(slider):
     text = document(*slider, SOURCE, "markdown")
     assert text.startswith("# A slider on a turning rod\n")
