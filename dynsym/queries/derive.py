@@ -49,36 +49,33 @@ def _undefined(expr) -> bool:
     return any(expr.has(u) for u in _UNDEFINED)
 
 
-def _digits(expr) -> int:
-    """How many digits the rational numbers of ``expr`` are written with."""
-    return sum(len(str(abs(n.p))) + (len(str(n.q)) if n.q != 1 else 0)
-               for n in expr.atoms(sp.Rational))
+def _decimal(value) -> bool:
+    """A number that is not an integer (``9.81`` is the rational ``981/100``)."""
+    value = sp.sympify(value)
+    return value.is_Rational and not value.is_Integer
 
 
 class _Finisher:
-    """Evaluate an expression at a find's instant, then simplify. Where a constant's
-    given value is a decimal (``g = 9.81``), the expression is also simplified before the
-    value is put in, and that form kept when its numbers are shorter: ``L*m*(... +
-    29.43*sin(theta))/6`` rather than ``L*m*(... + 2943*sin(theta))/600``."""
+    """Evaluate an expression at a find's instant, then simplify. A constant whose given
+    value is a decimal (``g = 9.81``) is put in after simplification, so that its value does
+    not scale every coefficient: ``L*m*(... + 29.43*sin(theta))/6`` rather than ``L*m*(...
+    + 2943*sin(theta))/600`` (the others before, as they may simplify the expression)."""
 
     def __init__(self, model: Model, values: dict, simplify: bool):
         self.model, self.values, self.simplify = model, values, simplify
-        self.decimals = any(sp.sympify(v).is_Rational and not sp.sympify(v).is_Integer
-                            for v in model.given_values.values())
+        given = model.given_values
+        self.late = {k: v for k, v in given.items() if simplify and _decimal(v)}
+        self.early = {k: v for k, v in given.items() if k not in self.late}
 
     def __call__(self, expr, span):
         given = self.model.given_values
         try:
-            result = at_instant(expr, self.values, given)
-            if self.simplify and self.decimals:
-                early = at_instant(tidy(at_instant(expr, self.values)), {}, given)
+            result = at_instant(expr, self.values, self.early)
+            if self.simplify:
+                result = tidy(result)
+            result = at_instant(result, {}, self.late)
         except PowerTooLarge as exc:
             raise LimitError(Diagnostic(str(exc), span)) from None
-        if self.simplify:
-            result = tidy(result)
-            if self.decimals and _digits(early) < _digits(result) \
-                    and not _undefined(early):
-                result = early
         if _undefined(result):           # e.g. 0/0 that cancels before substitution
             result = at_instant(tidy(expr), self.values, given)
         if _undefined(result):
