@@ -22,8 +22,8 @@ from pathlib import Path
 from ..choices import RegistryNames, add_choice
 from ..streams import binary_target, is_stdio, name_of, read_bytes
 from . import prepared
-from .motion import BALANCES
-from .stepper import Settings
+from .motion import BALANCES, quadrature_error
+from .stepper import DOPRI_STATUS, Settings
 
 BAR_WIDTH = 40
 #: How make_rhs's warning ends when it falls back from C (said in one line here instead).
@@ -51,9 +51,15 @@ def summary(trajectory, setup: float, output: float) -> str:
     steps = "" if trajectory.steps is None else f"{trajectory.steps} steps, "
     lines = [f"t = 0 .. {trajectory.t[-1]:g}: {trajectory.message}; {steps}"
              f"{trajectory.nfev} right-hand side evaluations"]
+    lines += _stalled_at_rest(trajectory)
     title, reason = BALANCES.get(trajectory.balance, (None, None))
     if title and trajectory.balance_error is not None:
         lines.append(f"{title}: {trajectory.balance_error:.3g} ({reason})")
+        quadrature = _quadrature(trajectory)
+        if quadrature is not None and quadrature >= QUADRATURE_SHARE * trajectory.balance_error:
+            lines.append(f"  most of it is the power's integral over the {len(trajectory.t)} "
+                         f"output samples (its error about {quadrature:.2g}), not the motion: "
+                         "more --samples make it smaller")
     elif reason:
         lines.append(reason)
     if trajectory.constraint_error is not None:
@@ -64,6 +70,44 @@ def summary(trajectory, setup: float, output: float) -> str:
     return "\n".join(lines)
 
 
+#: Where the stepper stalls, a rate this small relative to its largest along the motion
+#: counts as zero.
+AT_REST = 1e-6
+
+
+def _stalled_at_rest(trajectory) -> list:
+    """Where the stepper stalled (too many steps, a step too small) with a rate at zero,
+    the line that says so and what to do: a force switching with the rate's sign (Coulomb
+    friction) chatters where the motion should stick."""
+    if trajectory.success or trajectory.message not in (DOPRI_STATUS[-1], DOPRI_STATUS[-2]):
+        return []
+    names = list(trajectory.names)
+    half = len(names) // 2
+    rows = [list(row) for row in trajectory.y]
+    resting = [(name, rows[-1][half + i]) for i, name in enumerate(names[half:])
+               if abs(rows[-1][half + i]) <= AT_REST * max(abs(r[half + i]) for r in rows)]
+    if not resting:
+        return []
+    name, value = resting[0]
+    return [f"  {name} is {value:.2g} there: a force that switches with the sign of a rate "
+            f"(Coulomb friction, sign({name})) chatters where the motion should stick; "
+            f"smooth it (tanh({name}/0.001) for sign({name})) or stop there "
+            f"(--stop-when \"{name}\")"]
+
+
+#: A power balance's residual is said to be its quadrature's when that error is at least
+#: this share of it.
+QUADRATURE_SHARE = 0.5
+
+
+def _quadrature(trajectory) -> float | None:
+    """The error of the power balance's integral over the output samples
+    (:func:`~dynsym.numeric.motion.quadrature_error`), ``None`` for other balances."""
+    if not trajectory.balance or not trajectory.balance.startswith("power"):
+        return None
+    return quadrature_error(trajectory.t, trajectory.outputs)
+
+
 def summary_dict(trajectory, setup: float, output: float) -> dict:
     """:func:`summary` as data (``--format json``): the same facts, numbers unrounded."""
     title, reason = BALANCES.get(trajectory.balance, (None, None))
@@ -72,6 +116,7 @@ def summary_dict(trajectory, setup: float, output: float) -> dict:
             "nfev": trajectory.nfev, "balance": trajectory.balance or None,
             "balance_title": title, "balance_reason": reason,
             "balance_error": trajectory.balance_error,
+            "balance_quadrature_error": _quadrature(trajectory),
             "constraint_error": trajectory.constraint_error,
             "events": [{"label": label, "t": float(when)}
                        for label, when, _ in trajectory.events],

@@ -1,4 +1,4 @@
-"""The operating point: dependent coordinates by Newton's method, dependent speeds and
+"""The operating point: dependent coordinates from the constraints, dependent speeds and
 accelerations from the constraints, the constraint forces, and the bad instants."""
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ def bicycle():
     return problem("benchmark_bicycle.dyn")
 
 
-def test_dependent_coordinate_by_newton():
+def test_dependent_coordinate_from_the_constraint():
     point = _point(parse(RAIL), "valley")
     assert point.dependent_coordinates == (1,)
     assert point.q == pytest.approx([-math.pi / 6, -0.2])       # y = h sin(k x)
@@ -64,10 +64,19 @@ def test_a_constant_without_value(bicycle):
     assert "v" in str(info.value)
 
 
-def test_singular_newton_start():
-    """Newton's method from y = 0 meets a singular Jacobian of x^2 + y^2 = l^2."""
-    with pytest.raises(ModelError, match="cannot be solved for y"):
-        _point(parse(CARTESIAN_PENDULUM), "swinging")
+def test_both_sides_of_the_circle_are_listed_to_choose_from():
+    """x^2 + y^2 = l^2 at x = 0.3 allows y = +-sqrt(0.7^2 - 0.3^2): both are named at the
+    instant's line, none is taken (Newton's method from y = 0 took neither: a singular
+    Jacobian there)."""
+    model = parse(CARTESIAN_PENDULUM)
+    with pytest.raises(ModelError) as info:
+        _point(model, "swinging")
+    problem, = info.value.diagnostics
+    y = math.sqrt(0.7**2 - 0.3**2)
+    assert problem.message == ("the operating point leaves out y: the configuration "
+                               f"constraints allow y = {-y:.6g} or y = {y:.6g}")
+    assert problem.span == model.instant("swinging").span
+    assert problem.hint == f"choose one, e.g. y = {-y:.12g} at the instant"
 
 
 @pytest.mark.parametrize("instant, message", [
@@ -96,3 +105,34 @@ def test_every_problem_of_an_instant_at_once_each_at_its_line():
     assert problems[0][1].endswith(": m, g") and problems[1][1].endswith(": k, a")
     assert "rate y' is not real" in problems[2][1]
     assert "leaves out 2 coordinate(s) (x, y)" in problems[3][1]
+
+
+#: A conical pendulum: the azimuth phi enters no equation, only its rate does.
+CONICAL = """constants m = 1, l = 1, g = 9.81, th0 = 0.6
+coordinates theta, phi
+frame N
+frame A = rotate(N, z, phi)
+frame B = rotate(A, y, theta)
+point O
+point P = O - l*B.z
+particle P, mass m
+gravity -g*N.z
+eom kane
+instant steady: theta = th0, phi' = sqrt(g/(l*cos(th0))), theta' = 0
+"""
+
+
+def test_a_coordinate_no_equation_depends_on_may_be_left_out():
+    """Its value changes nothing: the steady cone's small oscillations have
+    w^2 = Omega^2 (1 + 3 cos^2 theta0), Omega^2 = g / (l cos theta0) (it was refused as
+    'leaves out 1 coordinate')."""
+    from dynsym.eom.reduction import linear_model
+
+    model = parse(CONICAL)
+    system = ConstrainedSystem.of(model)
+    assert [str(system.state.q[i]) for i in system.ignorable] == ["phi"]
+    linear = linear_model(model, dict(model.instant("steady").values), system)
+    omega2 = 9.81 / math.cos(0.6) * (1 + 3 * math.cos(0.6) ** 2)
+    frequencies = sorted(abs(e.imag) for e in linear.eigenvalues())
+    assert frequencies[-1] == pytest.approx(math.sqrt(omega2), rel=1e-9)
+    assert max(abs(e.real) for e in linear.eigenvalues()) < 1e-9
