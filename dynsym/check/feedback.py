@@ -88,14 +88,19 @@ def _listed(terms, back) -> str:
     return ", ".join(text(term.xreplace(back)) for term in terms)
 
 
-def terms(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
-    """Compare the additive terms of both (expanded): missing, extra or changed terms,
-    when at least one term agrees."""
-    bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
-    if any(sp.count_ops(e) > MAX_TERM_OPS for e in bundle):
-        return None
-    given, wanted = ([t for t in sp.Add.make_args(sp.expand(e)) if t != 0] for e in bundle)
-    quick = Tolerance(tolerance.rtol, 3, tolerance.seed)
+def _without_sine_squares(expr):
+    """``expr`` with every ``sin(x)^2`` written ``1 - cos(x)^2``: one form for terms that
+    the identity relates (``C - C sin^2`` is ``C cos^2``)."""
+    return expr.replace(lambda e: e.is_Pow and isinstance(e.base, sp.sin) and e.exp.is_Integer
+                        and e.exp > 1 and e.exp % 2 == 0,
+                        lambda e: (1 - sp.cos(e.base.args[0]) ** 2) ** (e.exp // 2))
+
+
+def _differing(answer, expected, quick: Tolerance) -> tuple:
+    """The terms of ``answer`` and of ``expected`` (expanded) that no term of the other
+    equals, and how many terms ``answer`` has."""
+    given, wanted = ([t for t in sp.Add.make_args(sp.expand(e)) if t != 0]
+                     for e in (answer, expected))
     extra = []
     for term in given:
         match = next((w for w in wanted if same(term, w, quick).equal), None)
@@ -103,8 +108,23 @@ def terms(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
             extra.append(term)
         else:
             wanted.remove(match)
-    missing = wanted
-    nothing_agrees = len(given) == len(extra) and bundle[0] != 0
+    return wanted, extra, len(given)
+
+
+def terms(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
+    """Compare the additive terms of both (expanded): missing, extra or changed terms,
+    when at least one term agrees; where that leaves more than two, also with every
+    ``sin^2`` written ``1 - cos^2`` in both, which is kept when it leaves fewer."""
+    bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
+    if any(sp.count_ops(e) > MAX_TERM_OPS for e in bundle):
+        return None
+    quick = Tolerance(tolerance.rtol, 3, tolerance.seed)
+    missing, extra, count = _differing(*bundle, quick)
+    if len(missing) + len(extra) > 2:
+        rewritten = _differing(*(_without_sine_squares(e) for e in bundle), quick)
+        if len(rewritten[0]) + len(rewritten[1]) < len(missing) + len(extra):
+            missing, extra, count = rewritten
+    nothing_agrees = count == len(extra) and bundle[0] != 0
     if nothing_agrees or not (missing or extra) \
             or len(missing) + len(extra) > MAX_LISTED_TERMS:
         return None

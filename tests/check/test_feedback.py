@@ -38,6 +38,18 @@ def test_terms_are_compared_one_by_one(answer, message):
     assert message in terms(answer, exact)
 
 
+def test_terms_related_by_sin_squared_plus_cos_squared_are_matched():
+    """A top's p_psi = (A sin^2 + C cos^2) psi' + C cos phi', expected as expanded,
+    A sin^2 psi' - C sin^2 psi' + C psi' + ...: a wrong sign of C cos^2 psi' was reported
+    as two missing terms and an extra one."""
+    A, C = sp.symbols("A C", positive=True)
+    psi, phi = derivative(coordinate("psi"), 1), derivative(coordinate("phi"), 1)
+    s2 = sp.sin(th) ** 2
+    expected = A * s2 * psi - C * s2 * psi + C * sp.cos(th) * phi + C * psi
+    answer = A * s2 * psi + C * sp.cos(th) * (phi - sp.cos(th) * psi)
+    assert terms(answer, expected) == "the sign of the term C*cos(theta)^2*psi' is wrong"
+
+
 def test_unrelated_answers_get_no_term_feedback():
     assert terms(sp.exp(th), exact) is None
     assert scalar_feedback(sp.exp(th), exact) == "not equal to the expected result"
