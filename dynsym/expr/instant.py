@@ -42,6 +42,22 @@ def at_instant(expr, values: dict, given: dict | None = None) -> sp.Expr:
     return expr
 
 
+def split_decimals(given: dict) -> tuple[dict, dict]:
+    """The given values ``(others, decimals)``: a decimal (``g = 9.81``, the rational
+    ``981/100``) is put in after simplification, so that it does not scale every
+    coefficient of a result (``.../600``); the others before, as they may simplify it.
+
+    Examples
+    --------
+    >>> g, n = sp.symbols("g n")
+    >>> split_decimals({g: sp.Rational(981, 100), n: 2})
+    ({n: 2}, {g: 981/100})
+    """
+    decimals = {k: v for k, v in given.items()
+                if sp.sympify(v).is_Rational and not sp.sympify(v).is_Integer}
+    return {k: v for k, v in given.items() if k not in decimals}, decimals
+
+
 class PowerTooLarge(ValueError):
     """Substituting the values would build an astronomically large number."""
 

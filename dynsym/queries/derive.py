@@ -35,7 +35,7 @@ from ..dsl.nodes import Name, unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step
-from ..expr.instant import PowerTooLarge, at_instant
+from ..expr.instant import PowerTooLarge, at_instant, split_decimals
 from .dimensions import declared, eom_units, value_units
 from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
@@ -49,12 +49,6 @@ def _undefined(expr) -> bool:
     return any(expr.has(u) for u in _UNDEFINED)
 
 
-def _decimal(value) -> bool:
-    """A number that is not an integer (``9.81`` is the rational ``981/100``)."""
-    value = sp.sympify(value)
-    return value.is_Rational and not value.is_Integer
-
-
 class _Finisher:
     """Evaluate an expression at a find's instant, then simplify. A constant whose given
     value is a decimal (``g = 9.81``) is put in after simplification, so that its value does
@@ -63,9 +57,8 @@ class _Finisher:
 
     def __init__(self, model: Model, values: dict, simplify: bool):
         self.model, self.values, self.simplify = model, values, simplify
-        given = model.given_values
-        self.late = {k: v for k, v in given.items() if simplify and _decimal(v)}
-        self.early = {k: v for k, v in given.items() if k not in self.late}
+        self.early, self.late = split_decimals(model.given_values) if simplify else \
+            (model.given_values, {})
 
     def __call__(self, expr, span):
         given = self.model.given_values
