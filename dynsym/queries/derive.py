@@ -2,7 +2,8 @@
 
 A ``find`` is evaluated symbolically, expressed in its frame's basis, evaluated at its
 instant (values of the named instant, as extended by earlier ``solve`` statements, then the
-inline ``at`` values, then the constants' given values) and simplified. A ``solve`` adds its
+inline ``at`` values, then the constants' given values) and simplified; a decimal given
+value (``g = 9.81``) is put in after simplification. A ``solve`` adds its
 solution to its instant for the statements after it.
 
 Examples
