@@ -101,6 +101,10 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
     if grid.name not in constants:
         raise ModelError(Diagnostic(f"'{grid.name}' is not a constant of the model",
                                     expected="one of " + ", ".join(constants)))
+    from ..numeric.options import range_sign_problems
+    problems = range_sign_problems(model, "--sweep", grid.name, (grid.start, grid.stop))
+    if problems:
+        raise ModelError(problems)
     result = ParameterStudy(model, values, constants[grid.name], at.span).sweep(grid.values)
     if plot is not None:
         from .plot import plot_sweep

@@ -2,7 +2,8 @@
 
 A ``find`` is evaluated symbolically, expressed in its frame's basis, evaluated at its
 instant (values of the named instant, as extended by earlier ``solve`` statements, then the
-inline ``at`` values, then the constants' given values) and simplified. A ``solve`` adds its
+inline ``at`` values, then the constants' given values) and simplified; a decimal given
+value (``g = 9.81``) is put in after simplification. A ``solve`` adds its
 solution to its instant for the statements after it.
 
 Examples
@@ -35,7 +36,7 @@ from ..dsl.nodes import Name, unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
 from ..trace.substitution import substitution_step
-from ..expr.instant import PowerTooLarge, at_instant
+from ..expr.instant import PowerTooLarge, at_instant, split_decimals
 from .dimensions import declared, eom_units, value_units
 from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
@@ -50,19 +51,25 @@ def _undefined(expr) -> bool:
 
 
 class _Finisher:
-    """Evaluate an expression at a find's instant, then simplify."""
+    """Evaluate an expression at a find's instant, then simplify. A constant whose given
+    value is a decimal (``g = 9.81``) is put in after simplification, so that its value does
+    not scale every coefficient: ``L*m*(... + 29.43*sin(theta))/6`` rather than ``L*m*(...
+    + 2943*sin(theta))/600`` (the others before, as they may simplify the expression)."""
 
     def __init__(self, model: Model, values: dict, simplify: bool):
         self.model, self.values, self.simplify = model, values, simplify
+        self.early, self.late = split_decimals(model.given_values) if simplify else \
+            (model.given_values, {})
 
     def __call__(self, expr, span):
         given = self.model.given_values
         try:
-            result = at_instant(expr, self.values, given)
+            result = at_instant(expr, self.values, self.early)
+            if self.simplify:
+                result = tidy(result)
+            result = at_instant(result, {}, self.late)
         except PowerTooLarge as exc:
             raise LimitError(Diagnostic(str(exc), span)) from None
-        if self.simplify:
-            result = tidy(result)
         if _undefined(result):           # e.g. 0/0 that cancels before substitution
             result = at_instant(tidy(expr), self.values, given)
         if _undefined(result):
