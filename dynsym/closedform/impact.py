@@ -44,6 +44,7 @@ from ..model.model import Instant, Model
 from ..model.symbols import derivative
 from ..model.vector import AXES, Vector
 from ..expr.instant import at_instant
+from ..expr.simplify import tidy
 from ..expr.values import Answer
 from .answer import step, term
 
@@ -117,11 +118,11 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
     if len(solved) != 1 or any(u not in solved[0] for u in u_plus):
         _fail("the impulse-momentum equations of the impact have no unique solution",
               impact.span, hint="a point of the impact may carry no mass")
-    after = {r: sp.simplify(solved[0][u]) for r, u in zip(rates, u_plus)}
-    impulses = sp.ImmutableMatrix([sp.simplify(solved[0][L]) for L in impulse])
+    after = {r: tidy(solved[0][u]) for r, u in zip(rates, u_plus)}
+    impulses = sp.ImmutableMatrix([tidy(solved[0][L]) for L in impulse])
     u_after = sp.ImmutableMatrix([after[r] for r in rates])
     steps = (step("impulse-momentum: M (u+ - u-) = J^T Lambda", r"M\,(u^+ - u^-)",
-                  sp.ImmutableMatrix(J.T * impulses),
+                  sp.ImmutableMatrix(J.T * impulses).applyfunc(tidy),
                   (term("mass matrix", "M", sp.ImmutableMatrix(mass)),
                    term("rows of the contact directions", "J", sp.ImmutableMatrix(J)),
                    term("rates before the impact", "u^-", sp.ImmutableMatrix(u_minus), "u-")),

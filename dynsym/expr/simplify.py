@@ -78,13 +78,46 @@ def _candidates(expr):
 
 def tidy(expr) -> sp.Expr:
     """A simplified form of ``expr``: the shortest of a few standard forms (expanded and
-    trig-simplified, with common factors pulled out, or ``simplify``'s)."""
+    trig-simplified, with common factors pulled out, or ``simplify``'s), its sums' signs
+    and numbers in textbook form where that is no longer (:func:`_signs_and_numbers`).
+
+    Examples
+    --------
+    >>> M, m, c, e, v = sp.symbols("M m c e v")
+    >>> tidy(4*c/(-4*M - m)), tidy(M*m*v*(-e - 1)/(M + 4*m))
+    (-4*c/(4*M + m), -M*m*v*(e + 1)/(M + 4*m))
+    >>> tidy(sp.Rational(2943, 100)*m/(4*M + m))
+    2943*m/(100*(4*M + m))
+    """
     expr = sp.sympify(expr)
     if expr.is_Number:
         return expr
     frozen, back = freeze(expr)
     best = min(_candidates(frozen), key=sp.count_ops)
-    return best.xreplace(back)
+    return min(_signs_and_numbers(best), key=sp.count_ops).xreplace(back)
+
+
+def _signs_and_numbers(expr):
+    """``expr`` with each sum that is a factor of a product (or a power of one in it) in
+    textbook form, then ``expr`` itself (the first of equally short forms is taken)."""
+    yield expr.replace(lambda e: isinstance(e, sp.Mul), _normal_factors)
+    yield expr
+
+
+def _normal_factors(product: sp.Mul) -> sp.Expr:
+    """``product`` with the common number and the sign of each sum among its factors (or
+    raised to an integer power) taken out: ``4 c/(-4 M - m)`` is ``-4 c/(4 M + m)``,
+    ``1/(400 M + 100 m)`` is ``1/(100 (4 M + m))``, ``(-e - 1) v`` is ``-(e + 1) v``."""
+    factors = []
+    for factor in product.args:
+        base, exp = factor.as_base_exp()
+        if isinstance(base, sp.Add) and exp.is_Integer:
+            content, primitive = base.as_content_primitive()
+            if primitive.could_extract_minus_sign():
+                content, primitive = -content, -primitive
+            factor = content ** exp * primitive ** exp
+        factors.append(factor)
+    return sp.Mul(*factors)
 
 
 # ---- equations of motion -------------------------------------------------------------------

@@ -155,3 +155,35 @@ def test_an_impact_result_keeps_its_steps():
     assert data["steps"][1]["terms"][0] == {"label": "coefficient of restitution", "kind":
                                             "coefficient of restitution", "symbol": "e",
                                             "formula": "e", "value": "0"}
+
+
+ROD_HIT = """constants m > 0, M > 0, L > 0, e, v
+coordinates x, xr, yr, phi
+frame N
+frame R = rotate(N, z, phi)
+point O
+point P = O + x*N.x
+point G = O + xr*N.x + yr*N.y
+point E = G - L/2*R.y
+particle P, mass m
+body rod: frame R, center G, mass M, inertia rod(L, y)
+instant before: x = 0, x' = v, xr = 0, yr = L/2, phi = 0, xr' = 0, yr' = 0, phi' = 0
+impact after at before: P, E, restitution e, along N.x
+"""
+
+
+def test_a_puck_hitting_a_free_rods_end_in_textbook_form():
+    """J = (1 + e) m v M / (M + 4 m): the rod's centre gets J/M and its spin 6 J/(M L).
+    The impulse printed as M*m*v*(-e - 1)/(M + 4*m) (its sign inside the sum)."""
+    results = dynsym.derive(dynsym.parse(ROD_HIT))
+    m, M, L, e, v = sp.symbols("m M L e v", positive=True)
+    impact = results.solutions[0]
+    after = {str(k.expr.func): val for k, val in impact.values if isinstance(k, sp.Derivative)}
+    J = (1 + e) * m * v * M / (M + 4 * m)
+    byname = {s.name: s for s in sp.Tuple(*after.values()).free_symbols}
+    mine = {k: val.xreplace({byname[n]: s for n, s in zip("m M L e v".split(), (m, M, L, e, v))
+                             if n in byname}) for k, val in after.items()}
+    assert sp.simplify(mine["xr"] - J / M) == 0 and sp.simplify(mine["phi"] - 6 * J / (M * L)) == 0
+    assert sp.simplify(mine["x"] - (v - J / m)) == 0
+    report = FORMATS["text"](results)
+    assert "(-e - 1)" not in report and "[[-M*m*v*(e + 1)/(M + 4*m)]]" in report
