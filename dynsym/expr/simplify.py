@@ -284,7 +284,14 @@ class Fourier:
             part, value = found
             (constant if part == 0 else key if part == 1 else trig).extend(value)
         trig.sort(key=lambda item: item[0])
-        return se.Mul(*constant), se.Mul(*key), tuple(pair for _, pair in trig)
+        return _product_of(constant), _product_of(key), tuple(pair for _, pair in trig)
+
+
+def _product_of(factors: list):
+    """``se.Mul(*factors)``, without building a product of one factor or of none."""
+    if len(factors) == 1:
+        return factors[0]
+    return se.Mul(*factors) if factors else _ONE
 
 
 def _factor(factor, varying: frozenset) -> tuple[int, list]:
@@ -334,12 +341,15 @@ def _factored(terms: list):
             if factor.is_Number:
                 if not factor.is_Rational:      # a float: no common number
                     return se.Add(*terms)
-                num, den = factor.get_num_den()
-                p, q = p * int(num), q * int(den)
-                continue
-            base, exp = (factor.base, factor.exp) if factor.is_Pow else (factor, se.Integer(1))
-            if exp.is_Integer and exp > 0:
-                mine[base] = int(exp)
+                if factor.is_Integer:
+                    p *= int(factor)
+                else:
+                    num, den = factor.get_num_den()
+                    p, q = p * int(num), q * int(den)
+            elif not factor.is_Pow:
+                mine[factor] = 1
+            elif factor.exp.is_Integer and int(factor.exp) > 0:
+                mine[factor.base] = int(factor.exp)
         g = math.gcd(p, q) * (-1 if q < 0 else 1)
         numbers.append((p // g, q // g))
         powers = mine if powers is None else {b: min(e, mine[b]) for b, e in powers.items()
@@ -350,7 +360,8 @@ def _factored(terms: list):
     common = se.Rational(sign * numerator, denominator) * se.Mul(*[b ** e for b, e in powers.items()])
     if common == _ONE:
         return se.Add(*terms)
-    return common * se.Add(*[t / common for t in terms])
+    inverse = _ONE / common        # (dividing each term by common would invert it each time)
+    return common * se.Add(*[t * inverse for t in terms])
 
 
 def expanded_terms(expr, _seen=None) -> int:
