@@ -20,7 +20,7 @@ import sympy as sp
 import symengine as se
 
 from ..errors import Diagnostic, ModelError
-from ..expr.simplify import collected
+from ..expr.collection import collected
 from ..model.model import Model
 from ..model.symbols import freeze, t
 from .state import State

@@ -34,7 +34,8 @@ from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
 from ..output.printing import SympyText, sympy_text, text
 from ..output.result_latex import eom_rows
-from ..expr.simplify import collected_entries, fits, textbook, tidy
+from ..expr.collection import collected_entries, fits, textbook
+from ..expr.simplify import tidy
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,7 @@ def _name(speed) -> str:
 
 
 def _textbook(matrix, label: Callable) -> tuple[sp.ImmutableMatrix, tuple]:
-    """Every entry in textbook form (:func:`~dynsym.expr.simplify.collected`), in
+    """Every entry in textbook form (:func:`~dynsym.expr.collection.collected`), in
     symengine straight from the derivation when the matrix is still there; and the labels
     (``label(i, j)``) of the entries left as derived (over the budget)."""
     if isinstance(matrix, Deferred) and matrix.varying:
@@ -125,7 +126,7 @@ class EquationsOfMotion:
         speeds have rows). :attr:`labels` names every row.
     as_derived : tuple
         After :meth:`simplified`, the entries left as derived because their expansion
-        exceeds the budget (:data:`~dynsym.expr.simplify.EXPANDED_TERMS`), labelled
+        exceeds the budget (:data:`~dynsym.expr.budget.EXPANDED_TERMS`), labelled
         ``"M[i,j]"`` and ``"f[i]"`` from 1.
 
     The matrices may be given :class:`Deferred`: they stay in the derivation's (fast)

@@ -39,7 +39,8 @@ from ..expr.instant import PowerTooLarge, at_instant
 from .dimensions import declared, eom_units, value_units
 from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
-from ..expr.simplify import textbook, tidy
+from ..expr.collection import textbook
+from ..expr.simplify import tidy
 from .solve import solve
 
 _UNDEFINED = (sp.zoo, sp.nan, sp.oo, -sp.oo)

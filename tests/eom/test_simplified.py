@@ -117,10 +117,10 @@ def test_simplification_is_bounded():
 
 def test_entries_over_the_budget_stay_as_derived_and_the_output_says_so(monkeypatch):
     from dynsym.output.formats import FORMATS
-    from dynsym.expr import simplify
+    from dynsym.expr import budget
     from dynsym.queries.results import Results
 
-    monkeypatch.setattr(simplify, "EXPANDED_TERMS", 2)     # the forcing's expand to 3 and 2
+    monkeypatch.setattr(budget, "EXPANDED_TERMS", 2)     # the forcing's expand to 3 and 2
     raw = derive_eom(dynsym.parse(pendulum_dsl(2)), "kane")
     eom = raw.simplified()
     assert eom.as_derived == ("f[1]",)

@@ -1,0 +1,54 @@
+"""How large an equation-of-motion entry may grow before the collection leaves it as
+derived: the terms its expansion would hold, counted without expanding it, and the
+harmonics writing a group's products of sines and cosines as sums would give.
+
+Examples
+--------
+>>> import symengine as se
+>>> x, y = se.symbols("x y")
+>>> within_budget((x + y)**3), expanded_terms((x + y)**3)
+(True, 4)
+"""
+
+from __future__ import annotations
+
+import math
+
+#: :func:`~dynsym.expr.collection.collected` leaves an entry as it is when its expansion
+#: would hold more terms.
+EXPANDED_TERMS = 20000
+#: ... and a group of its terms as it is when writing their products of sines and cosines
+#: as sums (a product of k of them is 2**(k - 1) harmonics) would give more.
+HARMONIC_TERMS = 2 ** 20
+
+
+def expanded_terms(expr, _seen=None) -> int:
+    """How many terms expanding ``expr`` (symengine) gives at most (none cancelling),
+    counted without expanding.
+
+    Examples
+    --------
+    >>> import symengine as se
+    >>> x, y = se.symbols("x y")
+    >>> expanded_terms((x + y + 1)**2 * (x - y) + se.sin(x + y))
+    13
+    """
+    seen = {} if _seen is None else _seen
+    if expr not in seen:
+        if expr.is_Add:
+            count = sum(expanded_terms(a, seen) for a in expr.args)
+        elif expr.is_Mul:
+            count = math.prod(expanded_terms(a, seen) for a in expr.args)
+        elif expr.is_Pow and expr.exp.is_Integer and expr.exp > 0:
+            k, n = expanded_terms(expr.base, seen), int(expr.exp)
+            count = math.comb(k + n - 1, n)
+        else:
+            count = 1
+        seen[expr] = count
+    return seen[expr]
+
+
+def within_budget(expr) -> bool:
+    """True when :func:`~dynsym.expr.collection.collected` simplifies ``expr``
+    (symengine): its expansion holds at most :data:`EXPANDED_TERMS` terms."""
+    return expanded_terms(expr) <= EXPANDED_TERMS

@@ -1,0 +1,144 @@
+"""Equations of motion in textbook form (:func:`collected`), by rules made for them, whose
+cost grows with the size of the expanded entry and no faster: the entry is expanded, its
+terms are grouped by the rates (and any other factor that is not a sine or cosine, such
+as ``1/cos(phi)``), each group's sines and cosines are written either as they are or as a
+sum of sines and cosines of sums and differences of the angles
+(``sin(a) sin(b) + cos(a) cos(b) = cos(a - b)``, ``sin(a)**2 + cos(a)**2 = 1``),
+whichever is shorter, and common factors (masses, lengths) are pulled out. An entry whose
+terms divide by sines and cosines of the angles (``tan``, ``1/cos``) is also written over
+their common denominator, cancelling each sine or cosine that divides the numerator
+exactly (``sin(q) tan(q) - 1/cos(q) = -cos(q)``: a removable singularity removed,
+:mod:`dynsym.expr.common_denominator`). It runs in symengine.
+
+Examples
+--------
+>>> import symengine as se
+>>> q1, q2, u, m = se.symbols("q1 q2 u m")
+>>> collected(m*u**2*(se.sin(q1)*se.sin(q2) + se.cos(q1)*se.cos(q2)), {q1, q2, u})
+m*u**2*cos(q1 - q2)
+"""
+
+from __future__ import annotations
+
+import symengine as se
+import sympy as sp
+
+from .budget import within_budget
+from .common_denominator import over_common_denominator
+from .factoring import expression, factored
+from .forms import forms, merged
+from .fourier import Fourier
+from ..model.symbols import freeze
+
+
+def collected(expr, varying, fourier: Fourier | None = None):
+    """An equation-of-motion entry (symengine) in textbook form, or ``expr`` itself when
+    its expansion exceeds :data:`~dynsym.expr.budget.EXPANDED_TERMS` terms.
+
+    ``varying`` is the set of the state's symbols (coordinates, rates); everything else is
+    a constant. The result is equal to ``expr`` for every state.
+
+    Examples
+    --------
+    >>> q1, q2, u, m, l = se.symbols("q1 q2 u m l")
+    >>> e = m*l*(se.sin(q1)*se.sin(q2) + se.cos(q1)*se.cos(q2))*u**2 + m*l*u**2*se.sin(q1)**2
+    >>> collected(e, {q1, q2, u})
+    l*m*u**2*(sin(q1)**2 + cos(q1 - q2))
+    """
+    return (_collected(expr, frozenset(varying), fourier or Fourier()) if within_budget(expr)
+            else expr)
+
+
+def collected_entries(exprs, varying) -> tuple[list, tuple]:
+    """Each of ``exprs`` (symengine) through :func:`collected`, sharing one :class:`Fourier`
+    cache, and the indices of those left as derived because they exceed the budget (each
+    entry's budget counted once).
+
+    Examples
+    --------
+    >>> q, u = se.symbols("q u")
+    >>> collected_entries([u*(se.sin(q)**2 + se.cos(q)**2), u], {q, u})
+    ([u, u], ())
+    """
+    fourier, entries, kept = Fourier(), [], []
+    varying = frozenset(varying)
+    done: dict = {}                  # each entry once (a mass matrix is symmetric)
+    for index, expr in enumerate(exprs):
+        if expr not in done:
+            done[expr] = _collected(expr, varying, fourier) if within_budget(expr) else None
+        if done[expr] is None:
+            entries.append(expr)
+            kept.append(index)
+        else:
+            entries.append(done[expr])
+    return entries, tuple(kept)
+
+
+def _collected(expr, varying, fourier: Fourier):
+    """:func:`collected` of an entry within the budget: of the entry as it is and, when
+    its terms divide by sines and cosines of angles, of the entry over their common
+    denominator (:func:`over_common_denominator`), the shorter."""
+    terms = se.Add.make_args(se.expand(expr))
+    groups = _groups(terms, varying, fourier)
+    found = _by_groups(groups, fourier)
+    if not any(fourier.sines_cosines(f, varying) for key in groups for f in se.Mul.make_args(key)):
+        return found                 # no key divides by a sine or cosine, or holds a tangent
+    combined = over_common_denominator(terms, varying, fourier)
+    if combined is None:
+        return found
+    other = _by_groups(_groups(se.Add.make_args(se.expand(combined)), varying, fourier), fourier)
+    return min((found, other), key=fourier.size)
+
+
+def _groups(terms, varying, fourier: Fourier) -> dict:
+    """An expanded entry's ``terms`` as ``{key: [(constant, trig), ...]}`` by
+    :meth:`~dynsym.expr.fourier.Fourier.split`."""
+    groups: dict = {}
+    for term in terms:
+        constant, key, trig = fourier.split(term, varying)
+        groups.setdefault(key, []).append((constant, trig))
+    return groups
+
+
+def _by_groups(groups: dict, fourier: Fourier):
+    """:func:`collected` of the sum of an expanded entry's terms in ``groups``
+    (:func:`_groups`), as they are."""
+    total = []
+    for key, items in groups.items():
+        classes: dict = {}
+        for c, trig in items:
+            classes.setdefault(tuple(sorted(str(arg) for _, arg in trig)), []).append((c, trig))
+        candidates = forms(items, fourier)
+        if len(classes) > 1:
+            by_class: dict = {}
+            for members in classes.values():
+                for m, c in min(forms(members, fourier), key=fourier.cost).items():
+                    by_class.setdefault(m, []).append(c)
+            candidates += (merged(by_class),)
+        total.append(key * expression(min(candidates, key=fourier.cost)))
+    return factored(total)
+
+
+def fits(expr) -> bool:
+    """True when :func:`textbook` simplifies the model expression ``expr`` (sympy): it is
+    within :func:`within_budget`."""
+    return within_budget(se.sympify(freeze(sp.sympify(expr))[0]))
+
+
+def textbook(expr) -> sp.Expr:
+    """A model expression (sympy, functions of time) through :func:`collected`.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> a, b = coordinate("a"), coordinate("b")
+    >>> m, l = sp.symbols("m l")
+    >>> textbook(m*l*(sp.sin(a)*sp.cos(b) - sp.cos(a)*sp.sin(b))*derivative(b, 1)**2 + m*l)
+    l*m*(sin(a(t) - b(t))*Derivative(b(t), t)**2 + 1)
+    """
+    frozen, back = freeze(sp.sympify(expr))
+    # plain names both ways: symengine keeps no assumptions and no dummies
+    plain = {d: sp.Symbol(f"_s{i}") for i, d in enumerate(sorted(frozen.free_symbols, key=str))}
+    state = {se.Symbol(plain[d].name) for d in back if d in plain}
+    result = sp.sympify(collected(se.sympify(frozen.xreplace(plain)), state))
+    return result.xreplace({s: d for d, s in plain.items()}).xreplace(back)

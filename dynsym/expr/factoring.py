@@ -1,0 +1,61 @@
+"""Common factors pulled out of sums: the greatest common divisor of the numbers and the
+powers every term holds (masses and lengths out of an entry of a mass matrix).
+
+Examples
+--------
+>>> import symengine as se
+>>> m, l, a, b = se.symbols("m l a b")
+>>> factored([2*m*l**2*a, 4*m*l*b]) == 2*l*m*(a*l + 2*b)
+True
+"""
+
+from __future__ import annotations
+
+import math
+
+import symengine as se
+
+_ZERO, _ONE = se.Integer(0), se.Integer(1)      # (comparing with them converts nothing)
+
+
+def expression(form: dict):
+    """A form as an expression, common factors pulled out of the coefficients and of the
+    whole."""
+    return factored([factored(list(se.Add.make_args(c))) * m for m, c in form.items()])
+
+
+def factored(terms: list):
+    """``sum(terms)`` as ``common * sum(terms / common)``: the common factor is the
+    greatest common divisor of the numbers' numerators over that of their denominators
+    (negative when every term is), times the powers every term holds."""
+    terms = [t for t in terms if t != _ZERO]
+    if len(terms) < 2:
+        return se.Add(*terms)
+    numbers, powers = [], None
+    for term in terms:
+        p, q, mine = 1, 1, {}
+        for factor in (term.args if term.is_Mul else (term,)):
+            if factor.is_Number:
+                if not factor.is_Rational:      # a float: no common number
+                    return se.Add(*terms)
+                if factor.is_Integer:
+                    p *= int(factor)
+                else:
+                    num, den = factor.get_num_den()
+                    p, q = p * int(num), q * int(den)
+            elif not factor.is_Pow:
+                mine[factor] = 1
+            elif factor.exp.is_Integer and int(factor.exp) > 0:
+                mine[factor.base] = int(factor.exp)
+        g = math.gcd(p, q) * (-1 if q < 0 else 1)
+        numbers.append((p // g, q // g))
+        powers = mine if powers is None else {b: min(e, mine[b]) for b, e in powers.items()
+                                              if b in mine}
+    numerator = math.gcd(*(p for p, _ in numbers))
+    denominator = math.gcd(*(q for _, q in numbers))
+    sign = -1 if all(p < 0 for p, _ in numbers) else 1
+    common = se.Rational(sign * numerator, denominator) * se.Mul(*[b ** e for b, e in powers.items()])
+    if common == _ONE:
+        return se.Add(*terms)
+    inverse = _ONE / common        # (dividing each term by common would invert it each time)
+    return common * se.Add(*[t * inverse for t in terms])

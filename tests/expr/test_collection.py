@@ -1,0 +1,108 @@
+"""The equations-of-motion collection: exact harmonics give the same forms as symengine,
+removable singularities are removed, the budgets hold."""
+
+import random
+
+import pytest
+import symengine as se
+
+from dynsym.expr import budget, collection
+from dynsym.expr.fourier import Fourier
+
+
+def _entry(rng, angles, rates, constants, terms=12):
+    total = se.Integer(0)
+    for _ in range(terms):
+        factor = rng.choice(constants) * rng.choice(rates) ** rng.randint(0, 2)
+        for _ in range(rng.randint(0, 4)):
+            a, b = rng.sample(angles, 2)
+            arg = rng.choice((a, a - b, a + 2 * b, -a))
+            factor *= rng.choice((se.sin, se.cos))(arg)
+        total += rng.choice((1, -2, se.Rational(1, 2))) * factor
+    return total
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_exact_harmonics_give_the_forms_symengine_gives(seed, monkeypatch):
+    rng = random.Random(seed)
+    angles = list(se.symbols("q1 q2 q3"))
+    rates = list(se.symbols("u1 u2"))
+    constants = list(se.symbols("m l k"))
+    varying = frozenset(angles + rates)
+    entries = [_entry(rng, angles, rates, constants) for _ in range(3)]
+    fast, _ = collection.collected_entries(entries, varying)
+    monkeypatch.setattr(Fourier, "exact", lambda self, items: None)
+    slow, _ = collection.collected_entries(entries, varying)
+    assert [str(e) for e in fast] == [str(e) for e in slow]
+    for entry, result in zip(entries, fast):
+        point = {s: rng.uniform(-3, 3) for s in varying | set(constants)}
+        assert float(entry.subs(point)) == pytest.approx(float(result.subs(point)), abs=1e-9)
+
+
+def test_an_argument_that_is_no_integer_combination_takes_symengines_path():
+    q, u, c = se.symbols("q u c")
+    fourier = Fourier()
+    assert fourier.exact([(u, ((se.sin, q / 2),))]) is None
+    assert fourier.exact([(u, ((se.sin, q + c * q),))]) is None
+    assert collection.collected(u * se.sin(q + 1) ** 2 + u * se.cos(q + 1) ** 2, {q, u}) == u
+
+
+def _divides_by_trig(expr) -> bool:
+    """True when a factor of a term of ``expr`` expanded is a negative power of a sine or
+    cosine, or a tangent, cotangent, secant or cosecant."""
+    for term in se.Add.make_args(se.expand(expr)):
+        for factor in (term.args if term.is_Mul else (term,)):
+            base, exp = factor.as_base_exp() if factor.is_Pow else (factor, 1)
+            if isinstance(base, (se.tan, se.cot, se.sec, se.csc)) or (
+                    isinstance(base, (se.sin, se.cos)) and exp < 0):
+                return True
+    return False
+
+
+_Q, _P, _U, _W, _K = se.symbols("q p u w k")
+REMOVABLE = [
+    _U * se.sin(_Q) * se.tan(_Q) - _U / se.cos(_Q),                       # -u cos(q)
+    _W - _U / se.sin(_Q) + _U * se.cos(_Q) * se.cot(_Q),                  # w - u sin(q)
+    _K * _U * (se.cos(_Q) ** 2 - 1) / se.sin(_Q) ** 2 + _U * se.csc(_Q) * se.sin(_Q),
+    (_U * se.sin(_Q) ** 2 - _U) * se.cos(_P) / se.cos(_Q) + _W * se.sec(_P) * se.cos(_P) ** 2,
+    _U * (se.sin(_Q) ** 3 - se.sin(_Q)) * se.sin(_P) / se.cos(_Q) ** 2
+    + _W * se.cot(_P) * se.tan(_P),
+]
+
+
+@pytest.mark.parametrize("expr", REMOVABLE, ids=str)
+def test_removable_singularities_are_removed(expr):
+    """Terms dividing by sines and cosines whose sum is regular are printed without the
+    division, and equal the entry at random signed states."""
+    varying = {_Q, _P, _U, _W}
+    result = collection.collected(expr, varying)
+    assert _divides_by_trig(expr) and not _divides_by_trig(result), result
+    rng = random.Random(5)
+    for _ in range(4):
+        point = {s: rng.choice((-1, 1)) * rng.uniform(0.2, 1.4) for s in varying | {_K}}
+        assert float(result.subs(point)) == pytest.approx(float(expr.subs(point)), rel=1e-12)
+
+
+def test_terms_over_a_common_denominator_that_does_not_cancel_are_combined():
+    """sin(q)**2/cos(q) + cos(q) = 1/cos(q) (the Chaplygin sleigh's Kane forcing)."""
+    expr = _U * se.sin(_Q) ** 2 / se.cos(_Q) + _U * se.cos(_Q)
+    assert collection.collected(expr, {_Q, _U}) == _U / se.cos(_Q)
+
+
+def test_a_singularity_that_is_not_removable_stays():
+    expr = _U * se.tan(_Q) + _U / se.cos(_Q)
+    result = collection.collected(expr, {_Q, _U})
+    assert _divides_by_trig(result)
+    point = {_Q: -0.7, _U: 1.3}
+    assert float(result.subs(point)) == pytest.approx(float(expr.subs(point)))
+
+
+def test_a_group_over_the_harmonic_budget_is_left_as_it_is(monkeypatch):
+    """Panda's closed form spent minutes writing products of 9 to 13 sines and cosines as
+    sums of harmonics (2**(k-1) each): over HARMONIC_TERMS a group keeps its products."""
+    q1, q2, u = se.symbols("q1 q2 u")
+    e = u ** 2 * (se.sin(q1) * se.sin(q2) + se.cos(q1) * se.cos(q2))
+    assert collection.collected(e, {q1, q2, u}) == u ** 2 * se.cos(q1 - q2)
+    monkeypatch.setattr(budget, "HARMONIC_TERMS", 3)
+    kept = collection.collected(e, {q1, q2, u})
+    assert se.expand(kept - e) == 0 and not kept.has(se.cos(q1 - q2))
