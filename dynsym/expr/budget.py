@@ -22,9 +22,9 @@ EXPANDED_TERMS = 20000
 HARMONIC_TERMS = 2 ** 20
 
 
-def expanded_terms(expr, _seen=None) -> int:
+def expanded_terms(expr, counted: dict | None = None) -> int:
     """How many terms expanding ``expr`` (symengine) gives at most (none cancelling),
-    counted without expanding.
+    counted without expanding (``counted``: the counts of subtrees so far, filled in).
 
     Examples
     --------
@@ -33,7 +33,7 @@ def expanded_terms(expr, _seen=None) -> int:
     >>> expanded_terms((x + y + 1)**2 * (x - y) + se.sin(x + y))
     13
     """
-    seen = {} if _seen is None else _seen
+    seen = {} if counted is None else counted
     if expr not in seen:
         if expr.is_Add:
             count = sum(expanded_terms(a, seen) for a in expr.args)
@@ -48,7 +48,8 @@ def expanded_terms(expr, _seen=None) -> int:
     return seen[expr]
 
 
-def within_budget(expr) -> bool:
+def within_budget(expr, counted: dict | None = None) -> bool:
     """True when :func:`~dynsym.expr.collection.collected` simplifies ``expr``
-    (symengine): its expansion holds at most :data:`EXPANDED_TERMS` terms."""
-    return expanded_terms(expr) <= EXPANDED_TERMS
+    (symengine): its expansion holds at most :data:`EXPANDED_TERMS` terms (``counted``:
+    the subtrees' counts so far, shared by the entries of one matrix)."""
+    return expanded_terms(expr, counted) <= EXPANDED_TERMS

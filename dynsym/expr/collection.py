@@ -63,9 +63,11 @@ def collected_entries(exprs, varying) -> tuple[list, tuple]:
     fourier, entries, kept = Fourier(), [], []
     varying = frozenset(varying)
     done: dict = {}                  # each entry once (a mass matrix is symmetric)
+    counted: dict = {}               # the entries' common subtrees counted once
     for index, expr in enumerate(exprs):
         if expr not in done:
-            done[expr] = _collected(expr, varying, fourier) if within_budget(expr) else None
+            done[expr] = (_collected(expr, varying, fourier) if within_budget(expr, counted)
+                          else None)
         if done[expr] is None:
             entries.append(expr)
             kept.append(index)
