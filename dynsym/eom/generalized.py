@@ -57,6 +57,7 @@ class Projector:
         self._frames: dict = {}
         self._parts: dict = {}
         self._dcms: dict = {}
+        self._one_step: set = set()       # the keys of _dcms composed of one step
         self._costs: dict = {}
         self._by_key: dict = {}
         self._rests: dict = {}
@@ -99,14 +100,24 @@ class Projector:
 
     def dcm(self, child: str, parent: str):
         """The engine's ``dcm(child, parent)``, composed in the state's algebra from its
-        merged steps (:meth:`~dynsym.model.engine.Kinematics.relative_steps`), cached."""
+        merged steps (:meth:`~dynsym.model.engine.Kinematics.relative_steps`), cached.
+
+        One step back is the transpose of one step forth, entry for entry (the engine
+        inverts a step by transposing its matrix or negating its angle, and symengine
+        writes ``cos(-x)``, ``sin(-x)`` as ``cos(x)``, ``-sin(x)``), so it is not composed
+        again: half of a planar chain's pairs of links. (A product of several steps
+        transposed is grouped otherwise than composed, and is composed.)"""
         key = (child, parent)
+        if key not in self._dcms and (parent, child) in self._one_step:
+            self._dcms[key] = self._dcms[parent, child].T
         if key not in self._dcms:
             steps = [self._step_dcm(step) for step in self.k.relative_steps(child, parent)]
             total = steps[0] if steps else self.state.algebra.eye(3)
             for step in steps[1:]:
                 total = step * total
             self._dcms[key] = total
+            if len(steps) == 1:
+                self._one_step.add(key)
         return self._dcms[key]
 
     def _step_dcm(self, step):

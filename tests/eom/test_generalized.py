@@ -5,6 +5,7 @@ Kane's equations so formed agreeing with Lagrange's on a model mixing axes."""
 
 from __future__ import annotations
 
+import itertools
 import random
 
 import pytest
@@ -80,6 +81,40 @@ def test_by_parts_equals_one_basis(name):
             list(rest), list(jac.T * proj.acceleration_rest(point, newtonian)))
         _assert_equal_at_random_states(list(proj.force(point, gravity)),
                                        list(jac.T * proj.in_basis(gravity, newtonian)))
+
+
+#: Frames joined by one step of each kind (about a basis axis by a coordinate or by a
+#: constant, about a tilted axis) and by several (an Euler sequence on a tilted rotation).
+TILTED = """constants m, l, c
+coordinates beta, phi, theta
+frame N
+frame P = rotate(N, z, beta)
+frame M = rotate(P, (P.x + P.y)/sqrt(2), phi)
+frame E = euler(M, zxz, theta, c, beta)
+frame F = rotate(N, y, theta)
+frame K = rotate(F, x, c)
+point O
+point Q = O + l*E.x + l*K.z
+particle Q, mass m
+"""
+
+
+@pytest.mark.parametrize("text", [TILTED, TURRET, chain_dsl(2), pendulum_dsl(3)],
+                         ids=["tilted", "turret", "chain2", "pendulum3"])
+def test_a_dcm_known_the_other_way_is_the_one_composed(text):
+    """``dcm(b, a)`` after ``dcm(a, b)`` (the transpose, for one step) is the matrix
+    composed afresh, entry for entry (so the equations do not depend on which pair of
+    parts came first), and the inverse of ``dcm(a, b)`` at random signed states."""
+    model = dynsym.parse(text)
+    frames = [f.name for f in model.frames]
+    for a, b in itertools.permutations(frames, 2):
+        _, _, after = _projector(text)
+        forth = after.dcm(a, b)
+        back = after.dcm(b, a)
+        _, _, fresh = _projector(text)
+        assert back == fresh.dcm(b, a), (a, b)
+        _assert_equal_at_random_states(list(back * forth), list(se.eye(3)),
+                                       states=1)
 
 
 def _trig(expr) -> list:
