@@ -35,7 +35,6 @@ from __future__ import annotations
 from typing import Callable
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from ..errors import Diagnostic, ModelError, Span
 
@@ -55,6 +54,10 @@ def closure_roots(g: Callable, start, scale: float, jacobian: Callable | None = 
     without it). Roots that differ by whole turns (``2 pi`` in each coordinate that
     differs) are one, the one nearest ``start`` kept: a configuration, not its angles'
     periodic copies."""
+    # scipy.optimize (0.3 s to import) here, where a root is searched: every dynsym derive
+    # imports this module (the DSL's linearize), and searches none
+    from scipy.optimize import least_squares
+
     start = np.asarray(start, dtype=float)
     rng = np.random.default_rng(0)
     starts = [start] + [rng.uniform(-3, 3, len(start)) * scale for _ in range(STARTS - 1)]
