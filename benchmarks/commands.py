@@ -8,10 +8,11 @@ What is measured
 Each row is one command on one model, run as a fresh process (``python -m dynsym ...``),
 timed by CPU seconds (user + system of the child, ``resource.getrusage``) and wall
 seconds, with Python's default of caching bytecode (``PYTHONDONTWRITEBYTECODE`` removed
-from the children's environment, dynsym's modules compiled before the first row); where
-there is a peer (the same result from a script using sympy.physics.mechanics), the two
-are run interleaved, ``A B B A A B ...``, ``--repeat`` times each, and the medians are
-shown, with ``ratio`` = peer CPU / dynsym CPU.
+from the children's environment, dynsym's modules compiled before the first row; the
+dynsym measured is the one ``PYTHONPATH`` names, the children running in the temporary
+directory); where there is a peer (the same result from a script using
+sympy.physics.mechanics), the two are run interleaved, ``A B B A A B ...``, ``--repeat``
+times each, and the medians are shown, with ``ratio`` = peer CPU / dynsym CPU.
 
 ``derive pendulum-n`` / ``derive chain-5``
     ``dynsym derive FILE --format json`` with the default flags on the n-link planar
@@ -108,13 +109,17 @@ def _initial(n: int) -> list[float]:
 #: dynsym has it (``PYTHONDONTWRITEBYTECODE`` would make every run compile dynsym's
 #: modules again).
 _ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+#: ... and their working directory: ``python -m`` and ``-c`` put it first on ``sys.path``,
+#: ahead of ``PYTHONPATH``, so that run from a checkout they would time the checkout.
+_CWD = tempfile.gettempdir()
 
 
 def run(argv: list[str], env: dict | None = None) -> tuple[float, float, str]:
     """``(cpu, wall, stdout)`` of one child process."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    done = subprocess.run(argv, capture_output=True, text=True, env={**_ENV, **(env or {})})
+    done = subprocess.run(argv, capture_output=True, text=True, env={**_ENV, **(env or {})},
+                          cwd=_CWD)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if done.returncode != 0:
@@ -246,7 +251,8 @@ def main(argv=None) -> int:
         return 0
     repeat = args.repeat or (1 if args.quick else 3)
     subprocess.run([sys.executable, "-c", "import dynsym.cli, dynsym.queries.derive, "
-                    "dynsym.output.formats, dynsym.numeric.simulation"], env=_ENV, check=True)
+                    "dynsym.output.formats, dynsym.numeric.simulation"], env=_ENV, check=True,
+                   cwd=_CWD)
     with tempfile.TemporaryDirectory() as tmp:
         bench = Bench(Path(tmp), repeat)
         print(HEADER, flush=True)
