@@ -20,6 +20,11 @@ EXPANDED_TERMS = 20000
 #: ... and a group of its terms as it is when writing their products of sines and cosines
 #: as sums (a product of k of them is 2**(k - 1) harmonics) would give more.
 HARMONIC_TERMS = 2 ** 20
+#: The sum form of a product form is left out when its harmonics before they cancel would
+#: be more than this many per monomial (and more than SUM_FORM_SLACK in all): a product of
+#: the sines and cosines of k angles is 2**(k - 1) harmonics, and the forms that read as a
+#: textbook's (``cos(q1 - q2)``, ``sin(2*theta)``) come from products of two or three.
+SUM_FORM_RATIO, SUM_FORM_SLACK = 8, 64
 
 
 def expanded_terms(expr, counted: dict | None = None) -> int:

@@ -98,7 +98,9 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
     form is the sum of the reduced products, in which ``sin**2 + cos**2`` and its like
     have cancelled, and the sum form is read from that sum's monomials
     (:func:`harmonics.harmonics_of`), so that its cost is that of the result and not that
-    of the products' harmonics."""
+    of the products' harmonics. The sum form is left out where those monomials would give
+    more harmonics than :data:`~dynsym.expr.budget.SUM_FORM_RATIO` apiece (products of
+    the sines and cosines of many angles)."""
     top = max(scale for _, (_, scale) in exact)      # the scales are powers of two
     poly: dict = {}                                  # monomial -> {c: numerator over top}
     for c, (reduced, scale) in exact:
@@ -108,18 +110,21 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
             by_constant[c] = by_constant.get(c, 0) + n * times
     products: dict = {}
     live: dict = {}                                  # the monomials that did not cancel
-    kept = []                                        # (monomial's harmonics, {c: n})
     for monomial, by_constant in poly.items():
         coefficient = _combination(by_constant, 1, top)
         if coefficient != _ZERO:
             products[fourier.monomial(monomial)] = coefficient
             live[monomial] = by_constant
-            kept.append((fourier.harmonics_of(monomial), by_constant))
     squares = _homogenized(live)
     absorbed = None if squares is None else {
         fourier.monomial(m): c for m, c in ((m, _combination(by_constant, 1, top))
                                             for m, by_constant in squares.items())
         if c != _ZERO}
+    if sum(map(_harmonics_bound, live)) > max(budget.SUM_FORM_SLACK,
+                                              budget.SUM_FORM_RATIO * len(live)):
+        return (products,) if absorbed is None else (products, absorbed)
+    kept = [(fourier.harmonics_of(monomial), by_constant)    # (its harmonics, {c: n})
+            for monomial, by_constant in live.items()]
     common = math.lcm(*(scale for (_, scale), _ in kept))
     sums: dict = {}                                  # harmonic -> {c: n over top * common}
     for (terms, scale), by_constant in kept:
@@ -135,6 +140,12 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
         if coefficient != _ZERO:
             as_sum[value] = coefficient
     return (as_sum, products) if absorbed is None else (as_sum, products, absorbed)
+
+
+def _harmonics_bound(monomial: tuple) -> int:
+    """At most how many harmonics the product ``((angle, cos power, sin power), ...)`` is:
+    ``prod(degree + 1) / 2`` over its angles (``2**(k - 1)`` for k angles of degree 1)."""
+    return max(1, math.prod(c + s + 1 for _, c, s in monomial) // 2)
 
 
 def _combination(by_constant: dict, sign: int, scale: int):

@@ -25,6 +25,7 @@ from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source
 from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..expr.evaluate import Evaluator
 from ..model.model import Model
+from ..model.symbols import broken_sign
 from ..queries.functions import FUNCTIONS
 from ..units.registry import TIME
 from .integration import Event
@@ -76,6 +77,32 @@ def _set(model: Model, text: str, options: dict) -> None:
                                         + [f.name for f in model.functions])))
     target = "params" if kind == "constant" else "functions"
     options[target][name] = expression(model, f"--set {name}", value, name)
+    relation = kind == "constant" and broken_sign(model.constant(name).symbol,
+                                                  options[target][name])
+    if relation:
+        raise ModelError(Diagnostic(f"--set {name}: {name} is declared {relation} but is "
+                                    f"given {options[target][name]}",
+                                    model.constant(name).span,
+                                    hint="the results use the declared sign (sqrt(l^2) is "
+                                         "l): give a value with it"))
+
+
+def range_sign_problems(model: Model, option: str, name: str, ends) -> list:
+    """The problems of a range of the constant ``name`` (``--sweep``, a study's
+    ``--set``) whose ``ends`` break its declared sign, at its declaration.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse("constants l > 0\\nframe N")
+    >>> [d.message for d in range_sign_problems(m, "--sweep", "l", (-1.0, 2.0))]
+    ['--sweep l: l is declared > 0 but the range reaches -1']
+    """
+    constant = model.constant(name)
+    return [Diagnostic(f"{option} {name}: {name} is declared {relation} but the range "
+                       f"reaches {value:g}", constant.span,
+                       hint="give a range with the declared sign")
+            for value in ends if (relation := broken_sign(constant.symbol, value))][:1]
 
 
 def _init(model: Model, text: str, options: dict) -> None:

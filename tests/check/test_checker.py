@@ -1,3 +1,4 @@
+import functools
 import json
 
 import pytest
@@ -203,3 +204,60 @@ def test_a_file_whose_answers_are_all_remembered_starts_no_child(monkeypatch):
     first = checker.check_in_child(pendulum(), sheet, memo=memo)
     monkeypatch.setattr(checker, "run_limited", None)      # any child would fail now
     assert checker.check_in_child(pendulum(), sheet, memo=memo) == first
+
+
+#: A bead on a parabolic wire z = a x^2 turning at Omega: eigenvalues at the vertex
+#: +-sqrt(Omega^2 - 2 a g), in the order the algebra gives them.
+BEAD = """constants m > 0, a > 0, g > 0, Omega
+coordinates x
+frame N
+frame B = rotate(N, z, Omega*t)
+point O
+point P = O + x*B.x + a*x^2*B.z
+particle P, mass m
+gravity -g*N.z
+instant vertex: x = 0, x' = 0
+find lam = eigenvalues(vertex)
+"""
+
+
+@functools.cache
+def _bead():
+    import dynsym
+    from dynsym.check.reference import reference
+    return reference(dynsym.parse(BEAD))
+
+
+@pytest.mark.parametrize("text, correct", [
+    ("[sqrt(Omega^2 - 2*a*g), -sqrt(Omega^2 - 2*a*g)]", True),
+    ("[-sqrt(Omega^2 - 2*a*g), sqrt(Omega^2 - 2*a*g)]", True),
+    ("[sqrt(Omega^2 + 2*a*g), -sqrt(Omega^2 + 2*a*g)]", False),
+    ("[sqrt(Omega^2 - 2*a*g), sqrt(Omega^2 - 2*a*g)]", False),
+    ("[I*sqrt(2*a*g - Omega^2), -I*sqrt(2*a*g - Omega^2)]", True),    # as results print
+    ("[I*sqrt(2*a*g + Omega^2), -I*sqrt(2*a*g + Omega^2)]", False),
+])
+def test_eigenvalues_are_compared_in_any_order(text, correct):
+    """The eigenvalues are a set: a right answer in another order is right (it was wrong,
+    with "sign error" as feedback), a value given twice for two is not."""
+    (verdict,) = check(_bead(), parse_answers(_sheet({"lam": text})), isolate=False).results
+    assert verdict.correct is correct, verdict.feedback
+    if not correct:
+        assert verdict.feedback.startswith("compared in any order, entry ")
+
+
+def test_printed_complex_eigenvalues_read_back_as_a_right_answer():
+    """An oscillator's eigenvalues print as I*sqrt(k)/sqrt(m) and \\frac{\\mathrm{i} ...: the
+    printed text and LaTeX are right answers (the imaginary unit was an unknown name to
+    the answer readers, I in text, i in LaTeX)."""
+    import dynsym
+    from dynsym.check.reference import reference
+    from dynsym.output.printing import latex, text
+    ref = reference(dynsym.parse("constants m > 0, k > 0\ncoordinates x\nframe N\npoint O\n"
+                                 "point P = O + x*N.x\nparticle P, mass m\nspring P, O: k\n"
+                                 "instant S: x = 0\nfind lam = eigenvalues(S)\n"))
+    printed = "[" + ", ".join(text(v) for v in ref["lam"].values) + "]"
+    typeset = r"\left[" + ", ".join(latex(v) for v in ref["lam"].values) + r"\right]"
+    assert "I*" in printed and r"\mathrm{i}" in typeset      # LaTeX's i is upright
+    for answer in (printed, typeset):
+        (verdict,) = check(ref, parse_answers(_sheet({"lam": answer})), isolate=False).results
+        assert verdict.correct, (answer, verdict.feedback)

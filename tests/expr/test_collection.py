@@ -106,3 +106,62 @@ def test_a_group_over_the_harmonic_budget_is_left_as_it_is(monkeypatch):
     monkeypatch.setattr(budget, "HARMONIC_TERMS", 3)
     kept = collection.collected(e, {q1, q2, u})
     assert se.expand(kept - e) == 0 and not kept.has(se.cos(q1 - q2))
+
+
+def _products_of_many_angles(k: int):
+    """A sum of products of the sines and cosines of k angles, the relative rotations of a
+    3-D chain's kind: no sum of harmonics is shorter."""
+    angles = se.symbols(f"q1:{k + 1}")
+    u = se.Symbol("u")
+    total = se.Integer(0)
+    for flip in range(4):
+        term = u
+        for i, a in enumerate(angles):
+            term *= se.sin(a) if (i + flip) % 3 == 0 else se.cos(a)
+        total += (flip + 1) * term
+    return total, frozenset(angles) | {u}
+
+
+def test_the_sum_form_of_products_of_many_angles_is_not_computed(monkeypatch):
+    """A 5-link 3-D chain in relative Euler angles took over 5 minutes to simplify (its
+    sums of harmonics: 2**(k-1) a product of k angles, 49920 for one group of a 4-link
+    chain's) and printed longer equations than derived; the sum form is now left out over
+    SUM_FORM_RATIO harmonics a monomial."""
+    expr, varying = _products_of_many_angles(10)
+    harmonic = []
+    original = Fourier.harmonics_of
+    monkeypatch.setattr(Fourier, "harmonics_of",
+                        lambda self, m: harmonic.append(m) or original(self, m))
+    result = collection.collected(expr, varying)
+    assert not harmonic                                   # no harmonic was computed
+    point = {s: random.Random(3).uniform(-2, 2) for s in varying}
+    assert float(result.subs(point)) == pytest.approx(float(expr.subs(point)), abs=1e-12)
+    small, varying = _products_of_many_angles(2)          # cos(q1 - q2) and its like
+    collection.collected(small, varying)
+    assert harmonic
+
+
+def test_a_collected_entry_longer_than_derived_is_left_as_derived():
+    """A product of sums expands into a sum of all the products: kept as derived where
+    the textbook form would be over LONGER times as long."""
+    q = se.symbols("q1:7")
+    u = se.Symbol("u")
+    expr = u * (se.sin(q[0]) + se.cos(q[1]) + 2) * (se.sin(q[2]) + se.cos(q[3]) + 3) \
+        * (se.sin(q[4]) + se.cos(q[5]) + 5)
+    assert collection.collected(expr, frozenset(q) | {u}) == expr
+    squares = u * (se.sin(q[0]) ** 2 + se.cos(q[0]) ** 2) * (se.sin(q[1]) + 2)
+    assert collection.collected(squares, frozenset(q) | {u}) == u * (se.sin(q[1]) + 2)
+
+
+def test_sines_and_cosines_of_time_are_angles_too():
+    """A table turning at Omega*t: sin(Omega t)^2 + cos(Omega t)^2 printed as it is, and a
+    product against the double angle uncancelled (the angles were the state's alone)."""
+    w, t, u, q = se.symbols("Omega t u q")
+    varying = {u, q}
+    assert collection.collected(u * (se.sin(w * t) ** 2 + se.cos(w * t) ** 2), varying) == u
+    assert collection.collected(u * (2 * se.sin(w * t) * se.cos(w * t) - se.sin(2 * w * t)),
+                              varying) == 0
+    mixed = u * se.sin(q + w * t) * se.cos(w * t)      # holds a state symbol: as before
+    point = {w: 0.7, t: -1.3, u: 0.4, q: 2.1}
+    assert float(collection.collected(mixed, varying).subs(point)) == pytest.approx(
+        float(mixed.subs(point)))
