@@ -8,6 +8,7 @@ import pytest
 
 from dynsym.eom.closure import closure_roots, solve_closure
 from dynsym.errors import ModelError
+from tests.imports import derive_imports
 
 
 def _init(pairs):
@@ -60,17 +61,10 @@ def test_a_root_the_constraints_do_not_fix_is_refused():
 def test_a_derivation_never_imports_scipy(tmp_path):
     """scipy.optimize (0.3 s of every start) is imported where a root is searched:
     ``dynsym derive`` imports this module (the DSL's ``linearize``) and searches none."""
-    import subprocess
-    import sys
-
     path = tmp_path / "pendulum.dyn"
     path.write_text("constants m, l, g\ncoordinates q\nframe N\nframe A = rotate(N, z, q)\n"
                     "point O\npoint P = O + l*A.x\nparticle P, mass m\ngravity -g*N.y\n"
                     "eom kane\n", encoding="utf-8")
-    probe = ("import sys; from dynsym.cli import main; main(['derive', sys.argv[1], "
-             "'--format', 'json']); print('scipy' in sys.modules, file=sys.stderr)")
-    run = subprocess.run([sys.executable, "-c", probe, str(path)], capture_output=True,
-                         text=True, timeout=300)
-    assert run.returncode == 0 and run.stderr.strip().endswith("False"), run.stderr
+    assert not derive_imports(path, "scipy")
     roots = closure_roots(lambda v: np.array([v[0] ** 2 - 4]), [1.0], 1.0)
     assert sorted(round(float(r[0]), 9) for r in roots) == [-2, 2]

@@ -7,6 +7,7 @@ import sympy as sp
 
 from dynsym.units.registry import (FORCE, LENGTH, MASS, NUMBER, SYSTEMS, TIME, dimension_of_unit,
                                    dimension_text, factor, is_unit, registry, unit_text)
+from tests.imports import derive_imports
 
 UNITS = ["m", "ft", "inch", "mm", "kg", "slug", "lb", "N", "lbf", "N*m", "lbf*ft", "ft/s^2",
          "rpm", "deg", "rad/s", "kg*m^2", "lbf*s/ft", "N*s^2/m^2", "1/s", "km/h", "psi"]
@@ -66,23 +67,14 @@ def test_names_are_checked():
 def test_a_file_without_units_never_imports_pint(tmp_path):
     """pint's import (about 0.2 s) is paid only where a unit is read: every command on a
     file without units starts without it."""
-    import subprocess
-    import sys
-
     path = tmp_path / "slider.dyn"
     path.write_text("coordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
                     "particle P, mass 2\neom kane\n", encoding="utf-8")
-    probe = ("import sys; from dynsym.cli import main; main(['derive', sys.argv[1], "
-             "'--format', 'json']); print('pint' in sys.modules, file=sys.stderr)")
-    run = subprocess.run([sys.executable, "-c", probe, str(path)], capture_output=True,
-                         text=True, timeout=300)
-    assert run.returncode == 0 and run.stderr.strip().endswith("False"), run.stderr
+    assert not derive_imports(path, "pint")
     with_units = tmp_path / "units.dyn"
     with_units.write_text("constants m = 2 [kg]\n" + path.read_text().replace("mass 2",
                                                                                "mass m"))
-    run = subprocess.run([sys.executable, "-c", probe, str(with_units)], capture_output=True,
-                         text=True, timeout=300)
-    assert run.returncode == 0 and run.stderr.strip().endswith("True"), run.stderr
+    assert derive_imports(with_units, "pint")
 
 
 def test_dimensions_are_plain_values_equal_to_pints():
