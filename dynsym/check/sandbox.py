@@ -108,7 +108,6 @@ def _limit(kind: int, soft: int, hard: int) -> None:
 
 
 def _child(write_end: int, func, args, budget: Budget) -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
     limit = _address_space() + budget.memory_mb * 2**20
     cpu = int(budget.seconds) + 1
     try:
@@ -141,14 +140,24 @@ class _Running:
 
 
 def _start(func, args, budget: Budget) -> _Running:
+    """Fork a child computing ``func(*args)``. Ctrl-C is held back across the fork, so that
+    it reaches the parent (which stops the children) and never a child between the fork
+    and its ignoring of it (the at-fork handlers run there: logging's printed a traceback
+    under a grading interrupted)."""
     read_end, write_end = os.pipe()
-    pid = os.fork()
-    if pid == 0:                                   # the child
-        try:
-            os.close(read_end)
-            _child(write_end, func, args, budget)
-        finally:
-            os._exit(0)
+    held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        pid = os.fork()
+        if pid == 0:                               # the child
+            try:
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+                signal.pthread_sigmask(signal.SIG_SETMASK, held)
+                os.close(read_end)
+                _child(write_end, func, args, budget)
+            finally:
+                os._exit(0)
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, held)
     os.close(write_end)
     return _Running(pid, read_end, time.monotonic() + budget.seconds, budget, [])
 
