@@ -129,3 +129,19 @@ point O
 point G = O + l*B.z
 body top: frame B, center G, mass m, inertia I1, I2, I3
 gravity -g*N.z"""
+
+
+#: A pendulum on a support shaken at w (Kapitza's): equations that hold time.
+SHAKEN_SUPPORT = """constants m = 1, l = 1, g = 9.81, a = 0.05, w = 200
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point S = O + a*cos(w*t)*N.y
+point P = S + l*A.y
+particle P, mass m
+gravity -g*N.y
+eom lagrange
+instant up: theta = 0
+initial theta = 0.1, theta' = 0
+"""

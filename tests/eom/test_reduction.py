@@ -13,6 +13,7 @@ import sympy as sp
 import dynsym
 from dynsym.eom.reduction import LinearModel, essential_states, linear_model
 
+from ..models import SHAKEN_SUPPORT
 from .linear_models import CARTESIAN_PENDULUM, PROBLEMS, RAIL, constant, parse, problem
 
 
@@ -178,20 +179,6 @@ def test_speeds_in_spinning_axes_are_refused():
     assert "theta" in str(info.value)
 
 
-KAPITZA = """constants m > 0, l > 0, g = 9.81, a = 0.05, w = 200
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point S = O + a*cos(w*t)*N.y
-point P = S + l*A.y
-particle P, mass m
-gravity -g*N.y
-eom lagrange
-instant up: theta = 0
-"""
-
-
 def test_a_linearization_that_holds_time_is_refused_at_the_instant(tmp_path, capsys):
     """A pendulum on a support driven by a*cos(w*t): nothing moves at the instant, the
     equations hold t, and the error says so at the instant's line (it named a spinning
@@ -199,7 +186,7 @@ def test_a_linearization_that_holds_time_is_refused_at_the_instant(tmp_path, cap
     from dynsym.cli import main
 
     path = tmp_path / "kapitza.dyn"
-    path.write_text(KAPITZA, encoding="utf-8")
+    path.write_text(SHAKEN_SUPPORT, encoding="utf-8")
     assert main(["eigenvalues", str(path), "up", "--set", "m=1", "--set", "l=1"]) == 2
     err = capsys.readouterr().err
     assert f"{path}:11:9: error: the linearization changes with time" in err

@@ -8,6 +8,8 @@ from PIL import Image
 
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
 
+from ..models import SHAKEN_SUPPORT
+
 LEVER = (Path(__file__).resolve().parents[2] / "problems" / "ch4"
          / "ex4_07_spring_lever_system.dyn")
 VALUES = ["--set", "m=1", "--set", "l=1", "--set", "g=9.81", "--set", "K_T=10"]
@@ -83,22 +85,6 @@ def test_drawing_the_animation_is_not_integration_time(tmp_path, capsys):
     assert 0 < integrate < write and prepare > 0
 
 
-#: A pendulum on a support shaken at w: the power balance's work integral needs many
-#: samples per period of the shaking.
-SHAKEN = """constants m = 1, l = 1, g = 9.81, a = 0.05, w = 200
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point S = O + a*cos(w*t)*N.y
-point P = S + l*A.y
-particle P, mass m
-gravity -g*N.y
-eom lagrange
-initial theta = 0.1, theta' = 0
-"""
-
-
 @pytest.mark.parametrize("samples, rtol, explained", [
     (201, 1e-8, True),       # 6 samples a period of the shaking: the quadrature's residual
     (20001, 1e-8, False),    # resolved: what is left (1e-8) is the motion's
@@ -109,7 +95,7 @@ def test_a_power_residual_that_is_the_quadratures_says_so(tmp_path, capsys, samp
     import json
 
     path = tmp_path / "shaken.dyn"
-    path.write_text(SHAKEN, encoding="utf-8")
+    path.write_text(SHAKEN_SUPPORT, encoding="utf-8")
     argv = ["simulate", str(path), "--t-end", "1", "--samples", str(samples), "--rtol",
             str(rtol), "--atol", str(rtol)]
     assert main(argv) == EXIT_OK
