@@ -14,10 +14,10 @@ directory); where there is a peer (the same result from a script using
 sympy.physics.mechanics), the two are run interleaved, ``A B B A A B ...``, ``--repeat``
 times each, and the medians are shown, with ``ratio`` = peer CPU / dynsym CPU.
 
-``derive pendulum-n`` / ``derive chain-5``
+``derive pendulum-n`` / ``derive chain-5`` / ``derive relchain-4``
     ``dynsym derive FILE --format json`` with the default flags on the n-link planar
-    pendulum and the 5-body 3-D ball-joint chain (absolute angles) of
-    ``eom_derivation.py``; the peer builds the same model with sympy.physics.mechanics,
+    pendulum, the 5-body 3-D ball-joint chain (absolute angles) and the 4-body one in
+    relative Euler angles with declared speeds of ``eom_derivation.py``; the peer builds the same model with sympy.physics.mechanics,
     forms ``KanesMethod``'s mass matrix and forcing and prints them. ``ops`` is
     ``count_ops`` of mass matrix + forcing of each output, read back from what the
     process printed (not timed).
@@ -30,7 +30,7 @@ times each, and the medians are shown, with ``ratio`` = peer CPU / dynsym CPU.
     (warm); the peer is a script: KanesMethod, ``lambdify``, ``solve_ivp`` (RK45, the same
     tolerances), ``savetxt``.
 
-``--quick`` leaves out the 20- and 32-link pendulums and the chain and runs each pair
+``--quick`` leaves out the 20- and 32-link pendulums and the chains and runs each pair
 once; ``--only derive|latex|simulate`` runs those rows. ``python benchmarks/commands.py --peer KIND ARGS`` runs one peer script (what the
 benchmark times).
 """
@@ -261,6 +261,7 @@ def main(argv=None) -> int:
                 bench.derive("pendulum", n)
             if not args.quick:
                 bench.derive("chain", 5)
+                bench.derive("relchain", 4)
         if args.only in (None, "latex"):
             bench.latex_and_check(8)
         if args.only in (None, "simulate"):
