@@ -151,7 +151,7 @@ def _constant_inverse(state: State, A_d):
     determinant = A_d.det()
     at_zero = {s: 0 for s in (*state.qs, *state.us, algebra.sympify(t))}
     constant = determinant.subs(at_zero)
-    if not _equal_everywhere(determinant, constant):
+    if not _constant(state, determinant, constant):
         return None
     adjugate = algebra.Matrix([[(-1) ** (i + j) * _minor(algebra, A_d, j, i).det()
                                 if A_d.rows > 1 else 1 for j in range(A_d.rows)]
@@ -165,20 +165,15 @@ def _minor(algebra, matrix, row: int, column: int):
     return algebra.Matrix([[e for j, e in enumerate(r) if j != column] for r in rows])
 
 
-def _equal_everywhere(a, b, seed: int = 0) -> bool:
-    """True when ``a`` and ``b`` (nonzero) are equal at ``SAMPLES`` random values of every
-    symbol in them, over signed ranges."""
-    rng = np.random.default_rng(seed)
-    symbols = sorted(set(a.free_symbols) | set(b.free_symbols), key=str)
-    for _ in range(SAMPLES):
-        values = {s: rng.uniform(0.5, 1.5) * rng.choice((-1, 1)) for s in symbols}
-        try:
-            x, y = complex(a.subs(values)), complex(b.subs(values))
-        except (TypeError, ValueError, RuntimeError, ZeroDivisionError):
-            return False
-        if not (np.isfinite(y) and abs(y) > TOLERANCE and abs(x - y) <= TOLERANCE * abs(y)):
-            return False
-    return True
+def _constant(state: State, determinant, constant) -> bool:
+    """True when ``determinant`` equals ``constant`` at the random states :func:`_samples`
+    draws (those the choice of dependent speeds compared its determinants at)."""
+    try:
+        values = _samples(state, state.algebra.Matrix([[determinant, determinant - constant]]))
+    except (TypeError, ValueError, RuntimeError, ZeroDivisionError):    # not finite at zero
+        return False
+    scale, difference = np.abs(values[:, 0, 0]), np.abs(values[:, 0, 1])
+    return bool(np.isfinite(values).all() and (difference <= TOLERANCE * scale).all())
 
 
 def project(state: State, mass_matrix, forcing, A, rest):
