@@ -88,9 +88,9 @@ def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:
     and no symbol of ``varying`` written as one of a new angle symbol, an integer multiple
     of an argument seen before in that one's (``sin(2*Omega*t)`` is ``sin(2*a)``), and
     ``{angle symbol: argument}`` to put them back."""
-    arguments = sorted({f.args[0] for e in exprs for f in e.atoms(*_TRIG)
-                        if _TIME in f.args[0].free_symbols
-                        and not f.args[0].free_symbols & varying}, key=lambda a: len(str(a)))
+    timed = {f for e in exprs for f in e.atoms(*_TRIG)
+             if _TIME in f.args[0].free_symbols and not f.args[0].free_symbols & varying}
+    arguments = sorted({f.args[0] for f in timed}, key=lambda a: len(str(a)))
     angles: dict = {}                                # argument -> its angle symbol's multiple
     back: dict = {}
     for argument in arguments:
@@ -107,8 +107,7 @@ def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:
         angles[argument] = multiple
     if not angles:
         return list(exprs), {}
-    swap = {f: type(f)(angles[f.args[0]]) for e in exprs for f in e.atoms(*_TRIG)
-            if f.args[0] in angles}
+    swap = {f: type(f)(angles[f.args[0]]) for f in timed}
     return [e.subs(swap) for e in exprs], back
 
 
