@@ -53,10 +53,11 @@ def summary(trajectory, setup: float, output: float) -> str:
              f"{trajectory.nfev} right-hand side evaluations"]
     lines += _stalled_at_rest(trajectory)
     title, reason = BALANCES.get(trajectory.balance, (None, None))
-    if title and trajectory.balance_error is not None:
-        lines.append(f"{title}: {trajectory.balance_error:.3g} ({reason})")
+    error = trajectory.balance_error          # (a property: computed from every sample)
+    if title and error is not None:
+        lines.append(f"{title}: {error:.3g} ({reason})")
         quadrature = _quadrature(trajectory)
-        if quadrature is not None and quadrature >= QUADRATURE_SHARE * trajectory.balance_error:
+        if quadrature is not None and quadrature >= QUADRATURE_SHARE * error:
             lines.append(f"  most of it is the power's integral over the {len(trajectory.t)} "
                          f"output samples (its error about {quadrature:.2g}), not the motion: "
                          "more --samples make it smaller")
