@@ -68,20 +68,22 @@ def tidy(expr) -> sp.Expr:
 
 
 def _signs_and_numbers(expr):
-    """``expr`` with each sum that is a factor of a product (or a power of one in it) in
-    textbook form, then ``expr`` itself (the first of equally short forms is taken)."""
+    """``expr`` with each sum that a product holds to a power other than 1 in textbook
+    form, then ``expr`` itself (the first of equally short forms is taken)."""
     yield expr.replace(lambda e: isinstance(e, sp.Mul), _normal_factors)
     yield expr
 
 
 def _normal_factors(product: sp.Mul) -> sp.Expr:
-    """``product`` with the common number and the sign of each sum among its factors (or
-    raised to an integer power) taken out: ``4 c/(-4 M - m)`` is ``-4 c/(4 M + m)``,
-    ``1/(400 M + 100 m)`` is ``1/(100 (4 M + m))``, ``(-e - 1) v`` is ``-(e + 1) v``."""
+    """``product`` with the common number and the sign of each sum it holds to an integer
+    power other than 1 (a denominator, a square) taken out: ``4 c/(-4 M - m)`` is
+    ``-4 c/(4 M + m)``, ``1/(400 M + 100 m)`` is ``1/(100 (4 M + m))``. A sum to the power
+    1 is left as it is (sympy distributes a number over a sum it multiplies alone; a
+    factor ``(-e - 1)`` comes out of ``tidy``'s factored candidate instead)."""
     factors = []
     for factor in product.args:
         base, exp = factor.as_base_exp()
-        if isinstance(base, sp.Add) and exp.is_Integer:
+        if isinstance(base, sp.Add) and exp.is_Integer and exp != 1:
             content, primitive = base.as_content_primitive()
             if primitive.could_extract_minus_sign():
                 content, primitive = -content, -primitive
