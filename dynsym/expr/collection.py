@@ -69,7 +69,8 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
     counted: dict = {}               # the entries' common subtrees counted once
     for index, expr in enumerate(exprs):
         if expr not in done:
-            done[expr] = (_no_longer(_collected(expr, varying, fourier), expr, fourier)
+            done[expr] = (_no_longer(_collected(_radicands(expr, varying, fourier, done),
+                                                varying, fourier), expr, fourier)
                           if within_budget(expr, counted) else None)
         if done[expr] is None:
             entries.append(expr)
@@ -120,6 +121,32 @@ LONGER = 1.25
 def _no_longer(found, derived, fourier: Fourier):
     """``found``, or ``derived`` where ``found`` is more than :data:`LONGER` times as long."""
     return derived if fourier.size(found) > LONGER * fourier.size(derived) else found
+
+
+def _radicands(expr, varying, fourier: Fourier, done: dict):
+    """``expr`` with the base of each power of it that is not whole and holds a state
+    symbol through :func:`collected` (each once: ``done``; within the budget), the bases
+    inside it first: a spring's length under its square root, ``sqrt(d**2*sin(q)**2 +
+    d**2*cos(q)**2)`` as ``sqrt(d**2)``.
+
+    Examples
+    --------
+    >>> q, d = se.symbols("q d")
+    >>> _radicands(1/se.sqrt(d**2*se.sin(q)**2 + d**2*se.cos(q)**2 + 1), frozenset({q}),
+    ...            Fourier(), {})
+    (1 + d**2)**(-1/2)
+    """
+    if not any(not p.exp.is_Integer and p.base.free_symbols & varying
+               for p in expr.atoms(se.Pow)):
+        return expr
+    if expr.is_Pow and not expr.exp.is_Integer:
+        base = expr.base
+        if base not in done:
+            inner = _radicands(base, varying, fourier, done)
+            done[base] = (_no_longer(_collected(inner, varying, fourier), base, fourier)
+                          if within_budget(inner) else base)
+        return se.Pow(done[base], expr.exp)
+    return expr.func(*(_radicands(a, varying, fourier, done) for a in expr.args))
 
 
 def _collected(expr, varying, fourier: Fourier):

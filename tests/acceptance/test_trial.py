@@ -10,19 +10,24 @@ of a bead on a turning parabola) and the ball's known motion (its centre circles
 from __future__ import annotations
 
 import functools
-import random
 from pathlib import Path
 
 import numpy as np
 import pytest
 import sympy as sp
-from sympy.physics.mechanics import (KanesMethod, Point, ReferenceFrame, RigidBody,
-                                     dynamicsymbols, inertia)
+from sympy.physics.mechanics import (
+    Point,
+    ReferenceFrame,
+    RigidBody,
+    dynamicsymbols,
+    inertia,
+)
 
 import dynsym
-from dynsym.model.symbols import derivative, t
+from dynsym.model.symbols import t
 
 from .answers import equal
+from .mechanics import agree, kane
 
 TRIAL = Path(__file__).with_name("trial")
 
@@ -33,67 +38,9 @@ def _derived(name: str):
     return model, dynsym.derive(model)
 
 
-def _kane(coordinates, bodies, loads, frame, dependent=(), constraints=()):
-    """sympy's Kane equations with u = q' (the dependent rates last), as accelerations of
-    the coordinates in their order: a function of a state ``{q: value, q': value}``."""
-    rates = [q.diff(t) for q in coordinates]
-    u = dynamicsymbols(f"u0:{len(coordinates)}")
-    to_u = dict(zip(rates, u))
-    independent = [u[i] for i, q in enumerate(coordinates) if q not in dependent]
-    dependent_u = [u[coordinates.index(q)] for q in dependent]
-    kane = KanesMethod(frame, q_ind=list(coordinates), u_ind=independent,
-                       u_dependent=dependent_u,
-                       kd_eqs=[r - v for r, v in zip(rates, u)],
-                       velocity_constraints=[c.subs(to_u) for c in constraints] or None)
-    kane.kanes_equations(bodies, loads)
-    order = [coordinates.index(q) for q in [*(q for q in coordinates if q not in dependent),
-                                             *dependent]]
-    mass, forcing = kane.mass_matrix, kane.forcing
-
-    def accelerations(state: dict, constants: dict) -> np.ndarray:
-        values = {**{u[i]: state[rates[i]] for i in range(len(u))},
-                  **{q: state[q] for q in coordinates}, **constants}
-        solved = np.linalg.solve(np.array(mass.xreplace(values), dtype=float),
-                                 np.array(forcing.xreplace(values), dtype=float)).ravel()
-        result = np.empty(len(u))
-        result[order] = solved
-        return result
-    return accelerations
-
-
-def _ours(eom, state: dict, constants: dict) -> np.ndarray:
-    """dynsym's accelerations (the first unknowns of M x = f) at the state."""
-    values = {**state, **constants}
-    rates = [derivative(q, 1) for q in eom.coordinates]
-    frozen = {r: sp.Dummy() for r in rates}
-
-    def number(e):
-        return e.subs(frozen).xreplace({**{frozen[r]: values[r] for r in rates}, **values})
-    mass = np.array(eom.mass_matrix.applyfunc(number), dtype=float)
-    forcing = np.array(eom.forcing.applyfunc(number), dtype=float).ravel()
-    return np.linalg.solve(mass, forcing)[:len(eom.coordinates)]
-
-
 def _agree(name: str, reference, signed_constants=()):
-    """dynsym's equations and the reference give the same accelerations at 4 random states
-    (coordinates and rates of both signs; signed constants of both signs)."""
     model, results = _derived(name)
-    eom = results.eom
-    rng = random.Random(7)
-    for _ in range(4):
-        constants = {c.symbol: rng.uniform(0.3, 2.0) * (rng.choice((-1, 1)) if c.name in
-                                                        signed_constants else 1)
-                     for c in model.constants if c.value is None}
-        constants.update({c.symbol: c.value for c in model.constants if c.value is not None})
-        constants[t] = rng.uniform(-2, 2)
-        state = {}
-        for q in eom.coordinates:
-            state[q] = rng.uniform(-2, 2)
-            state[derivative(q, 1)] = rng.uniform(-2, 2)
-        named = {sp.Symbol(s.name): v for s, v in constants.items() if s != t}
-        named[t] = constants[t]
-        expected = reference(state, named)
-        assert np.allclose(_ours(eom, state, constants), expected, rtol=1e-9, atol=1e-9)
+    agree(model, results.eom, reference, signed_constants)
 
 
 def test_double_pendulum_of_bodies_agrees_with_sympy_mechanics():
@@ -109,7 +56,7 @@ def test_double_pendulum_of_bodies_agrees_with_sympy_mechanics():
     bodies = [RigidBody("b1", G1, A, m1, (inertia(A, 0, 0, I1), G1)),
               RigidBody("b2", G2, B, m2, (inertia(B, 0, 0, I2), G2))]
     loads = [(G1, -m1 * g * N.y), (G2, -m2 * g * N.y)]
-    _agree("double_pendulum_bodies", _kane([q1, q2], bodies, loads, N))
+    _agree("double_pendulum_bodies", kane([q1, q2], bodies, loads, N))
 
 
 def test_gyroscope_on_a_turntable_agrees_with_sympy_mechanics():
@@ -123,7 +70,7 @@ def test_gyroscope_on_a_turntable_agrees_with_sympy_mechanics():
     O.set_vel(N, 0)
     rotor = RigidBody("rotor", O, R, m, (inertia(R, A_, A_, C), O))
     loads = [(G, -K * beta * G.x), (T, K * beta * G.x)]
-    _agree("gyro_on_turntable", _kane([beta, psi], [rotor], loads, N),
+    _agree("gyro_on_turntable", kane([beta, psi], [rotor], loads, N),
            signed_constants={"Omega"})
 
 
@@ -141,7 +88,7 @@ def test_ball_rolling_on_a_turning_table_agrees_with_sympy_mechanics():
     C.v2pt_theory(G, N, D)
     ball = RigidBody("ball", G, D, m, (inertia(D, *[2 * m * r**2 / 5] * 3), G))
     constraints = [C.vel(N).dot(N.x) + W * y, C.vel(N).dot(N.y) - W * x]
-    _agree("ball_on_turntable", _kane([x, y, a, b, c], [ball], [], N, dependent=[x, a],
+    _agree("ball_on_turntable", kane([x, y, a, b, c], [ball], [], N, dependent=[x, a],
                                       constraints=constraints), signed_constants={"W"})
 
 

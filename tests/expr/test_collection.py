@@ -165,3 +165,20 @@ def test_sines_and_cosines_of_time_are_angles_too():
     point = {w: 0.7, t: -1.3, u: 0.4, q: 2.1}
     assert float(collection.collected(mixed, varying).subs(point)) == pytest.approx(
         float(mixed.subs(point)))
+
+
+def test_the_radicand_of_a_root_is_collected_too():
+    """A spring's length between two pendulums' bobs, under its square root in the
+    force: its squares of sines and cosines add up to 1 (it printed with all nine terms);
+    the root's base inside another root's too."""
+    q1, q2, d, l, k = se.symbols("q1 q2 d l k")
+    s, c = se.sin, se.cos
+    length2 = (d**2 * s(q1)**2 + d**2 * c(q1)**2 - 2*d*l*s(q1 - q2)*c(q1)
+               + 2*d*l*s(q1)*c(q1 - q2) - 2*d*l*s(q1) + l**2*s(q1 - q2)**2
+               + l**2*c(q1 - q2)**2 - 2*l**2*c(q1 - q2) + l**2)
+    short = d**2 - 2*d*l*s(q1) + 2*d*l*s(q2) - 2*l**2*c(q1 - q2) + 2*l**2
+    varying = {q1, q2}
+    assert collection.collected(k * d * c(q1) / se.sqrt(length2), varying) == \
+        k * d * c(q1) / se.sqrt(short)
+    nested = se.sqrt(1 + se.sqrt(length2) * (s(q1)**2 + c(q1)**2))
+    assert collection.collected(nested, varying) == se.sqrt(1 + se.sqrt(short))
