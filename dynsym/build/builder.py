@@ -709,9 +709,9 @@ class Builder:
         if equation and rel.op != "=":
             _fail(rel.span, f"an equation uses '=', not '{rel.op}'",
                   hint="put inequalities that pick a root after 'where'")
-        if not equation and rel.op not in ("<", ">", "<=", ">="):
+        if not equation and rel.op not in ("<", ">", "<=", ">=", "!="):
             _fail(rel.span, "a 'where' condition is an inequality",
-                  expected="'<', '>', '<=' or '>='")
+                  expected="'<', '>', '<=', '>=' or '!='")
         left, right = (v.kind for v in self.evaluator(compute=False).sides(rel.left, rel.right))
         allowed = (Kind.SCALAR, Kind.VECTOR) if equation else (Kind.SCALAR,)
         if left is not right or left not in allowed:

@@ -152,7 +152,8 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
                                       for u, v in zip(query.unknowns, s))
                             for s in unique)
         _fail(query.span, f"{len(unique)} solutions: {listing}",
-              hint="add a 'where' condition that picks one (e.g. where theta' > 0)")
+              hint="add a 'where' condition that picks one (e.g. where "
+                   f"{text(query.unknowns[0])} > 0, or != 0)")
     return Solution(query.unknowns, tuple(zip(query.unknowns, unique[0])), query.instant,
                     span=query.span)
 

@@ -160,3 +160,20 @@ def test_a_failed_solve_skips_the_finds_of_its_instant_and_reports_once():
         dynsym.derive(model)
     assert len(info.value.diagnostics) == 1
     assert "no solution" in str(info.value)
+
+
+def test_the_hint_for_several_solutions_names_the_unknown():
+    """A torque-free top's steady precession: the hint named theta', the example's rate,
+    whatever was solved for."""
+    with pytest.raises(SolveError) as info:
+        solve_first("constants c > 0\ncoordinates x, y\nframe N\ninstant I: t = 0\n"
+                    "solve y' at I: y'^2 = c*y'")
+    assert info.value.diagnostics[0].hint == \
+        "add a 'where' condition that picks one (e.g. where y' > 0, or != 0)"
+
+
+def test_a_where_condition_may_exclude_a_root_by_not_equal():
+    """The root 0 set aside where the other's sign is unknown (b of either sign)."""
+    solution = solve_first("constants a > 0, b\ncoordinates x\nframe N\ninstant I: t = 0\n"
+                           "solve x' at I: b*x'^2 = a*x' where x' != 0")
+    assert solution.values == ((D(coordinate("x")), constant("a", "positive") / constant("b")),)
