@@ -133,9 +133,10 @@ def located(error: ModelError, at) -> list[Diagnostic]:
     return [d if d.span is not None else replace(d, span=at) for d in error.diagnostics]
 
 
-def _coordinate_problems(system: ConstrainedSystem, given: dict, at) -> list[Diagnostic]:
-    """The coordinates the instant leaves out, unless they are as many as the
-    configuration constraints fix (the dependent ones, solved from them)."""
+def _coordinate_problems(system: ConstrainedSystem, given, at) -> list[Diagnostic]:
+    """The coordinates the instant leaves out (not among the indices ``given``, those it
+    names, with a number or without), unless they are as many as the configuration
+    constraints fix (the dependent ones, solved from them)."""
     names, h = [str(c.func) for c in system.state.coordinates], system.holonomic
     missing = [name for i, name in enumerate(names) if i not in given]
     if not missing or len(missing) == h:
@@ -196,7 +197,8 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
     coordinates.update({i: 0.0 for i in system.ignorable if i not in coordinates})
     speeds = given(state.speeds, "rate")
     accelerations = given([derivative(x, 1) for x in state.speeds], "acceleration")
-    problems += _coordinate_problems(system, coordinates, at)
+    named = {i for i, k in enumerate(state.coordinates) if k in values}
+    problems += _coordinate_problems(system, coordinates.keys() | named, at)
     if problems:
         raise ModelError(problems)
     parameters = np.array([_number(substitutions.get(p, p), substitutions, f"constant {p}")

@@ -43,7 +43,8 @@ def plot_sweep(sweep, path, title: str | None = None, limit: float | None = None
     ``-``: a PNG on standard output).
 
     Real parts are drawn as dots, the imaginary parts (plotted where nonzero) as a lighter
-    line of dots; the stable ranges are shaded and the crossings marked. ``limit`` clips
+    line of dots; the stable ranges are shaded, the values where the instant is no
+    equilibrium hatched in gray, and the crossings marked. ``limit`` clips
     the vertical axis to ``[-limit, limit]``; by default every part fits
     (:func:`vertical_limit`).
     """
@@ -57,6 +58,10 @@ def plot_sweep(sweep, path, title: str | None = None, limit: float | None = None
     for low, high in sweep.stable_ranges():
         axes.axvspan(low, high, color="tab:green", alpha=0.15, lw=0,
                      label="no positive real part" if low == sweep.stable_ranges()[0][0] else None)
+    half = (values[-1] - values[0]) / max(len(values) - 1, 1) / 2
+    for k, (low, high) in enumerate(sweep.unsteady_ranges()):
+        axes.axvspan(max(low - half, values[0]), min(high + half, values[-1]), color="gray",
+                     alpha=0.2, lw=0, hatch="//", label=None if k else "no equilibrium")
     count = eigen.shape[1]
     grid = np.repeat(values, count)
     axes.plot(grid, eigen.real.ravel(), ".", color="black", ms=3, label="real part")

@@ -62,18 +62,23 @@ def table(sweep: Sweep) -> str:
     lines = [f"eigenvalues in the states {', '.join(sweep.states)}",
              f"{str(sweep.parameter):>9}  eigenvalues"]
     span = scale_of(sweep.values)
-    for value, row, verdict in zip(sweep.values, sweep.eigenvalues, sweep.statuses):
+    for value, row, verdict, steady in zip(sweep.values, sweep.eigenvalues, sweep.statuses,
+                                           sweep.steady):
         cells = "".join(f"{complex_text(z, scale_of(row)):>{COLUMN}}  " for z in row)
+        verdict += "" if steady else " (no equilibrium)"
         lines.append(f"{_part(float(value), span):>9.6g}  {cells}{verdict}")
     return "\n".join(lines + sweep.conclusions())
 
 
 def to_dict(sweep: Sweep) -> dict:
-    """``{"parameter", "states", "values", "status",
-    "eigenvalues": [[[re, im], ...], ...], "crossings": [{"value", "oscillatory", "stabilizing"}], "stable_ranges"}``."""
+    """``{"parameter", "states", "values", "status", "unbalanced",
+    "eigenvalues": [[[re, im], ...], ...], "crossings": [{"value", "oscillatory", "stabilizing"}], "stable_ranges"}``
+    (``"unbalanced"``: at each value, the generalized forces the instant leaves
+    unbalanced, 0 at an equilibrium or a steady motion)."""
     return {"parameter": str(sweep.parameter), "states": list(sweep.states),
             "status": list(sweep.statuses),
             "values": [float(v) for v in sweep.values],
+            "unbalanced": [float(u) for u in sweep.unbalanced or [0.0] * len(sweep.values)],
             "eigenvalues": [[[float(z.real), float(z.imag)] for z in row]
                             for row in np.asarray(sweep.eigenvalues)],
             "crossings": [{"value": c.value, "oscillatory": c.oscillatory,

@@ -31,13 +31,13 @@ Examples
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import sympy as sp
 from scipy.optimize import brentq
 
-from ..errors import Span
+from ..errors import ModelError, Span
 from ..model.model import Model
 from ..eom.reduction import LinearModel, essential_states, linear_model
 from ..eom.system import ConstrainedSystem
@@ -84,13 +84,22 @@ class Crossing:
 
 @dataclass(frozen=True, eq=False)
 class Sweep:
-    """Eigenvalues ``eigenvalues[i]`` (sorted) at ``parameter = values[i]``, in ``states``."""
+    """Eigenvalues ``eigenvalues[i]`` (sorted) at ``parameter = values[i]``, in ``states``;
+    ``unbalanced[i]`` the generalized forces the instant leaves unbalanced there
+    (:attr:`~dynsym.eom.reduction.LinearModel.unbalanced`: 0 at an equilibrium or a steady
+    motion; none given, every value is one)."""
 
     parameter: sp.Symbol
     values: np.ndarray
     eigenvalues: np.ndarray
     states: tuple
     crossings: tuple
+    unbalanced: tuple = ()
+
+    @property
+    def steady(self) -> tuple:
+        """Whether the instant is an equilibrium or a steady motion at each value."""
+        return tuple(not u for u in self.unbalanced) or (True,) * len(self.values)
 
     @property
     def statuses(self) -> tuple:
@@ -99,10 +108,28 @@ class Sweep:
 
     def conclusions(self) -> list[str]:
         """The crossings, then the stable ranges (or that there is none), as lines."""
-        lines = [self.crossing_text(c) for c in self.crossings]
+        lines = [self.crossing_text(c) for c in self.crossings] + self._unsteady_text()
         lines += [f"no eigenvalue with a positive real part for {low:.9g} < "
                   f"{self.parameter} < {high:.9g}" for low, high in self.stable_ranges()]
         return lines if self.stable_ranges() else lines + ["unstable everywhere in the range"]
+
+    def unsteady_ranges(self) -> list:
+        """The runs of grid values ``(first, last)`` where the instant is no equilibrium
+        or steady motion (its eigenvalues then describe a linearized motion that drifts)."""
+        runs, start = [], None
+        for i, steady in enumerate((*self.steady, True)):
+            if not steady and start is None:
+                start = i
+            elif steady and start is not None:
+                runs.append((float(self.values[start]), float(self.values[i - 1])))
+                start = None
+        return runs
+
+    def _unsteady_text(self) -> list[str]:
+        return [f"not an equilibrium or a steady motion for {low:.9g} <= {self.parameter} <= "
+                f"{high:.9g} (generalized forces unbalanced): there the linearized motion "
+                "drifts, and its eigenvalues tell no stability"
+                for low, high in self.unsteady_ranges()]
 
     def crossing_text(self, crossing: Crossing) -> str:
         """``v = 4.29238254: a complex pair crosses zero; none unstable above``."""
@@ -146,9 +173,14 @@ class ParameterStudy:
         return ConstrainedSystem.of(self.model)
 
     def at(self, value: float) -> LinearModel:
-        """The linear model at ``parameter = value``."""
-        return linear_model(self.model, {**self.values, self.parameter: value}, self.system,
-                            self.span)
+        """The linear model at ``parameter = value`` (its problems say at which value)."""
+        try:
+            return linear_model(self.model, {**self.values, self.parameter: value},
+                                self.system, self.span)
+        except ModelError as error:
+            raise ModelError([replace(d, message=f"at {self.parameter} = {value:.9g}: "
+                                                 f"{d.message}")
+                              for d in error.diagnostics]) from None
 
     def sweep(self, grid) -> Sweep:
         """Eigenvalues over ``grid``, with the stability changes inside it."""
@@ -160,7 +192,8 @@ class ParameterStudy:
         stable = [margin(row) <= 0 for row in eigen]
         crossings = tuple(self._crossing(keep, grid[i], grid[i + 1], stable[i + 1])
                           for i in range(len(grid) - 1) if stable[i] != stable[i + 1])
-        return Sweep(self.parameter, grid, eigen, reduced[0].states, crossings)
+        return Sweep(self.parameter, grid, eigen, reduced[0].states, crossings,
+                     tuple(lm.unbalanced for lm in models))
 
     def _largest(self, keep, value) -> float:
         return float(self.at(value).restricted(keep).eigenvalues().real.max())

@@ -136,3 +136,16 @@ def test_a_coordinate_no_equation_depends_on_may_be_left_out():
     frequencies = sorted(abs(e.imag) for e in linear.eigenvalues())
     assert frequencies[-1] == pytest.approx(math.sqrt(omega2), rel=1e-9)
     assert max(abs(e.real) for e in linear.eigenvalues()) < 1e-9
+
+
+def test_a_coordinate_given_without_a_number_is_not_also_left_out():
+    """A bead's relative equilibrium r = k L0/(k - m Omega^2) at Omega^2 = k/m: one
+    problem, the value; it was also said to leave r out."""
+    model = parse("constants m = 1, k = 1, L0 = 1, Omega = 1\ncoordinates r\nframe N\n"
+                  "frame T = rotate(N, z, Omega*t)\npoint O\npoint P = O + r*T.x\n"
+                  "particle P, mass m\nspring P, O: k, L0\n"
+                  "instant steady: r = k*L0/(k - m*Omega^2), r' = 0\n")
+    with pytest.raises(ModelError) as info:
+        _point(model, "steady")
+    assert [d.message for d in info.value.diagnostics] == [
+        "coordinate r is not real at the operating point: zoo"]

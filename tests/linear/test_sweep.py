@@ -68,3 +68,43 @@ def test_status_and_margin():
     assert status([-8.9e-16 + 14.27j, -8.9e-16 - 14.27j, -8.9e-16 + 5.7j]) == "neutral"
     assert status([1e-3, -1]) == "unstable"
     assert margin([1e-3]) == pytest.approx(1e-3)
+
+
+#: A bead in a turning tube held by a spring to the axis: the relative equilibrium
+#: r = k L0/(k - m Omega^2) is one for Omega < sqrt(k/m) only (beyond, r < 0 balances no
+#: spring force: the spring pulls towards O from either side).
+TUBE = """
+constants m = 1, k = 1, L0 = 1, Omega
+coordinates r
+frame N
+frame T = rotate(N, z, Omega*t)
+point O
+point P = O + r*T.x
+particle P, mass m
+spring P, O: k, L0
+instant steady: r = k*L0/(k - m*Omega^2), r' = 0
+"""
+
+
+def test_values_where_the_instant_is_no_equilibrium_are_said_so():
+    """Frequency sqrt(k/m - Omega^2) below the critical rate; above it the rows are
+    marked, and a line says where (it read as a true instability)."""
+    from dynsym.linear.report import table, to_dict
+    result = _study(parse(TUBE), "steady", "Omega").sweep(np.linspace(0, 2, 8))
+    below = result.values < 1
+    assert np.allclose(result.eigenvalues[below].imag.max(axis=1),
+                       np.sqrt(1 - result.values[below] ** 2))
+    assert result.steady == tuple(below)
+    assert result.unsteady_ranges() == [(pytest.approx(8 / 7), 2.0)]
+    text = table(result)
+    assert text.count("unstable (no equilibrium)") == 4
+    assert ("not an equilibrium or a steady motion for 1.14285714 <= Omega <= 2 "
+            "(generalized forces unbalanced)") in text
+    unbalanced = to_dict(result)["unbalanced"]
+    assert [u == 0 for u in unbalanced] == list(below)
+
+
+def test_a_value_without_an_operating_point_is_named():
+    from dynsym.errors import ModelError
+    with pytest.raises(ModelError, match="at Omega = 1: coordinate r is not real"):
+        _study(parse(TUBE), "steady", "Omega").sweep(np.linspace(0, 2, 5))
