@@ -35,7 +35,15 @@ static const char *HEADER = "%(header)s";
 
 int main(int argc, char **argv)
 {
-%(arguments)s    double t_end = argc > %(t_end_argument)d ? atof(argv[%(t_end_argument)d]) : %(t_end)r;
+%(arguments)s    double t_end = %(t_end)r;
+    if (argc > %(t_end_argument)d) {
+        char *end;
+        t_end = strtod(argv[%(t_end_argument)d], &end);
+        if (end == argv[%(t_end_argument)d] || *end) {
+            fputs("t_end (argument %(t_end_argument)d) is not a number\n", stderr);
+            return 2;
+        }
+    }
     int n_out = %(samples)d;
     double *t_out = malloc(sizeof(double) * n_out);
     double *y_out = malloc(sizeof(double) * n_out * DYNSYM_N);

@@ -36,7 +36,11 @@ def main(argv):
             print(not_a_number, file=sys.stderr)
             return 2
     rest = argv[len(ARGUMENTS) + 1:]
-    t_end = float(rest[0]) if rest else T_END
+    try:
+        t_end = float(rest[0]) if rest else T_END
+    except ValueError:
+        print(f"t_end (argument {len(ARGUMENTS) + 1}) is not a number", file=sys.stderr)
+        return 2
     times = numpy.linspace(0.0, t_end, SAMPLES)
     run = solve_ivp(rhs, (0.0, t_end), Y0, t_eval=times, args=(p,), rtol=RTOL, atol=ATOL)
     print(HEADER)

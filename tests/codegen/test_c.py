@@ -35,6 +35,10 @@ def test_the_c_simulator_matches_simulate(tmp_path):
     assert table[-1, 0] == 3.0 and len(table) == 81
     reference = simulate(model, 3.0, {"c": 0.1}, samples=81, method="dopri5", backend="c")
     np.testing.assert_allclose(table[:, 1:], reference.y, rtol=1e-10, atol=1e-12)
+    refused = subprocess.run([str(tmp_path / "sim"), "--help"], capture_output=True,
+                             text=True, timeout=60)      # it ran to t = 0 (atof)
+    assert (refused.returncode, refused.stdout) == (2, "")
+    assert refused.stderr == "t_end (argument 1) is not a number\n"
 
 
 @pytest.mark.skipif(COMPILER is None, reason=not_run("a C compiler (cc or gcc)", "C"))

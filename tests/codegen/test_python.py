@@ -23,6 +23,16 @@ def test_the_python_simulator_matches_simulate(tmp_path, name):
     assert_matches_simulate(run.stdout, name, 1.5, 21)
 
 
+def test_an_end_time_that_is_no_number_is_refused(tmp_path):
+    """Exit status 2 and a line, as for the constants (it was a traceback)."""
+    script = tmp_path / "sim.py"
+    script.write_text(python_program(tight_program(sorted(MODELS)[0])), encoding="utf-8")
+    run = subprocess.run([sys.executable, "-I", str(script), "--help"], capture_output=True,
+                         text=True, timeout=120)
+    assert (run.returncode, run.stdout) == (2, "")
+    assert run.stderr == "t_end (argument 1) is not a number\n"
+
+
 def test_the_command_writes_the_source(tmp_path, capsys):
     problem = tmp_path / "pendulum.dyn"
     problem.write_text(DOUBLE_PENDULUM, encoding="utf-8")
