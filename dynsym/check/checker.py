@@ -70,7 +70,13 @@ def _entrywise(values: tuple, target: Target, tolerance: Tolerance) -> Compariso
 
 
 def _equation(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
+    """As written, else (in a constrained model) with the dependent accelerations the
+    constraints fix put in both (:meth:`Target.eliminated`)."""
     decision = same_equation(values[0], target.values[0], tolerance)
+    if not decision.equal and target.dependent:
+        reduced = same_equation(target.eliminated(values[0]),
+                                target.eliminated(target.values[0]), tolerance)
+        decision = reduced if reduced.equal else decision
     return Comparison(decision, () if decision.equal else (0,))
 
 

@@ -18,11 +18,13 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import functools
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
 from ..model.model import Constant, Model
+from ..model.symbols import derivative
 from ..queries.derive import derive
 from ..expr.instant import at_instant
 from ..queries.results import FindResult, Results
@@ -60,6 +62,25 @@ class Target:
     terms: tuple[Term, ...] = ()
     dimension: object = None     # the result's dimension, in a problem with units
     unordered: bool = False      # a matrix whose entries may be given in any order
+    constraints: tuple = ()      # an equation's: the constraint rows (= 0, accelerations)
+    dependent: tuple = ()        # ... and the dependent accelerations they fix
+
+    def eliminated(self, expr) -> sp.Expr:
+        """``expr`` with the dependent accelerations the constraint rows fix put in: an
+        equation of motion of a constrained model holds them (a disc rolling in a
+        cylinder, ``-r phi'' + 2 (R - r) theta'' + 2 g sin(theta)``), a textbook's is
+        written without (``3 (R - r) theta'' + 2 g sin(theta)``)."""
+        return sp.sympify(expr).xreplace(self._dependent_values)
+
+    @functools.cached_property
+    def _dependent_values(self) -> dict:
+        unknowns = [sp.Dummy() for _ in self.dependent]
+        rows = [sp.sympify(c).xreplace(dict(zip(self.dependent, unknowns)))
+                for c in self.constraints]
+        A, b = sp.linear_eq_to_matrix(rows, unknowns)
+        if A.shape[0] != A.shape[1] or A.det() == 0:
+            return {}
+        return dict(zip(self.dependent, A.LUsolve(b)))
 
     @property
     def description(self) -> str:
@@ -129,17 +150,34 @@ def reference(model: Model, results: Results | None = None) -> Reference:
     if results.eom is not None:
         rows = results.eom.rows()
         given = model.given_values          # as the finds are: constants' values put in
+        targets = [_with_constraints(t, results.eom, given) for t in targets]
         origins = (row_terms(results.eom_derivation) if results.eom_derivation is not None
                    else [[] for _ in rows])
         units = results.eom_units or (None,) * len(rows)
         for i, (row, terms, unit) in enumerate(zip(rows, origins, units), start=1):
             named = tuple(Term(label, "", (at_instant(value, {}, given),))
                           for label, value in terms)
-            targets.append(Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
-                                  query=f"equation of motion {i}", terms=named,
-                                  dimension=unit and dimension_of_unit(unit)))
+            targets.append(_with_constraints(
+                Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
+                       query=f"equation of motion {i}", terms=named,
+                       dimension=unit and dimension_of_unit(unit)), results.eom, given))
         model = _with_multipliers(model, results.eom.multipliers)
     return Reference(model, tuple(targets))
+
+
+def _with_constraints(target: Target, eom, given: dict) -> Target:
+    """An equation ``target`` with the constraint rows of ``eom`` (at the target's instant)
+    and the dependent accelerations they fix: those of the speeds without a row of their
+    own (Kane's and Newton-Euler's projected equations; Lagrange's keep a row per
+    coordinate, with multipliers)."""
+    speeds = eom.equation_speeds
+    dependent = tuple(derivative(u, 1) for u in eom.generalized_speeds if u not in speeds)
+    if target.kind != "equation" or not dependent:
+        return target
+    at = dict(target.at)
+    rows = tuple(at_instant(row, at, given) for row in eom.rows()[len(speeds):])
+    return replace(target, constraints=rows, dependent=tuple(
+        at_instant(a, at, given) if a in at else a for a in dependent))
 
 
 def _with_multipliers(model: Model, multipliers) -> Model:

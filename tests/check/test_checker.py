@@ -261,3 +261,48 @@ def test_printed_complex_eigenvalues_read_back_as_a_right_answer():
     for answer in (printed, typeset):
         (verdict,) = check(ref, parse_answers(_sheet({"lam": answer})), isolate=False).results
         assert verdict.correct, (answer, verdict.feedback)
+
+
+#: A disc rolling inside a fixed cylinder: Kane's row of theta holds the dependent phi''.
+ROLLING_IN_CYLINDER = """constants m > 0, r > 0, R > 0, g
+coordinates theta, phi
+frame N
+frame A = rotate(N, z, theta)
+frame D = rotate(N, z, phi)
+point O
+point G = O - (R - r)*A.y
+point C = O - R*A.y
+body disc: frame D, center G, mass m, inertia disc(r)
+gravity -g*N.y
+constraint dot(vel(C, N, disc), A.x) = 0
+eom kane
+instant tilted: theta = pi/2
+find EOM = eom(theta)
+find EOM_tilted = eom(theta) at tilted
+"""
+
+
+@functools.cache
+def _rolling():
+    import dynsym
+    from dynsym.check.reference import reference
+    return reference(dynsym.parse(ROLLING_IN_CYLINDER))
+
+
+@pytest.mark.parametrize("text, correct", [
+    ("3/2*(R - r)*theta'' + g*sin(theta) = 0", True),             # the textbook's: no phi''
+    ("-r*phi'' + 2*(R - r)*theta'' + 2*g*sin(theta) = 0", True),  # as derived
+    ("3/2*(R - r)*theta'' - g*sin(theta) = 0", False),
+    ("r*phi'' + 2*(R - r)*theta'' + 2*g*sin(theta) = 0", False),
+    ("(R - r)*theta'' + r*phi'' = 0", False),                     # the constraint itself
+    ("(R - r)*theta'' = -g*sin(theta)", False),                   # the disc's turn left out
+])
+def test_an_equation_of_a_constrained_model_may_leave_out_the_dependent_accelerations(
+        text, correct):
+    """The constraint fixes phi'' = -(R - r) theta''/r: the equation without it is the
+    same motion (it was wrong: "the equation has no phi'' term"); at an instant too."""
+    answers = parse_answers(_sheet({"EOM": text, "eom_1": text,
+                                    "EOM_tilted": text.replace("sin(theta)", "1")}))
+    verdicts = {v.name: v for v in check(_rolling(), answers, isolate=False).results}
+    for name in ("EOM", "eom_1", "EOM_tilted"):
+        assert verdicts[name].correct is correct, (name, verdicts[name].feedback)
