@@ -24,7 +24,7 @@ from dataclasses import dataclass, replace
 import sympy as sp
 
 from ..model.model import Constant, Model
-from ..model.symbols import derivative
+from ..eom.equations import solved_for
 from ..queries.derive import derive
 from ..expr.instant import at_instant
 from ..queries.results import FindResult, Results
@@ -74,13 +74,7 @@ class Target:
 
     @functools.cached_property
     def _dependent_values(self) -> dict:
-        unknowns = [sp.Dummy() for _ in self.dependent]
-        rows = [sp.sympify(c).xreplace(dict(zip(self.dependent, unknowns)))
-                for c in self.constraints]
-        A, b = sp.linear_eq_to_matrix(rows, unknowns)
-        if A.shape[0] != A.shape[1] or A.det() == 0:
-            return {}
-        return dict(zip(self.dependent, A.LUsolve(b)))
+        return solved_for(self.constraints, self.dependent)
 
     @property
     def description(self) -> str:
@@ -170,14 +164,12 @@ def _with_constraints(target: Target, eom, given: dict) -> Target:
     and the dependent accelerations they fix: those of the speeds without a row of their
     own (Kane's and Newton-Euler's projected equations; Lagrange's keep a row per
     coordinate, with multipliers)."""
-    speeds = eom.equation_speeds
-    dependent = tuple(derivative(u, 1) for u in eom.generalized_speeds if u not in speeds)
+    dependent = eom.dependent_accelerations
     if target.kind != "equation" or not dependent:
         return target
     at = dict(target.at)
-    rows = tuple(at_instant(row, at, given) for row in eom.rows()[len(speeds):])
-    return replace(target, constraints=rows, dependent=tuple(
-        at_instant(a, at, given) if a in at else a for a in dependent))
+    rows = tuple(at_instant(row, at, given) for row in eom.constraint_rows())
+    return replace(target, constraints=rows, dependent=tuple(a for a in dependent if a not in at))
 
 
 def _with_multipliers(model: Model, multipliers) -> Model:

@@ -101,6 +101,26 @@ def _textbook(matrix, label: Callable) -> tuple[sp.ImmutableMatrix, tuple]:
         if not fits(realized[i, j]))
 
 
+def solved_for(rows, unknowns) -> dict:
+    """``{unknown: value}`` from the equations ``rows`` (each ``= 0``), linear in the
+    ``unknowns`` (derivatives of coordinates, multipliers), when they fix each one; else
+    ``{}``.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate
+    >>> x, y = coordinate("x"), coordinate("y")
+    >>> solved_for([derivative(x, 2) - 2*derivative(y, 2) - 1], [derivative(x, 2)])
+    {Derivative(x(t), (t, 2)): 2*Derivative(y(t), (t, 2)) + 1}
+    """
+    dummies = [sp.Dummy() for _ in unknowns]
+    frozen = [sp.sympify(r).xreplace(dict(zip(unknowns, dummies))) for r in rows]
+    A, b = sp.linear_eq_to_matrix(frozen, dummies)
+    if A.shape[0] != A.shape[1] or A.det() == 0:
+        return {}
+    return dict(zip(unknowns, A.LUsolve(b)))
+
+
 @dataclass(frozen=True, eq=False)
 class EquationsOfMotion:
     """``mass_matrix * [q1'', q2'', ...]^T = forcing``, with coordinates as functions of t.
@@ -171,6 +191,18 @@ class EquationsOfMotion:
         """The speed whose equation each row is, for the rows before the constraints'
         (with constraints, Kane's and Newton-Euler's keep the independent speeds' rows)."""
         return self.row_speeds or self.generalized_speeds
+
+    @property
+    def dependent_accelerations(self) -> tuple:
+        """The accelerations of the speeds without a row of their own (with constraints,
+        Kane's and Newton-Euler's rows are the independent speeds'; Lagrange's keep one
+        per coordinate, with multipliers): the constraint rows fix them."""
+        rows = self.equation_speeds
+        return tuple(derivative(u, 1) for u in self.generalized_speeds if u not in rows)
+
+    def constraint_rows(self) -> tuple:
+        """The constraint rows (each ``= 0``, at acceleration level), after the others."""
+        return tuple(self.rows()[len(self.equation_speeds):])
 
     def _repr_latex_(self) -> str:
         """The rows as every output prints them, in dot notation (Jupyter's display)."""

@@ -35,6 +35,8 @@ from ..errors import Diagnostic, SolveError, Span
 from ..expr.evaluate import RELATIONS, Evaluator
 from ..dsl.nodes import unparse
 from ..expr.values import Kind
+from ..eom import derive_eom
+from ..eom.equations import solved_for
 from ..model.model import Equation, Instant, Model, Solve
 from ..model.symbols import freeze, order_of
 from ..output.printing import text
@@ -68,6 +70,25 @@ def _residuals(model: Model, eq: Equation, values: dict, instants: dict) -> list
     return [at_instant(d, values, model.given_values) for d in difference]
 
 
+def _dependent_accelerations_put_in(model: Model, residuals: list, values: dict,
+                                    unknowns) -> list:
+    """``residuals`` with the accelerations of the dependent speeds that neither the
+    instant gives nor the solve asks for put in as the constraints fix them at the instant
+    (a disc rolling in a circle: ``eom(phi)`` holds ``x''`` and ``y''``, which follow from
+    the spin and the yaw)."""
+    if not model.constraints or not model.masses:
+        return residuals
+    free = set().union(*(sp.sympify(r).atoms(sp.Derivative) for r in residuals))
+    eom = derive_eom(model)
+    dependent = [a for a in eom.dependent_accelerations
+                 if a not in values and a not in unknowns]
+    if not free & set(dependent):
+        return residuals
+    rows = [at_instant(r, values, model.given_values) for r in eom.constraint_rows()]
+    fixed = solved_for(rows, dependent)
+    return [at_instant(r, fixed) for r in residuals] if fixed else residuals
+
+
 def _decide(relation, span, text: str) -> bool:
     verdict = relation
     if verdict not in (sp.true, sp.false):
@@ -92,6 +113,7 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
         _fail(query.span, f"{clash[0]} already has a value in instant {query.instant}")
     residuals = [r for eq in query.equations
                  for r in _residuals(model, eq, values, instants)]
+    residuals = _dependent_accelerations_put_in(model, residuals, values, query.unknowns)
     bundle, back = freeze(sp.Tuple(*residuals, *query.unknowns))
     frozen = list(bundle[:len(residuals)])
     unknowns = list(bundle[len(residuals):])

@@ -177,3 +177,28 @@ def test_a_where_condition_may_exclude_a_root_by_not_equal():
     solution = solve_first("constants a > 0, b\ncoordinates x\nframe N\ninstant I: t = 0\n"
                            "solve x' at I: b*x'^2 = a*x' where x' != 0")
     assert solution.values == ((D(coordinate("x")), constant("a", "positive") / constant("b")),)
+
+
+def test_the_dependent_accelerations_follow_from_the_constraints():
+    """A disc rolling inside a cylinder: Kane's eom(theta) holds phi'', which the instant
+    does not give; the rolling fixes it, so theta'' = -2 g/(3 (R - r)) (it was given in
+    terms of phi'')."""
+    model = dynsym.parse("""constants m > 0, r > 0, R > 0, g
+coordinates theta, phi
+frame N
+frame A = rotate(N, z, theta)
+frame D = rotate(N, z, phi)
+point O
+point G = O - (R - r)*A.y
+point C = O - R*A.y
+body disc: frame D, center G, mass m, inertia disc(r)
+gravity -g*N.y
+constraint dot(vel(C, N, disc), A.x) = 0
+eom kane
+instant side: theta = pi/2
+solve theta'' at side: eom(theta) = 0
+""")
+    solution = solve(model, model.queries[0], {i.name: i for i in model.instants})
+    r, R, g = constant("r", "positive"), constant("R", "positive"), constant("g")
+    (_, value), = solution.values
+    assert sp.simplify(value + 2 * g / (3 * (R - r))) == 0
