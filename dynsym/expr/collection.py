@@ -51,8 +51,9 @@ def collected(expr, varying, fourier: Fourier | None = None):
 def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[list, tuple]:
     """Each of ``exprs`` (symengine) through :func:`collected`, sharing one :class:`Fourier`
     cache, and the indices of those left as derived because they exceed the budget (each
-    entry's budget counted once). The arguments of sines and cosines that hold time and no
-    state symbol (a table turning at ``Omega*t``) are angles too (:func:`_time_angles`).
+    entry's budget counted once). The arguments of sines and cosines that hold no state
+    symbol (a table turning at ``Omega*t``, a latitude ``lat``) are angles too
+    (:func:`_time_angles`).
 
     Examples
     --------
@@ -80,17 +81,17 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
     return ([e.subs(back) for e in entries] if back else entries), tuple(kept)
 
 
-_TIME = se.Symbol("t")
 _TRIG = (se.sin, se.cos, se.tan, se.cot, se.sec, se.csc)
 
 
 def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:
-    """``exprs`` with each sine and cosine (or tangent, ...) of an argument that holds time
-    and no symbol of ``varying`` written as one of a new angle symbol, an integer multiple
-    of an argument seen before in that one's (``sin(2*Omega*t)`` is ``sin(2*a)``), and
-    ``{angle symbol: argument}`` to put them back."""
+    """``exprs`` with each sine and cosine (or tangent, ...) of an argument that holds
+    symbols, none of ``varying`` (time, a constant angle), written as one of a new angle
+    symbol, an integer multiple of an argument seen before in that one's
+    (``sin(2*Omega*t)`` is ``sin(2*a)``), and ``{angle symbol: argument}`` to put them
+    back."""
     timed = {f for e in exprs for f in e.atoms(*_TRIG)
-             if _TIME in f.args[0].free_symbols and not f.args[0].free_symbols & varying}
+             if f.args[0].free_symbols and not f.args[0].free_symbols & varying}
     arguments = sorted({f.args[0] for f in timed}, key=lambda a: len(str(a)))
     angles: dict = {}                                # argument -> its angle symbol's multiple
     back: dict = {}

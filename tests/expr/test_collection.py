@@ -182,3 +182,12 @@ def test_the_radicand_of_a_root_is_collected_too():
         k * d * c(q1) / se.sqrt(short)
     nested = se.sqrt(1 + se.sqrt(length2) * (s(q1)**2 + c(q1)**2))
     assert collection.collected(nested, varying) == se.sqrt(1 + se.sqrt(short))
+
+
+def test_sines_and_cosines_of_a_constant_angle_are_angles_too():
+    """A Foucault pendulum's latitude: sin(lat)^2 + cos(lat)^2 - 1 is 0 (its Kane terms
+    printed a dozen of them)."""
+    lat, a, u, l = se.symbols("lat a u l")
+    varying = {a, u}
+    expr = u * l * (se.sin(lat) ** 2 + se.cos(lat) ** 2 - 1) * se.sin(a) + u * se.cos(a)
+    assert collection.collected(expr, varying) == u * se.cos(a)
