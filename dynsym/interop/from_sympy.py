@@ -4,8 +4,10 @@ Every frame a body or a load uses becomes a frame of the Newtonian one, given by
 direction cosines and angular velocity as sympy computes them (an ``ExplicitDcm`` step);
 every point a body or a load uses is located from the system's fixed point by
 ``pos_from``, in the Newtonian frame's basis. Particles and rigid bodies (with their
-central inertia in the body's frame), forces and torques (those of actuators and of
-gravity included), holonomic and nonholonomic constraints carry over. The speeds are
+central inertia in the body's frame), forces and torques (those of actuators included),
+holonomic and nonholonomic constraints carry over; ``apply_uniform_gravity``'s forces (one
+force per mass, the mass times one constant vector) become a ``gravity`` load, whose
+potential energy the energy checks of a simulation count. The speeds are
 eliminated with the kinematic differential equations (solved for ``u``), so the model is
 in its coordinates and their rates, as a DSL file would be; other functions of time become
 prescribed functions. Symbols become dynsym's real constants and coordinates of the same
@@ -47,7 +49,7 @@ from sympy.core.function import AppliedUndef
 from sympy.physics import mechanics as me
 
 from ..errors import Diagnostic, ModelError
-from ..model.kinetics import Body, Constraint, Force, Particle, Torque
+from ..model.kinetics import Body, Constraint, Force, Gravity, Particle, Torque
 from ..model.model import Constant, Coordinate, Frame, GivenFunction, Model, Point
 from ..model.orientation import ExplicitDcm
 from ..model.symbols import constant, coordinate, freeze, t
@@ -165,6 +167,9 @@ class _Builder:
         self.add(Body(body.name, frame, center, self.symbols(body.mass),
                       sp.ImmutableMatrix(inertia)))
 
+    def gravity(self, acceleration: me.Vector) -> None:
+        self.add(Gravity(self.components(acceleration)))
+
     def load(self, load) -> None:
         if isinstance(load, me.Force):
             point = self.point(load.point)
@@ -238,6 +243,38 @@ def _fixed_point(bodies, frame) -> me.Point:
                   hint="set_vel(N, 0) on the point they are located from, or pass a System")
 
 
+def _field(load, centre: me.Point, mass, frame: me.ReferenceFrame) -> tuple | None:
+    """The components of ``load / mass`` when ``load`` is a nonzero constant force at
+    ``centre`` (free of time and the motion), else ``None``."""
+    if not isinstance(load, me.Force) or load.point != centre or load.force == 0 or mass == 0:
+        return None
+    field = tuple(sp.simplify(c / mass) for c in load.force.to_matrix(frame))
+    varying = any(_time_functions(c) or t in c.free_symbols for c in field)
+    return None if varying else field
+
+
+def _uniform_gravity(bodies, loads, frame: me.ReferenceFrame) -> tuple:
+    """``(acceleration, other loads)``: the constant acceleration ``g`` of a force ``m g``
+    at every mass's centre (as ``apply_uniform_gravity`` adds them) and the loads without
+    those forces; ``(None, loads)`` when there is no such field."""
+    centres = [(b.masscenter if isinstance(b, me.RigidBody) else b.point, b.mass)
+               for b in bodies]
+    fields = [[_field(load, centre, mass, frame) for load in loads] for centre, mass in centres]
+    common = set.intersection(*({f for f in row if f is not None} for row in fields)) \
+        if fields else set()
+    if not common:
+        return None, loads
+    field, taken = sorted(common, key=str)[0], set()
+    for row in fields:                  # one force for each mass (two may share a centre)
+        index = next((i for i, f in enumerate(row) if f == field and i not in taken), None)
+        if index is None:
+            return None, loads
+        taken.add(index)
+    acceleration = sum((c * e for c, e in zip(field, (frame.x, frame.y, frame.z))),
+                       me.Vector(0))
+    return acceleration, [load for i, load in enumerate(loads) if i not in taken]
+
+
 def from_sympy(source) -> Model:
     """A dynsym model of a sympy ``System`` (or ``KanesMethod``; see the module's text).
 
@@ -265,6 +302,9 @@ def from_sympy(source) -> Model:
     builder = _Builder(frame, fixed, symbols)
     for body in bodies:
         builder.body(body)
+    acceleration, loads = _uniform_gravity(bodies, loads, frame)
+    if acceleration is not None:
+        builder.gravity(acceleration)
     for load in loads:
         builder.load(load)
     model = builder.model

@@ -170,3 +170,32 @@ def test_kinematic_equations_without_the_speeds_are_refused():
 def test_something_else_is_refused():
     with pytest.raises(ModelError, match="cannot build a model from a str"):
         from_sympy("pendulum")
+
+
+def test_uniform_gravity_becomes_a_gravity_load():
+    """apply_uniform_gravity's forces (two bodies sharing a centre, one more force there)
+    are the model's gravity, whose potential energy the energy checks count: a
+    simulation's energy drift was 1 (T alone, gravity being forces)."""
+    from dynsym.model.kinetics import Force, Gravity
+    m1, g, l, F = sp.symbols("m1 g l F")
+    q, u = me.dynamicsymbols("q u")
+    N = me.ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", (q, N.z))
+    O = me.Point("O")
+    O.set_vel(N, 0)
+    P = O.locatenew("P", l * A.x)
+    system = me.System(N, O)
+    system.add_coordinates(q)
+    system.add_speeds(u)
+    system.add_kdes(u - q.diff())
+    system.add_bodies(me.Particle("a", P, m1), me.Particle("b", P, m1))
+    system.apply_uniform_gravity(-g * N.y)
+    system.add_loads(me.Force(P, F * N.x))
+    model = from_sympy(system)
+    (gravity,) = [x for x in model.loads if isinstance(x, Gravity)]
+    assert gravity.acceleration.parts == (("N", (0, -model.constant("g").symbol, 0)),)
+    (force,) = [x for x in model.loads if isinstance(x, Force)]
+    assert force.vector.parts == (("N", (model.constant("F").symbol, 0, 0)),)
+    run = model.simulate(2.0, {"m1": 1.0, "g": 9.81, "l": 0.5, "F": 0.0},
+                         {"q": 0.4, "q'": 0.0}, samples=21)
+    assert run.energy_drift < 1e-6
