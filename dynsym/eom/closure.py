@@ -24,7 +24,7 @@ Examples
 ...     print(error.diagnostics[0].message)
 ...     print(error.diagnostics[0].hint)
 the initial state lacks y: the configuration constraints allow y = -0.8 or y = 0.8
-choose one, e.g. --init y=-0.8
+choose one: --init y=-0.8; or --init y=0.8
 >>> line = lambda x: np.array([x[0] - 2 * 0.3])                 # y = 2 x
 >>> solve_closure(line, np.zeros(1), ["y"], "lacks", str).round(12)
 array([0.6])
@@ -96,7 +96,8 @@ def solve_closure(g: Callable, start, names: list, what: str,
     ------
     ModelError
         At ``span``: no root found; the constraints do not fix the coordinates there;
-        several roots (the first :data:`LISTED` named, to choose one).
+        several roots (the first :data:`LISTED` named, each in the hint as the user
+        gives it, to copy).
     """
     roots = closure_roots(g, start, scale, jacobian)
     lacking = ", ".join(names)
@@ -119,7 +120,8 @@ def solve_closure(g: Callable, start, names: list, what: str,
         raise ModelError(Diagnostic(
             f"{what} {lacking}: the configuration constraints allow {choices}"
             f"{' or more' if len(roots) > LISTED else ''}", span,
-            hint="choose one, e.g. " + example(list(zip(names, map(float, ordered[0]))))))
+            hint="choose one: " + "; or ".join(example(list(zip(names, map(float, r))))
+                                               for r in ordered[:LISTED])))
     return roots[0]
 
 

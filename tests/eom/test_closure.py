@@ -34,15 +34,17 @@ def test_whole_turns_of_an_angle_are_one_root():
 
 def test_several_roots_are_listed_with_a_choice_to_copy():
     """A bead at x = 0.6 on the unit circle: y = -0.8 or 0.8; the hint's values, given,
-    satisfy the constraint to 1e-12."""
+    satisfy the constraint to 1e-12, each of them (the message's 6 digits did not, and
+    the hint held the first root only)."""
     circle = lambda v: np.array([0.36 + v[0] ** 2 - 1])      # noqa: E731
     with pytest.raises(ModelError) as info:
         _solve(circle, 1, ["y"])
     problem, = info.value.diagnostics
     assert problem.message == ("the state lacks y: the configuration constraints allow "
                                "y = -0.8 or y = 0.8")
-    value = float(problem.hint.rpartition("--init y=")[2])
-    assert problem.hint.startswith("choose one, e.g. --init y=") and abs(circle([value])) < 1e-12
+    assert problem.hint.startswith("choose one: --init y=")
+    values = [float(v.split(";")[0]) for v in problem.hint.split("--init y=")[1:]]
+    assert len(values) == 2 and all(abs(circle([v])) < 1e-12 for v in values)
 
 
 def test_no_root_is_refused():

@@ -76,7 +76,8 @@ def test_both_sides_of_the_circle_are_listed_to_choose_from():
     assert problem.message == ("the operating point leaves out y: the configuration "
                                f"constraints allow y = {-y:.6g} or y = {y:.6g}")
     assert problem.span == model.instant("swinging").span
-    assert problem.hint == f"choose one, e.g. y = {-y:.12g} at the instant"
+    assert problem.hint == (f"choose one: y = {-y:.12g} at the instant; or y = {y:.12g} at "
+                            "the instant")
 
 
 @pytest.mark.parametrize("instant, message", [

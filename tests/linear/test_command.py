@@ -211,7 +211,7 @@ def test_the_assembly_modes_of_a_four_bar_are_listed_to_choose_one(command, tmp_
     assert (f"four_bar.dyn:16:9: error: the operating point leaves out q2, q3: the "
             f"configuration constraints allow q2 = {q2:.6g}, q3 = {q3:.6g} or "
             f"q2 = {p2:.6g}, q3 = {p3:.6g}\n") in err and "Traceback" not in err
-    choice = err.split("hint: choose one, e.g. ")[1].split(" at the instant")[0]
+    choice = err.split("hint: choose one: ")[1].split(" at the instant")[0]
     given = dict(pair.split(" = ") for pair in choice.split(", "))
     assert [float(given["q2"]), float(given["q3"])] == pytest.approx([q2, q3], abs=1e-11)
     path.write_text(FOUR_BAR.replace("q1 = pi/2,", f"q1 = pi/2, {choice},"), encoding="utf-8")
