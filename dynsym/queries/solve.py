@@ -78,7 +78,10 @@ def _dependent_accelerations_put_in(model: Model, residuals: list, values: dict,
     the spin and the yaw)."""
     if not model.constraints or not model.masses:
         return residuals
-    free = set().union(*(sp.sympify(r).atoms(sp.Derivative) for r in residuals))
+    free = {d for r in residuals for d in sp.sympify(r).atoms(sp.Derivative)
+            if d not in values and d not in unknowns}
+    if not free:
+        return residuals
     eom = derive_eom(model)
     dependent = [a for a in eom.dependent_accelerations
                  if a not in values and a not in unknowns]
