@@ -145,3 +145,20 @@ eom lagrange
 instant up: theta = 0
 initial theta = 0.1, theta' = 0
 """
+
+
+#: A disc rolling inside a fixed cylinder (rolling as a motion constraint): Kane's row
+#: of theta holds the dependent phi'', which the rolling fixes, phi'' = -(R - r) theta''/r.
+ROLLING_IN_CYLINDER = """constants m > 0, r > 0, R > 0, g
+coordinates theta, phi
+frame N
+frame A = rotate(N, z, theta)
+frame D = rotate(N, z, phi)
+point O
+point G = O - (R - r)*A.y
+point C = O - R*A.y
+body disc: frame D, center G, mass m, inertia disc(r)
+gravity -g*N.y
+constraint dot(vel(C, N, disc), A.x) = 0
+eom kane
+"""

@@ -4,13 +4,23 @@ coordinates, rates and signed constants take both signs."""
 
 from __future__ import annotations
 
+import functools
 import random
+from pathlib import Path
 
 import numpy as np
 import sympy as sp
 from sympy.physics.mechanics import KanesMethod, dynamicsymbols
 
+import dynsym
 from dynsym.model.symbols import derivative, t
+
+
+@functools.cache
+def derived(path: Path):
+    """A problem file's model and its results, derived once per test session."""
+    model = dynsym.load(path)
+    return model, dynsym.derive(model)
 
 
 def kane(coordinates, bodies, loads, frame, dependent=(), constraints=()):
@@ -54,9 +64,12 @@ def ours(eom, state: dict, constants: dict) -> np.ndarray:
     return np.linalg.solve(mass, forcing)[:len(eom.coordinates)]
 
 
-def agree(model, eom, reference, signed_constants=()):
-    """dynsym's equations and the reference give the same accelerations at 4 random states
-    (coordinates and rates of both signs; signed constants of both signs)."""
+def agree(path: Path, reference, signed_constants=()):
+    """The equations of the problem file at ``path`` and the reference give the same
+    accelerations at 4 random states (coordinates and rates of both signs; signed
+    constants of both signs)."""
+    model, results = derived(path)
+    eom = results.eom
     rng = random.Random(7)
     for _ in range(4):
         constants = {c.symbol: rng.uniform(0.3, 2.0) * (rng.choice((-1, 1)) if c.name in

@@ -23,24 +23,20 @@ from sympy.physics.mechanics import (
     inertia,
 )
 
-import dynsym
 from dynsym.model.symbols import t
 
 from .answers import equal
-from .mechanics import agree, kane
+from .mechanics import agree, derived, kane
 
 TRIAL = Path(__file__).with_name("trial")
 
 
-@functools.cache
 def _derived(name: str):
-    model = dynsym.load(TRIAL / f"{name}.dyn")
-    return model, dynsym.derive(model)
+    return derived(TRIAL / f"{name}.dyn")
 
 
 def _agree(name: str, reference, signed_constants=()):
-    model, results = _derived(name)
-    agree(model, results.eom, reference, signed_constants)
+    agree(TRIAL / f"{name}.dyn", reference, signed_constants)
 
 
 def test_double_pendulum_of_bodies_agrees_with_sympy_mechanics():

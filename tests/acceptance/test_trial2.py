@@ -18,20 +18,17 @@ from sympy.physics.mechanics import (Particle, Point, ReferenceFrame, RigidBody,
 import dynsym
 from dynsym.model.symbols import derivative, t
 
-from .mechanics import agree, kane, ours
+from .mechanics import agree, derived, kane, ours
 
 TRIAL = Path(__file__).with_name("trial2")
 
 
-@functools.cache
 def _derived(name: str):
-    model = dynsym.load(TRIAL / f"{name}.dyn")
-    return model, dynsym.derive(model)
+    return derived(TRIAL / f"{name}.dyn")
 
 
 def _agree(name: str, reference, signed_constants=()):
-    model, results = _derived(name)
-    agree(model, results.eom, reference, signed_constants)
+    agree(TRIAL / f"{name}.dyn", reference, signed_constants)
 
 
 def test_swinging_atwood_machine_agrees_with_sympy_mechanics():

@@ -8,6 +8,8 @@ from dynsym.check.checker import check, judge
 from dynsym.check.settings import Settings, parse_settings
 from dynsym.errors import DynsymError
 
+from tests.models import ROLLING_IN_CYLINDER
+
 from .models import pendulum
 
 RIGHT = {
@@ -263,20 +265,8 @@ def test_printed_complex_eigenvalues_read_back_as_a_right_answer():
         assert verdict.correct, (answer, verdict.feedback)
 
 
-#: A disc rolling inside a fixed cylinder: Kane's row of theta holds the dependent phi''.
-ROLLING_IN_CYLINDER = """constants m > 0, r > 0, R > 0, g
-coordinates theta, phi
-frame N
-frame A = rotate(N, z, theta)
-frame D = rotate(N, z, phi)
-point O
-point G = O - (R - r)*A.y
-point C = O - R*A.y
-body disc: frame D, center G, mass m, inertia disc(r)
-gravity -g*N.y
-constraint dot(vel(C, N, disc), A.x) = 0
-eom kane
-instant tilted: theta = pi/2
+#: ... with the equation of theta asked for, in general and at an instant.
+ROLLING = ROLLING_IN_CYLINDER + """instant tilted: theta = pi/2
 find EOM = eom(theta)
 find EOM_tilted = eom(theta) at tilted
 """
@@ -286,7 +276,7 @@ find EOM_tilted = eom(theta) at tilted
 def _rolling():
     import dynsym
     from dynsym.check.reference import reference
-    return reference(dynsym.parse(ROLLING_IN_CYLINDER))
+    return reference(dynsym.parse(ROLLING))
 
 
 @pytest.mark.parametrize("text, correct", [

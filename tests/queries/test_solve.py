@@ -10,6 +10,8 @@ from dynsym.errors import DynsymError, SolveError
 from dynsym.model.symbols import constant, coordinate, derivative
 from dynsym.queries.solve import solve
 
+from tests.models import ROLLING_IN_CYLINDER
+
 th = coordinate("theta")
 D = lambda f, n=1: derivative(f, n)  # noqa: E731
 
@@ -183,21 +185,8 @@ def test_the_dependent_accelerations_follow_from_the_constraints():
     """A disc rolling inside a cylinder: Kane's eom(theta) holds phi'', which the instant
     does not give; the rolling fixes it, so theta'' = -2 g/(3 (R - r)) (it was given in
     terms of phi'')."""
-    model = dynsym.parse("""constants m > 0, r > 0, R > 0, g
-coordinates theta, phi
-frame N
-frame A = rotate(N, z, theta)
-frame D = rotate(N, z, phi)
-point O
-point G = O - (R - r)*A.y
-point C = O - R*A.y
-body disc: frame D, center G, mass m, inertia disc(r)
-gravity -g*N.y
-constraint dot(vel(C, N, disc), A.x) = 0
-eom kane
-instant side: theta = pi/2
-solve theta'' at side: eom(theta) = 0
-""")
+    model = dynsym.parse(ROLLING_IN_CYLINDER + "instant side: theta = pi/2\n"
+                         "solve theta'' at side: eom(theta) = 0\n")
     solution = solve(model, model.queries[0], {i.name: i for i in model.instants})
     r, R, g = constant("r", "positive"), constant("R", "positive"), constant("g")
     (_, value), = solution.values
