@@ -244,7 +244,7 @@ def _motion(k, args):
         small = args[1]
         if not (isinstance(small, sp.Symbol) and model.kind_of(str(small)) == "constant"):
             raise CallError("the small parameter of motion(f, eps, n) is a constant")
-        order = count_argument(args[2])
+        order = count_argument(args[2], "the order n of motion(f, eps, n)")
     solution = k.cached(("motion", small, order), lambda: motion_.motion(model, small, order))
     value = motion_.along(model, args[0], solution)
     if small is not None:
@@ -372,9 +372,10 @@ def _force(k, args):
            "linearization")
 def _frequency(k, args):
     found = linearize_.natural_frequencies(k.model, args[0])
-    index = count_argument(args[1]) if len(args) > 1 else 1
+    index = count_argument(args[1], "the index k of frequency(S, k)") if len(args) > 1 else 1
     if index > len(found):
-        raise CallError(f"the model has {len(found)} finite natural frequencies")
+        raise CallError(f"frequency(S, {index}): the model has {len(found)} finite natural "
+                        f"frequenc{'y' if len(found) == 1 else 'ies'}")
     return found[index - 1]
 
 

@@ -53,15 +53,20 @@ def registrar(table: dict) -> Callable:
     return register
 
 
-def count_argument(value) -> int:
+def count_argument(value, what: str = "the order of a derivative") -> int:
     """A whole-number argument from 1 to 10 (the order of a derivative, a harmonic's or a
-    frequency's index), else a :class:`~dynsym.expr.evaluate.CallError`.
+    frequency's index: ``what``, named in the error), else a
+    :class:`~dynsym.expr.evaluate.CallError`.
 
     Examples
     --------
     >>> count_argument(sp.Integer(2))
     2
+    >>> count_argument(sp.Integer(0), "the index k of frequency(S, k)")
+    Traceback (most recent call last):
+    ...
+    dynsym.expr.evaluate.CallError: the index k of frequency(S, k) must be a whole number from 1 to 10
     """
     if not (isinstance(value, sp.Integer) and 1 <= value <= 10):
-        raise CallError("the order of a derivative must be a whole number from 1 to 10")
+        raise CallError(f"{what} must be a whole number from 1 to 10")
     return int(value)

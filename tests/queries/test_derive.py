@@ -129,3 +129,18 @@ def test_a_decimal_given_value_does_not_scale_every_coefficient():
     theta = model.time_function("theta")
     assert sp.expand(value - (m * L**2 / 3 * theta.diff(t, 2)
                               + m * sp.Rational(981, 100) * L / 2 * sp.cos(theta))) == 0
+
+
+@pytest.mark.parametrize("call, message", [
+    ("frequency(S, 0)", "the index k of frequency(S, k) must be a whole number from 1 to 10"),
+    ("frequency(S, 2)", "frequency(S, 2): the model has 1 finite natural frequency"),
+    ("dt(x, 0)", "the order of a derivative must be a whole number from 1 to 10"),
+])
+def test_a_bad_count_is_named_for_what_it_counts(call, message):
+    """frequency(S, 0) was refused as "the order of a derivative"."""
+    from dynsym.errors import DynsymError
+    text = ("constants m = 1, k = 4\ncoordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+            f"particle P, mass m\nspring P, O: k\ninstant S: x = 0\nfind f = {call}\n")
+    with pytest.raises(DynsymError) as info:
+        dynsym.derive(dynsym.parse(text))
+    assert info.value.diagnostics[0].message == message
