@@ -40,7 +40,7 @@ from ..eom.equations import solved_for
 from ..model.model import Equation, Instant, Model, Solve
 from ..model.symbols import freeze, order_of
 from ..output.printing import text
-from ..expr.instant import at_instant
+from ..expr.instant import at_instant, split_decimals
 from ..expr.simplify import is_zero, tidy
 from .functions import FUNCTIONS
 
@@ -67,7 +67,7 @@ def _residuals(model: Model, eq: Equation, values: dict, instants: dict) -> list
         difference = k.express(left.data - right.data, model.newtonian.name)
     else:
         difference = (left.data - right.data,)
-    return [at_instant(d, values, model.given_values) for d in difference]
+    return [at_instant(d, values, split_decimals(model.given_values)[0]) for d in difference]
 
 
 def _dependent_accelerations_put_in(model: Model, residuals: list, values: dict,
@@ -87,7 +87,8 @@ def _dependent_accelerations_put_in(model: Model, residuals: list, values: dict,
                  if a not in values and a not in unknowns]
     if not free & set(dependent):
         return residuals
-    rows = [at_instant(r, values, model.given_values) for r in eom.constraint_rows()]
+    rows = [at_instant(r, values, split_decimals(model.given_values)[0])
+            for r in eom.constraint_rows()]
     fixed = solved_for(rows, dependent)
     return [at_instant(r, fixed) for r in residuals] if fixed else residuals
 
@@ -156,7 +157,9 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
     if not complete:
         _fail(query.span, "the equations have no solution at this instant")
 
-    solutions = [tuple(tidy(b[u].xreplace(back)) for u in unknowns) for b in complete]
+    decimals = split_decimals(model.given_values)[1]     # put in after simplification
+    solutions = [tuple(at_instant(tidy(b[u].xreplace(back)), {}, decimals) for u in unknowns)
+                 for b in complete]
     evaluator = Evaluator(model, instants=instants, functions=FUNCTIONS)
     for cond in query.conditions:
         condition = f"{unparse(cond.left)} {cond.op} {unparse(cond.right)}"

@@ -191,3 +191,14 @@ def test_the_dependent_accelerations_follow_from_the_constraints():
     r, R, g = constant("r", "positive"), constant("R", "positive"), constant("g")
     (_, value), = solution.values
     assert sp.simplify(value + 2 * g / (3 * (R - r))) == 0
+
+
+def test_a_decimal_given_value_is_put_in_after_solving():
+    """g = 9.81 put in after solving, as finds do: the root printed
+    k*(250*cos(a) + 981*sin(a)/r)/150, every coefficient scaled by g's 100ths."""
+    from dynsym.output.printing import text
+    solution = solve_first("constants r > 0, g = 9.81, k > 0, a\ncoordinates x\nframe N\n"
+                           "instant I: t = 0\n"
+                           "solve x' at I: 3*x'*r = 2*g*k*sin(a) + 5*k*r*cos(a)")
+    (_, value), = solution.values
+    assert text(value) == "k*(5*cos(a) + 19.62*sin(a)/r)/3"
