@@ -286,3 +286,21 @@ def test_the_arm_s_answers_are_checked(name, answer, correct):
                    isolate=False)
     (verdict,) = [v for v in report.results if v.name == name]
     assert verdict.correct is correct, verdict.feedback
+
+
+def test_chain_sliding_off_a_table_by_hand():
+    from .answers import equal
+    _, results = _derived("chain_off_table")
+    x0, g, L = sp.symbols("x0 g L")
+    assert equal(results["X"].value, x0 * sp.cosh(sp.sqrt(g / L) * t))
+
+
+def test_four_bar_holding_torque_by_virtual_work():
+    """At rest with the crank up (q1 = pi/2), T dq1 = dV: T = m g b cos(q2) dq2/dq1, and
+    the loop gives dq2/dq1 = a cos(q3)/(b sin(q3 - q2)) there. The rows of the crank hold
+    the dependent q2'', q3'', which the loop fixes."""
+    _, results = _derived("four_bar")
+    ((_, torque),) = results.solutions[0].values
+    q2, q3 = 0.513948941644, 1.70034849394
+    assert float(torque) == pytest.approx(9.81 * np.cos(q2) * np.cos(q3) / np.sin(q3 - q2),
+                                          rel=1e-9)
