@@ -38,7 +38,7 @@ from ..expr.values import Kind
 from ..eom import derive_eom
 from ..eom.equations import solved_for
 from ..model.model import Equation, Instant, Model, Solve
-from ..model.symbols import freeze, order_of
+from ..model.symbols import base_of, derivative, freeze, order_of, t
 from ..output.printing import text
 from ..expr.instant import at_instant, split_decimals
 from ..expr.simplify import is_zero, tidy
@@ -70,12 +70,13 @@ def _residuals(model: Model, eq: Equation, values: dict, instants: dict) -> list
     return [at_instant(d, values, split_decimals(model.given_values)[0]) for d in difference]
 
 
-def _dependent_accelerations_put_in(model: Model, residuals: list, values: dict,
-                                    unknowns) -> list:
-    """``residuals`` with the accelerations of the dependent speeds that neither the
-    instant gives nor the solve asks for put in as the constraints fix them at the instant
-    (a disc rolling in a circle: ``eom(phi)`` holds ``x''`` and ``y''``, which follow from
-    the spin and the yaw)."""
+def _dependent_put_in(model: Model, residuals: list, values: dict, unknowns) -> list:
+    """``residuals`` with the rates and accelerations of the dependent speeds that neither
+    the instant gives nor the solve asks for put in as the constraints fix them at the
+    instant: the rates by the velocity constraints (where the speeds are the coordinates'
+    rates), then the accelerations by the constraint rows (a disc rolling in a circle:
+    ``eom(phi)`` holds ``x''`` and ``y''``, which follow from the spin and the yaw; a
+    four-bar at rest with its crank given: the other bars' rates are 0)."""
     if not model.constraints or not model.masses:
         return residuals
     free = {d for r in residuals for d in sp.sympify(r).atoms(sp.Derivative)
@@ -83,14 +84,23 @@ def _dependent_accelerations_put_in(model: Model, residuals: list, values: dict,
     if not free:
         return residuals
     eom = derive_eom(model)
-    dependent = [a for a in eom.dependent_accelerations
-                 if a not in values and a not in unknowns]
-    if not free & set(dependent):
+    given = split_decimals(model.given_values)[0]
+
+    def open_(symbols):
+        return [s for s in symbols if s not in values and s not in unknowns]
+    fixed: dict = {}
+    rates = open_(derivative(base_of(a), 1) for a in eom.dependent_accelerations)
+    if rates and not eom.speeds:
+        rows = [at_instant(c.residual.diff(t) if c.kind == "configuration" else c.residual,
+                           values, given) for c in model.constraints]
+        fixed = solved_for(rows, rates)
+    accelerations = open_(eom.dependent_accelerations)
+    if accelerations:
+        rows = [at_instant(at_instant(r, values, given), fixed) for r in eom.constraint_rows()]
+        fixed.update(solved_for(rows, accelerations))
+    if not free & set(fixed):
         return residuals
-    rows = [at_instant(r, values, split_decimals(model.given_values)[0])
-            for r in eom.constraint_rows()]
-    fixed = solved_for(rows, dependent)
-    return [at_instant(r, fixed) for r in residuals] if fixed else residuals
+    return [at_instant(r, fixed) for r in residuals]
 
 
 def _decide(relation, span, text: str) -> bool:
@@ -117,7 +127,7 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
         _fail(query.span, f"{clash[0]} already has a value in instant {query.instant}")
     residuals = [r for eq in query.equations
                  for r in _residuals(model, eq, values, instants)]
-    residuals = _dependent_accelerations_put_in(model, residuals, values, query.unknowns)
+    residuals = _dependent_put_in(model, residuals, values, query.unknowns)
     bundle, back = freeze(sp.Tuple(*residuals, *query.unknowns))
     frozen = list(bundle[:len(residuals)])
     unknowns = list(bundle[len(residuals):])

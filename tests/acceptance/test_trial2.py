@@ -297,8 +297,9 @@ def test_chain_sliding_off_a_table_by_hand():
 
 def test_four_bar_holding_torque_by_virtual_work():
     """At rest with the crank up (q1 = pi/2), T dq1 = dV: T = m g b cos(q2) dq2/dq1, and
-    the loop gives dq2/dq1 = a cos(q3)/(b sin(q3 - q2)) there. The rows of the crank hold
-    the dependent q2'', q3'', which the loop fixes."""
+    the loop gives dq2/dq1 = a cos(q3)/(b sin(q3 - q2)) there. The crank's row holds the
+    dependent q2', q3', q2'', q3'', which the loop fixes (the result printed them, in a
+    page of sines of decimals)."""
     _, results = _derived("four_bar")
     ((_, torque),) = results.solutions[0].values
     q2, q3 = 0.513948941644, 1.70034849394
