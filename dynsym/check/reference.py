@@ -144,7 +144,9 @@ def reference(model: Model, results: Results | None = None) -> Reference:
     if results.eom is not None:
         rows = results.eom.rows()
         given = model.given_values          # as the finds are: constants' values put in
-        targets = [_with_constraints(t, results.eom, given) for t in targets]
+        dependent = results.eom.dependent_accelerations
+        constraints = results.eom.constraint_rows() if dependent else ()
+        targets = [_with_constraints(t, dependent, constraints, given) for t in targets]
         origins = (row_terms(results.eom_derivation) if results.eom_derivation is not None
                    else [[] for _ in rows])
         units = results.eom_units or (None,) * len(rows)
@@ -154,22 +156,23 @@ def reference(model: Model, results: Results | None = None) -> Reference:
             targets.append(_with_constraints(
                 Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
                        query=f"equation of motion {i}", terms=named,
-                       dimension=unit and dimension_of_unit(unit)), results.eom, given))
+                       dimension=unit and dimension_of_unit(unit)),
+                dependent, constraints, given))
         model = _with_multipliers(model, results.eom.multipliers)
     return Reference(model, tuple(targets))
 
 
-def _with_constraints(target: Target, eom, given: dict) -> Target:
-    """An equation ``target`` with the constraint rows of ``eom`` (at the target's instant)
-    and the dependent accelerations they fix: those of the speeds without a row of their
-    own (Kane's and Newton-Euler's projected equations; Lagrange's keep a row per
-    coordinate, with multipliers)."""
-    dependent = eom.dependent_accelerations
+def _with_constraints(target: Target, dependent: tuple, constraints: tuple,
+                      given: dict) -> Target:
+    """An equation ``target`` with the constraint rows of the equations of motion (at the
+    target's instant) and the dependent accelerations they fix
+    (:attr:`~dynsym.eom.equations.EquationsOfMotion.dependent_accelerations`: none where
+    every speed has a row, as Lagrange's equations with multipliers)."""
     if target.kind != "equation" or not dependent:
         return target
     at = dict(target.at)
-    rows = tuple(at_instant(row, at, given) for row in eom.constraint_rows())
-    return replace(target, constraints=rows, dependent=tuple(a for a in dependent if a not in at))
+    return replace(target, constraints=tuple(at_instant(row, at, given) for row in constraints),
+                   dependent=tuple(a for a in dependent if a not in at))
 
 
 def _with_multipliers(model: Model, multipliers) -> Model:
