@@ -20,6 +20,7 @@ import math
 import symengine as se
 
 from . import budget
+from .contraction import contracted
 from .fourier import harmonic_of_term
 
 _ZERO = se.Integer(0)
@@ -44,10 +45,12 @@ def forms(items, fourier) -> tuple:
     of sines and cosines of sums and differences of the angles, and that sum expanded
     again into products of sines and cosines of the angles (with its cancellations); the
     last two from the terms of each product summed first (a pendulum's mass terms share
-    their products of sines and cosines)."""
+    their products of sines and cosines); and, where two terms make one by the addition
+    formulas, the terms so contracted (:func:`~dynsym.expr.contraction.contracted`: a
+    harmonic of two angles times the others' products)."""
     as_is = _grouped((c, fourier.trig_product(trig)) for c, trig in items)
     if sum(2 ** max(len(trig) - 1, 0) for _, trig in items) > budget.HARMONIC_TERMS:
-        return (as_is,)
+        return (as_is, *_contracted(items))
     by_trig: dict = {}
     for c, trig in items:
         by_trig.setdefault(trig, []).append(c)
@@ -58,7 +61,14 @@ def forms(items, fourier) -> tuple:
     as_sum = _grouped(_pair(h) for h in harmonics)
     products = se.expand(se.Add(*[c * fourier.products(kind, arg)
                                   for c, kind, arg in map(harmonic_of_term, harmonics)]))
-    return as_is, as_sum, _grouped(_pair_products(p, fourier) for p in se.Add.make_args(products))
+    return (as_is, as_sum, _grouped(_pair_products(p, fourier) for p in se.Add.make_args(products)),
+            *_contracted(items))
+
+
+def _contracted(items) -> tuple[dict, ...]:
+    """``(contracted(items),)``, or ``()`` where no two terms make one."""
+    pairs = contracted(items) if len(items) > 1 else None
+    return () if pairs is None else (pairs,)
 
 
 def _degree(monomial: tuple, angle: int) -> int:
@@ -100,7 +110,9 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
     (:func:`harmonics.harmonics_of`), so that its cost is that of the result and not that
     of the products' harmonics. The sum form is left out where those monomials would give
     more harmonics than :data:`~dynsym.expr.budget.SUM_FORM_RATIO` apiece (products of
-    the sines and cosines of many angles)."""
+    the sines and cosines of many angles). Last, where the addition formulas make two of
+    the product form's terms one, that form contracted
+    (:func:`~dynsym.expr.contraction.contracted`)."""
     top = max(scale for _, (_, scale) in exact)      # the scales are powers of two
     poly: dict = {}                                  # monomial -> {c: numerator over top}
     for c, (reduced, scale) in exact:
@@ -110,11 +122,19 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
             by_constant[c] = by_constant.get(c, 0) + n * times
     products: dict = {}
     live: dict = {}                                  # the monomials that did not cancel
+    terms = []                                       # (coefficient, trig) of each
     for monomial, by_constant in poly.items():
         coefficient = _combination(by_constant, 1, top)
         if coefficient != _ZERO:
             products[fourier.monomial(monomial)] = coefficient
             live[monomial] = by_constant
+            terms.append((coefficient, fourier.trig_pairs(monomial)))
+    return _sum_forms(live, products, top, fourier) + _contracted(terms)
+
+
+def _sum_forms(live: dict, products: dict, top: int, fourier) -> tuple[dict, ...]:
+    """:func:`_exact_forms` but the contracted form: of the product form ``products``
+    whose monomials ``live`` are ``{c: n over top}``."""
     squares = _homogenized(live)
     absorbed = None if squares is None else {
         fourier.monomial(m): c for m, c in ((m, _combination(by_constant, 1, top))

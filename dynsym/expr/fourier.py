@@ -178,6 +178,13 @@ class Fourier:
                 for i, c, s in monomial])
         return self._monomials[monomial]
 
+    def trig_pairs(self, monomial: tuple) -> tuple:
+        """A product ``((i, cos power, sin power), ...)`` as the sorted ``(kind, angle)``
+        pairs of :meth:`split` (powers repeated)."""
+        pairs = [(str(pair), pair) for i, c, s in monomial
+                 for pair in [(se.cos, self._symbol(i))] * c + [(se.sin, self._symbol(i))] * s]
+        return tuple(pair for _, pair in sorted(pairs, key=lambda item: item[0]))
+
     def sines_cosines(self, factor, varying: frozenset) -> tuple:
         """:func:`_as_sines_cosines` of ``factor``, cached."""
         memo = (factor, varying)

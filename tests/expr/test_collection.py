@@ -101,11 +101,23 @@ def test_a_group_over_the_harmonic_budget_is_left_as_it_is(monkeypatch):
     """Panda's closed form spent minutes writing products of 9 to 13 sines and cosines as
     sums of harmonics (2**(k-1) each): over HARMONIC_TERMS a group keeps its products."""
     q1, q2, u = se.symbols("q1 q2 u")
-    e = u ** 2 * (se.sin(q1) * se.sin(q2) + se.cos(q1) * se.cos(q2))
-    assert collection.collected(e, {q1, q2, u}) == u ** 2 * se.cos(q1 - q2)
+    e = u ** 2 * (se.sin(q1) ** 2 * se.cos(q2) + se.cos(q1) ** 2 * se.cos(q2))
+    assert collection.collected(e, {q1, q2, u}) == u ** 2 * se.cos(q2)
     monkeypatch.setattr(budget, "HARMONIC_TERMS", 3)
     kept = collection.collected(e, {q1, q2, u})
-    assert se.expand(kept - e) == 0 and not kept.has(se.cos(q1 - q2))
+    assert se.expand(kept - e) == 0 and kept.has(se.sin(q1))
+
+
+def test_a_chain_entry_is_a_harmonic_of_two_angles_times_products_of_the_others():
+    """A 3-D chain's relative rotation gives cos(b1) cos(b2) cos(a1 - a2): the products of
+    single angles (sin a1 sin a2 + cos a1 cos a2) cos b1 cos b2 read backwards by the
+    addition formulas, not the sum of four harmonics of all four angles."""
+    a1, a2, b1, b2, u, m = se.symbols("a1 a2 b1 b2 u m")
+    entry = m * u ** 2 * se.expand(se.cos(a1 - a2) * se.cos(b1) * se.cos(b2)
+                                   + 3 * se.sin(a1 - a2) * se.sin(b2))
+    found = collection.collected(entry, {a1, a2, b1, b2, u})
+    assert found == m * u ** 2 * (se.cos(a1 - a2) * se.cos(b1) * se.cos(b2)
+                                  + 3 * se.sin(a1 - a2) * se.sin(b2))
 
 
 def _products_of_many_angles(k: int):
