@@ -229,7 +229,7 @@ def _eom(k, args):
     if args[0] not in model.generalized_coordinates:
         raise CallError("eom(...) takes a coordinate")
     try:
-        return derive_eom(model).row(args[0])
+        return derive_eom(model).simplified().row(args[0])
     except ValueError as exc:
         raise CallError(str(exc)) from None
 

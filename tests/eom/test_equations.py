@@ -213,7 +213,6 @@ def test_simplified_keeps_the_equations():
     size = lambda e: sum(sp.count_ops(x) for x in list(e.mass_matrix) + list(e.forcing))  # noqa: E731
     assert size(tidy) < size(eom)
     m2, l2 = sp.symbols("m2 l2", real=True)
-    assert eom.mass_matrix[1, 1] != l2**2 * m2                 # sin^2 + cos^2 as derived
     assert tidy.mass_matrix[1, 1] == l2**2 * m2
     assert isinstance(tidy.mass_matrix, sp.ImmutableMatrix)
 

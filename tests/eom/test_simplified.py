@@ -76,6 +76,24 @@ def test_generated_models(dsl):
     assert_same_equations(eom, eom.simplified())
 
 
+def test_lagranges_equations_of_a_3d_chain_are_kanes_and_as_short():
+    """Lagrange's equations of a ball-joint chain are built from its Lagrangian's collected
+    pieces (``u^T M u / 2 + ...``): differentiated as the velocities give it, the forcing of
+    5 bodies expanded past the budget and printed 479,293 operations against Kane's 4,600.
+    Here (3 bodies) the derived forcing is shorter than Kane's as derived (it was 8 times
+    longer), no entry is left as derived, the equations equal Kane's at random signed
+    states, and they are no more than 10 % longer."""
+    model = dynsym.parse(chain_dsl(3))
+    derived = {m: derive_eom(model, m) for m in ("lagrange", "kane")}
+    ops = lambda entries: sum(sp.count_ops(x) for x in entries)  # noqa: E731
+    assert ops(derived["lagrange"].forcing) < ops(derived["kane"].forcing)
+    lagrange, kane = (derived[m].simplified() for m in ("lagrange", "kane"))
+    assert lagrange.as_derived == ()
+    assert_same_equations(kane, lagrange)
+    size = lambda e: ops(list(e.mass_matrix) + list(e.forcing))  # noqa: E731
+    assert size(lagrange) <= 1.1 * size(kane)
+
+
 def test_pendulum_in_textbook_form():
     """The double pendulum's entries, as the seed prints them: ``cos(q1 - q2)``, the masses
     and lengths pulled out; none longer than general simplification (``tidy``) makes it."""

@@ -129,3 +129,22 @@ def test_a_decimal_given_value_does_not_scale_every_coefficient():
     theta = model.time_function("theta")
     assert sp.expand(value - (m * L**2 / 3 * theta.diff(t, 2)
                               + m * sp.Rational(981, 100) * L / 2 * sp.cos(theta))) == 0
+
+
+def test_a_find_of_one_equation_is_the_printed_equations_row():
+    """``eom(theta)`` of a damped heavy top (Lagrange, zxz angles) is the row of the
+    equations ``dynsym derive`` prints, in their collected form: the damper's torque along
+    the line of nodes is ``c*theta'``. From the row as derived, general simplification left
+    ``c*sin(phi)^2*theta' + c*cos(phi)^2*theta'`` (the spin angle in the nutation's
+    equation)."""
+    from dynsym.output.printing import text
+    model = dynsym.parse(
+        "constants m > 0, h > 0, A > 0, C > 0, g, c\ncoordinates psi, theta, phi\nframe N\n"
+        "frame L = rotate(N, z, psi)\nframe Q = rotate(L, x, theta)\n"
+        "frame B = rotate(Q, z, phi)\npoint O\npoint G = O + h*B.z\n"
+        "body top: frame B, center G, mass m, inertia A, A, C\ngravity -g*N.z\n"
+        "torque B: -c*theta'*L.x\neom lagrange\nfind E = eom(theta)")
+    value = dynsym.derive(model)["E"].value
+    phi = model.time_function("phi")
+    assert not value.has(sp.sin(phi)) and not value.has(sp.cos(phi))
+    assert "c*theta'" in text(value)
