@@ -34,11 +34,9 @@ from ..limits import DEFAULT_LIMITS, Limits
 from ..units.registry import is_unit, suggest
 from . import nodes as ex
 from . import syntax as sx
+from .statements import FORMS
 
-KEYWORDS = ("constants", "inputs", "coordinates", "functions", "frame", "point", "vector",
-            "instant", "particle", "body", "gravity", "force", "torque", "spring", "damper",
-            "torsion_spring", "drag", "potential", "constraint", "rolls", "eom", "initial",
-            "find", "solve", "impact", "check", "units")
+KEYWORDS = tuple(FORMS)
 
 
 @functools.cache
@@ -621,7 +619,7 @@ def _syntax_diagnostic(exc: UnexpectedInput, chunk: _Chunk, source: Source,
                     "(3*N.x + 4*N.y), or in an answer as its components in brackets, "
                     "[a, b, c]")
         return Diagnostic(f"unexpected '{token}'", span, expected=describe(expected),
-                          hint=hint)
+                          hint=hint or _form_of(text, expression_only))
     if chunk.unclosed is not None:
         row, col, bracket = chunk.unclosed
         closer = ")" if bracket == "(" else "]"
@@ -629,7 +627,16 @@ def _syntax_diagnostic(exc: UnexpectedInput, chunk: _Chunk, source: Source,
                           expected=f"a matching '{closer}'")
     expected = getattr(exc, "expected", None) or getattr(exc, "accepts", None) or ()
     return Diagnostic("unexpected end of statement", _end_of(chunk, source),
-                      expected=describe(expected) if expected else None)
+                      expected=describe(expected) if expected else None,
+                      hint=_form_of(text, expression_only))
+
+
+def _form_of(text: str, expression_only: bool) -> str | None:
+    """The form of the statement ``text`` starts with (:data:`statements.FORMS`), as a
+    hint; ``None`` for an expression or an unknown keyword."""
+    words = [] if expression_only else text.split(None, 1)
+    form = FORMS.get(words[0]) if words else None
+    return f"the statement's form: {form}" if form else None
 
 
 def parse(text: str, name: str = "<string>", limits: Limits = DEFAULT_LIMITS
