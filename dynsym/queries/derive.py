@@ -42,7 +42,7 @@ from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
 from ..expr.collection import textbook
 from ..expr.simplify import tidy
-from .solve import solve
+from .solve import dependent_values, solve
 
 _UNDEFINED = (sp.zoo, sp.nan, sp.oo, -sp.oo)
 
@@ -105,21 +105,21 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     """The result of one ``find`` at its instant (with its derivation if ``explain``)."""
     values = dict(instants[find.instant].values) if find.instant else {}
     values.update(find.values.values)
-    finish = _Finisher(model, values, simplify)
     k = model.kinematics
+    parts = _decomposition(model, find) if find.via else None
+    evaluated = (Value(Kind.VECTOR, moving_frame.total(parts)) if parts is not None else
+                 Evaluator(model, instants=instants, functions=FUNCTIONS).evaluate(find.expr))
+    value = evaluated.data
+    if values:                       # the dependent rates the constraints fix there
+        values.update(dependent_values(model, _entries(value, model, find), values))
+    finish = _Finisher(model, values, simplify)
     terms = ()
-    if find.via:
-        parts = _decomposition(model, find)
-        evaluated = Value(Kind.VECTOR, moving_frame.total(parts))
+    if parts is not None:
         basis = find.frame or model.newtonian.name
         terms = tuple(TermResult(p.name, p.formula, p.latex,
                                  tuple(finish(c, find.span) for c in k.express(p.value, basis)),
                                  basis)
                       for p in parts)
-    else:
-        evaluated = Evaluator(model, instants=instants, functions=FUNCTIONS).evaluate(
-            find.expr)
-    value = evaluated.data
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), instant=find.instant,
                   inline=find.values.values, unit=find.unit, span=find.span,
@@ -139,6 +139,16 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     steps = _closed_form_steps(model, find, evaluated, components, f"components in {basis}")
     return FindResult(frame=basis, components=components, derivation=derivation, steps=steps,
                       **common)
+
+
+def _entries(value, model: Model, find: Find) -> list:
+    """The scalars of a find's value: itself, a matrix's entries or a vector's components
+    (and the labelled terms' of a decomposition)."""
+    if isinstance(value, sp.MatrixBase):
+        return list(value)
+    if isinstance(value, sp.Basic):
+        return [value]
+    return list(model.kinematics.express(value, find.frame or model.newtonian.name))
 
 
 def _same(expr):

@@ -70,19 +70,32 @@ def _residuals(model: Model, eq: Equation, values: dict, instants: dict) -> list
     return [at_instant(d, values, split_decimals(model.given_values)[0]) for d in difference]
 
 
-def _dependent_put_in(model: Model, residuals: list, values: dict, unknowns) -> list:
-    """``residuals`` with the rates and accelerations of the dependent speeds that neither
-    the instant gives nor the solve asks for put in as the constraints fix them at the
-    instant: the rates by the velocity constraints (where the speeds are the coordinates'
-    rates), then the accelerations by the constraint rows (a disc rolling in a circle:
-    ``eom(phi)`` holds ``x''`` and ``y''``, which follow from the spin and the yaw; a
-    four-bar at rest with its crank given: the other bars' rates are 0)."""
+def dependent_values(model: Model, exprs, values: dict, unknowns=()) -> dict:
+    """The rates and accelerations of the dependent speeds that ``exprs`` hold and neither
+    the instant (``values``) gives nor a solve asks for (``unknowns``), as the constraints
+    fix them at the instant: the rates by the velocity constraints (where the speeds are
+    the coordinates' rates), then the accelerations by the constraint rows (a disc rolling
+    in a circle: ``eom(phi)`` holds ``x''`` and ``y''``, which follow from the spin and the
+    yaw; a four-bar at rest with its crank given: the other bars' rates are 0). Empty in a
+    model without constraints or masses.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> m = dynsym.parse("coordinates x, y\\nframe N\\npoint O\\n"
+    ...                  "point P = O + x*N.x + y*N.y\\nparticle P, mass 1\\n"
+    ...                  "constraint y = 2*x")
+    >>> x, y = coordinate("x"), coordinate("y")
+    >>> dependent_values(m, [derivative(y, 1)], {derivative(x, 1): 3})
+    {Derivative(y(t), t): 6, Derivative(y(t), (t, 2)): 2*Derivative(x(t), (t, 2))}
+    """
     if not model.constraints or not model.masses:
-        return residuals
-    free = {d for r in residuals for d in sp.sympify(r).atoms(sp.Derivative)
+        return {}
+    free = {d for e in exprs for d in sp.sympify(e).atoms(sp.Derivative)
             if d not in values and d not in unknowns}
     if not free:
-        return residuals
+        return {}
     eom = derive_eom(model)
     given = split_decimals(model.given_values)[0]
 
@@ -98,9 +111,7 @@ def _dependent_put_in(model: Model, residuals: list, values: dict, unknowns) -> 
     if accelerations:
         rows = [at_instant(at_instant(r, values, given), fixed) for r in eom.constraint_rows()]
         fixed.update(solved_for(rows, accelerations))
-    if not free & set(fixed):
-        return residuals
-    return [at_instant(r, fixed) for r in residuals]
+    return fixed if free & set(fixed) else {}
 
 
 def _decide(relation, span, text: str) -> bool:
@@ -127,7 +138,8 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
         _fail(query.span, f"{clash[0]} already has a value in instant {query.instant}")
     residuals = [r for eq in query.equations
                  for r in _residuals(model, eq, values, instants)]
-    residuals = _dependent_put_in(model, residuals, values, query.unknowns)
+    fixed = dependent_values(model, residuals, values, query.unknowns)
+    residuals = [at_instant(r, fixed) for r in residuals] if fixed else residuals
     bundle, back = freeze(sp.Tuple(*residuals, *query.unknowns))
     frozen = list(bundle[:len(residuals)])
     unknowns = list(bundle[len(residuals):])

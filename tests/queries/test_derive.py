@@ -163,3 +163,17 @@ def test_a_bad_count_is_named_for_what_it_counts(call, message):
     with pytest.raises(DynsymError) as info:
         dynsym.derive(dynsym.parse(text))
     assert info.value.diagnostics[0].message == message
+
+
+def test_a_find_at_an_instant_takes_the_dependent_rates_from_the_constraints():
+    """A disc rolling inside a cylinder, theta' given: its spin is -(R - r) theta'/r there
+    (it printed phi', which the instant leaves out and the rolling fixes); without an
+    instant the find keeps phi'."""
+    from tests.models import ROLLING_IN_CYLINDER
+    model = dynsym.parse(ROLLING_IN_CYLINDER + "instant I: theta = 0, theta' = 2\n"
+                         "find w = dot(angvel(D, N), N.z) at I\n"
+                         "find w_any = dot(angvel(D, N), N.z)\n")
+    results = dynsym.derive(model)
+    r, R = (model.constant(name).symbol for name in ("r", "R"))
+    assert sp.simplify(results["w"].value + 2 * (R - r) / r) == 0
+    assert results["w_any"].value == model.time_function("phi").diff(t)
