@@ -18,7 +18,9 @@ times each, and the medians are shown, with ``ratio`` = peer CPU / dynsym CPU.
     ``dynsym derive FILE --format json`` with the default flags on the n-link planar
     pendulum, the 5-body 3-D ball-joint chain (absolute angles) and the 4-body one in
     relative Euler angles with declared speeds of ``eom_derivation.py``; the peer builds the same model with sympy.physics.mechanics,
-    forms ``KanesMethod``'s mass matrix and forcing and prints them. ``ops`` is
+    forms ``KanesMethod``'s mass matrix and forcing and prints them.
+``derive chain-3 lagrange``
+    the same with ``eom lagrange`` on the 3-body chain, against ``LagrangesMethod``. ``ops`` is
     ``count_ops`` of mass matrix + forcing of each output, read back from what the
     process printed (not timed).
 ``latex`` / ``check``
@@ -67,11 +69,19 @@ def _kane(problem: str, n: int):
     return q, u, km
 
 
-def peer_derive(problem: str, n: int) -> None:
-    """Print KanesMethod's mass matrix and forcing (as JSON lists of strings)."""
-    _, _, km = _kane(problem, n)
-    print(json.dumps({"mass_matrix": [[str(e) for e in row] for row in km.mass_matrix.tolist()],
-                      "forcing": [str(e) for e in km.forcing]}))
+def peer_derive(problem: str, n: int, method: str = "kane") -> None:
+    """Print KanesMethod's (or LagrangesMethod's) mass matrix and forcing (as JSON lists of
+    strings)."""
+    if method == "kane":
+        _, _, found = _kane(problem, n)
+    else:
+        from sympy.physics import mechanics as me
+
+        N, q, _, masses, loads = sympy_system(problem, n)
+        found = me.LagrangesMethod(me.Lagrangian(N, *masses), q, forcelist=loads, frame=N)
+        found.form_lagranges_equations()
+    print(json.dumps({"mass_matrix": [[str(e) for e in row] for row in found.mass_matrix.tolist()],
+                      "forcing": [str(e) for e in found.forcing]}))
 
 
 def peer_simulate(n: int, out: str) -> None:
@@ -155,10 +165,10 @@ class Bench:
         self.python = sys.executable
         self.rows = []
 
-    def model(self, problem: str, n: int) -> Path:
-        path = self.dir / f"{problem}{n}.dyn"
+    def model(self, problem: str, n: int, method: str = "kane") -> Path:
+        path = self.dir / f"{problem}{n}{method}.dyn"
         if not path.exists():
-            path.write_text(DSL[problem](n) + "eom kane\n", encoding="utf-8")
+            path.write_text(DSL[problem](n) + f"eom {method}\n", encoding="utf-8")
         return path
 
     def dynsym(self, *args) -> list[str]:
@@ -181,11 +191,11 @@ class Bench:
         self.rows.append(row)
         print(_line(row), flush=True)
 
-    def derive(self, problem: str, n: int) -> None:
-        path = self.model(problem, n)
-        self.row(f"derive {problem}-{n}",
+    def derive(self, problem: str, n: int, method: str = "kane") -> None:
+        path = self.model(problem, n, method)
+        self.row(f"derive {problem}-{n}" + ("" if method == "kane" else f" {method}"),
                  lambda: run(self.dynsym("derive", path, "--format", "json")),
-                 lambda: run(self.peer("derive", problem, n)), counted=True)
+                 lambda: run(self.peer("derive", problem, n, method)), counted=True)
 
     def latex_and_check(self, n: int) -> None:
         path = self.model("pendulum", n)
@@ -245,7 +255,7 @@ def main(argv=None) -> int:
     if args.peer:
         kind, *rest = args.peer
         if kind == "derive":
-            peer_derive(rest[0], int(rest[1]))
+            peer_derive(rest[0], int(rest[1]), *rest[2:])
         else:
             peer_simulate(int(rest[0]), rest[1])
         return 0
@@ -262,6 +272,7 @@ def main(argv=None) -> int:
             if not args.quick:
                 bench.derive("chain", 5)
                 bench.derive("relchain", 4)
+                bench.derive("chain", 3, "lagrange")
         if args.only in (None, "latex"):
             bench.latex_and_check(8)
         if args.only in (None, "simulate"):
