@@ -87,7 +87,7 @@ def _paired(terms: dict) -> dict | None:
             if partner is None:
                 continue
             used.update((trig, partner))
-            # the coefficient of the term whose kinds make the formula with the plus sign
+            # first: the coefficient of cos x cos y (of sin x cos y); second: its partner's
             first, second = (c, terms[partner]) if kinds[0] is kind else (terms[partner], c)
             same = se.expand(first - second) == 0
             if kind is se.sin:       # sin x cos y + cos x sin y, x's sine in ``first``
