@@ -305,3 +305,11 @@ def test_four_bar_holding_torque_by_virtual_work():
     q2, q3 = 0.513948941644, 1.70034849394
     assert float(torque) == pytest.approx(9.81 * np.cos(q2) * np.cos(q3) / np.sin(q3 - q2),
                                           rel=1e-9)
+
+
+def test_bead_on_a_spring_in_a_turning_tube_frequency_by_hand():
+    """About r = k L0/(k - m Omega^2): m r'' = -(k - m Omega^2)(r - r0)."""
+    from .answers import equal
+    _, results = _derived("spring_in_tube")
+    m, k, Omega = sp.symbols("m k Omega")
+    assert equal(results["p"].value, sp.sqrt(k / m - Omega**2))
