@@ -29,7 +29,8 @@ from .system import OdeSystem
 class Functions:
     """What a back end makes: ``rhs(t, y, p)``, ``events(t, y, p)`` (a vector),
     ``outputs(times, states, p)`` (one row of outputs per time), and for compiled back
-    ends the cffi ``module`` (its stepper) and whether it came from the cache."""
+    ends the compiled :class:`~dynsym.numeric.compiled.Library` ``module`` (its stepper)
+    and whether it came from the cache."""
 
     rhs: Callable
     events: Callable

@@ -52,9 +52,11 @@ Examples
 
 from __future__ import annotations
 
+import math
 import random
 from dataclasses import dataclass, replace
 
+import symengine as se
 import sympy as sp
 
 from ..eom import derive_eom
@@ -99,21 +101,35 @@ def _vanishes(exprs, symbols, references=(), tries: int = 3) -> bool:
     """True when every one of ``exprs`` is zero: structurally, or at ``tries`` seeded
     random points of ``symbols`` over signed ranges, within ``1e-9 (1 + sum |reference|)``
     there (a cheap test that also suits large models; ``references`` give the scale, e.g.
-    the energies)."""
+    the energies). A value that is not finite there does not vanish."""
     exprs = [e for e in map(sp.sympify, exprs) if e != 0]
     if not exprs:
         return True
+    moduli = _moduli(symbols, [*exprs, *map(sp.sympify, references)])
+    draw = random.Random(20261220)
+    for _ in range(tries):
+        values = moduli([draw.uniform(-2.0, 2.0) for _ in symbols])
+        if not all(map(math.isfinite, values)) or \
+                max(values[:len(exprs)]) > 1e-9 * (1 + sum(values[len(exprs):])):
+            return False
+    return True
+
+
+def _moduli(symbols, exprs):
+    """A function of a list of values of ``symbols`` giving ``|e|`` of each of ``exprs``
+    there, in complex arithmetic (a square root of a negative number is no error):
+    symengine's, else, for functions it does not know (sign, atan2, Piecewise), the
+    ``cmath`` module's through sympy's ``lambdify`` (ten times slower to make)."""
+    try:
+        function = se.Lambdify(symbols, [se.sympify(e) for e in exprs], real=False)
+        return lambda values: [abs(v) for v in function(values)]
+    except (RuntimeError, TypeError, NotImplementedError, AttributeError):
+        pass
     # (cmath has no Abs: a force with |r| in it, e.g. sympy's LinearSpring, needs the builtin;
     # sympy 1.14's cmath printer recurses forever on a Float, e.g. a prescribed rate given
     # as 1.0: floats become the rationals they equal exactly)
-    exact = [_exact(e) for e in [*exprs, *map(sp.sympify, references)]]
-    function = sp.lambdify(symbols, exact, modules=[{"Abs": abs}, "cmath"])
-    draw = random.Random(20261220)
-    for _ in range(tries):
-        values = [abs(complex(v)) for v in function(*(draw.uniform(-2.0, 2.0) for _ in symbols))]
-        if max(values[:len(exprs)]) > 1e-9 * (1 + sum(values[len(exprs):])):
-            return False
-    return True
+    function = sp.lambdify(symbols, [_exact(e) for e in exprs], modules=[{"Abs": abs}, "cmath"])
+    return lambda values: [abs(complex(v)) for v in function(*values)]
 
 
 def _exact(expr: sp.Expr) -> sp.Expr:

@@ -1,23 +1,28 @@
-"""Compile generated C through cffi, cached on disk by a hash of the source.
+"""Compile generated C into a shared library called through cffi, cached on disk by a hash
+of the source.
 
-The generated unit (``COMPILE_ARGS``) and cffi's wrapper around its functions
-(``WRAPPER_ARGS``: glue, not worth optimising) are compiled at the same time by two
-compiler processes, then linked into one extension module.
+A unit is compiled and linked by one compiler process into a plain shared library (no
+Python headers, no wrapper to compile), which cffi's ABI mode opens: the interface is
+``cffi``'s out-of-line Python module of the declarations (``_cffi_backend`` data, no C
+parser at load), kept beside the library. (cffi's API mode compiles a wrapper including
+``Python.h`` as well: 0.07 CPU s more per model, and a link step; calls through the ABI
+cost 0.15 us more each, nothing beside a right-hand side's evaluation.)
 
 The cache folder is :func:`dynsym.numeric.cache.folder` (private; a temporary one when
-the configured folder is shared or cannot be written). A module is named
-``_dynsym_<hash>`` after the SHA-256 of its source and the compiler flags, so a second run
-with the same equations loads the shared library without compiling; a different equation
-can never load a stale one. A module is loaded only when its bytes match the digest
-recorded when it was built; any other file under its name is compiled again.
+the configured folder is shared or cannot be written). A library is named
+``_dynsym_<hash>.so`` after the SHA-256 of its source, its declarations and the compiler
+flags, its interface ``_dynsym_<hash>.py``, so a second run with the same equations loads
+them without compiling; a different equation can never load a stale one. Both are
+loaded only when their bytes match the digests recorded when they were built; anything
+else under their names is compiled again.
 
 Examples
 --------
 >>> import tempfile, os
 >>> os.environ["DYNSYM_CACHE"] = tempfile.mkdtemp()
 >>> source = "double twice(double x) { return 2 * x; }"
->>> module, hit = build(source, "double twice(double x);")
->>> module.lib.twice(1.5), hit
+>>> library, hit = build(source, "double twice(double x);")
+>>> library.lib.twice(1.5), hit
 (3.0, False)
 >>> build(source, "double twice(double x);")[1]
 True
@@ -30,6 +35,7 @@ import importlib.util
 import os
 import sys
 import sysconfig
+from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import Diagnostic, DynsymError
@@ -39,12 +45,22 @@ from . import cache
 #: -O1 runs the generated right-hand sides as fast as -O2 and compiles in about half the
 #: time (measured by ``benchmarks/simulation.py``); X/Open for ``M_PI`` and POSIX clocks.
 COMPILE_ARGS = ("-O1", "-std=c99", "-D_XOPEN_SOURCE=700")
-#: Flags of cffi's wrapper (part of the cache key).
-WRAPPER_ARGS = ("-O0",)
+#: The suffix of a compiled library (cffi's ABI mode opens it with ``dlopen``).
+LIBRARY_SUFFIX = ".so"
 
 
 class CompilerError(DynsymError, RuntimeError):
     """No C compiler, or the generated code did not compile."""
+
+
+@dataclass(frozen=True, eq=False)
+class Library:
+    """A compiled unit: ``lib`` holds its functions, ``ffi`` converts buffers (cffi's ABI
+    mode), ``path`` is the shared library's file."""
+
+    ffi: object
+    lib: object
+    path: Path
 
 
 def compiler() -> list | None:
@@ -66,13 +82,13 @@ def have_compiler() -> bool:
 
 
 def module_name(source: str, cdef: str) -> str:
-    key = "\0".join((source, cdef, " ".join(COMPILE_ARGS), " ".join(WRAPPER_ARGS), sys.version,
+    key = "\0".join((source, cdef, " ".join(COMPILE_ARGS), sys.version,
                      sysconfig.get_platform()))
     return "_dynsym_" + hashlib.sha256(key.encode()).hexdigest()[:24]
 
 
 def load_module(path: Path):
-    """The compiled module in the file ``path`` (named by the file).
+    """The compiled extension module in the file ``path`` (named by the file).
 
     Raises
     ------
@@ -88,42 +104,69 @@ def load_module(path: Path):
     return module
 
 
-def _library_path(directory: Path, name: str) -> Path | None:
-    path = directory / (name + sysconfig.get_config_var("EXT_SUFFIX"))
-    return path if path.is_file() else None
+def interface_path(path: Path) -> Path:
+    """The file of the cffi interface of the library ``path`` (beside it)."""
+    return Path(path).with_suffix(".py")
+
+
+def load_library(path: Path) -> Library:
+    """The compiled library in the file ``path``, through its interface beside it.
+
+    Raises
+    ------
+    ImportError
+        When the interface is not the one recorded (cache digest), or the library cannot
+        be opened (a damaged cache entry).
+    """
+    code = cache.read(interface_path(path))
+    if code is None:
+        raise ImportError(f"no recorded interface beside {path}")
+    # the interface is cffi's generated module (data for _cffi_backend), run from the
+    # bytes whose digest was recorded: never a bytecode file beside it
+    namespace: dict = {}
+    exec(compile(code, str(interface_path(path)), "exec"), namespace)   # noqa: S102
+    ffi = namespace["ffi"]
+    try:
+        return Library(ffi, ffi.dlopen(str(path)), Path(path))
+    except OSError as exc:
+        raise ImportError(f"cannot open {path}: {exc}") from None
+
+
+def _write_interface(cdef: str, path: Path) -> None:
+    """Write cffi's out-of-line ABI interface of ``cdef`` to ``path``."""
+    import cffi     # (here: a cached run loads the written interface, never parses C)
+
+    ffi = cffi.FFI()
+    ffi.cdef(cdef)
+    ffi.set_source(path.stem, None, compiler_verbose=False)
+    ffi.emit_python_code(str(path))
 
 
 def build(source: str, cdef: str):
-    """``(module, cache_hit)``: the compiled cffi module of ``source`` declaring ``cdef``
-    (``module.lib`` holds the functions, ``module.ffi`` converts buffers).
+    """``(library, cache_hit)``: the compiled :class:`Library` of ``source`` declaring
+    ``cdef`` (``library.lib`` holds the functions, ``library.ffi`` converts buffers).
 
     Raises
     ------
     CompilerError
-        When there is no compiler, compilation fails, or no folder can hold the module.
+        When there is no compiler, compilation fails, or no folder can hold the library.
     """
-    import cffi     # (here and below: a cached run loads modules, never builds one)
-
     name = module_name(source, cdef)
 
-    def units(work: Path, command: list) -> list:
-        ffi = cffi.FFI()
-        ffi.cdef(cdef)
-        ffi.set_source(name, cdef, compiler_verbose=False)  # the wrapper declares, source defines
+    def unit(work: Path, command: list, target: Path) -> list:
         (work / "source.c").write_text(source, encoding="utf-8")
-        ffi.emit_c_code(str(work / "wrapper.c"))
-        return [[*command, *COMPILE_ARGS, "-fPIC", "-c", str(work / "source.c"), "-o",
-                 str(work / "source.o")],
-                [*command, *WRAPPER_ARGS, "-fPIC", "-I", sysconfig.get_paths()["include"],
-                 "-c", str(work / "wrapper.c"), "-o", str(work / "wrapper.o")]]
-    return _built(name, units)
+        _write_interface(cdef, interface_path(target))
+        return [*command, *COMPILE_ARGS, "-fPIC", "-shared", str(work / "source.c"), "-o",
+                str(target), "-lm"]
+    return _built(name + LIBRARY_SUFFIX, unit, load_library,
+                  companions=(interface_path(Path(name + LIBRARY_SUFFIX)).name,))
 
 
 def build_extension(source: str, include=()):
     """``(module, cache_hit)``: ``source`` compiled as a CPython extension module of its
-    own (no cffi wrapper: for functions called from Python millions of times). The
-    source defines its init function as ``DYNSYM_INIT`` and its name as ``DYNSYM_NAME``
-    (macros this function defines); ``include`` are more header folders (numpy's).
+    own (no cffi: for functions called from Python millions of times). The source
+    defines its init function as ``DYNSYM_INIT`` and its name as ``DYNSYM_NAME`` (macros
+    this function defines); ``include`` are more header folders (numpy's).
 
     Raises
     ------
@@ -132,25 +175,26 @@ def build_extension(source: str, include=()):
     """
     name = module_name(source, "extension " + " ".join(include))
 
-    def units(work: Path, command: list) -> list:
+    def unit(work: Path, command: list, target: Path) -> list:
         (work / "source.c").write_text(f"#define DYNSYM_INIT PyInit_{name}\n"
                                        f"#define DYNSYM_NAME \"{name}\"\n{source}",
                                        encoding="utf-8")
         folders = [sysconfig.get_paths()["include"], *include]
-        return [[*command, *COMPILE_ARGS, "-fPIC", *(f"-I{f}" for f in folders), "-c",
-                 str(work / "source.c"), "-o", str(work / "source.o")]]
-    return _built(name, units)
+        return [*command, *COMPILE_ARGS, "-fPIC", "-shared", *(f"-I{f}" for f in folders),
+                str(work / "source.c"), "-o", str(target), "-lm"]
+    return _built(name + sysconfig.get_config_var("EXT_SUFFIX"), unit, load_module)
 
 
-def _built(name: str, units):
-    """``(module, cache_hit)`` of the module ``name``: loaded from the compile cache, or
-    compiled from the commands ``units(work, compiler)`` gives (after writing their sources
-    in the folder ``work``), each making an object file ``work/*.o``, then linked."""
+def _built(filename: str, unit, load, companions=()):
+    """``(loaded, cache_hit)``: ``load(path)`` of the file ``filename`` in the compile
+    cache, loaded from there, or compiled by the command ``unit(work, compiler, target)``
+    gives (after writing its source, and the files named ``companions``, in the folder
+    ``work``), which makes the file ``target``: compiled and linked by one process."""
     directory = cache.folder()
-    cached = _library_path(directory, name)
-    if cached is not None and cache.read(cached) is not None:
+    cached = directory / filename
+    if cache.read(cached) is not None:
         try:
-            return load_module(cached), True
+            return load(cached), True
         except ImportError:
             pass        # recorded, yet not loadable here: built again below
     command = compiler()
@@ -158,23 +202,23 @@ def _built(name: str, units):
         raise CompilerError(Diagnostic("no C compiler found",
                                        hint="install gcc or clang, or use --backend lambdify"))
     try:
-        target = _compiled(directory, name, units, command)
+        target = _compiled(directory, filename, unit, command, companions)
     except OSError as exc:      # a full disk, a folder turned read-only: not the model's fault
         fallback = cache.fallback(directory, f"it cannot be written ({exc.strerror})",
                                   "the compile cache")
         try:
-            target = _compiled(fallback, name, units, command)
+            target = _compiled(fallback, filename, unit, command, companions)
         except OSError as again:
             raise CompilerError(Diagnostic(f"cannot write the compiled module in {fallback}: "
                                            f"{again.strerror}",
                                            hint="free disk space, or set DYNSYM_CACHE to a "
                                                 "writable folder")) from None
-    return load_module(target), False
+    return load(target), False
 
 
-def _compiled(directory: Path, name: str, units, command) -> Path:
-    """Compile the ``units`` in a temporary folder of ``directory`` and keep the module
-    there (with its digest); its path.
+def _compiled(directory: Path, filename: str, unit, command, companions) -> Path:
+    """Compile the ``unit`` in a temporary folder of ``directory`` and keep the file
+    ``filename`` there (with its digest, after its ``companions``); its path.
 
     Raises
     ------
@@ -186,34 +230,31 @@ def _compiled(directory: Path, name: str, units, command) -> Path:
 
     directory.mkdir(mode=0o700, parents=True, exist_ok=True)
     cache.sweep(directory)                      # the leftovers of killed compiles
-    filename = name + sysconfig.get_config_var("EXT_SUFFIX")
     work = Path(tempfile.mkdtemp(prefix=Path(cache.temporary_name(directory)).name,
                                  dir=directory))
     try:
         # compiled directly (not through setuptools, which takes longer to start)
-        _compile(units(work, command))
-        _compile([[*command, "-shared", *map(str, sorted(work.glob("*.o"))), "-o",
-                   str(work / filename), "-lm"]])
+        _compile(unit(work, command, work / filename))
+        for companion in companions:            # (kept first: the file names them)
+            cache.keep(directory / companion, source=work / companion)
         # atomic: a parallel run sees all or none
         return cache.keep(directory / filename, source=work / filename)
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
 
-def _compile(commands) -> None:
-    """Run the compiler commands at the same time.
+def _compile(command) -> None:
+    """Run the compiler command.
 
     Raises
     ------
     CompilerError
-        With the messages of the first that failed.
+        With its messages when it failed.
     """
     import subprocess
 
-    runs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-            for c in commands]
-    failures = [errors for run in runs for _, errors in [run.communicate()] if run.returncode]
-    if failures:
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode:
         raise CompilerError(Diagnostic("the generated C did not compile: "
-                                       + failures[0].strip()[-2000:],
+                                       + done.stderr.strip()[-2000:],
                                        hint="use --backend lambdify"))

@@ -45,7 +45,7 @@ from .stepper import Event, Settings, dopri5, labelled, output_times, reporter
 
 #: The version of the entries' layout and of the generated code they name: raise it when
 #: either changes, so older entries miss.
-FORMAT = 4
+FORMAT = 5
 #: A number as the DSL writes one (what a cached run accepts for --set and --init).
 NUMBER = re.compile(r"-?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
 
@@ -72,7 +72,7 @@ def cache_key(source: bytes, equations: dict) -> str:
     identity = {"source": hashlib.sha256(source).hexdigest(), "dynsym": __version__,
                 "code": code_fingerprint(), "format": FORMAT, "python": sys.version,
                 "platform": sysconfig.get_platform(), "compile": list(compiled.COMPILE_ARGS),
-                "wrapper": list(compiled.WRAPPER_ARGS), "equations": equations}
+                "equations": equations}
     return hashlib.sha256(json.dumps(identity, sort_keys=True).encode()).hexdigest()[:32]
 
 
@@ -160,7 +160,7 @@ class Prepared:
         from .initial import initial_values
 
         given = {name: sp.sympify(value) for name, value in initial_values(model).items()}
-        return Prepared(Path(rhs.functions.module.__file__).name, list(rhs.state_names),
+        return Prepared(rhs.functions.module.path.name, list(rhs.state_names),
                         list(rhs.parameter_names), dict(rhs.system.defaults),
                         {k: float(v) for k, v in given.items() if v.is_number},
                         [k for k, v in given.items() if not v.is_number],
@@ -200,7 +200,7 @@ def lookup(key: str):
         path = cache.folder() / prepared.module
         if cache.read(path) is None:
             return None
-        module = compiled.load_module(path)
+        module = compiled.load_library(path)
         module.lib.dynsym_dopri5, module.lib.dynsym_outputs_along
     except (OSError, ValueError, TypeError, ImportError, AttributeError):
         return None

@@ -30,7 +30,7 @@ def test_rhs_from_the_cache(models):
     first = make_rhs(models["double"], backend="c")
     second = make_rhs(models["double"], backend="c")
     assert second.functions.cache_hit
-    assert first.functions.module.__name__ == second.functions.module.__name__
+    assert first.functions.module.path == second.functions.module.path
 
 
 def test_no_compiler_is_a_clear_error(tmp_path, monkeypatch):
@@ -83,15 +83,27 @@ def test_generated_code_has_m_pi_and_posix_clocks(tmp_path, monkeypatch):
     assert module.lib.half_turn() == pytest.approx(3.141592653589793)
 
 
-def test_the_generated_unit_and_the_wrapper_are_compiled_apart(tmp_path, monkeypatch):
+def test_one_compiler_process_compiles_and_links_without_python_headers(tmp_path,
+                                                                          monkeypatch):
     monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
     seen = []
     real = compiled._compile
-    monkeypatch.setattr(compiled, "_compile", lambda commands: seen.append(commands)
-                        or real(commands))
+    monkeypatch.setattr(compiled, "_compile", lambda command: seen.append(command)
+                        or real(command))
     compiled.build(SOURCE, CDEF)
-    (source, wrapper), (link,) = seen
-    assert "-O1" in source and "-O0" in wrapper and "-shared" in link
+    (command,) = seen
+    assert "-O1" in command and "-shared" in command
+    assert not any(part.startswith("-I") for part in command)
+
+
+def test_a_library_whose_interface_is_not_as_recorded_is_built_again(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    library, _ = compiled.build(SOURCE, CDEF)
+    interface = compiled.interface_path(library.path)
+    interface.write_text(interface.read_text() + "\nraise SystemExit('planted')\n")
+    library, hit = compiled.build(SOURCE, CDEF)
+    assert (library.lib.triple(2.0), hit) == (6.0, False)
+    assert "planted" not in interface.read_text()
 
 
 def test_the_unit_step_compiles_and_follows_the_closed_form():
