@@ -20,7 +20,7 @@ import numpy as np
 import sympy as sp
 
 from ..model.symbols import t
-from .codegen import DECLARATIONS, rhs_source
+from .codegen import DECLARATIONS, model_source, stepper_source
 from .compiled import build, have_compiler
 from .system import OdeSystem
 
@@ -75,7 +75,8 @@ def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
 
 
 def _c_functions(system: OdeSystem, events, outputs) -> Functions:
-    module, hit = build(rhs_source(system, events, outputs), DECLARATIONS)
+    module, hit = build(model_source(system, events, outputs), DECLARATIONS,
+                        (stepper_source(),))
     ffi, lib = module.ffi, module.lib
     size, count, width = len(system.state_names), len(events), len(outputs)
     buffer, contiguous = ffi.from_buffer, np.ascontiguousarray

@@ -217,9 +217,20 @@ def _rhs_function(system: OdeSystem, exprs, targets, size: int) -> list[str]:
                     *calls] + tail
 
 
-def rhs_source(system: OdeSystem, events=(), outputs=()) -> str:
+#: The sizes the stepper reads (it is compiled apart, once for every model).
+SIZES = "const int dynsym_n = DYNSYM_N, dynsym_event_count = DYNSYM_EVENTS;\n"
+
+
+def stepper_source() -> str:
+    """The C of the compiled Dormand-Prince stepper (``dopri5.c``): the same for every
+    model, linked with a unit that defines :data:`SIZES` and the right-hand side."""
+    return resources.files(__package__).joinpath("dopri5.c").read_text(encoding="utf-8")
+
+
+def model_source(system: OdeSystem, events=(), outputs=()) -> str:
     """The C unit of ``system``, the (frozen) event expressions ``events`` and the output
-    expressions ``outputs``."""
+    expressions ``outputs``, without the stepper (:func:`stepper_source`, linked with
+    it)."""
     n, size = system.n_coordinates, system.mass_matrix.rows
     exprs = list(system.rates) + list(system.mass_matrix) + list(system.forcing)
     targets = ([f"dy[{i}]" for i in range(n)] + [f"M[{i}]" for i in range(size * size)]
@@ -230,11 +241,16 @@ def rhs_source(system: OdeSystem, events=(), outputs=()) -> str:
         f"#define DYNSYM_N {2 * n}",
         f"#define DYNSYM_EVENTS {len(events)}",
         f"#define DYNSYM_OUTPUTS {max(len(outputs), 1)}",
+        SIZES,
         STEP,
         SOLVE,
         *_rhs_function(system, exprs, targets, size),
         _function("dynsym_events", system, list(events), "g"),
         _function("dynsym_outputs", system, list(outputs), "out"),
         ALONG,
-        resources.files(__package__).joinpath("dopri5.c").read_text(encoding="utf-8"),
     ])
+
+
+def rhs_source(system: OdeSystem, events=(), outputs=()) -> str:
+    """:func:`model_source` and the stepper in one unit (a standalone program's)."""
+    return model_source(system, events, outputs) + "\n" + stepper_source()

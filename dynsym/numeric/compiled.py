@@ -1,20 +1,22 @@
 """Compile generated C into a shared library called through cffi, cached on disk by a hash
 of the source.
 
-A unit is compiled and linked by one compiler process into a plain shared library (no
-Python headers, no wrapper to compile), which cffi's ABI mode opens: the interface is
-``cffi``'s out-of-line Python module of the declarations (``_cffi_backend`` data, no C
-parser at load), kept beside the library. (cffi's API mode compiles a wrapper including
-``Python.h`` as well: 0.07 CPU s more per model, and a link step; calls through the ABI
-cost 0.15 us more each, nothing beside a right-hand side's evaluation.)
+A unit is compiled into a plain shared library (no Python headers, no wrapper to compile)
+that cffi's ABI mode opens through an interface: cffi's out-of-line Python module of the
+declarations (data for ``_cffi_backend``, no C parser when loaded), one for every library
+that declares the same functions. Parts shared by many libraries (the stepper) are
+compiled once each into an object, kept, and linked in: a new model then costs one
+compiler process (compile and link). cffi's API mode would compile a wrapper including
+``Python.h`` as well: 0.07 CPU s more per model and a link step (calls through the ABI cost
+0.15 us more each, nothing beside a right-hand side's evaluation).
 
 The cache folder is :func:`dynsym.numeric.cache.folder` (private; a temporary one when
 the configured folder is shared or cannot be written). A library is named
-``_dynsym_<hash>.so`` after the SHA-256 of its source, its declarations and the compiler
-flags, its interface ``_dynsym_<hash>.py``, so a second run with the same equations loads
-them without compiling; a different equation can never load a stale one. Both are
-loaded only when their bytes match the digests recorded when they were built; anything
-else under their names is compiled again.
+``_dynsym_<hash>.so`` after the SHA-256 of its sources, its declarations and the compiler
+flags (an interface ``_dynsym_ffi_<hash>.py``, an object ``_dynsym_object_<hash>.o``
+likewise), so a second run with the same equations loads it without compiling; a
+different equation can never load a stale one. Every file is used only when its bytes
+match the digest recorded when it was made; anything else under its name is made again.
 
 Examples
 --------
@@ -56,11 +58,13 @@ class CompilerError(DynsymError, RuntimeError):
 @dataclass(frozen=True, eq=False)
 class Library:
     """A compiled unit: ``lib`` holds its functions, ``ffi`` converts buffers (cffi's ABI
-    mode), ``path`` is the shared library's file."""
+    mode), ``path`` is the shared library's file, ``interface`` the file of its cffi
+    interface."""
 
     ffi: object
     lib: object
     path: Path
+    interface: Path
 
 
 def compiler() -> list | None:
@@ -81,10 +85,25 @@ def have_compiler() -> bool:
     return compiler() is not None
 
 
+def _digest(*parts: str) -> str:
+    key = "\0".join((*parts, " ".join(COMPILE_ARGS), sys.version, sysconfig.get_platform()))
+    return hashlib.sha256(key.encode()).hexdigest()[:24]
+
+
 def module_name(source: str, cdef: str) -> str:
-    key = "\0".join((source, cdef, " ".join(COMPILE_ARGS), sys.version,
-                     sysconfig.get_platform()))
-    return "_dynsym_" + hashlib.sha256(key.encode()).hexdigest()[:24]
+    return "_dynsym_" + _digest(source, cdef)
+
+
+def interface_name(cdef: str) -> str:
+    """The file name of the cffi interface of the declarations ``cdef`` (one for every
+    library that declares them)."""
+    import cffi
+
+    return f"_dynsym_ffi_{_digest(cdef, cffi.__version__)}.py"
+
+
+def _object_name(part: str) -> str:
+    return f"_dynsym_object_{_digest(part)}.o"
 
 
 def load_module(path: Path):
@@ -104,13 +123,9 @@ def load_module(path: Path):
     return module
 
 
-def interface_path(path: Path) -> Path:
-    """The file of the cffi interface of the library ``path`` (beside it)."""
-    return Path(path).with_suffix(".py")
-
-
-def load_library(path: Path) -> Library:
-    """The compiled library in the file ``path``, through its interface beside it.
+def load_library(path: Path, interface: Path) -> Library:
+    """The compiled library in the file ``path``, through the cffi interface in the file
+    ``interface``.
 
     Raises
     ------
@@ -118,16 +133,16 @@ def load_library(path: Path) -> Library:
         When the interface is not the one recorded (cache digest), or the library cannot
         be opened (a damaged cache entry).
     """
-    code = cache.read(interface_path(path))
+    code = cache.read(interface)
     if code is None:
-        raise ImportError(f"no recorded interface beside {path}")
+        raise ImportError(f"no recorded interface {interface}")
     # the interface is cffi's generated module (data for _cffi_backend), run from the
     # bytes whose digest was recorded: never a bytecode file beside it
     namespace: dict = {}
-    exec(compile(code, str(interface_path(path)), "exec"), namespace)   # noqa: S102
+    exec(compile(code, str(interface), "exec"), namespace)   # noqa: S102
     ffi = namespace["ffi"]
     try:
-        return Library(ffi, ffi.dlopen(str(path)), Path(path))
+        return Library(ffi, ffi.dlopen(str(path)), Path(path), Path(interface))
     except OSError as exc:
         raise ImportError(f"cannot open {path}: {exc}") from None
 
@@ -142,24 +157,52 @@ def _write_interface(cdef: str, path: Path) -> None:
     ffi.emit_python_code(str(path))
 
 
-def build(source: str, cdef: str):
+def build(source: str, cdef: str, linked=()):
     """``(library, cache_hit)``: the compiled :class:`Library` of ``source`` declaring
     ``cdef`` (``library.lib`` holds the functions, ``library.ffi`` converts buffers).
+    ``linked`` are more C units, the same for many libraries (the stepper): each is
+    compiled once into an object the compile cache keeps, and linked in.
+
+    A library whose objects and interface are in the cache is compiled and linked by one
+    compiler process; missing objects are compiled at the same time as the unit, then
+    all are linked.
 
     Raises
     ------
     CompilerError
         When there is no compiler, compilation fails, or no folder can hold the library.
     """
-    name = module_name(source, cdef)
+    name = module_name("\0".join((source, *linked)), cdef)
+    interface = interface_name(cdef)
 
-    def unit(work: Path, command: list, target: Path) -> list:
+    def unit(directory: Path, work: Path, command: list, target: Path):
+        kept = []
+        if cache.read(directory / interface) is None:
+            _write_interface(cdef, work / interface)
+            kept.append(interface)
         (work / "source.c").write_text(source, encoding="utf-8")
-        _write_interface(cdef, interface_path(target))
-        return [*command, *COMPILE_ARGS, "-fPIC", "-shared", str(work / "source.c"), "-o",
-                str(target), "-lm"]
-    return _built(name + LIBRARY_SUFFIX, unit, load_library,
-                  companions=(interface_path(Path(name + LIBRARY_SUFFIX)).name,))
+        objects, compiles = [], []
+        for part in linked:
+            obj = _object_name(part)
+            objects.append(str(work / obj))
+            data = cache.read(directory / obj)
+            if data is not None:
+                (work / obj).write_bytes(data)      # (the bytes recorded, not the file)
+                continue
+            (work / f"{obj}.c").write_text(part, encoding="utf-8")
+            compiles.append([*command, *COMPILE_ARGS, "-fPIC", "-c", str(work / f"{obj}.c"),
+                             "-o", str(work / obj)])
+            kept.append(obj)
+        flags = [*command, *COMPILE_ARGS, "-fPIC"]
+        if not compiles:
+            return [[[*flags, "-shared", str(work / "source.c"), *objects, "-o", str(target),
+                      "-lm"]]], kept
+        return [[[*flags, "-c", str(work / "source.c"), "-o", str(work / "source.o")],
+                 *compiles],
+                [[*command, "-shared", str(work / "source.o"), *objects, "-o", str(target),
+                  "-lm"]]], kept
+    return _built(name + LIBRARY_SUFFIX, unit,
+                  lambda path: load_library(path, path.parent / interface))
 
 
 def build_extension(source: str, include=()):
@@ -175,21 +218,22 @@ def build_extension(source: str, include=()):
     """
     name = module_name(source, "extension " + " ".join(include))
 
-    def unit(work: Path, command: list, target: Path) -> list:
+    def unit(directory: Path, work: Path, command: list, target: Path):
         (work / "source.c").write_text(f"#define DYNSYM_INIT PyInit_{name}\n"
                                        f"#define DYNSYM_NAME \"{name}\"\n{source}",
                                        encoding="utf-8")
         folders = [sysconfig.get_paths()["include"], *include]
-        return [*command, *COMPILE_ARGS, "-fPIC", "-shared", *(f"-I{f}" for f in folders),
-                str(work / "source.c"), "-o", str(target), "-lm"]
+        return [[[*command, *COMPILE_ARGS, "-fPIC", "-shared", *(f"-I{f}" for f in folders),
+                  str(work / "source.c"), "-o", str(target), "-lm"]]], []
     return _built(name + sysconfig.get_config_var("EXT_SUFFIX"), unit, load_module)
 
 
-def _built(filename: str, unit, load, companions=()):
+def _built(filename: str, unit, load):
     """``(loaded, cache_hit)``: ``load(path)`` of the file ``filename`` in the compile
-    cache, loaded from there, or compiled by the command ``unit(work, compiler, target)``
-    gives (after writing its source, and the files named ``companions``, in the folder
-    ``work``), which makes the file ``target``: compiled and linked by one process."""
+    cache, loaded from there, or made by the stages ``unit(directory, work, compiler,
+    target)`` gives with the names of the files to keep beside it (after writing their
+    sources in the folder ``work``): each stage a list of commands run at the same time,
+    the last making the file ``target``."""
     directory = cache.folder()
     cached = directory / filename
     if cache.read(cached) is not None:
@@ -202,12 +246,12 @@ def _built(filename: str, unit, load, companions=()):
         raise CompilerError(Diagnostic("no C compiler found",
                                        hint="install gcc or clang, or use --backend lambdify"))
     try:
-        target = _compiled(directory, filename, unit, command, companions)
+        target = _compiled(directory, filename, unit, command)
     except OSError as exc:      # a full disk, a folder turned read-only: not the model's fault
         fallback = cache.fallback(directory, f"it cannot be written ({exc.strerror})",
                                   "the compile cache")
         try:
-            target = _compiled(fallback, filename, unit, command, companions)
+            target = _compiled(fallback, filename, unit, command)
         except OSError as again:
             raise CompilerError(Diagnostic(f"cannot write the compiled module in {fallback}: "
                                            f"{again.strerror}",
@@ -216,9 +260,9 @@ def _built(filename: str, unit, load, companions=()):
     return load(target), False
 
 
-def _compiled(directory: Path, filename: str, unit, command, companions) -> Path:
-    """Compile the ``unit`` in a temporary folder of ``directory`` and keep the file
-    ``filename`` there (with its digest, after its ``companions``); its path.
+def _compiled(directory: Path, filename: str, unit, command) -> Path:
+    """Make the ``unit`` in a temporary folder of ``directory`` and keep the file
+    ``filename`` there (with its digest, after the files the unit names); its path.
 
     Raises
     ------
@@ -233,28 +277,31 @@ def _compiled(directory: Path, filename: str, unit, command, companions) -> Path
     work = Path(tempfile.mkdtemp(prefix=Path(cache.temporary_name(directory)).name,
                                  dir=directory))
     try:
-        # compiled directly (not through setuptools, which takes longer to start)
-        _compile(unit(work, command, work / filename))
-        for companion in companions:            # (kept first: the file names them)
-            cache.keep(directory / companion, source=work / companion)
+        stages, kept = unit(directory, work, command, work / filename)
+        for commands in stages:     # compiled directly (setuptools takes longer to start)
+            _compile(commands)
+        for name in kept:           # (kept first: the file uses them)
+            cache.keep(directory / name, source=work / name)
         # atomic: a parallel run sees all or none
         return cache.keep(directory / filename, source=work / filename)
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
 
-def _compile(command) -> None:
-    """Run the compiler command.
+def _compile(commands) -> None:
+    """Run the compiler commands at the same time.
 
     Raises
     ------
     CompilerError
-        With its messages when it failed.
+        With the messages of the first that failed.
     """
     import subprocess
 
-    done = subprocess.run(command, capture_output=True, text=True)
-    if done.returncode:
+    runs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            for c in commands]
+    failures = [errors for run in runs for _, errors in [run.communicate()] if run.returncode]
+    if failures:
         raise CompilerError(Diagnostic("the generated C did not compile: "
-                                       + done.stderr.strip()[-2000:],
+                                       + failures[0].strip()[-2000:],
                                        hint="use --backend lambdify"))

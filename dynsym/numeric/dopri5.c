@@ -1,18 +1,27 @@
 /* Dormand-Prince 5(4), entirely in C: the coefficients, step-size control and quartic
  * dense output of scipy.integrate.RK45 (Hairer, Norsett & Wanner, Solving ODE I, II.4;
  * Shampine 1986 for the dense output), so both take the same steps.
- * Appended to a generated unit that defines DYNSYM_N, DYNSYM_EVENTS, dynsym_rhs and
- * dynsym_events. Status: 0 reached t_end, 1 stopped by a terminal event, -1 step size
+ * Linked with (or appended to) a generated unit that defines dynsym_n (the state's
+ * size), dynsym_event_count, dynsym_rhs and dynsym_events: compiled once, it serves every
+ * model (the compile cache keeps its object). Status: 0 reached t_end, 1 stopped by a terminal event, -1 step size
  * too small, -2 too many steps, -3 the state is not finite. The state reached at
  * *t_reached is left in y_end. A progress callback (or NULL) is called with the time
  * reached about progress_reports times, after the steps that pass a share of the output
  * times: it observes the integration and never changes a step. */
 #include <float.h>
+#include <math.h>
+#include <string.h>
 
+extern const int dynsym_n, dynsym_event_count;
+void dynsym_rhs(double t, const double *y, const double *p, double *dy);
+void dynsym_events(double t, const double *y, const double *p, double *g);
+
+#define DP_N dynsym_n
+#define DP_EVENTS dynsym_event_count
 #define DP_SAFETY 0.9
 #define DP_MIN_FACTOR 0.2
 #define DP_MAX_FACTOR 10.0
-#define DP_EVENT_ARRAY (DYNSYM_EVENTS > 0 ? DYNSYM_EVENTS : 1)
+#define DP_EVENT_ARRAY (DP_EVENTS > 0 ? DP_EVENTS : 1)
 
 static const double DP_C[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
 static const double DP_A[6][5] = {
@@ -40,8 +49,8 @@ static const double DP_P[7][4] = {
 static double dp_rms(const double *v)
 {
     double s = 0.0;
-    for (int i = 0; i < DYNSYM_N; ++i) s += v[i] * v[i];
-    return sqrt(s / DYNSYM_N);
+    for (int i = 0; i < DP_N; ++i) s += v[i] * v[i];
+    return sqrt(s / DP_N);
 }
 
 /* The state at time s within the step [t, t + h] from y with dense coefficients Q. */
@@ -49,7 +58,7 @@ static void dp_dense(double t, double h, const double *y, const double Q[][4], d
                      double *out)
 {
     double x = (s - t) / h;
-    for (int i = 0; i < DYNSYM_N; ++i) {
+    for (int i = 0; i < DP_N; ++i) {
         double acc = 0.0, power = x;
         for (int k = 0; k < 4; ++k) { acc += Q[i][k] * power; power *= x; }
         out[i] = y[i] + h * acc;
@@ -61,20 +70,20 @@ static double dp_first_step(double t0, const double *y0, const double *f0, const
                             double t_end, double max_step, double rtol, const double *atol,
                             long *nfev)
 {
-    double scale[DYNSYM_N], v[DYNSYM_N], y1[DYNSYM_N], f1[DYNSYM_N];
+    double scale[DP_N], v[DP_N], y1[DP_N], f1[DP_N];
     double interval = fabs(t_end - t0);
     if (interval == 0.0) return 0.0;
-    for (int i = 0; i < DYNSYM_N; ++i) scale[i] = atol[i] + fabs(y0[i]) * rtol;
-    for (int i = 0; i < DYNSYM_N; ++i) v[i] = y0[i] / scale[i];
+    for (int i = 0; i < DP_N; ++i) scale[i] = atol[i] + fabs(y0[i]) * rtol;
+    for (int i = 0; i < DP_N; ++i) v[i] = y0[i] / scale[i];
     double d0 = dp_rms(v);
-    for (int i = 0; i < DYNSYM_N; ++i) v[i] = f0[i] / scale[i];
+    for (int i = 0; i < DP_N; ++i) v[i] = f0[i] / scale[i];
     double d1 = dp_rms(v);
     double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
     if (h0 > interval) h0 = interval;
-    for (int i = 0; i < DYNSYM_N; ++i) y1[i] = y0[i] + h0 * f0[i];
+    for (int i = 0; i < DP_N; ++i) y1[i] = y0[i] + h0 * f0[i];
     dynsym_rhs(t0 + h0, y1, p, f1);
     ++*nfev;
-    for (int i = 0; i < DYNSYM_N; ++i) v[i] = (f1[i] - f0[i]) / scale[i];
+    for (int i = 0; i < DP_N; ++i) v[i] = (f1[i] - f0[i]) / scale[i];
     double d2 = dp_rms(v) / h0;
     double big = d1 > d2 ? d1 : d2;
     double h1 = (d1 <= 1e-15 && d2 <= 1e-15) ? fmax(1e-6, h0 * 1e-3) : pow(0.01 / big, 0.2);
@@ -89,7 +98,7 @@ static double dp_first_step(double t0, const double *y0, const double *f0, const
 static double dp_event_root(int e, double t, double h, const double *y, const double Q[][4],
                             const double *p, double ga, double gb)
 {
-    double a = t, b = t + h, g[DP_EVENT_ARRAY], ys[DYNSYM_N];
+    double a = t, b = t + h, g[DP_EVENT_ARRAY], ys[DP_N];
     int side = 0;
     double tol = 4 * DBL_EPSILON * fmax(1.0, fabs(b));
     for (int it = 0; it < 200 && b - a > tol; ++it) {
@@ -126,8 +135,8 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
                   long *stats, double *t_reached, double *y_end,
                   void (*progress)(double), int progress_reports)
 {
-    double y[DYNSYM_N], y_new[DYNSYM_N], stage[DYNSYM_N], K[7][DYNSYM_N], Q[DYNSYM_N][4];
-    double err[DYNSYM_N], g_old[DP_EVENT_ARRAY], g_new[DP_EVENT_ARRAY];
+    double y[DP_N], y_new[DP_N], stage[DP_N], K[7][DP_N], Q[DP_N][4];
+    double err[DP_N], g_old[DP_EVENT_ARRAY], g_new[DP_EVENT_ARRAY];
     long nfev = 0, steps = 0, rejected_steps = 0;
     int out = 0, status = 0;
     int report_every = progress_reports > 0 ? n_out / progress_reports + 1 : n_out + 1;
@@ -135,7 +144,7 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
     double t = t0;
     *n_found = 0;
     memcpy(y, y0, sizeof y);
-    while (out < n_out && t_out[out] <= t0) memcpy(y_out + DYNSYM_N * out++, y0, sizeof y);
+    while (out < n_out && t_out[out] <= t0) memcpy(y_out + DP_N * out++, y0, sizeof y);
     dynsym_rhs(t, y, p, K[0]);
     dynsym_events(t, y, p, g_old);
     nfev = 1;
@@ -153,14 +162,14 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
             h = t_new - t;
             h_abs = h;
             for (int s = 1; s < 6; ++s) {
-                for (int i = 0; i < DYNSYM_N; ++i) {
+                for (int i = 0; i < DP_N; ++i) {
                     double acc = 0.0;
                     for (int j = 0; j < s; ++j) acc += DP_A[s][j] * K[j][i];
                     stage[i] = y[i] + h * acc;
                 }
                 dynsym_rhs(t + DP_C[s] * h, stage, p, K[s]);
             }
-            for (int i = 0; i < DYNSYM_N; ++i) {
+            for (int i = 0; i < DP_N; ++i) {
                 double acc = 0.0;
                 for (int j = 0; j < 6; ++j) acc += DP_B[j] * K[j][i];
                 y_new[i] = y[i] + h * acc;
@@ -168,7 +177,7 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
             dynsym_rhs(t_new, y_new, p, K[6]);
             nfev += 6;
             int finite = 1;
-            for (int i = 0; i < DYNSYM_N; ++i) {
+            for (int i = 0; i < DP_N; ++i) {
                 double acc = 0.0;
                 for (int j = 0; j < 7; ++j) acc += DP_E[j] * K[j][i];
                 double scale = atol[i] + fmax(fabs(y[i]), fabs(y_new[i])) * rtol;
@@ -191,20 +200,20 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
         }
         if (status != 0) break;
         ++steps;
-        for (int i = 0; i < DYNSYM_N; ++i)
+        for (int i = 0; i < DP_N; ++i)
             for (int k = 0; k < 4; ++k) {
                 double acc = 0.0;
                 for (int j = 0; j < 7; ++j) acc += K[j][i] * DP_P[j][k];
                 Q[i][k] = acc;
             }
         double t_stop = t_new;
-        if (DYNSYM_EVENTS > 0) {
+        if (DP_EVENTS > 0) {
             dynsym_events(t_new, y_new, p, g_new);
             /* this step's events in time order (each event once); a terminal one ends
              * the run at its time */
             double roots[DP_EVENT_ARRAY];
             int pending[DP_EVENT_ARRAY];
-            for (int e = 0; e < DYNSYM_EVENTS; ++e) {
+            for (int e = 0; e < DP_EVENTS; ++e) {
                 pending[e] = dp_crossed(g_old[e], g_new[e], event_direction[e]);
                 if (pending[e])
                     roots[e] = dp_event_root(e, t, h, y, (const double (*)[4])Q, p,
@@ -212,7 +221,7 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
             }
             for (;;) {
                 int next = -1;
-                for (int e = 0; e < DYNSYM_EVENTS; ++e)
+                for (int e = 0; e < DP_EVENTS; ++e)
                     if (pending[e] && (next < 0 || roots[e] < roots[next])) next = e;
                 if (next < 0 || roots[next] > t_stop) break;
                 pending[next] = 0;
@@ -220,14 +229,14 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
                     event_t[*n_found] = roots[next];
                     event_index[*n_found] = next;
                     dp_dense(t, h, y, (const double (*)[4])Q, roots[next],
-                             event_y + DYNSYM_N * *n_found);
+                             event_y + DP_N * *n_found);
                     ++*n_found;
                 }
                 if (event_terminal[next]) { t_stop = roots[next]; status = 1; }
             }
         }
         while (out < n_out && t_out[out] <= t_stop) {
-            dp_dense(t, h, y, (const double (*)[4])Q, t_out[out], y_out + DYNSYM_N * out);
+            dp_dense(t, h, y, (const double (*)[4])Q, t_out[out], y_out + DP_N * out);
             ++out;
         }
         if (progress && out >= next_report) {
@@ -242,7 +251,7 @@ int dynsym_dopri5(double t0, double t_end, const double *y0, const double *p,
         t = t_new;
         memcpy(y, y_new, sizeof y);
         memcpy(K[0], K[6], sizeof y);
-        if (DYNSYM_EVENTS > 0) memcpy(g_old, g_new, sizeof g_old);
+        if (DP_EVENTS > 0) memcpy(g_old, g_new, sizeof g_old);
         if (steps >= max_steps && t < t_end) status = -2;
     }
     stats[0] = nfev;

@@ -96,7 +96,7 @@ class Prepared:
     Attributes
     ----------
     module : str
-        The compiled module's file name in the compile cache.
+        The compiled library's file name in the compile cache.
     state_names, parameter_names : list of str
         The order of ``y`` and ``p``.
     defaults : dict
@@ -121,6 +121,8 @@ class Prepared:
         The unit of each state, in a model with units (else empty).
     energy_unit : str
         The unit of an energy, in a model with units (else empty).
+    interface : str
+        The file name of the library's cffi interface in the compile cache.
     """
 
     module: str
@@ -137,13 +139,15 @@ class Prepared:
     unread: list = field(default_factory=list)
     units: list = field(default_factory=list)
     energy_unit: str = ""
+    interface: str = ""
 
     def __post_init__(self):
         lists = (self.state_names, self.parameter_names, self.symbolic_initial,
                  self.output_names, self.unread, self.units)
         if not (all(map(_strings, lists)) and _numbers(self.defaults)
                 and _numbers(self.initial) and isinstance(self.conservative, bool)
-                and isinstance(self.module, str) and Path(self.module).name == self.module
+                and all(isinstance(f, str) and f and Path(f).name == f
+                        for f in (self.module, self.interface))
                 and isinstance(self.energy_unit, str)
                 and (self.balance in motion.BALANCES or self.balance == "")
                 and all(isinstance(e, list) and len(e) == 3 for e in self.events)
@@ -170,7 +174,8 @@ class Prepared:
                         [[pt.name, pt.parent] for pt in model.points if pt.parent],
                         rhs.balance, [name for name in rhs.parameter_names
                                       if rhs.needed is not None and name not in rhs.needed],
-                        list(state_units(model, rhs.state_names)), energy_unit(model))
+                        list(state_units(model, rhs.state_names)), energy_unit(model),
+                        rhs.functions.module.interface.name)
 
     def values(self, sets=(), inits=()) -> tuple | None:
         """``(p, y0)`` as lists from ``--set name=value`` and ``--init q=value`` texts, or
@@ -200,7 +205,7 @@ def lookup(key: str):
         path = cache.folder() / prepared.module
         if cache.read(path) is None:
             return None
-        module = compiled.load_library(path)
+        module = compiled.load_library(path, cache.folder() / prepared.interface)
         module.lib.dynsym_dopri5, module.lib.dynsym_outputs_along
     except (OSError, ValueError, TypeError, ImportError, AttributeError):
         return None

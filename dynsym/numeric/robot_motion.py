@@ -18,7 +18,6 @@ Examples
 from __future__ import annotations
 
 import time
-from importlib import resources
 
 import sympy as sp
 
@@ -26,7 +25,7 @@ from ..errors import Diagnostic, ModelError
 from ..model.robot import Robot
 from ..model.symbols import t as time_symbol
 from . import compiled
-from .codegen import ALONG, DECLARATIONS, c_block
+from .codegen import ALONG, DECLARATIONS, SIZES, c_block, stepper_source
 from .prepared import CachedRun
 from .robot import robot_source
 from .stepper import Settings, dopri5, output_times
@@ -49,7 +48,7 @@ def motion_source(robot: Robot, torques: dict) -> str:
     reads = [f"    const double {s} = {place};" for s, place in state.items()]
     return "\n".join([
         "#include <math.h>", "#include <string.h>", f"#define DYNSYM_N {2 * n}",
-        "#define DYNSYM_EVENTS 0", "#define DYNSYM_OUTPUTS 1", robot_source(robot),
+        "#define DYNSYM_EVENTS 0", "#define DYNSYM_OUTPUTS 1", SIZES, robot_source(robot),
         "void dynsym_rhs(double t, const double *y, const double *p, double *dy)", "{",
         "    (void)t; (void)p;", *reads, *[f"    (void){s};" for s in state],
         f"    double tau[{n}];", c_block(exprs, [f"tau[{i}]" for i in range(n)]),
@@ -58,8 +57,7 @@ def motion_source(robot: Robot, torques: dict) -> str:
         "void dynsym_events(double t, const double *y, const double *p, double *g)",
         "{ (void)t; (void)y; (void)p; (void)g; }",
         "static void dynsym_outputs(double t, const double *y, const double *p, double *out)",
-        "{ (void)t; (void)y; (void)p; out[0] = 0.0; }", ALONG,
-        resources.files(__package__).joinpath("dopri5.c").read_text(encoding="utf-8")])
+        "{ (void)t; (void)y; (void)p; out[0] = 0.0; }", ALONG])
 
 
 def torque_expressions(robot: Robot, texts) -> dict:
@@ -109,7 +107,8 @@ def simulate_robot(robot: Robot, torques: dict, initial: dict, t_end: float,
     if unknown:
         raise ModelError(Diagnostic(f"--init {', '.join(unknown)}: not a joint or its rate",
                                     expected="one of " + ", ".join(names)))
-    module, _ = compiled.build(motion_source(robot, torques), DECLARATIONS)
+    module, _ = compiled.build(motion_source(robot, torques), DECLARATIONS,
+                               (stepper_source(),))
     start = time.perf_counter()
     solution = dopri5(module, [float(initial.get(n, 0.0)) for n in names], [0.0],
                       output_times(float(t_end), samples), settings, (), progress)

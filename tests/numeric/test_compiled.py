@@ -50,7 +50,7 @@ def test_cache_dir_follows_the_environment(monkeypatch, tmp_path):
 def test_default_backend_falls_back_when_compiling_fails(models, monkeypatch):
     from dynsym.numeric import backends
 
-    def broken(source, cdef):
+    def broken(source, cdef, linked=()):
         raise compiled.CompilerError("the generated C did not compile: test")
 
     monkeypatch.setattr(backends, "build", broken)
@@ -83,27 +83,53 @@ def test_generated_code_has_m_pi_and_posix_clocks(tmp_path, monkeypatch):
     assert module.lib.half_turn() == pytest.approx(3.141592653589793)
 
 
-def test_one_compiler_process_compiles_and_links_without_python_headers(tmp_path,
-                                                                          monkeypatch):
-    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+def _compiles(monkeypatch) -> list:
+    """The compiler commands of the builds that follow, stage by stage."""
     seen = []
     real = compiled._compile
-    monkeypatch.setattr(compiled, "_compile", lambda command: seen.append(command)
-                        or real(command))
-    compiled.build(SOURCE, CDEF)
-    (command,) = seen
-    assert "-O1" in command and "-shared" in command
-    assert not any(part.startswith("-I") for part in command)
+    monkeypatch.setattr(compiled, "_compile", lambda commands: seen.append(commands)
+                        or real(commands))
+    return seen
+
+
+SHARED = "double shared_twice(double x) { return 2 * x; }"
+
+
+def test_a_shared_part_is_compiled_once_then_one_process_builds_a_library(tmp_path,
+                                                                          monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    seen = _compiles(monkeypatch)
+    declared = CDEF + "double shared_twice(double x);"
+    library, _ = compiled.build(SOURCE, declared, (SHARED,))
+    assert library.lib.triple(2.0) + library.lib.shared_twice(2.0) == 10.0
+    (unit, part), (link,) = seen           # the unit and the part at the same time, a link
+    assert "-c" in unit and "-c" in part and "-shared" in link
+    seen.clear()
+    library, hit = compiled.build(SOURCE.replace("3", "4"), declared, (SHARED,))
+    assert (library.lib.triple(2.0), library.lib.shared_twice(2.0), hit) == (8.0, 4.0, False)
+    ((command,),) = seen                   # compiled and linked by one process
+    assert "-O1" in command and "-shared" in command and "-c" not in command
+    assert not any(part.startswith("-I") for part in command)     # no Python headers
 
 
 def test_a_library_whose_interface_is_not_as_recorded_is_built_again(tmp_path, monkeypatch):
     monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
     library, _ = compiled.build(SOURCE, CDEF)
-    interface = compiled.interface_path(library.path)
-    interface.write_text(interface.read_text() + "\nraise SystemExit('planted')\n")
+    library.interface.write_text(library.interface.read_text() + "\nraise SystemExit(1)\n")
     library, hit = compiled.build(SOURCE, CDEF)
     assert (library.lib.triple(2.0), hit) == (6.0, False)
-    assert "planted" not in interface.read_text()
+    assert "SystemExit" not in library.interface.read_text()
+
+
+def test_a_shared_object_not_as_recorded_is_compiled_again(tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path))
+    declared = CDEF + "double shared_twice(double x);"
+    compiled.build(SOURCE, declared, (SHARED,))
+    (obj,) = tmp_path.glob("_dynsym_object_*.o")
+    obj.write_bytes(b"planted")
+    library, _ = compiled.build(SOURCE.replace("3", "5"), declared, (SHARED,))
+    assert library.lib.shared_twice(1.5) == 3.0
+    assert obj.read_bytes() != b"planted"
 
 
 def test_the_unit_step_compiles_and_follows_the_closed_form():

@@ -251,12 +251,14 @@ def test_plot_and_animation_from_the_cache(double, cache, loads, tmp_path):
 def test_values_are_plain_numbers_by_name(sets, inits, expected):
     entry = prepared.Prepared("m.so", ["q1", "q2", "q1'", "q2'"],
                               ["m1", "m2", "l1", "l2", "g"], {"g": 9.81},
-                              {"q1": 0.5, "q2": 1.0, "q1'": 0.0, "q2'": -0.5}, [], ["energy"])
+                              {"q1": 0.5, "q2": 1.0, "q1'": 0.0, "q2'": -0.5}, [], ["energy"],
+                              interface="m.py")
     assert entry.values(sets, inits) == expected
 
 
 def test_symbolic_initial_values_need_init():
-    entry = prepared.Prepared("m.so", ["x", "x'"], ["l"], {"l": 1.0}, {"x'": 0.0}, ["x"], [])
+    entry = prepared.Prepared("m.so", ["x", "x'"], ["l"], {"l": 1.0}, {"x'": 0.0}, ["x"], [],
+                              interface="m.py")
     assert entry.values() is None
     assert entry.values(inits=["x=2"]) == ([1.0], [2.0, 0.0])
 
