@@ -22,7 +22,7 @@ from pathlib import Path
 from ..choices import RegistryNames, add_choice
 from ..streams import binary_target, is_stdio, name_of, read_bytes
 from . import prepared
-from .motion import BALANCES, quadrature_error
+from .motion import BALANCES, balance_report
 from .stepper import DOPRI_STATUS, Settings
 
 BAR_WIDTH = 40
@@ -53,10 +53,9 @@ def summary(trajectory, setup: float, output: float) -> str:
              f"{trajectory.nfev} right-hand side evaluations"]
     lines += _stalled_at_rest(trajectory)
     title, reason = BALANCES.get(trajectory.balance, (None, None))
-    error = trajectory.balance_error          # (a property: computed from every sample)
+    error, quadrature = balance_report(trajectory.balance, trajectory.t, trajectory.outputs)
     if title and error is not None:
         lines.append(f"{title}: {error:.3g} ({reason})")
-        quadrature = _quadrature(trajectory)
         if quadrature is not None and quadrature >= QUADRATURE_SHARE * error:
             lines.append(f"  most of it is the power's integral over the {len(trajectory.t)} "
                          f"output samples (its error about {quadrature:.2g}), not the motion: "
@@ -101,23 +100,15 @@ def _stalled_at_rest(trajectory) -> list:
 QUADRATURE_SHARE = 0.5
 
 
-def _quadrature(trajectory) -> float | None:
-    """The error of the power balance's integral over the output samples
-    (:func:`~dynsym.numeric.motion.quadrature_error`), ``None`` for other balances."""
-    if not trajectory.balance or not trajectory.balance.startswith("power"):
-        return None
-    return quadrature_error(trajectory.t, trajectory.outputs)
-
-
 def summary_dict(trajectory, setup: float, output: float) -> dict:
     """:func:`summary` as data (``--format json``): the same facts, numbers unrounded."""
     title, reason = BALANCES.get(trajectory.balance, (None, None))
+    error, quadrature = balance_report(trajectory.balance, trajectory.t, trajectory.outputs)
     return {"t_end": float(trajectory.t[-1]), "success": bool(trajectory.success),
             "message": trajectory.message, "steps": trajectory.steps,
             "nfev": trajectory.nfev, "balance": trajectory.balance or None,
             "balance_title": title, "balance_reason": reason,
-            "balance_error": trajectory.balance_error,
-            "balance_quadrature_error": _quadrature(trajectory),
+            "balance_error": error, "balance_quadrature_error": quadrature,
             "constraint_error": trajectory.constraint_error,
             "events": [{"label": label, "t": float(when)}
                        for label, when, _ in trajectory.events],

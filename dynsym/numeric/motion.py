@@ -98,12 +98,15 @@ def work_done(t, power) -> list:
     return work
 
 
-def balance_residual(t, outputs: dict) -> list:
+def balance_residual(t, outputs: dict, work=None) -> list:
     """``h(t) - h(0)`` (``h`` the ``jacobi_integral`` where there is one, else the
-    ``energy``), less ``integral of power dt`` where there is a ``power`` column; empty
-    without the quantity."""
+    ``energy``), less ``integral of power dt`` where there is a ``power`` column (``work``
+    when given: its :func:`work_done`); empty without the quantity."""
     h = _floats(outputs.get("jacobi_integral", outputs.get("energy", ())))
-    work = work_done(t, outputs["power"]) if "power" in outputs and h else [0.0] * len(h)
+    if "power" not in outputs or not h:
+        work = [0.0] * len(h)
+    elif work is None:
+        work = work_done(t, outputs["power"])
     return [e - h[0] - w for e, w in zip(h, work)]
 
 
@@ -114,22 +117,23 @@ def _balance_scale(outputs: dict) -> float:
     return max(max(map(abs, h), default=0.0), max(map(abs, kinetic)), sys.float_info.min)
 
 
-def balance_error(t, outputs: dict) -> float | None:
+def balance_error(t, outputs: dict, work=None) -> float | None:
     """The largest :func:`balance_residual`, relative to the scale ``max(|h|, T)``;
     ``None`` without the quantity."""
-    residual = balance_residual(t, outputs)
+    residual = balance_residual(t, outputs, work)
     if not residual:
         return None
     return max(map(abs, residual)) / _balance_scale(outputs)
 
 
-def quadrature_error(t, outputs: dict) -> float | None:
+def quadrature_error(t, outputs: dict, work=None) -> float | None:
     """The error of the work ``integral of power dt`` read off the output samples, relative
     to the balance's scale (as :func:`balance_error`), by Richardson's estimate: Simpson's
     rule over every other sample differs from it by about 15 times its error. It is the
     size of a residual that comes from the samples being too few for the power's integral
     (a support shaken faster than they follow), not from the motion. ``None`` without a
-    power column or with fewer than 5 samples.
+    power column or with fewer than 5 samples. ``work`` is the power's :func:`work_done`
+    over every sample when it was integrated already.
 
     >>> t = [i / 8 for i in range(9)]
     >>> quadrature_error(t, {"energy": [1.0] * 9, "power": [x ** 2 for x in t]}) < 1e-12
@@ -138,7 +142,8 @@ def quadrature_error(t, outputs: dict) -> float | None:
     if "power" not in outputs or len(t) < 5:
         return None
     t, power = _floats(t), _floats(outputs["power"])
-    every, other = work_done(t, power)[::2], work_done(t[::2], power[::2])
+    every = (work_done(t, power) if work is None else work)[::2]
+    other = work_done(t[::2], power[::2])
     return max(abs(a - b) for a, b in zip(every, other)) / 15 / _balance_scale(outputs)
 
 
@@ -146,6 +151,26 @@ def checked_balance(balance: str, t, outputs: dict) -> float | None:
     """:func:`balance_error` where ``balance`` (a name in :data:`BALANCES`) checks a
     quantity, else ``None``."""
     return balance_error(t, outputs) if BALANCES.get(balance, (None,))[0] else None
+
+
+def balance_report(balance: str, t, outputs: dict) -> tuple:
+    """``(error, quadrature)``: :func:`checked_balance`, and for a power balance its
+    :func:`quadrature_error` (else ``None``), from one integration of the power over the
+    samples.
+
+    >>> t = [i / 8 for i in range(9)]
+    >>> balance_report("power", t, {"energy": [x ** 3 / 3 for x in t],
+    ...                             "power": [x ** 2 for x in t]})[0] < 1e-15
+    True
+    >>> balance_report("energy", t, {"energy": [1.0] * 9})
+    (0.0, None)
+    """
+    if not BALANCES.get(balance, (None,))[0]:
+        return None, None
+    t = _floats(t)
+    work = work_done(t, outputs["power"]) if "power" in outputs else None
+    quadrature = quadrature_error(t, outputs, work) if balance.startswith("power") else None
+    return balance_error(t, outputs, work), quadrature
 
 
 def constraint_error(outputs: dict) -> float | None:
