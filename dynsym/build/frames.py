@@ -37,6 +37,9 @@ from ..model.symbols import t, time_functions
 
 @dataclass(frozen=True)
 class FrameSpec:
+    """A frame's orientation as a constructor gives it: its parent, the rotation steps,
+    the constructor's kind and the aliases of its axes."""
+
     parent: str
     steps: tuple
     kind: str

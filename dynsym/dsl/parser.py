@@ -87,6 +87,8 @@ def _describe_terminals(names, expression_only: bool = False) -> str | None:
 
 @dataclass(frozen=True)
 class _Chunk:
+    """One logical line: a statement's text and where it starts."""
+
     text: str          # the statement's text, starting at column 1 of its first line
     line: int          # 1-based line of its first character
     unclosed: tuple[int, int, str] | None = None   # (line, column, bracket) never closed

@@ -23,11 +23,15 @@ class Ident:
 
 @dataclass(frozen=True)
 class Statement:
+    """A statement: one logical line of the file, at ``span``."""
+
     span: Span | None = field(default=None, kw_only=True, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class ConstantItem:
+    """One name of a ``constants`` line: ``m [kg] > 0 = 2``."""
+
     name: Ident
     sign: str | None          # "positive", "nonnegative" or None
     value: Node | None
@@ -36,6 +40,8 @@ class ConstantItem:
 
 @dataclass(frozen=True)
 class ConstantsDecl(Statement):
+    """``constants m, g = 9.81``: named values of the problem."""
+
     items: tuple[ConstantItem, ...]
 
 
@@ -47,6 +53,8 @@ class InputsDecl(ConstantsDecl):
 
 @dataclass(frozen=True)
 class CoordinatesDecl(Statement):
+    """``coordinates x, theta``: the generalized coordinates."""
+
     names: tuple[Ident, ...]
     signs: tuple[str | None, ...] = ()     # "positive", "nonnegative" or None, per name
     units: tuple[Unit | None, ...] = ()    # per name
@@ -54,12 +62,16 @@ class CoordinatesDecl(Statement):
 
 @dataclass(frozen=True)
 class FunctionsDecl(Statement):
+    """``functions f``: prescribed functions of time."""
+
     names: tuple[Ident, ...]
     units: tuple[Unit | None, ...] = ()    # per name
 
 
 @dataclass(frozen=True)
 class FrameDecl(Statement):
+    """``frame A = rotate(N, z, q) origin P speeds w1, w2, w3``."""
+
     name: Ident
     definition: Node | None
     origin: Ident | None
@@ -68,18 +80,24 @@ class FrameDecl(Statement):
 
 @dataclass(frozen=True)
 class PointDecl(Statement):
+    """``point P = O + l*A.x`` (no definition: a fixed origin)."""
+
     name: Ident
     definition: Node | None
 
 
 @dataclass(frozen=True)
 class VectorDecl(Statement):
+    """``vector r = l*A.x``: a named vector."""
+
     name: Ident
     definition: Node
 
 
 @dataclass(frozen=True)
 class Assignment:
+    """``q = value`` (or ``q' = value``) in an instant or an initial line."""
+
     target: Node              # a Name or a Primed node
     value: Node
     span: Span | None = field(default=None, compare=False, repr=False)
@@ -87,17 +105,23 @@ class Assignment:
 
 @dataclass(frozen=True)
 class InstantRef:
+    """``at NAME``: an instant declared by its own line."""
+
     name: Ident
 
 
 @dataclass(frozen=True)
 class InstantDecl(Statement):
+    """``instant NAME: q = 0, q' = 1``: values of the state at once."""
+
     name: Ident
     assignments: tuple[Assignment, ...]
 
 
 @dataclass(frozen=True)
 class FindStmt(Statement):
+    """``find NAME = EXPR in FRAME via POINT at ...``: a quantity asked for."""
+
     name: Ident | None
     expr: Node
     frame: Ident | None
@@ -108,6 +132,8 @@ class FindStmt(Statement):
 
 @dataclass(frozen=True)
 class Relation:
+    """``left OP right``: an equation or an inequality."""
+
     op: str                   # "=", "<", ">", "<=", ">="
     left: Node
     right: Node
@@ -116,6 +142,8 @@ class Relation:
 
 @dataclass(frozen=True)
 class SolveStmt(Statement):
+    """``solve x, y at NAME: equations where conditions``."""
+
     unknowns: tuple[Node, ...]
     instant: Ident
     equations: tuple[Relation, ...]
@@ -124,23 +152,31 @@ class SolveStmt(Statement):
 
 @dataclass(frozen=True)
 class ParticleDecl(Statement):
+    """``particle P, mass m``."""
+
     point: Ident
     mass: Node
 
 
 @dataclass(frozen=True)
 class BodyDecl(Statement):
+    """``body B, frame A, mass m, centre G, inertia ...``."""
+
     name: Ident
     items: tuple[tuple[str | None, Node], ...]   # ("frame", node), ..., (None, more value)
 
 
 @dataclass(frozen=True)
 class GravityDecl(Statement):
+    """``gravity -g*N.z``."""
+
     vector: Node
 
 
 @dataclass(frozen=True)
 class LoadDecl(Statement):
+    """``force P: F`` or ``torque B: T`` (``on`` a reaction point or body)."""
+
     kind: str                 # "force" (on a point) or "torque" (on a body or frame)
     target: Ident
     reaction: Ident | None    # the point or body that takes the opposite load
@@ -149,6 +185,8 @@ class LoadDecl(Statement):
 
 @dataclass(frozen=True)
 class ElementDecl(Statement):
+    """``spring P, Q: k, l0`` and the other elements between two places."""
+
     kind: str                 # "spring", "damper", "torsion_spring", "drag"
     first: Ident
     second: Ident | None
@@ -157,11 +195,15 @@ class ElementDecl(Statement):
 
 @dataclass(frozen=True)
 class PotentialDecl(Statement):
+    """``potential EXPR``: a potential energy of its own."""
+
     expr: Node
 
 
 @dataclass(frozen=True)
 class ConstraintDecl(Statement):
+    """``constraint f(q) = 0``: configuration or motion constraints."""
+
     relations: tuple[Relation, ...]
 
 
@@ -176,6 +218,8 @@ class RollsDecl(Statement):
 
 @dataclass(frozen=True)
 class EomDecl(Statement):
+    """``eom kane``: the method of the equations of motion."""
+
     method: Ident
 
 
@@ -196,6 +240,8 @@ class UnitsDecl(Statement):
 
 @dataclass(frozen=True)
 class InitialDecl(Statement):
+    """``initial q = 0.5, q' = 0``: the initial state of a simulation."""
+
     assignments: tuple[Assignment, ...]
 
 
