@@ -24,10 +24,13 @@ times each, and the medians are shown, with ``ratio`` = peer CPU / dynsym CPU.
 ``latex`` / ``check``
     ``dynsym latex`` and ``dynsym check`` (the answers: the equations of motion as
     ``dynsym derive`` prints them) on the 8-link pendulum; no peer.
-``simulate cold`` / ``simulate warm``
+``simulate cold`` / ``simulate new`` / ``simulate warm``
     ``dynsym simulate`` of 100 s of the 4-link pendulum with ``--out CSV``, with an empty
-    cache (cold: ``DYNSYM_CACHE`` a new directory per run) and with the cache filled
-    (warm); the peer is a script: KanesMethod, ``lambdify``, ``solve_ivp`` (RK45, the same
+    cache (cold: ``DYNSYM_CACHE`` a new directory per run), on a file never simulated in a
+    cache that other models used (new: the pendulum with its gravity tilted by a
+    different small angle each run, so that its code is new, while the compiled stepper
+    and the cffi interface all models share are kept) and with the cache filled (warm);
+    the peer is a script: KanesMethod, ``lambdify``, ``solve_ivp`` (RK45, the same
     tolerances), ``savetxt``.
 
 ``--quick`` leaves out the 20- and 32-link pendulums and the chains and runs each pair
@@ -161,6 +164,17 @@ class Bench:
             path.write_text(DSL[problem](n) + "eom kane\n", encoding="utf-8")
         return path
 
+    def tilted(self, path: Path) -> Path:
+        """A copy of the model ``path`` with gravity tilted by a new small angle (new code)."""
+        self.tilts = getattr(self, "tilts", 0) + 1
+        text = path.read_text(encoding="utf-8")
+        if "gravity -g*N.y" not in text:
+            raise ValueError(f"{path}: no 'gravity -g*N.y' to tilt")
+        text = text.replace("gravity -g*N.y", f"gravity -g*N.y + g*N.x/{1000003 + self.tilts}")
+        tilted = self.dir / f"tilted{self.tilts}.dyn"
+        tilted.write_text(text, encoding="utf-8")
+        return tilted
+
     def dynsym(self, *args) -> list[str]:
         return [self.python, "-m", "dynsym", *map(str, args)]
 
@@ -211,6 +225,11 @@ class Bench:
         self.row(f"simulate cold pendulum-{n}",
                  lambda: run(self.dynsym(*args), {"DYNSYM_CACHE": tempfile.mkdtemp(dir=self.dir)}),
                  peer)
+        used = {"DYNSYM_CACHE": str(self.dir / "used-cache")}
+        run(self.dynsym(*args), used)
+        self.row(f"simulate new pendulum-{n}",
+                 lambda: run(self.dynsym(*[self.tilted(path) if a == path else a
+                                           for a in args]), used), peer)
         warm = {"DYNSYM_CACHE": str(self.dir / "warm-cache")}
         run(self.dynsym(*args), warm)
         self.row(f"simulate warm pendulum-{n}", lambda: run(self.dynsym(*args), warm), peer)
