@@ -21,9 +21,10 @@ from pathlib import Path
 
 from ..choices import RegistryNames, add_choice
 from ..streams import binary_target, is_stdio, name_of, read_bytes
-from . import prepared
 from .motion import BALANCES, balance_report
-from .stepper import DOPRI_STATUS, Settings
+
+# (the cache, the compiled stepper and the derivation are imported when the command runs:
+# dynsym's other commands register this one without loading them)
 
 BAR_WIDTH = 40
 #: How make_rhs's warning ends when it falls back from C (said in one line here instead).
@@ -79,6 +80,8 @@ def _stalled_at_rest(trajectory) -> list:
     """Where the stepper stalled (too many steps, a step too small) with a rate at zero,
     the line that says so and what to do: a force switching with the rate's sign (Coulomb
     friction) chatters where the motion should stick."""
+    from .stepper import DOPRI_STATUS
+
     if trajectory.success or trajectory.message not in (DOPRI_STATUS[-1], DOPRI_STATUS[-2]):
         return []
     names = list(trajectory.names)
@@ -136,6 +139,9 @@ def _cached(args, key: str, progress):
     options, a value is not a plain number, a speed is left out or the initial state
     breaks a constraint (the full path evaluates, solves for the dependent speeds, or says
     what is wrong)."""
+    from . import prepared
+    from .stepper import Settings
+
     entry = prepared.lookup(key) if _cacheable(args) and args.t_end > 0 else None
     values = entry and entry[0].values(args.set, args.init)
     if not values or not prepared.satisfied(*entry, *values):
@@ -148,6 +154,7 @@ def _derived(args, source: bytes, key: str, progress):
     """Parse, derive, compile (or load the compiled module), run; store the entry ``key``
     for the next run when the result can be cached."""
     from ..build.source import load
+    from . import prepared
     from .options import simulation_options
     from .rhs import make_rhs
     from .simulation import simulate
@@ -179,6 +186,7 @@ def _recursive(args, source: bytes, progress):
     from ..build.urdf import read_urdf
     from ..errors import DynsymError
     from .robot_motion import simulate_robot, torque_expressions
+    from .stepper import Settings
 
     name = name_of(args.file)
     if Path(name).suffix.lower() != ".urdf" or args.set or args.method or args.backend:
@@ -199,6 +207,8 @@ def _recursive(args, source: bytes, progress):
 def run_simulate(args) -> int:
     """Simulate ``args.file`` (from the cache when it was prepared before with the same
     equation options), write what was asked for; return the exit status."""
+    from . import prepared
+
     start = time.perf_counter()
     source = read_bytes(args.file)
     key = prepared.cache_key(source, _equation_options(args))
