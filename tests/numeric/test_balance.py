@@ -182,3 +182,30 @@ def test_a_slot_spun_at_a_prescribed_rate_balances_its_power(omega, rate, spin_u
     power = -c * v ** 2 - m * (w * dw * y ** 2 + (v + w * a) * dw * a)
     assert np.allclose(tr["power"], power, rtol=1e-12, atol=1e-12)
     assert tr.balance == "power-h" and tr.balance_error < 1e-7
+
+
+X, Y = sp.symbols("x y", real=True)
+
+
+def test_the_moduli_are_symengines_and_the_cmath_fallbacks_alike(monkeypatch):
+    """Signed points, square roots of negative numbers, |.| and floats: symengine's
+    evaluation and the cmath one it falls back to give the same moduli."""
+    from dynsym.numeric import balance
+
+    exprs = [sp.sqrt(X - 3) * sp.Abs(Y), sp.cos(X) * Y ** 2 - sp.Float(0.5) * X, X / Y]
+    points = np.random.default_rng(3).uniform(-2, 2, (5, 2))
+    fast = [balance._moduli([X, Y], exprs)(list(p)) for p in points]
+
+    def missing(*args, **kwargs):
+        raise RuntimeError("Not Implemented")
+    monkeypatch.setattr(balance.se, "Lambdify", missing)
+    slow = [balance._moduli([X, Y], exprs)(list(p)) for p in points]
+    np.testing.assert_allclose(fast, slow, rtol=1e-13)
+    assert min(row[0] for row in fast) > 0          # sqrt(x - 3) is imaginary here
+
+
+def test_functions_symengine_lacks_fall_back_to_cmath():
+    from dynsym.numeric.balance import _vanishes
+
+    assert _vanishes([sp.sign(X) * X - sp.Abs(X)], [X, Y])
+    assert not _vanishes([sp.Heaviside(X) * X - X], [X, Y])            # x < 0 differs
