@@ -176,10 +176,10 @@ def build(source: str, cdef: str, linked=()):
     interface = interface_name(cdef)
 
     def unit(directory: Path, work: Path, command: list, target: Path):
-        kept = []
+        kept, meanwhile = [], None
         if cache.read(directory / interface) is None:
-            _write_interface(cdef, work / interface)
             kept.append(interface)
+            meanwhile = lambda: _write_interface(cdef, work / interface)  # noqa: E731
         (work / "source.c").write_text(source, encoding="utf-8")
         objects, compiles = [], []
         for part in linked:
@@ -196,11 +196,11 @@ def build(source: str, cdef: str, linked=()):
         flags = [*command, *COMPILE_ARGS, "-fPIC"]
         if not compiles:
             return [[[*flags, "-shared", str(work / "source.c"), *objects, "-o", str(target),
-                      "-lm"]]], kept
+                      "-lm"]]], kept, meanwhile
         return [[[*flags, "-c", str(work / "source.c"), "-o", str(work / "source.o")],
                  *compiles],
                 [[*command, "-shared", str(work / "source.o"), *objects, "-o", str(target),
-                  "-lm"]]], kept
+                  "-lm"]]], kept, meanwhile
     return _built(name + LIBRARY_SUFFIX, unit,
                   lambda path: load_library(path, path.parent / interface))
 
@@ -224,16 +224,17 @@ def build_extension(source: str, include=()):
                                        encoding="utf-8")
         folders = [sysconfig.get_paths()["include"], *include]
         return [[[*command, *COMPILE_ARGS, "-fPIC", "-shared", *(f"-I{f}" for f in folders),
-                  str(work / "source.c"), "-o", str(target), "-lm"]]], []
+                  str(work / "source.c"), "-o", str(target), "-lm"]]], [], None
     return _built(name + sysconfig.get_config_var("EXT_SUFFIX"), unit, load_module)
 
 
 def _built(filename: str, unit, load):
     """``(loaded, cache_hit)``: ``load(path)`` of the file ``filename`` in the compile
-    cache, loaded from there, or made by the stages ``unit(directory, work, compiler,
-    target)`` gives with the names of the files to keep beside it (after writing their
-    sources in the folder ``work``): each stage a list of commands run at the same time,
-    the last making the file ``target``."""
+    cache, loaded from there, or made by what ``unit(directory, work, compiler, target)``
+    gives (after writing the sources in the folder ``work``): the stages, each a list of
+    commands run at the same time, the last making the file ``target``; the names of the
+    files to keep beside it; and a function making some of them (or ``None``), called
+    while the first stage compiles."""
     directory = cache.folder()
     cached = directory / filename
     if cache.read(cached) is not None:
@@ -277,9 +278,9 @@ def _compiled(directory: Path, filename: str, unit, command) -> Path:
     work = Path(tempfile.mkdtemp(prefix=Path(cache.temporary_name(directory)).name,
                                  dir=directory))
     try:
-        stages, kept = unit(directory, work, command, work / filename)
-        for commands in stages:     # compiled directly (setuptools takes longer to start)
-            _compile(commands)
+        stages, kept, meanwhile = unit(directory, work, command, work / filename)
+        for k, commands in enumerate(stages):   # (compiled directly: setuptools is slower)
+            _compile(commands, meanwhile if k == 0 else None)
         for name in kept:           # (kept first: the file uses them)
             cache.keep(directory / name, source=work / name)
         # atomic: a parallel run sees all or none
@@ -288,8 +289,9 @@ def _compiled(directory: Path, filename: str, unit, command) -> Path:
         shutil.rmtree(work, ignore_errors=True)
 
 
-def _compile(commands) -> None:
-    """Run the compiler commands at the same time.
+def _compile(commands, meanwhile=None) -> None:
+    """Run the compiler commands at the same time (and ``meanwhile()``, if given, while
+    they run).
 
     Raises
     ------
@@ -300,7 +302,12 @@ def _compile(commands) -> None:
 
     runs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
             for c in commands]
-    failures = [errors for run in runs for _, errors in [run.communicate()] if run.returncode]
+    try:
+        if meanwhile is not None:
+            meanwhile()
+    finally:
+        done = [(run, run.communicate()[1]) for run in runs]
+    failures = [errors for run, errors in done if run.returncode]
     if failures:
         raise CompilerError(Diagnostic("the generated C did not compile: "
                                        + failures[0].strip()[-2000:],

@@ -87,8 +87,8 @@ def _compiles(monkeypatch) -> list:
     """The compiler commands of the builds that follow, stage by stage."""
     seen = []
     real = compiled._compile
-    monkeypatch.setattr(compiled, "_compile", lambda commands: seen.append(commands)
-                        or real(commands))
+    monkeypatch.setattr(compiled, "_compile", lambda commands, meanwhile=None:
+                        seen.append(commands) or real(commands, meanwhile))
     return seen
 
 
