@@ -20,7 +20,7 @@ import numpy as np
 import sympy as sp
 
 from ..model.symbols import t
-from .codegen import DECLARATIONS, rhs_source
+from .codegen import DECLARATIONS, model_source, stepper_source
 from .compiled import build, have_compiler
 from .system import OdeSystem
 
@@ -29,7 +29,8 @@ from .system import OdeSystem
 class Functions:
     """What a back end makes: ``rhs(t, y, p)``, ``events(t, y, p)`` (a vector),
     ``outputs(times, states, p)`` (one row of outputs per time), and for compiled back
-    ends the cffi ``module`` (its stepper) and whether it came from the cache."""
+    ends the compiled :class:`~dynsym.numeric.compiled.Library` ``module`` (its stepper)
+    and whether it came from the cache."""
 
     rhs: Callable
     events: Callable
@@ -74,7 +75,8 @@ def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
 
 
 def _c_functions(system: OdeSystem, events, outputs) -> Functions:
-    module, hit = build(rhs_source(system, events, outputs), DECLARATIONS)
+    module, hit = build(model_source(system, events, outputs), DECLARATIONS,
+                        (stepper_source(),))
     ffi, lib = module.ffi, module.lib
     size, count, width = len(system.state_names), len(events), len(outputs)
     buffer, contiguous = ffi.from_buffer, np.ascontiguousarray
