@@ -105,11 +105,13 @@ def _residuals(system, parameters: list):
 
 
 def _constraint_text(model: Model, name: str) -> str:
-    """``C2`` as its constraint and where it is stated."""
-    constraint = model.constraints[int(name.strip("C'")) - 1]
+    """``C2`` as derive names its constraint (``constraint 2``), where it is stated and,
+    for a rate's, at which level."""
+    number = int(name.strip("C'"))
+    constraint = model.constraints[number - 1]
     where = f" (line {constraint.span.line})" if constraint.span else ""
     level = " at velocity level" if name.endswith("'") or constraint.kind == "motion" else ""
-    return f"the constraint {name}{where}{level}"
+    return f"constraint {number}{where}{level}"
 
 
 def _span_of(model: Model, name: str):

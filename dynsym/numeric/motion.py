@@ -42,6 +42,18 @@ def is_constraint_error(name: str) -> bool:
     return _CONSTRAINT.fullmatch(name) is not None
 
 
+def constraint_label(name: str) -> str:
+    """What users read for the output ``name`` of a constraint error: derive's name of the
+    constraint, its rows' ``constraint k``, and for ``Ck'`` (a configuration constraint's
+    time derivative) the level.
+
+    >>> constraint_label("C2"), constraint_label("C1'")
+    ('constraint 2', 'constraint 1 at velocity level')
+    """
+    number = name.rstrip("'")[1:]
+    return f"constraint {number}" + (" at velocity level" if name.endswith("'") else "")
+
+
 def _floats(column) -> list:
     """A column (list or numpy array) as a list of floats."""
     return column.tolist() if hasattr(column, "tolist") else [float(v) for v in column]

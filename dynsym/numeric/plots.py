@@ -23,7 +23,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from .motion import balance_residual, is_constraint_error
+from .motion import balance_residual, constraint_label, is_constraint_error
 
 #: The panel of each balance: its title and its curve's label.
 PANELS = {"energy": ("energy drift E(t) - E(0)", "E - E0"),
@@ -35,7 +35,8 @@ PANELS = {"energy": ("energy drift E(t) - E(0)", "E - E0"),
 def _panels(trajectory) -> list:
     """``(title, {label: values})`` for each panel: coordinates; the drift of the
     conserved quantity or the power balance's residual (``W`` the work of the power);
-    constraint errors where there are constraints."""
+    constraint errors where there are constraints, each labelled as derive names its
+    constraint (``constraint 2``)."""
     n = trajectory.n_coordinates
     panels = [("coordinates", {name: trajectory.y[:, i]
                                for i, name in enumerate(trajectory.names[:n])})]
@@ -44,7 +45,8 @@ def _panels(trajectory) -> list:
     if balance in PANELS and residual:
         title, label = PANELS[balance]
         panels.append((title, {label: np.array(residual)}))
-    errors = {k: v for k, v in trajectory.outputs.items() if is_constraint_error(k)}
+    errors = {constraint_label(k): v for k, v in trajectory.outputs.items()
+              if is_constraint_error(k)}
     if errors:
         panels.append(("constraint error", errors))
     return panels

@@ -30,7 +30,7 @@ def test_a_sideways_speed_is_refused_at_the_initial_line(tmp_path, capsys):
                              "theta' = 0.5\n", encoding="utf-8")
     assert main(["simulate", str(path)]) == EXIT_INPUT
     err = capsys.readouterr().err
-    assert f"{path}:10:1: error: the initial state breaks the constraint C1 (line 9)" in err
+    assert f"{path}:10:1: error: the initial state breaks constraint 1 (line 9)" in err
     assert "its residual is 0.7, not 0" in err and "leave out one of its rates (y')" in err
     assert "Traceback" not in err
 
@@ -54,7 +54,7 @@ def test_configuration_constraints_check_positions_and_solve_rates():
     tr = simulate(model, 1.0, {"m": 1, "g": 9.81, "l": 1}, samples=3)
     assert tr["y'"][0] == pytest.approx(-0.6 * 0.4 / -0.8, rel=1e-14)   # x x' + y y' = 0
     with pytest.raises(ModelError, match=r"state \(given x, y over the initial line\) breaks "
-                                         r"the constraint C1 \(line \d+\): its "
+                                         r"constraint 1 \(line \d+\): its "
                                          r"residual is -0\.28"):
         simulate(model, 1.0, {"m": 1, "g": 9.81, "l": 1}, {"x": 0.6, "y": -0.6})
 

@@ -62,7 +62,7 @@ def test_constraint_error_decays_from_an_inconsistent_start(models):
     motion = integrate(rhs, [0.808, -0.606, 0.0, 0.0], p, times, "RK45")
     residual = np.abs(rhs.functions.outputs(motion.t, motion.y, p)[:, 0])
     assert rhs.output_names[0] == "C1" and residual[0] > 0.02 and residual[-1] < 1e-6
-    with pytest.raises(ModelError, match="breaks the constraint C1"):
+    with pytest.raises(ModelError, match="breaks constraint 1 "):
         simulate(model, 3.0, initial={"x": 0.808, "y": -0.606})
 
 

@@ -62,3 +62,17 @@ def test_printed_a_run_is_one_line_of_what_it_holds(double):
     shown = repr(double)
     assert shown == ("<Trajectory t = 0 .. 2 (41 samples), states q1, q2, q1', q2': "
                      f"{double.message}>") and "\n" not in shown and "array" not in shown
+
+
+def test_constraint_errors_are_labelled_as_derive_names_the_constraints(models, tmp_path):
+    """The plot's legend says ``constraint 1`` (derive's row label), not the output
+    column ``C1``."""
+    from dynsym.numeric.plots import _panels
+
+    tr = simulate(models["circle"], 0.5, initial={"x": 0.6, "y": -0.8, "x'": 0.0},
+                  samples=11)
+    title, curves = _panels(tr)[-1]
+    assert title == "constraint error"
+    assert list(curves) == ["constraint 1", "constraint 1 at velocity level"]
+    figure = tr.plot(tmp_path / "circle.png")
+    assert [t.get_text() for t in figure.axes[-1].get_legend().get_texts()] == list(curves)
