@@ -24,6 +24,7 @@ from ..eom import derive_eom
 from ..eom import linearize as linearize_
 from ..errors import KinematicsError
 from ..expr.evaluate import CallError
+from ..expr.simplify import tidy
 from ..expr.values import SCALAR_FUNCTIONS, Answer, Kind
 from ..kinematics import path
 from ..kinetics import inertia as inertia_
@@ -33,7 +34,7 @@ from ..kinetics import newton_euler
 from ..kinematics.contact import rim_vector
 from ..kinematics.instant_centre import NoInstantCentre, instant_centre
 from ..model.symbols import t
-from ..output.printing import latex
+from ..output.printing import latex, text
 from .closedform_functions import CLOSED_FORM
 from .registry import count_argument, registrar
 
@@ -368,14 +369,22 @@ def _force(k, args):
 
 
 @_register("frequency", [((I,), S), ((I, S), S)],
-           "frequency(S[, k]): the k-th natural frequency about S (default the lowest)",
+           "frequency(S[, k]): the k-th natural frequency about S (default the lowest); an error "
+           "giving the growth rate about an unstable equilibrium",
            "linearization")
 def _frequency(k, args):
     found = linearize_.natural_frequencies(k.model, args[0])
     index = count_argument(args[1]) if len(args) > 1 else 1
     if index > len(found):
         raise CallError(f"the model has {len(found)} finite natural frequencies")
-    return found[index - 1]
+    frequency = found[index - 1]
+    if (frequency**2).is_negative:
+        rate = tidy(-sp.I * frequency)
+        raise CallError(f"the operating point is an unstable equilibrium: w^2 = "
+                        f"{text(tidy(frequency**2))} is negative, so this mode does not "
+                        f"oscillate but grows as exp(s*t) at the rate s = {text(rate)} "
+                        "(eigenvalues gives the state matrix's every rate)")
+    return frequency
 
 
 # ---- algebra -----------------------------------------------------------------------------------

@@ -1,0 +1,48 @@
+"""The DSL's function table (dynsym.queries.functions): results users find unexpected."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.errors import DynsymError
+
+PENDULUM = """\
+constants m > 0, g = 9.81, l > 0
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + l*A.x
+particle P, mass m
+gravity -g*N.y
+instant up: theta = pi/2, theta' = 0
+instant down: theta = -pi/2, theta' = 0
+"""
+
+
+def test_frequency_about_an_unstable_equilibrium_says_so_with_its_growth_rate():
+    with pytest.raises(DynsymError) as caught:
+        dynsym.derive(dynsym.parse(PENDULUM + "find p = frequency(up)\n"))
+    message = caught.value.diagnostics[0].render()
+    assert ":11:10: error: the operating point is an unstable equilibrium" in message
+    assert "w^2 = -9.81/l is negative" in message
+    rate = sp.sympify(message.split("rate s = ")[1].split(" (")[0])
+    assert float(rate.subs("l", 0.7)) == pytest.approx((9.81 / 0.7) ** 0.5)   # s^2 = g/l
+
+
+def test_frequency_about_a_stable_equilibrium_is_its_root():
+    found = dynsym.derive(dynsym.parse(PENDULUM + "find p = frequency(down)\n"))
+    l = sp.Symbol("l", positive=True)
+    value = found["p"].value.subs(sp.Symbol("l", positive=True), l)
+    assert sp.N((value**2 - sp.Rational(981, 100) / l).subs(l, 0.7)) == pytest.approx(0)
+
+
+def test_frequency_of_a_sign_the_constants_leave_open_is_returned():
+    """``g`` has no sign: ``w^2 = -g/l`` may be positive, and is not refused."""
+    found = dynsym.derive(dynsym.parse(PENDULUM.replace("g = 9.81", "g")
+                                       + "find p = frequency(up)\n"))
+    value = found["p"].value
+    point = {s: {"g": 2.5, "l": 0.5}[s.name] for s in value.free_symbols}
+    assert complex((value**2).subs(point)) == pytest.approx(-5)
