@@ -31,7 +31,6 @@ from lark.exceptions import UnexpectedInput, VisitError
 from ..dsl.parser import ExpressionRules, parse_expression
 from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source, Span
 from ..dsl import nodes as ex
-from ..expr.evaluate import IMAGINARY_UNIT
 from ..limits import DEFAULT_LIMITS, Limits
 
 #: LaTeX function macros and the DSL function each one is.
@@ -82,7 +81,9 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def word(self, meta, children):
         word = str(children[-1])           # \mathrm{i}: the imaginary unit, as printed
-        return ex.Name(IMAGINARY_UNIT if word == "i" else word, span=self.span(meta))
+        if word == "i":                    # (never a constant I of the problem)
+            return ex.Imaginary("1", span=self.span(meta))
+        return ex.Name(word, span=self.span(meta))
 
     def subscript(self, children):
         return str(children[-1]).lstrip("\\")

@@ -37,6 +37,14 @@ class Number(Node):
 
 
 @dataclass(frozen=True)
+class Imaginary(Node):
+    """An imaginary literal, ``2.5j``, kept as the text of its real factor (``"2.5"``):
+    how results print the imaginary unit (``1j``), read back in answers."""
+
+    text: str
+
+
+@dataclass(frozen=True)
 class Name(Node):
     """A bare identifier: a constant, coordinate, frame, point, vector, ``t`` or ``pi``."""
 
@@ -161,6 +169,8 @@ def unparse(node: Node) -> str:
 def _unparse(node: Node, context: int) -> str:
     if isinstance(node, Number):
         return node.text
+    if isinstance(node, Imaginary):
+        return node.text + "j"
     if isinstance(node, Name):
         return node.ident
     if isinstance(node, Quantity):

@@ -217,6 +217,11 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     def number(self, meta, children):
         return self._number(children[0])
 
+    @v_args(meta=True)
+    def imaginary(self, meta, children):
+        number = self._number(Token.new_borrow_pos("NUMBER", str(children[0])[:-1], children[0]))
+        return ex.Imaginary(number.text, span=self.span(meta))
+
     def _number(self, token: Token) -> ex.Number:
         """A number node, refused beyond the digit and exponent limits."""
         text = str(token)

@@ -124,7 +124,7 @@ class Dimensions:
     def of(self, node: ex.Node, expected=None):
         """The dimension of ``node`` (``None`` if unknown); mismatches inside it are added
         to :attr:`errors`. ``expected`` decides which terms of a sum are the odd ones."""
-        if isinstance(node, ex.Number):
+        if isinstance(node, (ex.Number, ex.Imaginary)):
             return NUMBER
         if isinstance(node, ex.Quantity):
             return dimension_of_unit(node.unit.text)

@@ -48,8 +48,9 @@ RELATIONS = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge, "==": sp.Eq, "!="
 
 BUILTIN_NAMES = {"t": "time", "pi": "the number pi", "oo": "infinity"}
 
-#: The imaginary unit's name in answers, as results print it (complex eigenvalues): not
-#: reserved, so a problem may still call a constant (an inertia) ``I``, which then wins.
+#: The imaginary unit's name in answers, as sympy writes it: not reserved, so a problem may
+#: still call a constant (an inertia) ``I``, which then wins. Results print the imaginary
+#: unit as ``1j`` (an :class:`~dynsym.dsl.nodes.Imaginary` literal), never ambiguous.
 IMAGINARY_UNIT = "I"
 
 
@@ -73,8 +74,9 @@ class Evaluator:
         ``(argument kinds, result kind)``), ``impl(kinematics, args)`` and ``doc``. The
         DSL's table is :data:`dynsym.queries.functions.FUNCTIONS`; by default none.
     imaginary : bool
-        Read the undeclared name :data:`IMAGINARY_UNIT` as the imaginary unit (answers,
-        which may be printed complex results); in a problem file it stays an unknown name
+        Read imaginary literals (``2.5j``, as results print them) and the undeclared name
+        :data:`IMAGINARY_UNIT` as imaginary (answers, which may be printed complex
+        results); in a problem file a literal is refused and ``I`` stays an unknown name
         (a typo for ``I1``).
     """
 
@@ -133,6 +135,12 @@ class Evaluator:
 
     def _eval_number(self, node: ex.Number) -> Value:
         return Value(Kind.SCALAR, sp.Rational(node.text) if self.compute else None)
+
+    def _eval_imaginary(self, node: ex.Imaginary) -> Value:
+        if not self.imaginary:
+            self.fail(node, f"an imaginary number ({ex.unparse(node)}) is read in answers only",
+                      hint="a problem's values are real")
+        return Value(Kind.SCALAR, sp.Rational(node.text) * sp.I if self.compute else None)
 
     def _eval_quantity(self, node: ex.Quantity) -> Value:
         """A number with a unit, in the model's system: ``32.2 [ft/s^2]`` is ``9.81456``

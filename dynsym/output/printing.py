@@ -155,8 +155,23 @@ class Remembered:
         return found
 
 
-class SympyText(Remembered, TermOrder, StrPrinter):
-    """sympy's ``str`` (what the JSON output holds), faster on large sums."""
+class ImaginaryJ:
+    """A printer mixin: the imaginary unit as Python writes it, ``1j`` (and ``2.5j``
+    for a number times it), never ``I``, which a problem may name (an inertia)."""
+
+    def _print_ImaginaryUnit(self, expr):
+        return "1j"
+
+    def _print_Mul(self, expr):
+        coeff, rest = expr.as_coeff_Mul()
+        if rest is sp.I and (coeff.is_Float or coeff.is_Integer):    # (a fraction: 1j/2)
+            return self._print(coeff) + "j"
+        return super()._print_Mul(expr)
+
+
+class SympyText(ImaginaryJ, Remembered, TermOrder, StrPrinter):
+    """sympy's ``str`` (what the JSON output holds), faster on large sums; the imaginary
+    unit ``1j`` (:class:`ImaginaryJ`)."""
 
 
 def sympy_text(expr, printer: SympyText | None = None) -> str:
@@ -177,8 +192,9 @@ def _reciprocal(expr) -> sp.Expr | None:
     return denominator if numerator == 1 and denominator != 1 else None
 
 
-class TextPrinter(Remembered, TermOrder, StrPrinter):
-    """``str`` with coordinates as names, rates with primes and ``^`` for powers."""
+class TextPrinter(ImaginaryJ, Remembered, TermOrder, StrPrinter):
+    """``str`` with coordinates as names, rates with primes, ``^`` for powers and the
+    imaginary unit ``1j`` (:class:`ImaginaryJ`)."""
 
     def _print_Rational(self, expr):
         return terminating_decimal(expr) or super()._print_Rational(expr)
@@ -186,6 +202,8 @@ class TextPrinter(Remembered, TermOrder, StrPrinter):
     def _print_Mul(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = terminating_decimal(coeff) if coeff.is_Rational else None
+        if decimal is not None and rest is sp.I:            # 0.3j, not 0.3*1j
+            return decimal + "j"
         if decimal is None or rest == 1:
             return super()._print_Mul(expr)
         below = _reciprocal(rest)

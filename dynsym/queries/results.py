@@ -25,7 +25,7 @@ from ..errors import Span
 from ..output import result_latex
 from ..output.derivation import derivation_dict, steps_dict
 from ..output.formats import text_report
-from ..output.printing import text
+from ..output.printing import SympyText, sympy_text, text
 
 
 @dataclass(frozen=True)
@@ -41,7 +41,7 @@ class TermResult:
 
     def to_dict(self) -> dict:
         return {"name": self.name, "formula": self.formula,
-                "components": [str(c) for c in self.components]}
+                "components": [sympy_text(c) for c in self.components]}
 
     def _repr_latex_(self) -> str:
         return "$\\displaystyle " + result_latex.term_result(self) + "$"
@@ -100,20 +100,25 @@ class FindResult:
         (with its ``unit``, as :meth:`shown`)."""
         if self.declared:
             return self.shown().to_dict()
+        printer = SympyText()
+
+        def shown(expr) -> str:
+            return sympy_text(expr, printer)
+
         out: dict = {"query": self.query}
         if self.name:
             out["name"] = self.name
         if self.is_vector:
             out["frame"] = self.frame
-            out["components"] = [str(c) for c in self.components]
+            out["components"] = [shown(c) for c in self.components]
         elif self.matrix is not None:
-            out["matrix"] = [[str(e) for e in row] for row in self.matrix]
+            out["matrix"] = [[shown(e) for e in row] for row in self.matrix]
         else:
-            out["value"] = str(self.value)
+            out["value"] = shown(self.value)
         if self.terms:
             out["terms"] = [t.to_dict() for t in self.terms]
         if self.at:
-            out["at"] = {str(k): str(v) for k, v in self.at}
+            out["at"] = {shown(k): shown(v) for k, v in self.at}
         if self.steps:
             out["steps"] = steps_dict(self.steps)
         if self.unit is not None:
@@ -169,7 +174,8 @@ class SolveResult:
 
 
 def _solved_value(target, value, unit) -> dict:
-    out = {"unknown": text(target), "target": str(target), "value": str(value)}
+    out = {"unknown": text(target), "target": sympy_text(target),
+           "value": sympy_text(value)}
     if unit is not None:
         out["unit"] = unit
     return out

@@ -245,19 +245,23 @@ def test_eigenvalues_are_compared_in_any_order(text, correct):
         assert verdict.feedback.startswith("compared in any order, entry ")
 
 
-def test_printed_complex_eigenvalues_read_back_as_a_right_answer():
-    """An oscillator's eigenvalues print as I*sqrt(k)/sqrt(m) and \\frac{\\mathrm{i} ...: the
-    printed text and LaTeX are right answers (the imaginary unit was an unknown name to
-    the answer readers, I in text, i in LaTeX)."""
+@pytest.mark.parametrize("mass", ["m", "I"])
+def test_printed_complex_eigenvalues_read_back_as_a_right_answer(mass):
+    """An oscillator's eigenvalues print as 1j*sqrt(k)/sqrt(m) and \\frac{\\mathrm{i} ...:
+    the printed text, JSON and LaTeX are right answers (the imaginary unit was an unknown
+    name to the answer readers, I in text, i in LaTeX), also where the mass is a constant
+    named I (an inertia), which sympy's I for the imaginary unit made ambiguous."""
     import dynsym
     from dynsym.check.reference import reference
-    from dynsym.output.printing import latex, text
-    ref = reference(dynsym.parse("constants m > 0, k > 0\ncoordinates x\nframe N\npoint O\n"
-                                 "point P = O + x*N.x\nparticle P, mass m\nspring P, O: k\n"
-                                 "instant S: x = 0\nfind lam = eigenvalues(S)\n"))
+    from dynsym.output.printing import latex, sympy_text, text
+    ref = reference(dynsym.parse(f"constants {mass} > 0, k > 0\ncoordinates x\nframe N\n"
+                                 f"point O\npoint P = O + x*N.x\nparticle P, mass {mass}\n"
+                                 "spring P, O: k\ninstant S: x = 0\nfind lam = eigenvalues(S)\n"))
     printed = "[" + ", ".join(text(v) for v in ref["lam"].values) + "]"
+    stored = "[" + ", ".join(sympy_text(v) for v in ref["lam"].values) + "]"     # JSON's
     typeset = r"\left[" + ", ".join(latex(v) for v in ref["lam"].values) + r"\right]"
-    assert "I*" in printed and r"\mathrm{i}" in typeset      # LaTeX's i is upright
-    for answer in (printed, typeset):
+    assert "1j*" in printed and "1j*" in stored and r"\mathrm{i}" in typeset
+    assert "I*" not in printed + stored
+    for answer in (printed, stored, typeset):
         (verdict,) = check(ref, parse_answers(_sheet({"lam": answer})), isolate=False).results
         assert verdict.correct, (answer, verdict.feedback)

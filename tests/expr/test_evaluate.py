@@ -56,6 +56,16 @@ def test_numbers_are_exact_rationals(model):
     assert scalar(model, "3.") == 3
 
 
+def test_imaginary_literals_are_read_in_answers_only(model):
+    """``2.5j`` (how results print the imaginary unit) is exact in an answer, beside the
+    model's names; a problem's values are real, so there it is refused at its column."""
+    assert ev(model, "2.5j*l - 1j", imaginary=True).data == sp.Rational(5, 2) * sp.I * l - sp.I
+    with pytest.raises(ModelError) as caught:
+        ev(model, "l + 2j")
+    assert caught.value.diagnostics[0].span.column == 5
+    assert "an imaginary number (2j) is read in answers only" in str(caught.value)
+
+
 def test_names_resolve_to_model_symbols(model):
     assert scalar(model, "l") == l
     assert scalar(model, "w") == constant("w")       # the symbol, not its given value

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 import sympy as sp
 
@@ -32,6 +34,9 @@ l = constant("l")
     (-sp.Rational(981, 100) / l ** 2, "-9.81/l^2"),
     (sp.Function("f")(l), "f(l)"),                       # not a function of time
     (sp.Derivative(sp.Function("g")(l), l), "Derivative(g(l), l)"),
+    # the imaginary unit as Python writes it (a problem may name an inertia I)
+    (sp.I, "1j"), (-sp.Float(2.5) * sp.I, "-2.5j"), (sp.Rational(3, 10) * sp.I, "0.3j"),
+    (1 - 2 * sp.I, "1 - 2j"), (sp.I * sp.sqrt(l) / 2, "1j*sqrt(l)/2"),
 ])
 def test_text(expr, expected):
     assert text(expr) == expected
@@ -145,7 +150,7 @@ def _random_sums(seed: int, count: int) -> list:
 def test_sums_print_in_sympys_order():
     """The printers order a sum's terms as sympy's ``as_ordered_terms`` does (computed
     without evaluating each coefficient) and remember subexpressions: the text is
-    sympy's."""
+    sympy's, but for the imaginary unit, ``1j`` where sympy writes ``I``."""
     from sympy.printing.printer import Printer
 
     from dynsym.output.printing import DotLatexPrinter, SympyText, TextPrinter, sympy_text
@@ -158,7 +163,9 @@ def test_sums_print_in_sympys_order():
 
     shared = SympyText()
     for expr in _random_sums(5, 80):
-        assert sympy_text(expr, shared) == str(expr)
+        written = sympy_text(expr, shared)            # 1j, 2j where sympy writes I, 2*I
+        written = re.sub(r"(\d)j\b", r"\1*I", re.sub(r"(?<![\w.])1j\b", "I", written))
+        assert written == str(expr)
         assert text(expr) == SympyOrderText().doprint(expr)
         assert latex(expr) == SympyOrderLatex().doprint(expr)
 
