@@ -14,14 +14,51 @@ from __future__ import annotations
 import math
 
 import symengine as se
+import sympy as sp
 
 _ZERO, _ONE = se.Integer(0), se.Integer(1)      # (comparing with them converts nothing)
 
 
 def expression(form: dict):
-    """A form as an expression, common factors pulled out of the coefficients and of the
-    whole."""
-    return factored([factored(list(se.Add.make_args(c))) * m for m, c in form.items()])
+    """A form as an expression, common factors pulled out of the coefficients (and a
+    coefficient that is a small polynomial in the constants factored where that is
+    shorter, :func:`polynomial_factored`) and of the whole."""
+    return factored([polynomial_factored(factored(list(se.Add.make_args(c)))) * m
+                     for m, c in form.items()])
+
+
+#: A coefficient is factored as a polynomial (sympy's ``factor``) up to this many terms.
+POLYNOMIAL_TERMS = 6
+
+
+def polynomial_factored(coefficient):
+    """``coefficient`` (symengine), a sum of 3 to :data:`POLYNOMIAL_TERMS` products of
+    numbers and integer powers of names held by a product or alone, factored by sympy
+    where that is shorter: ``m*(R**2 - 2*R*r + r**2)`` is ``m*(R - r)**2``; any other
+    coefficient as it is.
+
+    Examples
+    --------
+    >>> R, r, m, a = se.symbols("R r m a")
+    >>> polynomial_factored(m*(-R**2 + 2*R*r - r**2))
+    -(-R + r)**2*m
+    >>> polynomial_factored(m*(R**2 + a))
+    m*(a + R**2)
+    """
+    total = next((f for f in se.Mul.make_args(coefficient) if f.is_Add), None)
+    if total is None or not 3 <= len(total.args) <= POLYNOMIAL_TERMS \
+            or not all(_monomial(t) for t in total.args):
+        return coefficient
+    found = se.sympify(sp.factor(sp.sympify(total)))
+    if len(str(found)) >= len(str(total)):
+        return coefficient
+    return coefficient.subs({total: found})
+
+
+def _monomial(term) -> bool:
+    """A product of numbers and names to integer powers."""
+    return all(f.is_Number or f.is_Symbol or f.is_Pow and f.base.is_Symbol
+               and f.exp.is_Integer for f in se.Mul.make_args(term))
 
 
 def factored(terms: list):

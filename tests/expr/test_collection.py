@@ -165,3 +165,15 @@ def test_sines_and_cosines_of_time_are_angles_too():
     point = {w: 0.7, t: -1.3, u: 0.4, q: 2.1}
     assert float(collection.collected(mixed, varying).subs(point)) == pytest.approx(
         float(mixed.subs(point)))
+
+
+def test_a_coefficient_that_is_a_square_stays_factored():
+    """A disc rolling inside a cylinder: the coefficient m (R - r)^2 of theta'' came out of
+    the expansion as m*(R**2 - 2*R*r + r**2); factored where shorter (small polynomials in
+    the constants), and a sum with no factors stays as it is."""
+    R, r, m, g, q, u = se.symbols("R r m g q u")
+    entry = collection.collected(m * (R - r)**2 * u + g * m * (R - r) * se.sin(q), {q, u})
+    assert se.expand(entry - m * (R - r)**2 * u - g * m * (R - r) * se.sin(q)) == 0
+    assert "R**2" not in str(entry) and "(-R + r)**2" in str(entry)
+    kept = collection.collected(m * (R**2 + r**2 + g) * u, {q, u})
+    assert kept == m * (R**2 + r**2 + g) * u
