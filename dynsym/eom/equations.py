@@ -34,6 +34,7 @@ from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
 from ..output.printing import SympyText, sympy_text, text
 from ..output.result_latex import eom_rows
+from ..output.signs import SignOrder, textbook_signs
 from ..expr.collection import collected_entries, fits, textbook
 from ..expr.simplify import tidy
 
@@ -85,18 +86,22 @@ def _name(speed) -> str:
 
 
 def _textbook(matrix, label: Callable) -> tuple[sp.ImmutableMatrix, tuple]:
-    """Every entry in textbook form (:func:`~dynsym.expr.collection.collected`), in
+    """Every entry in textbook form (:func:`~dynsym.expr.collection.collected`, its sums'
+    signs by :func:`~dynsym.output.signs.textbook_signs`), in
     symengine straight from the derivation when the matrix is still there; and the labels
     (``label(i, j)``) of the entries left as derived (over the budget)."""
+    order = SignOrder()
     if isinstance(matrix, Deferred) and matrix.varying:
         raw = matrix.raw
         entries, kept = collected_entries(
             [raw[i, j] for i in range(raw.rows) for j in range(raw.cols)], matrix.varying)
         rows = [entries[i * raw.cols:(i + 1) * raw.cols] for i in range(raw.rows)]
-        return sp.ImmutableMatrix(matrix.convert(type(raw)(rows))), tuple(
+        converted = sp.ImmutableMatrix(matrix.convert(type(raw)(rows)))
+        return converted.applyfunc(lambda e: textbook_signs(e, order)), tuple(
             label(*divmod(k, raw.cols)) for k in kept)
     realized = _realize(matrix)
-    return sp.ImmutableMatrix(realized.applyfunc(textbook)), tuple(
+    return sp.ImmutableMatrix(realized.applyfunc(
+        lambda e: textbook_signs(textbook(e), order))), tuple(
         label(i, j) for i in range(realized.rows) for j in range(realized.cols)
         if not fits(realized[i, j]))
 

@@ -41,6 +41,7 @@ from .dimensions import declared, eom_units, value_units
 from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
 from ..expr.collection import textbook
+from ..output.signs import textbook_signs
 from ..expr.simplify import tidy
 from .solve import solve
 
@@ -145,6 +146,12 @@ def _same(expr):
     return expr
 
 
+def _textbook(expr):
+    """A step of the equations' derivation as the equations print: collected, the signs
+    of its sums as a textbook writes them."""
+    return textbook_signs(textbook(expr))
+
+
 def _placed(error: DynsymError, span) -> DynsymError:
     """``error`` with its problems that have no place put at ``span`` (the line of the
     statement that raised them)."""
@@ -226,7 +233,7 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
             eom = derive_eom(model, method)
             eom = eom.simplified() if simplify else eom
             units = eom_units(model, eom) if model.uses_units else ()
-            eom_derivation = (trace.explain_eom(model, eom, textbook if simplify else _same)
+            eom_derivation = (trace.explain_eom(model, eom, _textbook if simplify else _same)
                               if explain else None)
         except DynsymError as exc:
             errors.extend(_placed(exc, model.eom_span))

@@ -1,0 +1,115 @@
+"""Signs of the sums a product holds, as a textbook writes them: ``m*(R - r)^2`` and
+``-g*m*(R - r)*sin(theta)``, not sympy's ``m*(-R + r)^2`` and ``g*m*(-R + r)*sin(theta)``
+(sympy orders ``R`` before ``r`` and keeps each term's sign).
+
+The measure is the printed form's: a sum is *led by a minus* when its first term in printed
+order (sympy's, :class:`~dynsym.output.printing.TermOrder`) is negative. A sum led by a
+minus is negated (its sign taken into the product) where that reads better and the value
+stays the same:
+
+- a sum held to an even power, always (``(-R + r)^2`` is ``(R - r)^2``);
+- a sum held to an odd power with at least as many negative terms as positive ones: where
+  it has as many (``-R + r``, a difference), and where it has more and negating it does
+  not add a minus sign to the whole product (the product is negative already, or another
+  of its sums is negated too), so that ``M*(-34*X^2 - 41*Y^2 + 75*Z^2)/2500`` stays, and
+  ``-(-a + l*alpha'^2)*cos(alpha)`` becomes ``(a - l*alpha'^2)*cos(alpha)``.
+
+A sum of numbers alone (``-67 + 18*sqrt(15)``, a positive number) and a sum under a root
+are left as they are, and so is a number times a single sum, which sympy would
+distribute.
+
+Examples
+--------
+>>> import sympy as sp
+>>> m, g, R, r, x = sp.symbols("m g R r x")
+>>> textbook_signs(m*(r - R)**2), textbook_signs(g*m*(r - R)*sp.sin(x))
+(m*(R - r)**2, -g*m*(R - r)*sin(x))
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from sympy.printing.str import StrPrinter
+
+from .printing import TermOrder
+
+
+class SignOrder(TermOrder, StrPrinter):
+    """The printers' order of a sum's terms (one for many expressions: it remembers
+    nothing)."""
+
+
+def _led_by_minus(total: sp.Add, order: SignOrder) -> bool:
+    return order._as_ordered_terms(total)[0].could_extract_minus_sign()
+
+
+def _negatives(total: sp.Add) -> tuple[int, int]:
+    """How many terms of ``total`` are negative, and how many are not."""
+    negative = sum(1 for term in total.args if term.could_extract_minus_sign())
+    return negative, len(total.args) - negative
+
+
+def _candidate(factor, order: SignOrder) -> str | None:
+    """``"even"``, ``"tie"`` or ``"more"`` for a factor ``sum^n`` (``n`` an integer) whose
+    sum, led by a minus, may be negated; ``None`` for other factors."""
+    base, exponent = factor.as_base_exp()
+    if not (isinstance(base, sp.Add) and exponent.is_Integer) or base.is_number \
+            or not _led_by_minus(base, order):
+        return None
+    if exponent % 2 == 0:
+        return "even"
+    negative, positive = _negatives(base)
+    return "tie" if negative == positive else "more" if negative > positive else None
+
+
+def _negated(factor):
+    base, exponent = factor.as_base_exp()
+    return (-base) ** exponent
+
+
+def _product(product: sp.Mul, order: SignOrder):
+    """``product`` with the sums :func:`_candidate` names negated as the rules say."""
+    kinds = [_candidate(f, order) for f in product.args]
+    if not any(kinds):
+        return product
+    negated = [i for i, k in enumerate(kinds) if k in ("even", "tie")]
+    more = [i for i, k in enumerate(kinds) if k == "more"]
+    flips = sum(1 for i in negated if kinds[i] == "tie")
+    if product.could_extract_minus_sign() != (flips % 2 == 1):
+        negated += more                      # the product is negative: a minus goes
+    else:
+        negated += more[:len(more) // 2 * 2]    # in pairs, adding none
+    if not negated:
+        return product
+    flips = sum(1 for i in negated if kinds[i] != "even")
+    factors = [_negated(f) if i in negated else f for i, f in enumerate(product.args)]
+    result = sp.Mul((-1) ** flips, *factors)
+    return result if isinstance(result, sp.Mul) else product     # (2*(-a + b): distributed)
+
+
+def textbook_signs(expr, order: SignOrder | None = None):
+    """``expr`` with each product's sums signed as the module says, inside out.
+
+    Examples
+    --------
+    >>> a, l, u, q = sp.symbols("a l u q")
+    >>> textbook_signs(-(l*u**2 - a)*sp.cos(q) + u)
+    u + (a - l*u**2)*cos(q)
+    >>> textbook_signs((u - a)*(l - a)*q)
+    q*(a - l)*(a - u)
+    """
+    order = order or SignOrder()
+
+    def visit(e):
+        if e.is_Atom or not e.args:
+            return e
+        args = tuple(visit(a) for a in e.args)
+        if args != e.args:
+            e = e.func(*args)
+        if isinstance(e, sp.Pow) and isinstance(e.base, sp.Add) and \
+                _candidate(e, order) == "even":
+            return _negated(e)
+        return _product(e, order) if isinstance(e, sp.Mul) else e
+
+    return visit(sp.sympify(expr))

@@ -1,0 +1,67 @@
+"""Signs of the sums in products (dynsym.output.signs): as a textbook writes them, the
+value unchanged."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+import sympy as sp
+
+import dynsym
+from dynsym.output.printing import text
+from dynsym.output.signs import textbook_signs
+
+R, r, m, g, M, a, l, u, q, X, Y, Z = sp.symbols("R r m g M a l u q X Y Z")
+
+
+@pytest.mark.parametrize("expr, expected", [
+    (m * (r - R)**2, "m*(R - r)^2"),                              # an even power: always
+    (g * m * (r - R) * sp.sin(q), "-g*m*(R - r)*sin(q)"),           # a difference
+    (m * r * (r - R) / 2, "-m*r*(R - r)/2"),
+    (-(l * u**2 - a) * sp.cos(q), "(a - l*u^2)*cos(q)"),           # the minus goes
+    ((a - l * u**2) * sp.sin(q), "(a - l*u^2)*sin(q)"),            # led by a plus: stays
+    (M * (-34 * X**2 - 41 * Y**2 + 75 * Z**2) / 2500,              # would add a minus
+     "M*(-34*X^2 - 41*Y^2 + 75*Z^2)/2500"),
+    (m * (-r * u + 2 * R * q + 3 * sp.sin(q)) / 2, "m*(2*R*q - r*u + 3*sin(q))/2"),
+    ((u - a) * (l - a) * q, "q*(a - l)*(a - u)"),                  # two minuses cancel
+    (sp.sqrt(2) * (18 * sp.sqrt(15) - 67), "sqrt(2)*(-67 + 18*sqrt(15))"),  # a number
+    (sp.sqrt(r - R) * m, "m*sqrt(-R + r)"),                        # under a root: stays
+    (2 * (r - R), "-2*R + 2*r"),                                   # sympy distributes
+])
+def test_sums_are_signed_as_a_textbook_writes_them(expr, expected):
+    assert text(textbook_signs(expr)) == expected
+
+
+def _random_products(count: int, seed: int = 7):
+    rng = random.Random(seed)
+    atoms = [R, r, m, g, a, l, u, sp.sin(q), sp.cos(q), sp.Integer(3), sp.Rational(1, 2)]
+    for _ in range(count):
+        sums = [sp.Add(*(rng.choice((-1, 1, 2)) * rng.choice(atoms)
+                         for _ in range(rng.randint(2, 4)))) for _ in range(rng.randint(1, 3))]
+        powers = [s ** rng.choice((1, 1, 2, 3, -1, -2)) for s in sums]
+        yield rng.choice((1, -1, -3)) * rng.choice(atoms) * sp.Mul(*powers) \
+            + rng.choice((0, u, -l * sp.Mul(*powers[:1])))
+
+
+def test_the_value_is_unchanged():
+    """At random points, coordinates and constants of either sign."""
+    rng = random.Random(3)
+    for expr in _random_products(150):
+        signed = textbook_signs(expr)
+        for _ in range(2):
+            point = {s: rng.choice((-1, 1)) * rng.uniform(0.3, 2) for s in expr.free_symbols}
+            assert complex(signed.subs(point)) == pytest.approx(complex(expr.subs(point)))
+
+
+def test_a_disc_rolling_inside_a_cylinder_prints_as_a_textbook(tmp_path):
+    """The trial's disc printed m*(-R + r)^2 and g*m*(-R + r); its derivation's inertia
+    term m*(-R + r)*(R - r) and (-R^2 + 2*R*r - r^2): now (R - r)^2 throughout."""
+    from dynsym.output.formats import FORMATS
+    path = "tests/acceptance/trial/disc_in_cylinder.dyn"
+    results = dynsym.derive(dynsym.load(path), explain=True)
+    printed = FORMATS["text"](results)
+    assert "eom_1 (theta): (m*(R - r)^2)*theta'' - (m*r*(R - r)/2)*phi'' = " \
+           "-g*m*(R - r)*sin(theta)" in printed
+    assert "inertia of body disc  -m*(R - r)^2*theta''" in printed
+    assert "R^2" not in printed and "-R + r" not in printed
