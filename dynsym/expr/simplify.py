@@ -23,6 +23,7 @@ import random
 import sympy as sp
 
 from ..model.symbols import freeze
+from .decimals import terminating_decimal
 
 #: Above this many operations, full ``simplify`` is too slow and only the cheap forms are
 #: tried; above ``EXPAND_OPS`` nothing is expanded.
@@ -69,9 +70,33 @@ def tidy(expr) -> sp.Expr:
 
 def _signs_and_numbers(expr):
     """``expr`` with each sum that a product holds to a power other than 1 in textbook
-    form, then ``expr`` itself (the first of equally short forms is taken)."""
-    yield expr.replace(lambda e: isinstance(e, sp.Mul), _normal_factors)
+    form and each decimal multiplying a square root taken under it
+    (:func:`_decimal_into_root`), then ``expr`` itself (the first of equally short forms is
+    taken)."""
+    yield expr.replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \
+        .replace(lambda e: isinstance(e, sp.Mul), _decimal_into_root)
     yield expr
+
+
+def _decimal_into_root(product: sp.Mul) -> sp.Expr:
+    """``product`` with its number, where it prints as a decimal (a decimal constant's
+    trace, ``0.1``), taken under the square root of a sum it multiplies, where every
+    number there then prints as a decimal or an integer: ``0.1 sqrt(100 W^2 - 1962 a)`` is
+    ``sqrt(W^2 - 19.62 a)``. A fraction stays outside (``sqrt(4 k m - c^2)/(2 m)``, not
+    ``sqrt(k m - 0.25 c^2)/m``)."""
+    number, rest = product.as_coeff_Mul()
+    if not number.is_Rational or terminating_decimal(abs(number)) is None:
+        return product
+    for factor in sp.Mul.make_args(rest):
+        base, exp = factor.as_base_exp()
+        if isinstance(base, sp.Add) and exp in (sp.S.Half, -sp.S.Half):
+            inside = sp.expand(base * abs(number) ** (1 / exp))
+            numbers = [t.as_coeff_Mul()[0] for t in sp.Add.make_args(inside)]
+            if all(n.is_Integer or n.is_Rational and terminating_decimal(abs(n))
+                   for n in numbers):
+                return sp.sign(number) * rest.xreplace({factor: inside ** exp})
+            break
+    return product
 
 
 def _normal_factors(product: sp.Mul) -> sp.Expr:

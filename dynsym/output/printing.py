@@ -22,8 +22,6 @@ Examples
 
 from __future__ import annotations
 
-from decimal import Decimal, localcontext
-
 import sympy as sp
 from sympy.core.exprtools import decompose_power
 from sympy.core.sorting import default_sort_key
@@ -33,34 +31,8 @@ from sympy.printing.latex import LatexPrinter, greek_letters_set, other_symbols,
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
+from ..expr.decimals import terminating_decimal
 from ..model.symbols import is_time_function, order_of
-
-
-def terminating_decimal(number: sp.Rational) -> str | None:
-    """``0.0001454`` for 727/5000000: a fraction whose denominator has no prime factors
-    but 2 and 5 is a decimal the user probably wrote, printed as one when that is shorter
-    than the fraction (``32.2``, not ``161/5``; but ``1/2``, not ``0.5``); ``None`` for other
-    numbers."""
-    q = number.q
-    if q == 1:
-        return None
-    for prime in (2, 5):
-        while q % prime == 0:
-            q //= prime
-    if q != 1:
-        return None
-    with localcontext() as context:
-        context.prec = 60
-        value = (Decimal(number.p) / Decimal(number.q)).normalize()
-    digits = len(value.as_tuple().digits)
-    if digits > 15:
-        return None
-    if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
-        decimal = format(value, "f")
-    else:
-        decimal = format(value, "E").replace("E", "e").replace("e+", "e")
-    fraction = f"{number.p}/{number.q}"
-    return decimal if len(decimal) < len(fraction) else None
 
 
 def _complex(number) -> complex:

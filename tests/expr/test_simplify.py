@@ -16,3 +16,18 @@ def test_a_perfect_square_is_factored_as_in_the_textbook():
                 / (2*(m1 + m2)))
     assert sp.count_ops(lost) < 15 and sp.expand(lost - m1*m2*(e**2 - 1)*(v1 - v2)**2
                                                  / (2*(m1 + m2))) == 0
+
+
+def test_a_decimal_times_a_root_goes_under_it():
+    """A bead on a turning parabola's eigenvalues printed 0.1*sqrt(100*Omega^2 - 1962*a)
+    (g = 9.81 at the instant): the number, a decimal, goes under the root where every
+    number there stays a decimal, sqrt(Omega^2 - 19.62*a); a fraction stays outside, so
+    the damping regimes keep sqrt(4*k*m - c^2)/(2*m) (made monic, they read worse)."""
+    W, a = sp.symbols("Omega a")
+    c, k, m = sp.symbols("c k m", positive=True)
+    assert simplify.tidy(sp.sqrt(100*W**2 - 1962*a)/10) == sp.sqrt(W**2 - sp.Rational(981, 50)*a)
+    assert simplify.tidy(-sp.sqrt(100*W**2 - 1962*a)/10) == -sp.sqrt(W**2 - sp.Rational(981, 50)*a)
+    damped = sp.sqrt(4*k*m - c**2)/(2*m)
+    assert simplify.tidy(damped) == damped
+    assert simplify.tidy(sp.sqrt(3*W**2 - a)/10) == sp.sqrt(3*W**2 - a)/10   # 0.03, 0.01: longer
+
