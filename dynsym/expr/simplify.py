@@ -64,8 +64,27 @@ def tidy(expr) -> sp.Expr:
     if expr.is_Number:
         return expr
     frozen, back = freeze(expr)
-    best = min(_candidates(frozen), key=sp.count_ops)
-    return min(_signs_and_numbers(best), key=sp.count_ops).xreplace(back)
+    best = min(_candidates(frozen), key=_cost)
+    return min(_signs_and_numbers(best), key=_cost).xreplace(back)
+
+
+def _cost(expr) -> int:
+    """How long ``expr`` reads: its operations (``count_ops``) and one more for each
+    fraction inside a denominator, so that ``3 g (M + m)/(l (4 M + m))`` is shorter than
+    ``g/(l (4/3 - m/(M + m)))``, which has one operation less.
+
+    Examples
+    --------
+    >>> g, l, m, M = sp.symbols("g l m M")
+    >>> _cost(g/(l*(sp.Rational(4, 3) - m/(M + m)))), _cost(3*g*(M + m)/(l*(4*M + m)))
+    (8, 7)
+    """
+    nested = sum(1 for power in expr.atoms(sp.Pow)
+                 if power.exp.is_Integer and power.exp < 0
+                 for inner in sp.preorder_traversal(power.base)
+                 if isinstance(inner, sp.Pow) and inner.exp.is_Integer and inner.exp < 0
+                 or isinstance(inner, sp.Rational) and not inner.is_Integer)
+    return sp.count_ops(expr) + nested
 
 
 def _signs_and_numbers(expr):

@@ -31,3 +31,11 @@ def test_a_decimal_times_a_root_goes_under_it():
     assert simplify.tidy(damped) == damped
     assert simplify.tidy(sp.sqrt(3*W**2 - a)/10) == sp.sqrt(3*W**2 - a)/10   # 0.03, 0.01: longer
 
+
+def test_no_fraction_is_left_inside_a_denominator():
+    """A cart-pendulum's state matrix printed 9.81/(l*(-m/(M + m) + 4/3)), which has one
+    operation less than 3*g*(M + m)/(l*(4*M + m)): a fraction in a denominator counts."""
+    g, l, m, M = sp.symbols("g l m M", positive=True)
+    nested = g/(l*(sp.Rational(4, 3) - m/(M + m)))
+    assert simplify.tidy(nested) == 3*g*(M + m)/(l*(4*M + m))
+    assert sp.simplify(simplify.tidy(nested) - nested) == 0
