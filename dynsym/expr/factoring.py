@@ -47,12 +47,18 @@ def polynomial_factored(coefficient):
     """
     total = next((f for f in se.Mul.make_args(coefficient) if f.is_Add), None)
     if total is None or not 3 <= len(total.args) <= POLYNOMIAL_TERMS \
-            or not all(_monomial(t) for t in total.args):
+            or not all(_monomial(t) for t in total.args) \
+            or max(_degree(t) for t in total.args) < 2:     # (a sum of masses: linear)
         return coefficient
     found = se.sympify(sp.factor(sp.sympify(total)))
     if len(str(found)) >= len(str(total)):
         return coefficient
     return coefficient.subs({total: found})
+
+
+def _degree(monomial) -> int:
+    return sum(int(f.exp) if f.is_Pow else 1 for f in se.Mul.make_args(monomial)
+               if not f.is_Number)
 
 
 def _monomial(term) -> bool:
