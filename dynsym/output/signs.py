@@ -8,11 +8,13 @@ minus is negated (its sign taken into the product) where that reads better and t
 stays the same:
 
 - a sum held to an even power, always (``(-R + r)^2`` is ``(R - r)^2``);
-- a sum held to an odd power with at least as many negative terms as positive ones: where
-  it has as many (``-R + r``, a difference), and where it has more and negating it does
-  not add a minus sign to the whole product (the product is negative already, or another
-  of its sums is negated too), so that ``M*(-34*X^2 - 41*Y^2 + 75*Z^2)/2500`` stays, and
-  ``-(-a + l*alpha'^2)*cos(alpha)`` becomes ``(a - l*alpha'^2)*cos(alpha)``.
+- a difference held to an odd power, always: ``g*m*(-R + r)`` is ``-g*m*(R - r)``, and
+  ``-(-a + l*alpha'^2)*cos(alpha)`` is ``(a - l*alpha'^2)*cos(alpha)``;
+- a longer sum held to an odd power with at least as many negative terms as positive
+  ones, where negating it does not add a minus sign to the whole product (the product is
+  negative already, or another of its sums is negated too): ``M*(-34*X^2 - 41*Y^2 +
+  75*Z^2)/2500`` stays, ``-M*(-34*X^2 - 41*Y^2 + 75*Z^2)`` is ``M*(34*X^2 + 41*Y^2 -
+  75*Z^2)``.
 
 A sum of numbers alone (``-67 + 18*sqrt(15)``, a positive number) and a sum under a root
 are left as they are, and so is a number times a single sum, which sympy would
@@ -51,16 +53,20 @@ def _negatives(total: sp.Add) -> tuple[int, int]:
 
 
 def _candidate(factor, order: SignOrder) -> str | None:
-    """``"even"``, ``"tie"`` or ``"more"`` for a factor ``sum^n`` (``n`` an integer) whose
-    sum, led by a minus, may be negated; ``None`` for other factors."""
+    """``"even"``, ``"difference"`` or ``"more"`` for a factor ``sum^n`` (``n`` an
+    integer) whose sum, led by a minus, may be negated; ``None`` for other factors (the
+    cheap tests first: a large equation holds many sums of masses)."""
     base, exponent = factor.as_base_exp()
-    if not (isinstance(base, sp.Add) and exponent.is_Integer) or base.is_number \
+    if not (isinstance(base, sp.Add) and exponent.is_Integer):
+        return None
+    negative, positive = _negatives(base)
+    even = exponent % 2 == 0
+    if negative == 0 or not even and negative < positive or base.is_number \
             or not _led_by_minus(base, order):
         return None
-    if exponent % 2 == 0:
+    if even:
         return "even"
-    negative, positive = _negatives(base)
-    return "tie" if negative == positive else "more" if negative > positive else None
+    return "difference" if negative == positive == 1 else "more"
 
 
 def _negated(factor):
@@ -73,9 +79,9 @@ def _product(product: sp.Mul, order: SignOrder):
     kinds = [_candidate(f, order) for f in product.args]
     if not any(kinds):
         return product
-    negated = [i for i, k in enumerate(kinds) if k in ("even", "tie")]
+    negated = [i for i, k in enumerate(kinds) if k in ("even", "difference")]
     more = [i for i, k in enumerate(kinds) if k == "more"]
-    flips = sum(1 for i in negated if kinds[i] == "tie")
+    flips = sum(1 for i in negated if kinds[i] == "difference")
     if product.could_extract_minus_sign() != (flips % 2 == 1):
         negated += more                      # the product is negative: a minus goes
     else:
