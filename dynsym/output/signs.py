@@ -74,9 +74,12 @@ def _negated(factor):
     return (-base) ** exponent
 
 
-def _product(product: sp.Mul, order: SignOrder):
-    """``product`` with the sums :func:`_candidate` names negated as the rules say."""
+def _product(product: sp.Mul, order: SignOrder, differences: bool):
+    """``product`` with the sums :func:`_candidate` names negated as the rules say (a
+    difference as a longer sum unless ``differences``)."""
     kinds = [_candidate(f, order) for f in product.args]
+    if not differences:
+        kinds = ["more" if k == "difference" else k for k in kinds]
     if not any(kinds):
         return product
     negated = [i for i, k in enumerate(kinds) if k in ("even", "difference")]
@@ -94,8 +97,11 @@ def _product(product: sp.Mul, order: SignOrder):
     return result if isinstance(result, sp.Mul) else product     # (2*(-a + b): distributed)
 
 
-def textbook_signs(expr, order: SignOrder | None = None):
-    """``expr`` with each product's sums signed as the module says, inside out.
+def textbook_signs(expr, order: SignOrder | None = None, differences: bool = True):
+    """``expr`` with each product's sums signed as the module says, inside out; with
+    ``differences`` false, a difference too is negated only where that adds no minus to
+    its product (the results of finds: ``u*(-e*m2 + m1)/(m1 + m2)`` stays, where
+    ``-u*(e*m2 - m1)/(m1 + m2)`` reads worse).
 
     Examples
     --------
@@ -104,6 +110,8 @@ def textbook_signs(expr, order: SignOrder | None = None):
     u + (a - l*u**2)*cos(q)
     >>> textbook_signs((u - a)*(l - a)*q)
     q*(a - l)*(a - u)
+    >>> textbook_signs(q*(u - a), differences=False), textbook_signs(-q*(u - a), differences=False)
+    (q*(-a + u), q*(a - u))
     """
     order = order or SignOrder()
 
@@ -116,6 +124,6 @@ def textbook_signs(expr, order: SignOrder | None = None):
         if isinstance(e, sp.Pow) and isinstance(e.base, sp.Add) and \
                 _candidate(e, order) == "even":
             return _negated(e)
-        return _product(e, order) if isinstance(e, sp.Mul) else e
+        return _product(e, order, differences) if isinstance(e, sp.Mul) else e
 
     return visit(sp.sympify(expr))

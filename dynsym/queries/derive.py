@@ -53,7 +53,9 @@ def _undefined(expr) -> bool:
 
 
 class _Finisher:
-    """Evaluate an expression at a find's instant, then simplify. A constant whose given
+    """Evaluate an expression at a find's instant, then simplify (the signs of its sums as
+    :func:`~dynsym.output.signs.textbook_signs` writes them where that adds no minus sign to
+    a product: ``(a - l*alpha'^2)*cos(alpha)``, ``(l - y)^2``). A constant whose given
     value is a decimal (``g = 9.81``) is put in after simplification, so that its value does
     not scale every coefficient: ``L*m*(... + 29.43*sin(theta))/6`` rather than ``L*m*(...
     + 2943*sin(theta))/600`` (the others before, as they may simplify the expression)."""
@@ -70,6 +72,8 @@ class _Finisher:
             if self.simplify:
                 result = tidy(result)
             result = at_instant(result, {}, self.late)
+            if self.simplify:
+                result = textbook_signs(result, differences=False)
         except PowerTooLarge as exc:
             raise LimitError(Diagnostic(str(exc), span)) from None
         if _undefined(result):           # e.g. 0/0 that cancels before substitution

@@ -129,3 +129,16 @@ def test_a_decimal_given_value_does_not_scale_every_coefficient():
     theta = model.time_function("theta")
     assert sp.expand(value - (m * L**2 / 3 * theta.diff(t, 2)
                               + m * sp.Rational(981, 100) * L / 2 * sp.cos(theta))) == 0
+
+
+def test_a_finds_sums_are_signed_as_a_textbook_writes_them():
+    """A square's sum led by a plus, a minus taken into a difference where the product
+    had one; a difference in a positive product stays (-u*(e*m2 - m1) would read worse)."""
+    from dynsym.output.printing import text
+    found = dynsym.derive(dynsym.parse(
+        "constants k, L0, a, l, e, m1, m2\ncoordinates r\n"
+        "find V = k*(r - L0)^2/2\nfind N = -(l*r'^2 - a)*cos(r) + l*r''\n"
+        "find v = r'*(m1 - e*m2)/(m1 + m2)\n"))
+    assert text(found["V"].value) == "k*(L0 - r)^2/2"
+    assert text(found["N"].value) == "l*r'' + (a - l*r'^2)*cos(r)"
+    assert text(found["v"].value) == "(-e*m2 + m1)*r'/(m1 + m2)"
