@@ -8,13 +8,12 @@ minus is negated (its sign taken into the product) where that reads better and t
 stays the same:
 
 - a sum held to an even power, always (``(-R + r)^2`` is ``(R - r)^2``);
-- a difference held to an odd power, always: ``g*m*(-R + r)`` is ``-g*m*(R - r)``, and
-  ``-(-a + l*alpha'^2)*cos(alpha)`` is ``(a - l*alpha'^2)*cos(alpha)``;
-- a longer sum held to an odd power with at least as many negative terms as positive
+- a difference of constants held to an odd power, always: ``g*m*(-R + r)`` is
+  ``-g*m*(R - r)``;
+- another sum held to an odd power with at least as many negative terms as positive
   ones, where negating it does not add a minus sign to the whole product (the product is
   negative already, or another of its sums is negated too): ``M*(-34*X^2 - 41*Y^2 +
-  75*Z^2)/2500`` stays, ``-M*(-34*X^2 - 41*Y^2 + 75*Z^2)`` is ``M*(34*X^2 + 41*Y^2 -
-  75*Z^2)``.
+  75*Z^2)/2500`` stays, ``-(-a + l*alpha'^2)*cos(alpha)`` is ``(a - l*alpha'^2)*cos(alpha)``.
 
 A sum of numbers alone (``-67 + 18*sqrt(15)``, a positive number) and a sum under a root
 are left as they are, and so is a number times a single sum, which sympy would
@@ -31,7 +30,7 @@ Examples
 from __future__ import annotations
 
 import sympy as sp
-
+from sympy.functions.elementary.trigonometric import TrigonometricFunction
 from sympy.printing.str import StrPrinter
 
 from .printing import TermOrder
@@ -66,7 +65,14 @@ def _candidate(factor, order: SignOrder) -> str | None:
         return None
     if even:
         return "even"
-    return "difference" if negative == positive == 1 else "more"
+    return "difference" if negative == positive == 1 and _of_constants(base) else "more"
+
+
+def _of_constants(total: sp.Add) -> bool:
+    """No rate and no sine or cosine in ``total``: a difference of constants, ``-R + r``
+    (or of a prescribed function's square, ``-k + m*omega^2``), which sympy led by a minus
+    for the names' order alone; ``-g*cos(q) + l*sin(q)*q'^2`` is a sum of two forces."""
+    return not total.has(sp.Derivative, TrigonometricFunction)
 
 
 def _negated(factor):
