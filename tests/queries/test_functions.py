@@ -8,25 +8,17 @@ import sympy as sp
 import dynsym
 from dynsym.errors import DynsymError
 
-PENDULUM = """\
-constants m > 0, g = 9.81, l > 0
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-instant up: theta = pi/2, theta' = 0
-instant down: theta = -pi/2, theta' = 0
-"""
+from ..models import pendulum
+
+PENDULUM = pendulum("m > 0, g = 9.81, l > 0", "instant up: theta = pi/2, theta' = 0\n"
+                   "instant down: theta = -pi/2, theta' = 0\n")
 
 
 def test_frequency_about_an_unstable_equilibrium_says_so_with_its_growth_rate():
     with pytest.raises(DynsymError) as caught:
         dynsym.derive(dynsym.parse(PENDULUM + "find p = frequency(up)\n"))
     message = caught.value.diagnostics[0].render()
-    assert ":11:10: error: the operating point is an unstable equilibrium" in message
+    assert ":12:10: error: the operating point is an unstable equilibrium" in message
     assert "w^2 = -9.81/l is negative" in message
     rate = sp.sympify(message.split("rate s = ")[1].split(" (")[0])
     assert float(rate.subs("l", 0.7)) == pytest.approx((9.81 / 0.7) ** 0.5)   # s^2 = g/l
