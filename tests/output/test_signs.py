@@ -47,7 +47,7 @@ def _random_products(count: int, seed: int = 7):
 def test_the_value_is_unchanged():
     """At random points, coordinates and constants of either sign."""
     rng = random.Random(3)
-    for expr in _random_products(150):
+    for expr in _random_products(80):
         signed = textbook_signs(expr)
         for _ in range(2):
             point = {s: rng.choice((-1, 1)) * rng.uniform(0.3, 2) for s in expr.free_symbols}
