@@ -10,8 +10,8 @@ Examples
 >>> print(table(s))
 eigenvalues in the states x, x'
         v  eigenvalues
-        0                      -1 - 2i                            1  unstable
-        1                      -1 - 3i                           -1  stable
+        0                      -1 - 2j                            1  unstable
+        1                      -1 - 3j                           -1  stable
 v = 0.5: a real eigenvalue crosses zero; none unstable above
 no eigenvalue with a positive real part for 0.5 < v < 1
 """
@@ -35,19 +35,20 @@ def _part(x: float, scale: float) -> float:
 
 
 def complex_text(z: complex, scale: float = 0.0) -> str:
-    """``a + bi`` with 9 significant digits (``a`` alone when real), a part that is zero to
-    rounding next to ``scale`` (at most :data:`ZERO_RTOL` times it) as 0.
+    """``a + bj`` (the imaginary unit as ``derive`` prints it and answers read it) with 9
+    significant digits (``a`` alone when real), a part that is zero to rounding next to
+    ``scale`` (at most :data:`ZERO_RTOL` times it) as 0.
 
     Examples
     --------
     >>> complex_text(1.16e-81 + 2j, scale=2.0), complex_text(-3e-17 - 1j, scale=1.0)
-    ('0 + 2i', '0 - 1i')
+    ('0 + 2j', '0 - 1j')
     """
     real, imag = _part(z.real, scale), _part(z.imag, scale)
     if imag == 0:
         return f"{real:.9g}"
     sign = "+" if imag > 0 else "-"
-    return f"{real:.9g} {sign} {abs(imag):.9g}i"
+    return f"{real:.9g} {sign} {abs(imag):.9g}j"
 
 
 def scale_of(numbers) -> float:

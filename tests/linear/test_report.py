@@ -16,9 +16,9 @@ SWEEP = Sweep(sp.Symbol("v"), np.array([0.0, 2.0, 4.0]),
 
 
 def test_complex_text():
-    assert complex_text(-0.775341882196 + 4.464867713788j) == "-0.775341882 + 4.46486771i"
+    assert complex_text(-0.775341882196 + 4.464867713788j) == "-0.775341882 + 4.46486771j"
     assert complex_text(-14.078389692798 + 0j) == "-14.0783897"
-    assert complex_text(1 - 2j) == "1 - 2i"
+    assert complex_text(1 - 2j) == "1 - 2j"
 
 
 def test_numbers_zero_to_rounding_print_as_zero():
@@ -28,9 +28,9 @@ def test_numbers_zero_to_rounding_print_as_zero():
                             [-5e-20 + 0j, -1e-9 + 0j, -1 + 0j],
                             [1e-30 + 1e-30j, 1e-30 - 1e-30j, 0j]]), ("x", "x'", "y"), ())
     rows = [line.split() for line in table(noisy).splitlines()[2:5]]
-    assert rows[0][:8] == ["-1", "0", "-", "3i", "0", "+", "3i", "-2"]
+    assert rows[0][:8] == ["-1", "0", "-", "3j", "0", "+", "3j", "-2"]
     assert rows[1][:4] == ["0", "0", "-1e-09", "-1"]
-    assert rows[2][1:4] == ["1e-30", "+", "1e-30i"]      # small, but not next to larger ones
+    assert rows[2][1:4] == ["1e-30", "+", "1e-30j"]      # small, but not next to larger ones
     assert "e-81" not in table(noisy) and "e-16" not in table(noisy)
 
 
