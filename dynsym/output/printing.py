@@ -22,8 +22,6 @@ Examples
 
 from __future__ import annotations
 
-from decimal import Decimal, localcontext
-
 import sympy as sp
 from sympy.core.exprtools import decompose_power
 from sympy.core.sorting import default_sort_key
@@ -33,34 +31,8 @@ from sympy.printing.latex import LatexPrinter, greek_letters_set, other_symbols,
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
+from ..expr.decimals import terminating_decimal
 from ..model.symbols import is_time_function, order_of
-
-
-def terminating_decimal(number: sp.Rational) -> str | None:
-    """``0.0001454`` for 727/5000000: a fraction whose denominator has no prime factors
-    but 2 and 5 is a decimal the user probably wrote, printed as one when that is shorter
-    than the fraction (``32.2``, not ``161/5``; but ``1/2``, not ``0.5``); ``None`` for other
-    numbers."""
-    q = number.q
-    if q == 1:
-        return None
-    for prime in (2, 5):
-        while q % prime == 0:
-            q //= prime
-    if q != 1:
-        return None
-    with localcontext() as context:
-        context.prec = 60
-        value = (Decimal(number.p) / Decimal(number.q)).normalize()
-    digits = len(value.as_tuple().digits)
-    if digits > 15:
-        return None
-    if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
-        decimal = format(value, "f")
-    else:
-        decimal = format(value, "E").replace("E", "e").replace("e+", "e")
-    fraction = f"{number.p}/{number.q}"
-    return decimal if len(decimal) < len(fraction) else None
 
 
 def _complex(number) -> complex:
@@ -155,8 +127,23 @@ class Remembered:
         return found
 
 
-class SympyText(Remembered, TermOrder, StrPrinter):
-    """sympy's ``str`` (what the JSON output holds), faster on large sums."""
+class ImaginaryJ:
+    """A printer mixin: the imaginary unit as Python writes it, ``1j`` (and ``2.5j``
+    for a number times it), never ``I``, which a problem may name (an inertia)."""
+
+    def _print_ImaginaryUnit(self, expr):
+        return "1j"
+
+    def _print_Mul(self, expr):
+        coeff, rest = expr.as_coeff_Mul()
+        if rest is sp.I and (coeff.is_Float or coeff.is_Integer):    # (a fraction: 1j/2)
+            return self._print(coeff) + "j"
+        return super()._print_Mul(expr)
+
+
+class SympyText(ImaginaryJ, Remembered, TermOrder, StrPrinter):
+    """sympy's ``str`` (what the JSON output holds), faster on large sums; the imaginary
+    unit ``1j`` (:class:`ImaginaryJ`)."""
 
 
 def sympy_text(expr, printer: SympyText | None = None) -> str:
@@ -177,8 +164,9 @@ def _reciprocal(expr) -> sp.Expr | None:
     return denominator if numerator == 1 and denominator != 1 else None
 
 
-class TextPrinter(Remembered, TermOrder, StrPrinter):
-    """``str`` with coordinates as names, rates with primes and ``^`` for powers."""
+class TextPrinter(ImaginaryJ, Remembered, TermOrder, StrPrinter):
+    """``str`` with coordinates as names, rates with primes, ``^`` for powers and the
+    imaginary unit ``1j`` (:class:`ImaginaryJ`)."""
 
     def _print_Rational(self, expr):
         return terminating_decimal(expr) or super()._print_Rational(expr)
@@ -186,6 +174,8 @@ class TextPrinter(Remembered, TermOrder, StrPrinter):
     def _print_Mul(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = terminating_decimal(coeff) if coeff.is_Rational else None
+        if decimal is not None and rest is sp.I:            # 0.3j, not 0.3*1j
+            return decimal + "j"
         if decimal is None or rest == 1:
             return super()._print_Mul(expr)
         below = _reciprocal(rest)
