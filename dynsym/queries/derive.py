@@ -41,6 +41,7 @@ from .dimensions import declared, eom_units, value_units
 from .functions import FUNCTIONS
 from .results import FindResult, Results, SolveResult, TermResult
 from ..expr.collection import textbook
+from ..output.signs import textbook_signs
 from ..expr.simplify import tidy
 from .solve import dependent_values, solve
 
@@ -52,7 +53,9 @@ def _undefined(expr) -> bool:
 
 
 class _Finisher:
-    """Evaluate an expression at a find's instant, then simplify. A constant whose given
+    """Evaluate an expression at a find's instant, then simplify (the signs of its sums as
+    :func:`~dynsym.output.signs.textbook_signs` writes them where that adds no minus sign to
+    a product: ``(a - l*alpha'^2)*cos(alpha)``, ``(l - y)^2``). A constant whose given
     value is a decimal (``g = 9.81``) is put in after simplification, so that its value does
     not scale every coefficient: ``L*m*(... + 29.43*sin(theta))/6`` rather than ``L*m*(...
     + 2943*sin(theta))/600`` (the others before, as they may simplify the expression)."""
@@ -69,6 +72,8 @@ class _Finisher:
             if self.simplify:
                 result = tidy(result)
             result = at_instant(result, {}, self.late)
+            if self.simplify:
+                result = textbook_signs(result, differences=False)
         except PowerTooLarge as exc:
             raise LimitError(Diagnostic(str(exc), span)) from None
         if _undefined(result):           # e.g. 0/0 that cancels before substitution
@@ -155,6 +160,12 @@ def _same(expr):
     return expr
 
 
+def _textbook(expr):
+    """A step of the equations' derivation as the equations print: collected, the signs
+    of its sums as a textbook writes them."""
+    return textbook_signs(textbook(expr))
+
+
 def _placed(error: DynsymError, span) -> DynsymError:
     """``error`` with its problems that have no place put at ``span`` (the line of the
     statement that raised them)."""
@@ -236,7 +247,7 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
             eom = derive_eom(model, method)
             eom = eom.simplified() if simplify else eom
             units = eom_units(model, eom) if model.uses_units else ()
-            eom_derivation = (trace.explain_eom(model, eom, textbook if simplify else _same)
+            eom_derivation = (trace.explain_eom(model, eom, _textbook if simplify else _same)
                               if explain else None)
         except DynsymError as exc:
             errors.extend(_placed(exc, model.eom_span))

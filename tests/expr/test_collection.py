@@ -203,3 +203,15 @@ def test_sines_and_cosines_of_a_constant_angle_are_angles_too():
     varying = {a, u}
     expr = u * l * (se.sin(lat) ** 2 + se.cos(lat) ** 2 - 1) * se.sin(a) + u * se.cos(a)
     assert collection.collected(expr, varying) == u * se.cos(a)
+
+
+def test_a_coefficient_that_is_a_square_stays_factored():
+    """A disc rolling inside a cylinder: the coefficient m (R - r)^2 of theta'' came out of
+    the expansion as m*(R**2 - 2*R*r + r**2); factored where shorter (small polynomials in
+    the constants), and a sum with no factors stays as it is."""
+    R, r, m, g, q, u = se.symbols("R r m g q u")
+    entry = collection.collected(m * (R - r)**2 * u + g * m * (R - r) * se.sin(q), {q, u})
+    assert se.expand(entry - m * (R - r)**2 * u - g * m * (R - r) * se.sin(q)) == 0
+    assert "R**2" not in str(entry) and "(-R + r)**2" in str(entry)
+    kept = collection.collected(m * (R**2 + r**2 + g) * u, {q, u})
+    assert kept == m * (R**2 + r**2 + g) * u
