@@ -18,11 +18,13 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import functools
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
 from ..model.model import Constant, Model
+from ..eom.equations import solved_for
 from ..queries.derive import derive
 from ..expr.instant import at_instant
 from ..queries.results import FindResult, Results
@@ -60,6 +62,19 @@ class Target:
     terms: tuple[Term, ...] = ()
     dimension: object = None     # the result's dimension, in a problem with units
     unordered: bool = False      # a matrix whose entries may be given in any order
+    constraints: tuple = ()      # an equation's: the constraint rows (= 0, accelerations)
+    dependent: tuple = ()        # ... and the dependent accelerations they fix
+
+    def eliminated(self, expr) -> sp.Expr:
+        """``expr`` with the dependent accelerations the constraint rows fix put in: an
+        equation of motion of a constrained model holds them (a disc rolling in a
+        cylinder, ``-r phi'' + 2 (R - r) theta'' + 2 g sin(theta)``), a textbook's is
+        written without (``3 (R - r) theta'' + 2 g sin(theta)``)."""
+        return sp.sympify(expr).xreplace(self._dependent_values)
+
+    @functools.cached_property
+    def _dependent_values(self) -> dict:
+        return solved_for(self.constraints, self.dependent)
 
     @property
     def description(self) -> str:
@@ -129,17 +144,35 @@ def reference(model: Model, results: Results | None = None) -> Reference:
     if results.eom is not None:
         rows = results.eom.rows()
         given = model.given_values          # as the finds are: constants' values put in
+        dependent = results.eom.dependent_accelerations
+        constraints = results.eom.constraint_rows() if dependent else ()
+        targets = [_with_constraints(t, dependent, constraints, given) for t in targets]
         origins = (row_terms(results.eom_derivation) if results.eom_derivation is not None
                    else [[] for _ in rows])
         units = results.eom_units or (None,) * len(rows)
         for i, (row, terms, unit) in enumerate(zip(rows, origins, units), start=1):
             named = tuple(Term(label, "", (at_instant(value, {}, given),))
                           for label, value in terms)
-            targets.append(Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
-                                  query=f"equation of motion {i}", terms=named,
-                                  dimension=unit and dimension_of_unit(unit)))
+            targets.append(_with_constraints(
+                Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
+                       query=f"equation of motion {i}", terms=named,
+                       dimension=unit and dimension_of_unit(unit)),
+                dependent, constraints, given))
         model = _with_multipliers(model, results.eom.multipliers)
     return Reference(model, tuple(targets))
+
+
+def _with_constraints(target: Target, dependent: tuple, constraints: tuple,
+                      given: dict) -> Target:
+    """An equation ``target`` with the constraint rows of the equations of motion (at the
+    target's instant) and the dependent accelerations they fix
+    (:attr:`~dynsym.eom.equations.EquationsOfMotion.dependent_accelerations`: none where
+    every speed has a row, as Lagrange's equations with multipliers)."""
+    if target.kind != "equation" or not dependent:
+        return target
+    at = dict(target.at)
+    return replace(target, constraints=tuple(at_instant(row, at, given) for row in constraints),
+                   dependent=tuple(a for a in dependent if a not in at))
 
 
 def _with_multipliers(model: Model, multipliers) -> Model:

@@ -51,8 +51,9 @@ def collected(expr, varying, fourier: Fourier | None = None):
 def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[list, tuple]:
     """Each of ``exprs`` (symengine) through :func:`collected`, sharing one :class:`Fourier`
     cache, and the indices of those left as derived because they exceed the budget (each
-    entry's budget counted once). The arguments of sines and cosines that hold time and no
-    state symbol (a table turning at ``Omega*t``) are angles too (:func:`_time_angles`).
+    entry's budget counted once). The arguments of sines and cosines that hold no state
+    symbol (a table turning at ``Omega*t``, a latitude ``lat``) are angles too
+    (:func:`_time_angles`).
 
     Examples
     --------
@@ -69,7 +70,8 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
     counted: dict = {}               # the entries' common subtrees counted once
     for index, expr in enumerate(exprs):
         if expr not in done:
-            done[expr] = (_no_longer(_collected(expr, varying, fourier), expr, fourier)
+            done[expr] = (_no_longer(_collected(_radicands(expr, varying, fourier, done),
+                                                varying, fourier), expr, fourier)
                           if within_budget(expr, counted) else None)
         if done[expr] is None:
             entries.append(expr)
@@ -79,17 +81,17 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
     return ([e.subs(back) for e in entries] if back else entries), tuple(kept)
 
 
-_TIME = se.Symbol("t")
 _TRIG = (se.sin, se.cos, se.tan, se.cot, se.sec, se.csc)
 
 
 def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:
-    """``exprs`` with each sine and cosine (or tangent, ...) of an argument that holds time
-    and no symbol of ``varying`` written as one of a new angle symbol, an integer multiple
-    of an argument seen before in that one's (``sin(2*Omega*t)`` is ``sin(2*a)``), and
-    ``{angle symbol: argument}`` to put them back."""
+    """``exprs`` with each sine and cosine (or tangent, ...) of an argument that holds
+    symbols, none of ``varying`` (time, a constant angle), written as one of a new angle
+    symbol, an integer multiple of an argument seen before in that one's
+    (``sin(2*Omega*t)`` is ``sin(2*a)``), and ``{angle symbol: argument}`` to put them
+    back."""
     timed = {f for e in exprs for f in e.atoms(*_TRIG)
-             if _TIME in f.args[0].free_symbols and not f.args[0].free_symbols & varying}
+             if f.args[0].free_symbols and not f.args[0].free_symbols & varying}
     arguments = sorted({f.args[0] for f in timed}, key=lambda a: len(str(a)))
     angles: dict = {}                                # argument -> its angle symbol's multiple
     back: dict = {}
@@ -120,6 +122,32 @@ LONGER = 1.25
 def _no_longer(found, derived, fourier: Fourier):
     """``found``, or ``derived`` where ``found`` is more than :data:`LONGER` times as long."""
     return derived if fourier.size(found) > LONGER * fourier.size(derived) else found
+
+
+def _radicands(expr, varying, fourier: Fourier, done: dict):
+    """``expr`` with the base of each power of it that is not whole and holds a state
+    symbol through :func:`collected` (each once: ``done``; within the budget), the bases
+    inside it first: a spring's length under its square root, ``sqrt(d**2*sin(q)**2 +
+    d**2*cos(q)**2)`` as ``sqrt(d**2)``.
+
+    Examples
+    --------
+    >>> q, d = se.symbols("q d")
+    >>> _radicands(1/se.sqrt(d**2*se.sin(q)**2 + d**2*se.cos(q)**2 + 1), frozenset({q}),
+    ...            Fourier(), {})
+    (1 + d**2)**(-1/2)
+    """
+    if not any(not p.exp.is_Integer and p.base.free_symbols & varying
+               for p in expr.atoms(se.Pow)):
+        return expr
+    if expr.is_Pow and not expr.exp.is_Integer:
+        base = expr.base
+        if base not in done:
+            inner = _radicands(base, varying, fourier, done)
+            done[base] = (_no_longer(_collected(inner, varying, fourier), base, fourier)
+                          if within_budget(inner) else base)
+        return se.Pow(done[base], expr.exp)
+    return expr.func(*(_radicands(a, varying, fourier, done) for a in expr.args))
 
 
 def _collected(expr, varying, fourier: Fourier):

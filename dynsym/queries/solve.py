@@ -35,10 +35,12 @@ from ..errors import Diagnostic, SolveError, Span
 from ..expr.evaluate import RELATIONS, Evaluator
 from ..dsl.nodes import unparse
 from ..expr.values import Kind
+from ..eom import derive_eom
+from ..eom.equations import solved_for
 from ..model.model import Equation, Instant, Model, Solve
-from ..model.symbols import freeze, order_of
+from ..model.symbols import base_of, derivative, freeze, order_of, t
 from ..output.printing import text
-from ..expr.instant import at_instant
+from ..expr.instant import at_instant, split_decimals
 from ..expr.simplify import is_zero, tidy
 from .functions import FUNCTIONS
 
@@ -65,7 +67,51 @@ def _residuals(model: Model, eq: Equation, values: dict, instants: dict) -> list
         difference = k.express(left.data - right.data, model.newtonian.name)
     else:
         difference = (left.data - right.data,)
-    return [at_instant(d, values, model.given_values) for d in difference]
+    return [at_instant(d, values, split_decimals(model.given_values)[0]) for d in difference]
+
+
+def dependent_values(model: Model, exprs, values: dict, unknowns=()) -> dict:
+    """The rates and accelerations of the dependent speeds that ``exprs`` hold and neither
+    the instant (``values``) gives nor a solve asks for (``unknowns``), as the constraints
+    fix them at the instant: the rates by the velocity constraints (where the speeds are
+    the coordinates' rates), then the accelerations by the constraint rows (a disc rolling
+    in a circle: ``eom(phi)`` holds ``x''`` and ``y''``, which follow from the spin and the
+    yaw; a four-bar at rest with its crank given: the other bars' rates are 0). Empty in a
+    model without constraints or masses.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> m = dynsym.parse("coordinates x, y\\nframe N\\npoint O\\n"
+    ...                  "point P = O + x*N.x + y*N.y\\nparticle P, mass 1\\n"
+    ...                  "constraint y = 2*x")
+    >>> x, y = coordinate("x"), coordinate("y")
+    >>> dependent_values(m, [derivative(y, 1)], {derivative(x, 1): 3})
+    {Derivative(y(t), t): 6, Derivative(y(t), (t, 2)): 2*Derivative(x(t), (t, 2))}
+    """
+    if not model.constraints or not model.masses:
+        return {}
+    free = {d for e in exprs for d in sp.sympify(e).atoms(sp.Derivative)
+            if d not in values and d not in unknowns}
+    if not free:
+        return {}
+    eom = derive_eom(model)
+    given = split_decimals(model.given_values)[0]
+
+    def open_(symbols):
+        return [s for s in symbols if s not in values and s not in unknowns]
+    fixed: dict = {}
+    rates = open_(derivative(base_of(a), 1) for a in eom.dependent_accelerations)
+    if rates and not eom.speeds:
+        rows = [at_instant(c.residual.diff(t) if c.kind == "configuration" else c.residual,
+                           values, given) for c in model.constraints]
+        fixed = solved_for(rows, rates)
+    accelerations = open_(eom.dependent_accelerations)
+    if accelerations:
+        rows = [at_instant(at_instant(r, values, given), fixed) for r in eom.constraint_rows()]
+        fixed.update(solved_for(rows, accelerations))
+    return fixed if free & set(fixed) else {}
 
 
 def _decide(relation, span, text: str) -> bool:
@@ -92,6 +138,8 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
         _fail(query.span, f"{clash[0]} already has a value in instant {query.instant}")
     residuals = [r for eq in query.equations
                  for r in _residuals(model, eq, values, instants)]
+    fixed = dependent_values(model, residuals, values, query.unknowns)
+    residuals = [at_instant(r, fixed) for r in residuals] if fixed else residuals
     bundle, back = freeze(sp.Tuple(*residuals, *query.unknowns))
     frozen = list(bundle[:len(residuals)])
     unknowns = list(bundle[len(residuals):])
@@ -131,7 +179,9 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
     if not complete:
         _fail(query.span, "the equations have no solution at this instant")
 
-    solutions = [tuple(tidy(b[u].xreplace(back)) for u in unknowns) for b in complete]
+    decimals = split_decimals(model.given_values)[1]     # put in after simplification
+    solutions = [tuple(at_instant(tidy(b[u].xreplace(back)), {}, decimals) for u in unknowns)
+                 for b in complete]
     evaluator = Evaluator(model, instants=instants, functions=FUNCTIONS)
     for cond in query.conditions:
         condition = f"{unparse(cond.left)} {cond.op} {unparse(cond.right)}"
@@ -152,7 +202,8 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
                                       for u, v in zip(query.unknowns, s))
                             for s in unique)
         _fail(query.span, f"{len(unique)} solutions: {listing}",
-              hint="add a 'where' condition that picks one (e.g. where theta' > 0)")
+              hint="add a 'where' condition that picks one (e.g. where "
+                   f"{text(query.unknowns[0])} > 0, or != 0)")
     return Solution(query.unknowns, tuple(zip(query.unknowns, unique[0])), query.instant,
                     span=query.span)
 

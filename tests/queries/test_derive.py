@@ -161,3 +161,32 @@ def test_a_find_of_one_equation_is_the_printed_equations_row():
     phi = model.time_function("phi")
     assert not value.has(sp.sin(phi)) and not value.has(sp.cos(phi))
     assert "c*theta'" in text(value)
+
+
+@pytest.mark.parametrize("call, message", [
+    ("frequency(S, 0)", "the index k of frequency(S, k) must be a whole number from 1 to 10"),
+    ("frequency(S, 2)", "frequency(S, 2): the model has 1 finite natural frequency"),
+    ("dt(x, 0)", "the order of a derivative must be a whole number from 1 to 10"),
+])
+def test_a_bad_count_is_named_for_what_it_counts(call, message):
+    """frequency(S, 0) was refused as "the order of a derivative"."""
+    from dynsym.errors import DynsymError
+    text = ("constants m = 1, k = 4\ncoordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+            f"particle P, mass m\nspring P, O: k\ninstant S: x = 0\nfind f = {call}\n")
+    with pytest.raises(DynsymError) as info:
+        dynsym.derive(dynsym.parse(text))
+    assert info.value.diagnostics[0].message == message
+
+
+def test_a_find_at_an_instant_takes_the_dependent_rates_from_the_constraints():
+    """A disc rolling inside a cylinder, theta' given: its spin is -(R - r) theta'/r there
+    (it printed phi', which the instant leaves out and the rolling fixes); without an
+    instant the find keeps phi'."""
+    from tests.models import ROLLING_IN_CYLINDER
+    model = dynsym.parse(ROLLING_IN_CYLINDER + "instant I: theta = 0, theta' = 2\n"
+                         "find w = dot(angvel(D, N), N.z) at I\n"
+                         "find w_any = dot(angvel(D, N), N.z)\n")
+    results = dynsym.derive(model)
+    r, R = (model.constant(name).symbol for name in ("r", "R"))
+    assert sp.simplify(results["w"].value + 2 * (R - r) / r) == 0
+    assert results["w_any"].value == model.time_function("phi").diff(t)

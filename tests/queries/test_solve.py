@@ -10,6 +10,8 @@ from dynsym.errors import DynsymError, SolveError
 from dynsym.model.symbols import constant, coordinate, derivative
 from dynsym.queries.solve import solve
 
+from tests.models import ROLLING_IN_CYLINDER
+
 th = coordinate("theta")
 D = lambda f, n=1: derivative(f, n)  # noqa: E731
 
@@ -160,3 +162,43 @@ def test_a_failed_solve_skips_the_finds_of_its_instant_and_reports_once():
         dynsym.derive(model)
     assert len(info.value.diagnostics) == 1
     assert "no solution" in str(info.value)
+
+
+def test_the_hint_for_several_solutions_names_the_unknown():
+    """A torque-free top's steady precession: the hint named theta', the example's rate,
+    whatever was solved for."""
+    with pytest.raises(SolveError) as info:
+        solve_first("constants c > 0\ncoordinates x, y\nframe N\ninstant I: t = 0\n"
+                    "solve y' at I: y'^2 = c*y'")
+    assert info.value.diagnostics[0].hint == \
+        "add a 'where' condition that picks one (e.g. where y' > 0, or != 0)"
+
+
+def test_a_where_condition_may_exclude_a_root_by_not_equal():
+    """The root 0 set aside where the other's sign is unknown (b of either sign)."""
+    solution = solve_first("constants a > 0, b\ncoordinates x\nframe N\ninstant I: t = 0\n"
+                           "solve x' at I: b*x'^2 = a*x' where x' != 0")
+    assert solution.values == ((D(coordinate("x")), constant("a", "positive") / constant("b")),)
+
+
+def test_the_dependent_accelerations_follow_from_the_constraints():
+    """A disc rolling inside a cylinder: Kane's eom(theta) holds phi'', which the instant
+    does not give; the rolling fixes it, so theta'' = -2 g/(3 (R - r)) (it was given in
+    terms of phi'')."""
+    model = dynsym.parse(ROLLING_IN_CYLINDER + "instant side: theta = pi/2\n"
+                         "solve theta'' at side: eom(theta) = 0\n")
+    solution = solve(model, model.queries[0], {i.name: i for i in model.instants})
+    r, R, g = constant("r", "positive"), constant("R", "positive"), constant("g")
+    (_, value), = solution.values
+    assert sp.simplify(value + 2 * g / (3 * (R - r))) == 0
+
+
+def test_a_decimal_given_value_is_put_in_after_solving():
+    """g = 9.81 put in after solving, as finds do: the root printed
+    k*(250*cos(a) + 981*sin(a)/r)/150, every coefficient scaled by g's 100ths."""
+    from dynsym.output.printing import text
+    solution = solve_first("constants r > 0, g = 9.81, k > 0, a\ncoordinates x\nframe N\n"
+                           "instant I: t = 0\n"
+                           "solve x' at I: 3*x'*r = 2*g*k*sin(a) + 5*k*r*cos(a)")
+    (_, value), = solution.values
+    assert text(value) == "k*(5*cos(a) + 19.62*sin(a)/r)/3"
