@@ -260,7 +260,7 @@ def test_the_installed_command_lists_copies_and_derives_the_examples(venv, tmp_p
                              capture_output=True, text=True, env=env, cwd=tmp_path,
                              timeout=300)
     assert derived.returncode == 0, derived.stderr
-    assert "[3] EOM = eom(y) [N]\n    = c*y' + k*y - m*(-a*omega' + omega^2*y) + m*y''" \
+    assert "[3] EOM = eom(y) [N]\n    = a*m*omega' + c*y' + m*y'' + (k - m*omega^2)*y" \
         in derived.stdout
 
 
