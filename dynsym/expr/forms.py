@@ -66,8 +66,10 @@ def forms(items, fourier) -> tuple:
 
 
 def _contracted(items) -> tuple[dict, ...]:
-    """``(contracted(items),)``, or ``()`` where no two terms make one."""
-    pairs = contracted(items) if len(items) > 1 else None
+    """``(contracted(items),)``, or ``()`` where no two terms make one. Only terms of three
+    angles or more are tried: of two, the sum form is already the harmonic they make."""
+    wide = len(items) > 1 and any(len({arg for _, arg in trig}) > 2 for _, trig in items)
+    pairs = contracted(items) if wide else None
     return () if pairs is None else (pairs,)
 
 
