@@ -164,6 +164,24 @@ def _reciprocal(expr) -> sp.Expr | None:
     return denominator if numerator == 1 and denominator != 1 else None
 
 
+def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
+    """``("sqrt(9.81)", rest / sqrt(109))`` for ``coeff * rest = 3/10 * sqrt(109) * rest``:
+    a decimal times the root of an integer, printed as the root of one decimal where
+    ``coeff**2`` times the integer is one (:func:`terminating_decimal`; the root of a given
+    value such as g = 9.81, ``sqrt(9.81)/sqrt(l)`` for ``0.3*sqrt(109)/sqrt(l)``); ``None``
+    otherwise (``sqrt(2)/2`` and ``3*sqrt(805)/5`` stay)."""
+    if not (coeff.is_Rational and terminating_decimal(coeff)):
+        return None
+    roots = [f for f in sp.Mul.make_args(rest)
+             if f.is_Pow and f.base.is_Integer and f.base > 0 and f.exp == sp.S.Half]
+    if len(roots) != 1:
+        return None
+    decimal = terminating_decimal(coeff**2 * roots[0].base)
+    if decimal is None:
+        return None
+    return ("-" if coeff < 0 else "") + f"sqrt({decimal})", rest / roots[0]
+
+
 class TextPrinter(ImaginaryJ, Remembered, TermOrder, StrPrinter):
     """``str`` with coordinates as names, rates with primes, ``^`` for powers and the
     imaginary unit ``1j`` (:class:`ImaginaryJ`)."""
@@ -174,6 +192,11 @@ class TextPrinter(ImaginaryJ, Remembered, TermOrder, StrPrinter):
     def _print_Mul(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = terminating_decimal(coeff) if coeff.is_Rational else None
+        root = _decimal_root(coeff, rest)
+        if root is not None:                 # sqrt(9.81)/sqrt(l), not 0.3*sqrt(109)/sqrt(l)
+            decimal, rest = root
+            if rest == 1:
+                return decimal
         if decimal is not None and rest is sp.I:            # 0.3j, not 0.3*1j
             return decimal + "j"
         if decimal is None or rest == 1:

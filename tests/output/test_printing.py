@@ -176,3 +176,18 @@ def test_a_float_alone_and_within_prints_as_sympys():
     printer, half = SympyText(), sp.Float("0.50")
     assert [sympy_text(e, printer) for e in (half * l, half, half * l)] == \
         [str(half * l), str(half), str(half * l)]
+
+
+def test_the_root_of_a_given_decimal_prints_as_one_root():
+    """A pendulum's frequency with g = 9.81 is sqrt(981/100)/sqrt(l) = 3*sqrt(109)/(10*sqrt(l)):
+    it printed 0.3*sqrt(109)/sqrt(l); it prints the root of the decimal, and reads back to
+    the same value. A root whose coefficient is no decimal stays (sqrt(2)/2, 3*sqrt(805)/5)."""
+    l = sp.Symbol("l", positive=True)
+    frequency = sp.sqrt(sp.Rational(981, 100) / l)
+    shown = text(frequency)
+    assert shown == "sqrt(9.81)/sqrt(l)"
+    assert text(-sp.Symbol("m") * frequency) == "-sqrt(9.81)*m/sqrt(l)"
+    back = sp.sympify(shown, locals={"l": l})
+    assert abs(float((back - frequency).subs(l, 1.7))) < 1e-12
+    assert text(sp.sqrt(2) / 2) == "sqrt(2)/2"
+    assert text(3 * sp.sqrt(805) / 5) == "3*sqrt(805)/5"
