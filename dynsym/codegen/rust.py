@@ -113,8 +113,12 @@ fn main() {
         }
     }
     let given = ARGUMENTS.len() + 1;
-    let t_end: f64 = if args.len() > given { args[given].parse().expect("t_end is a number") }
-                     else { T_END };
+    let t_end: f64 = if args.len() > given {
+        match args[given].parse::<f64>() {
+            Ok(value) => value,
+            Err(_) => { eprintln!("t_end (argument {}) is not a number", given); std::process::exit(2); }
+        }
+    } else { T_END };
     let mut y = Y0;
     let mut t = 0.0f64;
     let mut h = 1e-3f64.min(t_end / 100.0);
