@@ -124,13 +124,13 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
             by_constant[c] = by_constant.get(c, 0) + n * times
     products: dict = {}
     live: dict = {}                                  # the monomials that did not cancel
-    terms = []                                       # (coefficient, trig) of each
     for monomial, by_constant in poly.items():
         coefficient = _combination(by_constant, 1, top)
         if coefficient != _ZERO:
             products[fourier.monomial(monomial)] = coefficient
             live[monomial] = by_constant
-            terms.append((coefficient, fourier.trig_pairs(monomial)))
+    wide = any(len(monomial) > 2 for monomial in live)      # (one entry per angle)
+    terms = [(products[fourier.monomial(m)], fourier.trig_pairs(m)) for m in live] if wide else []
     return _sum_forms(live, products, top, fourier) + _contracted(terms)
 
 
