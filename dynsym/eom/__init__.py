@@ -23,7 +23,7 @@ METHODS = {"kane": kane, "lagrange": lagrange, "newton": newton}
 
 def derive_eom(model, method: str | None = None) -> EquationsOfMotion:
     """The equations of motion of ``model`` by ``method`` (default: the model's ``eom``
-    line, else Kane's method).
+    line, else Kane's method), derived once per model and method (``model.derived``).
 
     Raises
     ------
@@ -39,7 +39,9 @@ def derive_eom(model, method: str | None = None) -> EquationsOfMotion:
     if not model.masses:
         raise ModelError(Diagnostic("the model has no particle or body"))
     constant_masses(model)
-    return with_fallback(lambda fast: METHODS[method](model, fast))
+    if method not in model.derived:
+        model.derived[method] = with_fallback(lambda fast: METHODS[method](model, fast))
+    return model.derived[method]
 
 
 __all__ = ["METHODS", "EquationsOfMotion", "derive_eom"]

@@ -289,7 +289,11 @@ class EquationsOfMotion:
         return tuple(tidy(e) if simplify else e for e in solution)
 
     def simplified(self) -> "EquationsOfMotion":
-        """The same equations with every entry simplified."""
+        """The same equations with every entry simplified (once: the result is kept)."""
+        return self._simplified
+
+    @functools.cached_property
+    def _simplified(self) -> "EquationsOfMotion":
         mass, mass_kept = _textbook(self._mass, lambda i, j: f"M[{i + 1},{j + 1}]")
         forcing, forcing_kept = _textbook(self._forcing, lambda i, _: f"f[{i + 1}]")
         return replace(self, _mass=mass, _forcing=forcing, as_derived=mass_kept + forcing_kept)

@@ -198,6 +198,22 @@ _NAMED = tuple(_KIND)
 MAX_CHECK_RTOL = 0.5
 
 
+class Transient(dict):
+    """A memo that pickles empty: what it holds (symengine objects among them) is derived
+    again after unpickling, in the process that needs it (a Dask worker's grader).
+
+    Examples
+    --------
+    >>> import pickle
+    >>> memo = Transient(kane="derived")
+    >>> pickle.loads(pickle.dumps(memo))
+    {}
+    """
+
+    def __reduce__(self):
+        return (Transient, ())
+
+
 @dataclass(frozen=True)
 class Model:
     """Everything a problem declares, in declaration order, and its queries.
@@ -441,3 +457,9 @@ class Model:
     def kinematics(self):
         """The kinematics engine of this model (computed on first use, then cached)."""
         return Kinematics(self)
+
+    @functools.cached_property
+    def derived(self) -> "Transient":
+        """A memo for what the layers above derive from this model (its equations of
+        motion, by method), kept with the model and never pickled with it."""
+        return Transient()

@@ -3,6 +3,8 @@ equation of one coordinate, accelerations and simplification; and derive_eom's c
 
 from __future__ import annotations
 
+import pickle
+
 import pytest
 import sympy as sp
 
@@ -262,3 +264,16 @@ def test_row_of_a_constrained_model_is_its_independent_speed_row():
     line = source.count("\n")
     with pytest.raises(dynsym.errors.DynsymError, match=f"<m>:{line}:6: error: beta has no "):
         dynsym.derive(dynsym.parse(source, "<m>"))
+
+
+def test_equations_are_derived_once_per_model_and_method_and_not_pickled():
+    model = dynsym.parse(DOUBLE_PENDULUM)
+    kane = derive_eom(model, "kane")
+    assert derive_eom(model, "kane") is kane
+    assert derive_eom(model, "lagrange") is not kane
+    assert kane.simplified() is kane.simplified()
+    again = pickle.loads(pickle.dumps(model))      # a Dask worker's copy: derived anew
+    assert again.derived == {}
+    fresh = derive_eom(again, "kane")
+    assert fresh is not kane
+    assert all(sp.simplify(a - b) == 0 for a, b in zip(fresh.forcing, kane.forcing))
