@@ -213,8 +213,21 @@ def textbook(expr) -> sp.Expr:
     l*m*(sin(a(t) - b(t))*Derivative(b(t), t)**2 + 1)
     """
     frozen, back = freeze(sp.sympify(expr))
+    return collected_frozen(frozen, back).xreplace(back)
+
+
+def collected_frozen(frozen, state) -> sp.Expr:
+    """:func:`collected` of a frozen sympy expression whose symbols ``state`` are the
+    coordinates, rates and functions of time (the rest constants), in sympy.
+
+    Examples
+    --------
+    >>> th, dth, m = sp.symbols("theta theta' m")
+    >>> collected_frozen(m*sp.sin(th)**2*dth + m*sp.cos(th)**2*dth, {th, dth})
+    m*theta'
+    """
     # plain names both ways: symengine keeps no assumptions and no dummies
     plain = {d: sp.Symbol(f"_s{i}") for i, d in enumerate(sorted(frozen.free_symbols, key=str))}
-    state = {se.Symbol(plain[d].name) for d in back if d in plain}
-    result = sp.sympify(collected(se.sympify(frozen.xreplace(plain)), state))
-    return result.xreplace({s: d for d, s in plain.items()}).xreplace(back)
+    varying = {se.Symbol(plain[d].name) for d in state if d in plain}
+    result = sp.sympify(collected(se.sympify(frozen.xreplace(plain)), varying))
+    return result.xreplace({s: d for d, s in plain.items()})

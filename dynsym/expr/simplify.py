@@ -18,11 +18,13 @@ Derivative(theta(t), t)
 
 from __future__ import annotations
 
+import functools
 import random
 
 import sympy as sp
 
 from ..model.symbols import freeze
+from .collection import collected_frozen
 from .decimals import terminating_decimal
 
 #: Above this many operations, full ``simplify`` is too slow and only the cheap forms are
@@ -31,20 +33,59 @@ FULL_SIMPLIFY_OPS = 400
 EXPAND_OPS = 3000
 
 
-def _candidates(expr):
+def _candidates(expr, state):
+    """The forms :func:`tidy` chooses from, the first of equally short ones taken: the
+    expanded form trig-simplified (with its common factors out); then, for a polynomial in
+    sines and cosines (:func:`_polynomial`), ``expr`` itself with its common factors out,
+    the collection's forms (:func:`~dynsym.expr.collection.collected_frozen`: by rates and
+    constants, products of sines and cosines of the same angles as harmonics where
+    shorter) and the factored form; for anything else (roots, other functions, symbols
+    in denominators) ``simplify``'s, which takes most of a find's time."""
     ops = sp.count_ops(expr)
     if ops <= EXPAND_OPS:
         expanded = sp.trigsimp(sp.expand(expr))
         yield expanded
         yield sp.factor_terms(expanded)
     else:
-        yield sp.trigsimp(expr)
-    if ops <= FULL_SIMPLIFY_OPS:
-        simplified = sp.simplify(expr)
-        yield simplified
-        yield sp.factor(simplified)      # (simplify keeps x**2 - 2*x*y + y**2 expanded)
-        if simplified.is_number and simplified.has(sp.sqrt(2).func):
-            yield sp.simplify(sp.sqrtdenest(simplified))
+        expanded = sp.trigsimp(expr)
+        yield expanded
+    if ops > FULL_SIMPLIFY_OPS:
+        return
+    if _polynomial(expr):
+        yield expr
+        yield sp.factor_terms(expr)
+        for form in (expr, expanded):
+            collected = collected_frozen(form, state)
+            yield collected
+            yield sp.factor_terms(collected)
+        yield sp.factor(expanded)
+        return
+    simplified = sp.simplify(expr)
+    yield simplified
+    yield sp.factor(simplified)      # (simplify keeps x**2 - 2*x*y + y**2 expanded)
+    if simplified.is_number and simplified.has(sp.sqrt(2).func):
+        yield sp.simplify(sp.sqrtdenest(simplified))
+
+
+def _polynomial(expr) -> bool:
+    """True when ``expr`` is a polynomial in sines, cosines and symbols with number
+    coefficients: what the collection's rules and sympy's ``factor`` simplify as well as
+    ``simplify`` does, in a fraction of its time. A symbol in a denominator is left to
+    ``simplify``, which cancels it (``(g m + m a)/m``).
+
+    Examples
+    --------
+    >>> x, m = sp.symbols("x m")
+    >>> _polynomial(m*sp.sin(x)**2/2 + sp.cos(x)), _polynomial(sp.sqrt(x)), _polynomial(x/m)
+    (True, False, False)
+    """
+    for node in sp.preorder_traversal(expr):
+        if isinstance(node, sp.Pow):
+            if not node.exp.is_Integer or node.exp < 0:
+                return False
+        elif not isinstance(node, (sp.Add, sp.Mul, sp.Symbol, sp.Number, sp.sin, sp.cos)):
+            return False
+    return True
 
 
 def tidy(expr) -> sp.Expr:
@@ -63,8 +104,15 @@ def tidy(expr) -> sp.Expr:
     expr = sp.sympify(expr)
     if expr.is_Number:
         return expr
+    return _tidied(expr)
+
+
+@functools.lru_cache(maxsize=4096)
+def _tidied(expr) -> sp.Expr:
+    """:func:`tidy` of a sympy expression, once per process for equal expressions (a
+    matrix's equal entries, a find that ``derive`` and ``latex`` both print)."""
     frozen, back = freeze(expr)
-    best = min(_candidates(frozen), key=_cost)
+    best = min(_candidates(frozen, back), key=_cost)
     return min(_signs_and_numbers(best), key=_cost).xreplace(back)
 
 

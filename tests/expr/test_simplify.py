@@ -1,8 +1,11 @@
 """The general simplifier of find results (tidy)."""
 
+import random
+
 import sympy as sp
 
 from dynsym.expr import simplify
+from dynsym.model.symbols import coordinate, derivative, freeze
 
 
 def test_a_perfect_square_is_factored_as_in_the_textbook():
@@ -39,3 +42,40 @@ def test_no_fraction_is_left_inside_a_denominator():
     nested = g/(l*(sp.Rational(4, 3) - m/(M + m)))
     assert simplify.tidy(nested) == 3*g*(M + m)/(l*(4*M + m))
     assert sp.simplify(simplify.tidy(nested) - nested) == 0
+
+
+def _equal_at_signed_points(a, b, symbols, samples=5):
+    rng = random.Random(7)
+    for _ in range(samples):
+        point = {s: rng.uniform(-2, 2) for s in symbols}
+        assert abs(complex((a - b).xreplace(point).evalf())) < 1e-9
+
+
+def test_the_collected_form_is_a_candidate():
+    """A pendulum on a cart's angular momentum term (seed Example 4.6):
+    ``(2 b' th' l^2 m cos th + b'' l^2 m sin th) cos th``. The expanded forms, trig-simplified,
+    are ``l^2 m (b' th' cos 2th + b' th' + b'' sin 2th / 2)`` (14 operations); the
+    collection's, by rates, keeps the product of the angle's functions (12)."""
+    th, b = coordinate("theta"), coordinate("beta")
+    l, m = sp.symbols("l m")
+    given = (2*derivative(b, 1)*derivative(th, 1)*l**2*m*sp.cos(th)
+             + derivative(b, 2)*l**2*m*sp.sin(th))*sp.cos(th)
+    tidied = simplify.tidy(given)
+    assert sp.count_ops(freeze(tidied)[0]) <= 12
+    frozen, back = freeze(given - tidied)
+    _equal_at_signed_points(frozen, 0, frozen.free_symbols)
+
+
+def test_simplify_is_tried_only_where_the_rules_for_mechanics_fall_short():
+    """``sympy.simplify`` (most of a find's time) is skipped for polynomials in sines,
+    cosines and symbols, and still used for roots, inverse functions and denominators:
+    the crank's velocity at a fixed angle is 0 only through it."""
+    x, m = sp.symbols("x m")
+    assert simplify._polynomial(m*sp.sin(x)**2/2 + sp.cos(x))
+    assert not simplify._polynomial(sp.sqrt(x)) and not simplify._polynomial(1/(1 + x))
+    assert not simplify._polynomial(sp.cos(x)/m)
+    assert not simplify._polynomial(sp.atan(x))
+    phi = sp.Symbol("phi")
+    crank = (-6*phi*sp.cos(-sp.atan(sp.Rational(4, 3)) + sp.asin(sp.Rational(2, 5)))
+             + 8*phi*sp.sin(-sp.atan(sp.Rational(4, 3)) + sp.asin(sp.Rational(2, 5))))
+    assert sp.count_ops(simplify.tidy(crank)) <= sp.count_ops(sp.simplify(crank))

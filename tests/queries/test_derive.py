@@ -116,7 +116,7 @@ def test_every_format_shows_the_substitution(found):
 
 def test_a_decimal_given_value_does_not_scale_every_coefficient():
     """A rod about its end with g = 9.81: simplified before g's value is put in, the find
-    prints L*m*(2*L*theta'' + 29.43*cos(theta))/6 (it printed ...(200*L*theta'' +
+    prints L*m*(L*theta''/3 + 4.905*cos(theta)) (it printed ...(200*L*theta'' +
     2943*cos(theta))/600); the value is the same."""
     from dynsym.output.printing import text
     model = dynsym.parse("constants m > 0, L > 0, g = 9.81\ncoordinates theta\nframe N\n"
@@ -124,7 +124,7 @@ def test_a_decimal_given_value_does_not_scale_every_coefficient():
                          "body rod: frame R, center G, mass m, inertia rod(L, x)\n"
                          "gravity -g*N.y\nfind E = eom(theta)")
     value = dynsym.derive(model)["E"].value
-    assert text(value) == "L*m*(2*L*theta'' + 29.43*cos(theta))/6"
+    assert text(value) == "L*m*(L*theta''/3 + 4.905*cos(theta))"
     m, L = (model.constant(name).symbol for name in ("m", "L"))
     theta = model.time_function("theta")
     assert sp.expand(value - (m * L**2 / 3 * theta.diff(t, 2)
