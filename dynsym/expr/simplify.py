@@ -1,11 +1,11 @@
 """Simplify results the way a textbook prints them.
 
-:func:`tidy` gives the shortest of a few general forms (sympy's ``trigsimp``,
-``factor_terms``, ``simplify``); thorough, for the small results of ``find`` queries.
-Functions of time are frozen into plain real symbols first (sympy's simplification works
-far better on symbols than on ``theta(t)`` and ``Derivative(theta(t), t)``), simplified,
-and thawed. Equations of motion, too large for it, have rules of their own
-(:mod:`dynsym.expr.collection`).
+:func:`tidy` gives the shortest of a few forms, for the results of ``find`` queries: a
+polynomial in sines and cosines (most of them) by the rules made for the equations of
+motion (:mod:`dynsym.expr.collection`), anything else by sympy's general ``trigsimp``,
+``factor_terms`` and ``simplify``. Functions of time are frozen into plain real symbols
+first (sympy's simplification works far better on symbols than on ``theta(t)`` and
+``Derivative(theta(t), t)``), simplified, and thawed.
 
 Examples
 --------
@@ -34,37 +34,40 @@ EXPAND_OPS = 3000
 
 
 def _candidates(expr, state):
-    """The forms :func:`tidy` chooses from, the first of equally short ones taken: the
-    expanded form trig-simplified (with its common factors out); then, for a polynomial in
-    sines and cosines (:func:`_polynomial`), ``expr`` itself with its common factors out,
-    the collection's forms (:func:`~dynsym.expr.collection.collected_frozen`: by rates and
-    constants, products of sines and cosines of the same angles as harmonics where
-    shorter) and the factored form; for anything else (roots, other functions, symbols
-    in denominators) ``simplify``'s, which takes most of a find's time."""
+    """The forms :func:`tidy` chooses from, the first of equally short ones taken.
+
+    A polynomial in sines, cosines and symbols (:func:`_polynomial`) is taken expanded and
+    as written, each with its common factors out, and in the collection's forms
+    (:func:`~dynsym.expr.collection.collected_frozen`: by rates and constants, products of
+    sines and cosines of the same angles as harmonics where shorter, ``sin^2 + cos^2``
+    gone) of itself and of its expansion, the last also factored (a perfect square).
+    Anything else (roots, other functions, symbols in denominators) is expanded and
+    trig-simplified, with its common factors out, and put through sympy's ``simplify``
+    where it is small enough: that takes most of a find's time."""
     ops = sp.count_ops(expr)
+    if ops <= FULL_SIMPLIFY_OPS and _polynomial(expr):
+        expanded = sp.expand(expr)
+        for form in (expanded, expr):
+            yield form
+            yield sp.factor_terms(form)
+        for form in (expr, expanded):
+            collected = collected_frozen(form, state)
+            yield collected
+            yield sp.factor_terms(collected)
+        yield sp.factor(collected)
+        return
     if ops <= EXPAND_OPS:
         expanded = sp.trigsimp(sp.expand(expr))
         yield expanded
         yield sp.factor_terms(expanded)
     else:
-        expanded = sp.trigsimp(expr)
-        yield expanded
-    if ops > FULL_SIMPLIFY_OPS:
-        return
-    if _polynomial(expr):
-        yield expr
-        yield sp.factor_terms(expr)
-        for form in (expr, expanded):
-            collected = collected_frozen(form, state)
-            yield collected
-            yield sp.factor_terms(collected)
-        yield sp.factor(expanded)
-        return
-    simplified = sp.simplify(expr)
-    yield simplified
-    yield sp.factor(simplified)      # (simplify keeps x**2 - 2*x*y + y**2 expanded)
-    if simplified.is_number and simplified.has(sp.sqrt(2).func):
-        yield sp.simplify(sp.sqrtdenest(simplified))
+        yield sp.trigsimp(expr)
+    if ops <= FULL_SIMPLIFY_OPS:
+        simplified = sp.simplify(expr)
+        yield simplified
+        yield sp.factor(simplified)      # (simplify keeps x**2 - 2*x*y + y**2 expanded)
+        if simplified.is_number and simplified.has(sp.sqrt(2).func):
+            yield sp.simplify(sp.sqrtdenest(simplified))
 
 
 def _polynomial(expr) -> bool:

@@ -79,3 +79,15 @@ def test_simplify_is_tried_only_where_the_rules_for_mechanics_fall_short():
     crank = (-6*phi*sp.cos(-sp.atan(sp.Rational(4, 3)) + sp.asin(sp.Rational(2, 5)))
              + 8*phi*sp.sin(-sp.atan(sp.Rational(4, 3)) + sp.asin(sp.Rational(2, 5))))
     assert sp.count_ops(simplify.tidy(crank)) <= sp.count_ops(sp.simplify(crank))
+
+
+def test_a_polynomial_in_sines_and_cosines_is_factored_after_collection():
+    """A particle on a turning platform (seed Example 1.9): the radial acceleration
+    ``-rho (phi' + theta') (phi' + (sin^2 phi + cos^2 phi) theta')`` is ``-rho (phi' + theta')^2``
+    once ``sin^2 + cos^2`` is gone, which only the collected form's factoring sees."""
+    phi, theta = coordinate("phi"), coordinate("theta")
+    rho = sp.Symbol("rho")
+    p1, t1 = derivative(phi, 1), derivative(theta, 1)
+    given = (-p1*rho*(p1 + t1) - t1*rho*(p1 + t1)*sp.sin(phi)**2
+             - t1*rho*(p1 + t1)*sp.cos(phi)**2)
+    assert simplify.tidy(given) == -rho*(p1 + t1)**2
