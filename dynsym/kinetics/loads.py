@@ -45,14 +45,55 @@ def mass_points(model: Model):
                                                                           mass.mass)
 
 
+def spring_length(model: Model, spring: Spring) -> sp.Expr:
+    """The length of ``spring``, ``|r|`` from its second point to its first, each absolute
+    value in it of a sum that is positive (or negative) where the coordinates and time are
+    zero, for the declared signs and given values, taken without it: a spring of natural
+    length ``a`` from a wall to a mass at ``a + x`` along a line is ``a + x`` long, not
+    ``|a + x|``, as a textbook takes it (the formula holds while the spring is not squeezed
+    past zero length). An absolute value of unknown sign there stays.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse('''
+    ... constants a > 0, b, k
+    ... coordinates x
+    ... frame N
+    ... point O
+    ... point P = O + (a + x)*N.x
+    ... point Q = O + (b + x)*N.y
+    ... spring P, O: k, a
+    ... spring Q, O: k, a
+    ... ''')
+    >>> [spring_length(m, s) for s in m.loads]
+    [a + x(t), Abs(b + x(t))]
+    """
+    length = model.kinematics.magnitude(model.kinematics.pos(spring.first, spring.second))
+    rest = {**{c.function: 0 for c in model.coordinates}, t: 0}
+
+    def signed(argument):
+        at_rest = argument.subs(rest).subs(model.given_values)
+        if at_rest.is_positive:
+            return argument
+        return -argument if at_rest.is_negative else sp.Abs(argument)
+
+    def root_of_square(e) -> bool:                   # |u| as sqrt(u^2) or Abs(u)
+        inner = e.args[0] if isinstance(e, sp.Abs) else e.base.base if (
+            e.is_Pow and e.exp == sp.S.Half and e.base.is_Pow and e.base.exp == 2) else None
+        return isinstance(inner, sp.Add)
+    return length.replace(root_of_square, lambda e: signed(
+        e.args[0] if isinstance(e, sp.Abs) else e.base.base))
+
+
 def _spring_force(model: Model, spring: Spring) -> Vector:
     """The force on the spring's first point (the second gets the opposite)."""
-    k = model.kinematics
-    r = k.pos(spring.first, spring.second)
+    r = model.kinematics.pos(spring.first, spring.second)
     if spring.length == 0:
         return -spring.stiffness * r
-    length = k.magnitude(r)
-    return -spring.stiffness * (length - spring.length) / length * r
+    length = spring_length(model, spring)
+    direction = (r / length).applyfunc(sp.cancel)    # -(a + x)/(a + x) along a line is -1
+    return -spring.stiffness * (length - spring.length) * direction
 
 
 def _damper_force(model: Model, damper: Damper) -> Vector:
@@ -163,7 +204,7 @@ def potential_energy(model: Model) -> sp.Expr:
         elif isinstance(load, Spring):
             r = k.pos(load.first, load.second)
             stretch2 = (k.dot(r, r) if load.length == 0
-                        else (k.magnitude(r) - load.length) ** 2)
+                        else (spring_length(model, load) - load.length) ** 2)
             total += load.stiffness * stretch2 / 2
         elif isinstance(load, TorsionSpring):
             total += load.stiffness * (load.angle - load.neutral) ** 2 / 2

@@ -263,6 +263,42 @@ def test_spring_force_pulls_when_stretched_and_pushes_when_compressed():
     assert vanishes(model, force + reaction)
 
 
+CHAIN = """
+constants m > 0, k > 0, a > 0, b
+coordinates x1, x2
+frame N
+point O
+point P1 = O + (a + x1)*N.x
+point P2 = O + (2*a + x2)*N.x
+particle P1, mass m
+particle P2, mass m
+spring O, P1: k, a
+spring P1, P2: k, a
+"""
+
+
+@pytest.mark.parametrize("method", ["lagrange", "kane"])
+def test_a_spring_along_a_line_is_as_long_as_it_is_where_the_coordinates_are_zero(method):
+    """Two masses joined in a line by springs of natural length a: the textbook's
+    m x1'' = -k (2 x1 - x2), no |a + x1| nor sign(a + x1) (the springs are a long there)."""
+    x1, x2 = coordinate("x1"), coordinate("x2")
+    a_, k_, m_ = sp.symbols("a k m", real=True, positive=True)
+    eom = dynsym.derive(dynsym.parse(CHAIN + f"eom {method}\n")).eom
+    rows = sp.Matrix(eom.mass_matrix) * sp.Matrix([D(x1, 2), D(x2, 2)]) - sp.Matrix(eom.forcing)
+    expected = [m_ * D(x1, 2) + k_ * (2 * x1 - x2), m_ * D(x2, 2) + k_ * (x2 - x1)]
+    for row, want in zip(rows, expected):
+        assert not row.has(sp.Abs, sp.sign)
+        assert sp.expand(row - want) == 0
+
+
+def test_a_spring_of_unknown_sign_where_the_coordinates_are_zero_keeps_its_absolute_value():
+    from dynsym.kinetics.loads import spring_length
+    model = dynsym.parse(CHAIN.replace("(a + x1)", "(b + x1)"))
+    unsigned = spring_length(model, model.loads[0])
+    b_, x1 = sp.Symbol("b", real=True), coordinate("x1")
+    assert unsigned in (sp.sqrt((b_ + x1)**2), sp.Abs(b_ + x1))
+
+
 def test_spring_without_natural_length_is_linear_in_the_offset():
     model = _parse("frame N\nframe A = rotate(N, z, theta)\npoint O\n"
                    "point P = O + x*N.x + y*N.y\npoint Q = O + l*A.x\nparticle P, mass m\n"
