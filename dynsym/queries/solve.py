@@ -114,10 +114,28 @@ def dependent_values(model: Model, exprs, values: dict, unknowns=()) -> dict:
     return fixed if free & set(fixed) else {}
 
 
+def _real_root(difference) -> sp.Expr:
+    """``difference`` with its one square root of a quantity of unknown sign written as a
+    positive symbol: a real solution (a rate, a coordinate) that holds that root alone
+    needs the quantity nonnegative, so ``sqrt(g/(l cos(th0)))`` is positive where it is a
+    solution at all. With no such root, or several (two imaginary ones make a real
+    product), ``difference`` itself."""
+    roots = {p.base for p in difference.atoms(sp.Pow)
+             if p.exp in (sp.S.Half, -sp.S.Half) and not p.base.is_nonnegative}
+    if len(roots) != 1:
+        return difference
+    (quantity,) = roots
+    root = sp.Dummy("root", positive=True)
+    written = difference.xreplace({quantity ** sp.S.Half: root, quantity ** -sp.S.Half: 1 / root})
+    return written if written.is_real and not written.has(quantity) else difference
+
+
 def _decide(relation, span, text: str) -> bool:
     verdict = relation
     if verdict not in (sp.true, sp.false):
         verdict = relation.func(sp.simplify(relation.lhs - relation.rhs), 0)
+    if verdict not in (sp.true, sp.false):
+        verdict = relation.func(_real_root(sp.simplify(relation.lhs - relation.rhs)), 0)
     if verdict not in (sp.true, sp.false):
         _fail(span, f"cannot decide the condition '{text}' for a candidate solution",
               hint="give numeric values, or declare signs of constants (constants a > 0)")
@@ -172,12 +190,16 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
         missing = [u for u in unknowns if u not in branch
                    or branch[u].free_symbols & set(unknowns)]
         if missing:
-            names = ", ".join(text(back[u]) for u in missing)
+            names = ", ".join(text(back.get(u, u)) for u in missing)
             _fail(query.span, f"the equations do not determine {names}",
                   hint="add equations, or give more values at the instant")
         complete.append(branch)
     if not complete:
-        _fail(query.span, "the equations have no solution at this instant")
+        absent = [text(back.get(u, u)) for u in unknowns if not any(e.has(u) for e in frozen)]
+        _fail(query.span, "the equations have no solution at this instant" + (
+            f"; {', '.join(absent)} appear in none of them" if absent else ""),
+            hint="a load acts on a body (newton(B), euler(B, P)) at its mass centre or at a "
+                 "point fixed in the body's frame" if absent else None)
 
     decimals = split_decimals(model.given_values)[1]     # put in after simplification
     solutions = [tuple(at_instant(tidy(b[u].xreplace(back)), {}, decimals) for u in unknowns)

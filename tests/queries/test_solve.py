@@ -202,3 +202,44 @@ def test_a_decimal_given_value_is_put_in_after_solving():
                            "solve x' at I: 3*x'*r = 2*g*k*sin(a) + 5*k*r*cos(a)")
     (_, value), = solution.values
     assert text(value) == "k*(5*cos(a) + 19.62*sin(a)/r)/3"
+
+
+@pytest.mark.parametrize("sign", [1, -1])
+def test_a_root_of_a_quantity_of_unknown_sign_is_positive_where_it_is_a_solution(sign):
+    """A conical pendulum's rate, psi'^2 = g/(l cos(th0)): the hint's own 'where psi' > 0'
+    could not be decided, cos(th0) being of either sign; a real rate needs it positive."""
+    solution = solve_first("constants g > 0, l > 0, th0\ncoordinates x\nframe N\n"
+                           "instant I: t = 0\nsolve x' at I: l*cos(th0)*x'^2 = g where "
+                           f"x' {'>' if sign > 0 else '<'} 0")
+    g, l, th0 = constant("g", "positive"), constant("l", "positive"), constant("th0")
+    ((_, rate),) = solution.values
+    assert sp.simplify(rate - sign * sp.sqrt(g / (l * sp.cos(th0)))) == 0
+
+
+SLIDER = """
+constants F, G
+coordinates x, y
+frame N
+frame B = rotate(N, z, y)
+point O
+point P = O + x*N.x
+point Q = O + B.x
+particle P, mass 1
+body rod: frame B, center Q, mass 1, inertia 1, 1, 1
+instant I: x = 0, x' = 0, x'' = 1, y = 0, y' = 0, y'' = 0
+"""
+
+
+def test_a_constant_the_equations_do_not_determine_is_named():
+    """It raised a KeyError (the names were looked up among the frozen functions only)."""
+    with pytest.raises(SolveError, match="the equations do not determine G"):
+        solve_first(SLIDER + "force P: F*N.x + G*N.y\nsolve F, G at I: dot(newton(P), N.x) = 0")
+
+
+def test_unknowns_that_no_equation_holds_are_named_when_there_is_no_solution():
+    """A force at a point that is not fixed in the body is not the body's: the reactions
+    appear in none of newton(rod)'s components."""
+    with pytest.raises(SolveError, match="F, G appear in none of them") as info:
+        solve_first(SLIDER.replace("y'' = 0", "y'' = 1")
+                    + "force P: F*N.x + G*N.y\nsolve F, G at I: newton(rod) = 0")
+    assert "fixed in the body's frame" in str(info.value)
