@@ -9,7 +9,6 @@ of a bead on a turning parabola) and the ball's known motion (its centre circles
 
 from __future__ import annotations
 
-import functools
 from pathlib import Path
 
 import numpy as np
@@ -26,17 +25,11 @@ from sympy.physics.mechanics import (
 from dynsym.model.symbols import t
 
 from .answers import equal
-from .mechanics import agree, derived, kane
+from .mechanics import kane
+from .trials import Trial
 
-TRIAL = Path(__file__).with_name("trial")
-
-
-def _derived(name: str):
-    return derived(TRIAL / f"{name}.dyn")
-
-
-def _agree(name: str, reference, signed_constants=()):
-    agree(TRIAL / f"{name}.dyn", reference, signed_constants)
+TRIAL = Trial(Path(__file__).with_name("trial"))
+_derived, _agree = TRIAL.derived, TRIAL.agree
 
 
 def test_double_pendulum_of_bodies_agrees_with_sympy_mechanics():
@@ -124,18 +117,8 @@ def test_banked_curve_reactions_by_hand():
       "*cos(beta) = 0"), False),                   # right for Omega > 0 only
 ])
 def test_the_gyroscope_s_equation_is_checked(answer, correct):
-    from dynsym.check.answers import parse_answers
-    from dynsym.check.checker import check
-    report = check(_reference("gyro_on_turntable"),
-                   parse_answers(f'[answers]\nEOM_beta = "{answer}"\n'), isolate=False)
-    (verdict,) = [v for v in report.results if v.name == "EOM_beta"]
+    verdict = TRIAL.verdict("gyro_on_turntable", "EOM_beta", answer)
     assert verdict.correct is correct, verdict.feedback
-
-
-@functools.cache
-def _reference(name: str):
-    from dynsym.check.reference import reference
-    return reference(_derived(name)[0])
 
 
 def test_a_sleeping_top_is_steady_above_its_critical_spin():

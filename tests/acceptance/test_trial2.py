@@ -6,7 +6,6 @@ forms and eigenvalues worked by hand.
 
 from __future__ import annotations
 
-import functools
 from pathlib import Path
 
 import numpy as np
@@ -18,17 +17,11 @@ from sympy.physics.mechanics import (Particle, Point, ReferenceFrame, RigidBody,
 import dynsym
 from dynsym.model.symbols import derivative, t
 
-from .mechanics import agree, derived, kane, ours
+from .mechanics import kane, ours
+from .trials import Trial
 
-TRIAL = Path(__file__).with_name("trial2")
-
-
-def _derived(name: str):
-    return derived(TRIAL / f"{name}.dyn")
-
-
-def _agree(name: str, reference, signed_constants=()):
-    agree(TRIAL / f"{name}.dyn", reference, signed_constants)
+TRIAL = Trial(Path(__file__).with_name("trial2"))
+_derived, _agree = TRIAL.derived, TRIAL.agree
 
 
 def test_swinging_atwood_machine_agrees_with_sympy_mechanics():
@@ -265,12 +258,6 @@ def test_a_wheel_with_an_off_centre_mass_built_in_python():
     assert run.energy_drift < 1e-6
 
 
-@functools.cache
-def _reference(name: str):
-    from dynsym.check.reference import reference
-    return reference(_derived(name)[0])
-
-
 @pytest.mark.parametrize("name, answer, correct", [
     ("eom_1", "l1^2*(m1/3 + m2)*q1'' + l1*l2*m2*cos(q1 - q2)/2*q2'' + l1*l2*m2*sin(q1 - q2)"
               "*q2'^2/2 + g*l1*(m1/2 + m2)*sin(q1) = T1 - T2", True),
@@ -280,11 +267,7 @@ def _reference(name: str):
     ("M0", "[[l1^2*(m1/3 + m2), -l1*l2*m2/2], [-l1*l2*m2/2, l2^2*m2/3]]", False),
 ])
 def test_the_arm_s_answers_are_checked(name, answer, correct):
-    from dynsym.check.answers import parse_answers
-    from dynsym.check.checker import check
-    report = check(_reference("two_link_arm"), parse_answers(f'[answers]\n{name} = "{answer}"\n'),
-                   isolate=False)
-    (verdict,) = [v for v in report.results if v.name == name]
+    verdict = TRIAL.verdict("two_link_arm", name, answer)
     assert verdict.correct is correct, verdict.feedback
 
 

@@ -1,0 +1,45 @@
+"""The problem files of one trial folder (``trial/``, ``trial2/``, ``trial3/``), by name:
+derived once per session, compared with a sympy.physics.mechanics reference, and the
+checker's verdict on an answer to one of their results."""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+
+from .mechanics import agree, derived
+
+
+@functools.cache
+def _reference(path: Path):
+    from dynsym.check.reference import reference
+    return reference(derived(path)[0])
+
+
+@dataclass(frozen=True)
+class Trial:
+    """A folder of problem files, each named by its stem."""
+
+    folder: Path
+
+    def path(self, name: str) -> Path:
+        return self.folder / f"{name}.dyn"
+
+    def derived(self, name: str):
+        """The problem's model and its results (derived once per session)."""
+        return derived(self.path(name))
+
+    def agree(self, name: str, reference, signed_constants=()):
+        """The problem's equations and the reference's accelerations agree at random
+        signed states (:func:`tests.acceptance.mechanics.agree`)."""
+        agree(self.path(name), reference, signed_constants)
+
+    def verdict(self, name: str, result: str, answer: str):
+        """The checker's verdict on ``answer`` to the problem's result ``result``."""
+        from dynsym.check.answers import parse_answers
+        from dynsym.check.checker import check
+        answers = parse_answers(f'[answers]\n{result} = "{answer}"\n')
+        report = check(_reference(self.path(name)), answers, isolate=False)
+        (verdict,) = [v for v in report.results if v.name == result]
+        return verdict
