@@ -211,3 +211,80 @@ def test_collar_on_a_turning_rod_with_a_dashpot_by_hand():
     assert equal(push, 2 * m * Omega * r.diff(t))
     roots = (-c + sp.sqrt(c**2 + 4 * m**2 * Omega**2) * np.array([1, -1])) / (2 * m)
     assert [equal(a, b) for (a,) in results["lam"].matrix for b in roots].count(True) == 2
+
+
+def test_a_pendulum_on_a_cart_held_by_a_spring_built_in_python():
+    """The Python API: a sympy.physics.mechanics System (a cart M on a spring k, a bob m on
+    a rod l from the cart) through dynsym.from_sympy. By hand, about the rest position the
+    squared frequencies solve M l w^4 - (k l + (M + m) g) w^2 + k g = 0; the power balance
+    holds along the motion (the spring, a force in sympy, does work)."""
+    from sympy.physics.mechanics import System
+    import dynsym
+    x, th = dynamicsymbols("x theta")
+    M, m, l, k, g = sp.symbols("M m l k g", positive=True)
+    N = ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", [th, N.z])
+    O = Point("O")
+    O.set_vel(N, 0)
+    C = O.locatenew("C", x * N.x)
+    C.set_vel(N, x.diff(t) * N.x)
+    P = C.locatenew("P", -l * A.y)
+    P.v2pt_theory(C, N, A)
+    system = System(N, O)
+    system.add_coordinates(x, th)
+    u = dynamicsymbols("u_x u_theta")
+    system.add_speeds(*u)
+    system.add_kdes(x.diff(t) - u[0], th.diff(t) - u[1])
+    system.add_bodies(Particle("cart", C, M), Particle("bob", P, m))
+    system.apply_uniform_gravity(-g * N.y)
+    system.add_loads((C, -k * x * N.x))
+    model = dynsym.from_sympy(system)
+    numbers = {"M": 2.0, "m": 0.5, "l": 0.8, "k": 30.0, "g": 9.81}
+    from dynsym.eom.reduction import linear_model
+    rest = {c.function: 0 for c in model.coordinates}
+    rest.update({c.function.diff(t): 0 for c in model.coordinates})
+    values = {**rest, **{model.constant(n).symbol: v for n, v in numbers.items()}}
+    Mv, mv, lv, kv, gv = numbers.values()
+    by_hand = np.sort(np.roots([Mv * lv, -(kv * lv + (Mv + mv) * gv), kv * gv]))
+    eigen = linear_model(model, values).eigenvalues()
+    np.testing.assert_allclose(np.sort(np.abs(eigen.imag))[::2], np.sqrt(by_hand), rtol=1e-9)
+    np.testing.assert_allclose(eigen.real, 0, atol=1e-9)
+    run = model.simulate(3.0, numbers, {"x": 0.1, "theta": 0.4, "x'": 0.0, "theta'": 0.0},
+                         samples=1001)
+    assert run.balance.startswith("power"), run.balance    # the spring is a force in sympy
+    assert run.balance_error < 1e-6
+
+
+@pytest.mark.parametrize("name, result, answer, correct, feedback", [
+    ("bead_on_hoop", "EOM",
+     "m*R^2*theta'' + m*R*(g - R*Omega^2*cos(theta))*sin(theta) = 0", True, "correct"),
+    ("bead_on_hoop", "EOM", "theta'' = Omega^2*sin(2*theta)/2 - g/R*sin(theta)", True,
+     "correct"),                                              # another form, another factor
+    ("bead_on_hoop", "EOM",
+     "m*R^2*theta'' + m*R*(g + R*Omega^2*cos(theta))*sin(theta) = 0", False, "sign"),
+    ("bead_on_hoop", "lam", "[sqrt(Omega^2 - g/R), -sqrt(Omega^2 - g/R)]", True, "correct"),
+    ("bead_on_hoop", "lam", "[sqrt(Omega^2 - 2*g/R), -sqrt(Omega^2 - 2*g/R)]", False,
+     "wrong"),
+    ("bead_on_hoop", "lam_off", "[1j*sqrt(Omega^2 - g^2/(R^2*Omega^2)), "
+                                "-1j*sqrt(Omega^2 - g^2/(R^2*Omega^2))]", True, "correct"),
+    ("spring_chain", "eom_1", "m*x1'' + 2*k*x1 - k*x2 = 0", True, "correct"),  # the textbook's
+    ("spring_chain", "eom_1", "m*x1'' + 2*k*x1 + k*x2 = 0", False, "wrong"),
+    ("spring_chain", "p1", "2*sqrt(k/m)*sqrt(2 - sqrt(2))", False, "2 times"),
+    ("spring_chain", "K", "[[2*k, k, 0], [k, 2*k, k], [0, k, 2*k]]", False, "sign error"),
+    ("ladder", "wall", "3/4*m*g*sin(theta)*(3*cos(theta) - 2*cos(th0))", True, "correct"),
+    ("ladder", "floor", "m*g/2*(1 + 9*cos(theta)^2 - 6*cos(theta)*cos(th0))", False,
+     "2 times"),
+    ("ladder", "E", "2/3*m*l^2*theta'^2 + 2*m*g*l*cos(theta)", False, "constant factor"),
+])
+def test_a_student_s_answers_are_checked(name, result, answer, correct, feedback):
+    verdict = TRIAL.verdict(name, result, answer)
+    assert verdict.correct is correct, verdict.feedback
+    assert feedback in verdict.feedback
+
+
+def test_a_student_s_typo_is_reported_at_its_column():
+    from dynsym.errors import DynsymError
+    with pytest.raises(DynsymError) as info:
+        TRIAL.verdict("bead_on_hoop", "EOM", "theta'' = (Omega^2*cos(theta) - g/R)*sin(theta")
+    message = str(info.value)
+    assert "'(' is never closed" in message and "2:" in message and "^" in message
