@@ -130,7 +130,7 @@ def elimination(state: State, A):
     algebra = state.algebra
     independent, dependent = dependent_speeds(state, A)
     A_d, A_i = _columns(algebra, A, dependent), _columns(algebra, A, independent)
-    inverse = _constant_inverse(state, A_d)
+    inverse = _adjugate_inverse(state, A_d)
     return independent, dependent, -(A_d.LUsolve(A_i) if inverse is None else inverse * A_i)
 
 
@@ -138,13 +138,17 @@ def elimination(state: State, A):
 ADJUGATE_SIZE = 4
 
 
-def _constant_inverse(state: State, A_d):
-    """``adj(A_d) / det(A_d)`` when the determinant is a constant (the same at every state
-    and time: its value at the zero state and ``t = 0``, checked at random states), else
-    ``None``. Elimination divides by its pivots: the contact velocity of a ball on a turning
-    table, written in the table's axes, has the block ``[[cos, sin], [-sin, cos]]`` of the
-    table's angle, whose pivots put ``1/cos`` into every entry (removable singularities a
-    simplification of coordinates does not remove); its adjugate has none."""
+def _adjugate_inverse(state: State, A_d):
+    """``adj(A_d) / det(A_d)`` for a block of at most ``ADJUGATE_SIZE`` speeds, the
+    determinant written as its constant where it is one (the same at every state and time:
+    its value at the zero state and ``t = 0``, checked at random states); else ``None``.
+    Elimination divides by its pivots: the contact velocity of a ball on a turning table,
+    written in the table's axes, has the block ``[[cos, sin], [-sin, cos]]`` of the table's
+    angle, whose pivots put ``1/cos`` into every entry, and a crank-slider's rod angle
+    ``phi`` the block ``[[-L sin(phi), -1], [-L cos(phi), 0]]``, whose pivot puts
+    ``1/sin(phi)`` into its equations, so that a simulation cannot start from ``phi = 0``
+    (removable singularities a simplification of coordinates does not remove); the
+    adjugate has none, and the determinant is the block's one true singularity."""
     if not 0 < A_d.rows <= ADJUGATE_SIZE:
         return None
     algebra = state.algebra
@@ -152,7 +156,7 @@ def _constant_inverse(state: State, A_d):
     at_zero = {s: 0 for s in (*state.qs, *state.us, algebra.sympify(t))}
     constant = determinant.subs(at_zero)
     if not _constant(state, determinant, constant):
-        return None
+        constant = determinant
     adjugate = algebra.Matrix([[(-1) ** (i + j) * _minor(algebra, A_d, j, i).det()
                                 if A_d.rows > 1 else 1 for j in range(A_d.rows)]
                                for i in range(A_d.rows)])

@@ -48,21 +48,41 @@ def _event_callbacks(rhs: Rhs, events) -> list:
     return callbacks
 
 
+class _NotFinite(Exception):
+    """The right-hand side is not finite at ``(t, y)``."""
+
+
+def _finite(fun: Callable) -> Callable:
+    """``fun``, raising :class:`_NotFinite` where its value is not finite: solve_ivp's
+    error estimate is then NaN, which no step size passes or fails, and it shrinks its
+    step forever (a model with a singularity at its initial state ran without end)."""
+    def checked(t, y, p):
+        value = fun(t, y, p)
+        if not np.isfinite(value).all():
+            raise _NotFinite(t)
+        return value
+    return checked
+
+
 def _scipy(method: str) -> Callable:
     def run(rhs: Rhs, y0, p, t_out, settings: Settings, events, progress) -> Solution:
         from scipy.integrate import solve_ivp      # (imported only when used: 0.3 s)
 
-        fun = rhs.functions.rhs
+        fun = _finite(rhs.functions.rhs)
         if progress is not None:        # observes the times the solver evaluates at
             def fun(t, y, p, f=fun):
                 progress(t)
                 return f(t, y, p)
 
         extra = {"first_step": settings.first_step} if settings.first_step else {}
-        result = solve_ivp(fun, (t_out[0], t_out[-1]), np.asarray(y0, float),
-                           method=method, t_eval=t_out, args=(p,), rtol=settings.rtol,
-                           atol=settings.atol, max_step=settings.max_step,
-                           events=_event_callbacks(rhs, events) or None, **extra)
+        try:
+            result = solve_ivp(fun, (t_out[0], t_out[-1]), np.asarray(y0, float),
+                               method=method, t_eval=t_out, args=(p,), rtol=settings.rtol,
+                               atol=settings.atol, max_step=settings.max_step,
+                               events=_event_callbacks(rhs, events) or None, **extra)
+        except _NotFinite as stop:
+            return Solution(t_out[:1], np.asarray(y0, float)[None, :], (), False,
+                            f"{DOPRI_STATUS[-3]} (at t = {float(stop.args[0]):.6g})", 0, None)
         recorded = []
         for i, (times, states) in enumerate(zip(result.t_events or (), result.y_events or ())):
             recorded += [(i, float(tt), yy) for tt, yy in zip(times, states)]

@@ -288,3 +288,14 @@ def test_a_student_s_typo_is_reported_at_its_column():
         TRIAL.verdict("bead_on_hoop", "EOM", "theta'' = (Omega^2*cos(theta) - g/R)*sin(theta")
     message = str(info.value)
     assert "'(' is never closed" in message and "2:" in message and "^" in message
+
+
+def test_crank_slider_runs_from_its_dead_straight_rod():
+    """phi = 0 (the rod along the line) is an ordinary state: the elimination's pivot
+    put 1/sin(phi) into the equations and the simulation stopped at t = 0."""
+    model, results = TRIAL.derived("crank_slider")
+    assert not any(e.has(sp.sin(model.coordinates[1].function) ** -1)
+                   for e in results.eom.mass_matrix)
+    run = model.simulate(0.5, {"w": 1.0}, samples=11)
+    assert run.success, run.message
+    assert run.constraint_error < 1e-6

@@ -225,14 +225,22 @@ def test_a_block_of_constant_determinant_is_inverted_without_pivots(fast):
         assert same(state.back(mine), state.back(theirs))
 
 
-def test_a_block_whose_determinant_varies_is_solved_as_before():
-    from dynsym.eom.constraints import _constant_inverse
+def test_a_block_whose_determinant_varies_is_divided_by_it_alone():
+    """The adjugate over the determinant, not the pivots: a crank-slider's block
+    [[-L sin(phi), -1], [-L cos(phi), 0]] gave 1/sin(phi) (a removable singularity at
+    phi = 0, where a simulation then stopped at once), the determinant being -L cos(phi)."""
+    from dynsym.eom.constraints import _adjugate_inverse
 
     model = dynsym.parse(HEADER + "constraint x*x' + y' = 0\n")
     state = State.of(model)
     A, _ = velocity_form(model, state)
-    assert _constant_inverse(state, state.algebra.Matrix([[A[0, 0]]])) is None   # det = x
-    assert _constant_inverse(state, state.algebra.Matrix([[A[0, 1]]])) is not None   # det = 1
+    (entry,) = _adjugate_inverse(state, state.algebra.Matrix([[A[0, 0]]]))
+    assert sp.simplify(state.back(entry) * x - 1) == 0                   # det = x
+    phi = state.algebra.sympify(sp.Symbol("phi"))
+    block = state.algebra.Matrix([[-2 * sp.sin(phi), -1], [-2 * sp.cos(phi), 0]])
+    inverse = _adjugate_inverse(state, block)
+    assert all(not e.has(sp.sin(phi) ** -1) for e in inverse)
+    assert sp.simplify(sp.Matrix(inverse) * sp.Matrix(block) - sp.eye(2)) == sp.zeros(2, 2)
 
 
 def test_a_ball_on_a_turntable_circles_at_two_sevenths_of_its_rate():

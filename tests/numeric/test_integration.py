@@ -59,3 +59,18 @@ def test_unknown_method():
     f = make_rhs(OSCILLATOR, backend="lambdify")
     with pytest.raises(ModelError, match="unknown method 'euler'"):
         integrate(f, [1.0, 0.0], f.parameter_vector({"k": 1.0}), [0, 1], "euler")
+
+
+@pytest.mark.parametrize("method", ["RK45", "LSODA"])
+def test_a_state_that_is_no_longer_finite_ends_a_solve_ivp_run(method):
+    """A right-hand side that is NaN at the start: solve_ivp's error estimate is NaN and it
+    shrank its step without end (a crank-slider whose equations held 1/sin(phi), started
+    at phi = 0, ran for minutes); it ends at once, as the compiled stepper does."""
+    model = dynsym.parse("coordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+                         "particle P, mass 1\nforce P: sin(x)/x*N.x")
+    rhs = make_rhs(model, backend="lambdify")
+    solution = integrate(rhs, [0.0, 0.0], rhs.parameter_vector({}), [0.0, 1.0],
+                         method=method)
+    assert not solution.success
+    assert solution.message.startswith("the state is no longer finite")
+    assert list(solution.t) == [0.0]
