@@ -156,11 +156,25 @@ def _adjugate_inverse(state: State, A_d):
     at_zero = {s: 0 for s in (*state.qs, *state.us, algebra.sympify(t))}
     constant = determinant.subs(at_zero)
     if not _constant(state, determinant, constant):
-        constant = determinant
+        constant = _shortened(state, determinant)
     adjugate = algebra.Matrix([[(-1) ** (i + j) * _minor(algebra, A_d, j, i).det()
                                 if A_d.rows > 1 else 1 for j in range(A_d.rows)]
                                for i in range(A_d.rows)])
     return adjugate.applyfunc(lambda entry: entry / constant)
+
+
+#: A varying determinant of at most this many operations is trig-simplified.
+SIMPLIFIED_DETERMINANT_OPS = 200
+
+
+def _shortened(state: State, determinant):
+    """``determinant``, trig-simplified where it is small (a ball rolling in a bowl,
+    in Euler angles: ``sin(a)^2 + cos(a)^2`` and ``sin(psi)^2 + cos(psi)^2`` in it, which
+    every entry of the equations it divides would repeat)."""
+    model = state.back(determinant)
+    if sp.count_ops(model) > SIMPLIFIED_DETERMINANT_OPS:
+        return determinant
+    return state.convert(sp.trigsimp(model))
 
 
 def _minor(algebra, matrix, row: int, column: int):

@@ -299,3 +299,25 @@ def test_crank_slider_runs_from_its_dead_straight_rod():
     run = model.simulate(0.5, {"w": 1.0}, samples=11)
     assert run.success, run.message
     assert run.constraint_error < 1e-6
+
+
+def test_ball_rolling_in_a_bowl_agrees_with_sympy_mechanics():
+    """Nonholonomic, in Euler angles (b', c' dependent, as dynsym picks them): the ball's
+    point at the contact C = O - R B.z is at rest in N."""
+    psi, theta, a, b, c = dynamicsymbols("psi theta a b c")
+    m, r, R, g = sp.symbols("m r R g")
+    N = ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", [psi, N.z])
+    B = A.orientnew("B", "Axis", [theta, A.y])
+    D = ReferenceFrame("D")
+    D.orient_body_fixed(N, (a, b, c), "xyz")
+    O = Point("O")
+    O.set_vel(N, 0)
+    G = O.locatenew("G", -(R - r) * B.z)
+    G.set_vel(N, G.pos_from(O).dt(N))
+    C = G.locatenew("C", -r * B.z)
+    C.v2pt_theory(G, N, D)
+    ball = RigidBody("ball", G, D, m, (inertia(D, *[2 * m * r**2 / 5] * 3), G))
+    constraints = [C.vel(N).dot(B.x), C.vel(N).dot(B.y)]
+    TRIAL.agree("ball_in_bowl", kane([psi, theta, a, b, c], [ball], [(G, -m * g * N.z)], N,
+                                     dependent=[b, c], constraints=constraints))
