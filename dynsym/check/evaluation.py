@@ -100,7 +100,7 @@ def given(reading: Reading, target: Target, model: Model) -> tuple:
     """
     if reading.is_equation and target.kind != "equation":
         raise WrongShape(f"an equation was given; expected {target.description}")
-    ev = Evaluator(model, functions=FUNCTIONS, imaginary=True)
+    ev = Evaluator(model, functions=FUNCTIONS, imaginary=True, answer=True)
     left = _value(ev, resolved(reading.left, model), target)
     if reading.is_equation:
         right = _value(ev, resolved(reading.right, model), target)

@@ -78,13 +78,17 @@ class Evaluator:
         :data:`IMAGINARY_UNIT` as imaginary (answers, which may be printed complex
         results); in a problem file a literal is refused and ``I`` stays an unknown name
         (a typo for ``I1``).
+    answer : bool
+        The expression is a student's answer, who declares nothing: an unknown name is
+        hinted with the problem's constants and coordinates, not told to be declared.
     """
 
     def __init__(self, model: Model, *, compute: bool = True, local_frames=(),
                  limits: Limits = DEFAULT_LIMITS, declared_later=None, instants=None,
-                 functions=None, imaginary: bool = False):
+                 functions=None, imaginary: bool = False, answer: bool = False):
         self.model = model
         self.imaginary = imaginary
+        self.answer = answer
         self.functions = functions or {}
         self.instants = instants or {}
         self.compute = compute
@@ -189,6 +193,10 @@ class Evaluator:
         close = difflib.get_close_matches(name, known, n=1)
         if close:
             return f"did you mean '{close[0]}'?"
+        if self.answer:
+            names = [c.name for c in (*self.model.constants, *self.model.coordinates)]
+            return ("the problem's constants and coordinates are " + ", ".join(names)
+                    + " (a rate is x', a time derivative dt(f))") if names else None
         return "declare it first (constants, coordinates, functions, frame, point, vector)"
 
     def _check_declared(self, node: ex.Node, kinds: set) -> None:

@@ -47,6 +47,16 @@ def test_undeclared_names_are_errors():
         _given("q*N.x", "v_P")
 
 
+def test_an_unknown_name_in_an_answer_is_hinted_with_the_problem_s_names():
+    """A student declares nothing: 'declare it first (constants, ...)' was the hint."""
+    with pytest.raises(ModelError) as info:
+        _given("zzz*N.x", "v_P")
+    message = str(info.value)
+    assert "declare it first" not in message
+    names = [c.name for c in (*pendulum().model.constants, *pendulum().model.coordinates)]
+    assert "the problem's constants and coordinates are " + ", ".join(names) in message
+
+
 def test_latex_subscripts_find_the_declared_name():
     ref = pendulum()
     assert given(read(r"\mathrm{a} + l \sin{\theta}"), ref["x"], ref.model) == ref["x"].values
