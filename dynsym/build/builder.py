@@ -38,7 +38,7 @@ from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find,
                            GivenFunction, Instant, Model, NamedVector, Point, Solve, Speed)
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (broken_sign, constant, coordinate, derivative, diff_t, freeze,
-                             order_of, t, time_functions)
+                             order_of, t, time_functions, unsigned_products)
 from ..closedform.impact import Impact
 from ..dsl import syntax as sx
 from .dimensions import DimensionCheck, has_units, unit_system
@@ -427,7 +427,7 @@ class Builder:
         self._add(Gravity(self.evaluator().vector(st.vector), span=st.span))
 
     def _LoadDecl(self, st: sx.LoadDecl) -> None:
-        vector = self.evaluator().vector(st.vector)
+        vector = self.evaluator().vector(st.vector).applyfunc(unsigned_products)
         if st.kind == "force":
             point = self._point_name(st.target, "the force")
             reaction = self._point_name(st.reaction, "the reaction") if st.reaction else None

@@ -117,6 +117,38 @@ def on_reals(operation, expr, extra=()) -> sp.Expr:
 NON_ANALYTIC = (sp.Abs, sp.sign, sp.re, sp.im, sp.conjugate, sp.arg)
 
 
+def unsigned_products(expr) -> sp.Expr:
+    """``expr`` with each product ``|x| sign(x)`` written ``x`` (the functions of time
+    real): the same function, whose derivative at ``x = 0`` is 1, where the product rule
+    gives ``sign(0) = 0`` (a friction force ``mu |2 m W r'| sign(r')`` was linearized
+    without its damping ``2 mu m |W|``).
+
+    Examples
+    --------
+    >>> W, r = sp.Symbol("W", real=True), coordinate("r")
+    >>> unsigned_products(-sp.Abs(2*W*derivative(r, 1))*sp.sign(derivative(r, 1)))
+    -2*Abs(W)*Derivative(r(t), t)
+    """
+    expr = sp.sympify(expr)
+    if not expr.has(sp.sign):
+        return expr
+
+    def rule(product):
+        factors = []                                  # |a b| is |a| |b|
+        for f in product.args:
+            split = isinstance(f, sp.Abs) and f.args[0].is_Mul
+            factors += [sp.Abs(g) for g in f.args[0].args] if split else [f]
+        paired = [f for f in factors if isinstance(f, sp.sign) and sp.Abs(f.args[0]) in factors]
+        if not paired:
+            return product
+        for sign in paired:
+            factors.remove(sign)
+            factors.remove(sp.Abs(sign.args[0]))
+            factors.append(sign.args[0])
+        return sp.Mul(*factors)
+    return on_reals(lambda e: e.replace(lambda n: isinstance(n, sp.Mul), rule), expr)
+
+
 def diff_t(expr) -> sp.Expr:
     """The time derivative of ``expr``, its functions of time taken real: by the chain
     rule over real symbols (:func:`on_reals`) when a non-analytic function such as ``Abs``

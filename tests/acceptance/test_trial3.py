@@ -321,3 +321,17 @@ def test_ball_rolling_in_a_bowl_agrees_with_sympy_mechanics():
     constraints = [C.vel(N).dot(B.x), C.vel(N).dot(B.y)]
     TRIAL.agree("ball_in_bowl", kane([psi, theta, a, b, c], [ball], [(G, -m * g * N.z)], N,
                                      dependent=[b, c], constraints=constraints))
+
+
+def test_collar_with_coulomb_friction_keeps_its_damping_when_linearized():
+    """The friction mu |2 m Omega r'| sign(r') is 2 mu m |Omega| r': lambda = -mu |Omega|
+    +- |Omega| sqrt(1 + mu^2) (the product rule's sign(0) = 0 dropped the damping)."""
+    model, results = TRIAL.derived("rod_with_friction")
+    mu, Omega = model.constant("mu").symbol, model.constant("Omega").symbol
+    expected = [-mu * sp.Abs(Omega) + s * sp.Abs(Omega) * sp.sqrt(1 + mu**2) for s in (1, -1)]
+    assert [equal(a, b) for (a,) in results["lam"].matrix for b in expected].count(True) == 2
+    for mu_, Omega_ in ((0.3, 2.0), (0.5, -1.5)):
+        eigen = _linear("rod_with_friction", "start", m=1.0, mu=mu_, Omega=Omega_).eigenvalues()
+        root = abs(Omega_) * np.sqrt(1 + mu_**2)
+        np.testing.assert_allclose(np.sort(eigen.real),
+                                   -mu_ * abs(Omega_) + np.array([-root, root]), rtol=1e-9)
