@@ -150,14 +150,15 @@ class Program:
         """The program of ``model`` (equations by its ``eom`` method, else Kane's).
 
         The constants the equations use without a value become the program's
-        :attr:`arguments`.
+        :attr:`arguments`; one they do not use (a reaction solved for at an instant, a
+        rate an instant gives) needs no value, as in ``dynsym simulate``, and is stored
+        as 0.
 
         Raises
         ------
         ModelError
-            Listing parameters the equations do not use, initial values or prescribed
-            functions without a value, and arguments the initial state needs (it is
-            computed here).
+            Listing initial values or prescribed functions without a value, and
+            arguments the initial state needs (it is computed here).
         """
         system = OdeSystem.of(model, derive_eom(model), functions)
         values = {**system.defaults, **resolve_parameters(params or {}, system.defaults)}
@@ -165,13 +166,14 @@ class Program:
         used = _symbols(list(system.rates) + list(system.mass_matrix) + list(system.forcing))
         arguments = tuple(i for i, (name, symbol) in enumerate(zip(names, system.parameters))
                           if name not in values and symbol in used)
+        unused = {n: 0.0 for n, symbol in zip(names, system.parameters) if symbol not in used}
         problems = parameter_problems(model, [n for i, n in enumerate(names)
-                                              if i not in arguments], values) \
+                                              if i not in arguments], {**unused, **values}) \
             + initial_problems(system, initial) \
             + _initial_arguments(model, system, [names[i] for i in arguments])
         if problems:                      # every missing value at once, each at its line
             raise ModelError(problems)
-        p = tuple(float(values.get(name, "nan")) for name in names)
+        p = tuple(float(values.get(name, unused.get(name, "nan"))) for name in names)
         y0 = initial_state(system, initial, {n: v for n, v in zip(names, p) if n in values})
         return Program(system, p, tuple(float(v) for v in y0),
                        source_name=model.source_name,

@@ -26,10 +26,12 @@ def test_values_come_from_the_model_and_the_overrides():
     assert "Parameters p = [m1, m2, l1, l2, g, c]" in program.header[2]
 
 
-def test_a_parameter_without_a_value_is_named():
-    with pytest.raises(ModelError) as info:
-        Program.of(dynsym.parse(DOUBLE_PENDULUM))
-    assert "the parameters c have no values" in info.value.diagnostics[0].message
+def test_a_constant_the_equations_do_not_use_needs_no_value():
+    """The damper along the rigid link does nothing: c is in no equation. As dynsym
+    simulate, the program needs no value for it (a crank-slider's rate given at an
+    instant, a reaction solved for: --set w=1 was demanded) and is not its argument."""
+    program = Program.of(dynsym.parse(DOUBLE_PENDULUM))
+    assert program.argument_names == () and program.parameters[-1] == 0.0
 
 
 def test_an_initial_state_without_a_value_is_named():

@@ -44,6 +44,8 @@ def test_the_command_writes_the_source(tmp_path, capsys):
 
 def test_the_command_lists_missing_values(tmp_path, capsys):
     problem = tmp_path / "pendulum.dyn"
-    problem.write_text(DOUBLE_PENDULUM, encoding="utf-8")
+    problem.write_text(DOUBLE_PENDULUM.replace(", q2' = 0", ""),
+                       encoding="utf-8")
     assert main(["code", str(problem), "--lang", "c"]) == 2
-    assert "the parameters c have no values" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "q2'" in err and "pendulum.dyn:" in err
