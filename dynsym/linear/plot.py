@@ -39,19 +39,27 @@ def vertical_limit(eigen) -> float:
 
 
 def plot_sweep(sweep, path, title: str | None = None, limit: float | None = None) -> Path:
-    """Write the figure to ``path`` (PNG, or any format matplotlib knows by the suffix;
-    ``-``: a PNG on standard output).
+    """Write the figure (:func:`sweep_figure`) to ``path`` (PNG, or any format
+    matplotlib knows by the suffix; ``-``: a PNG on standard output)."""
+    figure = sweep_figure(sweep, title, limit)
+    figure.savefig(binary_target(path), format="png" if is_stdio(path) else None)
+    return Path(path)
+
+
+def sweep_figure(sweep, title: str | None = None, limit: float | None = None):
+    """The eigenvalues against the swept constant, as a matplotlib ``Figure``.
 
     Real parts are drawn as dots, the imaginary parts (plotted where nonzero) as a lighter
     line of dots; the stable ranges are shaded, the values where the instant is no
     equilibrium hatched in gray, and the crossings marked. ``limit`` clips
     the vertical axis to ``[-limit, limit]``; by default every part fits
-    (:func:`vertical_limit`).
+    (:func:`vertical_limit`). The legend sits below the axes, where it hides no point
+    (in the upper right corner it hid a bead on a hoop's largest eigenvalues).
     """
     limit = vertical_limit(sweep.eigenvalues) if limit is None else limit
     from matplotlib.figure import Figure       # no pyplot: no global backend state
 
-    figure = Figure(figsize=(7, 5), dpi=120)
+    figure = Figure(figsize=(7, 5), dpi=120, layout="constrained")
     axes = figure.subplots()
     values = np.asarray(sweep.values)
     eigen = np.asarray(sweep.eigenvalues)
@@ -80,6 +88,5 @@ def plot_sweep(sweep, path, title: str | None = None, limit: float | None = None
     axes.set_ylabel("eigenvalues")
     axes.set_title(title or f"eigenvalues against {sweep.parameter} "
                             f"(states {', '.join(sweep.states)})", fontsize=9)
-    axes.legend(loc="upper right", fontsize=8)
-    figure.savefig(binary_target(path), format="png" if is_stdio(path) else None)
-    return Path(path)
+    figure.legend(loc="outside lower center", ncols=4, fontsize=8)
+    return figure

@@ -32,3 +32,16 @@ def test_the_vertical_axis_holds_every_eigenvalue():
     eigen = np.array([[49 + 0j, -49 + 0j], [0.5 + 33j, 0.5 - 33j], [np.nan, 1]])
     assert 49 < vertical_limit(eigen) < 55
     assert vertical_limit(np.zeros((3, 2), complex)) == 1.0
+
+
+def test_the_legend_hides_no_point():
+    """Below the axes: in their upper right corner it hid the largest eigenvalues."""
+    from dynsym.linear.plot import sweep_figure
+    values = np.linspace(0, 5, 11)
+    eigen = np.array([[np.sqrt(complex(v * v - 9.81)), -np.sqrt(complex(v * v - 9.81))]
+                      for v in values])
+    figure = sweep_figure(Sweep(sp.Symbol("Omega"), values, eigen, ("x", "x'"), ()))
+    figure.canvas.draw()
+    (legend,) = figure.legends
+    (axes,) = figure.axes
+    assert legend.get_window_extent().y1 <= axes.get_window_extent().y0
