@@ -53,7 +53,10 @@ def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
                        & set(accelerations))
 
     def rhs(time, y, p):
-        rates, mass, forcing = parts(time, y, p)
+        try:
+            rates, mass, forcing = parts(time, y, p)
+        except (ValueError, ArithmeticError):     # math.sqrt(-1): no longer finite
+            return np.full(2 * n, np.nan)
         out = np.empty(2 * n)
         out[:n] = rates
         out[n:] = np.linalg.solve(np.array(mass, dtype=float),

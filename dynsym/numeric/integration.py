@@ -75,14 +75,26 @@ def _scipy(method: str) -> Callable:
                 return f(t, y, p)
 
         extra = {"first_step": settings.first_step} if settings.first_step else {}
+
+        def solved(times):
+            return solve_ivp(fun, (times[0], times[-1]), np.asarray(y0, float),
+                             method=method, t_eval=times, args=(p,), rtol=settings.rtol,
+                             atol=settings.atol, max_step=settings.max_step,
+                             events=_event_callbacks(rhs, events) or None, **extra)
         try:
-            result = solve_ivp(fun, (t_out[0], t_out[-1]), np.asarray(y0, float),
-                               method=method, t_eval=t_out, args=(p,), rtol=settings.rtol,
-                               atol=settings.atol, max_step=settings.max_step,
-                               events=_event_callbacks(rhs, events) or None, **extra)
-        except _NotFinite as stop:
-            return Solution(t_out[:1], np.asarray(y0, float)[None, :], (), False,
-                            f"{DOPRI_STATUS[-3]} (at t = {float(stop.args[0]):.6g})", 0, None)
+            result = solved(t_out)
+        except _NotFinite as stop:     # the outputs before it, by a run that ends there
+            message = f"{DOPRI_STATUS[-3]} (at t = {float(stop.args[0]):.6g})"
+            before = t_out[t_out < stop.args[0]]
+            try:
+                reached = solved(before) if len(before) > 1 else None
+            except _NotFinite:
+                reached = None
+            if reached is None or reached.status < 0:
+                return Solution(t_out[:1], np.asarray(y0, float)[None, :], (), False, message,
+                                0, None)
+            return Solution(reached.t, reached.y.T, (), False, message, int(reached.nfev),
+                            None)
         recorded = []
         for i, (times, states) in enumerate(zip(result.t_events or (), result.y_events or ())):
             recorded += [(i, float(tt), yy) for tt, yy in zip(times, states)]

@@ -74,3 +74,17 @@ def test_a_state_that_is_no_longer_finite_ends_a_solve_ivp_run(method):
     assert not solution.success
     assert solution.message.startswith("the state is no longer finite")
     assert list(solution.t) == [0.0]
+
+
+def test_the_outputs_before_the_state_stops_being_finite_are_kept():
+    """x'' = 1 + sqrt(1 - x) from rest: past x = 1 (t near 1.1) the root is not real;
+    math.sqrt raised its ValueError through the command (a traceback). The outputs before
+    it are returned."""
+    model = dynsym.parse("coordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+                         "particle P, mass 1\nforce P: (1 + sqrt(1 - x))*N.x")
+    rhs = make_rhs(model, backend="lambdify")
+    times = np.linspace(0.0, 2.0, 201)
+    solution = integrate(rhs, [0.0, 0.0], rhs.parameter_vector({}), times, method="RK45")
+    assert not solution.success and "no longer finite" in solution.message
+    assert 50 < len(solution.t) < len(times)
+    assert np.all(np.isfinite(solution.y)) and solution.y[-1, 0] <= 1
