@@ -15,6 +15,7 @@ import sympy as sp
 from sympy.physics.mechanics import (Particle, Point, ReferenceFrame, RigidBody,
                                      dynamicsymbols, inertia)
 
+import dynsym
 from dynsym.model.symbols import t
 
 from .answers import equal
@@ -219,7 +220,6 @@ def test_a_pendulum_on_a_cart_held_by_a_spring_built_in_python():
     squared frequencies solve M l w^4 - (k l + (M + m) g) w^2 + k g = 0; the power balance
     holds along the motion (the spring, a force in sympy, does work)."""
     from sympy.physics.mechanics import System
-    import dynsym
     x, th = dynamicsymbols("x theta")
     M, m, l, k, g = sp.symbols("M m l k g", positive=True)
     N = ReferenceFrame("N")
@@ -240,12 +240,12 @@ def test_a_pendulum_on_a_cart_held_by_a_spring_built_in_python():
     system.add_loads((C, -k * x * N.x))
     model = dynsym.from_sympy(system)
     numbers = {"M": 2.0, "m": 0.5, "l": 0.8, "k": 30.0, "g": 9.81}
-    from dynsym.eom.reduction import linear_model
     rest = {c.function: 0 for c in model.coordinates}
     rest.update({c.function.diff(t): 0 for c in model.coordinates})
     values = {**rest, **{model.constant(n).symbol: v for n, v in numbers.items()}}
     Mv, mv, lv, kv, gv = numbers.values()
     by_hand = np.sort(np.roots([Mv * lv, -(kv * lv + (Mv + mv) * gv), kv * gv]))
+    from dynsym.eom.reduction import linear_model
     eigen = linear_model(model, values).eigenvalues()
     np.testing.assert_allclose(np.sort(np.abs(eigen.imag))[::2], np.sqrt(by_hand), rtol=1e-9)
     np.testing.assert_allclose(eigen.real, 0, atol=1e-9)
