@@ -23,6 +23,10 @@ times each, and the medians are shown, with ``ratio`` = peer CPU / dynsym CPU.
     the same with ``eom lagrange`` on the 3-body chain, against ``LagrangesMethod``. ``ops`` is
     ``count_ops`` of mass matrix + forcing of each output, read back from what the
     process printed (not timed).
+``derive problems``
+    ``dynsym derive FILE`` (text, default flags) on every file under ``problems/``, one
+    process each: ``cpu``/``wall`` are the totals over the files, and the slowest file is
+    printed below the row (the issue's bound: none over 10 CPU seconds); no peer.
 ``latex`` / ``check``
     ``dynsym latex`` and ``dynsym check`` (the answers: the equations of motion as
     ``dynsym derive`` prints them) on the 8-link pendulum; no peer.
@@ -58,6 +62,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from eom_derivation import DSL, constant_names, sympy_system  # noqa: E402
 
 T_END = 100.0
+PROBLEMS = Path(__file__).resolve().parent.parent / "problems"
 RTOL, ATOL = 1e-6, 1e-8
 
 
@@ -127,15 +132,17 @@ _ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
 _CWD = tempfile.gettempdir()
 
 
-def run(argv: list[str], env: dict | None = None) -> tuple[float, float, str]:
-    """``(cpu, wall, stdout)`` of one child process."""
+def run(argv: list[str], env: dict | None = None,
+        check: bool = True) -> tuple[float, float, str]:
+    """``(cpu, wall, stdout)`` of one child process (``check``: that it succeeded; a
+    problem file may rightly exit 2, as the bicycle, which asks nothing to derive)."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     done = subprocess.run(argv, capture_output=True, text=True, env={**_ENV, **(env or {})},
                           cwd=_CWD)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if done.returncode != 0:
+    if check and done.returncode != 0:
         raise RuntimeError(f"{' '.join(argv)} failed:\n{done.stderr[-2000:]}")
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return cpu, wall, done.stdout
@@ -210,6 +217,18 @@ class Bench:
         self.row(f"derive {problem}-{n}" + ("" if method == "kane" else f" {method}"),
                  lambda: run(self.dynsym("derive", path, "--format", "json")),
                  lambda: run(self.peer("derive", problem, n, method)), counted=True)
+
+    def problems(self) -> None:
+        files = sorted(PROBLEMS.rglob("*.dyn"))
+        slowest = []
+
+        def everyone():
+            runs = [(run(self.dynsym("derive", f), check=False), f) for f in files]
+            slowest.append(max((r[0], f.relative_to(PROBLEMS.parent)) for r, f in runs))
+            return (sum(r[0] for r, _ in runs), sum(r[1] for r, _ in runs), "")
+        self.row(f"derive problems ({len(files)})", everyone)
+        cpu, name = max(slowest)
+        print(f"  slowest: {name}, {cpu:.2f} cpu s", flush=True)
 
     def latex_and_check(self, n: int) -> None:
         path = self.model("pendulum", n)
@@ -292,6 +311,8 @@ def main(argv=None) -> int:
                 bench.derive("chain", 5)
                 bench.derive("relchain", 4)
                 bench.derive("chain", 3, "lagrange")
+        if args.only in (None, "derive") and not args.quick:
+            bench.problems()
         if args.only in (None, "latex"):
             bench.latex_and_check(8)
         if args.only in (None, "simulate"):
