@@ -93,8 +93,38 @@ def _signs_and_numbers(expr):
     (:func:`_decimal_into_root`), then ``expr`` itself (the first of equally short forms is
     taken)."""
     yield expr.replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \
-        .replace(lambda e: isinstance(e, sp.Mul), _decimal_into_root)
+        .replace(lambda e: isinstance(e, sp.Mul), _decimal_into_root) \
+        .replace(_is_root_of_product, _roots_of_squares)
     yield expr
+
+
+def _is_root_of_product(expr) -> bool:
+    return expr.is_Pow and isinstance(expr.base, sp.Mul) and expr.exp.is_Rational \
+        and not expr.exp.is_Integer
+
+
+def _roots_of_squares(power: sp.Pow) -> sp.Expr:
+    """``power``, a root of a product, with each even power of a real factor taken out
+    as a power of its absolute value: ``sqrt(1/(x^2 y^2))`` is ``1/(|x| |y|)``,
+    ``sqrt(x^2 z)`` is ``|x| sqrt(z)`` (``(a z)^r = a^r z^r`` for ``a > 0``, any ``z``); an
+    absolute value that the assumptions fix drops (``|x| = x`` for a positive ``x``).
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y", real=True)
+    >>> _roots_of_squares(sp.sqrt(1/(x**2*sp.cos(y)**2)))
+    1/(Abs(x)*Abs(cos(y)))
+    """
+    outside, inside = [], []
+    for factor in sp.Mul.make_args(power.base):
+        base, exp = factor.as_base_exp()
+        if exp.is_Integer and exp % 2 == 0 and base.is_extended_real:
+            outside.append(sp.Abs(base) ** (exp * power.exp))
+        else:
+            inside.append(factor)
+    if not outside:
+        return power
+    return sp.Mul(*outside) * sp.Mul(*inside) ** power.exp
 
 
 def _decimal_into_root(product: sp.Mul) -> sp.Expr:

@@ -222,6 +222,9 @@ class TextPrinter(ImaginaryJ, Remembered, TermOrder, StrPrinter):
 
     _print_ImmutableDenseMatrix = _print_MutableDenseMatrix = _print_MatrixBase
 
+    def _print_Abs(self, expr):
+        return f"abs({self._print(expr.args[0])})"          # the DSL's name reads back
+
     def _print_Heaviside(self, expr):
         return f"unit_step({self._print(expr.args[0])})"      # the DSL's names read back
 

@@ -27,6 +27,28 @@ def _derived(name: str):
     return derived(TRIAL / f"{name}.dyn")
 
 
+def _printed(name: str, label: str) -> tuple[str, sp.Expr]:
+    """The text report's line for the find or solved unknown ``label`` of a trial file,
+    and that line as the checker reads an answer (its value at the result's instant)."""
+    import re
+
+    from dynsym.check.evaluation import given
+    from dynsym.check.reading import read
+    from dynsym.check.reference import reference
+    from dynsym.output.formats import FORMATS
+    model, results = _derived(name)
+    out = FORMATS["text"](results)
+    found = re.search(rf"^\[\d+\] {re.escape(label)} = .*\n    = (.*)$", out, re.M) \
+        or re.search(rf"^    {re.escape(label)} = (.*?)(   \(≈.*)?$", out, re.M)
+    shown = found.group(1)
+    ref = reference(model, results)
+    target = ref[label] if label in {t.name for t in ref.targets} else None
+    if target is None:
+        return shown, None
+    (back,) = given(read(shown), target, ref.model)
+    return shown, back
+
+
 def _agree(name: str, reference, signed_constants=()):
     agree(TRIAL / f"{name}.dyn", reference, signed_constants)
 
@@ -151,6 +173,17 @@ def test_torque_free_steady_precession_by_hand():
     ((_, rate),) = results.solutions[0].values
     assert equal(rate, C * n / ((A - C) * sp.cos(th0)))
     assert equal(results["H"].value, A * sp.Abs(C * n / ((A - C) * sp.cos(th0))))
+
+
+def test_a_root_of_squares_prints_as_absolute_values():
+    """H printed ``A*C*n*sqrt(1/((A - C)^2*cos(th0)^2))``: the root of a product's even
+    powers of real factors is their absolute values' (A, C, n > 0 fix no other sign), and
+    the printed line reads back to A |psi'|."""
+    from .answers import equal
+    shown, back = _printed("torque_free_top", "H")
+    assert shown == "A*C*n/(abs(A - C)*abs(cos(th0)))"
+    A, C, n, th0 = sp.symbols("A C n th0")
+    assert equal(back, A * sp.Abs(C * n / ((A - C) * sp.cos(th0))))
 
 
 def test_pendulum_of_prescribed_length_by_hand():
