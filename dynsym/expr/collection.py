@@ -25,7 +25,7 @@ import sympy as sp
 
 from .budget import within_budget
 from .common_denominator import over_common_denominator
-from .factoring import expression, factored
+from .factoring import expression, factored, factored_sums
 from .forms import forms, merged
 from .fourier import Fourier
 from ..model.symbols import freeze
@@ -120,8 +120,13 @@ LONGER = 1.25
 
 
 def _no_longer(found, derived, fourier: Fourier):
-    """``found``, or ``derived`` where ``found`` is more than :data:`LONGER` times as long."""
-    return derived if fourier.size(found) > LONGER * fourier.size(derived) else found
+    """``found``, or ``derived`` where ``found`` is more than :data:`LONGER` times as long
+    (with the common factors of its sums pulled out where that is shorter,
+    :func:`~dynsym.expr.factoring.factored_sums`)."""
+    if fourier.size(found) <= LONGER * fourier.size(derived):
+        return found
+    pulled = factored_sums(derived)
+    return pulled if fourier.size(pulled) < fourier.size(derived) else derived
 
 
 def _radicands(expr, varying, fourier: Fourier, done: dict):

@@ -102,3 +102,26 @@ def factored(terms: list):
         return se.Add(*terms)
     inverse = _ONE / common        # (dividing each term by common would invert it each time)
     return common * se.Add(*[t * inverse for t in terms])
+
+
+def factored_sums(expr, done: dict | None = None):
+    """``expr`` (symengine) with every sum in it through :func:`factored`, inside out
+    (each distinct subtree once: ``done``): the common factors of a product form as
+    derived come out, ``Omega*Re*cos(lat) + Omega*l*cos(lat)`` is
+    ``Omega*(Re + l)*cos(lat)``.
+
+    Examples
+    --------
+    >>> W, R, l, x, m = se.symbols("Omega Re l x m")
+    >>> factored_sums(m*(W*R*se.cos(x) + W*l*se.cos(x))*(2*x + 4)) == \\
+    ...     2*W*m*(R + l)*(x + 2)*se.cos(x)
+    True
+    """
+    done = {} if done is None else done
+    if not expr.args:
+        return expr
+    found = done.get(expr)
+    if found is None:
+        args = [factored_sums(a, done) for a in expr.args]
+        found = done[expr] = factored(args) if expr.is_Add else expr.func(*args)
+    return found

@@ -18,6 +18,7 @@ import json
 
 import sympy as sp
 
+from ..expr.decimals import numeric_functions
 from .derivation import derivation_text, step_lines
 from .printing import terminating_decimal, text
 from .result_latex import results_block
@@ -25,8 +26,9 @@ from .result_latex import results_block
 
 def _approx(expr) -> str:
     """`` (≈ 6.4545)`` for an exact number that does not print as an integer or decimal."""
-    expr = sp.sympify(expr)
-    if not (expr.is_number and expr.is_finite and expr.is_real) or expr.is_Integer:
+    expr = numeric_functions(sp.sympify(expr))
+    if not (expr.is_number and expr.is_finite and expr.is_real) or expr.is_Integer \
+            or expr.is_Float:
         return ""
     if expr.is_Rational and terminating_decimal(expr):
         return ""

@@ -31,7 +31,7 @@ from sympy.printing.latex import LatexPrinter, greek_letters_set, other_symbols,
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
-from ..expr.decimals import terminating_decimal
+from ..expr.decimals import numeric_functions, terminating_decimal
 from ..model.symbols import is_time_function, order_of
 
 
@@ -141,6 +141,16 @@ class ImaginaryJ:
         return super()._print_Mul(expr)
 
 
+class NumericFunctions:
+    """A printer mixin: a function of a pure number holding a decimal prints as its value
+    (:func:`~dynsym.expr.decimals.numeric_functions`; ``cos(0.513948941644)`` at a decimal
+    coordinate is ``0.870809924355``), which then joins the number it multiplies. The JSON
+    (:class:`SympyText`) keeps the exact form."""
+
+    def doprint(self, expr):
+        return super().doprint(numeric_functions(expr))
+
+
 class SympyText(ImaginaryJ, Remembered, TermOrder, StrPrinter):
     """sympy's ``str`` (what the JSON output holds), faster on large sums; the imaginary
     unit ``1j`` (:class:`ImaginaryJ`)."""
@@ -182,7 +192,7 @@ def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
     return ("-" if coeff < 0 else "") + f"sqrt({decimal})", rest / roots[0]
 
 
-class TextPrinter(ImaginaryJ, Remembered, TermOrder, StrPrinter):
+class TextPrinter(NumericFunctions, ImaginaryJ, Remembered, TermOrder, StrPrinter):
     """``str`` with coordinates as names, rates with primes, ``^`` for powers and the
     imaginary unit ``1j`` (:class:`ImaginaryJ`)."""
 
@@ -279,7 +289,7 @@ def latex_word(word: str) -> str:
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 
-class DotLatexPrinter(Remembered, TermOrder, LatexPrinter):
+class DotLatexPrinter(NumericFunctions, Remembered, TermOrder, LatexPrinter):
     """LaTeX with dot notation for time derivatives of coordinates; the imaginary unit
     upright, ``\\mathrm{i}`` (an italic ``i`` is a name), which reads back as ``I``."""
 

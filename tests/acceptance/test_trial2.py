@@ -7,6 +7,7 @@ forms and eigenvalues worked by hand.
 from __future__ import annotations
 
 import functools
+import re
 from pathlib import Path
 
 import numpy as np
@@ -29,9 +30,8 @@ def _derived(name: str):
 
 def _printed(name: str, label: str) -> tuple[str, sp.Expr]:
     """The text report's line for the find or solved unknown ``label`` of a trial file,
-    and that line as the checker reads an answer (its value at the result's instant)."""
-    import re
-
+    and that line read back: a find's as the checker reads an answer (its value at the
+    result's instant), a solved unknown's by sympify."""
     from dynsym.check.evaluation import given
     from dynsym.check.reading import read
     from dynsym.check.reference import reference
@@ -42,10 +42,9 @@ def _printed(name: str, label: str) -> tuple[str, sp.Expr]:
         or re.search(rf"^    {re.escape(label)} = (.*?)(   \(≈.*)?$", out, re.M)
     shown = found.group(1)
     ref = reference(model, results)
-    target = ref[label] if label in {t.name for t in ref.targets} else None
-    if target is None:
-        return shown, None
-    (back,) = given(read(shown), target, ref.model)
+    if label not in {t.name for t in ref.targets}:          # a solved unknown
+        return shown, sp.sympify(shown.replace("^", "**"))
+    (back,) = given(read(shown), ref[label], ref.model)
     return shown, back
 
 
@@ -90,6 +89,29 @@ def _linear(name: str, instant: str, **given):
     values = {**dict(model.instant(instant).values),
               **{model.constant(k).symbol: v for k, v in given.items()}}
     return linear_model(model, values)
+
+
+def _printed_equations(name: str) -> list[str]:
+    """The text report's equations of motion of a trial file, each checked: read back as
+    the checker reads an answer, it equals the same row derived without simplification,
+    at random signed states."""
+    from dynsym.output.formats import FORMATS
+
+    from ..output import printed
+    model, results = _derived(name)
+    rows = [equation for _, equation in printed.text_rows(FORMATS["text"](results))]
+    raw = dynsym.derive(model, simplify=False).eom.rows()
+    states = printed.states(model)
+    for i, row in enumerate(printed.read_back(model, results, rows)):
+        assert printed.agree(row, raw[i], states), f"eom_{i + 1}"
+    return rows
+
+
+def test_common_factors_of_a_sum_in_an_equation_as_derived_come_out():
+    """The Foucault pendulum's eom_2, kept as derived (its collected form is longer),
+    held ``(Omega*Re*cos(lat) + Omega*l*cos(lat))``: every sum's common factors come out."""
+    eom_2 = _printed_equations("foucault")[1]
+    assert "Omega*Re*cos(lat)" not in eom_2 and "Omega^2*(Re + l)" in eom_2, eom_2
 
 
 def test_foucault_pendulum_splits_its_frequency_by_twice_the_vertical_rate():
@@ -326,6 +348,18 @@ def test_chain_sliding_off_a_table_by_hand():
     _, results = _derived("chain_off_table")
     x0, g, L = sp.symbols("x0 g L")
     assert equal(results["X"].value, x0 * sp.cosh(sp.sqrt(g / L) * t))
+
+
+def test_a_function_of_decimals_prints_as_a_number():
+    """The four-bar's holding torque printed 9.81*cos(0.513948941644)*cos(1.70034849394)/
+    sin(1.186399552296): a function of a decimal is a number, to the digits of its
+    argument (13 here), and the product of them one number, which reads back to the exact
+    value within those digits."""
+    shown, back = _printed("four_bar", "T")
+    assert re.fullmatch(r"-1\.\d{12}", shown), shown
+    _, results = _derived("four_bar")
+    ((_, torque),) = results.solutions[0].values
+    assert float(back) == pytest.approx(float(torque), rel=1e-12)
 
 
 def test_four_bar_holding_torque_by_virtual_work():

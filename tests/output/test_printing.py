@@ -191,3 +191,21 @@ def test_the_root_of_a_given_decimal_prints_as_one_root():
     assert abs(float((back - frequency).subs(l, 1.7))) < 1e-12
     assert text(sp.sqrt(2) / 2) == "sqrt(2)/2"
     assert text(3 * sp.sqrt(805) / 5) == "3*sqrt(805)/5"
+
+
+def test_a_function_of_a_decimal_prints_as_its_value_in_text_and_latex():
+    """cos(0.513948941644) (a decimal coordinate at an instant) is a number to its
+    argument's 12 digits, joined with the decimal it multiplies; sin(0.1) to 6 digits; a
+    function of exact numbers stays; the JSON's sympy text keeps the exact form."""
+    from dynsym.output.printing import sympy_text
+    m = sp.Symbol("m")
+    q = sp.Rational(128487235411, 250000000000)
+    expr = sp.Rational(981, 100) * m * sp.cos(q)
+    shown = text(expr)
+    assert re.fullmatch(r"\d\.\d{11}\*m", shown), shown
+    back = sp.sympify(shown, locals={"m": m})
+    assert abs(float((back - expr).subs(m, -1.3))) < 1e-10
+    assert latex(expr) == shown.replace("*", " ")
+    assert text(sp.sin(sp.Rational(1, 10))) == "0.0998334"
+    assert text(sp.sin(sp.Rational(1, 2)) * m) == "m*sin(1/2)"
+    assert "cos(" in sympy_text(expr)
