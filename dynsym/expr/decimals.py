@@ -22,16 +22,25 @@ FUNCTION_DIGITS = 6
 
 def terminating_decimal(number: sp.Rational) -> str | None:
     """``0.0001454`` for 727/5000000: a fraction whose denominator has no prime factors
-    but 2 and 5 is a decimal the user probably wrote, printed as one when that is shorter
-    than the fraction (``32.2``, not ``161/5``; but ``1/2``, not ``0.5``); ``None`` for other
-    numbers."""
-    q = number.q
+    but 2 and 5, and 5 among them, is a decimal the user probably wrote (tenths,
+    hundredths, fifths), printed as one when that is shorter than the fraction (``32.2``,
+    not ``161/5``; but ``2/5``, not ``0.4``); ``None`` for other numbers, and for halves,
+    quarters, eighths, which geometry and inertia make (``13/2`` next to ``9/2`` in one
+    equation, not ``6.5`` next to ``9/2``) and which a user writes as fractions as often.
+
+    Examples
+    --------
+    >>> [terminating_decimal(sp.Rational(p, q)) for p, q in ((3, 10), (13, 2), (2, 5))]
+    ['0.3', None, None]
+    """
+    q, fives = number.q, 0
     if q == 1:
         return None
-    for prime in (2, 5):
-        while q % prime == 0:
-            q //= prime
-    if q != 1:
+    while q % 2 == 0:
+        q //= 2
+    while q % 5 == 0:
+        q, fives = q // 5, fives + 1
+    if q != 1 or fives == 0:
         return None
     with localcontext() as context:
         context.prec = 60

@@ -209,3 +209,24 @@ def test_a_function_of_a_decimal_prints_as_its_value_in_text_and_latex():
     assert text(sp.sin(sp.Rational(1, 10))) == "0.0998334"
     assert text(sp.sin(sp.Rational(1, 2)) * m) == "m*sin(1/2)"
     assert "cos(" in sympy_text(expr)
+
+
+def test_halves_and_quarters_print_as_fractions_in_every_equation():
+    """The 3-D chain of 4 bodies (the benchmarks' model) printed ``6.5*l^2*m`` next to
+    ``9*l^2*m/2``: a number whose denominator is a power of 2 is a fraction (a decimal
+    is one with a 5 in its denominator: tenths, hundredths), so no decimal is printed in
+    a model without any; its equations read back equal to the unprinted ones."""
+    import dynsym
+    from benchmarks.eom_derivation import DSL
+    from dynsym.output.formats import FORMATS
+
+    from . import printed
+    model = dynsym.parse(DSL["chain"](4) + "\neom kane\n")
+    results = dynsym.derive(model)
+    rows = [equation for _, equation in printed.text_rows(FORMATS["text"](results))]
+    assert not [r for r in rows if re.search(r"\d\.\d", r)]
+    assert any("13*l^2*m/2" in r for r in rows) and any("9*l^2*m/2" in r for r in rows)
+    raw, states = results.eom.rows(), printed.states(model, 1)
+    for i, row in enumerate(printed.read_back(model, results, rows)):
+        assert printed.agree(row, raw[i], states), f"eom_{i + 1}"
+    assert text(sp.Rational(13, 2) * l) == "13*l/2" and text(sp.Rational(3, 10) * l) == "0.3*l"
