@@ -19,7 +19,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..closedform import motion as motion_
-from ..closedform.answer import step
+from ..closedform.answer import step, term
 from ..eom import derive_eom
 from ..eom import linearize as linearize_
 from ..errors import KinematicsError
@@ -298,7 +298,20 @@ def _linearize(k, args):
            "natural_frequencies(S): roots w of det(K0 - w^2 M0) = 0 about S, ascending",
            "linearization")
 def _natural_frequencies(k, args):
-    return sp.Matrix(linearize_.natural_frequencies(k.model, args[0]))
+    found = linearize_.natural_frequencies(k.model, args[0])
+    return Answer(sp.ImmutableMatrix(found), tuple(
+        step(f"mode {i} is unstable: its squared frequency is negative, so it does not "
+             "oscillate but grows as exp(s t) at the rate s", f"s_{{{i}}}", rate,
+             (term("squared frequency", rf"\omega_{{{i}}}^{{2}}", square, f"w_{i}^2"),),
+             relation=rf"\sqrt{{-\omega_{{{i}}}^{{2}}}}")
+        for i, (square, rate) in enumerate(map(_unstable, found), start=1) if rate is not None))
+
+
+def _unstable(frequency) -> tuple:
+    """``(w^2, s)`` of a frequency whose square is negative (the mode grows as
+    ``exp(s*t)``, ``s = |w|``), else ``(w^2, None)``."""
+    square = tidy(frequency**2)
+    return square, tidy(-sp.I * frequency) if square.is_negative else None
 
 
 @_register("eigenvalues", [((I,), MAT)],
@@ -379,10 +392,10 @@ def _frequency(k, args):
         raise CallError(f"frequency(S, {index}): the model has {len(found)} finite natural "
                         f"frequenc{'y' if len(found) == 1 else 'ies'}")
     frequency = found[index - 1]
-    if (frequency**2).is_negative:
-        rate = tidy(-sp.I * frequency)
+    square, rate = _unstable(frequency)
+    if rate is not None:
         raise CallError(f"the operating point is an unstable equilibrium: w^2 = "
-                        f"{text(tidy(frequency**2))} is negative, so this mode does not "
+                        f"{text(square)} is negative, so this mode does not "
                         f"oscillate but grows as exp(s*t) at the rate s = {text(rate)} "
                         "(eigenvalues gives the state matrix's every rate)")
     return frequency

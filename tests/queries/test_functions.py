@@ -24,6 +24,27 @@ def test_frequency_about_an_unstable_equilibrium_says_so_with_its_growth_rate():
     assert float(rate.subs("l", 0.7)) == pytest.approx((9.81 / 0.7) ** 0.5)   # s^2 = g/l
 
 
+def test_natural_frequencies_about_an_unstable_equilibrium_name_the_unstable_modes():
+    """natural_frequencies(S) listed an imaginary frequency without a word: each unstable
+    mode (w^2 < 0) is named with its w^2 and its growth rate s (exp(s t)), in the text and
+    the JSON, the rate read back equal to sqrt(g/l); a stable mode gets no such step."""
+    import json
+
+    from dynsym.output.formats import FORMATS
+    source = PENDULUM + "find w = natural_frequencies(up)\nfind v = natural_frequencies(down)\n"
+    results = dynsym.derive(dynsym.parse(source))
+    out = FORMATS["text"](results)
+    block = out.split("[1] w = natural_frequencies(up)\n")[1].split("\n\n")[0].splitlines()
+    assert block[1].startswith("    mode 1 is unstable: its squared frequency is negative")
+    assert block[2].split() == ["squared", "frequency", "(w_1^2)", "-9.81/l"]
+    rate = sp.sympify(block[3].removeprefix("      = "))
+    assert float(rate.subs("l", 0.7)) == pytest.approx((9.81 / 0.7) ** 0.5)
+    (step,) = json.loads(FORMATS["json"](results))["finds"][0]["steps"]
+    assert float(sp.sympify(step["result"]).subs("l", 0.7)) == pytest.approx((9.81 / 0.7) ** 0.5)
+    assert results["w"].steps and not results["v"].steps
+    assert "unstable" not in out.split("[2]")[1]
+
+
 def test_frequency_about_a_stable_equilibrium_is_its_root():
     found = dynsym.derive(dynsym.parse(PENDULUM + "find p = frequency(down)\n"))
     l = sp.Symbol("l", positive=True)
