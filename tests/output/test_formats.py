@@ -44,7 +44,7 @@ def test_text_report_blocks(results):
                                       "    A.z: 0"]
     assert blocks[1].splitlines()[0] == "[2] w = angvel(A, N) in N at I"
     assert blocks[1].splitlines()[3] == "    N.z: 2"
-    assert blocks[2].splitlines() == ["[3] s = speed(P, N)", "    = l*Abs(theta')"]
+    assert blocks[2].splitlines() == ["[3] s = speed(P, N)", "    = l*abs(theta')"]
     assert blocks[3].splitlines() == ["[solve] at I", "    theta'' = 3"]
 
 
@@ -95,3 +95,32 @@ def test_the_equations_header_names_declared_speeds_as_the_unknowns():
                          "body s: frame D, center O, mass 1, inertia A, B, C\neom kane")
     header = text_report(dynsym.derive(model)).splitlines()[0]
     assert header == "[eom] kane: M u' = f, u = (w1, w2, w3)"
+
+
+def test_the_json_imaginary_unit_reads_back_exactly_with_sympify():
+    """The JSON writes the imaginary unit as ``1j`` (a model may name an inertia ``I``):
+    ``sympify`` of the string is the exact value (``3*sqrt(109)*1j/(10*sqrt(l))`` is
+    ``3*sqrt(109)*I/(10*sqrt(l))``, no float), as dynsym's answer reader reads the text."""
+    import sympy as sp
+
+    from dynsym.check.reading import read
+    from dynsym.expr.evaluate import Evaluator
+    from dynsym.queries.functions import FUNCTIONS
+    model = dynsym.parse("constants m > 0, l > 0, g = 9.81, k > 0, I\ncoordinates theta, x\n"
+                         "frame N\nframe A = rotate(N, z, theta)\npoint O\npoint Q = O + x*N.x\n"
+                         "point P = O + l*A.x\nparticle Q, mass m\nparticle P, mass m\n"
+                         "spring Q, O: k\ngravity -g*N.x\n"
+                         "instant down: theta = pi, theta' = 0, x = 0, x' = 0\n"
+                         "find eigenvalues(down)\n")
+    results = dynsym.derive(model)
+    (row,) = json.loads(json_report(results))["finds"]
+    values = results.finds[0].matrix
+    l, k, m = (sp.Symbol(n, positive=True) for n in "lkm")
+    for (written,), (value,) in zip(row["matrix"], values):
+        assert "1j" in written
+        back = sp.sympify(written, locals={"l": l, "k": k, "m": m})
+        assert back == value and not back.atoms(sp.Float), written
+    evaluator = Evaluator(model, functions=FUNCTIONS, imaginary=True)
+    for line in text_report(results).splitlines()[1:]:
+        shown = line.strip()[1:-1]
+        assert evaluator.scalar(read(shown).left) in {v for (v,) in values}, shown
