@@ -73,7 +73,7 @@ def text_report(results) -> str:
     if results.eom_derivation is not None:
         blocks.append(derivation_text(results.eom_derivation))
     if results.eom is not None:
-        blocks.append(_eom_text(results.eom, results.eom_units))
+        blocks.append(_eom_text(results.eom, results.eom_units, results.eom_given))
     return "\n\n".join(blocks)
 
 
@@ -91,10 +91,11 @@ def _step_lines(steps) -> list[str]:
     return [line for step in steps for line in step_lines(step, None, indent="    ")]
 
 
-def _eom_text(eom, units=()) -> str:
+def _eom_text(eom, units=(), given=()) -> str:
     """Every equation of :meth:`~dynsym.eom.equations.EquationsOfMotion.equations`,
     ``sum_j M_ij x_j = f_i`` in the DSL's syntax, numbered ``eom_1``, ... (the names to
-    answer them by) and labelled by its coordinate or as a constraint."""
+    answer them by) and labelled by its coordinate or as a constraint; then the given
+    values they keep by name (``given``: ``(constant, value)``)."""
     if eom.speeds:                  # declared speeds: the unknowns are their rates
         names = ", ".join(text(u) for u in eom.speeds)
         header = f"[eom] {eom.method}: M u' = f, u = ({names})"
@@ -111,6 +112,10 @@ def _eom_text(eom, units=()) -> str:
         lines.append(f"    eom_{number} ({equation.label}): {left} = {text(equation.right)}")
     if eom.as_derived:
         lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
+    if given:
+        values = ", ".join(f"{text(c)} = {text(v)}" for c, v in given)
+        lines.append(f"    (given {values}: the equations keep the names, finds and solves "
+                     "put the values in)")
     return "\n".join(lines)
 
 

@@ -252,4 +252,14 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
         except DynsymError as exc:
             errors.extend(_placed(exc, model.eom_span))
     errors.raise_if_any(DynsymError)
-    return Results(tuple(items), eom, eom_derivation, units)
+    return Results(tuple(items), eom, eom_derivation, units, _kept_by_name(model, eom))
+
+
+def _kept_by_name(model: Model, eom) -> tuple:
+    """``((constant, value), ...)``: the given constants the equations of motion hold by
+    name (the finds and solves put the values in)."""
+    if eom is None or not model.given_values:
+        return ()
+    held = set().union(*(sp.sympify(e).free_symbols
+                         for e in (*eom.mass_matrix, *eom.forcing)))
+    return tuple((c, v) for c, v in model.given_values.items() if c in held)

@@ -189,6 +189,7 @@ class Results:
     eom: object = None            # EquationsOfMotion, when the model asks for them
     eom_derivation: object = field(default=None, compare=False, repr=False)
     eom_units: tuple = ()         # the SI unit of each row, in a file with units
+    eom_given: tuple = ()         # (constant, value): given values the eom keep by name
 
     @property
     def finds(self) -> tuple[FindResult, ...]:
@@ -216,6 +217,8 @@ class Results:
             out["eom"] = self.eom.to_dict()
             if self.eom_units:
                 out["eom"]["units"] = list(self.eom_units)
+            if self.eom_given:
+                out["eom"]["given"] = {str(c): sympy_text(v) for c, v in self.eom_given}
         return out
 
     def __str__(self) -> str:

@@ -124,3 +124,27 @@ def test_the_json_imaginary_unit_reads_back_exactly_with_sympify():
     for line in text_report(results).splitlines()[1:]:
         shown = line.strip()[1:-1]
         assert evaluator.scalar(read(shown).left) in {v for (v,) in values}, shown
+
+
+def test_the_equations_say_which_given_values_they_keep_by_name():
+    """A find puts the file's g = 9.81 in (9.81*m) where the equations of motion keep g:
+    the text's equations end saying so, the JSON's eom lists the given values exactly, and
+    the equation at the given value is the find's value (eom(theta) at the instant)."""
+    import sympy as sp
+
+    from dynsym.expr.instant import at_instant
+
+    from ..models import pendulum
+    source = pendulum("m > 0, g = 9.81, l > 0", "instant S: theta = 0, theta' = 0\n"
+                      "find r = eom(theta) at S\neom kane\n")
+    model = dynsym.parse(source)
+    results = dynsym.derive(model)
+    out = text_report(results)
+    assert out.endswith("\n    (given g = 9.81: the equations keep the names, finds and "
+                        "solves put the values in)")
+    assert "g" not in out.split("\n")[1] and "9.81" in out.split("\n")[1]
+    data = json.loads(json_report(results))
+    assert data["eom"]["given"] == {"g": "981/100"}
+    (row,) = results.eom.rows()
+    found = results["r"]
+    assert sp.simplify(at_instant(row, dict(found.at), model.given_values) - found.value) == 0
