@@ -70,8 +70,9 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
     counted: dict = {}               # the entries' common subtrees counted once
     for index, expr in enumerate(exprs):
         if expr not in done:
-            done[expr] = (_no_longer(_collected(_radicands(expr, varying, fourier, done),
-                                                varying, fourier), expr, fourier)
+            cleared = _denominators(expr, varying, fourier, done)
+            done[expr] = (_no_longer(_collected(_radicands(cleared, varying, fourier, done),
+                                                varying, fourier), cleared, fourier)
                           if within_budget(expr, counted) else None)
         if done[expr] is None:
             entries.append(expr)
@@ -153,6 +154,42 @@ def _radicands(expr, varying, fourier: Fourier, done: dict):
                           if within_budget(inner) else base)
         return se.Pow(done[base], expr.exp)
     return expr.func(*(_radicands(a, varying, fourier, done) for a in expr.args))
+
+
+def _inner_fraction(power) -> bool:
+    """A sum to a negative integer power whose terms divide by something: a fraction
+    inside a denominator."""
+    return power.exp.is_Integer and power.exp < 0 and power.base.is_Add \
+        and any(f.is_Pow and f.exp.is_Number and f.exp < 0
+                for term in power.base.args for f in se.Mul.make_args(term))
+
+
+def _denominators(expr, varying, fourier: Fourier, done: dict):
+    """``expr`` with each sum in a denominator that holds a fraction written over its
+    common denominator and inverted, its numerator through :func:`collected` (each once:
+    ``done``; within the budget), the inner ones first: a four-bar's eliminated speed's
+    ``1/(c*cos(q3) - c*sin(q3)*cos(q2)/sin(q2))`` is ``-sin(q2)/(c*sin(q3 - q2))``.
+
+    Examples
+    --------
+    >>> q2, q3, c = se.symbols("q2 q3 c")
+    >>> _denominators(1/(c*se.cos(q3) - c*se.sin(q3)*se.cos(q2)/se.sin(q2)),
+    ...               frozenset({q2, q3}), Fourier(), {})
+    -sin(q2)/(c*sin(-q2 + q3))
+    """
+    if not any(_inner_fraction(p) for p in expr.atoms(se.Pow)):
+        return expr
+    if expr.is_Pow and _inner_fraction(expr):
+        base = _denominators(expr.base, varying, fourier, done)
+        if not (base.is_Add and _inner_fraction(se.Pow(base, expr.exp))):
+            return se.Pow(base, expr.exp)
+        numerator, denominator = base.as_numer_denom()
+        numerator = se.expand(numerator)
+        if numerator not in done:
+            done[numerator] = (_no_longer(_collected(numerator, varying, fourier), numerator,
+                                          fourier) if within_budget(numerator) else numerator)
+        return se.Pow(denominator / done[numerator], -expr.exp)
+    return expr.func(*(_denominators(a, varying, fourier, done) for a in expr.args))
 
 
 def _collected(expr, varying, fourier: Fourier):

@@ -350,6 +350,27 @@ def test_chain_sliding_off_a_table_by_hand():
     assert equal(results["X"].value, x0 * sp.cosh(sp.sqrt(g / L) * t))
 
 
+def test_the_four_bars_equations_have_no_fraction_inside_a_denominator():
+    """The eliminated speeds left ``.../(c*cos(q3) - c*sin(q3)*cos(q2)/sin(q2))`` in the
+    crank's row: a sum in a denominator that holds a fraction is written over its common
+    denominator (``sin(q2)/(c*sin(q2 - q3))``); the printed rows read back equal to the
+    unsimplified ones."""
+    from dynsym.check.evaluation import given
+    from dynsym.check.reading import read
+    from dynsym.check.reference import reference
+    rows = _printed_equations("four_bar")
+    model, results = _derived("four_bar")
+    ref = reference(model, results)
+    for i, row in enumerate(rows, start=1):
+        left, right = row.split(" = ", 1)
+        for side in (left, right):
+            (back,) = given(read(side), ref[f"eom_{i}"], ref.model)
+            nested = [p for p in sp.preorder_traversal(back)
+                      if p.is_Pow and p.exp.is_negative and isinstance(p.base, sp.Add)
+                      and any(q.is_Pow and q.exp.is_negative for q in sp.preorder_traversal(p.base))]
+            assert not nested, (i, nested[:1])
+
+
 def test_a_function_of_decimals_prints_as_a_number():
     """The four-bar's holding torque printed 9.81*cos(0.513948941644)*cos(1.70034849394)/
     sin(1.186399552296): a function of a decimal is a number, to the digits of its
