@@ -1,13 +1,13 @@
-"""Decimals a user probably wrote: the rationals that print as terminating decimals, and
-the functions of them that are numbers.
+"""Decimals a user probably wrote: the rationals that print as terminating decimals, the
+expressions that hold them, and the numbers that are functions of them.
 
 Examples
 --------
 >>> import sympy as sp
 >>> terminating_decimal(sp.Rational(161, 5)), terminating_decimal(sp.Rational(1, 2))
 ('32.2', None)
->>> numeric_functions(sp.Rational(981, 100) * sp.Symbol("m") * sp.cos(sp.Rational(1, 10)))
-9.76099*m
+>>> numeric_value(sp.Rational(981, 100) * sp.cos(sp.Rational(1, 10)))
+9.76099
 """
 
 from __future__ import annotations
@@ -16,78 +16,106 @@ from decimal import Decimal, localcontext
 
 import sympy as sp
 
-#: Significant digits of a function of decimals with fewer digits (sin(0.1) = 0.0998334).
+#: Significant digits of a number that is a function of decimals with fewer digits
+#: (sin(0.1) = 0.0998334).
 FUNCTION_DIGITS = 6
 
 
-def terminating_decimal(number: sp.Rational) -> str | None:
+def decimal_text(number: sp.Rational) -> str | None:
+    """``number`` as a decimal where its denominator has no prime factors but 2 and 5 and
+    it has at most 17 significant digits (a double's; ``0.5`` for 1/2), else ``None``.
+
+    Examples
+    --------
+    >>> decimal_text(sp.Rational(1, 2)), decimal_text(sp.Rational(-727, 5000000)), decimal_text(sp.Rational(1, 3))
+    ('0.5', '-0.0001454', None)
+    """
+    q = number.q
+    for prime in (2, 5):
+        while q % prime == 0:
+            q //= prime
+    if q != 1 or number.q == 1:
+        return None
+    with localcontext() as context:
+        context.prec = 60
+        value = (Decimal(number.p) / Decimal(number.q)).normalize()
+    if len(value.as_tuple().digits) > 17:
+        return None
+    if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
+        return format(value, "f")
+    return format(value, "E").replace("E", "e").replace("e+", "e")
+
+
+def terminating_decimal(number: sp.Rational, ties: bool = False) -> str | None:
     """``0.0001454`` for 727/5000000: a fraction whose denominator has no prime factors
     but 2 and 5, and 5 among them, is a decimal the user probably wrote (tenths,
     hundredths, fifths), printed as one when that is shorter than the fraction (``32.2``,
-    not ``161/5``; but ``2/5``, not ``0.4``); ``None`` for other numbers, and for halves,
-    quarters, eighths, which geometry and inertia make (``13/2`` next to ``9/2`` in one
-    equation, not ``6.5`` next to ``9/2``) and which a user writes as fractions as often.
+    not ``161/5``; but ``2/5``, not ``0.4``), or as long with ``ties`` (``0.4``, next to
+    other decimals); ``None`` for other numbers, and for halves, quarters, eighths, which
+    geometry and inertia make (``13/2`` next to ``9/2`` in one equation, not ``6.5`` next to
+    ``9/2``) and which a user writes as fractions as often.
 
     Examples
     --------
     >>> [terminating_decimal(sp.Rational(p, q)) for p, q in ((3, 10), (13, 2), (2, 5))]
     ['0.3', None, None]
+    >>> terminating_decimal(sp.Rational(2, 5), ties=True)
+    '0.4'
     """
-    q, fives = number.q, 0
-    if q == 1:
+    if number.q % 5 != 0:
         return None
-    while q % 2 == 0:
-        q //= 2
-    while q % 5 == 0:
-        q, fives = q // 5, fives + 1
-    if q != 1 or fives == 0:
+    decimal = decimal_text(number)
+    if decimal is None:
         return None
-    with localcontext() as context:
-        context.prec = 60
-        value = (Decimal(number.p) / Decimal(number.q)).normalize()
-    digits = len(value.as_tuple().digits)
-    if digits > 15:
-        return None
-    if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
-        decimal = format(value, "f")
-    else:
-        decimal = format(value, "E").replace("E", "e").replace("e+", "e")
-    fraction = f"{number.p}/{number.q}"
-    return decimal if len(decimal) < len(fraction) else None
+    fraction = len(f"{number.p}/{number.q}")
+    return decimal if len(decimal) < fraction or ties and len(decimal) == fraction else None
+
+
+def holds_decimal(expr) -> bool:
+    """True when a number in ``expr`` prints as a decimal (a float, or a rational that
+    :func:`terminating_decimal` writes as one): the expression's numbers then follow
+    that convention.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> holds_decimal(sp.Rational(981, 100) * x + x / 2), holds_decimal(x / 2 + 2 * x**2 / 5)
+    (True, False)
+    """
+    return any(n.is_Float or n.is_Rational and terminating_decimal(n) is not None
+               for n in expr.atoms(sp.Number))
 
 
 def _digits(number) -> int | None:
     """Significant digits of a decimal (a Float, or a rational printed as a decimal)."""
     if number.is_Float:
         return sp.prec_to_dps(number._prec)
-    decimal = terminating_decimal(number) if number.is_Rational else None
+    decimal = decimal_text(number) if number.is_Rational else None
     return None if decimal is None else len(Decimal(decimal).as_tuple().digits)
 
 
-def numeric_functions(expr) -> sp.Expr:
-    """``expr`` with each function of a pure number holding a decimal (``cos(0.5139)``, a
-    decimal coordinate's value at an instant) replaced by its value, to the significant
-    digits of the longest decimal there (at least :data:`FUNCTION_DIGITS`): a measured
-    value's function is a number to the digits it was given with; a function of exact
-    numbers (``sin(1/2)``, ``cos(pi/7)``) stays.
+def numeric_value(expr) -> sp.Expr:
+    """``expr``, a number holding a function of a decimal (``9.81*cos(0.5139)``, at a
+    decimal coordinate's value), as one number to the significant digits of its longest
+    decimal (at least :data:`FUNCTION_DIGITS`): a measured value's function is a number to
+    the digits it was given with. Any other expression as it is: a function of exact
+    numbers (``asin(2/5)``, ``cos(pi/7)``), a root (``sqrt(9.81)``), a symbolic
+    expression (``m*sin(0.1)``: its exact factor stays, as ``sqrt(2)`` does).
 
     Examples
     --------
-    >>> numeric_functions(sp.cos(sp.Rational(128487235411, 250000000000)) * sp.sin(1))
-    0.870809924355*sin(1)
+    >>> numeric_value(sp.cos(sp.Rational(128487235411, 250000000000)) * sp.sin(1))
+    0.732761284627
+    >>> numeric_value(sp.asin(sp.Rational(2, 5))), numeric_value(sp.Symbol("m") * sp.sin(sp.Rational(1, 10)))
+    (asin(2/5), m*sin(1/10))
     """
-    found, places = {}, FUNCTION_DIGITS
-    for function in expr.atoms(sp.Function):
-        if not (function.args and all(a.is_number for a in function.args)):
-            continue
-        digits = [_digits(n) for a in function.args for n in a.atoms(sp.Number)]
-        digits = [d for d in digits if d is not None]
-        if digits and not function.has(sp.I):
-            digits = max(max(digits), FUNCTION_DIGITS)
-            value = function.evalf(digits)
-            if value.is_Float:
-                found[function], places = sp.Float(value, digits), max(places, digits)
-    if not found:
+    if not (isinstance(expr, sp.Expr) and expr.is_number and holds_decimal(expr)) \
+            or expr.has(sp.I):
         return expr
-    expr = expr.xreplace(found)
-    return sp.Float(expr, places) if expr.is_Float else expr      # (a product of them)
+    functions = [f for f in expr.atoms(sp.Function) if holds_decimal(f)]
+    if not functions:
+        return expr
+    digits = max([FUNCTION_DIGITS] + [d for n in expr.atoms(sp.Number)
+                                      if (d := _digits(n)) is not None])
+    value = expr.evalf(digits)
+    return sp.Float(value, digits) if value.is_Float else expr

@@ -18,15 +18,15 @@ import json
 
 import sympy as sp
 
-from ..expr.decimals import numeric_functions
+from ..expr.decimals import numeric_value
 from .derivation import derivation_text, step_lines
-from .printing import terminating_decimal, text
+from .printing import terminating_decimal, text, texts
 from .result_latex import results_block
 
 
 def _approx(expr) -> str:
     """`` (≈ 6.4545)`` for an exact number that does not print as an integer or decimal."""
-    expr = numeric_functions(sp.sympify(expr))
+    expr = numeric_value(sp.sympify(expr))
     if not (expr.is_number and expr.is_finite and expr.is_real) or expr.is_Integer \
             or expr.is_Float:
         return ""
@@ -113,7 +113,8 @@ def _eom_text(eom, units=(), given=()) -> str:
     if eom.as_derived:
         lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
     if given:
-        values = ", ".join(f"{text(c)} = {text(v)}" for c, v in given)
+        values = ", ".join(f"{c} = {v}" for c, v in zip(texts([c for c, _ in given]),
+                                                       texts([v for _, v in given])))
         lines.append(f"    (given {values}: the equations keep the names, finds and solves "
                      "put the values in)")
     return "\n".join(lines)

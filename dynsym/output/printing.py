@@ -31,7 +31,7 @@ from sympy.printing.latex import LatexPrinter, greek_letters_set, other_symbols,
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
-from ..expr.decimals import numeric_functions, terminating_decimal
+from ..expr.decimals import decimal_text, holds_decimal, numeric_value, terminating_decimal
 from ..model.symbols import is_time_function, order_of
 
 
@@ -120,7 +120,7 @@ class Remembered:
     def _print(self, expr, **kwargs) -> str:
         if kwargs:
             return super()._print(expr, **kwargs)
-        key = (expr, self._print_level == 0)
+        key = (expr, self._print_level == 0, getattr(self, "_argument", False))
         found = self._remembered.get(key)
         if found is None:
             found = self._remembered[key] = super()._print(expr)
@@ -141,14 +141,43 @@ class ImaginaryJ:
         return super()._print_Mul(expr)
 
 
-class NumericFunctions:
-    """A printer mixin: a function of a pure number holding a decimal prints as its value
-    (:func:`~dynsym.expr.decimals.numeric_functions`; ``cos(0.513948941644)`` at a decimal
-    coordinate is ``0.870809924355``), which then joins the number it multiplies. The JSON
-    (:class:`SympyText`) keeps the exact form."""
+class DecimalConvention:
+    """A printer mixin: one convention for the numbers of one expression. In an expression
+    that holds a decimal (``9.81``, ``0.48``), a fraction as long as its decimal prints as
+    the decimal too (``0.6``, not ``3/5``) and so does a function's argument (``sin(0.5)``
+    next to ``sin(0.1)``, not ``sin(1/2)``; a URDF's decimals come in as rationals); an
+    expression that is a number holding a function of a decimal prints as one number
+    (:func:`~dynsym.expr.decimals.numeric_value`; ``9.81*cos(0.513948941644)`` at a decimal
+    coordinate). Elsewhere fractions stay (``2*m*r^2/5``, ``asin(2/5)``). The JSON
+    (:class:`SympyText`) keeps every exact form."""
 
-    def doprint(self, expr):
-        return super().doprint(numeric_functions(expr))
+    _ties = False           # the expression being printed holds a decimal
+    _argument = False       # printing a function's numeric arguments
+
+    def doprint(self, expr, ties: bool | None = None):
+        """``expr`` printed; ``ties`` says whether its convention is decimals (by default,
+        whether it holds a decimal)."""
+        expr = numeric_value(expr)
+        ties = holds_decimal(expr) if ties is None else ties
+        if ties != self._ties:
+            self._remembered.clear()
+        self._ties = ties
+        return super().doprint(expr)
+
+    def _decimal(self, number) -> str | None:
+        """``number`` as a decimal where this expression's convention prints one."""
+        if self._argument:
+            return decimal_text(number)
+        return terminating_decimal(number, ties=self._ties)
+
+    def _print_Function(self, expr, *args, **kwargs):
+        if not (self._ties and all(a.is_Rational for a in expr.args)):
+            return super()._print_Function(expr, *args, **kwargs)
+        self._argument = True
+        try:
+            return super()._print_Function(expr, *args, **kwargs)
+        finally:
+            self._argument = False
 
 
 class SympyText(ImaginaryJ, Remembered, TermOrder, StrPrinter):
@@ -192,16 +221,16 @@ def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
     return ("-" if coeff < 0 else "") + f"sqrt({decimal})", rest / roots[0]
 
 
-class TextPrinter(NumericFunctions, ImaginaryJ, Remembered, TermOrder, StrPrinter):
+class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrinter):
     """``str`` with coordinates as names, rates with primes, ``^`` for powers and the
     imaginary unit ``1j`` (:class:`ImaginaryJ`)."""
 
     def _print_Rational(self, expr):
-        return terminating_decimal(expr) or super()._print_Rational(expr)
+        return self._decimal(expr) or super()._print_Rational(expr)
 
     def _print_Mul(self, expr):
         coeff, rest = expr.as_coeff_Mul()
-        decimal = terminating_decimal(coeff) if coeff.is_Rational else None
+        decimal = self._decimal(coeff) if coeff.is_Rational else None
         root = _decimal_root(coeff, rest)
         if root is not None:                 # sqrt(9.81)/sqrt(l), not 0.3*sqrt(109)/sqrt(l)
             decimal, rest = root
@@ -289,21 +318,21 @@ def latex_word(word: str) -> str:
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 
-class DotLatexPrinter(NumericFunctions, Remembered, TermOrder, LatexPrinter):
+class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
     """LaTeX with dot notation for time derivatives of coordinates; the imaginary unit
     upright, ``\\mathrm{i}`` (an italic ``i`` is a name), which reads back as ``I``."""
 
     _default_settings = {**LatexPrinter._default_settings, "imaginary_unit": "ri"}
 
     def _print_Rational(self, expr):
-        decimal = terminating_decimal(expr)
+        decimal = self._decimal(expr)
         if decimal is None:
             return super()._print_Rational(expr)
         return decimal if not decimal.startswith("-") else "- " + decimal[1:]
 
     def _print_Mul(self, expr):
         coeff, rest = expr.as_coeff_Mul()
-        decimal = terminating_decimal(coeff) if coeff.is_Rational else None
+        decimal = self._decimal(coeff) if coeff.is_Rational else None
         if decimal is None or rest == 1:
             return super()._print_Mul(expr)
         sign = "- " if decimal.startswith("-") else ""
@@ -358,6 +387,20 @@ class DotLatexPrinter(NumericFunctions, Remembered, TermOrder, LatexPrinter):
 def text(expr) -> str:
     """Plain-text form with primes."""
     return TextPrinter().doprint(sp.sympify(expr))
+
+
+def texts(exprs) -> list[str]:
+    """Plain-text forms of several values under one convention (decimals where any of
+    them holds one: a list of given values, ``0.6`` next to ``9.81``).
+
+    Examples
+    --------
+    >>> texts([sp.Rational(3, 5), sp.Rational(981, 100)]), texts([sp.Rational(3, 5), 2])
+    (['0.6', '9.81'], ['3/5', '2'])
+    """
+    exprs = [sp.sympify(e) for e in exprs]
+    ties, printer = holds_decimal(sp.Tuple(*exprs)), TextPrinter()
+    return [printer.doprint(e, ties) for e in exprs]
 
 
 def latex(expr) -> str:

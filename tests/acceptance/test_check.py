@@ -45,7 +45,7 @@ _REFERENCES = {}
 #: seconds in every worker); ``test_the_index_of_results_is_current`` derives and compares,
 #: ``python -m tests.acceptance.test_check`` writes it again.
 INDEX_FILE = Path(__file__).with_name("results_index.json")
-INDEX = json.loads(INDEX_FILE.readtext(encoding="utf-8")) if INDEX_FILE.exists() else {}
+INDEX = json.loads(INDEX_FILE.read_text(encoding="utf-8")) if INDEX_FILE.exists() else {}
 
 
 def _reference(path):
@@ -314,5 +314,5 @@ def test_wrong_piecewise_variant_is_rejected_with_its_feedback(path, name, varia
 
 if __name__ == "__main__":
     lines = [f" {json.dumps(path)}: {json.dumps(_live_index(path))}" for path in FILES]
-    INDEX_FILE.writetext("{\n" + ",\n".join(lines) + "\n}\n", encoding="utf-8")
+    INDEX_FILE.write_text("{\n" + ",\n".join(lines) + "\n}\n", encoding="utf-8")
     print(f"wrote {INDEX_FILE}")

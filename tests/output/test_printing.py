@@ -193,22 +193,41 @@ def test_the_root_of_a_given_decimal_prints_as_one_root():
     assert text(3 * sp.sqrt(805) / 5) == "3*sqrt(805)/5"
 
 
-def test_a_function_of_a_decimal_prints_as_its_value_in_text_and_latex():
-    """cos(0.513948941644) (a decimal coordinate at an instant) is a number to its
-    argument's 12 digits, joined with the decimal it multiplies; sin(0.1) to 6 digits; a
-    function of exact numbers stays; the JSON's sympy text keeps the exact form."""
+def test_a_number_that_is_a_function_of_a_decimal_prints_as_one_number():
+    """9.81*cos(0.513948941644) (a decimal coordinate at an instant) is one number, to the
+    digits of its longest decimal (12), in text and LaTeX, reading back to the exact value
+    within them; sin(0.1) alone to 6 digits; a symbolic expression keeps its exact factor
+    (m*sin(0.1), as sqrt(2)); a function of exact numbers stays (asin(2/5)); the JSON's
+    sympy text keeps the exact form."""
     from dynsym.output.printing import sympy_text
     m = sp.Symbol("m")
-    q = sp.Rational(128487235411, 250000000000)
-    expr = sp.Rational(981, 100) * m * sp.cos(q)
+    expr = sp.Rational(981, 100) * sp.cos(sp.Rational(128487235411, 250000000000))
     shown = text(expr)
-    assert re.fullmatch(r"\d\.\d{11}\*m", shown), shown
-    back = sp.sympify(shown, locals={"m": m})
-    assert abs(float((back - expr).subs(m, -1.3))) < 1e-10
-    assert latex(expr) == shown.replace("*", " ")
+    assert re.fullmatch(r"8\.\d{11}", shown), shown
+    assert abs(float(sp.sympify(shown) - expr)) < 1e-10
+    assert latex(expr) == shown
     assert text(sp.sin(sp.Rational(1, 10))) == "0.0998334"
-    assert text(sp.sin(sp.Rational(1, 2)) * m) == "m*sin(1/2)"
+    assert text(m * sp.sin(sp.Rational(1, 10))) == "m*sin(0.1)"
+    assert text(sp.asin(sp.Rational(2, 5))) == "asin(2/5)"
     assert "cos(" in sympy_text(expr)
+
+
+def test_an_expression_holding_a_decimal_prints_its_other_numbers_alike():
+    """A URDF's rpy and axis decimals come in as rationals: its closed form printed
+    sin(1/2) next to sin(0.1) and 3/5 next to 0.48. In an expression that holds a decimal,
+    a function's argument and a fraction as long as its decimal print as decimals; without
+    one, fractions stay (2*m*r^2/5, sin(1/2)); halves as coefficients stay fractions."""
+    q, m = coordinate("q"), sp.Symbol("m")
+    r = sp.Rational
+    expr = sp.sin(r(1, 2)) * sp.cos(q) + sp.sin(r(1, 10)) + r(3, 5) * sp.sin(q) \
+        + r(12, 25) * m + m**2 / 2
+    shown = text(expr)
+    assert "sin(0.5)" in shown and "sin(0.1)" in shown and "0.6*sin(q)" in shown \
+        and "0.48*m" in shown and "m^2/2" in shown and "1/2" not in shown, shown
+    assert r"\sin{\left(0.5 \right)}" in latex(expr)
+    back = sp.sympify(shown.replace("^", "**"), locals={"q": sp.Symbol("q"), "m": m})
+    assert abs(float((back - expr.subs(q, sp.Symbol("q"))).subs({"q": -0.7, m: 1.3}))) < 1e-12
+    assert text(2 * m * sp.Symbol("r")**2 / 5 + sp.sin(r(1, 2))) == "2*m*r^2/5 + sin(1/2)"
 
 
 def test_halves_and_quarters_print_as_fractions_in_every_equation():

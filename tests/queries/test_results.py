@@ -159,7 +159,7 @@ def test_find_result_properties(results):
 
 def test_find_result_str_uses_primes(results):
     assert str(results.finds[0]) == "vel(P, N) = [0, l*theta', 0]"
-    assert str(results["sp"]) == "speed(P, N) = l*Abs(theta')"
+    assert str(results["sp"]) == "speed(P, N) = l*abs(theta')"
 
 
 def test_find_result_repr_latex(results):
