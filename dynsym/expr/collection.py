@@ -8,7 +8,9 @@ whichever is shorter, and common factors (masses, lengths) are pulled out. An en
 terms divide by sines and cosines of the angles (``tan``, ``1/cos``) is also written over
 their common denominator, cancelling each sine or cosine that divides the numerator
 exactly (``sin(q) tan(q) - 1/cos(q) = -cos(q)``: a removable singularity removed,
-:mod:`dynsym.expr.common_denominator`). It runs in symengine.
+:mod:`dynsym.expr.common_denominator`). A sum in a denominator that holds a fraction (an
+eliminated speed's) is first written over its common denominator; an entry kept as derived
+has its sums' common factors pulled out. It runs in symengine.
 
 Examples
 --------
