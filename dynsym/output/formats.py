@@ -115,8 +115,7 @@ def _eom_text(eom, units=(), given=()) -> str:
     if given:
         values = ", ".join(f"{c} = {v}" for c, v in zip(texts([c for c, _ in given]),
                                                        texts([v for _, v in given])))
-        lines.append(f"    (given {values}: the equations keep the names, finds and solves "
-                     "put the values in)")
+        lines.append(f"    (given {values}: kept by name; finds and solves put the values in)")
     return "\n".join(lines)
 
 

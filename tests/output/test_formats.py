@@ -140,8 +140,7 @@ def test_the_equations_say_which_given_values_they_keep_by_name():
     model = dynsym.parse(source)
     results = dynsym.derive(model)
     out = text_report(results)
-    assert out.endswith("\n    (given g = 9.81: the equations keep the names, finds and "
-                        "solves put the values in)")
+    assert out.endswith("\n    (given g = 9.81: kept by name; finds and solves put the values in)")
     assert "g" not in out.split("\n")[1] and "9.81" in out.split("\n")[1]
     data = json.loads(json_report(results))
     assert data["eom"]["given"] == {"g": "981/100"}
