@@ -18,15 +18,17 @@ import json
 
 import sympy as sp
 
+from ..expr.decimals import numeric_value
 from .derivation import derivation_text, step_lines
-from .printing import terminating_decimal, text
+from .printing import terminating_decimal, text, texts
 from .result_latex import results_block
 
 
 def _approx(expr) -> str:
     """`` (≈ 6.4545)`` for an exact number that does not print as an integer or decimal."""
-    expr = sp.sympify(expr)
-    if not (expr.is_number and expr.is_finite and expr.is_real) or expr.is_Integer:
+    expr = numeric_value(sp.sympify(expr))
+    if not (expr.is_number and expr.is_finite and expr.is_real) or expr.is_Integer \
+            or expr.is_Float:
         return ""
     if expr.is_Rational and terminating_decimal(expr):
         return ""
@@ -71,7 +73,7 @@ def text_report(results) -> str:
     if results.eom_derivation is not None:
         blocks.append(derivation_text(results.eom_derivation))
     if results.eom is not None:
-        blocks.append(_eom_text(results.eom, results.eom_units))
+        blocks.append(_eom_text(results.eom, results.eom_units, results.eom_given))
     return "\n\n".join(blocks)
 
 
@@ -89,10 +91,11 @@ def _step_lines(steps) -> list[str]:
     return [line for step in steps for line in step_lines(step, None, indent="    ")]
 
 
-def _eom_text(eom, units=()) -> str:
+def _eom_text(eom, units=(), given=()) -> str:
     """Every equation of :meth:`~dynsym.eom.equations.EquationsOfMotion.equations`,
     ``sum_j M_ij x_j = f_i`` in the DSL's syntax, numbered ``eom_1``, ... (the names to
-    answer them by) and labelled by its coordinate or as a constraint."""
+    answer them by) and labelled by its coordinate or as a constraint; then the given
+    values they keep by name (``given``: ``(constant, value)``)."""
     if eom.speeds:                  # declared speeds: the unknowns are their rates
         names = ", ".join(text(u) for u in eom.speeds)
         header = f"[eom] {eom.method}: M u' = f, u = ({names})"
@@ -109,6 +112,10 @@ def _eom_text(eom, units=()) -> str:
         lines.append(f"    eom_{number} ({equation.label}): {left} = {text(equation.right)}")
     if eom.as_derived:
         lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
+    if given:
+        values = ", ".join(f"{c} = {v}" for c, v in zip(texts([c for c, _ in given]),
+                                                       texts([v for _, v in given])))
+        lines.append(f"    (given {values}: kept by name; finds and solves put the values in)")
     return "\n".join(lines)
 
 

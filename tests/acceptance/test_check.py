@@ -65,20 +65,14 @@ def _expected(path, target):
         else [sp.sympify(value)]
 
 
-def _text(value) -> str:
-    """``value`` as a student writes it (the printer writes sympy's ``Abs``, the answer
-    syntax has ``abs``)."""
-    return text(value).replace("Abs(", "abs(")
-
-
 def _written(values, target) -> str:
     if target.kind == "vector":
-        return "[" + ", ".join(_text(v) for v in values) + "]"
+        return "[" + ", ".join(text(v) for v in values) + "]"
     if target.kind == "matrix":
         columns = target.shape[1]
         rows = [values[i:i + columns] for i in range(0, len(values), columns)]
-        return "[" + ", ".join("[" + ", ".join(_text(e) for e in r) + "]" for r in rows) + "]"
-    return _text(values[0])
+        return "[" + ", ".join("[" + ", ".join(text(e) for e in r) + "]" for r in rows) + "]"
+    return text(values[0])
 
 
 def _terms(value):

@@ -6,6 +6,7 @@ forms and eigenvalues worked by hand.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +23,26 @@ from .trials import Trial
 
 TRIAL = Trial(Path(__file__).with_name("trial2"))
 _derived, _agree = TRIAL.derived, TRIAL.agree
+
+
+def _printed(name: str, label: str) -> tuple[str, sp.Expr]:
+    """The text report's line for the find or solved unknown ``label`` of a trial file,
+    and that line read back: a find's as the checker reads an answer (its value at the
+    result's instant), a solved unknown's by sympify."""
+    from dynsym.check.evaluation import given
+    from dynsym.check.reading import read
+    from dynsym.check.reference import reference
+    from dynsym.output.formats import FORMATS
+    model, results = _derived(name)
+    out = FORMATS["text"](results)
+    found = re.search(rf"^\[\d+\] {re.escape(label)} = .*\n    = (.*)$", out, re.M) \
+        or re.search(rf"^    {re.escape(label)} = (.*?)(   \(≈.*)?$", out, re.M)
+    shown = found.group(1)
+    ref = reference(model, results)
+    if label not in {t.name for t in ref.targets}:          # a solved unknown
+        return shown, sp.sympify(shown.replace("^", "**"))
+    (back,) = given(read(shown), ref[label], ref.model)
+    return shown, back
 
 
 def test_swinging_atwood_machine_agrees_with_sympy_mechanics():
@@ -61,6 +82,29 @@ def _linear(name: str, instant: str, **given):
     values = {**dict(model.instant(instant).values),
               **{model.constant(k).symbol: v for k, v in given.items()}}
     return linear_model(model, values)
+
+
+def _printed_equations(name: str) -> list[str]:
+    """The text report's equations of motion of a trial file, each checked: read back as
+    the checker reads an answer, it equals the same row derived without simplification,
+    at random signed states."""
+    from dynsym.output.formats import FORMATS
+
+    from ..output import printed
+    model, results = _derived(name)
+    rows = [equation for _, equation in printed.text_rows(FORMATS["text"](results))]
+    raw = dynsym.derive(model, simplify=False).eom.rows()
+    states = printed.states(model)
+    for i, row in enumerate(printed.read_back(model, results, rows)):
+        assert printed.agree(row, raw[i], states), f"eom_{i + 1}"
+    return rows
+
+
+def test_common_factors_of_a_sum_in_an_equation_as_derived_come_out():
+    """The Foucault pendulum's eom_2, kept as derived (its collected form is longer),
+    held ``(Omega*Re*cos(lat) + Omega*l*cos(lat))``: every sum's common factors come out."""
+    eom_2 = _printed_equations("foucault")[1]
+    assert "Omega*Re*cos(lat)" not in eom_2 and "Omega^2*(Re + l)" in eom_2, eom_2
 
 
 def test_foucault_pendulum_splits_its_frequency_by_twice_the_vertical_rate():
@@ -144,6 +188,17 @@ def test_torque_free_steady_precession_by_hand():
     ((_, rate),) = results.solutions[0].values
     assert equal(rate, C * n / ((A - C) * sp.cos(th0)))
     assert equal(results["H"].value, A * sp.Abs(C * n / ((A - C) * sp.cos(th0))))
+
+
+def test_a_root_of_squares_prints_as_absolute_values():
+    """H printed ``A*C*n*sqrt(1/((A - C)^2*cos(th0)^2))``: the root of a product's even
+    powers of real factors is their absolute values' (A, C, n > 0 fix no other sign), and
+    the printed line reads back to A |psi'|."""
+    from .answers import equal
+    shown, back = _printed("torque_free_top", "H")
+    assert shown == "A*C*n/(abs(A - C)*abs(cos(th0)))"
+    A, C, n, th0 = sp.symbols("A C n th0")
+    assert equal(back, A * sp.Abs(C * n / ((A - C) * sp.cos(th0))))
 
 
 def test_pendulum_of_prescribed_length_by_hand():
@@ -276,6 +331,39 @@ def test_chain_sliding_off_a_table_by_hand():
     _, results = _derived("chain_off_table")
     x0, g, L = sp.symbols("x0 g L")
     assert equal(results["X"].value, x0 * sp.cosh(sp.sqrt(g / L) * t))
+
+
+def test_the_four_bars_equations_have_no_fraction_inside_a_denominator():
+    """The eliminated speeds left ``.../(c*cos(q3) - c*sin(q3)*cos(q2)/sin(q2))`` in the
+    crank's row: a sum in a denominator that holds a fraction is written over its common
+    denominator (``sin(q2)/(c*sin(q2 - q3))``); the printed rows read back equal to the
+    unsimplified ones."""
+    from dynsym.check.evaluation import given
+    from dynsym.check.reading import read
+    from dynsym.check.reference import reference
+    rows = _printed_equations("four_bar")
+    model, results = _derived("four_bar")
+    ref = reference(model, results)
+    for i, row in enumerate(rows, start=1):
+        left, right = row.split(" = ", 1)
+        for side in (left, right):
+            (back,) = given(read(side), ref[f"eom_{i}"], ref.model)
+            nested = [p for p in sp.preorder_traversal(back)
+                      if p.is_Pow and p.exp.is_negative and isinstance(p.base, sp.Add)
+                      and any(q.is_Pow and q.exp.is_negative for q in sp.preorder_traversal(p.base))]
+            assert not nested, (i, nested[:1])
+
+
+def test_a_function_of_decimals_prints_as_a_number():
+    """The four-bar's holding torque printed 9.81*cos(0.513948941644)*cos(1.70034849394)/
+    sin(1.186399552296): a function of a decimal is a number, to the digits of its
+    argument (13 here), and the product of them one number, which reads back to the exact
+    value within those digits."""
+    shown, back = _printed("four_bar", "T")
+    assert re.fullmatch(r"-1\.\d{12}", shown), shown
+    _, results = _derived("four_bar")
+    ((_, torque),) = results.solutions[0].values
+    assert float(back) == pytest.approx(float(torque), rel=1e-12)
 
 
 def test_four_bar_holding_torque_by_virtual_work():
