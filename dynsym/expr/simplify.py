@@ -60,6 +60,10 @@ def _candidates(expr, state):
         expanded = sp.trigsimp(sp.expand(expr))
         yield expanded
         yield sp.factor_terms(expanded)
+        if sp.count_ops(expanded) <= FULL_SIMPLIFY_OPS and _unlike_denominators(expanded):
+            together = sp.trigsimp(sp.together(expanded))
+            yield together
+            yield sp.factor_terms(together)
     else:
         yield sp.trigsimp(expr)
     if ops <= FULL_SIMPLIFY_OPS:
@@ -89,6 +93,23 @@ def _polynomial(expr) -> bool:
         elif not isinstance(node, (sp.Add, sp.Mul, sp.Symbol, sp.Number, sp.sin, sp.cos)):
             return False
     return True
+
+
+def _unlike_denominators(expr) -> bool:
+    """True when a sum in ``expr`` has terms over different denominators, one of them not
+    a number: a sum that a common denominator may shorten (``tan(x)/2 - 1/(4 cos(x)^3)``),
+    which trigsimp of the expanded sum does not write over one.
+
+    Examples
+    --------
+    >>> x, m = sp.symbols("x m")
+    >>> _unlike_denominators(sp.tan(x) - 1/sp.cos(x)**3), _unlike_denominators(x/2 + m/3)
+    (True, False)
+    """
+    return any(isinstance(node, sp.Add)
+               and len({sp.denom(term) for term in node.args}) > 1
+               and any(not sp.denom(term).is_number for term in node.args)
+               for node in sp.preorder_traversal(expr))
 
 
 def tidy(expr) -> sp.Expr:

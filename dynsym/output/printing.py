@@ -221,6 +221,36 @@ def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
     return ("-" if coeff < 0 else "") + f"sqrt({decimal})", rest / roots[0]
 
 
+class JoinedRoot(sp.Function):
+    """The square root of a product, printed as one root: sympy splits ``sqrt(g/(l x))``
+    into ``sqrt(g) sqrt(1/x)/sqrt(l)`` for positive ``g`` and ``l``; the printers join the
+    roots again (:func:`joined_roots`). Never evaluated: it exists only to be printed."""
+
+
+def joined_roots(product: sp.Mul) -> sp.Expr | None:
+    """``product`` with its square roots (and their reciprocals) of expressions joined
+    into one :class:`JoinedRoot`, where there are two or more and all but one of their
+    bases are positive (then ``sqrt(p) sqrt(x) = sqrt(p x)`` for any ``x``); ``None``
+    otherwise. Roots of numbers stay apart (``sqrt(2)*sqrt(g)``).
+
+    Examples
+    --------
+    >>> g, l = sp.symbols("g l", positive=True)
+    >>> x = sp.Symbol("x")
+    >>> joined_roots(-2*sp.sqrt(g)*sp.sqrt(1/sp.cos(x))/sp.sqrt(l))
+    -2*JoinedRoot(g/(l*cos(x)))
+    >>> joined_roots(sp.sqrt(g)*sp.sqrt(x)), joined_roots(sp.sqrt(x)*sp.sqrt(x + 1))
+    (JoinedRoot(g*x), None)
+    """
+    roots = [f for f in product.args
+             if f.is_Pow and abs(f.exp) == sp.S.Half and not f.base.is_number]
+    if len(roots) < 2 or sum(1 for r in roots if not r.base.is_positive) > 1:
+        return None
+    inside = sp.Mul(*(r.base ** sp.sign(r.exp) for r in roots))
+    rest = [f for f in product.args if f not in roots]
+    return sp.Mul(*rest, JoinedRoot(inside))
+
+
 class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrinter):
     """``str`` with coordinates as names, rates with primes, ``^`` for powers and the
     imaginary unit ``1j`` (:class:`ImaginaryJ`)."""
@@ -229,6 +259,9 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         return self._decimal(expr) or super()._print_Rational(expr)
 
     def _print_Mul(self, expr):
+        joined = joined_roots(expr)
+        if joined is not None:               # sqrt(g/(l*cos(th0))), not three roots
+            return self._print(joined)
         coeff, rest = expr.as_coeff_Mul()
         decimal = self._decimal(coeff) if coeff.is_Rational else None
         root = _decimal_root(coeff, rest)
@@ -249,6 +282,9 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         if is_time_function(expr):
             return str(expr.func)
         return super()._print_Function(expr)
+
+    def _print_JoinedRoot(self, expr):
+        return f"sqrt({self._print(expr.args[0])})"
 
     def _print_Derivative(self, expr):
         if is_time_function(expr.expr):
@@ -331,6 +367,9 @@ class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
         return decimal if not decimal.startswith("-") else "- " + decimal[1:]
 
     def _print_Mul(self, expr):
+        joined = joined_roots(expr)
+        if joined is not None:
+            return self._print(joined)
         coeff, rest = expr.as_coeff_Mul()
         decimal = self._decimal(coeff) if coeff.is_Rational else None
         if decimal is None or rest == 1:
@@ -376,6 +415,9 @@ class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
                 return f"{_DOTS[order]}{{{name}}}"
             return f"{name}^{{({order})}}"
         return super()._print_Derivative(expr)
+
+    def _print_JoinedRoot(self, expr):
+        return rf"\sqrt{{{self._print(expr.args[0])}}}"
 
     def _print_Pow(self, expr):
         if isinstance(expr.base, sp.Derivative) and is_time_function(expr.base.expr) \
