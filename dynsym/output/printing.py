@@ -98,14 +98,47 @@ class TermOrder:
     True
     """
 
+    _radicand = None        # the sum under the root being printed
+
     def _as_ordered_terms(self, expr, order=None):
         special = len(expr.args) == 2 and any(isinstance(a, (sp.Number, sp.NumberSymbol))
                                               for a in expr.args)
         data = _term_data(expr) if (order or self.order) is None and not special else None
         if data is None:
-            return super()._as_ordered_terms(expr, order=order)
-        key, reverse = expr._parse_order(None)
-        return [term for term, _ in sorted(data, key=key, reverse=reverse)]
+            terms = super()._as_ordered_terms(expr, order=order)
+        else:
+            key, reverse = expr._parse_order(None)
+            terms = [term for term, _ in sorted(data, key=key, reverse=reverse)]
+        if self._radicand is not None and expr == self._radicand:
+            return _positive_first(terms)
+        return terms
+
+    def _print_root(self, expr, print_pow):
+        """``print_pow(expr)``, a sum under a root printed with its first positive
+        term first (``sqrt(k - m*Omega^2)``, ``sqrt(3*I2 - 3*I1)``: sympy's order of the
+        names puts a negative term first; a root's sum cannot be negated)."""
+        if not (isinstance(expr.base, sp.Add) and expr.exp.is_Rational
+                and not expr.exp.is_Integer):
+            return print_pow(expr)
+        outer, self._radicand = self._radicand, expr.base
+        try:
+            return print_pow(expr)
+        finally:
+            self._radicand = outer
+
+
+def _positive_first(terms: list) -> list:
+    """``terms`` with the first that is not negative moved to the front.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> _positive_first([-x, -y, sp.Integer(3), x*y])
+    [3, -x, -y, x*y]
+    """
+    lead = next((i for i, term in enumerate(terms) if not term.could_extract_minus_sign()),
+                0)
+    return [terms[lead], *terms[:lead], *terms[lead + 1:]]
 
 
 class Remembered:
@@ -120,7 +153,9 @@ class Remembered:
     def _print(self, expr, **kwargs) -> str:
         if kwargs:
             return super()._print(expr, **kwargs)
-        key = (expr, self._print_level == 0, getattr(self, "_argument", False))
+        radicand = getattr(self, "_radicand", None)
+        key = (expr, self._print_level == 0, getattr(self, "_argument", False),
+               radicand is not None and expr == radicand)
         found = self._remembered.get(key)
         if found is None:
             found = self._remembered[key] = super()._print(expr)
@@ -284,7 +319,7 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         return super()._print_Function(expr)
 
     def _print_JoinedRoot(self, expr):
-        return f"sqrt({self._print(expr.args[0])})"
+        return self._print(sp.Pow(expr.args[0], sp.S.Half, evaluate=False))
 
     def _print_Derivative(self, expr):
         if is_time_function(expr.expr):
@@ -307,7 +342,8 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         return f"unit_impulse({self._print(expr.args[0])})"
 
     def _print_Pow(self, expr, rational=False):
-        return super()._print_Pow(expr, rational).replace("**", "^")
+        return self._print_root(expr, lambda e: super(TextPrinter, self)._print_Pow(
+            e, rational).replace("**", "^"))
 
     def _print_Piecewise(self, expr):
         branches = [f"{self._print(value)} otherwise" if condition == sp.true
@@ -417,13 +453,13 @@ class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
         return super()._print_Derivative(expr)
 
     def _print_JoinedRoot(self, expr):
-        return rf"\sqrt{{{self._print(expr.args[0])}}}"
+        return self._print(sp.Pow(expr.args[0], sp.S.Half, evaluate=False))
 
     def _print_Pow(self, expr):
         if isinstance(expr.base, sp.Derivative) and is_time_function(expr.base.expr) \
                 and expr.exp.is_Integer and expr.exp > 0:
             return f"{self._print(expr.base)}^{{{self._print(expr.exp)}}}"
-        return super()._print_Pow(expr)
+        return self._print_root(expr, super()._print_Pow)
 
 
 def text(expr) -> str:
