@@ -98,7 +98,7 @@ class TermOrder:
     True
     """
 
-    _radicand = None        # the sum under the root being printed
+    _leading = frozenset()      # the sums being printed with a positive term first
 
     def _as_ordered_terms(self, expr, order=None):
         special = len(expr.args) == 2 and any(isinstance(a, (sp.Number, sp.NumberSymbol))
@@ -109,22 +109,36 @@ class TermOrder:
         else:
             key, reverse = expr._parse_order(None)
             terms = [term for term, _ in sorted(data, key=key, reverse=reverse)]
-        if self._radicand is not None and expr == self._radicand:
+        if expr in self._leading:
             return _positive_first(terms)
         return terms
 
-    def _print_root(self, expr, print_pow):
-        """``print_pow(expr)``, a sum under a root printed with its first positive
-        term first (``sqrt(k - m*Omega^2)``, ``sqrt(3*I2 - 3*I1)``: sympy's order of the
-        names puts a negative term first; a root's sum cannot be negated)."""
-        if not (isinstance(expr.base, sp.Add) and expr.exp.is_Rational
-                and not expr.exp.is_Integer):
-            return print_pow(expr)
-        outer, self._radicand = self._radicand, expr.base
+    def _positive_first(self, sums, print_it, expr):
+        """``print_it(expr)``, each of ``sums`` printed with its first positive term first
+        where it occurs."""
+        if not sums:
+            return print_it(expr)
+        outer = self._leading
+        self._leading = outer | frozenset(sums)
         try:
-            return print_pow(expr)
+            return print_it(expr)
         finally:
-            self._radicand = outer
+            self._leading = outer
+
+    def _print_root(self, expr, print_pow):
+        """``print_pow(expr)``, a sum under a root printed with its first positive term
+        first (``sqrt(k - m*Omega^2)``, ``sqrt(3*I2 - 3*I1)``: sympy's order of the names
+        puts a negative term first; a root's sum cannot be negated)."""
+        root = isinstance(expr.base, sp.Add) and expr.exp.is_Rational \
+            and not expr.exp.is_Integer
+        return self._positive_first((expr.base,) if root else (), print_pow, expr)
+
+    def _print_over(self, expr, print_mul):
+        """``print_mul(expr)``, a product's denominators that are sums printed with their
+        first positive term first (``cos(beta)/(1 - sin(beta)^2*cos(q)^2)``)."""
+        below = [f.base for f in expr.args
+                 if f.is_Pow and isinstance(f.base, sp.Add) and f.exp.is_negative]
+        return self._positive_first(below, print_mul, expr)
 
 
 def _positive_first(terms: list) -> list:
@@ -153,9 +167,8 @@ class Remembered:
     def _print(self, expr, **kwargs) -> str:
         if kwargs:
             return super()._print(expr, **kwargs)
-        radicand = getattr(self, "_radicand", None)
         key = (expr, self._print_level == 0, getattr(self, "_argument", False),
-               radicand is not None and expr == radicand)
+               expr in getattr(self, "_leading", ()))
         found = self._remembered.get(key)
         if found is None:
             found = self._remembered[key] = super()._print(expr)
@@ -297,6 +310,9 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         joined = joined_roots(expr)
         if joined is not None:               # sqrt(g/(l*cos(th0))), not three roots
             return self._print(joined)
+        return self._print_over(expr, self._print_product)
+
+    def _print_product(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = self._decimal(coeff) if coeff.is_Rational else None
         root = _decimal_root(coeff, rest)
@@ -406,6 +422,9 @@ class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
         joined = joined_roots(expr)
         if joined is not None:
             return self._print(joined)
+        return self._print_over(expr, self._print_product)
+
+    def _print_product(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = self._decimal(coeff) if coeff.is_Rational else None
         if decimal is None or rest == 1:

@@ -15,9 +15,14 @@ stays the same:
   negative already, or another of its sums is negated too): ``M*(-34*X^2 - 41*Y^2 +
   75*Z^2)/2500`` stays, ``-(-a + l*alpha'^2)*cos(alpha)`` is ``(a - l*alpha'^2)*cos(alpha)``.
 
+In the results of finds (``differences`` false), a negative product's minus also goes into
+a denominator that is not led by a minus, with at least as many negative terms as positive
+ones (no minus sign more, one less; the printers put a denominator's positive term first):
+``-cos(beta)/(sin(beta)^2*cos(q)^2 - 1)`` is ``cos(beta)/(1 - sin(beta)^2*cos(q)^2)``.
+
 A sum of numbers alone (``-67 + 18*sqrt(15)``, a positive number) and a sum under a root
-are left as they are, and so is a number times a single sum, which sympy would
-distribute.
+are left as they are (the printers put a root's first positive term first), and so is a
+number times a single sum, which sympy would distribute.
 
 Examples
 --------
@@ -53,16 +58,18 @@ def _negatives(total: sp.Add) -> tuple[int, int]:
 
 def _candidate(factor, order: SignOrder) -> str | None:
     """``"even"``, ``"difference"`` or ``"more"`` for a factor ``sum^n`` (``n`` an
-    integer) whose sum, led by a minus, may be negated; ``None`` for other factors (the
-    cheap tests first: a large equation holds many sums of masses)."""
+    integer) whose sum, led by a minus, may be negated, ``"trailing"`` for a denominator
+    not led by a minus (``sum`` to an odd negative power); ``None`` for other
+    factors (the cheap tests first: a large equation holds many sums of masses)."""
     base, exponent = factor.as_base_exp()
     if not (isinstance(base, sp.Add) and exponent.is_Integer):
         return None
     negative, positive = _negatives(base)
     even = exponent % 2 == 0
-    if negative == 0 or not even and negative < positive or base.is_number \
-            or not _led_by_minus(base, order):
+    if negative == 0 or not even and negative < positive or base.is_number:
         return None
+    if not _led_by_minus(base, order):
+        return "trailing" if exponent < 0 and positive > 0 else None
     if even:
         return "even"
     return "difference" if negative == positive == 1 and _of_constants(base) else "more"
@@ -86,7 +93,8 @@ def _product(product: sp.Mul, order: SignOrder, differences: bool):
     kinds = [_candidate(f, order) for f in product.args]
     if not differences:
         kinds = ["more" if k == "difference" else k for k in kinds]
-    if not any(kinds):
+    if not any(k and k != "trailing" for k in kinds) and \
+            (differences or not product.could_extract_minus_sign()):
         return product
     negated = [i for i, k in enumerate(kinds) if k in ("even", "difference")]
     more = [i for i, k in enumerate(kinds) if k == "more"]
@@ -95,9 +103,14 @@ def _product(product: sp.Mul, order: SignOrder, differences: bool):
         negated += more                      # the product is negative: a minus goes
     else:
         negated += more[:len(more) // 2 * 2]    # in pairs, adding none
+    flips = sum(1 for i in negated if kinds[i] != "even")
+    trailing = [i for i, k in enumerate(kinds) if k == "trailing"]
+    if not differences and trailing and \
+            product.could_extract_minus_sign() != (flips % 2 == 1):
+        negated.append(trailing[0])         # still negative: the minus goes into a sum
+        flips += 1
     if not negated:
         return product
-    flips = sum(1 for i in negated if kinds[i] != "even")
     factors = [_negated(f) if i in negated else f for i, f in enumerate(product.args)]
     result = sp.Mul((-1) ** flips, *factors)
     return result if isinstance(result, sp.Mul) else product     # (2*(-a + b): distributed)
@@ -118,6 +131,11 @@ def textbook_signs(expr, order: SignOrder | None = None, differences: bool = Tru
     q*(a - l)*(a - u)
     >>> textbook_signs(q*(u - a), differences=False), textbook_signs(-q*(u - a), differences=False)
     (q*(-a + u), q*(a - u))
+    >>> textbook_signs(-u/(q**2*l - 1), differences=False)
+    u/(-l*q**2 + 1)
+    >>> from dynsym.output.printing import text
+    >>> text(_)
+    'u/(1 - l*q^2)'
     """
     order = order or SignOrder()
 

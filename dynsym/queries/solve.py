@@ -40,6 +40,7 @@ from ..eom.equations import solved_for
 from ..model.model import Equation, Instant, Model, Solve
 from ..model.symbols import base_of, derivative, freeze, order_of, t
 from ..output.printing import text
+from ..output.signs import textbook_signs
 from ..expr.instant import at_instant, split_decimals
 from ..expr.simplify import is_zero, tidy
 from .functions import FUNCTIONS
@@ -202,8 +203,9 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
                  "point fixed in the body's frame" if absent else None)
 
     decimals = split_decimals(model.given_values)[1]     # put in after simplification
-    solutions = [tuple(at_instant(tidy(b[u].xreplace(back)), {}, decimals) for u in unknowns)
-                 for b in complete]
+    solutions = [tuple(textbook_signs(at_instant(tidy(b[u].xreplace(back)), {}, decimals),
+                                      differences=False) for u in unknowns)
+                 for b in complete]                # (signed as a find's value is)
     evaluator = Evaluator(model, instants=instants, functions=FUNCTIONS)
     for cond in query.conditions:
         condition = f"{unparse(cond.left)} {cond.op} {unparse(cond.right)}"

@@ -26,7 +26,7 @@ R, r, m, g, M, a, l, u, q, X, Y, Z = sp.symbols("R r m g M a l u q X Y Z")
     (m * (-r * u + 2 * R * q + 3 * sp.sin(q)) / 2, "m*(2*R*q - r*u + 3*sin(q))/2"),
     ((u - a) * (l - a) * q, "q*(a - l)*(a - u)"),                  # two minuses cancel
     (sp.sqrt(2) * (18 * sp.sqrt(15) - 67), "sqrt(2)*(-67 + 18*sqrt(15))"),  # a number
-    (sp.sqrt(r - R) * m, "m*sqrt(-R + r)"),                        # under a root: stays
+    (sp.sqrt(r - R) * m, "m*sqrt(r - R)"),      # under a root: not negated, reordered
     (2 * (r - R), "-2*R + 2*r"),                                   # sympy distributes
 ])
 def test_sums_are_signed_as_a_textbook_writes_them(expr, expected):
