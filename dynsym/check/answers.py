@@ -48,12 +48,55 @@ class Answer:
     source: Source | None = field(default=None, compare=False, repr=False)
 
     def span(self, line: int = 1, column: int = 1, end_column: int | None = None) -> Span | None:
-        """The file place of ``line:column`` of the answer's text (1-based)."""
+        r"""The file place of ``line:column`` of the answer's text (1-based), through the
+        escapes of a one-line basic string (``"\\theta_0"`` is ``\theta_0`` read).
+
+        Examples
+        --------
+        >>> sheet = parse_answers('[answers]\nv = "\\\\frac{x}{2} + q"')
+        >>> span = sheet.answers[0].span(1, 15, 16)          # q
+        >>> (span.line, span.column, span.end_column)
+        (2, 21, 22)
+        """
         if self.source is None:
             return None
         row = self.line + line - 1
-        col = (self.column if line == 1 else 1) + column - 1
-        return Span(self.source, row, col, row, (end_column or column + 1) - column + col)
+        if line == 1:
+            start, end = self._file_column(column), self._file_column(end_column or column + 1)
+        else:
+            start, end = column, end_column or column + 1
+        return Span(self.source, row, start, row, end)
+
+    def _file_column(self, column: int) -> int:
+        """The file column of the first line's ``column`` of the text."""
+        raw = self.source.line(self.line)
+        if self.column < 2 or raw[self.column - 2:self.column + 1] in ('"""', '""') \
+                or raw[self.column - 2] != '"':
+            return self.column + column - 1          # a literal or multi-line string
+        at = self.column - 1
+        for _ in range(column - 1):
+            if at < len(raw) and raw[at] == "\\":
+                at += _ESCAPE_WIDTH.get(raw[at + 1:at + 2], 2)
+            else:
+                at += 1
+        return at + 1
+
+    def key_span(self) -> Span | None:
+        """The file place of the answer's name (its line's key)."""
+        if self.source is None:
+            return None
+        found = _KEY_LINE.match(self.source.line(self.line))
+        if not found:
+            return self.span()
+        group = next(i for i in (1, 2, 3) if found.group(i) is not None)
+        start, end = found.span(group)
+        if group > 1:
+            start, end = start - 1, end + 1                  # with its quotes
+        return Span(self.source, self.line, start + 1, self.line, end + 1)
+
+
+#: The width in a TOML basic string of an escape, by the letter after the backslash.
+_ESCAPE_WIDTH = {"u": 6, "U": 10}
 
 
 @dataclass(frozen=True)

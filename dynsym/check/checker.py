@@ -183,7 +183,7 @@ def target_of(reference: Reference, answer: Answer) -> Target:
     """
     if answer.name not in reference:
         raise AnswersError(Diagnostic(
-            f"there is no result named '{answer.name}'", answer.span(),
+            f"there is no result named '{answer.name}'", answer.key_span(),
             expected="one of " + ", ".join(reference.names),
             hint="unnamed finds are answered by their position: 1, 2, ..."))
     return reference[answer.name]

@@ -54,6 +54,37 @@ BUILTIN_NAMES = {"t": "time", "pi": "the number pi", "oo": "infinity"}
 IMAGINARY_UNIT = "I"
 
 
+def _stem_and_index(name: str) -> tuple[str, str]:
+    """A name's stem and its index (trailing digits, after an underscore or not):
+    ``theta_0`` and ``th0`` are ``theta``/``th`` with the index ``0``."""
+    stem = name.rstrip("0123456789")
+    return stem.rstrip("_"), name[len(stem):]
+
+
+def _one_begins_other(a: str, b: str) -> bool:
+    return bool(a and b) and (a.startswith(b) or b.startswith(a))
+
+
+def closest_name(name: str, known: list[str]) -> str | None:
+    """The known name closest to ``name`` (:func:`difflib.get_close_matches`); for an
+    indexed name, the known one of the same index whose stem begins the other's (a
+    constant ``th0`` for ``theta_0``, not the coordinate ``theta``), where there is one.
+
+    Examples
+    --------
+    >>> closest_name("theta_0", ["theta", "th0", "l"]), closest_name("lenght", ["length"])
+    ('th0', 'length')
+    """
+    stem, index = _stem_and_index(name)
+    if index and stem:
+        alike = [k for k in known if _stem_and_index(k)[1] == index
+                 and _one_begins_other(stem, _stem_and_index(k)[0])]
+        if alike:
+            return max(alike, key=lambda k: len(_stem_and_index(k)[0]))
+    close = difflib.get_close_matches(name, known, n=1)
+    return close[0] if close else None
+
+
 class Evaluator:
     """Evaluates nodes against ``model``.
 
@@ -189,10 +220,9 @@ class Evaluator:
         if later is not None:
             return (f"'{name}' is declared on line {later.line}, after this use; move its "
                     "declaration up")
-        known = list(self.model._index) + list(BUILTIN_NAMES)
-        close = difflib.get_close_matches(name, known, n=1)
+        close = closest_name(name, list(self.model._index) + list(BUILTIN_NAMES))
         if close:
-            return f"did you mean '{close[0]}'?"
+            return f"did you mean '{close}'?"
         if self.answer:
             names = [c.name for c in (*self.model.constants, *self.model.coordinates)]
             return ("the problem's constants and coordinates are " + ", ".join(names)

@@ -300,3 +300,22 @@ def test_an_equation_of_a_constrained_model_may_leave_out_the_dependent_accelera
     verdicts = {v.name: v for v in check(_rolling(), answers, isolate=False).results}
     for name in ("EOM", "eom_1", "EOM_tilted"):
         assert verdicts[name].correct is correct, (name, verdicts[name].feedback)
+
+
+def test_an_unknown_result_name_is_marked_under_the_name():
+    sheet = parse_answers("[answers]\n  nope = '1'\n", "hw.toml")
+    with pytest.raises(DynsymError) as info:
+        check(pendulum(), sheet, isolate=False)
+    (diagnostic,) = info.value.diagnostics
+    assert (diagnostic.span.line, diagnostic.span.column, diagnostic.span.end_column) == (2, 3, 7)
+
+
+def test_an_unknown_name_in_a_latex_answer_is_marked_through_the_tomls_escapes():
+    """``"\\\\frac{...}"`` in the file is ``\\frac{...}`` read: the caret sits under the
+    name in the file, not where the read text's column falls."""
+    sheet = parse_answers('[answers]\nx = "\\\\frac{a}{2} + \\\\sin\\\\phi_0"\n', "hw.toml")
+    with pytest.raises(DynsymError) as info:
+        check(pendulum(), sheet, isolate=False)
+    (diagnostic,) = info.value.diagnostics
+    line = sheet.answers[0].source.line(2)
+    assert line[diagnostic.span.column - 1:diagnostic.span.end_column - 1] == "\\\\phi_0"

@@ -319,3 +319,15 @@ def test_answers_read_I_as_the_imaginary_unit_unless_a_name_I_is_declared(model)
         is Kind.INSTANT
     inertia = dynsym.parse("constants I\nframe N")
     assert Evaluator(inertia, imaginary=True).scalar(parse_expression("I")) == constant("I")
+
+
+@pytest.mark.parametrize("written, suggested", [
+    ("theta_0", "th0"),          # an indexed name: the declared name of the same index
+    ("thta", "theta"),
+    ("x_1", "x1"),
+])
+def test_an_unknown_name_suggests_the_closest_declared_name_of_its_kind(written, suggested):
+    model = dynsym.parse("constants th0, x1, l\ncoordinates theta")
+    with pytest.raises(ModelError) as info:
+        Evaluator(model, answer=True).scalar(parse_expression(written))
+    assert info.value.diagnostics[0].hint == f"did you mean '{suggested}'?"
