@@ -129,9 +129,11 @@ class TermOrder:
         """``print_pow(expr)``, a sum under a root printed with its first positive term
         first (``sqrt(k - m*Omega^2)``, ``sqrt(3*I2 - 3*I1)``: sympy's order of the names
         puts a negative term first; a root's sum cannot be negated)."""
-        root = isinstance(expr.base, sp.Add) and expr.exp.is_Rational \
-            and not expr.exp.is_Integer
-        return self._positive_first((expr.base,) if root else (), print_pow, expr)
+        if not (expr.exp.is_Rational and not expr.exp.is_Integer):
+            return print_pow(expr)
+        sums = [f.as_base_exp()[0] for f in sp.Mul.make_args(expr.base)]
+        return self._positive_first([s for s in sums if isinstance(s, sp.Add)], print_pow,
+                                    expr)
 
     def _print_over(self, expr, print_mul):
         """``print_mul(expr)``, a product's denominators that are sums printed with their
@@ -277,9 +279,11 @@ class JoinedRoot(sp.Function):
 
 def joined_roots(product: sp.Mul) -> sp.Expr | None:
     """``product`` with its square roots (and their reciprocals) of expressions joined
-    into one :class:`JoinedRoot`, where there are two or more and all but one of their
-    bases are positive (then ``sqrt(p) sqrt(x) = sqrt(p x)`` for any ``x``); ``None``
-    otherwise. Roots of numbers stay apart (``sqrt(2)*sqrt(g)``).
+    into one :class:`JoinedRoot` (its reciprocal where all are reciprocals), where there
+    are two or more and all but one of their bases are positive (then ``sqrt(p) sqrt(x) =
+    sqrt(p x)`` for any ``x``); ``None`` otherwise. The root of a positive number joins
+    them too, unless the product's number is a decimal's (``0.3*sqrt(109)`` prints as
+    ``sqrt(9.81)``).
 
     Examples
     --------
@@ -287,16 +291,22 @@ def joined_roots(product: sp.Mul) -> sp.Expr | None:
     >>> x = sp.Symbol("x")
     >>> joined_roots(-2*sp.sqrt(g)*sp.sqrt(1/sp.cos(x))/sp.sqrt(l))
     -2*JoinedRoot(g/(l*cos(x)))
-    >>> joined_roots(sp.sqrt(g)*sp.sqrt(x)), joined_roots(sp.sqrt(x)*sp.sqrt(x + 1))
-    (JoinedRoot(g*x), None)
+    >>> joined_roots(sp.sqrt(2)*sp.sqrt(g)*sp.sqrt(x)), joined_roots(1/(sp.sqrt(g)*sp.sqrt(l)))
+    (JoinedRoot(2*g*x), 1/JoinedRoot(g*l))
+    >>> joined_roots(sp.sqrt(x)*sp.sqrt(x + 1)), joined_roots(sp.sqrt(2)*sp.sqrt(3))
+    (None, None)
     """
-    roots = [f for f in product.args
-             if f.is_Pow and abs(f.exp) == sp.S.Half and not f.base.is_number]
-    if len(roots) < 2 or sum(1 for r in roots if not r.base.is_positive) > 1:
+    coeff = product.as_coeff_Mul()[0]
+    numbers = coeff.is_Integer or coeff.is_Rational and terminating_decimal(coeff) is None
+    roots = [f for f in product.args if f.is_Pow and abs(f.exp) == sp.S.Half
+             and (not f.base.is_number or numbers and f.base.is_positive)]
+    if len(roots) < 2 or all(r.base.is_number for r in roots) \
+            or sum(1 for r in roots if not r.base.is_positive) > 1:
         return None
-    inside = sp.Mul(*(r.base ** sp.sign(r.exp) for r in roots))
     rest = [f for f in product.args if f not in roots]
-    return sp.Mul(*rest, JoinedRoot(inside))
+    if all(r.exp < 0 for r in roots):
+        return sp.Mul(*rest, 1 / JoinedRoot(sp.Mul(*(r.base for r in roots))))
+    return sp.Mul(*rest, JoinedRoot(sp.Mul(*(r.base ** sp.sign(r.exp) for r in roots))))
 
 
 class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrinter):
