@@ -35,7 +35,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import derivative
-from ..expr.instant import at_instant
+from ..expr.instant import at_instant, split_decimals
 from ..expr.simplify import tidy
 from . import derive_eom
 from .inputs import input_point, with_input_values
@@ -68,16 +68,19 @@ def operating_point(model: Model, values: dict, state: State) -> dict:
     return point
 
 
-def _at(model: Model, state: State, point: dict, expr) -> sp.Expr:
-    """A frozen expression evaluated at the operating point (rates never lost)."""
-    return tidy(at_instant(state.thaw(expr), point, model.given_values))
+def _at(model: Model, state: State, point: dict, expr, given=None) -> sp.Expr:
+    """A frozen expression evaluated at the operating point (rates never lost), the
+    constants ``given`` (by default the model's given values) put in."""
+    return tidy(at_instant(state.thaw(expr), point,
+                           model.given_values if given is None else given))
 
 
-def linear_matrices(model: Model, values: dict, inputs: bool = False):
+def linear_matrices(model: Model, values: dict, inputs: bool = False, given=None):
     """``(M0, C0, K0, R0)`` at the operating point, with functions of time thawed; with
     ``inputs``, also ``F0 = dR/dr`` for the model's inputs ``r`` (zero there unless the
     instant or the model gives them values; a function input's column is the derivative
-    in its value, :mod:`dynsym.eom.inputs`)."""
+    in its value, :mod:`dynsym.eom.inputs`); ``given``, the constants' values put in
+    (by default the model's)."""
     _check(model)
     state = State.of(model)
     residual = with_input_values(model, sp.Matrix([state.freeze(r)
@@ -86,7 +89,7 @@ def linear_matrices(model: Model, values: dict, inputs: bool = False):
              **operating_point(model, input_point(model, values), state)}
 
     def there(matrix):
-        return matrix.applyfunc(lambda e: _at(model, state, point, e))
+        return matrix.applyfunc(lambda e: _at(model, state, point, e, given))
     matrices = (there(residual.jacobian(list(state.a))),
                 there(residual.jacobian(list(state.u))),
                 there(residual.jacobian(list(state.q))), there(residual))
@@ -151,12 +154,13 @@ def _positive_sample(expr) -> dict:
     return {s: 1 + 0.1 * i for i, s in enumerate(sorted(expr.free_symbols, key=str))}
 
 
-def state_matrix(model: Model, values: dict) -> sp.Matrix:
+def state_matrix(model: Model, values: dict, given=None) -> sp.Matrix:
     """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``; with constraints,
-    in floating point, in the independent states (:mod:`dynsym.eom.reduction`)."""
+    in floating point, in the independent states (:mod:`dynsym.eom.reduction`); ``given``
+    as :func:`linear_matrices` says."""
     if model.constraints:
         return sp.Matrix(linear_model(model, values).matrix)
-    M0, C0, K0, _ = linear_matrices(model, values)
+    M0, C0, K0, _ = linear_matrices(model, values, given=given)
     n = M0.rows
     inverse_k = M0.LUsolve(K0)
     inverse_c = M0.LUsolve(C0)
@@ -198,12 +202,18 @@ def input_matrix(model: Model, values: dict) -> sp.Matrix:
 
 
 def eigenvalues(model: Model, values: dict) -> list:
-    """Eigenvalues of the state matrix: numerically when it is numeric, else sympy's."""
+    """Eigenvalues of the state matrix: numerically when it is numeric, else sympy's,
+    found with the constants given as decimals (``g = 9.81``) kept by name, for the find
+    to put in after simplification (:func:`~dynsym.expr.instant.split_decimals`: a root's
+    sum is not scaled by the decimal's denominator, ``sqrt(900*c^2 - 5886*l^3*m^2)/20``)."""
     a = state_matrix(model, values)
     numeric = _numeric(a)
     if numeric is not None:
         found = sorted(np.linalg.eigvals(numeric), key=lambda z: (z.real, z.imag))
         return [sp.Float(z.real) if abs(z.imag) < 1e-12 else sp.Float(z.real) + sp.I
                 * sp.Float(z.imag) for z in found]
+    others, decimals = split_decimals(model.given_values)
+    if decimals and not model.constraints:
+        a = state_matrix(model, values, given=others)
     return [tidy(e) for e in a.eigenvals(multiple=True)]
 

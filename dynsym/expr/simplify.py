@@ -19,6 +19,7 @@ Derivative(theta(t), t)
 from __future__ import annotations
 
 import functools
+import math
 import random
 
 import sympy as sp
@@ -224,8 +225,10 @@ def _normal_factors(product: sp.Mul) -> sp.Expr:
     """``product`` with the common number and the sign of each sum it holds to an integer
     power other than 1 (a denominator, a square) taken out: ``4 c/(-4 M - m)`` is
     ``-4 c/(4 M + m)``, ``1/(400 M + 100 m)`` is ``1/(100 (4 M + m))``. A sum to the power
-    1 is left as it is (sympy distributes a number over a sum it multiplies alone; a
-    factor ``(-e - 1)`` comes out of ``tidy``'s factored candidate instead)."""
+    1 gives out only a fraction common to its terms, over the product's denominator
+    (``(-3 c/2 - sqrt(R)/2)/(l^2 m)`` is ``(-3 c - sqrt(R))/(2 l^2 m)``: sympy distributes
+    a number over a sum it multiplies alone; a factor ``(-e - 1)`` comes out of
+    ``tidy``'s factored candidate instead)."""
     factors = []
     for factor in product.args:
         base, exp = factor.as_base_exp()
@@ -234,6 +237,14 @@ def _normal_factors(product: sp.Mul) -> sp.Expr:
             if primitive.could_extract_minus_sign():
                 content, primitive = -content, -primitive
             factor = content ** exp * primitive ** exp
+        elif isinstance(base, sp.Add) and exp == 1:
+            numbers = [term.as_coeff_Mul() for term in base.args]
+            if all(n.is_Rational for n, _ in numbers) and \
+                    any(not n.is_Integer for n, _ in numbers):
+                content = sp.Rational(functools.reduce(math.gcd, (n.p for n, _ in numbers)),
+                                      math.lcm(*(n.q for n, _ in numbers)))
+                factor = sp.Mul(content, sp.Add(*(n / content * rest for n, rest in numbers)),
+                                evaluate=False)
         factors.append(factor)
     return sp.Mul(*factors)
 
