@@ -82,8 +82,16 @@ def step_rows(step, frame: str | None) -> list[str]:
     elif step.terms:
         rows += aligned(step.quantity, join_lines([term.symbol for term in step.terms]))
     for term in step.terms:
-        rows += _value_rows(term.symbol, term.value, frame, term.label)
+        if not _itself(term):
+            rows += _value_rows(term.symbol, term.value, frame, term.label)
     return rows + _value_rows(step.quantity, step.result, frame)
+
+
+def _itself(term) -> bool:
+    """The term's value is its own symbol (a coefficient of restitution ``e``): a row
+    ``e = e`` says nothing."""
+    return len(term.value) == 1 and isinstance(term.value[0], sp.Basic) \
+        and latex(term.value[0]) == term.symbol
 
 
 def steps_rows(steps, frame: str | None) -> list[str]:

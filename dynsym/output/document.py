@@ -219,9 +219,18 @@ def _steps_parts(writer: Writer, steps, frame: str | None = None) -> list[str]:
     closed-form answer's (scalar steps)."""
     parts = []
     for step in steps:
-        parts += [writer.paragraph(_capital(heading(step)) + ":"),
+        parts += [writer.paragraph(_capital(_words(step)) + ":"),
                   writer.math(step_rows(step, frame))]
     return parts
+
+
+def _words(step) -> str:
+    """A step's heading in the prose: a principle written ``words: plain formula`` with a
+    relation keeps its words only, as its first row sets the formula as math (``M (u+ -
+    u-) = J^T Lambda`` would be ASCII in the prose)."""
+    if step.relation and ": " in step.principle:
+        return step.principle.split(": ", 1)[0] + (f": {step.setting}" if step.setting else "")
+    return heading(step)
 
 
 def _result_parts(writer: Writer, item) -> list[str]:

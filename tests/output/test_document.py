@@ -334,3 +334,14 @@ def test_long_math_is_set_in_environments_tex_can_hold():
     lines = [line for block in blocks for line in block.split(" \\\\\n")]
     assert all(len(block.split(" \\\\\n")) <= ALIGN_LINES for block in blocks)
     assert lines == [part for row in rows for part in row.split(" \\\\\n")]
+
+
+def test_an_impacts_steps_set_their_formulas_as_math_only():
+    """The impulse-momentum heading was ASCII in the prose ("M (u+ - u-) = J^T Lambda",
+    which its first row sets as math), and the coefficient of restitution a row e = e."""
+    model, results = explained("ch4/ex4_05_impacting_cars.dyn")
+    text = document(model, results)
+    assert "Impulse-momentum:\n" in text and "Restitution:\n" in text
+    assert "u+ - u-" not in text and "J u+" not in text
+    assert r"M\,(u^+ - u^-) &= J^T \Lambda" in text
+    assert not re.search(r"^e &= e\b", text, re.M)
