@@ -205,7 +205,8 @@ def eigenvalues(model: Model, values: dict) -> list:
     """Eigenvalues of the state matrix: numerically when it is numeric, else sympy's,
     found with the constants given as decimals (``g = 9.81``) kept by name, for the find
     to put in after simplification (:func:`~dynsym.expr.instant.split_decimals`: a root's
-    sum is not scaled by the decimal's denominator, ``sqrt(900*c^2 - 5886*l^3*m^2)/20``)."""
+    sum is not scaled by the decimal's denominator, ``sqrt(900*c^2 - 5886*l^3*m^2)/20``),
+    ordered as the numeric ones are at a sample of positive constants."""
     a = state_matrix(model, values)
     numeric = _numeric(a)
     if numeric is not None:
@@ -215,5 +216,6 @@ def eigenvalues(model: Model, values: dict) -> list:
     others, decimals = split_decimals(model.given_values)
     if decimals and not model.constraints:
         a = state_matrix(model, values, given=others)
-    return [tidy(e) for e in a.eigenvals(multiple=True)]
+    found = [tidy(e) for e in a.eigenvals(multiple=True)]
+    return sorted(found, key=lambda z: sp.N(z.subs(_positive_sample(z))).as_real_imag())
 

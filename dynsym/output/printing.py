@@ -281,8 +281,8 @@ def joined_roots(product: sp.Mul) -> sp.Expr | None:
     """``product`` with its square roots (and their reciprocals) of expressions joined
     into one :class:`JoinedRoot` (its reciprocal where all are reciprocals), where there
     are two or more and all but one of their bases are positive (then ``sqrt(p) sqrt(x) =
-    sqrt(p x)`` for any ``x``); ``None`` otherwise. The root of a positive number joins
-    them too, unless the product's number is a decimal's (``0.3*sqrt(109)`` prints as
+    sqrt(p x)`` for any ``x``); ``None`` otherwise. The root of a positive rational joins
+    them too (``sqrt(2*g*y)``; ``sqrt(2 - sqrt(2))*sqrt(k/m)`` stays), unless the product's number is a decimal's (``0.3*sqrt(109)`` prints as
     ``sqrt(9.81)``).
 
     Examples
@@ -299,7 +299,7 @@ def joined_roots(product: sp.Mul) -> sp.Expr | None:
     coeff = product.as_coeff_Mul()[0]
     numbers = coeff.is_Integer or coeff.is_Rational and terminating_decimal(coeff) is None
     roots = [f for f in product.args if f.is_Pow and abs(f.exp) == sp.S.Half
-             and (not f.base.is_number or numbers and f.base.is_positive)]
+             and (not f.base.is_number or numbers and f.base.is_Rational)]
     if len(roots) < 2 or all(r.base.is_number for r in roots) \
             or sum(1 for r in roots if not r.base.is_positive) > 1:
         return None
