@@ -138,7 +138,7 @@ def _tidied(expr) -> sp.Expr:
     matrix's equal entries, a find that ``derive`` and ``latex`` both print)."""
     frozen, back = freeze(expr)
     best = min(_candidates(frozen, back), key=_cost)
-    return min(_signs_and_numbers(best), key=_cost).xreplace(back)
+    return min(_signs_and_numbers(best), key=_final_cost).xreplace(back)
 
 
 def _cost(expr) -> int:
@@ -165,10 +165,63 @@ def _signs_and_numbers(expr):
     form and each decimal multiplying a square root taken under it
     (:func:`_decimal_into_root`), then ``expr`` itself (the first of equally short forms is
     taken)."""
-    yield expr.replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \
-        .replace(lambda e: isinstance(e, sp.Mul), _decimal_into_root) \
-        .replace(_is_root_of_product, _roots_of_squares)
+    for form in (_one_function(expr), expr):
+        yield form.replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \
+            .replace(lambda e: isinstance(e, sp.Mul), _decimal_into_root) \
+            .replace(_is_root_of_product, _roots_of_squares)
     yield expr
+
+
+def _squared_other(expr) -> dict:
+    """``{sin(x)**2: 1 - cos(x)**2}`` for each angle ``x`` of ``expr`` whose sine is
+    held to even powers only and whose cosine to an odd power somewhere (and the other way
+    round): what writes the angle's function one way."""
+    powers: dict = {}
+
+    def visit(node):
+        if isinstance(node, (sp.sin, sp.cos)):
+            powers.setdefault(node, set()).add(1)
+        elif node.is_Pow and isinstance(node.base, (sp.sin, sp.cos)) and node.exp.is_Integer:
+            powers.setdefault(node.base, set()).add(int(node.exp) % 2)
+        else:
+            for arg in node.args:
+                visit(arg)
+    visit(expr)
+    rule = {}
+    for function, parities in powers.items():
+        other = (sp.cos if isinstance(function, sp.sin) else sp.sin)(function.args[0])
+        if parities == {0} and 1 in powers.get(other, ()):
+            rule[function**2] = 1 - other**2
+    return rule
+
+
+def _mixed(expr) -> int:
+    """How many angles :func:`_squared_other` would write one way."""
+    return len(_squared_other(expr))
+
+
+def _one_function(expr):
+    """``expr`` with each sum holding ``sin(x)^2`` where ``cos(x)`` is also in ``expr``
+    written in cosines (and the other way round), each sum expanded: ``3 v (e + 1)
+    cos(a)/(l (3 sin(a)^2 - 4))`` is ``-3 v (e + 1) cos(a)/(l (3 cos(a)^2 + 1))``.
+
+    Examples
+    --------
+    >>> a, v = sp.symbols("a v")
+    >>> _one_function(v*sp.cos(a)/(3*sp.sin(a)**2 - 4))
+    v*cos(a)/(-3*cos(a)**2 - 1)
+    """
+    rule = _squared_other(expr)
+    if not rule:
+        return expr
+    return expr.replace(lambda e: isinstance(e, sp.Add) and e.has(*rule),
+                        lambda e: sp.expand(e.subs(rule)))
+
+
+def _final_cost(expr) -> int:
+    """:func:`_cost`, and one more for each angle written both ways (:func:`_mixed`):
+    ``3 sin(a)^2 - 4`` next to ``cos(a)`` reads longer than ``-(3 cos(a)^2 + 1)``."""
+    return _cost(expr) + _mixed(expr)
 
 
 def _is_root_of_product(expr) -> bool:

@@ -91,3 +91,18 @@ def test_a_polynomial_in_sines_and_cosines_is_factored_after_collection():
     given = (-p1*rho*(p1 + t1) - t1*rho*(p1 + t1)*sp.sin(phi)**2
              - t1*rho*(p1 + t1)*sp.cos(phi)**2)
     assert simplify.tidy(given) == -rho*(p1 + t1)**2
+
+
+def test_an_angle_is_written_in_one_function_where_its_square_can_be():
+    """The rod striking the ground printed 3*v*(e + 1)*cos(a)/(l*(3*sin(a)^2 - 4)) (one
+    operation less) next to its impulse's 3*cos(a)^2 + 1: the square is written in the
+    function the expression holds already."""
+    a, v, e, l = sp.symbols("a v e l")
+    value = 3*v*(e + 1)*sp.cos(a)/(l*(3*sp.sin(a)**2 - 4))
+    tidied = simplify.tidy(value)
+    assert tidied == -3*v*(e + 1)*sp.cos(a)/(l*(3*sp.cos(a)**2 + 1))
+    rng = random.Random(3)
+    for _ in range(5):
+        point = {s: rng.uniform(-2, 2) for s in (a, v, e, l)}
+        assert abs(float((tidied - value).subs(point))) < 1e-12
+    assert simplify.tidy(sp.sin(a)**2 + v) == sp.sin(a)**2 + v     # no cosine: stays
