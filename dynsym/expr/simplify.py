@@ -18,6 +18,7 @@ Derivative(theta(t), t)
 
 from __future__ import annotations
 
+import cmath
 import functools
 import random
 
@@ -234,7 +235,25 @@ def is_zero(expr, samples: int = 3) -> bool:
     rng = random.Random(1)
     for _ in range(samples):
         point = {s: sp.Float(rng.uniform(0.2, 1.3)) for s in symbols}
-        value = complex(frozen.evalf(subs=point))
-        if not abs(value) < 1e-9:
+        if not _vanishes_at(frozen, point):
             return False
     return True
+
+
+def _vanishes_at(expr, point: dict) -> bool:
+    """True when ``expr`` is 0 (to 1e-9) at ``point`` (symbols to Floats).
+
+    Evaluated in double precision first, term by term: a value under 1e-12 of the sum of
+    its terms' sizes is 0, one over 1e-6 of it is not (roundings are ~1e-16 of it). Only
+    what lies between, or what does not evaluate to a number that way, goes to ``evalf``,
+    which raises its working precision to resolve an exact zero: 0.7 s for a solve's
+    255-operation residual that the first test settles in 3 ms."""
+    try:
+        terms = [complex(term.xreplace(point)) for term in sp.Add.make_args(expr)]
+    except (TypeError, ValueError):
+        terms = None
+    if terms is not None and all(map(cmath.isfinite, terms)):
+        value, scale = abs(sum(terms)), max(1.0, sum(map(abs, terms)))
+        if value < 1e-12 * scale or value > 1e-6 * scale:
+            return value < 1e-12 * scale
+    return abs(complex(expr.evalf(subs=point))) < 1e-9

@@ -91,3 +91,15 @@ def test_a_polynomial_in_sines_and_cosines_is_factored_after_collection():
     given = (-p1*rho*(p1 + t1) - t1*rho*(p1 + t1)*sp.sin(phi)**2
              - t1*rho*(p1 + t1)*sp.cos(phi)**2)
     assert simplify.tidy(given) == -rho*(p1 + t1)**2
+
+
+def test_is_zero_decides_in_double_precision_and_leaves_doubt_to_evalf():
+    """An identity expansion does not prove (sin^2 + cos^2 = 1, inside a product that a
+    solve's residual holds) vanishes; a small real difference does not; a value within
+    the doubtful band (1e-10 against terms of size 1) is decided by evalf, to 1e-9."""
+    x, y = sp.symbols("x y")
+    identity = (sp.sin(x)**2 + sp.cos(x)**2 - 1) * (x + y)**3 + sp.sin(2*x) - 2*sp.sin(x)*sp.cos(x)
+    assert simplify.is_zero(identity)
+    assert not simplify.is_zero(identity + sp.Rational(1, 1000)*x)
+    assert simplify.is_zero(identity + sp.Float(1e-10)*x)
+    assert not simplify.is_zero(identity + sp.Float(1e-8)*x)
