@@ -10,7 +10,7 @@ compiler process (compile and link). cffi's API mode would compile a wrapper inc
 ``Python.h`` as well: 0.07 CPU s more per model and a link step (calls through the ABI cost
 0.15 us more each, nothing beside a right-hand side's evaluation).
 
-The cache folder is :func:`dynsym.numeric.cache.folder` (private; a temporary one when
+The cache folder is :func:`dynsym.cache.folder` (private; a temporary one when
 the configured folder is shared or cannot be written). A library is named
 ``_dynsym_<hash>.so`` after the SHA-256 of its sources, its declarations and the compiler
 flags (an interface ``_dynsym_ffi_<hash>.py``, an object ``_dynsym_object_<hash>.o``
@@ -41,7 +41,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import Diagnostic, DynsymError
-from . import cache
+from .. import cache
 
 #: Flags of the generated code (part of the cache key). No fast-math: results stay IEEE.
 #: -O1 runs the generated right-hand sides as fast as -O2 and compiles in about half the

@@ -11,8 +11,8 @@ values, initial values, the end time, tolerances and samples are run-time data, 
 the key.
 
 An entry is ``prepared/KEY.json`` in the compile cache (the private folder of
-:func:`dynsym.numeric.cache.folder`), naming its module beside it. Entries and modules are
-kept with their digests (:func:`dynsym.numeric.cache.keep`: concurrent writers leave one
+:func:`dynsym.cache.folder`), naming its module beside it. Entries and modules are
+kept with their digests (:func:`dynsym.cache.keep`: concurrent writers leave one
 whole entry); an entry or a module whose bytes are not the ones recorded (edited, partial,
 planted), or a module that is gone, is a miss (the next cold run writes it anew). Only a
 file that once built can hit: a file with errors has a new key, so it is parsed and its
@@ -40,7 +40,8 @@ import time
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
-from . import cache, compiled, motion
+from .. import cache
+from . import compiled, motion
 from .stepper import Event, Settings, dopri5, labelled, output_times, reporter
 
 #: The version of the entries' layout and of the generated code they name: raise it when

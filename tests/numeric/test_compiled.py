@@ -4,7 +4,8 @@ import os
 
 import pytest
 
-from dynsym.numeric import cache, compiled
+from dynsym import cache
+from dynsym.numeric import compiled
 from dynsym.numeric.rhs import make_rhs
 
 SOURCE = "double triple(double x) { return 3 * x; }"

@@ -17,7 +17,7 @@ import dynsym
 from dynsym import version
 from dynsym.build import source
 from dynsym.cli import EXIT_INPUT, EXIT_OK, main
-from dynsym.numeric import cache as cache_module
+from dynsym import cache as cache_module
 from dynsym.numeric import compiled, prepared
 
 from .conftest import DOUBLE, FORCED

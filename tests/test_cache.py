@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from dynsym.numeric import cache
+from dynsym import cache
 
 
 @pytest.fixture

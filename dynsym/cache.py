@@ -1,5 +1,6 @@
-"""The compile cache's folder: private to its user, holding only files whose digest dynsym
-recorded, and never a reason for a run to fail.
+"""The cache's folder: private to its user, holding only files whose digest dynsym
+recorded (compiled simulations) or that their library checks (pint's unit definitions,
+in ``units/``), and never a reason for a run to fail.
 
 The folder is ``$DYNSYM_CACHE``, else ``$XDG_CACHE_HOME/dynsym``, else ``~/.cache/dynsym``,
 created with mode 0700. A folder that another user owns or that the group or others may
@@ -68,18 +69,41 @@ def unsafe(path: Path) -> str | None:
     return None
 
 
-def folder() -> Path:
-    """The private folder to use: the configured one, or when it cannot be used (see the
-    module's description) a private temporary one, with one warning line on stderr."""
-    path, variable = location()
+def _refusal(path: Path) -> tuple[str, str] | None:
+    """Why the folder ``path`` cannot be used, once created, and how to mend that; or
+    ``None``."""
     try:
         path.mkdir(mode=0o700, parents=True, exist_ok=True)
         reason = unsafe(path)
     except OSError as exc:
-        return fallback(path, f"it cannot be created ({exc.strerror})", variable)
-    if reason is not None:
-        return fallback(path, reason, variable, f"chmod 700 {path}, or ")
-    return path
+        return f"it cannot be created ({exc.strerror})", ""
+    return None if reason is None else (reason, f"chmod 700 {path}, or ")
+
+
+def folder() -> Path:
+    """The private folder to use: the configured one, or when it cannot be used (see the
+    module's description) a private temporary one, with one warning line on stderr."""
+    path, variable = location()
+    refusal = _refusal(path)
+    return path if refusal is None else fallback(path, refusal[0], variable, refusal[1])
+
+
+def private(name: str) -> Path | None:
+    """The folder ``name`` in the configured folder, when that can be used, else ``None``,
+    silently: for what is only faster when kept (pint's parsed unit definitions), which a
+    run does without rather than warn.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> os.environ["DYNSYM_CACHE"] = os.path.join(tempfile.mkdtemp(), "cache")
+    >>> private("units").name, oct(private("units").stat().st_mode & 0o777)
+    ('units', '0o700')
+    """
+    path, _ = location()
+    if _refusal(path) is not None or _refusal(path / name) is not None:
+        return None
+    return path / name
 
 
 @functools.cache
