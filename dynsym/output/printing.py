@@ -281,9 +281,11 @@ def joined_roots(product: sp.Mul) -> sp.Expr | None:
     """``product`` with its square roots (and their reciprocals) of expressions joined
     into one :class:`JoinedRoot` (its reciprocal where all are reciprocals), where there
     are two or more and all but one of their bases are positive (then ``sqrt(p) sqrt(x) =
-    sqrt(p x)`` for any ``x``); ``None`` otherwise. The root of a positive rational joins
-    them too (``sqrt(2*g*y)``; ``sqrt(2 - sqrt(2))*sqrt(k/m)`` stays), unless the product's number is a decimal's (``0.3*sqrt(109)`` prints as
-    ``sqrt(9.81)``).
+    sqrt(p x)`` for any ``x``) and the product has no other denominator than numbers (a
+    root is not set inside a fraction: ``sqrt(a + b)/(l sqrt(m))`` stays); ``None``
+    otherwise. The root of a positive rational joins them too (``sqrt(2*g*y)``;
+    ``sqrt(2 - sqrt(2))*sqrt(k/m)`` stays), unless the product's number is a decimal's
+    (``0.3*sqrt(109)`` prints as ``sqrt(9.81)``).
 
     Examples
     --------
@@ -293,17 +295,18 @@ def joined_roots(product: sp.Mul) -> sp.Expr | None:
     -2*JoinedRoot(g/(l*cos(x)))
     >>> joined_roots(sp.sqrt(2)*sp.sqrt(g)*sp.sqrt(x)), joined_roots(1/(sp.sqrt(g)*sp.sqrt(l)))
     (JoinedRoot(2*g*x), 1/JoinedRoot(g*l))
-    >>> joined_roots(sp.sqrt(x)*sp.sqrt(x + 1)), joined_roots(sp.sqrt(2)*sp.sqrt(3))
+    >>> joined_roots(sp.sqrt(x)*sp.sqrt(x + 1)), joined_roots(sp.sqrt(x + 1)/(l*sp.sqrt(g)))
     (None, None)
     """
     coeff = product.as_coeff_Mul()[0]
     numbers = coeff.is_Integer or coeff.is_Rational and terminating_decimal(coeff) is None
     roots = [f for f in product.args if f.is_Pow and abs(f.exp) == sp.S.Half
              and (not f.base.is_number or numbers and f.base.is_Rational)]
-    if len(roots) < 2 or all(r.base.is_number for r in roots) \
-            or sum(1 for r in roots if not r.base.is_positive) > 1:
-        return None
     rest = [f for f in product.args if f not in roots]
+    if len(roots) < 2 or all(r.base.is_number for r in roots) \
+            or sum(1 for r in roots if not r.base.is_positive) > 1 \
+            or any(f.is_Pow and f.exp.is_negative and not f.is_number for f in rest):
+        return None
     if all(r.exp < 0 for r in roots):
         return sp.Mul(*rest, 1 / JoinedRoot(sp.Mul(*(r.base for r in roots))))
     return sp.Mul(*rest, JoinedRoot(sp.Mul(*(r.base ** sp.sign(r.exp) for r in roots))))

@@ -104,7 +104,7 @@ def test_a_vector_built_from_closed_form_results_lists_its_components(found):
 def test_every_format_shows_the_substitution(found):
     text = FORMATS["text"](found)
     assert "    the closed-form results in sqrt(2*work(S1, S2)/m)\n" \
-           "      found above (work(S1, S2))  g*h*m\n      = sqrt(2)*sqrt(g)*sqrt(h)" in text
+           "      found above (work(S1, S2))  g*h*m\n      = sqrt(2*g*h)" in text
     latex = FORMATS["latex"](found)
     assert r"\text{the closed-form results in sqrt(2*work(S1, S2)/m)}" in latex
     data = json.loads(FORMATS["json"](found))["finds"][1]
