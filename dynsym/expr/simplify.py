@@ -98,19 +98,20 @@ def _polynomial(expr) -> bool:
 
 
 def _unlike_denominators(expr) -> bool:
-    """True when a sum in ``expr`` has terms over different denominators, one of them not
-    a number: a sum that a common denominator may shorten (``tan(x)/2 - 1/(4 cos(x)^3)``),
-    which trigsimp of the expanded sum does not write over one.
+    """True when a sum in ``expr`` has terms over different denominators, one of them a
+    sine's or cosine's: a sum that a common denominator may shorten (``tan(x)/2 - 1/(4
+    cos(x)^3)``), which trigsimp of the expanded sum does not write over one (a sum over
+    other denominators, ``k/m - c^2/(4 m^2)``, is left: trigsimp over one costs more).
 
     Examples
     --------
     >>> x, m = sp.symbols("x m")
-    >>> _unlike_denominators(sp.tan(x) - 1/sp.cos(x)**3), _unlike_denominators(x/2 + m/3)
+    >>> _unlike_denominators(sp.tan(x) - 1/sp.cos(x)**3), _unlike_denominators(x/2 + 1/m)
     (True, False)
     """
     return any(isinstance(node, sp.Add)
                and len({sp.denom(term) for term in node.args}) > 1
-               and any(not sp.denom(term).is_number for term in node.args)
+               and any(sp.denom(term).has(sp.sin, sp.cos) for term in node.args)
                for node in sp.preorder_traversal(expr))
 
 
