@@ -36,11 +36,12 @@ static const char *HEADER = "%(header)s";
 int main(int argc, char **argv)
 {
 %(arguments)s    double t_end = %(t_end)r;
+    if (argc > %(t_end_argument)d + 1) { fputs("%(too_many)s\n", stderr); return 2; }
     if (argc > %(t_end_argument)d) {
         char *end;
         t_end = strtod(argv[%(t_end_argument)d], &end);
-        if (end == argv[%(t_end_argument)d] || *end) {
-            fputs("t_end (argument %(t_end_argument)d) is not a number\n", stderr);
+        if (end == argv[%(t_end_argument)d] || *end || !(t_end > 0) || !isfinite(t_end)) {
+            fputs("%(bad_t_end)s\n", stderr);
             return 2;
         }
     }
@@ -83,7 +84,10 @@ ARGUMENT = r"""    if (argc <= %(k)d) { fputs("%(missing)s\n", stderr); return 2
     {
         char *end;
         P[%(index)d] = strtod(argv[%(k)d], &end);
-        if (end == argv[%(k)d] || *end) { fputs("%(not_a_number)s\n", stderr); return 2; }
+        if (end == argv[%(k)d] || *end || !isfinite(P[%(index)d])) {
+            fputs("%(not_a_number)s\n", stderr);
+            return 2;
+        }
     }
 """
 
@@ -102,4 +106,5 @@ def c_program(program: Program) -> str:
         "parameters": _array(program.stored_parameters), "initial": _array(program.initial),
         "arguments": _arguments(program), "t_end_argument": program.t_end_argument,
         "header": _string(program.csv_header), "t_end": program.t_end,
+        "bad_t_end": _string(program.bad_t_end), "too_many": _string(program.too_many),
         "samples": program.samples, "rtol": program.rtol, "atol": program.atol}

@@ -128,7 +128,14 @@ program simulate
 %(arguments)s  if (command_argument_count() >= %(t_end_argument)d) then
     call get_command_argument(%(t_end_argument)d, argument)
     read (argument, *, iostat=status) t_final
-    if (status /= 0) call fail("t_end (argument %(t_end_argument)d) is not a number")
+    if (status /= 0 .or. .not. (t_final > 0 .and. t_final <= huge(t_final))) then
+      write (error_unit, "(a)") BAD_T_END
+      stop 2
+    end if
+  end if
+  if (command_argument_count() > %(t_end_argument)d) then
+    write (error_unit, "(a)") TOO_MANY
+    stop 2
   end if
   y = Y0
   h = min(1d-3, t_final / 100)
@@ -227,5 +234,5 @@ ARGUMENT = """\
   if (command_argument_count() < %(k)d) call refuse(MISSING_%(k)d)
   call get_command_argument(%(k)d, argument)
   read (argument, *, iostat=status) P(%(index)d)
-  if (status /= 0) call refuse(NOT_A_NUMBER_%(k)d)
+  if (status /= 0 .or. .not. abs(P(%(index)d)) <= huge(P)) call refuse(NOT_A_NUMBER_%(k)d)
 """

@@ -84,14 +84,22 @@ function main(args)
             return 2
         end
         value = tryparse(Float64, args[k])
-        if value === nothing
+        if value === nothing || !isfinite(value)
             println(stderr, not_a_number)
             return 2
         end
         P[index] = value        # a constant binding; its elements change
     end
     given = length(ARGUMENTS) + 1
-    t_end = length(args) < given ? T_END : parse(Float64, args[given])
+    if length(args) > given
+        println(stderr, TOO_MANY)
+        return 2
+    end
+    t_end = length(args) < given ? T_END : tryparse(Float64, args[given])
+    if t_end === nothing || !(t_end > 0 && isfinite(t_end))
+        println(stderr, BAD_T_END)
+        return 2
+    end
     t, y = 0.0, copy(Y0)
     h = min(1e-3, t_end / 100)
     println(HEADER)
@@ -126,7 +134,7 @@ def julia_program(program: Program) -> str:
     lines = [f"# {line}" for line in program.header] + ["", "using LinearAlgebra", ""]
     lines += [f"const {name} = {_literal(value)}" for name, value in constants(program)]
     lines += ["# the constants the command line gives: (index in P, message without it, "
-              "message when", "# it is not a number)",
+              "message when", "# it is not a finite number)",
               "const ARGUMENTS = [" + ", ".join(
                   f"({i + 1}, {_literal(program.missing(k))}, "
                   f"{_literal(program.not_a_number(k))})"

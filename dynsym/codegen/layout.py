@@ -77,7 +77,8 @@ def indented(statements, indent: str = "    ") -> list[str]:
 def constants(program: Program) -> list[tuple[str, object]]:
     """The simulator's named constants in order: sizes (int), parameter values (0.0 in
     place of each argument, which the run writes there) and initial state (tuples of
-    floats), settings and the CSV header line (str).
+    floats), settings, the CSV header line and the messages of a bad end time and of
+    too many arguments (str).
 
     Examples
     --------
@@ -94,7 +95,8 @@ def constants(program: Program) -> list[tuple[str, object]]:
             ("P", tuple(program.stored_parameters)), ("Y0", tuple(program.initial)),
             ("T_END", float(program.t_end)), ("SAMPLES", int(program.samples)),
             ("RTOL", float(program.rtol)), ("ATOL", float(program.atol)),
-            ("HEADER", program.csv_header)]
+            ("HEADER", program.csv_header), ("BAD_T_END", program.bad_t_end),
+            ("TOO_MANY", program.too_many)]
 
 
 @dataclass(frozen=True)

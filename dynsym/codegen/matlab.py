@@ -63,16 +63,22 @@ MAIN = """\
     else
       error('dynsym:argument', '%s', ARGUMENTS{k}{2});
     end
-    if ~isnumeric(value) || ~isscalar(value) || isnan(value)
+    if ~isnumeric(value) || ~isscalar(value) || ~isfinite(value)
       error('dynsym:argument', '%s', ARGUMENTS{k}{3});
     end
     P(ARGUMENTS{k}{1}) = value;
+  end
+  if nargin > numel(ARGUMENTS) + 1 || numel(given) > numel(ARGUMENTS) + 1
+    error('dynsym:argument', '%s', TOO_MANY);
   end
   t_end = T_END;
   if nargin > numel(ARGUMENTS)
     t_end = varargin{numel(ARGUMENTS) + 1};
   elseif numel(given) > numel(ARGUMENTS)
     t_end = str2double(given{numel(ARGUMENTS) + 1});
+  end
+  if ~isnumeric(t_end) || ~isscalar(t_end) || ~(t_end > 0) || ~isfinite(t_end)
+    error('dynsym:argument', '%s', BAD_T_END);
   end
   dp = struct('p', P, 'rtol', RTOL, 'atol', ATOL, 'c', DP_C, 'a', DP_A, 'e', DP_E);
   t = 0;
@@ -141,7 +147,7 @@ def matlab_program(program: Program) -> str:
     lines += [f"  {name} = {_literal(value)};" for name, value in constants(program)
               if name not in ("NQ", "N", "NM", "NP")]
     lines += ["  % the constants the call gives: {index in P, message without it, message when",
-              "  % it is not a number}",
+              "  % it is not a finite number}",
               "  ARGUMENTS = {" + ", ".join(
                   f"{{{i + 1}, {_literal(program.missing(k))}, "
                   f"{_literal(program.not_a_number(k))}}}"

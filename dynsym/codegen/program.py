@@ -139,6 +139,11 @@ class Program:
     arguments: tuple = ()          # indices of the parameters the run is given (NaN here)
 
     def __post_init__(self):
+        if not (0 < self.t_end < float("inf")) or self.samples < 2:
+            raise ModelError(Diagnostic(
+                f"a simulator runs to a positive end time at 2 or more samples, not "
+                f"t_end = {self.t_end}, samples = {self.samples}",
+                hint="give e.g. --t-end 10 --samples 1001"))
         if program_name(self.name, "") != self.name:
             raise ModelError(Diagnostic(
                 f"{self.name!r} cannot name a generated program",
@@ -203,8 +208,21 @@ class Program:
                 f"{k + 1} (arguments: {self.usage})")
 
     def not_a_number(self, k: int) -> str:
-        """The message of a run whose argument ``k`` (from 0) is not a number."""
-        return f"the constant {self.argument_names[k]} (argument {k + 1}) is not a number"
+        """The message of a run whose argument ``k`` (from 0) is not a finite number."""
+        return (f"the constant {self.argument_names[k]} (argument {k + 1}) is not a finite "
+                "number")
+
+    @property
+    def bad_t_end(self) -> str:
+        """The message of a run whose end time is not a positive finite number (``dynsym
+        simulate`` refuses it too: a negative one printed times running backwards beside
+        the initial state, NaN a header alone)."""
+        return f"t_end (argument {self.t_end_argument}) is not a positive number"
+
+    @property
+    def too_many(self) -> str:
+        """The message of a run given more arguments than it reads."""
+        return f"too many arguments (arguments: {self.usage})"
 
     @property
     def t_end_argument(self) -> int:

@@ -22,6 +22,14 @@ from .program import Program
 
 DRIVER = '''
 
+def number(text):
+    """The number text reads as, NaN where it reads as none."""
+    try:
+        return float(text)
+    except ValueError:
+        return numpy.nan
+
+
 def main(argv):
     """Integrate from Y0 to t_end and print the CSV: argv[1:] are the ARGUMENTS (the
     constants without a value, each required), then t_end (default T_END)."""
@@ -30,16 +38,17 @@ def main(argv):
         if len(argv) <= k + 1:
             print(missing, file=sys.stderr)
             return 2
-        try:
-            p[index] = float(argv[k + 1])
-        except ValueError:
+        p[index] = number(argv[k + 1])
+        if not numpy.isfinite(p[index]):
             print(not_a_number, file=sys.stderr)
             return 2
     rest = argv[len(ARGUMENTS) + 1:]
-    try:
-        t_end = float(rest[0]) if rest else T_END
-    except ValueError:
-        print(f"t_end (argument {len(ARGUMENTS) + 1}) is not a number", file=sys.stderr)
+    if len(rest) > 1:
+        print(TOO_MANY, file=sys.stderr)
+        return 2
+    t_end = number(rest[0]) if rest else T_END
+    if not 0 < t_end < numpy.inf:
+        print(BAD_T_END, file=sys.stderr)
         return 2
     times = numpy.linspace(0.0, t_end, SAMPLES)
     run = solve_ivp(rhs, (0.0, t_end), Y0, t_eval=times, args=(p,), rtol=RTOL, atol=ATOL)
@@ -83,8 +92,9 @@ def python_program(program: Program) -> str:
              f"HEADER = {program.csv_header!r}",
              f"P = numpy.array({list(program.stored_parameters)!r})",
              "# the constants the command line gives: (index in P, message without it,",
-             "# message when it is not a number)",
+             "# message when it is not a finite number)",
              f"ARGUMENTS = {_arguments(program)!r}",
+             f"BAD_T_END, TOO_MANY = {program.bad_t_end!r}, {program.too_many!r}",
              f"Y0 = numpy.array({list(program.initial)!r})",
              f"T_END, SAMPLES, RTOL, ATOL = {program.t_end!r}, {program.samples!r}, "
              f"{program.rtol!r}, {program.atol!r}\n\n",

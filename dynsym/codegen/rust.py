@@ -108,15 +108,16 @@ fn main() {
     for (k, (index, missing, not_a_number)) in ARGUMENTS.iter().enumerate() {
         if args.len() <= k + 1 { eprintln!("{}", missing); std::process::exit(2); }
         match args[k + 1].parse::<f64>() {
-            Ok(value) => p[*index] = value,
-            Err(_) => { eprintln!("{}", not_a_number); std::process::exit(2); }
+            Ok(value) if value.is_finite() => p[*index] = value,
+            _ => { eprintln!("{}", not_a_number); std::process::exit(2); }
         }
     }
     let given = ARGUMENTS.len() + 1;
+    if args.len() > given + 1 { eprintln!("{}", TOO_MANY); std::process::exit(2); }
     let t_end: f64 = if args.len() > given {
         match args[given].parse::<f64>() {
-            Ok(value) => value,
-            Err(_) => { eprintln!("t_end (argument {}) is not a number", given); std::process::exit(2); }
+            Ok(value) if value > 0.0 && value.is_finite() => value,
+            _ => { eprintln!("{}", BAD_T_END); std::process::exit(2); }
         }
     } else { T_END };
     let mut y = Y0;
@@ -167,8 +168,10 @@ def rust_program(program: Program) -> str:
         f"const T_END: f64 = {program.t_end!r};", f"const SAMPLES: usize = {program.samples};",
         f"const RTOL: f64 = {program.rtol!r};", f"const ATOL: f64 = {program.atol!r};",
         f'const HEADER: &str = "{program.csv_header}";',
+        f'const BAD_T_END: &str = "{program.bad_t_end}";',
+        f'const TOO_MANY: &str = "{program.too_many}";',
         "/// The constants the command line gives: (index in P, message without it, message",
-        "/// when it is not a number).",
+        "/// when it is not a finite number).",
         "const ARGUMENTS: [(usize, &str, &str); "
         f"{len(program.arguments)}] = [" + ", ".join(
             f'({i}, "{program.missing(k)}", "{program.not_a_number(k)}")'

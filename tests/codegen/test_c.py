@@ -38,7 +38,7 @@ def test_the_c_simulator_matches_simulate(tmp_path):
     refused = subprocess.run([str(tmp_path / "sim"), "--help"], capture_output=True,
                              text=True, timeout=60)      # it ran to t = 0 (atof)
     assert (refused.returncode, refused.stdout) == (2, "")
-    assert refused.stderr == "t_end (argument 1) is not a number\n"
+    assert refused.stderr == "t_end (argument 1) is not a positive number\n"
 
 
 @pytest.mark.skipif(COMPILER is None, reason=not_run("a C compiler (cc or gcc)", "C"))

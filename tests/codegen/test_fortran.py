@@ -47,7 +47,7 @@ def test_a_bad_end_time_is_an_error_message(tmp_path):
                    check=True, timeout=300, cwd=tmp_path)
     run = subprocess.run([str(tmp_path / "sim"), "soon"], capture_output=True, text=True,
                          timeout=60)
-    assert run.returncode == 1 and "t_end (argument 1) is not a number" in run.stderr
+    assert run.returncode == 2 and "t_end (argument 1) is not a positive number" in run.stderr
 
 
 @pytest.mark.parametrize("value, literal", [(0.5, "0.5d0"), (1e-8, "1d-08"), (-2.0, "-2.0d0")])

@@ -122,6 +122,31 @@ def test_a_constant_without_value_is_an_argument_of_the_simulator(lang, free_g_r
     assert bare.returncode != 0 and bare.stdout == ""
     assert ("the constant g has no value: give it as argument 1 (arguments: g [t_end])"
             in bare.stderr)
+    for arguments, message in BAD_ARGUMENTS:
+        refused = subprocess.run(command + arguments, capture_output=True, text=True,
+                                 timeout=300, cwd=folder)
+        assert (refused.returncode != 0, refused.stdout) == (True, ""), arguments
+        assert message in refused.stderr, arguments
+
+
+#: Arguments every simulator refuses, with its message: a constant that is no finite
+#: number, an end time that is none or not positive (a negative one printed times running
+#: backwards beside the initial state; NaN a header alone), one argument too many.
+BAD_ARGUMENTS = [
+    (["inf"], "the constant g (argument 1) is not a finite number"),
+    (["nan", "1"], "the constant g (argument 1) is not a finite number"),
+    (["9.81", "-1"], "t_end (argument 2) is not a positive number"),
+    (["9.81", "nan"], "t_end (argument 2) is not a positive number"),
+    (["9.81", "0"], "t_end (argument 2) is not a positive number"),
+    (["9.81", "1", "2"], "too many arguments (arguments: g [t_end])")]
+
+
+@pytest.mark.parametrize("t_end, samples", [(-1.0, 11), (float("inf"), 11), (1.0, 1)])
+def test_a_simulator_runs_forward_to_two_samples_or_more(t_end, samples):
+    """``dynsym code --t-end -1`` wrote a simulator that printed times running backwards
+    beside the initial state; ``dynsym simulate`` refuses it, so does the writer."""
+    with pytest.raises(ModelError, match="a simulator runs to a positive end time"):
+        Program.of(dynsym.parse(DOUBLE_PENDULUM), {"c": 0.1}, t_end=t_end, samples=samples)
 
 
 def test_a_constant_the_constraints_use_still_needs_a_value():

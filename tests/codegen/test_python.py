@@ -30,7 +30,7 @@ def test_an_end_time_that_is_no_number_is_refused(tmp_path):
     run = subprocess.run([sys.executable, "-I", str(script), "--help"], capture_output=True,
                          text=True, timeout=120)
     assert (run.returncode, run.stdout) == (2, "")
-    assert run.stderr == "t_end (argument 1) is not a number\n"
+    assert run.stderr == "t_end (argument 1) is not a positive number\n"
 
 
 def test_the_command_writes_the_source(tmp_path, capsys):

@@ -32,7 +32,7 @@ def test_the_rust_simulator_matches_simulate(tmp_path, name):
     refused = subprocess.run([str(tmp_path / "sim"), "--help"], capture_output=True,
                              text=True, timeout=60)      # it panicked (parse().expect)
     assert (refused.returncode, refused.stdout) == (2, "")
-    assert refused.stderr == "t_end (argument 1) is not a number\n"
+    assert refused.stderr == "t_end (argument 1) is not a positive number\n"
 
 
 A, B, Q = sp.symbols("a b q", real=True)
