@@ -194,14 +194,18 @@ def incomplete(values: dict, names, what: str, missing: str, hint: str,
                spans: dict | None = None) -> list[Diagnostic]:
     """The problems of ``values``: a name not in ``names``, or names without a value.
     ``missing`` and ``hint`` are formatted with the missing names and the first of them;
-    with ``spans`` (name to the source place that should give it) there is one problem
-    per line, located there.
+    either may be a pair ``(one, several)`` of forms for one name and for several; with
+    ``spans`` (name to the source place that should give it) there is one problem per
+    line, located there.
 
     Examples
     --------
     >>> [d.message for d in incomplete({"a": 1}, ("a", "b", "c"), "parameters",
     ...                                "{} have no values", "give {}")]
     ['b, c have no values']
+    >>> [d.message for d in incomplete({"a": 1, "b": 2}, ("a", "b", "c"), "parameters",
+    ...                                ("{} has no value", "{} have no values"), "give {}")]
+    ['c has no value']
     """
     unknown = sorted(set(values) - set(names))
     if unknown:
@@ -212,5 +216,13 @@ def incomplete(values: dict, names, what: str, missing: str, hint: str,
     for name in lacking:
         span = (spans or {}).get(name)
         places.setdefault(span.line if span else None, (span, []))[1].append(name)
-    return [Diagnostic(missing.format(", ".join(group)), span, hint=hint.format(group[0]))
+    return [Diagnostic(_number_of(missing, group).format(", ".join(group)), span,
+                       hint=_number_of(hint, group).format(group[0]))
             for span, group in places.values()]
+
+
+def _number_of(text, names: list) -> str:
+    """``text``, or of a pair ``(one, several)`` the form for as many ``names``."""
+    if isinstance(text, str):
+        return text
+    return text[0] if len(names) == 1 else text[1]

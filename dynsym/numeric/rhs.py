@@ -40,8 +40,10 @@ from .system import BAUMGARTE, OdeSystem
 def parameter_problems(model: Model, names, values: dict) -> list[Diagnostic]:
     """The constants among ``names`` without a value in ``values``, each at the line that
     declares it."""
-    return incomplete(values, names, "parameters", "the parameters {} have no values",
-                      "give them, e.g. --set {}=1", {c.name: c.span for c in model.constants})
+    return incomplete(values, names, "parameters",
+                      ("the parameter {} has no value", "the parameters {} have no values"),
+                      ("give it, e.g. --set {}=1", "give them, e.g. --set {}=1"),
+                      {c.name: c.span for c in model.constants})
 
 
 @dataclass(frozen=True, eq=False)

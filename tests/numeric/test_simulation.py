@@ -115,7 +115,7 @@ def test_missing_values_are_reported_all_at_once_at_their_lines():
         simulate(model, 1.0, backend="lambdify")
     found = [(d.span.line, d.message) for d in info.value.diagnostics]
     assert found == [(1, "the parameters m, k have no values"),
-                     (2, "the parameters L have no values"),
+                     (2, "the parameter L has no value"),
                      (10, "the initial state lacks y, x', y'")]
     assert "miss.dyn:10:1: error: the initial state lacks" in str(info.value)
 
