@@ -72,19 +72,23 @@ class FindResult:
     def shown(self) -> "FindResult":
         """The result as printed: a bare constant or coordinate declared in a unit other
         than the system's (``x [in]`` in a US file) in its declared unit, its value
-        converted (``1/2`` ft is shown as ``6`` in); every other result as it is.
+        converted (``1/2`` ft is shown as ``6`` in), or the name itself where it has no
+        number (``find x`` is ``x [in]``, not ``12*x [in]``, which read as 12 times the
+        inches); every other result as it is.
 
         Examples
         --------
         >>> import dynsym
-        >>> model = dynsym.parse("units US\\nconstants l [in] = 6\\nfind l\\nfind 2*l")
+        >>> model = dynsym.parse("units US\\nconstants l [in] = 6, h [in]\\nfind l\\n"
+        ...                      "find 2*l\\nfind h")
         >>> [(f.shown().value, f.shown().unit) for f in dynsym.derive(model).finds]
-        [(6, 'in'), (1, 'ft')]
+        [(6, 'in'), (1, 'ft'), (h, 'in')]
         """
         if not self.declared or self.value is None:
             return self
         unit, factor = self.declared
-        return replace(self, value=self.value / factor, unit=unit, declared=())
+        value = self.value / factor if self.value.is_number else self.value
+        return replace(self, value=value, unit=unit, declared=())
 
     @property
     def label(self) -> str:

@@ -154,3 +154,16 @@ def test_a_bare_name_is_shown_in_its_declared_unit_a_compound_result_in_the_syst
     latex = FORMATS["latex"](results)
     assert r"x = 6\;[\mathrm{in}]" in latex and r"h = 3\;[\mathrm{in}]" in latex
     assert str(results.finds[0]) == "x = 6"
+
+
+def test_a_bare_name_without_a_number_is_shown_as_itself_in_its_declared_unit():
+    """``find x`` of ``x [in]`` with no instant printed ``12*x [in]`` (the feet the model
+    holds, times 12): read with x in inches, twelve times too much."""
+    model = dynsym.parse("units US\nconstants h [in]\ncoordinates x [in]\nframe N\n"
+                         "find x\nfind h\nfind 2*x")
+    results = dynsym.derive(model)
+    x = model.coordinates[0].function
+    assert [(f.shown().value, f.shown().unit) for f in results.finds] == [
+        (x, "in"), (sp.Symbol("h", real=True), "in"), (2 * x, "ft")]
+    lines = FORMATS["text"](results).splitlines()
+    assert lines[:2] == ["[1] x [in]", "    = x"]
