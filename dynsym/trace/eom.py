@@ -103,12 +103,13 @@ def lagrange_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
         terms = [term for mass, t_mass in kinetic_energies for term in (
             Term("rate", rf"\frac{{d}}{{dt}}\frac{{\partial T_{{{_name(mass)}}}}}"
                          rf"{{\partial \dot{{{name}}}}}",
-                 (finish(k.diff_t(t_mass.diff(rate))),), where=f"of {_mass_label(mass)}"),
+                 (finish(k.diff_t(t_mass.diff(rate))),), f"d/dt dT/d{plain}'",
+                 where=f"of {_mass_label(mass)}"),
             Term("gradient", rf"-\frac{{\partial T_{{{_name(mass)}}}}}{{\partial {name}}}",
-                 (finish(-t_mass.diff(q)),), where=f"of {_mass_label(mass)}"))]
+                 (finish(-t_mass.diff(q)),), f"-dT/d{plain}", where=f"of {_mass_label(mass)}"))]
         terms += [Term("potential gradient", rf"\frac{{\partial V}}{{\partial {name}}}",
-                       (finish(potential.diff(q)),)),
-                  Term("generalized", f"-Q_{{{name}}}", (finish(-generalized),))]
+                       (finish(potential.diff(q)),), f"dV/d{plain}"),
+                  Term("generalized", f"-Q_{{{name}}}", (finish(-generalized),), f"-Q_{plain}")]
         terms = tuple(term for term in terms if not term.is_zero)
         steps += [Step(f"generalized momentum of {plain}",
                        rf"\frac{{\partial L}}{{\partial \dot{{{name}}}}}", (),

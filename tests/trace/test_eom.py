@@ -167,3 +167,16 @@ def test_lagrange_names_the_mass_of_a_missing_rate_or_gradient():
                                         Tolerance(), target.terms)
             assert "gradient of the kinetic energy of body top" in message, message
     assert named
+
+
+def test_lagrange_terms_say_their_sign_in_the_text():
+    """The text printed ``gradient of the kinetic energy of particle P`` beside the value
+    of ``-dT/dtheta`` (the term as Lagrange's equation adds it): each term now shows its
+    formula, as the LaTeX does."""
+    from dynsym.output.derivation import derivation_text
+    _, derivation = _rows(dynsym.parse(PENDULUM_ON_SPRING), "lagrange")
+    text = derivation_text(derivation)
+    assert "gradient of the kinetic energy of particle P (-dT/dtheta)" in text
+    assert "rate of the generalized momentum of particle P (d/dt dT/dtheta')" in text
+    assert "gradient of the potential energy (dV/dx)" in text
+    assert "generalized force of the non-conservative loads (-Q_x)" in text
