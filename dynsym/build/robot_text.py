@@ -34,6 +34,8 @@ torque arm, world: -d_shoulder*shoulder'*arm.y
 <BLANKLINE>
 gravity -g*world.z
 eom kane
+# at rest in the zero configuration, as --recursive starts (--init changes it)
+initial shoulder = 0, shoulder' = 0
 """
 
 from __future__ import annotations
@@ -229,7 +231,10 @@ class _Writer:
         g = np.asarray(robot.gravity, dtype=float) / (np.linalg.norm(robot.gravity) or 1)
         lines += ["", f"gravity -g*({_vector(-g, self.base)})" if np.count_nonzero(g) > 1
                   else "gravity " + combination([(c, f"g*{self.base}.{a}")
-                                                 for c, a in zip(g, AXES)]), "eom kane"]
+                                                 for c, a in zip(g, AXES)]), "eom kane",
+                  "# at rest in the zero configuration, as --recursive starts (--init changes it)",
+                  "initial " + ", ".join([f"{q} = 0" for q in self.coords]
+                                         + [f"{q}' = 0" for q in self.coords])]
         return "\n".join(map(wrapped, lines))
 
     def _constants(self, owner: str, values: dict, out: list) -> list:

@@ -52,9 +52,9 @@ def test_joint_torques_drive_the_simulation_as_the_recursive_dynamics_say(tmp_pa
     robot = read_urdf(example_urdf("double_pendulum"))
     torques = joint_torques(robot, ["joint1=-0.2*(joint1 - 1) - 0.01*joint1'",
                                     "joint2 = 0.02*sin(3*t)"])
-    text = robot_dsl(robot, "double_pendulum.urdf", torques) + (
-        "\ninitial joint1 = 0, joint2 = 0.3, joint1' = 0, joint2' = 0\n")
-    trajectory = simulate(dynsym.parse(text), 1.0, samples=3, rtol=1e-10, atol=1e-10)
+    text = robot_dsl(robot, "double_pendulum.urdf", torques)
+    trajectory = simulate(dynsym.parse(text), 1.0, initial={"joint2": 0.3}, samples=3,
+                          rtol=1e-10, atol=1e-10)
     f = RobotFunctions.of(robot)
     damping = np.array([j.damping for j in robot.joints])
 
@@ -65,3 +65,17 @@ def test_joint_torques_drive_the_simulation_as_the_recursive_dynamics_say(tmp_pa
     reference = solve_ivp(rates, (0, 1), [0, 0.3, 0, 0], rtol=1e-11, atol=1e-11)
     assert np.allclose(trajectory.y[-1], reference.y[:, -1], atol=1e-7)
     assert np.abs(trajectory.y[-1] - [0, 0.3, 0, 0]).max() > 0.1      # it moved
+
+
+def test_a_converted_robot_starts_at_rest_in_the_zero_configuration(tmp_path):
+    """A URDF has no initial state: ``dynsym simulate ROBOT.urdf --init q=0.3`` and
+    ``dynsym code ROBOT.urdf --lang python`` asked for every other coordinate and rate
+    (at a line of the converted text the user never saw), where ``--recursive`` takes
+    them as 0. The converted file starts at rest at q = 0."""
+    from dynsym.codegen import Program
+    urdf = tmp_path / "double_pendulum.urdf"
+    urdf.write_bytes(example_urdf("double_pendulum"))
+    model = dynsym.load(urdf)
+    assert Program.of(model).initial == (0.0, 0.0, 0.0, 0.0)
+    run = model.simulate(0.5, initial={"joint1": 0.3}, samples=3)
+    assert run.y[0].tolist() == [0.3, 0.0, 0.0, 0.0] and run.success
