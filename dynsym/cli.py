@@ -132,7 +132,9 @@ def _convert(args) -> int:
     from .build.urdf import read_urdf
     if not _urdf(args.file):
         raise DynsymError(f"{args.file}: dynsym convert reads a robot's .urdf file")
+    from .numeric.robot_motion import torque_expressions
     robot = read_urdf(read_bytes(args.file), name_of(args.file), args.weld)
+    torque_expressions(robot, args.torque)    # an unknown name refused, as --recursive does
     _emit(robot_dsl(robot, Path(name_of(args.file)).name, joint_torques(robot, args.torque)),
           args.output)
     return EXIT_OK

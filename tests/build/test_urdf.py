@@ -83,6 +83,18 @@ def test_every_command_reads_urdf_and_reports_its_problems(tmp_path, capsys):
     assert main(["convert", str(tmp_path / "arm3.dyn")]) == 2       # not a URDF
 
 
+def test_convert_refuses_a_torque_naming_an_unknown_symbol(tmp_path, capsys):
+    """``convert --torque shoulder="-5*(q - 1)"`` wrote a file that derive then refused
+    (``q`` is no name of the robot's); ``simulate --recursive`` refused it at once."""
+    out = tmp_path / "arm3.dyn"
+    assert main(["convert", str(ARM3), "--torque", "shoulder=-5*(q - 1)", "-o",
+                 str(out)]) == 2
+    assert "--torque shoulder:1:5: error: unknown name 'q'" in capsys.readouterr().err
+    assert not out.exists()
+    assert main(["convert", str(ARM3), "--torque", "shoulder=-5*(shoulder - 1)", "-o",
+                 str(out)]) == 0
+
+
 def test_numbers_and_bodies_no_robot_can_have_are_refused_at_their_elements():
     text = (HEAD
             + '  <link name="a"><inertial><mass value="-1"/><inertia ixx="1" iyy="1" '
