@@ -232,7 +232,8 @@ class _Writer:
         lines += ["", f"gravity -g*({_vector(-g, self.base)})" if np.count_nonzero(g) > 1
                   else "gravity " + combination([(c, f"g*{self.base}.{a}")
                                                  for c, a in zip(g, AXES)]), "eom kane",
-                  "# at rest in the zero configuration, as --recursive starts (--init changes it)",
+                  "# at rest in the zero configuration, as --recursive starts "
+                  "(--init changes it)",
                   "initial " + ", ".join([f"{q} = 0" for q in self.coords]
                                          + [f"{q}' = 0" for q in self.coords])]
         return "\n".join(map(wrapped, lines))

@@ -9,6 +9,9 @@ random signed states, Pinocchio, closed forms worked by hand.
 from __future__ import annotations
 
 import csv
+import io
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -56,20 +59,23 @@ def test_gondola_five_terms_add_up_to_the_acceleration():
     assert all(equal(c, e) for c, e in zip(total, a.components))
 
 
-def test_cart_with_a_pendulum_on_a_spring_agrees_with_sympy_mechanics():
-    x, theta = dynamicsymbols("x theta")
-    M, m, l, k, c, g = sp.symbols("M m l k c g")
-    N = ReferenceFrame("N")
-    A = N.orientnew("A", "Axis", [theta, N.z])
-    O = Point("O")
-    O.set_vel(N, 0)
-    C = O.locatenew("C", x * N.x)
-    C.set_vel(N, x.diff(t) * N.x)
-    P = C.locatenew("P", -l * A.y)
-    P.v2pt_theory(C, N, A)
-    loads = [(C, (-k * x - c * x.diff(t)) * N.x - M * g * N.y), (P, -m * g * N.y)]
-    TRIAL.agree("cart_pendulum_spring",
-                kane([x, theta], [Particle("c", C, M), Particle("p", P, m)], loads, N))
+def test_cart_with_a_pendulum_on_a_spring_simulator_follows_simulate(tmp_path):
+    """``dynsym code --lang python`` with g left as the simulator's argument, run with
+    g = 9.81 to 3 s, against ``dynsym simulate --set g=9.81`` at the same times (the
+    docs' 1e-8; RK45 against the compiled Dormand-Prince, both to rtol 1e-8)."""
+    from dynsym.cli import main
+    path = TRIAL.path("cart_pendulum_spring")
+    source, reference = tmp_path / "sim.py", tmp_path / "reference.csv"
+    assert main(["code", str(path), "--lang", "python", "--t-end", "3", "--samples", "31",
+                 "-o", str(source)]) == 0
+    assert main(["simulate", str(path), "--set", "g=9.81", "--t-end", "3", "--samples",
+                 "31", "-o", str(reference), "--no-progress"]) == 0
+    run = subprocess.run([sys.executable, "-I", str(source), "9.81"], capture_output=True,
+                         text=True, timeout=120, check=True)
+    ours = np.loadtxt(io.StringIO(run.stdout), delimiter=",", skiprows=1)
+    expected = np.loadtxt(reference, delimiter=",", skiprows=1)
+    assert ours.shape == (31, 5)
+    np.testing.assert_allclose(ours, expected, rtol=1e-6, atol=1e-7)
 
 
 def test_carts_collide_as_momentum_and_restitution_say():
