@@ -82,7 +82,7 @@ def sweep_figure(sweep, title: str | None = None, limit: float | None = None):
         axes.annotate(f"{crossing.value:.4g}", (crossing.value, -limit * 0.95),
                       color="tab:red", ha="center", fontsize=8)
     axes.axhline(0, color="gray", lw=0.6)
-    axes.set_xlim(values[0], values[-1])
+    axes.set_xlim(values[0] - half, values[-1] + half)     # the end points whole, not cut
     axes.set_ylim(-limit, limit)
     axes.set_xlabel(str(sweep.parameter))
     axes.set_ylabel("eigenvalues")

@@ -45,3 +45,15 @@ def test_the_legend_hides_no_point():
     (legend,) = figure.legends
     (axes,) = figure.axes
     assert legend.get_window_extent().y1 <= axes.get_window_extent().y0
+
+
+def test_the_first_and_last_values_are_drawn_whole():
+    """The horizontal axis ended at the first and last values: their dots were cut in
+    half at the frame. Half a step of room is left at each end."""
+    from dynsym.linear.plot import sweep_figure
+    values = np.linspace(2, 10, 9)
+    eigen = np.array([[-0.1 + v * 1j, -0.1 - v * 1j] for v in values])
+    figure = sweep_figure(Sweep(sp.Symbol("K"), values, eigen, ("x", "x'"), ()))
+    low, high = figure.axes[0].get_xlim()
+    assert low < 2 and high > 10
+    assert np.isclose(2 - low, 0.5) and np.isclose(high - 10, 0.5)
