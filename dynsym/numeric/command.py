@@ -61,6 +61,10 @@ def summary(trajectory, setup: float, output: float) -> str:
             lines.append(f"  most of it is the power's integral over the {len(trajectory.t)} "
                          f"output samples (its error about {quadrature:.2g}), not the motion: "
                          "more --samples make it smaller")
+        elif quadrature is None and trajectory.balance.startswith("power"):
+            lines.append(f"  the power's integral over only {len(trajectory.t)} output "
+                         "samples is too coarse to say how much of it is the motion's: "
+                         "more --samples (5 or more) tell")
     elif reason:
         lines.append(reason)
     if trajectory.constraint_error is not None:

@@ -129,3 +129,15 @@ def test_a_stall_at_rest_names_the_rate_and_what_to_do(run, said):
     if said:
         assert lines[0].startswith("  x' is ") and "sign(x')" in lines[0]
         assert "--stop-when \"x'\"" in lines[0]
+
+
+def test_a_power_residual_over_too_few_samples_says_it_cannot_be_judged(tmp_path, capsys):
+    """``--samples 3``: a residual of 0.1 was printed as the motion's, with no word that
+    three samples cannot integrate the power (the estimate needs 5)."""
+    path = tmp_path / "shaken.dyn"
+    path.write_text(SHAKEN_SUPPORT, encoding="utf-8")
+    assert main(["simulate", str(path), "--t-end", "1", "--samples", "3"]) == EXIT_OK
+    out = capsys.readouterr().out
+    assert "the power's integral over only 3 output samples is too coarse" in out
+    assert main(["simulate", str(path), "--t-end", "1", "--samples", "5"]) == EXIT_OK
+    assert "too coarse" not in capsys.readouterr().out
