@@ -259,7 +259,7 @@ class Program:
                 + ", ".join(f"argument {self.arguments.index(i) + 1}" if i in self.arguments
                             else repr(v) for i, v in enumerate(self.parameters)) + "].",
                 *self._arguments_line,
-                f"Output: CSV '{self.csv_header}' at {self.samples} times from 0 "
+                f"Output: CSV, header line {self.csv_header}, at {self.samples} times from 0 "
                 f"to t_end = {self.t_end!r} (argument {self.t_end_argument}, optional), "
                 f"rtol {self.rtol!r}, atol {self.atol!r}."]
 

@@ -161,3 +161,9 @@ def test_a_constant_the_constraints_use_still_needs_a_value():
     assert problem.message.startswith("the constant l has no value, and the constraints use")
     assert problem.span.line == 2 and problem.hint == "give it, e.g. --set l=1"
     assert Program.of(model, {"m": 1, "l": 0.7}).argument_names == ("g",)
+
+
+def test_the_header_names_the_csv_line_without_quotes_the_primes_would_close():
+    """``Output: CSV 't,q1,q2,q1',q2''``: the rates' primes read as the closing quote."""
+    line = Program.of(dynsym.parse(DOUBLE_PENDULUM), {"c": 0.1}).header[-1]
+    assert line.startswith("Output: CSV, header line t,q1,q2,q1',q2', at 1001 times")
