@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import cmath
 import functools
+import math
 import random
 
 import sympy as sp
@@ -61,6 +62,10 @@ def _candidates(expr, state):
         expanded = sp.trigsimp(sp.expand(expr))
         yield expanded
         yield sp.factor_terms(expanded)
+        if sp.count_ops(expanded) <= FULL_SIMPLIFY_OPS and _unlike_denominators(expanded):
+            together = sp.trigsimp(sp.together(expanded))
+            yield together
+            yield sp.factor_terms(together)
     else:
         yield sp.trigsimp(expr)
     if ops <= FULL_SIMPLIFY_OPS:
@@ -92,6 +97,24 @@ def _polynomial(expr) -> bool:
     return True
 
 
+def _unlike_denominators(expr) -> bool:
+    """True when a sum in ``expr`` has terms over different denominators, one of them a
+    sine's or cosine's: a sum that a common denominator may shorten (``tan(x)/2 - 1/(4
+    cos(x)^3)``), which trigsimp of the expanded sum does not write over one (a sum over
+    other denominators, ``k/m - c^2/(4 m^2)``, is left: trigsimp over one costs more).
+
+    Examples
+    --------
+    >>> x, m = sp.symbols("x m")
+    >>> _unlike_denominators(sp.tan(x) - 1/sp.cos(x)**3), _unlike_denominators(x/2 + 1/m)
+    (True, False)
+    """
+    return any(isinstance(node, sp.Add)
+               and len({sp.denom(term) for term in node.args}) > 1
+               and any(sp.denom(term).has(sp.sin, sp.cos) for term in node.args)
+               for node in sp.preorder_traversal(expr))
+
+
 def tidy(expr) -> sp.Expr:
     """A simplified form of ``expr``: the shortest of a few standard forms (expanded and
     trig-simplified, with common factors pulled out, or ``simplify``'s), its sums' signs
@@ -117,7 +140,7 @@ def _tidied(expr) -> sp.Expr:
     matrix's equal entries, a find that ``derive`` and ``latex`` both print)."""
     frozen, back = freeze(expr)
     best = min(_candidates(frozen, back), key=_cost)
-    return min(_signs_and_numbers(best), key=_cost).xreplace(back)
+    return min(_signs_and_numbers(best), key=_final_cost).xreplace(back)
 
 
 def _cost(expr) -> int:
@@ -144,10 +167,63 @@ def _signs_and_numbers(expr):
     form and each decimal multiplying a square root taken under it
     (:func:`_decimal_into_root`), then ``expr`` itself (the first of equally short forms is
     taken)."""
-    yield expr.replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \
-        .replace(lambda e: isinstance(e, sp.Mul), _decimal_into_root) \
-        .replace(_is_root_of_product, _roots_of_squares)
+    for form in (_one_function(expr), expr):
+        yield form.replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \
+            .replace(lambda e: isinstance(e, sp.Mul), _decimal_into_root) \
+            .replace(_is_root_of_product, _roots_of_squares)
     yield expr
+
+
+def _squared_other(expr) -> dict:
+    """``{sin(x)**2: 1 - cos(x)**2}`` for each angle ``x`` of ``expr`` whose sine is
+    held to even powers only and whose cosine to an odd power somewhere (and the other way
+    round): what writes the angle's function one way."""
+    powers: dict = {}
+
+    def visit(node):
+        if isinstance(node, (sp.sin, sp.cos)):
+            powers.setdefault(node, set()).add(1)
+        elif node.is_Pow and isinstance(node.base, (sp.sin, sp.cos)) and node.exp.is_Integer:
+            powers.setdefault(node.base, set()).add(int(node.exp) % 2)
+        else:
+            for arg in node.args:
+                visit(arg)
+    visit(expr)
+    rule = {}
+    for function, parities in powers.items():
+        other = (sp.cos if isinstance(function, sp.sin) else sp.sin)(function.args[0])
+        if parities == {0} and 1 in powers.get(other, ()):
+            rule[function**2] = 1 - other**2
+    return rule
+
+
+def _mixed(expr) -> int:
+    """How many angles :func:`_squared_other` would write one way."""
+    return len(_squared_other(expr))
+
+
+def _one_function(expr):
+    """``expr`` with each sum holding ``sin(x)^2`` where ``cos(x)`` is also in ``expr``
+    written in cosines (and the other way round), each sum expanded: ``3 v (e + 1)
+    cos(a)/(l (3 sin(a)^2 - 4))`` is ``-3 v (e + 1) cos(a)/(l (3 cos(a)^2 + 1))``.
+
+    Examples
+    --------
+    >>> a, v = sp.symbols("a v")
+    >>> _one_function(v*sp.cos(a)/(3*sp.sin(a)**2 - 4))
+    v*cos(a)/(-3*cos(a)**2 - 1)
+    """
+    rule = _squared_other(expr)
+    if not rule:
+        return expr
+    return expr.replace(lambda e: isinstance(e, sp.Add) and e.has(*rule),
+                        lambda e: sp.expand(e.subs(rule)))
+
+
+def _final_cost(expr) -> int:
+    """:func:`_cost`, and one more for each angle written both ways (:func:`_mixed`):
+    ``3 sin(a)^2 - 4`` next to ``cos(a)`` reads longer than ``-(3 cos(a)^2 + 1)``."""
+    return _cost(expr) + _mixed(expr)
 
 
 def _is_root_of_product(expr) -> bool:
@@ -204,8 +280,10 @@ def _normal_factors(product: sp.Mul) -> sp.Expr:
     """``product`` with the common number and the sign of each sum it holds to an integer
     power other than 1 (a denominator, a square) taken out: ``4 c/(-4 M - m)`` is
     ``-4 c/(4 M + m)``, ``1/(400 M + 100 m)`` is ``1/(100 (4 M + m))``. A sum to the power
-    1 is left as it is (sympy distributes a number over a sum it multiplies alone; a
-    factor ``(-e - 1)`` comes out of ``tidy``'s factored candidate instead)."""
+    1 gives out only a fraction common to its terms, over the product's denominator
+    (``(-3 c/2 - sqrt(R)/2)/(l^2 m)`` is ``(-3 c - sqrt(R))/(2 l^2 m)``: sympy distributes
+    a number over a sum it multiplies alone; a factor ``(-e - 1)`` comes out of
+    ``tidy``'s factored candidate instead)."""
     factors = []
     for factor in product.args:
         base, exp = factor.as_base_exp()
@@ -214,6 +292,14 @@ def _normal_factors(product: sp.Mul) -> sp.Expr:
             if primitive.could_extract_minus_sign():
                 content, primitive = -content, -primitive
             factor = content ** exp * primitive ** exp
+        elif isinstance(base, sp.Add) and exp == 1:
+            numbers = [term.as_coeff_Mul() for term in base.args]
+            if all(n.is_Rational for n, _ in numbers) and \
+                    any(not n.is_Integer for n, _ in numbers):
+                content = sp.Rational(functools.reduce(math.gcd, (n.p for n, _ in numbers)),
+                                      math.lcm(*(n.q for n, _ in numbers)))
+                factor = sp.Mul(content, sp.Add(*(n / content * rest for n, rest in numbers)),
+                                evaluate=False)
         factors.append(factor)
     return sp.Mul(*factors)
 

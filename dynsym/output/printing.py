@@ -98,14 +98,63 @@ class TermOrder:
     True
     """
 
+    _leading = frozenset()      # the sums being printed with a positive term first
+
     def _as_ordered_terms(self, expr, order=None):
         special = len(expr.args) == 2 and any(isinstance(a, (sp.Number, sp.NumberSymbol))
                                               for a in expr.args)
         data = _term_data(expr) if (order or self.order) is None and not special else None
         if data is None:
-            return super()._as_ordered_terms(expr, order=order)
-        key, reverse = expr._parse_order(None)
-        return [term for term, _ in sorted(data, key=key, reverse=reverse)]
+            terms = super()._as_ordered_terms(expr, order=order)
+        else:
+            key, reverse = expr._parse_order(None)
+            terms = [term for term, _ in sorted(data, key=key, reverse=reverse)]
+        if expr in self._leading:
+            return _positive_first(terms)
+        return terms
+
+    def _positive_first(self, sums, print_it, expr):
+        """``print_it(expr)``, each of ``sums`` printed with its first positive term first
+        where it occurs."""
+        if not sums:
+            return print_it(expr)
+        outer = self._leading
+        self._leading = outer | frozenset(sums)
+        try:
+            return print_it(expr)
+        finally:
+            self._leading = outer
+
+    def _print_root(self, expr, print_pow):
+        """``print_pow(expr)``, a sum under a root printed with its first positive term
+        first (``sqrt(k - m*Omega^2)``, ``sqrt(3*I2 - 3*I1)``: sympy's order of the names
+        puts a negative term first; a root's sum cannot be negated)."""
+        if not (expr.exp.is_Rational and not expr.exp.is_Integer):
+            return print_pow(expr)
+        sums = [f.as_base_exp()[0] for f in sp.Mul.make_args(expr.base)]
+        return self._positive_first([s for s in sums if isinstance(s, sp.Add)], print_pow,
+                                    expr)
+
+    def _print_over(self, expr, print_mul):
+        """``print_mul(expr)``, a product's denominators that are sums printed with their
+        first positive term first (``cos(beta)/(1 - sin(beta)^2*cos(q)^2)``)."""
+        below = [f.base for f in expr.args
+                 if f.is_Pow and isinstance(f.base, sp.Add) and f.exp.is_negative]
+        return self._positive_first(below, print_mul, expr)
+
+
+def _positive_first(terms: list) -> list:
+    """``terms`` with the first that is not negative moved to the front.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> _positive_first([-x, -y, sp.Integer(3), x*y])
+    [3, -x, -y, x*y]
+    """
+    lead = next((i for i, term in enumerate(terms) if not term.could_extract_minus_sign()),
+                0)
+    return [terms[lead], *terms[:lead], *terms[lead + 1:]]
 
 
 class Remembered:
@@ -120,7 +169,8 @@ class Remembered:
     def _print(self, expr, **kwargs) -> str:
         if kwargs:
             return super()._print(expr, **kwargs)
-        key = (expr, self._print_level == 0, getattr(self, "_argument", False))
+        key = (expr, self._print_level == 0, getattr(self, "_argument", False),
+               expr in getattr(self, "_leading", ()))
         found = self._remembered.get(key)
         if found is None:
             found = self._remembered[key] = super()._print(expr)
@@ -221,6 +271,47 @@ def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
     return ("-" if coeff < 0 else "") + f"sqrt({decimal})", rest / roots[0]
 
 
+class JoinedRoot(sp.Function):
+    """The square root of a product, printed as one root: sympy splits ``sqrt(g/(l x))``
+    into ``sqrt(g) sqrt(1/x)/sqrt(l)`` for positive ``g`` and ``l``; the printers join the
+    roots again (:func:`joined_roots`). Never evaluated: it exists only to be printed."""
+
+
+def joined_roots(product: sp.Mul) -> sp.Expr | None:
+    """``product`` with its square roots (and their reciprocals) of expressions joined
+    into one :class:`JoinedRoot` (its reciprocal where all are reciprocals), where there
+    are two or more and all but one of their bases are positive (then ``sqrt(p) sqrt(x) =
+    sqrt(p x)`` for any ``x``) and the product has no other denominator than numbers (a
+    root is not set inside a fraction: ``sqrt(a + b)/(l sqrt(m))`` stays); ``None``
+    otherwise. The root of a positive rational joins them too (``sqrt(2*g*y)``;
+    ``sqrt(2 - sqrt(2))*sqrt(k/m)`` stays), unless the product's number is a decimal's
+    (``0.3*sqrt(109)`` prints as ``sqrt(9.81)``).
+
+    Examples
+    --------
+    >>> g, l = sp.symbols("g l", positive=True)
+    >>> x = sp.Symbol("x")
+    >>> joined_roots(-2*sp.sqrt(g)*sp.sqrt(1/sp.cos(x))/sp.sqrt(l))
+    -2*JoinedRoot(g/(l*cos(x)))
+    >>> joined_roots(sp.sqrt(2)*sp.sqrt(g)*sp.sqrt(x)), joined_roots(1/(sp.sqrt(g)*sp.sqrt(l)))
+    (JoinedRoot(2*g*x), 1/JoinedRoot(g*l))
+    >>> joined_roots(sp.sqrt(x)*sp.sqrt(x + 1)), joined_roots(sp.sqrt(x + 1)/(l*sp.sqrt(g)))
+    (None, None)
+    """
+    coeff = product.as_coeff_Mul()[0]
+    numbers = coeff.is_Integer or coeff.is_Rational and terminating_decimal(coeff) is None
+    roots = [f for f in product.args if f.is_Pow and abs(f.exp) == sp.S.Half
+             and (not f.base.is_number or numbers and f.base.is_Rational)]
+    rest = [f for f in product.args if f not in roots]
+    if len(roots) < 2 or all(r.base.is_number for r in roots) \
+            or sum(1 for r in roots if not r.base.is_positive) > 1 \
+            or any(f.is_Pow and f.exp.is_negative and not f.is_number for f in rest):
+        return None
+    if all(r.exp < 0 for r in roots):
+        return sp.Mul(*rest, 1 / JoinedRoot(sp.Mul(*(r.base for r in roots))))
+    return sp.Mul(*rest, JoinedRoot(sp.Mul(*(r.base ** sp.sign(r.exp) for r in roots))))
+
+
 class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrinter):
     """``str`` with coordinates as names, rates with primes, ``^`` for powers and the
     imaginary unit ``1j`` (:class:`ImaginaryJ`)."""
@@ -229,6 +320,12 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         return self._decimal(expr) or super()._print_Rational(expr)
 
     def _print_Mul(self, expr):
+        joined = joined_roots(expr)
+        if joined is not None:               # sqrt(g/(l*cos(th0))), not three roots
+            return self._print(joined)
+        return self._print_over(expr, self._print_product)
+
+    def _print_product(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = self._decimal(coeff) if coeff.is_Rational else None
         root = _decimal_root(coeff, rest)
@@ -249,6 +346,9 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         if is_time_function(expr):
             return str(expr.func)
         return super()._print_Function(expr)
+
+    def _print_JoinedRoot(self, expr):
+        return self._print(sp.Pow(expr.args[0], sp.S.Half, evaluate=False))
 
     def _print_Derivative(self, expr):
         if is_time_function(expr.expr):
@@ -271,7 +371,8 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         return f"unit_impulse({self._print(expr.args[0])})"
 
     def _print_Pow(self, expr, rational=False):
-        return super()._print_Pow(expr, rational).replace("**", "^")
+        return self._print_root(expr, lambda e: super(TextPrinter, self)._print_Pow(
+            e, rational).replace("**", "^"))
 
     def _print_Piecewise(self, expr):
         branches = [f"{self._print(value)} otherwise" if condition == sp.true
@@ -331,6 +432,12 @@ class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
         return decimal if not decimal.startswith("-") else "- " + decimal[1:]
 
     def _print_Mul(self, expr):
+        joined = joined_roots(expr)
+        if joined is not None:
+            return self._print(joined)
+        return self._print_over(expr, self._print_product)
+
+    def _print_product(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = self._decimal(coeff) if coeff.is_Rational else None
         if decimal is None or rest == 1:
@@ -377,11 +484,14 @@ class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
             return f"{name}^{{({order})}}"
         return super()._print_Derivative(expr)
 
+    def _print_JoinedRoot(self, expr):
+        return self._print(sp.Pow(expr.args[0], sp.S.Half, evaluate=False))
+
     def _print_Pow(self, expr):
         if isinstance(expr.base, sp.Derivative) and is_time_function(expr.base.expr) \
                 and expr.exp.is_Integer and expr.exp > 0:
             return f"{self._print(expr.base)}^{{{self._print(expr.exp)}}}"
-        return super()._print_Pow(expr)
+        return self._print_root(expr, super()._print_Pow)
 
 
 def text(expr) -> str:
