@@ -132,6 +132,14 @@ def _no_longer(found, derived, fourier: Fourier):
     return pulled if fourier.size(pulled) < fourier.size(derived) else derived
 
 
+def _collected_within_budget(expr, derived, varying, fourier: Fourier):
+    """``expr`` through :func:`_collected` where it is within the budget and the result no
+    longer than ``derived`` (:func:`_no_longer`); else ``derived``."""
+    if not within_budget(expr):
+        return derived
+    return _no_longer(_collected(expr, varying, fourier), derived, fourier)
+
+
 def _radicands(expr, varying, fourier: Fourier, done: dict):
     """``expr`` with the base of each power of it that is not whole and holds a state
     symbol through :func:`collected` (each once: ``done``; within the budget), the bases
@@ -152,8 +160,7 @@ def _radicands(expr, varying, fourier: Fourier, done: dict):
         base = expr.base
         if base not in done:
             inner = _radicands(base, varying, fourier, done)
-            done[base] = (_no_longer(_collected(inner, varying, fourier), base, fourier)
-                          if within_budget(inner) else base)
+            done[base] = _collected_within_budget(inner, base, varying, fourier)
         return se.Pow(done[base], expr.exp)
     return expr.func(*(_radicands(a, varying, fourier, done) for a in expr.args))
 
@@ -188,8 +195,7 @@ def _denominators(expr, varying, fourier: Fourier, done: dict):
         numerator, denominator = base.as_numer_denom()
         numerator = se.expand(numerator)
         if numerator not in done:
-            done[numerator] = (_no_longer(_collected(numerator, varying, fourier), numerator,
-                                          fourier) if within_budget(numerator) else numerator)
+            done[numerator] = _collected_within_budget(numerator, numerator, varying, fourier)
         return se.Pow(denominator / done[numerator], -expr.exp)
     return expr.func(*(_denominators(a, varying, fourier, done) for a in expr.args))
 

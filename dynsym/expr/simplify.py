@@ -197,11 +197,6 @@ def _squared_other(expr) -> dict:
     return rule
 
 
-def _mixed(expr) -> int:
-    """How many angles :func:`_squared_other` would write one way."""
-    return len(_squared_other(expr))
-
-
 def _one_function(expr):
     """``expr`` with each sum holding ``sin(x)^2`` where ``cos(x)`` is also in ``expr``
     written in cosines (and the other way round), each sum expanded: ``3 v (e + 1)
@@ -221,9 +216,9 @@ def _one_function(expr):
 
 
 def _final_cost(expr) -> int:
-    """:func:`_cost`, and one more for each angle written both ways (:func:`_mixed`):
+    """:func:`_cost`, and one more for each angle written both ways (:func:`_squared_other`):
     ``3 sin(a)^2 - 4`` next to ``cos(a)`` reads longer than ``-(3 cos(a)^2 + 1)``."""
-    return _cost(expr) + _mixed(expr)
+    return _cost(expr) + len(_squared_other(expr))
 
 
 def _is_root_of_product(expr) -> bool:

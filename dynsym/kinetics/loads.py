@@ -78,12 +78,13 @@ def spring_length(model: Model, spring: Spring) -> sp.Expr:
             return argument
         return -argument if at_rest.is_negative else sp.Abs(argument)
 
-    def root_of_square(e) -> bool:                   # |u| as sqrt(u^2) or Abs(u)
-        inner = e.args[0] if isinstance(e, sp.Abs) else e.base.base if (
-            e.is_Pow and e.exp == sp.S.Half and e.base.is_Pow and e.base.exp == 2) else None
-        return isinstance(inner, sp.Add)
-    return length.replace(root_of_square, lambda e: signed(
-        e.args[0] if isinstance(e, sp.Abs) else e.base.base))
+    def inside(e):                                   # u of |u|, as Abs(u) or sqrt(u^2)
+        if isinstance(e, sp.Abs):
+            return e.args[0]
+        if e.is_Pow and e.exp == sp.S.Half and e.base.is_Pow and e.base.exp == 2:
+            return e.base.base
+        return None
+    return length.replace(lambda e: isinstance(inside(e), sp.Add), lambda e: signed(inside(e)))
 
 
 def _spring_force(model: Model, spring: Spring) -> Vector:

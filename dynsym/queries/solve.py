@@ -134,9 +134,10 @@ def _real_root(difference) -> sp.Expr:
 def _decide(relation, span, text: str) -> bool:
     verdict = relation
     if verdict not in (sp.true, sp.false):
-        verdict = relation.func(sp.simplify(relation.lhs - relation.rhs), 0)
-    if verdict not in (sp.true, sp.false):
-        verdict = relation.func(_real_root(sp.simplify(relation.lhs - relation.rhs)), 0)
+        difference = sp.simplify(relation.lhs - relation.rhs)
+        verdict = relation.func(difference, 0)
+        if verdict not in (sp.true, sp.false):
+            verdict = relation.func(_real_root(difference), 0)
     if verdict not in (sp.true, sp.false):
         _fail(span, f"cannot decide the condition '{text}' for a candidate solution",
               hint="give numeric values, or declare signs of constants (constants a > 0)")
