@@ -51,7 +51,8 @@ def sweep_figure(sweep, title: str | None = None, limit: float | None = None):
 
     Real parts are drawn as dots, the imaginary parts (plotted where nonzero) as a lighter
     line of dots; the stable ranges are shaded, the values where the instant is no
-    equilibrium hatched in gray, and the crossings marked. ``limit`` clips
+    equilibrium hatched in gray, the crossings marked (red, dashed: the value below the
+    axis) and the critically damped modes (gray, dotted: the value above). ``limit`` clips
     the vertical axis to ``[-limit, limit]``; by default every part fits
     (:func:`vertical_limit`). The legend sits below the axes, where it hides no point
     (in the upper right corner it hid a bead on a hoop's largest eigenvalues).
@@ -77,10 +78,16 @@ def sweep_figure(sweep, title: str | None = None, limit: float | None = None):
     shown = imaginary > 1e-9
     axes.plot(grid[shown], imaginary[shown], ".", color="tab:blue", ms=3,
               label="imaginary part")
-    for crossing in sweep.crossings:
-        axes.axvline(crossing.value, color="tab:red", lw=0.8, ls="--")
+    for k, crossing in enumerate(sweep.crossings):
+        axes.axvline(crossing.value, color="tab:red", lw=0.8, ls="--",
+                     label=None if k else "stability changes")
         axes.annotate(f"{crossing.value:.4g}", (crossing.value, -limit * 0.95),
                       color="tab:red", ha="center", fontsize=8)
+    for k, meeting in enumerate(sweep.critical_damping):
+        axes.axvline(meeting.value, color="dimgray", lw=0.8, ls=":",
+                     label=None if k else "critically damped mode")
+        axes.annotate(f"{meeting.value:.4g}", (meeting.value, limit * 0.9),
+                      color="dimgray", ha="center", fontsize=8)
     axes.axhline(0, color="gray", lw=0.6)
     axes.set_xlim(values[0] - half, values[-1] + half)     # the end points whole, not cut
     axes.set_ylim(-limit, limit)
@@ -88,5 +95,5 @@ def sweep_figure(sweep, title: str | None = None, limit: float | None = None):
     axes.set_ylabel("eigenvalues")
     axes.set_title(title or f"eigenvalues against {sweep.parameter} "
                             f"(states {', '.join(sweep.states)})", fontsize=9)
-    figure.legend(loc="outside lower center", ncols=4, fontsize=8)
+    figure.legend(loc="outside lower center", ncols=3, fontsize=8)
     return figure

@@ -3,7 +3,10 @@
 The classic use is a vehicle's eigenvalues against its speed: the model is linearized at
 each value of the parameter (one compiled system serves them all), the states nothing
 depends on are dropped (their eigenvalues are zero), and the values where the largest
-real part changes sign are found by root finding (Brent's method) between grid points.
+real part changes sign are found by root finding (Brent's method) between grid points;
+so are, by bisection, the values where two real eigenvalues meet and become a complex
+pair or a pair splits into two real ones (a mode critically damped: an oscillator's
+``c = 2*sqrt(k*m)``).
 
 Examples
 --------
@@ -26,6 +29,9 @@ Examples
 [(0.0, True, True)]
 >>> result.stable_ranges()
 [(0.0, 1.0)]
+>>> wide = study.sweep(np.linspace(-6, 6, 5))
+>>> [(round(x.value, 9), x.pairs_below, x.pairs_above) for x in wide.critical_damping]
+[(-4.0, 0, 1), (4.0, 1, 0)]
 """
 
 from __future__ import annotations
@@ -47,6 +53,13 @@ from ..output.latex import escape_text
 ROOT_TOLERANCE = 1e-13
 #: Real parts within this fraction of the spectrum's size (at least 1) count as zero.
 NEUTRAL = 1e-12
+#: Imaginary parts within this fraction of the spectrum's size (at least 1) count as zero
+#: when complex pairs are counted: rounding splits a double real eigenvalue into a pair
+#: about ``sqrt(eps)`` of the size apart.
+REAL = 1e-7
+#: Two eigenvalues within this fraction of the spectrum's size (at least 1) of each other,
+#: where a bisection on their kind ends, have met (they are ``sqrt`` of the bracket apart).
+MEETING = 1e-4
 
 
 def margin(eigenvalues) -> float:
@@ -70,6 +83,56 @@ def status(eigenvalues) -> str:
     return "stable" if eigenvalues.real.max() < -NEUTRAL * scale else "neutral"
 
 
+def complex_pairs(eigenvalues) -> int:
+    """The number of complex pairs among ``eigenvalues`` (imaginary parts beyond
+    :data:`REAL` of their size): the oscillating modes.
+
+    Examples
+    --------
+    >>> complex_pairs([-1 + 2j, -1 - 2j, -3, -3 + 1e-12j])
+    1
+    """
+    eigenvalues = np.asarray(eigenvalues, dtype=complex)
+    scale = max(1.0, float(np.abs(eigenvalues).max(initial=0.0)))
+    return int(np.count_nonzero(eigenvalues.imag > REAL * scale))
+
+
+def _meet_off_the_origin(eigenvalues) -> bool:
+    """Whether the two closest of ``eigenvalues`` nearly coincide (within :data:`MEETING`
+    of the spectrum's size) away from 0."""
+    z = np.asarray(eigenvalues, dtype=complex)
+    if z.size < 2:
+        return False
+    scale = max(1.0, float(np.abs(z).max()))
+    apart = np.abs(z[:, None] - z[None, :]) + np.diag(np.full(z.size, np.inf))
+    i, j = np.unravel_index(np.argmin(apart), apart.shape)
+    return bool(apart[i, j] <= MEETING * scale and abs(z[i] + z[j]) / 2 > MEETING * scale)
+
+
+@dataclass(frozen=True)
+class CriticalDamping:
+    """A parameter value where eigenvalues meet on the real axis: real ones become complex
+    pairs, or pairs split into real ones (the modes concerned are critically damped
+    there); ``pairs_below`` and ``pairs_above`` count the complex pairs on either side."""
+
+    value: float
+    pairs_below: int
+    pairs_above: int
+
+    def text(self, parameter) -> str:
+        """``c = 4: two eigenvalues meet on the real axis (a critically damped mode); two
+        real above, a complex pair below``."""
+        change = abs(self.pairs_above - self.pairs_below)
+        meeting = "two eigenvalues meet" if change == 1 else \
+            f"{2 * change} eigenvalues meet in pairs"
+        mode = "a critically damped mode" if change == 1 else f"{change} critically damped modes"
+        pairs = "a complex pair" if change == 1 else f"{change} complex pairs"
+        reals = "two real" if change == 1 else f"{2 * change} real"
+        above, below = (pairs, reals) if self.pairs_above > self.pairs_below else (reals, pairs)
+        return (f"{parameter} = {self.value:.9g}: {meeting} on the real axis ({mode}); "
+                f"{above} above, {below} below")
+
+
 @dataclass(frozen=True)
 class Crossing:
     """A parameter value where the largest real part of the eigenvalues is zero:
@@ -87,7 +150,8 @@ class Sweep:
     """Eigenvalues ``eigenvalues[i]`` (sorted) at ``parameter = values[i]``, in ``states``;
     ``unbalanced[i]`` the generalized forces the instant leaves unbalanced there
     (:attr:`~dynsym.eom.reduction.LinearModel.unbalanced`: 0 at an equilibrium or a steady
-    motion; none given, every value is one)."""
+    motion; none given, every value is one); ``critical_damping`` the values where
+    eigenvalues meet on the real axis (:class:`CriticalDamping`)."""
 
     parameter: sp.Symbol
     values: np.ndarray
@@ -95,6 +159,7 @@ class Sweep:
     states: tuple
     crossings: tuple
     unbalanced: tuple = ()
+    critical_damping: tuple = ()
 
     @property
     def steady(self) -> tuple:
@@ -107,8 +172,11 @@ class Sweep:
         return tuple(status(row) for row in self.eigenvalues)
 
     def conclusions(self) -> list[str]:
-        """The crossings, then the stable ranges (or that there is none), as lines."""
-        lines = [self.crossing_text(c) for c in self.crossings] + self._unsteady_text()
+        """The crossings, the critically damped modes, then the stable ranges (or that
+        there is none), as lines."""
+        lines = [self.crossing_text(c) for c in self.crossings]
+        lines += [c.text(self.parameter) for c in self.critical_damping]
+        lines += self._unsteady_text()
         lines += [f"no eigenvalue with a positive real part for {low:.9g} < "
                   f"{self.parameter} < {high:.9g}" for low, high in self.stable_ranges()]
         return lines if self.stable_ranges() else lines + ["unstable everywhere in the range"]
@@ -192,8 +260,49 @@ class ParameterStudy:
         stable = [margin(row) <= 0 for row in eigen]
         crossings = tuple(self._crossing(keep, grid[i], grid[i + 1], stable[i + 1])
                           for i in range(len(grid) - 1) if stable[i] != stable[i + 1])
+        pairs = [complex_pairs(row) for row in eigen]
+        meetings = tuple(meeting for i in range(len(grid) - 1) if pairs[i] != pairs[i + 1]
+                         for meeting in self._meetings(keep, grid[i], grid[i + 1], pairs[i],
+                                                       pairs[i + 1]))
         return Sweep(self.parameter, grid, eigen, reduced[0].states, crossings,
-                     tuple(lm.unbalanced for lm in models))
+                     tuple(lm.unbalanced for lm in models), meetings)
+
+    def _pairs(self, keep, value) -> int:
+        return complex_pairs(self.at(value).restricted(keep).eigenvalues())
+
+    def _meetings(self, keep, low, high, below: int, above: int) -> list[CriticalDamping]:
+        """Where the number of complex pairs changes between ``low`` (``below`` pairs) and
+        ``high`` (``above``), by bisection: the count is a step, with no sign to root-find
+        (near a meeting, the pair's imaginary parts grow as the root of the distance). A
+        middle count unlike both ends splits the search: two modes meeting between the
+        same grid points are both found.
+
+        None where no two eigenvalues meet off the origin: a pair meeting at 0 (an undamped
+        mode turning unstable, ``+-sqrt(a)`` as ``a`` changes sign) is the crossing's, and a
+        count that changes through a value where the instant is no operating point (the
+        bisection reaches it) or where eigenvalues pass through infinity is no meeting."""
+        tolerance = ROOT_TOLERANCE * max(1.0, abs(low), abs(high))
+        try:
+            while high - low > tolerance:
+                middle = (low + high) / 2
+                if middle in (low, high):
+                    break
+                count = self._pairs(keep, middle)
+                if count not in (below, above):
+                    return self._meetings(keep, low, middle, below, count) \
+                        + self._meetings(keep, middle, high, count, above)
+                if count == below:
+                    low = middle
+                else:
+                    high = middle
+            value = (low + high) / 2
+            there = self.at(value).restricted(keep).eigenvalues()
+        except ModelError:
+            return []
+        if not _meet_off_the_origin(there):
+            return []
+        return [CriticalDamping(0.0 if abs(value) < ROOT_TOLERANCE else float(value),
+                                below, above)]
 
     def _largest(self, keep, value) -> float:
         return float(self.at(value).restricted(keep).eigenvalues().real.max())

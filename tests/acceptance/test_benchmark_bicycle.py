@@ -78,3 +78,15 @@ def test_weave_and_capsize_speeds(bicycle):
     assert not capsize.oscillatory and not capsize.stabilizing
     assert result.stable_ranges() == [(weave.value, capsize.value)]
     assert result.statuses[10] == "stable"                       # v = 5
+
+
+def test_weave_starts_to_oscillate(bicycle):
+    """The weave's two real roots meet and become a complex pair at v_d = 0.684 m/s (the
+    paper's section 6): all four roots real just below, one pair complex just above."""
+    model, speed, _, values = bicycle
+    (meeting,) = ParameterStudy(model, values, speed).sweep(np.linspace(0, 10, 21)) \
+        .critical_damping
+    assert abs(meeting.value - 0.684) < 5e-4
+    assert (meeting.pairs_below, meeting.pairs_above) == (0, 1)
+    assert np.abs(_eigenvalues(bicycle, meeting.value - 1e-6).imag).max() == 0
+    assert np.count_nonzero(_eigenvalues(bicycle, meeting.value + 1e-6).imag > 0) == 1

@@ -53,6 +53,61 @@ def test_rolling_disc_critical_speed():
     assert not crossing.oscillatory and crossing.stabilizing
     assert result.statuses[-1] == "neutral"
     assert result.stable_ranges() == [(crossing.value, 3.0)]
+    assert result.critical_damping == ()          # the pair meets at 0: the crossing's
+
+
+#: Two blocks on springs and dashpots of one damping c, not coupled: each mode is
+#: critically damped at its own c = 2 sqrt(k m).
+TWO_BLOCKS = """
+constants k1 = 3, m1 = 1.5, k2 = 8, m2 = 0.5, c
+coordinates x1, x2
+frame N
+point O
+point P1 = O + x1*N.x
+point P2 = O + x2*N.y
+particle P1, mass m1
+particle P2, mass m2
+spring P1, O: k1
+damper P1, O: c
+spring P2, O: k2
+damper P2, O: c
+instant rest: x1 = 0, x2 = 0
+"""
+
+
+def test_critical_damping_of_each_mode():
+    """c = 2 sqrt(k m) for each block (4 and 2 sqrt(4.5)), both between the same two
+    grid values; the text, the JSON and the LaTeX say them."""
+    from dynsym.linear.report import table, to_dict
+    result = _study(parse(TWO_BLOCKS), "rest", "c").sweep(np.linspace(0.5, 9.5, 7))
+    first, second = result.critical_damping
+    assert first.value == pytest.approx(4, rel=1e-10)                    # k2 = 8, m2 = 0.5
+    assert second.value == pytest.approx(2 * math.sqrt(4.5), rel=1e-10)  # k1 = 3, m1 = 1.5
+    assert (first.pairs_below, first.pairs_above) == (2, 1)
+    assert (second.pairs_below, second.pairs_above) == (1, 0)
+    text = table(result)
+    assert ("c = 4: two eigenvalues meet on the real axis (a critically damped "
+            "mode); two real above, a complex pair below") in text
+    assert "c = 4.24264069: two eigenvalues meet on the real axis (a critically damped " \
+        "mode); two real above, a complex pair below" in text
+    assert [d["value"] for d in to_dict(result)["critical_damping"]] == \
+        [first.value, second.value]
+    assert r"c = 4: two eigenvalues meet" in result._repr_latex_()
+
+
+def test_critical_stiffness_and_two_modes_at_once():
+    """Sweeping k of one block (m = 1.5, c = 3): oscillating above k = c^2/(4 m) = 1.5;
+    two equal blocks meet at once, said as two modes."""
+    one = parse(OSCILLATOR.replace("constants k = 4, c, m = 1", "constants k, c = 3, m = 1.5"))
+    (meeting,) = _study(one, "rest", "k").sweep(np.linspace(0.2, 3.1, 5)).critical_damping
+    assert meeting.value == pytest.approx(1.5, rel=1e-10)
+    assert (meeting.pairs_below, meeting.pairs_above) == (0, 1)
+    twins = parse(TWO_BLOCKS.replace("k2 = 8, m2 = 0.5", "k2 = 3, m2 = 1.5"))
+    (both,) = _study(twins, "rest", "c").sweep(np.linspace(1, 8, 4)).critical_damping
+    assert both.value == pytest.approx(2 * math.sqrt(4.5), rel=1e-10)
+    assert both.text("c") == ("c = 4.24264069: 4 eigenvalues meet in pairs on the real axis "
+                              "(2 critically damped modes); 4 real above, 2 complex pairs "
+                              "below")
 
 
 def test_never_stable():
