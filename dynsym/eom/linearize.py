@@ -207,15 +207,14 @@ def eigenvalues(model: Model, values: dict) -> list:
     to put in after simplification (:func:`~dynsym.expr.instant.split_decimals`: a root's
     sum is not scaled by the decimal's denominator, ``sqrt(900*c^2 - 5886*l^3*m^2)/20``),
     ordered as the numeric ones are at a sample of positive constants."""
-    a = state_matrix(model, values)
-    numeric = _numeric(a)
+    others, decimals = split_decimals(model.given_values)
+    kept = bool(decimals) and not model.constraints     # built once, the decimals by name
+    a = state_matrix(model, values, given=others if kept else None)
+    numeric = _numeric(a.xreplace(decimals) if kept else a)
     if numeric is not None:
         found = sorted(np.linalg.eigvals(numeric), key=lambda z: (z.real, z.imag))
         return [sp.Float(z.real) if abs(z.imag) < 1e-12 else sp.Float(z.real) + sp.I
                 * sp.Float(z.imag) for z in found]
-    others, decimals = split_decimals(model.given_values)
-    if decimals and not model.constraints:
-        a = state_matrix(model, values, given=others)
     found = [tidy(e) for e in a.eigenvals(multiple=True)]
     return sorted(found, key=lambda z: sp.N(z.subs(_positive_sample(z))).as_real_imag())
 
