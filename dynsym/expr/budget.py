@@ -1,6 +1,8 @@
 """How large an equation-of-motion entry may grow before the collection leaves it as
 derived: the terms its expansion would hold, counted without expanding it, and the
-harmonics writing a group's products of sines and cosines as sums would give.
+harmonics writing a group's products of sines and cosines as sums would give; and how much
+work the collection of one matrix may do (:class:`Work`), so that its time is bounded
+whatever the model.
 
 Examples
 --------
@@ -25,6 +27,41 @@ HARMONIC_TERMS = 2 ** 20
 #: the sines and cosines of k angles is 2**(k - 1) harmonics, and the forms that read as a
 #: textbook's (``cos(q1 - q2)``, ``sin(2*theta)``) come from products of two or three.
 SUM_FORM_RATIO, SUM_FORM_SLACK = 8, 64
+#: The work units the collection of one matrix may spend (:class:`Work`): a term of an
+#: expanded entry costs :data:`WORK_PER_TERM` plus the square of the number of its sines
+#: and cosines (the pairs the rules try). A unit took 10-12 microseconds on a 2-core
+#: machine, in pendulums (one sine or cosine a term) as in 3-D chains in relative Euler
+#: angles (ten or more), so a matrix's collection stays within about 6 CPU seconds.
+WORK = 500_000
+WORK_PER_TERM = 4
+
+
+class Work:
+    """The work units left to the collection of one matrix (:data:`WORK` at first); the
+    entries it cannot pay for are left as derived.
+
+    Examples
+    --------
+    >>> work = Work(10)
+    >>> work.spend(7), work.spend(7), work.spend(3), work.left
+    (True, False, True, 0)
+    """
+
+    def __init__(self, limit: int = WORK):
+        self.left = limit
+
+    def spend(self, units: int) -> bool:
+        """Take ``units`` if that many are left (True); else take none (False)."""
+        if units > self.left:
+            return False
+        self.left -= units
+        return True
+
+
+def work_of(groups: dict) -> int:
+    """The work units of collecting the groups of an expanded entry (``{key: [(constant,
+    trig), ...]}``, ``trig`` its sines and cosines)."""
+    return sum(WORK_PER_TERM + len(trig) ** 2 for items in groups.values() for _, trig in items)
 
 
 def expanded_terms(expr, counted: dict | None = None) -> int:

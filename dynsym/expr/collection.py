@@ -25,7 +25,7 @@ from __future__ import annotations
 import symengine as se
 import sympy as sp
 
-from .budget import within_budget
+from .budget import Work, expanded_terms, within_budget, work_of
 from .common_denominator import over_common_denominator
 from .factoring import expression, factored, factored_sums
 from .forms import forms, merged
@@ -53,7 +53,9 @@ def collected(expr, varying, fourier: Fourier | None = None):
 def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[list, tuple]:
     """Each of ``exprs`` (symengine) through :func:`collected`, sharing one :class:`Fourier`
     cache, and the indices of those left as derived because they exceed the budget (each
-    entry's budget counted once). The arguments of sines and cosines that hold no state
+    entry's budget counted once), or because the work the entries before them did left too
+    little to pay for them (:class:`~dynsym.expr.budget.Work`: the entries are collected
+    from the smallest expansion up, so the largest are left). The arguments of sines and cosines that hold no state
     symbol (a table turning at ``Omega*t``, a latitude ``lat``) are angles too
     (:func:`_time_angles`).
 
@@ -70,12 +72,12 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
     varying = frozenset(varying) | set(back)
     done: dict = {}                  # each entry once (a mass matrix is symmetric)
     counted: dict = {}               # the entries' common subtrees counted once
-    for index, expr in enumerate(exprs):
+    work = Work()
+    for expr in sorted(dict.fromkeys(exprs), key=lambda e: expanded_terms(e, counted)):
         if expr not in done:
-            cleared = _denominators(expr, varying, fourier, done)
-            done[expr] = (_no_longer(_collected(_radicands(cleared, varying, fourier, done),
-                                                varying, fourier), cleared, fourier)
-                          if within_budget(expr, counted) else None)
+            done[expr] = _entry_collected(expr, varying, fourier, done, work) \
+                if within_budget(expr, counted) else None
+    for index, expr in enumerate(exprs):
         if done[expr] is None:
             entries.append(expr)
             kept.append(index)
@@ -84,7 +86,38 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
     return ([e.subs(back) for e in entries] if back else entries), tuple(kept)
 
 
+def _entry_collected(expr, varying, fourier: Fourier, done: dict, work: Work):
+    """One entry through :func:`collected` (its denominators and radicands first), or
+    ``None`` where the work left (``work``) does not pay for it."""
+    cleared = _denominators(expr, varying, fourier, done, work)
+    found = _collected(_radicands(cleared, varying, fourier, done, work), varying, fourier,
+                       work)
+    return None if found is None else _no_longer(found, cleared, fourier)
+
+
 _TRIG = (se.sin, se.cos, se.tan, se.cot, se.sec, se.csc)
+
+
+def _atoms(exprs, types) -> set:
+    """The subexpressions of ``exprs`` (symengine) of ``types``, each shared subtree
+    visited once: symengine's ``atoms`` walks every path of an entry left as a product of
+    sums, 3 s for a 3-D chain's forcing where this takes 0.02.
+
+    Examples
+    --------
+    >>> x, y = se.symbols("x y")
+    >>> sorted(_atoms([se.sin(x) * se.cos(y) + se.sin(x)**2], (se.sin, se.cos)), key=str)
+    [cos(y), sin(x)]
+    """
+    seen, found, stack = set(), set(), list(exprs)
+    while stack:
+        e = stack.pop()
+        if e not in seen:
+            seen.add(e)
+            if isinstance(e, types):
+                found.add(e)
+            stack.extend(e.args)
+    return found
 
 
 def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:
@@ -93,7 +126,7 @@ def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:
     symbol, an integer multiple of an argument seen before in that one's
     (``sin(2*Omega*t)`` is ``sin(2*a)``), and ``{angle symbol: argument}`` to put them
     back."""
-    timed = {f for e in exprs for f in e.atoms(*_TRIG)
+    timed = {f for f in _atoms(exprs, _TRIG)
              if f.args[0].free_symbols and not f.args[0].free_symbols & varying}
     arguments = sorted({f.args[0] for f in timed}, key=lambda a: len(str(a)))
     angles: dict = {}                                # argument -> its angle symbol's multiple
@@ -132,15 +165,15 @@ def _no_longer(found, derived, fourier: Fourier):
     return pulled if fourier.size(pulled) < fourier.size(derived) else derived
 
 
-def _collected_within_budget(expr, derived, varying, fourier: Fourier):
-    """``expr`` through :func:`_collected` where it is within the budget and the result no
-    longer than ``derived`` (:func:`_no_longer`); else ``derived``."""
-    if not within_budget(expr):
-        return derived
-    return _no_longer(_collected(expr, varying, fourier), derived, fourier)
+def _collected_within_budget(expr, derived, varying, fourier: Fourier, work: Work):
+    """``expr`` through :func:`_collected` where it is within the budget (and the work
+    left pays for it) and the result no longer than ``derived`` (:func:`_no_longer`); else
+    ``derived``."""
+    found = _collected(expr, varying, fourier, work) if within_budget(expr) else None
+    return derived if found is None else _no_longer(found, derived, fourier)
 
 
-def _radicands(expr, varying, fourier: Fourier, done: dict):
+def _radicands(expr, varying, fourier: Fourier, done: dict, work: Work | None = None):
     """``expr`` with the base of each power of it that is not whole and holds a state
     symbol through :func:`collected` (each once: ``done``; within the budget), the bases
     inside it first: a spring's length under its square root, ``sqrt(d**2*sin(q)**2 +
@@ -153,16 +186,17 @@ def _radicands(expr, varying, fourier: Fourier, done: dict):
     ...            Fourier(), {})
     (1 + d**2)**(-1/2)
     """
+    work = Work() if work is None else work
     if not any(not p.exp.is_Integer and p.base.free_symbols & varying
-               for p in expr.atoms(se.Pow)):
+               for p in _atoms((expr,), se.Pow)):
         return expr
     if expr.is_Pow and not expr.exp.is_Integer:
         base = expr.base
         if base not in done:
-            inner = _radicands(base, varying, fourier, done)
-            done[base] = _collected_within_budget(inner, base, varying, fourier)
+            inner = _radicands(base, varying, fourier, done, work)
+            done[base] = _collected_within_budget(inner, base, varying, fourier, work)
         return se.Pow(done[base], expr.exp)
-    return expr.func(*(_radicands(a, varying, fourier, done) for a in expr.args))
+    return expr.func(*(_radicands(a, varying, fourier, done, work) for a in expr.args))
 
 
 def _inner_fraction(power) -> bool:
@@ -173,7 +207,7 @@ def _inner_fraction(power) -> bool:
                 for term in power.base.args for f in se.Mul.make_args(term))
 
 
-def _denominators(expr, varying, fourier: Fourier, done: dict):
+def _denominators(expr, varying, fourier: Fourier, done: dict, work: Work | None = None):
     """``expr`` with each sum in a denominator that holds a fraction written over its
     common denominator and inverted, its numerator through :func:`collected` (each once:
     ``done``; within the budget), the inner ones first: a four-bar's eliminated speed's
@@ -186,34 +220,42 @@ def _denominators(expr, varying, fourier: Fourier, done: dict):
     ...               frozenset({q2, q3}), Fourier(), {})
     -sin(q2)/(c*sin(-q2 + q3))
     """
-    if not any(_inner_fraction(p) for p in expr.atoms(se.Pow)):
+    work = Work() if work is None else work
+    if not any(_inner_fraction(p) for p in _atoms((expr,), se.Pow)):
         return expr
     if expr.is_Pow and _inner_fraction(expr):
-        base = _denominators(expr.base, varying, fourier, done)
+        base = _denominators(expr.base, varying, fourier, done, work)
         if not (base.is_Add and _inner_fraction(se.Pow(base, expr.exp))):
             return se.Pow(base, expr.exp)
         numerator, denominator = base.as_numer_denom()
         numerator = se.expand(numerator)
         if numerator not in done:
-            done[numerator] = _collected_within_budget(numerator, numerator, varying, fourier)
+            done[numerator] = _collected_within_budget(numerator, numerator, varying, fourier,
+                                                       work)
         return se.Pow(denominator / done[numerator], -expr.exp)
-    return expr.func(*(_denominators(a, varying, fourier, done) for a in expr.args))
+    return expr.func(*(_denominators(a, varying, fourier, done, work) for a in expr.args))
 
 
-def _collected(expr, varying, fourier: Fourier):
+def _collected(expr, varying, fourier: Fourier, work: Work):
     """:func:`collected` of an entry within the budget: of the entry as it is and, when
     its terms divide by sines and cosines of angles, of the entry over their common
-    denominator (:func:`over_common_denominator`), the shorter."""
+    denominator (:func:`over_common_denominator`), the shorter; each paid from ``work``
+    (:func:`~dynsym.expr.budget.work_of`): ``None`` where the work left does not pay for
+    the first, the first where it does not pay for the second."""
     terms = se.Add.make_args(se.expand(expr))
     groups = _groups(terms, varying, fourier)
+    if not work.spend(work_of(groups)):
+        return None
     found = _by_groups(groups, fourier)
     if not any(fourier.sines_cosines(f, varying) for key in groups for f in se.Mul.make_args(key)):
         return found                 # no key divides by a sine or cosine, or holds a tangent
     combined = over_common_denominator(terms, varying, fourier)
     if combined is None:
         return found
-    other = _by_groups(_groups(se.Add.make_args(se.expand(combined)), varying, fourier), fourier)
-    return min((found, other), key=fourier.size)
+    groups = _groups(se.Add.make_args(se.expand(combined)), varying, fourier)
+    if not work.spend(work_of(groups)):
+        return found
+    return min((found, _by_groups(groups, fourier)), key=fourier.size)
 
 
 def _groups(terms, varying, fourier: Fourier) -> dict:

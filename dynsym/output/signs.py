@@ -138,16 +138,21 @@ def textbook_signs(expr, order: SignOrder | None = None, differences: bool = Tru
     'u/(1 - l*q^2)'
     """
     order = order or SignOrder()
+    done: dict = {}          # each subtree once: an entry left as derived shares many
 
     def visit(e):
         if e.is_Atom or not e.args:
             return e
+        if e in done:
+            return done[e]
         args = tuple(visit(a) for a in e.args)
-        if args != e.args:
-            e = e.func(*args)
-        if isinstance(e, sp.Pow) and isinstance(e.base, sp.Add) and \
-                _candidate(e, order) == "even":
-            return _negated(e)
-        return _product(e, order, differences) if isinstance(e, sp.Mul) else e
+        signed = e.func(*args) if args != e.args else e
+        if isinstance(signed, sp.Pow) and isinstance(signed.base, sp.Add) and \
+                _candidate(signed, order) == "even":
+            signed = _negated(signed)
+        elif isinstance(signed, sp.Mul):
+            signed = _product(signed, order, differences)
+        done[e] = signed
+        return signed
 
     return visit(sp.sympify(expr))
