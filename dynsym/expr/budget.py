@@ -47,8 +47,8 @@ class Work:
     (True, False, True, 0)
     """
 
-    def __init__(self, limit: int = WORK):
-        self.left = limit
+    def __init__(self, limit: int | None = None):
+        self.left = WORK if limit is None else limit
 
     def spend(self, units: int) -> bool:
         """Take ``units`` if that many are left (True); else take none (False)."""

@@ -150,6 +150,25 @@ def test_entries_over_the_budget_stay_as_derived_and_the_output_says_so(monkeypa
     assert eom.to_dict()["as_derived"] == ["f[1]"]
 
 
+def test_the_work_budget_leaves_the_largest_entries_as_derived(monkeypatch):
+    """The 3-link pendulum's entries cost 4 units a term and 1 more for a cosine: with 14
+    units, the mass matrix's entries of one term are collected (5 + 5 + 4: the smallest
+    first) and those of two and three left as derived, named in the output, as is the
+    forcing; the equations stay the same."""
+    from dynsym.expr import budget
+
+    full = derive_eom(dynsym.parse(pendulum_dsl(3)), "kane").simplified()
+    monkeypatch.setattr(budget, "WORK", 14)
+    raw = derive_eom(dynsym.parse(pendulum_dsl(3)), "kane")
+    eom = raw.simplified()
+    assert full.as_derived == ()
+    assert eom.as_derived == ("M[1,1]", "M[1,2]", "M[2,1]", "M[2,2]", "f[1]", "f[2]", "f[3]")
+    assert eom.mass_matrix[0, 2] == full.mass_matrix[0, 2]
+    assert eom.mass_matrix[0, 1] == raw.mass_matrix[0, 1]
+    assert_same_equations(raw, eom)
+    assert eom.to_dict()["as_derived"][:2] == ["M[1,1]", "M[1,2]"]
+
+
 #: Bodies in Euler angles with their angular velocities' components as the speeds, damped
 #: by a torque written in the angles' rates: the kinematic equations bring 1/cos(b) (xyz)
 #: or 1/sin(theta) (zxz) and tan or cot terms that cancel (the spin rate, w3).
