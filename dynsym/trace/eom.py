@@ -184,6 +184,12 @@ def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
     return steps
 
 
+def _negated(symbol: str) -> str:
+    """The LaTeX of a term's negation: its leading minus dropped, else one put in front
+    (the gyroscopic ``-(w x H) . w_r`` turns into ``(w x H) . w_r``, not ``--(...)``)."""
+    return symbol[1:] if symbol.startswith("-") else "-" + symbol
+
+
 def equation_terms(steps) -> list[list[Term]]:
     """For each speed, the terms of its unconstrained row ``M u' - f`` by physical origin:
     Lagrange's ``d/dt dL/dq' - dL/dq - Q``, Newton-Euler's, or Kane's ``-(F_r + F_r*)``
@@ -193,7 +199,7 @@ def equation_terms(steps) -> list[list[Term]]:
         if step.principle.startswith(("Lagrange's equation", "Newton-Euler equation")):
             rows.append([term for term in step.terms if not term.is_zero])
         elif step.principle.startswith(("generalized active", "generalized inertia")):
-            pending += [replace(term, symbol="-" + term.symbol, value=(-term.value[0],))
+            pending += [replace(term, symbol=_negated(term.symbol), value=(-term.value[0],))
                         for term in step.terms if not term.is_zero]
         elif step.principle.startswith("Kane's equation"):
             rows.append(pending)

@@ -180,3 +180,16 @@ def test_lagrange_terms_say_their_sign_in_the_text():
     assert "rate of the generalized momentum of particle P (d/dt dT/dtheta')" in text
     assert "gradient of the potential energy (dV/dx)" in text
     assert "generalized force of the non-conservative loads (-Q_x)" in text
+
+
+def test_the_constrained_rows_negate_a_gyroscopic_term_once():
+    """A constrained top's rows hold each Kane term negated: the gyroscopic
+    ``-(w x H) . w_r`` becomes ``(w x H) . w_r`` in the LaTeX, not ``--(w x H) . w_r``
+    (a document printed ``- -(...)``)."""
+    from dynsym.trace.eom import equation_terms
+    model = dynsym.parse(TOP.replace("center G", "center O") + "constraint psi' = theta'\n"
+                         + "eom kane")
+    derivation = explain_eom(model, derive_eom(model), _identity)
+    symbols = [term.symbol for row in equation_terms(derivation.steps) for term in row]
+    assert any(s.startswith(r"\left(\vec\omega") for s in symbols), symbols
+    assert not any(s.startswith("--") for s in symbols), symbols
