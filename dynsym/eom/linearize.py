@@ -29,6 +29,9 @@ Examples
 
 from __future__ import annotations
 
+import cmath
+import random
+
 import numpy as np
 import sympy as sp
 
@@ -52,11 +55,15 @@ def _check(model: Model):
                                          "independent states"))
 
 
-def operating_point(model: Model, values: dict, state: State) -> dict:
+def operating_point(model: Model, values: dict, state: State, used=None) -> dict:
     """The instant's values completed into an operating point: every coordinate must be
-    given; its rate and acceleration are zero unless given. Other values (time, constants,
-    prescribed functions and their rates) are kept."""
-    missing = [str(c.func) for c in state.coordinates if c not in values]
+    given (or, with the frozen expressions ``used``, every one they depend on: a
+    precessing gyroscope's azimuth and spin angle may be left out); its rate and
+    acceleration are zero unless given. Other values (time, constants, prescribed
+    functions and their rates) are kept."""
+    needed = (state.coordinates if used is None else
+              [c for c, q in zip(state.coordinates, state.q) if _depends_on(used, q)])
+    missing = [str(c.func) for c in needed if c not in values]
     if missing:
         raise ModelError(Diagnostic("the operating point gives no value for "
                                     + ", ".join(missing),
@@ -66,6 +73,28 @@ def operating_point(model: Model, values: dict, state: State) -> dict:
         point.setdefault(derivative(c, 1), 0)
         point.setdefault(derivative(c, 2), 0)
     return point
+
+
+def _depends_on(exprs, symbol, samples: int = 2) -> bool:
+    """Whether any of ``exprs`` changes with ``symbol`` at ``samples`` random points (the
+    equations as derived hold a symmetric rotor's spin angle as ``sin(psi)^2 +
+    cos(psi)^2``); an entry without a number there counts as depending on it."""
+    exprs = [e for e in exprs if e.has(symbol)]
+    others = sorted(set().union(set(), *(e.free_symbols for e in exprs)) - {symbol}, key=str)
+    rng = random.Random(str(symbol))
+    for _ in range(samples if exprs else 0):
+        point = {s: sp.Float(rng.uniform(0.5, 2)) for s in others}
+        start = rng.uniform(-2, 2)
+        moved = {**point, symbol: sp.Float(start + rng.uniform(0.5, 2))}
+        point[symbol] = sp.Float(start)
+        for e in exprs:
+            try:
+                before, after = complex(e.xreplace(point)), complex(e.xreplace(moved))
+            except TypeError:
+                return True
+            if not cmath.isclose(before, after, rel_tol=1e-9, abs_tol=1e-12):
+                return True
+    return False
 
 
 def _at(model: Model, state: State, point: dict, expr, given=None) -> sp.Expr:
@@ -86,7 +115,7 @@ def linear_matrices(model: Model, values: dict, inputs: bool = False, given=None
     residual = with_input_values(model, sp.Matrix([state.freeze(r)
                                                    for r in derive_eom(model).rows()]))
     point = {**dict.fromkeys(model.input_symbols, 0),
-             **operating_point(model, input_point(model, values), state)}
+             **operating_point(model, input_point(model, values), state, residual)}
 
     def there(matrix):
         return matrix.applyfunc(lambda e: _at(model, state, point, e, given))

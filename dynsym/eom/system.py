@@ -31,7 +31,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import sympy as sp
@@ -162,10 +162,33 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
     closure_args = qs + [algebra.sympify(p) for p in parameters] + [algebra.sympify(t)]
     closure = _entries(pieces["g"]) + _entries(pieces["G"])
     used = set().union(*(e.free_symbols for e in exprs))
-    return ConstrainedSystem(state, parameters, len(holonomic),
-                             _compile(state, args, exprs), layout,
-                             _compile(state, closure_args, closure) if closure else None,
-                             tuple(i for i, q in enumerate(qs) if q not in used))
+    system = ConstrainedSystem(state, parameters, len(holonomic),
+                               _compile(state, args, exprs), layout,
+                               _compile(state, closure_args, closure) if closure else None)
+    return replace(system, ignorable=tuple(i for i, q in enumerate(qs)
+                                           if q not in used or _unchanged_by(system, i)))
+
+
+def _unchanged_by(system: ConstrainedSystem, index: int, samples: int = 2) -> bool:
+    """Whether no piece changes with coordinate ``index`` at ``samples`` random states (a
+    symmetric rotor's spin angle enters the unsimplified pieces as ``sin(psi)^2 +
+    cos(psi)^2``)."""
+    rng = np.random.default_rng(index)
+    n, _, m = system.shape
+    for _ in range(samples):
+        q = rng.uniform(-2, 2, len(system.state.qs))
+        moved = q.copy()
+        moved[index] += rng.uniform(0.5, 2)
+        rest = (rng.uniform(-2, 2, n), rng.uniform(-2, 2, n), rng.uniform(-2, 2, m),
+                rng.uniform(0.5, 2, len(system.parameters)), rng.uniform(0, 2))
+        with np.errstate(all="ignore"):
+            before, after = system.evaluate(q, *rest), system.evaluate(moved, *rest)
+        for name, value in before.items():
+            if not (np.all(np.isfinite(value)) and np.allclose(
+                    value, after[name], rtol=1e-9, atol=1e-9 * (1 + np.abs(value).max(
+                        initial=0)))):
+                return False
+    return True
 
 
 def _entries(matrix) -> list:

@@ -293,3 +293,37 @@ def test_natural_frequencies_at_a_singular_configuration_are_refused_at_the_find
                                          "inertia nor stiffness there") as info:
         dynsym.derive(model)
     assert info.value.diagnostics[0].span.line == model.queries[0].span.line
+
+
+#: A gyroscope precessing about the vertical (phi), its axle tilted by beta, its
+#: symmetric rotor spinning by psi: neither phi nor psi enters the equations, though psi
+#: does the rows as derived (as cos(psi)^2 + sin(psi)^2).
+GYROSCOPE = """constants m = 2, L = 0.1, A = 0.02, C = 0.03, g = 9.81
+coordinates phi, beta, psi
+frame N
+frame P = rotate(N, z, phi)
+frame B = rotate(P, y, beta)
+frame R = rotate(B, x, psi)
+point O
+point G = O + L*B.x
+body rotor: frame R, center G, mass m, inertia C, A, A
+gravity -g*N.z
+instant level: beta = 0, phi' = 1.09, psi' = 60
+"""
+
+
+def test_coordinates_the_equations_do_not_depend_on_may_be_left_out():
+    """The steady precession m g L = C Omega s: nutation at
+    sqrt((C s/I)^2 + Omega^2), I = A + m L^2, and zeros (it was refused as 'gives no value
+    for psi', the spin angle, and before that phi)."""
+    model = dynsym.parse(GYROSCOPE)
+    found = [complex(e) for e in eigenvalues(model, _at(model, "level"))]
+    nutation = ((0.03 * 60 / (0.02 + 2 * 0.1**2))**2 + 1.09**2) ** 0.5
+    assert [abs(e) for e in found if abs(e) > 1e-9] == pytest.approx([nutation] * 2)
+    assert sum(abs(e) < 1e-9 for e in found) == 4
+
+
+def test_a_coordinate_the_equations_depend_on_is_still_needed():
+    model = dynsym.parse(GYROSCOPE.replace("instant level: beta = 0,", "instant level:"))
+    with pytest.raises(ModelError, match="the operating point gives no value for beta\n"):
+        eigenvalues(model, _at(model, "level"))

@@ -150,3 +150,15 @@ def test_a_coordinate_given_without_a_number_is_not_also_left_out():
         _point(model, "steady")
     assert [d.message for d in info.value.diagnostics] == [
         "coordinate r is not real at the operating point: zoo"]
+
+
+def test_a_coordinate_that_enters_the_pieces_only_as_derived_is_ignorable():
+    """A symmetric rotor's spin angle psi enters the unsimplified pieces (as
+    ``sin(psi)^2 + cos(psi)^2``) but changes none of them: it may be left out like the
+    precession angle phi (it was refused as 'leaves out 1 coordinate(s) (psi)')."""
+    from .test_linearize import GYROSCOPE
+    model = parse(GYROSCOPE)
+    system = ConstrainedSystem.of(model)
+    assert [str(system.state.q[i]) for i in system.ignorable] == ["phi", "psi"]
+    point = _point(model, "level")
+    assert point.steady_residual == pytest.approx(0, abs=1e-9)
