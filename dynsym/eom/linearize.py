@@ -34,6 +34,7 @@ import random
 
 import numpy as np
 import sympy as sp
+from sympy.core.function import AppliedUndef
 
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
@@ -80,7 +81,8 @@ def _depends_on(exprs, symbol, samples: int = 2) -> bool:
     equations as derived hold a symmetric rotor's spin angle as ``sin(psi)^2 +
     cos(psi)^2``); an entry without a number there counts as depending on it."""
     exprs = [e for e in exprs if e.has(symbol)]
-    others = sorted(set().union(set(), *(e.free_symbols for e in exprs)) - {symbol}, key=str)
+    others = sorted(set().union(set(), *(e.free_symbols | e.atoms(sp.Derivative, AppliedUndef)
+                                         for e in exprs)) - {symbol}, key=str)
     rng = random.Random(str(symbol))
     for _ in range(samples if exprs else 0):
         point = {s: sp.Float(rng.uniform(0.5, 2)) for s in others}
@@ -90,7 +92,7 @@ def _depends_on(exprs, symbol, samples: int = 2) -> bool:
         for e in exprs:
             try:
                 before, after = complex(e.xreplace(point)), complex(e.xreplace(moved))
-            except TypeError:
+            except (TypeError, ValueError):
                 return True
             if not cmath.isclose(before, after, rel_tol=1e-9, abs_tol=1e-12):
                 return True

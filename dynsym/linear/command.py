@@ -29,6 +29,7 @@ import numpy as np
 from ..build.source import load
 from ..errors import Diagnostic, ModelError
 from ..eom.reduction import linear_model
+from ..queries.derive import instant_with_solves
 from .report import complex_text, scale_of, table, to_dict
 from .sweep import ParameterStudy, status
 
@@ -58,7 +59,8 @@ class Grid:
 
 def _operating_values(path, instant: str, sets, data: bytes | None = None):
     """The model in ``path`` (read from ``data`` when given), the values at ``instant``
-    (with the ``--set`` constants under them) and the instant."""
+    (with the ``--set`` constants under them, the file's solves at it applied) and the
+    instant."""
     from ..numeric.options import simulation_options
 
     model = load(path, data=data)
@@ -71,7 +73,7 @@ def _operating_values(path, instant: str, sets, data: bytes | None = None):
         raise ModelError(Diagnostic(f"{model.source_name} has no instant named {instant!r}",
                                     expected="one of " + ", ".join(named) if named
                                     else "an instant declared in the file (instant S: ...)"))
-    at = model.instant(instant)
+    at = instant_with_solves(model, instant)
     values = {**{model.constant(name).symbol: value for name, value in given.params.items()},
               **dict(at.values)}
     return model, values, at

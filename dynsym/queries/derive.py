@@ -191,6 +191,49 @@ def _name(target) -> str | None:
     return None
 
 
+def _settled(instant: Instant, solved) -> Instant:
+    """``instant`` with a solve's ``solved`` values added and put into the values that
+    hold them (``phi' = Omega`` at a steady precession whose ``Omega`` is solved there)."""
+    found = dict(solved)
+    values = tuple((k, at_instant(v, found)) for k, v in instant.values)
+    return replace(instant, values=values).merged(Instant(None, solved))
+
+
+def instant_with_solves(model: Model, name: str) -> Instant:
+    """The instant ``name`` as the statements after the file's last ``solve`` at it see
+    it: the solutions of the solves at it, in file order, added (what ``dynsym
+    eigenvalues`` linearizes about).
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse('''
+    ... constants m = 1, g = 10, l = 1, w
+    ... coordinates theta, phi
+    ... frame N
+    ... frame A = rotate(N, z, phi)
+    ... frame B = rotate(A, y, theta)
+    ... point O
+    ... point P = O - l*B.z
+    ... particle P, mass m
+    ... gravity -g*N.z
+    ... eom kane
+    ... instant cone: theta = pi/3, phi' = w, theta' = 0, theta'' = 0
+    ... solve w at cone: eom(theta) = 0 where w > 0
+    ... ''')
+    >>> [str(v) for k, v in instant_with_solves(m, "cone").values if str(k) != "theta(t)"]
+    ['2*sqrt(5)', '0', '0', '2*sqrt(5)']
+    """
+    instants = {i.name: i for i in model.instants}
+    for query in model.queries:
+        if isinstance(query, Solve) and query.instant == name:
+            try:
+                instants[name] = _settled(instants[name], solve(model, query, instants).values)
+            except DynsymError as exc:
+                raise _placed(exc, query.span) from None
+    return instants[name]
+
+
 def derive(model: Model, simplify: bool = True, method: str | None = None,
            explain: bool = False) -> Results:
     """Answer every query of ``model``, and derive its equations of motion if it asks for
@@ -231,8 +274,7 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
                                      span=query.span, steps=steps, kind="impact"))
             elif isinstance(query, Solve):
                 solution = solve(model, query, instants)
-                current = instants[query.instant]
-                instants[query.instant] = current.merged(Instant(None, solution.values))
+                instants[query.instant] = _settled(instants[query.instant], solution.values)
                 items.append(_solved(model, query.instant, solution.values, span=query.span))
             else:
                 items.append(evaluate_find(model, query, instants, simplify, explain))

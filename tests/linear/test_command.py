@@ -217,3 +217,16 @@ def test_the_assembly_modes_of_a_four_bar_are_listed_to_choose_one(command, tmp_
     path.write_text(FOUR_BAR.replace("q1 = pi/2,", f"q1 = pi/2, {choice},"), encoding="utf-8")
     assert main([command, str(path), "S", "--format", "json"]) == EXIT_OK
     assert json.loads(capsys.readouterr().out)["states"] == ["q1", "q1'"]
+
+
+def test_the_files_solves_at_the_instant_are_applied(tmp_path, capsys):
+    """``dynsym eigenvalues`` about a steady motion whose rate the file solves there: it
+    asked for ``--set w=1`` ('these constants have no numeric value'); the cone's small
+    oscillations are at w sqrt(1 + 3 cos^2(theta)) = sqrt(35)."""
+    from tests.queries.test_solve import CONE
+    problem = tmp_path / "cone.dyn"
+    problem.write_text(CONE)
+    assert main(["eigenvalues", str(problem), "cone", "--format", "json"]) == EXIT_OK
+    data = json.loads(capsys.readouterr().out)
+    assert sorted(im for _, im in data["eigenvalues"] if abs(im) > 1e-9) == \
+        pytest.approx([-35**0.5, 35**0.5])

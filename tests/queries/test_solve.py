@@ -102,6 +102,34 @@ def test_the_solution_is_used_by_later_finds():
     assert results.finds[0].components == (-3, 3 * sp.sqrt(3), 0)
 
 
+#: A conical pendulum whose steady rate w is solved at its instant, where phi' = w.
+CONE = """constants m = 1, g = 10, l = 1, w
+coordinates theta, phi
+frame N
+frame A = rotate(N, z, phi)
+frame B = rotate(A, y, theta)
+point O
+point P = O - l*B.z
+particle P, mass m
+gravity -g*N.z
+eom kane
+instant cone: theta = pi/3, phi' = w, theta' = 0, theta'' = 0, phi'' = 0
+solve w at cone: eom(theta) = 0 where w > 0
+"""
+
+
+def test_a_solved_constant_is_put_into_the_instant_values_that_hold_it():
+    """``phi' = w`` with ``w`` solved there: the finds at the instant, eigenvalues among
+    them, see ``phi' = 2 sqrt(5)`` (they saw ``w``: a rate ``w`` and eigenvalues in it);
+    w^2 = g/(l cos(theta)), the cone's small oscillations at w sqrt(1 + 3 cos^2(theta))."""
+    results = dynsym.derive(dynsym.parse(
+        CONE + "find v = vel(P, N) in A at cone\nfind lam = eigenvalues(cone)"))
+    v, lam = results.finds
+    assert v.components == (0, -sp.sqrt(15), 0)         # -l sin(pi/3) w
+    assert sorted(complex(e).imag for (e,) in lam.matrix if abs(complex(e)) > 1e-9) == \
+        pytest.approx([-float(sp.sqrt(35)), float(sp.sqrt(35))])
+
+
 def test_two_solutions_left_is_an_error():
     with pytest.raises(SolveError, match="2 solutions") as info:
         solve_first(GUIDE + "solve theta', theta'' at I: dot(acc(P, N), N.x) = 0, "
