@@ -42,6 +42,17 @@ def _unknowns(eom, state: dict, constants: dict) -> np.ndarray:
     return np.linalg.solve(number(eom.mass_matrix), number(eom.forcing).ravel())
 
 
+def _turned(*rotations):
+    """A Newtonian frame ``N`` and frames each turned from the one before by an angle
+    about one of its axes (``(angle, "z")``, ...), with a point ``O`` fixed in ``N``."""
+    frames = [ReferenceFrame("N")]
+    for i, (angle, axis) in enumerate(rotations, start=1):
+        frames.append(frames[-1].orientnew(f"F{i}", "Axis", [angle, getattr(frames[-1], axis)]))
+    origin = Point("O")
+    origin.set_vel(frames[0], 0)
+    return frames, origin
+
+
 def _solved(results, instant):
     (solution,) = [s for s in results.solutions if s.instant == instant]
     return {str(k): v for k, v in solution.values}
@@ -85,12 +96,7 @@ def test_disc_keyed_askew_needs_the_bearing_moment_of_eulers_equations():
 def test_gimbals_and_motor_agree_with_sympy_mechanics():
     al, be, ps = dynamicsymbols("alpha beta psi")
     J1, J2, J3, A, C, m, T = sp.symbols("J1 J2 J3 A C m T")
-    N = ReferenceFrame("N")
-    G1 = N.orientnew("G1", "Axis", [al, N.z])
-    G2 = G1.orientnew("G2", "Axis", [be, G1.x])
-    R = G2.orientnew("R", "Axis", [ps, G2.z])
-    O = Point("O")
-    O.set_vel(N, 0)
+    (N, G1, G2, R), O = _turned((al, "z"), (be, "x"), (ps, "z"))
     bodies = [RigidBody("outer", O, G1, m, (inertia(G1, 0, 0, J1), O)),
               RigidBody("inner", O, G2, m, (inertia(G2, J2, J2, J3), O)),
               RigidBody("rotor", O, R, m, (inertia(R, A, A, C), O))]
@@ -255,12 +261,7 @@ def test_edge_mill_agrees_with_sympy_mechanics_and_its_normal_force_by_hand():
     precession, as the solve gives it."""
     ph, be, ps = dynamicsymbols("phi beta psi")
     m, r, L, A, C, g, Fn, Omega = sp.symbols("m r L A C g Fn Omega")
-    N = ReferenceFrame("N")
-    P = N.orientnew("P", "Axis", [ph, N.z])
-    B = P.orientnew("B", "Axis", [be, P.y])
-    D = B.orientnew("D", "Axis", [ps, B.x])
-    O = Point("O")
-    O.set_vel(N, 0)
+    (N, P, B, D), O = _turned((ph, "z"), (be, "y"), (ps, "x"))
     G = O.locatenew("G", L * B.x)
     G.v2pt_theory(O, N, B)
     down = N.z - N.z.dot(B.x) * B.x

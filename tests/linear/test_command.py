@@ -222,11 +222,12 @@ def test_the_assembly_modes_of_a_four_bar_are_listed_to_choose_one(command, tmp_
 def test_the_files_solves_at_the_instant_are_applied(tmp_path, capsys):
     """``dynsym eigenvalues`` about a steady motion whose rate the file solves there: it
     asked for ``--set w=1`` ('these constants have no numeric value'); the cone's small
-    oscillations are at w sqrt(1 + 3 cos^2(theta)) = sqrt(35)."""
+    oscillations are at w sqrt(1 + 3 cos^2(th0)), w^2 = g/(l cos(th0))."""
     from tests.queries.test_solve import CONE
     problem = tmp_path / "cone.dyn"
     problem.write_text(CONE)
-    assert main(["eigenvalues", str(problem), "cone", "--format", "json"]) == EXIT_OK
+    assert main(["eigenvalues", str(problem), "steady", "--format", "json"]) == EXIT_OK
     data = json.loads(capsys.readouterr().out)
+    nutation = np.sqrt(9.81 / np.cos(0.6) * (1 + 3 * np.cos(0.6)**2))
     assert sorted(im for _, im in data["eigenvalues"] if abs(im) > 1e-9) == \
-        pytest.approx([-35**0.5, 35**0.5])
+        pytest.approx([-nutation, nutation])

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 import sympy as sp
 
@@ -10,6 +12,7 @@ from dynsym.errors import DynsymError, SolveError
 from dynsym.model.symbols import constant, coordinate, derivative
 from dynsym.queries.solve import solve
 
+from tests.eom.test_operating import CONICAL
 from tests.models import ROLLING_IN_CYLINDER
 
 th = coordinate("theta")
@@ -102,32 +105,24 @@ def test_the_solution_is_used_by_later_finds():
     assert results.finds[0].components == (-3, 3 * sp.sqrt(3), 0)
 
 
-#: A conical pendulum whose steady rate w is solved at its instant, where phi' = w.
-CONE = """constants m = 1, g = 10, l = 1, w
-coordinates theta, phi
-frame N
-frame A = rotate(N, z, phi)
-frame B = rotate(A, y, theta)
-point O
-point P = O - l*B.z
-particle P, mass m
-gravity -g*N.z
-eom kane
-instant cone: theta = pi/3, phi' = w, theta' = 0, theta'' = 0, phi'' = 0
-solve w at cone: eom(theta) = 0 where w > 0
-"""
+#: The conical pendulum with its steady rate w solved at its instant, where phi' = w.
+CONE = CONICAL.replace("th0 = 0.6", "th0 = 0.6, w").replace(
+    "phi' = sqrt(g/(l*cos(th0))), theta' = 0", "phi' = w, theta' = 0, theta'' = 0") + \
+    "solve w at steady: eom(theta) = 0 where w > 0\n"
 
 
 def test_a_solved_constant_is_put_into_the_instant_values_that_hold_it():
     """``phi' = w`` with ``w`` solved there: the finds at the instant, eigenvalues among
-    them, see ``phi' = 2 sqrt(5)`` (they saw ``w``: a rate ``w`` and eigenvalues in it);
-    w^2 = g/(l cos(theta)), the cone's small oscillations at w sqrt(1 + 3 cos^2(theta))."""
+    them, see w^2 = g/(l cos(th0)) (they saw ``w``: a rate ``w``, eigenvalues in it);
+    the cone's small oscillations at w sqrt(1 + 3 cos^2(th0))."""
     results = dynsym.derive(dynsym.parse(
-        CONE + "find v = vel(P, N) in A at cone\nfind lam = eigenvalues(cone)"))
+        CONE + "find v = vel(P, N) in A at steady\nfind lam = eigenvalues(steady)"))
     v, lam = results.finds
-    assert v.components == (0, -sp.sqrt(15), 0)         # -l sin(pi/3) w
+    w = math.sqrt(9.81 / math.cos(0.6))
+    assert [float(c) for c in v.components] == pytest.approx([0, -math.sin(0.6) * w, 0])
     assert sorted(complex(e).imag for (e,) in lam.matrix if abs(complex(e)) > 1e-9) == \
-        pytest.approx([-float(sp.sqrt(35)), float(sp.sqrt(35))])
+        pytest.approx([-w * math.sqrt(1 + 3 * math.cos(0.6)**2),
+                       w * math.sqrt(1 + 3 * math.cos(0.6)**2)])
 
 
 def test_two_solutions_left_is_an_error():
