@@ -77,13 +77,23 @@ class OperatingPoint:
     time: float
 
     def advanced(self, system: ConstrainedSystem, step: float) -> "OperatingPoint":
-        """The point ``step`` later along the reference motion (rates and accelerations
-        held), with its pieces, the same dependent sets and multipliers."""
+        """The point ``step`` later along the reference motion (the independent rates and
+        accelerations held), with its pieces, the same dependent sets, and the dependent
+        accelerations and the multipliers there (a disc rolling in a circle: its contact's
+        acceleration and the constraint forces, in the ground's axes, turn with it)."""
         q = self.q + step * (self.pieces["K_u"] @ self.u)    # q' = W(q) u, linear in u
         u = self.u + step * self.a
         time = self.time + step
-        pieces = system.evaluate(q, u, self.a, self.multipliers, self.parameters, time)
-        return replace(self, q=q, u=u, pieces=pieces, time=time)
+
+        def pieces(a, multipliers):
+            return system.evaluate(q, u, a, multipliers, self.parameters, time)
+        at_u = pieces(np.zeros(len(u)), self.multipliers)
+        a, _ = _solve_dependent(at_u["A"], at_u["rest"][:, 0],
+                                {i: self.a[i] for i in self.independent_speeds}, len(u),
+                                "accelerations", self.dependent_speeds)
+        multipliers = _multipliers(pieces(a, self.multipliers), self.dependent_speeds)
+        return replace(self, q=q, u=u, a=a, pieces=pieces(a, multipliers), time=time,
+                       multipliers=multipliers)
 
     @property
     def independent_coordinates(self) -> tuple:

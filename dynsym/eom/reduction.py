@@ -162,10 +162,46 @@ def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple,
                                     hint="a massless degree of freedom, or coordinates "
                                          "singular at this configuration (spherical angles "
                                          "at the pole)?"))
-    accelerations = -np.linalg.solve(reduced_mass, P.T @ (M @ D @ rates + stiffness))
+    dependent = D @ rates
+    dependent[ud, :] -= _solve(p["A"][:, ud], _moving_constraints(system, point, X))
+    accelerations = -np.linalg.solve(reduced_mass, P.T @ (M @ dependent + stiffness))
     forced = -np.linalg.solve(reduced_mass, P.T @ p["E_r"])
     return LinearModel(np.vstack([rates[qi, :], accelerations]), names, point,
                        np.vstack([np.zeros((len(qi), forced.shape[1])), forced]), inputs)
+
+
+def _moving_constraints(system: ConstrainedSystem, point: OperatingPoint,
+                        X: np.ndarray) -> np.ndarray:
+    """What the reference motion adds to the linearized acceleration constraints
+    ``A da + d(rest) = 0`` beyond ``B_q dq'`` (columns: the independent states): the rates
+    of ``B_q`` and ``A`` along the motion times ``dq`` and ``du``, and ``d(A a0)/dq dq``.
+    Zero at an equilibrium; in a steady turn the constraints' axes turn with the heading
+    (a cart's wheels, a disc rolling in a circle), and the dependent accelerations change
+    with it (central differences along the motion; ``B_q`` is linear in the speeds, so
+    ``d(A a0)/dq`` is ``B_q`` at ``u = a0`` less ``B_q`` at ``u = 0``)."""
+    p, n = point.pieces, len(point.q)
+    correction = np.zeros((p["A"].shape[0], n))
+    rates = p["K_u"] @ point.u
+    if not correction.size or not (rates.any() or point.a.any()):
+        return correction @ X[:n]
+
+    def at(q, u, time):
+        return system.evaluate(q, u, point.a, point.multipliers, point.parameters, time)
+    along = np.zeros((p["A"].shape[0], n))
+    if rates.any():
+        step = 1e-3 / np.linalg.norm(np.append(rates, 1.0))
+        pieces = {k: at(point.q + k * step * rates, point.u, point.time + k * step)
+                  for k in (-2, -1, 1, 2)}
+
+        def rate(name):         # central differences, Richardson's extrapolation: O(h^4)
+            return (8 * (pieces[1][name] - pieces[-1][name])
+                    - (pieces[2][name] - pieces[-2][name])) / (12 * step)
+        correction += rate("B_q")
+        along = rate("A")
+    if point.a.any():
+        correction += at(point.q, point.a, point.time)["B_q"] - at(
+            point.q, np.zeros(n), point.time)["B_q"]
+    return correction @ X[:n] + along @ X[n:]
 
 
 def _solve(block, rhs) -> np.ndarray:

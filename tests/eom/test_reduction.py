@@ -4,6 +4,7 @@ essential states, and the state_matrix / eigenvalues queries on constrained mode
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -12,6 +13,7 @@ import sympy as sp
 
 import dynsym
 from dynsym.eom.reduction import LinearModel, essential_states, linear_model
+from dynsym.model.symbols import derivative
 
 from ..models import SHAKEN_SUPPORT
 from .linear_models import CARTESIAN_PENDULUM, PROBLEMS, RAIL, constant, parse, problem
@@ -64,8 +66,11 @@ def test_rolling_disc_essential_states(disc):
     assert _linear(disc, "upright", v=0).essential().states == ("phi", "phi'")
 
 
-def _sympy_disc(v):
-    """The same disc by sympy.physics.mechanics, linearized by its Linearizer."""
+@functools.cache
+def _sympy_disc():
+    """The same disc by sympy.physics.mechanics: its Kane equations, coordinates and
+    speeds (lean, spin, yaw, then the contact's x', y', dependent) and the contact's x', y'
+    from the others."""
     from sympy.physics.mechanics import (KanesMethod, Point, ReferenceFrame, RigidBody,
                                          dynamicsymbols, inertia)
     r, m, g = 0.5, 2.0, 9.81
@@ -89,8 +94,12 @@ def _sympy_disc(v):
                        velocity_constraints=[contact.dot(N.x), contact.dot(N.y)])
     disc = RigidBody("disc", G, D, m, (inertia(D, m * r**2 / 4, m * r**2 / 2, m * r**2 / 4), G))
     kane.kanes_equations([disc], [(G, -m * g * N.z)])
-    point = {qi: 0 for qi in q} | {ui: 0 for ui in u} | {u[1]: v / r, u[3]: v}
-    point |= {ui.diff(): 0 for ui in u}
+    block, rest = sp.linear_eq_to_matrix([contact.dot(N.x), contact.dot(N.y)], u[3:])
+    return kane, q, u, (block, rest)
+
+
+def _sympy_state_matrix(kane, q, u, point: dict) -> np.ndarray:
+    """sympy's Linearizer's state matrix at ``point`` (every q, u and u' given)."""
     return np.array(kane.linearize(A_and_B=True, op_point=point)[0].evalf(), dtype=float)
 
 
@@ -98,7 +107,48 @@ def test_rolling_disc_agrees_with_sympy_linearizer(disc):
     """Same states (q1..q5, u1..u3), same matrix."""
     ours = _linear(disc, "upright", v=1.5)
     assert ours.states == ("phi", "theta", "psi", "x", "y", "phi'", "theta'", "psi'")
-    assert np.allclose(ours.matrix, _sympy_disc(1.5), atol=1e-9)
+    kane, q, u, _ = _sympy_disc()
+    point = {qi: 0 for qi in q} | {ui: 0 for ui in u} | {u[1]: 1.5 / 0.5, u[3]: 1.5}
+    point |= {ui.diff(): 0 for ui in u}
+    assert np.allclose(ours.matrix, _sympy_state_matrix(kane, q, u, point), atol=1e-9)
+
+
+def test_rolling_disc_in_a_steady_turn_agrees_with_sympy_linearizer(disc):
+    """Leaning at 0.3 and spinning at 8, the yaw rate that holds the lean (sympy's
+    equations): the contact's axes turn with the heading, and so do the dependent
+    accelerations and the constraint forces. The state matrix was off by 2.7 (spurious
+    real eigenvalues +-0.26) and the turn refused as 'changes along the reference
+    motion'; now it is sympy's, eigenvalues +-11.64j."""
+    from scipy.optimize import brentq
+    from sympy.physics.mechanics import msubs
+    kane, q, u, (block, rest) = _sympy_disc()
+    lean, spin = 0.3, 8.0
+    mass, forcing = (sp.lambdify([q, u], msubs(matrix, {ui.diff(): 0 for ui in u}))
+                     for matrix in (kane.mass_matrix_full, kane.forcing_full))
+    block, rest = (sp.lambdify([q, u[:3]], m) for m in (block, rest))
+    coordinates = [lean, 0, 0, 0, 0]
+
+    def state(yaw):
+        """The speeds and the speeds' rates at the yaw rate ``yaw``."""
+        given = [0, spin, yaw]
+        speeds = given + list(np.linalg.solve(np.array(block(coordinates, given), dtype=float),
+                                              np.ravel(rest(coordinates, given))))
+        rates = np.linalg.solve(np.array(mass(coordinates, speeds), dtype=float),
+                                np.ravel(forcing(coordinates, speeds)))
+        return speeds, rates[5:]
+    yaw = brentq(lambda w: state(w)[1][0], -5, -0.05)
+    speeds, accelerations = state(yaw)
+    point = dict(zip(q, coordinates)) | dict(zip(u, speeds)) | {
+        ui.diff(): a for ui, a in zip(u, accelerations)}
+    values = dict(disc.instant("upright").values)
+    values |= {disc.time_function("phi"): lean, constant(disc, "v"): 1,
+               derivative(disc.time_function("theta"), 1): spin,
+               derivative(disc.time_function("psi"), 1): yaw}
+    ours = linear_model(disc, values)
+    assert ours.point.steady_residual < 1e-9
+    assert np.allclose(ours.matrix, _sympy_state_matrix(kane, q, u, point), atol=1e-9)
+    moving = ours.eigenvalues()[np.abs(ours.eigenvalues()) > 1e-9]
+    assert np.abs(moving.real).max() < 1e-9
 
 
 def test_essential_states_drop_only_unused_states():
