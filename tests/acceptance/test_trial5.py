@@ -305,3 +305,22 @@ def test_gyroscope_steady_precession_and_its_nutation():
     ("puck_strikes_rod", "lost", "(e^2 - 1)*M*m*u^2/(2*(M + 4*m))", False)])
 def test_the_checker_on_the_fifth_round(name, result, answer, correct):
     assert TRIAL.verdict(name, result, answer).correct is correct
+
+
+def test_coin_in_a_steady_turn_solved_then_linearized(capsys):
+    """The spin that holds the lean at the yaw rate sympy's equations give for the spin 8
+    is 8; about the turn, dynsym eigenvalues gives sympy's Linearizer's nutation
+    +-11.6390431j (it refused the turn as 'changes along the reference motion', and the
+    matrix it had was off)."""
+    import json
+
+    from dynsym.cli import main
+    _, results = TRIAL.derived("coin_turn")
+    assert float(_solved(results, "turn")["Derivative(theta(t), t)"]) == pytest.approx(8, rel=1e-9)
+    assert [float(c) for c in results["vC"].components] == pytest.approx([4, 0, 0])
+    assert main(["eigenvalues", str(TRIAL.path("coin_turn")), "turn", "--format",
+                 "json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["status"] == "neutral"
+    assert sorted(im for _, im in data["eigenvalues"] if abs(im) > 1e-6) == pytest.approx(
+        [-11.6390431, 11.6390431], rel=1e-8)
