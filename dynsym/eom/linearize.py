@@ -232,6 +232,10 @@ def input_matrix(model: Model, values: dict) -> sp.Matrix:
     return sp.Matrix.vstack(sp.zeros(*F0.shape), -M0.LUsolve(F0)).applyfunc(tidy)
 
 
+#: A part of a numeric eigenvalue below this fraction of the largest is zero to rounding.
+ROUNDING = 1e-10
+
+
 def eigenvalues(model: Model, values: dict) -> list:
     """Eigenvalues of the state matrix: numerically when it is numeric, else sympy's,
     found with the constants given as decimals (``g = 9.81``) kept by name, for the find
@@ -241,9 +245,13 @@ def eigenvalues(model: Model, values: dict) -> list:
     a = state_matrix(model, values)
     numeric = _numeric(a)
     if numeric is not None:
-        found = sorted(np.linalg.eigvals(numeric), key=lambda z: (z.real, z.imag))
-        return [sp.Float(z.real) if abs(z.imag) < 1e-12 else sp.Float(z.real) + sp.I
-                * sp.Float(z.imag) for z in found]
+        values = np.linalg.eigvals(numeric)
+        zero = ROUNDING * max(np.abs(values).max(initial=0.0), 1e-300)
+
+        def part(x):               # a part that is zero to rounding is 0 (as the CLI's)
+            return sp.Float(x) if abs(x) >= zero else sp.Float(0)
+        found = sorted(values, key=lambda z: (z.real, z.imag))
+        return [part(z.real) + sp.I * part(z.imag) for z in found]
     others, decimals = split_decimals(model.given_values)
     if decimals and not model.constraints:
         a = state_matrix(model, values, given=others)

@@ -327,3 +327,12 @@ def test_a_coordinate_the_equations_depend_on_is_still_needed():
     model = dynsym.parse(GYROSCOPE.replace("instant level: beta = 0,", "instant level:"))
     with pytest.raises(ModelError, match="the operating point gives no value for beta\n"):
         eigenvalues(model, _at(model, "level"))
+
+
+def test_numeric_eigenvalues_have_no_parts_that_are_zero_to_rounding():
+    """A steady precession's nutation printed as ``-(1.4e-24 + 45.0j)`` and its zeros as
+    ``0.0``; a part below 1e-10 of the largest eigenvalue is 0, as the CLI's table has it."""
+    model = dynsym.parse(GYROSCOPE)
+    found = eigenvalues(model, _at(model, "level"))
+    assert all(e == 0 or sp.re(e) == 0 for e in found), found
+    assert sum(e == 0 for e in found) == 4
