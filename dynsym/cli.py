@@ -285,7 +285,9 @@ def _check(args) -> int:
             answers = parse_answers(text, "<stdin>", settings.limits)
         else:
             answers = load_answers(args.answers, settings.limits)
-        report = check(reference, answers, settings)
+        report = check(reference, answers, settings, strict=False)
+    for error in report.errors:          # an unreadable answer: wrong, the others checked
+        print(error, file=sys.stderr)
     _emit(REPORT_FORMATS[args.format](report), args.output)
     return EXIT_OK if report.all_correct else EXIT_WRONG
 

@@ -57,12 +57,29 @@ def test_json_report_and_exit_1_when_any_is_wrong(tmp_path, capsys):
     assert "factor" in data["results"][3]["feedback"]
 
 
-def test_unusable_answers_exit_2_with_the_toml_line(tmp_path, capsys):
-    answers = _answers(tmp_path, "[answers]\nv = '[-3, 3*sqrt(3) 0]'\n")
+def test_an_unreadable_answer_is_wrong_with_its_place_and_the_others_are_checked(
+        tmp_path, capsys):
+    answers = _answers(tmp_path, "[answers]\nv = '[-3, 3*sqrt(3) 0]'\na = '-36*N.y'\n"
+                                 "sdot = '6'\na_n = '18'\n")
+    assert main(["check", SLOTTED, "--answers", answers]) == 1
+    captured = capsys.readouterr()
+    assert f"{answers}:2:21: error: answer 'v': unexpected '0'" in captured.err
+    assert "^" in captured.err and "hint:" in captured.err
+    lines = captured.out.splitlines()
+    assert lines[0].startswith(f"v: wrong (score 0): unusable answer: {answers}:2:21: answer "
+                               "'v': unexpected '0'; expected one of")
+    assert lines[1:4] == ["a: correct (symbolic)", "sdot: correct (symbolic)",
+                          "a_n: correct (symbolic)"]
+    assert lines[-1] == "score: 0.75 (3 of 4 correct, 1 unreadable)"
+    assert main(["check", SLOTTED, "--answers", answers, "--format", "json"]) == 1
+    data = json.loads(capsys.readouterr().out)
+    assert data["unreadable"] == ["v"] and data["score"] == 0.75
+
+
+def test_an_answers_file_that_is_not_toml_exits_2(tmp_path, capsys):
+    answers = _answers(tmp_path, "[answers]\nv = '[-3\n")
     assert main(["check", SLOTTED, "--answers", answers]) == 2
-    err = capsys.readouterr().err
-    assert f"{answers}:2:21: error: answer 'v': unexpected '0'" in err
-    assert "^" in err and "hint:" in err
+    assert f"{answers}:1:1: error: not valid TOML" in capsys.readouterr().err
 
 
 def test_bad_settings_and_missing_files_exit_2(tmp_path, problem, capsys):

@@ -5,8 +5,9 @@ settings' time and memory budget (:mod:`.sandbox`); :func:`check_in_child` check
 answers file in one child instead, each answer under its own time limit (grading). An
 answer that names no result, does not parse or uses undeclared names is unusable input:
 :func:`check` collects those errors (each located in the answers file) and raises them
-together, or, with ``strict=False`` (grading), turns each into a wrong answer whose
-feedback is the error message.
+together, or, with ``strict=False`` (``dynsym check``, grading), turns each into a wrong
+answer whose feedback is the error with its place (:func:`unusable`), the other answers
+checked.
 
 Examples
 --------
@@ -248,6 +249,32 @@ def judge_timed(reference: Reference, answer: Answer, settings: Settings,
     return _within_budget(run_timed, reference, answer, settings, rtol)
 
 
+def _said(diagnostic: Diagnostic) -> str:
+    """One error on one line: its place, what is wrong and what was expected."""
+    place = f"{diagnostic.span.location}: " if diagnostic.span is not None else ""
+    expected = f"; expected {diagnostic.expected}" if diagnostic.expected else ""
+    return place + diagnostic.message + expected
+
+
+def unusable(answer: Answer, error: DynsymError) -> Verdict:
+    """A wrong answer (score 0) that could not be read: its feedback says where (the
+    answers file's line and column) and what was expected; ``errors`` keeps each error
+    rendered with its caret.
+
+    Examples
+    --------
+    >>> from dynsym.check.answers import parse_answers
+    >>> from dynsym.errors import DslSyntaxError
+    >>> answer = parse_answers("[answers]\\nv = 'a +'", "hw.toml").answers[0]
+    >>> error = DslSyntaxError(Diagnostic("unexpected end", answer.span(1, 4), expected="a term"))
+    >>> print(unusable(answer, error).line())
+    v: wrong (score 0): unusable answer: hw.toml:2:9: unexpected end; expected a term
+    """
+    return Verdict(answer.name, False, 0.0,
+                   "unusable answer: " + "; ".join(map(_said, error.diagnostics)),
+                   "unusable", tuple(d.render() for d in error.diagnostics))
+
+
 def check(reference: Reference, sheet: AnswerSheet, settings: Settings = Settings(),
           strict: bool = True, isolate: bool = True, memo: dict | None = None) -> Report:
     """Check every answer of ``sheet``; a result that counts (every result, or the
@@ -293,8 +320,7 @@ def _checked(reference: Reference, sheet: AnswerSheet, settings: Settings, stric
         except DynsymError as exc:
             if strict:
                 errors.extend(exc)
-            verdicts.append(Verdict(answer.name, False, 0.0, "unusable answer: "
-                                    + "; ".join(d.message for d in exc.diagnostics)))
+            verdicts.append(unusable(answer, exc))
     errors.raise_if_any(AnswersError)
     given_names = {a.name for a in sheet.answers}
     verdicts += [Verdict(name, False, 0.0, NO_ANSWER, "missing")
@@ -352,8 +378,8 @@ def check_in_child(reference: Reference, sheet: AnswerSheet, settings: Settings 
     ...                              "find w = angvel(A, N) in N"))
     >>> print(check_in_child(ref, parse_answers("[answers]\\nw = '3*N.z'\\nv = '1'")).text())
     w: correct (symbolic)
-    v: wrong (score 0): unusable answer: there is no result named 'v'
-    score: 0.5 (1 of 2 correct)
+    v: wrong (score 0): unusable answer: <answers>:3:1: there is no result named 'v'; expected one of w
+    score: 0.5 (1 of 2 correct, 1 unreadable)
     """
     memo = {} if memo is None else memo
     rtol = settings.tolerance_for(reference.model.check_rtol)

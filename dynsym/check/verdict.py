@@ -5,7 +5,7 @@ Examples
 >>> report = Report((Verdict("v", True, 1.0, "correct (symbolic)"),
 ...                  Verdict("a", False, 0.0, "sign error")))
 >>> report.to_dict()
-{'score': 0.5, 'results': [{'name': 'v', 'correct': True, 'score': 1.0, 'feedback': 'correct (symbolic)'}, {'name': 'a', 'correct': False, 'score': 0.0, 'feedback': 'sign error'}], 'unanswered': []}
+{'score': 0.5, 'results': [{'name': 'v', 'correct': True, 'score': 1.0, 'feedback': 'correct (symbolic)'}, {'name': 'a', 'correct': False, 'score': 0.0, 'feedback': 'sign error'}], 'unanswered': [], 'unreadable': []}
 >>> print(report.text())
 v: correct (symbolic)
 a: wrong (score 0): sign error
@@ -29,8 +29,9 @@ class Verdict:
     score: float
     feedback: str
     method: str = ""   # what decided: "symbolic", "numeric", "undecided", "mistake",
-                       # "dimension" (the answer's dimension is wrong), or "missing" (no
-                       # answer was given)
+                       # "dimension" (the answer's dimension is wrong), "missing" (no
+                       # answer was given) or "unusable" (it could not be read)
+    errors: tuple[str, ...] = ()   # an unusable answer's errors, rendered with carets
 
     @property
     def answered(self) -> bool:
@@ -68,12 +69,22 @@ class Report:
         return tuple(v.name for v in self.results if not v.answered)
 
     @property
+    def unreadable(self) -> tuple[str, ...]:
+        """The answers that could not be read (each scored 0, its feedback saying where)."""
+        return tuple(v.name for v in self.results if v.method == "unusable")
+
+    @property
     def all_correct(self) -> bool:
         return bool(self.results) and all(v.correct for v in self.results)
 
+    @property
+    def errors(self) -> tuple[str, ...]:
+        """The rendered errors of the answers that could not be read (file order)."""
+        return tuple(e for v in self.results for e in v.errors)
+
     def to_dict(self) -> dict:
         return {"score": self.score, "results": [v.to_dict() for v in self.results],
-                "unanswered": list(self.unanswered)}
+                "unanswered": list(self.unanswered), "unreadable": list(self.unreadable)}
 
     def json(self) -> str:
         return json.dumps(self.to_dict(), indent=2)
@@ -84,8 +95,9 @@ class Report:
     def _lines(self) -> list:
         right = sum(v.correct for v in self.results)
         missing = f", {len(self.unanswered)} not answered" if self.unanswered else ""
+        unread = f", {len(self.unreadable)} unreadable" if self.unreadable else ""
         return [v.line() for v in self.results] + [
-            f"score: {self.score:g} ({right} of {len(self.results)} correct{missing})"]
+            f"score: {self.score:g} ({right} of {len(self.results)} correct{missing}{unread})"]
 
     def _repr_latex_(self) -> str:
         """The text report's lines, upright (Jupyter's display)."""

@@ -39,7 +39,7 @@ def test_right_answers_in_every_form_are_correct():
 def test_the_report_has_the_json_contract():
     answers = dict(RIGHT, x="-a - l*sin(theta)")
     data = check(pendulum(), parse_answers(_sheet(answers)), isolate=False).to_dict()
-    assert list(data) == ["score", "results", "unanswered"]
+    assert list(data) == ["score", "results", "unanswered", "unreadable"]
     assert data["score"] == 0.833333 and data["unanswered"] == []
     assert all(list(r) == ["name", "correct", "score", "feedback"] for r in data["results"])
     wrong = [r for r in data["results"] if not r["correct"]]

@@ -18,7 +18,8 @@ def test_a_submission_is_checked_as_an_answers_file(problems):
     verdicts = {r["name"]: r for r in report["results"]}
     assert verdicts["v"]["correct"] and not verdicts["a"]["correct"]
     assert "sign error" in verdicts["a"]["feedback"]
-    assert verdicts["zz"]["feedback"] == "unusable answer: there is no result named 'zz'"
+    assert verdicts["zz"]["feedback"] == ("unusable answer: answer zz:1:1: there is no result "
+                                          "named 'zz'; expected one of v, a, sdot, a_n")
     assert checker.check(problem, RIGHT)["score"] == 1.0
 
 
