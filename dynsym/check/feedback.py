@@ -24,6 +24,8 @@ Examples
 
 from __future__ import annotations
 
+from functools import partial
+
 import sympy as sp
 
 from ..model.symbols import freeze, order_of
@@ -88,6 +90,23 @@ def _listed(terms, back) -> str:
     return ", ".join(text(term.xreplace(back)) for term in terms)
 
 
+def _unsigned(term):
+    """A term without its leading minus sign: named so when its sign is what is wrong (an
+    equation's right-hand side is on the other side in the expected form)."""
+    return -term if term.could_extract_minus_sign() else term
+
+
+def _negated(missing: list, extra: list, quick: Tolerance) -> bool:
+    """Each extra term is the negative of a different missing one, and none is left."""
+    free = list(missing)
+    for term in extra:
+        match = next((m for m in free if same(-term, m, quick).equal), None)
+        if match is None:
+            return False
+        free.remove(match)
+    return not free
+
+
 def _without_sine_squares(expr):
     """``expr`` with every ``sin(x)^2`` written ``1 - cos(x)^2``: one form for terms that
     the identity relates (``C - C sin^2`` is ``C cos^2``)."""
@@ -98,40 +117,65 @@ def _without_sine_squares(expr):
 
 def _differing(answer, expected, quick: Tolerance) -> tuple:
     """The terms of ``answer`` and of ``expected`` (expanded) that no term of the other
-    equals, and how many terms ``answer`` has."""
+    equals, and the terms of ``answer`` that one does."""
     given, wanted = ([t for t in sp.Add.make_args(sp.expand(e)) if t != 0]
                      for e in (answer, expected))
-    extra = []
+    extra, agreeing = [], []
     for term in given:
         match = next((w for w in wanted if same(term, w, quick).equal), None)
         if match is None:
             extra.append(term)
         else:
             wanted.remove(match)
-    return wanted, extra, len(given)
+            agreeing.append(term)
+    return wanted, extra, agreeing
 
 
-def terms(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
-    """Compare the additive terms of both (expanded): missing, extra or changed terms,
-    when at least one term agrees; where that leaves more than two, also with every
-    ``sin^2`` written ``1 - cos^2`` in both, which is kept when it leaves fewer."""
+def _signs(flipped: list, agreeing: list, back, relative: bool) -> str:
+    """The terms whose sign is wrong, named without their sign; in an equation (whose sign
+    is free) relative to the terms that agree."""
+    named = [_unsigned(term) for term in flipped]
+    said = (f"the sign of the term {_listed(named, back)} is" if len(named) == 1 else
+            f"the signs of the terms {_listed(named, back)} are") + " wrong"
+    if not relative:
+        return said
+    if len(agreeing) > 2:
+        return said + " relative to the other terms"
+    rest = [_unsigned(term) for term in agreeing]
+    return said + f" relative to {'that' if len(rest) == 1 else 'those'} of " + \
+        _listed(rest, back)
+
+
+def _term_lists(bundle, quick: Tolerance) -> tuple:
+    """:func:`_differing` of the frozen pair, or of both with every ``sin^2`` written
+    ``1 - cos^2`` where the first leaves more than two differing terms and that fewer."""
+    missing, extra, agreeing = _differing(*bundle, quick)
+    if len(missing) + len(extra) > 2:
+        rewritten = _differing(*(_without_sine_squares(e) for e in bundle), quick)
+        if len(rewritten[0]) + len(rewritten[1]) < len(missing) + len(extra):
+            return rewritten
+    return missing, extra, agreeing
+
+
+def terms(answer, expected, tolerance: Tolerance = Tolerance(), relative: bool = False
+          ) -> str | None:
+    """Compare the additive terms of both (expanded): terms with the wrong sign (in an
+    equation, ``relative`` to those that agree), missing, extra or changed terms, when at
+    least one term agrees; where that leaves more than two, also with every ``sin^2``
+    written ``1 - cos^2`` in both, which is kept when it leaves fewer."""
     bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
     if any(sp.count_ops(e) > MAX_TERM_OPS for e in bundle):
         return None
     quick = Tolerance(tolerance.rtol, 3, tolerance.seed)
-    missing, extra, count = _differing(*bundle, quick)
-    if len(missing) + len(extra) > 2:
-        rewritten = _differing(*(_without_sine_squares(e) for e in bundle), quick)
-        if len(rewritten[0]) + len(rewritten[1]) < len(missing) + len(extra):
-            missing, extra, count = rewritten
-    nothing_agrees = count == len(extra) and bundle[0] != 0
-    if nothing_agrees or not (missing or extra) \
-            or len(missing) + len(extra) > MAX_LISTED_TERMS:
+    missing, extra, agreeing = _term_lists(bundle, quick)
+    if (not agreeing and bundle[0] != 0) or not (missing or extra):
+        return None
+    if len(missing) == len(extra) <= MAX_LISTED_TERMS and _negated(missing, extra, quick):
+        return _signs(missing, agreeing, back, relative)
+    if len(missing) + len(extra) > MAX_LISTED_TERMS:
         return None
     if len(missing) == 1 and len(extra) == 1:
         (m,), (e,) = missing, extra
-        if same(-e, m, quick).equal:
-            return f"the sign of the term {_listed([m], back)} is wrong"
         ratio = constant_ratio(e.xreplace(back), m.xreplace(back), quick)
         if ratio is not None and ratio != 0:
             return (f"the term {_listed([m], back)} is off by a constant factor: "
@@ -154,9 +198,14 @@ NOT_EQUAL = "not equal to the expected result"
 DIAGNOSES = (small_angle, sign_error, factor, terms)
 
 
-def scalar_feedback(answer, expected, tolerance: Tolerance = Tolerance()) -> str:
-    """The first diagnosis that explains the difference, or a plain "not equal"."""
-    for diagnose in DIAGNOSES:
+#: Diagnoses of a wrong equation (scaled like the reference), in the order they are tried.
+EQUATION_DIAGNOSES = (small_angle, sign_error, factor, partial(terms, relative=True))
+
+
+def scalar_feedback(answer, expected, tolerance: Tolerance = Tolerance(),
+                    diagnoses=DIAGNOSES) -> str:
+    """The first of ``diagnoses`` that explains the difference, or a plain "not equal"."""
+    for diagnose in diagnoses:
         message = diagnose(answer, expected, tolerance)
         if message:
             return message
@@ -207,26 +256,66 @@ def _origin(scaled, expected, terms, tolerance: Tolerance) -> str | None:
     return None
 
 
-def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
-    """Scale the answer so its highest derivative has the reference's coefficient, then
-    name a term by its physical origin (``terms``, e.g. the loads at a point or a mass's
-    inertia) or compare as scalars."""
-    bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
-    a, b = bundle
+def _scalings(a, b, back) -> list:
+    """The factors that give one rate of ``a`` the coefficient it has in ``b`` (distinct,
+    highest derivatives first), or the rate of ``b`` that ``a`` lacks: the first rate of
+    ``b`` by order, then name, is the one whose absence is reported."""
     rates = sorted((d for d in b.free_symbols if d in back and order_of(back[d]) > 0),
                    key=lambda d: (-order_of(back[d]), d.name))
+    factors = []
     for rate in rates:
-        wanted = sp.diff(b, rate)
+        wanted, got = sp.diff(b, rate), sp.diff(a, rate)
         if wanted == 0:
             continue
-        got = sp.diff(a, rate)
-        if same(got, 0, tolerance).equal:
-            return f"the equation has no {text(back[rate])} term"
-        scaled = (a * wanted / got).xreplace(back)
-        return (_origin(scaled, expected, terms, tolerance)
-                or scalar_feedback(scaled, expected, tolerance))
-    return _origin(answer, expected, terms, tolerance) or scalar_feedback(answer, expected,
-                                                                           tolerance)
+        if got == 0:
+            if not factors:
+                return rate
+            continue
+        ratio = sp.cancel(wanted / got)
+        if ratio not in factors:
+            factors.append(ratio)
+    return factors
+
+
+def _differences(scaled, expected, tolerance: Tolerance) -> int:
+    """How many terms of ``scaled`` and ``expected`` (expanded) no term of the other
+    equals (``MAX_TERM_OPS`` past the limit)."""
+    bundle, _ = freeze(sp.Tuple(sp.sympify(scaled), sp.sympify(expected)))
+    if any(sp.count_ops(e) > MAX_TERM_OPS for e in bundle):
+        return MAX_TERM_OPS
+    missing, extra, _ = _term_lists(bundle, Tolerance(tolerance.rtol, 3, tolerance.seed))
+    return len(missing) + len(extra)
+
+
+def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
+    """Scale the answer so that one rate has the reference's coefficient (the rate whose
+    scaling leaves the fewest differing terms; on a tie a factor without a minus sign:
+    ``x'' - theta'' = 0`` for ``x'' + theta'' = 0`` has the sign of ``theta''`` wrong, not
+    that of ``x''``), then name a term by its physical origin (``terms``, e.g. the loads
+    at a point or a mass's inertia) or compare as scalars.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> x, th = coordinate("x"), coordinate("theta")
+    >>> row = derivative(x, 2) + sp.cos(th)*derivative(th, 2) - sp.sin(th)*derivative(th, 1)**2
+    >>> flipped = derivative(x, 2) - sp.cos(th)*derivative(th, 2) + sp.sin(th)*derivative(th, 1)**2
+    >>> equation_feedback(flipped, row, Tolerance())
+    "the sign of the term x'' is wrong relative to those of cos(theta)*theta'', sin(theta)*theta'^2"
+    """
+    bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
+    a, b = bundle
+    factors = _scalings(a, b, back)
+    if isinstance(factors, sp.Symbol):
+        return f"the equation has no {text(back[factors])} term"
+    candidates = [(a * f).xreplace(back) for f in factors] or [answer]
+    if len(candidates) > 1:
+        ranked = sorted(zip(factors, candidates), key=lambda fc: (
+            _differences(fc[1], expected, tolerance), fc[0].could_extract_minus_sign()))
+        candidates = [ranked[0][1]]
+    scaled = candidates[0]
+    return _origin(scaled, expected, terms, tolerance) or scalar_feedback(
+        scaled, expected, tolerance, EQUATION_DIAGNOSES)
 
 
 __all__ = ["DIAGNOSES", "NOT_EQUAL", "equation_feedback", "factor", "scalar_feedback", "sign_error",

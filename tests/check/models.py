@@ -55,3 +55,26 @@ find h = cases(a*t if a < 0, k*t^2 if a == 0, a^2 otherwise)
 def oscillator():
     """The damped oscillator's reference."""
     return reference(dynsym.parse(OSCILLATOR, "oscillator.dyn"))
+
+
+#: A pendulum on a cart held by a spring: two coupled equations of motion of several terms.
+CART = """\
+constants M > 0, m > 0, l > 0, g > 0, k > 0
+coordinates x, theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point C = O + x*N.x
+point P = C - l*A.y
+particle C, mass M
+particle P, mass m
+spring C, O: k
+gravity -g*N.y
+eom lagrange
+"""
+
+
+@functools.cache
+def cart():
+    """The cart pendulum's reference."""
+    return reference(dynsym.parse(CART, "cart.dyn"))

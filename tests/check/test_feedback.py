@@ -140,3 +140,42 @@ def test_feedback_names_a_missing_term_of_a_newton_equation():
     wrong = 2 * m * l**2 * derivative(theta, 2)      # no weight
     assert equation_feedback(wrong, target.values[0], Tolerance(), target.terms) == \
         "the term of the weight, g*l*m*cos(theta), is missing"
+
+
+def _feedback(name: str, text: str) -> str:
+    from dynsym.check.answers import Answer
+    from dynsym.check.checker import judge
+    from dynsym.check.settings import Settings
+    from .models import cart
+    verdict = judge(cart(), Answer(name, text), Settings(), 1e-8)
+    assert not verdict.correct
+    return verdict.feedback
+
+
+@pytest.mark.parametrize("text, flipped, agreeing", [
+    # two terms of one side flipped (they were 'terms are missing ... extra')
+    ("(M + m)*x'' - l*m*cos(theta)*theta'' = -l*m*sin(theta)*theta'^2 - k*x",
+     "the signs of the terms l*m*cos(theta)*theta'', l*m*sin(theta)*theta'^2 are wrong",
+     "relative to the other terms"),
+    # the whole right-hand side negated, not the left
+    ("(M + m)*x'' + l*m*cos(theta)*theta'' = k*x - l*m*sin(theta)*theta'^2",
+     "the signs of the terms k*x, l*m*sin(theta)*theta'^2 are wrong",
+     "relative to the other terms"),
+    # ... and the equation multiplied by -1 as well: the same two terms are named
+    ("-(M + m)*x'' - l*m*cos(theta)*theta'' = -k*x + l*m*sin(theta)*theta'^2",
+     "the signs of the terms k*x, l*m*sin(theta)*theta'^2 are wrong",
+     "relative to the other terms"),
+])
+def test_flipped_terms_of_an_equation_are_named_as_sign_errors(text, flipped, agreeing):
+    feedback = _feedback("eom_1", text)
+    assert feedback.startswith(f"{flipped} {agreeing}"), feedback
+
+
+def test_one_flipped_term_is_named_relative_to_the_others():
+    feedback = _feedback("eom_2", "l*m*cos(theta)*x'' + l^2*m*theta'' = g*l*m*sin(theta)")
+    assert "g*l*m*sin(theta)" in feedback and "wrong sign" in feedback, feedback
+
+
+def test_flipped_terms_of_a_scalar_are_named_without_relative():
+    assert terms(l * thdd * sp.cos(th) + l * thd**2 * sp.sin(th) - a, exact) == \
+        "the signs of the terms a, l*sin(theta)*theta'^2 are wrong"
