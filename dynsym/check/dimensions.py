@@ -18,10 +18,10 @@ Examples
 ... point O
 ... point P = O + l*B.x
 ... find a = dot(acc(P, N), B.y)'''))
->>> dimension_feedback(read("l*theta'"), ref["a"], ref.model)
-'your answer has the dimension of a velocity (m/s); an acceleration (m/s^2) is asked'
+>>> print(dimension_feedback(read("l*theta'"), ref["a"], ref.model))
+your answer has the dimension of a velocity; an acceleration is asked (the problem gives it in [m/s^2]; an answer in any unit of that dimension is converted)
 >>> print(dimension_feedback(read("l*theta'' + w*theta'"), ref["a"], ref.model))
-the term w*theta' has the dimension of an angular acceleration (1/s^2), the others of an acceleration (m/s^2)
+the term w*theta' has the dimension of an angular acceleration, the others of an acceleration
 """
 
 from __future__ import annotations
@@ -31,16 +31,18 @@ from ..errors import DynsymError
 from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..model.model import Model
 from ..output.printing import text
-from ..units.registry import dimension_text
+from ..units.registry import dimension_name, unit_text
 from .reading import Reading
 from .reference import Target
 
 
-def _problems(model: Model, nodes, expected):
+def _problems(model: Model, nodes, expected, unit: str | None = None):
     """The mismatches of an answer's ``nodes`` (one: its dimension must be ``expected``
-    unless ``None``; two: the sides of an equation must agree), as messages."""
+    unless ``None``, the problem giving the result in ``unit``; two: the sides of an
+    equation must agree), as messages. Dimensions are named without units: an answer may
+    be in any unit of the right dimension (``in`` where the problem works in ``ft``)."""
     system = model.unit_system
-    dims = Dimensions(model_lookup(model), system)
+    dims = Dimensions(model_lookup(model), system, dimension_name)
     if len(nodes) == 2:
         dims.agree(*nodes)
         found = None
@@ -48,8 +50,10 @@ def _problems(model: Model, nodes, expected):
         found = dims.of(nodes[0], expected)
     messages = [d.message for d in dims.errors]
     if not messages and None not in (found, expected) and found != expected:
-        messages.append(f"your answer has the dimension of {dimension_text(found, system)}; "
-                        f"{dimension_text(expected, system)} is asked")
+        unit = unit or unit_text(expected, system)
+        messages.append(f"your answer has the dimension of {dimension_name(found, system)}; "
+                        f"{dimension_name(expected, system)} is asked (the problem gives "
+                        f"it in [{unit}]; an answer in any unit of that dimension is converted)")
     return messages
 
 
@@ -78,7 +82,7 @@ def dimension_feedback(reading: Reading, target: Target, model: Model) -> str | 
             all(is_plain(node) for node in reading.nodes):
         return None
     expected = None if reading.is_equation else target.dimension
-    problems = _problems(model, reading.nodes, expected)
+    problems = _problems(model, reading.nodes, expected, target.unit)
     if not problems or not sound(target, model):
         return None
     return "; ".join(problems)

@@ -3,8 +3,10 @@
 Answers are evaluated by the model's own :class:`~dynsym.expr.evaluate.Evaluator` (so only
 declared names exist), then brought to the target's form: a vector written with any
 declared frame's unit vectors is expressed in the target's basis; a component list is taken
-in that basis; an equation ``lhs = rhs`` becomes ``lhs - rhs`` (``= 0``). Finally the
-target's instant is substituted, as it was for the reference.
+in that basis; an equation ``lhs = rhs`` becomes ``lhs - rhs`` (``= 0``); an answer in
+numbers alone is in the unit the result is shown in (``6`` for ``x [in]`` in a US file is
+6 inches; ``6 [in]`` or ``0.5 [ft]`` say so). Finally the target's instant is substituted,
+as it was for the reference.
 
 Examples
 --------
@@ -22,6 +24,7 @@ from __future__ import annotations
 from dataclasses import fields, replace
 
 from ..dsl import nodes as ex
+from ..expr.dimensions import is_plain
 from ..expr.evaluate import Evaluator
 from ..expr.values import Kind
 from ..model.model import Model
@@ -105,5 +108,7 @@ def given(reading: Reading, target: Target, model: Model) -> tuple:
     if reading.is_equation:
         right = _value(ev, resolved(reading.right, model), target)
         left = tuple(a - b for a, b in zip(left, right))
+    if target.scale != 1 and all(is_plain(node) for node in reading.nodes):
+        left = tuple(v * target.scale for v in left)     # numbers in the unit shown
     values, known = dict(target.at), model.given_values
     return tuple(at_instant(v, values, known) for v in left)

@@ -61,6 +61,8 @@ class Target:
     at: tuple = ()               # (target, value) pairs an answer is evaluated at
     terms: tuple[Term, ...] = ()
     dimension: object = None     # the result's dimension, in a problem with units
+    unit: str | None = None      # ... the unit it is shown in ("ft/s"; "in" for x [in])
+    scale: object = 1            # ... and that unit's factor to the system's (1/12)
     unordered: bool = False      # a matrix whose entries may be given in any order
     constraints: tuple = ()      # an equation's: the constraint rows (= 0, accelerations)
     dependent: tuple = ()        # ... and the dependent accelerations they fix
@@ -89,7 +91,8 @@ class Target:
 
 
 def _find_target(find: FindResult) -> Target:
-    common = dict(name=find.label, query=find.query, at=find.at,
+    unit, scale = find.declared or (find.unit, 1)
+    common = dict(name=find.label, query=find.query, at=find.at, unit=unit, scale=scale,
                   dimension=None if find.unit is None else dimension_of_unit(find.unit))
     if find.is_vector:
         terms = tuple(Term(t.name, t.formula, t.components) for t in find.terms)
@@ -155,7 +158,7 @@ def reference(model: Model, results: Results | None = None) -> Reference:
                           for label, value in terms)
             targets.append(_with_constraints(
                 Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
-                       query=f"equation of motion {i}", terms=named,
+                       query=f"equation of motion {i}", terms=named, unit=unit,
                        dimension=unit and dimension_of_unit(unit)),
                 dependent, constraints, given))
         model = _with_multipliers(model, results.eom.multipliers)

@@ -83,15 +83,19 @@ class Dimensions:
         A name's dimension, or ``None`` when it has none known.
     system : str
         The system of units messages name units in (``"SI"``, ``"US"``).
+    describe : callable, optional
+        A dimension in the messages' words, given the dimension and ``system``
+        (default :func:`~dynsym.units.registry.dimension_text`: ``"a force (N)"``).
     """
 
-    def __init__(self, lookup: Lookup, system: str = "SI"):
+    def __init__(self, lookup: Lookup, system: str = "SI", describe=dimension_text):
         self.lookup = lookup
         self.system = system
+        self.describe = describe
         self.errors: list[Diagnostic] = []
 
     def _describe(self, dimension) -> str:
-        return dimension_text(dimension, self.system)
+        return self.describe(dimension, self.system)
 
     def _error(self, node: ex.Node, message: str, expected: str | None = None,
                hint: str | None = None) -> None:

@@ -264,6 +264,19 @@ def unit_text(dimension, system: str = "SI") -> str:
     return text
 
 
+def dimension_name(dimension, system: str = "SI") -> str:
+    """``dimension`` in words, ``"a force"``, or as its unit in ``system`` when it has no
+    name (``"m^3"``): for a value whose own unit may be any of that dimension's.
+
+    Examples
+    --------
+    >>> dimension_name(dimension_of_unit("in/s")), dimension_name(dimension_of_unit("ft^3"))
+    ('a velocity', 'm^3')
+    """
+    named = _BY_KEY.get(_key(dimension))
+    return named[0] if named is not None else unit_text(dimension, system)
+
+
 def dimension_text(dimension, system: str = "SI") -> str:
     """``dimension`` in words with its unit, ``"a force (N)"``, or as the unit alone when
     it has no name (``"m^3"``)."""

@@ -34,18 +34,20 @@ def ref():
 
 
 @pytest.mark.parametrize("name, answer, message", [
-    ("a", "l*theta'", "your answer has the dimension of a velocity (m/s); an acceleration "
-                      "(m/s^2) is asked"),
+    ("a", "l*theta'", "your answer has the dimension of a velocity; an acceleration is asked "
+                      "(the problem gives it in [m/s^2]; an answer in any unit of that "
+                      "dimension is converted)"),
     ("a", "l*theta'' + g*theta'", "the term g*theta' has the dimension of m/s^3, the others "
-                                  "of an acceleration (m/s^2)"),
+                                  "of an acceleration"),
     ("M", "-m*g*l*cos(theta) - k*theta*l", "the term k*theta*l has the dimension of kg*m^3/s^2"),
     ("M", "-m*g*cos(theta) - k*theta", "the term -m*g*cos(theta) has the dimension of a "
-                                       "force (N), the others of a moment or an energy (N*m)"),
-    ("E", "m*l*theta'^2/2", "your answer has the dimension of a force (N); a moment or an "
-                            "energy (N*m) is asked"),
+                                       "force, the others of a moment or an energy"),
+    ("E", "m*l*theta'^2/2", "your answer has the dimension of a force; a moment or an "
+                            "energy is asked (the problem gives it in [N*m]"),
     ("v", "[-l*sin(theta)*theta', l*cos(theta)*theta'', 0]",
      "the component l*cos(theta)*theta'' has the dimension of an acceleration"),
-    ("v", "l*theta'*N.x + l*N.y", "the term l*N.y has the dimension of a length (m)"),
+    ("v", "l*theta'*N.x + l*N.y", "the term l*N.y has the dimension of a length, the others "
+                                  "of a velocity"),
     ("eom_1", "m*l^2*theta'' + m*g*l*cos(theta) = -k*l", "the two sides have different "
                                                         "dimensions"),
     ("eom_1", "m*l^2*theta'' + m*g*cos(theta) + k*theta = 0", "the term m*g*cos(theta) has "
@@ -71,7 +73,7 @@ def test_the_checker_says_it_before_comparing(ref):
                           'M = "m*g*l*cos(theta) - k*theta"')
     verdicts = {v.name: v for v in check(ref, sheet).results}
     assert verdicts["a"].method == "dimension" and not verdicts["a"].correct
-    assert "an acceleration (m/s^2) is asked" in verdicts["a"].feedback
+    assert "an acceleration is asked (the problem gives it in [m/s^2]" in verdicts["a"].feedback
     assert verdicts["E"].correct
     assert verdicts["M"].method != "dimension" and "sign" in verdicts["M"].feedback
 
@@ -88,7 +90,64 @@ def test_us_units_are_named_in_the_feedback():
                                 .replace("[m]", "[ft]").replace("[m/s^2]", "[ft/s^2]")
                                 .replace("[N*m]", "[lbf*ft]")))
     assert dimension_feedback(read("l*theta'"), us["a"], us.model) == (
-        "your answer has the dimension of a velocity (ft/s); an acceleration (ft/s^2) is asked")
+        "your answer has the dimension of a velocity; an acceleration is asked (the problem "
+        "gives it in [ft/s^2]; an answer in any unit of that dimension is converted)")
+
+
+#: A US file with a coordinate in inches: ``find x`` and ``find xs = x at S`` are shown in
+#: inches, every other length in feet.
+INCHES = """\
+units US
+constants l [ft]
+coordinates x [in], theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + x*N.x + l*A.x
+instant S: x = 6 [in], theta = 0
+find r = dot(P - O, N.x)
+find x
+find xs = x at S
+"""
+
+
+@pytest.fixture(scope="module")
+def inches():
+    return reference(dynsym.parse(INCHES))
+
+
+@pytest.mark.parametrize("name, answer, unit", [
+    ("r", "3 [in/s]", "[ft]"), ("r", "x'", "[ft]"), ("2", "x*theta'", "[in]"),
+    ("2", "2 [in/s]", "[in]")])
+def test_a_wrong_dimension_names_the_problems_unit_not_the_answers(inches, name, answer, unit):
+    """An answer in inches was told 'a velocity (ft/s); a length (ft) is asked', as if its
+    unit were feet, and of the result shown in inches that a length in feet is asked."""
+    feedback = dimension_feedback(read(answer), inches[name], inches.model)
+    assert feedback == (f"your answer has the dimension of a velocity; a length is asked (the "
+                        f"problem gives it in {unit}; an answer in any unit of that dimension "
+                        "is converted)")
+
+
+def test_a_wrong_term_is_named_by_its_dimension_alone(inches):
+    assert dimension_feedback(read("x + 2 [in/s]"), inches["r"], inches.model) == (
+        "the term 2 [in/s] has the dimension of a velocity, the others of a length")
+
+
+@pytest.mark.parametrize("answer, correct", [
+    ("6", True), ("6 [in]", True), ("0.5 [ft]", True), ("1/2 [ft]", True), ("0.5", False),
+    ("72", False)])
+def test_a_number_alone_is_in_the_unit_the_result_is_shown_in(inches, answer, correct):
+    """``xs`` prints as ``6 [in]``: the answer ``6`` was wrong ("12 times the expected
+    result") and ``0.5`` right, read in feet."""
+    sheet = parse_answers(f'[answers]\nxs = "{answer}"')
+    (verdict,) = [v for v in check(inches, sheet, isolate=False).results if v.name == "xs"]
+    assert verdict.correct == correct, verdict.feedback
+
+
+def test_lengths_in_any_unit_are_converted(inches):
+    sheet = parse_answers('[answers]\nr = "x + l*cos(theta)"\n2 = "x"\n')
+    verdicts = {v.name: v for v in check(inches, sheet, isolate=False).results}
+    assert verdicts["r"].correct and verdicts["2"].correct
 
 
 def test_no_judgment_where_the_results_numbers_absorbed_units():
