@@ -25,12 +25,13 @@ Examples
 from __future__ import annotations
 
 from functools import partial
+from itertools import islice
 
 import sympy as sp
 
 from ..model.symbols import freeze, order_of
 from ..output.printing import text
-from .equivalence import Tolerance, constant_ratio, same
+from .equivalence import Tolerance, constant_ratio, points, same, value_at
 
 #: Above this many operations the terms of an expansion are not compared.
 MAX_TERM_OPS = 2000
@@ -57,6 +58,8 @@ def small_angle(answer, expected, tolerance: Tolerance = Tolerance()) -> str | N
         return None
     approximated = b.xreplace({f: 1 if isinstance(f, sp.cos) else f.args[0] for f in angles})
     for variant in (approximated, _first_order(b, set(back) & b.free_symbols)):
+        if sp.expand(variant) == 0:
+            continue             # nothing is left of it: a missing term, not a small angle
         if same(a, variant, tolerance).equal and not same(variant, b, tolerance).equal:
             return "the small-angle (linearised) form was given; the exact result was asked"
     return None
@@ -115,14 +118,27 @@ def _without_sine_squares(expr):
                         lambda e: (1 - sp.cos(e.base.args[0]) ** 2) ** (e.exp // 2))
 
 
+def _alike(a, b, values: dict, quick: Tolerance) -> bool:
+    """Two terms are equal: at the shared points where both are defined (``values``: each
+    term's values there), else by :func:`~.equivalence.same`."""
+    pairs = [(x, y) for x, y in zip(values[a], values[b]) if None not in (x, y)]
+    if not pairs:
+        return same(a, b, quick).equal
+    return all(quick.close(x, y) for x, y in pairs)
+
+
 def _differing(answer, expected, quick: Tolerance) -> tuple:
     """The terms of ``answer`` and of ``expected`` (expanded) that no term of the other
-    equals, and the terms of ``answer`` that one does."""
+    equals, and the terms of ``answer`` that one does; terms are compared by their values
+    at ``quick.samples`` points drawn once for all of them."""
     given, wanted = ([t for t in sp.Add.make_args(sp.expand(e)) if t != 0]
                      for e in (answer, expected))
+    symbols = set().union(*(t.free_symbols for t in given + wanted))
+    shared = list(islice(points(symbols, quick), quick.samples))
+    values = {t: [value_at(t, p) for p in shared] for t in {*given, *wanted}}
     extra, agreeing = [], []
     for term in given:
-        match = next((w for w in wanted if same(term, w, quick).equal), None)
+        match = next((w for w in wanted if w == term or _alike(term, w, values, quick)), None)
         if match is None:
             extra.append(term)
         else:
@@ -256,7 +272,7 @@ def _origin(scaled, expected, terms, tolerance: Tolerance) -> str | None:
     return None
 
 
-def _scalings(a, b, back) -> list:
+def _scalings(a, b, back, tolerance: Tolerance) -> list:
     """The factors that give one rate of ``a`` the coefficient it has in ``b`` (distinct,
     highest derivatives first), or the rate of ``b`` that ``a`` lacks: the first rate of
     ``b`` by order, then name, is the one whose absence is reported."""
@@ -267,7 +283,7 @@ def _scalings(a, b, back) -> list:
         wanted, got = sp.diff(b, rate), sp.diff(a, rate)
         if wanted == 0:
             continue
-        if got == 0:
+        if got == 0 or same(got, 0, tolerance).equal:
             if not factors:
                 return rate
             continue
@@ -288,8 +304,8 @@ def _differences(scaled, expected, tolerance: Tolerance) -> int:
 
 
 def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
-    """Scale the answer so that one rate has the reference's coefficient (the rate whose
-    scaling leaves the fewest differing terms; on a tie a factor without a minus sign:
+    """Scale the answer so that one rate has the reference's coefficient, or by 1 or -1
+    (the factor that leaves the fewest differing terms; on a tie one without a minus sign:
     ``x'' - theta'' = 0`` for ``x'' + theta'' = 0`` has the sign of ``theta''`` wrong, not
     that of ``x''``), then name a term by its physical origin (``terms``, e.g. the loads
     at a point or a mass's inertia) or compare as scalars.
@@ -305,15 +321,14 @@ def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
     """
     bundle, back = freeze(sp.Tuple(sp.sympify(answer), sp.sympify(expected)))
     a, b = bundle
-    factors = _scalings(a, b, back)
+    factors = _scalings(a, b, back, tolerance)
     if isinstance(factors, sp.Symbol):
         return f"the equation has no {text(back[factors])} term"
-    candidates = [(a * f).xreplace(back) for f in factors] or [answer]
-    if len(candidates) > 1:
-        ranked = sorted(zip(factors, candidates), key=lambda fc: (
-            _differences(fc[1], expected, tolerance), fc[0].could_extract_minus_sign()))
-        candidates = [ranked[0][1]]
-    scaled = candidates[0]
+    factors += [f for f in (sp.S.One, sp.S.NegativeOne) if f not in factors]
+    ranked = sorted(factors, key=lambda f: (_differences((a * f).xreplace(back), expected,
+                                                         tolerance),
+                                            f.could_extract_minus_sign()))
+    scaled = (a * ranked[0]).xreplace(back)
     return _origin(scaled, expected, terms, tolerance) or scalar_feedback(
         scaled, expected, tolerance, EQUATION_DIAGNOSES)
 

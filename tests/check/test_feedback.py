@@ -179,3 +179,20 @@ def test_one_flipped_term_is_named_relative_to_the_others():
 def test_flipped_terms_of_a_scalar_are_named_without_relative():
     assert terms(l * thdd * sp.cos(th) + l * thd**2 * sp.sin(th) - a, exact) == \
         "the signs of the terms a, l*sin(theta)*theta'^2 are wrong"
+
+
+def test_a_factor_on_the_only_highest_derivative_term_is_named():
+    """Found by the mutation tests: scaling by theta'''s coefficient put the factor on every
+    other term ('not equal to the expected result'); the equation is also compared as
+    written."""
+    L, w, e = sp.symbols("L Omega e", positive=True)
+    row = -L**2 * w**2 * m * sp.sin(2 * th) / 6 + L**2 * m * thdd / 3 + L * m * sp.sin(th)
+    doubled = row + L**2 * m * thdd / 3
+    assert "off by a constant factor" in equation_feedback(doubled, row, Tolerance())
+
+
+def test_a_dropped_second_order_term_is_missing_not_a_small_angle():
+    """Found by the mutation tests: 0 for l*sin(theta)*theta' is its linearised form, but
+    was said to be the small-angle form given for the exact one."""
+    assert small_angle(0, l * sp.sin(th) * thd) is None
+    assert scalar_feedback(0, l * sp.sin(th) * thd) == "a term is missing: l*sin(theta)*theta'"
