@@ -9,7 +9,8 @@ mechanically:
   (``sin(2x)`` as ``2 sin x cos x``, ``cos(q1 - q2)`` expanded), scaled by a constant, the
   vector in another frame's unit vectors, decimals for fractions (exact ones, or 17
   digits), eigenvalues in another order;
-- into wrong forms, which must be rejected: one term's sign flipped (each term in turn),
+- into wrong forms, which must be rejected: one term's sign flipped (each term in turn, and
+  each term of a sum inside a root, a fraction or a function),
   a factor 2 or 1/2 on one term, sin for cos (or cos for sin) in one term, one
   coordinate for another (``q1`` for ``q2``) in one term, a term dropped, a rate of
   another order (``theta'`` for ``theta''``) in one term, one constant for another
@@ -127,6 +128,12 @@ def _decimal(expr):
     return None if changed == expr else changed
 
 
+def _pythagoras(expr):
+    """Every ``sin(x)^2`` written ``1 - cos(x)^2``."""
+    return expr.replace(lambda e: e.is_Pow and isinstance(e.base, sp.sin) and e.exp == 2,
+                        lambda e: 1 - sp.cos(e.base.args[0]) ** 2)
+
+
 def _digits(value) -> str | None:
     """A number that is not a fraction written with 17 significant digits."""
     if not value.is_number or value.is_Rational or not value.is_real:
@@ -166,8 +173,13 @@ def equivalents(target, model) -> list[Mutant]:
             "moved, times -1": f"{text(-left)} = {text(right)}",
             "moved, sides swapped": f"{text(-right)} = {text(left)}",
             "times a constant": f"{text(sp.Rational(3, 2) * e)} = 0"})
+        divisor = next((c for c in sorted(e.free_symbols, key=str) if c.is_positive), None)
+        if divisor is not None:
+            forms["over a constant"] = f"{text(sp.expand(e / divisor))} = 0"
     for how, change in (("expanded", sp.expand), ("factored", sp.factor_terms),
+                        ("over a common denominator", sp.together),
                         ("trig expanded", sp.expand_trig), ("trig combined", sp.trigsimp),
+                        ("sin^2 as 1 - cos^2", _pythagoras),
                         ("decimals <-> fractions", _decimal)):
         changed = [change(v) for v in values]
         if None not in changed and changed != values:
@@ -262,6 +274,13 @@ def wrongs(target) -> list[Mutant]:
         if changed is not None:
             out.append(Mutant(how, _written(changed, target), False, words))
 
+    for i, v in enumerate(values):               # inside a root, a fraction, a function
+        for node in sorted({n for n in sp.preorder_traversal(v) if n.is_Add and n != v},
+                           key=str):
+            for u in node.args:
+                changed = list(values)
+                changed[i] = v.xreplace({node: node - 2 * u})
+                add(f"sign of {text(u)} inside {text(node)}", changed)
     for i, j, u in places:
         where = f"term {text(u)}" + (f" of entry {i + 1}" if len(values) > 1 else "")
         add(f"sign of {where}", _replaced(values, i, j, -u), SIGN)
