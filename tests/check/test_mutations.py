@@ -8,7 +8,7 @@ mechanically:
   terms moved across the equals sign, expanded, factored, a trigonometric identity
   (``sin(2x)`` as ``2 sin x cos x``, ``cos(q1 - q2)`` expanded), scaled by a constant, the
   vector in another frame's unit vectors, decimals for fractions (exact ones, or 17
-  digits), eigenvalues in another order;
+  digits), eigenvalues in another order, the answer in LaTeX as dynsym prints it;
 - into wrong forms, which must be rejected: one term's sign flipped (each term in turn, and
   each term of a sum inside a root, a fraction or a function),
   a factor 2 or 1/2 on one term, sin for cos (or cos for sin) in one term, one
@@ -47,7 +47,8 @@ from dynsym.check.reading import read
 from dynsym.check.reference import reference
 from dynsym.check.settings import Settings
 from dynsym.model.symbols import coordinate, freeze, order_of, t
-from dynsym.output.printing import text
+from dynsym.output.latex import vector as latex_vector
+from dynsym.output.printing import latex, text
 
 from .models import PENDULUM
 
@@ -194,6 +195,10 @@ def equivalents(target, model) -> list[Mutant]:
             forms[f"in frame {i + 1}"] = form
     if target.unordered:
         forms["in reverse order"] = _written(values[::-1], target)
+    if target.kind in ("scalar", "equation"):
+        forms["in LaTeX"] = latex(values[0]) + (" = 0" if target.kind == "equation" else "")
+    elif target.kind == "vector":
+        forms["in LaTeX"] = latex_vector(values, target.frame)
     seen, out = set(), []
     for how, written in forms.items():
         if written not in seen:
@@ -365,7 +370,8 @@ def _read(ref, name: str, written: str) -> tuple:
 def verdict(path, name, mutant: Mutant):
     """The checker's verdict on the mutant, through its public entry."""
     ref = subject(path)
-    sheet = parse_answers(f'[answers]\n{name} = "{mutant.text}"\n', "mutant.toml")
+    quoted = f"'{mutant.text}'" if "\\" in mutant.text else f'"{mutant.text}"'
+    sheet = parse_answers(f"[answers]\n{name} = {quoted}\n", "mutant.toml")
     (result,) = check(ref, sheet, Settings(required=(name,)), strict=False,
                       isolate=False).results
     return result
