@@ -20,6 +20,7 @@ import sympy as sp
 import dynsym
 from dynsym.check.sampling import draw
 from dynsym.model.symbols import coordinate, derivative, freeze, t
+from dynsym.output.printing import text
 
 PROBLEMS = Path(__file__).resolve().parents[2] / "problems"
 
@@ -141,3 +142,16 @@ def assert_catalogue(path: str, name: str, expected):
         assert_vector(result, expected)
     else:
         assert_scalar(result, expected)
+
+
+def written(values, target) -> str:
+    """Values of a checking target (:class:`dynsym.check.reference.Target`) as answer text,
+    by dynsym's own printer: a component list, rows of a matrix, or one expression (an
+    equation's ``lhs - rhs``, which reads as ``= 0``)."""
+    if target.kind == "vector":
+        return "[" + ", ".join(text(v) for v in values) + "]"
+    if target.kind == "matrix":
+        columns = target.shape[1]
+        rows = [values[i:i + columns] for i in range(0, len(values), columns)]
+        return "[" + ", ".join("[" + ", ".join(text(e) for e in r) + "]" for r in rows) + "]"
+    return text(values[0])

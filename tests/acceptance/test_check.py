@@ -27,10 +27,9 @@ from dynsym.check.evaluation import given
 from dynsym.check.reading import read
 from dynsym.check.reference import reference
 from dynsym.check.settings import DEFAULT_RTOL, Settings
-from dynsym.output.printing import text
 
 from . import test_ch1, test_ch2, test_ch3, test_ch4
-from .answers import PROBLEMS, equal, results
+from .answers import PROBLEMS, equal, results, written
 
 import dynsym
 
@@ -63,16 +62,6 @@ def _expected(path, target):
         return [sp.sympify(e) for row in value for e in row]
     return [sp.sympify(v) for v in value] if isinstance(value, (list, tuple)) \
         else [sp.sympify(value)]
-
-
-def _written(values, target) -> str:
-    if target.kind == "vector":
-        return "[" + ", ".join(text(v) for v in values) + "]"
-    if target.kind == "matrix":
-        columns = target.shape[1]
-        rows = [values[i:i + columns] for i in range(0, len(values), columns)]
-        return "[" + ", ".join("[" + ", ".join(text(e) for e in r) + "]" for r in rows) + "]"
-    return text(values[0])
 
 
 def _terms(value):
@@ -140,7 +129,7 @@ def _kind(target) -> str:
 def _verdict(path, name, values):
     ref = _reference(path)
     target = ref[name]
-    return judge(ref, Answer(name, _written(values, target)), Settings(), DEFAULT_RTOL)
+    return judge(ref, Answer(name, written(values, target)), Settings(), DEFAULT_RTOL)
 
 
 def _param(path, *values, id=None):
@@ -215,12 +204,12 @@ def test_sign_and_quadrant_variants_are_rejected_where_they_differ(path, name):
     q|`` where only ``sin(q)^2`` occurs)."""
     target = _reference(path)[name]
     expected = _expected(path, target)
-    right = _read(path, name, _written(expected, target))
+    right = _read(path, name, written(expected, target))
     for variant, change in HOSTILE_VARIANTS.items():
         wrong = [change(v) for v in expected]
         if wrong == expected:
             continue
-        got = _read(path, name, _written(wrong, target))
+        got = _read(path, name, written(wrong, target))
         differs = not all(equal(w, r, samples=16, seed=7) for w, r in zip(got, right))
         outcome = "rejected" if differs else "accepted"
         assert _accepted(path, name, got) != differs, f"{variant} not {outcome}: {wrong}"
@@ -235,7 +224,7 @@ UNDEFINED = ["oo", "-oo", "0*oo", "log(0)", "tan(pi/2)"]
 def _everywhere(value: str, target) -> str:
     if target.kind == "equation":
         return f"{value} = 0"
-    return _written([sp.Symbol("X")] * len(target.values), target).replace("X", value)
+    return written([sp.Symbol("X")] * len(target.values), target).replace("X", value)
 
 
 @pytest.mark.parametrize("path", [_param(path, id=path) for path in FILES])

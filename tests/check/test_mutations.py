@@ -50,6 +50,8 @@ from dynsym.model.symbols import coordinate, freeze, order_of, t
 from dynsym.output.latex import vector as latex_vector
 from dynsym.output.printing import latex, text
 
+from tests.acceptance.answers import written
+
 from .models import PENDULUM
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -93,15 +95,7 @@ class Mutant:
 # ---- writing answers ----------------------------------------------------------------------
 
 def _written(values, target) -> str:
-    if target.kind == "vector":
-        return "[" + ", ".join(text(v) for v in values) + "]"
-    if target.kind == "matrix":
-        columns = target.shape[1]
-        rows = [values[i:i + columns] for i in range(0, len(values), columns)]
-        return "[" + ", ".join("[" + ", ".join(text(e) for e in r) + "]" for r in rows) + "]"
-    if target.kind == "equation":
-        return f"{text(values[0])} = 0"
-    return text(values[0])
+    return written(values, target) + (" = 0" if target.kind == "equation" else "")
 
 
 def _rates(expr) -> list:
