@@ -402,13 +402,14 @@ def latex_word(word: str) -> str:
 
     Examples
     --------
-    >>> [latex_word(w) for w in ("m", "12", "omega", "Omega", "mp", "max")]
-    ['m', '12', '\\\\omega', '\\\\Omega', '\\\\mathrm{mp}', '\\\\mathrm{max}']
+    >>> [latex_word(w) for w in ("m", "12", "omega", "Omega", "mp", "max", "Nu")]
+    ['m', '12', '\\\\omega', '\\\\Omega', '\\\\mathrm{mp}', '\\\\mathrm{max}', '\\\\mathrm{Nu}']
     """
     if len(word) <= 1 or word.isdigit():
         return word
-    if word in tex_greek_dictionary:
-        return tex_greek_dictionary[word]
+    if word in tex_greek_dictionary:        # Nu, Beta (sympy's N, B: other names) upright
+        macro = tex_greek_dictionary[word]
+        return rf"\mathrm{{{word}}}" if macro.startswith(r"\mathrm") else macro
     if word.lower() in greek_letters_set:
         return "\\" + word.lower()
     if word in other_symbols:

@@ -76,3 +76,12 @@ def test_an_unfinished_cases_environment_is_a_located_error():
     with pytest.raises(DslSyntaxError) as info:
         parse_latex(r"\begin{cases} a & x < 0 \\ b")
     assert info.value.diagnostics[0].span.column == 29        # just after the text
+
+
+def test_dynsyms_latex_of_a_greek_capital_like_a_latin_letter_reads_back_as_itself():
+    """Found by the mutation tests: a vector in frame Nu (ex 5.50) printed as
+    hat{x}_{mathrm{N}}, sympy's capital nu, which read back as frame N."""
+    from dynsym.output.latex import unit
+    assert parse_latex(unit("x", "Nu")) == parse_expression("Nu.x")
+    assert parse_latex(unit("y", "Beta")) == parse_expression("Beta.y")
+    assert parse_latex(unit("z", "Omega")) == parse_expression("Omega.z")

@@ -63,6 +63,7 @@ SUBJECTS = {
     "problems/ch2/ex2_05_mass_on_spring_in_rotating_viscous_slot.dyn": ("v", "acc", "EOM",
                                                                          "N"),
     "problems/ch3/ex3_08_vibrating_beam.dyn": ("T", "V_beam", "w"),
+    "problems/ch5/eq5_50_symmetric_body_in_euler_angles.dyn": ("w_axes",),     # frame Nu
     "tests/acceptance/trial/pendulum_rotating_support.dyn": ("EOM", "T"),
     "tests/acceptance/trial3/damped_compound_pendulum.dyn": ("lam",),
     "tests/check/models.py:PENDULUM": ("v_P", "omega"),
