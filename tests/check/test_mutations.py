@@ -12,7 +12,8 @@ mechanically:
 - into wrong forms, which must be rejected: one term's sign flipped (each term in turn, and
   each term of a sum inside a root, a fraction or a function),
   a factor 2 or 1/2 on one term, sin for cos (or cos for sin) in one term, one
-  coordinate for another (``q1`` for ``q2``) in one term, a term dropped, a rate of
+  coordinate for another (``q1`` for ``q2``) in one term, a term dropped, a term added, a
+  rate of
   another order (``theta'`` for ``theta''``) in one term, one constant for another
   (``m1`` for ``m2``) in one term.
 
@@ -259,7 +260,9 @@ def _constant_swapped(u, constants):
     return u.xreplace({c: (alike or others)[0]})
 
 
+#: Words of the feedback on each kind of error (an added term may have another dimension).
 SIGN, FACTOR, MISSING = ("sign",), ("factor", "twice"), ("missing", "has no")
+EXTRA = ("extra", "has the dimension of")
 
 
 def wrongs(target) -> list[Mutant]:
@@ -274,6 +277,13 @@ def wrongs(target) -> list[Mutant]:
         if changed is not None:
             out.append(Mutant(how, _written(changed, target), False, words))
 
+    state = coordinates + sorted({d for v in values for d in v.atoms(sp.Derivative)}, key=str)
+    if constants and state:                      # a term the answer does not have
+        extra = constants[-1] * state[0] ** 3
+        i = next(i for i, v in enumerate(values) if v != 0)
+        changed = list(values)
+        changed[i] = values[i] + extra
+        add(f"extra term {text(extra)}", changed, EXTRA)
     for i, v in enumerate(values):               # inside a root, a fraction, a function
         for node in sorted({n for n in sp.preorder_traversal(v) if n.is_Add and n != v},
                            key=str):
