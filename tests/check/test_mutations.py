@@ -191,6 +191,10 @@ def equivalents(target, model) -> list[Mutant]:
             forms[f"in frame {i + 1}"] = form
     if target.unordered:
         forms["in reverse order"] = _written(values[::-1], target)
+        imaginary = [v.replace(lambda e: e.is_Pow and e.exp == sp.S.Half,
+                               lambda e: sp.I * sp.sqrt(-e.base)) for v in values]
+        if imaginary != values:             # the same set of values for either sign
+            forms["roots as 1j*sqrt(-x)"] = _written(imaginary, target)
     if target.kind in ("scalar", "equation"):
         forms["in LaTeX"] = latex(values[0]) + (" = 0" if target.kind == "equation" else "")
     elif target.kind == "vector":
