@@ -324,7 +324,7 @@ def _checked(reference: Reference, sheet: AnswerSheet, settings: Settings, stric
     errors.raise_if_any(AnswersError)
     given_names = {a.name for a in sheet.answers}
     verdicts += [Verdict(name, False, 0.0, NO_ANSWER, "missing")
-                 for name in settings.counted(reference.names) if name not in given_names]
+                 for name in settings.counted(reference.counted) if name not in given_names]
     return Report(tuple(verdicts))
 
 

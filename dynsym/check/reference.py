@@ -2,8 +2,11 @@
 
 Every ``find`` is a target, by its name or its 1-based position; every row of the equations
 of motion is a target ``eom_1``, ``eom_2``, ... (in the order they are printed, constraint rows
-last; Lagrange's multipliers ``lambda_1``, ... are names an answer may use). A target
-knows its kind (scalar, piecewise scalar, vector, equation or matrix), its exact values, the basis of a
+last; Lagrange's multipliers ``lambda_1``, ... are names an answer may use); every value a
+``solve`` (or an ``impact``) finds is a target named by its unknown as printed (``My``,
+``x'``; ``My_at_resting`` when the unknown was solved before at another instant), one an
+answer may give but that counts only where the instructor requires it. A target knows its
+kind (scalar, piecewise scalar, vector, equation or matrix), its exact values, the basis of a
 vector, and the instant an answer must be evaluated at.
 
 Examples
@@ -24,6 +27,7 @@ from dataclasses import dataclass, replace
 import sympy as sp
 
 from ..model.model import Constant, Model
+from ..output.printing import text
 from ..eom.equations import solved_for
 from ..queries.derive import derive
 from ..expr.instant import at_instant
@@ -66,6 +70,7 @@ class Target:
     unordered: bool = False      # a matrix whose entries may be given in any order
     constraints: tuple = ()      # an equation's: the constraint rows (= 0, accelerations)
     dependent: tuple = ()        # ... and the dependent accelerations they fix
+    optional: bool = False       # counted only where required (a solve's value)
 
     def eliminated(self, expr) -> sp.Expr:
         """``expr`` with the dependent accelerations the constraint rows fix put in: an
@@ -135,6 +140,11 @@ class Reference:
     def names(self) -> tuple[str, ...]:
         return tuple(t.name for t in self.targets)
 
+    @property
+    def counted(self) -> tuple[str, ...]:
+        """The targets that count by default: all but the optional ones (solves' values)."""
+        return tuple(t.name for t in self.targets if not t.optional)
+
 
 def reference(model: Model, results: Results | None = None) -> Reference:
     """The targets of ``model``: its finds (derived now, with their derivations, unless
@@ -144,6 +154,7 @@ def reference(model: Model, results: Results | None = None) -> Reference:
     (:func:`dynsym.trace.eom.row_terms`)."""
     results = derive(model, explain=True) if results is None else results
     targets = [_find_target(f) for f in results.finds]
+    targets += _solve_targets(model, results.solutions, {t.name for t in targets})
     if results.eom is not None:
         rows = results.eom.rows()
         given = model.given_values          # as the finds are: constants' values put in
@@ -163,6 +174,32 @@ def reference(model: Model, results: Results | None = None) -> Reference:
                 dependent, constraints, given))
         model = _with_multipliers(model, results.eom.multipliers)
     return Reference(model, tuple(targets))
+
+
+def _solve_targets(model: Model, solutions, taken: set) -> list[Target]:
+    """A scalar target for each value of ``solutions`` (:class:`SolveResult`), named by
+    its unknown as printed, with ``_at_`` and its instant's name where that name is
+    ``taken``; optional; evaluated at the solve's instant with the values solved there
+    before it."""
+    targets: list[Target] = []
+    known: dict = {}                          # instant -> its values so far
+    for solution in solutions:
+        at = known.setdefault(solution.instant, dict(model.instant(solution.instant).values))
+        factors = solution.factors or (1,) * len(solution.values)
+        for (unknown, value), (_, _, unit), factor in zip(solution.values,
+                                                          solution.unit_values, factors):
+            name = text(unknown)
+            if name in taken:
+                name = f"{name}_at_{solution.instant}"
+            taken.add(name)
+            value = sp.piecewise_fold(sp.sympify(value))
+            targets.append(Target(
+                name, "piecewise" if isinstance(value, sp.Piecewise) else "scalar", (value,),
+                query=f"{solution.kind} {text(unknown)} at {solution.instant}",
+                at=tuple(at.items()), unit=unit, scale=factor, optional=True,
+                dimension=None if unit is None else dimension_of_unit(unit)))
+        at.update(solution.values)
+    return targets
 
 
 def _with_constraints(target: Target, dependent: tuple, constraints: tuple,

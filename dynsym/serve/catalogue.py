@@ -61,7 +61,7 @@ class Problem:
 
     @property
     def finds(self) -> tuple[Find, ...]:
-        counted = set(self.settings.counted(self.reference.names))
+        counted = set(self.settings.counted(self.reference.counted))
         return tuple(Find(t.name, query(t.query) if t.kind != "equation" else
                           rf"\text{{{t.query}}}", t.description, t.kind)
                      for t in self.reference.targets if t.name in counted)

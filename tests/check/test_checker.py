@@ -319,3 +319,48 @@ def test_an_unknown_name_in_a_latex_answer_is_marked_through_the_tomls_escapes()
     (diagnostic,) = info.value.diagnostics
     line = sheet.answers[0].source.line(2)
     assert line[diagnostic.span.column - 1:diagnostic.span.end_column - 1] == "\\\\phi_0"
+
+
+#: A plate hung by its corner from a turning shaft: the bearing moments a solve finds.
+PLATE = """
+constants m > 0, a > 0, b > 0, g, Omega, Mx, My, T
+coordinates phi
+frame N
+frame B = rotate(N, z, phi)
+point O
+point G = O + a/2*B.x - b/2*B.z
+body plate: frame B, center G, mass m, inertia m*b^2/12, m*(a^2 + b^2)/12, m*a^2/12
+gravity -g*N.z
+torque plate: Mx*B.x + My*B.y + T*B.z
+find J = inertia(plate, O, B)
+instant turning: phi' = Omega, phi'' = 0
+instant resting: phi' = 0, phi'' = 0
+solve Mx, My, T at turning: euler(O) = 0
+solve My at resting: dot(euler(O), B.y) = 0
+"""
+
+
+def _plate():
+    import dynsym
+    from dynsym.check.reference import reference
+    return reference(dynsym.parse(PLATE))
+
+
+def test_a_solves_values_are_targets_that_count_where_required():
+    """My = a m (b Omega^2 - 2 g)/4 at the turning instant (an answer may write phi' for
+    Omega there), My_at_resting the second solve's; they count only where required."""
+    ref = _plate()
+    assert ref.names == ("J", "Mx", "My", "T", "My_at_resting")
+    assert ref.counted == ("J",)
+    answers = {"My": "a*m*(b*phi'^2 - 2*g)/4", "My_at_resting": "-a*g*m/2", "T": "1"}
+    report = check(ref, parse_answers(_sheet(answers)), isolate=False)
+    verdicts = {v.name: v for v in report.results}
+    assert verdicts["My"].correct and verdicts["My_at_resting"].correct
+    assert not verdicts["T"].correct
+    assert report.unanswered == ("J",)
+    flipped = check(ref, parse_answers(_sheet({"My": "a*m*(2*g - b*Omega^2)/4"})),
+                    isolate=False)
+    assert "sign error" in flipped.results[0].feedback
+    required = check(ref, parse_answers(_sheet({"J": "0"})), Settings(required=("Mx",)),
+                     isolate=False)
+    assert required.unanswered == ("Mx",)

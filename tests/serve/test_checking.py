@@ -19,7 +19,8 @@ def test_a_submission_is_checked_as_an_answers_file(problems):
     assert verdicts["v"]["correct"] and not verdicts["a"]["correct"]
     assert "sign error" in verdicts["a"]["feedback"]
     assert verdicts["zz"]["feedback"] == ("unusable answer: answer zz:1:1: there is no result "
-                                          "named 'zz'; expected one of v, a, sdot, a_n")
+                                          "named 'zz'; expected one of v, a, sdot, a_n, "
+                                          "theta', theta''")
     assert checker.check(problem, RIGHT)["score"] == 1.0
 
 
