@@ -163,15 +163,50 @@ def _cost(expr) -> int:
 
 
 def _signs_and_numbers(expr):
-    """``expr`` with each sum that a product holds to a power other than 1 in textbook
-    form and each decimal multiplying a square root taken under it
-    (:func:`_decimal_into_root`), then ``expr`` itself (the first of equally short forms is
-    taken)."""
-    for form in (_one_function(expr), expr):
-        yield form.replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \
+    """``expr`` (first with each angle at one multiple, :func:`_single_angles`) with each
+    sum that a product holds to a power other than 1 in textbook form, each pair of sums ``(x - a)(x + a)`` joined (:func:`_squares_joined`) and each
+    decimal multiplying a square root taken under it (:func:`_decimal_into_root`), then
+    ``expr`` itself (the first of equally short forms is taken)."""
+    for form in (*_single_angles(expr), _definite(_one_function(expr)), expr):
+        yield form.replace(lambda e: isinstance(e, sp.Mul), _squares_joined) \
+            .replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \
             .replace(lambda e: isinstance(e, sp.Mul), _decimal_into_root) \
             .replace(_is_root_of_product, _roots_of_squares)
     yield expr
+
+
+def _multiples(expr) -> dict:
+    """``{sin(n*x): its expansion in sin(x) and cos(x)}`` (and cosines) for each angle
+    ``x`` whose sine or cosine ``expr`` holds at the multiple 1 and at others."""
+    functions = expr.atoms(sp.sin, sp.cos)
+    angles: dict = {}
+    for function in functions:
+        multiple, angle = function.args[0].as_coeff_Mul()
+        if multiple.is_Integer and multiple > 0:
+            angles.setdefault(angle, set()).add(int(multiple))
+    mixed = {angle for angle, multiples in angles.items() if 1 in multiples
+             and len(multiples) > 1}
+    return {f: sp.expand_trig(f) for f in functions
+            if f.args[0].as_coeff_Mul()[1] in mixed and f.args[0].as_coeff_Mul()[0] != 1}
+
+
+def _single_angles(expr) -> tuple:
+    """``(expr written with each angle at the multiple 1,)`` where it holds an angle at
+    several (:func:`_multiples`), its common factors out, each square of one function
+    written in the other where the expression holds that one (:func:`_one_function`); else
+    ``()``. A ladder's wall force printed ``m*(3*sin(2*theta) - 4*sin(theta)*cos(th0))``:
+    ``2*m*(3*cos(theta) - 2*cos(th0))*sin(theta)``.
+
+    Examples
+    --------
+    >>> x, c = sp.symbols("x c")
+    >>> _single_angles(3*sp.sin(2*x) - 4*c*sp.sin(x)), _single_angles(sp.sin(2*x))
+    ((2*(-2*c + 3*cos(x))*sin(x),), ())
+    """
+    rule = _multiples(expr)
+    if not rule:
+        return ()
+    return (_definite(_one_function(sp.factor_terms(sp.expand(expr.xreplace(rule))))),)
 
 
 def _squared_other(expr) -> dict:
@@ -215,10 +250,51 @@ def _one_function(expr):
                         lambda e: sp.expand(e.subs(rule)))
 
 
+def _turned(total) -> sp.Expr | None:
+    """A number and a number times ``sin(x)^2`` (or ``cos(x)^2``) of opposite signs,
+    ``total``, written in the other function where that makes the terms' signs the same
+    (:func:`_definite`); else ``None``.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> _turned(3*sp.sin(x)**2 - 4), _turned(1 - 2*sp.sin(x)**2), _turned(sp.sin(x)**2 + 1)
+    (-3*cos(x)**2 - 1, None, None)
+    """
+    if not isinstance(total, sp.Add) or len(total.args) != 2:
+        return None
+    number, term = sorted(total.args, key=lambda a: not a.is_Rational)
+    coeff, power = term.as_coeff_Mul()
+    if not (number.is_Rational and power.is_Pow and power.exp == 2
+            and isinstance(power.base, (sp.sin, sp.cos)) and (coeff > 0) != (number > 0)
+            and (coeff + number > 0) == (coeff < 0) and coeff + number != 0):
+        return None
+    other = (sp.cos if isinstance(power.base, sp.sin) else sp.sin)(power.base.args[0])
+    return -coeff * other**2 + coeff + number
+
+
+def _definite(expr):
+    """``expr`` with each sum :func:`_turned` writes with terms of one sign so written: a
+    rod's ``3 sin(a)^2 - 4`` is ``-3 cos(a)^2 - 1``, ``-(1 + 3 cos(a)^2)`` as the sign is
+    taken out, the rod's other results' denominator.
+
+    Examples
+    --------
+    >>> a, m = sp.symbols("a m")
+    >>> _definite(m/(3*sp.sin(a)**2 - 4))
+    m/(-3*cos(a)**2 - 1)
+    """
+    return expr.replace(lambda e: _turned(e) is not None, _turned)
+
+
 def _final_cost(expr) -> int:
-    """:func:`_cost`, and one more for each angle written both ways (:func:`_squared_other`):
-    ``3 sin(a)^2 - 4`` next to ``cos(a)`` reads longer than ``-(3 cos(a)^2 + 1)``."""
-    return _cost(expr) + len(_squared_other(expr))
+    """:func:`_cost`, and one more for each angle written both ways (:func:`_squared_other`),
+    for each function of an angle's multiple next to the angle's (:func:`_multiples`) and
+    for each sum whose signs one function's square in the other would make the same
+    (:func:`_turned`): ``3 sin(a)^2 - 4`` next to ``cos(a)`` reads longer than ``-(3
+    cos(a)^2 + 1)``, and so it does alone."""
+    return _cost(expr) + len(_squared_other(expr)) + len(_multiples(expr)) + sum(
+        1 for e in sp.preorder_traversal(expr) if _turned(e) is not None)
 
 
 def _is_root_of_product(expr) -> bool:
@@ -268,6 +344,30 @@ def _decimal_into_root(product: sp.Mul) -> sp.Expr:
                    for n in numbers):
                 return sp.sign(number) * rest.xreplace({factor: inside ** exp})
             break
+    return product
+
+
+def _squares_joined(product: sp.Mul) -> sp.Expr:
+    """``product`` with each pair of its factors ``x - a`` and ``x + a`` (sums of two
+    terms, to the power 1) as one, ``x^2 - a^2``: a collision's energy ``(e - 1)(e + 1)`` is
+    ``e^2 - 1``, the form a textbook's ``1 - e^2`` is signed from
+    (:mod:`dynsym.output.signs`).
+
+    Examples
+    --------
+    >>> e, m, u = sp.symbols("e m u")
+    >>> _squares_joined(m*(e - 1)*(e + 1)*(u - 1)), _squares_joined(m*(e - 1)*(u + 1))
+    (m*(e**2 - 1)*(u - 1), m*(e - 1)*(u + 1))
+    """
+    pairs = [f for f in product.args if isinstance(f, sp.Add) and len(f.args) == 2]
+    for first in pairs:
+        for second in pairs:
+            if first is not second and not isinstance(first + second, sp.Add) \
+                    and not isinstance(first - second, sp.Add):
+                rest = list(product.args)
+                rest.remove(first)
+                rest.remove(second)
+                return _squares_joined(sp.Mul(*rest, sp.expand(first * second)))
     return product
 
 

@@ -32,6 +32,7 @@ from abc import ABC, abstractmethod
 import sympy as sp
 
 from ..expr.simplify import tidy
+from ..model.symbols import derivative
 from .derivation import heading, step_rows
 from .latex import escape_text, vector
 from .printing import latex, text
@@ -65,6 +66,21 @@ class Writer(ABC):
 
     @abstractmethod
     def math(self, rows: list[str]) -> str: ...
+
+    @abstractmethod
+    def words(self, words: str) -> str:
+        """Plain words for a paragraph, escaped."""
+
+    def prose(self, words: str, names: dict[str, str]) -> str:
+        """A paragraph whose whole words among ``names`` (a coordinate's or a speed's
+        name and its rates as the text writes them, ``theta'``) are set as inline math in
+        their LaTeX (``$\\dot{\\theta}$``), the rest as :meth:`words`."""
+        if not names:
+            return self.paragraph(words)
+        pattern = "|".join(map(re.escape, sorted(names, key=len, reverse=True)))
+        pieces = re.split(rf"(?<![\w'])({pattern})(?![\w'])", words)
+        return "".join(f"${names[piece]}$" if i % 2 else self.words(piece)
+                       for i, piece in enumerate(pieces)) + "\n"
 
 
 def breakable(words: str) -> str:
@@ -111,6 +127,9 @@ class LatexWriter(Writer):
 
     def paragraph(self, words: str) -> str:
         return breakable(words) + "\n"
+
+    def words(self, words: str) -> str:
+        return breakable(words)
 
     def listing(self, code: str) -> str:
         # not verbatim: a line could end it; each character escaped, spaces kept
@@ -173,6 +192,9 @@ class MarkdownWriter(Writer):
     def paragraph(self, words: str) -> str:
         return escape_markdown(words) + "\n"
 
+    def words(self, words: str) -> str:
+        return escape_markdown(words)
+
     def listing(self, code: str) -> str:
         # a fence longer than any run of backticks in the code, which so cannot close it
         fence = "`" * max(3, 1 + max(map(len, re.findall("`+", code)), default=0))
@@ -214,12 +236,40 @@ def _mass_rows(model) -> list[str]:
     return rows
 
 
-def _steps_parts(writer: Writer, steps, frame: str | None = None) -> list[str]:
-    """Each step under its principle: a derivation's (in ``frame``'s basis) or a
-    closed-form answer's (scalar steps)."""
+#: One-letter names that are words too: never set as math in the prose.
+_WORDS = frozenset("aAI")
+
+
+def math_names(model) -> dict[str, str]:
+    """``{plain name: LaTeX}`` of the coordinates and speeds of ``model`` and their first
+    and second rates, as the prose of a document names them (``theta'``:
+    ``\\dot{\\theta}``); a one-letter name that is also a word (``a``) left out.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> names = math_names(dynsym.parse("coordinates theta, a"))
+    >>> sorted(names), print(names["theta'"])
+    \\dot{\\theta}
+    (['theta', "theta'", "theta''"], None)
+    """
+    names = {}
+    for variable in (*model.coordinates, *model.speeds):
+        if variable.name in _WORDS:
+            continue
+        for order in range(3):
+            value = derivative(variable.function, order) if order else variable.function
+            names[text(value)] = latex(value)
+    return names
+
+
+def _steps_parts(writer: Writer, steps, frame: str | None = None,
+                 names: dict | None = None) -> list[str]:
+    """Each step under its principle (``names`` set as math there, :meth:`Writer.prose`):
+    a derivation's (in ``frame``'s basis) or a closed-form answer's (scalar steps)."""
     parts = []
     for step in steps:
-        parts += [writer.paragraph(_capital(_words(step)) + ":"),
+        parts += [writer.prose(_capital(_words(step)) + ":", names or {}),
                   writer.math(step_rows(step, frame))]
     return parts
 
@@ -233,20 +283,20 @@ def _words(step) -> str:
     return heading(step)
 
 
-def _result_parts(writer: Writer, item) -> list[str]:
+def _result_parts(writer: Writer, item, names: dict) -> list[str]:
     if not hasattr(item, "components"):
         heading = ("Just after the impact" if item.kind == "impact" else "Solved at")
         return ([writer.subsection(f"{heading} {item.instant}")]
-                + _steps_parts(writer, item.steps)
+                + _steps_parts(writer, item.steps, names=names)
                 + [writer.math(solve_rows(item))])
     title = f"[{item.index}] " + (f"{item.name} = " if item.name else "") + item.query
     if item.is_vector:
         title += f" in {item.frame}"
     parts = [writer.subsection(title)]
     if item.derivation is not None and item.derivation.steps:
-        parts += _steps_parts(writer, item.derivation.steps, item.derivation.frame)
+        parts += _steps_parts(writer, item.derivation.steps, item.derivation.frame, names)
         parts.append(writer.paragraph("Result:"))
-    parts += _steps_parts(writer, item.steps)
+    parts += _steps_parts(writer, item.steps, names=names)
     parts.append(writer.math(find_rows(item.shown())))
     return parts
 
@@ -265,7 +315,7 @@ def document(model, results, source: str = "", fmt: str = "latex") -> str:
     fmt : str
         A key of :data:`WRITERS`.
     """
-    writer = WRITERS[fmt]()
+    writer, names = WRITERS[fmt](), math_names(model)
     title, paragraphs = statement(source)
     parts = [writer.begin(title)]
     parts += [writer.paragraph(p) for p in paragraphs]
@@ -281,16 +331,16 @@ def document(model, results, source: str = "", fmt: str = "latex") -> str:
     if results.items:
         parts.append(writer.section("Results"))
         for item in results.items:
-            parts += _result_parts(writer, item)
+            parts += _result_parts(writer, item, names)
     if results.eom is not None:
         eom = results.eom
         unknowns = (f"the speeds {', '.join(text(u) for u in eom.speeds)}" if eom.speeds
                     else f"the coordinates {', '.join(str(q.func) for q in eom.coordinates)}")
         parts.append(writer.section("Equations of motion"))
         if results.eom_derivation is not None:
-            parts += _steps_parts(writer, results.eom_derivation.steps)
-        parts += [writer.paragraph(_capital(METHOD_NAMES.get(eom.method, eom.method))
-                                   + f", in {unknowns}:"),
+            parts += _steps_parts(writer, results.eom_derivation.steps, names=names)
+        parts += [writer.prose(_capital(METHOD_NAMES.get(eom.method, eom.method))
+                               + f", in {unknowns}:", names),
                   writer.math(eom_rows(results.eom))]
     parts.append(writer.end())
     return "\n".join(parts)

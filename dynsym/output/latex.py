@@ -180,11 +180,12 @@ def equation_rows(left: list[str], right: list[str], label_width: float = LABEL_
 
 
 def _component(comp, base: str, width: float) -> tuple[str, list[str]]:
-    """A component on its unit vector; a long sum (or a long product, expanded) in
-    brackets is broken inside them."""
+    """A component on its unit vector; a sum in brackets as the text prints it (its
+    first term's minus inside them: ``(-b + r)``, not ``-(b - r)``), broken inside them
+    where long (a long product too, expanded)."""
     if comp in (1, -1):
         return ("+" if comp == 1 else "-"), [base]
-    sign, magnitude = _signed(comp)
+    sign, magnitude = _signed(comp) if not isinstance(comp, sp.Add) else ("+", comp)
     inner = sum_lines(magnitude, width)
     if not isinstance(magnitude, sp.Add) and inner == [latex(magnitude)]:
         return sign, [rf"{inner[0]}\,{base}"]

@@ -312,18 +312,34 @@ def joined_roots(product: sp.Mul) -> sp.Expr | None:
     return sp.Mul(*rest, JoinedRoot(sp.Mul(*(r.base ** sp.sign(r.exp) for r in roots))))
 
 
-class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrinter):
+class Products:
+    """A printer mixin: a product with its square roots joined (:func:`joined_roots`:
+    ``sqrt(g/(l*cos(th0)))``, not three roots), its denominators' positive terms first
+    (:meth:`TermOrder._print_over`), printed by the printer's ``_print_product``, which
+    leaves what it does not write itself to :meth:`_plain_Mul` (the printers' own
+    ``_print_Mul`` after this mixin's: a ``super()._print_Mul`` in the printer would come
+    back here)."""
+
+    def _print_Mul(self, expr):
+        joined = joined_roots(expr)
+        if joined is not None:
+            return self._print(joined)
+        return self._print_over(expr, self._print_product)
+
+    def _plain_Mul(self, expr):
+        return super()._print_Mul(expr)
+
+    def _print_JoinedRoot(self, expr):
+        return self._print(sp.Pow(expr.args[0], sp.S.Half, evaluate=False))
+
+
+class TextPrinter(Products, DecimalConvention, ImaginaryJ, Remembered, TermOrder,
+                  StrPrinter):
     """``str`` with coordinates as names, rates with primes, ``^`` for powers and the
     imaginary unit ``1j`` (:class:`ImaginaryJ`)."""
 
     def _print_Rational(self, expr):
         return self._decimal(expr) or super()._print_Rational(expr)
-
-    def _print_Mul(self, expr):
-        joined = joined_roots(expr)
-        if joined is not None:               # sqrt(g/(l*cos(th0))), not three roots
-            return self._print(joined)
-        return self._print_over(expr, self._print_product)
 
     def _print_product(self, expr):
         coeff, rest = expr.as_coeff_Mul()
@@ -336,7 +352,7 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         if decimal is not None and rest is sp.I:            # 0.3j, not 0.3*1j
             return decimal + "j"
         if decimal is None or rest == 1:
-            return super()._print_Mul(expr)
+            return self._plain_Mul(expr)
         below = _reciprocal(rest)
         if below is not None:            # 9.81/l, not 9.81*1/l
             return f"{decimal}/{self.parenthesize(below, PRECEDENCE['Mul'])}"
@@ -346,9 +362,6 @@ class TextPrinter(DecimalConvention, ImaginaryJ, Remembered, TermOrder, StrPrint
         if is_time_function(expr):
             return str(expr.func)
         return super()._print_Function(expr)
-
-    def _print_JoinedRoot(self, expr):
-        return self._print(sp.Pow(expr.args[0], sp.S.Half, evaluate=False))
 
     def _print_Derivative(self, expr):
         if is_time_function(expr.expr):
@@ -419,7 +432,7 @@ def latex_word(word: str) -> str:
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 
-class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
+class DotLatexPrinter(Products, DecimalConvention, Remembered, TermOrder, LatexPrinter):
     """LaTeX with dot notation for time derivatives of coordinates; the imaginary unit
     upright, ``\\mathrm{i}`` (an italic ``i`` is a name), which reads back as ``I``."""
 
@@ -431,17 +444,11 @@ class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
             return super()._print_Rational(expr)
         return decimal if not decimal.startswith("-") else "- " + decimal[1:]
 
-    def _print_Mul(self, expr):
-        joined = joined_roots(expr)
-        if joined is not None:
-            return self._print(joined)
-        return self._print_over(expr, self._print_product)
-
     def _print_product(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = self._decimal(coeff) if coeff.is_Rational else None
         if decimal is None or rest == 1:
-            return super()._print_Mul(expr)
+            return self._plain_Mul(expr)
         sign = "- " if decimal.startswith("-") else ""
         below = _reciprocal(rest)
         if below is not None:            # \frac{9.81}{l}, not 9.81 \frac{1}{l}
@@ -483,9 +490,6 @@ class DotLatexPrinter(DecimalConvention, Remembered, TermOrder, LatexPrinter):
                 return f"{_DOTS[order]}{{{name}}}"
             return f"{name}^{{({order})}}"
         return super()._print_Derivative(expr)
-
-    def _print_JoinedRoot(self, expr):
-        return self._print(sp.Pow(expr.args[0], sp.S.Half, evaluate=False))
 
     def _print_Pow(self, expr):
         if isinstance(expr.base, sp.Derivative) and is_time_function(expr.base.expr) \

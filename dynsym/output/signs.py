@@ -15,10 +15,19 @@ stays the same:
   negative already, or another of its sums is negated too): ``M*(-34*X^2 - 41*Y^2 +
   75*Z^2)/2500`` stays, ``-(-a + l*alpha'^2)*cos(alpha)`` is ``(a - l*alpha'^2)*cos(alpha)``.
 
+A sum whose terms are all negative is negated always: ``(-b - 32)*cos(beta)`` is
+``-(b + 32)*cos(beta)``; unless it holds a root, the quadratic formula's ``(-3*c -
+sqrt(D))/(2*m)``, which reads next to its ``(-3*c + sqrt(D))/(2*m)``.
+
 In the results of finds (``differences`` false), a negative product's minus also goes into
-a denominator that is not led by a minus, with at least as many negative terms as positive
-ones (no minus sign more, one less; the printers put a denominator's positive term first):
-``-cos(beta)/(sin(beta)^2*cos(q)^2 - 1)`` is ``cos(beta)/(1 - sin(beta)^2*cos(q)^2)``.
+a difference of two terms that it multiplies, where the difference turned round is not led
+by a minus either (``-(26 - 16*b)*sin(beta)`` is ``(16*b - 26)*sin(beta)``; ``-(R -
+r)`` stays), or else into a denominator that is not led by a minus, with at least as many
+negative terms as positive ones (no minus sign more, one less; the printers put a
+denominator's positive term first): ``-cos(beta)/(sin(beta)^2*cos(q)^2 - 1)`` is
+``cos(beta)/(1 - sin(beta)^2*cos(q)^2)``. A number less a square reads as the positive
+quantity it mostly is, the minus outside (a collision's ``-(1 - e^2)``, never ``(e^2 -
+1)``): it is not turned round, and a square less a number is, whatever the product's sign.
 
 A sum of numbers alone (``-67 + 18*sqrt(15)``, a positive number) and a sum under a root
 are left as they are (the printers put a root's first positive term first), and so is a
@@ -57,22 +66,50 @@ def _negatives(total: sp.Add) -> tuple[int, int]:
 
 
 def _candidate(factor, order: SignOrder) -> str | None:
-    """``"even"``, ``"difference"`` or ``"more"`` for a factor ``sum^n`` (``n`` an
-    integer) whose sum, led by a minus, may be negated, ``"trailing"`` for a denominator
-    not led by a minus (``sum`` to an odd negative power); ``None`` for other
-    factors (the cheap tests first: a large equation holds many sums of masses)."""
+    """What may become of a factor ``sum^n`` (``n`` an integer): ``"even"``,
+    ``"difference"``, ``"more"``, ``"negative"`` (all its terms are) or ``"square"`` (a
+    square less a number) for a sum led by a minus that may be negated; ``"swap"`` for a
+    difference of two terms not led by a minus that may be turned round, ``"trailing"``
+    for a denominator not led by a minus; ``None`` for other factors (the cheap tests
+    first: a large equation holds many sums of masses)."""
     base, exponent = factor.as_base_exp()
     if not (isinstance(base, sp.Add) and exponent.is_Integer):
         return None
     negative, positive = _negatives(base)
     even = exponent % 2 == 0
-    if negative == 0 or not even and negative < positive or base.is_number:
+    if negative == 0 or base.is_number:
         return None
+    if positive == 0 and not even and not any(
+            p.exp.is_Rational and not p.exp.is_Integer for p in base.atoms(sp.Pow)):
+        return "negative"
+    if not even and negative < positive:
+        return None
+    reading = _reading(base)
+    if not even and reading == "square":
+        return "square"
     if not _led_by_minus(base, order):
+        if even or reading == "number":
+            return None
+        if exponent > 0 and negative == positive == 1 and not _led_by_minus(-base, order):
+            return "swap"
         return "trailing" if exponent < 0 and positive > 0 else None
     if even:
         return "even"
     return "difference" if negative == positive == 1 and _of_constants(base) else "more"
+
+
+def _reading(total: sp.Add) -> str | None:
+    """``"number"`` for a positive number less a square (``1 - e^2``, ``4 - 3*k^2*u^2``),
+    ``"square"`` for a square less a positive number (``e^2 - 1``), else ``None``."""
+    if len(total.args) != 2:
+        return None
+    number, term = sorted(total.args, key=lambda a: not a.is_Rational)
+    coeff, rest = term.as_coeff_Mul()
+    if not number.is_Rational or term.is_number or (number > 0) == (coeff > 0) \
+            or not all(p.as_base_exp()[1].is_Integer and p.as_base_exp()[1] % 2 == 0
+                       for p in sp.Mul.make_args(rest)):
+        return None
+    return "number" if number > 0 else "square"
 
 
 def _of_constants(total: sp.Add) -> bool:
@@ -89,25 +126,29 @@ def _negated(factor):
 
 def _product(product: sp.Mul, order: SignOrder, differences: bool):
     """``product`` with the sums :func:`_candidate` names negated as the rules say (a
-    difference as a longer sum unless ``differences``)."""
+    difference as a longer sum, a square less a number and a difference turned round not
+    at all, unless ``differences`` is false)."""
     kinds = [_candidate(f, order) for f in product.args]
-    if not differences:
+    if differences:
+        kinds = [None if k in ("square", "swap") else k for k in kinds]
+    else:
         kinds = ["more" if k == "difference" else k for k in kinds]
-    if not any(k and k != "trailing" for k in kinds) and \
+    if not any(k and k not in ("trailing", "swap") for k in kinds) and \
             (differences or not product.could_extract_minus_sign()):
         return product
-    negated = [i for i, k in enumerate(kinds) if k in ("even", "difference")]
+    negated = [i for i, k in enumerate(kinds) if k in ("even", "difference", "negative",
+                                                       "square")]
     more = [i for i, k in enumerate(kinds) if k == "more"]
-    flips = sum(1 for i in negated if kinds[i] == "difference")
+    flips = sum(1 for i in negated if kinds[i] != "even")
     if product.could_extract_minus_sign() != (flips % 2 == 1):
         negated += more                      # the product is negative: a minus goes
     else:
         negated += more[:len(more) // 2 * 2]    # in pairs, adding none
     flips = sum(1 for i in negated if kinds[i] != "even")
-    trailing = [i for i, k in enumerate(kinds) if k == "trailing"]
-    if not differences and trailing and \
+    absorbing = [i for k in ("swap", "trailing") for i, kind in enumerate(kinds) if kind == k]
+    if not differences and absorbing and \
             product.could_extract_minus_sign() != (flips % 2 == 1):
-        negated.append(trailing[0])         # still negative: the minus goes into a sum
+        negated.append(absorbing[0])         # still negative: the minus goes into a sum
         flips += 1
     if not negated:
         return product
@@ -145,9 +186,9 @@ def textbook_signs(expr, order: SignOrder | None = None, differences: bool = Tru
         args = tuple(visit(a) for a in e.args)
         if args != e.args:
             e = e.func(*args)
-        if isinstance(e, sp.Pow) and isinstance(e.base, sp.Add) and \
-                _candidate(e, order) == "even":
-            return _negated(e)
+        kind = _candidate(e, order) if isinstance(e, sp.Pow) else None
+        if kind in ("even", "negative"):
+            return _negated(e) if kind == "even" else -_negated(e)
         return _product(e, order, differences) if isinstance(e, sp.Mul) else e
 
     return visit(sp.sympify(expr))

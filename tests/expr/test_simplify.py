@@ -6,6 +6,7 @@ import sympy as sp
 
 from dynsym.expr import simplify
 from dynsym.model.symbols import coordinate, derivative, freeze
+from dynsym.output.printing import text
 
 
 def test_a_perfect_square_is_factored_as_in_the_textbook():
@@ -118,3 +119,28 @@ def test_is_zero_decides_in_double_precision_and_leaves_doubt_to_evalf():
     assert not simplify.is_zero(identity + sp.Rational(1, 1000)*x)
     assert simplify.is_zero(identity + sp.Float(1e-10)*x)
     assert not simplify.is_zero(identity + sp.Float(1e-8)*x)
+
+
+def test_a_square_of_one_function_is_written_in_the_other_where_the_signs_agree():
+    """The rod striking the ground's energy change printed m*v^2*(1 - e^2)/(2*(3*sin(a)^2
+    - 4)), no cosine of a next to it: 3 sin^2 - 4 is -(3 cos^2 + 1), its impulse's
+    denominator, of one sign; 2 - 3 sin^2 (both ways of mixed signs) stays."""
+    a, v, e, m = sp.symbols("a v e m")
+    value = m*v**2*(1 - e**2)/(2*(3*sp.sin(a)**2 - 4))
+    tidied = simplify.tidy(value)
+    assert text(tidied) == "-m*v^2*(1 - e^2)/(2*(3*cos(a)^2 + 1))"
+    rng = random.Random(4)
+    for _ in range(5):
+        point = {s: rng.uniform(-2, 2) for s in (a, v, e, m)}
+        assert abs(float((tidied - value).subs(point))) < 1e-12
+    assert text(simplify.tidy(m/(2 - 3*sp.sin(a)**2))) == "m/(2 - 3*sin(a)^2)"
+
+
+def test_a_difference_of_squares_is_joined():
+    """Two carts' energy lost printed -m1*m2*(e - 1)*(e + 1)*(u1 - u2)^2/(2*(m1 + m2)),
+    sympy's factored form: (e - 1)(e + 1) is e^2 - 1 (the signs make it 1 - e^2)."""
+    e, m1, m2, u1, u2 = sp.symbols("e m1 m2 u1 u2")
+    value = sp.expand(m1*m2*(1 - e**2)*(u1 - u2)**2)/(2*(m1 + m2))
+    tidied = simplify.tidy(value)
+    assert text(tidied) == "-m1*m2*(e^2 - 1)*(u1 - u2)^2/(2*(m1 + m2))"
+    assert sp.expand(tidied - value) == 0

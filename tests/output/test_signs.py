@@ -12,7 +12,7 @@ import dynsym
 from dynsym.output.printing import text
 from dynsym.output.signs import textbook_signs
 
-R, r, m, g, M, a, l, u, q, X, Y, Z = sp.symbols("R r m g M a l u q X Y Z")
+R, r, m, g, M, a, l, u, q, X, Y, Z, b, e = sp.symbols("R r m g M a l u q X Y Z b e")
 
 
 @pytest.mark.parametrize("expr, expected", [
@@ -28,30 +28,55 @@ R, r, m, g, M, a, l, u, q, X, Y, Z = sp.symbols("R r m g M a l u q X Y Z")
     (sp.sqrt(2) * (18 * sp.sqrt(15) - 67), "sqrt(2)*(-67 + 18*sqrt(15))"),  # a number
     (sp.sqrt(r - R) * m, "m*sqrt(r - R)"),      # under a root: not negated, reordered
     (2 * (r - R), "-2*R + 2*r"),                                   # sympy distributes
+    ((-b - 32) * sp.cos(q), "-(b + 32)*cos(q)"),                   # all negative: always
+    (-(b + 32) / (-u - 2), "(b + 32)/(u + 2)"),
+    (1 / (-u - 2), "-1/(u + 2)"),
+    ((-u - sp.sqrt(a)) / m, "(-sqrt(a) - u)/m"),                   # the quadratic formula
+    (m * (e**2 - 1), "m*(e^2 - 1)"),                   # turned round in finds only
 ])
 def test_sums_are_signed_as_a_textbook_writes_them(expr, expected):
     assert text(textbook_signs(expr)) == expected
 
 
+@pytest.mark.parametrize("expr, expected", [
+    (-(26 - 16 * b) * sp.sin(q), "(16*b - 26)*sin(q)"),    # the coriolis disc's
+    (-m * (R - r) * sp.sin(q), "-m*(R - r)*sin(q)"),        # turned round, led by a minus
+    (m * u**2 * (e**2 - 1) / (m + M), "-m*u^2*(1 - e^2)/(M + m)"),    # a collision's
+    (-m * u**2 * (1 - e**2) / (m + M), "-m*u^2*(1 - e^2)/(M + m)"),   # energy lost
+    (m * (e**2 - 1) / (1 - 3 * u**2), "-m*(1 - e^2)/(1 - 3*u^2)"),
+    (-u / (q**2 * l - 1), "u/(1 - l*q^2)"),                 # into a denominator
+    (-u * (26 - 16 * b) / (q**2 * l - 1), "u*(16*b - 26)/(l*q^2 - 1)"),   # a numerator's
+    (-u * (a - b) / (q**2 * l - 1), "u*(a - b)/(1 - l*q^2)"),    # first, unless led by -
+])
+def test_the_results_of_finds_take_a_minus_into_a_difference(expr, expected):
+    """``differences`` false: a negative product's minus goes into a difference turned
+    round, never into a number less a square (``1 - e^2``), which a square less a number
+    becomes."""
+    assert text(textbook_signs(expr, differences=False)) == expected
+
+
 def _random_products(count: int, seed: int = 7):
     rng = random.Random(seed)
-    atoms = [R, r, m, g, a, l, u, sp.sin(q), sp.cos(q), sp.Integer(3), sp.Rational(1, 2)]
+    atoms = [R, r, m, g, a, l, u, e**2, sp.sin(q), sp.cos(q), sp.Integer(3), sp.Rational(1, 2)]
     for _ in range(count):
         sums = [sp.Add(*(rng.choice((-1, 1, 2)) * rng.choice(atoms)
                          for _ in range(rng.randint(2, 4)))) for _ in range(rng.randint(1, 3))]
         powers = [s ** rng.choice((1, 1, 2, 3, -1, -2)) for s in sums]
-        yield rng.choice((1, -1, -3)) * rng.choice(atoms) * sp.Mul(*powers) \
+        expr = rng.choice((1, -1, -3)) * rng.choice(atoms) * sp.Mul(*powers) \
             + rng.choice((0, u, -l * sp.Mul(*powers[:1])))
+        if not expr.has(sp.zoo, sp.nan):               # (a sum that cancelled)
+            yield expr
 
 
 def test_the_value_is_unchanged():
     """At random points, coordinates and constants of either sign."""
     rng = random.Random(3)
     for expr in _random_products(80):
-        signed = textbook_signs(expr)
-        for _ in range(2):
-            point = {s: rng.choice((-1, 1)) * rng.uniform(0.3, 2) for s in expr.free_symbols}
-            assert complex(signed.subs(point)) == pytest.approx(complex(expr.subs(point)))
+        for signed in (textbook_signs(expr), textbook_signs(expr, differences=False)):
+            for _ in range(2):
+                point = {s: rng.choice((-1, 1)) * rng.uniform(0.3, 2)
+                         for s in expr.free_symbols}
+                assert complex(signed.subs(point)) == pytest.approx(complex(expr.subs(point)))
 
 
 def test_a_disc_rolling_inside_a_cylinder_prints_as_a_textbook(tmp_path):
