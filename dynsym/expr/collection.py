@@ -73,9 +73,9 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
     for index, expr in enumerate(exprs):
         if expr not in done:
             cleared = _denominators(expr, varying, fourier, done)
-            done[expr] = (_no_longer(_collected(_radicands(cleared, varying, fourier, done),
-                                                varying, fourier), cleared, fourier)
-                          if within_budget(expr, counted) else None)
+            done[expr] = (unit_circle(_no_longer(_collected(
+                _radicands(cleared, varying, fourier, done), varying, fourier), cleared,
+                fourier), fourier) if within_budget(expr, counted) else None)
         if done[expr] is None:
             entries.append(expr)
             kept.append(index)
@@ -85,6 +85,47 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
 
 
 _TRIG = (se.sin, se.cos, se.tan, se.cot, se.sec, se.csc)
+
+
+def unit_circle(expr, fourier: Fourier | None = None):
+    """``expr`` with ``sin(a)^2 + cos(a)^2 = 1`` used for each number ``a`` whose sine's
+    and cosine's squares it holds (a URDF's fixed rotation, ``-c*sin(1/5)^2 -
+    c*cos(1/5)^2`` is ``-c``): in each sum holding them, one square written in the other
+    (expanded there) where that is shorter, the inner sums first. The collection takes
+    such sines and cosines for constants, so their squares are left to this last pass.
+
+    Examples
+    --------
+    >>> c, x = se.symbols("c x")
+    >>> a = se.Rational(1, 5)
+    >>> unit_circle(x*(-c*se.sin(a)**2 - c*se.cos(a)**2 + se.sin(a)) + se.cos(a)**2)
+    x*(-c + sin(1/5)) + cos(1/5)**2
+    """
+    angles = {f.args[0] for f in expr.atoms(se.sin, se.cos) if not f.args[0].free_symbols}
+    rules = [(se.cos(a)**2, 1 - se.sin(a)**2) for a in angles] + \
+        [(se.sin(a)**2, 1 - se.cos(a)**2) for a in angles]
+    rules = [(square, other) for square, other in rules if expr.has(square)]
+    if not rules:
+        return expr
+    fourier = fourier or Fourier()
+    done: dict = {}
+
+    def visit(node):
+        if not node.args:
+            return node
+        found = done.get(node)
+        if found is None:
+            found = node.func(*(visit(a) for a in node.args))
+            if found.is_Add:
+                for square, other in rules:
+                    if found.has(square):
+                        written = se.expand(found.subs({square: other}))
+                        if fourier.size(written) < fourier.size(found):
+                            found = written
+            done[node] = found
+        return found
+
+    return visit(expr)
 
 
 def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:

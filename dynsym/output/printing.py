@@ -25,6 +25,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.core.exprtools import decompose_power
 from sympy.core.sorting import default_sort_key
+from sympy.functions.elementary.trigonometric import TrigonometricFunction
 from sympy.printing.conventions import split_super_sub
 from sympy.printing.latex import LatexPrinter, greek_letters_set, other_symbols, \
     tex_greek_dictionary
@@ -198,8 +199,11 @@ class DecimalConvention:
     next to ``sin(0.1)``, not ``sin(1/2)``; a URDF's decimals come in as rationals); an
     expression that is a number holding a function of a decimal prints as one number
     (:func:`~dynsym.expr.decimals.numeric_value`; ``9.81*cos(0.513948941644)`` at a decimal
-    coordinate). Elsewhere fractions stay (``2*m*r^2/5``, ``asin(2/5)``). The JSON
-    (:class:`SympyText`) keeps every exact form."""
+    coordinate). A sine's or cosine's (or tangent's) number is an angle in radians and
+    prints as a decimal wherever it is one (``cos(0.2)``, a URDF's fixed rotation, also
+    in equations with no other decimal; ``sin(1/3)`` stays). Elsewhere fractions stay
+    (``2*m*r^2/5``, ``asin(2/5)``). The JSON (:class:`SympyText`) keeps every exact
+    form."""
 
     _ties = False           # the expression being printed holds a decimal
     _argument = False       # printing a function's numeric arguments
@@ -221,7 +225,8 @@ class DecimalConvention:
         return terminating_decimal(number, ties=self._ties)
 
     def _print_Function(self, expr, *args, **kwargs):
-        if not (self._ties and all(a.is_Rational for a in expr.args)):
+        if not ((self._ties or isinstance(expr, TrigonometricFunction))
+                and all(a.is_Rational for a in expr.args)):
             return super()._print_Function(expr, *args, **kwargs)
         self._argument = True
         try:

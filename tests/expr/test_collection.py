@@ -215,3 +215,20 @@ def test_a_coefficient_that_is_a_square_stays_factored():
     assert "R**2" not in str(entry) and "(-R + r)**2" in str(entry)
     kept = collection.collected(m * (R**2 + r**2 + g) * u, {q, u})
     assert kept == m * (R**2 + r**2 + g) * u
+
+
+def test_the_squares_of_a_numbers_sine_and_cosine_add_up_to_one():
+    """A URDF's fixed rotation by 1/5 rad left -c*sin(1/5)^2 - c*cos(1/5)^2 in its
+    equations (the collection takes sin(1/5) for a constant): the last pass writes one
+    square in the other where shorter, the value the same."""
+    c, x, q = se.symbols("c x q")
+    a = se.Rational(1, 5)
+    expr = x * (-c * se.sin(a)**2 - c * se.cos(a)**2 + se.sin(a)) * se.cos(q) \
+        + c * se.cos(a)**2 * se.sin(q)
+    written = collection.unit_circle(expr)
+    assert written == x * (-c + se.sin(a)) * se.cos(q) + c * se.cos(a)**2 * se.sin(q)
+    rng = random.Random(5)
+    for _ in range(3):
+        point = {s: rng.uniform(-2, 2) for s in (c, x, q)}
+        assert abs(float((written - expr).subs(point))) < 1e-12
+    assert "sin(1/5)**2" not in str(collection.collected(expr, {q}))      # the last pass

@@ -216,7 +216,9 @@ def test_an_expression_holding_a_decimal_prints_its_other_numbers_alike():
     """A URDF's rpy and axis decimals come in as rationals: its closed form printed
     sin(1/2) next to sin(0.1) and 3/5 next to 0.48. In an expression that holds a decimal,
     a function's argument and a fraction as long as its decimal print as decimals; without
-    one, fractions stay (2*m*r^2/5, sin(1/2)); halves as coefficients stay fractions."""
+    one, fractions stay (2*m*r^2/5), but not a sine's or cosine's: an angle in radians
+    (a URDF's equations printed cos(1/5) with no other decimal; sin(1/3) stays); halves as
+    coefficients stay fractions."""
     q, m = coordinate("q"), sp.Symbol("m")
     r = sp.Rational
     expr = sp.sin(r(1, 2)) * sp.cos(q) + sp.sin(r(1, 10)) + r(3, 5) * sp.sin(q) \
@@ -227,7 +229,8 @@ def test_an_expression_holding_a_decimal_prints_its_other_numbers_alike():
     assert r"\sin{\left(0.5 \right)}" in latex(expr)
     back = sp.sympify(shown.replace("^", "**"), locals={"q": sp.Symbol("q"), "m": m})
     assert abs(float((back - expr.subs(q, sp.Symbol("q"))).subs({"q": -0.7, m: 1.3}))) < 1e-12
-    assert text(2 * m * sp.Symbol("r")**2 / 5 + sp.sin(r(1, 2))) == "2*m*r^2/5 + sin(1/2)"
+    assert text(2 * m * sp.Symbol("r")**2 / 5 + sp.sin(r(1, 2))) == "2*m*r^2/5 + sin(0.5)"
+    assert text(m * sp.sin(r(1, 3)) + sp.asin(r(2, 5))) == "m*sin(1/3) + asin(2/5)"
 
 
 def test_halves_and_quarters_print_as_fractions_in_every_equation():
