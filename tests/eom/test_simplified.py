@@ -137,13 +137,14 @@ def test_entries_over_the_budget_stay_as_derived_and_the_output_says_so(monkeypa
     from dynsym.output.formats import FORMATS
     from dynsym.expr import budget
     from dynsym.queries.results import Results
+    from dynsym.output.signs import textbook_signs
 
     monkeypatch.setattr(budget, "EXPANDED_TERMS", 2)     # the forcing's expand to 3 and 2
     raw = derive_eom(dynsym.parse(pendulum_dsl(2)), "kane")
     eom = raw.simplified()
     assert eom.as_derived == ("f[1]",)
-    assert eom.forcing[0] == raw.forcing[0]
-    assert eom.forcing[1] != raw.forcing[1]                    # l2*m2*(...) factored
+    assert eom.forcing[0] == textbook_signs(raw.forcing[0])      # signed only: -(g*m1 + ...)
+    assert eom.forcing[1] != textbook_signs(raw.forcing[1])    # l2*m2*(...) factored
     assert_same_equations(raw, eom)
     printed = FORMATS["text"](Results((), eom, None)).splitlines()
     assert printed[-1] == "    (not simplified, too large: f[1])"

@@ -64,7 +64,7 @@ def test_equations_in_declared_speeds_say_so():
               "frame D = euler(N, xyz, a, b, c) speeds w1, w2, w3\npoint O\n"
               "body s: frame D, center O, mass 1, inertia A, B, C\neom kane")
     model = dynsym.parse(source)
-    assert "Kane's equations, in the speeds w1, w2, w3:" in \
+    assert "Kane's equations, in the speeds $w_{1}$, $w_{2}$, $w_{3}$:" in \
         document(model, dynsym.derive(model), source)
 
 
@@ -90,7 +90,7 @@ def top():
 def test_the_newton_euler_steps_are_in_the_document(top, fmt):
     text = document(*top, NEWTON, fmt)
     for words in ["Free-body diagram: loads at point G", "Newton's second law m a = F for body top",
-                  "Euler's equation about the mass centre G", "Newton-Euler equation for psi'"]:
+                  "Euler's equation about the mass centre G", r"Newton-Euler equation for $\dot{\psi}$"]:
         assert words in text
     assert r"\text{(gyroscopic term w x H of body top)}" in text
     assert r"\dot{\vec H}_{G}" in text and r"\hat{\mathbf{x}}_{B}" in text    # in B's basis
@@ -100,9 +100,10 @@ def test_the_newton_euler_steps_are_in_the_document(top, fmt):
 def test_the_constraint_steps_are_in_the_document(fmt):
     model = dynsym.parse(SLOT_DOCUMENT)
     text = document(model, dynsym.derive(model, explain=True), SLOT_DOCUMENT, fmt)
-    for words in ["Motion constraint 1 (= 0)", "Dependent speed y', solved",
-                  "Constrained equation for x' (= 0): the equation of x' plus each dependent "
-                  "speed's equation times the coefficient of x' in that speed",
+    for words in ["Motion constraint 1 (= 0)", r"Dependent speed $\dot{y}$, solved",
+                  r"Constrained equation for $\dot{x}$ (= 0): the equation of $\dot{x}$ plus "
+                  r"each dependent speed's equation times the coefficient of $\dot{x}$ in that "
+                  "speed",
                   r"\text{(equation of the dependent speed y')}",
                   "Constraint 1 at acceleration level (= 0)"]:
         assert words in text
