@@ -59,9 +59,6 @@ class Writer(ABC):
     def subsection(self, title: str) -> str: ...
 
     @abstractmethod
-    def paragraph(self, words: str) -> str: ...
-
-    @abstractmethod
     def listing(self, code: str) -> str: ...
 
     @abstractmethod
@@ -70,6 +67,9 @@ class Writer(ABC):
     @abstractmethod
     def words(self, words: str) -> str:
         """Plain words for a paragraph, escaped."""
+
+    def paragraph(self, words: str) -> str:
+        return self.words(words) + "\n"
 
     def prose(self, words: str, names: dict[str, str]) -> str:
         """A paragraph whose whole words among ``names`` (a coordinate's or a speed's
@@ -124,9 +124,6 @@ class LatexWriter(Writer):
 
     def subsection(self, title: str) -> str:
         return f"\\subsection*{{{breakable(title)}}}\n"
-
-    def paragraph(self, words: str) -> str:
-        return breakable(words) + "\n"
 
     def words(self, words: str) -> str:
         return breakable(words)
@@ -188,9 +185,6 @@ class MarkdownWriter(Writer):
 
     def subsection(self, title: str) -> str:
         return f"### {escape_markdown(title)}\n"
-
-    def paragraph(self, words: str) -> str:
-        return escape_markdown(words) + "\n"
 
     def words(self, words: str) -> str:
         return escape_markdown(words)
