@@ -29,11 +29,56 @@ vel(P, N) in A
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
+from ..model.symbols import base_of, derivative, time_functions
 from .latex import LINE_WIDTH, aligned, escape_text, join_lines, sum_lines, vector_lines
 from .printing import latex, text
 from .texwidth import width as tex_width
+
+#: One-letter names that are words too: never set as math in prose.
+_WORDS = frozenset("aAI")
+
+
+def math_names(functions) -> dict[str, str]:
+    """``{plain name: LaTeX}`` of the functions of time ``functions`` (coordinates,
+    speeds) and their first and second rates, as prose names them (``theta'``:
+    ``\\dot{\\theta}``); a one-letter name that is also a word (``a``) left out.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate
+    >>> names = math_names([coordinate("theta"), coordinate("a")])
+    >>> sorted(names), print(names["theta'"])
+    \\dot{\\theta}
+    (['theta', "theta'", "theta''"], None)
+    """
+    names = {}
+    for function in functions:
+        if str(function.func) in _WORDS:
+            continue
+        for order in range(3):
+            value = derivative(function, order) if order else function
+            names[text(value)] = latex(value)
+    return names
+
+
+def named(words: str, names: dict[str, str]) -> list[tuple[str, bool]]:
+    """``words`` as pieces ``(piece, True)`` for each whole word among ``names`` (a rate
+    with its primes) and ``(piece, False)`` for the words between.
+
+    Examples
+    --------
+    >>> named("Kane's equation for x' (= 0)", {"x": "x", "x'": r"\\dot{x}"})
+    [("Kane's equation for ", False), ("x'", True), (' (= 0)', False)]
+    """
+    if not names:
+        return [(words, False)]
+    pattern = "|".join(map(re.escape, sorted(names, key=len, reverse=True)))
+    pieces = re.split(rf"(?<![\w'])({pattern})(?![\w'])", words)
+    return [(piece, i % 2 == 1) for i, piece in enumerate(pieces) if piece]
 
 
 def _is_scalar(components, frame: str | None) -> bool:
@@ -94,11 +139,23 @@ def _itself(term) -> bool:
         and latex(term.value[0]) == term.symbol
 
 
-def steps_rows(steps, frame: str | None) -> list[str]:
-    """The rows of several steps, each under its heading."""
-    rows = []
+def _named_in(steps) -> dict[str, str]:
+    """:func:`math_names` of the coordinates and speeds the values of ``steps`` hold."""
+    found = set()
     for step in steps:
-        rows.append(rf"&\text{{{escape_text(heading(step))}}}")
+        for value in (*(v for term in step.terms for v in term.value), *step.result):
+            if isinstance(value, sp.Basic):
+                found |= {base_of(f) for f in time_functions(value)}
+    return math_names(sorted(found, key=str))
+
+
+def steps_rows(steps, frame: str | None) -> list[str]:
+    """The rows of several steps, each under its heading (the coordinates and speeds
+    named there as math, ``\\text{Lagrange's equation for }\\theta``)."""
+    rows, names = [], _named_in(steps)
+    for step in steps:
+        rows.append("&" + "".join(names[piece] if is_name else rf"\text{{{escape_text(piece)}}}"
+                                  for piece, is_name in named(heading(step), names)))
         rows += step_rows(step, frame)
     return rows
 

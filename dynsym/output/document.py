@@ -32,8 +32,7 @@ from abc import ABC, abstractmethod
 import sympy as sp
 
 from ..expr.simplify import tidy
-from ..model.symbols import derivative
-from .derivation import heading, step_rows
+from .derivation import heading, math_names, named, step_rows
 from .latex import escape_text, vector
 from .printing import latex, text
 from .result_latex import eom_rows, find_rows, solve_rows
@@ -75,12 +74,8 @@ class Writer(ABC):
         """A paragraph whose whole words among ``names`` (a coordinate's or a speed's
         name and its rates as the text writes them, ``theta'``) are set as inline math in
         their LaTeX (``$\\dot{\\theta}$``), the rest as :meth:`words`."""
-        if not names:
-            return self.paragraph(words)
-        pattern = "|".join(map(re.escape, sorted(names, key=len, reverse=True)))
-        pieces = re.split(rf"(?<![\w'])({pattern})(?![\w'])", words)
-        return "".join(f"${names[piece]}$" if i % 2 else self.words(piece)
-                       for i, piece in enumerate(pieces)) + "\n"
+        return "".join(f"${names[piece]}$" if is_name else self.words(piece)
+                       for piece, is_name in named(words, names)) + "\n"
 
 
 def breakable(words: str) -> str:
@@ -230,33 +225,6 @@ def _mass_rows(model) -> list[str]:
     return rows
 
 
-#: One-letter names that are words too: never set as math in the prose.
-_WORDS = frozenset("aAI")
-
-
-def math_names(model) -> dict[str, str]:
-    """``{plain name: LaTeX}`` of the coordinates and speeds of ``model`` and their first
-    and second rates, as the prose of a document names them (``theta'``:
-    ``\\dot{\\theta}``); a one-letter name that is also a word (``a``) left out.
-
-    Examples
-    --------
-    >>> import dynsym
-    >>> names = math_names(dynsym.parse("coordinates theta, a"))
-    >>> sorted(names), print(names["theta'"])
-    \\dot{\\theta}
-    (['theta', "theta'", "theta''"], None)
-    """
-    names = {}
-    for variable in (*model.coordinates, *model.speeds):
-        if variable.name in _WORDS:
-            continue
-        for order in range(3):
-            value = derivative(variable.function, order) if order else variable.function
-            names[text(value)] = latex(value)
-    return names
-
-
 def _steps_parts(writer: Writer, steps, frame: str | None = None,
                  names: dict | None = None) -> list[str]:
     """Each step under its principle (``names`` set as math there, :meth:`Writer.prose`):
@@ -309,7 +277,8 @@ def document(model, results, source: str = "", fmt: str = "latex") -> str:
     fmt : str
         A key of :data:`WRITERS`.
     """
-    writer, names = WRITERS[fmt](), math_names(model)
+    writer = WRITERS[fmt]()
+    names = math_names(v.function for v in (*model.coordinates, *model.speeds))
     title, paragraphs = statement(source)
     parts = [writer.begin(title)]
     parts += [writer.paragraph(p) for p in paragraphs]

@@ -52,3 +52,19 @@ def test_closed_form_and_kinematic_steps_have_one_json_shape():
         "label", "kind", "symbol", "formula", "value"}
     assert closed["terms"][0]["value"] == "a" and closed["result"] == "sqrt(b/a)"
     assert isinstance(vector["terms"][0]["value"], list)
+
+
+def test_latex_headings_set_the_coordinates_they_name_as_math():
+    """Jupyter's derivation of a ladder's equations read "\\text{Lagrange's equation for
+    theta (= 0)}": the coordinate and its rates that the steps' values hold are math;
+    a one-letter word (a) stays a word."""
+    from dynsym.model.symbols import coordinate, derivative
+    th, q = coordinate("theta"), coordinate("a")
+    step = Step("Lagrange's equation for theta (= 0), a rate theta' and a", "E", (),
+                (th * derivative(th, 1) + q,))
+    assert steps_rows([step], None)[0] == (r"&\text{Lagrange's equation for }\theta"
+                                           r"\text{ (= 0), a rate }\dot{\theta}\text{ and a}")
+    model = dynsym.parse("coordinates theta\nframe N\nframe A = rotate(N, z, theta)\n"
+                         "point O\npoint P = O + A.x\nparticle P, mass 1\neom lagrange")
+    tex = dynsym.derive(model, explain=True).eom_derivation._repr_latex_()
+    assert r"&\text{Lagrange's equation for }\theta\text{ (= 0)}" in tex
