@@ -179,16 +179,21 @@ def textbook_signs(expr, order: SignOrder | None = None, differences: bool = Tru
     'u/(1 - l*q^2)'
     """
     order = order or SignOrder()
+    done: dict = {}          # each subtree once: an entry left as derived shares many
 
     def visit(e):
         if e.is_Atom or not e.args:
             return e
+        if e in done:
+            return done[e]
         args = tuple(visit(a) for a in e.args)
-        if args != e.args:
-            e = e.func(*args)
-        kind = _candidate(e, order) if isinstance(e, sp.Pow) else None
+        signed = e.func(*args) if args != e.args else e
+        kind = _candidate(signed, order) if isinstance(signed, sp.Pow) else None
         if kind in ("even", "negative"):
-            return _negated(e) if kind == "even" else -_negated(e)
-        return _product(e, order, differences) if isinstance(e, sp.Mul) else e
+            signed = _negated(signed) if kind == "even" else -_negated(signed)
+        elif isinstance(signed, sp.Mul):
+            signed = _product(signed, order, differences)
+        done[e] = signed
+        return signed
 
     return visit(sp.sympify(expr))
