@@ -92,7 +92,7 @@ def _entry_collected(expr, varying, fourier: Fourier, done: dict, work: Work):
     cleared = _denominators(expr, varying, fourier, done, work)
     found = _collected(_radicands(cleared, varying, fourier, done, work), varying, fourier,
                        work)
-    return None if found is None else _no_longer(found, cleared, fourier)
+    return None if found is None else unit_circle(_no_longer(found, cleared, fourier), fourier)
 
 
 _TRIG = (se.sin, se.cos, se.tan, se.cot, se.sec, se.csc)
@@ -118,6 +118,51 @@ def _atoms(exprs, types) -> set:
                 found.add(e)
             stack.extend(e.args)
     return found
+
+
+def unit_circle(expr, fourier: Fourier | None = None):
+    """``expr`` with ``sin(a)^2 + cos(a)^2 = 1`` used for each number ``a`` whose sine's
+    and cosine's squares it holds (a URDF's fixed rotation, ``-c*sin(1/5)^2 -
+    c*cos(1/5)^2`` is ``-c``): in each sum holding them, one square written in the other
+    (expanded there) where that is shorter, the inner sums first (a sum whose terms hold
+    the square as a factor; each shared subtree once). The collection takes
+    such sines and cosines for constants, so their squares are left to this last pass.
+
+    Examples
+    --------
+    >>> c, x = se.symbols("c x")
+    >>> a = se.Rational(1, 5)
+    >>> unit_circle(x*(-c*se.sin(a)**2 - c*se.cos(a)**2 + se.sin(a)) + se.cos(a)**2)
+    x*(-c + sin(1/5)) + cos(1/5)**2
+    """
+    angles = {f.args[0] for f in _atoms([expr], (se.sin, se.cos)) if not f.args[0].free_symbols}
+    if not angles:
+        return expr
+    powers = _atoms([expr], se.Pow)
+    rules = [(se.cos(a)**2, 1 - se.sin(a)**2) for a in angles] + \
+        [(se.sin(a)**2, 1 - se.cos(a)**2) for a in angles]
+    rules = [(square, other) for square, other in rules if square in powers]
+    if not rules:
+        return expr
+    fourier = fourier or Fourier()
+    done: dict = {}
+
+    def visit(node):
+        if not node.args:
+            return node
+        found = done.get(node)
+        if found is None:
+            found = node.func(*(visit(a) for a in node.args))
+            if found.is_Add:
+                for square, other in rules:
+                    if any(square in se.Mul.make_args(t) for t in found.args):
+                        written = se.expand(found.subs({square: other}))
+                        if fourier.size(written) < fourier.size(found):
+                            found = written
+            done[node] = found
+        return found
+
+    return visit(expr)
 
 
 def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:

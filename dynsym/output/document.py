@@ -32,7 +32,7 @@ from abc import ABC, abstractmethod
 import sympy as sp
 
 from ..expr.simplify import tidy
-from .derivation import heading, step_rows
+from .derivation import heading, math_names, named, step_rows
 from .latex import escape_text, vector
 from .printing import latex, text
 from .result_latex import eom_rows, find_rows, solve_rows
@@ -58,13 +58,24 @@ class Writer(ABC):
     def subsection(self, title: str) -> str: ...
 
     @abstractmethod
-    def paragraph(self, words: str) -> str: ...
-
-    @abstractmethod
     def listing(self, code: str) -> str: ...
 
     @abstractmethod
     def math(self, rows: list[str]) -> str: ...
+
+    @abstractmethod
+    def words(self, words: str) -> str:
+        """Plain words for a paragraph, escaped."""
+
+    def paragraph(self, words: str) -> str:
+        return self.words(words) + "\n"
+
+    def prose(self, words: str, names: dict[str, str]) -> str:
+        """A paragraph whose whole words among ``names`` (a coordinate's or a speed's
+        name and its rates as the text writes them, ``theta'``) are set as inline math in
+        their LaTeX (``$\\dot{\\theta}$``), the rest as :meth:`words`."""
+        return "".join(f"${names[piece]}$" if is_name else self.words(piece)
+                       for piece, is_name in named(words, names)) + "\n"
 
 
 def breakable(words: str) -> str:
@@ -109,8 +120,8 @@ class LatexWriter(Writer):
     def subsection(self, title: str) -> str:
         return f"\\subsection*{{{breakable(title)}}}\n"
 
-    def paragraph(self, words: str) -> str:
-        return breakable(words) + "\n"
+    def words(self, words: str) -> str:
+        return breakable(words)
 
     def listing(self, code: str) -> str:
         # not verbatim: a line could end it; each character escaped, spaces kept
@@ -170,8 +181,8 @@ class MarkdownWriter(Writer):
     def subsection(self, title: str) -> str:
         return f"### {escape_markdown(title)}\n"
 
-    def paragraph(self, words: str) -> str:
-        return escape_markdown(words) + "\n"
+    def words(self, words: str) -> str:
+        return escape_markdown(words)
 
     def listing(self, code: str) -> str:
         # a fence longer than any run of backticks in the code, which so cannot close it
@@ -214,12 +225,13 @@ def _mass_rows(model) -> list[str]:
     return rows
 
 
-def _steps_parts(writer: Writer, steps, frame: str | None = None) -> list[str]:
-    """Each step under its principle: a derivation's (in ``frame``'s basis) or a
-    closed-form answer's (scalar steps)."""
+def _steps_parts(writer: Writer, steps, frame: str | None = None,
+                 names: dict | None = None) -> list[str]:
+    """Each step under its principle (``names`` set as math there, :meth:`Writer.prose`):
+    a derivation's (in ``frame``'s basis) or a closed-form answer's (scalar steps)."""
     parts = []
     for step in steps:
-        parts += [writer.paragraph(_capital(_words(step)) + ":"),
+        parts += [writer.prose(_capital(_words(step)) + ":", names or {}),
                   writer.math(step_rows(step, frame))]
     return parts
 
@@ -233,20 +245,20 @@ def _words(step) -> str:
     return heading(step)
 
 
-def _result_parts(writer: Writer, item) -> list[str]:
+def _result_parts(writer: Writer, item, names: dict) -> list[str]:
     if not hasattr(item, "components"):
         heading = ("Just after the impact" if item.kind == "impact" else "Solved at")
         return ([writer.subsection(f"{heading} {item.instant}")]
-                + _steps_parts(writer, item.steps)
+                + _steps_parts(writer, item.steps, names=names)
                 + [writer.math(solve_rows(item))])
     title = f"[{item.index}] " + (f"{item.name} = " if item.name else "") + item.query
     if item.is_vector:
         title += f" in {item.frame}"
     parts = [writer.subsection(title)]
     if item.derivation is not None and item.derivation.steps:
-        parts += _steps_parts(writer, item.derivation.steps, item.derivation.frame)
+        parts += _steps_parts(writer, item.derivation.steps, item.derivation.frame, names)
         parts.append(writer.paragraph("Result:"))
-    parts += _steps_parts(writer, item.steps)
+    parts += _steps_parts(writer, item.steps, names=names)
     parts.append(writer.math(find_rows(item.shown())))
     return parts
 
@@ -266,6 +278,7 @@ def document(model, results, source: str = "", fmt: str = "latex") -> str:
         A key of :data:`WRITERS`.
     """
     writer = WRITERS[fmt]()
+    names = math_names(v.function for v in (*model.coordinates, *model.speeds))
     title, paragraphs = statement(source)
     parts = [writer.begin(title)]
     parts += [writer.paragraph(p) for p in paragraphs]
@@ -281,16 +294,16 @@ def document(model, results, source: str = "", fmt: str = "latex") -> str:
     if results.items:
         parts.append(writer.section("Results"))
         for item in results.items:
-            parts += _result_parts(writer, item)
+            parts += _result_parts(writer, item, names)
     if results.eom is not None:
         eom = results.eom
         unknowns = (f"the speeds {', '.join(text(u) for u in eom.speeds)}" if eom.speeds
                     else f"the coordinates {', '.join(str(q.func) for q in eom.coordinates)}")
         parts.append(writer.section("Equations of motion"))
         if results.eom_derivation is not None:
-            parts += _steps_parts(writer, results.eom_derivation.steps)
-        parts += [writer.paragraph(_capital(METHOD_NAMES.get(eom.method, eom.method))
-                                   + f", in {unknowns}:"),
+            parts += _steps_parts(writer, results.eom_derivation.steps, names=names)
+        parts += [writer.prose(_capital(METHOD_NAMES.get(eom.method, eom.method))
+                               + f", in {unknowns}:", names),
                   writer.math(eom_rows(results.eom))]
     parts.append(writer.end())
     return "\n".join(parts)
