@@ -23,6 +23,10 @@ times each, and the medians are shown, with ``ratio`` = peer CPU / dynsym CPU.
     the same with ``eom lagrange`` on the 3-body chain, against ``LagrangesMethod``. ``ops`` is
     ``count_ops`` of mass matrix + forcing of each output, read back from what the
     process printed (not timed).
+``derive relchain-8 (no peer)``
+    ``dynsym derive FILE --format json`` on the 8-body chain in relative Euler angles, alone:
+    sympy.physics.mechanics takes about a minute for 4 bodies and does not finish 8 in the
+    benchmark's time; the row shows that the simplification's work budget bounds dynsym's.
 ``derive problems``
     ``dynsym derive FILE`` (text, default flags) on every file under ``problems/``, one
     process each: ``cpu``/``wall`` are the totals over the files, and the slowest file is
@@ -218,6 +222,12 @@ class Bench:
                  lambda: run(self.dynsym("derive", path, "--format", "json")),
                  lambda: run(self.peer("derive", problem, n, method)), counted=True)
 
+    def derive_alone(self, problem: str, n: int) -> None:
+        """``derive`` of a model the peer does not finish in the benchmark's time."""
+        path = self.model(problem, n)
+        self.row(f"derive {problem}-{n} (no peer)",
+                 lambda: run(self.dynsym("derive", path, "--format", "json")))
+
     def problems(self) -> None:
         files = sorted(PROBLEMS.rglob("*.dyn"))
         slowest = []
@@ -310,6 +320,7 @@ def main(argv=None) -> int:
             if not args.quick:
                 bench.derive("chain", 5)
                 bench.derive("relchain", 4)
+                bench.derive_alone("relchain", 8)
                 bench.derive("chain", 3, "lagrange")
         if args.only in (None, "derive") and not args.quick:
             bench.problems()
