@@ -585,7 +585,8 @@ class Builder:
         self._claim(st.name)
         before = self._instant_name(st.before)
         first, second = (self._point_name(p, "the impact") for p in (st.first, st.second))
-        restitution = self.evaluator().scalar(st.restitution)
+        restitution = sp.Integer(0) if st.restitution is None else \
+            self.evaluator().scalar(st.restitution)
         normal = self.evaluator().vector(st.normal) if st.normal is not None else None
         self._add(Instant(st.name.text, self.model.instant(before).values, span=st.name.span))
         self.model = self.model.ask(Impact(st.name.text, before, first, second, restitution,

@@ -205,7 +205,8 @@ class DimensionCheck:
         self._relations(st.equations + st.conditions)
 
     def _ImpactDecl(self, st: sx.ImpactDecl) -> None:
-        self.dimensions.expect(st.restitution, NUMBER, "the coefficient of restitution")
+        if st.restitution is not None:
+            self.dimensions.expect(st.restitution, NUMBER, "the coefficient of restitution")
 
     def _CheckDecl(self, st: sx.CheckDecl) -> None:
         self.dimensions.expect(st.value, NUMBER, "the relative tolerance")

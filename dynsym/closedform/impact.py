@@ -8,7 +8,8 @@ of the contact directions ``n``. The restitution coefficient fixes the separatio
 ``J u+ = -e J u-`` (4.42-4.46). With a direction given (``along n``, a frictionless
 contact) only that component is affected and the tangential velocities are unchanged;
 without one the points end up with a common velocity in every direction (with ``e = 0``:
-the projectile that embeds in a pendulum). Linear and angular momentum of the system are
+the projectile that embeds in a pendulum; a statement without ``restitution`` is such a
+plastic impact, a block catching on a curb). Linear and angular momentum of the system are
 conserved through the impact whenever no support takes part, because the contact
 impulses are equal and opposite.
 
@@ -51,7 +52,7 @@ from .answer import step, term
 
 @dataclass(frozen=True)
 class Impact:
-    """``impact name at before: first, second, restitution e[, along normal]``."""
+    """``impact name at before: first, second[, restitution e][, along normal]``."""
 
     name: str
     before: str

@@ -36,7 +36,7 @@ FORMS = {
     "initial": "initial x = 0, x' = 10",
     "find": "find v = vel(P, N) in A [via B from Q] [at I]",
     "solve": "solve theta', theta'' at I: ... where ...",
-    "impact": "impact S2 at S1: P, Q, restitution e[, along N.x]",
+    "impact": "impact S2 at S1: P, Q[, restitution e][, along N.x]",
     "check": "check rtol = 1e-6",
     "units": "units US",
 }

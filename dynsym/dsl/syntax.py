@@ -247,11 +247,12 @@ class InitialDecl(Statement):
 
 @dataclass(frozen=True)
 class ImpactDecl(Statement):
-    """``impact NAME at BEFORE: P, Q, restitution e[, along n]``."""
+    """``impact NAME at BEFORE: P, Q[, restitution e][, along n]`` (no restitution: 0, a
+    plastic impact)."""
 
     name: Ident
     before: Ident
     first: Ident
     second: Ident
-    restitution: Node
+    restitution: Node | None
     normal: Node | None

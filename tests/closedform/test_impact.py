@@ -116,6 +116,35 @@ def test_embedding_gives_a_common_velocity():
     assert after[x1] == after[x2] == 2 and after[y1] == after[y2] == sp.Rational(-2)
 
 
+def test_an_impact_without_restitution_is_plastic():
+    """``impact S2 at S1: P1, P2`` (a body catching, trial5's block on a curb) is the
+    impact with restitution 0: the discs leave with their common velocity, with or without
+    a direction; in a file with units too."""
+    text = DISCS.format(m1=2, m2=3) + ("instant before: x1 = 0, y1 = 0, x2 = 0, y2 = 0, "
+                                       "x1' = 5, y1' = 1, x2' = 0, y2' = -4\n")
+    results = dynsym.derive(dynsym.parse(text + "impact after at before: P1, P2\n"
+                                         "impact along at before: P1, P2, along N.x\n"
+                                         "find u = x2' at after\nfind w = y2' at after\n"
+                                         "find ua = x2' at along\nfind wa = y2' at along\n"))
+    assert [results[k].value for k in ("u", "w", "ua", "wa")] == [2, -2, 2, -4]
+    units = """units SI
+constants m1 [kg] > 0, m2 [kg] > 0, v [m/s]
+coordinates x1 [m], x2 [m]
+frame N
+point O
+point P1 = O + x1*N.x
+point P2 = O + x2*N.x
+particle P1, mass m1
+particle P2, mass m2
+instant before: x1 = 0 [m], x2 = 0 [m], x1' = v, x2' = 0 [m/s]
+impact after at before: P1, P2
+find u = x2' at after
+"""
+    found = dynsym.derive(dynsym.parse(units))["u"].value
+    m1, m2, v = (next(s for s in found.free_symbols if s.name == n) for n in ("m1", "m2", "v"))
+    assert sp.simplify(found - m1 * v / (m1 + m2)) == 0
+
+
 def test_missing_rates_and_unrelated_points_are_refused():
     model = dynsym.parse(DISCS.format(m1=1, m2=1) + "point F = O + N.x\n")
     coords = model.generalized_coordinates
