@@ -18,7 +18,7 @@ import json
 
 import sympy as sp
 
-from ..expr.decimals import numeric_value
+from ..expr.decimals import decimal_text, numeric_value
 from .derivation import derivation_text, step_lines
 from .printing import terminating_decimal, text, texts
 from .result_latex import results_block
@@ -113,10 +113,18 @@ def _eom_text(eom, units=(), given=()) -> str:
     if eom.as_derived:
         lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
     if given:
-        values = ", ".join(f"{c} = {v}" for c, v in zip(texts([c for c, _ in given]),
-                                                       texts([v for _, v in given])))
+        values = ", ".join(f"{c} = {_given_value(v, shown)}" for (_, v), c, shown in zip(
+            given, texts([c for c, _ in given]), texts([v for _, v in given])))
         lines.append(f"    (given {values}: kept by name; finds and solves put the values in)")
     return "\n".join(lines)
+
+
+def _given_value(value, shown: str) -> str:
+    """A given value the equations keep by name as the file gives it: a decimal as one
+    (``r = 0.5``, not ``1/2``; these are the values given as decimals, or fractions), else
+    as printed (``shown``)."""
+    value = sp.sympify(value)
+    return (decimal_text(value) if value.is_Rational else None) or shown
 
 
 def _term(coefficient, unknown) -> tuple[str, str]:

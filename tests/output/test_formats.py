@@ -147,3 +147,7 @@ def test_the_equations_say_which_given_values_they_keep_by_name():
     (row,) = results.eom.rows()
     found = results["r"]
     assert sp.simplify(at_instant(row, dict(found.at), model.given_values) - found.value) == 0
+    for length, shown in (("0.5", "0.5"), ("1/3", "1/3")):   # a half as written (not 1/2)
+        report = text_report(dynsym.derive(dynsym.parse(source.replace("l > 0",
+                                                                       f"l = {length}"))))
+        assert f"(given g = 9.81, l = {shown}: kept by name;" in report
