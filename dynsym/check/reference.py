@@ -185,9 +185,9 @@ def _solve_targets(model: Model, solutions, taken: set) -> list[Target]:
     known: dict = {}                          # instant -> its values so far
     for solution in solutions:
         at = known.setdefault(solution.instant, dict(model.instant(solution.instant).values))
-        factors = solution.factors or (1,) * len(solution.values)
         for (unknown, value), (_, _, unit), factor in zip(solution.values,
-                                                          solution.unit_values, factors):
+                                                          solution.unit_values,
+                                                          solution.scales):
             name = text(unknown)
             if name in taken:
                 name = f"{name}_at_{solution.instant}"

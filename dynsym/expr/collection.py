@@ -55,9 +55,9 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
     cache, and the indices of those left as derived because they exceed the budget (each
     entry's budget counted once), or because the work the entries before them did left too
     little to pay for them (:class:`~dynsym.expr.budget.Work`: the entries are collected
-    from the smallest expansion up, so the largest are left). The arguments of sines and cosines that hold no state
-    symbol (a table turning at ``Omega*t``, a latitude ``lat``) are angles too
-    (:func:`_time_angles`).
+    from the smallest expansion up, so the largest are left). The arguments of sines and
+    cosines that hold no state symbol (a table turning at ``Omega*t``, a latitude ``lat``)
+    are angles too (:func:`_time_angles`).
 
     Examples
     --------
@@ -135,10 +135,12 @@ def unit_circle(expr, fourier: Fourier | None = None):
     >>> unit_circle(x*(-c*se.sin(a)**2 - c*se.cos(a)**2 + se.sin(a)) + se.cos(a)**2)
     x*(-c + sin(1/5)) + cos(1/5)**2
     """
-    angles = {f.args[0] for f in _atoms([expr], (se.sin, se.cos)) if not f.args[0].free_symbols}
+    found = _atoms([expr], (se.sin, se.cos, se.Pow))
+    angles = {f.args[0] for f in found
+              if isinstance(f, (se.sin, se.cos)) and not f.args[0].free_symbols}
     if not angles:
         return expr
-    powers = _atoms([expr], se.Pow)
+    powers = {f for f in found if isinstance(f, se.Pow)}
     rules = [(se.cos(a)**2, 1 - se.sin(a)**2) for a in angles] + \
         [(se.sin(a)**2, 1 - se.cos(a)**2) for a in angles]
     rules = [(square, other) for square, other in rules if square in powers]
@@ -218,7 +220,7 @@ def _collected_within_budget(expr, derived, varying, fourier: Fourier, work: Wor
     return derived if found is None else _no_longer(found, derived, fourier)
 
 
-def _radicands(expr, varying, fourier: Fourier, done: dict, work: Work | None = None):
+def _radicands(expr, varying, fourier: Fourier, done: dict, work: Work):
     """``expr`` with the base of each power of it that is not whole and holds a state
     symbol through :func:`collected` (each once: ``done``; within the budget), the bases
     inside it first: a spring's length under its square root, ``sqrt(d**2*sin(q)**2 +
@@ -228,10 +230,9 @@ def _radicands(expr, varying, fourier: Fourier, done: dict, work: Work | None = 
     --------
     >>> q, d = se.symbols("q d")
     >>> _radicands(1/se.sqrt(d**2*se.sin(q)**2 + d**2*se.cos(q)**2 + 1), frozenset({q}),
-    ...            Fourier(), {})
+    ...            Fourier(), {}, Work())
     (1 + d**2)**(-1/2)
     """
-    work = Work() if work is None else work
     if not any(not p.exp.is_Integer and p.base.free_symbols & varying
                for p in _atoms((expr,), se.Pow)):
         return expr
@@ -252,7 +253,7 @@ def _inner_fraction(power) -> bool:
                 for term in power.base.args for f in se.Mul.make_args(term))
 
 
-def _denominators(expr, varying, fourier: Fourier, done: dict, work: Work | None = None):
+def _denominators(expr, varying, fourier: Fourier, done: dict, work: Work):
     """``expr`` with each sum in a denominator that holds a fraction written over its
     common denominator and inverted, its numerator through :func:`collected` (each once:
     ``done``; within the budget), the inner ones first: a four-bar's eliminated speed's
@@ -262,10 +263,9 @@ def _denominators(expr, varying, fourier: Fourier, done: dict, work: Work | None
     --------
     >>> q2, q3, c = se.symbols("q2 q3 c")
     >>> _denominators(1/(c*se.cos(q3) - c*se.sin(q3)*se.cos(q2)/se.sin(q2)),
-    ...               frozenset({q2, q3}), Fourier(), {})
+    ...               frozenset({q2, q3}), Fourier(), {}, Work())
     -sin(q2)/(c*sin(-q2 + q3))
     """
-    work = Work() if work is None else work
     if not any(_inner_fraction(p) for p in _atoms((expr,), se.Pow)):
         return expr
     if expr.is_Pow and _inner_fraction(expr):

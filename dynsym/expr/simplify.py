@@ -164,9 +164,10 @@ def _cost(expr) -> int:
 
 def _signs_and_numbers(expr):
     """``expr`` (first with each angle at one multiple, :func:`_single_angles`) with each
-    sum that a product holds to a power other than 1 in textbook form, each pair of sums ``(x - a)(x + a)`` joined (:func:`_squares_joined`) and each
-    decimal multiplying a square root taken under it (:func:`_decimal_into_root`), then
-    ``expr`` itself (the first of equally short forms is taken)."""
+    sum that a product holds to a power other than 1 in textbook form, each pair of sums
+    ``(x - a)(x + a)`` joined (:func:`_squares_joined`) and each decimal multiplying a
+    square root taken under it (:func:`_decimal_into_root`), then ``expr`` itself (the
+    first of equally short forms is taken)."""
     for form in (*_single_angles(expr), _definite(_one_function(expr)), expr):
         yield form.replace(lambda e: isinstance(e, sp.Mul), _squares_joined) \
             .replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \

@@ -267,8 +267,9 @@ class ParameterStudy:
         return Sweep(self.parameter, grid, eigen, reduced[0].states, crossings,
                      tuple(lm.unbalanced for lm in models), meetings)
 
-    def _pairs(self, keep, value) -> int:
-        return complex_pairs(self.at(value).restricted(keep).eigenvalues())
+    def _eigenvalues(self, keep, value) -> np.ndarray:
+        """The eigenvalues at ``parameter = value`` in the states ``keep``."""
+        return self.at(value).restricted(keep).eigenvalues()
 
     def _meetings(self, keep, low, high, below: int, above: int) -> list[CriticalDamping]:
         """Where the number of complex pairs changes between ``low`` (``below`` pairs) and
@@ -287,7 +288,7 @@ class ParameterStudy:
                 middle = (low + high) / 2
                 if middle in (low, high):
                     break
-                count = self._pairs(keep, middle)
+                count = complex_pairs(self._eigenvalues(keep, middle))
                 if count not in (below, above):
                     return self._meetings(keep, low, middle, below, count) \
                         + self._meetings(keep, middle, high, count, above)
@@ -296,7 +297,7 @@ class ParameterStudy:
                 else:
                     high = middle
             value = (low + high) / 2
-            there = self.at(value).restricted(keep).eigenvalues()
+            there = self._eigenvalues(keep, value)
         except ModelError:
             return []
         if not _meet_off_the_origin(there):
@@ -305,7 +306,7 @@ class ParameterStudy:
                                 below, above)]
 
     def _largest(self, keep, value) -> float:
-        return float(self.at(value).restricted(keep).eigenvalues().real.max())
+        return float(self._eigenvalues(keep, value).real.max())
 
     def _crossing(self, keep, low, high, stabilizing: bool) -> Crossing:
         """The root of the largest real part in ``[low, high]``; of the :func:`margin`
@@ -314,9 +315,9 @@ class ParameterStudy:
             return self._largest(keep, p)
         if not target(low) * target(high) < 0:
             def target(p):
-                return margin(self.at(p).restricted(keep).eigenvalues())
+                return margin(self._eigenvalues(keep, p))
         root = brentq(target, low, high, xtol=ROOT_TOLERANCE, rtol=4 * np.finfo(float).eps)
         root = 0.0 if abs(root) < ROOT_TOLERANCE else root     # within the tolerance
-        there = self.at(root).restricted(keep).eigenvalues()
+        there = self._eigenvalues(keep, root)
         critical = there[np.argmax(there.real)]
         return Crossing(float(root), bool(abs(critical.imag) > 1e-9), stabilizing)

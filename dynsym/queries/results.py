@@ -156,13 +156,17 @@ class SolveResult:
     factors: tuple = ()                 # each unit's factor to the system's
 
     @property
+    def scales(self) -> tuple:
+        """Each value's unit's factor to the system's (1 in a file without units)."""
+        return self.factors or (1,) * len(self.values)
+
+    @property
     def unit_values(self) -> tuple:
         """``(target, value, unit)`` triples as shown, a value in its unit (a bare name
         in the one it was declared in); the unit ``None`` in a file without units."""
         units = self.units or (None,) * len(self.values)
-        factors = self.factors or (1,) * len(self.values)
         return tuple((k, v if f == 1 else v / f, u)
-                     for (k, v), u, f in zip(self.values, units, factors))
+                     for (k, v), u, f in zip(self.values, units, self.scales))
 
     def to_dict(self) -> dict:
         out = {"instant": self.instant, "values": [_solved_value(k, v, u)
