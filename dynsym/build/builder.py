@@ -28,7 +28,7 @@ from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
 from ..kinetics.inertia import AXIS_INDEX, SHAPES
 from ..kinematics.independence import redundant_constraints, vanishes
-from ..kinetics.loads import joint_angvel
+from ..kinetics.loads import angle_rate, joint_angvel
 from ..expr.simplify import tidy
 from ..units.registry import NUMBER, SYSTEMS, unit_text
 from ..kinetics.inertia import tensor as inertia_tensor
@@ -453,9 +453,13 @@ class Builder:
             frame = self._frame_of(st.first, "the torsion spring")
             reference = self._frame_of(st.second, "the torsion spring")
             angle = values[1]
-            if not any(angle == c.function for c in self.model.coordinates):
-                _fail(st.values[1].span, "the angle of a torsion spring is a coordinate",
-                      hint="name the coordinate of the rotation, e.g. theta")
+            coordinates = {c.function for c in self.model.coordinates}
+            if (not time_functions(angle) & coordinates or time_functions(angle) - coordinates
+                    or angle_rate(angle) is None):
+                _fail(st.values[1].span, "the angle of a torsion spring is a coordinate or "
+                                         "an expression of coordinates",
+                      hint="name the coordinate of the rotation, e.g. theta, or the twist "
+                           "between two bodies, e.g. q2 - q1")
             if not joint_angle(self.model, frame, reference, angle):
                 _fail(st.values[1].span, f"{ex.unparse(st.values[1])} is not the angle of "
                                          f"{frame} relative to {reference}",
@@ -722,13 +726,16 @@ class Builder:
 
 
 def joint_angle(model: Model, frame: str, reference: str, angle) -> bool:
-    """True when ``w_frame/reference = angle' * axis`` with an axis fixed in ``reference``."""
+    """True when ``w_frame/reference = angle' * axis`` with a unit axis fixed in
+    ``reference``."""
     k = model.kinematics
     w = k.express(joint_angvel(model, frame, reference), reference)
-    rate = derivative(angle, 1)
-    axis = [tidy(sp.diff(c, rate)) for c in w]
-    return all(tidy(c - rate * a) == 0 and not time_functions(a) and not a.has(t)
-               for c, a in zip(w, axis))
+    rate = diff_t(angle)
+    along, coefficient = angle_rate(angle)
+    axis = [tidy(sp.diff(c, along) / coefficient) for c in w]
+    return tidy(sum(a**2 for a in axis) - 1) == 0 and all(
+        tidy(c - rate * a) == 0 and not time_functions(a) and not a.has(t)
+        for c, a in zip(w, axis))
 
 
 def constraint_kind(residual, span) -> str:

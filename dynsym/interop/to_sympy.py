@@ -52,7 +52,8 @@ from ..model.kinetics import (Damper, Drag, Force, Gravity, Particle, Potential,
                               TorsionSpring)
 from ..model.model import Model
 from ..model.orientation import AxisRotation, ExplicitDcm, FixedDcm, Spin
-from ..model.symbols import coordinate, derivative, t
+from ..kinetics.loads import angle_rate
+from ..model.symbols import coordinate, derivative, diff_t, t
 from ..model.vector import Vector
 
 
@@ -180,8 +181,10 @@ class _Translation:
         velocity relative to the reference is ``angle' axis``."""
         frame, reference = self.frames[load.frame], self.frames[load.reference]
         relative = frame.ang_vel_in(reference)
-        rate = derivative(load.angle, 1) if load.angle.has(t) else 0
-        axis = relative.diff(rate, reference) if rate != 0 else me.Vector(0)
+        along = angle_rate(load.angle)
+        axis = (relative.diff(along[0], reference) / along[1] if along is not None
+                else me.Vector(0))
+        rate = diff_t(load.angle)
         if axis == me.Vector(0) or sp.simplify((relative - rate * axis).magnitude()) != 0:
             raise _refuse(f"a torsional spring whose angle {load.angle} is not a rotation of "
                           f"{load.frame} about one axis of {load.reference}", load.span)

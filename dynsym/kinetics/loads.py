@@ -33,7 +33,7 @@ from ..model.kinetics import (Damper, Drag, Force, Gravity, Particle, Potential,
                               Torque, TorsionSpring)
 from ..model.model import Model
 from ..model.orientation import compose_angvel
-from ..model.symbols import derivative, t
+from ..model.symbols import diff_t, order_of, t, time_functions
 from ..expr.simplify import tidy
 from ..model.vector import Vector
 
@@ -126,11 +126,32 @@ def joint_angvel(model: Model, frame: str, reference: str) -> Vector:
     return total
 
 
+def angle_rate(angle: sp.Expr) -> tuple[sp.Expr, sp.Expr] | None:
+    """A coordinate's rate ``q'`` that the rate of a joint angle holds and its coefficient
+    there, ``d angle'/d q'``: the joint axis is ``d w/d q'`` divided by it. The angle may be
+    a coordinate or an expression of them, a twist ``q2 - q1`` between two bodies turned
+    from a common frame; None when it holds no coordinate's rate.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate
+    >>> q1, q2 = coordinate("q1"), coordinate("q2")
+    >>> angle_rate(q2 - q1)
+    (Derivative(q1(t), t), -1)
+    """
+    rate = diff_t(angle)
+    for r in sorted((f for f in time_functions(rate) if order_of(f) == 1), key=str):
+        coefficient = sp.diff(rate, r)
+        if coefficient != 0 and not time_functions(coefficient) and not coefficient.has(t):
+            return r, coefficient
+    return None
+
+
 def torsion_axis(model: Model, spring: TorsionSpring) -> Vector:
     """The joint axis: ``d w_(frame/reference) / d angle'``, simplified."""
-    rate = derivative(spring.angle, 1)
+    rate, coefficient = angle_rate(spring.angle)
     w = joint_angvel(model, spring.frame, spring.reference)
-    return w.applyfunc(lambda c: tidy(sp.diff(c, rate)))
+    return w.applyfunc(lambda c: tidy(sp.diff(c, rate) / coefficient))
 
 
 def labelled_forces(model: Model, conservative: bool = True) -> list[tuple[str, str, Vector]]:

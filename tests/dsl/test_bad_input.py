@@ -159,6 +159,8 @@ CASES = [
          hint="angvel(A, N) = x' times a fixed axis"),
     Case("torsion_spring_angle_not_coordinate.dyn",
          "the angle of a torsion spring is a coordinate", 7, 25),
+    Case("torsion_spring_angle_scaled.dyn", "2*theta is not the angle of A relative to N", 7,
+         25),
     Case("constraint_inequality.dyn", "an equation uses '=', not '<'", 7, 12),
     Case("constraint_with_acceleration.dyn", "a motion constraint must be linear in the rates "
          "(no accelerations)", 7, 12),
