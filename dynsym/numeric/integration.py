@@ -103,8 +103,10 @@ def _scipy(method: str) -> Callable:
         if result.status == 1 and recorded:
             times = np.append(times, recorded[-1][1])
             states = np.vstack([states, recorded[-1][2]])
-        # solve_ivp does not count its steps (its ``t`` are the output times): None
-        return Solution(times, states, tuple(recorded), result.status >= 0, result.message,
+        # solve_ivp does not count its steps (its ``t`` are the output times): None; its
+        # ends are said in the compiled stepper's words, its failures in its own
+        message = DOPRI_STATUS[result.status] if result.status >= 0 else result.message
+        return Solution(times, states, tuple(recorded), result.status >= 0, message,
                         int(result.nfev), None)
     return run
 

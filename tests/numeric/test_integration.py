@@ -47,6 +47,17 @@ def test_terminal_and_recorded_events(method):
     assert [i for i, _, _ in s.events] == [0, 1]
     assert s.events[0][1] == pytest.approx(stop, abs=1e-8)
     assert abs(s.y[-1, 0]) < 1e-8
+    assert s.message == "stopped by an event"
+
+
+@pytest.mark.parametrize("method", ["dopri5", "RK45", "Radau", "LSODA"])
+def test_every_method_says_its_end_in_the_same_words(method):
+    """solve_ivp's 'The solver successfully reached the end of the integration interval.'
+    was printed in the summary after the time span (trial6: 't = 0 .. 10: The solver ...;')."""
+    f = make_rhs(OSCILLATOR, backend="c")
+    s = integrate(f, [1.0, 0.0], f.parameter_vector({"k": 1.0}), np.linspace(0, 1, 3),
+                  method)
+    assert s.success and s.message == "reached the end time"
 
 
 def test_dopri5_needs_compiled_code():
