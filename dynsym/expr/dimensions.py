@@ -35,7 +35,7 @@ from ..dsl import nodes as ex
 
 #: Functions of numbers (angles in radians): their argument must be a number.
 OF_NUMBERS = frozenset({"sin", "cos", "tan", "sec", "csc", "cot", "sinh", "cosh", "tanh",
-                        "exp", "log", "asin", "acos", "atan"})
+                        "exp", "log", "asin", "acos", "atan", "elliptic_k"})
 #: Functions whose value is a number whatever the dimension of their arguments.
 NUMBER_VALUED = frozenset({"sign", "unit", "tangent", "normal", "binormal", "unit_step"})
 

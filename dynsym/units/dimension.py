@@ -29,7 +29,7 @@ import sympy as sp
 from .registry import NUMBER, TIME
 
 _OF_NUMBERS = (sp.sin, sp.cos, sp.tan, sp.sec, sp.csc, sp.cot, sp.sinh, sp.cosh, sp.tanh,
-               sp.exp, sp.log, sp.asin, sp.acos, sp.atan)
+               sp.exp, sp.log, sp.asin, sp.acos, sp.atan, sp.elliptic_k)
 
 
 class Dimension:
