@@ -315,12 +315,20 @@ class Builder:
         self._add(Instant(st.name.text, values, span=st.name.span))
 
     # ---- masses, loads, constraints ----------------------------------------------------
+    def _unknown(self, ident: sx.Ident, wanted: str) -> str:
+        """``unknown point 'Q'``, or ``'A' is a frame, not a point`` for a name declared as
+        something else (whose hint 'did you mean' named the name itself)."""
+        kind = self.model.kind_of(ident.text)
+        return (f"'{ident.text}' is a {kind}, not a {wanted}" if kind
+                else f"unknown {wanted} '{ident.text}'")
+
     def _point_name(self, ident: sx.Ident, role: str) -> str:
         if self.model.kind_of(ident.text) != "point":
-            _fail(ident.span, f"unknown point '{ident.text}'",
+            _fail(ident.span, self._unknown(ident, "point"),
                   expected=f"a declared point for {role}: "
                            + (", ".join(p.name for p in self.model.points) or "none yet"),
-                  hint=self.evaluator()._suggest(ident.text))
+                  hint=None if self.model.kind_of(ident.text)
+                  else self.evaluator()._suggest(ident.text))
         return ident.text
 
     def _frame_of(self, ident: sx.Ident, role: str) -> str:
@@ -330,7 +338,7 @@ class Builder:
             return self.model.body(ident.text).frame
         if kind == "frame":
             return ident.text
-        _fail(ident.span, f"unknown body or frame '{ident.text}'",
+        _fail(ident.span, self._unknown(ident, "body or frame"),
               expected=f"a declared body or frame for {role}")
 
     def _ParticleDecl(self, st: sx.ParticleDecl) -> None:

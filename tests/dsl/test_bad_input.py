@@ -154,6 +154,10 @@ CASES = [
     Case("gravity_twice.dyn", "gravity is already given", 6, 1),
     Case("torque_unknown_body.dyn", "unknown body or frame 'D'; expected a declared body or "
          "frame for the torque", 5, 8),
+    Case("force_on_frame.dyn", "'A' is a frame, not a point; expected a declared point for "
+         "the force: O", 6, 7),
+    Case("torque_on_point.dyn", "'O' is a point, not a body or frame; expected a declared "
+         "body or frame for the torque", 5, 8),
     Case("spring_three_values.dyn", "spring takes 1 to 2 values", 7, 20),
     Case("torsion_spring_not_joint_angle.dyn", "x is not the angle of A relative to N", 8, 25,
          hint="angvel(A, N) = x' times a fixed axis"),
@@ -170,8 +174,8 @@ CASES = [
          "ground", 8, 15),
     Case("rolls_unknown_wheel.dyn", "unknown body or frame 'wheel'; expected a declared body "
          "or frame for the rolling wheel", 8, 7),
-    Case("rolls_contact_not_point.dyn", "unknown point 'D'; expected a declared point for the "
-         "contact", 8, 20),
+    Case("rolls_contact_not_point.dyn", "'D' is a frame, not a point; expected a declared "
+         "point for the contact", 8, 20),
     Case("eom_unknown_method.dyn", "unknown method 'hamilton'; expected one of kane, lagrange, "
          "newton", 7, 5),
     Case("eom_twice.dyn", "the equations of motion are already requested", 8, 1,
