@@ -481,6 +481,11 @@ class Builder:
             self._add(Drag(first, *values, span=st.span))
             return
         second = self._point_name(st.second, f"the {st.kind}")
+        k = self.model.kinematics
+        if all(tidy(c) == 0 for c in k.express(k.pos(first, second), self.model.newtonian.name)):
+            _fail(st.second.span, f"the {st.kind}'s ends {first} and {second} are one point: "
+                                  "it has no line to act along",
+                  expected="two points apart")
         element = Spring if st.kind == "spring" else Damper
         self._add(element(first, second, *values, span=st.span))
 

@@ -158,6 +158,8 @@ CASES = [
          "the force: O", 6, 7),
     Case("torque_on_point.dyn", "'O' is a point, not a body or frame; expected a declared "
          "body or frame for the torque", 5, 8),
+    Case("damper_one_point.dyn", "the damper's ends P and P are one point: it has no line to "
+         "act along; expected two points apart", 8, 11),
     Case("spring_three_values.dyn", "spring takes 1 to 2 values", 7, 20),
     Case("torsion_spring_not_joint_angle.dyn", "x is not the angle of A relative to N", 8, 25,
          hint="angvel(A, N) = x' times a fixed axis"),
