@@ -231,3 +231,21 @@ def test_pushed_crate_work_of_the_push_and_of_friction():
     (solution,) = results.solutions
     assert equal(dict(solution.values)[derivative(model.coordinates[0].function, 1)],
                  sp.sqrt(2 * work / m))
+
+
+def test_spinning_rotor_splits_the_swing_of_its_pendulum():
+    """About the hanging rotor spinning at Omega (an operating point that is not at rest)
+    the eigenvalues are 0, 0 (the spin angle and rate) and +-i w, w = (sqrt(C^2 Omega^2 +
+    4 It m g l) +- C Omega)/(2 It), It = A + m l^2."""
+    model, results = TRIAL.derived("spinning_bob")
+    m, A, C, l, Omega = _symbols(model, "m A C l Omega")
+    for sample in ({m: 1, A: 0.01, C: 0.02, l: 0.5, Omega: 50},
+                   {m: 2.5, A: 0.3, C: 0.1, l: 1.5, Omega: -7}):
+        found = sorted((complex(e.xreplace(sample)) for e in sp.Matrix(results["lam"].matrix)),
+                       key=lambda z: z.imag)
+        It, spin = A + m * l**2, C * Omega
+        root = sp.sqrt(spin**2 + 4 * It * m * sp.Rational(981, 100) * l)
+        w = sorted(float(((root + s * spin) / (2 * It)).xreplace(sample)) for s in (1, -1))
+        expected = sorted([0, 0, *(1j * x for x in w), *(-1j * x for x in w)],
+                          key=lambda z: z.imag)
+        assert np.allclose(found, expected, atol=1e-9)
