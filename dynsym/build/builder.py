@@ -469,10 +469,12 @@ class Builder:
                       hint="name the coordinate of the rotation, e.g. theta, or the twist "
                            "between two bodies, e.g. q2 - q1")
             if not joint_angle(self.model, frame, reference, angle):
-                _fail(st.values[1].span, f"{ex.unparse(st.values[1])} is not the angle of "
+                text = ex.unparse(st.values[1])
+                rate = f"{text}'" if isinstance(st.values[1], ex.Name) else f"({text})'"
+                _fail(st.values[1].span, f"{text} is not the angle of "
                                          f"{frame} relative to {reference}",
                       hint=f"the spring needs angvel({frame}, {reference}) = "
-                           f"{ex.unparse(st.values[1])}' times a fixed axis")
+                           f"{rate} times a unit vector fixed in {reference}")
             self._add(TorsionSpring(frame, reference, values[0], angle,
                                     *values[2:], span=st.span))
             return

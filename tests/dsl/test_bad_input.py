@@ -162,11 +162,11 @@ CASES = [
          "act along; expected two points apart", 8, 11),
     Case("spring_three_values.dyn", "spring takes 1 to 2 values", 7, 20),
     Case("torsion_spring_not_joint_angle.dyn", "x is not the angle of A relative to N", 8, 25,
-         hint="angvel(A, N) = x' times a fixed axis"),
+         hint="angvel(A, N) = x' times a unit vector fixed in N"),
     Case("torsion_spring_angle_not_coordinate.dyn",
          "the angle of a torsion spring is a coordinate", 7, 25),
     Case("torsion_spring_angle_scaled.dyn", "2*theta is not the angle of A relative to N", 7,
-         25),
+         25, hint="angvel(A, N) = (2*theta)' times a unit vector fixed in N"),
     Case("constraint_inequality.dyn", "an equation uses '=', not '<'", 7, 12),
     Case("constraint_with_acceleration.dyn", "a motion constraint must be linear in the rates "
          "(no accelerations)", 7, 12),
