@@ -193,7 +193,7 @@ def terms(answer, expected, tolerance: Tolerance = Tolerance(), relative: bool =
     if len(missing) == 1 and len(extra) == 1:
         (m,), (e,) = missing, extra
         ratio = constant_ratio(e.xreplace(back), m.xreplace(back), quick)
-        if ratio is not None and ratio != 0:
+        if ratio is not None and ratio != 0 and _monomial(ratio):  # not any state-free ratio
             return (f"the term {_listed([m], back)} is off by a constant factor: "
                     f"{_listed([e], back)} was given")
         return f"the term {_listed([m], back)} is wrong: {_listed([e], back)} was given"

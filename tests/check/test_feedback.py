@@ -38,6 +38,19 @@ def test_terms_are_compared_one_by_one(answer, message):
     assert message in terms(answer, exact)
 
 
+def test_a_term_of_constants_alone_is_not_off_by_a_constant_factor():
+    """Where a result holds no coordinate every ratio of two terms is free of the state: a
+    root with a sign changed inside (an eigenvalue's sqrt(c^2 - 4 k m)) was said to be 'off
+    by a constant factor' (trial6); only a number or a product of constants is named so."""
+    c, k = sp.symbols("c k", positive=True)
+    expected = -c / (2 * m) + sp.sqrt(c**2 - 4 * k * m) / (2 * m)
+    wrong = -c / (2 * m) + sp.sqrt(c**2 + 4 * k * m) / (2 * m)
+    said = terms(wrong, expected)
+    assert "is wrong: sqrt(c^2 + 4*k*m)/(2*m) was given" in said and "factor" not in said
+    assert "off by a constant factor" in terms(-c / (2 * m) + 3 * sp.sqrt(c**2 - 4 * k * m)
+                                               / (2 * m), expected)
+
+
 def test_terms_related_by_sin_squared_plus_cos_squared_are_matched():
     """A top's p_psi = (A sin^2 + C cos^2) psi' + C cos phi', expected as expanded,
     A sin^2 psi' - C sin^2 psi' + C psi' + ...: a wrong sign of C cos^2 psi' was reported
