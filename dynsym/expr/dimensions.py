@@ -51,7 +51,8 @@ QUERIES = {
     "newton": FORCE, "euler": MOMENT, "inertia": MASS * LENGTH ** 2,
     "principal_moments": MASS * LENGTH ** 2, "principal_axes": NUMBER,
     "mass_centre": LENGTH, "period": TIME, "amplitude_period": TIME,
-    "natural_frequencies": NUMBER / TIME, "eigenvalues": NUMBER / TIME,
+    "natural_frequencies": NUMBER / TIME, "frequency": NUMBER / TIME,
+    "eigenvalues": NUMBER / TIME,
 }
 
 #: Functions whose value has the dimension of their first argument.

@@ -27,6 +27,8 @@ def _of(text, expected=None):
     ("integrate(F, x, 0, l)", MOMENT), ("[x, l, 0]", LENGTH), ("2 [ft/s]*t", LENGTH),
     ("cases(x if x > l, l otherwise)", LENGTH), ("kinetic_energy()", MOMENT),
     ("abs(x) + mag(l*N.y)", LENGTH), ("unknown_name*x", None), ("x + oo", LENGTH),
+    ("frequency(S)", NUMBER / TIME),        # had none: printed without its [1/s] (trial6)
+    ("elliptic_k(sin(theta)^2)", NUMBER),
 ])
 def test_rules(text, dimension):
     assert _of(text) == (dimension, [])
