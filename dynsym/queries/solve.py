@@ -39,6 +39,7 @@ from ..eom import derive_eom
 from ..eom.equations import solved_for
 from ..model.model import Equation, Instant, Model, Solve
 from ..model.symbols import base_of, derivative, freeze, order_of, t
+from ..model.vector import Vector
 from ..output.printing import text
 from ..output.signs import textbook_signs
 from ..expr.instant import at_instant, split_decimals
@@ -197,11 +198,16 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
                   hint="add equations, or give more values at the instant")
         complete.append(branch)
     if not complete:
-        absent = [text(back.get(u, u)) for u in unknowns if not any(e.has(u) for e in frozen)]
+        absent = [back.get(u, u) for u in unknowns if not any(e.has(u) for e in frozen)]
+        loaded = [u for u in absent if any(u in c.free_symbols for load in model.loads
+                                           for _, part in getattr(load, "vector", Vector()).parts
+                                           for c in part)]
         _fail(query.span, "the equations have no solution at this instant" + (
-            f"; {', '.join(absent)} appear in none of them" if absent else ""),
+            f"; {', '.join(map(text, absent))} "
+            f"{'appears' if len(absent) == 1 else 'appear'} in none of them" if absent else ""),
             hint="a load acts on a body (newton(B), euler(B, P)) at its mass centre or at a "
-                 "point fixed in the body's frame" if absent else None)
+                 "point fixed in the body's frame" if loaded else
+                 "solve for unknowns the equations hold" if absent else None)
 
     decimals = split_decimals(model.given_values)[1]     # put in after simplification
     solutions = [tuple(textbook_signs(at_instant(tidy(b[u].xreplace(back)), {}, decimals),

@@ -266,3 +266,12 @@ def test_unknowns_that_no_equation_holds_are_named_when_there_is_no_solution():
         solve_first(SLIDER.replace("y'' = 0", "y'' = 1")
                     + "force P: F*N.x + G*N.y\nsolve F, G at I: newton(rod) = 0")
     assert "fixed in the body's frame" in str(info.value)
+
+
+def test_a_constant_no_equation_holds_is_named_without_the_hint_about_loads():
+    """(trial6) 'k appear in none of them', with the hint about forces at points off the
+    body, where k is in no load at all."""
+    with pytest.raises(SolveError, match="k appears in none of them") as info:
+        solve_first(SLIDER.replace("y'' = 0", "y'' = 1").replace("constants ", "constants k, ")
+                    + "solve k at I: newton(rod) = 0")
+    assert "fixed in the body's frame" not in str(info.value)
