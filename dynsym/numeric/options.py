@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from ..dsl.parser import parse_expression
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source, Span
 from ..expr.dimensions import Dimensions, is_plain, model_lookup
-from ..expr.evaluate import Evaluator
+from ..expr.evaluate import Evaluator, closest_name
 from ..model.model import Model
 from ..model.symbols import broken_sign
 from ..queries.functions import FUNCTIONS
@@ -109,8 +109,13 @@ def _init(model: Model, text: str, options: dict) -> None:
     name, value = _split("--init", text)
     base = name.rstrip("'")
     if model.kind_of(base) not in ("coordinate", "speed") or len(name) - len(base) > 1:
+        states = [c.name for c in (*model.coordinates, *model.speeds)]
+        close = closest_name(base, states) if base not in states else None
         raise ModelError(Diagnostic(f"--init {name}: not a state variable",
-                                    expected="a coordinate q, its rate q' or a speed"))
+                                    expected="a coordinate q, its rate q' or a speed: "
+                                             + ", ".join(states),
+                                    hint=f"did you mean --init {close}{name[len(base):]}={value}?"
+                                    if close else None))
     options["initial"][name] = expression(model, f"--init {name}", value, name)
 
 

@@ -40,6 +40,8 @@ def test_stop_when(tmp_path, capsys):
     (["--set", "q=1"], "--set q: not a constant or prescribed function; expected one of m, l"),
     (["--set", "m"], "--set 'm' is not name=value"),
     (["--init", "theta''=1"], "--init theta'': not a state variable"),
+    (["--init", "thet'=1"], "expected a coordinate q, its rate q' or a speed: theta\n"
+                            "    hint: did you mean --init theta'=1?"),
     (["--init", "theta=(1"], "--init theta"),
     ([], "the parameters m, l, g, K_T have no values"),
     (VALUES, "the initial state lacks theta, theta'"),
