@@ -249,3 +249,19 @@ def test_spinning_rotor_splits_the_swing_of_its_pendulum():
         expected = sorted([0, 0, *(1j * x for x in w), *(-1j * x for x in w)],
                           key=lambda z: z.imag)
         assert np.allclose(found, expected, atol=1e-9)
+
+
+def test_balls_on_a_flying_spring_keep_their_centre_in_free_fall(capsys, tmp_path):
+    """A spring whose two ends move in 3-D: the centre of mass falls as a free particle,
+    the energy k (|r| - L0)^2/2 + m g z + T stays."""
+    data, summary = _simulated(capsys, tmp_path, "spring_dumbbell", "--set", "m1=1",
+                               "--set", "m2=2", "--set", "k=50", "--set", "L0=1",
+                               "--t-end", "3")
+    time = data["t"]
+    centre = (data["z1"] + 2 * data["z2"]) / 3
+    assert np.allclose(centre, 0.2 / 3 + 8 / 3 * time - 9.81 * time**2 / 2, atol=1e-9)
+    r = np.sqrt(sum((data[f"{c}1"] - data[f"{c}2"]) ** 2 for c in "xyz"))
+    speed2 = [sum(data[f"{c}{i}_1"] ** 2 for c in "xyz") for i in (1, 2)]
+    energy = (speed2[0] + 2 * speed2[1]) / 2 + 50 * (r - 1) ** 2 / 2 + 9.81 * (
+        data["z1"] + 2 * data["z2"])
+    assert summary["balance"] == "energy" and np.ptp(energy) < 1e-7 * np.abs(energy).max()
