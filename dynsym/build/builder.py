@@ -37,7 +37,7 @@ from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Pa
 from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find, Frame,
                            GivenFunction, Instant, Model, NamedVector, Point, Solve, Speed)
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
-from ..model.symbols import (broken_sign, constant, coordinate, derivative, diff_t, freeze,
+from ..model.symbols import (broken_sign, constant, coordinate, diff_t, freeze,
                              order_of, t, time_functions, unsigned_products)
 from ..closedform.impact import Impact
 from ..dsl import syntax as sx

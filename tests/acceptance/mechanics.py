@@ -10,7 +10,13 @@ from pathlib import Path
 
 import numpy as np
 import sympy as sp
-from sympy.physics.mechanics import KanesMethod, dynamicsymbols
+from sympy.physics.mechanics import (
+    KanesMethod,
+    Particle,
+    Point,
+    ReferenceFrame,
+    dynamicsymbols,
+)
 
 import dynsym
 from dynsym.model.symbols import derivative, t
@@ -49,6 +55,21 @@ def kane(coordinates, bodies, loads, frame, dependent=(), constraints=()):
         result[order] = solved
         return result
     return accelerations
+
+
+def driven_pendulum(axis: str):
+    """sympy's Kane equations of a bob ``m`` on a rod ``l`` (angle ``theta`` about N.z from
+    the downward N.y) whose support moves as ``a cos(w t)`` along ``N.<axis>``, under the
+    weight ``-m g N.y``."""
+    theta = dynamicsymbols("theta")
+    m, l, g, a, w = sp.symbols("m l g a w")
+    N = ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", [theta, N.z])
+    O = Point("O")
+    O.set_vel(N, 0)
+    P = O.locatenew("P", a * sp.cos(w * t) * getattr(N, axis) - l * A.y)
+    P.set_vel(N, P.pos_from(O).dt(N))
+    return kane([theta], [Particle("bob", P, m)], [(P, -m * g * N.y)], N)
 
 
 def ours(eom, state: dict, constants: dict) -> np.ndarray:

@@ -19,7 +19,7 @@ import dynsym
 from dynsym.model.symbols import t
 
 from .answers import equal
-from .mechanics import kane
+from .mechanics import driven_pendulum, kane
 from .trials import Trial
 
 TRIAL = Trial(Path(__file__).with_name("trial3"))
@@ -65,16 +65,7 @@ def test_bead_on_a_hoop_bottom_loses_stability_at_the_root_of_g_over_r(Omega):
 
 def test_pendulum_on_a_driven_support_agrees_with_sympy_mechanics():
     """The support x = a cos(w t): explicit time in the equations."""
-    theta = dynamicsymbols("theta")
-    m, l, g, a, w = sp.symbols("m l g a w")
-    N = ReferenceFrame("N")
-    A = N.orientnew("A", "Axis", [theta, N.z])
-    O = Point("O")
-    O.set_vel(N, 0)
-    P = O.locatenew("P", a * sp.cos(w * t) * N.x - l * A.y)
-    P.set_vel(N, P.pos_from(O).dt(N))
-    TRIAL.agree("driven_pendulum", kane([theta], [Particle("p", P, m)], [(P, -m * g * N.y)],
-                                        N), signed_constants={"a", "w"})
+    TRIAL.agree("driven_pendulum", driven_pendulum("x"), signed_constants={"a", "w"})
 
 
 def test_pendulum_on_a_driven_support_is_not_said_to_conserve_its_energy():

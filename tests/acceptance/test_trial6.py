@@ -23,7 +23,7 @@ from sympy.physics.mechanics import Particle, Point, ReferenceFrame, dynamicsymb
 from dynsym.model.symbols import derivative, t
 
 from .answers import equal
-from .mechanics import kane
+from .mechanics import driven_pendulum, kane
 from .trials import Trial
 
 TRIAL = Trial(Path(__file__).with_name("trial6"))
@@ -45,16 +45,7 @@ def _simulated(capsys, tmp_path, name, *arguments):
 
 def test_shaken_support_agrees_with_sympy_mechanics():
     """Kapitza's pendulum: the support's acceleration -a w^2 cos(w t) N.y adds to g."""
-    th = dynamicsymbols("theta")
-    m, l, g, a, w = sp.symbols("m l g a w")
-    N = ReferenceFrame("N")
-    A = N.orientnew("A", "Axis", [th, N.z])
-    O = Point("O")
-    O.set_vel(N, 0)
-    P = O.locatenew("P", a * sp.cos(w * t) * N.y - l * A.y)
-    P.set_vel(N, P.pos_from(O).dt(N))
-    TRIAL.agree("kapitza", kane([th], [Particle("bob", P, m)], [(P, -m * g * N.y)], N),
-                signed_constants={"a", "w"})
+    TRIAL.agree("kapitza", driven_pendulum("y"), signed_constants={"a", "w"})
 
 
 def test_shaken_support_energy_and_a_sign_wrong_equation():
@@ -103,7 +94,7 @@ def test_hoop_turned_by_a_motor_angle_given_as_a_function_of_time():
     """theta'' = (phi'^2 cos(theta) - g/R) sin(theta) with phi(t) prescribed; a cos for a
     sin in the kinetic energy is named as the wrong term."""
     model, results = TRIAL.derived("hoop_motor")
-    m, R = _symbols(model, "m R")
+    (R,) = _symbols(model, "R")
     phi = model.functions[0].function
     th = model.coordinates[0].function
     eom = results.eom
