@@ -10,13 +10,8 @@ from pathlib import Path
 
 import numpy as np
 import sympy as sp
-from sympy.physics.mechanics import (
-    KanesMethod,
-    Particle,
-    Point,
-    ReferenceFrame,
-    dynamicsymbols,
-)
+from sympy.physics.mechanics import (KanesMethod, Particle, Point, ReferenceFrame,
+                                     dynamicsymbols)
 
 import dynsym
 from dynsym.model.symbols import derivative, t
