@@ -46,6 +46,7 @@ QUERIES = {
     "angacc": NUMBER / TIME ** 2, "curvature": NUMBER / LENGTH,
     "radius_of_curvature": LENGTH, "torsion": NUMBER / LENGTH, "ic": LENGTH, "rim": LENGTH,
     "kinetic_energy": MOMENT, "potential_energy": MOMENT, "energy": MOMENT, "work": MOMENT,
+    "dissipation": MOMENT / TIME,
     "momentum": MASS * LENGTH / TIME, "angular_momentum": MOMENT * TIME,
     "relative_angular_momentum": MOMENT * TIME, "force": FORCE, "moment": MOMENT,
     "newton": FORCE, "euler": MOMENT, "inertia": MASS * LENGTH ** 2,

@@ -213,6 +213,43 @@ def extra_potential(model: Model) -> sp.Expr:
                sp.Integer(0))
 
 
+def dissipation(model: Model) -> sp.Expr:
+    """Rayleigh's dissipation function ``R`` of the dampers and drags, whose generalized
+    forces are ``-dR/dq'``: ``c (v_rel . e)^2/2`` a damper along the unit vector ``e`` of
+    its line, ``c1 |v|^2/2 + c2 |v|^3/3`` a drag. A couple written as a torque, even one
+    proportional to a rate, is an applied couple and not in it.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse('''
+    ... constants m, c, c1
+    ... coordinates x
+    ... frame N
+    ... point O
+    ... point P = O + x*N.x
+    ... particle P, mass m
+    ... damper P, O: c
+    ... drag P: c1
+    ... ''')
+    >>> dissipation(m)
+    (c + c1)*Derivative(x(t), t)**2/2
+    """
+    k = model.kinematics
+    newtonian = model.newtonian.name
+    total = sp.Integer(0)
+    for load in model.loads:
+        if isinstance(load, Damper):
+            r = k.pos(load.first, load.second)
+            v = k.vel(load.first, newtonian) - k.vel(load.second, newtonian)
+            total += load.coefficient * k.dot(v, r) ** 2 / (2 * k.dot(r, r))
+        elif isinstance(load, Drag):
+            v = k.vel(load.point, newtonian)
+            speed2 = k.dot(v, v)
+            total += load.linear * speed2 / 2 + load.quadratic * speed2 ** sp.Rational(3, 2) / 3
+    return tidy(total)
+
+
 def potential_energy(model: Model) -> sp.Expr:
     """Potential energy of the conservative loads: gravity (zero at the origin), springs,
     torsion springs and ``potential`` statements."""

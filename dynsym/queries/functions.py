@@ -202,6 +202,13 @@ def _potential_energy(k, args):
     return loads_.potential_energy(k.model)
 
 
+@_register("dissipation", [((), S)],
+           "dissipation(): Rayleigh's dissipation function of the dampers and drags (their "
+           "generalized forces are -dR/dq')", "kinetics")
+def _dissipation(k, args):
+    return loads_.dissipation(k.model)
+
+
 @_register("momentum", [((), V), ((B,), V), ((P,), V)],
            "momentum([X]): linear momentum of the system, a body or a particle", "kinetics")
 def _momentum(k, args):

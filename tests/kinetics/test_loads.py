@@ -1,6 +1,6 @@
 """Loads: potential energy of gravity, springs, torsion springs and potential statements;
 the same loads as forces and couples (conservative or not); spring, damper and drag
-forces."""
+forces; Rayleigh's dissipation function of the dampers and drags."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import pytest
 import sympy as sp
 
 import dynsym
-from dynsym.kinetics.loads import (extra_potential, frame_torques, labelled_couples,
-                                   labelled_forces, mass_points, point_forces,
-                                   potential_energy, torsion_axis)
+from dynsym.kinetics.loads import (dissipation, extra_potential, frame_torques,
+                                   labelled_couples, labelled_forces, mass_points,
+                                   point_forces, potential_energy, torsion_axis)
 from dynsym.model.kinetics import (Damper, Drag, Force, Gravity, Potential, Spring, Torque,
                                    TorsionSpring)
 from dynsym.model.symbols import coordinate, derivative, t
@@ -368,3 +368,28 @@ def test_torsion_spring_on_a_frame_with_a_declared_speed():
     assert potential_energy(model) == K * theta**2 / 2
     w = coordinate("w")
     assert same(derive_eom(model).row(w), 2 * D(w, 1) + K * theta)
+
+
+def test_dissipation_gives_the_generalized_forces_of_the_dampers_and_drags(everything):
+    """-dR/dq' is sum F . dv/dq' of the damper's and the drag's forces, at a signed state."""
+    R = dissipation(everything)
+    kin = everything.kinematics
+    forces = [(point, f) for kind, point, f in labelled_forces(everything, conservative=False)
+              if kind in ("damper", "drag")]
+    coordinates = (x, y, theta)
+    state = {**dict(zip((D(q, 1) for q in coordinates), (0.7, -1.3, 0.4))),
+             **dict(zip(coordinates, (-0.6, 1.1, -2.0)))}
+    values = dict(zip((c, c1, c2, l), (0.3, 0.8, 1.7, 1.2)))
+
+    def number(e):
+        return float(e.subs(state).xreplace(values))
+    for q in coordinates:
+        rate = D(q, 1)
+        generalized = sum(kin.dot(f, kin.vel(point, "N").applyfunc(lambda e: sp.diff(e, rate)))
+                          for point, f in forces)
+        assert number(-sp.diff(R, rate)) == pytest.approx(number(generalized), rel=1e-12)
+
+
+def test_a_model_without_dampers_dissipates_nothing():
+    assert dissipation(_parse("frame N\npoint O\npoint P = O + x*N.x\nparticle P, mass m\n"
+                              "spring P, O: k")) == 0
