@@ -1,13 +1,13 @@
 """A sixth round of problems written as a user would (``tests/acceptance/trial6/``), on what
 the earlier rounds touched least: prescribed motion (a support shaken on a time law, a hoop
-turned by a motor angle given as a function of t, a spring's end carried round a circle),
-a torsion spring and a viscous damper between two bodies, linear models with an input
-(the B matrix of a rotary pendulum and of two rotors), the Python API of a researcher
-(a sympy.physics.mechanics System brought in with ``from_sympy``), simulation diagnostics
-(a stop condition's time, the constraint error a constrained run reports, a stiff chain
-under an implicit method) and work done by non-conservative forces. Each is checked
-against an independent value: sympy.physics.mechanics, closed forms worked by hand, the
-matrix exponential of a linear system, scipy's elliptic integral.
+turned by a motor angle given as a function of t, a spring's end carried round a circle,
+a spring whose two ends fly freely), a torsion spring and a viscous damper between two
+bodies, linear models with an input (the B matrix of a rotary pendulum and of two rotors)
+and about a spinning operating point, the Python API of a researcher (a
+sympy.physics.mechanics System brought in with ``from_sympy``), simulation diagnostics (a
+stop condition's time, the constraint error and energy drift a run reports) and the work
+of non-conservative forces. Each is checked against an independent value:
+sympy.physics.mechanics, closed forms worked by hand, scipy's elliptic integral.
 """
 
 from __future__ import annotations
