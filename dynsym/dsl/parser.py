@@ -694,7 +694,35 @@ class Parsed:
 
 _DECLARING = ("constants", "inputs", "coordinates", "functions", "frame", "point", "vector",
               "instant", "body")
-_DECLARATION = re.compile(r"\s*(?:" + "|".join(_DECLARING) + r")\s+([A-Za-z_][\w, ]*)")
+#: The statements that declare a list of names (the others declare the first name alone).
+_LISTING = ("constants", "inputs", "coordinates", "functions")
+_NAME = re.compile(r"\s*([A-Za-z_]\w*)")
+
+
+def _declared_names(text: str) -> set[str]:
+    """The names a statement that failed to parse declares: each item's of a list
+    (``constants m = 2 [kgg], F = 3 [N*m]``: m and F, brackets and values skipped), else
+    the first (``frame B = rotate(N, z, q``: B).
+
+    Examples
+    --------
+    >>> sorted(_declared_names("constants m = 2 [kgg], F = f(1, 2), k > 0"))
+    ['F', 'k', 'm']
+    >>> sorted(_declared_names("instant S: x = (1, y = 2"))
+    ['S']
+    """
+    keyword, rest = (text.split(None, 1) + [""])[:2]
+    if keyword not in _DECLARING:
+        return set()
+    items, depth, start = [], 0, 0
+    for i, char in enumerate(rest):
+        depth += (char in "([{") - (char in ")]}")
+        if char == "," and depth == 0:
+            items.append(rest[start:i])
+            start = i + 1
+    items.append(rest[start:])
+    named = (_NAME.match(item) for item in (items if keyword in _LISTING else items[:1]))
+    return {match.group(1) for match in named if match}
 
 
 def parse_recovering(text: str, name: str = "<string>", limits: Limits = DEFAULT_LIMITS
@@ -712,9 +740,7 @@ def parse_recovering(text: str, name: str = "<string>", limits: Limits = DEFAULT
             statements.append(_parse_chunk(chunk, "statement", source, limits))
         except (DslSyntaxError, LimitError) as exc:
             errors.extend(exc)
-            declared = _DECLARATION.match(chunk.text)
-            if declared:
-                suspects |= {n.strip() for n in re.split(r"[, ]", declared.group(1)) if n}
+            suspects |= _declared_names(chunk.text)
     try:
         errors.raise_if_any(DslSyntaxError)
     except DynsymError as exc:

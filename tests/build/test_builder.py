@@ -229,6 +229,18 @@ def test_all_problems_of_a_file_are_reported_together_without_cascades():
     assert lines == [2, 4, 6]          # the use of the broken frame A is not reported
 
 
+def test_the_names_after_a_bad_unit_in_a_declaration_list_do_not_cascade():
+    """(trial6) 'constants m = 2 [kgg], F = 3 [N*m], k' failed to parse at the unit; F and k
+    were then reported as unknown at every use ('declare it first')."""
+    from dynsym.errors import DynsymError
+    with pytest.raises(DynsymError) as info:
+        dynsym.parse("constants m = 2 [kgg], F = 3 [N*m], k = 5 [N/m]\ncoordinates x [m]\n"
+                     "frame N\npoint O\npoint P = O + x*N.x\nparticle P, mass m\n"
+                     "force P: F*N.x\nspring P, O: k")
+    assert [d.span.line for d in info.value.diagnostics] == [1]
+    assert "unknown unit 'kgg'" in str(info.value)
+
+
 def test_reserved_words_include_builtins_functions_and_keywords():
     assert {"t", "pi", "sin", "vel", "rotate", "frame", "in", "at", "via", "from", "where",
             "origin"} <= RESERVED
