@@ -29,7 +29,7 @@ from ..expr.evaluate import Evaluator
 from ..expr.values import Kind
 from ..model.model import Model
 from ..expr.instant import at_instant
-from ..queries.functions import FUNCTIONS
+from ..queries.functions import ANSWER_FUNCTIONS
 from .reading import Reading
 from .reference import Target
 
@@ -103,7 +103,7 @@ def given(reading: Reading, target: Target, model: Model) -> tuple:
     """
     if reading.is_equation and target.kind != "equation":
         raise WrongShape(f"an equation was given; expected {target.description}")
-    ev = Evaluator(model, functions=FUNCTIONS, imaginary=True, answer=True)
+    ev = Evaluator(model, functions=ANSWER_FUNCTIONS, imaginary=True, answer=True)
     left = _value(ev, resolved(reading.left, model), target)
     if reading.is_equation:
         right = _value(ev, resolved(reading.right, model), target)

@@ -15,14 +15,12 @@ import sympy as sp
 
 from ..model.vector import Vector
 
-#: The scalar functions of the DSL by name (``sin(x)``, ...), as sympy functions; the
-#: complete elliptic integral of the first kind ``elliptic_k(m)`` (parameter ``m = k^2``)
-#: is in the pendulum's period that ``amplitude_period`` gives, so that it reads back.
+#: The scalar functions of the DSL by name (``sin(x)``, ...), as sympy functions.
 SCALAR_FUNCTIONS = {
     "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "asin": sp.asin,
     "acos": sp.acos, "atan": sp.atan, "exp": sp.exp, "log": sp.log, "abs": sp.Abs,
     "sec": sp.sec, "csc": sp.csc, "cot": sp.cot, "sinh": sp.sinh, "cosh": sp.cosh,
-    "tanh": sp.tanh, "sign": sp.sign, "elliptic_k": sp.elliptic_k,
+    "tanh": sp.tanh, "sign": sp.sign,
 }
 
 

@@ -429,3 +429,12 @@ def _replace(k, args):
 
 #: Every function of the DSL by name.
 FUNCTIONS = {**_CORE, **CLOSED_FORM}
+
+_RESULTS: dict = {}
+registrar(_RESULTS)("elliptic_k", [((S,), S)],
+                    "elliptic_k(m): the complete elliptic integral of the first kind, of the "
+                    "parameter m = k^2", "scalar")(lambda k, args: sp.elliptic_k(args[0]))
+#: What an answer may call: the DSL's functions and those its results print that a model
+#: has no use for (no generated code evaluates them): the elliptic integral of
+#: ``amplitude_period``'s pendulum period.
+ANSWER_FUNCTIONS = {**FUNCTIONS, **_RESULTS}
