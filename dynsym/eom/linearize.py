@@ -33,6 +33,7 @@ import cmath
 import random
 
 import numpy as np
+import symengine as se
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
@@ -44,7 +45,7 @@ from ..expr.simplify import tidy
 from . import derive_eom
 from .inputs import input_point, with_input_values
 from .reduction import linear_model
-from .state import State
+from .state import State, differentiates_exactly
 
 
 def _check(model: Model):
@@ -99,11 +100,31 @@ def _depends_on(exprs, symbol, samples: int = 2) -> bool:
     return False
 
 
-def _at(model: Model, state: State, point: dict, expr, given=None) -> sp.Expr:
-    """A frozen expression evaluated at the operating point (rates never lost), the
-    constants ``given`` (by default the model's given values) put in."""
-    return tidy(at_instant(state.thaw(expr), point,
-                           model.given_values if given is None else given))
+def _at_point(model: Model, state: State, point: dict, matrix, given=None):
+    """``there([symbols])``: the frozen ``matrix`` (or its Jacobian in ``symbols``) at the
+    operating point, each entry thawed, the constants ``given`` (by default the model's
+    given values) put in and simplified (rates never lost). In symengine where the model
+    allows and the point's keys, frozen, are symbols: differentiating and substituting in
+    sympy, entry by entry, took most of a linearization's time (the 20-link pendulum's
+    1200 entries: a minute); else in sympy."""
+    given = model.given_values if given is None else given
+    frozen = {state.freeze(k): state.freeze(v) for k, v in point.items()}
+    if not (state.fast and all(isinstance(k, sp.Symbol) for k in frozen)
+            and all(differentiates_exactly(e) for e in matrix)):
+        def there(symbols=None):
+            found = matrix if symbols is None else matrix.jacobian(list(symbols))
+            return found.applyfunc(lambda e: tidy(at_instant(state.thaw(e), point, given)))
+        return there
+    values = {se.sympify(k): se.sympify(v) for k, v in frozen.items()}
+    raw = se.Matrix([[se.sympify(e) for e in row] for row in matrix.tolist()])
+
+    def there(symbols=None):
+        found = raw if symbols is None else raw.jacobian(se.Matrix([se.sympify(x)
+                                                                    for x in symbols]))
+        found, memo = found.subs(values), {}
+        return sp.Matrix(found.rows, found.cols, [
+            tidy(at_instant(state.back(e, memo), {}, given)) for e in found])
+    return there
 
 
 def linear_matrices(model: Model, values: dict, inputs: bool = False, given=None):
@@ -118,29 +139,24 @@ def linear_matrices(model: Model, values: dict, inputs: bool = False, given=None
                                                    for r in derive_eom(model).rows()]))
     point = {**dict.fromkeys(model.input_symbols, 0),
              **operating_point(model, input_point(model, values), state, residual)}
-
-    def there(matrix):
-        return matrix.applyfunc(lambda e: _at(model, state, point, e, given))
-    matrices = (there(residual.jacobian(list(state.a))),
-                there(residual.jacobian(list(state.u))),
-                there(residual.jacobian(list(state.q))), there(residual))
+    there = _at_point(model, state, point, residual, given)
+    matrices = there(state.a), there(state.u), there(state.q), there()
     if not inputs:
         return matrices
-    forced = residual.jacobian(list(model.input_symbols)) if model.inputs else \
-        sp.zeros(residual.rows, 0)
-    return matrices + (there(forced),)
+    return matrices + (there(model.input_symbols) if model.inputs else
+                       sp.zeros(residual.rows, 0),)
 
 
 def linearize(model: Model, expr, values: dict) -> sp.Expr:
     """First-order Taylor expansion of ``expr`` in the state about the operating point."""
     state = State.of(model)
     point = operating_point(model, values, state)
-    frozen = state.freeze(expr)
-    result = _at(model, state, point, frozen)
+    there = _at_point(model, state, point, sp.Matrix([state.freeze(expr)]))
+    result = there()[0]
     for variables in (state.q, state.u, state.a):
-        for x in variables:
-            offset = x - state.freeze(_at(model, state, point, x))
-            result += _at(model, state, point, sp.diff(frozen, x)) * state.thaw(offset)
+        at = _at_point(model, state, point, sp.Matrix(variables))()
+        result += sum(slope * state.thaw(x - state.freeze(value))
+                      for slope, x, value in zip(there(variables), variables, at))
     return tidy(result)
 
 

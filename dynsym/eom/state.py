@@ -173,6 +173,16 @@ def _check_safe(expr) -> None:
             raise NeedsSympy(type(func).__name__)
 
 
+def differentiates_exactly(expr) -> bool:
+    """True when symengine differentiates every function in the (sympy) ``expr`` exactly:
+    a spring's length ``Abs(r)`` it leaves as an unevaluated derivative."""
+    try:
+        _check_safe(expr)
+    except NeedsSympy:
+        return False
+    return True
+
+
 def _symengine_safe(model: Model) -> bool:
     """True when every function applied anywhere in the model is in SYMENGINE_SAFE."""
     exprs = [c.value for c in model.constants if c.value is not None]

@@ -33,21 +33,26 @@ from .decimals import terminating_decimal
 #: tried; above ``EXPAND_OPS`` nothing is expanded.
 FULL_SIMPLIFY_OPS = 400
 EXPAND_OPS = 3000
+#: A polynomial is put through sympy's ``factor`` (for a perfect square) only up to this
+#: many terms expanded: its time grows steeply with the terms and symbols (the 8-link
+#: pendulum's kinetic energy, 204 terms, took 3 to 90 CPU s), where the squares a textbook
+#: writes have a few (in the bundled problems and trials it wins with 3).
+FACTOR_TERMS = 24
 
 
 def _candidates(expr, state):
     """The forms :func:`tidy` chooses from, the first of equally short ones taken.
 
-    A polynomial in sines, cosines and symbols (:func:`_polynomial`) is taken expanded and
-    as written, each with its common factors out, and in the collection's forms
-    (:func:`~dynsym.expr.collection.collected_frozen`: by rates and constants, products of
-    sines and cosines of the same angles as harmonics where shorter, ``sin^2 + cos^2``
-    gone) of itself and of its expansion, the last also factored (a perfect square).
+    A polynomial in sines, cosines and symbols (:func:`_polynomial`), whatever its size, is
+    taken expanded and as written, each with its common factors out, and in the
+    collection's forms (:func:`~dynsym.expr.collection.collected_frozen`: by rates and
+    constants, products of sines and cosines of the same angles as harmonics where shorter,
+    ``sin^2 + cos^2`` gone) of itself and of its expansion, the last also factored (a
+    perfect square) where it has at most :data:`FACTOR_TERMS` terms.
     Anything else (roots, other functions, symbols in denominators) is expanded and
     trig-simplified, with its common factors out, and put through sympy's ``simplify``
     where it is small enough: that takes most of a find's time."""
-    ops = sp.count_ops(expr)
-    if ops <= FULL_SIMPLIFY_OPS and _polynomial(expr):
+    if _polynomial(expr):
         expanded = sp.expand(expr)
         for form in (expanded, expr):
             yield form
@@ -56,8 +61,10 @@ def _candidates(expr, state):
             collected = collected_frozen(form, state)
             yield collected
             yield sp.factor_terms(collected)
-        yield sp.factor(collected)
+        if len(sp.Add.make_args(sp.expand(collected))) <= FACTOR_TERMS:
+            yield sp.factor(collected)
         return
+    ops = sp.count_ops(expr)
     if ops <= EXPAND_OPS:
         expanded = sp.trigsimp(sp.expand(expr))
         yield expanded

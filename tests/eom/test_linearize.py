@@ -4,6 +4,8 @@ expression."""
 
 from __future__ import annotations
 
+import random
+
 import pytest
 import sympy as sp
 
@@ -12,10 +14,10 @@ from dynsym.eom.linearize import (eigenvalues, linear_matrices, linearize, natur
                                   operating_point, state_matrix)
 from dynsym.eom.state import State
 from dynsym.errors import ModelError
-from dynsym.model.symbols import coordinate, derivative
+from dynsym.model.symbols import coordinate, derivative, freeze
 
 from ..kinetics.helpers import same
-from ..models import oscillator, pendulum
+from ..models import chain, oscillator, pendulum
 
 D = derivative
 x, theta = coordinate("x"), coordinate("theta")
@@ -336,3 +338,32 @@ def test_numeric_eigenvalues_have_no_parts_that_are_zero_to_rounding():
     found = eigenvalues(model, _at(model, "level"))
     assert all(e == 0 or sp.re(e) == 0 for e in found), found
     assert sum(e == 0 for e in found) == 4
+
+
+#: Two links under a torsion spring, a damper and an input torque at the pivot, about a
+#: moving state: every matrix has entries in q, rates and constants.
+_DRIVEN_CHAIN = chain(2).replace("eom kane\n", """inputs T
+constants k, c
+torque A1: (T - k*q1 - c*q1')*N.z
+instant moving: q1 = 1/2, q2 = -1, q1' = -3/2, q2' = 1/3, T = 2
+eom kane
+""")
+
+
+def test_the_matrices_found_in_symengine_equal_those_found_in_sympy(monkeypatch):
+    """M0, C0, K0, R0 and F0 are differentiated and evaluated in symengine where the
+    model allows: the same matrices as sympy's, entry by entry at signed random points."""
+    from dynsym.eom import linearize as module
+    model = dynsym.parse(_DRIVEN_CHAIN)
+    values = _at(model, "moving")
+    fast = linear_matrices(model, values, inputs=True)
+    monkeypatch.setattr(module, "differentiates_exactly", lambda expr: False)
+    slow = linear_matrices(model, values, inputs=True)
+    rng = random.Random(3)
+    for a, b in zip(fast, slow):
+        assert a.shape == b.shape
+        difference = (a - b).applyfunc(lambda e: freeze(e)[0])
+        for _ in range(3):
+            point = {s: rng.uniform(-2, 2) for s in difference.free_symbols}
+            assert max((abs(complex(e.xreplace(point))) for e in difference), default=0) < 1e-9
+    assert fast[1] != sp.zeros(2) and fast[3] != sp.zeros(2, 1) and fast[4].shape == (2, 1)

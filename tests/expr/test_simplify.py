@@ -2,6 +2,7 @@
 
 import random
 
+import pytest
 import sympy as sp
 
 from dynsym.expr import simplify
@@ -144,3 +145,33 @@ def test_a_difference_of_squares_is_joined():
     tidied = simplify.tidy(value)
     assert text(tidied) == "-m1*m2*(e^2 - 1)*(u1 - u2)^2/(2*(m1 + m2))"
     assert sp.expand(tidied - value) == 0
+
+
+def test_a_large_polynomial_is_collected_and_not_factored(monkeypatch):
+    """The kinetic energy of an n-link pendulum, expanded, a polynomial in sines, cosines
+    and rates far over FULL_SIMPLIFY_OPS, is collected (``cos(q1 - q2)``, sums of masses) as a small
+    one is, with sympy's ``factor`` (whose time grows steeply with the terms) only ever
+    given a polynomial of at most FACTOR_TERMS terms; where it went to ``trigsimp`` of its
+    expansion the 20-link pendulum's took minutes."""
+    n = 5
+    q = [coordinate(f"q{i}") for i in range(1, n + 1)]
+    m = sp.symbols(f"m1:{n + 1}")
+    l = sp.symbols(f"l1:{n + 1}")
+    x = y = 0
+    energy = 0
+    for i in range(n):
+        x += l[i]*sp.cos(q[i])
+        y += l[i]*sp.sin(q[i])
+        energy += m[i]*(sp.diff(x, sp.Symbol("t"))**2 + sp.diff(y, sp.Symbol("t"))**2)/2
+    energy = sp.expand(energy)
+    assert sp.count_ops(freeze(energy)[0]) > simplify.FULL_SIMPLIFY_OPS
+    factored = []
+    factor = sp.factor
+    monkeypatch.setattr(simplify.sp, "factor", lambda e: factored.append(e) or factor(e))
+    monkeypatch.setattr(simplify.sp, "trigsimp", lambda e: pytest.fail("trigsimp called"))
+    tidied = simplify.tidy(energy)
+    assert all(len(sp.Add.make_args(sp.expand(e))) <= simplify.FACTOR_TERMS
+               for e in factored)
+    assert tidied.has(sp.cos(q[0] - q[1])) and not tidied.has(sp.sin(q[0]))
+    frozen, _ = freeze(energy - tidied)
+    _equal_at_signed_points(frozen, 0, frozen.free_symbols)
