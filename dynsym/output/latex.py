@@ -13,7 +13,7 @@ import unicodedata
 
 import sympy as sp
 
-from .printing import latex
+from .printing import latex, positive_first
 from .texwidth import width as tex_width
 
 #: The text width of the documents (11 pt ``article``, 2 cm margins on letter paper) in ems.
@@ -133,8 +133,8 @@ def sum_lines(expr, width: float = LINE_WIDTH) -> list[str]:
         if not isinstance(expanded, sp.Add):       # a product with no sum inside
             return broken
         expr = expanded
-    return _pack([(sign, _term(term, width)) for sign, term in map(_signed, expr.as_ordered_terms())],
-                 width)
+    terms = positive_first(expr.as_ordered_terms())       # the printers' order
+    return _pack([(sign, _term(term, width)) for sign, term in map(_signed, terms)], width)
 
 
 def aligned(left: str, lines: list[str]) -> list[str]:

@@ -99,7 +99,10 @@ class TermOrder:
     True
     """
 
-    _leading = frozenset()      # the sums being printed with a positive term first
+    #: Whether a sum prints with its first term that is not negative first
+    #: (:func:`positive_first`); the sign rules (:mod:`dynsym.output.signs`) read sympy's
+    #: own order.
+    positive_first = False
 
     def _as_ordered_terms(self, expr, order=None):
         special = len(expr.args) == 2 and any(isinstance(a, (sp.Number, sp.NumberSymbol))
@@ -110,47 +113,16 @@ class TermOrder:
         else:
             key, reverse = expr._parse_order(None)
             terms = [term for term, _ in sorted(data, key=key, reverse=reverse)]
-        if expr in self._leading:
-            return _positive_first(terms)
-        return terms
-
-    def _positive_first(self, sums, print_it, expr):
-        """``print_it(expr)``, each of ``sums`` printed with its first positive term first
-        where it occurs."""
-        if not sums:
-            return print_it(expr)
-        outer = self._leading
-        self._leading = outer | frozenset(sums)
-        try:
-            return print_it(expr)
-        finally:
-            self._leading = outer
-
-    def _print_root(self, expr, print_pow):
-        """``print_pow(expr)``, a sum under a root printed with its first positive term
-        first (``sqrt(k - m*Omega^2)``, ``sqrt(3*I2 - 3*I1)``: sympy's order of the names
-        puts a negative term first; a root's sum cannot be negated)."""
-        if not (expr.exp.is_Rational and not expr.exp.is_Integer):
-            return print_pow(expr)
-        sums = [f.as_base_exp()[0] for f in sp.Mul.make_args(expr.base)]
-        return self._positive_first([s for s in sums if isinstance(s, sp.Add)], print_pow,
-                                    expr)
-
-    def _print_over(self, expr, print_mul):
-        """``print_mul(expr)``, a product's denominators that are sums printed with their
-        first positive term first (``cos(beta)/(1 - sin(beta)^2*cos(q)^2)``)."""
-        below = [f.base for f in expr.args
-                 if f.is_Pow and isinstance(f.base, sp.Add) and f.exp.is_negative]
-        return self._positive_first(below, print_mul, expr)
+        return positive_first(terms) if self.positive_first else terms
 
 
-def _positive_first(terms: list) -> list:
+def positive_first(terms: list) -> list:
     """``terms`` with the first that is not negative moved to the front.
 
     Examples
     --------
     >>> x, y = sp.symbols("x y")
-    >>> _positive_first([-x, -y, sp.Integer(3), x*y])
+    >>> positive_first([-x, -y, sp.Integer(3), x*y])
     [3, -x, -y, x*y]
     """
     lead = next((i for i, term in enumerate(terms) if not term.could_extract_minus_sign()),
@@ -170,8 +142,7 @@ class Remembered:
     def _print(self, expr, **kwargs) -> str:
         if kwargs:
             return super()._print(expr, **kwargs)
-        key = (expr, self._print_level == 0, getattr(self, "_argument", False),
-               expr in getattr(self, "_leading", ()))
+        key = (expr, self._print_level == 0, getattr(self, "_argument", False))
         found = self._remembered.get(key)
         if found is None:
             found = self._remembered[key] = super()._print(expr)
@@ -319,8 +290,7 @@ def joined_roots(product: sp.Mul) -> sp.Expr | None:
 
 class Products:
     """A printer mixin: a product with its square roots joined (:func:`joined_roots`:
-    ``sqrt(g/(l*cos(th0)))``, not three roots), its denominators' positive terms first
-    (:meth:`TermOrder._print_over`), printed by the printer's ``_print_product``, which
+    ``sqrt(g/(l*cos(th0)))``, not three roots), printed by the printer's ``_print_product``, which
     leaves what it does not write itself to :meth:`_plain_Mul` (the printers' own
     ``_print_Mul`` after this mixin's: a ``super()._print_Mul`` in the printer would come
     back here)."""
@@ -329,7 +299,7 @@ class Products:
         joined = joined_roots(expr)
         if joined is not None:
             return self._print(joined)
-        return self._print_over(expr, self._print_product)
+        return self._print_product(expr)
 
     def _plain_Mul(self, expr):
         return super()._print_Mul(expr)
@@ -340,8 +310,12 @@ class Products:
 
 class TextPrinter(Products, DecimalConvention, ImaginaryJ, Remembered, TermOrder,
                   StrPrinter):
-    """``str`` with coordinates as names, rates with primes, ``^`` for powers and the
-    imaginary unit ``1j`` (:class:`ImaginaryJ`)."""
+    """``str`` with coordinates as names, rates with primes, ``^`` for powers, the
+    imaginary unit ``1j`` (:class:`ImaginaryJ`) and each sum's first positive term first
+    (``u*(m1 - e*m2)``, ``sqrt(k - m*Omega^2)``: sympy's order of the names would lead
+    with a minus)."""
+
+    positive_first = True
 
     def _print_Rational(self, expr):
         return self._decimal(expr) or super()._print_Rational(expr)
@@ -389,8 +363,7 @@ class TextPrinter(Products, DecimalConvention, ImaginaryJ, Remembered, TermOrder
         return f"unit_impulse({self._print(expr.args[0])})"
 
     def _print_Pow(self, expr, rational=False):
-        return self._print_root(expr, lambda e: super(TextPrinter, self)._print_Pow(
-            e, rational).replace("**", "^"))
+        return super()._print_Pow(expr, rational).replace("**", "^")
 
     def _print_Piecewise(self, expr):
         branches = [f"{self._print(value)} otherwise" if condition == sp.true
@@ -440,7 +413,10 @@ _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 class DotLatexPrinter(Products, DecimalConvention, Remembered, TermOrder, LatexPrinter):
     """LaTeX with dot notation for time derivatives of coordinates; the imaginary unit
-    upright, ``\\mathrm{i}`` (an italic ``i`` is a name), which reads back as ``I``."""
+    upright, ``\\mathrm{i}`` (an italic ``i`` is a name), which reads back as ``I``; each
+    sum's first positive term first, as in the text."""
+
+    positive_first = True
 
     _default_settings = {**LatexPrinter._default_settings, "imaginary_unit": "ri"}
 
@@ -501,7 +477,7 @@ class DotLatexPrinter(Products, DecimalConvention, Remembered, TermOrder, LatexP
         if isinstance(expr.base, sp.Derivative) and is_time_function(expr.base.expr) \
                 and expr.exp.is_Integer and expr.exp > 0:
             return f"{self._print(expr.base)}^{{{self._print(expr.exp)}}}"
-        return self._print_root(expr, super()._print_Pow)
+        return super()._print_Pow(expr)
 
 
 def text(expr) -> str:

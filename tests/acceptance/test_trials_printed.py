@@ -34,10 +34,11 @@ def _read(model, written: str):
 
 
 def test_the_coriolis_discs_differences_are_turned_round_not_negated():
-    """It printed -(26 - 16*b)*sin(beta) + (-b - 32)*cos(beta)."""
+    """It printed -(26 - 16*b)*sin(beta) + (-b - 32)*cos(beta); then -(b + 32)*cos(beta) +
+    (16*b - 26)*sin(beta), led by a minus."""
     model, _, report, results = _printed(TRIAL1, "coriolis_disc")
     x, y = re.search(r"\[3\] a_I.*\n +N\.x: (.*)\n +N\.y: (.*)", report).groups()
-    assert x == "-(b + 32)*cos(beta) + (16*b - 26)*sin(beta)", x
+    assert x == "(16*b - 26)*sin(beta) - (b + 32)*cos(beta)", x
     assert y == "(26 - 16*b)*cos(beta) - (b + 32)*sin(beta)", y
     for written, value in zip((x, y), results["a_I"].components):
         assert equal(_read(model, written), value)
@@ -45,12 +46,13 @@ def test_the_coriolis_discs_differences_are_turned_round_not_negated():
 
 def test_the_latex_components_are_signed_as_the_text():
     """LaTeX pulled a sum's first minus out of its brackets, -(b*beta'' + r*beta'^2 -
-    r''), where the text printed -b*beta'' - r*beta'^2 + r''."""
+    r''), where the text printed r'' - b*beta'' - r*beta'^2."""
     model, results = TRIAL1.derived("coriolis_disc")
     tex = document(model, results, TRIAL1.path("coriolis_disc").read_text())
-    assert (r"\operatorname{acc}\left(P, N\right) &= \left(-b \ddot{\beta} - r "
-            r"\dot{\beta}^{2} + \ddot{r}\right)\,\hat{\mathbf{x}}_{B}") in tex
-    assert r"a_{I} = \operatorname{acc}\left(P, N\right) &= \left(-\left(b + 32\right)" in tex
+    assert (r"\operatorname{acc}\left(P, N\right) &= \left(\ddot{r} - b \ddot{\beta} - r "
+            r"\dot{\beta}^{2}\right)\,\hat{\mathbf{x}}_{B}") in tex
+    assert (r"a_{I} = \operatorname{acc}\left(P, N\right) &= \left(\left(16 b - 26\right) "
+            r"\sin{\left(\beta \right)} - \left(b + 32\right)") in tex
 
 
 def test_energy_lost_in_collisions_reads_one_less_e_squared():
@@ -68,12 +70,13 @@ def test_energy_lost_in_collisions_reads_one_less_e_squared():
 
 def test_the_ladders_forces_write_theta_at_one_multiple():
     """The wall's force printed 3.67875*m*(-4*sin(theta)*cos(th0) + 3*sin(2*theta)), the
-    floor's 981*m*(-12*cos(th0)*cos(theta) + 9*cos(2*theta) + 11)/800."""
+    floor's 981*m*(-12*cos(th0)*cos(theta) + 9*cos(2*theta) + 11)/800; then the wall's
+    (-2*cos(th0) + 3*cos(theta)), led by a minus."""
     model, printed, _, results = _printed(TRIAL3, "ladder")
     for label in ("wall", "floor"):
         assert "2*theta" not in printed[label], printed[label]
         assert equal(_read(model, printed[label]), results[label].value)
-    assert printed["wall"] == "7.3575*m*(-2*cos(th0) + 3*cos(theta))*sin(theta)"
+    assert printed["wall"] == "7.3575*m*(3*cos(theta) - 2*cos(th0))*sin(theta)"
 
 
 def test_a_documents_prose_sets_coordinates_as_math():

@@ -149,17 +149,22 @@ def _random_sums(seed: int, count: int) -> list:
 
 def test_sums_print_in_sympys_order():
     """The printers order a sum's terms as sympy's ``as_ordered_terms`` does (computed
-    without evaluating each coefficient) and remember subexpressions: the text is
-    sympy's, but for the imaginary unit, ``1j`` where sympy writes ``I``."""
+    without evaluating each coefficient; the text and LaTeX printers then put the first
+    positive term first) and remember subexpressions: the JSON's text is sympy's, but for
+    the imaginary unit, ``1j`` where sympy writes ``I``."""
     from sympy.printing.printer import Printer
 
-    from dynsym.output.printing import DotLatexPrinter, SympyText, TextPrinter, sympy_text
+    from dynsym.output.printing import DotLatexPrinter, SympyText, TextPrinter, \
+        positive_first, sympy_text
+
+    def sympys_positive_first(self, expr, order=None):
+        return positive_first(Printer._as_ordered_terms(self, expr, order))
 
     class SympyOrderText(TextPrinter):
-        _as_ordered_terms = Printer._as_ordered_terms
+        _as_ordered_terms = sympys_positive_first
 
     class SympyOrderLatex(DotLatexPrinter):
-        _as_ordered_terms = Printer._as_ordered_terms
+        _as_ordered_terms = sympys_positive_first
 
     shared = SympyText()
     for expr in _random_sums(5, 80):
@@ -252,3 +257,17 @@ def test_halves_and_quarters_print_as_fractions_in_every_equation():
     for i, row in enumerate(printed.read_back(model, results, rows)):
         assert printed.agree(row, raw[i], states), f"eom_{i + 1}"
     assert text(sp.Rational(13, 2) * l) == "13*l/2" and text(sp.Rational(3, 10) * l) == "0.3*l"
+
+
+def test_a_sum_prints_its_first_positive_term_first():
+    """A factor that sympy's order of the names led with a minus, ``u*(-e*m2 + m1)``,
+    prints as a textbook writes it, in the text and in LaTeX alike, the expression
+    unchanged; a sum of negative terms keeps sympy's order."""
+    u, e, m1, m2, th0 = sp.symbols("u e m1 m2 th0")
+    factor = u * (m1 - e * m2)
+    assert text(factor) == "u*(m1 - e*m2)"
+    assert latex(factor) == r"u \left(m_{1} - e m_{2}\right)"
+    wall = (3 * sp.cos(th) - 2 * sp.cos(th0)) * sp.sin(th)
+    assert text(wall) == "(3*cos(theta) - 2*cos(th0))*sin(theta)"
+    assert text(-u - e) == "-e - u"
+    assert latex_out.sum_lines(m1 - e * m2) == ["m_{1} - e m_{2}"]
