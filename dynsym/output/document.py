@@ -251,7 +251,7 @@ def _result_parts(writer: Writer, item, names: dict) -> list[str]:
         return ([writer.subsection(f"{heading} {item.instant}")]
                 + _steps_parts(writer, item.steps, names=names)
                 + [writer.math(solve_rows(item))])
-    title = f"[{item.index}] " + (f"{item.name} = " if item.name else "") + item.query
+    title = f"[{item.index}] " + (f"{item.name} = " if item.name else "") + item.asked
     if item.is_vector:
         title += f" in {item.frame}"
     parts = [writer.subsection(title)]

@@ -42,7 +42,7 @@ def text_report(results) -> str:
         if hasattr(item, "components"):
             item = item.shown()
             named = f"{item.name} = " if item.name else ""
-            title = f"[{item.index}] {named}{item.query}"
+            title = f"[{item.index}] {named}{item.asked}"
             if item.is_vector:
                 title += f" in {item.frame}"
             written = ([item.instant] if item.instant else []) + [

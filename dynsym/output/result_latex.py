@@ -78,8 +78,19 @@ def _unit_text(unit: str | None) -> str:
     return "" if unit is None else rf"\;[{unit_latex(unit)}]"
 
 
+def _via(result) -> str:
+    r"""``\ \text{via }B\text{ from }Q`` after the query of ``find acc(P, N) via B from
+    Q``, as written (``via B`` alone takes B's origin); nothing for other finds."""
+    if not result.via:
+        return ""
+    words = rf"\ \text{{via }}{latex(sp.Symbol(result.via))}"
+    if result.via_origin:
+        words += rf"\text{{ from }}{latex(sp.Symbol(result.via_origin))}"
+    return words
+
+
 def _label(result) -> str:
-    label = query(result.query)
+    label = query(result.query) + _via(result)
     if result.name:
         label = rf"{latex(sp.Symbol(result.name))} = {label}"
     return label
@@ -100,7 +111,7 @@ def find_rows(result) -> list[str]:
     fit the page beside the label (or below a label wider than half the page, or beside
     which a value that cannot be broken, a matrix, does not fit); a named
     find with a long query is labelled by its name alone."""
-    label = (latex(sp.Symbol(result.name)) if result.name and len(result.query) > LONG_QUERY
+    label = (latex(sp.Symbol(result.name)) if result.name and len(result.asked) > LONG_QUERY
              else _label(result))
     width = room(tex_width(label))
     if result.is_vector:

@@ -128,6 +128,7 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), instant=find.instant,
                   inline=find.values.values, unit=find.unit, span=find.span,
+                  via=find.via, via_origin=find.via_origin,
                   declared=declared(model, find.expr.ident) if isinstance(find.expr, Name) else ())
     if isinstance(value, sp.MatrixBase):
         rows = tuple(tuple(finish(e, find.span) for e in row) for row in value.tolist())

@@ -68,6 +68,8 @@ class FindResult:
     unit: str | None = None             # its unit in the file's system ("m/s")
     declared: tuple = ()                # (unit, factor to the system) of a bare name
                                         # declared in another unit: it is shown in that
+    via: str | None = None              # find vel/acc(P, A) via B [from Q]: B ...
+    via_origin: str | None = None       # ... and Q, as written
 
     def shown(self) -> "FindResult":
         """The result as printed: a bare constant or coordinate declared in a unit other
@@ -91,6 +93,19 @@ class FindResult:
         return replace(self, value=value, unit=unit, declared=())
 
     @property
+    def asked(self) -> str:
+        """The query as the file asks it, with its ``via B [from Q]`` (the moving frame
+        and origin of a decomposition into labelled terms).
+
+        Examples
+        --------
+        >>> FindResult(1, "acc(P, N)", via="B", via_origin="Q").asked
+        'acc(P, N) via B from Q'
+        """
+        via = f" via {self.via}" if self.via else ""
+        return self.query + via + (f" from {self.via_origin}" if self.via_origin else "")
+
+    @property
     def label(self) -> str:
         """The name a checker uses: the given name, or the position (``"3"``)."""
         return self.name or str(self.index)
@@ -109,7 +124,7 @@ class FindResult:
         def shown(expr) -> str:
             return sympy_text(expr, printer)
 
-        out: dict = {"query": self.query}
+        out: dict = {"query": self.asked}
         if self.name:
             out["name"] = self.name
         if self.is_vector:

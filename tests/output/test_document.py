@@ -76,6 +76,20 @@ def test_markdown_has_the_same_content_with_dollar_math(slider):
     assert "\\section" not in text
 
 
+
+@pytest.mark.parametrize("fmt, heading", [
+    ("latex", r"\subsection*{[1] acc(P, N) via B from Q in B}"),
+    ("markdown", r"### \[1\] acc(P, N) via B from Q in B")])
+def test_a_decomposition_is_headed_by_its_via_clause(fmt, heading):
+    """The heading said ``acc(P, N) in B``: not which moving frame and origin the terms
+    below it are of."""
+    source = SOURCE.replace("find a_P = acc(P, N) in B", "point Q = O + B.y\n"
+                            "find acc(P, N) via B from Q in B")
+    model = dynsym.parse(source)
+    text = document(model, dynsym.derive(model), source, fmt)
+    assert heading in text
+    assert r"\operatorname{acc}\left(P, N\right)\ \text{via }B\text{ from }Q &= " in text
+
 NEWTON = "# A symmetric top\n" + TOP + "eom newton\n"
 SLOT_DOCUMENT = "# A particle in a slot x' = 2 y'\n" + SLOT + "eom newton\n"
 

@@ -56,7 +56,7 @@ def test_text_report_shows_primes_and_no_functions_of_t(results):
 
 def test_text_report_lists_decomposition_terms(results):
     block = text_report(results).split("\n\n")[4].splitlines()
-    assert block[0] == "[4] acc(P, N) in A at I"
+    assert block[0] == "[4] acc(P, N) via A in A at I"        # the derivation asked
     names = [line.split()[0] for line in block[4:]]
     assert names == ["transport", "euler", "centripetal", "relative", "coriolis"]
     assert "2 w x rho'_r" in block[-1]
@@ -151,3 +151,18 @@ def test_the_equations_say_which_given_values_they_keep_by_name():
         report = text_report(dynsym.derive(dynsym.parse(source.replace("l > 0",
                                                                        f"l = {length}"))))
         assert f"(given g = 9.81, l = {shown}: kept by name;" in report
+
+
+def test_a_decomposition_echoes_its_via_clause_in_every_format():
+    """``find acc(P, N) via A from Q``: the text's heading, the JSON's ``query`` and the
+    LaTeX label said ``acc(P, N)`` alone, so that a reader could not tell which moving
+    frame and origin the labelled terms were of."""
+    results = dynsym.derive(dynsym.parse(SOURCE + "point Q = O + l*A.y\n"
+                                                  "find acc(P, N) via A from Q in N\n"))
+    assert text_report(results).split("\n\n")[-1].splitlines()[0] == \
+        "[6] acc(P, N) via A from Q in N"
+    queries = [f["query"] for f in json.loads(json_report(results))["finds"]]
+    assert queries[3:] == ["acc(P, N) via A", "sqrt(2)*l", "acc(P, N) via A from Q"]
+    latex = FORMATS["latex"](results)
+    assert r"\operatorname{acc}\left(P, N\right)\ \text{via }A\text{ from }Q = " in latex
+    assert r"\operatorname{acc}\left(P, N\right)\ \text{via }A = " in latex
