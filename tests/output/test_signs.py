@@ -21,13 +21,13 @@ R, r, m, g, M, a, l, u, q, X, Y, Z, b, e = sp.symbols("R r m g M a l u q X Y Z b
     (m * r * (r - R) / 2, "-m*r*(R - r)/2"),
     (-(l * u**2 - a) * sp.cos(q), "(a - l*u^2)*cos(q)"),           # the minus goes
     ((a - l * u**2) * sp.sin(q), "(a - l*u^2)*sin(q)"),            # led by a plus: stays
-    (M * (-34 * X**2 - 41 * Y**2 + 75 * Z**2) / 2500,              # would add a minus
-     "M*(-34*X^2 - 41*Y^2 + 75*Z^2)/2500"),
+    (M * (-34 * X**2 - 41 * Y**2 + 75 * Z**2) / 2500,              # would add a minus:
+     "M*(75*Z^2 - 34*X^2 - 41*Y^2)/2500"),                         # its plus printed first
     (m * (-r * u + 2 * R * q + 3 * sp.sin(q)) / 2, "m*(2*R*q - r*u + 3*sin(q))/2"),
     ((u - a) * (l - a) * q, "q*(a - l)*(a - u)"),                  # two minuses cancel
-    (sp.sqrt(2) * (18 * sp.sqrt(15) - 67), "sqrt(2)*(-67 + 18*sqrt(15))"),  # a number
+    (sp.sqrt(2) * (18 * sp.sqrt(15) - 67), "sqrt(2)*(18*sqrt(15) - 67)"),  # a number
     (sp.sqrt(r - R) * m, "m*sqrt(r - R)"),      # under a root: not negated, reordered
-    (2 * (r - R), "-2*R + 2*r"),                                   # sympy distributes
+    (2 * (r - R), "2*r - 2*R"),                                    # sympy distributes
     ((-b - 32) * sp.cos(q), "-(b + 32)*cos(q)"),                   # all negative: always
     (-(b + 32) / (-u - 2), "(b + 32)/(u + 2)"),
     (1 / (-u - 2), "-1/(u + 2)"),
