@@ -251,6 +251,27 @@ def _one_function(expr):
                         lambda e: sp.expand(e.subs(rule)))
 
 
+def number_and_term(total) -> tuple | None:
+    """``(number, coefficient, rest)`` of ``total``, a sum of two terms, a rational
+    ``number`` and ``coefficient*rest`` of the opposite sign (``1 - e^2`` is ``(1, -1,
+    e^2)``); else ``None``: the sums that a square of one function written in the other
+    (:func:`_turned`) or a sign taken out (:mod:`dynsym.output.signs`) may read better.
+
+    Examples
+    --------
+    >>> e = sp.Symbol("e")
+    >>> number_and_term(1 - e**2), number_and_term(e**2 + 1), number_and_term(e - e**2)
+    ((1, -1, e**2), None, None)
+    """
+    if not isinstance(total, sp.Add) or len(total.args) != 2:
+        return None
+    number, term = sorted(total.args, key=lambda a: not a.is_Rational)
+    coeff, rest = term.as_coeff_Mul()
+    if not number.is_Rational or (coeff > 0) == (number > 0):
+        return None
+    return number, coeff, rest
+
+
 def _turned(total) -> sp.Expr | None:
     """A number and a number times ``sin(x)^2`` (or ``cos(x)^2``) of opposite signs,
     ``total``, written in the other function where that makes the terms' signs the same
@@ -262,12 +283,11 @@ def _turned(total) -> sp.Expr | None:
     >>> _turned(3*sp.sin(x)**2 - 4), _turned(1 - 2*sp.sin(x)**2), _turned(sp.sin(x)**2 + 1)
     (-3*cos(x)**2 - 1, None, None)
     """
-    if not isinstance(total, sp.Add) or len(total.args) != 2:
+    parts = number_and_term(total)
+    if parts is None:
         return None
-    number, term = sorted(total.args, key=lambda a: not a.is_Rational)
-    coeff, power = term.as_coeff_Mul()
-    if not (number.is_Rational and power.is_Pow and power.exp == 2
-            and isinstance(power.base, (sp.sin, sp.cos)) and (coeff > 0) != (number > 0)
+    number, coeff, power = parts
+    if not (power.is_Pow and power.exp == 2 and isinstance(power.base, (sp.sin, sp.cos))
             and (coeff + number > 0) == (coeff < 0) and coeff + number != 0):
         return None
     other = (sp.cos if isinstance(power.base, sp.sin) else sp.sin)(power.base.args[0])

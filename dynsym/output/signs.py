@@ -47,6 +47,7 @@ import sympy as sp
 from sympy.functions.elementary.trigonometric import TrigonometricFunction
 from sympy.printing.str import StrPrinter
 
+from ..expr.simplify import number_and_term
 from .printing import TermOrder
 
 
@@ -101,13 +102,12 @@ def _candidate(factor, order: SignOrder) -> str | None:
 def _reading(total: sp.Add) -> str | None:
     """``"number"`` for a positive number less a square (``1 - e^2``, ``4 - 3*k^2*u^2``),
     ``"square"`` for a square less a positive number (``e^2 - 1``), else ``None``."""
-    if len(total.args) != 2:
+    parts = number_and_term(total)
+    if parts is None:
         return None
-    number, term = sorted(total.args, key=lambda a: not a.is_Rational)
-    coeff, rest = term.as_coeff_Mul()
-    if not number.is_Rational or term.is_number or (number > 0) == (coeff > 0) \
-            or not all(p.as_base_exp()[1].is_Integer and p.as_base_exp()[1] % 2 == 0
-                       for p in sp.Mul.make_args(rest)):
+    number, _, rest = parts
+    if rest.is_number or not all(p.as_base_exp()[1].is_Integer and p.as_base_exp()[1] % 2 == 0
+                                 for p in sp.Mul.make_args(rest)):
         return None
     return "number" if number > 0 else "square"
 
