@@ -41,9 +41,7 @@ def decimal_text(number: sp.Rational) -> str | None:
         value = (Decimal(number.p) / Decimal(number.q)).normalize()
     if len(value.as_tuple().digits) > 17:
         return None
-    if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
-        return format(value, "f")
-    return format(value, "E").replace("E", "e").replace("e+", "e")
+    return _written(value)
 
 
 def terminating_decimal(number: sp.Rational, ties: bool = False) -> str | None:
@@ -71,6 +69,71 @@ def terminating_decimal(number: sp.Rational, ties: bool = False) -> str | None:
     return decimal if len(decimal) < fraction or ties and len(decimal) == fraction else None
 
 
+#: Significant digits of a decimal too long to print exactly (sympy's Float's).
+ROUNDED_DIGITS = 15
+
+
+def rounded_decimal(number: sp.Rational) -> str | None:
+    """``number`` to :data:`ROUNDED_DIGITS` significant digits where it is a decimal
+    longer than a double's 17 digits with 5 among its denominator's factors (a product of
+    decimals a file gives: 0.123456789012345 times 9.81 is the fraction
+    24222222004222089/20000000000000000), else ``None`` (a decimal that
+    :func:`decimal_text` writes exactly, a fraction such as 1/3, an integer).
+
+    Examples
+    --------
+    >>> rounded_decimal(sp.Rational(24222222004222089, 20000000000000000))
+    '1.2111111002111'
+    >>> rounded_decimal(sp.Rational(1, 5)), rounded_decimal(sp.Rational(1, 3))
+    (None, None)
+    """
+    if number.q % 5 != 0 or decimal_text(number) is not None:
+        return None
+    q = number.q
+    for prime in (2, 5):
+        while q % prime == 0:
+            q //= prime
+    if q != 1:
+        return None
+    with localcontext() as context:
+        context.prec = ROUNDED_DIGITS
+        value = (Decimal(number.p) / Decimal(number.q)).normalize()
+    return _written(value)
+
+
+def _written(value: Decimal) -> str:
+    """A decimal positionally between 1e-4 and 1e12, else in e-notation (``1.5e-7``)."""
+    if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
+        return format(value, "f")
+    return format(value, "E").replace("E", "e").replace("e+", "e")
+
+
+def as_given(value) -> str | None:
+    """A given value as a file gives it, where it is a decimal (``0.5``, not ``1/2``;
+    ``0.123456789012345``, not 24691357802469/200000000000000): :func:`decimal_text`
+    of a rational; ``None`` for another value (``1/3``, ``2*pi``), which prints as it is.
+
+    Examples
+    --------
+    >>> as_given(sp.Rational(1, 2)), as_given(sp.Rational(1, 3)), as_given(sp.pi)
+    ('0.5', None, None)
+    """
+    value = sp.sympify(value)
+    return decimal_text(value) if value.is_Rational else None
+
+
+def printed_decimal(number: sp.Rational, ties: bool = False) -> str | None:
+    """The decimal a rational prints as: :func:`terminating_decimal`'s, or for a decimal
+    too long for it, :func:`rounded_decimal`'s; ``None`` where it prints as a fraction.
+
+    Examples
+    --------
+    >>> printed_decimal(sp.Rational(161, 5)), printed_decimal(sp.Rational(2, 5), ties=True)
+    ('32.2', '0.4')
+    """
+    return terminating_decimal(number, ties) or rounded_decimal(number)
+
+
 def holds_decimal(expr) -> bool:
     """True when a number in ``expr`` prints as a decimal (a float, or a rational that
     :func:`terminating_decimal` writes as one): the expression's numbers then follow
@@ -82,7 +145,7 @@ def holds_decimal(expr) -> bool:
     >>> holds_decimal(sp.Rational(981, 100) * x + x / 2), holds_decimal(x / 2 + 2 * x**2 / 5)
     (True, False)
     """
-    return any(n.is_Float or n.is_Rational and terminating_decimal(n) is not None
+    return any(n.is_Float or n.is_Rational and printed_decimal(n) is not None
                for n in expr.atoms(sp.Number))
 
 

@@ -18,9 +18,9 @@ import json
 
 import sympy as sp
 
-from ..expr.decimals import decimal_text, numeric_value
+from ..expr.decimals import as_given, numeric_value, printed_decimal
 from .derivation import derivation_text, step_lines
-from .printing import terminating_decimal, text, texts
+from .printing import text, texts
 from .result_latex import results_block
 
 
@@ -30,7 +30,7 @@ def _approx(expr) -> str:
     if not (expr.is_number and expr.is_finite and expr.is_real) or expr.is_Integer \
             or expr.is_Float:
         return ""
-    if expr.is_Rational and terminating_decimal(expr):
+    if expr.is_Rational and printed_decimal(expr):
         return ""
     return f"   (≈ {float(expr):.6g})"
 
@@ -113,18 +113,10 @@ def _eom_text(eom, units=(), given=()) -> str:
     if eom.as_derived:
         lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
     if given:
-        values = ", ".join(f"{c} = {_given_value(v, shown)}" for (_, v), c, shown in zip(
+        values = ", ".join(f"{c} = {as_given(v) or shown}" for (_, v), c, shown in zip(
             given, texts([c for c, _ in given]), texts([v for _, v in given])))
         lines.append(f"    (given {values}: kept by name; finds and solves put the values in)")
     return "\n".join(lines)
-
-
-def _given_value(value, shown: str) -> str:
-    """A given value the equations keep by name as the file gives it: a decimal as one
-    (``r = 0.5``, not ``1/2``; these are the values given as decimals, or fractions), else
-    as printed (``shown``)."""
-    value = sp.sympify(value)
-    return (decimal_text(value) if value.is_Rational else None) or shown
 
 
 def _term(coefficient, unknown) -> tuple[str, str]:

@@ -52,6 +52,7 @@ import re
 
 import sympy as sp
 
+from ..expr.decimals import as_given
 from .latex import escape_text
 from .printing import latex
 from .result_latex import query, unit_latex
@@ -66,7 +67,8 @@ def _with_unit(symbol_latex: str, unit: str | None) -> str:
 
 
 def _constant(c) -> str:
-    shown = latex(c.symbol) if c.value is None else f"{latex(c.symbol)} = {latex(c.value)}"
+    shown = latex(c.symbol) if c.value is None else \
+        f"{latex(c.symbol)} = {as_given(c.value) or latex(c.value)}"
     return _with_unit(shown, c.unit)
 
 

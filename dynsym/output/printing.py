@@ -32,7 +32,8 @@ from sympy.printing.latex import LatexPrinter, greek_letters_set, other_symbols,
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
-from ..expr.decimals import decimal_text, holds_decimal, numeric_value, terminating_decimal
+from ..expr.decimals import decimal_text, holds_decimal, numeric_value, printed_decimal, \
+    terminating_decimal
 from ..model.symbols import is_time_function, order_of
 
 
@@ -193,7 +194,7 @@ class DecimalConvention:
         """``number`` as a decimal where this expression's convention prints one."""
         if self._argument:
             return decimal_text(number)
-        return terminating_decimal(number, ties=self._ties)
+        return printed_decimal(number, ties=self._ties)
 
     def _print_Function(self, expr, *args, **kwargs):
         if not ((self._ties or isinstance(expr, TrigonometricFunction))

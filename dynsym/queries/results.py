@@ -22,6 +22,7 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 
 from ..errors import Span
+from ..expr.decimals import as_given
 from ..output import result_latex
 from ..output.derivation import derivation_dict, steps_dict
 from ..output.formats import text_report
@@ -241,7 +242,8 @@ class Results:
             if self.eom_units:
                 out["eom"]["units"] = list(self.eom_units)
             if self.eom_given:
-                out["eom"]["given"] = {str(c): sympy_text(v) for c, v in self.eom_given}
+                out["eom"]["given"] = {str(c): as_given(v) or sympy_text(v)
+                                       for c, v in self.eom_given}
         return out
 
     def __str__(self) -> str:

@@ -128,7 +128,7 @@ def test_the_json_imaginary_unit_reads_back_exactly_with_sympify():
 
 def test_the_equations_say_which_given_values_they_keep_by_name():
     """A find puts the file's g = 9.81 in (9.81*m) where the equations of motion keep g:
-    the text's equations end saying so, the JSON's eom lists the given values exactly, and
+    the text's equations end saying so, the JSON's eom lists the given values as given, and
     the equation at the given value is the find's value (eom(theta) at the instant)."""
     import sympy as sp
 
@@ -143,7 +143,7 @@ def test_the_equations_say_which_given_values_they_keep_by_name():
     assert out.endswith("\n    (given g = 9.81: kept by name; finds and solves put the values in)")
     assert "g" not in out.split("\n")[1] and "9.81" in out.split("\n")[1]
     data = json.loads(json_report(results))
-    assert data["eom"]["given"] == {"g": "981/100"}
+    assert data["eom"]["given"] == {"g": "9.81"}          # as the file gives it
     (row,) = results.eom.rows()
     found = results["r"]
     assert sp.simplify(at_instant(row, dict(found.at), model.given_values) - found.value) == 0
@@ -166,3 +166,49 @@ def test_a_decomposition_echoes_its_via_clause_in_every_format():
     latex = FORMATS["latex"](results)
     assert r"\operatorname{acc}\left(P, N\right)\ \text{via }A\text{ from }Q = " in latex
     assert r"\operatorname{acc}\left(P, N\right)\ \text{via }A = " in latex
+
+
+LONG_DECIMAL = """
+constants m = 0.123456789012345, g = 9.81, l = 1/3, k
+coordinates x
+frame N
+point O
+point P = O + x*N.x
+particle P, mass m
+force P: -k*x*N.x + 0.123456789012345*g*N.x
+eom lagrange
+find m*g*x
+find m*l
+"""
+
+
+def test_a_long_decimal_prints_as_the_file_gives_it():
+    """A 15-digit decimal printed as a fraction of 30 digits in the JSON's given values,
+    and its product with 9.81 (18 digits) as 24222222004222089*x/20000000000000000 in
+    the text and the LaTeX: the given value as given, the product as a decimal to 15
+    digits; a third stays a fraction."""
+    import sympy as sp
+
+    results = dynsym.derive(dynsym.parse(LONG_DECIMAL))
+    blocks = text_report(results).split("\n\n")
+    assert blocks[0].splitlines()[1] == "    = 1.2111111002111*x"
+    assert blocks[1].splitlines()[1] == "    = 0.041152263004115"      # 15 digits: exact
+    assert "eom_1 (x): m*x'' = 0.123456789012345*g - k*x" in blocks[2]
+    assert "(given m = 0.123456789012345, g = 9.81: kept" in blocks[2]
+    latex = FORMATS["latex"](results)
+    assert "&g m x = 1.2111111002111 x" in latex
+    data = json.loads(json_report(results))
+    assert data["eom"]["given"] == {"m": "0.123456789012345", "g": "9.81"}
+    assert sp.Rational(data["eom"]["given"]["m"]) == sp.Rational("0.123456789012345")
+    third = dynsym.derive(dynsym.parse(LONG_DECIMAL.replace("find m*l", "find m + l")))
+    assert text_report(third).split("\n\n")[1].splitlines()[1] == \
+        "    = 274074073407407/600000000000000   (≈ 0.45679)"
+
+
+def test_the_documents_constants_are_given_as_the_file_gives_them():
+    """The document's model listed m = 0.125 as 1/8 (halves, quarters and eighths print
+    as fractions elsewhere)."""
+    from dynsym.output.model_latex import model_latex
+
+    model = dynsym.parse(LONG_DECIMAL.replace("m = 0.123456789012345", "m = 0.125"))
+    assert r"m = 0.125,\; g = 9.81,\; l = \frac{1}{3},\; k" in model_latex(model)
