@@ -77,13 +77,37 @@ def collected_entries(exprs, varying, fourier: Fourier | None = None) -> tuple[l
         if expr not in done:
             done[expr] = _entry_collected(expr, varying, fourier, done, work) \
                 if within_budget(expr, counted) else None
+    rule = _single_angle([e for e in done.values() if e is not None])
     for index, expr in enumerate(exprs):
         if done[expr] is None:
             entries.append(expr)
             kept.append(index)
         else:
-            entries.append(done[expr])
+            entries.append(done[expr].xreplace(rule) if rule else done[expr])
     return ([e.subs(back) for e in entries] if back else entries), tuple(kept)
+
+
+def _single_angle(entries) -> dict:
+    """``{sin(2*a): 2*sin(a)*cos(a)}`` for each angle ``a`` whose sine or cosine the
+    collected ``entries`` (one matrix's) hold at ``a`` itself too: one convention for the
+    matrix, as a textbook writes ``m*l^2*sin(theta)^2*psi'' + 2*m*l^2*sin(theta)*
+    cos(theta)*psi'*theta'`` (the collection's shorter ``sin(2*theta)`` printed next to
+    ``sin(theta)*cos(theta)`` in the next equation).
+
+    Examples
+    --------
+    >>> q, u = se.symbols("q u")
+    >>> _single_angle([se.sin(2*q)*u, se.cos(q)*u**2])
+    {sin(2*q): 2*sin(q)*cos(q)}
+    >>> _single_angle([se.sin(2*q)*u, se.cos(2*q)])
+    {}
+    """
+    found = _atoms(entries, (se.sin, se.cos))
+    doubled = {f.args[0]: f for f in found
+               if isinstance(f, se.sin) and isinstance(f.args[0], se.Mul)
+               and f.args[0].args[0] == 2}
+    single = {f.args[0] for f in found}
+    return {f: 2 * se.sin(a / 2) * se.cos(a / 2) for a, f in doubled.items() if a / 2 in single}
 
 
 def _entry_collected(expr, varying, fourier: Fourier, done: dict, work: Work):

@@ -192,22 +192,24 @@ def _multiples(expr) -> dict:
 
 
 def _single_angles(expr) -> tuple:
-    """``(expr written with each angle at the multiple 1,)`` where it holds an angle at
-    several (:func:`_multiples`), its common factors out, each square of one function
-    written in the other where the expression holds that one (:func:`_one_function`); else
-    ``()``. A ladder's wall force printed ``m*(3*sin(2*theta) - 4*sin(theta)*cos(th0))``:
+    """``expr`` written with each angle at the multiple 1, expanded and as it is, where it
+    holds an angle at several (:func:`_multiples`), its common factors out, each square of
+    one function written in the other where the expression holds that one
+    (:func:`_one_function`); else ``()``. A ladder's wall force printed ``m*(3*sin(2*theta) - 4*sin(theta)*cos(th0))``:
     ``2*m*(3*cos(theta) - 2*cos(th0))*sin(theta)``.
 
     Examples
     --------
     >>> x, c = sp.symbols("x c")
-    >>> _single_angles(3*sp.sin(2*x) - 4*c*sp.sin(x)), _single_angles(sp.sin(2*x))
-    ((2*(-2*c + 3*cos(x))*sin(x),), ())
+    >>> _single_angles(3*sp.sin(2*x) - 4*c*sp.sin(x))[0], _single_angles(sp.sin(2*x))
+    (2*(-2*c + 3*cos(x))*sin(x), ())
     """
     rule = _multiples(expr)
     if not rule:
         return ()
-    return (_definite(_one_function(sp.factor_terms(sp.expand(expr.xreplace(rule))))),)
+    written = expr.xreplace(rule)
+    return tuple(_definite(_one_function(sp.factor_terms(e)))
+                 for e in (sp.expand(written), written))
 
 
 def _squared_other(expr) -> dict:
@@ -308,13 +310,15 @@ def _definite(expr):
     return expr.replace(lambda e: _turned(e) is not None, _turned)
 
 
-def _final_cost(expr) -> int:
-    """:func:`_cost`, and one more for each angle written both ways (:func:`_squared_other`),
-    for each function of an angle's multiple next to the angle's (:func:`_multiples`) and
-    for each sum whose signs one function's square in the other would make the same
-    (:func:`_turned`): ``3 sin(a)^2 - 4`` next to ``cos(a)`` reads longer than ``-(3
-    cos(a)^2 + 1)``, and so it does alone."""
-    return _cost(expr) + len(_squared_other(expr)) + len(_multiples(expr)) + sum(
+def _final_cost(expr) -> tuple[int, int]:
+    """How many functions of an angle's multiple ``expr`` holds next to the angle's
+    (:func:`_multiples`: a form with none comes first however long, one convention in the
+    expression, ``sin(theta)*cos(theta)`` never next to ``sin(2*theta)``), then
+    :func:`_cost`, and one more for each angle written both ways
+    (:func:`_squared_other`) and for each sum whose signs one function's square in the
+    other would make the same (:func:`_turned`): ``3 sin(a)^2 - 4`` next to ``cos(a)``
+    reads longer than ``-(3 cos(a)^2 + 1)``, and so it does alone."""
+    return len(_multiples(expr)), _cost(expr) + len(_squared_other(expr)) + sum(
         1 for e in sp.preorder_traversal(expr) if _turned(e) is not None)
 
 

@@ -232,3 +232,15 @@ def test_the_squares_of_a_numbers_sine_and_cosine_add_up_to_one():
         point = {s: rng.uniform(-2, 2) for s in (c, x, q)}
         assert abs(float((written - expr).subs(point))) < 1e-12
     assert "sin(1/5)**2" not in str(collection.collected(expr, {q}))      # the last pass
+
+
+def test_a_matrix_writes_an_angle_at_one_multiple():
+    """A conical pendulum's equations printed -l^2*m*sin(2*theta)*psi'*theta' next to
+    l*m*(...)*sin(theta) in the next one: one matrix's sines of 2*theta are written in
+    theta where its entries hold theta's sine or cosine; alone they stay."""
+    q, p, u, v = se.symbols("q p u v")
+    entries, kept = collection.collected_entries(
+        [-se.sin(2 * q) * u * v, (se.cos(q) * v**2 - 1) * se.sin(q)], {q, p, u, v})
+    assert kept == () and entries[0] == -2 * se.sin(q) * se.cos(q) * u * v
+    assert collection.collected_entries([se.sin(2 * q) * u, se.sin(p)], {q, p, u})[0][0] == \
+        se.sin(2 * q) * u

@@ -144,3 +144,16 @@ def test_a_difference_of_squares_is_joined():
     tidied = simplify.tidy(value)
     assert text(tidied) == "-m1*m2*(e^2 - 1)*(u1 - u2)^2/(2*(m1 + m2))"
     assert sp.expand(tidied - value) == 0
+
+
+def test_a_find_writes_an_angle_at_one_multiple_however_long():
+    """Ex 4.8's eom(theta) printed ... + g*m*sin(theta) - l*(K - m*omega^2/3)*sin(2*theta),
+    shorter by 7 operations than with sin(theta)*cos(theta), where its row_i, the same
+    value, printed sin(theta)*cos(theta)."""
+    th = coordinate("theta")
+    a, g, m, l, K, w = sp.symbols("a g m l K omega")
+    value = l**2 * m * derivative(th, 2) / 3 - l * (
+        a * m * w**2 * sp.cos(th) + g * m * sp.sin(th) - l * (K - m * w**2 / 3) * sp.sin(2 * th)) / 2
+    tidied = simplify.tidy(value)
+    assert not tidied.has(sp.sin(2 * th)) and tidied.has(sp.sin(th) * sp.cos(th))
+    assert sp.expand(sp.expand_trig(tidied - value)) == 0
