@@ -49,7 +49,8 @@ def test_the_latex_components_are_signed_as_the_text():
     r''), where the text printed r'' - b*beta'' - r*beta'^2."""
     model, results = TRIAL1.derived("coriolis_disc")
     tex = document(model, results, TRIAL1.path("coriolis_disc").read_text())
-    assert (r"\operatorname{acc}\left(P, N\right) &= \left(\ddot{r} - b \ddot{\beta} - r "
+    assert (r"\operatorname{acc}\left(P, N\right)\ \text{via }B\text{ from }O &= "
+            r"\left(\ddot{r} - b \ddot{\beta} - r "
             r"\dot{\beta}^{2}\right)\,\hat{\mathbf{x}}_{B}") in tex
     assert (r"a_{I} = \operatorname{acc}\left(P, N\right) &= \left(\left(16 b - 26\right) "
             r"\sin{\left(\beta \right)} - \left(b + 32\right)") in tex

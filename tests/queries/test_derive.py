@@ -141,7 +141,7 @@ def test_a_finds_sums_are_signed_as_a_textbook_writes_them():
         "find v = r'*(m1 - e*m2)/(m1 + m2)\n"))
     assert text(found["V"].value) == "k*(L0 - r)^2/2"
     assert text(found["N"].value) == "l*r'' + (a - l*r'^2)*cos(r)"
-    assert text(found["v"].value) == "(-e*m2 + m1)*r'/(m1 + m2)"
+    assert text(found["v"].value) == "(m1 - e*m2)*r'/(m1 + m2)"      # its plus first
 
 
 def test_a_find_of_one_equation_is_the_printed_equations_row():

@@ -61,7 +61,7 @@ def test_json_contract_keys_and_order(results):
     assert list(out) == ["finds", "solutions"]
     finds = out["finds"]
     assert [f["query"] for f in finds] == ["vel(P, N)", "acc(P, N)", "speed(P, N)",
-                                           "acc(P, N)", "acc(P, N)", "acc(P, N)"]
+                                           "acc(P, N)", "acc(P, N)", "acc(P, N) via A"]
     assert list(finds[0]) == ["query", "frame", "components"]
     assert list(finds[1]) == ["query", "frame", "components"]
     assert list(finds[2]) == ["query", "name", "value"]
