@@ -139,7 +139,7 @@ def test_a_model_displays_its_elements_and_tuples_of_models_too(shell):
                 .removesuffix("\n\\end{array}$").split(" \\\\\n"))
     assert rows == {
         r"\text{coordinates}": r"x\;[\mathrm{m}],\; \theta",
-        r"\text{constants}": r"m = 2\;[\mathrm{kg}],\; r = \frac{1}{2}\;[\mathrm{m}],\; "
+        r"\text{constants}": r"m = 2\;[\mathrm{kg}],\; r = 0.5\;[\mathrm{m}],\; "
                              r"k = 3\;[\mathrm{N/m}],\; c\;[\mathrm{N\,s/m}],\; "
                              r"K = 1\;[\mathrm{N\,m}]",
         r"\text{inputs}": r"T\;[\mathrm{N\,m}],\; F\;[\mathrm{N}]",
