@@ -140,6 +140,20 @@ class Instant:
         return replace(self, values=tuple(mine.items()))
 
 
+def via_clause(via: str | None, origin: str | None) -> str:
+    """`` via B from Q`` as ``find acc(P, N) via B from Q`` writes it (`` via B`` without
+    an origin), ``""`` without a moving frame: what the printed query ends with.
+
+    Examples
+    --------
+    >>> via_clause("B", "Q"), via_clause("B", None), via_clause(None, None)
+    (' via B from Q', ' via B', '')
+    """
+    if not via:
+        return ""
+    return f" via {via}" + (f" from {origin}" if origin else "")
+
+
 @dataclass(frozen=True)
 class Find:
     """``find [name =] expr [in frame] [via frame [from point]] [at ...]``."""

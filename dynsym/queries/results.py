@@ -23,6 +23,7 @@ import sympy as sp
 
 from ..errors import Span
 from ..expr.decimals import as_given
+from ..model.model import via_clause
 from ..output import result_latex
 from ..output.derivation import derivation_dict, steps_dict
 from ..output.formats import text_report
@@ -103,8 +104,7 @@ class FindResult:
         >>> FindResult(1, "acc(P, N)", via="B", via_origin="Q").asked
         'acc(P, N) via B from Q'
         """
-        via = f" via {self.via}" if self.via else ""
-        return self.query + via + (f" from {self.via_origin}" if self.via_origin else "")
+        return self.query + via_clause(self.via, self.via_origin)
 
     @property
     def label(self) -> str:

@@ -21,7 +21,7 @@ from typing import Callable
 
 from ..dsl.nodes import Call, unparse
 from ..expr.evaluate import Evaluator
-from ..model.model import Find, Model
+from ..model.model import Find, Model, via_clause
 from .eom import eom_steps
 from .kinematics import acc_steps, angacc_steps, angvel_steps, vel_steps, via_steps
 from .steps import Derivation
@@ -61,7 +61,8 @@ def explain(model: Model, find: Find, finish: Callable, result: tuple) -> Deriva
                           origin, final)
     else:
         steps = BUILDERS[expr.func](k, first, second, final)
-    return Derivation(unparse(expr), basis, tuple(steps), result)
+    return Derivation(unparse(expr) + via_clause(find.via, find.via_origin), basis,
+                      tuple(steps), result)
 
 
 def explain_eom(model: Model, eom, finish: Callable) -> Derivation | None:

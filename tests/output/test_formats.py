@@ -158,11 +158,15 @@ def test_a_decomposition_echoes_its_via_clause_in_every_format():
     LaTeX label said ``acc(P, N)`` alone, so that a reader could not tell which moving
     frame and origin the labelled terms were of."""
     results = dynsym.derive(dynsym.parse(SOURCE + "point Q = O + l*A.y\n"
-                                                  "find acc(P, N) via A from Q in N\n"))
+                                                  "find acc(P, N) via A from Q in N\n"),
+                            explain=True)
     assert text_report(results).split("\n\n")[-1].splitlines()[0] == \
         "[6] acc(P, N) via A from Q in N"
-    queries = [f["query"] for f in json.loads(json_report(results))["finds"]]
-    assert queries[3:] == ["acc(P, N) via A", "sqrt(2)*l", "acc(P, N) via A from Q"]
+    assert "\n    acc(P, N) via A from Q in N\n" in text_report(results)    # its derivation
+    finds = json.loads(json_report(results))["finds"]
+    assert [f["query"] for f in finds][3:] == ["acc(P, N) via A", "sqrt(2)*l",
+                                                "acc(P, N) via A from Q"]
+    assert finds[-1]["derivation"]["query"] == "acc(P, N) via A from Q"
     latex = FORMATS["latex"](results)
     assert r"\operatorname{acc}\left(P, N\right)\ \text{via }A\text{ from }Q = " in latex
     assert r"\operatorname{acc}\left(P, N\right)\ \text{via }A = " in latex
