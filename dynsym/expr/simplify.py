@@ -199,22 +199,24 @@ def _multiples(expr) -> dict:
 
 
 def _single_angles(expr) -> tuple:
-    """``(expr written with each angle at the multiple 1,)`` where it holds an angle at
-    several (:func:`_multiples`), its common factors out, each square of one function
-    written in the other where the expression holds that one (:func:`_one_function`); else
-    ``()``. A ladder's wall force printed ``m*(3*sin(2*theta) - 4*sin(theta)*cos(th0))``:
+    """``expr`` written with each angle at the multiple 1, expanded and as it is, where it
+    holds an angle at several (:func:`_multiples`), its common factors out, each square of
+    one function written in the other where the expression holds that one
+    (:func:`_one_function`); else ``()``. A ladder's wall force printed ``m*(3*sin(2*theta) - 4*sin(theta)*cos(th0))``:
     ``2*m*(3*cos(theta) - 2*cos(th0))*sin(theta)``.
 
     Examples
     --------
     >>> x, c = sp.symbols("x c")
-    >>> _single_angles(3*sp.sin(2*x) - 4*c*sp.sin(x)), _single_angles(sp.sin(2*x))
-    ((2*(-2*c + 3*cos(x))*sin(x),), ())
+    >>> _single_angles(3*sp.sin(2*x) - 4*c*sp.sin(x))[0], _single_angles(sp.sin(2*x))
+    (2*(-2*c + 3*cos(x))*sin(x), ())
     """
     rule = _multiples(expr)
     if not rule:
         return ()
-    return (_definite(_one_function(sp.factor_terms(sp.expand(expr.xreplace(rule))))),)
+    written = expr.xreplace(rule)
+    return tuple(_definite(_one_function(sp.factor_terms(e)))
+                 for e in (sp.expand(written), written))
 
 
 def _squared_other(expr) -> dict:
@@ -258,6 +260,27 @@ def _one_function(expr):
                         lambda e: sp.expand(e.subs(rule)))
 
 
+def number_and_term(total) -> tuple | None:
+    """``(number, coefficient, rest)`` of ``total``, a sum of two terms, a rational
+    ``number`` and ``coefficient*rest`` of the opposite sign (``1 - e^2`` is ``(1, -1,
+    e^2)``); else ``None``: the sums that a square of one function written in the other
+    (:func:`_turned`) or a sign taken out (:mod:`dynsym.output.signs`) may read better.
+
+    Examples
+    --------
+    >>> e = sp.Symbol("e")
+    >>> number_and_term(1 - e**2), number_and_term(e**2 + 1), number_and_term(e - e**2)
+    ((1, -1, e**2), None, None)
+    """
+    if not isinstance(total, sp.Add) or len(total.args) != 2:
+        return None
+    number, term = sorted(total.args, key=lambda a: not a.is_Rational)
+    coeff, rest = term.as_coeff_Mul()
+    if not number.is_Rational or (coeff > 0) == (number > 0):
+        return None
+    return number, coeff, rest
+
+
 def _turned(total) -> sp.Expr | None:
     """A number and a number times ``sin(x)^2`` (or ``cos(x)^2``) of opposite signs,
     ``total``, written in the other function where that makes the terms' signs the same
@@ -269,12 +292,11 @@ def _turned(total) -> sp.Expr | None:
     >>> _turned(3*sp.sin(x)**2 - 4), _turned(1 - 2*sp.sin(x)**2), _turned(sp.sin(x)**2 + 1)
     (-3*cos(x)**2 - 1, None, None)
     """
-    if not isinstance(total, sp.Add) or len(total.args) != 2:
+    parts = number_and_term(total)
+    if parts is None:
         return None
-    number, term = sorted(total.args, key=lambda a: not a.is_Rational)
-    coeff, power = term.as_coeff_Mul()
-    if not (number.is_Rational and power.is_Pow and power.exp == 2
-            and isinstance(power.base, (sp.sin, sp.cos)) and (coeff > 0) != (number > 0)
+    number, coeff, power = parts
+    if not (power.is_Pow and power.exp == 2 and isinstance(power.base, (sp.sin, sp.cos))
             and (coeff + number > 0) == (coeff < 0) and coeff + number != 0):
         return None
     other = (sp.cos if isinstance(power.base, sp.sin) else sp.sin)(power.base.args[0])
@@ -295,13 +317,15 @@ def _definite(expr):
     return expr.replace(lambda e: _turned(e) is not None, _turned)
 
 
-def _final_cost(expr) -> int:
-    """:func:`_cost`, and one more for each angle written both ways (:func:`_squared_other`),
-    for each function of an angle's multiple next to the angle's (:func:`_multiples`) and
-    for each sum whose signs one function's square in the other would make the same
-    (:func:`_turned`): ``3 sin(a)^2 - 4`` next to ``cos(a)`` reads longer than ``-(3
-    cos(a)^2 + 1)``, and so it does alone."""
-    return _cost(expr) + len(_squared_other(expr)) + len(_multiples(expr)) + sum(
+def _final_cost(expr) -> tuple[int, int]:
+    """How many functions of an angle's multiple ``expr`` holds next to the angle's
+    (:func:`_multiples`: a form with none comes first however long, one convention in the
+    expression, ``sin(theta)*cos(theta)`` never next to ``sin(2*theta)``), then
+    :func:`_cost`, and one more for each angle written both ways
+    (:func:`_squared_other`) and for each sum whose signs one function's square in the
+    other would make the same (:func:`_turned`): ``3 sin(a)^2 - 4`` next to ``cos(a)``
+    reads longer than ``-(3 cos(a)^2 + 1)``, and so it does alone."""
+    return len(_multiples(expr)), _cost(expr) + len(_squared_other(expr)) + sum(
         1 for e in sp.preorder_traversal(expr) if _turned(e) is not None)
 
 
