@@ -21,6 +21,7 @@ from itertools import combinations_with_replacement
 
 import sympy as sp
 
+from ..kinetics.carriers import geometric_carrier
 from ..kinetics.loads import extra_potential, labelled_couples, labelled_forces
 from ..model.model import Model
 from ..model.orientation import AxisRotation, basis_rotation
@@ -61,14 +62,36 @@ class Projector:
         self._costs: dict = {}
         self._by_key: dict = {}
         self._rests: dict = {}
+        self._carriers: dict = {}
+
+    def _velocity(self, name):
+        """The Newtonian velocity of point ``name``, or for ``(point, body)`` that of the
+        point of ``body`` that coincides with it (a force at a contact
+        point, :meth:`loaded_point`)."""
+        if isinstance(name, str):
+            return self.k.vel(name, self.newtonian)
+        point, body = name
+        return self.k.material_vel(point, self.newtonian, body)
+
+    def loaded_point(self, kind: str, point: str):
+        """What an applied force at ``point`` works through: the point, or ``(point,
+        body)`` for the body's point at a contact point the file ties to ``body`` (:func:`~dynsym.kinetics.carriers.geometric_carrier`). Springs,
+        dampers and drag act at the point as placed: their forces and Lagrange's
+        potential come from its own position and velocity."""
+        if kind != "applied force":
+            return point
+        if point not in self._carriers:
+            body = geometric_carrier(self.model, point)
+            self._carriers[point] = point if body is None else (point, body.name)
+        return self._carriers[point]
 
     def point(self, name: str):
         """``(basis, v, J)``: the velocity's components in the Newtonian basis, or in the
         last frame it is written in (the point's own) when they are much shorter there (a
         turning basis costs an extra ``w x v`` in the acceleration), and ``dv/du`` in the
-        same basis."""
+        same basis. ``name`` may be a body's point at a contact point (:meth:`_velocity`)."""
         if name not in self._points:
-            velocity = self.k.vel(name, self.newtonian)
+            velocity = self._velocity(name)
             candidates = dict.fromkeys((self.newtonian,) + velocity.frames[-1:])
             forms = {f: sp.Matrix([self.state.freeze(c) for c in self.k.express(velocity, f)])
                      for f in candidates}
@@ -144,7 +167,7 @@ class Projector:
         (``count_ops``) than the ``C_Na^T C_Nb`` of writing both in the Newtonian basis;
         else ``None``."""
         if name not in self._parts:
-            parts = self.k.vel(name, self.newtonian).parts
+            parts = self._velocity(name).parts
             pairs = list(combinations_with_replacement([f for f, _ in parts], 2))
             joined = sum(self._ops((a, b), lambda: self.dcm(a, b)) for a, b in pairs)
             newtonian = sum(self._ops((a, b, self.newtonian), lambda: self.dcm(
@@ -247,7 +270,7 @@ class Projector:
         """``(kind, place, F_r column)`` load by load: a force projected on its point's
         partial velocities, a couple on its frame's; the ``potential`` statements
         (``kind`` ``potential``, no place) as ``-dV/dq_r`` when ``conservative``."""
-        return [(kind, point, self.force(point, force))
+        return [(kind, point, self.force(self.loaded_point(kind, point), force))
                 for kind, point, force in labelled_forces(self.model, conservative)] \
             + self._other_loads(conservative)
 
@@ -271,7 +294,8 @@ class Projector:
         velocities hold it, as :meth:`inertia` weights its pairs)."""
         total = self.state.zeros(len(self.state.u))
         shared: dict = {}
-        for _, point, force in labelled_forces(self.model, conservative):
+        for kind, point, force in labelled_forces(self.model, conservative):
+            point = self.loaded_point(kind, point)
             parts = self.by_parts(point)
             if parts is None:
                 total += self.force(point, force)

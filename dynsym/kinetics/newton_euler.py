@@ -2,9 +2,10 @@
 
 These are the residuals the seed writes by hand for a particle, a body or the whole system
 (2.17-2.21, 4.75, 4.82, 5.24): equated to zero with unknown reaction forces declared as
-forces, they give the reactions (the normal force in a slot, the force on a shaft). A load
-acts on a body when its point is the body's mass centre or is fixed in the body's frame
-relative to it; gravity acts on every mass. For the whole system, loads on the ground
+forces, they give the reactions (the normal force in a slot, the force on a shaft). Which
+mass a load acts on is :func:`~dynsym.kinetics.carriers.acts_on`'s rule: the mass whose
+point it is, the body it is fixed in, or the body a contact point is located from;
+gravity acts on every mass. For the whole system, loads on the ground
 (massless points at rest in the Newtonian frame that are not points of a body, couples on
 frames that do not turn) are not the system's.
 
@@ -32,25 +33,18 @@ from ..model.kinetics import Body, Particle
 from ..model.model import Model
 from ..model.vector import Vector
 from ..expr.simplify import tidy
+from .carriers import acts_on, fixed_in, geometric_carrier
 from .loads import frame_torques, point_forces
 from .momentum import angular_momentum, constant_masses, momentum
 
 
-def _on_body(model: Model, body: Body, point: str) -> bool:
-    if point == body.center:
-        return True
-    if model.particle_at(point) is not None:
-        return False
-    k = model.kinematics
-    drift = k.dt(k.pos(point, body.center), body.frame)
-    return all(tidy(c) == 0 for c in k.express(drift, body.frame))
-
-
 def _grounded_point(model: Model, point: str) -> bool:
-    """A massless point at rest in the Newtonian frame, and not a point of any body: the
-    ground's, not the system's."""
+    """A massless point at rest in the Newtonian frame, and not a point of any body nor
+    tied to one (:func:`~dynsym.kinetics.carriers.geometric_carrier`): the ground's, not
+    the system's."""
     if model.particle_at(point) is not None or any(
-            isinstance(m, Body) and _on_body(model, m, point) for m in model.masses):
+            isinstance(m, Body) and fixed_in(model, m, point) for m in model.masses) \
+            or geometric_carrier(model, point) is not None:
         return False
     k = model.kinematics
     return all(tidy(c) == 0 for c in k.express(k.vel(point, model.newtonian.name),
@@ -66,9 +60,7 @@ def _grounded_frame(model: Model, frame: str) -> bool:
 def _acts_on(model: Model, mass, point: str) -> bool:
     if mass is None:
         return not _grounded_point(model, point)
-    if isinstance(mass, Particle):
-        return point == mass.point
-    return _on_body(model, mass, point)
+    return acts_on(model, mass, point)
 
 
 def _point_of(mass) -> str:

@@ -695,6 +695,42 @@ def cart_pendulum_ref():
     return lagrange_reference(Lagrangian(N, cart, rod), [x, theta], frame=N, loads=loads)
 
 
+CONTACT_FORCE = """
+constants m, r, L, A, C, g, Fn, Ft, Fa
+coordinates phi, beta, psi
+frame N
+frame P = rotate(N, z, phi)
+frame B = rotate(P, y, beta)
+frame D = rotate(B, x, psi)
+point O
+point G = O + L*B.x
+point K = G + rim(B.x, N.z, r)
+body disc: frame D, center G, mass m, inertia C, A, A
+gravity -g*N.z
+force K: Fn*N.z + Ft*P.y + Fa*P.x
+"""
+
+
+def contact_force_ref():
+    """The edge mill's disc (tests/acceptance/trial5/edge_mill.dyn) free of its rolling
+    constraint, with a force at its contact point ``K`` (the rim's lowest point, ``-r
+    B.z``, which the disc turns past): the force acts on the disc's point at ``K``."""
+    m, r, L, A, C, g, Fn, Ft, Fa = _symbols("m r L A C g Fn Ft Fa")
+    phi, beta, psi = q = dynamicsymbols("phi beta psi")
+    N = ReferenceFrame("N")
+    P = N.orientnew("P", "Axis", (phi, N.z))
+    B = P.orientnew("B", "Axis", (beta, P.y))
+    D = B.orientnew("D", "Axis", (psi, B.x))
+    O = Point("O")
+    O.set_vel(N, 0)
+    G = _velocity(O.locatenew("G", L * B.x), O, N)
+    K = G.locatenew("K", -r * B.z)
+    K.v2pt_theory(G, N, D)                            # the disc's material point
+    disc = RigidBody("disc", G, D, m, (inertia(D, C, A, A), G))
+    loads = [(G, -m * g * N.z), (K, Fn * N.z + Ft * P.y + Fa * P.x)]
+    return kane_reference(N, q, [disc], loads)
+
+
 ANGLE = (-1.2, 1.2)
 RATE = (-2.0, 2.0)
 
@@ -749,6 +785,9 @@ CASES = [
           "z2'": RATE}),
     Case("cart_with_rod_pendulum", CART_PENDULUM, cart_pendulum_ref,
          {"theta": ANGLE, "theta'": RATE, "x'": RATE, "F": (-2, 2)}),
+    Case("force_at_a_contact_point", CONTACT_FORCE, contact_force_ref,
+         {"phi": (-3, 3), "beta": ANGLE, "psi": (-3, 3), "phi'": RATE, "beta'": RATE,
+          "psi'": RATE, "Fn": (-2, 2), "Ft": (-2, 2), "Fa": (-2, 2)}),
 ]
 BY_ID = {case.id: case for case in CASES}
 
