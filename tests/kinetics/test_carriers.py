@@ -3,6 +3,8 @@ in, or the body a contact point is located from; a pin of two bodies is refused.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 import sympy as sp
 
@@ -98,3 +100,16 @@ def test_the_whole_system_takes_a_load_at_a_pin():
     text = TWO_LINKS.replace("body hub: frame B, center E, mass mh, inertia 0, 0, J\n", "") + "force E: F*N.x\nfind force()\n"
     results = dynsym.derive(dynsym.parse(text))
     assert results.finds[0].components[0] == sp.Symbol("F", real=True)
+
+
+@pytest.mark.parametrize("method", ["kane", "newton"])
+def test_the_edge_mill_s_normal_force_by_hand(method):
+    """Fn = m g + C Omega^2/r at the steady motion (the solve of trial5's edge mill), its
+    equations by each projecting method."""
+    path = Path(__file__).parents[1] / "acceptance" / "trial5" / "edge_mill.dyn"
+    text = path.read_text().replace("eom kane", f"eom {method}")
+    results = dynsym.derive(dynsym.parse(text))
+    (_, found), = [v for solve in results.solutions for v in solve.values]
+    m, g, C, Omega, r = (next(s for s in found.free_symbols if s.name == name)
+                         for name in ("m", "g", "C", "Omega", "r"))
+    assert sp.simplify(found - (m * g + C * Omega**2 / r)) == 0
