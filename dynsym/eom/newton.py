@@ -2,12 +2,17 @@
 projected onto the partial velocities (Jourdain's principle), which removes the workless
 constraint forces.
 
-The inertia terms come straight from the kinematics engine: ``a_c`` as the second
-Newtonian derivative of the position, ``dH_c/dt`` by the transport theorem applied to
-``H_c = [I] w`` in the body's frame (Euler's equations, 5.31, in principal axes). The
+The projected momentum rates are built in small pieces, as Kane's inertia forces are
+(:func:`~dynsym.eom.kane.inertia_terms`, whose negatives they are): ``m a_c . v_r`` with
+the acceleration split into the rates' part ``v_s u_s'`` and the rest, part of the
+velocity by part in the frame it is written in (:meth:`~dynsym.eom.generalized.Projector.
+inertia`); ``dH_c/dt . w_r`` by the transport theorem applied to ``H_c = [I] w`` in the
+body's frame, ``[I] w' + w x [I] w`` (Euler's equations, 5.31, in principal axes). The
 loads are not summed into a resultant and a moment about ``c``: each force is projected on
 the partial velocities of its own point, each couple on its frame's partial angular
 velocities (:meth:`~dynsym.eom.generalized.Projector.load_forces`), which is the same.
+The momentum rates as vectors (:func:`momentum_rates`) are the derivation's steps
+(:mod:`dynsym.trace.newton`).
 """
 
 from __future__ import annotations
@@ -19,7 +24,7 @@ from ..model.kinetics import Body, Particle
 from ..model.model import Model
 from .equations import EquationsOfMotion
 from .generalized import Projector
-from .kane import assemble
+from .kane import assemble, inertia_terms
 from .state import State
 
 
@@ -37,13 +42,6 @@ class MomentumRate:
     linear: object
     angular_jacobian: object = None
     angular: object = None
-
-    def projected(self):
-        """``m a_c . v_r + dH_c/dt . w_r``, one entry per speed ``r``."""
-        total = self.jacobian.T * self.linear
-        if self.angular is not None:
-            total += self.angular_jacobian.T * self.angular
-        return total
 
 
 def momentum_rates(model: Model, state: State, proj: Projector) -> list[MomentumRate]:
@@ -66,13 +64,8 @@ def momentum_rates(model: Model, state: State, proj: Projector) -> list[Momentum
 
 def newton(model: Model, fast: bool | None = None) -> EquationsOfMotion:
     """Equations of motion by Newton-Euler equations: ``sum(m a_c . v_r + dH_c/dt . w_r)
-    = F_r`` for every speed ``u_r``."""
+    = F_r`` for every speed ``u_r``, the momentum rates' projections ``M u' - f*``."""
     state = State.of(model, fast)
     proj = Projector(model, state)
-    no_accelerations = {a: 0 for a in state.accs}
-    inertia = state.zeros(len(state.u))
-    for rate in momentum_rates(model, state, proj):
-        inertia += rate.projected()
-    mass_matrix = state.jacobian(inertia, state.accs)
-    forcing = proj.active_forces() - inertia.xreplace(no_accelerations)
-    return assemble("newton", model, state, mass_matrix, forcing)
+    mass_matrix, rest = inertia_terms(model, state, proj)
+    return assemble("newton", model, state, mass_matrix, proj.active_forces() + rest)
