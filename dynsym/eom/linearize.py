@@ -29,9 +29,6 @@ Examples
 
 from __future__ import annotations
 
-import cmath
-import random
-
 import numpy as np
 import sympy as sp
 from sympy.core.function import AppliedUndef
@@ -44,6 +41,7 @@ from ..expr.simplify import tidy
 from . import derive_eom
 from .inputs import input_point, with_input_values
 from .reduction import linear_model
+from .sampling import changes_with
 from .state import State
 
 
@@ -77,26 +75,21 @@ def operating_point(model: Model, values: dict, state: State, used=None) -> dict
 
 
 def _depends_on(exprs, symbol, samples: int = 2) -> bool:
-    """Whether any of ``exprs`` changes with ``symbol`` at ``samples`` random points (the
-    equations as derived hold a symmetric rotor's spin angle as ``sin(psi)^2 +
-    cos(psi)^2``); an entry without a number there counts as depending on it."""
+    """Whether any of ``exprs`` changes with ``symbol`` at ``samples`` random points
+    (:func:`~dynsym.eom.sampling.changes_with`); an entry without a number there counts
+    as depending on it."""
     exprs = [e for e in exprs if e.has(symbol)]
-    others = sorted(set().union(set(), *(e.free_symbols | e.atoms(sp.Derivative, AppliedUndef)
-                                         for e in exprs)) - {symbol}, key=str)
-    rng = random.Random(str(symbol))
-    for _ in range(samples if exprs else 0):
-        point = {s: sp.Float(rng.uniform(0.5, 2)) for s in others}
-        start = rng.uniform(-2, 2)
-        moved = {**point, symbol: sp.Float(start + rng.uniform(0.5, 2))}
-        point[symbol] = sp.Float(start)
-        for e in exprs:
-            try:
-                before, after = complex(e.xreplace(point)), complex(e.xreplace(moved))
-            except (TypeError, ValueError):
-                return True
-            if not cmath.isclose(before, after, rel_tol=1e-9, abs_tol=1e-12):
-                return True
-    return False
+    if not exprs:
+        return False
+    others = sorted(set().union(*(e.free_symbols | e.atoms(sp.Derivative, AppliedUndef)
+                                  for e in exprs)) - {symbol}, key=str)
+    names = [symbol] + others
+
+    def evaluate(x):
+        values = dict(zip(names, (sp.Float(v) for v in x)))
+        return np.array([complex(e.xreplace(values)) for e in exprs])
+    return changes_with(evaluate, lambda rng: np.concatenate(
+        [rng.uniform(-2, 2, 1), rng.uniform(0.5, 2, len(others))]), 0, samples)
 
 
 def _at(model: Model, state: State, point: dict, expr, given=None) -> sp.Expr:

@@ -41,6 +41,7 @@ from .constraints import acceleration_rest, velocity_form
 from .generalized import Projector
 from .inputs import with_input_values
 from .kane import inertia_terms
+from .sampling import changes_with
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from .state import State, with_fallback
@@ -170,25 +171,19 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
 
 
 def _unchanged_by(system: ConstrainedSystem, index: int, samples: int = 2) -> bool:
-    """Whether no piece changes with coordinate ``index`` at ``samples`` random states (a
-    symmetric rotor's spin angle enters the unsimplified pieces as ``sin(psi)^2 +
-    cos(psi)^2``)."""
-    rng = np.random.default_rng(index)
+    """Whether no piece changes with coordinate ``index`` at ``samples`` random states
+    (:func:`~dynsym.eom.sampling.changes_with`; a symmetric rotor's spin angle enters the
+    unsimplified pieces as ``sin(psi)^2 + cos(psi)^2``)."""
     n, _, m = system.shape
-    for _ in range(samples):
-        q = rng.uniform(-2, 2, len(system.state.qs))
-        moved = q.copy()
-        moved[index] += rng.uniform(0.5, 2)
-        rest = (rng.uniform(-2, 2, n), rng.uniform(-2, 2, n), rng.uniform(-2, 2, m),
-                rng.uniform(0.5, 2, len(system.parameters)), rng.uniform(0, 2))
-        with np.errstate(all="ignore"):
-            before, after = system.evaluate(q, *rest), system.evaluate(moved, *rest)
-        for name, value in before.items():
-            if not (np.all(np.isfinite(value)) and np.allclose(
-                    value, after[name], rtol=1e-9, atol=1e-9 * (1 + np.abs(value).max(
-                        initial=0)))):
-                return False
-    return True
+    nq, parameters = len(system.state.qs), len(system.parameters)
+
+    def draw(rng):                       # q, u, a, multipliers; constants; t
+        return np.concatenate([rng.uniform(-2, 2, nq + 2 * n + m),
+                               rng.uniform(0.5, 2, parameters), rng.uniform(0, 2, 1)])
+
+    def evaluate(args):                  # every piece, flat, at the arguments of evaluate()
+        return np.asarray(system._function(args), dtype=float)
+    return not changes_with(evaluate, draw, index, samples, seed=index)
 
 
 def _entries(matrix) -> list:

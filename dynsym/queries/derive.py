@@ -225,13 +225,44 @@ def instant_with_solves(model: Model, name: str) -> Instant:
     ['2*sqrt(5)', '0', '0', '2*sqrt(5)']
     """
     instants = {i.name: i for i in model.instants}
-    for query in model.queries:
-        if isinstance(query, Solve) and query.instant == name:
-            try:
-                instants[name] = _settled(instants[name], solve(model, query, instants).values)
-            except DynsymError as exc:
-                raise _placed(exc, query.span) from None
+    errors = ErrorCollector()
+    _answered(model, [query for query in model.queries
+                      if isinstance(query, Solve) and query.instant == name], instants, errors)
+    errors.raise_if_any(DynsymError)
     return instants[name]
+
+
+def _answer(model: Model, query, instants: dict, simplify: bool, explain: bool):
+    """The result of one query; an impact or a solve also settles its instant's values
+    in ``instants`` for the queries after it."""
+    if isinstance(query, Impact):
+        instants[query.name], steps = impact_instant(model, query, instants)
+        return _solved(model, query.name, instants[query.name].values, span=query.span,
+                       steps=steps, kind="impact")
+    if isinstance(query, Solve):
+        solution = solve(model, query, instants)
+        instants[query.instant] = _settled(instants[query.instant], solution.values)
+        return _solved(model, query.instant, solution.values, span=query.span)
+    return evaluate_find(model, query, instants, simplify, explain)
+
+
+def _answered(model: Model, queries, instants: dict, errors: ErrorCollector,
+              simplify: bool = True, explain: bool = False) -> list:
+    """The results of ``queries`` in order (:func:`_answer`), each problem collected in
+    ``errors`` at its statement; the queries at an instant whose solve failed are
+    skipped."""
+    failed: set[str] = set()
+    items = []
+    for query in queries:
+        if getattr(query, "instant", None) in failed:
+            continue
+        try:
+            items.append(_answer(model, query, instants, simplify, explain))
+        except DynsymError as exc:
+            errors.extend(_placed(exc, query.span))
+            if isinstance(query, Solve):
+                failed.add(query.instant)
+    return items
 
 
 def derive(model: Model, simplify: bool = True, method: str | None = None,
@@ -260,28 +291,9 @@ def derive(model: Model, simplify: bool = True, method: str | None = None,
     DynsymError
         With a diagnostic for every query that could not be answered.
     """
-    instants = {i.name: i for i in model.instants}
     errors = ErrorCollector()
-    failed: set[str] = set()            # instants whose solve failed
-    items = []
-    for query in model.queries:
-        if getattr(query, "instant", None) in failed:
-            continue
-        try:
-            if isinstance(query, Impact):
-                instants[query.name], steps = impact_instant(model, query, instants)
-                items.append(_solved(model, query.name, instants[query.name].values,
-                                     span=query.span, steps=steps, kind="impact"))
-            elif isinstance(query, Solve):
-                solution = solve(model, query, instants)
-                instants[query.instant] = _settled(instants[query.instant], solution.values)
-                items.append(_solved(model, query.instant, solution.values, span=query.span))
-            else:
-                items.append(evaluate_find(model, query, instants, simplify, explain))
-        except DynsymError as exc:
-            errors.extend(_placed(exc, query.span))
-            if isinstance(query, Solve):
-                failed.add(query.instant)
+    items = _answered(model, model.queries, {i.name: i for i in model.instants}, errors,
+                      simplify, explain)
     eom = eom_derivation = None
     units = ()
     if model.eom_method or method:
