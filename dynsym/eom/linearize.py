@@ -42,6 +42,7 @@ from . import derive_eom
 from .inputs import input_point, with_input_values
 from .reduction import linear_model
 from .sampling import changes_with
+from .spectrum import eigenvalues as exact_zeros
 from .state import State
 
 
@@ -240,7 +241,7 @@ def eigenvalues(model: Model, values: dict) -> list:
     a = state_matrix(model, values, given=others if kept else None)
     numeric = _numeric(a.xreplace(decimals) if kept else a)
     if numeric is not None:
-        roots = np.linalg.eigvals(numeric)
+        roots = exact_zeros(numeric)
         zero = ROUNDING * max(np.abs(roots).max(initial=0.0), 1e-300)
 
         def part(x):               # a part that is zero to rounding is 0 (as the CLI's)

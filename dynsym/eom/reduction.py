@@ -53,6 +53,7 @@ from ..model.model import Model
 from ..output.model_latex import linear_model_latex
 from .inputs import input_point
 from .operating import OperatingPoint, located, operating_point
+from .spectrum import eigenvalues
 from .system import ConstrainedSystem
 
 
@@ -98,7 +99,7 @@ class LinearModel:
 
     def eigenvalues(self) -> np.ndarray:
         """The eigenvalues, sorted by real part, then imaginary part."""
-        return _sorted(np.linalg.eigvals(self.matrix))
+        return _sorted(eigenvalues(self.matrix))
 
     def essential(self, tolerance: float = 1e-9) -> "LinearModel":
         """Without the states nothing depends on (zero columns, e.g. a position on the
