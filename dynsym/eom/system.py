@@ -84,9 +84,14 @@ class ConstrainedSystem:
         Raises
         ------
         ModelError
-            For a model with prescribed functions of time (they have no values to
-            compile).
+            For a model without coordinates (nothing moves), or with prescribed
+            functions of time (they have no values to compile).
         """
+        if not model.coordinates:
+            raise ModelError(Diagnostic(
+                "the model has no coordinates: there is no motion to linearize",
+                hint="declare the coordinates that move (coordinates x, theta) and the "
+                     "masses they carry"))
         _refuse_prescribed(model)
         if model.input_functions:          # their values become symbols in sympy's algebra
             return _build(model, State.of(model, fast=False))

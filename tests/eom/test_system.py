@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from dynsym.errors import ModelError
 from dynsym.eom.system import ConstrainedSystem
 
 from .linear_models import CARTESIAN_PENDULUM, parse, problem
@@ -117,3 +118,16 @@ def test_prescribed_functions_are_refused():
     text = text.replace("gravity -g*N.y", "gravity -g*N.y\nforce P: F*N.x")
     with pytest.raises(ModelError, match="prescribed functions of time"):
         ConstrainedSystem.of(parse(text))
+
+
+def test_a_model_without_coordinates_is_refused():
+    """A kinematics-only file (a path given in t) has no state: an error, not symengine's
+    ShapeError."""
+    model = parse("""
+constants R
+frame N
+point O
+point P = O + R*cos(t)*N.x + R*sin(t)*N.y
+""")
+    with pytest.raises(ModelError, match="no coordinates"):
+        ConstrainedSystem.of(model)
