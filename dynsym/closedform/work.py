@@ -31,7 +31,8 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import Diagnostic, ModelError
-from ..kinetics.loads import (extra_potential, frame_torques, joint_angvel, point_forces,
+from ..kinetics.carriers import working_velocity
+from ..kinetics.loads import (extra_potential, frame_torques, joint_angvel, labelled_forces,
                               potential_energy)
 from ..kinetics.momentum import kinetic_energy, varying_mass
 from ..model.model import Model
@@ -50,10 +51,13 @@ def _partial(vector: Vector, rate) -> Vector:
     return vector.applyfunc(lambda c: sp.diff(c, rate))
 
 
-def generalized_forces(model: Model, force: Vector, point: str) -> tuple:
-    """``Q_i = F . dv_P/dq_i'`` for each coordinate of ``model``."""
+def generalized_forces(model: Model, force: Vector, point: str,
+                       kind: str = "applied force") -> tuple:
+    """``Q_i = F . dv_P/dq_i'`` for each coordinate of ``model``, ``v_P`` the velocity a
+    load of ``kind`` at ``point`` works through
+    (:func:`~dynsym.kinetics.carriers.working_velocity`: at a contact point, the body's)."""
     k = model.kinematics
-    velocity = k.vel(point, model.newtonian.name)
+    velocity = working_velocity(model, kind, point, model.newtonian.name)
     return tuple(k.dot(force, _partial(velocity, derivative(q, 1)))
                  for q in model.generalized_coordinates)
 
@@ -67,8 +71,8 @@ def load_forces(model: Model, conservative: bool = True) -> tuple:
     coords = model.generalized_coordinates
     extra = extra_potential(model) if conservative else sp.Integer(0)
     totals = [-sp.diff(extra, q) for q in coords]
-    for point, force in point_forces(model, conservative):
-        totals = [a + b for a, b in zip(totals, generalized_forces(model, force, point))]
+    for kind, point, force in labelled_forces(model, conservative):
+        totals = [a + b for a, b in zip(totals, generalized_forces(model, force, point, kind))]
     for frame, couple in frame_torques(model, conservative):
         omega = joint_angvel(model, frame, newtonian)
         totals = [a + k.dot(couple, _partial(omega, derivative(q, 1)))

@@ -21,7 +21,7 @@ from itertools import combinations_with_replacement
 
 import sympy as sp
 
-from ..kinetics.carriers import geometric_carrier
+from ..kinetics.carriers import working_body
 from ..kinetics.loads import extra_potential, labelled_couples, labelled_forces
 from ..model.model import Model
 from ..model.orientation import AxisRotation, basis_rotation
@@ -74,16 +74,12 @@ class Projector:
         return self.k.material_vel(point, self.newtonian, body)
 
     def loaded_point(self, kind: str, point: str):
-        """What an applied force at ``point`` works through: the point, or ``(point,
-        body)`` for the body's point at a contact point the file ties to ``body`` (:func:`~dynsym.kinetics.carriers.geometric_carrier`). Springs,
-        dampers and drag act at the point as placed: their forces and Lagrange's
-        potential come from its own position and velocity."""
-        if kind != "applied force":
-            return point
-        if point not in self._carriers:
-            body = geometric_carrier(self.model, point)
-            self._carriers[point] = point if body is None else (point, body.name)
-        return self._carriers[point]
+        """What a load of ``kind`` at ``point`` works through: the point, or ``(point,
+        body)`` for the point of its :func:`~dynsym.kinetics.carriers.working_body`."""
+        if (kind, point) not in self._carriers:
+            body = working_body(self.model, kind, point)
+            self._carriers[kind, point] = point if body is None else (point, body.name)
+        return self._carriers[kind, point]
 
     def point(self, name: str):
         """``(basis, v, J)``: the velocity's components in the Newtonian basis, or in the

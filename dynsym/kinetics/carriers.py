@@ -7,9 +7,10 @@ frame), that body. A point that moves over the bodies, such as a disc's contact 
 no body, but the file ties it to one by its geometry: the force there acts on the body
 of the point it is located from, the nearest of its ancestors in the point tree that is a
 mass centre or a point fixed in one body (:func:`geometric_carrier`), at the material
-point of that body which coincides with it. The equations of motion then project that
-force on the partial velocities of the body's point (its velocity ``v_G + w x r_GK``), and
-the Newton-Euler queries count it, with its moment, for that body.
+point of that body which coincides with it. The equations of motion, their derivations'
+steps, the work and the power of the loads then take that force through the body's point
+(its velocity ``v_G + w x r_GK``, :func:`working_velocity`), and the Newton-Euler queries
+count it, with its moment, for that body.
 
 A point fixed in several bodies and the centre of none (a pin joining two links) is
 ambiguous: a query about one of them refuses a force there (:func:`acts_on`).
@@ -79,6 +80,23 @@ def geometric_carrier(model: Model, point: str) -> Body | None:
         if fixed:
             return None
     return None
+
+
+def working_body(model: Model, kind: str, point: str) -> Body | None:
+    """The body through whose point at ``point`` a load of ``kind`` (see
+    :func:`~dynsym.kinetics.loads.labelled_forces`) works: an applied force at a point
+    the file ties to a body (:func:`geometric_carrier`); else ``None``, the load working
+    through the point itself. Springs, dampers and drag act at the point as placed: their
+    forces, and a spring's energy, come from its own position and velocity."""
+    return geometric_carrier(model, point) if kind == "applied force" else None
+
+
+def working_velocity(model: Model, kind: str, point: str, frame: str):
+    """The velocity relative to ``frame`` that a load of ``kind`` at ``point`` works
+    through: that of its :func:`working_body`'s point there, else the point's own."""
+    body = working_body(model, kind, point)
+    k = model.kinematics
+    return k.vel(point, frame) if body is None else k.material_vel(point, frame, body.name)
 
 
 def acts_on(model: Model, mass, point: str, span=None) -> bool:

@@ -60,7 +60,8 @@ import symengine as se
 import sympy as sp
 
 from ..eom import derive_eom
-from ..kinetics.loads import frame_torques, point_forces
+from ..kinetics.carriers import working_velocity
+from ..kinetics.loads import frame_torques, labelled_forces
 from ..model.symbols import t
 from .motion import BALANCES
 
@@ -203,8 +204,9 @@ def balance(system) -> Balance:
     explicit = sp.diff(lagrangian, t) if lagrangian.has(t) else sp.Integer(0)
     k = model.kinematics
     newtonian = model.newtonian.name
-    power = (_relative_power(system, point_forces(model, conservative=False),
-                             lambda point: k.vel(point, newtonian))
+    power = (_relative_power(system, [((kind, point), force) for kind, point, force in
+                                      labelled_forces(model, conservative=False)],
+                             lambda place: working_velocity(model, *place, newtonian))
              + _relative_power(system, frame_torques(model, conservative=False),
                                lambda frame: k.angvel(frame, newtonian)))
     if moving:

@@ -44,7 +44,9 @@ from typing import Callable
 
 import sympy as sp
 
-from ..kinetics.loads import extra_potential, frame_torques, point_forces, potential_energy
+from ..kinetics.carriers import working_body, working_velocity
+from ..kinetics.loads import (extra_potential, frame_torques, labelled_forces,
+                              potential_energy)
 from ..kinetics.momentum import kinetic_energy
 from ..model.kinetics import Body, Particle
 from ..model.model import Model
@@ -71,6 +73,14 @@ def _by_place(loads) -> list[tuple[str, Vector]]:
     return list(total.items())
 
 
+def _working_loads(model: Model) -> list:
+    """``((kind, point), force)`` of the loads at points, ``kind`` the applied forces' at
+    a point that works through a body's (:func:`~dynsym.kinetics.carriers.working_body`),
+    else ``None`` (the loads summed at each point as placed)."""
+    return [((kind if working_body(model, kind, p) else None, p), f)
+            for kind, p, f in labelled_forces(model)]
+
+
 def _mass_label(mass) -> str:
     return f"particle {mass.point}" if isinstance(mass, Particle) else f"body {mass.name}"
 
@@ -90,13 +100,14 @@ def lagrange_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
     steps = [Step("kinetic energy, mass by mass", "T", kinetic, (finish(energy),)),
              Step("potential energy of gravity, springs and potentials", "V", (),
                   (finish(potential),))]
-    forces = point_forces(model, conservative=False)
+    forces = [(working_velocity(model, kind, p, newtonian), f)
+              for kind, p, f in labelled_forces(model, conservative=False)]
     torques = frame_torques(model, conservative=False)
     for rate in speeds:
         q = rate.expr
         name, plain = latex(q), text(q)
         momentum = lagrangian.diff(rate)
-        generalized = sum((k.dot(f, _partial(k.vel(p, newtonian), rate)) for p, f in forces),
+        generalized = sum((k.dot(f, _partial(v, rate)) for v, f in forces),
                           sp.Integer(0)) + sum(
             (k.dot(c, _partial(k.angvel(b, newtonian), rate)) for b, c in torques),
             sp.Integer(0))
@@ -161,8 +172,9 @@ def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
     for r, speed in enumerate(speeds, start=1):
         active = [Term(f"loads at {p}", rf"\vec{{F}}_{{{latex(sp.Symbol(p))}}}\cdot"
                                          rf"\vec{{v}}_{{{latex(sp.Symbol(p))},{r}}}",
-                       (finish(k.dot(f, _partial(k.vel(p, newtonian), speed))),))
-                  for p, f in _by_place(point_forces(model))]
+                       (finish(k.dot(f, _partial(working_velocity(model, kind, p, newtonian),
+                                                  speed))),))
+                  for (kind, p), f in _by_place(_working_loads(model))]
         active += [Term(f"couples on {b}", rf"\vec{{T}}_{{{latex(sp.Symbol(b))}}}\cdot"
                                            rf"\vec{{\omega}}_{{{latex(sp.Symbol(b))},{r}}}",
                         (finish(k.dot(c, _partial(k.angvel(b, newtonian), speed))),))

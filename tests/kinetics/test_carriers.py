@@ -113,3 +113,25 @@ def test_the_edge_mill_s_normal_force_by_hand(method):
     m, g, C, Omega, r = (next(s for s in found.free_symbols if s.name == name)
                          for name in ("m", "g", "C", "Omega", "r"))
     assert sp.simplify(found - (m * g + C * Omega**2 / r)) == 0
+
+
+def test_the_work_and_the_steps_take_the_contact_force_through_the_disc(contact):
+    """The generalized forces of the work integrand (closedform.work) and of Kane's and
+    Lagrange's derivation steps (trace.eom) are the equations' own (Projector)."""
+    from dynsym.closedform.work import load_forces
+    from dynsym.eom.generalized import Projector
+    from dynsym.eom.state import State
+    from dynsym.trace.eom import kane_steps, lagrange_steps
+
+    from .helpers import same
+    state = State.of(contact, False)
+    speeds = tuple(derivative(q, 1) for q in contact.generalized_coordinates)
+    expected = list(state.back_matrix(Projector(contact, state).active_forces()))
+    assert all(same(a, b) for a, b in zip(load_forces(contact), expected))
+    active = [s.result[0] for s in kane_steps(contact, speeds, lambda e: e)
+              if s.principle.startswith("generalized active force")]
+    assert len(active) == 3 and all(same(a, b) for a, b in zip(active, expected))
+    applied = list(state.back_matrix(Projector(contact, state).active_forces(False)))
+    generalized = [-t.value[0] for s in lagrange_steps(contact, speeds, lambda e: e)
+                   for t in s.terms if t.kind == "generalized"]
+    assert len(generalized) == 3 and all(same(a, b) for a, b in zip(generalized, applied))
