@@ -47,6 +47,7 @@ from sympy.physics import mechanics as me
 from ..eom.constraints import dependent_speeds, velocity_form
 from ..eom.state import State
 from ..errors import Diagnostic, ModelError
+from ..kinetics.carriers import working_body
 from ..kinetics.momentum import constant_masses
 from ..model.kinetics import (Damper, Drag, Force, Gravity, Particle, Potential, Spring, Torque,
                               TorsionSpring)
@@ -68,6 +69,7 @@ class _Translation:
         self.model = model
         self.frames: dict[str, me.ReferenceFrame] = {}
         self.points: dict[str, me.Point] = {}
+        self.body_points: dict[str, me.Point] = {}     # a body's point at a contact point
         self.speeds = self._speeds()
 
     # ---- kinematics ---------------------------------------------------------------------
@@ -134,6 +136,20 @@ class _Translation:
                             + offset.dt(self.newtonian))
         self.points[point.name] = created
 
+    def _working_point(self, name: str) -> me.Point:
+        """The sympy point an applied force at point ``name`` works through: the point,
+        or at a contact point the point of its body there
+        (:func:`~dynsym.kinetics.carriers.working_body`), moving with the body."""
+        body = working_body(self.model, "applied force", name)
+        if body is None:
+            return self.points[name]
+        if name not in self.body_points:
+            center = self.points[body.center]
+            point = center.locatenew(f"{name}_{body.name}", self.points[name].pos_from(center))
+            point.v2pt_theory(center, self.newtonian, self.frames[body.frame])
+            self.body_points[name] = point
+        return self.body_points[name]
+
     @property
     def newtonian(self) -> me.ReferenceFrame:
         return self.frames[self.model.newtonian.name]
@@ -151,13 +167,15 @@ class _Translation:
 
     def loads(self, load) -> list:
         """The sympy loads (or actuators) of one dynsym load."""
-        if isinstance(load, (Force, Torque)):
-            kind, on, where = (me.Force, self.points, load.point) if isinstance(load, Force) \
-                else (me.Torque, self.frames, load.frame)
+        if isinstance(load, Force):
             vector = self.vector(load.vector)
-            pairs = [kind(on[where], vector)]
+            return [me.Force(self._working_point(place), sign * vector)
+                    for place, sign in ((load.point, 1), (load.reaction, -1)) if place]
+        if isinstance(load, Torque):
+            vector = self.vector(load.vector)
+            pairs = [me.Torque(self.frames[load.frame], vector)]
             if load.reaction:
-                pairs.append(kind(on[load.reaction], -vector))
+                pairs.append(me.Torque(self.frames[load.reaction], -vector))
             return pairs
         if isinstance(load, (Spring, Damper)):
             path = me.LinearPathway(self.points[load.first], self.points[load.second])

@@ -14,7 +14,7 @@ from dynsym.errors import ModelError
 from dynsym.interop import to_sympy
 from dynsym.model.symbols import coordinate, t
 
-from ..eom.test_agreement import COMPOUND_PENDULUM
+from ..eom.test_agreement import COMPOUND_PENDULUM, CONTACT_FORCE
 from ..eom.test_constraints import TURNTABLE
 from ..eom.linear_models import cart_pole
 from ..models import (ATWOOD_PULLEY, CARTESIAN_PENDULUM, CHAPLYGIN_SLEIGH, DOUBLE_PENDULUM,
@@ -45,7 +45,8 @@ TEXTS = {"pendulum": pendulum(), "double pendulum": DOUBLE_PENDULUM,
          "Cartesian pendulum": CARTESIAN_PENDULUM, "Atwood pulley": ATWOOD_PULLEY,
          "Chaplygin sleigh": CHAPLYGIN_SLEIGH, "compound pendulum": COMPOUND_PENDULUM,
          "oscillators": OSCILLATORS, "cart-pole": cart_pole(), "top with speeds": HEAVY_TOP,
-         "ball on a turntable (speeds and plain rates)": TURNTABLE}
+         "ball on a turntable (speeds and plain rates)": TURNTABLE,
+         "force at a contact point (on the disc's point there)": CONTACT_FORCE}
 FILES = ["rolling_disc.dyn", "ch5/eq5_50_symmetric_body_in_euler_angles.dyn",
          "ch5/ex5_01_force_of_rolling_disc_constrained_by_rod.dyn",
          "ch2/ex2_02b_turbulent_drag_exact_equations.dyn",
