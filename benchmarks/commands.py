@@ -19,6 +19,9 @@ times each, and the medians are shown, with ``ratio`` = peer CPU / dynsym CPU.
     pendulum, the 5-body 3-D ball-joint chain (absolute angles) and the 4-body one in
     relative Euler angles with declared speeds of ``eom_derivation.py``; the peer builds the same model with sympy.physics.mechanics,
     forms ``KanesMethod``'s mass matrix and forcing and prints them.
+``derive pendulum-20 newton`` / ``derive chain-5 newton``
+    the same with ``eom newton``, against ``KanesMethod`` (sympy has no Newton-Euler
+    method).
 ``derive chain-3 lagrange``
     the same with ``eom lagrange`` on the 3-body chain, against ``LagrangesMethod``. ``ops`` is
     ``count_ops`` of mass matrix + forcing of each output, read back from what the
@@ -84,7 +87,7 @@ def _kane(problem: str, n: int):
 def peer_derive(problem: str, n: int, method: str = "kane") -> None:
     """Print KanesMethod's (or LagrangesMethod's) mass matrix and forcing (as JSON lists of
     strings)."""
-    if method == "kane":
+    if method in ("kane", "newton"):         # sympy has no Newton-Euler method: Kane's
         _, _, found = _kane(problem, n)
     else:
         from sympy.physics import mechanics as me
@@ -318,7 +321,9 @@ def main(argv=None) -> int:
             for n in (4, 8) if args.quick else (4, 8, 20, 32):
                 bench.derive("pendulum", n)
             if not args.quick:
+                bench.derive("pendulum", 20, "newton")
                 bench.derive("chain", 5)
+                bench.derive("chain", 5, "newton")
                 bench.derive("relchain", 4)
                 bench.derive_alone("relchain", 8)
                 bench.derive("chain", 3, "lagrange")
