@@ -240,7 +240,10 @@ def linear_model(model: Model, values: dict, system: ConstrainedSystem | None = 
     at : Span, optional
         The instant's line, where the problems of its values are reported.
     """
-    system = system or ConstrainedSystem.of(model)
+    try:
+        system = system or ConstrainedSystem.of(model)
+    except ModelError as error:      # no coordinates, prescribed functions: at the instant
+        raise ModelError(located(error, at)) from None
     point = operating_point(system, model, input_point(model, values), at)
     try:
         linear = reduce(system, point, state_names(system, point), model.inputs)

@@ -13,6 +13,7 @@ import sympy as sp
 
 import dynsym
 from dynsym.eom.reduction import LinearModel, essential_states, linear_model
+from dynsym.errors import ModelError
 from dynsym.model.symbols import derivative
 
 from ..models import SHAKEN_SUPPORT
@@ -241,3 +242,11 @@ def test_a_linearization_that_holds_time_is_refused_at_the_instant(tmp_path, cap
     err = capsys.readouterr().err
     assert f"{path}:11:9: error: the linearization changes with time" in err
     assert "Floquet" in err and "()" not in err
+
+
+def test_a_model_without_coordinates_is_refused_at_its_instant():
+    model = dynsym.parse("constants R\nframe N\npoint O\npoint P = O + R*cos(t)*N.x\n"
+                         "instant I: t = 1\n")
+    with pytest.raises(ModelError, match="no coordinates") as caught:
+        linear_model(model, {}, at=model.instants[0].span)
+    assert caught.value.diagnostics[0].span.line == 5
