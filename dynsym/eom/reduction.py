@@ -97,9 +97,12 @@ class LinearModel:
         size = self.point.steady_residual / scale
         return size if size > STEADY_TOLERANCE else 0.0
 
-    def eigenvalues(self) -> np.ndarray:
-        """The eigenvalues, sorted by real part, then imaginary part."""
-        return _sorted(eigenvalues(self.matrix))
+    def eigenvalues(self, zeros: bool = False) -> np.ndarray:
+        """The eigenvalues, sorted by real part, then imaginary part; with ``zeros`` those
+        the matrix says are zero exactly 0 (:func:`~dynsym.eom.spectrum.eigenvalues`: a
+        report at one instant), else the solver's (a sweep reads the signs of the small
+        ones near a crossing)."""
+        return _sorted(eigenvalues(self.matrix) if zeros else np.linalg.eigvals(self.matrix))
 
     def essential(self, tolerance: float = 1e-9) -> "LinearModel":
         """Without the states nothing depends on (zero columns, e.g. a position on the

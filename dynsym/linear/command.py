@@ -89,7 +89,7 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
     model, values, at = _operating_values(path, instant, sets, data)
     if grid is None:
         linear = linear_model(model, values, at=at.span).essential()
-        eigen = linear.eigenvalues()
+        eigen = linear.eigenvalues(zeros=True)
         if fmt == "json":
             return json.dumps({"states": list(linear.states), "status": status(eigen),
                                "eigenvalues": [[z.real, z.imag] for z in eigen],
@@ -165,7 +165,7 @@ def linearization(path, instant: str, fmt: str = "text", sets=(),
     """
     model, values, at = _operating_values(path, instant, sets, data)
     linear = linear_model(model, values, at=at.span)
-    eigen = linear.eigenvalues()
+    eigen = linear.eigenvalues(zeros=True)
     if fmt == "json":
         return json.dumps({"instant": instant, "states": list(linear.states),
                            "inputs": list(linear.inputs), "A": _rows(linear.matrix),
