@@ -118,6 +118,7 @@ class _Builder:
             self.add(GivenFunction(str(f.func), f))
         self.frames = {frame: frame.name}
         self.points = {fixed: fixed.name}
+        self.rigid: list = []           # the rigid bodies added, for the points they carry
 
     def components(self, vector: me.Vector) -> Vector:
         matrix = vector.to_matrix(self.newtonian) if vector != 0 else sp.zeros(3, 1)
@@ -136,23 +137,38 @@ class _Builder:
     def point(self, point: me.Point) -> str:
         if point not in self.points:
             offset = _position(point, self.fixed)
-            self._check_velocity(point, offset)
-            self.add(Point(point.name, self.fixed.name, self.components(offset)))
+            body = self._carrier(point, offset)
+            if body is None:
+                self.add(Point(point.name, self.fixed.name, self.components(offset)))
+            else:                           # a contact point: located from the centre
+                center = self.point(body.masscenter)
+                self.add(Point(point.name, center,
+                               self.components(point.pos_from(body.masscenter))))
             self.points[point] = point.name
         return self.points[point]
 
-    def _check_velocity(self, point: me.Point, offset: me.Vector) -> None:
-        """Refuse a velocity set by ``set_vel`` that is not the rate of the position."""
+    def _carrier(self, point: me.Point, offset: me.Vector):
+        """``None`` for a point whose velocity, if set by ``set_vel``, is the rate of its
+        position; the rigid body whose point it is when the velocity is that of the body's
+        point there (``v2pt_theory``: a force at a contact point, which dynsym applies
+        to the body of the centre the point is located from,
+        :func:`~dynsym.kinetics.carriers.geometric_carrier`); else refused."""
         given = point._vel_dict.get(self.newtonian)
-        if given is None:
-            return
-        difference = (given - offset.dt(self.newtonian)).to_matrix(self.newtonian)
-        difference = difference.applyfunc(self.symbols)
-        if not _vanishes(difference):
-            raise _refuse(f"point {point.name}'s velocity, set by set_vel, is not the rate of "
-                          "its position (a point known by its velocity, such as a rolling "
-                          "contact)", hint="give the rolling condition as a nonholonomic "
-                                           "constraint instead")
+        N = self.newtonian
+        if given is None or self._same(given, offset.dt(N)):
+            return None
+        for body in self.rigid:
+            center = body.masscenter
+            if self._same(given, center.vel(N) + body.frame.ang_vel_in(N).cross(
+                    point.pos_from(center))):
+                return body
+        raise _refuse(f"point {point.name}'s velocity, set by set_vel, is not the rate of "
+                      "its position (a point known by its velocity, such as a rolling "
+                      "contact), nor that of a body's point there",
+                      hint="give the rolling condition as a nonholonomic constraint instead")
+
+    def _same(self, a: me.Vector, b: me.Vector) -> bool:
+        return _vanishes((a - b).to_matrix(self.newtonian).applyfunc(self.symbols))
 
     def add(self, element) -> None:
         self.model = self.model.add(element)
@@ -163,6 +179,7 @@ class _Builder:
             self.add(Particle(point, self.symbols(body.mass)))
             return
         frame, center = self.frame(body.frame), self.point(body.masscenter)
+        self.rigid.append(body)
         inertia = body.central_inertia.to_matrix(body.frame).applyfunc(self.symbols)
         self.add(Body(body.name, frame, center, self.symbols(body.mass),
                       sp.ImmutableMatrix(inertia)))
