@@ -4,10 +4,9 @@ A force is applied to matter. At a particle's point it loads the particle; at a 
 mass centre, that body; at a point fixed in one body (relative to its centre, in its
 frame), that body. A point that moves over the bodies, such as a disc's contact point
 ``K = G + rim(a, n, r)`` (the lowest point of the rim, which the disc rolls over), is in
-no body, but the file ties it to one by its geometry: the force there acts on the body
-of the point it is located from, the nearest of its ancestors in the point tree that is a
-mass centre or a point fixed in one body (:func:`geometric_carrier`), at the material
-point of that body which coincides with it. The equations of motion, their derivations'
+no body, but the file ties it to one by its geometry: an applied force there acts on the
+body whose mass centre the point is located from (:func:`geometric_carrier`), at the
+material point of that body which coincides with it. The equations of motion, their derivations'
 steps, the work and the power of the loads then take that force through the body's point
 (its velocity ``v_G + w x r_GK``, :func:`working_velocity`), and the Newton-Euler queries
 count it, with its moment, for that body.
@@ -64,22 +63,16 @@ def _own_mass(model: Model, point: str):
 
 def geometric_carrier(model: Model, point: str) -> Body | None:
     """The body a point that is in none is tied to by the file's geometry: for a point
-    that is no mass's own and fixed in no body, the body of the nearest of its ancestors
-    (the points it is located from) that is a body's centre or fixed in exactly one body;
-    else ``None`` (also for the points of a body, which carry their loads themselves)."""
-    if _own_mass(model, point) is not None or any(
+    that is no mass's own and fixed in no body, the body whose mass centre it is located
+    from (its parent in the point tree: ``K = G + rim(...)``); else ``None`` (also for the
+    points of a body, which carry their loads themselves, and for a point located from
+    a body's other points: a spring's end sliding on a guide from a hinge)."""
+    parent = model.point(point).parent
+    body = next((b for b in _bodies(model) if b.center == parent), None)
+    if body is None or _own_mass(model, point) is not None or any(
             fixed_in(model, b, point) for b in _bodies(model)):
         return None
-    for ancestor in model.point_ancestors(point)[1:]:
-        if model.particle_at(ancestor) is not None:
-            return None
-        fixed = [b for b in _bodies(model) if fixed_in(model, b, ancestor)]
-        own = [b for b in fixed if b.center == ancestor]
-        if own or len(fixed) == 1:
-            return (own or fixed)[0]
-        if fixed:
-            return None
-    return None
+    return body
 
 
 def working_body(model: Model, kind: str, point: str) -> Body | None:
@@ -99,10 +92,11 @@ def working_velocity(model: Model, kind: str, point: str, frame: str):
     return k.vel(point, frame) if body is None else k.material_vel(point, frame, body.name)
 
 
-def acts_on(model: Model, mass, point: str, span=None) -> bool:
-    """Whether a load at ``point`` acts on ``mass`` (a particle or a body): the mass of
-    which the point is the own (a particle's point, a body's centre), else the one body
-    it is fixed in, else its :func:`geometric_carrier`.
+def acts_on(model: Model, mass, kind: str, point: str, span=None) -> bool:
+    """Whether a load of ``kind`` (see :func:`~dynsym.kinetics.loads.labelled_forces`) at
+    ``point`` acts on ``mass`` (a particle or a body): the mass of which the point is the
+    own (a particle's point, a body's centre), else the one body it is fixed in, else, for
+    an applied force, its :func:`working_body`.
 
     Raises
     ------
@@ -120,4 +114,4 @@ def acts_on(model: Model, mass, point: str, span=None) -> bool:
             f"{', '.join(b.name for b in fixed)}: which of them it loads is not said",
             span, hint=f"apply it at a body's centre or at a point of {mass.name} alone, "
                        "or ask about the whole system"))
-    return fixed == [mass] or (not fixed and geometric_carrier(model, point) == mass)
+    return fixed == [mass] or (not fixed and working_body(model, kind, point) == mass)

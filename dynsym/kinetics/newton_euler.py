@@ -4,7 +4,8 @@ These are the residuals the seed writes by hand for a particle, a body or the wh
 (2.17-2.21, 4.75, 4.82, 5.24): equated to zero with unknown reaction forces declared as
 forces, they give the reactions (the normal force in a slot, the force on a shaft). Which
 mass a load acts on is :func:`~dynsym.kinetics.carriers.acts_on`'s rule: the mass whose
-point it is, the body it is fixed in, or the body a contact point is located from;
+point it is, the body it is fixed in, or for an applied force at a contact point the body
+of the centre it is located from;
 gravity acts on every mass. For the whole system, loads on the ground
 (massless points at rest in the Newtonian frame that are not points of a body, couples on
 frames that do not turn) are not the system's.
@@ -33,18 +34,16 @@ from ..model.kinetics import Body, Particle
 from ..model.model import Model
 from ..model.vector import Vector
 from ..expr.simplify import tidy
-from .carriers import acts_on, fixed_in, geometric_carrier
-from .loads import frame_torques, point_forces
+from .carriers import acts_on, fixed_in, working_body
+from .loads import frame_torques, labelled_forces
 from .momentum import angular_momentum, constant_masses, momentum
 
 
 def _grounded_point(model: Model, point: str) -> bool:
-    """A massless point at rest in the Newtonian frame, and not a point of any body nor
-    tied to one (:func:`~dynsym.kinetics.carriers.geometric_carrier`): the ground's, not
-    the system's."""
+    """A massless point at rest in the Newtonian frame, and not a point of any body: the
+    ground's, not the system's."""
     if model.particle_at(point) is not None or any(
-            isinstance(m, Body) and fixed_in(model, m, point) for m in model.masses) \
-            or geometric_carrier(model, point) is not None:
+            isinstance(m, Body) and fixed_in(model, m, point) for m in model.masses):
         return False
     k = model.kinematics
     return all(tidy(c) == 0 for c in k.express(k.vel(point, model.newtonian.name),
@@ -57,10 +56,11 @@ def _grounded_frame(model: Model, frame: str) -> bool:
     return all(tidy(c) == 0 for c in k.express(k.angvel(frame, newtonian), newtonian))
 
 
-def _acts_on(model: Model, mass, point: str) -> bool:
+def _acts_on(model: Model, mass, kind: str, point: str) -> bool:
     if mass is None:
-        return not _grounded_point(model, point)
-    return acts_on(model, mass, point)
+        return working_body(model, kind, point) is not None or \
+            not _grounded_point(model, point)
+    return acts_on(model, mass, kind, point)
 
 
 def _point_of(mass) -> str:
@@ -70,8 +70,8 @@ def _point_of(mass) -> str:
 def applied_force(model: Model, mass=None) -> Vector:
     """The resultant of the loads on ``mass`` (default: every load of the model)."""
     total = Vector()
-    for point, force in point_forces(model):
-        if _acts_on(model, mass, point):
+    for kind, point, force in labelled_forces(model):
+        if _acts_on(model, mass, kind, point):
             total = total + force
     return total
 
@@ -80,8 +80,8 @@ def applied_moment(model: Model, about: str, mass=None) -> Vector:
     """Moment about ``about`` of the forces and couples on ``mass`` (default: all)."""
     k = model.kinematics
     total = Vector()
-    for point, force in point_forces(model):
-        if _acts_on(model, mass, point):
+    for kind, point, force in labelled_forces(model):
+        if _acts_on(model, mass, kind, point):
             total = total + k.cross(k.pos(point, about), force)
     for frame, couple in frame_torques(model):
         acts = (not _grounded_frame(model, frame) if mass is None

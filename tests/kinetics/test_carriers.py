@@ -42,7 +42,8 @@ def contact():
 def test_a_contact_point_is_tied_to_the_body_it_is_located_from(contact):
     disc = contact.body("disc")
     assert geometric_carrier(contact, "K") == disc
-    assert acts_on(contact, disc, "K")
+    assert acts_on(contact, disc, "applied force", "K")
+    assert not acts_on(contact, disc, "spring", "K")     # a spring acts at K as placed
     assert geometric_carrier(contact, "G") is None          # the disc's own point
     assert geometric_carrier(contact, "O") is None          # the ground's
 
