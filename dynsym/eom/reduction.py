@@ -53,6 +53,7 @@ from ..model.model import Model
 from ..output.model_latex import linear_model_latex
 from .inputs import input_point
 from .operating import OperatingPoint, located, operating_point
+from .spectrum import eigenvalues
 from .system import ConstrainedSystem
 
 
@@ -96,9 +97,12 @@ class LinearModel:
         size = self.point.steady_residual / scale
         return size if size > STEADY_TOLERANCE else 0.0
 
-    def eigenvalues(self) -> np.ndarray:
-        """The eigenvalues, sorted by real part, then imaginary part."""
-        return _sorted(np.linalg.eigvals(self.matrix))
+    def eigenvalues(self, zeros: bool = False) -> np.ndarray:
+        """The eigenvalues, sorted by real part, then imaginary part; with ``zeros`` those
+        the matrix says are zero exactly 0 (:func:`~dynsym.eom.spectrum.eigenvalues`: a
+        report at one instant), else the solver's (a sweep reads the signs of the small
+        ones near a crossing)."""
+        return _sorted(eigenvalues(self.matrix) if zeros else np.linalg.eigvals(self.matrix))
 
     def essential(self, tolerance: float = 1e-9) -> "LinearModel":
         """Without the states nothing depends on (zero columns, e.g. a position on the
@@ -239,7 +243,10 @@ def linear_model(model: Model, values: dict, system: ConstrainedSystem | None = 
     at : Span, optional
         The instant's line, where the problems of its values are reported.
     """
-    system = system or ConstrainedSystem.of(model)
+    try:
+        system = system or ConstrainedSystem.of(model)
+    except ModelError as error:      # no coordinates, prescribed functions: at the instant
+        raise ModelError(located(error, at)) from None
     point = operating_point(system, model, input_point(model, values), at)
     try:
         linear = reduce(system, point, state_names(system, point), model.inputs)

@@ -22,6 +22,8 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 
 from ..errors import Span
+from ..expr.decimals import as_given
+from ..model.model import via_clause
 from ..output import result_latex
 from ..output.derivation import derivation_dict, steps_dict
 from ..output.formats import text_report
@@ -68,6 +70,8 @@ class FindResult:
     unit: str | None = None             # its unit in the file's system ("m/s")
     declared: tuple = ()                # (unit, factor to the system) of a bare name
                                         # declared in another unit: it is shown in that
+    via: str | None = None              # find vel/acc(P, A) via B [from Q]: B ...
+    via_origin: str | None = None       # ... and Q, as written
 
     def shown(self) -> "FindResult":
         """The result as printed: a bare constant or coordinate declared in a unit other
@@ -91,6 +95,18 @@ class FindResult:
         return replace(self, value=value, unit=unit, declared=())
 
     @property
+    def asked(self) -> str:
+        """The query as the file asks it, with its ``via B [from Q]`` (the moving frame
+        and origin of a decomposition into labelled terms).
+
+        Examples
+        --------
+        >>> FindResult(1, "acc(P, N)", via="B", via_origin="Q").asked
+        'acc(P, N) via B from Q'
+        """
+        return self.query + via_clause(self.via, self.via_origin)
+
+    @property
     def label(self) -> str:
         """The name a checker uses: the given name, or the position (``"3"``)."""
         return self.name or str(self.index)
@@ -109,7 +125,7 @@ class FindResult:
         def shown(expr) -> str:
             return sympy_text(expr, printer)
 
-        out: dict = {"query": self.query}
+        out: dict = {"query": self.asked}
         if self.name:
             out["name"] = self.name
         if self.is_vector:
@@ -226,7 +242,8 @@ class Results:
             if self.eom_units:
                 out["eom"]["units"] = list(self.eom_units)
             if self.eom_given:
-                out["eom"]["given"] = {str(c): sympy_text(v) for c, v in self.eom_given}
+                out["eom"]["given"] = {str(c): as_given(v) or sympy_text(v)
+                                       for c, v in self.eom_given}
         return out
 
     def __str__(self) -> str:
