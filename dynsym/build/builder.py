@@ -28,7 +28,7 @@ from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
 from ..kinetics.inertia import AXIS_INDEX, SHAPES
 from ..kinematics.independence import redundant_constraints, vanishes
-from ..kinetics.loads import joint_angvel
+from ..kinetics.loads import angle_rate, joint_angvel
 from ..expr.simplify import tidy
 from ..units.registry import NUMBER, SYSTEMS, unit_text
 from ..kinetics.inertia import tensor as inertia_tensor
@@ -37,7 +37,7 @@ from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Pa
 from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find, Frame,
                            GivenFunction, Instant, Model, NamedVector, Point, Solve, Speed)
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
-from ..model.symbols import (broken_sign, constant, coordinate, derivative, diff_t, freeze,
+from ..model.symbols import (broken_sign, constant, coordinate, diff_t, freeze,
                              order_of, t, time_functions, unsigned_products)
 from ..closedform.impact import Impact
 from ..dsl import syntax as sx
@@ -315,12 +315,20 @@ class Builder:
         self._add(Instant(st.name.text, values, span=st.name.span))
 
     # ---- masses, loads, constraints ----------------------------------------------------
+    def _unknown(self, ident: sx.Ident, wanted: str) -> str:
+        """``unknown point 'Q'``, or ``'A' is a frame, not a point`` for a name declared as
+        something else (whose hint 'did you mean' named the name itself)."""
+        kind = self.model.kind_of(ident.text)
+        return (f"'{ident.text}' is a {kind}, not a {wanted}" if kind
+                else f"unknown {wanted} '{ident.text}'")
+
     def _point_name(self, ident: sx.Ident, role: str) -> str:
         if self.model.kind_of(ident.text) != "point":
-            _fail(ident.span, f"unknown point '{ident.text}'",
+            _fail(ident.span, self._unknown(ident, "point"),
                   expected=f"a declared point for {role}: "
                            + (", ".join(p.name for p in self.model.points) or "none yet"),
-                  hint=self.evaluator()._suggest(ident.text))
+                  hint=None if self.model.kind_of(ident.text)
+                  else self.evaluator()._suggest(ident.text))
         return ident.text
 
     def _frame_of(self, ident: sx.Ident, role: str) -> str:
@@ -330,7 +338,7 @@ class Builder:
             return self.model.body(ident.text).frame
         if kind == "frame":
             return ident.text
-        _fail(ident.span, f"unknown body or frame '{ident.text}'",
+        _fail(ident.span, self._unknown(ident, "body or frame"),
               expected=f"a declared body or frame for {role}")
 
     def _ParticleDecl(self, st: sx.ParticleDecl) -> None:
@@ -453,14 +461,20 @@ class Builder:
             frame = self._frame_of(st.first, "the torsion spring")
             reference = self._frame_of(st.second, "the torsion spring")
             angle = values[1]
-            if not any(angle == c.function for c in self.model.coordinates):
-                _fail(st.values[1].span, "the angle of a torsion spring is a coordinate",
-                      hint="name the coordinate of the rotation, e.g. theta")
+            coordinates = {c.function for c in self.model.coordinates}
+            if (not time_functions(angle) & coordinates or time_functions(angle) - coordinates
+                    or angle_rate(angle) is None):
+                _fail(st.values[1].span, "the angle of a torsion spring is a coordinate or "
+                                         "an expression of coordinates",
+                      hint="name the coordinate of the rotation, e.g. theta, or the twist "
+                           "between two bodies, e.g. q2 - q1")
             if not joint_angle(self.model, frame, reference, angle):
-                _fail(st.values[1].span, f"{ex.unparse(st.values[1])} is not the angle of "
+                text = ex.unparse(st.values[1])
+                rate = f"{text}'" if isinstance(st.values[1], ex.Name) else f"({text})'"
+                _fail(st.values[1].span, f"{text} is not the angle of "
                                          f"{frame} relative to {reference}",
                       hint=f"the spring needs angvel({frame}, {reference}) = "
-                           f"{ex.unparse(st.values[1])}' times a fixed axis")
+                           f"{rate} times a unit vector fixed in {reference}")
             self._add(TorsionSpring(frame, reference, values[0], angle,
                                     *values[2:], span=st.span))
             return
@@ -469,6 +483,11 @@ class Builder:
             self._add(Drag(first, *values, span=st.span))
             return
         second = self._point_name(st.second, f"the {st.kind}")
+        k = self.model.kinematics
+        if all(tidy(c) == 0 for c in k.express(k.pos(first, second), self.model.newtonian.name)):
+            _fail(st.second.span, f"the {st.kind}'s ends {first} and {second} are one point: "
+                                  "it has no line to act along",
+                  expected="two points apart")
         element = Spring if st.kind == "spring" else Damper
         self._add(element(first, second, *values, span=st.span))
 
@@ -722,13 +741,16 @@ class Builder:
 
 
 def joint_angle(model: Model, frame: str, reference: str, angle) -> bool:
-    """True when ``w_frame/reference = angle' * axis`` with an axis fixed in ``reference``."""
+    """True when ``w_frame/reference = angle' * axis`` with a unit axis fixed in
+    ``reference``."""
     k = model.kinematics
     w = k.express(joint_angvel(model, frame, reference), reference)
-    rate = derivative(angle, 1)
-    axis = [tidy(sp.diff(c, rate)) for c in w]
-    return all(tidy(c - rate * a) == 0 and not time_functions(a) and not a.has(t)
-               for c, a in zip(w, axis))
+    rate = diff_t(angle)
+    along, coefficient = angle_rate(angle)
+    axis = [tidy(sp.diff(c, along) / coefficient) for c in w]
+    return tidy(sum(a**2 for a in axis) - 1) == 0 and all(
+        tidy(c - rate * a) == 0 and not time_functions(a) and not a.has(t)
+        for c, a in zip(w, axis))
 
 
 def constraint_kind(residual, span) -> str:

@@ -35,7 +35,7 @@ from ..dsl import nodes as ex
 
 #: Functions of numbers (angles in radians): their argument must be a number.
 OF_NUMBERS = frozenset({"sin", "cos", "tan", "sec", "csc", "cot", "sinh", "cosh", "tanh",
-                        "exp", "log", "asin", "acos", "atan"})
+                        "exp", "log", "asin", "acos", "atan", "elliptic_k"})
 #: Functions whose value is a number whatever the dimension of their arguments.
 NUMBER_VALUED = frozenset({"sign", "unit", "tangent", "normal", "binormal", "unit_step"})
 
@@ -46,12 +46,14 @@ QUERIES = {
     "angacc": NUMBER / TIME ** 2, "curvature": NUMBER / LENGTH,
     "radius_of_curvature": LENGTH, "torsion": NUMBER / LENGTH, "ic": LENGTH, "rim": LENGTH,
     "kinetic_energy": MOMENT, "potential_energy": MOMENT, "energy": MOMENT, "work": MOMENT,
+    "dissipation": MOMENT / TIME,
     "momentum": MASS * LENGTH / TIME, "angular_momentum": MOMENT * TIME,
     "relative_angular_momentum": MOMENT * TIME, "force": FORCE, "moment": MOMENT,
     "newton": FORCE, "euler": MOMENT, "inertia": MASS * LENGTH ** 2,
     "principal_moments": MASS * LENGTH ** 2, "principal_axes": NUMBER,
     "mass_centre": LENGTH, "period": TIME, "amplitude_period": TIME,
-    "natural_frequencies": NUMBER / TIME, "eigenvalues": NUMBER / TIME,
+    "natural_frequencies": NUMBER / TIME, "frequency": NUMBER / TIME,
+    "eigenvalues": NUMBER / TIME,
 }
 
 #: Functions whose value has the dimension of their first argument.

@@ -33,7 +33,7 @@ from ..model.kinetics import (Damper, Drag, Force, Gravity, Particle, Potential,
                               Torque, TorsionSpring)
 from ..model.model import Model
 from ..model.orientation import compose_angvel
-from ..model.symbols import derivative, t
+from ..model.symbols import diff_t, order_of, t, time_functions
 from ..expr.simplify import tidy
 from ..model.vector import Vector
 
@@ -126,11 +126,32 @@ def joint_angvel(model: Model, frame: str, reference: str) -> Vector:
     return total
 
 
+def angle_rate(angle: sp.Expr) -> tuple[sp.Expr, sp.Expr] | None:
+    """A coordinate's rate ``q'`` that the rate of a joint angle holds and its coefficient
+    there, ``d angle'/d q'``: the joint axis is ``d w/d q'`` divided by it. The angle may be
+    a coordinate or an expression of them, a twist ``q2 - q1`` between two bodies turned
+    from a common frame; None when it holds no coordinate's rate.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate
+    >>> q1, q2 = coordinate("q1"), coordinate("q2")
+    >>> angle_rate(q2 - q1)
+    (Derivative(q1(t), t), -1)
+    """
+    rate = diff_t(angle)
+    for r in sorted((f for f in time_functions(rate) if order_of(f) == 1), key=str):
+        coefficient = sp.diff(rate, r)
+        if coefficient != 0 and not time_functions(coefficient) and not coefficient.has(t):
+            return r, coefficient
+    return None
+
+
 def torsion_axis(model: Model, spring: TorsionSpring) -> Vector:
     """The joint axis: ``d w_(frame/reference) / d angle'``, simplified."""
-    rate = derivative(spring.angle, 1)
+    rate, coefficient = angle_rate(spring.angle)
     w = joint_angvel(model, spring.frame, spring.reference)
-    return w.applyfunc(lambda c: tidy(sp.diff(c, rate)))
+    return w.applyfunc(lambda c: tidy(sp.diff(c, rate) / coefficient))
 
 
 def labelled_forces(model: Model, conservative: bool = True) -> list[tuple[str, str, Vector]]:
@@ -190,6 +211,43 @@ def extra_potential(model: Model) -> sp.Expr:
     """Potential energy given directly by ``potential`` statements."""
     return sum((load.energy for load in model.loads if isinstance(load, Potential)),
                sp.Integer(0))
+
+
+def dissipation(model: Model) -> sp.Expr:
+    """Rayleigh's dissipation function ``R`` of the dampers and drags, whose generalized
+    forces are ``-dR/dq'``: ``c (v_rel . e)^2/2`` a damper along the unit vector ``e`` of
+    its line, ``c1 |v|^2/2 + c2 |v|^3/3`` a drag. A couple written as a torque, even one
+    proportional to a rate, is an applied couple and not in it.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse('''
+    ... constants m, c, c1
+    ... coordinates x
+    ... frame N
+    ... point O
+    ... point P = O + x*N.x
+    ... particle P, mass m
+    ... damper P, O: c
+    ... drag P: c1
+    ... ''')
+    >>> dissipation(m)
+    (c + c1)*Derivative(x(t), t)**2/2
+    """
+    k = model.kinematics
+    newtonian = model.newtonian.name
+    total = sp.Integer(0)
+    for load in model.loads:
+        if isinstance(load, Damper):
+            r = k.pos(load.first, load.second)
+            v = k.vel(load.first, newtonian) - k.vel(load.second, newtonian)
+            total += load.coefficient * k.dot(v, r) ** 2 / (2 * k.dot(r, r))
+        elif isinstance(load, Drag):
+            v = k.vel(load.point, newtonian)
+            speed2 = k.dot(v, v)
+            total += load.linear * speed2 / 2 + load.quadratic * speed2 ** sp.Rational(3, 2) / 3
+    return tidy(total)
 
 
 def potential_energy(model: Model) -> sp.Expr:

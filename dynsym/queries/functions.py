@@ -202,6 +202,13 @@ def _potential_energy(k, args):
     return loads_.potential_energy(k.model)
 
 
+@_register("dissipation", [((), S)],
+           "dissipation(): Rayleigh's dissipation function of the dampers and drags (their "
+           "generalized forces are -dR/dq')", "kinetics")
+def _dissipation(k, args):
+    return loads_.dissipation(k.model)
+
+
 @_register("momentum", [((), V), ((B,), V), ((P,), V)],
            "momentum([X]): linear momentum of the system, a body or a particle", "kinetics")
 def _momentum(k, args):
@@ -422,3 +429,12 @@ def _replace(k, args):
 
 #: Every function of the DSL by name.
 FUNCTIONS = {**_CORE, **CLOSED_FORM}
+
+_RESULTS: dict = {}
+registrar(_RESULTS)("elliptic_k", [((S,), S)],
+                    "elliptic_k(m): the complete elliptic integral of the first kind, of the "
+                    "parameter m = k^2", "scalar")(lambda k, args: sp.elliptic_k(args[0]))
+#: What an answer may call: the DSL's functions and those its results print that a model
+#: has no use for (no generated code evaluates them): the elliptic integral of
+#: ``amplitude_period``'s pendulum period.
+ANSWER_FUNCTIONS = {**FUNCTIONS, **_RESULTS}

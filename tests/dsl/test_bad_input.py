@@ -154,11 +154,19 @@ CASES = [
     Case("gravity_twice.dyn", "gravity is already given", 6, 1),
     Case("torque_unknown_body.dyn", "unknown body or frame 'D'; expected a declared body or "
          "frame for the torque", 5, 8),
+    Case("force_on_frame.dyn", "'A' is a frame, not a point; expected a declared point for "
+         "the force: O", 6, 7),
+    Case("torque_on_point.dyn", "'O' is a point, not a body or frame; expected a declared "
+         "body or frame for the torque", 5, 8),
+    Case("damper_one_point.dyn", "the damper's ends P and P are one point: it has no line to "
+         "act along; expected two points apart", 8, 11),
     Case("spring_three_values.dyn", "spring takes 1 to 2 values", 7, 20),
     Case("torsion_spring_not_joint_angle.dyn", "x is not the angle of A relative to N", 8, 25,
-         hint="angvel(A, N) = x' times a fixed axis"),
+         hint="angvel(A, N) = x' times a unit vector fixed in N"),
     Case("torsion_spring_angle_not_coordinate.dyn",
          "the angle of a torsion spring is a coordinate", 7, 25),
+    Case("torsion_spring_angle_scaled.dyn", "2*theta is not the angle of A relative to N", 7,
+         25, hint="angvel(A, N) = (2*theta)' times a unit vector fixed in N"),
     Case("constraint_inequality.dyn", "an equation uses '=', not '<'", 7, 12),
     Case("constraint_with_acceleration.dyn", "a motion constraint must be linear in the rates "
          "(no accelerations)", 7, 12),
@@ -168,8 +176,8 @@ CASES = [
          "ground", 8, 15),
     Case("rolls_unknown_wheel.dyn", "unknown body or frame 'wheel'; expected a declared body "
          "or frame for the rolling wheel", 8, 7),
-    Case("rolls_contact_not_point.dyn", "unknown point 'D'; expected a declared point for the "
-         "contact", 8, 20),
+    Case("rolls_contact_not_point.dyn", "'D' is a frame, not a point; expected a declared "
+         "point for the contact", 8, 20),
     Case("eom_unknown_method.dyn", "unknown method 'hamilton'; expected one of kane, lagrange, "
          "newton", 7, 5),
     Case("eom_twice.dyn", "the equations of motion are already requested", 8, 1,
