@@ -9,7 +9,7 @@ import pytest
 import sympy as sp
 
 import dynsym
-from dynsym.errors import DynsymError, ModelError
+from dynsym.errors import ModelError
 from dynsym.kinetics.carriers import acts_on, geometric_carrier
 from dynsym.kinetics.newton_euler import applied_force, euler, newton
 from dynsym.model.symbols import derivative
