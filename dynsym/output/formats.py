@@ -46,7 +46,8 @@ def text_report(results) -> str:
             if item.is_vector:
                 title += f" in {item.frame}"
             written = ([item.instant] if item.instant else []) + [
-                f"{text(k)} = {text(v)}" for k, v in item.inline]
+                f"{text(k)} = {text(v)}" + (f" {u}" if u else "")
+                for k, v, u in item.inline_shown]
             if written:
                 title += " at " + ", ".join(written)
             title += _unit(item.unit)

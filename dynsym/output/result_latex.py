@@ -49,7 +49,8 @@ def _value(result) -> str:
 
 def _at(result) -> str:
     written = ([rf"\text{{{escape_text(result.instant)}}}"] if result.instant else []) + [
-        f"{latex(k)} = {latex(v)}" for k, v in result.inline]
+        f"{latex(k)} = {latex(v)}" + (r"\," + unit_latex(u) if u else "")
+        for k, v, u in result.inline_shown]
     if not written:
         return ""
     return r"\quad\text{at } " + ", ".join(written)

@@ -128,6 +128,7 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
                   terms=terms, at=tuple(values.items()), instant=find.instant,
                   inline=find.values.values, unit=find.unit, span=find.span,
+                  inline_units=tuple(zip(*_shown_units(model, find.values.values))),
                   via=find.via, via_origin=find.via_origin,
                   declared=declared(model, find.expr.ident) if isinstance(find.expr, Name) else ())
     if isinstance(value, sp.MatrixBase):
@@ -176,11 +177,18 @@ def _placed(error: DynsymError, span) -> DynsymError:
 def _solved(model: Model, instant: str, values: tuple, **given) -> SolveResult:
     """The result of a ``solve`` or an impact, each value with its unit (a bare constant
     or coordinate's the one it was declared in, see :meth:`FindResult.shown`)."""
+    units, factors = _shown_units(model, values)
+    return SolveResult(instant, values, units=units, factors=factors, **given)
+
+
+def _shown_units(model: Model, values) -> tuple[tuple, tuple]:
+    """``(units, factors)`` of the values given to targets, as they are shown: each in
+    its system's unit, a bare constant or coordinate's in the one it was declared in
+    (``factors`` convert from that unit to the system's); ``((), ())`` without units."""
     units = value_units(model, (target for target, _ in values))
     shown = [declared(model, _name(target)) for target, _ in values] if units else []
-    return SolveResult(instant, values, units=tuple(d[0] if d else u for d, u in
-                                                    zip(shown, units)),
-                       factors=tuple(d[1] if d else 1 for d in shown), **given)
+    return (tuple(d[0] if d else u for d, u in zip(shown, units)),
+            tuple(d[1] if d else 1 for d in shown))
 
 
 def _name(target) -> str | None:

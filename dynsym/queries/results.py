@@ -64,6 +64,7 @@ class FindResult:
     at: tuple = ()                      # every value used: the instant's and the inline ones
     instant: str | None = None          # as written: the named instant ...
     inline: tuple = ()                  # ... and the inline values
+    inline_units: tuple = field(default=(), repr=False)   # (unit, factor) of each inline value
     derivation: object = field(default=None, compare=False, repr=False)   # trace.Derivation
     span: Span | None = field(default=None, compare=False, repr=False)
     steps: tuple = ()                   # closed-form answers' trace.Steps (scalar)
@@ -105,6 +106,23 @@ class FindResult:
         'acc(P, N) via B from Q'
         """
         return self.query + via_clause(self.via, self.via_origin)
+
+    @property
+    def inline_shown(self) -> tuple:
+        """``(target, value, unit)`` of each inline value (``find V at x = 5``) as the file
+        gives it: a coordinate declared in ``mm`` in millimetres (the value is kept in the
+        system's metres); the unit ``None`` in a file without units.
+
+        Examples
+        --------
+        >>> import dynsym
+        >>> model = dynsym.parse("constants k [N/m]\ncoordinates x [mm]\n"
+        ...                      "find k*x at x = 5")
+        >>> [(str(k), v, u) for k, v, u in dynsym.derive(model).finds[0].inline_shown]
+        [('x(t)', 5, 'mm')]
+        """
+        units = self.inline_units or ((None, 1),) * len(self.inline)
+        return tuple((k, v if f == 1 else v / f, u) for (k, v), (u, f) in zip(self.inline, units))
 
     @property
     def label(self) -> str:

@@ -216,3 +216,35 @@ def test_the_documents_constants_are_given_as_the_file_gives_them():
 
     model = dynsym.parse(LONG_DECIMAL.replace("m = 0.123456789012345", "m = 0.125"))
     assert r"m = 0.125,\; g = 9.81,\; l = \frac{1}{3},\; k" in model_latex(model)
+
+
+#: A pendulum whose angle is declared in degrees and whose length is asked in millimetres.
+_DEGREES = """constants m [kg] > 0, g [m/s^2] > 0, l [m] > 0, k [N/m] > 0
+coordinates theta [deg], x [mm]
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + l*A.x
+point Q = O + x*N.x
+particle P, mass m
+particle Q, mass m
+gravity -g*N.y
+spring O, Q: k
+find V = k*x^2/2 at x = 5
+find w = angvel(A, N) at theta = 30, theta' = 2, l = 3
+"""
+
+
+def test_a_finds_inline_values_are_shown_in_the_units_the_file_gives_them():
+    """``find V = k*x^2/2 at x = 5`` with ``x [mm]`` printed ``at x = 1/200 [N*m]``: the
+    value in metres, bare, beside the result's unit. The heading says ``at x = 5 mm`` in
+    the text and the LaTeX, each value in its unit as a solve's are (a bare name in the
+    one it was declared in, a rate in the system's); the value itself is found in the
+    system's units (k/80000 N*m)."""
+    results = dynsym.derive(dynsym.parse(_DEGREES))
+    report = text_report(results)
+    assert "[1] V = k*x^2/2 at x = 5 mm [N*m]\n    = k/80000" in report
+    assert "at theta = 30 deg, theta' = pi/90 1/s, l = 3 m [1/s]" in report
+    latex = FORMATS["latex"](results)
+    assert r"\text{at } x = 5\,\mathrm{mm}" in latex
+    assert r"\theta = 30\,\mathrm{deg}, \dot{\theta} = \frac{\pi}{90}\,\mathrm{1/s}" in latex
