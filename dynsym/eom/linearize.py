@@ -161,9 +161,20 @@ def _numeric(matrix) -> np.ndarray | None:
         return None
 
 
+#: From this many coordinates on, numeric M0 and K0 give their frequencies as decimals, by
+#: a generalized eigenvalue solver: the determinant's polynomial (of this degree in w^2)
+#: has no closed-form roots, and expanding it took a minute at 20 coordinates.
+NUMERIC_PENCIL = 5
+
+
 def natural_frequencies(model: Model, values: dict) -> list:
     """Roots ``w`` of ``det(K0 - w^2 M0) = 0``, ascending; ``C0`` is ignored."""
     M0, _, K0, _ = linear_matrices(model, values)
+    if M0.rows >= NUMERIC_PENCIL and (numeric := _numeric_pencil(M0, K0)) is not None:
+        if not numeric:
+            raise ModelError(_singular_pencil(State.of(model), M0, K0))
+        return sorted((tidy(sp.sqrt(r)) for r in numeric),
+                      key=lambda w: (complex(w).real, complex(w).imag))
     lam = sp.Dummy("lambda")
     polynomial = sp.Poly(sp.expand((K0 - lam * M0).det()), lam)
     if polynomial.is_zero:
@@ -175,6 +186,25 @@ def natural_frequencies(model: Model, values: dict) -> list:
                  for r in numeric]
     frequencies = [tidy(sp.sqrt(r)) for r in roots]
     return sorted(frequencies, key=lambda w: sp.N(w.subs(_positive_sample(w))).as_real_imag())
+
+
+def _numeric_pencil(M0: sp.Matrix, K0: sp.Matrix) -> list | None:
+    """The finite roots ``w^2`` of ``det(K0 - w^2 M0)`` as sympy decimals (real where
+    their imaginary part is zero to rounding), when both matrices are numeric; ``[]`` for
+    a pencil singular for every ``w`` (a massless coordinate's infinite root is left
+    out); ``None`` when they hold symbols."""
+    M, K = _numeric(M0), _numeric(K0)
+    if M is None or K is None:
+        return None
+    import scipy.linalg               # only here: its import is a tenth of a second
+    alpha, beta = scipy.linalg.eigvals(K, M, homogeneous_eigvals=True)
+    scale = max(np.abs(K).max(initial=0.0), np.abs(M).max(initial=0.0), 1e-300)
+    if np.any((np.abs(alpha) < 1e-12 * scale) & (np.abs(beta) < 1e-12 * scale)):
+        return []
+    found = alpha[np.abs(beta) > 1e-12 * scale] / beta[np.abs(beta) > 1e-12 * scale]
+    zero = ROUNDING * max(np.abs(found).max(initial=0.0), 1e-300)
+    return [sp.Float(r.real) if abs(r.imag) < zero else sp.Float(r.real) + sp.I * sp.Float(r.imag)
+            for r in found]
 
 
 def _singular_pencil(state: State, M0: sp.Matrix, K0: sp.Matrix) -> Diagnostic:

@@ -111,18 +111,22 @@ class FindResult:
     def inline_shown(self) -> tuple:
         """``(target, value, unit)`` of each inline value (``find V at x = 5``) as the file
         gives it: a coordinate declared in ``mm`` in millimetres (the value is kept in the
-        system's metres); the unit ``None`` in a file without units.
+        system's metres); the unit ``None`` in a file without units, for a number without
+        dimension (an angle in radians) and for a value that holds symbols (``at t =
+        T/2``: its unit is theirs).
 
         Examples
         --------
         >>> import dynsym
-        >>> model = dynsym.parse("constants k [N/m]\ncoordinates x [mm]\n"
+        >>> model = dynsym.parse("constants k [N/m]\\ncoordinates x [mm]\\n"
         ...                      "find k*x at x = 5")
         >>> [(str(k), v, u) for k, v, u in dynsym.derive(model).finds[0].inline_shown]
         [('x(t)', 5, 'mm')]
         """
         units = self.inline_units or ((None, 1),) * len(self.inline)
-        return tuple((k, v if f == 1 else v / f, u) for (k, v), (u, f) in zip(self.inline, units))
+        return tuple((k, v if f == 1 else v / f,
+                      u if u != "1" and sp.sympify(v).is_number else None)
+                     for (k, v), (u, f) in zip(self.inline, units))
 
     @property
     def label(self) -> str:

@@ -4,6 +4,7 @@ expression."""
 
 from __future__ import annotations
 
+import math
 import random
 
 import pytest
@@ -82,6 +83,44 @@ def test_natural_frequencies_of_a_chain_with_a_free_end():
     expected = [sp.sqrt((3 - sp.sqrt(5)) / 2 * k / m), sp.sqrt((3 + sp.sqrt(5)) / 2 * k / m)]
     assert len(found) == 2
     assert all(same(a, b) for a, b in zip(found, expected))
+
+
+def _wall_chain(n: int, massless: int | None = None) -> str:
+    """n masses (m = 2, one of them massless if asked) in a row between walls, springs
+    (k = 3) between neighbours and to the walls (L = n + 1 apart)."""
+    lines = ["constants m = 2, k = 3", "coordinates " + ", ".join(f"x{i}" for i in
+                                                                     range(1, n + 1)),
+             "frame N", "point O", f"point W = O + {n + 1}*N.x"]
+    for i in range(1, n + 1):
+        lines.append(f"point P{i} = O + x{i}*N.x")
+        if i != massless:
+            lines.append(f"particle P{i}, mass m")
+    lines += ["spring O, P1: k"] + [f"spring P{i}, P{i + 1}: k" for i in range(1, n)]
+    lines += [f"spring P{n}, W: k",
+              "instant rest: " + ", ".join(f"x{i} = {i}" for i in range(1, n + 1))]
+    return "\n".join(lines)
+
+
+def test_many_numeric_frequencies_are_found_as_decimals_by_a_generalized_eigensolver():
+    """Six equal masses between walls: w_j = 2 sqrt(k/m) sin(j pi/14). From
+    NUMERIC_PENCIL coordinates on, numeric matrices give decimals (they printed as
+    sqrt(1.67044319291304), and the determinant took a minute at 20); a massless point
+    only removes an infinite root (five frequencies of the chain of five springs' masses
+    with the third massless)."""
+    from dynsym.eom.linearize import NUMERIC_PENCIL
+    n = max(6, NUMERIC_PENCIL)
+    model = dynsym.parse(_wall_chain(n))
+    found = natural_frequencies(model, _at(model))
+    expected = [2 * (3 / 2) ** 0.5 * math.sin(j * math.pi / (2 * (n + 1)))
+                for j in range(1, n + 1)]
+    assert all(isinstance(w, sp.Float) for w in found)
+    assert [float(w) for w in found] == pytest.approx(expected, rel=1e-12)
+    model = dynsym.parse(_wall_chain(n, massless=3))
+    fewer = natural_frequencies(model, _at(model))
+    M0, _, K0, _ = linear_matrices(model, _at(model))
+    lam = sp.Symbol("lam")
+    exact = sorted(float(sp.sqrt(r)) for r in sp.Poly((K0 - lam * M0).det(), lam).nroots())
+    assert len(fewer) == n - 1 and [float(w) for w in fewer] == pytest.approx(exact, rel=1e-10)
 
 
 def test_natural_frequency_of_a_pendulum():
