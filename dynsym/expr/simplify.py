@@ -23,6 +23,7 @@ import functools
 import math
 import random
 
+import symengine as se
 import sympy as sp
 
 from ..model.symbols import freeze
@@ -38,13 +39,18 @@ EXPAND_OPS = 3000
 #: pendulum's kinetic energy, 204 terms, took 3 to 90 CPU s), where the squares a textbook
 #: writes have a few (in the bundled problems and trials it wins with 3).
 FACTOR_TERMS = 24
+#: A polynomial whose expansion has more terms is not taken expanded (nor collected from
+#: its expansion, which the collection does itself): the 20-link pendulum's angular
+#: momentum, 3500 operations as found, expands to 51000, and expanding it and taking its
+#: common factors out took 9 of a find's 16 CPU s.
+EXPANDED_FORM_TERMS = 400
 
 
 def _candidates(expr, state):
     """The forms :func:`tidy` chooses from, the first of equally short ones taken.
 
     A polynomial in sines, cosines and symbols (:func:`_polynomial`), whatever its size, is
-    taken expanded and as written, each with its common factors out, and in the
+    taken expanded (up to :data:`EXPANDED_FORM_TERMS` terms) and as written, each with its common factors out, and in the
     collection's forms (:func:`~dynsym.expr.collection.collected_frozen`: by rates and
     constants, products of sines and cosines of the same angles as harmonics where shorter,
     ``sin^2 + cos^2`` gone) of itself and of its expansion, the last also factored (a
@@ -53,15 +59,16 @@ def _candidates(expr, state):
     trig-simplified, with its common factors out, and put through sympy's ``simplify``
     where it is small enough: that takes most of a find's time."""
     if _polynomial(expr):
-        expanded = sp.expand(expr)
-        for form in (expanded, expr):
+        forms = (sp.expand(expr), expr) if _expanded_terms(expr) <= EXPANDED_FORM_TERMS \
+            else (expr,)
+        for form in forms:
             yield form
             yield sp.factor_terms(form)
-        for form in (expr, expanded):
+        for form in reversed(forms):
             collected = collected_frozen(form, state)
             yield collected
             yield sp.factor_terms(collected)
-        if len(sp.Add.make_args(sp.expand(collected))) <= FACTOR_TERMS:
+        if _expanded_terms(collected) <= FACTOR_TERMS:
             yield sp.factor(collected)
         return
     ops = sp.count_ops(expr)
@@ -81,6 +88,13 @@ def _candidates(expr, state):
         yield sp.factor(simplified)      # (simplify keeps x**2 - 2*x*y + y**2 expanded)
         if simplified.is_number and simplified.has(sp.sqrt(2).func):
             yield sp.simplify(sp.sqrtdenest(simplified))
+
+
+def _expanded_terms(expr) -> int:
+    """The terms of ``expr`` expanded, counted in symengine (sympy's expansion of a large
+    product of sums takes seconds)."""
+    expanded = se.expand(se.sympify(expr))
+    return len(expanded.args) if isinstance(expanded, se.Add) else 1
 
 
 def _polynomial(expr) -> bool:

@@ -188,3 +188,21 @@ def test_a_find_writes_an_angle_at_one_multiple_however_long():
     tidied = simplify.tidy(value)
     assert not tidied.has(sp.sin(2 * th)) and tidied.has(sp.sin(th) * sp.cos(th))
     assert sp.expand(sp.expand_trig(tidied - value)) == 0
+
+
+def test_a_polynomial_whose_expansion_is_large_is_not_taken_expanded(monkeypatch):
+    """``(a1 + ... + a15)^3 * sin(x)``, 680 terms expanded: the candidates are the form as
+    written and the collection's, not sympy's expansion (the 20-link pendulum's angular
+    momentum expanded to 51000 operations and took 9 of its find's 16 CPU s)."""
+    a = sp.symbols("a1:16")
+    x = sp.Symbol("x")
+    given = sum(a)**3 * sp.sin(x)
+    assert simplify._expanded_terms(given) > simplify.EXPANDED_FORM_TERMS
+    expand = sp.expand
+
+    def counted(expr, *args, **kwargs):
+        found = expand(expr, *args, **kwargs)
+        assert len(sp.Add.make_args(found)) <= simplify.EXPANDED_FORM_TERMS
+        return found
+    monkeypatch.setattr(simplify.sp, "expand", counted)
+    assert simplify.tidy(given) == given
