@@ -62,9 +62,9 @@ def operating_point(model: Model, values: dict, state: State, used=None) -> dict
     precessing gyroscope's azimuth and spin angle may be left out); its rate and
     acceleration are zero unless given. Other values (time, constants, prescribed
     functions and their rates) are kept."""
-    needed = (state.coordinates if used is None else
-              [c for c, q in zip(state.coordinates, state.q) if _depends_on(used, q)])
-    missing = [str(c.func) for c in needed if c not in values]
+    absent = [(c, q) for c, q in zip(state.coordinates, state.q) if c not in values]
+    missing = [str(c.func) for c, q in absent        # sampled only for those not given
+               if used is None or _depends_on(used, q)]
     if missing:
         raise ModelError(Diagnostic("the operating point gives no value for "
                                     + ", ".join(missing),
