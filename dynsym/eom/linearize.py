@@ -201,7 +201,8 @@ def _numeric_pencil(M0: sp.Matrix, K0: sp.Matrix) -> list | None:
     scale = max(np.abs(K).max(initial=0.0), np.abs(M).max(initial=0.0), 1e-300)
     if np.any((np.abs(alpha) < 1e-12 * scale) & (np.abs(beta) < 1e-12 * scale)):
         return []
-    found = alpha[np.abs(beta) > 1e-12 * scale] / beta[np.abs(beta) > 1e-12 * scale]
+    finite = np.abs(beta) > 1e-12 * scale
+    found = alpha[finite] / beta[finite]
     zero = ROUNDING * max(np.abs(found).max(initial=0.0), 1e-300)
     return [sp.Float(r.real) if abs(r.imag) < zero else sp.Float(r.real) + sp.I * sp.Float(r.imag)
             for r in found]
