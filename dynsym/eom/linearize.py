@@ -188,6 +188,28 @@ def natural_frequencies(model: Model, values: dict) -> list:
     return sorted(frequencies, key=lambda w: sp.N(w.subs(_positive_sample(w))).as_real_imag())
 
 
+#: A part of a numeric root below this fraction of the largest is zero to rounding.
+ROUNDING = 1e-10
+
+
+def rounded_roots(roots) -> list:
+    """Numeric roots (complex numbers) as sympy decimals, in their order, each real or
+    imaginary part smaller than :data:`ROUNDING` times the largest root's size taken as
+    zero (a real root's imaginary rounding, a neutral mode's ``1e-17``): the one rule for
+    the eigenvalues and the natural frequencies found in floating point.
+
+    Examples
+    --------
+    >>> rounded_roots([2 + 1e-15j, 1e-14 - 3j, 0j])
+    [2.00000000000000, -3.0*I, 0]
+    """
+    zero = ROUNDING * max(max((abs(r) for r in roots), default=0.0), 1e-300)
+
+    def part(x):
+        return sp.Float(x) if abs(x) >= zero else sp.Float(0)
+    return [part(r.real) + sp.I * part(r.imag) for r in roots]
+
+
 def _numeric_pencil(M0: sp.Matrix, K0: sp.Matrix) -> list | None:
     """The finite roots ``w^2`` of ``det(K0 - w^2 M0)`` as sympy decimals (real where
     their imaginary part is zero to rounding), when both matrices are numeric; ``[]`` for
@@ -202,10 +224,7 @@ def _numeric_pencil(M0: sp.Matrix, K0: sp.Matrix) -> list | None:
     if np.any((np.abs(alpha) < 1e-12 * scale) & (np.abs(beta) < 1e-12 * scale)):
         return []
     finite = np.abs(beta) > 1e-12 * scale
-    found = alpha[finite] / beta[finite]
-    zero = ROUNDING * max(np.abs(found).max(initial=0.0), 1e-300)
-    return [sp.Float(r.real) if abs(r.imag) < zero else sp.Float(r.real) + sp.I * sp.Float(r.imag)
-            for r in found]
+    return rounded_roots(alpha[finite] / beta[finite])
 
 
 def _singular_pencil(state: State, M0: sp.Matrix, K0: sp.Matrix) -> Diagnostic:
@@ -273,10 +292,6 @@ def input_matrix(model: Model, values: dict) -> sp.Matrix:
     return sp.Matrix.vstack(sp.zeros(*F0.shape), -M0.LUsolve(F0)).applyfunc(tidy)
 
 
-#: A part of a numeric eigenvalue below this fraction of the largest is zero to rounding.
-ROUNDING = 1e-10
-
-
 def eigenvalues(model: Model, values: dict) -> list:
     """Eigenvalues of the state matrix: numerically when it is numeric, else sympy's,
     found with the constants given as decimals (``g = 9.81``) kept by name, for the find
@@ -288,13 +303,7 @@ def eigenvalues(model: Model, values: dict) -> list:
     a = state_matrix(model, values, given=others if kept else None)
     numeric = _numeric(a.xreplace(decimals) if kept else a)
     if numeric is not None:
-        roots = exact_zeros(numeric)
-        zero = ROUNDING * max(np.abs(roots).max(initial=0.0), 1e-300)
-
-        def part(x):               # a part that is zero to rounding is 0 (as the CLI's)
-            return sp.Float(x) if abs(x) >= zero else sp.Float(0)
-        found = sorted(roots, key=lambda z: (z.real, z.imag))
-        return [part(z.real) + sp.I * part(z.imag) for z in found]
+        return rounded_roots(sorted(exact_zeros(numeric), key=lambda z: (z.real, z.imag)))
     found = [tidy(e) for e in a.eigenvals(multiple=True)]
     return sorted(found, key=lambda z: sp.N(z.subs(_positive_sample(z))).as_real_imag())
 

@@ -67,6 +67,37 @@ def _monomial(term) -> bool:
                and f.exp.is_Integer for f in se.Mul.make_args(term))
 
 
+def visibly_irreducible(expr) -> bool:
+    """True when the polynomial ``expr`` (sympy; in symbols, sines and cosines taken as
+    names) has a name to the power 1 in one of its terms and in no other: then it is, up to
+    the numbers and powers common to its terms, irreducible, and sympy's ``factor`` gives
+    nothing ``factor_terms`` does not. (Were ``expr = f g``, with the name ``x`` in ``f``,
+    ``g`` would divide ``x``'s coefficient, one term: ``g`` a common monomial.) A test in
+    the terms' exponents, where ``factor`` of an 8-link pendulum's acceleration, 16 terms in
+    32 names, took 4 CPU s.
+
+    Examples
+    --------
+    >>> x, y, a = sp.symbols("x y a")
+    >>> visibly_irreducible(a*x + y**2), visibly_irreducible(x**2 + 2*x*y + y**2)
+    (True, False)
+    >>> visibly_irreducible(a*x + a*y)       # (a common factor only: factor gives that)
+    True
+    >>> visibly_irreducible(sp.sin(2) + 1)       # (numbers only: left to factor)
+    False
+    """
+    if not expr.free_symbols:
+        return False
+    monomials = [m for m, _ in sp.Poly(expr).terms()]
+    if len(monomials) < 2:
+        return False
+    for name in range(len(monomials[0])):
+        holding = [m[name] for m in monomials if m[name]]
+        if holding == [1]:
+            return True
+    return False
+
+
 def factored(terms: list):
     """``sum(terms)`` as ``common * sum(terms / common)``: the common factor is the
     greatest common divisor of the numbers' numerators over that of their denominators

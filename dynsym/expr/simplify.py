@@ -29,6 +29,7 @@ import sympy as sp
 from ..model.symbols import freeze
 from .collection import collected_frozen
 from .decimals import terminating_decimal
+from .factoring import visibly_irreducible
 
 #: Above this many operations, full ``simplify`` is too slow and only the cheap forms are
 #: tried; above ``EXPAND_OPS`` nothing is expanded.
@@ -54,7 +55,8 @@ def _candidates(expr, state):
     collection's forms (:func:`~dynsym.expr.collection.collected_frozen`: by rates and
     constants, products of sines and cosines of the same angles as harmonics where shorter,
     ``sin^2 + cos^2`` gone) of itself and of its expansion, the last also factored (a
-    perfect square) where it has at most :data:`FACTOR_TERMS` terms.
+    perfect square) where it has at most :data:`FACTOR_TERMS` terms and may factor
+    (:func:`~dynsym.expr.factoring.visibly_irreducible`).
     Anything else (roots, other functions, symbols in denominators) is expanded and
     trig-simplified, with its common factors out, and put through sympy's ``simplify``
     where it is small enough: that takes most of a find's time."""
@@ -68,7 +70,7 @@ def _candidates(expr, state):
             collected = collected_frozen(form, state)
             yield collected
             yield sp.factor_terms(collected)
-        if _expanded_terms(collected) <= FACTOR_TERMS:
+        if _expanded_terms(collected) <= FACTOR_TERMS and not visibly_irreducible(collected):
             yield sp.factor(collected)
         return
     ops = sp.count_ops(expr)

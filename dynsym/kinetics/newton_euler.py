@@ -36,7 +36,7 @@ from ..model.vector import Vector
 from ..expr.simplify import tidy
 from .carriers import acts_on, fixed_in, working_body
 from .loads import frame_torques, labelled_forces
-from .momentum import angular_momentum, constant_masses, momentum
+from .momentum import constant_masses, spin_momentum
 
 
 def _grounded_point(model: Model, point: str) -> bool:
@@ -103,10 +103,20 @@ def newton(model: Model, mass=None) -> Vector:
 
 
 def euler(model: Model, about: str, mass=None) -> Vector:
-    """``M_P - dH_P/dt - m v_P x v_c`` about point ``about`` (4.75 with absolute H_P)."""
+    """``M_P - dH_P/dt - m v_P x v_c`` about point ``about`` (4.75 with absolute H_P).
+
+    Taken by parts, as ``M_P - sum(rho x m a_c + d([I_c] w)/dt)`` over the masses
+    (``rho`` from ``about`` to the mass centre): differentiating ``rho x m v_c`` gives
+    ``(v_c - v_P) x m v_c + rho x m a_c``, whose first part the correction cancels. Each
+    mass's acceleration is the kinematics' (memoized, one short chain each), where the
+    derivative of the whole ``H_P`` of a 20-link pendulum took 9 of this query's 14 s."""
     k = model.kinematics
     newtonian = model.newtonian.name
-    masses = None if mass is None else (mass,)
-    h = angular_momentum(model, about, masses)
-    correction = k.cross(k.vel(about, newtonian), momentum(model, masses))
-    return applied_moment(model, about, mass) - k.dt(h, newtonian) - correction
+    constant_masses(model)
+    total = applied_moment(model, about, mass)
+    for m in (model.masses if mass is None else (mass,)):
+        centre = _point_of(m)
+        total = total - k.cross(k.pos(centre, about), k.acc(centre, newtonian)) * m.mass
+        if isinstance(m, Body):
+            total = total - k.dt(spin_momentum(model, m), newtonian)
+    return total

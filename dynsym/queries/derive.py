@@ -22,6 +22,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 from dataclasses import replace
 
 import sympy as sp
@@ -162,9 +163,12 @@ def _same(expr):
     return expr
 
 
+@functools.lru_cache(maxsize=4096)
 def _textbook(expr):
     """A step of the equations' derivation as the equations print: collected, the signs
-    of its sums as a textbook writes them."""
+    of its sums as a textbook writes them; once per process for equal expressions (the
+    8-link pendulum's Newton-Euler steps print 808 entries, 136 of them distinct: each
+    acceleration again in every equation it enters)."""
     return textbook_signs(textbook(expr))
 
 

@@ -30,6 +30,27 @@ from ..output.formats import text_report
 from ..output.printing import SympyText, sympy_text, text
 
 
+def in_units(values, units=(), factors=()) -> tuple:
+    """``(target, value, unit)`` of each ``(target, value)`` pair as the file gives it:
+    the value divided by its unit's factor to the system's (a coordinate declared in
+    ``mm``: 5, kept as 1/200 m), beside that unit; no ``units`` (a file without them):
+    each value as it is, its unit ``None``. The one rule for a find's inline values and a
+    solve's.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> in_units(((x, sp.Rational(1, 200)),), ("mm",), (sp.Rational(1, 1000),))
+    ((x, 5, 'mm'),)
+    >>> in_units(((x, 2),))
+    ((x, 2, None),)
+    """
+    units = units or (None,) * len(values)
+    factors = factors or (1,) * len(values)
+    return tuple((k, v if f == 1 else v / f, u)
+                 for (k, v), u, f in zip(values, units, factors))
+
+
 @dataclass(frozen=True)
 class TermResult:
     """One labelled term of a moving-frame decomposition, in the result's basis (the
@@ -123,10 +144,9 @@ class FindResult:
         >>> [(str(k), v, u) for k, v, u in dynsym.derive(model).finds[0].inline_shown]
         [('x(t)', 5, 'mm')]
         """
-        units = self.inline_units or ((None, 1),) * len(self.inline)
-        return tuple((k, v if f == 1 else v / f,
-                      u if u != "1" and sp.sympify(v).is_number else None)
-                     for (k, v), (u, f) in zip(self.inline, units))
+        units, factors = zip(*self.inline_units) if self.inline_units else ((), ())
+        return tuple((k, v, u if u != "1" and sp.sympify(v).is_number else None)
+                     for k, v, u in in_units(self.inline, units, factors))
 
     @property
     def label(self) -> str:
@@ -202,9 +222,7 @@ class SolveResult:
     def unit_values(self) -> tuple:
         """``(target, value, unit)`` triples as shown, a value in its unit (a bare name
         in the one it was declared in); the unit ``None`` in a file without units."""
-        units = self.units or (None,) * len(self.values)
-        return tuple((k, v if f == 1 else v / f, u)
-                     for (k, v), u, f in zip(self.values, units, self.scales))
+        return in_units(self.values, self.units, self.factors)
 
     def to_dict(self) -> dict:
         out = {"instant": self.instant, "values": [_solved_value(k, v, u)

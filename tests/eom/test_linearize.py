@@ -406,3 +406,21 @@ def test_the_matrices_found_in_symengine_equal_those_found_in_sympy(monkeypatch)
             point = {s: rng.uniform(-2, 2) for s in difference.free_symbols}
             assert max((abs(complex(e.xreplace(point))) for e in difference), default=0) < 1e-9
     assert fast[1] != sp.zeros(2) and fast[3] != sp.zeros(2, 1) and fast[4].shape == (2, 1)
+
+
+def test_a_free_chain_s_rigid_mode_has_the_frequency_zero_as_eigenvalues_round_it():
+    """Six masses joined by springs, no wall: the rigid mode's w^2 comes out of the
+    generalized eigensolver as ~1e-16 (it printed 8.9e-9); a part below ROUNDING of the
+    largest root is zero, the one rule the eigenvalues follow."""
+    n = 6
+    lines = ["constants m = 2, k = 3",
+             "coordinates " + ", ".join(f"x{i}" for i in range(1, n + 1)), "frame N", "point O"]
+    for i in range(1, n + 1):
+        lines += [f"point P{i} = O + x{i}*N.x", f"particle P{i}, mass m"]
+    lines += [f"spring P{i}, P{i + 1}: k" for i in range(1, n)]
+    lines += ["instant rest: " + ", ".join(f"x{i} = {i}" for i in range(1, n + 1))]
+    model = dynsym.parse("\n".join(lines))
+    found = natural_frequencies(model, _at(model))
+    expected = [2 * (3 / 2) ** 0.5 * math.sin(j * math.pi / (2 * n)) for j in range(n)]
+    assert found[0] == 0
+    assert [float(w) for w in found[1:]] == pytest.approx(expected[1:], rel=1e-12)

@@ -206,3 +206,18 @@ def test_a_polynomial_whose_expansion_is_large_is_not_taken_expanded(monkeypatch
         return found
     monkeypatch.setattr(simplify.sp, "expand", counted)
     assert simplify.tidy(given) == given
+
+
+def test_a_polynomial_linear_in_a_name_of_one_term_is_not_given_to_factor(monkeypatch):
+    """The acceleration of the 8-link pendulum's end, 16 terms in 32 names, each
+    ``q_i''`` in one term: irreducible but for its common factors, which the candidates
+    already take out; sympy's ``factor`` of each component took 4 CPU s. The result is
+    the collected form, equal to the given one."""
+    n = 8
+    q = [coordinate(f"q{i}") for i in range(1, n + 1)]
+    given = sum(-sp.sin(qi) * derivative(qi, 2) - sp.cos(qi) * derivative(qi, 1)**2
+                for qi in q)
+    monkeypatch.setattr(simplify.sp, "factor", lambda e: pytest.fail("factor called"))
+    tidied = simplify.tidy(given)
+    frozen, _ = freeze(tidied - given)
+    assert sp.expand(frozen) == 0

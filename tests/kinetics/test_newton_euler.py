@@ -251,3 +251,23 @@ def test_a_one_body_system_has_the_loads_of_its_body():
     rod = model.body("rod")
     assert same_vector(model, applied_force(model), applied_force(model, rod))
     assert same_vector(model, newton(model), newton(model, rod))
+
+
+@pytest.mark.parametrize("model_text, mass, about", [
+    (FREE_BODY, "block", "O"), (FREE_BODY, "block", "Q"), (FREE_BODY, "block", "R"),
+    (GROUNDED, None, "O"), (GROUNDED, None, "Q"), (GROUNDED, "rod", "P")])
+def test_euler_by_parts_is_its_definition(model_text, mass, about):
+    """``euler`` sums ``rho x m a_c + d([I_c] w)/dt`` over the masses: it equals
+    ``M_P - dH_P/dt - m v_P x v_c`` formed from the angular momentum and differentiated,
+    about fixed points, points of a body and points moving on their own, at signed
+    states."""
+    from dynsym.kinetics.momentum import angular_momentum, momentum
+    model = dynsym.parse(model_text)
+    k, newtonian = model.kinematics, model.newtonian.name
+    selected = None if mass is None else (model.body(mass),)
+    definition = (applied_moment(model, about, None if mass is None else selected[0])
+                  - k.dt(angular_momentum(model, about, selected), newtonian)
+                  - k.cross(k.vel(about, newtonian), momentum(model, selected)))
+    found = euler(model, about, None if mass is None else selected[0])
+    for a, b in zip(components(model, found), components(model, definition)):
+        assert same(a, b, low=-2, high=2), (a, b)
