@@ -139,14 +139,16 @@ _ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
 _CWD = tempfile.gettempdir()
 
 
-def run(argv: list[str], env: dict | None = None,
-        check: bool = True) -> tuple[float, float, str]:
+def run(argv: list[str], env: dict | None = None, check: bool = True,
+        timeout: float | None = None) -> tuple[float, float, str]:
     """``(cpu, wall, stdout)`` of one child process (``check``: that it succeeded; a
-    problem file may rightly exit 2, as the bicycle, which asks nothing to derive)."""
+    problem file may rightly exit 2, as the bicycle, which asks nothing to derive; past
+    ``timeout`` wall seconds the child is killed and ``subprocess.TimeoutExpired``
+    raised)."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     done = subprocess.run(argv, capture_output=True, text=True, env={**_ENV, **(env or {})},
-                          cwd=_CWD)
+                          cwd=_CWD, timeout=timeout)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if check and done.returncode != 0:

@@ -45,6 +45,11 @@ FACTOR_TERMS = 24
 #: momentum, 3500 operations as found, expands to 51000, and expanding it and taking its
 #: common factors out took 9 of a find's 16 CPU s.
 EXPANDED_FORM_TERMS = 400
+#: A product of powers of polynomials (a root: a speed, a magnitude; a quotient by one)
+#: one of whose bases expands to more terms is tidied base by base, by the polynomial's
+#: rules, not by sympy's ``simplify`` and ``trigsimp``: the 20-link pendulum's speed, 400
+#: terms under the root, took over 90 s.
+ROOT_BASE_TERMS = 24
 
 
 def _candidates(expr, state):
@@ -57,8 +62,10 @@ def _candidates(expr, state):
     ``sin^2 + cos^2`` gone) of itself and of its expansion, the last also factored (a
     perfect square) where it has at most :data:`FACTOR_TERMS` terms and may factor
     (:func:`~dynsym.expr.factoring.visibly_irreducible`).
-    Anything else (roots, other functions, symbols in denominators) is expanded and
-    trig-simplified, with its common factors out, and put through sympy's ``simplify``
+    A product of powers of polynomials, one of whose bases expands to more than
+    :data:`ROOT_BASE_TERMS` terms, is the product of its bases' best forms to those
+    powers. Anything else (roots, other functions, symbols in denominators) is expanded
+    and trig-simplified, with its common factors out, and put through sympy's ``simplify``
     where it is small enough: that takes most of a find's time."""
     if _polynomial(expr):
         forms = (sp.expand(expr), expr) if _expanded_terms(expr) <= EXPANDED_FORM_TERMS \
@@ -72,6 +79,12 @@ def _candidates(expr, state):
             yield sp.factor_terms(collected)
         if _expanded_terms(collected) <= FACTOR_TERMS and not visibly_irreducible(collected):
             yield sp.factor(collected)
+        return
+    powers = [factor.as_base_exp() for factor in sp.Mul.make_args(expr)]
+    if all(e.is_Rational and _polynomial(b) for b, e in powers) \
+            and max(_expanded_terms(b) for b, _ in powers) > ROOT_BASE_TERMS:
+        yield sp.Mul(*((b if b.is_Number else min(_candidates(b, state), key=_cost)) ** e
+                       for b, e in powers))
         return
     ops = sp.count_ops(expr)
     if ops <= EXPAND_OPS:
