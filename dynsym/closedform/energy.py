@@ -103,7 +103,7 @@ PERIOD_FORMS = (
     PeriodForm("pendulum", lambda q: 1 - sp.cos(q),
                lambda m, a, q0: 4 * sp.sqrt(m / a) * sp.elliptic_k(sp.sin(q0 / 2) ** 2),
                r"4\sqrt{\frac{m_{\mathrm{eff}}}{V''(0)}}\,"
-               r"K\!\left(\sin^2\frac{q_0}{2}\right)"),
+               r"\operatorname{K}\!\left(\sin^2\frac{q_0}{2}\right)"),
 )
 
 

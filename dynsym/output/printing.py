@@ -474,6 +474,13 @@ class DotLatexPrinter(Products, DecimalConvention, Remembered, TermOrder, LatexP
             return f"{name}^{{({order})}}"
         return super()._print_Derivative(expr)
 
+    def _print_elliptic_k(self, expr, exp=None):
+        """The complete elliptic integral upright, ``\\operatorname{K}(m)``: sympy's italic
+        ``K(m)`` reads as a constant named ``K`` times ``m`` (a name of one letter is
+        always italic here, :func:`latex_word`, so the upright one is never a name)."""
+        power = f"^{{{exp}}}" if exp is not None else ""
+        return rf"\operatorname{{K}}{power}\left({self._print(expr.args[0])}\right)"
+
     def _print_Pow(self, expr):
         if isinstance(expr.base, sp.Derivative) and is_time_function(expr.base.expr) \
                 and expr.exp.is_Integer and expr.exp > 0:

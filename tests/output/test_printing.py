@@ -271,3 +271,11 @@ def test_a_sum_prints_its_first_positive_term_first():
     assert text(wall) == "(3*cos(theta) - 2*cos(th0))*sin(theta)"
     assert text(-u - e) == "-e - u"
     assert latex_out.sum_lines(m1 - e * m2) == ["m_{1} - e m_{2}"]
+
+
+def test_the_elliptic_integral_prints_upright_apart_from_a_constant_named_k():
+    """``elliptic_k(m)`` printed as sympy's italic ``K(m)`` read as a constant ``K`` times
+    ``m`` (trial6/released_pendulum.dyn); the operator is upright, the constant italic."""
+    K, m = sp.symbols("K m")
+    assert latex(K * sp.elliptic_k(m)) == r"K \operatorname{K}\left(m\right)"
+    assert latex(sp.elliptic_k(m) ** 2) == r"\operatorname{K}^{2}\left(m\right)"
