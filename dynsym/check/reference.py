@@ -60,6 +60,8 @@ class Target:
     kind: str                    # "scalar", "piecewise", "vector", "equation" or "matrix"
     values: tuple                # 1 value (scalar, equation: value = 0), 3 components, entries
     query: str = ""
+    via: str | None = None       # a find's moving frame, ``vel(P, N) via B from Q``'s B
+    via_origin: str | None = None    # ... and its origin Q, as written
     frame: str | None = None     # the basis of a vector
     shape: tuple = ()            # rows, columns of a matrix
     at: tuple = ()               # (target, value) pairs an answer is evaluated at
@@ -97,7 +99,8 @@ class Target:
 
 def _find_target(find: FindResult) -> Target:
     unit, scale = find.declared or (find.unit, 1)
-    common = dict(name=find.label, query=find.query, at=find.at, unit=unit, scale=scale,
+    common = dict(name=find.label, query=find.query, via=find.via, via_origin=find.via_origin,
+                  at=find.at, unit=unit, scale=scale,
                   dimension=None if find.unit is None else dimension_of_unit(find.unit))
     if find.is_vector:
         terms = tuple(Term(t.name, t.formula, t.components) for t in find.terms)

@@ -79,9 +79,17 @@ def _unit_text(unit: str | None) -> str:
     return "" if unit is None else rf"\;[{unit_latex(unit)}]"
 
 
-def _via(result) -> str:
+def via_latex(result) -> str:
     r"""``\ \text{via }B\text{ from }Q`` after the query of ``find acc(P, N) via B from
-    Q``, as written (``via B`` alone takes B's origin); nothing for other finds."""
+    Q``, as written (``via B`` alone takes B's origin), of a result with ``via`` and
+    ``via_origin`` (a find's, a checker's target); nothing for other finds.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as Result
+    >>> via_latex(Result(via="B", via_origin="Q")), via_latex(Result(via=None, via_origin=None))
+    ('\\ \\text{via }B\\text{ from }Q', '')
+    """
     if not result.via:
         return ""
     words = rf"\ \text{{via }}{latex(sp.Symbol(result.via))}"
@@ -91,7 +99,7 @@ def _via(result) -> str:
 
 
 def _label(result) -> str:
-    label = query(result.query) + _via(result)
+    label = query(result.query) + via_latex(result)
     if result.name:
         label = rf"{latex(sp.Symbol(result.name))} = {label}"
     return label

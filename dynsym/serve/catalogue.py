@@ -30,7 +30,7 @@ from ..check.checker import prepare
 from ..check.reference import Reference
 from ..check.settings import Settings
 from ..errors import DynsymError
-from ..output.result_latex import query
+from ..output.result_latex import query, via_latex
 from ..output.statement import statement
 
 
@@ -62,8 +62,8 @@ class Problem:
     @property
     def finds(self) -> tuple[Find, ...]:
         counted = set(self.settings.counted(self.reference.counted))
-        return tuple(Find(t.name, query(t.query) if t.kind != "equation" else
-                          rf"\text{{{t.query}}}", t.description, t.kind)
+        return tuple(Find(t.name, query(t.query) + via_latex(t) if t.kind != "equation"
+                          else rf"\text{{{t.query}}}", t.description, t.kind)
                      for t in self.reference.targets if t.name in counted)
 
 

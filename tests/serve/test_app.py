@@ -188,3 +188,16 @@ def test_an_open_server_needs_no_token(problems, store):
         assert client.get("/static/katex/katex.min.js").status_code == 200
         assert client.get("/static/katex/fonts/KaTeX_Main-Regular.woff2").status_code == 200
         assert client.get("/problems/ch9/broken").status_code == 500
+
+
+def test_a_problem_page_shows_a_finds_moving_frame_and_origin(tmp_path, store):
+    """``find a = acc(P, N) via B from O`` is asked on the page as the file writes it (the
+    page showed ``acc(P, N)`` alone, where every other output echoes ``via B from O``)."""
+    (tmp_path / "carousel.dyn").write_text(
+        "frame N\nframe B = rotate(N, z, 3*t)\npoint O\npoint P = O + t*B.x\n"
+        "find a = acc(P, N) via B from O in N\nfind v = vel(P, N) in N\n")
+    with client_of(create_app(tmp_path, store, open_access=True)) as client:
+        page = client.get("/problems/carousel").text
+    assert (r'data-tex="\operatorname{acc}\left(P, N\right)\ \text{via }B\text{ from }O"'
+            in page)
+    assert r'data-tex="\operatorname{vel}\left(P, N\right)"' in page
