@@ -292,9 +292,10 @@ def eigenvalues(model: Model, values: dict) -> list:
         zero = ROUNDING * max(np.abs(roots).max(initial=0.0), 1e-300)
 
         def part(x):               # a part that is zero to rounding is 0 (as the CLI's)
-            return sp.Float(x) if abs(x) >= zero else sp.Float(0)
-        found = sorted(roots, key=lambda z: (z.real, z.imag))
-        return [part(z.real) + sp.I * part(z.imag) for z in found]
+            return x if abs(x) >= zero else 0.0
+        # ordered by the parts as shown: a rounding's real part (1e-16) does not split pairs
+        found = sorted((part(z.real), part(z.imag)) for z in roots)
+        return [sp.Float(re) + sp.I * sp.Float(im) for re, im in found]
     found = [tidy(e) for e in a.eigenvals(multiple=True)]
     return sorted(found, key=lambda z: sp.N(z.subs(_positive_sample(z))).as_real_imag())
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 from decimal import Decimal, localcontext
 
 import sympy as sp
+from mpmath import libmp as mlib
 
 #: Significant digits of a number that is a function of decimals with fewer digits
 #: (sin(0.1) = 0.0998334).
@@ -101,6 +102,32 @@ def rounded_decimal(number: sp.Rational) -> str | None:
     return _written(value)
 
 
+#: Significant digits a solver's decimal prints with: a double's 15 end in its rounding
+#: (one frequency came out as 5.41837091371953 and ...954 from two solvers); ten keep the
+#: answer checker's tolerance (1e-6) with room to spare.
+PRINTED_DIGITS = 10
+
+#: Bits of a double: a decimal at this precision or more is a solver's (or sympy's
+#: default), not one given digits by :func:`numeric_value`.
+DOUBLE_BITS = 53
+
+
+def printed_float(number: sp.Float) -> sp.Float:
+    """``number`` to :data:`PRINTED_DIGITS` significant digits (once rounded, as its
+    decimal text) where it has a double's precision or more; a decimal with a precision
+    of its own (a function of given decimals to their digits, :func:`numeric_value`) as
+    it is. Printers strip the trailing zeros.
+
+    Examples
+    --------
+    >>> printed_float(sp.Float(1.292456263443)), printed_float(sp.Float("0.732761284627", 12))
+    (1.292456263, 0.732761284627)
+    """
+    if number._prec < DOUBLE_BITS or not number.is_finite:
+        return number
+    return sp.Float(mlib.to_str(number._mpf_, PRINTED_DIGITS), PRINTED_DIGITS)
+
+
 def _written(value: Decimal) -> str:
     """A decimal positionally between 1e-4 and 1e12, else in e-notation (``1.5e-7``)."""
     if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
@@ -152,7 +179,7 @@ def holds_decimal(expr) -> bool:
 def _digits(number) -> int | None:
     """Significant digits of a decimal (a Float, or a rational printed as a decimal)."""
     if number.is_Float:
-        return sp.prec_to_dps(number._prec)
+        return mlib.prec_to_dps(number._prec)
     decimal = decimal_text(number) if number.is_Rational else None
     return None if decimal is None else len(Decimal(decimal).as_tuple().digits)
 

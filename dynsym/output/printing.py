@@ -33,7 +33,7 @@ from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
 from ..expr.decimals import decimal_text, holds_decimal, numeric_value, printed_decimal, \
-    terminating_decimal
+    printed_float, terminating_decimal
 from ..model.symbols import is_time_function, order_of
 
 
@@ -150,6 +150,18 @@ class Remembered:
         return found
 
 
+class Floats:
+    """A printer mixin: a decimal to at most ten significant digits
+    (:func:`~dynsym.expr.decimals.printed_float`) without trailing zeros, alone as in a
+    sum (sympy's ``str`` keeps them at the top: ``1.29245626344300``)."""
+
+    def __init__(self, settings=None):
+        super().__init__({"full_prec": False, **(settings or {})})
+
+    def _print_Float(self, expr):
+        return super()._print_Float(printed_float(expr))
+
+
 class ImaginaryJ:
     """A printer mixin: the imaginary unit as Python writes it, ``1j`` (and ``2.5j``
     for a number times it), never ``I``, which a problem may name (an inertia)."""
@@ -207,7 +219,7 @@ class DecimalConvention:
             self._argument = False
 
 
-class SympyText(ImaginaryJ, Remembered, TermOrder, StrPrinter):
+class SympyText(Floats, ImaginaryJ, Remembered, TermOrder, StrPrinter):
     """sympy's ``str`` (what the JSON output holds), faster on large sums; the imaginary
     unit ``1j`` (:class:`ImaginaryJ`)."""
 
@@ -309,7 +321,7 @@ class Products:
         return self._print(sp.Pow(expr.args[0], sp.S.Half, evaluate=False))
 
 
-class TextPrinter(Products, DecimalConvention, ImaginaryJ, Remembered, TermOrder,
+class TextPrinter(Floats, Products, DecimalConvention, ImaginaryJ, Remembered, TermOrder,
                   StrPrinter):
     """``str`` with coordinates as names, rates with primes, ``^`` for powers, the
     imaginary unit ``1j`` (:class:`ImaginaryJ`) and each sum's first positive term first
@@ -412,7 +424,8 @@ def latex_word(word: str) -> str:
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 
-class DotLatexPrinter(Products, DecimalConvention, Remembered, TermOrder, LatexPrinter):
+class DotLatexPrinter(Floats, Products, DecimalConvention, Remembered, TermOrder,
+                      LatexPrinter):
     """LaTeX with dot notation for time derivatives of coordinates; the imaginary unit
     upright, ``\\mathrm{i}`` (an italic ``i`` is a name), which reads back as ``I``; each
     sum's first positive term first, as in the text."""

@@ -123,6 +123,19 @@ def test_many_numeric_frequencies_are_found_as_decimals_by_a_generalized_eigenso
     assert len(fewer) == n - 1 and [float(w) for w in fewer] == pytest.approx(exact, rel=1e-10)
 
 
+def test_numeric_eigenvalues_are_ordered_by_their_parts_as_shown():
+    """An undamped chain's eigenvalues are +-i w_j; their real parts are a solver's
+    rounding (1e-16 of either sign), which ordered them -5.4i, -3.4i, 3.4i, 5.4i, -12.5i:
+    they are ordered as shown, the real parts zero, by the imaginary parts."""
+    n = 6
+    model = dynsym.parse(_wall_chain(n))
+    found = eigenvalues(model, _at(model))
+    w = [2 * (3 / 2) ** 0.5 * math.sin(j * math.pi / (2 * (n + 1))) for j in range(1, n + 1)]
+    assert all(sp.re(e) == 0 for e in found)
+    assert [float(sp.im(e)) for e in found] == pytest.approx(
+        sorted([-x for x in w] + w), rel=1e-10)
+
+
 def test_natural_frequency_of_a_pendulum():
     model = dynsym.parse("constants m > 0, g > 0, l > 0\ncoordinates theta\nframe N\n"
                          "frame A = rotate(N, z, theta)\npoint O\npoint P = O + l*A.x\n"

@@ -170,17 +170,25 @@ def test_sums_print_in_sympys_order():
     for expr in _random_sums(5, 80):
         written = sympy_text(expr, shared)            # 1j, 2j where sympy writes I, 2*I
         written = re.sub(r"(\d)j\b", r"\1*I", re.sub(r"(?<![\w.])1j\b", "I", written))
-        assert written == str(expr)
+        assert written == _sympy_str(expr)
         assert text(expr) == SympyOrderText().doprint(expr)
         assert latex(expr) == SympyOrderLatex().doprint(expr)
 
 
-def test_a_float_alone_and_within_prints_as_sympys():
+def _sympy_str(expr) -> str:
+    """sympy's ``str`` of ``expr`` with its decimals as the printers write them: to ten
+    digits, without trailing zeros (sympy's keeps them on a decimal alone)."""
+    from dynsym.expr.decimals import printed_float
+    rounded = expr.xreplace({f: printed_float(f) for f in expr.atoms(sp.Float)})
+    return sp.StrPrinter({"full_prec": False}).doprint(rounded)
+
+
+def test_a_float_alone_and_within_prints_alike():
     from dynsym.output.printing import SympyText, sympy_text
 
     printer, half = SympyText(), sp.Float("0.50")
     assert [sympy_text(e, printer) for e in (half * l, half, half * l)] == \
-        [str(half * l), str(half), str(half * l)]
+        ["0.5*l", "0.5", "0.5*l"]
 
 
 def test_the_root_of_a_given_decimal_prints_as_one_root():
@@ -279,3 +287,21 @@ def test_the_elliptic_integral_prints_upright_apart_from_a_constant_named_k():
     K, m = sp.symbols("K m")
     assert latex(K * sp.elliptic_k(m)) == r"K \operatorname{K}\left(m\right)"
     assert latex(sp.elliptic_k(m) ** 2) == r"\operatorname{K}^{2}\left(m\right)"
+
+
+@pytest.mark.parametrize("number, shown, tex", [
+    (sp.Float(1.292456263443), "1.292456263", "1.292456263"),     # was 1.29245626344300
+    (sp.Float(1.5), "1.5", "1.5"),
+    (sp.Float(12.52166098206234) * sp.I, "12.52166098j", r"12.52166098 \mathrm{i}"),
+    (sp.Float("0.732761", 6), "0.732761", "0.732761"),            # a given decimal's digits
+    (sp.Float(-1.5e-20), "-1.5e-20", r"-1.5 \cdot 10^{-20}"),
+])
+def test_a_decimal_prints_to_ten_digits_without_trailing_zeros_in_every_format(number, shown,
+                                                                                tex):
+    """A solver's decimal (a natural frequency of six links) printed as sympy's ``str``
+    does, with 15 digits and their trailing zeros (``1.29245626344300``); text, JSON and
+    LaTeX print it alike, to ten digits (the checker's tolerance is 1e-6)."""
+    from dynsym.output.printing import sympy_text
+    assert text(number) == sympy_text(number) == shown
+    assert latex(number) == tex
+    assert text(sp.Matrix([[number]])) == f"[[{shown}]]"
