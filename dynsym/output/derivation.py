@@ -35,7 +35,7 @@ import sympy as sp
 
 from ..model.symbols import base_of, derivative, time_functions
 from .latex import LINE_WIDTH, aligned, escape_text, join_lines, sum_lines, vector_lines
-from .printing import latex, text
+from .printing import latex, natural_key, text
 from .texwidth import width as tex_width
 
 #: One-letter names that are words too: never set as math in prose.
@@ -146,7 +146,7 @@ def _named_in(steps) -> dict[str, str]:
         for value in (*(v for term in step.terms for v in term.value), *step.result):
             if isinstance(value, sp.Basic):
                 found |= {base_of(f) for f in time_functions(value)}
-    return math_names(sorted(found, key=str))
+    return math_names(sorted(found, key=natural_key))
 
 
 def steps_rows(steps, frame: str | None) -> list[str]:

@@ -22,6 +22,8 @@ Examples
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 from sympy.core.exprtools import decompose_power
 from sympy.core.sorting import default_sort_key
@@ -49,10 +51,39 @@ def _complex(number) -> complex:
     return complex(number)
 
 
-def _term_data(expr) -> list | None:
+def _numbered(key):
+    """``key`` (a nested tuple of sympy's sort key) with the numbers in its names padded
+    to one width, so that they compare as numbers (``q2`` before ``q10``); the order of
+    names whose numbers are single digits is unchanged."""
+    if isinstance(key, str):
+        return _NUMBER.sub(lambda m: m.group().zfill(12), key)
+    if isinstance(key, tuple):
+        return tuple(_numbered(k) for k in key)
+    return key
+
+
+_NUMBER = re.compile(r"\d+")
+
+
+def natural_key(expr):
+    """sympy's ``default_sort_key`` with the numbers in names compared as numbers: a sum
+    of ``cos(q1 - q2)`` and ``cos(q1 - q10)``, or of ``m2`` and ``m10``, in that order
+    (string order put ``q10`` first); the order of other names is sympy's.
+
+    Examples
+    --------
+    >>> q1, q2, q10 = sp.symbols("q1 q2 q10")
+    >>> sorted([sp.cos(q1 - q10), sp.cos(q1 - q2), q10, q2], key=natural_key)
+    [q2, q10, cos(q1 - q2), cos(q1 - q10)]
+    """
+    return _numbered(default_sort_key(expr))
+
+
+def _term_data(expr, generator_key=default_sort_key) -> list | None:
     """The terms of a sum with what sympy sorts them by (``Expr.as_terms``: each term's
     coefficient as ``(real, imaginary)``, its powers of the generators as a tuple of
-    exponents, its noncommutative factors), ``None`` when a term is an ``Order``."""
+    exponents, its noncommutative factors), ``None`` when a term is an ``Order``; the
+    generators ordered by ``generator_key`` (sympy's: ``default_sort_key``)."""
     rows, generators = [], set()
     for term in expr.args:
         if term.is_Order:
@@ -73,7 +104,7 @@ def _term_data(expr) -> list | None:
             else:
                 noncommutative.append(factor)
         rows.append((term, (value.real, value.imag), powers, tuple(noncommutative)))
-    index = {g: i for i, g in enumerate(sorted(generators, key=default_sort_key))}
+    index = {g: i for i, g in enumerate(sorted(generators, key=generator_key))}
     data = []
     for term, value, powers, noncommutative in rows:
         monomial = [0] * len(index)
@@ -105,10 +136,15 @@ class TermOrder:
     #: own order.
     positive_first = False
 
+    #: Whether the numbers in names order as numbers (:func:`natural_key`: ``q2`` before
+    #: ``q10``); the JSON keeps sympy's order.
+    natural = False
+
     def _as_ordered_terms(self, expr, order=None):
         special = len(expr.args) == 2 and any(isinstance(a, (sp.Number, sp.NumberSymbol))
                                               for a in expr.args)
-        data = _term_data(expr) if (order or self.order) is None and not special else None
+        data = _term_data(expr, natural_key if self.natural else default_sort_key) \
+            if (order or self.order) is None and not special else None
         if data is None:
             terms = super()._as_ordered_terms(expr, order=order)
         else:
@@ -328,7 +364,7 @@ class TextPrinter(Floats, Products, DecimalConvention, ImaginaryJ, Remembered, T
     (``u*(m1 - e*m2)``, ``sqrt(k - m*Omega^2)``: sympy's order of the names would lead
     with a minus)."""
 
-    positive_first = True
+    positive_first = natural = True
 
     def _print_Rational(self, expr):
         return self._decimal(expr) or super()._print_Rational(expr)
@@ -430,7 +466,7 @@ class DotLatexPrinter(Floats, Products, DecimalConvention, Remembered, TermOrder
     upright, ``\\mathrm{i}`` (an italic ``i`` is a name), which reads back as ``I``; each
     sum's first positive term first, as in the text."""
 
-    positive_first = True
+    positive_first = natural = True
 
     _default_settings = {**LatexPrinter._default_settings, "imaginary_unit": "ri"}
 

@@ -305,3 +305,15 @@ def test_a_decimal_prints_to_ten_digits_without_trailing_zeros_in_every_format(n
     assert text(number) == sympy_text(number) == shown
     assert latex(number) == tex
     assert text(sp.Matrix([[number]])) == f"[[{shown}]]"
+
+
+def test_numbered_names_order_as_numbers_in_text_and_latex():
+    """``cos(q1 - q10)`` printed before ``cos(q1 - q2)``, ``m10`` before ``m2`` (sympy
+    orders names as strings); single digits keep sympy's order (the catalogue's forms)."""
+    q = [coordinate(f"q{i}") for i in range(12)]
+    m2, m10 = sp.symbols("m2 m10")
+    expr = sp.cos(q[1] - q[10]) * D(q[10], 2) + sp.cos(q[1] - q[2]) * D(q[2], 2)
+    assert text(expr) == "cos(q1 - q2)*q2'' + cos(q1 - q10)*q10''"
+    assert latex(expr).index("q_{2}") < latex(expr).index("q_{10}")
+    assert text(m10 + m2 + q[11]) == "m2 + m10 + q11"
+    assert text(q[2] + q[1] + q[0]) == str(q[2] + q[1] + q[0]).replace("(t)", "")
