@@ -38,6 +38,7 @@ from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import derivative
 from ..expr.instant import at_instant, split_decimals
+from ..expr.roots import polynomial_roots
 from ..expr.simplify import tidy
 from . import derive_eom
 from .inputs import input_point, with_input_values
@@ -282,7 +283,9 @@ def eigenvalues(model: Model, values: dict) -> list:
     found with the constants given as decimals (``g = 9.81``) kept by name, for the find
     to put in after simplification (:func:`~dynsym.expr.instant.split_decimals`: a root's
     sum is not scaled by the decimal's denominator, ``sqrt(900*c^2 - 5886*l^3*m^2)/20``),
-    ordered as the numeric ones are at a sample of positive constants."""
+    ordered as the numeric ones are at a sample of positive constants; where their closed
+    form is too large to read (:data:`READABLE_ROOT`), the roots of the characteristic
+    polynomial (:class:`~dynsym.expr.roots.PolynomialRoot`, :func:`characteristic_polynomial`)."""
     others, decimals = split_decimals(model.given_values)
     kept = bool(decimals) and not model.constraints     # built once, the decimals by name
     a = state_matrix(model, values, given=others if kept else None)
@@ -296,6 +299,44 @@ def eigenvalues(model: Model, values: dict) -> list:
         # ordered by the parts as shown: a rounding's real part (1e-16) does not split pairs
         found = sorted((part(z.real), part(z.imag)) for z in roots)
         return [sp.Float(re) + sp.I * sp.Float(im) for re, im in found]
+    variable = _variable(a)
+    polynomial = characteristic_polynomial(a, variable)
+    factors = sp.factor_list(polynomial, variable)[1]
+    if max((sp.degree(f, variable) for f, _ in factors), default=0) > 2:
+        return polynomial_roots(polynomial, variable)       # Cardano's, Ferrari's: pages
     found = [tidy(e) for e in a.eigenvals(multiple=True)]
+    if max(len(str(z)) for z in found) > READABLE_ROOT:
+        return polynomial_roots(polynomial, variable)
     return sorted(found, key=lambda z: sp.N(z.subs(_positive_sample(z))).as_real_imag())
+
+
+#: Characters of an eigenvalue's closed form beyond which the eigenvalues are given as the
+#: roots of the characteristic polynomial (:class:`~dynsym.expr.roots.PolynomialRoot`), as
+#: they are where it has an irreducible factor of degree three or more: a quartic's
+#: formula ran to 40,000 characters (trial6/stiff_chain.dyn); the largest of the
+#: catalogue's and trials' closed forms has 133.
+READABLE_ROOT = 400
+
+
+def _variable(a: sp.Matrix) -> sp.Symbol:
+    """``s``, the Laplace variable, or ``lambda`` where the matrix holds an ``s``."""
+    names = {str(x) for x in a.free_symbols}
+    return sp.Symbol("s" if "s" not in names else "lambda")
+
+
+def characteristic_polynomial(a: sp.Matrix, variable: sp.Symbol | None = None) -> sp.Expr:
+    """``det(s I - A)`` over a common denominator, its numerator (the same roots): a sum
+    of powers of ``s``, each coefficient tidied.
+
+    Examples
+    --------
+    >>> k, m, c = sp.symbols("k m c", positive=True)
+    >>> characteristic_polynomial(sp.Matrix([[0, 1], [-k/m, -c/m]]))
+    c*s + k + m*s**2
+    """
+    variable = variable or _variable(a)
+    numerator = sp.fraction(sp.together(a.charpoly(variable).as_expr()))[0]
+    coefficients = sp.Poly(numerator, variable).all_coeffs()
+    degree = len(coefficients) - 1
+    return sp.Add(*(tidy(c) * variable**(degree - i) for i, c in enumerate(coefficients)))
 

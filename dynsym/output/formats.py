@@ -20,7 +20,8 @@ import sympy as sp
 
 from ..expr.decimals import as_given, numeric_value, printed_decimal
 from .derivation import derivation_text, step_lines
-from .printing import text, texts
+from ..expr.roots import shared_polynomial
+from .printing import polynomial_text, signed_sum, text, texts
 from .result_latex import results_block
 
 
@@ -52,7 +53,10 @@ def text_report(results) -> str:
                 title += " at " + ", ".join(written)
             title += _unit(item.unit)
             lines = [title]
-            if item.matrix is not None:
+            roots = shared_polynomial(e for row in item.matrix or () for e in row)
+            if roots is not None:
+                lines += _roots_lines(*roots)
+            elif item.matrix is not None:
                 lines += ["    [" + ", ".join(text(e) for e in row) + "]" for row in item.matrix]
             elif item.is_vector:
                 lines += [f"    {item.frame}.{axis}: {text(c)}{_approx(c)}"
@@ -76,6 +80,17 @@ def text_report(results) -> str:
     if results.eom is not None:
         blocks.append(_eom_text(results.eom, results.eom_units, results.eom_given))
     return "\n\n".join(blocks)
+
+
+def _roots_lines(polynomial, variable) -> list[str]:
+    """The eigenvalues whose closed form is too large to read, as the roots of the
+    characteristic polynomial, said so."""
+    degree = sp.Poly(polynomial, variable).degree()
+    return [f"    the {degree} roots {variable} of det({variable}*I - A) = 0 (times its "
+            "denominator):",
+            f"    {polynomial_text(polynomial, variable)} = 0",
+            "    (their closed form is too large to print; with values for every constant "
+            "the roots are numbers)"]
 
 
 def _unit(unit: str | None) -> str:
@@ -109,7 +124,7 @@ def _eom_text(eom, units=(), given=()) -> str:
         header += ", in " + ", ".join(unit or "?" for unit in units)
     lines = [header]
     for number, equation in enumerate(eom.equations(), start=1):
-        left = _signed_sum([_term(m, x) for m, x in equation.terms])
+        left = signed_sum([_term(m, x) for m, x in equation.terms])
         lines.append(f"    eom_{number} ({equation.label}): {left} = {text(equation.right)}")
     if eom.as_derived:
         lines.append(f"    (not simplified, too large: {', '.join(eom.as_derived)})")
@@ -132,14 +147,6 @@ def _term(coefficient, unknown) -> tuple[str, str]:
     else:
         written = f"({text(magnitude)})*{text(unknown)}"
     return ("-" if negative else "+"), written
-
-
-def _signed_sum(terms) -> str:
-    """``a - b + c`` from signed terms; ``0`` for none."""
-    if not terms:
-        return "0"
-    (sign, first), *rest = terms
-    return ("-" if sign == "-" else "") + first + "".join(f" {s} {t}" for s, t in rest)
 
 
 def json_report(results) -> str:

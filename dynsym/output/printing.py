@@ -559,3 +559,43 @@ def texts(exprs) -> list[str]:
 def latex(expr) -> str:
     """LaTeX with dot notation."""
     return DotLatexPrinter().doprint(sp.sympify(expr))
+
+
+def polynomial_text(polynomial, variable, printer=None, times: str = "*") -> str:
+    """``polynomial`` in ``variable`` highest power first, each coefficient before its
+    power (bracketed where it is a sum), as a textbook writes a characteristic
+    polynomial; ``printer`` prints each part (:func:`text` by default) and ``times`` joins
+    them (``" "`` in LaTeX).
+
+    Examples
+    --------
+    >>> s, c, k, m = sp.symbols("s c k m")
+    >>> polynomial_text((c + m)*s**3 - c*s + k, s)
+    '(c + m)*s^3 - c*s + k'
+    """
+    printer = printer or text
+    coefficients = sp.Poly(polynomial, variable).all_coeffs()
+    degree, terms = len(coefficients) - 1, []
+    for i, c in enumerate(coefficients):
+        if c == 0:
+            continue
+        negative = c.could_extract_minus_sign()
+        c, power = (-c if negative else c), variable ** (degree - i)
+        shown = printer(c) if not isinstance(c, sp.Add) else f"({printer(c)})"
+        if power != 1:
+            shown = printer(power) if c == 1 else f"{shown}{times}{printer(power)}"
+        terms.append(("-" if negative else "+", shown))
+    return signed_sum(terms)
+
+def signed_sum(terms) -> str:
+    """``a - b + c`` from signed terms ``(sign, text)``; ``0`` for none.
+
+    Examples
+    --------
+    >>> signed_sum([("-", "a"), ("+", "b")]), signed_sum([])
+    ('-a + b', '0')
+    """
+    if not terms:
+        return "0"
+    (sign, first), *rest = terms
+    return ("-" if sign == "-" else "") + first + "".join(f" {s} {t}" for s, t in rest)

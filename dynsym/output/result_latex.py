@@ -10,10 +10,11 @@ import sympy as sp
 
 from ..dsl.parser import parse_expression
 from ..errors import DynsymError
+from ..expr.roots import shared_polynomial
 from .derivation import steps_rows
 from .latex import BESIDE, TEXT_WIDTH, equation_rows, escape_text, room, sum_lines, vector, vector_lines
 from .texwidth import width as tex_width
-from .printing import latex
+from .printing import latex, polynomial_text
 from .shown import shown
 
 
@@ -42,6 +43,11 @@ def _escape(text: str) -> str:
 def _value(result) -> str:
     if result.is_vector:
         return vector(result.components, result.frame)
+    roots = shared_polynomial(e for row in result.matrix or () for e in row)
+    if roots is not None:
+        polynomial, variable = roots
+        return (rf"\text{{the roots }} {latex(variable)} \text{{ of }} "
+                f"{polynomial_text(polynomial, variable, latex, times=' ')} = 0")
     if result.matrix is not None:
         return latex(sp.Matrix(result.matrix))
     return latex(result.value)

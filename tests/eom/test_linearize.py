@@ -4,9 +4,11 @@ expression."""
 
 from __future__ import annotations
 
+import json
 import math
 import random
 
+import numpy as np
 import pytest
 import sympy as sp
 
@@ -15,6 +17,7 @@ from dynsym.eom.linearize import (eigenvalues, linear_matrices, linearize, natur
                                   operating_point, state_matrix)
 from dynsym.eom.state import State
 from dynsym.errors import ModelError
+from dynsym.expr.roots import PolynomialRoot
 from dynsym.model.symbols import coordinate, derivative, freeze
 
 from ..kinetics.helpers import same
@@ -134,6 +137,56 @@ def test_numeric_eigenvalues_are_ordered_by_their_parts_as_shown():
     assert all(sp.re(e) == 0 for e in found)
     assert [float(sp.im(e)) for e in found] == pytest.approx(
         sorted([-x for x in w] + w), rel=1e-10)
+
+
+STIFF_CHAIN = """constants m1 > 0, m2 > 0, k1 > 0, k2 > 0, c >= 0
+coordinates x1, x2
+frame N
+point O
+point P1 = O + x1*N.x
+point P2 = O + x2*N.x
+particle P1, mass m1
+particle P2, mass m2
+spring P1, O: k1
+spring P2, P1: k2
+damper P2, P1: c
+instant rest: x1 = 0, x2 = 0, x1' = 0, x2' = 0
+find lam = eigenvalues(rest)"""
+
+
+def test_eigenvalues_without_a_readable_closed_form_are_the_characteristic_roots():
+    """trial6/stiff_chain.dyn's eigenvalues in symbols are a quartic's roots: Ferrari's
+    formula printed 40,000 characters. They are the roots of det(s I - A) = 0 (times its
+    denominator), equal to numpy's eigenvalues of A at random constants; printed as the
+    polynomial once, said so; the JSON's entries PolynomialRoot(p, s, i)."""
+    from dynsym.eom.linearize import characteristic_polynomial, state_matrix
+    from dynsym.expr.roots import shared_polynomial
+    from dynsym.output.formats import FORMATS
+
+    model = dynsym.parse(STIFF_CHAIN)
+    found = eigenvalues(model, _at(model, "rest"))
+    polynomial, s = shared_polynomial(found)
+    assert sp.degree(polynomial, s) == 4 == len(found)
+    a = state_matrix(model, _at(model, "rest"))
+    assert sp.simplify(polynomial / a.charpoly(s).as_expr()).free_symbols <= a.free_symbols
+    rng = random.Random(3)
+    for _ in range(3):
+        sample = {x: rng.uniform(0.2, 3) for x in a.free_symbols}
+        expected = np.linalg.eigvals(np.array(a.xreplace(sample), dtype=float))
+        values = [complex(e.xreplace(sample).evalf()) for e in found]
+        assert all(min(abs(v - x) for x in expected) < 1e-9 for v in values)
+        assert all(min(abs(v - x) for v in values) < 1e-9 for x in expected)
+    results = dynsym.derive(model)
+    shown = FORMATS["text"](results)
+    assert "the 4 roots s of det(s*I - A) = 0" in shown and len(shown) < 2000
+    assert "m1*m2*s^4 + (c*m1 + c*m2)*s^3 + (k1*m2 + k2*m1 + k2*m2)*s^2 + c*k1*s + k1*k2 = 0" \
+        in shown
+    assert r"\text{the roots } s \text{ of } m_{1} m_{2} s^{4}" in FORMATS["latex"](results)
+    entries = json.loads(FORMATS["json"](results))["finds"][0]["matrix"]
+    read = [sp.sympify(e, locals={"PolynomialRoot": PolynomialRoot, **{
+        str(x): x for x in a.free_symbols}, "s": s}) for (e,) in entries]
+    assert read == found
+    assert characteristic_polynomial(sp.Matrix([[0, 1], [-2, -3]])) == s**2 + 3 * s + 2
 
 
 def test_natural_frequency_of_a_pendulum():
