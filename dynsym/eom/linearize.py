@@ -29,6 +29,8 @@ Examples
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import symengine as se
 import sympy as sp
@@ -301,8 +303,7 @@ def eigenvalues(model: Model, values: dict) -> list:
         return [sp.Float(re) + sp.I * sp.Float(im) for re, im in found]
     variable = _variable(a)
     polynomial = characteristic_polynomial(a, variable)
-    factors = sp.factor_list(polynomial, variable)[1]
-    if max((sp.degree(f, variable) for f, _ in factors), default=0) > 2:
+    if any(_without_radicals(f, variable) for f, _ in sp.factor_list(polynomial, variable)[1]):
         return polynomial_roots(polynomial, variable)       # Cardano's, Ferrari's: pages
     found = [tidy(e) for e in a.eigenvals(multiple=True)]
     if max(len(str(z)) for z in found) > READABLE_ROOT:
@@ -316,6 +317,22 @@ def eigenvalues(model: Model, values: dict) -> list:
 #: formula ran to 40,000 characters (trial6/stiff_chain.dyn); the largest of the
 #: catalogue's and trials' closed forms has 133.
 READABLE_ROOT = 400
+
+
+def _without_radicals(factor, variable) -> bool:
+    """True for an irreducible factor whose roots' closed form is Cardano's or Ferrari's
+    (pages of radicals): of degree three or more in ``variable``, unless it is a quadratic
+    in a power of it (``s^4 + b s^2 + c``: two square roots).
+
+    Examples
+    --------
+    >>> s, b = sp.symbols("s b")
+    >>> _without_radicals(s**3 + b*s + 1, s), _without_radicals(s**4 + b*s**2 + 1, s)
+    (True, False)
+    """
+    powers = [monomial[0] for monomial in sp.Poly(factor, variable).monoms()]
+    step = math.gcd(*powers)
+    return max(powers) > 2 and max(powers) // max(step, 1) > 2
 
 
 def _variable(a: sp.Matrix) -> sp.Symbol:

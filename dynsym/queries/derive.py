@@ -32,6 +32,7 @@ from ..eom import derive_eom
 from ..errors import Diagnostic, DynsymError, ErrorCollector, KinematicsError, LimitError
 from ..expr.evaluate import Evaluator
 from ..expr.values import Kind, Value
+from ..expr.radicals import root_forms
 from ..dsl.nodes import Name, unparse
 from ..kinematics import moving_frame
 from ..model.model import Find, Instant, Model, Solve
@@ -132,7 +133,8 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
                   via=find.via, via_origin=find.via_origin,
                   declared=declared(model, find.expr.ident) if isinstance(find.expr, Name) else ())
     if isinstance(value, sp.MatrixBase):
-        rows = tuple(tuple(finish(e, find.span) for e in row) for row in value.tolist())
+        entries = root_forms(finish(e, find.span) for row in value.tolist() for e in row)
+        rows = tuple(entries[i:i + value.cols] for i in range(0, len(entries), value.cols))
         steps = _closed_form_steps(model, find, evaluated, (sp.ImmutableMatrix(rows),))
         return FindResult(matrix=rows, steps=steps, **common)
     if isinstance(value, sp.Basic):
@@ -140,7 +142,7 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
         return FindResult(value=value, steps=_closed_form_steps(model, find, evaluated, (value,)),
                           **common)
     basis = find.frame or model.newtonian.name
-    components = tuple(finish(c, find.span) for c in k.express(value, basis))
+    components = root_forms(finish(c, find.span) for c in k.express(value, basis))
     derivation = (trace.explain(model, find, lambda c: finish(c, find.span), components)
                   if explain else None)
     steps = _closed_form_steps(model, find, evaluated, components, f"components in {basis}")
