@@ -176,6 +176,60 @@ def holds_decimal(expr) -> bool:
                for n in expr.atoms(sp.Number))
 
 
+def _decimal_fraction(number) -> bool:
+    """A fraction whose denominator has no prime factors but 2 and 5, and 5 among them
+    (a decimal's: 1/200, 981/5)."""
+    if not number.is_Rational or number.q % 5:
+        return False
+    q = number.q
+    for prime in (2, 5):
+        while q % prime == 0:
+            q //= prime
+    return q == 1
+
+
+def _binary(number) -> bool:
+    """A half, quarter, eighth...: a fraction the decimal convention keeps (geometry's)."""
+    return number.is_Rational and number.q & (number.q - 1) == 0
+
+
+def spread_decimals(expr):
+    """``expr`` with each decimal fraction that multiplies one sum, and that prints as a
+    fraction, put into the sum's terms where they then all print as decimals (or
+    integers): a given decimal's product over a common denominator,
+    ``-d*(981*m + 20*P0)/200`` (g = 9.81, mu = 0.2), is ``-d*(4.905*m + 0.1*P0)``, as the
+    steps beside it print ``4.905*d*m`` (a half among the terms stays one: ``sqrt(3)*P0/2``).
+    A half or another fraction outside stays (``m*(x + y)/2``, ``(x + 3*y)/7``), as does a
+    factor that prints as a decimal (``0.1*m*(3*d + P)``).
+
+    Examples
+    --------
+    >>> d, m, P = sp.symbols("d m P")
+    >>> spread_decimals(-d*(981*m + 20*P)/200)
+    -d*(P/10 + 981*m/200)
+    >>> spread_decimals(m*(d + P)/2), spread_decimals(m*(3*d + P)/10)
+    (m*(P + d)/2, m*(P + 3*d)/10)
+    """
+    if not any(_decimal_fraction(n) for n in expr.atoms(sp.Rational)):
+        return expr
+    spread = {}
+    for product in expr.atoms(sp.Mul):
+        coefficient, rest = product.as_coeff_Mul()
+        sums = [f for f in sp.Mul.make_args(rest) if f.is_Add]
+        if not _decimal_fraction(coefficient) or printed_decimal(coefficient) \
+                or len(sums) != 1:
+            continue
+        terms = [coefficient * term for term in sums[0].args]
+        numbers = [term.as_coeff_Mul()[0] for term in terms]
+        if all(n.is_Integer or printed_decimal(n, ties=True) or _binary(n) for n in numbers) \
+                and any(printed_decimal(n, ties=True) for n in numbers):
+            others = [f for f in sp.Mul.make_args(rest) if f is not sums[0]]
+            if sum(t.could_extract_minus_sign() for t in terms) * 2 > len(terms):
+                others, terms = [-1, *others], [-t for t in terms]     # -d*(4.905*m + ...)
+            spread[product] = sp.Mul(*others, sp.Add(*terms))
+    return expr.xreplace(spread) if spread else expr
+
+
 def _digits(number) -> int | None:
     """Significant digits of a decimal (a Float, or a rational printed as a decimal)."""
     if number.is_Float:

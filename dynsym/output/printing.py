@@ -35,7 +35,7 @@ from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
 from ..expr.decimals import decimal_text, holds_decimal, numeric_value, printed_decimal, \
-    printed_float, terminating_decimal
+    printed_float, spread_decimals, terminating_decimal
 from ..model.symbols import is_time_function, order_of
 
 
@@ -231,7 +231,7 @@ class DecimalConvention:
     def doprint(self, expr, ties: bool | None = None):
         """``expr`` printed; ``ties`` says whether its convention is decimals (by default,
         whether it holds a decimal)."""
-        expr = numeric_value(expr)
+        expr = spread_decimals(numeric_value(expr))
         ties = holds_decimal(expr) if ties is None else ties
         if ties != self._ties:
             self._remembered.clear()
@@ -282,8 +282,10 @@ def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
     """``("sqrt(9.81)", rest / sqrt(109))`` for ``coeff * rest = 3/10 * sqrt(109) * rest``:
     a decimal times the root of an integer, printed as the root of one decimal where
     ``coeff**2`` times the integer is one (:func:`terminating_decimal`; the root of a given
-    value such as g = 9.81, ``sqrt(9.81)/sqrt(l)`` for ``0.3*sqrt(109)/sqrt(l)``); ``None``
-    otherwise (``sqrt(2)/2`` and ``3*sqrt(805)/5`` stay)."""
+    value such as g = 9.81, ``sqrt(9.81)/sqrt(l)`` for ``0.3*sqrt(109)/sqrt(l)``) no longer
+    than the product; ``None`` otherwise (``sqrt(2)/2`` and ``3*sqrt(805)/5`` stay, and
+    ``1.962*sqrt(3)``, a product of given decimals and a cosine, is not
+    ``sqrt(11.548332)``)."""
     if not (coeff.is_Rational and terminating_decimal(coeff)):
         return None
     roots = [f for f in sp.Mul.make_args(rest)
@@ -291,8 +293,9 @@ def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
     if len(roots) != 1:
         return None
     decimal = terminating_decimal(coeff**2 * roots[0].base)
-    if decimal is None:
-        return None
+    if decimal is None or len(f"sqrt({decimal})") > \
+            len(f"{terminating_decimal(abs(coeff))}*sqrt({roots[0].base})"):
+        return None             # 1.962*sqrt(3), a product of decimals: not sqrt(11.548332)
     return ("-" if coeff < 0 else "") + f"sqrt({decimal})", rest / roots[0]
 
 

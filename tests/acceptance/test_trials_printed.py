@@ -17,6 +17,7 @@ from .answers import equal
 from .test_trial import TRIAL as TRIAL1
 from .test_trial3 import TRIAL as TRIAL3
 from .test_trial4 import TRIAL as TRIAL4
+from .test_trial6 import TRIAL as TRIAL6
 
 
 def _printed(trial, name: str):
@@ -101,3 +102,26 @@ def test_a_urdf_arms_fixed_rotations_print_as_decimals_and_cancel():
     assert not re.search(pair, report), re.search(pair, report).group(0)
     (eom,) = re.findall(r"^\s+eom_1 \(shoulder\): .*$", report, re.M)
     assert equal(_read(model, eom.split(" = ")[1]), results.eom.forcing[0])
+
+
+def test_the_pushed_crates_work_prints_its_decimals_as_its_steps_and_feedback_does():
+    """trial6: W = -d*(20*P0 - ... + 981*m)/200 beside steps with 4.905*d*m, the speed's
+    sqrt(11.548332) (1.962*sqrt(3)), and the check's feedback named sqrt(2.887083)*d*m;
+    each printed value reads back to the result."""
+    model, printed, report, results = _printed(TRIAL6, "pushed_crate")
+    assert printed["W"] == "-d*(0.1*P0 - sqrt(3)*P0/2 + 0.981*sqrt(3)*m + 4.905*m)"
+    assert equal(_read(model, printed["W"]), results["W"].value)
+    assert "1.962*sqrt(3)" in printed["s'"] and "11.548332" not in report
+    verdict = TRIAL6.verdict("pushed_crate", "W", "-d*(20*P0 - 100*sqrt(3)*P0 + 981*m)/200")
+    assert not verdict.correct and "-0.981*sqrt(3)*d*m" in verdict.feedback, verdict.feedback
+
+
+def test_the_spinning_pendulums_imaginary_pairs_print_as_i_times_a_positive_root():
+    """trial6: the eigenvalues printed -sqrt(-39.24*A*l*m - ...), the root of a negative
+    radicand; now -+1j*sqrt(39.24*A*l*m + ...), the printed matrix checking as right."""
+    _, _, report, _ = _printed(TRIAL6, "spinning_bob")
+    rows = re.findall(r"^    \[(.*)\]$", report.split("[1] lam")[1], re.M)
+    assert rows[0].startswith("-1j*sqrt(39.24*A*l*m + 2*C^2*Omega^2 + 2*C*Omega*sqrt(")
+    assert not any("sqrt(-" in row for row in rows)
+    matrix = "[" + ", ".join(f"[{row}]" for row in rows) + "]"
+    assert TRIAL6.verdict("spinning_bob", "lam", matrix).correct

@@ -317,3 +317,26 @@ def test_numbered_names_order_as_numbers_in_text_and_latex():
     assert latex(expr).index("q_{2}") < latex(expr).index("q_{10}")
     assert text(m10 + m2 + q[11]) == "m2 + m10 + q11"
     assert text(q[2] + q[1] + q[0]) == str(q[2] + q[1] + q[0]).replace("(t)", "")
+
+
+def test_a_decimal_products_common_denominator_prints_as_its_steps_decimals():
+    """trial6/pushed_crate.dyn's work printed -d*(20*P0 - ... + 981*m)/200 beside steps
+    with 4.905*d*m: a decimal fraction that prints as a fraction (1/200) goes into its
+    sum's terms where they then print as decimals (a half stays one); text and LaTeX."""
+    d, m, P0 = sp.symbols("d m P0")
+    work = -d * (20 * P0 - 100 * sp.sqrt(3) * P0 + sp.Rational(981, 5) * sp.sqrt(3) * m
+                 + 981 * m) / 200
+    assert text(work) == "-d*(0.1*P0 - sqrt(3)*P0/2 + 0.981*sqrt(3)*m + 4.905*m)"
+    assert latex(work).startswith(r"- d \left(0.1 P_{0}")
+    assert text(m * (d + P0) / 2) == "m*(P0 + d)/2"           # a half outside stays
+    assert text(m * (3 * d + P0) / 7) == "m*(P0 + 3*d)/7"
+
+
+def test_a_product_of_given_decimals_and_a_root_prints_as_the_product():
+    """0.2*9.81*cos(pi/6) printed as sqrt(11.548332) (and a check's feedback named
+    sqrt(2.887083)*d*m): the root of one decimal only where it is no longer than the
+    product (sqrt(9.81), a given g's root, stays)."""
+    d, m, l = sp.symbols("d m l", positive=True)
+    assert text(sp.Rational(981, 1000) * sp.sqrt(3) * d * m) == "0.981*sqrt(3)*d*m"
+    assert text(sp.Rational(1962, 1000) * sp.sqrt(3)) == "1.962*sqrt(3)"
+    assert text(sp.Rational(3, 10) * sp.sqrt(109) / sp.sqrt(l)) == "sqrt(9.81)/sqrt(l)"
