@@ -193,12 +193,21 @@ def _binary(number) -> bool:
     return number.is_Rational and number.q & (number.q - 1) == 0
 
 
+def _length(number) -> int:
+    """Characters ``number`` prints with as a factor (a decimal or a fraction; none for
+    1: ``x``, ``x/2``)."""
+    number = abs(number)
+    shown = printed_decimal(number, ties=True) or str(number)
+    return 0 if number == 1 else len(shown) - shown.startswith("1/")
+
+
 def spread_decimals(expr):
     """``expr`` with each decimal fraction that multiplies one sum, and that prints as a
     fraction, put into the sum's terms where they then all print as decimals (or
     integers): a given decimal's product over a common denominator,
     ``-d*(981*m + 20*P0)/200`` (g = 9.81, mu = 0.2), is ``-d*(4.905*m + 0.1*P0)``, as the
-    steps beside it print ``4.905*d*m`` (a half among the terms stays one: ``sqrt(3)*P0/2``).
+    steps beside it print ``4.905*d*m`` (a half among the terms stays one: ``sqrt(3)*P0/2``),
+    where its numbers are no longer so (``M*(75*Z^2 - 34*X^2)/2500`` stays).
     A half or another fraction outside stays (``m*(x + y)/2``, ``(x + 3*y)/7``), as does a
     factor that prints as a decimal (``0.1*m*(3*d + P)``).
 
@@ -221,8 +230,11 @@ def spread_decimals(expr):
             continue
         terms = [coefficient * term for term in sums[0].args]
         numbers = [term.as_coeff_Mul()[0] for term in terms]
+        before = sum(_length(term.as_coeff_Mul()[0]) for term in sums[0].args) \
+            + len(str(abs(coefficient)).removeprefix("1/"))        # as it prints: /200
         if all(n.is_Integer or printed_decimal(n, ties=True) or _binary(n) for n in numbers) \
-                and any(printed_decimal(n, ties=True) for n in numbers):
+                and any(printed_decimal(n, ties=True) for n in numbers) \
+                and sum(map(_length, numbers)) <= before:
             others = [f for f in sp.Mul.make_args(rest) if f is not sums[0]]
             if sum(t.could_extract_minus_sign() for t in terms) * 2 > len(terms):
                 others, terms = [-1, *others], [-t for t in terms]     # -d*(4.905*m + ...)
