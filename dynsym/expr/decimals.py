@@ -233,7 +233,7 @@ def spread_decimals(expr):
         before = sum(_length(term.as_coeff_Mul()[0]) for term in sums[0].args) \
             + len(str(abs(coefficient)).removeprefix("1/"))        # as it prints: /200
         if all(n.is_Integer or printed_decimal(n, ties=True) or _binary(n) for n in numbers) \
-                and any(printed_decimal(n, ties=True) for n in numbers) \
+                and any(printed_decimal(n) for n in numbers) \
                 and sum(map(_length, numbers)) <= before:
             others = [f for f in sp.Mul.make_args(rest) if f is not sums[0]]
             if sum(t.could_extract_minus_sign() for t in terms) * 2 > len(terms):
