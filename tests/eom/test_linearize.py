@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import math
 import random
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -139,19 +140,9 @@ def test_numeric_eigenvalues_are_ordered_by_their_parts_as_shown():
         sorted([-x for x in w] + w), rel=1e-10)
 
 
-STIFF_CHAIN = """constants m1 > 0, m2 > 0, k1 > 0, k2 > 0, c >= 0
-coordinates x1, x2
-frame N
-point O
-point P1 = O + x1*N.x
-point P2 = O + x2*N.x
-particle P1, mass m1
-particle P2, mass m2
-spring P1, O: k1
-spring P2, P1: k2
-damper P2, P1: c
-instant rest: x1 = 0, x2 = 0, x1' = 0, x2' = 0
-find lam = eigenvalues(rest)"""
+#: trial6's two blocks, a soft spring to the wall and a stiff one with a dashpot between.
+STIFF_CHAIN = (Path(__file__).parents[1] / "acceptance" / "trial6" / "stiff_chain.dyn") \
+    .read_text() + "find lam = eigenvalues(rest)\n"
 
 
 def test_eigenvalues_without_a_readable_closed_form_are_the_characteristic_roots():
@@ -182,7 +173,7 @@ def test_eigenvalues_without_a_readable_closed_form_are_the_characteristic_roots
     assert "m1*m2*s^4 + (c*m1 + c*m2)*s^3 + (k1*m2 + k2*m1 + k2*m2)*s^2 + c*k1*s + k1*k2 = 0" \
         in shown
     assert r"\text{the roots } s \text{ of } m_{1} m_{2} s^{4}" in FORMATS["latex"](results)
-    entries = json.loads(FORMATS["json"](results))["finds"][0]["matrix"]
+    entries = json.loads(FORMATS["json"](results))["finds"][-1]["matrix"]
     read = [sp.sympify(e, locals={"PolynomialRoot": PolynomialRoot, **{
         str(x): x for x in a.free_symbols}, "s": s}) for (e,) in entries]
     assert read == found
