@@ -54,7 +54,7 @@ def shown(notebook) -> list:
     cells = []
     for cell in (c for c in notebook.cells if c.cell_type == "code"):
         outputs = []
-        for output in cell.get("outputs", []):
+        for output in _printed_whole(cell.get("outputs", [])):
             data = output.get("data", {})
             texts = [output.get("text", "")] + [data[k] for k in sorted(data)
                                                   if k.startswith("text/")]
@@ -65,6 +65,21 @@ def shown(notebook) -> list:
                             image and Image.open(io.BytesIO(base64.b64decode(image))).size))
         cells.append(outputs)
     return cells
+
+
+def _printed_whole(outputs: list) -> list:
+    """The outputs with each run of printed text (one stream's consecutive outputs) joined:
+    the kernel sends what is printed in chunks at its flush timer's ticks, so on a loaded
+    machine one ``print`` can arrive as two outputs."""
+    joined = []
+    for output in outputs:
+        if (joined and output.output_type == "stream" == joined[-1].output_type
+                and output.name == joined[-1].name):
+            joined[-1] = nbformat.v4.new_output("stream", name=output.name,
+                                                text=joined[-1].text + output.text)
+        else:
+            joined.append(output)
+    return joined
 
 
 def _same_output(stored: tuple, fresh: tuple) -> bool:
@@ -227,6 +242,16 @@ def test_outputs_compare_numbers_loosely_and_the_rest_exactly():
     assert not same_outputs(drift, notebook("energy drift over 3 s: 1.75e-13\n", "x = 0.5"))
     assert not same_outputs(drift, notebook("energy drift over 2 s: 1.75e-13\n", "x = 0.6"))
     assert not same_outputs(drift, notebook("energy drift over 2 s: 1.75e-13\n"))
+
+
+def test_a_print_sent_in_chunks_is_one_output():
+    def shown_as(*chunks, name="stdout"):
+        return shown(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(outputs=[
+            nbformat.v4.new_output("stream", name=name, text=c) for c in chunks])]))
+    whole = shown_as("acc(P, N)\n  = [0, 0, 0]\n")
+    assert same_outputs(whole, shown_as("acc(P, N)\n  = [0, ", "0, 0]\n"))
+    assert not same_outputs(whole, shown_as("acc(P, N)\n  = [0, 0, 1]\n"))
+    assert not same_outputs(whole, shown_as("acc(P, N)\n  = [0, 0, 0]\n", name="stderr"))
 
 
 @pytest.mark.parametrize("name", sorted(KEY_RESULTS))
