@@ -39,6 +39,24 @@ from ..expr.collection import collected_entries, fits, textbook
 from ..expr.simplify import tidy
 
 
+def singular_mass(mass_matrix: sp.Matrix, coordinates, where: str = "") -> Diagnostic:
+    """What is wrong with a singular mass matrix (its rows in the order of
+    ``coordinates``): the coordinates no mass moves with, if it is that.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x, y, m = sp.symbols("x y m")
+    >>> print(singular_mass(sp.Matrix([[m, 0], [0, 0]]), [x, y]).hint)
+    no mass moves with y: a massless coordinate; eliminate it or give it mass
+    """
+    zero_rows = [text(q) for q, row in zip(coordinates, mass_matrix.tolist())
+                 if all(sp.simplify(e) == 0 for e in row)]
+    hint = (f"no mass moves with {', '.join(zero_rows)}: a massless coordinate; "
+            "eliminate it or give it mass") if zero_rows else None
+    return Diagnostic(f"the mass matrix is singular{where}", hint=hint)
+
+
 @dataclass(frozen=True)
 class Deferred:
     """A matrix still in the derivation's algebra, converted to sympy when first read."""
@@ -279,12 +297,8 @@ class EquationsOfMotion:
         """
         m = sp.Matrix(self.mass_matrix)
         if sp.simplify(m.det()) == 0:
-            zero_rows = [text(u.expr if isinstance(u, sp.Derivative) else u)
-                         for u, row in zip(self.generalized_speeds, m.tolist())
-                         if all(sp.simplify(e) == 0 for e in row)]
-            hint = (f"no mass moves with {', '.join(zero_rows)}: a massless coordinate; "
-                    "eliminate it or give it mass") if zero_rows else None
-            raise ModelError(Diagnostic("the mass matrix is singular", hint=hint))
+            raise ModelError(singular_mass(m, [u.expr if isinstance(u, sp.Derivative) else u
+                                               for u in self.generalized_speeds]))
         solution = m.LUsolve(sp.Matrix(self.forcing))[:len(self.coordinates)]
         return tuple(tidy(e) if simplify else e for e in solution)
 

@@ -33,6 +33,7 @@ import numpy as np
 import symengine as se
 import sympy as sp
 from sympy.core.function import AppliedUndef
+from sympy.matrices.exceptions import NonInvertibleMatrixError
 
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
@@ -40,6 +41,7 @@ from ..model.symbols import derivative
 from ..expr.instant import at_instant, split_decimals
 from ..expr.simplify import tidy
 from . import derive_eom
+from .equations import singular_mass
 from .inputs import input_point, with_input_values
 from .reduction import linear_model
 from .sampling import changes_with
@@ -234,8 +236,7 @@ def state_matrix(model: Model, values: dict, given=None) -> sp.Matrix:
         return sp.Matrix(linear_model(model, values).matrix)
     M0, C0, K0, _ = linear_matrices(model, values, given=given)
     n = M0.rows
-    inverse_k = M0.LUsolve(K0)
-    inverse_c = M0.LUsolve(C0)
+    inverse_k, inverse_c = _solved(model, M0, K0), _solved(model, M0, C0)
     top = sp.Matrix.hstack(sp.zeros(n), sp.eye(n))
     bottom = sp.Matrix.hstack(-inverse_k, -inverse_c)
     return sp.Matrix.vstack(top, bottom).applyfunc(tidy)
@@ -270,7 +271,17 @@ def input_matrix(model: Model, values: dict) -> sp.Matrix:
     if model.constraints:
         return sp.Matrix(linear_model(model, values).B)
     M0, _, _, _, F0 = linear_matrices(model, values, inputs=True)
-    return sp.Matrix.vstack(sp.zeros(*F0.shape), -M0.LUsolve(F0)).applyfunc(tidy)
+    return sp.Matrix.vstack(sp.zeros(*F0.shape), -_solved(model, M0, F0)).applyfunc(tidy)
+
+
+def _solved(model: Model, M0: sp.Matrix, rhs: sp.Matrix) -> sp.Matrix:
+    """``M0^-1 rhs``; a singular ``M0`` is the model's error, naming its massless
+    coordinates."""
+    try:
+        return M0.LUsolve(rhs)
+    except NonInvertibleMatrixError:
+        raise ModelError(singular_mass(M0, State.of(model).coordinates,
+                                       " at the operating point")) from None
 
 
 #: A part of a numeric eigenvalue below this fraction of the largest is zero to rounding.

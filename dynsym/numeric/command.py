@@ -141,17 +141,18 @@ def _cacheable(args) -> bool:
 def _cached(args, key: str, progress):
     """The run from the cache entry ``key``, or ``None`` when there is none for these
     options, a value is not a plain number, a speed is left out or the initial state
-    breaks a constraint (the full path evaluates, solves for the dependent speeds, or says
-    what is wrong)."""
+    breaks a constraint, or the run ends where the state is no longer finite (the full
+    path evaluates, solves for the dependent speeds, or says what is wrong)."""
     from . import prepared
-    from .stepper import Settings
+    from .stepper import DOPRI_STATUS, Settings
 
     entry = prepared.lookup(key) if _cacheable(args) and args.t_end > 0 else None
     values = entry and entry[0].values(args.set, args.init)
     if not values or not prepared.satisfied(*entry, *values):
         return None
-    return prepared.run(*entry, *values, args.t_end, args.samples,
-                        Settings(rtol=args.rtol, atol=args.atol), progress)
+    run = prepared.run(*entry, *values, args.t_end, args.samples,
+                       Settings(rtol=args.rtol, atol=args.atol), progress)
+    return None if run.message == DOPRI_STATUS[-3] else run
 
 
 def _derived(args, source: bytes, key: str, progress):

@@ -147,6 +147,11 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     if watch:
         watch(t_end)
     t, y = np.array(motion.t), np.array(motion.y).reshape(-1, len(y0))
+    message = motion.message
+    singular = None if motion.success else rhs.system.singular_mass(t[-1], y[-1], p)
+    if singular:
+        message += f": {singular.message} ({singular.hint})" if singular.hint else \
+            f": {singular.message}"
     outputs = rhs.functions.outputs(t, y, p)
     return Trajectory(t, y, rhs.state_names, values,
                       {name: outputs[:, j] for j, name in enumerate(rhs.output_names)},
@@ -154,5 +159,5 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                             for label, when, state in motion.events),
                       rhs.system.conservative,
                       tuple((pt.name, pt.parent) for pt in model.points if pt.parent),
-                      motion.message, motion.success, motion.nfev, motion.steps, seconds,
+                      message, motion.success, motion.nfev, motion.steps, seconds,
                       rhs.balance, state_units(model, rhs.state_names), energy_unit(model))

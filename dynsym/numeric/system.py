@@ -42,17 +42,20 @@ import dataclasses
 import numbers
 from dataclasses import dataclass, field
 
+import numpy as np
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from ..errors import Diagnostic, ModelError
-from ..eom.equations import EquationsOfMotion
+from ..eom.equations import EquationsOfMotion, singular_mass
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import Vector
 
 #: Default Baumgarte rates ``(alpha, beta)`` in 1/s: critically damped constraint error.
 BAUMGARTE = (10.0, 10.0)
+#: A mass matrix whose condition number is at least this is singular (for a diagnostic).
+SINGULAR_CONDITION = 1e13
 
 
 def _rate_name(speed) -> str:
@@ -220,6 +223,42 @@ class OdeSystem:
     def accelerations(self) -> tuple:
         """The symbols of the speeds' rates (see :func:`acceleration_symbols`)."""
         return acceleration_symbols(self.n_coordinates)
+
+    def singular_mass(self, time: float, y, p) -> Diagnostic | None:
+        """That the mass matrix is singular at ``time`` in the state ``y`` (parameters
+        ``p``), naming the coordinates no mass moves with; ``None`` where it is regular.
+
+        Examples
+        --------
+        >>> import dynsym
+        >>> from dynsym.eom import derive_eom
+        >>> m = dynsym.parse('''
+        ... constants k = 1, c = 1
+        ... coordinates x, y
+        ... frame N
+        ... point O
+        ... point P = O + x*N.x
+        ... point Q = P + y*N.x
+        ... particle P, mass 1
+        ... spring P, Q: k
+        ... damper O, Q: c
+        ... ''')
+        >>> system = OdeSystem.of(m, derive_eom(m))
+        >>> print(system.singular_mass(0.0, [1, 0, 0, 0], [1, 1]).hint)
+        no mass moves with y: a massless coordinate; eliminate it or give it mass
+        """
+        values = {t: time, **dict(zip(self.state, y)), **dict(zip(self.parameters, p))}
+        try:
+            numeric = np.array(self.mass_matrix.xreplace(
+                {k: sp.Float(v) for k, v in values.items()}).tolist(), dtype=float)
+        except TypeError:          # a value left out (a NaN parameter): nothing to say
+            return None
+        if not np.isfinite(numeric).all() or np.linalg.cond(numeric) < SINGULAR_CONDITION:
+            return None
+        scale = np.abs(numeric).max(initial=0.0)
+        exact = sp.Matrix([[0 if abs(v) <= 1e-14 * scale else float(v) for v in row]
+                           for row in numeric])
+        return singular_mass(exact, self.eom.coordinates, f" at t = {time:g}")
 
     def freeze(self, expr) -> sp.Expr:
         """A model expression (functions of t, constants) in the plain symbols."""

@@ -406,3 +406,20 @@ def test_the_matrices_found_in_symengine_equal_those_found_in_sympy(monkeypatch)
             point = {s: rng.uniform(-2, 2) for s in difference.free_symbols}
             assert max((abs(complex(e.xreplace(point))) for e in difference), default=0) < 1e-9
     assert fast[1] != sp.zeros(2) and fast[3] != sp.zeros(2, 1) and fast[4].shape == (2, 1)
+
+
+@pytest.mark.parametrize("find", ["state_matrix(still)", "input_matrix(still)",
+                                  "eigenvalues(still)"])
+def test_a_massless_coordinate_is_named_at_the_find_that_inverts_the_mass_matrix(find):
+    """``state_matrix`` of a model with a massless coordinate was a sympy
+    NonInvertibleMatrixError traceback."""
+    model = dynsym.parse("constants m > 0, k > 0, c > 0\ninputs F\ncoordinates x, y\n"
+                         "frame N\npoint O\npoint P = O + x*N.x\npoint Q = P + y*N.x\n"
+                         "particle P, mass m\nspring O, P: k\ndamper P, Q: c\n"
+                         "force Q: F*N.x\ninstant still: x = 0, y = 0, F = 0\n"
+                         f"find A = {find}")
+    with pytest.raises(ModelError, match="the mass matrix is singular at the operating "
+                                         "point") as info:
+        dynsym.derive(model)
+    assert "no mass moves with y" in info.value.diagnostics[0].hint
+    assert info.value.diagnostics[0].span.line == model.queries[0].span.line

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
-from dynsym.cli import EXIT_INPUT, EXIT_OK, main
+from dynsym.cli import EXIT_INPUT, EXIT_OK, EXIT_WRONG, main
 
 from ..models import SHAKEN_SUPPORT
 
@@ -143,3 +143,29 @@ def test_a_power_residual_over_too_few_samples_says_it_cannot_be_judged(tmp_path
     assert "the power's integral over only 3 output samples is too coarse" in out
     assert main(["simulate", str(path), "--t-end", "1", "--samples", "5"]) == EXIT_OK
     assert "too coarse" not in capsys.readouterr().out
+
+
+#: A mass on a spring, pulled through a massless point Q by a damper: no mass moves with y.
+MASSLESS = """constants m = 1, k = 1, c = 1
+coordinates x, y
+frame N
+point O
+point P = O + x*N.x
+point Q = P + y*N.x
+particle P, mass m
+spring O, P: k
+damper P, Q: c
+initial x = 0.1, y = 0.2, x' = 0, y' = 0.3
+"""
+
+
+def test_a_run_stopped_by_a_singular_mass_matrix_says_so_cold_and_cached(tmp_path, capsys):
+    """It said only "the state is no longer finite; 0 steps" (and, from the cache, would
+    again): the mass matrix is singular, and the coordinate without mass is named."""
+    path = tmp_path / "massless.dyn"
+    path.write_text(MASSLESS, encoding="utf-8")
+    for _ in ("cold", "cached"):
+        assert main(["simulate", str(path), "--t-end", "1"]) == EXIT_WRONG   # not reached
+        first = capsys.readouterr().out.splitlines()[0]
+        assert "the mass matrix is singular at t = 0 (no mass moves with y: a massless " \
+            "coordinate" in first, first
