@@ -31,6 +31,7 @@ from itertools import combinations
 
 import sympy as sp
 
+from ..budget import OverBudget, cpu_budget
 from ..errors import Diagnostic, SolveError, Span
 from ..expr.evaluate import RELATIONS, Evaluator
 from ..dsl.nodes import unparse
@@ -180,7 +181,7 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
             if not stage:
                 next_branches.append(branch)
                 continue
-            found = _solve_stage(stage, wanted, query.span)
+            found = _solve_stage(stage, wanted, query.span, back)
             for solution in found:
                 merged = {**{u: v.xreplace(solution) for u, v in branch.items()}, **solution}
                 next_branches.append(merged)
@@ -239,20 +240,32 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
                     span=query.span)
 
 
-def _solve_stage(equations, unknowns, span) -> list[dict]:
+#: CPU seconds sympy may spend on one stage of a solve (the seed's take under 2).
+SOLVE_SECONDS = 20.0
+
+
+def _solve_stage(equations, unknowns, span, back: dict) -> list[dict]:
     """Solve one stage; when there are more equations than unknowns and sympy finds no
-    common solution, solve square subsets (the rest is checked afterwards)."""
+    common solution, solve square subsets (the rest is checked afterwards). ``back``
+    maps the frozen unknowns to the file's."""
     try:
-        found = sp.solve(equations, unknowns, dict=True)
-        if found or len(equations) <= len(unknowns):
-            return found
-        for subset in combinations(equations, len(unknowns)):
-            found = sp.solve(list(subset), unknowns, dict=True)
-            if found:
+        with cpu_budget(SOLVE_SECONDS):
+            found = sp.solve(equations, unknowns, dict=True)
+            if found or len(equations) <= len(unknowns):
                 return found
-        return []
+            for subset in combinations(equations, len(unknowns)):
+                found = sp.solve(list(subset), unknowns, dict=True)
+                if found:
+                    return found
+            return []
     except (NotImplementedError, ValueError) as exc:
         _fail(span, f"sympy cannot solve these equations: {exc}")
+    except OverBudget as exc:
+        names = ", ".join(text(back.get(u, u)) for u in unknowns)
+        _fail(span, f"no closed form for {names} was found within {exc.seconds:g} CPU "
+                    "seconds", hint="equations transcendental in the unknowns (an angle "
+                    "inside and outside a sine) have none: give one of them a value at "
+                    "the instant, or solve for fewer unknowns")
 
 
 def _simplest(expr) -> sp.Expr:

@@ -81,6 +81,27 @@ solve phi, s, phi', s', phi'', s'' at I: pos(P_rod) = pos(P), vel(P_rod, N) = ve
                                                             D(s, 2)]
 
 
+def test_a_solve_with_no_closed_form_ends_within_its_budget_at_its_line(monkeypatch):
+    """The pin's angle given as the rod's (``beta = phi``): the equations are transcendental
+    in phi, and sympy's solve ran on without end (a mutation fuzz found it)."""
+    monkeypatch.setattr("dynsym.queries.solve.SOLVE_SECONDS", 0.5)
+    model = dynsym.parse("""coordinates beta, s, phi
+frame N
+frame D = rotate(N, z, beta)
+frame R = rotate(N, z, phi)
+point O
+point P = O + 7*N.x + 5*D.x + 5*D.y
+point P_rod = O + s*R.x
+instant I: beta = phi
+solve phi, s at I: pos(P_rod) = pos(P)
+""")
+    with pytest.raises(SolveError, match="no closed form for phi, s was found within 0.5 "
+                                         "CPU seconds") as info:
+        dynsym.derive(model)
+    assert info.value.diagnostics[0].span.line == 9
+    assert "give one of them a value at the instant" in info.value.diagnostics[0].hint
+
+
 def test_vector_equations_give_three_component_equations():
     solution = solve_first(GUIDE + "solve theta' at I: vel(P, N) = -3*N.x + 3*sqrt(3)*N.y")
     assert solution.values == ((D(th), 3),)

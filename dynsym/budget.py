@@ -1,0 +1,65 @@
+"""A bound on the CPU time of one step whose cost cannot be foreseen (sympy's ``solve`` of
+equations that have no closed form runs without end): past it, :class:`OverBudget` is
+raised in the step, which the caller turns into a diagnostic.
+
+The bound is kept by the process's profiling timer, so it holds only where signals can be
+handled: in the main thread of a POSIX process (a command, a notebook's kernel). Elsewhere
+(a web server's worker thread) the step runs unbounded, and the limits of the process that
+runs it apply.
+
+Examples
+--------
+>>> with cpu_budget(5.0):
+...     sum(range(1000))
+499500
+>>> try:
+...     with cpu_budget(0.01):
+...         while True:
+...             pass
+... except OverBudget as exc:
+...     print(exc.seconds)
+0.01
+"""
+
+from __future__ import annotations
+
+import signal
+import threading
+from contextlib import contextmanager
+
+
+class OverBudget(Exception):
+    """The step ran past its ``seconds`` of CPU time."""
+
+    def __init__(self, seconds: float):
+        super().__init__(f"over the budget of {seconds:g} CPU seconds")
+        self.seconds = seconds
+
+
+def _bounded() -> bool:
+    return hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
+
+
+@contextmanager
+def cpu_budget(seconds: float):
+    """Run the block with at most ``seconds`` of CPU time (process time) for it, or raise
+    :class:`OverBudget` in it; a budget inside another keeps the outer one's end."""
+    if not _bounded():
+        yield
+        return
+    outer_left, _ = signal.getitimer(signal.ITIMER_PROF)
+    own = seconds if not outer_left else min(seconds, outer_left)
+
+    def over(signum, frame):
+        raise OverBudget(seconds)
+
+    previous = signal.signal(signal.SIGPROF, over)
+    signal.setitimer(signal.ITIMER_PROF, own)
+    try:
+        yield
+    finally:
+        left, _ = signal.getitimer(signal.ITIMER_PROF)
+        signal.setitimer(signal.ITIMER_PROF, 0)
+        signal.signal(signal.SIGPROF, previous)
+        if outer_left:                     # the outer budget, less what this block spent
+            signal.setitimer(signal.ITIMER_PROF, max(outer_left - (own - left), 1e-6))
