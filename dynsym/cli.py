@@ -35,7 +35,7 @@ from pathlib import Path
 
 from .version import __version__
 from .choices import RegistryNames, add_choice
-from .errors import DynsymError, printable
+from .errors import DynsymError, ModelError, printable
 from .numeric.command import add_progress, add_simulate, progress_bar
 from .progress import Phases
 from .serve.command import add_serve
@@ -556,7 +556,9 @@ def main(argv=None) -> int:
               f"{args.phases.elapsed():.1f} s)", file=sys.stderr)
         return EXIT_INTERRUPTED
     except DynsymError as exc:
-        print(exc.render(), file=sys.stderr)
+        # a problem of the whole model (no line of its own) is the file's
+        file = getattr(args, "file", None) if isinstance(exc, ModelError) else None
+        print(exc.render(file and name_of(file)), file=sys.stderr)
         return EXIT_INPUT
     except BrokenPipeError:
         # the reader stopped early (``dynsym derive ... | head``): not an error of ours

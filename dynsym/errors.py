@@ -78,14 +78,16 @@ class Diagnostic:
     expected: str | None = None
     hint: str | None = None
 
-    def render(self) -> str:
+    def render(self, file: str | None = None) -> str:
         """Format as ``file:line:col: error: message``, the source line and a caret, in
-        :func:`printable` characters (a comment cannot send a terminal commands)."""
+        :func:`printable` characters (a comment cannot send a terminal commands); a
+        problem of no one line as ``file: error: message`` (given the ``file``) or
+        ``error: message``."""
         text = self.message
         if self.expected:
             text += f"; expected {self.expected}"
         if self.span is None:
-            out = [f"error: {text}"]
+            out = [f"{file}: error: {text}" if file else f"error: {text}"]
         else:
             out = [f"{self.span.location}: error: {text}"]
             line = self.span.source.line(self.span.line)
@@ -118,9 +120,9 @@ class DynsymError(Exception):
         self.diagnostics = tuple(diagnostics)
         super().__init__(self.render())
 
-    def render(self) -> str:
-        """All diagnostics, one block each."""
-        return "\n".join(d.render() for d in self.diagnostics)
+    def render(self, file: str | None = None) -> str:
+        """All diagnostics, one block each (``file``: see :meth:`Diagnostic.render`)."""
+        return "\n".join(d.render(file) for d in self.diagnostics)
 
 
 class DslSyntaxError(DynsymError, ValueError):

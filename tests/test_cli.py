@@ -121,6 +121,20 @@ def test_a_model_error_exits_2(tmp_path, capsys):
     assert "unknown point 'P'" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("eom_line, where", [("eom kane\n", ":4:1: error: "),
+                                             ("", ": error: ")])
+def test_an_error_of_the_whole_model_names_the_file_and_its_eom_line(tmp_path, capsys,
+                                                                      eom_line, where):
+    """``simulate`` of a file without masses said only "error: the model has no particle
+    or body": neither the file nor a line (``derive`` put it at the eom line)."""
+    bad = tmp_path / "massless.dyn"
+    bad.write_text("coordinates x\nframe N\npoint P\n" + eom_line + "initial x = 1\n",
+                   encoding="utf-8")
+    assert main(["simulate", str(bad)]) == 2
+    assert capsys.readouterr().err.startswith(
+        f"{bad}{where}the model has no particle or body")
+
+
 def test_a_derivation_error_exits_2(tmp_path, capsys):
     bad = tmp_path / "solve.dyn"
     bad.write_text("coordinates q\nframe N\ninstant I\nsolve q' at I: q'^2 = -1\n",

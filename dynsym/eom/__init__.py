@@ -28,16 +28,18 @@ def derive_eom(model, method: str | None = None) -> EquationsOfMotion:
     Raises
     ------
     ModelError
-        For an unknown method, a model without coordinates or without masses.
+        For an unknown method, a model without coordinates or without masses (at the
+        file's ``eom`` line, if it has one).
     """
     method = method or model.eom_method or "kane"
     if method not in METHODS:
         raise ModelError(Diagnostic(f"unknown method '{method}'",
                                     expected="one of " + ", ".join(METHODS)))
     if not model.coordinates:
-        raise ModelError(Diagnostic("the model has no coordinates to write equations for"))
+        raise ModelError(Diagnostic("the model has no coordinates to write equations for",
+                                    span=model.eom_span))
     if not model.masses:
-        raise ModelError(Diagnostic("the model has no particle or body"))
+        raise ModelError(Diagnostic("the model has no particle or body", span=model.eom_span))
     constant_masses(model)
     if method not in model.derived:
         model.derived[method] = with_fallback(lambda fast: METHODS[method](model, fast))
