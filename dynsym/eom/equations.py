@@ -39,9 +39,32 @@ from ..expr.collection import collected_entries, fits, textbook
 from ..expr.simplify import tidy
 
 
-def singular_mass(mass_matrix: sp.Matrix, coordinates, where: str = "") -> Diagnostic:
+def still_rates(speeds, null) -> tuple:
+    """``((speed, rate), ...)``: a null vector ``null`` of the mass matrix (numbers, one
+    per speed) as rates that move no mass, the largest 1 in size and the first positive,
+    the zero ones left out.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x, y, z = sp.symbols("x y z")
+    >>> still_rates([x, y, z], [-0.5, 0.0, 0.25])
+    ((x, 1.0), (z, -0.5))
+    """
+    null = [float(r) for r in null]
+    largest = max(map(abs, null), default=0.0)
+    if not largest:
+        return ()
+    first = next(r for r in null if abs(r) > 1e-9 * largest)
+    scale = largest if first > 0 else -largest
+    return tuple((u, r / scale) for u, r in zip(speeds, null) if abs(r) > 1e-9 * largest)
+
+
+def singular_mass(mass_matrix: sp.Matrix, coordinates, where: str = "",
+                  still: tuple = ()) -> Diagnostic:
     """What is wrong with a singular mass matrix (its rows in the order of
-    ``coordinates``): the coordinates no mass moves with, if it is that.
+    ``coordinates``): the coordinates no mass moves with, if it is that; else, given
+    ``still`` (``(speed, rate), ...``: rates that move no mass, a null vector), those.
 
     Examples
     --------
@@ -54,6 +77,13 @@ def singular_mass(mass_matrix: sp.Matrix, coordinates, where: str = "") -> Diagn
                  if all(sp.simplify(e) == 0 for e in row)]
     hint = (f"no mass moves with {', '.join(zero_rows)}: a massless coordinate; "
             "eliminate it or give it mass") if zero_rows else None
+    if still and not zero_rows:
+        rates = ", ".join(f"{text(speed)} = {rate:.3g}" for speed, rate in still)
+        names = " and ".join(text(speed.expr if isinstance(speed, sp.Derivative) else speed)
+                             for speed, _ in still)
+        hint = (f"no mass moves at the rates {rates} with the others at rest: {names} do "
+                "not move the masses independently; a coordinate too many, or two along "
+                "one axis")
     return Diagnostic(f"the mass matrix is singular{where}", hint=hint)
 
 

@@ -41,7 +41,7 @@ from ..model.symbols import derivative
 from ..expr.instant import at_instant, split_decimals
 from ..expr.simplify import tidy
 from . import derive_eom
-from .equations import singular_mass
+from .equations import singular_mass, still_rates
 from .inputs import input_point, with_input_values
 from .reduction import linear_model
 from .sampling import changes_with
@@ -280,8 +280,12 @@ def _solved(model: Model, M0: sp.Matrix, rhs: sp.Matrix) -> sp.Matrix:
     try:
         return M0.LUsolve(rhs)
     except NonInvertibleMatrixError:
-        raise ModelError(singular_mass(M0, State.of(model).coordinates,
-                                       " at the operating point")) from None
+        coordinates = State.of(model).coordinates
+        null = next(iter(M0.nullspace()), sp.zeros(0, 1))
+        still = () if null.free_symbols else still_rates(
+            [derivative(c, 1) for c in coordinates], null)
+        raise ModelError(singular_mass(M0, coordinates, " at the operating point",
+                                       still)) from None
 
 
 #: A part of a numeric eigenvalue below this fraction of the largest is zero to rounding.

@@ -47,7 +47,7 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from ..errors import Diagnostic, ModelError
-from ..eom.equations import EquationsOfMotion, singular_mass
+from ..eom.equations import EquationsOfMotion, singular_mass, still_rates
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import Vector
@@ -248,17 +248,24 @@ class OdeSystem:
         no mass moves with y: a massless coordinate; eliminate it or give it mass
         """
         values = {t: time, **dict(zip(self.state, y)), **dict(zip(self.parameters, p))}
-        try:
-            numeric = np.array(self.mass_matrix.xreplace(
-                {k: sp.Float(v) for k, v in values.items()}).tolist(), dtype=float)
-        except TypeError:          # a value left out (a NaN parameter): nothing to say
-            return None
-        if not np.isfinite(numeric).all() or np.linalg.cond(numeric) < SINGULAR_CONDITION:
+        entries = self.mass_matrix.xreplace({k: sp.Float(v) for k, v in values.items()})
+        numeric = np.array([[complex(e) if e.is_finite else np.nan for e in row]
+                            for row in entries.tolist()]).real
+        if not np.isfinite(numeric).all():
+            return Diagnostic(f"the equations of motion divide by zero at t = {time:g}",
+                              hint="the mass matrix is infinite there: the constraints "
+                                   "cannot be solved for the dependent speeds in this "
+                                   "configuration, or the coordinates are singular in it, "
+                                   "as Euler angles at gimbal lock; start elsewhere or "
+                                   "choose other coordinates")
+        if np.linalg.cond(numeric) < SINGULAR_CONDITION:
             return None
         scale = np.abs(numeric).max(initial=0.0)
         exact = sp.Matrix([[0 if abs(v) <= 1e-14 * scale else float(v) for v in row]
                            for row in numeric])
-        return singular_mass(exact, self.eom.coordinates, f" at t = {time:g}")
+        speeds = self.eom.generalized_speeds
+        still = still_rates(speeds, np.linalg.svd(numeric)[2][-1][:len(speeds)])
+        return singular_mass(exact, self.eom.coordinates, f" at t = {time:g}", still)
 
     def freeze(self, expr) -> sp.Expr:
         """A model expression (functions of t, constants) in the plain symbols."""

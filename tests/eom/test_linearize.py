@@ -423,3 +423,14 @@ def test_a_massless_coordinate_is_named_at_the_find_that_inverts_the_mass_matrix
         dynsym.derive(model)
     assert "no mass moves with y" in info.value.diagnostics[0].hint
     assert info.value.diagnostics[0].span.line == model.queries[0].span.line
+
+
+def test_two_coordinates_along_one_axis_are_named_with_the_rates_that_move_no_mass():
+    model = dynsym.parse("constants m = 1, k = 1\ncoordinates x, y\nframe N\npoint O\n"
+                         "point P = O + x*N.x + y*N.x\nparticle P, mass m\nspring O, P: k\n"
+                         "instant still: x = 0, y = 0\nfind A = state_matrix(still)")
+    with pytest.raises(ModelError) as info:
+        dynsym.derive(model)
+    assert info.value.diagnostics[0].hint.startswith(
+        "no mass moves at the rates x' = 1, y' = -1 with the others at rest: x and y do "
+        "not move the masses independently")

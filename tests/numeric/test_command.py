@@ -169,3 +169,38 @@ def test_a_run_stopped_by_a_singular_mass_matrix_says_so_cold_and_cached(tmp_pat
         first = capsys.readouterr().out.splitlines()[0]
         assert "the mass matrix is singular at t = 0 (no mass moves with y: a massless " \
             "coordinate" in first, first
+
+
+#: Two coordinates along one axis (the point placed at x*N.x + y*N.x).
+TWO_ALONG_ONE_AXIS = MASSLESS.replace("point Q = P + y*N.x", "point Q = O + x*N.x + y*N.x") \
+    .replace("particle P, mass m", "particle Q, mass m")
+
+#: A ball on a turntable whose first rolling constraint is written in the ball's frame:
+#: solving it for the dependent speeds divides by sin(b), zero at the start.
+BALL_AT_A_SINGULAR_START = """constants m = 1, r = 1, W = 1
+coordinates x, y, a, b, c
+frame N
+frame D = euler(N, xyz, a, b, c)
+point O
+point G = O + x*N.x + y*N.y + r*N.z
+point C = O + x*N.x + y*N.y
+body ball: frame D, center G, mass m, inertia sphere(r)
+constraint dot(vel(C, D, ball), D.x) = -W*y
+constraint dot(vel(C, N, ball), N.y) = W*x
+initial x = 1, y = 0, a = 0, b = 0, c = 0, y' = 0.5, b' = 0, c' = 0
+"""
+
+
+@pytest.mark.parametrize("model, said", [
+    (TWO_ALONG_ONE_AXIS, "the mass matrix is singular at t = 0 (no mass moves at the rates "
+                         "x' = 1, y' = -1 with the others at rest: x and y do not move the "
+                         "masses independently"),
+    (BALL_AT_A_SINGULAR_START, "the equations of motion divide by zero at t = 0 (the mass "
+                               "matrix is infinite there"),
+])
+def test_a_run_that_cannot_start_says_why(tmp_path, capsys, model, said):
+    """Both said only "the state is no longer finite; 0 steps"."""
+    path = tmp_path / "model.dyn"
+    path.write_text(model, encoding="utf-8")
+    assert main(["simulate", str(path), "--t-end", "1"]) == EXIT_WRONG
+    assert said in capsys.readouterr().out.splitlines()[0]
