@@ -53,7 +53,8 @@ def summary(trajectory, setup: float, output: float) -> str:
     lines = [f"t = 0 .. {trajectory.t[-1]:g}: {trajectory.message}; {steps}"
              f"{trajectory.nfev} right-hand side evaluations"]
     lines += _stalled_at_rest(trajectory)
-    title, reason = BALANCES.get(trajectory.balance, (None, None))
+    began = len(trajectory.t) > 1          # (a run that never left its start: no balances)
+    title, reason = BALANCES.get(trajectory.balance, (None, None)) if began else (None, None)
     error, quadrature = balance_report(trajectory.balance, trajectory.t, trajectory.outputs)
     if title and error is not None:
         lines.append(f"{title}: {error:.3g} ({reason})")
@@ -67,7 +68,7 @@ def summary(trajectory, setup: float, output: float) -> str:
                          "more --samples (5 or more) tell")
     elif reason:
         lines.append(reason)
-    if trajectory.constraint_error is not None:
+    if trajectory.constraint_error is not None and began:
         lines.append(f"constraint error (max): {trajectory.constraint_error:.3g}")
     lines += [f"event {label}: t = {when:.10g}" for label, when, _ in trajectory.events]
     lines.append(f"time: {setup:.3f} s to prepare, {trajectory.seconds:.3f} s to integrate, "

@@ -203,4 +203,6 @@ def test_a_run_that_cannot_start_says_why(tmp_path, capsys, model, said):
     path = tmp_path / "model.dyn"
     path.write_text(model, encoding="utf-8")
     assert main(["simulate", str(path), "--t-end", "1"]) == EXIT_WRONG
-    assert said in capsys.readouterr().out.splitlines()[0]
+    lines = capsys.readouterr().out.splitlines()
+    assert said in lines[0]
+    assert lines[1].startswith("time: ")           # no balance of a run that never began
