@@ -53,7 +53,8 @@ def summary(trajectory, setup: float, output: float) -> str:
     lines = [f"t = 0 .. {trajectory.t[-1]:g}: {trajectory.message}; {steps}"
              f"{trajectory.nfev} right-hand side evaluations"]
     lines += _stalled_at_rest(trajectory)
-    title, reason = BALANCES.get(trajectory.balance, (None, None))
+    began = len(trajectory.t) > 1          # (a run that never left its start: no balances)
+    title, reason = BALANCES.get(trajectory.balance, (None, None)) if began else (None, None)
     error, quadrature = balance_report(trajectory.balance, trajectory.t, trajectory.outputs)
     if title and error is not None:
         lines.append(f"{title}: {error:.3g} ({reason})")
@@ -67,7 +68,7 @@ def summary(trajectory, setup: float, output: float) -> str:
                          "more --samples (5 or more) tell")
     elif reason:
         lines.append(reason)
-    if trajectory.constraint_error is not None:
+    if trajectory.constraint_error is not None and began:
         lines.append(f"constraint error (max): {trajectory.constraint_error:.3g}")
     lines += [f"event {label}: t = {when:.10g}" for label, when, _ in trajectory.events]
     lines.append(f"time: {setup:.3f} s to prepare, {trajectory.seconds:.3f} s to integrate, "
@@ -141,17 +142,18 @@ def _cacheable(args) -> bool:
 def _cached(args, key: str, progress):
     """The run from the cache entry ``key``, or ``None`` when there is none for these
     options, a value is not a plain number, a speed is left out or the initial state
-    breaks a constraint (the full path evaluates, solves for the dependent speeds, or says
-    what is wrong)."""
+    breaks a constraint, or the run ends where the state is no longer finite (the full
+    path evaluates, solves for the dependent speeds, or says what is wrong)."""
     from . import prepared
-    from .stepper import Settings
+    from .stepper import DOPRI_STATUS, Settings
 
     entry = prepared.lookup(key) if _cacheable(args) and args.t_end > 0 else None
     values = entry and entry[0].values(args.set, args.init)
     if not values or not prepared.satisfied(*entry, *values):
         return None
-    return prepared.run(*entry, *values, args.t_end, args.samples,
-                        Settings(rtol=args.rtol, atol=args.atol), progress)
+    run = prepared.run(*entry, *values, args.t_end, args.samples,
+                       Settings(rtol=args.rtol, atol=args.atol), progress)
+    return None if run.message == DOPRI_STATUS[-3] else run
 
 
 def _derived(args, source: bytes, key: str, progress):
