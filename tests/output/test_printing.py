@@ -170,17 +170,25 @@ def test_sums_print_in_sympys_order():
     for expr in _random_sums(5, 80):
         written = sympy_text(expr, shared)            # 1j, 2j where sympy writes I, 2*I
         written = re.sub(r"(\d)j\b", r"\1*I", re.sub(r"(?<![\w.])1j\b", "I", written))
-        assert written == str(expr)
+        assert written == _sympy_str(expr)
         assert text(expr) == SympyOrderText().doprint(expr)
         assert latex(expr) == SympyOrderLatex().doprint(expr)
 
 
-def test_a_float_alone_and_within_prints_as_sympys():
+def _sympy_str(expr) -> str:
+    """sympy's ``str`` of ``expr`` with its decimals as the printers write them: to ten
+    digits, without trailing zeros (sympy's keeps them on a decimal alone)."""
+    from dynsym.expr.decimals import printed_float
+    rounded = expr.xreplace({f: printed_float(f) for f in expr.atoms(sp.Float)})
+    return sp.StrPrinter({"full_prec": False}).doprint(rounded)
+
+
+def test_a_float_alone_and_within_prints_alike():
     from dynsym.output.printing import SympyText, sympy_text
 
     printer, half = SympyText(), sp.Float("0.50")
     assert [sympy_text(e, printer) for e in (half * l, half, half * l)] == \
-        [str(half * l), str(half), str(half * l)]
+        ["0.5*l", "0.5", "0.5*l"]
 
 
 def test_the_root_of_a_given_decimal_prints_as_one_root():
@@ -271,3 +279,64 @@ def test_a_sum_prints_its_first_positive_term_first():
     assert text(wall) == "(3*cos(theta) - 2*cos(th0))*sin(theta)"
     assert text(-u - e) == "-e - u"
     assert latex_out.sum_lines(m1 - e * m2) == ["m_{1} - e m_{2}"]
+
+
+def test_the_elliptic_integral_prints_upright_apart_from_a_constant_named_k():
+    """``elliptic_k(m)`` printed as sympy's italic ``K(m)`` read as a constant ``K`` times
+    ``m`` (trial6/released_pendulum.dyn); the operator is upright, the constant italic."""
+    K, m = sp.symbols("K m")
+    assert latex(K * sp.elliptic_k(m)) == r"K \operatorname{K}\left(m\right)"
+    assert latex(sp.elliptic_k(m) ** 2) == r"\operatorname{K}^{2}\left(m\right)"
+
+
+@pytest.mark.parametrize("number, shown, tex", [
+    (sp.Float(1.292456263443), "1.292456263", "1.292456263"),     # was 1.29245626344300
+    (sp.Float(1.5), "1.5", "1.5"),
+    (sp.Float(12.52166098206234) * sp.I, "12.52166098j", r"12.52166098 \mathrm{i}"),
+    (sp.Float("0.732761", 6), "0.732761", "0.732761"),            # a given decimal's digits
+    (sp.Float(-1.5e-20), "-1.5e-20", r"-1.5 \cdot 10^{-20}"),
+])
+def test_a_decimal_prints_to_ten_digits_without_trailing_zeros_in_every_format(number, shown,
+                                                                                tex):
+    """A solver's decimal (a natural frequency of six links) printed as sympy's ``str``
+    does, with 15 digits and their trailing zeros (``1.29245626344300``); text, JSON and
+    LaTeX print it alike, to ten digits (the checker's tolerance is 1e-6)."""
+    from dynsym.output.printing import sympy_text
+    assert text(number) == sympy_text(number) == shown
+    assert latex(number) == tex
+    assert text(sp.Matrix([[number]])) == f"[[{shown}]]"
+
+
+def test_numbered_names_order_as_numbers_in_text_and_latex():
+    """``cos(q1 - q10)`` printed before ``cos(q1 - q2)``, ``m10`` before ``m2`` (sympy
+    orders names as strings); single digits keep sympy's order (the catalogue's forms)."""
+    q = [coordinate(f"q{i}") for i in range(12)]
+    m2, m10 = sp.symbols("m2 m10")
+    expr = sp.cos(q[1] - q[10]) * D(q[10], 2) + sp.cos(q[1] - q[2]) * D(q[2], 2)
+    assert text(expr) == "cos(q1 - q2)*q2'' + cos(q1 - q10)*q10''"
+    assert latex(expr).index("q_{2}") < latex(expr).index("q_{10}")
+    assert text(m10 + m2 + q[11]) == "m2 + m10 + q11"
+    assert text(q[2] + q[1] + q[0]) == str(q[2] + q[1] + q[0]).replace("(t)", "")
+
+
+def test_a_decimal_products_common_denominator_prints_as_its_steps_decimals():
+    """trial6/pushed_crate.dyn's work printed -d*(20*P0 - ... + 981*m)/200 beside steps
+    with 4.905*d*m: a decimal fraction that prints as a fraction (1/200) goes into its
+    sum's terms where they then print as decimals (a half stays one); text and LaTeX."""
+    d, m, P0 = sp.symbols("d m P0")
+    work = -d * (20 * P0 - 100 * sp.sqrt(3) * P0 + sp.Rational(981, 5) * sp.sqrt(3) * m
+                 + 981 * m) / 200
+    assert text(work) == "-d*(0.1*P0 - sqrt(3)*P0/2 + 0.981*sqrt(3)*m + 4.905*m)"
+    assert latex(work).startswith(r"- d \left(0.1 P_{0}")
+    assert text(m * (d + P0) / 2) == "m*(P0 + d)/2"           # a half outside stays
+    assert text(m * (3 * d + P0) / 7) == "m*(P0 + 3*d)/7"
+
+
+def test_a_product_of_given_decimals_and_a_root_prints_as_the_product():
+    """0.2*9.81*cos(pi/6) printed as sqrt(11.548332) (and a check's feedback named
+    sqrt(2.887083)*d*m): the root of one decimal only where it is no longer than the
+    product (sqrt(9.81), a given g's root, stays)."""
+    d, m, l = sp.symbols("d m l", positive=True)
+    assert text(sp.Rational(981, 1000) * sp.sqrt(3) * d * m) == "0.981*sqrt(3)*d*m"
+    assert text(sp.Rational(1962, 1000) * sp.sqrt(3)) == "1.962*sqrt(3)"
+    assert text(sp.Rational(3, 10) * sp.sqrt(109) / sp.sqrt(l)) == "sqrt(9.81)/sqrt(l)"
