@@ -29,17 +29,22 @@ Examples
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import symengine as se
 import sympy as sp
 from sympy.core.function import AppliedUndef
+from sympy.matrices.exceptions import NonInvertibleMatrixError
 
 from ..errors import Diagnostic, ModelError
 from ..model.model import Model
 from ..model.symbols import derivative
 from ..expr.instant import at_instant, split_decimals
+from ..expr.roots import polynomial_roots
 from ..expr.simplify import tidy
 from . import derive_eom
+from .equations import singular_mass, still_rates
 from .inputs import input_point, with_input_values
 from .reduction import linear_model
 from .sampling import changes_with
@@ -253,8 +258,7 @@ def state_matrix(model: Model, values: dict, given=None) -> sp.Matrix:
         return sp.Matrix(linear_model(model, values).matrix)
     M0, C0, K0, _ = linear_matrices(model, values, given=given)
     n = M0.rows
-    inverse_k = M0.LUsolve(K0)
-    inverse_c = M0.LUsolve(C0)
+    inverse_k, inverse_c = _solved(model, M0, K0), _solved(model, M0, C0)
     top = sp.Matrix.hstack(sp.zeros(n), sp.eye(n))
     bottom = sp.Matrix.hstack(-inverse_k, -inverse_c)
     return sp.Matrix.vstack(top, bottom).applyfunc(tidy)
@@ -289,7 +293,21 @@ def input_matrix(model: Model, values: dict) -> sp.Matrix:
     if model.constraints:
         return sp.Matrix(linear_model(model, values).B)
     M0, _, _, _, F0 = linear_matrices(model, values, inputs=True)
-    return sp.Matrix.vstack(sp.zeros(*F0.shape), -M0.LUsolve(F0)).applyfunc(tidy)
+    return sp.Matrix.vstack(sp.zeros(*F0.shape), -_solved(model, M0, F0)).applyfunc(tidy)
+
+
+def _solved(model: Model, M0: sp.Matrix, rhs: sp.Matrix) -> sp.Matrix:
+    """``M0^-1 rhs``; a singular ``M0`` is the model's error, naming its massless
+    coordinates."""
+    try:
+        return M0.LUsolve(rhs)
+    except NonInvertibleMatrixError:
+        coordinates = State.of(model).coordinates
+        null = next(iter(M0.nullspace()), sp.zeros(0, 1))
+        still = () if null.free_symbols else still_rates(
+            [derivative(c, 1) for c in coordinates], null)
+        raise ModelError(singular_mass(M0, coordinates, " at the operating point",
+                                       still)) from None
 
 
 def eigenvalues(model: Model, values: dict) -> list:
@@ -297,13 +315,70 @@ def eigenvalues(model: Model, values: dict) -> list:
     found with the constants given as decimals (``g = 9.81``) kept by name, for the find
     to put in after simplification (:func:`~dynsym.expr.instant.split_decimals`: a root's
     sum is not scaled by the decimal's denominator, ``sqrt(900*c^2 - 5886*l^3*m^2)/20``),
-    ordered as the numeric ones are at a sample of positive constants."""
+    ordered as the numeric ones are at a sample of positive constants; where their closed
+    form is too large to read (:data:`READABLE_ROOT`), the roots of the characteristic
+    polynomial (:class:`~dynsym.expr.roots.PolynomialRoot`, :func:`characteristic_polynomial`)."""
     others, decimals = split_decimals(model.given_values)
     kept = bool(decimals) and not model.constraints     # built once, the decimals by name
     a = state_matrix(model, values, given=others if kept else None)
     numeric = _numeric(a.xreplace(decimals) if kept else a)
     if numeric is not None:
-        return rounded_roots(sorted(exact_zeros(numeric), key=lambda z: (z.real, z.imag)))
+        # ordered by the parts as shown: a rounding's real part (1e-16) does not split pairs
+        return sorted(rounded_roots(exact_zeros(numeric)),
+                      key=lambda z: (complex(z).real, complex(z).imag))
+    variable = _variable(a)
+    polynomial = characteristic_polynomial(a, variable)
+    if any(_without_radicals(f, variable) for f, _ in sp.factor_list(polynomial, variable)[1]):
+        return polynomial_roots(polynomial, variable)       # Cardano's, Ferrari's: pages
     found = [tidy(e) for e in a.eigenvals(multiple=True)]
+    if max(len(str(z)) for z in found) > READABLE_ROOT:
+        return polynomial_roots(polynomial, variable)
     return sorted(found, key=lambda z: sp.N(z.subs(_positive_sample(z))).as_real_imag())
+
+
+#: Characters of an eigenvalue's closed form beyond which the eigenvalues are given as the
+#: roots of the characteristic polynomial (:class:`~dynsym.expr.roots.PolynomialRoot`), as
+#: they are where it has an irreducible factor of degree three or more: a quartic's
+#: formula ran to 40,000 characters (trial6/stiff_chain.dyn); the largest of the
+#: catalogue's and trials' closed forms has 133.
+READABLE_ROOT = 400
+
+
+def _without_radicals(factor, variable) -> bool:
+    """True for an irreducible factor whose roots' closed form is Cardano's or Ferrari's
+    (pages of radicals): of degree three or more in ``variable``, unless it is a quadratic
+    in a power of it (``s^4 + b s^2 + c``: two square roots).
+
+    Examples
+    --------
+    >>> s, b = sp.symbols("s b")
+    >>> _without_radicals(s**3 + b*s + 1, s), _without_radicals(s**4 + b*s**2 + 1, s)
+    (True, False)
+    """
+    powers = [monomial[0] for monomial in sp.Poly(factor, variable).monoms()]
+    step = math.gcd(*powers)
+    return max(powers) > 2 and max(powers) // max(step, 1) > 2
+
+
+def _variable(a: sp.Matrix) -> sp.Symbol:
+    """``s``, the Laplace variable, or ``lambda`` where the matrix holds an ``s``."""
+    names = {str(x) for x in a.free_symbols}
+    return sp.Symbol("s" if "s" not in names else "lambda")
+
+
+def characteristic_polynomial(a: sp.Matrix, variable: sp.Symbol | None = None) -> sp.Expr:
+    """``det(s I - A)`` over a common denominator, its numerator (the same roots): a sum
+    of powers of ``s``, each coefficient tidied.
+
+    Examples
+    --------
+    >>> k, m, c = sp.symbols("k m c", positive=True)
+    >>> characteristic_polynomial(sp.Matrix([[0, 1], [-k/m, -c/m]]))
+    c*s + k + m*s**2
+    """
+    variable = variable or _variable(a)
+    numerator = sp.fraction(sp.together(a.charpoly(variable).as_expr()))[0]
+    coefficients = sp.Poly(numerator, variable).all_coeffs()
+    degree = len(coefficients) - 1
+    return sp.Add(*(tidy(c) * variable**(degree - i) for i, c in enumerate(coefficients)))
 

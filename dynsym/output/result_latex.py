@@ -10,10 +10,11 @@ import sympy as sp
 
 from ..dsl.parser import parse_expression
 from ..errors import DynsymError
+from ..expr.roots import shared_polynomial
 from .derivation import steps_rows
 from .latex import BESIDE, TEXT_WIDTH, equation_rows, escape_text, room, sum_lines, vector, vector_lines
 from .texwidth import width as tex_width
-from .printing import latex
+from .printing import latex, polynomial_text
 from .shown import shown
 
 
@@ -42,6 +43,11 @@ def _escape(text: str) -> str:
 def _value(result) -> str:
     if result.is_vector:
         return vector(result.components, result.frame)
+    roots = shared_polynomial(e for row in result.matrix or () for e in row)
+    if roots is not None:
+        polynomial, variable = roots
+        return (rf"\text{{the roots }} {latex(variable)} \text{{ of }} "
+                f"{polynomial_text(polynomial, variable, latex, times=' ')} = 0")
     if result.matrix is not None:
         return latex(sp.Matrix(result.matrix))
     return latex(result.value)
@@ -79,9 +85,17 @@ def _unit_text(unit: str | None) -> str:
     return "" if unit is None else rf"\;[{unit_latex(unit)}]"
 
 
-def _via(result) -> str:
+def via_latex(result) -> str:
     r"""``\ \text{via }B\text{ from }Q`` after the query of ``find acc(P, N) via B from
-    Q``, as written (``via B`` alone takes B's origin); nothing for other finds."""
+    Q``, as written (``via B`` alone takes B's origin), of a result with ``via`` and
+    ``via_origin`` (a find's, a checker's target); nothing for other finds.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as Result
+    >>> via_latex(Result(via="B", via_origin="Q")), via_latex(Result(via=None, via_origin=None))
+    ('\\ \\text{via }B\\text{ from }Q', '')
+    """
     if not result.via:
         return ""
     words = rf"\ \text{{via }}{latex(sp.Symbol(result.via))}"
@@ -91,7 +105,7 @@ def _via(result) -> str:
 
 
 def _label(result) -> str:
-    label = query(result.query) + _via(result)
+    label = query(result.query) + via_latex(result)
     if result.name:
         label = rf"{latex(sp.Symbol(result.name))} = {label}"
     return label

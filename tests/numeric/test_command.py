@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
-from dynsym.cli import EXIT_INPUT, EXIT_OK, main
+from dynsym.cli import EXIT_INPUT, EXIT_OK, EXIT_WRONG, main
 
 from ..models import SHAKEN_SUPPORT
 
@@ -143,3 +143,66 @@ def test_a_power_residual_over_too_few_samples_says_it_cannot_be_judged(tmp_path
     assert "the power's integral over only 3 output samples is too coarse" in out
     assert main(["simulate", str(path), "--t-end", "1", "--samples", "5"]) == EXIT_OK
     assert "too coarse" not in capsys.readouterr().out
+
+
+#: A mass on a spring, pulled through a massless point Q by a damper: no mass moves with y.
+MASSLESS = """constants m = 1, k = 1, c = 1
+coordinates x, y
+frame N
+point O
+point P = O + x*N.x
+point Q = P + y*N.x
+particle P, mass m
+spring O, P: k
+damper P, Q: c
+initial x = 0.1, y = 0.2, x' = 0, y' = 0.3
+"""
+
+
+def test_a_run_stopped_by_a_singular_mass_matrix_says_so_cold_and_cached(tmp_path, capsys):
+    """It said only "the state is no longer finite; 0 steps" (and, from the cache, would
+    again): the mass matrix is singular, and the coordinate without mass is named."""
+    path = tmp_path / "massless.dyn"
+    path.write_text(MASSLESS, encoding="utf-8")
+    for _ in ("cold", "cached"):
+        assert main(["simulate", str(path), "--t-end", "1"]) == EXIT_WRONG   # not reached
+        first = capsys.readouterr().out.splitlines()[0]
+        assert "the mass matrix is singular at t = 0 (no mass moves with y: a massless " \
+            "coordinate" in first, first
+
+
+#: Two coordinates along one axis (the point placed at x*N.x + y*N.x).
+TWO_ALONG_ONE_AXIS = MASSLESS.replace("point Q = P + y*N.x", "point Q = O + x*N.x + y*N.x") \
+    .replace("particle P, mass m", "particle Q, mass m")
+
+#: A ball on a turntable whose first rolling constraint is written in the ball's frame:
+#: solving it for the dependent speeds divides by sin(b), zero at the start.
+BALL_AT_A_SINGULAR_START = """constants m = 1, r = 1, W = 1
+coordinates x, y, a, b, c
+frame N
+frame D = euler(N, xyz, a, b, c)
+point O
+point G = O + x*N.x + y*N.y + r*N.z
+point C = O + x*N.x + y*N.y
+body ball: frame D, center G, mass m, inertia sphere(r)
+constraint dot(vel(C, D, ball), D.x) = -W*y
+constraint dot(vel(C, N, ball), N.y) = W*x
+initial x = 1, y = 0, a = 0, b = 0, c = 0, y' = 0.5, b' = 0, c' = 0
+"""
+
+
+@pytest.mark.parametrize("model, said", [
+    (TWO_ALONG_ONE_AXIS, "the mass matrix is singular at t = 0 (no mass moves at the rates "
+                         "x' = 1, y' = -1 with the others at rest: x and y do not move the "
+                         "masses independently"),
+    (BALL_AT_A_SINGULAR_START, "the equations of motion divide by zero at t = 0 (the mass "
+                               "matrix is infinite there"),
+])
+def test_a_run_that_cannot_start_says_why(tmp_path, capsys, model, said):
+    """Both said only "the state is no longer finite; 0 steps"."""
+    path = tmp_path / "model.dyn"
+    path.write_text(model, encoding="utf-8")
+    assert main(["simulate", str(path), "--t-end", "1"]) == EXIT_WRONG
+    lines = capsys.readouterr().out.splitlines()
+    assert said in lines[0]
+    assert lines[1].startswith("time: ")           # no balance of a run that never began
