@@ -255,7 +255,8 @@ def test_a_one_body_system_has_the_loads_of_its_body():
 
 @pytest.mark.parametrize("model_text, mass, about", [
     (FREE_BODY, "block", "O"), (FREE_BODY, "block", "Q"), (FREE_BODY, "block", "R"),
-    (GROUNDED, None, "O"), (GROUNDED, None, "Q"), (GROUNDED, "rod", "P")])
+    (GROUNDED, None, "O"), (GROUNDED, None, "Q"), (GROUNDED, "rod", "P")],
+    ids=["block-O", "block-Q", "block-R", "grounded-O", "grounded-Q", "rod-P"])
 def test_euler_by_parts_is_its_definition(model_text, mass, about):
     """``euler`` sums ``rho x m a_c + d([I_c] w)/dt`` over the masses: it equals
     ``M_P - dH_P/dt - m v_P x v_c`` formed from the angular momentum and differentiated,
