@@ -45,10 +45,11 @@ FACTOR_TERMS = 24
 #: momentum, 3500 operations as found, expands to 51000, and expanding it and taking its
 #: common factors out took 9 of a find's 16 CPU s.
 EXPANDED_FORM_TERMS = 400
-#: A product of powers of polynomials (a root: a speed, a magnitude; a quotient by one)
-#: one of whose bases expands to more terms is tidied base by base, by the polynomial's
-#: rules, not by sympy's ``simplify`` and ``trigsimp``: the 20-link pendulum's speed, 400
-#: terms under the root, took over 90 s.
+#: A polynomial in roots and absolute values of polynomials (a speed, a magnitude; a
+#: tangential acceleration, over a speed; a curvature) whose polynomials expand to more
+#: terms is tidied polynomial by polynomial and as a polynomial in them, by the
+#: polynomial's rules, not by sympy's ``simplify`` and ``trigsimp``: the 20-link
+#: pendulum's speed, 400 terms under the root, took over 90 s.
 ROOT_BASE_TERMS = 24
 
 
@@ -62,9 +63,9 @@ def _candidates(expr, state):
     ``sin^2 + cos^2`` gone) of itself and of its expansion, the last also factored (a
     perfect square) where it has at most :data:`FACTOR_TERMS` terms and may factor
     (:func:`~dynsym.expr.factoring.visibly_irreducible`).
-    A product of powers of polynomials, one of whose bases expands to more than
-    :data:`ROOT_BASE_TERMS` terms, is the product of its bases' best forms to those
-    powers. Anything else (roots, other functions, symbols in denominators) is expanded
+    A polynomial in roots (powers to a fraction) and absolute values of polynomials that
+    expand to more than :data:`ROOT_BASE_TERMS` terms (:func:`_large_roots`) is its best
+    form as a polynomial in them, each made of its polynomial's best form. Anything else (roots, other functions, symbols in denominators) is expanded
     and trig-simplified, with its common factors out, and put through sympy's ``simplify``
     where it is small enough: that takes most of a find's time."""
     if _polynomial(expr):
@@ -80,11 +81,13 @@ def _candidates(expr, state):
         if _expanded_terms(collected) <= FACTOR_TERMS and not visibly_irreducible(collected):
             yield sp.factor(collected)
         return
-    powers = [factor.as_base_exp() for factor in sp.Mul.make_args(expr)]
-    if all(e.is_Rational and _polynomial(b) for b, e in powers) \
-            and max(_expanded_terms(b) for b, _ in powers) > ROOT_BASE_TERMS:
-        yield sp.Mul(*((b if b.is_Number else min(_candidates(b, state), key=_cost)) ** e
-                       for b, e in powers))
+    roots = _large_roots(expr)
+    names = {node: sp.Dummy() for node in roots}
+    rest = expr.xreplace(names)
+    if roots and _polynomial(rest):
+        yield min(_candidates(rest, state), key=_cost).xreplace(
+            {names[node]: rebuild(min(_candidates(base, state), key=_cost))
+             for node, (base, rebuild) in roots.items()})
         return
     ops = sp.count_ops(expr)
     if ops <= EXPAND_OPS:
@@ -103,6 +106,32 @@ def _candidates(expr, state):
         yield sp.factor(simplified)      # (simplify keeps x**2 - 2*x*y + y**2 expanded)
         if simplified.is_number and simplified.has(sp.sqrt(2).func):
             yield sp.simplify(sp.sqrtdenest(simplified))
+
+
+def _large_roots(expr) -> dict:
+    """``{node: (polynomial, rebuild)}`` of each root (a power to a fraction) and absolute
+    value in ``expr`` of a polynomial that expands to more than :data:`ROOT_BASE_TERMS`
+    terms, ``rebuild`` making the node again from a form of the polynomial.
+
+    Examples
+    --------
+    >>> x = sp.symbols("x1:27")
+    >>> big = sum(x)
+    >>> found = _large_roots(sp.sqrt(big) + sp.Abs(big) + sp.sqrt(x[0] + 1))
+    >>> sorted(type(node).__name__ for node in found), found[sp.sqrt(big)][1](4)
+    (['Abs', 'Pow'], 2)
+    """
+    found = {}
+    for node in expr.atoms(sp.Pow, sp.Abs):
+        if isinstance(node, sp.Abs):
+            base, rebuild = node.args[0], sp.Abs
+        elif node.exp.is_Rational and not node.exp.is_Integer:
+            base, rebuild = node.base, (lambda b, e=node.exp: b ** e)
+        else:
+            continue
+        if _polynomial(base) and _expanded_terms(base) > ROOT_BASE_TERMS:
+            found[node] = (base, rebuild)
+    return found
 
 
 def _expanded_terms(expr) -> int:

@@ -223,19 +223,24 @@ def test_a_polynomial_linear_in_a_name_of_one_term_is_not_given_to_factor(monkey
     assert sp.expand(frozen) == 0
 
 
-def test_a_root_of_a_large_polynomial_is_tidied_through_its_base(monkeypatch):
-    """The speed of the 8-link pendulum's end, the root of 64 terms expanded: its base
-    goes through the polynomial's rules, never sympy's ``simplify`` or ``trigsimp`` (which
-    took 23 CPU s at 8 links, over 90 at 20), and the root is equal to the given one."""
+def test_roots_of_large_polynomials_are_tidied_through_their_bases(monkeypatch):
+    """The speed of the 8-link pendulum's end, the root of 64 terms expanded, and its
+    tangential acceleration, ``a . v/|v|`` by components: each root's base and the
+    polynomial in the roots go through the polynomial's rules, never sympy's ``simplify``
+    or ``trigsimp`` (which took 23 CPU s for the speed at 8 links, over 90 at 20, and over
+    100 for the acceleration), and they are equal to the given ones."""
     n = 8
     q = [coordinate(f"q{i}") for i in range(1, n + 1)]
     vx = sum(-sp.sin(qi) * derivative(qi, 1) for qi in q)
     vy = sum(sp.cos(qi) * derivative(qi, 1) for qi in q)
-    given = sp.sqrt(vx**2 + vy**2)
+    ax, ay = (sp.diff(v, sp.Symbol("t")) for v in (vx, vy))
+    speed = sp.sqrt(vx**2 + vy**2)
+    along = ax * (vx / speed) + ay * (vy / speed)
     assert simplify._expanded_terms(freeze(vx**2 + vy**2)[0]) > simplify.ROOT_BASE_TERMS
     for name in ("simplify", "trigsimp"):
         monkeypatch.setattr(simplify.sp, name, lambda e, name=name: pytest.fail(name))
-    tidied = simplify.tidy(given)
+    tidied = simplify.tidy(speed)
     assert tidied.is_Pow and tidied.exp == sp.S.Half
-    frozen, _ = freeze(tidied**2 - given**2)
-    _equal_at_signed_points(frozen, 0, frozen.free_symbols)
+    for given, found in ((speed, tidied), (along, simplify.tidy(along))):
+        frozen, _ = freeze(found - given)
+        _equal_at_signed_points(frozen, 0, frozen.free_symbols)
