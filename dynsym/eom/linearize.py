@@ -5,7 +5,7 @@ about ``(q0, u0, a0)`` (rates and accelerations zero unless the instant gives th
 ``M0 da + C0 du + K0 dq = -R0`` with ``M0 = dR/da``, ``C0 = dR/du``, ``K0 = dR/dq`` at the
 operating point; ``-R0`` is the constant forcing (zero at an equilibrium), which shifts
 the equilibrium by ``K0^-1 (-R0)`` (the seed's 4.7, 4.8). Natural frequencies solve
-``det(K0 - w^2 M0) = 0``; a singular ``M0`` (a massless coordinate, the seed's 2.3) only
+``det(K0 + i w G0 - w^2 M0) = 0``, ``G0`` the gyroscopic (skew) part of ``C0``; a singular ``M0`` (a massless coordinate, the seed's 2.3) only
 removes infinite roots. Eigenvalues of the first-order state matrix
 ``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` decide stability.
 
@@ -168,15 +168,21 @@ NUMERIC_PENCIL = 5
 
 
 def natural_frequencies(model: Model, values: dict) -> list:
-    """Roots ``w`` of ``det(K0 - w^2 M0) = 0``, ascending; ``C0`` is ignored."""
-    M0, _, K0, _ = linear_matrices(model, values)
-    if M0.rows >= NUMERIC_PENCIL and (numeric := _numeric_pencil(M0, K0)) is not None:
+    """Roots ``w`` of ``det(K0 + i w G0 - w^2 M0) = 0``, ascending, where ``G0`` is the
+    skew-symmetric part of ``C0``: the gyroscopic coupling of a steady motion (a cyclic
+    coordinate's Coriolis terms: a circular orbit's radial frequency is its orbital rate,
+    not the imaginary ``sqrt(-3) Omega`` of ``det(K0 - w^2 M0)``). ``C0``'s symmetric part,
+    the damping, is ignored: these are the undamped frequencies."""
+    M0, C0, K0, _ = linear_matrices(model, values)
+    gyroscopic = ((C0 - C0.T) / 2).applyfunc(sp.simplify)
+    if (gyroscopic.is_zero_matrix and M0.rows >= NUMERIC_PENCIL
+            and (numeric := _numeric_pencil(M0, K0)) is not None):
         if not numeric:
             raise ModelError(_singular_pencil(State.of(model), M0, K0))
         return sorted((tidy(sp.sqrt(r)) for r in numeric),
                       key=lambda w: (complex(w).real, complex(w).imag))
     lam = sp.Dummy("lambda")
-    polynomial = sp.Poly(sp.expand((K0 - lam * M0).det()), lam)
+    polynomial = _frequency_polynomial(M0, gyroscopic, K0, lam)
     if polynomial.is_zero:
         raise ModelError(_singular_pencil(State.of(model), M0, K0))
     roots = sp.roots(polynomial, multiple=True)
@@ -186,6 +192,20 @@ def natural_frequencies(model: Model, values: dict) -> list:
                  for r in numeric]
     frequencies = [tidy(sp.sqrt(r)) for r in roots]
     return sorted(frequencies, key=lambda w: sp.N(w.subs(_positive_sample(w))).as_real_imag())
+
+
+def _frequency_polynomial(M0, G0, K0, lam) -> sp.Poly:
+    """``det(K0 + i w G0 - w^2 M0)`` as a polynomial in ``lam = w^2``: with ``s = i w``,
+    ``det(K0 + s G0 + s^2 M0)`` is even in ``s`` where ``K0`` and ``M0`` are symmetric
+    (the transpose turns ``s`` into ``-s``); ``s^2`` is ``-lam``. Where the odd powers stay
+    (circulatory stiffness), ``G0`` is left out, as the damping is."""
+    if not G0.is_zero_matrix:
+        s = sp.Dummy("s")
+        found = sp.Poly(sp.expand((K0 + s * G0 + s**2 * M0).det()), s)
+        terms = found.terms()
+        if all(k % 2 == 0 or sp.simplify(c) == 0 for (k,), c in terms):
+            return sp.Poly(sum(c * (-lam) ** (k // 2) for (k,), c in terms if k % 2 == 0), lam)
+    return sp.Poly(sp.expand((K0 - lam * M0).det()), lam)
 
 
 def _numeric_pencil(M0: sp.Matrix, K0: sp.Matrix) -> list | None:

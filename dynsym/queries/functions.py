@@ -302,7 +302,8 @@ def _linearize(k, args):
 
 
 @_register("natural_frequencies", [((I,), MAT)],
-           "natural_frequencies(S): roots w of det(K0 - w^2 M0) = 0 about S, ascending",
+           "natural_frequencies(S): roots w of det(K0 + i w G0 - w^2 M0) = 0 about S (G0 the "
+           "gyroscopic part of C0), ascending",
            "linearization")
 def _natural_frequencies(k, args):
     found = linearize_.natural_frequencies(k.model, args[0])

@@ -132,13 +132,52 @@ def _real_root(difference) -> sp.Expr:
     return written if written.is_real and not written.has(quantity) else difference
 
 
+def _arc_cosine(value) -> sp.Expr:
+    """sympy's solution ``2*atan(X)`` of an equation in an angle's sine and cosine (by the
+    tangent of the half angle), ``X`` a square root or nonnegative, as the arc cosine of
+    its cosine ``(1 - X^2)/(1 + X^2)`` where that is shorter: ``2*atan(X)`` lies in
+    ``[0, pi)``, where ``acos(cos(x)) = x`` (``acos(m*g/(4*k*l))``, not
+    ``2*atan(sqrt((4*k*l - g*m)/(4*k*l + g*m)))``); its negative likewise."""
+    sign, half = (-1, -value) if value.could_extract_minus_sign() else (1, value)
+    ratio = half / 2
+    if not isinstance(ratio, sp.atan):
+        return value
+    (x,) = ratio.args
+    if not (x.is_nonnegative or (x.is_Pow and x.exp == sp.S.Half)):
+        return value
+    written = sign * sp.acos(sp.factor(sp.simplify((1 - x**2) / (1 + x**2))))
+    return written if sp.count_ops(written) < sp.count_ops(value) else value
+
+
+#: An inverse sine, cosine or tangent of an argument of known sign ``s``, as its value at
+#: 0 and its slope: ``acos(x)`` with ``x > 0`` is ``pi/2 - p`` with ``0 < p < pi/2``.
+_INVERSE_TRIG = {sp.asin: (0, 1), sp.atan: (0, 1), sp.acos: (sp.pi / 2, -1)}
+
+
+def _inverse_trig_sides(difference) -> sp.Expr:
+    """``difference`` with each inverse sine, cosine or tangent of an argument of known
+    sign written as its value at 0 plus or minus ``p = (pi/2) r/(1 + r)``, ``r > 0``, which
+    lies strictly between 0 and ``pi/2``: a real solution has its argument inside the
+    domain, not at its ends (as :func:`_real_root` takes a root positive), so
+    ``acos(m g/(4 k l))`` is between 0 and ``pi/2`` for positive constants."""
+    sides = {}
+    for call in difference.atoms(*_INVERSE_TRIG):
+        base, slope = _INVERSE_TRIG[call.func]
+        sign = 1 if call.args[0].is_positive else -1 if call.args[0].is_negative else 0
+        if sign:
+            r = sp.Dummy("r", positive=True)
+            sides[call] = base + slope * sign * sp.pi / 2 * r / (1 + r)
+    return sp.simplify(difference.xreplace(sides)) if sides else difference
+
+
 def _decide(relation, span, text: str) -> bool:
     verdict = relation
     if verdict not in (sp.true, sp.false):
         difference = sp.simplify(relation.lhs - relation.rhs)
         verdict = relation.func(difference, 0)
-        if verdict not in (sp.true, sp.false):
-            verdict = relation.func(_real_root(difference), 0)
+        for written in (_real_root(difference), _inverse_trig_sides(difference)):
+            if verdict not in (sp.true, sp.false):
+                verdict = relation.func(written, 0)
     if verdict not in (sp.true, sp.false):
         _fail(span, f"cannot decide the condition '{text}' for a candidate solution",
               hint="give numeric values, or declare signs of constants (constants a > 0)")
@@ -210,7 +249,7 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
                  "solve for unknowns the equations hold" if absent else None)
 
     decimals = split_decimals(model.given_values)[1]     # put in after simplification
-    solutions = [tuple(textbook_signs(at_instant(tidy(b[u].xreplace(back)), {}, decimals),
+    solutions = [tuple(textbook_signs(at_instant(tidy(_arc_cosine(b[u].xreplace(back))), {}, decimals),
                                       differences=False) for u in unknowns)
                  for b in complete]                # (signed as a find's value is)
     evaluator = Evaluator(model, instants=instants, functions=FUNCTIONS)
@@ -234,9 +273,28 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
                             for s in unique)
         _fail(query.span, f"{len(unique)} solutions: {listing}",
               hint="add a 'where' condition that picks one (e.g. where "
-                   f"{text(query.unknowns[0])} > 0, or != 0)")
+                   f"{_separating(query.unknowns, unique)})")
     return Solution(query.unknowns, tuple(zip(query.unknowns, unique[0])), query.instant,
                     span=query.span)
+
+
+def _separating(unknowns, solutions) -> str:
+    """A condition that keeps one of several numeric ``solutions`` (its first unknown
+    whose values are real numbers that differ: the one of its sign, or the smallest, below
+    the midpoint to its next); else the pattern ``u > 0, or != 0``."""
+    for i, unknown in enumerate(unknowns):
+        values = [complex(s[i]) if s[i].is_number else None for s in solutions]
+        if None in values or any(v.imag for v in values) or len(set(values)) < 2:
+            continue
+        reals = sorted(v.real for v in values)
+        for relation, kept in ((">", [v for v in reals if v > 0]), ("<", [v for v in reals if v < 0])):
+            if len(kept) == 1:
+                return f"{text(unknown)} {relation} 0"
+        middle, digits = (reals[0] + reals[1]) / 2, 2
+        while not reals[0] < float(f"{middle:.{digits}g}") < reals[1]:
+            digits += 1
+        return f"{text(unknown)} < {middle:.{digits}g}"
+    return f"{text(unknowns[0])} > 0, or != 0"
 
 
 def _solve_stage(equations, unknowns, span) -> list[dict]:
