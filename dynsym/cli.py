@@ -35,7 +35,7 @@ from pathlib import Path
 
 from .version import __version__
 from .choices import RegistryNames, add_choice
-from .errors import DynsymError, printable
+from .errors import DynsymError, ModelError, printable
 from .numeric.command import add_progress, add_simulate, progress_bar
 from .progress import Phases
 from .serve.command import add_serve
@@ -544,6 +544,16 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _in_file(error: DynsymError, file) -> str:
+    """``error`` rendered, a problem of the model that no line of it holds (no
+    coordinates, no masses: simulate and code need no ``eom`` line to place them at)
+    named by the file it was read from."""
+    if not isinstance(error, ModelError) or not isinstance(file, str) or is_stdio(file):
+        return error.render()
+    return "\n".join(d.render() if d.span else f"{printable(name_of(file))}: {d.render()}"
+                     for d in error.diagnostics)
+
+
 def main(argv=None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
@@ -556,7 +566,7 @@ def main(argv=None) -> int:
               f"{args.phases.elapsed():.1f} s)", file=sys.stderr)
         return EXIT_INTERRUPTED
     except DynsymError as exc:
-        print(exc.render(), file=sys.stderr)
+        print(_in_file(exc, getattr(args, "file", None)), file=sys.stderr)
         return EXIT_INPUT
     except BrokenPipeError:
         # the reader stopped early (``dynsym derive ... | head``): not an error of ours

@@ -41,7 +41,7 @@ from ..expr.instant import at_instant, split_decimals
 from ..expr.simplify import tidy
 from . import derive_eom
 from .inputs import input_point, with_input_values
-from .reduction import linear_model
+from .reduction import UNDEFINED, linear_model
 from .sampling import changes_with
 from .spectrum import eigenvalues as exact_zeros
 from .state import State, differentiates_exactly
@@ -135,6 +135,8 @@ def linear_matrices(model: Model, values: dict, inputs: bool = False, given=None
              **operating_point(model, input_point(model, values), state, residual)}
     there = _at_point(model, state, point, residual, given)
     matrices = there(state.a), there(state.u), there(state.q), there()
+    if any(m.has(sp.nan, sp.zoo, sp.oo, -sp.oo) for m in matrices):
+        raise ModelError(UNDEFINED)
     if not inputs:
         return matrices
     return matrices + (there(model.input_symbols) if model.inputs else

@@ -139,6 +139,11 @@ def _sorted(values) -> np.ndarray:
     return np.array(sorted(values, key=lambda z: (round(z.real, 12), z.imag)))
 
 
+#: The problem of an operating point where the linearized equations have no value.
+UNDEFINED = Diagnostic("the equations are not defined at the operating point",
+                       hint="a direction of zero length? (a spring or damper whose ends meet)")
+
+
 def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple,
            inputs: tuple = ()) -> LinearModel:
     """The state and input matrices in ``(dq_i, du_i)`` at ``point`` (``names``: the
@@ -156,9 +161,7 @@ def reduce(system: ConstrainedSystem, point: OperatingPoint, names: tuple,
     M = p["E_a"]
     stiffness = np.hstack([p["E_q"] - p["H_lambda"], p["E_u"]]) @ X
     if not all(np.isfinite(x).all() for x in (rates, M, stiffness)):
-        raise ModelError(Diagnostic("the equations are not defined at the operating point",
-                                    hint="a direction of zero length? (a spring or damper "
-                                         "whose ends meet)"))
+        raise ModelError(UNDEFINED)
     reduced_mass = P.T @ M @ P
     if 1 / np.linalg.cond(reduced_mass) < 1e-14:
         raise ModelError(Diagnostic("the mass matrix in the independent speeds is singular "

@@ -207,7 +207,8 @@ def vector(components, frame: str) -> str:
 
 _TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "_": r"\_",
                   "&": r"\&", "%": r"\%", "#": r"\#", "$": r"\$",
-                  "^": r"\textasciicircum{}", "~": r"\textasciitilde{}"}
+                  "^": r"\textasciicircum{}", "~": r"\textasciitilde{}",
+                  "<": r"\textless{}", ">": r"\textgreater{}", "|": r"\textbar{}"}
 
 
 def latin1(words: str) -> str:

@@ -130,6 +130,26 @@ def test_natural_frequency_of_a_pendulum():
     assert natural_frequencies(model, _at(model, "down")) == [sp.sqrt(g / l)]
 
 
+def test_natural_frequencies_keep_the_gyroscopic_coupling_of_a_turning_frame():
+    """A mass on a spring to the centre of a table turned at Omega, in the table's axes:
+    the Coriolis coupling splits the two modes into sqrt(k/m) -+ Omega (it was ignored:
+    sqrt(k/m - Omega^2) twice); a damper's symmetric part of C0 stays ignored. A damper
+    whose ends meet at the operating point is an error there (it gave no frequency)."""
+    text = ("constants m > 0, k > 0, c, L > 0, Omega > 0\ncoordinates x, y\n"
+            "frame N\nframe B = rotate(N, z, Omega*t)\npoint O\npoint Q = O + L*B.x\n"
+            "point P = O + x*B.x + y*B.y\nparticle P, mass m\nspring P, O: k\n"
+            "damper P, Q: c\ninstant S: x = 0, y = 0")
+    model = dynsym.parse(text)
+    c_, W = model.constant("c").symbol, model.constant("Omega").symbol
+    found = natural_frequencies(model, {**_at(model, "S"), c_: 0})
+    p = sp.sqrt(k / m)
+    sample = {m: 2, k: 3, W: 0.5}
+    assert [complex(w.xreplace(sample)) for w in found] == pytest.approx(
+        [complex((p - W).xreplace(sample)), complex((p + W).xreplace(sample))])
+    damped = natural_frequencies(model, _at(model, "S"))
+    assert [complex(w.xreplace({**sample, c_: 0.3})) for w in damped] == pytest.approx([complex((p - W).xreplace(sample)), complex((p + W).xreplace(sample))])
+
+
 def test_a_massless_coordinate_only_removes_infinite_roots():
     """Two springs in series through a massless point: one frequency, sqrt(k/(2m))."""
     model = dynsym.parse("constants m > 0, k > 0\ncoordinates x, y\nframe N\npoint O\n"
