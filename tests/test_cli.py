@@ -231,3 +231,13 @@ def test_a_file_that_asks_nothing_says_so(tmp_path, capsys):
     assert f"{path}: nothing to derive" in captured.err
     assert main(["derive", str(path), "--format", "json"]) == 0
     assert json.loads(capsys.readouterr().out) == {"finds": []}
+
+
+def test_a_model_error_without_a_line_names_the_file(tmp_path, capsys):
+    """simulate and code need no eom line, where derive puts 'no particle or body': the
+    message named no file ('error: the model has no particle or body')."""
+    path = tmp_path / "massless.dyn"
+    path.write_text("coordinates x\nframe N\npoint O\npoint P = O + x*N.x\ninitial x = 0, x' = 0\n")
+    for command in (["simulate", str(path), "--no-progress"], ["code", str(path), "--lang", "c"]):
+        assert main(command) == EXIT_INPUT
+        assert capsys.readouterr().err == f"{path}: error: the model has no particle or body\n"

@@ -134,7 +134,7 @@ def _real_root(difference) -> sp.Expr:
 
 def _arc_cosine(value) -> sp.Expr:
     """sympy's solution ``2*atan(X)`` of an equation in an angle's sine and cosine (by the
-    tangent of the half angle), ``X`` a square root or nonnegative, as the arc cosine of
+    tangent of the half angle), ``X`` nonnegative (its square roots taken real), as the arc cosine of
     its cosine ``(1 - X^2)/(1 + X^2)`` where that is shorter: ``2*atan(X)`` lies in
     ``[0, pi)``, where ``acos(cos(x)) = x`` (``acos(m*g/(4*k*l))``, not
     ``2*atan(sqrt((4*k*l - g*m)/(4*k*l + g*m)))``); its negative likewise."""
@@ -143,7 +143,8 @@ def _arc_cosine(value) -> sp.Expr:
     if not isinstance(ratio, sp.atan):
         return value
     (x,) = ratio.args
-    if not (x.is_nonnegative or (x.is_Pow and x.exp == sp.S.Half)):
+    roots = {r: sp.Dummy(positive=True) for r in x.atoms(sp.Pow) if r.exp in (sp.S.Half, -sp.S.Half)}
+    if not x.xreplace(roots).is_nonnegative:       # (a root is real where x is)
         return value
     written = sign * sp.acos(sp.factor(sp.simplify((1 - x**2) / (1 + x**2))))
     return written if sp.count_ops(written) < sp.count_ops(value) else value

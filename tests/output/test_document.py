@@ -128,7 +128,9 @@ def test_the_constraint_steps_are_in_the_document(fmt):
 def test_escape_text_makes_every_special_character_safe():
     assert escape_text("a_b {c} 5% #1 $x ^2 ~ \\") == (
         r"a\_b \{c\} 5\% \#1 \$x \textasciicircum{}2 \textasciitilde{} \textbackslash{}")
-    assert escape_text("θ") == "<GREEK SMALL LETTER THETA>"
+    assert escape_text("θ") == r"\textless{}GREEK SMALL LETTER THETA\textgreater{}"
+    # pdfLaTeX's default text font sets < > | as ¡ ¿ and a dash (a comment's V'' < 0)
+    assert escape_text("a < b > c | d") == r"a \textless{} b \textgreater{} c \textbar{} d"
 
 
 #: How far (pt) a line may stick out of the page before it counts as running off it.

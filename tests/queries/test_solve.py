@@ -187,6 +187,14 @@ def test_a_failed_solve_skips_the_finds_of_its_instant_and_reports_once():
     assert "no solution" in str(info.value)
 
 
+TOGGLE = """
+constants m > 0, l > 0, k > 0
+coordinates theta
+frame N
+instant S: theta' = 0
+"""
+
+
 def test_the_hint_for_several_solutions_names_the_unknown():
     """A torque-free top's steady precession: the hint named theta', the example's rate,
     whatever was solved for."""
@@ -275,3 +283,32 @@ def test_a_constant_no_equation_holds_is_named_without_the_hint_about_loads():
         solve_first(SLIDER.replace("y'' = 0", "y'' = 1").replace("constants ", "constants k, ")
                     + "solve k at I: newton(rod) = 0")
     assert "fixed in the body's frame" not in str(info.value)
+
+
+TOGGLE = """
+constants m > 0, l > 0, k > 0
+coordinates theta
+frame N
+instant S: theta' = 0
+"""
+
+
+def test_the_hint_for_several_numeric_roots_names_a_condition_that_separates_them():
+    """The hint suggested 'where theta > 0' though that was the condition given (both roots
+    acos(2/3) and 2 pi - acos(2/3) are positive); it names a bound between them."""
+    with pytest.raises(SolveError, match="2 solutions") as info:
+        solve_first(TOGGLE + "solve theta at S: 3*cos(theta) = 2 where theta > 0")
+    hint = info.value.diagnostics[0].hint
+    assert "theta > 0" not in hint and "where theta < 3.1" in hint
+    with pytest.raises(SolveError) as info:
+        solve_first(TOGGLE.replace(": theta' = 0", ": theta = 0") + "solve theta' at S: theta'^2 = 4")
+    assert "where theta' > 0" in info.value.diagnostics[0].hint
+
+
+def test_an_angle_solved_through_the_half_angle_tangent_is_given_as_an_arc_cosine():
+    """sympy's 2*atan(sqrt((4 k l - m)/(4 k l + m))) is acos(m/(4 k l)); a condition on an
+    inverse cosine of a positive argument is decided (it lies between 0 and pi/2)."""
+    m, k, l = (constant(n, "positive") for n in "mkl")
+    equation = "(4*k*l*cos(theta) - m)*sin(theta) = 0"
+    solution = solve_first(TOGGLE + f"solve theta at S: {equation} where theta > 0")
+    assert solution.values == ((coordinate("theta"), sp.acos(m / (4 * k * l))),)
