@@ -121,6 +121,17 @@ def _at_point(model: Model, state: State, point: dict, matrix, given=None):
     return there
 
 
+def _operating(model: Model, values: dict) -> tuple:
+    """``(state, residual, point)``: the frozen equations ``R`` and the operating point
+    (the inputs 0 there unless given)."""
+    state = State.of(model)
+    residual = with_input_values(model, sp.Matrix([state.freeze(r)
+                                                   for r in derive_eom(model).rows()]))
+    return state, residual, {**dict.fromkeys(model.input_symbols, 0),
+                             **operating_point(model, input_point(model, values), state,
+                                               residual)}
+
+
 def linear_matrices(model: Model, values: dict, inputs: bool = False, given=None):
     """``(M0, C0, K0, R0)`` at the operating point, with functions of time thawed; with
     ``inputs``, also ``F0 = dR/dr`` for the model's inputs ``r`` (zero there unless the
@@ -128,11 +139,7 @@ def linear_matrices(model: Model, values: dict, inputs: bool = False, given=None
     in its value, :mod:`dynsym.eom.inputs`); ``given``, the constants' values put in
     (by default the model's)."""
     _check(model)
-    state = State.of(model)
-    residual = with_input_values(model, sp.Matrix([state.freeze(r)
-                                                   for r in derive_eom(model).rows()]))
-    point = {**dict.fromkeys(model.input_symbols, 0),
-             **operating_point(model, input_point(model, values), state, residual)}
+    state, residual, point = _operating(model, values)
     there = _at_point(model, state, point, residual, given)
     matrices = there(state.a), there(state.u), there(state.q), there()
     if any(m.has(sp.nan, sp.zoo, sp.oo, -sp.oo) for m in matrices):
@@ -249,16 +256,24 @@ def _positive_sample(expr) -> dict:
 
 
 def state_matrix(model: Model, values: dict, given=None) -> sp.Matrix:
-    """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``; with constraints,
-    in floating point, in the independent states (:mod:`dynsym.eom.reduction`); ``given``
-    as :func:`linear_matrices` says."""
+    """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``; with declared
+    speeds ``u`` (``q' = W(q) u``), for the state ``(q, u)`` with the kinematic equations'
+    Jacobians ``[[d(W u)/dq, W]]`` on top (a body spinning about its first Euler axis turns
+    the other two angles' perturbations at its rate); with constraints, in floating point,
+    in the independent states (:mod:`dynsym.eom.reduction`); ``given`` as
+    :func:`linear_matrices` says."""
     if model.constraints:
         return sp.Matrix(linear_model(model, values).matrix)
     M0, C0, K0, _ = linear_matrices(model, values, given=given)
     n = M0.rows
     inverse_k = M0.LUsolve(K0)
     inverse_c = M0.LUsolve(C0)
-    top = sp.Matrix.hstack(sp.zeros(n), sp.eye(n))
+    state, _, point = _operating(model, values)
+    if state.has_speeds:
+        rates = _at_point(model, state, point, sp.Matrix(state.rates), given)
+        top = sp.Matrix.hstack(rates(state.q), rates(state.u))
+    else:
+        top = sp.Matrix.hstack(sp.zeros(n), sp.eye(n))
     bottom = sp.Matrix.hstack(-inverse_k, -inverse_c)
     return sp.Matrix.vstack(top, bottom).applyfunc(tidy)
 
@@ -315,8 +330,8 @@ def eigenvalues(model: Model, values: dict) -> list:
 
         def part(x):               # a part that is zero to rounding is 0 (as the CLI's)
             return sp.Float(x) if abs(x) >= zero else sp.Float(0)
-        found = sorted(roots, key=lambda z: (z.real, z.imag))
-        return [part(z.real) + sp.I * part(z.imag) for z in found]
+        found = sorted((part(z.real), part(z.imag)) for z in roots)   # sorted as shown
+        return [re + sp.I * im for re, im in found]
     found = [tidy(e) for e in a.eigenvals(multiple=True)]
     return sorted(found, key=lambda z: sp.N(z.subs(_positive_sample(z))).as_real_imag())
 

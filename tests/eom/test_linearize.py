@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 import random
 
+import numpy as np
 import pytest
 import sympy as sp
 
@@ -148,6 +149,26 @@ def test_natural_frequencies_keep_the_gyroscopic_coupling_of_a_turning_frame():
         [complex((p - W).xreplace(sample)), complex((p + W).xreplace(sample))])
     damped = natural_frequencies(model, _at(model, "S"))
     assert [complex(w.xreplace({**sample, c_: 0.3})) for w in damped] == pytest.approx([complex((p - W).xreplace(sample)), complex((p + W).xreplace(sample))])
+
+
+def test_state_matrix_with_declared_speeds_holds_the_kinematic_equations_jacobians():
+    """A free body (I = 1, 2, 3) spinning at Omega = 2 about its first Euler axis, speeds
+    w1, w2, w3: the angles b, c of xyz turn at the spin, b' = w2 + Omega c,
+    c' = w3 - Omega b, so +-2j beside the dynamics' +-2 sqrt(1*2/(2*3)) j (the top block
+    was [0, I], as if w were the angles' rates: +-2j was missing), as the constrained
+    models' reduction (dynsym eigenvalues) finds."""
+    from dynsym.eom.reduction import linear_model
+    model = dynsym.parse("constants Omega = 2\ncoordinates a, b, c\nframe N\n"
+                         "frame B = euler(N, xyz, a, b, c) speeds w1, w2, w3\npoint O\n"
+                         "body racket: frame B, center O, mass 1, inertia 1, 2, 3\n"
+                         "instant S: a = 0, b = 0, c = 0, w1 = Omega, w2 = 0, w3 = 0")
+    found = [complex(e) for e in eigenvalues(model, _at(model, "S")) if e != 0]
+    spin = 2 * math.sqrt(1 / 3)
+    assert found == pytest.approx([-2j, -spin * 1j, spin * 1j, 2j])
+    reduced = np.linalg.eigvals(np.array(linear_model(model, _at(model, "S")).matrix,
+                                         dtype=float))
+    assert sorted((z for z in reduced if abs(z) > 1e-9), key=lambda z: z.imag) == \
+        pytest.approx(found)
 
 
 def test_a_massless_coordinate_only_removes_infinite_roots():
