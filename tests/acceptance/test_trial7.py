@@ -13,6 +13,7 @@ scipy's Riccati solver.
 
 from __future__ import annotations
 
+import json
 import random
 import shutil
 import subprocess
@@ -140,25 +141,25 @@ def test_rotor_bearing_reactions_of_dynamic_and_static_imbalance():
     assert not TRIAL.verdict("unbalanced_rotor", "Ay", "Omega^2*Pyz/(2*d)").correct
 
 
-def test_free_body_spin_is_unstable_about_the_intermediate_axis_only(capsys, tmp_path):
-    """s^2 = Omega^2 (I2 - I1)(I3 - I2)/(I1 I3) about axis 2; s = +-i Omega sqrt((I3 - I1)
-    (I3 - I2)/(I1 I2)) about axis 3 (I = 1, 2, 3). Simulated from near axis 2 it flips
-    (w2 from 2 to -2) keeping its energy and |H|."""
-    model, results = TRIAL.derived("tennis_racket")
+def test_free_body_spin_about_its_least_axis_by_declared_speeds(capsys):
+    """About the least axis (trial5's racket spun about the other two): the wobble
+    s = +-i Omega sqrt((I2 - I1)(I3 - I1)/(I2 I3)) = +-i Omega/sqrt(3), and the angles b, c
+    of the axis, seen from the frame spun by a, turn at +-i Omega: b' = w2 + Omega c,
+    c' = w3 - Omega b (find eigenvalues gave the wobble alone, its state matrix's top
+    block [0, I], while dynsym eigenvalues had both)."""
+    model, results = TRIAL.derived("minor_axis_spin")
     (W,) = _symbols(model, "Omega")
-    assert sorted((e for e in sp.Matrix(results["lam2"].matrix) if e != 0), key=str) == \
-        sorted([W / sp.sqrt(3), -W / sp.sqrt(3)], key=str)
-    assert sorted((e for e in sp.Matrix(results["lam3"].matrix) if e != 0), key=str) == \
-        sorted([sp.I * W, -sp.I * W], key=str)
+    found = [e for e in sp.Matrix(results["lam1"].matrix) if e != 0]
+    assert found == [-sp.I * W, -sp.I * W / sp.sqrt(3), sp.I * W / sp.sqrt(3), sp.I * W]
+    top = sp.Matrix(results["A1"].matrix)[:3, :]
+    assert top == sp.Matrix([[0, 0, 0, 1, 0, 0], [0, 0, W, 0, 1, 0], [0, -W, 0, 0, 0, 1]])
     from dynsym.cli import main
-    out = tmp_path / "racket.csv"
-    assert main(["simulate", str(TRIAL.path("tennis_racket")), "--set", "Omega=2",
-                 "--t-end", "12", "-o", str(out), "--no-progress"]) == 0
-    data = np.genfromtxt(out, delimiter=",", names=True)
-    w1, w2, w3 = data["w1"], data["w2"], data["w3"]
-    energy, momentum = w1**2 + 2 * w2**2 + 3 * w3**2, w1**2 + 4 * w2**2 + 9 * w3**2
-    assert np.ptp(energy) < 1e-6 * energy[0] and np.ptp(momentum) < 1e-6 * momentum[0]
-    assert w2.min() < -1.99
+    capsys.readouterr()
+    assert main(["eigenvalues", str(TRIAL.path("minor_axis_spin")), "spin1", "--set",
+                 "Omega=2", "--format", "json"]) == 0
+    table = json.loads(capsys.readouterr().out)["eigenvalues"]
+    assert sorted(complex(*e).imag for e in table) == pytest.approx(
+        [complex(e.subs(W, 2)).imag for e in found])
 
 
 def test_six_coordinate_free_body_with_products_of_inertia_agrees_with_sympy_mechanics():
