@@ -323,8 +323,10 @@ def _checked(reference: Reference, sheet: AnswerSheet, settings: Settings, stric
             verdicts.append(unusable(answer, exc))
     errors.raise_if_any(AnswersError)
     given_names = {a.name for a in sheet.answers}
+    counted = settings.counted(reference.counted)
+    verdicts = [v if v.name in counted else replace(v, counts=False) for v in verdicts]
     verdicts += [Verdict(name, False, 0.0, NO_ANSWER, "missing")
-                 for name in settings.counted(reference.counted) if name not in given_names]
+                 for name in counted if name not in given_names]
     return Report(tuple(verdicts))
 
 

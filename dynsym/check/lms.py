@@ -55,10 +55,11 @@ def gradescope(report: Report | None, error: str | None = None) -> dict:
     if report is None:
         return {"score": 0.0, "output": error or "the submission could not be graded",
                 "tests": []}
-    tests = [{"name": v.name, "score": v.score, "max_score": 1.0,
+    tests = [{"name": v.name, "score": v.score if v.counts else 0.0,
+              "max_score": 1.0 if v.counts else 0.0,
               "status": "passed" if v.correct else "failed", "output": v.line()}
              for v in report.results]
-    return {"score": round(sum(v.score for v in report.results), 6),
+    return {"score": round(sum(v.score for v in report.counted), 6),
             "output": report.text(), "tests": tests}
 
 
@@ -69,7 +70,8 @@ def prairielearn(report: Report | None, error: str | None = None) -> dict:
         return {"gradable": False, "score": 0.0, "message": message, "output": message,
                 "tests": []}
     message = report.text().splitlines()[-1]
-    tests = [{"name": v.name, "points": v.score, "max_points": 1.0,
+    tests = [{"name": v.name, "points": v.score if v.counts else 0.0,
+              "max_points": 1.0 if v.counts else 0.0,
               "message": v.feedback, "output": v.line()} for v in report.results]
     return {"gradable": True, "score": report.score, "message": message,
             "output": report.text(), "tests": tests}

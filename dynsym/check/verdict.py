@@ -32,19 +32,23 @@ class Verdict:
                        # "dimension" (the answer's dimension is wrong), "missing" (no
                        # answer was given) or "unusable" (it could not be read)
     errors: tuple[str, ...] = ()   # an unusable answer's errors, rendered with carets
+    counts: bool = True            # False: an answer to a result that does not count (a
+                                   # solve's value no setting requires): checked, not scored
 
     @property
     def answered(self) -> bool:
         return self.method != "missing"
 
     def to_dict(self) -> dict:
-        return {"name": self.name, "correct": self.correct, "score": self.score,
-                "feedback": self.feedback}
+        out = {"name": self.name, "correct": self.correct, "score": self.score,
+               "feedback": self.feedback}
+        return out if self.counts else {**out, "counted": False}
 
     def line(self) -> str:
+        aside = "" if self.counts else " (not counted)"
         if self.correct:
-            return f"{self.name}: {self.feedback}"
-        return f"{self.name}: wrong (score {self.score:g}): {self.feedback}"
+            return f"{self.name}: {self.feedback}{aside}"
+        return f"{self.name}: wrong (score {self.score:g}): {self.feedback}{aside}"
 
     def _repr_latex_(self) -> str:
         """The verdict's line, upright (Jupyter's display)."""
@@ -53,15 +57,20 @@ class Verdict:
 
 @dataclass(frozen=True)
 class Report:
-    """All verdicts of one answers file; the score is their mean."""
+    """All verdicts of one answers file; the score is the mean of those that count (an
+    answer to a result that does not count is checked, and leaves the score as it is)."""
 
     results: tuple[Verdict, ...]
 
     @property
+    def counted(self) -> tuple[Verdict, ...]:
+        return tuple(v for v in self.results if v.counts)
+
+    @property
     def score(self) -> float:
-        if not self.results:
+        if not self.counted:
             return 0.0
-        return round(sum(v.score for v in self.results) / len(self.results), 6)
+        return round(sum(v.score for v in self.counted) / len(self.counted), 6)
 
     @property
     def unanswered(self) -> tuple[str, ...]:
@@ -93,11 +102,14 @@ class Report:
         return "\n".join(self._lines())
 
     def _lines(self) -> list:
-        right = sum(v.correct for v in self.results)
+        right = sum(v.correct for v in self.counted)
         missing = f", {len(self.unanswered)} not answered" if self.unanswered else ""
         unread = f", {len(self.unreadable)} unreadable" if self.unreadable else ""
+        extra = len(self.results) - len(self.counted)
+        aside = f"; {extra} more answered, not counted" if extra else ""
         return [v.line() for v in self.results] + [
-            f"score: {self.score:g} ({right} of {len(self.results)} correct{missing}{unread})"]
+            f"score: {self.score:g} ({right} of {len(self.counted)} correct{missing}{unread}"
+            f"{aside})"]
 
     def _repr_latex_(self) -> str:
         """The text report's lines, upright (Jupyter's display)."""

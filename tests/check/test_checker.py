@@ -364,3 +364,24 @@ def test_a_solves_values_are_targets_that_count_where_required():
     required = check(ref, parse_answers(_sheet({"J": "0"})), Settings(required=("Mx",)),
                      isolate=False)
     assert required.unanswered == ("Mx",)
+
+
+def test_an_answer_to_a_result_that_does_not_count_leaves_the_score_as_it_is():
+    """A solve's value counts only where required: answered, it is checked and said so,
+    but a right one raised the score (J wrong and My right scored 0.5, J alone 0), a wrong
+    one lowered it, and Gradescope's total held a point for it."""
+    from dynsym.check.lms import gradescope
+    ref = _plate()
+    alone = check(ref, parse_answers(_sheet({"J": "0"})), isolate=False)
+    both = check(ref, parse_answers(_sheet({"J": "0", "My": "a*m*(b*phi'^2 - 2*g)/4"})),
+                 isolate=False)
+    assert alone.score == both.score == 0
+    (extra,) = [v for v in both.results if v.name == "My"]
+    assert extra.correct and not extra.counts and "(not counted)" in extra.line()
+    assert both.to_dict()["results"][1]["counted"] is False
+    assert both.text().endswith("(0 of 1 correct; 1 more answered, not counted)")
+    assert gradescope(both)["score"] == gradescope(alone)["score"] == 0
+    assert [t["max_score"] for t in gradescope(both)["tests"]] == [1.0, 0.0]
+    required = check(ref, parse_answers(_sheet({"J": "0", "My": "a*m*(b*phi'^2 - 2*g)/4"})),
+                     Settings(required=("J", "My")), isolate=False)
+    assert all(v.counts for v in required.results) and required.score == 0.5
