@@ -550,8 +550,9 @@ def _in_file(error: DynsymError, file) -> str:
     named by the file it was read from."""
     if not isinstance(error, ModelError) or not isinstance(file, str) or is_stdio(file):
         return error.render()
-    return "\n".join(d.render() if d.span else f"{printable(name_of(file))}: {d.render()}"
-                     for d in error.diagnostics)
+    name = name_of(file)
+    return "\n".join(d.render() if d.span or d.message.startswith(name)
+                     else f"{printable(name)}: {d.render()}" for d in error.diagnostics)
 
 
 def main(argv=None) -> int:

@@ -241,3 +241,5 @@ def test_a_model_error_without_a_line_names_the_file(tmp_path, capsys):
     for command in (["simulate", str(path), "--no-progress"], ["code", str(path), "--lang", "c"]):
         assert main(command) == EXIT_INPUT
         assert capsys.readouterr().err == f"{path}: error: the model has no particle or body\n"
+    assert main(["eigenvalues", str(path), "S"]) == EXIT_INPUT       # named once
+    assert capsys.readouterr().err.startswith(f"error: {path} has no instant named 'S'")
