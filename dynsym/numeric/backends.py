@@ -45,12 +45,15 @@ def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
     # one state at a time: the math module's scalar functions beat numpy's
     parts = sp.lambdify(args, (list(system.rates), system.mass_matrix.tolist(),
                                list(system.forcing)), modules="math", cse=True)
-    event_values = sp.lambdify(args, list(events), modules="math", cse=True)
     accelerations = list(system.accelerations)
+    event_values = sp.lambdify(args + (accelerations,), list(events), modules="math", cse=True)
     output_values = sp.lambdify(args + (accelerations,), list(outputs), modules="numpy",
                                 cse=True)
-    reads_rates = bool(set().union(*(sp.sympify(e).free_symbols for e in outputs))
-                       & set(accelerations))
+
+    def reads(exprs) -> bool:
+        return bool(set().union(*(sp.sympify(e).free_symbols for e in exprs))
+                    & set(accelerations))
+    reads_rates, events_read_rates = reads(outputs), reads(events)
 
     def rhs(time, y, p):
         try:
@@ -64,7 +67,8 @@ def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
         return out
 
     def event_function(time, y, p):
-        return np.array(event_values(time, y, p), dtype=float)
+        rates = rhs(time, y, p)[n:] if events_read_rates else np.zeros(n)
+        return np.array(event_values(time, y, p, rates), dtype=float)
 
     def outputs_along(times, states, p):
         states = np.asarray(states, dtype=float)

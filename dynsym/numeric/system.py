@@ -184,6 +184,8 @@ class OdeSystem:
             to_state[c.symbol] = symbol
         for rate, value in _governed(model, coordinates).items():
             to_state[rate] = value.xreplace(to_state)
+        for speed, symbol in zip(speeds, acceleration_symbols(n)):    # for events, outputs
+            to_state[derivative(speed, 1)] = symbol
 
         def frozen(expr):       # (one pass over the expression)
             return sp.sympify(expr).xreplace(to_state)
@@ -228,9 +230,16 @@ class OdeSystem:
     def strangers(self, expr) -> set:
         """Names of the symbols and functions in ``expr`` that are neither state,
         parameters nor time."""
-        allowed = self._allowed
+        allowed, expr = self._allowed, sp.sympify(expr)
         return {str(a.func) if isinstance(a, AppliedUndef) else str(a)       # (one pass)
-                for a in sp.sympify(expr).atoms(sp.Symbol, AppliedUndef) if a not in allowed}
+                for a in expr.atoms(sp.Symbol, AppliedUndef) if a not in allowed} | {
+            f"the rate {self._rate_text(d)}" for d in expr.atoms(sp.Derivative)}
+
+    def _rate_text(self, rate: sp.Derivative) -> str:
+        """A derivative left in a frozen expression (an angle's acceleration where speeds
+        are declared), in the DSL's primes."""
+        names = dict(zip(self.state, self.state_names))
+        return str(names.get(rate.expr, rate.expr)) + "'" * rate.derivative_count
 
     @functools.cached_property
     def _allowed(self) -> frozenset:

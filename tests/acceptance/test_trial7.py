@@ -100,6 +100,46 @@ def test_particle_leaves_the_sphere_where_the_normal_force_vanishes():
     assert "where theta < 3.1" in info.value.diagnostics[0].hint
 
 
+def test_the_sphere_in_cartesian_coordinates_by_a_lagrange_multiplier(tmp_path, capsys):
+    """The multiplier of x^2 + y^2 = R^2 is N/(2 R), N = m (g y - v^2)/R the normal force,
+    at random states on the sphere; simulated from near the top with a stop where N = 0,
+    the particle leaves at y = 2 y0/3 (energy). A stop on an acceleration (y'' = 5) was
+    never met (the compiled event read y'' as 0)."""
+    model, results = TRIAL.derived("sphere_multiplier")
+    m, R = _symbols(model, "m R")
+    (x, dx), (y, dy) = _rates(model)
+    eom = results.eom
+    rng = random.Random(11)
+    for _ in range(3):
+        values = {m: rng.uniform(0.5, 2), R: rng.uniform(0.5, 2), sp.Symbol("g"): 9.81}
+        angle, rate = rng.uniform(-3, 3), rng.uniform(-2, 2)
+        r = values[R]
+        state = {x: r * np.sin(angle), y: r * np.cos(angle),
+                 dx: r * rate * np.cos(angle), dy: -r * rate * np.sin(angle)}
+        frozen = {k: sp.Dummy() for k in (dx, dy)}
+        numbers = {**{frozen[k]: state[k] for k in frozen}, **state, **values,
+                   model.constant("g").symbol: 9.81}
+        *_, multiplier = np.linalg.solve(
+            np.array(eom.mass_matrix.subs(frozen).xreplace(numbers), dtype=float),
+            np.array(eom.forcing.subs(frozen).xreplace(numbers), dtype=float).ravel())
+        normal = values[m] * (9.81 * state[y] - (r * rate) ** 2) / r
+        assert multiplier == pytest.approx(normal / (2 * r), rel=1e-9, abs=1e-12)
+    from dynsym.cli import main
+    out = tmp_path / "leave.csv"
+    for stop in ("g*y - x'^2 - y'^2", "y'' - 5"):
+        assert main(["simulate", str(TRIAL.path("sphere_multiplier")), "--set", "m=1",
+                     "--set", "R=1", "--t-end", "5", "--stop-when", stop, "-o", str(out),
+                     "--no-progress"]) == 0
+        last = np.genfromtxt(out, delimiter=",", names=True)[-1]
+        if stop.startswith("g"):
+            assert last["y"] == pytest.approx(2 * np.sqrt(1 - 1e-4) / 3, rel=1e-7)
+        else:           # y'' = (g y - v^2) y - g at v^2 = 2 g (y0 - y)
+            y0 = np.sqrt(1 - 1e-4)
+            assert (9.81 * last["y"] - 2 * 9.81 * (y0 - last["y"])) * last["y"] - 9.81 \
+                == pytest.approx(5, rel=1e-6)
+    capsys.readouterr()
+
+
 def test_chaplygin_sleigh_by_kane_against_its_body_axes_closed_form():
     """With u the forward speed along B.x and w = psi': u' = a w^2,
     w' = -m a u w/(J + m a^2); the sideways speed is a w. At random signed states."""

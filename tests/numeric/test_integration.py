@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import sympy as sp
 
 import dynsym
 from dynsym.errors import ModelError
@@ -48,6 +49,22 @@ def test_terminal_and_recorded_events(method):
     assert s.events[0][1] == pytest.approx(stop, abs=1e-8)
     assert abs(s.y[-1, 0]) < 1e-8
     assert s.message == "stopped by an event"
+
+
+@pytest.mark.parametrize("backend", ["c", "lambdify"])
+def test_an_event_on_an_acceleration(backend):
+    """x'' = -k x crosses -0.5 where x = 0.5 (k = 1, x = cos t): at t = pi/3. The
+    acceleration was left a derivative of the state's symbol: the compiled event never
+    fired, the lambdify one raised sympy's printing error."""
+    from dynsym.model.symbols import derivative
+    x = OSCILLATOR.generalized_coordinates[0]
+    acceleration = derivative(x, 2) + sp.Rational(1, 2)
+    f = make_rhs(OSCILLATOR, backend=backend, events=[acceleration])
+    method = "dopri5" if backend == "c" else "RK45"
+    s = integrate(f, [1.0, 0.0], f.parameter_vector({"k": 1.0}), np.linspace(0, 3, 4),
+                  method, Settings(rtol=1e-10, atol=1e-10),
+                  (Event(acceleration, "x'' + 1/2", terminal=True),))
+    assert s.t[-1] == pytest.approx(np.pi / 3, abs=1e-7)
 
 
 @pytest.mark.parametrize("method", ["dopri5", "RK45", "Radau", "LSODA"])
