@@ -14,13 +14,15 @@ def test_a_submission_is_checked_as_an_answers_file(problems):
     problem = Catalogue(problems).get("slotted")
     checker = Checker(jobs=1)
     report = checker.check(problem, {**RIGHT, "a": "36*N.y", "zz": "1", "sdot": " "})
-    assert report["score"] == 0.4 and report["unanswered"] == ["sdot"]
+    # zz names no result: checked (unusable), not counted in the score of the four results
+    assert report["score"] == 0.5 and report["unanswered"] == ["sdot"]
     verdicts = {r["name"]: r for r in report["results"]}
     assert verdicts["v"]["correct"] and not verdicts["a"]["correct"]
     assert "sign error" in verdicts["a"]["feedback"]
     assert verdicts["zz"]["feedback"] == ("unusable answer: answer zz:1:1: there is no result "
                                           "named 'zz'; expected one of v, a, sdot, a_n, "
                                           "theta', theta''")
+    assert verdicts["zz"]["counted"] is False and "counted" not in verdicts["a"]
     assert checker.check(problem, RIGHT)["score"] == 1.0
 
 
