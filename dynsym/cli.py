@@ -544,17 +544,6 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _in_file(error: DynsymError, file) -> str:
-    """``error`` rendered, a problem of the model that no line of it holds (no
-    coordinates, no masses: simulate and code need no ``eom`` line to place them at)
-    named by the file it was read from."""
-    if not isinstance(error, ModelError) or not isinstance(file, str) or is_stdio(file):
-        return error.render()
-    name = name_of(file)
-    return "\n".join(d.render() if d.span or d.message.startswith(name)
-                     else f"{printable(name)}: {d.render()}" for d in error.diagnostics)
-
-
 def main(argv=None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
@@ -567,7 +556,9 @@ def main(argv=None) -> int:
               f"{args.phases.elapsed():.1f} s)", file=sys.stderr)
         return EXIT_INTERRUPTED
     except DynsymError as exc:
-        print(_in_file(exc, getattr(args, "file", None)), file=sys.stderr)
+        # a problem of the whole model (no line of its own) is the file's
+        file = getattr(args, "file", None) if isinstance(exc, ModelError) else None
+        print(exc.render(file and name_of(file)), file=sys.stderr)
         return EXIT_INPUT
     except BrokenPipeError:
         # the reader stopped early (``dynsym derive ... | head``): not an error of ours
