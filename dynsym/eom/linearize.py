@@ -269,8 +269,9 @@ def state_matrix(model: Model, values: dict, given=None) -> sp.Matrix:
     M0, C0, K0, _ = linear_matrices(model, values, given=given)
     n = M0.rows
     inverse_k, inverse_c = _solved(model, M0, K0), _solved(model, M0, C0)
-    state, _, point = _operating(model, values)
+    state = State.of(model)
     if state.has_speeds:
+        point = _operating(model, values)[2]
         rates = _at_point(model, state, point, sp.Matrix(state.rates), given)
         top = sp.Matrix.hstack(rates(state.q), rates(state.u))
     else:
