@@ -15,6 +15,7 @@ from __future__ import annotations
 from decimal import Decimal, localcontext
 
 import sympy as sp
+from mpmath import libmp as mlib
 
 #: Significant digits of a number that is a function of decimals with fewer digits
 #: (sin(0.1) = 0.0998334).
@@ -101,6 +102,32 @@ def rounded_decimal(number: sp.Rational) -> str | None:
     return _written(value)
 
 
+#: Significant digits a solver's decimal prints with: a double's 15 end in its rounding
+#: (one frequency came out as 5.41837091371953 and ...954 from two solvers); ten keep the
+#: answer checker's tolerance (1e-6) with room to spare.
+PRINTED_DIGITS = 10
+
+#: Bits of a double: a decimal at this precision or more is a solver's (or sympy's
+#: default), not one given digits by :func:`numeric_value`.
+DOUBLE_BITS = 53
+
+
+def printed_float(number: sp.Float) -> sp.Float:
+    """``number`` to :data:`PRINTED_DIGITS` significant digits (once rounded, as its
+    decimal text) where it has a double's precision or more; a decimal with a precision
+    of its own (a function of given decimals to their digits, :func:`numeric_value`) as
+    it is. Printers strip the trailing zeros.
+
+    Examples
+    --------
+    >>> printed_float(sp.Float(1.292456263443)), printed_float(sp.Float("0.732761284627", 12))
+    (1.292456263, 0.732761284627)
+    """
+    if number._prec < DOUBLE_BITS or not number.is_finite:
+        return number
+    return sp.Float(mlib.to_str(number._mpf_, PRINTED_DIGITS), PRINTED_DIGITS)
+
+
 def _written(value: Decimal) -> str:
     """A decimal positionally between 1e-4 and 1e12, else in e-notation (``1.5e-7``)."""
     if Decimal("1e-4") <= abs(value) < Decimal("1e12"):
@@ -149,10 +176,76 @@ def holds_decimal(expr) -> bool:
                for n in expr.atoms(sp.Number))
 
 
+def _decimal_fraction(number) -> bool:
+    """A fraction whose denominator has no prime factors but 2 and 5, and 5 among them
+    (a decimal's: 1/200, 981/5)."""
+    if not number.is_Rational or number.q % 5:
+        return False
+    q = number.q
+    for prime in (2, 5):
+        while q % prime == 0:
+            q //= prime
+    return q == 1
+
+
+def _binary(number) -> bool:
+    """A half, quarter, eighth...: a fraction the decimal convention keeps (geometry's)."""
+    return number.is_Rational and number.q & (number.q - 1) == 0
+
+
+def _length(number) -> int:
+    """Characters ``number`` prints with as a factor (a decimal or a fraction; none for
+    1: ``x``, ``x/2``)."""
+    number = abs(number)
+    shown = printed_decimal(number, ties=True) or str(number)
+    return 0 if number == 1 else len(shown) - shown.startswith("1/")
+
+
+def spread_decimals(expr):
+    """``expr`` with each decimal fraction that multiplies one sum, and that prints as a
+    fraction, put into the sum's terms where they then all print as decimals (or
+    integers): a given decimal's product over a common denominator,
+    ``-d*(981*m + 20*P0)/200`` (g = 9.81, mu = 0.2), is ``-d*(4.905*m + 0.1*P0)``, as the
+    steps beside it print ``4.905*d*m`` (a half among the terms stays one: ``sqrt(3)*P0/2``),
+    where its numbers are no longer so (``M*(75*Z^2 - 34*X^2)/2500`` stays).
+    A half or another fraction outside stays (``m*(x + y)/2``, ``(x + 3*y)/7``), as does a
+    factor that prints as a decimal (``0.1*m*(3*d + P)``).
+
+    Examples
+    --------
+    >>> d, m, P = sp.symbols("d m P")
+    >>> spread_decimals(-d*(981*m + 20*P)/200)
+    -d*(P/10 + 981*m/200)
+    >>> spread_decimals(m*(d + P)/2), spread_decimals(m*(3*d + P)/10)
+    (m*(P + d)/2, m*(P + 3*d)/10)
+    """
+    if not any(_decimal_fraction(n) for n in expr.atoms(sp.Rational)):
+        return expr
+    spread = {}
+    for product in expr.atoms(sp.Mul):
+        coefficient, rest = product.as_coeff_Mul()
+        sums = [f for f in sp.Mul.make_args(rest) if f.is_Add]
+        if not _decimal_fraction(coefficient) or printed_decimal(coefficient) \
+                or len(sums) != 1:
+            continue
+        terms = [coefficient * term for term in sums[0].args]
+        numbers = [term.as_coeff_Mul()[0] for term in terms]
+        before = sum(_length(term.as_coeff_Mul()[0]) for term in sums[0].args) \
+            + len(str(abs(coefficient)).removeprefix("1/"))        # as it prints: /200
+        if all(n.is_Integer or printed_decimal(n, ties=True) or _binary(n) for n in numbers) \
+                and any(printed_decimal(n) for n in numbers) \
+                and sum(map(_length, numbers)) <= before:
+            others = [f for f in sp.Mul.make_args(rest) if f is not sums[0]]
+            if sum(t.could_extract_minus_sign() for t in terms) * 2 > len(terms):
+                others, terms = [-1, *others], [-t for t in terms]     # -d*(4.905*m + ...)
+            spread[product] = sp.Mul(*others, sp.Add(*terms))
+    return expr.xreplace(spread) if spread else expr
+
+
 def _digits(number) -> int | None:
     """Significant digits of a decimal (a Float, or a rational printed as a decimal)."""
     if number.is_Float:
-        return sp.prec_to_dps(number._prec)
+        return mlib.prec_to_dps(number._prec)
     decimal = decimal_text(number) if number.is_Rational else None
     return None if decimal is None else len(Decimal(decimal).as_tuple().digits)
 

@@ -22,6 +22,8 @@ Examples
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 from sympy.core.exprtools import decompose_power
 from sympy.core.sorting import default_sort_key
@@ -33,7 +35,7 @@ from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
 from ..expr.decimals import decimal_text, holds_decimal, numeric_value, printed_decimal, \
-    terminating_decimal
+    printed_float, spread_decimals, terminating_decimal
 from ..model.symbols import is_time_function, order_of
 
 
@@ -49,10 +51,39 @@ def _complex(number) -> complex:
     return complex(number)
 
 
-def _term_data(expr) -> list | None:
+def _numbered(key):
+    """``key`` (a nested tuple of sympy's sort key) with the numbers in its names padded
+    to one width, so that they compare as numbers (``q2`` before ``q10``); the order of
+    names whose numbers are single digits is unchanged."""
+    if isinstance(key, str):
+        return _NUMBER.sub(lambda m: m.group().zfill(12), key)
+    if isinstance(key, tuple):
+        return tuple(_numbered(k) for k in key)
+    return key
+
+
+_NUMBER = re.compile(r"\d+")
+
+
+def natural_key(expr):
+    """sympy's ``default_sort_key`` with the numbers in names compared as numbers: a sum
+    of ``cos(q1 - q2)`` and ``cos(q1 - q10)``, or of ``m2`` and ``m10``, in that order
+    (string order put ``q10`` first); the order of other names is sympy's.
+
+    Examples
+    --------
+    >>> q1, q2, q10 = sp.symbols("q1 q2 q10")
+    >>> sorted([sp.cos(q1 - q10), sp.cos(q1 - q2), q10, q2], key=natural_key)
+    [q2, q10, cos(q1 - q2), cos(q1 - q10)]
+    """
+    return _numbered(default_sort_key(expr))
+
+
+def _term_data(expr, generator_key=default_sort_key) -> list | None:
     """The terms of a sum with what sympy sorts them by (``Expr.as_terms``: each term's
     coefficient as ``(real, imaginary)``, its powers of the generators as a tuple of
-    exponents, its noncommutative factors), ``None`` when a term is an ``Order``."""
+    exponents, its noncommutative factors), ``None`` when a term is an ``Order``; the
+    generators ordered by ``generator_key`` (sympy's: ``default_sort_key``)."""
     rows, generators = [], set()
     for term in expr.args:
         if term.is_Order:
@@ -73,7 +104,7 @@ def _term_data(expr) -> list | None:
             else:
                 noncommutative.append(factor)
         rows.append((term, (value.real, value.imag), powers, tuple(noncommutative)))
-    index = {g: i for i, g in enumerate(sorted(generators, key=default_sort_key))}
+    index = {g: i for i, g in enumerate(sorted(generators, key=generator_key))}
     data = []
     for term, value, powers, noncommutative in rows:
         monomial = [0] * len(index)
@@ -105,10 +136,15 @@ class TermOrder:
     #: own order.
     positive_first = False
 
+    #: Whether the numbers in names order as numbers (:func:`natural_key`: ``q2`` before
+    #: ``q10``); the JSON keeps sympy's order.
+    natural = False
+
     def _as_ordered_terms(self, expr, order=None):
         special = len(expr.args) == 2 and any(isinstance(a, (sp.Number, sp.NumberSymbol))
                                               for a in expr.args)
-        data = _term_data(expr) if (order or self.order) is None and not special else None
+        data = _term_data(expr, natural_key if self.natural else default_sort_key) \
+            if (order or self.order) is None and not special else None
         if data is None:
             terms = super()._as_ordered_terms(expr, order=order)
         else:
@@ -150,6 +186,18 @@ class Remembered:
         return found
 
 
+class Floats:
+    """A printer mixin: a decimal to at most ten significant digits
+    (:func:`~dynsym.expr.decimals.printed_float`) without trailing zeros, alone as in a
+    sum (sympy's ``str`` keeps them at the top: ``1.29245626344300``)."""
+
+    def __init__(self, settings=None):
+        super().__init__({"full_prec": False, **(settings or {})})
+
+    def _print_Float(self, expr):
+        return super()._print_Float(printed_float(expr))
+
+
 class ImaginaryJ:
     """A printer mixin: the imaginary unit as Python writes it, ``1j`` (and ``2.5j``
     for a number times it), never ``I``, which a problem may name (an inertia)."""
@@ -183,7 +231,7 @@ class DecimalConvention:
     def doprint(self, expr, ties: bool | None = None):
         """``expr`` printed; ``ties`` says whether its convention is decimals (by default,
         whether it holds a decimal)."""
-        expr = numeric_value(expr)
+        expr = spread_decimals(numeric_value(expr))
         ties = holds_decimal(expr) if ties is None else ties
         if ties != self._ties:
             self._remembered.clear()
@@ -207,7 +255,7 @@ class DecimalConvention:
             self._argument = False
 
 
-class SympyText(ImaginaryJ, Remembered, TermOrder, StrPrinter):
+class SympyText(Floats, ImaginaryJ, Remembered, TermOrder, StrPrinter):
     """sympy's ``str`` (what the JSON output holds), faster on large sums; the imaginary
     unit ``1j`` (:class:`ImaginaryJ`)."""
 
@@ -234,8 +282,10 @@ def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
     """``("sqrt(9.81)", rest / sqrt(109))`` for ``coeff * rest = 3/10 * sqrt(109) * rest``:
     a decimal times the root of an integer, printed as the root of one decimal where
     ``coeff**2`` times the integer is one (:func:`terminating_decimal`; the root of a given
-    value such as g = 9.81, ``sqrt(9.81)/sqrt(l)`` for ``0.3*sqrt(109)/sqrt(l)``); ``None``
-    otherwise (``sqrt(2)/2`` and ``3*sqrt(805)/5`` stay)."""
+    value such as g = 9.81, ``sqrt(9.81)/sqrt(l)`` for ``0.3*sqrt(109)/sqrt(l)``) no longer
+    than the product; ``None`` otherwise (``sqrt(2)/2`` and ``3*sqrt(805)/5`` stay, and
+    ``1.962*sqrt(3)``, a product of given decimals and a cosine, is not
+    ``sqrt(11.548332)``)."""
     if not (coeff.is_Rational and terminating_decimal(coeff)):
         return None
     roots = [f for f in sp.Mul.make_args(rest)
@@ -243,8 +293,9 @@ def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
     if len(roots) != 1:
         return None
     decimal = terminating_decimal(coeff**2 * roots[0].base)
-    if decimal is None:
-        return None
+    if decimal is None or len(f"sqrt({decimal})") > \
+            len(f"{terminating_decimal(abs(coeff))}*sqrt({roots[0].base})"):
+        return None             # 1.962*sqrt(3), a product of decimals: not sqrt(11.548332)
     return ("-" if coeff < 0 else "") + f"sqrt({decimal})", rest / roots[0]
 
 
@@ -309,14 +360,14 @@ class Products:
         return self._print(sp.Pow(expr.args[0], sp.S.Half, evaluate=False))
 
 
-class TextPrinter(Products, DecimalConvention, ImaginaryJ, Remembered, TermOrder,
+class TextPrinter(Floats, Products, DecimalConvention, ImaginaryJ, Remembered, TermOrder,
                   StrPrinter):
     """``str`` with coordinates as names, rates with primes, ``^`` for powers, the
     imaginary unit ``1j`` (:class:`ImaginaryJ`) and each sum's first positive term first
     (``u*(m1 - e*m2)``, ``sqrt(k - m*Omega^2)``: sympy's order of the names would lead
     with a minus)."""
 
-    positive_first = True
+    positive_first = natural = True
 
     def _print_Rational(self, expr):
         return self._decimal(expr) or super()._print_Rational(expr)
@@ -412,12 +463,13 @@ def latex_word(word: str) -> str:
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot", 4: r"\ddddot"}
 
 
-class DotLatexPrinter(Products, DecimalConvention, Remembered, TermOrder, LatexPrinter):
+class DotLatexPrinter(Floats, Products, DecimalConvention, Remembered, TermOrder,
+                      LatexPrinter):
     """LaTeX with dot notation for time derivatives of coordinates; the imaginary unit
     upright, ``\\mathrm{i}`` (an italic ``i`` is a name), which reads back as ``I``; each
     sum's first positive term first, as in the text."""
 
-    positive_first = True
+    positive_first = natural = True
 
     _default_settings = {**LatexPrinter._default_settings, "imaginary_unit": "ri"}
 
@@ -474,6 +526,13 @@ class DotLatexPrinter(Products, DecimalConvention, Remembered, TermOrder, LatexP
             return f"{name}^{{({order})}}"
         return super()._print_Derivative(expr)
 
+    def _print_elliptic_k(self, expr, exp=None):
+        """The complete elliptic integral upright, ``\\operatorname{K}(m)``: sympy's italic
+        ``K(m)`` reads as a constant named ``K`` times ``m`` (a name of one letter is
+        always italic here, :func:`latex_word`, so the upright one is never a name)."""
+        power = f"^{{{exp}}}" if exp is not None else ""
+        return rf"\operatorname{{K}}{power}\left({self._print(expr.args[0])}\right)"
+
     def _print_Pow(self, expr):
         if isinstance(expr.base, sp.Derivative) and is_time_function(expr.base.expr) \
                 and expr.exp.is_Integer and expr.exp > 0:
@@ -503,3 +562,43 @@ def texts(exprs) -> list[str]:
 def latex(expr) -> str:
     """LaTeX with dot notation."""
     return DotLatexPrinter().doprint(sp.sympify(expr))
+
+
+def polynomial_text(polynomial, variable, printer=None, times: str = "*") -> str:
+    """``polynomial`` in ``variable`` highest power first, each coefficient before its
+    power (bracketed where it is a sum), as a textbook writes a characteristic
+    polynomial; ``printer`` prints each part (:func:`text` by default) and ``times`` joins
+    them (``" "`` in LaTeX).
+
+    Examples
+    --------
+    >>> s, c, k, m = sp.symbols("s c k m")
+    >>> polynomial_text((c + m)*s**3 - c*s + k, s)
+    '(c + m)*s^3 - c*s + k'
+    """
+    printer = printer or text
+    coefficients = sp.Poly(polynomial, variable).all_coeffs()
+    degree, terms = len(coefficients) - 1, []
+    for i, c in enumerate(coefficients):
+        if c == 0:
+            continue
+        negative = c.could_extract_minus_sign()
+        c, power = (-c if negative else c), variable ** (degree - i)
+        shown = printer(c) if not isinstance(c, sp.Add) else f"({printer(c)})"
+        if power != 1:
+            shown = printer(power) if c == 1 else f"{shown}{times}{printer(power)}"
+        terms.append(("-" if negative else "+", shown))
+    return signed_sum(terms)
+
+def signed_sum(terms) -> str:
+    """``a - b + c`` from signed terms ``(sign, text)``; ``0`` for none.
+
+    Examples
+    --------
+    >>> signed_sum([("-", "a"), ("+", "b")]), signed_sum([])
+    ('-a + b', '0')
+    """
+    if not terms:
+        return "0"
+    (sign, first), *rest = terms
+    return ("-" if sign == "-" else "") + first + "".join(f" {s} {t}" for s, t in rest)
