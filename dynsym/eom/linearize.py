@@ -5,7 +5,7 @@ about ``(q0, u0, a0)`` (rates and accelerations zero unless the instant gives th
 ``M0 da + C0 du + K0 dq = -R0`` with ``M0 = dR/da``, ``C0 = dR/du``, ``K0 = dR/dq`` at the
 operating point; ``-R0`` is the constant forcing (zero at an equilibrium), which shifts
 the equilibrium by ``K0^-1 (-R0)`` (the seed's 4.7, 4.8). Natural frequencies solve
-``det(K0 - w^2 M0) = 0``; a singular ``M0`` (a massless coordinate, the seed's 2.3) only
+``det(K0 + i w G0 - w^2 M0) = 0``, ``G0`` the gyroscopic (skew) part of ``C0``; a singular ``M0`` (a massless coordinate, the seed's 2.3) only
 removes infinite roots. Eigenvalues of the first-order state matrix
 ``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` decide stability.
 
@@ -46,7 +46,7 @@ from ..expr.simplify import tidy
 from . import derive_eom
 from .equations import singular_mass, still_rates
 from .inputs import input_point, with_input_values
-from .reduction import linear_model
+from .reduction import UNDEFINED, linear_model
 from .sampling import changes_with
 from .spectrum import eigenvalues as exact_zeros
 from .state import State, differentiates_exactly
@@ -126,6 +126,17 @@ def _at_point(model: Model, state: State, point: dict, matrix, given=None):
     return there
 
 
+def _operating(model: Model, values: dict) -> tuple:
+    """``(state, residual, point)``: the frozen equations ``R`` and the operating point
+    (the inputs 0 there unless given)."""
+    state = State.of(model)
+    residual = with_input_values(model, sp.Matrix([state.freeze(r)
+                                                   for r in derive_eom(model).rows()]))
+    return state, residual, {**dict.fromkeys(model.input_symbols, 0),
+                             **operating_point(model, input_point(model, values), state,
+                                               residual)}
+
+
 def linear_matrices(model: Model, values: dict, inputs: bool = False, given=None):
     """``(M0, C0, K0, R0)`` at the operating point, with functions of time thawed; with
     ``inputs``, also ``F0 = dR/dr`` for the model's inputs ``r`` (zero there unless the
@@ -133,13 +144,11 @@ def linear_matrices(model: Model, values: dict, inputs: bool = False, given=None
     in its value, :mod:`dynsym.eom.inputs`); ``given``, the constants' values put in
     (by default the model's)."""
     _check(model)
-    state = State.of(model)
-    residual = with_input_values(model, sp.Matrix([state.freeze(r)
-                                                   for r in derive_eom(model).rows()]))
-    point = {**dict.fromkeys(model.input_symbols, 0),
-             **operating_point(model, input_point(model, values), state, residual)}
+    state, residual, point = _operating(model, values)
     there = _at_point(model, state, point, residual, given)
     matrices = there(state.a), there(state.u), there(state.q), there()
+    if any(m.has(sp.nan, sp.zoo, sp.oo, -sp.oo) for m in matrices):
+        raise ModelError(UNDEFINED)
     if not inputs:
         return matrices
     return matrices + (there(model.input_symbols) if model.inputs else
@@ -173,15 +182,21 @@ NUMERIC_PENCIL = 5
 
 
 def natural_frequencies(model: Model, values: dict) -> list:
-    """Roots ``w`` of ``det(K0 - w^2 M0) = 0``, ascending; ``C0`` is ignored."""
-    M0, _, K0, _ = linear_matrices(model, values)
-    if M0.rows >= NUMERIC_PENCIL and (numeric := _numeric_pencil(M0, K0)) is not None:
+    """Roots ``w`` of ``det(K0 + i w G0 - w^2 M0) = 0``, ascending, where ``G0`` is the
+    skew-symmetric part of ``C0``: the gyroscopic coupling of a steady motion (a cyclic
+    coordinate's Coriolis terms: a circular orbit's radial frequency is its orbital rate,
+    not the imaginary ``sqrt(-3) Omega`` of ``det(K0 - w^2 M0)``). ``C0``'s symmetric part,
+    the damping, is ignored: these are the undamped frequencies."""
+    M0, C0, K0, _ = linear_matrices(model, values)
+    gyroscopic = ((C0 - C0.T) / 2).applyfunc(sp.simplify)
+    if (gyroscopic.is_zero_matrix and M0.rows >= NUMERIC_PENCIL
+            and (numeric := _numeric_pencil(M0, K0)) is not None):
         if not numeric:
             raise ModelError(_singular_pencil(State.of(model), M0, K0))
         return sorted((tidy(sp.sqrt(r)) for r in numeric),
                       key=lambda w: (complex(w).real, complex(w).imag))
     lam = sp.Dummy("lambda")
-    polynomial = sp.Poly(sp.expand((K0 - lam * M0).det()), lam)
+    polynomial = _frequency_polynomial(M0, gyroscopic, K0, lam)
     if polynomial.is_zero:
         raise ModelError(_singular_pencil(State.of(model), M0, K0))
     roots = sp.roots(polynomial, multiple=True)
@@ -191,6 +206,20 @@ def natural_frequencies(model: Model, values: dict) -> list:
                  for r in numeric]
     frequencies = [tidy(sp.sqrt(r)) for r in roots]
     return sorted(frequencies, key=lambda w: sp.N(w.subs(_positive_sample(w))).as_real_imag())
+
+
+def _frequency_polynomial(M0, G0, K0, lam) -> sp.Poly:
+    """``det(K0 + i w G0 - w^2 M0)`` as a polynomial in ``lam = w^2``: with ``s = i w``,
+    ``det(K0 + s G0 + s^2 M0)`` is even in ``s`` where ``K0`` and ``M0`` are symmetric
+    (the transpose turns ``s`` into ``-s``); ``s^2`` is ``-lam``. Where the odd powers stay
+    (circulatory stiffness), ``G0`` is left out, as the damping is."""
+    if not G0.is_zero_matrix:
+        s = sp.Dummy("s")
+        found = sp.Poly(sp.expand((K0 + s * G0 + s**2 * M0).det()), s)
+        terms = found.terms()
+        if all(k % 2 == 0 or sp.simplify(c) == 0 for (k,), c in terms):
+            return sp.Poly(sum(c * (-lam) ** (k // 2) for (k,), c in terms if k % 2 == 0), lam)
+    return sp.Poly(sp.expand((K0 - lam * M0).det()), lam)
 
 
 def _numeric_pencil(M0: sp.Matrix, K0: sp.Matrix) -> list | None:
@@ -232,15 +261,24 @@ def _positive_sample(expr) -> dict:
 
 
 def state_matrix(model: Model, values: dict, given=None) -> sp.Matrix:
-    """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``; with constraints,
-    in floating point, in the independent states (:mod:`dynsym.eom.reduction`); ``given``
-    as :func:`linear_matrices` says."""
+    """``[[0, I], [-M0^-1 K0, -M0^-1 C0]]`` for the state ``(q, q')``; with declared
+    speeds ``u`` (``q' = W(q) u``), for the state ``(q, u)`` with the kinematic equations'
+    Jacobians ``[[d(W u)/dq, W]]`` on top (a body spinning about its first Euler axis turns
+    the other two angles' perturbations at its rate); with constraints, in floating point,
+    in the independent states (:mod:`dynsym.eom.reduction`); ``given`` as
+    :func:`linear_matrices` says."""
     if model.constraints:
         return sp.Matrix(linear_model(model, values).matrix)
     M0, C0, K0, _ = linear_matrices(model, values, given=given)
     n = M0.rows
     inverse_k, inverse_c = _solved(model, M0, K0), _solved(model, M0, C0)
-    top = sp.Matrix.hstack(sp.zeros(n), sp.eye(n))
+    state = State.of(model)
+    if state.has_speeds:
+        point = _operating(model, values)[2]
+        rates = _at_point(model, state, point, sp.Matrix(state.rates), given)
+        top = sp.Matrix.hstack(rates(state.q), rates(state.u))
+    else:
+        top = sp.Matrix.hstack(sp.zeros(n), sp.eye(n))
     bottom = sp.Matrix.hstack(-inverse_k, -inverse_c)
     return sp.Matrix.vstack(top, bottom).applyfunc(tidy)
 
