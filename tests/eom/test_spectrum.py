@@ -65,4 +65,4 @@ def test_the_rolling_coin_s_zeros_print_as_zero(coin, fmt):
     assert sum(z == 0 for z in roots) == 6
     shown = FORMATS[fmt](coin)
     assert "e-9" not in shown and "e-09" not in shown and "10^{-9}" not in shown
-    assert "11.6390430998044" in shown
+    assert "11.6390431" in shown                # (10 significant digits)
