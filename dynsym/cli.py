@@ -72,11 +72,15 @@ def _derive(args) -> int:
     with phase("writing the report"):
         report = formats[args.format](results)
     if not report.strip():
-        print(f"{name_of(args.file)}: nothing to derive: the file asks no find, solve, impact "
-              "or eom (add one, e.g. eom kane; or run dynsym simulate, linearize or "
-              "eigenvalues on it)", file=sys.stderr)
+        _nothing_asked(args.file, "derive")
     _emit(report, args.output)
     return EXIT_OK
+
+
+def _nothing_asked(file, what: str) -> None:
+    print(f"{name_of(file)}: nothing to {what}: the file asks no find, solve, impact or eom "
+          "(add one, e.g. eom kane; or run dynsym simulate, linearize or eigenvalues on it)",
+          file=sys.stderr)
 
 
 def _latex(args) -> int:
@@ -110,6 +114,8 @@ def _document(args) -> str:
     _note_closed_form(name_of(args.file), model)
     with phase("deriving"):
         results = derive(model, method=args.method, explain=True)
+    if not results.items and results.eom is None:
+        _nothing_asked(args.file, "derive (the document lists the file alone)")
     with phase("writing the document"):
         return document(model, results, source_text(name_of(args.file), data), args.format)
 

@@ -245,6 +245,11 @@ def test_a_file_that_asks_nothing_says_so(tmp_path, capsys):
     assert f"{path}: nothing to derive" in captured.err
     assert main(["derive", str(path), "--format", "json"]) == 0
     assert json.loads(capsys.readouterr().out) == {"finds": []}
+    document = tmp_path / "quiet.tex"
+    assert main(["latex", str(path), "-o", str(document)]) == 0      # the model, shown
+    assert f"{path}: nothing to derive (the document shows the model alone)" in \
+        capsys.readouterr().err
+    assert r"\section*{The model}" in document.read_text(encoding="utf-8")
 
 
 def test_a_model_error_without_a_line_names_the_file(tmp_path, capsys):
