@@ -115,7 +115,7 @@ def _document(args) -> str:
     with phase("deriving"):
         results = derive(model, method=args.method, explain=True)
     if not results.items and results.eom is None:
-        _nothing_asked(args.file, "derive (the document lists the file alone)")
+        _nothing_asked(args.file, "derive (the document shows the model alone)")
     with phase("writing the document"):
         return document(model, results, source_text(name_of(args.file), data), args.format)
 
