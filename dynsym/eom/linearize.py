@@ -222,6 +222,28 @@ def _frequency_polynomial(M0, G0, K0, lam) -> sp.Poly:
     return sp.Poly(sp.expand((K0 - lam * M0).det()), lam)
 
 
+#: A part of a numeric root below this fraction of the largest is zero to rounding.
+ROUNDING = 1e-10
+
+
+def rounded_roots(roots) -> list:
+    """Numeric roots (complex numbers) as sympy decimals, in their order, each real or
+    imaginary part smaller than :data:`ROUNDING` times the largest root's size taken as
+    zero (a real root's imaginary rounding, a neutral mode's ``1e-17``): the one rule for
+    the eigenvalues and the natural frequencies found in floating point.
+
+    Examples
+    --------
+    >>> rounded_roots([2 + 1e-15j, 1e-14 - 3j, 0j])
+    [2.00000000000000, -3.0*I, 0]
+    """
+    zero = ROUNDING * max(max((abs(r) for r in roots), default=0.0), 1e-300)
+
+    def part(x):
+        return sp.Float(x) if abs(x) >= zero else sp.Float(0)
+    return [part(r.real) + sp.I * part(r.imag) for r in roots]
+
+
 def _numeric_pencil(M0: sp.Matrix, K0: sp.Matrix) -> list | None:
     """The finite roots ``w^2`` of ``det(K0 - w^2 M0)`` as sympy decimals (real where
     their imaginary part is zero to rounding), when both matrices are numeric; ``[]`` for
@@ -236,10 +258,7 @@ def _numeric_pencil(M0: sp.Matrix, K0: sp.Matrix) -> list | None:
     if np.any((np.abs(alpha) < 1e-12 * scale) & (np.abs(beta) < 1e-12 * scale)):
         return []
     finite = np.abs(beta) > 1e-12 * scale
-    found = alpha[finite] / beta[finite]
-    zero = ROUNDING * max(np.abs(found).max(initial=0.0), 1e-300)
-    return [sp.Float(r.real) if abs(r.imag) < zero else sp.Float(r.real) + sp.I * sp.Float(r.imag)
-            for r in found]
+    return rounded_roots(alpha[finite] / beta[finite])
 
 
 def _singular_pencil(state: State, M0: sp.Matrix, K0: sp.Matrix) -> Diagnostic:
@@ -329,10 +348,6 @@ def _solved(model: Model, M0: sp.Matrix, rhs: sp.Matrix) -> sp.Matrix:
                                        still)) from None
 
 
-#: A part of a numeric eigenvalue below this fraction of the largest is zero to rounding.
-ROUNDING = 1e-10
-
-
 def eigenvalues(model: Model, values: dict) -> list:
     """Eigenvalues of the state matrix: numerically when it is numeric, else sympy's,
     found with the constants given as decimals (``g = 9.81``) kept by name, for the find
@@ -346,14 +361,9 @@ def eigenvalues(model: Model, values: dict) -> list:
     a = state_matrix(model, values, given=others if kept else None)
     numeric = _numeric(a.xreplace(decimals) if kept else a)
     if numeric is not None:
-        roots = exact_zeros(numeric)
-        zero = ROUNDING * max(np.abs(roots).max(initial=0.0), 1e-300)
-
-        def part(x):               # a part that is zero to rounding is 0 (as the CLI's)
-            return x if abs(x) >= zero else 0.0
         # ordered by the parts as shown: a rounding's real part (1e-16) does not split pairs
-        found = sorted((part(z.real), part(z.imag)) for z in roots)
-        return [sp.Float(re) + sp.I * sp.Float(im) for re, im in found]
+        return sorted(rounded_roots(exact_zeros(numeric)),
+                      key=lambda z: (complex(z).real, complex(z).imag))
     variable = _variable(a)
     polynomial = characteristic_polynomial(a, variable)
     if any(_without_radicals(f, variable) for f, _ in sp.factor_list(polynomial, variable)[1]):

@@ -29,6 +29,7 @@ import sympy as sp
 from ..model.symbols import freeze
 from .collection import collected_frozen
 from .decimals import terminating_decimal
+from .factoring import visibly_irreducible
 
 #: Above this many operations, full ``simplify`` is too slow and only the cheap forms are
 #: tried; above ``EXPAND_OPS`` nothing is expanded.
@@ -44,6 +45,12 @@ FACTOR_TERMS = 24
 #: momentum, 3500 operations as found, expands to 51000, and expanding it and taking its
 #: common factors out took 9 of a find's 16 CPU s.
 EXPANDED_FORM_TERMS = 400
+#: A polynomial in roots and absolute values of polynomials (a speed, a magnitude; a
+#: tangential acceleration, over a speed; a curvature) whose polynomials expand to more
+#: terms is tidied polynomial by polynomial and as a polynomial in them, by the
+#: polynomial's rules, not by sympy's ``simplify`` and ``trigsimp``: the 20-link
+#: pendulum's speed, 400 terms under the root, took over 90 s.
+ROOT_BASE_TERMS = 24
 
 
 def _candidates(expr, state):
@@ -54,9 +61,12 @@ def _candidates(expr, state):
     collection's forms (:func:`~dynsym.expr.collection.collected_frozen`: by rates and
     constants, products of sines and cosines of the same angles as harmonics where shorter,
     ``sin^2 + cos^2`` gone) of itself and of its expansion, the last also factored (a
-    perfect square) where it has at most :data:`FACTOR_TERMS` terms.
-    Anything else (roots, other functions, symbols in denominators) is expanded and
-    trig-simplified, with its common factors out, and put through sympy's ``simplify``
+    perfect square) where it has at most :data:`FACTOR_TERMS` terms and may factor
+    (:func:`~dynsym.expr.factoring.visibly_irreducible`).
+    A polynomial in roots (powers to a fraction) and absolute values of polynomials that
+    expand to more than :data:`ROOT_BASE_TERMS` terms (:func:`_large_roots`) is its best
+    form as a polynomial in them, each made of its polynomial's best form. Anything else (roots, other functions, symbols in denominators) is expanded
+    and trig-simplified, with its common factors out, and put through sympy's ``simplify``
     where it is small enough: that takes most of a find's time."""
     if _polynomial(expr):
         forms = (sp.expand(expr), expr) if _expanded_terms(expr) <= EXPANDED_FORM_TERMS \
@@ -68,8 +78,16 @@ def _candidates(expr, state):
             collected = collected_frozen(form, state)
             yield collected
             yield sp.factor_terms(collected)
-        if _expanded_terms(collected) <= FACTOR_TERMS:
+        if _expanded_terms(collected) <= FACTOR_TERMS and not visibly_irreducible(collected):
             yield sp.factor(collected)
+        return
+    roots = _large_roots(expr)
+    names = {node: sp.Dummy() for node in roots}
+    rest = expr.xreplace(names)
+    if roots and _polynomial(rest):
+        yield min(_candidates(rest, state), key=_cost).xreplace(
+            {names[node]: rebuild(min(_candidates(base, state), key=_cost))
+             for node, (base, rebuild) in roots.items()})
         return
     ops = sp.count_ops(expr)
     if ops <= EXPAND_OPS:
@@ -88,6 +106,32 @@ def _candidates(expr, state):
         yield sp.factor(simplified)      # (simplify keeps x**2 - 2*x*y + y**2 expanded)
         if simplified.is_number and simplified.has(sp.sqrt(2).func):
             yield sp.simplify(sp.sqrtdenest(simplified))
+
+
+def _large_roots(expr) -> dict:
+    """``{node: (polynomial, rebuild)}`` of each root (a power to a fraction) and absolute
+    value in ``expr`` of a polynomial that expands to more than :data:`ROOT_BASE_TERMS`
+    terms, ``rebuild`` making the node again from a form of the polynomial.
+
+    Examples
+    --------
+    >>> x = sp.symbols("x1:27")
+    >>> big = sum(x)
+    >>> found = _large_roots(sp.sqrt(big) + sp.Abs(big) + sp.sqrt(x[0] + 1))
+    >>> sorted(type(node).__name__ for node in found), found[sp.sqrt(big)][1](4)
+    (['Abs', 'Pow'], 2)
+    """
+    found = {}
+    for node in expr.atoms(sp.Pow, sp.Abs):
+        if isinstance(node, sp.Abs):
+            base, rebuild = node.args[0], sp.Abs
+        elif node.exp.is_Rational and not node.exp.is_Integer:
+            base, rebuild = node.base, (lambda b, e=node.exp: b ** e)
+        else:
+            continue
+        if _polynomial(base) and _expanded_terms(base) > ROOT_BASE_TERMS:
+            found[node] = (base, rebuild)
+    return found
 
 
 def _expanded_terms(expr) -> int:
