@@ -380,8 +380,8 @@ def check_in_child(reference: Reference, sheet: AnswerSheet, settings: Settings 
     ...                              "find w = angvel(A, N) in N"))
     >>> print(check_in_child(ref, parse_answers("[answers]\\nw = '3*N.z'\\nv = '1'")).text())
     w: correct (symbolic)
-    v: wrong (score 0): unusable answer: <answers>:3:1: there is no result named 'v'; expected one of w
-    score: 0.5 (1 of 2 correct, 1 unreadable)
+    v: wrong, unusable answer: <answers>:3:1: there is no result named 'v'; expected one of w (not counted)
+    score: 1 (1 of 1 correct, 1 unreadable; 1 more answered, not counted)
     """
     memo = {} if memo is None else memo
     rtol = settings.tolerance_for(reference.model.check_rtol)

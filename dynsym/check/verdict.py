@@ -45,10 +45,12 @@ class Verdict:
         return out if self.counts else {**out, "counted": False}
 
     def line(self) -> str:
-        aside = "" if self.counts else " (not counted)"
+        if not self.counts:
+            return f"{self.name}: {'' if self.correct else 'wrong, '}" \
+                   f"{self.feedback} (not counted)"
         if self.correct:
-            return f"{self.name}: {self.feedback}{aside}"
-        return f"{self.name}: wrong (score {self.score:g}): {self.feedback}{aside}"
+            return f"{self.name}: {self.feedback}"
+        return f"{self.name}: wrong (score {self.score:g}): {self.feedback}"
 
     def _repr_latex_(self) -> str:
         """The verdict's line, upright (Jupyter's display)."""
