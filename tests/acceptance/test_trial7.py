@@ -27,6 +27,7 @@ from sympy.physics.mechanics import (Point, ReferenceFrame, RigidBody, dynamicsy
 
 from dynsym.model.symbols import derivative, t
 
+from ..models import pendulum
 from .answers import equal
 from .mechanics import kane, ours
 from .trials import Trial
@@ -376,16 +377,8 @@ BAD = {
     "open bracket": ("force P: (3*N.x", "7:10", "'(' is never closed", None),
 }
 
-BASE = """\
-constants m = 2 [kg], l = 3 [ft], g = 9.81 [m/s^2]
-coordinates theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O + l*A.x
-particle P, mass m
-gravity -g*N.y
-"""
+#: The simple pendulum with values in mixed units, where each bad line goes.
+BASE = pendulum("m = 2 [kg], l = 3 [ft], g = 9.81 [m/s^2]").lstrip("\n")
 
 
 @pytest.mark.parametrize("case", sorted(BAD))
