@@ -208,14 +208,6 @@ def test_a_failed_solve_skips_the_finds_of_its_instant_and_reports_once():
     assert "no solution" in str(info.value)
 
 
-TOGGLE = """
-constants m > 0, l > 0, k > 0
-coordinates theta
-frame N
-instant S: theta' = 0
-"""
-
-
 def test_the_hint_for_several_solutions_names_the_unknown():
     """A torque-free top's steady precession: the hint named theta', the example's rate,
     whatever was solved for."""
