@@ -290,7 +290,7 @@ def state_matrix(model: Model, values: dict, given=None) -> sp.Matrix:
         return sp.Matrix(linear_model(model, values).matrix)
     M0, C0, K0, _ = linear_matrices(model, values, given=given)
     n = M0.rows
-    inverse_k, inverse_c = _solved(model, M0, K0), _solved(model, M0, C0)
+    bottom = -_solved(model, M0, K0.row_join(C0))       # [-M0^-1 K0, -M0^-1 C0], one LU
     state = State.of(model)
     if state.has_speeds:
         point = _operating(model, values)[2]
@@ -298,7 +298,6 @@ def state_matrix(model: Model, values: dict, given=None) -> sp.Matrix:
         top = sp.Matrix.hstack(rates(state.q), rates(state.u))
     else:
         top = sp.Matrix.hstack(sp.zeros(n), sp.eye(n))
-    bottom = sp.Matrix.hstack(-inverse_k, -inverse_c)
     return sp.Matrix.vstack(top, bottom).applyfunc(tidy)
 
 
