@@ -40,6 +40,49 @@ def _bounded() -> bool:
     return hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
 
 
+#: The signal each interval timer sends when it runs out.
+_SIGNALS = {signal.ITIMER_REAL: signal.SIGALRM, signal.ITIMER_VIRTUAL: signal.SIGVTALRM,
+            signal.ITIMER_PROF: signal.SIGPROF} if hasattr(signal, "setitimer") else {}
+
+
+@contextmanager
+def interval_timer(which: int, seconds: float, expired):
+    """Run the block with the interval timer ``which`` (``signal.ITIMER_REAL``: wall
+    clock; ``ITIMER_VIRTUAL``: this process's user CPU time; ``ITIMER_PROF``: its user
+    and system CPU time) set to ``seconds``; when it runs out, the exception
+    ``expired()`` is raised in the block. A timer inside another of the same kind keeps
+    the outer one's end and gives it back, less what the block spent, after. Only in the
+    main thread (:func:`signal.signal` refuses others).
+
+    Examples
+    --------
+    >>> try:
+    ...     with interval_timer(signal.ITIMER_VIRTUAL, 0.01, lambda: TimeoutError("cpu")):
+    ...         while True:
+    ...             pass
+    ... except TimeoutError as exc:
+    ...     print(exc)
+    cpu
+    """
+    signum = _SIGNALS[which]
+    outer_left, _ = signal.getitimer(which)
+    own = seconds if not outer_left else min(seconds, outer_left)
+
+    def over(signum, frame):
+        raise expired()
+
+    previous = signal.signal(signum, over)
+    signal.setitimer(which, own)
+    try:
+        yield
+    finally:
+        left, _ = signal.getitimer(which)
+        signal.setitimer(which, 0)
+        signal.signal(signum, previous)
+        if outer_left:                     # the outer timer, less what this block spent
+            signal.setitimer(which, max(outer_left - (own - left), 1e-6))
+
+
 @contextmanager
 def cpu_budget(seconds: float):
     """Run the block with at most ``seconds`` of CPU time (process time) for it, or raise
@@ -47,19 +90,5 @@ def cpu_budget(seconds: float):
     if not _bounded():
         yield
         return
-    outer_left, _ = signal.getitimer(signal.ITIMER_PROF)
-    own = seconds if not outer_left else min(seconds, outer_left)
-
-    def over(signum, frame):
-        raise OverBudget(seconds)
-
-    previous = signal.signal(signal.SIGPROF, over)
-    signal.setitimer(signal.ITIMER_PROF, own)
-    try:
+    with interval_timer(signal.ITIMER_PROF, seconds, lambda: OverBudget(seconds)):
         yield
-    finally:
-        left, _ = signal.getitimer(signal.ITIMER_PROF)
-        signal.setitimer(signal.ITIMER_PROF, 0)
-        signal.signal(signal.SIGPROF, previous)
-        if outer_left:                     # the outer budget, less what this block spent
-            signal.setitimer(signal.ITIMER_PROF, max(outer_left - (own - left), 1e-6))

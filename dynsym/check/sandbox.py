@@ -2,26 +2,30 @@
 
 Students' answers are never executed, but a legal expression can still be expensive (a huge
 expansion, a simplification that does not end). Each answer is therefore checked in a child
-process: ``resource.setrlimit`` caps its address space and CPU time, and the parent kills
-it at the wall-clock deadline. The child sends back its (picklable) result through a pipe.
-Within one child, :func:`run_timed` gives each of several answers its own time limit;
-:func:`run_many` runs many tasks so, a few children at a time. Limits nest: a child's
-child gets at most what its parent had left. Children ignore Ctrl-C: the parent (which
-gets it) kills them.
+process: ``resource.setrlimit`` caps its address space, and its time limit is one of CPU
+time, the child's own (``ITIMER_VIRTUAL``; ``RLIMIT_CPU`` a second later kills it), so
+that the verdict does not depend on what else the machine runs. A wall-clock limit
+(:data:`WALL_FACTOR` times the CPU time limit, ``ITIMER_REAL`` in the child, the parent
+killing it a little later) is only a safety net for a child that waits instead of
+computing. The child sends back its (picklable) result through a pipe. Within one child,
+:func:`run_timed` gives each of several answers its own limits; :func:`run_many` runs many
+tasks so, a few children at a time. Limits nest: a child's child gets at most what its
+parent had left. Children ignore Ctrl-C: the parent (which gets it) kills them.
 
 Examples
 --------
 >>> run_limited(sum, ([1, 2, 3],))
 6
 >>> import time
->>> run_limited(time.sleep, (5,), Budget(seconds=0.2))
+>>> run_limited(time.sleep, (5,), Budget(seconds=0.1))
 Traceback (most recent call last):
 ...
-dynsym.check.sandbox.BudgetExceeded: error: took longer than the time limit of 0.2 s
+dynsym.check.sandbox.BudgetExceeded: error: took longer than the wall-clock limit of 0.5 s (a safety net for waiting: 5 times the CPU time limit of 0.1 s)
 """
 
 from __future__ import annotations
 
+import math
 import os
 import pickle
 import resource
@@ -30,7 +34,14 @@ import signal
 import time
 from dataclasses import dataclass
 
+from ..budget import interval_timer
 from ..errors import DynsymError
+
+#: The wall-clock limit of a child, in CPU time limits.
+WALL_FACTOR = 5
+#: Seconds the parent waits past a child's wall-clock limit before it kills it (the child
+#: stops itself at the limit, and says so).
+GRACE_SECONDS = 1.0
 
 
 class BudgetExceeded(DynsymError, RuntimeError):
@@ -39,10 +50,22 @@ class BudgetExceeded(DynsymError, RuntimeError):
 
 @dataclass(frozen=True)
 class Budget:
-    """Limits of one child: wall-clock seconds and extra memory in megabytes."""
+    """Limits of one child: CPU seconds and extra memory in megabytes; its wall-clock
+    limit, :attr:`wall_seconds`, follows from the CPU seconds."""
 
     seconds: float = 10.0
     memory_mb: int = 1024
+
+    @property
+    def wall_seconds(self) -> float:
+        """The wall-clock safety net: :data:`WALL_FACTOR` times the CPU seconds.
+
+        Examples
+        --------
+        >>> Budget(seconds=2).wall_seconds
+        10.0
+        """
+        return WALL_FACTOR * float(self.seconds)
 
 
 def _address_space() -> int:
@@ -52,8 +75,20 @@ def _address_space() -> int:
     return pages * os.sysconf("SC_PAGE_SIZE")
 
 
-def _too_long(budget: Budget) -> str:
-    return f"took longer than the time limit of {budget.seconds:g} s"
+class _Expired(BaseException):
+    """A limit of :func:`run_timed` ran out (raised by its timer, turned into
+    :class:`BudgetExceeded` by it). Not an ``Exception``, so that no ``except Exception``
+    or ``except DynsymError`` on the way (sympy has many; the checker turns a dynsym
+    error into a verdict) catches it and goes on past the limit."""
+
+
+def _over_cpu(budget: Budget) -> str:
+    return f"computed for longer than the CPU time limit of {budget.seconds:g} s"
+
+
+def _over_wall(budget: Budget) -> str:
+    return (f"took longer than the wall-clock limit of {budget.wall_seconds:g} s (a safety "
+            f"net for waiting: {WALL_FACTOR} times the CPU time limit of {budget.seconds:g} s)")
 
 
 def _exhausted(exc: BaseException, budget: Budget) -> str | None:
@@ -66,36 +101,43 @@ def _exhausted(exc: BaseException, budget: Budget) -> str | None:
 
 
 def run_timed(func, args=(), budget: Budget = Budget()):
-    """``func(*args)`` in this process, stopped at ``budget.seconds`` of wall-clock time.
+    """``func(*args)`` in this process, stopped at ``budget.seconds`` of this process's
+    CPU time (``ITIMER_VIRTUAL``: what other processes run does not count) or at
+    ``budget.wall_seconds`` of wall-clock time (``ITIMER_REAL``), whichever comes first.
 
-    The clock is ``SIGALRM``: for the main thread of a process that does nothing else,
-    such as a :func:`run_limited` child checking several answers one after another (the
-    child's own limits still bound them all).
+    For the main thread of a process that does nothing else, such as a
+    :func:`run_limited` child checking several answers one after another (the child's own
+    limits still bound them all: a limit inside another keeps the outer one's end). The
+    profiling timer of :func:`dynsym.budget.cpu_budget` is left to it.
 
     Raises
     ------
     BudgetExceeded
-        Out of time, of memory or of stack; the process goes on.
+        Out of CPU time, of wall-clock time, of memory or of stack (the message says
+        which); the process goes on.
 
     Examples
     --------
-    >>> import time
-    >>> run_timed(time.sleep, (5,), Budget(seconds=0.2))
+    >>> run_timed(sum, (range(4),))
+    6
+    >>> def spin():
+    ...     while True:
+    ...         pass
+    >>> run_timed(spin, (), Budget(seconds=0.1))
     Traceback (most recent call last):
     ...
-    dynsym.check.sandbox.BudgetExceeded: error: took longer than the time limit of 0.2 s
+    dynsym.check.sandbox.BudgetExceeded: error: computed for longer than the CPU time limit of 0.1 s
     """
-    def expire(signum, frame):
-        raise BudgetExceeded(_too_long(budget))
-    previous = signal.signal(signal.SIGALRM, expire)
-    signal.setitimer(signal.ITIMER_REAL, budget.seconds)
     try:
-        return func(*args)
+        with interval_timer(signal.ITIMER_VIRTUAL, budget.seconds,
+                            lambda: _Expired(_over_cpu(budget))), \
+                interval_timer(signal.ITIMER_REAL, budget.wall_seconds,
+                               lambda: _Expired(_over_wall(budget))):
+            return func(*args)
+    except _Expired as exc:
+        raise BudgetExceeded(str(exc)) from None
     except (MemoryError, RecursionError) as exc:
         raise BudgetExceeded(_exhausted(exc, budget)) from None
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
 
 
 def _limit(kind: int, soft: int, hard: int) -> None:
@@ -109,15 +151,13 @@ def _limit(kind: int, soft: int, hard: int) -> None:
 
 def _child(write_end: int, func, args, budget: Budget) -> None:
     limit = _address_space() + budget.memory_mb * 2**20
-    cpu = int(budget.seconds) + 1
+    cpu = math.ceil(budget.seconds) + 1            # a backstop to run_timed's CPU timer
     try:
         _limit(resource.RLIMIT_AS, limit, limit)
         _limit(resource.RLIMIT_CPU, cpu, cpu + 1)
-        outcome = ("value", func(*args))
+        outcome = ("value", run_timed(func, args, budget))
     except DynsymError as exc:
         outcome = ("dynsym", type(exc), exc.diagnostics)
-    except (MemoryError, RecursionError) as exc:
-        outcome = ("limit", _exhausted(exc, budget))
     except BaseException as exc:             # reported, never raised in the parent
         outcome = ("limit", f"failed: {type(exc).__name__}: {exc}"[:500])
     try:
@@ -130,7 +170,8 @@ def _child(write_end: int, func, args, budget: Budget) -> None:
 
 @dataclass(frozen=True)
 class _Running:
-    """A forked child: its process, the pipe its result comes through, its deadline."""
+    """A forked child: its process, the pipe its result comes through, its wall-clock
+    deadline (past the child's own)."""
 
     pid: int
     pipe: int
@@ -159,7 +200,8 @@ def _start(func, args, budget: Budget) -> _Running:
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, held)
     os.close(write_end)
-    return _Running(pid, read_end, time.monotonic() + budget.seconds, budget, [])
+    return _Running(pid, read_end, time.monotonic() + budget.wall_seconds + GRACE_SECONDS,
+                    budget, [])
 
 
 def _read(child: _Running) -> bool:
@@ -179,7 +221,7 @@ def _stop(child: _Running, kill: bool) -> None:
 def _outcome(child: _Running, finished: bool):
     """The child's value, or the exception it stands for (returned, not raised)."""
     if not finished:
-        return BudgetExceeded(_too_long(child.budget))
+        return BudgetExceeded(_over_wall(child.budget))
     data = b"".join(child.chunks)
     if not data:
         return BudgetExceeded("the evaluation died (out of memory or CPU time)")

@@ -141,6 +141,18 @@ def test_an_answer_that_exhausts_its_budget_is_wrong_and_says_so():
     assert not verdict.correct and verdict.feedback.startswith("not checked")
 
 
+def test_a_right_answer_is_correct_on_a_loaded_cpu():
+    """The equation of motion takes about 0.1 s of CPU time to check, within its limit of
+    0.4 s; on a CPU shared with four spinning processes, about 0.5 s of wall-clock time."""
+    from dynsym.check.sandbox import Budget
+    from .load import busy_cpu
+    sheet = parse_answers(_sheet({"eom_1": RIGHT["eom_1"]}))
+    with busy_cpu(4):
+        report = check(pendulum(), sheet, Settings(budget=Budget(seconds=0.4),
+                                                   required=("eom_1",)))
+    assert report.all_correct, report.text()
+
+
 def test_settings_are_checked_against_the_problem(tmp_path):
     from dynsym.check.checker import prepare
     from .models import PENDULUM
@@ -187,7 +199,8 @@ def test_in_one_child_a_slow_answer_only_costs_itself():
     sheet = parse_answers(_sheet({"K": "(a + l + m + g + w + theta + theta')^1000",
                                   "x": RIGHT["x"]}))
     slow, right, *missing = check_in_child(pendulum(), sheet, settings).results
-    assert slow.feedback == "not checked: the answer took longer than the time limit of 1 s"
+    assert slow.feedback == ("not checked: the answer computed for longer than the CPU time "
+                             "limit of 1 s")
     assert right.correct
 
 

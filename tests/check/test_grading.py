@@ -264,7 +264,7 @@ def test_every_hostile_file_gets_its_row(hostile):
     assert rows["noext"].error == "not graded: the name does not match *.toml"
     assert "died" in rows["victim"].error
     assert "nested more than 100 levels deep" in rows["nested"].error
-    assert rows["keys"].error.startswith("took longer than the time limit of")
+    assert rows["keys"].error == "computed for longer than the CPU time limit of 12 s"
     assert book.status == "complete" and seconds < 120
 
 

@@ -1,9 +1,12 @@
 import os
+import time
 
 import pytest
 
 from dynsym.check.sandbox import Budget, BudgetExceeded, run_limited, run_many, run_timed
 from dynsym.errors import Diagnostic, ModelError
+
+from .load import busy_cpu
 
 
 def _allocate(megabytes):
@@ -33,9 +36,33 @@ def test_memory_beyond_the_budget_is_refused():
         run_limited(_allocate, (512,), Budget(memory_mb=64))
 
 
-def test_time_beyond_the_budget_is_refused():
-    with pytest.raises(BudgetExceeded, match="time limit"):
+def _computing(seconds):
+    """Burn ``seconds`` of this process's CPU time."""
+    end = time.process_time() + seconds
+    while time.process_time() < end:
+        pass
+    return seconds
+
+
+def test_computing_beyond_the_budget_is_refused_at_the_cpu_time_limit():
+    with pytest.raises(BudgetExceeded, match="^error: computed for longer than the CPU time "
+                                             "limit of 0.3 s$"):
         run_limited(_spin, (), Budget(seconds=0.3))
+
+
+def test_waiting_is_stopped_by_the_wall_clock_safety_net():
+    with pytest.raises(BudgetExceeded) as info:
+        run_limited(time.sleep, (60,), Budget(seconds=0.1))
+    assert str(info.value.diagnostics[0].message) == (
+        "took longer than the wall-clock limit of 0.5 s (a safety net for waiting: 5 times "
+        "the CPU time limit of 0.1 s)")
+
+
+def test_a_task_within_its_cpu_time_is_not_stopped_on_a_loaded_cpu():
+    """0.15 s of CPU time within a limit of 0.3 s, on a CPU shared with four spinning
+    processes: about 0.75 s of wall-clock time, within the safety net (1.5 s)."""
+    with busy_cpu(4):
+        assert run_limited(_computing, (0.15,), Budget(seconds=0.3)) == 0.15
 
 
 def test_dynsym_errors_keep_their_class_and_diagnostics():
@@ -72,7 +99,7 @@ def _too_deep():
 
 def test_run_timed_stops_one_call_and_the_process_goes_on():
     stopped, value = run_limited(_stopped_then_going_on, (), Budget(seconds=5))
-    assert stopped == "took longer than the time limit of 0.2 s" and value == 1024
+    assert stopped == "computed for longer than the CPU time limit of 0.2 s" and value == 1024
 
 
 def test_run_timed_reports_running_out_of_stack_as_the_budget():
@@ -84,7 +111,7 @@ def test_many_tasks_each_under_its_limits():
     results = dict(run_many([(pow, (2, 10)), (_crash, ()), (_spin, ()), (_fail, ())], jobs=2,
                             budget=Budget(seconds=0.5)))
     assert results[0] == 1024
-    assert "died" in str(results[1]) and "time limit" in str(results[2])
+    assert "died" in str(results[1]) and "CPU time limit" in str(results[2])
     assert isinstance(results[3], ModelError)
 
 
