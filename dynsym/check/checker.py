@@ -381,7 +381,7 @@ def check_in_child(reference: Reference, sheet: AnswerSheet, settings: Settings 
     >>> print(check_in_child(ref, parse_answers("[answers]\\nw = '3*N.z'\\nv = '1'")).text())
     w: correct (symbolic)
     v: wrong, unusable answer: <answers>:3:1: there is no result named 'v'; expected one of w (not counted)
-    score: 1 (1 of 1 correct, 1 unreadable; 1 more answered, not counted)
+    score: 1 (1 of 1 correct; 1 more answered, not counted: v (unreadable))
     """
     memo = {} if memo is None else memo
     rtol = settings.tolerance_for(reference.model.check_rtol)

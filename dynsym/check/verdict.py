@@ -104,11 +104,17 @@ class Report:
         return "\n".join(self._lines())
 
     def _lines(self) -> list:
+        """A line per answer, then the score line: the answers that count (how many are
+        right, not answered, unreadable), then those that do not, by name (each said once:
+        ``1 more answered, not counted: v (unreadable)``)."""
         right = sum(v.correct for v in self.counted)
         missing = f", {len(self.unanswered)} not answered" if self.unanswered else ""
-        unread = f", {len(self.unreadable)} unreadable" if self.unreadable else ""
-        extra = len(self.results) - len(self.counted)
-        aside = f"; {extra} more answered, not counted" if extra else ""
+        unreadable = sum(v.method == "unusable" for v in self.counted)
+        unread = f", {unreadable} unreadable" if unreadable else ""
+        extra = [v.name + (" (unreadable)" if v.method == "unusable" else "")
+                 for v in self.results if not v.counts]
+        aside = f"; {len(extra)} more answered, not counted: {', '.join(extra)}" if extra \
+            else ""
         return [v.line() for v in self.results] + [
             f"score: {self.score:g} ({right} of {len(self.counted)} correct{missing}{unread}"
             f"{aside})"]

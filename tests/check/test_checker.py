@@ -379,6 +379,15 @@ def test_a_solves_values_are_targets_that_count_where_required():
     assert required.unanswered == ("Mx",)
 
 
+def test_an_unreadable_answer_that_does_not_count_is_said_once():
+    sheet = parse_answers(_sheet({"x": RIGHT["x"], "zz": "1", "K": "m +"}))
+    report = check(pendulum(), sheet, Settings(required=("x", "K")), strict=False,
+                   isolate=False)
+    assert report.text().splitlines()[-1] == (
+        "score: 0.5 (1 of 2 correct, 1 unreadable; 1 more answered, not counted: "
+        "zz (unreadable))")
+
+
 def test_an_answer_to_a_result_that_does_not_count_leaves_the_score_as_it_is():
     """A solve's value counts only where required: answered, it is checked and said so,
     but a right one raised the score (J wrong and My right scored 0.5, J alone 0), a wrong
@@ -392,7 +401,7 @@ def test_an_answer_to_a_result_that_does_not_count_leaves_the_score_as_it_is():
     (extra,) = [v for v in both.results if v.name == "My"]
     assert extra.correct and not extra.counts and "(not counted)" in extra.line()
     assert both.to_dict()["results"][1]["counted"] is False
-    assert both.text().endswith("(0 of 1 correct; 1 more answered, not counted)")
+    assert both.text().endswith("(0 of 1 correct; 1 more answered, not counted: My)")
     assert gradescope(both)["score"] == gradescope(alone)["score"] == 0
     assert [t["max_score"] for t in gradescope(both)["tests"]] == [1.0, 0.0]
     required = check(ref, parse_answers(_sheet({"J": "0", "My": "a*m*(b*phi'^2 - 2*g)/4"})),
