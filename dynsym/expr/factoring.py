@@ -85,10 +85,15 @@ def visibly_irreducible(expr) -> bool:
     True
     >>> visibly_irreducible(sp.sin(2) + 1)       # (numbers only: left to factor)
     False
+    >>> visibly_irreducible((a - x)*y + (x - a)*y)   # (zero once expanded)
+    False
     """
     if not expr.free_symbols:
         return False
-    monomials = [m for m, _ in sp.Poly(expr).terms()]
+    try:
+        monomials = [m for m, _ in sp.Poly(expr).terms()]
+    except sp.polys.polyerrors.GeneratorsNeeded:      # it expands to a number
+        return False
     if len(monomials) < 2:
         return False
     for name in range(len(monomials[0])):

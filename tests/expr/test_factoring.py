@@ -22,6 +22,7 @@ x, y, z, a, b = sp.symbols("x y z a b")
     (x + 1, True),
     (3 * x, False),                                 # one term: left to factor
     (sp.Integer(5), False),
+    ((a - x) * sp.sin(y) + (x - a) * sp.sin(y), False),   # zero expanded: no generators
 ])
 def test_visibly_irreducible(expr, expected):
     assert visibly_irreducible(expr) is expected
