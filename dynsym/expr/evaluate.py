@@ -112,12 +112,18 @@ class Evaluator:
     answer : bool
         The expression is a student's answer, who declares nothing: an unknown name is
         hinted with the problem's constants and coordinates, not told to be declared.
+    unknown_hint : str, optional
+        The hint for an unknown name not close to a known one, in place of "declare it
+        first": for an expression typed outside the file (a command line's event), what
+        it may name.
     """
 
     def __init__(self, model: Model, *, compute: bool = True, local_frames=(),
                  limits: Limits = DEFAULT_LIMITS, declared_later=None, instants=None,
-                 functions=None, imaginary: bool = False, answer: bool = False):
+                 functions=None, imaginary: bool = False, answer: bool = False,
+                 unknown_hint: str | None = None):
         self.model = model
+        self.unknown_hint = unknown_hint
         self.imaginary = imaginary
         self.answer = answer
         self.functions = functions or {}
@@ -227,7 +233,8 @@ class Evaluator:
             names = [c.name for c in (*self.model.constants, *self.model.coordinates)]
             return ("the problem's constants and coordinates are " + ", ".join(names)
                     + " (a rate is x', a time derivative dt(f))") if names else None
-        return "declare it first (constants, coordinates, functions, frame, point, vector)"
+        return self.unknown_hint or ("declare it first (constants, coordinates, functions, "
+                                     "frame, point, vector)")
 
     def _check_declared(self, node: ex.Node, kinds: set) -> None:
         """An undeclared name where only a frame (or a point) fits gets a precise message."""

@@ -52,9 +52,34 @@ def _split(option: str, text: str) -> tuple:
     return name.strip(), value.strip()
 
 
+def event_names(model: Model) -> str:
+    """What an event's expression (``--stop-when``, ``--record-when``) may name: the
+    state, its rates, the model's declared names and the time; not what the simulation
+    does not step (the multipliers of constraints, the finds' names).
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> print(event_names(dynsym.parse("constants k\\ncoordinates x\\nframe N\\npoint O")))
+    an event may name t, the constants (k), the coordinates, their rates and accelerations (x, x', x''), and in functions the frames, points and vectors (dot(P - O, N.x)); not a multiplier (lambda_1, ...: the constraint forces are not computed for events) nor a find's name
+    """
+    def listed(items) -> str:
+        return ", ".join(i.name for i in items)
+    state = ", ".join(f"{c.name}, {c.name}', {c.name}''" for c in model.coordinates)
+    parts = ["t"] + [f"the {word} ({listed(items)})" for word, items in
+                     (("constants", model.constants), ("speeds", model.speeds),
+                      ("prescribed functions", model.functions)) if items]
+    if state:
+        parts.append(f"the coordinates, their rates and accelerations ({state})")
+    return ("an event may name " + ", ".join(parts) + ", and in functions the frames, "
+            "points and vectors (dot(P - O, N.x)); not a multiplier (lambda_1, ...: the "
+            "constraint forces are not computed for events) nor a find's name")
+
+
 def expression(model: Model, option: str, text: str, name: str | None = None):
     """The sympy value of an expression typed on the command line (after ``option``; for
-    ``name``, whose dimension a value with units must have: ``x'`` a rate of ``x``)."""
+    ``name``, whose dimension a value with units must have: ``x'`` a rate of ``x``; an
+    unknown name is hinted with what an event may name, :func:`event_names`)."""
     node = parse_expression(text, option)
     if model.uses_units and name is not None and not is_plain(node):
         base = name.rstrip("'")
@@ -64,7 +89,8 @@ def expression(model: Model, option: str, text: str, name: str | None = None):
             dims.expect(node, expected / TIME ** (len(name) - len(base)), f"{option}")
             if dims.errors:
                 raise ModelError(dims.errors)
-    return Evaluator(model, functions=FUNCTIONS).scalar(node)
+    return Evaluator(model, functions=FUNCTIONS,
+                     unknown_hint=None if name else event_names(model)).scalar(node)
 
 
 def _set(model: Model, text: str, options: dict) -> None:

@@ -46,6 +46,10 @@ def test_stop_when(tmp_path, capsys):
     ([], "the parameters m, l, g, K_T have no values"),
     (VALUES, "the initial state lacks theta, theta'"),
     (["--set", "m=-1"], "--set m: m is declared > 0 but is given -1"),
+    (["--stop-when", "lambda_1"], "hint: an event may name t, the constants (m, l, g, K_T), "
+                                  "the coordinates, their rates and accelerations (theta, "
+                                  "theta', theta''), and in functions the frames, points and "
+                                  "vectors (dot(P - O, N.x)); not a multiplier (lambda_1"),
 ])
 def test_bad_values_exit_2_with_a_message(argv, message, capsys):
     assert main(["simulate", str(LEVER), *argv]) == EXIT_INPUT
