@@ -1,0 +1,408 @@
+"""A seeded fuzz of the checker's verdicts: answers written many ways, right and wrong.
+
+For a result of a bundled problem file, each answer is made from the result's own value:
+*right* ones rearranged (expanded, factored, its terms reordered in the text, moved across
+the ``=``, a trig identity applied, a common factor divided through an equation) must be
+accepted; *wrong* ones (one term's sign flipped, a factor 2 or 1/2 on one term, ``sin`` for
+``cos`` or the reverse in one term, one term dropped, a coordinate swapped for another or a
+rate for a coordinate in one term) must be rejected with feedback. Whether a wrong answer
+really differs is decided here, independently of the checker (:func:`really_differs`: at
+other random signed points, by the acceptance helpers' own evaluation); one that does not
+(``sin`` for ``cos`` where only ``sin^2 + cos^2`` occurs) is left out.
+
+``python -m tests.acceptance.fuzz_answers [SEEDS] [problems | trials | FILE ...]`` runs the
+fuzz over the bundled problems and the trial folders' files (or only one of them, or the
+files given, relative to ``problems/``) and prints a table of the verdicts and every defect
+(a right answer rejected, a wrong one accepted or rejected without feedback).
+"""
+
+from __future__ import annotations
+
+import random
+import re
+import sys
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+
+import sympy as sp
+
+import dynsym
+from dynsym.check.answers import Answer
+from dynsym.check.checker import judge
+from dynsym.check.reference import reference as reference_of
+from dynsym.check.sampling import draw
+from dynsym.check.settings import Settings
+from dynsym.errors import DynsymError
+from dynsym.model.symbols import base_of, derivative, freeze, t, time_functions
+from dynsym.output.printing import latex, text
+
+#: Above this many operations an entry is not factored or expanded (sympy takes long).
+MAX_OPS = 200
+
+
+@dataclass(frozen=True)
+class Case:
+    """One answer made by the fuzz: the result it answers, its text, whether it is right,
+    and the change that made it."""
+
+    path: str
+    name: str
+    text: str
+    right: bool
+    change: str
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """A case and the checker's verdict on it (``feedback``; ``error`` when the answer was
+    refused as unusable)."""
+
+    case: Case
+    accepted: bool
+    feedback: str
+
+    @property
+    def defect(self) -> bool:
+        """A right answer rejected, or a wrong one accepted or rejected without a word."""
+        return self.accepted != self.case.right or not (self.accepted or self.feedback)
+
+
+def _terms(value) -> list:
+    return list(sp.Add.make_args(value)) if value != 0 else []
+
+
+def _in_one_term(value, rng, change):
+    """``value`` with ``change`` applied to one of its terms (picked at random among those
+    it changes), else ``None``."""
+    terms = _terms(value)
+    order = list(range(len(terms)))
+    rng.shuffle(order)
+    for i in order:
+        new = change(terms[i], rng)
+        if new is not None and new != terms[i]:
+            return sp.Add(*terms[:i], new, *terms[i + 1:])
+    return None
+
+
+def _sum_text(terms) -> str:
+    return " + ".join(f"({text(term)})" for term in terms)
+
+
+# --- right rearrangements: entry value -> entry text, or None where they do not apply ---
+
+def _expanded(value, rng, ctx):
+    if sp.count_ops(value) > MAX_OPS:
+        return None
+    new = sp.expand(value)
+    return text(new) if new != value else None
+
+
+def _factored(value, rng, ctx):
+    if sp.count_ops(value) > MAX_OPS:
+        return None
+    frozen, back = freeze(value)
+    new = sp.factor(frozen).xreplace(back)
+    return text(new) if new != value else None
+
+
+def _reordered(value, rng, ctx):
+    terms = _terms(value)
+    if len(terms) < 2:
+        return None
+    shuffled = terms[:]
+    while shuffled == terms:
+        rng.shuffle(shuffled)
+    return _sum_text(shuffled)
+
+
+def _trig_identity(value, rng, ctx):
+    """``cos(x)^2`` written ``1 - sin(x)^2``, else ``sin(x)`` written
+    ``2 sin(x/2) cos(x/2)`` (``sin(2a) = 2 sin(a) cos(a)``), for one ``x``."""
+    squares = sorted({p for p in value.atoms(sp.Pow) if isinstance(p.base, sp.cos)
+                      and p.exp.is_integer and p.exp.is_even and p.exp > 0}, key=str)
+    if squares:
+        power = rng.choice(squares)
+        x = power.base.args[0]
+        return text(value.xreplace({power: (1 - sp.sin(x) ** 2) ** (power.exp / 2)}))
+    sines = sorted(value.atoms(sp.sin), key=str)
+    if not sines:
+        return None
+    sine = rng.choice(sines)
+    x = sine.args[0] / 2
+    return text(value.xreplace({sine: 2 * sp.sin(x) * sp.cos(x)}))
+
+
+def _common_denominator(value, rng, ctx):
+    if sp.count_ops(value) > MAX_OPS:
+        return None
+    new = sp.together(value)
+    return text(new) if new != value and sp.denom(new) != 1 else None
+
+
+def _rates_as_dt(value, rng, ctx):
+    """Every rate written as a time derivative: ``theta'`` as ``dt(theta)``, ``theta''`` as
+    ``dt(dt(theta))``."""
+    written = text(value)
+    new = re.sub(r"(?<![\w'])([A-Za-z_]\w*)('+)",
+                 lambda m: "dt(" * len(m.group(2)) + m.group(1) + ")" * len(m.group(2)),
+                 written)
+    return new if new != written else None
+
+
+def _as_latex(value, rng, ctx):
+    """The entry in LaTeX, as dynsym prints it (a scalar or an equation only: the answer
+    is read by the LaTeX grammar when it holds a backslash or a brace)."""
+    if ctx["kind"] not in ("scalar", "equation"):
+        return None
+    return latex(value) + (" = 0" if ctx["kind"] == "equation" else "")
+
+
+def _state_free(expr) -> bool:
+    return t not in expr.free_symbols and not time_functions(expr)
+
+
+def _divided_through(value, rng, ctx):
+    """An equation divided by the common factor of its terms that is free of the state
+    (a constant, a number), else multiplied by a nonzero number."""
+    common = sp.factor_terms(value)
+    factors = [f for f in sp.Mul.make_args(common) if _state_free(f) and f != 1] \
+        if isinstance(common, sp.Mul) else []
+    divisor = sp.Mul(*factors) if factors else rng.choice([sp.Rational(-2), sp.Rational(2, 3),
+                                                           sp.Rational(-1, 5)])
+    return text(sp.expand(value / divisor) if sp.count_ops(value) <= MAX_OPS
+                else value / divisor)
+
+
+def _moved_across(value, rng, ctx):
+    """``value = 0`` written ``some terms = minus the others`` (terms picked at random)."""
+    terms = _terms(value)
+    if len(terms) < 2:
+        return None
+    moved = rng.sample(range(len(terms)), rng.randint(1, len(terms) - 1))
+    left = [t for i, t in enumerate(terms) if i not in moved]
+    right = [-terms[i] for i in moved]
+    return f"{_sum_text(left)} = {_sum_text(right)}"
+
+
+# --- wrong changes: entry value -> wrong entry value, or None where they do not apply ---
+
+def _term_sign(value, rng, ctx):
+    terms = _terms(value)
+    if len(terms) < (2 if ctx["equation"] else 1):
+        return None
+    return _in_one_term(value, rng, lambda term, rng: -term)
+
+
+def _term_factor(value, rng, ctx):
+    terms = _terms(value)
+    if len(terms) < (2 if ctx["equation"] else 1):
+        return None
+    factor = rng.choice([sp.Integer(2), sp.Rational(1, 2)])
+    return _in_one_term(value, rng, lambda term, rng: factor * term)
+
+
+def _sin_cos(value, rng, ctx):
+    def swap(term, rng):
+        found = sorted(term.atoms(sp.sin, sp.cos), key=str)
+        if not found:
+            return None
+        f = rng.choice(found)
+        other = sp.cos if isinstance(f, sp.sin) else sp.sin
+        return term.xreplace({f: other(*f.args)})
+    return _in_one_term(value, rng, swap)
+
+
+def _term_dropped(value, rng, ctx):
+    terms = _terms(value)
+    if len(terms) < (2 if ctx["equation"] else 1):
+        return None
+    gone = rng.randrange(len(terms))
+    return sp.Add(*terms[:gone], *terms[gone + 1:])
+
+
+def _functions_of(term) -> list:
+    return sorted({base_of(f) for f in time_functions(term)}, key=str)
+
+
+def _coordinate_swapped(value, rng, ctx):
+    coordinates = ctx["coordinates"]
+    if len(coordinates) < 2:
+        return None
+
+    def swap(term, rng):
+        here = _functions_of(term)
+        if not here:
+            return None
+        q = rng.choice(here)
+        other = rng.choice([c for c in coordinates if c != q])
+        return term.subs(q, other)
+    return _in_one_term(value, rng, swap)
+
+
+def _rate_for_coordinate(value, rng, ctx):
+    def swap(term, rng):
+        frozen, back = freeze(term)
+        plain = sorted((s for s, f in back.items() if not isinstance(f, sp.Derivative)),
+                       key=str)
+        if not plain:
+            return None
+        s = rng.choice(plain)
+        return frozen.xreplace({s: derivative(back[s], 1)}).xreplace(back)
+    return _in_one_term(value, rng, swap)
+
+
+#: Right rearrangements of an entry (each must be accepted), for every kind of target;
+#: those only an equation allows are in EQUATION_REWRITES.
+REWRITES = {"expanded": _expanded, "factored": _factored, "terms reordered": _reordered,
+            "trig identity": _trig_identity, "common denominator": _common_denominator,
+            "rates as dt()": _rates_as_dt, "as LaTeX": _as_latex}
+EQUATION_REWRITES = {"moved across =": _moved_across, "divided through": _divided_through}
+
+#: Wrong changes of one entry (each must be rejected).
+MISTAKES = {"term sign": _term_sign, "term factor": _term_factor, "sin<->cos": _sin_cos,
+            "term dropped": _term_dropped, "coordinate swapped": _coordinate_swapped,
+            "rate for coordinate": _rate_for_coordinate}
+
+
+def _assembled(entries: list[str], target) -> str:
+    """The answer text of a target's entries' texts (as ``written`` lays them out)."""
+    if target.kind == "vector":
+        return "[" + ", ".join(entries) + "]"
+    if target.kind == "matrix":
+        columns = target.shape[1]
+        rows = [entries[i:i + columns] for i in range(0, len(entries), columns)]
+        return "[" + ", ".join("[" + ", ".join(r) + "]" for r in rows) + "]"
+    return entries[0]
+
+
+def really_differs(got, expected, equation: bool, samples: int = 8, seed: int = 1009) -> bool:
+    """Whether ``got`` differs from ``expected`` (an equation's ``got = 0`` from
+    ``expected = 0``: not a multiple of it by a factor free of the state) at seeded random
+    signed points -- evaluated here by sympy's ``evalf`` with other points than the
+    checker's, each constant and state symbol drawn by name."""
+    (a, b), back = freeze(sp.Tuple(sp.sympify(got), sp.sympify(expected)))
+    symbols = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
+    state = set(back) | {t}
+    rng = random.Random(seed)
+    constants = {s: draw(s, rng) for s in symbols if s not in state}
+    ratios = []
+    for _ in range(samples * 4):
+        point = {**constants, **{s: draw(s, rng) for s in symbols if s in state}}
+        try:
+            x, y = (complex(e.evalf(30, subs=point)) for e in (a, b))
+        except (TypeError, ValueError, ZeroDivisionError):
+            continue
+        if not all(abs(v) < float("inf") and v == v for v in (x, y)):
+            continue
+        if not equation:
+            if abs(x - y) > 1e-6 * (1 + abs(y)):
+                return True
+        elif y != 0:
+            ratios.append(x / y)
+            if abs(ratios[-1] - ratios[0]) > 1e-6 * (1 + abs(ratios[0])) or x == 0:
+                return True
+        if len(ratios) >= samples:
+            break
+    return False
+
+
+def _context(reference) -> dict:
+    values = [v for target in reference.targets for v in target.values]
+    coordinates = sorted({base_of(f) for v in values for f in time_functions(v)}, key=str)
+    return {"coordinates": coordinates}
+
+
+def cases(path: str, reference, rng: random.Random, names=None) -> list[Case]:
+    """The fuzz's answers to the results ``names`` (default: every scalar, vector, matrix
+    and equation result) of the problem ``path``: one of each right rearrangement (every
+    entry rearranged) and of each wrong change (one entry changed, picked at random) that
+    applies, the wrong ones only where they really differ."""
+    context = _context(reference)
+    made = []
+    for target in reference.targets:
+        if target.kind == "piecewise" or (names is not None and target.name not in names):
+            continue
+        equation = target.kind == "equation"
+        ctx = {**context, "equation": equation, "kind": target.kind}
+        values = list(target.values)
+        rewrites = {**REWRITES, **(EQUATION_REWRITES if equation else {})}
+        for change, rewrite in rewrites.items():
+            entries = [rewrite(v, rng, ctx) for v in values]
+            if any(e is not None for e in entries):
+                entries = [e if e is not None else text(v) for e, v in zip(entries, values)]
+                made.append(Case(path, target.name, _assembled(entries, target), True, change))
+        for change, mistake in MISTAKES.items():
+            order = [i for i, v in enumerate(values) if v != 0] or list(range(len(values)))
+            rng.shuffle(order)
+            for i in order:
+                wrong = mistake(values[i], rng, ctx)
+                if wrong is not None and really_differs(wrong, values[i], equation):
+                    entries = [text(v) for v in values]
+                    entries[i] = text(wrong)
+                    made.append(Case(path, target.name, _assembled(entries, target), False,
+                                     change))
+                    break
+    return made
+
+
+def outcome(case: Case, reference) -> Outcome:
+    """The checker's verdict on ``case`` (in this process, the default settings but the
+    problem's tolerance)."""
+    settings = Settings()
+    rtol = settings.tolerance_for(reference.model.check_rtol)
+    try:
+        verdict = judge(reference, Answer(case.name, case.text), settings, rtol)
+    except DynsymError as exc:
+        return Outcome(case, False, "unusable: " + exc.diagnostics[0].message)
+    except Exception as exc:        # a crash of the checker: always a defect
+        return Outcome(case, not case.right, f"crashed: {type(exc).__name__}: {exc}")
+    return Outcome(case, verdict.correct, verdict.feedback)
+
+
+def table(outcomes: list[Outcome]) -> str:
+    """Right and wrong answers by change: how many, how many the checker got wrong."""
+    counts = Counter((o.case.right, o.case.change) for o in outcomes)
+    defects = Counter((o.case.right, o.case.change) for o in outcomes if o.defect)
+    lines = [f"{'answer':6} {'change':22} {'made':>5} {'defects':>8}"]
+    for (right, change), made in sorted(counts.items(), key=lambda kv: (not kv[0][0], kv[0][1])):
+        lines.append(f"{'right' if right else 'wrong':6} {change:22} {made:5} "
+                     f"{defects[(right, change)]:8}")
+    lines.append(f"{'all':6} {'':22} {len(outcomes):5} {sum(defects.values()):8}")
+    return "\n".join(lines)
+
+
+def _trial_files() -> list[str]:
+    """The trial folders' problem files (absolute paths)."""
+    return sorted(str(p) for p in Path(__file__).parent.glob("trial*/*.dyn"))
+
+
+def main(argv=None) -> int:
+    from .answers import PROBLEMS
+    from .test_check import FILES
+    argv = sys.argv[1:] if argv is None else argv
+    seeds = int(argv[0]) if argv else 3
+    files = {"problems": FILES, "trials": _trial_files()}.get(
+        argv[1] if len(argv) == 2 else "", argv[1:] or FILES + _trial_files())
+    outcomes = []
+    for path in files:
+        try:
+            reference = reference_of(dynsym.load(PROBLEMS / path))
+        except DynsymError as exc:             # a trial file that asks nothing checkable
+            print(f"{path}: skipped: {exc.diagnostics[0].message}", file=sys.stderr)
+            continue
+        for seed in range(seeds):
+            for case in cases(path, reference, random.Random(f"{path}:{seed}")):
+                outcomes.append(outcome(case, reference))
+        print(f"{path}: {len(outcomes)} answers so far", file=sys.stderr, flush=True)
+    print(table(outcomes))
+    for o in outcomes:
+        if o.defect:
+            kind = "right answer rejected" if o.case.right else "wrong answer accepted"
+            print(f"\n{kind}: {o.case.path} {o.case.name} ({o.case.change})\n"
+                  f"  answer: {o.case.text}\n  verdict: {o.feedback}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
