@@ -337,7 +337,7 @@ SHEET_SECONDS = 5.0
 def check_timed(reference: Reference, sheet: AnswerSheet, settings: Settings = Settings(),
                 memo: dict | None = None) -> Report:
     """:func:`check` (not strict) of a whole answers file in this process, each answer
-    under the settings' time limit (``SIGALRM``, :func:`~.sandbox.run_timed`): for a
+    under the settings' CPU time limit (:func:`~.sandbox.run_timed`): for a
     limited child that checks nothing else, such as a student's child in grading. Nothing
     bounds this process's memory but its own limits. ``memo`` is as for :func:`check`.
 

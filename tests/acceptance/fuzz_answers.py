@@ -2,7 +2,8 @@
 
 For a result of a bundled problem file, each answer is made from the result's own value:
 *right* ones rearranged (expanded, factored, its terms reordered in the text, moved across
-the ``=``, a trig identity applied, a common factor divided through an equation) must be
+the ``=``, a trig identity applied, a common factor divided through an equation, a vector
+along its unit vectors, LaTeX) must be
 accepted; *wrong* ones (one term's sign flipped, a factor 2 or 1/2 on one term, ``sin`` for
 ``cos`` or the reverse in one term, one term dropped, a coordinate swapped for another or a
 rate for a coordinate in one term) must be rejected with feedback. Whether a wrong answer
@@ -116,21 +117,28 @@ def _reordered(value, rng, ctx):
     return _sum_text(shuffled)
 
 
+def _even_powers(value, kind) -> list:
+    return sorted({p for p in value.atoms(sp.Pow) if isinstance(p.base, kind)
+                   and p.exp.is_integer and p.exp.is_even and p.exp > 0}, key=str)
+
+
 def _trig_identity(value, rng, ctx):
-    """``cos(x)^2`` written ``1 - sin(x)^2``, else ``sin(x)`` written
-    ``2 sin(x/2) cos(x/2)`` (``sin(2a) = 2 sin(a) cos(a)``), for one ``x``."""
-    squares = sorted({p for p in value.atoms(sp.Pow) if isinstance(p.base, sp.cos)
-                      and p.exp.is_integer and p.exp.is_even and p.exp > 0}, key=str)
-    if squares:
-        power = rng.choice(squares)
-        x = power.base.args[0]
-        return text(value.xreplace({power: (1 - sp.sin(x) ** 2) ** (power.exp / 2)}))
-    sines = sorted(value.atoms(sp.sin), key=str)
-    if not sines:
+    """One trig identity applied for one argument ``x`` (picked at random among those
+    that apply): ``cos(x)^2 = 1 - sin(x)^2``, ``sin(x)^2 = 1 - cos(x)^2``,
+    ``sin(x) cos(x) = sin(2x)/2``, ``sin(x) = 2 sin(x/2) cos(x/2)``."""
+    def squares(kind, other):
+        return [{p: (1 - other(p.base.args[0]) ** 2) ** (p.exp / 2)}
+                for p in _even_powers(value, kind)]
+    doubled = [{sp.sin(x) * sp.cos(x): sp.sin(2 * x) / 2}
+               for x in sorted({f.args[0] for f in value.atoms(sp.sin)}, key=str)
+               if sp.cos(x) in value.atoms(sp.cos)]
+    halved = [{f: 2 * sp.sin(f.args[0] / 2) * sp.cos(f.args[0] / 2)}
+              for f in sorted(value.atoms(sp.sin), key=str)]
+    choices = squares(sp.cos, sp.sin) + squares(sp.sin, sp.cos) + doubled + halved
+    if not choices:
         return None
-    sine = rng.choice(sines)
-    x = sine.args[0] / 2
-    return text(value.xreplace({sine: 2 * sp.sin(x) * sp.cos(x)}))
+    new = value.subs(rng.choice(choices))
+    return text(new) if new != value else None
 
 
 def _common_denominator(value, rng, ctx):
@@ -265,6 +273,12 @@ MISTAKES = {"term sign": _term_sign, "term factor": _term_factor, "sin<->cos": _
             "rate for coordinate": _rate_for_coordinate}
 
 
+def _unit_vectors(values, frame: str) -> str:
+    """A vector written as a sum along its frame's unit vectors, ``(a)*N.x + (b)*N.z``."""
+    return " + ".join(f"({text(v)})*{frame}.{axis}" for v, axis in zip(values, "xyz")
+                      if v != 0)
+
+
 def _assembled(entries: list[str], target) -> str:
     """The answer text of a target's entries' texts (as ``written`` lays them out)."""
     if target.kind == "vector":
@@ -332,6 +346,9 @@ def cases(path: str, reference, rng: random.Random, names=None) -> list[Case]:
             if any(e is not None for e in entries):
                 entries = [e if e is not None else text(v) for e, v in zip(entries, values)]
                 made.append(Case(path, target.name, _assembled(entries, target), True, change))
+        if target.kind == "vector" and target.frame and any(v != 0 for v in values):
+            made.append(Case(path, target.name, _unit_vectors(values, target.frame), True,
+                             "unit vectors"))
         for change, mistake in MISTAKES.items():
             order = [i for i, v in enumerate(values) if v != 0] or list(range(len(values)))
             rng.shuffle(order)

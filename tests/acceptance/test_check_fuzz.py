@@ -34,5 +34,5 @@ def test_every_answer_of_the_sample_gets_its_true_verdict(path, seed, names):
 
 def test_the_sample_makes_every_change():
     made = {(case.right, case.change) for sample in SAMPLE for case in _made(*sample)}
-    assert {(True, change) for change in REWRITES} <= made
+    assert {(True, change) for change in (*REWRITES, "unit vectors")} <= made
     assert {(False, change) for change in MISTAKES} <= made
