@@ -3,7 +3,9 @@
 The nodes are the DSL's (:mod:`dynsym.dsl.nodes`), so a LaTeX answer is evaluated, bounded
 and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\ddot{x}``,
 ``\\frac{}{}``, ``\\sqrt{}``, ``\\sin`` and the other functions (also ``\\sin^{2}``),
-``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, greek letters as names, subscripts
+``\\operatorname{atan}`` (``asin``, ``acos``, ``sign``; ``\\operatorname{K}`` the elliptic
+integral ``elliptic_k``), numbers in scientific notation (``7.27e-5``, as dynsym prints
+them), ``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, greek letters as names, subscripts
 (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
 component lists ``\\left[a, b, c\\right]``, piecewise values
 ``\\begin{cases} a & x < 0 \\\\ b & \\text{otherwise} \\end{cases}`` (conditions with ``<``,
@@ -23,6 +25,7 @@ Examples
 from __future__ import annotations
 
 import functools
+import re
 from pathlib import Path
 
 from lark import Lark, Token, Transformer_NonRecursive, v_args
@@ -33,8 +36,9 @@ from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source
 from ..dsl import nodes as ex
 from ..limits import DEFAULT_LIMITS, Limits
 
-#: LaTeX function macros and the DSL function each one is.
-FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log"}
+#: LaTeX function macros (and ``\operatorname`` names) and the DSL function each one is.
+FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log",
+             "K": "elliptic_k"}
 
 #: LaTeX comparisons and the DSL comparison each one is.
 RELATIONS = {"=": "==", "\\le": "<=", "\\leq": "<=", "\\ge": ">=", "\\geq": ">=",
@@ -122,7 +126,7 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def call(self, meta, children):
         func, argument = children
-        name = str(func)[1:]
+        name = re.sub(r"^\\(operatorname\s*\{\s*)?|\s*\}$", "", str(func))
         return ex.Call(FUNCTIONS.get(name, name), (argument,), span=self.span(meta))
 
     @v_args(meta=True)

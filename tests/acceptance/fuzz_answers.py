@@ -161,9 +161,10 @@ def _rates_as_dt(value, rng, ctx):
 def _as_latex(value, rng, ctx):
     """The entry in LaTeX, as dynsym prints it (a scalar or an equation only: the answer
     is read by the LaTeX grammar when it holds a backslash or a brace)."""
-    if ctx["kind"] not in ("scalar", "equation"):
-        return None
-    return latex(value) + (" = 0" if ctx["kind"] == "equation" else "")
+    written = latex(value)
+    if ctx["kind"] not in ("scalar", "equation") or not re.search(r"[\\{]", written):
+        return None             # (without either, "4 g m" is read as the DSL's syntax)
+    return written + (" = 0" if ctx["kind"] == "equation" else "")
 
 
 def _state_free(expr) -> bool:

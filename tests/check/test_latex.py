@@ -20,6 +20,14 @@ from dynsym.errors import DslSyntaxError, LimitError
     (r"- \hat{\mathbf{x}}_{A} + 2 \hat{y}_{B}", "-A.x + 2*B.y"),
     (r"\left[ 1, \pi, \dot{\phi} \right]", "[1, pi, phi']"),
     (r"\ln{x} + \arctan{y}", "log(x) + atan(y)"),
+    (r"\operatorname{atan}{\left(\frac{5}{12} \right)} + \operatorname{asin}^{2}{\left(x "
+     r"\right)}", "atan(5/12) + asin(x)^2"),       # sympy's (and dynsym's) LaTeX of atan
+    (r"\operatorname{acos}{\left(y\right)} \operatorname{sign}{\left(x \right)}",
+     "acos(y)*sign(x)"),
+    (r"\operatorname{K}\left(\sin^{2}{\left(\frac{\theta_{0}}{2} \right)}\right)",
+     "elliptic_k(sin(theta_0/2)^2)"),
+    (r"- 7.27e-5 m \left(7.27E-5 x - 2 \dot{z}\right)", "-7.27e-5*m*(7.27E-5*x - 2*z')"),
+    (r"2e^{x} + 3e", "2*e^x + 3*e"),                # e-notation needs digits after e
     (r"\dot{\theta}^{2}", "theta'^2"),
     (r"\begin{cases} a & x < 0 \\ b & x = 0 \\ c & \text{otherwise} \end{cases}",
      "cases(a if x < 0, b if x == 0, c otherwise)"),
