@@ -4,10 +4,11 @@ The nodes are the DSL's (:mod:`dynsym.dsl.nodes`), so a LaTeX answer is evaluate
 and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\ddot{x}``,
 ``\\frac{}{}``, ``\\sqrt{}``, ``\\sin`` and the other functions (also ``\\sin^{2}``),
 ``\\operatorname{atan}`` (``asin``, ``acos``, ``sign``; ``\\operatorname{K}`` the elliptic
-integral ``elliptic_k``), numbers in scientific notation (``7.27e-5``, as dynsym prints
-them), ``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, greek letters as names, subscripts
-(``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
-component lists ``\\left[a, b, c\\right]``, piecewise values
+integral ``elliptic_k``, ``\\operatorname{H}`` the unit step), numbers in scientific
+notation (``7.27e-5``, as dynsym prints them), ``\\cdot``, ``\\times``, ``^{}``,
+``\\left( \\right)``, greek letters as names, subscripts (``\\theta_{I}``, ``N_{x}``),
+``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``, component lists
+``\\left[a, b, c\\right]``, piecewise values
 ``\\begin{cases} a & x < 0 \\\\ b & \\text{otherwise} \\end{cases}`` (conditions with ``<``,
 ``>``, ``\\leq``, ``\\geq``, ``=``, ``\\neq``, joined by ``\\wedge``, ``\\vee`` or
 ``\\text{and}``, ``\\text{or}``; sympy's ``\\text{for}`` may precede them); juxtaposition
@@ -38,7 +39,7 @@ from ..limits import DEFAULT_LIMITS, Limits
 
 #: LaTeX function macros (and ``\operatorname`` names) and the DSL function each one is.
 FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log",
-             "K": "elliptic_k"}
+             "K": "elliptic_k", "H": "unit_step"}
 
 #: LaTeX comparisons and the DSL comparison each one is.
 RELATIONS = {"=": "==", "\\le": "<=", "\\leq": "<=", "\\ge": ">=", "\\geq": ">=",

@@ -479,6 +479,12 @@ class DotLatexPrinter(Floats, Products, DecimalConvention, Remembered, TermOrder
             return super()._print_Rational(expr)
         return decimal if not decimal.startswith("-") else "- " + decimal[1:]
 
+    def _print_Heaviside(self, expr, exp=None):
+        """The unit step upright, ``\\operatorname{H}(t - T)``: sympy's ``\\theta(t - T)``
+        reads as the angle theta times ``(t - T)`` (and an answer written so was)."""
+        step = rf"\operatorname{{H}}\left({self._print(expr.args[0])}\right)"
+        return step if exp is None else rf"{step}^{{{exp}}}"
+
     def _print_product(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = self._decimal(coeff) if coeff.is_Rational else None

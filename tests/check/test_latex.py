@@ -28,6 +28,7 @@ from dynsym.errors import DslSyntaxError, LimitError
      "elliptic_k(sin(theta_0/2)^2)"),
     (r"- 7.27e-5 m \left(7.27E-5 x - 2 \dot{z}\right)", "-7.27e-5*m*(7.27E-5*x - 2*z')"),
     (r"2e^{x} + 3e", "2*e^x + 3*e"),                # e-notation needs digits after e
+    (r"F_{0} \operatorname{H}\left(t - T\right)", "F_0*unit_step(t - T)"),   # as printed
     (r"\dot{\theta}^{2}", "theta'^2"),
     (r"\begin{cases} a & x < 0 \\ b & x = 0 \\ c & \text{otherwise} \end{cases}",
      "cases(a if x < 0, b if x == 0, c otherwise)"),
@@ -55,6 +56,15 @@ def test_dynsyms_own_latex_reads_back_to_the_same_values():
         assert reading.syntax == "latex"
         got = given(reading, target, ref.model)
         assert all(same(a, b).equal for a, b in zip(got, target.values)), written
+
+
+def test_dynsyms_latex_of_a_unit_step_reads_back_as_one():
+    """It printed sympy's theta(t - T), read back as the angle theta times (t - T)."""
+    import sympy as sp
+    from dynsym.output.printing import latex
+    t, T, F0 = sp.symbols("t T F_0")
+    assert parse_latex(latex(F0 * sp.Heaviside(t - T))) == parse_expression(
+        "F_0*unit_step(t - T)")
 
 
 @pytest.mark.parametrize("latex, column", [(r"\frac{1}{", 10), (r"a + \foo{", 10),
