@@ -22,6 +22,7 @@ from __future__ import annotations
 import random
 import re
 import sys
+import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -62,6 +63,7 @@ class Outcome:
     case: Case
     accepted: bool
     feedback: str
+    seconds: float = 0.0     # the CPU time the verdict took (the checker's limit: 10 s)
 
     @property
     def defect(self) -> bool:
@@ -369,13 +371,14 @@ def outcome(case: Case, reference) -> Outcome:
     problem's tolerance)."""
     settings = Settings()
     rtol = settings.tolerance_for(reference.model.check_rtol)
+    start = time.process_time()
     try:
         verdict = judge(reference, Answer(case.name, case.text), settings, rtol)
     except DynsymError as exc:
         return Outcome(case, False, "unusable: " + exc.diagnostics[0].message)
     except Exception as exc:        # a crash of the checker: always a defect
         return Outcome(case, not case.right, f"crashed: {type(exc).__name__}: {exc}")
-    return Outcome(case, verdict.correct, verdict.feedback)
+    return Outcome(case, verdict.correct, verdict.feedback, time.process_time() - start)
 
 
 def table(outcomes: list[Outcome]) -> str:
@@ -387,6 +390,10 @@ def table(outcomes: list[Outcome]) -> str:
         lines.append(f"{'right' if right else 'wrong':6} {change:22} {made:5} "
                      f"{defects[(right, change)]:8}")
     lines.append(f"{'all':6} {'':22} {len(outcomes):5} {sum(defects.values()):8}")
+    slowest = max(outcomes, key=lambda o: o.seconds, default=None)
+    if slowest is not None:
+        lines.append(f"slowest verdict: {slowest.seconds:.2f} CPU s ({slowest.case.path} "
+                     f"{slowest.case.name}, {slowest.case.change})")
     return "\n".join(lines)
 
 
