@@ -273,9 +273,11 @@ def _origin(scaled, expected, terms, tolerance: Tolerance) -> str | None:
 
 
 def _scalings(a, b, back, tolerance: Tolerance) -> list:
-    """The factors that give one rate of ``a`` the coefficient it has in ``b`` (distinct,
-    highest derivatives first), or the rate of ``b`` that ``a`` lacks: the first rate of
-    ``b`` by order, then name, is the one whose absence is reported."""
+    """The factors free of the state that give one rate of ``a`` the coefficient it has in
+    ``b`` (distinct, highest derivatives first), or the rate of ``b`` that ``a`` lacks: the
+    first rate of ``b`` by order, then name, is the one whose absence is reported. (A
+    factor that depends on the state cannot scale an equation into another; with one,
+    ranking the answer's scalings expanded sums of large fractions for minutes.)"""
     rates = sorted((d for d in b.free_symbols if d in back and order_of(back[d]) > 0),
                    key=lambda d: (-order_of(back[d]), d.name))
     factors = []
@@ -287,7 +289,9 @@ def _scalings(a, b, back, tolerance: Tolerance) -> list:
             if not factors:
                 return rate
             continue
-        ratio = sp.cancel(wanted / got)
+        ratio = constant_ratio(wanted.xreplace(back), got.xreplace(back), tolerance)
+        if ratio is None:
+            continue
         if ratio not in factors:
             factors.append(ratio)
     return factors

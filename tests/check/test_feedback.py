@@ -107,6 +107,18 @@ def test_equations_are_scaled_before_their_terms_are_compared():
     assert "no theta'' term" in equation_feedback(g * sp.sin(th), row, Tolerance())
 
 
+def test_an_equation_is_never_scaled_by_a_factor_of_the_state():
+    """The answer's x'' and g sin(x) carry an extra cos(x): dividing it through (a factor
+    that depends on the state, which cannot turn one equation into another) blamed the
+    term x, 'x/cos(x) was given', which the answer never wrote."""
+    x, g = coordinate("x"), sp.Symbol("g", positive=True)
+    row = derivative(x, 2) + g * sp.sin(x) + x
+    said = equation_feedback(sp.cos(x) * (derivative(x, 2) + g * sp.sin(x)) + x, row,
+                             Tolerance())
+    assert said == ("terms are missing: g*sin(x), x''; terms are extra: cos(x)*x'', "
+                    "g*sin(x)*cos(x)")
+
+
 def test_without_via_the_derivation_names_the_missing_term():
     """A plain ``find acc(P, N)``: its derivation's last step supplies the labelled terms."""
     import dynsym
