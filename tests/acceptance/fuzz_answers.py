@@ -402,6 +402,12 @@ def _trial_files() -> list[str]:
     return sorted(str(p) for p in Path(__file__).parent.glob("trial*/*.dyn"))
 
 
+def _report(o: Outcome) -> None:
+    kind = "right answer rejected" if o.case.right else "wrong answer accepted"
+    print(f"{kind}: {o.case.path} {o.case.name} ({o.case.change})\n  answer: {o.case.text}\n"
+          f"  verdict: {o.feedback}\n", flush=True)
+
+
 def main(argv=None) -> int:
     from .answers import PROBLEMS
     from .test_check import FILES
@@ -419,13 +425,10 @@ def main(argv=None) -> int:
         for seed in range(seeds):
             for case in cases(path, reference, random.Random(f"{path}:{seed}")):
                 outcomes.append(outcome(case, reference))
+                if outcomes[-1].defect:             # said at once: a run may be long
+                    _report(outcomes[-1])
         print(f"{path}: {len(outcomes)} answers so far", file=sys.stderr, flush=True)
     print(table(outcomes))
-    for o in outcomes:
-        if o.defect:
-            kind = "right answer rejected" if o.case.right else "wrong answer accepted"
-            print(f"\n{kind}: {o.case.path} {o.case.name} ({o.case.change})\n"
-                  f"  answer: {o.case.text}\n  verdict: {o.feedback}")
     return 0
 
 
