@@ -71,7 +71,7 @@ def _derive(args) -> int:
         results = derive(model, simplify=not args.raw, method=args.method, explain=args.explain)
     with phase("writing the report"):
         report = formats[args.format](results)
-    if not report.strip():
+    if results.asked_nothing:
         _nothing_asked(args.file, "derive")
     _emit(report, args.output)
     return EXIT_OK
@@ -114,7 +114,7 @@ def _document(args) -> str:
     _note_closed_form(name_of(args.file), model)
     with phase("deriving"):
         results = derive(model, method=args.method, explain=True)
-    if not results.items and results.eom is None:
+    if results.asked_nothing:
         _nothing_asked(args.file, "derive (the document shows the model alone)")
     with phase("writing the document"):
         return document(model, results, source_text(name_of(args.file), data), args.format)

@@ -87,8 +87,7 @@ class Diagnostic:
         if self.expected:
             text += f"; expected {self.expected}"
         if self.span is None:
-            named = file and not text.startswith(file)      # (not twice: "f.dyn has no ...")
-            out = [f"{file}: error: {text}" if named else f"error: {text}"]
+            out = [f"{file}: error: {text}" if file else f"error: {text}"]
         else:
             out = [f"{self.span.location}: error: {text}"]
             line = self.span.source.line(self.span.line)

@@ -243,8 +243,10 @@ def test_a_file_that_asks_nothing_says_so(tmp_path, capsys):
     captured = capsys.readouterr()
     assert captured.out.strip() == ""
     assert f"{path}: nothing to derive" in captured.err
-    assert main(["derive", str(path), "--format", "json"]) == 0
-    assert json.loads(capsys.readouterr().out) == {"finds": []}
+    assert main(["derive", str(path), "--format", "json"]) == 0     # every format says it
+    captured = capsys.readouterr()
+    assert json.loads(captured.out) == {"finds": []}
+    assert f"{path}: nothing to derive" in captured.err
     document = tmp_path / "quiet.tex"
     assert main(["latex", str(path), "-o", str(document)]) == 0      # the model, shown
     assert f"{path}: nothing to derive (the document shows the model alone)" in \
@@ -254,12 +256,11 @@ def test_a_file_that_asks_nothing_says_so(tmp_path, capsys):
 
 def test_a_model_error_without_a_line_names_the_file(tmp_path, capsys):
     """simulate and code need no eom line, where derive puts 'no particle or body': the
-    message names the file, and a message that names it already is not prefixed with it
-    again ('f.dyn: error: f.dyn has no instant named 'S'')."""
+    message names the file, once ('f.dyn: error: the model has no instant named 'S'')."""
     path = tmp_path / "massless.dyn"
     path.write_text("coordinates x\nframe N\npoint O\npoint P = O + x*N.x\ninitial x = 0, x' = 0\n")
     for command in (["simulate", str(path), "--no-progress"], ["code", str(path), "--lang", "c"]):
         assert main(command) == EXIT_INPUT
         assert capsys.readouterr().err == f"{path}: error: the model has no particle or body\n"
-    assert main(["eigenvalues", str(path), "S"]) == EXIT_INPUT       # named once
-    assert capsys.readouterr().err.startswith(f"error: {path} has no instant named 'S'")
+    assert main(["eigenvalues", str(path), "S"]) == EXIT_INPUT
+    assert capsys.readouterr().err.startswith(f"{path}: error: the model has no instant named 'S'")

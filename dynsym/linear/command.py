@@ -70,7 +70,7 @@ def _operating_values(path, instant: str, sets, data: bytes | None = None):
                                     "is about a steady motion, with constants only"))
     if model.kind_of(instant) != "instant":
         named = [i.name for i in model.instants if i.name]
-        raise ModelError(Diagnostic(f"{model.source_name} has no instant named {instant!r}",
+        raise ModelError(Diagnostic(f"the model has no instant named {instant!r}",
                                     expected="one of " + ", ".join(named) if named
                                     else "an instant declared in the file (instant S: ...)"))
     at = instant_with_solves(model, instant)

@@ -273,6 +273,17 @@ class Results:
     def __len__(self) -> int:
         return len(self.finds)
 
+    @property
+    def asked_nothing(self) -> bool:
+        """True when the model asks no find, solve, impact or equations of motion.
+
+        Examples
+        --------
+        >>> Results().asked_nothing
+        True
+        """
+        return not self.items and self.eom is None
+
     def to_dict(self) -> dict:
         out = {"finds": [f.to_dict() for f in self.finds]}
         if self.solutions:
