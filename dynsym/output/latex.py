@@ -79,14 +79,14 @@ def _bracketed(outside: str, inner: list[str], after: str = "") -> list[str]:
             + [rf"\left.{inner[-1]}\right){after}"])
 
 
-def _sum_and_power(factor: sp.Expr) -> tuple[sp.Expr, str] | None:
-    """``(sum, exponent's LaTeX)`` of a factor a line may break inside: a sum (``""``)
-    or a sum to a positive integer power (``"^{2}"``); else ``None``."""
+def _sum_and_power(factor: sp.Expr) -> tuple[sp.Expr, sp.Rational] | None:
+    """``(sum, exponent)`` of a factor a line may break inside: a sum (exponent 1) or a
+    sum to a rational power (a root or a denominator too wide for a line is set as the
+    power of its bracketed sum, ``\\left(...\\right)^{-1/2}``); else ``None``."""
     if isinstance(factor, sp.Add):
-        return factor, ""
-    if isinstance(factor, sp.Pow) and isinstance(factor.base, sp.Add) \
-            and factor.exp.is_Integer and factor.exp > 0:
-        return factor.base, f"^{{{factor.exp}}}"
+        return factor, sp.Integer(1)
+    if isinstance(factor, sp.Pow) and isinstance(factor.base, sp.Add) and factor.exp.is_Rational:
+        return factor.base, factor.exp
     return None
 
 
@@ -102,17 +102,18 @@ def _term(term: sp.Expr, width: float) -> list[str]:
     lines = [{1: "", -1: "- "}.get(coeff, latex(coeff) + " ")]
     for factor in factors:
         breakable = _sum_and_power(factor)
+        power = "" if not breakable or breakable[1] == 1 else f"^{{{breakable[1]}}}"
         tex = latex(factor)
-        tex = rf"\left({latex(breakable[0])}\right){breakable[1]}" if breakable else tex
+        if breakable and breakable[1].is_Integer and breakable[1] > 0:    # (a + b)^2 as is
+            tex = rf"\left({latex(breakable[0])}\right){power}"
         if tex_width(lines[-1] + tex) <= width:
             lines[-1] += tex + " "
             continue
         if tex_width(lines[-1]) > width / 2:
             lines.append(r"\times ")
         if breakable:
-            inner = sum_lines(breakable[0], width - tex_width(lines[-1]) - 0.8
-                              - tex_width(breakable[1]))
-            lines[-1:] = _bracketed(lines[-1], inner, breakable[1] + " ")
+            inner = sum_lines(breakable[0], width - tex_width(lines[-1]) - 0.8 - tex_width(power))
+            lines[-1:] = _bracketed(lines[-1], inner, power + " ")
         else:
             lines[-1] += tex + " "
     return [line.strip() for line in lines if line.strip()]

@@ -38,7 +38,12 @@ VALUES = {"sum": _long_sum(12),
                     * _long_sum(6, 2) + _long_sum(4),
           # a robot's centre of mass squared (it ran 30 em past the page, unbroken)
           "power of a sum": _symbols()[0][3] * _long_sum(5) ** 2 + _long_sum(3, 1) ** 3,
-          "a power alone": _long_sum(6, 2) ** 2}
+          "a power alone": _long_sum(6, 2) ** 2,
+          # a spring's length over a free body's six coordinates: a root wider than a line
+          # (it ran off the page, repeated in every generalized force)
+          "root of a sum": _symbols()[0][3] * _long_sum(2) / sp.sqrt(_symbols()[0][0] ** 2
+                                                                     + _long_sum(7, 1)),
+          "denominator": _long_sum(3) / (_long_sum(7, 2) + 1)}
 
 
 def _read(lines: list[str]) -> sp.Expr:
