@@ -48,7 +48,7 @@ import sympy as sp
 from .closure import solve_closure
 from ..errors import Diagnostic, ModelError, Span, incomplete
 from ..model.model import Model
-from ..model.symbols import base_of, derivative, order_of, t
+from ..model.symbols import base_of, derivative, freeze, order_of, t
 from .system import ConstrainedSystem
 
 #: A block of a constraint Jacobian is singular below this reciprocal condition number.
@@ -108,8 +108,15 @@ def _complement(n: int, indices) -> tuple:
     return tuple(i for i in range(n) if i not in indices)
 
 
+def _valued(value, substitutions: dict) -> sp.Expr:
+    """``value`` with the ``substitutions`` (constants and ``t``) made; its rates, frozen
+    first, keep their ``t`` (an instant's ``t = 0`` cannot reach into ``r'(t)``)."""
+    frozen, back = freeze(value)
+    return frozen.xreplace(substitutions).xreplace(back)
+
+
 def _number(value, substitutions: dict, what: str) -> float:
-    number = sp.sympify(value).xreplace(substitutions).evalf()
+    number = freeze(_valued(value, substitutions))[0].evalf()
     if number.free_symbols or not number.is_number:
         names = ", ".join(sorted(str(s) for s in number.free_symbols)) or str(number)
         raise ModelError(Diagnostic(f"{what} has no numeric value at the operating point",
@@ -122,8 +129,7 @@ def _number(value, substitutions: dict, what: str) -> float:
 
 
 def _is_unvalued(constant, substitutions: dict) -> bool:
-    return not sp.sympify(substitutions.get(constant, constant)).xreplace(
-        substitutions).is_number
+    return not _valued(substitutions.get(constant, constant), substitutions).is_number
 
 
 def _constant_problems(model: Model, parameters, unvalued: set) -> list[Diagnostic]:
@@ -183,7 +189,7 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
     state = system.state
     substitutions = {**dict.fromkeys(model.input_symbols, sp.Integer(0)), **model.given_values,
                      **{k: v for k, v in values.items() if isinstance(k, sp.Symbol)}}
-    substitutions = {k: sp.sympify(v).xreplace(substitutions) for k, v in substitutions.items()}
+    substitutions = {k: _valued(v, substitutions) for k, v in substitutions.items()}
     unvalued = {p for p in system.parameters if _is_unvalued(p, substitutions)}
     problems = _constant_problems(model, system.parameters, unvalued)
 
@@ -197,7 +203,7 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
                 try:
                     numbers[i] = _number(values[k], substitutions, f"{what} {name}")
                 except ModelError as error:
-                    lacking = sp.sympify(values[k]).xreplace(substitutions).free_symbols
+                    lacking = _valued(values[k], substitutions).free_symbols
                     if not lacking or not lacking <= unvalued:
                         problems.extend(located(error, at))
         return numbers

@@ -158,6 +158,20 @@ def test_linearize_names_what_is_missing(tmp_path, capsys):
     assert "no instant named 'sideways'; expected one of upright" in capsys.readouterr().err
 
 
+def test_an_instant_of_time_alone_with_a_solved_reaction_names_the_coordinate_left_out(
+        tmp_path, capsys):
+    """``instant I: t = 0`` and ``solve Nb at I`` (a value holding r' and r''): the time
+    reached into r'(t) (a traceback, "can't calculate derivative wrt 0")."""
+    path = tmp_path / "bead.dyn"
+    path.write_text("constants m = 1, Omega = 1, g = 9.81, Nb\ncoordinates r\nframe N\n"
+                    "frame B = rotate(N, z, Omega*t)\npoint O\npoint P = O + r*B.x\n"
+                    "particle P, mass m\ngravity -g*N.y\nforce P: Nb*B.y\neom lagrange\n"
+                    "instant I: t = 0\nsolve Nb at I: dot(newton(P), B.y) = 0\n")
+    assert main(["linearize", str(path), "I"]) == EXIT_INPUT
+    assert "bead.dyn:11:9: error: the operating point leaves out 1 coordinate(s) (r)" \
+        in capsys.readouterr().err
+
+
 #: A pendulum held horizontal: no equilibrium there (gravity's moment is unbalanced), and
 #: its linearization A = [[0, 1], [0, 0]] leaves no state that another depends on.
 HORIZONTAL = pendulum("m = 1, l = 1, g = 9.81", "instant level: theta = 0, theta' = 0\n"
