@@ -50,9 +50,11 @@ def summary(trajectory, setup: float, output: float) -> str:
     compiling or loading from the cache, evaluating the energy and constraints along the
     motion), integrating and writing the files (CSV, plot, animation) apart."""
     steps = "" if trajectory.steps is None else f"{trajectory.steps} steps, "
-    lines = [f"t = 0 .. {trajectory.t[-1]:g}: {trajectory.message}; {steps}"
+    lines = [f"t = 0 .. {_end(trajectory):.6g}: {trajectory.message}; {steps}"
              f"{trajectory.nfev} right-hand side evaluations"]
-    lines += _stalled_at_rest(trajectory)
+    if _end(trajectory) > trajectory.t[-1]:
+        lines.append(f"  the output samples end at t = {trajectory.t[-1]:g}, before it")
+    lines += _stalled(trajectory)
     began = len(trajectory.t) > 1          # (a run that never left its start: no balances)
     title, reason = BALANCES.get(trajectory.balance, (None, None)) if began else (None, None)
     error, quadrature = balance_report(trajectory.balance, trajectory.t, trajectory.outputs)
@@ -81,10 +83,19 @@ def summary(trajectory, setup: float, output: float) -> str:
 AT_REST = 1e-6
 
 
-def _stalled_at_rest(trajectory) -> list:
-    """Where the stepper stalled (too many steps, a step too small) with a rate at zero,
-    the line that says so and what to do: a force switching with the rate's sign (Coulomb
-    friction) chatters where the motion should stick."""
+def _end(trajectory) -> float:
+    """The time the run reached: the integrator's where it failed past the last output
+    time, else the last output time."""
+    reached = trajectory.reached
+    return trajectory.t[-1] if trajectory.success or reached is None else max(reached,
+                                                                               trajectory.t[-1])
+
+
+def _stalled(trajectory) -> list:
+    """Where the stepper stalled (too many steps, a step too small), the line that says
+    why and what to do: with a rate at zero that a switching function holds, a force
+    switching with its sign (Coulomb friction) chatters where the motion should stick;
+    past the step limit otherwise, the motion is too fast or too stiff for the end time."""
     from .stepper import DOPRI_STATUS
 
     if trajectory.success or trajectory.message not in (DOPRI_STATUS[-1], DOPRI_STATUS[-2]):
@@ -93,14 +104,19 @@ def _stalled_at_rest(trajectory) -> list:
     half = len(names) // 2
     rows = [list(row) for row in trajectory.y]
     resting = [(name, rows[-1][half + i]) for i, name in enumerate(names[half:])
-               if abs(rows[-1][half + i]) <= AT_REST * max(abs(r[half + i]) for r in rows)]
-    if not resting:
+               if name in trajectory.switching
+               and abs(rows[-1][half + i]) <= AT_REST * max(abs(r[half + i]) for r in rows)]
+    if resting:
+        name, value = resting[0]
+        return [f"  {name} is {value:.2g} there: a force that switches with the sign of a "
+                f"rate (Coulomb friction, sign({name})) chatters where the motion should "
+                f"stick; smooth it (tanh({name}/0.001) for sign({name})) or stop there "
+                f"(--stop-when \"{name}\")"]
+    if trajectory.message != DOPRI_STATUS[-2] or not trajectory.steps:
         return []
-    name, value = resting[0]
-    return [f"  {name} is {value:.2g} there: a force that switches with the sign of a rate "
-            f"(Coulomb friction, sign({name})) chatters where the motion should stick; "
-            f"smooth it (tanh({name}/0.001) for sign({name})) or stop there "
-            f"(--stop-when \"{name}\")"]
+    return [f"  about {_end(trajectory) / trajectory.steps:.2g} s a step: the motion is too "
+            "fast or too stiff for this end time; a shorter --t-end, looser --rtol and "
+            "--atol, or for a stiff model an implicit --method (Radau, BDF)"]
 
 
 #: A power balance's residual is said to be its quadrature's when that error is at least
@@ -112,7 +128,8 @@ def summary_dict(trajectory, setup: float, output: float) -> dict:
     """:func:`summary` as data (``--format json``): the same facts, numbers unrounded."""
     title, reason = BALANCES.get(trajectory.balance, (None, None))
     error, quadrature = balance_report(trajectory.balance, trajectory.t, trajectory.outputs)
-    return {"t_end": float(trajectory.t[-1]), "success": bool(trajectory.success),
+    return {"t_end": float(trajectory.t[-1]), "t_reached": float(_end(trajectory)),
+            "success": bool(trajectory.success),
             "message": trajectory.message, "steps": trajectory.steps,
             "nfev": trajectory.nfev, "balance": trajectory.balance or None,
             "balance_title": title, "balance_reason": reason,

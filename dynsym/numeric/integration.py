@@ -35,7 +35,8 @@ def _dopri5(rhs: Rhs, y0, p, t_out, settings: Settings, events, progress) -> Sol
     return Solution(np.array(solution.t, dtype=float),
                     np.array(solution.y, dtype=float).reshape(-1, n),
                     tuple((i, tt, np.array(yy)) for i, tt, yy in solution.events),
-                    solution.success, solution.message, solution.nfev, solution.steps)
+                    solution.success, solution.message, solution.nfev, solution.steps,
+                    solution.reached)
 
 
 def _event_callbacks(rhs: Rhs, events) -> list:

@@ -124,6 +124,9 @@ class Prepared:
         The unit of an energy, in a model with units (else empty).
     interface : str
         The file name of the library's cffi interface in the compile cache.
+    switching : list of str
+        The rates a switching function of the equations holds
+        (:attr:`~dynsym.numeric.system.OdeSystem.switching`).
     """
 
     module: str
@@ -141,10 +144,11 @@ class Prepared:
     units: list = field(default_factory=list)
     energy_unit: str = ""
     interface: str = ""
+    switching: list = field(default_factory=list)
 
     def __post_init__(self):
         lists = (self.state_names, self.parameter_names, self.symbolic_initial,
-                 self.output_names, self.unread, self.units)
+                 self.output_names, self.unread, self.units, self.switching)
         if not (all(map(_strings, lists)) and _numbers(self.defaults)
                 and _numbers(self.initial) and isinstance(self.conservative, bool)
                 and all(isinstance(f, str) and f and Path(f).name == f
@@ -176,7 +180,7 @@ class Prepared:
                         rhs.balance, [name for name in rhs.parameter_names
                                       if rhs.needed is not None and name not in rhs.needed],
                         list(state_units(model, rhs.state_names)), energy_unit(model),
-                        rhs.functions.module.interface.name)
+                        rhs.functions.module.interface.name, list(rhs.system.switching))
 
     def values(self, sets=(), inits=()) -> tuple | None:
         """``(p, y0)`` as lists from ``--set name=value`` and ``--init q=value`` texts, or
@@ -243,6 +247,8 @@ class CachedRun:
     balance: str
     units: tuple = ()
     energy_unit: str = ""
+    switching: tuple = ()
+    reached: float | None = None
 
     @property
     def energy_drift(self) -> float | None:
@@ -316,4 +322,5 @@ def run(prepared: Prepared, module, p, y0, t_end: float, samples: int = 1001,
                       if not math.isnan(v)}, outputs, solution.events,
                      prepared.conservative, tuple(map(tuple, prepared.tree)), solution.message,
                      solution.success, solution.nfev, solution.steps, seconds, prepared.balance,
-                     tuple(prepared.units), prepared.energy_unit)
+                     tuple(prepared.units), prepared.energy_unit, tuple(prepared.switching),
+                     solution.reached)

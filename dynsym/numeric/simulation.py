@@ -160,4 +160,5 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
                       rhs.system.conservative,
                       tuple((pt.name, pt.parent) for pt in model.points if pt.parent),
                       message, motion.success, motion.nfev, motion.steps, seconds,
-                      rhs.balance, state_units(model, rhs.state_names), energy_unit(model))
+                      rhs.balance, state_units(model, rhs.state_names), energy_unit(model),
+                      rhs.system.switching, motion.reached)

@@ -57,8 +57,9 @@ class Solution:
     """Output times ``t``, states ``y`` (one row per time), events as ``(index, time,
     state)`` tuples, whether the run ended normally, a message and the counts ``nfev``
     (right-hand side evaluations) and ``steps`` (``None`` where the integrator does not
-    count them: scipy's ``solve_ivp``). (Lists from :func:`dopri5`, numpy arrays
-    from :func:`dynsym.numeric.integration.integrate`.)"""
+    count them: scipy's ``solve_ivp``), and the time the integration ``reached`` (past
+    the last output time where it failed between two; ``None`` where not known). (Lists
+    from :func:`dopri5`, numpy arrays from :func:`dynsym.numeric.integration.integrate`.)"""
 
     t: object
     y: object
@@ -67,6 +68,7 @@ class Solution:
     message: str
     nfev: int
     steps: int | None
+    reached: float | None = None
 
 
 def _tolerances(atol, n: int) -> list:
@@ -113,7 +115,7 @@ def dopri5(module, y0, p, t_out, settings: Settings = Settings(), events=(),
     recorded = tuple((event_index[i], event_t[i], ffi.unpack(event_y + i * n, n))
                      for i in range(found[0]))
     return Solution(times, states, recorded, status >= 0, DOPRI_STATUS[status], stats[0],
-                    stats[1])
+                    stats[1], reached[0])
 
 
 def output_times(t_end: float, samples: int) -> list:
@@ -144,4 +146,5 @@ def labelled(solution: Solution, labels) -> Solution:
     time, state)``."""
     return Solution([float(x) for x in solution.t], [list(row) for row in solution.y],
                     tuple((labels[i], float(when), state) for i, when, state in solution.events),
-                    solution.success, solution.message, solution.nfev, solution.steps)
+                    solution.success, solution.message, solution.nfev, solution.steps,
+                    solution.reached)

@@ -52,6 +52,9 @@ from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import Vector
 
+#: Functions that switch or kink with their argument (:attr:`OdeSystem.switching`).
+SWITCHING = (sp.sign, sp.Abs, sp.Heaviside, sp.Min, sp.Max, sp.Piecewise)
+
 #: Default Baumgarte rates ``(alpha, beta)`` in 1/s: critically damped constraint error.
 BAUMGARTE = (10.0, 10.0)
 #: A mass matrix whose condition number is at least this is singular (for a diagnostic).
@@ -360,6 +363,36 @@ class OdeSystem:
     def conservative(self) -> bool:
         """True when ``T + V`` is conserved (:attr:`balance` of kind ``energy``)."""
         return self.balance.kind == "energy"
+
+    @functools.cached_property
+    def switching(self) -> tuple:
+        """The names of the rates (speeds) that a function switching or kinking with its
+        argument holds in the equations (``sign``, ``Abs``, ``Heaviside``, ``Min``,
+        ``Max``, ``Piecewise``): Coulomb friction's ``sign(v)``, which chatters where
+        the motion should stick.
+
+        Examples
+        --------
+        >>> import dynsym
+        >>> from dynsym.eom import derive_eom
+        >>> m = dynsym.parse('''
+        ... constants mu = 0.3
+        ... coordinates x, y
+        ... frame N
+        ... point O
+        ... point P = O + x*N.x + y*N.y
+        ... particle P, mass 1
+        ... force P: -mu*sign(x')*N.x
+        ... ''')
+        >>> OdeSystem.of(m, derive_eom(m)).switching
+        ("x'",)
+        """
+        n = self.n_coordinates
+        rates = set(self.state[n:])
+        held = set().union(*(f.free_symbols for matrix in (self.mass_matrix, self.forcing)
+                             for f in matrix.atoms(*SWITCHING)))
+        return tuple(name for s, name in zip(self.state[n:], self.state_names[n:])
+                     if s in rates & held)
 
 
 def _energy(system: OdeSystem) -> dict:

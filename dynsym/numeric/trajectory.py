@@ -54,6 +54,11 @@ class Trajectory:
     balance : str
         What is checked along the motion, a name in
         :data:`~dynsym.numeric.motion.BALANCES` (``""``: not known).
+    switching : tuple of str
+        The rates that a switching function of the equations holds (``sign(v)``).
+    reached : float or None
+        The time the integrator reached: past ``t[-1]`` where it failed between two
+        output times (``None``: not known).
     """
 
     t: np.ndarray
@@ -72,6 +77,8 @@ class Trajectory:
     balance: str = ""
     units: tuple = ()              # the unit of each state, in a model with units
     energy_unit: str = ""          # the unit of its energy, in a model with units
+    switching: tuple = ()
+    reached: float | None = None
 
     def __getitem__(self, name: str) -> np.ndarray:
         """A state column (``"q1"``, ``"q1'"``) or an output (``"energy"``, ``"P.x"``)."""

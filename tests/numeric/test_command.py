@@ -111,26 +111,68 @@ def test_a_power_residual_that_is_the_quadratures_says_so(tmp_path, capsys, samp
         assert 0.5 < quadrature / residual < 2      # Richardson's estimate is the residual
 
 
-def _stalled(message, last_rate, success=False):
+def _stalled(message, last_rate, success=False, switching=("x'",)):
     from types import SimpleNamespace
     return SimpleNamespace(success=success, message=message, names=("x", "x'"),
-                           y=[[0.5, 0.0], [0.2, -1.3], [0.03, last_rate]])
+                           y=[[0.5, 0.0], [0.2, -1.3], [0.03, last_rate]], t=[0.0, 0.5, 1.0],
+                           switching=switching, steps=10_000_000, reached=1.25)
 
 
 @pytest.mark.parametrize("run, said", [
-    (_stalled("too many steps", 7e-9), True),                    # Coulomb friction, stuck
-    (_stalled("the step size became too small", -2e-8), True),
-    (_stalled("too many steps", 0.4), False),                    # stalled while moving
-    (_stalled("reached the end time", 0.0, success=True), False),
+    (_stalled("too many steps", 7e-9), "chatters"),              # Coulomb friction, stuck
+    (_stalled("the step size became too small", -2e-8), "chatters"),
+    (_stalled("too many steps", 0.4), "too fast or too stiff"),  # stalled while moving
+    # at rest, but no sign(x') in the equations: a gyrostat spun at 1e9 rad/s (it was
+    # told of Coulomb friction it does not have)
+    (_stalled("too many steps", 7e-9, switching=()), "too fast or too stiff"),
+    (_stalled("the step size became too small", -2e-8, switching=()), None),
+    (_stalled("reached the end time", 0.0, success=True), None),
 ])
-def test_a_stall_at_rest_names_the_rate_and_what_to_do(run, said):
-    from dynsym.numeric.command import _stalled_at_rest
+def test_a_stall_says_why_and_what_to_do(run, said):
+    from dynsym.numeric.command import _stalled
 
-    lines = _stalled_at_rest(run)
-    assert bool(lines) == said
-    if said:
+    lines = _stalled(run)
+    assert (said in lines[0]) if said else not lines
+    if said == "chatters":
         assert lines[0].startswith("  x' is ") and "sign(x')" in lines[0]
         assert "--stop-when \"x'\"" in lines[0]
+    if said == "too fast or too stiff":
+        assert "about 1.2e-07 s a step" in lines[0]
+
+
+def test_a_run_that_fails_between_samples_says_how_far_it_got():
+    """10,000,000 steps reached t = 0.0012 before the first output sample: the summary
+    said 't = 0 .. 0' (the last sample's time)."""
+    import numpy as np
+
+    from dynsym.numeric.command import summary, summary_dict
+    from dynsym.numeric.trajectory import Trajectory
+
+    run = Trajectory(np.array([0.0]), np.array([[0.0, 1e9]]), ("x", "x'"),
+                     message="too many steps", success=False, nfev=7, steps=10_000_000,
+                     reached=0.0012)
+    lines = summary(run, 0.0, 0.0).splitlines()
+    assert lines[0] == ("t = 0 .. 0.0012: too many steps; 10000000 steps, 7 right-hand side "
+                        "evaluations")
+    assert lines[1] == "  the output samples end at t = 0, before it"
+    assert lines[2].startswith("  about 1.2e-10 s a step: the motion is too fast")
+    data = summary_dict(run, 0.0, 0.0)
+    assert (data["t_end"], data["t_reached"]) == (0.0, 0.0012)
+
+
+def test_the_compiled_stepper_says_where_it_stopped(tmp_path):
+    """The C stepper's own time, past the last output time where it stops between two."""
+    import dynsym
+    from dynsym.numeric.integration import Settings, integrate
+    from dynsym.numeric.rhs import make_rhs
+
+    m = dynsym.parse("constants k = 100\ncoordinates x\nframe N\npoint O\n"
+                     "point P = O + x*N.x\nparticle P, mass 1\npotential k*x^2/2")
+    f = make_rhs(m, backend="c")
+    run = integrate(f, [1.0, 0.0], f.parameter_vector({}), [0.0, 1.0, 2.0],
+                    settings=Settings(max_steps=20))
+    assert not run.success and run.message == "too many steps"
+    assert list(run.t) == [0.0] and 0 < run.reached < 1
 
 
 def test_a_power_residual_over_too_few_samples_says_it_cannot_be_judged(tmp_path, capsys):
