@@ -27,7 +27,7 @@ import sympy as sp
 
 from .budget import Work, expanded_terms, within_budget, work_of
 from .common_denominator import over_common_denominator
-from .factoring import expression, factored, factored_sums
+from .factoring import expression, factored, factored_sums, over_shared_roots
 from .forms import forms, merged
 from .fourier import Fourier
 from ..model.symbols import freeze
@@ -353,7 +353,7 @@ def _by_groups(groups: dict, fourier: Fourier):
                     by_class.setdefault(m, []).append(c)
             candidates += (merged(by_class),)
         total.append(key * expression(min(candidates, key=fourier.cost)))
-    return factored(total)
+    return factored(over_shared_roots(total))
 
 
 def fits(expr) -> bool:

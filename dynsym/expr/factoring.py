@@ -135,6 +135,34 @@ def factored(terms: list):
     return common * se.Add(*[t * inverse for t in terms])
 
 
+def over_shared_roots(terms: list) -> list:
+    """``terms`` with those that hold the same roots of sums (powers of a sum that are not
+    whole) joined over them, the rest as they are: a spring's force,
+    ``L0*x/sqrt(R) - L0*b*cos(W*t)/sqrt(R)``, is ``L0*(x - b*cos(W*t))/sqrt(R)``.
+
+    Examples
+    --------
+    >>> x, b, c, L = se.symbols("x b c L")
+    >>> root = 1/se.sqrt(x**2 + b**2)
+    >>> over_shared_roots([L*x*root, -L*b*c*root, x])
+    [L*(x - b*c)/sqrt(b**2 + x**2), x]
+    """
+    by_roots: dict = {}
+    for term in terms:
+        roots = tuple(sorted((f for f in se.Mul.make_args(term)
+                              if f.is_Pow and not f.exp.is_Integer and f.base.is_Add), key=str))
+        by_roots.setdefault(roots, []).append(term)
+    joined = []
+    for roots, members in by_roots.items():
+        if roots and len(members) > 1:
+            shared = se.Mul(*roots)
+            inverse = _ONE / shared
+            joined.append(shared * factored([m * inverse for m in members]))
+        else:
+            joined += members
+    return joined
+
+
 def factored_sums(expr, done: dict | None = None):
     """``expr`` (symengine) with every sum in it through :func:`factored`, inside out
     (each distinct subtree once: ``done``): the common factors of a product form as

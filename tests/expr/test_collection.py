@@ -196,6 +196,20 @@ def test_the_radicand_of_a_root_is_collected_too():
     assert collection.collected(nested, varying) == se.sqrt(1 + se.sqrt(short))
 
 
+def test_the_terms_of_a_springs_force_share_its_length_once():
+    """A spring between a bob at (x, y, z) and an anchor turning at W: the force's terms
+    over the spring's length were written each over its own root (it printed twice in
+    each equation, and ran off the page of a free body's document)."""
+    x, y, z, b, k, L0, W, t = se.symbols("x y z b k L0 W t")
+    length = se.sqrt((x - b*se.cos(W*t))**2 + (y - b*se.sin(W*t))**2 + z**2)
+    force = k * (L0 / length - 1) * (x - b*se.cos(W*t))
+    found = collection.collected(force, {x, y, z})
+    assert str(found).count("sqrt") == 1
+    assert "L0*(x - b*cos(W*t))/sqrt(" in str(found)
+    values = {x: 0.7, y: -1.1, z: 0.4, b: -0.6, k: 2.0, L0: 1.3, W: -0.8, t: 1.7}
+    assert abs(float(found.subs(values)) - float(force.subs(values))) < 1e-12
+
+
 def test_sines_and_cosines_of_a_constant_angle_are_angles_too():
     """A Foucault pendulum's latitude: sin(lat)^2 + cos(lat)^2 - 1 is 0 (its Kane terms
     printed a dozen of them)."""
