@@ -252,10 +252,7 @@ class OdeSystem:
         >>> print(system.singular_mass(0.0, [1, 0, 0, 0], [1, 1]).hint)
         no mass moves with y: a massless coordinate; eliminate it or give it mass
         """
-        values = {t: time, **dict(zip(self.state, y)), **dict(zip(self.parameters, p))}
-        entries = self.mass_matrix.xreplace({k: sp.Float(v) for k, v in values.items()})
-        numeric = np.array([[complex(e) if e.is_finite else np.nan for e in row]
-                            for row in entries.tolist()]).real
+        numeric = self._mass_at(time, y, p)
         if not np.isfinite(numeric).all():
             return Diagnostic(f"the equations of motion divide by zero at t = {time:g}",
                               hint="the mass matrix is infinite there: the constraints "
@@ -270,7 +267,26 @@ class OdeSystem:
                            for row in numeric])
         speeds = self.eom.generalized_speeds
         still = still_rates(speeds, np.linalg.svd(numeric)[2][-1][:len(speeds)])
-        return singular_mass(exact, self.eom.coordinates, f" at t = {time:g}", still)
+        return singular_mass(exact, self.eom.coordinates, f" at t = {time:g}", still,
+                             here_only=self._regular_elsewhere(y, p))
+
+    def _mass_at(self, time: float, y, p) -> np.ndarray:
+        """The mass matrix's numbers at ``time`` in the state ``y`` (NaN where infinite)."""
+        values = {t: time, **dict(zip(self.state, y)), **dict(zip(self.parameters, p))}
+        entries = self.mass_matrix.xreplace({k: sp.Float(v) for k, v in values.items()})
+        return np.array([[complex(e) if e.is_finite else np.nan for e in row]
+                         for row in entries.tolist()]).real
+
+    def _regular_elsewhere(self, y, p) -> bool:
+        """True when the mass matrix is regular in one of a few other states (times,
+        coordinates and rates drawn over signed ranges, the same constants): singular in
+        ``y`` alone, its configuration is, not the model."""
+        draws = np.random.default_rng(0).uniform(-2.0, 2.0, (3, len(y) + 1))
+        for time, *state in draws:
+            other = self._mass_at(float(time), state, p)
+            if np.isfinite(other).all() and np.linalg.cond(other) < SINGULAR_CONDITION:
+                return True
+        return False
 
     def freeze(self, expr) -> sp.Expr:
         """A model expression (functions of t, constants) in the plain symbols."""

@@ -233,7 +233,25 @@ initial x = 1, y = 0, a = 0, b = 0, c = 0, y' = 0.5, b' = 0, c' = 0
 """
 
 
+#: A pendulum whose string's length is prescribed, sin(t): zero at the start, nowhere
+#: else. It was called "a massless coordinate; eliminate it or give it mass".
+LENGTH_ZERO_AT_THE_START = """\
+constants m = 1, g = 9.81
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O - sin(t)*A.y
+particle P, mass m
+gravity -g*N.y
+initial theta = 0.2, theta' = 0
+"""
+
+
 @pytest.mark.parametrize("model, said", [
+    (LENGTH_ZERO_AT_THE_START, "the mass matrix is singular at t = 0 (no mass moves with "
+                               "theta in this state, unlike in others: a singular "
+                               "configuration"),
     (TWO_ALONG_ONE_AXIS, "the mass matrix is singular at t = 0 (no mass moves at the rates "
                          "x' = 1, y' = -1 with the others at rest: x and y do not move the "
                          "masses independently"),
