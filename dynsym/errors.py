@@ -18,7 +18,7 @@ demo.dyn:2:18: error: unknown frame 'Q'; expected a declared frame: N
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 
 #: Characters that would act on a terminal or reorder the text shown (bidirectional
@@ -174,8 +174,11 @@ class ErrorCollector:
         self._items.append(diagnostic)
         self._kinds.add(None)
 
-    def extend(self, error: DynsymError) -> None:
-        self._items.extend(error.diagnostics)
+    def extend(self, error: DynsymError, at: Span | None = None) -> None:
+        """Collect ``error``'s diagnostics, those that have no place put ``at`` the span
+        given (the statement that raised them)."""
+        self._items.extend(d if d.span or at is None else replace(d, span=at)
+                           for d in error.diagnostics)
         self._kinds.add(type(error))
 
     def __bool__(self) -> bool:

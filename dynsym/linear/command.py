@@ -29,7 +29,7 @@ import numpy as np
 from ..build.source import load
 from ..errors import Diagnostic, ModelError
 from ..eom.reduction import linear_model
-from ..queries.derive import instant_with_solves
+from ..queries.answers import instant_with_solves
 from .report import complex_text, scale_of, table, to_dict
 from .sweep import ParameterStudy, status
 
