@@ -24,8 +24,6 @@ Examples
 
 from __future__ import annotations
 
-import hmac
-import secrets
 import threading
 import time
 from dataclasses import dataclass, field, fields
@@ -36,11 +34,15 @@ CSRF_FIELD = "csrf"
 
 
 def new_csrf() -> str:
+    # (secrets and hmac are imported where used: every dynsym command imports this
+    # module, for the options of serve)
+    import secrets
     return secrets.token_urlsafe(24)
 
 
 def csrf_ok(cookie: str | None, sent: str | None) -> bool:
     """Whether the token ``sent`` with a form or header matches the cookie's."""
+    import hmac
     return bool(cookie) and bool(sent) and hmac.compare_digest(cookie, sent)
 
 
