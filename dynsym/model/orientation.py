@@ -199,8 +199,10 @@ def compose_dcm(steps) -> sp.Matrix:
 
 
 def compose_angvel(steps, diff_t: DiffT) -> tuple:
-    """Angular velocity of the last basis relative to the first, in the last basis."""
-    total = sp.zeros(3, 1)
+    """Angular velocity of the last basis relative to the first, in the last basis (the
+    first step's own: nothing before it to carry over by its direction cosines)."""
+    total = None
     for step in steps:
-        total = step.dcm() * total + sp.Matrix(step.angvel(diff_t))
-    return tuple(total)
+        own = sp.Matrix(step.angvel(diff_t))
+        total = own if total is None else step.dcm() * total + own
+    return tuple(sp.zeros(3, 1) if total is None else total)

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import asyncio
+import subprocess
+import sys
 
 from dynsym.serve.guard import BodyLimit, RateLimit, csrf_ok, new_csrf
 
@@ -55,3 +57,14 @@ def test_a_body_past_the_limit_is_refused_declared_or_not():
     assert _run(10, [b"12345", b"123456"])[0] == 413
     assert _run(10, [b"1"], [(b"content-length", b"11")]) == (413, b"")
     assert _run(10, [b"1"], [(b"content-length", b"-1")]) == (413, b"")
+
+
+def test_the_command_starts_without_the_tokens_modules():
+    """Every ``dynsym`` command imports this module (serve's options): a warm ``dynsym
+    simulate`` does not pay for secrets (base64, random) and hmac, which only serve's
+    requests use."""
+    probe = ("import sys, dynsym.cli; "
+             "print(sorted({'secrets', 'hmac', 'dynsym.serve.guard'} & set(sys.modules)))")
+    run = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                         timeout=120)
+    assert run.stdout.strip() == "['dynsym.serve.guard']", run.stdout + run.stderr
