@@ -5,21 +5,16 @@ instant (values of the named instant, as extended by earlier ``solve`` statement
 inline ``at`` values, then the constants' given values) and simplified; a decimal given
 value (``g = 9.81``) is put in after simplification. A ``solve`` adds its
 solution to its instant for the statements after it. (:func:`dynsym.queries.derive.derive`
-imports this module only for a model that asks something: the function table and the
-closed forms it brings are not needed to derive equations of motion alone.)
+imports this module only for a model that asks something: the solver and what it
+brings are not needed to derive the equations of motion alone.)
 
 Examples
 --------
 >>> import dynsym
->>> m = dynsym.parse('''
-... coordinates beta, phi
-... frame N
-... frame P = rotate(N, z, beta)
-... frame M = rotate(P, (P.x + P.y)/sqrt(2), phi)
-... find angacc(M, N) in N at beta = 0, beta' = 5, beta'' = 10, phi' = 3, phi'' = 6
-... ''')
+>>> m = dynsym.parse("constants r\\ncoordinates q\\nframe N\\nframe A = rotate(N, z, q)\\n"
+...                  "point O\\npoint P = O + r*A.x\\nfind vel(P, N) in N at q = 0, q' = 2\\n")
 >>> answered(m, m.queries, {}, ErrorCollector())[0].components
-(-9*sqrt(2)/2, 21*sqrt(2)/2, 10)
+(0, 2*r, 0)
 """
 
 from __future__ import annotations
