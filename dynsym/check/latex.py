@@ -6,9 +6,9 @@ and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\
 ``\\operatorname{atan}`` (``asin``, ``acos``, ``sign``; ``\\operatorname{K}`` the elliptic
 integral ``elliptic_k``, ``\\operatorname{H}`` the unit step), numbers in scientific
 notation (``7.27e-5``, as dynsym prints them), ``\\cdot``, ``\\times``, ``^{}``,
-``\\left( \\right)``, greek letters as names, subscripts (``\\theta_{I}``, ``N_{x}``),
-``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``, component lists
-``\\left[a, b, c\\right]``, piecewise values
+``\\left( \\right)``, ``\\left| \\right|`` (the absolute value), greek letters as names,
+subscripts (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors
+``\\hat{\\mathbf{x}}_{A}``, component lists ``\\left[a, b, c\\right]``, piecewise values
 ``\\begin{cases} a & x < 0 \\\\ b & \\text{otherwise} \\end{cases}`` (conditions with ``<``,
 ``>``, ``\\leq``, ``\\geq``, ``=``, ``\\neq``, joined by ``\\wedge``, ``\\vee`` or
 ``\\text{and}``, ``\\text{or}``; sympy's ``\\text{for}`` may precede them); juxtaposition
@@ -143,6 +143,10 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def sqrt(self, meta, children):
         return ex.Call("sqrt", (children[0],), span=self.span(meta))
+
+    @v_args(meta=True)
+    def absolute(self, meta, children):
+        return ex.Call("abs", (children[0],), span=self.span(meta))
 
     @v_args(meta=True)
     def root(self, meta, children):

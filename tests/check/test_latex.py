@@ -29,6 +29,8 @@ from dynsym.errors import DslSyntaxError, LimitError
     (r"- 7.27e-5 m \left(7.27E-5 x - 2 \dot{z}\right)", "-7.27e-5*m*(7.27E-5*x - 2*z')"),
     (r"2e^{x} + 3e", "2*e^x + 3*e"),                # e-notation needs digits after e
     (r"F_{0} \operatorname{H}\left(t - T\right)", "F_0*unit_step(t - T)"),   # as printed
+    (r"\frac{k s_{0} s}{\left|{s}\right|} + \left|{A - C}\right| \left|{\cos{\left(x "
+     r"\right)}}\right|", "k*s_0*s/abs(s) + abs(A - C)*abs(cos(x))"),   # as sympy prints abs
     (r"\dot{\theta}^{2}", "theta'^2"),
     (r"\begin{cases} a & x < 0 \\ b & x = 0 \\ c & \text{otherwise} \end{cases}",
      "cases(a if x < 0, b if x == 0, c otherwise)"),
