@@ -110,8 +110,10 @@ def _factored(value, rng, ctx):
 
 
 def _reordered(value, rng, ctx):
+    """The terms in another order (not of a pure number: each term printed to 6 digits,
+    a sum of 3.93672 and 0.0632776 is not 4.0 to the checker's 1e-8)."""
     terms = _terms(value)
-    if len(terms) < 2:
+    if len(terms) < 2 or not value.free_symbols:
         return None
     shuffled = terms[:]
     while shuffled == terms:
