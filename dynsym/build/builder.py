@@ -27,7 +27,7 @@ from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
 from ..kinetics.inertia import AXIS_INDEX, SHAPES
-from ..kinematics.independence import redundant_constraints, vanishes
+from ..kinematics.independence import rank, redundant_constraints, vanishes
 from ..kinetics.loads import angle_rate, joint_angvel
 from ..expr.simplify import tidy
 from ..units.registry import NUMBER, SYSTEMS, unit_text
@@ -517,7 +517,9 @@ class Builder:
         dropped: the motion is planar and that axis is the plane's normal (a wheel rolling
         in the ground's x-y plane with y up), so it constrains nothing. A tangent
         component that vanishes while the normal one does not says that the ground's z is
-        not its normal: refused, with the constraints to write instead."""
+        not its normal: refused, with the constraints to write instead. Two components
+        that are one constraint (the contact's velocity has one direction in the plane, a
+        cone rolling about its fixed apex) are refused too, with the one to write."""
         frame = self._frame_of(st.wheel, "the rolling wheel")
         self._frame_name(st.ground, "the ground")
         self._point_name(st.contact, "the contact")
@@ -549,11 +551,20 @@ class Builder:
                        f"constraints along the other two axes, e.g. constraint "
                        f"dot(vel({st.contact.text}, {st.ground.text}, {st.wheel.text}), "
                        f"{st.ground.text}.x) = 0")
-        for axis in "xy":
-            if axis not in vanishing:
-                residual = residuals[axis]
-                self._add(Constraint(residual, constraint_kind(residual, st.span),
-                                     span=st.span))
+        kept = [Constraint(residuals[axis], constraint_kind(residuals[axis], st.span),
+                           span=st.span) for axis in "xy" if axis not in vanishing]
+        if len(kept) == 2 and rank(self.model, kept) < 2:
+            _fail(st.span, f"the no-slip constraints along {st.ground.text}.x and "
+                           f"{st.ground.text}.y are not independent: the velocity of the "
+                           f"wheel's point at {st.contact.text} in their plane has one "
+                           f"direction for every state (a cone rolling about its fixed apex)",
+                  hint=self.constraint_hints.get(
+                      st.span, f"write the one constraint, along the direction the contact "
+                               f"could slip in: constraint dot(vel({st.contact.text}, "
+                               f"{st.ground.text}, {st.wheel.text}), U) = 0 with U a frame's "
+                               f"unit vector along it"))
+        for constraint in kept:
+            self._add(constraint)
 
     def _EomDecl(self, st: sx.EomDecl) -> None:
         if st.method.text not in EOM_METHODS:

@@ -46,20 +46,42 @@ def random_state(model: Model, symbols, rng: np.random.Generator) -> dict:
             for s in sorted(symbols, key=str)}
 
 
-def rate_coefficients(model: Model, rng: np.random.Generator) -> np.ndarray:
-    """The constraints' coefficients of the independent rates (one row per constraint,
-    one column per coordinate rate or speed), at a random state drawn from ``rng``."""
+def rate_coefficients(model: Model, rng: np.random.Generator,
+                      constraints=None) -> np.ndarray:
+    """The coefficients of the independent rates in ``constraints`` (by default the
+    model's; one row per constraint, one column per coordinate rate or speed), at a random
+    state drawn from ``rng``."""
     k = model.kinematics
     governed = model.kinematic_equations
     rates = [derivative(q, 1) for q in model.generalized_coordinates
              if derivative(q, 1) not in governed] + [s.function for s in model.speeds]
     dummies = [sp.Dummy(f"u{i}") for i in range(len(rates))]
     forms = [k.diff_t(c.residual) if c.kind == "configuration"
-             else c.residual.xreplace(governed) for c in model.constraints]
+             else c.residual.xreplace(governed)
+             for c in (model.constraints if constraints is None else constraints)]
     frozen, _ = freeze(sp.Tuple(*forms).xreplace(dict(zip(rates, dummies))))
     numbers = random_state(model, frozen.free_symbols - set(dummies), rng)
     rows = [_coefficients(form, numbers, dummies) for form in frozen]
     return np.array(rows, dtype=complex).reshape(len(rows), len(rates))
+
+
+def rank(model: Model, constraints, seed: int = 0) -> int:
+    """How many of ``constraints`` (:class:`~dynsym.model.kinetics.Constraint` values on
+    ``model``'s coordinates) are independent, at a random state.
+
+    Examples
+    --------
+    >>> import dynsym, sympy as sp
+    >>> from dynsym.model.kinetics import Constraint
+    >>> m = dynsym.parse("coordinates x, y\\nframe N")
+    >>> x, y = (c.function for c in m.coordinates)
+    >>> one = x.diff() + y.diff()
+    >>> rank(m, [Constraint(one, "motion"), Constraint(sp.sin(x)*one, "motion")])
+    1
+    """
+    matrix = rate_coefficients(model, np.random.default_rng(seed), constraints)
+    scale = max(np.abs(matrix).max(initial=0.0), 1.0)
+    return int(np.linalg.matrix_rank(matrix, tol=TOLERANCE * scale * matrix.shape[1]))
 
 
 def vanishes(model: Model, expr, samples: int = 3, seed: int = 0) -> bool:

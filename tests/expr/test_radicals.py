@@ -56,3 +56,23 @@ def test_a_root_of_a_never_positive_radicand_is_i_times_a_real_root():
     unknown = sp.sqrt(C * Omega - A)
     assert imaginary_roots(unknown) == unknown and not nonnegative(C * Omega - A)
     assert root_forms([value, 2])[1] == 2
+
+
+def test_a_root_of_a_square_under_roots_of_positive_symbols_comes_out():
+    """A Jeffcott rotor's frequencies in the rotor's frame, sqrt(Omega^2 -+ 2 Omega
+    sqrt(k/m) + k/m), and its eigenvalues +-sqrt(2 Omega sqrt(k) m - Omega^2 m^(3/2) -
+    k sqrt(m))/m^(3/4): the radicands are squares once sqrt(k) and sqrt(m) are names, and
+    the eigenvalues were printed as real roots of a never positive radicand (trial8)."""
+    W, kk, mm = sp.symbols("Omega k m", positive=True)
+    slow = sp.sqrt(W**2 - 2 * W * sp.sqrt(kk / mm) + kk / mm)
+    fast = sp.sqrt(W**2 + 2 * W * sp.sqrt(kk / mm) + kk / mm)
+    mode = -sp.sqrt(2 * W * sp.sqrt(kk) * mm - W**2 * mm**sp.Rational(3, 2)
+                    - kk * sp.sqrt(mm)) / mm**sp.Rational(3, 4)
+    shown = root_forms([slow, fast, mode])
+    assert shown[0] == sp.Abs(W * sp.sqrt(mm) - sp.sqrt(kk)) / sp.sqrt(mm)
+    assert shown[1] == (W * sp.sqrt(mm) + sp.sqrt(kk)) / sp.sqrt(mm)
+    assert shown[2] == -sp.I * shown[0]
+    for before, after in zip((slow, fast, mode), shown):
+        for point in _signed_points(before):
+            assert abs(complex((before - after).xreplace(point))) < 1e-12
+    assert root_forms([sp.sqrt(W + kk)]) == (sp.sqrt(W + kk),)

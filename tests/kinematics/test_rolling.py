@@ -49,7 +49,36 @@ def test_a_rolling_frame_about_a_fixed_origin_is_refused_with_a_hint():
     assert diagnostic.span.line == line
     assert "not independent" in diagnostic.message
     assert "B's origin O" in diagnostic.hint and "origin CENTRE" in diagnostic.hint
-    assert "error: this constraint is not independent" in str(info.value)
+    assert "error: the no-slip constraints along N.x and N.y are not independent" \
+        in str(info.value)
+
+
+CONE = """constants h > 0, alpha > 0
+coordinates phi, psi
+frame N
+frame A = rotate(N, z, phi)
+frame D = rotate(A, y, -alpha)
+frame E = rotate(D, x, psi)
+point O
+point C = O + h*A.x
+body cone: frame E, center O, mass 1, inertia 1, 2, 2
+rolls cone on N at C
+"""
+
+
+def test_a_cone_rolling_about_its_fixed_apex_is_told_to_write_its_one_constraint():
+    """The contact's velocity is along A.y for every state: its N.x and N.y components are
+    one constraint. The rolls line said it was not independent of 'the constraints before
+    it (line 10)', itself."""
+    with pytest.raises(ModelError) as info:
+        dynsym.parse(CONE)
+    (diagnostic,) = info.value.diagnostics
+    assert diagnostic.span.line == 10 and "one direction for every state" in diagnostic.message
+    assert "(line 10)" not in diagnostic.message
+    assert "constraint dot(vel(C, N, cone), U) = 0" in diagnostic.hint
+    written = dynsym.parse(CONE.replace("rolls cone on N at C",
+                                        "constraint dot(vel(C, N, cone), A.y) = 0"))
+    assert len(written.constraints) == 1
 
 
 def test_independent_constraints_pass_and_repeated_ones_are_named():
