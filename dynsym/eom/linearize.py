@@ -42,7 +42,7 @@ from ..model.model import Model
 from ..model.symbols import derivative
 from ..expr.instant import at_instant, split_decimals
 from ..expr.roots import polynomial_roots
-from ..expr.simplify import tidy
+from ..expr.simplify import positive_sample, tidy
 from . import derive_eom
 from .equations import singular_mass, still_rates
 from .inputs import input_point, with_input_values
@@ -205,7 +205,7 @@ def natural_frequencies(model: Model, values: dict) -> list:
         roots = [sp.nsimplify(r.real) if abs(r.imag) < 1e-12 else sp.sympify(r)
                  for r in numeric]
     frequencies = [tidy(sp.sqrt(r)) for r in roots]
-    return sorted(frequencies, key=lambda w: sp.N(w.subs(_positive_sample(w))).as_real_imag())
+    return sorted(frequencies, key=lambda w: sp.N(w.subs(positive_sample(w))).as_real_imag())
 
 
 def _frequency_polynomial(M0, G0, K0, lam) -> sp.Poly:
@@ -273,10 +273,6 @@ def _singular_pencil(state: State, M0: sp.Matrix, K0: sp.Matrix) -> Diagnostic:
                       hint="the coordinates are singular at this configuration (as spherical "
                            "angles at the pole): linearize about another instant, or in "
                            "other coordinates")
-
-
-def _positive_sample(expr) -> dict:
-    return {s: 1 + 0.1 * i for i, s in enumerate(sorted(expr.free_symbols, key=str))}
 
 
 def state_matrix(model: Model, values: dict, given=None) -> sp.Matrix:
@@ -370,7 +366,7 @@ def eigenvalues(model: Model, values: dict) -> list:
     found = [tidy(e) for e in a.eigenvals(multiple=True)]
     if max(len(str(z)) for z in found) > READABLE_ROOT:
         return polynomial_roots(polynomial, variable)
-    return sorted(found, key=lambda z: sp.N(z.subs(_positive_sample(z))).as_real_imag())
+    return sorted(found, key=lambda z: sp.N(z.subs(positive_sample(z))).as_real_imag())
 
 
 #: Characters of an eigenvalue's closed form beyond which the eigenvalues are given as the

@@ -164,8 +164,11 @@ def squares_out(expr):
     for power in expr.atoms(sp.Pow):
         if power.exp == sp.S.Half and power.base.is_Add:
             form, back = _factored(power.base)
+            if not any(e.is_Integer and e % 2 == 0 and not b.is_number
+                       for b, e in (f.as_base_exp() for f in sp.Mul.make_args(form))):
+                continue
             out = sp.sqrt(form).xreplace(back)
-            if out != power and sp.count_ops(out) <= sp.count_ops(power):
+            if sp.count_ops(out) <= sp.count_ops(power):
                 found[power] = out
     return expr.xreplace(found) if found else expr
 

@@ -489,6 +489,19 @@ def _normal_factors(product: sp.Mul) -> sp.Expr:
     return sp.Mul(*factors)
 
 
+def positive_sample(expr) -> dict:
+    """A positive number for each symbol of ``expr`` (1, 1.1, 1.2, ... by name): the
+    point at which symbolic roots and moments are put in order.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> positive_sample(b - a)
+    {a: 1.0, b: 1.1}
+    """
+    return {s: 1 + 0.1 * i for i, s in enumerate(sorted(expr.free_symbols, key=str))}
+
+
 def is_zero(expr, samples: int = 3) -> bool:
     """True when ``expr`` simplifies to zero, or vanishes at seeded random points (an
     identity that sympy's simplification does not prove).

@@ -30,6 +30,8 @@ from typing import Callable
 import numpy as np
 import sympy as sp
 
+from ..expr.simplify import positive_sample
+
 AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
 
 
@@ -87,6 +89,11 @@ SHAPES: dict[str, Shape] = {s.name: s for s in (
           lambda m, d, ax: _axisymmetric(m * d[0]**2 / 2,
                                          m * (3 * d[0]**2 + d[1]**2) / 12, ax),
           "solid cylinder of radius r and length h, axis default z"),
+    Shape("cone", ("r", "h"), "z",
+          lambda m, d, ax: _axisymmetric(3 * m * d[0]**2 / 10,
+                                         3 * m * (4 * d[0]**2 + d[1]**2) / 80, ax),
+          "solid right circular cone of base radius r and height h, about its mass centre "
+          "(h/4 above the base), axis default z"),
     Shape("sphere", ("r",), None, lambda m, d, ax: sp.eye(3) * 2 * m * d[0]**2 / 5,
           "solid sphere of radius r"),
     Shape("shell", ("r",), None, lambda m, d, ax: sp.eye(3) * 2 * m * d[0]**2 / 3,
@@ -112,14 +119,19 @@ def rotate_axes(inertia: sp.Matrix, directions: sp.Matrix) -> sp.Matrix:
 
 
 def principal(inertia: sp.Matrix):
-    """Principal moments (ascending) and unit axes (as matrix rows), numerically for a
-    numeric tensor and symbolically where sympy can.
+    """Principal moments (ascending; symbolic ones as they are at a positive sample of
+    their symbols, :func:`~dynsym.expr.simplify.positive_sample`) and unit axes (as
+    matrix rows, in that order), numerically for a numeric tensor and symbolically where
+    sympy can.
 
     Examples
     --------
     >>> moments, axes = principal(tensor(2, 3, 4))
     >>> moments
     [2, 3, 4]
+    >>> a = sp.Symbol("a", positive=True)
+    >>> principal(tensor(2*a, a, 3*a))[0]
+    [a, 2*a, 3*a]
     """
     m = sp.Matrix(inertia)
     if all(e.is_number for e in m) and any(e.has(sp.Float) for e in m):
@@ -129,5 +141,5 @@ def principal(inertia: sp.Matrix):
     for value, multiplicity, vectors in m.eigenvects():
         basis = sp.GramSchmidt(vectors, orthonormal=True)
         pairs.extend((sp.simplify(value), v) for v in basis)
-    pairs.sort(key=lambda p: sp.N(p[0]) if p[0].is_number else 0)
+    pairs.sort(key=lambda p: float(sp.re(sp.N(p[0].subs(positive_sample(p[0]))))))
     return [p[0] for p in pairs], sp.Matrix([list(p[1].T) for p in pairs])

@@ -44,8 +44,8 @@ def _point_masses_tensor(masses, about=(0, 0, 0)):
 # ---- the table of shapes ---------------------------------------------------------------------
 
 def test_the_table_lists_the_readme_shapes():
-    assert set(SHAPES) == {"rod", "disc", "ring", "cylinder", "sphere", "shell", "box",
-                           "plate"}
+    assert set(SHAPES) == {"rod", "disc", "ring", "cylinder", "cone", "sphere", "shell",
+                           "box", "plate"}
     for name, shape in SHAPES.items():
         assert shape.name == name and shape.doc
         assert shape.axis in (None, "x", "y", "z")
@@ -112,7 +112,7 @@ def test_the_axis_argument_moves_the_symmetry_axis(name, data, axis):
 
 def test_the_default_axes():
     assert {n: s.axis for n, s in SHAPES.items()} == {
-        "rod": "x", "disc": "z", "ring": "z", "cylinder": "z", "sphere": None,
+        "rod": "x", "disc": "z", "ring": "z", "cylinder": "z", "cone": "z", "sphere": None,
         "shell": None, "box": None, "plate": None}
 
 
@@ -153,6 +153,10 @@ INTEGRALS = {
     "ring": ((r_,), ((r_ * sp.cos(th_), r_ * sp.sin(th_), 0), r_, [(th_, 0, 2 * sp.pi)])),
     "cylinder": ((r_, h_), ((rho_ * sp.cos(th_), rho_ * sp.sin(th_), z_), rho_,
                             [(rho_, 0, r_), (th_, 0, 2 * sp.pi), (z_, -h_ / 2, h_ / 2)])),
+    # the mass centre h/4 above the base: the apex at z = 3h/4
+    "cone": ((r_, h_), ((rho_ * sp.cos(th_), rho_ * sp.sin(th_), z_), rho_,
+                        [(rho_, 0, r_ * (3 * h_ / 4 - z_) / h_), (th_, 0, 2 * sp.pi),
+                         (z_, -h_ / 4, 3 * h_ / 4)])),
     "sphere": ((r_,), ((rho_ * sp.sin(ph_) * sp.cos(th_), rho_ * sp.sin(ph_) * sp.sin(th_),
                         rho_ * sp.cos(ph_)), rho_**2 * sp.sin(ph_),
                        [(rho_, 0, r_), (ph_, 0, sp.pi), (th_, 0, 2 * sp.pi)])),
@@ -269,6 +273,24 @@ def test_principal_of_a_numeric_tensor_is_ascending():
     moments, axes = principal(tensor(3, 1, 2))
     assert moments == [1, 2, 3]
     assert axes == sp.Matrix([[0, 1, 0], [0, 0, 1], [1, 0, 0]])
+
+
+def test_symbolic_principal_moments_are_ascending_with_their_axes():
+    """A plate a x b about its corner: the moment about the normal, the sum of the other
+    two, came first (sympy's order, not sorted: the key was 0 for every symbolic moment);
+    each axis diagonalizes the tensor with its moment, at random sizes."""
+    m, a, b = sp.symbols("m a b", positive=True)
+    corner = parallel_axis(SHAPES["plate"].tensor(m, (a, b)), m, (a / 2, b / 2, 0))
+    moments, axes = principal(corner)
+    assert sp.simplify(moments[2] - m * (a**2 + b**2) / 3) == 0
+    rng = np.random.default_rng(8)
+    for _ in range(4):
+        point = {m: rng.uniform(0.5, 2), a: rng.uniform(0.5, 2), b: rng.uniform(0.5, 2)}
+        values = [float(e.xreplace(point)) for e in moments]
+        assert values == sorted(values)
+        L = np.array(axes.xreplace(point).evalf().tolist(), dtype=float)
+        I = np.array(corner.xreplace(point).tolist(), dtype=float)
+        assert np.allclose(L @ I @ L.T, np.diag(values), atol=1e-12)
 
 
 def _cayley(a, b, c) -> sp.Matrix:
