@@ -2,11 +2,12 @@
 kinds the earlier rounds had not tried: Euler-angle kinematics in body and space axes, a
 cone rolling about its fixed apex, a stone dropped on the rotating Earth (its eastward
 deflection to first order in Omega), the inverse dynamics of a spatial arm with
-prescribed joint motion, a double pendulum struck at its tip, a rolling ball bouncing off
-a wall and rolling again, a Jeffcott rotor's whirl, a pendulum on a shaken support, the
-two-body problem, Coulomb friction's work along two paths, a plate's principal axes at its
-corner, a gyrocompass, and a student's bad input. Each is checked against an independent
-value: sympy.physics.mechanics, closed forms worked by hand, numpy, scipy's integrator.
+prescribed joint motion, a double pendulum struck at its tip, a spinning rod caught at
+its end, a rolling ball bouncing off a wall and rolling again, a Jeffcott rotor's whirl,
+a pendulum on a shaken support, the two-body problem, Coulomb friction's work along two
+paths, a plate's principal axes at its corner, a gyrocompass, and a student's bad input.
+Each is checked against an independent value: sympy.physics.mechanics, closed forms
+worked by hand, numpy, scipy's integrator.
 """
 
 from __future__ import annotations
@@ -39,6 +40,12 @@ def _rates(model):
 
 def _vector(result):
     return sp.Matrix(result.components)
+
+
+def _same(actual, expected) -> bool:
+    """Two matrices (or vectors' components) agree entry by entry at random points."""
+    actual, expected = sp.Matrix(actual), sp.Matrix(expected)
+    return actual.shape == expected.shape and all(equal(a, b) for a, b in zip(actual, expected))
 
 
 def _simulated(capsys, tmp_path, name, *options):
@@ -89,9 +96,9 @@ def test_cone_rolling_about_its_apex_by_the_closed_form(capsys, tmp_path):
     m, h, al = _symbols(model, "m h alpha")
     (phi, dphi), (psi, dpsi) = _rates(model)
     rolling = {dpsi: -dphi / sp.sin(al)}
-    assert equal(_vector(results["wS"]), sp.Matrix([-2 / sp.tan(al), 0, 0]))
-    assert equal(_vector(results["vG"]), sp.Matrix([0, 3 * h * sp.cos(al) / 2, 0]))
-    assert equal(_vector(results["vC"]).subs(rolling), sp.zeros(3, 1))
+    assert _same(_vector(results["wS"]), sp.Matrix([-2 / sp.tan(al), 0, 0]))
+    assert _same(_vector(results["vG"]), sp.Matrix([0, 3 * h * sp.cos(al) / 2, 0]))
+    assert _same(_vector(results["vC"]).subs(rolling), sp.zeros(3, 1))
     r = h * sp.tan(al)
     apex_axial, apex_transverse = 3 * m * r**2 / 10, 3 * m * (r**2 / 4 + h**2) / 5
     line = apex_axial * sp.cos(al)**2 + apex_transverse * sp.sin(al)**2
@@ -180,6 +187,20 @@ def test_double_pendulum_struck_at_its_tip_by_the_impulse_momentum_equations():
                          "30*mb*u*(1 + e)/(7*m*l + 24*mb*l)").correct
     assert not TRIAL.verdict("struck_double_pendulum", "w2",
                              "30*mb*u*(1 - e)/(7*m*l + 24*mb*l)").correct
+
+
+def test_spinning_rod_caught_at_its_end_keeps_its_angular_momentum_about_the_hook():
+    """H_K = m l^2 w0/12 - m v l/2 before and (m l^2/3) w after: w = w0/4 - 3 v/(2 l),
+    the centre moving at l w/2; the energy lost m (l w0 + 2 v)^2/32 by hand."""
+    model, results = TRIAL.derived("caught_rod")
+    m, l, v, w0 = _symbols(model, "m l v w0")
+    w = w0 / 4 - 3 * v / (2 * l)
+    assert equal(results["w"].value, w)
+    assert _same(_vector(results["vG"]), sp.Matrix([0, l * w / 2, 0]))
+    assert equal(results["HK"].value, m * l**2 * w0 / 12 - m * v * l / 2)
+    assert equal(results["lost"].value, m * (l * w0 + 2 * v)**2 / 32)
+    assert TRIAL.verdict("caught_rod", "w", "(l*w0 - 6*v)/(4*l)").correct
+    assert not TRIAL.verdict("caught_rod", "w", "(l*w0 + 6*v)/(4*l)").correct
 
 
 def test_ball_bounces_off_a_smooth_wall_and_rolls_again_at_the_closed_form(capsys, tmp_path):
@@ -310,7 +331,7 @@ def test_plate_principal_axes_at_its_corner():
     model, results = TRIAL.derived("plate_principal_axes")
     m, a, b = _symbols(model, "m a b")
     corner = sp.Matrix(results["IK"].matrix)
-    assert equal(corner, sp.Matrix([[m * b**2 / 3, -m * a * b / 4, 0],
+    assert _same(corner, sp.Matrix([[m * b**2 / 3, -m * a * b / 4, 0],
                                     [-m * a * b / 4, m * a**2 / 3, 0],
                                     [0, 0, m * (a**2 + b**2) / 3]]))
     moments, axes = sp.Matrix(results["pm"].matrix), sp.Matrix(results["pa"].matrix)
