@@ -258,6 +258,24 @@ def test_jeffcott_rotor_whirl_frequencies_and_their_printed_form(capsys):
                              "[[Omega - sqrt(k/m)], [Omega + sqrt(k/m)]]").correct
 
 
+def test_internal_damping_destabilizes_the_whirl_above_the_closed_form_speed(capsys):
+    """Forward whirl m s^2 + (ce + ci) s + k - i ci Omega = 0 (in N) crosses the
+    imaginary axis at s = i p, p = sqrt(k/m), where Omega = p (1 + ce/ci): 3 for k = 4,
+    m = 1, ce = 0.1, ci = 0.2; the rotor's-frame eigenvalues there are -0.3 -+ 5i and
+    -+i (s - i Omega)."""
+    from dynsym.cli import main
+    found = {}
+    for speed in ("2.95", "3", "3.05"):
+        main(["eigenvalues", str(TRIAL.path("whirl_internal_damping")), "S", "--set", "m=1",
+              "--set", "k=4", "--set", "ce=0.1", "--set", "ci=0.2", "--set",
+              f"Omega={speed}", "--format", "json"])
+        report = json.loads(capsys.readouterr().out)
+        found[speed] = report["status"], [complex(*e) for e in report["eigenvalues"]]
+    assert [found[s][0] for s in ("2.95", "3", "3.05")] == ["stable", "neutral", "unstable"]
+    assert sorted(found["3"][1], key=lambda z: (round(z.real, 6), z.imag)) == pytest.approx(
+        [-0.3 - 5j, -0.3 + 5j, -1j, 1j], abs=1e-9)
+
+
 def test_pendulum_on_a_shaken_support_against_sympy_and_scipy(capsys, tmp_path):
     """The support's x = A sin(w t) forces m l A w^2 sin(w t) cos(theta): the equation
     against sympy's Kane equations at random signed states and times, and the simulated
