@@ -1,13 +1,14 @@
 """An eighth round of problems written as a user would (``tests/acceptance/trial8/``), of
 kinds the earlier rounds had not tried: Euler-angle kinematics in body and space axes, a
-cone rolling about its fixed apex, a stone dropped on the rotating Earth (its eastward
-deflection to first order in Omega), the inverse dynamics of a spatial arm with
-prescribed joint motion, a double pendulum struck at its tip, a spinning rod caught at
-its end, a rolling ball bouncing off a wall and rolling again, a Jeffcott rotor's whirl,
-a pendulum on a shaken support, the two-body problem, Coulomb friction's work along two
-paths, a plate's principal axes at its corner, a gyrocompass, and a student's bad input.
-Each is checked against an independent value: sympy.physics.mechanics, closed forms
-worked by hand, numpy, scipy's integrator.
+disc's rim point two rotations deep, a cone rolling about its fixed apex, a stone dropped
+on the rotating Earth (its eastward deflection to first order in Omega), the inverse
+dynamics of a spatial arm with prescribed joint motion, a double pendulum struck at its
+tip, a spinning rod caught at its end, a rolling ball bouncing off a wall and rolling
+again, a Jeffcott rotor's whirl (and its internal-damping instability), a pendulum on a
+shaken support, the two-body problem, Coulomb friction's work along two paths, a plate's
+principal axes at its corner, a gyrocompass, and a student's bad input. Each is checked
+against an independent value: sympy.physics.mechanics, closed forms worked by hand,
+numpy, scipy's integrator.
 """
 
 from __future__ import annotations
@@ -85,6 +86,55 @@ def test_euler_angle_rates_in_body_and_space_axes_agree_with_sympy_mechanics():
                     point[q] = rng.uniform(-3, 3)
                 value = (found - theirs).subs(point)
                 assert max(abs(complex(e)) for e in value) < 1e-12, name
+
+
+def test_rim_point_two_rotations_deep_agrees_with_sympy_mechanics():
+    """A disc spun on an arm raised on a turntable: w, v and a of a rim point against
+    sympy's v2pt_theory and a2pt_theory, at random signed states; the five labelled terms
+    relative to the arm (transport, Euler, centripetal, relative, Coriolis) add up to it
+    and each is its textbook formula: the relative ones are the rim's motion seen on the
+    arm, the Coriolis one 2 w_A x that velocity."""
+    model, results = TRIAL.derived("disc_on_turning_arm")
+    L, r = _symbols(model, "L r")
+    ours = [c.function for c in model.coordinates]
+    psi, theta, phi = dynamicsymbols("psi theta phi")
+    N = ReferenceFrame("N")
+    T = N.orientnew("T", "Axis", [psi, N.z])
+    A = T.orientnew("A", "Axis", [-theta, T.y])
+    D = A.orientnew("D", "Axis", [phi, A.x])
+    O = Point("O")
+    O.set_vel(N, 0)
+    O.set_acc(N, 0)
+    Q = O.locatenew("Q", L * A.x)
+    Q.v2pt_theory(O, N, A)
+    Q.a2pt_theory(O, N, A)
+    P = Q.locatenew("P", r * D.y)
+    P.v2pt_theory(Q, N, D)
+    P.a2pt_theory(Q, N, D)
+    rho_r = r * D.y.dt(A)
+    w_A = A.ang_vel_in(N)
+    expected = {"w": D.ang_vel_in(N).to_matrix(A), "v": P.vel(N).to_matrix(A),
+                "a": P.acc(N).to_matrix(A)}
+    parts = {"relative": (r * D.y).dt(A).dt(A).to_matrix(A),
+             "coriolis": (2 * w_A.cross(rho_r)).to_matrix(A)}
+    back = dict(zip((psi, theta, phi), ours))
+    terms = {term.name: sp.Matrix(term.components) for term in results["parts"].terms}
+    assert sorted(terms) == ["centripetal", "coriolis", "euler", "relative", "transport"]
+    rng = random.Random(12)
+    for _ in range(3):
+        point = {L: rng.uniform(0.5, 2), r: rng.uniform(0.5, 2)}
+        for q in ours:
+            point[q.diff(t, 2)] = rng.uniform(-2, 2)
+            point[q.diff(t)] = rng.uniform(-2, 2)
+            point[q] = rng.uniform(-3, 3)
+
+        def at(matrix):
+            return np.array(matrix.subs(back).subs(point).evalf(), dtype=float).ravel()
+        for name, value in expected.items():
+            assert np.allclose(at(_vector(results[name])), at(value), atol=1e-12), name
+        assert np.allclose(sum(at(m) for m in terms.values()), at(expected["a"]), atol=1e-12)
+        for name, value in parts.items():
+            assert np.allclose(at(terms[name]), at(value), atol=1e-12), name
 
 
 def test_cone_rolling_about_its_apex_by_the_closed_form(capsys, tmp_path):
