@@ -4,11 +4,11 @@ disc's rim point two rotations deep, a cone rolling about its fixed apex, a ston
 on the rotating Earth (its eastward deflection to first order in Omega), the inverse
 dynamics of a spatial arm with prescribed joint motion, a double pendulum struck at its
 tip, a spinning rod caught at its end, a rolling ball bouncing off a wall and rolling
-again, a Jeffcott rotor's whirl (and its internal-damping instability), a pendulum on a
-shaken support, the two-body problem, Coulomb friction's work along two paths, a plate's
-principal axes at its corner, a gyrocompass, and a student's bad input. Each is checked
-against an independent value: sympy.physics.mechanics, closed forms worked by hand,
-numpy, scipy's integrator.
+again, a Jeffcott rotor's whirl (and its internal-damping instability), pendulums on a
+shaken support and in an accelerating elevator, the two-body problem, Coulomb friction's
+work along two paths, a plate's principal axes at its corner, a gyrocompass, and a
+student's bad input. Each is checked against an independent value:
+sympy.physics.mechanics, closed forms worked by hand, numpy, scipy's integrator.
 """
 
 from __future__ import annotations
@@ -362,6 +362,14 @@ def test_pendulum_on_a_shaken_support_against_sympy_and_scipy(capsys, tmp_path):
         return [z[1], 0.1 * 9 * np.sin(3 * time) * np.cos(z[0]) - 9.81 * np.sin(z[0])]
     expected = solve_ivp(hand, (0, 5), [0.2, 0], t_eval=data["t"], rtol=1e-10, atol=1e-12)
     assert np.allclose(data["theta"], expected.y[0], atol=1e-5)
+
+
+def test_pendulum_in_an_accelerating_elevator_swings_as_in_gravity_g_plus_a0():
+    model, results = TRIAL.derived("elevator_pendulum")
+    l, a0 = _symbols(model, "l a0")
+    assert equal(results["p"].value, sp.sqrt((sp.Rational(981, 100) + a0) / l))
+    assert TRIAL.verdict("elevator_pendulum", "p", "sqrt(g/l + a0/l)").correct
+    assert not TRIAL.verdict("elevator_pendulum", "p", "sqrt((g - a0)/l)").correct
 
 
 def test_two_body_problem_breathes_at_the_reduced_mass_frequency(capsys, tmp_path):
