@@ -3,7 +3,8 @@
 The nodes are the DSL's (:mod:`dynsym.dsl.nodes`), so a LaTeX answer is evaluated, bounded
 and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\ddot{x}``,
 ``\\frac{}{}``, ``\\sqrt{}``, ``\\sin`` and the other functions (also ``\\sin^{2}``),
-``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, greek letters as names, subscripts
+``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, ``\\left| \\right|`` (the absolute
+value, as results print it), greek letters as names, subscripts
 (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
 component lists ``\\left[a, b, c\\right]``, piecewise values
 ``\\begin{cases} a & x < 0 \\\\ b & \\text{otherwise} \\end{cases}`` (conditions with ``<``,
@@ -134,6 +135,10 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def frac(self, meta, children):
         return ex.BinOp("/", children[0], children[1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def abs(self, meta, children):
+        return ex.Call("abs", (children[0],), span=self.span(meta))
 
     @v_args(meta=True)
     def sqrt(self, meta, children):

@@ -21,6 +21,8 @@ from dynsym.errors import DslSyntaxError, LimitError
     (r"\left[ 1, \pi, \dot{\phi} \right]", "[1, pi, phi']"),
     (r"\ln{x} + \arctan{y}", "log(x) + atan(y)"),
     (r"\dot{\theta}^{2}", "theta'^2"),
+    (r"\frac{\left|{\Omega \sqrt{m} - \sqrt{k}}\right|}{\sqrt{m}}",
+     "abs(Omega*sqrt(m) - sqrt(k))/sqrt(m)"),
     (r"\begin{cases} a & x < 0 \\ b & x = 0 \\ c & \text{otherwise} \end{cases}",
      "cases(a if x < 0, b if x == 0, c otherwise)"),
     (r"\begin{cases} a & \text{for}\: x \leq 1 \wedge y \neq 2 \\ b & \text{if } x \geq 3 "
@@ -85,3 +87,14 @@ def test_dynsyms_latex_of_a_greek_capital_like_a_latin_letter_reads_back_as_itse
     assert parse_latex(unit("x", "Nu")) == parse_expression("Nu.x")
     assert parse_latex(unit("y", "Beta")) == parse_expression("Beta.y")
     assert parse_latex(unit("z", "Omega")) == parse_expression("Omega.z")
+
+
+def test_dynsyms_latex_of_an_absolute_value_reads_back():
+    """A rotor's whirl frequency |Omega sqrt(m) - sqrt(k)|/sqrt(m) printed in a document
+    was refused as an answer: "unexpected '|' (in LaTeX)" (trial8)."""
+    import sympy as sp
+    from dynsym.output.printing import latex
+    W, k, m = sp.symbols("Omega k m", positive=True)
+    written = latex(sp.Abs(W * sp.sqrt(m) - sp.sqrt(k)) / sp.sqrt(m))
+    assert r"\left|" in written
+    assert parse_latex(written) == parse_expression("abs(Omega*sqrt(m) - sqrt(k))/sqrt(m)")
