@@ -2,13 +2,14 @@
 kinds the earlier rounds had not tried: Euler-angle kinematics in body and space axes, a
 disc's rim point two rotations deep, a cone rolling about its fixed apex, a stone dropped
 on the rotating Earth (its eastward deflection to first order in Omega), the inverse
-dynamics of a spatial arm with prescribed joint motion, a double pendulum struck at its
-tip, a spinning rod caught at its end, a rolling ball bouncing off a wall and rolling
-again, a Jeffcott rotor's whirl (and its internal-damping instability), pendulums on a
-shaken support and in an accelerating elevator, the two-body problem, Coulomb friction's
-work along two paths, a plate's principal axes at its corner, a gyrocompass, and a
-student's bad input. Each is checked against an independent value:
-sympy.physics.mechanics, closed forms worked by hand, numpy, scipy's integrator.
+dynamics of spatial arms with prescribed joint motion (one from a URDF), a double
+pendulum struck at its tip, a spinning rod caught at its end, a rolling ball bouncing off
+a wall and rolling again, a Jeffcott rotor's whirl (and its internal-damping
+instability), pendulums on a shaken support and in an accelerating elevator, the two-body
+problem, Coulomb friction's work along two paths, a plate's principal axes at its corner,
+a gyrocompass, and a student's bad input. Each is checked against an independent value:
+sympy.physics.mechanics, Pinocchio, closed forms worked by hand, numpy, scipy's
+integrator.
 """
 
 from __future__ import annotations
@@ -217,6 +218,37 @@ def test_arm_inverse_dynamics_agrees_with_sympy_mechanics_along_the_prescribed_m
         wanted = [float(f.diff(t, 2).subs(t, time)) for f in motion.values()]
         drive = {T: float(torques[str(T)].xreplace({**values, t: time})) for T in (T1, T2)}
         assert accelerations(state, {**values, **drive}) == pytest.approx(wanted, abs=1e-9)
+
+
+def test_urdf_arm_inverse_dynamics_by_prescribed_motion_agrees_with_pinocchio(tmp_path, capsys):
+    """A research user's flow: ``dynsym convert`` a 3-joint arm (yaw, shoulder, elbow; an
+    rpy on a joint and on an inertial, products of inertia), add the prescribed motion and
+    ``replace(eom(q), R)`` finds: the joint torques along the motion, from the JSON, are
+    Pinocchio's ``rnea`` at random times."""
+    pin = pytest.importorskip("pinocchio")
+    from dynsym.cli import main
+    urdf = TRIAL.folder / "arm3.urdf"
+    dyn = tmp_path / "arm3.dyn"
+    assert main(["convert", str(urdf), "-o", str(dyn)]) == 0
+    motion = {"yaw": 0.5 * sp.sin(2 * t), "shoulder": 0.3 * t**2 - sp.Rational(1, 5),
+              "elbow": sp.cos(3 * t)}
+    with dyn.open("a") as file:
+        file.write("instant R: yaw = 0.5*sin(2*t), shoulder = 0.3*t^2 - 0.2, elbow = cos(3*t)\n")
+        file.writelines(f"find tau_{q} = replace(eom({q}), R)\n" for q in motion)
+    capsys.readouterr()
+    assert main(["derive", str(dyn), "--format", "json", "--no-progress"]) == 0
+    torques = [sp.sympify(f["value"]) for f in json.loads(capsys.readouterr().out)["finds"]]
+    time = sp.Symbol("t")
+    robot = pin.buildModelFromUrdf(str(urdf))
+    data = robot.createData()
+    rng = random.Random(9)
+    for _ in range(3):
+        when = rng.uniform(-2, 2)
+        q, v, a = (np.array([float(f.diff(t, n).subs(t, when)) for f in motion.values()])
+                   for n in range(3))
+        expected = pin.rnea(robot, data, q, v, a)
+        found = [float(tau.subs(time, when)) for tau in torques]
+        assert found == pytest.approx(expected, rel=1e-9, abs=1e-9)
 
 
 def test_double_pendulum_struck_at_its_tip_by_the_impulse_momentum_equations():
