@@ -88,6 +88,8 @@ def _value(ev: Evaluator, node: ex.Node, target: Target) -> tuple:
         return ev.model.kinematics.express(value.data, target.frame)
     if value.kind is not Kind.SCALAR:
         raise WrongShape(f"{value.kind.value} was given; expected {target.description}")
+    if len(target.values) != 1:       # one entry of a matrix is not the matrix
+        raise WrongShape(f"a scalar was given; expected {target.description}")
     return (value.data,)
 
 

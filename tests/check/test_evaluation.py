@@ -67,3 +67,31 @@ def test_e_to_a_power_is_the_exponential_unless_e_is_declared():
     ref = pendulum()
     (value,) = given(read(r"e^{-l}"), ref["x"], ref.model)
     assert value == sp.exp(-ref.model.constant("l").symbol)
+
+
+PLATE = """\
+constants m > 0, a > 0, b > 0
+frame N
+point O
+point G = O + a/2*N.x + b/2*N.y
+body plate: frame N, center G, mass m, inertia plate(a, b)
+find IK = inertia(plate, O)
+find pm = principal_moments(plate)
+"""
+
+
+@pytest.mark.parametrize("name, answer", [("IK", "m*b^2/3"), ("pm", "a^2*m/12")])
+def test_one_entry_of_a_matrix_is_a_wrong_answer_to_the_matrix(name, answer):
+    """A scalar answer to a 3x3 inertia matrix was compared with its first entry alone and
+    judged correct; to an unordered matrix (principal moments) the check failed with
+    'KeyError: 0' (trial8)."""
+    import dynsym
+    from dynsym.check.answers import parse_answers
+    from dynsym.check.checker import check
+    from dynsym.check.reference import reference
+    ref = reference(dynsym.parse(PLATE, "plate.dyn"))
+    report = check(ref, parse_answers(f'[answers]\n{name} = "{answer}"\n'), isolate=False)
+    (verdict,) = [v for v in report.results if v.name == name]
+    assert not verdict.correct
+    assert verdict.feedback == "a scalar was given; expected a 3x3 matrix [[...], ...]" \
+        if name == "IK" else "a scalar was given; expected a 3x1 matrix [[...], ...]"
