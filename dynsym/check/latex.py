@@ -6,7 +6,8 @@ and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\
 ``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, ``\\left| \\right|`` (the absolute
 value, as results print it), greek letters as names, subscripts
 (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
-component lists ``\\left[a, b, c\\right]``, piecewise values
+component lists ``\\left[a, b, c\\right]``, matrices ``\\left[\\begin{matrix} a \\\\ b
+\\end{matrix}\\right]`` (as results print them; ``bmatrix`` too), piecewise values
 ``\\begin{cases} a & x < 0 \\\\ b & \\text{otherwise} \\end{cases}`` (conditions with ``<``,
 ``>``, ``\\leq``, ``\\geq``, ``=``, ``\\neq``, joined by ``\\wedge``, ``\\vee`` or
 ``\\text{and}``, ``\\text{or}``; sympy's ``\\text{for}`` may precede them); juxtaposition
@@ -26,7 +27,7 @@ from __future__ import annotations
 import functools
 from pathlib import Path
 
-from lark import Lark, Token, Transformer_NonRecursive, v_args
+from lark import Lark, Token, Transformer_NonRecursive, Tree, v_args
 from lark.exceptions import UnexpectedInput, VisitError
 
 from ..dsl.parser import ExpressionRules, parse_expression
@@ -135,6 +136,12 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def frac(self, meta, children):
         return ex.BinOp("/", children[0], children[1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def matrix(self, meta, children):
+        rows = tuple(ex.Components(tuple(row.children), span=self.span(row.meta))
+                     for row in children if isinstance(row, Tree))
+        return ex.Components(rows, span=self.span(meta))
 
     @v_args(meta=True)
     def abs(self, meta, children):

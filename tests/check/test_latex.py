@@ -23,6 +23,8 @@ from dynsym.errors import DslSyntaxError, LimitError
     (r"\dot{\theta}^{2}", "theta'^2"),
     (r"\frac{\left|{\Omega \sqrt{m} - \sqrt{k}}\right|}{\sqrt{m}}",
      "abs(Omega*sqrt(m) - sqrt(k))/sqrt(m)"),
+    (r"\left[\begin{matrix}a & b\\c & \frac{d}{2}\end{matrix}\right]", "[[a, b], [c, d/2]]"),
+    (r"\begin{bmatrix} x \\ \dot{x} \\ \end{bmatrix}", "[[x], [x']]"),
     (r"\begin{cases} a & x < 0 \\ b & x = 0 \\ c & \text{otherwise} \end{cases}",
      "cases(a if x < 0, b if x == 0, c otherwise)"),
     (r"\begin{cases} a & \text{for}\: x \leq 1 \wedge y \neq 2 \\ b & \text{if } x \geq 3 "
@@ -98,3 +100,24 @@ def test_dynsyms_latex_of_an_absolute_value_reads_back():
     written = latex(sp.Abs(W * sp.sqrt(m) - sp.sqrt(k)) / sp.sqrt(m))
     assert r"\left|" in written
     assert parse_latex(written) == parse_expression("abs(Omega*sqrt(m) - sqrt(k))/sqrt(m)")
+
+
+def test_dynsyms_latex_of_a_matrix_result_is_a_right_answer():
+    """A plate's inertia at its corner, copied from a document as printed
+    (\\left[\\begin{matrix}...\\end{matrix}\\right]), was "unexpected '\\\\' (in
+    LaTeX)"; now it is right, and with an entry's sign changed, wrong."""
+    import sympy as sp
+    import dynsym
+    from dynsym.check.answers import parse_answers
+    from dynsym.check.checker import check
+    from dynsym.check.reference import reference
+    from dynsym.output.printing import latex
+    from .test_evaluation import PLATE
+    ref = reference(dynsym.parse(PLATE, "plate.dyn"))
+    written = latex(sp.Matrix(3, 3, ref["IK"].values))
+    signed = written.replace("- \\frac", "\\frac", 1)
+    assert written.startswith(r"\left[\begin{matrix}") and signed != written
+    for answer, right in ((written, True), (signed, False)):
+        report = check(ref, parse_answers(f"[answers]\nIK = '{answer}'\n"), isolate=False)
+        (verdict,) = [v for v in report.results if v.name == "IK"]
+        assert verdict.correct is right, (answer, verdict.feedback)
