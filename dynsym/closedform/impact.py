@@ -84,7 +84,8 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
     """
     k = model.kinematics
     rates = [derivative(q, 1) for q in model.generalized_coordinates]
-    missing = [str(r) for r in rates if r not in before]
+    missing = [f"{q.func}'" for q, r in zip(model.generalized_coordinates, rates)
+               if r not in before]
     if missing:
         _fail("the state before the impact lacks " + ", ".join(missing), impact.span,
               hint="give every coordinate and rate before the impact")

@@ -148,8 +148,11 @@ find u = x2' at after
 def test_missing_rates_and_unrelated_points_are_refused():
     model = dynsym.parse(DISCS.format(m1=1, m2=1) + "point F = O + N.x\n")
     coords = model.generalized_coordinates
-    with pytest.raises(ModelError, match="lacks"):
+    with pytest.raises(ModelError) as info:
         after_impact(model, Impact("a", "b", "P1", "P2", 1), {q: 0 for q in coords})
+    # the rates as a problem file writes them (it said Derivative(x1(t), t), ...; trial8)
+    names = ", ".join(f"{q.func}'" for q in coords)
+    assert info.value.diagnostics[0].message == f"the state before the impact lacks {names}"
     with pytest.raises(ModelError, match="outside"):
         after_impact(model, Impact("a", "b", "P1", "P2", 2), _state(model, [0] * 8))
     with pytest.raises(ModelError, match="do not approach"):
