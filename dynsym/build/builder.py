@@ -111,20 +111,30 @@ class Builder:
 
     def _check_independent(self) -> None:
         """Refuse constraints that repeat the ones before them (numerically, at a random
-        state: cheap, and before any algebra that would fail on them)."""
+        state: cheap, and before any algebra that would fail on them); a vector
+        constraint whose components repeat each other is refused once, saying so."""
+        reported = set()
         for index in redundant_constraints(self.model):
             constraint = self.model.constraints[index]
-            earlier = sorted({c.span.line for c in self.model.constraints[:index]
-                              if c.span is not None})
+            before = self.model.constraints[:index]
+            if constraint.span in reported:
+                continue
+            reported.add(constraint.span)
+            own = any(c.span == constraint.span for c in before)
+            earlier = sorted({c.span.line for c in before
+                              if c.span is not None and c.span != constraint.span})
             where = (f" (line{'s' if len(earlier) > 1 else ''} "
                      f"{', '.join(map(str, earlier))})" if earlier else "")
+            what = ("this constraint's components are not independent of each other"
+                    + (" or of the constraints before it" + where if earlier else "")
+                    if own else "this constraint is not independent of the constraints "
+                                "before it" + where)
+            hint = ("write the components that constrain as scalar constraints, "
+                    "constraint dot(..., U) = 0 along each direction U" if own else
+                    "remove it, or check that it says what you meant")
             self.errors.add(Diagnostic(
-                "this constraint is not independent of the constraints before it" + where
-                + ": the dependent speeds cannot be solved for",
-                constraint.span,
-                hint=self.constraint_hints.get(constraint.span,
-                                               "remove it, or check that it says what you "
-                                               "meant")))
+                what + ": the dependent speeds cannot be solved for", constraint.span,
+                hint=self.constraint_hints.get(constraint.span, hint)))
 
     def _claim(self, ident: sx.Ident) -> None:
         name = ident.text

@@ -87,3 +87,17 @@ def test_independent_constraints_pass_and_repeated_ones_are_named():
     with pytest.raises(ModelError, match=r":22:12: error: this constraint is not "
                                          r"independent .*\(line 19\)"):
         dynsym.parse(text)
+
+
+def test_a_vector_constraint_whose_components_repeat_each_other_is_refused_once():
+    """The cone's contact velocity as one vector constraint: its N.x and N.y components
+    are one constraint. Two errors at the same place said the line was not independent of
+    'the constraints before it (line 10)', its own line."""
+    text = CONE.replace("rolls cone on N at C", "constraint vel(C, N, cone) = 0")
+    with pytest.raises(ModelError) as info:
+        dynsym.parse(text)
+    (diagnostic,) = info.value.diagnostics
+    assert diagnostic.span.line == 10
+    assert diagnostic.message.startswith("this constraint's components are not independent "
+                                         "of each other:")
+    assert "constraint dot(..., U) = 0" in diagnostic.hint
