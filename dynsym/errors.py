@@ -158,6 +158,7 @@ class ErrorCollector:
     >>> errors = ErrorCollector()
     >>> errors.add(Diagnostic("first"))
     >>> errors.add(Diagnostic("second"))
+    >>> errors.add(Diagnostic("first"))           # the same problem again: once
     >>> try:
     ...     errors.raise_if_any(ModelError)
     ... except ModelError as exc:
@@ -170,12 +171,19 @@ class ErrorCollector:
         self._kinds: set[type] = set()
 
     def add(self, diagnostic: Diagnostic) -> None:
-        self._items.append(diagnostic)
+        self._append(diagnostic)
         self._kinds.add(None)
 
     def extend(self, error: DynsymError) -> None:
-        self._items.extend(error.diagnostics)
+        for diagnostic in error.diagnostics:
+            self._append(diagnostic)
         self._kinds.add(type(error))
+
+    def _append(self, diagnostic: Diagnostic) -> None:
+        """Each problem once: two finds at one operating point lacking the same values
+        report them once, at the constants' line."""
+        if diagnostic not in self._items:
+            self._items.append(diagnostic)
 
     def __bool__(self) -> bool:
         return bool(self._items)

@@ -135,12 +135,15 @@ def _is_unvalued(constant, substitutions: dict) -> bool:
 def _constant_problems(model: Model, parameters, unvalued: set) -> list[Diagnostic]:
     """The ``unvalued`` constants (without a number) among ``parameters``, all of them,
     each at the line that declares it (``find eigenvalues(S)`` gives the eigenvalues in
-    symbols; the numeric study needs numbers)."""
+    symbols but in a model with constraints, whose linearization is numeric; the numeric
+    study needs numbers)."""
     valued = {str(p): p for p in parameters if p not in unvalued}
+    symbolic = ("; with constraints the linearization is numeric" if model.constraints
+                else "; a line find eigenvalues(S) gives them in symbols")
     return incomplete(valued, [str(p) for p in parameters], "constants",
                       "these constants have no numeric value at the operating point: {}",
-                      "give them values, e.g. --set {}=1 (or in the model, or at the "
-                      "instant); a line find eigenvalues(S) gives them in symbols",
+                      "give them values, in the model or at the instant (or with "
+                      "--set {}=1 on dynsym eigenvalues and linearize)" + symbolic,
                       {c.name: c.span for c in model.constants})
 
 

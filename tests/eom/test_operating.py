@@ -162,3 +162,23 @@ def test_a_coordinate_that_enters_the_pieces_only_as_derived_is_ignorable():
     assert [str(system.state.q[i]) for i in system.ignorable] == ["phi", "psi"]
     point = _point(model, "level")
     assert point.steady_residual == pytest.approx(0, abs=1e-9)
+
+
+def test_constants_without_values_in_a_constrained_model_are_reported_once_with_a_fitting_hint():
+    """Two finds at one operating point of a model with constraints (whose linearization
+    is numeric) lacking the mass: the problem was reported twice at the constants' line,
+    with the hint to write the find eigenvalues(S) the file had, and --set, which derive
+    does not take (trial8)."""
+    import dynsym
+    text = ("constants m, g = 9.81, l = 0.7" + PLANAR + "constraint x^2 + y^2 = l^2\n"
+            "instant bottom: x = 0, y = -l\nfind A = state_matrix(bottom)\n"
+            "find lam = eigenvalues(bottom)\n")
+    with pytest.raises(ModelError) as info:
+        dynsym.derive(dynsym.parse(text))
+    (diagnostic,) = info.value.diagnostics
+    assert diagnostic.span.line == 1
+    assert diagnostic.message == "these constants have no numeric value at the operating " \
+                                 "point: m"
+    assert diagnostic.hint == ("give them values, in the model or at the instant (or with "
+                               "--set m=1 on dynsym eigenvalues and linearize); with "
+                               "constraints the linearization is numeric")
