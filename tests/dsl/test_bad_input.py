@@ -144,7 +144,7 @@ CASES = [
          7, 30),
     Case("inertia_four_values.dyn", "the inertia has 4 values; expected three principal "
          "moments", 4, 48),
-    Case("inertia_unknown_shape.dyn", "unknown shape 'cone'; expected one of rod, disc", 4, 47),
+    Case("inertia_unknown_shape.dyn", "unknown shape 'torus'; expected one of rod, disc", 4, 47),
     Case("inertia_shape_wrong_arguments.dyn", "box takes a, b, c", 4, 48,
          hint="box with sides a, b, c along x, y, z"),
     Case("inertia_shape_bad_axis.dyn", "rod takes l and optionally an axis x, y or z", 4, 46),
