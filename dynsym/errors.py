@@ -18,7 +18,7 @@ demo.dyn:2:18: error: unknown frame 'Q'; expected a declared frame: N
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 
 #: Characters that would act on a terminal or reorder the text shown (bidirectional
@@ -174,9 +174,11 @@ class ErrorCollector:
         self._append(diagnostic)
         self._kinds.add(None)
 
-    def extend(self, error: DynsymError) -> None:
-        for diagnostic in error.diagnostics:
-            self._append(diagnostic)
+    def extend(self, error: DynsymError, at: Span | None = None) -> None:
+        """Collect ``error``'s diagnostics, those that have no place put ``at`` the span
+        given (the statement that raised them)."""
+        for d in error.diagnostics:
+            self._append(d if d.span or at is None else replace(d, span=at))
         self._kinds.add(type(error))
 
     def _append(self, diagnostic: Diagnostic) -> None:
