@@ -158,6 +158,7 @@ class ErrorCollector:
     >>> errors = ErrorCollector()
     >>> errors.add(Diagnostic("first"))
     >>> errors.add(Diagnostic("second"))
+    >>> errors.add(Diagnostic("first"))           # the same problem again: once
     >>> try:
     ...     errors.raise_if_any(ModelError)
     ... except ModelError as exc:
@@ -170,15 +171,21 @@ class ErrorCollector:
         self._kinds: set[type] = set()
 
     def add(self, diagnostic: Diagnostic) -> None:
-        self._items.append(diagnostic)
+        self._append(diagnostic)
         self._kinds.add(None)
 
     def extend(self, error: DynsymError, at: Span | None = None) -> None:
         """Collect ``error``'s diagnostics, those that have no place put ``at`` the span
         given (the statement that raised them)."""
-        self._items.extend(d if d.span or at is None else replace(d, span=at)
-                           for d in error.diagnostics)
+        for d in error.diagnostics:
+            self._append(d if d.span or at is None else replace(d, span=at))
         self._kinds.add(type(error))
+
+    def _append(self, diagnostic: Diagnostic) -> None:
+        """Each problem once: two finds at one operating point lacking the same values
+        report them once, at the constants' line."""
+        if diagnostic not in self._items:
+            self._items.append(diagnostic)
 
     def __bool__(self) -> bool:
         return bool(self._items)

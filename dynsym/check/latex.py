@@ -3,9 +3,11 @@
 The nodes are the DSL's (:mod:`dynsym.dsl.nodes`), so a LaTeX answer is evaluated, bounded
 and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\ddot{x}``,
 ``\\frac{}{}``, ``\\sqrt{}``, ``\\sin`` and the other functions (also ``\\sin^{2}``),
-``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, greek letters as names, subscripts
+``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, ``\\left| \\right|`` (the absolute
+value, as results print it), greek letters as names, subscripts
 (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
-component lists ``\\left[a, b, c\\right]``, piecewise values
+component lists ``\\left[a, b, c\\right]``, matrices ``\\left[\\begin{matrix} a \\\\ b
+\\end{matrix}\\right]`` (as results print them; ``bmatrix`` too), piecewise values
 ``\\begin{cases} a & x < 0 \\\\ b & \\text{otherwise} \\end{cases}`` (conditions with ``<``,
 ``>``, ``\\leq``, ``\\geq``, ``=``, ``\\neq``, joined by ``\\wedge``, ``\\vee`` or
 ``\\text{and}``, ``\\text{or}``; sympy's ``\\text{for}`` may precede them); juxtaposition
@@ -25,7 +27,7 @@ from __future__ import annotations
 import functools
 from pathlib import Path
 
-from lark import Lark, Token, Transformer_NonRecursive, v_args
+from lark import Lark, Token, Transformer_NonRecursive, Tree, v_args
 from lark.exceptions import UnexpectedInput, VisitError
 
 from ..dsl.parser import ExpressionRules, parse_expression
@@ -134,6 +136,16 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def frac(self, meta, children):
         return ex.BinOp("/", children[0], children[1], span=self.span(meta))
+
+    @v_args(meta=True)
+    def matrix(self, meta, children):
+        rows = tuple(ex.Components(tuple(row.children), span=self.span(row.meta))
+                     for row in children if isinstance(row, Tree))
+        return ex.Components(rows, span=self.span(meta))
+
+    @v_args(meta=True)
+    def abs(self, meta, children):
+        return ex.Call("abs", (children[0],), span=self.span(meta))
 
     @v_args(meta=True)
     def sqrt(self, meta, children):
