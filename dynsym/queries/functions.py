@@ -16,6 +16,8 @@ Examples
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy as sp
 
 from ..closedform import motion as motion_
@@ -435,7 +437,38 @@ _RESULTS: dict = {}
 registrar(_RESULTS)("elliptic_k", [((S,), S)],
                     "elliptic_k(m): the complete elliptic integral of the first kind, of the "
                     "parameter m = k^2", "scalar")(lambda k, args: sp.elliptic_k(args[0]))
-#: What an answer may call: the DSL's functions and those its results print that a model
-#: has no use for (no generated code evaluates them): the elliptic integral of
-#: ``amplitude_period``'s pendulum period.
-ANSWER_FUNCTIONS = {**FUNCTIONS, **_RESULTS}
+#: The functions an answer may call as they are: the mathematical ones (elementary
+#: functions, vector algebra, the unit step and impulse) and ``dt`` of a scalar (a rate's
+#: other notation); and those results print that a model has no use for (no generated
+#: code evaluates them): the elliptic integral of ``amplitude_period``'s pendulum period.
+MATHEMATICAL = frozenset(SCALAR_FUNCTIONS) | {"atan2", "dot", "cross", "mag", "unit",
+                                             "unit_step", "unit_impulse", "dt"}
+
+
+def _refused(entry):
+    """``entry`` as an answer calls it: refused, with why. A query of the model (``vel``,
+    ``kinetic_energy``, ``eom``, ``integrate`` ...) would hand in the question as its
+    answer, and be judged correct."""
+    def refuse(k, args):
+        raise CallError(f"{entry.name}(...) computes from the model: an answer writes out "
+                        "its result, with the elementary functions (sqrt, sin, cos, exp, "
+                        "log, ...), dot, cross, mag, unit, unit_step, unit_impulse and dt(f) "
+                        "of a scalar")
+    return replace(entry, impl=refuse)
+
+
+def _answer_dt(k, args):
+    """``dt`` in an answer: of a scalar (a rate, as ``x'``), not of a vector in a frame
+    (the rotating-frame rule is the work asked for)."""
+    if not isinstance(args[0], sp.Basic):
+        raise CallError("dt(v, A) of a vector computes from the model: an answer writes "
+                        "out the derivative (the rotating-frame rule's work); dt(f) of a "
+                        "scalar is allowed")
+    return _dt(k, args)
+
+
+#: What an answer may call (:data:`MATHEMATICAL`); the DSL's other functions are known to
+#: it, to say why they are refused there.
+ANSWER_FUNCTIONS = {**{name: entry if name in MATHEMATICAL else _refused(entry)
+                       for name, entry in FUNCTIONS.items()},
+                    "dt": replace(FUNCTIONS["dt"], impl=_answer_dt), **_RESULTS}

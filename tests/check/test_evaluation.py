@@ -57,6 +57,24 @@ def test_an_unknown_name_in_an_answer_is_hinted_with_the_problem_s_names():
     assert "the problem's constants and coordinates are " + ", ".join(names) in message
 
 
+@pytest.mark.parametrize("text, name", [
+    ("vel(P, N)", "v_P"),                          # the find's own query
+    ("dt(P - O, N)", "v_P"),                       # the rotating-frame rule, done for them
+    ("kinetic_energy()", "K"),
+    ("eom(theta) = 0", "eom_1"),
+    ("dot(pos(P), A.y)", "x"),
+])
+def test_an_answer_that_calls_the_models_queries_is_refused(text, name):
+    """Each was judged correct: the answer was the question."""
+    with pytest.raises(ModelError, match=r"computes from the model: an answer writes out"):
+        _given(text, name)
+
+
+def test_an_answer_may_call_the_mathematical_functions_and_dt_of_a_scalar():
+    got = _given("dt(theta)*A.x + w*cos(theta)*N.z + mag(A.x)*unit(N.y)*0", "omega")
+    assert len(got) == 3
+
+
 def test_latex_subscripts_find_the_declared_name():
     ref = pendulum()
     assert given(read(r"\mathrm{a} + l \sin{\theta}"), ref["x"], ref.model) == ref["x"].values
