@@ -6,9 +6,10 @@ and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\
 ``\\operatorname{atan}`` (``asin``, ``acos``, ``sign``; ``\\operatorname{K}`` the elliptic
 integral ``elliptic_k``, ``\\operatorname{H}`` the unit step), numbers in scientific
 notation (``7.27e-5``, as dynsym prints them), ``\\cdot``, ``\\times``, ``^{}``,
-``\\left( \\right)``, ``\\left| \\right|`` (the absolute value), greek letters as names,
-subscripts (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors
-``\\hat{\\mathbf{x}}_{A}``, component lists ``\\left[a, b, c\\right]``, piecewise values
+``\\left( \\right)``, ``\\left| \\right|`` (the absolute value, as results print it),
+greek letters as names, subscripts (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
+component lists ``\\left[a, b, c\\right]``, matrices ``\\left[\\begin{matrix} a \\\\ b
+\\end{matrix}\\right]`` (as results print them; ``bmatrix`` too), piecewise values
 ``\\begin{cases} a & x < 0 \\\\ b & \\text{otherwise} \\end{cases}`` (conditions with ``<``,
 ``>``, ``\\leq``, ``\\geq``, ``=``, ``\\neq``, joined by ``\\wedge``, ``\\vee`` or
 ``\\text{and}``, ``\\text{or}``; sympy's ``\\text{for}`` may precede them); juxtaposition
@@ -29,7 +30,7 @@ import functools
 import re
 from pathlib import Path
 
-from lark import Lark, Token, Transformer_NonRecursive, v_args
+from lark import Lark, Token, Transformer_NonRecursive, Tree, v_args
 from lark.exceptions import UnexpectedInput, VisitError
 
 from ..dsl.parser import ExpressionRules, parse_expression
@@ -141,12 +142,18 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
         return ex.BinOp("/", children[0], children[1], span=self.span(meta))
 
     @v_args(meta=True)
-    def sqrt(self, meta, children):
-        return ex.Call("sqrt", (children[0],), span=self.span(meta))
+    def matrix(self, meta, children):
+        rows = tuple(ex.Components(tuple(row.children), span=self.span(row.meta))
+                     for row in children if isinstance(row, Tree))
+        return ex.Components(rows, span=self.span(meta))
 
     @v_args(meta=True)
-    def absolute(self, meta, children):
+    def abs(self, meta, children):
         return ex.Call("abs", (children[0],), span=self.span(meta))
+
+    @v_args(meta=True)
+    def sqrt(self, meta, children):
+        return ex.Call("sqrt", (children[0],), span=self.span(meta))
 
     @v_args(meta=True)
     def root(self, meta, children):
