@@ -337,7 +337,7 @@ SHEET_SECONDS = 5.0
 def check_timed(reference: Reference, sheet: AnswerSheet, settings: Settings = Settings(),
                 memo: dict | None = None) -> Report:
     """:func:`check` (not strict) of a whole answers file in this process, each answer
-    under the settings' time limit (``SIGALRM``, :func:`~.sandbox.run_timed`): for a
+    under the settings' CPU time limit (:func:`~.sandbox.run_timed`): for a
     limited child that checks nothing else, such as a student's child in grading. Nothing
     bounds this process's memory but its own limits. ``memo`` is as for :func:`check`.
 
@@ -381,7 +381,7 @@ def check_in_child(reference: Reference, sheet: AnswerSheet, settings: Settings 
     >>> print(check_in_child(ref, parse_answers("[answers]\\nw = '3*N.z'\\nv = '1'")).text())
     w: correct (symbolic)
     v: wrong, unusable answer: <answers>:3:1: there is no result named 'v'; expected one of w (not counted)
-    score: 1 (1 of 1 correct, 1 unreadable; 1 more answered, not counted)
+    score: 1 (1 of 1 correct; 1 more answered, not counted: v (unreadable))
     """
     memo = {} if memo is None else memo
     rtol = settings.tolerance_for(reference.model.check_rtol)

@@ -3,9 +3,11 @@
 The nodes are the DSL's (:mod:`dynsym.dsl.nodes`), so a LaTeX answer is evaluated, bounded
 and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\ddot{x}``,
 ``\\frac{}{}``, ``\\sqrt{}``, ``\\sin`` and the other functions (also ``\\sin^{2}``),
-``\\cdot``, ``\\times``, ``^{}``, ``\\left( \\right)``, ``\\left| \\right|`` (the absolute
-value, as results print it), greek letters as names, subscripts
-(``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
+``\\operatorname{atan}`` (``asin``, ``acos``, ``sign``; ``\\operatorname{K}`` the elliptic
+integral ``elliptic_k``, ``\\operatorname{H}`` the unit step), numbers in scientific
+notation (``7.27e-5``, as dynsym prints them), ``\\cdot``, ``\\times``, ``^{}``,
+``\\left( \\right)``, ``\\left| \\right|`` (the absolute value, as results print it),
+greek letters as names, subscripts (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
 component lists ``\\left[a, b, c\\right]``, matrices ``\\left[\\begin{matrix} a \\\\ b
 \\end{matrix}\\right]`` (as results print them; ``bmatrix`` too), piecewise values
 ``\\begin{cases} a & x < 0 \\\\ b & \\text{otherwise} \\end{cases}`` (conditions with ``<``,
@@ -25,6 +27,7 @@ Examples
 from __future__ import annotations
 
 import functools
+import re
 from pathlib import Path
 
 from lark import Lark, Token, Transformer_NonRecursive, Tree, v_args
@@ -35,8 +38,9 @@ from ..errors import Diagnostic, DslSyntaxError, DynsymError, LimitError, Source
 from ..dsl import nodes as ex
 from ..limits import DEFAULT_LIMITS, Limits
 
-#: LaTeX function macros and the DSL function each one is.
-FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log"}
+#: LaTeX function macros (and ``\operatorname`` names) and the DSL function each one is.
+FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log",
+             "K": "elliptic_k", "H": "unit_step"}
 
 #: LaTeX comparisons and the DSL comparison each one is.
 RELATIONS = {"=": "==", "\\le": "<=", "\\leq": "<=", "\\ge": ">=", "\\geq": ">=",
@@ -124,7 +128,7 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     @v_args(meta=True)
     def call(self, meta, children):
         func, argument = children
-        name = str(func)[1:]
+        name = re.sub(r"^\\(operatorname\s*\{\s*)?|\s*\}$", "", str(func))
         return ex.Call(FUNCTIONS.get(name, name), (argument,), span=self.span(meta))
 
     @v_args(meta=True)

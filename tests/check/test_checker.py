@@ -141,6 +141,18 @@ def test_an_answer_that_exhausts_its_budget_is_wrong_and_says_so():
     assert not verdict.correct and verdict.feedback.startswith("not checked")
 
 
+def test_a_right_answer_is_correct_on_a_loaded_cpu():
+    """The equation of motion takes about 0.1 s of CPU time to check, within its limit of
+    0.4 s; on a CPU shared with four spinning processes, about 0.5 s of wall-clock time."""
+    from dynsym.check.sandbox import Budget
+    from .load import busy_cpu
+    sheet = parse_answers(_sheet({"eom_1": RIGHT["eom_1"]}))
+    with busy_cpu(4):
+        report = check(pendulum(), sheet, Settings(budget=Budget(seconds=0.4),
+                                                   required=("eom_1",)))
+    assert report.all_correct, report.text()
+
+
 def test_settings_are_checked_against_the_problem(tmp_path):
     from dynsym.check.checker import prepare
     from .models import PENDULUM
@@ -187,7 +199,8 @@ def test_in_one_child_a_slow_answer_only_costs_itself():
     sheet = parse_answers(_sheet({"K": "(a + l + m + g + w + theta + theta')^1000",
                                   "x": RIGHT["x"]}))
     slow, right, *missing = check_in_child(pendulum(), sheet, settings).results
-    assert slow.feedback == "not checked: the answer took longer than the time limit of 1 s"
+    assert slow.feedback == ("not checked: the answer computed for longer than the CPU time "
+                             "limit of 1 s")
     assert right.correct
 
 
@@ -366,6 +379,15 @@ def test_a_solves_values_are_targets_that_count_where_required():
     assert required.unanswered == ("Mx",)
 
 
+def test_an_unreadable_answer_that_does_not_count_is_said_once():
+    sheet = parse_answers(_sheet({"x": RIGHT["x"], "zz": "1", "K": "m +"}))
+    report = check(pendulum(), sheet, Settings(required=("x", "K")), strict=False,
+                   isolate=False)
+    assert report.text().splitlines()[-1] == (
+        "score: 0.5 (1 of 2 correct, 1 unreadable; 1 more answered, not counted: "
+        "zz (unreadable))")
+
+
 def test_an_answer_to_a_result_that_does_not_count_leaves_the_score_as_it_is():
     """A solve's value counts only where required: answered, it is checked and said so,
     but a right one raised the score (J wrong and My right scored 0.5, J alone 0), a wrong
@@ -379,7 +401,7 @@ def test_an_answer_to_a_result_that_does_not_count_leaves_the_score_as_it_is():
     (extra,) = [v for v in both.results if v.name == "My"]
     assert extra.correct and not extra.counts and "(not counted)" in extra.line()
     assert both.to_dict()["results"][1]["counted"] is False
-    assert both.text().endswith("(0 of 1 correct; 1 more answered, not counted)")
+    assert both.text().endswith("(0 of 1 correct; 1 more answered, not counted: My)")
     assert gradescope(both)["score"] == gradescope(alone)["score"] == 0
     assert [t["max_score"] for t in gradescope(both)["tests"]] == [1.0, 0.0]
     required = check(ref, parse_answers(_sheet({"J": "0", "My": "a*m*(b*phi'^2 - 2*g)/4"})),

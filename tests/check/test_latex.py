@@ -20,6 +20,17 @@ from dynsym.errors import DslSyntaxError, LimitError
     (r"- \hat{\mathbf{x}}_{A} + 2 \hat{y}_{B}", "-A.x + 2*B.y"),
     (r"\left[ 1, \pi, \dot{\phi} \right]", "[1, pi, phi']"),
     (r"\ln{x} + \arctan{y}", "log(x) + atan(y)"),
+    (r"\operatorname{atan}{\left(\frac{5}{12} \right)} + \operatorname{asin}^{2}{\left(x "
+     r"\right)}", "atan(5/12) + asin(x)^2"),       # sympy's (and dynsym's) LaTeX of atan
+    (r"\operatorname{acos}{\left(y\right)} \operatorname{sign}{\left(x \right)}",
+     "acos(y)*sign(x)"),
+    (r"\operatorname{K}\left(\sin^{2}{\left(\frac{\theta_{0}}{2} \right)}\right)",
+     "elliptic_k(sin(theta_0/2)^2)"),
+    (r"- 7.27e-5 m \left(7.27E-5 x - 2 \dot{z}\right)", "-7.27e-5*m*(7.27E-5*x - 2*z')"),
+    (r"2e^{x} + 3e", "2*e^x + 3*e"),                # e-notation needs digits after e
+    (r"F_{0} \operatorname{H}\left(t - T\right)", "F_0*unit_step(t - T)"),   # as printed
+    (r"\frac{k s_{0} s}{\left|{s}\right|} + \left|{A - C}\right| \left|{\cos{\left(x "
+     r"\right)}}\right|", "k*s_0*s/abs(s) + abs(A - C)*abs(cos(x))"),   # as sympy prints abs
     (r"\dot{\theta}^{2}", "theta'^2"),
     (r"\frac{\left|{\Omega \sqrt{m} - \sqrt{k}}\right|}{\sqrt{m}}",
      "abs(Omega*sqrt(m) - sqrt(k))/sqrt(m)"),
@@ -51,6 +62,15 @@ def test_dynsyms_own_latex_reads_back_to_the_same_values():
         assert reading.syntax == "latex"
         got = given(reading, target, ref.model)
         assert all(same(a, b).equal for a, b in zip(got, target.values)), written
+
+
+def test_dynsyms_latex_of_a_unit_step_reads_back_as_one():
+    """It printed sympy's theta(t - T), read back as the angle theta times (t - T)."""
+    import sympy as sp
+    from dynsym.output.printing import latex
+    t, T, F0 = sp.symbols("t T F_0")
+    assert parse_latex(latex(F0 * sp.Heaviside(t - T))) == parse_expression(
+        "F_0*unit_step(t - T)")
 
 
 @pytest.mark.parametrize("latex, column", [(r"\frac{1}{", 10), (r"a + \foo{", 10),
