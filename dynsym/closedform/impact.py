@@ -42,7 +42,7 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError, Span
 from ..kinetics.momentum import kinetic_energy
 from ..model.model import Instant, Model
-from ..model.symbols import derivative
+from ..model.symbols import derivative, t, time_functions
 from ..model.vector import AXES, Vector
 from ..expr.instant import at_instant
 from ..expr.simplify import tidy
@@ -67,6 +67,21 @@ def _fail(message: str, span=None, hint: str | None = None):
     raise ModelError(Diagnostic(message, span, hint=hint))
 
 
+def _one_body(model: Model, impact: Impact) -> str | None:
+    """The rigid body both points of the impact are fixed in, if one is: its frame sees
+    their separation constant (no coordinate, no time in its components)."""
+    k = model.kinematics
+    between = k.pos(impact.first, impact.second)
+    for body in model.masses:
+        frame = getattr(body, "frame", None)
+        if frame is None:
+            continue
+        components = [tidy(c) for c in k.express(between, frame)]
+        if not any(time_functions(c) or t in c.free_symbols for c in components):
+            return body.name
+    return None
+
+
 def _directions(model: Model, impact: Impact) -> list[Vector]:
     if impact.normal is not None:
         return [impact.normal]
@@ -83,6 +98,12 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
         points do not move with the coordinates, or the model has no mass).
     """
     k = model.kinematics
+    body = _one_body(model, impact)
+    if body is not None:
+        _fail(f"{impact.first} and {impact.second} are points of one rigid body, {body}: "
+              "they cannot strike each other", impact.span,
+              hint="an impact is between points of two bodies, or a body's point and a "
+                   "fixed one")
     rates = [derivative(q, 1) for q in model.generalized_coordinates]
     missing = [f"{q.func}'" for q, r in zip(model.generalized_coordinates, rates)
                if r not in before]

@@ -159,6 +159,18 @@ def test_missing_rates_and_unrelated_points_are_refused():
         after_impact(model, Impact("a", "b", "F", "O", 1), _state(model, [0] * 8))
 
 
+def test_two_points_of_one_body_cannot_strike_each_other():
+    """trial8: an impact between the rod's tip and its centre was solved without comment
+    (an impulse pair inside one rigid body)."""
+    model = dynsym.parse(PENDULUM + "point E = O - 4*R.y\n")
+    before = _state(model, [0.3, 0, -2, 0.5, 5, -1])
+    with pytest.raises(ModelError) as info:
+        after_impact(model, Impact("after", "before", "E", "G", 1), before)
+    assert info.value.diagnostics[0].message == ("E and G are points of one rigid body, rod: "
+                                                 "they cannot strike each other")
+    after_impact(model, Impact("after", "before", "B", "E", 1), before)   # two bodies
+
+
 def test_the_impact_statement_reports_a_located_error():
     text = DISCS.format(m1=1, m2=1) + "impact hit at nowhere: P1, P2, restitution 1\n"
     with pytest.raises(ModelError) as info:
