@@ -60,19 +60,24 @@ def still_rates(speeds, null) -> tuple:
     return tuple((u, r / scale) for u, r in zip(speeds, null) if abs(r) > 1e-9 * largest)
 
 
-#: Why a mass matrix singular in one state but regular in others is: its configuration's.
-SINGULAR_HERE = ("in this state, unlike in others: a singular configuration, such as a "
-                 "length or radius that vanishes here or Euler angles at gimbal lock; start "
-                 "away from it")
+#: Why a mass matrix is singular when it is regular in other states (the configuration's
+#: fault) or with other values of the constants (theirs), by the ``cause`` of
+#: :func:`singular_mass`.
+SINGULAR_CAUSES = {
+    "state": "in this state, unlike in others: a singular configuration, such as a length "
+             "or radius that vanishes here or Euler angles at gimbal lock; start away from it",
+    "constants": "with these values of the constants, unlike with others (two lengths "
+                 "equal, a length or mass zero); check the values"}
 
 
 def singular_mass(mass_matrix: sp.Matrix, coordinates, where: str = "",
-                  still: tuple = (), here_only: bool = False) -> Diagnostic:
+                  still: tuple = (), cause: str = "model") -> Diagnostic:
     """What is wrong with a singular mass matrix (its rows in the order of
     ``coordinates``): the coordinates no mass moves with, if it is that; else, given
     ``still`` (``(speed, rate), ...``: rates that move no mass, a null vector), those.
-    With ``here_only`` (the matrix of one state, regular in others), that the state's
-    configuration is singular, not the model.
+    The ``cause`` is the model's (``"model"``), or, where the matrix of one state is
+    regular in others or with other constants, the state's or the constants' values
+    (:data:`SINGULAR_CAUSES`).
 
     Examples
     --------
@@ -80,22 +85,22 @@ def singular_mass(mass_matrix: sp.Matrix, coordinates, where: str = "",
     >>> x, y, m = sp.symbols("x y m")
     >>> print(singular_mass(sp.Matrix([[m, 0], [0, 0]]), [x, y]).hint)
     no mass moves with y: a massless coordinate; eliminate it or give it mass
-    >>> print(singular_mass(sp.Matrix([[m, 0], [0, 0]]), [x, y], here_only=True).hint)
+    >>> print(singular_mass(sp.Matrix([[m, 0], [0, 0]]), [x, y], cause="state").hint)
     no mass moves with y in this state, unlike in others: a singular configuration, such as a length or radius that vanishes here or Euler angles at gimbal lock; start away from it
     """
     zero_rows = [text(q) for q, row in zip(coordinates, mass_matrix.tolist())
                  if all(sp.simplify(e) == 0 for e in row)]
     hint = (f"no mass moves with {', '.join(zero_rows)}" + (
-        f" {SINGULAR_HERE}" if here_only else ": a massless coordinate; eliminate it or give "
-                                               "it mass")) if zero_rows else None
+        f" {SINGULAR_CAUSES[cause]}" if cause in SINGULAR_CAUSES
+        else ": a massless coordinate; eliminate it or give it mass")) if zero_rows else None
     if still and not zero_rows:
         rates = ", ".join(f"{text(speed)} = {rate:.3g}" for speed, rate in still)
         names = " and ".join(text(speed.expr if isinstance(speed, sp.Derivative) else speed)
                              for speed, _ in still)
         hint = f"no mass moves at the rates {rates} with the others at rest" + (
-            f" {SINGULAR_HERE}" if here_only else f": {names} do not move the masses "
-                                                  "independently; a coordinate too many, or "
-                                                  "two along one axis")
+            f" {SINGULAR_CAUSES[cause]}" if cause in SINGULAR_CAUSES
+            else f": {names} do not move the masses independently; a coordinate too many, "
+                 "or two along one axis")
     return Diagnostic(f"the mass matrix is singular{where}", hint=hint)
 
 

@@ -268,7 +268,7 @@ class OdeSystem:
         speeds = self.eom.generalized_speeds
         still = still_rates(speeds, np.linalg.svd(numeric)[2][-1][:len(speeds)])
         return singular_mass(exact, self.eom.coordinates, f" at t = {time:g}", still,
-                             here_only=self._regular_elsewhere(y, p))
+                             self._singular_cause(y, p))
 
     def _mass_at(self, time: float, y, p) -> np.ndarray:
         """The mass matrix's numbers at ``time`` in the state ``y`` (NaN where infinite)."""
@@ -277,16 +277,19 @@ class OdeSystem:
         return np.array([[complex(e) if e.is_finite else np.nan for e in row]
                          for row in entries.tolist()]).real
 
-    def _regular_elsewhere(self, y, p) -> bool:
-        """True when the mass matrix is regular in one of a few other states (times,
-        coordinates and rates drawn over signed ranges, the same constants): singular in
-        ``y`` alone, its configuration is, not the model."""
-        draws = np.random.default_rng(0).uniform(-2.0, 2.0, (3, len(y) + 1))
-        for time, *state in draws:
-            other = self._mass_at(float(time), state, p)
-            if np.isfinite(other).all() and np.linalg.cond(other) < SINGULAR_CONDITION:
-                return True
-        return False
+    def _singular_cause(self, y, p) -> str:
+        """Whose fault a mass matrix singular in the state ``y`` is: ``"state"`` where it is
+        regular in one of a few other states (times, coordinates and rates drawn over
+        signed ranges, the same constants), ``"constants"`` where it is only with other
+        constants (drawn positive), else ``"model"``."""
+        rng = np.random.default_rng(0)
+        for cause, constants in (("state", lambda: p),
+                                 ("constants", lambda: rng.uniform(0.5, 2.0, len(p)))):
+            for time, *state in rng.uniform(-2.0, 2.0, (3, len(y) + 1)):
+                other = self._mass_at(float(time), state, constants())
+                if np.isfinite(other).all() and np.linalg.cond(other) < SINGULAR_CONDITION:
+                    return cause
+        return "model"
 
     def freeze(self, expr) -> sp.Expr:
         """A model expression (functions of t, constants) in the plain symbols."""

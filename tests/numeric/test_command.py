@@ -252,7 +252,23 @@ initial theta = 0.2, theta' = 0
 """
 
 
+#: A bob at the distance a - b from its pivot, with a = b: no mass moves with theta for
+#: these values only. It was called "a massless coordinate; eliminate it".
+EQUAL_LENGTHS = """\
+constants m = 1, a = 1.3, b = 1.3
+coordinates theta
+frame N
+frame A = rotate(N, z, theta)
+point O
+point P = O + (a - b)*A.x
+particle P, mass m
+initial theta = 0.2, theta' = 1
+"""
+
+
 @pytest.mark.parametrize("model, said", [
+    (EQUAL_LENGTHS, "the mass matrix is singular at t = 0 (no mass moves with theta with "
+                    "these values of the constants, unlike with others"),
     (LENGTH_ZERO_AT_THE_START, "the mass matrix is singular at t = 0 (no mass moves with "
                                "theta in this state, unlike in others: a singular "
                                "configuration"),
