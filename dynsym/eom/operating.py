@@ -108,15 +108,21 @@ def _complement(n: int, indices) -> tuple:
     return tuple(i for i in range(n) if i not in indices)
 
 
-def _valued(value, substitutions: dict) -> sp.Expr:
-    """``value`` with the ``substitutions`` (constants and ``t``) made; its rates, frozen
-    first, keep their ``t`` (an instant's ``t = 0`` cannot reach into ``r'(t)``)."""
+def _frozen_valued(value, substitutions: dict) -> tuple[sp.Expr, dict]:
+    """``value`` with its rates frozen first (an instant's ``t = 0`` cannot reach into
+    ``r'(t)``), then the ``substitutions`` (constants and ``t``) made; and the map back."""
     frozen, back = freeze(value)
-    return frozen.xreplace(substitutions).xreplace(back)
+    return frozen.xreplace(substitutions), back
+
+
+def _valued(value, substitutions: dict) -> sp.Expr:
+    """``value`` with the ``substitutions`` made, its rates keeping their ``t``."""
+    valued, back = _frozen_valued(value, substitutions)
+    return valued.xreplace(back)
 
 
 def _number(value, substitutions: dict, what: str) -> float:
-    number = freeze(_valued(value, substitutions))[0].evalf()
+    number = _frozen_valued(value, substitutions)[0].evalf()
     if number.free_symbols or not number.is_number:
         names = ", ".join(sorted(str(s) for s in number.free_symbols)) or str(number)
         raise ModelError(Diagnostic(f"{what} has no numeric value at the operating point",

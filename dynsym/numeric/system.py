@@ -407,11 +407,10 @@ class OdeSystem:
         ("x'",)
         """
         n = self.n_coordinates
-        rates = set(self.state[n:])
         held = set().union(*(f.free_symbols for matrix in (self.mass_matrix, self.forcing)
                              for f in matrix.atoms(*SWITCHING)))
         return tuple(name for s, name in zip(self.state[n:], self.state_names[n:])
-                     if s in rates & held)
+                     if s in held)
 
 
 def _energy(system: OdeSystem) -> dict:
