@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import signal
 import threading
+import time
 from contextlib import contextmanager
 
 
@@ -81,6 +82,92 @@ def interval_timer(which: int, seconds: float, expired):
         signal.signal(signum, previous)
         if outer_left:                     # the outer timer, less what this block spent
             signal.setitimer(which, max(outer_left - (own - left), 1e-6))
+
+
+def scheduled_seconds(pid: int | str = "self") -> float:
+    """Seconds the process ``pid`` (its main thread) has been on a CPU or ready to run and
+    waiting for one, from Linux's ``/proc/PID/schedstat``; 0.0 where the kernel does not
+    keep it (then all the time a process lives counts as waiting).
+
+    Examples
+    --------
+    >>> scheduled_seconds() >= 0.0
+    True
+    """
+    try:
+        with open(f"/proc/{pid}/schedstat") as schedstat:
+            on_cpu, ready = schedstat.read().split()[:2]
+    except (OSError, ValueError):
+        return 0.0
+    return (int(on_cpu) + int(ready)) / 1e9
+
+
+def waiting_clock() -> float:
+    """This process's waiting clock: seconds of wall-clock time less those it computed or
+    was ready to compute (:func:`scheduled_seconds`), i.e. that it slept or was blocked;
+    only differences of it mean something. It never runs faster than the wall clock, and
+    does not run while the process computes, however loaded the machine.
+
+    Examples
+    --------
+    >>> import time
+    >>> start = waiting_clock(); time.sleep(0.05); waiting_clock() - start >= 0.04
+    True
+    """
+    return time.monotonic() - scheduled_seconds()
+
+
+class _WaitingAlarm:
+    """The ``SIGALRM`` handler of :func:`waiting_timer`: the end of its block on the
+    waiting clock; at each alarm, the block's exception once the clock is there, else the
+    alarm again for what is left (the process computed meanwhile)."""
+
+    def __init__(self, end: float, expired):
+        self.end, self.expired = end, expired
+
+    def arm(self) -> None:
+        signal.setitimer(signal.ITIMER_REAL, max(self.end - waiting_clock(), 1e-6))
+
+    def __call__(self, signum, frame):
+        if waiting_clock() >= self.end:
+            raise self.expired()
+        self.arm()
+
+
+@contextmanager
+def waiting_timer(seconds: float, expired):
+    """Run the block with at most ``seconds`` of waiting (:func:`waiting_clock`: sleeping
+    or blocked, not computing nor ready to): then the exception ``expired()`` is raised in
+    it. A safety net for a block that waits, whose verdict must not depend on how loaded
+    the machine is: computing, or waiting for a CPU, does not count. Kept by
+    ``ITIMER_REAL`` (the alarm comes at the earliest moment the end can be reached and is
+    set again while it is not); inside another, it keeps the outer one's end and gives
+    its alarm back after. Only in the main thread.
+
+    Examples
+    --------
+    >>> import time
+    >>> try:
+    ...     with waiting_timer(0.05, lambda: TimeoutError("waited")):
+    ...         time.sleep(5)
+    ... except TimeoutError as exc:
+    ...     print(exc)
+    waited
+    """
+    outer = signal.getsignal(signal.SIGALRM)
+    end = waiting_clock() + seconds
+    if isinstance(outer, _WaitingAlarm):
+        end = min(end, outer.end)
+    alarm = _WaitingAlarm(end, expired)
+    previous = signal.signal(signal.SIGALRM, alarm)
+    alarm.arm()
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+        if isinstance(outer, _WaitingAlarm):
+            outer.arm()
 
 
 @contextmanager

@@ -4,10 +4,12 @@ Students' answers are never executed, but a legal expression can still be expens
 expansion, a simplification that does not end). Each answer is therefore checked in a child
 process: ``resource.setrlimit`` caps its address space, and its time limit is one of CPU
 time, the child's own (``ITIMER_VIRTUAL``; ``RLIMIT_CPU`` a second later kills it), so
-that the verdict does not depend on what else the machine runs. A wall-clock limit
-(:data:`WALL_FACTOR` times the CPU time limit, ``ITIMER_REAL`` in the child, the parent
+that the verdict does not depend on what else the machine runs. A limit of waiting
+(:data:`WALL_FACTOR` times the CPU time limit of time spent sleeping or blocked, neither
+computing nor ready to: :func:`dynsym.budget.waiting_timer` in the child, the parent
 killing it a little later) is only a safety net for a child that waits instead of
-computing. The child sends back its (picklable) result through a pipe. Within one child,
+computing; however loaded the machine, a child that computes is stopped by its CPU time
+alone. The child sends back its (picklable) result through a pipe. Within one child,
 :func:`run_timed` gives each of several answers its own limits; :func:`run_many` runs many
 tasks so, a few children at a time. Limits nest: a child's child gets at most what its
 parent had left. Children ignore Ctrl-C: the parent (which gets it) kills them.
@@ -20,7 +22,7 @@ Examples
 >>> run_limited(time.sleep, (5,), Budget(seconds=0.1))
 Traceback (most recent call last):
 ...
-dynsym.check.sandbox.BudgetExceeded: error: took longer than the wall-clock limit of 0.5 s (a safety net for waiting: 5 times the CPU time limit of 0.1 s)
+dynsym.check.sandbox.BudgetExceeded: error: waited for longer than 0.5 s without computing (a safety net: 5 times the CPU time limit of 0.1 s)
 """
 
 from __future__ import annotations
@@ -34,12 +36,12 @@ import signal
 import time
 from dataclasses import dataclass
 
-from ..budget import interval_timer
+from ..budget import interval_timer, scheduled_seconds, waiting_timer
 from ..errors import DynsymError
 
-#: The wall-clock limit of a child, in CPU time limits.
+#: The limit of a child's waiting (sleeping or blocked), in CPU time limits.
 WALL_FACTOR = 5
-#: Seconds the parent waits past a child's wall-clock limit before it kills it (the child
+#: Seconds the parent waits past a child's limit of waiting before it kills it (the child
 #: stops itself at the limit, and says so).
 GRACE_SECONDS = 1.0
 
@@ -50,15 +52,16 @@ class BudgetExceeded(DynsymError, RuntimeError):
 
 @dataclass(frozen=True)
 class Budget:
-    """Limits of one child: CPU seconds and extra memory in megabytes; its wall-clock
-    limit, :attr:`wall_seconds`, follows from the CPU seconds."""
+    """Limits of one child: CPU seconds and extra memory in megabytes; its limit of
+    waiting, :attr:`wall_seconds`, follows from the CPU seconds."""
 
     seconds: float = 10.0
     memory_mb: int = 1024
 
     @property
     def wall_seconds(self) -> float:
-        """The wall-clock safety net: :data:`WALL_FACTOR` times the CPU seconds.
+        """The safety net for waiting: :data:`WALL_FACTOR` times the CPU seconds of
+        wall-clock time spent neither computing nor ready to compute.
 
         Examples
         --------
@@ -87,8 +90,8 @@ def _over_cpu(budget: Budget) -> str:
 
 
 def _over_wall(budget: Budget) -> str:
-    return (f"took longer than the wall-clock limit of {budget.wall_seconds:g} s (a safety "
-            f"net for waiting: {WALL_FACTOR} times the CPU time limit of {budget.seconds:g} s)")
+    return (f"waited for longer than {budget.wall_seconds:g} s without computing (a safety "
+            f"net: {WALL_FACTOR} times the CPU time limit of {budget.seconds:g} s)")
 
 
 def _exhausted(exc: BaseException, budget: Budget) -> str | None:
@@ -103,7 +106,9 @@ def _exhausted(exc: BaseException, budget: Budget) -> str | None:
 def run_timed(func, args=(), budget: Budget = Budget()):
     """``func(*args)`` in this process, stopped at ``budget.seconds`` of this process's
     CPU time (``ITIMER_VIRTUAL``: what other processes run does not count) or at
-    ``budget.wall_seconds`` of wall-clock time (``ITIMER_REAL``), whichever comes first.
+    ``budget.wall_seconds`` of waiting (:func:`dynsym.budget.waiting_timer`: sleeping or
+    blocked; not computing, nor waiting for a CPU of a loaded machine), whichever comes
+    first.
 
     For the main thread of a process that does nothing else, such as a
     :func:`run_limited` child checking several answers one after another (the child's own
@@ -113,7 +118,7 @@ def run_timed(func, args=(), budget: Budget = Budget()):
     Raises
     ------
     BudgetExceeded
-        Out of CPU time, of wall-clock time, of memory or of stack (the message says
+        Out of CPU time, of time to wait, of memory or of stack (the message says
         which); the process goes on.
 
     Examples
@@ -131,8 +136,7 @@ def run_timed(func, args=(), budget: Budget = Budget()):
     try:
         with interval_timer(signal.ITIMER_VIRTUAL, budget.seconds,
                             lambda: _Expired(_over_cpu(budget))), \
-                interval_timer(signal.ITIMER_REAL, budget.wall_seconds,
-                               lambda: _Expired(_over_wall(budget))):
+                waiting_timer(budget.wall_seconds, lambda: _Expired(_over_wall(budget))):
             return func(*args)
     except _Expired as exc:
         raise BudgetExceeded(str(exc)) from None
@@ -170,14 +174,21 @@ def _child(write_end: int, func, args, budget: Budget) -> None:
 
 @dataclass(frozen=True)
 class _Running:
-    """A forked child: its process, the pipe its result comes through, its wall-clock
-    deadline (past the child's own)."""
+    """A forked child: its process, the pipe its result comes through, when it started
+    (``time.monotonic``), its limits and what it sent so far."""
 
     pid: int
     pipe: int
-    deadline: float
+    started: float
     budget: Budget
     chunks: list
+
+    def deadline(self) -> float:
+        """When the parent kills the child if it has not finished: past its limit of
+        waiting (and the grace) of wall-clock time, plus the time it has computed or been
+        ready to (Linux's account of it, read now: later only as late or later)."""
+        return (self.started + self.budget.wall_seconds + GRACE_SECONDS
+                + scheduled_seconds(self.pid))
 
 
 def _start(func, args, budget: Budget) -> _Running:
@@ -200,8 +211,7 @@ def _start(func, args, budget: Budget) -> _Running:
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, held)
     os.close(write_end)
-    return _Running(pid, read_end, time.monotonic() + budget.wall_seconds + GRACE_SECONDS,
-                    budget, [])
+    return _Running(pid, read_end, time.monotonic(), budget, [])
 
 
 def _read(child: _Running) -> bool:
@@ -275,13 +285,13 @@ def run_many(tasks, jobs: int, budget: Budget = Budget()):
                 child = _start(func, args, budget)
                 running[child.pipe] = index, child
             now = time.monotonic()
-            soonest = min(child.deadline for _, child in running.values())
+            soonest = min(child.deadline() for _, child in running.values())
             ready, _, _ = select.select(list(running), [], [], max(soonest - now, 0))
             now = time.monotonic()
             for pipe in list(running):
                 index, child = running[pipe]
                 finished = pipe in ready and _read(child)
-                if finished or child.deadline <= now:
+                if finished or child.deadline() <= now:
                     del running[pipe]
                     _stop(child, kill=not finished)
                     yield index, _outcome(child, finished)

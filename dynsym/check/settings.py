@@ -6,8 +6,8 @@ It sits next to the problem (``ex1_06_slotted_guide.dyn`` ->
     [check]
     rtol = 1e-6              # relative tolerance of the numeric comparison (over the
                              # problem file's "check rtol = ...")
-    seconds = 10             # CPU time limit per answer (a wall-clock limit of 5 times
-                             # it is only a safety net for an answer that waits)
+    seconds = 10             # CPU time limit per answer (a limit of 5 times it on
+                             # waiting is only a safety net for an answer that waits)
     memory_mb = 1024         # memory limit per answer (beyond what dynsym itself uses)
     required = ["v", "a"]    # the results that count (default: all; a missing answer
                              # scores 0)

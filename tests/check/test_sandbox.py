@@ -50,19 +50,43 @@ def test_computing_beyond_the_budget_is_refused_at_the_cpu_time_limit():
         run_limited(_spin, (), Budget(seconds=0.3))
 
 
-def test_waiting_is_stopped_by_the_wall_clock_safety_net():
+def test_waiting_is_stopped_by_the_safety_net():
     with pytest.raises(BudgetExceeded) as info:
         run_limited(time.sleep, (60,), Budget(seconds=0.1))
     assert str(info.value.diagnostics[0].message) == (
-        "took longer than the wall-clock limit of 0.5 s (a safety net for waiting: 5 times "
-        "the CPU time limit of 0.1 s)")
+        "waited for longer than 0.5 s without computing (a safety net: 5 times the CPU time "
+        "limit of 0.1 s)")
 
 
-def test_a_task_within_its_cpu_time_is_not_stopped_on_a_loaded_cpu():
-    """0.15 s of CPU time within a limit of 0.3 s, on a CPU shared with four spinning
-    processes: about 0.75 s of wall-clock time, within the safety net (1.5 s)."""
-    with busy_cpu(4):
-        assert run_limited(_computing, (0.15,), Budget(seconds=0.3)) == 0.15
+def test_a_task_within_its_cpu_time_is_not_stopped_on_a_loaded_cpu(monkeypatch):
+    """0.08 s of CPU time within a limit of 0.1 s, on a CPU shared with nine spinning
+    processes: about 0.8 s of wall-clock time, past 5 times the CPU time limit. Waiting
+    for the CPU is not waiting: only the CPU time decides (a wall-clock net stopped it),
+    in the child and in the parent (here without its grace: it kills the child when the
+    child's own net would stop it)."""
+    monkeypatch.setattr("dynsym.check.sandbox.GRACE_SECONDS", 0.0)
+    with busy_cpu(9):
+        assert run_limited(_computing, (0.08,), Budget(seconds=0.1)) == 0.08
+
+
+def test_a_task_past_its_cpu_time_on_a_loaded_cpu_is_stopped_by_it():
+    with busy_cpu(9), pytest.raises(BudgetExceeded, match="^error: computed for longer than "
+                                                          "the CPU time limit of 0.1 s$"):
+        run_limited(_spin, (), Budget(seconds=0.1))
+
+
+def _computing_then_sleeping():
+    _computing(0.15)
+    time.sleep(60)
+
+
+def test_only_the_waiting_counts_towards_the_net():
+    """0.15 s of computing, then a sleep: the net, 1 s of waiting, ends the sleep 1 s in,
+    at least 1.15 s after the start (a wall-clock net ended it at 1 s)."""
+    started = time.monotonic()
+    with pytest.raises(BudgetExceeded, match="waited for longer than 1 s without computing"):
+        run_limited(_computing_then_sleeping, (), Budget(seconds=0.2))
+    assert time.monotonic() - started >= 0.15 + 1.0
 
 
 def test_dynsym_errors_keep_their_class_and_diagnostics():
