@@ -65,12 +65,23 @@ def _fail(span, message: str, hint: str | None = None):
 def _residuals(model: Model, eq: Equation, values: dict, instants: dict) -> list:
     evaluator = Evaluator(model, instants=instants, functions=FUNCTIONS)
     left, right = evaluator.sides(eq.left, eq.right)
-    k = model.kinematics
-    if left.kind is Kind.VECTOR:
-        difference = k.express(left.data - right.data, model.newtonian.name)
-    else:
-        difference = (left.data - right.data,)
-    return [at_instant(d, values, split_decimals(model.given_values)[0]) for d in difference]
+    given = split_decimals(model.given_values)[0]
+    if left.kind is not Kind.VECTOR:
+        return [at_instant(left.data - right.data, values, given)]
+    difference = left.data - right.data
+    frames = dict.fromkeys([model.newtonian.name, *(frame for frame, _ in difference.parts)])
+    return list(min((tuple(at_instant(c, values, given)
+                           for c in model.kinematics.express(difference, frame))
+                     for frame in frames), key=_size))
+
+
+def _size(components) -> int:
+    """The operations of a vector equation's components, expanded: its components are
+    taken in the frame where they are fewest (the Newtonian frame first, then the frames
+    the vectors are written in), so that ``s*R.x = 7*N.x + 5*R.x + 5*R.y`` is solved in
+    ``R`` as ``s = 7*cos(phi) + 5, 7*sin(phi) = 5`` rather than as products of ``s`` with
+    sines and cosines of ``phi``, which sympy may not solve."""
+    return sum(sp.count_ops(sp.expand(c)) for c in components)
 
 
 def dependent_values(model: Model, exprs, values: dict, unknowns=()) -> dict:
@@ -228,8 +239,8 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
         branches = next_branches
 
     complete = []
-    for branch in branches:
-        if not all(is_zero(e.xreplace(branch)) for e in frozen):
+    for branch in map(_real, branches):
+        if branch is None or not all(is_zero(e.xreplace(branch)) for e in frozen):
             continue
         missing = [u for u in unknowns if u not in branch
                    or branch[u].free_symbols & set(unknowns)]
@@ -280,6 +291,32 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
                     span=query.span)
 
 
+def _real(solution: dict) -> dict | None:
+    """``solution`` with each number sympy left in complex form, such as
+    ``I*(log(7) - log(5*I - 2*sqrt(6)))``, written as the real number it is; ``None`` when
+    one is not real (the unknowns are: the solution is not one).
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> _real({x: sp.I*(sp.log(7) - sp.log(5*sp.I - 2*sp.sqrt(6))), y: sp.Integer(2)})
+    {x: pi - atan(5*sqrt(6)/12), y: 2}
+    >>> _real({x: 1 + sp.I}) is None
+    True
+    """
+    real = {}
+    for unknown, value in solution.items():
+        if value.is_number and value.has(sp.I):
+            number = complex(value.evalf(30))
+            if abs(number.imag) > 1e-12 * max(1.0, abs(number.real)):
+                return None
+            value = sp.simplify(sp.expand_complex(value))
+            if value.has(sp.I):
+                value = sp.re(value)
+        real[unknown] = value
+    return real
+
+
 def _separating(unknowns, solutions) -> str:
     """A condition that keeps one of several numeric ``solutions`` (its first unknown
     whose values are real numbers that differ: the one of its sign, or the smallest, below
@@ -322,9 +359,9 @@ def _solve_stage(equations, unknowns, span, back: dict) -> list[dict]:
     except OverBudget as exc:
         names = ", ".join(text(back.get(u, u)) for u in unknowns)
         _fail(span, f"no closed form for {names} was found within {exc.seconds:g} CPU "
-                    "seconds", hint="equations transcendental in the unknowns (an angle "
-                    "inside and outside a sine) have none: give one of them a value at "
-                    "the instant, or solve for fewer unknowns")
+                    "seconds", hint="equations mixing the unknowns in sines and cosines "
+                    "may have none: give one of them a value at the instant, or solve for "
+                    "fewer unknowns")
 
 
 def _simplest(expr) -> sp.Expr:

@@ -9,6 +9,8 @@ all of them together. Inputs too big or too deep to keep as files are generated 
 from __future__ import annotations
 
 import re
+import resource
+import signal
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -428,13 +430,17 @@ def test_long_chain_of_frames(tmp_path, capsys):
     assert status == 0 or (status == EXIT_INPUT and f"{path}:" in err), err
 
 
+def _cpu_seconds(seconds: int):
+    """A child's ``preexec_fn`` that limits its CPU time (SIGXCPU past it)."""
+    return lambda: resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 1))
+
+
 def test_exponent_literal_does_not_hang(tmp_path):
     path = _write(tmp_path, "constants a = 1e100000000\nframe N\n")
     code = "import sys; from dynsym.cli import main; sys.exit(main(sys.argv[1:]))"
-    try:
-        done = subprocess.run([sys.executable, "-c", code, "derive", str(path)],
-                              capture_output=True, text=True, timeout=5)
-    except subprocess.TimeoutExpired:
-        pytest.fail("dynsym derive ran for more than 5 s")
+    done = subprocess.run([sys.executable, "-c", code, "derive", str(path)],
+                          capture_output=True, text=True, timeout=600,
+                          preexec_fn=_cpu_seconds(5))     # CPU time: whatever the load
+    assert done.returncode != -signal.SIGXCPU, "dynsym derive ran for more than 5 CPU seconds"
     assert done.returncode == EXIT_INPUT
     assert f"{path}:1:15:" in done.stderr

@@ -81,11 +81,7 @@ solve phi, s, phi', s', phi'', s'' at I: pos(P_rod) = pos(P), vel(P_rod, N) = ve
                                                             D(s, 2)]
 
 
-def test_a_solve_with_no_closed_form_ends_within_its_budget_at_its_line(monkeypatch):
-    """The pin's angle given as the rod's (``beta = phi``): the equations are transcendental
-    in phi, and sympy's solve ran on without end (a mutation fuzz found it)."""
-    monkeypatch.setattr("dynsym.queries.solve.SOLVE_SECONDS", 0.5)
-    model = dynsym.parse("""coordinates beta, s, phi
+PIN = """coordinates beta, s, phi
 frame N
 frame D = rotate(N, z, beta)
 frame R = rotate(N, z, phi)
@@ -93,8 +89,28 @@ point O
 point P = O + 7*N.x + 5*D.x + 5*D.y
 point P_rod = O + s*R.x
 instant I: beta = phi
-solve phi, s at I: pos(P_rod) = pos(P)
-""")
+"""
+
+
+def test_a_vector_equation_is_solved_in_the_frame_of_its_fewest_operations():
+    """The pin's angle given as the rod's (``beta = phi``): in N the components are
+    products of s with sines and cosines of phi, which sympy's solve ran on without end (a
+    mutation fuzz found it) or, with its cache warm, solved as complex logarithms; in R
+    they are s = 7 cos(phi) + 5 and 7 sin(phi) = 5."""
+    solution = solve_first(PIN + "solve phi, s at I: pos(P_rod) = pos(P) where phi < 1.6")
+    values = dict(solution.values)
+    phi, s = values[coordinate("phi")], values[coordinate("s")]
+    assert sp.simplify(phi - sp.asin(sp.Rational(5, 7))) == 0
+    assert sp.simplify(s - 5 - 2 * sp.sqrt(6)) == 0
+    x, y = (s * sp.cos(phi) - 7 - 5 * sp.cos(phi) + 5 * sp.sin(phi),    # the equations in N
+            s * sp.sin(phi) - 5 * sp.sin(phi) - 5 * sp.cos(phi))
+    assert abs(complex(x.evalf(30))) < 1e-25 and abs(complex(y.evalf(30))) < 1e-25
+
+
+def test_a_solve_with_no_closed_form_ends_within_its_budget_at_its_line(monkeypatch):
+    monkeypatch.setattr("dynsym.queries.solve.SOLVE_SECONDS", 0.5)
+    model = dynsym.parse(PIN + "solve phi, s at I: cos(phi) + cos(s) + cos(phi + s) = 1, "
+                               "sin(phi) + 2*sin(s) - sin(phi - s) = 0\n")
     with pytest.raises(SolveError, match="no closed form for phi, s was found within 0.5 "
                                          "CPU seconds") as info:
         dynsym.derive(model)
