@@ -244,14 +244,14 @@ def test_power_tower_is_refused_fast_with_a_limit_error():
     import dynsym
     from dynsym.expr.evaluate import Evaluator
     model = dynsym.parse("frame N")
-    start = time.perf_counter()
+    start = time.process_time()
     with pytest.raises(LimitError, match="exponent 387420489 is larger than the limit of 1000"):
         Evaluator(model).scalar(parse_expression("9^9^9^9"))
     with pytest.raises(DynsymError, match="larger than the limit"):
         dynsym.derive(dynsym.parse("frame N\nfind 9^9^9^9"))
     with pytest.raises(DynsymError, match="larger than the limit"):
         dynsym.parse("constants c = 9^9^9^9\nframe N")
-    assert time.perf_counter() - start < 2
+    assert time.process_time() - start < 2
 
 
 def test_power_tower_in_a_file_raises_limit_error():
@@ -328,11 +328,11 @@ def test_bracket_depth_limit():
 
 
 def test_deep_unary_and_power_chains_are_refused_without_recursion_errors():
-    start = time.perf_counter()
+    start = time.process_time()
     for text in ("-" * 5000 + "x", "^".join(["x"] * 5000)):
         with pytest.raises(LimitError, match="nested deeper"):
             parse_expression(text)
-    assert time.perf_counter() - start < 5
+    assert time.process_time() - start < 5
 
 
 def test_max_depth_bounds_unary_signs():
