@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 from sympy.core.function import AppliedUndef
+from sympy.core.sorting import default_sort_key
 import symengine as se
 
 from ..model.model import Model
@@ -147,11 +148,40 @@ def _plain_angle(arg) -> bool:
 def _sine_or_cosine(func, angle):
     """``func(angle)`` for a plain angle (:func:`_plain_angle`) as sympy evaluates it, its
     sign taken out (``cos(-x) = cos(x)``, ``sin(-x) = -sin(x)``), without the evaluation's
-    cost: a pendulum's hundreds of ``cos(qi - qj)`` took half of converting its equations."""
-    if angle.could_extract_minus_sign():
+    cost: a pendulum's hundreds of ``cos(qi - qj)`` took half of converting its equations.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> _sine_or_cosine(sp.sin, b - a), _sine_or_cosine(sp.cos, b - a)
+    (-sin(a - b), cos(a - b))
+    """
+    if _turned(angle):
         turned = func(-angle, evaluate=False)
         return turned if func is sp.cos else -turned
     return func(angle, evaluate=False)
+
+
+@functools.lru_cache(maxsize=4096)
+def _turned(angle) -> bool:
+    """sympy's ``angle.could_extract_minus_sign()`` of a plain angle (:func:`_plain_angle`),
+    once per angle (a sine and a cosine, the mass matrix and the forcing share their
+    angles). A difference of two names (a pendulum's hundreds of ``qi - qj``) is read as
+    sympy's tie-break decides it, without the sort keys of the two sums it compares (0.2
+    ms an angle): the one whose term of the name first in sympy's order is negative turns.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> _turned(a - b), _turned(b - a), _turned(-a - b), _turned(2*a - b)
+    (False, True, True, False)
+    """
+    terms = sp.Add.make_args(angle)
+    if len(terms) == 2:
+        (a, x), (b, y) = (term.as_coeff_Mul() for term in terms)
+        if a * b == -1 and abs(a) == 1:
+            return bool((a if default_sort_key(x) < default_sort_key(y) else b) < 0)
+    return angle.could_extract_minus_sign()
 
 
 class NeedsSympy(Exception):

@@ -48,12 +48,71 @@ def polynomial_factored(coefficient):
     total = next((f for f in se.Mul.make_args(coefficient) if f.is_Add), None)
     if total is None or not 3 <= len(total.args) <= POLYNOMIAL_TERMS \
             or not all(_monomial(t) for t in total.args) \
-            or max(_degree(t) for t in total.args) < 2:     # (a sum of masses: linear)
+            or max(_degree(t) for t in total.args) < 2 \
+            or _no_shorter_factored(total):                 # (a sum of masses: linear)
         return coefficient
     found = se.sympify(sp.factor(sp.sympify(total)))
     if len(str(found)) >= len(str(total)):
         return coefficient
     return coefficient.subs({total: found})
+
+
+def _no_shorter_factored(total) -> bool:
+    """True when sympy's ``factor`` of ``total`` (symengine), a sum of rational multiples
+    of products of names to positive powers, is visibly no shorter, without calling it
+    (4 ms a sum, 20 of them in a 3-D chain's equations): no name is in every term and one
+    is of power 1 in one term and in no other, so that ``total`` is irreducible but for a
+    number (:func:`visibly_irreducible`) and ``factor`` gives ``c*(total/c)``, ``c`` the
+    divisor of its numerators over the multiple of its denominators, of either sign;
+    neither is shorter by two characters or more (the order the terms print in may move
+    a sign).
+
+    Examples
+    --------
+    >>> I1, I3, l, m, x = se.symbols("I1 I3 l m x")
+    >>> _no_shorter_factored(-I1 + I3 - l**2*m/4), _no_shorter_factored(x/2 + I1/2 + l**2/3)
+    (True, False)
+    >>> _no_shorter_factored(x**2 + 2*x*l + l**2)        # (reducible: factor decides)
+    False
+    """
+    numbers, monomials = [], []
+    for term in total.args:
+        number, powers = se.Integer(1), {}
+        for f in se.Mul.make_args(term):
+            if f.is_Number:
+                number = number * f
+            else:
+                base, exp = (f.base, int(f.exp)) if f.is_Pow else (f, 1)
+                if exp < 1:
+                    return False
+                powers[base] = exp
+        if not number.is_Rational:
+            return False
+        numbers.append(number.get_num_den())
+        monomials.append(powers)
+    names = sorted(set().union(*monomials), key=str)
+    vectors = [tuple(m.get(name, 0) for name in names) for m in monomials]
+    if any(all(v[i] for v in vectors) for i in range(len(names))) or not _lone_name(vectors):
+        return False
+    divisor = math.gcd(*(int(p) for p, _ in numbers))
+    multiple = math.lcm(*(int(q) for _, q in numbers))
+    width = len(str(total))
+    for sign in (1, -1):
+        c = se.Rational(sign * divisor, multiple)
+        candidate = c * se.expand(total / c)
+        if candidate != total and len(str(candidate)) < width + 2:
+            return False
+    return True
+
+
+def _lone_name(monomials: list) -> bool:
+    """True when one of the names (the places of the exponent tuples ``monomials``) is
+    of power 1 in one monomial and in no other."""
+    for name in range(len(monomials[0])):
+        holding = [m[name] for m in monomials if m[name]]
+        if holding == [1]:
+            return True
+    return False
 
 
 def _degree(monomial) -> int:
@@ -94,13 +153,7 @@ def visibly_irreducible(expr) -> bool:
         monomials = [m for m, _ in sp.Poly(expr).terms()]
     except sp.polys.polyerrors.GeneratorsNeeded:      # it expands to a number
         return False
-    if len(monomials) < 2:
-        return False
-    for name in range(len(monomials[0])):
-        holding = [m[name] for m in monomials if m[name]]
-        if holding == [1]:
-            return True
-    return False
+    return len(monomials) >= 2 and _lone_name(monomials)
 
 
 def factored(terms: list):

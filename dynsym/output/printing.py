@@ -140,10 +140,23 @@ class TermOrder:
     #: ``q10``); the JSON keeps sympy's order.
     natural = False
 
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._generator_keys: dict = {}
+
+    def _generator_key(self, generator):
+        """:func:`natural_key` or ``default_sort_key`` of a generator, once per printer
+        (the entries of a matrix share their masses, lengths, sines and cosines)."""
+        found = self._generator_keys.get(generator)
+        if found is None:
+            found = self._generator_keys[generator] = (
+                natural_key if self.natural else default_sort_key)(generator)
+        return found
+
     def _as_ordered_terms(self, expr, order=None):
         special = len(expr.args) == 2 and any(isinstance(a, (sp.Number, sp.NumberSymbol))
                                               for a in expr.args)
-        data = _term_data(expr, natural_key if self.natural else default_sort_key) \
+        data = _term_data(expr, self._generator_key) \
             if (order or self.order) is None and not special else None
         if data is None:
             terms = super()._as_ordered_terms(expr, order=order)

@@ -7,7 +7,7 @@ import sympy as sp
 import symengine as se
 
 import dynsym
-from dynsym.eom.state import State, _plain_angle, _sine_or_cosine
+from dynsym.eom.state import State, _plain_angle, _sine_or_cosine, _turned
 from dynsym.model.symbols import coordinate, derivative
 
 from ..models import DOUBLE_PENDULUM, pendulum
@@ -84,3 +84,19 @@ def test_sines_and_cosines_of_plain_angles_are_built_as_sympy_evaluates_them():
             checked += 1
     assert checked > 500
     assert not _plain_angle(sp.pi / 2 + names[0]) and not _plain_angle(names[0] / 2)
+
+
+def test_a_difference_of_two_names_turns_as_sympy_turns_it():
+    """The sign of ``qi - qj`` read from the names' sort keys (not sympy's comparison of
+    the two sums) is sympy's: at random pairs of coordinates (``q2`` and ``q10``), names
+    and a mixture, either sign of either term."""
+    names = [coordinate(f"q{i}") for i in (1, 2, 3, 10, 12, 20)] + \
+        [coordinate("theta"), *sp.symbols("a b10 b2 phi")]
+    rng = random.Random(5)
+    turned = 0
+    for _ in range(400):
+        x, y = rng.sample(names, 2)
+        angle = rng.choice((-1, 1)) * x + rng.choice((-1, 1)) * y
+        assert _turned(angle) is angle.could_extract_minus_sign(), angle
+        turned += _turned(angle)
+    assert 100 < turned < 300
