@@ -16,6 +16,8 @@ such as ``cos(q2 - q1)``, where one basis would give ``sin q1 sin q2 + cos q1 co
 
 from __future__ import annotations
 
+import functools
+import operator
 from dataclasses import dataclass
 from itertools import combinations_with_replacement
 
@@ -24,7 +26,7 @@ import sympy as sp
 from ..kinetics.carriers import working_body
 from ..kinetics.loads import extra_potential, labelled_couples, labelled_forces
 from ..model.model import Model
-from ..model.orientation import AxisRotation, basis_rotation
+from ..model.orientation import AxisRotation, basis_rotation, merge_rotations, rotation_runs
 from .state import State
 
 
@@ -58,6 +60,7 @@ class Projector:
         self._frames: dict = {}
         self._parts: dict = {}
         self._dcms: dict = {}
+        self._angles: dict = {}         # rotation step -> its angle in the algebra
         self._one_step: set = set()       # the keys of _dcms composed of one step
         self._costs: dict = {}
         self._by_key: dict = {}
@@ -130,7 +133,8 @@ class Projector:
         if key not in self._dcms and (parent, child) in self._one_step:
             self._dcms[key] = self._dcms[parent, child].T
         if key not in self._dcms:
-            steps = [self._step_dcm(step) for step in self.k.relative_steps(child, parent)]
+            steps = [self._run_dcm(run)
+                     for run in rotation_runs(self.k.path_steps(child, parent))]
             total = steps[0] if steps else self.state.algebra.eye(3)
             for step in steps[1:]:
                 total = step * total
@@ -138,6 +142,27 @@ class Projector:
             if len(steps) == 1:
                 self._one_step.add(key)
         return self._dcms[key]
+
+    def _run_dcm(self, run: list):
+        """The direction cosines of a run of steps that merge into one
+        (:func:`~dynsym.model.orientation.rotation_runs`): of rotations about a basis axis
+        by angles with symbols, from the sum of their angles converted (each once) and
+        added in the algebra, not added in sympy and converted (a pendulum's hundreds of
+        ``-qi + qj``); else of the merged step (:meth:`_step_dcm`)."""
+        last = run[-1]
+        if isinstance(last, AxisRotation) and last.basis_axis is not None:
+            angle = functools.reduce(operator.add, (self._angle(step) for step in run))
+            if angle.free_symbols:
+                algebra = self.state.algebra
+                return basis_rotation(last.basis_axis, algebra.cos(angle), algebra.sin(angle),
+                                      algebra.zeros)
+        return self._step_dcm(merge_rotations(run)[0])
+
+    def _angle(self, step: AxisRotation):
+        """A rotation's angle in the algebra, cached."""
+        if step not in self._angles:
+            self._angles[step] = self.state.convert(step.angle)
+        return self._angles[step]
 
     def _step_dcm(self, step):
         """One step's direction cosines in the algebra: a rotation about a basis axis

@@ -159,6 +159,9 @@ def unit_circle(expr, fourier: Fourier | None = None):
     >>> unit_circle(x*(-c*se.sin(a)**2 - c*se.cos(a)**2 + se.sin(a)) + se.cos(a)**2)
     x*(-c + sin(1/5)) + cos(1/5)**2
     """
+    fourier = fourier or Fourier()
+    if not fourier.holds(expr, _numeric_angle, frozenset()):
+        return expr
     found = _atoms([expr], (se.sin, se.cos, se.Pow))
     angles = {f.args[0] for f in found
               if isinstance(f, (se.sin, se.cos)) and not f.args[0].free_symbols}
@@ -170,7 +173,6 @@ def unit_circle(expr, fourier: Fourier | None = None):
     rules = [(square, other) for square, other in rules if square in powers]
     if not rules:
         return expr
-    fourier = fourier or Fourier()
     done: dict = {}
 
     def visit(node):
@@ -189,6 +191,11 @@ def unit_circle(expr, fourier: Fourier | None = None):
         return found
 
     return visit(expr)
+
+
+def _numeric_angle(node, _varying) -> bool:
+    """A sine or cosine of a number."""
+    return isinstance(node, (se.sin, se.cos)) and not node.args[0].free_symbols
 
 
 def _time_angles(exprs, varying: frozenset) -> tuple[list, dict]:
@@ -257,8 +264,7 @@ def _radicands(expr, varying, fourier: Fourier, done: dict, work: Work):
     ...            Fourier(), {}, Work())
     (1 + d**2)**(-1/2)
     """
-    if not any(not p.exp.is_Integer and p.base.free_symbols & varying
-               for p in _atoms((expr,), se.Pow)):
+    if not fourier.holds(expr, _radical, varying):
         return expr
     if expr.is_Pow and not expr.exp.is_Integer:
         base = expr.base
@@ -267,6 +273,15 @@ def _radicands(expr, varying, fourier: Fourier, done: dict, work: Work):
             done[base] = _collected_within_budget(inner, base, varying, fourier, work)
         return se.Pow(done[base], expr.exp)
     return expr.func(*(_radicands(a, varying, fourier, done, work) for a in expr.args))
+
+
+def _radical(node, varying: frozenset) -> bool:
+    """A power that is not whole of a base holding a state symbol."""
+    return node.is_Pow and not node.exp.is_Integer and bool(node.base.free_symbols & varying)
+
+
+def _holds_inner_fraction(node, _varying) -> bool:
+    return node.is_Pow and _inner_fraction(node)
 
 
 def _inner_fraction(power) -> bool:
@@ -290,7 +305,7 @@ def _denominators(expr, varying, fourier: Fourier, done: dict, work: Work):
     ...               frozenset({q2, q3}), Fourier(), {}, Work())
     -sin(q2)/(c*sin(-q2 + q3))
     """
-    if not any(_inner_fraction(p) for p in _atoms((expr,), se.Pow)):
+    if not fourier.holds(expr, _holds_inner_fraction, varying):
         return expr
     if expr.is_Pow and _inner_fraction(expr):
         base = _denominators(expr.base, varying, fourier, done, work)

@@ -61,6 +61,7 @@ class Fourier:
         self._monomials: dict = {}
         self._symbols: dict = {}
         self._powers: dict = {}
+        self._holding: dict = {}        # (test, varying) -> {subtree: whether it holds one}
 
     def products(self, kind, arg):
         """``kind(arg)`` by the addition formulas as a polynomial in sines and cosines of
@@ -192,6 +193,23 @@ class Fourier:
             self._powers[memo] = _as_sines_cosines(factor, varying)
         return self._powers[memo]
 
+    def holds(self, expr, test, varying: frozenset) -> bool:
+        """True when a node of ``expr`` passes ``test(node, varying)``, each subtree
+        tested once a run: the entries of a matrix share theirs (a 3-D chain's products
+        of its rotations' sums), where a walk of each entry visits them again.
+
+        Examples
+        --------
+        >>> x, y = se.symbols("x y")
+        >>> fourier = Fourier()
+        >>> fourier.holds(x*se.sqrt(y + 1), lambda e, v: e.is_Pow and e.base.free_symbols & v,
+        ...               frozenset({y})), fourier.holds(x + y, lambda e, v: e.is_Pow,
+        ...                                           frozenset())
+        (True, False)
+        """
+        memo = self._holding.setdefault((test, varying), {})
+        return _holds(expr, test, varying, memo)
+
     def angle_index(self, angle) -> int | None:
         """The number of ``angle`` in the monomials of :meth:`exact`, ``None`` when no
         product it was given holds ``angle``."""
@@ -229,6 +247,15 @@ class Fourier:
             (constant if part == 0 else key if part == 1 else trig).extend(value)
         trig.sort(key=lambda item: item[0])
         return _product_of(constant), _product_of(key), tuple(pair for _, pair in trig)
+
+
+def _holds(expr, test, varying: frozenset, memo: dict) -> bool:
+    """:meth:`Fourier.holds` with its memo."""
+    found = memo.get(expr)
+    if found is None:
+        found = memo[expr] = bool(test(expr, varying)) or any(
+            _holds(a, test, varying, memo) for a in expr.args)
+    return found
 
 
 def _product_of(factors: list):

@@ -121,14 +121,29 @@ class Kinematics:
         >>> [step.angle for step in m.kinematics.relative_steps("B", "A")]
         [-q1(t) + q2(t)]
         """
+        return self.cached(("steps", child, parent),
+                           lambda: tuple(merge_rotations(self.path_steps(child, parent))))
+
+    def path_steps(self, child: str, parent: str) -> tuple:
+        """The orientation steps from ``parent`` to ``child`` along the tree path, each
+        step undone up to the common frame and taken down from it, none merged
+        (:meth:`relative_steps` merges them).
+
+        Examples
+        --------
+        >>> import dynsym
+        >>> m = dynsym.parse("coordinates q1, q2\\nframe N\\nframe A = rotate(N, z, q1)\\n"
+        ...                  "frame B = rotate(N, z, q2)")
+        >>> [step.angle for step in m.kinematics.path_steps("B", "A")]
+        [-q1(t), q2(t)]
+        """
         def compute():
             if child == parent:
                 return ()
             common = self._common_frame(child, parent)
             ops = [inverse(step) for step in reversed(self._steps_down(parent, common))]
-            ops += self._steps_down(child, common)
-            return tuple(merge_rotations(ops))
-        return self.cached(("steps", child, parent), compute)
+            return tuple(ops + self._steps_down(child, common))
+        return self.cached(("path", child, parent), compute)
 
     def _steps_down(self, frame: str, ancestor: str) -> list:
         """The orientation steps from ``ancestor`` down to ``frame``, in order."""

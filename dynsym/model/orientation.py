@@ -21,6 +21,8 @@ Matrix([
 
 from __future__ import annotations
 
+import functools
+import operator
 from dataclasses import dataclass
 from typing import Callable
 
@@ -178,16 +180,34 @@ def inverse(step: Step) -> Step:
 
 
 def merge_rotations(steps) -> list:
-    """Merge successive rotations about the same axis: ``R(u, a) R(u, b) = R(u, a + b)``."""
-    merged: list = []
+    """Merge successive rotations about the same axis: ``R(u, a) R(u, b) = R(u, a + b)``
+    (about the last one's axis)."""
+    return [run[0] if len(run) == 1 else AxisRotation(
+        run[-1].axis, functools.reduce(operator.add, (step.angle for step in run)))
+        for run in rotation_runs(steps)]
+
+
+def rotation_runs(steps) -> list[list]:
+    """``steps`` in runs of successive rotations about the same axis, each other step a
+    run of its own: the steps :func:`merge_rotations` merges into one.
+
+    Examples
+    --------
+    >>> a, b, c = sp.symbols("a b c")
+    >>> z, x = UNIT_AXES["z"], UNIT_AXES["x"]
+    >>> [len(run) for run in rotation_runs([AxisRotation(z, a), AxisRotation(z, b),
+    ...                                     AxisRotation(x, c), AxisRotation(z, a)])]
+    [2, 1, 1]
+    """
+    runs: list = []
     for step in steps:
-        if merged and isinstance(step, AxisRotation) and isinstance(merged[-1], AxisRotation) \
+        if runs and isinstance(step, AxisRotation) and isinstance(runs[-1][-1], AxisRotation) \
                 and tuple(sp.sympify(a) for a in step.axis) == \
-                tuple(sp.sympify(a) for a in merged[-1].axis):
-            merged[-1] = AxisRotation(step.axis, merged[-1].angle + step.angle)
+                tuple(sp.sympify(a) for a in runs[-1][-1].axis):
+            runs[-1].append(step)
         else:
-            merged.append(step)
-    return merged
+            runs.append([step])
+    return runs
 
 
 def compose_dcm(steps) -> sp.Matrix:

@@ -192,3 +192,37 @@ def test_sympy_algebra_gives_the_same_equations(name):
 
     model = dynsym.parse(MODELS[name][0])
     assert_same_equations(kane(model, True), kane(model, False))
+
+
+#: Rotations about one axis merging into an angle with symbols (A to C, q1 and a
+#: constant), into a number (B to D: pi/2 - pi/2) and meeting another axis (E).
+FIXED_TURNS = """constants m, l, b
+coordinates q1, q2
+frame N
+frame A = rotate(N, z, q1)
+frame B = rotate(A, z, b)
+frame C = rotate(B, z, pi/2)
+frame D = rotate(C, z, -pi/2)
+frame E = rotate(D, x, q2)
+frame F = rotate(N, z, 1/5)
+point O
+point P = O + l*E.y + l*F.x
+particle P, mass m
+"""
+
+
+@pytest.mark.parametrize("text", [FIXED_TURNS, TURRET, chain_dsl(2), pendulum_dsl(4)],
+                         ids=["fixed-turns", "turret", "chain2", "pendulum4"])
+def test_a_dcm_merged_in_the_algebra_is_the_merged_steps(text):
+    """The direction cosines composed from the path's runs of rotations, each run's
+    angles added in the algebra, are those of the engine's merged steps (their angles
+    added in sympy) converted, entry for entry, for every pair of frames."""
+    model = dynsym.parse(text)
+    frames = [f.name for f in model.frames]
+    for a, b in itertools.permutations(frames, 2):
+        _, _, projector = _projector(text)
+        steps = [projector._step_dcm(s) for s in model.kinematics.relative_steps(a, b)]
+        expected = steps[0] if steps else se.eye(3)
+        for step in steps[1:]:
+            expected = step * expected
+        assert projector.dcm(a, b) == expected, (a, b)
