@@ -27,6 +27,7 @@ from ..kinetics.carriers import working_body
 from ..kinetics.loads import extra_potential, labelled_couples, labelled_forces
 from ..model.model import Model
 from ..model.orientation import AxisRotation, basis_rotation, merge_rotations, rotation_runs
+from ..model.vector import Vector
 from .state import State
 
 
@@ -321,9 +322,10 @@ class Projector:
             if parts is None:
                 total += self.force(point, force)
             for a in parts or ():
-                shared[a] = shared[a] + force if a in shared else force
-        for a, force in shared.items():
-            total += self._project((a,), [(f, self.state.vector(c)) for f, c in force.parts])
+                shared.setdefault(a, []).append(force)
+        for a, forces in shared.items():
+            total += self._project((a,), [(f, self.state.vector(c))
+                                          for f, c in Vector.sum(forces).parts])
         for _, _, column in self._other_loads(conservative):
             total += column
         return total

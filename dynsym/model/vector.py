@@ -80,6 +80,29 @@ class Vector:
                 merged[frame] = comps
         return Vector(tuple(merged.items())).prune()
 
+    @staticmethod
+    def sum(vectors) -> "Vector":
+        """The sum of ``vectors``, each component one sympy sum of its terms: the same
+        vector as adding them one by one, whose sums of sums rebuild each partial sum
+        again (the gravity a pendulum's first link carries for all the links below, in
+        the loop over them: quadratic in the links).
+
+        Examples
+        --------
+        >>> m1, m2, g = sp.symbols("m1 m2 g")
+        >>> weights = [Vector.unit("N", "y") * (-m * g) for m in (m1, m2)]
+        >>> Vector.sum(weights) == weights[0] + weights[1]
+        True
+        >>> Vector.sum([Vector.unit("N", "x"), -Vector.unit("N", "x")]).parts
+        ()
+        """
+        by_frame: dict = {}
+        for vector in vectors:
+            for frame, comps in vector.parts:
+                by_frame.setdefault(frame, []).append(comps)
+        return Vector(tuple((frame, tuple(sp.Add(*terms) for terms in zip(*comps)))
+                            for frame, comps in by_frame.items())).prune()
+
     def __neg__(self) -> "Vector":
         return Vector(tuple((f, tuple(-c for c in comps)) for f, comps in self.parts))
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import random
+
 import pytest
 import sympy as sp
 from hypothesis import given, settings
@@ -111,3 +113,23 @@ def test_parts_in_different_frames_are_kept_apart(u, v):
     assert dict(total.parts).get("A", (0, 0, 0)) == u
     assert dict(total.parts).get("B", (0, 0, 0)) == v
     assert (total - V) == U
+
+
+def test_a_sum_of_many_is_the_vectors_added_one_by_one():
+    """``Vector.sum`` (one sympy sum per component) is the vectors added in turn, part
+    for part, at random signed multiples of names in three frames, including parts that
+    cancel (pruned) and come back."""
+    rng = random.Random(6)
+    names = sp.symbols("m1 m2 m10 g l")
+    for _ in range(60):
+        vectors = [Vector.unit(rng.choice("NAB"), rng.choice(AXES))
+                   * rng.choice((-2, -1, 1, sp.Rational(1, 2))) * rng.choice(names)
+                   for _ in range(rng.randint(0, 8))]
+        one_by_one = Vector()
+        for v in vectors:
+            one_by_one = one_by_one + v
+        found = Vector.sum(vectors)
+        assert dict(found.parts) == dict(one_by_one.parts), vectors
+        assert found == one_by_one
+    x = Vector.unit("N", "x") * a
+    assert Vector.sum([x, -x]).parts == () and Vector.sum([]) == Vector()
