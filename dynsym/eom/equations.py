@@ -155,18 +155,18 @@ def _textbook(matrix, label: Callable) -> tuple[sp.ImmutableMatrix, tuple]:
     signs by :func:`~dynsym.output.signs.textbook_signs`), in
     symengine straight from the derivation when the matrix is still there; and the labels
     (``label(i, j)``) of the entries left as derived (over the budget)."""
-    order = SignOrder()
+    order, signed = SignOrder(), {}
     if isinstance(matrix, Deferred) and matrix.varying:
         raw = matrix.raw
         entries, kept = collected_entries(
             [raw[i, j] for i in range(raw.rows) for j in range(raw.cols)], matrix.varying)
         rows = [entries[i * raw.cols:(i + 1) * raw.cols] for i in range(raw.rows)]
         converted = sp.ImmutableMatrix(matrix.convert(type(raw)(rows)))
-        return converted.applyfunc(lambda e: textbook_signs(e, order)), tuple(
+        return converted.applyfunc(lambda e: textbook_signs(e, order, done=signed)), tuple(
             label(*divmod(k, raw.cols)) for k in kept)
     realized = _realize(matrix)
     return sp.ImmutableMatrix(realized.applyfunc(
-        lambda e: textbook_signs(textbook(e), order))), tuple(
+        lambda e: textbook_signs(textbook(e), order, done=signed))), tuple(
         label(i, j) for i in range(realized.rows) for j in range(realized.cols)
         if not fits(realized[i, j]))
 

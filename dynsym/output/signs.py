@@ -157,11 +157,14 @@ def _product(product: sp.Mul, order: SignOrder, differences: bool):
     return result if isinstance(result, sp.Mul) else product     # (2*(-a + b): distributed)
 
 
-def textbook_signs(expr, order: SignOrder | None = None, differences: bool = True):
+def textbook_signs(expr, order: SignOrder | None = None, differences: bool = True,
+                   done: dict | None = None):
     """``expr`` with each product's sums signed as the module says, inside out; with
     ``differences`` false, a difference too is negated only where that adds no minus to
     its product (the results of finds: ``u*(-e*m2 + m1)/(m1 + m2)`` stays, where
-    ``-u*(e*m2 - m1)/(m1 + m2)`` reads worse).
+    ``-u*(e*m2 - m1)/(m1 + m2)`` reads worse). ``done`` holds the subtrees signed so far
+    (shared by the entries of a matrix, with one ``order`` and ``differences``: a
+    symmetric mass matrix signs each entry once).
 
     Examples
     --------
@@ -179,7 +182,7 @@ def textbook_signs(expr, order: SignOrder | None = None, differences: bool = Tru
     'u/(1 - l*q^2)'
     """
     order = order or SignOrder()
-    done: dict = {}          # each subtree once: an entry left as derived shares many
+    done = {} if done is None else done      # each subtree once (a derived entry shares many)
 
     def visit(e):
         if e.is_Atom or not e.args:

@@ -90,3 +90,19 @@ def test_a_disc_rolling_inside_a_cylinder_prints_as_a_textbook(tmp_path):
            "-g*m*(R - r)*sin(theta)" in printed
     assert "inertia of body disc  -m*(R - r)^2*theta''" in printed
     assert "R^2" not in printed and "-R + r" not in printed
+
+
+def test_entries_signed_with_one_memo_are_signed_as_alone():
+    """The entries of a matrix signed with one memo of the subtrees (``done``) and one
+    order are the entries each signed alone, tree for tree: random signed products of
+    shared sums, repeated (a symmetric matrix)."""
+    rng = random.Random(7)
+    a, b, c, q = sp.symbols("a b c q")
+    sums = [a - b, b - a, c - a * b, -a - c, sp.cos(q) - a]
+    entries = [rng.choice((-2, -1, 1, 3)) * rng.choice(sums) * rng.choice(sums)
+               * rng.choice((1, q, sp.sin(q))) for _ in range(40)]
+    entries += entries[:10]
+    done: dict = {}
+    shared = [textbook_signs(e, done=done) for e in entries]
+    assert [sp.srepr(e) for e in shared] == [sp.srepr(textbook_signs(e)) for e in entries]
+    assert len(done) > len(set(entries))
