@@ -127,15 +127,15 @@ class Kinematics:
     def path_steps(self, child: str, parent: str) -> tuple:
         """The orientation steps from ``parent`` to ``child`` along the tree path, each
         step undone up to the common frame and taken down from it, none merged
-        (:meth:`relative_steps` merges them).
+        (:meth:`relative_steps` merges them: ``-q1(t)`` then ``q2(t)`` in its example).
 
         Examples
         --------
-        >>> import dynsym
-        >>> m = dynsym.parse("coordinates q1, q2\\nframe N\\nframe A = rotate(N, z, q1)\\n"
-        ...                  "frame B = rotate(N, z, q2)")
-        >>> [step.angle for step in m.kinematics.path_steps("B", "A")]
-        [-q1(t), q2(t)]
+        >>> from dynsym import parse
+        >>> k = parse("coordinates q\\nframe N\\nframe A = rotate(N, z, q)\\n"
+        ...           "frame B = rotate(A, z, 2*q)").kinematics
+        >>> len(k.path_steps("B", "N")), k.relative_steps("B", "N")[0].angle
+        (2, 3*q(t))
         """
         def compute():
             if child == parent:

@@ -196,23 +196,18 @@ def test_sympy_algebra_gives_the_same_equations(name):
 
 #: Rotations about one axis merging into an angle with symbols (A to C, q1 and a
 #: constant), into a number (B to D: pi/2 - pi/2) and meeting another axis (E).
-FIXED_TURNS = """constants m, l, b
-coordinates q1, q2
-frame N
-frame A = rotate(N, z, q1)
-frame B = rotate(A, z, b)
-frame C = rotate(B, z, pi/2)
-frame D = rotate(C, z, -pi/2)
-frame E = rotate(D, x, q2)
-frame F = rotate(N, z, 1/5)
-point O
-point P = O + l*E.y + l*F.x
-particle P, mass m
-"""
+FIXED_TURNS = "constants m, l, b\ncoordinates q1, q2\nframe N\n" + "".join(
+    f"frame {name} = rotate({parent}, {axis}, {angle})\n" for name, parent, axis, angle in (
+        ("A", "N", "z", "q1"), ("B", "A", "z", "b"), ("C", "B", "z", "pi/2"),
+        ("D", "C", "z", "-pi/2"), ("E", "D", "x", "q2"), ("F", "N", "z", "1/5"))) + \
+    "point O\npoint P = O + l*E.y + l*F.x\nparticle P, mass m\n"
+
+#: Models whose direction cosines the tests compose, and their names.
+DCM_MODELS = {"tilted": TILTED, "turret": TURRET, "fixed-turns": FIXED_TURNS,
+              "chain2": chain_dsl(2), "pendulum3": pendulum_dsl(3)}
 
 
-@pytest.mark.parametrize("text", [FIXED_TURNS, TURRET, chain_dsl(2), pendulum_dsl(4)],
-                         ids=["fixed-turns", "turret", "chain2", "pendulum4"])
+@pytest.mark.parametrize("text", DCM_MODELS.values(), ids=DCM_MODELS.keys())
 def test_a_dcm_merged_in_the_algebra_is_the_merged_steps(text):
     """The direction cosines composed from the path's runs of rotations, each run's
     angles added in the algebra, are those of the engine's merged steps (their angles
