@@ -121,14 +121,29 @@ class Kinematics:
         >>> [step.angle for step in m.kinematics.relative_steps("B", "A")]
         [-q1(t) + q2(t)]
         """
+        return self.cached(("steps", child, parent),
+                           lambda: tuple(merge_rotations(self.path_steps(child, parent))))
+
+    def path_steps(self, child: str, parent: str) -> tuple:
+        """The orientation steps from ``parent`` to ``child`` along the tree path, each
+        step undone up to the common frame and taken down from it, none merged
+        (:meth:`relative_steps` merges them: ``-q1(t)`` then ``q2(t)`` in its example).
+
+        Examples
+        --------
+        >>> from dynsym import parse
+        >>> k = parse("coordinates q\\nframe N\\nframe A = rotate(N, z, q)\\n"
+        ...           "frame B = rotate(A, z, 2*q)").kinematics
+        >>> len(k.path_steps("B", "N")), k.relative_steps("B", "N")[0].angle
+        (2, 3*q(t))
+        """
         def compute():
             if child == parent:
                 return ()
             common = self._common_frame(child, parent)
             ops = [inverse(step) for step in reversed(self._steps_down(parent, common))]
-            ops += self._steps_down(child, common)
-            return tuple(merge_rotations(ops))
-        return self.cached(("steps", child, parent), compute)
+            return tuple(ops + self._steps_down(child, common))
+        return self.cached(("path", child, parent), compute)
 
     def _steps_down(self, frame: str, ancestor: str) -> list:
         """The orientation steps from ``ancestor`` down to ``frame``, in order."""
