@@ -30,7 +30,7 @@ from .common_denominator import over_common_denominator
 from .factoring import expression, factored, factored_sums, over_shared_roots
 from .forms import forms, merged
 from .fourier import Fourier
-from ..model.symbols import freeze
+from ..model.symbols import dummy_for, time_functions
 
 
 def collected(expr, varying, fourier: Fourier | None = None):
@@ -359,7 +359,7 @@ def _by_groups(groups: dict, fourier: Fourier):
 def fits(expr) -> bool:
     """True when :func:`textbook` simplifies the model expression ``expr`` (sympy): it is
     within :func:`within_budget`."""
-    return within_budget(se.sympify(freeze(sp.sympify(expr))[0]))
+    return within_budget(_plain(sp.sympify(expr))[0])
 
 
 def textbook(expr) -> sp.Expr:
@@ -373,8 +373,40 @@ def textbook(expr) -> sp.Expr:
     >>> textbook(m*l*(sp.sin(a)*sp.cos(b) - sp.cos(a)*sp.sin(b))*derivative(b, 1)**2 + m*l)
     l*m*(sin(a(t) - b(t))*Derivative(b(t), t)**2 + 1)
     """
-    frozen, back = freeze(sp.sympify(expr))
-    return _collected_renamed(frozen, back, back)
+    converted, varying, back = _plain(sp.sympify(expr))
+    return sp.sympify(collected(converted, varying)).xreplace(back)
+
+
+def _plain(expr) -> tuple:
+    """``(converted, varying, back)``: ``expr`` (sympy, functions of time) in symengine,
+    each function of time, rate and other symbol a plain symbol ``_s0, _s1, ...``
+    numbered as :func:`_collected_renamed` numbers the symbols of ``expr`` frozen (by
+    name); the plain symbols of the functions and rates; the map from each plain symbol
+    (sympy) to what it stands for. Renamed in symengine: freezing in sympy and renaming
+    there rebuild the tree twice, two thirds of the time of a 20-link pendulum's
+    ``--explain`` steps.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> a, m = coordinate("a"), sp.Symbol("m")
+    >>> converted, varying, back = _plain(m*sp.sin(a)*derivative(a, 1))
+    >>> converted, sorted(map(str, varying)), back[sp.Symbol("_s0")]
+    (_s1*_s2*sin(_s0), ['_s0', '_s1'], a(t))
+    """
+    functions = list(time_functions(expr))
+    marks = [se.Symbol(f"\0{i}") for i in range(len(functions))]
+    first = se.sympify(expr).xreplace(dict(zip(map(se.sympify, functions), marks)))
+    originals = {str(symbol): symbol for symbol in expr.free_symbols}
+    keys = {mark: "_" + dummy_for(f).name for mark, f in zip(marks, functions)}
+    keys.update({symbol: str(symbol) for symbol in first.free_symbols
+                 if symbol not in keys})
+    order = sorted(keys, key=keys.get)
+    plain = {old: se.Symbol(f"_s{i}") for i, old in enumerate(order)}
+    stands = dict(zip(marks, functions))
+    back = {sp.Symbol(plain[old].name): stands[old] if old in stands else originals[str(old)]
+            for old in order}
+    return first.xreplace(plain), {plain[mark] for mark in marks}, back
 
 
 def collected_frozen(frozen, state) -> sp.Expr:

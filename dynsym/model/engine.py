@@ -32,7 +32,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .orientation import compose_angvel, compose_dcm, inverse, merge_rotations
-from .symbols import diff_t
+from .symbols import diff_t, on_reals
 from .vector import Vector
 
 
@@ -198,7 +198,23 @@ class Kinematics:
         return Vector.from_components(frame, a.cross(b))
 
     def magnitude(self, v: Vector) -> sp.Expr:
-        return sp.sqrt(self.dot(v, v))
+        """``sqrt(v . v)``; of a vector with one component ``c``, ``|c|``, the rates
+        taken as real (:func:`~dynsym.model.symbols.on_reals`), as the simplification
+        takes them. Sympy's ``sqrt(c^2)`` with ``c`` not known real works out the real
+        part of ``c`` to leave it as it is, and again in each product that holds it: 12
+        of the 20-link pendulum's curvature's 14 CPU s, and as much in its division.
+
+        Examples
+        --------
+        >>> import dynsym
+        >>> m = dynsym.parse("coordinates x, y\\nframe N\\npoint O\\npoint P = O + (x + y)*N.x")
+        >>> m.kinematics.magnitude(m.kinematics.vel("P", "N"))
+        Abs(Derivative(x(t), t) + Derivative(y(t), t))
+        """
+        square = self.dot(v, v)
+        if square.is_Pow and square.exp == 2:
+            return on_reals(sp.sqrt, square)
+        return sp.sqrt(square)
 
     def dt(self, vector: Vector, frame: str, order: int = 1) -> Vector:
         """Time derivative of ``vector`` as seen in ``frame`` (transport theorem, 1.52)."""

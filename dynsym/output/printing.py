@@ -22,6 +22,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import re
 
 import sympy as sp
@@ -65,10 +66,14 @@ def _numbered(key):
 _NUMBER = re.compile(r"\d+")
 
 
+@functools.lru_cache(maxsize=65536)
 def natural_key(expr):
     """sympy's ``default_sort_key`` with the numbers in names compared as numbers: a sum
     of ``cos(q1 - q2)`` and ``cos(q1 - q10)``, or of ``m2`` and ``m10``, in that order
-    (string order put ``q10`` first); the order of other names is sympy's.
+    (string order put ``q10`` first); the order of other names is sympy's. Once per
+    process for equal expressions: a factor that is a sum is a generator of each sum that
+    holds it, its key's names padded again at every level (a 20-link pendulum's
+    ``--explain`` steps called :func:`_numbered` 2.3 million times).
 
     Examples
     --------

@@ -60,8 +60,12 @@ Finish = Callable[[sp.Expr], sp.Expr]
 
 
 def _partial(vector: Vector, speed) -> Vector:
-    """``d vector / d speed``, part by part (directions do not depend on rates)."""
-    return Vector(tuple((frame, tuple(sp.diff(c, speed) for c in comps))
+    """``d vector / d speed``, part by part (directions do not depend on rates); a
+    component without the speed is 0 without differentiating it (sympy differentiates by
+    a rate by substituting a symbol for it: a 20-link pendulum's partial velocities, each
+    link's velocity in its own frame, took 5 of its ``--explain``'s 30 CPU s)."""
+    return Vector(tuple((frame, tuple(sp.diff(c, speed) if c.has(speed) else sp.Integer(0)
+                                      for c in comps))
                         for frame, comps in vector.parts)).prune()
 
 
@@ -150,7 +154,9 @@ def _inertia_forces(model: Model, mass, speed) -> tuple[sp.Expr, sp.Expr]:
 
 
 def _inertia_terms(model: Model, speed, r: int, finish: Finish) -> list[Term]:
-    """Each mass's generalized inertia force, a body's gyroscopic term on its own."""
+    """Each mass's generalized inertia force, a body's gyroscopic term on its own (the
+    zero ones are left out by :func:`kane_steps`, as the loads' are: a 20-link
+    pendulum's ``--explain`` printed 190 lines ``inertia of particle Pk  0``)."""
     terms = []
     for mass in model.masses:
         name = _name(mass)
@@ -184,7 +190,8 @@ def kane_steps(model: Model, speeds: tuple, finish: Finish) -> list[Step]:
             q = speed.expr
             active.append(Term("potential", rf"-\frac{{\partial V_p}}{{\partial {latex(q)}}}",
                                (finish(-extra_potential(model).diff(q)),)))
-        inertia = _inertia_terms(model, speed, r, finish)
+        inertia = [term for term in _inertia_terms(model, speed, r, finish)
+                   if not term.is_zero]
         f_active = sum((term.value[0] for term in active), sp.Integer(0))
         f_inertia = sum((term.value[0] for term in inertia), sp.Integer(0))
         steps += [Step(f"generalized active force for {text(speed)}", f"F_{{{r}}}",

@@ -258,3 +258,16 @@ def test_a_matrix_writes_an_angle_at_one_multiple():
     assert kept == () and entries[0] == -2 * se.sin(q) * se.cos(q) * u * v
     assert collection.collected_entries([se.sin(2 * q) * u, se.sin(p)], {q, p, u})[0][0] == \
         se.sin(2 * q) * u
+
+
+def test_textbook_renames_in_symengine_as_the_frozen_collection_does():
+    import sympy as sp
+    from dynsym.model.symbols import coordinate, derivative, freeze, t
+    r, a = coordinate("r", "positive"), coordinate("a")
+    m, W = sp.Symbol("m", positive=True), sp.Symbol("W")
+    expr = (m * r * (sp.sin(a) * sp.cos(W * t) - sp.cos(a) * sp.sin(W * t))
+            * derivative(a, 1)**2 + m * derivative(r, 2) * (sp.sin(a)**2 + sp.cos(a)**2)
+            + m * t * derivative(a, 2))
+    frozen, back = freeze(expr)
+    assert collection.textbook(expr) == collection.collected_frozen(frozen, back).xreplace(back)
+    assert collection.textbook(expr).free_symbols == expr.free_symbols   # m, W positive as given

@@ -143,3 +143,32 @@ find normal(P, N) in N at t = 0
 """))
     assert [f.value for f in results.finds[:4]] == [1 / R, R, 0, R]
     assert results.finds[4].components == (-1, 0, 0)
+
+
+def _chain_curvature(links: int):
+    """The find's curvature of a planar chain's tip and the chain's independently: from
+    the tip's Cartesian position differentiated by sympy, ``|x' y'' - y' x''|/|v|^3``."""
+    from benchmarks.eom_derivation import pendulum_dsl
+    from dynsym.model.symbols import coordinate, freeze
+    model = dynsym.parse(pendulum_dsl(links) + f"find curvature(P{links}, N)\n")
+    found = dynsym.derive(model).finds[0].value
+    qs = [coordinate(f"q{i}") for i in range(1, links + 1)]
+    ls = [sp.Symbol(f"l{i}") for i in range(1, links + 1)]
+    x = sum(l * sp.cos(q) for l, q in zip(ls, qs))
+    y = sum(l * sp.sin(q) for l, q in zip(ls, qs))
+    dx, dy = x.diff(t), y.diff(t)
+    independent = abs(dx * dy.diff(t) - dy * dx.diff(t)) / (dx**2 + dy**2) ** sp.Rational(3, 2)
+    return freeze(found)[0], freeze(independent)[0]
+
+
+@pytest.mark.parametrize("links", [1, 3])
+def test_curvature_of_a_chain_agrees_with_the_cartesian_path_at_signed_points(links):
+    import random
+    found, independent = _chain_curvature(links)
+    assert found.has(sp.Abs)         # |v x a| of a plane path, one component
+    rng = random.Random(links)
+    for _ in range(5):
+        point = {s.name: rng.uniform(-2, 2) for s in independent.free_symbols}
+        value = [float(e.xreplace({s: point[s.name] for s in e.free_symbols}))
+                 for e in (found, independent)]
+        assert value[0] == pytest.approx(value[1], rel=1e-9)

@@ -193,3 +193,15 @@ def test_the_constrained_rows_negate_a_gyroscopic_term_once():
     symbols = [term.symbol for row in equation_terms(derivation.steps) for term in row]
     assert any(s.startswith(r"\left(\vec\omega") for s in symbols), symbols
     assert not any(s.startswith("--") for s in symbols), symbols
+
+
+def test_kane_leaves_out_the_inertia_of_a_mass_the_speed_does_not_move():
+    from benchmarks.eom_derivation import pendulum_dsl
+    eom, derivation = _rows(dynsym.parse(pendulum_dsl(3) + "eom kane\n"), "kane")
+    inertia = [s for s in derivation.steps if s.principle.startswith("generalized inertia")]
+    assert [[term.label for term in step.terms] for step in inertia] == [
+        ["inertia of particle P1", "inertia of particle P2", "inertia of particle P3"],
+        ["inertia of particle P2", "inertia of particle P3"],
+        ["inertia of particle P3"]]
+    for step in inertia:             # the terms left still add up to the step's result
+        assert equal(sum(term.value[0] for term in step.terms), step.result[0])
