@@ -343,19 +343,37 @@ def joined_roots(product: sp.Mul) -> sp.Expr | None:
     (JoinedRoot(2*g*x), 1/JoinedRoot(g*l))
     >>> joined_roots(sp.sqrt(x)*sp.sqrt(x + 1)), joined_roots(sp.sqrt(x + 1)/(l*sp.sqrt(g)))
     (None, None)
+    >>> joined_roots(sp.sqrt(sp.pi)*sp.sqrt(g + l**2)*sp.sqrt(1/(x + 1))/l**sp.Rational(3, 2))
+    JoinedRoot(pi*(g + l**2)/(l**3*(x + 1)))
     """
     coeff = product.as_coeff_Mul()[0]
     numbers = coeff.is_Integer or coeff.is_Rational and terminating_decimal(coeff) is None
-    roots = [f for f in product.args if f.is_Pow and abs(f.exp) == sp.S.Half
-             and (not f.base.is_number or numbers and f.base.is_Rational)]
+    roots = [f for f in product.args if _root(f, numbers)]
+    if all(r.base.is_positive for r in roots):       # sqrt(m)/k^(3/2) stays
+        roots = [r for r in roots if abs(r.exp) == sp.S.Half]
     rest = [f for f in product.args if f not in roots]
     if len(roots) < 2 or all(r.base.is_number for r in roots) \
             or sum(1 for r in roots if not r.base.is_positive) > 1 \
             or any(f.is_Pow and f.exp.is_negative and not f.is_number for f in rest):
         return None
     if all(r.exp < 0 for r in roots):
-        return sp.Mul(*rest, 1 / JoinedRoot(sp.Mul(*(r.base for r in roots))))
-    return sp.Mul(*rest, JoinedRoot(sp.Mul(*(r.base ** sp.sign(r.exp) for r in roots))))
+        return sp.Mul(*rest, 1 / JoinedRoot(sp.Mul(*(r.base ** (-2 * r.exp) for r in roots))))
+    return sp.Mul(*rest, JoinedRoot(sp.Mul(*(r.base ** (2 * r.exp) for r in roots))))
+
+
+def _root(factor, numbers: bool) -> bool:
+    """Whether ``factor`` of a product is a root :func:`joined_roots` may join: a square
+    root or its reciprocal; an odd power of one of a positive base (``l^(3/2)``, the root of
+    ``l^3``: joined only with the root of a base not known positive, such as
+    ``sqrt(1/(2*pi*b^2 + 8*b + pi))``, which has no other form); of a number only where the
+    product's number is not a decimal's (``numbers``) and the number is a rational or a
+    constant such as pi (``sqrt(2 - sqrt(2))`` stays)."""
+    if not (factor.is_Pow and factor.exp.is_Rational and factor.exp.q == 2):
+        return False
+    if abs(factor.exp) != sp.S.Half and not factor.base.is_positive:
+        return False
+    return not factor.base.is_number or numbers and (
+        factor.base.is_Rational or isinstance(factor.base, sp.NumberSymbol))
 
 
 class Products:

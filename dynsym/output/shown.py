@@ -8,6 +8,8 @@ Examples
 >>> from dynsym.output.printing import latex
 >>> print(latex(shown(None, parse_expression("amplitude_period(S)"))))
 \\operatorname{amplitude\\_period}\\left(S\\right)
+>>> print(latex(shown(None, parse_expression("integrate(x^2, x, 0, l)"))))
+\\int\\limits_{0}^{l} x^{2}\\, dx
 """
 
 from __future__ import annotations
@@ -30,6 +32,20 @@ class _Call(sp.Function):
         name = type(self).__name__.replace("_", r"\_")
         args = ", ".join(printer._print(a) for a in self.args)
         return rf"\operatorname{{{name}}}\left({args}\right)"
+
+
+def _calculus(func: str, args: list) -> sp.Expr | None:
+    """``integrate(f, x, a, b)`` as the integral sign, ``diff(f, x[, n])`` as the
+    derivative (unevaluated, as written); ``None`` for other calls, or for arguments these
+    calls refuse (the variable not a name, an order not a positive whole number)."""
+    if len(args) < 2 or not isinstance(args[1], sp.Symbol):
+        return None
+    if func == "integrate" and len(args) == 4:
+        return sp.Integral(args[0], (args[1], args[2], args[3]))
+    order = args[2] if len(args) == 3 else sp.Integer(1)
+    if func == "diff" and len(args) <= 3 and order.is_Integer and order > 0:
+        return sp.Derivative(args[0], (args[1], order), evaluate=False)
+    return None
 
 
 def _shown_atom(model: Model | None, node: ex.Node) -> sp.Expr:
@@ -101,5 +117,6 @@ def shown(model: Model | None, node: ex.Node) -> sp.Expr:
         args = [shown(model, a) for a in node.args]
         if node.func in SCALAR_FUNCTIONS:
             return SCALAR_FUNCTIONS[node.func](*args, evaluate=False)
-        return type(node.func, (_Call,), {})(*args)
+        calculus = _calculus(node.func, args)
+        return calculus if calculus is not None else type(node.func, (_Call,), {})(*args)
     return _shown_atom(model, node)

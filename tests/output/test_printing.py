@@ -340,3 +340,34 @@ def test_a_product_of_given_decimals_and_a_root_prints_as_the_product():
     assert text(sp.Rational(981, 1000) * sp.sqrt(3) * d * m) == "0.981*sqrt(3)*d*m"
     assert text(sp.Rational(1962, 1000) * sp.sqrt(3)) == "1.962*sqrt(3)"
     assert text(sp.Rational(3, 10) * sp.sqrt(109) / sp.sqrt(l)) == "sqrt(9.81)/sqrt(l)"
+
+
+def test_a_root_of_a_reciprocal_joins_the_other_roots_and_powers_of_a_root():
+    """Rayleigh's frequency of the vibrating beam (ex3_08) printed as five factors,
+    sqrt(pi)*sqrt(X)*sqrt(1/Y)/(sqrt(M)*l^(3/2)): sqrt(1/Y), Y not known positive, has no
+    other form, so the roots join (l^(3/2) as the root of l^3, pi's root too) into one,
+    in text and LaTeX, reading back to the same value at signed b. Roots of positive bases
+    alone keep their powers (sqrt(m)/k^(3/2) stays)."""
+    M, EI, k, m, lp = sp.symbols("M EI k m l", positive=True)
+    b = sp.Symbol("b", real=True)
+    X, Y = sp.pi**4 * EI + 2 * b**2 * k * lp**3, 2 * sp.pi * b**2 + 8 * b + sp.pi
+    w = sp.sqrt(sp.pi) * sp.sqrt(X) * sp.sqrt(1 / Y) / (sp.sqrt(M) * lp**sp.Rational(3, 2))
+    assert text(w) == "sqrt(pi*(pi^4*EI + 2*b^2*k*l^3)/(M*l^3*(2*pi*b^2 + 8*b + pi)))"
+    assert latex(w).startswith(r"\sqrt{\frac{\pi")
+    back = sp.sympify(text(w).replace("^", "**"),
+                      locals={"M": M, "EI": EI, "k": k, "l": lp, "b": b})
+    for value in (-3.1, -0.4, 0.7, 2.2):
+        point = {M: 1.3, EI: 0.8, k: 2.1, lp: 0.6, b: value}
+        assert abs(complex(back.subs(point)) - complex(w.subs(point))) < 1e-12
+    assert text(sp.sqrt(m) * sp.sin(lp) / k**sp.Rational(3, 2)) == "sqrt(m)*sin(l)/k^(3/2)"
+
+
+def test_a_query_shows_integrals_and_derivatives_as_written_in_mathematics():
+    """``find T = integrate(...)`` headed its LaTeX result with \\operatorname{integrate}
+    and \\operatorname{diff}: the integral sign with its limits and the derivative's
+    fraction instead; other calls stay upright names."""
+    shown = result_latex.query("EI/2*integrate((a*diff(b + sin(pi*x/l), x, 2))^2, x, 0, l)")
+    assert r"\int\limits_{0}^{l}" in shown and r"\, dx" in shown
+    assert r"\frac{\partial^{2}}{\partial x^{2}}" in shown and "operatorname" not in shown
+    assert r"\operatorname{rayleigh}" in result_latex.query("rayleigh(T, V, a)")
+    assert r"\operatorname{diff}" in result_latex.query("diff(f, 2)")   # (not a variable)
