@@ -42,9 +42,9 @@ from ..build.source import load
 from ..errors import Diagnostic, DynsymError, ErrorCollector
 from .answers import Answer, AnswersError, AnswerSheet
 from .dimensions import dimension_feedback
-from .equivalence import Decision, Tolerance, same, same_equation, same_set
+from .equivalence import Decision, Tolerance, same, same_equation, same_set, vanishing_factor
 from .evaluation import WrongShape, given
-from .feedback import equation_feedback, scalar_feedback, vector_feedback
+from .feedback import equation_feedback, scalar_feedback, vector_feedback, zero_factor_feedback
 from .piecewise import piecewise_feedback, same_piecewise, wrong_branches
 from .reading import read, relocated
 from .reference import Reference, Target, reference
@@ -70,15 +70,31 @@ def _entrywise(values: tuple, target: Target, tolerance: Tolerance) -> Compariso
     return Comparison(Decision(not wrong, "symbolic" if symbolic else "numeric"), wrong)
 
 
+def _on_manifold(values: tuple, target: Target) -> list[tuple]:
+    """The pairs (answer, expected) an equation is compared as: as written, then (in a
+    constrained model) with the dependent accelerations the constraints fix put in both
+    (:meth:`Target.eliminated`), unless that makes the expected row zero (a constraint
+    row itself: any answer that is a combination of the constraints would pass)."""
+    pairs = [(values[0], target.values[0])]
+    if target.dependent and target.eliminated(target.values[0]) != 0:
+        pairs.append((target.eliminated(values[0]), target.eliminated(target.values[0])))
+    return pairs
+
+
 def _equation(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
-    """As written, else (in a constrained model) with the dependent accelerations the
-    constraints fix put in both (:meth:`Target.eliminated`)."""
-    decision = same_equation(values[0], target.values[0], tolerance)
-    if not decision.equal and target.dependent:
-        reduced = same_equation(target.eliminated(values[0]),
-                                target.eliminated(target.values[0]), tolerance)
-        decision = reduced if reduced.equal else decision
+    """As written, else on the constraint manifold (:func:`_on_manifold`)."""
+    decisions = [same_equation(a, b, tolerance) for a, b in _on_manifold(values, target)]
+    decision = next((d for d in decisions if d.equal), decisions[-1])
     return Comparison(decision, () if decision.equal else (0,))
+
+
+def _equation_feedback(values, target, tolerance, wrong) -> str:
+    """An equation multiplied by a factor that may be zero says so; else what differs."""
+    for answer, expected in _on_manifold(values, target):
+        factor = vanishing_factor(answer, expected, tolerance)
+        if factor is not None:
+            return zero_factor_feedback(factor)
+    return equation_feedback(values[0], target.values[0], tolerance, target.terms)
 
 
 def _piecewise(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
@@ -150,8 +166,7 @@ FEEDBACK = {
     "vector": lambda values, target, tol, wrong: vector_feedback(values, target.values,
                                                                  target, tol, list(wrong)),
     "matrix": _matrix_feedback,
-    "equation": lambda values, target, tol, wrong: equation_feedback(
-        values[0], target.values[0], tol, target.terms),
+    "equation": _equation_feedback,
     "piecewise": lambda values, target, tol, wrong: piecewise_feedback(
         values[0], target.values[0], tol),
 }

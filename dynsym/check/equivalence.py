@@ -8,7 +8,8 @@ reference is undefined is skipped; one where the reference is defined and the an
 not (``oo``, ``log(0)``, a division by zero) is a disagreement. With fewer than
 ``samples`` points where the reference is defined nothing is decided (``"undecided"``). A
 :class:`Decision` says which method decided. Equations are compared up to a nonzero factor
-that does not depend on the state (coordinates, their rates and time).
+that does not depend on the state (coordinates, their rates and time) and is never zero
+(an equation times ``k - c`` says nothing where ``k = c``).
 
 Examples
 --------
@@ -254,7 +255,9 @@ def constant_ratio(answer, expected, tolerance: Tolerance = Tolerance()):
 
 
 def same_equation(answer, expected, tolerance: Tolerance = Tolerance()) -> Decision:
-    """Whether ``answer = 0`` is ``expected = 0`` times a nonzero factor free of the state.
+    """Whether ``answer = 0`` is ``expected = 0`` times a factor free of the state that is
+    never zero: one that may be zero for some values of the constants (``m`` not declared
+    positive, ``k - c``) is not the same equation (:func:`vanishing_factor`).
 
     Examples
     --------
@@ -266,6 +269,8 @@ def same_equation(answer, expected, tolerance: Tolerance = Tolerance()) -> Decis
     Decision(equal=True, method='symbolic')
     >>> same_equation(derivative(th, 2) + g/l*th, row).equal
     False
+    >>> same_equation((g - l)*row, row)
+    Decision(equal=False, method='symbolic')
     """
     (a, b), state = frozen(answer, expected)
     if b == 0 or a == 0:
@@ -276,22 +281,74 @@ def same_equation(answer, expected, tolerance: Tolerance = Tolerance()) -> Decis
         return Decision(False, "numeric")
     if any(len(r) < tolerance.samples for r in rounds):
         return Decision(False, "undecided")
-    if _proved_multiple(a, b, state):
+    factor = _factor(a, b, state)
+    if factor is not None and _may_vanish(factor, rounds, tolerance):
+        return Decision(False, "symbolic")
+    if factor is not None and _is_multiple(a, b, factor):
         return Decision(True, "symbolic")
     return Decision(True, "numeric")
 
 
-def _proved_multiple(a, b, state) -> bool:
-    """Simplification shows ``a = c b`` with ``c`` free of the state: ``c`` is the ratio of
-    the coefficients of the highest derivative in ``b`` (or of whole expressions when
-    ``b`` has none), then ``a - c b`` must simplify to zero."""
+def vanishing_factor(answer, expected, tolerance: Tolerance = Tolerance()):
+    """The part of the factor ``answer / expected`` that may be zero for some values of
+    the constants (their declared signs allowing it: the numerator, factored), when the
+    factor is free of the state; else ``None``.
+
+    Examples
+    --------
+    >>> from dynsym.model.symbols import coordinate, derivative
+    >>> x = coordinate("x")
+    >>> k, c = sp.symbols("k c", positive=True)
+    >>> vanishing_factor((k - c)*(derivative(x, 2) + k*x), derivative(x, 2) + k*x)
+    -c + k
+    >>> vanishing_factor(k*(derivative(x, 2) + k*x), derivative(x, 2) + k*x) is None
+    True
+    """
+    (a, b), state = frozen(answer, expected)
+    if a == 0 or b == 0:
+        return None
+    rounds = _ratios(a, b, state, tolerance)
+    if rounds is None or not _state_free(rounds, tolerance):
+        return None
+    factor = _factor(a, b, state)
+    if factor is None or not _may_vanish(factor, rounds, tolerance):
+        return None
+    return sp.factor(_numerator(factor))
+
+
+def _may_vanish(factor, rounds, tolerance: Tolerance) -> bool:
+    """Whether ``factor`` (the ratio of two equations, its values at random constants in
+    ``rounds``) may be zero: not where it is one number whatever the constants are, else
+    where its numerator is not known to be nonzero from the constants' declared signs (``m`` of
+    ``constants m`` may be zero, ``k - c`` may, ``m`` of ``constants m > 0`` and
+    ``cos(a)^2 + 1`` may not)."""
+    values = [x for r in rounds for x in r]
+    if values and _state_free([values], tolerance):
+        return False
+    return _numerator(factor).is_zero is not False
+
+
+def _numerator(factor):
+    """The numerator of ``factor``, simplified where that is affordable."""
+    if sp.count_ops(factor) <= PROOF_OPS:
+        factor = tidy(factor)
+    return sp.fraction(sp.together(factor))[0]
+
+
+def _factor(a, b, state):
+    """The ratio ``c`` of ``a = c b`` found by simplification: the ratio of the
+    coefficients of the highest derivative in ``b`` (or of whole expressions when ``b``
+    has none), when it is free of the state and nonzero; else ``None``."""
     rates = sorted((s for s in b.free_symbols & state if "'" in s.name),
                    key=lambda s: (-s.name.count("'"), s.name))
     pairs = [(sp.diff(a, u), sp.diff(b, u)) for u in rates[:1]] or [(a, b)]
     (top, bottom), = pairs
     if bottom == 0 or sp.count_ops(top) + sp.count_ops(bottom) > PROOF_OPS:
-        return False
+        return None
     factor = sp.cancel(top / bottom)
-    if factor == 0 or factor.free_symbols & state:
-        return False
+    return None if factor == 0 or factor.free_symbols & state else factor
+
+
+def _is_multiple(a, b, factor) -> bool:
+    """Simplification shows ``a - factor b`` is zero."""
     return _cheaply_zero(a - factor * b) or _proved(a - factor * b)

@@ -307,6 +307,23 @@ def _differences(scaled, expected, tolerance: Tolerance) -> int:
     return len(missing) + len(extra)
 
 
+def zero_factor_feedback(factor) -> str:
+    """What is said of an equation answered times a factor that may be zero (``factor``,
+    its part that may).
+
+    Examples
+    --------
+    >>> k, c = sp.symbols("k c", positive=True)
+    >>> zero_factor_feedback(k - c)  # doctest: +NORMALIZE_WHITESPACE
+    'this is the expected equation multiplied by a factor that can be zero, k - c (for some
+    values of the constants), and where it is zero your equation says only 0 = 0: divide
+    it out'
+    """
+    return (f"this is the expected equation multiplied by a factor that can be zero, "
+            f"{text(factor)} (for some values of the constants), and where it is zero your "
+            "equation says only 0 = 0: divide it out")
+
+
 def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
     """Scale the answer so that one rate has the reference's coefficient, or by 1 or -1
     (the factor that leaves the fewest differing terms; on a tie one without a minus sign:
@@ -338,4 +355,4 @@ def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
 
 
 __all__ = ["DIAGNOSES", "NOT_EQUAL", "equation_feedback", "factor", "scalar_feedback", "sign_error",
-           "small_angle", "terms", "vector_feedback"]
+           "small_angle", "terms", "vector_feedback", "zero_factor_feedback"]

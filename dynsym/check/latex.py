@@ -3,8 +3,11 @@
 The nodes are the DSL's (:mod:`dynsym.dsl.nodes`), so a LaTeX answer is evaluated, bounded
 and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\ddot{x}``,
 ``\\frac{}{}``, ``\\sqrt{}``, ``\\sin`` and the other functions (also ``\\sin^{2}``),
-``\\operatorname{atan}`` (``asin``, ``acos``, ``sign``; ``\\operatorname{K}`` the elliptic
-integral ``elliptic_k``, ``\\operatorname{H}`` the unit step), numbers in scientific
+``\\operatorname{atan}`` (``asin``, ``acos``, ``sign``, ``sgn``, ``abs``; ``\\operatorname{K}``
+the elliptic integral ``elliptic_k``, ``\\operatorname{H}`` the unit step), ``\\sin^{-1}``
+(``\\cos``, ``\\tan``: the inverse function), ``\\operatorname{atan}_{2}{\\left(y, x \\right)}``
+(as sympy prints it; ``\\operatorname{atan2}(y, x)``), ``\\max(a, b)`` and ``\\min(a, b)``,
+``\\dfrac``, ``\\tfrac``, ``\\lvert x \\rvert``, numbers in scientific
 notation (``7.27e-5``, as dynsym prints them), ``\\cdot``, ``\\times``, ``^{}``,
 ``\\left( \\right)``, ``\\left| \\right|`` (the absolute value, as results print it),
 greek letters as names, subscripts (``\\theta_{I}``, ``N_{x}``), ``\\mathrm{name}``, unit vectors ``\\hat{\\mathbf{x}}_{A}``,
@@ -40,7 +43,10 @@ from ..limits import DEFAULT_LIMITS, Limits
 
 #: LaTeX function macros (and ``\operatorname`` names) and the DSL function each one is.
 FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log",
-             "K": "elliptic_k", "H": "unit_step"}
+             "sgn": "sign", "K": "elliptic_k", "H": "unit_step", "Heaviside": "unit_step"}
+
+#: The inverse of each function ``\sin^{-1}`` names.
+INVERSES = {"sin": "asin", "cos": "acos", "tan": "atan"}
 
 #: LaTeX comparisons and the DSL comparison each one is.
 RELATIONS = {"=": "==", "\\le": "<=", "\\leq": "<=", "\\ge": ">=", "\\geq": ">=",
@@ -133,13 +139,35 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
 
     @v_args(meta=True)
     def call_pow(self, meta, children):
+        """``\\sin^{2} x`` is ``sin(x)^2``; ``\\sin^{-1} x`` is ``asin(x)``, as a reader of
+        mathematics takes it (not ``1/sin(x)``)."""
         func, exponent, argument = children
         call = self.call(meta, [func, argument])
-        return ex.BinOp("^", call, exponent, span=self.span(meta))
+        if ex.unparse(exponent) != "-1":
+            return ex.BinOp("^", call, exponent, span=self.span(meta))
+        if call.func not in INVERSES:
+            self.fail(meta, f"{func}^{{-1}} is read as the inverse function, which answers "
+                            "do not have", hint=f"for the reciprocal write 1/{func}(x)")
+        return ex.Call(INVERSES[call.func], call.args, span=self.span(meta))
+
+    @v_args(meta=True)
+    def atan2(self, meta, children):
+        return ex.Call("atan2", tuple(children[-1].children), span=self.span(meta))
+
+    @v_args(meta=True)
+    def extremum(self, meta, children):
+        """``\\max(a, b)`` as ``(a + b + abs(a - b))/2``, ``\\min`` with ``-`` (the DSL has
+        no max or min)."""
+        func, (a, b) = str(children[0]), children[-1].children
+        span = self.span(meta)
+        spread = ex.Call("abs", (ex.BinOp("-", a, b, span=span),), span=span)
+        total = ex.BinOp("+" if func.endswith("max") else "-", ex.BinOp("+", a, b, span=span),
+                         spread, span=span)
+        return ex.BinOp("/", total, ex.Number("2", span=span), span=span)
 
     @v_args(meta=True)
     def frac(self, meta, children):
-        return ex.BinOp("/", children[0], children[1], span=self.span(meta))
+        return ex.BinOp("/", children[-2], children[-1], span=self.span(meta))
 
     @v_args(meta=True)
     def matrix(self, meta, children):
@@ -149,7 +177,8 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
 
     @v_args(meta=True)
     def abs(self, meta, children):
-        return ex.Call("abs", (children[0],), span=self.span(meta))
+        (value,) = (c for c in children if not isinstance(c, Token))
+        return ex.Call("abs", (value,), span=self.span(meta))
 
     @v_args(meta=True)
     def sqrt(self, meta, children):

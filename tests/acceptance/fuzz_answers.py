@@ -163,10 +163,11 @@ def _rates_as_dt(value, rng, ctx):
 
 
 def _as_latex(value, rng, ctx):
-    """The entry in LaTeX, as dynsym prints it (a scalar or an equation only: the answer
-    is read by the LaTeX grammar when it holds a backslash or a brace)."""
+    """The entry in LaTeX, as dynsym prints it (a scalar, piecewise or not, or an equation
+    only: the answer is read by the LaTeX grammar when it holds a backslash or a brace)."""
     written = latex(value)
-    if ctx["kind"] not in ("scalar", "equation") or not re.search(r"[\\{]", written):
+    if ctx["kind"] not in ("scalar", "piecewise", "equation") \
+            or not re.search(r"[\\{]", written):
         return None             # (without either, "4 g m" is read as the DSL's syntax)
     return written + (" = 0" if ctx["kind"] == "equation" else "")
 
@@ -265,17 +266,104 @@ def _rate_for_coordinate(value, rng, ctx):
     return _in_one_term(value, rng, swap)
 
 
+# --- piecewise values: abs, sign, unit_step and cases(...) written one for the other ---
+
+def _as_cases(f):
+    """``abs``, ``sign`` or ``unit_step`` of ``u`` written with cases: equal but where
+    ``u = 0`` (no sample point)."""
+    u = f.args[0]
+    if isinstance(f, sp.Abs):
+        return sp.Piecewise((u, u >= 0), (-u, True))
+    if isinstance(f, sp.sign):
+        return sp.Piecewise((1, u > 0), (-1, u < 0), (0, True))
+    return sp.Piecewise((1, u > 0), (0, True))
+
+
+def _one_of(value, rng, kinds):
+    found = sorted(value.atoms(*kinds), key=str)
+    return rng.choice(found) if found else None
+
+
+def _cases_for_functions(value, rng, ctx):
+    """One ``abs(u)``, ``sign(u)`` or ``unit_step(u)`` written as ``cases(...)``."""
+    f = _one_of(value, rng, (sp.Abs, sp.sign, sp.Heaviside))
+    return None if f is None else text(value.xreplace({f: _as_cases(f)}))
+
+
+def _reversed_conditions(value, rng, ctx):
+    """Each condition of each ``cases`` written the other way round (``x > 0`` as
+    ``0 < x``, ``x <= 1`` as ``1 >= x``)."""
+    pieces = value.atoms(sp.Piecewise)
+    if not pieces:
+        return None
+    def turned(piece):
+        return "cases(" + ", ".join(
+            f"{text(v)} otherwise" if c == sp.true else f"{text(v)} if {_reversed(c)}"
+            for v, c in piece.args) + ")"
+    placeholders = {p: sp.Symbol(f"PIECE{i}") for i, p in enumerate(sorted(pieces, key=str))}
+    written = text(value.xreplace(placeholders))
+    for p, name in placeholders.items():
+        written = re.sub(rf"\b{name}\b", lambda m, p=p: f"({turned(p)})", written)
+    return written
+
+
+def _reversed(condition) -> str:
+    if isinstance(condition, sp.core.relational.Relational):
+        flipped = {">": "<", "<": ">", ">=": "<=", "<=": ">=", "==": "==", "!=": "!="}
+        return f"{text(condition.rhs)} {flipped[condition.rel_op]} {text(condition.lhs)}"
+    joint = " and " if isinstance(condition, sp.And) else " or "
+    return joint.join(f"({_reversed(c)})" for c in condition.args)
+
+
+def _function_dropped(value, rng, ctx):
+    """One ``abs(u)`` written ``u``, or one ``sign(u)`` or ``unit_step(u)`` written 1 (of a
+    ``u`` not known nonnegative: ``unit_step(t)`` is 1)."""
+    found = sorted((f for f in value.atoms(sp.Abs, sp.sign, sp.Heaviside)
+                    if not (f.args[0].is_nonnegative or f.args[0] == t)), key=str)
+    if not found:
+        return None
+    f = rng.choice(found)
+    return value.xreplace({f: f.args[0] if isinstance(f, sp.Abs) else sp.S.One})
+
+
+def _branch_changed(value, rng, ctx):
+    """One branch of one ``cases`` negated (a zero branch made 1), or the condition of its
+    first branch negated (the branches swapped where there are two)."""
+    piece = _one_of(value, rng, (sp.Piecewise,))
+    if piece is None:
+        return None
+    args = list(piece.args)
+    i = rng.randrange(len(args))
+    v, c = args[i]
+    if rng.random() < 0.5 and c != sp.true:
+        args[i] = (v, sp.Not(c))
+    else:
+        args[i] = (-v if v != 0 else sp.S.One, c)
+    return value.xreplace({piece: sp.Piecewise(*args, evaluate=False)})
+
+
+#: Right rewrites and wrong changes of piecewise values (of any target holding them).
+PIECEWISE_REWRITES = {"abs/sign as cases": _cases_for_functions,
+                      "conditions reversed": _reversed_conditions}
+PIECEWISE_MISTAKES = {"abs/sign dropped": _function_dropped, "branch changed": _branch_changed}
+
+
 #: Right rearrangements of an entry (each must be accepted), for every kind of target;
 #: those only an equation allows are in EQUATION_REWRITES.
 REWRITES = {"expanded": _expanded, "factored": _factored, "terms reordered": _reordered,
             "trig identity": _trig_identity, "common denominator": _common_denominator,
-            "rates as dt()": _rates_as_dt, "as LaTeX": _as_latex}
+            "rates as dt()": _rates_as_dt, "as LaTeX": _as_latex, **PIECEWISE_REWRITES}
 EQUATION_REWRITES = {"moved across =": _moved_across, "divided through": _divided_through}
 
 #: Wrong changes of one entry (each must be rejected).
 MISTAKES = {"term sign": _term_sign, "term factor": _term_factor, "sin<->cos": _sin_cos,
             "term dropped": _term_dropped, "coordinate swapped": _coordinate_swapped,
-            "rate for coordinate": _rate_for_coordinate}
+            "rate for coordinate": _rate_for_coordinate, **PIECEWISE_MISTAKES}
+
+#: What a piecewise target (a ``Piecewise`` value) is answered with: the rewrites and
+#: changes that keep its branches whole.
+PIECEWISE_TARGET = {"as LaTeX", "rates as dt()", *PIECEWISE_REWRITES, "term sign",
+                    *PIECEWISE_MISTAKES}
 
 
 def _unit_vectors(values, frame: str) -> str:
@@ -295,11 +383,28 @@ def _assembled(entries: list[str], target) -> str:
     return entries[0]
 
 
+def on_manifold(expr, target):
+    """``expr`` on the constraint manifold of an equation ``target``: the dependent
+    accelerations its constraint rows fix solved for here (by sympy's ``solve``, not the
+    checker's elimination) and put in; ``expr`` itself for a target without constraints,
+    or for a constraint row (zero on the manifold: its answers are compared as written)."""
+    if not target.dependent:
+        return sp.sympify(expr)
+    (*rows, a, b), back = freeze(sp.Tuple(*target.constraints, sp.sympify(expr),
+                                          target.values[0]))
+    unknowns = [s for s, f in back.items() if f in target.dependent]
+    solution = sp.solve(rows, unknowns, dict=True)
+    if len(solution) != 1 or sp.expand(b.xreplace(solution[0])) == 0:
+        return sp.sympify(expr)
+    return a.xreplace(solution[0]).xreplace(back)
+
+
 def really_differs(got, expected, equation: bool, samples: int = 8, seed: int = 1009) -> bool:
     """Whether ``got`` differs from ``expected`` (an equation's ``got = 0`` from
-    ``expected = 0``: not a multiple of it by a factor free of the state) at seeded random
-    signed points -- evaluated here by sympy's ``evalf`` with other points than the
-    checker's, each constant and state symbol drawn by name."""
+    ``expected = 0``: not a multiple of it by a factor free of the state that is not zero
+    for any values of the constants, :func:`_may_vanish`) at seeded random signed points
+    -- evaluated here by sympy's ``evalf`` with other points than the checker's, each
+    constant and state symbol drawn by name."""
     (a, b), back = freeze(sp.Tuple(sp.sympify(got), sp.sympify(expected)))
     symbols = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
     state = set(back) | {t}
@@ -323,7 +428,32 @@ def really_differs(got, expected, equation: bool, samples: int = 8, seed: int = 
                 return True
         if len(ratios) >= samples:
             break
-    return False
+    return equation and bool(ratios) and _may_vanish(a, b, state, rng)
+
+
+def _may_vanish(a, b, state, rng: random.Random, draws: int = 6) -> bool:
+    """Whether the factor ``a / b`` (free of the state) is zero for some values of the
+    constants their declared signs allow: not where it is one number at ``draws`` other
+    random values of the constants (a trig identity of the constants, ``0.8 - sin(a)^2``
+    for ``cos(a)^2 - 0.2``), else where its numerator, simplified by sympy's ``simplify``,
+    is not known to be nonzero."""
+    symbols = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
+    found = []
+    for _ in range(draws * 4):
+        point = {s: draw(s, rng) for s in symbols}
+        try:
+            x, y = (complex(e.evalf(30, subs=point)) for e in (a, b))
+            found.append(x / y)
+        except (TypeError, ValueError, ZeroDivisionError):
+            continue
+        if len(found) == draws:
+            break
+    if found and all(abs(r - found[0]) <= 1e-6 * abs(found[0]) for r in found):
+        return False
+    if sp.count_ops(a) + sp.count_ops(b) > 2 * MAX_OPS:
+        return False                                 # (not decided: sympy takes long)
+    numerator, _ = sp.fraction(sp.simplify(a / b))
+    return not (numerator.free_symbols & state) and numerator.is_zero is not False
 
 
 def _context(reference) -> dict:
@@ -340,12 +470,16 @@ def cases(path: str, reference, rng: random.Random, names=None) -> list[Case]:
     context = _context(reference)
     made = []
     for target in reference.targets:
-        if target.kind == "piecewise" or (names is not None and target.name not in names):
+        if names is not None and target.name not in names:
             continue
         equation = target.kind == "equation"
         ctx = {**context, "equation": equation, "kind": target.kind}
         values = list(target.values)
         rewrites = {**REWRITES, **(EQUATION_REWRITES if equation else {})}
+        mistakes = MISTAKES
+        if target.kind == "piecewise":
+            rewrites = {k: f for k, f in rewrites.items() if k in PIECEWISE_TARGET}
+            mistakes = {k: f for k, f in MISTAKES.items() if k in PIECEWISE_TARGET}
         for change, rewrite in rewrites.items():
             entries = [rewrite(v, rng, ctx) for v in values]
             if any(e is not None for e in entries):
@@ -354,12 +488,14 @@ def cases(path: str, reference, rng: random.Random, names=None) -> list[Case]:
         if target.kind == "vector" and target.frame and any(v != 0 for v in values):
             made.append(Case(path, target.name, _unit_vectors(values, target.frame), True,
                              "unit vectors"))
-        for change, mistake in MISTAKES.items():
+        for change, mistake in mistakes.items():
             order = [i for i, v in enumerate(values) if v != 0] or list(range(len(values)))
             rng.shuffle(order)
             for i in order:
                 wrong = mistake(values[i], rng, ctx)
-                if wrong is not None and really_differs(wrong, values[i], equation):
+                if wrong is not None and really_differs(on_manifold(wrong, target),
+                                                        on_manifold(values[i], target),
+                                                        equation):
                     entries = [text(v) for v in values]
                     entries[i] = text(wrong)
                     made.append(Case(path, target.name, _assembled(entries, target), False,

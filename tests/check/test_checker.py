@@ -2,11 +2,13 @@ import functools
 import json
 
 import pytest
+import sympy as sp
 
 from dynsym.check.answers import AnswersError, parse_answers
 from dynsym.check.checker import check, judge
 from dynsym.check.settings import Settings, parse_settings
 from dynsym.errors import DynsymError
+from dynsym.output.printing import text as printed
 
 from tests.models import ROLLING_IN_CYLINDER
 
@@ -313,6 +315,39 @@ def test_an_equation_of_a_constrained_model_may_leave_out_the_dependent_accelera
     verdicts = {v.name: v for v in check(_rolling(), answers, isolate=False).results}
     for name in ("EOM", "eom_1", "EOM_tilted"):
         assert verdicts[name].correct is correct, (name, verdicts[name].feedback)
+
+
+@pytest.mark.parametrize("text, correct", [
+    ("(R - r)*theta'' + r*phi'' = 0", True),
+    ("theta'' + r/(R - r)*phi'' = 0", True),
+    ("0 = 0", False),                 # zero on the constraint manifold, as every answer
+    ("phi''*((R - r)*theta'' + r*phi'') = 0", False),
+    ("(R - r)*theta'' + r*phi'' + 3/2*(R - r)*theta'' + g*sin(theta) = 0", False),
+])
+def test_a_constraint_row_is_compared_as_written(text, correct):
+    """The constraint row is zero once the dependent acceleration it fixes is put in:
+    compared so, any answer passed ("0 = 0", the row times phi'')."""
+    verdicts = check(_rolling(), parse_answers(_sheet({"eom_2": text})), isolate=False)
+    verdict = next(v for v in verdicts.results if v.name == "eom_2")
+    assert verdict.correct is correct, verdict.feedback
+
+
+@pytest.mark.parametrize("factor, vanishing", [
+    ("m", None), ("-2*m*r", None), ("(R - r)", None),   # the row derived is m (R - r) (...)
+    ("g", "g"), ("(R - 2*r)", "R - 2*r"), ("(R - r)^2", "R - r")])
+def test_an_equation_times_a_factor_that_may_be_zero_is_wrong(factor, vanishing):
+    """``m (...) = 0`` with ``m > 0`` is the equation; ``g (...)`` (``g`` not declared
+    positive) or ``(R - 2 r) (...)`` says 0 = 0 where the factor is zero: both passed.
+    The feedback names the factor that may vanish (either sign)."""
+    text = f"{factor}*(3/2*(R - r)*theta'' + g*sin(theta)) = 0"
+    verdicts = check(_rolling(), parse_answers(_sheet({"eom_1": text})), isolate=False)
+    verdict = next(v for v in verdicts.results if v.name == "eom_1")
+    assert verdict.correct is (vanishing is None), verdict.feedback
+    named = {printed(f) for f in (sp.sympify(vanishing), -sp.sympify(vanishing))} \
+        if vanishing else set()
+    assert vanishing is None or any(verdict.feedback.startswith(
+        f"this is the expected equation multiplied by a factor that can be zero, {f} ")
+        for f in named), verdict.feedback
 
 
 def test_an_unknown_result_name_is_marked_under_the_name():

@@ -2,7 +2,7 @@ import pytest
 import sympy as sp
 
 from dynsym.check.equivalence import (Decision, Tolerance, constant_ratio, same,
-                                      same_equation)
+                                      same_equation, vanishing_factor)
 from dynsym.model.symbols import coordinate, derivative
 
 th = coordinate("theta")
@@ -45,6 +45,20 @@ def test_equations_are_equal_up_to_a_constant_factor():
     assert not same_equation(thd * row, row).equal           # a factor that may vanish
     assert not same_equation(thdd + g * sp.sin(th), row).equal
     assert same_equation(0, 0).equal and not same_equation(row, 0).equal
+
+
+@pytest.mark.parametrize("factor, same_one", [
+    (m, True), (m * g / l, True), (sp.Rational(-2, 3), True), (1 / (g - l), True),
+    (g * sp.Symbol("alpha", real=True) ** 2 + l, True),
+    (g - l, False), (sp.Symbol("c", real=True), False), (sp.Symbol("c", real=True) ** 2, False),
+    (3 * sp.Symbol("a", positive=True) ** 2 - 1, False),
+])
+def test_an_equation_times_a_factor_that_may_be_zero_is_not_the_same(factor, same_one):
+    """``m (...) = 0`` is the equation when ``m > 0`` is declared, not when ``m`` may be
+    zero (``k - c``, an undeclared ``c``, ``c^2``): it was accepted whatever the factor."""
+    row = m * l**2 * thdd + m * g * l * sp.sin(th)
+    assert same_equation(factor * row, row).equal is same_one
+    assert (vanishing_factor(factor * row, row) is None) is same_one
 
 
 def test_constant_ratio():

@@ -73,6 +73,54 @@ def test_dynsyms_latex_of_a_unit_step_reads_back_as_one():
         "F_0*unit_step(t - T)")
 
 
+@pytest.mark.parametrize("latex, dsl", [
+    (r"\operatorname{atan}_{2}{\left(y,x \right)}", "atan2(y, x)"),   # as sympy prints atan2
+    (r"\operatorname{atan}_2\left(\dot{y}, x\right)", "atan2(y', x)"),
+    (r"\operatorname{atan2}(y, x) + \operatorname{atan}(x)", "atan2(y, x) + atan(x)"),
+    (r"\sin^{-1}{x} + \cos^{-1}(y) + \tan^{-1}\frac{y}{x}", "asin(x) + acos(y) + atan(y/x)"),
+    (r"\sin^{2}x", "sin(x)^2"),
+    (r"\max\left(a, b\right)", "(a + b + abs(a - b))/2"),
+    (r"\min{\left(a,b \right)}", "(a + b - abs(a - b))/2"),
+    (r"\lvert x \rvert + \left\lvert y \right\rvert + \left\vert z \right\vert",
+     "abs(x) + abs(y) + abs(z)"),
+    (r"\dfrac{a}{b} + \tfrac{1}{2}", "a/b + 1/2"),
+    (r"\operatorname{sgn}(x) \operatorname{abs}(y) \operatorname{arctan}(z)",
+     "sign(x)*abs(y)*atan(z)"),
+    (r"\operatorname{Heaviside}(t - T)", "unit_step(t - T)"),
+])
+def test_latex_a_student_writes_for_our_functions_is_read(latex, dsl):
+    """Each was refused (``unexpected '_'``, ``','``) or misread: ``\\sin^{-1} x`` as
+    ``1/sin(x)``, ``\\dfrac{a}{b}`` as the names ``dfrac*a*b``, ``\\lvert x \\rvert`` as
+    ``lvert*x*rvert``, ``\\operatorname{sgn}(x)`` as ``sgn*x``."""
+    assert parse_latex(latex) == parse_expression(dsl)
+
+
+def test_sympys_latex_of_atan2_max_and_min_is_a_right_answer():
+    import sympy as sp
+    import dynsym
+    from dynsym.check.answers import Answer
+    from dynsym.check.checker import judge
+    from dynsym.check.reference import reference
+    from dynsym.check.settings import Settings
+    from dynsym.output.printing import latex
+    ref = reference(dynsym.parse("constants x, y\nfind u = atan2(y, x)\n"
+                                 "find v = (x + y + abs(x - y))/2 - (x + y - abs(x - y))"))
+    x, y = sp.symbols("x y", real=True)
+    answers = {"u": latex(sp.atan2(y, x)), "v": latex(sp.Max(x, y) - 2 * sp.Min(x, y))}
+    for name, written in answers.items():
+        verdict = judge(ref, Answer(name, written), Settings(), 1e-8)
+        assert verdict.correct, (written, verdict.feedback)
+        wrong = written.replace("y,x", "x,y").replace("max", "min")
+        assert not judge(ref, Answer(name, wrong), Settings(), 1e-8).correct, wrong
+
+
+def test_an_inverse_the_answers_lack_is_a_located_error():
+    with pytest.raises(DslSyntaxError) as info:
+        parse_latex(r"1 + \sec^{-1}(x)")
+    assert info.value.diagnostics[0].span.column == 5
+    assert "inverse function" in info.value.diagnostics[0].message
+
+
 @pytest.mark.parametrize("latex, column", [(r"\frac{1}{", 10), (r"a + \foo{", 10),
                                            (r"\dot{2}", 1), ("a $ b", 3)])
 def test_bad_latex_is_a_located_syntax_error(latex, column):
