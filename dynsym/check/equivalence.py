@@ -226,6 +226,15 @@ def _state_free(rounds, tolerance: Tolerance) -> bool:
     return all(all(tolerance.close(r[0], x) for x in r) for r in rounds)
 
 
+def _constant_ratios(a, b, state, tolerance: Tolerance):
+    """The values of ``a / b`` (:func:`_ratios`) when they do not depend on the state, else
+    ``None`` (or when ``a`` or ``b`` is zero)."""
+    if a == 0 or b == 0:
+        return None
+    rounds = _ratios(a, b, state, tolerance)
+    return rounds if rounds is not None and _state_free(rounds, tolerance) else None
+
+
 def constant_ratio(answer, expected, tolerance: Tolerance = Tolerance()):
     """``answer / expected`` when it does not depend on the state, else ``None``: exact
     when simplification finds it, else a float (``None`` if it depends on constants).
@@ -240,10 +249,8 @@ def constant_ratio(answer, expected, tolerance: Tolerance = Tolerance()):
     True
     """
     (a, b), state = frozen(answer, expected)
-    if b == 0 or a == 0:
-        return None
-    rounds = _ratios(a, b, state, tolerance)
-    if rounds is None or not _state_free(rounds, tolerance):
+    rounds = _constant_ratios(a, b, state, tolerance)
+    if rounds is None:
         return None
     ratio = tidy(a / b) if sp.count_ops(a) + sp.count_ops(b) <= PROOF_OPS else None
     if ratio is not None and not ratio.free_symbols & state:
@@ -305,12 +312,8 @@ def vanishing_factor(answer, expected, tolerance: Tolerance = Tolerance()):
     True
     """
     (a, b), state = frozen(answer, expected)
-    if a == 0 or b == 0:
-        return None
-    rounds = _ratios(a, b, state, tolerance)
-    if rounds is None or not _state_free(rounds, tolerance):
-        return None
-    factor = _factor(a, b, state)
+    rounds = _constant_ratios(a, b, state, tolerance)
+    factor = None if rounds is None else _factor(a, b, state)
     if factor is None or not _may_vanish(factor, rounds, tolerance):
         return None
     return sp.factor(_numerator(factor))

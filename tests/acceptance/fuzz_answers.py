@@ -2,14 +2,18 @@
 
 For a result of a bundled problem file, each answer is made from the result's own value:
 *right* ones rearranged (expanded, factored, its terms reordered in the text, moved across
-the ``=``, a trig identity applied, a common factor divided through an equation, a vector
-along its unit vectors, LaTeX) must be
-accepted; *wrong* ones (one term's sign flipped, a factor 2 or 1/2 on one term, ``sin`` for
-``cos`` or the reverse in one term, one term dropped, a coordinate swapped for another or a
-rate for a coordinate in one term) must be rejected with feedback. Whether a wrong answer
-really differs is decided here, independently of the checker (:func:`really_differs`: at
-other random signed points, by the acceptance helpers' own evaluation); one that does not
-(``sin`` for ``cos`` where only ``sin^2 + cos^2`` occurs) is left out.
+the ``=``, a trig identity applied, a common factor divided through an equation or one
+declared positive multiplied in, a vector along its unit vectors, LaTeX, an ``abs``,
+``sign`` or ``unit_step`` written with ``cases``, the conditions of ``cases`` turned round)
+must be accepted; *wrong* ones (one term's sign flipped, a factor 2 or 1/2 on one term,
+``sin`` for ``cos`` or the reverse in one term, one term dropped, a coordinate swapped for
+another or a rate for a coordinate in one term, an equation times a constant that may be
+zero, an ``abs`` or ``sign`` dropped, a branch of ``cases`` negated or its condition) must
+be rejected with feedback. Whether a wrong answer really differs is decided here,
+independently of the checker (:func:`really_differs`: at other random signed points, by
+the acceptance helpers' own evaluation; an equation of a constrained model on the
+constraint manifold, :func:`on_manifold`); one that does not (``sin`` for ``cos`` where
+only ``sin^2 + cos^2`` occurs) is left out.
 
 ``python -m tests.acceptance.fuzz_answers [SEEDS] [problems | trials | FILE ...]`` runs the
 fuzz over the bundled problems and the trial folders' files (or only one of them, or the
@@ -199,6 +203,17 @@ def _moved_across(value, rng, ctx):
     return f"{_sum_text(left)} = {_sum_text(right)}"
 
 
+def _constants_of(value, keep=lambda s: True) -> list:
+    """The constants of ``value`` that ``keep`` keeps, by name."""
+    return sorted((s for s in sp.sympify(value).free_symbols - {t} if keep(s)), key=str)
+
+
+def _times_positive_constant(value, rng, ctx):
+    """An equation multiplied by a constant declared positive (``m`` of ``m > 0``)."""
+    positive = _constants_of(value, lambda s: s.is_positive)
+    return f"{text(rng.choice(positive))}*({text(value)})" if positive else None
+
+
 # --- wrong changes: entry value -> wrong entry value, or None where they do not apply ---
 
 def _term_sign(value, rng, ctx):
@@ -237,6 +252,18 @@ def _term_dropped(value, rng, ctx):
 
 def _functions_of(term) -> list:
     return sorted({base_of(f) for f in time_functions(term)}, key=str)
+
+
+def _times_vanishing_factor(value, rng, ctx):
+    """An equation multiplied by a constant that may be zero: one not declared positive,
+    or the difference of two constants (``k - c``)."""
+    if not ctx["equation"]:
+        return None
+    signed = _constants_of(value, lambda s: not s.is_positive)
+    every = _constants_of(value)
+    pairs = [sp.Add(a, -b) for a, b in zip(every, every[1:])]
+    choices = signed + pairs
+    return sp.Mul(rng.choice(choices), value, evaluate=False) if choices else None
 
 
 def _coordinate_swapped(value, rng, ctx):
@@ -353,12 +380,14 @@ PIECEWISE_MISTAKES = {"abs/sign dropped": _function_dropped, "branch changed": _
 REWRITES = {"expanded": _expanded, "factored": _factored, "terms reordered": _reordered,
             "trig identity": _trig_identity, "common denominator": _common_denominator,
             "rates as dt()": _rates_as_dt, "as LaTeX": _as_latex, **PIECEWISE_REWRITES}
-EQUATION_REWRITES = {"moved across =": _moved_across, "divided through": _divided_through}
+EQUATION_REWRITES = {"moved across =": _moved_across, "divided through": _divided_through,
+                     "times a positive constant": _times_positive_constant}
 
 #: Wrong changes of one entry (each must be rejected).
 MISTAKES = {"term sign": _term_sign, "term factor": _term_factor, "sin<->cos": _sin_cos,
             "term dropped": _term_dropped, "coordinate swapped": _coordinate_swapped,
-            "rate for coordinate": _rate_for_coordinate, **PIECEWISE_MISTAKES}
+            "rate for coordinate": _rate_for_coordinate,
+            "times a vanishing factor": _times_vanishing_factor, **PIECEWISE_MISTAKES}
 
 #: What a piecewise target (a ``Piecewise`` value) is answered with: the rewrites and
 #: changes that keep its branches whole.

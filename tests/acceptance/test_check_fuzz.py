@@ -1,7 +1,7 @@
 """A small seeded sample of the verdicts fuzz (:mod:`tests.acceptance.fuzz_answers`): right
 answers rearranged are accepted, wrong ones rejected with feedback, on bundled problems
 whose results hold every kind of target (vectors in two coordinates, scalars, an equation,
-a matrix), piecewise values (a unit step, cases) and an equation of a constrained model
+a matrix), piecewise values (abs, cases) and an equation of a constrained model
 (a rolling cone). ``python -m tests.acceptance.fuzz_answers`` runs the whole fuzz."""
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from .test_check import _param, _reference
 #: The sample: (problem file, seed, results answered).
 SAMPLE = [("ch1/ex1_13_projectile_from_slewing_gun_turret.dyn", 0, ("v_P", "a_P")),
           ("ch4/ex4_07_spring_lever_system.dyn", 0, ("eom_1", "lin", "Omega", "K0")),
-          ("ch4/ex4_02_spring_mass_under_transient_force.dyn", 0, ("X",)),
+          ("../tests/acceptance/trial3/rod_with_friction.dyn", 0, ("eom_1",)),
           ("../tests/acceptance/trial8/ball_hits_wall.dyn", 0, ("eom_1",)),
           ("../tests/acceptance/trial8/rolling_cone.dyn", 0, ("eom_1", "eom_2"))]
 
