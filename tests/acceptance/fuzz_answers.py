@@ -317,29 +317,50 @@ def _cases_for_functions(value, rng, ctx):
     return None if f is None else text(value.xreplace({f: _as_cases(f)}))
 
 
-def _reversed_conditions(value, rng, ctx):
-    """Each condition of each ``cases`` written the other way round (``x > 0`` as
-    ``0 < x``, ``x <= 1`` as ``1 >= x``)."""
+def _conditions_written(value, relation) -> str | None:
+    """``value`` with each condition of each ``cases`` written by ``relation`` (a
+    comparison's text from its left side, operator and right side), else ``None``."""
     pieces = value.atoms(sp.Piecewise)
     if not pieces:
         return None
-    def turned(piece):
+
+    def condition(c) -> str:
+        if isinstance(c, sp.core.relational.Relational):
+            return relation(c.lhs, c.rel_op, c.rhs)
+        joint = " and " if isinstance(c, sp.And) else " or "
+        return joint.join(f"({condition(part)})" for part in c.args)
+
+    def written(piece) -> str:
         return "cases(" + ", ".join(
-            f"{text(v)} otherwise" if c == sp.true else f"{text(v)} if {_reversed(c)}"
+            f"{text(v)} otherwise" if c == sp.true else f"{text(v)} if {condition(c)}"
             for v, c in piece.args) + ")"
     placeholders = {p: sp.Symbol(f"PIECE{i}") for i, p in enumerate(sorted(pieces, key=str))}
-    written = text(value.xreplace(placeholders))
+    result = text(value.xreplace(placeholders))
     for p, name in placeholders.items():
-        written = re.sub(rf"\b{name}\b", lambda m, p=p: f"({turned(p)})", written)
-    return written
+        result = re.sub(rf"\b{name}\b", lambda m, p=p: f"({written(p)})", result)
+    return result
 
 
-def _reversed(condition) -> str:
-    if isinstance(condition, sp.core.relational.Relational):
-        flipped = {">": "<", "<": ">", ">=": "<=", "<=": ">=", "==": "==", "!=": "!="}
-        return f"{text(condition.rhs)} {flipped[condition.rel_op]} {text(condition.lhs)}"
-    joint = " and " if isinstance(condition, sp.And) else " or "
-    return joint.join(f"({_reversed(c)})" for c in condition.args)
+#: A comparison's operator read from its other side.
+FLIPPED = {">": "<", "<": ">", ">=": "<=", "<=": ">=", "==": "==", "!=": "!="}
+
+
+def _reversed_conditions(value, rng, ctx):
+    """Each condition of each ``cases`` written the other way round (``x > 0`` as
+    ``0 < x``, ``x <= 1`` as ``1 >= x``)."""
+    return _conditions_written(
+        value, lambda lhs, op, rhs: f"{text(rhs)} {FLIPPED[op]} {text(lhs)}")
+
+
+def _rearranged_conditions(value, rng, ctx):
+    """Each condition of each ``cases`` as its terms with a plus sign compared with those
+    with a minus (``c^2 - 4*k*m < 0`` as ``c^2 < 4*k*m``)."""
+    def relation(lhs, op, rhs):
+        terms = _terms(sp.expand(lhs - rhs))
+        minus = [-term for term in terms if term.could_extract_minus_sign()]
+        plus = [term for term in terms if not term.could_extract_minus_sign()]
+        return f"{text(sp.Add(*plus))} {op} {text(sp.Add(*minus))}"
+    return _conditions_written(value, relation)
 
 
 def _function_dropped(value, rng, ctx):
@@ -371,7 +392,8 @@ def _branch_changed(value, rng, ctx):
 
 #: Right rewrites and wrong changes of piecewise values (of any target holding them).
 PIECEWISE_REWRITES = {"abs/sign as cases": _cases_for_functions,
-                      "conditions reversed": _reversed_conditions}
+                      "conditions reversed": _reversed_conditions,
+                      "conditions rearranged": _rearranged_conditions}
 PIECEWISE_MISTAKES = {"abs/sign dropped": _function_dropped, "branch changed": _branch_changed}
 
 
@@ -552,11 +574,11 @@ def table(outcomes: list[Outcome]) -> str:
     """Right and wrong answers by change: how many, how many the checker got wrong."""
     counts = Counter((o.case.right, o.case.change) for o in outcomes)
     defects = Counter((o.case.right, o.case.change) for o in outcomes if o.defect)
-    lines = [f"{'answer':6} {'change':22} {'made':>5} {'defects':>8}"]
+    lines = [f"{'answer':6} {'change':26} {'made':>5} {'defects':>8}"]
     for (right, change), made in sorted(counts.items(), key=lambda kv: (not kv[0][0], kv[0][1])):
-        lines.append(f"{'right' if right else 'wrong':6} {change:22} {made:5} "
+        lines.append(f"{'right' if right else 'wrong':6} {change:26} {made:5} "
                      f"{defects[(right, change)]:8}")
-    lines.append(f"{'all':6} {'':22} {len(outcomes):5} {sum(defects.values()):8}")
+    lines.append(f"{'all':6} {'':26} {len(outcomes):5} {sum(defects.values()):8}")
     slowest = max(outcomes, key=lambda o: o.seconds, default=None)
     if slowest is not None:
         lines.append(f"slowest verdict: {slowest.seconds:.2f} CPU s ({slowest.case.path} "
