@@ -6,7 +6,7 @@ and compared exactly like one in the DSL's syntax. Supported: ``\\dot{x}``, ``\\
 ``\\operatorname{atan}`` (``asin``, ``acos``, ``sign``, ``sgn``, ``abs``; ``\\operatorname{K}``
 the elliptic integral ``elliptic_k``, ``\\operatorname{H}`` the unit step), ``\\sin^{-1}``
 (``\\cos``, ``\\tan``: the inverse function), ``\\operatorname{atan}_{2}{\\left(y, x \\right)}``
-(as sympy prints it; ``\\operatorname{atan2}(y, x)``), ``\\max(a, b)`` and ``\\min(a, b)``,
+(as sympy prints it; ``\\operatorname{atan2}(y, x)``), ``\\max(a, b, ...)``, ``\\min``,
 ``\\dfrac``, ``\\tfrac``, ``\\lvert x \\rvert``, numbers in scientific
 notation (``7.27e-5``, as dynsym prints them), ``\\cdot``, ``\\times``, ``^{}``,
 ``\\left( \\right)``, ``\\left| \\right|`` (the absolute value, as results print it),
@@ -152,18 +152,23 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
 
     @v_args(meta=True)
     def atan2(self, meta, children):
-        return ex.Call("atan2", tuple(children[-1].children), span=self.span(meta))
+        arguments = tuple(children[-1].children)
+        if len(arguments) != 2:
+            self.fail(meta, f"atan2 takes 2 arguments (y, x), not {len(arguments)}")
+        return ex.Call("atan2", arguments, span=self.span(meta))
 
     @v_args(meta=True)
     def extremum(self, meta, children):
         """``\\max(a, b)`` as ``(a + b + abs(a - b))/2``, ``\\min`` with ``-`` (the DSL has
-        no max or min)."""
-        func, (a, b) = str(children[0]), children[-1].children
+        no max or min); ``\\max(a, b, c)`` as ``max(max(a, b), c)``."""
+        func, (first, *others) = str(children[0]), children[-1].children
         span = self.span(meta)
-        spread = ex.Call("abs", (ex.BinOp("-", a, b, span=span),), span=span)
-        total = ex.BinOp("+" if func.endswith("max") else "-", ex.BinOp("+", a, b, span=span),
-                         spread, span=span)
-        return ex.BinOp("/", total, ex.Number("2", span=span), span=span)
+        for other in others:
+            spread = ex.Call("abs", (ex.BinOp("-", first, other, span=span),), span=span)
+            total = ex.BinOp("+" if func.endswith("max") else "-",
+                             ex.BinOp("+", first, other, span=span), spread, span=span)
+            first = ex.BinOp("/", total, ex.Number("2", span=span), span=span)
+        return first
 
     @v_args(meta=True)
     def frac(self, meta, children):

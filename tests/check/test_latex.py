@@ -81,6 +81,7 @@ def test_dynsyms_latex_of_a_unit_step_reads_back_as_one():
     (r"\sin^{2}x", "sin(x)^2"),
     (r"\max\left(a, b\right)", "(a + b + abs(a - b))/2"),
     (r"\min{\left(a,b \right)}", "(a + b - abs(a - b))/2"),
+    (r"\max(a, b, c)", "((a + b + abs(a - b))/2 + c + abs((a + b + abs(a - b))/2 - c))/2"),
     (r"\lvert x \rvert + \left\lvert y \right\rvert + \left\vert z \right\vert",
      "abs(x) + abs(y) + abs(z)"),
     (r"\dfrac{a}{b} + \tfrac{1}{2}", "a/b + 1/2"),
@@ -107,6 +108,7 @@ def test_sympys_latex_of_atan2_max_and_min_is_a_right_answer():
                                  "find v = (x + y + abs(x - y))/2 - (x + y - abs(x - y))"))
     x, y = sp.symbols("x y", real=True)
     answers = {"u": latex(sp.atan2(y, x)), "v": latex(sp.Max(x, y) - 2 * sp.Min(x, y))}
+    assert r"\max\left(" in answers["v"]
     for name, written in answers.items():
         verdict = judge(ref, Answer(name, written), Settings(), 1e-8)
         assert verdict.correct, (written, verdict.feedback)
@@ -114,11 +116,14 @@ def test_sympys_latex_of_atan2_max_and_min_is_a_right_answer():
         assert not judge(ref, Answer(name, wrong), Settings(), 1e-8).correct, wrong
 
 
-def test_an_inverse_the_answers_lack_is_a_located_error():
+@pytest.mark.parametrize("latex, message", [
+    (r"1 + \sec^{-1}(x)", "inverse function"),
+    (r"1 + \operatorname{atan2}(y, x, z)", "atan2 takes 2 arguments (y, x), not 3")])
+def test_a_function_the_answers_lack_is_a_located_error(latex, message):
     with pytest.raises(DslSyntaxError) as info:
-        parse_latex(r"1 + \sec^{-1}(x)")
+        parse_latex(latex)
     assert info.value.diagnostics[0].span.column == 5
-    assert "inverse function" in info.value.diagnostics[0].message
+    assert message in info.value.diagnostics[0].message
 
 
 @pytest.mark.parametrize("latex, column", [(r"\frac{1}{", 10), (r"a + \foo{", 10),
