@@ -340,16 +340,18 @@ def _numerator(factor):
 
 def _factor(a, b, state):
     """The ratio ``c`` of ``a = c b`` found by simplification: the ratio of the
-    coefficients of the highest derivative in ``b`` (or of whole expressions when ``b``
-    has none), when it is free of the state and nonzero; else ``None``."""
+    coefficients of the highest derivative that ``b`` holds (or of whole expressions when
+    ``b`` has none), when it is free of the state and nonzero; else ``None``."""
     rates = sorted((s for s in b.free_symbols & state if "'" in s.name),
                    key=lambda s: (-s.name.count("'"), s.name))
-    pairs = [(sp.diff(a, u), sp.diff(b, u)) for u in rates[:1]] or [(a, b)]
-    (top, bottom), = pairs
-    if bottom == 0 or sp.count_ops(top) + sp.count_ops(bottom) > PROOF_OPS:
-        return None
-    factor = sp.cancel(top / bottom)
-    return None if factor == 0 or factor.free_symbols & state else factor
+    pairs = ((sp.diff(a, u), sp.diff(b, u)) for u in rates) if rates else [(a, b)]
+    for top, bottom in pairs:
+        if sp.count_ops(top) + sp.count_ops(bottom) > PROOF_OPS:
+            return None
+        if sp.expand(bottom) != 0:
+            factor = sp.cancel(top / bottom)
+            return None if factor == 0 or factor.free_symbols & state else factor
+    return None
 
 
 def _is_multiple(a, b, factor) -> bool:

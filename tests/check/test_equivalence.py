@@ -61,6 +61,17 @@ def test_an_equation_times_a_factor_that_may_be_zero_is_not_the_same(factor, sam
     assert (vanishing_factor(factor * row, row) is None) is same_one
 
 
+def test_a_vanishing_factor_is_found_past_a_rate_whose_terms_cancel():
+    """The first rate's terms cancel (as an equation of a constrained model's does once
+    the dependent accelerations are put in): the factor was not found, and ``(m - l)``
+    times the equation of the ball on a turntable was accepted."""
+    x, y = coordinate("x"), coordinate("y")
+    row = m * derivative(y, 2) + g * y + l * (derivative(x, 2) + y) - l * derivative(x, 2)
+    assert not same_equation((m - l) * row, row).equal
+    assert vanishing_factor((m - l) * row, row) == m - l
+    assert same_equation(m * row, row).equal
+
+
 def test_constant_ratio():
     assert constant_ratio(-2 * m * sp.sin(th), sp.sin(th)) == -2 * m
     assert constant_ratio(sp.sin(th) * thd, sp.sin(th)) is None
