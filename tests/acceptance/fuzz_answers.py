@@ -23,6 +23,7 @@ files given, relative to ``problems/``) and prints a table of the verdicts and e
 
 from __future__ import annotations
 
+import functools
 import random
 import re
 import sys
@@ -436,18 +437,28 @@ def _assembled(entries: list[str], target) -> str:
 
 def on_manifold(expr, target):
     """``expr`` on the constraint manifold of an equation ``target``: the dependent
-    accelerations its constraint rows fix solved for here (by sympy's ``solve``, not the
-    checker's elimination) and put in; ``expr`` itself for a target without constraints,
+    accelerations its constraint rows fix solved for here (by sympy's ``linsolve``, not
+    the checker's elimination) and put in; ``expr`` itself for a target without constraints,
     or for a constraint row (zero on the manifold: its answers are compared as written)."""
-    if not target.dependent:
+    solution = _dependent_solved(target) if target.dependent else None
+    if not solution:
         return sp.sympify(expr)
-    (*rows, a, b), back = freeze(sp.Tuple(*target.constraints, sp.sympify(expr),
-                                          target.values[0]))
-    unknowns = [s for s, f in back.items() if f in target.dependent]
-    solution = sp.solve(rows, unknowns, dict=True)
-    if len(solution) != 1 or sp.expand(b.xreplace(solution[0])) == 0:
-        return sp.sympify(expr)
-    return a.xreplace(solution[0]).xreplace(back)
+    return sp.sympify(expr).xreplace(solution)
+
+
+@functools.cache
+def _dependent_solved(target) -> dict | None:
+    """The dependent accelerations of ``target`` by sympy's ``linsolve`` of its
+    constraint rows, unless there is no single solution or the target is zero with them
+    (a constraint row)."""
+    unknowns = [sp.Dummy() for _ in target.dependent]
+    rows = [sp.sympify(r).xreplace(dict(zip(target.dependent, unknowns)))
+            for r in target.constraints]
+    solutions = list(sp.linsolve(rows, unknowns))
+    if len(solutions) != 1 or any(v.free_symbols & set(unknowns) for v in solutions[0]):
+        return None
+    solution = dict(zip(target.dependent, solutions[0]))
+    return None if sp.expand(target.values[0].xreplace(solution)) == 0 else solution
 
 
 def really_differs(got, expected, equation: bool, samples: int = 8, seed: int = 1009) -> bool:
@@ -486,8 +497,8 @@ def _may_vanish(a, b, state, rng: random.Random, draws: int = 6) -> bool:
     """Whether the factor ``a / b`` (free of the state) is zero for some values of the
     constants their declared signs allow: not where it is one number at ``draws`` other
     random values of the constants (a trig identity of the constants, ``0.8 - sin(a)^2``
-    for ``cos(a)^2 - 0.2``), else where its numerator, simplified by sympy's ``simplify``,
-    is not known to be nonzero."""
+    for ``cos(a)^2 - 0.2``), else where its numerator, by sympy's ``cancel`` and
+    ``factor``, is not known to be nonzero."""
     symbols = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
     found = []
     for _ in range(draws * 4):
@@ -501,9 +512,9 @@ def _may_vanish(a, b, state, rng: random.Random, draws: int = 6) -> bool:
             break
     if found and all(abs(r - found[0]) <= 1e-6 * abs(found[0]) for r in found):
         return False
-    if sp.count_ops(a) + sp.count_ops(b) > 2 * MAX_OPS:
+    if sp.count_ops(a) + sp.count_ops(b) > MAX_OPS:
         return False                                 # (not decided: sympy takes long)
-    numerator, _ = sp.fraction(sp.simplify(a / b))
+    numerator, _ = sp.fraction(sp.factor(sp.cancel(a / b)))
     return not (numerator.free_symbols & state) and numerator.is_zero is not False
 
 
