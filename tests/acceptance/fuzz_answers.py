@@ -2,14 +2,18 @@
 
 For a result of a bundled problem file, each answer is made from the result's own value:
 *right* ones rearranged (expanded, factored, its terms reordered in the text, moved across
-the ``=``, a trig identity applied, a common factor divided through an equation, a vector
-along its unit vectors, LaTeX) must be
-accepted; *wrong* ones (one term's sign flipped, a factor 2 or 1/2 on one term, ``sin`` for
-``cos`` or the reverse in one term, one term dropped, a coordinate swapped for another or a
-rate for a coordinate in one term) must be rejected with feedback. Whether a wrong answer
-really differs is decided here, independently of the checker (:func:`really_differs`: at
-other random signed points, by the acceptance helpers' own evaluation); one that does not
-(``sin`` for ``cos`` where only ``sin^2 + cos^2`` occurs) is left out.
+the ``=``, a trig identity applied, a common factor divided through an equation or one
+declared positive multiplied in, a vector along its unit vectors, LaTeX, an ``abs``,
+``sign`` or ``unit_step`` written with ``cases``, the conditions of ``cases`` turned round)
+must be accepted; *wrong* ones (one term's sign flipped, a factor 2 or 1/2 on one term,
+``sin`` for ``cos`` or the reverse in one term, one term dropped, a coordinate swapped for
+another or a rate for a coordinate in one term, an equation times a constant that may be
+zero, an ``abs`` or ``sign`` dropped, a branch of ``cases`` negated or its condition) must
+be rejected with feedback. Whether a wrong answer really differs is decided here,
+independently of the checker (:func:`really_differs`: at other random signed points, by
+the acceptance helpers' own evaluation; an equation of a constrained model on the
+constraint manifold, :func:`on_manifold`); one that does not (``sin`` for ``cos`` where
+only ``sin^2 + cos^2`` occurs) is left out.
 
 ``python -m tests.acceptance.fuzz_answers [SEEDS] [problems | trials | FILE ...]`` runs the
 fuzz over the bundled problems and the trial folders' files (or only one of them, or the
@@ -19,6 +23,7 @@ files given, relative to ``problems/``) and prints a table of the verdicts and e
 
 from __future__ import annotations
 
+import functools
 import random
 import re
 import sys
@@ -163,10 +168,11 @@ def _rates_as_dt(value, rng, ctx):
 
 
 def _as_latex(value, rng, ctx):
-    """The entry in LaTeX, as dynsym prints it (a scalar or an equation only: the answer
-    is read by the LaTeX grammar when it holds a backslash or a brace)."""
+    """The entry in LaTeX, as dynsym prints it (a scalar, piecewise or not, or an equation
+    only: the answer is read by the LaTeX grammar when it holds a backslash or a brace)."""
     written = latex(value)
-    if ctx["kind"] not in ("scalar", "equation") or not re.search(r"[\\{]", written):
+    if ctx["kind"] not in ("scalar", "piecewise", "equation") \
+            or not re.search(r"[\\{]", written):
         return None             # (without either, "4 g m" is read as the DSL's syntax)
     return written + (" = 0" if ctx["kind"] == "equation" else "")
 
@@ -196,6 +202,17 @@ def _moved_across(value, rng, ctx):
     left = [t for i, t in enumerate(terms) if i not in moved]
     right = [-terms[i] for i in moved]
     return f"{_sum_text(left)} = {_sum_text(right)}"
+
+
+def _constants_of(value, keep=lambda s: True) -> list:
+    """The constants of ``value`` that ``keep`` keeps, by name."""
+    return sorted((s for s in sp.sympify(value).free_symbols - {t} if keep(s)), key=str)
+
+
+def _times_positive_constant(value, rng, ctx):
+    """An equation multiplied by a constant declared positive (``m`` of ``m > 0``)."""
+    positive = _constants_of(value, lambda s: s.is_positive)
+    return f"{text(rng.choice(positive))}*({text(value)})" if positive else None
 
 
 # --- wrong changes: entry value -> wrong entry value, or None where they do not apply ---
@@ -238,6 +255,18 @@ def _functions_of(term) -> list:
     return sorted({base_of(f) for f in time_functions(term)}, key=str)
 
 
+def _times_vanishing_factor(value, rng, ctx):
+    """An equation multiplied by a constant that may be zero: one not declared positive,
+    or the difference of two constants (``k - c``)."""
+    if not ctx["equation"]:
+        return None
+    signed = _constants_of(value, lambda s: not s.is_positive)
+    every = _constants_of(value)
+    pairs = [sp.Add(a, -b) for a, b in zip(every, every[1:])]
+    choices = signed + pairs
+    return sp.Mul(rng.choice(choices), value, evaluate=False) if choices else None
+
+
 def _coordinate_swapped(value, rng, ctx):
     coordinates = ctx["coordinates"]
     if len(coordinates) < 2:
@@ -265,17 +294,128 @@ def _rate_for_coordinate(value, rng, ctx):
     return _in_one_term(value, rng, swap)
 
 
+# --- piecewise values: abs, sign, unit_step and cases(...) written one for the other ---
+
+def _as_cases(f):
+    """``abs``, ``sign`` or ``unit_step`` of ``u`` written with cases: equal but where
+    ``u = 0`` (no sample point)."""
+    u = f.args[0]
+    if isinstance(f, sp.Abs):
+        return sp.Piecewise((u, u >= 0), (-u, True))
+    if isinstance(f, sp.sign):
+        return sp.Piecewise((1, u > 0), (-1, u < 0), (0, True))
+    return sp.Piecewise((1, u > 0), (0, True))
+
+
+def _one_of(value, rng, kinds):
+    found = sorted(value.atoms(*kinds), key=str)
+    return rng.choice(found) if found else None
+
+
+def _cases_for_functions(value, rng, ctx):
+    """One ``abs(u)``, ``sign(u)`` or ``unit_step(u)`` written as ``cases(...)``."""
+    f = _one_of(value, rng, (sp.Abs, sp.sign, sp.Heaviside))
+    return None if f is None else text(value.xreplace({f: _as_cases(f)}))
+
+
+def _conditions_written(value, relation) -> str | None:
+    """``value`` with each condition of each ``cases`` written by ``relation`` (a
+    comparison's text from its left side, operator and right side), else ``None``."""
+    pieces = value.atoms(sp.Piecewise)
+    if not pieces:
+        return None
+
+    def condition(c) -> str:
+        if isinstance(c, sp.core.relational.Relational):
+            return relation(c.lhs, c.rel_op, c.rhs)
+        joint = " and " if isinstance(c, sp.And) else " or "
+        return joint.join(f"({condition(part)})" for part in c.args)
+
+    def written(piece) -> str:
+        return "cases(" + ", ".join(
+            f"{text(v)} otherwise" if c == sp.true else f"{text(v)} if {condition(c)}"
+            for v, c in piece.args) + ")"
+    placeholders = {p: sp.Symbol(f"PIECE{i}") for i, p in enumerate(sorted(pieces, key=str))}
+    result = text(value.xreplace(placeholders))
+    for p, name in placeholders.items():
+        result = re.sub(rf"\b{name}\b", lambda m, p=p: f"({written(p)})", result)
+    return result
+
+
+#: A comparison's operator read from its other side.
+FLIPPED = {">": "<", "<": ">", ">=": "<=", "<=": ">=", "==": "==", "!=": "!="}
+
+
+def _reversed_conditions(value, rng, ctx):
+    """Each condition of each ``cases`` written the other way round (``x > 0`` as
+    ``0 < x``, ``x <= 1`` as ``1 >= x``)."""
+    return _conditions_written(
+        value, lambda lhs, op, rhs: f"{text(rhs)} {FLIPPED[op]} {text(lhs)}")
+
+
+def _rearranged_conditions(value, rng, ctx):
+    """Each condition of each ``cases`` as its terms with a plus sign compared with those
+    with a minus (``c^2 - 4*k*m < 0`` as ``c^2 < 4*k*m``)."""
+    def relation(lhs, op, rhs):
+        terms = _terms(sp.expand(lhs - rhs))
+        minus = [-term for term in terms if term.could_extract_minus_sign()]
+        plus = [term for term in terms if not term.could_extract_minus_sign()]
+        return f"{text(sp.Add(*plus))} {op} {text(sp.Add(*minus))}"
+    return _conditions_written(value, relation)
+
+
+def _function_dropped(value, rng, ctx):
+    """One ``abs(u)`` written ``u``, or one ``sign(u)`` or ``unit_step(u)`` written 1 (of a
+    ``u`` not known nonnegative: ``unit_step(t)`` is 1)."""
+    found = sorted((f for f in value.atoms(sp.Abs, sp.sign, sp.Heaviside)
+                    if not (f.args[0].is_nonnegative or f.args[0] == t)), key=str)
+    if not found:
+        return None
+    f = rng.choice(found)
+    return value.xreplace({f: f.args[0] if isinstance(f, sp.Abs) else sp.S.One})
+
+
+def _branch_changed(value, rng, ctx):
+    """One branch of one ``cases`` negated (a zero branch made 1), or the condition of its
+    first branch negated (the branches swapped where there are two)."""
+    piece = _one_of(value, rng, (sp.Piecewise,))
+    if piece is None:
+        return None
+    args = list(piece.args)
+    i = rng.randrange(len(args))
+    v, c = args[i]
+    if rng.random() < 0.5 and c != sp.true:
+        args[i] = (v, sp.Not(c))
+    else:
+        args[i] = (-v if v != 0 else sp.S.One, c)
+    return value.xreplace({piece: sp.Piecewise(*args, evaluate=False)})
+
+
+#: Right rewrites and wrong changes of piecewise values (of any target holding them).
+PIECEWISE_REWRITES = {"abs/sign as cases": _cases_for_functions,
+                      "conditions reversed": _reversed_conditions,
+                      "conditions rearranged": _rearranged_conditions}
+PIECEWISE_MISTAKES = {"abs/sign dropped": _function_dropped, "branch changed": _branch_changed}
+
+
 #: Right rearrangements of an entry (each must be accepted), for every kind of target;
 #: those only an equation allows are in EQUATION_REWRITES.
 REWRITES = {"expanded": _expanded, "factored": _factored, "terms reordered": _reordered,
             "trig identity": _trig_identity, "common denominator": _common_denominator,
-            "rates as dt()": _rates_as_dt, "as LaTeX": _as_latex}
-EQUATION_REWRITES = {"moved across =": _moved_across, "divided through": _divided_through}
+            "rates as dt()": _rates_as_dt, "as LaTeX": _as_latex, **PIECEWISE_REWRITES}
+EQUATION_REWRITES = {"moved across =": _moved_across, "divided through": _divided_through,
+                     "times a positive constant": _times_positive_constant}
 
 #: Wrong changes of one entry (each must be rejected).
 MISTAKES = {"term sign": _term_sign, "term factor": _term_factor, "sin<->cos": _sin_cos,
             "term dropped": _term_dropped, "coordinate swapped": _coordinate_swapped,
-            "rate for coordinate": _rate_for_coordinate}
+            "rate for coordinate": _rate_for_coordinate,
+            "times a vanishing factor": _times_vanishing_factor, **PIECEWISE_MISTAKES}
+
+#: What a piecewise target (a ``Piecewise`` value) is answered with: the rewrites and
+#: changes that keep its branches whole.
+PIECEWISE_TARGET = {"as LaTeX", "rates as dt()", *PIECEWISE_REWRITES, "term sign",
+                    *PIECEWISE_MISTAKES}
 
 
 def _unit_vectors(values, frame: str) -> str:
@@ -295,11 +435,38 @@ def _assembled(entries: list[str], target) -> str:
     return entries[0]
 
 
+def on_manifold(expr, target):
+    """``expr`` on the constraint manifold of an equation ``target``: the dependent
+    accelerations its constraint rows fix solved for here (by sympy's ``linsolve``, not
+    the checker's elimination) and put in; ``expr`` itself for a target without constraints,
+    or for a constraint row (zero on the manifold: its answers are compared as written)."""
+    solution = _dependent_solved(target) if target.dependent else None
+    if not solution:
+        return sp.sympify(expr)
+    return sp.sympify(expr).xreplace(solution)
+
+
+@functools.cache
+def _dependent_solved(target) -> dict | None:
+    """The dependent accelerations of ``target`` by sympy's ``linsolve`` of its
+    constraint rows, unless there is no single solution or the target is zero with them
+    (a constraint row)."""
+    unknowns = [sp.Dummy() for _ in target.dependent]
+    rows = [sp.sympify(r).xreplace(dict(zip(target.dependent, unknowns)))
+            for r in target.constraints]
+    solutions = list(sp.linsolve(rows, unknowns))
+    if len(solutions) != 1 or any(v.free_symbols & set(unknowns) for v in solutions[0]):
+        return None
+    solution = dict(zip(target.dependent, solutions[0]))
+    return None if sp.expand(target.values[0].xreplace(solution)) == 0 else solution
+
+
 def really_differs(got, expected, equation: bool, samples: int = 8, seed: int = 1009) -> bool:
     """Whether ``got`` differs from ``expected`` (an equation's ``got = 0`` from
-    ``expected = 0``: not a multiple of it by a factor free of the state) at seeded random
-    signed points -- evaluated here by sympy's ``evalf`` with other points than the
-    checker's, each constant and state symbol drawn by name."""
+    ``expected = 0``: not a multiple of it by a factor free of the state that is not zero
+    for any values of the constants, :func:`_may_vanish`) at seeded random signed points
+    -- evaluated here by sympy's ``evalf`` with other points than the checker's, each
+    constant and state symbol drawn by name."""
     (a, b), back = freeze(sp.Tuple(sp.sympify(got), sp.sympify(expected)))
     symbols = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
     state = set(back) | {t}
@@ -323,7 +490,32 @@ def really_differs(got, expected, equation: bool, samples: int = 8, seed: int = 
                 return True
         if len(ratios) >= samples:
             break
-    return False
+    return equation and bool(ratios) and _may_vanish(a, b, state, rng)
+
+
+def _may_vanish(a, b, state, rng: random.Random, draws: int = 6) -> bool:
+    """Whether the factor ``a / b`` (free of the state) is zero for some values of the
+    constants their declared signs allow: not where it is one number at ``draws`` other
+    random values of the constants (a trig identity of the constants, ``0.8 - sin(a)^2``
+    for ``cos(a)^2 - 0.2``), else where its numerator, by sympy's ``cancel`` and
+    ``factor``, is not known to be nonzero."""
+    symbols = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
+    found = []
+    for _ in range(draws * 4):
+        point = {s: draw(s, rng) for s in symbols}
+        try:
+            x, y = (complex(e.evalf(30, subs=point)) for e in (a, b))
+            found.append(x / y)
+        except (TypeError, ValueError, ZeroDivisionError):
+            continue
+        if len(found) == draws:
+            break
+    if found and all(abs(r - found[0]) <= 1e-6 * abs(found[0]) for r in found):
+        return False
+    if sp.count_ops(a) + sp.count_ops(b) > MAX_OPS:
+        return False                                 # (not decided: sympy takes long)
+    numerator, _ = sp.fraction(sp.factor(sp.cancel(a / b)))
+    return not (numerator.free_symbols & state) and numerator.is_zero is not False
 
 
 def _context(reference) -> dict:
@@ -340,12 +532,16 @@ def cases(path: str, reference, rng: random.Random, names=None) -> list[Case]:
     context = _context(reference)
     made = []
     for target in reference.targets:
-        if target.kind == "piecewise" or (names is not None and target.name not in names):
+        if names is not None and target.name not in names:
             continue
         equation = target.kind == "equation"
         ctx = {**context, "equation": equation, "kind": target.kind}
         values = list(target.values)
         rewrites = {**REWRITES, **(EQUATION_REWRITES if equation else {})}
+        mistakes = MISTAKES
+        if target.kind == "piecewise":
+            rewrites = {k: f for k, f in rewrites.items() if k in PIECEWISE_TARGET}
+            mistakes = {k: f for k, f in MISTAKES.items() if k in PIECEWISE_TARGET}
         for change, rewrite in rewrites.items():
             entries = [rewrite(v, rng, ctx) for v in values]
             if any(e is not None for e in entries):
@@ -354,12 +550,14 @@ def cases(path: str, reference, rng: random.Random, names=None) -> list[Case]:
         if target.kind == "vector" and target.frame and any(v != 0 for v in values):
             made.append(Case(path, target.name, _unit_vectors(values, target.frame), True,
                              "unit vectors"))
-        for change, mistake in MISTAKES.items():
+        for change, mistake in mistakes.items():
             order = [i for i, v in enumerate(values) if v != 0] or list(range(len(values)))
             rng.shuffle(order)
             for i in order:
                 wrong = mistake(values[i], rng, ctx)
-                if wrong is not None and really_differs(wrong, values[i], equation):
+                if wrong is not None and really_differs(on_manifold(wrong, target),
+                                                        on_manifold(values[i], target),
+                                                        equation):
                     entries = [text(v) for v in values]
                     entries[i] = text(wrong)
                     made.append(Case(path, target.name, _assembled(entries, target), False,
@@ -387,11 +585,11 @@ def table(outcomes: list[Outcome]) -> str:
     """Right and wrong answers by change: how many, how many the checker got wrong."""
     counts = Counter((o.case.right, o.case.change) for o in outcomes)
     defects = Counter((o.case.right, o.case.change) for o in outcomes if o.defect)
-    lines = [f"{'answer':6} {'change':22} {'made':>5} {'defects':>8}"]
+    lines = [f"{'answer':6} {'change':26} {'made':>5} {'defects':>8}"]
     for (right, change), made in sorted(counts.items(), key=lambda kv: (not kv[0][0], kv[0][1])):
-        lines.append(f"{'right' if right else 'wrong':6} {change:22} {made:5} "
+        lines.append(f"{'right' if right else 'wrong':6} {change:26} {made:5} "
                      f"{defects[(right, change)]:8}")
-    lines.append(f"{'all':6} {'':22} {len(outcomes):5} {sum(defects.values()):8}")
+    lines.append(f"{'all':6} {'':26} {len(outcomes):5} {sum(defects.values()):8}")
     slowest = max(outcomes, key=lambda o: o.seconds, default=None)
     if slowest is not None:
         lines.append(f"slowest verdict: {slowest.seconds:.2f} CPU s ({slowest.case.path} "
