@@ -125,7 +125,7 @@ def _exact_forms(exact, fourier) -> tuple[dict, ...]:
     products: dict = {}
     live: dict = {}                                  # the monomials that did not cancel
     for monomial, by_constant in poly.items():
-        coefficient = _combination(by_constant, 1, top)
+        coefficient = fourier.combination(by_constant, 1, top)
         if coefficient != _ZERO:
             products[fourier.monomial(monomial)] = coefficient
             live[monomial] = by_constant
@@ -139,7 +139,7 @@ def _sum_forms(live: dict, products: dict, top: int, fourier) -> tuple[dict, ...
     whose monomials ``live`` are ``{c: n over top}``."""
     squares = _homogenized(live)
     absorbed = None if squares is None else {
-        fourier.monomial(m): c for m, c in ((m, _combination(by_constant, 1, top))
+        fourier.monomial(m): c for m, c in ((m, fourier.combination(by_constant, 1, top))
                                             for m, by_constant in squares.items())
         if c != _ZERO}
     if sum(map(_harmonics_bound, live)) > max(budget.SUM_FORM_SLACK,
@@ -158,7 +158,7 @@ def _sum_forms(live: dict, products: dict, top: int, fourier) -> tuple[dict, ...
     as_sum: dict = {}
     for harmonic, by_constant in sums.items():
         sign, value = fourier.harmonic(harmonic)
-        coefficient = _combination(by_constant, sign, top * common)
+        coefficient = fourier.combination(by_constant, sign, top * common)
         if coefficient != _ZERO:
             as_sum[value] = coefficient
     return (as_sum, products) if absorbed is None else (as_sum, products, absorbed)
@@ -168,12 +168,6 @@ def _harmonics_bound(monomial: tuple) -> int:
     """At most how many harmonics the product ``((angle, cos power, sin power), ...)`` is:
     ``prod(degree + 1) / 2`` over its angles (``2**(k - 1)`` for k angles of degree 1)."""
     return max(1, math.prod(c + s + 1 for _, c, s in monomial) // 2)
-
-
-def _combination(by_constant: dict, sign: int, scale: int):
-    """``sum(sign * n / scale * c)`` over ``{c: n}``, ``n`` integers, expanded."""
-    return se.expand(se.Add(*[se.Rational(sign * n, scale) * c
-                              for c, n in by_constant.items() if n]))
 
 
 def _pair_products(term, fourier):

@@ -62,6 +62,7 @@ class Fourier:
         self._symbols: dict = {}
         self._powers: dict = {}
         self._holding: dict = {}        # (test, varying) -> {subtree: whether it holds one}
+        self._combinations: dict = {}
 
     def products(self, kind, arg):
         """``kind(arg)`` by the addition formulas as a polynomial in sines and cosines of
@@ -144,6 +145,24 @@ class Fourier:
         if factors not in self._components:
             self._components[factors] = harmonics.reduced_component(factors)
         return self._components[factors]
+
+    def combination(self, by_constant: dict, sign: int, scale: int):
+        """``sum(sign * n / scale * c)`` over ``{c: n}`` (``n`` integers), expanded; once
+        a run for equal integers (a 3-D chain's forms ask for 550 such sums 7768 times).
+
+        Examples
+        --------
+        >>> m, l = se.symbols("m l")
+        >>> total = Fourier().combination({m: 3, l * (m + l): 1, l: 0}, -1, 2)
+        >>> total == se.expand(-(3*m + l*m + l**2) / 2)
+        True
+        """
+        memo = (tuple(by_constant.items()), sign, scale)
+        found = self._combinations.get(memo)
+        if found is None:
+            found = self._combinations[memo] = se.expand(se.Add(*[
+                se.Rational(sign * n, scale) * c for c, n in by_constant.items() if n]))
+        return found
 
     def trig_product(self, trig: tuple):
         """The product of ``trig``'s ``(kind, argument)`` pairs in symengine, cached."""
