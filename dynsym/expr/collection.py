@@ -359,7 +359,7 @@ def _by_groups(groups: dict, fourier: Fourier):
     for key, items in groups.items():
         classes: dict = {}
         for c, trig in items:
-            classes.setdefault(tuple(sorted(str(arg) for _, arg in trig)), []).append((c, trig))
+            classes.setdefault(fourier.arguments(trig), []).append((c, trig))
         candidates = forms(items, fourier)
         if len(classes) > 1:
             by_class: dict = {}

@@ -63,6 +63,7 @@ class Fourier:
         self._powers: dict = {}
         self._holding: dict = {}        # (test, varying) -> {subtree: whether it holds one}
         self._combinations: dict = {}
+        self._arguments: dict = {}
 
     def products(self, kind, arg):
         """``kind(arg)`` by the addition formulas as a polynomial in sines and cosines of
@@ -162,6 +163,22 @@ class Fourier:
         if found is None:
             found = self._combinations[memo] = se.expand(se.Add(*[
                 se.Rational(sign * n, scale) * c for c, n in by_constant.items() if n]))
+        return found
+
+    def arguments(self, trig: tuple) -> tuple:
+        """The texts of the arguments of ``trig``'s ``(kind, argument)`` pairs, sorted:
+        what the terms whose sines and cosines are of the same angles share; once a run
+        for each product (a 20-link pendulum's 4410 terms have 401).
+
+        Examples
+        --------
+        >>> a, b = se.symbols("a b")
+        >>> Fourier().arguments(((se.cos, b), (se.sin, a - b), (se.sin, b)))
+        ('a - b', 'b', 'b')
+        """
+        found = self._arguments.get(trig)
+        if found is None:
+            found = self._arguments[trig] = tuple(sorted(str(arg) for _, arg in trig))
         return found
 
     def trig_product(self, trig: tuple):

@@ -23,3 +23,13 @@ def test_a_combination_is_the_sum_of_its_terms_and_built_once_a_run():
                                        for c, n in by_constant.items()), se.Integer(0)))
         assert fourier.combination(dict(by_constant), sign, scale) is total
     assert Fourier().combination({m: 1, l: 2}, 1, 2) is not fourier.combination({m: 1, l: 2}, 1, 2)
+
+
+def test_a_products_arguments_are_its_angles_texts_sorted_and_read_once_a_run():
+    """``arguments`` is the sorted texts of a product's arguments (powers repeated), the
+    tuple read once a run for each product."""
+    a, b = se.symbols("a b")
+    fourier = Fourier()
+    trig = ((se.cos, a + b), (se.cos, b), (se.sin, a), (se.sin, a))
+    assert fourier.arguments(trig) == ("a", "a", "a + b", "b")
+    assert fourier.arguments(tuple(list(trig))) is fourier.arguments(trig)
