@@ -33,7 +33,6 @@ import sympy as sp
 from ..errors import Diagnostic, ModelError
 from ..model.symbols import derivative
 from ..output.printing import SympyText, sympy_text, text
-from ..output.result_latex import eom_rows
 from ..output.signs import SignOrder, textbook_signs
 from ..expr.collection import collected_entries, fits, textbook
 from ..expr.simplify import tidy
@@ -276,6 +275,7 @@ class EquationsOfMotion:
 
     def _repr_latex_(self) -> str:
         """The rows as every output prints them, in dot notation (Jupyter's display)."""
+        from ..output.result_latex import eom_rows    # the LaTeX printer, loaded by a display
         return "$\\displaystyle \\begin{aligned}" + " \\\\\n".join(eom_rows(self)) \
             + "\\end{aligned}$"
 

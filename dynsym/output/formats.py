@@ -22,7 +22,6 @@ from ..expr.decimals import as_given, numeric_value, printed_decimal
 from .derivation import derivation_text, step_lines
 from ..expr.roots import shared_polynomial
 from .printing import polynomial_text, signed_sum, text, texts
-from .result_latex import results_block
 
 
 def _approx(expr) -> str:
@@ -154,4 +153,10 @@ def json_report(results) -> str:
     return json.dumps(results.to_dict(), indent=2)
 
 
-FORMATS = {"text": text_report, "latex": results_block, "json": json_report}
+def latex_report(results) -> str:
+    """The results as LaTeX (:func:`~dynsym.output.result_latex.results_block`)."""
+    from .result_latex import results_block     # loaded by this format alone (3 ms)
+    return results_block(results)
+
+
+FORMATS = {"text": text_report, "latex": latex_report, "json": json_report}

@@ -20,10 +20,8 @@ from dataclasses import replace
 
 import sympy as sp
 
-from ..closedform import motion as motion_
 from ..closedform.answer import step, term
 from ..eom import derive_eom
-from ..eom import linearize as linearize_
 from ..errors import KinematicsError
 from ..expr.evaluate import CallError
 from ..expr.simplify import tidy
@@ -45,6 +43,21 @@ S, V, F, P, B = Kind.SCALAR, Kind.VECTOR, Kind.FRAME, Kind.POINT, Kind.BODY
 
 _CORE: dict = {}
 _register = registrar(_CORE)
+
+
+# The domains only some queries use are imported by their first call: a derive without
+# them starts without these modules (about 11 ms for the linearization and the operating
+# points, 3 ms for the closed-form motion).
+def _linearization():
+    """:mod:`dynsym.eom.linearize`."""
+    from ..eom import linearize
+    return linearize
+
+
+def _closed_form_motion():
+    """:mod:`dynsym.closedform.motion`."""
+    from ..closedform import motion
+    return motion
 
 
 # ---- scalar functions ------------------------------------------------------------------
@@ -255,11 +268,12 @@ def _motion(k, args):
         if not (isinstance(small, sp.Symbol) and model.kind_of(str(small)) == "constant"):
             raise CallError("the small parameter of motion(f, eps, n) is a constant")
         order = count_argument(args[2], "the order n of motion(f, eps, n)")
-    solution = k.cached(("motion", small, order), lambda: motion_.motion(model, small, order))
-    value = motion_.along(model, args[0], solution)
+    motion = _closed_form_motion()
+    solution = k.cached(("motion", small, order), lambda: motion.motion(model, small, order))
+    value = motion.along(model, args[0], solution)
     if small is not None:
         value = sp.series(value, small, 0, order + 1).removeO()
-    steps = motion_.motion_steps(model, solution, small, order)
+    steps = motion.motion_steps(model, solution, small, order)
     if args[0] not in solution:
         steps += (step("along the motion", latex(args[0]), value),)
     return Answer(value, steps)
@@ -271,7 +285,7 @@ I, MAT = Kind.INSTANT, Kind.MATRIX
 
 def _linear_matrix(name: str, index: int, doc: str):
     def impl(k, args):
-        return linearize_.linear_matrices(k.model, args[0])[index]
+        return _linearization().linear_matrices(k.model, args[0])[index]
     _register(name, [((I,), MAT)], doc, "linearization")(impl)
 
 
@@ -286,7 +300,7 @@ _linear_matrix("forcing", 3, "forcing(S): R0 = M0 a0 - f0, the residual at opera
            "state_matrix(S): [[0, I], [-M0^-1 K0, -M0^-1 C0]] at operating point S",
            "linearization")
 def _state_matrix(k, args):
-    return linearize_.state_matrix(k.model, args[0])
+    return _linearization().state_matrix(k.model, args[0])
 
 
 @_register("input_matrix", [((I,), MAT)],
@@ -300,7 +314,7 @@ def _input_matrix(k, args):
 @_register("linearize", [((S, I), S)],
            "linearize(f, S): first-order expansion of f in the state about S", "linearization")
 def _linearize(k, args):
-    return linearize_.linearize(k.model, args[0], args[1])
+    return _linearization().linearize(k.model, args[0], args[1])
 
 
 @_register("natural_frequencies", [((I,), MAT)],
@@ -308,7 +322,7 @@ def _linearize(k, args):
            "gyroscopic part of C0), ascending",
            "linearization")
 def _natural_frequencies(k, args):
-    found = linearize_.natural_frequencies(k.model, args[0])
+    found = _linearization().natural_frequencies(k.model, args[0])
     return Answer(sp.ImmutableMatrix(found), tuple(
         step(f"mode {i} is unstable: its squared frequency is negative, so it does not "
              "oscillate but grows as exp(s t) at the rate s", f"s_{{{i}}}", rate,
@@ -328,7 +342,7 @@ def _unstable(frequency) -> tuple:
            "eigenvalues(S): of the state matrix about S (stable when all real parts < 0)",
            "linearization")
 def _eigenvalues(k, args):
-    return sp.Matrix(linearize_.eigenvalues(k.model, args[0]))
+    return sp.Matrix(_linearization().eigenvalues(k.model, args[0]))
 
 
 # ---- inertia ----------------------------------------------------------------------------------
@@ -396,7 +410,7 @@ def _force(k, args):
            "giving the growth rate about an unstable equilibrium",
            "linearization")
 def _frequency(k, args):
-    found = linearize_.natural_frequencies(k.model, args[0])
+    found = _linearization().natural_frequencies(k.model, args[0])
     index = count_argument(args[1], "the index k of frequency(S, k)") if len(args) > 1 else 1
     if index > len(found):
         raise CallError(f"frequency(S, {index}): the model has {len(found)} finite natural "
@@ -427,7 +441,7 @@ def _limit(k, args):
            "value as a function of time (its rates follow by differentiation)", "scalar")
 def _replace(k, args):
     solution = {q: v for q, v in args[1].items() if q in k.model.generalized_coordinates}
-    return motion_.along(k.model, args[0], solution)
+    return _closed_form_motion().along(k.model, args[0], solution)
 
 
 #: Every function of the DSL by name.

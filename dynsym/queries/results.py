@@ -24,10 +24,16 @@ import sympy as sp
 from ..errors import Span
 from ..expr.decimals import as_given
 from ..model.model import via_clause
-from ..output import result_latex
 from ..output.derivation import derivation_dict, steps_dict
 from ..output.formats import text_report
 from ..output.printing import SympyText, sympy_text, text
+
+
+def _latex_printer():
+    """:mod:`dynsym.output.result_latex`, imported by the first LaTeX display (Jupyter's,
+    or ``dynsym derive --format latex``): a text or JSON report starts without it."""
+    from ..output import result_latex
+    return result_latex
 
 
 def in_units(values, units=(), factors=()) -> tuple:
@@ -67,7 +73,7 @@ class TermResult:
                 "components": [sympy_text(c) for c in self.components]}
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + result_latex.term_result(self) + "$"
+        return "$\\displaystyle " + _latex_printer().term_result(self) + "$"
 
 
 @dataclass(frozen=True)
@@ -190,7 +196,7 @@ class FindResult:
         return out
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + result_latex.find_result(self.shown()) + "$"
+        return "$\\displaystyle " + _latex_printer().find_result(self.shown()) + "$"
 
     def __str__(self) -> str:
         if self.is_vector:
@@ -234,7 +240,7 @@ class SolveResult:
         return out
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + result_latex.solve_result(self) + "$"
+        return "$\\displaystyle " + _latex_printer().solve_result(self) + "$"
 
 
 def _solved_value(target, value, unit) -> dict:
@@ -302,4 +308,4 @@ class Results:
         return text_report(self)
 
     def _repr_latex_(self) -> str:
-        return result_latex.results_block(self)
+        return _latex_printer().results_block(self)
