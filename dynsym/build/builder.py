@@ -22,7 +22,7 @@ import sympy as sp
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError
 from ..dsl import nodes as ex
 from ..expr.evaluate import BUILTIN_NAMES, Evaluator
-from ..queries.functions import FUNCTIONS
+from ..queries.table import FUNCTION_TABLE
 from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
@@ -39,13 +39,12 @@ from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find,
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (broken_sign, constant, coordinate, diff_t, freeze,
                              order_of, t, time_functions, unsigned_products)
-from ..closedform.impact import Impact
 from ..dsl import syntax as sx
 from .dimensions import DimensionCheck, has_units, unit_system
 from .frames import FRAME_CONSTRUCTORS
 from ..dsl.parser import KEYWORDS
 
-RESERVED = set(BUILTIN_NAMES) | set(FUNCTIONS) | set(FRAME_CONSTRUCTORS) | set(KEYWORDS) | {
+RESERVED = set(BUILTIN_NAMES) | set(FUNCTION_TABLE) | set(FRAME_CONSTRUCTORS) | set(KEYWORDS) | {
     "in", "at", "via", "from", "where", "origin", "speeds", "on"}
 
 
@@ -73,7 +72,7 @@ class Builder:
 
     def evaluator(self, compute: bool = True) -> Evaluator:
         return Evaluator(self.model, compute=compute, limits=self.limits,
-                         declared_later=self.declared_later, functions=FUNCTIONS)
+                         declared_later=self.declared_later, functions=FUNCTION_TABLE)
 
     # ---- driver -----------------------------------------------------------------------
     def build(self, statements) -> Model:
@@ -401,7 +400,7 @@ class Builder:
     def _inertia(self, nodes, mass, span) -> sp.Matrix:
         """Three principal moments, six values (moments then products), or a shape."""
         first = nodes[0]
-        if isinstance(first, ex.Call) and first.func not in FUNCTIONS:
+        if isinstance(first, ex.Call) and first.func not in FUNCTION_TABLE:
             if first.func not in SHAPES:
                 _fail(first.span, f"unknown shape '{first.func}'",
                       expected="one of " + ", ".join(SHAPES))
@@ -622,6 +621,8 @@ class Builder:
         self.model = self.model.with_initial(Instant("initial", values, span=st.span))
 
     def _ImpactDecl(self, st: sx.ImpactDecl) -> None:
+        # the impact's closed form (and its traces) loads with the first impact declared
+        from ..closedform.impact import Impact
         self._claim(st.name)
         before = self._instant_name(st.before)
         first, second = (self._point_name(p, "the impact") for p in (st.first, st.second))
