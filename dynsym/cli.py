@@ -36,9 +36,7 @@ from pathlib import Path
 from .version import __version__
 from .choices import RegistryNames, add_choice
 from .errors import DynsymError, ModelError, printable
-from .numeric.command import add_progress, add_simulate, progress_bar
-from .progress import Phases
-from .serve.command import add_serve
+from .progress import Phases, add_progress, progress_bar
 from .streams import is_stdio, name_of, read_bytes, write_text
 
 # (the registries behind the choices are imported when a command needs them: a cached
@@ -54,6 +52,8 @@ EXIT_INTERRUPTED = 130
 
 def _note_closed_form(name: str, model) -> None:
     """Tell the user, on standard error, before a robot's slow closed form starts."""
+    if not name.lower().endswith(".urdf"):
+        return          # a .dyn file: the URDF reader (and the robot model) not imported
     from .build.urdf import closed_form_note
     note = closed_form_note(name, len(model.coordinates))
     if note:
@@ -151,8 +151,7 @@ def _urdf(name) -> bool:
     return is_stdio(name) or Path(name).suffix.lower() == ".urdf"
 
 
-def _convert_parser(commands) -> None:
-    cmd = commands.add_parser("convert", help="write a URDF robot as a DSL file")
+def _convert_parser(cmd) -> None:
     cmd.add_argument("file", help="a robot's .urdf file (- reads standard input)")
     cmd.add_argument("-o", "--output", help="write the DSL to this file (.dyn)")
     cmd.add_argument("--torque", action="append", default=[], metavar="JOINT=EXPR",
@@ -189,8 +188,7 @@ def _code(args) -> int:
     return EXIT_OK
 
 
-def _code_parser(commands) -> None:
-    cmd = commands.add_parser("code", help="write a standalone simulator in another language")
+def _code_parser(cmd) -> None:
     cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line), or "
                                   "a robot's .urdf (with --lang c: its dynamics functions); "
                                   "- reads a .dyn file from standard input")
@@ -210,10 +208,9 @@ def _code_parser(commands) -> None:
     cmd.set_defaults(run=_code)
 
 
-def _problem_command(commands, name: str, summary: str, formats, default: str,
-                     format_help: str) -> argparse.ArgumentParser:
-    """A subcommand reading one problem file: ``FILE --format -o --method``."""
-    command = commands.add_parser(name, help=summary)
+def _problem_arguments(command, formats, default: str, format_help: str) -> None:
+    """The arguments of a subcommand reading one problem file: ``FILE --format -o
+    --method``."""
     command.add_argument("file", help="a .dyn problem file (- reads standard input)")
     add_choice(command, "--format", formats, format_help, default=default)
     command.add_argument("-o", "--output",
@@ -221,7 +218,28 @@ def _problem_command(commands, name: str, summary: str, formats, default: str,
     add_choice(command, "--method", EOM_METHODS,
                "derive the equations of motion by this method")
     add_progress(command)
-    return command
+
+
+def _derive_parser(cmd) -> None:
+    _problem_arguments(cmd, FORMATS, "text", "output format (default: text)")
+    cmd.add_argument("--raw", action="store_true",
+                     help="skip simplification (faster, longer expressions)")
+    cmd.add_argument("--explain", action="store_true",
+                     help="with the text format, also the steps of each result and of the "
+                          "equations of motion")
+    cmd.set_defaults(run=_derive)
+
+
+def _latex_parser(cmd) -> None:
+    _problem_arguments(cmd, WRITERS, "latex",
+                       "a LaTeX document (default) or Markdown with $$ math")
+    cmd.add_argument("--pdf", action="store_true",
+                     help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex; -o FILE.pdf "
+                          "does the same)")
+    cmd.add_argument("--recursive", action="store_true",
+                     help="for a robot's .urdf: its recursive Newton-Euler and "
+                          "composite-rigid-body algorithms instead of the closed form")
+    cmd.set_defaults(run=_latex)
 
 
 def _emit(report: str, output: str | None) -> None:
@@ -298,8 +316,7 @@ def _check(args) -> int:
     return EXIT_OK if report.all_correct else EXIT_WRONG
 
 
-def _check_parser(commands) -> None:
-    cmd = commands.add_parser("check", help="check a student's answers to a problem")
+def _check_parser(cmd) -> None:
     cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
     cmd.add_argument("--answers", required=True,
                      help="the answers file (TOML; - reads standard input)")
@@ -347,8 +364,7 @@ def _grade(args) -> int:
     return EXIT_OK
 
 
-def _grade_parser(commands) -> None:
-    cmd = commands.add_parser("grade", help="grade a folder of answers files, one per student")
+def _grade_parser(cmd) -> None:
     cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
     cmd.add_argument("submissions", help="a folder of answers files (*.toml; not -: a folder)")
     cmd.add_argument("--settings", help="the instructor's check file (- reads standard "
@@ -376,8 +392,7 @@ def _autograder(args) -> int:
     return EXIT_OK
 
 
-def _autograder_parser(commands) -> None:
-    cmd = commands.add_parser("autograder", help="write a Gradescope autograder bundle")
+def _autograder_parser(cmd) -> None:
     cmd.add_argument("file", help="the .dyn problem file (- reads standard input)")
     cmd.add_argument("-o", "--output", required=True, help="the bundle's folder (not -)")
     cmd.set_defaults(run=_autograder)
@@ -402,9 +417,7 @@ def _sweep(args) -> int:
     return EXIT_OK
 
 
-def _sweep_parser(commands) -> None:
-    cmd = commands.add_parser("sweep", help="simulate over ranges of constants (a "
-                                            "parameter study), locally or on a Dask cluster")
+def _sweep_parser(cmd) -> None:
     cmd.add_argument("file", help="a .dyn problem file with masses (or a robot's .urdf); - "
                                   "reads a .dyn file from standard input")
     cmd.add_argument("--set", action="append", default=[],
@@ -466,9 +479,7 @@ def _examples(args) -> int:
     return EXIT_OK
 
 
-def _examples_parser(commands) -> None:
-    cmd = commands.add_parser(
-        "examples", help="list the worked examples shipped with dynsym, print or copy them")
+def _examples_parser(cmd) -> None:
     cmd.add_argument("name", nargs="?",
                      help="an example's name (as listed, or its file name): print it")
     cmd.add_argument("-o", "--output", metavar="DIR",
@@ -481,78 +492,97 @@ def _examples_parser(commands) -> None:
 
 def _completion(args) -> int:
     import shtab
-    _emit(shtab.complete(args.parser, args.shell).rstrip("\n"), args.output)
+    _emit(shtab.complete(_parser(), args.shell).rstrip("\n"), args.output)
     return EXIT_OK
 
 
-def _completion_parser(commands, parser) -> None:
-    cmd = commands.add_parser(
-        "completion", help="print a shell completion script",
-        description="Print the completion script of a shell, e.g. for bash: "
-                    "dynsym completion bash > ~/.local/share/bash-completion/completions/"
-                    "dynsym; for zsh: dynsym completion zsh > ~/.zfunc/_dynsym")
+def _completion_parser(cmd) -> None:
+    cmd.description = ("Print the completion script of a shell, e.g. for bash: dynsym "
+                       "completion bash > ~/.local/share/bash-completion/completions/dynsym; "
+                       "for zsh: dynsym completion zsh > ~/.zfunc/_dynsym")
     cmd.add_argument("shell", choices=("bash", "zsh", "tcsh"))
     cmd.add_argument("-o", "--output", help="write the script to this file (- prints it)")
-    cmd.set_defaults(run=_completion, parser=parser)
+    cmd.set_defaults(run=_completion)
 
 
-def _parser() -> argparse.ArgumentParser:
+def _eigenvalues_parser(cmd) -> None:
+    cmd.add_argument("file", help="a .dyn problem file (- reads standard input)")
+    cmd.add_argument("instant", help="the instant to linearize about")
+    cmd.add_argument("--sweep", type=_parsed(".linear.command", "Grid"),
+                     metavar="NAME=START:STOP:COUNT", help="vary a constant, e.g. v=0:10:101")
+    cmd.add_argument("--plot", metavar="PNG", help="with --sweep: write the figure")
+    _operating_arguments(cmd)
+    cmd.set_defaults(run=_eigenvalues)
+
+
+def _linearize_parser(cmd) -> None:
+    cmd.add_argument("file", help="a .dyn problem file (- reads standard input)")
+    cmd.add_argument("instant", help="the instant to linearize about")
+    _operating_arguments(cmd)
+    cmd.set_defaults(run=_linearize)
+
+
+def _simulate_parser(cmd) -> None:
+    from .numeric.command import add_simulate
+    add_simulate(cmd)
+
+
+def _serve_parser(cmd) -> None:
+    from .serve.command import add_serve
+    add_serve(cmd)
+
+
+#: The subcommands as ``dynsym --help`` lists them: each one's name, summary and what adds
+#: its arguments. Only the command run gets its arguments (the modules of the others are
+#: not imported: ``simulate``'s and ``serve``'s would cost a start 39 kB of source).
+COMMANDS = (
+    ("derive", "answer the finds of a problem file", _derive_parser),
+    ("latex", "write the worked solution as a document", _latex_parser),
+    ("eigenvalues", "linearize about an instant (with constraints) and give the eigenvalues, "
+                    "optionally over a range of one constant", _eigenvalues_parser),
+    ("linearize", "the matrices A and B of z' = A z + B r about an instant, r the model's "
+                  "inputs", _linearize_parser),
+    ("simulate", "integrate the equations of motion", _simulate_parser),
+    ("check", "check a student's answers to a problem", _check_parser),
+    ("grade", "grade a folder of answers files, one per student", _grade_parser),
+    ("autograder", "write a Gradescope autograder bundle", _autograder_parser),
+    ("code", "write a standalone simulator in another language", _code_parser),
+    ("convert", "write a URDF robot as a DSL file", _convert_parser),
+    ("sweep", "simulate over ranges of constants (a parameter study), locally or on a Dask "
+              "cluster", _sweep_parser),
+    ("examples", "list the worked examples shipped with dynsym, print or copy them",
+     _examples_parser),
+    ("completion", "print a shell completion script", _completion_parser),
+    ("serve", "the web checker: problem pages, live preview, feedback and a gradebook",
+     _serve_parser),
+)
+
+
+def _parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The command line's parser: every subcommand's arguments, or only ``command``'s (the
+    others listed by name and summary, as ``dynsym --help`` shows them)."""
     parser = argparse.ArgumentParser(
         prog="dynsym",
         description="Derive kinematics and equations of motion symbolically, and simulate.")
     parser.add_argument("--version", action="version", version=f"dynsym {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
-    derive_cmd = _problem_command(commands, "derive", "answer the finds of a problem file",
-                                  FORMATS, "text", "output format (default: text)")
-    derive_cmd.add_argument("--raw", action="store_true",
-                            help="skip simplification (faster, longer expressions)")
-    derive_cmd.add_argument("--explain", action="store_true",
-                            help="with the text format, also the steps of each result and "
-                                 "of the equations of motion")
-    derive_cmd.set_defaults(run=_derive)
-    latex_cmd = _problem_command(commands, "latex", "write the worked solution as a document",
-                                 WRITERS, "latex",
-                                 "a LaTeX document (default) or Markdown with $$ math")
-    latex_cmd.add_argument("--pdf", action="store_true",
-                           help="also typeset it: FILE.tex -> FILE.pdf (needs pdflatex; "
-                                "-o FILE.pdf does the same)")
-    latex_cmd.add_argument("--recursive", action="store_true",
-                           help="for a robot's .urdf: its recursive Newton-Euler and "
-                                "composite-rigid-body algorithms instead of the closed form")
-    latex_cmd.set_defaults(run=_latex)
-    eigen_cmd = commands.add_parser(
-        "eigenvalues", help="linearize about an instant (with constraints) and give the "
-                            "eigenvalues, optionally over a range of one constant")
-    eigen_cmd.add_argument("file", help="a .dyn problem file (- reads standard input)")
-    eigen_cmd.add_argument("instant", help="the instant to linearize about")
-    eigen_cmd.add_argument("--sweep", type=_parsed(".linear.command", "Grid"), metavar="NAME=START:STOP:COUNT",
-                           help="vary a constant, e.g. v=0:10:101")
-    eigen_cmd.add_argument("--plot", metavar="PNG", help="with --sweep: write the figure")
-    _operating_arguments(eigen_cmd)
-    eigen_cmd.set_defaults(run=_eigenvalues)
-    linear_cmd = commands.add_parser(
-        "linearize", help="the matrices A and B of z' = A z + B r about an instant, r the "
-                          "model's inputs")
-    linear_cmd.add_argument("file", help="a .dyn problem file (- reads standard input)")
-    linear_cmd.add_argument("instant", help="the instant to linearize about")
-    _operating_arguments(linear_cmd)
-    linear_cmd.set_defaults(run=_linearize)
-    add_simulate(commands)
-    _check_parser(commands)
-    _grade_parser(commands)
-    _autograder_parser(commands)
-    _code_parser(commands)
-    _convert_parser(commands)
-    _sweep_parser(commands)
-    _examples_parser(commands)
-    _completion_parser(commands, parser)
-    add_serve(commands)
+    for name, summary, add_arguments in COMMANDS:
+        cmd = commands.add_parser(name, help=summary)
+        if command is None or command == name:
+            add_arguments(cmd)
     return parser
+
+
+def _command_of(argv) -> str | None:
+    """The subcommand ``argv`` names (its first word not an option: the top level's options
+    take no value), or ``None``."""
+    return next((word for word in argv if not word.startswith("-")), None)
 
 
 def main(argv=None) -> int:
     """Run the command line; return the exit status."""
-    args = _parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    args = _parser(_command_of(argv)).parse_args(argv)
     progress = getattr(args, "progress", None)          # --progress / --no-progress
     args.phases = Phases() if progress is None else Phases(show=progress)
     try:

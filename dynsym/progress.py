@@ -1,5 +1,5 @@
 """The phase a command is in: shown on standard error once it runs long, and named when
-the command is interrupted.
+the command is interrupted; the progress bar of a long run, and the option that shows it.
 
 A command marks its phases (``with phases.phase("deriving the equations")``); a phase that
 runs past ``after`` seconds (2 by default) shows ``dynsym: deriving the equations (3 s)`` on
@@ -20,6 +20,7 @@ Examples
 
 from __future__ import annotations
 
+import argparse
 import sys
 import threading
 import time
@@ -91,3 +92,27 @@ class Phases:
                 self.stream.write("\r" + " " * self._written + "\r")
                 self.stream.flush()
                 self._written = 0
+
+
+#: The characters of :func:`progress_bar`'s bar.
+BAR_WIDTH = 40
+
+
+def progress_bar(stream=None):
+    """A callback drawing ``[####....]  45%`` on ``stream`` (default: standard error)."""
+    def show(fraction: float) -> None:
+        out = stream or sys.stderr
+        filled = int(round(BAR_WIDTH * fraction))
+        out.write(f"\r[{'#' * filled}{'.' * (BAR_WIDTH - filled)}] {int(100 * fraction):3d}%")
+        if fraction >= 1:
+            out.write("\n")
+        out.flush()
+    return show
+
+
+def add_progress(cmd) -> None:
+    """Add ``--progress`` / ``--no-progress`` (default: shown when standard error is a
+    terminal)."""
+    cmd.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                     help="show the progress on standard error (default: when it is a "
+                          "terminal)")

@@ -4,7 +4,7 @@ Examples
 --------
 >>> import argparse
 >>> parser = argparse.ArgumentParser(prog="dynsym")
->>> add_simulate(parser.add_subparsers(dest="command"))
+>>> add_simulate(parser.add_subparsers(dest="command").add_parser("simulate"))
 >>> args = parser.parse_args(["simulate", "x.dyn", "--t-end", "5", "--set", "k=2"])
 >>> args.t_end, args.set
 (5.0, ['k=2'])
@@ -12,7 +12,6 @@ Examples
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 import time
@@ -20,29 +19,17 @@ import warnings
 from pathlib import Path
 
 from ..choices import RegistryNames, add_choice
+from ..progress import add_progress, progress_bar
 from ..streams import binary_target, is_stdio, name_of, read_bytes
 from .motion import BALANCES, balance_report
 
 # (the cache, the compiled stepper and the derivation are imported when the command runs:
 # dynsym's other commands register this one without loading them)
 
-BAR_WIDTH = 40
 #: How make_rhs's warning ends when it falls back from C (said in one line here instead).
 FALLBACK = "; using the lambdify back end"
 #: What the command evaluates along the motion (and the points' positions to animate).
 CLI_OUTPUTS = ("energy", "constraints")
-
-
-def progress_bar(stream=None):
-    """A callback drawing ``[####....]  45%`` on ``stream`` (default: standard error)."""
-    def show(fraction: float) -> None:
-        out = stream or sys.stderr
-        filled = int(round(BAR_WIDTH * fraction))
-        out.write(f"\r[{'#' * filled}{'.' * (BAR_WIDTH - filled)}] {int(100 * fraction):3d}%")
-        if fraction >= 1:
-            out.write("\n")
-        out.flush()
-    return show
 
 
 def summary(trajectory, setup: float, output: float) -> str:
@@ -255,17 +242,8 @@ def run_simulate(args) -> int:
     return 0 if trajectory.success else 1
 
 
-def add_progress(cmd) -> None:
-    """Add ``--progress`` / ``--no-progress`` (default: shown when standard error is a
-    terminal)."""
-    cmd.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
-                     help="show the progress on standard error (default: when it is a "
-                          "terminal)")
-
-
-def add_simulate(commands) -> None:
-    """Register the ``simulate`` subcommand."""
-    cmd = commands.add_parser("simulate", help="integrate the equations of motion")
+def add_simulate(cmd) -> None:
+    """Give the ``simulate`` subcommand's parser ``cmd`` its arguments."""
     cmd.add_argument("file", help="a .dyn problem file with masses (and an initial line); "
                                   "- reads standard input")
     cmd.add_argument("--t-end", type=float, default=10.0, help="end time (default 10)")

@@ -6,7 +6,7 @@ Examples
 --------
 >>> import argparse
 >>> parser = argparse.ArgumentParser(prog="dynsym")
->>> add_serve(parser.add_subparsers(dest="command"))
+>>> add_serve(parser.add_subparsers(dest="command").add_parser("serve"))
 >>> args = parser.parse_args(["serve", "problems/ch1", "--open", "--port", "8001",
 ...                           "--check-burst", "20", "--checks-per-second", "0.5"])
 >>> args.port, args.open, database_url(args)
@@ -103,10 +103,8 @@ def run_serve(args) -> int:
     return 0
 
 
-def add_serve(commands) -> None:
-    """Register the ``serve`` subcommand."""
-    cmd = commands.add_parser("serve", help="the web checker: problem pages, live preview, "
-                                            "feedback and a gradebook")
+def add_serve(cmd) -> None:
+    """Give the ``serve`` subcommand's parser ``cmd`` its arguments."""
     cmd.add_argument("problems", help="a folder of .dyn problem files")
     cmd.add_argument("--host", default="127.0.0.1", help="address to listen on (127.0.0.1)")
     cmd.add_argument("--port", type=int, default=8000, help="port (8000)")

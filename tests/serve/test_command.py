@@ -50,7 +50,7 @@ def _serve_args(*options):
     import argparse
     from dynsym.serve.command import add_serve
     parser = argparse.ArgumentParser(prog="dynsym")
-    add_serve(parser.add_subparsers(dest="command"))
+    add_serve(parser.add_subparsers(dest="command").add_parser("serve"))
     return parser.parse_args(["serve", "problems", *options])
 
 
