@@ -26,12 +26,10 @@ from ..queries.table import FUNCTION_TABLE
 from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
-from ..kinetics.inertia import AXIS_INDEX, SHAPES
 from ..kinematics.independence import rank, redundant_constraints, vanishes
 from ..kinetics.loads import angle_rate, joint_angvel
 from ..expr.simplify import tidy
 from ..units.registry import NUMBER, SYSTEMS, unit_text
-from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
 from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find, Frame,
@@ -40,7 +38,7 @@ from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (broken_sign, constant, coordinate, diff_t, freeze,
                              order_of, t, time_functions, unsigned_products)
 from ..dsl import syntax as sx
-from .dimensions import DimensionCheck, has_units, unit_system
+from .unit_statements import has_units, unit_system
 from .frames import FRAME_CONSTRUCTORS
 from ..dsl.parser import KEYWORDS
 
@@ -79,6 +77,7 @@ class Builder:
         self.declared_later = {}
         self.dimensions = None
         if has_units(statements):
+            from .dimensions import DimensionCheck      # (a file without units: not loaded)
             self.model = self.model.with_units(unit_system(statements))
             self.dimensions = DimensionCheck(lambda: self.model)
         for statement in reversed(statements):
@@ -399,6 +398,8 @@ class Builder:
 
     def _inertia(self, nodes, mass, span) -> sp.Matrix:
         """Three principal moments, six values (moments then products), or a shape."""
+        # the shapes' table loads with the first body (a model of particles: not at all)
+        from ..kinetics.inertia import AXIS_INDEX, SHAPES, tensor as inertia_tensor
         first = nodes[0]
         if isinstance(first, ex.Call) and first.func not in FUNCTION_TABLE:
             if first.func not in SHAPES:

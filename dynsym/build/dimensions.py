@@ -31,7 +31,7 @@ import sympy as sp
 from ..dsl import nodes as ex
 from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..units.registry import (FORCE, LENGTH, MASS, MOMENT, NUMBER, TIME, dimension_of_unit,
-                              SYSTEMS, factor, unit_text)
+                              factor, unit_text)
 from ..dsl import syntax as sx
 
 ACCELERATION = LENGTH / TIME ** 2
@@ -50,36 +50,6 @@ ELEMENT_VALUES = {
 
 #: The angle arguments of each frame constructor (positions from 0) and what they are.
 FRAME_ANGLES = {"rotate": (2,), "euler": (2, 3, 4), "cylindrical": (1,), "spherical": (1, 2)}
-
-
-def has_units(statements) -> bool:
-    """True when any statement gives a unit (a declaration, a number with one, or the
-    system of units)."""
-    return any(isinstance(st, sx.UnitsDecl) for st in statements) or any(
-        isinstance(node, (ex.Unit, ex.Quantity)) for st in statements
-        for root in _roots(st) for node in ex.walk(root))
-
-
-def unit_system(statements) -> str:
-    """The system the first ``units`` statement names (checked by the builder), else SI."""
-    named = next((st.system.text for st in statements if isinstance(st, sx.UnitsDecl)), "SI")
-    return named if named in SYSTEMS else "SI"
-
-
-def _roots(st: sx.Statement):
-    """The expression nodes of a statement, units included."""
-    for value in vars(st).values():
-        for item in value if isinstance(value, tuple) else (value,):
-            if isinstance(item, ex.Node):
-                yield item
-            elif isinstance(item, sx.ConstantItem):
-                yield from (n for n in (item.unit, item.value) if n is not None)
-            elif isinstance(item, sx.Assignment):
-                yield item.value
-            elif isinstance(item, sx.Relation):
-                yield from (item.left, item.right)
-            elif isinstance(item, tuple):            # a body's (key, value) items
-                yield from (n for n in item if isinstance(n, ex.Node))
 
 
 class DimensionCheck:

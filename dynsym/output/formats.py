@@ -19,7 +19,6 @@ import json
 import sympy as sp
 
 from ..expr.decimals import as_given, numeric_value, printed_decimal
-from .derivation import derivation_text, step_lines
 from ..expr.roots import shared_polynomial
 from .printing import polynomial_text, signed_sum, text, texts
 
@@ -67,7 +66,7 @@ def text_report(results) -> str:
                 lines.append(f"    = {text(item.value)}{_approx(item.value)}")
             lines += _step_lines(item.steps)
             if item.derivation is not None:
-                lines.append(_indented(derivation_text(item.derivation)))
+                lines.append(_indented(_derivation_text(item.derivation)))
         else:
             lines = [f"[{item.kind}] at {item.instant}"]
             lines += [f"    {text(k)} = {text(v)}{_unit(u)}{_approx(v)}"
@@ -75,7 +74,7 @@ def text_report(results) -> str:
             lines += _step_lines(item.steps)
         blocks.append("\n".join(lines))
     if results.eom_derivation is not None:
-        blocks.append(derivation_text(results.eom_derivation))
+        blocks.append(_derivation_text(results.eom_derivation))
     if results.eom is not None:
         blocks.append(_eom_text(results.eom, results.eom_units, results.eom_given))
     return "\n\n".join(blocks)
@@ -101,9 +100,20 @@ def _indented(block: str) -> str:
     return "\n".join("    " + line for line in block.splitlines())
 
 
+# The derivation printer (and the LaTeX layout it shares) is imported by the first
+# result with steps: a report without them starts without it.
 def _step_lines(steps) -> list[str]:
     """The closed-form steps under a result, as the derivation printer lays them out."""
+    if not steps:
+        return []
+    from .derivation import step_lines
     return [line for step in steps for line in step_lines(step, None, indent="    ")]
+
+
+def _derivation_text(derivation) -> str:
+    """A derivation's steps (``--explain``) as text."""
+    from .derivation import derivation_text
+    return derivation_text(derivation)
 
 
 def _eom_text(eom, units=(), given=()) -> str:

@@ -24,9 +24,15 @@ import sympy as sp
 from ..errors import Span
 from ..expr.decimals import as_given
 from ..model.model import via_clause
-from ..output.derivation import derivation_dict, steps_dict
 from ..output.formats import text_report
 from ..output.printing import SympyText, sympy_text, text
+
+
+def _steps_dict(steps) -> list:
+    """The steps of a result as JSON data (the derivation printer, imported by the first
+    result with steps)."""
+    from ..output.derivation import steps_dict
+    return steps_dict(steps)
 
 
 def _latex_printer():
@@ -188,10 +194,11 @@ class FindResult:
         if self.at:
             out["at"] = {shown(k): shown(v) for k, v in self.at}
         if self.steps:
-            out["steps"] = steps_dict(self.steps)
+            out["steps"] = _steps_dict(self.steps)
         if self.unit is not None:
             out["unit"] = self.unit
         if self.derivation is not None:
+            from ..output.derivation import derivation_dict
             out["derivation"] = derivation_dict(self.derivation)
         return out
 
@@ -236,7 +243,7 @@ class SolveResult:
         if self.kind != "solve":
             out["kind"] = self.kind
         if self.steps:
-            out["steps"] = steps_dict(self.steps)
+            out["steps"] = _steps_dict(self.steps)
         return out
 
     def _repr_latex_(self) -> str:

@@ -30,8 +30,6 @@ from typing import TYPE_CHECKING
 
 import sympy as sp
 
-from .. import cache
-
 if TYPE_CHECKING:
     import pint
 
@@ -116,6 +114,7 @@ def registry() -> pint.UnitRegistry:
     is built from pint's files."""
     import pint
 
+    from .. import cache            # (like pint, loaded by the first unit read)
     kept = cache.private("units")
     if kept is not None:
         try:

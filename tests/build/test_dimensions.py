@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 
 from dynsym.build.builder import build
-from dynsym.build.dimensions import has_units
+from dynsym.build.unit_statements import has_units
 from dynsym.dsl.parser import parse
 from dynsym.errors import DslSyntaxError, ModelError
 from dynsym.model.symbols import coordinate, derivative
