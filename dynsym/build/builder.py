@@ -26,10 +26,8 @@ from ..queries.table import FUNCTION_TABLE
 from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
-from ..kinematics.independence import rank, redundant_constraints, vanishes
 from ..kinetics.loads import angle_rate, joint_angvel
 from ..expr.simplify import tidy
-from ..units.registry import NUMBER, SYSTEMS, unit_text
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
 from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find, Frame,
@@ -111,6 +109,9 @@ class Builder:
         """Refuse constraints that repeat the ones before them (numerically, at a random
         state: cheap, and before any algebra that would fail on them); a vector
         constraint whose components repeat each other is refused once, saying so."""
+        if not self.model.constraints:
+            return              # (nothing to repeat: the independence check is not loaded)
+        from ..kinematics.independence import redundant_constraints
         reported = set()
         for index in redundant_constraints(self.model):
             constraint = self.model.constraints[index]
@@ -163,6 +164,7 @@ class Builder:
                         factor, dimension = self.dimensions.given(
                             item.value, unit, f"the value of {item.name.text}", defines=True)
                         value = value * factor
+                        from ..units.registry import NUMBER, unit_text    # (units given)
                         if unit is None and dimension not in (None, NUMBER):
                             unit = unit_text(dimension, self.model.unit_system)
                     if value.has(t) or time_functions(value):
@@ -545,6 +547,7 @@ class Builder:
         wheel, ground, contact = (ex.Name(i.text, span=i.span)
                                   for i in (st.wheel, st.ground, st.contact))
         velocity = ex.Call("vel", (contact, ground, wheel), span=st.span)
+        from ..kinematics.independence import rank, vanishes
         def along(axis: str):
             return ev.scalar(ex.Call("dot", (velocity, ex.Attr(
                 st.ground.text, axis, span=st.ground.span)), span=st.span))
@@ -598,6 +601,7 @@ class Builder:
         self.model = self.model.with_check_rtol(float(value))
 
     def _UnitsDecl(self, st: sx.UnitsDecl) -> None:
+        from ..units.registry import SYSTEMS        # (the registry loads with a unit given)
         if st.system.text not in SYSTEMS:
             _fail(st.system.span, f"unknown system of units '{st.system.text}'",
                   expected="one of " + ", ".join(SYSTEMS))

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from ..dsl import nodes as ex
 from ..dsl import syntax as sx
-from ..units.registry import SYSTEMS
 
 
 def has_units(statements) -> bool:
@@ -27,6 +26,7 @@ def has_units(statements) -> bool:
 
 def unit_system(statements) -> str:
     """The system the first ``units`` statement names (checked by the builder), else SI."""
+    from ..units.registry import SYSTEMS     # (called for a file with units alone)
     named = next((st.system.text for st in statements if isinstance(st, sx.UnitsDecl)), "SI")
     return named if named in SYSTEMS else "SI"
 

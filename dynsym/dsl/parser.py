@@ -31,7 +31,6 @@ from lark.exceptions import (UnexpectedCharacters, UnexpectedInput, UnexpectedTo
 from ..errors import (Diagnostic, DslSyntaxError, DynsymError, ErrorCollector, LimitError,
                       Source, Span)
 from ..limits import DEFAULT_LIMITS, Limits
-from ..units.registry import is_unit, suggest
 from . import nodes as ex
 from . import syntax as sx
 from .statements import FORMS
@@ -250,6 +249,7 @@ class _ToNodes(ExpressionRules, Transformer_NonRecursive):
     def unit_name(self, children):
         (token,) = children
         name = ex.Name(str(token), span=self.span(token))
+        from ..units.registry import is_unit, suggest     # (loaded by the first unit read)
         if not is_unit(name.ident):
             raise DslSyntaxError(Diagnostic(f"unknown unit '{name.ident}'", name.span,
                                             expected="a unit such as m, kg, s, N, ft, lbf, "

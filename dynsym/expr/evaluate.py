@@ -31,7 +31,6 @@ from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import AXES, Vector
 from ..dsl import nodes as ex
-from ..units.registry import factor
 from .values import OPERATION_HINTS, OPERATIONS, Answer, Kind, Location, Value, carried
 
 
@@ -186,6 +185,7 @@ class Evaluator:
     def _eval_quantity(self, node: ex.Quantity) -> Value:
         """A number with a unit, in the model's system: ``32.2 [ft/s^2]`` is ``9.81456``
         in SI."""
+        from ..units.registry import factor     # (a number with a unit: units given)
         if not self.compute:
             return Value(Kind.SCALAR)
         system = self.model.unit_system or "SI"
