@@ -35,3 +35,21 @@ def test_a_json_derive_loads_no_other_command_nor_the_latex_printer(pendulum):
 def test_a_text_derive_loads_no_other_command(pendulum):
     modules = command_imports("derive", pendulum)
     assert _loaded(modules, NOT_DERIVE) == []
+
+
+def test_check_loads_neither_the_web_checker_nor_the_simulator(tmp_path):
+    answers = tmp_path / "answers.toml"
+    answers.write_text("[answers]\nv = '[-3, 3*sqrt(3), 0]'\n", encoding="utf-8")
+    modules = command_imports("check", "problems/ch1/ex1_06_slotted_guide.dyn",
+                              "--answers", answers)
+    assert _loaded(modules, ("dynsym.serve", "dynsym.numeric", "dynsym.codegen",
+                             "dynsym.linear", "dynsym.build.urdf")) == []
+
+
+def test_simulate_loads_neither_the_web_checker_nor_the_answer_checker(pendulum, tmp_path,
+                                                                     monkeypatch):
+    monkeypatch.setenv("DYNSYM_CACHE", str(tmp_path / "cache"))
+    modules = command_imports("simulate", pendulum, "--t-end", "0.1", "-o",
+                              tmp_path / "motion.csv")
+    assert _loaded(modules, ("dynsym.serve", "dynsym.check", "dynsym.codegen",
+                             "dynsym.linear")) == []
