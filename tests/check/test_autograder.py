@@ -52,5 +52,5 @@ def test_the_bundles_copy_of_dynsym_builds_as_setup_sh_installs_it(tmp_path):
                    capture_output=True)
     wheel, = (tmp_path / "wheel").glob("dynsym-*.whl")
     names = set(zipfile.ZipFile(wheel).namelist())
-    assert {"dynsym/cli.py", "dynsym/check/latex.lark", "dynsym/dsl/grammar.lark",
+    assert {"dynsym/cli/__init__.py", "dynsym/check/latex.lark", "dynsym/dsl/grammar.lark",
             "dynsym/serve/templates/problem.html"} <= names
