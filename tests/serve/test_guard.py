@@ -60,10 +60,10 @@ def test_a_body_past_the_limit_is_refused_declared_or_not():
 
 
 def test_the_command_starts_without_the_tokens_modules():
-    """Every ``dynsym`` command imports this module (serve's options): a warm ``dynsym
-    simulate`` does not pay for secrets (base64, random) and hmac, which only serve's
-    requests use."""
-    probe = ("import sys, dynsym.cli; "
+    """The parser of ``dynsym serve`` (and of the completion script, every command's)
+    imports this module (serve's options) without secrets (base64, random) and hmac, which
+    only serve's requests use."""
+    probe = ("import sys, dynsym.cli; dynsym.cli._parser('serve'); "
              "print(sorted({'secrets', 'hmac', 'dynsym.serve.guard'} & set(sys.modules)))")
     run = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
                          timeout=120)
