@@ -22,16 +22,12 @@ import sympy as sp
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError
 from ..dsl import nodes as ex
 from ..expr.evaluate import BUILTIN_NAMES, Evaluator
-from ..queries.functions import FUNCTIONS
+from ..queries.table import FUNCTION_TABLE
 from ..expr.values import Kind
 from ..limits import DEFAULT_LIMITS, Limits
 from ..eom import METHODS as EOM_METHODS
-from ..kinetics.inertia import AXIS_INDEX, SHAPES
-from ..kinematics.independence import rank, redundant_constraints, vanishes
 from ..kinetics.loads import angle_rate, joint_angvel
 from ..expr.simplify import tidy
-from ..units.registry import NUMBER, SYSTEMS, unit_text
-from ..kinetics.inertia import tensor as inertia_tensor
 from ..model.kinetics import (Body, Constraint, Damper, Drag, Force, Gravity, Particle,
                               Potential, Spring, Torque, TorsionSpring)
 from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find, Frame,
@@ -39,13 +35,12 @@ from ..model.model import (MAX_CHECK_RTOL, Constant, Coordinate, Equation, Find,
 from ..model.orientation import AxisRotation, compose_angvel, compose_dcm
 from ..model.symbols import (broken_sign, constant, coordinate, diff_t, freeze,
                              order_of, t, time_functions, unsigned_products)
-from ..closedform.impact import Impact
 from ..dsl import syntax as sx
-from .dimensions import DimensionCheck, has_units, unit_system
+from .unit_statements import has_units, unit_system
 from .frames import FRAME_CONSTRUCTORS
 from ..dsl.parser import KEYWORDS
 
-RESERVED = set(BUILTIN_NAMES) | set(FUNCTIONS) | set(FRAME_CONSTRUCTORS) | set(KEYWORDS) | {
+RESERVED = set(BUILTIN_NAMES) | set(FUNCTION_TABLE) | set(FRAME_CONSTRUCTORS) | set(KEYWORDS) | {
     "in", "at", "via", "from", "where", "origin", "speeds", "on"}
 
 
@@ -73,13 +68,14 @@ class Builder:
 
     def evaluator(self, compute: bool = True) -> Evaluator:
         return Evaluator(self.model, compute=compute, limits=self.limits,
-                         declared_later=self.declared_later, functions=FUNCTIONS)
+                         declared_later=self.declared_later, functions=FUNCTION_TABLE)
 
     # ---- driver -----------------------------------------------------------------------
     def build(self, statements) -> Model:
         self.declared_later = {}
         self.dimensions = None
         if has_units(statements):
+            from .dimensions import DimensionCheck      # (a file without units: not loaded)
             self.model = self.model.with_units(unit_system(statements))
             self.dimensions = DimensionCheck(lambda: self.model)
         for statement in reversed(statements):
@@ -113,6 +109,9 @@ class Builder:
         """Refuse constraints that repeat the ones before them (numerically, at a random
         state: cheap, and before any algebra that would fail on them); a vector
         constraint whose components repeat each other is refused once, saying so."""
+        if not self.model.constraints:
+            return              # (nothing to repeat: the independence check is not loaded)
+        from ..kinematics.independence import redundant_constraints
         reported = set()
         for index in redundant_constraints(self.model):
             constraint = self.model.constraints[index]
@@ -165,6 +164,7 @@ class Builder:
                         factor, dimension = self.dimensions.given(
                             item.value, unit, f"the value of {item.name.text}", defines=True)
                         value = value * factor
+                        from ..units.registry import NUMBER, unit_text    # (units given)
                         if unit is None and dimension not in (None, NUMBER):
                             unit = unit_text(dimension, self.model.unit_system)
                     if value.has(t) or time_functions(value):
@@ -400,8 +400,10 @@ class Builder:
 
     def _inertia(self, nodes, mass, span) -> sp.Matrix:
         """Three principal moments, six values (moments then products), or a shape."""
+        # the shapes' table loads with the first body (a model of particles: not at all)
+        from ..kinetics.inertia import AXIS_INDEX, SHAPES, tensor as inertia_tensor
         first = nodes[0]
-        if isinstance(first, ex.Call) and first.func not in FUNCTIONS:
+        if isinstance(first, ex.Call) and first.func not in FUNCTION_TABLE:
             if first.func not in SHAPES:
                 _fail(first.span, f"unknown shape '{first.func}'",
                       expected="one of " + ", ".join(SHAPES))
@@ -545,6 +547,7 @@ class Builder:
         wheel, ground, contact = (ex.Name(i.text, span=i.span)
                                   for i in (st.wheel, st.ground, st.contact))
         velocity = ex.Call("vel", (contact, ground, wheel), span=st.span)
+        from ..kinematics.independence import rank, vanishes
         def along(axis: str):
             return ev.scalar(ex.Call("dot", (velocity, ex.Attr(
                 st.ground.text, axis, span=st.ground.span)), span=st.span))
@@ -598,6 +601,7 @@ class Builder:
         self.model = self.model.with_check_rtol(float(value))
 
     def _UnitsDecl(self, st: sx.UnitsDecl) -> None:
+        from ..units.registry import SYSTEMS        # (the registry loads with a unit given)
         if st.system.text not in SYSTEMS:
             _fail(st.system.span, f"unknown system of units '{st.system.text}'",
                   expected="one of " + ", ".join(SYSTEMS))
@@ -622,6 +626,8 @@ class Builder:
         self.model = self.model.with_initial(Instant("initial", values, span=st.span))
 
     def _ImpactDecl(self, st: sx.ImpactDecl) -> None:
+        # the impact's closed form (and its traces) loads with the first impact declared
+        from ..closedform.impact import Impact
         self._claim(st.name)
         before = self._instant_name(st.before)
         first, second = (self._point_name(p, "the impact") for p in (st.first, st.second))

@@ -24,10 +24,22 @@ import sympy as sp
 from ..errors import Span
 from ..expr.decimals import as_given
 from ..model.model import via_clause
-from ..output import result_latex
-from ..output.derivation import derivation_dict, steps_dict
 from ..output.formats import text_report
 from ..output.printing import SympyText, sympy_text, text
+
+
+def _steps_dict(steps) -> list:
+    """The steps of a result as JSON data (the derivation printer, imported by the first
+    result with steps)."""
+    from ..output.derivation import steps_dict
+    return steps_dict(steps)
+
+
+def _latex_printer():
+    """:mod:`dynsym.output.result_latex`, imported by the first LaTeX display (Jupyter's,
+    or ``dynsym derive --format latex``): a text or JSON report starts without it."""
+    from ..output import result_latex
+    return result_latex
 
 
 def in_units(values, units=(), factors=()) -> tuple:
@@ -67,7 +79,7 @@ class TermResult:
                 "components": [sympy_text(c) for c in self.components]}
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + result_latex.term_result(self) + "$"
+        return "$\\displaystyle " + _latex_printer().term_result(self) + "$"
 
 
 @dataclass(frozen=True)
@@ -182,15 +194,16 @@ class FindResult:
         if self.at:
             out["at"] = {shown(k): shown(v) for k, v in self.at}
         if self.steps:
-            out["steps"] = steps_dict(self.steps)
+            out["steps"] = _steps_dict(self.steps)
         if self.unit is not None:
             out["unit"] = self.unit
         if self.derivation is not None:
+            from ..output.derivation import derivation_dict
             out["derivation"] = derivation_dict(self.derivation)
         return out
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + result_latex.find_result(self.shown()) + "$"
+        return "$\\displaystyle " + _latex_printer().find_result(self.shown()) + "$"
 
     def __str__(self) -> str:
         if self.is_vector:
@@ -230,11 +243,11 @@ class SolveResult:
         if self.kind != "solve":
             out["kind"] = self.kind
         if self.steps:
-            out["steps"] = steps_dict(self.steps)
+            out["steps"] = _steps_dict(self.steps)
         return out
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + result_latex.solve_result(self) + "$"
+        return "$\\displaystyle " + _latex_printer().solve_result(self) + "$"
 
 
 def _solved_value(target, value, unit) -> dict:
@@ -302,4 +315,4 @@ class Results:
         return text_report(self)
 
     def _repr_latex_(self) -> str:
-        return result_latex.results_block(self)
+        return _latex_printer().results_block(self)
