@@ -313,9 +313,9 @@ def main(argv=None) -> int:
             peer_simulate(int(rest[0]), rest[1])
         return 0
     repeat = args.repeat or (1 if args.quick else 3)
-    subprocess.run([sys.executable, "-c", "import dynsym.cli, dynsym.queries.derive, "
-                    "dynsym.output.formats, dynsym.numeric.simulation"], env=_ENV, check=True,
-                   cwd=_CWD)
+    subprocess.run([sys.executable, "-c", "import compileall, os, dynsym; compileall."
+                    "compile_dir(os.path.dirname(dynsym.__file__), quiet=1)"], env=_ENV,
+                   check=True, cwd=_CWD)     # every module: the commands import them lazily
     with tempfile.TemporaryDirectory() as tmp:
         bench = Bench(Path(tmp), repeat)
         print(HEADER, flush=True)
