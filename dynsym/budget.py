@@ -41,6 +41,11 @@ def _bounded() -> bool:
     return hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
 
 
+#: Seconds after which a timer that ran out raises again, until its block ends: an
+#: exception raised while Python runs a finalizer or a garbage collector's callback is
+#: printed and dropped, and a long sympy solve ran on for 20 minutes past its budget.
+_AGAIN = 0.05
+
 #: The signal each interval timer sends when it runs out.
 _SIGNALS = {signal.ITIMER_REAL: signal.SIGALRM, signal.ITIMER_VIRTUAL: signal.SIGVTALRM,
             signal.ITIMER_PROF: signal.SIGPROF} if hasattr(signal, "setitimer") else {}
@@ -68,17 +73,22 @@ def interval_timer(which: int, seconds: float, expired):
     signum = _SIGNALS[which]
     outer_left, _ = signal.getitimer(which)
     own = seconds if not outer_left else min(seconds, outer_left)
+    state = {"running": True, "ran_out": False}
 
     def over(signum, frame):
-        raise expired()
+        if state["running"]:
+            state["ran_out"] = True
+            signal.setitimer(which, _AGAIN)         # raised again if this one is lost
+            raise expired()
 
     previous = signal.signal(signum, over)
     signal.setitimer(which, own)
     try:
         yield
     finally:
-        left, _ = signal.getitimer(which)
-        signal.setitimer(which, 0)
+        state["running"] = False
+        left, _ = signal.setitimer(which, 0)
+        left = 0.0 if state["ran_out"] else left
         signal.signal(signum, previous)
         if outer_left:                     # the outer timer, less what this block spent
             signal.setitimer(which, max(outer_left - (own - left), 1e-6))
