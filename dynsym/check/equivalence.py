@@ -35,6 +35,7 @@ from itertools import islice
 
 import sympy as sp
 
+from ..budget import OverBudget, cpu_budget
 from ..model.symbols import freeze, t
 from ..expr.simplify import tidy
 from .sampling import draw, signed
@@ -104,9 +105,22 @@ def _cheaply_zero(expr) -> bool:
 PROOF_OPS = 400
 
 
+#: CPU seconds the proof of one identity may take; past them the numeric decision stands
+#: (a free body's equation of motion, within PROOF_OPS, kept sympy's factoring busy for
+#: minutes).
+PROOF_SECONDS = 2.0
+
+
 def _proved(expr) -> bool:
-    """Simplification shows ``expr`` is zero (tried only when it is small)."""
-    return sp.count_ops(expr) <= PROOF_OPS and tidy(expr) == 0
+    """Simplification shows ``expr`` is zero (tried only when it is small, and for at
+    most :data:`PROOF_SECONDS`)."""
+    if sp.count_ops(expr) > PROOF_OPS:
+        return False
+    try:
+        with cpu_budget(PROOF_SECONDS):
+            return tidy(expr) == 0
+    except OverBudget:
+        return False
 
 
 def _agreement(a, b, tolerance: Tolerance) -> str:

@@ -1,3 +1,5 @@
+import time
+
 import pytest
 import sympy as sp
 
@@ -130,3 +132,25 @@ def test_an_equation_that_holds_for_one_sign_of_a_constant_only_is_wrong(name):
     assert same_equation(derivative(th, 2) + sp.Abs(w) * w * sp.sin(th) * sp.cos(th),
                          row).equal is False
     assert same_equation(2 * row, row).equal
+
+
+def test_a_proof_past_its_cpu_seconds_leaves_the_numeric_decision(monkeypatch):
+    """A free body's equation of motion kept the proof's simplification busy for minutes
+    (the verdicts fuzz, trial7/free_body_6dof): past PROOF_SECONDS the identity found at
+    random points stands, decided numerically."""
+    from dynsym.check import equivalence
+
+    x = coordinate("x")
+    row = derivative(x, 2) + sp.sin(x) ** 2 * derivative(x, 1)
+    answer = 2 * derivative(x, 2) + (1 - sp.cos(2 * x)) * derivative(x, 1)
+    assert same_equation(answer, row) == Decision(True, "symbolic")
+    monkeypatch.setattr(equivalence, "PROOF_SECONDS", 1e-4)
+
+    def slow(expr):
+        end = time.process_time() + 5.0
+        while time.process_time() < end:
+            pass
+    monkeypatch.setattr(equivalence, "tidy", slow)
+    started = time.process_time()
+    assert same_equation(answer, row) == Decision(True, "numeric")
+    assert time.process_time() - started < 2.0
