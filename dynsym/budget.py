@@ -140,6 +140,7 @@ class _WaitingAlarm:
 
     def __call__(self, signum, frame):
         if waiting_clock() >= self.end:
+            signal.setitimer(signal.ITIMER_REAL, _AGAIN)    # raised again if this one is lost
             raise self.expired()
         self.arm()
 

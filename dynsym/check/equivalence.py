@@ -111,16 +111,21 @@ PROOF_OPS = 400
 PROOF_SECONDS = 2.0
 
 
-def _proved(expr) -> bool:
-    """Simplification shows ``expr`` is zero (tried only when it is small, and for at
-    most :data:`PROOF_SECONDS`)."""
-    if sp.count_ops(expr) > PROOF_OPS:
-        return False
+def _tidied(expr, ops: int | None = None):
+    """``tidy(expr)`` when ``expr`` is small (its operations, ``ops`` if given, at most
+    :data:`PROOF_OPS`) and it takes at most :data:`PROOF_SECONDS`, else ``None``."""
+    if (sp.count_ops(expr) if ops is None else ops) > PROOF_OPS:
+        return None
     try:
         with cpu_budget(PROOF_SECONDS):
-            return tidy(expr) == 0
+            return tidy(expr)
     except OverBudget:
-        return False
+        return None
+
+
+def _proved(expr) -> bool:
+    """Simplification shows ``expr`` is zero (:func:`_tidied`)."""
+    return _tidied(expr) == 0
 
 
 def _agreement(a, b, tolerance: Tolerance) -> str:
@@ -266,7 +271,7 @@ def constant_ratio(answer, expected, tolerance: Tolerance = Tolerance()):
     rounds = _constant_ratios(a, b, state, tolerance)
     if rounds is None:
         return None
-    ratio = tidy(a / b) if sp.count_ops(a) + sp.count_ops(b) <= PROOF_OPS else None
+    ratio = _tidied(a / b, sp.count_ops(a) + sp.count_ops(b))
     if ratio is not None and not ratio.free_symbols & state:
         return ratio
     values = [x for r in rounds for x in r]
@@ -347,9 +352,8 @@ def _may_vanish(factor, rounds, tolerance: Tolerance) -> bool:
 
 def _numerator(factor):
     """The numerator of ``factor``, simplified where that is affordable."""
-    if sp.count_ops(factor) <= PROOF_OPS:
-        factor = tidy(factor)
-    return sp.fraction(sp.together(factor))[0]
+    tidied = _tidied(factor)
+    return sp.fraction(sp.together(factor if tidied is None else tidied))[0]
 
 
 def _factor(a, b, state):

@@ -395,7 +395,7 @@ def textbook(expr) -> sp.Expr:
 def _plain(expr) -> tuple:
     """``(converted, varying, back)``: ``expr`` (sympy, functions of time) in symengine,
     each function of time, rate and other symbol a plain symbol ``_s0, _s1, ...``
-    numbered as :func:`_collected_renamed` numbers the symbols of ``expr`` frozen (by
+    numbered as :func:`collected_frozen` numbers the symbols of ``expr`` frozen (by
     name); the plain symbols of the functions and rates; the map from each plain symbol
     (sympy) to what it stands for. Renamed in symengine: freezing in sympy and renaming
     there rebuild the tree twice, two thirds of the time of a 20-link pendulum's
@@ -434,15 +434,8 @@ def collected_frozen(frozen, state) -> sp.Expr:
     >>> collected_frozen(m*sp.sin(th)**2*dth + m*sp.cos(th)**2*dth, {th, dth})
     m*theta'
     """
-    return _collected_renamed(frozen, state, {})
-
-
-def _collected_renamed(frozen, state, back: dict) -> sp.Expr:
-    """:func:`collected_frozen`, each symbol of the result then replaced as ``back`` says
-    (in the same pass that restores the names: one rebuilding of the tree less, a third of
-    :func:`textbook`'s time on the steps of a derivation)."""
     # plain names both ways: symengine keeps no assumptions and no dummies
     plain = {d: sp.Symbol(f"_s{i}") for i, d in enumerate(sorted(frozen.free_symbols, key=str))}
     varying = {se.Symbol(plain[d].name) for d in state if d in plain}
     result = sp.sympify(collected(se.sympify(frozen.xreplace(plain)), varying))
-    return result.xreplace({s: back.get(d, d) for d, s in plain.items()})
+    return result.xreplace({s: d for d, s in plain.items()})
