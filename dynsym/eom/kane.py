@@ -10,6 +10,7 @@ in both frames (1.57).
 
 from __future__ import annotations
 
+import re
 
 import sympy as sp
 
@@ -45,6 +46,23 @@ def inertia_terms(model: Model, state: State, proj: Projector):
     return mass_matrix, rest
 
 
+#: How a multiplier is named: ``lambda_k``, k from 1.
+MULTIPLIER_NAME = re.compile(r"lambda_([1-9][0-9]*)")
+
+
+def multiplier_symbol(k: int) -> sp.Symbol:
+    """``lambda_k``: the multiplier of the ``k``-th constraint row (from 1) in Lagrange's
+    equations of a constrained model, the name the equations print and an answer or a
+    simulation's event may use.
+
+    Examples
+    --------
+    >>> multiplier_symbol(2)
+    lambda_2
+    """
+    return sp.Symbol(f"lambda_{k}")
+
+
 def kane(model: Model, fast: bool | None = None) -> EquationsOfMotion:
     """Equations of motion by Kane's method."""
     state = State.of(model, fast)
@@ -63,7 +81,7 @@ def assemble(method: str, model: Model, state: State, mass_matrix, forcing
         A, b = velocity_form(model, state)
         rest = acceleration_rest(state, A, b)          # A a + rest = 0
         if method == "lagrange":
-            multipliers = tuple(sp.Symbol(f"lambda_{i + 1}") for i in range(A.rows))
+            multipliers = tuple(multiplier_symbol(i + 1) for i in range(A.rows))
             algebra = state.algebra
             mass_matrix = algebra.vstack(algebra.hstack(mass_matrix, -A.T),
                                          algebra.hstack(A, algebra.zeros(A.rows, A.rows)))

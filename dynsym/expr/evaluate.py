@@ -115,13 +115,18 @@ class Evaluator:
         The hint for an unknown name not close to a known one, in place of "declare it
         first": for an expression typed outside the file (a command line's event), what
         it may name.
+    extra_names : mapping, optional
+        Scalars named beyond the model's declarations (a name to its sympy value), looked
+        up after them: an event's multipliers ``lambda_1, ...``, which the equations of
+        motion make.
     """
 
     def __init__(self, model: Model, *, compute: bool = True, local_frames=(),
                  limits: Limits = DEFAULT_LIMITS, declared_later=None, instants=None,
                  functions=None, imaginary: bool = False, answer: bool = False,
-                 unknown_hint: str | None = None):
+                 unknown_hint: str | None = None, extra_names=None):
         self.model = model
+        self.extra_names = extra_names or {}
         self.unknown_hint = unknown_hint
         self.imaginary = imaginary
         self.answer = answer
@@ -215,6 +220,8 @@ class Evaluator:
         if kind == "instant":
             current = self.instants.get(name) or self.model.instant(name)
             return Value(Kind.INSTANT, dict(current.values))
+        if kind is None and name in self.extra_names:
+            return Value(Kind.SCALAR, self.extra_names[name])
         if self.imaginary and name == IMAGINARY_UNIT:     # nothing declared by that name
             return Value(Kind.SCALAR, sp.I)
         if name in self.functions:

@@ -45,36 +45,36 @@ def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
     # one state at a time: the math module's scalar functions beat numpy's
     parts = sp.lambdify(args, (list(system.rates), system.mass_matrix.tolist(),
                                list(system.forcing)), modules="math", cse=True)
-    accelerations = list(system.accelerations)
-    event_values = sp.lambdify(args + (accelerations,), list(events), modules="math", cse=True)
-    output_values = sp.lambdify(args + (accelerations,), list(outputs), modules="numpy",
-                                cse=True)
+    solved = [*system.accelerations, *system.multipliers]      # what events, outputs read
+    event_values = sp.lambdify(args + (solved,), list(events), modules="math", cse=True)
+    output_values = sp.lambdify(args + (solved,), list(outputs), modules="numpy", cse=True)
 
     def reads(exprs) -> bool:
-        return bool(set().union(*(sp.sympify(e).free_symbols for e in exprs))
-                    & set(accelerations))
-    reads_rates, events_read_rates = reads(outputs), reads(events)
+        return bool(set().union(*(sp.sympify(e).free_symbols for e in exprs)) & set(solved))
+    outputs_read_solution, events_read_solution = reads(outputs), reads(events)
 
-    def rhs(time, y, p):
+    def solution(time, y, p):
+        """The rates and the solution of ``M x = f`` (the speeds' rates, multipliers)."""
         try:
             rates, mass, forcing = parts(time, y, p)
         except (ValueError, ArithmeticError):     # math.sqrt(-1): no longer finite
-            return np.full(2 * n, np.nan)
-        out = np.empty(2 * n)
-        out[:n] = rates
-        out[n:] = np.linalg.solve(np.array(mass, dtype=float),
-                                  np.array(forcing, dtype=float))[:n]
-        return out
+            return np.full(n, np.nan), np.full(len(solved), np.nan)
+        x = np.linalg.solve(np.array(mass, dtype=float), np.array(forcing, dtype=float))
+        return rates, x[:len(solved)]
+
+    def rhs(time, y, p):
+        rates, x = solution(time, y, p)
+        return np.concatenate([rates, x[:n]])
 
     def event_function(time, y, p):
-        rates = rhs(time, y, p)[n:] if events_read_rates else np.zeros(n)
-        return np.array(event_values(time, y, p, rates), dtype=float)
+        x = solution(time, y, p)[1] if events_read_solution else np.zeros(len(solved))
+        return np.array(event_values(time, y, p, x), dtype=float)
 
     def outputs_along(times, states, p):
         states = np.asarray(states, dtype=float)
-        rates = (np.array([rhs(time, y, p)[n:] for time, y in zip(times, states)]).T
-                 if reads_rates else np.zeros((n, len(times))))
-        columns = output_values(times, states.T, p, rates)
+        x = (np.array([solution(time, y, p)[1] for time, y in zip(times, states)]).T
+             if outputs_read_solution else np.zeros((len(solved), len(times))))
+        columns = output_values(times, states.T, p, x)
         return np.column_stack([np.broadcast_to(c, np.shape(times)) for c in columns]
                                ) if columns else np.zeros((len(times), 0))
 

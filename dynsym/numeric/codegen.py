@@ -92,19 +92,21 @@ def _indented(statements, indent: str = "    ") -> str:
 
 def _unpack(system: OdeSystem, exprs, names: set | None = None) -> str:
     """Read the state and parameters that ``exprs`` use (or with ``names``, those so
-    named) into named locals; the speeds' rates they use from ``y'``, evaluated first."""
+    named) into named locals; the speeds' rates and the multipliers they use from the
+    solution of ``M x = f``, evaluated first."""
     if names is not None:
         used = {s for s in system.state + system.parameters if str(s) in names}
     else:
         used = set().union(*(sp.sympify(e).free_symbols for e in exprs)) if exprs else set()
-    n = system.n_coordinates
     lines = [f"    const double {s} = {array}[{i}];"
              for array, symbols in (("y", system.state), ("p", system.parameters))
              for i, s in enumerate(symbols) if s in used]
-    if used & set(system.accelerations):
-        lines += ["    double rates_[DYNSYM_N];", "    dynsym_rhs(t, y, p, rates_);"]
-        lines += [f"    const double {a} = rates_[{n + i}];"
-                  for i, a in enumerate(system.accelerations) if a in used]
+    solved = [*system.accelerations, *system.multipliers]
+    if used & set(solved):
+        lines += ["    double rates_[DYNSYM_N], solved_[DYNSYM_SOLVED];",
+                  "    dynsym_solved(t, y, p, rates_, solved_);"]
+        lines += [f"    const double {x} = solved_[{i}];"
+                  for i, x in enumerate(solved) if x in used]
     lines.append("    (void)t; (void)y; (void)p;")
     return "\n".join(lines)
 
@@ -192,16 +194,20 @@ PART = r"""
 
 
 def _rhs_function(system: OdeSystem, exprs, targets, size: int) -> list[str]:
-    """``dynsym_rhs``: ``y'`` from the rates, the mass matrix ``M`` and forcing ``F``; a
+    """``dynsym_solved``: the rates into ``dy`` and the solution ``F`` of ``M x = F`` (the
+    speeds' rates, then the multipliers) from the mass matrix ``M`` and forcing ``F``; a
     long one as parts (of :data:`PART_STATEMENTS`) sharing the common subexpressions in
-    the array ``x``."""
+    the array ``x``. ``dynsym_rhs``: ``y'`` from it."""
     n = system.n_coordinates
-    head = "void dynsym_rhs(double t, const double *y, const double *p, double *dy)\n{"
-    tail = [f"    dynsym_solve({size}, M, F);",
+    head = ("static void dynsym_solved(double t, const double *y, const double *p, "
+            "double *dy, double *F)\n{")
+    tail = [f"    dynsym_solve({size}, M, F);", "}\n",
+            "void dynsym_rhs(double t, const double *y, const double *p, double *dy)\n{",
+            f"    double F[{size}];", "    dynsym_solved(t, y, p, dy, F);",
             f"    memcpy(dy + {n}, F, {n} * sizeof(double));", "}\n"]
     cse = _cse(exprs)
     if len(cse[0]) + len(targets) <= PART_STATEMENTS:
-        return [head, _unpack(system, exprs), f"    double M[{size * size}], F[{size}];",
+        return [head, _unpack(system, exprs), f"    double M[{size * size}];",
                 _indented(_printed(cse, targets))] + tail
     statements, scratch = _printed(cse, targets, scratch="x"), len(cse[0])
     parts, calls = [PART], []
@@ -213,7 +219,7 @@ def _rhs_function(system: OdeSystem, exprs, targets, size: int) -> list[str]:
                   _unpack(system, (), names), "    (void)x; (void)dy; (void)M; (void)F;",
                   _indented(part), "}\n"]
         calls.append(f"    dynsym_rhs_{k}(t, y, p, x, dy, M, F);")
-    return parts + [head, f"    double x[{max(scratch, 1)}], M[{size * size}], F[{size}];",
+    return parts + [head, f"    double x[{max(scratch, 1)}], M[{size * size}];",
                     *calls] + tail
 
 
@@ -241,6 +247,7 @@ def model_source(system: OdeSystem, events=(), outputs=()) -> str:
         f"#define DYNSYM_N {2 * n}",
         f"#define DYNSYM_EVENTS {len(events)}",
         f"#define DYNSYM_OUTPUTS {max(len(outputs), 1)}",
+        f"#define DYNSYM_SOLVED {size}",
         SIZES,
         STEP,
         SOLVE,

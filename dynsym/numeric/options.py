@@ -21,6 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from ..dsl.parser import parse_expression
+from ..eom.kane import MULTIPLIER_NAME, multiplier_symbol
 from ..errors import Diagnostic, DynsymError, ErrorCollector, ModelError, Source, Span
 from ..expr.dimensions import Dimensions, is_plain, model_lookup
 from ..expr.evaluate import Evaluator, closest_name
@@ -52,6 +53,28 @@ def _split(option: str, text: str) -> tuple:
     return name.strip(), value.strip()
 
 
+class _MultiplierNames:
+    """``lambda_1, lambda_2, ...`` to their symbols (:func:`~dynsym.eom.kane.multiplier_symbol`):
+    what an event may name beyond the model, looked up before the equations of motion
+    are derived (a name that they do not make is refused by the system's check).
+
+    Examples
+    --------
+    >>> names = _MultiplierNames()
+    >>> "lambda_2" in names, "lambda_0" in names, "lambda" in names, names["lambda_2"]
+    (True, False, False, lambda_2)
+    """
+
+    def __contains__(self, name: str) -> bool:
+        return MULTIPLIER_NAME.fullmatch(name) is not None
+
+    def __getitem__(self, name: str):
+        match = MULTIPLIER_NAME.fullmatch(name)
+        if match is None:
+            raise KeyError(name)
+        return multiplier_symbol(int(match.group(1)))
+
+
 def event_names(model: Model) -> str:
     """What an event's expression (``--stop-when``, ``--record-when``) may name: the
     state, its rates, the model's declared names and the time; not what the simulation
@@ -61,7 +84,7 @@ def event_names(model: Model) -> str:
     --------
     >>> import dynsym
     >>> print(event_names(dynsym.parse("constants k\\ncoordinates x\\nframe N\\npoint O")))
-    an event may name t, the constants (k), the coordinates, their rates and accelerations (x, x', x''), and in functions the frames, points and vectors (dot(P - O, N.x)); not a multiplier (lambda_1, ...: the constraint forces are not computed for events) nor a find's name
+    an event may name t, the constants (k), the coordinates, their rates and accelerations (x, x', x''), the multipliers of Lagrange's equations of a constrained model (lambda_1, ...), and in functions the frames, points and vectors (dot(P - O, N.x)); not a find's name
     """
     def listed(items) -> str:
         return ", ".join(i.name for i in items)
@@ -71,9 +94,9 @@ def event_names(model: Model) -> str:
                       ("prescribed functions", model.functions)) if items]
     if state:
         parts.append(f"the coordinates, their rates and accelerations ({state})")
-    return ("an event may name " + ", ".join(parts) + ", and in functions the frames, "
-            "points and vectors (dot(P - O, N.x)); not a multiplier (lambda_1, ...: the "
-            "constraint forces are not computed for events) nor a find's name")
+    return ("an event may name " + ", ".join(parts) + ", the multipliers of Lagrange's "
+            "equations of a constrained model (lambda_1, ...), and in functions the frames, "
+            "points and vectors (dot(P - O, N.x)); not a find's name")
 
 
 def expression(model: Model, option: str, text: str, name: str | None = None):
@@ -90,7 +113,8 @@ def expression(model: Model, option: str, text: str, name: str | None = None):
             if dims.errors:
                 raise ModelError(dims.errors)
     return Evaluator(model, functions=FUNCTIONS,
-                     unknown_hint=None if name else event_names(model)).scalar(node)
+                     unknown_hint=None if name else event_names(model),
+                     extra_names=None if name else _MultiplierNames()).scalar(node)
 
 
 def _set(model: Model, text: str, options: dict) -> None:

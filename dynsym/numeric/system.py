@@ -37,8 +37,8 @@ Matrix([[p0_*p1_*p2_*cos(y0_)]])
 
 from __future__ import annotations
 
-import functools
 import dataclasses
+import functools
 import numbers
 from dataclasses import dataclass, field
 
@@ -48,6 +48,7 @@ from sympy.core.function import AppliedUndef
 
 from ..errors import Diagnostic, ModelError
 from ..eom.equations import EquationsOfMotion, singular_mass, still_rates
+from ..eom.kane import MULTIPLIER_NAME
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import Vector
@@ -79,6 +80,12 @@ def acceleration_symbols(count: int) -> tuple:
     """``a0_, a1_, ...``: the speeds' rates ``y'[n + i]``, which an output may use (the
     back ends evaluate the right-hand side for it)."""
     return tuple(sp.Symbol(f"a{i}_", real=True) for i in range(count))
+
+
+def multiplier_symbols(count: int) -> tuple:
+    """``lam0_, lam1_, ...``: the multipliers of Lagrange's equations, ``x[n + k]`` of the
+    solution of ``M x = f``, which an event may use (the back ends solve for them)."""
+    return tuple(sp.Symbol(f"lam{i}_", real=True) for i in range(count))
 
 
 def _function_value(name: str, value) -> sp.Expr:
@@ -192,6 +199,8 @@ class OdeSystem:
             to_state[rate] = value.xreplace(to_state)
         for speed, symbol in zip(speeds, acceleration_symbols(n)):    # for events, outputs
             to_state[derivative(speed, 1)] = symbol
+        for multiplier, symbol in zip(eom.multipliers, multiplier_symbols(len(eom.multipliers))):
+            to_state[multiplier] = symbol
 
         def frozen(expr):       # (one pass over the expression)
             return sp.sympify(expr).xreplace(to_state)
@@ -309,9 +318,15 @@ class OdeSystem:
         names = dict(zip(self.state, self.state_names))
         return str(names.get(rate.expr, rate.expr)) + "'" * rate.derivative_count
 
+    @property
+    def multipliers(self) -> tuple:
+        """The symbols of the multipliers (see :func:`multiplier_symbols`), if any."""
+        return multiplier_symbols(len(self.eom.multipliers))
+
     @functools.cached_property
     def _allowed(self) -> frozenset:
-        return frozenset(self.state + self.parameters + self.accelerations + (t,))
+        return frozenset(self.state + self.parameters + self.accelerations + self.multipliers
+                         + (t,))
 
     def evaluable(self, expr) -> bool:
         """True when generated code can evaluate ``expr``."""
@@ -338,6 +353,15 @@ class OdeSystem:
                 hint=f"give {name} by its angles (rotate, euler), or spin it about an axis "
                      "fixed in its parent at a rate that integrates (a constant, a "
                      "coordinate's rate)") for name, frame in sorted(frames.items())])
+        unmade = sorted(n for n in strangers if MULTIPLIER_NAME.fullmatch(n))
+        if unmade:
+            made = ", ".join(str(m) for m in self.eom.multipliers)
+            raise ModelError(Diagnostic(
+                ", ".join(unmade) + (" is not a multiplier" if len(unmade) == 1 else
+                                     " are not multipliers") + " of these equations: "
+                + (f"they have {made}" if made else "they have none"),
+                hint="Lagrange's equations of a constrained model have one multiplier per "
+                     "constraint row (eom lagrange)" if not made else None))
         if strangers:
             raise ModelError(Diagnostic(
                 "cannot generate code: " + ", ".join(sorted(strangers))

@@ -46,10 +46,14 @@ def test_stop_when(tmp_path, capsys):
     ([], "the parameters m, l, g, K_T have no values"),
     (VALUES, "the initial state lacks theta, theta'"),
     (["--set", "m=-1"], "--set m: m is declared > 0 but is given -1"),
-    (["--stop-when", "lambda_1"], "hint: an event may name t, the constants (m, l, g, K_T), "
-                                  "the coordinates, their rates and accelerations (theta, "
-                                  "theta', theta''), and in functions the frames, points and "
-                                  "vectors (dot(P - O, N.x)); not a multiplier (lambda_1"),
+    (["--stop-when", "lamda"], "hint: an event may name t, the constants (m, l, g, K_T), "
+                               "the coordinates, their rates and accelerations (theta, "
+                               "theta', theta''), the multipliers of Lagrange's equations of "
+                               "a constrained model (lambda_1, ...), and in functions the "
+                               "frames, points and vectors (dot(P - O, N.x)); not a find's"),
+    (["--stop-when", "lambda_1"], "lambda_1 is not a multiplier of these equations: they "
+                                  "have none\n    hint: Lagrange's equations of a constrained "
+                                  "model have one multiplier per constraint row"),
 ])
 def test_bad_values_exit_2_with_a_message(argv, message, capsys):
     assert main(["simulate", str(LEVER), *argv]) == EXIT_INPUT

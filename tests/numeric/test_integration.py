@@ -67,6 +67,42 @@ def test_an_event_on_an_acceleration(backend):
     assert s.t[-1] == pytest.approx(np.pi / 3, abs=1e-7)
 
 
+#: A particle held on a smooth sphere (radius 1) by a constraint, in Cartesian coordinates:
+#: Lagrange's multiplier is the normal force over 2 R.
+ON_SPHERE = dynsym.parse("constants g = 9.81\ncoordinates x, y\nframe N\npoint O\n"
+                         "point P = O + x*N.x + y*N.y\nparticle P, mass 1\ngravity -g*N.y\n"
+                         "constraint x^2 + y^2 = 1\neom lagrange")
+
+
+@pytest.mark.parametrize("backend", ["c", "lambdify"])
+def test_an_event_on_a_multiplier_stops_where_the_particle_leaves_the_sphere(backend):
+    """Released at rest at height y0 on top of a smooth sphere, the particle leaves it
+    where the normal force, g y - v^2 with v^2 = 2 g (y0 - y), vanishes: y = 2 y0/3;
+    ``--stop-when lambda_1`` stops it there, and at any earlier state the multiplier is
+    the normal force over 2 (positive: it pushes outward). Multipliers could not be named
+    in events."""
+    from dynsym.numeric.simulation import simulate
+    y0 = np.sqrt(1 - 1e-4)
+    lam = sp.Symbol("lambda_1")
+    f = make_rhs(ON_SPHERE, backend=backend, events=[lam])
+    method = "dopri5" if backend == "c" else "RK45"
+    settings = Settings(rtol=1e-10, atol=1e-12)
+    s = integrate(f, [0.01, y0, 0.0, 0.0], f.parameter_vector({}), np.linspace(0, 5, 51),
+                  method, settings, (Event(lam, "lambda_1", terminal=True),))
+    assert s.message == "stopped by an event"
+    assert s.y[-1, 1] == pytest.approx(2 * y0 / 3, rel=1e-8)
+    early = s.y[len(s.y) // 2]
+    x, y, vx, vy = early
+    normal = 9.81 * y - (vx**2 + vy**2)
+    assert f.functions.events(0.0, early, f.parameter_vector({}))[0] == pytest.approx(
+        normal / 2, rel=1e-7)
+    assert normal > 0
+    run = simulate(ON_SPHERE, 5.0, {}, {"x": 0.01, "y": y0, "x'": 0, "y'": 0},
+                   backend=backend, rtol=1e-10, atol=1e-12,
+                   events=(Event(lam, "lambda_1", terminal=True),))
+    assert run.y[-1][1] == pytest.approx(2 * y0 / 3, rel=1e-8)
+
+
 @pytest.mark.parametrize("method", ["dopri5", "RK45", "Radau", "LSODA"])
 def test_every_method_says_its_end_in_the_same_words(method):
     """solve_ivp's 'The solver successfully reached the end of the integration interval.'
