@@ -45,6 +45,12 @@ FACTOR_TERMS = 24
 #: momentum, 3500 operations as found, expands to 51000, and expanding it and taking its
 #: common factors out took 9 of a find's 16 CPU s.
 EXPANDED_FORM_TERMS = 400
+#: A polynomial form with more nodes (:func:`_nodes`) is not put through ``factor_terms``
+#: (common factors out at every level), which takes long and saves little on it: the
+#: 20-link pendulum's angular momentum about its pivot (15000 nodes, 7540 operations) took
+#: 0.9 CPU s a form to lose 8 operations. The largest polynomial form the bundled problems
+#: and trials tidy has 267 nodes.
+FACTOR_TERMS_NODES = 6000
 #: A polynomial in roots and absolute values of polynomials (a speed, a magnitude; a
 #: tangential acceleration, over a speed; a curvature) whose polynomials expand to more
 #: terms is tidied polynomial by polynomial and as a polynomial in them, by the
@@ -73,11 +79,13 @@ def _candidates(expr, state):
             else (expr,)
         for form in forms:
             yield form
-            yield sp.factor_terms(form)
+            if _nodes(form) <= FACTOR_TERMS_NODES:
+                yield sp.factor_terms(form)
         for form in reversed(forms):
             collected = collected_frozen(form, state)
             yield collected
-            yield sp.factor_terms(collected)
+            if _nodes(collected) <= FACTOR_TERMS_NODES:
+                yield sp.factor_terms(collected)
         if _expanded_terms(collected) <= FACTOR_TERMS and not visibly_irreducible(collected):
             yield sp.factor(collected)
         return
@@ -160,6 +168,18 @@ def _polynomial(expr) -> bool:
         elif not isinstance(node, (sp.Add, sp.Mul, sp.Symbol, sp.Number, sp.sin, sp.cos)):
             return False
     return True
+
+
+def _nodes(expr) -> int:
+    """The nodes of ``expr``'s tree: its size, cheaper to count than its operations.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> _nodes(x*y + 2)
+    5
+    """
+    return sum(1 for _ in sp.preorder_traversal(expr))
 
 
 def _unlike_denominators(expr) -> bool:

@@ -208,6 +208,29 @@ def test_a_polynomial_whose_expansion_is_large_is_not_taken_expanded(monkeypatch
     assert simplify.tidy(given) == given
 
 
+def test_a_polynomial_of_many_nodes_is_not_given_to_factor_terms(monkeypatch):
+    """``sum(c_i sin(x_i) cos(x_(i+1)))`` over 1100 angles, over 6000 nodes: its forms
+    (here the collection's kept as given) are candidates, but sympy's ``factor_terms``
+    (0.9 CPU s a form on the 20-link pendulum's angular momentum, for 8 operations fewer)
+    is given none of them, a smaller sum still is."""
+    def nodes(expr):
+        return sum(1 for _ in sp.preorder_traversal(expr))
+
+    def candidates(count):
+        c, x = sp.symbols(f"c1:{count + 1}"), sp.symbols(f"x1:{count + 2}")
+        given = sp.Add(*(ci * sp.sin(x[i]) * sp.cos(x[i + 1]) for i, ci in enumerate(c)))
+        given_to = []
+        monkeypatch.setattr(simplify.sp, "factor_terms", lambda e: given_to.append(e) or e)
+        monkeypatch.setattr(simplify, "collected_frozen", lambda form, state: form)
+        forms = list(simplify._candidates(given, {}))
+        assert all(form == given for form in forms)
+        return nodes(given), given_to
+    size, given_to = candidates(1100)
+    assert size > 6000 and given_to == []
+    size, given_to = candidates(20)
+    assert size < 6000 and given_to
+
+
 def test_a_polynomial_linear_in_a_name_of_one_term_is_not_given_to_factor(monkeypatch):
     """The acceleration of the 8-link pendulum's end, 16 terms in 32 names, each
     ``q_i''`` in one term: irreducible but for its common factors, which the candidates
