@@ -167,14 +167,15 @@ def _derived(args, source: bytes, key: str, progress):
     from . import prepared
     from .options import simulation_options
     from .rhs import make_rhs
-    from .simulation import simulate
+    from .simulation import check_values, simulate
 
     model = load(name_of(args.file), data=source)
     options = simulation_options(model, args.set, args.init, args.stop_when, args.record_when)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RuntimeWarning)
         rhs = make_rhs(model, backend=args.backend, functions=options.functions,
-                       events=[e.expr for e in options.events], outputs=_outputs(args))
+                       events=[e.expr for e in options.events], outputs=_outputs(args),
+                       before_compile=check_values(options.params, options.initial))
     fell_back = [w for w in caught if str(w.message).endswith(FALLBACK)]
     for other in (w for w in caught if w not in fell_back):
         warnings.warn_explicit(other.message, other.category, other.filename, other.lineno)

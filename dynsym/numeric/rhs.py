@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 import sympy as sp
@@ -131,7 +132,8 @@ class Rhs:
 
 
 def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=None,
-             events=(), baumgarte: tuple = BAUMGARTE, outputs=(), expressions=None) -> Rhs:
+             events=(), baumgarte: tuple = BAUMGARTE, outputs=(), expressions=None,
+             before_compile: Callable[[Rhs], None] | None = None) -> Rhs:
     """The right-hand side of ``model``'s equations of motion.
 
     Parameters
@@ -158,6 +160,10 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
         derive).
     expressions : dict, optional
         More outputs: a name to a model expression (what ``dynsym sweep`` records).
+    before_compile : callable, optional
+        Called with the right-hand side to be (its ``functions`` ``None``) before the back
+        end makes them: a check of the values it will run with, which then fails before
+        the compiler's seconds.
 
     Raises
     ------
@@ -177,6 +183,13 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
     system.check(frozen + list(extra.values()))
     values = {name: e for name, e in system.outputs(outputs).items() if system.evaluable(e)}
     values.update(extra)
+    read = set().union(*(sp.sympify(e).free_symbols for e in [
+        *system.rates, *system.mass_matrix, *system.forcing, *frozen, *values.values()]))
+    needed = tuple(name for name, p in zip(system.parameter_names, system.parameters)
+                   if p in read)
+    names = (tuple(str(e) for e in events), tuple(values))
+    if before_compile is not None:
+        before_compile(Rhs(system, backend, None, *names, needed))
     try:
         made = BACKENDS[backend].make(system, frozen, list(values.values()))
     except CompilerError as exc:
@@ -186,8 +199,4 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
                       RuntimeWarning, stacklevel=2)
         backend = "lambdify"
         made = BACKENDS[backend].make(system, frozen, list(values.values()))
-    read = set().union(*(sp.sympify(e).free_symbols for e in [
-        *system.rates, *system.mass_matrix, *system.forcing, *frozen, *values.values()]))
-    needed = tuple(name for name, p in zip(system.parameter_names, system.parameters)
-                   if p in read)
-    return Rhs(system, backend, made, tuple(str(e) for e in events), tuple(values), needed)
+    return Rhs(system, backend, made, *names, needed)

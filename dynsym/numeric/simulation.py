@@ -72,6 +72,34 @@ def resolve_parameters(params: dict, known: dict) -> dict:
     return resolved
 
 
+def check_values(params: dict | None, initial: dict | None) -> Callable[[Rhs], None]:
+    """A check of a right-hand side's values: raises a
+    :class:`~dynsym.errors.ModelError` with every needed parameter without a value and
+    every state variable without an initial value (``params`` and ``initial`` as
+    :func:`simulate` takes them), each at its line; make_rhs's ``before_compile``, so
+    that a missing value is told before the compiler runs.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> from dynsym.numeric.rhs import make_rhs
+    >>> m = dynsym.parse("constants k\\ncoordinates x\\nframe N\\npoint O\\n"
+    ...                  "point P = O + x*N.x\\nparticle P, mass 1\\npotential k*x^2/2")
+    >>> try:
+    ...     make_rhs(m, backend="lambdify", before_compile=check_values({}, {"x": 1}))
+    ... except ModelError as e:
+    ...     print(*(d.message for d in e.diagnostics), sep="; ")
+    the parameter k has no value; the initial state lacks x'
+    """
+    def check(rhs: Rhs) -> None:
+        resolved = resolve_parameters(params or {}, rhs.system.defaults)
+        problems = rhs.missing({**rhs.system.defaults, **resolved}) \
+            + initial_problems(rhs.system, initial)
+        if problems:                      # every missing value at once, each at its line
+            raise ModelError(problems)
+    return check
+
+
 def simulate(model: Model, t_end: float, params: dict | None = None,
              initial: dict | None = None, functions: dict | None = None, *,
              method: str | None = None, backend: str | None = None, rtol: float = 1e-8,
@@ -125,15 +153,12 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     """
     if not t_end > 0:
         raise ModelError(Diagnostic(f"the end time must be positive, not {t_end}"))
+    checked = check_values(params, initial)
     rhs = rhs or make_rhs(model, eom=eom, backend=backend, functions=functions,
                           events=[e.expr for e in events], baumgarte=baumgarte,
-                          outputs=outputs)
-    resolved = resolve_parameters(params or {}, rhs.system.defaults)
-    problems = rhs.missing({**rhs.system.defaults, **resolved}) \
-        + initial_problems(rhs.system, initial)
-    if problems:                          # every missing value at once, each at its line
-        raise ModelError(problems)
-    p = rhs.parameter_vector(resolved)
+                          outputs=outputs, before_compile=checked)
+    checked(rhs)
+    p = rhs.parameter_vector(resolve_parameters(params or {}, rhs.system.defaults))
     values = {name: v for name, v in zip(rhs.parameter_names, p.tolist()) if not math.isnan(v)}
     y0 = np.array(initial_state(rhs.system, initial, values))
     method = method or ("dopri5" if rhs.functions.module is not None else "RK45")

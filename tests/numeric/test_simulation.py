@@ -120,6 +120,31 @@ def test_missing_values_are_reported_all_at_once_at_their_lines():
     assert "miss.dyn:10:1: error: the initial state lacks" in str(info.value)
 
 
+@pytest.mark.parametrize("backend", ["c", "lambdify"])
+def test_missing_values_are_told_before_the_back_end_makes_its_functions(backend, monkeypatch,
+                                                                          capsys, tmp_path):
+    """The check ran after the compiler: the 48-link pendulum without its constants'
+    values said so after 8.1 CPU s, 4.8 now; in Python and from the command line."""
+    from dataclasses import replace
+
+    from dynsym.cli import main
+    from dynsym.numeric import backends
+
+    def refused(*args):
+        pytest.fail("the back end made the functions of a run that cannot start")
+    monkeypatch.setitem(backends.BACKENDS, backend,
+                        replace(backends.BACKENDS[backend], make=refused))
+    model = dynsym.parse(MISSING, "miss.dyn")
+    with pytest.raises(ModelError) as info:
+        simulate(model, 1.0, backend=backend)
+    assert len(info.value.diagnostics) == 3
+    path = tmp_path / "miss.dyn"
+    path.write_text(MISSING, encoding="utf-8")
+    assert main(["simulate", str(path), "--backend", backend, "--set", "m=1", "--set", "k=1",
+                 "--set", "L=1", "--init", "y=0", "--init", "x'=0"]) == 2
+    assert "the initial state lacks y'" in capsys.readouterr().err
+
+
 def test_missing_parameters_and_initial_values_are_listed(models):
     with pytest.raises(ModelError, match="the parameters m1, m2, l1, l2 have no values"):
         simulate(models["double"], 1.0)
