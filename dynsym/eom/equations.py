@@ -105,15 +105,25 @@ def singular_mass(mass_matrix: sp.Matrix, coordinates, where: str = "",
 
 @dataclass(frozen=True)
 class Deferred:
-    """A matrix still in the derivation's algebra, converted to sympy when first read."""
+    """A matrix still in the derivation's algebra, converted to sympy when first read;
+    ``convert_with(raw, table)`` converts it with model objects replaced by values."""
 
     raw: object
     convert: Callable
     varying: frozenset = frozenset()   # the state's symbols in ``raw``, when symengine
+    convert_with: Callable | None = None
 
 
 def _realize(matrix) -> sp.ImmutableMatrix:
     return matrix.convert(matrix.raw) if isinstance(matrix, Deferred) else matrix
+
+
+def _realized_with(matrix, table: dict) -> sp.ImmutableMatrix:
+    """``_realize(matrix).xreplace(table)``, in one conversion where ``matrix`` is still
+    deferred."""
+    if isinstance(matrix, Deferred) and matrix.convert_with is not None:
+        return matrix.convert_with(matrix.raw, table)
+    return sp.ImmutableMatrix(_realize(matrix)).xreplace(table)
 
 
 @dataclass(frozen=True)
@@ -239,6 +249,12 @@ class EquationsOfMotion:
     @functools.cached_property
     def forcing(self) -> sp.ImmutableMatrix:
         return _realize(self._forcing)
+
+    def matrices_with(self, table: dict) -> tuple:
+        """``(mass_matrix, forcing)`` with the model objects of ``table`` (functions of
+        time, rates, constants) replaced by their values: what generated code evaluates,
+        converted straight from the derivation's algebra when it is symengine."""
+        return _realized_with(self._mass, table), _realized_with(self._forcing, table)
 
     @property
     def generalized_speeds(self) -> tuple:

@@ -92,7 +92,9 @@ def assemble(method: str, model: Model, state: State, mass_matrix, forcing
     kinematics = tuple(model.kinematic_equations.items()) if state.has_speeds else ()
     varying = frozenset(state.qs + state.us + state.accs) if state.fast else frozenset()
     return EquationsOfMotion(method, state.coordinates,
-                             Deferred(mass_matrix, state.back_matrix, varying),
-                             Deferred(forcing, state.back_matrix, varying), multipliers,
+                             Deferred(mass_matrix, state.back_matrix, varying,
+                                      state.back_matrix_with),
+                             Deferred(forcing, state.back_matrix, varying,
+                                      state.back_matrix_with), multipliers,
                              state.speeds if state.has_speeds else (), kinematics,
                              row_speeds)

@@ -111,11 +111,13 @@ def _forward_table(coordinates, speeds, q, u, a) -> dict:
 _SYMPY_FUNCTIONS = {f.__name__: f for f in SYMENGINE_SAFE if f is not sp.exp}
 
 
-def _to_model(expr, symbols: dict, memo: dict, plain_to_model: dict):
+def _to_model(expr, symbols: dict, memo: dict, plain_to_model: dict, then=None):
     """The symengine ``expr`` as sympy with the symbols named in ``symbols`` replaced by
     their values: sums, products, powers and the functions of :data:`_SYMPY_FUNCTIONS`
     rebuilt from their converted arguments (memoized in ``memo``), anything else converted
-    by symengine and substituted by ``plain_to_model``."""
+    by symengine and substituted by ``plain_to_model``, then by the table ``then`` (a
+    derivative of a prescribed function is replaced whole: the function inside it first
+    would leave the derivative of its value unevaluated)."""
     done = memo.get(expr)
     if done is not None:
         return done
@@ -125,11 +127,13 @@ def _to_model(expr, symbols: dict, memo: dict, plain_to_model: dict):
             expr.is_Function and type(expr).__name__ in _SYMPY_FUNCTIONS):
         func = (sp.Add if expr.is_Add else sp.Mul if expr.is_Mul else sp.Pow if expr.is_Pow
                 else _SYMPY_FUNCTIONS[type(expr).__name__])
-        args = [_to_model(a, symbols, memo, plain_to_model) for a in expr.args]
+        args = [_to_model(a, symbols, memo, plain_to_model, then) for a in expr.args]
         done = _sine_or_cosine(func, args[0]) if func in (sp.sin, sp.cos) \
             and _plain_angle(args[0]) else func(*args)
     else:
         done = sp.sympify(expr).xreplace(plain_to_model)
+        if then:
+            done = done.xreplace(then)
     memo[expr] = done
     return done
 
@@ -405,6 +409,19 @@ class State:
         memo: dict = {}
         rows = [[self.back(e, memo) for e in row] for row in matrix.tolist()]
         return sp.ImmutableMatrix(rows)
+
+    def back_matrix_with(self, matrix, table: dict) -> sp.ImmutableMatrix:
+        """:meth:`back_matrix` with the model objects of ``table`` (functions of time,
+        rates, constants) replaced by their values: from symengine each symbol straight to
+        its value, one conversion where thawing and then ``xreplace`` rebuild the tree
+        twice (the 48-link pendulum's system for simulation: 2.5 CPU s to 0.64)."""
+        if not self.fast:
+            return self.back_matrix(matrix).xreplace(table)
+        symbols = {name: sp.sympify(v).xreplace(table)
+                   for name, v in self._symbol_to_model.items()}
+        memo: dict = {}
+        return sp.ImmutableMatrix([[_to_model(e, symbols, memo, self._plain_to_model, table)
+                                    for e in row] for row in matrix.tolist()])
 
     # ---- calculus in the algebra ----------------------------------------------------------
     def dt(self, expr, accelerations: bool = True):

@@ -206,8 +206,7 @@ class OdeSystem:
             return sp.sympify(expr).xreplace(to_state)
 
         rates = sp.Matrix([frozen(derivative(c, 1)) for c in coordinates])
-        mass = sp.Matrix(eom.mass_matrix).applyfunc(frozen)
-        forcing = sp.Matrix(eom.forcing).applyfunc(frozen)
+        mass, forcing = (sp.Matrix(m) for m in eom.matrices_with(to_state))
         errors, correction = _constraint_terms(model, frozen, baumgarte)
         if correction:
             start = forcing.rows - len(correction)

@@ -277,3 +277,49 @@ def test_equations_are_derived_once_per_model_and_method_and_not_pickled():
     fresh = derive_eom(again, "kane")
     assert fresh is not kane
     assert all(sp.simplify(a - b) == 0 for a, b in zip(fresh.forcing, kane.forcing))
+
+
+SHAKEN = """
+constants m, l, g
+functions F
+coordinates q
+frame N
+frame A = rotate(N, z, q)
+point O
+point S = O + F*N.x
+point P = S + l*A.x
+particle P, mass m
+gravity -g*N.y
+"""
+
+
+@pytest.mark.parametrize("method", sorted(METHODS))
+def test_matrices_with_a_table_are_the_matrices_with_it_replaced(method):
+    """``matrices_with`` converts the derivation's symengine matrices once, each symbol
+    straight to its value in the table (what generated code reads), where the model form
+    and an ``xreplace`` of it built the tree twice (2.5 of the 48-link pendulum's
+    simulation CPU s): equal at random signed points to the model form replaced, a
+    prescribed function's second derivative replaced whole (the support's shaking)."""
+    import random
+
+    model = dynsym.parse(SHAKEN)
+    eom = METHODS[method](model)
+    q = model.coordinates[0].function
+    shaking = model.functions[0].function
+    time = sp.Symbol("t")
+    names = sp.symbols("s0:6", real=True)
+    table = {q: names[0], D(q, 1): names[1], D(q, 2): names[2],
+             **{c.symbol: s for c, s in zip(model.constants, names[3:])},
+             shaking: sp.sin(2 * time), D(shaking, 1): 2 * sp.cos(2 * time),
+             D(shaking, 2): -4 * sp.sin(2 * time)}
+    mass, forcing = eom.matrices_with(table)
+    assert "mass_matrix" not in eom.__dict__            # the model form was not built
+    assert not (mass.atoms(sp.Function) | forcing.atoms(sp.Function)) - {
+        sp.sin(2 * time), sp.cos(2 * time), sp.sin(names[0]), sp.cos(names[0])}
+    rng = random.Random(5)
+    for _ in range(3):
+        point = {s: rng.uniform(-2, 2) for s in (*names, time)}
+        for ours, model_form in ((mass, eom.mass_matrix), (forcing, eom.forcing)):
+            expected = sp.Matrix(model_form).xreplace(table).xreplace(point)
+            for a, b in zip(sp.Matrix(ours).xreplace(point), expected):
+                assert float(a) == pytest.approx(float(b), rel=1e-12, abs=1e-12)
