@@ -162,3 +162,23 @@ gravity -g*N.y
 constraint dot(vel(C, N, disc), A.x) = 0
 eom kane
 """
+
+#: A disc rolling off a fixed circle of radius R, its contact pushed by the unknown normal
+#: force Nf and friction Ff: Kane's projection leaves them in the forcing multiplied by
+#: 1 - sin^2 - cos^2 of the disc's and the line of centres' angles.
+ROLLING_OFF_A_CIRCLE = """\
+constants m = 1, r = 0.2, R = 1, g = 9.81, Nf, Ff
+coordinates theta, phi
+frame N
+frame A = rotate(N, z, -theta)
+frame D = rotate(N, z, -phi)
+point O
+point G = O + (R + r)*A.y
+point C = G - r*A.y
+body wheel: frame D, center G, mass m, inertia cylinder(r, 0)
+gravity -g*N.y
+force C: Nf*A.y + Ff*A.x
+constraint dot(vel(C, N, wheel), A.x) = 0
+initial theta = 0.3, phi = 0, theta' = 0
+"""
+

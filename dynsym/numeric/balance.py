@@ -56,6 +56,7 @@ import math
 import random
 from dataclasses import dataclass, replace
 
+import numpy as np
 import symengine as se
 import sympy as sp
 
@@ -98,22 +99,52 @@ class Balance:
         return BALANCES[self.key][1]
 
 
-def _vanishes(exprs, symbols, references=(), tries: int = 3) -> bool:
+def _vanishes(exprs, symbols, references=(), tries: int = 3, admissible=None) -> bool:
     """True when every one of ``exprs`` is zero: structurally, or at ``tries`` seeded
     random points of ``symbols`` over signed ranges, within ``1e-9 (1 + sum |reference|)``
     there (a cheap test that also suits large models; ``references`` give the scale, e.g.
-    the energies). A value that is not finite there does not vanish."""
+    the energies). ``admissible`` moves each point onto the constraints' admissible
+    motions (:func:`_admissible`). A value that is not finite there does not vanish."""
     exprs = [e for e in map(sp.sympify, exprs) if e != 0]
     if not exprs:
         return True
     moduli = _moduli(symbols, [*exprs, *map(sp.sympify, references)])
     draw = random.Random(20261220)
     for _ in range(tries):
-        values = moduli([draw.uniform(-2.0, 2.0) for _ in symbols])
+        point = [draw.uniform(-2.0, 2.0) for _ in symbols]
+        values = moduli(admissible(point) if admissible else point)
         if not all(map(math.isfinite, values)) or \
                 max(values[:len(exprs)]) > 1e-9 * (1 + sum(values[len(exprs):])):
             return False
     return True
+
+
+def _admissible(system, symbols):
+    """A function that moves a point (values of ``symbols``, the state's among them) onto
+    the admissible motions: its speeds changed least to satisfy the velocity-level
+    constraints ``A u + b = 0`` there (each motion constraint and each configuration
+    constraint's rate); ``None`` without constraints."""
+    rows = [system.freeze(sp.diff(c.residual, t) if c.kind == "configuration"
+                          else c.residual) for c in system.model.constraints]
+    if not rows:
+        return None
+    speeds = list(system.state[system.n_coordinates:])
+    at = [symbols.index(u) for u in speeds]
+    residual = sp.Matrix(rows)
+    matrix = se.Lambdify(symbols, [se.sympify(e) for e in residual.jacobian(speeds)],
+                         real=False)
+    offset = se.Lambdify(symbols, [se.sympify(e) for e in residual.xreplace(
+        dict.fromkeys(speeds, 0))], real=False)
+
+    def admissible(point):
+        a = np.real(np.asarray(matrix(point), dtype=complex)).reshape(len(rows), len(at))
+        b = np.real(np.asarray(offset(point), dtype=complex)).ravel()
+        u = np.array([point[i] for i in at])
+        moved = list(point)
+        for i, value in zip(at, u - np.linalg.lstsq(a, a @ u + b, rcond=None)[0]):
+            moved[i] = float(value)
+        return moved
+    return admissible
 
 
 def _moduli(symbols, exprs):
@@ -142,20 +173,21 @@ def _exact(expr: sp.Expr) -> sp.Expr:
     return expr.xreplace({f: sp.Rational(f) for f in expr.atoms(sp.Float)})
 
 
-def _relative_power(system, vectors, velocity) -> sp.Expr:
-    """``sum F . (v - v|u=0)`` over ``vectors`` ``(place, F)``, ``velocity(place)`` the
+def _relative_powers(system, vectors, velocity) -> list:
+    """``F . (v - v|u=0)`` of each of ``vectors`` ``(place, F)``, ``velocity(place)`` the
     Newtonian velocity (or angular velocity) there."""
     k = system.model.kinematics
     still = {u: 0 for u in system.state[system.n_coordinates:]}
-    total = sp.Integer(0)
+    powers = []
     for place, vector in vectors:
         # in the load's own basis: a scalar product is the same in every basis, and there
         # it holds no direction cosines of frames known only by their angular velocity
         basis = vector.parts[0][0] if vector.parts else system.model.newtonian.name
         load = [system.freeze(c) for c in k.express(vector, basis)]
         moving = [system.freeze(c) for c in k.express(velocity(place), basis)]
-        total += sum(f * (v - v.xreplace(still)) for f, v in zip(load, moving))
-    return total
+        powers.append(sum((f * (v - v.xreplace(still)) for f, v in zip(load, moving)),
+                          sp.Integer(0)))
+    return powers
 
 
 def _homogeneous(exprs, speeds, symbols) -> bool:
@@ -204,11 +236,16 @@ def balance(system) -> Balance:
     explicit = sp.diff(lagrangian, t) if lagrangian.has(t) else sp.Integer(0)
     k = model.kinematics
     newtonian = model.newtonian.name
-    power = (_relative_power(system, [((kind, point), force) for kind, point, force in
-                                      labelled_forces(model, conservative=False)],
-                             lambda place: working_velocity(model, *place, newtonian))
-             + _relative_power(system, frame_torques(model, conservative=False),
-                               lambda frame: k.angvel(frame, newtonian)))
+    powers = (_relative_powers(system, [((kind, point), force) for kind, point, force in
+                                        labelled_forces(model, conservative=False)],
+                               lambda place: working_velocity(model, *place, newtonian))
+              + _relative_powers(system, frame_torques(model, conservative=False),
+                                 lambda frame: k.angvel(frame, newtonian)))
+    # a load whose power vanishes on every admissible motion (a force at a rolling
+    # contact) does no work along the motion: it is left out
+    admissible = _admissible(system, symbols)
+    power = sum((p for p in powers if not admissible or not _vanishes(
+        [p], symbols, [kinetic, potential], admissible=admissible)), sp.Integer(0))
     if moving:
         power += _reaction_power(system)
     elif _vanishes([explicit, power], symbols, [kinetic, potential]):

@@ -15,7 +15,7 @@ from dynsym.cli import EXIT_OK, main
 from dynsym.numeric import simulate
 from dynsym.numeric.motion import balance_error
 
-from ..models import oscillator
+from ..models import ROLLING_OFF_A_CIRCLE, oscillator
 
 #: A bead on a circular hoop of radius a turned about the vertical N.z at the set rate w.
 HOOP = """\
@@ -89,6 +89,15 @@ def test_the_hoop_conserves_its_jacobi_integral_not_its_energy():
     assert np.allclose(tr["jacobi_integral"], h, rtol=1e-12, atol=1e-12)
     assert tr.balance == "jacobi" and not tr.conservative
     assert tr.balance_error < 1e-8 and tr.energy_drift > 0.1
+
+
+def test_forces_at_a_rolling_contact_do_no_work_and_t_plus_v_is_conserved():
+    """The contact's normal force and friction push the disc's point that rolls: their
+    power, Nf and Ff times the slip, vanishes on every motion the rolling admits (it was
+    checked at states that slip, and the balance was one of power with them in it)."""
+    tr = simulate(dynsym.parse(ROLLING_OFF_A_CIRCLE), 1.0, {"Nf": 2.0, "Ff": -1.0},
+                  backend="lambdify", samples=101)
+    assert tr.balance == "energy" and tr.conservative and tr.energy_drift < 1e-7
 
 
 def test_a_damped_driven_oscillator_checks_its_power_balance():
