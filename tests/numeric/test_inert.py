@@ -1,0 +1,30 @@
+"""Constants that appear in the equations without mattering to them: a contact's unknown
+reaction, projected out by the rolling constraint once sin^2 + cos^2 is 1."""
+
+import sympy as sp
+
+import dynsym
+from dynsym.numeric import simulate
+from dynsym.numeric.inert import inert
+from dynsym.numeric.rhs import make_rhs
+
+from ..models import ROLLING_OFF_A_CIRCLE
+
+
+
+def test_a_constant_whose_terms_cancel_is_inert_and_one_that_matters_is_not():
+    x, y, F, m = sp.symbols("x y F m")
+    assert inert([F * sp.sin(x)**2 + F * sp.cos(x)**2 - F + m * y, m], [F, m, y]) == (F,)
+    assert inert([F * (sp.sin(x)**2 + sp.cos(x)**2)], [F]) == ()
+    assert inert([m * y], [F]) == ()           # held by no expression: nothing to say
+
+
+def test_a_contact_reaction_needs_no_value_to_simulate():
+    """The rolling disc's Nf and Ff were parameters without values: simulate refused to
+    run until they were given numbers that changed nothing."""
+    model = dynsym.parse(ROLLING_OFF_A_CIRCLE)
+    rhs = make_rhs(model, backend="lambdify")
+    assert "Nf" not in rhs.needed and "Ff" not in rhs.needed
+    assert set(rhs.needed) == {"m", "r", "R", "g"}
+    run = simulate(model, 1.0, backend="lambdify", samples=11)
+    assert run.success and run.constraint_error < 1e-8
