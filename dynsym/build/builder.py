@@ -567,10 +567,19 @@ class Builder:
         kept = [Constraint(residuals[axis], constraint_kind(residuals[axis], st.span),
                            span=st.span) for axis in "xy" if axis not in vanishing]
         if len(kept) == 2 and rank(self.model, kept) < 2:
+            # a wheel turning about the ground's z alone moves in its x-y plane, and the
+            # contact's normal lies in it: a wheel on a curved track, not a cone's apex
+            k = self.model.kinematics
+            spin = k.express(k.angvel(frame, st.ground.text), st.ground.text)
+            example = (f"the motion is in the {st.ground.text}.x-{st.ground.text}.y plane "
+                       f"and the contact's normal lies in it, a wheel rolling on a cylinder "
+                       f"or in a ring, while rolls takes {st.ground.text}.z as the normal"
+                       if all(vanishes(self.model, w) for w in spin[:2])
+                       else "a cone rolling about its fixed apex")
             _fail(st.span, f"the no-slip constraints along {st.ground.text}.x and "
                            f"{st.ground.text}.y are not independent: the velocity of the "
                            f"wheel's point at {st.contact.text} in their plane has one "
-                           f"direction for every state (a cone rolling about its fixed apex)",
+                           f"direction for every state ({example})",
                   hint=self.constraint_hints.get(
                       st.span, f"write the one constraint, along the direction the contact "
                                f"could slip in: constraint dot(vel({st.contact.text}, "

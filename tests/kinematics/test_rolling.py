@@ -12,6 +12,7 @@ from dynsym.errors import ModelError
 from dynsym.kinematics.independence import redundant_constraints
 
 from ..kinetics.helpers import same
+from ..models import ROLLING_OFF_A_CIRCLE
 
 DISC = (Path(__file__).parents[2] / "problems" / "rolling_disc.dyn").read_text()
 NO_ORIGIN = DISC.replace("rotate(B, y, theta) origin G", "rotate(B, y, theta)")
@@ -79,6 +80,23 @@ def test_a_cone_rolling_about_its_fixed_apex_is_told_to_write_its_one_constraint
     written = dynsym.parse(CONE.replace("rolls cone on N at C",
                                         "constraint dot(vel(C, N, cone), A.y) = 0"))
     assert len(written.constraints) == 1
+
+
+def test_a_wheel_rolling_on_a_cylinder_in_the_plane_is_told_its_normal_is_in_the_plane():
+    """A disc rolling on a fixed circle in the N.x-N.y plane: the contact's velocity is
+    along A.x, in the plane, and has no N.z part. The message said 'a cone rolling about
+    its fixed apex', which a planar problem has nothing to do with."""
+    text = ROLLING_OFF_A_CIRCLE.replace("constraint dot(vel(C, N, wheel), A.x) = 0",
+                                        "rolls wheel on N at C")
+    with pytest.raises(ModelError) as info:
+        dynsym.parse(text)
+    (diagnostic,) = info.value.diagnostics
+    assert "one direction for every state" in diagnostic.message
+    assert "cone" not in diagnostic.message
+    assert "the contact's normal lies in it" in diagnostic.message
+    assert "constraint dot(vel(C, N, wheel), U) = 0" in diagnostic.hint
+    with pytest.raises(ModelError, match="a cone rolling about its fixed apex"):
+        dynsym.parse(CONE)
 
 
 def test_independent_constraints_pass_and_repeated_ones_are_named():
