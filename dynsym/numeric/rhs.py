@@ -23,7 +23,6 @@ array([ 0.25, -1.  ])
 
 from __future__ import annotations
 
-import dataclasses
 import warnings
 from dataclasses import dataclass, field
 
@@ -35,7 +34,6 @@ from ..errors import Diagnostic, ModelError, incomplete
 from ..model.model import Model
 from .backends import BACKENDS, Functions, default_backend
 from .compiled import CompilerError
-from .inert import inert
 from .system import BAUMGARTE, OdeSystem
 
 
@@ -132,20 +130,6 @@ class Rhs:
                                   {**dict.fromkeys(unread, float("nan")), **values})
 
 
-def _without_inert(system: OdeSystem) -> OdeSystem:
-    """``system`` with the constants that have no given value and that its equations do
-    not depend on (:func:`~dynsym.numeric.inert.inert`) set to 0: they need no value."""
-    equations = [*system.rates, *system.mass_matrix, *system.forcing]
-    unset = [p for name, p in zip(system.parameter_names, system.parameters)
-             if name not in system.defaults]
-    zero = dict.fromkeys(inert(equations, unset), 0)
-    if not zero:
-        return system
-    return dataclasses.replace(system, **{
-        name: getattr(system, name).xreplace(zero) for name in ("rates", "mass_matrix",
-                                                                "forcing")})
-
-
 def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=None,
              events=(), baumgarte: tuple = BAUMGARTE, outputs=(), expressions=None) -> Rhs:
     """The right-hand side of ``model``'s equations of motion.
@@ -187,8 +171,7 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
     if backend not in BACKENDS:
         raise ModelError(Diagnostic(f"unknown back end '{backend}'",
                                     expected="one of " + ", ".join(BACKENDS)))
-    system = _without_inert(OdeSystem.of(model, eom or derive_eom(model), functions,
-                                         baumgarte))
+    system = OdeSystem.of(model, eom or derive_eom(model), functions, baumgarte)
     frozen = [system.freeze(e) for e in events]
     extra = {name: system.freeze(e) for name, e in (expressions or {}).items()}
     system.check(frozen + list(extra.values()))

@@ -51,6 +51,7 @@ from ..eom.equations import EquationsOfMotion, singular_mass, still_rates
 from ..model.model import Model
 from ..model.symbols import derivative, t
 from ..model.vector import Vector
+from .inert import inert
 
 #: Functions that switch or kink with their argument (:attr:`OdeSystem.switching`).
 SWITCHING = (sp.sign, sp.Abs, sp.Heaviside, sp.Min, sp.Max, sp.Piecewise)
@@ -205,6 +206,12 @@ class OdeSystem:
             for i, term in enumerate(correction):
                 forcing[start + i] -= term
         defaults = _defaults(model)
+        # a constant without a value that the equations hold but do not depend on (a
+        # rolling contact's reaction, projected out once sin^2 + cos^2 = 1) needs none
+        unset = [symbol for c, symbol in zip(model.constants, p) if c.name not in defaults]
+        zero = dict.fromkeys(inert([*rates, *mass, *forcing], unset), 0)
+        if zero:
+            rates, mass, forcing = (m.xreplace(zero) for m in (rates, mass, forcing))
         system = OdeSystem(model, eom, tuple(str(c.func) for c in coordinates)
                            + tuple(_rate_name(s) for s in speeds),
                            tuple(c.name for c in model.constants), defaults, rates, mass,

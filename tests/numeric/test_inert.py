@@ -28,3 +28,10 @@ def test_a_contact_reaction_needs_no_value_to_simulate():
     assert set(rhs.needed) == {"m", "r", "R", "g"}
     run = simulate(model, 1.0, backend="lambdify", samples=11)
     assert run.success and run.constraint_error < 1e-8
+
+
+def test_a_contact_reaction_is_no_argument_of_a_generated_simulator():
+    """``dynsym code`` made Nf and Ff the simulator's required arguments."""
+    from dynsym.codegen.program import Program
+    program = Program.of(dynsym.parse(ROLLING_OFF_A_CIRCLE), t_end=1.0)
+    assert program.argument_names == ()
