@@ -35,6 +35,21 @@ class Trial:
         signed states (:func:`tests.acceptance.mechanics.agree`)."""
         agree(self.path(name), reference, signed_constants)
 
+    def refused(self, name: str, old: str, new: str, folder: Path, capsys):
+        """``dynsym derive``'s standard error on the problem with ``old`` replaced once
+        by ``new`` (written to ``folder``), its exit status checked to be the input
+        error's; and the path and line of the change."""
+        from dynsym.cli import EXIT_INPUT, main
+        text = self.path(name).read_text()
+        assert old in text
+        path = folder / f"{name}.dyn"
+        path.write_text(text.replace(old, new, 1))
+        line = next((i for i, s in enumerate(path.read_text().splitlines(), 1)
+                     if new and new.splitlines()[0] in s), None)
+        capsys.readouterr()
+        assert main(["derive", str(path), "--no-progress"]) == EXIT_INPUT
+        return path, line, capsys.readouterr().err
+
     def verdict(self, name: str, result: str, answer: str):
         """The checker's verdict on ``answer`` to the problem's result ``result``."""
         from dynsym.check.answers import parse_answers
