@@ -131,14 +131,14 @@ def _admissible(system, symbols):
     speeds = list(system.state[system.n_coordinates:])
     at = [symbols.index(u) for u in speeds]
     residual = sp.Matrix(rows)
-    matrix = se.Lambdify(symbols, [se.sympify(e) for e in residual.jacobian(speeds)],
-                         real=False)
-    offset = se.Lambdify(symbols, [se.sympify(e) for e in residual.xreplace(
-        dict.fromkeys(speeds, 0))], real=False)
+    parts = _values(symbols, [*residual.jacobian(speeds),
+                              *residual.xreplace(dict.fromkeys(speeds, 0))])
 
     def admissible(point):
-        a = np.real(np.asarray(matrix(point), dtype=complex)).reshape(len(rows), len(at))
-        b = np.real(np.asarray(offset(point), dtype=complex)).ravel()
+        values = np.real(np.array(parts(point)))
+        if not np.isfinite(values).all():       # (no motion to move to: decided as is)
+            return point
+        a, b = values[:-len(rows)].reshape(len(rows), len(at)), values[-len(rows):]
         u = np.array([point[i] for i in at])
         moved = list(point)
         for i, value in zip(at, u - np.linalg.lstsq(a, a @ u + b, rcond=None)[0]):
@@ -149,19 +149,26 @@ def _admissible(system, symbols):
 
 def _moduli(symbols, exprs):
     """A function of a list of values of ``symbols`` giving ``|e|`` of each of ``exprs``
-    there, in complex arithmetic (a square root of a negative number is no error):
-    symengine's, else, for functions it does not know (sign, atan2, Piecewise), the
-    ``cmath`` module's through sympy's ``lambdify`` (ten times slower to make)."""
+    there (:func:`_values`)."""
+    function = _values(symbols, exprs)
+    return lambda values: [abs(v) for v in function(values)]
+
+
+def _values(symbols, exprs):
+    """A function of a list of values of ``symbols`` giving each of ``exprs`` there, in
+    complex arithmetic (a square root of a negative number is no error): symengine's,
+    else, for functions it does not know (sign, atan2, Piecewise), the ``cmath`` module's
+    through sympy's ``lambdify`` (ten times slower to make)."""
     try:
         function = se.Lambdify(symbols, [se.sympify(e) for e in exprs], real=False)
-        return lambda values: [abs(v) for v in function(values)]
+        return lambda values: [complex(v) for v in function(values)]
     except (RuntimeError, TypeError, NotImplementedError, AttributeError):
         pass
     # (cmath has no Abs: a force with |r| in it, e.g. sympy's LinearSpring, needs the builtin;
     # sympy 1.14's cmath printer recurses forever on a Float, e.g. a prescribed rate given
     # as 1.0: floats become the rationals they equal exactly)
     function = sp.lambdify(symbols, [_exact(e) for e in exprs], modules=[{"Abs": abs}, "cmath"])
-    return lambda values: [abs(complex(v)) for v in function(*values)]
+    return lambda values: [complex(v) for v in function(*values)]
 
 
 def _exact(expr: sp.Expr) -> sp.Expr:
