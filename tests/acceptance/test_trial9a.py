@@ -6,8 +6,9 @@ constraint and by ``rolls`` on the plank's frame), a cylinder rolling off a fixe
 stopped there), a disc rolling inside a ring a motor turns (the ring's rate drops out), a
 top whose tip slides on a smooth floor (a configuration constraint on the tip's height; its
 steady precession against the fixed-tip top's), a trebuchet's beam with a hinged
-counterweight (linearized about its hanging rest), and a block sliding on a wedge with
-friction between them (the normal force, an unknown of the solve, sets the friction). Each
+counterweight (linearized about its hanging rest), a block sliding on a wedge with
+friction between them (the normal force, an unknown of the solve, sets the friction), and
+a spool pulled by its string that rolls toward the pull or away from it. Each
 is checked against an independent value: sympy.physics.mechanics, closed forms worked by
 hand in the docstrings, scipy's integration of the hand equations.
 """
@@ -410,6 +411,38 @@ def test_block_sliding_on_a_wedge_with_friction_by_the_hand_newton_equations(cap
     values = {v["unknown"]: sp.sympify(v["value"]).xreplace(names)
               for v in report["solutions"][0]["values"]}
     assert equal(values["Nf"], hand[normal])
+
+
+def test_spool_pulled_by_its_string_rolls_toward_or_away_from_the_pull(capsys, tmp_path):
+    """By hand, the floor's friction Ff along N.x at the rim's bottom: m x'' = F cos(beta)
+    + Ff, m k^2 phi'' = F b + R Ff (the string leaves the hub where its radius is normal to
+    the pull: a moment b F), and rolling, x'' = -R phi''. So x'' = F R (R cos(beta) -
+    b)/(m (R^2 + k^2)): toward the pull for cos(beta) > b/R, away from it below (the spool
+    paradox). The solve's x'' and Ff against sympy's solution of these at random signed
+    forces and angles; the checker takes x'' written over R and refuses it without the
+    hub's moment; simulated at beta = 0.5 and 1.4 (b/R = 1/3), x = x'' t^2/2."""
+    model, results = TRIAL.derived("spool")
+    m, k, R, b, F, beta = _symbols(model, "m k R b F beta")
+    (x, _), (phi, _) = _rates(model)
+    ax, aphi, friction = sp.symbols("ax aphi Ff")
+    hand = sp.solve([m * ax - F * sp.cos(beta) - friction,
+                     m * k**2 * aphi - F * b - R * friction, ax + R * aphi],
+                    [ax, aphi, friction], dict=True)[0]
+    (solved,) = results.solutions
+    found = dict(solved.values)
+    assert equal(found[derivative(x, 2)], hand[ax])
+    assert equal(found[model.constant("Ff").symbol], hand[friction])
+    assert equal(hand[ax], F * R * (R * sp.cos(beta) - b) / (m * (R**2 + k**2)))
+    assert TRIAL.verdict("spool", "x''", "F*(cos(beta) - b/R)/(m*(1 + k^2/R^2))").correct
+    assert not TRIAL.verdict("spool", "x''", "F*cos(beta)/(m*(1 + k^2/R^2))").correct
+    for angle in (0.5, 1.4):
+        data = _simulated(capsys, tmp_path, "spool", "--set", "m=1", "--set", "k=0.2",
+                          "--set", "R=0.3", "--set", "b=0.1", "--set", "F=2", "--set",
+                          f"beta={angle}", "--t-end", "1")
+        rate = 2 * 0.3 * (0.3 * np.cos(angle) - 0.1) / (0.3**2 + 0.2**2)
+        assert np.sign(rate) == (1 if angle < np.arccos(1 / 3) else -1)
+        assert np.allclose(data["x"], rate * data["t"]**2 / 2, atol=1e-9)
+        assert np.allclose(data["x'"] + 0.3 * data["phi'"], 0, atol=1e-9)
 
 
 #: A user's slip: (file, text, its replacement, the line the error is at, what it says).

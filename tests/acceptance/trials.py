@@ -54,7 +54,7 @@ class Trial:
         """The checker's verdict on ``answer`` to the problem's result ``result``."""
         from dynsym.check.answers import parse_answers
         from dynsym.check.checker import check
-        answers = parse_answers(f'[answers]\n{result} = "{answer}"\n')
+        answers = parse_answers(f'[answers]\n"{result}" = "{answer}"\n')
         report = check(_reference(self.path(name)), answers, isolate=False)
         (verdict,) = [v for v in report.results if v.name == result]
         return verdict
