@@ -52,6 +52,21 @@ def kane(coordinates, bodies, loads, frame, dependent=(), constraints=()):
     return accelerations
 
 
+def fixed_origin(frame) -> Point:
+    """The point ``O`` at rest in ``frame``."""
+    origin = Point("O")
+    origin.set_vel(frame, 0)
+    return origin
+
+
+def located(origin: Point, name: str, position, frame) -> Point:
+    """The point at ``position`` from ``origin`` (at rest in ``frame``), its velocity in
+    ``frame`` the position's derivative there."""
+    point = origin.locatenew(name, position)
+    point.set_vel(frame, position.dt(frame))
+    return point
+
+
 def driven_pendulum(axis: str):
     """sympy's Kane equations of a bob ``m`` on a rod ``l`` (angle ``theta`` about N.z from
     the downward N.y) whose support moves as ``a cos(w t)`` along ``N.<axis>``, under the

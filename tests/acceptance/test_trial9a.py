@@ -22,13 +22,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 import sympy as sp
-from sympy.physics.mechanics import (Particle, Point, ReferenceFrame, RigidBody,
-                                     dynamicsymbols, inertia)
+from sympy.physics.mechanics import (Particle, ReferenceFrame, RigidBody, dynamicsymbols,
+                                     inertia)
 
 from dynsym.model.symbols import derivative, t
 
 from .answers import equal
-from .mechanics import kane, ours
+from .mechanics import fixed_origin, kane, located, ours
 from .trials import Trial
 
 TRIAL = Trial(Path(__file__).with_name("trial9a"))
@@ -98,12 +98,9 @@ def test_cylinder_rolling_on_a_pulled_plank_by_the_closed_form(capsys, tmp_path)
     mt, Mt, rt, Ft, gt = sp.symbols("m M r F g")
     N = ReferenceFrame("N")
     D = N.orientnew("D", "Axis", [qphi, N.z])
-    O = Point("O")
-    O.set_vel(N, 0)
-    K = O.locatenew("K", qx * N.x)
-    K.set_vel(N, qx.diff(t) * N.x)
-    Gp = K.locatenew("G", qs * N.x + rt * N.y)
-    Gp.set_vel(N, (qx + qs).diff(t) * N.x)
+    O = fixed_origin(N)
+    K = located(O, "K", qx * N.x, N)
+    Gp = located(O, "G", (qx + qs) * N.x + rt * N.y, N)
     cylinder = RigidBody("c", Gp, D, mt, (inertia(D, 0, 0, mt * rt**2 / 2), Gp))
     reference = kane([qx, qs, qphi], [Particle("plank", K, Mt), cylinder],
                      [(K, Ft * N.x - Mt * gt * N.y), (Gp, -mt * gt * N.y)], N,
@@ -154,10 +151,8 @@ def test_cylinder_rolling_off_a_fixed_cylinder_leaves_it_at_acos_4_7(capsys, tmp
     N = ReferenceFrame("N")
     A = N.orientnew("A", "Axis", [-qt, N.z])
     D = N.orientnew("D", "Axis", [-qp, N.z])
-    O = Point("O")
-    O.set_vel(N, 0)
-    Gp = O.locatenew("G", (Rt + rt) * A.y)
-    Gp.v2pt_theory(O, N, A)
+    O = fixed_origin(N)
+    Gp = located(O, "G", (Rt + rt) * A.y, N)
     wheel = RigidBody("w", Gp, D, mt, (inertia(D, 0, 0, mt * rt**2 / 2), Gp))
     Cp = Gp.locatenew("C", -rt * A.y)
     Cp.v2pt_theory(Gp, N, D)
@@ -212,10 +207,8 @@ def test_disc_rolling_in_a_turning_ring_swings_as_if_the_ring_stood_still(capsys
     A = N.orientnew("A", "Axis", [qt, N.z])
     B = N.orientnew("B", "Axis", [Wt * t, N.z])
     D = N.orientnew("D", "Axis", [qp, N.z])
-    O = Point("O")
-    O.set_vel(N, 0)
-    Gp = O.locatenew("G", -(Rt - rt) * A.y)
-    Gp.v2pt_theory(O, N, A)
+    O = fixed_origin(N)
+    Gp = located(O, "G", -(Rt - rt) * A.y, N)
     contact = Gp.locatenew("C", -rt * A.y)
     contact.v2pt_theory(Gp, N, D)
     ring_point = O.locatenew("Cr", -Rt * A.y)
@@ -288,10 +281,7 @@ def test_top_sliding_on_a_smooth_floor_precesses_with_its_central_moment(capsys,
     N = ReferenceFrame("N")
     B = ReferenceFrame("B")
     B.orient_body_fixed(N, (qpsi, qth, qphi), "zxz")
-    O = Point("O")
-    O.set_vel(N, 0)
-    Gp = O.locatenew("G", qx * N.x + qy * N.y + ht * sp.cos(qth) * N.z)
-    Gp.set_vel(N, Gp.pos_from(O).dt(N))
+    Gp = located(fixed_origin(N), "G", qx * N.x + qy * N.y + ht * sp.cos(qth) * N.z, N)
     top = RigidBody("top", Gp, B, mt, (inertia(B, At, At, Ct), Gp))
     reference = kane([qx, qy, qpsi, qth, qphi], [top], [(Gp, -mt * gt * N.z)], N)
     rng = random.Random(94)
@@ -338,12 +328,9 @@ def test_trebuchet_with_a_hinged_counterweight_against_sympy_and_its_hanging_mod
     N = ReferenceFrame("N")
     A = N.orientnew("A", "Axis", [p1, N.z])
     L = N.orientnew("L", "Axis", [p2, N.z])
-    O = Point("O")
-    O.set_vel(N, 0)
-    points = {name: O.locatenew(name, where) for name, where in (
+    O = fixed_origin(N)
+    points = {name: located(O, name, where, N) for name, where in (
         ("W", -at * A.x - ct * L.y), ("P", bt * A.x), ("G", (bt - at) / 2 * A.x))}
-    for point in points.values():
-        point.set_vel(N, point.pos_from(O).dt(N))
     length = at + bt
     beam = RigidBody("beam", points["G"], A, mbt,
                      (inertia(A, 0, mbt * length**2 / 12, mbt * length**2 / 12), points["G"]))
