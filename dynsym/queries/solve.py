@@ -317,11 +317,49 @@ def _real(solution: dict) -> dict | None:
     return real
 
 
+#: CPU seconds to decide a condition that may separate two roots of a quadratic.
+SEPARATING_SECONDS = 2.0
+
+
+def _root_separating(unknown, values) -> str | None:
+    """For two symbolic ``values`` ``m + w`` and ``m - w`` of ``unknown`` (a quadratic's
+    roots, ``w`` a square root), the condition ``d u > n``, ``m = n/d``, that keeps one
+    of them whatever the constants' signs (``d u - n`` is ``d w`` at one and ``-d w`` at
+    the other), and ``<`` the other; ``None`` unless it decides both within
+    :data:`SEPARATING_SECONDS`.
+
+    Examples
+    --------
+    >>> a, b, c, x = sp.symbols("a b c x", real=True)
+    >>> root = sp.sqrt(b**2 - 4*a*c)
+    >>> _root_separating(x, [(-b + root)/(2*a), (-b - root)/(2*a)])
+    '2*a*x > -b, or < for the other'
+    """
+    if len(values) != 2 or any(v.is_number for v in values):
+        return None
+    numerator, denominator = sp.fraction(sp.cancel((values[0] + values[1]) / 2))
+    try:
+        with cpu_budget(SEPARATING_SECONDS):
+            kept = [_decide(RELATIONS[">"](denominator * v, numerator), None, "")
+                    for v in values]
+    except (SolveError, OverBudget):
+        return None
+    if kept.count(True) != 1:
+        return None
+    relation = ">" if kept[0] else "<"
+    other = "<" if kept[0] else ">"
+    return f"{text(denominator * unknown)} {relation} {text(numerator)}, or {other} for the other"
+
+
 def _separating(unknowns, solutions) -> str:
     """A condition that keeps one of several numeric ``solutions`` (its first unknown
     whose values are real numbers that differ: the one of its sign, or the smallest, below
-    the midpoint to its next); else the pattern ``u > 0, or != 0``."""
+    the midpoint to its next), or of two roots of a quadratic (:func:`_root_separating`);
+    else the pattern ``u > 0, or != 0``."""
     for i, unknown in enumerate(unknowns):
+        separating = _root_separating(unknown, [s[i] for s in solutions])
+        if separating:
+            return separating
         values = [complex(s[i]) if s[i].is_number else None for s in solutions]
         if None in values or any(v.imag for v in values) or len(set(values)) < 2:
             continue

@@ -446,7 +446,7 @@ BAD = {
         "find p", "not defined in its coordinates"),
     "precession root not picked": (
         "top_on_smooth_floor", " where 2*A*cos(th0)*psi' < C*w3", "", "solve psi'",
-        "2 solutions: psi' = "),
+        "picks one (e.g. where 2*A*cos(th0)*psi' < C*w3, or > for the other)"),
 }
 
 

@@ -234,6 +234,24 @@ def test_the_hint_for_several_solutions_names_the_unknown():
         "add a 'where' condition that picks one (e.g. where y' > 0, or != 0)"
 
 
+def test_the_hint_for_two_roots_of_a_quadratic_separates_them_whatever_the_signs():
+    """A top's steady precession rates are two roots m +- w of signed constants: the hint
+    said 'where psi' > 0', which could not be decided either. It names d u < n (m = n/d)
+    for the first listed, and either relation picks one root."""
+    text = "constants b, c\ncoordinates x\nframe N\ninstant I: t = 0\n" \
+           "solve x' at I: x'^2 + b*x' = c^2 + 1"
+    with pytest.raises(SolveError) as info:
+        solve_first(text)
+    hint = info.value.diagnostics[0].hint
+    assert hint == "add a 'where' condition that picks one (e.g. where 2*x' < -b, or > " \
+                   "for the other)"
+    b, c = constant("b"), constant("c")
+    for relation, sign in ((">", 1), ("<", -1)):
+        solution = solve_first(text + f" where 2*x' {relation} -b")
+        ((_, value),) = solution.values
+        assert sp.simplify(value - (-b + sign * sp.sqrt(b**2 + 4 * c**2 + 4)) / 2) == 0
+
+
 def test_a_where_condition_may_exclude_a_root_by_not_equal():
     """The root 0 set aside where the other's sign is unknown (b of either sign)."""
     solution = solve_first("constants a > 0, b\ncoordinates x\nframe N\ninstant I: t = 0\n"
