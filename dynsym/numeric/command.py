@@ -175,7 +175,8 @@ def _derived(args, source: bytes, key: str, progress):
         warnings.simplefilter("always", RuntimeWarning)
         rhs = make_rhs(model, backend=args.backend, functions=options.functions,
                        events=[e.expr for e in options.events], outputs=_outputs(args),
-                       before_compile=check_values(options.params, options.initial))
+                       before_compile=check_values(options.params, options.initial),
+                       given=tuple(options.params))
     fell_back = [w for w in caught if str(w.message).endswith(FALLBACK)]
     for other in (w for w in caught if w not in fell_back):
         warnings.warn_explicit(other.message, other.category, other.filename, other.lineno)

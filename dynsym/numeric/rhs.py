@@ -133,7 +133,7 @@ class Rhs:
 
 def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=None,
              events=(), baumgarte: tuple = BAUMGARTE, outputs=(), expressions=None,
-             before_compile: Callable[[Rhs], None] | None = None) -> Rhs:
+             before_compile: Callable[[Rhs], None] | None = None, given=()) -> Rhs:
     """The right-hand side of ``model``'s equations of motion.
 
     Parameters
@@ -164,6 +164,9 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
         Called with the right-hand side to be (its ``functions`` ``None``) before the back
         end makes them: a check of the values it will run with, which then fails before
         the compiler's seconds.
+    given : sequence of str
+        The constants the run gives values (``--set``): see
+        :meth:`~dynsym.numeric.system.OdeSystem.of`.
 
     Raises
     ------
@@ -177,7 +180,7 @@ def make_rhs(model: Model, *, eom=None, backend: str | None = None, functions=No
     if backend not in BACKENDS:
         raise ModelError(Diagnostic(f"unknown back end '{backend}'",
                                     expected="one of " + ", ".join(BACKENDS)))
-    system = OdeSystem.of(model, eom or derive_eom(model), functions, baumgarte)
+    system = OdeSystem.of(model, eom or derive_eom(model), functions, baumgarte, given)
     frozen = [system.freeze(e) for e in events]
     extra = {name: system.freeze(e) for name, e in (expressions or {}).items()}
     system.check(frozen + list(extra.values()))

@@ -156,7 +156,7 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     checked = check_values(params, initial)
     rhs = rhs or make_rhs(model, eom=eom, backend=backend, functions=functions,
                           events=[e.expr for e in events], baumgarte=baumgarte,
-                          outputs=outputs, before_compile=checked)
+                          outputs=outputs, before_compile=checked, given=tuple(params or ()))
     checked(rhs)
     p = rhs.parameter_vector(resolve_parameters(params or {}, rhs.system.defaults))
     values = {name: v for name, v in zip(rhs.parameter_names, p.tolist()) if not math.isnan(v)}

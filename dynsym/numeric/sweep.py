@@ -232,7 +232,7 @@ def prepare(data: bytes, name: str, spec: Spec) -> Study:
         raise ModelError(signs)
     records = {f"r{j}": expression(model, "--record", t) for j, t in enumerate(spec.records)}
     rhs = make_rhs(model, backend="c", events=[e.expr for e in options.events],
-                   expressions=records)
+                   expressions=records, given=tuple(r.name for r in spec.ranges))
     from .initial import initial_state, initial_values
 
     # every needed constant has a value (else the whole study is refused, not each row)

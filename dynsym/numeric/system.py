@@ -169,9 +169,11 @@ class OdeSystem:
 
     @staticmethod
     def of(model: Model, eom: EquationsOfMotion, functions: dict | None = None,
-           baumgarte: tuple = BAUMGARTE) -> "OdeSystem":
+           baumgarte: tuple = BAUMGARTE, given=()) -> "OdeSystem":
         """The system of ``eom``; ``functions`` maps each prescribed function's name to
-        its sympy expression in ``t``.
+        its sympy expression in ``t``; ``given`` names the constants a run gives values
+        (not screened for being inert, :func:`~dynsym.numeric.inert.inert`: a run of the
+        48-link pendulum with its 97 constants given spent 7 CPU s screening them).
 
         Raises
         ------
@@ -216,7 +218,8 @@ class OdeSystem:
         defaults = _defaults(model)
         # a constant without a value that the equations hold but do not depend on (a
         # rolling contact's reaction, projected out once sin^2 + cos^2 = 1) needs none
-        unset = [symbol for c, symbol in zip(model.constants, p) if c.name not in defaults]
+        unset = [symbol for c, symbol in zip(model.constants, p)
+                 if c.name not in defaults and c.name not in given]
         zero = dict.fromkeys(inert([*rates, *mass, *forcing], unset), 0)
         if zero:
             rates, mass, forcing = (m.xreplace(zero) for m in (rates, mass, forcing))

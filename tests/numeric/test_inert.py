@@ -35,3 +35,18 @@ def test_a_contact_reaction_is_no_argument_of_a_generated_simulator():
     from dynsym.codegen.program import Program
     program = Program.of(dynsym.parse(ROLLING_OFF_A_CIRCLE), t_end=1.0)
     assert program.argument_names == ()
+
+
+def test_the_constants_a_run_gives_are_not_screened(monkeypatch):
+    """Only a constant without a value can need none: screening those a run gives
+    (``--set``) took the 48-link pendulum's simulation 7 CPU s, 97 constants each
+    evaluated in its equations."""
+    from dynsym.numeric import system
+
+    screened = []
+    monkeypatch.setattr(system, "inert", lambda exprs, candidates: screened.extend(
+        map(str, candidates)) or inert(exprs, candidates))
+    model = dynsym.parse(ROLLING_OFF_A_CIRCLE)              # Nf, Ff have no values
+    order = [c.name for c in model.constants]
+    simulate(model, 0.1, {"Nf": 2}, backend="lambdify", samples=3)
+    assert screened == [f"p{order.index('Ff')}_"]
