@@ -74,13 +74,14 @@ def inert(exprs, candidates, seed: int = 0) -> tuple:
     (F,)
     """
     exprs = [sp.sympify(e) for e in exprs]
-    symbols = set().union(*(e.free_symbols for e in exprs))
+    held = [e.free_symbols for e in exprs]      # once: sympy does not keep them
+    symbols = set().union(*held)
     rng = random.Random(seed)
     point = {s: sp.Float(rng.choice((-1, 1)) * rng.uniform(0.5, 2))
              for s in sorted(symbols, key=str)}
     found = []
     for symbol in candidates:
-        holding = [e for e in exprs if symbol in e.free_symbols]
+        holding = [e for e, free in zip(exprs, held) if symbol in free]
         if holding and not any(_moves(e, symbol, point) for e in holding) \
                 and _proven(holding, symbol):
             found.append(symbol)
