@@ -4,8 +4,10 @@ During an impact the positions do not change and every finite force does no impu
 only the contact impulse ``Lambda`` between the two points ``P`` and ``Q`` acts. In the
 model's coordinates the impulse-momentum principle is ``M(q) (u+ - u-) = J^T Lambda``,
 with ``M`` the mass matrix (``d^2 T/du du``) and ``J`` the rows ``d(n . (v_P - v_Q))/du``
-of the contact directions ``n``. The restitution coefficient fixes the separation:
-``J u+ = -e J u-`` (4.42-4.46). With a direction given (``along n``, a frictionless
+of the contact directions ``n`` (at a point the file ties to a body, such as a point
+located from a ball's centre, the velocity of the body's material point there, as for
+any applied force: :mod:`dynsym.kinetics.carriers`). The restitution coefficient fixes
+the separation: ``J u+ = -e J u-`` (4.42-4.46). With a direction given (``along n``, a frictionless
 contact) only that component is affected and the tangential velocities are unchanged;
 without one the points end up with a common velocity in every direction (with ``e = 0``:
 the projectile that embeds in a pendulum; a statement without ``restitution`` is such a
@@ -40,6 +42,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..errors import Diagnostic, ModelError, Span
+from ..kinetics.carriers import working_velocity
 from ..kinetics.momentum import kinetic_energy
 from ..model.model import Instant, Model
 from ..model.symbols import derivative, t, time_functions
@@ -118,7 +121,11 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
     T = kinetic_energy(model)
     mass = sp.Matrix(len(rates), len(rates), lambda i, j: here(sp.diff(T, rates[i], rates[j])))
     newtonian = model.newtonian.name
-    relative = k.vel(impact.first, newtonian) - k.vel(impact.second, newtonian)
+    # the contact impulse is an applied force at each point: at a point the file ties to
+    # a body (a ball's struck point located from its centre) it works through the body's
+    # material point there, which the ball's spin moves too
+    relative = (working_velocity(model, "applied force", impact.first, newtonian)
+                - working_velocity(model, "applied force", impact.second, newtonian))
     rows = []
     for n in _directions(model, impact):
         row = [here(sp.diff(k.dot(relative, n), r)) for r in rates]

@@ -231,3 +231,36 @@ def test_a_puck_hitting_a_free_rods_end_in_textbook_form():
     assert sp.simplify(mine["x"] - (v - J / m)) == 0
     report = FORMATS["text"](results)
     assert "(-e - 1)" not in report and "[[-M*m*v*(e + 1)/(M + 4*m)]]" in report
+
+
+CUE = """constants m > 0, r > 0, mc > 0, u > 0, h > 0
+coordinates x, phi, xc
+frame N
+frame D = rotate(N, z, -phi)
+point O
+point G = O + x*N.x + r*N.y
+point K = G + (h - r)*{axis}
+point Cue = O + xc*N.x + h*N.y
+body ball: frame D, center G, mass m, inertia sphere(r)
+particle Cue, mass mc
+instant before: x = 0, phi = 0, xc = 0, x' = 0, phi' = 0, xc' = u
+impact after at before: Cue, K, restitution 1, along N.x
+"""
+
+
+def test_a_point_located_from_a_balls_centre_is_struck_as_the_balls_material_point():
+    """trial9b: a cue striking a billiard ball at K = G + (h - r)*N.y left it without
+    spin (K's own velocity is the centre's); the impulse is a force at K, which acts on
+    the ball's material point there, as with K = G + (h - r)*D.y, fixed in the ball."""
+    def after(axis):
+        model = dynsym.parse(CUE.format(axis=axis))
+        return dict(dynsym.derive(model).solutions[0].values)
+    located, fixed = after("N.y"), after("D.y")
+    assert located == fixed
+    spin = next(v for k, v in located.items() if str(k) == "Derivative(phi(t), t)")
+    m, r, mc, u, h = (sp.Symbol(n, positive=True) for n in "m r mc u h".split())
+    meff = 2 * m * r**2 / (2 * r**2 + 5 * (h - r)**2)
+    impulse = 2 * meff * mc * u / (meff + mc)
+    byname = {s.name: s for s in spin.free_symbols}
+    assert sp.simplify(spin.xreplace({byname[s.name]: s for s in (m, r, mc, u, h)})
+                       - 5 * impulse * (h - r) / (2 * m * r**2)) == 0
