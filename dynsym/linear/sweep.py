@@ -97,16 +97,44 @@ def complex_pairs(eigenvalues) -> int:
     return int(np.count_nonzero(eigenvalues.imag > REAL * scale))
 
 
+def _size(eigenvalues) -> float:
+    """The spectrum's size: its largest magnitude, at least 1."""
+    return max(1.0, float(np.abs(np.asarray(eigenvalues, dtype=complex)).max(initial=0.0)))
+
+
+def _closest_pair(eigenvalues) -> tuple:
+    """The two closest of ``eigenvalues`` and their distance (``None, None, inf`` for
+    fewer than two)."""
+    z = np.asarray(eigenvalues, dtype=complex)
+    if z.size < 2:
+        return None, None, np.inf
+    apart = np.abs(z[:, None] - z[None, :]) + np.diag(np.full(z.size, np.inf))
+    i, j = np.unravel_index(np.argmin(apart), apart.shape)
+    return z[i], z[j], float(apart[i, j])
+
+
 def _meet_off_the_origin(eigenvalues) -> bool:
     """Whether the two closest of ``eigenvalues`` nearly coincide (within :data:`MEETING`
     of the spectrum's size) away from 0."""
-    z = np.asarray(eigenvalues, dtype=complex)
-    if z.size < 2:
+    first, second, distance = _closest_pair(eigenvalues)
+    if first is None:
         return False
-    scale = max(1.0, float(np.abs(z).max()))
-    apart = np.abs(z[:, None] - z[None, :]) + np.diag(np.full(z.size, np.inf))
-    i, j = np.unravel_index(np.argmin(apart), apart.shape)
-    return bool(apart[i, j] <= MEETING * scale and abs(z[i] + z[j]) / 2 > MEETING * scale)
+    scale = _size(eigenvalues)
+    return bool(distance <= MEETING * scale and abs(first + second) / 2 > MEETING * scale)
+
+
+def _same_meeting(nearer, eigenvalues) -> bool:
+    """Whether the two of ``nearer`` closest to where the closest pair of
+    ``eigenvalues`` is are at most as far apart, and there (within :data:`MEETING` of the
+    size)."""
+    there, other, apart = _closest_pair(eigenvalues)
+    z = np.asarray(nearer, dtype=complex)
+    if there is None or z.size < 2:
+        return False
+    centre = (there + other) / 2
+    first, second = z[np.argsort(np.abs(z - centre))[:2]]
+    return bool(abs(first - second) <= apart
+                and abs((first + second) / 2 - centre) <= MEETING * _size(eigenvalues))
 
 
 @dataclass(frozen=True)
@@ -283,6 +311,7 @@ class ParameterStudy:
         count that changes through a value where the instant is no operating point (the
         bisection reaches it) or where eigenvalues pass through infinity is no meeting."""
         tolerance = ROOT_TOLERANCE * max(1.0, abs(low), abs(high))
+        ends = (low, high)
         try:
             while high - low > tolerance:
                 middle = (low + high) / 2
@@ -298,6 +327,14 @@ class ParameterStudy:
                     high = middle
             value = (low + high) / 2
             there = self._eigenvalues(keep, value)
+            # a double eigenvalue that splits in proportion to the distance from it (two
+            # like modes parted by a gyroscopic coupling) keeps its count until the pair
+            # is REAL apart, past the meeting: an end of the bracket where that pair is
+            # as close, at the same place, is where they meet
+            for end in ends:
+                at_end = self._eigenvalues(keep, end)
+                if _same_meeting(at_end, there):
+                    value, there = end, at_end
         except ModelError:
             return []
         if not _meet_off_the_origin(there):

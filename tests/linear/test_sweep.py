@@ -163,3 +163,28 @@ def test_a_value_without_an_operating_point_is_named():
     from dynsym.errors import ModelError
     with pytest.raises(ModelError, match="at Omega = 1: coordinate r is not real"):
         _study(parse(TUBE), "steady", "Omega").sweep(np.linspace(0, 2, 5))
+
+
+#: A particle on a hilltop (-k (x^2 + y^2)/2) under a gyroscopic force G v x N.z: at
+#: G = 0 each real eigenvalue +-1 is double; any G parts them into the complex
+#: +-sqrt(1 - G^2/4) +- i G/2, their imaginary parts growing as G itself.
+HILLTOP = """
+constants G
+coordinates x, y
+frame N
+point O
+point P = O + x*N.x + y*N.y
+particle P, mass 1
+potential -(x^2 + y^2)/2
+force P: G*(y'*N.x - x'*N.y)
+instant top: x = 0, y = 0
+"""
+
+
+def test_a_double_eigenvalue_parted_by_a_gyroscopic_force_meets_at_the_grid_value():
+    """trial9b: a gyropendulum's spin sweep from n = 0 said its eigenvalues met at
+    n = 7.7e-06, where their imaginary parts, growing as n, pass the count's threshold
+    (REAL): the meeting is at G = 0 itself, the grid's first value."""
+    (meeting,) = _study(parse(HILLTOP), "top", "G").sweep(np.linspace(0, 1, 3)).critical_damping
+    assert meeting.value == 0.0
+    assert (meeting.pairs_below, meeting.pairs_above) == (0, 2)
