@@ -50,6 +50,7 @@ from ..model.vector import AXES, Vector
 from ..expr.instant import at_instant
 from ..expr.simplify import tidy
 from ..expr.values import Answer
+from ..output.signs import textbook_signs
 from .answer import step, term
 
 
@@ -148,7 +149,9 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
     if len(solved) != 1 or any(u not in solved[0] for u in u_plus):
         _fail("the impulse-momentum equations of the impact have no unique solution",
               impact.span, hint="a point of the impact may carry no mass")
-    after = {r: tidy(solved[0][u]) for r, u in zip(rates, u_plus)}
+    # signed as a find's value is: a rate listed here reads as the find of it
+    after = {r: textbook_signs(tidy(solved[0][u]), differences=False)
+             for r, u in zip(rates, u_plus)}
     impulses = sp.ImmutableMatrix([tidy(solved[0][L]) for L in impulse])
     u_after = sp.ImmutableMatrix([after[r] for r in rates])
     steps = (step("impulse-momentum: M (u+ - u-) = J^T Lambda", r"M\,(u^+ - u^-)",

@@ -264,3 +264,15 @@ def test_a_point_located_from_a_balls_centre_is_struck_as_the_balls_material_poi
     byname = {s.name: s for s in spin.free_symbols}
     assert sp.simplify(spin.xreplace({byname[s.name]: s for s in (m, r, mc, u, h)})
                        - 5 * impulse * (h - r) / (2 * m * r**2)) == 0
+
+
+def test_a_rate_after_an_impact_is_signed_as_a_find_of_it():
+    """trial9b: the impact listed the ball's spin as -5*mc*u*(e + 1)*(r - h)/(...), the
+    find of it as 5*mc*u*(e + 1)*(h - r)/(...)."""
+    text = CUE.format(axis="N.y").replace("restitution 1", "restitution e")
+    results = dynsym.derive(dynsym.parse(text.replace("h > 0", "h > 0, e")
+                                         + "find w = phi' at after\n"))
+    listed = next(v for k, v in results.solutions[0].values
+                  if str(k) == "Derivative(phi(t), t)")
+    assert listed == results["w"].value
+    assert not sp.Mul.make_args(listed)[0].could_extract_minus_sign()
