@@ -34,6 +34,12 @@ from .report import complex_text, scale_of, table, to_dict
 from .sweep import ParameterStudy, status
 
 
+#: The letters the text names the state and the input vectors by: the first that no
+#: coordinate, constant or input of the model is called (a ball and beam's coordinate r
+#: beside "inputs r: T" read as one thing)
+STATE_LETTERS, INPUT_LETTERS = ("z", "x", "s", "y"), ("r", "u", "w", "v")
+
+
 @dataclass(frozen=True)
 class Grid:
     """``count`` equally spaced values of the constant ``name`` from ``start`` to ``stop``."""
@@ -173,8 +179,12 @@ def linearization(path, instant: str, fmt: str = "text", sets=(),
                            "eigenvalues": [[z.real, z.imag] for z in eigen],
                            "unbalanced": linear.unbalanced}, indent=2)
     inputs = ", ".join(linear.inputs) or "none (declare them with: inputs F, T)"
-    return "\n".join([f"linearized at {instant}: z' = A z + B r",
-                      f"states z: {', '.join(linear.states)}", f"inputs r: {inputs}"]
+    taken = {c.name for c in model.coordinates} | {c.name for c in model.constants} \
+        | set(linear.inputs)
+    z, r = (next((c for c in letters if c not in taken), letters[0])
+            for letters in (STATE_LETTERS, INPUT_LETTERS))
+    return "\n".join([f"linearized at {instant}: {z}' = A {z} + B {r}",
+                      f"states {z}: {', '.join(linear.states)}", f"inputs {r}: {inputs}"]
                      + _matrix_text("A", linear.matrix, linear.states)
                      + (_matrix_text("B", linear.B, linear.inputs) if linear.inputs else [])
                      + ["eigenvalues of A: "

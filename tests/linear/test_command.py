@@ -150,6 +150,21 @@ def test_linearize_text(tmp_path, capsys):
     assert [float(v) for v in lines[-3].split()] == pytest.approx([0.9756097561])
 
 
+def test_linearize_names_its_vectors_by_letters_the_model_leaves_free(tmp_path, capsys):
+    """trial9b: a ball and beam's coordinate r stood in "states z: r, theta, ..." beside
+    "inputs r: T"; a model that calls something z takes x for the states."""
+    path = tmp_path / "renamed.dyn"
+    text = cart_pole("M = 1, m = 0.1, l = 0.5, g = 9.81")
+    for old, new in (("x, theta", "r, z"), ("z, theta)", "z, z)"), ("O + x", "O + r"),
+                     ("x = 0, theta = 0", "r = 0, z = 0")):
+        text = text.replace(old, new)
+    path.write_text(text)
+    assert main(["linearize", str(path), "upright"]) == EXIT_OK
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[:3] == ["linearized at upright: x' = A x + B u",
+                         "states x: r, z, r', z'", "inputs u: F"]
+
+
 def test_linearize_names_what_is_missing(tmp_path, capsys):
     path = _cart_pole_file(tmp_path)
     assert main(["linearize", path, "upright"]) == EXIT_INPUT        # g has no value
