@@ -181,16 +181,31 @@ def _numeric(matrix) -> np.ndarray | None:
 NUMERIC_PENCIL = 5
 
 
+def _decimals_by_name(model: Model) -> tuple:
+    """``(given, decimals)``: the values to build a linearization with (``None``: all the
+    model's) and the decimals kept by name in it, for the caller to put in (none in a
+    model with constraints, whose linearization is built once with every value)."""
+    others, decimals = split_decimals(model.given_values)
+    if decimals and not model.constraints:
+        return others, decimals
+    return None, {}
+
+
 def natural_frequencies(model: Model, values: dict) -> list:
     """Roots ``w`` of ``det(K0 + i w G0 - w^2 M0) = 0``, ascending, where ``G0`` is the
     skew-symmetric part of ``C0``: the gyroscopic coupling of a steady motion (a cyclic
     coordinate's Coriolis terms: a circular orbit's radial frequency is its orbital rate,
     not the imaginary ``sqrt(-3) Omega`` of ``det(K0 - w^2 M0)``). ``C0``'s symmetric part,
-    the damping, is ignored: these are the undamped frequencies."""
-    M0, C0, K0, _ = linear_matrices(model, values)
+    the damping, is ignored: these are the undamped frequencies. As :func:`eigenvalues`,
+    found with the constants given as decimals kept by name (the find puts them in after
+    simplification: ``sqrt(9.81*k/(L0*k + 9.81*m))``, not ``3*sqrt(109*k/(100*L0*k +
+    981*m))``), ordered at their values."""
+    given, decimals = _decimals_by_name(model)
+    M0, C0, K0, _ = linear_matrices(model, values, given=given)
     gyroscopic = ((C0 - C0.T) / 2).applyfunc(sp.simplify)
     if (gyroscopic.is_zero_matrix and M0.rows >= NUMERIC_PENCIL
-            and (numeric := _numeric_pencil(M0, K0)) is not None):
+            and (numeric := _numeric_pencil(M0.xreplace(decimals),
+                                            K0.xreplace(decimals))) is not None):
         if not numeric:
             raise ModelError(_singular_pencil(State.of(model), M0, K0))
         return sorted((tidy(sp.sqrt(r)) for r in numeric),
@@ -205,7 +220,8 @@ def natural_frequencies(model: Model, values: dict) -> list:
         roots = [sp.nsimplify(r.real) if abs(r.imag) < 1e-12 else sp.sympify(r)
                  for r in numeric]
     frequencies = [tidy(sp.sqrt(r)) for r in roots]
-    return sorted(frequencies, key=lambda w: sp.N(w.subs(positive_sample(w))).as_real_imag())
+    return sorted(frequencies, key=lambda w: sp.N(
+        (there := w.xreplace(decimals)).subs(positive_sample(there))).as_real_imag())
 
 
 def _frequency_polynomial(M0, G0, K0, lam) -> sp.Poly:
@@ -351,10 +367,9 @@ def eigenvalues(model: Model, values: dict) -> list:
     ordered as the numeric ones are at a sample of positive constants; where their closed
     form is too large to read (:data:`READABLE_ROOT`), the roots of the characteristic
     polynomial (:class:`~dynsym.expr.roots.PolynomialRoot`, :func:`characteristic_polynomial`)."""
-    others, decimals = split_decimals(model.given_values)
-    kept = bool(decimals) and not model.constraints     # built once, the decimals by name
-    a = state_matrix(model, values, given=others if kept else None)
-    numeric = _numeric(a.xreplace(decimals) if kept else a)
+    given, decimals = _decimals_by_name(model)
+    a = state_matrix(model, values, given=given)
+    numeric = _numeric(a.xreplace(decimals))
     if numeric is not None:
         # ordered by the parts as shown: a rounding's real part (1e-16) does not split pairs
         return sorted(rounded_roots(exact_zeros(numeric)),

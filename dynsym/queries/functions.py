@@ -328,12 +328,14 @@ def _natural_frequencies(k, args):
              "oscillate but grows as exp(s t) at the rate s", f"s_{{{i}}}", rate,
              (term("squared frequency", rf"\omega_{{{i}}}^{{2}}", square, f"w_{i}^2"),),
              relation=rf"\sqrt{{-\omega_{{{i}}}^{{2}}}}")
-        for i, (square, rate) in enumerate(map(_unstable, found), start=1) if rate is not None))
+        for i, (square, rate) in enumerate((_unstable(k.model, w) for w in found), start=1)
+        if rate is not None))
 
 
-def _unstable(frequency) -> tuple:
-    """``(w^2, s)`` of a frequency whose square is negative (the mode grows as
-    ``exp(s*t)``, ``s = |w|``), else ``(w^2, None)``."""
+def _unstable(model, frequency) -> tuple:
+    """``(w^2, s)`` of a frequency whose square is negative at the model's given values
+    (the mode grows as ``exp(s*t)``, ``s = |w|``), else ``(w^2, None)``."""
+    frequency = frequency.xreplace(model.given_values)     # the decimals kept by name
     square = tidy(frequency**2)
     return square, tidy(-sp.I * frequency) if square.is_negative else None
 
@@ -416,7 +418,7 @@ def _frequency(k, args):
         raise CallError(f"frequency(S, {index}): the model has {len(found)} finite natural "
                         f"frequenc{'y' if len(found) == 1 else 'ies'}")
     frequency = found[index - 1]
-    square, rate = _unstable(frequency)
+    square, rate = _unstable(k.model, frequency)
     if rate is not None:
         raise CallError(f"the operating point is an unstable equilibrium: w^2 = "
                         f"{text(square)} is negative, so this mode does not "

@@ -307,13 +307,19 @@ def test_a_students_ball_and_beam_homework_through_dynsym_check(capsys, tmp_path
 
 
 def test_the_printed_forms_read_as_the_hand_results(capsys):
-    """What users see: the swinging spring's frequencies and equations, the gyropendulum's
-    gyroscopic terms, the ball's state after the strike; the JSON agrees."""
+    """What users see: the swinging spring's frequencies (g as given, not 3*sqrt(109*k/
+    (100*L0*k + 981*m))) and equations, the gyropendulum's gyroscopic terms, the ball and
+    beam's vectors named apart from its coordinate r, the ball's state after the strike
+    signed as its finds; the JSON agrees."""
     text = _cli(capsys, "derive", str(TRIAL.path("swinging_spring")), "--no-progress")
-    assert "[sqrt(k/m)]" in text
+    assert "[sqrt(9.81)*sqrt(k/(L0*k + 9.81*m))]\n    [sqrt(k/m)]" in text     # g as given
     assert "eom_1 (r): m*r'' = L0*k + g*m*cos(theta) - k*r + m*r*theta'^2" in text
     text = _cli(capsys, "derive", str(TRIAL.path("gyropendulum")), "--no-progress")
     assert "- C*n*cos(b)*b'" in text and "= C*n*cos(b)*a'" in text
+    text = _cli(capsys, "linearize", str(TRIAL.path("ball_and_beam")), "level", "--set",
+                "m=0.1", "--set", "b=0.02", "--set", "I=0.05")
+    assert text.startswith("linearized at level: z' = A z + B u\nstates z: r, theta, r', "
+                           "theta'\ninputs u: T\n")
     text = _cli(capsys, "derive", str(TRIAL.path("cue_strike")), "--no-progress")
     assert "phi' = 5*mc*u*(e + 1)*(h - r)/(" in text
     data = json.loads(_cli(capsys, "derive", str(TRIAL.path("cue_strike")), "--format",
