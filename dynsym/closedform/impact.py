@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..errors import Diagnostic, ModelError, Span
-from ..kinetics.carriers import working_velocity
+from ..kinetics.carriers import geometric_carrier, working_velocity
 from ..kinetics.momentum import kinetic_energy
 from ..model.model import Instant, Model
 from ..model.symbols import derivative, t, time_functions
@@ -73,7 +73,12 @@ def _fail(message: str, span=None, hint: str | None = None):
 
 def _one_body(model: Model, impact: Impact) -> str | None:
     """The rigid body both points of the impact are fixed in, if one is: its frame sees
-    their separation constant (no coordinate, no time in its components)."""
+    their separation constant (no coordinate, no time in its components), or each is the
+    body's own or tied to it (:func:`~dynsym.kinetics.carriers.geometric_carrier`: the
+    impulse there acts on the body's material point)."""
+    carriers = {_carrier(model, p) for p in (impact.first, impact.second)}
+    if len(carriers) == 1 and None not in carriers:
+        return carriers.pop().name
     k = model.kinematics
     between = k.pos(impact.first, impact.second)
     for body in model.masses:
@@ -84,6 +89,13 @@ def _one_body(model: Model, impact: Impact) -> str | None:
         if not any(time_functions(c) or t in c.free_symbols for c in components):
             return body.name
     return None
+
+
+def _carrier(model: Model, point: str):
+    """The body whose centre ``point`` is, or the one the file ties it to, else ``None``."""
+    centre = next((b for b in model.masses if getattr(b, "center", None) == point
+                   and getattr(b, "frame", None) is not None), None)
+    return centre or geometric_carrier(model, point)
 
 
 def _directions(model: Model, impact: Impact) -> list[Vector]:

@@ -15,6 +15,7 @@ numpy and scipy.
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -119,13 +120,14 @@ def _gyropendulum():
     return kane([a, b], [rod, rotor], [(Gr, -m * G * N.z), (Q, -M * G * N.z)], N)
 
 
-def test_gyropendulum_stands_above_the_closed_form_spin(capsys):
+def test_gyropendulum_stands_above_the_closed_form_spin(capsys, tmp_path):
     """Linearized upright: I0 a'' + C n b' - K a = 0, I0 b'' - C n a' - K b = 0, with
     I0 = m l^2/3 + M l^2 + J and K = (m/2 + M) g l, so I0^2 s^4 + (C^2 n^2 - 2 I0 K) s^2
     + K^2 = 0: stable (neutrally) for C^2 n^2 >= 4 I0 K. The equations against sympy's;
     each symbolic eigenvalue a root of that quartic at random signed n; the sweep's
     crossing at n_c = 2 sqrt(I0 K)/C (77.2512136 for m = 1, l = 1, M = 2, J = 0.1,
-    C = 0.2), the two like modes at n = 0 parted by the spin."""
+    C = 0.2), the two like modes at n = 0 parted by the spin. Simulated from a = 0.05: it
+    stays within 0.1 rad at n = 100, falls past 1 rad at n = 50."""
     TRIAL.agree("gyropendulum", _gyropendulum(), signed_constants=("n",))
     model, results = TRIAL.derived("gyropendulum")
     m, l, M, J, C, n = _symbols(model, "m l M J C n")
@@ -146,6 +148,13 @@ def test_gyropendulum_stands_above_the_closed_form_spin(capsys):
         s == "unstable" for s in report["status"]]
     assert [(d["value"], d["pairs_below"], d["pairs_above"])
             for d in report["critical_damping"]] == [(0.0, 0, 2)]
+    values = ["--set", "m=1", "--set", "l=1", "--set", "M=2", "--set", "J=0.1", "--set",
+              "C=0.2", "--t-end", "5"]
+    fast = _simulated(capsys, tmp_path, "gyropendulum", *values, "--set", "n=100")
+    assert fast["t"][-1] == 5 and np.hypot(fast["a"], fast["b"]).max() < 0.1
+    slow = _simulated(capsys, tmp_path, "gyropendulum", *values, "--set", "n=50",
+                      "--stop-when", "a^2 + b^2 - 1")
+    assert slow["t"][-1] < 2          # tilted by 1 rad from 0.05 within 2 s
 
 
 def test_dumbbell_satellite_librates_at_sqrt3_times_the_orbit_rate(capsys, tmp_path):
@@ -182,8 +191,9 @@ def test_ball_and_beam_linear_model_and_generated_program(capsys, tmp_path):
     I theta'^2/2, v_G = (r' - b theta') A.x + r theta' A.y, V = m g (r sin(theta) +
     b cos(theta)): about the level beam M = [[7m/5, -7mb/5], [-7mb/5, I + 7mb^2/5]],
     K = [[0, mg], [mg, -mgb]], so A = [[0, 1], [-M^-1 K, 0]] and B = [0; M^-1 (0, 1)]
-    (numpy at m = 0.1, b = 0.02, I = 0.05), in symbols too. The Python program
-    ``dynsym code`` writes, run with T = 0.01, prints the CSV ``simulate`` writes."""
+    (numpy at m = 0.1, b = 0.02, I = 0.05), in symbols too. The Python and C programs
+    ``dynsym code`` writes (C where a compiler is), run with T = 0.01, print the CSV
+    ``simulate`` writes."""
     model, results = TRIAL.derived("ball_and_beam")
     m, b, I = _symbols(model, "m b I")
     mass = sp.Matrix([[7 * m / 5, -7 * m * b / 5], [-7 * m * b / 5, I + 7 * m * b**2 / 5]])
@@ -204,19 +214,26 @@ def test_ball_and_beam_linear_model_and_generated_program(capsys, tmp_path):
     expected = np.linalg.eigvals(np.array(A.xreplace(point), dtype=float))
     found = np.array([complex(*z) for z in report["eigenvalues"]])
     assert np.allclose(np.sort_complex(found), np.sort_complex(expected), atol=1e-9)
-    program = tmp_path / "ball_and_beam.py"
-    _cli(capsys, "code", str(TRIAL.path("ball_and_beam")), "--lang", "python", "-o",
-         str(program), *values)
-    run = subprocess.run([sys.executable, str(program), "0.01", "2"], capture_output=True,
-                         text=True, check=True)
-    lines = run.stdout.splitlines()
-    assert lines[0] == "t,r,theta,r',theta'"
-    printed = np.array([[float(x) for x in line.split(",")] for line in lines[1:]])
     data = _simulated(capsys, tmp_path, "ball_and_beam", *values, "--set", "T=0.01",
                       "--t-end", "2")
     simulated = np.column_stack([data[c] for c in ("t", "r", "theta", "r'", "theta'")])
-    assert printed.shape == simulated.shape
-    assert np.allclose(printed, simulated, atol=1e-6)
+    compiler = shutil.which("cc")
+    for language in ("python", "c") if compiler else ("python",):
+        source = tmp_path / f"ball_and_beam.{'py' if language == 'python' else 'c'}"
+        _cli(capsys, "code", str(TRIAL.path("ball_and_beam")), "--lang", language, "-o",
+             str(source), *values)
+        command = [sys.executable, str(source)]
+        if language == "c":
+            subprocess.run([compiler, "-O2", "-o", str(tmp_path / "bb"), str(source), "-lm"],
+                           check=True)
+            command = [str(tmp_path / "bb")]
+        run = subprocess.run([*command, "0.01", "2"], capture_output=True, text=True,
+                             check=True)
+        lines = run.stdout.splitlines()
+        assert lines[0] == "t,r,theta,r',theta'"
+        printed = np.array([[float(x) for x in line.split(",")] for line in lines[1:]])
+        assert printed.shape == simulated.shape
+        assert np.allclose(printed, simulated, atol=1e-6), language
 
 
 def test_ball_and_beam_equation_agrees_with_sympy_mechanics():
@@ -328,3 +345,25 @@ def test_the_printed_forms_read_as_the_hand_results(capsys):
     model, results = TRIAL.derived("cue_strike")
     names = {sp.Symbol(s.name): s for s in results["slip"].value.free_symbols}
     assert finds["slip"].xreplace(names) == results["slip"].value
+
+
+BAD = {
+    "frequency index": ("swinging_spring", "frequency(hanging, 2)", "frequency(hanging, 3)",
+                        "frequency(S, 3): the model has 2 finite natural frequencies"),
+    "undeclared input": ("ball_and_beam", "inputs T\n", "\n", "unknown name 'T'"),
+    "one body": ("cue_strike", "before: Cue, K", "before: G, K",
+                 "G and K are points of one rigid body, ball"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_a_students_bad_input_is_reported_at_its_line(case, tmp_path, capsys):
+    name, old, new, message = BAD[case]
+    text = TRIAL.path(name).read_text()
+    assert old in text
+    path = tmp_path / f"{name}.dyn"
+    path.write_text(text.replace(old, new, 1))
+    from dynsym.cli import EXIT_INPUT, main
+    assert main(["derive", str(path), "--no-progress"]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert err.startswith(f"{path}:") and message in err and "Traceback" not in err, err

@@ -276,3 +276,14 @@ def test_a_rate_after_an_impact_is_signed_as_a_find_of_it():
                   if str(k) == "Derivative(phi(t), t)")
     assert listed == results["w"].value
     assert not sp.Mul.make_args(listed)[0].could_extract_minus_sign()
+
+
+def test_a_balls_centre_cannot_strike_a_point_tied_to_the_ball():
+    """trial9b: with the struck point K = G + (h - r)*N.y the ball's material point, an
+    impact between G and K solved to a zero impulse; they are points of one body."""
+    model = dynsym.parse(CUE.format(axis="N.y"))
+    before = dict(model.instant("before").values)
+    with pytest.raises(ModelError) as info:
+        after_impact(model, Impact("after", "before", "G", "K", 1), before)
+    assert info.value.diagnostics[0].message == ("G and K are points of one rigid body, "
+                                                 "ball: they cannot strike each other")

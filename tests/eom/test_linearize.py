@@ -89,25 +89,15 @@ def test_natural_frequencies_of_a_chain_with_a_free_end():
     assert all(same(a, b) for a, b in zip(found, expected))
 
 
-SWINGING_SPRING = """constants m > 0, k > 0, L0 > 0, g = 9.81
-coordinates r > 0, theta
-frame N
-frame A = rotate(N, z, theta)
-point O
-point P = O - r*A.y
-particle P, mass m
-gravity -g*N.y
-spring P, O: k, L0
-instant hanging: r = L0 + m*g/k, theta = 0
-find w = natural_frequencies(hanging)
-"""
+#: A bob on a spring swinging in a plane, g = 9.81 given.
+SWINGING_SPRING = Path(__file__).parents[1] / "acceptance" / "trial9b" / "swinging_spring.dyn"
 
 
 def test_natural_frequencies_keep_a_decimal_given_by_name_for_the_find():
     """trial9b: the swinging spring's swing printed as 3*sqrt(109*k/(100*L0*k + 981*m))
     (g = 9.81 put in before the root was simplified); as eigenvalues do, g stays a name
     until the find puts it in."""
-    model = dynsym.parse(SWINGING_SPRING)
+    model = dynsym.load(SWINGING_SPRING)
     swing, bounce = natural_frequencies(model, _at(model, "hanging"))
     g = next(c.symbol for c in model.constants if c.name == "g")
     assert g in swing.free_symbols and g not in bounce.free_symbols
