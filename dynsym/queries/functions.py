@@ -16,7 +16,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
@@ -324,20 +324,42 @@ def _linearize(k, args):
 def _natural_frequencies(k, args):
     found = _linearization().natural_frequencies(k.model, args[0])
     return Answer(sp.ImmutableMatrix(found), tuple(
-        step(f"mode {i} is unstable: its squared frequency is negative, so it does not "
-             "oscillate but grows as exp(s t) at the rate s", f"s_{{{i}}}", rate,
-             (term("squared frequency", rf"\omega_{{{i}}}^{{2}}", square, f"w_{i}^2"),),
-             relation=rf"\sqrt{{-\omega_{{{i}}}^{{2}}}}")
-        for i, (square, rate) in enumerate((_unstable(k.model, w) for w in found), start=1)
-        if rate is not None))
+        step(f"mode {i} is unstable: its squared frequency is {mode.words} as exp(s t) "
+             f"{mode.rate_words} s", f"s_{{{i}}}", mode.rate,
+             (term("squared frequency", rf"\omega_{{{i}}}^{{2}}", mode.square, f"w_{i}^2"),),
+             relation=mode.relation.format(rf"\omega_{{{i}}}"))
+        for i, mode in enumerate((_unstable(k.model, w) for w in found), start=1)
+        if mode is not None))
 
 
-def _unstable(model, frequency) -> tuple:
-    """``(w^2, s)`` of a frequency whose square is negative at the model's given values
-    (the mode grows as ``exp(s*t)``, ``s = |w|``), else ``(w^2, None)``."""
+@dataclass(frozen=True)
+class _Unstable:
+    """A mode that grows as ``exp(s*t)``: its ``w^2``, the rate ``s``, and how they read
+    (``relation``: ``s`` from the frequency's LaTeX, ``{}``)."""
+
+    square: sp.Expr
+    rate: sp.Expr
+    words: str
+    rate_words: str
+    relation: str
+
+
+def _unstable(model, frequency) -> _Unstable | None:
+    """The mode of a frequency whose square is negative at the model's given values (it
+    grows as ``exp(s*t)``, ``s = |w|``) or not real (flutter: it oscillates as it grows,
+    ``s`` the one of ``+-i w`` with a positive real part), else ``None``."""
     frequency = frequency.xreplace(model.given_values)     # the decimals kept by name
     square = tidy(frequency**2)
-    return square, tidy(-sp.I * frequency) if square.is_negative else None
+    if square.is_negative:
+        return _Unstable(square, tidy(-sp.I * frequency),
+                         "negative, so it does not oscillate but grows", "at the rate",
+                         r"\sqrt{{-{}^{{2}}}}")
+    if square.is_real is False:
+        turn = -sp.I if sp.im(frequency).is_positive else sp.I
+        return _Unstable(square, tidy(turn * frequency),
+                         "not real (flutter), so it oscillates and grows", "with",
+                         ("-" if turn == -sp.I else "") + r"\mathrm{{i}}\,{}")
+    return None
 
 
 @_register("eigenvalues", [((I,), MAT)],
@@ -418,11 +440,11 @@ def _frequency(k, args):
         raise CallError(f"frequency(S, {index}): the model has {len(found)} finite natural "
                         f"frequenc{'y' if len(found) == 1 else 'ies'}")
     frequency = found[index - 1]
-    square, rate = _unstable(k.model, frequency)
-    if rate is not None:
+    mode = _unstable(k.model, frequency)
+    if mode is not None:
         raise CallError(f"the operating point is an unstable equilibrium: w^2 = "
-                        f"{text(square)} is negative, so this mode does not "
-                        f"oscillate but grows as exp(s*t) at the rate s = {text(rate)} "
+                        f"{text(mode.square)} is {mode.words.replace('it ', 'this mode ', 1)}"
+                        f" as exp(s*t) {mode.rate_words} s = {text(mode.rate)} "
                         "(eigenvalues gives the state matrix's every rate)")
     return frequency
 

@@ -6,8 +6,8 @@ stabilizes it upright above a spin found by ``eigenvalues --sweep``, a dumbbell 
 librating in a circular orbit under inverse-square gravity (sqrt(3) times the orbit's
 rate), a ball and beam driven by a torque (``linearize``'s A and B, a ``code`` program
 run against ``simulate``), a billiard ball struck by a cue above its centre (it rolls at
-once when struck at 7/5 of its radius), a tuned vibration absorber, and a student's
-answers through ``dynsym check``. Each is checked against an independent value:
+once when struck at 7/5 of its radius), a tuned vibration absorber, Ziegler's column
+under a follower force (flutter), and a student's answers through ``dynsym check``. Each is checked against an independent value:
 sympy.physics.mechanics' Kane equations, closed forms worked by hand in the docstrings,
 numpy and scipy.
 """
@@ -290,6 +290,49 @@ def test_tuned_absorber_frequencies_straddle_the_tuning_by_den_hartogs_formula()
     tuned = {k: m * K / M}
     assert equal(w[0].subs(tuned), p * sp.sqrt(1 + mu / 2 - sp.sqrt(mu + mu**2 / 4)))
     assert equal(w[1].subs(tuned), p * sp.sqrt(1 + mu / 2 + sp.sqrt(mu + mu**2 / 4)))
+
+
+def test_ziegler_column_flutters_at_the_closed_form_load(capsys, tmp_path):
+    """By hand, with p = P l/k: M = m l^2 [[3, 1], [1, 1]], K = [[2k - P l, P l - k],
+    [-k, k]] (the follower force's generalized force P l sin(th1 - th2) on th1 only: K
+    not symmetric), so with mu = w^2 m l^2/k, 2 mu^2 + (2p - 7) mu + 1 = 0: the two
+    frequencies merge where (2p - 7)^2 = 8, p = 7/2 - sqrt(2), at w^2 = k/(sqrt(2) m l^2),
+    and are complex beyond (flutter). The sweep's crossing there; simulated from th1 =
+    0.01 the column stays within it at P = 1.9 and grows past 0.1 at P = 2.3; at
+    P = 3 k/l, frequency(S) says the mode flutters."""
+    model, results = TRIAL.derived("ziegler_column")
+    m, l, k, P = _symbols(model, "m l k P")
+    assert sp.Matrix(results["Kmat"].matrix) == sp.Matrix([[2 * k - P * l, P * l - k],
+                                                         [-k, k]])
+    p = P * l / k
+    root = sp.sqrt((2 * p - 7)**2 - 8)
+    low, high = sp.Matrix(results["w"].matrix)
+    scale = k / (m * l**2)
+    assert equal(low**2, scale * (7 - 2 * p - root) / 4)
+    assert equal(high**2, scale * (7 - 2 * p + root) / 4)
+    flutter = sp.Rational(7, 2) - sp.sqrt(2)
+    merged = {P: flutter * k / l}
+    assert equal(low.subs(merged), high.subs(merged))
+    assert equal(low.subs(merged)**2, scale / sp.sqrt(2))
+    report = json.loads(_cli(capsys, "eigenvalues", str(TRIAL.path("ziegler_column")),
+                             "upright", "--sweep", "P=0:4:9", "--set", "m=1", "--set", "l=1",
+                             "--set", "k=1", "--format", "json"))
+    (crossing,) = report["crossings"]
+    assert crossing["value"] == pytest.approx(float(flutter), rel=1e-8)
+    assert not crossing["stabilizing"] and report["critical_damping"] == []
+    for load, bound in (("1.9", 0.0101), ("2.3", None)):
+        data = _simulated(capsys, tmp_path, "ziegler_column", "--set", "m=1", "--set",
+                          "l=1", "--set", "k=1", "--set", f"P={load}", "--t-end", "60")
+        swing = np.abs(data["th1"]).max()
+        assert swing < bound if bound else swing > 0.1
+    past = tmp_path / "past.dyn"
+    past.write_text(TRIAL.path("ziegler_column").read_text().replace(
+        "k > 0, P", "k > 0, P = 3*k/l").replace("natural_frequencies(upright)",
+                                               "frequency(upright)"))
+    from dynsym.cli import EXIT_INPUT, main
+    assert main(["derive", str(past), "--no-progress"]) == EXIT_INPUT
+    assert "is not real (flutter), so this mode oscillates and grows" in \
+        capsys.readouterr().err
 
 
 def test_a_students_ball_and_beam_homework_through_dynsym_check(capsys, tmp_path):
