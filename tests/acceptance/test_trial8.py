@@ -496,13 +496,5 @@ BAD = {
 @pytest.mark.parametrize("case", sorted(BAD))
 def test_a_students_bad_input_is_reported_at_its_line_and_column(case, tmp_path, capsys):
     name, old, new, message = BAD[case]
-    text = TRIAL.path(name).read_text()
-    assert old in text
-    path = tmp_path / f"{name}.dyn"
-    path.write_text(text.replace(old, new, 1))
-    line = next(i for i, s in enumerate(path.read_text().splitlines(), 1) if new in s)
-    from dynsym.cli import EXIT_INPUT, main
-    assert main(["derive", str(path), "--no-progress"]) == EXIT_INPUT
-    err = capsys.readouterr().err
+    path, line, err = TRIAL.refused(name, old, new, tmp_path, capsys)
     assert err.startswith(f"{path}:{line}:") and message in err, err
-    assert "Traceback" not in err

@@ -402,11 +402,5 @@ BAD = {
 @pytest.mark.parametrize("case", sorted(BAD))
 def test_a_students_bad_input_is_reported_at_its_line(case, tmp_path, capsys):
     name, old, new, message = BAD[case]
-    text = TRIAL.path(name).read_text()
-    assert old in text
-    path = tmp_path / f"{name}.dyn"
-    path.write_text(text.replace(old, new, 1))
-    from dynsym.cli import EXIT_INPUT, main
-    assert main(["derive", str(path), "--no-progress"]) == EXIT_INPUT
-    err = capsys.readouterr().err
-    assert err.startswith(f"{path}:") and message in err and "Traceback" not in err, err
+    path, line, err = TRIAL.refused(name, old, new, tmp_path, capsys)
+    assert err.startswith(f"{path}:{line or ''}") and message in err, err

@@ -35,6 +35,23 @@ class Trial:
         signed states (:func:`tests.acceptance.mechanics.agree`)."""
         agree(self.path(name), reference, signed_constants)
 
+    def refused(self, name: str, old: str, new: str, folder: Path, capsys) -> tuple:
+        """``(path, line, err)``: the problem with ``old`` replaced by ``new``, written in
+        ``folder``, is refused by ``dynsym derive`` as bad input, ``err`` its report and
+        ``line`` the line ``new`` is on (the first of it)."""
+        from dynsym.cli import EXIT_INPUT, main
+        text = self.path(name).read_text()
+        assert old in text
+        path = folder / f"{name}.dyn"
+        path.write_text(text.replace(old, new, 1))
+        line = next(i for i, s in enumerate(path.read_text().splitlines(), 1)
+                    if new.strip() in s) if new.strip() else None
+        capsys.readouterr()
+        assert main(["derive", str(path), "--no-progress"]) == EXIT_INPUT
+        err = capsys.readouterr().err
+        assert "Traceback" not in err, err
+        return path, line, err
+
     def verdict(self, name: str, result: str, answer: str):
         """The checker's verdict on ``answer`` to the problem's result ``result``."""
         from dynsym.check.answers import parse_answers

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 import sympy as sp
 
@@ -61,22 +63,9 @@ def test_frequency_of_a_sign_the_constants_leave_open_is_returned():
     assert complex((value**2).subs(point)) == pytest.approx(-5)
 
 
-#: Ziegler's column past its flutter load (P = 3 k/l): w^2 = (1 -+ sqrt(7) i)/4.
-ZIEGLER = """constants m = 1, l = 1, k = 1, P = 3
-coordinates th1, th2
-frame N
-frame A = rotate(N, z, th1)
-frame B = rotate(N, z, th2)
-point O
-point J = O + l*A.y
-point E = J + l*B.y
-particle J, mass 2*m
-particle E, mass m
-torsion_spring A, N: k, th1
-torsion_spring B, A: k, th2 - th1
-force E: -P*B.y
-instant upright: th1 = 0, th2 = 0
-"""
+#: Ziegler's column (trial9b) past its flutter load, P = 3 k/l: w^2 = (1 -+ sqrt(7) i)/4.
+ZIEGLER = (Path(__file__).parents[1] / "acceptance" / "trial9b" / "ziegler_column.dyn"
+           ).read_text().replace("m > 0, l > 0, k > 0, P", "m = 1, l = 1, k = 1, P = 3")
 
 
 def test_a_mode_that_flutters_is_named_unstable_with_its_growth():
@@ -84,7 +73,7 @@ def test_a_mode_that_flutters_is_named_unstable_with_its_growth():
     sqrt(1 -+ sqrt(7)*1j)/2 without a word and frequency(S) returned one: each mode is
     named unstable (w^2 not real), its s the root of s^2 = -w^2 with a positive real part,
     0.478072579 as the state matrix's eigenvalues."""
-    results = dynsym.derive(dynsym.parse(ZIEGLER + "find w = natural_frequencies(upright)\n"))
+    results = dynsym.derive(dynsym.parse(ZIEGLER))
     rates = [complex(s.result[0]) for s in results["w"].steps]
     assert [s.principle.split(":")[1].split(",")[0] for s in results["w"].steps] == [
         " its squared frequency is not real (flutter)"] * 2
@@ -92,6 +81,6 @@ def test_a_mode_that_flutters_is_named_unstable_with_its_growth():
         assert rate**2 == pytest.approx(-complex(w[0])**2) and rate.real > 0
         assert rate.real == pytest.approx(0.478072579, abs=1e-9)
     with pytest.raises(DynsymError) as caught:
-        dynsym.derive(dynsym.parse(ZIEGLER + "find p = frequency(upright)\n"))
+        dynsym.derive(dynsym.parse(ZIEGLER.replace("natural_frequencies", "frequency")))
     assert "is not real (flutter), so this mode oscillates and grows as exp(s*t) with s = " \
         in caught.value.diagnostics[0].message
