@@ -4,8 +4,10 @@ During an impact the positions do not change and every finite force does no impu
 only the contact impulse ``Lambda`` between the two points ``P`` and ``Q`` acts. In the
 model's coordinates the impulse-momentum principle is ``M(q) (u+ - u-) = J^T Lambda``,
 with ``M`` the mass matrix (``d^2 T/du du``) and ``J`` the rows ``d(n . (v_P - v_Q))/du``
-of the contact directions ``n``. The restitution coefficient fixes the separation:
-``J u+ = -e J u-`` (4.42-4.46). With a direction given (``along n``, a frictionless
+of the contact directions ``n`` (at a point the file ties to a body, such as a point
+located from a ball's centre, the velocity of the body's material point there, as for
+any applied force: :mod:`dynsym.kinetics.carriers`). The restitution coefficient fixes
+the separation: ``J u+ = -e J u-`` (4.42-4.46). With a direction given (``along n``, a frictionless
 contact) only that component is affected and the tangential velocities are unchanged;
 without one the points end up with a common velocity in every direction (with ``e = 0``:
 the projectile that embeds in a pendulum; a statement without ``restitution`` is such a
@@ -40,6 +42,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..errors import Diagnostic, ModelError, Span
+from ..kinetics.carriers import geometric_carrier, working_velocity
 from ..kinetics.momentum import kinetic_energy
 from ..model.model import Instant, Model
 from ..model.symbols import derivative, t, time_functions
@@ -47,6 +50,7 @@ from ..model.vector import AXES, Vector
 from ..expr.instant import at_instant
 from ..expr.simplify import tidy
 from ..expr.values import Answer
+from ..output.signs import textbook_signs
 from .answer import step, term
 
 
@@ -69,7 +73,12 @@ def _fail(message: str, span=None, hint: str | None = None):
 
 def _one_body(model: Model, impact: Impact) -> str | None:
     """The rigid body both points of the impact are fixed in, if one is: its frame sees
-    their separation constant (no coordinate, no time in its components)."""
+    their separation constant (no coordinate, no time in its components), or each is the
+    body's own or tied to it (:func:`~dynsym.kinetics.carriers.geometric_carrier`: the
+    impulse there acts on the body's material point)."""
+    carriers = {_carrier(model, p) for p in (impact.first, impact.second)}
+    if len(carriers) == 1 and None not in carriers:
+        return carriers.pop().name
     k = model.kinematics
     between = k.pos(impact.first, impact.second)
     for body in model.masses:
@@ -80,6 +89,13 @@ def _one_body(model: Model, impact: Impact) -> str | None:
         if not any(time_functions(c) or t in c.free_symbols for c in components):
             return body.name
     return None
+
+
+def _carrier(model: Model, point: str):
+    """The body whose centre ``point`` is, or the one the file ties it to, else ``None``."""
+    centre = next((b for b in model.masses if getattr(b, "center", None) == point
+                   and getattr(b, "frame", None) is not None), None)
+    return centre or geometric_carrier(model, point)
 
 
 def _directions(model: Model, impact: Impact) -> list[Vector]:
@@ -118,7 +134,11 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
     T = kinetic_energy(model)
     mass = sp.Matrix(len(rates), len(rates), lambda i, j: here(sp.diff(T, rates[i], rates[j])))
     newtonian = model.newtonian.name
-    relative = k.vel(impact.first, newtonian) - k.vel(impact.second, newtonian)
+    # the contact impulse is an applied force at each point: at a point the file ties to
+    # a body (a ball's struck point located from its centre) it works through the body's
+    # material point there, which the ball's spin moves too
+    relative = (working_velocity(model, "applied force", impact.first, newtonian)
+                - working_velocity(model, "applied force", impact.second, newtonian))
     rows = []
     for n in _directions(model, impact):
         row = [here(sp.diff(k.dot(relative, n), r)) for r in rates]
@@ -141,7 +161,9 @@ def after_impact(model: Model, impact: Impact, before: dict) -> Answer:
     if len(solved) != 1 or any(u not in solved[0] for u in u_plus):
         _fail("the impulse-momentum equations of the impact have no unique solution",
               impact.span, hint="a point of the impact may carry no mass")
-    after = {r: tidy(solved[0][u]) for r, u in zip(rates, u_plus)}
+    # signed as a find's value is: a rate listed here reads as the find of it
+    after = {r: textbook_signs(tidy(solved[0][u]), differences=False)
+             for r, u in zip(rates, u_plus)}
     impulses = sp.ImmutableMatrix([tidy(solved[0][L]) for L in impulse])
     u_after = sp.ImmutableMatrix([after[r] for r in rates])
     steps = (step("impulse-momentum: M (u+ - u-) = J^T Lambda", r"M\,(u^+ - u^-)",

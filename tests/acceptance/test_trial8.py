@@ -498,4 +498,3 @@ def test_a_students_bad_input_is_reported_at_its_line_and_column(case, tmp_path,
     name, old, new, message = BAD[case]
     path, line, err = TRIAL.refused(name, old, new, tmp_path, capsys)
     assert err.startswith(f"{path}:{line}:") and message in err, err
-    assert "Traceback" not in err

@@ -35,20 +35,24 @@ class Trial:
         signed states (:func:`tests.acceptance.mechanics.agree`)."""
         agree(self.path(name), reference, signed_constants)
 
-    def refused(self, name: str, old: str, new: str, folder: Path, capsys):
-        """``dynsym derive``'s standard error on the problem with ``old`` replaced once
-        by ``new`` (written to ``folder``), its exit status checked to be the input
-        error's; and the path and line of the change."""
+    def refused(self, name: str, old: str, new: str, folder: Path, capsys) -> tuple:
+        """``(path, line, err)``: the problem with ``old`` replaced once by ``new``, written
+        in ``folder``, is refused by ``dynsym derive`` as bad input (no traceback), ``err``
+        its report and ``line`` the line of the first line of ``new`` (``None`` when it
+        is empty)."""
         from dynsym.cli import EXIT_INPUT, main
         text = self.path(name).read_text()
         assert old in text
         path = folder / f"{name}.dyn"
         path.write_text(text.replace(old, new, 1))
+        first = new.strip().splitlines()[0] if new.strip() else None
         line = next((i for i, s in enumerate(path.read_text().splitlines(), 1)
-                     if new and new.splitlines()[0] in s), None)
+                     if first in s), None) if first else None
         capsys.readouterr()
         assert main(["derive", str(path), "--no-progress"]) == EXIT_INPUT
-        return path, line, capsys.readouterr().err
+        err = capsys.readouterr().err
+        assert "Traceback" not in err, err
+        return path, line, err
 
     def verdict(self, name: str, result: str, answer: str):
         """The checker's verdict on ``answer`` to the problem's result ``result``."""

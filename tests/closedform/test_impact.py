@@ -231,3 +231,59 @@ def test_a_puck_hitting_a_free_rods_end_in_textbook_form():
     assert sp.simplify(mine["x"] - (v - J / m)) == 0
     report = FORMATS["text"](results)
     assert "(-e - 1)" not in report and "[[-M*m*v*(e + 1)/(M + 4*m)]]" in report
+
+
+CUE = """constants m > 0, r > 0, mc > 0, u > 0, h > 0
+coordinates x, phi, xc
+frame N
+frame D = rotate(N, z, -phi)
+point O
+point G = O + x*N.x + r*N.y
+point K = G + (h - r)*{axis}
+point Cue = O + xc*N.x + h*N.y
+body ball: frame D, center G, mass m, inertia sphere(r)
+particle Cue, mass mc
+instant before: x = 0, phi = 0, xc = 0, x' = 0, phi' = 0, xc' = u
+impact after at before: Cue, K, restitution 1, along N.x
+"""
+
+
+def test_a_point_located_from_a_balls_centre_is_struck_as_the_balls_material_point():
+    """trial9b: a cue striking a billiard ball at K = G + (h - r)*N.y left it without
+    spin (K's own velocity is the centre's); the impulse is a force at K, which acts on
+    the ball's material point there, as with K = G + (h - r)*D.y, fixed in the ball."""
+    def after(axis):
+        model = dynsym.parse(CUE.format(axis=axis))
+        return dict(dynsym.derive(model).solutions[0].values)
+    located, fixed = after("N.y"), after("D.y")
+    assert located == fixed
+    spin = next(v for k, v in located.items() if str(k) == "Derivative(phi(t), t)")
+    m, r, mc, u, h = (sp.Symbol(n, positive=True) for n in "m r mc u h".split())
+    meff = 2 * m * r**2 / (2 * r**2 + 5 * (h - r)**2)
+    impulse = 2 * meff * mc * u / (meff + mc)
+    byname = {s.name: s for s in spin.free_symbols}
+    assert sp.simplify(spin.xreplace({byname[s.name]: s for s in (m, r, mc, u, h)})
+                       - 5 * impulse * (h - r) / (2 * m * r**2)) == 0
+
+
+def test_a_rate_after_an_impact_is_signed_as_a_find_of_it():
+    """trial9b: the impact listed the ball's spin as -5*mc*u*(e + 1)*(r - h)/(...), the
+    find of it as 5*mc*u*(e + 1)*(h - r)/(...)."""
+    text = CUE.format(axis="N.y").replace("restitution 1", "restitution e")
+    results = dynsym.derive(dynsym.parse(text.replace("h > 0", "h > 0, e")
+                                         + "find w = phi' at after\n"))
+    listed = next(v for k, v in results.solutions[0].values
+                  if str(k) == "Derivative(phi(t), t)")
+    assert listed == results["w"].value
+    assert not sp.Mul.make_args(listed)[0].could_extract_minus_sign()
+
+
+def test_a_balls_centre_cannot_strike_a_point_tied_to_the_ball():
+    """trial9b: with the struck point K = G + (h - r)*N.y the ball's material point, an
+    impact between G and K solved to a zero impulse; they are points of one body."""
+    model = dynsym.parse(CUE.format(axis="N.y"))
+    before = dict(model.instant("before").values)
+    with pytest.raises(ModelError) as info:
+        after_impact(model, Impact("after", "before", "G", "K", 1), before)
+    assert info.value.diagnostics[0].message == ("G and K are points of one rigid body, "
+                                                 "ball: they cannot strike each other")

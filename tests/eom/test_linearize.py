@@ -89,6 +89,23 @@ def test_natural_frequencies_of_a_chain_with_a_free_end():
     assert all(same(a, b) for a, b in zip(found, expected))
 
 
+#: A bob on a spring swinging in a plane, g = 9.81 given.
+SWINGING_SPRING = Path(__file__).parents[1] / "acceptance" / "trial9b" / "swinging_spring.dyn"
+
+
+def test_natural_frequencies_keep_a_decimal_given_by_name_for_the_find():
+    """trial9b: the swinging spring's swing printed as 3*sqrt(109*k/(100*L0*k + 981*m))
+    (g = 9.81 put in before the root was simplified); as eigenvalues do, g stays a name
+    until the find puts it in."""
+    model = dynsym.load(SWINGING_SPRING)
+    swing, bounce = natural_frequencies(model, _at(model, "hanging"))
+    g = next(c.symbol for c in model.constants if c.name == "g")
+    assert g in swing.free_symbols and g not in bounce.free_symbols
+    from dynsym.output.formats import FORMATS
+    text = FORMATS["text"](dynsym.derive(model))
+    assert "981" not in text and "L0*k + 9.81*m" in text
+
+
 def _wall_chain(n: int, massless: int | None = None) -> str:
     """n masses (m = 2, one of them massless if asked) in a row between walls, springs
     (k = 3) between neighbours and to the walls (L = n + 1 apart)."""

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 import sympy as sp
 
@@ -59,3 +61,26 @@ def test_frequency_of_a_sign_the_constants_leave_open_is_returned():
     value = found["p"].value
     point = {s: {"g": 2.5, "l": 0.5}[s.name] for s in value.free_symbols}
     assert complex((value**2).subs(point)) == pytest.approx(-5)
+
+
+#: Ziegler's column (trial9b) past its flutter load, P = 3 k/l: w^2 = (1 -+ sqrt(7) i)/4.
+ZIEGLER = (Path(__file__).parents[1] / "acceptance" / "trial9b" / "ziegler_column.dyn"
+           ).read_text().replace("m > 0, l > 0, k > 0, P", "m = 1, l = 1, k = 1, P = 3")
+
+
+def test_a_mode_that_flutters_is_named_unstable_with_its_growth():
+    """trial9b: past Ziegler's flutter load natural_frequencies listed the complex
+    sqrt(1 -+ sqrt(7)*1j)/2 without a word and frequency(S) returned one: each mode is
+    named unstable (w^2 not real), its s the root of s^2 = -w^2 with a positive real part,
+    0.478072579 as the state matrix's eigenvalues."""
+    results = dynsym.derive(dynsym.parse(ZIEGLER))
+    rates = [complex(s.result[0]) for s in results["w"].steps]
+    assert [s.principle.split(":")[1].split(",")[0] for s in results["w"].steps] == [
+        " its squared frequency is not real (flutter)"] * 2
+    for rate, w in zip(rates, results["w"].matrix):
+        assert rate**2 == pytest.approx(-complex(w[0])**2) and rate.real > 0
+        assert rate.real == pytest.approx(0.478072579, abs=1e-9)
+    with pytest.raises(DynsymError) as caught:
+        dynsym.derive(dynsym.parse(ZIEGLER.replace("natural_frequencies", "frequency")))
+    assert "is not real (flutter), so this mode oscillates and grows as exp(s*t) with s = " \
+        in caught.value.diagnostics[0].message
