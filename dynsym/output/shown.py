@@ -10,6 +10,8 @@ Examples
 \\operatorname{amplitude\\_period}\\left(S\\right)
 >>> print(latex(shown(None, parse_expression("integrate(x^2, x, 0, l)"))))
 \\int\\limits_{0}^{l} x^{2}\\, dx
+>>> print(latex(shown(None, parse_expression("limit(sin(x)/x, x, 0)"))))
+\\lim_{x \\to 0^+}\\left(\\frac{\\sin{\\left(x \\right)}}{x}\\right)
 """
 
 from __future__ import annotations
@@ -36,16 +38,24 @@ class _Call(sp.Function):
 
 def _calculus(func: str, args: list) -> sp.Expr | None:
     """``integrate(f, x, a, b)`` as the integral sign, ``diff(f, x[, n])`` as the
-    derivative (unevaluated, as written); ``None`` for other calls, or for arguments these
-    calls refuse (the variable not a name, an order not a positive whole number)."""
+    derivative, ``limit(f, x, a)`` as the limit from above that it takes (sympy's
+    default; tending to infinity for ``oo``), unevaluated, as written; ``None`` for other
+    calls, or for arguments these calls refuse (the variable not a name, an order not a
+    positive whole number)."""
     if len(args) < 2 or not isinstance(args[1], sp.Symbol):
         return None
     if func == "integrate" and len(args) == 4:
         return sp.Integral(args[0], (args[1], args[2], args[3]))
+    if func == "limit" and len(args) == 3:
+        return sp.Limit(args[0], args[1], args[2])
     order = args[2] if len(args) == 3 else sp.Integer(1)
     if func == "diff" and len(args) <= 3 and order.is_Integer and order > 0:
         return sp.Derivative(args[0], (args[1], order), evaluate=False)
     return None
+
+
+#: The names the DSL reads as numbers (:class:`~dynsym.expr.evaluate.Evaluator`).
+_CONSTANTS = {"pi": sp.pi, "oo": sp.oo}
 
 
 def _shown_atom(model: Model | None, node: ex.Node) -> sp.Expr:
@@ -58,8 +68,8 @@ def _shown_atom(model: Model | None, node: ex.Node) -> sp.Expr:
     if model is None:
         if isinstance(node, ex.Primed):
             return derivative(coordinate(node.ident), node.order)
-        if isinstance(node, ex.Name):
-            return sp.Symbol(node.ident)
+        if isinstance(node, ex.Name):      # the DSL's constants as a model reads them
+            return _CONSTANTS.get(node.ident) or sp.Symbol(node.ident)
         raise TypeError(f"no display for {type(node).__name__}")
     value = Evaluator(model).evaluate(node)
     return value.data if isinstance(value.data, sp.Expr) else sp.Symbol(node.ident)

@@ -371,3 +371,11 @@ def test_a_query_shows_integrals_and_derivatives_as_written_in_mathematics():
     assert r"\frac{\partial^{2}}{\partial x^{2}}" in shown and "operatorname" not in shown
     assert r"\operatorname{rayleigh}" in result_latex.query("rayleigh(T, V, a)")
     assert r"\operatorname{diff}" in result_latex.query("diff(f, 2)")   # (not a variable)
+
+
+def test_a_query_shows_a_limit_as_the_limit_from_above_it_takes():
+    """``limit(f, x, a)`` was headed \operatorname{limit}; it is sympy's limit from above
+    (``x \to 0^+``), as the value it computes is, and ``x \to \infty`` at ``oo``."""
+    shown = result_latex.query("limit(frequency(radial)/sqrt(mu/R^3), l, 0)")
+    assert r"\lim_{l \to 0^+}" in shown and r"\operatorname{limit}" not in shown
+    assert r"\lim_{x \to \infty}" in result_latex.query("limit(exp(-x), x, oo)")
