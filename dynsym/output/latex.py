@@ -138,6 +138,43 @@ def sum_lines(expr, width: float = LINE_WIDTH) -> list[str]:
     return _pack([(sign, _term(term, width)) for sign, term in map(_signed, terms)], width)
 
 
+#: At most this many sums of a scalar that does not fit the page are named apart.
+NAMED_PARTS = 4
+
+
+def named_parts(expr, width: float = LINE_WIDTH) -> tuple:
+    """``(expr, parts)``: a scalar whose lines (:func:`sum_lines`) cannot be made to fit
+    ``width`` ems (a root of a long fraction) with its widest sums named ``X_{1}``, ...
+    until they do (at most :data:`NAMED_PARTS`), ``parts`` the pairs (name, sum) to set
+    beneath it, each sum broken between its terms; ``expr`` itself and no parts when its
+    lines fit.
+
+    Examples
+    --------
+    >>> a, b, c = sp.symbols("a b c")
+    >>> named_parts(sp.sqrt(a / (b + c)), 40.0)
+    (sqrt(a/(b + c)), [])
+    >>> value, parts = named_parts(sp.sqrt(sum(sp.symbols("a1:40")) / b), 40.0)
+    >>> value, [name for name, _ in parts]
+    (sqrt(X_1/b), [X_1])
+    """
+    expr, parts = sp.sympify(expr), []
+    taken = {str(s) for s in expr.free_symbols}
+    while len(parts) < NAMED_PARTS and max(map(tex_width, sum_lines(expr, width))) > width:
+        sums = [e for e in sp.preorder_traversal(expr) if isinstance(e, sp.Add) and e != expr]
+        if not sums:
+            break
+        widest = max(sums, key=lambda e: tex_width(latex(e)))
+        k = len(parts) + 1
+        while f"X_{k}" in taken:
+            k += 1
+        name = sp.Symbol(f"X_{k}")
+        taken.add(name.name)
+        expr = expr.xreplace({widest: name})
+        parts.append((name, widest))
+    return expr, parts
+
+
 def aligned(left: str, lines: list[str]) -> list[str]:
     """``left &= `` the first line, the later lines aligned under it (``align*`` rows); a
     label wider than :data:`LABEL_WIDTH` on a row of its own, ``=`` starting the next."""

@@ -12,7 +12,8 @@ from ..dsl.parser import parse_expression
 from ..errors import DynsymError
 from ..expr.roots import shared_polynomial
 from .derivation import steps_rows
-from .latex import BESIDE, TEXT_WIDTH, equation_rows, escape_text, room, sum_lines, vector, vector_lines
+from .latex import (BESIDE, TEXT_WIDTH, equation_rows, escape_text, named_parts, room,
+                    sum_lines, vector, vector_lines)
 from .texwidth import width as tex_width
 from .printing import latex, polynomial_text
 from .shown import shown
@@ -129,19 +130,26 @@ def find_rows(result) -> list[str]:
     label = (latex(sp.Symbol(result.name)) if result.name and len(result.asked) > LONG_QUERY
              else _label(result))
     width = room(tex_width(label))
+    parts = []
     if result.is_vector:
         lines = vector_lines(result.components, result.frame, width)
     elif result.matrix is not None:
         lines = [_value(result)]
     else:
-        lines = sum_lines(result.value, width)
+        value, parts = named_parts(result.value, width)
+        lines = sum_lines(value, width)
     after = _unit(result) + _at(result)
     if tex_width(lines[-1] + after) <= width:
         lines[-1] += after
     elif after:
         lines.append(after)
     fits = tex_width(label) + max(map(tex_width, lines)) <= TEXT_WIDTH - 3.0
-    return equation_rows([label], lines, label_width=BESIDE if fits else -1.0)
+    rows = equation_rows([label], lines, label_width=BESIDE if fits else -1.0)
+    for name, part in parts:             # what a value too wide for the page names
+        named = latex(name)
+        rows += [r"&\text{where}"] * (name == parts[0][0]) + equation_rows(
+            [named], sum_lines(part, room(tex_width(named))))
+    return rows
 
 
 def solve_result(result) -> str:

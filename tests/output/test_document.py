@@ -4,6 +4,7 @@ installed) and Markdown."""
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import pytest
 
@@ -369,3 +370,16 @@ def test_an_impacts_steps_set_their_formulas_as_math_only():
     assert "u+ - u-" not in text and "J u+" not in text
     assert r"M\,(u^+ - u^-) &= J^T \Lambda" in text
     assert not re.search(r"^e &= e\b", text, re.M)
+
+
+@needs_tex
+def test_a_find_no_break_fits_is_set_with_its_widest_sum_named(tmp_path):
+    """The dumbbell satellite's frequency (trial9b) ran 216 pt off the page in one
+    unbreakable root: it is set with its six-term sum named X_1, defined beneath it."""
+    path = Path(__file__).parents[1] / "acceptance" / "trial9b" / "dumbbell_satellite.dyn"
+    model = dynsym.load(path)
+    log = tmp_path / "satellite.log"
+    tex = document(model, dynsym.derive(model), path.read_text(encoding="utf-8"))
+    pdf.compile_pdf(tex, tmp_path / "satellite.pdf", log=log)
+    assert r"&\text{where}" in tex and "X_{1} &= " in tex
+    assert _fits(log)

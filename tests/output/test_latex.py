@@ -89,3 +89,24 @@ def test_a_wide_label_gets_a_row_of_its_own_and_its_room():
     assert equation_rows([wide], ["a", "+ b"]) == [f"&{wide}", r"&\quad = a", r"&\quad + b"]
     assert equation_rows([wide], ["a"], label_width=30.0) == [f"{wide} &= a"]
     assert room(width(wide)) < room(1.0) == LINE_WIDTH
+
+
+def test_a_value_too_wide_for_any_break_names_its_widest_sums():
+    """The dumbbell satellite's libration frequency (trial9b), the root of a fraction over
+    a six-term sum of roots, set on one line 216 pt past the page: its widest sum is named
+    ``X_1`` until the value fits, the sum set beneath, broken between its terms; the value
+    with the sum put back is the given one."""
+    from dynsym.output.latex import named_parts
+
+    R, l, mu = sp.symbols("R l mu", positive=True)
+    plus, minus = sp.sqrt(4*R**2 + 4*R*l + l**2), sp.sqrt(4*R**2 - 4*R*l + l**2)
+    inner = (4*R**2*plus - 4*R**2*minus + 4*R*l*minus + 4*R*l*plus - l**2*minus
+             + l**2*plus)
+    value = 2*sp.sqrt(2*R*mu*inner / (l*(16*R**4 - 8*R**2*l**2 + l**4)**sp.Rational(3, 2)))
+    assert max(map(width, sum_lines(value))) > LINE_WIDTH        # no break makes it fit
+    named, parts = named_parts(value)
+    assert [str(name) for name, _ in parts] == ["X_1"] and parts[0][1] == inner
+    assert max(map(width, sum_lines(named))) <= LINE_WIDTH
+    assert all(width(line) <= LINE_WIDTH for line in sum_lines(parts[0][1]))
+    assert named.xreplace(dict(parts)) == value
+    assert named_parts(sp.sqrt(R + l)) == (sp.sqrt(R + l), [])

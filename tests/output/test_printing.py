@@ -374,7 +374,7 @@ def test_a_query_shows_integrals_and_derivatives_as_written_in_mathematics():
 
 
 def test_a_query_shows_a_limit_as_the_limit_from_above_it_takes():
-    """``limit(f, x, a)`` was headed \operatorname{limit}; it is sympy's limit from above
+    r"""``limit(f, x, a)`` was headed \operatorname{limit}; it is sympy's limit from above
     (``x \to 0^+``), as the value it computes is, and ``x \to \infty`` at ``oo``."""
     shown = result_latex.query("limit(frequency(radial)/sqrt(mu/R^3), l, 0)")
     assert r"\lim_{l \to 0^+}" in shown and r"\operatorname{limit}" not in shown
