@@ -45,7 +45,7 @@ def _lambdify_functions(system: OdeSystem, events, outputs) -> Functions:
     # one state at a time: the math module's scalar functions beat numpy's
     parts = sp.lambdify(args, (list(system.rates), system.mass_matrix.tolist(),
                                list(system.forcing)), modules="math", cse=True)
-    solved = [*system.accelerations, *system.multipliers]      # what events, outputs read
+    solved = list(system.solved)                   # what events and outputs read
     event_values = sp.lambdify(args + (solved,), list(events), modules="math", cse=True)
     output_values = sp.lambdify(args + (solved,), list(outputs), modules="numpy", cse=True)
 

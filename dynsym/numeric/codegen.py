@@ -101,7 +101,7 @@ def _unpack(system: OdeSystem, exprs, names: set | None = None) -> str:
     lines = [f"    const double {s} = {array}[{i}];"
              for array, symbols in (("y", system.state), ("p", system.parameters))
              for i, s in enumerate(symbols) if s in used]
-    solved = [*system.accelerations, *system.multipliers]
+    solved = system.solved
     if used & set(solved):
         lines += ["    double rates_[DYNSYM_N], solved_[DYNSYM_SOLVED];",
                   "    dynsym_solved(t, y, p, rates_, solved_);"]

@@ -332,10 +332,15 @@ class OdeSystem:
         """The symbols of the multipliers (see :func:`multiplier_symbols`), if any."""
         return multiplier_symbols(len(self.eom.multipliers))
 
+    @property
+    def solved(self) -> tuple:
+        """What the solution ``x`` of ``M x = f`` holds, in order, as an event or output
+        reads it: the speeds' rates (:attr:`accelerations`), then the multipliers."""
+        return self.accelerations + self.multipliers
+
     @functools.cached_property
     def _allowed(self) -> frozenset:
-        return frozenset(self.state + self.parameters + self.accelerations + self.multipliers
-                         + (t,))
+        return frozenset(self.state + self.parameters + self.solved + (t,))
 
     def evaluable(self, expr) -> bool:
         """True when generated code can evaluate ``expr``."""
