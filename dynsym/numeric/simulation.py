@@ -154,10 +154,12 @@ def simulate(model: Model, t_end: float, params: dict | None = None,
     if not t_end > 0:
         raise ModelError(Diagnostic(f"the end time must be positive, not {t_end}"))
     checked = check_values(params, initial)
-    rhs = rhs or make_rhs(model, eom=eom, backend=backend, functions=functions,
-                          events=[e.expr for e in events], baumgarte=baumgarte,
-                          outputs=outputs, before_compile=checked, given=tuple(params or ()))
-    checked(rhs)
+    if rhs is None:                       # checked before the back end compiles
+        rhs = make_rhs(model, eom=eom, backend=backend, functions=functions,
+                       events=[e.expr for e in events], baumgarte=baumgarte,
+                       outputs=outputs, before_compile=checked, given=tuple(params or ()))
+    else:
+        checked(rhs)
     p = rhs.parameter_vector(resolve_parameters(params or {}, rhs.system.defaults))
     values = {name: v for name, v in zip(rhs.parameter_names, p.tolist()) if not math.isnan(v)}
     y0 = np.array(initial_state(rhs.system, initial, values))
