@@ -143,24 +143,25 @@ NAMED_PARTS = 4
 
 
 def named_parts(expr, width: float = LINE_WIDTH) -> tuple:
-    """``(expr, parts)``: a scalar whose lines (:func:`sum_lines`) cannot be made to fit
-    ``width`` ems (a root of a long fraction) with its widest sums named ``X_{1}``, ...
-    until they do (at most :data:`NAMED_PARTS`), ``parts`` the pairs (name, sum) to set
-    beneath it, each sum broken between its terms; ``expr`` itself and no parts when its
-    lines fit.
+    """``(expr, lines, parts)``: a scalar, with, where no break makes its lines
+    (:func:`sum_lines`) fit ``width`` ems (a root of a long fraction), its widest sums
+    named ``X_{1}``, ... until they do (at most :data:`NAMED_PARTS`); its lines; ``parts``
+    the pairs (name, sum) to set beneath it, each sum broken between its terms, none when
+    the lines fit as they are.
 
     Examples
     --------
     >>> a, b, c = sp.symbols("a b c")
     >>> named_parts(sp.sqrt(a / (b + c)), 40.0)
-    (sqrt(a/(b + c)), [])
-    >>> value, parts = named_parts(sp.sqrt(sum(sp.symbols("a1:40")) / b), 40.0)
-    >>> value, [name for name, _ in parts]
-    (sqrt(X_1/b), [X_1])
+    (sqrt(a/(b + c)), ['\\\\sqrt{\\\\frac{a}{b + c}}'], [])
+    >>> value, lines, parts = named_parts(sp.sqrt(sum(sp.symbols("a1:40")) / b), 40.0)
+    >>> value, lines, [name for name, _ in parts]
+    (sqrt(X_1/b), ['\\\\sqrt{\\\\frac{X_{1}}{b}}'], [X_1])
     """
     expr, parts = sp.sympify(expr), []
     taken = {str(s) for s in expr.free_symbols}
-    while len(parts) < NAMED_PARTS and max(map(tex_width, sum_lines(expr, width))) > width:
+    lines = sum_lines(expr, width)
+    while len(parts) < NAMED_PARTS and max(map(tex_width, lines)) > width:
         sums = [e for e in sp.preorder_traversal(expr) if isinstance(e, sp.Add) and e != expr]
         if not sums:
             break
@@ -172,7 +173,8 @@ def named_parts(expr, width: float = LINE_WIDTH) -> tuple:
         taken.add(name.name)
         expr = expr.xreplace({widest: name})
         parts.append((name, widest))
-    return expr, parts
+        lines = sum_lines(expr, width)
+    return expr, lines, parts
 
 
 def aligned(left: str, lines: list[str]) -> list[str]:

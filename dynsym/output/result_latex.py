@@ -136,8 +136,7 @@ def find_rows(result) -> list[str]:
     elif result.matrix is not None:
         lines = [_value(result)]
     else:
-        value, parts = named_parts(result.value, width)
-        lines = sum_lines(value, width)
+        _, lines, parts = named_parts(result.value, width)
     after = _unit(result) + _at(result)
     if tex_width(lines[-1] + after) <= width:
         lines[-1] += after
@@ -145,10 +144,11 @@ def find_rows(result) -> list[str]:
         lines.append(after)
     fits = tex_width(label) + max(map(tex_width, lines)) <= TEXT_WIDTH - 3.0
     rows = equation_rows([label], lines, label_width=BESIDE if fits else -1.0)
-    for name, part in parts:             # what a value too wide for the page names
+    if parts:                            # what a value too wide for the page names
+        rows.append(r"&\text{where}")
+    for name, part in parts:
         named = latex(name)
-        rows += [r"&\text{where}"] * (name == parts[0][0]) + equation_rows(
-            [named], sum_lines(part, room(tex_width(named))))
+        rows += equation_rows([named], sum_lines(part, room(tex_width(named))))
     return rows
 
 

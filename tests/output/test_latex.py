@@ -104,9 +104,9 @@ def test_a_value_too_wide_for_any_break_names_its_widest_sums():
              + l**2*plus)
     value = 2*sp.sqrt(2*R*mu*inner / (l*(16*R**4 - 8*R**2*l**2 + l**4)**sp.Rational(3, 2)))
     assert max(map(width, sum_lines(value))) > LINE_WIDTH        # no break makes it fit
-    named, parts = named_parts(value)
+    named, lines, parts = named_parts(value)
     assert [str(name) for name, _ in parts] == ["X_1"] and parts[0][1] == inner
-    assert max(map(width, sum_lines(named))) <= LINE_WIDTH
+    assert max(map(width, sum_lines(named))) <= LINE_WIDTH and lines == sum_lines(named)
     assert all(width(line) <= LINE_WIDTH for line in sum_lines(parts[0][1]))
     assert named.xreplace(dict(parts)) == value
-    assert named_parts(sp.sqrt(R + l)) == (sp.sqrt(R + l), [])
+    assert named_parts(sp.sqrt(R + l)) == (sp.sqrt(R + l), sum_lines(sp.sqrt(R + l)), [])
