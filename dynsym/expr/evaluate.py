@@ -46,6 +46,8 @@ class CallError(ValueError):
 RELATIONS = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge, "==": sp.Eq, "!=": sp.Ne}
 
 BUILTIN_NAMES = {"t": "time", "pi": "the number pi", "oo": "infinity"}
+#: Their values.
+BUILTIN_VALUES = {"t": t, "pi": sp.pi, "oo": sp.oo}
 
 #: The imaginary unit's name in answers, as sympy writes it: not reserved, so a problem may
 #: still call a constant (an inertia) ``I``, which then wins. Results print the imaginary
@@ -211,12 +213,8 @@ class Evaluator:
             return Value(Kind.BODY, name)
         if kind == "vector":
             return Value(Kind.VECTOR, self.model.vector(name).value)
-        if name == "t":
-            return Value(Kind.SCALAR, t)
-        if name == "pi":
-            return Value(Kind.SCALAR, sp.pi)
-        if name == "oo":
-            return Value(Kind.SCALAR, sp.oo)
+        if name in BUILTIN_VALUES:
+            return Value(Kind.SCALAR, BUILTIN_VALUES[name])
         if kind == "instant":
             current = self.instants.get(name) or self.model.instant(name)
             return Value(Kind.INSTANT, dict(current.values))

@@ -19,7 +19,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..dsl import nodes as ex
-from ..expr.evaluate import Evaluator
+from ..expr.evaluate import BUILTIN_VALUES, Evaluator
 from ..expr.values import SCALAR_FUNCTIONS
 from ..model.model import Model
 from ..model.symbols import coordinate, derivative
@@ -54,10 +54,6 @@ def _calculus(func: str, args: list) -> sp.Expr | None:
     return None
 
 
-#: The names the DSL reads as numbers (:class:`~dynsym.expr.evaluate.Evaluator`).
-_CONSTANTS = {"pi": sp.pi, "oo": sp.oo}
-
-
 def _shown_atom(model: Model | None, node: ex.Node) -> sp.Expr:
     """A number, name, rate or unit vector for display: a name by its value in ``model``
     (a coordinate as its function of time), or by itself without a model."""
@@ -68,8 +64,8 @@ def _shown_atom(model: Model | None, node: ex.Node) -> sp.Expr:
     if model is None:
         if isinstance(node, ex.Primed):
             return derivative(coordinate(node.ident), node.order)
-        if isinstance(node, ex.Name):      # the DSL's constants as a model reads them
-            return _CONSTANTS.get(node.ident) or sp.Symbol(node.ident)
+        if isinstance(node, ex.Name):      # t, pi and oo as a model reads them
+            return BUILTIN_VALUES.get(node.ident) or sp.Symbol(node.ident)
         raise TypeError(f"no display for {type(node).__name__}")
     value = Evaluator(model).evaluate(node)
     return value.data if isinstance(value.data, sp.Expr) else sp.Symbol(node.ident)
