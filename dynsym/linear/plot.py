@@ -52,8 +52,8 @@ def sweep_figure(sweep, title: str | None = None, limit: float | None = None):
     Real parts are drawn as dots, the imaginary parts (plotted where nonzero) as a lighter
     line of dots; the stable ranges are shaded, the values where the instant is no
     equilibrium hatched in gray, the crossings marked (red, dashed: the value below the
-    axis) and the critically damped modes (gray, dotted: the value above). ``limit`` clips
-    the vertical axis to ``[-limit, limit]``; by default every part fits
+    axis) and where eigenvalues meet on the real axis (gray, dotted: the value above).
+    ``limit`` clips the vertical axis to ``[-limit, limit]``; by default every part fits
     (:func:`vertical_limit`). The legend sits below the axes, where it hides no point
     (in the upper right corner it hid a bead on a hoop's largest eigenvalues).
     """
@@ -85,7 +85,7 @@ def sweep_figure(sweep, title: str | None = None, limit: float | None = None):
                       color="tab:red", ha="center", fontsize=8)
     for k, meeting in enumerate(sweep.critical_damping):
         axes.axvline(meeting.value, color="dimgray", lw=0.8, ls=":",
-                     label=None if k else "critically damped mode")
+                     label=None if k else "eigenvalues meet on the real axis")
         axes.annotate(f"{meeting.value:.4g}", (meeting.value, limit * 0.9),
                       color="dimgray", ha="center", fontsize=8)
     axes.axhline(0, color="gray", lw=0.6)

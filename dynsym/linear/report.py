@@ -74,10 +74,11 @@ def table(sweep: Sweep) -> str:
 def to_dict(sweep: Sweep) -> dict:
     """``{"parameter", "states", "values", "status", "unbalanced",
     "eigenvalues": [[[re, im], ...], ...], "crossings": [{"value", "oscillatory", "stabilizing"}],
-    "critical_damping": [{"value", "pairs_below", "pairs_above"}], "stable_ranges"}``
+    "critical_damping": [{"value", "pairs_below", "pairs_above", "at"}], "stable_ranges"}``
     (``"unbalanced"``: at each value, the generalized forces the instant leaves
     unbalanced, 0 at an equilibrium or a steady motion; ``"critical_damping"``: where
-    eigenvalues meet on the real axis, with the numbers of complex pairs on either side)."""
+    eigenvalues meet on the real axis, with the numbers of complex pairs on either side and
+    the points of the axis where they meet)."""
     return {"parameter": str(sweep.parameter), "states": list(sweep.states),
             "status": list(sweep.statuses),
             "values": [float(v) for v in sweep.values],
@@ -87,7 +88,7 @@ def to_dict(sweep: Sweep) -> dict:
             "crossings": [{"value": c.value, "oscillatory": c.oscillatory,
                            "stabilizing": c.stabilizing} for c in sweep.crossings],
             "critical_damping": [{"value": c.value, "pairs_below": c.pairs_below,
-                                  "pairs_above": c.pairs_above}
+                                  "pairs_above": c.pairs_above, "at": list(c.at)}
                                  for c in sweep.critical_damping],
             "stable_ranges": [list(r) for r in sweep.stable_ranges()]}
 

@@ -123,6 +123,29 @@ def _meet_off_the_origin(eigenvalues) -> bool:
     return bool(distance <= MEETING * scale and abs(first + second) / 2 > MEETING * scale)
 
 
+def _meeting_points(eigenvalues, count: int) -> tuple:
+    """The ``count`` points of the real axis where pairs of ``eigenvalues`` meet (the
+    closest pairs' middles, real parts, ascending), off the origin.
+
+    Examples
+    --------
+    >>> _meeting_points([-2 + 1e-6j, -2 - 1e-6j, 3 + 1e-6, 3 - 1e-6, -9], 2)
+    (-2.0, 3.0)
+    """
+    z = list(np.asarray(eigenvalues, dtype=complex))
+    scale, points = _size(z), []
+    while len(points) < count and len(z) > 1:
+        first, second, distance = _closest_pair(z)
+        middle = (first + second) / 2
+        if distance > MEETING * scale:
+            break
+        z.remove(first)
+        z.remove(second)
+        if abs(middle) > MEETING * scale:
+            points.append(round(float(middle.real), 12))
+    return tuple(sorted(points))
+
+
 def _same_meeting(nearer, eigenvalues) -> bool:
     """Whether the two of ``nearer`` closest to where the closest pair of
     ``eigenvalues`` is are at most as far apart, and there (within :data:`MEETING` of the
@@ -140,25 +163,48 @@ def _same_meeting(nearer, eigenvalues) -> bool:
 @dataclass(frozen=True)
 class CriticalDamping:
     """A parameter value where eigenvalues meet on the real axis: real ones become complex
-    pairs, or pairs split into real ones (the modes concerned are critically damped
-    there); ``pairs_below`` and ``pairs_above`` count the complex pairs on either side."""
+    pairs, or pairs split into real ones; ``pairs_below`` and ``pairs_above`` count the
+    complex pairs on either side, ``at`` the points of the real axis where they meet
+    (ascending). The modes concerned are critically damped there when every point is
+    negative; a point above zero is a growing mode on the edge of oscillating (the
+    bicycle's weave), and an undamped gyroscopic system meets at ``-a`` and ``a`` at once.
+
+    Examples
+    --------
+    >>> CriticalDamping(4.0, 1, 0, (-4.0,)).text("c")
+    'c = 4: two eigenvalues meet on the real axis at -4 (a critically damped mode); two real above, a complex pair below'
+    >>> CriticalDamping(0.5, 0, 2, (-3.0, 3.0)).text("n")
+    'n = 0.5: 4 eigenvalues meet in pairs on the real axis at -3 and 3 (2 modes on the edge of oscillating, 1 decaying and 1 growing); 2 complex pairs above, 4 real below'
+    """
 
     value: float
     pairs_below: int
     pairs_above: int
+    at: tuple = ()
 
     def text(self, parameter) -> str:
-        """``c = 4: two eigenvalues meet on the real axis (a critically damped mode); two
-        real above, a complex pair below``."""
+        """What meets where, what the modes are, and the eigenvalues on either side."""
         change = abs(self.pairs_above - self.pairs_below)
         meeting = "two eigenvalues meet" if change == 1 else \
             f"{2 * change} eigenvalues meet in pairs"
-        mode = "a critically damped mode" if change == 1 else f"{change} critically damped modes"
+        shown = dict.fromkeys(f"{p:.6g}" for p in self.at)   # like modes meet at one point
+        where = f" at {' and '.join(shown)}" if shown else ""
         pairs = "a complex pair" if change == 1 else f"{change} complex pairs"
         reals = "two real" if change == 1 else f"{2 * change} real"
         above, below = (pairs, reals) if self.pairs_above > self.pairs_below else (reals, pairs)
-        return (f"{parameter} = {self.value:.9g}: {meeting} on the real axis ({mode}); "
-                f"{above} above, {below} below")
+        return (f"{parameter} = {self.value:.9g}: {meeting} on the real axis{where} "
+                f"({self._modes(change)}); {above} above, {below} below")
+
+    def _modes(self, change: int) -> str:
+        growing = sum(p > 0 for p in self.at)
+        if not growing:
+            return "a critically damped mode" if change == 1 else \
+                f"{change} critically damped modes"
+        if change == 1:
+            return "a growing mode on the edge of oscillating"
+        decaying = len(self.at) - growing
+        kinds = f"{decaying} decaying and {growing} growing" if decaying else "all growing"
+        return f"{change} modes on the edge of oscillating, {kinds}"
 
 
 @dataclass(frozen=True)
@@ -340,7 +386,7 @@ class ParameterStudy:
         if not _meet_off_the_origin(there):
             return []
         return [CriticalDamping(0.0 if abs(value) < ROOT_TOLERANCE else float(value),
-                                below, above)]
+                                below, above, _meeting_points(there, abs(above - below)))]
 
     def _largest(self, keep, value) -> float:
         return float(self._eigenvalues(keep, value).real.max())

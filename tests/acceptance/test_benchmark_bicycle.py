@@ -88,5 +88,7 @@ def test_weave_starts_to_oscillate(bicycle):
         .critical_damping
     assert abs(meeting.value - 0.684) < 5e-4
     assert (meeting.pairs_below, meeting.pairs_above) == (0, 1)
+    (point,) = meeting.at               # the weave grows there: nothing calls it damped
+    assert point > 0 and "a growing mode on the edge of oscillating" in meeting.text("v")
     assert np.abs(_eigenvalues(bicycle, meeting.value - 1e-6).imag).max() == 0
     assert np.count_nonzero(_eigenvalues(bicycle, meeting.value + 1e-6).imag > 0) == 1

@@ -86,10 +86,12 @@ def test_critical_damping_of_each_mode():
     assert (first.pairs_below, first.pairs_above) == (2, 1)
     assert (second.pairs_below, second.pairs_above) == (1, 0)
     text = table(result)
-    assert ("c = 4: two eigenvalues meet on the real axis (a critically damped "
-            "mode); two real above, a complex pair below") in text
-    assert "c = 4.24264069: two eigenvalues meet on the real axis (a critically damped " \
-        "mode); two real above, a complex pair below" in text
+    assert ("c = 4: two eigenvalues meet on the real axis at -4 (a critically damped "
+            "mode); two real above, a complex pair below") in text       # -c/(2 m2)
+    assert "c = 4.24264069: two eigenvalues meet on the real axis at -1.41421 (a " \
+        "critically damped mode); two real above, a complex pair below" in text
+    assert [d["at"] for d in to_dict(result)["critical_damping"]] == [
+        [pytest.approx(-4)], [pytest.approx(-math.sqrt(2))]]
     assert [d["value"] for d in to_dict(result)["critical_damping"]] == \
         [first.value, second.value]
     assert r"c = 4: two eigenvalues meet" in result._repr_latex_()
@@ -106,7 +108,7 @@ def test_critical_stiffness_and_two_modes_at_once():
     (both,) = _study(twins, "rest", "c").sweep(np.linspace(1, 8, 4)).critical_damping
     assert both.value == pytest.approx(2 * math.sqrt(4.5), rel=1e-10)
     assert both.text("c") == ("c = 4.24264069: 4 eigenvalues meet in pairs on the real axis "
-                              "(2 critically damped modes); 4 real above, 2 complex pairs "
+                              "at -1.41421 (2 critically damped modes); 4 real above, 2 complex pairs "
                               "below")
 
 
@@ -188,3 +190,8 @@ def test_a_double_eigenvalue_parted_by_a_gyroscopic_force_meets_at_the_grid_valu
     (meeting,) = _study(parse(HILLTOP), "top", "G").sweep(np.linspace(0, 1, 3)).critical_damping
     assert meeting.value == 0.0
     assert (meeting.pairs_below, meeting.pairs_above) == (0, 2)
+    # undamped: the pairs meet at -1 and 1 (+-sqrt of the potential's curvature), and the
+    # text calls neither mode critically damped (it did: nothing here is damped)
+    assert meeting.at == pytest.approx((-1, 1))
+    assert "(2 modes on the edge of oscillating, 1 decaying and 1 growing)" in \
+        meeting.text("G") and "damped" not in meeting.text("G")
