@@ -29,6 +29,7 @@ import numpy as np
 from ..build.source import load
 from ..errors import Diagnostic, ModelError
 from ..eom.reduction import linear_model
+from ..output.letters import free_letter
 from ..queries.answers import instant_with_solves
 from .report import complex_text, scale_of, table, to_dict
 from .sweep import ParameterStudy, status
@@ -181,8 +182,7 @@ def linearization(path, instant: str, fmt: str = "text", sets=(),
     inputs = ", ".join(linear.inputs) or "none (declare them with: inputs F, T)"
     taken = {c.name for c in model.coordinates} | {c.name for c in model.constants} \
         | set(linear.inputs)
-    z, r = (next((c for c in letters if c not in taken), letters[0])
-            for letters in (STATE_LETTERS, INPUT_LETTERS))
+    z, r = (free_letter(letters, taken) for letters in (STATE_LETTERS, INPUT_LETTERS))
     return "\n".join([f"linearized at {instant}: {z}' = A {z} + B {r}",
                       f"states {z}: {', '.join(linear.states)}", f"inputs {r}: {inputs}"]
                      + _matrix_text("A", linear.matrix, linear.states)

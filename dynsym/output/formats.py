@@ -17,9 +17,12 @@ from __future__ import annotations
 import json
 
 import sympy as sp
+from sympy.core.function import AppliedUndef
 
 from ..expr.decimals import as_given, numeric_value, printed_decimal
 from ..expr.roots import shared_polynomial
+from .letters import COORDINATE_LETTERS, FORCING_LETTERS, MASS_LETTERS, SPEED_LETTERS, \
+    free_letter
 from .printing import polynomial_text, signed_sum, text, texts
 
 
@@ -121,12 +124,16 @@ def _eom_text(eom, units=(), given=()) -> str:
     ``sum_j M_ij x_j = f_i`` in the DSL's syntax, numbered ``eom_1``, ... (the names to
     answer them by) and labelled by its coordinate or as a constraint; then the given
     values they keep by name (``given``: ``(constant, value)``)."""
+    taken = _names_in(eom)
+    mass, forcing = free_letter(MASS_LETTERS, taken), free_letter(FORCING_LETTERS, taken)
     if eom.speeds:                  # declared speeds: the unknowns are their rates
         names = ", ".join(text(u) for u in eom.speeds)
-        header = f"[eom] {eom.method}: M u' = f, u = ({names})"
+        u = free_letter(SPEED_LETTERS, taken)
+        header = f"[eom] {eom.method}: {mass} {u}' = {forcing}, {u} = ({names})"
     else:
         names = ", ".join(str(q.func) for q in eom.coordinates)
-        header = f"[eom] {eom.method}: M q'' = f, q = ({names})"
+        q = free_letter(COORDINATE_LETTERS, taken)
+        header = f"[eom] {eom.method}: {mass} {q}'' = {forcing}, {q} = ({names})"
     if eom.multipliers:
         header += f", multipliers {', '.join(text(m) for m in eom.multipliers)}"
     if units:
@@ -142,6 +149,23 @@ def _eom_text(eom, units=(), given=()) -> str:
             given, texts([c for c, _ in given]), texts([v for _, v in given])))
         lines.append(f"    (given {values}: kept by name; finds and solves put the values in)")
     return "\n".join(lines)
+
+
+def _names_in(eom) -> set:
+    """The names the equations ``eom`` hold: constants, coordinates, speeds, functions
+    of time (the letters of the header must be none of them); each shared subtree of
+    the entries visited once."""
+    names = {str(q.func) for q in eom.coordinates} | {text(u) for u in eom.speeds}
+    seen, stack = set(), [*eom.mass_matrix, *eom.forcing]
+    while stack:
+        node = stack.pop()
+        if node in seen:
+            continue
+        seen.add(node)
+        if node.is_Symbol or isinstance(node, AppliedUndef):
+            names.add(str(node.func if isinstance(node, AppliedUndef) else node))
+        stack.extend(node.args)
+    return names
 
 
 def _term(coefficient, unknown) -> tuple[str, str]:

@@ -97,6 +97,22 @@ def test_the_equations_header_names_declared_speeds_as_the_unknowns():
     assert header == "[eom] kane: M u' = f, u = (w1, w2, w3)"
 
 
+def test_the_equations_header_letters_are_no_names_of_the_model():
+    """A cart of mass M with a coordinate x and a pushing function f: the header said
+    ``M q'' = f`` (M the cart's mass, f the push); its letters are now the first that the
+    equations leave free. Declared speeds named u: the header's vector is w."""
+    model = dynsym.parse("constants M > 0, k\nfunctions f\ncoordinates q\nframe N\npoint O\n"
+                         "point P = O + q*N.x\nparticle P, mass M\nspring P, O: k\n"
+                         "force P: f*N.x\neom kane")
+    header = text_report(dynsym.derive(model)).splitlines()[0]
+    assert header == "[eom] kane: A x'' = F, x = (q)"
+    speeds = dynsym.parse("constants A > 0, B > 0, C > 0\ncoordinates a, b, c\nframe N\n"
+                          "frame D = euler(N, xyz, a, b, c) speeds u, v, w\npoint O\n"
+                          "body s: frame D, center O, mass 1, inertia A, B, C\neom kane")
+    header = text_report(dynsym.derive(speeds)).splitlines()[0]
+    assert header == "[eom] kane: M s' = f, s = (u, v, w)"
+
+
 def test_the_json_imaginary_unit_reads_back_exactly_with_sympify():
     """The JSON writes the imaginary unit as ``1j`` (a model may name an inertia ``I``):
     ``sympify`` of the string is the exact value (``3*sqrt(109)*1j/(10*sqrt(l))`` is
