@@ -90,7 +90,10 @@ def factor(answer, expected, tolerance: Tolerance = Tolerance()) -> str | None:
 
 
 def _listed(terms, back) -> str:
-    return ", ".join(text(term.xreplace(back)) for term in terms)
+    """The terms as text, in the order of their names (leading signs aside): the same
+    order whichever way up the equation was written."""
+    return ", ".join(sorted((text(term.xreplace(back)) for term in terms),
+                            key=lambda shown: shown.lstrip("-")))
 
 
 def _unsigned(term):
@@ -259,16 +262,18 @@ def _term_error(difference, components, tolerance: Tolerance) -> str | None:
     return None
 
 
-def _origin(scaled, expected, terms, tolerance: Tolerance) -> str | None:
-    """A term of the equation, by physical origin, that the (scaled) answer misses, has
-    twice or with the wrong sign."""
+def _origin(answer, expected, terms, scale, tolerance: Tolerance) -> str | None:
+    """A term of the equation, by physical origin, that the answer misses, has twice or
+    with the wrong sign; ``expected`` is the reference at the answer's scale, the terms'
+    components at the reference's (divided by ``scale`` as they are named)."""
     if sum(not same(term.components[0], 0, tolerance).equal for term in terms) < 2:
         return None
-    difference = [sp.sympify(expected) - sp.sympify(scaled)]
+    difference = [sp.sympify(expected) - sp.sympify(answer)]
     for term in terms:
-        what = _term_error(difference, term.components, tolerance)
+        components = [c / scale for c in term.components]
+        what = _term_error(difference, components, tolerance)
         if what:
-            return f"the term of the {term.name}, {text(term.components[0])}, {what}"
+            return f"the term of the {term.name}, {text(components[0])}, {what}"
     return None
 
 
@@ -325,11 +330,13 @@ def zero_factor_feedback(factor) -> str:
 
 
 def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
-    """Scale the answer so that one rate has the reference's coefficient, or by 1 or -1
-    (the factor that leaves the fewest differing terms; on a tie one without a minus sign:
-    ``x'' - theta'' = 0`` for ``x'' + theta'' = 0`` has the sign of ``theta''`` wrong, not
-    that of ``x''``), then name a term by its physical origin (``terms``, e.g. the loads
-    at a point or a mass's inertia) or compare as scalars.
+    """Find the factor that gives one rate of the answer the reference's coefficient, or
+    1 or -1 (the factor that leaves the fewest differing terms; on a tie one without a
+    minus sign: ``x'' - theta'' = 0`` for ``x'' + theta'' = 0`` has the sign of
+    ``theta''`` wrong, not that of ``x''``), then name a term by its physical origin
+    (``terms``, e.g. the loads at a point or a mass's inertia) or compare as scalars,
+    with the reference divided by that factor: the terms are named as the student wrote
+    them (``c*x'/m`` is missing from an equation divided by ``m``, not ``c*x'``).
 
     Examples
     --------
@@ -349,9 +356,10 @@ def equation_feedback(answer, expected, tolerance: Tolerance, terms=()) -> str:
     ranked = sorted(factors, key=lambda f: (_differences((a * f).xreplace(back), expected,
                                                          tolerance),
                                             f.could_extract_minus_sign()))
-    scaled = (a * ranked[0]).xreplace(back)
-    return _origin(scaled, expected, terms, tolerance) or scalar_feedback(
-        scaled, expected, tolerance, EQUATION_DIAGNOSES)
+    theirs = sp.sympify(expected) / ranked[0]
+    answer = a.xreplace(back)
+    return _origin(answer, theirs, terms, ranked[0], tolerance) or scalar_feedback(
+        answer, theirs, tolerance, EQUATION_DIAGNOSES)
 
 
 __all__ = ["DIAGNOSES", "NOT_EQUAL", "equation_feedback", "factor", "scalar_feedback", "sign_error",

@@ -358,8 +358,9 @@ def test_a_students_ball_and_beam_homework_through_dynsym_check(capsys, tmp_path
     assert report["unanswered"] == ["eom_1", "eom_2"]
     assert main(["check", problem, "--answers", str(wrong)]) == 1
     lines = dict(line.split(": ", 1) for line in capsys.readouterr().out.splitlines())
+    # named as the student wrote it, divided by m (it said 9.81*m*sin(theta))
     assert lines["EOM"].startswith("wrong (score 0): the sign of the term "
-                                   "9.81*m*sin(theta) is wrong")
+                                   "9.81*sin(theta) is wrong")
     assert lines["A_lin"].startswith("wrong (score 0): entry (3, 1) is wrong: a term is "
                                      "missing: -9.81*b*m/I")
     assert lines["B_lin"] == "correct (symbolic)"

@@ -149,7 +149,7 @@ def test_an_equation_of_motion_missing_a_load_names_it():
     m_, k_ = (sp.Symbol(n, real=True) for n in ("m", "k"))
     wrong = 3 * m_ * derivative(x, 2)                      # any nonzero factor; no spring
     assert equation_feedback(wrong, target.values[0], Tolerance(), target.terms) == \
-        "the term of the loads at P, k*x, is missing"
+        "the term of the loads at P, 3*k*x, is missing"     # as the answer is scaled
 
 
 def test_feedback_names_a_missing_term_of_a_newton_equation():
@@ -164,7 +164,7 @@ def test_feedback_names_a_missing_term_of_a_newton_equation():
     m, l = (sp.Symbol(n, real=True) for n in ("m", "l"))
     wrong = 2 * m * l**2 * derivative(theta, 2)      # no weight
     assert equation_feedback(wrong, target.values[0], Tolerance(), target.terms) == \
-        "the term of the weight, g*l*m*cos(theta), is missing"
+        "the term of the weight, 2*g*l*m*cos(theta), is missing"   # at the answer's scale
 
 
 def _feedback(name: str, text: str) -> str:
@@ -221,3 +221,19 @@ def test_a_dropped_second_order_term_is_missing_not_a_small_angle():
     was said to be the small-angle form given for the exact one."""
     assert small_angle(0, l * sp.sin(th) * thd) is None
     assert scalar_feedback(0, l * sp.sin(th) * thd) == "a term is missing: l*sin(theta)*theta'"
+
+
+def test_an_equation_divided_by_the_mass_is_told_its_terms_as_it_wrote_them():
+    """A student writes m x'' + c x' + k x = F divided by m. The feedback named the
+    terms at the reference's scale: "a term is missing: c*x'" for an equation with
+    k*x/m in it, and "-2*F was given" where -2*F/m was."""
+    x = coordinate("x")
+    m, k, c, F = sp.symbols("m k c F", positive=True)
+    expected = m * derivative(x, 2) + c * derivative(x, 1) + k * x - F
+    over_m = derivative(x, 2) + c / m * derivative(x, 1) + k / m * x - F / m
+    assert equation_feedback(over_m - c / m * derivative(x, 1), expected, Tolerance()) == \
+        "a term is missing: c*x'/m"
+    assert equation_feedback(over_m - F / m, expected, Tolerance()) == \
+        "the term -F/m is off by a constant factor: -2*F/m was given"
+    assert equation_feedback(over_m - 2 * k / m * x, expected, Tolerance()) == \
+        "the sign of the term k*x/m is wrong relative to the other terms"
