@@ -30,6 +30,7 @@ from ..model.symbols import freeze
 from .collection import collected_frozen
 from .decimals import terminating_decimal
 from .factoring import visibly_irreducible
+from .square_roots import collected_by_roots, squares_out
 
 #: Above this many operations, full ``simplify`` is too slow and only the cheap forms are
 #: tried; above ``EXPAND_OPS`` nothing is expanded.
@@ -69,7 +70,10 @@ def _candidates(expr, state):
     ``sin^2 + cos^2`` gone) of itself and of its expansion, the last also factored (a
     perfect square) where it has at most :data:`FACTOR_TERMS` terms and may factor
     (:func:`~dynsym.expr.factoring.visibly_irreducible`).
-    A polynomial in roots (powers to a fraction) and absolute values of polynomials that
+    An expression holding absolute values, or roots of polynomials with square factors,
+    competes with its form with those factors out
+    (:func:`~dynsym.expr.square_roots.squares_out`) and its sums collected by the roots
+    and absolute values they hold, coefficients factored. A polynomial in roots (powers to a fraction) and absolute values of polynomials that
     expand to more than :data:`ROOT_BASE_TERMS` terms (:func:`_large_roots`) is its best
     form as a polynomial in them, each made of its polynomial's best form. Anything else (roots, other functions, symbols in denominators) is expanded
     and trig-simplified, with its common factors out, and put through sympy's ``simplify``
@@ -89,6 +93,10 @@ def _candidates(expr, state):
         if _expanded_terms(collected) <= FACTOR_TERMS and not visibly_irreducible(collected):
             yield sp.factor(collected)
         return
+    if expr.has(sp.Abs) or squares_out(expr) != expr:   # roots of perfect squares
+        collected = collected_by_roots(squares_out(expr))
+        if collected != expr:
+            yield from _candidates(collected, state)
     roots = _large_roots(expr)
     names = {node: sp.Dummy() for node in roots}
     rest = expr.xreplace(names)

@@ -375,11 +375,18 @@ def test_an_impacts_steps_set_their_formulas_as_math_only():
 @needs_tex
 def test_a_find_no_break_fits_is_set_with_its_widest_sum_named(tmp_path):
     """The dumbbell satellite's frequency (trial9b) ran 216 pt off the page in one
-    unbreakable root: it is set with its six-term sum named X_1, defined beneath it."""
-    path = Path(__file__).parents[1] / "acceptance" / "trial9b" / "dumbbell_satellite.dyn"
-    model = dynsym.load(path)
-    log = tmp_path / "satellite.log"
-    tex = document(model, dynsym.derive(model), path.read_text(encoding="utf-8"))
-    pdf.compile_pdf(tex, tmp_path / "satellite.pdf", log=log)
+    unbreakable root (it now reads short: its radicands were perfect squares). A root
+    of a long fraction of constants of no known sign stays one root: it is set with its
+    six-term sum named X_1, defined beneath it."""
+    source = (
+        "constants a, b, c, d, k\ncoordinates x\nframe N\npoint O\npoint P = O + x*N.x\n"
+        "particle P, mass 1\n"
+        "find p = 2*sqrt(2*k*(a^2*sqrt(a^2 + b^2 + c*d) - b^2*sqrt(a^2 - a*b + c^2)"
+        " + a*b*sqrt(b^2 + c^2 + a*d) + c*d*sqrt(a^2 + d^2 + b*c) - d^2*sqrt(c^2 + a*b + d^2)"
+        " + a*c*sqrt(b^2 + a*c + d^2))/(d*(a^4 + b^3*c + c^2*d^2 + a*d^3)^(3/2)))\n")
+    model = dynsym.parse(source)
+    log = tmp_path / "root.log"
+    tex = document(model, dynsym.derive(model), source)
+    pdf.compile_pdf(tex, tmp_path / "root.pdf", log=log)
     assert r"&\text{where}" in tex and "X_{1} &= " in tex
     assert _fits(log)
