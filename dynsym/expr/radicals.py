@@ -20,6 +20,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .simplify import is_zero
+from .square_roots import factored, squares_out
 
 
 def _radicands(expr) -> set:
@@ -60,30 +61,11 @@ def shared_roots(exprs) -> tuple:
     return tuple(rewritten(e) if isinstance(e, sp.Basic) else e for e in exprs)
 
 
-def _factored(expr) -> tuple:
-    """``expr`` factored, with each positive symbol that stands under a square root taken
-    as the square of a positive symbol (so that ``Omega^2 - 2*Omega*sqrt(k/m) + k/m``
-    factors as the square it is), and the substitution that puts the roots back.
-
-    Examples
-    --------
-    >>> W, k, m = sp.symbols("Omega k m", positive=True)
-    >>> form, back = _factored(W**2 - 2*W*sp.sqrt(k/m) + k/m)
-    >>> form.xreplace(back)
-    (Omega*sqrt(m) - sqrt(k))**2/m
-    """
-    squares = {p.base: sp.Dummy(p.base.name, positive=True) for p in expr.atoms(sp.Pow)
-               if p.exp.is_Rational and p.exp.q == 2 and p.base.is_Symbol
-               and p.base.is_positive}
-    form = sp.factor(sp.expand(expr.xreplace({b: r**2 for b, r in squares.items()})))
-    return form, {r: sp.sqrt(b) for b, r in squares.items()}
-
-
 def _known_nonnegative(expr) -> bool:
     """``expr >= 0`` by sympy's assumptions, of it or of its factored form (a square)."""
     if expr.is_nonnegative:
         return True
-    return bool(_factored(expr)[0].is_nonnegative)
+    return bool(factored(expr)[0].is_nonnegative)
 
 
 def nonnegative(expr) -> bool:
@@ -145,35 +127,8 @@ def _negative_somewhere(expr) -> bool:
     return value.real < 0 and abs(value.imag) < 1e-12 * (1 + abs(value.real))
 
 
-def squares_out(expr):
-    """``expr`` with each square root of a sum that factors as a square (times the rest)
-    written with that square out (as an absolute value where its sign is not known),
-    where that reads no longer: a rotor's whirl frequencies
-    ``sqrt(Omega^2 -+ 2*Omega*sqrt(k/m) + k/m)`` are ``abs(Omega*sqrt(m) - sqrt(k))/sqrt(m)``
-    and ``(Omega*sqrt(m) + sqrt(k))/sqrt(m)``.
-
-    Examples
-    --------
-    >>> W, k, m = sp.symbols("Omega k m", positive=True)
-    >>> squares_out(sp.sqrt(W**2 - 2*W*sp.sqrt(k/m) + k/m)), squares_out(sp.sqrt(W + k))
-    (Abs(Omega*sqrt(m) - sqrt(k))/sqrt(m), sqrt(Omega + k))
-    """
-    if not isinstance(expr, sp.Basic):
-        return expr
-    found = {}
-    for power in expr.atoms(sp.Pow):
-        if power.exp == sp.S.Half and power.base.is_Add:
-            form, back = _factored(power.base)
-            if not any(e.is_Integer and e % 2 == 0 and not b.is_number
-                       for b, e in (f.as_base_exp() for f in sp.Mul.make_args(form))):
-                continue
-            out = sp.sqrt(form).xreplace(back)
-            if sp.count_ops(out) <= sp.count_ops(power):
-                found[power] = out
-    return expr.xreplace(found) if found else expr
-
-
 def root_forms(exprs) -> tuple:
-    """:func:`shared_roots` of ``exprs``, each then with :func:`imaginary_roots` and
-    :func:`squares_out`."""
-    return tuple(squares_out(imaginary_roots(e)) for e in shared_roots(exprs))
+    """:func:`shared_roots` of ``exprs``, each then with :func:`imaginary_roots` and the
+    square factors of its roots out where that reads no longer
+    (:func:`~dynsym.expr.square_roots.squares_out`)."""
+    return tuple(squares_out(imaginary_roots(e), shorter=True) for e in shared_roots(exprs))

@@ -30,7 +30,7 @@ from ..model.symbols import freeze
 from .collection import collected_frozen
 from .decimals import terminating_decimal
 from .factoring import visibly_irreducible
-from .square_roots import collected_by_roots, squares_out
+from .square_roots import collected_by_roots, roots_of_squares, squares_out
 
 #: Above this many operations, full ``simplify`` is too slow and only the cheap forms are
 #: tried; above ``EXPAND_OPS`` nothing is expanded.
@@ -236,6 +236,53 @@ def _tidied(expr) -> sp.Expr:
     return min(_signs_and_numbers(best), key=_final_cost).xreplace(back)
 
 
+def single_angle_forms(exprs) -> tuple:
+    """One convention for the angles of a group of results read together (the values one
+    solve gives): where one holds a sine or cosine of an angle at the angle itself, each
+    other that holds that angle only at its multiples (``sin(2*alpha)``) is written at the
+    angle too, in its shortest such form (a block on a wedge: its acceleration printed in
+    ``sin(2*alpha)`` and ``cos(2*alpha)`` between two values in ``sin(alpha)`` and
+    ``cos(alpha)``).
+
+    Examples
+    --------
+    >>> a, m, g = sp.symbols("alpha m g", positive=True)
+    >>> single_angle_forms([g*sp.cos(a), m*sp.sin(2*a)/(m + 1)])
+    (g*cos(alpha), 2*m*sin(alpha)*cos(alpha)/(m + 1))
+    """
+    exprs = tuple(sp.sympify(e) for e in exprs)
+    single = {f.args[0] for e in exprs for f in e.atoms(sp.sin, sp.cos)
+              if f.args[0].as_coeff_Mul()[0] == 1}
+    return tuple(_at_single_angles(e, single) for e in exprs)
+
+
+def _angle_multiples(expr, angles) -> dict:
+    """``{sin(n*a): its expansion}`` (and cosines) for the angles ``a`` of ``angles`` that
+    ``expr`` holds at an integer multiple ``n > 1``."""
+    rule = {}
+    for function in expr.atoms(sp.sin, sp.cos):
+        multiple, angle = function.args[0].as_coeff_Mul()
+        if multiple.is_Integer and multiple > 1 and angle in angles:
+            rule[function] = sp.expand_trig(function)
+    return rule
+
+
+def _at_single_angles(expr, angles):
+    """``expr`` written at the angles ``angles`` themselves where it holds their
+    multiples: the shortest of :func:`tidy`'s forms of it so written, and of it
+    factored, that holds none."""
+    rule = _angle_multiples(expr, angles)
+    if not rule:
+        return expr
+    frozen, back = freeze(expr.xreplace(rule))
+    # factored too: simplify's forms go back to the multiples (the rule's inverse)
+    forms = [f.xreplace(back) for f in (*_candidates(frozen, back), frozen,
+                                        sp.factor(sp.expand(frozen)))]
+    forms = [form for best in forms for form in (*_signs_and_numbers(best), best)
+             if not _angle_multiples(form, angles)]
+    return min(forms, key=_final_cost) if forms else expr
+
+
 def _cost(expr) -> int:
     """How long ``expr`` reads: its operations (``count_ops``) and one more for each
     fraction inside a denominator, so that ``3 g (M + m)/(l (4 M + m))`` is shorter than
@@ -265,7 +312,7 @@ def _signs_and_numbers(expr):
         yield form.replace(lambda e: isinstance(e, sp.Mul), _squares_joined) \
             .replace(lambda e: isinstance(e, sp.Mul), _normal_factors) \
             .replace(lambda e: isinstance(e, sp.Mul), _decimal_into_root) \
-            .replace(_is_root_of_product, _roots_of_squares)
+            .replace(_is_root_of_product, roots_of_squares)
     yield expr
 
 
@@ -418,30 +465,6 @@ def _final_cost(expr) -> tuple[int, int]:
 def _is_root_of_product(expr) -> bool:
     return expr.is_Pow and isinstance(expr.base, sp.Mul) and expr.exp.is_Rational \
         and not expr.exp.is_Integer
-
-
-def _roots_of_squares(power: sp.Pow) -> sp.Expr:
-    """``power``, a root of a product, with each even power of a real factor taken out
-    as a power of its absolute value: ``sqrt(1/(x^2 y^2))`` is ``1/(|x| |y|)``,
-    ``sqrt(x^2 z)`` is ``|x| sqrt(z)`` (``(a z)^r = a^r z^r`` for ``a > 0``, any ``z``); an
-    absolute value that the assumptions fix drops (``|x| = x`` for a positive ``x``).
-
-    Examples
-    --------
-    >>> x, y = sp.symbols("x y", real=True)
-    >>> _roots_of_squares(sp.sqrt(1/(x**2*sp.cos(y)**2)))
-    1/(Abs(x)*Abs(cos(y)))
-    """
-    outside, inside = [], []
-    for factor in sp.Mul.make_args(power.base):
-        base, exp = factor.as_base_exp()
-        if exp.is_Integer and exp % 2 == 0 and base.is_extended_real:
-            outside.append(sp.Abs(base) ** (exp * power.exp))
-        else:
-            inside.append(factor)
-    if not outside:
-        return power
-    return sp.Mul(*outside) * sp.Mul(*inside) ** power.exp
 
 
 def _decimal_into_root(product: sp.Mul) -> sp.Expr:

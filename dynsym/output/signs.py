@@ -200,3 +200,29 @@ def textbook_signs(expr, order: SignOrder | None = None, differences: bool = Tru
         return signed
 
     return visit(sp.sympify(expr))
+
+
+def shared_denominators(exprs) -> tuple:
+    """Results read together (the values one solve gives), each signed by
+    :func:`textbook_signs` (``differences`` false), with a denominator that is another's
+    negated turned round as the first of them has it, its sign in front: a block on a
+    wedge's acceleration over ``m*cos(a)^2 - M - m`` read next to its normal force over
+    ``M - m*cos(a)^2 + m`` (the one rule for a single value would turn it back, taking the
+    product's minus into the denominator).
+
+    Examples
+    --------
+    >>> M, m, a, g = sp.symbols("M m alpha g", positive=True)
+    >>> D = M - m*sp.cos(a)**2 + m
+    >>> shared_denominators([g*M/D, g*(1 - sp.sin(a))/(-D)])
+    (M*g/(M - m*cos(alpha)**2 + m), -g*(1 - sin(alpha))/(M - m*cos(alpha)**2 + m))
+    """
+    first, shared = [], []                  # the first denominators, expanded
+    for expr in exprs:
+        numerator, denominator = sp.fraction(expr)
+        if denominator.is_Add and sp.expand(-denominator) in first:
+            expr = -numerator / sp.expand(-denominator)
+        elif denominator.is_Add:
+            first.append(sp.expand(denominator))
+        shared.append(expr)
+    return tuple(shared)

@@ -38,7 +38,7 @@ from .dimensions import declared, value_units
 from .functions import FUNCTIONS
 from .results import FindResult, SolveResult, TermResult
 from ..output.signs import textbook_signs
-from ..expr.simplify import tidy
+from ..expr.simplify import single_angle_forms, tidy
 from .solve import dependent_values, solve
 
 
@@ -63,18 +63,30 @@ class _Finisher:
             (model.given_values, {})
 
     def __call__(self, expr, span):
-        given = self.model.given_values
+        return self.group([expr], span)[0]
+
+    def group(self, exprs, span) -> tuple:
+        """Results read together (a vector's components, a matrix's entries), each as
+        :meth:`__call__` gives it, with one convention for their angles
+        (:func:`~dynsym.expr.simplify.single_angle_forms`: ``sin(2*theta)`` is
+        ``2*sin(theta)*cos(theta)`` next to a ``cos(theta)^2``)."""
+        exprs = list(exprs)
         try:
-            result = at_instant(expr, self.values, self.early)
+            results = [at_instant(e, self.values, self.early) for e in exprs]
             if self.simplify:
-                result = tidy(result)
-            result = at_instant(result, {}, self.late)
+                results = single_angle_forms(tidy(r) for r in results)
+            results = [at_instant(r, {}, self.late) for r in results]
             if self.simplify:
-                result = textbook_signs(result, differences=False)
+                results = [textbook_signs(r, differences=False) for r in results]
         except PowerTooLarge as exc:
             raise LimitError(Diagnostic(str(exc), span)) from None
+        return tuple(self._defined(r, e, span) for r, e in zip(results, exprs))
+
+    def _defined(self, result, expr, span):
+        """``result``, or ``expr`` put in at the instant after simplification where the
+        result is undefined there (a 0/0 that cancels); an error where that is too."""
         if _undefined(result):           # e.g. 0/0 that cancels before substitution
-            result = at_instant(tidy(expr), self.values, given)
+            result = at_instant(tidy(expr), self.values, self.model.given_values)
         if _undefined(result):
             raise KinematicsError(Diagnostic(
                 "the result is undefined at this instant (a division by zero)", span,
@@ -119,7 +131,7 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
     if parts is not None:
         basis = find.frame or model.newtonian.name
         terms = tuple(TermResult(p.name, p.formula, p.latex,
-                                 tuple(finish(c, find.span) for c in k.express(p.value, basis)),
+                                 finish.group(k.express(p.value, basis), find.span),
                                  basis)
                       for p in parts)
     common = dict(index=find.index, query=unparse(find.expr), name=find.name,
@@ -129,7 +141,7 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
                   via=find.via, via_origin=find.via_origin,
                   declared=declared(model, find.expr.ident) if isinstance(find.expr, Name) else ())
     if isinstance(value, sp.MatrixBase):
-        entries = root_forms(finish(e, find.span) for row in value.tolist() for e in row)
+        entries = root_forms(finish.group((e for row in value.tolist() for e in row), find.span))
         rows = tuple(entries[i:i + value.cols] for i in range(0, len(entries), value.cols))
         steps = _closed_form_steps(model, find, evaluated, (sp.ImmutableMatrix(rows),))
         return FindResult(matrix=rows, steps=steps, **common)
@@ -138,7 +150,7 @@ def evaluate_find(model: Model, find: Find, instants: dict[str, Instant],
         return FindResult(value=value, steps=_closed_form_steps(model, find, evaluated, (value,)),
                           **common)
     basis = find.frame or model.newtonian.name
-    components = root_forms(finish(c, find.span) for c in k.express(value, basis))
+    components = root_forms(finish.group(k.express(value, basis), find.span))
     derivation = (trace.explain(model, find, lambda c: finish(c, find.span), components)
                   if explain else None)
     steps = _closed_form_steps(model, find, evaluated, components, f"components in {basis}")

@@ -42,9 +42,9 @@ from ..model.model import Equation, Instant, Model, Solve
 from ..model.symbols import base_of, derivative, freeze, order_of, t
 from ..model.vector import Vector
 from ..output.printing import text
-from ..output.signs import textbook_signs
+from ..output.signs import shared_denominators, textbook_signs
 from ..expr.instant import at_instant, split_decimals
-from ..expr.simplify import is_zero, tidy
+from ..expr.simplify import is_zero, single_angle_forms, tidy
 from .functions import FUNCTIONS
 
 
@@ -262,9 +262,10 @@ def solve(model: Model, query: Solve, instants: dict[str, Instant]) -> Solution:
                  "solve for unknowns the equations hold" if absent else None)
 
     decimals = split_decimals(model.given_values)[1]     # put in after simplification
-    solutions = [tuple(textbook_signs(at_instant(tidy(_arc_cosine(b[u].xreplace(back))), {}, decimals),
-                                      differences=False) for u in unknowns)
-                 for b in complete]                # (signed as a find's value is)
+    solutions = [tuple(at_instant(v, {}, decimals) for v in shared_denominators(
+        textbook_signs(v, differences=False)
+        for v in single_angle_forms(tidy(_arc_cosine(b[u].xreplace(back))) for u in unknowns)))
+        for b in complete]                         # (signed as a find's value is)
     evaluator = Evaluator(model, instants=instants, functions=FUNCTIONS)
     for cond in query.conditions:
         condition = f"{unparse(cond.left)} {cond.op} {unparse(cond.right)}"

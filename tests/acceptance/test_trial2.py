@@ -196,7 +196,7 @@ def test_a_root_of_squares_prints_as_absolute_values():
     the printed line reads back to A |psi'|."""
     from .answers import equal
     shown, back = _printed("torque_free_top", "H")
-    assert shown == "A*C*n/(abs(A - C)*abs(cos(th0)))"
+    assert shown == "A*C*n/abs((A - C)*cos(th0))"
     A, C, n, th0 = sp.symbols("A C n th0")
     assert equal(back, A * sp.Abs(C * n / ((A - C) * sp.cos(th0))))
 

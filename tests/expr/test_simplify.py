@@ -267,3 +267,23 @@ def test_roots_of_large_polynomials_are_tidied_through_their_bases(monkeypatch):
     for given, found in ((speed, tidied), (along, simplify.tidy(along))):
         frozen, _ = freeze(found - given)
         _equal_at_signed_points(frozen, 0, frozen.free_symbols)
+
+
+def test_a_group_of_values_is_written_at_its_single_angles():
+    """A block on a wedge's solve: its acceleration printed in sin(2 alpha), cos(2 alpha)
+    between two values in sin(alpha), cos(alpha). Written at alpha too, equal at signed
+    points; a group at no single angle is left in its multiples; a coordinate's angle
+    (frozen) works the same."""
+    M, m, mu, g, a = sp.symbols("M m mu g alpha", real=True)
+    accel = g*m*(mu*sp.cos(2*a) + mu - sp.sin(2*a))/(2*M - m*mu*sp.sin(2*a) - m*sp.cos(2*a) + m)
+    normal = g*M*m*sp.cos(a)/(M - m*mu*sp.sin(a)*sp.cos(a) - m*sp.cos(a)**2 + m)
+    kept, written = simplify.single_angle_forms([normal, accel])
+    assert kept == normal
+    assert not written.has(sp.sin(2*a), sp.cos(2*a))
+    assert text(written) == "g*m*(mu*cos(alpha) - sin(alpha))*cos(alpha)/(M - m*mu*sin(alpha)*" \
+        "cos(alpha) - m*cos(alpha)^2 + m)"
+    _equal_at_signed_points(written, accel, {M, m, mu, g, a})
+    assert simplify.single_angle_forms([accel, g]) == (accel, g)
+    th = coordinate("theta")
+    (double, single) = simplify.single_angle_forms([sp.sin(2*th)*g, sp.cos(th)])
+    assert double == 2*g*sp.sin(th)*sp.cos(th) and single == sp.cos(th)

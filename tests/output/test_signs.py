@@ -106,3 +106,18 @@ def test_entries_signed_with_one_memo_are_signed_as_alone():
     shared = [textbook_signs(e, done=done) for e in entries]
     assert [sp.srepr(e) for e in shared] == [sp.srepr(textbook_signs(e)) for e in entries]
     assert len(done) > len(set(entries))
+
+
+def test_the_values_of_one_solve_share_their_denominators_way_round():
+    """A block on a wedge: its acceleration printed over the normal force's denominator
+    negated; the second value is turned to the first's, its sign in front, equal."""
+    from dynsym.output.signs import shared_denominators
+    D = M - m * sp.cos(q)**2 + m
+    normal, accel = shared_denominators([g * M * m * sp.cos(q) / D,
+                                         g * (M + m) * (u * sp.cos(q) - sp.sin(q)) / (-D)])
+    assert text(normal) == "M*g*m*cos(q)/(M - m*cos(q)^2 + m)"
+    assert text(accel) == "-g*(M + m)*(u*cos(q) - sin(q))/(M - m*cos(q)^2 + m)"
+    assert sp.simplify(accel - g * (M + m) * (u * sp.cos(q) - sp.sin(q)) / (-D)) == 0
+    # unlike denominators, and numbers over numbers, stay
+    assert shared_denominators([g / (a + b), u / (a - b), sp.Rational(1, 3)]) == (
+        g / (a + b), u / (a - b), sp.Rational(1, 3))
