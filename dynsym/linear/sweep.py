@@ -181,6 +181,7 @@ class CriticalDamping:
     pairs_below: int
     pairs_above: int
     at: tuple = ()
+    beyond: str = ""        # "below" or "above": the side outside the grid, at its end
 
     def text(self, parameter) -> str:
         """What meets where, what the modes are, and the eigenvalues on either side."""
@@ -192,8 +193,10 @@ class CriticalDamping:
         pairs = "a complex pair" if change == 1 else f"{change} complex pairs"
         reals = "two real" if change == 1 else f"{2 * change} real"
         above, below = (pairs, reals) if self.pairs_above > self.pairs_below else (reals, pairs)
+        sides = {"below": f"{above} above", "above": f"{below} below"}.get(
+            self.beyond, f"{above} above, {below} below")    # none told beyond the grid
         return (f"{parameter} = {self.value:.9g}: {meeting} on the real axis{where} "
-                f"({self._modes(change)}); {above} above, {below} below")
+                f"({self._modes(change)}); {sides}")
 
     def _modes(self, change: int) -> str:
         growing = sum(p > 0 for p in self.at)
@@ -335,9 +338,11 @@ class ParameterStudy:
         crossings = tuple(self._crossing(keep, grid[i], grid[i + 1], stable[i + 1])
                           for i in range(len(grid) - 1) if stable[i] != stable[i + 1])
         pairs = [complex_pairs(row) for row in eigen]
-        meetings = tuple(meeting for i in range(len(grid) - 1) if pairs[i] != pairs[i + 1]
-                         for meeting in self._meetings(keep, grid[i], grid[i + 1], pairs[i],
-                                                       pairs[i + 1]))
+        meetings = tuple(
+            replace(meeting, beyond="below" if meeting.value == grid[0] else
+                    "above" if meeting.value == grid[-1] else "")
+            for i in range(len(grid) - 1) if pairs[i] != pairs[i + 1]
+            for meeting in self._meetings(keep, grid[i], grid[i + 1], pairs[i], pairs[i + 1]))
         return Sweep(self.parameter, grid, eigen, reduced[0].states, crossings,
                      tuple(lm.unbalanced for lm in models), meetings)
 

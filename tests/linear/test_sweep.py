@@ -195,3 +195,6 @@ def test_a_double_eigenvalue_parted_by_a_gyroscopic_force_meets_at_the_grid_valu
     assert meeting.at == pytest.approx((-1, 1))
     assert "(2 modes on the edge of oscillating, 1 decaying and 1 growing)" in \
         meeting.text("G") and "damped" not in meeting.text("G")
+    # at the grid's first value nothing is told below it (it said "4 real below": the
+    # count at G = 0 itself; below, G < 0 parts them as G > 0 does)
+    assert meeting.text("G").endswith("; 2 complex pairs above")
