@@ -27,6 +27,7 @@ import symengine as se
 import sympy as sp
 
 from ..model.symbols import freeze
+from .algebraic import reduced
 from .collection import collected_frozen
 from .decimals import terminating_decimal
 from .factoring import visibly_irreducible
@@ -224,6 +225,9 @@ def _tidied(expr) -> sp.Expr:
     """:func:`tidy` of a sympy expression, once per process for equal expressions (a
     matrix's equal entries, a find that ``derive`` and ``latex`` both print)."""
     frozen, back = freeze(expr)
+    shorter = reduced(frozen)
+    if shorter is not None and _cost(shorter) < _cost(frozen):
+        frozen = shorter          # sin^2 + cos^2 = 1 and sqrt(B)^2 = B spent first: fast
     best = min(_candidates(frozen, back), key=_cost)
     return min(_signs_and_numbers(best), key=_final_cost).xreplace(back)
 
