@@ -47,11 +47,12 @@ def mass_points(model: Model):
 
 def spring_length(model: Model, spring: Spring) -> sp.Expr:
     """The length of ``spring``, ``|r|`` from its second point to its first, each absolute
-    value in it of a sum that is positive (or negative) where the coordinates and time are
-    zero, for the declared signs and given values, taken without it: a spring of natural
-    length ``a`` from a wall to a mass at ``a + x`` along a line is ``a + x`` long, not
-    ``|a + x|``, as a textbook takes it (the formula holds while the spring is not squeezed
-    past zero length). An absolute value of unknown sign there stays.
+    value in it of a sum or a product that is positive (or negative) where the coordinates
+    and time are zero, for the declared signs and given values, taken without it: a spring
+    of natural length ``a`` from a wall to a mass at ``a + x`` along a line is ``a + x``
+    long, not ``|a + x|``, as a textbook takes it (the formula holds while the spring is not
+    squeezed past zero length), and a governor's sleeve spring ``2 l cos(theta)`` long, not
+    ``2 l |cos(theta)|``. An absolute value of unknown sign there stays.
 
     Examples
     --------
@@ -63,11 +64,13 @@ def spring_length(model: Model, spring: Spring) -> sp.Expr:
     ... point O
     ... point P = O + (a + x)*N.x
     ... point Q = O + (b + x)*N.y
+    ... point S = O - 2*a*cos(x)*N.z
     ... spring P, O: k, a
     ... spring Q, O: k, a
+    ... spring S, O: k, a
     ... ''')
     >>> [spring_length(m, s) for s in m.loads]
-    [a + x(t), Abs(b + x(t))]
+    [a + x(t), Abs(b + x(t)), 2*a*cos(x(t))]
     """
     length = model.kinematics.magnitude(model.kinematics.pos(spring.first, spring.second))
     rest = {**{c.function: 0 for c in model.coordinates}, t: 0}
@@ -84,7 +87,7 @@ def spring_length(model: Model, spring: Spring) -> sp.Expr:
         if e.is_Pow and e.exp == sp.S.Half and e.base.is_Pow and e.base.exp == 2:
             return e.base.base
         return None
-    return length.replace(lambda e: isinstance(inside(e), sp.Add), lambda e: signed(inside(e)))
+    return length.replace(lambda e: inside(e) is not None, lambda e: signed(inside(e)))
 
 
 def _spring_force(model: Model, spring: Spring) -> Vector:
