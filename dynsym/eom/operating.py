@@ -199,7 +199,8 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
     substitutions = {**dict.fromkeys(model.input_symbols, sp.Integer(0)), **model.given_values,
                      **{k: v for k, v in values.items() if isinstance(k, sp.Symbol)}}
     substitutions = {k: _valued(v, substitutions) for k, v in substitutions.items()}
-    unvalued = {p for p in system.parameters if _is_unvalued(p, substitutions)}
+    unvalued = {p for p in system.parameters
+                if p not in system.unused and _is_unvalued(p, substitutions)}
     problems = _constant_problems(model, system.parameters, unvalued)
 
     def given(keys, what):
@@ -226,7 +227,8 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
     problems += _coordinate_problems(system, coordinates.keys() | named, at)
     if problems:
         raise ModelError(problems)
-    parameters = np.array([_number(substitutions.get(p, p), substitutions, f"constant {p}")
+    parameters = np.array([0.0 if p in system.unused else       # no piece holds it
+                           _number(substitutions.get(p, p), substitutions, f"constant {p}")
                            for p in system.parameters])
     n = len(state.u)
     zero_m = np.zeros(system.shape[2])

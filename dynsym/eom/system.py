@@ -67,6 +67,9 @@ class ConstrainedSystem:
     ignorable : tuple
         The indices of the coordinates no piece depends on (a pendulum's azimuth about
         the vertical): their values change nothing.
+    unused : tuple
+        The parameters no piece depends on (a constant only an instant or a find uses):
+        an operating point needs no value for them.
     """
 
     state: State
@@ -76,6 +79,7 @@ class ConstrainedSystem:
     _layout: tuple
     _closure: object = None
     ignorable: tuple = ()
+    unused: tuple = ()
 
     @staticmethod
     def of(model: Model) -> "ConstrainedSystem":
@@ -170,7 +174,9 @@ def _build(model: Model, state: State) -> ConstrainedSystem:
     used = set().union(*(e.free_symbols for e in exprs))
     system = ConstrainedSystem(state, parameters, len(holonomic),
                                _compile(state, args, exprs), layout,
-                               _compile(state, closure_args, closure) if closure else None)
+                               _compile(state, closure_args, closure) if closure else None,
+                               unused=tuple(p for p in parameters
+                                            if algebra.sympify(p) not in used))
     return replace(system, ignorable=tuple(i for i, q in enumerate(qs)
                                            if q not in used or _unchanged_by(system, i)))
 

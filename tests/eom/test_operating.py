@@ -95,7 +95,8 @@ def test_bad_instants(instant, message):
 def test_every_problem_of_an_instant_at_once_each_at_its_line():
     """Constants without values at the lines that declare them (one problem per line),
     the coordinates left out and a value without a number at the instant's line; a value
-    lacking only a constant already named is not named again."""
+    lacking only a constant already named is not named again; a, which no piece holds,
+    needs no value."""
     model = parse("constants m, g\nconstants h = 0.2, k, a\n" + PLANAR
                   + "constraint y = h*sin(k*x)\ninstant bare: x' = k, y' = sqrt(-1)\n")
     with pytest.raises(ModelError) as info:
@@ -103,7 +104,7 @@ def test_every_problem_of_an_instant_at_once_each_at_its_line():
     problems = [(d.span.line if d.span else None, d.message) for d in info.value.diagnostics]
     bare = model.instant("bare").span.line
     assert [line for line, _ in problems] == [1, 2, bare, bare], problems
-    assert problems[0][1].endswith(": m, g") and problems[1][1].endswith(": k, a")
+    assert problems[0][1].endswith(": m, g") and problems[1][1].endswith(": k")
     assert "rate y' is not real" in problems[2][1]
     assert "leaves out 2 coordinate(s) (x, y)" in problems[3][1]
 
@@ -182,3 +183,26 @@ def test_constants_without_values_in_a_constrained_model_are_reported_once_with_
     assert diagnostic.hint == ("give them values, in the model or at the instant (or with "
                                "--set m=1 on dynsym eigenvalues and linearize); with "
                                "constraints the linearization is numeric")
+
+
+def test_a_constant_no_piece_holds_needs_no_value():
+    """A governor's angle th0 is a constant of another instant's solve only: the
+    operating point at the hanging instant asked a value for it ('these constants have no
+    numeric value at the operating point: th0'); the pendulum's l it still asks for."""
+    model = parse("""constants m = 1, l, g = 9.81, th0
+coordinates q
+frame N
+frame A = rotate(N, z, q)
+point O
+point P = O - l*A.y
+particle P, mass m
+gravity -g*N.y
+instant H: q = 0, q' = 0
+instant S: q = th0, q' = 0
+""")
+    system = ConstrainedSystem.of(model)
+    assert system.unused == (constant(model, "th0"),)
+    point = _point(model, "H", l=2)
+    assert np.allclose(point.q, [0]) and np.allclose(point.u, [0])
+    with pytest.raises(ModelError, match="no numeric value at the operating point: l\n"):
+        _point(model, "H")
