@@ -347,7 +347,12 @@ class ParameterStudy:
 
     def _crossing(self, keep, low, high, stabilizing: bool) -> Crossing:
         """The root of the largest real part in ``[low, high]``; of the :func:`margin`
-        when one side is neutral (its largest real part is zero up to rounding)."""
+        when one side is neutral (its largest real part is zero up to rounding). Whether
+        it is oscillatory is read just past the root on the unstable side: an undamped
+        mode whose pair meets at 0 and parts along the real axis (a governor's arms
+        leaving the shaft, ``+-i sqrt(a)`` as ``a`` turns negative) keeps an imaginary
+        part of ``sqrt(a)`` at the root, as large as the root's tolerance allows; past
+        it that mode is real, a divergence, where a Hopf pair stays complex."""
         def target(p):
             return self._largest(keep, p)
         if not target(low) * target(high) < 0:
@@ -355,6 +360,8 @@ class ParameterStudy:
                 return margin(self._eigenvalues(keep, p))
         root = brentq(target, low, high, xtol=ROOT_TOLERANCE, rtol=4 * np.finfo(float).eps)
         root = 0.0 if abs(root) < ROOT_TOLERANCE else root     # within the tolerance
-        there = self._eigenvalues(keep, root)
+        step = min(1e-6 * max(1.0, abs(root)), (high - low) / 2)
+        beyond = min(max(root - step if stabilizing else root + step, low), high)
+        there = self._eigenvalues(keep, beyond)
         critical = there[np.argmax(there.real)]
         return Crossing(float(root), bool(abs(critical.imag) > 1e-9), stabilizing)

@@ -188,3 +188,18 @@ def test_a_double_eigenvalue_parted_by_a_gyroscopic_force_meets_at_the_grid_valu
     (meeting,) = _study(parse(HILLTOP), "top", "G").sweep(np.linspace(0, 1, 3)).critical_damping
     assert meeting.value == 0.0
     assert (meeting.pairs_below, meeting.pairs_above) == (0, 2)
+
+
+def test_an_undamped_mode_turned_unstable_is_a_divergence_not_a_pair():
+    """+-i sqrt(k - 1) for k > 1, +-sqrt(1 - k) for k < 1: the pair meets at 0 and parts
+    along the real axis. At the root the pair kept an imaginary part of sqrt(tolerance),
+    and the crossing was called a complex pair (oscillatory, a Hopf bifurcation); past it
+    the mode is real."""
+    model = parse(OSCILLATOR.replace("constants k = 4, c, m = 1", "constants k, c = 0, m = 1")
+                  .replace("spring P, W: k, L", "spring P, W: k - 1, L"))
+    (crossing,) = _study(model, "rest", "k").sweep(np.linspace(-0.3, 2.9, 5)).crossings
+    assert crossing.value == pytest.approx(1, abs=1e-9)
+    assert crossing.stabilizing and not crossing.oscillatory
+    damped = parse(OSCILLATOR.replace("constants k = 4, c, m = 1", "constants k = 4, c, m = 1"))
+    (hopf,) = _study(damped, "rest", "c").sweep(np.linspace(-1, 1, 4)).crossings
+    assert hopf.oscillatory
