@@ -34,39 +34,10 @@ from dynsym.model.symbols import derivative, t
 
 from .answers import equal
 from .mechanics import fixed_origin, kane, located, ours
-from .trials import Trial
+from .trials import Trial, named, rates, run, symbols
 
 TRIAL = Trial(Path(__file__).with_name("trial10a"))
 G_EARTH = 9.81
-
-
-def _symbols(model, names):
-    return [model.constant(n).symbol for n in names.split()]
-
-
-def _rates(model):
-    return [(q.function, derivative(q.function, 1)) for q in model.coordinates]
-
-
-def _given(model):
-    return {c.symbol: float(c.value) for c in model.constants if c.value is not None}
-
-
-def _named(values):
-    return {sp.Symbol(s.name): v for s, v in values.items()}
-
-
-def _run(capsys, *arguments):
-    from dynsym.cli import main
-    capsys.readouterr()
-    assert main([*arguments]) == 0
-    return capsys.readouterr().out
-
-
-def _simulated(capsys, tmp_path, name, *options):
-    out = tmp_path / f"{name}.csv"
-    _run(capsys, "simulate", str(TRIAL.path(name)), *options, "-o", str(out), "--no-progress")
-    return np.genfromtxt(out, delimiter=",", names=True, deletechars="")
 
 
 def _sets(values):
@@ -84,8 +55,8 @@ def test_quick_return_lever_by_hand_in_all_four_quadrants(capsys):
     atan2(y, x) at a crank angle in each quadrant (the lever's angle jumps by 2 pi across
     the negative x axis, its rate does not). The text shows the five labelled terms."""
     model, results = TRIAL.derived("quick_return")
-    r, d = _symbols(model, "r d")
-    ((th, dth),) = _rates(model)
+    r, d = symbols(model, "r d")
+    ((th, dth),) = rates(model)
     ddth = derivative(th, 2)
     s = sp.sqrt(d**2 + 2 * d * r * sp.sin(th) + r**2)
     rate = r * (r + d * sp.sin(th)) * dth / s**2
@@ -117,7 +88,7 @@ def test_quick_return_lever_by_hand_in_all_four_quadrants(capsys):
                                                                              rel=1e-7)
         stroke = np.hypot(rv * np.cos(angle), dv + rv * np.sin(angle))
         assert float(results["s"].value.subs(point)) == pytest.approx(stroke)
-    printed = _run(capsys, "derive", str(TRIAL.path("quick_return")), "--no-progress")
+    printed = run(capsys, "derive", str(TRIAL.path("quick_return")), "--no-progress")
     assert "coriolis     2 w x rho'_r   [0, 2*d*r^2*(d*sin(theta) + r)*cos(theta)*theta'^2" \
         in printed
     across = next(line for line in printed.splitlines() if line.strip().startswith("L.y"))
@@ -151,17 +122,17 @@ def test_flyball_governor_spin_angle_relation_and_stability_over_the_spin(capsys
     a divergence. The equations against sympy's at random states; the solve's Omega; the
     sweep's eigenvalues at both instants against these; the crossing at Omega_c, real."""
     model, results = TRIAL.derived("flyball_governor")
-    m, M, l, k, L0, W, th0 = _symbols(model, "m M l k L0 Omega th0")
+    m, M, l, k, L0, W, th0 = symbols(model, "m M l k L0 Omega th0")
     g = sp.Rational(981, 100)
     TRIAL.agree("flyball_governor", _governor_reference())
     (((_, spin),),) = (s.values for s in results.solutions)
     assert equal(spin**2, ((m + M) * g + k * L0 - 2 * k * l * sp.cos(th0))
                  / (m * l * sp.cos(th0)))
-    text = _run(capsys, "derive", str(TRIAL.path("flyball_governor")), "--no-progress")
+    text = run(capsys, "derive", str(TRIAL.path("flyball_governor")), "--no-progress")
     assert "Omega = sqrt((L0*k + 9.81*M - 2*k*l*cos(th0) + 9.81*m)/(l*m*cos(th0)))" in text
     assert "abs(" not in text                     # the spring is 2 l cos(theta) long
     numbers = {"m": 1, "M": 2, "l": 0.3, "k": 50, "L0": 0.5}
-    report = json.loads(_run(capsys, "eigenvalues", str(TRIAL.path("flyball_governor")), "R",
+    report = json.loads(run(capsys, "eigenvalues", str(TRIAL.path("flyball_governor")), "R",
                              *_sets(numbers), "--sweep", "Omega=10:16:4", "--format", "json"))
     assert report["status"] == ["neutral"] * 4 and report["crossings"] == []
     for spin_value, pair in zip(report["values"], report["eigenvalues"]):
@@ -169,7 +140,7 @@ def test_flyball_governor_spin_angle_relation_and_stability_over_the_spin(capsys
         sine2 = 1 - cosine**2
         expected = np.sqrt(sine2 * (100 + spin_value**2) / (1 + 4 * sine2))
         assert sorted(im for _, im in pair) == pytest.approx([-expected, expected], rel=1e-8)
-    down = json.loads(_run(capsys, "eigenvalues", str(TRIAL.path("flyball_governor")), "U",
+    down = json.loads(run(capsys, "eigenvalues", str(TRIAL.path("flyball_governor")), "U",
                            *_sets(numbers), "--sweep", "Omega=8:10:5", "--format", "json"))
     (crossing,) = down["crossings"]
     critical = np.sqrt((3 * G_EARTH + 25 - 30) / 0.3)
@@ -187,8 +158,8 @@ def test_planetary_gear_train_equivalent_inertia_at_the_arm(capsys, tmp_path):
     equations (phi', theta' dependent) at random signed torques; simulated from rest,
     psi = T t^2/(2 I) and the meshes kept."""
     model, results = TRIAL.derived("planetary_gears")
-    a, b, mp, Ia, Ip, Is, T, w = _symbols(model, "a b mp Ia Ip Is T w")
-    (psi, dpsi), (phi, dphi), (th, dth) = _rates(model)
+    a, b, mp, Ia, Ip, Is, T, w = symbols(model, "a b mp Ia Ip Is T w")
+    (psi, dpsi), (phi, dphi), (th, dth) = rates(model)
     moment = Ia + mp * (a + b)**2 + Ip * (a + b)**2 / b**2 + 4 * Is * (a + b)**2 / a**2
     assert equal(results["T1"].value, moment * w**2 / 2)
     assert equal(results["wD"].components[2], -(a + b) * w / b)
@@ -223,10 +194,10 @@ def test_planetary_gear_train_equivalent_inertia_at_the_arm(capsys, tmp_path):
         state[dphi] = -(values[a] + values[b]) * state[dpsi] / values[b]
         state[dth] = 2 * (values[a] + values[b]) * state[dpsi] / values[a]
         found = ours(results.eom, state, values)
-        assert found == pytest.approx(reference(state, _named(values)))
+        assert found == pytest.approx(reference(state, named(values)))
         assert found[0] == pytest.approx(float(accel.subs(values)))
     numbers = {"a": 0.3, "b": 0.1, "mp": 0.5, "Ia": 0.02, "Ip": 0.001, "Is": 0.004, "T": 1.5}
-    data = _simulated(capsys, tmp_path, "planetary_gears", *_sets(numbers), "--t-end", "2")
+    data = TRIAL.simulated(capsys, tmp_path, "planetary_gears", *_sets(numbers), "--t-end", "2")
     inertia_value = 0.02 + 0.5 * 0.16 + 0.001 * 16 + 4 * 0.004 * 0.16 / 0.09
     assert np.allclose(data["psi"], 1.5 * data["t"]**2 / (2 * inertia_value), atol=1e-8)
     assert np.allclose(0.4 * data["psi'"] + 0.1 * data["phi'"], 0, atol=1e-9)
@@ -243,7 +214,7 @@ def test_double_atwood_accelerations_and_rope_pulls_by_newtons_law(capsys, tmp_p
     TB = -l1, T2 = l4 - l2, T3 = -l2 (each rope's constraint is y1 + yB = L1, ..., its
     no-slip R1 thA = y1). The JSON's equations agree; simulated from rest, y1 = 1 + a1 t^2/2."""
     model, results = TRIAL.derived("double_atwood")
-    m1, mB, m2, m3, R1, R2, I1, I2 = _symbols(model, "m1 mB m2 m3 R1 R2 I1 I2")
+    m1, mB, m2, m3, R1, R2, I1, I2 = symbols(model, "m1 mB m2 m3 R1 R2 I1 I2")
     g = sp.Symbol("g")
     a1, aB, a2, a3, T1, TB, T2, T3 = sp.symbols("a1 aB a2 a3 T1 TB T2 T3")
     hand = sp.solve([m1 * a1 - m1 * g + T1, mB * aB - mB * g + TB - T2 - T3,
@@ -264,12 +235,12 @@ def test_double_atwood_accelerations_and_rope_pulls_by_newtons_law(capsys, tmp_p
         assert [y1a, yBa, y2a, y3a] == pytest.approx([expected[s] for s in (a1, aB, a2, a3)])
         assert [l3 - l1, -l1, l4 - l2, -l2] == pytest.approx(
             [expected[s] for s in (T1, TB, T2, T3)])
-    report = json.loads(_run(capsys, "derive", str(TRIAL.path("double_atwood")), "--format",
+    report = json.loads(run(capsys, "derive", str(TRIAL.path("double_atwood")), "--format",
                              "json", "--no-progress"))
     assert report["eom"]["multipliers"] == ["lambda_1", "lambda_2", "lambda_3", "lambda_4"]
     numbers = {"m1": 3, "mB": 1, "m2": 1, "m3": 2, "R1": 0.2, "R2": 0.1, "I1": 0.01,
                "I2": 0.002, "L1": 2, "L2": 2}
-    data = _simulated(capsys, tmp_path, "double_atwood", *_sets(numbers), "--t-end", "1")
+    data = TRIAL.simulated(capsys, tmp_path, "double_atwood", *_sets(numbers), "--t-end", "1")
     point = {**{model.constant(k).symbol: v for k, v in numbers.items()}, g: G_EARTH}
     drop = float(hand[a1].subs(point))
     assert np.allclose(data["y1"], 1 + drop * data["t"]**2 / 2, atol=1e-7)
@@ -300,7 +271,7 @@ def test_wheeled_pendulum_linearized_upright_and_its_generated_simulator(capsys,
     loads = [(X, -mwt * gt * N.y), (G, -Mt * gt * N.y), (W, -taut * N.z), (B, taut * N.z)]
     TRIAL.agree("wheeled_pendulum", kane([qphi, qth], bodies, loads, N),
                 signed_constants=("tau",))
-    report = json.loads(_run(capsys, "linearize", str(TRIAL.path("wheeled_pendulum")), "U",
+    report = json.loads(run(capsys, "linearize", str(TRIAL.path("wheeled_pendulum")), "U",
                              *_sets(WHEELED), "--format", "json"))
     mass = np.array([[0.005 + 6 * 0.01, 5 * 0.3 * 0.1], [5 * 0.3 * 0.1, 0.2 + 5 * 0.09]])
     stiffness = np.diag([0, -5 * G_EARTH * 0.3])
@@ -311,17 +282,17 @@ def test_wheeled_pendulum_linearized_upright_and_its_generated_simulator(capsys,
     assert np.allclose(report["A"], expected_a, rtol=1e-10, atol=1e-12)
     assert np.allclose(report["B"], expected_b, rtol=1e-10, atol=1e-12)
     growth = np.sqrt(5 * G_EARTH * 0.3 * mass[0, 0] / np.linalg.det(mass))
-    eigen = json.loads(_run(capsys, "eigenvalues", str(TRIAL.path("wheeled_pendulum")), "U",
+    eigen = json.loads(run(capsys, "eigenvalues", str(TRIAL.path("wheeled_pendulum")), "U",
                             *_sets(WHEELED), "--format", "json"))
     assert max(re for re, _ in eigen["eigenvalues"]) == pytest.approx(growth, rel=1e-9)
     program = tmp_path / "robot.py"
-    _run(capsys, "code", str(TRIAL.path("wheeled_pendulum")), "--lang", "python", "-o",
+    run(capsys, "code", str(TRIAL.path("wheeled_pendulum")), "--lang", "python", "-o",
          str(program), *_sets({**WHEELED, "tau": 0.2}), "--t-end", "0.5", "--samples", "26")
     ran = subprocess.run([sys.executable, str(program)], capture_output=True, text=True,
                          check=True, timeout=60)
     generated = np.genfromtxt(ran.stdout.splitlines(), delimiter=",", names=True,
                               deletechars="")
-    data = _simulated(capsys, tmp_path, "wheeled_pendulum", *_sets({**WHEELED, "tau": 0.2}),
+    data = TRIAL.simulated(capsys, tmp_path, "wheeled_pendulum", *_sets({**WHEELED, "tau": 0.2}),
                       "--t-end", "0.5", "--samples", "26")
     assert np.allclose(generated["t"], data["t"])
     for name in ("phi", "theta", "phi'", "theta'"):
@@ -339,8 +310,8 @@ def test_cam_follower_contact_force_motor_torque_and_when_it_leaves(capsys, tmp_
     numpy: the force by central differences of y(t) = R + e sin(w t); the JSON's solves
     the same; the LaTeX document compiles."""
     model, results = TRIAL.derived("cam_follower")
-    R, e, m, mc, k, L0, L1, w = _symbols(model, "R e m mc k L0 L1 w")
-    ((th, _),) = _rates(model)
+    R, e, m, mc, k, L0, L1, w = symbols(model, "R e m mc k L0 L1 w")
+    ((th, _),) = rates(model)
     g = sp.Rational(981, 100)
     (at_run, at_leave) = results.solutions
     found = dict(at_run.values)
@@ -361,14 +332,14 @@ def test_cam_follower_contact_force_motor_torque_and_when_it_leaves(capsys, tmp_
         squeeze = values[L0] - values[L1] + height(time_at) - values[R]
         numeric = values[m] * (accel + G_EARTH) + values[k] * squeeze
         assert float(found[Nf].subs({**values, th: angle})) == pytest.approx(numeric, rel=1e-5)
-    report = json.loads(_run(capsys, "derive", str(TRIAL.path("cam_follower")), "--format",
+    report = json.loads(run(capsys, "derive", str(TRIAL.path("cam_follower")), "--format",
                              "json", "--no-progress"))
     names = {sp.Symbol(s.name): s for s in (R, e, m, mc, k, L0, L1, w)}
     names[sp.Function("theta")(sp.Symbol("t"))] = th
     solved = {v["unknown"]: sp.sympify(v["value"]).xreplace(names)
               for v in report["solutions"][0]["values"]}
     assert equal(solved["Nf"], push) and equal(solved["Tc"], found[Tc])
-    text = _run(capsys, "derive", str(TRIAL.path("cam_follower")), "--no-progress")
+    text = run(capsys, "derive", str(TRIAL.path("cam_follower")), "--no-progress")
     assert "Nf = L0*k - L1*k + e*(k - m*w^2)*sin(theta) + 9.81*m" in text
     assert "theta' = sqrt((L0*k - L1*k + e*k + 9.81*m)/(e*m))" in text
 
@@ -382,8 +353,8 @@ def test_engine_crank_torque_for_a_constant_speed_by_the_energy_method(capsys):
     it at random crank angles of both signs (beta from the loop) and signed gas forces;
     the piston's speed at theta = pi/3 is -r w (sin(theta) + cos(theta) tan(beta))."""
     model, results = TRIAL.derived("engine_torque")
-    r, L, a, Ic, mr, Ir, mp, Fp, w = _symbols(model, "r L a Ic mr Ir mp Fp w")
-    (th, _), (be, _), (x, _) = _rates(model)
+    r, L, a, Ic, mr, Ir, mp, Fp, w = symbols(model, "r L a Ic mr Ir mp Fp w")
+    (th, _), (be, _), (x, _) = rates(model)
     (((_, torque),),) = (s.values for s in results.solutions)
     q = sp.Symbol("q")
     lean = sp.asin(r * sp.sin(q) / L)
@@ -415,7 +386,7 @@ def test_the_worked_solution_compiles_within_the_page(name, capsys, tmp_path):
     if pdf.engine() is None:
         pytest.skip("no TeX engine installed")
     out = tmp_path / f"{name}.pdf"
-    _run(capsys, "latex", str(TRIAL.path(name)), "-o", str(out), "--no-progress")
+    run(capsys, "latex", str(TRIAL.path(name)), "-o", str(out), "--no-progress")
     assert out.read_bytes().startswith(b"%PDF")
     tex = out.with_suffix(".tex").read_text(encoding="utf-8")
     expected = {"cam_follower": r"\mathrm{Nf} &= L_{0} k - L_{1} k + e \left(k - m w^{2}\right)",

@@ -29,41 +29,10 @@ from dynsym.model.symbols import derivative, t
 
 from .answers import equal
 from .mechanics import fixed_origin, kane, located, ours
-from .trials import Trial
+from .trials import Trial, given, named, rates, run, symbols
 
 TRIAL = Trial(Path(__file__).with_name("trial9a"))
 G_EARTH = 9.81
-
-
-def _symbols(model, names):
-    return [model.constant(n).symbol for n in names.split()]
-
-
-def _rates(model):
-    return [(q.function, derivative(q.function, 1)) for q in model.coordinates]
-
-
-def _given(model):
-    """The constants the file gives a value (g), as numbers."""
-    return {c.symbol: float(c.value) for c in model.constants if c.value is not None}
-
-
-def _named(values):
-    """Values by dynsym's constants, keyed by plain sympy symbols of the same names."""
-    return {sp.Symbol(s.name): v for s, v in values.items()}
-
-
-def _run(capsys, *arguments):
-    from dynsym.cli import main
-    capsys.readouterr()
-    assert main([*arguments]) == 0
-    return capsys.readouterr().out
-
-
-def _simulated(capsys, tmp_path, name, *options):
-    out = tmp_path / f"{name}.csv"
-    _run(capsys, "simulate", str(TRIAL.path(name)), *options, "-o", str(out), "--no-progress")
-    return np.genfromtxt(out, delimiter=",", names=True, deletechars="")
 
 
 def _derived_text(tmp_path, name, *replacements):
@@ -88,8 +57,8 @@ def test_cylinder_rolling_on_a_pulled_plank_by_the_closed_form(capsys, tmp_path)
     equations from ``rolls cylinder on P at C`` with the plank a body whose frame P moves
     with it; simulated, x = 3F t^2/(2 (3M + m))."""
     model, results = TRIAL.derived("cylinder_on_plank")
-    m, M, r, F = _symbols(model, "m M r F")
-    (x, dx), (s, ds), (phi, dphi) = _rates(model)
+    m, M, r, F = symbols(model, "m M r F")
+    (x, dx), (s, ds), (phi, dphi) = rates(model)
     eom = results.eom
     assert equal(results["vC"].components[0], dx + ds + r * dphi)
     assert equal(results["T"].value.subs(dphi, -ds / r),
@@ -108,21 +77,21 @@ def test_cylinder_rolling_on_a_pulled_plank_by_the_closed_form(capsys, tmp_path)
     rng = random.Random(91)
     for _ in range(4):
         values = {m: rng.uniform(0.5, 2), M: rng.uniform(0.5, 2), r: rng.uniform(0.3, 2),
-                  F: rng.uniform(-3, 3), **_given(model)}
+                  F: rng.uniform(-3, 3), **given(model)}
         state = {x: rng.uniform(-2, 2), s: rng.uniform(-2, 2), phi: rng.uniform(-3, 3),
                  dx: rng.uniform(-2, 2), ds: rng.uniform(-2, 2)}
         state[dphi] = -state[ds] / values[r]
         found = ours(eom, state, values)
         plank = 3 * values[F] / (3 * values[M] + values[m])
         assert found == pytest.approx([plank, -2 * plank / 3, 2 * plank / (3 * values[r])])
-        assert found == pytest.approx(reference(state, _named(values)))
+        assert found == pytest.approx(reference(state, named(values)))
     plank_body = ("particle K, mass M", "frame P = rotate(N, z, 0) origin K\n"
                   "body plank: frame P, center K, mass M, inertia 0, 0, 0")
     contact = ("constraint dot(vel(C, N, cylinder) - vel(K, N), N.x) = 0",
                "rolls cylinder on P at C")
     by_rolls = _derived_text(tmp_path, "cylinder_on_plank", plank_body, contact).eom
     assert by_rolls.mass_matrix == eom.mass_matrix and by_rolls.forcing == eom.forcing
-    data = _simulated(capsys, tmp_path, "cylinder_on_plank", "--set", "m=1", "--set", "M=2",
+    data = TRIAL.simulated(capsys, tmp_path, "cylinder_on_plank", "--set", "m=1", "--set", "M=2",
                       "--set", "r=0.3", "--set", "F=2", "--t-end", "2")
     assert np.allclose(data["x"], 3 * 2 / (3 * 2 + 1) * data["t"]**2 / 2, atol=1e-8)
     assert np.allclose(data["s"], -2 * 2 / (3 * 2 + 1) * data["t"]**2 / 2, atol=1e-8)
@@ -139,8 +108,8 @@ def test_cylinder_rolling_off_a_fixed_cylinder_leaves_it_at_acos_4_7(capsys, tmp
     the same; simulated from
     theta0 = 0.01 and stopped where the normal force vanishes, cos(theta) = 4 cos(theta0)/7."""
     model, results = TRIAL.derived("cylinder_on_cylinder")
-    m, r, R = _symbols(model, "m r R")
-    (th, dth), (phi, dphi) = _rates(model)
+    m, r, R = symbols(model, "m r R")
+    (th, dth), (phi, dphi) = rates(model)
     g = sp.Rational(981, 100)
     (normal, friction), ((_, leaves),) = (s.values for s in results.solutions)
     assert equal(normal[1], m * g * (7 * sp.cos(th) - 4) / 3)
@@ -161,14 +130,14 @@ def test_cylinder_rolling_off_a_fixed_cylinder_leaves_it_at_acos_4_7(capsys, tmp
     rng = random.Random(92)
     for _ in range(4):
         values = {m: rng.uniform(0.5, 2), r: rng.uniform(0.3, 2), R: rng.uniform(0.3, 2),
-                  **_given(model)}
+                  **given(model)}
         state = {th: rng.uniform(-3, 3), phi: rng.uniform(-3, 3), dth: rng.uniform(-2, 2)}
         state[dphi] = (values[R] + values[r]) * state[dth] / values[r]
         found = ours(results.eom, state, values)
-        assert found == pytest.approx(reference(state, _named(values)))
+        assert found == pytest.approx(reference(state, named(values)))
         assert found[0] == pytest.approx(2 * G_EARTH * np.sin(state[th])
                                          / (3 * (values[R] + values[r])))
-    report = json.loads(_run(capsys, "derive", str(TRIAL.path("cylinder_on_cylinder")),
+    report = json.loads(run(capsys, "derive", str(TRIAL.path("cylinder_on_cylinder")),
                              "--format", "json", "--no-progress"))
     names = {sp.Symbol(s.name): s for s in (m, r, R)}
     names[sp.Function("theta")(sp.Symbol("t"))] = th
@@ -176,11 +145,11 @@ def test_cylinder_rolling_off_a_fixed_cylinder_leaves_it_at_acos_4_7(capsys, tmp
               for s in report["solutions"] for v in s["values"]}
     assert equal(solved["Nf"], normal[1]) and equal(solved["Ff"], friction[1])
     assert solved["theta"] == leaves
-    document = _run(capsys, "latex", str(TRIAL.path("cylinder_on_cylinder")), "--format",
+    document = run(capsys, "latex", str(TRIAL.path("cylinder_on_cylinder")), "--format",
                     "markdown", "--no-progress")
     assert r"\mathrm{Nf} = 3.27 m \left(7 \cos{\left(\theta \right)} - 4\right)" in document
     assert r"\theta = \operatorname{acos}{\left(\frac{4}{7} \right)}" in document
-    data = _simulated(capsys, tmp_path, "cylinder_on_cylinder", "--set", "m=1", "--set",
+    data = TRIAL.simulated(capsys, tmp_path, "cylinder_on_cylinder", "--set", "m=1", "--set",
                       "r=0.2", "--set", "R=1", "--t-end", "10",
                       "--stop-when", "g*cos(theta) - (R + r)*theta'^2")
     last = data[-1]
@@ -198,8 +167,8 @@ def test_disc_rolling_in_a_turning_ring_swings_as_if_the_ring_stood_still(capsys
     integration of the hand equation and the contact kept on the ring."""
     from scipy.integrate import solve_ivp
     model, results = TRIAL.derived("disc_in_turning_ring")
-    m, r, R, W = _symbols(model, "m r R Omega")
-    (th, dth), (phi, dphi) = _rates(model)
+    m, r, R, W = symbols(model, "m r R Omega")
+    (th, dth), (phi, dphi) = rates(model)
     assert equal(results["vC"].components[0], r * dphi + (R - r) * dth)
     qt, qp = dynamicsymbols("theta phi")
     mt, rt, Rt, Wt, gt = sp.symbols("m r R Omega g")
@@ -220,24 +189,24 @@ def test_disc_rolling_in_a_turning_ring_swings_as_if_the_ring_stood_still(capsys
     rng = random.Random(93)
     for _ in range(4):
         values = {m: rng.uniform(0.5, 2), r: rng.uniform(0.1, 0.4), R: rng.uniform(0.6, 2),
-                  W: rng.uniform(-3, 3), t: rng.uniform(-2, 2), **_given(model)}
+                  W: rng.uniform(-3, 3), t: rng.uniform(-2, 2), **given(model)}
         state = {th: rng.uniform(-3, 3), phi: rng.uniform(-3, 3), dth: rng.uniform(-2, 2)}
         state[dphi] = (values[R] * values[W]
                        - (values[R] - values[r]) * state[dth]) / values[r]
         found = ours(results.eom, state, values)
-        assert found == pytest.approx(reference(state, {**_named(values), t: values[t]}))
+        assert found == pytest.approx(reference(state, {**named(values), t: values[t]}))
         assert found[0] == pytest.approx(-2 * G_EARTH * np.sin(state[th])
                                          / (3 * (values[R] - values[r])))
     frequency = np.sqrt(2 * G_EARTH / (3 * 0.8))
     for rate in ("-2", "0", "5"):
-        report = json.loads(_run(
+        report = json.loads(run(
             capsys, "eigenvalues", str(TRIAL.path("disc_in_turning_ring")), "S", "--set",
             "m=1", "--set", "r=0.2", "--set", "R=1", "--set", f"Omega={rate}", "--format",
             "json"))
         assert sorted(complex(*e).imag for e in report["eigenvalues"]) == pytest.approx(
             [-frequency, frequency])
         assert all(abs(complex(*e).real) < 1e-9 for e in report["eigenvalues"])
-    data = _simulated(capsys, tmp_path, "disc_in_turning_ring", "--set", "m=1", "--set",
+    data = TRIAL.simulated(capsys, tmp_path, "disc_in_turning_ring", "--set", "m=1", "--set",
                       "r=0.2", "--set", "R=1", "--set", "Omega=3", "--t-end", "4")
 
     def hand(time, z):
@@ -261,7 +230,7 @@ def test_top_sliding_on_a_smooth_floor_precesses_with_its_central_moment(capsys,
     cos(theta) is put in, at random signed states; simulated at the slow rate, the axis
     keeps its tilt, G its place and the tip the floor."""
     model, results = TRIAL.derived("top_on_smooth_floor")
-    m, h, A, C, w3, th0 = _symbols(model, "m h A C w3 th0")
+    m, h, A, C, w3, th0 = symbols(model, "m h A C w3 th0")
     g = sp.Rational(981, 100)
     (((_, rate),),) = (s.values for s in results.solutions)
     assert equal(rate.subs(th0, 0.4), _slow_precession(A, C, w3, m * g * h, 0.4))
@@ -275,7 +244,7 @@ def test_top_sliding_on_a_smooth_floor_precesses_with_its_central_moment(capsys,
     (((_, fixed_rate),),) = (s.values for s in fixed.solutions)
     assert equal(fixed_rate.subs(th0, 0.4),
                  _slow_precession(A + m * h**2, C, w3, m * g * h, 0.4))
-    (x, dx), (y, dy), (z, dz), (psi, dpsi), (th, dth), (phi, dphi) = _rates(model)
+    (x, dx), (y, dy), (z, dz), (psi, dpsi), (th, dth), (phi, dphi) = rates(model)
     qx, qy, qpsi, qth, qphi = dynamicsymbols("x y psi theta phi")
     mt, ht, At, Ct, gt = sp.symbols("m h A C g")
     N = ReferenceFrame("N")
@@ -287,17 +256,17 @@ def test_top_sliding_on_a_smooth_floor_precesses_with_its_central_moment(capsys,
     rng = random.Random(94)
     for _ in range(4):
         values = {m: rng.uniform(0.5, 2), h: rng.uniform(0.3, 2), A: rng.uniform(0.5, 2),
-                  C: rng.uniform(0.5, 2), w3: 0, th0: 0, **_given(model)}
+                  C: rng.uniform(0.5, 2), w3: 0, th0: 0, **given(model)}
         state = {q: rng.uniform(-2, 2) for q in (x, y, psi, phi, dx, dy, dpsi, dth, dphi)}
         state[th] = rng.uniform(0.2, 2.9)
         state[z] = values[h] * np.cos(state[th])
         state[dz] = -values[h] * np.sin(state[th]) * state[dth]
         ax, ay, az, apsi, ath, aphi = ours(results.eom, state, values)
-        assert [ax, ay, apsi, ath, aphi] == pytest.approx(reference(state, _named(values)))
+        assert [ax, ay, apsi, ath, aphi] == pytest.approx(reference(state, named(values)))
         assert az == pytest.approx(-values[h] * (np.cos(state[th]) * state[dth]**2
                                                   + np.sin(state[th]) * ath))
     steady = float(_slow_precession(0.002, 0.004, 50, 9.81 * 0.1, 0.3))
-    data = _simulated(capsys, tmp_path, "top_on_smooth_floor", "--set", "m=1", "--set",
+    data = TRIAL.simulated(capsys, tmp_path, "top_on_smooth_floor", "--set", "m=1", "--set",
                       "h=0.1", "--set", "A=0.002", "--set", "C=0.004", "--set", "w3=50",
                       "--set", "th0=0.3", "--init", f"psi'={steady}",
                       "--init", f"phi'={50 - steady * np.cos(0.3)}", "--t-end", "2")
@@ -315,8 +284,8 @@ def test_trebuchet_with_a_hinged_counterweight_against_sympy_and_its_hanging_mod
     [[0, 1], [-M0^-1 K0, 0]]. The equations against sympy's Kane equations at random
     signed states; ``dynsym check`` on a student's T and V, one right, one with cos(q1)."""
     model, results = TRIAL.derived("trebuchet")
-    mb, M, m, a, b, c = _symbols(model, "mb M m a b c")
-    (q1, d1), (q2, d2) = _rates(model)
+    mb, M, m, a, b, c = symbols(model, "mb M m a b c")
+    (q1, d1), (q2, d2) = rates(model)
     g = sp.Rational(981, 100)
     moment = mb * (a**2 - a * b + b**2) / 3 + M * a**2 + m * b**2
     assert equal(results["T"].value, moment * d1**2 / 2 + M * c**2 * d2**2 / 2
@@ -339,7 +308,7 @@ def test_trebuchet_with_a_hinged_counterweight_against_sympy_and_its_hanging_mod
     TRIAL.agree("trebuchet", kane([p1, p2], [beam, Particle("W", points["W"], Mt),
                                              Particle("P", points["P"], mt)], loads, N))
     values = {"mb": 2, "M": 20, "m": 1, "a": 1, "b": 3, "c": 0.8}
-    report = json.loads(_run(capsys, "linearize", str(TRIAL.path("trebuchet")), "S",
+    report = json.loads(run(capsys, "linearize", str(TRIAL.path("trebuchet")), "S",
                              *(f"--set={k}={v}" for k, v in values.items()),
                              "--format", "json"))
     numbers = {s: values[s.name] for s in (mb, M, m, a, b, c)}
@@ -371,8 +340,8 @@ def test_block_sliding_on_a_wedge_with_friction_by_the_hand_newton_equations(cap
     (mu is declared positive: both signs of sin - mu cos); the text shows them, the JSON
     agrees."""
     model, results = TRIAL.derived("block_on_wedge_friction")
-    m, M, al, mu = _symbols(model, "m M alpha mu")
-    (x, _), (s, _) = _rates(model)
+    m, M, al, mu = symbols(model, "m M alpha mu")
+    (x, _), (s, _) = rates(model)
     g = sp.Rational(981, 100)
     ax, as_, normal = sp.symbols("ax as N")
     down = sp.Matrix([sp.cos(al), -sp.sin(al)])
@@ -390,9 +359,9 @@ def test_block_sliding_on_a_wedge_with_friction_by_the_hand_newton_equations(cap
         assert equal(found[ours_], hand[unknown]), ours_
     assert equal(hand[ax], -m * g * sp.cos(al) * (sp.sin(al) - mu * sp.cos(al))
                  / (M + m * sp.sin(al)**2 - m * mu * sp.sin(al) * sp.cos(al)))
-    text = _run(capsys, "derive", str(TRIAL.path("block_on_wedge_friction")), "--no-progress")
+    text = run(capsys, "derive", str(TRIAL.path("block_on_wedge_friction")), "--no-progress")
     assert "[solve] at I" in text and "Nf = " in text and "Traceback" not in text
-    report = json.loads(_run(capsys, "derive", str(TRIAL.path("block_on_wedge_friction")),
+    report = json.loads(run(capsys, "derive", str(TRIAL.path("block_on_wedge_friction")),
                              "--format", "json", "--no-progress"))
     names = {sp.Symbol(c.name): c for c in (m, M, al, mu)}
     values = {v["unknown"]: sp.sympify(v["value"]).xreplace(names)
@@ -409,8 +378,8 @@ def test_spool_pulled_by_its_string_rolls_toward_or_away_from_the_pull(capsys, t
     forces and angles; the checker takes x'' written over R and refuses it without the
     hub's moment; simulated at beta = 0.5 and 1.4 (b/R = 1/3), x = x'' t^2/2."""
     model, results = TRIAL.derived("spool")
-    m, k, R, b, F, beta = _symbols(model, "m k R b F beta")
-    (x, _), (phi, _) = _rates(model)
+    m, k, R, b, F, beta = symbols(model, "m k R b F beta")
+    (x, _), (phi, _) = rates(model)
     ax, aphi, friction = sp.symbols("ax aphi Ff")
     hand = sp.solve([m * ax - F * sp.cos(beta) - friction,
                      m * k**2 * aphi - F * b - R * friction, ax + R * aphi],
@@ -423,7 +392,7 @@ def test_spool_pulled_by_its_string_rolls_toward_or_away_from_the_pull(capsys, t
     assert TRIAL.verdict("spool", "x''", "F*(cos(beta) - b/R)/(m*(1 + k^2/R^2))").correct
     assert not TRIAL.verdict("spool", "x''", "F*cos(beta)/(m*(1 + k^2/R^2))").correct
     for angle in (0.5, 1.4):
-        data = _simulated(capsys, tmp_path, "spool", "--set", "m=1", "--set", "k=0.2",
+        data = TRIAL.simulated(capsys, tmp_path, "spool", "--set", "m=1", "--set", "k=0.2",
                           "--set", "R=0.3", "--set", "b=0.1", "--set", "F=2", "--set",
                           f"beta={angle}", "--t-end", "1")
         rate = 2 * 0.3 * (0.3 * np.cos(angle) - 0.1) / (0.3**2 + 0.2**2)

@@ -11,6 +11,36 @@ from pathlib import Path
 from .mechanics import agree, derived
 
 
+def symbols(model, names: str) -> list:
+    """The model's constants named in ``names`` (separated by spaces), as symbols."""
+    return [model.constant(n).symbol for n in names.split()]
+
+
+def rates(model) -> list:
+    """``(q, q')`` of each of the model's coordinates, in order."""
+    from dynsym.model.symbols import derivative
+    return [(q.function, derivative(q.function, 1)) for q in model.coordinates]
+
+
+def given(model) -> dict:
+    """The constants the file gives a value (g), as numbers."""
+    return {c.symbol: float(c.value) for c in model.constants if c.value is not None}
+
+
+def named(values: dict) -> dict:
+    """Values by dynsym's constants, keyed by plain sympy symbols of the same names."""
+    import sympy as sp
+    return {sp.Symbol(s.name): v for s, v in values.items()}
+
+
+def run(capsys, *arguments) -> str:
+    """What ``dynsym ARGUMENTS`` prints (it must succeed)."""
+    from dynsym.cli import main
+    capsys.readouterr()
+    assert main([*arguments]) == 0
+    return capsys.readouterr().out
+
+
 @functools.cache
 def _reference(path: Path):
     from dynsym.check.reference import reference
@@ -29,6 +59,13 @@ class Trial:
     def derived(self, name: str):
         """The problem's model and its results (derived once per session)."""
         return derived(self.path(name))
+
+    def simulated(self, capsys, folder: Path, name: str, *options):
+        """``dynsym simulate`` of the problem with ``options``: its CSV, by column."""
+        import numpy as np
+        out = folder / f"{name}.csv"
+        run(capsys, "simulate", str(self.path(name)), *options, "-o", str(out), "--no-progress")
+        return np.genfromtxt(out, delimiter=",", names=True, deletechars="")
 
     def agree(self, name: str, reference, signed_constants=()):
         """The problem's equations and the reference's accelerations agree at random

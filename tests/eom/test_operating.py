@@ -187,22 +187,15 @@ def test_constants_without_values_in_a_constrained_model_are_reported_once_with_
 
 def test_a_constant_no_piece_holds_needs_no_value():
     """A governor's angle th0 is a constant of another instant's solve only: the
-    operating point at the hanging instant asked a value for it ('these constants have no
-    numeric value at the operating point: th0'); the pendulum's l it still asks for."""
-    model = parse("""constants m = 1, l, g = 9.81, th0
-coordinates q
-frame N
-frame A = rotate(N, z, q)
-point O
-point P = O - l*A.y
-particle P, mass m
-gravity -g*N.y
-instant H: q = 0, q' = 0
-instant S: q = th0, q' = 0
+    operating point at the resting instant asked a value for it ('these constants have no
+    numeric value at the operating point: th0'); the spring's k it still asks for."""
+    model = parse("constants m = 1, g = 9.81, k, th0" + PLANAR + """spring P, O: k
+instant rest: x = 0, y = -g/k, x' = 0, y' = 0
+instant away: x = th0, y = 0
 """)
     system = ConstrainedSystem.of(model)
     assert system.unused == (constant(model, "th0"),)
-    point = _point(model, "H", l=2)
-    assert np.allclose(point.q, [0]) and np.allclose(point.u, [0])
-    with pytest.raises(ModelError, match="no numeric value at the operating point: l\n"):
-        _point(model, "H")
+    point = _point(model, "rest", k=2)
+    assert np.allclose(point.q, [0, -9.81 / 2]) and np.allclose(point.u, [0, 0])
+    with pytest.raises(ModelError, match="no numeric value at the operating point: k\n"):
+        _point(model, "rest")
