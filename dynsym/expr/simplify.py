@@ -99,6 +99,11 @@ def _candidates(expr, state):
              for node, (base, rebuild) in roots.items()})
         return
     ops = sp.count_ops(expr)
+    if ops > FULL_SIMPLIFY_OPS and _over_sines_cosines(expr):
+        collected = collected_frozen(expr, state)
+        yield collected
+        yield sp.factor_terms(collected)
+        return
     if ops <= EXPAND_OPS:
         expanded = sp.trigsimp(sp.expand(expr))
         yield expanded
@@ -115,6 +120,31 @@ def _candidates(expr, state):
         yield sp.factor(simplified)      # (simplify keeps x**2 - 2*x*y + y**2 expanded)
         if simplified.is_number and simplified.has(sp.sqrt(2).func):
             yield sp.simplify(sp.sqrtdenest(simplified))
+
+
+def _over_sines_cosines(expr) -> bool:
+    """True when ``expr`` is a polynomial in sines, cosines, tangents and symbols but for
+    denominators that are powers of sines, cosines and symbols: what the collection writes
+    over a common denominator (:func:`~dynsym.expr.collection.collected_frozen`), as it
+    does the equations of motion, in a fraction of ``trigsimp``'s time (an engine's crank
+    torque for a constant speed, 566 operations over powers of ``cos(beta)``: 10 CPU s of
+    ``trigsimp`` and 550 operations; 0.1 s and 330 collected).
+
+    Examples
+    --------
+    >>> x, y, m = sp.symbols("x y m")
+    >>> _over_sines_cosines(m*sp.sin(x)/sp.cos(y)**3 + sp.tan(y)), _over_sines_cosines(1/(x + y))
+    (True, False)
+    """
+    for node in sp.preorder_traversal(expr):
+        if isinstance(node, sp.Pow):
+            if not node.exp.is_Integer or node.exp < 0 and not isinstance(
+                    node.base, (sp.Symbol, sp.sin, sp.cos)):
+                return False
+        elif not isinstance(node, (sp.Add, sp.Mul, sp.Symbol, sp.Number, sp.sin, sp.cos,
+                                   sp.tan)):
+            return False
+    return True
 
 
 def _large_roots(expr) -> dict:

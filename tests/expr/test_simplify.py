@@ -267,3 +267,27 @@ def test_roots_of_large_polynomials_are_tidied_through_their_bases(monkeypatch):
     for given, found in ((speed, tidied), (along, simplify.tidy(along))):
         frozen, _ = freeze(found - given)
         _equal_at_signed_points(frozen, 0, frozen.free_symbols)
+
+
+def test_a_large_sum_over_powers_of_a_cosine_is_collected_not_trig_simplified(monkeypatch):
+    """An engine's crank torque for a constant speed: over 400 operations of sines and
+    cosines of two angles over powers of cos(beta) took 10 CPU s of trigsimp (and 22 s the
+    solve) to print 550 operations; the collection writes it over the common denominator,
+    without trigsimp or simplify, shorter and equal."""
+    th, be = coordinate("theta"), coordinate("beta")
+    w = derivative(th, 1)
+    r, L, m, a, F = sp.symbols("r L m a F")
+    lean = r * sp.cos(th) * w / (L * sp.cos(be))
+    given = sum(c * sp.sin(be)**i * sp.cos(th + j * be) * lean**k / sp.cos(be)**j
+                for i, (c, j, k) in enumerate([(m * r, 1, 2), (a * m, 2, 1), (F, 1, 0),
+                                               (m * L, 3, 2), (r * F, 2, 1), (a * r, 1, 3),
+                                               (m * a * r, 4, 2), (L * F, 3, 1)]))
+    given = sp.expand(sp.expand_trig(given) * (sp.sin(be)**2 + sp.cos(be)**2))
+    frozen, _ = freeze(given)
+    assert sp.count_ops(frozen) > simplify.FULL_SIMPLIFY_OPS
+    for name in ("simplify", "trigsimp"):
+        monkeypatch.setattr(simplify.sp, name, lambda e, name=name: pytest.fail(name))
+    found = simplify.tidy(given)
+    assert sp.count_ops(found) < sp.count_ops(given)
+    difference, _ = freeze(found - given)
+    _equal_at_signed_points(difference, 0, difference.free_symbols)
