@@ -348,8 +348,8 @@ def test_engine_crank_torque_for_a_constant_speed_by_the_energy_method(capsys):
     """By hand, beta from the loop, sin(beta) = r sin(theta)/L; the piston at x = r cos +
     L cos(beta), the rod's centre at A + a (cos(beta), -sin(beta)). With KE = J(theta)
     theta'^2/2 (sympy's differentiation of these positions) Lagrange's equation at the
-    constant rate w is J'(theta) w^2/2 = T + Fp (-dx/dtheta)... that is T = J'(theta)
-    w^2/2 + Fp dx/dtheta with the gas force -Fp N.x on the piston. The solve's T against
+    constant rate w, with the gas force -Fp N.x on the piston, is J'(theta) w^2/2 = T -
+    Fp dx/dtheta: T = J'(theta) w^2/2 + Fp dx/dtheta. The solve's T against
     it at random crank angles of both signs (beta from the loop) and signed gas forces;
     the piston's speed at theta = pi/3 is -r w (sin(theta) + cos(theta) tan(beta))."""
     model, results = TRIAL.derived("engine_torque")
