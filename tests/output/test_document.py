@@ -4,7 +4,6 @@ installed) and Markdown."""
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import pytest
 
