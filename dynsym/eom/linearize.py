@@ -65,8 +65,9 @@ def operating_point(model: Model, values: dict, state: State, used=None) -> dict
     """The instant's values completed into an operating point: every coordinate must be
     given (or, with the frozen expressions ``used``, every one they depend on: a
     precessing gyroscope's azimuth and spin angle may be left out); its rate and
-    acceleration are zero unless given. Other values (time, constants, prescribed
-    functions and their rates) are kept."""
+    acceleration are zero unless given, also in the values given in terms of them (a
+    steady rate a solve found from an equation holding an acceleration the instant left
+    out). Other values (time, constants, prescribed functions and their rates) are kept."""
     absent = [(c, q) for c, q in zip(state.coordinates, state.q) if c not in values]
     missing = [str(c.func) for c, q in absent        # sampled only for those not given
                if used is None or _depends_on(used, q)]
@@ -74,11 +75,9 @@ def operating_point(model: Model, values: dict, state: State, used=None) -> dict
         raise ModelError(Diagnostic("the operating point gives no value for "
                                     + ", ".join(missing),
                                     hint="give every coordinate at the instant"))
-    point = dict(values)
-    for c in state.coordinates:
-        point.setdefault(derivative(c, 1), 0)
-        point.setdefault(derivative(c, 2), 0)
-    return point
+    zero = {rate: sp.Integer(0) for c in state.coordinates
+            for rate in (derivative(c, 1), derivative(c, 2)) if rate not in values}
+    return {**{k: sp.sympify(v).subs(zero) for k, v in values.items()}, **zero}
 
 
 def _depends_on(exprs, symbol, samples: int = 2) -> bool:

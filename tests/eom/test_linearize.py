@@ -327,6 +327,24 @@ def test_operating_point_sets_rates_and_accelerations_to_zero():
     assert point[D(x1, 2)] == 0 and point[D(x2, 2)] == 0
 
 
+def test_a_solved_rate_holding_an_acceleration_the_instant_leaves_out_takes_it_as_zero():
+    """A steady orbit whose rate a solve found from ``eom(r) = 0`` at an instant that
+    gives no ``r''``: the rate holds ``r''``, which the operating point takes as zero, in
+    that rate too (it stayed a function of time, and sorting the frequencies raised a
+    TypeError). The puck tied through a hole to a hanging mass: w^2 = 3 m2 g/((m1 + m2) r0)."""
+    model = dynsym.parse(
+        "constants m1 > 0, m2 > 0, r0 > 0, g > 0\ncoordinates r > 0, theta\nframe N\n"
+        "point O\npoint P = O + r*cos(theta)*N.x + r*sin(theta)*N.y\n"
+        "point Q = O + r*N.z\nparticle P, mass m1\nparticle Q, mass m2\ngravity -g*N.z\n"
+        "instant orbit: r = r0, r' = 0\n"
+        "solve theta' at orbit: eom(r) = 0 where theta' > 0\n"
+        "find w = natural_frequencies(orbit)\n")
+    w = dynsym.derive(model)["w"].matrix
+    m1, m2, r0, g = (model.constant(n).symbol for n in ("m1", "m2", "r0", "g"))
+    expected = sp.Matrix([0, sp.sqrt(3 * m2 * g / ((m1 + m2) * r0))])
+    assert (sp.Matrix(w) - expected).applyfunc(sp.simplify).is_zero_matrix
+
+
 def test_operating_point_needs_every_coordinate():
     model = dynsym.parse(TWO_SPRINGS + "instant half: x1 = 0")
     with pytest.raises(ModelError, match="the operating point gives no value for x2"):
