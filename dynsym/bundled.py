@@ -65,7 +65,8 @@ def find(name: str) -> Example:
     Raises
     ------
     DynsymError
-        No example (or several) has that name; the message lists the closest names.
+        No example (or several) has that name; the message lists the closest names, then
+        the examples whose name or title holds it (``pendulum``).
     """
     name = name.removesuffix(SUFFIX)
     every = examples()
@@ -74,8 +75,11 @@ def find(name: str) -> Example:
     if len(matches) == 1:
         return matches[0]
     names = [e.name for e in every]
-    close = [e.name for e in matches] or difflib.get_close_matches(
-        name, names + [n.rsplit("/", 1)[-1] for n in names], n=5, cutoff=0.5)
+    word = name.lower()
+    holding = [e.name for e in every if word in e.name.lower() or word in e.title.lower()]
+    full = {**{n.rsplit("/", 1)[-1]: n for n in names}, **{n: n for n in names}}
+    close = [e.name for e in matches] or list(dict.fromkeys([full[n] for n in (
+        difflib.get_close_matches(name, list(full), n=5, cutoff=0.5))] + holding))
     raise DynsymError(Diagnostic(
         f"no bundled example is called {name!r}" if not matches
         else f"{name!r} names several bundled examples",

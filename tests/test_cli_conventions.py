@@ -231,6 +231,11 @@ def test_examples_list_print_and_copy(tmp_path, capsys):
     assert main(["examples", "rolling"]) == EXIT_INPUT       # the closest names are offered
     assert "no bundled example is called 'rolling'; expected one of rolling_disc" in \
         capsys.readouterr().err
+    # a word no name is close to, but several names and titles hold (it offered none)
+    assert main(["examples", "pendulum"]) == EXIT_INPUT
+    offered = capsys.readouterr().err.split("expected one of ", 1)[1]
+    assert "ch3/ex3_04_natural_frequency_of_mathematical_pendulum" in offered
+    assert "ch4/ex4_10_projectile_striking_pendulum" in offered
 
 
 def test_a_copied_example_derives(tmp_path, capsys):
