@@ -147,6 +147,28 @@ def test_grade_writes_the_lms_formats(tmp_path, capsys):
     assert "grades one answers file (*.toml); the submission has 2" in capsys.readouterr().err
 
 
+
+@pytest.mark.parametrize("lms", ["gradescope", "prairielearn"])
+def test_a_submission_without_one_answers_file_gets_results_saying_why(lms, tmp_path, capsys):
+    """The student uploaded their notes, or two answers files: the autograder's results
+    score 0 and say why (no results.json was written: Gradescope tells the student only
+    that the autograder produced no results), and the run still fails (exit status 2)."""
+    folder, out = tmp_path / "submission", tmp_path / "results"
+    folder.mkdir()
+    (folder / "README.md").write_text("my answers are in the email\n")
+    assert main(["grade", SLOTTED, str(folder), "--format", lms, "-o", str(out)]) == 2
+    assert "no answers file to grade (1 other entries: README.md)" in capsys.readouterr().err
+    results = json.loads((out / "results.json").read_text())
+    assert results["score"] == 0.0 and results["tests"] == []
+    said = results["output"] if lms == "gradescope" else results["message"]
+    assert "no answers file to grade (1 other entries: README.md); expected one *.toml" in said
+    for name in ("a.toml", "b.toml"):
+        (folder / name).write_text("[answers]\n")
+    assert main(["grade", SLOTTED, str(folder), "--format", lms, "-o", str(out)]) == 2
+    results = json.loads((out / "results.json").read_text())
+    said = results["output"] if lms == "gradescope" else results["message"]
+    assert results["score"] == 0.0 and "the submission has 2: a, b" in said
+
 def test_autograder_writes_the_bundle(tmp_path, capsys):
     assert main(["autograder", SLOTTED, "-o", str(tmp_path / "bundle")]) == 0
     assert (tmp_path / "bundle" / "run_autograder").is_file()

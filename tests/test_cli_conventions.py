@@ -184,7 +184,7 @@ def test_grade_shows_progress_and_refuses_an_empty_folder(tmp_path, capsys):
     (empty / "notes.txt").write_text("not an answers file")
     assert main(["grade", str(problem), str(empty), "-o", str(tmp_path / "out")]) == EXIT_INPUT
     err = capsys.readouterr().err
-    assert "no answers file to grade (1 other entries)" in err and "*.toml" in err
+    assert "no answers file to grade (1 other entries: notes.txt)" in err and "*.toml" in err
     assert not (tmp_path / "out").exists()
     folder = tmp_path / "class"
     folder.mkdir()

@@ -65,6 +65,11 @@ SHOWN_ROWS = 30
 INTERRUPTED = "interrupted"
 
 
+class SubmissionError(DynsymError):
+    """The folder of submissions holds no answers file to grade (or, for a format of one
+    submission, not exactly one): the student's doing, not the instructor's."""
+
+
 @dataclass(frozen=True)
 class Row:
     """One student's line of the gradebook: a report, or the error that made the file
@@ -388,8 +393,11 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
     entries = submissions_in(folder, pattern)
     found = [s for s in entries if s.refused is None]
     if not found:
-        raise DynsymError(Diagnostic(
-            f"{folder}: no answers file to grade ({len(entries)} other entries)",
+        others = ", ".join(s.path.name for s in entries[:5]) + (
+            ", ..." if len(entries) > 5 else "")
+        raise SubmissionError(Diagnostic(
+            f"{folder}: no answers file to grade ({len(entries)} other entries"
+            + (f": {others})" if entries else ")"),
             expected=f"one {pattern} file per student"))
     reference, chosen = prepare(problem, settings, data)
     done: dict[int, Row] = {}

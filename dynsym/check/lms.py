@@ -38,8 +38,7 @@ import io
 import json
 from pathlib import Path
 
-from ..errors import DynsymError
-from .grading import Gradebook, neutral, replace_file
+from .grading import Gradebook, SubmissionError, neutral, replace_file
 from .verdict import Report
 
 def _table(rows) -> str:
@@ -114,14 +113,14 @@ def one_submission(book: Gradebook, lms: str) -> dict:
 
     Raises
     ------
-    DynsymError
+    SubmissionError
         The folder has no answers file, or more than one.
     """
     graded = [row for row in book.rows
               if row.report is not None or not (row.error or "").startswith("not graded")]
     if len(graded) != 1:
         names = ", ".join(row.student for row in graded) or "none"
-        raise DynsymError(f"the {lms} format grades one answers file (*.toml); the "
+        raise SubmissionError(f"the {lms} format grades one answers file (*.toml); the "
                           f"submission has {len(graded)}: {names}")
     row, = graded
     return RESULTS[lms](row.report, row.error)
@@ -133,6 +132,17 @@ def gradebook_csv(book: Gradebook, lms: str, assignment: str) -> str:
     points = float(len(book.names) or 1)
     scores = {row.student: {assignment: row.score} for row in book.rows}
     return GRADEBOOK_CSV[lms](scores, [assignment], points)
+
+
+def write_unusable(lms: str, folder, error: SubmissionError) -> Path:
+    """Write the ``results.json`` of ``lms`` (:data:`RESULTS`) for a submission that
+    could not be graded, scoring 0, its output saying why (without it, Gradescope shows
+    the student only that the autograder produced no results)."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / "results.json"
+    replace_file(path, json.dumps(RESULTS[lms](None, str(error)), indent=2) + "\n")
+    return path
 
 
 def write_format(book: Gradebook, lms: str, folder, assignment: str) -> Path:

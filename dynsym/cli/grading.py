@@ -67,8 +67,8 @@ def add_check(cmd) -> None:
 
 
 def _grade(args) -> int:
-    from ..check.grading import grade, write
-    from ..check.lms import write_format
+    from ..check.grading import SubmissionError, grade, write
+    from ..check.lms import RESULTS, write_format, write_unusable
     _refuse_stdio({"the folder of submissions": args.submissions,
                    "the output folder (-o)": args.output},
                   "grade reads one answers file per student and writes gradebook.csv and "
@@ -77,12 +77,18 @@ def _grade(args) -> int:
     _one_stdin(args.file, args.settings)
     data = read_bytes(args.file) if is_stdio(args.file) else None
     show = args.progress or (args.progress is None and sys.stderr.isatty())
-    book = grade(name_of(args.file), args.submissions, args.settings, args.jobs,
-                 scheduler=args.scheduler, progress=progress_bar() if show else None,
-                 data=data)
+    try:
+        book = grade(name_of(args.file), args.submissions, args.settings, args.jobs,
+                     scheduler=args.scheduler, progress=progress_bar() if show else None,
+                     data=data)
+        if args.format not in ("text", "json"):
+            written = write_format(book, args.format, args.output,
+                                   "problem" if data is not None else Path(args.file).stem)
+    except SubmissionError as exc:      # the student sees why, in the autograder's results
+        if args.format in RESULTS:
+            write_unusable(args.format, args.output, exc)
+        raise
     if args.format not in ("text", "json"):
-        written = write_format(book, args.format, args.output,
-                               "problem" if data is not None else Path(args.file).stem)
         print(f"graded {len(book.rows)} entries: {written}")
         return EXIT_OK if book.status == "complete" else EXIT_INTERRUPTED
     table, report = write(book, args.output)
