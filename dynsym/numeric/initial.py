@@ -171,11 +171,15 @@ def initial_state(system, overrides: dict | None, parameters: dict) -> list:
         x, free = _solve([list(row) for row in zip(*columns)], [-b for b in base])
         if free:
             lacking = [names[unknown[j]] for j in free]
+            # any of the rates left out may be given, not only those the pivots left free
             raise ModelError(Diagnostic(
                 "the initial state lacks " + ", ".join(lacking),
                 model.initial.span if model.initial else None,
-                hint=f"the constraints do not fix {'it' if len(lacking) == 1 else 'them'}: "
-                     f"add to the initial line or give, e.g. --init {lacking[0]}=0"))
+                hint=f"the constraints fix {len(unknown) - len(lacking)} of the "
+                     f"{len(unknown)} rates left out "
+                     f"({', '.join(names[i] for i in unknown)}): give {len(lacking)} of "
+                     "them, on the initial line or e.g. "
+                     + " ".join(f"--init {name}=0" for name in lacking)))
         for i, value in zip(unknown, x):
             y[i] = value
     broken = violations(residual_names, residuals(y), y)

@@ -45,7 +45,12 @@ def test_the_dependent_rate_is_solved_from_the_others():
 
 
 def test_rates_the_constraints_leave_open_are_asked_for():
-    with pytest.raises(ModelError, match=r"the initial state lacks x'\n(.|\n)*do not fix it"):
+    """The hint says how many of the rates left out the constraints fix and which they
+    are: any of them may be given (it said the constraints "do not fix" x', which they do
+    given y')."""
+    with pytest.raises(ModelError, match=r"the initial state lacks x'\n(.|\n)*hint: the "
+                       r"constraints fix 1 of the 2 rates left out \(x', y'\): give 1 of "
+                       r"them, on the initial line or e\.g\. --init x'=0"):
         simulate(sleigh("initial x = 0, y = 0, theta = 0, theta' = 1"), 1.0)
 
 
