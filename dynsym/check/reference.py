@@ -167,12 +167,14 @@ def reference(model: Model, results: Results | None = None) -> Reference:
         origins = (row_terms(results.eom_derivation) if results.eom_derivation is not None
                    else [[] for _ in rows])
         units = results.eom_units or (None,) * len(rows)
-        for i, (row, terms, unit) in enumerate(zip(rows, origins, units), start=1):
+        labels = results.eom.labels
+        for i, (row, terms, unit, label) in enumerate(zip(rows, origins, units, labels),
+                                                      start=1):
             named = tuple(Term(label, "", (at_instant(value, {}, given),))
                           for label, value in terms)
             targets.append(_with_constraints(
                 Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
-                       query=f"equation of motion {i}", terms=named, unit=unit,
+                       query=f"equation of motion {i} ({label})", terms=named, unit=unit,
                        dimension=unit and dimension_of_unit(unit)),
                 dependent, constraints, given))
         model = _with_multipliers(model, results.eom.multipliers)

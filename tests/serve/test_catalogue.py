@@ -40,6 +40,20 @@ def test_only_required_results_get_an_input(tmp_path):
     assert [f.name for f in Catalogue(tmp_path).get("spin").finds] == ["x"]
 
 
+def test_each_equation_of_motion_says_what_it_is_the_equation_of(tmp_path):
+    """As ``dynsym derive`` labels the rows (``eom_1 (x)``, ``eom_3 (constraint 1)``): the
+    page said only "equation of motion 1", and a student could not tell which to write."""
+    (tmp_path / "wheel.dyn").write_text(
+        "constants M > 0, R > 0\ncoordinates x, phi\nframe N\nframe D = rotate(N, z, phi)\n"
+        "point O\npoint G = O + x*N.x + R*N.y\npoint C = G - R*N.y\n"
+        "body wheel: frame D, center G, mass M, inertia disc(R)\nrolls wheel on N at C\n"
+        "eom kane\n")
+    finds = Catalogue(tmp_path).get("wheel").finds
+    assert [(f.name, f.query) for f in finds] == [
+        ("eom_1", r"\text{equation of motion 1 (x)}"),
+        ("eom_2", r"\text{equation of motion 2 (constraint 1)}")]
+
+
 def test_titles_are_read_without_deriving_and_an_unreadable_file_keeps_its_name(tmp_path):
     (tmp_path / "ok.dyn").write_text("# Spin. A disc.\nframe N\n")
     (tmp_path / "latin.dyn").write_bytes(b"# Caf\xe9\nframe N\n")
