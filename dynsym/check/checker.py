@@ -38,6 +38,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+import sympy as sp
+
 from ..build.source import load
 from ..errors import Diagnostic, DynsymError, ErrorCollector
 from .answers import Answer, AnswersError, AnswerSheet
@@ -62,7 +64,19 @@ class Comparison:
 
 
 def _entrywise(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
-    decisions = [same(a, e, tolerance) for a, e in zip(values, target.values)]
+    """Entry by entry as written, else (in a constrained model) with the dependent speeds
+    the constraints fix put in both (:meth:`Target.eliminated`: ``-x'/R`` for a rolling
+    wheel's ``phi'``)."""
+    comparison = _by_entries(values, target.values, tolerance)
+    if comparison.decision.equal or not target.rates:
+        return comparison
+    on = _by_entries(tuple(target.eliminated(v) for v in values),
+                     tuple(target.eliminated(e) for e in target.values), tolerance)
+    return on if on.decision.equal else comparison
+
+
+def _by_entries(values: tuple, expected: tuple, tolerance: Tolerance) -> Comparison:
+    decisions = [same(a, e, tolerance) for a, e in zip(values, expected)]
     wrong = tuple(i for i, d in enumerate(decisions) if not d.equal)
     if wrong and all(decisions[i].method == "undecided" for i in wrong):
         return Comparison(Decision(False, "undecided"), wrong)
@@ -72,13 +86,28 @@ def _entrywise(values: tuple, target: Target, tolerance: Tolerance) -> Compariso
 
 def _on_manifold(values: tuple, target: Target) -> list[tuple]:
     """The pairs (answer, expected) an equation is compared as: as written, then (in a
-    constrained model) with the dependent accelerations the constraints fix put in both
-    (:meth:`Target.eliminated`), unless that makes the expected row zero (a constraint
+    constrained model) with the dependent accelerations and speeds the constraints fix
+    put in both (:meth:`Target.eliminated`), unless that makes the expected row zero (a constraint
     row itself: any answer that is a combination of the constraints would pass)."""
     pairs = [(values[0], target.values[0])]
-    if target.dependent and target.eliminated(target.values[0]) != 0:
+    if (target.dependent or target.rates) and target.eliminated(target.values[0]) != 0:
         pairs.append((target.eliminated(values[0]), target.eliminated(target.values[0])))
     return pairs
+
+
+def _in_answers_speeds(values: tuple, target: Target) -> tuple:
+    """``(values, target)`` as the feedback compares them: with the dependent speeds the
+    constraints fix put in both where the answer leaves out one the result holds (a
+    wheel's momentum written with ``x'`` alone, the result with its spin ``phi'``: the
+    terms named are then those that differ, not each term of ``phi'``); equations as
+    they are (:func:`_equation_feedback` compares them on the manifold itself)."""
+    def holds(exprs, speed):
+        return any(sp.sympify(e).has(speed) for e in exprs)
+    if target.kind == "equation" or not any(
+            holds(target.values, u) and not holds(values, u) for u, _ in target.rates):
+        return values, target
+    return (tuple(target.eliminated(v) for v in values),
+            replace(target, values=tuple(target.eliminated(e) for e in target.values)))
 
 
 def _equation(values: tuple, target: Target, tolerance: Tolerance) -> Comparison:
@@ -235,7 +264,8 @@ def judge(reference: Reference, answer: Answer, settings: Settings, rtol: float)
     mismatch = dimension_feedback(reading, target, reference.model)
     if mismatch is not None:
         return Verdict(answer.name, False, 0.0, mismatch, "dimension")
-    message = FEEDBACK[target.kind](values, target, tolerance, comparison.wrong)
+    message = FEEDBACK[target.kind](*_in_answers_speeds(values, target), tolerance,
+                                    comparison.wrong)
     return Verdict(answer.name, False, 0.0, f"{message} ({how})",
                    comparison.decision.method)
 

@@ -72,14 +72,17 @@ class Target:
     unordered: bool = False      # a matrix whose entries may be given in any order
     constraints: tuple = ()      # an equation's: the constraint rows (= 0, accelerations)
     dependent: tuple = ()        # ... and the dependent accelerations they fix
+    rates: tuple = ()            # (dependent speed, value): what the constraints fix it to
     optional: bool = False       # counted only where required (a solve's value)
 
     def eliminated(self, expr) -> sp.Expr:
-        """``expr`` with the dependent accelerations the constraint rows fix put in: an
-        equation of motion of a constrained model holds them (a disc rolling in a
-        cylinder, ``-r phi'' + 2 (R - r) theta'' + 2 g sin(theta)``), a textbook's is
-        written without (``3 (R - r) theta'' + 2 g sin(theta)``)."""
-        return sp.sympify(expr).xreplace(self._dependent_values)
+        """``expr`` with the dependent accelerations the constraint rows fix put in, then
+        the dependent speeds the constraints fix (:attr:`rates`): an equation of motion of
+        a constrained model holds them (a disc rolling in a cylinder, ``-r phi'' + 2 (R -
+        r) theta'' + 2 g sin(theta)``), a textbook's is written without (``3 (R - r)
+        theta'' + 2 g sin(theta)``); so may any result with rates (a wheel's spin
+        ``phi'``, written ``-x'/R``)."""
+        return sp.sympify(expr).xreplace(self._dependent_values).xreplace(dict(self.rates))
 
     @functools.cached_property
     def _dependent_values(self) -> dict:
@@ -163,7 +166,9 @@ def reference(model: Model, results: Results | None = None) -> Reference:
         given = model.given_values          # as the finds are: constants' values put in
         dependent = results.eom.dependent_accelerations
         constraints = results.eom.constraint_rows() if dependent else ()
-        targets = [_with_constraints(t, dependent, constraints, given) for t in targets]
+        fixed = fixed_speeds(model)
+        targets = [_with_constraints(t, dependent, constraints, given, fixed)
+                   for t in targets]
         origins = (row_terms(results.eom_derivation) if results.eom_derivation is not None
                    else [[] for _ in rows])
         units = results.eom_units or (None,) * len(rows)
@@ -176,7 +181,7 @@ def reference(model: Model, results: Results | None = None) -> Reference:
                 Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
                        query=f"equation of motion {i} ({label})", terms=named, unit=unit,
                        dimension=unit and dimension_of_unit(unit)),
-                dependent, constraints, given))
+                dependent, constraints, given, fixed))
         model = _with_multipliers(model, results.eom.multipliers)
     return Reference(model, tuple(targets))
 
@@ -208,16 +213,49 @@ def _solve_targets(model: Model, solutions, taken: set) -> list[Target]:
 
 
 def _with_constraints(target: Target, dependent: tuple, constraints: tuple,
-                      given: dict) -> Target:
-    """An equation ``target`` with the constraint rows of the equations of motion (at the
-    target's instant) and the dependent accelerations they fix
+                      given: dict, fixed: dict) -> Target:
+    """``target`` with the dependent speeds the constraints fix (``fixed``, those its
+    instant does not give) and, an equation, with the constraint rows of the equations of
+    motion (at the target's instant) and the dependent accelerations they fix
     (:attr:`~dynsym.eom.equations.EquationsOfMotion.dependent_accelerations`: none where
     every speed has a row, as Lagrange's equations with multipliers)."""
-    if target.kind != "equation" or not dependent:
-        return target
     at = dict(target.at)
+    rates = tuple((u, at_instant(value, at, given)) for u, value in fixed.items()
+                  if u not in at)
+    if target.kind == "piecewise":
+        return target
+    if target.kind != "equation" or not dependent:
+        return replace(target, rates=rates)
     return replace(target, constraints=tuple(at_instant(row, at, given) for row in constraints),
-                   dependent=tuple(a for a in dependent if a not in at))
+                   dependent=tuple(a for a in dependent if a not in at), rates=rates)
+
+
+def fixed_speeds(model: Model) -> dict:
+    """``{dependent speed: value}``: the speeds the constraints fix in velocity form, solved
+    in the others, the dependent ones chosen as the equations of motion choose them
+    (:func:`~dynsym.eom.constraints.dependent_speeds`): a wheel rolling on level ground,
+    ``phi' = -x'/R``. Empty without constraints, or where they do not fix them.
+
+    Examples
+    --------
+    >>> import dynsym
+    >>> m = dynsym.parse("constants R > 0\\ncoordinates x, phi\\nframe N\\n"
+    ...                  "frame D = rotate(N, z, phi)\\npoint O\\npoint G = O + x*N.x + R*N.y\\n"
+    ...                  "point C = G - R*N.y\\nbody wheel: frame D, center G, mass 1, "
+    ...                  "inertia disc(R)\\nrolls wheel on N at C\\n")
+    >>> fixed_speeds(m)
+    {Derivative(phi(t), t): -Derivative(x(t), t)/R}
+    """
+    if not model.constraints:
+        return {}
+    from ..eom.constraints import dependent_speeds, velocity_form
+    from ..eom.state import State
+    state = State.of(model)
+    A, b = velocity_form(model, state)
+    dependent = dependent_speeds(state, A)[1]
+    speeds = state.algebra.Matrix(list(state.us))
+    rows, us = state.back_matrix(A * speeds + b), state.back_matrix(speeds)
+    return solved_for(list(rows), [us[i] for i in dependent])
 
 
 def _with_multipliers(model: Model, multipliers) -> Model:

@@ -317,6 +317,33 @@ def test_an_equation_of_a_constrained_model_may_leave_out_the_dependent_accelera
         assert verdicts[name].correct is correct, (name, verdicts[name].feedback)
 
 
+#: ... with results that hold the disc's spin phi', which the rolling fixes.
+ROLLING_RATES = ROLLING_IN_CYLINDER + """find T = kinetic_energy()
+find w = angvel(D, N) in N
+"""
+
+
+@pytest.mark.parametrize("name, text, correct, feedback", [
+    ("T", "3/4*m*(R - r)^2*theta'^2", True, None),                 # the textbook's: no phi'
+    ("T", "m*(R - r)^2*theta'^2/2 + m*r^2*phi'^2/4", True, None),  # as derived
+    ("T", "m*(R - r)^2*theta'^2/2", False, "this is 2/3 times the expected result"),
+    ("w", "-(R - r)/r*theta'*N.z", True, None),
+    ("w", "(R - r)/r*theta'*N.z", False, "sign"),
+])
+def test_a_result_of_a_constrained_model_may_leave_out_the_dependent_speeds(
+        name, text, correct, feedback):
+    """The rolling fixes phi' = -(R - r) theta'/r: a kinetic energy or an angular velocity
+    written with theta' alone is the same motion (it was wrong: "terms are missing:
+    m*r^2*phi'^2/4 ..."); a wrong one's feedback compares it so too."""
+    import dynsym
+    from dynsym.check.reference import reference
+    answers = parse_answers(_sheet({name: text}))
+    report = check(reference(dynsym.parse(ROLLING_RATES)), answers, isolate=False)
+    verdict = next(v for v in report.results if v.name == name)
+    assert verdict.correct is correct, verdict.feedback
+    assert feedback is None or feedback in verdict.feedback, verdict.feedback
+
+
 @pytest.mark.parametrize("text, correct", [
     ("(R - r)*theta'' + r*phi'' = 0", True),
     ("theta'' + r/(R - r)*phi'' = 0", True),
