@@ -221,12 +221,17 @@ def _syntax_error(exc: UnexpectedInput, source: Source) -> DslSyntaxError:
     line, column = (exc.line, exc.column) if not at_end and exc.line > 0 else (1, 1)
     if at_end:
         column = len(source.text.rstrip()) + 1
-    what = "end of the answer" if at_end else repr(str(token)) if token is not None else \
-        repr(source.text[exc.pos_in_stream:exc.pos_in_stream + 1])
+    # the text as typed: repr() doubled each backslash ('\\\\' for a typed \\)
+    typed = str(token) if token is not None else \
+        source.text[exc.pos_in_stream:exc.pos_in_stream + 1]
+    what = "end of the answer" if at_end else f"'{typed}'"
+    doubled = "" if at_end or typed != "\\\\" else (
+        "; \\\\ breaks a matrix's rows: in a TOML '...' string a command's backslash is "
+        "written once (\\frac), twice only in \"...\"")
     return DslSyntaxError(Diagnostic(
         f"unexpected {what} (in LaTeX)", Span(source, line, column, line, column + 1),
         hint="LaTeX answers use \\frac{a}{b}, \\sqrt{x}, \\sin(x), \\dot{x}, x^{2}, "
-             "\\cdot; a name of several letters is \\mathrm{name}"))
+             "\\cdot; a name of several letters is \\mathrm{name}" + doubled))
 
 
 def parse_latex(text: str, name: str = "<answer>", limits: Limits = DEFAULT_LIMITS

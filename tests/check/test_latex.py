@@ -194,3 +194,16 @@ def test_dynsyms_latex_of_a_matrix_result_is_a_right_answer():
         report = check(ref, parse_answers(f"[answers]\nIK = '{answer}'\n"), isolate=False)
         (verdict,) = [v for v in report.results if v.name == "IK"]
         assert verdict.correct is right, (answer, verdict.feedback)
+
+
+def test_a_doubled_backslash_is_shown_as_typed_and_explained():
+    """``\\\\frac`` typed in a TOML '...' string (a backslash escaped where nothing is):
+    the error showed it as '\\\\\\\\' (Python's repr, four for the two typed) and did not
+    say why; it shows the two typed and says how TOML's strings take backslashes."""
+    with pytest.raises(DslSyntaxError) as info:
+        parse_latex("-\\\\frac{m g}{2}")
+    (diagnostic,) = info.value.diagnostics
+    assert diagnostic.message == "unexpected '\\\\' (in LaTeX)"
+    assert diagnostic.span.column == 2
+    assert diagnostic.hint.endswith("in a TOML '...' string a command's backslash is "
+                                    "written once (\\frac), twice only in \"...\"")
