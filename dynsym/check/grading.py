@@ -170,16 +170,17 @@ def _sheet_in_child(data: bytes, student: str, settings: Settings) -> AnswerShee
 
 def grade_submission(student: str, data: bytes, reference: Reference, settings: Settings,
                      memo: dict | None = None, checker=check_in_child,
-                     read=_sheet_in_child) -> Row:
+                     read=_sheet_in_child, file: str | None = None) -> Row:
     """One student's row from the bytes of their answers file; nothing the file contains
     escapes it. ``memo`` keeps verdicts between files (an answer written alike by many
     students is checked once). ``checker`` checks the answers: by default in one limited
     child (:func:`~.checker.check_in_child`); :func:`~.checker.check_timed` in a process
     that is itself a student's limited child; :func:`check_apart` when such a child died.
     ``read`` reads the file: by default in a limited child too; in a student's child,
-    there (``_sheet``)."""
+    there (``_sheet``). ``file`` names the file in the answers' errors (``eve.toml:4:20``;
+    by default the student)."""
     try:
-        sheet = read(data, student, settings)
+        sheet = read(data, file or student, settings)
         return Row(student, checker(reference, sheet, settings, memo=memo))
     except BudgetExceeded as exc:
         return Row(student, error="unreadable submission: " + "; ".join(
@@ -252,7 +253,8 @@ def grade_file(path, reference: Reference, settings: Settings,
     student, data = _submission(path, settings.limits)
     if isinstance(data, Row):
         return data
-    return grade_submission(student, data, reference, settings, memo, checker, read)
+    return grade_submission(student, data, reference, settings, memo, checker, read,
+                            Path(path).name)
 
 
 def student_budget(reference: Reference, settings: Settings) -> Budget:
@@ -318,10 +320,10 @@ CONNECT_SECONDS = 30
 _DASK_MEMOS: dict[str, dict] = {}
 
 
-def _grade_on_dask(student: str, data: bytes, shared, run: str) -> Row:
+def _grade_on_dask(student: str, data: bytes, shared, run: str, file: str) -> Row:
     reference, settings = shared
     return grade_submission(student, data, reference, settings,
-                            _DASK_MEMOS.setdefault(run, {}))
+                            _DASK_MEMOS.setdefault(run, {}), file=file)
 
 
 def _on_dask(found, reference: Reference, settings: Settings, scheduler, rows: dict,
@@ -340,9 +342,10 @@ def _on_dask(found, reference: Reference, settings: Settings, scheduler, rows: d
     with client:
         shared = client.scatter((reference, settings), broadcast=True)
         run = uuid.uuid4().hex
-        pending = [client.submit(_grade_on_dask, student, data, shared, run, pure=False)
+        pending = [client.submit(_grade_on_dask, student, data, shared, run, s.path.name,
+                                 pure=False)
                    if isinstance(data, bytes) else data
-                   for student, data in (_submission(s.path, settings.limits) for s in found)]
+                   for s in found for student, data in (_submission(s.path, settings.limits),)]
         for i, row in enumerate(pending):
             rows[i] = row if isinstance(row, Row) else row.result()
             tick()

@@ -121,6 +121,16 @@ def test_an_unreadable_file_is_its_own_row(tmp_path):
     assert row.error and row.score == 0
 
 
+def test_an_unusable_answer_is_placed_in_the_students_file(tmp_path):
+    """The row's feedback names the file as the folder holds it (``eve.toml:2:...``, as
+    ``dynsym check`` names its answers file); it said ``eve:2:...``."""
+    from .models import pendulum
+    (tmp_path / "eve.toml").write_text("[answers]\nx = 'a + l*sin(theta)*'\n")
+    row = grade_file(tmp_path / "eve.toml", pendulum(), Settings())
+    (verdict,) = [v for v in row.report.results if v.name == "x"]
+    assert row.student == "eve"
+    assert verdict.feedback.startswith("unusable answer: eve.toml:2:"), verdict.feedback
+
 def _distinct_class(folder, count):
     """A problem and ``count`` students whose right answers all differ in their text (so
     the memo checks every one); the problem's path."""
