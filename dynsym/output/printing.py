@@ -296,9 +296,10 @@ def _reciprocal(expr) -> sp.Expr | None:
     return denominator if numerator == 1 and denominator != 1 else None
 
 
-def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
-    """``("sqrt(9.81)", rest / sqrt(109))`` for ``coeff * rest = 3/10 * sqrt(109) * rest``:
-    a decimal times the root of an integer, printed as the root of one decimal where
+def _decimal_root(coeff, rest) -> tuple[str, str, sp.Expr] | None:
+    """``("", "9.81", rest / sqrt(109))`` for ``coeff * rest = 3/10 * sqrt(109) * rest``
+    (``"-"`` first for a negative ``coeff``): a decimal times the root of an integer,
+    printed, in text and LaTeX alike, as the root of one decimal where
     ``coeff**2`` times the integer is one (:func:`terminating_decimal`; the root of a given
     value such as g = 9.81, ``sqrt(9.81)/sqrt(l)`` for ``0.3*sqrt(109)/sqrt(l)``) no longer
     than the product; ``None`` otherwise (``sqrt(2)/2`` and ``3*sqrt(805)/5`` stay, and
@@ -314,7 +315,7 @@ def _decimal_root(coeff, rest) -> tuple[str, sp.Expr] | None:
     if decimal is None or len(f"sqrt({decimal})") > \
             len(f"{terminating_decimal(abs(coeff))}*sqrt({roots[0].base})"):
         return None             # 1.962*sqrt(3), a product of decimals: not sqrt(11.548332)
-    return ("-" if coeff < 0 else "") + f"sqrt({decimal})", rest / roots[0]
+    return "-" if coeff < 0 else "", decimal, rest / roots[0]
 
 
 class JoinedRoot(sp.Function):
@@ -413,7 +414,8 @@ class TextPrinter(Floats, Products, DecimalConvention, ImaginaryJ, Remembered, T
         decimal = self._decimal(coeff) if coeff.is_Rational else None
         root = _decimal_root(coeff, rest)
         if root is not None:                 # sqrt(9.81)/sqrt(l), not 0.3*sqrt(109)/sqrt(l)
-            decimal, rest = root
+            sign, number, rest = root
+            decimal = f"{sign}sqrt({number})"
             if rest == 1:
                 return decimal
         if decimal is not None and rest is sp.I:            # 0.3j, not 0.3*1j
@@ -524,6 +526,12 @@ class DotLatexPrinter(Floats, Products, DecimalConvention, Remembered, TermOrder
     def _print_product(self, expr):
         coeff, rest = expr.as_coeff_Mul()
         decimal = self._decimal(coeff) if coeff.is_Rational else None
+        root = _decimal_root(coeff, rest)
+        if root is not None:       # \sqrt{9.81} \sqrt{l}, not 0.3 \sqrt{109} \sqrt{l}, as the text
+            sign, number, rest = root
+            decimal = rf"{sign}\sqrt{{{number}}}"
+            if rest == 1:
+                return decimal.replace("-", "- ", 1)
         if decimal is None or rest == 1:
             return self._plain_Mul(expr)
         sign = "- " if decimal.startswith("-") else ""

@@ -206,6 +206,20 @@ def test_the_root_of_a_given_decimal_prints_as_one_root():
     assert text(3 * sp.sqrt(805) / 5) == "3*sqrt(805)/5"
 
 
+def test_the_root_of_a_given_decimal_is_one_root_in_latex_too():
+    """A puck's orbital rate sqrt(9.81 m2/(m1 r0)) in a worked solution was set as
+    0.3 sqrt{109} sqrt{...} where the text prints sqrt(9.81)*sqrt(...): the document
+    sets the root of the decimal as the text does, and it reads back as an answer."""
+    from dynsym.check.latex import parse_latex
+    from dynsym.dsl.parser import parse_expression
+    l, m = sp.Symbol("l", positive=True), sp.Symbol("m")
+    frequency = sp.sqrt(sp.Rational(981, 100) / l)
+    assert latex(frequency) == r"\frac{\sqrt{9.81}}{\sqrt{l}}"
+    assert latex(-m * frequency) == r"- \sqrt{9.81} \frac{m}{\sqrt{l}}"
+    assert latex(sp.Rational(-3, 10) * sp.sqrt(109)) == r"- \sqrt{9.81}"
+    assert parse_latex(latex(-m * frequency)) == parse_expression("-sqrt(9.81)*(m/sqrt(l))")
+    assert latex(3 * sp.sqrt(805) / 5) == r"\frac{3 \sqrt{805}}{5}"
+
 def test_a_number_that_is_a_function_of_a_decimal_prints_as_one_number():
     """9.81*cos(0.513948941644) (a decimal coordinate at an instant) is one number, to the
     digits of its longest decimal (12), in text and LaTeX, reading back to the exact value
