@@ -230,11 +230,19 @@ def _with_constraints(target: Target, dependent: tuple, constraints: tuple,
                    dependent=tuple(a for a in dependent if a not in at), rates=rates)
 
 
+#: The most operations the constraints' velocity form may hold for :func:`fixed_speeds` to
+#: solve it (a rolling wheel's 6, a ball in a bowl's 512; the Whipple bicycle's 7059 took
+#: sympy more than 10 minutes, in every check of it).
+FIXED_SPEEDS_OPS = 1000
+
+
 def fixed_speeds(model: Model) -> dict:
     """``{dependent speed: value}``: the speeds the constraints fix in velocity form, solved
     in the others, the dependent ones chosen as the equations of motion choose them
     (:func:`~dynsym.eom.constraints.dependent_speeds`): a wheel rolling on level ground,
-    ``phi' = -x'/R``. Empty without constraints, or where they do not fix them.
+    ``phi' = -x'/R``. Empty without constraints, where they do not fix them, or where
+    they are longer than :data:`FIXED_SPEEDS_OPS` (answers are then compared with the
+    dependent speeds as written).
 
     Examples
     --------
@@ -255,6 +263,8 @@ def fixed_speeds(model: Model) -> dict:
     dependent = dependent_speeds(state, A)[1]
     speeds = state.algebra.Matrix(list(state.us))
     rows, us = state.back_matrix(A * speeds + b), state.back_matrix(speeds)
+    if sum(sp.count_ops(row) for row in rows) > FIXED_SPEEDS_OPS:
+        return {}
     return solved_for(list(rows), [us[i] for i in dependent])
 
 

@@ -344,6 +344,18 @@ def test_a_result_of_a_constrained_model_may_leave_out_the_dependent_speeds(
     assert feedback is None or feedback in verdict.feedback, verdict.feedback
 
 
+def test_long_constraints_are_not_solved_for_the_dependent_speeds():
+    """The Whipple bicycle's velocity constraints (7059 operations): solving them for its
+    five dependent speeds took sympy more than 10 minutes, in every check of the problem;
+    its answers are compared with the speeds as written."""
+    import dynsym
+    from dynsym.budget import cpu_budget
+    from dynsym.check.reference import fixed_speeds
+    model = dynsym.load("problems/benchmark_bicycle.dyn")
+    with cpu_budget(20.0):
+        assert fixed_speeds(model) == {}
+
+
 @pytest.mark.parametrize("text, correct", [
     ("(R - r)*theta'' + r*phi'' = 0", True),
     ("theta'' + r/(R - r)*phi'' = 0", True),
