@@ -161,28 +161,26 @@ def reference(model: Model, results: Results | None = None) -> Reference:
     results = derive(model, explain=True) if results is None else results
     targets = [_find_target(f) for f in results.finds]
     targets += _solve_targets(model, results.solutions, {t.name for t in targets})
-    if results.eom is not None:
-        rows = results.eom.rows()
-        given = model.given_values          # as the finds are: constants' values put in
-        dependent = results.eom.dependent_accelerations
-        constraints = results.eom.constraint_rows() if dependent else ()
-        fixed = fixed_speeds(model)
-        targets = [_with_constraints(t, dependent, constraints, given, fixed)
-                   for t in targets]
+    eom, given = results.eom, model.given_values    # as the finds are: values put in
+    dependent = eom.dependent_accelerations if eom is not None else ()
+    constraints = eom.constraint_rows() if dependent else ()
+    fixed = fixed_speeds(model)
+    targets = [_with_constraints(t, dependent, constraints, given, fixed) for t in targets]
+    if eom is not None:
+        rows = eom.rows()
         origins = (row_terms(results.eom_derivation) if results.eom_derivation is not None
                    else [[] for _ in rows])
         units = results.eom_units or (None,) * len(rows)
-        labels = results.eom.labels
-        for i, (row, terms, unit, label) in enumerate(zip(rows, origins, units, labels),
-                                                      start=1):
+        for i, (row, terms, unit, of) in enumerate(zip(rows, origins, units, eom.labels),
+                                                   start=1):
             named = tuple(Term(label, "", (at_instant(value, {}, given),))
                           for label, value in terms)
             targets.append(_with_constraints(
                 Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
-                       query=f"equation of motion {i} ({label})", terms=named, unit=unit,
+                       query=f"equation of motion {i} ({of})", terms=named, unit=unit,
                        dimension=unit and dimension_of_unit(unit)),
                 dependent, constraints, given, fixed))
-        model = _with_multipliers(model, results.eom.multipliers)
+        model = _with_multipliers(model, eom.multipliers)
     return Reference(model, tuple(targets))
 
 
