@@ -299,7 +299,8 @@ def test_a_students_helix_answers_through_dynsym_check(capsys, tmp_path):
     assert main(["check", problem, "--answers", str(tmp_path / "bob.toml")]) == 1
     out, err = capsys.readouterr()
     lines = dict(line.split(": ", 1) for line in out.splitlines())
-    assert lines["EOM"].startswith("wrong (score 0): the sign of the term 9.81*c*m is wrong")
+    # named as Bob wrote it, his equation divided by m
+    assert lines["EOM"].startswith("wrong (score 0): the sign of the term 9.81*c is wrong")
     assert lines["Hz"].startswith("wrong (score 0): a term is missing: Omega*R^2*m")
     assert lines["Tm"].startswith("wrong (score 0): not equal to the expected result")
     assert lines["phi''"].startswith(f"wrong, unusable answer: {tmp_path / 'bob.toml'}:5:17: "
