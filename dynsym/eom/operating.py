@@ -199,8 +199,11 @@ def _operating_point(system: ConstrainedSystem, model: Model, values: dict,
     substitutions = {**dict.fromkeys(model.input_symbols, sp.Integer(0)), **model.given_values,
                      **{k: v for k, v in values.items() if isinstance(k, sp.Symbol)}}
     substitutions = {k: _valued(v, substitutions) for k, v in substitutions.items()}
+    # a constant no piece holds needs a value still where the instant's values hold it
+    # (a rolling disc's theta' = v/r: v is told at its declaration, not the rate)
+    held = set().union(*(sp.sympify(v).free_symbols for v in values.values()))
     unvalued = {p for p in system.parameters
-                if p not in system.unused and _is_unvalued(p, substitutions)}
+                if (p not in system.unused or p in held) and _is_unvalued(p, substitutions)}
     problems = _constant_problems(model, system.parameters, unvalued)
 
     def given(keys, what):
