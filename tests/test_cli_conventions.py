@@ -272,7 +272,7 @@ FROM_STDIN = {
     "simulate": (["--t-end", "0.1", "--samples", "3", "--no-progress"], PENDULUM, "energy"),
     "check": (["--answers", "{tmp}/ada.toml"], GRADED, "v: "),
     "grade": (["{tmp}", "-o", "{tmp}/out", "--jobs", "1", "--no-progress"], GRADED,
-              "graded 1 submissions"),
+              "graded 1 submission "),
     "autograder": (["-o", "{tmp}/bundle"], GRADED, "autograder bundle"),
     "code": (["--lang", "python"], PENDULUM, "Standalone simulator of <stdin>"),
     "convert": ([], URDF, "coordinates"),

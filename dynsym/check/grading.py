@@ -63,6 +63,9 @@ FORMULA = ("=", "+", "-", "@", "\t", "\r")
 SHOWN_ROWS = 30
 #: The status of a gradebook whose run was stopped before every file was graded.
 INTERRUPTED = "interrupted"
+#: How the error of an entry that is no graded submission begins (a file whose name does
+#: not match, a link, a file the interrupted run did not reach).
+NOT_GRADED = "not graded: "
 
 
 class SubmissionError(DynsymError):
@@ -82,6 +85,12 @@ class Row:
     @property
     def score(self) -> float:
         return self.report.score if self.report is not None else 0.0
+
+    @property
+    def graded(self) -> bool:
+        """A submission graded: a report, or an answers file that could not be used
+        (scored 0); not an entry the grading passed over (:data:`NOT_GRADED`)."""
+        return self.report is not None or not (self.error or "").startswith(NOT_GRADED)
 
     def to_dict(self) -> dict:
         out = {"student": self.student, "score": self.score}
@@ -129,11 +138,16 @@ class Gradebook:
         return out.getvalue()
 
     def to_dict(self) -> dict:
-        scores = [r.score for r in self.rows]
+        """Every row, and the ``summary``: the submissions graded (``students``), their
+        mean score and how many were unusable, and the entries not graded
+        (``not_graded``: a file whose name does not match is no student's 0)."""
+        graded = [r for r in self.rows if r.graded]
+        scores = [r.score for r in graded]
         return {"students": [r.to_dict() for r in self.rows],
-                "summary": {"students": len(self.rows), "status": self.status,
+                "summary": {"students": len(graded), "status": self.status,
                             "mean": round(sum(scores) / len(scores), 6) if scores else 0.0,
-                            "unusable": sum(r.error is not None for r in self.rows)}}
+                            "unusable": sum(r.error is not None for r in graded),
+                            "not_graded": len(self.rows) - len(graded)}}
 
     def json(self) -> str:
         return json.dumps(self.to_dict(), indent=2)
@@ -224,10 +238,10 @@ def submissions_in(folder, pattern: str = "*.toml") -> tuple[Submission, ...]:
                 continue
             path = Path(entry.path)
             if not fnmatch.fnmatchcase(entry.name.lower(), pattern.lower()):
-                found.append(Submission(entry.name, path, "not graded: the name does not "
+                found.append(Submission(entry.name, path, f"{NOT_GRADED}the name does not "
                                                           f"match {pattern}"))
             elif entry.is_symlink():
-                found.append(Submission(path.stem, path, "not graded: a symbolic link "
+                found.append(Submission(path.stem, path, f"{NOT_GRADED}a symbolic link "
                                                          "(links are not followed)"))
             else:
                 found.append(Submission(path.stem, path))
@@ -417,7 +431,7 @@ def grade(problem, submissions, settings=None, jobs: int | None = None,
             _on_dask(found, reference, chosen, scheduler, done, tick)
     except KeyboardInterrupt:
         status = INTERRUPTED
-    graded = iter(done.get(i, Row(s.student, error="not graded: the run was interrupted"))
+    graded = iter(done.get(i, Row(s.student, error=f"{NOT_GRADED}the run was interrupted"))
                   for i, s in enumerate(found))
     rows = tuple(s.row() if s.refused else next(graded) for s in entries)
     names = chosen.required or tuple(n for n in reference.names

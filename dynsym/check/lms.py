@@ -116,8 +116,7 @@ def one_submission(book: Gradebook, lms: str) -> dict:
     SubmissionError
         The folder has no answers file, or more than one.
     """
-    graded = [row for row in book.rows
-              if row.report is not None or not (row.error or "").startswith("not graded")]
+    graded = [row for row in book.rows if row.graded]
     if len(graded) != 1:
         names = ", ".join(row.student for row in graded) or "none"
         raise SubmissionError(f"the {lms} format grades one answers file (*.toml); the "

@@ -89,7 +89,8 @@ def _grade(args) -> int:
             write_unusable(args.format, args.output, exc)
         raise
     if args.format not in ("text", "json"):
-        print(f"graded {len(book.rows)} entries: {written}")
+        graded = sum(row.graded for row in book.rows)
+        print(f"graded {graded} submission{'' if graded == 1 else 's'}: {written}")
         return EXIT_OK if book.status == "complete" else EXIT_INTERRUPTED
     table, report = write(book, args.output)
     summary = book.to_dict()["summary"]
@@ -101,8 +102,12 @@ def _grade(args) -> int:
               f"graded: {table}, {report}", file=sys.stderr)
         return EXIT_INTERRUPTED
     if args.format == "text":
-        print(f"graded {summary['students']} submissions (mean score {summary['mean']:g}, "
-              f"{summary['unusable']} unusable): {table}, {report}")
+        passed = summary["not_graded"]
+        skipped = f"; {passed} {'entry' if passed == 1 else 'entries'} not graded" \
+            if passed else ""
+        print(f"graded {summary['students']} submission{'' if summary['students'] == 1 else 's'}"
+              f" (mean score {summary['mean']:g}, {summary['unusable']} unusable{skipped}): "
+              f"{table}, {report}")
     return EXIT_OK
 
 

@@ -382,7 +382,9 @@ def test_the_class_is_graded_and_the_gradebook_reads_back(capsys, course):
     says why they were not graded."""
     out = _cli(capsys, "grade", str(course / "puck.dyn"), str(course / "submissions"), "-o",
                str(course / "out"), "--no-progress")
-    assert out.startswith("graded 7 submissions (mean score 0.732143, 1 unusable)")
+    # the notes are no student's 0: the mean is the six students' (it was 0.732143 of 7)
+    assert out.startswith("graded 6 submissions (mean score 0.854167, 0 unusable; 1 entry "
+                          "not graded)")
     with open(course / "out" / "gradebook.csv", newline="") as table:
         rows = {row["student"]: row for row in csv.DictReader(table)}
     scores = {s: (float(r["score"]), [r[n] for n in ("theta'", "w", "h", "EOM")])

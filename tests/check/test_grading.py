@@ -121,6 +121,30 @@ def test_an_unreadable_file_is_its_own_row(tmp_path):
     assert row.error and row.score == 0
 
 
+def test_an_entry_that_is_no_submission_is_not_in_the_mean(tmp_path, capsys):
+    """A notes file beside two students (one right, one unusable): the summary said
+    "graded 3 submissions" and averaged in the notes' 0; it is one entry not graded, and
+    the mean is the two students' (an unusable answers file is a student's 0)."""
+    from dynsym.cli import main
+    problem = tmp_path / "pendulum.dyn"
+    problem.write_text(PENDULUM)
+    folder = tmp_path / "class"
+    folder.mkdir()
+    right = "[answers]\n" + "\n".join(f"{n} = '''{v[0]}'''" for n, v in RIGHT.items())
+    (folder / "ada.toml").write_text(right + "\n")
+    (folder / "bob.toml").write_text("[answers\n")                  # unusable: scored 0
+    (folder / "notes.txt").write_text(right + "\n")                # no submission
+    book = grade(problem, folder)
+    summary = book.to_dict()["summary"]
+    ada = next(row.score for row in book.rows if row.student == "ada")
+    assert ada > 0 and (summary["students"], summary["unusable"], summary["not_graded"]) == (
+        2, 1, 1)
+    assert summary["mean"] == pytest.approx(ada / 2)
+    assert main(["grade", str(problem), str(folder), "-o", str(tmp_path / "out")]) == 0
+    assert capsys.readouterr().out.startswith(
+        f"graded 2 submissions (mean score {ada / 2:g}, 1 unusable; 1 entry not graded): ")
+
+
 def test_an_unusable_answer_is_placed_in_the_students_file(tmp_path):
     """The row's feedback names the file as the folder holds it (``eve.toml:2:...``, as
     ``dynsym check`` names its answers file); it said ``eve:2:...``."""
