@@ -73,7 +73,8 @@ class Target:
     constraints: tuple = ()      # an equation's: the constraint rows (= 0, accelerations)
     dependent: tuple = ()        # ... and the dependent accelerations they fix
     rates: tuple = ()            # (dependent speed, value): what the constraints fix it to
-    optional: bool = False       # counted only where required (a solve's value)
+    optional: bool = False       # counted only where required (a solve's value, a row
+    #                              of the equations of motion a find asks for already)
 
     def eliminated(self, expr) -> sp.Expr:
         """``expr`` with the dependent accelerations the constraint rows fix put in, then
@@ -148,7 +149,8 @@ class Reference:
 
     @property
     def counted(self) -> tuple[str, ...]:
-        """The targets that count by default: all but the optional ones (solves' values)."""
+        """The targets that count by default: all but the optional ones (solves' values,
+        the rows of the equations of motion that a find ``eom(q)`` asks for already)."""
         return tuple(t.name for t in self.targets if not t.optional)
 
 
@@ -167,6 +169,9 @@ def reference(model: Model, results: Results | None = None) -> Reference:
     fixed = fixed_speeds(model)
     targets = [_with_constraints(t, dependent, constraints, given, fixed) for t in targets]
     if eom is not None:
+        # a row a find asks for already (``find EOM = eom(phi)``, the file's eom line
+        # choosing its method) is optional: one equation is not scored twice
+        asked = {f.query for f in results.finds if not f.instant and not f.inline}
         rows = eom.rows()
         origins = (row_terms(results.eom_derivation) if results.eom_derivation is not None
                    else [[] for _ in rows])
@@ -178,7 +183,8 @@ def reference(model: Model, results: Results | None = None) -> Reference:
             targets.append(_with_constraints(
                 Target(f"eom_{i}", "equation", (at_instant(row, {}, given),),
                        query=f"equation of motion {i} ({of})", terms=named, unit=unit,
-                       dimension=unit and dimension_of_unit(unit)),
+                       dimension=unit and dimension_of_unit(unit),
+                       optional=f"eom({of})" in asked),
                 dependent, constraints, given, fixed))
         model = _with_multipliers(model, eom.multipliers)
     return Reference(model, tuple(targets))

@@ -305,7 +305,9 @@ def test_a_students_helix_answers_through_dynsym_check(capsys, tmp_path):
     assert lines["Tm"].startswith("wrong (score 0): not equal to the expected result")
     assert lines["phi''"].startswith(f"wrong, unusable answer: {tmp_path / 'bob.toml'}:5:17: "
                                      "answer 'phi''': '(' is never closed")
-    assert lines["score"].startswith("0 (0 of 4 correct, 1 not answered")
+    # eom_1 is EOM's equation (find EOM = eom(phi)): not asked again, not unanswered
+    assert lines["score"].startswith("0 (0 of 3 correct; 1 more answered, not counted: "
+                                     "phi'' (unreadable))")
     assert "Traceback" not in err and err.splitlines()[-1] == " " * 20 + "^"
 
 
@@ -438,7 +440,8 @@ def test_a_student_answers_the_wheel_on_the_web_page(tmp_path):
     """``dynsym serve`` with a token for ada, driven in headless Chromium by the browser
     tests' helpers: each equation's input says which it is (``equation of motion 1 (x)``,
     ``3 (constraint 1)``); the momentum written with the rolling used is correct, the
-    equation of theta with gravity's sign turned is told so, and the score is 1 of 5."""
+    equation of theta with gravity's sign turned is told so, and the score is 1 of 4 (the
+    row of theta is EOM's, not asked again)."""
     browsing = pytest.importorskip("tests.serve.test_browser",
                                    reason="Playwright is not installed: the page is NOT "
                                           "driven")
@@ -462,16 +465,17 @@ def test_a_student_answers_the_wheel_on_the_web_page(tmp_path):
         browsing._log_in(page, server.url, token)
         page.goto(server.url + "/problems/wheel")
         page.wait_for_selector(".find .tex .katex")
+        # the row of theta is EOM's (find EOM = eom(theta)): not asked twice
+        assert page.locator('.find[data-name="eom_2"]').count() == 0
         labels = [page.locator(f'.find[data-name="eom_{i}"] .tex').get_attribute("data-tex")
-                  for i in (1, 2, 3)]
+                  for i in (1, 3)]
         assert labels == [r"\text{equation of motion 1 (x)}",
-                          r"\text{equation of motion 2 (theta)}",
                           r"\text{equation of motion 3 (constraint 1)}"]
         browsing._answer(page, "p", "(3*M/2 + m)*x' + m*l*theta'*cos(theta)")
         browsing._answer(page, "EOM", "l*theta'' + x''*cos(theta) - g*sin(theta) = 0")
         page.click("button[type=submit]")
         playwright.expect(page.locator("#score")).to_have_text(
-            "score: 0.2", timeout=60000)
+            "score: 0.25", timeout=60000)
         said = {name: page.locator(f'.find[data-name="{name}"] .result').inner_text()
                 for name in ("p", "EOM", "eom_1")}
         page.screenshot(path=tmp_path / "feedback.png", full_page=True)

@@ -355,7 +355,7 @@ def test_a_students_ball_and_beam_homework_through_dynsym_check(capsys, tmp_path
     report = json.loads(capsys.readouterr().out)
     verdicts = {v["name"]: v for v in report["results"]}
     assert all(verdicts[n]["correct"] for n in ("EOM", "A_lin", "B_lin"))
-    assert report["unanswered"] == ["eom_1", "eom_2"]
+    assert report["unanswered"] == ["eom_2"]     # eom_1 is EOM's (find EOM = eom(r))
     assert main(["check", problem, "--answers", str(wrong)]) == 1
     lines = dict(line.split(": ", 1) for line in capsys.readouterr().out.splitlines())
     # named as the student wrote it, divided by m (it said 9.81*m*sin(theta))
@@ -364,7 +364,7 @@ def test_a_students_ball_and_beam_homework_through_dynsym_check(capsys, tmp_path
     assert lines["A_lin"].startswith("wrong (score 0): entry (3, 1) is wrong: a term is "
                                      "missing: -9.81*b*m/I")
     assert lines["B_lin"] == "correct (symbolic)"
-    assert lines["score"].startswith("0.2 (1 of 5 correct, 2 not answered)")
+    assert lines["score"].startswith("0.25 (1 of 4 correct, 1 not answered)")
 
 
 def test_the_printed_forms_read_as_the_hand_results(capsys):
