@@ -395,3 +395,16 @@ def test_the_worked_solution_compiles_within_the_page(name, capsys, tmp_path):
     log = out.with_suffix(".log")
     if log.exists():
         assert max(pdf.overfull(log.read_text(encoding="latin-1")), default=0.0) <= 1.0
+
+
+def test_a_constraint_row_times_a_factor_that_may_vanish_is_wrong():
+    """The verdict fuzz: the engine's second constraint row times L - r was accepted
+    (numeric: equal at 12 random points). With its dependent speeds put in, the row is a
+    sum of sines that cancel, not 0 as written, so it was compared on the manifold too,
+    where both sides are zero. Twice the row stays right; L - r times it is told."""
+    row = ("L*sin(beta)*beta'^2 - L*cos(beta)*beta'' - r*sin(theta)*theta'^2"
+           " + r*cos(theta)*theta''")
+    vanishing = TRIAL.verdict("engine_torque", "eom_3", f"(L - r)*({row}) = 0")
+    assert not vanishing.correct and "a factor that can be zero, L - r" in vanishing.feedback
+    assert TRIAL.verdict("engine_torque", "eom_3", f"2*({row}) = 0").correct
+    assert not TRIAL.verdict("engine_torque", "eom_3", "0 = 0").correct
