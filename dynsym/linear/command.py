@@ -31,7 +31,7 @@ from ..errors import Diagnostic, ModelError
 from ..eom.reduction import linear_model
 from ..output.letters import free_letter
 from ..queries.answers import instant_with_solves
-from .report import complex_text, scale_of, table, to_dict
+from .report import complex_pair, complex_text, scale_of, table, to_dict
 from .sweep import ParameterStudy, status
 
 
@@ -99,7 +99,7 @@ def study(path, instant: str, grid: Grid | None = None, fmt: str = "text",
         eigen = linear.eigenvalues(zeros=True)
         if fmt == "json":
             return json.dumps({"states": list(linear.states), "status": status(eigen),
-                               "eigenvalues": [[z.real, z.imag] for z in eigen],
+                               "eigenvalues": [complex_pair(z) for z in eigen],
                                "unbalanced": linear.unbalanced}, indent=2)
         states = ", ".join(linear.states) or ("none: no state acts on another there, "
                                               "every eigenvalue is 0")
@@ -177,7 +177,7 @@ def linearization(path, instant: str, fmt: str = "text", sets=(),
         return json.dumps({"instant": instant, "states": list(linear.states),
                            "inputs": list(linear.inputs), "A": _rows(linear.matrix),
                            "B": _rows(linear.B),
-                           "eigenvalues": [[z.real, z.imag] for z in eigen],
+                           "eigenvalues": [complex_pair(z) for z in eigen],
                            "unbalanced": linear.unbalanced}, indent=2)
     inputs = ", ".join(linear.inputs) or "none (declare them with: inputs F, T)"
     taken = {c.name for c in model.coordinates} | {c.name for c in model.constants} \

@@ -34,6 +34,17 @@ def _part(x: float, scale: float) -> float:
     return 0.0 if abs(x) <= ZERO_RTOL * scale else x + 0.0      # + 0.0: no "-0"
 
 
+def complex_pair(z: complex) -> list[float]:
+    """``[re, im]`` of ``z`` as JSON writes them, ``-0.0`` written ``0.0``.
+
+    Examples
+    --------
+    >>> complex_pair(complex(-0.0, -2.5))
+    [0.0, -2.5]
+    """
+    return [float(z.real) + 0.0, float(z.imag) + 0.0]
+
+
 def complex_text(z: complex, scale: float = 0.0) -> str:
     """``a + bj`` (the imaginary unit as ``derive`` prints it and answers read it) with 9
     significant digits (``a`` alone when real), a part that is zero to rounding next to
@@ -83,7 +94,7 @@ def to_dict(sweep: Sweep) -> dict:
             "status": list(sweep.statuses),
             "values": [float(v) for v in sweep.values],
             "unbalanced": [float(u) for u in sweep.unbalanced or [0.0] * len(sweep.values)],
-            "eigenvalues": [[[float(z.real), float(z.imag)] for z in row]
+            "eigenvalues": [[complex_pair(z) for z in row]
                             for row in np.asarray(sweep.eigenvalues)],
             "crossings": [{"value": c.value, "oscillatory": c.oscillatory,
                            "stabilizing": c.stabilizing} for c in sweep.crossings],

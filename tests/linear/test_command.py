@@ -260,3 +260,14 @@ def test_the_files_solves_at_the_instant_are_applied(tmp_path, capsys):
     nutation = np.sqrt(9.81 / np.cos(0.6) * (1 + 3 * np.cos(0.6)**2))
     assert sorted(im for _, im in data["eigenvalues"] if abs(im) > 1e-9) == \
         pytest.approx([-nutation, nutation])
+
+
+def test_the_json_writes_no_negative_zero(capsys):
+    """The disc's eigenvalues in JSON had -0.0 parts (a zero eigenvalue's real part, the
+    sweep's at v = 0), which read as a sign; every number is written as JSON's 0.0."""
+    assert main(["linearize", DISC, "upright", "--set", "v=2", "--format", "json"]) == EXIT_OK
+    assert main(["eigenvalues", DISC, "upright", "--sweep", "v=0:3:4", "--format",
+                 "json"]) == EXIT_OK
+    assert main(["eigenvalues", DISC, "upright", "--set", "v=2", "--format", "json"]) == EXIT_OK
+    out = capsys.readouterr().out
+    assert "-0.0," not in out and "-0.0\n" not in out and out.count("0.0") > 3
