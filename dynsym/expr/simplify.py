@@ -94,8 +94,9 @@ def _candidates(expr, state):
         if _expanded_terms(collected) <= FACTOR_TERMS and not visibly_irreducible(collected):
             yield sp.factor(collected)
         return
-    if expr.has(sp.Abs) or squares_out(expr) != expr:   # roots of perfect squares
-        collected = collected_by_roots(squares_out(expr))
+    squared = squares_out(expr)
+    if expr.has(sp.Abs) or squared != expr:             # roots of perfect squares
+        collected = collected_by_roots(squared)
         if collected != expr:
             yield from _candidates(collected, state)
     roots = _large_roots(expr)
