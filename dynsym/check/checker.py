@@ -87,16 +87,11 @@ def _by_entries(values: tuple, expected: tuple, tolerance: Tolerance) -> Compari
 def _on_manifold(values: tuple, target: Target) -> list[tuple]:
     """The pairs (answer, expected) an equation is compared as: as written, then (in a
     constrained model) with the dependent accelerations and speeds the constraints fix
-    put in both (:meth:`Target.eliminated`), unless that makes the expected row zero (a constraint
-    row itself: any answer that is a combination of the constraints would pass)."""
+    put in both (:attr:`Target.manifold_row`), unless that makes the expected row zero (a
+    constraint row itself: any answer that is a combination of the constraints would pass)."""
     pairs = [(values[0], target.values[0])]
-    if target.dependent or target.rates:
-        expected = target.eliminated(target.values[0])
-        # zero by its value, not only as written: a crank's constraint row with its
-        # dependent speeds put in is a sum of sines that cancel, and any multiple of it
-        # (by a factor that may vanish) passed as equal at random points
-        if not same(expected, 0).equal:
-            pairs.append((target.eliminated(values[0]), expected))
+    if target.manifold_row is not None:
+        pairs.append((target.eliminated(values[0]), target.manifold_row))
     return pairs
 
 

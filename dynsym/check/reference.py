@@ -34,6 +34,7 @@ from ..expr.instant import at_instant
 from ..queries.results import FindResult, Results
 from ..trace.eom import row_terms
 from ..units.registry import dimension_of_unit
+from .equivalence import same
 
 #: Queries whose value is an equation ``value = 0`` (checked up to a nonzero factor).
 EQUATION_QUERIES = frozenset({"eom"})
@@ -84,6 +85,18 @@ class Target:
         theta'' + 2 g sin(theta)``); so may any result with rates (a wheel's spin
         ``phi'``, written ``-x'/R``)."""
         return sp.sympify(expr).xreplace(self._dependent_values).xreplace(dict(self.rates))
+
+    @functools.cached_property
+    def manifold_row(self):
+        """The (equation) target's row with the dependent accelerations and speeds the
+        constraints fix put in (:meth:`eliminated`), once per target; ``None`` where the
+        model fixes none, or where that row is zero by its value: a constraint row itself
+        (a crank's, with its dependent speeds put in, is a sum of sines that cancel), which
+        any combination of the constraints, by any factor, would match."""
+        if not (self.dependent or self.rates):
+            return None
+        row = self.eliminated(self.values[0])
+        return None if same(row, 0).equal else row
 
     @functools.cached_property
     def _dependent_values(self) -> dict:
